@@ -1,0 +1,1 @@
+//! Image metrics (FLIP, RMSE, PSNR) and golden-image checks
