@@ -1,0 +1,148 @@
+//! Types and numeric guards shared by every model; twin of `common.wgsl`.
+
+use crate::LightError;
+use glam::{DVec3, DVec4};
+
+/// How many lights the shaders' uniform array holds.
+pub const MAX_LIGHTS: usize = 8;
+
+/// Squared lengths at or below this are treated as zero by [`safe_normalize`].
+///
+/// The same constant appears in `common.wgsl`. It is far below any length a
+/// mesh produces, yet far above f32's smallest normal number, so
+/// `inverseSqrt` of a length that passes it cannot overflow.
+pub const NORMALIZE_EPSILON: f64 = 1e-30;
+
+/// A light as the shaders see it, in eye coordinates.
+///
+/// `position` is homogeneous, which lets one formula serve both kinds of
+/// light: a point light has `w = 1` and the vector to the light is
+/// `position.xyz - p`; a directional light has `w = 0` and `position.xyz` is
+/// the (constant) direction towards it, as the lecture's "toLight" uniform.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Light {
+    /// Eye-space position (w = 1) or direction towards the light (w = 0).
+    pub position: DVec4,
+    /// RGB intensity; the lecture's implicit white light is `(1, 1, 1)`.
+    pub color: DVec3,
+}
+
+impl Light {
+    /// A point light at `position` (eye space).
+    pub fn point(position: DVec3, color: DVec3) -> Self {
+        Self { position: position.extend(1.0), color }
+    }
+
+    /// A directional light shining from direction `to_light` (eye space).
+    pub fn directional(to_light: DVec3, color: DVec3) -> Self {
+        Self { position: to_light.extend(0.0), color }
+    }
+
+    /// Unit vector from the surface point `p` towards the light, or zero if
+    /// the light sits on the point.
+    pub fn to_light(&self, p: DVec3) -> DVec3 {
+        safe_normalize(self.position.truncate() - p * self.position.w)
+    }
+}
+
+/// The lights of a scene plus its ambient term.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Lights {
+    /// Ambient light colour. The models reflect it by the surface colour,
+    /// which is the lecture's "crude" model of indirect light: with one
+    /// white light and `ambient = 0.2`, `shiny` is exactly the lecture's
+    /// `uColor * (diffuse + 0.2)`.
+    pub ambient: DVec3,
+    items: Vec<Light>,
+}
+
+impl Lights {
+    /// Up to [`MAX_LIGHTS`] lights; each input must be finite.
+    pub fn new(ambient: DVec3, items: Vec<Light>) -> Result<Self, LightError> {
+        if items.len() > MAX_LIGHTS {
+            return Err(LightError::TooManyLights { count: items.len(), max: MAX_LIGHTS });
+        }
+        check_finite("ambient", ambient.extend(0.0))?;
+        for l in &items {
+            check_finite("light position", l.position)?;
+            check_finite("light colour", l.color.extend(0.0))?;
+        }
+        Ok(Self { ambient, items })
+    }
+
+    /// The lights, without the ambient term.
+    pub fn items(&self) -> &[Light] {
+        &self.items
+    }
+}
+
+/// A surface's reflectance, shared by the models (each uses what it needs).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Material {
+    /// Diffuse colour, the lecture's `uColor`.
+    pub color: DVec3,
+    /// Specular colour; the lecture's plastic uses white 0.4, independent of
+    /// `color`, because plastic highlights take the light's colour.
+    pub specular: DVec3,
+    /// Phong exponent, >= 0; larger is shinier (the lecture uses 64).
+    pub exponent: f64,
+}
+
+impl Material {
+    /// A checked material.
+    pub fn new(color: DVec3, specular: DVec3, exponent: f64) -> Result<Self, LightError> {
+        check_finite("material colour", color.extend(0.0))?;
+        check_finite("specular colour", specular.extend(0.0))?;
+        if !(exponent.is_finite() && exponent >= 0.0) {
+            return Err(LightError::Exponent(exponent));
+        }
+        Ok(Self { color, specular, exponent })
+    }
+
+    /// A diffuse-only material (no highlight).
+    pub fn matte(color: DVec3) -> Self {
+        Self { color, specular: DVec3::ZERO, exponent: 1.0 }
+    }
+
+    /// The lecture's shiny plastic: white 0.4 highlights, exponent 64.
+    pub fn lecture_plastic(color: DVec3) -> Self {
+        Self { color, specular: DVec3::splat(0.4), exponent: 64.0 }
+    }
+}
+
+fn check_finite(what: &'static str, v: DVec4) -> Result<(), LightError> {
+    if v.is_finite() {
+        Ok(())
+    } else {
+        Err(LightError::NonFinite { what, value: v.to_array() })
+    }
+}
+
+/// `v / |v|`, or zero when `v` is (nearly) zero.
+///
+/// GLSL's and WGSL's `normalize` of a zero vector is undefined (NaN on most
+/// hardware). An interpolated normal can be zero where opposite vertex normals
+/// meet, and the light vector is zero when the light sits on the surface; both
+/// then contribute no light instead of a NaN pixel.
+pub fn safe_normalize(v: DVec3) -> DVec3 {
+    let len2 = v.length_squared();
+    if len2 > NORMALIZE_EPSILON { v / len2.sqrt() } else { DVec3::ZERO }
+}
+
+/// `x^e` for `x >= 0` and `e >= 0`, with `0^0 = 1` and `0^e = 0`.
+///
+/// WGSL leaves `pow(0, e)` undefined because it is computed as
+/// `exp2(e * log2(x))`, and `log2(0) = -inf` gives `0 * -inf = NaN` for
+/// `e = 0`. The guard makes both halves agree with f64's `powf`.
+pub fn safe_pow(x: f64, e: f64) -> f64 {
+    if x <= 0.0 {
+        if e == 0.0 { 1.0 } else { 0.0 }
+    } else {
+        x.powf(e)
+    }
+}
+
+/// The lecture's bounce vector, equation (1); see [`lucent_math::bounce`].
+pub fn bounce(w: DVec3, n: DVec3) -> DVec3 {
+    lucent_math::bounce_f64(w, n)
+}

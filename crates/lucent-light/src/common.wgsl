@@ -1,0 +1,47 @@
+// Types and numeric guards shared by every model; twin of common.rs.
+
+const MAX_LIGHTS: u32 = 8u;
+// Squared lengths at or below this normalise to zero (see common.rs).
+const NORMALIZE_EPSILON: f32 = 1e-30;
+
+// position.w = 1: point light at position.xyz (eye space).
+// position.w = 0: directional light shining from direction position.xyz.
+struct Light {
+    position: vec4<f32>,
+    color: vec4<f32>,
+}
+
+struct Lights {
+    ambient: vec4<f32>,
+    count: u32,
+    items: array<Light, MAX_LIGHTS>,
+}
+
+struct Material {
+    color: vec3<f32>,
+    exponent: f32,
+    specular: vec3<f32>,
+}
+
+fn safe_normalize(v: vec3<f32>) -> vec3<f32> {
+    let len2 = dot(v, v);
+    if (len2 > NORMALIZE_EPSILON) {
+        return v * inverseSqrt(len2);
+    }
+    return vec3<f32>(0.0);
+}
+
+fn safe_pow(x: f32, e: f32) -> f32 {
+    if (x <= 0.0) {
+        return select(0.0, 1.0, e == 0.0);
+    }
+    return pow(x, e);
+}
+
+fn bounce(w: vec3<f32>, n: vec3<f32>) -> vec3<f32> {
+    return 2.0 * dot(w, n) * n - w;
+}
+
+fn to_light(light: Light, p: vec3<f32>) -> vec3<f32> {
+    return safe_normalize(light.position.xyz - p * light.position.w);
+}

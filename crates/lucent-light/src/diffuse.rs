@@ -1,0 +1,25 @@
+//! The lecture's diffuse (Lambert) model; twin of `diffuse.wgsl`.
+
+use crate::{Lights, Material, safe_normalize};
+use glam::DVec3;
+
+/// `max(0, n . l)`: the fraction of a light's photons that a patch facing
+/// `n` intercepts from direction `l` (both unit, or zero).
+pub fn lambert(n: DVec3, l: DVec3) -> f64 {
+    n.dot(l).max(0.0)
+}
+
+/// Diffuse colour at eye-space `position` with (interpolated) `normal`.
+///
+/// `ambient * color + sum over lights of light.color * color * max(0, n.l)`.
+/// With one white light and no ambient this is the lecture's shader exactly.
+/// The view vector is not used: a diffuse surface looks the same from
+/// everywhere.
+pub fn diffuse(normal: DVec3, position: DVec3, material: &Material, lights: &Lights) -> DVec3 {
+    let n = safe_normalize(normal);
+    let mut light = lights.ambient;
+    for l in lights.items() {
+        light += l.color * lambert(n, l.to_light(position));
+    }
+    material.color * light
+}

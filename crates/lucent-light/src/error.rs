@@ -1,0 +1,25 @@
+use thiserror::Error;
+
+/// Why a light set or a material cannot be built.
+#[derive(Debug, Error, Clone, PartialEq)]
+pub enum LightError {
+    /// More lights than the shaders' fixed-size array holds.
+    #[error("{count} lights given, but the shaders hold at most {max}; merge or drop lights")]
+    TooManyLights {
+        /// How many were given.
+        count: usize,
+        /// The shaders' limit.
+        max: usize,
+    },
+    /// A specular exponent that `pow` cannot take safely.
+    #[error("specular exponent {0} is invalid; use a finite value >= 0 (the lecture uses 64)")]
+    Exponent(f64),
+    /// A colour or vector with a NaN or infinite component.
+    #[error("{what} = {value:?} has a non-finite component; every component must be a finite number")]
+    NonFinite {
+        /// Which input.
+        what: &'static str,
+        /// Its value.
+        value: [f64; 4],
+    },
+}

@@ -1,0 +1,77 @@
+//! The uniform layouts of `common.wgsl`, as plain old data for upload.
+//!
+//! These mirror the WGSL structs byte for byte; a test reflects the WGSL with
+//! naga and checks sizes and offsets against these, so the two cannot drift.
+
+use crate::{Light, Lights, MAX_LIGHTS, Material};
+use bytemuck::{Pod, Zeroable};
+
+/// WGSL `Light`.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Pod, Zeroable)]
+pub struct GpuLight {
+    /// xyz and w as in [`Light::position`].
+    pub position: [f32; 4],
+    /// rgb; a is unused.
+    pub color: [f32; 4],
+}
+
+/// WGSL `Lights`.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq, Pod, Zeroable)]
+pub struct GpuLights {
+    /// rgb ambient; a is unused.
+    pub ambient: [f32; 4],
+    /// Number of valid entries in `items`.
+    pub count: u32,
+    /// WGSL aligns the array to 16 bytes.
+    pub _pad: [u32; 3],
+    /// The lights.
+    pub items: [GpuLight; MAX_LIGHTS],
+}
+
+/// WGSL `Material`.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Pod, Zeroable)]
+pub struct GpuMaterial {
+    /// Diffuse colour.
+    pub color: [f32; 3],
+    /// Phong exponent.
+    pub exponent: f32,
+    /// Specular colour.
+    pub specular: [f32; 3],
+    /// WGSL rounds the struct up to 16 bytes.
+    pub _pad: f32,
+}
+
+impl From<&Light> for GpuLight {
+    fn from(l: &Light) -> Self {
+        Self { position: l.position.as_vec4().to_array(), color: l.color.as_vec3().extend(1.0).to_array() }
+    }
+}
+
+impl From<&Lights> for GpuLights {
+    fn from(lights: &Lights) -> Self {
+        let mut items = [GpuLight::default(); MAX_LIGHTS];
+        for (slot, l) in items.iter_mut().zip(lights.items()) {
+            *slot = l.into();
+        }
+        Self {
+            ambient: lights.ambient.as_vec3().extend(1.0).to_array(),
+            count: lights.items().len() as u32,
+            _pad: [0; 3],
+            items,
+        }
+    }
+}
+
+impl From<&Material> for GpuMaterial {
+    fn from(m: &Material) -> Self {
+        Self {
+            color: m.color.as_vec3().to_array(),
+            exponent: m.exponent as f32,
+            specular: m.specular.as_vec3().to_array(),
+            _pad: 0.0,
+        }
+    }
+}

@@ -1,0 +1,33 @@
+//! The lecture's shiny (Phong) model; twin of `shiny.wgsl`.
+
+use crate::{Lights, Material, bounce, lambert, safe_normalize, safe_pow};
+use glam::DVec3;
+
+/// `pow(max(0, B(l) . v), e)`: how well the light's bounce vector lines up
+/// with the view vector. `n`, `l` and `v` are unit (or zero).
+///
+/// As in the lecture, the highlight is not masked where `n . l < 0`; there
+/// the bounce vector points below the surface and the term is nearly zero.
+pub fn phong(n: DVec3, l: DVec3, v: DVec3, exponent: f64) -> f64 {
+    let r = safe_normalize(bounce(l, n));
+    safe_pow(r.dot(v).max(0.0), exponent)
+}
+
+/// Shiny colour at eye-space `position` with (interpolated) `normal`.
+///
+/// `color * (ambient + sum light.color * max(0, n.l))
+///  + specular * sum light.color * phong(n, l, v, exponent)`, with `v = -position`.
+/// With one white light, `ambient = 0.2`, `specular = 0.4` and exponent 64
+/// this is the lecture's shader exactly.
+pub fn shiny(normal: DVec3, position: DVec3, material: &Material, lights: &Lights) -> DVec3 {
+    let n = safe_normalize(normal);
+    let v = safe_normalize(-position);
+    let mut diffuse = lights.ambient;
+    let mut specular = DVec3::ZERO;
+    for light in lights.items() {
+        let l = light.to_light(position);
+        diffuse += light.color * lambert(n, l);
+        specular += light.color * phong(n, l, v, material.exponent);
+    }
+    material.color * diffuse + material.specular * specular
+}
