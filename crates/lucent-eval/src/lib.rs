@@ -1,1 +1,24 @@
-//! Image metrics (FLIP, RMSE, PSNR) and golden-image checks
+//! Image metrics and golden-image checks.
+//!
+//! FLIP (NVIDIA's perceptual difference, through `nv-flip`) is the main
+//! image metric: its mean says how different two images look overall, and
+//! a high percentile catches a small region that is badly wrong, which a
+//! mean alone would average away (shifting half an image by one pixel gives
+//! a mean of only about 0.04 but a 99th percentile near 0.74).
+//!
+//! ```no_run
+//! use lucent_eval::{flip, Tolerance, check_golden};
+//! # let (a, b) = (image::RgbaImage::new(4, 4), image::RgbaImage::new(4, 4));
+//! let stats = flip(&a, &b)?.stats;
+//! println!("FLIP mean {:.4}, p99 {:.4}", stats.mean, stats.p99);
+//! check_golden("tests/golden/diffuse.png", &b, Tolerance::default())?;
+//! # Ok::<(), lucent_eval::EvalError>(())
+//! ```
+
+mod error;
+mod golden;
+mod metrics;
+
+pub use error::EvalError;
+pub use golden::{GoldenReport, Tolerance, bless_requested, check_golden};
+pub use metrics::{FlipResult, FlipStats, flip, psnr, rmse};

@@ -1,0 +1,47 @@
+use std::path::PathBuf;
+use thiserror::Error;
+
+/// Why a comparison could not be made or did not pass.
+#[derive(Debug, Error)]
+pub enum EvalError {
+    /// The two images differ in size.
+    #[error("cannot compare a {actual:?} image with a {expected:?} reference; render at the reference's size")]
+    SizeMismatch {
+        /// Reference width and height.
+        expected: (u32, u32),
+        /// Test width and height.
+        actual: (u32, u32),
+    },
+    /// There is no reference image yet.
+    #[error("no reference image at {0}; run `cargo xtask bless`, then look at the new image before committing it")]
+    MissingReference(PathBuf),
+    /// An image file could not be read or written.
+    #[error("{path}: {reason}")]
+    Image {
+        /// The file.
+        path: PathBuf,
+        /// What went wrong.
+        reason: String,
+    },
+    /// The image differs from its reference by more than the tolerance.
+    #[error(
+        "{reference} differs: FLIP mean {mean:.4} (limit {mean_limit}), 99th percentile {p99:.4} (limit {p99_limit}); \
+         wrote {actual} and {difference}. If the change is intended, run `cargo xtask bless` and review the image"
+    )]
+    Mismatch {
+        /// The reference file.
+        reference: PathBuf,
+        /// Where the rendered image was written.
+        actual: PathBuf,
+        /// Where the FLIP error map was written.
+        difference: PathBuf,
+        /// Measured FLIP mean.
+        mean: f32,
+        /// Measured 99th percentile.
+        p99: f32,
+        /// Allowed mean.
+        mean_limit: f32,
+        /// Allowed 99th percentile.
+        p99_limit: f32,
+    },
+}

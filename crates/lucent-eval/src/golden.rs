@@ -1,0 +1,102 @@
+//! Comparing a rendered image with a committed reference PNG.
+
+use crate::{EvalError, FlipStats, flip};
+use image::RgbaImage;
+use std::path::{Path, PathBuf};
+
+/// The largest FLIP differences a golden test accepts.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Tolerance {
+    /// Limit on the FLIP mean.
+    pub mean: f32,
+    /// Limit on the FLIP 99th percentile.
+    pub p99: f32,
+}
+
+impl Default for Tolerance {
+    /// Room for the rounding differences between GPUs and drivers (+-2 LSB
+    /// of noise gives a FLIP mean of about 0.022), but not for a shifted
+    /// edge or a wrong highlight, which push the 99th percentile past 0.5.
+    fn default() -> Self {
+        Self { mean: 0.03, p99: 0.35 }
+    }
+}
+
+/// What a passing check found.
+#[derive(Clone, Debug, PartialEq)]
+pub enum GoldenReport {
+    /// The image matched within tolerance.
+    Matched(FlipStats),
+    /// `LUCENT_BLESS=1` was set and the reference was (re)written.
+    Blessed(PathBuf),
+}
+
+/// True when `LUCENT_BLESS=1`, which `cargo xtask bless` sets.
+pub fn bless_requested() -> bool {
+    std::env::var("LUCENT_BLESS").is_ok_and(|v| v == "1")
+}
+
+fn sibling(reference: &Path, suffix: &str) -> PathBuf {
+    let stem = reference.file_stem().and_then(|s| s.to_str()).unwrap_or("image");
+    reference.with_file_name(format!("{stem}-{suffix}.png"))
+}
+
+fn save(img: &impl ImageSave, path: &Path) -> Result<(), EvalError> {
+    img.save_png(path).map_err(|e| EvalError::Image { path: path.to_path_buf(), reason: e.to_string() })
+}
+
+trait ImageSave {
+    fn save_png(&self, path: &Path) -> image::ImageResult<()>;
+}
+impl ImageSave for RgbaImage {
+    fn save_png(&self, path: &Path) -> image::ImageResult<()> {
+        self.save(path)
+    }
+}
+impl ImageSave for image::RgbImage {
+    fn save_png(&self, path: &Path) -> image::ImageResult<()> {
+        self.save(path)
+    }
+}
+
+/// Compares `actual` with the PNG at `reference`.
+///
+/// On a mismatch, `NAME-actual.png` and `NAME-difference.png` (the FLIP
+/// error map) are written next to the reference so that the failure can be
+/// looked at. With `LUCENT_BLESS=1` the reference is replaced instead.
+pub fn check_golden(reference: impl AsRef<Path>, actual: &RgbaImage, tolerance: Tolerance) -> Result<GoldenReport, EvalError> {
+    let reference = reference.as_ref();
+    if bless_requested() {
+        if let Some(dir) = reference.parent() {
+            std::fs::create_dir_all(dir).map_err(|e| EvalError::Image { path: dir.to_path_buf(), reason: e.to_string() })?;
+        }
+        save(actual, reference)?;
+        return Ok(GoldenReport::Blessed(reference.to_path_buf()));
+    }
+    if !reference.exists() {
+        return Err(EvalError::MissingReference(reference.to_path_buf()));
+    }
+    let expected = image::open(reference)
+        .map_err(|e| EvalError::Image { path: reference.to_path_buf(), reason: e.to_string() })?
+        .to_rgba8();
+    let result = flip(&expected, actual)?;
+    let s = result.stats;
+    // Remove stale failure images so that only current failures leave files.
+    let (actual_path, diff_path) = (sibling(reference, "actual"), sibling(reference, "difference"));
+    if s.mean <= tolerance.mean && s.p99 <= tolerance.p99 {
+        let _ = std::fs::remove_file(&actual_path);
+        let _ = std::fs::remove_file(&diff_path);
+        return Ok(GoldenReport::Matched(s));
+    }
+    save(actual, &actual_path)?;
+    save(&result.error_map, &diff_path)?;
+    Err(EvalError::Mismatch {
+        reference: reference.to_path_buf(),
+        actual: actual_path,
+        difference: diff_path,
+        mean: s.mean,
+        p99: s.p99,
+        mean_limit: tolerance.mean,
+        p99_limit: tolerance.p99,
+    })
+}
