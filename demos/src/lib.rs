@@ -1,1 +1,132 @@
-//! demos
+//! The demo framework: one command line, knobs, a headless or windowed
+//! runner and an orbit camera, shared by one thin binary per lecture demo.
+//!
+//! A demo is a type implementing [`Demo`]: it declares its knobs, builds its
+//! scene from them, and records its passes. Techniques live in the library
+//! crates, so a demo stays a page of scene setup.
+
+mod cli;
+mod error;
+mod headless;
+pub mod knobs;
+mod lit;
+mod orbit;
+mod timing;
+mod window;
+
+pub use cli::{Options, usage};
+pub use error::DemoError;
+pub use headless::{render_image, run_headless};
+pub use knobs::{KnobKind, KnobSpec, KnobValue, Knobs};
+pub use lit::{Diffuse, Shiny};
+pub use orbit::Orbit;
+pub use timing::FrameTimes;
+pub use window::run_window;
+
+use lucent_gpu::{GpuContext, wgpu};
+use lucent_scene::Camera;
+
+/// The demo catalog: `name<TAB>lecture alias<TAB>one-line description`.
+/// `cargo xtask list` prints it and a test checks it against the binaries.
+pub const CATALOG: &str = include_str!("../catalog.tsv");
+
+/// Where a frame is drawn.
+pub struct FrameTarget<'a> {
+    /// Colour attachment.
+    pub color: &'a wgpu::TextureView,
+    /// Its format.
+    pub format: wgpu::TextureFormat,
+    /// Depth attachment of the same size.
+    pub depth: &'a wgpu::TextureView,
+    /// Width and height in pixels.
+    pub size: (u32, u32),
+}
+
+impl FrameTarget<'_> {
+    /// Width over height.
+    pub fn aspect(&self) -> f32 {
+        self.size.0 as f32 / self.size.1 as f32
+    }
+}
+
+/// One lecture demo.
+pub trait Demo: Sized + 'static {
+    /// Name in the catalog and on the command line.
+    const NAME: &'static str;
+
+    /// The demo's knobs.
+    fn knob_specs() -> Vec<KnobSpec>;
+
+    /// The view the demo starts from.
+    fn initial_view() -> Orbit {
+        Orbit::default()
+    }
+
+    /// The key bindings the demo adds to the framework's (for the window).
+    fn extra_keys() -> &'static str {
+        ""
+    }
+
+    /// Builds GPU resources for targets of `format`.
+    fn new(ctx: &GpuContext, format: wgpu::TextureFormat, knobs: &Knobs) -> Result<Self, DemoError>;
+
+    /// Called after any knob changed.
+    fn knobs_changed(&mut self, knobs: &Knobs) -> Result<(), DemoError>;
+
+    /// Names of the passes [`Demo::render`] records, for timing reports.
+    fn passes(&self) -> Vec<&'static str>;
+
+    /// Records one frame seen by `camera` into `encoder`.
+    fn render(
+        &mut self,
+        ctx: &GpuContext,
+        camera: &Camera,
+        target: &FrameTarget<'_>,
+        encoder: &mut wgpu::CommandEncoder,
+    ) -> Result<(), DemoError>;
+}
+
+/// Knobs of `D` with `sets` applied in order.
+pub fn knobs_for<D: Demo>(sets: &[String]) -> Result<Knobs, DemoError> {
+    let mut knobs = Knobs::new(D::NAME, D::knob_specs());
+    for s in sets {
+        knobs.set(s)?;
+    }
+    Ok(knobs)
+}
+
+/// The `main` of every demo binary: parses the command line, runs the demo
+/// headless or in a window, and turns every error into a message and exit
+/// status 2 instead of a panic.
+pub fn main_for<D: Demo>() {
+    let result = Options::parse(std::env::args().skip(1)).and_then(|opts| {
+        if opts.help {
+            print!("{}", usage(D::NAME));
+            return Ok(());
+        }
+        let knobs = knobs_for::<D>(&opts.sets)?;
+        if opts.list_knobs {
+            print!("{knobs}");
+            return Ok(());
+        }
+        let has_display = std::env::var_os("DISPLAY").is_some() || std::env::var_os("WAYLAND_DISPLAY").is_some();
+        if opts.window || (opts.out.is_none() && has_display) {
+            run_window::<D>(&opts, knobs)
+        } else {
+            run_headless::<D>(&opts, knobs).map(|report| print!("{report}"))
+        }
+    });
+    if let Err(e) = result {
+        eprintln!("{}: {e}", D::NAME);
+        std::process::exit(2);
+    }
+}
+
+/// The adapter request of `opts`: `--backend` over `WGPU_BACKEND`.
+pub fn adapter_request(opts: &Options) -> Result<lucent_gpu::AdapterRequest, DemoError> {
+    let req = lucent_gpu::AdapterRequest::from_env()?;
+    Ok(match &opts.backend {
+        Some(b) => req.with_backend(b)?,
+        None => req,
+    })
+}

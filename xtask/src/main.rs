@@ -1,1 +1,159 @@
-fn main() {}
+//! `cargo xtask`: the project's commands.
+//!
+//! It stays light on purpose (no dependencies, no GPU crates), so every
+//! command starts at once; the work is done by cargo and the demo binaries.
+
+use std::process::{Command, ExitCode};
+
+const CATALOG: &str = include_str!("../../demos/catalog.tsv");
+
+const HELP: &str = "\
+usage: cargo xtask <command>
+
+  demo NAME [ARGS]   run a demo (lecture names such as 9.ogl.hwshadowmap work too);
+                     ARGS go to the demo: --out FILE.png, --window, --size WxH, --frames N,
+                     --backend vulkan|gl, --set knob=value, --knobs
+  list               every demo with a one-line description
+  test               the whole test suite, on every GPU backend present (Vulkan, GL)
+  bless              re-render the golden reference images (look at each before committing)
+  adapters           the GPU adapters wgpu can see on this machine
+";
+
+struct Entry<'a> {
+    name: &'a str,
+    alias: &'a str,
+    about: &'a str,
+}
+
+fn catalog() -> Vec<Entry<'static>> {
+    CATALOG
+        .lines()
+        .filter(|l| !l.trim().is_empty() && !l.starts_with('#'))
+        .filter_map(|l| {
+            let mut f = l.split('\t');
+            Some(Entry { name: f.next()?, alias: f.next()?, about: f.next()? })
+        })
+        .collect()
+}
+
+fn cargo() -> Command {
+    Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()))
+}
+
+fn status(mut cmd: Command) -> Result<(), String> {
+    let shown = format!("{cmd:?}");
+    match cmd.status() {
+        Ok(s) if s.success() => Ok(()),
+        Ok(s) => Err(format!("{shown} failed ({s})")),
+        Err(e) => Err(format!("cannot run {shown}: {e}")),
+    }
+}
+
+fn demo(args: &[String]) -> Result<(), String> {
+    let Some(name) = args.first() else {
+        return Err(format!("cargo xtask demo needs a demo name; one of: {}", names()));
+    };
+    let entries = catalog();
+    let entry = entries
+        .iter()
+        .find(|e| e.name == name || e.alias == name)
+        .ok_or_else(|| format!("no demo called {name:?}; one of: {} (see cargo xtask list)", names()))?;
+    let mut cmd = cargo();
+    cmd.args(["run", "--quiet", "--package", "lucent-demos", "--bin", entry.name, "--"]).args(&args[1..]);
+    status(cmd)
+}
+
+fn names() -> String {
+    catalog().iter().map(|e| e.name).collect::<Vec<_>>().join(", ")
+}
+
+fn list() {
+    let entries = catalog();
+    let width = entries.iter().map(|e| e.name.len()).max().unwrap_or(0);
+    let alias_width = entries.iter().map(|e| e.alias.len()).max().unwrap_or(0);
+    for e in entries {
+        println!("{:<width$}  {:<alias_width$}  {}", e.name, e.alias, e.about);
+    }
+}
+
+/// True if an adapter exists on `backend`, asked of the `adapters` example.
+fn backend_present(backend: &str) -> bool {
+    let mut cmd = cargo();
+    cmd.args(["run", "--quiet", "--package", "lucent-gpu", "--example", "adapters", "--", "--backend", backend]);
+    cmd.status().is_ok_and(|s| s.success())
+}
+
+fn test(extra: &[String]) -> Result<(), String> {
+    if std::env::var("LUCENT_SKIP_GPU").is_ok_and(|v| v == "1") {
+        println!("xtask test: LUCENT_SKIP_GPU=1, GPU tests are compiled as ignored");
+        let mut cmd = cargo();
+        cmd.args(["test", "--workspace", "--no-fail-fast"]).args(extra);
+        return status(cmd);
+    }
+    let backends: Vec<&str> = ["vulkan", "gl"].into_iter().filter(|b| backend_present(b)).collect();
+    println!(
+        "xtask test: GPU backends present: {}",
+        if backends.is_empty() { "none".into() } else { backends.join(", ") }
+    );
+    let Some((first, rest)) = backends.split_first() else {
+        return Err("no GPU adapter on Vulkan or GL. Install Mesa's software drivers \
+                    (apt-get install mesa-vulkan-drivers libegl1 libgl1-mesa-dri), or set LUCENT_SKIP_GPU=1 \
+                    to run only the CPU tests (GPU tests then show as ignored)"
+            .into());
+    };
+    // The whole suite on the first backend, then every crate with GPU
+    // tests again on each other backend.
+    let mut cmd = cargo();
+    cmd.args(["test", "--workspace", "--no-fail-fast"]).args(extra).env("WGPU_BACKEND", first);
+    println!("xtask test: workspace on {first}");
+    status(cmd)?;
+    for b in rest {
+        println!("xtask test: GPU crates on {b}");
+        let mut cmd = cargo();
+        cmd.args(["test", "--no-fail-fast", "--package", "lucent-gpu", "--package", "lucent-demos"])
+            .args(extra)
+            .env("WGPU_BACKEND", b);
+        status(cmd)?;
+    }
+    Ok(())
+}
+
+fn bless() -> Result<(), String> {
+    let mut cmd = cargo();
+    cmd.args(["test", "--package", "lucent-demos", "--test", "golden"]).env("LUCENT_BLESS", "1");
+    status(cmd)?;
+    println!(
+        "xtask bless: references rewritten under demos/tests/golden/. Look at every changed image (git status) before committing it."
+    );
+    Ok(())
+}
+
+fn main() -> ExitCode {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let result = match args.first().map(String::as_str) {
+        Some("demo") => demo(&args[1..]),
+        Some("list") => {
+            list();
+            Ok(())
+        }
+        Some("test") => test(&args[1..]),
+        Some("bless") => bless(),
+        Some("adapters") => {
+            let mut cmd = cargo();
+            cmd.args(["run", "--quiet", "--package", "lucent-gpu", "--example", "adapters", "--"]).args(&args[1..]);
+            status(cmd)
+        }
+        None | Some("help" | "--help" | "-h") => {
+            print!("{HELP}");
+            Ok(())
+        }
+        Some(other) => Err(format!("unknown command {other:?}\n\n{HELP}")),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("xtask: {e}");
+            ExitCode::from(2)
+        }
+    }
+}

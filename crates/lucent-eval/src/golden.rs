@@ -64,11 +64,16 @@ impl ImageSave for image::RgbImage {
 /// On a mismatch, `NAME-actual.png` and `NAME-difference.png` (the FLIP
 /// error map) are written next to the reference so that the failure can be
 /// looked at. With `LUCENT_BLESS=1` the reference is replaced instead.
-pub fn check_golden(reference: impl AsRef<Path>, actual: &RgbaImage, tolerance: Tolerance) -> Result<GoldenReport, EvalError> {
+pub fn check_golden(
+    reference: impl AsRef<Path>,
+    actual: &RgbaImage,
+    tolerance: Tolerance,
+) -> Result<GoldenReport, EvalError> {
     let reference = reference.as_ref();
     if bless_requested() {
         if let Some(dir) = reference.parent() {
-            std::fs::create_dir_all(dir).map_err(|e| EvalError::Image { path: dir.to_path_buf(), reason: e.to_string() })?;
+            std::fs::create_dir_all(dir)
+                .map_err(|e| EvalError::Image { path: dir.to_path_buf(), reason: e.to_string() })?;
         }
         save(actual, reference)?;
         return Ok(GoldenReport::Blessed(reference.to_path_buf()));

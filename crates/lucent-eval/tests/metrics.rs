@@ -82,7 +82,9 @@ fn calibration_of_the_metrics() {
         b
     };
     let mut s = String::new();
-    for (name, b) in [("+-1 LSB", noisy(1)), ("+-2 LSB", noisy(2)), ("+-8 LSB", noisy(8)), ("shift 1 px", gradient(128, 128, 1))] {
+    for (name, b) in
+        [("+-1 LSB", noisy(1)), ("+-2 LSB", noisy(2)), ("+-8 LSB", noisy(8)), ("shift 1 px", gradient(128, 128, 1))]
+    {
         let f = flip(&a, &b).unwrap().stats;
         s += &format!(
             "{name:>10}: FLIP mean {:.4} p99 {:.4} | RMSE {:.5} | PSNR {:.1} dB\n",

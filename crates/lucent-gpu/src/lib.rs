@@ -1,1 +1,34 @@
-//! The wgpu backend: headless or windowed context, render targets, readback, mesh upload, forward pipelines
+//! The wgpu backend of lucent: a context (headless or windowed), render
+//! targets with readback, mesh upload, and the forward-lit pass.
+//!
+//! The adapter follows the usual wgpu environment variables, so the same
+//! binary runs on a real GPU or on Mesa's software drivers:
+//! `WGPU_BACKEND=vulkan|gl` picks the API and `WGPU_ADAPTER_NAME=llvmpipe`
+//! (a case-insensitive substring) picks the device.
+//!
+//! ```no_run
+//! use lucent_gpu::{AdapterRequest, GpuContext, RenderTarget, ForwardRenderer};
+//! # fn scene() -> lucent_scene::Scene { unimplemented!() }
+//! let ctx = GpuContext::headless(&AdapterRequest::from_env()?)?;
+//! let target = RenderTarget::new(&ctx, 256, 256)?;
+//! let mut renderer = ForwardRenderer::new(&ctx, target.format());
+//! let image = renderer.render_to_image(&ctx, &scene(), &target)?;
+//! # Ok::<(), lucent_gpu::GpuError>(())
+//! ```
+
+mod context;
+mod error;
+mod forward;
+mod mesh;
+mod probe;
+pub mod shader;
+mod target;
+
+pub use context::{AdapterRequest, GpuContext, available_adapters, parse_backends};
+pub use error::GpuError;
+pub use forward::{ForwardRenderer, ObjectUniforms};
+pub use mesh::{GpuMesh, VERTEX_LAYOUT};
+pub use probe::{ModelSample, evaluate_model};
+pub use target::{COLOR_FORMAT, DEPTH_FORMAT, RenderTarget, read_texture, read_texture_rgba8};
+
+pub use wgpu;

@@ -111,11 +111,7 @@ impl Material {
 }
 
 fn check_finite(what: &'static str, v: DVec4) -> Result<(), LightError> {
-    if v.is_finite() {
-        Ok(())
-    } else {
-        Err(LightError::NonFinite { what, value: v.to_array() })
-    }
+    if v.is_finite() { Ok(()) } else { Err(LightError::NonFinite { what, value: v.to_array() }) }
 }
 
 /// `v / |v|`, or zero when `v` is (nearly) zero.
@@ -135,11 +131,7 @@ pub fn safe_normalize(v: DVec3) -> DVec3 {
 /// `exp2(e * log2(x))`, and `log2(0) = -inf` gives `0 * -inf = NaN` for
 /// `e = 0`. The guard makes both halves agree with f64's `powf`.
 pub fn safe_pow(x: f64, e: f64) -> f64 {
-    if x <= 0.0 {
-        if e == 0.0 { 1.0 } else { 0.0 }
-    } else {
-        x.powf(e)
-    }
+    if x <= 0.0 { if e == 0.0 { 1.0 } else { 0.0 } } else { x.powf(e) }
 }
 
 /// The lecture's bounce vector, equation (1); see [`lucent_math::bounce`].

@@ -67,7 +67,13 @@ impl Model {
     }
 
     /// The CPU reference of this model.
-    pub fn shade(self, normal: glam::DVec3, position: glam::DVec3, material: &Material, lights: &Lights) -> glam::DVec3 {
+    pub fn shade(
+        self,
+        normal: glam::DVec3,
+        position: glam::DVec3,
+        material: &Material,
+        lights: &Lights,
+    ) -> glam::DVec3 {
         match self {
             Model::Diffuse => diffuse(normal, position, material, lights),
             Model::Shiny => shiny(normal, position, material, lights),

@@ -2,7 +2,9 @@
 //! finite output at every degenerate input.
 
 use lucent_light::glam::DVec3;
-use lucent_light::{Light, LightError, Lights, MAX_LIGHTS, Material, Model, diffuse, phong, safe_normalize, safe_pow, shiny};
+use lucent_light::{
+    Light, LightError, Lights, MAX_LIGHTS, Material, Model, diffuse, phong, safe_normalize, safe_pow, shiny,
+};
 use proptest::prelude::*;
 use std::fmt::Write;
 

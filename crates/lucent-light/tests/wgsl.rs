@@ -2,7 +2,10 @@
 //! Rust structs byte for byte.
 
 use lucent_light::{GpuLight, GpuLights, GpuMaterial, wgsl};
-use naga::{TypeInner, valid::{Capabilities, ValidationFlags, Validator}};
+use naga::{
+    TypeInner,
+    valid::{Capabilities, ValidationFlags, Validator},
+};
 use std::fmt::Write;
 
 fn module() -> naga::Module {
@@ -15,7 +18,12 @@ fn module() -> naga::Module {
 }
 
 fn struct_layout(module: &naga::Module, name: &str) -> (u32, Vec<(String, u32)>) {
-    let ty = module.types.iter().find(|(_, t)| t.name.as_deref() == Some(name)).unwrap_or_else(|| panic!("no struct {name}")).1;
+    let ty = module
+        .types
+        .iter()
+        .find(|(_, t)| t.name.as_deref() == Some(name))
+        .unwrap_or_else(|| panic!("no struct {name}"))
+        .1;
     match &ty.inner {
         TypeInner::Struct { members, span } => {
             (*span, members.iter().map(|m| (m.name.clone().unwrap_or_default(), m.offset)).collect())
@@ -32,7 +40,8 @@ fn each_model_file_validates_with_its_prerequisites() {
         ("diffuse", [wgsl::COMMON, wgsl::DIFFUSE].join("\n")),
         ("shiny", wgsl::all_models()),
     ] {
-        let module = naga::front::wgsl::parse_str(&source).unwrap_or_else(|e| panic!("{name}: {}", e.emit_to_string(&source)));
+        let module =
+            naga::front::wgsl::parse_str(&source).unwrap_or_else(|e| panic!("{name}: {}", e.emit_to_string(&source)));
         Validator::new(ValidationFlags::all(), Capabilities::default())
             .validate(&module)
             .unwrap_or_else(|e| panic!("{name}: {}", e.emit_to_string(&source)));
@@ -47,7 +56,10 @@ fn uniform_layouts_match_the_rust_structs() {
     assert_eq!(members, [("position".into(), 0), ("color".into(), 16)]);
     let (size, members) = struct_layout(&m, "Lights");
     assert_eq!(size as usize, std::mem::size_of::<GpuLights>());
-    assert_eq!(members, [("ambient".into(), 0), ("count".into(), 16), ("items".into(), std::mem::offset_of!(GpuLights, items) as u32)]);
+    assert_eq!(
+        members,
+        [("ambient".into(), 0), ("count".into(), 16), ("items".into(), std::mem::offset_of!(GpuLights, items) as u32)]
+    );
     let (size, members) = struct_layout(&m, "Material");
     assert_eq!(size as usize, std::mem::size_of::<GpuMaterial>());
     assert_eq!(

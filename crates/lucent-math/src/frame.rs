@@ -25,19 +25,13 @@ impl Default for Frame {
 
 impl Frame {
     /// The parent's own frame.
-    pub const IDENTITY: Frame = Frame {
-        rotation: Quat::IDENTITY,
-        origin: Vec3::ZERO,
-    };
+    pub const IDENTITY: Frame = Frame { rotation: Quat::IDENTITY, origin: Vec3::ZERO };
 
     /// A frame from its orientation and origin.
     pub fn new(rotation: Quat, origin: Vec3) -> Self {
         // A quaternion that drifted from unit length would scale; renormalise
         // once here instead of at every use.
-        Self {
-            rotation: rotation.normalize(),
-            origin,
-        }
+        Self { rotation: rotation.normalize(), origin }
     }
 
     /// A frame translated by `origin`, axes aligned with the parent.
@@ -53,10 +47,7 @@ impl Frame {
     /// another up vector perpendicular to it is chosen.
     pub fn look_at(eye: Vec3, target: Vec3, up: Vec3) -> Self {
         let forward = (target - eye).try_normalize().unwrap_or(Vec3::NEG_Z);
-        let right = forward
-            .cross(up)
-            .try_normalize()
-            .unwrap_or_else(|| forward.any_orthonormal_vector());
+        let right = forward.cross(up).try_normalize().unwrap_or_else(|| forward.any_orthonormal_vector());
         let true_up = right.cross(forward);
         // Columns are the frame's x, y, z axes; the camera looks down -z.
         let basis = Mat3::from_cols(right, true_up, -forward);
@@ -71,18 +62,12 @@ impl Frame {
     /// The frame of the parent seen from this frame.
     pub fn inverse(&self) -> Frame {
         let rotation = self.rotation.inverse();
-        Frame {
-            rotation,
-            origin: -(rotation * self.origin),
-        }
+        Frame { rotation, origin: -(rotation * self.origin) }
     }
 
     /// `self * child`: the child's frame expressed in `self`'s parent.
     pub fn then(&self, child: &Frame) -> Frame {
-        Frame::new(
-            self.rotation * child.rotation,
-            self.origin + self.rotation * child.origin,
-        )
+        Frame::new(self.rotation * child.rotation, self.origin + self.rotation * child.origin)
     }
 
     /// A point given in this frame, expressed in the parent.
@@ -97,11 +82,7 @@ impl Frame {
 
     /// The frame's axes (x, y, z) in the parent's coordinates.
     pub fn axes(&self) -> [Vec3; 3] {
-        [
-            self.rotation * Vec3::X,
-            self.rotation * Vec3::Y,
-            self.rotation * Vec3::Z,
-        ]
+        [self.rotation * Vec3::X, self.rotation * Vec3::Y, self.rotation * Vec3::Z]
     }
 }
 
@@ -138,9 +119,6 @@ impl ObjectToEye {
     /// Chains `object_to_world` (which may scale) with the camera's world frame.
     pub fn new(object_to_world: Mat4, eye: &Frame) -> Self {
         let model_view = eye.inverse().to_mat4() * object_to_world;
-        Self {
-            model_view,
-            normal: normal_matrix(model_view),
-        }
+        Self { model_view, normal: normal_matrix(model_view) }
     }
 }

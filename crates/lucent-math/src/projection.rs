@@ -43,10 +43,7 @@ impl fmt::Display for PerspectiveError {
                 f,
                 "perspective fov_y = {v} rad is outside (0, pi); pass a vertical field of view such as 60 degrees (1.047 rad)"
             ),
-            Self::Aspect(a) => write!(
-                f,
-                "perspective aspect = {a} must be a positive finite width/height ratio"
-            ),
+            Self::Aspect(a) => write!(f, "perspective aspect = {a} must be a positive finite width/height ratio"),
             Self::DepthRange { near, far } => write!(
                 f,
                 "perspective depth range near = {near}, far = {far} is invalid; need 0 < near < far (a tighter range keeps more depth precision)"
@@ -69,10 +66,7 @@ impl Perspective {
         }
         let depth_ok = self.near.is_finite() && self.far.is_finite() && self.near > 0.0 && self.far > self.near;
         if !depth_ok {
-            return Err(PerspectiveError::DepthRange {
-                near: self.near,
-                far: self.far,
-            });
+            return Err(PerspectiveError::DepthRange { near: self.near, far: self.far });
         }
         Ok(())
     }

@@ -67,7 +67,8 @@ fn object_to_eye_with_nonuniform_scale() {
 fn bounce_of_the_lecture_figure() {
     // Light arriving at 45 degrees bounces to the mirror direction.
     let n = Vec3::Y;
-    let cases = [Vec3::new(1.0, 1.0, 0.0), Vec3::new(0.0, 2.0, 0.0), Vec3::new(3.0, 0.0, 4.0), Vec3::new(-1.0, -1.0, 0.5)];
+    let cases =
+        [Vec3::new(1.0, 1.0, 0.0), Vec3::new(0.0, 2.0, 0.0), Vec3::new(3.0, 0.0, 4.0), Vec3::new(-1.0, -1.0, 0.5)];
     let mut s = String::new();
     for w in cases {
         let b = bounce(w, n);

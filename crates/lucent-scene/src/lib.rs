@@ -1,1 +1,34 @@
-//! Meshes (procedural, OBJ, glTF) with normals, UVs and tangents, cameras, lights and the scene description
+//! Meshes, cameras, lights and the scene description shared by the GPU
+//! renderer and the CPU reference.
+//!
+//! A [`Scene`] holds only what a frame uses: meshes, objects that place a
+//! mesh with a material, lights, an ambient term and a camera. Meshes come
+//! from procedural generators or from OBJ and glTF files; every loader
+//! returns a [`SceneError`] naming the file and the problem instead of
+//! panicking on a bad file.
+//!
+//! ```
+//! use lucent_scene::{Mesh, Scene, Object, Camera, WorldLight, glam::Vec3};
+//! let mut scene = Scene::new(Camera::looking_at(Vec3::new(0.0, 1.0, 4.0), Vec3::ZERO, 1.0));
+//! let sphere = scene.add_mesh(Mesh::sphere(1.0, 32, 16));
+//! scene.objects.push(Object::new(sphere));
+//! scene.lights.push(WorldLight::point(Vec3::new(2.0, 3.0, 2.0), Vec3::ONE));
+//! ```
+
+mod camera;
+mod error;
+mod load;
+mod mesh;
+mod normals;
+mod procedural;
+mod scene;
+mod tangents;
+
+pub use camera::Camera;
+pub use error::SceneError;
+pub use load::{load_gltf, load_obj, save_gltf, save_obj};
+pub use mesh::{Aabb, Mesh, Vertex};
+pub use procedural::MAX_DIVISIONS;
+pub use scene::{MeshId, Object, Scene, WorldLight};
+
+pub use glam;

@@ -1,0 +1,208 @@
+//! The wgpu instance, adapter, device and queue.
+
+use crate::GpuError;
+use std::fmt::Write;
+
+/// Which adapter to open: a set of backends and an optional name filter.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct AdapterRequest {
+    /// Backends to search.
+    pub backends: wgpu::Backends,
+    /// Case-insensitive substring of the adapter name, as `WGPU_ADAPTER_NAME`.
+    pub adapter_name: Option<String>,
+}
+
+impl Default for AdapterRequest {
+    fn default() -> Self {
+        Self { backends: wgpu::Backends::PRIMARY | wgpu::Backends::GL, adapter_name: None }
+    }
+}
+
+impl AdapterRequest {
+    /// `WGPU_BACKEND` and `WGPU_ADAPTER_NAME`, unlike wgpu's own parser,
+    /// reject an unknown backend name instead of silently searching nothing.
+    pub fn from_env() -> Result<Self, GpuError> {
+        let mut req = Self::default();
+        if let Ok(list) = std::env::var("WGPU_BACKEND") {
+            req.backends = parse_backends(&list)?;
+        }
+        req.adapter_name = std::env::var("WGPU_ADAPTER_NAME").ok().filter(|s| !s.is_empty());
+        Ok(req)
+    }
+
+    /// Overrides the backends with a comma-separated list ("vulkan", "gl").
+    pub fn with_backend(mut self, list: &str) -> Result<Self, GpuError> {
+        self.backends = parse_backends(list)?;
+        Ok(self)
+    }
+}
+
+/// Parses "vulkan", "gl", "vulkan,gl" and wgpu's aliases.
+pub fn parse_backends(list: &str) -> Result<wgpu::Backends, GpuError> {
+    let mut backends = wgpu::Backends::empty();
+    for name in list.split(',').map(str::trim).filter(|s| !s.is_empty()) {
+        backends |= match name.to_ascii_lowercase().as_str() {
+            "vulkan" | "vk" => wgpu::Backends::VULKAN,
+            "gl" | "gles" | "opengl" => wgpu::Backends::GL,
+            "metal" | "mtl" => wgpu::Backends::METAL,
+            "dx12" | "d3d12" => wgpu::Backends::DX12,
+            _ => return Err(GpuError::UnknownBackend(name.to_string())),
+        };
+    }
+    if backends.is_empty() {
+        return Err(GpuError::UnknownBackend(list.to_string()));
+    }
+    Ok(backends)
+}
+
+/// An open device with the instance and adapter it came from.
+pub struct GpuContext {
+    /// The wgpu instance (needed to create window surfaces).
+    pub instance: wgpu::Instance,
+    /// The chosen adapter.
+    pub adapter: wgpu::Adapter,
+    /// The device.
+    pub device: wgpu::Device,
+    /// Its queue.
+    pub queue: wgpu::Queue,
+}
+
+impl GpuContext {
+    /// A device for offscreen rendering.
+    pub fn headless(req: &AdapterRequest) -> Result<Self, GpuError> {
+        let instance = wgpu::Instance::new(instance_descriptor(req.backends, None));
+        let adapter = choose_adapter(&instance, req, None)?;
+        Self::open(instance, adapter)
+    }
+
+    /// A device that can present to `surface_target`, plus the surface.
+    ///
+    /// `display` is the windowing system connection (winit's
+    /// `OwnedDisplayHandle`); the GL backend needs it to present.
+    pub fn windowed(
+        req: &AdapterRequest,
+        display: Box<dyn wgpu::wgt::WgpuHasDisplayHandle>,
+        surface_target: impl Into<wgpu::SurfaceTarget<'static>>,
+    ) -> Result<(Self, wgpu::Surface<'static>), GpuError> {
+        let instance = wgpu::Instance::new(instance_descriptor(req.backends, Some(display)));
+        let surface = instance.create_surface(surface_target).map_err(|e| GpuError::Surface(e.to_string()))?;
+        let adapter = choose_adapter(&instance, req, Some(&surface))?;
+        Ok((Self::open(instance, adapter)?, surface))
+    }
+
+    fn open(instance: wgpu::Instance, adapter: wgpu::Adapter) -> Result<Self, GpuError> {
+        // Ask only for what lucent uses: downlevel limits run on GL ES 3.1
+        // class hardware, raised to the adapter's texture sizes. Timestamp
+        // queries are taken when offered, for per-pass timing.
+        let limits = wgpu::Limits::downlevel_defaults().using_resolution(adapter.limits());
+        let features = adapter.features() & wgpu::Features::TIMESTAMP_QUERY;
+        let desc = wgpu::DeviceDescriptor {
+            label: Some("lucent"),
+            required_features: features,
+            required_limits: limits,
+            ..Default::default()
+        };
+        let (device, queue) = pollster::block_on(adapter.request_device(&desc))
+            .map_err(|source| GpuError::Device { adapter: describe(&adapter.get_info()), source })?;
+        Ok(Self { instance, adapter, device, queue })
+    }
+
+    /// "Vulkan: llvmpipe (LLVM 15.0.6, 256 bits) [Cpu]".
+    pub fn describe(&self) -> String {
+        describe(&self.adapter.get_info())
+    }
+
+    /// The backend in use.
+    pub fn backend(&self) -> wgpu::Backend {
+        self.adapter.get_info().backend
+    }
+
+    /// Blocks until the GPU has finished all submitted work.
+    pub fn wait_idle(&self) -> Result<(), GpuError> {
+        self.device.poll(wgpu::PollType::wait_indefinitely()).map(|_| ()).map_err(|e| GpuError::Readback(e.to_string()))
+    }
+
+    /// Runs `f` inside a validation error scope, turning wgpu's validation
+    /// errors (which would otherwise panic) into [`GpuError::Validation`].
+    pub fn checked<T>(&self, what: &str, f: impl FnOnce(&wgpu::Device) -> T) -> Result<T, GpuError> {
+        let scope = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
+        let value = f(&self.device);
+        match pollster::block_on(scope.pop()) {
+            None => Ok(value),
+            Some(e) => Err(GpuError::Validation { what: what.to_string(), message: e.to_string() }),
+        }
+    }
+}
+
+/// Every adapter wgpu finds on `backends`, described, in wgpu's order.
+pub fn available_adapters(backends: wgpu::Backends) -> Vec<String> {
+    let instance = wgpu::Instance::new(instance_descriptor(backends, None));
+    pollster::block_on(instance.enumerate_adapters(backends)).iter().map(|a| describe(&a.get_info())).collect()
+}
+
+fn instance_descriptor(
+    backends: wgpu::Backends,
+    display: Option<Box<dyn wgpu::wgt::WgpuHasDisplayHandle>>,
+) -> wgpu::InstanceDescriptor {
+    let mut desc = wgpu::InstanceDescriptor::new_without_display_handle();
+    desc.backends = backends;
+    desc.flags = wgpu::InstanceFlags::from_build_config().with_env();
+    desc.display = display;
+    desc
+}
+
+fn describe(info: &wgpu::AdapterInfo) -> String {
+    let mut s = format!("{:?}: {}", info.backend, info.name);
+    if !info.driver_info.is_empty() {
+        let _ = write!(s, " ({})", info.driver_info);
+    }
+    let _ = write!(s, " [{:?}]", info.device_type);
+    s
+}
+
+/// Picks deterministically: a name match if one was asked for, then real
+/// GPUs before software ones, then Vulkan before GL.
+fn choose_adapter(
+    instance: &wgpu::Instance,
+    req: &AdapterRequest,
+    surface: Option<&wgpu::Surface<'_>>,
+) -> Result<wgpu::Adapter, GpuError> {
+    let adapters = pollster::block_on(instance.enumerate_adapters(req.backends));
+    let wanted = req.adapter_name.as_deref().map(str::to_lowercase);
+    let rank = |a: &wgpu::Adapter| {
+        let info = a.get_info();
+        let device = match info.device_type {
+            wgpu::DeviceType::DiscreteGpu => 0,
+            wgpu::DeviceType::IntegratedGpu => 1,
+            wgpu::DeviceType::VirtualGpu => 2,
+            wgpu::DeviceType::Cpu => 3,
+            wgpu::DeviceType::Other => 4,
+        };
+        let backend = match info.backend {
+            wgpu::Backend::Vulkan | wgpu::Backend::Metal | wgpu::Backend::Dx12 => 0,
+            _ => 1,
+        };
+        (device, backend)
+    };
+    let chosen = adapters
+        .iter()
+        .filter(|a| wanted.as_ref().is_none_or(|w| a.get_info().name.to_lowercase().contains(w)))
+        .filter(|a| surface.is_none_or(|s| a.is_surface_supported(s)))
+        .min_by_key(|a| rank(a))
+        .cloned();
+    chosen.ok_or_else(|| {
+        // A fresh instance over every backend, so the message also lists
+        // adapters that the request's backends excluded.
+        let all = available_adapters(wgpu::Backends::all());
+        let available = if all.is_empty() { "none".to_string() } else { all.join("; ") };
+        GpuError::NoAdapter {
+            backends: format!("{:?}", req.backends),
+            name_note: req
+                .adapter_name
+                .as_ref()
+                .map(|n| format!(" matching WGPU_ADAPTER_NAME={n:?}"))
+                .unwrap_or_default(),
+            available,
+        }
+    })
+}

@@ -1,0 +1,62 @@
+use thiserror::Error;
+
+/// Everything that can go wrong between lucent and the GPU.
+#[derive(Debug, Error)]
+pub enum GpuError {
+    /// No adapter matched the request.
+    #[error(
+        "no GPU adapter found for backends {backends}{name_note}; adapters present: {available}.\n\
+         On a machine without a GPU, install Mesa's software Vulkan driver \
+         (`apt-get install mesa-vulkan-drivers`, giving lavapipe), or use OpenGL through EGL \
+         with `--backend gl` (WGPU_BACKEND=gl, giving llvmpipe)"
+    )]
+    NoAdapter {
+        /// The backends that were searched.
+        backends: String,
+        /// " matching WGPU_ADAPTER_NAME=..." when a name was given, else empty.
+        name_note: String,
+        /// Every adapter seen, on any backend, or "none".
+        available: String,
+    },
+    /// A backend name that wgpu does not know.
+    #[error("unknown backend {0:?}; use one of: vulkan, gl (also: metal, dx12)")]
+    UnknownBackend(String),
+    /// The adapter refused to create a device.
+    #[error("the adapter {adapter} could not create a device: {source}")]
+    Device {
+        /// The adapter's description.
+        adapter: String,
+        /// wgpu's reason.
+        source: wgpu::RequestDeviceError,
+    },
+    /// A window surface could not be created or configured.
+    #[error("cannot present to the window: {0}")]
+    Surface(String),
+    /// A render target size outside what the device supports.
+    #[error("render target {width}x{height} is invalid; both sides must be in 1..={max} on this device")]
+    TargetSize {
+        /// Requested width.
+        width: u32,
+        /// Requested height.
+        height: u32,
+        /// The device's `max_texture_dimension_2d`.
+        max: u32,
+    },
+    /// A texture format the readback does not handle.
+    #[error("cannot read back a {0:?} texture; use an 8-bit RGBA or a 32-bit float format")]
+    ReadbackFormat(wgpu::TextureFormat),
+    /// Mapping a buffer for readback failed.
+    #[error("reading the GPU result back failed: {0}")]
+    Readback(String),
+    /// wgpu reported a validation error (a bad shader, a bad binding).
+    #[error("wgpu validation error in {what}: {message}")]
+    Validation {
+        /// What was being created.
+        what: String,
+        /// wgpu's message.
+        message: String,
+    },
+    /// The scene cannot be drawn as given.
+    #[error("{0}")]
+    Scene(String),
+}

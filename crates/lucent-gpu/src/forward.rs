@@ -1,0 +1,266 @@
+//! The forward-lit pass: every object shaded by its lighting model.
+
+use crate::shader::{FORWARD, compose};
+use crate::{DEPTH_FORMAT, GpuContext, GpuError, GpuMesh, RenderTarget, VERTEX_LAYOUT, read_texture_rgba8};
+use bytemuck::{Pod, Zeroable};
+use lucent_light::{GpuLights, GpuMaterial, Model};
+use lucent_math::ObjectToEye;
+use lucent_scene::Scene;
+use std::collections::HashMap;
+
+/// WGSL `Object` of `forward.wgsl`.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Pod, Zeroable)]
+pub struct ObjectUniforms {
+    /// Object -> eye.
+    pub model_view: [[f32; 4]; 4],
+    /// Normal matrix; WGSL pads each `mat3x3` column to 16 bytes.
+    pub normal: [[f32; 4]; 3],
+    /// The object's material.
+    pub material: GpuMaterial,
+}
+
+impl ObjectUniforms {
+    fn new(chain: &ObjectToEye, material: GpuMaterial) -> Self {
+        let n = chain.normal;
+        Self {
+            model_view: chain.model_view.to_cols_array_2d(),
+            normal: [n.x_axis.extend(0.0).to_array(), n.y_axis.extend(0.0).to_array(), n.z_axis.extend(0.0).to_array()],
+            material,
+        }
+    }
+}
+
+struct ObjectSlot {
+    buffer: wgpu::Buffer,
+    bind_group: wgpu::BindGroup,
+}
+
+/// Draws a [`Scene`] with one pipeline per lighting model it uses.
+///
+/// Work is split by how often it changes: meshes are uploaded the first
+/// time a scene shows them and never again, pipelines are built only for
+/// the models the scene uses, and each frame writes nothing but the small
+/// camera, light and object uniforms.
+pub struct ForwardRenderer {
+    format: wgpu::TextureFormat,
+    object_layout: wgpu::BindGroupLayout,
+    pipeline_layout: wgpu::PipelineLayout,
+    pipelines: HashMap<Model, wgpu::RenderPipeline>,
+    camera: wgpu::Buffer,
+    lights: wgpu::Buffer,
+    frame_group: wgpu::BindGroup,
+    meshes: Vec<GpuMesh>,
+    objects: Vec<ObjectSlot>,
+    /// Clear colour (linear RGB).
+    pub background: wgpu::Color,
+}
+
+fn uniform_entry(binding: u32, visibility: wgpu::ShaderStages) -> wgpu::BindGroupLayoutEntry {
+    wgpu::BindGroupLayoutEntry {
+        binding,
+        visibility,
+        ty: wgpu::BindingType::Buffer {
+            ty: wgpu::BufferBindingType::Uniform,
+            has_dynamic_offset: false,
+            min_binding_size: None,
+        },
+        count: None,
+    }
+}
+
+fn uniform_buffer(ctx: &GpuContext, label: &str, size: usize) -> wgpu::Buffer {
+    ctx.device.create_buffer(&wgpu::BufferDescriptor {
+        label: Some(label),
+        size: size as u64,
+        usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+        mapped_at_creation: false,
+    })
+}
+
+impl ForwardRenderer {
+    /// A renderer drawing into targets of `format`.
+    pub fn new(ctx: &GpuContext, format: wgpu::TextureFormat) -> Self {
+        let vf = wgpu::ShaderStages::VERTEX_FRAGMENT;
+        let frame_layout = ctx.device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("forward frame"),
+            entries: &[uniform_entry(0, vf), uniform_entry(1, vf)],
+        });
+        let object_layout = ctx.device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("forward object"),
+            entries: &[uniform_entry(0, vf)],
+        });
+        let pipeline_layout = ctx.device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: Some("forward"),
+            bind_group_layouts: &[Some(&frame_layout), Some(&object_layout)],
+            immediate_size: 0,
+        });
+        let camera = uniform_buffer(ctx, "forward camera", std::mem::size_of::<[[f32; 4]; 4]>());
+        let lights = uniform_buffer(ctx, "forward lights", std::mem::size_of::<GpuLights>());
+        let frame_group = ctx.device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("forward frame"),
+            layout: &frame_layout,
+            entries: &[
+                wgpu::BindGroupEntry { binding: 0, resource: camera.as_entire_binding() },
+                wgpu::BindGroupEntry { binding: 1, resource: lights.as_entire_binding() },
+            ],
+        });
+        Self {
+            format,
+
+            object_layout,
+            pipeline_layout,
+            pipelines: HashMap::new(),
+            camera,
+            lights,
+            frame_group,
+            meshes: Vec::new(),
+            objects: Vec::new(),
+            background: wgpu::Color { r: 0.02, g: 0.02, b: 0.03, a: 1.0 },
+        }
+    }
+
+    /// The models whose pipelines exist, in a stable order.
+    pub fn built_models(&self) -> Vec<Model> {
+        crate::shader::MODELS.into_iter().filter(|m| self.pipelines.contains_key(m)).collect()
+    }
+
+    /// How many meshes have been uploaded.
+    pub fn uploaded_meshes(&self) -> usize {
+        self.meshes.len()
+    }
+
+    fn pipeline(&mut self, ctx: &GpuContext, model: Model) -> Result<(), GpuError> {
+        if self.pipelines.contains_key(&model) {
+            return Ok(());
+        }
+        let source = compose(model, FORWARD);
+        let what = format!("the forward pipeline for the {model:?} model");
+        let pipeline = ctx.checked(&what, |device| {
+            let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+                label: Some(&what),
+                source: wgpu::ShaderSource::Wgsl(source.into()),
+            });
+            device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+                label: Some(&what),
+                layout: Some(&self.pipeline_layout),
+                vertex: wgpu::VertexState {
+                    module: &module,
+                    entry_point: Some("vs_main"),
+                    compilation_options: Default::default(),
+                    buffers: &[Some(VERTEX_LAYOUT)],
+                },
+                primitive: wgpu::PrimitiveState { cull_mode: Some(wgpu::Face::Back), ..Default::default() },
+                depth_stencil: Some(wgpu::DepthStencilState {
+                    format: DEPTH_FORMAT,
+                    depth_write_enabled: Some(true),
+                    depth_compare: Some(wgpu::CompareFunction::Less),
+                    stencil: Default::default(),
+                    bias: Default::default(),
+                }),
+                multisample: Default::default(),
+                fragment: Some(wgpu::FragmentState {
+                    module: &module,
+                    entry_point: Some("fs_main"),
+                    compilation_options: Default::default(),
+                    targets: &[Some(self.format.into())],
+                }),
+                multiview_mask: None,
+                cache: None,
+            })
+        })?;
+        self.pipelines.insert(model, pipeline);
+        Ok(())
+    }
+
+    /// Uploads what is new in `scene` and writes this frame's uniforms.
+    pub fn prepare(&mut self, ctx: &GpuContext, scene: &Scene) -> Result<(), GpuError> {
+        // Meshes are immutable once added to a scene, so only new ones move.
+        for mesh in &scene.meshes[self.meshes.len().min(scene.meshes.len())..] {
+            self.meshes.push(GpuMesh::upload(ctx, mesh)?);
+        }
+        for object in &scene.objects {
+            if object.mesh.0 >= scene.meshes.len() {
+                return Err(GpuError::Scene(format!(
+                    "an object refers to mesh {} but the scene has {} meshes",
+                    object.mesh.0,
+                    scene.meshes.len()
+                )));
+            }
+            self.pipeline(ctx, object.model)?;
+        }
+        while self.objects.len() < scene.objects.len() {
+            let buffer = uniform_buffer(ctx, "forward object", std::mem::size_of::<ObjectUniforms>());
+            let bind_group = ctx.device.create_bind_group(&wgpu::BindGroupDescriptor {
+                label: Some("forward object"),
+                layout: &self.object_layout,
+                entries: &[wgpu::BindGroupEntry { binding: 0, resource: buffer.as_entire_binding() }],
+            });
+            self.objects.push(ObjectSlot { buffer, bind_group });
+        }
+        let projection = scene.camera.projection().map_err(|e| GpuError::Scene(e.to_string()))?;
+        ctx.queue.write_buffer(&self.camera, 0, bytemuck::bytes_of(&projection.to_cols_array_2d()));
+        let lights = scene.eye_lights().map_err(|e| GpuError::Scene(e.to_string()))?;
+        ctx.queue.write_buffer(&self.lights, 0, bytemuck::bytes_of(&GpuLights::from(&lights)));
+        for (object, slot) in scene.objects.iter().zip(&self.objects) {
+            let chain = ObjectToEye::new(object.transform, &scene.camera.frame);
+            let uniforms = ObjectUniforms::new(&chain, GpuMaterial::from(&object.material));
+            ctx.queue.write_buffer(&slot.buffer, 0, bytemuck::bytes_of(&uniforms));
+        }
+        Ok(())
+    }
+
+    /// Records the pass into `encoder`; call [`Self::prepare`] first.
+    pub fn encode(
+        &self,
+        scene: &Scene,
+        encoder: &mut wgpu::CommandEncoder,
+        color: &wgpu::TextureView,
+        depth: &wgpu::TextureView,
+    ) {
+        let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+            label: Some("forward"),
+            color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                view: color,
+                depth_slice: None,
+                resolve_target: None,
+                ops: wgpu::Operations { load: wgpu::LoadOp::Clear(self.background), store: wgpu::StoreOp::Store },
+            })],
+            depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
+                view: depth,
+                depth_ops: Some(wgpu::Operations { load: wgpu::LoadOp::Clear(1.0), store: wgpu::StoreOp::Discard }),
+                stencil_ops: None,
+            }),
+            timestamp_writes: None,
+            occlusion_query_set: None,
+            multiview_mask: None,
+        });
+        pass.set_bind_group(0, &self.frame_group, &[]);
+        for (object, slot) in scene.objects.iter().zip(&self.objects) {
+            let Some(pipeline) = self.pipelines.get(&object.model) else { continue };
+            pass.set_pipeline(pipeline);
+            pass.set_bind_group(1, &slot.bind_group, &[]);
+            self.meshes[object.mesh.0].draw(&mut pass);
+        }
+    }
+
+    /// Prepares, draws into `target` and submits one frame.
+    pub fn render(&mut self, ctx: &GpuContext, scene: &Scene, target: &RenderTarget) -> Result<(), GpuError> {
+        self.prepare(ctx, scene)?;
+        let mut encoder = ctx.device.create_command_encoder(&Default::default());
+        self.encode(scene, &mut encoder, &target.color_view, &target.depth_view);
+        ctx.queue.submit([encoder.finish()]);
+        Ok(())
+    }
+
+    /// [`Self::render`], then reads the colour target back.
+    pub fn render_to_image(
+        &mut self,
+        ctx: &GpuContext,
+        scene: &Scene,
+        target: &RenderTarget,
+    ) -> Result<image::RgbaImage, GpuError> {
+        self.render(ctx, scene, target)?;
+        read_texture_rgba8(ctx, &target.color)
+    }
+}

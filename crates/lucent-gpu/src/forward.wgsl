@@ -1,0 +1,46 @@
+// The forward-lit pass: transforms to eye space and shades every fragment
+// with `shade`, which shader.rs binds to one lighting model.
+
+struct Camera {
+    projection: mat4x4<f32>,
+}
+
+struct Object {
+    model_view: mat4x4<f32>,
+    // Normal matrix (the cofactor of model_view's linear part).
+    normal: mat3x3<f32>,
+    material: Material,
+}
+
+@group(0) @binding(0) var<uniform> camera: Camera;
+@group(0) @binding(1) var<uniform> lights: Lights;
+@group(1) @binding(0) var<uniform> object: Object;
+
+struct VertexIn {
+    @location(0) position: vec3<f32>,
+    @location(1) normal: vec3<f32>,
+    @location(2) uv: vec2<f32>,
+    @location(3) tangent: vec4<f32>,
+}
+
+struct VertexOut {
+    @builtin(position) clip: vec4<f32>,
+    @location(0) eye_position: vec3<f32>,
+    // Not normalised here: the fragment stage normalises after interpolation.
+    @location(1) eye_normal: vec3<f32>,
+}
+
+@vertex
+fn vs_main(in: VertexIn) -> VertexOut {
+    let eye = object.model_view * vec4<f32>(in.position, 1.0);
+    var out: VertexOut;
+    out.clip = camera.projection * eye;
+    out.eye_position = eye.xyz;
+    out.eye_normal = object.normal * in.normal;
+    return out;
+}
+
+@fragment
+fn fs_main(in: VertexOut) -> @location(0) vec4<f32> {
+    return vec4<f32>(shade(in.eye_normal, in.eye_position, object.material, lights), 1.0);
+}

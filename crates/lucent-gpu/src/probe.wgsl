@@ -1,0 +1,22 @@
+// Evaluates `shade` (bound to one model by shader.rs) on arbitrary inputs,
+// so GPU results can be compared with the f64 CPU references.
+
+struct Sample {
+    normal: vec4<f32>,
+    position: vec4<f32>,
+    material: Material,
+    lights: Lights,
+}
+
+@group(0) @binding(0) var<storage, read> samples: array<Sample>;
+@group(0) @binding(1) var<storage, read_write> results: array<vec4<f32>>;
+
+@compute @workgroup_size(64)
+fn cs_main(@builtin(global_invocation_id) id: vec3<u32>) {
+    let i = id.x;
+    if (i >= arrayLength(&samples)) {
+        return;
+    }
+    let s = samples[i];
+    results[i] = vec4<f32>(shade(s.normal.xyz, s.position.xyz, s.material, s.lights), 1.0);
+}

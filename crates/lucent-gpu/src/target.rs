@@ -1,0 +1,170 @@
+//! Offscreen colour and depth targets, and reading textures back.
+
+use crate::{GpuContext, GpuError};
+use image::RgbaImage;
+
+/// Colour format of offscreen targets. Shading happens in linear light and
+/// the target encodes to sRGB on write, so a linear 0.5 is stored as 188.
+pub const COLOR_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8UnormSrgb;
+/// Depth format of every depth target.
+pub const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
+
+/// A colour texture plus a matching depth buffer.
+pub struct RenderTarget {
+    /// The colour texture (RENDER_ATTACHMENT | COPY_SRC | TEXTURE_BINDING).
+    pub color: wgpu::Texture,
+    /// A view of `color`.
+    pub color_view: wgpu::TextureView,
+    /// The depth texture.
+    pub depth: wgpu::Texture,
+    /// A view of `depth`.
+    pub depth_view: wgpu::TextureView,
+}
+
+impl RenderTarget {
+    /// A `width` x `height` target in [`COLOR_FORMAT`].
+    pub fn new(ctx: &GpuContext, width: u32, height: u32) -> Result<Self, GpuError> {
+        Self::with_format(ctx, width, height, COLOR_FORMAT)
+    }
+
+    /// A target in another colour format (say `Rgba32Float` to scan for NaN).
+    pub fn with_format(
+        ctx: &GpuContext,
+        width: u32,
+        height: u32,
+        format: wgpu::TextureFormat,
+    ) -> Result<Self, GpuError> {
+        let max = ctx.device.limits().max_texture_dimension_2d;
+        if width == 0 || height == 0 || width > max || height > max {
+            return Err(GpuError::TargetSize { width, height, max });
+        }
+        let size = wgpu::Extent3d { width, height, depth_or_array_layers: 1 };
+        // GL and other downlevel adapters cannot render to some formats
+        // (Rgba32Float on GL ES); that is a reported error, not a panic.
+        let what = format!("a {width}x{height} {format:?} render target");
+        let color = ctx.checked(&what, |device| {
+            device.create_texture(&wgpu::TextureDescriptor {
+                label: Some("lucent colour target"),
+                size,
+                mip_level_count: 1,
+                sample_count: 1,
+                dimension: wgpu::TextureDimension::D2,
+                format,
+                usage: wgpu::TextureUsages::RENDER_ATTACHMENT
+                    | wgpu::TextureUsages::COPY_SRC
+                    | wgpu::TextureUsages::TEXTURE_BINDING,
+                view_formats: &[],
+            })
+        })?;
+        let depth = ctx.device.create_texture(&wgpu::TextureDescriptor {
+            label: Some("lucent depth target"),
+            size,
+            mip_level_count: 1,
+            sample_count: 1,
+            dimension: wgpu::TextureDimension::D2,
+            format: DEPTH_FORMAT,
+            usage: wgpu::TextureUsages::RENDER_ATTACHMENT,
+            view_formats: &[],
+        });
+        Ok(Self {
+            color_view: color.create_view(&Default::default()),
+            depth_view: depth.create_view(&Default::default()),
+            color,
+            depth,
+        })
+    }
+
+    /// Width and height in pixels.
+    pub fn size(&self) -> (u32, u32) {
+        (self.color.width(), self.color.height())
+    }
+
+    /// The colour format.
+    pub fn format(&self) -> wgpu::TextureFormat {
+        self.color.format()
+    }
+
+    /// Width over height.
+    pub fn aspect(&self) -> f32 {
+        let (w, h) = self.size();
+        w as f32 / h as f32
+    }
+}
+
+/// Reads mip 0 of a 2D texture into tightly packed rows.
+///
+/// wgpu copies texture rows into buffers at a stride that is a multiple of
+/// 256 bytes, so a 257-pixel RGBA row occupies 1280 bytes in the buffer,
+/// not 1028; the padding is stripped here.
+pub fn read_texture(ctx: &GpuContext, texture: &wgpu::Texture) -> Result<Vec<u8>, GpuError> {
+    let format = texture.format();
+    let texel = format
+        .block_copy_size(None)
+        .filter(|_| format.block_dimensions() == (1, 1))
+        .ok_or(GpuError::ReadbackFormat(format))?;
+    let (width, height) = (texture.width(), texture.height());
+    let row = width * texel;
+    let stride = row.div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT) * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
+    let buffer = ctx.device.create_buffer(&wgpu::BufferDescriptor {
+        label: Some("lucent readback"),
+        size: u64::from(stride) * u64::from(height),
+        usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
+        mapped_at_creation: false,
+    });
+    let mut encoder = ctx.device.create_command_encoder(&Default::default());
+    encoder.copy_texture_to_buffer(
+        texture.as_image_copy(),
+        wgpu::TexelCopyBufferInfo {
+            buffer: &buffer,
+            layout: wgpu::TexelCopyBufferLayout {
+                offset: 0,
+                bytes_per_row: Some(stride),
+                rows_per_image: Some(height),
+            },
+        },
+        wgpu::Extent3d { width, height, depth_or_array_layers: 1 },
+    );
+    ctx.queue.submit([encoder.finish()]);
+    map_and_copy(ctx, &buffer, |bytes| {
+        let mut out = Vec::with_capacity((row * height) as usize);
+        for y in 0..height as usize {
+            let start = y * stride as usize;
+            out.extend_from_slice(&bytes[start..start + row as usize]);
+        }
+        out
+    })
+}
+
+/// Maps a whole `MAP_READ` buffer, blocks until it is ready, and hands the
+/// bytes to `f`.
+pub(crate) fn map_and_copy<T>(
+    ctx: &GpuContext,
+    buffer: &wgpu::Buffer,
+    f: impl FnOnce(&[u8]) -> T,
+) -> Result<T, GpuError> {
+    let (tx, rx) = std::sync::mpsc::channel();
+    buffer.map_async(wgpu::MapMode::Read, .., move |r| {
+        let _ = tx.send(r);
+    });
+    ctx.wait_idle()?;
+    rx.recv().map_err(|e| GpuError::Readback(e.to_string()))?.map_err(|e| GpuError::Readback(e.to_string()))?;
+    let value = {
+        let view = buffer.get_mapped_range(..).map_err(|e| GpuError::Readback(e.to_string()))?;
+        f(&view)
+    };
+    buffer.unmap();
+    Ok(value)
+}
+
+/// Reads an 8-bit RGBA texture (sRGB or not) into an image; the bytes are
+/// exactly what the texture stores.
+pub fn read_texture_rgba8(ctx: &GpuContext, texture: &wgpu::Texture) -> Result<RgbaImage, GpuError> {
+    use wgpu::TextureFormat as F;
+    match texture.format() {
+        F::Rgba8Unorm | F::Rgba8UnormSrgb => {}
+        other => return Err(GpuError::ReadbackFormat(other)),
+    }
+    let bytes = read_texture(ctx, texture)?;
+    RgbaImage::from_raw(texture.width(), texture.height(), bytes)
+        .ok_or_else(|| GpuError::Readback("texture size and pixel count disagree".into()))
+}

@@ -1,0 +1,59 @@
+//! Every composed shader validates with naga, and the forward pass's
+//! uniform layout matches the Rust struct (CPU only).
+
+use lucent_gpu::shader::{FORWARD, MODELS, PROBE, compose};
+use lucent_gpu::{ModelSample, ObjectUniforms};
+use naga::valid::{Capabilities, ValidationFlags, Validator};
+use std::fmt::Write;
+
+fn validate(name: &str, source: &str) -> naga::Module {
+    let module =
+        naga::front::wgsl::parse_str(source).unwrap_or_else(|e| panic!("{name}: {}", e.emit_to_string(source)));
+    Validator::new(ValidationFlags::all(), Capabilities::default())
+        .validate(&module)
+        .unwrap_or_else(|e| panic!("{name}: {}", e.emit_to_string(source)));
+    module
+}
+
+fn struct_size(module: &naga::Module, name: &str) -> (u32, Vec<String>) {
+    let ty = module.types.iter().find(|(_, t)| t.name.as_deref() == Some(name)).expect(name).1;
+    match &ty.inner {
+        naga::TypeInner::Struct { members, span } => {
+            (*span, members.iter().map(|m| format!("{}@{}", m.name.as_deref().unwrap_or("?"), m.offset)).collect())
+        }
+        _ => panic!("{name} is not a struct"),
+    }
+}
+
+#[test]
+fn every_shader_validates_for_every_model() {
+    let mut s = String::new();
+    for model in MODELS {
+        for (entry_name, entry) in [("forward", FORWARD), ("probe", PROBE)] {
+            let module = validate(&format!("{entry_name} / {model:?}"), &compose(model, entry));
+            let entries: Vec<String> =
+                module.entry_points.iter().map(|e| format!("{:?} {}", e.stage, e.name)).collect();
+            writeln!(s, "{entry_name} with {model:?}: {}", entries.join(", ")).unwrap();
+        }
+    }
+    let forward = validate("forward", &compose(MODELS[0], FORWARD));
+    let (size, members) = struct_size(&forward, "Object");
+    assert_eq!(size as usize, std::mem::size_of::<ObjectUniforms>());
+    writeln!(s, "struct Object (size {size}): {}", members.join(", ")).unwrap();
+    let probe = validate("probe", &compose(MODELS[0], PROBE));
+    let (size, members) = struct_size(&probe, "Sample");
+    assert_eq!(size as usize, std::mem::size_of::<ModelSample>());
+    writeln!(s, "struct Sample (size {size}): {}", members.join(", ")).unwrap();
+    insta::assert_snapshot!(s);
+}
+
+#[test]
+fn backend_names_are_checked() {
+    use lucent_gpu::{AdapterRequest, parse_backends, wgpu::Backends};
+    assert_eq!(parse_backends("vulkan").unwrap(), Backends::VULKAN);
+    assert_eq!(parse_backends("GL").unwrap(), Backends::GL);
+    assert_eq!(parse_backends("vk, gles").unwrap(), Backends::VULKAN | Backends::GL);
+    let errors: Vec<String> = ["vulkn", "", " , "].iter().map(|b| parse_backends(b).unwrap_err().to_string()).collect();
+    insta::assert_snapshot!(errors.join("\n"));
+    assert!(AdapterRequest::default().with_backend("dx11").is_err());
+}

@@ -1,0 +1,63 @@
+//! The one error type of the crate, so that callers match on what went wrong
+//! and show its message to a person as it is.
+
+use std::path::PathBuf;
+use thiserror::Error;
+
+/// Why a mesh or scene could not be loaded or used.
+#[derive(Debug, Error)]
+pub enum SceneError {
+    /// The file could not be opened or read.
+    #[error("cannot read {path}: {source}; check that the file exists and is readable")]
+    Io {
+        /// The file.
+        path: PathBuf,
+        /// The OS error.
+        source: std::io::Error,
+    },
+    /// The file was read but is not a valid mesh of its format.
+    #[error("{path} is not a valid {format} file: {reason}")]
+    Parse {
+        /// The file.
+        path: PathBuf,
+        /// "OBJ" or "glTF".
+        format: &'static str,
+        /// What the parser reported.
+        reason: String,
+    },
+    /// The file could not be created or written.
+    #[error("cannot write {path}: {source}; check that its folder exists and is writable")]
+    Write {
+        /// The file.
+        path: PathBuf,
+        /// The OS error.
+        source: std::io::Error,
+    },
+    /// The model refers to another file (a glTF buffer) that cannot be read.
+    #[error(
+        "{path} refers to {referenced}, which cannot be read: {source}; \
+         keep that file beside the model or re-export the model with embedded data"
+    )]
+    MissingReference {
+        /// The model file.
+        path: PathBuf,
+        /// The file it refers to, resolved against the model's folder.
+        referenced: PathBuf,
+        /// The OS error.
+        source: std::io::Error,
+    },
+    /// The file parsed but holds no triangles lucent can draw.
+    #[error("{path} contains no triangle meshes; export the model with triangulated geometry")]
+    Empty {
+        /// The file.
+        path: PathBuf,
+    },
+    /// A mesh breaks an invariant the renderer relies on.
+    #[error("mesh {mesh}: {reason}")]
+    InvalidMesh {
+        /// The mesh's name (its file and index when loaded).
+        mesh: String,
+        /// What is wrong, and what to do.
+        reason: String,
+    },
+}

@@ -1,0 +1,79 @@
+//! Indexed triangle meshes with the attributes the lecture's shaders need.
+
+use crate::SceneError;
+use bytemuck::{Pod, Zeroable};
+use glam::Vec3;
+
+/// One interleaved vertex, laid out for a vertex buffer.
+///
+/// `tangent.w` is the handedness sign: the bitangent is
+/// `tangent.w * cross(normal, tangent.xyz)`, the glTF convention.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Pod, Zeroable)]
+pub struct Vertex {
+    /// Object-space position.
+    pub position: [f32; 3],
+    /// Object-space unit normal.
+    pub normal: [f32; 3],
+    /// Texture coordinates; (0, 0) where the source has none.
+    pub uv: [f32; 2],
+    /// Object-space unit tangent and handedness sign.
+    pub tangent: [f32; 4],
+}
+
+/// An axis-aligned bounding box.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Aabb {
+    /// Smallest corner.
+    pub min: Vec3,
+    /// Largest corner.
+    pub max: Vec3,
+}
+
+impl Aabb {
+    /// The box around `points`, or `None` when there are none.
+    pub fn from_points(points: impl IntoIterator<Item = Vec3>) -> Option<Aabb> {
+        let mut it = points.into_iter();
+        let first = it.next()?;
+        Some(it.fold(Aabb { min: first, max: first }, |b, p| Aabb { min: b.min.min(p), max: b.max.max(p) }))
+    }
+
+    /// Centre of the box.
+    pub fn center(&self) -> Vec3 {
+        0.5 * (self.min + self.max)
+    }
+
+    /// Half the diagonal: the radius of a sphere around the box.
+    pub fn radius(&self) -> f32 {
+        0.5 * (self.max - self.min).length()
+    }
+}
+
+/// An indexed triangle list.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Mesh {
+    /// Human-readable origin ("sphere", "assets/bunny.obj#0"), used in errors.
+    pub name: String,
+    /// The vertices.
+    pub vertices: Vec<Vertex>,
+    /// Three indices per triangle, counter-clockwise seen from the outside.
+    pub indices: Vec<u32>,
+}
+
+impl Mesh {
+    /// Number of triangles.
+    pub fn triangle_count(&self) -> usize {
+        self.indices.len() / 3
+    }
+
+    /// Object-space bounds, or `None` for an empty mesh.
+    pub fn bounds(&self) -> Option<Aabb> {
+        Aabb::from_points(self.vertices.iter().map(|v| Vec3::from(v.position)))
+    }
+
+    /// Checks what the renderer relies on: whole triangles, indices in
+    /// range, finite attributes, unit normals.
+    pub fn validate(&self) -> Result<(), SceneError> {
+        crate::load::validate_mesh(self)
+    }
+}

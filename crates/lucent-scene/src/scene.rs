@@ -1,0 +1,106 @@
+//! The scene description.
+
+use crate::{Camera, Mesh};
+use glam::{DVec3, Mat4, Vec3};
+use lucent_light::{Light, LightError, Lights, Material, Model};
+
+/// Index of a mesh in [`Scene::meshes`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct MeshId(pub usize);
+
+/// A mesh placed in the world with a material.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Object {
+    /// Which mesh.
+    pub mesh: MeshId,
+    /// Object -> world; may scale non-uniformly.
+    pub transform: Mat4,
+    /// Which lighting model shades it.
+    pub model: Model,
+    /// Its reflectance.
+    pub material: Material,
+}
+
+impl Object {
+    /// A grey diffuse object at the origin.
+    pub fn new(mesh: MeshId) -> Self {
+        Self { mesh, transform: Mat4::IDENTITY, model: Model::Diffuse, material: Material::matte(DVec3::splat(0.8)) }
+    }
+}
+
+/// A light in world coordinates.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum WorldLight {
+    /// A point light.
+    Point {
+        /// World position.
+        position: Vec3,
+        /// RGB intensity.
+        color: Vec3,
+    },
+    /// A light infinitely far away.
+    Directional {
+        /// World direction *towards* the light.
+        to_light: Vec3,
+        /// RGB intensity.
+        color: Vec3,
+    },
+}
+
+impl WorldLight {
+    /// A point light.
+    pub fn point(position: Vec3, color: Vec3) -> Self {
+        Self::Point { position, color }
+    }
+
+    /// A directional light shining from `to_light`.
+    pub fn directional(to_light: Vec3, color: Vec3) -> Self {
+        Self::Directional { to_light, color }
+    }
+
+    /// The light in eye coordinates, as the shading models take it.
+    pub fn to_eye(&self, view: &Mat4) -> Light {
+        match *self {
+            Self::Point { position, color } => {
+                Light::point(view.transform_point3(position).as_dvec3(), color.as_dvec3())
+            }
+            Self::Directional { to_light, color } => {
+                Light::directional(view.transform_vector3(to_light).as_dvec3(), color.as_dvec3())
+            }
+        }
+    }
+}
+
+/// Everything one frame draws.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Scene {
+    /// Mesh storage; objects refer to it by [`MeshId`] so instances share data.
+    pub meshes: Vec<Mesh>,
+    /// What is drawn.
+    pub objects: Vec<Object>,
+    /// World-space lights.
+    pub lights: Vec<WorldLight>,
+    /// Ambient light colour (reflected by each material's colour).
+    pub ambient: Vec3,
+    /// The viewer.
+    pub camera: Camera,
+}
+
+impl Scene {
+    /// An empty scene seen by `camera`.
+    pub fn new(camera: Camera) -> Self {
+        Self { meshes: Vec::new(), objects: Vec::new(), lights: Vec::new(), ambient: Vec3::ZERO, camera }
+    }
+
+    /// Stores a mesh and returns its id.
+    pub fn add_mesh(&mut self, mesh: Mesh) -> MeshId {
+        self.meshes.push(mesh);
+        MeshId(self.meshes.len() - 1)
+    }
+
+    /// The lights in eye space, ready for the models.
+    pub fn eye_lights(&self) -> Result<Lights, LightError> {
+        let view = self.camera.view();
+        Lights::new(self.ambient.as_dvec3(), self.lights.iter().map(|l| l.to_eye(&view)).collect())
+    }
+}

@@ -1,0 +1,106 @@
+//! The command line shared by every demo.
+
+use crate::DemoError;
+use std::path::PathBuf;
+
+/// Parsed demo options.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Options {
+    /// `--out FILE.png`: render headless to this file.
+    pub out: Option<PathBuf>,
+    /// `--window`: open an interactive window.
+    pub window: bool,
+    /// `--size WxH`.
+    pub size: (u32, u32),
+    /// `--frames N`: frames to render (and time).
+    pub frames: u32,
+    /// `--backend vulkan|gl`: overrides `WGPU_BACKEND`.
+    pub backend: Option<String>,
+    /// `--set name=value`, in order.
+    pub sets: Vec<String>,
+    /// `--knobs`: list the knobs and exit.
+    pub list_knobs: bool,
+    /// `--help`.
+    pub help: bool,
+}
+
+impl Default for Options {
+    fn default() -> Self {
+        Self {
+            out: None,
+            window: false,
+            size: (512, 512),
+            frames: 1,
+            backend: None,
+            sets: Vec::new(),
+            list_knobs: false,
+            help: false,
+        }
+    }
+}
+
+/// The usage text of demo `name`.
+pub fn usage(name: &str) -> String {
+    format!(
+        "usage: {name} [--out FILE.png | --window] [--size WxH] [--frames N] [--backend vulkan|gl]\n\
+         \x20           [--set knob=value]... [--knobs]\n\n\
+         \x20 --out FILE.png   render headless and write a PNG (the default when there is no display: {name}.png)\n\
+         \x20 --window         open a window with an orbit camera and knob keys\n\
+         \x20 --size WxH       image or window size (default 512x512)\n\
+         \x20 --frames N       render N frames and print the median frame time (default 1)\n\
+         \x20 --backend B      vulkan or gl; overrides WGPU_BACKEND (WGPU_ADAPTER_NAME picks a device)\n\
+         \x20 --set k=v        set a knob; repeatable\n\
+         \x20 --knobs          list every knob with its range and default\n"
+    )
+}
+
+fn parse_size(s: &str) -> Result<(u32, u32), DemoError> {
+    let bad = || DemoError::Usage(format!("--size expects WxH with each side in 1..=8192, such as 512x512; got {s:?}"));
+    let (w, h) = s.split_once(['x', 'X']).ok_or_else(bad)?;
+    let w: u32 = w.trim().parse().map_err(|_| bad())?;
+    let h: u32 = h.trim().parse().map_err(|_| bad())?;
+    if !(1..=8192).contains(&w) || !(1..=8192).contains(&h) {
+        return Err(bad());
+    }
+    Ok((w, h))
+}
+
+impl Options {
+    /// Parses the arguments after the program name.
+    pub fn parse(args: impl IntoIterator<Item = String>) -> Result<Self, DemoError> {
+        let mut o = Options::default();
+        let mut args = args.into_iter();
+        while let Some(arg) = args.next() {
+            // Accept both "--flag value" and "--flag=value".
+            let (flag, inline) = match arg.split_once('=') {
+                Some((f, v)) if f.starts_with("--") && f != "--set" => (f.to_string(), Some(v.to_string())),
+                _ => (arg.clone(), None),
+            };
+            let mut value = |what: &str| -> Result<String, DemoError> {
+                inline.clone().or_else(|| args.next()).ok_or_else(|| DemoError::Usage(format!("{flag} needs {what}")))
+            };
+            match flag.as_str() {
+                "--out" | "-o" => o.out = Some(PathBuf::from(value("a file name such as out.png")?)),
+                "--window" => o.window = true,
+                "--size" => o.size = parse_size(&value("WxH")?)?,
+                "--frames" => {
+                    let v = value("a frame count")?;
+                    o.frames =
+                        v.parse().ok().filter(|n| *n >= 1).ok_or_else(|| {
+                            DemoError::Usage(format!("--frames expects a whole number >= 1, got {v:?}"))
+                        })?;
+                }
+                "--backend" => o.backend = Some(value("vulkan or gl")?),
+                "--set" => o.sets.push(value("knob=value")?),
+                s if s.starts_with("--set=") => o.sets.push(s["--set=".len()..].to_string()),
+                "--knobs" => o.list_knobs = true,
+                "--help" | "-h" => o.help = true,
+                other => return Err(DemoError::Usage(format!("unknown argument {other:?}; see --help"))),
+            }
+        }
+        if o.window && o.out.is_some() {
+            return Err(DemoError::Usage("--window and --out exclude each other; pick one".into()));
+        }
+        Ok(o)
+    }
+}

@@ -1,0 +1,48 @@
+use lucent_gpu::GpuError;
+use lucent_scene::SceneError;
+use thiserror::Error;
+
+/// Everything a demo can report to its user.
+#[derive(Debug, Error)]
+pub enum DemoError {
+    /// A malformed command line.
+    #[error("{0}")]
+    Usage(String),
+    /// `--set` named a knob the demo does not have.
+    #[error("demo {demo} has no knob {knob:?}; valid knobs: {valid} (see --knobs)")]
+    UnknownKnob {
+        /// The demo.
+        demo: String,
+        /// The name given.
+        knob: String,
+        /// Every valid name.
+        valid: String,
+    },
+    /// `--set` gave a value outside the knob's range.
+    #[error("knob {knob} does not take {value:?}; expected {expected}")]
+    KnobValue {
+        /// The knob.
+        knob: String,
+        /// The value given.
+        value: String,
+        /// What it accepts.
+        expected: String,
+    },
+    /// The GPU backend failed.
+    #[error(transparent)]
+    Gpu(#[from] GpuError),
+    /// A mesh or scene input was bad.
+    #[error(transparent)]
+    Scene(#[from] SceneError),
+    /// Writing the output image failed.
+    #[error("cannot write {path}: {reason}")]
+    Output {
+        /// The file.
+        path: String,
+        /// Why.
+        reason: String,
+    },
+    /// The window could not be opened.
+    #[error("cannot open a window: {0}; render headless with --out FILE.png instead")]
+    Window(String),
+}

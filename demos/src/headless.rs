@@ -1,0 +1,45 @@
+//! Rendering without a window: to an image, to a PNG, and timed.
+
+use crate::{Demo, DemoError, FrameTarget, FrameTimes, Knobs, Options, adapter_request};
+use image::RgbaImage;
+use lucent_gpu::{GpuContext, RenderTarget, read_texture_rgba8};
+use std::time::Instant;
+
+/// Renders `frames` frames of `D` at `size` and returns the last one, with
+/// the frame times. Used by the command line and by the golden tests.
+pub fn render_image<D: Demo>(
+    ctx: &GpuContext,
+    knobs: &Knobs,
+    size: (u32, u32),
+    frames: u32,
+) -> Result<(RgbaImage, FrameTimes, Vec<&'static str>), DemoError> {
+    let target = RenderTarget::new(ctx, size.0, size.1)?;
+    let mut demo = D::new(ctx, target.format(), knobs)?;
+    let frame = FrameTarget { color: &target.color_view, format: target.format(), depth: &target.depth_view, size };
+    let camera = D::initial_view().camera(frame.aspect());
+    let mut times = FrameTimes::default();
+    for _ in 0..frames.max(1) {
+        let start = Instant::now();
+        let mut encoder = ctx.device.create_command_encoder(&Default::default());
+        demo.render(ctx, &camera, &frame, &mut encoder)?;
+        ctx.queue.submit([encoder.finish()]);
+        ctx.wait_idle()?;
+        times.push(start.elapsed());
+    }
+    let image = read_texture_rgba8(ctx, &target.color)?;
+    Ok((image, times, demo.passes()))
+}
+
+/// `--out`: renders headless, writes the PNG and returns what to print.
+pub fn run_headless<D: Demo>(opts: &Options, knobs: Knobs) -> Result<String, DemoError> {
+    let ctx = GpuContext::headless(&adapter_request(opts)?)?;
+    let (image, times, passes) = render_image::<D>(&ctx, &knobs, opts.size, opts.frames)?;
+    let out = opts.out.clone().unwrap_or_else(|| format!("{}.png", D::NAME).into());
+    image.save(&out).map_err(|e| DemoError::Output { path: out.display().to_string(), reason: e.to_string() })?;
+    let mut report =
+        format!("{}: wrote {} ({}x{}) on {}\n", D::NAME, out.display(), opts.size.0, opts.size.1, ctx.describe());
+    if opts.frames > 1 {
+        report += &times.report(&passes, &ctx.describe());
+    }
+    Ok(report)
+}

@@ -1,0 +1,294 @@
+//! Named, typed, range-checked demo parameters.
+//!
+//! Every demo declares its knobs once; the same declaration parses
+//! `--set name=value`, prints `--knobs`, and drives the window's keys, so
+//! the three can never disagree.
+
+use crate::DemoError;
+use std::fmt;
+
+/// What values a knob takes.
+#[derive(Clone, Debug, PartialEq)]
+pub enum KnobKind {
+    /// A real number in `min..=max`; `step` is one key press.
+    Float {
+        /// Smallest value.
+        min: f64,
+        /// Largest value.
+        max: f64,
+        /// Change per key press.
+        step: f64,
+    },
+    /// An integer in `min..=max`.
+    Int {
+        /// Smallest value.
+        min: i64,
+        /// Largest value.
+        max: i64,
+    },
+    /// On or off.
+    Bool,
+    /// One of a fixed list of names.
+    Choice(&'static [&'static str]),
+    /// An RGB colour, each channel in `0..=max`.
+    Color {
+        /// Largest channel value (1 for reflectances, more for lights).
+        max: f64,
+    },
+}
+
+/// A knob's current value.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum KnobValue {
+    /// For [`KnobKind::Float`].
+    Float(f64),
+    /// For [`KnobKind::Int`].
+    Int(i64),
+    /// For [`KnobKind::Bool`].
+    Bool(bool),
+    /// Index into the [`KnobKind::Choice`] list.
+    Choice(usize),
+    /// For [`KnobKind::Color`].
+    Color([f64; 3]),
+}
+
+/// The declaration of one knob.
+#[derive(Clone, Debug, PartialEq)]
+pub struct KnobSpec {
+    /// Name used with `--set`.
+    pub name: &'static str,
+    /// One line on what it changes.
+    pub help: &'static str,
+    /// Accepted values.
+    pub kind: KnobKind,
+    /// Value when not set.
+    pub default: KnobValue,
+}
+
+impl KnobSpec {
+    /// A float knob.
+    pub const fn float(name: &'static str, help: &'static str, min: f64, max: f64, step: f64, default: f64) -> Self {
+        Self { name, help, kind: KnobKind::Float { min, max, step }, default: KnobValue::Float(default) }
+    }
+    /// An integer knob.
+    pub const fn int(name: &'static str, help: &'static str, min: i64, max: i64, default: i64) -> Self {
+        Self { name, help, kind: KnobKind::Int { min, max }, default: KnobValue::Int(default) }
+    }
+    /// A boolean knob.
+    pub const fn boolean(name: &'static str, help: &'static str, default: bool) -> Self {
+        Self { name, help, kind: KnobKind::Bool, default: KnobValue::Bool(default) }
+    }
+    /// A choice knob; `default` indexes `choices`.
+    pub const fn choice(
+        name: &'static str,
+        help: &'static str,
+        choices: &'static [&'static str],
+        default: usize,
+    ) -> Self {
+        Self { name, help, kind: KnobKind::Choice(choices), default: KnobValue::Choice(default) }
+    }
+    /// A colour knob.
+    pub const fn color(name: &'static str, help: &'static str, max: f64, default: [f64; 3]) -> Self {
+        Self { name, help, kind: KnobKind::Color { max }, default: KnobValue::Color(default) }
+    }
+
+    /// "0..=512 (step 8)", "point | directional", ...
+    pub fn range(&self) -> String {
+        match &self.kind {
+            KnobKind::Float { min, max, step } => format!("{min}..={max} (step {step})"),
+            KnobKind::Int { min, max } => format!("{min}..={max}"),
+            KnobKind::Bool => "true | false".into(),
+            KnobKind::Choice(c) => c.join(" | "),
+            KnobKind::Color { max } => format!("r,g,b each 0..={max}"),
+        }
+    }
+
+    fn format(&self, v: &KnobValue) -> String {
+        match (v, &self.kind) {
+            (KnobValue::Float(x), _) => format!("{x}"),
+            (KnobValue::Int(x), _) => format!("{x}"),
+            (KnobValue::Bool(b), _) => format!("{b}"),
+            (KnobValue::Choice(i), KnobKind::Choice(c)) => c.get(*i).copied().unwrap_or("?").to_string(),
+            (KnobValue::Color([r, g, b]), _) => format!("{r},{g},{b}"),
+            (KnobValue::Choice(i), _) => format!("{i}"),
+        }
+    }
+
+    fn parse(&self, text: &str) -> Result<KnobValue, DemoError> {
+        let bad =
+            || DemoError::KnobValue { knob: self.name.to_string(), value: text.to_string(), expected: self.range() };
+        let t = text.trim();
+        match &self.kind {
+            KnobKind::Float { min, max, .. } => {
+                let x: f64 = t.parse().map_err(|_| bad())?;
+                if !(x.is_finite() && (*min..=*max).contains(&x)) {
+                    return Err(bad());
+                }
+                Ok(KnobValue::Float(x))
+            }
+            KnobKind::Int { min, max } => {
+                let x: i64 = t.parse().map_err(|_| bad())?;
+                if !(*min..=*max).contains(&x) {
+                    return Err(bad());
+                }
+                Ok(KnobValue::Int(x))
+            }
+            KnobKind::Bool => match t.to_ascii_lowercase().as_str() {
+                "true" | "on" | "yes" | "1" => Ok(KnobValue::Bool(true)),
+                "false" | "off" | "no" | "0" => Ok(KnobValue::Bool(false)),
+                _ => Err(bad()),
+            },
+            KnobKind::Choice(choices) => {
+                choices.iter().position(|c| c.eq_ignore_ascii_case(t)).map(KnobValue::Choice).ok_or_else(bad)
+            }
+            KnobKind::Color { max } => {
+                let parts: Vec<f64> =
+                    t.split(',').map(|p| p.trim().parse::<f64>()).collect::<Result<_, _>>().map_err(|_| bad())?;
+                let rgb: [f64; 3] = match parts.as_slice() {
+                    [g] => [*g; 3],
+                    [r, g, b] => [*r, *g, *b],
+                    _ => return Err(bad()),
+                };
+                if rgb.iter().any(|c| !(c.is_finite() && (0.0..=*max).contains(c))) {
+                    return Err(bad());
+                }
+                Ok(KnobValue::Color(rgb))
+            }
+        }
+    }
+}
+
+/// The knobs of one demo with their current values.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Knobs {
+    demo: &'static str,
+    specs: Vec<KnobSpec>,
+    values: Vec<KnobValue>,
+}
+
+impl Knobs {
+    /// Every knob at its default.
+    pub fn new(demo: &'static str, specs: Vec<KnobSpec>) -> Self {
+        let values = specs.iter().map(|s| s.default).collect();
+        Self { demo, specs, values }
+    }
+
+    /// The declarations.
+    pub fn specs(&self) -> &[KnobSpec] {
+        &self.specs
+    }
+
+    fn index(&self, name: &str) -> Result<usize, DemoError> {
+        self.specs.iter().position(|s| s.name == name).ok_or_else(|| DemoError::UnknownKnob {
+            demo: self.demo.to_string(),
+            knob: name.to_string(),
+            valid: self.specs.iter().map(|s| s.name).collect::<Vec<_>>().join(", "),
+        })
+    }
+
+    /// Applies one `name=value` assignment.
+    pub fn set(&mut self, assignment: &str) -> Result<(), DemoError> {
+        let (name, value) = assignment.split_once('=').ok_or_else(|| {
+            DemoError::Usage(format!("--set expects name=value, got {assignment:?}; list the knobs with --knobs"))
+        })?;
+        let i = self.index(name.trim())?;
+        self.values[i] = self.specs[i].parse(value)?;
+        Ok(())
+    }
+
+    fn value(&self, name: &str) -> &KnobValue {
+        // Demos only ask for knobs they declared; a typo is a programming
+        // error caught by each demo's tests, not user input.
+        let i = self.index(name).unwrap_or_else(|e| panic!("{e}"));
+        &self.values[i]
+    }
+
+    /// A float knob's value.
+    pub fn float(&self, name: &str) -> f64 {
+        match self.value(name) {
+            KnobValue::Float(x) => *x,
+            KnobValue::Int(x) => *x as f64,
+            other => panic!("knob {name} is {other:?}, not a number"),
+        }
+    }
+
+    /// An integer knob's value.
+    pub fn int(&self, name: &str) -> i64 {
+        match self.value(name) {
+            KnobValue::Int(x) => *x,
+            other => panic!("knob {name} is {other:?}, not an integer"),
+        }
+    }
+
+    /// A boolean knob's value.
+    pub fn boolean(&self, name: &str) -> bool {
+        match self.value(name) {
+            KnobValue::Bool(b) => *b,
+            other => panic!("knob {name} is {other:?}, not a boolean"),
+        }
+    }
+
+    /// The selected name of a choice knob.
+    pub fn choice(&self, name: &str) -> &'static str {
+        let i = self.index(name).unwrap_or_else(|e| panic!("{e}"));
+        match (&self.values[i], &self.specs[i].kind) {
+            (KnobValue::Choice(c), KnobKind::Choice(names)) => names[*c],
+            (other, _) => panic!("knob {name} is {other:?}, not a choice"),
+        }
+    }
+
+    /// A colour knob's value.
+    pub fn color(&self, name: &str) -> [f64; 3] {
+        match self.value(name) {
+            KnobValue::Color(c) => *c,
+            other => panic!("knob {name} is {other:?}, not a colour"),
+        }
+    }
+
+    /// Moves knob `index` one step up (`+1`) or down (`-1`), as a key press:
+    /// numbers step within their range, booleans toggle, choices cycle, and
+    /// colours scale their brightness.
+    pub fn nudge(&mut self, index: usize, direction: i32) {
+        let Some(spec) = self.specs.get(index) else { return };
+        let d = f64::from(direction.signum());
+        self.values[index] = match (&spec.kind, self.values[index]) {
+            (KnobKind::Float { min, max, step }, KnobValue::Float(x)) => {
+                KnobValue::Float((x + d * step).clamp(*min, *max))
+            }
+            (KnobKind::Int { min, max }, KnobValue::Int(x)) => KnobValue::Int((x + d as i64).clamp(*min, *max)),
+            (KnobKind::Bool, KnobValue::Bool(b)) => KnobValue::Bool(!b),
+            (KnobKind::Choice(c), KnobValue::Choice(i)) => {
+                KnobValue::Choice((i as i64 + d as i64).rem_euclid(c.len() as i64) as usize)
+            }
+            (KnobKind::Color { max }, KnobValue::Color(rgb)) => {
+                let scale = if d > 0.0 { 1.25 } else { 0.8 };
+                KnobValue::Color(rgb.map(|c| (c * scale).clamp(0.0, *max)))
+            }
+            (_, v) => v,
+        };
+    }
+
+    /// Puts every knob back to its default.
+    pub fn reset(&mut self) {
+        self.values = self.specs.iter().map(|s| s.default).collect();
+    }
+
+    /// "name = value" of knob `index`.
+    pub fn describe(&self, index: usize) -> String {
+        match self.specs.get(index) {
+            Some(s) => format!("{} = {}", s.name, s.format(&self.values[index])),
+            None => String::new(),
+        }
+    }
+}
+
+impl fmt::Display for Knobs {
+    /// The `--knobs` table.
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        writeln!(f, "knobs of {} (set with --set name=value):", self.demo)?;
+        for s in &self.specs {
+            writeln!(f, "  {:<16} {:<30} default {:<16} {}", s.name, s.range(), s.format(&s.default), s.help)?;
+        }
+        Ok(())
+    }
+}

@@ -1,0 +1,202 @@
+//! The `diffuse` and `shiny` demos: the lecture's two shaders on a sphere
+//! and a torus, drawn by the forward-lit pass.
+
+use crate::{Demo, DemoError, FrameTarget, KnobSpec, Knobs};
+use glam::{DVec3, Mat4, Quat, Vec3};
+use lucent_gpu::{ForwardRenderer, GpuContext, wgpu};
+use lucent_light::{Material, Model};
+use lucent_scene::{Camera, Mesh, Object, Scene, WorldLight};
+
+/// Knobs both demos share: the light rig and the surface colour.
+fn light_knobs(ambient: f64) -> Vec<KnobSpec> {
+    vec![
+        KnobSpec::choice("light", "the key light: a point, or a direction at infinity", &["point", "directional"], 0),
+        KnobSpec::float("light_azimuth", "key light angle about +y, degrees", -180.0, 180.0, 15.0, 35.0),
+        KnobSpec::float("light_elevation", "key light angle above the horizon, degrees", -90.0, 90.0, 10.0, 40.0),
+        KnobSpec::float("light_distance", "point light distance from the centre", 0.5, 20.0, 0.5, 5.0),
+        KnobSpec::color("light_color", "key light colour and intensity", 4.0, [1.0, 1.0, 1.0]),
+        KnobSpec::int("lights", "number of lights: the key light plus up to 3 coloured fill lights", 1, 4, 1),
+        KnobSpec::float("ambient", "grey ambient light, reflected by the surface colour", 0.0, 1.0, 0.05, ambient),
+        KnobSpec::color("color", "surface colour (uColor)", 1.0, [0.85, 0.45, 0.25]),
+    ]
+}
+
+/// The world-space lights the knobs describe.
+fn light_rig(knobs: &Knobs) -> Vec<WorldLight> {
+    let (az, el) =
+        (knobs.float("light_azimuth").to_radians() as f32, knobs.float("light_elevation").to_radians() as f32);
+    let dir = Vec3::new(az.sin() * el.cos(), el.sin(), az.cos() * el.cos());
+    let color = Vec3::from_array(knobs.color("light_color").map(|c| c as f32));
+    let key = match knobs.choice("light") {
+        "directional" => WorldLight::directional(dir, color),
+        _ => WorldLight::point(dir * knobs.float("light_distance") as f32, color),
+    };
+    // Fill lights: fixed, coloured, from the other side, so that "several
+    // lights" and "light colour" are visible at a glance.
+    let fills = [
+        WorldLight::point(Vec3::new(-4.0, 1.0, 2.0), Vec3::new(0.5, 0.1, 0.1)),
+        WorldLight::point(Vec3::new(0.0, -3.0, 3.0), Vec3::new(0.1, 0.4, 0.1)),
+        WorldLight::directional(Vec3::new(0.3, 0.2, -1.0), Vec3::new(0.15, 0.2, 0.6)),
+    ];
+    let n = (knobs.int("lights") - 1) as usize;
+    std::iter::once(key).chain(fills.into_iter().take(n)).collect()
+}
+
+/// A sphere on the left and a tilted torus on the right, shaded by `model`.
+fn lit_scene(model: Model, material: Material, knobs: &Knobs) -> Scene {
+    let mut scene = Scene::new(Camera::looking_at(Vec3::new(0.0, 2.0, 6.0), Vec3::ZERO, 1.0));
+    let sphere = scene.add_mesh(Mesh::sphere(1.0, 48, 24));
+    let torus = scene.add_mesh(Mesh::torus(0.8, 0.32, 48, 24));
+    scene.objects.push(Object {
+        mesh: sphere,
+        transform: Mat4::from_translation(Vec3::new(-1.2, 0.0, 0.0)),
+        model,
+        material,
+    });
+    scene.objects.push(Object {
+        mesh: torus,
+        transform: Mat4::from_rotation_translation(Quat::from_rotation_x(1.1), Vec3::new(1.3, 0.0, 0.0)),
+        model,
+        material,
+    });
+    scene.lights = light_rig(knobs);
+    scene.ambient = Vec3::splat(knobs.float("ambient") as f32);
+    scene
+}
+
+fn color(knobs: &Knobs, name: &str) -> DVec3 {
+    DVec3::from_array(knobs.color(name))
+}
+
+/// A demo that is one [`Scene`] drawn by the forward pass.
+struct LitDemo {
+    scene: Scene,
+    renderer: ForwardRenderer,
+}
+
+impl LitDemo {
+    fn new(ctx: &GpuContext, format: wgpu::TextureFormat, scene: Scene) -> Self {
+        Self { scene, renderer: ForwardRenderer::new(ctx, format) }
+    }
+
+    fn render(
+        &mut self,
+        ctx: &GpuContext,
+        camera: &Camera,
+        target: &FrameTarget<'_>,
+        encoder: &mut wgpu::CommandEncoder,
+    ) -> Result<(), DemoError> {
+        self.scene.camera = *camera;
+        self.renderer.prepare(ctx, &self.scene)?;
+        self.renderer.encode(&self.scene, encoder, target.color, target.depth);
+        Ok(())
+    }
+
+    /// Rebuilds lights and materials from the knobs; meshes stay uploaded.
+    fn retune(&mut self, fresh: Scene) {
+        self.scene.lights = fresh.lights;
+        self.scene.ambient = fresh.ambient;
+        for (o, f) in self.scene.objects.iter_mut().zip(fresh.objects) {
+            o.material = f.material;
+        }
+    }
+}
+
+/// The lecture's diffuse shader.
+pub struct Diffuse(LitDemo);
+
+impl Diffuse {
+    /// The scene for the given knobs.
+    pub fn scene(knobs: &Knobs) -> Scene {
+        lit_scene(Model::Diffuse, Material::matte(color(knobs, "color")), knobs)
+    }
+}
+
+impl Demo for Diffuse {
+    const NAME: &'static str = "diffuse";
+
+    fn knob_specs() -> Vec<KnobSpec> {
+        light_knobs(0.0)
+    }
+
+    fn new(ctx: &GpuContext, format: wgpu::TextureFormat, knobs: &Knobs) -> Result<Self, DemoError> {
+        Ok(Self(LitDemo::new(ctx, format, Self::scene(knobs))))
+    }
+
+    fn knobs_changed(&mut self, knobs: &Knobs) -> Result<(), DemoError> {
+        self.0.retune(Self::scene(knobs));
+        Ok(())
+    }
+
+    fn passes(&self) -> Vec<&'static str> {
+        vec!["forward"]
+    }
+
+    fn render(
+        &mut self,
+        ctx: &GpuContext,
+        camera: &Camera,
+        target: &FrameTarget<'_>,
+        encoder: &mut wgpu::CommandEncoder,
+    ) -> Result<(), DemoError> {
+        self.0.render(ctx, camera, target, encoder)
+    }
+}
+
+/// The lecture's shiny shader.
+pub struct Shiny(LitDemo);
+
+impl Shiny {
+    /// The scene for the given knobs.
+    pub fn scene(knobs: &Knobs) -> Result<Scene, DemoError> {
+        let material = Material::new(color(knobs, "color"), color(knobs, "specular"), knobs.float("exponent"))
+            .map_err(|e| DemoError::Usage(e.to_string()))?;
+        Ok(lit_scene(Model::Shiny, material, knobs))
+    }
+}
+
+impl Demo for Shiny {
+    const NAME: &'static str = "shiny";
+
+    fn knob_specs() -> Vec<KnobSpec> {
+        let mut k = light_knobs(0.2);
+        k.push(KnobSpec::float(
+            "exponent",
+            "Phong exponent: larger is a tighter highlight (0 gives pow(0,0) = 1)",
+            0.0,
+            512.0,
+            8.0,
+            64.0,
+        ));
+        k.push(KnobSpec::color(
+            "specular",
+            "highlight colour, independent of the surface colour",
+            1.0,
+            [0.4, 0.4, 0.4],
+        ));
+        k
+    }
+
+    fn new(ctx: &GpuContext, format: wgpu::TextureFormat, knobs: &Knobs) -> Result<Self, DemoError> {
+        Ok(Self(LitDemo::new(ctx, format, Self::scene(knobs)?)))
+    }
+
+    fn knobs_changed(&mut self, knobs: &Knobs) -> Result<(), DemoError> {
+        self.0.retune(Self::scene(knobs)?);
+        Ok(())
+    }
+
+    fn passes(&self) -> Vec<&'static str> {
+        vec!["forward"]
+    }
+
+    fn render(
+        &mut self,
+        ctx: &GpuContext,
+        camera: &Camera,
+        target: &FrameTarget<'_>,
+        encoder: &mut wgpu::CommandEncoder,
+    ) -> Result<(), DemoError> {
+        self.0.render(ctx, camera, target, encoder)
+    }
+}

@@ -1,0 +1,125 @@
+//! The command line, the knobs and the catalog (CPU only: every error here
+//! is reported before a GPU is touched).
+
+use lucent_demos::{CATALOG, Demo, DemoError, Diffuse, Options, Shiny, knobs_for};
+use std::process::Command;
+
+fn parse(args: &[&str]) -> Result<Options, DemoError> {
+    Options::parse(args.iter().map(|s| s.to_string()))
+}
+
+#[test]
+fn options_parse() {
+    let o = parse(&[
+        "--out",
+        "x.png",
+        "--size",
+        "320x200",
+        "--frames=30",
+        "--backend",
+        "gl",
+        "--set",
+        "exponent=8",
+        "--set=ambient=0.1",
+    ])
+    .unwrap();
+    assert_eq!(o.out.as_deref(), Some(std::path::Path::new("x.png")));
+    assert_eq!(o.size, (320, 200));
+    assert_eq!(o.frames, 30);
+    assert_eq!(o.backend.as_deref(), Some("gl"));
+    assert_eq!(o.sets, ["exponent=8", "ambient=0.1"]);
+}
+
+#[test]
+fn bad_command_lines_are_explained() {
+    let cases: &[&[&str]] = &[
+        &["--size", "big"],
+        &["--size", "0x10"],
+        &["--frames", "0"],
+        &["--out"],
+        &["--window", "--out", "a.png"],
+        &["--bogus"],
+    ];
+    let msgs: Vec<String> = cases.iter().map(|c| format!("{c:?} -> {}", parse(c).unwrap_err())).collect();
+    insta::assert_snapshot!(msgs.join("\n"));
+}
+
+#[test]
+fn bad_knobs_name_the_valid_choices() {
+    let cases: &[&str] = &[
+        "nope=1",
+        "exponent=-1",
+        "exponent=abc",
+        "light=spot",
+        "lights=9",
+        "color=1,2",
+        "specular=0.1,0.2,x",
+        "exponent",
+    ];
+    let msgs: Vec<String> =
+        cases.iter().map(|c| format!("{c} -> {}", knobs_for::<Shiny>(&[c.to_string()]).unwrap_err())).collect();
+    insta::assert_snapshot!(msgs.join("\n"));
+}
+
+#[test]
+fn knob_tables() {
+    let d = knobs_for::<Diffuse>(&[]).unwrap();
+    let s = knobs_for::<Shiny>(&[]).unwrap();
+    insta::assert_snapshot!(format!("{d}\n{s}"));
+}
+
+#[test]
+fn knob_keys_step_within_range() {
+    let mut k = knobs_for::<Shiny>(&["exponent=508".to_string()]).unwrap();
+    let i = k.specs().iter().position(|s| s.name == "exponent").unwrap();
+    k.nudge(i, 1);
+    assert_eq!(k.float("exponent"), 512.0, "clamped at the top of the range");
+    let l = k.specs().iter().position(|s| s.name == "light").unwrap();
+    k.nudge(l, 1);
+    assert_eq!(k.choice("light"), "directional");
+    k.nudge(l, 1);
+    assert_eq!(k.choice("light"), "point", "choices wrap around");
+    k.reset();
+    assert_eq!(k.float("exponent"), 64.0);
+}
+
+fn catalog_names() -> Vec<String> {
+    CATALOG.lines().filter(|l| !l.trim().is_empty()).map(|l| l.split('\t').next().unwrap().to_string()).collect()
+}
+
+#[test]
+fn the_catalog_lists_every_demo_binary() {
+    let mut bins: Vec<String> = std::fs::read_dir(concat!(env!("CARGO_MANIFEST_DIR"), "/src/bin"))
+        .unwrap()
+        .map(|e| e.unwrap().path().file_stem().unwrap().to_string_lossy().into_owned())
+        .collect();
+    bins.sort();
+    let mut names = catalog_names();
+    names.sort();
+    assert_eq!(bins, names);
+    for line in CATALOG.lines().filter(|l| !l.trim().is_empty()) {
+        assert_eq!(line.split('\t').count(), 3, "catalog line {line:?} needs name, alias and description");
+    }
+    assert_eq!(Diffuse::NAME, "diffuse");
+    assert_eq!(Shiny::NAME, "shiny");
+}
+
+#[test]
+fn the_readme_demo_table_lists_every_demo() {
+    let readme = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../README.md")).unwrap();
+    for name in catalog_names() {
+        assert!(readme.contains(&format!("| `{name}` |")), "README.md has no demo table row for {name}");
+    }
+}
+
+#[test]
+fn the_binary_reports_bad_input_with_status_2() {
+    let out = Command::new(env!("CARGO_BIN_EXE_shiny")).args(["--set", "exponent=-3"]).output().unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("knob exponent does not take \"-3\"") && err.contains("0..=512"), "{err}");
+    assert!(!err.contains("panicked"), "{err}");
+    let out = Command::new(env!("CARGO_BIN_EXE_diffuse")).arg("--knobs").output().unwrap();
+    assert!(out.status.success());
+    assert!(String::from_utf8_lossy(&out.stdout).contains("light_azimuth"));
+}

@@ -1,0 +1,20 @@
+//! The demo binaries run headless as a user would run them.
+
+use std::process::Command;
+
+#[test]
+#[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
+fn gpu_binaries_write_a_png_and_report_frame_times() {
+    let dir = std::env::temp_dir().join(format!("lucent-e2e-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    for (bin, name) in [(env!("CARGO_BIN_EXE_diffuse"), "diffuse"), (env!("CARGO_BIN_EXE_shiny"), "shiny")] {
+        let png = dir.join(format!("{name}.png"));
+        let out = Command::new(bin).args(["--size", "96x64", "--frames", "3", "--out"]).arg(&png).output().unwrap();
+        let stdout = String::from_utf8_lossy(&out.stdout);
+        assert!(out.status.success(), "{name}: {}", String::from_utf8_lossy(&out.stderr));
+        assert!(stdout.contains("forward: median"), "{name}: {stdout}");
+        let img = image::open(&png).unwrap();
+        assert_eq!((img.width(), img.height()), (96, 64));
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}
