@@ -35,7 +35,7 @@ impl FrameTimes {
         }
         ms.sort_by(f64::total_cmp);
         let mid = ms.len() / 2;
-        Some(if ms.len() % 2 == 0 { 0.5 * (ms[mid - 1] + ms[mid]) } else { ms[mid] })
+        Some(if ms.len().is_multiple_of(2) { 0.5 * (ms[mid - 1] + ms[mid]) } else { ms[mid] })
     }
 
     /// Shortest and longest frame (after the first), in milliseconds.

@@ -85,5 +85,5 @@ pub fn evaluate_model(ctx: &GpuContext, model: Model, samples: &[ModelSample]) -
     }
     encoder.copy_buffer_to_buffer(&outputs, 0, &readback, 0, outputs.size());
     ctx.queue.submit([encoder.finish()]);
-    map_and_copy(ctx, &readback, |bytes| bytemuck::pod_collect_to_vec(bytes))
+    map_and_copy(ctx, &readback, bytemuck::pod_collect_to_vec)
 }

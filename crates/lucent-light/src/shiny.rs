@@ -15,9 +15,10 @@ pub fn phong(n: DVec3, l: DVec3, v: DVec3, exponent: f64) -> f64 {
 
 /// Shiny colour at eye-space `position` with (interpolated) `normal`.
 ///
-/// `color * (ambient + sum light.color * max(0, n.l))
-///  + specular * sum light.color * phong(n, l, v, exponent)`, with `v = -position`.
-/// With one white light, `ambient = 0.2`, `specular = 0.4` and exponent 64
+/// ```text
+/// color * (ambient + sum light.color * max(0, n.l)) + specular * sum light.color * phong(n, l, v, exponent)
+/// ```
+/// with `v = -position`. With one white light, `ambient = 0.2`, `specular = 0.4` and exponent 64
 /// this is the lecture's shader exactly.
 pub fn shiny(normal: DVec3, position: DVec3, material: &Material, lights: &Lights) -> DVec3 {
     let n = safe_normalize(normal);

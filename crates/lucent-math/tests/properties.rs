@@ -48,7 +48,7 @@ proptest! {
     #[test]
     fn normal_matrix_keeps_normals_perpendicular(
         scale in (0.05f32..20.0, 0.05f32..20.0, 0.05f32..20.0),
-        axis in unit(), angle in -3.14f32..3.14,
+        axis in unit(), angle in -std::f32::consts::PI..std::f32::consts::PI,
         t in unit(), n_seed in unit(),
     ) {
         let m = Mat4::from_scale_rotation_translation(
@@ -66,7 +66,7 @@ proptest! {
     }
 
     #[test]
-    fn frame_inverse_undoes_frame(axis in unit(), angle in -3.14f32..3.14, o in vec3(50.0), p in vec3(50.0)) {
+    fn frame_inverse_undoes_frame(axis in unit(), angle in -std::f32::consts::PI..std::f32::consts::PI, o in vec3(50.0), p in vec3(50.0)) {
         let f = Frame::new(Quat::from_axis_angle(axis, angle), o);
         let back = f.inverse().transform_point(f.transform_point(p));
         prop_assert!((back - p).length() < 1e-3);
