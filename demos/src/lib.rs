@@ -18,7 +18,7 @@ pub use cli::{Options, usage};
 pub use error::DemoError;
 pub use headless::{render_image, run_headless};
 pub use knobs::{KnobKind, KnobSpec, KnobValue, Knobs};
-pub use lit::{Diffuse, Shiny};
+pub use lit::{Diffuse, DiffuseRecipe, LitDemo, LitRecipe, Shiny, ShinyRecipe};
 pub use orbit::Orbit;
 pub use timing::FrameTimes;
 pub use window::run_window;

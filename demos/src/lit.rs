@@ -6,6 +6,7 @@ use glam::{DVec3, Mat4, Quat, Vec3};
 use lucent_gpu::{ForwardRenderer, GpuContext, wgpu};
 use lucent_light::{Material, Model};
 use lucent_scene::{Camera, Mesh, Object, Scene, WorldLight};
+use std::marker::PhantomData;
 
 /// Knobs both demos share: the light rig and the surface colour.
 fn light_knobs(ambient: f64) -> Vec<KnobSpec> {
@@ -68,94 +69,36 @@ fn color(knobs: &Knobs, name: &str) -> DVec3 {
     DVec3::from_array(knobs.color(name))
 }
 
-/// A demo that is one [`Scene`] drawn by the forward pass.
-struct LitDemo {
-    scene: Scene,
-    renderer: ForwardRenderer,
-}
-
-impl LitDemo {
-    fn new(ctx: &GpuContext, format: wgpu::TextureFormat, scene: Scene) -> Self {
-        Self { scene, renderer: ForwardRenderer::new(ctx, format) }
-    }
-
-    fn render(
-        &mut self,
-        ctx: &GpuContext,
-        camera: &Camera,
-        target: &FrameTarget<'_>,
-        encoder: &mut wgpu::CommandEncoder,
-    ) -> Result<(), DemoError> {
-        self.scene.camera = *camera;
-        self.renderer.prepare(ctx, &self.scene)?;
-        self.renderer.encode(&self.scene, encoder, target.color, target.depth);
-        Ok(())
-    }
-
-    /// Rebuilds lights and materials from the knobs; meshes stay uploaded.
-    fn retune(&mut self, fresh: Scene) {
-        self.scene.lights = fresh.lights;
-        self.scene.ambient = fresh.ambient;
-        for (o, f) in self.scene.objects.iter_mut().zip(fresh.objects) {
-            o.material = f.material;
-        }
-    }
+/// What tells the lit demos apart: a name, knobs, and a model with its
+/// material.
+pub trait LitRecipe: 'static {
+    /// Demo name.
+    const NAME: &'static str;
+    /// Every knob of the demo.
+    fn knob_specs() -> Vec<KnobSpec>;
+    /// The model and material the knobs describe.
+    fn material(knobs: &Knobs) -> Result<(Model, Material), DemoError>;
 }
 
 /// The lecture's diffuse shader.
-pub struct Diffuse(LitDemo);
+pub struct DiffuseRecipe;
 
-impl Diffuse {
-    /// The scene for the given knobs.
-    pub fn scene(knobs: &Knobs) -> Scene {
-        lit_scene(Model::Diffuse, Material::matte(color(knobs, "color")), knobs)
-    }
-}
-
-impl Demo for Diffuse {
+impl LitRecipe for DiffuseRecipe {
     const NAME: &'static str = "diffuse";
 
     fn knob_specs() -> Vec<KnobSpec> {
         light_knobs(0.0)
     }
 
-    fn new(ctx: &GpuContext, format: wgpu::TextureFormat, knobs: &Knobs) -> Result<Self, DemoError> {
-        Ok(Self(LitDemo::new(ctx, format, Self::scene(knobs))))
-    }
-
-    fn knobs_changed(&mut self, knobs: &Knobs) -> Result<(), DemoError> {
-        self.0.retune(Self::scene(knobs));
-        Ok(())
-    }
-
-    fn passes(&self) -> Vec<&'static str> {
-        vec!["forward"]
-    }
-
-    fn render(
-        &mut self,
-        ctx: &GpuContext,
-        camera: &Camera,
-        target: &FrameTarget<'_>,
-        encoder: &mut wgpu::CommandEncoder,
-    ) -> Result<(), DemoError> {
-        self.0.render(ctx, camera, target, encoder)
+    fn material(knobs: &Knobs) -> Result<(Model, Material), DemoError> {
+        Ok((Model::Diffuse, Material::matte(color(knobs, "color"))))
     }
 }
 
 /// The lecture's shiny shader.
-pub struct Shiny(LitDemo);
+pub struct ShinyRecipe;
 
-impl Shiny {
-    /// The scene for the given knobs.
-    pub fn scene(knobs: &Knobs) -> Result<Scene, DemoError> {
-        let material = Material::new(color(knobs, "color"), color(knobs, "specular"), knobs.float("exponent"))
-            .map_err(|e| DemoError::Usage(e.to_string()))?;
-        Ok(lit_scene(Model::Shiny, material, knobs))
-    }
-}
-
-impl Demo for Shiny {
+impl LitRecipe for ShinyRecipe {
     const NAME: &'static str = "shiny";
 
     fn knob_specs() -> Vec<KnobSpec> {
@@ -177,12 +120,53 @@ impl Demo for Shiny {
         k
     }
 
-    fn new(ctx: &GpuContext, format: wgpu::TextureFormat, knobs: &Knobs) -> Result<Self, DemoError> {
-        Ok(Self(LitDemo::new(ctx, format, Self::scene(knobs)?)))
+    fn material(knobs: &Knobs) -> Result<(Model, Material), DemoError> {
+        let m = Material::new(color(knobs, "color"), color(knobs, "specular"), knobs.float("exponent"))
+            .map_err(|e| DemoError::Usage(e.to_string()))?;
+        Ok((Model::Shiny, m))
+    }
+}
+
+/// A demo that is one [`Scene`] drawn by the forward pass.
+pub struct LitDemo<R> {
+    scene: Scene,
+    renderer: ForwardRenderer,
+    recipe: PhantomData<R>,
+}
+
+/// The `diffuse` demo.
+pub type Diffuse = LitDemo<DiffuseRecipe>;
+/// The `shiny` demo.
+pub type Shiny = LitDemo<ShinyRecipe>;
+
+impl<R: LitRecipe> LitDemo<R> {
+    /// The scene for the given knobs (what the demo draws, for tests and
+    /// for the reference renderer).
+    pub fn scene(knobs: &Knobs) -> Result<Scene, DemoError> {
+        let (model, material) = R::material(knobs)?;
+        Ok(lit_scene(model, material, knobs))
+    }
+}
+
+impl<R: LitRecipe> Demo for LitDemo<R> {
+    const NAME: &'static str = R::NAME;
+
+    fn knob_specs() -> Vec<KnobSpec> {
+        R::knob_specs()
     }
 
+    fn new(ctx: &GpuContext, format: wgpu::TextureFormat, knobs: &Knobs) -> Result<Self, DemoError> {
+        Ok(Self { scene: Self::scene(knobs)?, renderer: ForwardRenderer::new(ctx, format), recipe: PhantomData })
+    }
+
+    /// Rebuilds lights and materials from the knobs; meshes stay uploaded.
     fn knobs_changed(&mut self, knobs: &Knobs) -> Result<(), DemoError> {
-        self.0.retune(Self::scene(knobs)?);
+        let fresh = Self::scene(knobs)?;
+        self.scene.lights = fresh.lights;
+        self.scene.ambient = fresh.ambient;
+        for (o, f) in self.scene.objects.iter_mut().zip(fresh.objects) {
+            o.material = f.material;
+        }
         Ok(())
     }
 
@@ -197,6 +181,9 @@ impl Demo for Shiny {
         target: &FrameTarget<'_>,
         encoder: &mut wgpu::CommandEncoder,
     ) -> Result<(), DemoError> {
-        self.0.render(ctx, camera, target, encoder)
+        self.scene.camera = *camera;
+        self.renderer.prepare(ctx, &self.scene)?;
+        self.renderer.encode(&self.scene, encoder, target.color, target.depth);
+        Ok(())
     }
 }

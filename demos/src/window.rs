@@ -1,7 +1,7 @@
 //! The interactive window: orbit camera, knob keys, redraw on change.
 
 use crate::{Demo, DemoError, FrameTarget, FrameTimes, Knobs, Options, Orbit, adapter_request};
-use lucent_gpu::{DEPTH_FORMAT, GpuContext, wgpu};
+use lucent_gpu::{GpuContext, wgpu};
 use std::sync::Arc;
 use std::time::Instant;
 use winit::application::ApplicationHandler;
@@ -37,18 +37,7 @@ struct App<D: Demo> {
 }
 
 fn depth_view(ctx: &GpuContext, w: u32, h: u32) -> wgpu::TextureView {
-    ctx.device
-        .create_texture(&wgpu::TextureDescriptor {
-            label: Some("window depth"),
-            size: wgpu::Extent3d { width: w.max(1), height: h.max(1), depth_or_array_layers: 1 },
-            mip_level_count: 1,
-            sample_count: 1,
-            dimension: wgpu::TextureDimension::D2,
-            format: DEPTH_FORMAT,
-            usage: wgpu::TextureUsages::RENDER_ATTACHMENT,
-            view_formats: &[],
-        })
-        .create_view(&Default::default())
+    lucent_gpu::depth_texture(ctx, w, h).create_view(&Default::default())
 }
 
 impl<D: Demo> App<D> {

@@ -29,6 +29,6 @@ pub use error::GpuError;
 pub use forward::{ForwardRenderer, ObjectUniforms};
 pub use mesh::{GpuMesh, VERTEX_LAYOUT};
 pub use probe::{ModelSample, evaluate_model};
-pub use target::{COLOR_FORMAT, DEPTH_FORMAT, RenderTarget, read_texture, read_texture_rgba8};
+pub use target::{COLOR_FORMAT, DEPTH_FORMAT, RenderTarget, depth_texture, read_texture, read_texture_rgba8};
 
 pub use wgpu;

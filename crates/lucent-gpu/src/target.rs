@@ -56,16 +56,7 @@ impl RenderTarget {
                 view_formats: &[],
             })
         })?;
-        let depth = ctx.device.create_texture(&wgpu::TextureDescriptor {
-            label: Some("lucent depth target"),
-            size,
-            mip_level_count: 1,
-            sample_count: 1,
-            dimension: wgpu::TextureDimension::D2,
-            format: DEPTH_FORMAT,
-            usage: wgpu::TextureUsages::RENDER_ATTACHMENT,
-            view_formats: &[],
-        });
+        let depth = depth_texture(ctx, width, height);
         Ok(Self {
             color_view: color.create_view(&Default::default()),
             depth_view: depth.create_view(&Default::default()),
@@ -89,6 +80,21 @@ impl RenderTarget {
         let (w, h) = self.size();
         w as f32 / h as f32
     }
+}
+
+/// A [`DEPTH_FORMAT`] depth buffer for a `width` x `height` colour target
+/// (a window's swap chain, say); sides of 0 are raised to 1.
+pub fn depth_texture(ctx: &GpuContext, width: u32, height: u32) -> wgpu::Texture {
+    ctx.device.create_texture(&wgpu::TextureDescriptor {
+        label: Some("lucent depth"),
+        size: wgpu::Extent3d { width: width.max(1), height: height.max(1), depth_or_array_layers: 1 },
+        mip_level_count: 1,
+        sample_count: 1,
+        dimension: wgpu::TextureDimension::D2,
+        format: DEPTH_FORMAT,
+        usage: wgpu::TextureUsages::RENDER_ATTACHMENT,
+        view_formats: &[],
+    })
 }
 
 /// Reads mip 0 of a 2D texture into tightly packed rows.
