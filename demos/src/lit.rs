@@ -5,7 +5,7 @@ use crate::{Demo, DemoError, FrameTarget, KnobSpec, Knobs};
 use glam::{DVec3, Mat4, Quat, Vec3};
 use lucent_gpu::{ForwardRenderer, GpuContext, wgpu};
 use lucent_light::{Material, Model};
-use lucent_scene::{Camera, Mesh, Object, Scene, WorldLight};
+use lucent_scene::{Camera, Mesh, Object, Scene, Surface, WorldLight};
 use std::marker::PhantomData;
 
 /// Knobs both demos share: the light rig and the surface colour.
@@ -53,12 +53,14 @@ fn lit_scene(model: Model, material: Material, knobs: &Knobs) -> Scene {
         transform: Mat4::from_translation(Vec3::new(-1.2, 0.0, 0.0)),
         model,
         material,
+        surface: Surface::Lit,
     });
     scene.objects.push(Object {
         mesh: torus,
         transform: Mat4::from_rotation_translation(Quat::from_rotation_x(1.1), Vec3::new(1.3, 0.0, 0.0)),
         model,
         material,
+        surface: Surface::Lit,
     });
     scene.lights = light_rig(knobs);
     scene.ambient = Vec3::splat(knobs.float("ambient") as f32);

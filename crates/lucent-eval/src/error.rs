@@ -44,4 +44,12 @@ pub enum EvalError {
         /// Allowed 99th percentile.
         p99_limit: f32,
     },
+    /// A chart could not be drawn or written.
+    #[error("cannot write chart {path}: {reason}")]
+    Chart {
+        /// The file (or `<font>`).
+        path: PathBuf,
+        /// Why.
+        reason: String,
+    },
 }

@@ -1,4 +1,5 @@
-//! Image metrics and golden-image checks.
+//! Measuring techniques: image metrics, golden-image checks, timing
+//! statistics, parameter sweeps with their Pareto fronts, and charts.
 //!
 //! FLIP (NVIDIA's perceptual difference, through `nv-flip`) is the main
 //! image metric: its mean says how different two images look overall, and
@@ -15,10 +16,16 @@
 //! # Ok::<(), lucent_eval::EvalError>(())
 //! ```
 
+mod chart;
 mod error;
 mod golden;
 mod metrics;
+mod stats;
+mod sweep;
 
 pub use error::EvalError;
 pub use golden::{GoldenReport, Tolerance, bless_requested, check_golden};
+pub use chart::write_chart;
 pub use metrics::{FlipResult, FlipStats, flip, psnr, rmse};
+pub use stats::{median_after_warmup, misclassified_fraction};
+pub use sweep::{Sweep, SweepPoint};

@@ -8,6 +8,25 @@ use lucent_light::{Light, LightError, Lights, Material, Model};
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub struct MeshId(pub usize);
 
+/// How light leaves a surface beyond the local lighting model.
+///
+/// The GPU forward pass shades every surface with its [`Model`] and ignores
+/// this; the CPU reference (lucent-reference) traces the mirror and glass
+/// rays, so that a later technique has a ground truth to be compared with.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub enum Surface {
+    /// Shaded by the object's model, lights occluded by shadows.
+    #[default]
+    Lit,
+    /// A perfect mirror.
+    Mirror,
+    /// A smooth dielectric (glass, water) that reflects and refracts.
+    Dielectric {
+        /// Index of refraction, > 0 (1.5 for glass).
+        ior: f32,
+    },
+}
+
 /// A mesh placed in the world with a material.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Object {
@@ -19,12 +38,20 @@ pub struct Object {
     pub model: Model,
     /// Its reflectance.
     pub material: Material,
+    /// Mirror or glass for the CPU reference; [`Surface::Lit`] for the rest.
+    pub surface: Surface,
 }
 
 impl Object {
     /// A grey diffuse object at the origin.
     pub fn new(mesh: MeshId) -> Self {
-        Self { mesh, transform: Mat4::IDENTITY, model: Model::Diffuse, material: Material::matte(DVec3::splat(0.8)) }
+        Self {
+            mesh,
+            transform: Mat4::IDENTITY,
+            model: Model::Diffuse,
+            material: Material::matte(DVec3::splat(0.8)),
+            surface: Surface::Lit,
+        }
     }
 }
 

@@ -1,0 +1,114 @@
+//! Parameter sweeps: a technique run over a grid of knob settings, each
+//! recorded with its cost and its error against the ground truth.
+
+use std::fmt::Write;
+
+/// One setting of a sweep and what it measured.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SweepPoint {
+    /// Short label drawn next to the point ("e=64", "512 px").
+    pub label: String,
+    /// The knob values, as (name, value) text pairs, for the CSV.
+    pub setting: Vec<(String, String)>,
+    /// Cost: frame or pass time in milliseconds (median).
+    pub ms: f64,
+    /// Error against the ground truth (the sweep says which metric).
+    pub error: f64,
+}
+
+/// A named sweep with its axes' meaning.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Sweep {
+    /// Name, used for files (`target/charts/NAME.svg`).
+    pub name: String,
+    /// One line on what was swept and against what.
+    pub title: String,
+    /// What the error axis measures ("max |GPU - f64|", "FLIP mean").
+    pub error_label: String,
+    /// How the time was measured ("GPU timestamps, lavapipe").
+    pub time_label: String,
+    /// The measurements, in sweep order.
+    pub points: Vec<SweepPoint>,
+}
+
+impl Sweep {
+    /// An empty sweep.
+    pub fn new(name: &str, title: &str, error_label: &str, time_label: &str) -> Self {
+        Self {
+            name: name.into(),
+            title: title.into(),
+            error_label: error_label.into(),
+            time_label: time_label.into(),
+            points: Vec::new(),
+        }
+    }
+
+    /// Records a measurement.
+    pub fn push(&mut self, label: impl Into<String>, setting: &[(&str, String)], ms: f64, error: f64) {
+        self.points.push(SweepPoint {
+            label: label.into(),
+            setting: setting.iter().map(|(k, v)| (k.to_string(), v.clone())).collect(),
+            ms,
+            error,
+        });
+    }
+
+    /// Indices of the Pareto front, by increasing time: the points that no
+    /// other point beats on both time and error. A point with NaN in either
+    /// is never on the front.
+    pub fn pareto_front(&self) -> Vec<usize> {
+        let mut idx: Vec<usize> =
+            (0..self.points.len()).filter(|&i| self.points[i].ms.is_finite() && self.points[i].error.is_finite()).collect();
+        idx.sort_by(|&a, &b| {
+            let (pa, pb) = (&self.points[a], &self.points[b]);
+            pa.ms.total_cmp(&pb.ms).then(pa.error.total_cmp(&pb.error))
+        });
+        let mut front = Vec::new();
+        let mut best = f64::INFINITY;
+        for i in idx {
+            if self.points[i].error < best {
+                best = self.points[i].error;
+                front.push(i);
+            }
+        }
+        front
+    }
+
+    /// The cheapest setting whose error is within `budget`: what lucent
+    /// picks when a scene states how much error it can afford.
+    pub fn cheapest_within(&self, budget: f64) -> Option<&SweepPoint> {
+        self.pareto_front().into_iter().map(|i| &self.points[i]).find(|p| p.error <= budget)
+    }
+
+    /// CSV with one row per setting: the knob columns, then ms, error and
+    /// whether the point is on the Pareto front.
+    pub fn to_csv(&self) -> String {
+        let front = self.pareto_front();
+        let mut keys: Vec<&str> = Vec::new();
+        for p in &self.points {
+            for (k, _) in &p.setting {
+                if !keys.contains(&k.as_str()) {
+                    keys.push(k);
+                }
+            }
+        }
+        let mut s = String::new();
+        let header: Vec<&str> = ["label"].into_iter().chain(keys.iter().copied()).chain(["ms", "error", "pareto"]).collect();
+        writeln!(s, "{}", header.join(",")).unwrap();
+        for (i, p) in self.points.iter().enumerate() {
+            let mut row = vec![csv_field(&p.label)];
+            for k in &keys {
+                row.push(p.setting.iter().find(|(n, _)| n == k).map(|(_, v)| csv_field(v)).unwrap_or_default());
+            }
+            row.push(format!("{:.6}", p.ms));
+            row.push(format!("{:.6e}", p.error));
+            row.push(front.contains(&i).to_string());
+            writeln!(s, "{}", row.join(",")).unwrap();
+        }
+        s
+    }
+}
+
+fn csv_field(s: &str) -> String {
+    if s.contains([',', '"', '\n']) { format!("\"{}\"", s.replace('"', "\"\"")) } else { s.to_string() }
+}

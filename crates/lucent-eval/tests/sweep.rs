@@ -1,0 +1,75 @@
+//! Sweeps, Pareto fronts, budgets, CSV and charts.
+
+use lucent_eval::{Sweep, median_after_warmup, misclassified_fraction, write_chart};
+
+fn sample() -> Sweep {
+    let mut s = Sweep::new("demo", "a made-up technique", "FLIP mean", "wall time");
+    for (label, ms, err) in [("q=1", 1.0, 0.30), ("q=2", 2.0, 0.10), ("q=3", 2.5, 0.20), ("q=4", 4.0, 0.02), ("q=5", 5.0, 0.02)] {
+        s.push(label, &[("quality", label[2..].to_string()), ("note", "a, b".into())], ms, err);
+    }
+    s
+}
+
+#[test]
+fn the_pareto_front_keeps_only_undominated_points() {
+    let s = sample();
+    // q=3 is slower and worse than q=2; q=5 is slower than q=4 at equal error.
+    let labels: Vec<&str> = s.pareto_front().iter().map(|&i| s.points[i].label.as_str()).collect();
+    assert_eq!(labels, ["q=1", "q=2", "q=4"]);
+}
+
+#[test]
+fn nan_points_are_never_on_the_front() {
+    let mut s = sample();
+    s.push("broken", &[], 0.5, f64::NAN);
+    assert!(!s.pareto_front().contains(&(s.points.len() - 1)));
+}
+
+#[test]
+fn the_cheapest_setting_within_a_budget() {
+    let s = sample();
+    assert_eq!(s.cheapest_within(0.15).unwrap().label, "q=2");
+    assert_eq!(s.cheapest_within(0.05).unwrap().label, "q=4");
+    assert_eq!(s.cheapest_within(1.0).unwrap().label, "q=1");
+    assert!(s.cheapest_within(0.01).is_none());
+}
+
+#[test]
+fn csv_has_one_row_per_setting() {
+    insta::assert_snapshot!(sample().to_csv());
+}
+
+#[test]
+fn medians_skip_warmup_and_non_finite_values() {
+    assert_eq!(median_after_warmup(&[100.0, 3.0, 1.0, 2.0], 1), Some(2.0));
+    assert_eq!(median_after_warmup(&[100.0, 4.0, 1.0, 2.0, 3.0], 1), Some(2.5));
+    assert_eq!(median_after_warmup(&[1.0, f64::NAN, 3.0], 0), Some(2.0));
+    assert_eq!(median_after_warmup(&[5.0], 1), None);
+}
+
+#[test]
+fn misclassified_pixels() {
+    let a = [true, true, false, false];
+    let b = [true, false, false, true];
+    assert_eq!(misclassified_fraction(&a, &b).unwrap(), 0.5);
+    assert!(misclassified_fraction(&a, &b[..3]).is_err());
+}
+
+#[test]
+fn charts_are_written_as_svg_png_and_csv() {
+    let dir = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("chart-test");
+    let [svg, png, csv] = write_chart(&sample(), &dir).unwrap_or_else(|e| panic!("{e}"));
+    let svg_text = std::fs::read_to_string(&svg).unwrap();
+    assert!(svg_text.contains("<svg") && svg_text.contains("q=4") && svg_text.contains("Pareto front"));
+    let img = image::open(&png).unwrap().to_rgb8();
+    assert_eq!(img.dimensions(), (900, 600));
+    // Something other than the white background was drawn: the red front.
+    assert!(img.pixels().any(|p| p[0] > 180 && p[1] < 100 && p[2] < 100));
+    assert_eq!(std::fs::read_to_string(&csv).unwrap(), sample().to_csv());
+}
+
+#[test]
+fn an_empty_sweep_is_an_error() {
+    let s = Sweep::new("empty", "nothing", "error", "time");
+    assert!(write_chart(&s, std::env::temp_dir()).is_err());
+}
