@@ -2,7 +2,7 @@
 
 use crate::{Demo, DemoError, FrameTarget, FrameTimes, Knobs, Options, adapter_request};
 use image::RgbaImage;
-use lucent_gpu::{GpuContext, RenderTarget, read_texture_rgba8};
+use lucent_gpu::{GpuContext, PassTimer, RenderTarget, read_texture_rgba8};
 use std::time::Instant;
 
 /// Renders `frames` frames of `D` at `size` and returns the last one, with
@@ -18,13 +18,17 @@ pub fn render_image<D: Demo>(
     let frame = FrameTarget { color: &target.color_view, format: target.format(), depth: &target.depth_view, size };
     let camera = D::initial_view().camera(frame.aspect());
     let mut times = FrameTimes::default();
+    let mut timer = PassTimer::new(ctx, 32);
     for _ in 0..frames.max(1) {
         let start = Instant::now();
+        timer.begin_frame();
         let mut encoder = ctx.device.create_command_encoder(&Default::default());
-        demo.render(ctx, &camera, &frame, &mut encoder)?;
+        demo.render(ctx, &camera, &frame, &mut encoder, &mut timer)?;
+        timer.resolve(&mut encoder);
         ctx.queue.submit([encoder.finish()]);
         ctx.wait_idle()?;
-        times.push(start.elapsed());
+        let wall = start.elapsed();
+        times.push(wall, &timer.read(ctx)?);
     }
     let image = read_texture_rgba8(ctx, &target.color)?;
     Ok((image, times, demo.passes()))

@@ -23,7 +23,7 @@ pub use orbit::Orbit;
 pub use timing::FrameTimes;
 pub use window::run_window;
 
-use lucent_gpu::{GpuContext, wgpu};
+use lucent_gpu::{GpuContext, PassTimer, wgpu};
 use lucent_scene::Camera;
 
 /// The demo catalog: `name<TAB>lecture alias<TAB>one-line description`.
@@ -76,13 +76,15 @@ pub trait Demo: Sized + 'static {
     /// Names of the passes [`Demo::render`] records, for timing reports.
     fn passes(&self) -> Vec<&'static str>;
 
-    /// Records one frame seen by `camera` into `encoder`.
+    /// Records one frame seen by `camera` into `encoder`, taking each
+    /// pass's timestamp writes from `timer`.
     fn render(
         &mut self,
         ctx: &GpuContext,
         camera: &Camera,
         target: &FrameTarget<'_>,
         encoder: &mut wgpu::CommandEncoder,
+        timer: &mut PassTimer,
     ) -> Result<(), DemoError>;
 }
 

@@ -3,7 +3,7 @@
 
 use crate::{Demo, DemoError, FrameTarget, KnobSpec, Knobs};
 use glam::{DVec3, Mat4, Quat, Vec3};
-use lucent_gpu::{ForwardRenderer, GpuContext, wgpu};
+use lucent_gpu::{ForwardRenderer, GpuContext, PassTimer, wgpu};
 use lucent_light::{Material, Model};
 use lucent_scene::{Camera, Mesh, Object, Scene, Surface, WorldLight};
 use std::marker::PhantomData;
@@ -182,10 +182,11 @@ impl<R: LitRecipe> Demo for LitDemo<R> {
         camera: &Camera,
         target: &FrameTarget<'_>,
         encoder: &mut wgpu::CommandEncoder,
+        timer: &mut PassTimer,
     ) -> Result<(), DemoError> {
         self.scene.camera = *camera;
         self.renderer.prepare(ctx, &self.scene)?;
-        self.renderer.encode(&self.scene, encoder, target.color, target.depth);
+        self.renderer.encode(&self.scene, encoder, target.color, target.depth, timer.pass("forward"));
         Ok(())
     }
 }

@@ -1,60 +1,73 @@
-//! Frame times, reported as a median because software rasterisers and
-//! shared machines are noisy (single frames vary by 2x on lavapipe).
+//! Frame and pass times, reported as medians because software rasterisers
+//! and shared machines are noisy (single frames vary by 2x on lavapipe).
 
+use lucent_eval::median_after_warmup;
 use std::time::Duration;
 
-/// Wall-clock times of rendered frames, from submit until the GPU is idle.
+/// Times of rendered frames: the wall time from submit until the GPU is
+/// idle, and each pass's GPU time when timestamp queries exist.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct FrameTimes {
-    times: Vec<Duration>,
+    wall_ms: Vec<f64>,
+    passes: Vec<(&'static str, Vec<f64>)>,
 }
 
 impl FrameTimes {
     /// Records one frame.
-    pub fn push(&mut self, d: Duration) {
-        self.times.push(d);
+    pub fn push(&mut self, wall: Duration, passes: &[(&'static str, f64)]) {
+        self.wall_ms.push(wall.as_secs_f64() * 1e3);
+        for &(name, ms) in passes {
+            match self.passes.iter_mut().find(|(n, _)| *n == name) {
+                Some((_, v)) => v.push(ms),
+                None => self.passes.push((name, vec![ms])),
+            }
+        }
     }
 
     /// Frames recorded.
     pub fn len(&self) -> usize {
-        self.times.len()
+        self.wall_ms.len()
     }
 
     /// True before the first frame.
     pub fn is_empty(&self) -> bool {
-        self.times.is_empty()
+        self.wall_ms.is_empty()
     }
 
-    /// The median in milliseconds, leaving out the first frame (which pays
-    /// for pipeline compilation and uploads) when there are others.
+    /// The first frame pays for pipeline compilation and uploads; it is left
+    /// out whenever there are others.
+    fn warmup(&self) -> usize {
+        usize::from(self.wall_ms.len() > 1)
+    }
+
+    /// Median wall time per frame in milliseconds.
     pub fn median_ms(&self) -> Option<f64> {
-        let skip = usize::from(self.times.len() > 1);
-        let mut ms: Vec<f64> = self.times[skip..].iter().map(|d| d.as_secs_f64() * 1e3).collect();
-        if ms.is_empty() {
-            return None;
-        }
-        ms.sort_by(f64::total_cmp);
-        let mid = ms.len() / 2;
-        Some(if ms.len().is_multiple_of(2) { 0.5 * (ms[mid - 1] + ms[mid]) } else { ms[mid] })
+        median_after_warmup(&self.wall_ms, self.warmup())
     }
 
-    /// Shortest and longest frame (after the first), in milliseconds.
-    pub fn range_ms(&self) -> Option<(f64, f64)> {
-        let skip = usize::from(self.times.len() > 1);
-        let ms = self.times[skip..].iter().map(|d| d.as_secs_f64() * 1e3);
-        ms.fold(None, |acc, x| Some(acc.map_or((x, x), |(lo, hi): (f64, f64)| (lo.min(x), hi.max(x)))))
+    /// Median GPU time of pass `name` in milliseconds, if it was timed.
+    pub fn pass_median_ms(&self, name: &str) -> Option<f64> {
+        let (_, v) = self.passes.iter().find(|(n, _)| *n == name)?;
+        median_after_warmup(v, usize::from(v.len() > 1))
     }
 
-    /// The report line printed by `--frames N`.
+    /// The lines printed by `--frames N`: one per pass, then the frame.
     pub fn report(&self, passes: &[&str], device: &str) -> String {
-        match (self.median_ms(), self.range_ms()) {
-            (Some(median), Some((lo, hi))) => format!(
-                "{}: median {median:.3} ms over {} frames (min {lo:.3}, max {hi:.3}; first frame excluded; \
-                 wall time from submit to idle on {device})\n",
-                passes.join(" + "),
-                self.len().saturating_sub(usize::from(self.len() > 1)),
-            ),
-            _ => String::new(),
+        let frames = self.len().saturating_sub(self.warmup());
+        let mut s = String::new();
+        for name in passes {
+            match self.pass_median_ms(name) {
+                Some(ms) => {
+                    s += &format!("{name}: median {ms:.3} ms GPU time (timestamp queries) over {frames} frames\n")
+                }
+                None => s += &format!("{name}: no GPU timestamps on this adapter; see the frame time below\n"),
+            }
         }
+        if let Some(ms) = self.median_ms() {
+            s += &format!(
+                "frame: median {ms:.3} ms wall time from submit to idle over {frames} frames (first frame excluded) on {device}\n"
+            );
+        }
+        s
     }
 }

@@ -1,7 +1,7 @@
 //! The interactive window: orbit camera, knob keys, redraw on change.
 
 use crate::{Demo, DemoError, FrameTarget, FrameTimes, Knobs, Options, Orbit, adapter_request};
-use lucent_gpu::{GpuContext, wgpu};
+use lucent_gpu::{GpuContext, PassTimer, wgpu};
 use std::sync::Arc;
 use std::time::Instant;
 use winit::application::ApplicationHandler;
@@ -20,6 +20,7 @@ struct Running<D: Demo> {
     config: wgpu::SurfaceConfiguration,
     depth: wgpu::TextureView,
     demo: D,
+    timer: PassTimer,
 }
 
 struct App<D: Demo> {
@@ -70,7 +71,8 @@ impl<D: Demo> App<D> {
             println!("{}: {extra}", D::NAME);
         }
         println!("{}: selected {}", D::NAME, self.knobs.describe(self.selected));
-        Ok(Running { window, ctx, surface, config, depth, demo })
+        let timer = PassTimer::new(&ctx, 32);
+        Ok(Running { window, ctx, surface, config, depth, demo, timer })
     }
 
     fn redraw(&mut self) -> Result<(), DemoError> {
@@ -93,11 +95,14 @@ impl<D: Demo> App<D> {
         };
         let camera = self.orbit.camera(target.aspect());
         let start = Instant::now();
+        r.timer.begin_frame();
         let mut encoder = r.ctx.device.create_command_encoder(&Default::default());
-        r.demo.render(&r.ctx, &camera, &target, &mut encoder)?;
+        r.demo.render(&r.ctx, &camera, &target, &mut encoder, &mut r.timer)?;
+        r.timer.resolve(&mut encoder);
         r.ctx.queue.submit([encoder.finish()]);
         r.ctx.wait_idle()?;
-        self.times.push(start.elapsed());
+        let wall = start.elapsed();
+        self.times.push(wall, &r.timer.read(&r.ctx)?);
         r.ctx.queue.present(frame);
         self.frames_drawn += 1;
         Ok(())

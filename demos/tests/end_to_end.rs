@@ -12,7 +12,8 @@ fn gpu_binaries_write_a_png_and_report_frame_times() {
         let out = Command::new(bin).args(["--size", "96x64", "--frames", "3", "--out"]).arg(&png).output().unwrap();
         let stdout = String::from_utf8_lossy(&out.stdout);
         assert!(out.status.success(), "{name}: {}", String::from_utf8_lossy(&out.stderr));
-        assert!(stdout.contains("forward: median"), "{name}: {stdout}");
+        assert!(stdout.contains("frame: median"), "{name}: {stdout}");
+        assert!(stdout.contains("forward: "), "{name}: {stdout}");
         let img = image::open(&png).unwrap();
         assert_eq!((img.width(), img.height()), (96, 64));
     }

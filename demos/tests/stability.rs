@@ -2,7 +2,7 @@
 //! no pixel is NaN or infinite.
 
 use lucent_demos::{Demo, Diffuse, FrameTarget, Shiny, knobs_for};
-use lucent_gpu::{AdapterRequest, GpuContext, RenderTarget, read_texture, wgpu};
+use lucent_gpu::{AdapterRequest, GpuContext, PassTimer, RenderTarget, read_texture, wgpu};
 
 /// Renders into Rgba16Float, the float format every backend can render to
 /// (GL cannot render to Rgba32Float); half floats keep NaN and Inf.
@@ -14,7 +14,7 @@ fn render_f32<D: Demo>(ctx: &GpuContext, sets: &[&str]) -> Vec<f32> {
     let frame =
         FrameTarget { color: &target.color_view, format: target.format(), depth: &target.depth_view, size: (128, 128) };
     let mut encoder = ctx.device.create_command_encoder(&Default::default());
-    demo.render(ctx, &D::initial_view().camera(1.0), &frame, &mut encoder).unwrap();
+    demo.render(ctx, &D::initial_view().camera(1.0), &frame, &mut encoder, &mut PassTimer::new(ctx, 1)).unwrap();
     ctx.queue.submit([encoder.finish()]);
     read_texture(ctx, &target.color)
         .unwrap()

@@ -1,4 +1,4 @@
-//! `cargo xtask`: the project's commands.
+//! `cargo xtask`: the project's commands (demo, list, test, bless, chart, adapters).
 //!
 //! It stays light on purpose (no dependencies, no GPU crates), so every
 //! command starts at once; the work is done by cargo and the demo binaries.
@@ -16,6 +16,8 @@ usage: cargo xtask <command>
   list               every demo with a one-line description
   test               the whole test suite, on every GPU backend present (Vulkan, GL)
   bless              re-render the golden reference images (look at each before committing)
+  chart NAME... | all
+                     run technique sweeps; writes target/charts/NAME.{svg,png,csv} and index.md
   adapters           the GPU adapters wgpu can see on this machine
 ";
 
@@ -138,6 +140,11 @@ fn main() -> ExitCode {
         }
         Some("test") => test(&args[1..]),
         Some("bless") => bless(),
+        Some("chart") => {
+            let mut cmd = cargo();
+            cmd.args(["run", "--quiet", "--package", "lucent-charts", "--bin", "lucent-chart", "--"]).args(&args[1..]);
+            status(cmd)
+        }
         Some("adapters") => {
             let mut cmd = cargo();
             cmd.args(["run", "--quiet", "--package", "lucent-gpu", "--example", "adapters", "--"]).args(&args[1..]);

@@ -39,20 +39,32 @@ fn ensure_font() -> Result<(), EvalError> {
     .map_err(|reason| EvalError::Chart { path: PathBuf::from("<font>"), reason })
 }
 
-/// Whether the error axis should be logarithmic: when the positive errors
-/// span more than two decades.
+/// Whether the error axis should be logarithmic: when all errors are
+/// positive and span more than a decade.
 fn wants_log(sweep: &Sweep) -> bool {
     let pos: Vec<f64> = sweep.points.iter().map(|p| p.error).filter(|e| *e > 0.0 && e.is_finite()).collect();
     let (lo, hi) = pos.iter().fold((f64::INFINITY, 0.0f64), |(lo, hi), &e| (lo.min(e), hi.max(e)));
-    pos.len() == sweep.points.len() && hi / lo > 100.0
+    pos.len() == sweep.points.len() && hi / lo > 10.0
 }
 
 fn range(values: impl Iterator<Item = f64>) -> (f64, f64) {
-    let (lo, hi) = values.filter(|v| v.is_finite()).fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| (a.min(v), b.max(v)));
+    let (lo, hi) =
+        values.filter(|v| v.is_finite()).fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| (a.min(v), b.max(v)));
     if !lo.is_finite() {
         return (0.0, 1.0);
     }
     if hi - lo < 1e-12 * hi.abs().max(1e-12) { (lo * 0.9 - 1e-9, hi * 1.1 + 1e-9) } else { (lo, hi) }
+}
+
+/// Tick labels that stay readable from 1e-7 to 1e4.
+fn axis_number(v: f64) -> String {
+    if v == 0.0 {
+        "0".into()
+    } else if v.abs() < 1e-2 || v.abs() >= 1e4 {
+        format!("{v:.1e}")
+    } else {
+        format!("{v:.3}")
+    }
 }
 
 fn draw<DB: DrawingBackend>(root: DrawingArea<DB, Shift>, sweep: &Sweep) -> Result<(), String>
@@ -76,6 +88,8 @@ where
                 .x_desc("time per frame (ms, median)")
                 .y_desc(sweep.error_label.as_str())
                 .label_style(("sans-serif", 13))
+                .y_label_formatter(&|y| axis_number(*y))
+                .x_label_formatter(&|x| format!("{x:.2}"))
                 .light_line_style(RGBColor(238, 238, 238))
                 .draw()
                 .map_err(|e| e.to_string())?;

@@ -23,9 +23,9 @@ mod metrics;
 mod stats;
 mod sweep;
 
+pub use chart::write_chart;
 pub use error::EvalError;
 pub use golden::{GoldenReport, Tolerance, bless_requested, check_golden};
-pub use chart::write_chart;
 pub use metrics::{FlipResult, FlipStats, flip, psnr, rmse};
 pub use stats::{median_after_warmup, misclassified_fraction};
 pub use sweep::{Sweep, SweepPoint};

@@ -57,8 +57,9 @@ impl Sweep {
     /// other point beats on both time and error. A point with NaN in either
     /// is never on the front.
     pub fn pareto_front(&self) -> Vec<usize> {
-        let mut idx: Vec<usize> =
-            (0..self.points.len()).filter(|&i| self.points[i].ms.is_finite() && self.points[i].error.is_finite()).collect();
+        let mut idx: Vec<usize> = (0..self.points.len())
+            .filter(|&i| self.points[i].ms.is_finite() && self.points[i].error.is_finite())
+            .collect();
         idx.sort_by(|&a, &b| {
             let (pa, pb) = (&self.points[a], &self.points[b]);
             pa.ms.total_cmp(&pb.ms).then(pa.error.total_cmp(&pb.error))
@@ -93,7 +94,8 @@ impl Sweep {
             }
         }
         let mut s = String::new();
-        let header: Vec<&str> = ["label"].into_iter().chain(keys.iter().copied()).chain(["ms", "error", "pareto"]).collect();
+        let header: Vec<&str> =
+            ["label"].into_iter().chain(keys.iter().copied()).chain(["ms", "error", "pareto"]).collect();
         writeln!(s, "{}", header.join(",")).unwrap();
         for (i, p) in self.points.iter().enumerate() {
             let mut row = vec![csv_field(&p.label)];

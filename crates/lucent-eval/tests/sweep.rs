@@ -4,7 +4,9 @@ use lucent_eval::{Sweep, median_after_warmup, misclassified_fraction, write_char
 
 fn sample() -> Sweep {
     let mut s = Sweep::new("demo", "a made-up technique", "FLIP mean", "wall time");
-    for (label, ms, err) in [("q=1", 1.0, 0.30), ("q=2", 2.0, 0.10), ("q=3", 2.5, 0.20), ("q=4", 4.0, 0.02), ("q=5", 5.0, 0.02)] {
+    for (label, ms, err) in
+        [("q=1", 1.0, 0.30), ("q=2", 2.0, 0.10), ("q=3", 2.5, 0.20), ("q=4", 4.0, 0.02), ("q=5", 5.0, 0.02)]
+    {
         s.push(label, &[("quality", label[2..].to_string()), ("note", "a, b".into())], ms, err);
     }
     s

@@ -211,12 +211,14 @@ impl ForwardRenderer {
     }
 
     /// Records the pass into `encoder`; call [`Self::prepare`] first.
+    /// `timestamps` come from [`crate::PassTimer::pass`].
     pub fn encode(
         &self,
         scene: &Scene,
         encoder: &mut wgpu::CommandEncoder,
         color: &wgpu::TextureView,
         depth: &wgpu::TextureView,
+        timestamps: Option<wgpu::RenderPassTimestampWrites<'_>>,
     ) {
         let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
             label: Some("forward"),
@@ -231,7 +233,7 @@ impl ForwardRenderer {
                 depth_ops: Some(wgpu::Operations { load: wgpu::LoadOp::Clear(1.0), store: wgpu::StoreOp::Discard }),
                 stencil_ops: None,
             }),
-            timestamp_writes: None,
+            timestamp_writes: timestamps,
             occlusion_query_set: None,
             multiview_mask: None,
         });
@@ -248,7 +250,7 @@ impl ForwardRenderer {
     pub fn render(&mut self, ctx: &GpuContext, scene: &Scene, target: &RenderTarget) -> Result<(), GpuError> {
         self.prepare(ctx, scene)?;
         let mut encoder = ctx.device.create_command_encoder(&Default::default());
-        self.encode(scene, &mut encoder, &target.color_view, &target.depth_view);
+        self.encode(scene, &mut encoder, &target.color_view, &target.depth_view, None);
         ctx.queue.submit([encoder.finish()]);
         Ok(())
     }

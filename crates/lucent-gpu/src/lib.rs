@@ -23,6 +23,7 @@ mod mesh;
 mod probe;
 pub mod shader;
 mod target;
+mod timer;
 
 pub use context::{AdapterRequest, GpuContext, available_adapters, parse_backends};
 pub use error::GpuError;
@@ -30,5 +31,7 @@ pub use forward::{ForwardRenderer, ObjectUniforms};
 pub use mesh::{GpuMesh, VERTEX_LAYOUT};
 pub use probe::{ModelSample, evaluate_model};
 pub use target::{COLOR_FORMAT, DEPTH_FORMAT, RenderTarget, depth_texture, read_texture, read_texture_rgba8};
+
+pub use timer::PassTimer;
 
 pub use wgpu;

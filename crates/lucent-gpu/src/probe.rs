@@ -4,7 +4,7 @@ use crate::shader::{PROBE, compose};
 use crate::target::map_and_copy;
 use crate::{GpuContext, GpuError};
 use bytemuck::{Pod, Zeroable};
-use lucent_light::{GpuLights, GpuMaterial, Model};
+use lucent_light::{GpuLights, GpuMaterial, Model, ModelInput};
 use wgpu::util::DeviceExt;
 
 /// One input of [`evaluate_model`]; WGSL `Sample` of `probe.wgsl`.
@@ -19,6 +19,17 @@ pub struct ModelSample {
     pub material: GpuMaterial,
     /// The lights.
     pub lights: GpuLights,
+}
+
+impl From<&ModelInput> for ModelSample {
+    fn from(i: &ModelInput) -> Self {
+        Self {
+            normal: i.normal.as_vec3().extend(0.0).to_array(),
+            position: i.position.as_vec3().extend(1.0).to_array(),
+            material: GpuMaterial::from(&i.material),
+            lights: GpuLights::from(&i.lights),
+        }
+    }
 }
 
 /// Runs `model`'s WGSL on every sample in a compute pass and returns its

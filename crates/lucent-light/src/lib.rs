@@ -22,12 +22,14 @@ mod common;
 mod diffuse;
 mod error;
 mod gpu;
+mod inputs;
 mod shiny;
 
 pub use common::{Light, Lights, MAX_LIGHTS, Material, bounce, safe_normalize, safe_pow};
 pub use diffuse::{diffuse, lambert};
 pub use error::LightError;
 pub use gpu::{GpuLight, GpuLights, GpuMaterial};
+pub use inputs::{ModelInput, SplitMix64, random_inputs};
 pub use shiny::{phong, shiny};
 
 pub use glam;

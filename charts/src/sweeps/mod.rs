@@ -1,0 +1,3 @@
+//! One module per technique.
+
+pub mod shiny;

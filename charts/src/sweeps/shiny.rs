@@ -1,0 +1,36 @@
+//! The shiny model's exponent: WGSL `pow(x, e)` is `exp2(e * log2(x))` in
+//! f32, so its error grows with `e`; the cost of the forward pass does not.
+
+use lucent_demos::{Shiny, knobs_for, render_image};
+use lucent_eval::Sweep;
+use lucent_gpu::{GpuContext, ModelSample, evaluate_model};
+use lucent_light::{Model, random_inputs};
+
+const EXPONENTS: [f64; 10] = [1.0, 2.0, 4.0, 8.0, 16.0, 32.0, 64.0, 128.0, 256.0, 512.0];
+
+/// Sweeps the exponent: error is the largest |GPU - f64| over 10,000 random
+/// inputs at that exponent; time is the median GPU time of the `shiny`
+/// demo's forward pass at 256x256.
+pub fn run(ctx: &GpuContext) -> Result<Sweep, String> {
+    let mut sweep = Sweep::new(
+        "shiny",
+        "shiny: Phong exponent, WGSL pow vs f64",
+        "max |GPU - f64| over 10k inputs",
+        "forward pass, 256x256",
+    );
+    for e in EXPONENTS {
+        let inputs = random_inputs(10_000, 7, (e, e));
+        let samples: Vec<ModelSample> = inputs.iter().map(ModelSample::from).collect();
+        let gpu = evaluate_model(ctx, Model::Shiny, &samples).map_err(|e| e.to_string())?;
+        let error = inputs
+            .iter()
+            .zip(&gpu)
+            .map(|(i, g)| (i.shade(Model::Shiny) - glam::Vec3::from_slice(&g[..3]).as_dvec3()).abs().max_element())
+            .fold(0.0, f64::max);
+        let knobs = knobs_for::<Shiny>(&[format!("exponent={e}")]).map_err(|e| e.to_string())?;
+        let (_, times, _) = render_image::<Shiny>(ctx, &knobs, (256, 256), 31).map_err(|e| e.to_string())?;
+        let ms = times.pass_median_ms("forward").or(times.median_ms()).ok_or("no frame time")?;
+        sweep.push(format!("e={e}"), &[("exponent", e.to_string())], ms, error);
+    }
+    Ok(sweep)
+}

@@ -1,0 +1,36 @@
+//! `cargo xtask chart` end to end: a sweep writes its SVG, PNG, CSV and the
+//! index, and a bad name is refused before any GPU work.
+
+use lucent_charts::{SWEEPS, run};
+
+#[test]
+#[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
+fn gpu_the_shiny_sweep_writes_its_chart() {
+    let out = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("charts-test");
+    let _ = std::fs::remove_dir_all(&out);
+    let written = run(&["shiny".to_string()], &out).unwrap_or_else(|e| panic!("{e}"));
+    assert!(written.iter().any(|l| l.starts_with("shiny: 10 points")), "{written:?}");
+    for ext in ["svg", "png", "csv"] {
+        assert!(out.join(format!("shiny.{ext}")).exists(), "shiny.{ext} missing");
+    }
+    let csv = std::fs::read_to_string(out.join("shiny.csv")).unwrap();
+    let rows: Vec<&str> = csv.lines().skip(1).collect();
+    assert_eq!(rows.len(), 10, "one row per exponent:\n{csv}");
+    // Time and error are real numbers, and the error grows with the exponent
+    // (f32 pow's relative error scales with e), from e=1 to e=512.
+    let err = |row: &str| row.split(',').nth(3).unwrap().parse::<f64>().unwrap();
+    let ms = |row: &str| row.split(',').nth(2).unwrap().parse::<f64>().unwrap();
+    assert!(rows.iter().all(|r| ms(r) > 0.0 && err(r).is_finite()));
+    assert!(err(rows[9]) > err(rows[0]), "{csv}");
+    assert!(err(rows[9]) < 1e-4, "{csv}");
+    let index = std::fs::read_to_string(out.join("index.md")).unwrap();
+    assert!(index.contains("![shiny](shiny.svg)"));
+}
+
+#[test]
+fn unknown_sweeps_are_refused_with_the_valid_names() {
+    let err = run(&["nope".to_string()], std::path::Path::new("unused")).unwrap_err();
+    for s in SWEEPS {
+        assert!(err.contains(s.name), "{err}");
+    }
+}

@@ -1,0 +1,121 @@
+//! Per-pass GPU timing with timestamp queries.
+
+use crate::target::map_and_copy;
+use crate::{GpuContext, GpuError};
+
+struct Queries {
+    set: wgpu::QuerySet,
+    resolve: wgpu::Buffer,
+    readback: wgpu::Buffer,
+    /// Nanoseconds per timestamp tick.
+    period_ns: f64,
+}
+
+/// Times each pass of a frame on the GPU, when the device offers timestamp
+/// queries (lavapipe and llvmpipe both do, through Vulkan and GL).
+///
+/// Without them [`PassTimer::pass`] hands out `None` and
+/// [`PassTimer::read`] returns nothing, and callers fall back to the wall
+/// time from submit to idle, which includes the CPU side of the frame.
+pub struct PassTimer {
+    queries: Option<Queries>,
+    names: Vec<&'static str>,
+    capacity: u32,
+}
+
+impl PassTimer {
+    /// A timer for frames of up to `max_passes` passes.
+    pub fn new(ctx: &GpuContext, max_passes: u32) -> Self {
+        let capacity = max_passes.max(1);
+        let queries = ctx.device.features().contains(wgpu::Features::TIMESTAMP_QUERY).then(|| {
+            let size = u64::from(capacity) * 2 * 8;
+            Queries {
+                set: ctx.device.create_query_set(&wgpu::QuerySetDescriptor {
+                    label: Some("lucent pass timer"),
+                    ty: wgpu::QueryType::Timestamp,
+                    count: capacity * 2,
+                }),
+                resolve: ctx.device.create_buffer(&wgpu::BufferDescriptor {
+                    label: Some("lucent pass timer resolve"),
+                    size,
+                    usage: wgpu::BufferUsages::QUERY_RESOLVE | wgpu::BufferUsages::COPY_SRC,
+                    mapped_at_creation: false,
+                }),
+                readback: ctx.device.create_buffer(&wgpu::BufferDescriptor {
+                    label: Some("lucent pass timer readback"),
+                    size,
+                    usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
+                    mapped_at_creation: false,
+                }),
+                period_ns: f64::from(ctx.queue.get_timestamp_period()),
+            }
+        });
+        Self { queries, names: Vec::new(), capacity }
+    }
+
+    /// True when passes are timed on the GPU.
+    pub fn is_gpu(&self) -> bool {
+        self.queries.is_some()
+    }
+
+    /// Forgets the previous frame's passes.
+    pub fn begin_frame(&mut self) {
+        self.names.clear();
+    }
+
+    fn slot(&mut self, name: &'static str) -> Option<(&wgpu::QuerySet, u32)> {
+        if self.names.len() as u32 >= self.capacity {
+            return None;
+        }
+        let q = self.queries.as_ref()?;
+        self.names.push(name);
+        Some((&q.set, (self.names.len() as u32 - 1) * 2))
+    }
+
+    /// Timestamp writes for a render pass called `name`.
+    pub fn pass(&mut self, name: &'static str) -> Option<wgpu::RenderPassTimestampWrites<'_>> {
+        self.slot(name).map(|(query_set, i)| wgpu::RenderPassTimestampWrites {
+            query_set,
+            beginning_of_pass_write_index: Some(i),
+            end_of_pass_write_index: Some(i + 1),
+        })
+    }
+
+    /// Timestamp writes for a compute pass called `name`.
+    pub fn compute_pass(&mut self, name: &'static str) -> Option<wgpu::ComputePassTimestampWrites<'_>> {
+        self.slot(name).map(|(query_set, i)| wgpu::ComputePassTimestampWrites {
+            query_set,
+            beginning_of_pass_write_index: Some(i),
+            end_of_pass_write_index: Some(i + 1),
+        })
+    }
+
+    /// Records the copy of this frame's timestamps; call after the last
+    /// pass and before `submit`.
+    pub fn resolve(&self, encoder: &mut wgpu::CommandEncoder) {
+        if let (Some(q), n) = (&self.queries, self.names.len() as u32) {
+            if n > 0 {
+                encoder.resolve_query_set(&q.set, 0..n * 2, &q.resolve, 0);
+                encoder.copy_buffer_to_buffer(&q.resolve, 0, &q.readback, 0, u64::from(n) * 16);
+            }
+        }
+    }
+
+    /// Each pass's GPU time in milliseconds, after the frame was submitted.
+    pub fn read(&self, ctx: &GpuContext) -> Result<Vec<(&'static str, f64)>, GpuError> {
+        let Some(q) = &self.queries else { return Ok(Vec::new()) };
+        if self.names.is_empty() {
+            return Ok(Vec::new());
+        }
+        let ticks: Vec<u64> = map_and_copy(ctx, &q.readback, bytemuck::pod_collect_to_vec)?;
+        Ok(self
+            .names
+            .iter()
+            .enumerate()
+            .map(|(i, name)| {
+                let (start, end) = (ticks[2 * i], ticks[2 * i + 1]);
+                (*name, end.saturating_sub(start) as f64 * q.period_ns * 1e-6)
+            })
+            .collect())
+    }
+}
