@@ -23,11 +23,18 @@ pub struct SweepDef {
 }
 
 /// Every sweep, in the order `all` runs them.
-pub const SWEEPS: &[SweepDef] = &[SweepDef {
-    name: "shiny",
-    about: "the Phong exponent: WGSL `pow` against the f64 value, and the forward pass's GPU time",
-    run: sweeps::shiny::run,
-}];
+pub const SWEEPS: &[SweepDef] = &[
+    SweepDef {
+        name: "shiny",
+        about: "the Phong exponent: WGSL `pow` against the f64 value, and the forward pass's GPU time",
+        run: sweeps::shiny::run,
+    },
+    SweepDef {
+        name: "diffuse",
+        about: "the diffuse scene at 128, 256 and 512 pixels: FLIP mean against the ray-traced reference, and the forward pass's GPU time",
+        run: sweeps::diffuse::run,
+    },
+];
 
 /// Runs the named sweeps (or `all`) and writes their charts under `out`,
 /// plus `out/index.md` linking every chart there. Returns what was written.

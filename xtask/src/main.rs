@@ -112,7 +112,7 @@ fn test(extra: &[String]) -> Result<(), String> {
     for b in rest {
         println!("xtask test: GPU crates on {b}");
         let mut cmd = cargo();
-        cmd.args(["test", "--no-fail-fast", "--package", "lucent-gpu", "--package", "lucent-demos"])
+        cmd.args(["test", "--no-fail-fast", "--package", "lucent-gpu", "--package", "lucent-demos", "--package", "lucent-charts"])
             .args(extra)
             .env("WGPU_BACKEND", b);
         status(cmd)?;

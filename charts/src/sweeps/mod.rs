@@ -1,3 +1,4 @@
 //! One module per technique.
 
+pub mod diffuse;
 pub mod shiny;

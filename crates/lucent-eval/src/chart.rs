@@ -61,7 +61,7 @@ fn axis_number(v: f64) -> String {
     if v == 0.0 {
         "0".into()
     } else if v.abs() < 1e-2 || v.abs() >= 1e4 {
-        format!("{v:.1e}")
+        format!("{v:.2e}")
     } else {
         format!("{v:.3}")
     }
@@ -119,8 +119,9 @@ where
     if wants_log(sweep) {
         body!(builder.build_cartesian_2d(x, (e0 / 2.0..e1 * 2.0).log_scale()).map_err(|e| e.to_string())?);
     } else {
-        let pad = (e1 - e0) * 0.12;
-        body!(builder.build_cartesian_2d(x, (e0 - pad).min(0.0).max(e0 - pad)..e1 + pad).map_err(|e| e.to_string())?);
+        // A linear error axis starts at zero, so that a flat error looks flat.
+        let top = if e1 > 0.0 { e1 * 1.15 } else { e1 + 1.0 };
+        body!(builder.build_cartesian_2d(x, e0.min(0.0)..top).map_err(|e| e.to_string())?);
     }
     root.present().map_err(|e| e.to_string())
 }

@@ -1,1 +1,59 @@
-//! placeholder
+//! The CPU ground truth: a ray tracer over lucent's scene description.
+//!
+//! Every real-time technique in lucent is measured against something exact.
+//! For single shading evaluations that is the f64 half of `lucent_light`;
+//! for whole images it is this crate. It traces the same [`lucent_scene::Scene`]
+//! through the same camera (pixel centres, the same wgpu projection, near and
+//! far clipping) with the same conventions as the GPU forward pass (vertex
+//! normals carried by the normal matrix and interpolated, shading in eye
+//! space by the object's `lucent_light` model, called rather than copied),
+//! so that for a scene without shadows or reflections the two images agree.
+//! Beyond the rasteriser it adds what the later lecture techniques
+//! approximate: exact hard shadows from point and directional lights,
+//! perfect mirrors and glass with exact Fresnel ([`lucent_scene::Surface`]),
+//! Monte Carlo ambient occlusion, thin-lens depth of field, and a
+//! per-wavelength path for dispersion and thin films ([`render_spectral`]).
+//!
+//! Renders are deterministic: every pixel draws from its own generator
+//! seeded by `(seed, x, y)`, so the image is the same bit for bit on any
+//! number of threads. Rows are rendered in parallel with rayon; a long
+//! render shows a progress bar when stderr is a terminal.
+//!
+//! From another project (`lucent-reference` and `lucent-scene` as dependencies):
+//!
+//! ```
+//! use lucent_reference::{render, RenderSettings, Uniform, glam::DVec3};
+//! use lucent_scene::{Camera, Mesh, Object, Scene, WorldLight, glam::Vec3};
+//! let mut scene = Scene::new(Camera::looking_at(Vec3::new(0.0, 1.0, 4.0), Vec3::ZERO, 1.0));
+//! let sphere = scene.add_mesh(Mesh::sphere(1.0, 32, 16));
+//! scene.objects.push(Object::new(sphere));
+//! scene.lights.push(WorldLight::point(Vec3::new(2.0, 3.0, 2.0), Vec3::ONE));
+//! let image = render(&scene, &RenderSettings::new(64, 64), &Uniform(DVec3::ZERO))?;
+//! image.save_png(std::env::temp_dir().join("lucent-reference-sphere.png"))?;
+//! # Ok::<(), lucent_reference::ReferenceError>(())
+//! ```
+
+mod camera;
+mod environment;
+mod error;
+mod geometry;
+mod optics;
+mod ray;
+mod render;
+mod spectral;
+
+pub mod bvh;
+pub mod sampling;
+
+pub use camera::{CameraRay, CameraRays, Lens};
+pub use environment::{Environment, FaceColors, Uniform};
+pub use error::ReferenceError;
+pub use optics::{fresnel_dielectric, refract};
+pub use ray::Ray;
+pub use render::{
+    AoSettings, Background, Image, MAX_DEPTH, MAX_PIXELS, RenderSettings, RenderStats, ambient_occlusion, render,
+    srgb_encode,
+};
+pub use spectral::{Dispersion, NoDispersion, SpectralSample, Spectrum, render_spectral};
+
+pub use glam;

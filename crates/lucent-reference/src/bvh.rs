@@ -1,0 +1,477 @@
+//! A bounding volume hierarchy over triangles.
+//!
+//! Built top-down with the surface area heuristic over 16 centroid bins per
+//! axis, flattened depth-first (the left child follows its parent, the
+//! parent stores the right child's index), and traversed near child first
+//! for closest hits and in any order for shadow rays, which stop at the
+//! first hit.
+//!
+//! Robustness is what a ground truth needs most, so both tests are
+//! conservative: triangles use the watertight test of Woop, Benthin and Wald
+//! (JCGT 2013), which never lets a ray slip between two triangles that share
+//! an edge, and boxes widen the far distance by `1 + 2 gamma(3)` (Ize 2013),
+//! which keeps rounding from culling a box that the ray touches. Together
+//! they make a closed mesh closed: no ray from inside escapes.
+
+use crate::Ray;
+use glam::Vec3;
+
+/// A triangle as its three vertices.
+pub type Triangle = [Vec3; 3];
+
+/// Centroid bins per axis; more bins find slightly better splits for
+/// slightly longer builds, and 16 is past the point of diminishing returns.
+const BINS: usize = 16;
+/// Leaves larger than this are always split.
+const MAX_LEAF: usize = 8;
+/// Cost of visiting a node, in units of one triangle test.
+const TRAVERSAL_COST: f32 = 1.0;
+/// Below this depth splits are SAH; deeper ones take the object median,
+/// which bounds the depth (and so the traversal stack) by 64 + 32.
+const SAH_DEPTH: usize = 64;
+/// Traversal stack size: more than the deepest possible tree.
+const STACK: usize = 128;
+/// `1 + 2 gamma(3)` for f32: widening a slab test's far distance by this
+/// covers the rounding of its subtractions and multiplications.
+const ROBUST: f32 = 1.0 + 2.0 * (3.0 * (f32::EPSILON * 0.5)) / (1.0 - 3.0 * (f32::EPSILON * 0.5));
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Bounds {
+    min: Vec3,
+    max: Vec3,
+}
+
+impl Bounds {
+    const EMPTY: Bounds = Bounds { min: Vec3::splat(f32::INFINITY), max: Vec3::splat(f32::NEG_INFINITY) };
+
+    fn of(t: &Triangle) -> Self {
+        Bounds { min: t[0].min(t[1]).min(t[2]), max: t[0].max(t[1]).max(t[2]) }
+    }
+
+    fn union(self, o: Bounds) -> Bounds {
+        Bounds { min: self.min.min(o.min), max: self.max.max(o.max) }
+    }
+
+    fn grow(self, p: Vec3) -> Bounds {
+        Bounds { min: self.min.min(p), max: self.max.max(p) }
+    }
+
+    /// Half the surface area; 0 for an empty box.
+    fn half_area(&self) -> f32 {
+        let d = (self.max - self.min).max(Vec3::ZERO);
+        d.x * d.y + d.y * d.z + d.z * d.x
+    }
+}
+
+/// One flattened node: 32 bytes, two to a cache line.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Node {
+    min: Vec3,
+    /// Interior: index of the right child (the left one is the next node).
+    /// Leaf: index of the first triangle.
+    offset: u32,
+    max: Vec3,
+    /// Number of triangles; 0 marks an interior node.
+    count: u32,
+}
+
+#[derive(Clone, Copy)]
+struct Prim {
+    bounds: Bounds,
+    centroid: Vec3,
+    id: u32,
+}
+
+/// The closest intersection found along a ray.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Hit {
+    /// Distance along the ray, in units of its direction.
+    pub t: f64,
+    /// The triangle, as an index into [`Bvh::triangles`] (BVH order; see [`Bvh::original_index`]).
+    pub prim: u32,
+    /// Barycentric weights of the triangle's three vertices, summing to 1.
+    pub bary: [f64; 3],
+}
+
+/// Shape statistics of a built hierarchy, for tests and tuning.
+#[derive(Clone, Debug, PartialEq)]
+pub struct BvhStats {
+    /// Triangles stored.
+    pub triangles: usize,
+    /// Nodes, interior and leaf.
+    pub nodes: usize,
+    /// Leaf nodes.
+    pub leaves: usize,
+    /// Length of the longest root-to-leaf path (the root alone has depth 1).
+    pub depth: usize,
+    /// `leaf_sizes[k]` leaves hold `k` triangles.
+    pub leaf_sizes: Vec<usize>,
+    /// Expected cost of a random ray under the SAH, in triangle tests:
+    /// `sum over nodes of area / root area * (traversal cost or triangle count)`.
+    pub sah_cost: f64,
+}
+
+/// A bounding volume hierarchy over a triangle soup.
+#[derive(Clone, Debug)]
+pub struct Bvh {
+    nodes: Vec<Node>,
+    triangles: Vec<Triangle>,
+    ids: Vec<u32>,
+}
+
+impl Bvh {
+    /// Builds the hierarchy. Deterministic: the same triangles give the
+    /// same tree. Degenerate (zero-area) triangles are kept and never hit.
+    ///
+    /// Panics if there are more than `u32::MAX` triangles.
+    pub fn build(triangles: &[Triangle]) -> Bvh {
+        let count = u32::try_from(triangles.len()).expect("at most u32::MAX triangles");
+        let mut prims: Vec<Prim> = triangles
+            .iter()
+            .zip(0..count)
+            .map(|(t, id)| {
+                let bounds = Bounds::of(t);
+                Prim { bounds, centroid: 0.5 * (bounds.min + bounds.max), id }
+            })
+            .collect();
+        let mut nodes = Vec::with_capacity(2 * triangles.len().max(1));
+        if prims.is_empty() {
+            nodes.push(Node { min: Bounds::EMPTY.min, offset: 0, max: Bounds::EMPTY.max, count: 0 });
+        } else {
+            build(&mut nodes, &mut prims, 0, 0);
+        }
+        let ids: Vec<u32> = prims.iter().map(|p| p.id).collect();
+        let triangles = ids.iter().map(|&i| triangles[i as usize]).collect();
+        Bvh { nodes, triangles, ids }
+    }
+
+    /// The triangles in traversal order; [`Hit::prim`] indexes this.
+    pub fn triangles(&self) -> &[Triangle] {
+        &self.triangles
+    }
+
+    /// The index, in the slice given to [`Bvh::build`], of the triangle
+    /// stored at `prim`.
+    pub fn original_index(&self, prim: u32) -> usize {
+        self.ids[prim as usize] as usize
+    }
+
+    /// The closest hit with `t_min < t < t_max`, if any.
+    pub fn intersect(&self, ray: &Ray, t_min: f32, t_max: f32) -> Option<Hit> {
+        if !ray.valid || self.triangles.is_empty() {
+            return None;
+        }
+        let mut best: Option<Hit> = None;
+        let mut t_far = t_max;
+        let mut stack = [(0u32, 0f32); STACK];
+        let mut sp = 0;
+        let mut node = 0usize;
+        slab(&self.nodes[0], ray, t_min, t_far)?;
+        loop {
+            let n = &self.nodes[node];
+            if n.count > 0 {
+                let first = n.offset as usize;
+                for (i, tri) in self.triangles[first..first + n.count as usize].iter().enumerate() {
+                    let t_best = best.map_or(f64::from(t_max), |h| h.t);
+                    if let Some((t, bary)) = intersect_triangle(ray, tri, f64::from(t_min), t_best) {
+                        best = Some(Hit { t, prim: (first + i) as u32, bary });
+                        t_far = t_far.min(t as f32);
+                    }
+                }
+            } else {
+                let (left, right) = (node + 1, n.offset as usize);
+                let tl = slab(&self.nodes[left], ray, t_min, t_far);
+                let tr = slab(&self.nodes[right], ray, t_min, t_far);
+                match (tl, tr) {
+                    (Some(a), Some(b)) => {
+                        let (near, far, t_far_child) = if a <= b { (left, right, b) } else { (right, left, a) };
+                        stack[sp] = (far as u32, t_far_child);
+                        sp += 1;
+                        node = near;
+                        continue;
+                    }
+                    (Some(_), None) => {
+                        node = left;
+                        continue;
+                    }
+                    (None, Some(_)) => {
+                        node = right;
+                        continue;
+                    }
+                    (None, None) => {}
+                }
+            }
+            // Pop the next subtree that can still hold a closer hit.
+            loop {
+                if sp == 0 {
+                    return best;
+                }
+                sp -= 1;
+                let (next, t_entry) = stack[sp];
+                if t_entry <= t_far * ROBUST {
+                    node = next as usize;
+                    break;
+                }
+            }
+        }
+    }
+
+    /// Whether anything lies strictly between `t_min` and `t_max`: the
+    /// shadow-ray query, which can stop at the first hit it finds.
+    pub fn occluded(&self, ray: &Ray, t_min: f32, t_max: f32) -> bool {
+        if !ray.valid || self.triangles.is_empty() || slab(&self.nodes[0], ray, t_min, t_max).is_none() {
+            return false;
+        }
+        let mut stack = [0u32; STACK];
+        let mut sp = 0;
+        let mut node = 0usize;
+        loop {
+            let n = &self.nodes[node];
+            if n.count > 0 {
+                let first = n.offset as usize;
+                let tris = &self.triangles[first..first + n.count as usize];
+                if tris.iter().any(|t| intersect_triangle(ray, t, f64::from(t_min), f64::from(t_max)).is_some()) {
+                    return true;
+                }
+            } else {
+                let (left, right) = (node + 1, n.offset as usize);
+                let hit_left = slab(&self.nodes[left], ray, t_min, t_max).is_some();
+                let hit_right = slab(&self.nodes[right], ray, t_min, t_max).is_some();
+                match (hit_left, hit_right) {
+                    (true, true) => {
+                        stack[sp] = right as u32;
+                        sp += 1;
+                        node = left;
+                        continue;
+                    }
+                    (true, false) => {
+                        node = left;
+                        continue;
+                    }
+                    (false, true) => {
+                        node = right;
+                        continue;
+                    }
+                    (false, false) => {}
+                }
+            }
+            if sp == 0 {
+                return false;
+            }
+            sp -= 1;
+            node = stack[sp] as usize;
+        }
+    }
+
+    /// Shape statistics.
+    pub fn stats(&self) -> BvhStats {
+        let root_area = f64::from(self.node_bounds(0).half_area());
+        let mut s = BvhStats {
+            triangles: self.triangles.len(),
+            nodes: self.nodes.len(),
+            leaves: 0,
+            depth: 0,
+            leaf_sizes: vec![0; MAX_LEAF + 1],
+            sah_cost: 0.0,
+        };
+        if self.triangles.is_empty() {
+            return s;
+        }
+        let mut stack = vec![(0usize, 1usize)];
+        while let Some((i, depth)) = stack.pop() {
+            let n = &self.nodes[i];
+            let area = if root_area > 0.0 { f64::from(self.node_bounds(i).half_area()) / root_area } else { 1.0 };
+            s.depth = s.depth.max(depth);
+            if n.count > 0 {
+                s.leaves += 1;
+                let k = n.count as usize;
+                if s.leaf_sizes.len() <= k {
+                    s.leaf_sizes.resize(k + 1, 0);
+                }
+                s.leaf_sizes[k] += 1;
+                s.sah_cost += area * f64::from(n.count);
+            } else {
+                s.sah_cost += area * f64::from(TRAVERSAL_COST);
+                stack.push((n.offset as usize, depth + 1));
+                stack.push((i + 1, depth + 1));
+            }
+        }
+        s
+    }
+
+    fn node_bounds(&self, i: usize) -> Bounds {
+        Bounds { min: self.nodes[i].min, max: self.nodes[i].max }
+    }
+}
+
+/// Builds the subtree of `prims` (whose first element is global index
+/// `start`) and returns nothing: its root is the node pushed first.
+fn build(nodes: &mut Vec<Node>, prims: &mut [Prim], start: usize, depth: usize) {
+    let index = nodes.len();
+    let bounds = prims.iter().fold(Bounds::EMPTY, |b, p| b.union(p.bounds));
+    nodes.push(Node { min: bounds.min, offset: start as u32, max: bounds.max, count: prims.len() as u32 });
+    let n = prims.len();
+    if n == 1 {
+        return;
+    }
+    let centroids = prims.iter().fold(Bounds::EMPTY, |b, p| b.grow(p.centroid));
+    let extent = centroids.max - centroids.min;
+
+    let sah = if depth < SAH_DEPTH {
+        match best_split(prims, &centroids) {
+            Some((axis, bin, cost)) => {
+                let area = bounds.half_area();
+                let split_cost = TRAVERSAL_COST + if area > 0.0 { cost / area } else { n as f32 };
+                if split_cost >= n as f32 && n <= MAX_LEAF {
+                    return; // testing every triangle is cheaper than splitting
+                }
+                let scale = BINS as f32 / extent[axis];
+                let m = partition(prims, |p| bin_of(p.centroid[axis], centroids.min[axis], scale) < bin);
+                (m > 0 && m < n).then_some(m)
+            }
+            None => None, // every centroid coincides: no plane separates them
+        }
+    } else {
+        None
+    };
+    let mid = match sah {
+        Some(m) => m,
+        None if n <= MAX_LEAF => return,
+        None => {
+            // Object median along the widest centroid axis (index order where
+            // centroids coincide): always halves the range, bounding the depth.
+            let axis = if extent.x >= extent.y && extent.x >= extent.z {
+                0
+            } else if extent.y >= extent.z {
+                1
+            } else {
+                2
+            };
+            let m = n / 2;
+            prims.select_nth_unstable_by(m, |a, b| a.centroid[axis].total_cmp(&b.centroid[axis]).then(a.id.cmp(&b.id)));
+            m
+        }
+    };
+    let (left, right) = prims.split_at_mut(mid);
+    build(nodes, left, start, depth + 1);
+    let right_index = nodes.len();
+    build(nodes, right, start + mid, depth + 1);
+    nodes[index] = Node { min: bounds.min, offset: right_index as u32, max: bounds.max, count: 0 };
+}
+
+fn bin_of(c: f32, min: f32, scale: f32) -> usize {
+    (((c - min) * scale) as usize).min(BINS - 1)
+}
+
+/// The cheapest binned split: `(axis, first bin of the right side, cost)`
+/// with cost `area_left * count_left + area_right * count_right`, or `None`
+/// when every centroid coincides.
+fn best_split(prims: &[Prim], centroids: &Bounds) -> Option<(usize, usize, f32)> {
+    let mut best: Option<(usize, usize, f32)> = None;
+    for axis in 0..3 {
+        let extent = centroids.max[axis] - centroids.min[axis];
+        if extent.is_nan() || extent <= 0.0 {
+            continue;
+        }
+        let scale = BINS as f32 / extent;
+        let mut counts = [0usize; BINS];
+        let mut boxes = [Bounds::EMPTY; BINS];
+        for p in prims {
+            let b = bin_of(p.centroid[axis], centroids.min[axis], scale);
+            counts[b] += 1;
+            boxes[b] = boxes[b].union(p.bounds);
+        }
+        // right_cost[i]: area * count of bins i.. (i >= 1).
+        let mut right_cost = [0f32; BINS];
+        let (mut acc, mut acc_n) = (Bounds::EMPTY, 0usize);
+        for i in (1..BINS).rev() {
+            acc = acc.union(boxes[i]);
+            acc_n += counts[i];
+            right_cost[i] = acc.half_area() * acc_n as f32;
+        }
+        let (mut acc, mut acc_n) = (Bounds::EMPTY, 0usize);
+        for i in 1..BINS {
+            acc = acc.union(boxes[i - 1]);
+            acc_n += counts[i - 1];
+            if acc_n == 0 || acc_n == prims.len() {
+                continue;
+            }
+            let cost = acc.half_area() * acc_n as f32 + right_cost[i];
+            if best.is_none_or(|(_, _, c)| cost < c) {
+                best = Some((axis, i, cost));
+            }
+        }
+    }
+    best
+}
+
+/// Moves the elements satisfying `left` to the front and returns how many there are.
+fn partition(prims: &mut [Prim], left: impl Fn(&Prim) -> bool) -> usize {
+    let (mut i, mut j) = (0, prims.len());
+    while i < j {
+        if left(&prims[i]) {
+            i += 1;
+        } else {
+            j -= 1;
+            prims.swap(i, j);
+        }
+    }
+    i
+}
+
+/// The slab test: the entry distance if the ray meets the node's box within
+/// `(t_min, t_max)`.
+#[inline]
+fn slab(node: &Node, ray: &Ray, t_min: f32, t_max: f32) -> Option<f32> {
+    let t0 = (node.min - ray.origin) * ray.inv_dir;
+    let t1 = (node.max - ray.origin) * ray.inv_dir;
+    let near = t0.min(t1).max_element().max(t_min);
+    let far = (t0.max(t1).min_element() * ROBUST).min(t_max);
+    (near <= far).then_some(near)
+}
+
+/// Woop, Benthin and Wald's watertight ray-triangle test.
+///
+/// The vertices are translated to the ray origin and sheared so that the
+/// ray becomes the +z axis; the 2D edge functions then decide inside or
+/// outside. An edge shared by two triangles gives exactly opposite values in
+/// both (IEEE products commute and `a - b == -(b - a)`), so a ray on the
+/// edge is inside one of them; a value that rounds to zero is recomputed in
+/// f64, where the products are exact. Distance and barycentrics are then
+/// computed in f64. Both windings are hit.
+#[inline]
+fn intersect_triangle(ray: &Ray, tri: &Triangle, t_min: f64, t_max: f64) -> Option<(f64, [f64; 3])> {
+    let [kx, ky, kz] = ray.k;
+    let a = tri[0] - ray.origin;
+    let b = tri[1] - ray.origin;
+    let c = tri[2] - ray.origin;
+    let s = ray.shear;
+    let (ax, ay) = (a[kx] - s.x * a[kz], a[ky] - s.y * a[kz]);
+    let (bx, by) = (b[kx] - s.x * b[kz], b[ky] - s.y * b[kz]);
+    let (cx, cy) = (c[kx] - s.x * c[kz], c[ky] - s.y * c[kz]);
+    let mut u = f64::from(cx * by - cy * bx);
+    let mut v = f64::from(ax * cy - ay * cx);
+    let mut w = f64::from(bx * ay - by * ax);
+    if u == 0.0 || v == 0.0 || w == 0.0 {
+        let d = |p: f32, q: f32, r: f32, s: f32| f64::from(p) * f64::from(q) - f64::from(r) * f64::from(s);
+        u = d(cx, by, cy, bx);
+        v = d(ax, cy, ay, cx);
+        w = d(bx, ay, by, ax);
+    }
+    if (u < 0.0 || v < 0.0 || w < 0.0) && (u > 0.0 || v > 0.0 || w > 0.0) {
+        return None;
+    }
+    let det = u + v + w;
+    if det == 0.0 {
+        return None;
+    }
+    let sz = f64::from(s.z);
+    let z = u * f64::from(a[kz]) + v * f64::from(b[kz]) + w * f64::from(c[kz]);
+    let t = sz * z / det;
+    if !(t > t_min && t < t_max) {
+        return None;
+    }
+    let inv = 1.0 / det;
+    let (b1, b2) = (v * inv, w * inv);
+    Some((t, [1.0 - b1 - b2, b1, b2]))
+}

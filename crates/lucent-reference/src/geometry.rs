@@ -1,0 +1,168 @@
+//! The scene flattened into eye-space triangles for tracing.
+//!
+//! The tracer works in the eye frame, the frame the lighting models shade
+//! in (eye at the origin looking down -z): hit points and normals then go to
+//! `lucent_light` without conversion, lights come straight from
+//! `Scene::eye_lights`, and only environment lookups turn back to world
+//! space. Vertices are carried to eye space with the same `model_view` and
+//! normal matrix the GPU computes (`lucent_math::ObjectToEye`).
+
+use crate::ReferenceError;
+use crate::bvh::{Bvh, Hit, Triangle};
+use glam::{DVec3, Vec3};
+use lucent_light::{Material, Model};
+use lucent_math::ObjectToEye;
+use lucent_scene::{Scene, Surface};
+
+/// Per-triangle data for shading, stored in BVH order.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct TriangleData {
+    /// Eye-space vertex normals, not normalised (the GPU interpolates them so).
+    pub normals: [Vec3; 3],
+    /// Index into the scene's objects.
+    pub object: u32,
+    /// Largest coordinate magnitude of the vertices: the scale of the
+    /// rounding error of a hit on this triangle.
+    pub scale: f32,
+}
+
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct ObjectData {
+    pub model: Model,
+    pub material: Material,
+    pub surface: Surface,
+}
+
+pub(crate) struct Geometry {
+    pub bvh: Bvh,
+    pub triangles: Vec<TriangleData>,
+    pub objects: Vec<ObjectData>,
+}
+
+/// How far a new ray's origin moves off the surface, relative to
+/// [`TriangleData::scale`]: about 80 f32 ulps, far above the rounding of a
+/// hit point and of the watertight test's translated vertices, and far below
+/// any feature of a scene.
+const OFFSET: f64 = 1e-5;
+
+/// A ray's hit, resolved for shading.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct SurfacePoint {
+    /// Eye-space position.
+    pub p: DVec3,
+    /// Unit geometric normal, turned to face the incoming ray.
+    pub ng: DVec3,
+    /// Interpolated vertex normal, not normalised, turned with `ng`.
+    pub ns: DVec3,
+    /// Whether the ray hit the side the vertex normals point to (the outside).
+    pub front: bool,
+    pub object: usize,
+    /// Distance to move a new ray's origin along `ng`.
+    pub offset: f64,
+}
+
+impl SurfacePoint {
+    /// Where a ray leaving on the side of `ng` (or against it) starts.
+    pub fn origin(&self, towards_ng: bool) -> DVec3 {
+        if towards_ng { self.p + self.offset * self.ng } else { self.p - self.offset * self.ng }
+    }
+}
+
+impl Geometry {
+    pub fn new(scene: &Scene) -> Result<Self, ReferenceError> {
+        let mut positions: Vec<Triangle> = Vec::new();
+        let mut data: Vec<TriangleData> = Vec::new();
+        let mut objects = Vec::with_capacity(scene.objects.len());
+        for (index, object) in scene.objects.iter().enumerate() {
+            let mesh = scene.meshes.get(object.mesh.0).ok_or(ReferenceError::MissingMesh {
+                object: index,
+                mesh: object.mesh.0,
+                meshes: scene.meshes.len(),
+            })?;
+            let invalid =
+                |reason: String| ReferenceError::InvalidMesh { object: index, mesh: mesh.name.clone(), reason };
+            if !mesh.indices.len().is_multiple_of(3) {
+                return Err(invalid(format!(
+                    "it has {} indices, not a multiple of 3; a triangle list needs three per triangle",
+                    mesh.indices.len()
+                )));
+            }
+            if let Some((k, &i)) = mesh.indices.iter().enumerate().find(|(_, i)| **i as usize >= mesh.vertices.len()) {
+                return Err(invalid(format!(
+                    "its index {k} is {i} but it has only {} vertices; fix the index buffer",
+                    mesh.vertices.len()
+                )));
+            }
+            if let Some(k) = mesh
+                .vertices
+                .iter()
+                .position(|v| !(v.position.iter().all(|x| x.is_finite()) && v.normal.iter().all(|x| x.is_finite())))
+            {
+                return Err(invalid(format!(
+                    "its vertex {k} has a non-finite position or normal; remove NaN and infinite values"
+                )));
+            }
+            if !object.transform.is_finite() {
+                return Err(ReferenceError::Transform { object: index });
+            }
+            if let Surface::Dielectric { ior } = object.surface {
+                if !(ior.is_finite() && ior > 0.0) {
+                    return Err(ReferenceError::Ior { object: index, ior: f64::from(ior) });
+                }
+            }
+            let chain = ObjectToEye::new(object.transform, &scene.camera.frame);
+            let model_view = chain.model_view.as_dmat4();
+            if !model_view.is_finite() {
+                return Err(ReferenceError::Transform { object: index });
+            }
+            let eye: Vec<Vec3> = mesh
+                .vertices
+                .iter()
+                .map(|v| model_view.transform_point3(Vec3::from(v.position).as_dvec3()).as_vec3())
+                .collect();
+            if eye.iter().any(|p| !p.is_finite()) {
+                return Err(ReferenceError::Transform { object: index });
+            }
+            // f32, as the GPU's vertex shader computes `object.normal * in.normal`.
+            let normals: Vec<Vec3> = mesh.vertices.iter().map(|v| chain.normal * Vec3::from(v.normal)).collect();
+            // A mirroring transform reverses the winding; swapping two vertices
+            // keeps the geometric normal on the side the vertex normals point to.
+            let mirrored = chain.model_view.determinant() < 0.0;
+            for t in mesh.indices.chunks_exact(3) {
+                let [a, b, c] = if mirrored { [t[0], t[2], t[1]] } else { [t[0], t[1], t[2]] }.map(|i| i as usize);
+                let tri = [eye[a], eye[b], eye[c]];
+                let scale = tri.iter().map(|p| p.abs().max_element()).fold(0.0, f32::max);
+                positions.push(tri);
+                data.push(TriangleData { normals: [normals[a], normals[b], normals[c]], object: index as u32, scale });
+            }
+            objects.push(ObjectData { model: object.model, material: object.material, surface: object.surface });
+        }
+        if positions.len() > u32::MAX as usize {
+            return Err(ReferenceError::TooManyTriangles { count: positions.len() });
+        }
+        let bvh = Bvh::build(&positions);
+        let triangles = (0..positions.len() as u32).map(|i| data[bvh.original_index(i)]).collect();
+        Ok(Self { bvh, triangles, objects })
+    }
+
+    /// Resolves a hit of a ray travelling along `dir`.
+    pub fn surface(&self, hit: &Hit, dir: DVec3) -> SurfacePoint {
+        let tri = &self.bvh.triangles()[hit.prim as usize];
+        let data = &self.triangles[hit.prim as usize];
+        let [a, b, c] = tri.map(|v| v.as_dvec3());
+        let [w0, w1, w2] = hit.bary;
+        // From the barycentrics rather than origin + t dir: the point then
+        // lies on the triangle's plane to f64 precision.
+        let p = w0 * a + w1 * b + w2 * c;
+        let mut ng = lucent_light::safe_normalize((b - a).cross(c - a));
+        let [n0, n1, n2] = data.normals.map(|n| n.as_dvec3());
+        let mut ns = w0 * n0 + w1 * n1 + w2 * n2;
+        let front = ng.dot(dir) <= 0.0;
+        if !front {
+            ng = -ng;
+            ns = -ns;
+        }
+        let offset = OFFSET * f64::from(data.scale);
+        SurfacePoint { p, ng, ns, front, object: data.object as usize, offset }
+    }
+}

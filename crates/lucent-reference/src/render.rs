@@ -1,0 +1,604 @@
+//! Settings, the integrator, and the image it produces.
+
+use crate::camera::{CameraRay, CameraRays, Lens};
+use crate::geometry::{Geometry, ObjectData, SurfacePoint};
+use crate::optics::{fresnel_dielectric, refract};
+use crate::sampling::{Rng, cosine_hemisphere, orthonormal_basis};
+use crate::{Environment, Ray, ReferenceError};
+use glam::{DVec2, DVec3};
+use image::{Rgb, Rgb32FImage, Rgba, RgbaImage};
+use indicatif::{ProgressBar, ProgressStyle};
+use lucent_light::{Light, Lights, bounce, safe_normalize};
+use lucent_scene::{Scene, Surface};
+use rayon::prelude::*;
+use std::borrow::Cow;
+use std::io::IsTerminal;
+use std::path::Path;
+
+/// Largest image accepted, in pixels: 2^28 (16384 x 16384), 3 GiB of linear RGB.
+pub const MAX_PIXELS: u64 = 1 << 28;
+
+/// Largest [`RenderSettings::max_depth`]: glass splits a path in two at every
+/// hit, so the work can double with each level.
+pub const MAX_DEPTH: u32 = 64;
+
+/// Branches of a glass path tree that would contribute less than this
+/// (relative to the pixel) are not traced: 1e-5 is thirty times below the
+/// smallest step of an 8-bit sRGB image, so pruning them never shows, and it
+/// keeps the tree from growing as 2^depth inside a glass object.
+const MIN_WEIGHT: f64 = 1e-5;
+
+/// Renders expected to trace fewer rays than this finish in well under a
+/// second, before a progress bar would be worth reading.
+const LONG_RENDER_RAYS: u64 = 1 << 20;
+
+/// What a primary ray that hits nothing shows.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Background {
+    /// A constant linear colour, as the GPU's clear colour.
+    Color(DVec3),
+    /// The environment, as secondary rays see it.
+    Environment,
+}
+
+/// Ambient occlusion: the fraction of a cosine-weighted hemisphere that is
+/// open within a distance.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct AoSettings {
+    /// Rays per hit point, >= 1.
+    pub samples: u32,
+    /// Occluders farther than this do not count, > 0 (may be infinite).
+    pub max_distance: f64,
+}
+
+/// Everything a render needs besides the scene and the environment.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RenderSettings {
+    /// Image width in pixels, >= 1.
+    pub width: u32,
+    /// Image height in pixels, >= 1.
+    pub height: u32,
+    /// What primary rays that miss show.
+    pub background: Background,
+    /// Whether lit surfaces test each light for occlusion (hard shadows).
+    pub shadows: bool,
+    /// Mirror and glass bounces traced against the scene; a ray beyond it
+    /// sees the environment. 0 makes mirrors reflect the environment alone.
+    pub max_depth: u32,
+    /// When set, the ambient term of lit surfaces is scaled by their
+    /// ambient occlusion (the lecture's ambient becomes "ambient that can
+    /// reach the point").
+    pub ao: Option<AoSettings>,
+    /// A thin lens for depth of field; `None` is a pinhole, as the GPU.
+    pub lens: Option<Lens>,
+    /// Samples per pixel, >= 1. With 1 the ray goes through the pixel
+    /// centre, exactly as the GPU samples; with more, each sample is at a
+    /// random point of the pixel (antialiasing) and of the lens.
+    pub samples_per_pixel: u32,
+    /// Seed of every random choice; the same seed gives the same image, bit
+    /// for bit, on any number of threads.
+    pub seed: u64,
+}
+
+impl Default for RenderSettings {
+    /// 256x256, the GPU's clear colour, shadows on, depth 8, no AO, pinhole,
+    /// one sample per pixel, seed 0.
+    fn default() -> Self {
+        Self {
+            width: 256,
+            height: 256,
+            background: Background::Color(DVec3::new(0.02, 0.02, 0.03)),
+            shadows: true,
+            max_depth: 8,
+            ao: None,
+            lens: None,
+            samples_per_pixel: 1,
+            seed: 0,
+        }
+    }
+}
+
+impl RenderSettings {
+    /// The defaults at another size.
+    pub fn new(width: u32, height: u32) -> Self {
+        Self { width, height, ..Self::default() }
+    }
+
+    /// Checks every setting, naming the first that is unusable.
+    pub fn validate(&self) -> Result<(), ReferenceError> {
+        let pixels = u64::from(self.width) * u64::from(self.height);
+        if pixels == 0 || pixels > MAX_PIXELS {
+            return Err(ReferenceError::ImageSize { width: self.width, height: self.height, max: MAX_PIXELS });
+        }
+        if self.samples_per_pixel == 0 {
+            return Err(ReferenceError::ZeroSamples { what: "samples_per_pixel" });
+        }
+        if let Some(ao) = self.ao {
+            if ao.samples == 0 {
+                return Err(ReferenceError::ZeroSamples { what: "ao.samples" });
+            }
+            if ao.max_distance.is_nan() || ao.max_distance <= 0.0 {
+                return Err(ReferenceError::AoDistance(ao.max_distance));
+            }
+        }
+        if let Some(lens) = self.lens {
+            lens.validate()?;
+        }
+        if let Background::Color(c) = self.background {
+            if !c.is_finite() {
+                return Err(ReferenceError::Background(c.to_array()));
+            }
+        }
+        if self.max_depth > MAX_DEPTH {
+            return Err(ReferenceError::MaxDepth { depth: self.max_depth, max: MAX_DEPTH });
+        }
+        Ok(())
+    }
+}
+
+/// How many rays of each kind a render traced.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct RenderStats {
+    /// Camera rays.
+    pub primary: u64,
+    /// Rays towards lights.
+    pub shadow: u64,
+    /// Mirror and glass rays.
+    pub secondary: u64,
+    /// Ambient-occlusion rays.
+    pub ao: u64,
+}
+
+impl RenderStats {
+    /// All rays.
+    pub fn rays(&self) -> u64 {
+        self.primary + self.shadow + self.secondary + self.ao
+    }
+
+    fn sum(a: Self, b: Self) -> Self {
+        Self {
+            primary: a.primary + b.primary,
+            shadow: a.shadow + b.shadow,
+            secondary: a.secondary + b.secondary,
+            ao: a.ao + b.ao,
+        }
+    }
+}
+
+/// A rendered image: linear RGB in f32, row after row from the top.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Image {
+    /// Width in pixels.
+    pub width: u32,
+    /// Height in pixels.
+    pub height: u32,
+    /// Linear RGB, `width * height` pixels, row-major from the top-left.
+    pub linear: Vec<[f32; 3]>,
+    /// What the render traced.
+    pub stats: RenderStats,
+}
+
+/// The sRGB encoding of a linear value as an 8-bit sRGB render target
+/// (`Rgba8UnormSrgb`) stores it: clamped to [0, 1], the standard piecewise
+/// transfer function, rounded to nearest. NaN encodes as 0.
+pub fn srgb_encode(linear: f32) -> u8 {
+    let c = if linear.is_nan() { 0.0 } else { f64::from(linear).clamp(0.0, 1.0) };
+    let s = if c <= 0.0031308 { 12.92 * c } else { 1.055 * c.powf(1.0 / 2.4) - 0.055 };
+    (s * 255.0).round() as u8
+}
+
+impl Image {
+    /// The linear RGB of pixel `(x, y)`, y down.
+    pub fn pixel(&self, x: u32, y: u32) -> [f32; 3] {
+        self.linear[(y as usize) * (self.width as usize) + x as usize]
+    }
+
+    /// The image as an 8-bit sRGB target would hold it, with alpha 255.
+    pub fn to_srgb8(&self) -> RgbaImage {
+        RgbaImage::from_fn(self.width, self.height, |x, y| {
+            let [r, g, b] = self.pixel(x, y);
+            Rgba([srgb_encode(r), srgb_encode(g), srgb_encode(b), 255])
+        })
+    }
+
+    /// The linear values as an `image` buffer (for OpenEXR or HDR writers).
+    pub fn to_rgb32f(&self) -> Rgb32FImage {
+        Rgb32FImage::from_fn(self.width, self.height, |x, y| Rgb(self.pixel(x, y)))
+    }
+
+    /// Writes [`Self::to_srgb8`] as a PNG.
+    pub fn save_png(&self, path: impl AsRef<Path>) -> Result<(), ReferenceError> {
+        let path = path.as_ref();
+        self.to_srgb8()
+            .save_with_format(path, image::ImageFormat::Png)
+            .map_err(|source| ReferenceError::Png { path: path.to_owned(), source })
+    }
+}
+
+/// Renders `scene` as the GPU forward pass would shade it, plus what a
+/// rasteriser cannot do: hard shadows, mirrors, glass, ambient occlusion and
+/// depth of field, as `settings` asks.
+///
+/// Lit surfaces are shaded by their object's `lucent_light` model with the
+/// lights that reach them; mirrors and glass trace further rays, which see
+/// `env` when they leave the scene. Shadow rays treat every surface as
+/// opaque, glass included: caustics are beyond a hard-shadow reference.
+/// Both sides of a triangle are visible (the GPU culls back faces, which
+/// only shows where a mesh is open or the camera is inside it).
+pub fn render(scene: &Scene, settings: &RenderSettings, env: &dyn Environment) -> Result<Image, ReferenceError> {
+    run(scene, settings, env, Mode::Shade, |objects| Ok(vec![Pass::rgb(objects)]))
+}
+
+/// The ambient occlusion of what each pixel sees, as a grey image: 1 where
+/// the hemisphere above the first hit is open within
+/// `settings.ao.max_distance`, 0 where it is closed, and 1 where the pixel
+/// sees nothing. Needs `settings.ao`.
+pub fn ambient_occlusion(scene: &Scene, settings: &RenderSettings) -> Result<Image, ReferenceError> {
+    let ao = settings.ao.ok_or(ReferenceError::AoMissing)?;
+    let env = crate::Uniform(DVec3::ZERO);
+    run(scene, settings, &env, Mode::Ao(ao), |objects| Ok(vec![Pass::rgb(objects)]))
+}
+
+#[derive(Clone, Copy)]
+pub(crate) enum Mode {
+    Shade,
+    Ao(AoSettings),
+}
+
+/// One full trace of every pixel, weighted into the result: one for an RGB
+/// render, one per wavelength for a spectral one.
+pub(crate) struct Pass {
+    /// The wavelength this pass traces, for surfaces whose reflectance
+    /// depends on it.
+    #[expect(dead_code, reason = "read by the thin-film surfaces of a later issue")]
+    pub wavelength_nm: Option<f64>,
+    /// Index of refraction of each object (1 where it is not a dielectric).
+    pub iors: Vec<f64>,
+    /// What the pass's radiance contributes to the pixel's RGB.
+    pub weight: DVec3,
+}
+
+impl Pass {
+    fn rgb(objects: &[ObjectData]) -> Self {
+        let iors = objects
+            .iter()
+            .map(|o| match o.surface {
+                Surface::Dielectric { ior } => f64::from(ior),
+                _ => 1.0,
+            })
+            .collect();
+        Self { wavelength_nm: None, iors, weight: DVec3::ONE }
+    }
+}
+
+/// Validates, prepares the scene, and traces every pass of every pixel in
+/// parallel over rows.
+pub(crate) fn run(
+    scene: &Scene,
+    settings: &RenderSettings,
+    env: &dyn Environment,
+    mode: Mode,
+    passes: impl FnOnce(&[ObjectData]) -> Result<Vec<Pass>, ReferenceError>,
+) -> Result<Image, ReferenceError> {
+    settings.validate()?;
+    let camera = CameraRays::new(&scene.camera, settings.width, settings.height, settings.lens)?;
+    let eye_lights = scene.eye_lights()?;
+    let geometry = Geometry::new(scene)?;
+    let passes = passes(&geometry.objects)?;
+    let items = eye_lights.items();
+    // Every subset of the lights, by bit mask, so that shading a pixel with
+    // the lights its shadow rays reached allocates nothing.
+    let light_sets = (0..1usize << items.len())
+        .map(|mask| {
+            let visible = items.iter().enumerate().filter(|(i, _)| mask >> i & 1 == 1).map(|(_, l)| *l).collect();
+            Lights::new(eye_lights.ambient, visible)
+        })
+        .collect::<Result<Vec<_>, _>>()?;
+    let tracers: Vec<Tracer> = passes
+        .iter()
+        .map(|pass| Tracer {
+            geometry: &geometry,
+            env,
+            settings,
+            camera: &camera,
+            lights: items,
+            ambient: eye_lights.ambient,
+            light_sets: &light_sets,
+            pass,
+        })
+        .collect();
+
+    let per_hit =
+        1 + if settings.shadows { items.len() as u64 } else { 0 } + settings.ao.map_or(0, |ao| u64::from(ao.samples));
+    let expected = u64::from(settings.width)
+        * u64::from(settings.height)
+        * u64::from(settings.samples_per_pixel)
+        * tracers.len() as u64
+        * per_hit;
+    let progress = Progress::start(settings.height, expected);
+    let width = settings.width as usize;
+    let mut linear = vec![[0f32; 3]; width * settings.height as usize];
+    let stats = linear
+        .par_chunks_mut(width)
+        .enumerate()
+        .map(|(y, row)| {
+            let mut stats = RenderStats::default();
+            for (x, out) in row.iter_mut().enumerate() {
+                let v = pixel(&tracers, mode, settings, x as u32, y as u32, &mut stats);
+                let v = v.as_vec3();
+                *out = if v.is_finite() { v.to_array() } else { [0.0; 3] };
+            }
+            progress.inc();
+            stats
+        })
+        .reduce(RenderStats::default, RenderStats::sum);
+    progress.finish();
+    Ok(Image { width: settings.width, height: settings.height, linear, stats })
+}
+
+/// The pixel's value: each pass restarts the pixel's random sequence, so
+/// passes that differ only in a wavelength-dependent quantity see the same
+/// samples (and a spectral render of a grey scene equals the RGB render).
+fn pixel(tracers: &[Tracer], mode: Mode, settings: &RenderSettings, x: u32, y: u32, stats: &mut RenderStats) -> DVec3 {
+    let spp = settings.samples_per_pixel;
+    let mut total = DVec3::ZERO;
+    for tracer in tracers {
+        let mut rng = Rng::for_pixel(settings.seed, x, y);
+        let mut sum = DVec3::ZERO;
+        for _ in 0..spp {
+            // Drawn whether used or not, so that the numbers the rest of the
+            // path draws do not depend on the lens or the sample count.
+            let jitter = rng.next_2d();
+            let lens = rng.next_2d();
+            let at = if spp == 1 { DVec2::splat(0.5) } else { jitter };
+            let ray = tracer.camera.eye_ray(f64::from(x) + at.x, f64::from(y) + at.y, lens);
+            sum += match mode {
+                Mode::Shade => tracer.primary(&ray, &mut rng, stats),
+                Mode::Ao(ao) => DVec3::splat(tracer.primary_ao(&ray, &ao, &mut rng, stats)),
+            };
+        }
+        total += tracer.pass.weight * (sum / f64::from(spp));
+    }
+    total
+}
+
+struct Tracer<'a> {
+    geometry: &'a Geometry,
+    env: &'a dyn Environment,
+    settings: &'a RenderSettings,
+    camera: &'a CameraRays,
+    /// Eye-space lights.
+    lights: &'a [Light],
+    ambient: DVec3,
+    /// `light_sets[mask]`: the lights whose bit is set in `mask`, seen from the eye.
+    light_sets: &'a [Lights],
+    pass: &'a Pass,
+}
+
+fn ray(origin: DVec3, dir: DVec3) -> Ray {
+    Ray::new(origin.as_vec3(), dir.as_vec3())
+}
+
+/// The unit shading normal, or the geometric one where the interpolated
+/// normal vanishes (opposite vertex normals meeting).
+fn shading_normal(sp: &SurfacePoint) -> DVec3 {
+    let n = safe_normalize(sp.ns);
+    if n == DVec3::ZERO { sp.ng } else { n }
+}
+
+/// The mirror direction of `dir` about `n`; about the geometric normal
+/// instead where a smooth normal would send it into the surface.
+fn mirror(dir: DVec3, n: DVec3, ng: DVec3) -> DVec3 {
+    let r = bounce(-dir, n);
+    let r = if r.dot(ng) > 0.0 { r } else { bounce(-dir, ng) };
+    safe_normalize(r)
+}
+
+impl Tracer<'_> {
+    fn environment(&self, dir_eye: DVec3) -> DVec3 {
+        let l = self.env.radiance(safe_normalize(self.camera.to_world(dir_eye)));
+        // A user environment that returns NaN must not poison the image.
+        if l.is_finite() { l } else { DVec3::ZERO }
+    }
+
+    fn primary(&self, r: &CameraRay, rng: &mut Rng, stats: &mut RenderStats) -> DVec3 {
+        stats.primary += 1;
+        match self.geometry.bvh.intersect(&ray(r.origin, r.dir), r.t_min as f32, r.t_max as f32) {
+            None => match self.settings.background {
+                Background::Color(c) => c,
+                Background::Environment => self.environment(r.dir),
+            },
+            Some(hit) => {
+                let sp = self.geometry.surface(&hit, r.dir);
+                self.shade(&sp, r.origin, r.dir, 0, 1.0, rng, stats)
+            }
+        }
+    }
+
+    fn primary_ao(&self, r: &CameraRay, ao: &AoSettings, rng: &mut Rng, stats: &mut RenderStats) -> f64 {
+        stats.primary += 1;
+        match self.geometry.bvh.intersect(&ray(r.origin, r.dir), r.t_min as f32, r.t_max as f32) {
+            None => 1.0,
+            Some(hit) => self.ao_visibility(&self.geometry.surface(&hit, r.dir), ao, rng, stats),
+        }
+    }
+
+    /// Radiance arriving at `origin` from `dir`, for a ray `depth` bounces
+    /// from the camera carrying `weight` of the pixel.
+    fn secondary(
+        &self,
+        origin: DVec3,
+        dir: DVec3,
+        depth: u32,
+        weight: f64,
+        rng: &mut Rng,
+        s: &mut RenderStats,
+    ) -> DVec3 {
+        if depth > self.settings.max_depth {
+            return self.environment(dir);
+        }
+        s.secondary += 1;
+        match self.geometry.bvh.intersect(&ray(origin, dir), 0.0, f32::INFINITY) {
+            None => self.environment(dir),
+            Some(hit) => self.shade(&self.geometry.surface(&hit, dir), origin, dir, depth, weight, rng, s),
+        }
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn shade(
+        &self,
+        sp: &SurfacePoint,
+        origin: DVec3,
+        dir: DVec3,
+        depth: u32,
+        weight: f64,
+        rng: &mut Rng,
+        stats: &mut RenderStats,
+    ) -> DVec3 {
+        let object = &self.geometry.objects[sp.object];
+        match object.surface {
+            Surface::Lit => self.lit(sp, object, origin, rng, stats),
+            Surface::Mirror => {
+                let r = mirror(dir, shading_normal(sp), sp.ng);
+                self.secondary(sp.origin(true), r, depth + 1, weight, rng, stats)
+            }
+            Surface::Dielectric { .. } => self.dielectric(sp, dir, depth, weight, rng, stats),
+        }
+    }
+
+    /// The object's lighting model with the lights that reach the point,
+    /// evaluated with the view from `origin`: for a camera ray from the eye
+    /// that is exactly what the GPU computes.
+    fn lit(&self, sp: &SurfacePoint, object: &ObjectData, origin: DVec3, rng: &mut Rng, s: &mut RenderStats) -> DVec3 {
+        let mut mask = 0usize;
+        for (i, light) in self.lights.iter().enumerate() {
+            if !self.settings.shadows || self.unshadowed(sp, light, s) {
+                mask |= 1 << i;
+            }
+        }
+        let open = self.settings.ao.map_or(1.0, |ao| self.ao_visibility(sp, &ao, rng, s));
+        let lights = self.lights_from(origin, mask, open);
+        // The models put the viewer at the origin, so shade in a frame
+        // translated to the ray's origin (the identity for a pinhole camera ray).
+        object.model.shade(sp.ns, sp.p - origin, &object.material, &lights)
+    }
+
+    /// The lights of `mask` seen from `origin`, with the ambient term scaled by `open`.
+    fn lights_from(&self, origin: DVec3, mask: usize, open: f64) -> Cow<'_, Lights> {
+        let preset = &self.light_sets[mask];
+        if origin == DVec3::ZERO && open == 1.0 {
+            return Cow::Borrowed(preset);
+        }
+        let moved = preset
+            .items()
+            .iter()
+            .map(|l| {
+                let p = l.position;
+                Light { position: (p.truncate() - origin * p.w).extend(p.w), color: l.color }
+            })
+            .collect();
+        // Translation keeps finite inputs finite; should it not, keep the eye's view.
+        Lights::new(self.ambient * open, moved).map_or(Cow::Borrowed(preset), Cow::Owned)
+    }
+
+    /// Whether `light` reaches the point: it must be above the surface's
+    /// plane (else the surface shadows itself) and nothing may lie between.
+    fn unshadowed(&self, sp: &SurfacePoint, light: &Light, stats: &mut RenderStats) -> bool {
+        let w = light.position.w;
+        let to_light = light.position.truncate() - sp.p * w;
+        if to_light.dot(sp.ng) <= 0.0 {
+            return false;
+        }
+        let origin = sp.origin(true);
+        let (dir, t_max) = if w == 0.0 {
+            (safe_normalize(to_light), f64::INFINITY)
+        } else {
+            let v = light.position.truncate() / w - origin;
+            let d = v.length();
+            (v / d, d)
+        };
+        stats.shadow += 1;
+        !self.geometry.bvh.occluded(&ray(origin, dir), 0.0, t_max as f32)
+    }
+
+    /// The fraction of cosine-weighted rays over the geometric normal's
+    /// hemisphere that travel `max_distance` without hitting anything.
+    fn ao_visibility(&self, sp: &SurfacePoint, ao: &AoSettings, rng: &mut Rng, stats: &mut RenderStats) -> f64 {
+        let (t, b) = orthonormal_basis(sp.ng);
+        let origin = sp.origin(true).as_vec3();
+        let t_max = ao.max_distance as f32;
+        let mut open = 0u32;
+        for _ in 0..ao.samples {
+            let l = cosine_hemisphere(rng.next_2d());
+            let d = t * l.x + b * l.y + sp.ng * l.z;
+            if !self.geometry.bvh.occluded(&Ray::new(origin, d.as_vec3()), 0.0, t_max) {
+                open += 1;
+            }
+        }
+        stats.ao += u64::from(ao.samples);
+        f64::from(open) / f64::from(ao.samples)
+    }
+
+    /// Fresnel-weighted reflection plus refraction; the side the ray comes
+    /// from (the geometric normal's) decides whether it enters or leaves.
+    fn dielectric(
+        &self,
+        sp: &SurfacePoint,
+        dir: DVec3,
+        depth: u32,
+        weight: f64,
+        rng: &mut Rng,
+        s: &mut RenderStats,
+    ) -> DVec3 {
+        let eta = self.pass.iors[sp.object];
+        let (eta_i, eta_t) = if sp.front { (1.0, eta) } else { (eta, 1.0) };
+        let n = shading_normal(sp);
+        // A smooth normal facing away from the ray has no incidence angle to use.
+        let n = if -dir.dot(n) > 0.0 { n } else { sp.ng };
+        let f = fresnel_dielectric(-dir.dot(n), eta_i, eta_t);
+        let mut l = DVec3::ZERO;
+        if f * weight > MIN_WEIGHT {
+            l += f * self.secondary(sp.origin(true), mirror(dir, n, sp.ng), depth + 1, weight * f, rng, s);
+        }
+        let eta = eta_i / eta_t;
+        let through =
+            refract(dir, n, eta).and_then(|t| if t.dot(sp.ng) < 0.0 { Some(t) } else { refract(dir, sp.ng, eta) });
+        if let Some(t) = through {
+            if (1.0 - f) * weight > MIN_WEIGHT {
+                l += (1.0 - f)
+                    * self.secondary(sp.origin(false), safe_normalize(t), depth + 1, weight * (1.0 - f), rng, s);
+            }
+        }
+        l
+    }
+}
+
+/// An indicatif bar on stderr for long renders on a terminal; nothing otherwise.
+struct Progress(Option<ProgressBar>);
+
+impl Progress {
+    fn start(rows: u32, expected_rays: u64) -> Self {
+        if expected_rays < LONG_RENDER_RAYS || !std::io::stderr().is_terminal() {
+            return Self(None);
+        }
+        let bar = ProgressBar::new(u64::from(rows));
+        if let Ok(style) = ProgressStyle::with_template("{prefix} {wide_bar} {pos}/{len} rows, {elapsed} ({eta} left)")
+        {
+            bar.set_style(style);
+        }
+        bar.set_prefix("lucent-reference");
+        Self(Some(bar))
+    }
+
+    fn inc(&self) {
+        if let Some(bar) = &self.0 {
+            bar.inc(1);
+        }
+    }
+
+    fn finish(&self) {
+        if let Some(bar) = &self.0 {
+            bar.finish_and_clear();
+        }
+    }
+}
