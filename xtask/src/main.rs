@@ -5,6 +5,9 @@
 
 use std::process::{Command, ExitCode};
 
+/// The crates with GPU tests, run again on every backend after the first.
+const GPU_CRATES: [&str; 3] = ["lucent-gpu", "lucent-demos", "lucent-charts"];
+
 const CATALOG: &str = include_str!("../../demos/catalog.tsv");
 
 const HELP: &str = "\
@@ -112,9 +115,8 @@ fn test(extra: &[String]) -> Result<(), String> {
     for b in rest {
         println!("xtask test: GPU crates on {b}");
         let mut cmd = cargo();
-        cmd.args(["test", "--no-fail-fast", "--package", "lucent-gpu", "--package", "lucent-demos", "--package", "lucent-charts"])
-            .args(extra)
-            .env("WGPU_BACKEND", b);
+        cmd.args(["test", "--no-fail-fast"]).args(GPU_CRATES.iter().flat_map(|c| ["--package", c]));
+        cmd.args(extra).env("WGPU_BACKEND", b);
         status(cmd)?;
     }
     Ok(())
