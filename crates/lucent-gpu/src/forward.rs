@@ -1,7 +1,8 @@
 //! The forward-lit pass: every object shaded by its lighting model.
 
 use crate::shader::{FORWARD, compose};
-use crate::{DEPTH_FORMAT, GpuContext, GpuError, GpuMesh, RenderTarget, VERTEX_LAYOUT, read_texture_rgba8};
+use crate::texture::texture_entries;
+use crate::{DEPTH_FORMAT, GpuContext, GpuError, GpuMesh, GpuTexture, RenderTarget, VERTEX_LAYOUT, read_texture_rgba8};
 use bytemuck::{Pod, Zeroable};
 use lucent_light::{GpuLights, GpuMaterial, Model};
 use lucent_math::ObjectToEye;
@@ -34,6 +35,8 @@ impl ObjectUniforms {
 struct ObjectSlot {
     buffer: wgpu::Buffer,
     bind_group: wgpu::BindGroup,
+    /// The object's texture and sampler (the white texture by default).
+    texture_group: wgpu::BindGroup,
 }
 
 /// Draws a [`Scene`] with one pipeline per lighting model it uses.
@@ -45,6 +48,8 @@ struct ObjectSlot {
 pub struct ForwardRenderer {
     format: wgpu::TextureFormat,
     object_layout: wgpu::BindGroupLayout,
+    texture_layout: wgpu::BindGroupLayout,
+    white: GpuTexture,
     pipeline_layout: wgpu::PipelineLayout,
     pipelines: HashMap<Model, wgpu::RenderPipeline>,
     camera: wgpu::Buffer,
@@ -90,9 +95,13 @@ impl ForwardRenderer {
             label: Some("forward object"),
             entries: &[uniform_entry(0, vf)],
         });
+        let texture_layout = ctx.device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("forward texture"),
+            entries: &texture_entries(0, wgpu::ShaderStages::FRAGMENT),
+        });
         let pipeline_layout = ctx.device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
             label: Some("forward"),
-            bind_group_layouts: &[Some(&frame_layout), Some(&object_layout)],
+            bind_group_layouts: &[Some(&frame_layout), Some(&object_layout), Some(&texture_layout)],
             immediate_size: 0,
         });
         let camera = uniform_buffer(ctx, "forward camera", std::mem::size_of::<[[f32; 4]; 4]>());
@@ -109,6 +118,8 @@ impl ForwardRenderer {
             format,
 
             object_layout,
+            white: GpuTexture::white(ctx),
+            texture_layout,
             pipeline_layout,
             pipelines: HashMap::new(),
             camera,
@@ -173,6 +184,30 @@ impl ForwardRenderer {
         Ok(())
     }
 
+    fn texture_group(&self, ctx: &GpuContext, texture: &GpuTexture) -> wgpu::BindGroup {
+        ctx.device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("forward texture"),
+            layout: &self.texture_layout,
+            entries: &[
+                wgpu::BindGroupEntry { binding: 0, resource: wgpu::BindingResource::TextureView(&texture.view) },
+                wgpu::BindGroupEntry { binding: 1, resource: wgpu::BindingResource::Sampler(&texture.sampler) },
+            ],
+        })
+    }
+
+    /// Gives object `index` of the scene `texture`, which the models that
+    /// read a texture sample (an albedo, a lookup table). Call after
+    /// [`Self::prepare`] has seen the object; the binding stays until
+    /// replaced, so a texture is uploaded and bound once.
+    pub fn set_texture(&mut self, ctx: &GpuContext, index: usize, texture: &GpuTexture) -> Result<(), GpuError> {
+        let group = self.texture_group(ctx, texture);
+        let slot = self.objects.get_mut(index).ok_or_else(|| {
+            GpuError::Scene(format!("set_texture: no object {index}; call prepare with the scene first"))
+        })?;
+        slot.texture_group = group;
+        Ok(())
+    }
+
     /// Uploads what is new in `scene` and writes this frame's uniforms.
     pub fn prepare(&mut self, ctx: &GpuContext, scene: &Scene) -> Result<(), GpuError> {
         // Meshes are immutable once added to a scene, so only new ones move.
@@ -196,7 +231,8 @@ impl ForwardRenderer {
                 layout: &self.object_layout,
                 entries: &[wgpu::BindGroupEntry { binding: 0, resource: buffer.as_entire_binding() }],
             });
-            self.objects.push(ObjectSlot { buffer, bind_group });
+            let texture_group = self.texture_group(ctx, &self.white);
+            self.objects.push(ObjectSlot { buffer, bind_group, texture_group });
         }
         let projection = scene.camera.projection().map_err(|e| GpuError::Scene(e.to_string()))?;
         ctx.queue.write_buffer(&self.camera, 0, bytemuck::bytes_of(&projection.to_cols_array_2d()));
@@ -242,6 +278,7 @@ impl ForwardRenderer {
             let Some(pipeline) = self.pipelines.get(&object.model) else { continue };
             pass.set_pipeline(pipeline);
             pass.set_bind_group(1, &slot.bind_group, &[]);
+            pass.set_bind_group(2, &slot.texture_group, &[]);
             self.meshes[object.mesh.0].draw(&mut pass);
         }
     }

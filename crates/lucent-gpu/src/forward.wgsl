@@ -15,6 +15,9 @@ struct Object {
 @group(0) @binding(0) var<uniform> camera: Camera;
 @group(0) @binding(1) var<uniform> lights: Lights;
 @group(1) @binding(0) var<uniform> object: Object;
+// The object's texture (a 1x1 white one when it has none).
+@group(2) @binding(0) var material_texture: texture_2d<f32>;
+@group(2) @binding(1) var material_sampler: sampler;
 
 struct VertexIn {
     @location(0) position: vec3<f32>,
@@ -26,8 +29,10 @@ struct VertexIn {
 struct VertexOut {
     @builtin(position) clip: vec4<f32>,
     @location(0) eye_position: vec3<f32>,
-    // Not normalised here: the fragment stage normalises after interpolation.
+    // Not normalised here: the models normalise after interpolation.
     @location(1) eye_normal: vec3<f32>,
+    @location(2) eye_tangent: vec4<f32>,
+    @location(3) uv: vec2<f32>,
 }
 
 @vertex
@@ -37,10 +42,15 @@ fn vs_main(in: VertexIn) -> VertexOut {
     out.clip = camera.projection * eye;
     out.eye_position = eye.xyz;
     out.eye_normal = object.normal * in.normal;
+    // Tangents lie in the surface, so they move with the surface (the
+    // model-view matrix), not with the normal matrix.
+    out.eye_tangent = vec4<f32>((object.model_view * vec4<f32>(in.tangent.xyz, 0.0)).xyz, in.tangent.w);
+    out.uv = in.uv;
     return out;
 }
 
 @fragment
 fn fs_main(in: VertexOut) -> @location(0) vec4<f32> {
-    return vec4<f32>(shade(in.eye_normal, in.eye_position, object.material, lights), 1.0);
+    let s = Surface(in.eye_position, in.eye_normal, in.eye_tangent, in.uv);
+    return vec4<f32>(shade(s, object.material, lights), 1.0);
 }

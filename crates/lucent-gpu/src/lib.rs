@@ -23,15 +23,17 @@ mod mesh;
 mod probe;
 pub mod shader;
 mod target;
+mod texture;
 mod timer;
 
 pub use context::{AdapterRequest, GpuContext, available_adapters, parse_backends};
 pub use error::GpuError;
 pub use forward::{ForwardRenderer, ObjectUniforms};
 pub use mesh::{GpuMesh, VERTEX_LAYOUT};
-pub use probe::{ModelSample, evaluate_model};
+pub use probe::{GpuSurface, ModelSample, evaluate_model};
 pub use target::{COLOR_FORMAT, DEPTH_FORMAT, RenderTarget, depth_texture, read_texture, read_texture_rgba8};
 
+pub use texture::GpuTexture;
 pub use timer::PassTimer;
 
 pub use wgpu;

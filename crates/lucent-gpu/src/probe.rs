@@ -2,19 +2,32 @@
 
 use crate::shader::{PROBE, compose};
 use crate::target::map_and_copy;
-use crate::{GpuContext, GpuError};
+use crate::texture::texture_entries;
+use crate::{GpuContext, GpuError, GpuTexture};
 use bytemuck::{Pod, Zeroable};
 use lucent_light::{GpuLights, GpuMaterial, Model, ModelInput};
 use wgpu::util::DeviceExt;
+
+/// WGSL `Surface` of lucent-light's `common.wgsl`.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Pod, Zeroable)]
+pub struct GpuSurface {
+    /// Eye-space position; w is padding.
+    pub position: [f32; 4],
+    /// Eye-space normal (any length, even zero); w is padding.
+    pub normal: [f32; 4],
+    /// Eye-space tangent and handedness.
+    pub tangent: [f32; 4],
+    /// Texture coordinates; zw are padding.
+    pub uv: [f32; 4],
+}
 
 /// One input of [`evaluate_model`]; WGSL `Sample` of `probe.wgsl`.
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Pod, Zeroable)]
 pub struct ModelSample {
-    /// Eye-space normal in xyz (any length, even zero).
-    pub normal: [f32; 4],
-    /// Eye-space position in xyz.
-    pub position: [f32; 4],
+    /// The point.
+    pub surface: GpuSurface,
     /// The material.
     pub material: GpuMaterial,
     /// The lights.
@@ -23,9 +36,14 @@ pub struct ModelSample {
 
 impl From<&ModelInput> for ModelSample {
     fn from(i: &ModelInput) -> Self {
+        let s = &i.surface;
         Self {
-            normal: i.normal.as_vec3().extend(0.0).to_array(),
-            position: i.position.as_vec3().extend(1.0).to_array(),
+            surface: GpuSurface {
+                position: s.position.as_vec3().extend(1.0).to_array(),
+                normal: s.normal.as_vec3().extend(0.0).to_array(),
+                tangent: s.tangent.as_vec4().to_array(),
+                uv: [s.uv.x as f32, s.uv.y as f32, 0.0, 0.0],
+            },
             material: GpuMaterial::from(&i.material),
             lights: GpuLights::from(&i.lights),
         }
@@ -38,20 +56,57 @@ impl From<&ModelInput> for ModelSample {
 /// This is how the GPU twin of each CPU reference is tested: the same
 /// inputs go through both, and nothing but the model itself sits between
 /// them (no rasterisation, no interpolation, no 8-bit rounding).
-pub fn evaluate_model(ctx: &GpuContext, model: Model, samples: &[ModelSample]) -> Result<Vec<[f32; 4]>, GpuError> {
+///
+/// Models that read a texture read `texture` (a 1x1 white one when `None`).
+pub fn evaluate_model(
+    ctx: &GpuContext,
+    model: Model,
+    samples: &[ModelSample],
+    texture: Option<&GpuTexture>,
+) -> Result<Vec<[f32; 4]>, GpuError> {
     if samples.is_empty() {
         return Ok(Vec::new());
     }
+    let white;
+    let texture = match texture {
+        Some(t) => t,
+        None => {
+            white = GpuTexture::white(ctx);
+            &white
+        }
+    };
     let what = format!("the probe pipeline for the {model:?} model");
     let source = compose(model, PROBE);
-    let (pipeline, inputs, outputs, readback) = ctx.checked(&what, |device| {
+    let (layout, pipeline, inputs, outputs, readback) = ctx.checked(&what, |device| {
+        let storage = |binding, read_only| wgpu::BindGroupLayoutEntry {
+            binding,
+            visibility: wgpu::ShaderStages::COMPUTE,
+            ty: wgpu::BindingType::Buffer {
+                ty: wgpu::BufferBindingType::Storage { read_only },
+                has_dynamic_offset: false,
+                min_binding_size: None,
+            },
+            count: None,
+        };
+        let [tex, samp] = texture_entries(2, wgpu::ShaderStages::COMPUTE);
+        // An explicit layout: an automatic one would drop the texture
+        // bindings of models that do not read them.
+        let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("probe"),
+            entries: &[storage(0, true), storage(1, false), tex, samp],
+        });
+        let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: Some("probe"),
+            bind_group_layouts: &[Some(&layout)],
+            immediate_size: 0,
+        });
         let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
             label: Some(&what),
             source: wgpu::ShaderSource::Wgsl(source.into()),
         });
         let pipeline = device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
             label: Some(&what),
-            layout: None,
+            layout: Some(&pipeline_layout),
             module: &module,
             entry_point: Some("cs_main"),
             compilation_options: Default::default(),
@@ -75,15 +130,17 @@ pub fn evaluate_model(ctx: &GpuContext, model: Model, samples: &[ModelSample]) -
             usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
             mapped_at_creation: false,
         });
-        (pipeline, inputs, outputs, readback)
+        (layout, pipeline, inputs, outputs, readback)
     })?;
     let bind_group = ctx.checked("the probe bind group", |device| {
         device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some("probe"),
-            layout: &pipeline.get_bind_group_layout(0),
+            layout: &layout,
             entries: &[
                 wgpu::BindGroupEntry { binding: 0, resource: inputs.as_entire_binding() },
                 wgpu::BindGroupEntry { binding: 1, resource: outputs.as_entire_binding() },
+                wgpu::BindGroupEntry { binding: 2, resource: wgpu::BindingResource::TextureView(&texture.view) },
+                wgpu::BindGroupEntry { binding: 3, resource: wgpu::BindingResource::Sampler(&texture.sampler) },
             ],
         })
     })?;

@@ -2,14 +2,15 @@
 // so GPU results can be compared with the f64 CPU references.
 
 struct Sample {
-    normal: vec4<f32>,
-    position: vec4<f32>,
+    surface: Surface,
     material: Material,
     lights: Lights,
 }
 
 @group(0) @binding(0) var<storage, read> samples: array<Sample>;
 @group(0) @binding(1) var<storage, read_write> results: array<vec4<f32>>;
+@group(0) @binding(2) var material_texture: texture_2d<f32>;
+@group(0) @binding(3) var material_sampler: sampler;
 
 @compute @workgroup_size(64)
 fn cs_main(@builtin(global_invocation_id) id: vec3<u32>) {
@@ -18,5 +19,5 @@ fn cs_main(@builtin(global_invocation_id) id: vec3<u32>) {
         return;
     }
     let s = samples[i];
-    results[i] = vec4<f32>(shade(s.normal.xyz, s.position.xyz, s.material, s.lights), 1.0);
+    results[i] = vec4<f32>(shade(s.surface, s.material, s.lights), 1.0);
 }

@@ -1,9 +1,9 @@
 //! WGSL sources of lucent-gpu and how they are composed with the models.
 //!
 //! WGSL has no `#include`, so a shader is assembled from text: the lighting
-//! models of `lucent-light`, a one-line `shade` function naming the model,
-//! and the entry points. The entry points call `shade` and so work with any
-//! model that has the common signature.
+//! models of `lucent-light`, a one-line `shade(Surface, Material, Lights)`
+//! that calls the chosen model with what it needs, and the entry points,
+//! which call `shade` and so work with every model.
 
 use lucent_light::Model;
 
@@ -12,16 +12,17 @@ pub const FORWARD: &str = include_str!("forward.wgsl");
 /// The compute entry point that evaluates a model on arbitrary inputs.
 pub const PROBE: &str = include_str!("probe.wgsl");
 
-/// The models, then `shade` bound to `model`, then `entry`.
+/// The models, then `shade` bound to `model`, then `entry`. The entry must
+/// declare `material_texture: texture_2d<f32>` and `material_sampler`, which
+/// the models that read a texture are given.
 pub fn compose(model: Model, entry: &str) -> String {
     format!(
-        "{models}\n// lucent: `shade` is the {name} model.\n\
-         fn shade(normal: vec3<f32>, position: vec3<f32>, material: Material, lights: Lights) -> vec3<f32> {{\n    \
-         return {name}(normal, position, material, lights);\n}}\n\n{entry}",
+        "{models}\n// lucent: `shade` is the {model:?} model.\n\
+         fn shade(s: Surface, m: Material, lights: Lights) -> vec3<f32> {{\n    return {call};\n}}\n\n{entry}",
         models = lucent_light::wgsl::all_models(),
-        name = model.wgsl_function(),
+        call = model.wgsl_call(),
     )
 }
 
 /// Every model a pipeline can be built for.
-pub const MODELS: [Model; 2] = [Model::Diffuse, Model::Shiny];
+pub const MODELS: [Model; Model::ALL.len()] = Model::ALL;

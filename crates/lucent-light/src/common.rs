@@ -1,7 +1,7 @@
 //! Types and numeric guards shared by every model; twin of `common.wgsl`.
 
 use crate::LightError;
-use glam::{DVec3, DVec4};
+use glam::{DVec2, DVec3, DVec4};
 
 /// How many lights the shaders' uniform array holds.
 pub const MAX_LIGHTS: usize = 8;
@@ -77,6 +77,12 @@ impl Lights {
 }
 
 /// A surface's reflectance, shared by the models (each uses what it needs).
+///
+/// One struct serves every model so that one uniform layout and one
+/// pipeline layout serve every forward pipeline. `params` and `options`
+/// carry what only some models use; each model documents its slots, and
+/// the constructors (`Material::classic`, `Material::thin_film`, ...) fill
+/// them by name.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Material {
     /// Diffuse colour, the lecture's `uColor`.
@@ -86,6 +92,38 @@ pub struct Material {
     pub specular: DVec3,
     /// Phong exponent, >= 0; larger is shinier (the lecture uses 64).
     pub exponent: f64,
+    /// Model-specific real parameters (see each model).
+    pub params: DVec4,
+    /// Model-specific switches and counts (see each model).
+    pub options: [u32; 4],
+}
+
+impl Default for Material {
+    /// Matte light grey.
+    fn default() -> Self {
+        Self::matte(DVec3::splat(0.8))
+    }
+}
+
+/// A point being shaded, as the fragment stage sees it: eye-space position,
+/// interpolated (unnormalised) normal and tangent, and texture coordinates.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SurfacePoint {
+    /// Eye-space position; the view vector is `-position`.
+    pub position: DVec3,
+    /// Eye-space normal, any length.
+    pub normal: DVec3,
+    /// Eye-space tangent in xyz (any length), handedness in w.
+    pub tangent: DVec4,
+    /// Texture coordinates.
+    pub uv: DVec2,
+}
+
+impl SurfacePoint {
+    /// A point with a normal only (tangent +x, uv 0), for the isotropic models.
+    pub fn new(position: DVec3, normal: DVec3) -> Self {
+        Self { position, normal, tangent: DVec4::new(1.0, 0.0, 0.0, 1.0), uv: DVec2::ZERO }
+    }
 }
 
 impl Material {
@@ -96,17 +134,30 @@ impl Material {
         if !(exponent.is_finite() && exponent >= 0.0) {
             return Err(LightError::Exponent(exponent));
         }
-        Ok(Self { color, specular, exponent })
+        Ok(Self { color, specular, exponent, params: DVec4::ZERO, options: [0; 4] })
+    }
+
+    /// This material with model-specific `params`, checked to be finite.
+    pub fn with_params(mut self, params: DVec4) -> Result<Self, LightError> {
+        check_finite("material params", params)?;
+        self.params = params;
+        Ok(self)
+    }
+
+    /// This material with model-specific `options`.
+    pub fn with_options(mut self, options: [u32; 4]) -> Self {
+        self.options = options;
+        self
     }
 
     /// A diffuse-only material (no highlight).
     pub fn matte(color: DVec3) -> Self {
-        Self { color, specular: DVec3::ZERO, exponent: 1.0 }
+        Self { color, specular: DVec3::ZERO, exponent: 1.0, params: DVec4::ZERO, options: [0; 4] }
     }
 
     /// The lecture's shiny plastic: white 0.4 highlights, exponent 64.
     pub fn lecture_plastic(color: DVec3) -> Self {
-        Self { color, specular: DVec3::splat(0.4), exponent: 64.0 }
+        Self { color, specular: DVec3::splat(0.4), exponent: 64.0, params: DVec4::ZERO, options: [0; 4] }
     }
 }
 
@@ -132,6 +183,21 @@ pub fn safe_normalize(v: DVec3) -> DVec3 {
 /// `e = 0`. The guard makes both halves agree with f64's `powf`.
 pub fn safe_pow(x: f64, e: f64) -> f64 {
     if x <= 0.0 { if e == 0.0 { 1.0 } else { 0.0 } } else { x.powf(e) }
+}
+
+/// `t` made perpendicular to the unit normal `n` and unit length.
+///
+/// Interpolated tangents drift off the surface plane, and a tangent given
+/// parallel to the normal has no perpendicular part at all; then any unit
+/// vector perpendicular to `n` is used, so anisotropic models stay finite.
+pub fn orthonormal_tangent(t: DVec3, n: DVec3) -> DVec3 {
+    let projected = safe_normalize(t - n * n.dot(t));
+    if projected != DVec3::ZERO {
+        return projected;
+    }
+    // Any perpendicular: cross with the axis least aligned with n.
+    let axis = if n.x.abs() < 0.5 { DVec3::X } else { DVec3::Y };
+    safe_normalize(n.cross(axis))
 }
 
 /// The lecture's bounce vector, equation (1); see [`lucent_math::bounce`].

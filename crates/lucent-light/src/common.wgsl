@@ -17,10 +17,22 @@ struct Lights {
     items: array<Light, MAX_LIGHTS>,
 }
 
+// params and options are model-specific (see each model's file).
 struct Material {
     color: vec3<f32>,
     exponent: f32,
     specular: vec3<f32>,
+    params: vec4<f32>,
+    options: vec4<u32>,
+}
+
+// The fragment's inputs: eye-space position, interpolated normal and
+// tangent (any length), texture coordinates.
+struct Surface {
+    position: vec3<f32>,
+    normal: vec3<f32>,
+    tangent: vec4<f32>,
+    uv: vec2<f32>,
 }
 
 fn safe_normalize(v: vec3<f32>) -> vec3<f32> {
@@ -36,6 +48,15 @@ fn safe_pow(x: f32, e: f32) -> f32 {
         return select(0.0, 1.0, e == 0.0);
     }
     return pow(x, e);
+}
+
+fn orthonormal_tangent(t: vec3<f32>, n: vec3<f32>) -> vec3<f32> {
+    let projected = safe_normalize(t - n * dot(n, t));
+    if (any(projected != vec3<f32>(0.0))) {
+        return projected;
+    }
+    let axis = select(vec3<f32>(0.0, 1.0, 0.0), vec3<f32>(1.0, 0.0, 0.0), abs(n.x) < 0.5);
+    return safe_normalize(cross(n, axis));
 }
 
 fn bounce(w: vec3<f32>, n: vec3<f32>) -> vec3<f32> {

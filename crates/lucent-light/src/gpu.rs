@@ -40,8 +40,12 @@ pub struct GpuMaterial {
     pub exponent: f32,
     /// Specular colour.
     pub specular: [f32; 3],
-    /// WGSL rounds the struct up to 16 bytes.
+    /// WGSL aligns `params` to 16 bytes.
     pub _pad: f32,
+    /// Model-specific parameters.
+    pub params: [f32; 4],
+    /// Model-specific options.
+    pub options: [u32; 4],
 }
 
 impl From<&Light> for GpuLight {
@@ -72,6 +76,8 @@ impl From<&Material> for GpuMaterial {
             exponent: m.exponent as f32,
             specular: m.specular.as_vec3().to_array(),
             _pad: 0.0,
+            params: m.params.as_vec4().to_array(),
+            options: m.options,
         }
     }
 }

@@ -1,16 +1,15 @@
 //! Shading inputs, and seeded random ones for testing and sweeping the
 //! models (the GPU twins are compared with the references on these).
 
-use crate::{Light, Lights, MAX_LIGHTS, Material, Model};
-use glam::DVec3;
+use crate::{Light, Lights, MAX_LIGHTS, Material, Model, SurfacePoint, TextureSampler};
+use glam::{DVec2, DVec3};
 
-/// Everything a model's shade function takes.
+/// Everything a model's shade function takes, but the texture.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ModelInput {
-    /// Eye-space normal, of any length (zero included).
-    pub normal: DVec3,
-    /// Eye-space surface point.
-    pub position: DVec3,
+    /// The point: position, normal and tangent of any length (zero
+    /// included), texture coordinates.
+    pub surface: SurfacePoint,
     /// The material.
     pub material: Material,
     /// The lights.
@@ -19,8 +18,8 @@ pub struct ModelInput {
 
 impl ModelInput {
     /// The CPU reference of `model` at this input.
-    pub fn shade(&self, model: Model) -> DVec3 {
-        model.shade(self.normal, self.position, &self.material, &self.lights)
+    pub fn shade(&self, model: Model, texture: &dyn TextureSampler) -> DVec3 {
+        model.shade(&self.surface, &self.material, &self.lights, texture)
     }
 }
 
@@ -61,9 +60,10 @@ fn f32ed(v: DVec3) -> DVec3 {
 }
 
 /// `count` random inputs: 1 to 8 point or directional lights of random
-/// colour, normals of random length (0.1 to 3), points in front of the eye,
-/// exponents uniform in `exponents`. Every value is exactly representable
-/// in f32.
+/// colour, normals and tangents of random length (0.1 to 3) and direction
+/// (the tangent not perpendicular to the normal), points in front of the
+/// eye, texture coordinates in [-0.5, 1.5), exponents uniform in
+/// `exponents`. Every value is exactly representable in f32.
 pub fn random_inputs(count: usize, seed: u64, exponents: (f64, f64)) -> Vec<ModelInput> {
     let mut rng = SplitMix64(seed);
     (0..count)
@@ -76,11 +76,15 @@ pub fn random_inputs(count: usize, seed: u64, exponents: (f64, f64)) -> Vec<Mode
                 })
                 .collect();
             let normal = f32ed(rng.vec3(1.0) * rng.range(0.1, 3.0));
+            let tangent = f32ed(rng.vec3(1.0) * rng.range(0.1, 3.0));
+            let uv = DVec2::new(rng.range(-0.5, 1.5), rng.range(-0.5, 1.5)).as_vec2().as_dvec2();
             let position = f32ed(rng.vec3(3.0) - DVec3::new(0.0, 0.0, 4.0));
             let exponent = f64::from(rng.range(exponents.0, exponents.1) as f32);
-            let material = Material { color: f32ed(rng.color()), specular: f32ed(rng.color()), exponent };
+            let material =
+                Material { color: f32ed(rng.color()), specular: f32ed(rng.color()), exponent, ..Material::default() };
             let lights = Lights::new(f32ed(rng.color() * 0.3), lights).expect("at most MAX_LIGHTS finite lights");
-            ModelInput { normal, position, material, lights }
+            let surface = SurfacePoint { position, normal, tangent: tangent.extend(1.0), uv };
+            ModelInput { surface, material, lights }
         })
         .collect()
 }

@@ -18,19 +18,46 @@
 //! assert_eq!(c, DVec3::new(1.0, 0.0, 0.0));
 //! ```
 
+mod cie;
+mod classic;
 mod common;
 mod diffuse;
 mod error;
+mod fresnel;
 mod gpu;
 mod inputs;
+mod kajiya_kay;
+mod model;
 mod shiny;
+mod texture;
+mod textured;
+mod thin_film;
 
-pub use common::{Light, Lights, MAX_LIGHTS, Material, bounce, safe_normalize, safe_pow};
+pub use cie::{
+    D65_WHITE_XYZ, SPECTRAL_MAX_NM, SPECTRAL_MIN_NM, SRGB_FROM_XYZ, cie_cmf, spectral_wavelength, spectrum_to_rgb,
+    xyz_to_linear_srgb, xyz_to_srgb_white_balanced,
+};
+pub use classic::classic;
+pub use common::{
+    Light, Lights, MAX_LIGHTS, Material, SurfacePoint, bounce, orthonormal_tangent, safe_normalize, safe_pow,
+};
 pub use diffuse::{diffuse, lambert};
 pub use error::LightError;
+pub use fresnel::{
+    FRESNEL_GRAZING_COS, FRESNEL_MIN_INDEX_RATIO, fresnel_dielectric, fresnel_polarized, fresnel_schlick, refract_dir,
+};
 pub use gpu::{GpuLight, GpuLights, GpuMaterial};
 pub use inputs::{ModelInput, SplitMix64, random_inputs};
+pub use kajiya_kay::{aniso_lut, aniso_lut_table, aniso_lut_uv, kajiya_kay, kajiya_kay_terms, self_shadow};
+pub use model::Model;
 pub use shiny::{phong, shiny};
+pub use texture::{ConstantTexture, Lut2d, TextureSampler};
+pub use textured::{SEPARATE_SPECULAR, SINGLE_SUM, textured};
+pub use thin_film::{
+    THIN_FILM_GRAZING_COS, THIN_FILM_LOOKUP_EPSILON, THIN_FILM_MAX_INDEX, THIN_FILM_MAX_SAMPLES,
+    THIN_FILM_MAX_THICKNESS_NM, THIN_FILM_RGB_WAVELENGTHS_NM, fringe_texture, thin_film_reflectance, thin_film_rgb,
+    thin_film_spectral, thin_film_texture_lookup,
+};
 
 pub use glam;
 
@@ -42,43 +69,21 @@ pub mod wgsl {
     pub const DIFFUSE: &str = include_str!("diffuse.wgsl");
     /// `phong` and `shiny`; needs [`COMMON`] and [`DIFFUSE`].
     pub const SHINY: &str = include_str!("shiny.wgsl");
+    /// `fresnel_dielectric`, `fresnel_polarized`, `fresnel_schlick`, `refract_dir`; needs [`COMMON`].
+    pub const FRESNEL: &str = include_str!("fresnel.wgsl");
+    /// `cie_cmf`, `xyz_to_linear_srgb`, `xyz_to_srgb_white_balanced`, `spectral_wavelength`; needs nothing.
+    pub const CIE: &str = include_str!("cie.wgsl");
+    /// `thin_film_reflectance`, `thin_film_rgb`, `thin_film_spectral`, `thin_film_texture_lookup`; needs [`CIE`].
+    pub const THIN_FILM: &str = include_str!("thin_film.wgsl");
+    /// `classic`; needs [`SHINY`].
+    pub const CLASSIC: &str = include_str!("classic.wgsl");
+    /// `textured`; needs [`SHINY`].
+    pub const TEXTURED: &str = include_str!("textured.wgsl");
+    /// `kajiya_kay` and `aniso_lut`; needs [`COMMON`].
+    pub const KAJIYA_KAY: &str = include_str!("kajiya_kay.wgsl");
 
     /// Every model in one module, ready to be prepended to an entry point.
     pub fn all_models() -> String {
-        [COMMON, DIFFUSE, SHINY].join("\n")
-    }
-}
-
-/// The lighting models a forward pipeline can be built for.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum Model {
-    /// Lambert: `color * max(0, n.l)`, no view vector.
-    Diffuse,
-    /// The lecture's Phong: diffuse plus `pow(max(0, B(l).v), e)` in a separate colour.
-    Shiny,
-}
-
-impl Model {
-    /// The WGSL function implementing this model, with the signature
-    /// `fn(normal: vec3f, position: vec3f, material: Material, lights: Lights) -> vec3f`.
-    pub fn wgsl_function(self) -> &'static str {
-        match self {
-            Model::Diffuse => "diffuse",
-            Model::Shiny => "shiny",
-        }
-    }
-
-    /// The CPU reference of this model.
-    pub fn shade(
-        self,
-        normal: glam::DVec3,
-        position: glam::DVec3,
-        material: &Material,
-        lights: &Lights,
-    ) -> glam::DVec3 {
-        match self {
-            Model::Diffuse => diffuse(normal, position, material, lights),
-            Model::Shiny => shiny(normal, position, material, lights),
-        }
+        [COMMON, DIFFUSE, SHINY, CLASSIC, TEXTURED, KAJIYA_KAY].join("\n")
     }
 }

@@ -8,7 +8,12 @@ use glam::DVec3;
 ///
 /// As in the lecture, the highlight is not masked where `n . l < 0`; there
 /// the bounce vector points below the surface and the term is nearly zero.
+/// A zero normal (where opposite vertex normals cancel) has no bounce
+/// vector and no highlight.
 pub fn phong(n: DVec3, l: DVec3, v: DVec3, exponent: f64) -> f64 {
+    if n == DVec3::ZERO {
+        return 0.0;
+    }
     let r = safe_normalize(bounce(l, n));
     safe_pow(r.dot(v).max(0.0), exponent)
 }

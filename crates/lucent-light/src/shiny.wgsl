@@ -1,6 +1,9 @@
 // The lecture's shiny (Phong) model; twin of shiny.rs.
 
 fn phong(n: vec3<f32>, l: vec3<f32>, v: vec3<f32>, exponent: f32) -> f32 {
+    if (all(n == vec3<f32>(0.0))) {
+        return 0.0;
+    }
     let r = safe_normalize(bounce(l, n));
     return safe_pow(max(0.0, dot(r, v)), exponent);
 }

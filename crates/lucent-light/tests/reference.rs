@@ -1,12 +1,18 @@
 //! The CPU references: the lecture's shaders exactly, their extensions, and
 //! finite output at every degenerate input.
 
-use lucent_light::glam::DVec3;
+use lucent_light::glam::{DVec3, DVec4};
 use lucent_light::{
-    Light, LightError, Lights, MAX_LIGHTS, Material, Model, diffuse, phong, safe_normalize, safe_pow, shiny,
+    ConstantTexture, Light, LightError, Lights, MAX_LIGHTS, Material, Model, SurfacePoint, diffuse, phong,
+    safe_normalize, safe_pow, shiny,
 };
 use proptest::prelude::*;
 use std::fmt::Write;
+
+/// A model at a point with only a normal, untextured.
+fn shade(model: Model, n: DVec3, p: DVec3, m: &Material, lights: &Lights) -> DVec3 {
+    model.shade(&SurfacePoint::new(p, n), m, lights, &ConstantTexture(DVec4::ONE))
+}
 
 fn white_point(p: DVec3) -> Lights {
     Lights::new(DVec3::ZERO, vec![Light::point(p, DVec3::ONE)]).unwrap()
@@ -60,10 +66,10 @@ proptest! {
         let m = Material::lecture_plastic(DVec3::new(0.8, 0.4, 0.2));
         let la = Light::point(a, DVec3::new(1.0, 0.5, 0.0));
         let lb = Light::directional(b, DVec3::new(0.0, 0.3, 1.0));
-        for model in [Model::Diffuse, Model::Shiny] {
-            let both = model.shade(n, p, &m, &Lights::new(DVec3::ZERO, vec![la, lb]).unwrap());
-            let sum = model.shade(n, p, &m, &Lights::new(DVec3::ZERO, vec![la]).unwrap())
-                + model.shade(n, p, &m, &Lights::new(DVec3::ZERO, vec![lb]).unwrap());
+        for model in Model::ALL {
+            let both = shade(model, n, p, &m, &Lights::new(DVec3::ZERO, vec![la, lb]).unwrap());
+            let sum = shade(model, n, p, &m, &Lights::new(DVec3::ZERO, vec![la]).unwrap())
+                + shade(model, n, p, &m, &Lights::new(DVec3::ZERO, vec![lb]).unwrap());
             prop_assert!((both - sum).abs().max_element() < 1e-12);
         }
     }
@@ -72,8 +78,8 @@ proptest! {
     fn outputs_are_finite_and_non_negative(n in v3(1.0), p in v3(5.0), l in v3(5.0), e in 0.0..300.0f64) {
         let m = Material::new(DVec3::ONE, DVec3::ONE, e).unwrap();
         for lights in [white_point(l), Lights::new(DVec3::splat(0.1), vec![Light::directional(l, DVec3::ONE)]).unwrap()] {
-            for model in [Model::Diffuse, Model::Shiny] {
-                let c = model.shade(n, p, &m, &lights);
+            for model in Model::ALL {
+                let c = shade(model, n, p, &m, &lights);
                 prop_assert!(c.is_finite() && c.min_element() >= 0.0, "{model:?} gave {c}");
             }
         }
@@ -106,16 +112,21 @@ fn degenerate_inputs_give_finite_output() {
     let ambient = DVec3::splat(0.2);
     let p = DVec3::new(0.0, 0.0, -2.0);
     let light_at = |pos| Lights::new(ambient, vec![Light::point(pos, DVec3::ONE)]).unwrap();
-    // A zero interpolated normal: no direct light, only ambient.
-    for model in [Model::Diffuse, Model::Shiny] {
-        let c = model.shade(DVec3::ZERO, p, &m, &light_at(DVec3::new(0.0, 3.0, 0.0)));
-        assert_eq!(c, m.color * ambient, "{model:?}, zero normal");
+    let unlit = Lights::new(ambient, vec![]).unwrap();
+    // A zero interpolated normal: no direct light from any direction (a
+    // light behind the point included), only ambient.
+    for model in Model::ALL {
+        let ambient_only = shade(model, DVec3::Z, p, &m, &unlit);
+        for light in [DVec3::new(0.0, 3.0, 0.0), DVec3::new(0.0, 0.0, -9.0), DVec3::new(2.0, -1.0, -1.0)] {
+            let c = shade(model, DVec3::ZERO, p, &m, &light_at(light));
+            assert_eq!(c, ambient_only, "{model:?}, zero normal, light at {light}");
+        }
     }
     // The light exactly at the surface point: the direction is undefined, so
     // the light contributes nothing.
-    for model in [Model::Diffuse, Model::Shiny] {
-        let c = model.shade(DVec3::Z, p, &m, &light_at(p));
-        assert_eq!(c, m.color * ambient, "{model:?}, light on the surface");
+    for model in Model::ALL {
+        let c = shade(model, DVec3::Z, p, &m, &light_at(p));
+        assert_eq!(c, shade(model, DVec3::Z, p, &m, &unlit), "{model:?}, light on the surface");
     }
     // The eye exactly at the surface point (p = 0): no view vector.
     let c = shiny(DVec3::Z, DVec3::ZERO, &m, &light_at(DVec3::new(0.0, 0.0, 3.0)));

@@ -38,7 +38,11 @@ fn each_model_file_validates_with_its_prerequisites() {
     for (name, source) in [
         ("common", wgsl::COMMON.to_string()),
         ("diffuse", [wgsl::COMMON, wgsl::DIFFUSE].join("\n")),
-        ("shiny", wgsl::all_models()),
+        ("shiny", [wgsl::COMMON, wgsl::DIFFUSE, wgsl::SHINY].join("\n")),
+        ("classic", [wgsl::COMMON, wgsl::DIFFUSE, wgsl::SHINY, wgsl::CLASSIC].join("\n")),
+        ("textured", [wgsl::COMMON, wgsl::DIFFUSE, wgsl::SHINY, wgsl::TEXTURED].join("\n")),
+        ("kajiya_kay", [wgsl::COMMON, wgsl::KAJIYA_KAY].join("\n")),
+        ("all", wgsl::all_models()),
     ] {
         let module =
             naga::front::wgsl::parse_str(&source).unwrap_or_else(|e| panic!("{name}: {}", e.emit_to_string(&source)));
@@ -68,6 +72,8 @@ fn uniform_layouts_match_the_rust_structs() {
             ("color".into(), std::mem::offset_of!(GpuMaterial, color) as u32),
             ("exponent".into(), std::mem::offset_of!(GpuMaterial, exponent) as u32),
             ("specular".into(), std::mem::offset_of!(GpuMaterial, specular) as u32),
+            ("params".into(), std::mem::offset_of!(GpuMaterial, params) as u32),
+            ("options".into(), std::mem::offset_of!(GpuMaterial, options) as u32),
         ]
     );
 }
@@ -76,7 +82,7 @@ fn uniform_layouts_match_the_rust_structs() {
 fn shader_reflection() {
     let m = module();
     let mut s = String::new();
-    for name in ["Light", "Lights", "Material"] {
+    for name in ["Light", "Lights", "Material", "Surface"] {
         let (size, members) = struct_layout(&m, name);
         let fields: Vec<String> = members.iter().map(|(n, o)| format!("{n}@{o}")).collect();
         writeln!(s, "struct {name} (size {size}): {}", fields.join(", ")).unwrap();

@@ -9,7 +9,7 @@
 
 use crate::ReferenceError;
 use crate::bvh::{Bvh, Hit, Triangle};
-use glam::{DVec3, Vec3};
+use glam::{DVec2, DVec3, DVec4, Vec2, Vec3, Vec4};
 use lucent_light::{Material, Model};
 use lucent_math::ObjectToEye;
 use lucent_scene::{Scene, Surface};
@@ -19,6 +19,11 @@ use lucent_scene::{Scene, Surface};
 pub(crate) struct TriangleData {
     /// Eye-space vertex normals, not normalised (the GPU interpolates them so).
     pub normals: [Vec3; 3],
+    /// Eye-space vertex tangents (xyz moved by the model-view matrix, as the
+    /// GPU's vertex shader does) with their handedness in w.
+    pub tangents: [Vec4; 3],
+    /// Vertex texture coordinates.
+    pub uvs: [Vec2; 3],
     /// Index into the scene's objects.
     pub object: u32,
     /// Largest coordinate magnitude of the vertices: the scale of the
@@ -54,6 +59,10 @@ pub(crate) struct SurfacePoint {
     pub ng: DVec3,
     /// Interpolated vertex normal, not normalised, turned with `ng`.
     pub ns: DVec3,
+    /// Interpolated vertex tangent, not normalised (w: handedness).
+    pub tangent: DVec4,
+    /// Interpolated texture coordinates.
+    pub uv: DVec2,
     /// Whether the ray hit the side the vertex normals point to (the outside).
     pub front: bool,
     pub object: usize,
@@ -125,6 +134,11 @@ impl Geometry {
             }
             // f32, as the GPU's vertex shader computes `object.normal * in.normal`.
             let normals: Vec<Vec3> = mesh.vertices.iter().map(|v| chain.normal * Vec3::from(v.normal)).collect();
+            let tangents: Vec<Vec4> = mesh
+                .vertices
+                .iter()
+                .map(|v| chain.model_view.transform_vector3(Vec4::from(v.tangent).truncate()).extend(v.tangent[3]))
+                .collect();
             // A mirroring transform reverses the winding; swapping two vertices
             // keeps the geometric normal on the side the vertex normals point to.
             let mirrored = chain.model_view.determinant() < 0.0;
@@ -133,7 +147,13 @@ impl Geometry {
                 let tri = [eye[a], eye[b], eye[c]];
                 let scale = tri.iter().map(|p| p.abs().max_element()).fold(0.0, f32::max);
                 positions.push(tri);
-                data.push(TriangleData { normals: [normals[a], normals[b], normals[c]], object: index as u32, scale });
+                data.push(TriangleData {
+                    normals: [normals[a], normals[b], normals[c]],
+                    tangents: [tangents[a], tangents[b], tangents[c]],
+                    uvs: [a, b, c].map(|i| Vec2::from(mesh.vertices[i].uv)),
+                    object: index as u32,
+                    scale,
+                });
             }
             objects.push(ObjectData { model: object.model, material: object.material, surface: object.surface });
         }
@@ -163,6 +183,10 @@ impl Geometry {
             ns = -ns;
         }
         let offset = OFFSET * f64::from(data.scale);
-        SurfacePoint { p, ng, ns, front, object: data.object as usize, offset }
+        let [t0, t1, t2] = data.tangents.map(|t| t.as_dvec4());
+        let [u0, u1, u2] = data.uvs.map(|u| u.as_dvec2());
+        let tangent = w0 * t0 + w1 * t1 + w2 * t2;
+        let uv = w0 * u0 + w1 * u1 + w2 * u2;
+        SurfacePoint { p, ng, ns, tangent, uv, front, object: data.object as usize, offset }
     }
 }

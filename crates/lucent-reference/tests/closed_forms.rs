@@ -312,7 +312,7 @@ fn lit_pixels_are_the_model_at_the_ray_hit() {
                 continue;
             }
             let p = view.transform_point3(o - d * (o.y / d.y));
-            let expected = Model::Shiny.shade(normal, p, &material, &lights);
+            let expected = lucent_light::shiny(normal, p, &material, &lights);
             let rendered = DVec3::from_array(image.pixel(x, y).map(f64::from));
             let error = (rendered - expected).abs().max_element();
             assert!(error < 1e-5 * expected.max_element().max(1.0), "pixel ({x}, {y}): {rendered} vs {expected}");

@@ -1,0 +1,32 @@
+//! The fixed-function "classic" material of OpenGL's material chart
+//! (gldemos.material); twin of `classic.wgsl`.
+//!
+//! Unlike the lecture's shiny model, whose ambient is reflected by the
+//! diffuse colour, the ambient reflectance here is its own colour, so that
+//! the material chart can vary ambient, diffuse, specular and shininess
+//! independently. Slots: `params.xyz` is the ambient reflectance `ka`,
+//! `color` the diffuse `kd`, `specular` the specular `ks`, `exponent` the
+//! shininess.
+
+use crate::{Lights, Material, lambert, phong, safe_normalize};
+use glam::DVec3;
+
+/// `ka * ambient + sum light.color * (kd * max(0, n.l) + ks * phong(n, l, v, e))`.
+pub fn classic(normal: DVec3, position: DVec3, material: &Material, lights: &Lights) -> DVec3 {
+    let n = safe_normalize(normal);
+    let v = safe_normalize(-position);
+    let mut out = material.params.truncate() * lights.ambient;
+    for light in lights.items() {
+        let l = light.to_light(position);
+        out += light.color * (material.color * lambert(n, l) + material.specular * phong(n, l, v, material.exponent));
+    }
+    out
+}
+
+impl Material {
+    /// A classic material: ambient, diffuse and specular reflectance and a
+    /// shininess exponent (checked: finite, exponent >= 0).
+    pub fn classic(ambient: DVec3, diffuse: DVec3, specular: DVec3, shininess: f64) -> Result<Self, crate::LightError> {
+        Material::new(diffuse, specular, shininess)?.with_params(ambient.extend(0.0))
+    }
+}
