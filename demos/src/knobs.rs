@@ -164,13 +164,16 @@ pub struct Knobs {
     demo: &'static str,
     specs: Vec<KnobSpec>,
     values: Vec<KnobValue>,
+    /// Which knobs the user set (by `--set` or a key), as opposed to defaults.
+    touched: Vec<bool>,
 }
 
 impl Knobs {
     /// Every knob at its default.
     pub fn new(demo: &'static str, specs: Vec<KnobSpec>) -> Self {
         let values = specs.iter().map(|s| s.default).collect();
-        Self { demo, specs, values }
+        let touched = vec![false; specs.len()];
+        Self { demo, specs, values, touched }
     }
 
     /// The declarations.
@@ -193,6 +196,7 @@ impl Knobs {
         })?;
         let i = self.index(name.trim())?;
         self.values[i] = self.specs[i].parse(value)?;
+        self.touched[i] = true;
         Ok(())
     }
 
@@ -250,6 +254,7 @@ impl Knobs {
     /// colours scale their brightness.
     pub fn nudge(&mut self, index: usize, direction: i32) {
         let Some(spec) = self.specs.get(index) else { return };
+        self.touched[index] = true;
         let d = f64::from(direction.signum());
         self.values[index] = match (&spec.kind, self.values[index]) {
             (KnobKind::Float { min, max, step }, KnobValue::Float(x)) => {
@@ -268,9 +273,26 @@ impl Knobs {
         };
     }
 
+    /// Sets a number knob, clamped to its range (for demos that write back
+    /// what a knob shows, such as the values of a newly selected object).
+    pub fn put_float(&mut self, name: &str, value: f64) {
+        let i = self.index(name).unwrap_or_else(|e| panic!("{e}"));
+        if let KnobKind::Float { min, max, .. } = self.specs[i].kind {
+            if value.is_finite() {
+                self.values[i] = KnobValue::Float(value.clamp(min, max));
+            }
+        }
+    }
+
     /// Puts every knob back to its default.
     pub fn reset(&mut self) {
         self.values = self.specs.iter().map(|s| s.default).collect();
+        self.touched.fill(false);
+    }
+
+    /// Whether the user set knob `name` rather than leaving its default.
+    pub fn was_set(&self, name: &str) -> bool {
+        self.index(name).is_ok_and(|i| self.touched[i])
     }
 
     /// "name = value" of knob `index`.

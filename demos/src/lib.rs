@@ -8,8 +8,10 @@
 mod cli;
 mod error;
 mod headless;
+mod hlslanis;
 pub mod knobs;
 mod lit;
+mod material;
 mod orbit;
 mod timing;
 mod window;
@@ -17,8 +19,10 @@ mod window;
 pub use cli::{Options, usage};
 pub use error::DemoError;
 pub use headless::{render_image, run_headless};
+pub use hlslanis::HlslAnis;
 pub use knobs::{KnobKind, KnobSpec, KnobValue, Knobs};
 pub use lit::{Diffuse, DiffuseRecipe, LitDemo, LitRecipe, Shiny, ShinyRecipe};
+pub use material::{ChartEntry, MaterialChart};
 pub use orbit::Orbit;
 pub use timing::FrameTimes;
 pub use window::run_window;
@@ -70,8 +74,9 @@ pub trait Demo: Sized + 'static {
     /// Builds GPU resources for targets of `format`.
     fn new(ctx: &GpuContext, format: wgpu::TextureFormat, knobs: &Knobs) -> Result<Self, DemoError>;
 
-    /// Called after any knob changed.
-    fn knobs_changed(&mut self, knobs: &Knobs) -> Result<(), DemoError>;
+    /// Called after any knob changed. A demo may write values back (the
+    /// material chart shows the newly selected sphere's parameters).
+    fn knobs_changed(&mut self, knobs: &mut Knobs) -> Result<(), DemoError>;
 
     /// Names of the passes [`Demo::render`] records, for timing reports.
     fn passes(&self) -> Vec<&'static str>;

@@ -162,7 +162,7 @@ impl<R: LitRecipe> Demo for LitDemo<R> {
     }
 
     /// Rebuilds lights and materials from the knobs; meshes stay uploaded.
-    fn knobs_changed(&mut self, knobs: &Knobs) -> Result<(), DemoError> {
+    fn knobs_changed(&mut self, knobs: &mut Knobs) -> Result<(), DemoError> {
         let fresh = Self::scene(knobs)?;
         self.scene.lights = fresh.lights;
         self.scene.ambient = fresh.ambient;

@@ -131,7 +131,7 @@ impl<D: Demo> App<D> {
         if self.knobs != before {
             println!("{}: {}", D::NAME, self.knobs.describe(self.selected));
             if let Some(r) = self.running.as_mut() {
-                r.demo.knobs_changed(&self.knobs)?;
+                r.demo.knobs_changed(&mut self.knobs)?;
                 r.window.request_redraw();
             }
         }

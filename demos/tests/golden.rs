@@ -3,7 +3,7 @@
 //! `cargo xtask bless` rewrites the references; look at each new image
 //! before committing it.
 
-use lucent_demos::{Demo, Diffuse, Shiny, knobs_for, render_image};
+use lucent_demos::{Demo, Diffuse, HlslAnis, MaterialChart, Shiny, knobs_for, render_image};
 use lucent_eval::{GoldenReport, Tolerance, check_golden};
 use lucent_gpu::{AdapterRequest, GpuContext};
 use std::path::PathBuf;
@@ -54,4 +54,28 @@ fn golden_shiny() {
 #[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
 fn golden_shiny_broad_coloured_highlight() {
     golden::<Shiny>("shiny-exponent-8", &["exponent=8", "specular=0.2,0.4,0.9"]);
+}
+
+#[test]
+#[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
+fn golden_material_chart() {
+    golden::<MaterialChart>("material", &[]);
+}
+
+#[test]
+#[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
+fn golden_material_chart_with_an_edited_sphere() {
+    golden::<MaterialChart>("material-edited", &["selected=6", "shininess=400", "specular=1", "ambient=0.6"]);
+}
+
+#[test]
+#[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
+fn golden_hlslanis_analytic() {
+    golden::<HlslAnis>("hlslanis", &[]);
+}
+
+#[test]
+#[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
+fn golden_hlslanis_lookup_table_turned() {
+    golden::<HlslAnis>("hlslanis-lut", &["method=lut", "lut_size=32", "brush_angle=30", "spin=20"]);
 }

@@ -31,7 +31,7 @@ pub const FRESNEL_GRAZING_COS: f64 = 1e-18;
 pub const FRESNEL_MIN_INDEX_RATIO: f64 = 1e-6;
 
 /// The indices divided by the larger of them, or `None` where the guards
-/// above make the reflectance 1.
+/// above make the reflectance 1 (the WGSL twin returns `vec3(a, b, ok)`).
 fn fresnel_scaled_indices(eta_i: f64, eta_t: f64) -> Option<(f64, f64)> {
     let valid = |e: f64| e.is_finite() && e > 0.0;
     if !(valid(eta_i) && valid(eta_t)) {

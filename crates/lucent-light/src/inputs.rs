@@ -63,7 +63,8 @@ fn f32ed(v: DVec3) -> DVec3 {
 /// colour, normals and tangents of random length (0.1 to 3) and direction
 /// (the tangent not perpendicular to the normal), points in front of the
 /// eye, texture coordinates in [-0.5, 1.5), exponents uniform in
-/// `exponents`. Every value is exactly representable in f32.
+/// `exponents`, model parameters in [0, 1) and `options[0]` 0 or 1. Every
+/// value is exactly representable in f32.
 pub fn random_inputs(count: usize, seed: u64, exponents: (f64, f64)) -> Vec<ModelInput> {
     let mut rng = SplitMix64(seed);
     (0..count)
@@ -80,8 +81,10 @@ pub fn random_inputs(count: usize, seed: u64, exponents: (f64, f64)) -> Vec<Mode
             let uv = DVec2::new(rng.range(-0.5, 1.5), rng.range(-0.5, 1.5)).as_vec2().as_dvec2();
             let position = f32ed(rng.vec3(3.0) - DVec3::new(0.0, 0.0, 4.0));
             let exponent = f64::from(rng.range(exponents.0, exponents.1) as f32);
+            let params = f32ed(rng.color()).extend(f64::from(rng.next_f64() as f32));
+            let options = [u32::from(rng.next_f64() < 0.5), 0, 0, 0];
             let material =
-                Material { color: f32ed(rng.color()), specular: f32ed(rng.color()), exponent, ..Material::default() };
+                Material { color: f32ed(rng.color()), specular: f32ed(rng.color()), exponent, params, options };
             let lights = Lights::new(f32ed(rng.color() * 0.3), lights).expect("at most MAX_LIGHTS finite lights");
             let surface = SurfacePoint { position, normal, tangent: tangent.extend(1.0), uv };
             ModelInput { surface, material, lights }

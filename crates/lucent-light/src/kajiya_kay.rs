@@ -21,13 +21,29 @@
 //! exactly up to resolution: that is the original sample's lookup method,
 //! and its error against this analytic form is what its chart measures.
 //!
+//! `params.x` turns the brushing direction about the normal by that many
+//! radians from the mesh's tangent: the original sample's "tangent
+//! direction" knob, without touching the mesh.
+//!
 //! Cylinders have no front or back, so a surface made of them would be lit
 //! from behind; both terms are faded in over the first 15 degrees of the
 //! light above the surface (`clamp(4 n.l, 0, 1)`), the usual
 //! self-shadowing term for brushed metal.
 
 use crate::{Lights, Lut2d, Material, TextureSampler, orthonormal_tangent, safe_normalize, safe_pow};
+
 use glam::{DVec2, DVec3};
+
+/// The brushing direction: the mesh tangent made perpendicular to `n`,
+/// then turned about `n` by `angle` radians.
+pub fn brush_direction(tangent: DVec3, n: DVec3, angle: f64) -> DVec3 {
+    let t = orthonormal_tangent(tangent, n);
+    if angle == 0.0 {
+        return t;
+    }
+    let (s, c) = angle.sin_cos();
+    safe_normalize(c * t + s * n.cross(t))
+}
 
 /// `clamp(4 n.l, 0, 1)`: lights below the surface do not light it.
 pub fn self_shadow(n: DVec3, l: DVec3) -> f64 {
@@ -44,7 +60,7 @@ pub fn kajiya_kay_terms(cos_l: f64, cos_v: f64, exponent: f64) -> DVec2 {
 /// Analytic Kajiya-Kay: `color * (ambient + sum light * diffuse) + specular * sum light * specular term`.
 pub fn kajiya_kay(normal: DVec3, tangent: DVec3, position: DVec3, material: &Material, lights: &Lights) -> DVec3 {
     let n = safe_normalize(normal);
-    let t = orthonormal_tangent(tangent, n);
+    let t = brush_direction(tangent, n, material.params.x);
     let v = safe_normalize(-position);
     let mut diffuse = lights.ambient;
     let mut specular = DVec3::ZERO;
@@ -82,7 +98,7 @@ pub fn aniso_lut(
     lut: &dyn TextureSampler,
 ) -> DVec3 {
     let n = safe_normalize(normal);
-    let t = orthonormal_tangent(tangent, n);
+    let t = brush_direction(tangent, n, material.params.x);
     let v = safe_normalize(-position);
     let mut diffuse = lights.ambient;
     let mut specular = DVec3::ZERO;

@@ -1,5 +1,13 @@
 // Kajiya-Kay anisotropy, analytic and by lookup table; twin of kajiya_kay.rs.
 
+fn brush_direction(tangent: vec3<f32>, n: vec3<f32>, angle: f32) -> vec3<f32> {
+    let t = orthonormal_tangent(tangent, n);
+    if (angle == 0.0) {
+        return t;
+    }
+    return safe_normalize(cos(angle) * t + sin(angle) * cross(n, t));
+}
+
 fn self_shadow(n: vec3<f32>, l: vec3<f32>) -> f32 {
     return clamp(4.0 * dot(n, l), 0.0, 1.0);
 }
@@ -12,7 +20,7 @@ fn kajiya_kay_terms(cos_l: f32, cos_v: f32, exponent: f32) -> vec2<f32> {
 
 fn kajiya_kay(normal: vec3<f32>, tangent: vec3<f32>, position: vec3<f32>, material: Material, lights: Lights) -> vec3<f32> {
     let n = safe_normalize(normal);
-    let t = orthonormal_tangent(tangent, n);
+    let t = brush_direction(tangent, n, material.params.x);
     let v = safe_normalize(-position);
     var diffuse = lights.ambient.rgb;
     var specular = vec3<f32>(0.0);
@@ -40,7 +48,7 @@ fn aniso_lut(
     lut_sampler: sampler,
 ) -> vec3<f32> {
     let n = safe_normalize(normal);
-    let t = orthonormal_tangent(tangent, n);
+    let t = brush_direction(tangent, n, material.params.x);
     let v = safe_normalize(-position);
     var diffuse = lights.ambient.rgb;
     var specular = vec3<f32>(0.0);

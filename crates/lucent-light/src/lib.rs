@@ -48,7 +48,9 @@ pub use fresnel::{
 };
 pub use gpu::{GpuLight, GpuLights, GpuMaterial};
 pub use inputs::{ModelInput, SplitMix64, random_inputs};
-pub use kajiya_kay::{aniso_lut, aniso_lut_table, aniso_lut_uv, kajiya_kay, kajiya_kay_terms, self_shadow};
+pub use kajiya_kay::{
+    aniso_lut, aniso_lut_table, aniso_lut_uv, brush_direction, kajiya_kay, kajiya_kay_terms, self_shadow,
+};
 pub use model::Model;
 pub use shiny::{phong, shiny};
 pub use texture::{ConstantTexture, Lut2d, TextureSampler};

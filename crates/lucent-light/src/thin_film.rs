@@ -8,14 +8,17 @@
 //! Wavelengths and thicknesses are in nanometres.
 //!
 //! The guards, the same in both languages:
-//! - `cos_i` is clamped to [0, 1]; below [`THIN_FILM_GRAZING_COS`] the
-//!   light is grazing and the reflectance is 1 (the limit of every film).
-//!   Above it, no reflection amplitude rounds to magnitude 1, even in f32,
-//!   which keeps the Airy denominator away from 0;
+//! - `cos_i` is clamped to [0, 1]; below [`THIN_FILM_GRAZING_COS`] (1e-5,
+//!   0.0006 degrees from grazing) the reflectance is 1, the limit at
+//!   grazing of every film with an interface. Above it, no reflection
+//!   amplitude rounds to magnitude 1, even in f32, which keeps the Airy
+//!   denominator away from 0. (So below it a film of thickness 0 gives 1
+//!   where [`crate::fresnel_dielectric`], which needs no such margin, gives
+//!   `1 - O(cos_i)`);
 //! - the indices are clamped to [1, [`THIN_FILM_MAX_INDEX`]]. With nothing
 //!   less dense than the surrounding medium, every angle in the film and the
 //!   substrate is real and there is no total internal reflection anywhere,
-//!   which covers every film the demos show (water 1.33, soap, oil, MgF2
+//!   which covers the films the demos need (water 1.33, soap, oil, MgF2
 //!   1.38, on air, water or glass). A film or substrate of index below 1
 //!   would need complex angles (an evanescent wave); it is treated as 1;
 //! - the thickness is clamped to [0, [`THIN_FILM_MAX_THICKNESS_NM`]] and the
@@ -35,10 +38,10 @@ pub const THIN_FILM_MAX_THICKNESS_NM: f64 = 1e7;
 pub const THIN_FILM_MAX_SAMPLES: u32 = 128;
 /// The wavelengths [`thin_film_rgb`] evaluates for red, green and blue, in nm.
 ///
-/// 650, 510 and 475 nm are the choice of the usual real-time thin-film
-/// shaders: one wavelength inside each of the red, green and blue bands.
-/// They are not derived from sRGB (whose primaries are not monochromatic),
-/// which is part of the error the spectral method removes.
+/// 650, 510 and 475 nm: one wavelength inside each of the red, green and
+/// blue bands, the way simple real-time thin-film shaders pick them. They are
+/// not derived from sRGB (whose primaries are not monochromatic), which is
+/// part of the error the spectral method removes.
 pub const THIN_FILM_RGB_WAVELENGTHS_NM: [f64; 3] = [650.0, 510.0, 475.0];
 
 fn thin_film_clamp_index(n: f64) -> f64 {
@@ -82,9 +85,10 @@ fn thin_film_airy(r12: f64, r23: f64, cos_delta: f64, sin_delta: f64) -> f64 {
 /// The phase is reduced to [-pi, pi) before `sin` and `cos`: with
 /// `t = 2 d q2 / lambda` (the path difference in wavelengths),
 /// `delta = 2 pi (fract(t + 0.5) - 0.5)`. In f64 this changes nothing
-/// (1e-16 of `t`); in f32 it keeps `sin` and `cos` in the range where WGSL
-/// bounds their error, though f32's resolution of `t` itself (1e-7 of it)
-/// still limits the phase of films thicker than about 1e5 nm.
+/// (a test checks it against the unreduced textbook formula); in f32 it
+/// keeps `sin` and `cos` in [-pi, pi], where WGSL bounds their error. f32's
+/// resolution of `t` itself (6e-8 of it) remains: about 3e-3 rad of phase
+/// for a 1e6 nm film, 3e-6 rad for a 1000 nm one.
 ///
 /// Thickness 0 is the bare substrate, [`crate::fresnel_dielectric`]`(cos_i,
 /// 1, n_substrate)`; a quarter-wave film at normal incidence gives
@@ -120,7 +124,7 @@ pub fn thin_film_reflectance(cos_i: f64, thickness_nm: f64, n_film: f64, n_subst
 ///
 /// A perfect reflector gives (1, 1, 1), as with [`thin_film_spectral`], so
 /// the two are comparable; they agree for thin films, whose spectra are
-/// smooth, and part for thick ones, where three samples alias the fast
+/// smooth, and diverge for thick ones, where three samples alias the fast
 /// oscillation of the spectrum into false colours while the eye (and the
 /// spectral sum) averages it towards grey.
 pub fn thin_film_rgb(cos_i: f64, thickness_nm: f64, n_film: f64, n_substrate: f64) -> DVec3 {
@@ -152,9 +156,9 @@ pub fn thin_film_spectral(cos_i: f64, thickness_nm: f64, n_film: f64, n_substrat
 
 /// The lookup texture of the original real-time method, `width` texels of
 /// RGBA (a = 1): texel `i` holds [`thin_film_spectral`] at *normal
-/// incidence* for a film of thickness `p_i = max_view_depth_nm * i / (width
-/// - 1)`, so the u axis is the "view depth" from 0 to `max_view_depth_nm`
-/// at both end texels' centres.
+/// incidence* for a film of thickness
+/// `p_i = max_view_depth_nm * i / (width - 1)`, so the u axis is the "view
+/// depth" from 0 to `max_view_depth_nm` at both end texels' centres.
 ///
 /// The original shades a film of thickness `d` seen at `n.v` by reading the
 /// texture at the view depth `d / (n.v)` ([`thin_film_texture_lookup`]).

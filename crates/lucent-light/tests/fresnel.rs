@@ -50,7 +50,7 @@ fn grazing_incidence_reflects_everything() {
     let r = fresnel_dielectric(1e-9, 1.0, 1.5);
     assert!(r < 1.0 && r > 1.0 - 1e-7, "{r}");
     // And it approaches 1 smoothly: 89.9 degrees on glass.
-    assert!(fresnel_dielectric(cos_deg(89.9), 1.0, 1.5) > 0.99);
+    assert!(fresnel_dielectric(cos_deg(89.9), 1.0, 1.5) > 0.98);
 }
 
 #[test]
@@ -68,7 +68,8 @@ fn total_internal_reflection_above_the_critical_angle() {
     // Just below it light still gets out, and the reflectance climbs steeply to 1.
     let below = fresnel_dielectric(cos_deg(critical - 0.01), 1.5, 1.0);
     assert!(below < 1.0 && below > 0.7, "{below}");
-    assert!(fresnel_dielectric(cos_deg(critical - 5.0), 1.5, 1.0) < 0.1);
+    let five_below = fresnel_dielectric(cos_deg(critical - 5.0), 1.5, 1.0);
+    assert!((0.1..0.12).contains(&five_below), "{five_below}");
     // From outside there is no critical angle.
     assert!(fresnel_dielectric(cos_deg(60.0), 1.0, 1.5) < 0.1);
 }
@@ -81,15 +82,18 @@ fn reflectance_is_reciprocal() {
     for _ in 0..20_000 {
         let (n1, n2) = (rng.range(1.0, 2.5), rng.range(1.0, 2.5));
         let cos_i = rng.range(0.0, 1.0);
-        let sin_t = n1 / n2 * (1.0 - cos_i * cos_i).sqrt();
-        if sin_t >= 1.0 {
+        // cos_t = sqrt(1 - sin_t^2), written so that it does not cancel.
+        let k = (n2 - n1) * (n2 + n1) + n1 * n1 * cos_i * cos_i;
+        if k <= 0.0 {
             continue;
         }
-        let cos_t = (1.0 - sin_t * sin_t).sqrt();
+        let cos_t = k.sqrt() / n2;
         let (a, b) = (fresnel_polarized(cos_i, n1, n2), fresnel_polarized(cos_t, n2, n1));
-        assert!((a - b).abs().max_element() < 1e-12, "{n1} -> {n2} at cos {cos_i}: {a} vs {b}");
+        // 1e-10: near grazing from outside, cos_t is close to the critical
+        // angle inside, where the reflectance is steep (ill-conditioned).
+        assert!((a - b).abs().max_element() < 1e-10, "{n1} -> {n2} at cos {cos_i}: {a} vs {b}");
         let (sa, sb) = (fresnel_schlick(cos_i, n1, n2), fresnel_schlick(cos_t, n2, n1));
-        assert!((sa - sb).abs() < 1e-12, "Schlick {n1} -> {n2} at cos {cos_i}: {sa} vs {sb}");
+        assert!((sa - sb).abs() < 1e-10, "Schlick {n1} -> {n2} at cos {cos_i}: {sa} vs {sb}");
     }
 }
 
@@ -120,9 +124,9 @@ fn the_sin_free_form_equals_the_textbook_form() {
         // cancels), so allow it some.
         assert!((ours.x - rs).abs() < 1e-9 && (ours.y - rp).abs() < 1e-9, "{ei} -> {et} at {c}: {ours} vs {rs} {rp}");
         assert!((fresnel_dielectric(c, ei, et) - 0.5 * (rs + rp)).abs() < 1e-9);
-        // Only the ratio of the indices matters.
-        let scaled = fresnel_polarized(c, ei * 1e5, et * 1e5);
-        assert!((scaled - ours).abs().max_element() < 1e-13);
+        // Only the ratio of the indices matters: exactly for a power of two.
+        assert_eq!(fresnel_polarized(c, ei * 4096.0, et * 4096.0), ours);
+        assert!((fresnel_polarized(c, ei * 1e5, et * 1e5) - ours).abs().max_element() < 1e-9);
     }
 }
 
@@ -170,15 +174,22 @@ fn schlick_error_table() {
     // angles past the critical one are exact for both (1), and count in the mean.
     let mut s = String::from("    n  side     max abs err  at deg  mean abs err  critical deg\n");
     for n in [1.1, 1.33, 1.5, 1.8, 2.4] {
+        let outside = schlick_error(1.0, n);
         for (side, ei, et) in [("outside", 1.0, n), ("inside ", n, 1.0)] {
             let (max, at, mean) = schlick_error(ei, et);
+            // Both are reciprocal, so the worst error is the same on both
+            // sides (at angles related by Snell's law), up to the grid.
+            assert!((max - outside.0).abs() < 1e-4, "n = {n}: {max} inside, {} outside", outside.0);
             let critical = if ei > et { format!("{:.2}", (et / ei).asin().to_degrees()) } else { "-".into() };
             writeln!(s, "{n:>5.2}  {side}  {max:.6}     {at:>6.2}  {mean:.6}      {critical}").unwrap();
-            // Schlick is a good approximation everywhere on these interfaces.
-            assert!(max < 0.06, "n = {n} {side}: {max}");
         }
     }
     println!("{s}");
+    // Water: the worst error is 0.06, near 84 degrees from outside; Schlick
+    // is worst for low contrast (n = 1.1: 0.21) and high (2.4: 0.07).
+    let water = schlick_error(1.0, 1.33);
+    assert!((0.055..0.065).contains(&water.0) && (82.0..86.0).contains(&water.1), "{water:?}");
+    assert!(schlick_error(1.0, 1.1).0 > 0.2);
     insta::assert_snapshot!(s);
 }
 

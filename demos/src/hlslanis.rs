@@ -1,0 +1,158 @@
+//! The `hlslanis` demo (9.d3d.hlslanis): brushed metal whose highlight turns
+//! with the brushing, by analytic Kajiya-Kay or by the original sample's
+//! lookup table.
+
+use crate::{Demo, DemoError, FrameTarget, KnobSpec, Knobs, Orbit};
+use glam::{DVec3, DVec4, Mat4, Quat, Vec3};
+use lucent_gpu::{ForwardRenderer, GpuContext, GpuTexture, PassTimer, wgpu};
+use lucent_light::{Lut2d, Material, Model, aniso_lut_table};
+use lucent_scene::{Camera, Mesh, Object, Scene, Surface, WorldLight};
+
+/// Brushed metal: a square plate that spins about its normal, and a sphere
+/// brushed along its parallels.
+pub struct HlslAnis {
+    scene: Scene,
+    renderer: ForwardRenderer,
+    /// The table and the (size, exponent) it was built for, so that it is
+    /// rebuilt only when one of them changes.
+    lut: Option<(GpuTexture, TableKey)>,
+    /// The (size, exponent) the knobs ask for.
+    wanted: TableKey,
+}
+
+/// What a lookup table depends on: its size and the exponent baked in.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct TableKey {
+    size: usize,
+    exponent: f64,
+}
+
+impl TableKey {
+    fn of(knobs: &Knobs) -> Self {
+        Self { size: knobs.int("lut_size") as usize, exponent: knobs.float("exponent") }
+    }
+}
+
+impl HlslAnis {
+    /// The model the `method` knob picks.
+    pub fn model(knobs: &Knobs) -> Model {
+        match knobs.choice("method") {
+            "lut" => Model::AnisoLut,
+            _ => Model::KajiyaKay,
+        }
+    }
+
+    /// The table the lookup method reads, for the knobs' size and exponent.
+    pub fn table(knobs: &Knobs) -> Lut2d {
+        aniso_lut_table(knobs.int("lut_size") as usize, knobs.float("exponent"))
+    }
+
+    /// The scene for the given knobs.
+    pub fn scene(knobs: &Knobs) -> Result<Scene, DemoError> {
+        let rgb = |n: &str| DVec3::from_array(knobs.color(n));
+        let material = Material::new(rgb("color"), rgb("specular"), knobs.float("exponent"))
+            .and_then(|m| m.with_params(DVec4::new(knobs.float("brush_angle").to_radians(), 0.0, 0.0, 0.0)))
+            .map_err(|e| DemoError::Usage(e.to_string()))?;
+        let model = Self::model(knobs);
+        let mut scene = Scene::new(Camera::looking_at(Vec3::new(0.0, 3.0, 5.0), Vec3::ZERO, 1.0));
+        let plate = scene.add_mesh(Mesh::plane(2.4, 2.4, 16));
+        let ball = scene.add_mesh(Mesh::sphere(0.8, 64, 32));
+        let spin = Quat::from_rotation_y(knobs.float("spin").to_radians() as f32);
+        scene.objects.push(Object {
+            mesh: plate,
+            transform: Mat4::from_rotation_translation(spin, Vec3::new(-1.35, -0.2, 0.0)),
+            model,
+            material,
+            surface: Surface::Lit,
+        });
+        scene.objects.push(Object {
+            mesh: ball,
+            transform: Mat4::from_rotation_translation(Quat::from_rotation_x(0.9), Vec3::new(1.5, 0.3, 0.0)),
+            model,
+            material,
+            surface: Surface::Lit,
+        });
+        scene.lights.push(WorldLight::point(Vec3::new(-2.0, 3.0, 1.0), Vec3::ONE));
+        scene.ambient = Vec3::splat(0.05);
+        Ok(scene)
+    }
+}
+
+impl Demo for HlslAnis {
+    const NAME: &'static str = "hlslanis";
+
+    fn knob_specs() -> Vec<KnobSpec> {
+        vec![
+            KnobSpec::choice(
+                "method",
+                "analytic Kajiya-Kay, or the original's lookup table of (t.l, t.v)",
+                &["analytic", "lut"],
+                0,
+            ),
+            KnobSpec::float("exponent", "specular exponent along the brushing cone", 1.0, 512.0, 8.0, 48.0),
+            KnobSpec::float(
+                "brush_angle",
+                "brushing direction about the normal, degrees from the mesh tangent",
+                -180.0,
+                180.0,
+                15.0,
+                0.0,
+            ),
+            KnobSpec::float("spin", "turns the plate about its normal, degrees", -180.0, 180.0, 15.0, 0.0),
+            KnobSpec::int("lut_size", "texels per side of the lookup table", 2, 1024, 64),
+            KnobSpec::color("color", "diffuse colour", 1.0, [0.25, 0.25, 0.28]),
+            KnobSpec::color("specular", "highlight colour", 1.0, [0.8, 0.75, 0.65]),
+        ]
+    }
+
+    fn initial_view() -> Orbit {
+        Orbit { pitch: 0.6, distance: 6.5, ..Orbit::default() }
+    }
+
+    fn new(ctx: &GpuContext, format: wgpu::TextureFormat, knobs: &Knobs) -> Result<Self, DemoError> {
+        Ok(Self {
+            scene: Self::scene(knobs)?,
+            renderer: ForwardRenderer::new(ctx, format),
+            lut: None,
+            wanted: TableKey::of(knobs),
+        })
+    }
+
+    fn knobs_changed(&mut self, knobs: &mut Knobs) -> Result<(), DemoError> {
+        let fresh = Self::scene(knobs)?;
+        for (o, f) in self.scene.objects.iter_mut().zip(fresh.objects) {
+            o.model = f.model;
+            o.material = f.material;
+            o.transform = f.transform;
+        }
+        // The next frame rebuilds the table if its size or exponent changed.
+        self.wanted = TableKey::of(knobs);
+        Ok(())
+    }
+
+    fn passes(&self) -> Vec<&'static str> {
+        vec!["forward"]
+    }
+
+    fn render(
+        &mut self,
+        ctx: &GpuContext,
+        camera: &Camera,
+        target: &FrameTarget<'_>,
+        encoder: &mut wgpu::CommandEncoder,
+        timer: &mut PassTimer,
+    ) -> Result<(), DemoError> {
+        self.scene.camera = *camera;
+        self.renderer.prepare(ctx, &self.scene)?;
+        if self.lut.as_ref().is_none_or(|(_, key)| *key != self.wanted) {
+            let TableKey { size, exponent } = self.wanted;
+            let texture = GpuTexture::from_lut(ctx, "aniso lookup table", &aniso_lut_table(size, exponent))?;
+            for i in 0..self.scene.objects.len() {
+                self.renderer.set_texture(ctx, i, &texture)?;
+            }
+            self.lut = Some((texture, self.wanted));
+        }
+        self.renderer.encode(&self.scene, encoder, target.color, target.depth, timer.pass("forward"));
+        Ok(())
+    }
+}
