@@ -66,17 +66,19 @@ impl GpuTexture {
     /// (32-bit float filtering is an optional feature); they keep about
     /// three decimal digits, which is part of the table method's error.
     pub fn from_lut(ctx: &GpuContext, label: &str, lut: &Lut2d) -> Result<Self, GpuError> {
-        let size = u32::try_from(lut.size).map_err(|_| GpuError::Scene(format!("{label}: table too large")))?;
+        let too_large = |_| GpuError::Scene(format!("{label}: table too large"));
+        let (width, height) =
+            (u32::try_from(lut.width).map_err(too_large)?, u32::try_from(lut.height).map_err(too_large)?);
         let max = ctx.device.limits().max_texture_dimension_2d;
-        if size > max {
-            return Err(GpuError::TargetSize { width: size, height: size, max });
+        if width > max || height > max {
+            return Err(GpuError::TargetSize { width, height, max });
         }
         let halves: Vec<u16> = lut.texels.iter().flatten().map(|&v| half::f16::from_f32(v).to_bits()).collect();
         let texture = ctx.device.create_texture_with_data(
             &ctx.queue,
             &wgpu::TextureDescriptor {
                 label: Some(label),
-                size: wgpu::Extent3d { width: size, height: size, depth_or_array_layers: 1 },
+                size: wgpu::Extent3d { width, height, depth_or_array_layers: 1 },
                 mip_level_count: 1,
                 sample_count: 1,
                 dimension: wgpu::TextureDimension::D2,

@@ -9,19 +9,19 @@ use lucent_gpu::{GpuTexture, ModelSample, evaluate_model};
 use lucent_light::glam::{DVec3, DVec4};
 use lucent_light::{
     ConstantTexture, Light, Lights, Lut2d, Material, Model, ModelInput, SurfacePoint, TextureSampler, aniso_lut_table,
-    random_inputs,
+    fringe_texture, random_inputs,
 };
 
 /// A table rounded to half floats, as the GPU stores it, so that the CPU
 /// samples exactly the texel values the GPU filters.
 fn as_uploaded(lut: &Lut2d) -> Lut2d {
     let texels = lut.texels.iter().map(|t| t.map(|v| half::f16::from_f32(v).to_f32())).collect();
-    Lut2d { size: lut.size, texels }
+    Lut2d { width: lut.width, height: lut.height, texels }
 }
 
 /// A coloured test pattern for the textured model.
 fn pattern() -> Lut2d {
-    Lut2d::from_fn(16, |u, v| [u as f32, v as f32, ((u * 7.0).sin() * 0.5 + 0.5) as f32, 1.0])
+    Lut2d::from_fn(16, 16, |u, v| [u as f32, v as f32, ((u * 7.0).sin() * 0.5 + 0.5) as f32, 1.0])
 }
 
 /// The texture each model reads in these tests (CPU side, GPU side).
@@ -29,6 +29,7 @@ fn texture_for(model: Model, exponent: f64) -> Option<(Lut2d, GpuTexture)> {
     let table = match model {
         Model::AnisoLut => aniso_lut_table(64, exponent),
         Model::Textured => pattern(),
+        Model::ThinFilm => Lut2d::row(fringe_texture(256, 4000.0, 1.33, 1.0, 32)),
         _ => return None,
     };
     let cpu = as_uploaded(&table);
@@ -77,16 +78,28 @@ fn tolerance(model: Model) -> f64 {
 fn gpu_models_agree_with_the_f64_references_on_random_inputs() {
     let cases = random_inputs(12_000, 0x00C0_FFEE, (1.0, 200.0));
     for model in Model::ALL {
-        // The table bakes one exponent in, so its inputs share that exponent.
-        let cases: Vec<ModelInput> = if model == Model::AnisoLut {
-            cases.iter().cloned().map(|mut c| (c.material.exponent = 32.0, c).1).collect()
-        } else {
-            cases.clone()
+        let cases: Vec<ModelInput> = match model {
+            // The table bakes one exponent in, so its inputs share that exponent.
+            Model::AnisoLut => cases.iter().cloned().map(|mut c| (c.material.exponent = 32.0, c).1).collect(),
+            // Films as the demo makes them: up to 2 micrometres thick, real
+            // indices, every method, 1 to 128 wavelengths.
+            Model::ThinFilm => cases.iter().cloned().enumerate().map(|(i, c)| film_case(i, c)).collect(),
+            _ => cases.clone(),
         };
         let texture = texture_for(model, 32.0);
         let worst = compare(model, &cases, texture.as_ref(), tolerance(model));
         eprintln!("{model:?}: worst absolute error {worst:.2e} over {} inputs", cases.len());
     }
+}
+
+/// A random film for case `i` (thickness, indices, method and wavelength
+/// count drawn from the case's own random parameters).
+fn film_case(i: usize, mut c: ModelInput) -> ModelInput {
+    let p = c.material.params;
+    let f = |x: f64| f64::from(x as f32);
+    c.material.params = DVec4::new(f(2000.0 * p.x), f(1.2 + 1.2 * p.y), f(1.0 + 0.8 * p.z), 4000.0);
+    c.material.options = [(i % 3) as u32, 1 + (p.w * 127.0) as u32, 0, 0];
+    c
 }
 
 fn at(normal: DVec3, tangent: DVec3, position: DVec3, material: Material, lights: Lights) -> ModelInput {

@@ -82,7 +82,7 @@ pub fn aniso_lut_uv(cos_l: f64, cos_v: f64) -> DVec2 {
 /// `t.v = 2v - 1` in r (diffuse) and g (specular), with the exponent baked
 /// in, so a new exponent needs a new table.
 pub fn aniso_lut_table(size: usize, exponent: f64) -> Lut2d {
-    Lut2d::from_fn(size, |u, v| {
+    Lut2d::from_fn(size, size, |u, v| {
         let k = kajiya_kay_terms(2.0 * u - 1.0, 2.0 * v - 1.0, exponent);
         [k.x as f32, k.y as f32, 0.0, 1.0]
     })

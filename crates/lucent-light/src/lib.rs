@@ -23,6 +23,7 @@ mod classic;
 mod common;
 mod diffuse;
 mod error;
+mod film;
 mod fresnel;
 mod gpu;
 mod inputs;
@@ -43,6 +44,7 @@ pub use common::{
 };
 pub use diffuse::{diffuse, lambert};
 pub use error::LightError;
+pub use film::{FILM_RGB, FILM_SPECTRAL, FILM_TEXTURE, film_color, thin_film_surface};
 pub use fresnel::{
     FRESNEL_GRAZING_COS, FRESNEL_MIN_INDEX_RATIO, fresnel_dielectric, fresnel_polarized, fresnel_schlick, refract_dir,
 };
@@ -83,9 +85,11 @@ pub mod wgsl {
     pub const TEXTURED: &str = include_str!("textured.wgsl");
     /// `kajiya_kay` and `aniso_lut`; needs [`COMMON`].
     pub const KAJIYA_KAY: &str = include_str!("kajiya_kay.wgsl");
+    /// `film_color` and `thin_film_surface`; needs [`SHINY`] and [`THIN_FILM`].
+    pub const FILM: &str = include_str!("film.wgsl");
 
     /// Every model in one module, ready to be prepended to an entry point.
     pub fn all_models() -> String {
-        [COMMON, DIFFUSE, SHINY, CLASSIC, TEXTURED, KAJIYA_KAY].join("\n")
+        [COMMON, DIFFUSE, SHINY, CLASSIC, TEXTURED, KAJIYA_KAY, FRESNEL, CIE, THIN_FILM, FILM].join("\n")
     }
 }

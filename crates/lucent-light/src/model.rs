@@ -1,7 +1,10 @@
 //! The lighting models a forward pipeline can be built for, and how each is
 //! called from WGSL and on the CPU.
 
-use crate::{Lights, Material, SurfacePoint, TextureSampler, aniso_lut, classic, diffuse, kajiya_kay, shiny, textured};
+use crate::{
+    Lights, Material, SurfacePoint, TextureSampler, aniso_lut, classic, diffuse, kajiya_kay, shiny, textured,
+    thin_film_surface,
+};
 use glam::DVec3;
 
 /// A lighting model. Each has an f64 CPU reference and a WGSL twin; the
@@ -20,12 +23,21 @@ pub enum Model {
     KajiyaKay,
     /// Kajiya-Kay read from a lookup table indexed by (t.l, t.v).
     AnisoLut,
+    /// A diffuse base with reflections coloured by thin-film interference.
+    ThinFilm,
 }
 
 impl Model {
     /// Every model, in a stable order.
-    pub const ALL: [Model; 6] =
-        [Model::Diffuse, Model::Shiny, Model::Classic, Model::Textured, Model::KajiyaKay, Model::AnisoLut];
+    pub const ALL: [Model; 7] = [
+        Model::Diffuse,
+        Model::Shiny,
+        Model::Classic,
+        Model::Textured,
+        Model::KajiyaKay,
+        Model::AnisoLut,
+        Model::ThinFilm,
+    ];
 
     /// The WGSL expression that shades with this model, given a `Surface`
     /// `s`, a `Material` `m`, `lights`, and the object's texture bound as
@@ -40,12 +52,13 @@ impl Model {
             Model::AnisoLut => {
                 "aniso_lut(s.normal, s.tangent.xyz, s.position, m, lights, material_texture, material_sampler)"
             }
+            Model::ThinFilm => "thin_film_surface(s.normal, s.position, m, lights, material_texture, material_sampler)",
         }
     }
 
     /// Whether the model reads the object's texture.
     pub fn uses_texture(self) -> bool {
-        matches!(self, Model::Textured | Model::AnisoLut)
+        matches!(self, Model::Textured | Model::AnisoLut | Model::ThinFilm)
     }
 
     /// The CPU reference of this model at `s`; `texture` is what the
@@ -58,6 +71,7 @@ impl Model {
             Model::Textured => textured(s.normal, s.position, s.uv, material, lights, texture),
             Model::KajiyaKay => kajiya_kay(s.normal, s.tangent.truncate(), s.position, material, lights),
             Model::AnisoLut => aniso_lut(s.normal, s.tangent.truncate(), s.position, material, lights, texture),
+            Model::ThinFilm => thin_film_surface(s.normal, s.position, material, lights, texture),
         }
     }
 }

@@ -11,6 +11,8 @@ use glam::{DVec2, DVec4};
 pub trait TextureSampler {
     /// The filtered texel at `uv` (mip level 0), in linear values.
     fn sample(&self, uv: DVec2) -> DVec4;
+    /// Width and height in texels, as WGSL's `textureDimensions`.
+    fn dimensions(&self) -> (usize, usize);
 }
 
 /// A texture of constant value, for models that take one but are given none.
@@ -21,46 +23,91 @@ impl TextureSampler for ConstantTexture {
     fn sample(&self, _uv: DVec2) -> DVec4 {
         self.0
     }
+
+    fn dimensions(&self) -> (usize, usize) {
+        (1, 1)
+    }
 }
 
-/// A square grid of RGBA values sampled bilinearly with clamp-to-edge, the
-/// way WebGPU filters (texel centres at `(i + 0.5) / size`): lookup tables
+/// A grid of RGBA values sampled bilinearly with clamp-to-edge, the way
+/// WebGPU filters (texel centres at `(i + 0.5) / width`): lookup tables
 /// that models generate and upload as float textures.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Lut2d {
-    /// Texels per side.
-    pub size: usize,
-    /// Row-major texels, `size * size` of them; row 0 is v = 0.
+    /// Texels per row.
+    pub width: usize,
+    /// Rows.
+    pub height: usize,
+    /// Row-major texels, `width * height` of them; row 0 is v = 0.
     pub texels: Vec<[f32; 4]>,
 }
 
 impl Lut2d {
     /// A table whose texel at (i, j) is `f(u, v)` at the texel's centre.
-    pub fn from_fn(size: usize, f: impl Fn(f64, f64) -> [f32; 4]) -> Self {
-        let size = size.max(1);
-        let mut texels = Vec::with_capacity(size * size);
-        for j in 0..size {
-            for i in 0..size {
-                texels.push(f((i as f64 + 0.5) / size as f64, (j as f64 + 0.5) / size as f64));
+    pub fn from_fn(width: usize, height: usize, f: impl Fn(f64, f64) -> [f32; 4]) -> Self {
+        let (width, height) = (width.max(1), height.max(1));
+        let mut texels = Vec::with_capacity(width * height);
+        for j in 0..height {
+            for i in 0..width {
+                texels.push(f((i as f64 + 0.5) / width as f64, (j as f64 + 0.5) / height as f64));
             }
         }
-        Self { size, texels }
+        Self { width, height, texels }
+    }
+
+    /// A one-row table (a 1D lookup, such as the thin-film fringes).
+    pub fn row(texels: Vec<[f32; 4]>) -> Self {
+        let texels = if texels.is_empty() { vec![[0.0; 4]] } else { texels };
+        Self { width: texels.len(), height: 1, texels }
     }
 
     fn texel(&self, i: isize, j: isize) -> DVec4 {
-        let c = |k: isize| k.clamp(0, self.size as isize - 1) as usize;
-        DVec4::from(self.texels[c(j) * self.size + c(i)].map(f64::from))
+        let i = i.clamp(0, self.width as isize - 1) as usize;
+        let j = j.clamp(0, self.height as isize - 1) as usize;
+        DVec4::from(self.texels[j * self.width + i].map(f64::from))
     }
 }
 
 impl TextureSampler for Lut2d {
+    fn dimensions(&self) -> (usize, usize) {
+        (self.width, self.height)
+    }
+
     fn sample(&self, uv: DVec2) -> DVec4 {
-        let p = uv.clamp(DVec2::ZERO, DVec2::ONE) * self.size as f64 - 0.5;
+        let p = uv.clamp(DVec2::ZERO, DVec2::ONE) * DVec2::new(self.width as f64, self.height as f64) - 0.5;
         let base = p.floor();
         let f = p - base;
         let (i, j) = (base.x as isize, base.y as isize);
         let top = self.texel(i, j).lerp(self.texel(i + 1, j), f.x);
         let bottom = self.texel(i, j + 1).lerp(self.texel(i + 1, j + 1), f.x);
         top.lerp(bottom, f.y)
+    }
+}
+
+/// A slice of texels is a one-row texture (an empty one reads black).
+impl TextureSampler for [[f32; 4]] {
+    fn dimensions(&self) -> (usize, usize) {
+        (self.len(), 1)
+    }
+
+    fn sample(&self, uv: DVec2) -> DVec4 {
+        if self.is_empty() {
+            return DVec4::ZERO;
+        }
+        let x = uv.x.clamp(0.0, 1.0) * self.len() as f64 - 0.5;
+        let i = x.floor();
+        let f = x - i;
+        let at = |k: f64| DVec4::from(self[k.clamp(0.0, self.len() as f64 - 1.0) as usize].map(f64::from));
+        at(i).lerp(at(i + 1.0), f)
+    }
+}
+
+impl TextureSampler for Vec<[f32; 4]> {
+    fn dimensions(&self) -> (usize, usize) {
+        self.as_slice().dimensions()
+    }
+
+    fn sample(&self, uv: DVec2) -> DVec4 {
+        self.as_slice().sample(uv)
     }
 }

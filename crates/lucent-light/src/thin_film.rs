@@ -24,8 +24,8 @@
 //! - the thickness is clamped to [0, [`THIN_FILM_MAX_THICKNESS_NM`]] and the
 //!   wavelength raised to at least 1 nm.
 
-use crate::{cie_cmf, spectral_wavelength, xyz_to_srgb_white_balanced};
-use glam::DVec3;
+use crate::{TextureSampler, cie_cmf, spectral_wavelength, xyz_to_srgb_white_balanced};
+use glam::{DVec2, DVec3};
 use std::f64::consts::TAU;
 
 /// Cosines below this are grazing: the reflectance is 1 there.
@@ -195,7 +195,7 @@ pub const THIN_FILM_LOOKUP_EPSILON: f64 = 1e-6;
 /// Reads a [`fringe_texture`] the way the original shader does: at the view
 /// depth `thickness_nm / n_dot_v`, interpolating linearly between the two
 /// nearest texels and clamping at both ends (as a linear, clamp-to-edge
-/// sampler does). An empty texture gives black.
+/// sampler does), through `texture` (a one-row [`crate::Lut2d`]).
 ///
 /// `n_dot_v` is clamped to [1e-6, 1], `max_view_depth_nm` raised to 1e-6,
 /// the thickness clamped as in [`thin_film_reflectance`]. The WGSL twin
@@ -205,24 +205,17 @@ pub const THIN_FILM_LOOKUP_EPSILON: f64 = 1e-6;
 /// (typically 8 fractional bits), so it matches this function to about
 /// 1/256 of the difference between neighbouring texels.
 pub fn thin_film_texture_lookup(
-    texture: &[[f32; 4]],
+    texture: &dyn TextureSampler,
     thickness_nm: f64,
     n_dot_v: f64,
     max_view_depth_nm: f64,
 ) -> DVec3 {
-    if texture.is_empty() {
-        return DVec3::ZERO;
-    }
-    let last = (texture.len() - 1) as f64;
+    let w = texture.dimensions().0 as f64;
+    let last = (w - 1.0).max(0.0);
     let d = thin_film_clamp_thickness(thickness_nm);
     let nv = if n_dot_v > THIN_FILM_LOOKUP_EPSILON { n_dot_v.min(1.0) } else { THIN_FILM_LOOKUP_EPSILON };
     let max_depth =
         if max_view_depth_nm > THIN_FILM_LOOKUP_EPSILON { max_view_depth_nm } else { THIN_FILM_LOOKUP_EPSILON };
     let x = (d / (nv * max_depth) * last).clamp(0.0, last);
-    let i0 = x.floor();
-    let f = x - i0;
-    let i0 = i0 as usize;
-    let i1 = (i0 + 1).min(texture.len() - 1);
-    let texel = |i: usize| DVec3::new(f64::from(texture[i][0]), f64::from(texture[i][1]), f64::from(texture[i][2]));
-    texel(i0) * (1.0 - f) + texel(i1) * f
+    texture.sample(DVec2::new((x + 0.5) / w.max(1.0), 0.5)).truncate()
 }

@@ -53,8 +53,9 @@ fn cs(@builtin(global_invocation_id) id: vec3<u32>) {
 }
 "#;
     validate("entry points", &[wgsl::COMMON, wgsl::FRESNEL, wgsl::CIE, wgsl::THIN_FILM, entry].join("\n"));
-    // Beside every lighting model: no name is declared twice.
-    validate("models + optics", &[wgsl::all_models().as_str(), wgsl::FRESNEL, wgsl::CIE, wgsl::THIN_FILM].join("\n"));
+    // Every model in one module (the optics included): no name is declared twice.
+    validate("all models", &wgsl::all_models());
+    validate("film", &[wgsl::COMMON, wgsl::DIFFUSE, wgsl::SHINY, wgsl::CIE, wgsl::THIN_FILM, wgsl::FILM].join("\n"));
 }
 
 /// `(name, argument names)` of every `fn` in a Rust source, `pub` or not.

@@ -62,15 +62,18 @@ proptest! {
 
     #[test]
     fn lights_add_up(a in v3(10.0), b in v3(10.0), n in v3(1.0), p in v3(3.0)) {
-        // Several lights are the sum of each alone (light is additive).
+        // Several lights are the sum of each alone (light is additive): what
+        // each light adds to the unlit surface (which may reflect its
+        // surroundings, as the thin film does) adds up.
         let m = Material::lecture_plastic(DVec3::new(0.8, 0.4, 0.2));
         let la = Light::point(a, DVec3::new(1.0, 0.5, 0.0));
         let lb = Light::directional(b, DVec3::new(0.0, 0.3, 1.0));
         for model in Model::ALL {
-            let both = shade(model, n, p, &m, &Lights::new(DVec3::ZERO, vec![la, lb]).unwrap());
-            let sum = shade(model, n, p, &m, &Lights::new(DVec3::ZERO, vec![la]).unwrap())
-                + shade(model, n, p, &m, &Lights::new(DVec3::ZERO, vec![lb]).unwrap());
-            prop_assert!((both - sum).abs().max_element() < 1e-12);
+            let lit = |items: Vec<Light>| shade(model, n, p, &m, &Lights::new(DVec3::ZERO, items).unwrap());
+            let unlit = lit(vec![]);
+            let both = lit(vec![la, lb]) - unlit;
+            let sum = (lit(vec![la]) - unlit) + (lit(vec![lb]) - unlit);
+            prop_assert!((both - sum).abs().max_element() < 1e-12, "{model:?}");
         }
     }
 
@@ -116,7 +119,7 @@ fn degenerate_inputs_give_finite_output() {
     // A zero interpolated normal: no direct light from any direction (a
     // light behind the point included), only ambient.
     for model in Model::ALL {
-        let ambient_only = shade(model, DVec3::Z, p, &m, &unlit);
+        let ambient_only = shade(model, DVec3::ZERO, p, &m, &unlit);
         for light in [DVec3::new(0.0, 3.0, 0.0), DVec3::new(0.0, 0.0, -9.0), DVec3::new(2.0, -1.0, -1.0)] {
             let c = shade(model, DVec3::ZERO, p, &m, &light_at(light));
             assert_eq!(c, ambient_only, "{model:?}, zero normal, light at {light}");

@@ -273,7 +273,7 @@ fn the_fringe_texture_holds_the_spectral_colour_at_each_view_depth() {
     );
     // Degenerate textures.
     assert!(fringe_texture(0, max_depth, 1.33, 1.0, 64).is_empty());
-    assert_eq!(thin_film_texture_lookup(&[], 100.0, 1.0, max_depth), DVec3::ZERO);
+    assert_eq!(thin_film_texture_lookup(&Vec::<[f32; 4]>::new(), 100.0, 1.0, max_depth), DVec3::ZERO);
     let one = fringe_texture(1, max_depth, 1.33, 1.0, 64);
     assert_eq!(one.len(), 1);
     assert_eq!(thin_film_texture_lookup(&one, 1234.0, 0.3, max_depth).x, f64::from(one[0][0]));
