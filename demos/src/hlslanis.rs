@@ -2,17 +2,17 @@
 //! with the brushing, by analytic Kajiya-Kay or by the original sample's
 //! lookup table.
 
+use crate::view::ForwardView;
 use crate::{Demo, DemoError, FrameTarget, KnobSpec, Knobs, Orbit};
 use glam::{DVec3, DVec4, Mat4, Quat, Vec3};
-use lucent_gpu::{ForwardRenderer, GpuContext, GpuTexture, PassTimer, wgpu};
+use lucent_gpu::{GpuContext, GpuTexture, PassTimer, wgpu};
 use lucent_light::{Lut2d, Material, Model, aniso_lut_table};
 use lucent_scene::{Camera, Mesh, Object, Scene, Surface, WorldLight};
 
 /// Brushed metal: a square plate that spins about its normal, and a sphere
 /// brushed along its parallels.
 pub struct HlslAnis {
-    scene: Scene,
-    renderer: ForwardRenderer,
+    view: ForwardView,
     /// The table and the (size, exponent) it was built for, so that it is
     /// rebuilt only when one of them changes.
     lut: Option<(GpuTexture, TableKey)>,
@@ -110,17 +110,12 @@ impl Demo for HlslAnis {
     }
 
     fn new(ctx: &GpuContext, format: wgpu::TextureFormat, knobs: &Knobs) -> Result<Self, DemoError> {
-        Ok(Self {
-            scene: Self::scene(knobs)?,
-            renderer: ForwardRenderer::new(ctx, format),
-            lut: None,
-            wanted: TableKey::of(knobs),
-        })
+        Ok(Self { view: ForwardView::new(ctx, format, Self::scene(knobs)?), lut: None, wanted: TableKey::of(knobs) })
     }
 
     fn knobs_changed(&mut self, knobs: &mut Knobs) -> Result<(), DemoError> {
         let fresh = Self::scene(knobs)?;
-        for (o, f) in self.scene.objects.iter_mut().zip(fresh.objects) {
+        for (o, f) in self.view.scene.objects.iter_mut().zip(fresh.objects) {
             o.model = f.model;
             o.material = f.material;
             o.transform = f.transform;
@@ -142,17 +137,16 @@ impl Demo for HlslAnis {
         encoder: &mut wgpu::CommandEncoder,
         timer: &mut PassTimer,
     ) -> Result<(), DemoError> {
-        self.scene.camera = *camera;
-        self.renderer.prepare(ctx, &self.scene)?;
+        self.view.prepare(ctx, camera)?;
         if self.lut.as_ref().is_none_or(|(_, key)| *key != self.wanted) {
             let TableKey { size, exponent } = self.wanted;
             let texture = GpuTexture::from_lut(ctx, "aniso lookup table", &aniso_lut_table(size, exponent))?;
-            for i in 0..self.scene.objects.len() {
-                self.renderer.set_texture(ctx, i, &texture)?;
+            for i in 0..self.view.scene.objects.len() {
+                self.view.renderer.set_texture(ctx, i, &texture)?;
             }
             self.lut = Some((texture, self.wanted));
         }
-        self.renderer.encode(&self.scene, encoder, target.color, target.depth, timer.pass("forward"));
+        self.view.encode(target, encoder, timer);
         Ok(())
     }
 }

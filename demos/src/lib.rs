@@ -13,7 +13,10 @@ pub mod knobs;
 mod lit;
 mod material;
 mod orbit;
+mod separate_specular;
+mod thin_film;
 mod timing;
+mod view;
 mod window;
 
 pub use cli::{Options, usage};
@@ -24,6 +27,8 @@ pub use knobs::{KnobKind, KnobSpec, KnobValue, Knobs};
 pub use lit::{Diffuse, DiffuseRecipe, LitDemo, LitRecipe, Shiny, ShinyRecipe};
 pub use material::{ChartEntry, MaterialChart};
 pub use orbit::Orbit;
+pub use separate_specular::SeparateSpecular;
+pub use thin_film::GlslThinFilm;
 pub use timing::FrameTimes;
 pub use window::run_window;
 

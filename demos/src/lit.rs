@@ -1,9 +1,10 @@
 //! The `diffuse` and `shiny` demos: the lecture's two shaders on a sphere
 //! and a torus, drawn by the forward-lit pass.
 
+use crate::view::ForwardView;
 use crate::{Demo, DemoError, FrameTarget, KnobSpec, Knobs};
 use glam::{DVec3, Mat4, Quat, Vec3};
-use lucent_gpu::{ForwardRenderer, GpuContext, PassTimer, wgpu};
+use lucent_gpu::{GpuContext, PassTimer, wgpu};
 use lucent_light::{Material, Model};
 use lucent_scene::{Camera, Mesh, Object, Scene, Surface, WorldLight};
 use std::marker::PhantomData;
@@ -131,8 +132,7 @@ impl LitRecipe for ShinyRecipe {
 
 /// A demo that is one [`Scene`] drawn by the forward pass.
 pub struct LitDemo<R> {
-    scene: Scene,
-    renderer: ForwardRenderer,
+    view: ForwardView,
     recipe: PhantomData<R>,
 }
 
@@ -158,15 +158,16 @@ impl<R: LitRecipe> Demo for LitDemo<R> {
     }
 
     fn new(ctx: &GpuContext, format: wgpu::TextureFormat, knobs: &Knobs) -> Result<Self, DemoError> {
-        Ok(Self { scene: Self::scene(knobs)?, renderer: ForwardRenderer::new(ctx, format), recipe: PhantomData })
+        Ok(Self { view: ForwardView::new(ctx, format, Self::scene(knobs)?), recipe: PhantomData })
     }
 
     /// Rebuilds lights and materials from the knobs; meshes stay uploaded.
     fn knobs_changed(&mut self, knobs: &mut Knobs) -> Result<(), DemoError> {
         let fresh = Self::scene(knobs)?;
-        self.scene.lights = fresh.lights;
-        self.scene.ambient = fresh.ambient;
-        for (o, f) in self.scene.objects.iter_mut().zip(fresh.objects) {
+        let scene = &mut self.view.scene;
+        scene.lights = fresh.lights;
+        scene.ambient = fresh.ambient;
+        for (o, f) in scene.objects.iter_mut().zip(fresh.objects) {
             o.material = f.material;
         }
         Ok(())
@@ -184,9 +185,6 @@ impl<R: LitRecipe> Demo for LitDemo<R> {
         encoder: &mut wgpu::CommandEncoder,
         timer: &mut PassTimer,
     ) -> Result<(), DemoError> {
-        self.scene.camera = *camera;
-        self.renderer.prepare(ctx, &self.scene)?;
-        self.renderer.encode(&self.scene, encoder, target.color, target.depth, timer.pass("forward"));
-        Ok(())
+        self.view.draw(ctx, camera, target, encoder, timer)
     }
 }

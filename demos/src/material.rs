@@ -2,9 +2,10 @@
 //! grid of spheres whose rows vary ambient, diffuse and specular
 //! reflectance and shininess, with the selected sphere editable.
 
+use crate::view::ForwardView;
 use crate::{Demo, DemoError, FrameTarget, KnobSpec, Knobs, Orbit};
 use glam::{DVec3, Mat4, Vec3};
-use lucent_gpu::{ForwardRenderer, GpuContext, PassTimer, wgpu};
+use lucent_gpu::{GpuContext, PassTimer, wgpu};
 use lucent_light::{Material, Model};
 use lucent_scene::{Camera, Mesh, Object, Scene, Surface, WorldLight};
 
@@ -81,8 +82,7 @@ impl ChartEntry {
 pub struct MaterialChart {
     entries: Vec<ChartEntry>,
     selected: usize,
-    scene: Scene,
-    renderer: ForwardRenderer,
+    view: ForwardView,
 }
 
 fn sphere_transform(index: usize, selected: usize) -> Mat4 {
@@ -149,7 +149,7 @@ impl Demo for MaterialChart {
     fn new(ctx: &GpuContext, format: wgpu::TextureFormat, knobs: &Knobs) -> Result<Self, DemoError> {
         let (entries, selected) = Self::entries(knobs);
         let scene = Self::scene(&entries, selected)?;
-        Ok(Self { entries, selected, scene, renderer: ForwardRenderer::new(ctx, format) })
+        Ok(Self { entries, selected, view: ForwardView::new(ctx, format, scene) })
     }
 
     fn knobs_changed(&mut self, knobs: &mut Knobs) -> Result<(), DemoError> {
@@ -161,7 +161,7 @@ impl Demo for MaterialChart {
         } else {
             self.entries[selected].edit(knobs, false);
         }
-        for (i, (object, entry)) in self.scene.objects.iter_mut().zip(&self.entries).enumerate() {
+        for (i, (object, entry)) in self.view.scene.objects.iter_mut().zip(&self.entries).enumerate() {
             object.material = entry.material()?;
             object.transform = sphere_transform(i, self.selected);
         }
@@ -180,9 +180,6 @@ impl Demo for MaterialChart {
         encoder: &mut wgpu::CommandEncoder,
         timer: &mut PassTimer,
     ) -> Result<(), DemoError> {
-        self.scene.camera = *camera;
-        self.renderer.prepare(ctx, &self.scene)?;
-        self.renderer.encode(&self.scene, encoder, target.color, target.depth, timer.pass("forward"));
-        Ok(())
+        self.view.draw(ctx, camera, target, encoder, timer)
     }
 }

@@ -7,9 +7,18 @@ use std::process::Command;
 fn gpu_binaries_write_a_png_and_report_frame_times() {
     let dir = std::env::temp_dir().join(format!("lucent-e2e-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
-    for (bin, name) in [(env!("CARGO_BIN_EXE_diffuse"), "diffuse"), (env!("CARGO_BIN_EXE_shiny"), "shiny")] {
+    // Every demo of the catalog, next to the binary cargo built for this test.
+    let bins = std::path::Path::new(env!("CARGO_BIN_EXE_diffuse")).parent().unwrap();
+    let names: Vec<&str> =
+        lucent_demos::CATALOG.lines().filter_map(|l| l.split('\t').next()).filter(|n| !n.is_empty()).collect();
+    assert!(names.len() >= 2);
+    for name in names {
         let png = dir.join(format!("{name}.png"));
-        let out = Command::new(bin).args(["--size", "96x64", "--frames", "3", "--out"]).arg(&png).output().unwrap();
+        let out = Command::new(bins.join(name))
+            .args(["--size", "96x64", "--frames", "3", "--out"])
+            .arg(&png)
+            .output()
+            .unwrap();
         let stdout = String::from_utf8_lossy(&out.stdout);
         assert!(out.status.success(), "{name}: {}", String::from_utf8_lossy(&out.stderr));
         assert!(stdout.contains("frame: median"), "{name}: {stdout}");

@@ -3,7 +3,9 @@
 //! `cargo xtask bless` rewrites the references; look at each new image
 //! before committing it.
 
-use lucent_demos::{Demo, Diffuse, HlslAnis, MaterialChart, Shiny, knobs_for, render_image};
+use lucent_demos::{
+    Demo, Diffuse, GlslThinFilm, HlslAnis, MaterialChart, SeparateSpecular, Shiny, knobs_for, render_image,
+};
 use lucent_eval::{GoldenReport, Tolerance, check_golden};
 use lucent_gpu::{AdapterRequest, GpuContext};
 use std::path::PathBuf;
@@ -78,4 +80,28 @@ fn golden_hlslanis_analytic() {
 #[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
 fn golden_hlslanis_lookup_table_turned() {
     golden::<HlslAnis>("hlslanis-lut", &["method=lut", "lut_size=32", "brush_angle=30", "spin=20"]);
+}
+
+#[test]
+#[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
+fn golden_separatespecular() {
+    golden::<SeparateSpecular>("separatespecular", &[]);
+}
+
+#[test]
+#[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
+fn golden_glslthinfilm_spectral() {
+    golden::<GlslThinFilm>("glslthinfilm", &[]);
+}
+
+#[test]
+#[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
+fn golden_glslthinfilm_rgb_thick() {
+    golden::<GlslThinFilm>("glslthinfilm-rgb-1500nm", &["method=rgb", "thickness=1500"]);
+}
+
+#[test]
+#[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
+fn golden_glslthinfilm_texture_oil() {
+    golden::<GlslThinFilm>("glslthinfilm-texture-oil", &["method=texture", "n_film=1.47", "n_substrate=1.33"]);
 }

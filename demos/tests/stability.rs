@@ -1,7 +1,9 @@
 //! Rendered into a float target at the lighting models' failure points,
 //! no pixel is NaN or infinite.
 
-use lucent_demos::{Demo, Diffuse, FrameTarget, Shiny, knobs_for};
+use lucent_demos::{
+    Demo, Diffuse, FrameTarget, GlslThinFilm, HlslAnis, MaterialChart, SeparateSpecular, Shiny, knobs_for,
+};
 use lucent_gpu::{AdapterRequest, GpuContext, PassTimer, RenderTarget, read_texture, wgpu};
 
 /// Renders into Rgba16Float, the float format every backend can render to
@@ -50,7 +52,7 @@ fn half_float_decoding() {
 fn gpu_no_nan_or_inf_pixels_at_the_failure_points() {
     let req = AdapterRequest::from_env().unwrap();
     let ctx = GpuContext::headless(&req).unwrap_or_else(|e| panic!("needs a GPU adapter: {e}"));
-    let cases: [(&str, Vec<f32>); 4] = [
+    let cases: [(&str, Vec<f32>); 12] = [
         // pow(0, 0) on every pixel whose bounce vector faces away.
         ("shiny exponent 0", render_f32::<Shiny>(&ctx, &["exponent=0"])),
         // A point light at the centre of the sphere: every sphere pixel has
@@ -64,6 +66,21 @@ fn gpu_no_nan_or_inf_pixels_at_the_failure_points() {
         ("diffuse grazing", render_f32::<Diffuse>(&ctx, &["light=directional", "light_elevation=90"])),
         // The brightest rig: several lights at full intensity.
         ("diffuse bright rig", render_f32::<Diffuse>(&ctx, &["lights=4", "light_color=4,4,4", "ambient=1"])),
+        // A sphere with shininess 0 in the material chart: pow(0, 0) again.
+        ("material shininess 0", render_f32::<MaterialChart>(&ctx, &["selected=0", "shininess=0"])),
+        // Brushing along every direction: somewhere the tangent is parallel
+        // to the light or the view, on the ball it turns through the normal.
+        ("hlslanis analytic", render_f32::<HlslAnis>(&ctx, &["brush_angle=90", "exponent=512"])),
+        ("hlslanis tiny table", render_f32::<HlslAnis>(&ctx, &["method=lut", "lut_size=2"])),
+        ("separate specular", render_f32::<SeparateSpecular>(&ctx, &["exponent=1"])),
+        // No film at all: it must reduce to the bare substrate, not divide by zero.
+        ("thin film 0 nm", render_f32::<GlslThinFilm>(&ctx, &["thickness=0"])),
+        ("thin film 0 nm rgb", render_f32::<GlslThinFilm>(&ctx, &["thickness=0", "method=rgb"])),
+        ("thin film thick texture", render_f32::<GlslThinFilm>(&ctx, &["thickness=2000", "method=texture"])),
+        (
+            "thin film one wavelength",
+            render_f32::<GlslThinFilm>(&ctx, &["wavelengths=1", "n_film=2.5", "n_substrate=2.5"]),
+        ),
     ];
     for (name, pixels) in cases {
         let bad = pixels.iter().filter(|v| !v.is_finite()).count();

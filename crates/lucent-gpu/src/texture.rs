@@ -61,6 +61,37 @@ impl GpuTexture {
         Self { view: texture.create_view(&Default::default()), texture, sampler: clamp_linear(ctx) }
     }
 
+    /// Uploads a lucent-texture image with every mip level it has, to be
+    /// read through `preset`. The size is checked against the device first,
+    /// so an oversized image is an error naming the limit.
+    pub fn from_texture2d(
+        ctx: &GpuContext,
+        texture: &lucent_texture::Texture2d,
+        preset: &lucent_texture::SamplerPreset,
+    ) -> Result<Self, GpuError> {
+        texture
+            .check_limit(ctx.device.limits().max_texture_dimension_2d)
+            .map_err(|e| GpuError::Scene(e.to_string()))?;
+        let gpu = ctx.checked(&format!("texture {}", texture.name()), |device| {
+            device.create_texture(&texture.descriptor(Some(texture.name())))
+        })?;
+        for up in texture.uploads() {
+            ctx.queue.write_texture(
+                wgpu::TexelCopyTextureInfo {
+                    texture: &gpu,
+                    mip_level: up.level,
+                    origin: wgpu::Origin3d { x: 0, y: 0, z: up.layer },
+                    aspect: wgpu::TextureAspect::All,
+                },
+                up.bytes,
+                up.layout,
+                up.size,
+            );
+        }
+        let sampler = ctx.device.create_sampler(&preset.descriptor());
+        Ok(Self { view: gpu.create_view(&Default::default()), texture: gpu, sampler })
+    }
+
     /// A lookup table as an Rgba16Float texture, filtered linearly and
     /// clamped. Half floats are the widest format every backend can filter
     /// (32-bit float filtering is an optional feature); they keep about

@@ -54,7 +54,7 @@ pub use error::TextureError;
 pub use load::{decode, load, load_hdr, load_jpeg, load_png};
 pub use normal::{GreenConvention, decode_normal, decode_normal_value, encode_normal};
 pub use procedural::{brick, checker, grid};
-pub use sampler::{Filter, SamplerPreset, Wrap};
+pub use sampler::{Filter, Sampled, SamplerPreset, Wrap};
 pub use sky::sky_cube;
 pub use texture::{MipLevel, Role, TexelFormat, Texture2d, Upload, mip_level_count};
 

@@ -196,3 +196,23 @@ impl Texture2d {
         }
     }
 }
+
+/// A texture with the sampler it is read through, as the CPU twins of the
+/// lighting models take it (mip level 0, as the models sample on the GPU).
+#[derive(Clone, Copy, Debug)]
+pub struct Sampled<'a> {
+    /// The texture.
+    pub texture: &'a Texture2d,
+    /// How it is filtered and wrapped.
+    pub preset: SamplerPreset,
+}
+
+impl lucent_light::TextureSampler for Sampled<'_> {
+    fn sample(&self, uv: glam::DVec2) -> glam::DVec4 {
+        self.texture.sample_level(self.preset.filter, self.preset.wrap, uv.as_vec2(), 0).as_dvec4()
+    }
+
+    fn dimensions(&self) -> (usize, usize) {
+        (self.texture.width() as usize, self.texture.height() as usize)
+    }
+}

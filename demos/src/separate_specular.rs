@@ -1,0 +1,136 @@
+//! The `separatespecular` demo (9.ogl.separatespecular): the same textured
+//! spheres lit with the highlight added before the texture (left, old
+//! fixed-function GL) and after it (right, GL 1.2's separate specular).
+
+use crate::view::ForwardView;
+use crate::{Demo, DemoError, FrameTarget, KnobSpec, Knobs, Orbit};
+use glam::{DVec3, Mat4, Vec3, Vec4};
+use lucent_gpu::{GpuContext, GpuTexture, PassTimer, wgpu};
+use lucent_light::{Material, Model, SEPARATE_SPECULAR, SINGLE_SUM};
+use lucent_scene::{Camera, Mesh, Object, Scene, Surface, WorldLight};
+use lucent_texture::{Filter, Role, SamplerPreset, Texture2d, Wrap, checker};
+
+/// Single sum on the left, separate specular on the right.
+pub struct SeparateSpecular {
+    view: ForwardView,
+    /// The texture and the knob value it was made for.
+    texture: Option<(GpuTexture, &'static str)>,
+    wanted: &'static str,
+}
+
+/// How the albedo is sampled: bilinear, repeating, level 0 (the model reads
+/// level 0, as the lecture's shaders do).
+pub const PRESET: SamplerPreset = SamplerPreset::new(Filter::Linear, false, Wrap::Repeat);
+
+impl SeparateSpecular {
+    /// The albedo the `texture` knob's value asks for: a dark-and-bright
+    /// checker, so that highlights cross both kinds of texel, or plain white.
+    pub fn albedo(texture: &str) -> Result<Texture2d, DemoError> {
+        let (a, b) = match texture {
+            "off" => (Vec4::ONE, Vec4::ONE),
+            _ => (Vec4::new(0.45, 0.04, 0.03, 1.0), Vec4::new(0.95, 0.8, 0.2, 1.0)),
+        };
+        checker(256, 8, a, b, Role::Color).map_err(|e| DemoError::Usage(e.to_string()))
+    }
+
+    /// Which of the two versions are drawn, left to right.
+    fn versions(knobs: &Knobs) -> Vec<u32> {
+        match knobs.choice("separate") {
+            "off" => vec![SINGLE_SUM],
+            "on" => vec![SEPARATE_SPECULAR],
+            _ => vec![SINGLE_SUM, SEPARATE_SPECULAR],
+        }
+    }
+
+    /// The scene for the given knobs.
+    pub fn scene(knobs: &Knobs) -> Result<Scene, DemoError> {
+        let spec = DVec3::from_array(knobs.color("specular"));
+        let base =
+            Material::new(DVec3::ONE, spec, knobs.float("exponent")).map_err(|e| DemoError::Usage(e.to_string()))?;
+        let mut scene = Scene::new(Camera::looking_at(Vec3::new(0.0, 0.0, 6.0), Vec3::ZERO, 1.0));
+        let sphere = scene.add_mesh(Mesh::sphere(1.0, 64, 32));
+        let versions = Self::versions(knobs);
+        let step = 2.3;
+        let first = -(versions.len() as f32 - 1.0) * 0.5 * step;
+        for (i, option) in versions.into_iter().enumerate() {
+            scene.objects.push(Object {
+                mesh: sphere,
+                transform: Mat4::from_translation(Vec3::new(first + i as f32 * step, 0.0, 0.0))
+                    * Mat4::from_rotation_y(0.6),
+                model: Model::Textured,
+                material: base.with_options([option, 0, 0, 0]),
+                surface: Surface::Lit,
+            });
+        }
+        scene.lights.push(WorldLight::point(Vec3::new(2.0, 3.0, 6.0), Vec3::ONE));
+        scene.ambient = Vec3::splat(0.1);
+        Ok(scene)
+    }
+}
+
+impl Demo for SeparateSpecular {
+    const NAME: &'static str = "separatespecular";
+
+    fn knob_specs() -> Vec<KnobSpec> {
+        vec![
+            KnobSpec::choice(
+                "separate",
+                "both side by side (single sum left), or only off or on",
+                &["both", "off", "on"],
+                0,
+            ),
+            KnobSpec::choice(
+                "texture",
+                "the checker albedo, or plain white (the two versions then agree)",
+                &["on", "off"],
+                0,
+            ),
+            KnobSpec::float("exponent", "Phong exponent", 1.0, 512.0, 8.0, 40.0),
+            KnobSpec::color("specular", "highlight colour", 1.0, [0.9, 0.9, 0.9]),
+        ]
+    }
+
+    fn initial_view() -> Orbit {
+        Orbit { pitch: 0.15, distance: 6.2, ..Orbit::default() }
+    }
+
+    fn new(ctx: &GpuContext, format: wgpu::TextureFormat, knobs: &Knobs) -> Result<Self, DemoError> {
+        let wanted = knobs.choice("texture");
+        Ok(Self { view: ForwardView::new(ctx, format, Self::scene(knobs)?), texture: None, wanted })
+    }
+
+    fn knobs_changed(&mut self, knobs: &mut Knobs) -> Result<(), DemoError> {
+        let fresh = Self::scene(knobs)?;
+        if fresh.objects.len() != self.view.scene.objects.len() {
+            // Another layout: a new renderer binds the texture afresh.
+            self.texture = None;
+        }
+        self.view.scene.objects = fresh.objects;
+        self.wanted = knobs.choice("texture");
+        Ok(())
+    }
+
+    fn passes(&self) -> Vec<&'static str> {
+        vec!["forward"]
+    }
+
+    fn render(
+        &mut self,
+        ctx: &GpuContext,
+        camera: &Camera,
+        target: &FrameTarget<'_>,
+        encoder: &mut wgpu::CommandEncoder,
+        timer: &mut PassTimer,
+    ) -> Result<(), DemoError> {
+        self.view.prepare(ctx, camera)?;
+        if self.texture.as_ref().is_none_or(|(_, made_for)| *made_for != self.wanted) {
+            let texture = GpuTexture::from_texture2d(ctx, &Self::albedo(self.wanted)?, &PRESET)?;
+            for i in 0..self.view.scene.objects.len() {
+                self.view.renderer.set_texture(ctx, i, &texture)?;
+            }
+            self.texture = Some((texture, self.wanted));
+        }
+        self.view.encode(target, encoder, timer);
+        Ok(())
+    }
+}

@@ -1,0 +1,155 @@
+//! The `glslthinfilm` demo (9.ogl.glslthinfil): a soap bubble coloured by
+//! thin-film interference, by one of three methods. The film and substrate
+//! indices are knobs, so the same sphere can be a soap film in air (1.33 on
+//! 1.0) or an oil film on water (1.47 on 1.33).
+
+use crate::view::ForwardView;
+use crate::{Demo, DemoError, FrameTarget, KnobSpec, Knobs, Orbit};
+use glam::{DVec3, Mat4, Vec3};
+use lucent_gpu::{GpuContext, GpuTexture, PassTimer, wgpu};
+use lucent_light::{FILM_RGB, FILM_SPECTRAL, FILM_TEXTURE, Lut2d, Material, Model, fringe_texture};
+use lucent_scene::{Camera, Mesh, Object, Scene, Surface, WorldLight};
+
+/// The fringe texture's width (texels) and largest view depth (nm): deep
+/// enough for the thickest film at n.v = 0.25.
+pub const FRINGE_TEXELS: usize = 256;
+/// See [`FRINGE_TEXELS`].
+pub const FRINGE_MAX_DEPTH_NM: f64 = 8000.0;
+
+/// A thin film on a sphere.
+pub struct GlslThinFilm {
+    view: ForwardView,
+    /// The fringe texture and the (film, substrate) indices it was made for.
+    fringes: Option<(GpuTexture, (u64, u64))>,
+    indices: (f64, f64),
+}
+
+impl GlslThinFilm {
+    /// Film and substrate indices.
+    pub fn indices(knobs: &Knobs) -> (f64, f64) {
+        (knobs.float("n_film"), knobs.float("n_substrate"))
+    }
+
+    /// The fringe texture of the texture method for these indices.
+    pub fn fringe_table(indices: (f64, f64)) -> Lut2d {
+        Lut2d::row(fringe_texture(FRINGE_TEXELS, FRINGE_MAX_DEPTH_NM, indices.0, indices.1, 64))
+    }
+
+    /// The film material the knobs describe.
+    pub fn material(knobs: &Knobs) -> Result<Material, DemoError> {
+        let method = match knobs.choice("method") {
+            "spectral" => FILM_SPECTRAL,
+            "texture" => FILM_TEXTURE,
+            _ => FILM_RGB,
+        };
+        let (n_film, n_substrate) = Self::indices(knobs);
+        Material::thin_film(
+            DVec3::from_array(knobs.color("color")),
+            DVec3::from_array(knobs.color("sky")),
+            knobs.float("exponent"),
+            knobs.float("thickness"),
+            n_film,
+            n_substrate,
+            method,
+            knobs.int("wavelengths") as u32,
+            FRINGE_MAX_DEPTH_NM,
+        )
+        .map_err(|e| DemoError::Usage(e.to_string()))
+    }
+
+    /// The scene for the given knobs.
+    pub fn scene(knobs: &Knobs) -> Result<Scene, DemoError> {
+        let mut scene = Scene::new(Camera::looking_at(Vec3::new(0.0, 1.0, 5.0), Vec3::ZERO, 1.0));
+        let mesh = scene.add_mesh(Mesh::sphere(1.3, 96, 48));
+        scene.objects.push(Object {
+            mesh,
+            transform: Mat4::IDENTITY,
+            model: Model::ThinFilm,
+            material: Self::material(knobs)?,
+            surface: Surface::Lit,
+        });
+        scene.lights.push(WorldLight::point(Vec3::new(-3.0, 4.0, 4.0), Vec3::ONE));
+        scene.ambient = Vec3::splat(0.02);
+        Ok(scene)
+    }
+}
+
+fn key(indices: (f64, f64)) -> (u64, u64) {
+    (indices.0.to_bits(), indices.1.to_bits())
+}
+
+impl Demo for GlslThinFilm {
+    const NAME: &'static str = "glslthinfilm";
+
+    fn knob_specs() -> Vec<KnobSpec> {
+        vec![
+            KnobSpec::float(
+                "thickness",
+                "film thickness in nm (the original's 0 to 0.25 was in micrometres)",
+                0.0,
+                2000.0,
+                20.0,
+                380.0,
+            ),
+            KnobSpec::choice(
+                "method",
+                "one wavelength per channel, N wavelengths with the CIE functions, or the original's fringe texture",
+                &["rgb", "spectral", "texture"],
+                1,
+            ),
+            KnobSpec::int("wavelengths", "wavelength count of the spectral method", 1, 128, 32),
+            KnobSpec::float("n_film", "film index: 1.33 soap water, 1.47 oil", 1.0, 2.5, 0.01, 1.33),
+            KnobSpec::float(
+                "n_substrate",
+                "index behind the film: 1.0 air (a bubble), 1.33 water",
+                1.0,
+                2.5,
+                0.01,
+                1.0,
+            ),
+            KnobSpec::float("exponent", "specular exponent of the light's highlight", 1.0, 512.0, 8.0, 64.0),
+            KnobSpec::color("color", "surface colour under the film", 1.0, [0.0, 0.0, 0.0]),
+            KnobSpec::color("sky", "colour of the surroundings the film reflects", 1.0, [0.55, 0.6, 0.7]),
+        ]
+    }
+
+    fn initial_view() -> Orbit {
+        Orbit { pitch: 0.25, distance: 4.6, ..Orbit::default() }
+    }
+
+    fn new(ctx: &GpuContext, format: wgpu::TextureFormat, knobs: &Knobs) -> Result<Self, DemoError> {
+        Ok(Self {
+            view: ForwardView::new(ctx, format, Self::scene(knobs)?),
+            fringes: None,
+            indices: Self::indices(knobs),
+        })
+    }
+
+    fn knobs_changed(&mut self, knobs: &mut Knobs) -> Result<(), DemoError> {
+        self.view.scene.objects[0].material = Self::material(knobs)?;
+        self.indices = Self::indices(knobs);
+        Ok(())
+    }
+
+    fn passes(&self) -> Vec<&'static str> {
+        vec!["forward"]
+    }
+
+    fn render(
+        &mut self,
+        ctx: &GpuContext,
+        camera: &Camera,
+        target: &FrameTarget<'_>,
+        encoder: &mut wgpu::CommandEncoder,
+        timer: &mut PassTimer,
+    ) -> Result<(), DemoError> {
+        self.view.prepare(ctx, camera)?;
+        if self.fringes.as_ref().is_none_or(|(_, k)| *k != key(self.indices)) {
+            let texture = GpuTexture::from_lut(ctx, "thin-film fringes", &Self::fringe_table(self.indices))?;
+            self.view.renderer.set_texture(ctx, 0, &texture)?;
+            self.fringes = Some((texture, key(self.indices)));
+        }
+        self.view.encode(target, encoder, timer);
+        Ok(())
+    }
+}
