@@ -147,6 +147,29 @@ fn gpu_models_are_finite_and_match_at_degenerate_inputs() {
         at(DVec3::Z, DVec3::new(0.2, 0.0, 1.0), p, plastic, one(Light::point(DVec3::Y * 3.0, white))),
         at(DVec3::Z, DVec3::ZERO, p, plastic, one(Light::point(DVec3::Y * 3.0, white))),
     ];
+    // Thin films at their failure points: no film (the bare substrate's
+    // Fresnel), the thickest film, grazing view, and every method, including
+    // an unknown method number and zero wavelengths.
+    let mut films = Vec::new();
+    for (method, wavelengths) in [(0, 0), (1, 32), (1, 0), (2, 0), (7, 0)] {
+        for thickness in [0.0, 2000.0] {
+            let m = Material::thin_film(
+                DVec3::ZERO,
+                DVec3::splat(0.6),
+                64.0,
+                thickness,
+                1.33,
+                1.5,
+                method,
+                wavelengths,
+                4000.0,
+            )
+            .unwrap();
+            films.push(at(DVec3::Z, x, p, m, one(Light::point(DVec3::Y * 3.0, white))));
+            films.push(at(DVec3::Y, x, p, m, one(Light::point(DVec3::Y * 3.0, white))));
+        }
+    }
+    compare(Model::ThinFilm, &films, texture_for(Model::ThinFilm, 64.0).as_ref(), 2e-3);
     for model in Model::ALL {
         let texture = texture_for(model, plastic.exponent);
         let tol = if model.uses_texture() { 2e-3 } else { 1e-5 };
