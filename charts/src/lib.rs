@@ -1,16 +1,95 @@
 //! The sweeps behind `cargo xtask chart`: each technique's quality knobs
 //! run over a grid, every setting timed on the GPU and measured against the
-//! technique's ground truth, then drawn by `lucent_eval::write_chart`.
+//! technique's ground truth, then drawn by `lucent_eval::write_chart`; and
+//! charts of a technique's error against one of its inputs, drawn by
+//! `lucent_eval::write_series_chart`.
 //!
-//! A sweep is a function from a GPU context to a [`Sweep`]; adding one is
-//! adding a module under `sweeps/` and a line to [`SWEEPS`].
+//! A sweep is a function returning a [`Sweep`] (cost against error) or a
+//! [`SeriesChart`] (lines of one quantity against another); adding one is
+//! adding a module under `sweeps/` and a line to [`SWEEPS`]. Sweeps that
+//! need no GPU are [`Runner::Cpu`], and the runner opens a GPU context only
+//! when a chosen sweep needs one.
 
-mod sweeps;
+pub mod sweeps;
 
-use lucent_eval::{Sweep, write_chart};
+use lucent_eval::{Sweep, write_chart, write_series_chart};
 use lucent_gpu::{AdapterRequest, GpuContext};
 use std::fmt::Write;
-use std::path::Path;
+use std::path::{Path, PathBuf};
+
+/// Lines of y against x, one per named series, as `write_series_chart`
+/// draws them.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SeriesChart {
+    /// Name, used for files (`target/charts/NAME.svg`).
+    pub name: String,
+    /// The chart's caption.
+    pub title: String,
+    /// What x is.
+    pub x_label: String,
+    /// What y is.
+    pub y_label: String,
+    /// `(name, points)` per line, in legend order.
+    pub series: Vec<(String, Vec<(f64, f64)>)>,
+    /// Whether the y axis is logarithmic.
+    pub log_y: bool,
+}
+
+/// What a sweep produces.
+#[derive(Clone, Debug, PartialEq)]
+pub enum SweepOutput {
+    /// Cost against error, with its Pareto front.
+    Pareto(Sweep),
+    /// Lines of one quantity against another.
+    Series(SeriesChart),
+}
+
+impl From<Sweep> for SweepOutput {
+    fn from(s: Sweep) -> Self {
+        SweepOutput::Pareto(s)
+    }
+}
+
+impl From<SeriesChart> for SweepOutput {
+    fn from(s: SeriesChart) -> Self {
+        SweepOutput::Series(s)
+    }
+}
+
+impl SweepOutput {
+    /// Writes `DIR/NAME.{svg,png,csv}` and returns the line the runner
+    /// prints about it.
+    pub fn write(&self, name: &str, out: &Path) -> Result<String, String> {
+        let list = |files: [PathBuf; 3]| files.iter().map(|f| f.display().to_string()).collect::<Vec<_>>().join(", ");
+        match self {
+            SweepOutput::Pareto(sweep) => {
+                let files = write_chart(sweep, out).map_err(|e| e.to_string())?;
+                let front: Vec<&str> = sweep.pareto_front().iter().map(|&i| sweep.points[i].label.as_str()).collect();
+                Ok(format!(
+                    "{name}: {} points, Pareto front {}; wrote {}",
+                    sweep.points.len(),
+                    front.join(" -> "),
+                    list(files)
+                ))
+            }
+            SweepOutput::Series(c) => {
+                let files = write_series_chart(&c.name, &c.title, &c.x_label, &c.y_label, &c.series, c.log_y, out)
+                    .map_err(|e| e.to_string())?;
+                let points: usize = c.series.iter().map(|(_, p)| p.len()).sum();
+                Ok(format!("{name}: {} series, {points} points; wrote {}", c.series.len(), list(files)))
+            }
+        }
+    }
+}
+
+/// How a sweep runs.
+#[derive(Clone, Copy)]
+pub enum Runner {
+    /// It times or evaluates on the GPU.
+    Gpu(fn(&GpuContext) -> Result<SweepOutput, String>),
+    /// It runs on the CPU alone.
+    Cpu(fn() -> Result<SweepOutput, String>),
+}
 
 /// A named sweep.
 pub struct SweepDef {
@@ -19,7 +98,7 @@ pub struct SweepDef {
     /// What it shows, for `index.md`.
     pub about: &'static str,
     /// Runs it.
-    pub run: fn(&GpuContext) -> Result<Sweep, String>,
+    pub run: Runner,
 }
 
 /// Every sweep, in the order `all` runs them.
@@ -27,17 +106,33 @@ pub const SWEEPS: &[SweepDef] = &[
     SweepDef {
         name: "shiny",
         about: "the Phong exponent: WGSL `pow` against the f64 value, and the forward pass's GPU time",
-        run: sweeps::shiny::run,
+        run: Runner::Gpu(|ctx| sweeps::shiny::run(ctx).map(Into::into)),
     },
     SweepDef {
         name: "diffuse",
         about: "the diffuse scene at 128, 256 and 512 pixels: FLIP mean against the ray-traced reference, and the forward pass's GPU time",
-        run: sweeps::diffuse::run,
+        run: Runner::Gpu(|ctx| sweeps::diffuse::run(ctx).map(Into::into)),
+    },
+    SweepDef {
+        name: "thinfilm",
+        about: "thin-film colour of a soap film (1.33 in air) by RGB, the fringe texture and N = 4 to 64 wavelengths: mean CIEDE2000 against 128 wavelengths over 0 to 2000 nm and n.v = 1, 0.8, 0.6, 0.4, and the GPU time of a forward pass drawing a 256x256 bubble",
+        run: Runner::Gpu(|ctx| sweeps::thin_film::run(ctx).map(Into::into)),
+    },
+    SweepDef {
+        name: "thinfilm-thickness",
+        about: "the same thin-film errors against film thickness (mean over the four view cosines), one line per method; CPU only",
+        run: Runner::Cpu(|| sweeps::thin_film::run_thickness().map(Into::into)),
+    },
+    SweepDef {
+        name: "kajiyakay",
+        about: "Kajiya-Kay anisotropy: the analytic WGSL against f64, and the lookup table at 4 to 256 texels a side against the analytic model (exponent 48), against the GPU time of the `hlslanis` forward pass at 256x256",
+        run: Runner::Gpu(|ctx| sweeps::kajiya_kay::run(ctx).map(Into::into)),
     },
 ];
 
 /// Runs the named sweeps (or `all`) and writes their charts under `out`,
 /// plus `out/index.md` linking every chart there. Returns what was written.
+/// A GPU context is opened only if a chosen sweep needs one.
 pub fn run(names: &[String], out: &Path) -> Result<Vec<String>, String> {
     let chosen: Vec<&SweepDef> = if names.iter().any(|n| n == "all") {
         SWEEPS.iter().collect()
@@ -52,24 +147,27 @@ pub fn run(names: &[String], out: &Path) -> Result<Vec<String>, String> {
             })
             .collect::<Result<_, _>>()?
     };
-    let ctx =
-        GpuContext::headless(&AdapterRequest::from_env().map_err(|e| e.to_string())?).map_err(|e| e.to_string())?;
+    let mut ctx: Option<GpuContext> = None;
     let mut written = Vec::new();
     for def in chosen {
-        let sweep = (def.run)(&ctx).map_err(|e| format!("sweep {}: {e}", def.name))?;
-        let files = write_chart(&sweep, out).map_err(|e| e.to_string())?;
-        let front: Vec<&str> = sweep.pareto_front().iter().map(|&i| sweep.points[i].label.as_str()).collect();
-        written.push(format!(
-            "{}: {} points, Pareto front {}; wrote {}",
-            def.name,
-            sweep.points.len(),
-            front.join(" -> "),
-            files.iter().map(|f| f.display().to_string()).collect::<Vec<_>>().join(", ")
-        ));
+        let output = match def.run {
+            Runner::Cpu(f) => f(),
+            Runner::Gpu(f) => {
+                if ctx.is_none() {
+                    let request = AdapterRequest::from_env().map_err(|e| e.to_string())?;
+                    ctx = Some(GpuContext::headless(&request).map_err(|e| e.to_string())?);
+                }
+                f(ctx.as_ref().expect("opened above"))
+            }
+        }
+        .map_err(|e| format!("sweep {}: {e}", def.name))?;
+        written.push(output.write(def.name, out)?);
     }
+    std::fs::create_dir_all(out).map_err(|e| format!("cannot create {}: {e}", out.display()))?;
     let index = out.join("index.md");
     std::fs::write(&index, index_md(out)).map_err(|e| format!("cannot write {}: {e}", index.display()))?;
-    written.push(format!("wrote {} on {}", index.display(), ctx.describe()));
+    let on = ctx.map(|c| format!(" on {}", c.describe())).unwrap_or_default();
+    written.push(format!("wrote {}{on}", index.display()));
     Ok(written)
 }
 
@@ -77,7 +175,9 @@ pub fn run(names: &[String], out: &Path) -> Result<Vec<String>, String> {
 /// runs of other sweeps stay linked.
 fn index_md(out: &Path) -> String {
     let mut s = String::from(
-        "# lucent charts\n\nTime on x, error on y; the Pareto front in red. Regenerate with `cargo xtask chart all`.\n\n",
+        "# lucent charts\n\nSpeed-against-accuracy charts have time on x and error on y, with the Pareto front in red; \
+         the others draw a technique's error against one of its inputs, one line per method. \
+         Regenerate with `cargo xtask chart all`.\n\n",
     );
     for def in SWEEPS {
         if out.join(format!("{}.svg", def.name)).exists() {

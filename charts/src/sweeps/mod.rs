@@ -1,4 +1,37 @@
 //! One module per technique.
 
 pub mod diffuse;
+pub mod kajiya_kay;
 pub mod shiny;
+pub mod thin_film;
+
+use lucent_light::Lut2d;
+
+/// A lookup table rounded to half floats, as `GpuTexture::from_lut` stores
+/// it, so that the CPU reads exactly the texel values the GPU filters.
+pub fn as_uploaded(lut: &Lut2d) -> Lut2d {
+    let texels = lut.texels.iter().map(|t| t.map(|v| half::f16::from_f32(v).to_f32())).collect();
+    Lut2d { width: lut.width, height: lut.height, texels }
+}
+
+/// Rounds of timing per setting: see [`interleaved_medians`].
+pub const TIMING_ROUNDS: usize = 3;
+
+/// Times `settings` settings in [`TIMING_ROUNDS`] interleaved rounds (every
+/// setting once per round, in order) and returns each setting's median over
+/// the rounds. `time(i)` is one measurement of setting `i` (itself a median
+/// over frames). On a shared machine a burst of load then lands on one
+/// round of several settings rather than on every frame of one, and the
+/// median over rounds drops it.
+pub fn interleaved_medians(
+    settings: usize,
+    mut time: impl FnMut(usize) -> Result<f64, String>,
+) -> Result<Vec<f64>, String> {
+    let mut samples = vec![Vec::with_capacity(TIMING_ROUNDS); settings];
+    for _ in 0..TIMING_ROUNDS {
+        for (i, s) in samples.iter_mut().enumerate() {
+            s.push(time(i)?);
+        }
+    }
+    samples.iter().map(|s| lucent_eval::median_after_warmup(s, 0).ok_or_else(|| "no finite time".to_string())).collect()
+}

@@ -1,9 +1,12 @@
-//! Speed-against-accuracy charts: time on x, error on y, every setting
-//! labelled, the Pareto front drawn, written as SVG and PNG.
+//! Charts, written as SVG, PNG and CSV: speed against accuracy (time on x,
+//! error on y, every setting labelled, the Pareto front drawn), and line
+//! charts of one quantity against another, one line per series.
 
+use crate::sweep::csv_field;
 use crate::{EvalError, Sweep};
 use plotters::coord::Shift;
 use plotters::prelude::*;
+use std::fmt::Write;
 use std::path::{Path, PathBuf};
 use std::sync::OnceLock;
 
@@ -67,83 +70,382 @@ fn axis_number(v: f64) -> String {
     }
 }
 
-fn draw<DB: DrawingBackend>(root: DrawingArea<DB, Shift>, sweep: &Sweep) -> Result<(), String>
+/// Tick labels for axes whose ticks are round numbers: plain decimals
+/// without trailing zeros from 1e-4 to 1e5 ("2000", "0.5", "0.001"),
+/// [`axis_number`]'s exponents outside that.
+fn tick_number(v: f64) -> String {
+    if v != 0.0 && (1e-4..1e5).contains(&v.abs()) {
+        let s = format!("{v:.6}");
+        s.trim_end_matches('0').trim_end_matches('.').to_string()
+    } else {
+        axis_number(v)
+    }
+}
+
+/// The range of a y axis, and whether it is logarithmic.
+#[derive(Clone, Copy, Debug)]
+enum YAxis {
+    /// A log axis from half the smallest positive value to twice the largest.
+    Log(f64, f64),
+    /// A linear axis from zero (or the smallest value, if negative) to a
+    /// little above the largest, so that a flat curve looks flat.
+    Linear(f64, f64),
+}
+
+impl YAxis {
+    fn new(values: impl Iterator<Item = f64>, log: bool) -> Self {
+        if log {
+            let (lo, hi) = range(values.filter(|v| *v > 0.0));
+            // No positive value at all: an arbitrary decade, so the axis exists.
+            let (lo, hi) = if lo > 0.0 { (lo, hi) } else { (0.1, 1.0) };
+            YAxis::Log(lo / 2.0, hi * 2.0)
+        } else {
+            let (lo, hi) = range(values);
+            YAxis::Linear(lo.min(0.0), if hi > 0.0 { hi * 1.15 } else { hi + 1.0 })
+        }
+    }
+}
+
+/// Builds the chart of `$builder` with x range `$x` and the y axis `$y`,
+/// then expands `$body!(chart)`: the two kinds of y axis are different
+/// types in plotters, so the drawing code is written once and expanded
+/// for each.
+macro_rules! with_y_axis {
+    ($builder:expr, $x:expr, $y:expr, $body:ident) => {
+        match $y {
+            YAxis::Log(lo, hi) => {
+                $body!($builder.build_cartesian_2d($x, (lo..hi).log_scale()).map_err(|e| e.to_string())?)
+            }
+            YAxis::Linear(lo, hi) => $body!($builder.build_cartesian_2d($x, lo..hi).map_err(|e| e.to_string())?),
+        }
+    };
+}
+
+/// The grid, the axis descriptions and the tick labels, the same on every chart.
+macro_rules! draw_mesh {
+    ($chart:expr, $x_desc:expr, $y_desc:expr, $x_format:expr, $y_format:expr) => {
+        $chart
+            .configure_mesh()
+            .x_desc($x_desc)
+            .y_desc($y_desc)
+            .label_style(("sans-serif", 13))
+            .y_label_formatter($y_format)
+            .x_label_formatter($x_format)
+            .light_line_style(GRID)
+            .draw()
+            .map_err(|e| e.to_string())?
+    };
+}
+
+const GRID: RGBColor = RGBColor(238, 238, 238);
+const FRONT: RGBColor = RGBColor(220, 60, 40);
+const OFF_FRONT: RGBColor = RGBColor(60, 90, 160);
+
+/// Line colours of a series chart, in series order (then repeated).
+const PALETTE: [RGBColor; 8] = [
+    RGBColor(214, 39, 40),
+    RGBColor(255, 127, 14),
+    RGBColor(148, 103, 189),
+    RGBColor(31, 119, 180),
+    RGBColor(23, 160, 190),
+    RGBColor(44, 160, 44),
+    RGBColor(140, 86, 75),
+    RGBColor(127, 127, 127),
+];
+
+/// The legend box, the same on every chart.
+fn draw_legend<'a, DB: DrawingBackend + 'a, CT: CoordTranslate>(
+    chart: &mut ChartContext<'a, DB, CT>,
+    position: SeriesLabelPosition,
+) -> Result<(), String>
 where
     DB::ErrorType: 'static,
 {
-    root.fill(&WHITE).map_err(|e| e.to_string())?;
-    let (t0, t1) = range(sweep.points.iter().map(|p| p.ms));
-    let (e0, e1) = range(sweep.points.iter().map(|p| p.error));
-    let pad_t = (t1 - t0) * 0.12;
-    let x = (t0 - pad_t).max(0.0)..t1 + pad_t;
-    let front = sweep.pareto_front();
-    let caption = format!("{} ({})", sweep.title, sweep.time_label);
-    let mut builder = ChartBuilder::on(&root);
-    builder.caption(caption, ("sans-serif", 18)).margin(16).x_label_area_size(44).y_label_area_size(72);
-    macro_rules! body {
-        ($chart:expr) => {{
-            let mut chart = $chart;
-            chart
-                .configure_mesh()
-                .x_desc("time per frame (ms, median)")
-                .y_desc(sweep.error_label.as_str())
-                .label_style(("sans-serif", 13))
-                .y_label_formatter(&|y| axis_number(*y))
-                .x_label_formatter(&|x| format!("{x:.2}"))
-                .light_line_style(RGBColor(238, 238, 238))
-                .draw()
-                .map_err(|e| e.to_string())?;
-            let line: Vec<(f64, f64)> = front.iter().map(|&i| (sweep.points[i].ms, sweep.points[i].error)).collect();
-            chart
-                .draw_series(LineSeries::new(line, RGBColor(220, 60, 40).stroke_width(2)))
-                .map_err(|e| e.to_string())?
-                .label("Pareto front")
-                .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], RGBColor(220, 60, 40).stroke_width(2)));
-            for (i, p) in sweep.points.iter().enumerate() {
-                let on_front = front.contains(&i);
-                let color = if on_front { RGBColor(220, 60, 40) } else { RGBColor(60, 90, 160) };
-                let marker = EmptyElement::at((p.ms, p.error))
-                    + Circle::new((0, 0), 5, color.filled())
-                    + Text::new(p.label.clone(), (8, -16), ("sans-serif", 12));
-                chart.draw_series(std::iter::once(marker)).map_err(|e| e.to_string())?;
-            }
-            chart
-                .configure_series_labels()
-                .background_style(WHITE.mix(0.8))
-                .border_style(BLACK)
-                .label_font(("sans-serif", 13))
-                .draw()
-                .map_err(|e| e.to_string())?;
-        }};
+    chart
+        .configure_series_labels()
+        .position(position)
+        .background_style(WHITE.mix(0.8))
+        .border_style(BLACK)
+        .label_font(("sans-serif", 13))
+        .draw()
+        .map_err(|e| e.to_string())
+}
+
+/// Where each point's label goes, as an offset of its top-left corner from
+/// the point (pixels): above and to the right, unless that overlaps an
+/// earlier label or a marker or leaves the plot, in which case the first
+/// free place among below-right, above-left, below-left and further up or
+/// down. With nowhere free it stays above-right.
+///
+/// `centres` are the markers in pixels, `sizes` the labels' width and
+/// height, `plot` the plot's top-left and bottom-right corners.
+fn place_labels(centres: &[(i32, i32)], sizes: &[(i32, i32)], plot: ((i32, i32), (i32, i32))) -> Vec<(i32, i32)> {
+    const MARKER: i32 = 6;
+    let overlaps = |a: (i32, i32, i32, i32), b: (i32, i32, i32, i32)| {
+        a.0 < b.0 + b.2 && b.0 < a.0 + a.2 && a.1 < b.1 + b.3 && b.1 < a.1 + a.3
+    };
+    let markers: Vec<(i32, i32, i32, i32)> =
+        centres.iter().map(|&(x, y)| (x - MARKER, y - MARKER, 2 * MARKER, 2 * MARKER)).collect();
+    let mut placed: Vec<(i32, i32, i32, i32)> = Vec::new();
+    let mut offsets = Vec::with_capacity(centres.len());
+    for (&(x, y), &(w, h)) in centres.iter().zip(sizes) {
+        let candidates = [(8, -16), (8, 4), (-8 - w, -16), (-8 - w, 4), (8, -30), (8, 18), (-w / 2, -12 - h)];
+        let free = |&(dx, dy): &(i32, i32)| {
+            let b = (x + dx, y + dy, w, h);
+            let inside = b.0 >= plot.0.0 && b.1 >= plot.0.1 && b.0 + b.2 <= plot.1.0 && b.1 + b.3 <= plot.1.1;
+            inside && !placed.iter().chain(&markers).any(|&o| overlaps(b, o))
+        };
+        let (dx, dy) = candidates.iter().copied().find(free).unwrap_or(candidates[0]);
+        placed.push((x + dx, y + dy, w, h));
+        offsets.push((dx, dy));
     }
-    if wants_log(sweep) {
-        body!(builder.build_cartesian_2d(x, (e0 / 2.0..e1 * 2.0).log_scale()).map_err(|e| e.to_string())?);
-    } else {
-        // A linear error axis starts at zero, so that a flat error looks flat.
-        let top = if e1 > 0.0 { e1 * 1.15 } else { e1 + 1.0 };
-        body!(builder.build_cartesian_2d(x, e0.min(0.0)..top).map_err(|e| e.to_string())?);
+    offsets
+}
+
+/// A chart that can draw itself on any plotters backend (SVG and PNG).
+trait Figure {
+    fn draw<DB: DrawingBackend>(&self, root: DrawingArea<DB, Shift>) -> Result<(), String>
+    where
+        DB::ErrorType: 'static;
+}
+
+/// Time against error, every point labelled, the Pareto front in red.
+struct ParetoChart<'a>(&'a Sweep);
+
+impl Figure for ParetoChart<'_> {
+    fn draw<DB: DrawingBackend>(&self, root: DrawingArea<DB, Shift>) -> Result<(), String>
+    where
+        DB::ErrorType: 'static,
+    {
+        let sweep = self.0;
+        root.fill(&WHITE).map_err(|e| e.to_string())?;
+        let (t0, t1) = range(sweep.points.iter().map(|p| p.ms));
+        let pad_t = (t1 - t0) * 0.12;
+        let x = (t0 - pad_t).max(0.0)..t1 + pad_t;
+        let y = YAxis::new(sweep.points.iter().map(|p| p.error), wants_log(sweep));
+        let front = sweep.pareto_front();
+        let caption = format!("{} ({})", sweep.title, sweep.time_label);
+        let mut builder = ChartBuilder::on(&root);
+        builder.caption(caption, ("sans-serif", 18)).margin(16).x_label_area_size(44).y_label_area_size(72);
+        macro_rules! body {
+            ($chart:expr) => {{
+                let mut chart = $chart;
+                draw_mesh!(
+                    chart,
+                    "time per frame (ms, median)",
+                    sweep.error_label.as_str(),
+                    &|x| format!("{x:.2}"),
+                    &|y| { axis_number(*y) }
+                );
+                let line: Vec<(f64, f64)> =
+                    front.iter().map(|&i| (sweep.points[i].ms, sweep.points[i].error)).collect();
+                chart
+                    .draw_series(LineSeries::new(line, FRONT.stroke_width(2)))
+                    .map_err(|e| e.to_string())?
+                    .label("Pareto front")
+                    .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], FRONT.stroke_width(2)));
+                let area = chart.plotting_area();
+                let font: TextStyle = ("sans-serif", 12).into();
+                let centres: Vec<(i32, i32)> =
+                    sweep.points.iter().map(|p| chart.backend_coord(&(p.ms, p.error))).collect();
+                let sizes = sweep
+                    .points
+                    .iter()
+                    .map(|p| area.estimate_text_size(&p.label, &font).map(|(w, h)| (w as i32, h as i32)))
+                    .collect::<Result<Vec<_>, _>>()
+                    .map_err(|e| e.to_string())?;
+                let (xr, yr) = area.get_pixel_range();
+                let offsets = place_labels(&centres, &sizes, ((xr.start, yr.start), (xr.end, yr.end)));
+                for (i, p) in sweep.points.iter().enumerate() {
+                    let color = if front.contains(&i) { FRONT } else { OFF_FRONT };
+                    let marker = EmptyElement::at((p.ms, p.error))
+                        + Circle::new((0, 0), 5, color.filled())
+                        + Text::new(p.label.clone(), offsets[i], font.clone());
+                    chart.draw_series(std::iter::once(marker)).map_err(|e| e.to_string())?;
+                }
+                draw_legend(&mut chart, SeriesLabelPosition::MiddleRight)?;
+            }};
+        }
+        with_y_axis!(builder, x, y, body);
+        root.present().map_err(|e| e.to_string())
     }
-    root.present().map_err(|e| e.to_string())
+}
+
+/// Lines of y against x, one per named series, with a legend.
+struct SeriesChart<'a> {
+    title: &'a str,
+    x_label: &'a str,
+    y_label: &'a str,
+    series: &'a [(String, Vec<(f64, f64)>)],
+    log_y: bool,
+}
+
+impl SeriesChart<'_> {
+    /// The corner of the plot whose legend box would cover the fewest
+    /// points (the first of upper right, upper left, lower right, lower
+    /// left on a tie), so that the legend hides as little as it can.
+    fn legend_corner(&self, x: (f64, f64), y: YAxis) -> SeriesLabelPosition {
+        let v_of = |v: f64| match y {
+            YAxis::Log(lo, hi) => (v.ln() - lo.ln()) / (hi.ln() - lo.ln()),
+            YAxis::Linear(lo, hi) => (v - lo) / (hi - lo),
+        };
+        // The box's share of the plot: about 160 of 800 pixels across, and
+        // 20 of 500 pixels down per line.
+        let (w, h) = (0.22, (0.045 * self.series.len() as f64 + 0.04).min(0.9));
+        let points: Vec<(f64, f64)> = self
+            .series
+            .iter()
+            .flat_map(|(_, p)| p.iter().copied())
+            .filter(|&(px, py)| px.is_finite() && py.is_finite() && (!self.log_y || py > 0.0))
+            .map(|(px, py)| ((px - x.0) / (x.1 - x.0), v_of(py)))
+            .collect();
+        let corners = [
+            (SeriesLabelPosition::UpperRight, true, true),
+            (SeriesLabelPosition::UpperLeft, false, true),
+            (SeriesLabelPosition::LowerRight, true, false),
+            (SeriesLabelPosition::LowerLeft, false, false),
+        ];
+        let covered = |&(_, right, upper): &(SeriesLabelPosition, bool, bool)| {
+            points
+                .iter()
+                .filter(|(u, v)| {
+                    (if right { *u > 1.0 - w } else { *u < w }) && (if upper { *v > 1.0 - h } else { *v < h })
+                })
+                .count()
+        };
+        let best = corners.iter().min_by_key(|c| covered(c)).expect("four corners");
+        best.0.clone()
+    }
+}
+
+impl Figure for SeriesChart<'_> {
+    fn draw<DB: DrawingBackend>(&self, root: DrawingArea<DB, Shift>) -> Result<(), String>
+    where
+        DB::ErrorType: 'static,
+    {
+        root.fill(&WHITE).map_err(|e| e.to_string())?;
+        let points = || self.series.iter().flat_map(|(_, p)| p.iter().copied());
+        let (x0, x1) = range(points().map(|p| p.0));
+        let y = YAxis::new(points().map(|p| p.1), self.log_y);
+        let corner = self.legend_corner((x0, x1), y);
+        let mut builder = ChartBuilder::on(&root);
+        builder.caption(self.title, ("sans-serif", 18)).margin(16).x_label_area_size(44).y_label_area_size(72);
+        macro_rules! body {
+            ($chart:expr) => {{
+                let mut chart = $chart;
+                draw_mesh!(chart, self.x_label, self.y_label, &|x| tick_number(*x), &|y| tick_number(*y));
+                for (i, (name, points)) in self.series.iter().enumerate() {
+                    let style = PALETTE[i % PALETTE.len()].stroke_width(2);
+                    // A log axis cannot show zero or negative values: the
+                    // line skips them (the CSV keeps them).
+                    let line = points
+                        .iter()
+                        .copied()
+                        .filter(|&(x, y)| x.is_finite() && y.is_finite())
+                        .filter(|&(_, y)| !self.log_y || y > 0.0);
+                    chart
+                        .draw_series(LineSeries::new(line, style))
+                        .map_err(|e| e.to_string())?
+                        .label(name.as_str())
+                        .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], style));
+                }
+                draw_legend(&mut chart, corner)?;
+            }};
+        }
+        with_y_axis!(builder, x0..x1, y, body);
+        root.present().map_err(|e| e.to_string())
+    }
+}
+
+/// Writes `DIR/NAME.svg`, `DIR/NAME.png` (both 900x600) and `DIR/NAME.csv`.
+fn write_figure(dir: &Path, name: &str, figure: &impl Figure, csv: &str) -> Result<[PathBuf; 3], EvalError> {
+    std::fs::create_dir_all(dir).map_err(|e| EvalError::Chart { path: dir.to_path_buf(), reason: e.to_string() })?;
+    ensure_font()?;
+    let svg = dir.join(format!("{name}.svg"));
+    let png = dir.join(format!("{name}.png"));
+    let csv_path = dir.join(format!("{name}.csv"));
+    let fail = |path: &Path| {
+        let path = path.to_path_buf();
+        move |reason: String| EvalError::Chart { path, reason }
+    };
+    figure.draw(SVGBackend::new(&svg, (900, 600)).into_drawing_area()).map_err(fail(&svg))?;
+    figure.draw(BitMapBackend::new(&png, (900, 600)).into_drawing_area()).map_err(fail(&png))?;
+    std::fs::write(&csv_path, csv).map_err(|e| fail(&csv_path)(e.to_string()))?;
+    Ok([svg, png, csv_path])
 }
 
 /// Writes `DIR/NAME.svg`, `DIR/NAME.png` and `DIR/NAME.csv` and returns
 /// their paths.
 pub fn write_chart(sweep: &Sweep, dir: impl AsRef<Path>) -> Result<[PathBuf; 3], EvalError> {
     let dir = dir.as_ref();
-    std::fs::create_dir_all(dir).map_err(|e| EvalError::Chart { path: dir.to_path_buf(), reason: e.to_string() })?;
     if sweep.points.is_empty() {
         return Err(EvalError::Chart { path: dir.join(&sweep.name), reason: "the sweep has no points".into() });
     }
-    ensure_font()?;
-    let svg = dir.join(format!("{}.svg", sweep.name));
-    let png = dir.join(format!("{}.png", sweep.name));
-    let csv = dir.join(format!("{}.csv", sweep.name));
-    let fail = |path: &Path| {
-        let path = path.to_path_buf();
-        move |reason: String| EvalError::Chart { path, reason }
-    };
-    draw(SVGBackend::new(&svg, (900, 600)).into_drawing_area(), sweep).map_err(fail(&svg))?;
-    draw(BitMapBackend::new(&png, (900, 600)).into_drawing_area(), sweep).map_err(fail(&png))?;
-    std::fs::write(&csv, sweep.to_csv()).map_err(|e| fail(&csv)(e.to_string()))?;
-    Ok([svg, png, csv])
+    write_figure(dir, &sweep.name, &ParetoChart(sweep), &sweep.to_csv())
+}
+
+/// The CSV of a series chart: a `series,x,y` header, then one row per
+/// point, series by series in the order given.
+fn series_csv(series: &[(String, Vec<(f64, f64)>)]) -> String {
+    let mut s = String::from("series,x,y\n");
+    for (name, points) in series {
+        for (x, y) in points {
+            let _ = writeln!(s, "{},{x},{y:.6e}", csv_field(name));
+        }
+    }
+    s
+}
+
+/// A line chart of y against x, one line per named series, with a legend:
+/// writes `DIR/NAME.svg`, `DIR/NAME.png` and `DIR/NAME.csv` (columns
+/// `series,x,y`, one row per point) and returns their paths.
+///
+/// It shares [`write_chart`]'s font, size and axis formatting. With
+/// `log_y` the y axis is logarithmic and the lines leave out points whose y
+/// is zero or negative (the CSV keeps every point); without it the y axis
+/// starts at zero. An empty list, or series with no points at all, is an
+/// error.
+pub fn write_series_chart(
+    name: &str,
+    title: &str,
+    x_label: &str,
+    y_label: &str,
+    series: &[(String, Vec<(f64, f64)>)],
+    log_y: bool,
+    dir: impl AsRef<Path>,
+) -> Result<[PathBuf; 3], EvalError> {
+    let dir = dir.as_ref();
+    if series.iter().all(|(_, p)| p.is_empty()) {
+        return Err(EvalError::Chart { path: dir.join(name), reason: "the chart has no points".into() });
+    }
+    let figure = SeriesChart { title, x_label, y_label, series, log_y };
+    write_figure(dir, name, &figure, &series_csv(series))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::place_labels;
+
+    const PLOT: ((i32, i32), (i32, i32)) = ((0, 0), (800, 500));
+
+    #[test]
+    fn a_lone_label_goes_above_right() {
+        assert_eq!(place_labels(&[(100, 100)], &[(40, 14)], PLOT), [(8, -16)]);
+    }
+
+    #[test]
+    fn labels_of_neighbouring_points_do_not_overlap() {
+        // Two points 4 pixels apart, as RGB and texture are in the thinfilm chart.
+        let offsets = place_labels(&[(100, 100), (104, 106)], &[(30, 14), (50, 14)], PLOT);
+        assert_eq!(offsets[0], (8, -16));
+        let (a, b) = ((108, 84, 30, 14), (104 + offsets[1].0, 106 + offsets[1].1, 50, 14));
+        assert!(a.0 + a.2 <= b.0 || b.0 + b.2 <= a.0 || a.1 + a.3 <= b.1 || b.1 + b.3 <= a.1, "{offsets:?}");
+    }
+
+    #[test]
+    fn labels_stay_inside_the_plot() {
+        // At the right edge, the label moves to the left of its point.
+        let offsets = place_labels(&[(790, 100)], &[(60, 14)], PLOT);
+        assert!(790 + offsets[0].0 + 60 <= 800, "{offsets:?}");
+    }
 }

@@ -1,5 +1,6 @@
-//! Measuring techniques: image metrics, golden-image checks, timing
-//! statistics, parameter sweeps with their Pareto fronts, and charts.
+//! Measuring techniques: image metrics, colour differences (CIEDE2000),
+//! golden-image checks, timing statistics, parameter sweeps with their
+//! Pareto fronts, and charts.
 //!
 //! FLIP (NVIDIA's perceptual difference, through `nv-flip`) is the main
 //! image metric: its mean says how different two images look overall, and
@@ -17,13 +18,15 @@
 //! ```
 
 mod chart;
+mod color;
 mod error;
 mod golden;
 mod metrics;
 mod stats;
 mod sweep;
 
-pub use chart::write_chart;
+pub use chart::{write_chart, write_series_chart};
+pub use color::{D65_WHITE, XYZ_FROM_LINEAR_SRGB, delta_e2000, linear_srgb_to_lab};
 pub use error::EvalError;
 pub use golden::{GoldenReport, Tolerance, bless_requested, check_golden};
 pub use metrics::{FlipResult, FlipStats, flip, psnr, rmse};

@@ -1,6 +1,6 @@
 //! Sweeps, Pareto fronts, budgets, CSV and charts.
 
-use lucent_eval::{Sweep, median_after_warmup, misclassified_fraction, write_chart};
+use lucent_eval::{Sweep, median_after_warmup, misclassified_fraction, write_chart, write_series_chart};
 
 fn sample() -> Sweep {
     let mut s = Sweep::new("demo", "a made-up technique", "FLIP mean", "wall time");
@@ -74,4 +74,41 @@ fn charts_are_written_as_svg_png_and_csv() {
 fn an_empty_sweep_is_an_error() {
     let s = Sweep::new("empty", "nothing", "error", "time");
     assert!(write_chart(&s, std::env::temp_dir()).is_err());
+}
+
+fn series() -> Vec<(String, Vec<(f64, f64)>)> {
+    vec![
+        ("rising".to_string(), vec![(0.0, 0.0), (10.0, 0.5), (20.0, 4.0)]),
+        ("falling, quoted".to_string(), vec![(0.0, 2.0), (10.0, 0.25), (20.0, 0.0125)]),
+    ]
+}
+
+#[test]
+fn series_charts_are_written_as_svg_png_and_csv() {
+    let dir = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("series-chart-test");
+    for log_y in [false, true] {
+        let name = if log_y { "series-log" } else { "series-linear" };
+        let [svg, png, csv] = write_series_chart(name, "two lines", "thickness (nm)", "error", &series(), log_y, &dir)
+            .unwrap_or_else(|e| panic!("{e}"));
+        assert_eq!(svg, dir.join(format!("{name}.svg")));
+        let svg_text = std::fs::read_to_string(&svg).unwrap();
+        assert!(svg_text.contains("<svg") && svg_text.contains("rising") && svg_text.contains("thickness (nm)"));
+        let img = image::open(&png).unwrap().to_rgb8();
+        assert_eq!(img.dimensions(), (900, 600));
+        // The first series is drawn in red, the second in orange.
+        assert!(img.pixels().any(|p| p[0] > 190 && p[1] < 60 && p[2] < 60), "{name}: no red line");
+        assert!(img.pixels().any(|p| p[0] > 230 && (110..150).contains(&p[1]) && p[2] < 40), "{name}: no orange line");
+        let text = std::fs::read_to_string(&csv).unwrap();
+        assert_eq!(text.lines().count(), 1 + 6, "{text}");
+        if !log_y {
+            insta::assert_snapshot!(text);
+        }
+    }
+}
+
+#[test]
+fn a_series_chart_without_points_is_an_error() {
+    let dir = std::env::temp_dir();
+    assert!(write_series_chart("none", "t", "x", "y", &[], false, &dir).is_err());
+    assert!(write_series_chart("none", "t", "x", "y", &[("a".into(), vec![])], true, &dir).is_err());
 }

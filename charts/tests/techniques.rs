@@ -1,0 +1,183 @@
+//! The thin-film and Kajiya-Kay sweeps: their files, one CSV row per
+//! setting, and the science each chart exists to show.
+
+use lucent_charts::sweeps::kajiya_kay::{LUT_SIZES, inputs, lut_error};
+use lucent_charts::sweeps::thin_film::{Method, errors, fringe_table, thicknesses};
+use lucent_charts::sweeps::{as_uploaded, thin_film};
+use lucent_charts::{SWEEPS, run};
+use std::path::PathBuf;
+
+fn out_dir(name: &str) -> PathBuf {
+    let out = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(name);
+    let _ = std::fs::remove_dir_all(&out);
+    out
+}
+
+fn mean(v: impl IntoIterator<Item = f64>) -> f64 {
+    let v: Vec<f64> = v.into_iter().collect();
+    v.iter().sum::<f64>() / v.len() as f64
+}
+
+/// Mean ΔE2000 of a method over the whole grid, and over thicknesses in `range` (nm).
+fn film_error(method: Method, range: std::ops::RangeInclusive<f64>) -> f64 {
+    let fringes = as_uploaded(&fringe_table());
+    let e = errors(method, &fringes);
+    mean(thicknesses().into_iter().zip(e).filter(|(d, _)| range.contains(d)).flat_map(|(_, e)| e))
+}
+
+#[test]
+fn spectral_film_error_falls_with_the_wavelength_count() {
+    let all = 0.0..=2000.0;
+    let by_n: Vec<(u32, f64)> = [4, 8, 16, 32, 64].map(|n| (n, film_error(Method::Spectral(n), all.clone()))).to_vec();
+    eprintln!("mean CIEDE2000 by wavelength count: {by_n:?}");
+    for w in by_n.windows(2) {
+        assert!(w[1].1 < w[0].1, "N={} ({}) is not below N={} ({})", w[1].0, w[1].1, w[0].0, w[0].1);
+    }
+    // 32 wavelengths are below what anyone can see; 4 are not.
+    assert!(by_n[3].1 < 0.1 && by_n[0].1 > 5.0, "{by_n:?}");
+}
+
+#[test]
+fn rgb_film_error_grows_with_thickness() {
+    let thin = film_error(Method::Rgb, 0.0..=500.0);
+    let thick = film_error(Method::Rgb, 1500.0..=2000.0);
+    eprintln!("RGB mean CIEDE2000: {thin:.2} over 0-500 nm, {thick:.2} over 1500-2000 nm");
+    assert!(thick > thin, "RGB: {thick} over 1500-2000 nm, {thin} over 0-500 nm");
+}
+
+#[test]
+fn films_of_thickness_zero_are_black_in_every_method() {
+    // A soap film of thickness 0 is air on air: nothing reflects, and
+    // every method agrees with the reference exactly.
+    let fringes = as_uploaded(&fringe_table());
+    for m in Method::all() {
+        assert_eq!(errors(m, &fringes)[0], [0.0; 4], "{m:?}");
+    }
+}
+
+#[test]
+fn the_texture_method_is_close_at_normal_incidence_only() {
+    // At n.v = 1 the fringe texture holds the spectral colour itself, so
+    // only resolution and half floats are left; off normal its view-depth
+    // model is wrong (it ignores refraction), and the error is large.
+    let fringes = as_uploaded(&fringe_table());
+    let e = errors(Method::Texture, &fringes);
+    let normal = mean(e.iter().map(|c| c[0]));
+    let oblique = mean(e.iter().map(|c| c[3]));
+    eprintln!("texture mean CIEDE2000: {normal:.3} at n.v = 1, {oblique:.2} at n.v = 0.4");
+    assert!(normal < 1.0 && oblique > 5.0 * normal, "{normal} {oblique}");
+}
+
+#[test]
+fn the_lut_error_falls_with_its_resolution() {
+    let inputs = inputs();
+    let errors: Vec<(usize, (f64, f64))> = LUT_SIZES.map(|s| (s, lut_error(s, &inputs))).to_vec();
+    eprintln!("LUT (size, (max, mean)): {errors:?}");
+    let at = |size: usize| errors.iter().find(|(s, _)| *s == size).unwrap().1;
+    assert!(at(256).0 < at(8).0, "max: {:?} at 256, {:?} at 8", at(256), at(8));
+    assert!(at(256).1 < at(8).1, "mean: {:?} at 256, {:?} at 8", at(256), at(8));
+}
+
+#[test]
+fn the_thickness_chart_runs_on_the_cpu_with_a_row_per_point() {
+    let out = out_dir("thinfilm-thickness-test");
+    let written = run(&["thinfilm-thickness".to_string()], &out).unwrap_or_else(|e| panic!("{e}"));
+    assert!(written.iter().any(|l| l.starts_with("thinfilm-thickness: 6 series, 1206 points")), "{written:?}");
+    for ext in ["svg", "png", "csv"] {
+        assert!(out.join(format!("thinfilm-thickness.{ext}")).exists(), "thinfilm-thickness.{ext} missing");
+    }
+    let csv = std::fs::read_to_string(out.join("thinfilm-thickness.csv")).unwrap();
+    let mut lines = csv.lines();
+    assert_eq!(lines.next(), Some("series,x,y"));
+    let rows: Vec<(String, f64, f64)> = lines
+        .map(|l| {
+            let f: Vec<&str> = l.split(',').collect();
+            (f[0].to_string(), f[1].parse().unwrap(), f[2].parse().unwrap())
+        })
+        .collect();
+    // One row per (method, thickness): 6 methods, 0 to 2000 nm every 10 nm.
+    assert_eq!(rows.len(), 6 * 201);
+    for name in ["RGB", "texture", "N=4", "N=8", "N=16", "N=32"] {
+        assert_eq!(rows.iter().filter(|r| r.0 == name).count(), 201, "{name}");
+    }
+    assert!(rows.iter().all(|r| r.2.is_finite() && r.2 >= 0.0));
+    let series_mean = |name: &str, lo: f64, hi: f64| {
+        mean(rows.iter().filter(|r| r.0 == name && (lo..=hi).contains(&r.1)).map(|r| r.2))
+    };
+    assert!(series_mean("RGB", 1500.0, 2000.0) > series_mean("RGB", 0.0, 500.0), "{csv}");
+    assert!(series_mean("N=32", 0.0, 2000.0) < series_mean("N=4", 0.0, 2000.0), "{csv}");
+    let index = std::fs::read_to_string(out.join("index.md")).unwrap();
+    assert!(index.contains("![thinfilm-thickness](thinfilm-thickness.svg)"), "{index}");
+    // No GPU sweep ran, so no adapter is named.
+    assert!(!written.last().unwrap().contains(" on "), "{written:?}");
+}
+
+#[test]
+#[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
+fn gpu_the_thin_film_sweep_writes_one_row_per_method() {
+    let out = out_dir("thinfilm-test");
+    let written = run(&["thinfilm".to_string()], &out).unwrap_or_else(|e| panic!("{e}"));
+    assert!(written.iter().any(|l| l.starts_with("thinfilm: 7 points")), "{written:?}");
+    for ext in ["svg", "png", "csv"] {
+        assert!(out.join(format!("thinfilm.{ext}")).exists(), "thinfilm.{ext} missing");
+    }
+    let csv = std::fs::read_to_string(out.join("thinfilm.csv")).unwrap();
+    let mut lines = csv.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    assert_eq!(header, ["label", "method", "wavelengths", "max_de2000", "ms", "error", "pareto"]);
+    let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
+    let labels: Vec<&str> = rows.iter().map(|r| r[0]).collect();
+    assert_eq!(labels, ["RGB", "texture", "N=4", "N=8", "N=16", "N=32", "N=64"], "{csv}");
+    let (ms, err) = (|r: &[&str]| r[4].parse::<f64>().unwrap(), |r: &[&str]| r[5].parse::<f64>().unwrap());
+    assert!(rows.iter().all(|r| ms(r) > 0.0 && err(r).is_finite()), "{csv}");
+    assert!(err(&rows[5]) < err(&rows[2]), "N=32 is not below N=4:\n{csv}");
+    let index = std::fs::read_to_string(out.join("index.md")).unwrap();
+    assert!(index.contains("![thinfilm](thinfilm.svg)"));
+}
+
+#[test]
+#[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
+fn gpu_the_bubble_is_drawn_by_every_method() {
+    // The timed pass draws something: a lit bubble over the background,
+    // not an empty frame (which would time nothing). The images are left
+    // in target/tmp/bubbles to look at.
+    let out = out_dir("bubbles");
+    std::fs::create_dir_all(&out).unwrap();
+    let ctx = lucent_gpu::GpuContext::headless(&lucent_gpu::AdapterRequest::from_env().unwrap()).unwrap();
+    for m in [Method::Rgb, Method::Texture, Method::Spectral(16)] {
+        let (_, image) = thin_film::time_bubble(&ctx, m, 256, 2).unwrap_or_else(|e| panic!("{e}"));
+        image.save(out.join(format!("bubble-{}.png", m.label()))).unwrap();
+        let background = *image.get_pixel(0, 0);
+        let covered = image.pixels().filter(|p| **p != background).count();
+        assert!(covered > 256 * 256 / 3, "{m:?}: only {covered} pixels differ from the background");
+    }
+}
+
+#[test]
+#[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
+fn gpu_the_kajiya_kay_sweep_writes_one_row_per_setting() {
+    let out = out_dir("kajiyakay-test");
+    let written = run(&["kajiyakay".to_string()], &out).unwrap_or_else(|e| panic!("{e}"));
+    assert!(written.iter().any(|l| l.starts_with("kajiyakay: 8 points")), "{written:?}");
+    for ext in ["svg", "png", "csv"] {
+        assert!(out.join(format!("kajiyakay.{ext}")).exists(), "kajiyakay.{ext} missing");
+    }
+    let csv = std::fs::read_to_string(out.join("kajiyakay.csv")).unwrap();
+    let mut lines = csv.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    assert_eq!(header, ["label", "method", "lut_size", "exponent", "compared", "mean_error", "ms", "error", "pareto"]);
+    let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
+    assert_eq!(rows.len(), 1 + LUT_SIZES.len(), "{csv}");
+    let err = |label: &str| rows.iter().find(|r| r[0] == label).unwrap()[7].parse::<f64>().unwrap();
+    assert!(err("LUT 256") < err("LUT 8"), "{csv}");
+    // The analytic WGSL is an f32 evaluation of the same formula.
+    assert!(err("analytic") < 1e-3, "{csv}");
+    assert!(rows.iter().all(|r| r[6].parse::<f64>().unwrap() > 0.0), "{csv}");
+}
+
+#[test]
+fn every_new_sweep_is_listed() {
+    for name in ["thinfilm", "thinfilm-thickness", "kajiyakay"] {
+        assert!(SWEEPS.iter().any(|s| s.name == name), "{name}");
+    }
+}
