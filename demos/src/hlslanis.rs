@@ -5,7 +5,7 @@
 use crate::view::ForwardView;
 use crate::{Demo, DemoError, FrameTarget, KnobSpec, Knobs, Orbit};
 use glam::{DVec3, DVec4, Mat4, Quat, Vec3};
-use lucent_gpu::{GpuContext, GpuTexture, PassTimer, wgpu};
+use lucent_gpu::{GpuContext, GpuTexture, PassTimer, TextureSlot, wgpu};
 use lucent_light::{Lut2d, Material, Model, aniso_lut_table};
 use lucent_scene::{Camera, Mesh, Object, Scene, Surface, WorldLight};
 
@@ -142,7 +142,7 @@ impl Demo for HlslAnis {
             let TableKey { size, exponent } = self.wanted;
             let texture = GpuTexture::from_lut(ctx, "aniso lookup table", &aniso_lut_table(size, exponent))?;
             for i in 0..self.view.scene.objects.len() {
-                self.view.renderer.set_texture(ctx, i, &texture)?;
+                self.view.renderer.set_texture(ctx, i, TextureSlot::Albedo, &texture)?;
             }
             self.lut = Some((texture, self.wanted));
         }

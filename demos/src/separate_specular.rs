@@ -5,7 +5,7 @@
 use crate::view::ForwardView;
 use crate::{Demo, DemoError, FrameTarget, KnobSpec, Knobs, Orbit};
 use glam::{DVec3, Mat4, Vec3, Vec4};
-use lucent_gpu::{GpuContext, GpuTexture, PassTimer, wgpu};
+use lucent_gpu::{GpuContext, GpuTexture, PassTimer, TextureSlot, wgpu};
 use lucent_light::{Material, Model, SEPARATE_SPECULAR, SINGLE_SUM};
 use lucent_scene::{Camera, Mesh, Object, Scene, Surface, WorldLight};
 use lucent_texture::{Filter, Role, SamplerPreset, Texture2d, Wrap, checker};
@@ -126,7 +126,7 @@ impl Demo for SeparateSpecular {
         if self.texture.as_ref().is_none_or(|(_, made_for)| *made_for != self.wanted) {
             let texture = GpuTexture::from_texture2d(ctx, &Self::albedo(self.wanted)?, &PRESET)?;
             for i in 0..self.view.scene.objects.len() {
-                self.view.renderer.set_texture(ctx, i, &texture)?;
+                self.view.renderer.set_texture(ctx, i, TextureSlot::Albedo, &texture)?;
             }
             self.texture = Some((texture, self.wanted));
         }

@@ -6,7 +6,7 @@
 use crate::view::ForwardView;
 use crate::{Demo, DemoError, FrameTarget, KnobSpec, Knobs, Orbit};
 use glam::{DVec3, Mat4, Vec3};
-use lucent_gpu::{GpuContext, GpuTexture, PassTimer, wgpu};
+use lucent_gpu::{GpuContext, GpuTexture, PassTimer, TextureSlot, wgpu};
 use lucent_light::{FILM_RGB, FILM_SPECTRAL, FILM_TEXTURE, Lut2d, Material, Model, fringe_texture};
 use lucent_scene::{Camera, Mesh, Object, Scene, Surface, WorldLight};
 
@@ -146,7 +146,7 @@ impl Demo for GlslThinFilm {
         self.view.prepare(ctx, camera)?;
         if self.fringes.as_ref().is_none_or(|(_, k)| *k != key(self.indices)) {
             let texture = GpuTexture::from_lut(ctx, "thin-film fringes", &Self::fringe_table(self.indices))?;
-            self.view.renderer.set_texture(ctx, 0, &texture)?;
+            self.view.renderer.set_texture(ctx, 0, TextureSlot::Albedo, &texture)?;
             self.fringes = Some((texture, key(self.indices)));
         }
         self.view.encode(target, encoder, timer);

@@ -7,8 +7,7 @@ use super::{as_uploaded, interleaved_medians};
 use lucent_demos::{HlslAnis, knobs_for, render_image};
 use lucent_eval::Sweep;
 use lucent_gpu::{GpuContext, ModelSample, evaluate_model};
-use lucent_light::glam::DVec4;
-use lucent_light::{ConstantTexture, Model, ModelInput, aniso_lut_table, random_inputs};
+use lucent_light::{Model, ModelInput, ModelTextures, aniso_lut_table, random_inputs};
 
 /// The exponent of every input: the table bakes one in, and 48 is the
 /// demo's default.
@@ -37,22 +36,23 @@ fn summary(errors: impl Iterator<Item = f64>) -> (f64, f64) {
 /// filtering and half-float storage.
 pub fn lut_error(size: usize, inputs: &[ModelInput]) -> (f64, f64) {
     let table = as_uploaded(&aniso_lut_table(size, EXPONENT));
-    let white = ConstantTexture(DVec4::ONE);
-    summary(
-        inputs
-            .iter()
-            .map(|i| (i.shade(Model::AnisoLut, &table) - i.shade(Model::KajiyaKay, &white)).abs().max_element()),
-    )
+    let plain = ModelTextures::default();
+    summary(inputs.iter().map(|i| {
+        (i.shade(Model::AnisoLut, &ModelTextures::albedo(&table)) - i.shade(Model::KajiyaKay, &plain))
+            .abs()
+            .max_element()
+    }))
 }
 
 /// (max, mean) over `inputs` of the largest channel of |WGSL - f64| of the
 /// analytic model, evaluated on the GPU by `evaluate_model`.
 pub fn gpu_error(ctx: &GpuContext, inputs: &[ModelInput]) -> Result<(f64, f64), String> {
     let samples: Vec<ModelSample> = inputs.iter().map(ModelSample::from).collect();
-    let gpu = evaluate_model(ctx, Model::KajiyaKay, &samples, None).map_err(|e| e.to_string())?;
-    let white = ConstantTexture(DVec4::ONE);
+    let gpu = evaluate_model(ctx, Model::KajiyaKay, &samples, &[]).map_err(|e| e.to_string())?;
     Ok(summary(inputs.iter().zip(&gpu).map(|(i, g)| {
-        (i.shade(Model::KajiyaKay, &white) - glam::Vec3::from_slice(&g[..3]).as_dvec3()).abs().max_element()
+        (i.shade(Model::KajiyaKay, &ModelTextures::default()) - glam::Vec3::from_slice(&g[..3]).as_dvec3())
+            .abs()
+            .max_element()
     })))
 }
 

@@ -4,8 +4,7 @@
 use lucent_demos::{Shiny, knobs_for, render_image};
 use lucent_eval::Sweep;
 use lucent_gpu::{GpuContext, ModelSample, evaluate_model};
-use lucent_light::glam::DVec4;
-use lucent_light::{ConstantTexture, Model, random_inputs};
+use lucent_light::{Model, ModelTextures, random_inputs};
 
 const EXPONENTS: [f64; 10] = [1.0, 2.0, 4.0, 8.0, 16.0, 32.0, 64.0, 128.0, 256.0, 512.0];
 
@@ -22,12 +21,12 @@ pub fn run(ctx: &GpuContext) -> Result<Sweep, String> {
     for e in EXPONENTS {
         let inputs = random_inputs(10_000, 7, (e, e));
         let samples: Vec<ModelSample> = inputs.iter().map(ModelSample::from).collect();
-        let gpu = evaluate_model(ctx, Model::Shiny, &samples, None).map_err(|e| e.to_string())?;
+        let gpu = evaluate_model(ctx, Model::Shiny, &samples, &[]).map_err(|e| e.to_string())?;
         let error = inputs
             .iter()
             .zip(&gpu)
             .map(|(i, g)| {
-                (i.shade(Model::Shiny, &ConstantTexture(DVec4::ONE)) - glam::Vec3::from_slice(&g[..3]).as_dvec3())
+                (i.shade(Model::Shiny, &ModelTextures::default()) - glam::Vec3::from_slice(&g[..3]).as_dvec3())
                     .abs()
                     .max_element()
             })

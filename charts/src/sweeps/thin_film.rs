@@ -22,7 +22,7 @@ use crate::SeriesChart;
 use glam::{DVec3, Mat4, Vec3};
 use lucent_demos::FrameTimes;
 use lucent_eval::{Sweep, delta_e2000, linear_srgb_to_lab};
-use lucent_gpu::{ForwardRenderer, GpuContext, GpuTexture, PassTimer, RenderTarget};
+use lucent_gpu::{ForwardRenderer, GpuContext, GpuTexture, PassTimer, RenderTarget, TextureSlot};
 use lucent_light::{
     FILM_RGB, FILM_SPECTRAL, FILM_TEXTURE, Lut2d, Material, Model, THIN_FILM_MAX_SAMPLES, film_color, fringe_texture,
     thin_film_spectral,
@@ -183,7 +183,7 @@ pub fn time_bubble(
     renderer.prepare(ctx, &scene).map_err(err)?;
     // Bound for every method, so that only the shading differs.
     let fringes = GpuTexture::from_lut(ctx, "thin-film fringes", &fringe_table()).map_err(err)?;
-    renderer.set_texture(ctx, 0, &fringes).map_err(err)?;
+    renderer.set_texture(ctx, 0, TextureSlot::Albedo, &fringes).map_err(err)?;
     let mut timer = PassTimer::new(ctx, 4);
     let mut times = FrameTimes::default();
     for _ in 0..frames.max(1) {

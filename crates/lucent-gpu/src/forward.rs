@@ -1,7 +1,7 @@
 //! The forward-lit pass: every object shaded by its lighting model.
 
 use crate::shader::{FORWARD, compose};
-use crate::texture::texture_entries;
+use crate::texture::{MaterialTextures, TextureSlot};
 use crate::{DEPTH_FORMAT, GpuContext, GpuError, GpuMesh, GpuTexture, RenderTarget, VERTEX_LAYOUT, read_texture_rgba8};
 use bytemuck::{Pod, Zeroable};
 use lucent_light::{GpuLights, GpuMaterial, Model};
@@ -35,7 +35,8 @@ impl ObjectUniforms {
 struct ObjectSlot {
     buffer: wgpu::Buffer,
     bind_group: wgpu::BindGroup,
-    /// The object's texture and sampler (the white texture by default).
+    /// The object's textures and the environment, and their bind group.
+    textures: MaterialTextures,
     texture_group: wgpu::BindGroup,
 }
 
@@ -49,7 +50,8 @@ pub struct ForwardRenderer {
     format: wgpu::TextureFormat,
     object_layout: wgpu::BindGroupLayout,
     texture_layout: wgpu::BindGroupLayout,
-    white: GpuTexture,
+    /// What a new object starts with (the scene's environment included).
+    default_textures: MaterialTextures,
     pipeline_layout: wgpu::PipelineLayout,
     pipelines: HashMap<Model, wgpu::RenderPipeline>,
     camera: wgpu::Buffer,
@@ -97,7 +99,7 @@ impl ForwardRenderer {
         });
         let texture_layout = ctx.device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("forward texture"),
-            entries: &texture_entries(0, wgpu::ShaderStages::FRAGMENT),
+            entries: &MaterialTextures::layout_entries(0, wgpu::ShaderStages::FRAGMENT),
         });
         let pipeline_layout = ctx.device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
             label: Some("forward"),
@@ -118,7 +120,7 @@ impl ForwardRenderer {
             format,
 
             object_layout,
-            white: GpuTexture::white(ctx),
+            default_textures: MaterialTextures::defaults(ctx),
             texture_layout,
             pipeline_layout,
             pipelines: HashMap::new(),
@@ -184,27 +186,47 @@ impl ForwardRenderer {
         Ok(())
     }
 
-    fn texture_group(&self, ctx: &GpuContext, texture: &GpuTexture) -> wgpu::BindGroup {
+    fn texture_group(&self, ctx: &GpuContext, textures: &MaterialTextures) -> wgpu::BindGroup {
         ctx.device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("forward texture"),
+            label: Some("forward textures"),
             layout: &self.texture_layout,
-            entries: &[
-                wgpu::BindGroupEntry { binding: 0, resource: wgpu::BindingResource::TextureView(&texture.view) },
-                wgpu::BindGroupEntry { binding: 1, resource: wgpu::BindingResource::Sampler(&texture.sampler) },
-            ],
+            entries: &textures.bind_entries(0),
         })
     }
 
-    /// Gives object `index` of the scene `texture`, which the models that
-    /// read a texture sample (an albedo, a lookup table). Call after
-    /// [`Self::prepare`] has seen the object; the binding stays until
-    /// replaced, so a texture is uploaded and bound once.
-    pub fn set_texture(&mut self, ctx: &GpuContext, index: usize, texture: &GpuTexture) -> Result<(), GpuError> {
-        let group = self.texture_group(ctx, texture);
-        let slot = self.objects.get_mut(index).ok_or_else(|| {
-            GpuError::Scene(format!("set_texture: no object {index}; call prepare with the scene first"))
-        })?;
-        slot.texture_group = group;
+    /// Gives object `index` of the scene `texture` in `slot` (an albedo, a
+    /// lookup table, a normal map), which the models that read it sample.
+    /// Call after [`Self::prepare`] has seen the object; the binding stays
+    /// until replaced, so a texture is uploaded and bound once.
+    pub fn set_texture(
+        &mut self,
+        ctx: &GpuContext,
+        index: usize,
+        slot: TextureSlot,
+        texture: &GpuTexture,
+    ) -> Result<(), GpuError> {
+        let mut textures = self
+            .objects
+            .get(index)
+            .ok_or_else(|| {
+                GpuError::Scene(format!("set_texture: no object {index}; call prepare with the scene first"))
+            })?
+            .textures
+            .clone();
+        textures.set(slot, texture);
+        let group = self.texture_group(ctx, &textures);
+        let object = &mut self.objects[index];
+        object.textures = textures;
+        object.texture_group = group;
+        Ok(())
+    }
+
+    /// The environment cube map every object sees, now and when added.
+    pub fn set_environment(&mut self, ctx: &GpuContext, cube: &GpuTexture) -> Result<(), GpuError> {
+        self.default_textures.set(TextureSlot::Environment, cube);
+        for i in 0..self.objects.len() {
+            self.set_texture(ctx, i, TextureSlot::Environment, cube)?;
+        }
         Ok(())
     }
 
@@ -231,8 +253,9 @@ impl ForwardRenderer {
                 layout: &self.object_layout,
                 entries: &[wgpu::BindGroupEntry { binding: 0, resource: buffer.as_entire_binding() }],
             });
-            let texture_group = self.texture_group(ctx, &self.white);
-            self.objects.push(ObjectSlot { buffer, bind_group, texture_group });
+            let textures = self.default_textures.clone();
+            let texture_group = self.texture_group(ctx, &textures);
+            self.objects.push(ObjectSlot { buffer, bind_group, textures, texture_group });
         }
         let projection = scene.camera.projection().map_err(|e| GpuError::Scene(e.to_string()))?;
         ctx.queue.write_buffer(&self.camera, 0, bytemuck::bytes_of(&projection.to_cols_array_2d()));

@@ -15,9 +15,13 @@ struct Object {
 @group(0) @binding(0) var<uniform> camera: Camera;
 @group(0) @binding(1) var<uniform> lights: Lights;
 @group(1) @binding(0) var<uniform> object: Object;
-// The object's texture (a 1x1 white one when it has none).
+// The object's textures (1x1 white, flat and white cube ones by default).
 @group(2) @binding(0) var material_texture: texture_2d<f32>;
 @group(2) @binding(1) var material_sampler: sampler;
+@group(2) @binding(2) var normal_texture: texture_2d<f32>;
+@group(2) @binding(3) var normal_sampler: sampler;
+@group(2) @binding(4) var environment_texture: texture_cube<f32>;
+@group(2) @binding(5) var environment_sampler: sampler;
 
 struct VertexIn {
     @location(0) position: vec3<f32>,
@@ -51,6 +55,8 @@ fn vs_main(in: VertexIn) -> VertexOut {
 
 @fragment
 fn fs_main(in: VertexOut) -> @location(0) vec4<f32> {
-    let s = Surface(in.eye_position, in.eye_normal, in.eye_tangent, in.uv);
+    // Derivatives of uv across the pixel choose the mip level; they are taken
+    // here, in uniform control flow, and handed to the models.
+    let s = Surface(in.eye_position, in.eye_normal, in.eye_tangent, in.uv, vec4<f32>(dpdx(in.uv), dpdy(in.uv)));
     return vec4<f32>(shade(s, object.material, lights), 1.0);
 }

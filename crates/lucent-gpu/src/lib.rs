@@ -33,7 +33,7 @@ pub use mesh::{GpuMesh, VERTEX_LAYOUT};
 pub use probe::{GpuSurface, ModelSample, evaluate_model};
 pub use target::{COLOR_FORMAT, DEPTH_FORMAT, RenderTarget, depth_texture, read_texture, read_texture_rgba8};
 
-pub use texture::GpuTexture;
+pub use texture::{GpuTexture, TextureSlot};
 pub use timer::PassTimer;
 
 pub use wgpu;

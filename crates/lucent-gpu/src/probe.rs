@@ -2,7 +2,7 @@
 
 use crate::shader::{PROBE, compose};
 use crate::target::map_and_copy;
-use crate::texture::texture_entries;
+use crate::texture::{MaterialTextures, TextureSlot};
 use crate::{GpuContext, GpuError, GpuTexture};
 use bytemuck::{Pod, Zeroable};
 use lucent_light::{GpuLights, GpuMaterial, Model, ModelInput};
@@ -20,6 +20,8 @@ pub struct GpuSurface {
     pub tangent: [f32; 4],
     /// Texture coordinates; zw are padding.
     pub uv: [f32; 4],
+    /// d(uv)/dx in xy, d(uv)/dy in zw.
+    pub uv_grad: [f32; 4],
 }
 
 /// One input of [`evaluate_model`]; WGSL `Sample` of `probe.wgsl`.
@@ -43,6 +45,7 @@ impl From<&ModelInput> for ModelSample {
                 normal: s.normal.as_vec3().extend(0.0).to_array(),
                 tangent: s.tangent.as_vec4().to_array(),
                 uv: [s.uv.x as f32, s.uv.y as f32, 0.0, 0.0],
+                uv_grad: s.uv_grad.as_vec4().to_array(),
             },
             material: GpuMaterial::from(&i.material),
             lights: GpuLights::from(&i.lights),
@@ -57,24 +60,21 @@ impl From<&ModelInput> for ModelSample {
 /// inputs go through both, and nothing but the model itself sits between
 /// them (no rasterisation, no interpolation, no 8-bit rounding).
 ///
-/// Models that read a texture read `texture` (a 1x1 white one when `None`).
+/// Models that read a texture read the one given for its slot in
+/// `textures` (white, flat and a white cube by default).
 pub fn evaluate_model(
     ctx: &GpuContext,
     model: Model,
     samples: &[ModelSample],
-    texture: Option<&GpuTexture>,
+    textures: &[(TextureSlot, &GpuTexture)],
 ) -> Result<Vec<[f32; 4]>, GpuError> {
     if samples.is_empty() {
         return Ok(Vec::new());
     }
-    let white;
-    let texture = match texture {
-        Some(t) => t,
-        None => {
-            white = GpuTexture::white(ctx);
-            &white
-        }
-    };
+    let mut bound = MaterialTextures::defaults(ctx);
+    for (slot, texture) in textures {
+        bound.set(*slot, texture);
+    }
     let what = format!("the probe pipeline for the {model:?} model");
     let source = compose(model, PROBE);
     let (layout, pipeline, inputs, outputs, readback) = ctx.checked(&what, |device| {
@@ -88,13 +88,12 @@ pub fn evaluate_model(
             },
             count: None,
         };
-        let [tex, samp] = texture_entries(2, wgpu::ShaderStages::COMPUTE);
         // An explicit layout: an automatic one would drop the texture
         // bindings of models that do not read them.
-        let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-            label: Some("probe"),
-            entries: &[storage(0, true), storage(1, false), tex, samp],
-        });
+        let mut entries = vec![storage(0, true), storage(1, false)];
+        entries.extend(MaterialTextures::layout_entries(2, wgpu::ShaderStages::COMPUTE));
+        let layout = device
+            .create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor { label: Some("probe"), entries: &entries });
         let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
             label: Some("probe"),
             bind_group_layouts: &[Some(&layout)],
@@ -137,11 +136,14 @@ pub fn evaluate_model(
             label: Some("probe"),
             layout: &layout,
             entries: &[
-                wgpu::BindGroupEntry { binding: 0, resource: inputs.as_entire_binding() },
-                wgpu::BindGroupEntry { binding: 1, resource: outputs.as_entire_binding() },
-                wgpu::BindGroupEntry { binding: 2, resource: wgpu::BindingResource::TextureView(&texture.view) },
-                wgpu::BindGroupEntry { binding: 3, resource: wgpu::BindingResource::Sampler(&texture.sampler) },
-            ],
+                [
+                    wgpu::BindGroupEntry { binding: 0, resource: inputs.as_entire_binding() },
+                    wgpu::BindGroupEntry { binding: 1, resource: outputs.as_entire_binding() },
+                ]
+                .as_slice(),
+                &bound.bind_entries(2),
+            ]
+            .concat(),
         })
     })?;
     let mut encoder = ctx.device.create_command_encoder(&Default::default());

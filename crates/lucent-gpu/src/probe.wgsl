@@ -11,6 +11,10 @@ struct Sample {
 @group(0) @binding(1) var<storage, read_write> results: array<vec4<f32>>;
 @group(0) @binding(2) var material_texture: texture_2d<f32>;
 @group(0) @binding(3) var material_sampler: sampler;
+@group(0) @binding(4) var normal_texture: texture_2d<f32>;
+@group(0) @binding(5) var normal_sampler: sampler;
+@group(0) @binding(6) var environment_texture: texture_cube<f32>;
+@group(0) @binding(7) var environment_sampler: sampler;
 
 @compute @workgroup_size(64)
 fn cs_main(@builtin(global_invocation_id) id: vec3<u32>) {

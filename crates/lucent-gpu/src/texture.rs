@@ -4,7 +4,9 @@ use crate::{GpuContext, GpuError};
 use lucent_light::Lut2d;
 use wgpu::util::DeviceExt;
 
-/// A sampled texture: the texture, a view of it, and its sampler.
+/// A sampled texture: the texture, a view of it, and its sampler. Cheap
+/// to clone (wgpu handles are shared).
+#[derive(Clone, Debug)]
 pub struct GpuTexture {
     /// The texture.
     pub texture: wgpu::Texture,
@@ -33,6 +35,64 @@ impl GpuTexture {
     /// one pipeline layout serves textured and untextured models alike.
     pub fn white(ctx: &GpuContext) -> Self {
         Self::rgba8(ctx, "lucent white", 1, 1, &[255; 4], wgpu::TextureFormat::Rgba8Unorm)
+    }
+
+    /// A 1x1 flat normal map texel (0.5, 0.5, 1), bound where an object
+    /// has no normal map, so normal-mapped models see the geometric normal.
+    pub fn flat_normal(ctx: &GpuContext) -> Self {
+        Self::rgba8(ctx, "lucent flat normal", 1, 1, &[128, 128, 255, 255], wgpu::TextureFormat::Rgba8Unorm)
+    }
+
+    /// A 1x1 white cube map, bound where a scene has no environment.
+    pub fn white_cube(ctx: &GpuContext) -> Self {
+        let texture = ctx.device.create_texture_with_data(
+            &ctx.queue,
+            &wgpu::TextureDescriptor {
+                label: Some("lucent white cube"),
+                size: wgpu::Extent3d { width: 1, height: 1, depth_or_array_layers: 6 },
+                mip_level_count: 1,
+                sample_count: 1,
+                dimension: wgpu::TextureDimension::D2,
+                format: wgpu::TextureFormat::Rgba8Unorm,
+                usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST,
+                view_formats: &[],
+            },
+            wgpu::util::TextureDataOrder::LayerMajor,
+            &[255; 24],
+        );
+        let view = texture.create_view(&wgpu::TextureViewDescriptor {
+            dimension: Some(wgpu::TextureViewDimension::Cube),
+            ..Default::default()
+        });
+        Self { view, texture, sampler: clamp_linear(ctx) }
+    }
+
+    /// Uploads a lucent-texture cube map (six layers, every mip level it
+    /// has), viewed as a cube and read through `preset` (whose wrapping a
+    /// cube ignores).
+    pub fn from_cube(
+        ctx: &GpuContext,
+        cube: &lucent_texture::CubeMap,
+        preset: &lucent_texture::SamplerPreset,
+    ) -> Result<Self, GpuError> {
+        cube.check_limit(ctx.device.limits().max_texture_dimension_2d).map_err(|e| GpuError::Scene(e.to_string()))?;
+        let gpu =
+            ctx.checked("a cube map", |device| device.create_texture(&cube.descriptor(Some("lucent cube map"))))?;
+        for up in cube.uploads() {
+            ctx.queue.write_texture(
+                wgpu::TexelCopyTextureInfo {
+                    texture: &gpu,
+                    mip_level: up.level,
+                    origin: wgpu::Origin3d { x: 0, y: 0, z: up.layer },
+                    aspect: wgpu::TextureAspect::All,
+                },
+                up.bytes,
+                up.layout,
+                up.size,
+            );
+        }
+        let view = gpu.create_view(&cube.view_descriptor(Some("lucent cube map")));
+        Ok(Self { view, texture: gpu, sampler: ctx.device.create_sampler(&preset.descriptor()) })
     }
 
     fn rgba8(
@@ -124,25 +184,86 @@ impl GpuTexture {
     }
 }
 
-/// The bind group layout entries of a texture and its sampler at
-/// `binding` and `binding + 1`.
-pub(crate) fn texture_entries(binding: u32, visibility: wgpu::ShaderStages) -> [wgpu::BindGroupLayoutEntry; 2] {
-    [
-        wgpu::BindGroupLayoutEntry {
+/// Which texture of an object a model reads.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum TextureSlot {
+    /// The albedo, lookup table or fringe texture (`material_texture`).
+    Albedo,
+    /// The tangent-space normal map (`normal_texture`).
+    Normal,
+    /// The environment cube map (`environment_texture`).
+    Environment,
+}
+
+/// The textures bound for one object, in the order of the WGSL bindings.
+#[derive(Clone, Debug)]
+pub(crate) struct MaterialTextures {
+    pub albedo: GpuTexture,
+    pub normal: GpuTexture,
+    pub environment: GpuTexture,
+}
+
+impl MaterialTextures {
+    pub fn defaults(ctx: &GpuContext) -> Self {
+        Self {
+            albedo: GpuTexture::white(ctx),
+            normal: GpuTexture::flat_normal(ctx),
+            environment: GpuTexture::white_cube(ctx),
+        }
+    }
+
+    pub fn set(&mut self, slot: TextureSlot, texture: &GpuTexture) {
+        match slot {
+            TextureSlot::Albedo => self.albedo = texture.clone(),
+            TextureSlot::Normal => self.normal = texture.clone(),
+            TextureSlot::Environment => self.environment = texture.clone(),
+        }
+    }
+
+    /// Layout entries from `first` on: albedo, its sampler, normal map, its
+    /// sampler, environment cube, its sampler.
+    pub fn layout_entries(first: u32, visibility: wgpu::ShaderStages) -> [wgpu::BindGroupLayoutEntry; 6] {
+        let texture = |binding, view_dimension| wgpu::BindGroupLayoutEntry {
             binding,
             visibility,
             ty: wgpu::BindingType::Texture {
                 sample_type: wgpu::TextureSampleType::Float { filterable: true },
-                view_dimension: wgpu::TextureViewDimension::D2,
+                view_dimension,
                 multisampled: false,
             },
             count: None,
-        },
-        wgpu::BindGroupLayoutEntry {
-            binding: binding + 1,
+        };
+        let sampler = |binding| wgpu::BindGroupLayoutEntry {
+            binding,
             visibility,
             ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering),
             count: None,
-        },
-    ]
+        };
+        let d2 = wgpu::TextureViewDimension::D2;
+        [
+            texture(first, d2),
+            sampler(first + 1),
+            texture(first + 2, d2),
+            sampler(first + 3),
+            texture(first + 4, wgpu::TextureViewDimension::Cube),
+            sampler(first + 5),
+        ]
+    }
+
+    pub fn bind_entries(&self, first: u32) -> [wgpu::BindGroupEntry<'_>; 6] {
+        fn view(binding: u32, t: &GpuTexture) -> wgpu::BindGroupEntry<'_> {
+            wgpu::BindGroupEntry { binding, resource: wgpu::BindingResource::TextureView(&t.view) }
+        }
+        fn samp(binding: u32, t: &GpuTexture) -> wgpu::BindGroupEntry<'_> {
+            wgpu::BindGroupEntry { binding, resource: wgpu::BindingResource::Sampler(&t.sampler) }
+        }
+        [
+            view(first, &self.albedo),
+            samp(first + 1, &self.albedo),
+            view(first + 2, &self.normal),
+            samp(first + 3, &self.normal),
+            view(first + 4, &self.environment),
+            samp(first + 5, &self.environment),
+        ]
+    }
 }

@@ -5,11 +5,11 @@
 mod common;
 
 use common::ctx;
-use lucent_gpu::{GpuTexture, ModelSample, evaluate_model};
+use lucent_gpu::{GpuTexture, ModelSample, TextureSlot, evaluate_model};
 use lucent_light::glam::{DVec3, DVec4};
 use lucent_light::{
-    ConstantTexture, Light, Lights, Lut2d, Material, Model, ModelInput, SurfacePoint, TextureSampler, aniso_lut_table,
-    fringe_texture, random_inputs,
+    Light, Lights, Lut2d, Material, Model, ModelInput, ModelTextures, SurfacePoint, aniso_lut_table, fringe_texture,
+    random_inputs,
 };
 
 /// A table rounded to half floats, as the GPU stores it, so that the CPU
@@ -39,16 +39,16 @@ fn texture_for(model: Model, exponent: f64) -> Option<(Lut2d, GpuTexture)> {
 
 fn compare(model: Model, cases: &[ModelInput], texture: Option<&(Lut2d, GpuTexture)>, tolerance: f64) -> f64 {
     let samples: Vec<ModelSample> = cases.iter().map(ModelSample::from).collect();
-    let gpu = evaluate_model(ctx(), model, &samples, texture.map(|t| &t.1)).unwrap_or_else(|e| panic!("{e}"));
+    let bound: Vec<(TextureSlot, &GpuTexture)> = texture.iter().map(|t| (TextureSlot::Albedo, &t.1)).collect();
+    let gpu = evaluate_model(ctx(), model, &samples, &bound).unwrap_or_else(|e| panic!("{e}"));
     assert_eq!(gpu.len(), cases.len());
-    let white = ConstantTexture(DVec4::ONE);
-    let cpu_texture: &dyn TextureSampler = match texture {
-        Some((lut, _)) => lut,
-        None => &white,
+    let textures = match texture {
+        Some((lut, _)) => ModelTextures::albedo(lut),
+        None => ModelTextures::default(),
     };
     let mut worst = 0.0f64;
     for (i, (case, g)) in cases.iter().zip(&gpu).enumerate() {
-        let cpu = case.shade(model, cpu_texture);
+        let cpu = case.shade(model, &textures);
         let g = DVec4::from(g.map(f64::from));
         assert!(g.is_finite(), "{model:?} case {i}: GPU gave {g}");
         let err = (g.truncate() - cpu).abs().max_element();

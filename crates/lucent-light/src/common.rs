@@ -1,7 +1,7 @@
 //! Types and numeric guards shared by every model; twin of `common.wgsl`.
 
 use crate::LightError;
-use glam::{DVec2, DVec3, DVec4};
+use glam::{DMat3, DVec2, DVec3, DVec4};
 
 /// How many lights the shaders' uniform array holds.
 pub const MAX_LIGHTS: usize = 8;
@@ -54,6 +54,10 @@ pub struct Lights {
     /// `uColor * (diffuse + 0.2)`.
     pub ambient: DVec3,
     items: Vec<Light>,
+    /// Eye to world rotation, for models that look up an environment map
+    /// stored in world directions (the mirror, glass): the lecture's "frame
+    /// changes may be needed". The identity unless a scene sets it.
+    pub environment: DMat3,
 }
 
 impl Lights {
@@ -67,7 +71,7 @@ impl Lights {
             check_finite("light position", l.position)?;
             check_finite("light colour", l.color.extend(0.0))?;
         }
-        Ok(Self { ambient, items })
+        Ok(Self { ambient, items, environment: DMat3::IDENTITY })
     }
 
     /// The lights, without the ambient term.
@@ -117,12 +121,15 @@ pub struct SurfacePoint {
     pub tangent: DVec4,
     /// Texture coordinates.
     pub uv: DVec2,
+    /// Screen-space derivatives of `uv`: xy along x, zw along y. They pick
+    /// the mip level; zero reads level 0.
+    pub uv_grad: DVec4,
 }
 
 impl SurfacePoint {
     /// A point with a normal only (tangent +x, uv 0), for the isotropic models.
     pub fn new(position: DVec3, normal: DVec3) -> Self {
-        Self { position, normal, tangent: DVec4::new(1.0, 0.0, 0.0, 1.0), uv: DVec2::ZERO }
+        Self { position, normal, tangent: DVec4::new(1.0, 0.0, 0.0, 1.0), uv: DVec2::ZERO, uv_grad: DVec4::ZERO }
     }
 }
 

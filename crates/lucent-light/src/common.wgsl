@@ -11,10 +11,12 @@ struct Light {
     color: vec4<f32>,
 }
 
+// environment: eye -> world rotation for environment-map lookups.
 struct Lights {
     ambient: vec4<f32>,
     count: u32,
     items: array<Light, MAX_LIGHTS>,
+    environment: mat3x3<f32>,
 }
 
 // params and options are model-specific (see each model's file).
@@ -33,6 +35,8 @@ struct Surface {
     normal: vec3<f32>,
     tangent: vec4<f32>,
     uv: vec2<f32>,
+    // d(uv)/dx in xy, d(uv)/dy in zw: they pick the mip level.
+    uv_grad: vec4<f32>,
 }
 
 fn safe_normalize(v: vec3<f32>) -> vec3<f32> {

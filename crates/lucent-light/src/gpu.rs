@@ -28,6 +28,8 @@ pub struct GpuLights {
     pub _pad: [u32; 3],
     /// The lights.
     pub items: [GpuLight; MAX_LIGHTS],
+    /// Eye -> world rotation; WGSL pads each `mat3x3` column to 16 bytes.
+    pub environment: [[f32; 4]; 3],
 }
 
 /// WGSL `Material`.
@@ -65,6 +67,8 @@ impl From<&Lights> for GpuLights {
             count: lights.items().len() as u32,
             _pad: [0; 3],
             items,
+            environment: [lights.environment.x_axis, lights.environment.y_axis, lights.environment.z_axis]
+                .map(|c| c.as_vec3().extend(0.0).to_array()),
         }
     }
 }

@@ -1,7 +1,7 @@
 //! Shading inputs, and seeded random ones for testing and sweeping the
 //! models (the GPU twins are compared with the references on these).
 
-use crate::{Light, Lights, MAX_LIGHTS, Material, Model, SurfacePoint, TextureSampler};
+use crate::{Light, Lights, MAX_LIGHTS, Material, Model, ModelTextures, SurfacePoint};
 use glam::{DVec2, DVec3};
 
 /// Everything a model's shade function takes, but the texture.
@@ -18,8 +18,8 @@ pub struct ModelInput {
 
 impl ModelInput {
     /// The CPU reference of `model` at this input.
-    pub fn shade(&self, model: Model, texture: &dyn TextureSampler) -> DVec3 {
-        model.shade(&self.surface, &self.material, &self.lights, texture)
+    pub fn shade(&self, model: Model, textures: &ModelTextures<'_>) -> DVec3 {
+        model.shade(&self.surface, &self.material, &self.lights, textures)
     }
 }
 
@@ -86,7 +86,8 @@ pub fn random_inputs(count: usize, seed: u64, exponents: (f64, f64)) -> Vec<Mode
             let material =
                 Material { color: f32ed(rng.color()), specular: f32ed(rng.color()), exponent, params, options };
             let lights = Lights::new(f32ed(rng.color() * 0.3), lights).expect("at most MAX_LIGHTS finite lights");
-            let surface = SurfacePoint { position, normal, tangent: tangent.extend(1.0), uv };
+            let surface =
+                SurfacePoint { position, normal, tangent: tangent.extend(1.0), uv, uv_grad: glam::DVec4::ZERO };
             ModelInput { surface, material, lights }
         })
         .collect()

@@ -55,7 +55,9 @@ pub use kajiya_kay::{
 };
 pub use model::Model;
 pub use shiny::{phong, shiny};
-pub use texture::{ConstantTexture, Lut2d, TextureSampler};
+pub use texture::{
+    ConstantCube, ConstantTexture, CubeSampler, FLAT_NORMAL, Lut2d, ModelTextures, TextureSampler, WHITE, WHITE_CUBE,
+};
 pub use textured::{SEPARATE_SPECULAR, SINGLE_SUM, textured};
 pub use thin_film::{
     THIN_FILM_GRAZING_COS, THIN_FILM_LOOKUP_EPSILON, THIN_FILM_MAX_INDEX, THIN_FILM_MAX_SAMPLES,

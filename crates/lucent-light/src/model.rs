@@ -2,7 +2,7 @@
 //! called from WGSL and on the CPU.
 
 use crate::{
-    Lights, Material, SurfacePoint, TextureSampler, aniso_lut, classic, diffuse, kajiya_kay, shiny, textured,
+    Lights, Material, ModelTextures, SurfacePoint, aniso_lut, classic, diffuse, kajiya_kay, shiny, textured,
     thin_film_surface,
 };
 use glam::DVec3;
@@ -61,9 +61,10 @@ impl Model {
         matches!(self, Model::Textured | Model::AnisoLut | Model::ThinFilm)
     }
 
-    /// The CPU reference of this model at `s`; `texture` is what the
-    /// object's texture and sampler return (ignored by models without one).
-    pub fn shade(self, s: &SurfacePoint, material: &Material, lights: &Lights, texture: &dyn TextureSampler) -> DVec3 {
+    /// The CPU reference of this model at `s`, reading what it needs of
+    /// `textures` (the object's textures and the environment).
+    pub fn shade(self, s: &SurfacePoint, material: &Material, lights: &Lights, textures: &ModelTextures<'_>) -> DVec3 {
+        let texture = textures.albedo;
         match self {
             Model::Diffuse => diffuse(s.normal, s.position, material, lights),
             Model::Shiny => shiny(s.normal, s.position, material, lights),

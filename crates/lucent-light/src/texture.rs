@@ -5,7 +5,7 @@
 //! GPU samples (lucent-texture implements it for real textures, and
 //! [`Lut2d`] here for generated lookup tables).
 
-use glam::{DVec2, DVec4};
+use glam::{DVec2, DVec3, DVec4};
 
 /// A texture plus its sampler, as a CPU model sees it.
 pub trait TextureSampler {
@@ -13,6 +13,62 @@ pub trait TextureSampler {
     fn sample(&self, uv: DVec2) -> DVec4;
     /// Width and height in texels, as WGSL's `textureDimensions`.
     fn dimensions(&self) -> (usize, usize);
+    /// The filtered texel at `uv` with the mip level the screen-space
+    /// derivatives `dx`, `dy` of `uv` select, as WGSL's `textureSampleGrad`.
+    /// Textures without mips read level 0.
+    fn sample_grad(&self, uv: DVec2, _dx: DVec2, _dy: DVec2) -> DVec4 {
+        self.sample(uv)
+    }
+}
+
+/// A cube map plus its sampler, as a CPU model sees it.
+pub trait CubeSampler {
+    /// The filtered texel in world direction `dir` (any length), level 0.
+    fn sample_dir(&self, dir: DVec3) -> DVec4;
+}
+
+/// Every texture a model may read, as the forward pass binds them: the
+/// albedo or lookup table, the normal map, and the environment cube map.
+/// Models read only the ones they document.
+#[derive(Clone, Copy)]
+pub struct ModelTextures<'a> {
+    /// The object's texture (albedo, lookup table, fringes).
+    pub albedo: &'a dyn TextureSampler,
+    /// The object's tangent-space normal map.
+    pub normal: &'a dyn TextureSampler,
+    /// The environment around the scene, in world directions.
+    pub environment: &'a dyn CubeSampler,
+}
+
+/// The white texture the forward pass binds when an object has none.
+pub static WHITE: ConstantTexture = ConstantTexture(DVec4::ONE);
+/// A flat normal map texel, (0.5, 0.5, 1) encoding +z.
+pub static FLAT_NORMAL: ConstantTexture = ConstantTexture(DVec4::new(0.5, 0.5, 1.0, 1.0));
+/// The white environment bound when a scene has none.
+pub static WHITE_CUBE: ConstantCube = ConstantCube(DVec4::ONE);
+
+impl Default for ModelTextures<'static> {
+    /// What the forward pass binds by default: white, flat, white.
+    fn default() -> Self {
+        Self { albedo: &WHITE, normal: &FLAT_NORMAL, environment: &WHITE_CUBE }
+    }
+}
+
+impl<'a> ModelTextures<'a> {
+    /// The defaults with another albedo.
+    pub fn albedo(albedo: &'a dyn TextureSampler) -> Self {
+        Self { albedo, ..ModelTextures::default() }
+    }
+}
+
+/// A cube map of one colour in every direction.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ConstantCube(pub DVec4);
+
+impl CubeSampler for ConstantCube {
+    fn sample_dir(&self, _dir: DVec3) -> DVec4 {
+        self.0
+    }
 }
 
 /// A texture of constant value, for models that take one but are given none.

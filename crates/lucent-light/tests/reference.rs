@@ -1,9 +1,9 @@
 //! The CPU references: the lecture's shaders exactly, their extensions, and
 //! finite output at every degenerate input.
 
-use lucent_light::glam::{DVec3, DVec4};
+use lucent_light::glam::DVec3;
 use lucent_light::{
-    ConstantTexture, Light, LightError, Lights, MAX_LIGHTS, Material, Model, SurfacePoint, diffuse, phong,
+    Light, LightError, Lights, MAX_LIGHTS, Material, Model, ModelTextures, SurfacePoint, diffuse, phong,
     safe_normalize, safe_pow, shiny,
 };
 use proptest::prelude::*;
@@ -11,7 +11,7 @@ use std::fmt::Write;
 
 /// A model at a point with only a normal, untextured.
 fn shade(model: Model, n: DVec3, p: DVec3, m: &Material, lights: &Lights) -> DVec3 {
-    model.shade(&SurfacePoint::new(p, n), m, lights, &ConstantTexture(DVec4::ONE))
+    model.shade(&SurfacePoint::new(p, n), m, lights, &ModelTextures::default())
 }
 
 fn white_point(p: DVec3) -> Lights {

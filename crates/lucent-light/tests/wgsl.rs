@@ -62,7 +62,12 @@ fn uniform_layouts_match_the_rust_structs() {
     assert_eq!(size as usize, std::mem::size_of::<GpuLights>());
     assert_eq!(
         members,
-        [("ambient".into(), 0), ("count".into(), 16), ("items".into(), std::mem::offset_of!(GpuLights, items) as u32)]
+        [
+            ("ambient".into(), 0),
+            ("count".into(), 16),
+            ("items".into(), std::mem::offset_of!(GpuLights, items) as u32),
+            ("environment".into(), std::mem::offset_of!(GpuLights, environment) as u32),
+        ]
     );
     let (size, members) = struct_layout(&m, "Material");
     assert_eq!(size as usize, std::mem::size_of::<GpuMaterial>());

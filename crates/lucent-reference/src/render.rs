@@ -480,9 +480,14 @@ impl Tracer<'_> {
         let lights = self.lights_from(origin, mask, open);
         // The models put the viewer at the origin, so shade in a frame
         // translated to the ray's origin (the identity for a pinhole camera ray).
-        let point =
-            lucent_light::SurfacePoint { position: sp.p - origin, normal: sp.ns, tangent: sp.tangent, uv: sp.uv };
-        object.model.shade(&point, &object.material, &lights, &lucent_light::ConstantTexture(glam::DVec4::ONE))
+        let point = lucent_light::SurfacePoint {
+            position: sp.p - origin,
+            normal: sp.ns,
+            tangent: sp.tangent,
+            uv: sp.uv,
+            uv_grad: glam::DVec4::ZERO,
+        };
+        object.model.shade(&point, &object.material, &lights, &lucent_light::ModelTextures::default())
     }
 
     /// The lights of `mask` seen from `origin`, with the ambient term scaled by `open`.
