@@ -3,35 +3,10 @@
 //! `cargo xtask bless` rewrites the references; look at each new image
 //! before committing it.
 
-use lucent_demos::{
-    Demo, Diffuse, GlslThinFilm, HlslAnis, MaterialChart, SeparateSpecular, Shiny, knobs_for, render_image,
-};
-use lucent_eval::{GoldenReport, Tolerance, check_golden};
-use lucent_gpu::{AdapterRequest, GpuContext};
-use std::path::PathBuf;
-use std::sync::OnceLock;
+mod common;
 
-fn ctx() -> &'static GpuContext {
-    static CTX: OnceLock<GpuContext> = OnceLock::new();
-    CTX.get_or_init(|| {
-        let req = AdapterRequest::from_env().unwrap_or_else(|e| panic!("{e}"));
-        GpuContext::headless(&req).unwrap_or_else(|e| panic!("golden tests need a GPU adapter: {e}"))
-    })
-}
-
-fn golden<D: Demo>(name: &str, sets: &[&str]) {
-    let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
-    let knobs = knobs_for::<D>(&sets).unwrap();
-    let (image, _, _) = render_image::<D>(ctx(), &knobs, (256, 256), 1).unwrap_or_else(|e| panic!("{e}"));
-    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/golden").join(format!("{name}.png"));
-    match check_golden(&path, &image, Tolerance::default()) {
-        Ok(GoldenReport::Matched(s)) => {
-            eprintln!("{name}: FLIP mean {:.4}, p99 {:.4} on {}", s.mean, s.p99, ctx().describe())
-        }
-        Ok(GoldenReport::Blessed(p)) => eprintln!("{name}: blessed {}", p.display()),
-        Err(e) => panic!("{e}"),
-    }
-}
+use common::golden;
+use lucent_demos::{Diffuse, GlslThinFilm, HlslAnis, MaterialChart, SeparateSpecular, Shiny};
 
 #[test]
 #[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]

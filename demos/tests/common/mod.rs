@@ -1,0 +1,33 @@
+//! Shared by the golden-image test files (`golden*.rs`, which `cargo
+//! xtask bless` runs together).
+
+use lucent_demos::{Demo, knobs_for, render_image};
+use lucent_eval::{GoldenReport, Tolerance, check_golden};
+use lucent_gpu::{AdapterRequest, GpuContext};
+use std::path::PathBuf;
+use std::sync::OnceLock;
+
+/// One device per test binary; a missing adapter fails the test.
+pub fn ctx() -> &'static GpuContext {
+    static CTX: OnceLock<GpuContext> = OnceLock::new();
+    CTX.get_or_init(|| {
+        let req = AdapterRequest::from_env().unwrap_or_else(|e| panic!("{e}"));
+        GpuContext::headless(&req).unwrap_or_else(|e| panic!("golden tests need a GPU adapter: {e}"))
+    })
+}
+
+/// Renders `D` at 256x256 with the knob assignments `sets` and compares it
+/// with `tests/golden/NAME.png` (or rewrites it under `LUCENT_BLESS=1`).
+pub fn golden<D: Demo>(name: &str, sets: &[&str]) {
+    let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
+    let knobs = knobs_for::<D>(&sets).unwrap();
+    let (image, _, _) = render_image::<D>(ctx(), &knobs, (256, 256), 1).unwrap_or_else(|e| panic!("{e}"));
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/golden").join(format!("{name}.png"));
+    match check_golden(&path, &image, Tolerance::default()) {
+        Ok(GoldenReport::Matched(s)) => {
+            eprintln!("{name}: FLIP mean {:.4}, p99 {:.4} on {}", s.mean, s.p99, ctx().describe())
+        }
+        Ok(GoldenReport::Blessed(p)) => eprintln!("{name}: blessed {}", p.display()),
+        Err(e) => panic!("{e}"),
+    }
+}
