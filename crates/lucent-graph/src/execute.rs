@@ -1,0 +1,223 @@
+//! Running a plan on wgpu: physical textures from a pool, views, and the
+//! passes' recordings in order.
+
+use crate::graph::FrameGraph;
+use crate::{GraphError, History, Plan, ResourceId, Sub, TextureDesc};
+use std::collections::HashMap;
+use wgpu_types::TextureUsages;
+
+/// What a pass sees while it records.
+pub struct PassContext<'a> {
+    /// The device, for pipelines and bind groups.
+    pub device: &'a wgpu::Device,
+    /// The queue, for uniform writes.
+    pub queue: &'a wgpu::Queue,
+    /// Where to record.
+    pub encoder: &'a mut wgpu::CommandEncoder,
+    views: &'a Views,
+}
+
+#[derive(Clone, Copy, PartialEq, Eq, Hash)]
+enum ViewKind {
+    /// One layer (or all, for a 2D texture) as a 2D view, for attachments
+    /// and sampling of 2D textures.
+    Plain,
+    /// All six layers as a cube, for sampling a cube map.
+    Cube,
+}
+
+type Views = HashMap<(ResourceId, Sub, ViewKind), wgpu::TextureView>;
+
+impl PassContext<'_> {
+    /// The view of `sub` of `resource`: a 2D view of one face or level, or
+    /// of the whole texture if it is 2D.
+    pub fn view(&self, resource: ResourceId, sub: Sub) -> Result<&wgpu::TextureView, GraphError> {
+        self.views.get(&(resource, sub, ViewKind::Plain)).ok_or_else(|| undeclared(resource, sub))
+    }
+
+    /// A cube view of a cube-map resource, for sampling.
+    pub fn cube_view(&self, resource: ResourceId) -> Result<&wgpu::TextureView, GraphError> {
+        self.views.get(&(resource, Sub::All, ViewKind::Cube)).ok_or_else(|| undeclared(resource, Sub::All))
+    }
+}
+
+fn undeclared(resource: ResourceId, sub: Sub) -> GraphError {
+    GraphError::Invalid(format!(
+        "a pass asked for resource #{} ({sub}) without declaring it; declare it with read() or write()",
+        resource.index()
+    ))
+}
+
+struct Kept {
+    desc: TextureDesc,
+    usage: TextureUsages,
+    texture: wgpu::Texture,
+}
+
+/// Runs frame graphs: keeps persistent textures and the history of what
+/// they hold, and a pool of transient textures reused from frame to frame.
+#[derive(Default)]
+pub struct Executor {
+    kept: HashMap<String, Kept>,
+    pool: Vec<Kept>,
+    history: History,
+}
+
+fn create(device: &wgpu::Device, label: &str, desc: TextureDesc, usage: TextureUsages) -> wgpu::Texture {
+    device.create_texture(&wgpu::TextureDescriptor {
+        label: Some(label),
+        size: wgpu::Extent3d { width: desc.width, height: desc.height, depth_or_array_layers: desc.layers },
+        mip_level_count: desc.mip_levels,
+        sample_count: 1,
+        dimension: wgpu::TextureDimension::D2,
+        format: desc.format,
+        usage,
+        view_formats: &[],
+    })
+}
+
+impl Executor {
+    /// An executor with nothing kept.
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// What persistent textures hold.
+    pub fn history(&self) -> &History {
+        &self.history
+    }
+
+    /// The plan [`Self::run`] would carry out for `graph` now.
+    pub fn plan(&self, graph: &FrameGraph<'_>) -> Result<Plan, GraphError> {
+        graph.compile(&self.history)
+    }
+
+    /// How many transient textures the pool holds (reused across frames).
+    pub fn pooled(&self) -> usize {
+        self.pool.len()
+    }
+
+    /// A persistent or output texture by name (to read an output back).
+    pub fn texture(&self, name: &str) -> Option<&wgpu::Texture> {
+        self.kept.get(name).map(|k| &k.texture)
+    }
+
+    /// Plans `graph`, creates or reuses its textures, records every pass
+    /// that runs into `encoder`, and remembers what persistent textures now
+    /// hold. Returns the plan it carried out.
+    pub fn run(
+        &mut self,
+        mut graph: FrameGraph<'_>,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        encoder: &mut wgpu::CommandEncoder,
+    ) -> Result<Plan, GraphError> {
+        let mut plan = graph.compile(&self.history)?;
+        // A kept texture that must be (re)created holds nothing, whatever
+        // the history says: forget it and plan again, so its passes run.
+        let externals: Vec<String> =
+            graph.externals.iter().map(|(id, _)| graph.resources[id.index()].name.clone()).collect();
+        let stale: Vec<String> = plan
+            .physical
+            .iter()
+            .filter_map(|p| p.kept_as.as_ref().map(|name| (name, p)))
+            .filter(|(name, _)| !externals.contains(name))
+            .filter(|(name, p)| self.kept.get(*name).is_none_or(|k| k.desc != p.desc || !k.usage.contains(p.usage)))
+            .map(|(name, _)| name.clone())
+            .collect();
+        if !stale.is_empty() {
+            self.history.forget(&stale);
+            plan = graph.compile(&self.history)?;
+        }
+
+        // Physical textures: kept ones by name, transients from the pool.
+        let mut free: Vec<Kept> = std::mem::take(&mut self.pool);
+        let external = |id: ResourceId| graph.externals.iter().find(|(e, _)| *e == id).map(|(_, v)| v.clone());
+        let mut textures: Vec<Option<wgpu::Texture>> = Vec::with_capacity(plan.physical.len());
+        let mut used: Vec<Kept> = Vec::new();
+        for p in &plan.physical {
+            if p.residents.iter().any(|r| external(*r).is_some()) {
+                textures.push(None);
+                continue;
+            }
+            let texture = match &p.kept_as {
+                Some(name) => {
+                    let fits = self.kept.get(name).is_some_and(|k| k.desc == p.desc && k.usage.contains(p.usage));
+                    if !fits {
+                        let usage = p.usage | self.kept.get(name).map_or(TextureUsages::empty(), |k| k.usage);
+                        let texture = create(device, name, p.desc, usage);
+                        self.kept.insert(name.clone(), Kept { desc: p.desc, usage, texture });
+                    }
+                    self.kept[name].texture.clone()
+                }
+                None => {
+                    let found = free.iter().position(|k| k.desc == p.desc && k.usage.contains(p.usage));
+                    let k = match found {
+                        Some(i) => free.swap_remove(i),
+                        None => Kept {
+                            desc: p.desc,
+                            usage: p.usage,
+                            texture: create(device, "lucent transient", p.desc, p.usage),
+                        },
+                    };
+                    let texture = k.texture.clone();
+                    used.push(k);
+                    texture
+                }
+            };
+            textures.push(Some(texture));
+        }
+        self.pool = used;
+        self.pool.extend(free);
+
+        // Views for every declared use of the passes that run.
+        let mut views: Views = HashMap::new();
+        for i in plan.executed() {
+            let pass = &graph.passes[i];
+            for u in pass.reads.iter().chain(&pass.writes) {
+                if let Some(view) = external(u.resource) {
+                    views.insert((u.resource, u.sub, ViewKind::Plain), view);
+                    continue;
+                }
+                let r = &plan.resources[u.resource.index()];
+                let Some(Some(texture)) = r.physical.map(|p| &textures[p]) else { continue };
+                views.entry((u.resource, u.sub, ViewKind::Plain)).or_insert_with(|| plain_view(texture, r.desc, u.sub));
+                if r.desc.is_cube() && u.sub == Sub::All && u.access == crate::Access::Sampled {
+                    views.entry((u.resource, Sub::All, ViewKind::Cube)).or_insert_with(|| {
+                        texture.create_view(&wgpu::TextureViewDescriptor {
+                            dimension: Some(wgpu::TextureViewDimension::Cube),
+                            ..Default::default()
+                        })
+                    });
+                }
+            }
+        }
+
+        for i in plan.executed().collect::<Vec<_>>() {
+            if let Some(record) = graph.passes[i].record.take() {
+                let mut ctx = PassContext { device, queue, encoder, views: &views };
+                record(&mut ctx)?;
+            }
+        }
+        plan.commit(&mut self.history);
+        Ok(plan)
+    }
+}
+
+fn plain_view(texture: &wgpu::Texture, desc: TextureDesc, sub: Sub) -> wgpu::TextureView {
+    let (layer, level) = match sub {
+        Sub::All => (None, None),
+        Sub::Face(f) => (Some(f), None),
+        Sub::Mip(m) => (None, Some(m)),
+        Sub::FaceMip(f, m) => (Some(f), Some(m)),
+    };
+    let array = desc.layers > 1 && layer.is_none();
+    texture.create_view(&wgpu::TextureViewDescriptor {
+        dimension: Some(if array { wgpu::TextureViewDimension::D2Array } else { wgpu::TextureViewDimension::D2 }),
+        base_array_layer: layer.unwrap_or(0),
+        array_layer_count: Some(if array { desc.layers } else { 1 }),
+        base_mip_level: level.unwrap_or(0),
+        mip_level_count: Some(if level.is_some() { 1 } else { desc.mip_levels }),
+        ..Default::default()
+    })
+}

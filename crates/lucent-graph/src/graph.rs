@@ -1,0 +1,127 @@
+//! Building a frame: resources, then passes in submission order.
+
+use crate::resource::ResourceInfo;
+use crate::{Access, GraphError, History, Plan, Residency, ResourceId, Sub, TextureDesc, Use};
+
+/// What a pass records when it runs (execution only).
+#[cfg(feature = "execute")]
+pub(crate) type RecordFn<'a> = Box<dyn FnOnce(&mut crate::PassContext<'_>) -> Result<(), GraphError> + 'a>;
+
+/// A declared pass.
+pub(crate) struct PassDecl<'a> {
+    pub name: String,
+    pub reads: Vec<Use>,
+    pub writes: Vec<Use>,
+    /// Kept even if nothing reads its results (a readback, a timer).
+    pub side_effect: bool,
+    #[cfg(feature = "execute")]
+    pub record: Option<RecordFn<'a>>,
+    #[cfg(not(feature = "execute"))]
+    pub _record: std::marker::PhantomData<&'a ()>,
+}
+
+/// The passes and resources of one frame.
+#[derive(Default)]
+pub struct FrameGraph<'a> {
+    pub(crate) resources: Vec<ResourceInfo>,
+    pub(crate) passes: Vec<PassDecl<'a>>,
+    /// Outputs that live outside the graph (a window's swap-chain image).
+    #[cfg(feature = "execute")]
+    pub(crate) externals: Vec<(ResourceId, wgpu::TextureView)>,
+}
+
+impl<'a> FrameGraph<'a> {
+    /// An empty frame.
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    fn resource(&mut self, name: &str, desc: TextureDesc, residency: Residency) -> ResourceId {
+        self.resources.push(ResourceInfo { name: name.to_string(), desc, residency });
+        ResourceId(self.resources.len() as u32 - 1)
+    }
+
+    /// A texture produced and consumed within the frame.
+    pub fn transient(&mut self, name: &str, desc: TextureDesc) -> ResourceId {
+        self.resource(name, desc, Residency::Transient)
+    }
+
+    /// A texture kept across frames, redrawn only when `key` changes.
+    /// `name` identifies it from frame to frame.
+    pub fn persistent(&mut self, name: &str, desc: TextureDesc, key: u64) -> ResourceId {
+        self.resource(name, desc, Residency::Persistent { key })
+    }
+
+    /// A texture the frame exists to produce.
+    pub fn output(&mut self, name: &str, desc: TextureDesc) -> ResourceId {
+        self.resource(name, desc, Residency::Output)
+    }
+
+    /// An output drawn into a view the caller owns, such as the window's
+    /// current swap-chain image: the executor creates no texture for it.
+    #[cfg(feature = "execute")]
+    pub fn external(&mut self, name: &str, desc: TextureDesc, view: wgpu::TextureView) -> ResourceId {
+        let id = self.output(name, desc);
+        self.externals.push((id, view));
+        id
+    }
+
+    /// Adds a pass after every pass added so far.
+    pub fn pass(&mut self, name: &str) -> PassBuilder<'_, 'a> {
+        self.passes.push(PassDecl {
+            name: name.to_string(),
+            reads: Vec::new(),
+            writes: Vec::new(),
+            side_effect: false,
+            #[cfg(feature = "execute")]
+            record: None,
+            #[cfg(not(feature = "execute"))]
+            _record: std::marker::PhantomData,
+        });
+        let index = self.passes.len() - 1;
+        PassBuilder { graph: self, index }
+    }
+
+    /// Number of passes declared.
+    pub fn pass_count(&self) -> usize {
+        self.passes.len()
+    }
+
+    /// Plans the frame against what persistent resources already hold.
+    pub fn compile(&self, history: &History) -> Result<Plan, GraphError> {
+        crate::plan::compile(self, history)
+    }
+}
+
+/// Declares one pass's accesses.
+pub struct PassBuilder<'g, 'a> {
+    graph: &'g mut FrameGraph<'a>,
+    index: usize,
+}
+
+impl<'a> PassBuilder<'_, 'a> {
+    /// The pass reads `sub` of `resource` as `access`.
+    pub fn read(self, resource: ResourceId, sub: Sub, access: Access) -> Self {
+        self.graph.passes[self.index].reads.push(Use { resource, sub, access });
+        self
+    }
+
+    /// The pass writes `sub` of `resource` as `access`.
+    pub fn write(self, resource: ResourceId, sub: Sub, access: Access) -> Self {
+        self.graph.passes[self.index].writes.push(Use { resource, sub, access });
+        self
+    }
+
+    /// Keeps the pass even when no output depends on it.
+    pub fn side_effect(self) -> Self {
+        self.graph.passes[self.index].side_effect = true;
+        self
+    }
+
+    /// What the pass records when it runs.
+    #[cfg(feature = "execute")]
+    pub fn record(self, f: impl FnOnce(&mut crate::PassContext<'_>) -> Result<(), GraphError> + 'a) -> Self {
+        self.graph.passes[self.index].record = Some(Box::new(f));
+        self
+    }
+}

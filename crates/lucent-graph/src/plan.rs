@@ -1,0 +1,374 @@
+//! Compiling a frame graph into a plan: validation, culling, skipping
+//! up-to-date persistent work, lifetimes, pooling and usages.
+
+use crate::graph::FrameGraph;
+use crate::{GraphError, Residency, ResourceId, TextureDesc};
+use std::collections::HashMap;
+use std::fmt;
+use wgpu_types::TextureUsages;
+
+/// What persistent resources hold: the key each was last drawn with.
+/// Kept by the caller from frame to frame and updated by [`Plan::commit`].
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct History {
+    drawn: HashMap<String, u64>,
+}
+
+impl History {
+    /// The key `name` was last drawn with.
+    pub fn key(&self, name: &str) -> Option<u64> {
+        self.drawn.get(name).copied()
+    }
+
+    /// Forgets everything (after the textures were lost, say).
+    pub fn clear(&mut self) {
+        self.drawn.clear();
+    }
+
+    /// Forgets what `names` hold (their textures were recreated).
+    pub fn forget(&mut self, names: &[String]) {
+        for n in names {
+            self.drawn.remove(n);
+        }
+    }
+}
+
+/// What happens to a pass this frame.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum PassStatus {
+    /// It runs.
+    Run,
+    /// Nothing that reaches an output needs it.
+    Culled,
+    /// It only writes persistent resources whose inputs did not change.
+    UpToDate,
+}
+
+/// A pass in the plan.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct PlannedPass {
+    /// Its name.
+    pub name: String,
+    /// Whether it runs.
+    pub status: PassStatus,
+}
+
+/// A resource in the plan.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PlannedResource {
+    /// Its name.
+    pub name: String,
+    /// Its descriptor.
+    pub desc: TextureDesc,
+    /// How long it lives.
+    pub residency: Residency,
+    /// First and last running pass that uses it, if any.
+    pub span: Option<(usize, usize)>,
+    /// The physical texture it lives in, if it is used at all.
+    pub physical: Option<usize>,
+    /// Whether a running pass writes it this frame.
+    pub drawn: bool,
+}
+
+/// A texture the executor creates (or reuses from its pool).
+#[derive(Clone, Debug, PartialEq)]
+pub struct PhysicalTexture {
+    /// The descriptor shared by its residents.
+    pub desc: TextureDesc,
+    /// The union of its residents' accesses.
+    pub usage: TextureUsages,
+    /// The resources it holds, at disjoint times.
+    pub residents: Vec<ResourceId>,
+    /// Persistent and output textures keep their own memory across frames,
+    /// under their resource's name.
+    pub kept_as: Option<String>,
+}
+
+/// A compiled frame.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Plan {
+    /// Every declared pass, in submission order.
+    pub passes: Vec<PlannedPass>,
+    /// Every declared resource.
+    pub resources: Vec<PlannedResource>,
+    /// The physical textures.
+    pub physical: Vec<PhysicalTexture>,
+}
+
+impl Plan {
+    /// Indices of the passes that run.
+    pub fn executed(&self) -> impl Iterator<Item = usize> + '_ {
+        self.passes.iter().enumerate().filter(|(_, p)| p.status == PassStatus::Run).map(|(i, _)| i)
+    }
+
+    /// How many passes have `status`.
+    pub fn count(&self, status: PassStatus) -> usize {
+        self.passes.iter().filter(|p| p.status == status).count()
+    }
+
+    /// Records that the persistent resources drawn this frame now hold
+    /// their current keys; call once the frame was submitted.
+    pub fn commit(&self, history: &mut History) {
+        for r in &self.resources {
+            if let (Residency::Persistent { key }, true) = (r.residency, r.drawn) {
+                history.drawn.insert(r.name.clone(), key);
+            }
+        }
+    }
+}
+
+fn usage_names(u: TextureUsages) -> String {
+    let names = [
+        (TextureUsages::RENDER_ATTACHMENT, "attachment"),
+        (TextureUsages::TEXTURE_BINDING, "sampled"),
+        (TextureUsages::STORAGE_BINDING, "storage"),
+        (TextureUsages::COPY_SRC, "copy-src"),
+        (TextureUsages::COPY_DST, "copy-dst"),
+    ];
+    names.iter().filter(|(f, _)| u.contains(*f)).map(|(_, n)| *n).collect::<Vec<_>>().join("+")
+}
+
+impl fmt::Display for Plan {
+    /// A readable plan: passes with their status, resources with their
+    /// lifetime and physical texture, and the physical textures.
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        writeln!(f, "passes:")?;
+        for (i, p) in self.passes.iter().enumerate() {
+            let status = match p.status {
+                PassStatus::Run => "run",
+                PassStatus::Culled => "culled (nothing reaches an output)",
+                PassStatus::UpToDate => "skipped (inputs unchanged)",
+            };
+            writeln!(f, "  {i:>2} {:<24} {status}", p.name)?;
+        }
+        writeln!(f, "resources:")?;
+        for r in &self.resources {
+            let kind = match r.residency {
+                Residency::Transient => "transient".to_string(),
+                Residency::Persistent { key } => format!("persistent key {key:#x}"),
+                Residency::Output => "output".to_string(),
+            };
+            let span = r.span.map_or("unused".to_string(), |(a, b)| format!("passes {a}..={b}"));
+            let physical = r.physical.map_or("-".to_string(), |p| format!("#{p}"));
+            writeln!(f, "  {:<16} {:<24} {span:<16} {physical}", r.name, kind)?;
+        }
+        writeln!(f, "physical textures:")?;
+        for (i, p) in self.physical.iter().enumerate() {
+            let d = p.desc;
+            let names: Vec<&str> = p.residents.iter().map(|r| self.resources[r.index()].name.as_str()).collect();
+            writeln!(
+                f,
+                "  #{i} {}x{}x{} {:?} mips {} [{}] holds {}",
+                d.width,
+                d.height,
+                d.layers,
+                d.format,
+                d.mip_levels,
+                usage_names(p.usage),
+                names.join(", ")
+            )?;
+        }
+        Ok(())
+    }
+}
+
+/// The dependency edges and checks, then culling, lifetimes and pooling.
+pub(crate) fn compile(graph: &FrameGraph<'_>, history: &History) -> Result<Plan, GraphError> {
+    let res = &graph.resources;
+    let name = |id: ResourceId| res.get(id.index()).map(|r| r.name.clone());
+    for p in &graph.passes {
+        for u in p.reads.iter().chain(&p.writes) {
+            if u.resource.index() >= res.len() {
+                return Err(GraphError::Invalid(format!(
+                    "pass {:?} uses resource #{} of another graph",
+                    p.name,
+                    u.resource.index()
+                )));
+            }
+        }
+        for (a, w) in p.writes.iter().enumerate() {
+            if let Some(v) = p.writes[a + 1..].iter().find(|v| v.resource == w.resource && v.sub.overlaps(w.sub)) {
+                return Err(GraphError::DoubleWrite {
+                    pass: p.name.clone(),
+                    resource: name(w.resource).unwrap_or_default(),
+                    first: w.sub.to_string(),
+                    second: v.sub.to_string(),
+                });
+            }
+            if let Some(r) = p.reads.iter().find(|r| r.resource == w.resource && r.sub.overlaps(w.sub)) {
+                let n = name(r.resource).unwrap_or_default();
+                return Err(GraphError::Cycle { passes: vec![format!("{} ({n} {})", p.name, r.sub), p.name.clone()] });
+            }
+        }
+    }
+
+    // A pass is up to date when what it writes is persistent and already
+    // holds the current key, apart from scratch targets (a depth buffer no
+    // other pass reads); it then needs none of its inputs.
+    let read_elsewhere = |i: usize, w: &crate::Use| {
+        graph
+            .passes
+            .iter()
+            .enumerate()
+            .any(|(j, q)| j != i && q.reads.iter().any(|r| r.resource == w.resource && r.sub.overlaps(w.sub)))
+    };
+    let up_to_date: Vec<bool> = graph
+        .passes
+        .iter()
+        .enumerate()
+        .map(|(i, p)| {
+            let mut kept = false;
+            let all = p.writes.iter().all(|w| {
+                let r = &res[w.resource.index()];
+                match r.residency {
+                    Residency::Persistent { key } => {
+                        kept = true;
+                        history.key(&r.name) == Some(key)
+                    }
+                    Residency::Transient => !read_elsewhere(i, w),
+                    Residency::Output => false,
+                }
+            });
+            !p.side_effect && kept && all
+        })
+        .collect();
+
+    // Each read depends on every earlier writer of an overlapping part.
+    let mut deps: Vec<Vec<usize>> = vec![Vec::new(); graph.passes.len()];
+    for (i, p) in graph.passes.iter().enumerate() {
+        for r in &p.reads {
+            let writers: Vec<usize> = (0..i)
+                .filter(|&j| graph.passes[j].writes.iter().any(|w| w.resource == r.resource && w.sub.overlaps(r.sub)))
+                .collect();
+            let info = &res[r.resource.index()];
+            let kept = matches!(info.residency, Residency::Persistent { .. }) && history.key(&info.name).is_some();
+            if writers.is_empty() && !kept {
+                let later = (i + 1..graph.passes.len()).find(|&j| {
+                    graph.passes[j].writes.iter().any(|w| w.resource == r.resource && w.sub.overlaps(r.sub))
+                });
+                return Err(match later {
+                    Some(j) => GraphError::Cycle {
+                        passes: vec![
+                            format!("{} (reads {} {})", p.name, info.name, r.sub),
+                            format!("{} (writes it later)", graph.passes[j].name),
+                        ],
+                    },
+                    None => GraphError::UnwrittenRead { pass: p.name.clone(), resource: info.name.clone() },
+                });
+            }
+            deps[i].extend(writers);
+        }
+    }
+
+    // Cull backwards from the passes that write outputs or have side effects.
+    let mut live = vec![false; graph.passes.len()];
+    let mut stack: Vec<usize> = graph
+        .passes
+        .iter()
+        .enumerate()
+        .filter(|(_, p)| {
+            p.side_effect || p.writes.iter().any(|w| res[w.resource.index()].residency == Residency::Output)
+        })
+        .map(|(i, _)| i)
+        .collect();
+    while let Some(i) = stack.pop() {
+        if live[i] || up_to_date[i] {
+            continue;
+        }
+        live[i] = true;
+        stack.extend(deps[i].iter().copied());
+    }
+    let passes: Vec<PlannedPass> = graph
+        .passes
+        .iter()
+        .enumerate()
+        .map(|(i, p)| PlannedPass {
+            name: p.name.clone(),
+            status: if up_to_date[i] {
+                PassStatus::UpToDate
+            } else if live[i] {
+                PassStatus::Run
+            } else {
+                PassStatus::Culled
+            },
+        })
+        .collect();
+
+    // Lifetimes and usages, over the passes that run.
+    let mut spans: Vec<Option<(usize, usize)>> = vec![None; res.len()];
+    let mut usage = vec![TextureUsages::empty(); res.len()];
+    for (i, p) in graph.passes.iter().enumerate() {
+        for u in p.reads.iter().chain(&p.writes) {
+            let k = u.resource.index();
+            // Kept textures need every usage any frame may ask of them.
+            if live[i] || res[k].residency != Residency::Transient {
+                usage[k] |= u.access.usage();
+            }
+            if live[i] {
+                spans[k] = Some(spans[k].map_or((i, i), |(a, b)| (a.min(i), b.max(i))));
+            }
+        }
+    }
+    // Outputs are what the caller presents or reads back.
+    for (k, r) in res.iter().enumerate() {
+        if r.residency == Residency::Output {
+            usage[k] |= TextureUsages::COPY_SRC;
+        }
+    }
+    let mut drawn = vec![false; res.len()];
+    for (i, p) in graph.passes.iter().enumerate() {
+        if live[i] {
+            for w in &p.writes {
+                drawn[w.resource.index()] = true;
+            }
+        }
+    }
+
+    // Pooling: transients by descriptor, first come first served, into the
+    // first texture whose last resident ended before this one starts.
+    let mut physical: Vec<PhysicalTexture> = Vec::new();
+    let mut assigned: Vec<Option<usize>> = vec![None; res.len()];
+    let mut ends: Vec<usize> = Vec::new();
+    let mut order: Vec<usize> = (0..res.len()).filter(|&k| spans[k].is_some()).collect();
+    order.sort_by_key(|&k| spans[k].map(|s| s.0));
+    for k in order {
+        let (start, end) = spans[k].expect("filtered above");
+        let r = &res[k];
+        let slot = (r.residency == Residency::Transient)
+            .then(|| {
+                (0..physical.len())
+                    .find(|&p| physical[p].kept_as.is_none() && physical[p].desc == r.desc && ends[p] < start)
+            })
+            .flatten();
+        let p = match slot {
+            Some(p) => p,
+            None => {
+                physical.push(PhysicalTexture {
+                    desc: r.desc,
+                    usage: TextureUsages::empty(),
+                    residents: Vec::new(),
+                    kept_as: (r.residency != Residency::Transient).then(|| r.name.clone()),
+                });
+                ends.push(0);
+                physical.len() - 1
+            }
+        };
+        physical[p].residents.push(ResourceId(k as u32));
+        physical[p].usage |= usage[k];
+        ends[p] = end;
+        assigned[k] = Some(p);
+    }
+    let resources = res
+        .iter()
+        .enumerate()
+        .map(|(k, r)| PlannedResource {
+            name: r.name.clone(),
+            desc: r.desc,
+            residency: r.residency,
+            span: spans[k],
+            physical: assigned[k],
+            drawn: drawn[k],
+        })
+        .collect();
+    Ok(Plan { passes, resources, physical })
+}

@@ -1,0 +1,160 @@
+//! Resources, their parts, and how passes use them.
+
+use std::fmt;
+use wgpu_types::{TextureFormat, TextureUsages};
+
+/// What a texture is: size, format, layers and mips. Physical textures are
+/// pooled by this descriptor, so two transients with the same one and
+/// disjoint lifetimes share memory.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct TextureDesc {
+    /// Width in texels.
+    pub width: u32,
+    /// Height in texels.
+    pub height: u32,
+    /// Texel format.
+    pub format: TextureFormat,
+    /// Array layers: 1 for a 2D texture, 6 for a cube.
+    pub layers: u32,
+    /// Mip levels, >= 1.
+    pub mip_levels: u32,
+}
+
+impl TextureDesc {
+    /// A 2D texture without mips.
+    pub const fn d2(width: u32, height: u32, format: TextureFormat) -> Self {
+        Self { width, height, format, layers: 1, mip_levels: 1 }
+    }
+
+    /// A cube map: six square faces.
+    pub const fn cube(size: u32, format: TextureFormat) -> Self {
+        Self { width: size, height: size, format, layers: 6, mip_levels: 1 }
+    }
+
+    /// Whether this is a cube map.
+    pub fn is_cube(&self) -> bool {
+        self.layers == 6 && self.width == self.height
+    }
+}
+
+/// A resource of one graph.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct ResourceId(pub(crate) u32);
+
+impl ResourceId {
+    /// Index in the graph's resource list.
+    pub fn index(self) -> usize {
+        self.0 as usize
+    }
+}
+
+/// How long a resource's content lives.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Residency {
+    /// Produced and consumed within the frame; its memory is pooled.
+    Transient,
+    /// Kept across frames and redrawn only when `key` (a hash of whatever
+    /// its content depends on) differs from the key it was last drawn with.
+    Persistent {
+        /// The current inputs' key.
+        key: u64,
+    },
+    /// What the frame is for (the screen, an image to save): passes are
+    /// kept only if their results reach an output.
+    Output,
+}
+
+/// A part of a texture.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Sub {
+    /// Every layer and level.
+    All,
+    /// One cube face (layer) at every level.
+    Face(u32),
+    /// One mip level of every layer.
+    Mip(u32),
+    /// One face at one level.
+    FaceMip(u32, u32),
+}
+
+impl Sub {
+    fn layers(self) -> Option<u32> {
+        match self {
+            Sub::Face(f) | Sub::FaceMip(f, _) => Some(f),
+            _ => None,
+        }
+    }
+
+    fn levels(self) -> Option<u32> {
+        match self {
+            Sub::Mip(m) | Sub::FaceMip(_, m) => Some(m),
+            _ => None,
+        }
+    }
+
+    /// Whether the two parts share a texel.
+    pub fn overlaps(self, other: Sub) -> bool {
+        let disjoint = |a: Option<u32>, b: Option<u32>| matches!((a, b), (Some(x), Some(y)) if x != y);
+        !(disjoint(self.layers(), other.layers()) || disjoint(self.levels(), other.levels()))
+    }
+}
+
+impl fmt::Display for Sub {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match *self {
+            Sub::All => write!(f, "all"),
+            Sub::Face(face) => write!(f, "face {face}"),
+            Sub::Mip(m) => write!(f, "mip {m}"),
+            Sub::FaceMip(face, m) => write!(f, "face {face} mip {m}"),
+        }
+    }
+}
+
+/// How a pass touches a texture.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Access {
+    /// A colour attachment.
+    Color,
+    /// A depth attachment.
+    Depth,
+    /// Read through a sampler or `textureLoad`.
+    Sampled,
+    /// A storage texture.
+    Storage,
+    /// The source of a copy.
+    CopySrc,
+    /// The destination of a copy.
+    CopyDst,
+}
+
+impl Access {
+    /// The texture usage this access needs.
+    pub fn usage(self) -> TextureUsages {
+        match self {
+            Access::Color | Access::Depth => TextureUsages::RENDER_ATTACHMENT,
+            Access::Sampled => TextureUsages::TEXTURE_BINDING,
+            Access::Storage => TextureUsages::STORAGE_BINDING,
+            Access::CopySrc => TextureUsages::COPY_SRC,
+            Access::CopyDst => TextureUsages::COPY_DST,
+        }
+    }
+}
+
+/// One declared read or write.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Use {
+    /// Which resource.
+    pub resource: ResourceId,
+    /// Which part of it.
+    pub sub: Sub,
+    /// How.
+    pub access: Access,
+}
+
+/// A declared resource.
+#[derive(Clone, Debug, PartialEq)]
+pub(crate) struct ResourceInfo {
+    pub name: String,
+    pub desc: TextureDesc,
+    pub residency: Residency,
+}

@@ -1,0 +1,123 @@
+//! Executing plans on the GPU: culled passes do not record, pooled
+//! textures are reused, and a persistent cube is drawn once and kept.
+
+use lucent_gpu::wgpu;
+use lucent_gpu::{AdapterRequest, GpuContext, read_texture};
+use lucent_graph::wgpu_types::TextureFormat;
+use lucent_graph::{Access, Executor, FrameGraph, PassContext, Sub, TextureDesc};
+use std::cell::Cell;
+
+const DESC: TextureDesc = TextureDesc::d2(8, 8, TextureFormat::Rgba8Unorm);
+
+fn ctx() -> GpuContext {
+    GpuContext::headless(&AdapterRequest::from_env().unwrap()).unwrap_or_else(|e| panic!("needs a GPU adapter: {e}"))
+}
+
+fn clear(ctx: &mut PassContext<'_>, target: lucent_graph::ResourceId, sub: Sub, rgb: [f64; 3]) {
+    let view = ctx.view(target, sub).unwrap().clone();
+    ctx.encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+        label: None,
+        color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+            view: &view,
+            depth_slice: None,
+            resolve_target: None,
+            ops: wgpu::Operations {
+                load: wgpu::LoadOp::Clear(wgpu::Color { r: rgb[0], g: rgb[1], b: rgb[2], a: 1.0 }),
+                store: wgpu::StoreOp::Store,
+            },
+        })],
+        depth_stencil_attachment: None,
+        timestamp_writes: None,
+        occlusion_query_set: None,
+        multiview_mask: None,
+    });
+}
+
+#[test]
+#[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
+fn gpu_culled_passes_do_not_record_and_textures_are_pooled() {
+    let ctx = ctx();
+    let mut exec = Executor::new();
+    for frame in 0..3 {
+        let dead_ran = Cell::new(false);
+        let mut g = FrameGraph::new();
+        let a = g.transient("a", DESC);
+        let unused = g.transient("unused", DESC);
+        let screen = g.output("screen", DESC);
+        g.pass("red").write(a, Sub::All, Access::Color).record(move |c| {
+            clear(c, a, Sub::All, [1.0, 0.0, 0.0]);
+            Ok(())
+        });
+        g.pass("dead").write(unused, Sub::All, Access::Color).record(|_| {
+            dead_ran.set(true);
+            Ok(())
+        });
+        g.pass("show").read(a, Sub::All, Access::Sampled).write(screen, Sub::All, Access::Color).record(move |c| {
+            // Sampling would need a pipeline; a clear that depends on `a` is
+            // enough to show the order and the output.
+            clear(c, screen, Sub::All, [0.0, 1.0, 0.0]);
+            Ok(())
+        });
+        let mut encoder = ctx.device.create_command_encoder(&Default::default());
+        let plan = exec.run(g, &ctx.device, &ctx.queue, &mut encoder).unwrap();
+        ctx.queue.submit([encoder.finish()]);
+        assert!(!dead_ran.get(), "a culled pass recorded");
+        assert_eq!(plan.executed().count(), 2);
+        let pixels = read_texture(&ctx, exec.texture("screen").unwrap()).unwrap();
+        assert_eq!(&pixels[..4], &[0, 255, 0, 255], "frame {frame}");
+        assert_eq!(exec.pooled(), 1, "frame {frame}: one transient texture, reused");
+    }
+}
+
+#[test]
+#[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
+fn gpu_a_persistent_cube_is_drawn_once_and_kept() {
+    let ctx = ctx();
+    let mut exec = Executor::new();
+    let faces_drawn = Cell::new(0);
+    let colours =
+        [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0], [1.0, 1.0, 0.0], [0.0, 1.0, 1.0], [1.0, 0.0, 1.0]];
+    for (frame, key) in [(0, 1u64), (1, 1), (2, 1), (3, 2)] {
+        let mut g = FrameGraph::new();
+        let cube = g.persistent("cube", TextureDesc::cube(8, TextureFormat::Rgba8Unorm), key);
+        let screen = g.output("screen", DESC);
+        for face in 0..6u32 {
+            let faces_drawn = &faces_drawn;
+            g.pass(&format!("face {face}")).write(cube, Sub::Face(face), Access::Color).record(move |c| {
+                faces_drawn.set(faces_drawn.get() + 1);
+                clear(c, cube, Sub::Face(face), colours[face as usize]);
+                Ok(())
+            });
+        }
+        // Reading the whole cube needs every face; the copy of face 3 below
+        // shows what the cube holds.
+        g.pass("show").read(cube, Sub::All, Access::Sampled).read(cube, Sub::Face(3), Access::CopySrc).write(
+            screen,
+            Sub::All,
+            Access::CopyDst,
+        );
+        let mut encoder = ctx.device.create_command_encoder(&Default::default());
+        let before = faces_drawn.get();
+        let plan = exec.run(g, &ctx.device, &ctx.queue, &mut encoder).unwrap();
+        // The copy is recorded outside the graph's closures here: the kept
+        // textures are reachable by name.
+        let (cube_tex, screen_tex) = (exec.texture("cube").unwrap().clone(), exec.texture("screen").unwrap().clone());
+        let mut ctx2 = encoder;
+        ctx2.copy_texture_to_texture(
+            wgpu::TexelCopyTextureInfo {
+                texture: &cube_tex,
+                mip_level: 0,
+                origin: wgpu::Origin3d { x: 0, y: 0, z: 3 },
+                aspect: wgpu::TextureAspect::All,
+            },
+            screen_tex.as_image_copy(),
+            wgpu::Extent3d { width: 8, height: 8, depth_or_array_layers: 1 },
+        );
+        ctx.queue.submit([ctx2.finish()]);
+        let drawn = faces_drawn.get() - before;
+        let expected = if frame == 0 || key == 2 { 6 } else { 0 };
+        assert_eq!(drawn, expected, "frame {frame}: {drawn} face passes ran\n{plan}");
+        let pixels = read_texture(&ctx, &screen_tex).unwrap();
+        assert_eq!(&pixels[..4], &[255, 255, 0, 255], "frame {frame}: face 3 lost its content");
+    }
+}

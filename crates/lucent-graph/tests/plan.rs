@@ -1,0 +1,175 @@
+//! Planning without a device: culling, lifetimes, pooling, usages,
+//! up-to-date persistent resources, and every misuse as an error.
+
+use lucent_graph::wgpu_types::{TextureFormat, TextureUsages};
+use lucent_graph::{Access, FrameGraph, GraphError, History, PassStatus, Sub, TextureDesc};
+
+const COLOR: TextureDesc = TextureDesc::d2(256, 256, TextureFormat::Rgba8Unorm);
+const DEPTH: TextureDesc = TextureDesc::d2(256, 256, TextureFormat::Depth32Float);
+const SHADOW: TextureDesc = TextureDesc::d2(1024, 1024, TextureFormat::Depth32Float);
+
+/// The frame the issue describes: six cube faces, a shadow map, the main
+/// pass, a blur and a composite, plus a debug branch nobody reads.
+fn sixteen_passes(g: &mut FrameGraph<'_>, cube_key: u64) {
+    let cube = g.persistent("reflection cube", TextureDesc::cube(128, TextureFormat::Rgba8Unorm), cube_key);
+    let cube_depth = g.transient("cube depth", TextureDesc::d2(128, 128, TextureFormat::Depth32Float));
+    let shadow = g.transient("shadow map", SHADOW);
+    let depth = g.transient("depth", DEPTH);
+    let hdr = g.transient("scene colour", COLOR);
+    let bright = g.transient("bright parts", COLOR);
+    let blur_a = g.transient("blur a", COLOR);
+    let blur_b = g.transient("blur b", COLOR);
+    let debug = g.transient("debug view", COLOR);
+    let overlay = g.transient("debug overlay", COLOR);
+    let screen = g.output("screen", COLOR);
+    g.pass("shadow").write(shadow, Sub::All, Access::Depth);
+    for face in 0..6 {
+        g.pass(&format!("cube face {face}"))
+            .read(shadow, Sub::All, Access::Sampled)
+            .write(cube, Sub::Face(face), Access::Color)
+            .write(cube_depth, Sub::All, Access::Depth);
+    }
+    g.pass("main")
+        .read(shadow, Sub::All, Access::Sampled)
+        .read(cube, Sub::All, Access::Sampled)
+        .write(hdr, Sub::All, Access::Color)
+        .write(depth, Sub::All, Access::Depth);
+    g.pass("bright pass").read(hdr, Sub::All, Access::Sampled).write(bright, Sub::All, Access::Color);
+    g.pass("blur horizontal").read(bright, Sub::All, Access::Sampled).write(blur_a, Sub::All, Access::Color);
+    g.pass("blur vertical").read(blur_a, Sub::All, Access::Sampled).write(blur_b, Sub::All, Access::Color);
+    g.pass("debug shadow view").read(shadow, Sub::All, Access::Sampled).write(debug, Sub::All, Access::Color);
+    g.pass("debug overlay").read(debug, Sub::All, Access::Sampled).write(overlay, Sub::All, Access::Storage);
+    g.pass("composite").read(hdr, Sub::All, Access::Sampled).read(blur_b, Sub::All, Access::Sampled).write(
+        screen,
+        Sub::All,
+        Access::Color,
+    );
+    g.pass("copy to screen").read(blur_b, Sub::All, Access::CopySrc).write(screen, Sub::All, Access::CopyDst);
+    g.pass("present").read(screen, Sub::All, Access::Sampled).side_effect();
+}
+
+#[test]
+fn a_dead_branch_is_culled_and_transients_share_textures() {
+    let mut g = FrameGraph::new();
+    let scene = g.transient("scene", COLOR);
+    let bloom = g.transient("bloom", COLOR);
+    let unused = g.transient("unused", COLOR);
+    let screen = g.output("screen", COLOR);
+    g.pass("draw").write(scene, Sub::All, Access::Color);
+    g.pass("dead branch").read(scene, Sub::All, Access::Sampled).write(unused, Sub::All, Access::Color);
+    g.pass("bloom").read(scene, Sub::All, Access::Sampled).write(bloom, Sub::All, Access::Color);
+    g.pass("tonemap").read(bloom, Sub::All, Access::Sampled).write(screen, Sub::All, Access::Color);
+    let plan = g.compile(&History::default()).unwrap();
+    assert_eq!(plan.passes[1].status, PassStatus::Culled);
+    assert_eq!(plan.executed().count(), 3);
+    // scene lives in passes 0..=2, bloom in 2..=3: they overlap, so two textures.
+    assert_ne!(plan.resources[0].physical, plan.resources[1].physical);
+    insta::assert_snapshot!(plan.to_string());
+}
+
+#[test]
+fn disjoint_spans_share_one_physical_texture() {
+    let mut g = FrameGraph::new();
+    let a = g.transient("a", COLOR);
+    let b = g.transient("b", COLOR);
+    let c = g.transient("c", COLOR);
+    let screen = g.output("screen", COLOR);
+    g.pass("write a").write(a, Sub::All, Access::Color);
+    g.pass("a to b").read(a, Sub::All, Access::Sampled).write(b, Sub::All, Access::Color);
+    g.pass("b to c").read(b, Sub::All, Access::Sampled).write(c, Sub::All, Access::Color);
+    g.pass("c to screen").read(c, Sub::All, Access::Sampled).write(screen, Sub::All, Access::Color);
+    let plan = g.compile(&History::default()).unwrap();
+    // a (0..=1) and c (2..=3) never overlap: they share; b overlaps both.
+    assert_eq!(plan.resources[0].physical, plan.resources[2].physical);
+    assert_ne!(plan.resources[0].physical, plan.resources[1].physical);
+    assert_eq!(plan.physical.len(), 3, "a+c, b, screen");
+    let shared = &plan.physical[plan.resources[0].physical.unwrap()];
+    assert_eq!(shared.usage, TextureUsages::RENDER_ATTACHMENT | TextureUsages::TEXTURE_BINDING);
+    insta::assert_snapshot!(plan.to_string());
+}
+
+#[test]
+fn the_sixteen_pass_frame() {
+    let mut g = FrameGraph::new();
+    sixteen_passes(&mut g, 7);
+    assert_eq!(g.pass_count(), 16);
+    let plan = g.compile(&History::default()).unwrap();
+    assert_eq!(plan.count(PassStatus::Culled), 2, "the debug branch");
+    insta::assert_snapshot!(plan.to_string());
+}
+
+#[test]
+fn a_persistent_cube_is_redrawn_only_when_its_inputs_change() {
+    let mut history = History::default();
+    let frame = |key, history: &History| {
+        let mut g = FrameGraph::new();
+        sixteen_passes(&mut g, key);
+        g.compile(history).unwrap()
+    };
+    // First frame: nothing is kept yet, so the six faces run.
+    let first = frame(7, &history);
+    assert_eq!(first.count(PassStatus::UpToDate), 0);
+    assert!((1..=6).all(|i| first.passes[i].status == PassStatus::Run));
+    first.commit(&mut history);
+    // Same inputs: the faces are skipped, and the main pass reads last frame's cube.
+    let second = frame(7, &history);
+    assert_eq!(second.count(PassStatus::UpToDate), 6);
+    assert_eq!(second.passes[7].status, PassStatus::Run);
+    insta::assert_snapshot!(second.to_string());
+    second.commit(&mut history);
+    // Something moved: the key changes and the faces run again.
+    let third = frame(8, &history);
+    assert_eq!(third.count(PassStatus::UpToDate), 0);
+    assert!((1..=6).all(|i| third.passes[i].status == PassStatus::Run));
+}
+
+#[test]
+fn misuse_is_reported_at_compile_time() {
+    let mut errors = Vec::new();
+    // Reading a resource nobody writes.
+    let mut g = FrameGraph::new();
+    let a = g.transient("a", COLOR);
+    let s = g.output("screen", COLOR);
+    g.pass("blit").read(a, Sub::All, Access::Sampled).write(s, Sub::All, Access::Color);
+    errors.push(g.compile(&History::default()).unwrap_err());
+    // Writing one resource twice in one pass (a face and the whole cube).
+    let mut g = FrameGraph::new();
+    let cube = g.output("cube", TextureDesc::cube(64, TextureFormat::Rgba8Unorm));
+    g.pass("faces").write(cube, Sub::Face(2), Access::Color).write(cube, Sub::All, Access::Color);
+    errors.push(g.compile(&History::default()).unwrap_err());
+    // A pass reading what it writes.
+    let mut g = FrameGraph::new();
+    let a = g.output("a", COLOR);
+    g.pass("feedback").read(a, Sub::All, Access::Sampled).write(a, Sub::All, Access::Color);
+    errors.push(g.compile(&History::default()).unwrap_err());
+    // A pass reading what only a later pass writes.
+    let mut g = FrameGraph::new();
+    let a = g.transient("a", COLOR);
+    let b = g.transient("b", COLOR);
+    let s = g.output("screen", COLOR);
+    g.pass("first").read(b, Sub::All, Access::Sampled).write(a, Sub::All, Access::Color);
+    g.pass("second").read(a, Sub::All, Access::Sampled).write(b, Sub::All, Access::Color);
+    g.pass("show").read(a, Sub::All, Access::Sampled).write(s, Sub::All, Access::Color);
+    errors.push(g.compile(&History::default()).unwrap_err());
+    assert!(matches!(errors[0], GraphError::UnwrittenRead { .. }));
+    assert!(matches!(errors[1], GraphError::DoubleWrite { .. }));
+    assert!(matches!(errors[2], GraphError::Cycle { .. }));
+    assert!(matches!(errors[3], GraphError::Cycle { .. }));
+    insta::assert_snapshot!(errors.iter().map(ToString::to_string).collect::<Vec<_>>().join("\n"));
+}
+
+#[test]
+fn faces_and_mips_are_separate_parts() {
+    assert!(!Sub::Face(0).overlaps(Sub::Face(1)));
+    assert!(Sub::Face(0).overlaps(Sub::All));
+    assert!(Sub::Mip(1).overlaps(Sub::Face(3)));
+    assert!(!Sub::FaceMip(1, 0).overlaps(Sub::FaceMip(1, 1)));
+    assert!(!Sub::FaceMip(1, 0).overlaps(Sub::Face(2)));
+    // Six passes each writing its own face of one cube are fine.
+    let mut g = FrameGraph::new();
+    let cube = g.output("cube", TextureDesc::cube(32, TextureFormat::Rgba8Unorm));
+    for f in 0..6 {
+        g.pass(&format!("face {f}")).write(cube, Sub::Face(f), Access::Color);
+    }
+    assert_eq!(g.compile(&History::default()).unwrap().executed().count(), 6);
+}
