@@ -56,11 +56,22 @@ impl FrameTimes {
         let frames = self.len().saturating_sub(self.warmup());
         let mut s = String::new();
         for name in passes {
+            let runs = self.passes.iter().find(|(n, _)| n == name).map_or(0, |(_, v)| v.len());
             match self.pass_median_ms(name) {
-                Some(ms) => {
+                Some(ms) if runs == self.len() => {
                     s += &format!("{name}: median {ms:.3} ms GPU time (timestamp queries) over {frames} frames\n")
                 }
-                None => s += &format!("{name}: no GPU timestamps on this adapter; see the frame time below\n"),
+                // The plan skipped the pass on some frames: its result was up to date.
+                Some(ms) => {
+                    s += &format!(
+                        "{name}: ran in {runs} of {} frames (skipped while its result was up to date), median {ms:.3} ms GPU time\n",
+                        self.len()
+                    )
+                }
+                None if self.passes.is_empty() => {
+                    s += &format!("{name}: no GPU timestamps on this adapter; see the frame time below\n")
+                }
+                None => s += &format!("{name}: did not run in {} frames\n", self.len()),
             }
         }
         if let Some(ms) = self.median_ms() {

@@ -6,7 +6,7 @@
 mod common;
 
 use common::golden;
-use lucent_demos::{Diffuse, GlslThinFilm, HlslAnis, MaterialChart, SeparateSpecular, Shiny};
+use lucent_demos::{Diffuse, GlslThinFilm, HlslAnis, MaterialChart, PbufferToTexture, SeparateSpecular, Shiny};
 
 #[test]
 #[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
@@ -79,4 +79,16 @@ fn golden_glslthinfilm_rgb_thick() {
 #[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
 fn golden_glslthinfilm_texture_oil() {
     golden::<GlslThinFilm>("glslthinfilm-texture-oil", &["method=texture", "n_film=1.47", "n_substrate=1.33"]);
+}
+
+#[test]
+#[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
+fn golden_pbuffertotexture() {
+    golden::<PbufferToTexture>("pbuffertotexture", &[]);
+}
+
+#[test]
+#[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
+fn golden_pbuffertotexture_small_nearest() {
+    golden::<PbufferToTexture>("pbuffertotexture-32-nearest", &["size=32", "filter=nearest"]);
 }

@@ -15,6 +15,7 @@ pub struct PassContext<'a> {
     /// Where to record.
     pub encoder: &'a mut wgpu::CommandEncoder,
     views: &'a Views,
+    textures: &'a HashMap<ResourceId, wgpu::Texture>,
 }
 
 #[derive(Clone, Copy, PartialEq, Eq, Hash)]
@@ -33,6 +34,12 @@ impl PassContext<'_> {
     /// of the whole texture if it is 2D.
     pub fn view(&self, resource: ResourceId, sub: Sub) -> Result<&wgpu::TextureView, GraphError> {
         self.views.get(&(resource, sub, ViewKind::Plain)).ok_or_else(|| undeclared(resource, sub))
+    }
+
+    /// The texture behind `resource` (not for external outputs), to build a
+    /// sampled binding of it.
+    pub fn texture(&self, resource: ResourceId) -> Result<&wgpu::Texture, GraphError> {
+        self.textures.get(&resource).ok_or_else(|| undeclared(resource, Sub::All))
     }
 
     /// A cube view of a cube-map resource, for sampling.
@@ -172,6 +179,7 @@ impl Executor {
 
         // Views for every declared use of the passes that run.
         let mut views: Views = HashMap::new();
+        let mut by_resource: HashMap<ResourceId, wgpu::Texture> = HashMap::new();
         for i in plan.executed() {
             let pass = &graph.passes[i];
             for u in pass.reads.iter().chain(&pass.writes) {
@@ -181,6 +189,7 @@ impl Executor {
                 }
                 let r = &plan.resources[u.resource.index()];
                 let Some(Some(texture)) = r.physical.map(|p| &textures[p]) else { continue };
+                by_resource.entry(u.resource).or_insert_with(|| texture.clone());
                 views.entry((u.resource, u.sub, ViewKind::Plain)).or_insert_with(|| plain_view(texture, r.desc, u.sub));
                 if r.desc.is_cube() && u.sub == Sub::All && u.access == crate::Access::Sampled {
                     views.entry((u.resource, Sub::All, ViewKind::Cube)).or_insert_with(|| {
@@ -195,7 +204,7 @@ impl Executor {
 
         for i in plan.executed().collect::<Vec<_>>() {
             if let Some(record) = graph.passes[i].record.take() {
-                let mut ctx = PassContext { device, queue, encoder, views: &views };
+                let mut ctx = PassContext { device, queue, encoder, views: &views, textures: &by_resource };
                 record(&mut ctx)?;
             }
         }
