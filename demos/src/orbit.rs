@@ -47,6 +47,7 @@ impl Orbit {
                 near: (self.distance * 0.05).max(0.01),
                 far: self.distance * 4.0 + 10.0,
             },
+            mirrored: false,
         }
     }
 

@@ -10,7 +10,26 @@ pub struct Camera {
     pub frame: Frame,
     /// Projection parameters.
     pub lens: Perspective,
+    /// Mirror the image left to right. Cube-map faces need it: their
+    /// layout is left-handed (seen from inside, each face is a mirror
+    /// image), which no rotation of a right-handed camera produces. A
+    /// mirrored image also reverses triangle winding, which renderers must
+    /// account for when culling.
+    pub mirrored: bool,
 }
+
+/// The cube-map face table of Vulkan, WebGPU and OpenGL, for face index
+/// 0..6 (+X, -X, +Y, -Y, +Z, -Z): the face's axis, then the directions in
+/// which its texel column (s) and row (t) grow. It is the table lucent-texture
+/// documents on `CubeMap`, and a test checks the two agree.
+pub const CUBE_FACES: [(Vec3, Vec3, Vec3); 6] = [
+    (Vec3::X, Vec3::NEG_Z, Vec3::NEG_Y),
+    (Vec3::NEG_X, Vec3::Z, Vec3::NEG_Y),
+    (Vec3::Y, Vec3::X, Vec3::Z),
+    (Vec3::NEG_Y, Vec3::X, Vec3::NEG_Z),
+    (Vec3::Z, Vec3::X, Vec3::NEG_Y),
+    (Vec3::NEG_Z, Vec3::NEG_X, Vec3::NEG_Y),
+];
 
 impl Camera {
     /// A 45-degree camera at `eye` looking at `target` with the given aspect.
@@ -18,6 +37,28 @@ impl Camera {
         Self {
             frame: Frame::look_at(eye, target, Vec3::Y),
             lens: Perspective { fov_y: 45f32.to_radians(), aspect, near: 0.1, far: 100.0 },
+            mirrored: false,
+        }
+    }
+
+    /// The camera that renders face `face` (0..6, +X..-Z) of a cube map
+    /// seen from `center`: 90 degrees square, looking along the face's
+    /// axis, so that pixel (x, y) of its image is texel (x, y) of the face.
+    /// `face` is taken modulo 6.
+    pub fn cube_face(center: Vec3, face: usize, near: f32, far: f32) -> Self {
+        let (axis, s, t) = CUBE_FACES[face % 6];
+        // Image up is where t shrinks; a right-handed frame then has its x
+        // along -s, and the mirrored projection turns the image back so
+        // that x grows along s.
+        let up = -t;
+        let back = -axis;
+        let right = up.cross(back);
+        debug_assert!(right.abs_diff_eq(-s, 1e-6));
+        let rotation = glam::Quat::from_mat3(&glam::Mat3::from_cols(right, up, back));
+        Self {
+            frame: Frame::new(rotation, center),
+            lens: Perspective { fov_y: std::f32::consts::FRAC_PI_2, aspect: 1.0, near, far },
+            mirrored: true,
         }
     }
 
@@ -26,8 +67,9 @@ impl Camera {
         self.frame.inverse().to_mat4()
     }
 
-    /// Eye -> clip (wgpu depth).
+    /// Eye -> clip (wgpu depth), mirrored left to right if `mirrored`.
     pub fn projection(&self) -> Result<Mat4, PerspectiveError> {
-        self.lens.to_mat4()
+        let p = self.lens.to_mat4()?;
+        Ok(if self.mirrored { Mat4::from_scale(Vec3::new(-1.0, 1.0, 1.0)) * p } else { p })
     }
 }

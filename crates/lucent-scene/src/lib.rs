@@ -24,7 +24,7 @@ mod procedural;
 mod scene;
 mod tangents;
 
-pub use camera::Camera;
+pub use camera::{CUBE_FACES, Camera};
 pub use error::SceneError;
 pub use load::{load_gltf, load_obj, save_gltf, save_obj};
 pub use mesh::{Aabb, Mesh, Vertex};

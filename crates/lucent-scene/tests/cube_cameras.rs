@@ -1,0 +1,35 @@
+//! The six cube-face cameras render each face in the layout lucent-texture
+//! documents: pixel (x, y) of a face camera's image looks along the
+//! direction of texel (x, y) of that face.
+
+use lucent_scene::{CUBE_FACES, Camera, glam::Vec3, glam::Vec4};
+use lucent_texture::{CubeFace, CubeMap, Role, TexelFormat};
+
+#[test]
+fn face_cameras_look_along_their_texels() {
+    let size = 8;
+    let cube = CubeMap::from_fn("probe", size, TexelFormat::Rgba8, Role::Data, |_, _, _| Vec4::ONE).unwrap();
+    let center = Vec3::new(1.0, -2.0, 0.5);
+    for (index, face) in CubeFace::ALL.into_iter().enumerate() {
+        let cam = Camera::cube_face(center, index, 0.1, 10.0);
+        let inverse = (cam.projection().unwrap() * cam.view()).inverse();
+        for (x, y) in [(0, 0), (7, 0), (0, 7), (3, 5), (7, 7)] {
+            let ndc_x = 2.0 * (x as f32 + 0.5) / size as f32 - 1.0;
+            let ndc_y = 1.0 - 2.0 * (y as f32 + 0.5) / size as f32;
+            let world = inverse.project_point3(Vec3::new(ndc_x, ndc_y, 0.5));
+            let dir = (world - center).normalize();
+            let expected = cube.texel_direction(face, x, y).normalize();
+            assert!(
+                dir.abs_diff_eq(expected, 1e-5),
+                "face {face:?} texel ({x}, {y}): camera looks along {dir}, texel is {expected}"
+            );
+        }
+        assert!(cam.mirrored, "a face image is a mirror image of a right-handed view");
+    }
+    // The table is the one the cube map's face lookup uses.
+    for (index, (axis, s, t)) in CUBE_FACES.into_iter().enumerate() {
+        let (face, uv) = CubeMap::direction_to_face_uv(axis + 0.5 * s + 0.25 * t);
+        assert_eq!(face.index() as usize, index);
+        assert!((uv.x - 0.75).abs() < 1e-6 && (uv.y - 0.625).abs() < 1e-6, "{face:?}: {uv}");
+    }
+}
