@@ -53,7 +53,9 @@ pub struct ForwardRenderer {
     /// What a new object starts with (the scene's environment included).
     default_textures: MaterialTextures,
     pipeline_layout: wgpu::PipelineLayout,
-    pipelines: HashMap<Model, wgpu::RenderPipeline>,
+    /// Keyed by model and by whether the camera is mirrored (which reverses
+    /// the winding of every triangle on screen).
+    pipelines: HashMap<(Model, bool), wgpu::RenderPipeline>,
     camera: wgpu::Buffer,
     lights: wgpu::Buffer,
     frame_group: wgpu::BindGroup,
@@ -135,7 +137,7 @@ impl ForwardRenderer {
 
     /// The models whose pipelines exist, in a stable order.
     pub fn built_models(&self) -> Vec<Model> {
-        crate::shader::MODELS.into_iter().filter(|m| self.pipelines.contains_key(m)).collect()
+        crate::shader::MODELS.into_iter().filter(|m| self.pipelines.keys().any(|(k, _)| k == m)).collect()
     }
 
     /// How many meshes have been uploaded.
@@ -143,8 +145,8 @@ impl ForwardRenderer {
         self.meshes.len()
     }
 
-    fn pipeline(&mut self, ctx: &GpuContext, model: Model) -> Result<(), GpuError> {
-        if self.pipelines.contains_key(&model) {
+    fn pipeline(&mut self, ctx: &GpuContext, model: Model, mirrored: bool) -> Result<(), GpuError> {
+        if self.pipelines.contains_key(&(model, mirrored)) {
             return Ok(());
         }
         let source = compose(model, FORWARD);
@@ -163,7 +165,11 @@ impl ForwardRenderer {
                     compilation_options: Default::default(),
                     buffers: &[Some(VERTEX_LAYOUT)],
                 },
-                primitive: wgpu::PrimitiveState { cull_mode: Some(wgpu::Face::Back), ..Default::default() },
+                primitive: wgpu::PrimitiveState {
+                    front_face: if mirrored { wgpu::FrontFace::Cw } else { wgpu::FrontFace::Ccw },
+                    cull_mode: Some(wgpu::Face::Back),
+                    ..Default::default()
+                },
                 depth_stencil: Some(wgpu::DepthStencilState {
                     format: DEPTH_FORMAT,
                     depth_write_enabled: Some(true),
@@ -182,7 +188,7 @@ impl ForwardRenderer {
                 cache: None,
             })
         })?;
-        self.pipelines.insert(model, pipeline);
+        self.pipelines.insert((model, mirrored), pipeline);
         Ok(())
     }
 
@@ -244,7 +250,7 @@ impl ForwardRenderer {
                     scene.meshes.len()
                 )));
             }
-            self.pipeline(ctx, object.model)?;
+            self.pipeline(ctx, object.model, scene.camera.mirrored)?;
         }
         while self.objects.len() < scene.objects.len() {
             let buffer = uniform_buffer(ctx, "forward object", std::mem::size_of::<ObjectUniforms>());
@@ -298,7 +304,7 @@ impl ForwardRenderer {
         });
         pass.set_bind_group(0, &self.frame_group, &[]);
         for (object, slot) in scene.objects.iter().zip(&self.objects) {
-            let Some(pipeline) = self.pipelines.get(&object.model) else { continue };
+            let Some(pipeline) = self.pipelines.get(&(object.model, scene.camera.mirrored)) else { continue };
             pass.set_pipeline(pipeline);
             pass.set_bind_group(1, &slot.bind_group, &[]);
             pass.set_bind_group(2, &slot.texture_group, &[]);
