@@ -128,6 +128,26 @@ pub const SWEEPS: &[SweepDef] = &[
         about: "Kajiya-Kay anisotropy: the analytic WGSL against f64, and the lookup table at 4 to 256 texels a side against the analytic model (exponent 48), against the GPU time of the `hlslanis` forward pass at 256x256",
         run: Runner::Gpu(|ctx| sweeps::kajiya_kay::run(ctx).map(Into::into)),
     },
+    SweepDef {
+        name: "mipmap",
+        about: "texture filtering on the `texture` demo's receding checker plane: nearest and bilinear level 0, nearest-level and trilinear mipmaps, FLIP mean against an 8x8-supersampled trilinear reference (box-averaged in linear light), against the GPU time of the forward pass at 256x256",
+        run: Runner::Gpu(|ctx| sweeps::mipmap::run(ctx).map(Into::into)),
+    },
+    SweepDef {
+        name: "fresnel",
+        about: "Schlick against exact Fresnel over every angle (0 to 90 degrees) and index (1.1 to 2.4), from outside and from inside (total internal reflection included): the largest and mean error, the naive Schlick's error inside, and the exact formula's f32 error on the GPU, against the GPU time of a compute pass evaluating each on 940k inputs",
+        run: Runner::Gpu(|ctx| sweeps::fresnel::run(ctx).map(Into::into)),
+    },
+    SweepDef {
+        name: "dispersion",
+        about: "the `glsldispersion` demo at 256x256 with one wavelength per channel (N = 3) and N = 4, 8 and 16 sampled wavelengths: FLIP mean against 64 wavelengths, against the GPU time of the forward pass",
+        run: Runner::Gpu(|ctx| sweeps::dispersion::run(ctx).map(Into::into)),
+    },
+    SweepDef {
+        name: "mirror",
+        about: "a mirror sphere reading a cube map captured at the origin by lucent-reference, against lucent-reference's ray-traced reflection of the same surroundings, as the mirror moves away from the capture point: FLIP mean over the sphere, one line per face size (32, 128, 512)",
+        run: Runner::Gpu(|ctx| sweeps::mirror::run(ctx).map(Into::into)),
+    },
 ];
 
 /// Runs the named sweeps (or `all`) and writes their charts under `out`,

@@ -6,30 +6,44 @@
 //! crates, so a demo stays a page of scene setup.
 
 mod cli;
+mod dispersion;
+mod environment;
+mod envmap;
 mod error;
+mod fresnel;
 mod headless;
 mod hlslanis;
 pub mod knobs;
 mod lit;
 mod material;
+mod normal_map;
 mod orbit;
 mod pbuffer;
 mod separate_specular;
+mod texture_demo;
 mod thin_film;
 mod timing;
 mod view;
 mod window;
 
 pub use cli::{Options, usage};
+pub use dispersion::GlslDispersion;
+pub use environment::{
+    CUBE_MAPS, CUBE_PRESET, CUBE_SIZE, add_skybox, environment_cube, inward_sphere, skybox_transform,
+};
+pub use envmap::EnvMap;
 pub use error::DemoError;
+pub use fresnel::Fresnel;
 pub use headless::{render_image, run_headless};
 pub use hlslanis::HlslAnis;
 pub use knobs::{KnobKind, KnobSpec, KnobValue, Knobs};
 pub use lit::{Diffuse, DiffuseRecipe, LitDemo, LitRecipe, Shiny, ShinyRecipe};
 pub use material::{ChartEntry, MaterialChart};
+pub use normal_map::NormalMap;
 pub use orbit::Orbit;
 pub use pbuffer::PbufferToTexture;
 pub use separate_specular::SeparateSpecular;
+pub use texture_demo::TextureDemo;
 pub use thin_film::GlslThinFilm;
 pub use timing::FrameTimes;
 pub use window::run_window;

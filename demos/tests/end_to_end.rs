@@ -22,7 +22,8 @@ fn gpu_binaries_write_a_png_and_report_frame_times() {
         let stdout = String::from_utf8_lossy(&out.stdout);
         assert!(out.status.success(), "{name}: {}", String::from_utf8_lossy(&out.stderr));
         assert!(stdout.contains("frame: median"), "{name}: {stdout}");
-        assert!(stdout.contains("forward: "), "{name}: {stdout}");
+        // One line per pass: its GPU time, or why there is none.
+        assert!(stdout.contains("GPU time") || stdout.contains("no GPU timestamps"), "{name}: {stdout}");
         let img = image::open(&png).unwrap();
         assert_eq!((img.width(), img.height()), (96, 64));
     }

@@ -1,7 +1,11 @@
 //! One module per technique.
 
 pub mod diffuse;
+pub mod dispersion;
+pub mod fresnel;
 pub mod kajiya_kay;
+pub mod mipmap;
+pub mod mirror;
 pub mod shiny;
 pub mod thin_film;
 

@@ -223,6 +223,7 @@ impl Figure for ParetoChart<'_> {
         let pad_t = (t1 - t0) * 0.12;
         let x = (t0 - pad_t).max(0.0)..t1 + pad_t;
         let y = YAxis::new(sweep.points.iter().map(|p| p.error), wants_log(sweep));
+        let legend_at = pareto_legend_position(sweep, (x.start, x.end), y);
         let front = sweep.pareto_front();
         let caption = format!("{} ({})", sweep.title, sweep.time_label);
         let mut builder = ChartBuilder::on(&root);
@@ -263,12 +264,42 @@ impl Figure for ParetoChart<'_> {
                         + Text::new(p.label.clone(), offsets[i], font.clone());
                     chart.draw_series(std::iter::once(marker)).map_err(|e| e.to_string())?;
                 }
-                draw_legend(&mut chart, SeriesLabelPosition::MiddleRight)?;
+                draw_legend(&mut chart, legend_at.clone())?;
             }};
         }
         with_y_axis!(builder, x, y, body);
         root.present().map_err(|e| e.to_string())
     }
+}
+
+/// Where the Pareto chart's one-line legend goes: middle right, unless a
+/// point lies under it there; then the corner (upper right, upper left,
+/// lower right, lower left) whose box covers the fewest points.
+fn pareto_legend_position(sweep: &Sweep, x: (f64, f64), y: YAxis) -> SeriesLabelPosition {
+    let v_of = |v: f64| match y {
+        YAxis::Log(lo, hi) => (v.ln() - lo.ln()) / (hi.ln() - lo.ln()),
+        YAxis::Linear(lo, hi) => (v - lo) / (hi - lo),
+    };
+    // The box's share of the plot (as for SeriesChart::legend_corner), with
+    // a marker's margin around it.
+    let (w, h) = (0.24, 0.11);
+    let points: Vec<(f64, f64)> = sweep
+        .points
+        .iter()
+        .filter(|p| p.ms.is_finite() && p.error.is_finite() && (!matches!(y, YAxis::Log(..)) || p.error > 0.0))
+        .map(|p| ((p.ms - x.0) / (x.1 - x.0), v_of(p.error)))
+        .collect();
+    let boxes = [
+        (SeriesLabelPosition::MiddleRight, 1.0 - w, 0.5 - h / 2.0),
+        (SeriesLabelPosition::UpperRight, 1.0 - w, 1.0 - h),
+        (SeriesLabelPosition::UpperLeft, 0.0, 1.0 - h),
+        (SeriesLabelPosition::LowerRight, 1.0 - w, 0.0),
+        (SeriesLabelPosition::LowerLeft, 0.0, 0.0),
+    ];
+    let covered = |&(_, u0, v0): &(SeriesLabelPosition, f64, f64)| {
+        points.iter().filter(|(u, v)| *u >= u0 && *u <= u0 + w && *v >= v0 && *v <= v0 + h).count()
+    };
+    boxes.iter().min_by_key(|b| covered(b)).expect("five places").0.clone()
 }
 
 /// Lines of y against x, one per named series, with a legend.

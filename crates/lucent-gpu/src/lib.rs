@@ -16,6 +16,7 @@
 //! # Ok::<(), lucent_gpu::GpuError>(())
 //! ```
 
+mod compute;
 mod context;
 mod error;
 mod forward;
@@ -26,6 +27,7 @@ mod target;
 mod texture;
 mod timer;
 
+pub use compute::WgslProbe;
 pub use context::{AdapterRequest, GpuContext, available_adapters, parse_backends};
 pub use error::GpuError;
 pub use forward::{ForwardRenderer, ObjectUniforms};

@@ -39,8 +39,12 @@ impl GpuTexture {
 
     /// A 1x1 flat normal map texel (0.5, 0.5, 1), bound where an object
     /// has no normal map, so normal-mapped models see the geometric normal.
+    /// It is a half-float texel because 8 bits cannot hold 0.5: (128, 128,
+    /// 255) would tilt every normal by 1/255.
     pub fn flat_normal(ctx: &GpuContext) -> Self {
-        Self::rgba8(ctx, "lucent flat normal", 1, 1, &[128, 128, 255, 255], wgpu::TextureFormat::Rgba8Unorm)
+        let texel: Vec<u8> =
+            [0.5f32, 0.5, 1.0, 1.0].iter().flat_map(|&v| half::f16::from_f32(v).to_le_bytes()).collect();
+        Self::rgba8(ctx, "lucent flat normal", 1, 1, &texel, wgpu::TextureFormat::Rgba16Float)
     }
 
     /// A 1x1 white cube map, bound where a scene has no environment.
@@ -93,6 +97,31 @@ impl GpuTexture {
         }
         let view = gpu.create_view(&cube.view_descriptor(Some("lucent cube map")));
         Ok(Self { view, texture: gpu, sampler: ctx.device.create_sampler(&preset.descriptor()) })
+    }
+
+    /// [`Self::from_cube`] of six face images in layer order (+X, -X, +Y,
+    /// -Y, +Z, -Z). Faces that are not square or not all of one size and
+    /// format are an error naming the face, never a panic.
+    pub fn cube_from_faces(
+        ctx: &GpuContext,
+        name: &str,
+        faces: [lucent_texture::Texture2d; 6],
+        preset: &lucent_texture::SamplerPreset,
+    ) -> Result<Self, GpuError> {
+        let cube = lucent_texture::CubeMap::from_faces(name, faces).map_err(|e| GpuError::Scene(e.to_string()))?;
+        Self::from_cube(ctx, &cube, preset)
+    }
+
+    /// [`Self::from_cube`] of a horizontal-cross image (the layout of
+    /// `lucent_texture::CubeMap::from_horizontal_cross`). Other proportions
+    /// are an error giving the expected 4:3, never a panic.
+    pub fn cube_from_cross(
+        ctx: &GpuContext,
+        image: &lucent_texture::Texture2d,
+        preset: &lucent_texture::SamplerPreset,
+    ) -> Result<Self, GpuError> {
+        let cube = lucent_texture::CubeMap::from_horizontal_cross(image).map_err(|e| GpuError::Scene(e.to_string()))?;
+        Self::from_cube(ctx, &cube, preset)
     }
 
     fn rgba8(

@@ -22,17 +22,22 @@ mod cie;
 mod classic;
 mod common;
 mod diffuse;
+mod dispersion;
 mod error;
 mod film;
 mod fresnel;
+mod glass;
 mod gpu;
 mod inputs;
 mod kajiya_kay;
+mod mirror;
 mod model;
+mod normal_mapped;
 mod shiny;
 mod texture;
 mod textured;
 mod thin_film;
+mod unlit;
 
 pub use cie::{
     D65_WHITE_XYZ, SPECTRAL_MAX_NM, SPECTRAL_MIN_NM, SRGB_FROM_XYZ, cie_cmf, spectral_wavelength, spectrum_to_rgb,
@@ -43,17 +48,27 @@ pub use common::{
     Light, Lights, MAX_LIGHTS, Material, SurfacePoint, bounce, orthonormal_tangent, safe_normalize, safe_pow,
 };
 pub use diffuse::{diffuse, lambert};
+pub use dispersion::{
+    DISPERSION_MAX_ETA, DISPERSION_MAX_SAMPLES, DISPERSION_MIN_ETA, DISPERSION_RGB, DISPERSION_RGB_WAVELENGTHS_NM,
+    DISPERSION_SPECTRAL, dispersion, dispersion_cauchy, dispersion_eta, dispersion_refracted,
+};
 pub use error::LightError;
 pub use film::{FILM_RGB, FILM_SPECTRAL, FILM_TEXTURE, film_color, thin_film_surface};
 pub use fresnel::{
     FRESNEL_GRAZING_COS, FRESNEL_MIN_INDEX_RATIO, fresnel_dielectric, fresnel_polarized, fresnel_schlick, refract_dir,
 };
+pub use glass::{GLASS_EXACT, GLASS_MAX_IOR, GLASS_MIN_IOR, GLASS_SCHLICK, glass, glass_fresnel};
 pub use gpu::{GpuLight, GpuLights, GpuMaterial};
 pub use inputs::{ModelInput, SplitMix64, random_inputs};
 pub use kajiya_kay::{
     aniso_lut, aniso_lut_table, aniso_lut_uv, brush_direction, kajiya_kay, kajiya_kay_terms, self_shadow,
 };
+pub use mirror::{ENV_FRAME_EYE, ENV_FRAME_WORLD, environment_direction, environment_sample, mirror, skybox};
 pub use model::Model;
+pub use normal_mapped::{
+    NORMAL_MAP_DIRECTX, NORMAL_MAP_MIN_LENGTH2, NORMAL_MAP_OPENGL, TANGENT_MIN_SIN2, normal_mapped, perturbed_normal,
+    tangent_space_normal,
+};
 pub use shiny::{phong, shiny};
 pub use texture::{
     ConstantCube, ConstantTexture, CubeSampler, FLAT_NORMAL, Lut2d, ModelTextures, TextureSampler, WHITE, WHITE_CUBE,
@@ -64,6 +79,7 @@ pub use thin_film::{
     THIN_FILM_MAX_THICKNESS_NM, THIN_FILM_RGB_WAVELENGTHS_NM, fringe_texture, thin_film_reflectance, thin_film_rgb,
     thin_film_spectral, thin_film_texture_lookup,
 };
+pub use unlit::unlit;
 
 pub use glam;
 
@@ -89,9 +105,37 @@ pub mod wgsl {
     pub const KAJIYA_KAY: &str = include_str!("kajiya_kay.wgsl");
     /// `film_color` and `thin_film_surface`; needs [`SHINY`] and [`THIN_FILM`].
     pub const FILM: &str = include_str!("film.wgsl");
+    /// `unlit`; needs [`COMMON`].
+    pub const UNLIT: &str = include_str!("unlit.wgsl");
+    /// `tangent_space_normal`, `perturbed_normal` and `normal_mapped`; needs [`SHINY`].
+    pub const NORMAL_MAPPED: &str = include_str!("normal_mapped.wgsl");
+    /// `environment_direction`, `environment_sample`, `mirror` and `skybox`; needs [`COMMON`].
+    pub const MIRROR: &str = include_str!("mirror.wgsl");
+    /// `glass_fresnel` and `glass`; needs [`FRESNEL`] and [`MIRROR`].
+    pub const GLASS: &str = include_str!("glass.wgsl");
+    /// `dispersion_cauchy`, `dispersion_eta`, `dispersion_refracted` and `dispersion`; needs
+    /// [`FRESNEL`], [`CIE`] and [`MIRROR`].
+    pub const DISPERSION: &str = include_str!("dispersion.wgsl");
 
     /// Every model in one module, ready to be prepended to an entry point.
     pub fn all_models() -> String {
-        [COMMON, DIFFUSE, SHINY, CLASSIC, TEXTURED, KAJIYA_KAY, FRESNEL, CIE, THIN_FILM, FILM].join("\n")
+        [
+            COMMON,
+            DIFFUSE,
+            SHINY,
+            CLASSIC,
+            TEXTURED,
+            KAJIYA_KAY,
+            FRESNEL,
+            CIE,
+            THIN_FILM,
+            FILM,
+            UNLIT,
+            NORMAL_MAPPED,
+            MIRROR,
+            GLASS,
+            DISPERSION,
+        ]
+        .join("\n")
     }
 }

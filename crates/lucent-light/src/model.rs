@@ -2,8 +2,8 @@
 //! called from WGSL and on the CPU.
 
 use crate::{
-    Lights, Material, ModelTextures, SurfacePoint, aniso_lut, classic, diffuse, kajiya_kay, shiny, textured,
-    thin_film_surface,
+    Lights, Material, ModelTextures, SurfacePoint, aniso_lut, classic, diffuse, dispersion, glass, kajiya_kay, mirror,
+    normal_mapped, shiny, skybox, textured, thin_film_surface, unlit,
 };
 use glam::DVec3;
 
@@ -25,11 +25,23 @@ pub enum Model {
     AnisoLut,
     /// A diffuse base with reflections coloured by thin-film interference.
     ThinFilm,
+    /// The texture sent straight to the framebuffer: `color * texture(uv)`, no lighting.
+    Unlit,
+    /// A tangent-space normal map and an albedo texture, lit by the shiny model.
+    NormalMapped,
+    /// The lecture's mirror: the environment cube map looked up along `B(v)`, tinted.
+    Mirror,
+    /// Glass: reflection and refraction of the environment mixed by Fresnel (exact or Schlick).
+    Glass,
+    /// Refraction with an index per wavelength (3 channels or N wavelengths), plus reflection.
+    Dispersion,
+    /// The background: the environment looked up along the view ray.
+    Skybox,
 }
 
 impl Model {
     /// Every model, in a stable order.
-    pub const ALL: [Model; 7] = [
+    pub const ALL: [Model; 13] = [
         Model::Diffuse,
         Model::Shiny,
         Model::Classic,
@@ -37,6 +49,12 @@ impl Model {
         Model::KajiyaKay,
         Model::AnisoLut,
         Model::ThinFilm,
+        Model::Unlit,
+        Model::NormalMapped,
+        Model::Mirror,
+        Model::Glass,
+        Model::Dispersion,
+        Model::Skybox,
     ];
 
     /// The WGSL expression that shades with this model, given a `Surface`
@@ -47,18 +65,37 @@ impl Model {
             Model::Diffuse => "diffuse(s.normal, s.position, m, lights)",
             Model::Shiny => "shiny(s.normal, s.position, m, lights)",
             Model::Classic => "classic(s.normal, s.position, m, lights)",
-            Model::Textured => "textured(s.normal, s.position, s.uv, m, lights, material_texture, material_sampler)",
+            Model::Textured => {
+                "textured(s.normal, s.position, s.uv, s.uv_grad, m, lights, material_texture, material_sampler)"
+            }
             Model::KajiyaKay => "kajiya_kay(s.normal, s.tangent.xyz, s.position, m, lights)",
             Model::AnisoLut => {
                 "aniso_lut(s.normal, s.tangent.xyz, s.position, m, lights, material_texture, material_sampler)"
             }
             Model::ThinFilm => "thin_film_surface(s.normal, s.position, m, lights, material_texture, material_sampler)",
+            Model::Unlit => "unlit(s.uv, s.uv_grad, m, material_texture, material_sampler)",
+            Model::NormalMapped => {
+                "normal_mapped(s.normal, s.tangent, s.position, s.uv, s.uv_grad, m, lights, \
+                 material_texture, material_sampler, normal_texture, normal_sampler)"
+            }
+            Model::Mirror => "mirror(s.normal, s.position, m, lights, environment_texture, environment_sampler)",
+            Model::Glass => "glass(s.normal, s.position, m, lights, environment_texture, environment_sampler)",
+            Model::Dispersion => {
+                "dispersion(s.normal, s.position, m, lights, environment_texture, environment_sampler)"
+            }
+            Model::Skybox => "skybox(s.position, m, lights, environment_texture, environment_sampler)",
         }
+    }
+
+    /// Whether the model reads the environment cube map
+    /// (`environment_texture`, [`ModelTextures::environment`]).
+    pub fn uses_environment(self) -> bool {
+        matches!(self, Model::Mirror | Model::Glass | Model::Dispersion | Model::Skybox)
     }
 
     /// Whether the model reads the object's texture.
     pub fn uses_texture(self) -> bool {
-        matches!(self, Model::Textured | Model::AnisoLut | Model::ThinFilm)
+        matches!(self, Model::Textured | Model::AnisoLut | Model::ThinFilm | Model::Unlit | Model::NormalMapped)
     }
 
     /// The CPU reference of this model at `s`, reading what it needs of
@@ -69,10 +106,26 @@ impl Model {
             Model::Diffuse => diffuse(s.normal, s.position, material, lights),
             Model::Shiny => shiny(s.normal, s.position, material, lights),
             Model::Classic => classic(s.normal, s.position, material, lights),
-            Model::Textured => textured(s.normal, s.position, s.uv, material, lights, texture),
+            Model::Textured => textured(s.normal, s.position, s.uv, s.uv_grad, material, lights, texture),
             Model::KajiyaKay => kajiya_kay(s.normal, s.tangent.truncate(), s.position, material, lights),
             Model::AnisoLut => aniso_lut(s.normal, s.tangent.truncate(), s.position, material, lights, texture),
             Model::ThinFilm => thin_film_surface(s.normal, s.position, material, lights, texture),
+            Model::Unlit => unlit(s.uv, s.uv_grad, material, texture),
+            Model::NormalMapped => normal_mapped(
+                s.normal,
+                s.tangent,
+                s.position,
+                s.uv,
+                s.uv_grad,
+                material,
+                lights,
+                texture,
+                textures.normal,
+            ),
+            Model::Mirror => mirror(s.normal, s.position, material, lights, textures.environment),
+            Model::Glass => glass(s.normal, s.position, material, lights, textures.environment),
+            Model::Dispersion => dispersion(s.normal, s.position, material, lights, textures.environment),
+            Model::Skybox => skybox(s.position, material, lights, textures.environment),
         }
     }
 }

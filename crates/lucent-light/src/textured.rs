@@ -9,25 +9,28 @@
 //! 0 for the single sum, 1 for separate specular.
 
 use crate::{Lights, Material, TextureSampler, lambert, phong, safe_normalize};
-use glam::{DVec2, DVec3};
+use glam::{DVec2, DVec3, DVec4, Vec4Swizzles};
 
 /// `options[0]` value of the single-sum version.
 pub const SINGLE_SUM: u32 = 0;
 /// `options[0]` value of the separate-specular version.
 pub const SEPARATE_SPECULAR: u32 = 1;
 
-/// The textured surface: albedo = `color * texture(uv).rgb`.
+/// The textured surface: albedo = `color * texture(uv).rgb`, the texture
+/// read at the mip level that `uv_grad` (d uv / dx in xy, d uv / dy in zw)
+/// selects, as WGSL's `textureSampleGrad`.
 pub fn textured(
     normal: DVec3,
     position: DVec3,
     uv: DVec2,
+    uv_grad: DVec4,
     material: &Material,
     lights: &Lights,
     albedo: &dyn TextureSampler,
 ) -> DVec3 {
     let n = safe_normalize(normal);
     let v = safe_normalize(-position);
-    let texel = material.color * albedo.sample(uv).truncate();
+    let texel = material.color * albedo.sample_grad(uv, uv_grad.xy(), uv_grad.zw()).truncate();
     let mut diffuse = lights.ambient;
     let mut specular = DVec3::ZERO;
     for light in lights.items() {

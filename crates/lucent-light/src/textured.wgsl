@@ -1,10 +1,13 @@
 // A textured shiny surface, specular before or after texturing; twin of
-// textured.rs. options[0]: 0 = single sum, 1 = separate specular.
+// textured.rs. options[0]: 0 = single sum, 1 = separate specular. The
+// texture is read at the mip level uv_grad (d uv/dx in xy, d uv/dy in zw)
+// selects.
 
 fn textured(
     normal: vec3<f32>,
     position: vec3<f32>,
     uv: vec2<f32>,
+    uv_grad: vec4<f32>,
     material: Material,
     lights: Lights,
     albedo: texture_2d<f32>,
@@ -12,7 +15,7 @@ fn textured(
 ) -> vec3<f32> {
     let n = safe_normalize(normal);
     let v = safe_normalize(-position);
-    let texel = material.color * textureSampleLevel(albedo, albedo_sampler, uv, 0.0).rgb;
+    let texel = material.color * textureSampleGrad(albedo, albedo_sampler, uv, uv_grad.xy, uv_grad.zw).rgb;
     var diffuse = lights.ambient.rgb;
     var specular = vec3<f32>(0.0);
     for (var i = 0u; i < min(lights.count, MAX_LIGHTS); i++) {

@@ -93,3 +93,20 @@ impl Environment for FaceColors {
         self.faces[face] * (1.0 + self.gradient * (2.0 * s + t) / 3.0)
     }
 }
+
+/// An [`Environment`] seen as a cube map, for the environment-mapped
+/// lighting models (`lucent_light::Model::Mirror`, `Glass`, ...), which look
+/// their surroundings up through `lucent_light::CubeSampler`: the radiance
+/// along the normalised direction, alpha 1. A zero direction reads the
+/// radiance along +z. Lit surfaces shaded by such a model in a reference
+/// render see exactly the environment that escaping rays see.
+#[derive(Clone, Copy)]
+pub struct EnvironmentCube<'a>(pub &'a dyn Environment);
+
+impl lucent_light::CubeSampler for EnvironmentCube<'_> {
+    fn sample_dir(&self, dir: DVec3) -> glam::DVec4 {
+        let d = lucent_light::safe_normalize(dir);
+        let l = self.0.radiance(if d == DVec3::ZERO { DVec3::Z } else { d });
+        if l.is_finite() { l.extend(1.0) } else { glam::DVec4::new(0.0, 0.0, 0.0, 1.0) }
+    }
+}

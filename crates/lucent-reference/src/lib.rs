@@ -46,7 +46,7 @@ pub mod bvh;
 pub mod sampling;
 
 pub use camera::{CameraRay, CameraRays, Lens};
-pub use environment::{Environment, FaceColors, Uniform};
+pub use environment::{Environment, EnvironmentCube, FaceColors, Uniform};
 pub use error::ReferenceError;
 pub use optics::{fresnel_dielectric, refract};
 pub use ray::Ray;

@@ -4,7 +4,7 @@ use crate::camera::{CameraRay, CameraRays, Lens};
 use crate::geometry::{Geometry, ObjectData, SurfacePoint};
 use crate::optics::{fresnel_dielectric, refract};
 use crate::sampling::{Rng, cosine_hemisphere, orthonormal_basis};
-use crate::{Environment, Ray, ReferenceError};
+use crate::{Environment, EnvironmentCube, Ray, ReferenceError};
 use glam::{DVec2, DVec3};
 use image::{Rgb, Rgb32FImage, Rgba, RgbaImage};
 use indicatif::{ProgressBar, ProgressStyle};
@@ -291,7 +291,10 @@ pub(crate) fn run(
     let light_sets = (0..1usize << items.len())
         .map(|mask| {
             let visible = items.iter().enumerate().filter(|(i, _)| mask >> i & 1 == 1).map(|(_, l)| *l).collect();
-            Lights::new(eye_lights.ambient, visible)
+            Lights::new(eye_lights.ambient, visible).map(|mut l| {
+                l.environment = eye_lights.environment;
+                l
+            })
         })
         .collect::<Result<Vec<_>, _>>()?;
     let tracers: Vec<Tracer> = passes
@@ -487,7 +490,11 @@ impl Tracer<'_> {
             uv: sp.uv,
             uv_grad: glam::DVec4::ZERO,
         };
-        object.model.shade(&point, &object.material, &lights, &lucent_light::ModelTextures::default())
+        // Environment-mapped models look up the same surroundings that
+        // escaping rays see.
+        let environment = EnvironmentCube(self.env);
+        let textures = lucent_light::ModelTextures { environment: &environment, ..Default::default() };
+        object.model.shade(&point, &object.material, &lights, &textures)
     }
 
     /// The lights of `mask` seen from `origin`, with the ambient term scaled by `open`.
@@ -505,7 +512,10 @@ impl Tracer<'_> {
             })
             .collect();
         // Translation keeps finite inputs finite; should it not, keep the eye's view.
-        Lights::new(self.ambient * open, moved).map_or(Cow::Borrowed(preset), Cow::Owned)
+        Lights::new(self.ambient * open, moved).map_or(Cow::Borrowed(preset), |mut l| {
+            l.environment = preset.environment;
+            Cow::Owned(l)
+        })
     }
 
     /// Whether `light` reaches the point: it must be above the surface's

@@ -125,9 +125,13 @@ impl Scene {
         MeshId(self.meshes.len() - 1)
     }
 
-    /// The lights in eye space, ready for the models.
+    /// The lights in eye space, ready for the models, with the camera's eye
+    /// -> world rotation in [`Lights::environment`] (for the models that
+    /// look up a cube map stored by world direction).
     pub fn eye_lights(&self) -> Result<Lights, LightError> {
         let view = self.camera.view();
-        Lights::new(self.ambient.as_dvec3(), self.lights.iter().map(|l| l.to_eye(&view)).collect())
+        let mut lights = Lights::new(self.ambient.as_dvec3(), self.lights.iter().map(|l| l.to_eye(&view)).collect())?;
+        lights.environment = glam::DMat3::from_quat(self.camera.frame.rotation.as_dquat());
+        Ok(lights)
     }
 }

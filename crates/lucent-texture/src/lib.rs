@@ -38,6 +38,7 @@
 mod color;
 mod cube;
 mod cube_build;
+mod cube_sampler;
 mod error;
 mod load;
 mod mips;

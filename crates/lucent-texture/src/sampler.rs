@@ -198,13 +198,35 @@ impl Texture2d {
 }
 
 /// A texture with the sampler it is read through, as the CPU twins of the
-/// lighting models take it (mip level 0, as the models sample on the GPU).
+/// lighting models take it: `sample` reads mip level 0 (WGSL's
+/// `textureSampleLevel(.., 0.0)`), `sample_grad` the level the derivatives
+/// select (`textureSampleGrad`), see [`Sampled::lod`].
 #[derive(Clone, Copy, Debug)]
 pub struct Sampled<'a> {
     /// The texture.
     pub texture: &'a Texture2d,
     /// How it is filtered and wrapped.
     pub preset: SamplerPreset,
+}
+
+impl Sampled<'_> {
+    /// The level of detail that the screen-space derivatives `dx` and `dy`
+    /// of `uv` select, before the sampler clamps it: the Vulkan
+    /// specification's isotropic rule, which WebGPU follows,
+    ///
+    /// ```text
+    /// lod = log2(max(|dx * size|, |dy * size|))
+    /// ```
+    ///
+    /// with `size` the width and height of level 0 and `|.|` the Euclidean
+    /// length (the exact value; the specification lets hardware approximate
+    /// it). Zero derivatives give `-inf` (level 0); [`Texture2d::sample`]
+    /// clamps the result to the chain, honours the preset's mipmaps on or
+    /// off, and picks the nearest level or blends two.
+    pub fn lod(&self, dx: glam::DVec2, dy: glam::DVec2) -> f64 {
+        let size = glam::DVec2::new(f64::from(self.texture.width()), f64::from(self.texture.height()));
+        (dx * size).length().max((dy * size).length()).log2()
+    }
 }
 
 impl lucent_light::TextureSampler for Sampled<'_> {
@@ -214,5 +236,9 @@ impl lucent_light::TextureSampler for Sampled<'_> {
 
     fn dimensions(&self) -> (usize, usize) {
         (self.texture.width() as usize, self.texture.height() as usize)
+    }
+
+    fn sample_grad(&self, uv: glam::DVec2, dx: glam::DVec2, dy: glam::DVec2) -> glam::DVec4 {
+        self.texture.sample(&self.preset, uv.as_vec2(), self.lod(dx, dy) as f32).as_dvec4()
     }
 }

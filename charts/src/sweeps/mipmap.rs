@@ -1,0 +1,103 @@
+//! Texture filtering on the `texture` demo's receding checker plane:
+//! nearest and bilinear texels of level 0, nearest-level and trilinear
+//! mipmapping, each against the cost of the forward pass.
+//!
+//! The error is the FLIP mean of the 256x256 image against a supersampled
+//! reference of the same scene and view: rendered at 2048x2048 (64 samples
+//! per output pixel, the largest target the downlevel limits allow) with
+//! trilinear mipmapping into a half-float target, averaged 8x8 in linear
+//! light, then encoded to sRGB as the target would. That is the box
+//! integral of the texture over each output pixel, up to a prefilter an
+//! eighth of a pixel wide: fine enough not to blur the result, and unlike a
+//! supersampled level-0 render it does not alias near the horizon, where
+//! even a 2048-pixel footprint covers dozens of texels (its moiré would not
+//! average out over 64 samples). It does not favour the mipmapped settings:
+//! their blur is a whole pixel wide and isotropic, the reference's is not.
+
+use super::interleaved_medians;
+use lucent_demos::{Demo, FrameTarget, TextureDemo, knobs_for, render_image};
+use lucent_eval::{Sweep, flip};
+use lucent_gpu::{GpuContext, PassTimer, RenderTarget, read_texture, wgpu};
+use lucent_reference::srgb_encode;
+
+/// Output size, and the reference's supersampling factor per axis.
+pub const SIZE: u32 = 256;
+/// Samples per output pixel along each axis in the reference.
+pub const SUPERSAMPLE: u32 = 8;
+
+/// The swept settings: label and the `texture` demo's knobs.
+pub const SETTINGS: [(&str, [&str; 2]); 4] = [
+    ("nearest", ["filter=nearest", "mipmaps=off"]),
+    ("linear", ["filter=linear", "mipmaps=off"]),
+    ("nearest mip", ["filter=nearest", "mipmaps=on"]),
+    ("trilinear", ["filter=linear", "mipmaps=on"]),
+];
+
+/// The reference: the demo at `SIZE * SUPERSAMPLE` with trilinear
+/// mipmapping, in linear half floats, box-averaged to `SIZE` and encoded to
+/// sRGB 8-bit.
+pub fn reference(ctx: &GpuContext) -> Result<image::RgbaImage, String> {
+    let big = SIZE * SUPERSAMPLE;
+    let knobs = knobs_for::<TextureDemo>(&["filter=linear".into(), "mipmaps=on".into()]).map_err(|e| e.to_string())?;
+    let target =
+        RenderTarget::with_format(ctx, big, big, wgpu::TextureFormat::Rgba16Float).map_err(|e| e.to_string())?;
+    let mut demo = TextureDemo::new(ctx, target.format(), &knobs).map_err(|e| e.to_string())?;
+    let frame =
+        FrameTarget { color: &target.color_view, format: target.format(), depth: &target.depth_view, size: (big, big) };
+    let mut encoder = ctx.device.create_command_encoder(&Default::default());
+    let camera = TextureDemo::initial_view().camera(1.0);
+    demo.render(ctx, &camera, &frame, &mut encoder, &mut PassTimer::new(ctx, 1)).map_err(|e| e.to_string())?;
+    ctx.queue.submit([encoder.finish()]);
+    let bytes = read_texture(ctx, &target.color).map_err(|e| e.to_string())?;
+    let halves: Vec<f32> =
+        bytes.chunks_exact(2).map(|c| half::f16::from_le_bytes([c[0], c[1]]).to_f32()).collect::<Vec<_>>();
+    let n = (SUPERSAMPLE * SUPERSAMPLE) as f32;
+    Ok(image::RgbaImage::from_fn(SIZE, SIZE, |x, y| {
+        let mut sum = [0.0f32; 3];
+        for j in 0..SUPERSAMPLE {
+            for i in 0..SUPERSAMPLE {
+                let p = (((y * SUPERSAMPLE + j) * big + x * SUPERSAMPLE + i) * 4) as usize;
+                for (c, s) in sum.iter_mut().enumerate() {
+                    *s += halves[p + c];
+                }
+            }
+        }
+        image::Rgba([srgb_encode(sum[0] / n), srgb_encode(sum[1] / n), srgb_encode(sum[2] / n), 255])
+    }))
+}
+
+/// Median GPU time of the demo's forward pass at `SIZE` (31 frames, the
+/// first left out) with the knobs `sets`.
+fn forward_ms(ctx: &GpuContext, sets: &[&str]) -> Result<f64, String> {
+    let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
+    let knobs = knobs_for::<TextureDemo>(&sets).map_err(|e| e.to_string())?;
+    let (_, times, _) = render_image::<TextureDemo>(ctx, &knobs, (SIZE, SIZE), 31).map_err(|e| e.to_string())?;
+    times.pass_median_ms("forward").or(times.median_ms()).ok_or_else(|| "no frame time".into())
+}
+
+/// `mipmap`: FLIP mean against the supersampled reference of each setting,
+/// against the forward pass's GPU time (the median of
+/// [`super::TIMING_ROUNDS`] interleaved rounds).
+pub fn run(ctx: &GpuContext) -> Result<Sweep, String> {
+    let mut sweep = Sweep::new(
+        "mipmap",
+        "texture filtering on a receding checker plane, 256x256",
+        "FLIP mean against an 8x8-supersampled reference",
+        "texture forward pass, 256x256",
+    );
+    let reference = reference(ctx)?;
+    let times = interleaved_medians(SETTINGS.len(), |i| forward_ms(ctx, &SETTINGS[i].1))?;
+    for ((label, sets), ms) in SETTINGS.iter().zip(times) {
+        let sets_owned: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
+        let knobs = knobs_for::<TextureDemo>(&sets_owned).map_err(|e| e.to_string())?;
+        let (image, _, _) = render_image::<TextureDemo>(ctx, &knobs, (SIZE, SIZE), 1).map_err(|e| e.to_string())?;
+        let stats = flip(&reference, &image).map_err(|e| e.to_string())?.stats;
+        sweep.push(
+            *label,
+            &[("knobs", sets.join(" ")), ("flip_p99", format!("{:.4}", stats.p99))],
+            ms,
+            f64::from(stats.mean),
+        );
+    }
+    Ok(sweep)
+}

@@ -1,0 +1,78 @@
+//! Environment mapping (the lecture's e-map shader): the lookup of a cube
+//! map along an eye-space direction, the mirror that looks it up along the
+//! bounce vector `B(v)`, and the skybox that looks it up along the view ray;
+//! twin of `mirror.wgsl`.
+//!
+//! # The frame change
+//!
+//! The models shade in the eye frame, but a cube map stores the
+//! surroundings by *world* direction: its +Y face is up in the world, not
+//! up on the screen. So every lookup turns its eye-space direction into the
+//! world frame first, with [`Lights::environment`] (the eye -> world
+//! rotation, which `lucent_scene::Scene::eye_lights` fills from the camera).
+//! The lecture's shader looks the cube map up with the eye-space vector
+//! directly ("here we assume eye-coordinates, but frame changes may be
+//! needed"); that is right only while the camera is not rotated, and once
+//! it turns the reflection stays glued to the screen instead of to the world.
+//! [`ENV_FRAME_EYE`] reproduces it, to show the difference.
+//!
+//! # Guards
+//!
+//! A zero direction (the eye on the surface, where `v = 0`) has no cube-map
+//! texel: WGSL leaves the lookup undefined. It looks along the eye's -z (the
+//! centre of the screen) instead. A zero normal makes `B(v) = -v`, the view
+//! ray straight through.
+
+use crate::{CubeSampler, Lights, Material, bounce, safe_normalize};
+use glam::DVec3;
+
+/// `options[0]` of [`mirror`] and [`skybox`]: the direction is turned from
+/// the eye frame to the world frame before the lookup (correct).
+pub const ENV_FRAME_WORLD: u32 = 0;
+/// `options[0]` of [`mirror`] and [`skybox`]: the eye-space direction is
+/// used as it is, as the lecture's e-map shader does (wrong once the camera
+/// turns).
+pub const ENV_FRAME_EYE: u32 = 1;
+
+/// The world direction a cube-map lookup along the eye-space `dir_eye` reads:
+/// `lights.environment * normalize(dir_eye)`, or the eye-space direction
+/// itself with [`ENV_FRAME_EYE`]. A zero `dir_eye` looks along the eye's -z.
+pub fn environment_direction(dir_eye: DVec3, lights: &Lights, frame: u32) -> DVec3 {
+    let d = safe_normalize(dir_eye);
+    let d = if d == DVec3::ZERO { DVec3::NEG_Z } else { d };
+    if frame == ENV_FRAME_EYE { d } else { lights.environment * d }
+}
+
+/// The environment's linear RGB seen along the eye-space `dir_eye`
+/// ([`environment_direction`]), level 0 of the cube map.
+pub fn environment_sample(env: &dyn CubeSampler, dir_eye: DVec3, lights: &Lights, frame: u32) -> DVec3 {
+    env.sample_dir(environment_direction(dir_eye, lights, frame)).truncate()
+}
+
+/// The lecture's mirror: `color * env(B(v))`, the cube map looked up along
+/// the bounce vector of the view vector, tinted by `material.color` (white
+/// is a perfect mirror). `options[0]` is the frame ([`ENV_FRAME_WORLD`] or
+/// [`ENV_FRAME_EYE`]). No light but the environment reaches it: the
+/// lights' highlights are not added.
+pub fn mirror(normal: DVec3, position: DVec3, material: &Material, lights: &Lights, env: &dyn CubeSampler) -> DVec3 {
+    let n = safe_normalize(normal);
+    let v = safe_normalize(-position);
+    material.color * environment_sample(env, bounce(v, n), lights, material.options[0])
+}
+
+/// The background: `color * env(p)`, the cube map looked up along the view
+/// ray through the point (the point's eye-space position), so any
+/// geometry behind the scene (a large inward-facing sphere) shows the
+/// surroundings at infinity. `options[0]` is the frame, as for [`mirror`].
+pub fn skybox(position: DVec3, material: &Material, lights: &Lights, env: &dyn CubeSampler) -> DVec3 {
+    material.color * environment_sample(env, position, lights, material.options[0])
+}
+
+impl Material {
+    /// A mirror tinted by `tint` (white reflects everything), looking the
+    /// environment up in `frame` ([`ENV_FRAME_WORLD`] or [`ENV_FRAME_EYE`]).
+    /// Also the material of [`skybox`].
+    pub fn mirror(tint: DVec3, frame: u32) -> Result<Self, crate::LightError> {
+        Ok(Material::new(tint, DVec3::ZERO, 1.0)?.with_options([frame, 0, 0, 0]))
+    }
+}

@@ -1,0 +1,137 @@
+//! The `glsldispersion` demo (9.ogl.glsldispersion): a glass sphere whose
+//! index of refraction differs per wavelength, so the edges it refracts
+//! show colour fringes, mixed with its reflection by the original's
+//! `(1 - n.v)^fresnel_power`.
+//!
+//! The `eta` knob is in the original's units: per channel, the ratio
+//! `n_outside / n_inside` that GLSL's `refract` takes (index = 1 / eta), for
+//! red, green and blue; the default 0.65, 0.67, 0.69 is the original's (an
+//! index of 1.54 for red down to 1.45 for blue, ten times the dispersion of
+//! real glass and the other way round, see `lucent_light::dispersion`).
+//! `method=rgb` refracts each channel with its own ratio, as the original
+//! did: three sharp images, one per primary. `method=spectral` fits a Cauchy
+//! index through the three ratios and refracts `wavelengths` wavelengths
+//! between 380 and 780 nm, each weighted by its CIE colour: a continuous
+//! spectrum. The default surroundings are a grey checker, so every colour
+//! is the glass's dispersion.
+
+use crate::environment::{BoundCube, CUBE_MAPS, add_skybox, skybox_transform};
+use crate::view::ForwardView;
+use crate::{Demo, DemoError, FrameTarget, KnobSpec, Knobs, Orbit};
+use glam::{DVec3, Mat4};
+use lucent_gpu::{GpuContext, PassTimer, wgpu};
+use lucent_light::{DISPERSION_MAX_SAMPLES, DISPERSION_RGB, DISPERSION_SPECTRAL, Material, Model};
+use lucent_scene::{Camera, Mesh, Object, Scene, Surface};
+
+/// A dispersive glass sphere.
+pub struct GlslDispersion {
+    view: ForwardView,
+    skybox: usize,
+    cube: BoundCube,
+    wanted: &'static str,
+}
+
+impl GlslDispersion {
+    /// The sphere's material for the knobs.
+    pub fn material(knobs: &Knobs) -> Result<Material, DemoError> {
+        let method = if knobs.choice("method") == "spectral" { DISPERSION_SPECTRAL } else { DISPERSION_RGB };
+        Material::dispersion(
+            DVec3::ONE,
+            DVec3::from_array(knobs.color("eta")),
+            knobs.float("fresnel_power"),
+            method,
+            knobs.int("wavelengths") as u32,
+        )
+        .map_err(|e| DemoError::Usage(e.to_string()))
+    }
+
+    /// The scene: the skybox (object 0) and the sphere.
+    pub fn scene(knobs: &Knobs) -> Result<Scene, DemoError> {
+        let mut scene = Scene::new(Self::initial_view().camera(1.0));
+        add_skybox(&mut scene);
+        let sphere = scene.add_mesh(Mesh::sphere(1.4, 128, 64));
+        scene.objects.push(Object {
+            mesh: sphere,
+            transform: Mat4::IDENTITY,
+            model: Model::Dispersion,
+            material: Self::material(knobs)?,
+            surface: Surface::Dielectric { ior: (1.0 / knobs.color("eta")[1].max(1e-3)) as f32 },
+        });
+        Ok(scene)
+    }
+}
+
+impl Demo for GlslDispersion {
+    const NAME: &'static str = "glsldispersion";
+
+    fn knob_specs() -> Vec<KnobSpec> {
+        vec![
+            KnobSpec::color(
+                "eta",
+                "per-channel n_outside / n_inside (index = 1 / eta) for red, green, blue; the original's 0.65,0.67,0.69",
+                1.5,
+                [0.65, 0.67, 0.69],
+            ),
+            KnobSpec::float(
+                "fresnel_power",
+                "the reflection is mixed in by (1 - n.v)^fresnel_power",
+                0.0,
+                10.0,
+                0.5,
+                5.0,
+            ),
+            KnobSpec::choice(
+                "method",
+                "rgb: one wavelength per channel (the original); spectral: N wavelengths with the CIE functions",
+                &["rgb", "spectral"],
+                0,
+            ),
+            KnobSpec::int(
+                "wavelengths",
+                "wavelength count of the spectral method (rgb always uses 3)",
+                1,
+                i64::from(DISPERSION_MAX_SAMPLES),
+                16,
+            ),
+            KnobSpec::choice("cubemap", "the surroundings", CUBE_MAPS, 2),
+        ]
+    }
+
+    fn initial_view() -> Orbit {
+        Orbit { yaw: 0.3, pitch: 0.25, distance: 4.8, ..Orbit::default() }
+    }
+
+    fn new(ctx: &GpuContext, format: wgpu::TextureFormat, knobs: &Knobs) -> Result<Self, DemoError> {
+        Ok(Self {
+            view: ForwardView::new(ctx, format, Self::scene(knobs)?),
+            skybox: 0,
+            cube: BoundCube::default(),
+            wanted: knobs.choice("cubemap"),
+        })
+    }
+
+    fn knobs_changed(&mut self, knobs: &mut Knobs) -> Result<(), DemoError> {
+        self.view.scene.objects[1].material = Self::material(knobs)?;
+        self.wanted = knobs.choice("cubemap");
+        Ok(())
+    }
+
+    fn passes(&self) -> Vec<&'static str> {
+        vec!["forward"]
+    }
+
+    fn render(
+        &mut self,
+        ctx: &GpuContext,
+        camera: &Camera,
+        target: &FrameTarget<'_>,
+        encoder: &mut wgpu::CommandEncoder,
+        timer: &mut PassTimer,
+    ) -> Result<(), DemoError> {
+        self.view.scene.objects[self.skybox].transform = skybox_transform(camera);
+        self.view.prepare(ctx, camera)?;
+        self.cube.bind(ctx, &mut self.view, self.wanted)?;
+        self.view.encode(target, encoder, timer);
+        Ok(())
+    }
+}

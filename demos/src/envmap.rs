@@ -1,0 +1,122 @@
+//! The `envmap` demo (the lecture's e-map shader): a mirror sphere and a
+//! mirror torus that look the cube map up along `B(v)`, in front of the
+//! same cube map drawn as the background.
+//!
+//! `frame=eye` does the lookup with the eye-space vector, as the lecture's
+//! shader does; the default view is turned away from the world axes, so the
+//! mirrors then reflect a sky that does not match the one behind them (and
+//! the reflection follows the camera when the view orbits).
+
+use crate::environment::{BoundCube, CUBE_MAPS, add_skybox, skybox_transform};
+use crate::view::ForwardView;
+use crate::{Demo, DemoError, FrameTarget, KnobSpec, Knobs, Orbit};
+use glam::{DVec3, Mat4, Quat, Vec3};
+use lucent_gpu::{GpuContext, PassTimer, wgpu};
+use lucent_light::{ENV_FRAME_EYE, ENV_FRAME_WORLD, Material, Model};
+use lucent_scene::{Camera, Mesh, Object, Scene, Surface};
+
+/// Mirrors in a cube map.
+pub struct EnvMap {
+    view: ForwardView,
+    skybox: usize,
+    cube: BoundCube,
+    wanted: &'static str,
+}
+
+impl EnvMap {
+    /// The mirrors' material: `tint`, in the frame the `frame` knob picks.
+    pub fn material(knobs: &Knobs) -> Result<Material, DemoError> {
+        let frame = if knobs.choice("frame") == "eye" { ENV_FRAME_EYE } else { ENV_FRAME_WORLD };
+        Material::mirror(DVec3::from_array(knobs.color("tint")), frame).map_err(|e| DemoError::Usage(e.to_string()))
+    }
+
+    /// The scene: the skybox (object 0), a mirror sphere on the left and a
+    /// tilted mirror torus on the right.
+    pub fn scene(knobs: &Knobs) -> Result<Scene, DemoError> {
+        let mut scene = Scene::new(Self::initial_view().camera(1.0));
+        add_skybox(&mut scene);
+        let material = Self::material(knobs)?;
+        let sphere = scene.add_mesh(Mesh::sphere(1.0, 96, 48));
+        let torus = scene.add_mesh(Mesh::torus(0.8, 0.32, 96, 48));
+        scene.objects.push(Object {
+            mesh: sphere,
+            transform: Mat4::from_translation(Vec3::new(-1.2, 0.0, 0.0)),
+            model: Model::Mirror,
+            material,
+            surface: Surface::Mirror,
+        });
+        scene.objects.push(Object {
+            mesh: torus,
+            transform: Mat4::from_rotation_translation(Quat::from_rotation_x(1.1), Vec3::new(1.3, 0.0, 0.0)),
+            model: Model::Mirror,
+            material,
+            surface: Surface::Mirror,
+        });
+        Ok(scene)
+    }
+}
+
+impl Demo for EnvMap {
+    const NAME: &'static str = "envmap";
+
+    fn knob_specs() -> Vec<KnobSpec> {
+        vec![
+            KnobSpec::choice(
+                "cubemap",
+                "the surroundings: the labelled sky, one solid colour per face, or a grey checker",
+                CUBE_MAPS,
+                0,
+            ),
+            KnobSpec::choice(
+                "frame",
+                "world: B(v) turned from eye to world space before the lookup; eye: the lecture's eye-space lookup",
+                &["world", "eye"],
+                0,
+            ),
+            KnobSpec::color("tint", "the mirror's colour (white reflects everything)", 1.0, [1.0, 1.0, 1.0]),
+        ]
+    }
+
+    fn initial_view() -> Orbit {
+        Orbit { yaw: 0.75, pitch: 0.3, distance: 6.0, ..Orbit::default() }
+    }
+
+    fn new(ctx: &GpuContext, format: wgpu::TextureFormat, knobs: &Knobs) -> Result<Self, DemoError> {
+        Ok(Self {
+            view: ForwardView::new(ctx, format, Self::scene(knobs)?),
+            skybox: 0,
+            cube: BoundCube::default(),
+            wanted: knobs.choice("cubemap"),
+        })
+    }
+
+    fn knobs_changed(&mut self, knobs: &mut Knobs) -> Result<(), DemoError> {
+        let material = Self::material(knobs)?;
+        for (i, o) in self.view.scene.objects.iter_mut().enumerate() {
+            if i != self.skybox {
+                o.material = material;
+            }
+        }
+        self.wanted = knobs.choice("cubemap");
+        Ok(())
+    }
+
+    fn passes(&self) -> Vec<&'static str> {
+        vec!["forward"]
+    }
+
+    fn render(
+        &mut self,
+        ctx: &GpuContext,
+        camera: &Camera,
+        target: &FrameTarget<'_>,
+        encoder: &mut wgpu::CommandEncoder,
+        timer: &mut PassTimer,
+    ) -> Result<(), DemoError> {
+        self.view.scene.objects[self.skybox].transform = skybox_transform(camera);
+        self.view.prepare(ctx, camera)?;
+        self.cube.bind(ctx, &mut self.view, self.wanted)?;
+        self.view.encode(target, encoder, timer);
+        Ok(())
+    }
+}

@@ -1,0 +1,135 @@
+//! The `fresnel` demo (9.d3d.fresnel, which compared Fresnel approximations
+//! side by side): glass spheres that reflect and refract the cube map, mixed
+//! by the exact Fresnel reflectance (left) and by Schlick's approximation
+//! (right), with the index of refraction as a knob.
+//!
+//! One interface only (`lucent_light::glass`): the refracted ray looks the
+//! cube map up directly, so the spheres bend the surroundings as the front
+//! face of a glass block would, without the image inversion of a real ball
+//! lens. At `ior=1` the exact sphere disappears (no reflection, no bending);
+//! Schlick's keeps a faint reflecting rim, `(1 - cos)^5`, which it has for
+//! every pair of equal indices.
+
+use crate::environment::{BoundCube, CUBE_MAPS, add_skybox, skybox_transform};
+use crate::view::ForwardView;
+use crate::{Demo, DemoError, FrameTarget, KnobSpec, Knobs, Orbit};
+use glam::{DVec3, Mat4, Vec3};
+use lucent_gpu::{GpuContext, PassTimer, wgpu};
+use lucent_light::{GLASS_EXACT, GLASS_SCHLICK, Material, Model};
+use lucent_scene::{Camera, Mesh, Object, Scene, Surface};
+
+/// Glass spheres, exact Fresnel and Schlick's.
+pub struct Fresnel {
+    view: ForwardView,
+    skybox: usize,
+    cube: BoundCube,
+    wanted: &'static str,
+}
+
+impl Fresnel {
+    /// The Fresnel terms drawn, left to right.
+    pub fn methods(knobs: &Knobs) -> Vec<u32> {
+        match knobs.choice("method") {
+            "exact" => vec![GLASS_EXACT],
+            "schlick" => vec![GLASS_SCHLICK],
+            _ => vec![GLASS_EXACT, GLASS_SCHLICK],
+        }
+    }
+
+    /// The glass of `method` at the knobs' index.
+    pub fn material(knobs: &Knobs, method: u32) -> Result<Material, DemoError> {
+        Material::glass(DVec3::ONE, knobs.float("ior"), method).map_err(|e| DemoError::Usage(e.to_string()))
+    }
+
+    /// The scene: the skybox (object 0), then one sphere per method.
+    pub fn scene(knobs: &Knobs) -> Result<Scene, DemoError> {
+        let mut scene = Scene::new(Self::initial_view().camera(1.0));
+        add_skybox(&mut scene);
+        let sphere = scene.add_mesh(Mesh::sphere(1.0, 96, 48));
+        let methods = Self::methods(knobs);
+        let step = 2.25;
+        // Side by side across the initial view, which looks along a face
+        // edge of the cube map so that no face label sits behind the glass.
+        let yaw = Self::initial_view().yaw;
+        let across = Vec3::new(yaw.cos(), 0.0, -yaw.sin());
+        let first = -(methods.len() as f32 - 1.0) * 0.5 * step;
+        for (i, method) in methods.into_iter().enumerate() {
+            scene.objects.push(Object {
+                mesh: sphere,
+                transform: Mat4::from_translation(across * (first + i as f32 * step)),
+                model: Model::Glass,
+                material: Self::material(knobs, method)?,
+                surface: Surface::Dielectric { ior: knobs.float("ior") as f32 },
+            });
+        }
+        Ok(scene)
+    }
+}
+
+impl Demo for Fresnel {
+    const NAME: &'static str = "fresnel";
+
+    fn knob_specs() -> Vec<KnobSpec> {
+        vec![
+            KnobSpec::float(
+                "ior",
+                "index of refraction of the glass (1 air, 1.33 water, 1.5 glass)",
+                1.0,
+                2.5,
+                0.05,
+                1.5,
+            ),
+            KnobSpec::choice(
+                "method",
+                "the Fresnel term: both side by side (exact left, Schlick right), or one",
+                &["both", "exact", "schlick"],
+                0,
+            ),
+            KnobSpec::choice("cubemap", "the surroundings", CUBE_MAPS, 0),
+        ]
+    }
+
+    fn initial_view() -> Orbit {
+        Orbit { yaw: std::f32::consts::FRAC_PI_4, pitch: 0.12, distance: 6.5, ..Orbit::default() }
+    }
+
+    fn new(ctx: &GpuContext, format: wgpu::TextureFormat, knobs: &Knobs) -> Result<Self, DemoError> {
+        Ok(Self {
+            view: ForwardView::new(ctx, format, Self::scene(knobs)?),
+            skybox: 0,
+            cube: BoundCube::default(),
+            wanted: knobs.choice("cubemap"),
+        })
+    }
+
+    fn knobs_changed(&mut self, knobs: &mut Knobs) -> Result<(), DemoError> {
+        // The number of spheres can change: rebuild the objects (the fresh
+        // scene numbers its meshes as this one does), keep the meshes
+        // (uploaded once), the skybox and the camera.
+        let fresh = Self::scene(knobs)?;
+        let scene = &mut self.view.scene;
+        scene.objects.truncate(1);
+        scene.objects.extend(fresh.objects.into_iter().skip(1));
+        self.wanted = knobs.choice("cubemap");
+        Ok(())
+    }
+
+    fn passes(&self) -> Vec<&'static str> {
+        vec!["forward"]
+    }
+
+    fn render(
+        &mut self,
+        ctx: &GpuContext,
+        camera: &Camera,
+        target: &FrameTarget<'_>,
+        encoder: &mut wgpu::CommandEncoder,
+        timer: &mut PassTimer,
+    ) -> Result<(), DemoError> {
+        self.view.scene.objects[self.skybox].transform = skybox_transform(camera);
+        self.view.prepare(ctx, camera)?;
+        self.cube.bind(ctx, &mut self.view, self.wanted)?;
+        self.view.encode(target, encoder, timer);
+        Ok(())
+    }
+}

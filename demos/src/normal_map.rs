@@ -1,0 +1,183 @@
+//! The `normalmap` demo (the lecture's Normal Mapping): a brick normal map
+//! in tangent space, its rgb read as the normal and remapped from [0, 1] to
+//! [-1, 1], on a sphere whose tangents come from MikkTSpace as glTF expects;
+//! beside it the same sphere lit by its geometric normals.
+//!
+//! Only tangent-space maps are shown. An object-space map stores normals in
+//! the object's own frame and would need the object-to-eye normal matrix in
+//! the model, which lucent's models do not take (they see only eye-space
+//! inputs); a tangent-space map needs only the interpolated tangent frame,
+//! and it is what glTF and every baker produce.
+
+use crate::view::ForwardView;
+use crate::{Demo, DemoError, FrameTarget, KnobSpec, Knobs, Orbit};
+use glam::{DVec3, Mat4, Quat, Vec2, Vec3};
+use lucent_gpu::{GpuContext, GpuTexture, PassTimer, TextureSlot, wgpu};
+use lucent_light::{Material, Model, NORMAL_MAP_DIRECTX, NORMAL_MAP_OPENGL};
+use lucent_scene::{Camera, Mesh, Object, Scene, Surface, WorldLight};
+use lucent_texture::{SamplerPreset, Texture2d, brick};
+
+/// A normal-mapped brick sphere (left) and the same sphere with the map at
+/// strength 0, its geometric normals (right).
+pub struct NormalMap {
+    view: ForwardView,
+    /// The albedo and normal map, uploaded once and bound to every object
+    /// the renderer has seen.
+    textures: Option<(GpuTexture, GpuTexture)>,
+    /// How many objects the bound textures cover.
+    bound: usize,
+}
+
+/// How both textures are read: trilinear and tiling, so the bricks stay
+/// crisp up close and do not shimmer at the silhouette.
+pub const PRESET: SamplerPreset = SamplerPreset::TRILINEAR_REPEAT;
+
+impl NormalMap {
+    /// The brick albedo (sRGB) and its tangent-space normal map (linear,
+    /// OpenGL convention), 256x256 with their mip chains; the normal map's
+    /// chain is renormalised.
+    pub fn textures() -> Result<(Texture2d, Texture2d), DemoError> {
+        let (albedo, normals) = brick(256).map_err(|e| DemoError::Usage(e.to_string()))?;
+        Ok((albedo.with_mips(), normals.with_mips()))
+    }
+
+    /// The sphere: the texture repeated 4 times around and twice from pole
+    /// to pole (bricks about as tall as they are wide for their size), and
+    /// tangents computed by MikkTSpace from those coordinates.
+    pub fn mesh() -> Mesh {
+        let mut sphere = Mesh::sphere(1.0, 96, 48);
+        for v in &mut sphere.vertices {
+            v.uv = (Vec2::from(v.uv) * Vec2::new(4.0, 2.0)).to_array();
+        }
+        sphere.compute_tangents();
+        sphere
+    }
+
+    /// The material the knobs describe, at the given map strength.
+    fn material(knobs: &Knobs, strength: f64) -> Result<Material, DemoError> {
+        let green = if knobs.choice("green") == "directx" { NORMAL_MAP_DIRECTX } else { NORMAL_MAP_OPENGL };
+        Material::normal_mapped(DVec3::ONE, DVec3::splat(0.35), knobs.float("exponent"), strength, green)
+            .map_err(|e| DemoError::Usage(e.to_string()))
+    }
+
+    /// The directional light the azimuth and elevation knobs point at.
+    fn light(knobs: &Knobs) -> WorldLight {
+        let (az, el) =
+            (knobs.float("light_azimuth").to_radians() as f32, knobs.float("light_elevation").to_radians() as f32);
+        WorldLight::directional(Vec3::new(az.sin() * el.cos(), el.sin(), az.cos() * el.cos()), Vec3::ONE)
+    }
+
+    /// The scene for the given knobs: the mapped sphere, and with `compare`
+    /// on `side` the geometric one to its right.
+    pub fn scene(knobs: &Knobs) -> Result<Scene, DemoError> {
+        let mut scene = Scene::new(Camera::looking_at(Vec3::new(0.0, 0.0, 6.0), Vec3::ZERO, 1.0));
+        let sphere = scene.add_mesh(Self::mesh());
+        let side = knobs.choice("compare") == "side";
+        let spin = Quat::from_rotation_y(-0.5) * Quat::from_rotation_x(0.25);
+        let at = |x: f32| Mat4::from_rotation_translation(spin, Vec3::new(x, 0.0, 0.0));
+        let mapped = Self::material(knobs, knobs.float("strength"))?;
+        let x = if side { -1.15 } else { 0.0 };
+        let object = |transform, material| Object {
+            mesh: sphere,
+            transform,
+            model: Model::NormalMapped,
+            material,
+            surface: Surface::Lit,
+        };
+        scene.objects.push(object(at(x), mapped));
+        if side {
+            scene.objects.push(object(at(1.15), Self::material(knobs, 0.0)?));
+        }
+        scene.lights.push(Self::light(knobs));
+        scene.ambient = Vec3::splat(0.08);
+        Ok(scene)
+    }
+}
+
+impl Demo for NormalMap {
+    const NAME: &'static str = "normalmap";
+
+    fn knob_specs() -> Vec<KnobSpec> {
+        vec![
+            KnobSpec::float(
+                "strength",
+                "the map's strength: 0 is the geometric normal, 1 the map's",
+                0.0,
+                1.0,
+                0.1,
+                1.0,
+            ),
+            KnobSpec::float("light_azimuth", "light angle about +y, degrees", -180.0, 180.0, 15.0, 60.0),
+            KnobSpec::float(
+                "light_elevation",
+                "light angle above the horizon, degrees (low light shows the bumps)",
+                -90.0,
+                90.0,
+                10.0,
+                25.0,
+            ),
+            KnobSpec::float("exponent", "Phong exponent of the highlight", 1.0, 512.0, 8.0, 32.0),
+            KnobSpec::choice(
+                "compare",
+                "beside the geometric normals, or the mapped sphere alone",
+                &["side", "off"],
+                0,
+            ),
+            KnobSpec::choice(
+                "green",
+                "the map's green convention: opengl (right for this map, as glTF), or directx (bumps become dents)",
+                &["opengl", "directx"],
+                0,
+            ),
+        ]
+    }
+
+    fn initial_view() -> Orbit {
+        Orbit { pitch: 0.1, distance: 6.2, ..Orbit::default() }
+    }
+
+    fn new(ctx: &GpuContext, format: wgpu::TextureFormat, knobs: &Knobs) -> Result<Self, DemoError> {
+        Ok(Self { view: ForwardView::new(ctx, format, Self::scene(knobs)?), textures: None, bound: 0 })
+    }
+
+    fn knobs_changed(&mut self, knobs: &mut Knobs) -> Result<(), DemoError> {
+        let fresh = Self::scene(knobs)?;
+        let scene = &mut self.view.scene;
+        scene.objects = fresh.objects;
+        scene.lights = fresh.lights;
+        Ok(())
+    }
+
+    fn passes(&self) -> Vec<&'static str> {
+        vec!["forward"]
+    }
+
+    fn render(
+        &mut self,
+        ctx: &GpuContext,
+        camera: &Camera,
+        target: &FrameTarget<'_>,
+        encoder: &mut wgpu::CommandEncoder,
+        timer: &mut PassTimer,
+    ) -> Result<(), DemoError> {
+        self.view.prepare(ctx, camera)?;
+        if self.textures.is_none() {
+            let (albedo, normals) = Self::textures()?;
+            let albedo = GpuTexture::from_texture2d(ctx, &albedo, &PRESET)?;
+            let normals = GpuTexture::from_texture2d(ctx, &normals, &PRESET)?;
+            self.textures = Some((albedo, normals));
+        }
+        // Objects the renderer has not seen before (compare turned back on)
+        // get the textures too; the uploads are never repeated.
+        let count = self.view.scene.objects.len();
+        if let Some((albedo, normals)) = &self.textures {
+            for i in self.bound..count {
+                self.view.renderer.set_texture(ctx, i, TextureSlot::Albedo, albedo)?;
+                self.view.renderer.set_texture(ctx, i, TextureSlot::Normal, normals)?;
+            }
+        }
+        self.bound = self.bound.max(count);
+        self.view.encode(target, encoder, timer);
+        Ok(())
+    }
+}

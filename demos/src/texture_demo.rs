@@ -1,0 +1,217 @@
+//! The `texture` demo (the lecture's Texture Mapping): a texture glued on
+//! by per-vertex texture coordinates, sent straight to the framebuffer
+//! (`unlit`) or used as the diffuse colour (`textured` with no highlight),
+//! on a plane that recedes to the horizon, where too few pixels cover too
+//! many texels and the sampler's filtering, mipmaps and wrapping show.
+
+use crate::view::ForwardView;
+use crate::{Demo, DemoError, FrameTarget, KnobSpec, Knobs, Orbit};
+use glam::{DVec3, Mat4, Vec2, Vec3, Vec4};
+use lucent_gpu::{GpuContext, GpuTexture, PassTimer, TextureSlot, wgpu};
+use lucent_light::{Material, Model};
+use lucent_scene::{Camera, Mesh, MeshId, Object, Scene, Surface, WorldLight};
+use lucent_texture::{Filter, Role, SamplerPreset, Texture2d, Wrap, brick, checker, grid};
+
+/// The receding plane (and a small sphere near the eye) with the texture
+/// the knobs pick, read through the sampler they describe.
+pub struct TextureDemo {
+    view: ForwardView,
+    /// The uploaded texture and the pattern it holds: re-uploaded only when
+    /// the pattern changes.
+    texture: Option<(GpuTexture, &'static str)>,
+    /// The preset of the sampler bound now: a new sampler (and nothing
+    /// else) when filter, mipmaps or wrap change.
+    bound: Option<SamplerPreset>,
+    /// What the knobs ask for.
+    wanted: (&'static str, SamplerPreset),
+    /// The plane mesh for each tiling used so far, so that changing the
+    /// tiling back and forth uploads nothing new.
+    planes: Vec<(f64, MeshId)>,
+}
+
+/// Side of the ground plane: far past the far plane of the initial view, so
+/// the plane meets the horizon.
+pub const PLANE_SIZE: f32 = 260.0;
+
+/// Where the plane's centre is along z: it reaches from just behind the eye
+/// of the initial view (at z = 30) to past the far plane.
+const PLANE_Z: f32 = 40.0 - PLANE_SIZE / 2.0;
+
+/// Where the middle copy of the texture lies along z: 16 units in front of
+/// the eye, under the sphere.
+const TEXTURE_Z: f32 = 14.0;
+
+impl TextureDemo {
+    /// The sampler the `filter`, `mipmaps` and `wrap` knobs describe.
+    pub fn preset(knobs: &Knobs) -> SamplerPreset {
+        let filter = match knobs.choice("filter") {
+            "nearest" => Filter::Nearest,
+            _ => Filter::Linear,
+        };
+        let wrap = match knobs.choice("wrap") {
+            "clamp" => Wrap::Clamp,
+            "mirror" => Wrap::Mirror,
+            _ => Wrap::Repeat,
+        };
+        SamplerPreset::new(filter, knobs.choice("mipmaps") == "on", wrap)
+    }
+
+    /// The 256x256 sRGB texture of `pattern`, with its full mip chain
+    /// (averaged in linear light); whether the chain is read is the
+    /// sampler's business.
+    pub fn texture(pattern: &str) -> Result<Texture2d, DemoError> {
+        let light = Vec4::new(0.9, 0.88, 0.8, 1.0);
+        let dark = Vec4::new(0.05, 0.07, 0.12, 1.0);
+        let texture = match pattern {
+            "grid" => grid(256, 8, 6.0, dark, light, Role::Color),
+            "brick" => brick(256).map(|(albedo, _)| albedo),
+            _ => checker(256, 8, light, dark, Role::Color),
+        };
+        Ok(texture.map_err(|e| DemoError::Usage(e.to_string()))?.with_mips())
+    }
+
+    /// The ground plane with the texture repeated `tiling` times across it,
+    /// centred in front of the eye (under the sphere): there the texture
+    /// coordinates are (0.5, 0.5), so one copy sits in the middle of the view
+    /// and the wrap mode decides what surrounds it.
+    pub fn plane(tiling: f64) -> Mesh {
+        let mut plane = Mesh::plane(PLANE_SIZE, PLANE_SIZE, 1);
+        // The plane's own uv at (0, 0, TEXTURE_Z).
+        let origin = Vec2::new(0.5, 0.5 + (TEXTURE_Z - PLANE_Z) / PLANE_SIZE);
+        for v in &mut plane.vertices {
+            v.uv = ((Vec2::from(v.uv) - origin) * tiling as f32 + 0.5).to_array();
+        }
+        plane.name = format!("plane x{tiling}");
+        plane
+    }
+
+    /// The model and material the `mode` knob picks: the texel itself, or
+    /// the texel as the diffuse colour with no highlight.
+    pub fn material(knobs: &Knobs) -> (Model, Material) {
+        match knobs.choice("mode") {
+            "diffuse" => (Model::Textured, Material::matte(DVec3::ONE)),
+            _ => (Model::Unlit, Material::matte(DVec3::ONE)),
+        }
+    }
+
+    /// The scene for the given knobs: the plane (mesh 0) and the sphere
+    /// (mesh 1), lit from above and behind the eye.
+    pub fn scene(knobs: &Knobs) -> Scene {
+        let mut scene = Scene::new(Camera::looking_at(Vec3::new(0.0, 3.0, 30.0), Vec3::ZERO, 1.0));
+        let plane = scene.add_mesh(Self::plane(knobs.float("tiling")));
+        let sphere = scene.add_mesh(Mesh::sphere(1.5, 48, 24));
+        let (model, material) = Self::material(knobs);
+        let place = |mesh, transform| Object { mesh, transform, model, material, surface: Surface::Lit };
+        scene.objects.push(place(plane, Mat4::from_translation(Vec3::new(0.0, 0.0, PLANE_Z))));
+        scene.objects.push(place(sphere, Mat4::from_translation(Vec3::new(3.5, 1.5, 16.0))));
+        scene.lights.push(WorldLight::directional(Vec3::new(-0.4, 1.0, 0.6), Vec3::ONE));
+        scene.ambient = Vec3::splat(0.15);
+        scene
+    }
+}
+
+impl Demo for TextureDemo {
+    const NAME: &'static str = "texture";
+
+    fn knob_specs() -> Vec<KnobSpec> {
+        vec![
+            KnobSpec::choice(
+                "mode",
+                "the texel sent straight to the framebuffer, or used as the diffuse colour",
+                &["unlit", "diffuse"],
+                0,
+            ),
+            KnobSpec::choice(
+                "filter",
+                "texel filtering: nearest, or bilinear (trilinear with mipmaps)",
+                &["nearest", "linear"],
+                1,
+            ),
+            KnobSpec::choice(
+                "mipmaps",
+                "read the mip chain (on) or level 0 only, which aliases far away (off)",
+                &["on", "off"],
+                0,
+            ),
+            KnobSpec::choice(
+                "wrap",
+                "what lies outside [0, 1]: tiles, the edge texels, mirrored tiles",
+                &["repeat", "clamp", "mirror"],
+                0,
+            ),
+            KnobSpec::float("tiling", "how many times the texture repeats across the plane", 0.5, 64.0, 2.0, 32.0),
+            KnobSpec::choice(
+                "pattern",
+                "the texture: a checker, a grid of lines, or bricks",
+                &["checker", "grid", "brick"],
+                0,
+            ),
+        ]
+    }
+
+    fn initial_view() -> Orbit {
+        // Low over the plane, looking a little down: the horizon in the
+        // upper third.
+        Orbit { target: Vec3::new(0.0, 0.0, 0.0), pitch: 0.2, distance: 30.0, ..Orbit::default() }
+    }
+
+    fn new(ctx: &GpuContext, format: wgpu::TextureFormat, knobs: &Knobs) -> Result<Self, DemoError> {
+        let view = ForwardView::new(ctx, format, Self::scene(knobs));
+        let planes = vec![(knobs.float("tiling"), MeshId(0))];
+        let wanted = (knobs.choice("pattern"), Self::preset(knobs));
+        Ok(Self { view, texture: None, bound: None, wanted, planes })
+    }
+
+    fn knobs_changed(&mut self, knobs: &mut Knobs) -> Result<(), DemoError> {
+        let (model, material) = Self::material(knobs);
+        let tiling = knobs.float("tiling");
+        let plane = match self.planes.iter().find(|(t, _)| *t == tiling) {
+            Some(&(_, id)) => id,
+            None => {
+                let id = self.view.scene.add_mesh(Self::plane(tiling));
+                self.planes.push((tiling, id));
+                id
+            }
+        };
+        self.view.scene.objects[0].mesh = plane;
+        for o in &mut self.view.scene.objects {
+            (o.model, o.material) = (model, material);
+        }
+        self.wanted = (knobs.choice("pattern"), Self::preset(knobs));
+        Ok(())
+    }
+
+    fn passes(&self) -> Vec<&'static str> {
+        vec!["forward"]
+    }
+
+    fn render(
+        &mut self,
+        ctx: &GpuContext,
+        camera: &Camera,
+        target: &FrameTarget<'_>,
+        encoder: &mut wgpu::CommandEncoder,
+        timer: &mut PassTimer,
+    ) -> Result<(), DemoError> {
+        self.view.prepare(ctx, camera)?;
+        let (pattern, preset) = self.wanted;
+        let fresh_texture = self.texture.as_ref().is_none_or(|(_, made_for)| *made_for != pattern);
+        if fresh_texture {
+            let texture = GpuTexture::from_texture2d(ctx, &Self::texture(pattern)?, &preset)?;
+            self.texture = Some((texture, pattern));
+        }
+        if fresh_texture || self.bound != Some(preset) {
+            let (texture, _) = self.texture.as_mut().expect("made above");
+            if !fresh_texture {
+                // The same texels through another sampler.
+                texture.sampler = ctx.device.create_sampler(&preset.descriptor());
+            }
+            for i in 0..self.view.scene.objects.len() {
+                self.view.renderer.set_texture(ctx, i, TextureSlot::Albedo, texture)?;
+            }
+            self.bound = Some(preset);
+        }
+        self.view.encode(target, encoder, timer);
+        Ok(())
+    }
+}
