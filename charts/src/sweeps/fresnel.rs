@@ -154,7 +154,7 @@ pub fn run(ctx: &GpuContext) -> Result<Sweep, String> {
     );
     let at = |a: (f64, f64, f64)| format!("{:.2} deg, {:.3} -> {:.3}", a.0, a.1, a.2);
     sweep.push(
-        "exact (f32 GPU, max)",
+        "exact in f32 on the GPU (max)",
         &[("function", "fresnel_dielectric".into()), ("mean", format!("{f32_mean:.3e}"))],
         times[0],
         f32_max,
@@ -181,7 +181,7 @@ pub fn run(ctx: &GpuContext) -> Result<Sweep, String> {
         s_mean,
     );
     sweep.push(
-        "naive Schlick inside, max",
+        "naive Schlick inside (max)",
         &[("function", "schlick_naive".into()), ("at", at(naive_at)), ("inside_mean", format!("{naive_mean:.4}"))],
         times[2],
         naive_max,

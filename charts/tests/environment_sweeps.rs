@@ -1,0 +1,93 @@
+//! The environment-mapping sweeps (`fresnel`, `dispersion`, `mirror`):
+//! their files, their rows, and what each chart exists to show.
+
+use lucent_charts::sweeps::fresnel::{error_of, grid, schlick_naive};
+use lucent_charts::sweeps::mirror::{self, OFFSETS};
+use lucent_charts::{SweepOutput, run};
+use lucent_gpu::{AdapterRequest, GpuContext};
+use lucent_light::fresnel_schlick;
+use std::path::PathBuf;
+
+fn out_dir(name: &str) -> PathBuf {
+    let out = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(name);
+    let _ = std::fs::remove_dir_all(&out);
+    out
+}
+
+/// The rows of a chart's CSV, header first.
+fn csv(out: &std::path::Path, name: &str) -> Vec<Vec<String>> {
+    let text = std::fs::read_to_string(out.join(format!("{name}.csv"))).unwrap();
+    text.lines().map(|l| l.split(',').map(str::to_string).collect()).collect()
+}
+
+#[test]
+fn schlick_errors_over_the_grid() {
+    let inputs = grid();
+    let (outside, inside) = inputs.split_at(inputs.len() / 2);
+    let (out_max, out_mean, (angle, _, n)) = error_of(outside, fresnel_schlick);
+    let (in_max, _, _) = error_of(inside, fresnel_schlick);
+    // Schlick is worst at the smallest index, near grazing: 0.21 at 83
+    // degrees for n = 1.1 (where R0 is only 0.002).
+    assert!((0.15..0.3).contains(&out_max) && angle > 75.0 && (n - 1.1).abs() < 1e-6, "{out_max} at {angle}, {n}");
+    assert!(out_mean < 0.02, "{out_mean}");
+    // Inside, Schlick with the transmitted cosine is reciprocal (the same
+    // error as outside, at the refracted angle) and reflects totally where
+    // the exact formula does; the naive form, with the incident cosine,
+    // misses total internal reflection and is wrong by almost 1.
+    assert!((in_max - out_max).abs() < 1e-3, "{in_max} vs {out_max}");
+    for i in inside {
+        let (c, a, b) = (f64::from(i[0]), f64::from(i[1]), f64::from(i[2]));
+        if 1.0 - (a / b).powi(2) * (1.0 - c * c) < -1e-9 {
+            assert_eq!(fresnel_schlick(c, a, b), 1.0, "{i:?}");
+        }
+    }
+    let (naive, _, _) = error_of(inside, schlick_naive);
+    assert!(naive > 0.9, "{naive}");
+    // n = 1.33 from outside: about 0.06 near 85 degrees, as the technique table says.
+    let water: Vec<_> = outside.iter().copied().filter(|i| (i[2] - 1.33).abs() < 1e-4).collect();
+    let (max, _, (angle, _, _)) = error_of(&water, fresnel_schlick);
+    assert!((0.04..0.08).contains(&max) && (80.0..89.0).contains(&angle), "{max} at {angle}");
+}
+
+fn ctx() -> GpuContext {
+    let req = AdapterRequest::from_env().unwrap_or_else(|e| panic!("{e}"));
+    GpuContext::headless(&req).unwrap_or_else(|e| panic!("needs a GPU adapter: {e}"))
+}
+
+#[test]
+#[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
+fn gpu_the_fresnel_and_dispersion_sweeps_write_their_rows() {
+    let out = out_dir("environment-sweeps-test");
+    let written = run(&["fresnel".to_string(), "dispersion".to_string()], &out).unwrap_or_else(|e| panic!("{e}"));
+    assert!(written.iter().any(|l| l.starts_with("fresnel: 4 points")), "{written:?}");
+    assert!(written.iter().any(|l| l.starts_with("dispersion: 4 points")), "{written:?}");
+    let rows = csv(&out, "fresnel");
+    let labels: Vec<&str> = rows[1..].iter().map(|r| r[0].as_str()).collect();
+    assert_eq!(labels, ["exact in f32 on the GPU (max)", "Schlick max", "Schlick mean", "naive Schlick inside (max)"]);
+    let error = |r: &[String]| r[r.len() - 2].parse::<f64>().unwrap();
+    // The GPU's f32 exact formula is far more accurate than Schlick's.
+    assert!(error(&rows[1]) < 1e-3 && error(&rows[2]) > 0.1, "{rows:?}");
+    let rows = csv(&out, "dispersion");
+    let labels: Vec<&str> = rows[1..].iter().map(|r| r[0].as_str()).collect();
+    assert_eq!(labels, ["N=3 (per channel)", "N=4", "N=8", "N=16"]);
+    // More wavelengths, closer to 64.
+    assert!(error(&rows[4]) < error(&rows[3]) && error(&rows[3]) < error(&rows[1]), "{rows:?}");
+}
+
+#[test]
+#[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
+fn gpu_the_mirror_error_grows_away_from_the_capture_point() {
+    let chart = match SweepOutput::from(mirror::run(&ctx()).unwrap_or_else(|e| panic!("{e}"))) {
+        SweepOutput::Series(c) => c,
+        SweepOutput::Pareto(_) => unreachable!("the mirror sweep is a series chart"),
+    };
+    assert_eq!(chart.series.len(), 3);
+    for (name, points) in &chart.series {
+        assert_eq!(points.len(), OFFSETS.len(), "{name}");
+        // At the capture point only the sphere's own size (0.04 of the
+        // surroundings' radius) shifts the reflection; a tenth of the radius
+        // away the error has doubled, a quarter away tripled.
+        let y = |i: usize| points[i].1;
+        assert!(y(0) < 0.08 && y(1) > 1.8 * y(0) && y(2) > 2.5 * y(0), "{name}: {points:?}");
+    }
+}
