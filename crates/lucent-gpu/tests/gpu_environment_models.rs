@@ -669,3 +669,34 @@ fn bad_cube_maps_are_errors_naming_the_face_or_the_proportions() {
     // A good cross uploads.
     assert!(GpuTexture::cube_from_cross(ctx(), &face("cross.png", 32, 24), &preset).is_ok());
 }
+
+#[test]
+#[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
+fn the_parallax_corrected_mirror_agrees_with_the_f64_reference() {
+    let cube = smooth_cube();
+    let gpu_cube = GpuTexture::from_cube(ctx(), &cube, &SamplerPreset::LINEAR_CLAMP).unwrap();
+    let mut rng = SplitMix64(0xB0C5);
+    let v = |rng: &mut SplitMix64, r: f64| {
+        DVec3::new(f32ed(rng.range(-r, r)), f32ed(rng.range(-r, r)), f32ed(rng.range(-r, r)))
+    };
+    let cases: Vec<ModelInput> = cases_for(Model::Mirror, 12_000, 77)
+        .into_iter()
+        .enumerate()
+        .map(|(i, mut c)| {
+            c.material.options[0] = ENV_FRAME_WORLD;
+            c.lights.eye_world = v(&mut rng, 5.0);
+            let p = c.lights.environment * c.surface.position + c.lights.eye_world;
+            // A box around the point for most cases; every tenth point lies
+            // outside its box and must fall back to the plain lookup.
+            let lo = DVec3::new(rng.range(0.2, 3.0), rng.range(0.2, 3.0), rng.range(0.2, 3.0));
+            let hi = DVec3::new(rng.range(0.2, 3.0), rng.range(0.2, 3.0), rng.range(0.2, 3.0));
+            let shift = if i % 10 == 0 { DVec3::splat(4.0) } else { DVec3::ZERO };
+            let (min, max) = ((p - lo + shift).as_vec3().as_dvec3(), (p + hi + shift).as_vec3().as_dvec3());
+            let probe = min.lerp(max, rng.range(0.1, 0.9)).as_vec3().as_dvec3();
+            c.lights.proxy = Some(lucent_light::EnvironmentProxy { min, max, probe });
+            c
+        })
+        .collect();
+    let worst = compare(Model::Mirror, &cases, &cube, &gpu_cube, TOLERANCE);
+    eprintln!("parallax mirror: worst absolute error {worst:.2e} over {} inputs", cases.len());
+}

@@ -58,6 +58,25 @@ pub struct Lights {
     /// stored in world directions (the mirror, glass): the lecture's "frame
     /// changes may be needed". The identity unless a scene sets it.
     pub environment: DMat3,
+    /// The eye's position in the world, so that models can place a point in
+    /// the world (parallax-corrected environment lookups need it).
+    pub eye_world: DVec3,
+    /// A box standing in for the surroundings a cube map was captured in,
+    /// for parallax correction (Lagarde 2012); `None` looks cube maps up as
+    /// if the surroundings were infinitely far.
+    pub proxy: Option<EnvironmentProxy>,
+}
+
+/// The box a cube map's surroundings are approximated by, in world
+/// coordinates, and the point the cube map was captured from.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct EnvironmentProxy {
+    /// Smallest corner of the box.
+    pub min: DVec3,
+    /// Largest corner.
+    pub max: DVec3,
+    /// Where the six faces were rendered from.
+    pub probe: DVec3,
 }
 
 impl Lights {
@@ -71,7 +90,7 @@ impl Lights {
             check_finite("light position", l.position)?;
             check_finite("light colour", l.color.extend(0.0))?;
         }
-        Ok(Self { ambient, items, environment: DMat3::IDENTITY })
+        Ok(Self { ambient, items, environment: DMat3::IDENTITY, eye_world: DVec3::ZERO, proxy: None })
     }
 
     /// The lights, without the ambient term.

@@ -17,6 +17,13 @@ struct Lights {
     count: u32,
     items: array<Light, MAX_LIGHTS>,
     environment: mat3x3<f32>,
+    // The eye's world position (xyz).
+    eye_world: vec4<f32>,
+    // The parallax proxy box (world); proxy_min.w = 1 when there is one.
+    proxy_min: vec4<f32>,
+    proxy_max: vec4<f32>,
+    // Where the cube map was captured (world).
+    probe: vec4<f32>,
 }
 
 // params and options are model-specific (see each model's file).

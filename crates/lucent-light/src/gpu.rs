@@ -30,6 +30,14 @@ pub struct GpuLights {
     pub items: [GpuLight; MAX_LIGHTS],
     /// Eye -> world rotation; WGSL pads each `mat3x3` column to 16 bytes.
     pub environment: [[f32; 4]; 3],
+    /// The eye in the world.
+    pub eye_world: [f32; 4],
+    /// Parallax box minimum; w = 1 when there is a proxy.
+    pub proxy_min: [f32; 4],
+    /// Parallax box maximum.
+    pub proxy_max: [f32; 4],
+    /// Capture point.
+    pub probe: [f32; 4],
 }
 
 /// WGSL `Material`.
@@ -69,6 +77,10 @@ impl From<&Lights> for GpuLights {
             items,
             environment: [lights.environment.x_axis, lights.environment.y_axis, lights.environment.z_axis]
                 .map(|c| c.as_vec3().extend(0.0).to_array()),
+            eye_world: lights.eye_world.as_vec3().extend(1.0).to_array(),
+            proxy_min: lights.proxy.map_or([0.0; 4], |p| p.min.as_vec3().extend(1.0).to_array()),
+            proxy_max: lights.proxy.map_or([0.0; 4], |p| p.max.as_vec3().extend(0.0).to_array()),
+            probe: lights.proxy.map_or([0.0; 4], |p| p.probe.as_vec3().extend(0.0).to_array()),
         }
     }
 }

@@ -45,7 +45,8 @@ pub use cie::{
 };
 pub use classic::classic;
 pub use common::{
-    Light, Lights, MAX_LIGHTS, Material, SurfacePoint, bounce, orthonormal_tangent, safe_normalize, safe_pow,
+    EnvironmentProxy, Light, Lights, MAX_LIGHTS, Material, SurfacePoint, bounce, orthonormal_tangent, safe_normalize,
+    safe_pow,
 };
 pub use diffuse::{diffuse, lambert};
 pub use dispersion::{
@@ -63,7 +64,9 @@ pub use inputs::{ModelInput, SplitMix64, random_inputs};
 pub use kajiya_kay::{
     aniso_lut, aniso_lut_table, aniso_lut_uv, brush_direction, kajiya_kay, kajiya_kay_terms, self_shadow,
 };
-pub use mirror::{ENV_FRAME_EYE, ENV_FRAME_WORLD, environment_direction, environment_sample, mirror, skybox};
+pub use mirror::{
+    ENV_FRAME_EYE, ENV_FRAME_WORLD, environment_direction, environment_sample, mirror, parallax_direction, skybox,
+};
 pub use model::Model;
 pub use normal_mapped::{
     NORMAL_MAP_DIRECTX, NORMAL_MAP_MIN_LENGTH2, NORMAL_MAP_OPENGL, TANGENT_MIN_SIN2, normal_mapped, perturbed_normal,

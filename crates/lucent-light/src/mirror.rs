@@ -16,6 +16,16 @@
 //! it turns the reflection stays glued to the screen instead of to the world.
 //! [`ENV_FRAME_EYE`] reproduces it, to show the difference.
 //!
+//! # Parallax correction
+//!
+//! A cube map holds the surroundings seen from one point, the probe. A
+//! mirror elsewhere sees them from elsewhere, so near walls slide. With a
+//! box proxy in [`Lights::proxy`] (Lagarde 2012, "Local image-based
+//! lighting with parallax-corrected cubemaps"), the mirror follows its
+//! reflected ray from the point to the box's wall and looks up the
+//! direction from the probe to that wall point instead: exact for
+//! surroundings that lie on the box, better than nothing for others.
+//!
 //! # Guards
 //!
 //! A zero direction (the eye on the surface, where `v = 0`) has no cube-map
@@ -43,6 +53,43 @@ pub fn environment_direction(dir_eye: DVec3, lights: &Lights, frame: u32) -> DVe
     if frame == ENV_FRAME_EYE { d } else { lights.environment * d }
 }
 
+/// Larger than any real distance to a wall (the WGSL twin's f32 limit).
+const PARALLAX_NO_WALL: f64 = 3.0e38;
+
+/// Distance along one axis to the wall the ray is heading for; an axis it
+/// does not move along never ends it.
+fn parallax_far(d: f64, p: f64, lo: f64, hi: f64) -> f64 {
+    if d > 0.0 {
+        (hi - p) / d
+    } else if d < 0.0 {
+        (lo - p) / d
+    } else {
+        3.4e38
+    }
+}
+
+/// The world direction from the probe to where the ray from the eye-space
+/// point `p_eye` along the world direction `dir` leaves the proxy box; the
+/// direction itself when there is no proxy or the point is outside the box.
+pub fn parallax_direction(p_eye: DVec3, dir: DVec3, lights: &Lights) -> DVec3 {
+    let Some(proxy) = lights.proxy else { return dir };
+    let p = lights.environment * p_eye + lights.eye_world;
+    let inside = p.cmpge(proxy.min).all() && p.cmple(proxy.max).all();
+    if !inside {
+        return dir;
+    }
+    // The nearest wall ahead.
+    let t = parallax_far(dir.x, p.x, proxy.min.x, proxy.max.x)
+        .min(parallax_far(dir.y, p.y, proxy.min.y, proxy.max.y))
+        .min(parallax_far(dir.z, p.z, proxy.min.z, proxy.max.z));
+    if t >= PARALLAX_NO_WALL {
+        return dir;
+    }
+    let to_wall = p + t * dir - proxy.probe;
+    let d = safe_normalize(to_wall);
+    if d == DVec3::ZERO { dir } else { d }
+}
+
 /// The environment's linear RGB seen along the eye-space `dir_eye`
 /// ([`environment_direction`]), level 0 of the cube map.
 pub fn environment_sample(env: &dyn CubeSampler, dir_eye: DVec3, lights: &Lights, frame: u32) -> DVec3 {
@@ -57,7 +104,10 @@ pub fn environment_sample(env: &dyn CubeSampler, dir_eye: DVec3, lights: &Lights
 pub fn mirror(normal: DVec3, position: DVec3, material: &Material, lights: &Lights, env: &dyn CubeSampler) -> DVec3 {
     let n = safe_normalize(normal);
     let v = safe_normalize(-position);
-    material.color * environment_sample(env, bounce(v, n), lights, material.options[0])
+    let frame = material.options[0];
+    let dir = environment_direction(bounce(v, n), lights, frame);
+    let dir = if frame == ENV_FRAME_EYE { dir } else { parallax_direction(position, dir, lights) };
+    material.color * env.sample_dir(dir).truncate()
 }
 
 /// The background: `color * env(p)`, the cube map looked up along the view

@@ -39,7 +39,50 @@ fn mirror(
 ) -> vec3<f32> {
     let n = safe_normalize(normal);
     let v = safe_normalize(-position);
-    return material.color * environment_sample(env, env_sampler, bounce(v, n), lights, material.options.x);
+    let frame = material.options.x;
+    var dir = environment_direction(bounce(v, n), lights, frame);
+    if (frame != ENV_FRAME_EYE) {
+        dir = parallax_direction(position, dir, lights);
+    }
+    return material.color * textureSampleLevel(env, env_sampler, dir, 0.0).rgb;
+}
+
+// Twin of mirror.rs's parallax_direction (Lagarde 2012, a box proxy).
+fn parallax_far(d: f32, p: f32, lo: f32, hi: f32) -> f32 {
+    if (d > 0.0) {
+        return (hi - p) / d;
+    }
+    if (d < 0.0) {
+        return (lo - p) / d;
+    }
+    // No wall ahead on this axis: larger than any real distance.
+    return 3.4e38;
+}
+
+fn parallax_direction(p_eye: vec3<f32>, dir: vec3<f32>, lights: Lights) -> vec3<f32> {
+    if (lights.proxy_min.w != 1.0) {
+        return dir;
+    }
+    let p = lights.environment * p_eye + lights.eye_world.xyz;
+    let inside = all(p >= lights.proxy_min.xyz) && all(p <= lights.proxy_max.xyz);
+    if (!inside) {
+        return dir;
+    }
+    let t = min(
+        parallax_far(dir.x, p.x, lights.proxy_min.x, lights.proxy_max.x),
+        min(
+            parallax_far(dir.y, p.y, lights.proxy_min.y, lights.proxy_max.y),
+            parallax_far(dir.z, p.z, lights.proxy_min.z, lights.proxy_max.z),
+        ),
+    );
+    if (t >= 3.0e38) {
+        return dir;
+    }
+    let d = safe_normalize(p + t * dir - lights.probe.xyz);
+    if (all(d == vec3<f32>(0.0))) {
+        return dir;
+    }
+    return d;
 }
 
 fn skybox(

@@ -67,6 +67,10 @@ fn uniform_layouts_match_the_rust_structs() {
             ("count".into(), 16),
             ("items".into(), std::mem::offset_of!(GpuLights, items) as u32),
             ("environment".into(), std::mem::offset_of!(GpuLights, environment) as u32),
+            ("eye_world".into(), std::mem::offset_of!(GpuLights, eye_world) as u32),
+            ("proxy_min".into(), std::mem::offset_of!(GpuLights, proxy_min) as u32),
+            ("proxy_max".into(), std::mem::offset_of!(GpuLights, proxy_max) as u32),
+            ("probe".into(), std::mem::offset_of!(GpuLights, probe) as u32),
         ]
     );
     let (size, members) = struct_layout(&m, "Material");

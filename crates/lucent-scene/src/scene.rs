@@ -111,12 +111,22 @@ pub struct Scene {
     pub ambient: Vec3,
     /// The viewer.
     pub camera: Camera,
+    /// The box an environment cube map's surroundings are corrected to
+    /// (parallax-corrected reflections), if the scene has one.
+    pub environment_proxy: Option<lucent_light::EnvironmentProxy>,
 }
 
 impl Scene {
     /// An empty scene seen by `camera`.
     pub fn new(camera: Camera) -> Self {
-        Self { meshes: Vec::new(), objects: Vec::new(), lights: Vec::new(), ambient: Vec3::ZERO, camera }
+        Self {
+            meshes: Vec::new(),
+            objects: Vec::new(),
+            lights: Vec::new(),
+            ambient: Vec3::ZERO,
+            camera,
+            environment_proxy: None,
+        }
     }
 
     /// Stores a mesh and returns its id.
@@ -132,6 +142,8 @@ impl Scene {
         let view = self.camera.view();
         let mut lights = Lights::new(self.ambient.as_dvec3(), self.lights.iter().map(|l| l.to_eye(&view)).collect())?;
         lights.environment = glam::DMat3::from_quat(self.camera.frame.rotation.as_dquat());
+        lights.eye_world = self.camera.frame.origin.as_dvec3();
+        lights.proxy = self.environment_proxy;
         Ok(lights)
     }
 }
