@@ -148,6 +148,18 @@ pub const SWEEPS: &[SweepDef] = &[
         about: "a mirror sphere reading a cube map captured at the origin by lucent-reference, against lucent-reference's ray-traced reflection of the same surroundings, as the mirror moves away from the capture point: FLIP mean over the sphere, one line per face size (32, 128, 512)",
         run: Runner::Gpu(|ctx| sweeps::mirror::run(ctx).map(Into::into)),
     },
+    SweepDef {
+        name: "reflection",
+        about: "the reflection demo's live cube map against lucent-reference's ray-traced mirror, the mirror off-centre near two walls: face sizes 32 to 1024, without and with parallax correction against the room's box, against the GPU time of the six faces and the main pass",
+        run: Runner::Gpu(|ctx| {
+            sweeps::reflection::run(ctx, "reflection", sweeps::reflection::OFF_CENTRE).map(Into::into)
+        }),
+    },
+    SweepDef {
+        name: "reflection-centred",
+        about: "the same with the mirror at the room's centre",
+        run: Runner::Gpu(|ctx| sweeps::reflection::run(ctx, "reflection-centred", glam::Vec3::ZERO).map(Into::into)),
+    },
 ];
 
 /// Runs the named sweeps (or `all`) and writes their charts under `out`,

@@ -34,3 +34,15 @@ fn unknown_sweeps_are_refused_with_the_valid_names() {
         assert!(err.contains(s.name), "{err}");
     }
 }
+
+#[test]
+#[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
+fn gpu_parallax_correction_lowers_the_off_centre_reflection_error() {
+    use lucent_charts::sweeps::reflection::{OFF_CENTRE, run_sizes};
+    let ctx = lucent_gpu::GpuContext::headless(&lucent_gpu::AdapterRequest::from_env().unwrap()).unwrap();
+    let sweep = run_sizes(&ctx, "reflection-test", OFF_CENTRE, &[64]).unwrap();
+    let error = |label: &str| sweep.points.iter().find(|p| p.label == label).unwrap().error;
+    let (plain, corrected) = (error("64"), error("64 box"));
+    assert!(corrected < 0.7 * plain, "parallax correction: {corrected} against {plain} without");
+    assert!(sweep.points.iter().all(|p| p.ms > 0.0 && p.error.is_finite()));
+}

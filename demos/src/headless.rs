@@ -31,6 +31,7 @@ pub fn render_image<D: Demo>(
         times.push(wall, &timer.read(ctx)?);
     }
     let image = read_texture_rgba8(ctx, &target.color)?;
+    times.set_note(demo.report());
     Ok((image, times, demo.passes()))
 }
 

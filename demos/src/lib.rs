@@ -19,6 +19,7 @@ mod material;
 mod normal_map;
 mod orbit;
 mod pbuffer;
+mod reflection;
 mod separate_specular;
 mod texture_demo;
 mod thin_film;
@@ -42,6 +43,7 @@ pub use material::{ChartEntry, MaterialChart};
 pub use normal_map::NormalMap;
 pub use orbit::Orbit;
 pub use pbuffer::PbufferToTexture;
+pub use reflection::{Reflection, Update, WALL_COLORS, reflection_mirror_radius};
 pub use separate_specular::SeparateSpecular;
 pub use texture_demo::TextureDemo;
 pub use thin_film::GlslThinFilm;
@@ -101,6 +103,12 @@ pub trait Demo: Sized + 'static {
 
     /// Names of the passes [`Demo::render`] records, for timing reports.
     fn passes(&self) -> Vec<&'static str>;
+
+    /// A line on what the demo did over the frames it drew (printed after
+    /// the timings), such as how often a cached result was redrawn.
+    fn report(&self) -> Option<String> {
+        None
+    }
 
     /// Records one frame seen by `camera` into `encoder`, taking each
     /// pass's timestamp writes from `timer`.

@@ -10,6 +10,8 @@ use std::time::Duration;
 pub struct FrameTimes {
     wall_ms: Vec<f64>,
     passes: Vec<(&'static str, Vec<f64>)>,
+    /// The demo's own line on the frames (see `Demo::report`).
+    note: Option<String>,
 }
 
 impl FrameTimes {
@@ -22,6 +24,11 @@ impl FrameTimes {
                 None => self.passes.push((name, vec![ms])),
             }
         }
+    }
+
+    /// Adds the demo's own line to the report.
+    pub fn set_note(&mut self, note: Option<String>) {
+        self.note = note;
     }
 
     /// Frames recorded.
@@ -78,6 +85,10 @@ impl FrameTimes {
             s += &format!(
                 "frame: median {ms:.3} ms wall time from submit to idle over {frames} frames (first frame excluded) on {device}\n"
             );
+        }
+        if let Some(note) = &self.note {
+            s += note;
+            s.push('\n');
         }
         s
     }

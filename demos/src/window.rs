@@ -244,6 +244,7 @@ pub fn run_window<D: Demo>(opts: &Options, knobs: Knobs) -> Result<(), DemoError
     }
     if opts.frames > 1 {
         if let Some(r) = &app.running {
+            app.times.set_note(r.demo.report());
             print!("{}", app.times.report(&r.demo.passes(), &r.ctx.describe()));
         }
     }

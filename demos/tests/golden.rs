@@ -6,7 +6,9 @@
 mod common;
 
 use common::golden;
-use lucent_demos::{Diffuse, GlslThinFilm, HlslAnis, MaterialChart, PbufferToTexture, SeparateSpecular, Shiny};
+use lucent_demos::{
+    Diffuse, GlslThinFilm, HlslAnis, MaterialChart, PbufferToTexture, Reflection, SeparateSpecular, Shiny,
+};
 
 #[test]
 #[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
@@ -91,4 +93,17 @@ fn golden_pbuffertotexture() {
 #[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
 fn golden_pbuffertotexture_small_nearest() {
     golden::<PbufferToTexture>("pbuffertotexture-32-nearest", &["size=32", "filter=nearest"]);
+}
+
+#[test]
+#[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
+fn golden_reflection() {
+    golden::<Reflection>("reflection", &[]);
+}
+
+#[test]
+#[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
+fn golden_reflection_off_centre_with_and_without_parallax() {
+    golden::<Reflection>("reflection-off-centre", &["mirror_x=2", "mirror_z=-1.5"]);
+    golden::<Reflection>("reflection-off-centre-parallax", &["mirror_x=2", "mirror_z=-1.5", "parallax=box"]);
 }

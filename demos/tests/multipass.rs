@@ -1,7 +1,8 @@
 //! Multipass demos through lucent-graph: what is redrawn, and when.
 
-use lucent_demos::{Demo, FrameTarget, PbufferToTexture, knobs_for};
-use lucent_gpu::{AdapterRequest, GpuContext, PassTimer, RenderTarget};
+use lucent_demos::{Demo, FrameTarget, PbufferToTexture, Reflection, knobs_for};
+use lucent_gpu::{AdapterRequest, ForwardRenderer, GpuContext, PassTimer, RenderTarget, wgpu};
+use lucent_scene::Camera;
 
 fn frames<D: Demo>(ctx: &GpuContext, sets: &[&str], n: usize) -> D {
     let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
@@ -27,4 +28,75 @@ fn gpu_the_offscreen_image_is_drawn_only_when_it_changes() {
     let ctx = GpuContext::headless(&AdapterRequest::from_env().unwrap()).unwrap_or_else(|e| panic!("needs a GPU: {e}"));
     assert_eq!(frames::<PbufferToTexture>(&ctx, &["animate=false"], 5).offscreen_draws, 1);
     assert_eq!(frames::<PbufferToTexture>(&ctx, &["animate=true"], 5).offscreen_draws, 5);
+}
+
+#[test]
+#[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
+fn gpu_cube_faces_are_redrawn_by_the_update_policy() {
+    let ctx = GpuContext::headless(&AdapterRequest::from_env().unwrap()).unwrap_or_else(|e| panic!("needs a GPU: {e}"));
+    let runs = |sets: &[&str]| frames::<Reflection>(&ctx, sets, 8).face_passes;
+    // Nothing moves: six faces on the first frame, none after.
+    assert_eq!(runs(&["update=on-change", "animate=false", "face_size=16"]), [6, 0, 0, 0, 0, 0, 0, 0]);
+    // The room moves but the policy says every 4th frame.
+    assert_eq!(runs(&["update=every-n", "update_every=4", "face_size=16"]), [6, 0, 0, 0, 6, 0, 0, 0]);
+    assert_eq!(runs(&["update=every-frame", "face_size=16"]), [6; 8]);
+    // On change while the room moves: every frame.
+    assert_eq!(runs(&["update=on-change", "animate=true", "face_size=16"]), [6; 8]);
+}
+
+/// The wall colour a face's texel is closest to in hue (brightness divided out).
+fn nearest_wall(rgb: [u8; 3]) -> usize {
+    let hue = |c: [f64; 3]| {
+        let s = c[0] + c[1] + c[2];
+        [c[0] / s, c[1] / s, c[2] / s]
+    };
+    let srgb_to_linear = |v: u8| {
+        let c = f64::from(v) / 255.0;
+        if c <= 0.04045 { c / 12.92 } else { ((c + 0.055) / 1.055).powf(2.4) }
+    };
+    let h = hue(rgb.map(srgb_to_linear));
+    let dist = |w: [f64; 3]| {
+        let w = hue(w);
+        (0..3).map(|i| (w[i] - h[i]).powi(2)).sum::<f64>()
+    };
+    (0..6).min_by(|&a, &b| dist(lucent_demos::WALL_COLORS[a]).total_cmp(&dist(lucent_demos::WALL_COLORS[b]))).unwrap()
+}
+
+#[test]
+#[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
+fn gpu_the_six_face_cameras_land_on_the_right_faces() {
+    // The empty room has a distinct colour on each axis; each face camera
+    // must see, over its whole face, the wall of its own axis, as
+    // lucent-texture's face table (and lucent-scene's cube_face test) says.
+    let ctx = GpuContext::headless(&AdapterRequest::from_env().unwrap()).unwrap_or_else(|e| panic!("needs a GPU: {e}"));
+    let mut room = Reflection::room(0.0);
+    room.objects.truncate(6);
+    // A white marker up and to the +z side of +X: the +X face must show it
+    // in its top-left quarter (s grows along -z, t along -y), not mirrored.
+    let marker = room.add_mesh(lucent_scene::Mesh::sphere(0.35, 16, 8));
+    room.objects.push(lucent_scene::Object {
+        mesh: marker,
+        transform: glam::Mat4::from_translation(glam::Vec3::new(3.0, 1.5, 1.5)),
+        model: lucent_light::Model::Diffuse,
+        material: lucent_light::Material::matte(glam::DVec3::ONE),
+        surface: lucent_scene::Surface::Lit,
+    });
+    let size = 16;
+    for face in 0..6 {
+        let target = RenderTarget::with_format(&ctx, size, size, wgpu::TextureFormat::Rgba8UnormSrgb).unwrap();
+        // From the centre of the cubic room every direction of a face meets
+        // that face's wall first.
+        room.camera = Camera::cube_face(glam::Vec3::ZERO, face, 0.05, 20.0);
+        let image = ForwardRenderer::new(&ctx, target.format()).render_to_image(&ctx, &room, &target).unwrap();
+        if face == 0 {
+            let (m, other) = (image.get_pixel(4, 4), image.get_pixel(11, 4));
+            let grey = |p: &image::Rgba<u8>| p[0].abs_diff(p[2]) < 40 && p[1].abs_diff(p[2]) < 40 && p[0] > 120;
+            assert!(grey(m), "+X face: the marker should be at texel (4, 4), found {m:?}");
+            assert!(!grey(other), "+X face: the marker appears mirrored at (11, 4): {other:?}");
+        }
+        for (x, y) in [(0, 0), (size - 1, 0), (0, size - 1), (size - 1, size - 1), (size / 2, size / 2)] {
+            let p = image.get_pixel(x, y);
+            assert_eq!(nearest_wall([p[0], p[1], p[2]]), face, "face {face}, texel ({x}, {y}) shows {p:?}");
+        }
+    }
 }

@@ -6,6 +6,7 @@ pub mod fresnel;
 pub mod kajiya_kay;
 pub mod mipmap;
 pub mod mirror;
+pub mod reflection;
 pub mod shiny;
 pub mod thin_film;
 

@@ -1,0 +1,72 @@
+//! The `reflection` demo's live cube map against lucent-reference's
+//! ray-traced mirror in the same room: face sizes 32 to 1024, with and
+//! without parallax correction against the room's box, for the mirror at
+//! the room's centre and off-centre (near two walls, where parallax shows).
+//!
+//! The GPU renders the demo itself (six face passes, then the mirror);
+//! the reference traces the same scene with the sphere as
+//! `Surface::Mirror`, without shadows (the forward pass has none). The
+//! error is the FLIP mean over the sphere's pixels, as in the `mirror`
+//! sweep; the cost is the sum of the demo's passes' median GPU times (the
+//! six faces and the main pass).
+
+use super::mirror::{SIZE, sphere_flip, sphere_mask};
+use glam::Vec3;
+use lucent_demos::{Demo, Reflection, knobs_for, render_image};
+use lucent_eval::Sweep;
+use lucent_gpu::GpuContext;
+use lucent_reference::{RenderSettings, Uniform, glam::DVec3, render};
+
+/// Face sizes swept.
+pub const FACE_SIZES: [u32; 6] = [32, 64, 128, 256, 512, 1024];
+/// The off-centre placement: 2 from the +x wall and 2.5 from the -z wall,
+/// with the orbit camera (3.4 behind it) still inside the room.
+pub const OFF_CENTRE: Vec3 = Vec3::new(2.0, 0.0, -1.5);
+
+fn camera(at: Vec3) -> lucent_scene::Camera {
+    let mut camera = Reflection::initial_view().camera(1.0);
+    camera.frame.origin += at;
+    camera
+}
+
+/// The ray-traced view of the mirror at `at` and which pixels are the sphere.
+fn reference(at: Vec3) -> Result<(image::RgbaImage, Vec<bool>), String> {
+    let mut scene = Reflection::scene(0.0, at, false);
+    scene.camera = camera(at);
+    let settings = RenderSettings { shadows: false, max_depth: 2, ..RenderSettings::new(SIZE, SIZE) };
+    let image = render(&scene, &settings, &Uniform(DVec3::ZERO)).map_err(|e| e.to_string())?.to_srgb8();
+    Ok((image, sphere_mask(&scene.camera, at, lucent_demos::reflection_mirror_radius())?))
+}
+
+/// One chart: the mirror at `at`, every face size, parallax off and on.
+pub fn run(ctx: &GpuContext, name: &str, at: Vec3) -> Result<Sweep, String> {
+    run_sizes(ctx, name, at, &FACE_SIZES)
+}
+
+/// [`run`] over the face sizes `sizes`.
+pub fn run_sizes(ctx: &GpuContext, name: &str, at: Vec3, sizes: &[u32]) -> Result<Sweep, String> {
+    let title = format!("reflection: live cube map vs ray-traced mirror at ({}, {}, {})", at.x, at.y, at.z);
+    let mut sweep = Sweep::new(name, &title, "FLIP mean over the mirror", "6 face passes + main pass, 256x256");
+    let (traced, mask) = reference(at)?;
+    for parallax in ["off", "box"] {
+        for &size in sizes {
+            let sets = [
+                format!("face_size={size}"),
+                format!("parallax={parallax}"),
+                format!("mirror_x={}", at.x),
+                format!("mirror_z={}", at.z),
+                "animate=false".into(),
+                "update=every-frame".into(),
+            ];
+            let knobs = knobs_for::<Reflection>(&sets).map_err(|e| e.to_string())?;
+            let (gpu, times, passes) =
+                render_image::<Reflection>(ctx, &knobs, (SIZE, SIZE), 7).map_err(|e| e.to_string())?;
+            let ms: f64 = passes.iter().filter_map(|p| times.pass_median_ms(p)).sum();
+            let ms = if ms > 0.0 { ms } else { times.median_ms().ok_or("no frame time")? };
+            let error = sphere_flip(&traced, &gpu, &mask)?;
+            let label = if parallax == "box" { format!("{size} box") } else { format!("{size}") };
+            sweep.push(label, &[("face_size", size.to_string()), ("parallax", parallax.to_string())], ms, error);
+        }
+    }
+    Ok(sweep)
+}

@@ -1,0 +1,311 @@
+//! The `reflection` demo (the lecture's reflection mapping): a mirror
+//! reflecting a moving room through a cube map rendered each frame from
+//! the mirror's centre, six 90-degree faces, then looked up through the
+//! envmap model.
+//!
+//! The cube map is a persistent lucent-graph resource keyed by the update
+//! policy: every frame, every Nth frame, or only when something moved. A
+//! box proxy (the room's walls) can correct the lookup for parallax.
+
+use crate::{Demo, DemoError, FrameTarget, KnobSpec, Knobs, Orbit};
+use glam::{DVec3, Mat4, Quat, Vec3};
+use lucent_gpu::{DEPTH_FORMAT, ForwardRenderer, GpuContext, GpuTexture, PassTimer, wgpu};
+use lucent_graph::{Access, Executor, FrameGraph, GraphError, PassStatus, Sub, TextureDesc};
+use lucent_light::{ENV_FRAME_WORLD, EnvironmentProxy, Material, Model};
+use lucent_scene::{Camera, Mesh, MeshId, Object, Scene, Surface, WorldLight};
+use std::cell::RefCell;
+
+/// Half the room's side: the walls are at +-ROOM.
+pub const ROOM: f32 = 4.0;
+/// The mirror sphere's radius.
+pub const MIRROR_RADIUS: f32 = 0.8;
+const CUBE_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8UnormSrgb;
+/// The six face passes' names, as the timer reports them.
+const FACE_PASSES: [&str; 6] =
+    ["cube face 0", "cube face 1", "cube face 2", "cube face 3", "cube face 4", "cube face 5"];
+
+/// The mirror sphere's radius (for tools that mask it).
+pub fn reflection_mirror_radius() -> f32 {
+    MIRROR_RADIUS
+}
+
+/// How often the cube map is redrawn.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Update {
+    /// Every frame.
+    EveryFrame,
+    /// Every Nth frame.
+    EveryNth(u64),
+    /// Only when the room's contents moved.
+    OnChange,
+}
+
+/// The mirror in the moving room.
+pub struct Reflection {
+    /// One renderer per face: each records its own uniforms in the same
+    /// submission, so they cannot share one set of buffers.
+    faces: Vec<ForwardRenderer>,
+    main: ForwardRenderer,
+    room: Scene,
+    scene: Scene,
+    executor: Executor,
+    face_size: u32,
+    update: Update,
+    animate: bool,
+    parallax: bool,
+    mirror_at: Vec3,
+    frame: u64,
+    /// Cube-face passes run on each frame drawn so far.
+    pub face_passes: Vec<usize>,
+}
+
+/// The walls' colours, by the cube face that looks at them (+X, -X, +Y,
+/// -Y, +Z, -Z): six hues far apart, so a face is told by its colour.
+pub const WALL_COLORS: [[f64; 3]; 6] =
+    [[0.2, 0.6, 0.25], [0.8, 0.25, 0.2], [0.3, 0.75, 0.8], [0.6, 0.45, 0.6], [0.85, 0.75, 0.2], [0.25, 0.35, 0.8]];
+
+fn wall_transforms() -> [(Mat4, [f64; 3]); 6] {
+    // Plane meshes face +y; each wall is turned to face the room's centre.
+    let q = |axis: Vec3, angle: f32| Quat::from_axis_angle(axis, angle);
+    let h = std::f32::consts::FRAC_PI_2;
+    let c = WALL_COLORS;
+    [
+        (Mat4::from_rotation_translation(q(Vec3::Z, h), Vec3::new(ROOM, 0.0, 0.0)), c[0]),
+        (Mat4::from_rotation_translation(q(Vec3::Z, -h), Vec3::new(-ROOM, 0.0, 0.0)), c[1]),
+        (Mat4::from_rotation_translation(q(Vec3::X, std::f32::consts::PI), Vec3::new(0.0, ROOM, 0.0)), c[2]),
+        (Mat4::from_rotation_translation(Quat::IDENTITY, Vec3::new(0.0, -ROOM, 0.0)), c[3]),
+        (Mat4::from_rotation_translation(q(Vec3::X, -h), Vec3::new(0.0, 0.0, ROOM)), c[4]),
+        (Mat4::from_rotation_translation(q(Vec3::X, h), Vec3::new(0.0, 0.0, -ROOM)), c[5]),
+    ]
+}
+
+impl Reflection {
+    /// The room without the mirror: six coloured walls (the first six
+    /// objects, in cube-face order) and three moving objects, posed at `t`.
+    pub fn room(t: f32) -> Scene {
+        let mut scene = Scene::new(Camera::looking_at(Vec3::new(0.0, 0.0, 3.0), Vec3::ZERO, 1.0));
+        let wall = scene.add_mesh(Mesh::plane(2.0 * ROOM, 2.0 * ROOM, 8));
+        for (transform, color) in wall_transforms() {
+            scene.objects.push(Object {
+                mesh: wall,
+                transform,
+                model: Model::Diffuse,
+                material: Material::matte(DVec3::from_array(color)),
+                surface: Surface::Lit,
+            });
+        }
+        let torus = scene.add_mesh(Mesh::torus(0.7, 0.25, 48, 16));
+        let ball = scene.add_mesh(Mesh::sphere(0.5, 32, 16));
+        let plastic = |c: [f64; 3]| Material::lecture_plastic(DVec3::from_array(c));
+        let shiny = |mesh: MeshId, transform, color| Object {
+            mesh,
+            transform,
+            model: Model::Shiny,
+            material: plastic(color),
+            surface: Surface::Lit,
+        };
+        scene.objects.push(shiny(
+            torus,
+            Mat4::from_rotation_translation(
+                Quat::from_rotation_x(1.0 + t) * Quat::from_rotation_z(0.4 * t),
+                Vec3::new(0.0, 1.8, -2.0),
+            ),
+            [0.9, 0.5, 0.1],
+        ));
+        scene.objects.push(shiny(
+            ball,
+            Mat4::from_translation(Vec3::new(2.2 * t.cos(), -1.2, 2.2 * t.sin())),
+            [0.2, 0.4, 0.95],
+        ));
+        scene.objects.push(shiny(
+            ball,
+            Mat4::from_translation(Vec3::new(-2.5, 0.3 * (2.0 * t).sin(), 1.5)),
+            [0.85, 0.2, 0.6],
+        ));
+        scene.lights.push(WorldLight::point(Vec3::new(0.5, 3.2, 1.0), Vec3::ONE));
+        scene.ambient = Vec3::splat(0.25);
+        scene
+    }
+
+    /// The room with the mirror sphere at `mirror_at`: `Model::Mirror` on
+    /// the GPU (reading the captured cube map), `Surface::Mirror` for
+    /// lucent-reference (traced among the real geometry).
+    pub fn scene(t: f32, mirror_at: Vec3, parallax: bool) -> Scene {
+        let mut scene = Self::room(t);
+        let sphere = scene.add_mesh(Mesh::sphere(MIRROR_RADIUS, 64, 32));
+        scene.objects.push(Object {
+            mesh: sphere,
+            transform: Mat4::from_translation(mirror_at),
+            model: Model::Mirror,
+            material: Material::mirror(DVec3::ONE, ENV_FRAME_WORLD).expect("white is a valid tint"),
+            surface: Surface::Mirror,
+        });
+        scene.environment_proxy = parallax.then(|| EnvironmentProxy {
+            min: DVec3::splat(-f64::from(ROOM)),
+            max: DVec3::splat(f64::from(ROOM)),
+            probe: mirror_at.as_dvec3(),
+        });
+        scene
+    }
+
+    fn time(&self) -> f32 {
+        if self.animate { self.frame as f32 * 0.05 } else { 0.0 }
+    }
+
+    /// The cube map's key: what the faces would show, by the update policy.
+    fn cube_key(&self) -> u64 {
+        let pose = match self.update {
+            Update::EveryFrame => self.frame,
+            Update::EveryNth(n) => self.frame / n.max(1),
+            // Only the room's motion changes the faces.
+            Update::OnChange => self.time().to_bits().into(),
+        };
+        let at = self.mirror_at.to_array().map(f32::to_bits);
+        pose ^ (u64::from(self.face_size) << 32) ^ u64::from(at[0] ^ at[1].rotate_left(11) ^ at[2].rotate_left(22))
+    }
+}
+
+impl Demo for Reflection {
+    const NAME: &'static str = "reflection";
+
+    fn knob_specs() -> Vec<KnobSpec> {
+        vec![
+            KnobSpec::int("face_size", "cube-map face size in pixels", 8, 1024, 128),
+            KnobSpec::choice("update", "when the six faces are redrawn", &["every-frame", "every-n", "on-change"], 0),
+            KnobSpec::int("update_every", "N of update=every-n", 1, 120, 4),
+            KnobSpec::boolean("animate", "move the room's contents", true),
+            KnobSpec::choice(
+                "parallax",
+                "correct the lookup against the room's box (Lagarde 2012), or not",
+                &["off", "box"],
+                0,
+            ),
+            KnobSpec::float("mirror_x", "the mirror's offset from the room's centre along x", -2.5, 2.5, 0.25, 0.0),
+            KnobSpec::float("mirror_z", "the mirror's offset along z", -2.5, 2.5, 0.25, 0.0),
+        ]
+    }
+
+    fn initial_view() -> Orbit {
+        Orbit { pitch: 0.25, distance: 3.4, ..Orbit::default() }
+    }
+
+    fn new(ctx: &GpuContext, format: wgpu::TextureFormat, knobs: &Knobs) -> Result<Self, DemoError> {
+        let mut demo = Self {
+            faces: (0..6).map(|_| ForwardRenderer::new(ctx, CUBE_FORMAT)).collect(),
+            main: ForwardRenderer::new(ctx, format),
+            room: Self::room(0.0),
+            scene: Self::scene(0.0, Vec3::ZERO, false),
+            executor: Executor::new(),
+            face_size: 0,
+            update: Update::EveryFrame,
+            animate: true,
+            parallax: false,
+            mirror_at: Vec3::ZERO,
+            frame: 0,
+            face_passes: Vec::new(),
+        };
+        demo.knobs_changed(&mut knobs.clone())?;
+        Ok(demo)
+    }
+
+    fn knobs_changed(&mut self, knobs: &mut Knobs) -> Result<(), DemoError> {
+        self.face_size = knobs.int("face_size") as u32;
+        self.update = match knobs.choice("update") {
+            "every-n" => Update::EveryNth(knobs.int("update_every") as u64),
+            "on-change" => Update::OnChange,
+            _ => Update::EveryFrame,
+        };
+        self.animate = knobs.boolean("animate");
+        self.parallax = knobs.choice("parallax") == "box";
+        self.mirror_at = Vec3::new(knobs.float("mirror_x") as f32, 0.0, knobs.float("mirror_z") as f32);
+        Ok(())
+    }
+
+    fn passes(&self) -> Vec<&'static str> {
+        let mut passes = FACE_PASSES.to_vec();
+        passes.push("main");
+        passes
+    }
+
+    fn report(&self) -> Option<String> {
+        let first = self.face_passes.first().copied().unwrap_or(0);
+        let later: usize = self.face_passes.iter().skip(1).sum();
+        Some(format!(
+            "cube-face passes run: {first} on the first frame, {later} on the {} frames after it",
+            self.face_passes.len().saturating_sub(1)
+        ))
+    }
+
+    fn render(
+        &mut self,
+        ctx: &GpuContext,
+        camera: &Camera,
+        target: &FrameTarget<'_>,
+        encoder: &mut wgpu::CommandEncoder,
+        timer: &mut PassTimer,
+    ) -> Result<(), DemoError> {
+        let t = self.time();
+        // Only the poses change from frame to frame; meshes stay uploaded.
+        let (room, scene) = (Self::room(t), Self::scene(t, self.mirror_at, self.parallax));
+        for (dst, src) in self.room.objects.iter_mut().zip(&room.objects) {
+            dst.transform = src.transform;
+        }
+        for (dst, src) in self.scene.objects.iter_mut().zip(&scene.objects) {
+            dst.transform = src.transform;
+        }
+        self.scene.environment_proxy = scene.environment_proxy;
+        // The orbit circles the mirror, wherever it stands.
+        let mut camera = *camera;
+        camera.frame.origin += self.mirror_at;
+        self.scene.camera = camera;
+        let (size, key, at) = (self.face_size, self.cube_key(), self.mirror_at);
+        let timer = RefCell::new(timer);
+        let fail = |e: lucent_gpu::GpuError| GraphError::Invalid(e.to_string());
+        let mut g = FrameGraph::new();
+        let cube = g.persistent("reflection cube", TextureDesc::cube(size, CUBE_FORMAT), key);
+        let face_depth = g.transient("face depth", TextureDesc::d2(size, size, DEPTH_FORMAT));
+        let screen =
+            g.external("screen", TextureDesc::d2(target.size.0, target.size.1, target.format), target.color.clone());
+        let room_scene = &self.room;
+        for (face, renderer) in self.faces.iter_mut().enumerate() {
+            let timer = &timer;
+            g.pass(FACE_PASSES[face])
+                .write(cube, Sub::Face(face as u32), Access::Color)
+                .write(face_depth, Sub::All, Access::Depth)
+                .record(move |pc| {
+                    let mut view = room_scene.clone();
+                    view.camera = Camera::cube_face(at, face, 0.05, 4.0 * ROOM);
+                    renderer.prepare(ctx, &view).map_err(fail)?;
+                    let (color, depth) =
+                        (pc.view(cube, Sub::Face(face as u32))?.clone(), pc.view(face_depth, Sub::All)?.clone());
+                    let mut t = timer.borrow_mut();
+                    renderer.encode(&view, pc.encoder, &color, &depth, t.pass(FACE_PASSES[face]));
+                    Ok(())
+                });
+        }
+        let (main, scene) = (&mut self.main, &self.scene);
+        g.pass("main").read(cube, Sub::All, Access::Sampled).write(screen, Sub::All, Access::Color).record(|pc| {
+            main.prepare(ctx, scene).map_err(fail)?;
+            let env = GpuTexture {
+                texture: pc.texture(cube)?.clone(),
+                view: pc.cube_view(cube)?.clone(),
+                sampler: pc.device.create_sampler(&wgpu::SamplerDescriptor {
+                    mag_filter: wgpu::FilterMode::Linear,
+                    min_filter: wgpu::FilterMode::Linear,
+                    ..Default::default()
+                }),
+            };
+            main.set_environment(ctx, &env).map_err(fail)?;
+            let mut t = timer.borrow_mut();
+            main.encode(scene, pc.encoder, target.color, target.depth, t.pass("main"));
+            Ok(())
+        });
+        let plan =
+            self.executor.run(g, &ctx.device, &ctx.queue, encoder).map_err(|e| DemoError::Usage(e.to_string()))?;
+        let faces_run =
+            plan.passes.iter().filter(|p| p.name.starts_with("cube face") && p.status == PassStatus::Run).count();
+        self.face_passes.push(faces_run);
+        self.frame += 1;
+        Ok(())
+    }
+}
