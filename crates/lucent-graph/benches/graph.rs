@@ -38,13 +38,13 @@ fn pass(
 
 fn begin(pc: &mut PassContext<'_>, target: ResourceId, sub: Sub, access: Access) -> Result<(), GraphError> {
     let view = pc.view(target, sub)?.clone();
-    let color = (access == Access::Color).then(|| wgpu::RenderPassColorAttachment {
+    let color = (access == Access::Color).then_some(wgpu::RenderPassColorAttachment {
         view: &view,
         depth_slice: None,
         resolve_target: None,
         ops: wgpu::Operations { load: wgpu::LoadOp::Clear(wgpu::Color::BLACK), store: wgpu::StoreOp::Store },
     });
-    let depth = (access == Access::Depth).then(|| wgpu::RenderPassDepthStencilAttachment {
+    let depth = (access == Access::Depth).then_some(wgpu::RenderPassDepthStencilAttachment {
         view: &view,
         depth_ops: Some(wgpu::Operations { load: wgpu::LoadOp::Clear(1.0), store: wgpu::StoreOp::Store }),
         stencil_ops: None,
