@@ -48,3 +48,19 @@ pub fn run_headless<D: Demo>(opts: &Options, knobs: Knobs) -> Result<String, Dem
     }
     Ok(report)
 }
+
+/// Renders one frame of `D` at `size` into an Rgba16Float target and
+/// returns every channel, decoded to f32: half floats keep NaN and Inf, and
+/// every backend can render to them (GL cannot render to Rgba32Float), so
+/// this is how a demo's output is scanned for non-finite values.
+pub fn render_float<D: Demo>(ctx: &GpuContext, knobs: &Knobs, size: (u32, u32)) -> Result<Vec<f32>, DemoError> {
+    let target = RenderTarget::with_format(ctx, size.0, size.1, lucent_gpu::wgpu::TextureFormat::Rgba16Float)?;
+    let mut demo = D::new(ctx, target.format(), knobs)?;
+    let frame = FrameTarget { color: &target.color_view, format: target.format(), depth: &target.depth_view, size };
+    let mut encoder = ctx.device.create_command_encoder(&Default::default());
+    let camera = D::initial_view().camera(frame.aspect());
+    demo.render(ctx, &camera, &frame, &mut encoder, &mut PassTimer::new(ctx, 32))?;
+    ctx.queue.submit([encoder.finish()]);
+    let bytes = lucent_gpu::read_texture(ctx, &target.color)?;
+    Ok(bytes.chunks_exact(2).map(|c| half::f16::from_le_bytes([c[0], c[1]]).to_f32()).collect())
+}

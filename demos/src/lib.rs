@@ -35,7 +35,7 @@ pub use environment::{
 pub use envmap::EnvMap;
 pub use error::DemoError;
 pub use fresnel::Fresnel;
-pub use headless::{render_image, run_headless};
+pub use headless::{render_float, render_image, run_headless};
 pub use hlslanis::HlslAnis;
 pub use knobs::{KnobKind, KnobSpec, KnobValue, Knobs};
 pub use lit::{Diffuse, DiffuseRecipe, LitDemo, LitRecipe, Shiny, ShinyRecipe};

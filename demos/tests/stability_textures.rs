@@ -1,72 +1,31 @@
 //! The texture demos rendered into a float target at their extreme knobs:
 //! no pixel is NaN or infinite.
 
+mod common;
+
+use common::render_f32;
 use lucent_demos::{Demo, FrameTarget, NormalMap, TextureDemo, knobs_for};
-use lucent_gpu::{AdapterRequest, GpuContext, PassTimer, RenderTarget, read_texture, wgpu};
-
-/// Renders into Rgba16Float (half floats keep NaN and Inf) and decodes it.
-fn render_f32<D: Demo>(ctx: &GpuContext, sets: &[&str]) -> Vec<f32> {
-    let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
-    let knobs = knobs_for::<D>(&sets).unwrap();
-    let target = RenderTarget::with_format(ctx, 128, 128, wgpu::TextureFormat::Rgba16Float).unwrap();
-    let mut demo = D::new(ctx, target.format(), &knobs).unwrap();
-    let frame =
-        FrameTarget { color: &target.color_view, format: target.format(), depth: &target.depth_view, size: (128, 128) };
-    let mut encoder = ctx.device.create_command_encoder(&Default::default());
-    demo.render(ctx, &D::initial_view().camera(1.0), &frame, &mut encoder, &mut PassTimer::new(ctx, 1)).unwrap();
-    ctx.queue.submit([encoder.finish()]);
-    read_texture(ctx, &target.color)
-        .unwrap()
-        .chunks_exact(2)
-        .map(|c| half_to_f32(u16::from_le_bytes([c[0], c[1]])))
-        .collect()
-}
-
-/// IEEE half to single, keeping Inf and NaN.
-fn half_to_f32(h: u16) -> f32 {
-    let sign = if h & 0x8000 != 0 { -1.0 } else { 1.0 };
-    let exp = i32::from((h >> 10) & 0x1f);
-    let frac = f32::from(h & 0x3ff);
-    match exp {
-        0 => sign * frac * 2f32.powi(-24),
-        31 if frac == 0.0 => sign * f32::INFINITY,
-        31 => f32::NAN,
-        _ => sign * (1.0 + frac / 1024.0) * 2f32.powi(exp - 15),
-    }
-}
-
-#[test]
-fn half_float_decoding() {
-    assert_eq!(half_to_f32(0x3c00), 1.0);
-    assert_eq!(half_to_f32(0xc000), -2.0);
-    assert!(half_to_f32(0x7c00).is_infinite());
-    assert!(half_to_f32(0x7e00).is_nan());
-}
+use lucent_gpu::{GpuContext, PassTimer, RenderTarget, read_texture};
 
 #[test]
 #[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
 fn gpu_no_nan_or_inf_pixels_at_the_extreme_knobs() {
-    let req = AdapterRequest::from_env().unwrap();
-    let ctx = GpuContext::headless(&req).unwrap_or_else(|e| panic!("needs a GPU adapter: {e}"));
     let cases: Vec<(&str, Vec<f32>)> = vec![
         // The densest tiling: hundreds of texels per pixel at the horizon,
         // levels past the chain's end, without and with mipmaps.
-        ("texture tiling 64 nearest", render_f32::<TextureDemo>(&ctx, &["tiling=64", "filter=nearest", "mipmaps=off"])),
-        ("texture tiling 64 trilinear", render_f32::<TextureDemo>(&ctx, &["tiling=64", "mode=diffuse"])),
+        ("texture tiling 64 nearest", render_f32::<TextureDemo>(&["tiling=64", "filter=nearest", "mipmaps=off"])),
+        ("texture tiling 64 trilinear", render_f32::<TextureDemo>(&["tiling=64", "mode=diffuse"])),
         // The sparsest: magnified far beyond level 0, every wrap mode.
-        ("texture tiling 0.5 clamp", render_f32::<TextureDemo>(&ctx, &["tiling=0.5", "wrap=clamp"])),
-        ("texture tiling 0.5 mirror", render_f32::<TextureDemo>(&ctx, &["tiling=0.5", "wrap=mirror", "pattern=grid"])),
-        (
-            "texture brick diffuse",
-            render_f32::<TextureDemo>(&ctx, &["pattern=brick", "mode=diffuse", "filter=nearest"]),
-        ),
+        ("texture tiling 0.5 clamp", render_f32::<TextureDemo>(&["tiling=0.5", "wrap=clamp"])),
+        ("texture tiling 0.5 mirror", render_f32::<TextureDemo>(&["tiling=0.5", "wrap=mirror", "pattern=grid"])),
+        ("texture brick diffuse", render_f32::<TextureDemo>(&["pattern=brick", "mode=diffuse", "filter=nearest"])),
         // Light at the horizon and straight above or below, the tightest and
         // broadest highlights, both strengths, the wrong green convention.
-        ("normalmap grazing light", render_f32::<NormalMap>(&ctx, &["light_elevation=0", "exponent=512"])),
-        ("normalmap light above", render_f32::<NormalMap>(&ctx, &["light_elevation=90", "exponent=1"])),
-        ("normalmap light below", render_f32::<NormalMap>(&ctx, &["light_elevation=-90", "strength=1"])),
-        ("normalmap strength 0", render_f32::<NormalMap>(&ctx, &["strength=0", "compare=off"])),
-        ("normalmap directx", render_f32::<NormalMap>(&ctx, &["green=directx", "light_azimuth=180"])),
+        ("normalmap grazing light", render_f32::<NormalMap>(&["light_elevation=0", "exponent=512"])),
+        ("normalmap light above", render_f32::<NormalMap>(&["light_elevation=90", "exponent=1"])),
+        ("normalmap light below", render_f32::<NormalMap>(&["light_elevation=-90", "strength=1"])),
+        ("normalmap strength 0", render_f32::<NormalMap>(&["strength=0", "compare=off"])),
+        ("normalmap directx", render_f32::<NormalMap>(&["green=directx", "light_azimuth=180"])),
     ];
     for (name, pixels) in cases {
         let bad = pixels.iter().filter(|v| !v.is_finite()).count();
@@ -108,10 +67,9 @@ fn knob_changes_match_a_fresh_demo<D: Demo>(ctx: &GpuContext, changes: &[&[&str]
 #[test]
 #[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
 fn gpu_knob_changes_match_a_fresh_demo() {
-    let req = AdapterRequest::from_env().unwrap();
-    let ctx = GpuContext::headless(&req).unwrap_or_else(|e| panic!("needs a GPU adapter: {e}"));
+    let ctx = common::ctx();
     knob_changes_match_a_fresh_demo::<TextureDemo>(
-        &ctx,
+        ctx,
         &[
             &["filter=nearest"],
             &["mipmaps=off"],
@@ -123,7 +81,7 @@ fn gpu_knob_changes_match_a_fresh_demo() {
         ],
     );
     knob_changes_match_a_fresh_demo::<NormalMap>(
-        &ctx,
+        ctx,
         &[
             &["compare=off"],
             &["strength=0.3", "exponent=8"],

@@ -8,6 +8,7 @@ use std::path::PathBuf;
 use std::sync::OnceLock;
 
 /// One device per test binary; a missing adapter fails the test.
+#[allow(dead_code)]
 pub fn ctx() -> &'static GpuContext {
     static CTX: OnceLock<GpuContext> = OnceLock::new();
     CTX.get_or_init(|| {
@@ -18,6 +19,7 @@ pub fn ctx() -> &'static GpuContext {
 
 /// Renders `D` at 256x256 with the knob assignments `sets` and compares it
 /// with `tests/golden/NAME.png` (or rewrites it under `LUCENT_BLESS=1`).
+#[allow(dead_code)]
 pub fn golden<D: Demo>(name: &str, sets: &[&str]) {
     let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
     let knobs = knobs_for::<D>(&sets).unwrap();
@@ -30,4 +32,13 @@ pub fn golden<D: Demo>(name: &str, sets: &[&str]) {
         Ok(GoldenReport::Blessed(p)) => eprintln!("{name}: blessed {}", p.display()),
         Err(e) => panic!("{e}"),
     }
+}
+
+/// One frame of `D` with the knob assignments `sets`, every channel of an
+/// Rgba16Float target decoded to f32 (see `lucent_demos::render_float`).
+#[allow(dead_code)]
+pub fn render_f32<D: Demo>(sets: &[&str]) -> Vec<f32> {
+    let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
+    let knobs = lucent_demos::knobs_for::<D>(&sets).unwrap();
+    lucent_demos::render_float::<D>(ctx(), &knobs, (128, 128)).unwrap_or_else(|e| panic!("{e}"))
 }
