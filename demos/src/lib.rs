@@ -104,6 +104,12 @@ pub trait Demo: Sized + 'static {
     /// Names of the passes [`Demo::render`] records, for timing reports.
     fn passes(&self) -> Vec<&'static str>;
 
+    /// Whether the picture changes by itself (an animation): the window then
+    /// redraws continuously instead of only on input.
+    fn animating(&self) -> bool {
+        false
+    }
+
     /// A line on what the demo did over the frames it drew (printed after
     /// the timings), such as how often a cached result was redrawn.
     fn report(&self) -> Option<String> {

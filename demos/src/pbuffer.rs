@@ -144,6 +144,10 @@ impl Demo for PbufferToTexture {
         vec!["offscreen", "textured cube"]
     }
 
+    fn animating(&self) -> bool {
+        self.animate
+    }
+
     fn render(
         &mut self,
         ctx: &GpuContext,

@@ -227,6 +227,10 @@ impl Demo for Reflection {
         passes
     }
 
+    fn animating(&self) -> bool {
+        self.animate
+    }
+
     fn report(&self) -> Option<String> {
         let first = self.face_passes.first().copied().unwrap_or(0);
         let later: usize = self.face_passes.iter().skip(1).sum();

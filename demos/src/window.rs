@@ -162,6 +162,8 @@ impl<D: Demo> App<D> {
                     } else if let Some(r) = &self.running {
                         r.window.request_redraw();
                     }
+                } else if let Some(r) = self.running.as_ref().filter(|r| r.demo.animating()) {
+                    r.window.request_redraw();
                 }
             }
             WindowEvent::ModifiersChanged(m) => self.shift = m.state().shift_key(),
