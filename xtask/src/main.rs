@@ -1,4 +1,4 @@
-//! `cargo xtask`: the project's commands (demo, list, test, bless, chart, adapters).
+//! `cargo xtask`: the project's commands (demo, list, test, bless, chart, assets, adapters).
 //!
 //! It stays light on purpose (no dependencies, no GPU crates), so every
 //! command starts at once; the work is done by cargo and the demo binaries.
@@ -22,6 +22,7 @@ usage: cargo xtask <command>
   chart NAME... | all
                      run technique sweeps; writes target/charts/NAME.{svg,png,csv} and index.md
   adapters           the GPU adapters wgpu can see on this machine
+  assets             rewrite assets/ (meshes, textures, cube maps the project makes itself)
 ";
 
 struct Entry<'a> {
@@ -145,6 +146,11 @@ fn main() -> ExitCode {
         Some("chart") => {
             let mut cmd = cargo();
             cmd.args(["run", "--quiet", "--package", "lucent-charts", "--bin", "lucent-chart", "--"]).args(&args[1..]);
+            status(cmd)
+        }
+        Some("assets") => {
+            let mut cmd = cargo();
+            cmd.args(["run", "--quiet", "--package", "lucent-scene", "--example", "make_assets", "--", "assets"]);
             status(cmd)
         }
         Some("adapters") => {
