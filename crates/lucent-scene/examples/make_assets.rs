@@ -41,7 +41,7 @@ fn cross(faces: &[Texture2d; 6], size: u32) -> image::RgbaImage {
 
 fn run(dir: &Path) -> Result<Vec<PathBuf>, String> {
     let mut written = Vec::new();
-    let mut mkdir = |p: PathBuf| -> Result<PathBuf, String> {
+    let mkdir = |p: PathBuf| -> Result<PathBuf, String> {
         std::fs::create_dir_all(&p).map_err(|e| format!("{}: {e}", p.display()))?;
         Ok(p)
     };
