@@ -23,6 +23,8 @@ pub struct PbufferToTexture {
     executor: Executor,
     size: u32,
     filter: wgpu::FilterMode,
+    /// The sampler for `filter`, remade only when the knob changes.
+    sampler: Option<(wgpu::FilterMode, wgpu::Sampler)>,
     animate: bool,
     frame: u64,
     /// How many times the offscreen pass ran (the plan skips it when its
@@ -124,6 +126,7 @@ impl Demo for PbufferToTexture {
             executor: Executor::new(),
             size: 0,
             filter: wgpu::FilterMode::Linear,
+            sampler: None,
             animate: false,
             frame: 0,
             offscreen_draws: 0,
@@ -159,11 +162,15 @@ impl Demo for PbufferToTexture {
         self.pose();
         self.inner_scene.camera = Camera::looking_at(Vec3::new(0.0, 1.0, 4.0), Vec3::ZERO, 1.0);
         self.outer_scene.camera = *camera;
-        let sampler = ctx.device.create_sampler(&wgpu::SamplerDescriptor {
-            mag_filter: self.filter,
-            min_filter: self.filter,
-            ..Default::default()
-        });
+        if self.sampler.as_ref().is_none_or(|(f, _)| *f != self.filter) {
+            let sampler = ctx.device.create_sampler(&wgpu::SamplerDescriptor {
+                mag_filter: self.filter,
+                min_filter: self.filter,
+                ..Default::default()
+            });
+            self.sampler = Some((self.filter, sampler));
+        }
+        let sampler = self.sampler.as_ref().map(|(_, s)| s.clone()).expect("made above");
         let timer = RefCell::new(timer);
         let (size, key) = (self.size, self.offscreen_key());
         let (inner, inner_scene, outer, outer_scene) =

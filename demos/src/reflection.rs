@@ -49,6 +49,8 @@ pub struct Reflection {
     room: Scene,
     scene: Scene,
     executor: Executor,
+    /// How the main pass samples the cube map (made once).
+    sampler: wgpu::Sampler,
     face_size: u32,
     update: Update,
     animate: bool,
@@ -196,6 +198,11 @@ impl Demo for Reflection {
             room: Self::room(0.0),
             scene: Self::scene(0.0, Vec3::ZERO, false),
             executor: Executor::new(),
+            sampler: ctx.device.create_sampler(&wgpu::SamplerDescriptor {
+                mag_filter: wgpu::FilterMode::Linear,
+                min_filter: wgpu::FilterMode::Linear,
+                ..Default::default()
+            }),
             face_size: 0,
             update: Update::EveryFrame,
             animate: true,
@@ -287,18 +294,10 @@ impl Demo for Reflection {
                     Ok(())
                 });
         }
-        let (main, scene) = (&mut self.main, &self.scene);
+        let (main, scene, sampler) = (&mut self.main, &self.scene, self.sampler.clone());
         g.pass("main").read(cube, Sub::All, Access::Sampled).write(screen, Sub::All, Access::Color).record(|pc| {
             main.prepare(ctx, scene).map_err(fail)?;
-            let env = GpuTexture {
-                texture: pc.texture(cube)?.clone(),
-                view: pc.cube_view(cube)?.clone(),
-                sampler: pc.device.create_sampler(&wgpu::SamplerDescriptor {
-                    mag_filter: wgpu::FilterMode::Linear,
-                    min_filter: wgpu::FilterMode::Linear,
-                    ..Default::default()
-                }),
-            };
+            let env = GpuTexture { texture: pc.texture(cube)?.clone(), view: pc.cube_view(cube)?.clone(), sampler };
             main.set_environment(ctx, &env).map_err(fail)?;
             let mut t = timer.borrow_mut();
             main.encode(scene, pc.encoder, target.color, target.depth, t.pass("main"));
