@@ -45,8 +45,10 @@ pub struct Reflection {
     /// One renderer per face: each records its own uniforms in the same
     /// submission, so they cannot share one set of buffers.
     faces: Vec<ForwardRenderer>,
+    /// The room as each face camera sees it (made once; poses and cameras
+    /// are updated in place).
+    face_scenes: Vec<Scene>,
     main: ForwardRenderer,
-    room: Scene,
     scene: Scene,
     executor: Executor,
     /// How the main pass samples the cube map (made once).
@@ -81,7 +83,27 @@ fn wall_transforms() -> [(Mat4, [f64; 3]); 6] {
     ]
 }
 
+/// Index of the first moving object of the room (after the six walls).
+const MOVING: usize = 6;
+
+/// The parallax proxy: the room's box, probed at the mirror's centre.
+fn proxy(at: Vec3) -> EnvironmentProxy {
+    EnvironmentProxy { min: DVec3::splat(-f64::from(ROOM)), max: DVec3::splat(f64::from(ROOM)), probe: at.as_dvec3() }
+}
+
 impl Reflection {
+    /// Where the room's three moving objects are at time `t`.
+    fn moving(t: f32) -> [Mat4; 3] {
+        [
+            Mat4::from_rotation_translation(
+                Quat::from_rotation_x(1.0 + t) * Quat::from_rotation_z(0.4 * t),
+                Vec3::new(0.0, 1.8, -2.0),
+            ),
+            Mat4::from_translation(Vec3::new(2.2 * t.cos(), -1.2, 2.2 * t.sin())),
+            Mat4::from_translation(Vec3::new(-2.5, 0.3 * (2.0 * t).sin(), 1.5)),
+        ]
+    }
+
     /// The room without the mirror: six coloured walls (the first six
     /// objects, in cube-face order) and three moving objects, posed at `t`.
     pub fn room(t: f32) -> Scene {
@@ -106,24 +128,10 @@ impl Reflection {
             material: plastic(color),
             surface: Surface::Lit,
         };
-        scene.objects.push(shiny(
-            torus,
-            Mat4::from_rotation_translation(
-                Quat::from_rotation_x(1.0 + t) * Quat::from_rotation_z(0.4 * t),
-                Vec3::new(0.0, 1.8, -2.0),
-            ),
-            [0.9, 0.5, 0.1],
-        ));
-        scene.objects.push(shiny(
-            ball,
-            Mat4::from_translation(Vec3::new(2.2 * t.cos(), -1.2, 2.2 * t.sin())),
-            [0.2, 0.4, 0.95],
-        ));
-        scene.objects.push(shiny(
-            ball,
-            Mat4::from_translation(Vec3::new(-2.5, 0.3 * (2.0 * t).sin(), 1.5)),
-            [0.85, 0.2, 0.6],
-        ));
+        let [torus_at, ball_at, other_at] = Self::moving(t);
+        scene.objects.push(shiny(torus, torus_at, [0.9, 0.5, 0.1]));
+        scene.objects.push(shiny(ball, ball_at, [0.2, 0.4, 0.95]));
+        scene.objects.push(shiny(ball, other_at, [0.85, 0.2, 0.6]));
         scene.lights.push(WorldLight::point(Vec3::new(0.5, 3.2, 1.0), Vec3::ONE));
         scene.ambient = Vec3::splat(0.25);
         scene
@@ -142,11 +150,7 @@ impl Reflection {
             material: Material::mirror(DVec3::ONE, ENV_FRAME_WORLD).expect("white is a valid tint"),
             surface: Surface::Mirror,
         });
-        scene.environment_proxy = parallax.then(|| EnvironmentProxy {
-            min: DVec3::splat(-f64::from(ROOM)),
-            max: DVec3::splat(f64::from(ROOM)),
-            probe: mirror_at.as_dvec3(),
-        });
+        scene.environment_proxy = parallax.then(|| proxy(mirror_at));
         scene
     }
 
@@ -195,7 +199,7 @@ impl Demo for Reflection {
         let mut demo = Self {
             faces: (0..6).map(|_| ForwardRenderer::new(ctx, CUBE_FORMAT)).collect(),
             main: ForwardRenderer::new(ctx, format),
-            room: Self::room(0.0),
+            face_scenes: (0..6).map(|_| Self::room(0.0)).collect(),
             scene: Self::scene(0.0, Vec3::ZERO, false),
             executor: Executor::new(),
             sampler: ctx.device.create_sampler(&wgpu::SamplerDescriptor {
@@ -257,14 +261,14 @@ impl Demo for Reflection {
     ) -> Result<(), DemoError> {
         let t = self.time();
         // Only the poses change from frame to frame; meshes stay uploaded.
-        let (room, scene) = (Self::room(t), Self::scene(t, self.mirror_at, self.parallax));
-        for (dst, src) in self.room.objects.iter_mut().zip(&room.objects) {
-            dst.transform = src.transform;
+        let poses = Self::moving(t);
+        for scene in self.face_scenes.iter_mut().chain(std::iter::once(&mut self.scene)) {
+            for (object, pose) in scene.objects[MOVING..].iter_mut().zip(poses) {
+                object.transform = pose;
+            }
         }
-        for (dst, src) in self.scene.objects.iter_mut().zip(&scene.objects) {
-            dst.transform = src.transform;
-        }
-        self.scene.environment_proxy = scene.environment_proxy;
+        self.scene.objects[MOVING + poses.len()].transform = Mat4::from_translation(self.mirror_at);
+        self.scene.environment_proxy = self.parallax.then(|| proxy(self.mirror_at));
         // The orbit circles the mirror, wherever it stands.
         let mut camera = *camera;
         camera.frame.origin += self.mirror_at;
@@ -277,20 +281,18 @@ impl Demo for Reflection {
         let face_depth = g.transient("face depth", TextureDesc::d2(size, size, DEPTH_FORMAT));
         let screen =
             g.external("screen", TextureDesc::d2(target.size.0, target.size.1, target.format), target.color.clone());
-        let room_scene = &self.room;
-        for (face, renderer) in self.faces.iter_mut().enumerate() {
+        for (face, (renderer, view)) in self.faces.iter_mut().zip(&mut self.face_scenes).enumerate() {
             let timer = &timer;
+            view.camera = Camera::cube_face(at, face, 0.05, 4.0 * ROOM);
             g.pass(FACE_PASSES[face])
                 .write(cube, Sub::Face(face as u32), Access::Color)
                 .write(face_depth, Sub::All, Access::Depth)
                 .record(move |pc| {
-                    let mut view = room_scene.clone();
-                    view.camera = Camera::cube_face(at, face, 0.05, 4.0 * ROOM);
-                    renderer.prepare(ctx, &view).map_err(fail)?;
+                    renderer.prepare(ctx, view).map_err(fail)?;
                     let (color, depth) =
                         (pc.view(cube, Sub::Face(face as u32))?.clone(), pc.view(face_depth, Sub::All)?.clone());
                     let mut t = timer.borrow_mut();
-                    renderer.encode(&view, pc.encoder, &color, &depth, t.pass(FACE_PASSES[face]));
+                    renderer.encode(view, pc.encoder, &color, &depth, t.pass(FACE_PASSES[face]));
                     Ok(())
                 });
         }
