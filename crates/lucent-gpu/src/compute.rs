@@ -42,6 +42,46 @@ impl WgslProbe {
         inputs: &[I],
         environment: Option<&GpuTexture>,
     ) -> Result<Self, GpuError> {
+        let (layout, bind): (Vec<_>, Vec<_>) = match environment {
+            Some(env) => (
+                vec![
+                    wgpu::BindGroupLayoutEntry {
+                        binding: 2,
+                        visibility: wgpu::ShaderStages::COMPUTE,
+                        ty: wgpu::BindingType::Texture {
+                            sample_type: wgpu::TextureSampleType::Float { filterable: true },
+                            view_dimension: wgpu::TextureViewDimension::Cube,
+                            multisampled: false,
+                        },
+                        count: None,
+                    },
+                    wgpu::BindGroupLayoutEntry {
+                        binding: 3,
+                        visibility: wgpu::ShaderStages::COMPUTE,
+                        ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering),
+                        count: None,
+                    },
+                ],
+                vec![
+                    wgpu::BindGroupEntry { binding: 2, resource: wgpu::BindingResource::TextureView(&env.view) },
+                    wgpu::BindGroupEntry { binding: 3, resource: wgpu::BindingResource::Sampler(&env.sampler) },
+                ],
+            ),
+            None => (Vec::new(), Vec::new()),
+        };
+        Self::with_bindings(ctx, what, source, inputs, &layout, &bind)
+    }
+
+    /// [`Self::new`] with any further bindings from binding 2 on (the
+    /// lighting models' textures, for [`crate::evaluate_model`]).
+    pub(crate) fn with_bindings<I: bytemuck::Pod>(
+        ctx: &GpuContext,
+        what: &str,
+        source: &str,
+        inputs: &[I],
+        extra_layout: &[wgpu::BindGroupLayoutEntry],
+        extra_bind: &[wgpu::BindGroupEntry<'_>],
+    ) -> Result<Self, GpuError> {
         if inputs.is_empty() {
             return Err(GpuError::Scene(format!("{what}: no inputs to evaluate")));
         }
@@ -64,25 +104,10 @@ impl WgslProbe {
                 },
                 count: None,
             };
+            // An explicit layout: an automatic one would drop the bindings
+            // a shader declares but does not read.
             let mut entries = vec![storage(0, true), storage(1, false)];
-            if environment.is_some() {
-                entries.push(wgpu::BindGroupLayoutEntry {
-                    binding: 2,
-                    visibility: wgpu::ShaderStages::COMPUTE,
-                    ty: wgpu::BindingType::Texture {
-                        sample_type: wgpu::TextureSampleType::Float { filterable: true },
-                        view_dimension: wgpu::TextureViewDimension::Cube,
-                        multisampled: false,
-                    },
-                    count: None,
-                });
-                entries.push(wgpu::BindGroupLayoutEntry {
-                    binding: 3,
-                    visibility: wgpu::ShaderStages::COMPUTE,
-                    ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering),
-                    count: None,
-                });
-            }
+            entries.extend_from_slice(extra_layout);
             let layout = device
                 .create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor { label: Some(what), entries: &entries });
             let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
@@ -124,10 +149,7 @@ impl WgslProbe {
                 wgpu::BindGroupEntry { binding: 0, resource: input_buffer.as_entire_binding() },
                 wgpu::BindGroupEntry { binding: 1, resource: outputs.as_entire_binding() },
             ];
-            if let Some(env) = environment {
-                bind.push(wgpu::BindGroupEntry { binding: 2, resource: wgpu::BindingResource::TextureView(&env.view) });
-                bind.push(wgpu::BindGroupEntry { binding: 3, resource: wgpu::BindingResource::Sampler(&env.sampler) });
-            }
+            bind.extend_from_slice(extra_bind);
             let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
                 label: Some(what),
                 layout: &layout,

@@ -1,12 +1,10 @@
 //! Evaluating a lighting model's WGSL on the GPU for arbitrary inputs.
 
 use crate::shader::{PROBE, compose};
-use crate::target::map_and_copy;
 use crate::texture::{MaterialTextures, TextureSlot};
-use crate::{GpuContext, GpuError, GpuTexture};
+use crate::{GpuContext, GpuError, GpuTexture, WgslProbe};
 use bytemuck::{Pod, Zeroable};
 use lucent_light::{GpuLights, GpuMaterial, Model, ModelInput};
-use wgpu::util::DeviceExt;
 
 /// WGSL `Surface` of lucent-light's `common.wgsl`.
 #[repr(C)]
@@ -76,84 +74,13 @@ pub fn evaluate_model(
         bound.set(*slot, texture);
     }
     let what = format!("the probe pipeline for the {model:?} model");
-    let source = compose(model, PROBE);
-    let (layout, pipeline, inputs, outputs, readback) = ctx.checked(&what, |device| {
-        let storage = |binding, read_only| wgpu::BindGroupLayoutEntry {
-            binding,
-            visibility: wgpu::ShaderStages::COMPUTE,
-            ty: wgpu::BindingType::Buffer {
-                ty: wgpu::BufferBindingType::Storage { read_only },
-                has_dynamic_offset: false,
-                min_binding_size: None,
-            },
-            count: None,
-        };
-        // An explicit layout: an automatic one would drop the texture
-        // bindings of models that do not read them.
-        let mut entries = vec![storage(0, true), storage(1, false)];
-        entries.extend(MaterialTextures::layout_entries(2, wgpu::ShaderStages::COMPUTE));
-        let layout = device
-            .create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor { label: Some("probe"), entries: &entries });
-        let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-            label: Some("probe"),
-            bind_group_layouts: &[Some(&layout)],
-            immediate_size: 0,
-        });
-        let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-            label: Some(&what),
-            source: wgpu::ShaderSource::Wgsl(source.into()),
-        });
-        let pipeline = device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
-            label: Some(&what),
-            layout: Some(&pipeline_layout),
-            module: &module,
-            entry_point: Some("cs_main"),
-            compilation_options: Default::default(),
-            cache: None,
-        });
-        let inputs = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-            label: Some("probe samples"),
-            contents: bytemuck::cast_slice(samples),
-            usage: wgpu::BufferUsages::STORAGE,
-        });
-        let size = (samples.len() * std::mem::size_of::<[f32; 4]>()) as u64;
-        let outputs = device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("probe results"),
-            size,
-            usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_SRC,
-            mapped_at_creation: false,
-        });
-        let readback = device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("probe readback"),
-            size,
-            usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
-            mapped_at_creation: false,
-        });
-        (layout, pipeline, inputs, outputs, readback)
-    })?;
-    let bind_group = ctx.checked("the probe bind group", |device| {
-        device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("probe"),
-            layout: &layout,
-            entries: &[
-                [
-                    wgpu::BindGroupEntry { binding: 0, resource: inputs.as_entire_binding() },
-                    wgpu::BindGroupEntry { binding: 1, resource: outputs.as_entire_binding() },
-                ]
-                .as_slice(),
-                &bound.bind_entries(2),
-            ]
-            .concat(),
-        })
-    })?;
-    let mut encoder = ctx.device.create_command_encoder(&Default::default());
-    {
-        let mut pass = encoder.begin_compute_pass(&Default::default());
-        pass.set_pipeline(&pipeline);
-        pass.set_bind_group(0, &bind_group, &[]);
-        pass.dispatch_workgroups((samples.len() as u32).div_ceil(64), 1, 1);
-    }
-    encoder.copy_buffer_to_buffer(&outputs, 0, &readback, 0, outputs.size());
-    ctx.queue.submit([encoder.finish()]);
-    map_and_copy(ctx, &readback, bytemuck::pod_collect_to_vec)
+    let probe = WgslProbe::with_bindings(
+        ctx,
+        &what,
+        &compose(model, PROBE),
+        samples,
+        &MaterialTextures::layout_entries(2, wgpu::ShaderStages::COMPUTE),
+        &bound.bind_entries(2),
+    )?;
+    probe.run(ctx, None)
 }
