@@ -1,9 +1,11 @@
-//! `cargo xtask`: the project's commands (demo, list, test, bless, chart, assets, adapters).
+//! `cargo xtask`: the project's commands (demo, list, test, bless, chart, bench, assets, adapters).
 //!
 //! It stays light on purpose (no dependencies, no GPU crates), so every
 //! command starts at once; the work is done by cargo and the demo binaries.
 
 use std::process::{Command, ExitCode};
+
+mod bench;
 
 /// The crates with GPU tests, run again on every backend after the first.
 const GPU_CRATES: [&str; 3] = ["lucent-gpu", "lucent-demos", "lucent-charts"];
@@ -21,6 +23,9 @@ usage: cargo xtask <command>
   bless              re-render the golden reference images (look at each before committing)
   chart NAME... | all
                      run technique sweeps; writes target/charts/NAME.{svg,png,csv} and index.md
+  bench [OPTIONS]    every demo's frame time at 512 and 1024 on Vulkan and GL, round-robin over
+                     many rounds, with 95% intervals and paired ratios (--help for options,
+                     --against DIR to compare with another build's demo binaries)
   adapters           the GPU adapters wgpu can see on this machine
   assets             rewrite assets/ (meshes, textures, cube maps the project makes itself)
 ";
@@ -152,6 +157,10 @@ fn main() -> ExitCode {
             let mut cmd = cargo();
             cmd.args(["run", "--quiet", "--package", "lucent-scene", "--example", "make_assets", "--", "assets"]);
             status(cmd)
+        }
+        Some("bench") => {
+            let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).parent().expect("xtask sits in the workspace");
+            bench::run(root, &args[1..], catalog().iter().map(|e| e.name.to_string()).collect(), cargo())
         }
         Some("adapters") => {
             let mut cmd = cargo();

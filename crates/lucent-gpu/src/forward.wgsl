@@ -13,6 +13,7 @@ struct Object {
 }
 
 @group(0) @binding(0) var<uniform> camera: Camera;
+// Read in place by every model (never copied into a parameter).
 @group(0) @binding(1) var<uniform> lights: Lights;
 @group(1) @binding(0) var<uniform> object: Object;
 // The object's textures (1x1 white, flat and white cube ones by default).
@@ -58,5 +59,5 @@ fn fs_main(in: VertexOut) -> @location(0) vec4<f32> {
     // Derivatives of uv across the pixel choose the mip level; they are taken
     // here, in uniform control flow, and handed to the models.
     let s = Surface(in.eye_position, in.eye_normal, in.eye_tangent, in.uv, vec4<f32>(dpdx(in.uv), dpdy(in.uv)));
-    return vec4<f32>(shade(s, object.material, lights), 1.0);
+    return vec4<f32>(shade(s, object.material), 1.0);
 }

@@ -15,6 +15,10 @@ struct Sample {
 @group(0) @binding(5) var normal_sampler: sampler;
 @group(0) @binding(6) var environment_texture: texture_cube<f32>;
 @group(0) @binding(7) var environment_sampler: sampler;
+// The models read `lights` at module scope; each invocation copies its own
+// sample's lights here first: the probe checks accuracy, and a pass reads
+// its uniform in place instead.
+var<private> lights: Lights;
 
 @compute @workgroup_size(64)
 fn cs_main(@builtin(global_invocation_id) id: vec3<u32>) {
@@ -22,6 +26,6 @@ fn cs_main(@builtin(global_invocation_id) id: vec3<u32>) {
     if (i >= arrayLength(&samples)) {
         return;
     }
-    let s = samples[i];
-    results[i] = vec4<f32>(shade(s.surface, s.material, s.lights), 1.0);
+    lights = samples[i].lights;
+    results[i] = vec4<f32>(shade(samples[i].surface, samples[i].material), 1.0);
 }

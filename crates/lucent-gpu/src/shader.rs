@@ -1,9 +1,10 @@
 //! WGSL sources of lucent-gpu and how they are composed with the models.
 //!
 //! WGSL has no `#include`, so a shader is assembled from text: the lighting
-//! models of `lucent-light`, a one-line `shade(Surface, Material, Lights)`
-//! that calls the chosen model with what it needs, and the entry points,
-//! which call `shade` and so work with every model.
+//! models of `lucent-light`, a one-line `shade(Surface, Material)` that
+//! calls the chosen model with what it needs, and the entry points, which
+//! call `shade` and so work with every model. The entry declares the
+//! module-scope `lights` the models read.
 
 use lucent_light::Model;
 
@@ -13,12 +14,13 @@ pub const FORWARD: &str = include_str!("forward.wgsl");
 pub const PROBE: &str = include_str!("probe.wgsl");
 
 /// The models, then `shade` bound to `model`, then `entry`. The entry must
-/// declare `material_texture: texture_2d<f32>` and `material_sampler`, which
-/// the models that read a texture are given.
+/// declare `lights: Lights` at module scope, and `material_texture:
+/// texture_2d<f32>` and `material_sampler`, which the models that read a
+/// texture are given.
 pub fn compose(model: Model, entry: &str) -> String {
     format!(
         "{models}\n// lucent: `shade` is the {model:?} model.\n\
-         fn shade(s: Surface, m: Material, lights: Lights) -> vec3<f32> {{\n    return {call};\n}}\n\n{entry}",
+         fn shade(s: Surface, m: Material) -> vec3<f32> {{\n    return {call};\n}}\n\n{entry}",
         models = lucent_light::wgsl::all_models(),
         call = model.wgsl_call(),
     )

@@ -1,7 +1,7 @@
 // The fixed-function material of the material chart; twin of classic.rs.
 // params.xyz = ambient reflectance, color = diffuse, specular, exponent.
 
-fn classic(normal: vec3<f32>, position: vec3<f32>, material: Material, lights: Lights) -> vec3<f32> {
+fn classic(normal: vec3<f32>, position: vec3<f32>, material: Material) -> vec3<f32> {
     let n = safe_normalize(normal);
     let v = safe_normalize(-position);
     var out = material.params.xyz * lights.ambient.rgb;

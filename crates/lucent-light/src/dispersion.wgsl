@@ -44,15 +44,14 @@ fn dispersion_refracted(
     v: vec3<f32>,
     n: vec3<f32>,
     material: Material,
-    lights: Lights,
     env: texture_cube<f32>,
     env_sampler: sampler,
 ) -> vec3<f32> {
     let eta = clamp(material.params.xyz, vec3<f32>(DISPERSION_MIN_ETA), vec3<f32>(DISPERSION_MAX_ETA));
     if (material.options.x != DISPERSION_SPECTRAL) {
-        let r = environment_sample(env, env_sampler, dispersion_ray(v, n, eta.x), lights, ENV_FRAME_WORLD).x;
-        let g = environment_sample(env, env_sampler, dispersion_ray(v, n, eta.y), lights, ENV_FRAME_WORLD).y;
-        let b = environment_sample(env, env_sampler, dispersion_ray(v, n, eta.z), lights, ENV_FRAME_WORLD).z;
+        let r = environment_sample(env, env_sampler, dispersion_ray(v, n, eta.x), ENV_FRAME_WORLD).x;
+        let g = environment_sample(env, env_sampler, dispersion_ray(v, n, eta.y), ENV_FRAME_WORLD).y;
+        let b = environment_sample(env, env_sampler, dispersion_ray(v, n, eta.z), ENV_FRAME_WORLD).z;
         return vec3<f32>(r, g, b);
     }
     let count = clamp(material.options.y, 1u, DISPERSION_MAX_SAMPLES);
@@ -65,7 +64,7 @@ fn dispersion_refracted(
         let lambda = spectral_wavelength(k, count);
         let cmf = cie_cmf(lambda);
         let dir = dispersion_ray(v, n, dispersion_eta(lambda, cauchy));
-        let c = environment_sample(env, env_sampler, dir, lights, ENV_FRAME_WORLD);
+        let c = environment_sample(env, env_sampler, dir, ENV_FRAME_WORLD);
         xr += c.x * cmf;
         xg += c.y * cmf;
         xb += c.z * cmf;
@@ -83,7 +82,6 @@ fn dispersion(
     normal: vec3<f32>,
     position: vec3<f32>,
     material: Material,
-    lights: Lights,
     env: texture_cube<f32>,
     env_sampler: sampler,
 ) -> vec3<f32> {
@@ -91,7 +89,7 @@ fn dispersion(
     let v = safe_normalize(-position);
     let cos = clamp(dot(n, v), 0.0, 1.0);
     let f = clamp(safe_pow(1.0 - cos, max(material.params.w, 0.0)), 0.0, 1.0);
-    let reflected = environment_sample(env, env_sampler, bounce(v, n), lights, ENV_FRAME_WORLD);
-    let refracted = material.color * dispersion_refracted(v, n, material, lights, env, env_sampler);
+    let reflected = environment_sample(env, env_sampler, bounce(v, n), ENV_FRAME_WORLD);
+    let refracted = material.color * dispersion_refracted(v, n, material, env, env_sampler);
     return refracted * (1.0 - f) + reflected * f;
 }

@@ -22,7 +22,6 @@ fn thin_film_surface(
     normal: vec3<f32>,
     position: vec3<f32>,
     material: Material,
-    lights: Lights,
     fringe: texture_2d<f32>,
     fringe_sampler: sampler,
 ) -> vec3<f32> {

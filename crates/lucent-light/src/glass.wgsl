@@ -19,7 +19,6 @@ fn glass(
     normal: vec3<f32>,
     position: vec3<f32>,
     material: Material,
-    lights: Lights,
     env: texture_cube<f32>,
     env_sampler: sampler,
 ) -> vec3<f32> {
@@ -27,11 +26,11 @@ fn glass(
     let v = safe_normalize(-position);
     let ior = clamp(material.params.x, GLASS_MIN_IOR, GLASS_MAX_IOR);
     let f = glass_fresnel(max(dot(n, v), 0.0), ior, material.options.x);
-    let reflected = environment_sample(env, env_sampler, bounce(v, n), lights, ENV_FRAME_WORLD);
+    let reflected = environment_sample(env, env_sampler, bounce(v, n), ENV_FRAME_WORLD);
     let t = refract_dir(-v, n, 1.0 / ior);
     var transmitted = vec3<f32>(0.0);
     if (t.w > 0.0) {
-        transmitted = material.color * environment_sample(env, env_sampler, t.xyz, lights, ENV_FRAME_WORLD);
+        transmitted = material.color * environment_sample(env, env_sampler, t.xyz, ENV_FRAME_WORLD);
     }
     return f * reflected + (1.0 - f) * transmitted;
 }

@@ -18,7 +18,7 @@ fn kajiya_kay_terms(cos_l: f32, cos_v: f32, exponent: f32) -> vec2<f32> {
     return vec2<f32>(sin_l, safe_pow(max(sin_l * sin_v - cos_l * cos_v, 0.0), exponent));
 }
 
-fn kajiya_kay(normal: vec3<f32>, tangent: vec3<f32>, position: vec3<f32>, material: Material, lights: Lights) -> vec3<f32> {
+fn kajiya_kay(normal: vec3<f32>, tangent: vec3<f32>, position: vec3<f32>, material: Material) -> vec3<f32> {
     let n = safe_normalize(normal);
     let t = brush_direction(tangent, n, material.params.x);
     let v = safe_normalize(-position);
@@ -43,7 +43,6 @@ fn aniso_lut(
     tangent: vec3<f32>,
     position: vec3<f32>,
     material: Material,
-    lights: Lights,
     lut: texture_2d<f32>,
     lut_sampler: sampler,
 ) -> vec3<f32> {

@@ -120,7 +120,15 @@ pub mod wgsl {
     /// [`FRESNEL`], [`CIE`] and [`MIRROR`].
     pub const DISPERSION: &str = include_str!("dispersion.wgsl");
 
-    /// Every model in one module, ready to be prepended to an entry point.
+    /// `lights` for a module with no uniform of its own (validation, a compute
+    /// probe that fills it per invocation). Every model reads the module-scope
+    /// `lights` in place instead of taking it as a parameter (see
+    /// `common.wgsl`); a render pass declares its uniform under that name:
+    /// `@group(0) @binding(1) var<uniform> lights: Lights;`.
+    pub const PRIVATE_LIGHTS: &str = "var<private> lights: Lights;";
+
+    /// Every model in one module, ready to be prepended to an entry point
+    /// that declares `lights`.
     pub fn all_models() -> String {
         [
             COMMON,

@@ -7,7 +7,7 @@
 const ENV_FRAME_WORLD: u32 = 0u;
 const ENV_FRAME_EYE: u32 = 1u;
 
-fn environment_direction(dir_eye: vec3<f32>, lights: Lights, frame: u32) -> vec3<f32> {
+fn environment_direction(dir_eye: vec3<f32>, frame: u32) -> vec3<f32> {
     var d = safe_normalize(dir_eye);
     if (all(d == vec3<f32>(0.0))) {
         d = vec3<f32>(0.0, 0.0, -1.0);
@@ -23,26 +23,24 @@ fn environment_sample(
     env: texture_cube<f32>,
     env_sampler: sampler,
     dir_eye: vec3<f32>,
-    lights: Lights,
     frame: u32,
 ) -> vec3<f32> {
-    return textureSampleLevel(env, env_sampler, environment_direction(dir_eye, lights, frame), 0.0).rgb;
+    return textureSampleLevel(env, env_sampler, environment_direction(dir_eye, frame), 0.0).rgb;
 }
 
 fn mirror(
     normal: vec3<f32>,
     position: vec3<f32>,
     material: Material,
-    lights: Lights,
     env: texture_cube<f32>,
     env_sampler: sampler,
 ) -> vec3<f32> {
     let n = safe_normalize(normal);
     let v = safe_normalize(-position);
     let frame = material.options.x;
-    var dir = environment_direction(bounce(v, n), lights, frame);
+    var dir = environment_direction(bounce(v, n), frame);
     if (frame != ENV_FRAME_EYE) {
-        dir = parallax_direction(position, dir, lights);
+        dir = parallax_direction(position, dir);
     }
     return material.color * textureSampleLevel(env, env_sampler, dir, 0.0).rgb;
 }
@@ -59,7 +57,7 @@ fn parallax_far(d: f32, p: f32, lo: f32, hi: f32) -> f32 {
     return 3.4e38;
 }
 
-fn parallax_direction(p_eye: vec3<f32>, dir: vec3<f32>, lights: Lights) -> vec3<f32> {
+fn parallax_direction(p_eye: vec3<f32>, dir: vec3<f32>) -> vec3<f32> {
     if (lights.proxy_min.w != 1.0) {
         return dir;
     }
@@ -88,9 +86,8 @@ fn parallax_direction(p_eye: vec3<f32>, dir: vec3<f32>, lights: Lights) -> vec3<
 fn skybox(
     position: vec3<f32>,
     material: Material,
-    lights: Lights,
     env: texture_cube<f32>,
     env_sampler: sampler,
 ) -> vec3<f32> {
-    return material.color * environment_sample(env, env_sampler, position, lights, material.options.x);
+    return material.color * environment_sample(env, env_sampler, position, material.options.x);
 }

@@ -58,32 +58,27 @@ impl Model {
     ];
 
     /// The WGSL expression that shades with this model, given a `Surface`
-    /// `s`, a `Material` `m`, `lights`, and the object's texture bound as
+    /// `s` and a `Material` `m`, reading the module-scope `lights` (see
+    /// [`crate::wgsl::PRIVATE_LIGHTS`]), and the object's texture bound as
     /// `material_texture` with `material_sampler`.
     pub fn wgsl_call(self) -> &'static str {
         match self {
-            Model::Diffuse => "diffuse(s.normal, s.position, m, lights)",
-            Model::Shiny => "shiny(s.normal, s.position, m, lights)",
-            Model::Classic => "classic(s.normal, s.position, m, lights)",
-            Model::Textured => {
-                "textured(s.normal, s.position, s.uv, s.uv_grad, m, lights, material_texture, material_sampler)"
-            }
-            Model::KajiyaKay => "kajiya_kay(s.normal, s.tangent.xyz, s.position, m, lights)",
-            Model::AnisoLut => {
-                "aniso_lut(s.normal, s.tangent.xyz, s.position, m, lights, material_texture, material_sampler)"
-            }
-            Model::ThinFilm => "thin_film_surface(s.normal, s.position, m, lights, material_texture, material_sampler)",
+            Model::Diffuse => "diffuse(s.normal, s.position, m)",
+            Model::Shiny => "shiny(s.normal, s.position, m)",
+            Model::Classic => "classic(s.normal, s.position, m)",
+            Model::Textured => "textured(s.normal, s.position, s.uv, s.uv_grad, m, material_texture, material_sampler)",
+            Model::KajiyaKay => "kajiya_kay(s.normal, s.tangent.xyz, s.position, m)",
+            Model::AnisoLut => "aniso_lut(s.normal, s.tangent.xyz, s.position, m, material_texture, material_sampler)",
+            Model::ThinFilm => "thin_film_surface(s.normal, s.position, m, material_texture, material_sampler)",
             Model::Unlit => "unlit(s.uv, s.uv_grad, m, material_texture, material_sampler)",
             Model::NormalMapped => {
-                "normal_mapped(s.normal, s.tangent, s.position, s.uv, s.uv_grad, m, lights, \
+                "normal_mapped(s.normal, s.tangent, s.position, s.uv, s.uv_grad, m, \
                  material_texture, material_sampler, normal_texture, normal_sampler)"
             }
-            Model::Mirror => "mirror(s.normal, s.position, m, lights, environment_texture, environment_sampler)",
-            Model::Glass => "glass(s.normal, s.position, m, lights, environment_texture, environment_sampler)",
-            Model::Dispersion => {
-                "dispersion(s.normal, s.position, m, lights, environment_texture, environment_sampler)"
-            }
-            Model::Skybox => "skybox(s.position, m, lights, environment_texture, environment_sampler)",
+            Model::Mirror => "mirror(s.normal, s.position, m, environment_texture, environment_sampler)",
+            Model::Glass => "glass(s.normal, s.position, m, environment_texture, environment_sampler)",
+            Model::Dispersion => "dispersion(s.normal, s.position, m, environment_texture, environment_sampler)",
+            Model::Skybox => "skybox(s.position, m, environment_texture, environment_sampler)",
         }
     }
 

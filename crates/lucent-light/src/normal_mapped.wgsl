@@ -45,7 +45,6 @@ fn normal_mapped(
     uv: vec2<f32>,
     uv_grad: vec4<f32>,
     material: Material,
-    lights: Lights,
     albedo: texture_2d<f32>,
     albedo_sampler: sampler,
     normal_map: texture_2d<f32>,

@@ -8,7 +8,7 @@ fn phong(n: vec3<f32>, l: vec3<f32>, v: vec3<f32>, exponent: f32) -> f32 {
     return safe_pow(max(0.0, dot(r, v)), exponent);
 }
 
-fn shiny(normal: vec3<f32>, position: vec3<f32>, material: Material, lights: Lights) -> vec3<f32> {
+fn shiny(normal: vec3<f32>, position: vec3<f32>, material: Material) -> vec3<f32> {
     let n = safe_normalize(normal);
     let v = safe_normalize(-position);
     var diffuse = lights.ambient.rgb;

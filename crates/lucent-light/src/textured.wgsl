@@ -9,7 +9,6 @@ fn textured(
     uv: vec2<f32>,
     uv_grad: vec4<f32>,
     material: Material,
-    lights: Lights,
     albedo: texture_2d<f32>,
     albedo_sampler: sampler,
 ) -> vec3<f32> {

@@ -302,13 +302,13 @@ fn validate(name: &str, source: &str) -> naga::Module {
 
 #[test]
 fn environment_wgsl_validates_on_its_prerequisites() {
-    let mirror = [wgsl::COMMON, wgsl::MIRROR];
-    let glass = [wgsl::COMMON, wgsl::FRESNEL, wgsl::MIRROR, wgsl::GLASS];
-    let dispersion = [wgsl::COMMON, wgsl::FRESNEL, wgsl::CIE, wgsl::MIRROR, wgsl::DISPERSION];
+    let mirror = [wgsl::COMMON, wgsl::PRIVATE_LIGHTS, wgsl::MIRROR];
+    let glass = [wgsl::COMMON, wgsl::PRIVATE_LIGHTS, wgsl::FRESNEL, wgsl::MIRROR, wgsl::GLASS];
+    let dispersion = [wgsl::COMMON, wgsl::PRIVATE_LIGHTS, wgsl::FRESNEL, wgsl::CIE, wgsl::MIRROR, wgsl::DISPERSION];
     validate("mirror", &mirror.join("\n"));
     validate("glass", &glass.join("\n"));
     validate("dispersion", &dispersion.join("\n"));
-    validate("all models", &wgsl::all_models());
+    validate("all models", &[wgsl::all_models().as_str(), wgsl::PRIVATE_LIGHTS].join("\n"));
 }
 
 /// `(name, argument names)` of every `fn` declared at the start of a line
@@ -335,7 +335,9 @@ fn rust_functions(source: &str) -> Vec<(String, Vec<String>)> {
 
 #[test]
 fn environment_wgsl_keeps_its_twins_names_and_arguments() {
-    let source = [wgsl::COMMON, wgsl::FRESNEL, wgsl::CIE, wgsl::MIRROR, wgsl::GLASS, wgsl::DISPERSION].join("\n");
+    let source =
+        [wgsl::COMMON, wgsl::PRIVATE_LIGHTS, wgsl::FRESNEL, wgsl::CIE, wgsl::MIRROR, wgsl::GLASS, wgsl::DISPERSION]
+            .join("\n");
     let module = validate("environment", &source);
     let rust: Vec<(String, Vec<String>)> =
         [include_str!("../src/mirror.rs"), include_str!("../src/glass.rs"), include_str!("../src/dispersion.rs")]
@@ -351,9 +353,11 @@ fn environment_wgsl_keeps_its_twins_names_and_arguments() {
             .unwrap_or_else(|| panic!("no WGSL twin of {name}"))
             .1;
         let wargs: Vec<String> = f.arguments.iter().map(|a| a.name.clone().unwrap_or_default()).collect();
-        // The cube map and its sampler where the CPU takes a CubeSampler.
+        // The cube map and its sampler where the CPU takes a CubeSampler;
+        // `lights` is read in place from module scope in WGSL (see common.wgsl).
         let expected: Vec<String> = args
             .iter()
+            .filter(|a| *a != "lights")
             .flat_map(|a| if a == "env" { vec!["env".to_string(), "env_sampler".to_string()] } else { vec![a.clone()] })
             .collect();
         assert_eq!(wargs, expected, "{name}: WGSL arguments differ from the CPU twin's");

@@ -18,11 +18,11 @@ fn validate(name: &str, source: &str) -> naga::Module {
 #[test]
 fn each_optics_file_validates_with_its_prerequisites() {
     for (name, parts) in [
-        ("fresnel", vec![wgsl::COMMON, wgsl::FRESNEL]),
+        ("fresnel", vec![wgsl::COMMON, wgsl::PRIVATE_LIGHTS, wgsl::FRESNEL]),
         ("cie alone", vec![wgsl::CIE]),
-        ("cie", vec![wgsl::COMMON, wgsl::CIE]),
-        ("thin film", vec![wgsl::COMMON, wgsl::CIE, wgsl::THIN_FILM]),
-        ("all optics", vec![wgsl::COMMON, wgsl::FRESNEL, wgsl::CIE, wgsl::THIN_FILM]),
+        ("cie", vec![wgsl::COMMON, wgsl::PRIVATE_LIGHTS, wgsl::CIE]),
+        ("thin film", vec![wgsl::COMMON, wgsl::PRIVATE_LIGHTS, wgsl::CIE, wgsl::THIN_FILM]),
+        ("all optics", vec![wgsl::COMMON, wgsl::PRIVATE_LIGHTS, wgsl::FRESNEL, wgsl::CIE, wgsl::THIN_FILM]),
     ] {
         validate(name, &parts.join("\n"));
     }
@@ -52,10 +52,17 @@ fn cs(@builtin(global_invocation_id) id: vec3<u32>) {
     out[id.x] = everything(f32(id.x) / 64.0);
 }
 "#;
-    validate("entry points", &[wgsl::COMMON, wgsl::FRESNEL, wgsl::CIE, wgsl::THIN_FILM, entry].join("\n"));
+    validate(
+        "entry points",
+        &[wgsl::COMMON, wgsl::PRIVATE_LIGHTS, wgsl::FRESNEL, wgsl::CIE, wgsl::THIN_FILM, entry].join("\n"),
+    );
     // Every model in one module (the optics included): no name is declared twice.
-    validate("all models", &wgsl::all_models());
-    validate("film", &[wgsl::COMMON, wgsl::DIFFUSE, wgsl::SHINY, wgsl::CIE, wgsl::THIN_FILM, wgsl::FILM].join("\n"));
+    validate("all models", &[wgsl::all_models().as_str(), wgsl::PRIVATE_LIGHTS].join("\n"));
+    validate(
+        "film",
+        &[wgsl::COMMON, wgsl::PRIVATE_LIGHTS, wgsl::DIFFUSE, wgsl::SHINY, wgsl::CIE, wgsl::THIN_FILM, wgsl::FILM]
+            .join("\n"),
+    );
 }
 
 /// `(name, argument names)` of every `fn` in a Rust source, `pub` or not.
@@ -85,7 +92,10 @@ fn rust_functions(source: &str) -> Vec<(String, Vec<String>)> {
 
 #[test]
 fn wgsl_functions_keep_their_twins_names_and_arguments() {
-    let module = validate("all optics", &[wgsl::COMMON, wgsl::FRESNEL, wgsl::CIE, wgsl::THIN_FILM].join("\n"));
+    let module = validate(
+        "all optics",
+        &[wgsl::COMMON, wgsl::PRIVATE_LIGHTS, wgsl::FRESNEL, wgsl::CIE, wgsl::THIN_FILM].join("\n"),
+    );
     let wgsl_fns: Vec<(String, Vec<String>)> = module
         .functions
         .iter()
@@ -119,8 +129,11 @@ fn wgsl_functions_keep_their_twins_names_and_arguments() {
         checked += 1;
     }
     assert!(checked >= 17, "only {checked} twins found; is the parser broken?");
-    let common: Vec<String> =
-        validate("common", wgsl::COMMON).functions.iter().filter_map(|(_, f)| f.name.clone()).collect();
+    let common: Vec<String> = validate("common", &[wgsl::COMMON, wgsl::PRIVATE_LIGHTS].join("\n"))
+        .functions
+        .iter()
+        .filter_map(|(_, f)| f.name.clone())
+        .collect();
     for (name, _) in &wgsl_fns {
         let known = common.contains(name) || rust.iter().any(|(n, _)| n == name);
         assert!(known, "WGSL function {name} has no CPU twin");
@@ -130,7 +143,7 @@ fn wgsl_functions_keep_their_twins_names_and_arguments() {
 #[test]
 fn optics_shader_reflection() {
     let source = [wgsl::FRESNEL, wgsl::CIE, wgsl::THIN_FILM].join("\n");
-    let module = validate("all optics", &[wgsl::COMMON, source.as_str()].join("\n"));
+    let module = validate("all optics", &[wgsl::COMMON, wgsl::PRIVATE_LIGHTS, source.as_str()].join("\n"));
     let own: Vec<&str> =
         source.lines().filter_map(|l| l.strip_prefix("fn ")).filter_map(|l| l.split('(').next()).collect();
     let mut s = String::new();

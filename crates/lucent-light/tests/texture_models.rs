@@ -28,10 +28,13 @@ fn bumps() -> Lut2d {
 #[test]
 fn the_wgsl_validates_on_its_prerequisites() {
     for (name, source) in [
-        ("unlit", [wgsl::COMMON, wgsl::UNLIT].join("\n")),
-        ("normal_mapped", [wgsl::COMMON, wgsl::DIFFUSE, wgsl::SHINY, wgsl::NORMAL_MAPPED].join("\n")),
-        ("textured", [wgsl::COMMON, wgsl::DIFFUSE, wgsl::SHINY, wgsl::TEXTURED].join("\n")),
-        ("all", wgsl::all_models()),
+        ("unlit", [wgsl::COMMON, wgsl::PRIVATE_LIGHTS, wgsl::UNLIT].join("\n")),
+        (
+            "normal_mapped",
+            [wgsl::COMMON, wgsl::PRIVATE_LIGHTS, wgsl::DIFFUSE, wgsl::SHINY, wgsl::NORMAL_MAPPED].join("\n"),
+        ),
+        ("textured", [wgsl::COMMON, wgsl::PRIVATE_LIGHTS, wgsl::DIFFUSE, wgsl::SHINY, wgsl::TEXTURED].join("\n")),
+        ("all", [wgsl::all_models().as_str(), wgsl::PRIVATE_LIGHTS].join("\n")),
     ] {
         let module =
             naga::front::wgsl::parse_str(&source).unwrap_or_else(|e| panic!("{name}: {}", e.emit_to_string(&source)));

@@ -9,7 +9,7 @@ use naga::{
 use std::fmt::Write;
 
 fn module() -> naga::Module {
-    let source = wgsl::all_models();
+    let source = [wgsl::all_models().as_str(), wgsl::PRIVATE_LIGHTS].join("\n");
     let module = naga::front::wgsl::parse_str(&source).unwrap_or_else(|e| panic!("{}", e.emit_to_string(&source)));
     Validator::new(ValidationFlags::all(), Capabilities::default())
         .validate(&module)
@@ -36,13 +36,13 @@ fn struct_layout(module: &naga::Module, name: &str) -> (u32, Vec<(String, u32)>)
 fn each_model_file_validates_with_its_prerequisites() {
     // Each file must also stand on the files it documents as prerequisites.
     for (name, source) in [
-        ("common", wgsl::COMMON.to_string()),
-        ("diffuse", [wgsl::COMMON, wgsl::DIFFUSE].join("\n")),
-        ("shiny", [wgsl::COMMON, wgsl::DIFFUSE, wgsl::SHINY].join("\n")),
-        ("classic", [wgsl::COMMON, wgsl::DIFFUSE, wgsl::SHINY, wgsl::CLASSIC].join("\n")),
-        ("textured", [wgsl::COMMON, wgsl::DIFFUSE, wgsl::SHINY, wgsl::TEXTURED].join("\n")),
-        ("kajiya_kay", [wgsl::COMMON, wgsl::KAJIYA_KAY].join("\n")),
-        ("all", wgsl::all_models()),
+        ("common", [wgsl::COMMON, wgsl::PRIVATE_LIGHTS].join("\n")),
+        ("diffuse", [wgsl::COMMON, wgsl::PRIVATE_LIGHTS, wgsl::DIFFUSE].join("\n")),
+        ("shiny", [wgsl::COMMON, wgsl::PRIVATE_LIGHTS, wgsl::DIFFUSE, wgsl::SHINY].join("\n")),
+        ("classic", [wgsl::COMMON, wgsl::PRIVATE_LIGHTS, wgsl::DIFFUSE, wgsl::SHINY, wgsl::CLASSIC].join("\n")),
+        ("textured", [wgsl::COMMON, wgsl::PRIVATE_LIGHTS, wgsl::DIFFUSE, wgsl::SHINY, wgsl::TEXTURED].join("\n")),
+        ("kajiya_kay", [wgsl::COMMON, wgsl::PRIVATE_LIGHTS, wgsl::KAJIYA_KAY].join("\n")),
+        ("all", [wgsl::all_models().as_str(), wgsl::PRIVATE_LIGHTS].join("\n")),
     ] {
         let module =
             naga::front::wgsl::parse_str(&source).unwrap_or_else(|e| panic!("{name}: {}", e.emit_to_string(&source)));

@@ -89,7 +89,7 @@ fn scene_scale(points: &[Vec3]) -> f32 {
 /// (projector space), or an error when nothing is in front.
 fn perspective_depths(local: &[Vec3], scale: f32) -> Result<(f32, f32), ProjectorError> {
     let far_depth = local.iter().map(|p| p.z).fold(f32::NEG_INFINITY, f32::max);
-    if !(far_depth > 0.0) {
+    if far_depth <= 0.0 {
         return Err(ProjectorError::NothingToFit("every point is behind the light"));
     }
     let floor = MIN_NEAR_OVER_FAR * far_depth;

@@ -33,8 +33,8 @@ pub enum ProjectiveLookup {
 impl ProjectiveLookup {
     /// Divides by w where that is meaningful.
     pub fn of(q: DVec4) -> Self {
-        // `!(w > 0)` is also true for NaN.
-        if !(q.w > 0.0) || !q.is_finite() {
+        // A NaN w fails `is_finite`.
+        if q.w <= 0.0 || !q.is_finite() {
             return ProjectiveLookup::Behind;
         }
         let uv = DVec2::new(q.x / q.w, q.y / q.w);

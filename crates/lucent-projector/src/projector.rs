@@ -52,7 +52,7 @@ impl Projector {
         }
         let forward = direction.normalize();
         let sine = forward.cross(up).length();
-        if !(sine > PARALLEL_SINE * up.length()) || up.length() == 0.0 {
+        if up.length() == 0.0 || sine <= PARALLEL_SINE * up.length() {
             return Err(ProjectorError::UpParallel { up, direction: forward });
         }
         Ok(Frame::look_at(position, position + forward, up))

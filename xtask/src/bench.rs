@@ -1,0 +1,236 @@
+//! `cargo xtask bench`: demo frame times measured so that they rank.
+//!
+//! One run of a demo per setting ranks nothing on a shared machine: a
+//! software rasteriser's frame time drifts by tens of percent with the load.
+//! So every configuration (demo, size, backend, and the build when a
+//! baseline is given) is run once per round, round-robin, for many rounds,
+//! and each is summarised by the median of its rounds with a 95% interval.
+//! Comparisons are ratios taken within a round (the two builds, or the two
+//! backends, ran seconds apart) and summarised the same way, so slow drift of
+//! the machine cancels out.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+const USAGE: &str = "\
+usage: cargo xtask bench [--demos a,b,..] [--sizes 512,1024] [--backends vulkan,gl]
+                         [--rounds N] [--frames N] [--against DIR]
+
+  Runs each demo headless (--frames N --size S --backend B) once per round, round-robin over
+  every configuration, and prints the median frame time of each with a 95% interval over
+  the rounds, and the GL/Vulkan ratio per demo and size.
+  --against DIR  also runs the demo binaries in DIR (built from another commit, e.g.
+                 `git worktree add ../old <rev>` and `cargo build -p lucent-demos --bins`
+                 there) in the same rounds, and prints baseline/current ratios.
+  Writes target/bench/frames.csv.";
+
+struct Options {
+    demos: Vec<String>,
+    sizes: Vec<u32>,
+    backends: Vec<String>,
+    rounds: usize,
+    frames: u32,
+    against: Option<PathBuf>,
+}
+
+fn list(v: &str) -> Vec<String> {
+    v.split(',').map(str::trim).filter(|s| !s.is_empty()).map(String::from).collect()
+}
+
+fn parse(args: &[String], all_demos: Vec<String>) -> Result<Options, String> {
+    let mut o = Options {
+        demos: all_demos,
+        sizes: vec![512, 1024],
+        backends: vec!["vulkan".into(), "gl".into()],
+        rounds: 7,
+        frames: 12,
+        against: None,
+    };
+    let mut it = args.iter();
+    while let Some(flag) = it.next() {
+        let mut value = || it.next().ok_or_else(|| format!("{flag} needs a value\n\n{USAGE}"));
+        match flag.as_str() {
+            "--demos" => o.demos = list(value()?),
+            "--sizes" => {
+                o.sizes = list(value()?)
+                    .iter()
+                    .map(|s| s.parse().map_err(|_| format!("--sizes: {s:?} is not a whole number of pixels")))
+                    .collect::<Result<_, _>>()?
+            }
+            "--backends" => o.backends = list(value()?),
+            "--rounds" => {
+                let v = value()?;
+                o.rounds = v.parse().ok().filter(|&n| n >= 3).ok_or_else(|| {
+                    format!("--rounds: {v:?} is not a count of 3 or more (an interval needs at least 3 rounds)")
+                })?
+            }
+            "--frames" => {
+                let v = value()?;
+                o.frames = v.parse().ok().filter(|&n| n >= 2).ok_or_else(|| {
+                    format!("--frames: {v:?} is not a count of 2 or more (the first frame is left out)")
+                })?
+            }
+            "--against" => {
+                let dir = PathBuf::from(value()?);
+                if !dir.is_dir() {
+                    return Err(format!("--against: {} is not a folder of demo binaries", dir.display()));
+                }
+                o.against = Some(dir);
+            }
+            "-h" | "--help" => return Err(USAGE.into()),
+            other => return Err(format!("unknown option {other:?}\n\n{USAGE}")),
+        }
+    }
+    Ok(o)
+}
+
+/// The median and a distribution-free 95% interval for it: the order
+/// statistics whose ranks a binomial(n, 1/2) puts 2.5% outside on each side
+/// (for 7 rounds, the smallest and largest; coverage is at least 95% from 6
+/// rounds on, and below that the interval is the range, which covers less).
+pub fn median_interval(values: &[f64]) -> (f64, f64, f64) {
+    let mut v: Vec<f64> = values.to_vec();
+    v.sort_by(f64::total_cmp);
+    let n = v.len();
+    let median = if n % 2 == 1 { v[n / 2] } else { 0.5 * (v[n / 2 - 1] + v[n / 2]) };
+    // P(X < k) for X ~ Binomial(n, 1/2), growing k until it passes 2.5%.
+    let mut k = 0;
+    let mut below = 0.0;
+    let mut term = 0.5f64.powi(n as i32);
+    while k < n / 2 {
+        if below + term > 0.025 {
+            break;
+        }
+        below += term;
+        term *= (n - k) as f64 / (k + 1) as f64;
+        k += 1;
+    }
+    let lo = k.saturating_sub(1);
+    (median, v[lo], v[n - 1 - lo])
+}
+
+struct Config {
+    demo: String,
+    size: u32,
+    backend: String,
+}
+
+fn frame_ms(bin: &Path, c: &Config, frames: u32, out: &Path) -> Result<f64, String> {
+    let size = format!("{0}x{0}", c.size);
+    let output = Command::new(bin)
+        .args(["--frames", &frames.to_string(), "--size", &size, "--backend", &c.backend, "--out"])
+        .arg(out)
+        .output()
+        .map_err(|e| format!("cannot run {}: {e}", bin.display()))?;
+    let stdout = String::from_utf8_lossy(&output.stdout);
+    if !output.status.success() {
+        return Err(format!(
+            "{} --size {size} --backend {} failed:\n{}{}",
+            bin.display(),
+            c.backend,
+            stdout,
+            String::from_utf8_lossy(&output.stderr)
+        ));
+    }
+    stdout
+        .lines()
+        .find_map(|l| l.strip_prefix("frame: median ")?.split(' ').next()?.parse().ok())
+        .ok_or_else(|| format!("{} printed no frame time:\n{stdout}", bin.display()))
+}
+
+fn show(v: &[f64]) -> String {
+    let (m, lo, hi) = median_interval(v);
+    format!("{m:8.2} [{lo:.2}, {hi:.2}]")
+}
+
+fn ratios(a: &[f64], b: &[f64]) -> Vec<f64> {
+    a.iter().zip(b).map(|(x, y)| x / y).collect()
+}
+
+/// Runs the bench; `root` is the workspace, `demos` the catalog's names.
+pub fn run(root: &Path, args: &[String], demos: Vec<String>, cargo: Command) -> Result<(), String> {
+    let o = parse(args, demos)?;
+    let mut build = cargo;
+    build.args(["build", "--quiet", "--package", "lucent-demos", "--bins"]);
+    crate::status(build)?;
+    let target = std::env::var_os("CARGO_TARGET_DIR").map_or_else(|| root.join("target"), PathBuf::from);
+    let mut builds = vec![("current", target.join("debug"))];
+    if let Some(dir) = &o.against {
+        builds.insert(0, ("baseline", dir.clone()));
+    }
+    let out_dir = target.join("bench");
+    std::fs::create_dir_all(&out_dir).map_err(|e| format!("cannot create {}: {e}", out_dir.display()))?;
+    let image = out_dir.join("frame.png");
+    let configs: Vec<Config> = o
+        .demos
+        .iter()
+        .flat_map(|d| o.sizes.iter().map(move |&s| (d, s)))
+        .flat_map(|(d, s)| o.backends.iter().map(move |b| Config { demo: d.clone(), size: s, backend: b.clone() }))
+        .collect();
+    // times[config][build] = one median frame time per round.
+    let mut times = vec![vec![Vec::new(); builds.len()]; configs.len()];
+    for round in 0..o.rounds {
+        eprintln!("xtask bench: round {} of {}", round + 1, o.rounds);
+        for (ci, c) in configs.iter().enumerate() {
+            // Alternate which build goes first, so neither always runs on a
+            // machine the other has just warmed.
+            let order: Vec<usize> =
+                if round % 2 == 0 { (0..builds.len()).collect() } else { (0..builds.len()).rev().collect() };
+            for bi in order {
+                let bin = builds[bi].1.join(&c.demo);
+                times[ci][bi].push(frame_ms(&bin, c, o.frames, &image)?);
+            }
+        }
+    }
+    let mut csv = String::from("demo,size,backend,build,round,frame_ms\n");
+    println!(
+        "frame time, ms: median over {} rounds [95% interval], each round the median of {} frames after the first",
+        o.rounds,
+        o.frames - 1
+    );
+    for (ci, c) in configs.iter().enumerate() {
+        let mut line = format!("{:<18} {:>4} {:<6}", c.demo, c.size, c.backend);
+        for (bi, (name, _)) in builds.iter().enumerate() {
+            line += &format!("  {name} {}", show(&times[ci][bi]));
+            for (r, t) in times[ci][bi].iter().enumerate() {
+                csv += &format!("{},{},{},{name},{r},{t:.4}\n", c.demo, c.size, c.backend);
+            }
+        }
+        if builds.len() == 2 {
+            line += &format!("  baseline/current {}", show(&ratios(&times[ci][0], &times[ci][1])));
+        }
+        println!("{line}");
+    }
+    if let (Some(vk), Some(gl)) =
+        (o.backends.iter().position(|b| b == "vulkan"), o.backends.iter().position(|b| b == "gl"))
+    {
+        let current = builds.len() - 1;
+        println!("GL/Vulkan frame-time ratio of the current build (above 1: Vulkan is faster), paired by round:");
+        for (ci, c) in configs.iter().enumerate().filter(|(_, c)| c.backend == o.backends[vk]) {
+            let gl_ci = ci - vk + gl;
+            let r = ratios(&times[gl_ci][current], &times[ci][current]);
+            println!("{:<18} {:>4}  {}", c.demo, c.size, show(&r));
+        }
+    }
+    let csv_path = out_dir.join("frames.csv");
+    std::fs::write(&csv_path, csv).map_err(|e| format!("cannot write {}: {e}", csv_path.display()))?;
+    println!("xtask bench: every round in {}", csv_path.display());
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::median_interval;
+
+    #[test]
+    fn the_interval_is_the_binomial_order_statistics() {
+        // n = 7: P(X <= 0) = 1/128 < 2.5% but P(X <= 1) = 8/128 > 2.5%, so the
+        // extremes; n = 20: ranks 6 and 15 (P(X <= 5) = 2.07%).
+        let seven = [5.0, 1.0, 4.0, 2.0, 7.0, 3.0, 6.0];
+        assert_eq!(median_interval(&seven), (4.0, 1.0, 7.0));
+        let twenty: Vec<f64> = (1..=20).map(f64::from).collect();
+        assert_eq!(median_interval(&twenty), (10.5, 6.0, 15.0));
+        let three = [3.0, 1.0, 2.0];
+        assert_eq!(median_interval(&three), (2.0, 1.0, 3.0));
+    }
+}
