@@ -1,7 +1,7 @@
 //! Types and numeric guards shared by every model; twin of `common.wgsl`.
 
 use crate::LightError;
-use glam::{DMat3, DVec2, DVec3, DVec4};
+use glam::{DMat3, DMat4, DVec2, DVec3, DVec4};
 
 /// How many lights the shaders' uniform array holds.
 pub const MAX_LIGHTS: usize = 8;
@@ -65,6 +65,21 @@ pub struct Lights {
     /// for parallax correction (Lagarde 2012); `None` looks cube maps up as
     /// if the surroundings were infinitely far.
     pub proxy: Option<EnvironmentProxy>,
+    /// The slide projector the `projected` model reads, if the scene has one.
+    pub projector: Option<SlideProjector>,
+}
+
+/// A slide projector as the models see it: one matrix from the eye-space
+/// position they already have to the slide's texture coordinates.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SlideProjector {
+    /// `remap * Ps * Ms * inverse(view)`: eye-space position -> `(u w, v w,
+    /// depth, w)` (`lucent_projector::Projector::eye_texture_matrix`).
+    pub eye_to_texture: DMat4,
+    /// Points behind the projector (w <= 0) get no slide. Off divides
+    /// anyway, which throws a mirrored copy of the slide behind the
+    /// projector: the back-projection the lecture warns about.
+    pub reject_behind: bool,
 }
 
 /// The box a cube map's surroundings are approximated by, in world
@@ -90,7 +105,7 @@ impl Lights {
             check_finite("light position", l.position)?;
             check_finite("light colour", l.color.extend(0.0))?;
         }
-        Ok(Self { ambient, items, environment: DMat3::IDENTITY, eye_world: DVec3::ZERO, proxy: None })
+        Ok(Self { ambient, items, environment: DMat3::IDENTITY, eye_world: DVec3::ZERO, proxy: None, projector: None })
     }
 
     /// The lights, without the ambient term.

@@ -38,6 +38,10 @@ pub struct GpuLights {
     pub proxy_max: [f32; 4],
     /// Capture point.
     pub probe: [f32; 4],
+    /// The slide projector's eye -> texture matrix, column by column.
+    pub projector: [[f32; 4]; 4],
+    /// x = 1 when there is a projector; y = 1 to reject w <= 0.
+    pub projector_flags: [u32; 4],
 }
 
 /// WGSL `Material`.
@@ -81,6 +85,8 @@ impl From<&Lights> for GpuLights {
             proxy_min: lights.proxy.map_or([0.0; 4], |p| p.min.as_vec3().extend(1.0).to_array()),
             proxy_max: lights.proxy.map_or([0.0; 4], |p| p.max.as_vec3().extend(0.0).to_array()),
             probe: lights.proxy.map_or([0.0; 4], |p| p.probe.as_vec3().extend(0.0).to_array()),
+            projector: lights.projector.map_or([[0.0; 4]; 4], |p| p.eye_to_texture.as_mat4().to_cols_array_2d()),
+            projector_flags: lights.projector.map_or([0; 4], |p| [1, u32::from(p.reject_behind), 0, 0]),
         }
     }
 }

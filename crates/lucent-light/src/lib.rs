@@ -33,6 +33,7 @@ mod kajiya_kay;
 mod mirror;
 mod model;
 mod normal_mapped;
+mod projector;
 mod shiny;
 mod texture;
 mod textured;
@@ -45,8 +46,8 @@ pub use cie::{
 };
 pub use classic::classic;
 pub use common::{
-    EnvironmentProxy, Light, Lights, MAX_LIGHTS, Material, SurfacePoint, bounce, orthonormal_tangent, safe_normalize,
-    safe_pow,
+    EnvironmentProxy, Light, Lights, MAX_LIGHTS, Material, SlideProjector, SurfacePoint, bounce, orthonormal_tangent,
+    safe_normalize, safe_pow,
 };
 pub use diffuse::{diffuse, lambert};
 pub use dispersion::{
@@ -71,6 +72,9 @@ pub use model::Model;
 pub use normal_mapped::{
     NORMAL_MAP_DIRECTX, NORMAL_MAP_MIN_LENGTH2, NORMAL_MAP_OPENGL, TANGENT_MIN_SIN2, normal_mapped, perturbed_normal,
     tangent_space_normal,
+};
+pub use projector::{
+    PROJECTION_BEHIND, PROJECTION_INSIDE, PROJECTION_OUTSIDE, projected, projective_lookup, slide_color,
 };
 pub use shiny::{phong, shiny};
 pub use texture::{
@@ -127,6 +131,9 @@ pub mod wgsl {
     /// `@group(0) @binding(1) var<uniform> lights: Lights;`.
     pub const PRIVATE_LIGHTS: &str = "var<private> lights: Lights;";
 
+    /// `projective_lookup`, `slide_color` and `projected`; needs [`COMMON`] and [`DIFFUSE`].
+    pub const PROJECTOR: &str = include_str!("projector.wgsl");
+
     /// Every model in one module, ready to be prepended to an entry point
     /// that declares `lights`.
     pub fn all_models() -> String {
@@ -146,6 +153,7 @@ pub mod wgsl {
             MIRROR,
             GLASS,
             DISPERSION,
+            PROJECTOR,
         ]
         .join("\n")
     }

@@ -3,7 +3,7 @@
 
 use crate::{
     Lights, Material, ModelTextures, SurfacePoint, aniso_lut, classic, diffuse, dispersion, glass, kajiya_kay, mirror,
-    normal_mapped, shiny, skybox, textured, thin_film_surface, unlit,
+    normal_mapped, projected, shiny, skybox, textured, thin_film_surface, unlit,
 };
 use glam::DVec3;
 
@@ -37,11 +37,14 @@ pub enum Model {
     Dispersion,
     /// The background: the environment looked up along the view ray.
     Skybox,
+    /// A diffuse surface with the scene's slide projector (`Lights::projector`)
+    /// throwing the object's texture onto it, found from positions alone.
+    Projected,
 }
 
 impl Model {
     /// Every model, in a stable order.
-    pub const ALL: [Model; 13] = [
+    pub const ALL: [Model; 14] = [
         Model::Diffuse,
         Model::Shiny,
         Model::Classic,
@@ -55,6 +58,7 @@ impl Model {
         Model::Glass,
         Model::Dispersion,
         Model::Skybox,
+        Model::Projected,
     ];
 
     /// The WGSL expression that shades with this model, given a `Surface`
@@ -79,6 +83,7 @@ impl Model {
             Model::Glass => "glass(s.normal, s.position, m, environment_texture, environment_sampler)",
             Model::Dispersion => "dispersion(s.normal, s.position, m, environment_texture, environment_sampler)",
             Model::Skybox => "skybox(s.position, m, environment_texture, environment_sampler)",
+            Model::Projected => "projected(s.normal, s.position, m, material_texture, material_sampler)",
         }
     }
 
@@ -90,7 +95,10 @@ impl Model {
 
     /// Whether the model reads the object's texture.
     pub fn uses_texture(self) -> bool {
-        matches!(self, Model::Textured | Model::AnisoLut | Model::ThinFilm | Model::Unlit | Model::NormalMapped)
+        matches!(
+            self,
+            Model::Textured | Model::AnisoLut | Model::ThinFilm | Model::Unlit | Model::NormalMapped | Model::Projected
+        )
     }
 
     /// The CPU reference of this model at `s`, reading what it needs of
@@ -121,6 +129,7 @@ impl Model {
             Model::Glass => glass(s.normal, s.position, material, lights, textures.environment),
             Model::Dispersion => dispersion(s.normal, s.position, material, lights, textures.environment),
             Model::Skybox => skybox(s.position, material, lights, textures.environment),
+            Model::Projected => projected(s.normal, s.position, material, lights, texture),
         }
     }
 }

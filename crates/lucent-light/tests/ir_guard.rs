@@ -1,6 +1,6 @@
 //! A guard on how the WGSL models read their inputs, walked on naga's IR.
 //!
-//! A model that takes the 400-byte `Lights` by value and indexes
+//! A model that takes the 480-byte `Lights` by value and indexes
 //! `lights.items[i]` with its loop counter makes every backend copy the
 //! struct into function memory and index that copy: lavapipe spilled it on
 //! every fragment (the shiny frame at 1024x1024 took 3.4 times as long), and
@@ -15,7 +15,7 @@ use naga::{AddressSpace, Expression, Function, Handle, Module, TypeInner};
 
 /// The largest struct or array a function may take by value. The models'
 /// own inputs are `Surface` (80 bytes) and `Material` (64 bytes); `Lights`
-/// (400 bytes) and anything holding an array of lights is over it.
+/// (480 bytes) and anything holding an array of lights is over it.
 const MAX_PARAMETER_BYTES: u32 = 128;
 
 /// How the render passes declare the lights (lucent-gpu's forward pass).
@@ -130,7 +130,7 @@ fn the_guard_rejects_the_old_by_value_signature() {
     assert_eq!(
         found,
         [
-            "diffuse_by_value: parameter lights takes Lights (400 bytes) by value",
+            "diffuse_by_value: parameter lights takes Lights (480 bytes) by value",
             "diffuse_by_value: indexes an array in its by-value parameter lights with a dynamic index",
         ]
     );

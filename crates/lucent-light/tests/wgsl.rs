@@ -71,6 +71,8 @@ fn uniform_layouts_match_the_rust_structs() {
             ("proxy_min".into(), std::mem::offset_of!(GpuLights, proxy_min) as u32),
             ("proxy_max".into(), std::mem::offset_of!(GpuLights, proxy_max) as u32),
             ("probe".into(), std::mem::offset_of!(GpuLights, probe) as u32),
+            ("projector".into(), std::mem::offset_of!(GpuLights, projector) as u32),
+            ("projector_flags".into(), std::mem::offset_of!(GpuLights, projector_flags) as u32),
         ]
     );
     let (size, members) = struct_layout(&m, "Material");

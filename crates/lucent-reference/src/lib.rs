@@ -52,7 +52,7 @@ pub use optics::{fresnel_dielectric, refract};
 pub use ray::Ray;
 pub use render::{
     AoSettings, Background, Image, MAX_DEPTH, MAX_PIXELS, RenderSettings, RenderStats, ambient_occlusion, render,
-    srgb_encode,
+    render_textured, srgb_encode,
 };
 pub use spectral::{Dispersion, NoDispersion, SpectralSample, Spectrum, render_spectral};
 

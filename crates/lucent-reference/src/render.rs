@@ -8,7 +8,7 @@ use crate::{Environment, EnvironmentCube, Ray, ReferenceError};
 use glam::{DVec2, DVec3};
 use image::{Rgb, Rgb32FImage, Rgba, RgbaImage};
 use indicatif::{ProgressBar, ProgressStyle};
-use lucent_light::{Light, Lights, bounce, safe_normalize};
+use lucent_light::{Light, Lights, TextureSampler, bounce, safe_normalize};
 use lucent_scene::{Scene, Surface};
 use rayon::prelude::*;
 use std::borrow::Cow;
@@ -226,7 +226,19 @@ impl Image {
 /// Both sides of a triangle are visible (the GPU culls back faces, which
 /// only shows where a mesh is open or the camera is inside it).
 pub fn render(scene: &Scene, settings: &RenderSettings, env: &dyn Environment) -> Result<Image, ReferenceError> {
-    run(scene, settings, env, Mode::Shade, |objects| Ok(vec![Pass::rgb(objects)]))
+    render_textured(scene, settings, env, &lucent_light::WHITE)
+}
+
+/// [`render`] with `albedo` as every object's texture, as the forward pass
+/// binds one texture to every object of a demo (the slide of the `Projected`
+/// model, an albedo); without it the models read white.
+pub fn render_textured(
+    scene: &Scene,
+    settings: &RenderSettings,
+    env: &dyn Environment,
+    albedo: &(dyn TextureSampler + Sync),
+) -> Result<Image, ReferenceError> {
+    run(scene, settings, env, albedo, Mode::Shade, |objects| Ok(vec![Pass::rgb(objects)]))
 }
 
 /// The ambient occlusion of what each pixel sees, as a grey image: 1 where
@@ -236,7 +248,7 @@ pub fn render(scene: &Scene, settings: &RenderSettings, env: &dyn Environment) -
 pub fn ambient_occlusion(scene: &Scene, settings: &RenderSettings) -> Result<Image, ReferenceError> {
     let ao = settings.ao.ok_or(ReferenceError::AoMissing)?;
     let env = crate::Uniform(DVec3::ZERO);
-    run(scene, settings, &env, Mode::Ao(ao), |objects| Ok(vec![Pass::rgb(objects)]))
+    run(scene, settings, &env, &lucent_light::WHITE, Mode::Ao(ao), |objects| Ok(vec![Pass::rgb(objects)]))
 }
 
 #[derive(Clone, Copy)]
@@ -277,6 +289,7 @@ pub(crate) fn run(
     scene: &Scene,
     settings: &RenderSettings,
     env: &dyn Environment,
+    albedo: &(dyn TextureSampler + Sync),
     mode: Mode,
     passes: impl FnOnce(&[ObjectData]) -> Result<Vec<Pass>, ReferenceError>,
 ) -> Result<Image, ReferenceError> {
@@ -293,6 +306,7 @@ pub(crate) fn run(
             let visible = items.iter().enumerate().filter(|(i, _)| mask >> i & 1 == 1).map(|(_, l)| *l).collect();
             Lights::new(eye_lights.ambient, visible).map(|mut l| {
                 l.environment = eye_lights.environment;
+                l.projector = eye_lights.projector;
                 l
             })
         })
@@ -302,6 +316,7 @@ pub(crate) fn run(
         .map(|pass| Tracer {
             geometry: &geometry,
             env,
+            albedo,
             settings,
             camera: &camera,
             lights: items,
@@ -368,6 +383,7 @@ fn pixel(tracers: &[Tracer], mode: Mode, settings: &RenderSettings, x: u32, y: u
 struct Tracer<'a> {
     geometry: &'a Geometry,
     env: &'a dyn Environment,
+    albedo: &'a (dyn TextureSampler + Sync),
     settings: &'a RenderSettings,
     camera: &'a CameraRays,
     /// Eye-space lights.
@@ -493,7 +509,8 @@ impl Tracer<'_> {
         // Environment-mapped models look up the same surroundings that
         // escaping rays see.
         let environment = EnvironmentCube(self.env);
-        let textures = lucent_light::ModelTextures { environment: &environment, ..Default::default() };
+        let textures =
+            lucent_light::ModelTextures { albedo: self.albedo, environment: &environment, ..Default::default() };
         object.model.shade(&point, &object.material, &lights, &textures)
     }
 
@@ -514,6 +531,12 @@ impl Tracer<'_> {
         // Translation keeps finite inputs finite; should it not, keep the eye's view.
         Lights::new(self.ambient * open, moved).map_or(Cow::Borrowed(preset), |mut l| {
             l.environment = preset.environment;
+            // The shading frame is the eye's moved to `origin`: the
+            // projector's eye-space matrix must follow it.
+            l.projector = preset.projector.map(|mut p| {
+                p.eye_to_texture *= glam::DMat4::from_translation(origin);
+                p
+            });
             Cow::Owned(l)
         })
     }

@@ -114,6 +114,18 @@ pub struct Scene {
     /// The box an environment cube map's surroundings are corrected to
     /// (parallax-corrected reflections), if the scene has one.
     pub environment_proxy: Option<lucent_light::EnvironmentProxy>,
+    /// The slide projector the `Projected` model reads, if the scene has one.
+    pub slide: Option<Slide>,
+}
+
+/// A slide projector in the world: where it throws its image from, and
+/// whether points behind it are spared the back-projection.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Slide {
+    /// The projector's pose and lens.
+    pub projector: lucent_projector::Projector,
+    /// Points behind the projector (w <= 0) get no slide.
+    pub reject_behind: bool,
 }
 
 impl Scene {
@@ -126,6 +138,7 @@ impl Scene {
             ambient: Vec3::ZERO,
             camera,
             environment_proxy: None,
+            slide: None,
         }
     }
 
@@ -144,6 +157,11 @@ impl Scene {
         lights.environment = glam::DMat3::from_quat(self.camera.frame.rotation.as_dquat());
         lights.eye_world = self.camera.frame.origin.as_dvec3();
         lights.proxy = self.environment_proxy;
+        // The eye-linear texture matrix: the models have eye-space positions.
+        lights.projector = self.slide.map(|s| lucent_light::SlideProjector {
+            eye_to_texture: s.projector.eye_texture_matrix(&self.camera.frame).as_dmat4(),
+            reject_behind: s.reject_behind,
+        });
         Ok(lights)
     }
 }

@@ -1,0 +1,165 @@
+//! The `projector` demo (the lecture's Projector Texture Mapping): a slide
+//! thrown onto a floor, a box and a sphere from positions alone, with no
+//! texture coordinates on the meshes, and a pillar behind the projector that
+//! shows the back-projection when points behind it are not rejected.
+
+use crate::view::ForwardView;
+use crate::{Demo, DemoError, FrameTarget, KnobSpec, Knobs, Orbit};
+use glam::{DVec3, DVec4, Mat4, Vec3, Vec4};
+use lucent_gpu::{GpuContext, GpuTexture, PassTimer, TextureSlot, wgpu};
+use lucent_light::{Material, Model};
+use lucent_projector::Projector;
+use lucent_scene::{Camera, Mesh, Object, Scene, Slide, Surface, WorldLight};
+use lucent_texture::{Role, SamplerPreset, Texture2d, brick, checker, grid};
+
+/// The slide projector's scene and the slide it throws.
+pub struct ProjectorDemo {
+    view: ForwardView,
+    /// The uploaded slide and the pattern it holds: re-uploaded only when
+    /// the pattern changes.
+    slide: Option<(GpuTexture, &'static str)>,
+    wanted: &'static str,
+}
+
+impl ProjectorDemo {
+    /// The projector the knobs describe; a degenerate one (at its target,
+    /// looking straight along the up vector, a bad lens) is a usage error
+    /// naming the knobs to change.
+    pub fn projector(knobs: &Knobs) -> Result<Projector, DemoError> {
+        let v = |x, y, z| Vec3::new(knobs.float(x) as f32, knobs.float(y) as f32, knobs.float(z) as f32);
+        let position = v("projector_x", "projector_y", "projector_z");
+        let target = v("target_x", "target_y", "target_z");
+        let fov = (knobs.float("fov") as f32).to_radians();
+        Projector::perspective(position, target, Vec3::Y, fov, knobs.float("aspect") as f32, 0.1, 50.0)
+            .map_err(|e| DemoError::Usage(format!("{e} (knobs projector_x/y/z, target_x/y/z, fov, aspect)")))
+    }
+
+    /// The slide of `pattern`, 256x256 sRGB; it is read at level 0, so no mips.
+    pub fn slide(pattern: &str) -> Result<Texture2d, DemoError> {
+        let warm = Vec4::new(1.0, 0.85, 0.3, 1.0);
+        let cool = Vec4::new(0.1, 0.3, 0.9, 1.0);
+        let texture = match pattern {
+            "grid" => grid(256, 8, 6.0, Vec4::new(0.05, 0.05, 0.05, 1.0), warm, Role::Color),
+            "brick" => brick(256).map(|(albedo, _)| albedo),
+            _ => checker(256, 4, warm, cool, Role::Color),
+        };
+        texture.map_err(|e| DemoError::Usage(e.to_string()))
+    }
+
+    fn material(knobs: &Knobs, color: DVec3) -> Result<Material, DemoError> {
+        Material::matte(color)
+            .with_params(DVec4::new(knobs.float("blend"), 0.0, 0.0, 0.0))
+            .map_err(|e| DemoError::Usage(e.to_string()))
+    }
+
+    /// Floor, box, sphere and the pillar behind the projector, every one
+    /// `Projected`, lit dimly so the slide reads as the main light.
+    pub fn scene(knobs: &Knobs) -> Result<Scene, DemoError> {
+        let mut scene = Scene::new(Camera::looking_at(Vec3::new(6.0, 4.5, 7.0), Vec3::new(0.0, 0.5, 1.0), 1.0));
+        let floor = scene.add_mesh(Mesh::plane(10.0, 10.0, 1));
+        let cube = scene.add_mesh(Mesh::cube(1.0));
+        let sphere = scene.add_mesh(Mesh::sphere(0.6, 48, 24));
+        let objects = [
+            (floor, Mat4::IDENTITY, DVec3::splat(0.8)),
+            (cube, Mat4::from_translation(Vec3::new(0.7, 0.5, 0.3)), DVec3::new(0.8, 0.75, 0.7)),
+            (sphere, Mat4::from_translation(Vec3::new(-1.1, 0.6, -0.5)), DVec3::splat(0.9)),
+            // A slab behind the projector (which stands at z = 3.5 facing -z
+            // and down), where the mirrored frustum of w < 0 meets it.
+            (
+                cube,
+                Mat4::from_translation(Vec3::new(0.0, 2.5, 5.5)) * Mat4::from_scale(Vec3::new(2.0, 5.0, 0.4)),
+                DVec3::new(0.7, 0.75, 0.8),
+            ),
+        ];
+        for (mesh, transform, color) in objects {
+            let material = Self::material(knobs, color)?;
+            scene.objects.push(Object { mesh, transform, model: Model::Projected, material, surface: Surface::Lit });
+        }
+        scene.lights.push(WorldLight::directional(Vec3::new(0.3, 1.0, 0.5), Vec3::splat(0.5)));
+        scene.ambient = Vec3::splat(0.15);
+        scene.slide = Some(Slide { projector: Self::projector(knobs)?, reject_behind: knobs.boolean("reject_behind") });
+        Ok(scene)
+    }
+}
+
+impl Demo for ProjectorDemo {
+    const NAME: &'static str = "projector";
+
+    fn knob_specs() -> Vec<KnobSpec> {
+        vec![
+            KnobSpec::float("projector_x", "where the projector stands, x", -8.0, 8.0, 0.25, 0.0),
+            KnobSpec::float("projector_y", "where the projector stands, y", -2.0, 8.0, 0.25, 2.5),
+            KnobSpec::float("projector_z", "where the projector stands, z", -8.0, 8.0, 0.25, 3.5),
+            KnobSpec::float("target_x", "the point it aims at, x", -8.0, 8.0, 0.25, 0.0),
+            KnobSpec::float("target_y", "the point it aims at, y", -2.0, 8.0, 0.25, 0.3),
+            KnobSpec::float("target_z", "the point it aims at, z", -8.0, 8.0, 0.25, 0.0),
+            KnobSpec::float("fov", "the slide's vertical field of view, degrees", 5.0, 170.0, 5.0, 40.0),
+            KnobSpec::float("aspect", "the slide's width over its height", 0.25, 4.0, 0.25, 1.25),
+            KnobSpec::choice(
+                "image",
+                "the slide: a checker, a grid of lines, or bricks",
+                &["checker", "grid", "brick"],
+                0,
+            ),
+            KnobSpec::boolean(
+                "reject_behind",
+                "points behind the projector (w <= 0) get no slide; off shows the lecture's back-projection",
+                true,
+            ),
+            KnobSpec::float(
+                "blend",
+                "0 the surface's own shading, 1 the slide alone (the lecture's shader)",
+                0.0,
+                1.0,
+                0.1,
+                0.7,
+            ),
+        ]
+    }
+
+    fn initial_view() -> Orbit {
+        Orbit { target: Vec3::new(0.0, 1.5, 2.0), yaw: 0.9, pitch: 0.35, distance: 13.0, ..Orbit::default() }
+    }
+
+    fn new(ctx: &GpuContext, format: wgpu::TextureFormat, knobs: &Knobs) -> Result<Self, DemoError> {
+        Ok(Self {
+            view: ForwardView::new(ctx, format, Self::scene(knobs)?),
+            slide: None,
+            wanted: knobs.choice("image"),
+        })
+    }
+
+    fn knobs_changed(&mut self, knobs: &mut Knobs) -> Result<(), DemoError> {
+        let projector = Self::projector(knobs)?;
+        self.view.scene.slide = Some(Slide { projector, reject_behind: knobs.boolean("reject_behind") });
+        for o in &mut self.view.scene.objects {
+            o.material = Self::material(knobs, o.material.color)?;
+        }
+        self.wanted = knobs.choice("image");
+        Ok(())
+    }
+
+    fn passes(&self) -> Vec<&'static str> {
+        vec!["forward"]
+    }
+
+    fn render(
+        &mut self,
+        ctx: &GpuContext,
+        camera: &Camera,
+        target: &FrameTarget<'_>,
+        encoder: &mut wgpu::CommandEncoder,
+        timer: &mut PassTimer,
+    ) -> Result<(), DemoError> {
+        self.view.prepare(ctx, camera)?;
+        if self.slide.as_ref().is_none_or(|(_, made_for)| *made_for != self.wanted) {
+            let texture = GpuTexture::from_texture2d(ctx, &Self::slide(self.wanted)?, &SamplerPreset::LINEAR_CLAMP)?;
+            for i in 0..self.view.scene.objects.len() {
+                self.view.renderer.set_texture(ctx, i, TextureSlot::Albedo, &texture)?;
+            }
+            self.slide = Some((texture, self.wanted));
+        }
+        self.view.encode(target, encoder, timer);
+        Ok(())
+    }
+}
