@@ -101,6 +101,49 @@ impl Options {
         if o.window && o.out.is_some() {
             return Err(DemoError::Usage("--window and --out exclude each other; pick one".into()));
         }
+        if let Some(out) = &o.out {
+            check_png_name(out)?;
+        }
         Ok(o)
+    }
+
+    /// Checks, before anything is rendered, that `--out` (or the default
+    /// `NAME.png`) can be written: its folder exists and takes a new file.
+    /// A bad path found only after every frame was drawn wastes the run.
+    pub fn check_output(&self, default_name: &str) -> Result<PathBuf, DemoError> {
+        let out = self.out.clone().unwrap_or_else(|| format!("{default_name}.png").into());
+        check_png_name(&out)?;
+        let folder = match out.parent() {
+            Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
+            _ => PathBuf::from("."),
+        };
+        let unwritable = |reason: String| DemoError::Output { path: out.display().to_string(), reason };
+        if !folder.is_dir() {
+            return Err(unwritable(format!(
+                "the folder {} does not exist; create it or write somewhere else",
+                folder.display()
+            )));
+        }
+        // Writing a probe file is the only check that holds for every kind
+        // of permission (modes, read-only mounts, ACLs).
+        let probe = folder.join(format!(".{default_name}-{}.lucent-write-check", std::process::id()));
+        std::fs::write(&probe, b"").map_err(|e| {
+            unwritable(format!("the folder {} takes no new file ({e}); pick a writable one", folder.display()))
+        })?;
+        let _ = std::fs::remove_file(&probe);
+        Ok(out)
+    }
+}
+
+/// lucent writes PNG only (8-bit sRGB with alpha, lossless, as the goldens).
+fn check_png_name(out: &std::path::Path) -> Result<(), DemoError> {
+    let png = out.extension().is_some_and(|e| e.eq_ignore_ascii_case("png"));
+    if png {
+        Ok(())
+    } else {
+        Err(DemoError::Usage(format!(
+            "--out {}: lucent writes PNG images only; give a file name ending in .png",
+            out.display()
+        )))
     }
 }

@@ -37,9 +37,9 @@ pub fn render_image<D: Demo>(
 
 /// `--out`: renders headless, writes the PNG and returns what to print.
 pub fn run_headless<D: Demo>(opts: &Options, knobs: Knobs) -> Result<String, DemoError> {
+    let out = opts.check_output(D::NAME)?;
     let ctx = GpuContext::headless(&adapter_request(opts)?)?;
     let (image, times, passes) = render_image::<D>(&ctx, &knobs, opts.size, opts.frames)?;
-    let out = opts.out.clone().unwrap_or_else(|| format!("{}.png", D::NAME).into());
     image.save(&out).map_err(|e| DemoError::Output { path: out.display().to_string(), reason: e.to_string() })?;
     let mut report =
         format!("{}: wrote {} ({}x{}) on {}\n", D::NAME, out.display(), opts.size.0, opts.size.1, ctx.describe());

@@ -258,7 +258,7 @@ impl Knobs {
         let d = f64::from(direction.signum());
         self.values[index] = match (&spec.kind, self.values[index]) {
             (KnobKind::Float { min, max, step }, KnobValue::Float(x)) => {
-                KnobValue::Float((x + d * step).clamp(*min, *max))
+                KnobValue::Float(snap(x + d * step, *min, *max, *step))
             }
             (KnobKind::Int { min, max }, KnobValue::Int(x)) => KnobValue::Int((x + d as i64).clamp(*min, *max)),
             (KnobKind::Bool, KnobValue::Bool(b)) => KnobValue::Bool(!b),
@@ -313,4 +313,12 @@ impl fmt::Display for Knobs {
         }
         Ok(())
     }
+}
+
+/// `x` on the knob's grid `min + k step`, within the range, and rounded to
+/// nine decimals: repeated steps of 0.05 would otherwise drift
+/// (0.35000000000000003, then 6.9e-17 instead of 0).
+fn snap(x: f64, min: f64, max: f64, step: f64) -> f64 {
+    let on_grid = if step > 0.0 { min + ((x - min) / step).round() * step } else { x };
+    ((on_grid * 1e9).round() / 1e9).clamp(min, max)
 }

@@ -123,3 +123,45 @@ fn the_binary_reports_bad_input_with_status_2() {
     assert!(out.status.success());
     assert!(String::from_utf8_lossy(&out.stdout).contains("light_azimuth"));
 }
+
+#[test]
+fn the_output_is_checked_before_anything_is_rendered() {
+    let e = parse(&["--out", "x.jpg"]).unwrap_err().to_string();
+    assert!(e.contains("--out x.jpg") && e.contains("PNG images only"), "{e}");
+    let o = parse(&["--out", "/nonexistent-lucent-folder/x.png"]).unwrap();
+    let e = o.check_output("diffuse").unwrap_err().to_string();
+    assert!(e.contains("/nonexistent-lucent-folder does not exist"), "{e}");
+    let dir = std::env::temp_dir().join(format!("lucent-cli-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let o = parse(&["--out", dir.join("ok.PNG").to_str().unwrap()]).unwrap();
+    assert_eq!(o.check_output("diffuse").unwrap(), dir.join("ok.PNG"));
+    assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 0, "the write check leaves nothing behind");
+    std::fs::remove_dir_all(&dir).unwrap();
+    // The binary says so with status 2, and no GPU is needed to find out.
+    let out = Command::new(env!("CARGO_BIN_EXE_diffuse"))
+        .args(["--out", "/nonexistent-lucent-folder/x.png"])
+        .env("WGPU_BACKEND", "metal")
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("does not exist") && !err.contains("adapter"), "{err}");
+}
+
+#[test]
+fn knob_steps_stay_on_their_grid() {
+    let mut k = knobs_for::<lucent_demos::ProjectorDemo>(&[]).unwrap();
+    let i = k.specs().iter().position(|s| s.name == "blend").unwrap();
+    for _ in 0..5 {
+        k.nudge(i, 1);
+    }
+    assert_eq!(k.float("blend"), 1.0, "clamped at the top");
+    for _ in 0..7 {
+        k.nudge(i, -1);
+    }
+    assert_eq!(k.float("blend"), 0.3, "seven steps of 0.1 down from 1, exactly");
+    for _ in 0..3 {
+        k.nudge(i, -1);
+    }
+    assert_eq!(k.float("blend"), 0.0, "exactly 0, not 6.9e-17");
+}

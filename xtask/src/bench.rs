@@ -117,7 +117,7 @@ struct Config {
 
 fn frame_ms(bin: &Path, c: &Config, frames: u32, out: &Path) -> Result<f64, String> {
     let size = format!("{0}x{0}", c.size);
-    let output = Command::new(bin)
+    let output = crate::with_mesa_runtime(Command::new(bin))
         .args(["--frames", &frames.to_string(), "--size", &size, "--backend", &c.backend, "--out"])
         .arg(out)
         .output()

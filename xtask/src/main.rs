@@ -48,7 +48,33 @@ fn catalog() -> Vec<Entry<'static>> {
 }
 
 fn cargo() -> Command {
-    Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()))
+    with_mesa_runtime(Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into())))
+}
+
+/// `cmd` with a runtime folder for Mesa when the session has none.
+fn with_mesa_runtime(mut cmd: Command) -> Command {
+    // Mesa's WSI warns "XDG_RUNTIME_DIR is invalid or not set" on every
+    // device it opens, even headless; give it a private folder when the
+    // session has none, so a normal run prints nothing but its own output.
+    if std::env::var_os("XDG_RUNTIME_DIR").is_none() {
+        let dir = std::env::temp_dir().join("lucent-xdg-runtime");
+        if std::fs::create_dir_all(&dir).is_ok() && restrict(&dir) {
+            cmd.env("XDG_RUNTIME_DIR", dir);
+        }
+    }
+    cmd
+}
+
+/// Mode 0700, as the XDG spec requires of a runtime folder.
+#[cfg(unix)]
+fn restrict(dir: &std::path::Path) -> bool {
+    use std::os::unix::fs::PermissionsExt;
+    std::fs::set_permissions(dir, std::fs::Permissions::from_mode(0o700)).is_ok()
+}
+
+#[cfg(not(unix))]
+fn restrict(_: &std::path::Path) -> bool {
+    false
 }
 
 fn status(mut cmd: Command) -> Result<(), String> {
@@ -60,7 +86,9 @@ fn status(mut cmd: Command) -> Result<(), String> {
     }
 }
 
-fn demo(args: &[String]) -> Result<(), String> {
+/// Runs the demo and hands back its exit status: the demo has already said
+/// what went wrong, so xtask adds nothing to it.
+fn demo(args: &[String]) -> Result<ExitCode, String> {
     let Some(name) = args.first() else {
         return Err(format!("cargo xtask demo needs a demo name; one of: {}", names()));
     };
@@ -71,7 +99,13 @@ fn demo(args: &[String]) -> Result<(), String> {
         .ok_or_else(|| format!("no demo called {name:?}; one of: {} (see cargo xtask list)", names()))?;
     let mut cmd = cargo();
     cmd.args(["run", "--quiet", "--package", "lucent-demos", "--bin", entry.name, "--"]).args(&args[1..]);
-    status(cmd)
+    let status = cmd.status().map_err(|e| format!("cannot run cargo: {e}"))?;
+    Ok(match status.code() {
+        Some(0) => ExitCode::SUCCESS,
+        Some(code) => ExitCode::from(u8::try_from(code).unwrap_or(1)),
+        // Killed by a signal: no code to pass on.
+        None => ExitCode::FAILURE,
+    })
 }
 
 fn names() -> String {
@@ -141,7 +175,10 @@ fn bless() -> Result<(), String> {
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let result = match args.first().map(String::as_str) {
-        Some("demo") => demo(&args[1..]),
+        Some("demo") => match demo(&args[1..]) {
+            Ok(code) => return code,
+            Err(e) => Err(e),
+        },
         Some("list") => {
             list();
             Ok(())

@@ -9,7 +9,8 @@
 //! texture with others whose spans do not overlap, and each physical
 //! texture's usages are derived from the accesses. Planning needs no
 //! device, so a plan can be printed and snapshot-tested; execution records
-//! the surviving passes on wgpu (feature `execute`, on by default).
+//! the surviving passes on wgpu (feature `execute`, off by default so that
+//! planning pulls no GPU stack).
 //!
 //! ```
 //! use lucent_graph::{Access, FrameGraph, History, Sub, TextureDesc};

@@ -46,6 +46,21 @@ pub enum SceneError {
         /// The OS error.
         source: std::io::Error,
     },
+    /// A glTF buffer URI points outside the model's folder (`../`, an
+    /// absolute path, a `file:` URI, or a link that leads out).
+    #[error(
+        "{path} refers to `{uri}`, outside the model's folder {folder}; lucent reads only data: URIs and files in \
+         that folder, so a model cannot read arbitrary files. Move the buffer beside the model, or load a model \
+         you trust with load_gltf_with(path, GltfOptions {{ confine_to_folder: false }})"
+    )]
+    OutsideFolder {
+        /// The model file.
+        path: PathBuf,
+        /// The URI as written in the file.
+        uri: String,
+        /// The folder its references must stay in.
+        folder: PathBuf,
+    },
     /// The file parsed but holds no triangles lucent can draw.
     #[error("{path} contains no triangle meshes; export the model with triangulated geometry")]
     Empty {

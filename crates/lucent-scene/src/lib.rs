@@ -26,7 +26,7 @@ mod tangents;
 
 pub use camera::{CUBE_FACES, Camera};
 pub use error::SceneError;
-pub use load::{load_gltf, load_obj, save_gltf, save_obj};
+pub use load::{GltfOptions, load_gltf, load_gltf_with, load_obj, save_gltf, save_obj};
 pub use mesh::{Aabb, Mesh, Vertex};
 pub use procedural::MAX_DIVISIONS;
 pub use scene::{MeshId, Object, Scene, Slide, Surface, WorldLight};

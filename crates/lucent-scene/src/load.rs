@@ -11,7 +11,7 @@ mod base64;
 mod gltf_file;
 mod obj;
 
-pub use gltf_file::{load_gltf, save_gltf};
+pub use gltf_file::{GltfOptions, load_gltf, load_gltf_with, save_gltf};
 pub use obj::{load_obj, save_obj};
 
 use crate::tangents::orthonormal_tangent;

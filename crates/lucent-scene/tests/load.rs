@@ -271,3 +271,42 @@ fn validate_names_the_mesh_and_the_problem() {
     m.vertices[5].uv[0] = f32::INFINITY;
     assert!(m.validate().expect_err("inf").to_string().contains("vertex 5 has a non-finite uv"));
 }
+
+#[test]
+fn gltf_buffers_outside_the_models_folder_are_refused_unless_allowed() {
+    use lucent_scene::{GltfOptions, load_gltf_with};
+    let dir = scratch("gltf_confinement");
+    let model = dir.join("model");
+    std::fs::create_dir_all(&model).unwrap();
+    let cube = Mesh::cube(1.0);
+    let outside = write(&dir.join("outside.bin"), buffer_of(&cube));
+    let absolute = outside.to_str().unwrap().replace('\\', "/");
+    let mut cases = vec![
+        ("parent", "../outside.bin".to_string()),
+        ("parent after a dot", "./../outside.bin".to_string()),
+        ("absolute", absolute.clone()),
+        ("file URI", format!("file://{absolute}")),
+    ];
+    #[cfg(unix)]
+    {
+        std::os::unix::fs::symlink(&outside, model.join("link.bin")).unwrap();
+        cases.push(("a link leading out", "link.bin".to_string()));
+    }
+    let open = GltfOptions { confine_to_folder: false };
+    for (what, uri) in &cases {
+        let path = write(&model.join(format!("{}.gltf", what.replace(' ', "-"))), gltf_json(&dir, &cube, Some(uri)));
+        let e = load_gltf(&path).expect_err(what);
+        assert!(matches!(e, SceneError::OutsideFolder { .. }), "{what}: {e}");
+        let message = e.to_string();
+        assert!(message.contains(uri.as_str()) && message.contains("outside the model's folder"), "{what}: {message}");
+        // The caller can opt out for files it trusts.
+        let back = load_gltf_with(&path, open).unwrap_or_else(|e| panic!("{what}, opted out: {e}"));
+        assert_eq!(back[0].indices, cube.indices, "{what}");
+    }
+    // Inside the folder, and data: URIs, load as before.
+    write(&model.join("cube.bin"), buffer_of(&cube));
+    let beside = write(&model.join("beside.gltf"), gltf_json(&dir, &cube, Some("./cube.bin")));
+    assert_eq!(load_gltf(&beside).unwrap()[0].indices, cube.indices);
+    save_gltf(&cube, model.join("embedded.gltf")).unwrap();
+    assert_eq!(load_gltf(model.join("embedded.gltf")).unwrap()[0].indices, cube.indices);
+}

@@ -39,7 +39,30 @@ const GLTF_W: f32 = -1.0;
 /// tangents are computed with MikkTSpace ([`Mesh::compute_tangents`]).
 /// Stored tangents have their `w` negated into this crate's convention (see
 /// [`save_gltf`]). Sparse accessors are refused with an error.
+///
+/// Buffer URIs must stay inside the model's folder (see [`GltfOptions`]).
 pub fn load_gltf(path: impl AsRef<Path>) -> Result<Vec<Mesh>, SceneError> {
+    load_gltf_with(path, GltfOptions::default())
+}
+
+/// How far a glTF file's references may reach.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct GltfOptions {
+    /// Buffers may be data: URIs or files inside the model's folder only
+    /// (no `../`, absolute paths, `file:` URIs, or links leading out), so
+    /// that a model from elsewhere cannot make lucent read any file on the
+    /// machine. On by default; turn it off only for files you trust.
+    pub confine_to_folder: bool,
+}
+
+impl Default for GltfOptions {
+    fn default() -> Self {
+        Self { confine_to_folder: true }
+    }
+}
+
+/// [`load_gltf`] with explicit [`GltfOptions`].
+pub fn load_gltf_with(path: impl AsRef<Path>, options: GltfOptions) -> Result<Vec<Mesh>, SceneError> {
     let path = path.as_ref();
     let bytes = read_file(path)?;
     let err = |reason: String| parse_error(path, FORMAT, format!("{reason}; re-export the model as glTF 2.0"));
@@ -52,7 +75,7 @@ pub fn load_gltf(path: impl AsRef<Path>) -> Result<Vec<Mesh>, SceneError> {
     check_position_indices(document.as_json()).map_err(err)?;
     let document = gltf::Document::from_json(document.into_json()).map_err(|e| err(describe(e)))?;
     let base = path.parent().unwrap_or(Path::new("."));
-    check_buffer_uris(&document, path, base)?;
+    check_buffer_uris(&document, path, base, options)?;
     let buffers =
         gltf::import_buffers(&document, Some(base), blob).map_err(|e| err(format!("cannot load its buffers: {e}")))?;
     let mut meshes = Vec::new();
@@ -137,11 +160,29 @@ fn check_position_indices(root: &gltf::json::Root) -> Result<(), String> {
 /// the %-decoding of the URI, which panics when the escapes are not UTF-8;
 /// and its error for a missing file does not say which file, where this one
 /// names it.
-fn check_buffer_uris(document: &gltf::Document, path: &Path, base: &Path) -> Result<(), SceneError> {
+fn check_buffer_uris(
+    document: &gltf::Document,
+    path: &Path,
+    base: &Path,
+    options: GltfOptions,
+) -> Result<(), SceneError> {
+    let outside = |uri: &str| SceneError::OutsideFolder {
+        path: path.to_owned(),
+        uri: uri.to_owned(),
+        folder: if base.as_os_str().is_empty() { Path::new(".").to_owned() } else { base.to_owned() },
+    };
     for buffer in document.buffers() {
         let buffer::Source::Uri(uri) = buffer.source() else { continue };
+        if uri.starts_with("data:") {
+            continue;
+        }
         if uri.contains(':') {
-            continue; // a data: URI, or a scheme `gltf` reports as an error itself
+            // `file:` (which `gltf` reads, absolute paths included) or a
+            // scheme `gltf` reports as an error itself.
+            if options.confine_to_folder {
+                return Err(outside(uri));
+            }
+            continue;
         }
         let Some(relative) = percent_decode(uri) else {
             let reason = format!(
@@ -150,15 +191,35 @@ fn check_buffer_uris(document: &gltf::Document, path: &Path, base: &Path) -> Res
             );
             return Err(parse_error(path, FORMAT, reason));
         };
+        let escapes = Path::new(&relative)
+            .components()
+            .any(|c| !matches!(c, std::path::Component::Normal(_) | std::path::Component::CurDir));
+        if options.confine_to_folder && (escapes || relative.starts_with('\\')) {
+            return Err(outside(uri));
+        }
         let referenced = base.join(relative);
         let problem = match std::fs::metadata(&referenced) {
-            Ok(meta) if meta.is_file() => continue,
+            Ok(meta) if meta.is_file() => {
+                if options.confine_to_folder && !inside(&referenced, base) {
+                    return Err(outside(uri)); // a link that leads out of the folder
+                }
+                continue;
+            }
             Ok(_) => io::Error::new(io::ErrorKind::InvalidInput, "it is not a file"),
             Err(e) => e,
         };
         return Err(SceneError::MissingReference { path: path.to_owned(), referenced, source: problem });
     }
     Ok(())
+}
+
+/// Whether `file`, links resolved, lies in `folder`, links resolved.
+fn inside(file: &Path, folder: &Path) -> bool {
+    let folder = if folder.as_os_str().is_empty() { Path::new(".") } else { folder };
+    match (file.canonicalize(), folder.canonicalize()) {
+        (Ok(f), Ok(d)) => f.starts_with(d),
+        _ => false,
+    }
 }
 
 /// Decodes `%xx` escapes the way the `urlencoding` crate behind `gltf` does

@@ -304,5 +304,6 @@ pub fn kind(e: &SceneError) -> &'static str {
         SceneError::Parse { .. } => "Parse",
         SceneError::Empty { .. } => "Empty",
         SceneError::InvalidMesh { .. } => "InvalidMesh",
+        SceneError::OutsideFolder { .. } => "OutsideFolder",
     }
 }
