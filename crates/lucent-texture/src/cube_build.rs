@@ -6,7 +6,7 @@
 use crate::cube::{CubeFace, CubeMap, texel_direction};
 use crate::sampler::{Wrap, address};
 use crate::texture::{MipLevel, Role, TexelFormat, Texture2d};
-use crate::{TextureError, load};
+use crate::{TextureError, TextureLimits, load};
 use glam::{Vec2, Vec3, Vec4};
 use std::f32::consts::PI;
 use std::path::Path;
@@ -99,6 +99,10 @@ impl CubeMap {
         if h == 0 || (w as f32 / h as f32 - 2.0).abs() > 0.01 {
             return Err(TextureError::EquirectProportions { name: image.name().to_owned(), size: (w, h) });
         }
+        // Six faces of face_size squared: refused over the limits before
+        // any face is allocated (and 4 * face_size cannot overflow below them).
+        let six = face_size.checked_mul(6).unwrap_or(u32::MAX);
+        TextureLimits::default().check(&format!("{} as a cube map", image.name()), face_size, six)?;
         let ratio = w as f32 / (4 * face_size.max(1)) as f32; // panorama texels per face texel
         let level = if ratio > 4.0 { (ratio / 4.0).log2().ceil() as u32 } else { 0 };
         let filtered;

@@ -131,6 +131,23 @@ pub enum TextureError {
         /// Its width and height.
         size: (u32, u32),
     },
+    /// A texture (or an image's header) larger than lucent's
+    /// [`TextureLimits`](crate::TextureLimits), refused before allocating it.
+    #[error(
+        "{name} is {width}x{height}, over lucent's texture limits ({} texels a side, {} texels in all); \
+         downscale the image, or load it with larger TextureLimits if you trust it",
+        limits.max_dimension, limits.max_texels
+    )]
+    OverLimit {
+        /// The texture's name (its file when loaded).
+        name: String,
+        /// The width claimed.
+        width: u32,
+        /// The height claimed.
+        height: u32,
+        /// The limits it broke.
+        limits: crate::TextureLimits,
+    },
     /// A texture larger than the device can hold.
     #[error(
         "{name} is {width}x{height}, larger than the device's max_texture_dimension_2d limit of {limit}; \

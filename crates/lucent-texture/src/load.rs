@@ -1,8 +1,8 @@
 //! PNG, JPEG and Radiance HDR files to [`Texture2d`], with every decoder
 //! failure turned into a [`TextureError`] that names the file.
 
-use crate::TextureError;
 use crate::texture::{Role, Texture2d};
+use crate::{TextureError, TextureLimits};
 use image::{ImageError, ImageFormat};
 use std::path::{Path, PathBuf};
 
@@ -42,11 +42,19 @@ impl Kind {
 /// and ICC profiles are ignored: 8-bit colour is taken to be sRGB, as nearly
 /// every texture is. The texture has one level; call
 /// [`with_mips`](Texture2d::with_mips) for a chain.
+///
+/// Images over [`TextureLimits::default`] are refused from their header,
+/// before anything is allocated; [`load_with`] takes other limits.
 pub fn load(path: impl AsRef<Path>, role: Role) -> Result<Texture2d, TextureError> {
+    load_with(path, role, &TextureLimits::default())
+}
+
+/// [`load`] under `limits`.
+pub fn load_with(path: impl AsRef<Path>, role: Role, limits: &TextureLimits) -> Result<Texture2d, TextureError> {
     let path = path.as_ref();
     let bytes = read(path)?;
     let kind = sniff(&bytes, path)?;
-    decode_as(&bytes, kind, path, role)
+    decode_as(&bytes, kind, path, role, limits)
 }
 
 /// Loads a PNG file; anything else is an error naming what it is.
@@ -67,18 +75,23 @@ pub fn load_hdr(path: impl AsRef<Path>, role: Role) -> Result<Texture2d, Texture
 /// Decodes an encoded PNG, JPEG or HDR image held in memory (an
 /// `include_bytes!` asset, say); `name` stands for the file in messages.
 pub fn decode(bytes: &[u8], name: &str, role: Role) -> Result<Texture2d, TextureError> {
+    decode_with(bytes, name, role, &TextureLimits::default())
+}
+
+/// [`decode`] under `limits`.
+pub fn decode_with(bytes: &[u8], name: &str, role: Role, limits: &TextureLimits) -> Result<Texture2d, TextureError> {
     let path = Path::new(name);
-    decode_as(bytes, sniff(bytes, path)?, path, role)
+    decode_as(bytes, sniff(bytes, path)?, path, role, limits)
 }
 
 fn load_expecting(path: &Path, expected: Kind, role: Role) -> Result<Texture2d, TextureError> {
     let bytes = read(path)?;
     if image::guess_format(&bytes).is_err() {
         // Unrecognisable bytes go to the decoder asked for, which says what is wrong.
-        return decode_as(&bytes, expected, path, role);
+        return decode_as(&bytes, expected, path, role, &TextureLimits::default());
     }
     match sniff(&bytes, path)? {
-        kind if kind == expected => decode_as(&bytes, kind, path, role),
+        kind if kind == expected => decode_as(&bytes, kind, path, role, &TextureLimits::default()),
         kind => Err(TextureError::Decode {
             path: path.to_owned(),
             format: expected.name(),
@@ -133,10 +146,23 @@ fn format_name(f: ImageFormat) -> String {
     }
 }
 
-fn decode_as(bytes: &[u8], kind: Kind, path: &Path, role: Role) -> Result<Texture2d, TextureError> {
-    let image = image::load_from_memory_with_format(bytes, kind.image_format()).map_err(|e| error(e, kind, path))?;
-    let (w, h) = (image.width(), image.height());
+fn decode_as(
+    bytes: &[u8],
+    kind: Kind,
+    path: &Path,
+    role: Role,
+    limits: &TextureLimits,
+) -> Result<Texture2d, TextureError> {
     let name = path.display().to_string();
+    // The header alone first: a size over the limits is refused before the
+    // decoder allocates anything.
+    let reader = || image::ImageReader::with_format(std::io::Cursor::new(bytes), kind.image_format());
+    let (w, h) = reader().into_dimensions().map_err(|e| error(e, kind, path))?;
+    limits.check(&name, w, h)?;
+    let mut decoder = reader();
+    decoder.limits(limits.decoder());
+    let image = decoder.decode().map_err(|e| error(e, kind, path))?;
+    let (w, h) = (image.width(), image.height());
     if w == 0 || h == 0 {
         return Err(TextureError::EmptyImage { name });
     }

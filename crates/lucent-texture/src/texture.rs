@@ -8,6 +8,7 @@
 
 use crate::TextureError;
 use crate::color::{f16_to_f32, f32_to_f16, linear_to_srgb, srgb8_to_linear, unorm8};
+use crate::limits::{TextureLimits, byte_size};
 use glam::Vec4;
 use wgpu_types as wgt;
 
@@ -150,7 +151,14 @@ impl Texture2d {
         if width == 0 || height == 0 {
             return Err(TextureError::EmptyImage { name });
         }
-        let mut bytes = Vec::with_capacity(width as usize * height as usize * format.bytes_per_texel() as usize);
+        TextureLimits::default().check(&name, width, height)?;
+        let capacity = byte_size(width, height, format.bytes_per_texel()).ok_or_else(|| TextureError::OverLimit {
+            name: name.clone(),
+            width,
+            height,
+            limits: TextureLimits::default(),
+        })?;
+        let mut bytes = Vec::with_capacity(capacity);
         for y in 0..height {
             for x in 0..width {
                 encode_texel(format, role, f(x, y), &mut bytes);
@@ -283,7 +291,10 @@ pub(crate) fn check_raw(name: &str, width: u32, height: u32, len: usize) -> Resu
     if width == 0 || height == 0 {
         return Err(TextureError::EmptyImage { name: name.to_owned() });
     }
-    let expected = width as usize * height as usize * 4;
+    // Checked: u32::MAX squared times 4 does not fit in 64 bits.
+    let Some(expected) = byte_size(width, height, 4) else {
+        return Err(TextureError::OverLimit { name: name.to_owned(), width, height, limits: TextureLimits::default() });
+    };
     if len != expected {
         return Err(TextureError::RawSize { name: name.to_owned(), width, height, expected, actual: len });
     }

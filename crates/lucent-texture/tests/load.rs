@@ -242,6 +242,7 @@ fn kind(e: &TextureError) -> &'static str {
         TextureError::CrossProportions { .. } => "CrossProportions",
         TextureError::EquirectProportions { .. } => "EquirectProportions",
         TextureError::TooLarge { .. } => "TooLarge",
+        TextureError::OverLimit { .. } => "OverLimit",
     }
 }
 
@@ -262,7 +263,7 @@ fn every_bad_input_gives_its_error() {
         ("JPEG cut after its header", "Decode"),
         ("HDR cut in its header", "Decode"),
         ("HDR cut in its pixels", "Decode"),
-        ("PNG claiming 100000x100000", "Decode"),
+        ("PNG claiming 100000x100000", "OverLimit"),
         ("16-bit greyscale TIFF", "Unsupported"),
         ("BMP", "Unsupported"),
         ("a PNG given to load_jpeg", "Decode"),
