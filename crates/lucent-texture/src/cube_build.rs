@@ -101,7 +101,7 @@ impl CubeMap {
         }
         // Six faces of face_size squared: refused over the limits before
         // any face is allocated (and 4 * face_size cannot overflow below them).
-        let six = face_size.checked_mul(6).unwrap_or(u32::MAX);
+        let six = face_size.saturating_mul(6);
         TextureLimits::default().check(&format!("{} as a cube map", image.name()), face_size, six)?;
         let ratio = w as f32 / (4 * face_size.max(1)) as f32; // panorama texels per face texel
         let level = if ratio > 4.0 { (ratio / 4.0).log2().ceil() as u32 } else { 0 };
