@@ -15,8 +15,7 @@ use lucent_light::Lut2d;
 /// A lookup table rounded to half floats, as `GpuTexture::from_lut` stores
 /// it, so that the CPU reads exactly the texel values the GPU filters.
 pub fn as_uploaded(lut: &Lut2d) -> Lut2d {
-    let texels = lut.texels.iter().map(|t| t.map(|v| half::f16::from_f32(v).to_f32())).collect();
-    Lut2d { width: lut.width, height: lut.height, texels }
+    lut.map(|t| t.map(|v| half::f16::from_f32(v).to_f32()))
 }
 
 /// Rounds of timing per setting: see [`interleaved_medians`].

@@ -188,12 +188,12 @@ impl GpuTexture {
     pub fn from_lut(ctx: &GpuContext, label: &str, lut: &Lut2d) -> Result<Self, GpuError> {
         let too_large = |_| GpuError::Scene(format!("{label}: table too large"));
         let (width, height) =
-            (u32::try_from(lut.width).map_err(too_large)?, u32::try_from(lut.height).map_err(too_large)?);
+            (u32::try_from(lut.width()).map_err(too_large)?, u32::try_from(lut.height()).map_err(too_large)?);
         let max = ctx.device.limits().max_texture_dimension_2d;
         if width > max || height > max {
             return Err(GpuError::TargetSize { width, height, max });
         }
-        let halves: Vec<u16> = lut.texels.iter().flatten().map(|&v| half::f16::from_f32(v).to_bits()).collect();
+        let halves: Vec<u16> = lut.texels().iter().flatten().map(|&v| half::f16::from_f32(v).to_bits()).collect();
         let texture = ctx.device.create_texture_with_data(
             &ctx.queue,
             &wgpu::TextureDescriptor {

@@ -15,8 +15,7 @@ use lucent_light::{
 /// A table rounded to half floats, as the GPU stores it, so that the CPU
 /// samples exactly the texel values the GPU filters.
 fn as_uploaded(lut: &Lut2d) -> Lut2d {
-    let texels = lut.texels.iter().map(|t| t.map(|v| half::f16::from_f32(v).to_f32())).collect();
-    Lut2d { width: lut.width, height: lut.height, texels }
+    lut.map(|t| t.map(|v| half::f16::from_f32(v).to_f32()))
 }
 
 /// A coloured test pattern for the textured model.

@@ -14,6 +14,19 @@ pub enum LightError {
     /// A specular exponent that `pow` cannot take safely.
     #[error("specular exponent {0} is invalid; use a finite value >= 0 (the lecture uses 64)")]
     Exponent(f64),
+    /// A lookup table whose texel count is not `width * height`, or is zero.
+    #[error(
+        "a {width}x{height} lookup table needs width * height texels (at least one), but {texels} were given; \
+         pass one texel per cell, row by row"
+    )]
+    LutSize {
+        /// Texels per row given.
+        width: usize,
+        /// Rows given.
+        height: usize,
+        /// Texels given.
+        texels: usize,
+    },
     /// A colour or vector with a NaN or infinite component.
     #[error("{what} = {value:?} has a non-finite component; every component must be a finite number")]
     NonFinite {

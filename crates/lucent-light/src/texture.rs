@@ -5,6 +5,7 @@
 //! GPU samples (lucent-texture implements it for real textures, and
 //! [`Lut2d`] here for generated lookup tables).
 
+use crate::LightError;
 use glam::{DVec2, DVec3, DVec4};
 
 /// A texture plus its sampler, as a CPU model sees it.
@@ -88,17 +89,47 @@ impl TextureSampler for ConstantTexture {
 /// A grid of RGBA values sampled bilinearly with clamp-to-edge, the way
 /// WebGPU filters (texel centres at `(i + 0.5) / width`): lookup tables
 /// that models generate and upload as float textures.
+///
+/// The fields are private so that a table always has at least one texel and
+/// exactly `width * height` of them: sampling never indexes out of bounds.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Lut2d {
-    /// Texels per row.
-    pub width: usize,
-    /// Rows.
-    pub height: usize,
-    /// Row-major texels, `width * height` of them; row 0 is v = 0.
-    pub texels: Vec<[f32; 4]>,
+    width: usize,
+    height: usize,
+    texels: Vec<[f32; 4]>,
 }
 
 impl Lut2d {
+    /// A table of `width x height` row-major `texels` (row 0 is v = 0).
+    pub fn new(width: usize, height: usize, texels: Vec<[f32; 4]>) -> Result<Self, LightError> {
+        let expected = width.checked_mul(height).filter(|&n| n > 0);
+        match expected {
+            Some(n) if n == texels.len() => Ok(Self { width, height, texels }),
+            _ => Err(LightError::LutSize { width, height, texels: texels.len() }),
+        }
+    }
+
+    /// Texels per row.
+    pub fn width(&self) -> usize {
+        self.width
+    }
+
+    /// Rows.
+    pub fn height(&self) -> usize {
+        self.height
+    }
+
+    /// Row-major texels, `width * height` of them; row 0 is v = 0.
+    pub fn texels(&self) -> &[[f32; 4]] {
+        &self.texels
+    }
+
+    /// The same table with `f` applied to every texel (for example the
+    /// rounding of an upload to half floats).
+    pub fn map(&self, f: impl Fn([f32; 4]) -> [f32; 4]) -> Self {
+        Self { width: self.width, height: self.height, texels: self.texels.iter().map(|&t| f(t)).collect() }
+    }
+
     /// A table whose texel at (i, j) is `f(u, v)` at the texel's centre.
     pub fn from_fn(width: usize, height: usize, f: impl Fn(f64, f64) -> [f32; 4]) -> Self {
         let (width, height) = (width.max(1), height.max(1));

@@ -190,3 +190,21 @@ fn unlit_is_the_texel_tinted_and_ignores_the_light() {
     let s = SurfacePoint { uv, ..SurfacePoint::new(DVec3::new(0.0, 0.0, -3.0), DVec3::ZERO) };
     assert_eq!(Model::Unlit.shade(&s, &m, &dark, &ModelTextures::albedo(&albedo)), expect);
 }
+
+#[test]
+fn lookup_tables_are_never_empty_short_or_overflowing() {
+    use lucent_light::LightError;
+    for (w, h, n) in [(0, 4, 0), (4, 0, 0), (2, 2, 3), (2, 2, 5), (usize::MAX, 2, 1)] {
+        let e = Lut2d::new(w, h, vec![[0.0; 4]; n]).expect_err("a bad table");
+        assert!(matches!(e, LightError::LutSize { .. }), "{w}x{h} with {n}: {e}");
+        assert!(e.to_string().contains(&format!("a {w}x{h} lookup table")), "{e}");
+    }
+    // A good one samples anywhere, edges clamped, without indexing out of bounds.
+    let t = Lut2d::new(2, 1, vec![[0.0; 4], [1.0; 4]]).unwrap();
+    assert_eq!((t.width(), t.height(), t.texels().len()), (2, 1, 2));
+    assert_eq!(t.sample(DVec2::new(0.5, 0.5)).x, 0.5);
+    for uv in [DVec2::new(-5.0, 9.0), DVec2::new(1.0, 1.0), DVec2::new(f64::MAX, f64::MIN)] {
+        assert!(t.sample(uv).is_finite(), "{uv}");
+    }
+    assert_eq!(t.map(|v| v.map(|c| c * 2.0)).texels()[1], [2.0; 4]);
+}

@@ -189,8 +189,22 @@ pub fn srgb_encode(linear: f32) -> u8 {
 
 impl Image {
     /// The linear RGB of pixel `(x, y)`, y down.
+    ///
+    /// # Panics
+    ///
+    /// When `(x, y)` is outside the image, like slice indexing (without the
+    /// check, `x == width` would quietly read the next row's first pixel);
+    /// [`Self::get`] returns `None` instead.
     pub fn pixel(&self, x: u32, y: u32) -> [f32; 3] {
-        self.linear[(y as usize) * (self.width as usize) + x as usize]
+        self.get(x, y).unwrap_or_else(|| panic!("pixel ({x}, {y}) is outside the {}x{} image", self.width, self.height))
+    }
+
+    /// The linear RGB of pixel `(x, y)`, or `None` outside the image.
+    pub fn get(&self, x: u32, y: u32) -> Option<[f32; 3]> {
+        if x >= self.width || y >= self.height {
+            return None;
+        }
+        self.linear.get((y as usize) * (self.width as usize) + x as usize).copied()
     }
 
     /// The image as an 8-bit sRGB target would hold it, with alpha 255.

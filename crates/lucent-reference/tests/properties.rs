@@ -333,3 +333,18 @@ fn srgb_encoding_is_the_standard_curve() {
     let codes: Vec<u8> = (0..=4096).map(|i| srgb_encode(i as f32 / 4096.0)).collect();
     assert!(codes.windows(2).all(|w| w[0] <= w[1]));
 }
+
+#[test]
+fn pixels_outside_the_image_are_none_not_the_next_row() {
+    let image =
+        Image { width: 3, height: 2, linear: (0..6).map(|i| [i as f32; 3]).collect(), stats: Default::default() };
+    assert_eq!(image.get(2, 0), Some([2.0; 3]));
+    assert_eq!(image.get(0, 1), Some([3.0; 3]));
+    // x == width used to read (0, y + 1).
+    assert_eq!(image.get(3, 0), None);
+    assert_eq!(image.get(0, 2), None);
+    assert_eq!(image.get(u32::MAX, u32::MAX), None);
+    let panic = std::panic::catch_unwind(|| image.pixel(3, 0)).expect_err("out of bounds");
+    let message = panic.downcast_ref::<String>().cloned().unwrap_or_default();
+    assert_eq!(message, "pixel (3, 0) is outside the 3x2 image");
+}
