@@ -25,7 +25,8 @@ pub enum EvalError {
     },
     /// The image differs from its reference by more than the tolerance.
     #[error(
-        "{reference} differs: FLIP mean {mean:.4} (limit {mean_limit}), 99th percentile {p99:.4} (limit {p99_limit}); \
+        "{reference} differs: FLIP mean {mean:.4} (limit {mean_limit}), 99th percentile {p99:.4} (limit {p99_limit}), \
+         99.9th percentile {p999:.4} (limit {p999_limit}); \
          wrote {actual} and {difference}. If the change is intended, run `cargo xtask bless` and review the image"
     )]
     Mismatch {
@@ -43,6 +44,10 @@ pub enum EvalError {
         mean_limit: f32,
         /// Allowed 99th percentile.
         p99_limit: f32,
+        /// Measured 99.9th percentile.
+        p999: f32,
+        /// Allowed 99.9th percentile.
+        p999_limit: f32,
     },
     /// A chart could not be drawn or written.
     #[error("cannot write chart {path}: {reason}")]

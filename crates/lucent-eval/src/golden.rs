@@ -11,14 +11,34 @@ pub struct Tolerance {
     pub mean: f32,
     /// Limit on the FLIP 99th percentile.
     pub p99: f32,
+    /// Limit on the FLIP 99.9th percentile: a wrong area of 0.1% of the
+    /// image (a misplaced highlight, a missing shadow) pushes it to 0.3 or
+    /// more while leaving the mean and the 99th percentile nearly alone.
+    pub p999: f32,
+}
+
+impl Tolerance {
+    /// Whether `stats` are within every limit.
+    pub fn admits(&self, stats: &FlipStats) -> bool {
+        stats.mean <= self.mean && stats.p99 <= self.p99 && stats.p999 <= self.p999
+    }
+
+    /// For images of cube maps on backends that filter them differently:
+    /// desktop GL without `GL_TEXTURE_CUBE_MAP_SEAMLESS` filters each face
+    /// on its own, and the seams put the GL goldens at FLIP mean 0.004,
+    /// p99 0.067, p99.9 0.113 against the Vulkan references.
+    pub const CUBE_MAP_SEAMS: Tolerance = Tolerance { mean: 0.01, p99: 0.12, p999: 0.2 };
 }
 
 impl Default for Tolerance {
-    /// Room for the rounding differences between GPUs and drivers (+-2 LSB
-    /// of noise gives a FLIP mean of about 0.022), but not for a shifted
-    /// edge or a wrong highlight, which push the 99th percentile past 0.5.
+    /// Calibrated on the goldens: lavapipe and llvmpipe GL agree exactly
+    /// where no cube map is read, and a rounding change of one code in the
+    /// shaders moves a golden by at most FLIP mean 0.0036, p99 0.017, p99.9
+    /// 0.034. The limits leave room for a GPU that rounds differently, and
+    /// still fail a 2% hue change, a shifted highlight and a missing shadow
+    /// of a few hundred pixels (demos/tests/golden_mutations.rs).
     fn default() -> Self {
-        Self { mean: 0.03, p99: 0.35 }
+        Self { mean: 0.01, p99: 0.06, p999: 0.12 }
     }
 }
 
@@ -88,7 +108,7 @@ pub fn check_golden(
     let s = result.stats;
     // Remove stale failure images so that only current failures leave files.
     let (actual_path, diff_path) = (sibling(reference, "actual"), sibling(reference, "difference"));
-    if s.mean <= tolerance.mean && s.p99 <= tolerance.p99 {
+    if tolerance.admits(&s) {
         let _ = std::fs::remove_file(&actual_path);
         let _ = std::fs::remove_file(&diff_path);
         return Ok(GoldenReport::Matched(s));
@@ -101,7 +121,9 @@ pub fn check_golden(
         difference: diff_path,
         mean: s.mean,
         p99: s.p99,
+        p999: s.p999,
         mean_limit: tolerance.mean,
         p99_limit: tolerance.p99,
+        p999_limit: tolerance.p999,
     })
 }

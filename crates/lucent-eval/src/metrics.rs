@@ -10,6 +10,9 @@ pub struct FlipStats {
     pub mean: f32,
     /// 99th percentile of the per-pixel error.
     pub p99: f32,
+    /// 99.9th percentile: sees a wrong area of 0.1% of the image (65 pixels
+    /// at 256x256), which the mean and the 99th percentile let through.
+    pub p999: f32,
     /// Largest per-pixel error.
     pub max: f32,
 }
@@ -43,7 +46,12 @@ pub fn flip(reference: &RgbaImage, test: &RgbaImage) -> Result<FlipResult, EvalE
     let t = nv_flip::FlipImageRgb8::with_data(w, h, &rgb(test));
     let map = nv_flip::flip(r, t, nv_flip::DEFAULT_PIXELS_PER_DEGREE);
     let mut pool = nv_flip::FlipPool::from_image(&map);
-    let stats = FlipStats { mean: pool.mean(), p99: pool.get_percentile(0.99, false), max: pool.max_value() };
+    let stats = FlipStats {
+        mean: pool.mean(),
+        p99: pool.get_percentile(0.99, false),
+        p999: pool.get_percentile(0.999, false),
+        max: pool.max_value(),
+    };
     let colored = map.apply_color_lut(&nv_flip::magma_lut());
     let error_map = RgbImage::from_raw(w, h, colored.to_vec()).expect("nv-flip returns w*h*3 bytes");
     Ok(FlipResult { stats, error_map })

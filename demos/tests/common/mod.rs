@@ -21,13 +21,33 @@ pub fn ctx() -> &'static GpuContext {
 /// with `tests/golden/NAME.png` (or rewrites it under `LUCENT_BLESS=1`).
 #[allow(dead_code)]
 pub fn golden<D: Demo>(name: &str, sets: &[&str]) {
+    golden_within::<D>(name, sets, Tolerance::default());
+}
+
+/// [`golden`] for an image that reads a cube map, which desktop GL filters
+/// with seams (see `Tolerance::CUBE_MAP_SEAMS`).
+#[allow(dead_code)]
+pub fn golden_cube<D: Demo>(name: &str, sets: &[&str]) {
+    golden_within::<D>(name, sets, Tolerance::CUBE_MAP_SEAMS);
+}
+
+/// [`golden`] with its own tolerance.
+#[allow(dead_code)]
+pub fn golden_within<D: Demo>(name: &str, sets: &[&str], tolerance: Tolerance) {
     let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
     let knobs = knobs_for::<D>(&sets).unwrap();
     let (image, _, _) = render_image::<D>(ctx(), &knobs, (256, 256), 1).unwrap_or_else(|e| panic!("{e}"));
     let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/golden").join(format!("{name}.png"));
-    match check_golden(&path, &image, Tolerance::default()) {
+    match check_golden(&path, &image, tolerance) {
         Ok(GoldenReport::Matched(s)) => {
-            eprintln!("{name}: FLIP mean {:.4}, p99 {:.4} on {}", s.mean, s.p99, ctx().describe())
+            eprintln!(
+                "{name}: FLIP mean {:.5}, p99 {:.4}, p99.9 {:.4}, max {:.4} on {}",
+                s.mean,
+                s.p99,
+                s.p999,
+                s.max,
+                ctx().describe()
+            )
         }
         Ok(GoldenReport::Blessed(p)) => eprintln!("{name}: blessed {}", p.display()),
         Err(e) => panic!("{e}"),
