@@ -79,11 +79,14 @@ fn shadow_missing(img: &RgbaImage) -> RgbaImage {
     out
 }
 
+/// A named change to an image.
+type Mutation = (&'static str, fn(&RgbaImage) -> RgbaImage);
+
 fn check(name: &str, image: RgbaImage, tolerance: Tolerance) {
     let golden = reference(name);
     let s = flip(&golden, &image).unwrap().stats;
     assert!(tolerance.admits(&s), "{name} as rendered fails its own tolerance: {s:?}");
-    let mutations: [(&str, fn(&RgbaImage) -> RgbaImage); 3] = [
+    let mutations: [Mutation; 3] = [
         ("hue turned 2%", hue_turned),
         ("highlight shifted", highlight_shifted),
         ("256-pixel shadow missing", shadow_missing),
