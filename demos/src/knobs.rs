@@ -35,6 +35,9 @@ pub enum KnobKind {
         /// Largest channel value (1 for reflectances, more for lights).
         max: f64,
     },
+    /// A file to read (an image, a model); empty for none. The demo opens
+    /// it and reports a bad file as an error naming it.
+    File,
 }
 
 /// A knob's current value.
@@ -50,6 +53,8 @@ pub enum KnobValue {
     Choice(usize),
     /// For [`KnobKind::Color`].
     Color([f64; 3]),
+    /// For [`KnobKind::File`]: index into the knobs' path table (0: none).
+    File(usize),
 }
 
 /// The declaration of one knob.
@@ -87,6 +92,10 @@ impl KnobSpec {
     ) -> Self {
         Self { name, help, kind: KnobKind::Choice(choices), default: KnobValue::Choice(default) }
     }
+    /// A file knob, empty by default.
+    pub const fn file(name: &'static str, help: &'static str) -> Self {
+        Self { name, help, kind: KnobKind::File, default: KnobValue::File(0) }
+    }
     /// A colour knob.
     pub const fn color(name: &'static str, help: &'static str, max: f64, default: [f64; 3]) -> Self {
         Self { name, help, kind: KnobKind::Color { max }, default: KnobValue::Color(default) }
@@ -100,6 +109,7 @@ impl KnobSpec {
             KnobKind::Bool => "true | false".into(),
             KnobKind::Choice(c) => c.join(" | "),
             KnobKind::Color { max } => format!("r,g,b each 0..={max}"),
+            KnobKind::File => "a file path (empty: none)".into(),
         }
     }
 
@@ -111,6 +121,8 @@ impl KnobSpec {
             (KnobValue::Choice(i), KnobKind::Choice(c)) => c.get(*i).copied().unwrap_or("?").to_string(),
             (KnobValue::Color([r, g, b]), _) => format!("{r},{g},{b}"),
             (KnobValue::Choice(i), _) => format!("{i}"),
+            (KnobValue::File(0), _) => "none".into(),
+            (KnobValue::File(i), _) => format!("file #{i}"),
         }
     }
 
@@ -154,6 +166,8 @@ impl KnobSpec {
                 }
                 Ok(KnobValue::Color(rgb))
             }
+            // The path itself is kept by `Knobs::set`.
+            KnobKind::File => Ok(KnobValue::File(0)),
         }
     }
 }
@@ -166,6 +180,9 @@ pub struct Knobs {
     values: Vec<KnobValue>,
     /// Which knobs the user set (by `--set` or a key), as opposed to defaults.
     touched: Vec<bool>,
+    /// The paths of file knobs; `KnobValue::File(i)` is `paths[i]`, and
+    /// `paths[0]` is the empty "none".
+    paths: Vec<String>,
 }
 
 impl Knobs {
@@ -173,7 +190,7 @@ impl Knobs {
     pub fn new(demo: &'static str, specs: Vec<KnobSpec>) -> Self {
         let values = specs.iter().map(|s| s.default).collect();
         let touched = vec![false; specs.len()];
-        Self { demo, specs, values, touched }
+        Self { demo, specs, values, touched, paths: vec![String::new()] }
     }
 
     /// The declarations.
@@ -195,7 +212,14 @@ impl Knobs {
             DemoError::Usage(format!("--set expects name=value, got {assignment:?}; list the knobs with --knobs"))
         })?;
         let i = self.index(name.trim())?;
-        self.values[i] = self.specs[i].parse(value)?;
+        self.values[i] = match self.specs[i].kind {
+            KnobKind::File if value.trim().is_empty() => KnobValue::File(0),
+            KnobKind::File => {
+                self.paths.push(value.trim().to_string());
+                KnobValue::File(self.paths.len() - 1)
+            }
+            _ => self.specs[i].parse(value)?,
+        };
         self.touched[i] = true;
         Ok(())
     }
@@ -238,6 +262,15 @@ impl Knobs {
         match (&self.values[i], &self.specs[i].kind) {
             (KnobValue::Choice(c), KnobKind::Choice(names)) => names[*c],
             (other, _) => panic!("knob {name} is {other:?}, not a choice"),
+        }
+    }
+
+    /// A file knob's path, `None` when it names no file.
+    pub fn file(&self, name: &str) -> Option<&str> {
+        match self.value(name) {
+            KnobValue::File(0) => None,
+            KnobValue::File(i) => self.paths.get(*i).map(String::as_str),
+            other => panic!("knob {name} is {other:?}, not a file"),
         }
     }
 
@@ -298,7 +331,10 @@ impl Knobs {
     /// "name = value" of knob `index`.
     pub fn describe(&self, index: usize) -> String {
         match self.specs.get(index) {
-            Some(s) => format!("{} = {}", s.name, s.format(&self.values[index])),
+            Some(s) => match self.values[index] {
+                KnobValue::File(i) if i > 0 => format!("{} = {}", s.name, self.paths[i]),
+                v => format!("{} = {}", s.name, s.format(&v)),
+            },
             None => String::new(),
         }
     }

@@ -15,10 +15,10 @@ use lucent_texture::{Role, SamplerPreset, Texture2d, brick, checker, grid};
 /// The slide projector's scene and the slide it throws.
 pub struct ProjectorDemo {
     view: ForwardView,
-    /// The uploaded slide and the pattern it holds: re-uploaded only when
-    /// the pattern changes.
-    slide: Option<(GpuTexture, &'static str)>,
-    wanted: &'static str,
+    /// The uploaded slide and what it holds (a pattern's name or a file's
+    /// path): re-uploaded only when that changes.
+    slide: Option<(GpuTexture, String)>,
+    wanted: String,
 }
 
 impl ProjectorDemo {
@@ -34,8 +34,21 @@ impl ProjectorDemo {
             .map_err(|e| DemoError::Usage(format!("{e} (knobs projector_x/y/z, target_x/y/z, fov, aspect)")))
     }
 
-    /// The slide of `pattern`, 256x256 sRGB; it is read at level 0, so no mips.
-    pub fn slide(pattern: &str) -> Result<Texture2d, DemoError> {
+    /// What the slide shows: the `image_file` knob's file if set, else the
+    /// `image` knob's pattern.
+    pub fn slide_source(knobs: &Knobs) -> String {
+        knobs.file("image_file").map_or_else(|| knobs.choice("image").to_string(), String::from)
+    }
+
+    /// The slide from `source`: a file (PNG, JPEG or HDR, within lucent's
+    /// texture limits) or one of the patterns at 256x256 sRGB. It is read
+    /// at level 0, so no mips.
+    pub fn slide(source: &str) -> Result<Texture2d, DemoError> {
+        if !["checker", "grid", "brick"].contains(&source) {
+            return lucent_texture::load(source, Role::Color)
+                .map_err(|e| DemoError::Usage(format!("knob image_file: {e}")));
+        }
+        let pattern = source;
         let warm = Vec4::new(1.0, 0.85, 0.3, 1.0);
         let cool = Vec4::new(0.1, 0.3, 0.9, 1.0);
         let texture = match pattern {
@@ -101,6 +114,7 @@ impl Demo for ProjectorDemo {
                 &["checker", "grid", "brick"],
                 0,
             ),
+            KnobSpec::file("image_file", "a PNG, JPEG or HDR file to project instead of the pattern"),
             KnobSpec::boolean(
                 "reject_behind",
                 "points behind the projector (w <= 0) get no slide; off shows the lecture's back-projection",
@@ -122,11 +136,10 @@ impl Demo for ProjectorDemo {
     }
 
     fn new(ctx: &GpuContext, format: wgpu::TextureFormat, knobs: &Knobs) -> Result<Self, DemoError> {
-        Ok(Self {
-            view: ForwardView::new(ctx, format, Self::scene(knobs)?),
-            slide: None,
-            wanted: knobs.choice("image"),
-        })
+        // A bad file is reported before any frame is drawn.
+        let wanted = Self::slide_source(knobs);
+        Self::slide(&wanted)?;
+        Ok(Self { view: ForwardView::new(ctx, format, Self::scene(knobs)?), slide: None, wanted })
     }
 
     fn knobs_changed(&mut self, knobs: &mut Knobs) -> Result<(), DemoError> {
@@ -135,7 +148,7 @@ impl Demo for ProjectorDemo {
         for o in &mut self.view.scene.objects {
             o.material = Self::material(knobs, o.material.color)?;
         }
-        self.wanted = knobs.choice("image");
+        self.wanted = Self::slide_source(knobs);
         Ok(())
     }
 
@@ -153,11 +166,11 @@ impl Demo for ProjectorDemo {
     ) -> Result<(), DemoError> {
         self.view.prepare(ctx, camera)?;
         if self.slide.as_ref().is_none_or(|(_, made_for)| *made_for != self.wanted) {
-            let texture = GpuTexture::from_texture2d(ctx, &Self::slide(self.wanted)?, &SamplerPreset::LINEAR_CLAMP)?;
+            let texture = GpuTexture::from_texture2d(ctx, &Self::slide(&self.wanted)?, &SamplerPreset::LINEAR_CLAMP)?;
             for i in 0..self.view.scene.objects.len() {
                 self.view.renderer.set_texture(ctx, i, TextureSlot::Albedo, &texture)?;
             }
-            self.slide = Some((texture, self.wanted));
+            self.slide = Some((texture, self.wanted.clone()));
         }
         self.view.encode(target, encoder, timer);
         Ok(())

@@ -24,7 +24,7 @@ fn gpu_and_reference(ctx: &GpuContext, sets: &[&str]) -> (image::RgbaImage, imag
     let (gpu, _, _) = render_image::<ProjectorDemo>(ctx, &knobs, (SIZE, SIZE), 1).unwrap();
     let mut scene = ProjectorDemo::scene(&knobs).unwrap();
     scene.camera = ProjectorDemo::initial_view().camera(1.0);
-    let slide = ProjectorDemo::slide(knobs.choice("image")).unwrap();
+    let slide = ProjectorDemo::slide(&ProjectorDemo::slide_source(&knobs)).unwrap();
     let sampler = Sampled { texture: &slide, preset: SamplerPreset::LINEAR_CLAMP };
     // The forward pass has no shadows.
     let settings = RenderSettings { shadows: false, ..RenderSettings::new(SIZE, SIZE) };
@@ -88,4 +88,21 @@ fn degenerate_projectors_are_refused_with_the_knobs_to_change() {
     for bad in ["fov=0", "fov=180", "aspect=0", "blend=1.5", "projector_y=nan"] {
         assert!(knobs_for::<ProjectorDemo>(&[bad.to_string()]).is_err(), "{bad} accepted");
     }
+}
+
+#[test]
+#[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
+fn gpu_a_slide_from_a_file_matches_the_reference_and_a_bad_file_is_named() {
+    let ctx = ctx();
+    let file = concat!(env!("CARGO_MANIFEST_DIR"), "/../assets/textures/brick-albedo.png");
+    let set = format!("image_file={file}");
+    let (gpu, reference) = gpu_and_reference(&ctx, &[set.as_str()]);
+    let s = flip(&reference, &gpu).unwrap().stats;
+    assert!(s.mean < 0.005, "brick slide: FLIP mean {:.4} (p99 {:.4})", s.mean, s.p99);
+    // It differs from the default checker slide: the file was read.
+    let (checker, _) = gpu_and_reference(&ctx, &[]);
+    assert!(flip(&checker, &gpu).unwrap().stats.mean > 0.02);
+    let knobs = knobs_for::<ProjectorDemo>(&["image_file=/nonexistent/slide.png".to_string()]).unwrap();
+    let e = render_image::<ProjectorDemo>(&ctx, &knobs, (32, 32), 1).err().expect("a missing file");
+    assert!(e.to_string().contains("knob image_file") && e.to_string().contains("/nonexistent/slide.png"), "{e}");
 }
