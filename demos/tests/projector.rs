@@ -103,6 +103,6 @@ fn gpu_a_slide_from_a_file_matches_the_reference_and_a_bad_file_is_named() {
     let (checker, _) = gpu_and_reference(&ctx, &[]);
     assert!(flip(&checker, &gpu).unwrap().stats.mean > 0.02);
     let knobs = knobs_for::<ProjectorDemo>(&["image_file=/nonexistent/slide.png".to_string()]).unwrap();
-    let e = render_image::<ProjectorDemo>(&ctx, &knobs, (32, 32), 1).err().expect("a missing file");
+    let e = render_image::<ProjectorDemo>(&ctx, &knobs, (32, 32), 1).expect_err("a missing file");
     assert!(e.to_string().contains("knob image_file") && e.to_string().contains("/nonexistent/slide.png"), "{e}");
 }
