@@ -135,8 +135,13 @@ pub const SWEEPS: &[SweepDef] = &[
     },
     SweepDef {
         name: "fresnel",
-        about: "Schlick against exact Fresnel over every angle (0 to 90 degrees) and index (1.1 to 2.4), from outside and from inside (total internal reflection included): the largest and mean error, the naive Schlick's error inside, and the exact formula's f32 error on the GPU, against the GPU time of a compute pass evaluating each on 940k inputs",
+        about: "Schlick against exact Fresnel over every angle (0 to 90 degrees) and index of the demo's knob (1.0 to 2.5), from outside and from inside (total internal reflection included): the largest error of Schlick, of the naive Schlick inside, and of the exact formula in f32 on the GPU, against the GPU time of a compute pass evaluating each on 1.08M inputs (means in the CSV)",
         run: Runner::Gpu(|ctx| sweeps::fresnel::run(ctx).map(Into::into)),
+    },
+    SweepDef {
+        name: "fresnel-index",
+        about: "Schlick's worst and mean error over 0 to 90 degrees against the index, 1.0 to 2.5 every 0.01, air into the medium, one line each; CPU only",
+        run: Runner::Cpu(|| sweeps::fresnel::run_index().map(Into::into)),
     },
     SweepDef {
         name: "dispersion",

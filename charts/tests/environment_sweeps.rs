@@ -26,10 +26,14 @@ fn schlick_errors_over_the_grid() {
     let (outside, inside) = inputs.split_at(inputs.len() / 2);
     let (out_max, out_mean, (angle, _, n)) = error_of(outside, fresnel_schlick);
     let (in_max, _, _) = error_of(inside, fresnel_schlick);
-    // Schlick is worst at the smallest index, near grazing: 0.21 at 83
-    // degrees for n = 1.1 (where R0 is only 0.002).
-    assert!((0.15..0.3).contains(&out_max) && angle > 75.0 && (n - 1.1).abs() < 1e-6, "{out_max} at {angle}, {n}");
-    assert!(out_mean < 0.02, "{out_mean}");
+    // Schlick is worst at the smallest index, at grazing: at n = 1 there is
+    // no interface (exact R = 0) and Schlick's (1 - cos)^5 reaches 1.
+    assert!((out_max - 1.0).abs() < 1e-9 && angle > 89.9 && n == 1.0, "{out_max} at {angle}, {n}");
+    assert!(out_mean < 0.03, "{out_mean}");
+    // From n = 1.1 on, 0.21 at 83 degrees (where R0 is only 0.002).
+    let glassy: Vec<_> = outside.iter().copied().filter(|i| i[2] >= 1.1 - 1e-6).collect();
+    let (max, _, (angle, _, n)) = error_of(&glassy, fresnel_schlick);
+    assert!((0.15..0.3).contains(&max) && angle > 75.0 && (n - 1.1).abs() < 1e-6, "{max} at {angle}, {n}");
     // Inside, Schlick with the transmitted cosine is reciprocal (the same
     // error as outside, at the refracted angle) and reflects totally where
     // the exact formula does; the naive form, with the incident cosine,
@@ -59,7 +63,7 @@ fn ctx() -> GpuContext {
 fn gpu_the_fresnel_and_dispersion_sweeps_write_their_rows() {
     let out = out_dir("environment-sweeps-test");
     let written = run(&["fresnel".to_string(), "dispersion".to_string()], &out).unwrap_or_else(|e| panic!("{e}"));
-    assert!(written.iter().any(|l| l.starts_with("fresnel: 4 points")), "{written:?}");
+    assert!(written.iter().any(|l| l.starts_with("fresnel: 3 points")), "{written:?}");
     assert!(written.iter().any(|l| l.starts_with("dispersion: 4 points")), "{written:?}");
     let rows = csv(&out, "fresnel");
     let labels: Vec<&str> = rows[1..].iter().map(|r| r[0].as_str()).collect();
@@ -90,4 +94,20 @@ fn gpu_the_mirror_error_grows_away_from_the_capture_point() {
         let y = |i: usize| points[i].1;
         assert!(y(0) < 0.08 && y(1) > 1.8 * y(0) && y(2) > 2.5 * y(0), "{name}: {points:?}");
     }
+}
+
+#[test]
+fn schlicks_error_against_the_index_falls_from_1_at_n_1() {
+    let series = lucent_charts::sweeps::fresnel::index_series();
+    assert_eq!(series.len(), 2, "one line per measure");
+    let (worst, mean) = (&series[0].1, &series[1].1);
+    assert_eq!((worst.len(), worst[0].0, worst[worst.len() - 1].0), (151, 1.0, 2.5));
+    let at = |s: &[(f64, f64)], n: f64| s.iter().find(|p| (p.0 - n).abs() < 1e-9).unwrap().1;
+    // The figures the README quotes: 1.0 at n = 1, about 0.32 at 1.05, 0.21 at 1.1.
+    assert!((at(worst, 1.0) - 1.0).abs() < 1e-9);
+    assert!((0.28..0.36).contains(&at(worst, 1.05)), "{}", at(worst, 1.05));
+    assert!((0.18..0.24).contains(&at(worst, 1.1)), "{}", at(worst, 1.1));
+    // Falling over the low indices, and the mean far below the worst.
+    assert!(worst.windows(2).take(30).all(|w| w[1].1 < w[0].1));
+    assert!(worst.iter().zip(mean).all(|(w, m)| m.1 < w.1));
 }

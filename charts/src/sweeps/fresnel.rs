@@ -1,11 +1,14 @@
 //! Fresnel (9.d3d.fresnel): Schlick's approximation against the exact
-//! unpolarised reflectance over every angle and every index from 1.1 to
-//! 2.4, from outside (air into the medium) and from inside (the medium into
+//! unpolarised reflectance over every angle and every index of the demo's
+//! `ior` knob, 1.0 to 2.5, from outside (air into the medium) and from inside (the medium into
 //! air, with total internal reflection beyond the critical angle), against
 //! the cost of evaluating each on the GPU.
 //!
 //! The grid: incidence angles 0 to 90 degrees every 0.05 degrees, indices
-//! 1.1 to 2.4 every 0.005, both sides: 1801 x 261 x 2 = 940,122 inputs.
+//! 1.0 to 2.5 every 0.005, both sides: 1801 x 301 x 2 = 1,084,202 inputs.
+//! Every point of the cost chart is a worst error over the grid (the means
+//! are in the CSV), so its front compares like with like; `fresnel-index`
+//! draws the worst and the mean error against the index, one line each.
 //! The errors of Schlick's are computed in f64 (`fresnel_schlick` against
 //! `fresnel_dielectric`); the exact formula has no error of its own, so its
 //! point shows what the GPU's f32 costs it instead: the WGSL
@@ -25,10 +28,11 @@ use lucent_light::{fresnel_dielectric, fresnel_schlick, wgsl};
 
 /// Angle step of the grid, degrees.
 pub const ANGLE_STEP_DEG: f64 = 0.05;
-/// The smallest index of the grid.
-pub const MIN_INDEX: f64 = 1.1;
-/// The largest index of the grid.
-pub const MAX_INDEX: f64 = 2.4;
+/// The smallest index of the grid: the demo's knob goes down to 1, where
+/// there is no interface and Schlick's `(1 - cos)^5` is all error.
+pub const MIN_INDEX: f64 = 1.0;
+/// The largest index of the grid (the demo's knob's top).
+pub const MAX_INDEX: f64 = 2.5;
 /// Index step of the grid.
 pub const INDEX_STEP: f64 = 0.005;
 /// Runs per timing measurement (the median is taken).
@@ -148,45 +152,71 @@ pub fn run(ctx: &GpuContext) -> Result<Sweep, String> {
 
     let mut sweep = Sweep::new(
         "fresnel",
-        "Fresnel: Schlick vs exact, 0-90 degrees, n 1.1-2.4, outside and inside",
-        "|R - exact| (max or mean over the grid)",
-        "GPU compute pass, 940k evaluations",
+        "Fresnel: Schlick vs exact, 0-90 degrees, n 1.0-2.5, outside and inside",
+        "largest |R - exact| over the grid",
+        "GPU compute pass, 1.08M evaluations",
     );
     let at = |a: (f64, f64, f64)| format!("{:.2} deg, {:.3} -> {:.3}", a.0, a.1, a.2);
     sweep.push(
-        "exact in f32 on the GPU (max)",
+        "exact in f32 on the GPU",
         &[("function", "fresnel_dielectric".into()), ("mean", format!("{f32_mean:.3e}"))],
         times[0],
         f32_max,
     );
     sweep.push(
-        "Schlick max",
+        "Schlick",
         &[
             ("function", "fresnel_schlick".into()),
+            ("mean", format!("{s_mean:.5}")),
             ("at", at(s_at)),
             ("outside_max", format!("{out_max:.4} at {}", at(out_at))),
             ("inside_max", format!("{in_max:.4} at {}", at(in_at))),
+            ("outside_mean", format!("{out_mean:.5}")),
+            ("inside_mean", format!("{in_mean:.5}")),
         ],
         times[1],
         s_max,
     );
     sweep.push(
-        "Schlick mean",
-        &[
-            ("function", "fresnel_schlick".into()),
-            ("outside_mean", format!("{out_mean:.5}")),
-            ("inside_mean", format!("{in_mean:.5}")),
-        ],
-        times[1],
-        s_mean,
-    );
-    sweep.push(
-        "naive Schlick inside (max)",
+        "naive Schlick inside",
         &[("function", "schlick_naive".into()), ("at", at(naive_at)), ("inside_mean", format!("{naive_mean:.4}"))],
         times[2],
         naive_max,
     );
     Ok(sweep)
+}
+
+/// Schlick's error at each index of the knob's range (every 0.01), from
+/// outside, over every angle of the grid: its worst and its mean, one line
+/// each. The exact formula has no error here (it is the reference).
+pub fn index_series() -> Vec<(String, Vec<(f64, f64)>)> {
+    let angles = (90.0 / ANGLE_STEP_DEG).round() as usize;
+    let steps = ((MAX_INDEX - MIN_INDEX) / 0.01).round() as usize;
+    let (mut worst, mut mean) = (Vec::new(), Vec::new());
+    for k in 0..=steps {
+        let n = MIN_INDEX + k as f64 * 0.01;
+        let errors: Vec<f64> = (0..=angles)
+            .map(|a| {
+                let c = (a as f64 * ANGLE_STEP_DEG).to_radians().cos().max(0.0);
+                (fresnel_schlick(c, 1.0, n) - fresnel_dielectric(c, 1.0, n)).abs()
+            })
+            .collect();
+        worst.push((n, errors.iter().copied().fold(0.0, f64::max)));
+        mean.push((n, errors.iter().sum::<f64>() / errors.len() as f64));
+    }
+    vec![("Schlick, worst over 0-90 degrees".into(), worst), ("Schlick, mean over 0-90 degrees".into(), mean)]
+}
+
+/// `fresnel-index`: [`index_series`] as a chart.
+pub fn run_index() -> Result<crate::SeriesChart, String> {
+    Ok(crate::SeriesChart {
+        name: "fresnel-index".into(),
+        title: "Fresnel: Schlick against the exact reflectance, air into the medium".into(),
+        x_label: "index of refraction n (the fresnel demo's ior knob)".into(),
+        y_label: "|R_Schlick - R_exact| over 0-90 degrees".into(),
+        series: index_series(),
+        log_y: true,
+    })
 }
 
 #[cfg(test)]
@@ -196,10 +226,10 @@ mod tests {
     #[test]
     fn the_grid_covers_both_sides_and_every_angle() {
         let g = grid();
-        assert_eq!(g.len(), 2 * 1801 * 261);
-        assert_eq!(g[0], [1.0, 1.0, 1.1, 0.0]);
+        assert_eq!(g.len(), 2 * 1801 * 301);
+        assert_eq!(g[0], [1.0, 1.0, 1.0, 0.0]);
         assert!(g[1800][0].abs() < 1e-6, "the last angle is 90 degrees");
-        assert_eq!((g[g.len() - 1][1], g[g.len() - 1][2]), (2.4, 1.0));
+        assert_eq!((g[g.len() - 1][1], g[g.len() - 1][2]), (2.5, 1.0));
     }
 
     #[test]
