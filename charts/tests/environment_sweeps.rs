@@ -67,10 +67,12 @@ fn gpu_the_fresnel_and_dispersion_sweeps_write_their_rows() {
     assert!(written.iter().any(|l| l.starts_with("dispersion: 4 points")), "{written:?}");
     let rows = csv(&out, "fresnel");
     let labels: Vec<&str> = rows[1..].iter().map(|r| r[0].as_str()).collect();
-    assert_eq!(labels, ["exact in f32 on the GPU (max)", "Schlick max", "Schlick mean", "naive Schlick inside (max)"]);
+    // One measure for every point: the worst error over the grid.
+    assert_eq!(labels, ["exact in f32 on the GPU", "Schlick", "naive Schlick inside"]);
     let error = |r: &[String]| r[r.len() - 2].parse::<f64>().unwrap();
     // The GPU's f32 exact formula is far more accurate than Schlick's.
-    assert!(error(&rows[1]) < 1e-3 && error(&rows[2]) > 0.1, "{rows:?}");
+    // The grid reaches n = 1, where Schlick's worst error is exactly 1.
+    assert!(error(&rows[1]) < 1e-3 && (error(&rows[2]) - 1.0).abs() < 1e-6, "{rows:?}");
     let rows = csv(&out, "dispersion");
     let labels: Vec<&str> = rows[1..].iter().map(|r| r[0].as_str()).collect();
     assert_eq!(labels, ["N=3 (per channel)", "N=4", "N=8", "N=16"]);
