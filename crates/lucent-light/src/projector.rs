@@ -5,7 +5,7 @@
 //! The divide by w is `lucent_projector::ProjectiveLookup`, so the rule for
 //! points behind the projector is written once.
 
-use crate::{Lights, Material, TextureSampler, lambert, safe_normalize};
+use crate::{Lights, Material, TextureSampler, diffuse};
 use glam::{DVec3, DVec4};
 use lucent_projector::ProjectiveLookup;
 
@@ -50,12 +50,7 @@ pub fn projected(
     lights: &Lights,
     slide: &dyn TextureSampler,
 ) -> DVec3 {
-    let n = safe_normalize(normal);
-    let mut light = lights.ambient;
-    for l in lights.items() {
-        light += l.color * lambert(n, l.to_light(position));
-    }
-    let shaded = material.color * light;
+    let shaded = diffuse(normal, position, material, lights);
     let blend = material.params.x.clamp(0.0, 1.0);
     shaded * (1.0 - blend) + slide_color(position, lights, slide) * blend
 }

@@ -39,13 +39,7 @@ fn projected(
     slide: texture_2d<f32>,
     slide_sampler: sampler,
 ) -> vec3<f32> {
-    let n = safe_normalize(normal);
-    var light = lights.ambient.rgb;
-    for (var i = 0u; i < min(lights.count, MAX_LIGHTS); i++) {
-        let l = lights.items[i];
-        light += l.color.rgb * lambert(n, to_light(l, position));
-    }
-    let shaded = material.color * light;
+    let shaded = diffuse(normal, position, material);
     let blend = clamp(material.params.x, 0.0, 1.0);
     return shaded * (1.0 - blend) + slide_color(position, slide, slide_sampler) * blend;
 }
