@@ -1,6 +1,11 @@
-//! The demo binaries run headless as a user would run them.
+//! The demo binaries run headless as a user would run them: each reports
+//! its frame times, and its default image is its golden.
 
+use lucent_eval::{Tolerance, flip};
 use std::process::Command;
+
+/// The demos whose default image reads a cube map (see `Tolerance::CUBE_MAP_SEAMS`).
+const CUBE_MAPPED: [&str; 4] = ["envmap", "fresnel", "glsldispersion", "reflection"];
 
 #[test]
 #[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
@@ -26,6 +31,18 @@ fn gpu_binaries_write_a_png_and_report_frame_times() {
         assert!(stdout.contains("GPU time") || stdout.contains("no GPU timestamps"), "{name}: {stdout}");
         let img = image::open(&png).unwrap();
         assert_eq!((img.width(), img.height()), (96, 64));
+        // The default image, as the golden tests render it (256x256, one frame).
+        let out = Command::new(bins.join(name))
+            .args(["--size", "256x256", "--frames", "1", "--out"])
+            .arg(&png)
+            .output()
+            .unwrap();
+        assert!(out.status.success(), "{name}: {}", String::from_utf8_lossy(&out.stderr));
+        let golden = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/golden").join(format!("{name}.png"));
+        let golden = image::open(&golden).unwrap_or_else(|e| panic!("{name}: no golden {}: {e}", golden.display()));
+        let s = flip(&golden.to_rgba8(), &image::open(&png).unwrap().to_rgba8()).unwrap().stats;
+        let tolerance = if CUBE_MAPPED.contains(&name) { Tolerance::CUBE_MAP_SEAMS } else { Tolerance::default() };
+        assert!(tolerance.admits(&s), "{name}: the binary's default image differs from its golden: {s:?}");
     }
     std::fs::remove_dir_all(&dir).unwrap();
 }
