@@ -1,0 +1,73 @@
+//! The README's figures come from the committed charts: each figure below is
+//! read from its CSV under docs/charts, formatted as the README prints it,
+//! and must appear in the README in its sentence. Regenerating a chart
+//! (`cargo xtask chart NAME --out docs/charts`) with different results makes
+//! this test fail until the README says what the chart now shows.
+
+use std::path::Path;
+
+/// One CSV row as fields (quoted fields may hold commas).
+fn fields(line: &str) -> Vec<String> {
+    let (mut out, mut field, mut quoted) = (Vec::new(), String::new(), false);
+    for ch in line.chars() {
+        match ch {
+            '"' => quoted = !quoted,
+            ',' if !quoted => out.push(std::mem::take(&mut field)),
+            c => field.push(c),
+        }
+    }
+    out.push(field);
+    out
+}
+
+/// The rows of `docs/charts/NAME.csv` as (header -> value) maps.
+fn csv(name: &str) -> Vec<std::collections::HashMap<String, String>> {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../docs/charts").join(format!("{name}.csv"));
+    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    let mut lines = text.lines();
+    let header = fields(lines.next().expect("a header"));
+    lines.map(|l| header.iter().cloned().zip(fields(l)).collect()).collect()
+}
+
+fn number(row: &std::collections::HashMap<String, String>, column: &str) -> f64 {
+    row[column].trim().parse().unwrap_or_else(|_| panic!("{column} = {:?} is not a number", row[column]))
+}
+
+/// The README with every run of whitespace made one space, so a sentence
+/// can wrap anywhere.
+fn readme() -> String {
+    let text = std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("../README.md")).unwrap();
+    text.split_whitespace().collect::<Vec<_>>().join(" ")
+}
+
+fn assert_says(readme: &str, sentence: &str) {
+    assert!(readme.contains(sentence), "the README does not say {sentence:?}, which the committed CSV now gives");
+}
+
+#[test]
+fn the_fresnel_figures_are_the_charts() {
+    let readme = readme();
+    let index = csv("fresnel-index");
+    let worst: Vec<(f64, f64)> = index
+        .iter()
+        .filter(|r| r["series"].starts_with("Schlick, worst"))
+        .map(|r| (number(r, "x"), number(r, "y")))
+        .collect();
+    assert!(worst.len() > 100, "the fresnel-index CSV has {} worst-error points", worst.len());
+    let at = |n: f64| worst.iter().find(|p| (p.0 - n).abs() < 1e-9).unwrap_or_else(|| panic!("no n = {n}")).1;
+    assert_says(&readme, &format!("Schlick's worst error is {:.1}, at n = 1 and grazing", at(1.0)));
+    assert_says(&readme, &format!("it is {:.2} at n = 1.05, {:.2} at 1.1", at(1.05), at(1.1)));
+    assert_says(&readme, &format!("{:.3} for water (1.33) and {:.3} for glass (1.5)", at(1.33), at(1.5)));
+    let least = worst.iter().copied().fold((0.0, f64::INFINITY), |m, p| if p.1 < m.1 { p } else { m });
+    assert_says(&readme, &format!("least near {:.2} ({:.3})", least.0, least.1));
+    assert_says(&readme, &format!("rising again to {:.3} at 2.5", at(2.5)));
+    let below = worst.iter().find(|p| p.1 < 0.1).expect("Schlick gets below 0.1 somewhere").0;
+    assert_says(&readme, &format!("drops below 0.1 only from n = {below:.2} on"));
+
+    let fresnel = csv("fresnel");
+    let row = |label: &str| fresnel.iter().find(|r| r["label"] == label).unwrap_or_else(|| panic!("no row {label}"));
+    let exact = number(row("exact in f32 on the GPU"), "error");
+    assert_says(&readme, &format!("stay within {exact:.1e} of f64"));
+    let naive = number(row("naive Schlick inside"), "inside_mean");
+    assert_says(&readme, &format!("(mean error {naive:.2} inside)"));
+}
