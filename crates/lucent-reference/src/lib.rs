@@ -37,7 +37,6 @@ mod camera;
 mod environment;
 mod error;
 mod geometry;
-mod optics;
 mod ray;
 mod render;
 mod spectral;
@@ -48,7 +47,6 @@ pub mod sampling;
 pub use camera::{CameraRay, CameraRays, Lens};
 pub use environment::{Environment, EnvironmentCube, FaceColors, Uniform};
 pub use error::ReferenceError;
-pub use optics::{fresnel_dielectric, refract};
 pub use ray::Ray;
 pub use render::{
     AoSettings, Background, Image, MAX_DEPTH, MAX_PIXELS, RenderSettings, RenderStats, ambient_occlusion, render,

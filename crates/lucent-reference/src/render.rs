@@ -2,13 +2,12 @@
 
 use crate::camera::{CameraRay, CameraRays, Lens};
 use crate::geometry::{Geometry, ObjectData, SurfacePoint};
-use crate::optics::{fresnel_dielectric, refract};
 use crate::sampling::{Rng, cosine_hemisphere, orthonormal_basis};
 use crate::{Environment, EnvironmentCube, Ray, ReferenceError};
 use glam::{DVec2, DVec3};
 use image::{Rgb, Rgb32FImage, Rgba, RgbaImage};
 use indicatif::{ProgressBar, ProgressStyle};
-use lucent_light::{Light, Lights, TextureSampler, bounce, safe_normalize};
+use lucent_light::{Light, Lights, TextureSampler, bounce, fresnel_dielectric, refract_dir, safe_normalize};
 use lucent_scene::{Scene, Surface};
 use rayon::prelude::*;
 use std::borrow::Cow;
@@ -609,14 +608,17 @@ impl Tracer<'_> {
         let n = shading_normal(sp);
         // A smooth normal facing away from the ray has no incidence angle to use.
         let n = if -dir.dot(n) > 0.0 { n } else { sp.ng };
-        let f = fresnel_dielectric(-dir.dot(n), eta_i, eta_t);
+        // lucent-light's Fresnel and refraction: the formulas exist once.
+        // Its cosine is oriented (negative counts as grazing); the
+        // reference takes the angle whichever side the normal faces.
+        let f = fresnel_dielectric(dir.dot(n).abs(), eta_i, eta_t);
         let mut l = DVec3::ZERO;
         if f * weight > MIN_WEIGHT {
             l += f * self.secondary(sp.origin(true), mirror(dir, n, sp.ng), depth + 1, weight * f, rng, s);
         }
         let eta = eta_i / eta_t;
-        let through =
-            refract(dir, n, eta).and_then(|t| if t.dot(sp.ng) < 0.0 { Some(t) } else { refract(dir, sp.ng, eta) });
+        let through = refract_dir(dir, n, eta)
+            .and_then(|t| if t.dot(sp.ng) < 0.0 { Some(t) } else { refract_dir(dir, sp.ng, eta) });
         if let Some(t) = through {
             if (1.0 - f) * weight > MIN_WEIGHT {
                 l += (1.0 - f)

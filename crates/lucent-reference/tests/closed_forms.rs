@@ -1,11 +1,11 @@
 //! The reference against closed forms: where the exact answer is known, the
 //! tracer must give it.
 
-use lucent_light::{Material, Model};
+// The tracer's optics are lucent-light's own (no formula is written twice).
+use lucent_light::{Material, Model, fresnel_dielectric, refract_dir};
 use lucent_reference::glam::{DVec2, DVec3};
 use lucent_reference::{
-    AoSettings, Background, CameraRays, Environment, FaceColors, RenderSettings, ambient_occlusion, fresnel_dielectric,
-    refract, render,
+    AoSettings, Background, CameraRays, Environment, FaceColors, RenderSettings, ambient_occlusion, render,
 };
 use lucent_scene::glam::{Mat4, Quat, Vec3};
 use lucent_scene::{Camera, Mesh, Object, Scene, Surface, WorldLight};
@@ -255,11 +255,11 @@ fn refraction_obeys_snell() {
     let n = DVec3::Y;
     for angle in [0.0f64, 0.3, 0.8, 1.2, 1.55] {
         let d = DVec3::new(angle.sin(), -angle.cos(), 0.0);
-        let t = refract(d, n, 1.0 / 1.5).unwrap();
+        let t = refract_dir(d, n, 1.0 / 1.5).unwrap();
         assert!((t.length() - 1.0).abs() < 1e-15);
         assert!(t.y < 0.0);
         assert!((angle.sin() - 1.5 * t.x).abs() < 1e-15, "angle {angle}");
-        let inside = refract(d, n, 1.5);
+        let inside = refract_dir(d, n, 1.5);
         assert_eq!(inside.is_none(), fresnel_dielectric(angle.cos(), 1.5, 1.0) == 1.0, "angle {angle}");
     }
 }
