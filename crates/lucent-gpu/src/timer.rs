@@ -24,9 +24,11 @@ pub struct PassTimer {
 }
 
 impl PassTimer {
-    /// A timer for frames of up to `max_passes` passes.
+    /// A timer for frames of up to `max_passes` passes, at most 2048 (a
+    /// query set holds 4096 timestamps, two a pass); passes past the
+    /// capacity run untimed.
     pub fn new(ctx: &GpuContext, max_passes: u32) -> Self {
-        let capacity = max_passes.max(1);
+        let capacity = max_passes.clamp(1, wgpu::QUERY_SET_MAX_QUERIES / 2);
         let queries = ctx.device.features().contains(wgpu::Features::TIMESTAMP_QUERY).then(|| {
             let size = u64::from(capacity) * 2 * 8;
             Queries {

@@ -83,3 +83,17 @@ fn gpu_bad_target_sizes_are_errors() {
         }
     }
 }
+
+#[test]
+#[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
+fn gpu_a_timer_asked_for_more_passes_than_a_query_set_holds_is_clamped() {
+    // `capacity * 2` queries used to overflow u32 (and exceed wgpu's 4096).
+    let mut timer = lucent_gpu::PassTimer::new(ctx(), u32::MAX);
+    timer.begin_frame();
+    if timer.is_gpu() {
+        for i in 0..2048 {
+            assert!(timer.pass("pass").is_some(), "pass {i} of the 2048 a query set holds is untimed");
+        }
+        assert!(timer.pass("one too many").is_none(), "past the capacity a pass runs untimed");
+    }
+}

@@ -341,11 +341,10 @@ pub(crate) fn run(
 
     let per_hit =
         1 + if settings.shadows { items.len() as u64 } else { 0 } + settings.ao.map_or(0, |ao| u64::from(ao.samples));
-    let expected = u64::from(settings.width)
-        * u64::from(settings.height)
-        * u64::from(settings.samples_per_pixel)
-        * tracers.len() as u64
-        * per_hit;
+    // Only a progress estimate: saturating, so absurd settings cannot overflow it.
+    let expected = [u64::from(settings.height), u64::from(settings.samples_per_pixel), tracers.len() as u64, per_hit]
+        .into_iter()
+        .fold(u64::from(settings.width), u64::saturating_mul);
     let progress = Progress::start(settings.height, expected);
     let width = settings.width as usize;
     let mut linear = vec![[0f32; 3]; width * settings.height as usize];

@@ -219,7 +219,7 @@ impl Texture2d {
 
     /// The bytes per row of `level` (unpadded), or `None` past the last level.
     pub fn bytes_per_row(&self, level: u32) -> Option<u32> {
-        self.mips.get(level as usize).map(|m| m.width * self.format.bytes_per_texel())
+        self.mips.get(level as usize).and_then(|m| m.width.checked_mul(self.format.bytes_per_texel()))
     }
 
     /// One upload per level, for `queue.write_texture`.
@@ -291,6 +291,9 @@ pub(crate) fn check_raw(name: &str, width: u32, height: u32, len: usize) -> Resu
     if width == 0 || height == 0 {
         return Err(TextureError::EmptyImage { name: name.to_owned() });
     }
+    // Within the limits, every later size product (bytes per row, level
+    // sizes) fits in a u32.
+    TextureLimits::default().check(name, width, height)?;
     // Checked: u32::MAX squared times 4 does not fit in 64 bits.
     let Some(expected) = byte_size(width, height, 4) else {
         return Err(TextureError::OverLimit { name: name.to_owned(), width, height, limits: TextureLimits::default() });

@@ -83,9 +83,12 @@ fn absurd_sizes_and_overflowing_raw_data_are_errors_not_panics() {
         "from_fn 2^31 x 2^31",
     );
     over_limit(Texture2d::from_rgba8("raw", u32::MAX, u32::MAX, vec![0; 16], Role::Color), "raw u32::MAX squared");
+    // Over the side limit: refused before the data is even looked at (so a
+    // later bytes-per-row product cannot overflow u32).
+    over_limit(Texture2d::from_rgba8("raw", 1 << 30, 1, vec![], Role::Color), "raw 2^30 x 1");
     // Large but representable: the data simply does not match the size.
-    let r = Texture2d::from_rgba_f32("raw f32", u32::MAX, 2, &[0.0; 16], Role::Data);
-    assert!(matches!(r, Err(TextureError::RawSize { expected: 34_359_738_360, actual: 16, .. })), "{r:?}");
+    let r = Texture2d::from_rgba_f32("raw f32", 64, 2, &[0.0; 16], Role::Data);
+    assert!(matches!(r, Err(TextureError::RawSize { expected: 512, actual: 16, .. })), "{r:?}");
     // A cube map of 2^30-texel faces from a small panorama.
     let panorama = Texture2d::from_fn("sky", 8, 4, TexelFormat::Rgba8, Role::Color, |_, _| Vec4::ONE).unwrap();
     over_limit(CubeMap::from_equirect(&panorama, 1 << 30), "cube faces of 2^30");
