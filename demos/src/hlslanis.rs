@@ -141,9 +141,7 @@ impl Demo for HlslAnis {
         if self.lut.as_ref().is_none_or(|(_, key)| *key != self.wanted) {
             let TableKey { size, exponent } = self.wanted;
             let texture = GpuTexture::from_lut(ctx, "aniso lookup table", &aniso_lut_table(size, exponent))?;
-            for i in 0..self.view.scene.objects.len() {
-                self.view.renderer.set_texture(ctx, i, TextureSlot::Albedo, &texture)?;
-            }
+            self.view.set_texture_everywhere(ctx, TextureSlot::Albedo, &texture)?;
             self.lut = Some((texture, self.wanted));
         }
         self.view.encode(target, encoder, timer);

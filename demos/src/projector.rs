@@ -167,9 +167,7 @@ impl Demo for ProjectorDemo {
         self.view.prepare(ctx, camera)?;
         if self.slide.as_ref().is_none_or(|(_, made_for)| *made_for != self.wanted) {
             let texture = GpuTexture::from_texture2d(ctx, &Self::slide(&self.wanted)?, &SamplerPreset::LINEAR_CLAMP)?;
-            for i in 0..self.view.scene.objects.len() {
-                self.view.renderer.set_texture(ctx, i, TextureSlot::Albedo, &texture)?;
-            }
+            self.view.set_texture_everywhere(ctx, TextureSlot::Albedo, &texture)?;
             self.slide = Some((texture, self.wanted.clone()));
         }
         self.view.encode(target, encoder, timer);

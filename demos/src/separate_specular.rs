@@ -125,9 +125,7 @@ impl Demo for SeparateSpecular {
         self.view.prepare(ctx, camera)?;
         if self.texture.as_ref().is_none_or(|(_, made_for)| *made_for != self.wanted) {
             let texture = GpuTexture::from_texture2d(ctx, &Self::albedo(self.wanted)?, &PRESET)?;
-            for i in 0..self.view.scene.objects.len() {
-                self.view.renderer.set_texture(ctx, i, TextureSlot::Albedo, &texture)?;
-            }
+            self.view.set_texture_everywhere(ctx, TextureSlot::Albedo, &texture)?;
             self.texture = Some((texture, self.wanted));
         }
         self.view.encode(target, encoder, timer);

@@ -206,9 +206,7 @@ impl Demo for TextureDemo {
                 // The same texels through another sampler.
                 texture.sampler = ctx.device.create_sampler(&preset.descriptor());
             }
-            for i in 0..self.view.scene.objects.len() {
-                self.view.renderer.set_texture(ctx, i, TextureSlot::Albedo, texture)?;
-            }
+            self.view.set_texture_everywhere(ctx, TextureSlot::Albedo, texture)?;
             self.bound = Some(preset);
         }
         self.view.encode(target, encoder, timer);

@@ -1,7 +1,7 @@
 //! A scene drawn by the forward pass: what most demos are.
 
 use crate::{DemoError, FrameTarget};
-use lucent_gpu::{ForwardRenderer, GpuContext, PassTimer, wgpu};
+use lucent_gpu::{ForwardRenderer, GpuContext, GpuTexture, PassTimer, TextureSlot, wgpu};
 use lucent_scene::{Camera, Scene};
 
 /// A scene and the renderer that draws it.
@@ -20,6 +20,20 @@ impl ForwardView {
     pub fn prepare(&mut self, ctx: &GpuContext, camera: &Camera) -> Result<(), DemoError> {
         self.scene.camera = *camera;
         self.renderer.prepare(ctx, &self.scene)?;
+        Ok(())
+    }
+
+    /// Binds `texture` in `slot` for every object of the scene (a demo's one
+    /// albedo, slide or lookup table); call after [`Self::prepare`].
+    pub fn set_texture_everywhere(
+        &mut self,
+        ctx: &GpuContext,
+        slot: TextureSlot,
+        texture: &GpuTexture,
+    ) -> Result<(), DemoError> {
+        for i in 0..self.scene.objects.len() {
+            self.renderer.set_texture(ctx, i, slot, texture)?;
+        }
         Ok(())
     }
 
