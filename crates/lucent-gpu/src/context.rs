@@ -125,9 +125,14 @@ impl GpuContext {
     /// Runs `f` inside a validation error scope, turning wgpu's validation
     /// errors (which would otherwise panic) into [`GpuError::Validation`].
     pub fn checked<T>(&self, what: &str, f: impl FnOnce(&wgpu::Device) -> T) -> Result<T, GpuError> {
-        let scope = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
+        // Internal errors too: a backend that cannot translate a shader (GLSL
+        // lacks some WGSL) reports it as one, and it must be an error, not a panic.
+        let internal = self.device.push_error_scope(wgpu::ErrorFilter::Internal);
+        let validation = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
         let value = f(&self.device);
-        match pollster::block_on(scope.pop()) {
+        let first = pollster::block_on(validation.pop());
+        let second = pollster::block_on(internal.pop());
+        match first.or(second) {
             None => Ok(value),
             Some(e) => Err(GpuError::Validation { what: what.to_string(), message: e.to_string() }),
         }

@@ -229,11 +229,28 @@ impl ForwardRenderer {
 
     /// The environment cube map every object sees, now and when added.
     pub fn set_environment(&mut self, ctx: &GpuContext, cube: &GpuTexture) -> Result<(), GpuError> {
-        self.default_textures.set(TextureSlot::Environment, cube);
+        self.set_shared(ctx, TextureSlot::Environment, cube)
+    }
+
+    /// The shadow light's depth map every object sees, now and when added
+    /// ([`GpuTexture::shadow_map`], drawn by [`crate::ShadowPass`]).
+    pub fn set_shadow_map(&mut self, ctx: &GpuContext, map: &GpuTexture) -> Result<(), GpuError> {
+        self.set_shared(ctx, TextureSlot::ShadowMap, map)
+    }
+
+    fn set_shared(&mut self, ctx: &GpuContext, slot: TextureSlot, texture: &GpuTexture) -> Result<(), GpuError> {
+        self.default_textures.set(slot, texture);
         for i in 0..self.objects.len() {
-            self.set_texture(ctx, i, TextureSlot::Environment, cube)?;
+            self.set_texture(ctx, i, slot, texture)?;
         }
         Ok(())
+    }
+
+    /// The uploaded mesh of the scene's mesh `index`, for other passes that
+    /// draw the same scene (the shadow pass); `None` before [`Self::prepare`]
+    /// has seen it.
+    pub fn mesh(&self, index: usize) -> Option<&GpuMesh> {
+        self.meshes.get(index)
     }
 
     /// Uploads what is new in `scene` and writes this frame's uniforms.

@@ -23,6 +23,13 @@ struct Object {
 @group(2) @binding(3) var normal_sampler: sampler;
 @group(2) @binding(4) var environment_texture: texture_cube<f32>;
 @group(2) @binding(5) var environment_sampler: sampler;
+// The shadow light's depth map (1x1 at the far plane by default) and its
+// comparison sampler (LessEqual, linear, clamped).
+@group(2) @binding(6) var shadow_map: texture_depth_2d;
+@group(2) @binding(7) var shadow_sampler: sampler_comparison;
+// The same map as plain floats, for textureLoad (which GLSL cannot do on a
+// depth texture).
+@group(2) @binding(8) var shadow_depths: texture_2d<f32>;
 
 struct VertexIn {
     @location(0) position: vec3<f32>,

@@ -23,6 +23,7 @@ mod forward;
 mod mesh;
 mod probe;
 pub mod shader;
+mod shadow;
 mod target;
 mod texture;
 mod timer;
@@ -33,9 +34,12 @@ pub use error::GpuError;
 pub use forward::{ForwardRenderer, ObjectUniforms};
 pub use mesh::{GpuMesh, VERTEX_LAYOUT};
 pub use probe::{GpuSurface, ModelSample, evaluate_model};
-pub use target::{COLOR_FORMAT, DEPTH_FORMAT, RenderTarget, depth_texture, read_texture, read_texture_rgba8};
+pub use shadow::{DepthBias, DepthMapView, SHADOW_WGSL, ShadowPass};
+pub use target::{
+    COLOR_FORMAT, DEPTH_FORMAT, RenderTarget, depth_texture, read_depth, read_texture, read_texture_rgba8,
+};
 
-pub use texture::{GpuTexture, TextureSlot};
+pub use texture::{GpuTexture, TextureSlot, comparison_sampler};
 pub use timer::PassTimer;
 
 pub use wgpu;

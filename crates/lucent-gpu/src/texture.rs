@@ -30,6 +30,21 @@ fn clamp_linear(ctx: &GpuContext) -> wgpu::Sampler {
     })
 }
 
+/// The shadow map's sampler: `LessEqual` (lit where the point's depth is at
+/// or before the stored one), bilinear over four texels, clamped.
+pub fn comparison_sampler(ctx: &GpuContext) -> wgpu::Sampler {
+    ctx.device.create_sampler(&wgpu::SamplerDescriptor {
+        label: Some("lucent shadow comparison"),
+        address_mode_u: wgpu::AddressMode::ClampToEdge,
+        address_mode_v: wgpu::AddressMode::ClampToEdge,
+        address_mode_w: wgpu::AddressMode::ClampToEdge,
+        mag_filter: wgpu::FilterMode::Linear,
+        min_filter: wgpu::FilterMode::Linear,
+        compare: Some(wgpu::CompareFunction::LessEqual),
+        ..Default::default()
+    })
+}
+
 impl GpuTexture {
     /// A 1x1 opaque white texture, bound where an object has none so that
     /// one pipeline layout serves textured and untextured models alike.
@@ -69,6 +84,53 @@ impl GpuTexture {
             ..Default::default()
         });
         Self { view, texture, sampler: clamp_linear(ctx) }
+    }
+
+    /// A 1x1 depth map at the far plane (1.0), bound where a scene has no
+    /// shadow map: every point passes the comparison. Depth textures cannot
+    /// be written by a copy, so it is cleared by a render pass.
+    pub fn far_depth(ctx: &GpuContext) -> Self {
+        Self::shadow_map(ctx, "lucent far depth", 1, &[])
+    }
+
+    /// A `size` x `size` `Depth32Float` shadow map (RENDER_ATTACHMENT,
+    /// TEXTURE_BINDING and COPY_SRC), cleared to the far plane and read
+    /// through a `LessEqual` linear comparison sampler clamped to the edge.
+    /// `extra` usages are added. The size is checked by the caller against
+    /// the device's limit.
+    pub fn shadow_map(ctx: &GpuContext, label: &str, size: u32, extra: &[wgpu::TextureUsages]) -> Self {
+        let usage = extra.iter().fold(
+            wgpu::TextureUsages::RENDER_ATTACHMENT
+                | wgpu::TextureUsages::TEXTURE_BINDING
+                | wgpu::TextureUsages::COPY_SRC,
+            |a, &b| a | b,
+        );
+        let texture = ctx.device.create_texture(&wgpu::TextureDescriptor {
+            label: Some(label),
+            size: wgpu::Extent3d { width: size, height: size, depth_or_array_layers: 1 },
+            mip_level_count: 1,
+            sample_count: 1,
+            dimension: wgpu::TextureDimension::D2,
+            format: crate::DEPTH_FORMAT,
+            usage,
+            view_formats: &[],
+        });
+        let view = texture.create_view(&Default::default());
+        let mut encoder = ctx.device.create_command_encoder(&Default::default());
+        encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+            label: Some("clear shadow map"),
+            color_attachments: &[],
+            depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
+                view: &view,
+                depth_ops: Some(wgpu::Operations { load: wgpu::LoadOp::Clear(1.0), store: wgpu::StoreOp::Store }),
+                stencil_ops: None,
+            }),
+            timestamp_writes: None,
+            occlusion_query_set: None,
+            multiview_mask: None,
+        });
+        ctx.queue.submit([encoder.finish()]);
+        Self { view, texture, sampler: comparison_sampler(ctx) }
     }
 
     /// Uploads a lucent-texture cube map (six layers, every mip level it
@@ -222,6 +284,9 @@ pub enum TextureSlot {
     Normal,
     /// The environment cube map (`environment_texture`).
     Environment,
+    /// The shadow light's depth map (`shadow_map`), a `Depth32Float`
+    /// texture read through a comparison sampler ([`GpuTexture::shadow_map`]).
+    ShadowMap,
 }
 
 /// The textures bound for one object, in the order of the WGSL bindings.
@@ -230,6 +295,7 @@ pub(crate) struct MaterialTextures {
     pub albedo: GpuTexture,
     pub normal: GpuTexture,
     pub environment: GpuTexture,
+    pub shadow: GpuTexture,
 }
 
 impl MaterialTextures {
@@ -238,6 +304,7 @@ impl MaterialTextures {
             albedo: GpuTexture::white(ctx),
             normal: GpuTexture::flat_normal(ctx),
             environment: GpuTexture::white_cube(ctx),
+            shadow: GpuTexture::far_depth(ctx),
         }
     }
 
@@ -246,12 +313,16 @@ impl MaterialTextures {
             TextureSlot::Albedo => self.albedo = texture.clone(),
             TextureSlot::Normal => self.normal = texture.clone(),
             TextureSlot::Environment => self.environment = texture.clone(),
+            TextureSlot::ShadowMap => self.shadow = texture.clone(),
         }
     }
 
     /// Layout entries from `first` on: albedo, its sampler, normal map, its
-    /// sampler, environment cube, its sampler.
-    pub fn layout_entries(first: u32, visibility: wgpu::ShaderStages) -> [wgpu::BindGroupLayoutEntry; 6] {
+    /// sampler, environment cube, its sampler, shadow map, its comparison
+    /// sampler, and the shadow map again as plain floats: `textureLoad` of a
+    /// depth texture has no GLSL form, so the raw depths (PCSS's blocker
+    /// search, the unfiltered lookup) are read through a float binding.
+    pub fn layout_entries(first: u32, visibility: wgpu::ShaderStages) -> [wgpu::BindGroupLayoutEntry; 9] {
         let texture = |binding, view_dimension| wgpu::BindGroupLayoutEntry {
             binding,
             visibility,
@@ -276,10 +347,36 @@ impl MaterialTextures {
             sampler(first + 3),
             texture(first + 4, wgpu::TextureViewDimension::Cube),
             sampler(first + 5),
+            wgpu::BindGroupLayoutEntry {
+                binding: first + 6,
+                visibility,
+                ty: wgpu::BindingType::Texture {
+                    sample_type: wgpu::TextureSampleType::Depth,
+                    view_dimension: d2,
+                    multisampled: false,
+                },
+                count: None,
+            },
+            wgpu::BindGroupLayoutEntry {
+                binding: first + 7,
+                visibility,
+                ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Comparison),
+                count: None,
+            },
+            wgpu::BindGroupLayoutEntry {
+                binding: first + 8,
+                visibility,
+                ty: wgpu::BindingType::Texture {
+                    sample_type: wgpu::TextureSampleType::Float { filterable: false },
+                    view_dimension: d2,
+                    multisampled: false,
+                },
+                count: None,
+            },
         ]
     }
 
-    pub fn bind_entries(&self, first: u32) -> [wgpu::BindGroupEntry<'_>; 6] {
+    pub fn bind_entries(&self, first: u32) -> [wgpu::BindGroupEntry<'_>; 9] {
         fn view(binding: u32, t: &GpuTexture) -> wgpu::BindGroupEntry<'_> {
             wgpu::BindGroupEntry { binding, resource: wgpu::BindingResource::TextureView(&t.view) }
         }
@@ -293,6 +390,9 @@ impl MaterialTextures {
             samp(first + 3, &self.normal),
             view(first + 4, &self.environment),
             samp(first + 5, &self.environment),
+            view(first + 6, &self.shadow),
+            samp(first + 7, &self.shadow),
+            view(first + 8, &self.shadow),
         ]
     }
 }

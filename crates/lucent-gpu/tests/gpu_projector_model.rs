@@ -76,7 +76,7 @@ fn gpu_projected_agrees_with_the_f64_reference_and_rejects_points_behind() {
     let cases = cases(12_000, 0x5_11DE);
     let samples: Vec<ModelSample> = cases.iter().map(ModelSample::from).collect();
     let gpu = evaluate_model(ctx(), Model::Projected, &samples, &[(TextureSlot::Albedo, &gpu_slide)]).unwrap();
-    let textures = ModelTextures { albedo: &lut, normal: &lut, environment: &WHITE_CUBE };
+    let textures = ModelTextures { albedo: &lut, normal: &lut, environment: &WHITE_CUBE, ..ModelTextures::default() };
     let (mut worst, mut excused, mut back_projected, mut rejected) = (0.0f64, 0, 0, 0);
     for (i, (c, g)) in cases.iter().zip(&gpu).enumerate() {
         let cpu = c.shade(Model::Projected, &textures);
@@ -136,7 +136,7 @@ fn gpu_projected_is_finite_at_degenerate_lookups() {
     }
     let samples: Vec<ModelSample> = cases.iter().map(ModelSample::from).collect();
     let gpu = evaluate_model(ctx(), Model::Projected, &samples, &[(TextureSlot::Albedo, &gpu_slide)]).unwrap();
-    let textures = ModelTextures { albedo: &lut, normal: &lut, environment: &WHITE_CUBE };
+    let textures = ModelTextures { albedo: &lut, normal: &lut, environment: &WHITE_CUBE, ..ModelTextures::default() };
     for (i, (c, g)) in cases.iter().zip(&gpu).enumerate() {
         let cpu = c.shade(Model::Projected, &textures);
         let g = DVec3::new(g[0].into(), g[1].into(), g[2].into());

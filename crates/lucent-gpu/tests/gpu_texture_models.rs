@@ -184,7 +184,8 @@ fn allowance(model: Model, case: &ModelInput, albedo: &Sampled<'_>, normal: &Sam
         .map(|&(na, nn)| {
             let a = Nudged { inner: *albedo, nudge: na };
             let n = Nudged { inner: *normal, nudge: nn };
-            let textures = ModelTextures { albedo: &a, normal: &n, environment: &WHITE_CUBE };
+            let textures =
+                ModelTextures { albedo: &a, normal: &n, environment: &WHITE_CUBE, ..ModelTextures::default() };
             (case.shade(model, &textures) - cpu).abs().max_element()
         })
         .collect();
@@ -200,7 +201,7 @@ fn compare(model: Model, cases: &[ModelInput], albedo: &Pair, normal: &Pair) -> 
     let gpu = evaluate_model(ctx(), model, &samples, &bound).unwrap_or_else(|e| panic!("{e}"));
     assert_eq!(gpu.len(), cases.len());
     let (a, n) = (albedo.sampled(), normal.sampled());
-    let textures = ModelTextures { albedo: &a, normal: &n, environment: &WHITE_CUBE };
+    let textures = ModelTextures { albedo: &a, normal: &n, environment: &WHITE_CUBE, ..ModelTextures::default() };
     let (mut worst, mut used) = (0.0f64, 0.0f64);
     for (i, (case, g)) in cases.iter().zip(&gpu).enumerate() {
         let cpu = case.shade(model, &textures);

@@ -67,6 +67,9 @@ pub struct Lights {
     pub proxy: Option<EnvironmentProxy>,
     /// The slide projector the `projected` model reads, if the scene has one.
     pub projector: Option<SlideProjector>,
+    /// The shadow map the `shadowed` model reads for the first light, if
+    /// the scene has one.
+    pub shadow: Option<crate::ShadowLookup>,
 }
 
 /// A slide projector as the models see it: one matrix from the eye-space
@@ -105,7 +108,15 @@ impl Lights {
             check_finite("light position", l.position)?;
             check_finite("light colour", l.color.extend(0.0))?;
         }
-        Ok(Self { ambient, items, environment: DMat3::IDENTITY, eye_world: DVec3::ZERO, proxy: None, projector: None })
+        Ok(Self {
+            ambient,
+            items,
+            environment: DMat3::IDENTITY,
+            eye_world: DVec3::ZERO,
+            proxy: None,
+            projector: None,
+            shadow: None,
+        })
     }
 
     /// The lights, without the ambient term.

@@ -15,7 +15,7 @@ struct Light {
 //
 // Models never take `Lights` as a parameter: they read the module-scope
 // `lights`, which the entry point declares (the forward pass's uniform, a
-// probe's private copy). A by-value copy of this 480-byte struct, indexed by
+// probe's private copy). A by-value copy of this 656-byte struct, indexed by
 // the loop counter, is a function-local array indexed dynamically: lavapipe
 // spills it to memory on every fragment (3.4x the frame time), and real GPUs
 // spill it to local memory. The CPU twins take `lights` as their last
@@ -36,6 +36,13 @@ struct Lights {
     projector: mat4x4<f32>,
     // x = 1 when there is a projector; y = 1 to reject w <= 0.
     projector_flags: vec4<u32>,
+    // The shadow light's projector: eye-space position -> (u w, v w, d w, w)
+    // in its depth map, and the inverse (shadow.wgsl documents the rest).
+    shadow: mat4x4<f32>,
+    shadow_inverse: mat4x4<f32>,
+    shadow_lens: vec4<f32>,
+    shadow_params: vec4<f32>,
+    shadow_flags: vec4<u32>,
 }
 
 // params and options are model-specific (see each model's file).

@@ -42,6 +42,17 @@ pub struct GpuLights {
     pub projector: [[f32; 4]; 4],
     /// x = 1 when there is a projector; y = 1 to reject w <= 0.
     pub projector_flags: [u32; 4],
+    /// The shadow light's eye -> map texture matrix.
+    pub shadow: [[f32; 4]; 4],
+    /// Its inverse.
+    pub shadow_inverse: [[f32; 4]; 4],
+    /// near, far, texel size, 1 for a perspective lens.
+    pub shadow_lens: [f32; 4],
+    /// Bias amount, light radius, map size, unused.
+    pub shadow_params: [f32; 4],
+    /// x = 1 with a shadow light (2: its cone without the depth test),
+    /// y filter, z bias scheme, w kernel.
+    pub shadow_flags: [u32; 4],
 }
 
 /// WGSL `Material`.
@@ -87,6 +98,18 @@ impl From<&Lights> for GpuLights {
             probe: lights.proxy.map_or([0.0; 4], |p| p.probe.as_vec3().extend(0.0).to_array()),
             projector: lights.projector.map_or([[0.0; 4]; 4], |p| p.eye_to_texture.as_mat4().to_cols_array_2d()),
             projector_flags: lights.projector.map_or([0; 4], |p| [1, u32::from(p.reject_behind), 0, 0]),
+            shadow: lights.shadow.map_or([[0.0; 4]; 4], |s| s.eye_to_shadow.as_mat4().to_cols_array_2d()),
+            shadow_inverse: lights.shadow.map_or([[0.0; 4]; 4], |s| s.shadow_to_eye.as_mat4().to_cols_array_2d()),
+            shadow_lens: lights.shadow.map_or([0.0; 4], |s| {
+                let l = s.lens;
+                [l.near as f32, l.far as f32, l.texel as f32, if l.perspective { 1.0 } else { 0.0 }]
+            }),
+            shadow_params: lights
+                .shadow
+                .map_or([0.0; 4], |s| [s.bias as f32, s.light_radius as f32, s.size as f32, 0.0]),
+            shadow_flags: lights
+                .shadow
+                .map_or([0; 4], |s| [if s.depth_test { 1 } else { 2 }, s.filter, s.scheme, s.kernel]),
         }
     }
 }

@@ -34,6 +34,7 @@ mod mirror;
 mod model;
 mod normal_mapped;
 mod projector;
+mod shadow;
 mod shiny;
 mod texture;
 mod textured;
@@ -75,6 +76,13 @@ pub use normal_mapped::{
 };
 pub use projector::{
     PROJECTION_BEHIND, PROJECTION_INSIDE, PROJECTION_OUTSIDE, projected, projective_lookup, slide_color,
+};
+pub use shadow::{
+    ConstantDepth, DepthGrid, DepthMap, FAR_DEPTH, SHADOW_BIAS_ADAPTIVE, SHADOW_BIAS_CONSTANT,
+    SHADOW_BIAS_NORMAL_OFFSET, SHADOW_BIAS_SLOPE, SHADOW_FILTER_HARDWARE, SHADOW_FILTER_NONE, SHADOW_FILTER_PCF,
+    SHADOW_FILTER_PCSS, SHADOW_MAX_KERNEL, SHADOW_PCSS_MAX_SEARCH_UV, SHADOW_PCSS_SEARCH, SHADOWED_VISIBILITY,
+    ShadowLens, ShadowLookup, shadow_compare_linear, shadow_compare_texel, shadow_depth, shadow_in_cone, shadow_linear,
+    shadow_plane_depth, shadow_texel_world, shadow_visibility, shadowed, spot_factor,
 };
 pub use shiny::{phong, shiny};
 pub use texture::{
@@ -134,6 +142,10 @@ pub mod wgsl {
     /// `projective_lookup`, `slide_color` and `projected`; needs [`COMMON`] and [`DIFFUSE`].
     pub const PROJECTOR: &str = include_str!("projector.wgsl");
 
+    /// `shadow_visibility`, `spot_factor`, `shadowed` and their helpers; needs
+    /// [`COMMON`], [`DIFFUSE`] and [`PROJECTOR`].
+    pub const SHADOW: &str = include_str!("shadow.wgsl");
+
     /// Every model in one module, ready to be prepended to an entry point
     /// that declares `lights`.
     pub fn all_models() -> String {
@@ -154,6 +166,7 @@ pub mod wgsl {
             GLASS,
             DISPERSION,
             PROJECTOR,
+            SHADOW,
         ]
         .join("\n")
     }

@@ -3,7 +3,7 @@
 
 use crate::{
     Lights, Material, ModelTextures, SurfacePoint, aniso_lut, classic, diffuse, dispersion, glass, kajiya_kay, mirror,
-    normal_mapped, projected, shiny, skybox, textured, thin_film_surface, unlit,
+    normal_mapped, projected, shadowed, shiny, skybox, textured, thin_film_surface, unlit,
 };
 use glam::DVec3;
 
@@ -40,11 +40,15 @@ pub enum Model {
     /// A diffuse surface with the scene's slide projector (`Lights::projector`)
     /// throwing the object's texture onto it, found from positions alone.
     Projected,
+    /// Diffuse, with the first light a spot light that casts shadows through
+    /// the scene's shadow map (`Lights::shadow`) and projects the object's
+    /// texture when the scene has a slide projector.
+    Shadowed,
 }
 
 impl Model {
     /// Every model, in a stable order.
-    pub const ALL: [Model; 14] = [
+    pub const ALL: [Model; 15] = [
         Model::Diffuse,
         Model::Shiny,
         Model::Classic,
@@ -59,6 +63,7 @@ impl Model {
         Model::Dispersion,
         Model::Skybox,
         Model::Projected,
+        Model::Shadowed,
     ];
 
     /// The WGSL expression that shades with this model, given a `Surface`
@@ -84,6 +89,10 @@ impl Model {
             Model::Dispersion => "dispersion(s.normal, s.position, m, environment_texture, environment_sampler)",
             Model::Skybox => "skybox(s.position, m, environment_texture, environment_sampler)",
             Model::Projected => "projected(s.normal, s.position, m, material_texture, material_sampler)",
+            Model::Shadowed => {
+                "shadowed(s.normal, s.position, m, material_texture, material_sampler, shadow_map, shadow_sampler, \
+                 shadow_depths)"
+            }
         }
     }
 
@@ -97,7 +106,13 @@ impl Model {
     pub fn uses_texture(self) -> bool {
         matches!(
             self,
-            Model::Textured | Model::AnisoLut | Model::ThinFilm | Model::Unlit | Model::NormalMapped | Model::Projected
+            Model::Textured
+                | Model::AnisoLut
+                | Model::ThinFilm
+                | Model::Unlit
+                | Model::NormalMapped
+                | Model::Projected
+                | Model::Shadowed
         )
     }
 
@@ -130,6 +145,7 @@ impl Model {
             Model::Dispersion => dispersion(s.normal, s.position, material, lights, textures.environment),
             Model::Skybox => skybox(s.position, material, lights, textures.environment),
             Model::Projected => projected(s.normal, s.position, material, lights, texture),
+            Model::Shadowed => shadowed(s.normal, s.position, material, lights, texture, textures.shadow),
         }
     }
 }

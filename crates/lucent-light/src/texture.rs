@@ -39,6 +39,8 @@ pub struct ModelTextures<'a> {
     pub normal: &'a dyn TextureSampler,
     /// The environment around the scene, in world directions.
     pub environment: &'a dyn CubeSampler,
+    /// The shadow light's depth map.
+    pub shadow: &'a dyn crate::DepthMap,
 }
 
 /// The white texture the forward pass binds when an object has none.
@@ -51,7 +53,7 @@ pub static WHITE_CUBE: ConstantCube = ConstantCube(DVec4::ONE);
 impl Default for ModelTextures<'static> {
     /// What the forward pass binds by default: white, flat, white.
     fn default() -> Self {
-        Self { albedo: &WHITE, normal: &FLAT_NORMAL, environment: &WHITE_CUBE }
+        Self { albedo: &WHITE, normal: &FLAT_NORMAL, environment: &WHITE_CUBE, shadow: &crate::FAR_DEPTH }
     }
 }
 

@@ -34,6 +34,9 @@ pub enum ReferenceError {
          (f64::INFINITY for no limit)"
     )]
     AoDistance(f64),
+    /// A light for [`crate::light_visibility`] that cannot be sampled.
+    #[error("{0}")]
+    Light(String),
     /// [`crate::ambient_occlusion`] was called without AO settings.
     #[error("ambient_occlusion needs settings.ao; set it to Some(AoSettings {{ samples, max_distance }})")]
     AoMissing,

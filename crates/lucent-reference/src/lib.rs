@@ -40,6 +40,7 @@ mod geometry;
 mod ray;
 mod render;
 mod spectral;
+mod visibility;
 
 pub mod bvh;
 pub mod sampling;
@@ -53,5 +54,6 @@ pub use render::{
     render_textured, srgb_encode,
 };
 pub use spectral::{Dispersion, NoDispersion, SpectralSample, Spectrum, render_spectral};
+pub use visibility::{DiscLight, light_visibility};
 
 pub use glam;

@@ -2,7 +2,7 @@
 
 use crate::camera::{CameraRay, CameraRays, Lens};
 use crate::geometry::{Geometry, ObjectData, SurfacePoint};
-use crate::sampling::{Rng, cosine_hemisphere, orthonormal_basis};
+use crate::sampling::{Rng, concentric_disk, cosine_hemisphere, orthonormal_basis};
 use crate::{Environment, EnvironmentCube, Ray, ReferenceError};
 use glam::{DVec2, DVec3};
 use image::{Rgb, Rgb32FImage, Rgba, RgbaImage};
@@ -268,6 +268,8 @@ pub fn ambient_occlusion(scene: &Scene, settings: &RenderSettings) -> Result<Ima
 pub(crate) enum Mode {
     Shade,
     Ao(AoSettings),
+    /// The light's visibility, with the light in eye space.
+    Visibility(crate::DiscLight),
 }
 
 /// One full trace of every pixel, weighted into the result: one for an RGB
@@ -284,7 +286,7 @@ pub(crate) struct Pass {
 }
 
 impl Pass {
-    fn rgb(objects: &[ObjectData]) -> Self {
+    pub(crate) fn rgb(objects: &[ObjectData]) -> Self {
         let iors = objects
             .iter()
             .map(|o| match o.surface {
@@ -320,6 +322,10 @@ pub(crate) fn run(
             Lights::new(eye_lights.ambient, visible).map(|mut l| {
                 l.environment = eye_lights.environment;
                 l.projector = eye_lights.projector;
+                // The shadow light's cone (and slide) still shape its light;
+                // visibility comes from the shadow rays, so the shadow
+                // model's depth map is the far plane everywhere.
+                l.shadow = eye_lights.shadow;
                 l
             })
         })
@@ -385,6 +391,7 @@ fn pixel(tracers: &[Tracer], mode: Mode, settings: &RenderSettings, x: u32, y: u
             sum += match mode {
                 Mode::Shade => tracer.primary(&ray, &mut rng, stats),
                 Mode::Ao(ao) => DVec3::splat(tracer.primary_ao(&ray, &ao, &mut rng, stats)),
+                Mode::Visibility(light) => tracer.primary_visibility(&ray, &light, &mut rng, stats),
             };
         }
         total += tracer.pass.weight * (sum / f64::from(spp));
@@ -452,6 +459,41 @@ impl Tracer<'_> {
             None => 1.0,
             Some(hit) => self.ao_visibility(&self.geometry.surface(&hit, r.dir), ao, rng, stats),
         }
+    }
+
+    /// (visible fraction, object + 1, faces the centre) of what the ray sees.
+    fn primary_visibility(
+        &self,
+        r: &CameraRay,
+        light: &crate::DiscLight,
+        rng: &mut Rng,
+        stats: &mut RenderStats,
+    ) -> DVec3 {
+        stats.primary += 1;
+        let Some(hit) = self.geometry.bvh.intersect(&ray(r.origin, r.dir), r.t_min as f32, r.t_max as f32) else {
+            return DVec3::new(1.0, 0.0, 0.0);
+        };
+        let sp = self.geometry.surface(&hit, r.dir);
+        let facing = (light.center - sp.p).dot(sp.ng) > 0.0;
+        let (t, b) = orthonormal_basis(light.axis);
+        // A jittered grid over the unit square, mapped onto the disc.
+        let side = (f64::from(light.samples)).sqrt().ceil() as u32;
+        let mut visible = 0u32;
+        for k in 0..light.samples {
+            let u = rng.next_2d();
+            let cell = DVec2::new(f64::from(k % side), f64::from(k / side));
+            let on_disc = if light.radius > 0.0 {
+                let d = concentric_disk((cell + u) / f64::from(side));
+                light.center + (t * d.x + b * d.y) * light.radius
+            } else {
+                light.center
+            };
+            if self.unshadowed(&sp, &Light::point(on_disc, DVec3::ONE), stats) {
+                visible += 1;
+            }
+        }
+        let object = sp.object as f64 + 1.0;
+        DVec3::new(f64::from(visible) / f64::from(light.samples), object, if facing { 1.0 } else { 0.0 })
     }
 
     /// Radiance arriving at `origin` from `dir`, for a ray `depth` bounces
@@ -548,6 +590,11 @@ impl Tracer<'_> {
             l.projector = preset.projector.map(|mut p| {
                 p.eye_to_texture *= glam::DMat4::from_translation(origin);
                 p
+            });
+            l.shadow = preset.shadow.map(|mut s| {
+                s.eye_to_shadow *= glam::DMat4::from_translation(origin);
+                s.shadow_to_eye = s.eye_to_shadow.inverse();
+                s
             });
             Cow::Owned(l)
         })

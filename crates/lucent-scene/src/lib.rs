@@ -29,6 +29,6 @@ pub use error::SceneError;
 pub use load::{GltfOptions, load_gltf, load_gltf_with, load_obj, save_gltf, save_obj};
 pub use mesh::{Aabb, Mesh, Vertex};
 pub use procedural::MAX_DIVISIONS;
-pub use scene::{MeshId, Object, Scene, Slide, Surface, WorldLight};
+pub use scene::{MeshId, Object, Scene, ShadowLight, Slide, Surface, WorldLight};
 
 pub use glam;

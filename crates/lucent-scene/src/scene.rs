@@ -116,6 +116,67 @@ pub struct Scene {
     pub environment_proxy: Option<lucent_light::EnvironmentProxy>,
     /// The slide projector the `Projected` model reads, if the scene has one.
     pub slide: Option<Slide>,
+    /// The shadow map the `Shadowed` model reads for the first light, if the
+    /// scene has one.
+    pub shadow: Option<ShadowLight>,
+}
+
+/// A light that casts shadows through a depth map: where the map is drawn
+/// from and how the eye pass reads it. The light itself is the scene's
+/// first [`WorldLight`], which should stand at the projector's position.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ShadowLight {
+    /// The light's pose and frustum (the depth pass's `Ps * Ms`).
+    pub projector: lucent_projector::Projector,
+    /// Texels per side of the map.
+    pub size: u32,
+    /// `lucent_light::SHADOW_FILTER_*`.
+    pub filter: u32,
+    /// Taps per side of PCF and PCSS.
+    pub kernel: u32,
+    /// `lucent_light::SHADOW_BIAS_*`.
+    pub scheme: u32,
+    /// The scheme's amount (world units or texels, see the scheme).
+    pub bias: f64,
+    /// PCSS: the area light's radius in world units.
+    pub light_radius: f64,
+    /// Off: the light's cone without the depth test.
+    pub depth_test: bool,
+}
+
+impl ShadowLight {
+    /// How the models see this light from the eye at `eye`.
+    pub fn lookup(&self, eye: &lucent_math::Frame) -> lucent_light::ShadowLookup {
+        use lucent_projector::Lens;
+        let eye_to_shadow = self.projector.eye_texture_matrix(eye).as_dmat4();
+        let size = f64::from(self.size.max(1));
+        let lens = match self.projector.lens() {
+            Lens::Perspective { fov_y, near, far, .. } => lucent_light::ShadowLens {
+                perspective: true,
+                near: f64::from(near),
+                far: f64::from(far),
+                texel: 2.0 * (f64::from(fov_y) * 0.5).tan() / size,
+            },
+            Lens::Orthographic { bottom, top, near, far, .. } => lucent_light::ShadowLens {
+                perspective: false,
+                near: f64::from(near),
+                far: f64::from(far),
+                texel: f64::from(top - bottom) / size,
+            },
+        };
+        lucent_light::ShadowLookup {
+            eye_to_shadow,
+            shadow_to_eye: eye_to_shadow.inverse(),
+            lens,
+            size: self.size.max(1),
+            filter: self.filter,
+            kernel: self.kernel,
+            scheme: self.scheme,
+            bias: self.bias,
+            light_radius: self.light_radius,
+            depth_test: self.depth_test,
+        }
+    }
 }
 
 /// A slide projector in the world: where it throws its image from, and
@@ -139,6 +200,7 @@ impl Scene {
             camera,
             environment_proxy: None,
             slide: None,
+            shadow: None,
         }
     }
 
@@ -162,6 +224,7 @@ impl Scene {
             eye_to_texture: s.projector.eye_texture_matrix(&self.camera.frame).as_dmat4(),
             reject_behind: s.reject_behind,
         });
+        lights.shadow = self.shadow.map(|s| s.lookup(&self.camera.frame));
         Ok(lights)
     }
 }

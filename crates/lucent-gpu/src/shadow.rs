@@ -1,0 +1,383 @@
+//! The shadow pass: every caster's depth from the light into a depth map,
+//! which the `Shadowed` model then compares against (lucent-light's
+//! `shadow.rs`), and a grey view of that map.
+
+use crate::{DEPTH_FORMAT, ForwardRenderer, GpuContext, GpuError, VERTEX_LAYOUT};
+use glam::Mat4;
+use lucent_scene::Scene;
+
+/// The depth-only pass's WGSL (and the depth map's debug view).
+pub const SHADOW_WGSL: &str = include_str!("shadow.wgsl");
+
+/// The hardware's depth bias, applied while the map is drawn: `constant`
+/// in units of the depth format's smallest step at the primitive's depth,
+/// `slope_scale` times the primitive's largest depth slope per texel. Both
+/// scale with the map's texel, so a setting keeps its meaning as the map
+/// grows. The lecture's `glPolygonOffset(2.5, 10)` is `slope_scale` 2.5 and
+/// `constant` 10.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DepthBias {
+    /// Constant units.
+    pub constant: i32,
+    /// Factor on the depth slope.
+    pub slope_scale: f32,
+}
+
+impl DepthBias {
+    /// No bias.
+    pub const NONE: DepthBias = DepthBias { constant: 0, slope_scale: 0.0 };
+    /// The original's polygon offset, 2.5 and 10.
+    pub const POLYGON_OFFSET: DepthBias = DepthBias { constant: 10, slope_scale: 2.5 };
+
+    fn state(self) -> wgpu::DepthBiasState {
+        wgpu::DepthBiasState { constant: self.constant, slope_scale: self.slope_scale, clamp: 0.0 }
+    }
+}
+
+struct Caster {
+    buffer: wgpu::Buffer,
+    group: wgpu::BindGroup,
+}
+
+/// Draws the casters of a scene into a depth map from a light.
+///
+/// The pipeline is rebuilt only when the bias changes; per frame the pass
+/// writes one matrix per caster. Whether the map needs redrawing at all is
+/// the caller's (a lucent-graph persistent resource keyed by
+/// [`ShadowPass::content_key`]).
+pub struct ShadowPass {
+    layout: wgpu::BindGroupLayout,
+    pipeline_layout: wgpu::PipelineLayout,
+    pipeline: Option<(DepthBias, wgpu::RenderPipeline)>,
+    casters: Vec<Caster>,
+}
+
+impl ShadowPass {
+    /// A pass with no pipeline yet.
+    pub fn new(ctx: &GpuContext) -> Self {
+        let layout = ctx.device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("shadow caster"),
+            entries: &[wgpu::BindGroupLayoutEntry {
+                binding: 0,
+                visibility: wgpu::ShaderStages::VERTEX,
+                ty: wgpu::BindingType::Buffer {
+                    ty: wgpu::BufferBindingType::Uniform,
+                    has_dynamic_offset: false,
+                    min_binding_size: None,
+                },
+                count: None,
+            }],
+        });
+        let pipeline_layout = ctx.device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: Some("shadow"),
+            bind_group_layouts: &[Some(&layout)],
+            immediate_size: 0,
+        });
+        Self { layout, pipeline_layout, pipeline: None, casters: Vec::new() }
+    }
+
+    fn build(&self, ctx: &GpuContext, bias: DepthBias) -> Result<wgpu::RenderPipeline, GpuError> {
+        let what = "the shadow map's depth-only pipeline";
+        ctx.checked(what, |device| {
+            let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+                label: Some(what),
+                source: wgpu::ShaderSource::Wgsl(SHADOW_WGSL.into()),
+            });
+            device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+                label: Some(what),
+                layout: Some(&self.pipeline_layout),
+                vertex: wgpu::VertexState {
+                    module: &module,
+                    entry_point: Some("vs_depth"),
+                    compilation_options: Default::default(),
+                    buffers: &[Some(VERTEX_LAYOUT)],
+                },
+                // Both faces: the floor is one-sided and a light below it
+                // must still see it as a caster.
+                primitive: wgpu::PrimitiveState { cull_mode: None, ..Default::default() },
+                depth_stencil: Some(wgpu::DepthStencilState {
+                    format: DEPTH_FORMAT,
+                    depth_write_enabled: Some(true),
+                    depth_compare: Some(wgpu::CompareFunction::Less),
+                    stencil: Default::default(),
+                    bias: bias.state(),
+                }),
+                multisample: Default::default(),
+                fragment: None,
+                multiview_mask: None,
+                cache: None,
+            })
+        })
+    }
+
+    /// Writes each caster's object -> light clip matrix for `light_view_projection`
+    /// (`lucent_projector::Projector::view_projection`) and makes the
+    /// pipeline for `bias` if it is new.
+    pub fn prepare(
+        &mut self,
+        ctx: &GpuContext,
+        scene: &Scene,
+        light_view_projection: Mat4,
+        bias: DepthBias,
+    ) -> Result<(), GpuError> {
+        if self.pipeline.as_ref().is_none_or(|(b, _)| *b != bias) {
+            self.pipeline = Some((bias, self.build(ctx, bias)?));
+        }
+        while self.casters.len() < scene.objects.len() {
+            let buffer = ctx.device.create_buffer(&wgpu::BufferDescriptor {
+                label: Some("shadow caster"),
+                size: std::mem::size_of::<[[f32; 4]; 4]>() as u64,
+                usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+                mapped_at_creation: false,
+            });
+            let group = ctx.device.create_bind_group(&wgpu::BindGroupDescriptor {
+                label: Some("shadow caster"),
+                layout: &self.layout,
+                entries: &[wgpu::BindGroupEntry { binding: 0, resource: buffer.as_entire_binding() }],
+            });
+            self.casters.push(Caster { buffer, group });
+        }
+        for (object, caster) in scene.objects.iter().zip(&self.casters) {
+            let m = light_view_projection * object.transform;
+            ctx.queue.write_buffer(&caster.buffer, 0, bytemuck::bytes_of(&m.to_cols_array_2d()));
+        }
+        Ok(())
+    }
+
+    /// Records the pass into `depth` (cleared to the far plane), drawing the
+    /// meshes `meshes` uploaded for `scene`; call [`Self::prepare`] and
+    /// `meshes.prepare` first.
+    pub fn encode(
+        &self,
+        scene: &Scene,
+        meshes: &ForwardRenderer,
+        encoder: &mut wgpu::CommandEncoder,
+        depth: &wgpu::TextureView,
+        timestamps: Option<wgpu::RenderPassTimestampWrites<'_>>,
+    ) -> Result<(), GpuError> {
+        let Some((_, pipeline)) = &self.pipeline else {
+            return Err(GpuError::Scene("ShadowPass::encode before prepare".into()));
+        };
+        let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+            label: Some("shadow map"),
+            color_attachments: &[],
+            depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
+                view: depth,
+                depth_ops: Some(wgpu::Operations { load: wgpu::LoadOp::Clear(1.0), store: wgpu::StoreOp::Store }),
+                stencil_ops: None,
+            }),
+            timestamp_writes: timestamps,
+            occlusion_query_set: None,
+            multiview_mask: None,
+        });
+        pass.set_pipeline(pipeline);
+        for (object, caster) in scene.objects.iter().zip(&self.casters) {
+            let mesh = meshes.mesh(object.mesh.0).ok_or_else(|| {
+                GpuError::Scene(format!(
+                    "shadow pass: mesh {} is not uploaded; prepare the renderer first",
+                    object.mesh.0
+                ))
+            })?;
+            pass.set_bind_group(0, &caster.group, &[]);
+            mesh.draw(&mut pass);
+        }
+        Ok(())
+    }
+
+    /// A number that changes whenever the map's content would: the light's
+    /// matrix, every caster's transform and mesh, the bias and the size.
+    pub fn content_key(scene: &Scene, light_view_projection: Mat4, bias: DepthBias, size: u32) -> u64 {
+        use std::hash::{Hash, Hasher};
+        let mut h = std::collections::hash_map::DefaultHasher::new();
+        let bits = |m: &[f32]| m.iter().map(|v| v.to_bits()).collect::<Vec<u32>>();
+        bits(&light_view_projection.to_cols_array()).hash(&mut h);
+        for o in &scene.objects {
+            (o.mesh.0, bits(&o.transform.to_cols_array())).hash(&mut h);
+        }
+        (bias.constant, bias.slope_scale.to_bits(), size).hash(&mut h);
+        h.finish()
+    }
+}
+
+/// [`crate::read_depth`] where depth textures cannot be copied to buffers:
+/// the depths' bits are drawn into an `R32Uint` target, which can.
+pub(crate) fn read_depth_by_drawing(ctx: &GpuContext, texture: &wgpu::Texture) -> Result<Vec<f32>, GpuError> {
+    let what = "the depth readback pipeline";
+    let pipeline = ctx.checked(what, |device| {
+        let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some(what),
+            source: wgpu::ShaderSource::Wgsl(SHADOW_WGSL.into()),
+        });
+        device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+            label: Some(what),
+            layout: None,
+            vertex: wgpu::VertexState {
+                module: &module,
+                entry_point: Some("vs_fullscreen"),
+                compilation_options: Default::default(),
+                buffers: &[],
+            },
+            primitive: Default::default(),
+            depth_stencil: None,
+            multisample: Default::default(),
+            fragment: Some(wgpu::FragmentState {
+                module: &module,
+                entry_point: Some("fs_copy_depth"),
+                compilation_options: Default::default(),
+                targets: &[Some(wgpu::TextureFormat::R32Uint.into())],
+            }),
+            multiview_mask: None,
+            cache: None,
+        })
+    })?;
+    let target =
+        crate::RenderTarget::with_format(ctx, texture.width(), texture.height(), wgpu::TextureFormat::R32Uint)?;
+    let view = texture.create_view(&Default::default());
+    let group = ctx.device.create_bind_group(&wgpu::BindGroupDescriptor {
+        label: Some(what),
+        layout: &pipeline.get_bind_group_layout(0),
+        entries: &[wgpu::BindGroupEntry { binding: 1, resource: wgpu::BindingResource::TextureView(&view) }],
+    });
+    let mut encoder = ctx.device.create_command_encoder(&Default::default());
+    {
+        let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+            label: Some(what),
+            color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                view: &target.color_view,
+                depth_slice: None,
+                resolve_target: None,
+                ops: wgpu::Operations { load: wgpu::LoadOp::Clear(wgpu::Color::BLACK), store: wgpu::StoreOp::Store },
+            })],
+            depth_stencil_attachment: None,
+            timestamp_writes: None,
+            occlusion_query_set: None,
+            multiview_mask: None,
+        });
+        pass.set_pipeline(&pipeline);
+        pass.set_bind_group(0, &group, &[]);
+        pass.draw(0..3, 0..1);
+    }
+    ctx.queue.submit([encoder.finish()]);
+    let bytes = crate::read_texture(ctx, &target.color)?;
+    Ok(bytes.chunks_exact(4).map(|b| f32::from_bits(u32::from_le_bytes([b[0], b[1], b[2], b[3]]))).collect())
+}
+
+/// Draws a depth map as grey (near black, far white, linear in distance)
+/// into a square colour target: the demo's "depth map" view.
+pub struct DepthMapView {
+    pipeline: wgpu::RenderPipeline,
+    layout: wgpu::BindGroupLayout,
+    uniform: wgpu::Buffer,
+}
+
+impl DepthMapView {
+    /// A view drawing into targets of `format`.
+    pub fn new(ctx: &GpuContext, format: wgpu::TextureFormat) -> Result<Self, GpuError> {
+        let what = "the depth map view";
+        let layout = ctx.device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some(what),
+            entries: &[
+                wgpu::BindGroupLayoutEntry {
+                    binding: 0,
+                    visibility: wgpu::ShaderStages::FRAGMENT,
+                    ty: wgpu::BindingType::Buffer {
+                        ty: wgpu::BufferBindingType::Uniform,
+                        has_dynamic_offset: false,
+                        min_binding_size: None,
+                    },
+                    count: None,
+                },
+                wgpu::BindGroupLayoutEntry {
+                    binding: 1,
+                    visibility: wgpu::ShaderStages::FRAGMENT,
+                    ty: wgpu::BindingType::Texture {
+                        sample_type: wgpu::TextureSampleType::Float { filterable: false },
+                        view_dimension: wgpu::TextureViewDimension::D2,
+                        multisampled: false,
+                    },
+                    count: None,
+                },
+            ],
+        });
+        let pipeline_layout = ctx.device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: Some(what),
+            bind_group_layouts: &[Some(&layout)],
+            immediate_size: 0,
+        });
+        let pipeline = ctx.checked(what, |device| {
+            let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+                label: Some(what),
+                source: wgpu::ShaderSource::Wgsl(SHADOW_WGSL.into()),
+            });
+            device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+                label: Some(what),
+                layout: Some(&pipeline_layout),
+                vertex: wgpu::VertexState {
+                    module: &module,
+                    entry_point: Some("vs_fullscreen"),
+                    compilation_options: Default::default(),
+                    buffers: &[],
+                },
+                primitive: Default::default(),
+                depth_stencil: None,
+                multisample: Default::default(),
+                fragment: Some(wgpu::FragmentState {
+                    module: &module,
+                    entry_point: Some("fs_depth_view"),
+                    compilation_options: Default::default(),
+                    targets: &[Some(format.into())],
+                }),
+                multiview_mask: None,
+                cache: None,
+            })
+        })?;
+        let uniform = ctx.device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some(what),
+            size: 16,
+            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        Ok(Self { pipeline, layout, uniform })
+    }
+
+    /// Records the view of `map` (a light lens of `near`, `far`, perspective
+    /// or not) into `color`, a square target of side `side` pixels.
+    #[allow(clippy::too_many_arguments)]
+    pub fn encode(
+        &self,
+        ctx: &GpuContext,
+        encoder: &mut wgpu::CommandEncoder,
+        map: &wgpu::TextureView,
+        (near, far, perspective): (f32, f32, bool),
+        color: &wgpu::TextureView,
+        side: u32,
+        timestamps: Option<wgpu::RenderPassTimestampWrites<'_>>,
+    ) {
+        let lens = [near, far, if perspective { 1.0 } else { 0.0 }, side as f32];
+        ctx.queue.write_buffer(&self.uniform, 0, bytemuck::cast_slice(&lens));
+        let group = ctx.device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("depth map view"),
+            layout: &self.layout,
+            entries: &[
+                wgpu::BindGroupEntry { binding: 0, resource: self.uniform.as_entire_binding() },
+                wgpu::BindGroupEntry { binding: 1, resource: wgpu::BindingResource::TextureView(map) },
+            ],
+        });
+        let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+            label: Some("depth map view"),
+            color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                view: color,
+                depth_slice: None,
+                resolve_target: None,
+                ops: wgpu::Operations { load: wgpu::LoadOp::Clear(wgpu::Color::BLACK), store: wgpu::StoreOp::Store },
+            })],
+            depth_stencil_attachment: None,
+            timestamp_writes: timestamps,
+            occlusion_query_set: None,
+            multiview_mask: None,
+        });
+        pass.set_pipeline(&self.pipeline);
+        pass.set_bind_group(0, &group, &[]);
+        pass.draw(0..3, 0..1);
+    }
+}

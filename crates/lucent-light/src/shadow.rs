@@ -1,0 +1,396 @@
+//! Shadow mapping: the eye pass's lookup into a depth map drawn from the
+//! light (the lecture's "Shadow Mapping"); twin of `shadow.wgsl`.
+//!
+//! The light is the first of [`Lights::items`]; its depth map was drawn
+//! through the same projector matrix that [`ShadowLookup::eye_to_shadow`]
+//! applies here, so a point and the texel that saw it meet in the map's
+//! texture space `(u, v, depth)`. The comparison is the hardware's: 1 where
+//! the point's reference depth is at or before the stored depth
+//! (`LessEqual`), bilinearly weighted over the four nearest texels for the
+//! filtered lookups.
+//!
+//! Every bias is in a unit that does not change with the map's size: world
+//! units along the light's axis (constant, adaptive), shadow-map texels
+//! (normal offset), or the hardware's per-texel depth slope (slope-scaled,
+//! applied when the map is drawn, so the lookup adds nothing).
+
+use crate::{Lights, Material, TextureSampler, lambert, safe_normalize, slide_color};
+use glam::{DMat4, DVec2, DVec3, DVec4};
+
+/// One texel compare at the nearest texel: hard, aliased edges.
+pub const SHADOW_FILTER_NONE: u32 = 0;
+/// The comparison sampler's 2x2 bilinear compare (percentage closer over four texels).
+pub const SHADOW_FILTER_HARDWARE: u32 = 1;
+/// N x N bilinear compares one texel apart (the kernel is [`ShadowLookup::kernel`]).
+pub const SHADOW_FILTER_PCF: u32 = 2;
+/// Percentage-closer soft shadows: a blocker search sizes the PCF kernel by
+/// the penumbra an area light of [`ShadowLookup::light_radius`] would cast.
+pub const SHADOW_FILTER_PCSS: u32 = 3;
+
+/// The reference depth moved towards the light by [`ShadowLookup::bias`] world units.
+pub const SHADOW_BIAS_CONSTANT: u32 = 0;
+/// The map was drawn with the hardware's slope-scaled depth bias (polygon
+/// offset); the lookup compares the point's own depth.
+pub const SHADOW_BIAS_SLOPE: u32 = 1;
+/// The lookup point moved along the surface normal by [`ShadowLookup::bias`]
+/// texels (at the point's distance from the light).
+pub const SHADOW_BIAS_NORMAL_OFFSET: u32 = 2;
+/// Adaptive (receiver plane): each tap compares the depth at which the
+/// light's ray through that tap meets the receiver's tangent plane, less
+/// [`ShadowLookup::bias`] world units, so a flat receiver never shadows itself
+/// however coarse the map.
+pub const SHADOW_BIAS_ADAPTIVE: u32 = 3;
+
+/// Largest PCF or PCSS kernel side.
+pub const SHADOW_MAX_KERNEL: u32 = 9;
+/// Blocker-search taps per side of PCSS.
+pub const SHADOW_PCSS_SEARCH: u32 = 5;
+/// PCSS's blocker search covers at most this much of the map (in u or v):
+/// a receiver far behind a near plane at the light would otherwise search
+/// the whole map.
+pub const SHADOW_PCSS_MAX_SEARCH_UV: f64 = 0.125;
+
+/// The depth map as the CPU twin reads it: texel `(x, y)` (row 0 at v = 0)
+/// holds the depth `z / w` in [0, 1] of the nearest caster.
+pub trait DepthMap {
+    /// Width and height in texels (both >= 1).
+    fn size(&self) -> (usize, usize);
+    /// The stored depth at texel `(x, y)`, both in range.
+    fn depth(&self, x: usize, y: usize) -> f64;
+}
+
+/// A depth map of one value (the far plane, 1, is what the forward pass
+/// binds when a scene has no shadow map).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ConstantDepth(pub f64);
+
+/// The depth map bound when there is none: everything at the far plane.
+pub static FAR_DEPTH: ConstantDepth = ConstantDepth(1.0);
+
+impl DepthMap for ConstantDepth {
+    fn size(&self) -> (usize, usize) {
+        (1, 1)
+    }
+
+    fn depth(&self, _x: usize, _y: usize) -> f64 {
+        self.0
+    }
+}
+
+/// A read-back depth map: `width * height` depths, row by row.
+#[derive(Clone, Debug, PartialEq)]
+pub struct DepthGrid {
+    width: usize,
+    height: usize,
+    depths: Vec<f32>,
+}
+
+impl DepthGrid {
+    /// `None` unless `depths` holds exactly `width * height >= 1` values.
+    pub fn new(width: usize, height: usize, depths: Vec<f32>) -> Option<Self> {
+        (width.checked_mul(height).is_some_and(|n| n > 0 && n == depths.len())).then_some(Self {
+            width,
+            height,
+            depths,
+        })
+    }
+}
+
+impl DepthMap for DepthGrid {
+    fn size(&self) -> (usize, usize) {
+        (self.width, self.height)
+    }
+
+    fn depth(&self, x: usize, y: usize) -> f64 {
+        f64::from(self.depths[y * self.width + x])
+    }
+}
+
+/// The light's lens, as far as depths and texel sizes go.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ShadowLens {
+    /// Perspective (a spot light) or orthographic (a directional light).
+    pub perspective: bool,
+    /// Near distance along the light's axis.
+    pub near: f64,
+    /// Far distance, > near.
+    pub far: f64,
+    /// How many world units one texel spans in v: at unit distance for a
+    /// perspective lens (`2 tan(fov / 2) / size`), anywhere for an
+    /// orthographic one (`window height / size`).
+    pub texel: f64,
+}
+
+/// A shadow map as the models see it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ShadowLookup {
+    /// Eye-space position -> `(u w, v w, depth w, w)` in the map, the light's
+    /// projector texture matrix (`lucent_projector::Projector::eye_texture_matrix`).
+    pub eye_to_shadow: DMat4,
+    /// Its inverse, for the adaptive bias's rays through texel centres.
+    pub shadow_to_eye: DMat4,
+    /// Depth range and texel size of the light's lens.
+    pub lens: ShadowLens,
+    /// Texels per side of the (square) map.
+    pub size: u32,
+    /// One of the `SHADOW_FILTER_*` constants.
+    pub filter: u32,
+    /// Taps per side of PCF and PCSS, odd, 1 to [`SHADOW_MAX_KERNEL`].
+    pub kernel: u32,
+    /// One of the `SHADOW_BIAS_*` constants.
+    pub scheme: u32,
+    /// The scheme's amount, in its unit (world units or texels).
+    pub bias: f64,
+    /// PCSS: the area light's radius (world units for a spot light, the
+    /// tangent of its angular radius for a directional one).
+    pub light_radius: f64,
+    /// Off: the light's cone without the depth test (the unshadowed view).
+    pub depth_test: bool,
+}
+
+impl ShadowLookup {
+    /// The map depth of linear distance `z` along the light's axis.
+    pub fn depth_of(&self, z: f64) -> f64 {
+        shadow_depth(&self.lens, z)
+    }
+}
+
+/// wgpu depth of distance `z` along the light's axis: `far (z - near) / (z
+/// (far - near))` through a perspective lens, `(z - near) / (far - near)`
+/// through an orthographic one.
+pub fn shadow_depth(lens: &ShadowLens, z: f64) -> f64 {
+    let range = lens.far - lens.near;
+    if lens.perspective {
+        if z <= 0.0 {
+            return -1.0;
+        }
+        lens.far * (z - lens.near) / (z * range)
+    } else {
+        (z - lens.near) / range
+    }
+}
+
+/// Distance along the light's axis of map depth `d`; inverse of [`shadow_depth`].
+pub fn shadow_linear(lens: &ShadowLens, d: f64) -> f64 {
+    let range = lens.far - lens.near;
+    if lens.perspective {
+        // d = far (z - near) / (z range)  =>  z = far near / (far - d range).
+        let denom = lens.far - d * range;
+        if denom <= 0.0 { lens.far } else { lens.far * lens.near / denom }
+    } else {
+        lens.near + d * range
+    }
+}
+
+/// World units one texel spans at distance `z` from the light.
+pub fn shadow_texel_world(lens: &ShadowLens, z: f64) -> f64 {
+    if lens.perspective { lens.texel * z.max(0.0) } else { lens.texel }
+}
+
+/// The hardware comparison at texel `(x, y)`, clamped to the edge: 1 where
+/// `reference <= stored`, else 0.
+pub fn shadow_compare_texel(map: &dyn DepthMap, x: i64, y: i64, reference: f64) -> f64 {
+    let (w, h) = map.size();
+    let (x, y) = (x.clamp(0, w as i64 - 1) as usize, y.clamp(0, h as i64 - 1) as usize);
+    if reference <= map.depth(x, y) { 1.0 } else { 0.0 }
+}
+
+/// `textureSampleCompareLevel` with a linear comparison sampler: the four
+/// nearest texels compared, then bilinearly weighted.
+pub fn shadow_compare_linear(map: &dyn DepthMap, uv: DVec2, reference: f64) -> f64 {
+    let (w, h) = map.size();
+    let p = uv * DVec2::new(w as f64, h as f64) - 0.5;
+    let base = p.floor();
+    let f = p - base;
+    let (x, y) = (base.x as i64, base.y as i64);
+    let top = lerp(shadow_compare_texel(map, x, y, reference), shadow_compare_texel(map, x + 1, y, reference), f.x);
+    let bottom =
+        lerp(shadow_compare_texel(map, x, y + 1, reference), shadow_compare_texel(map, x + 1, y + 1, reference), f.x);
+    lerp(top, bottom, f.y)
+}
+
+fn lerp(a: f64, b: f64, t: f64) -> f64 {
+    a + (b - a) * t
+}
+
+/// Where `q = (u w, v w, d w, w)` lands: `(u, v, d)`, or `None` behind the
+/// light (w <= 0) or where the divide is not finite.
+fn divide(q: DVec4) -> Option<DVec3> {
+    // NaN w is behind too.
+    if q.w.is_nan() || q.w <= 0.0 {
+        return None;
+    }
+    let p = q.truncate() / q.w;
+    p.is_finite().then_some(p)
+}
+
+/// Whether eye-space `position` is inside the light's frustum (its cone):
+/// in front of it, on the map's square, between near and far.
+pub fn shadow_in_cone(shadow: &ShadowLookup, position: DVec3) -> bool {
+    divide(shadow.eye_to_shadow * position.extend(1.0))
+        .is_some_and(|p| p.x >= 0.0 && p.x <= 1.0 && p.y >= 0.0 && p.y <= 1.0 && p.z >= 0.0 && p.z <= 1.0)
+}
+
+/// The depth at which the light's ray through map point `uv` meets the
+/// plane through `p` with normal `n` (eye space), or `fallback` where the
+/// ray runs along the plane or meets it behind the light.
+pub fn shadow_plane_depth(shadow: &ShadowLookup, uv: DVec2, p: DVec3, n: DVec3, fallback: f64) -> f64 {
+    let unproject = |d: f64| {
+        let e = shadow.shadow_to_eye * DVec4::new(uv.x, uv.y, d, 1.0);
+        if e.w.abs() > 1e-30 { Some(e.truncate() / e.w) } else { None }
+    };
+    let (Some(a), Some(b)) = (unproject(0.0), unproject(1.0)) else { return fallback };
+    let along = b - a;
+    let denom = n.dot(along);
+    if denom.is_nan() || denom.abs() <= 1e-9 * along.length() {
+        return fallback;
+    }
+    let hit = a + along * (n.dot(p - a) / denom);
+    divide(shadow.eye_to_shadow * hit.extend(1.0)).map_or(fallback, |q| q.z)
+}
+
+/// What the lookup compares at map point `uv` for the point `p` (normal
+/// `n`, map depth `d`, distance `z` along the light's axis).
+fn tap_reference(shadow: &ShadowLookup, uv: DVec2, p: DVec3, n: DVec3, d: f64, z: f64) -> f64 {
+    match shadow.scheme {
+        SHADOW_BIAS_CONSTANT => shadow.depth_of(z - shadow.bias),
+        SHADOW_BIAS_ADAPTIVE => {
+            let plane = shadow_plane_depth(shadow, uv, p, n, d);
+            shadow.depth_of(shadow_linear(&shadow.lens, plane) - shadow.bias)
+        }
+        _ => d,
+    }
+}
+
+/// Map u and v per world unit at distance `z` from the light.
+fn uv_per_world(shadow: &ShadowLookup, z: f64) -> f64 {
+    1.0 / (shadow_texel_world(&shadow.lens, z) * f64::from(shadow.size)).max(1e-30)
+}
+
+/// The fraction of the shadow light that reaches eye-space `position`
+/// (normal `normal`), by the lookup's filter and bias: 1 where there is no
+/// shadow map, behind the light, off the map or beyond its far plane.
+pub fn shadow_visibility(position: DVec3, normal: DVec3, lights: &Lights, map: &dyn DepthMap) -> f64 {
+    let Some(shadow) = lights.shadow else { return 1.0 };
+    if !shadow.depth_test {
+        return 1.0;
+    }
+    let n = safe_normalize(normal);
+    let Some(first) = divide(shadow.eye_to_shadow * position.extend(1.0)) else { return 1.0 };
+    let mut p = position;
+    let mut z = shadow_linear(&shadow.lens, first.z);
+    let mut s = first;
+    if shadow.scheme == SHADOW_BIAS_NORMAL_OFFSET {
+        p += n * (shadow.bias * shadow_texel_world(&shadow.lens, z));
+        let Some(moved) = divide(shadow.eye_to_shadow * p.extend(1.0)) else { return 1.0 };
+        s = moved;
+        z = shadow_linear(&shadow.lens, s.z);
+    }
+    if !(s.x >= 0.0 && s.x <= 1.0 && s.y >= 0.0 && s.y <= 1.0 && s.z <= 1.0) {
+        return 1.0;
+    }
+    let uv = DVec2::new(s.x, s.y);
+    let size = f64::from(shadow.size);
+    let reference = |at: DVec2| tap_reference(&shadow, at, p, n, s.z, z);
+    let kernel = shadow.kernel.clamp(1, SHADOW_MAX_KERNEL);
+    let half = f64::from(kernel - 1) * 0.5;
+    // N x N bilinear compares spread over [-radius, radius] in u and v.
+    let pcf = |radius: f64| {
+        let mut sum = 0.0;
+        for j in 0..kernel {
+            for i in 0..kernel {
+                let offset = if half > 0.0 {
+                    DVec2::new(f64::from(i) - half, f64::from(j) - half) * (radius / half)
+                } else {
+                    DVec2::ZERO
+                };
+                let at = uv + offset;
+                sum += shadow_compare_linear(map, at, reference(at));
+            }
+        }
+        sum / f64::from(kernel * kernel)
+    };
+    match shadow.filter {
+        SHADOW_FILTER_NONE => {
+            let texel = (uv * size).floor().min(DVec2::splat(size - 1.0));
+            let centre = (texel + 0.5) / size;
+            shadow_compare_texel(map, texel.x as i64, texel.y as i64, reference(centre))
+        }
+        SHADOW_FILTER_PCF => pcf(half / size),
+        SHADOW_FILTER_PCSS => {
+            let (near, r) = (shadow.lens.near, shadow.light_radius.max(0.0));
+            // The cone from the point to the light's disc, where it leaves the
+            // near plane (a blocker nearer the light would be outside the map).
+            let search_world = if shadow.lens.perspective { r * (z - near) / z.max(1e-30) } else { r * (z - near) };
+            let search =
+                (search_world * uv_per_world(&shadow, near.max(1e-30))).clamp(0.5 / size, SHADOW_PCSS_MAX_SEARCH_UV);
+            let steps = SHADOW_PCSS_SEARCH;
+            let step_half = f64::from(steps - 1) * 0.5;
+            let (mut blockers, mut count) = (0.0, 0u32);
+            for j in 0..steps {
+                for i in 0..steps {
+                    let at = uv + DVec2::new(f64::from(i) - step_half, f64::from(j) - step_half) * (search / step_half);
+                    let texel = (at * size).floor().clamp(DVec2::ZERO, DVec2::splat(size - 1.0));
+                    let (w, h) = map.size();
+                    let stored = map.depth((texel.x as usize).min(w - 1), (texel.y as usize).min(h - 1));
+                    if stored < reference(at) {
+                        blockers += shadow_linear(&shadow.lens, stored);
+                        count += 1;
+                    }
+                }
+            }
+            if count == 0 {
+                return 1.0;
+            }
+            let blocker = blockers / f64::from(count);
+            let penumbra = if shadow.lens.perspective {
+                r * (z - blocker).max(0.0) / blocker.max(1e-30)
+            } else {
+                r * (z - blocker).max(0.0)
+            };
+            pcf((penumbra * uv_per_world(&shadow, z)).max(half / size))
+        }
+        _ => shadow_compare_linear(map, uv, reference(uv)),
+    }
+}
+
+/// The spot light's share at `position`: 1 inside its cone, 0 outside, times
+/// the slide where the scene has a projector; 1 without a shadow light.
+pub fn spot_factor(position: DVec3, lights: &Lights, slide: &dyn TextureSampler) -> DVec3 {
+    let Some(shadow) = lights.shadow else { return DVec3::ONE };
+    if !shadow_in_cone(&shadow, position) {
+        return DVec3::ZERO;
+    }
+    if lights.projector.is_some() { slide_color(position, lights, slide) } else { DVec3::ONE }
+}
+
+/// Output of [`shadowed`] when `material.options[0]` is this: the shadow
+/// visibility as grey, for measuring the lookup against ray-traced visibility.
+pub const SHADOWED_VISIBILITY: u32 = 1;
+
+/// Diffuse lighting with the first light a shadowing spot light: its
+/// Lambert term is scaled by [`spot_factor`] and [`shadow_visibility`]; the
+/// other lights and the ambient term are unshadowed.
+pub fn shadowed(
+    normal: DVec3,
+    position: DVec3,
+    material: &Material,
+    lights: &Lights,
+    slide: &dyn TextureSampler,
+    map: &dyn DepthMap,
+) -> DVec3 {
+    let visibility = shadow_visibility(position, normal, lights, map);
+    if material.options[0] == SHADOWED_VISIBILITY {
+        return DVec3::splat(visibility);
+    }
+    let n = safe_normalize(normal);
+    let mut light = lights.ambient;
+    for (i, l) in lights.items().iter().enumerate() {
+        let mut c = l.color * lambert(n, l.to_light(position));
+        if i == 0 {
+            c *= spot_factor(position, lights, slide) * visibility;
+        }
+        light += c;
+    }
+    material.color * light
+}

@@ -1,0 +1,427 @@
+//! The `hwshadowmap` demo (9.ogl.hwshadowmap): a spot light that casts
+//! shadows through a depth map drawn from it, and may also project a slide
+//! through the same projector matrix.
+//!
+//! Two passes, planned by lucent-graph: the depth-only pass from the light
+//! into a persistent map keyed by what it shows (redrawn only when the
+//! light, a caster, the bias or the size changed), then the eye pass, whose
+//! `Shadowed` model compares depths through a comparison sampler. Views
+//! that need no map (the unshadowed camera, the light's own view) do not
+//! declare it, so the depth pass does not run for them.
+
+use crate::{Demo, DemoError, FrameTarget, KnobSpec, Knobs, Orbit, ProjectorDemo};
+use glam::{DVec3, Mat4, Vec3};
+use lucent_gpu::{
+    DEPTH_FORMAT, DepthBias, DepthMapView, ForwardRenderer, GpuContext, GpuTexture, PassTimer, ShadowPass, TextureSlot,
+    comparison_sampler, wgpu,
+};
+use lucent_graph::{Access, Executor, FrameGraph, GraphError, PassStatus, Sub, TextureDesc};
+use lucent_light::{
+    Material, Model, SHADOW_BIAS_ADAPTIVE, SHADOW_BIAS_CONSTANT, SHADOW_BIAS_NORMAL_OFFSET, SHADOW_BIAS_SLOPE,
+    SHADOW_FILTER_HARDWARE, SHADOW_FILTER_NONE, SHADOW_FILTER_PCF, SHADOW_FILTER_PCSS, SHADOWED_VISIBILITY,
+};
+use lucent_math::Perspective;
+use lucent_projector::{Lens, Projector};
+use lucent_scene::{Camera, Mesh, Object, Scene, ShadowLight, Slide, Surface, WorldLight};
+use lucent_texture::SamplerPreset;
+use std::cell::RefCell;
+
+/// Where the spot light aims.
+pub const SHADOW_TARGET: Vec3 = Vec3::new(0.0, 0.3, 0.0);
+/// The light's azimuth about the vertical, radians (its elevation and
+/// distance are knobs).
+const LIGHT_AZIMUTH: f32 = 0.6;
+/// The original's fixed frustum depths.
+pub const FIXED_NEAR: f32 = 0.5;
+/// See [`FIXED_NEAR`].
+pub const FIXED_FAR: f32 = 5.0;
+
+/// The spot-lit scene, its depth pass and its views.
+pub struct HwShadowMap {
+    renderer: ForwardRenderer,
+    scene: Scene,
+    shadow: ShadowPass,
+    depth_view: DepthMapView,
+    executor: Executor,
+    comparison: wgpu::Sampler,
+    knobs: Knobs,
+    /// The slide uploaded for the `slide` knob, re-uploaded when it changes.
+    slide: Option<(GpuTexture, &'static str)>,
+    /// The map texture last bound to the renderer, rebound only when the
+    /// graph hands out another (the size changed).
+    bound_map: Option<wgpu::Texture>,
+    /// How many frames drew the depth pass.
+    pub shadow_draws: u64,
+    frames: u64,
+}
+
+/// The filter knob's choices and their `(filter, kernel)`.
+pub const FILTERS: [(&str, u32, u32); 6] = [
+    ("none", SHADOW_FILTER_NONE, 1),
+    ("hardware", SHADOW_FILTER_HARDWARE, 1),
+    ("pcf3", SHADOW_FILTER_PCF, 3),
+    ("pcf5", SHADOW_FILTER_PCF, 5),
+    ("pcf7", SHADOW_FILTER_PCF, 7),
+    ("pcss", SHADOW_FILTER_PCSS, 7),
+];
+
+/// The bias knob's choices and their schemes.
+pub const BIASES: [(&str, u32); 4] = [
+    ("constant", SHADOW_BIAS_CONSTANT),
+    ("slope", SHADOW_BIAS_SLOPE),
+    ("normal_offset", SHADOW_BIAS_NORMAL_OFFSET),
+    ("adaptive", SHADOW_BIAS_ADAPTIVE),
+];
+
+impl HwShadowMap {
+    /// The light's position for the `elevation` (degrees) and `distance` knobs.
+    pub fn light_position(knobs: &Knobs) -> Vec3 {
+        let elevation = (knobs.float("elevation") as f32).to_radians();
+        let distance = knobs.float("distance") as f32;
+        let horizontal = Vec3::new(LIGHT_AZIMUTH.cos(), 0.0, LIGHT_AZIMUTH.sin());
+        SHADOW_TARGET + (horizontal * elevation.cos() + Vec3::Y * elevation.sin()) * distance
+    }
+
+    /// The light's projector: a square spot of the `fov` knob aimed at the
+    /// scene, its near and far fitted to the scene's vertices, or the
+    /// original's fixed 0.5 and 5.
+    pub fn projector(knobs: &Knobs, scene: &Scene) -> Result<Projector, DemoError> {
+        let position = Self::light_position(knobs);
+        // Straight down, the up vector must not be the view direction.
+        let up = if knobs.float("elevation") > 89.0 { Vec3::Z } else { Vec3::Y };
+        let fov = (knobs.float("fov") as f32).to_radians();
+        let fail = |e: lucent_projector::ProjectorError| {
+            DemoError::Usage(format!("{e} (knobs elevation, distance, fov, fit)"))
+        };
+        let spot =
+            Projector::perspective(position, SHADOW_TARGET, up, fov, 1.0, FIXED_NEAR, FIXED_FAR).map_err(fail)?;
+        if knobs.choice("fit") == "fixed" {
+            return Ok(spot);
+        }
+        spot.with_fitted_depth(&world_vertices(scene)).map_err(fail)
+    }
+
+    /// The [`ShadowLight`] the knobs describe for `scene`.
+    pub fn shadow_light(knobs: &Knobs, scene: &Scene) -> Result<ShadowLight, DemoError> {
+        let (_, filter, kernel) = FILTERS.iter().find(|f| f.0 == knobs.choice("filter")).copied().expect("a choice");
+        let (_, scheme) = BIASES.iter().find(|b| b.0 == knobs.choice("bias")).copied().expect("a choice");
+        let bias = match scheme {
+            SHADOW_BIAS_CONSTANT => knobs.float("constant_bias"),
+            SHADOW_BIAS_NORMAL_OFFSET => knobs.float("normal_offset"),
+            SHADOW_BIAS_ADAPTIVE => knobs.float("adaptive_epsilon"),
+            _ => 0.0,
+        };
+        Ok(ShadowLight {
+            projector: Self::projector(knobs, scene)?,
+            size: knobs.int("map_size") as u32,
+            filter,
+            kernel,
+            scheme,
+            bias,
+            light_radius: knobs.float("light_radius"),
+            depth_test: knobs.choice("view") != "camera",
+        })
+    }
+
+    /// The hardware bias the map is drawn with: the `slope` scheme's
+    /// polygon offset, none for the others (they bias in the lookup).
+    pub fn depth_bias(knobs: &Knobs) -> DepthBias {
+        if knobs.choice("bias") == "slope" {
+            DepthBias { constant: knobs.int("slope_units") as i32, slope_scale: knobs.float("slope_scale") as f32 }
+        } else {
+            DepthBias::NONE
+        }
+    }
+
+    /// A floor, a box standing on it, a sphere and a floating torus, all
+    /// `Shadowed`, lit by the spot light (the first light) and a dim ambient.
+    /// Without the `slide` knob's `none`, the spot projects that slide.
+    pub fn scene(knobs: &Knobs) -> Result<Scene, DemoError> {
+        let mut scene = Scene::new(Camera::looking_at(Vec3::new(4.5, 4.0, 5.5), Vec3::new(0.0, 0.4, 0.0), 1.0));
+        let floor = scene.add_mesh(Mesh::plane(8.0, 8.0, 1));
+        let cube = scene.add_mesh(Mesh::cube(1.0));
+        let sphere = scene.add_mesh(Mesh::sphere(0.5, 40, 20));
+        let torus = scene.add_mesh(Mesh::torus(0.45, 0.12, 48, 16));
+        let view_only = if knobs.choice("view") == "visibility" { SHADOWED_VISIBILITY } else { 0 };
+        let objects = [
+            (floor, Mat4::IDENTITY, DVec3::splat(0.85)),
+            (cube, Mat4::from_translation(Vec3::new(-0.3, 0.5, 0.4)), DVec3::new(0.85, 0.6, 0.45)),
+            (sphere, Mat4::from_translation(Vec3::new(1.1, 0.5, -0.6)), DVec3::new(0.5, 0.7, 0.9)),
+            (
+                torus,
+                Mat4::from_translation(Vec3::new(0.2, 1.6, -0.9)) * Mat4::from_rotation_x(1.2),
+                DVec3::new(0.6, 0.85, 0.5),
+            ),
+        ];
+        for (mesh, transform, color) in objects {
+            let material = Material::matte(color).with_options([view_only, 0, 0, 0]);
+            scene.objects.push(Object { mesh, transform, model: Model::Shadowed, material, surface: Surface::Lit });
+        }
+        scene.lights.push(WorldLight::point(Self::light_position(knobs), Vec3::splat(1.0)));
+        scene.ambient = Vec3::splat(0.12);
+        scene.shadow = Some(Self::shadow_light(knobs, &scene)?);
+        scene.slide = (knobs.choice("slide") != "none")
+            .then(|| scene.shadow.map(|s| Slide { projector: s.projector, reject_behind: true }))
+            .flatten();
+        Ok(scene)
+    }
+
+    /// The camera at the light, seeing what its depth pass sees.
+    pub fn light_camera(projector: &Projector, aspect: f32) -> Camera {
+        let (fov_y, near, far) = match projector.lens() {
+            Lens::Perspective { fov_y, near, far, .. } => (fov_y, near, far),
+            Lens::Orthographic { near, far, .. } => (1.0, near.max(0.01), far),
+        };
+        Camera { frame: projector.frame(), lens: Perspective { fov_y, aspect, near, far }, mirrored: false }
+    }
+}
+
+/// Every vertex of the scene in world space: what a fitted frustum must hold.
+pub fn world_vertices(scene: &Scene) -> Vec<Vec3> {
+    scene
+        .objects
+        .iter()
+        .flat_map(|o| {
+            scene.meshes[o.mesh.0].vertices.iter().map(move |v| o.transform.transform_point3(v.position.into()))
+        })
+        .collect()
+}
+
+impl Demo for HwShadowMap {
+    const NAME: &'static str = "hwshadowmap";
+
+    fn knob_specs() -> Vec<KnobSpec> {
+        const FILTER_NAMES: [&str; FILTERS.len()] = {
+            let mut names = [""; FILTERS.len()];
+            let mut i = 0;
+            while i < FILTERS.len() {
+                names[i] = FILTERS[i].0;
+                i += 1;
+            }
+            names
+        };
+        const BIAS_NAMES: [&str; BIASES.len()] = {
+            let mut names = [""; BIASES.len()];
+            let mut i = 0;
+            while i < BIASES.len() {
+                names[i] = BIASES[i].0;
+                i += 1;
+            }
+            names
+        };
+        vec![
+            KnobSpec::int("map_size", "shadow map texels per side", 64, 4096, 1024),
+            KnobSpec::choice(
+                "filter",
+                "none (one texel), hardware 2x2 compare, NxN PCF, or PCSS sized by the light's radius",
+                &FILTER_NAMES,
+                2,
+            ),
+            KnobSpec::choice(
+                "bias",
+                "constant (world units), slope (the hardware's polygon offset), normal_offset (texels), adaptive (receiver plane)",
+                &BIAS_NAMES,
+                1,
+            ),
+            KnobSpec::float(
+                "constant_bias",
+                "the constant scheme's offset towards the light, world units",
+                0.0,
+                1.0,
+                0.005,
+                0.05,
+            ),
+            KnobSpec::float(
+                "slope_scale",
+                "the slope scheme's factor on the depth slope per texel",
+                0.0,
+                20.0,
+                0.5,
+                2.5,
+            ),
+            KnobSpec::int(
+                "slope_units",
+                "the slope scheme's constant, in the depth format's smallest steps",
+                0,
+                100_000,
+                10,
+            ),
+            KnobSpec::float(
+                "normal_offset",
+                "the normal_offset scheme's offset along the normal, texels",
+                0.0,
+                8.0,
+                0.25,
+                1.5,
+            ),
+            KnobSpec::float("adaptive_epsilon", "the adaptive scheme's margin, world units", 0.0, 0.2, 0.001, 0.01),
+            KnobSpec::float(
+                "light_radius",
+                "PCSS: the spot light's radius, world units (the area light it stands for)",
+                0.0,
+                1.0,
+                0.05,
+                0.15,
+            ),
+            KnobSpec::float("elevation", "the light's elevation above the floor, degrees", 2.0, 90.0, 1.0, 55.0),
+            KnobSpec::float("distance", "the light's distance from the scene's centre", 2.0, 12.0, 0.25, 5.0),
+            KnobSpec::float("fov", "the spot light's field of view, degrees", 10.0, 120.0, 5.0, 70.0),
+            KnobSpec::choice(
+                "fit",
+                "near and far fitted to the scene, or the original's fixed 0.5 and 5",
+                &["fitted", "fixed"],
+                0,
+            ),
+            KnobSpec::choice(
+                "view",
+                "camera (no shadows), shadowed, the light's view, the depth map, or the visibility alone",
+                &["shadowed", "camera", "light", "depth", "visibility"],
+                0,
+            ),
+            KnobSpec::choice("slide", "a slide the spot light projects, or none", &["none", "checker", "grid"], 0),
+        ]
+    }
+
+    fn initial_view() -> Orbit {
+        Orbit { target: Vec3::new(0.0, 0.4, 0.0), yaw: 0.7, pitch: 0.55, distance: 8.5, ..Orbit::default() }
+    }
+
+    fn new(ctx: &GpuContext, format: wgpu::TextureFormat, knobs: &Knobs) -> Result<Self, DemoError> {
+        Ok(Self {
+            renderer: ForwardRenderer::new(ctx, format),
+            scene: Self::scene(knobs)?,
+            shadow: ShadowPass::new(ctx),
+            depth_view: DepthMapView::new(ctx, format)?,
+            executor: Executor::new(),
+            comparison: comparison_sampler(ctx),
+            knobs: knobs.clone(),
+            slide: None,
+            bound_map: None,
+            shadow_draws: 0,
+            frames: 0,
+        })
+    }
+
+    fn knobs_changed(&mut self, knobs: &mut Knobs) -> Result<(), DemoError> {
+        let camera = self.scene.camera;
+        self.scene = Self::scene(knobs)?;
+        self.scene.camera = camera;
+        self.knobs = knobs.clone();
+        Ok(())
+    }
+
+    fn passes(&self) -> Vec<&'static str> {
+        match self.knobs.choice("view") {
+            "camera" | "light" => vec!["eye"],
+            "depth" => vec!["shadow map", "depth view"],
+            _ => vec!["shadow map", "eye"],
+        }
+    }
+
+    fn report(&self) -> Option<String> {
+        Some(format!("the depth pass ran in {} of {} frames", self.shadow_draws, self.frames))
+    }
+
+    fn render(
+        &mut self,
+        ctx: &GpuContext,
+        camera: &Camera,
+        target: &FrameTarget<'_>,
+        encoder: &mut wgpu::CommandEncoder,
+        timer: &mut PassTimer,
+    ) -> Result<(), DemoError> {
+        let view = self.knobs.choice("view");
+        let light = self.scene.shadow.expect("the scene has its shadow light");
+        self.scene.camera =
+            if view == "light" { Self::light_camera(&light.projector, target.aspect()) } else { *camera };
+        self.renderer.prepare(ctx, &self.scene)?;
+        let wanted = self.knobs.choice("slide");
+        if wanted != "none" && self.slide.as_ref().is_none_or(|(_, made)| *made != wanted) {
+            let texture =
+                GpuTexture::from_texture2d(ctx, &ProjectorDemo::slide(wanted)?, &SamplerPreset::LINEAR_CLAMP)?;
+            for i in 0..self.scene.objects.len() {
+                self.renderer.set_texture(ctx, i, TextureSlot::Albedo, &texture)?;
+            }
+            self.slide = Some((texture, wanted));
+        }
+        let light_vp = light.projector.view_projection();
+        let bias = Self::depth_bias(&self.knobs);
+        let needs_map = matches!(view, "shadowed" | "depth" | "visibility");
+        if needs_map {
+            self.shadow.prepare(ctx, &self.scene, light_vp, bias)?;
+        }
+        let size = light.size;
+        let max = ctx.device.limits().max_texture_dimension_2d;
+        if size > max {
+            return Err(DemoError::Usage(format!("knob map_size = {size} exceeds this device's {max}; lower it")));
+        }
+        let key = ShadowPass::content_key(&self.scene, light_vp, bias, size);
+        let timer = &RefCell::new(timer);
+        let fail = |e: lucent_gpu::GpuError| GraphError::Invalid(e.to_string());
+        // The depth pass reads the renderer's meshes, the eye pass binds the
+        // map to it; the graph runs them one after the other.
+        let renderer = &RefCell::new(&mut self.renderer);
+        let (scene, shadow, depth_view) = (&self.scene, &self.shadow, &self.depth_view);
+        let (comparison, bound_map) = (&self.comparison, &mut self.bound_map);
+        let (near, far) = light.projector.lens().depth_range();
+        let perspective = matches!(light.projector.lens(), Lens::Perspective { .. });
+        let mut g = FrameGraph::new();
+        let screen =
+            g.external("screen", TextureDesc::d2(target.size.0, target.size.1, target.format), target.color.clone());
+        let map = needs_map.then(|| g.persistent("shadow map", TextureDesc::d2(size, size, DEPTH_FORMAT), key));
+        if let Some(map) = map {
+            g.pass("shadow map").write(map, Sub::All, Access::Depth).record(move |pc| {
+                let depth = pc.view(map, Sub::All)?.clone();
+                let mut t = timer.borrow_mut();
+                shadow.encode(scene, &renderer.borrow(), pc.encoder, &depth, t.pass("shadow map")).map_err(fail)
+            });
+        }
+        if view == "depth" {
+            let map = map.expect("declared for the depth view");
+            g.pass("depth view").read(map, Sub::All, Access::Sampled).write(screen, Sub::All, Access::Color).record(
+                move |pc| {
+                    let view = pc.view(map, Sub::All)?.clone();
+                    let mut t = timer.borrow_mut();
+                    let side = target.size.0.min(target.size.1);
+                    depth_view.encode(
+                        ctx,
+                        pc.encoder,
+                        &view,
+                        (near, far, perspective),
+                        target.color,
+                        side,
+                        t.pass("depth view"),
+                    );
+                    Ok(())
+                },
+            );
+        } else {
+            let mut eye = g.pass("eye");
+            if let Some(map) = map {
+                eye = eye.read(map, Sub::All, Access::Sampled);
+            }
+            eye.write(screen, Sub::All, Access::Color).record(move |pc| {
+                let mut renderer = renderer.borrow_mut();
+                if let Some(map) = map {
+                    let texture = pc.texture(map)?.clone();
+                    if bound_map.as_ref() != Some(&texture) {
+                        let view = pc.view(map, Sub::All)?.clone();
+                        let gpu = GpuTexture { texture: texture.clone(), view, sampler: comparison.clone() };
+                        renderer.set_shadow_map(ctx, &gpu).map_err(fail)?;
+                        *bound_map = Some(texture);
+                    }
+                }
+                let mut t = timer.borrow_mut();
+                renderer.encode(scene, pc.encoder, target.color, target.depth, t.pass("eye"));
+                Ok(())
+            });
+        }
+        let plan =
+            self.executor.run(g, &ctx.device, &ctx.queue, encoder).map_err(|e| DemoError::Usage(e.to_string()))?;
+        if needs_map && plan.passes[0].status == PassStatus::Run {
+            self.shadow_draws += 1;
+        }
+        self.frames += 1;
+        Ok(())
+    }
+}
