@@ -22,6 +22,7 @@ mod color;
 mod error;
 mod golden;
 mod metrics;
+mod shadow;
 mod stats;
 mod sweep;
 
@@ -30,5 +31,6 @@ pub use color::{D65_WHITE, XYZ_FROM_LINEAR_SRGB, delta_e2000, linear_srgb_to_lab
 pub use error::EvalError;
 pub use golden::{GoldenReport, Tolerance, bless_requested, check_golden};
 pub use metrics::{FlipResult, FlipStats, flip, psnr, rmse};
+pub use shadow::{ShadowErrors, shadow_errors};
 pub use stats::{median_after_warmup, misclassified_fraction};
 pub use sweep::{Sweep, SweepPoint};

@@ -198,15 +198,25 @@ pub fn shadow_compare_texel(map: &dyn DepthMap, x: i64, y: i64, reference: f64) 
 /// `textureSampleCompareLevel` with a linear comparison sampler: the four
 /// nearest texels compared, then bilinearly weighted.
 pub fn shadow_compare_linear(map: &dyn DepthMap, uv: DVec2, reference: f64) -> f64 {
+    shadow_compare_bilinear(map, uv, |_| reference)
+}
+
+/// The four nearest texels each compared with its own reference depth
+/// (`reference` of the texel centre's uv), then bilinearly weighted: what
+/// the adaptive bias needs, since on a sloped receiver one reference for
+/// four texels up to a texel apart is wrong by the slope.
+pub fn shadow_compare_bilinear(map: &dyn DepthMap, uv: DVec2, reference: impl Fn(DVec2) -> f64) -> f64 {
     let (w, h) = map.size();
-    let p = uv * DVec2::new(w as f64, h as f64) - 0.5;
+    let size = DVec2::new(w as f64, h as f64);
+    let p = uv * size - 0.5;
     let base = p.floor();
     let f = p - base;
     let (x, y) = (base.x as i64, base.y as i64);
-    let top = lerp(shadow_compare_texel(map, x, y, reference), shadow_compare_texel(map, x + 1, y, reference), f.x);
-    let bottom =
-        lerp(shadow_compare_texel(map, x, y + 1, reference), shadow_compare_texel(map, x + 1, y + 1, reference), f.x);
-    lerp(top, bottom, f.y)
+    let at = |dx: i64, dy: i64| {
+        let centre = (DVec2::new((x + dx) as f64, (y + dy) as f64) + 0.5) / size;
+        shadow_compare_texel(map, x + dx, y + dy, reference(centre))
+    };
+    lerp(lerp(at(0, 0), at(1, 0), f.x), lerp(at(0, 1), at(1, 1), f.x), f.y)
 }
 
 fn lerp(a: f64, b: f64, t: f64) -> f64 {
@@ -292,6 +302,15 @@ pub fn shadow_visibility(position: DVec3, normal: DVec3, lights: &Lights, map: &
     let uv = DVec2::new(s.x, s.y);
     let size = f64::from(shadow.size);
     let reference = |at: DVec2| tap_reference(&shadow, at, p, n, s.z, z);
+    // One filtered compare at `at`: the hardware's, or per texel for the
+    // adaptive bias, whose reference depends on where the texel is.
+    let tap = |at: DVec2| {
+        if shadow.scheme == SHADOW_BIAS_ADAPTIVE {
+            shadow_compare_bilinear(map, at, reference)
+        } else {
+            shadow_compare_linear(map, at, reference(at))
+        }
+    };
     let kernel = shadow.kernel.clamp(1, SHADOW_MAX_KERNEL);
     let half = f64::from(kernel - 1) * 0.5;
     // N x N bilinear compares spread over [-radius, radius] in u and v.
@@ -305,7 +324,7 @@ pub fn shadow_visibility(position: DVec3, normal: DVec3, lights: &Lights, map: &
                     DVec2::ZERO
                 };
                 let at = uv + offset;
-                sum += shadow_compare_linear(map, at, reference(at));
+                sum += tap(at);
             }
         }
         sum / f64::from(kernel * kernel)
@@ -333,7 +352,7 @@ pub fn shadow_visibility(position: DVec3, normal: DVec3, lights: &Lights, map: &
                     let texel = (at * size).floor().clamp(DVec2::ZERO, DVec2::splat(size - 1.0));
                     let (w, h) = map.size();
                     let stored = map.depth((texel.x as usize).min(w - 1), (texel.y as usize).min(h - 1));
-                    if stored < reference(at) {
+                    if stored < reference((texel + 0.5) / size) {
                         blockers += shadow_linear(&shadow.lens, stored);
                         count += 1;
                     }
@@ -350,7 +369,7 @@ pub fn shadow_visibility(position: DVec3, normal: DVec3, lights: &Lights, map: &
             };
             pcf((penumbra * uv_per_world(&shadow, z)).max(half / size))
         }
-        _ => shadow_compare_linear(map, uv, reference(uv)),
+        _ => tap(uv),
     }
 }
 

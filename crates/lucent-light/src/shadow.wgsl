@@ -98,6 +98,48 @@ fn shadow_tap_reference(uv: vec2<f32>, p: vec3<f32>, n: vec3<f32>, d: f32, z: f3
     return d;
 }
 
+// shadow.rs's `tap`: one bilinear compare at `at`, by the hardware, or per
+// texel (through `depths`) for the adaptive bias.
+fn shadow_tap(
+    at: vec2<f32>,
+    p: vec3<f32>,
+    n: vec3<f32>,
+    d: f32,
+    z: f32,
+    map: texture_depth_2d,
+    compare: sampler_comparison,
+    depths: texture_2d<f32>,
+) -> f32 {
+    if (lights.shadow_flags.z != SHADOW_BIAS_ADAPTIVE) {
+        return textureSampleCompareLevel(map, compare, at, shadow_tap_reference(at, p, n, d, z));
+    }
+    let size = vec2<f32>(textureDimensions(depths));
+    let q = at * size - 0.5;
+    let base = floor(q);
+    let f = q - base;
+    let c00 = shadow_texel_compare(base, size, p, n, d, z, depths);
+    let c10 = shadow_texel_compare(base + vec2<f32>(1.0, 0.0), size, p, n, d, z, depths);
+    let c01 = shadow_texel_compare(base + vec2<f32>(0.0, 1.0), size, p, n, d, z, depths);
+    let c11 = shadow_texel_compare(base + vec2<f32>(1.0, 1.0), size, p, n, d, z, depths);
+    return mix(mix(c00, c10, f.x), mix(c01, c11, f.x), f.y);
+}
+
+// Texel `texel` (clamped to the edge) compared with its own reference depth.
+fn shadow_texel_compare(
+    texel: vec2<f32>,
+    size: vec2<f32>,
+    p: vec3<f32>,
+    n: vec3<f32>,
+    d: f32,
+    z: f32,
+    depths: texture_2d<f32>,
+) -> f32 {
+    let dims = vec2<i32>(size) - vec2<i32>(1);
+    let stored = textureLoad(depths, clamp(vec2<i32>(texel), vec2<i32>(0), dims), 0).r;
+    let reference = shadow_tap_reference((texel + 0.5) / size, p, n, d, z);
+    return select(0.0, 1.0, reference <= stored);
+}
+
 fn shadow_uv_per_world(z: f32) -> f32 {
     return 1.0 / max(shadow_texel_world(z) * lights.shadow_params.z, 1e-30);
 }
@@ -111,6 +153,7 @@ fn shadow_pcf(
     z: f32,
     map: texture_depth_2d,
     compare: sampler_comparison,
+    depths: texture_2d<f32>,
 ) -> f32 {
     let kernel = clamp(lights.shadow_flags.w, 1u, SHADOW_MAX_KERNEL);
     let half = f32(kernel - 1u) * 0.5;
@@ -122,7 +165,7 @@ fn shadow_pcf(
                 offset = vec2<f32>(f32(i) - half, f32(j) - half) * (radius / half);
             }
             let at = uv + offset;
-            sum += textureSampleCompareLevel(map, compare, at, shadow_tap_reference(at, p, n, d, z));
+            sum += shadow_tap(at, p, n, d, z, map, compare, depths);
         }
     }
     return sum / f32(kernel * kernel);
@@ -170,7 +213,7 @@ fn shadow_visibility(
         return select(0.0, 1.0, shadow_tap_reference(centre, p, n, s.z, z) <= stored);
     }
     if (method == SHADOW_FILTER_PCF) {
-        return shadow_pcf(uv, half / size, p, n, s.z, z, map, compare);
+        return shadow_pcf(uv, half / size, p, n, s.z, z, map, compare, depths);
     }
     if (method == SHADOW_FILTER_PCSS) {
         let near = lights.shadow_lens.x;
@@ -188,7 +231,7 @@ fn shadow_visibility(
                 let at = uv + vec2<f32>(f32(i) - step_half, f32(j) - step_half) * (search / step_half);
                 let texel = clamp(floor(at * size), vec2<f32>(0.0), vec2<f32>(size - 1.0));
                 let stored = textureLoad(depths, clamp(vec2<i32>(texel), vec2<i32>(0), dims), 0).r;
-                if (stored < shadow_tap_reference(at, p, n, s.z, z)) {
+                if (stored < shadow_tap_reference((texel + 0.5) / size, p, n, s.z, z)) {
                     blockers += shadow_linear(stored);
                     count += 1u;
                 }
@@ -202,9 +245,10 @@ fn shadow_visibility(
         if (lights.shadow_lens.w == 1.0) {
             penumbra = r * max(z - blocker, 0.0) / max(blocker, 1e-30);
         }
-        return shadow_pcf(uv, max(penumbra * shadow_uv_per_world(z), half / size), p, n, s.z, z, map, compare);
+        let radius = max(penumbra * shadow_uv_per_world(z), half / size);
+        return shadow_pcf(uv, radius, p, n, s.z, z, map, compare, depths);
     }
-    return textureSampleCompareLevel(map, compare, uv, shadow_tap_reference(uv, p, n, s.z, z));
+    return shadow_tap(uv, p, n, s.z, z, map, compare, depths);
 }
 
 fn spot_factor(position: vec3<f32>, slide: texture_2d<f32>, slide_sampler: sampler) -> vec3<f32> {

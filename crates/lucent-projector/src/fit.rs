@@ -74,11 +74,20 @@ fn in_light_space(frame: &lucent_math::Frame, points: &[Vec3]) -> Result<Vec<Vec
         .collect()
 }
 
-/// `near`, `far` over the depths `d`, with the minimum span.
+/// How far a fitted near and far plane stand outside the points, relative
+/// to the depth span: a point exactly on the far plane (a floor seen
+/// straight down by a light fitted to it) lands at depth 1 only up to f32
+/// rounding, on either side, and would be clipped by the depth pass. 0.1%
+/// costs 0.2% of the depth precision.
+const DEPTH_MARGIN: f32 = 1e-3;
+
+/// `near`, `far` over the depths `d`, with the minimum span and the margin.
 fn span(depths: impl Iterator<Item = f32>, scale: f32) -> (f32, f32) {
     let (near, far) = depths.fold((f32::INFINITY, f32::NEG_INFINITY), |(n, f), d| (n.min(d), f.max(d)));
     let min_span = MIN_RELATIVE_SPAN * scale.max(far.abs()).max(f32::MIN_POSITIVE);
-    if far - near < min_span { (near - 0.5 * min_span, far + 0.5 * min_span) } else { (near, far) }
+    let (near, far) = if far - near < min_span { (near - 0.5 * min_span, far + 0.5 * min_span) } else { (near, far) };
+    let margin = DEPTH_MARGIN * (far - near);
+    (near - margin, far + margin)
 }
 
 fn scene_scale(points: &[Vec3]) -> f32 {

@@ -244,7 +244,9 @@ fn refitting_the_depth_keeps_the_cone_and_tightens_the_range() {
     let depths: Vec<f32> = box_corners.iter().map(|&c| -p.frame().inverse().transform_point(c).z).collect();
     let lo = depths.iter().copied().fold(f32::INFINITY, f32::min);
     let hi = depths.iter().copied().fold(f32::NEG_INFINITY, f32::max);
-    assert!((near - lo).abs() < 1e-4 && (far - hi).abs() < 1e-4, "{near} {far} vs {lo} {hi}");
+    // Outside the points by the 0.1% margin, no more.
+    let margin = 1e-3 * (hi - lo) * 1.01;
+    assert!(near <= lo && lo - near <= margin && far >= hi && far - hi <= margin, "{near} {far} vs {lo} {hi}");
     // A point at the light itself cannot pull near to 0.
     let with_light = [box_corners.as_slice(), &[p.frame().origin]].concat();
     let (near, far) = p.with_fitted_depth(&with_light).unwrap().lens().depth_range();

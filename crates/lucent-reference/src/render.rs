@@ -474,7 +474,10 @@ impl Tracer<'_> {
             return DVec3::new(1.0, 0.0, 0.0);
         };
         let sp = self.geometry.surface(&hit, r.dir);
-        let facing = (light.center - sp.p).dot(sp.ng) > 0.0;
+        // A receiver: facing the light, and inside the scene's spot cone
+        // where it has one (outside it the spot gives no light to shadow).
+        let in_cone = self.light_sets[0].shadow.is_none_or(|s| lucent_light::shadow_in_cone(&s, sp.p));
+        let facing = (light.center - sp.p).dot(sp.ng) > 0.0 && in_cone;
         let (t, b) = orthonormal_basis(light.axis);
         // A jittered grid over the unit square, mapped onto the disc.
         let side = (f64::from(light.samples)).sqrt().ceil() as u32;

@@ -51,7 +51,9 @@ impl DiscLight {
 /// rays that reach the surface point it sees (0 where the point faces away
 /// from the light's centre and the disc is all below its plane); 1 where
 /// the pixel sees nothing. Green holds the index + 1 of the object the pixel
-/// sees (0 for none), blue 1 where the point faces the light's centre.
+/// sees (0 for none), blue 1 where the point is a receiver: it faces the
+/// light's centre and, when the scene has a shadow light
+/// (`Scene::shadow`), lies inside its cone.
 ///
 /// Rays leave from the same surface points, through the same pixel centres,
 /// as the GPU's eye pass (`settings.samples_per_pixel` should be 1), so the
