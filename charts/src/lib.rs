@@ -165,6 +165,26 @@ pub const SWEEPS: &[SweepDef] = &[
         about: "the same with the mirror at the room's centre",
         run: Runner::Gpu(|ctx| sweeps::reflection::run(ctx, "reflection-centred", glam::Vec3::ZERO).map(Into::into)),
     },
+    SweepDef {
+        name: "shadow",
+        about: "the hwshadowmap demo's hard shadows: map size 256 to 2048 x filter (none, 2x2, 3x3 and 5x5 PCF) x bias (slope-scaled, adaptive), the fraction of lit receivers whose shadow state is wrong against lucent-reference's shadow rays from the same point light, against the GPU time of the depth pass plus the eye pass at 512x512",
+        run: Runner::Gpu(|ctx| sweeps::shadow::run(ctx).map(Into::into)),
+    },
+    SweepDef {
+        name: "shadow-soft",
+        about: "soft shadows: 2x2, 3x3, 5x5, 7x7 PCF and PCSS at maps of 512 to 2048 (adaptive bias), the mean visibility error in the penumbra against lucent-reference's disc light of radius 0.15 (256 shadow rays per pixel), against the GPU time",
+        run: Runner::Gpu(|ctx| sweeps::shadow::run_soft(ctx).map(Into::into)),
+    },
+    SweepDef {
+        name: "shadow-stability",
+        about: "acne plus leaks on the floor against the light's elevation, 2 to 90 degrees, one line per bias scheme (map 1024, 3x3 PCF), against shadow rays",
+        run: Runner::Gpu(|ctx| sweeps::shadow::run_stability(ctx).map(Into::into)),
+    },
+    SweepDef {
+        name: "shadow-stability-range",
+        about: "the same against the light's far / near, 10 to 100,000 (the near plane pulled towards the light), at elevation 30",
+        run: Runner::Gpu(|ctx| sweeps::shadow::run_range(ctx).map(Into::into)),
+    },
 ];
 
 /// Runs the named sweeps (or `all`) and writes their charts under `out`,

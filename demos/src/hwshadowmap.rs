@@ -30,7 +30,7 @@ use std::cell::RefCell;
 pub const SHADOW_TARGET: Vec3 = Vec3::new(0.0, 0.3, 0.0);
 /// The light's azimuth about the vertical, radians (its elevation and
 /// distance are knobs).
-const LIGHT_AZIMUTH: f32 = 0.6;
+const LIGHT_AZIMUTH: f32 = 2.5;
 /// The original's fixed frustum depths.
 pub const FIXED_NEAR: f32 = 0.5;
 /// See [`FIXED_NEAR`].
@@ -83,8 +83,10 @@ impl HwShadowMap {
     }
 
     /// The light's projector: a square spot of the `fov` knob aimed at the
-    /// scene, its near and far fitted to the scene's vertices, or the
-    /// original's fixed 0.5 and 5.
+    /// scene, its near and far fitted to the scene's vertices, the
+    /// original's fixed 0.5 and 5, or (`fit=ratio`) the fitted far with the
+    /// near plane pulled in to far / `far_over_near`, which spends the depth
+    /// buffer's precision near the light where nothing is.
     pub fn projector(knobs: &Knobs, scene: &Scene) -> Result<Projector, DemoError> {
         let position = Self::light_position(knobs);
         // Straight down, the up vector must not be the view direction.
@@ -98,7 +100,13 @@ impl HwShadowMap {
         if knobs.choice("fit") == "fixed" {
             return Ok(spot);
         }
-        spot.with_fitted_depth(&world_vertices(scene)).map_err(fail)
+        let fitted = spot.with_fitted_depth(&world_vertices(scene)).map_err(fail)?;
+        if knobs.choice("fit") == "ratio" {
+            let (_, far) = fitted.lens().depth_range();
+            let near = far / knobs.float("far_over_near") as f32;
+            return Projector::perspective(position, SHADOW_TARGET, up, fov, 1.0, near, far).map_err(fail);
+        }
+        Ok(fitted)
     }
 
     /// The [`ShadowLight`] the knobs describe for `scene`.
@@ -268,10 +276,11 @@ impl Demo for HwShadowMap {
             KnobSpec::float("fov", "the spot light's field of view, degrees", 10.0, 120.0, 5.0, 70.0),
             KnobSpec::choice(
                 "fit",
-                "near and far fitted to the scene, or the original's fixed 0.5 and 5",
-                &["fitted", "fixed"],
+                "near and far fitted to the scene, the original's fixed 0.5 and 5, or the fitted far over far_over_near",
+                &["fitted", "fixed", "ratio"],
                 0,
             ),
+            KnobSpec::float("far_over_near", "fit=ratio: far / near of the light's frustum", 2.0, 1e6, 10.0, 1000.0),
             KnobSpec::choice(
                 "view",
                 "camera (no shadows), shadowed, the light's view, the depth map, or the visibility alone",

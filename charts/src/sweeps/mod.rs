@@ -7,6 +7,7 @@ pub mod kajiya_kay;
 pub mod mipmap;
 pub mod mirror;
 pub mod reflection;
+pub mod shadow;
 pub mod shiny;
 pub mod thin_film;
 

@@ -16,6 +16,11 @@ pub struct ShadowErrors {
     pub mean_abs: f64,
     /// 99th percentile of the absolute visibility difference.
     pub p99_abs: f64,
+    /// Receivers in the reference's penumbra (visibility strictly between 0 and 1).
+    pub penumbra: usize,
+    /// Mean absolute visibility difference over the penumbra: where soft
+    /// shadows differ, which the mean over every receiver dilutes.
+    pub penumbra_mean_abs: f64,
 }
 
 impl ShadowErrors {
@@ -42,10 +47,7 @@ impl ShadowErrors {
 /// when one is given. A pixel's state is lit at visibility >= 0.5.
 pub fn shadow_errors(test: &[f32], reference: &[[f32; 3]], object: Option<usize>) -> Result<ShadowErrors, EvalError> {
     if test.len() != reference.len() {
-        return Err(EvalError::SizeMismatch {
-            expected: (reference.len() as u32, 1),
-            actual: (test.len() as u32, 1),
-        });
+        return Err(EvalError::SizeMismatch { expected: (reference.len() as u32, 1), actual: (test.len() as u32, 1) });
     }
     let mut errors = ShadowErrors::default();
     let mut diffs = Vec::new();
@@ -59,8 +61,14 @@ pub fn shadow_errors(test: &[f32], reference: &[[f32; 3]], object: Option<usize>
         let (lit_ref, lit_test) = (r[0] >= 0.5, t >= 0.5);
         errors.acne += usize::from(lit_ref && !lit_test);
         errors.leaks += usize::from(!lit_ref && lit_test);
-        diffs.push(f64::from((t - r[0]).abs()));
+        let diff = f64::from((t - r[0]).abs());
+        if r[0] > 0.0 && r[0] < 1.0 {
+            errors.penumbra += 1;
+            errors.penumbra_mean_abs += diff;
+        }
+        diffs.push(diff);
     }
+    errors.penumbra_mean_abs /= errors.penumbra.max(1) as f64;
     if !diffs.is_empty() {
         errors.mean_abs = diffs.iter().sum::<f64>() / diffs.len() as f64;
         diffs.sort_by(f64::total_cmp);
@@ -78,8 +86,11 @@ mod tests {
         let reference = [[1.0, 1.0, 1.0], [0.0, 1.0, 1.0], [1.0, 2.0, 1.0], [0.0, 1.0, 0.0], [0.2, 1.0, 1.0]];
         let test = [0.2, 0.9, 1.0, 1.0, 0.2];
         let e = shadow_errors(&test, &reference, None).unwrap();
-        assert_eq!((e.receivers, e.acne, e.leaks), (4, 1, 1));
+        assert_eq!((e.receivers, e.acne, e.leaks, e.penumbra), (4, 1, 1, 1));
+        assert!((e.penumbra_mean_abs - 0.0).abs() < 1e-6, "{e:?}");
         assert!((e.mean_abs - (0.8 + 0.9) / 4.0).abs() < 1e-6, "{e:?}");
+        let soft = shadow_errors(&[0.5], &[[0.2, 1.0, 1.0]], None).unwrap();
+        assert!((soft.penumbra_mean_abs - 0.3).abs() < 1e-6, "{soft:?}");
         let floor = shadow_errors(&test, &reference, Some(0)).unwrap();
         assert_eq!((floor.receivers, floor.acne, floor.leaks), (3, 1, 1));
         assert!(shadow_errors(&test[..2], &reference, None).is_err());

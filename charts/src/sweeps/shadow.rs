@@ -1,0 +1,218 @@
+//! Shadow mapping (the `hwshadowmap` demo) against lucent-reference's shadow
+//! rays from the same light, pixel for pixel in the demo's initial view:
+//! hard shadows against the point light (acne and leaks), soft shadows
+//! against a disc light of the PCSS radius (visibility error in the
+//! penumbra), and how the bias schemes hold as the light sinks and as the
+//! light's depth range grows.
+//!
+//! The cost is the frame that draws the map: the depth pass (drawn once per
+//! demo, so each round of [`super::interleaved_medians`] times a fresh
+//! demo) plus the eye pass's median over the round's frames.
+
+use super::interleaved_medians;
+use crate::SeriesChart;
+use lucent_demos::{Demo, HwShadowMap, Knobs, SHADOW_TARGET, knobs_for, render_float, render_image};
+use lucent_eval::{ShadowErrors, Sweep, shadow_errors};
+use lucent_gpu::GpuContext;
+use lucent_reference::{DiscLight, Image, RenderSettings, light_visibility};
+
+/// Image side of the error measurements.
+pub const SIZE: u32 = 384;
+/// Image side of the timings: large enough that the eye pass outweighs
+/// the fixed cost of a submission.
+pub const TIMING_SIZE: u32 = 512;
+/// The area light of the soft-shadow chart.
+pub const SOFT_RADIUS: f64 = 0.15;
+/// Shadow rays per pixel over that disc (a jittered 16 x 16 grid).
+pub const SOFT_SAMPLES: u32 = 256;
+
+/// The demo's knobs for `sets`.
+pub fn knobs(sets: &[String]) -> Result<Knobs, String> {
+    knobs_for::<HwShadowMap>(sets).map_err(|e| e.to_string())
+}
+
+/// The shadow map's visibility in every pixel of the demo's initial view.
+pub fn gpu_visibility(ctx: &GpuContext, sets: &[String], size: u32) -> Result<Vec<f32>, String> {
+    let mut sets = sets.to_vec();
+    sets.push("view=visibility".into());
+    let rgba = render_float::<HwShadowMap>(ctx, &knobs(&sets)?, (size, size)).map_err(|e| e.to_string())?;
+    Ok(rgba.chunks_exact(4).map(|p| p[0]).collect())
+}
+
+/// lucent-reference's visibility of the demo's light in the same pixels: a
+/// disc of `radius` facing the scene with `samples` rays, or (radius 0) the
+/// point light itself.
+pub fn reference_visibility(sets: &[String], size: u32, radius: f64, samples: u32) -> Result<Image, String> {
+    let knobs = knobs(sets)?;
+    let mut scene = HwShadowMap::scene(&knobs).map_err(|e| e.to_string())?;
+    scene.camera = HwShadowMap::initial_view().camera(1.0);
+    let center = HwShadowMap::light_position(&knobs).as_dvec3();
+    let light = DiscLight { center, axis: SHADOW_TARGET.as_dvec3() - center, radius, samples };
+    light_visibility(&scene, &RenderSettings::new(size, size), &light).map_err(|e| e.to_string())
+}
+
+/// The shadow map's errors for `sets` against `reference`, over `object`'s
+/// receivers (every object's for `None`).
+pub fn errors(
+    ctx: &GpuContext,
+    sets: &[String],
+    reference: &Image,
+    object: Option<usize>,
+) -> Result<ShadowErrors, String> {
+    let gpu = gpu_visibility(ctx, sets, reference.width)?;
+    shadow_errors(&gpu, &reference.linear, object).map_err(|e| e.to_string())
+}
+
+/// Median cost of a frame that draws the map, per setting, interleaved.
+fn frame_costs(ctx: &GpuContext, settings: &[Vec<String>]) -> Result<Vec<f64>, String> {
+    interleaved_medians(settings.len(), |i| {
+        let (_, times, _) = render_image::<HwShadowMap>(ctx, &knobs(&settings[i])?, (TIMING_SIZE, TIMING_SIZE), 4)
+            .map_err(|e| e.to_string())?;
+        let map = times.pass_median_ms("shadow map").ok_or("no shadow-map time")?;
+        let eye = times.pass_median_ms("eye").ok_or("no eye-pass time")?;
+        Ok(map + eye)
+    })
+}
+
+fn owned(list: &[&str]) -> Vec<String> {
+    list.iter().map(|s| s.to_string()).collect()
+}
+
+/// Map sizes swept by the hard-shadow chart.
+pub const MAP_SIZES: [u32; 4] = [256, 512, 1024, 2048];
+/// Filters swept by the hard-shadow chart.
+pub const HARD_FILTERS: [&str; 4] = ["none", "hardware", "pcf3", "pcf5"];
+/// Bias schemes swept.
+pub const SCHEMES: [&str; 4] = ["slope", "constant", "normal_offset", "adaptive"];
+
+/// Map size x filter x bias scheme: the fraction of floor and object
+/// pixels whose shadow state is wrong (acne plus leaks) against the
+/// ray-traced point light, against the frame's GPU time.
+pub fn run(ctx: &GpuContext) -> Result<Sweep, String> {
+    let mut sweep = Sweep::new(
+        "shadow",
+        "shadow: hwshadowmap vs lucent-reference shadow rays (point light)",
+        "wrong shadow state, fraction of lit receivers (acne + leaks)",
+        "depth pass + eye pass at 512x512",
+    );
+    let reference = reference_visibility(&[], SIZE, 0.0, 1)?;
+    let mut settings = Vec::new();
+    for scheme in ["slope", "adaptive"] {
+        for filter in HARD_FILTERS {
+            for size in MAP_SIZES {
+                settings.push(owned(&[
+                    &format!("bias={scheme}"),
+                    &format!("filter={filter}"),
+                    &format!("map_size={size}"),
+                ]));
+            }
+        }
+    }
+    let costs = frame_costs(ctx, &settings)?;
+    for (sets, ms) in settings.iter().zip(costs) {
+        let e = errors(ctx, sets, &reference, None)?;
+        let value = |k: &str| sets.iter().find_map(|s| s.strip_prefix(&format!("{k}="))).unwrap_or("").to_string();
+        let label = format!("{} {} {}", value("map_size"), value("filter"), value("bias"));
+        let setting = [
+            ("map_size", value("map_size")),
+            ("filter", value("filter")),
+            ("bias", value("bias")),
+            ("acne", format!("{:.6}", e.acne_fraction())),
+            ("leaks", format!("{:.6}", e.leak_fraction())),
+        ];
+        sweep.push(label, &setting, ms, e.wrong_fraction());
+    }
+    Ok(sweep)
+}
+
+/// Soft shadows: every filter at three map sizes (adaptive bias, which
+/// holds for every kernel) against a disc light of [`SOFT_RADIUS`]: the mean
+/// absolute visibility error over the reference's penumbra.
+pub fn run_soft(ctx: &GpuContext) -> Result<Sweep, String> {
+    let mut sweep = Sweep::new(
+        "shadow-soft",
+        "shadow-soft: filters vs lucent-reference's disc light (radius 0.15, 256 rays)",
+        "mean |visibility error| in the penumbra",
+        "depth pass + eye pass at 512x512",
+    );
+    let base = owned(&["bias=adaptive", &format!("light_radius={SOFT_RADIUS}")]);
+    let reference = reference_visibility(&base, SIZE, SOFT_RADIUS, SOFT_SAMPLES)?;
+    let mut settings = Vec::new();
+    for filter in ["hardware", "pcf3", "pcf5", "pcf7", "pcss"] {
+        for size in [512, 1024, 2048] {
+            let mut s = base.clone();
+            s.extend(owned(&[&format!("filter={filter}"), &format!("map_size={size}")]));
+            settings.push(s);
+        }
+    }
+    let costs = frame_costs(ctx, &settings)?;
+    for (sets, ms) in settings.iter().zip(costs) {
+        let e = errors(ctx, sets, &reference, None)?;
+        let value = |k: &str| sets.iter().find_map(|s| s.strip_prefix(&format!("{k}="))).unwrap_or("").to_string();
+        let setting = [
+            ("map_size", value("map_size")),
+            ("filter", value("filter")),
+            ("p99", format!("{:.4}", e.p99_abs)),
+            ("mean_all", format!("{:.5}", e.mean_abs)),
+        ];
+        sweep.push(format!("{} {}", value("map_size"), value("filter")), &setting, ms, e.penumbra_mean_abs);
+    }
+    Ok(sweep)
+}
+
+/// Light elevations of the stability chart, degrees.
+pub const ELEVATIONS: [f64; 9] = [2.0, 5.0, 10.0, 20.0, 30.0, 45.0, 60.0, 75.0, 90.0];
+
+/// Acne and leaks on the floor as the light goes from 2 to 90 degrees
+/// elevation, one line per bias scheme (map 1024, 3x3 PCF). Two lines per
+/// scheme would crowd the chart; the line is acne + leaks and the CSV is
+/// read by the README test.
+pub fn run_stability(ctx: &GpuContext) -> Result<SeriesChart, String> {
+    let mut series = Vec::new();
+    for scheme in SCHEMES {
+        let mut points = Vec::new();
+        for elevation in ELEVATIONS {
+            let sets = owned(&[&format!("bias={scheme}"), &format!("elevation={elevation}")]);
+            let reference = reference_visibility(&sets, SIZE, 0.0, 1)?;
+            let e = errors(ctx, &sets, &reference, Some(0))?;
+            points.push((elevation, e.wrong_fraction().max(1e-6)));
+        }
+        series.push((scheme.to_string(), points));
+    }
+    Ok(SeriesChart {
+        name: "shadow-stability".into(),
+        title: "shadow-stability: wrong floor pixels vs the light's elevation (map 1024, pcf3)".into(),
+        x_label: "light elevation, degrees".into(),
+        y_label: "acne + leaks, fraction of lit floor (vs shadow rays)".into(),
+        series,
+        log_y: true,
+    })
+}
+
+/// far / near ratios of the depth-range chart.
+pub const RANGES: [f64; 5] = [10.0, 100.0, 1000.0, 10_000.0, 100_000.0];
+
+/// The same error as the light's far / near grows from 10 to 100,000 (the
+/// near plane pulled towards the light, far fitted), at elevation 30.
+pub fn run_range(ctx: &GpuContext) -> Result<SeriesChart, String> {
+    let mut series = Vec::new();
+    let reference = reference_visibility(&owned(&["elevation=30"]), SIZE, 0.0, 1)?;
+    for scheme in SCHEMES {
+        let mut points = Vec::new();
+        for ratio in RANGES {
+            let sets =
+                owned(&[&format!("bias={scheme}"), "elevation=30", "fit=ratio", &format!("far_over_near={ratio}")]);
+            let e = errors(ctx, &sets, &reference, Some(0))?;
+            points.push((ratio.log10(), e.wrong_fraction().max(1e-6)));
+        }
+        series.push((scheme.to_string(), points));
+    }
+    Ok(SeriesChart {
+        name: "shadow-stability-range".into(),
+        title: "shadow-stability-range: wrong floor pixels vs the light's far / near (map 1024, pcf3)".into(),
+        x_label: "log10(far / near)".into(),
+        y_label: "acne + leaks, fraction of lit floor (vs shadow rays)".into(),
+        series,
+        log_y: true,
+    })
+}
