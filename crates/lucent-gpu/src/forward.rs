@@ -53,9 +53,13 @@ pub struct ForwardRenderer {
     /// What a new object starts with (the scene's environment included).
     default_textures: MaterialTextures,
     pipeline_layout: wgpu::PipelineLayout,
-    /// Keyed by model and by whether the camera is mirrored (which reverses
-    /// the winding of every triangle on screen).
-    pipelines: HashMap<(Model, bool), wgpu::RenderPipeline>,
+    /// Keyed by model, by whether the camera is mirrored (which reverses
+    /// the winding of every triangle on screen) and, for the `Shadowed`
+    /// model, by the shadow configuration its pipeline is specialised to
+    /// (`lucent_light::shadow_pipeline_constants`).
+    pipelines: HashMap<(Model, bool, [u32; 4]), wgpu::RenderPipeline>,
+    /// The shadow configuration of the last [`Self::prepare`].
+    shadow: [u32; 4],
     camera: wgpu::Buffer,
     lights: wgpu::Buffer,
     frame_group: wgpu::BindGroup,
@@ -126,6 +130,7 @@ impl ForwardRenderer {
             texture_layout,
             pipeline_layout,
             pipelines: HashMap::new(),
+            shadow: [0; 4],
             camera,
             lights,
             frame_group,
@@ -137,7 +142,7 @@ impl ForwardRenderer {
 
     /// The models whose pipelines exist, in a stable order.
     pub fn built_models(&self) -> Vec<Model> {
-        crate::shader::MODELS.into_iter().filter(|m| self.pipelines.keys().any(|(k, _)| k == m)).collect()
+        crate::shader::MODELS.into_iter().filter(|m| self.pipelines.keys().any(|(k, _, _)| k == m)).collect()
     }
 
     /// How many meshes have been uploaded.
@@ -145,12 +150,24 @@ impl ForwardRenderer {
         self.meshes.len()
     }
 
+    /// The key of `model`'s pipeline: only `Shadowed` is specialised.
+    fn key(&self, model: Model, mirrored: bool) -> (Model, bool, [u32; 4]) {
+        (model, mirrored, if model == Model::Shadowed { self.shadow } else { [u32::MAX; 4] })
+    }
+
     fn pipeline(&mut self, ctx: &GpuContext, model: Model, mirrored: bool) -> Result<(), GpuError> {
-        if self.pipelines.contains_key(&(model, mirrored)) {
+        let key = self.key(model, mirrored);
+        if self.pipelines.contains_key(&key) {
             return Ok(());
         }
         let source = compose(model, FORWARD);
         let what = format!("the forward pipeline for the {model:?} model");
+        let constants: Vec<(&str, f64)> = if model == Model::Shadowed {
+            lucent_light::SHADOW_OVERRIDES.into_iter().zip(self.shadow.map(f64::from)).collect()
+        } else {
+            Vec::new()
+        };
+        let options = wgpu::PipelineCompilationOptions { constants: &constants, ..Default::default() };
         let pipeline = ctx.checked(&what, |device| {
             let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
                 label: Some(&what),
@@ -162,7 +179,7 @@ impl ForwardRenderer {
                 vertex: wgpu::VertexState {
                     module: &module,
                     entry_point: Some("vs_main"),
-                    compilation_options: Default::default(),
+                    compilation_options: options.clone(),
                     buffers: &[Some(VERTEX_LAYOUT)],
                 },
                 primitive: wgpu::PrimitiveState {
@@ -181,14 +198,14 @@ impl ForwardRenderer {
                 fragment: Some(wgpu::FragmentState {
                     module: &module,
                     entry_point: Some("fs_main"),
-                    compilation_options: Default::default(),
+                    compilation_options: options,
                     targets: &[Some(self.format.into())],
                 }),
                 multiview_mask: None,
                 cache: None,
             })
         })?;
-        self.pipelines.insert((model, mirrored), pipeline);
+        self.pipelines.insert(key, pipeline);
         Ok(())
     }
 
@@ -255,6 +272,8 @@ impl ForwardRenderer {
 
     /// Uploads what is new in `scene` and writes this frame's uniforms.
     pub fn prepare(&mut self, ctx: &GpuContext, scene: &Scene) -> Result<(), GpuError> {
+        let lights = scene.eye_lights().map_err(|e| GpuError::Scene(e.to_string()))?;
+        self.shadow = lucent_light::shadow_pipeline_constants(&lights);
         // Meshes are immutable once added to a scene, so only new ones move.
         for mesh in &scene.meshes[self.meshes.len().min(scene.meshes.len())..] {
             self.meshes.push(GpuMesh::upload(ctx, mesh)?);
@@ -282,7 +301,6 @@ impl ForwardRenderer {
         }
         let projection = scene.camera.projection().map_err(|e| GpuError::Scene(e.to_string()))?;
         ctx.queue.write_buffer(&self.camera, 0, bytemuck::bytes_of(&projection.to_cols_array_2d()));
-        let lights = scene.eye_lights().map_err(|e| GpuError::Scene(e.to_string()))?;
         ctx.queue.write_buffer(&self.lights, 0, bytemuck::bytes_of(&GpuLights::from(&lights)));
         for (object, slot) in scene.objects.iter().zip(&self.objects) {
             let chain = ObjectToEye::new(object.transform, &scene.camera.frame);
@@ -321,7 +339,7 @@ impl ForwardRenderer {
         });
         pass.set_bind_group(0, &self.frame_group, &[]);
         for (object, slot) in scene.objects.iter().zip(&self.objects) {
-            let Some(pipeline) = self.pipelines.get(&(object.model, scene.camera.mirrored)) else { continue };
+            let Some(pipeline) = self.pipelines.get(&self.key(object.model, scene.camera.mirrored)) else { continue };
             pass.set_pipeline(pipeline);
             pass.set_bind_group(1, &slot.bind_group, &[]);
             pass.set_bind_group(2, &slot.texture_group, &[]);

@@ -107,9 +107,7 @@ impl From<&Lights> for GpuLights {
             shadow_params: lights
                 .shadow
                 .map_or([0.0; 4], |s| [s.bias as f32, s.light_radius as f32, s.size as f32, 0.0]),
-            shadow_flags: lights
-                .shadow
-                .map_or([0; 4], |s| [if s.depth_test { 1 } else { 2 }, s.filter, s.scheme, s.kernel]),
+            shadow_flags: crate::shadow_pipeline_constants(lights),
         }
     }
 }

@@ -383,6 +383,22 @@ pub fn spot_factor(position: DVec3, lights: &Lights, slide: &dyn TextureSampler)
     if lights.projector.is_some() { slide_color(position, lights, slide) } else { DVec3::ONE }
 }
 
+/// The names of `shadow.wgsl`'s pipeline-overridable constants, in the
+/// order of [`shadow_pipeline_constants`].
+pub const SHADOW_OVERRIDES: [&str; 4] = ["SHADOW_MODE", "SHADOW_METHOD", "SHADOW_SCHEME", "SHADOW_KERNEL"];
+
+/// The values a forward pipeline fixes `shadow.wgsl`'s overrides to for
+/// `lights` (mode 0 without a shadow light, 1 with the depth test, 2 for
+/// the cone alone; the filter, the scheme, the kernel): a pipeline built
+/// with them runs only its own configuration's code. A pipeline built
+/// without them reads the same values from the uniform.
+pub fn shadow_pipeline_constants(lights: &Lights) -> [u32; 4] {
+    match lights.shadow {
+        None => [0, SHADOW_FILTER_HARDWARE, SHADOW_BIAS_SLOPE, 1],
+        Some(s) => [if s.depth_test { 1 } else { 2 }, s.filter, s.scheme, s.kernel],
+    }
+}
+
 /// Output of [`shadowed`] when `material.options[0]` is this: the shadow
 /// visibility as grey, for measuring the lookup against ray-traced visibility.
 pub const SHADOWED_VISIBILITY: u32 = 1;

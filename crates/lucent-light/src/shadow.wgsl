@@ -14,6 +14,35 @@ const SHADOW_PCSS_SEARCH: u32 = 5u;
 const SHADOW_PCSS_MAX_SEARCH_UV: f32 = 0.125;
 const SHADOWED_VISIBILITY: u32 = 1u;
 
+// A forward pipeline is built for one shadow configuration: these
+// pipeline-overridable constants fix the mode, filter, bias scheme and
+// kernel, so that the compiler drops every other path. Software
+// rasterisers (llvmpipe) run both sides of a branch even when the uniform
+// takes one; with every filter's code in the shader, the unshadowed pass
+// cost 6.6 times the bare lit pass. Left at SHADOW_DYNAMIC (the default,
+// as in the compute probe) each is read from lights.shadow_flags.
+const SHADOW_DYNAMIC: u32 = 4294967295u;
+override SHADOW_MODE: u32 = SHADOW_DYNAMIC;
+override SHADOW_METHOD: u32 = SHADOW_DYNAMIC;
+override SHADOW_SCHEME: u32 = SHADOW_DYNAMIC;
+override SHADOW_KERNEL: u32 = SHADOW_DYNAMIC;
+
+fn shadow_mode() -> u32 {
+    return select(SHADOW_MODE, lights.shadow_flags.x, SHADOW_MODE == SHADOW_DYNAMIC);
+}
+
+fn shadow_method() -> u32 {
+    return select(SHADOW_METHOD, lights.shadow_flags.y, SHADOW_METHOD == SHADOW_DYNAMIC);
+}
+
+fn shadow_scheme() -> u32 {
+    return select(SHADOW_SCHEME, lights.shadow_flags.z, SHADOW_SCHEME == SHADOW_DYNAMIC);
+}
+
+fn shadow_kernel() -> u32 {
+    return select(SHADOW_KERNEL, lights.shadow_flags.w, SHADOW_KERNEL == SHADOW_DYNAMIC);
+}
+
 // lights.shadow_lens: x near, y far, z texel (world units per texel at unit
 // distance, or anywhere for an orthographic lens), w 1 for perspective.
 // lights.shadow_params: x bias amount, y light radius, z map size.
@@ -87,7 +116,7 @@ fn shadow_plane_depth(uv: vec2<f32>, p: vec3<f32>, n: vec3<f32>, fallback: f32) 
 }
 
 fn shadow_tap_reference(uv: vec2<f32>, p: vec3<f32>, n: vec3<f32>, d: f32, z: f32) -> f32 {
-    let scheme = lights.shadow_flags.z;
+    let scheme = shadow_scheme();
     if (scheme == SHADOW_BIAS_CONSTANT) {
         return shadow_depth(z - lights.shadow_params.x);
     }
@@ -110,7 +139,7 @@ fn shadow_tap(
     compare: sampler_comparison,
     depths: texture_2d<f32>,
 ) -> f32 {
-    if (lights.shadow_flags.z != SHADOW_BIAS_ADAPTIVE) {
+    if (shadow_scheme() != SHADOW_BIAS_ADAPTIVE) {
         return textureSampleCompareLevel(map, compare, at, shadow_tap_reference(at, p, n, d, z));
     }
     let size = vec2<f32>(textureDimensions(depths));
@@ -155,7 +184,7 @@ fn shadow_pcf(
     compare: sampler_comparison,
     depths: texture_2d<f32>,
 ) -> f32 {
-    let kernel = clamp(lights.shadow_flags.w, 1u, SHADOW_MAX_KERNEL);
+    let kernel = clamp(shadow_kernel(), 1u, SHADOW_MAX_KERNEL);
     let half = f32(kernel - 1u) * 0.5;
     var sum = 0.0;
     for (var j = 0u; j < kernel; j++) {
@@ -178,7 +207,7 @@ fn shadow_visibility(
     compare: sampler_comparison,
     depths: texture_2d<f32>,
 ) -> f32 {
-    if (lights.shadow_flags.x != 1u) {
+    if (shadow_mode() != 1u) {
         return 1.0;
     }
     let n = safe_normalize(normal);
@@ -189,7 +218,7 @@ fn shadow_visibility(
     var p = position;
     var z = shadow_linear(first.z);
     var s = first;
-    if (lights.shadow_flags.z == SHADOW_BIAS_NORMAL_OFFSET) {
+    if (shadow_scheme() == SHADOW_BIAS_NORMAL_OFFSET) {
         p += n * (lights.shadow_params.x * shadow_texel_world(z));
         s = shadow_divide(lights.shadow * vec4<f32>(p, 1.0));
         if (s.w != 1.0) {
@@ -202,9 +231,9 @@ fn shadow_visibility(
     }
     let uv = s.xy;
     let size = lights.shadow_params.z;
-    let kernel = clamp(lights.shadow_flags.w, 1u, SHADOW_MAX_KERNEL);
+    let kernel = clamp(shadow_kernel(), 1u, SHADOW_MAX_KERNEL);
     let half = f32(kernel - 1u) * 0.5;
-    let method = lights.shadow_flags.y;
+    let method = shadow_method();
     let dims = vec2<i32>(textureDimensions(depths)) - vec2<i32>(1);
     if (method == SHADOW_FILTER_NONE) {
         let texel = min(floor(uv * size), vec2<f32>(size - 1.0));
@@ -252,7 +281,7 @@ fn shadow_visibility(
 }
 
 fn spot_factor(position: vec3<f32>, slide: texture_2d<f32>, slide_sampler: sampler) -> vec3<f32> {
-    if (lights.shadow_flags.x == 0u) {
+    if (shadow_mode() == 0u) {
         return vec3<f32>(1.0);
     }
     // Sampled everywhere (uniform control flow), kept only in the cone.
