@@ -50,7 +50,7 @@ fn default_bias_keeps_acne_under_a_tenth_of_a_percent_from_10_to_90_degrees() {
         );
     }
     // The measure sees acne: without a bias, the floor shadows itself.
-    let e = hard(&sets(&["elevation=30", "slope_scale=0", "slope_units=0"]), 512, FLOOR);
+    let e = hard(&sets(&["elevation=30", "slope_scale=0", "slope_units=0", "filter=none"]), 512, FLOOR);
     assert!(e.acne_fraction() > 0.05, "no bias, yet acne on only {:.4}%", 100.0 * e.acne_fraction());
 }
 

@@ -21,7 +21,8 @@ use glam::{DMat4, DVec2, DVec3, DVec4};
 pub const SHADOW_FILTER_NONE: u32 = 0;
 /// The comparison sampler's 2x2 bilinear compare (percentage closer over four texels).
 pub const SHADOW_FILTER_HARDWARE: u32 = 1;
-/// N x N bilinear compares one texel apart (the kernel is [`ShadowLookup::kernel`]).
+/// N x N percentage-closer filtering (N is [`ShadowLookup::kernel`]): an
+/// (N + 1)-texel footprint from ((N + 1) / 2)^2 bilinear compares two texels apart.
 pub const SHADOW_FILTER_PCF: u32 = 2;
 /// Percentage-closer soft shadows: a blocker search sizes the PCF kernel by
 /// the penumbra an area light of [`ShadowLookup::light_radius`] would cast.
@@ -313,21 +314,16 @@ pub fn shadow_visibility(position: DVec3, normal: DVec3, lights: &Lights, map: &
     };
     let kernel = shadow.kernel.clamp(1, SHADOW_MAX_KERNEL);
     let half = f64::from(kernel - 1) * 0.5;
-    // N x N bilinear compares spread over [-radius, radius] in u and v.
-    let pcf = |radius: f64| {
+    // `taps` x `taps` bilinear compares `step` apart, centred on the point.
+    let grid = |taps: u32, step: f64| {
+        let centre = f64::from(taps - 1) * 0.5;
         let mut sum = 0.0;
-        for j in 0..kernel {
-            for i in 0..kernel {
-                let offset = if half > 0.0 {
-                    DVec2::new(f64::from(i) - half, f64::from(j) - half) * (radius / half)
-                } else {
-                    DVec2::ZERO
-                };
-                let at = uv + offset;
-                sum += tap(at);
+        for j in 0..taps {
+            for i in 0..taps {
+                sum += tap(uv + (DVec2::new(f64::from(i), f64::from(j)) - centre) * step);
             }
         }
-        sum / f64::from(kernel * kernel)
+        sum / f64::from(taps * taps)
     };
     match shadow.filter {
         SHADOW_FILTER_NONE => {
@@ -335,7 +331,10 @@ pub fn shadow_visibility(position: DVec3, normal: DVec3, lights: &Lights, map: &
             let centre = (texel + 0.5) / size;
             shadow_compare_texel(map, texel.x as i64, texel.y as i64, reference(centre))
         }
-        SHADOW_FILTER_PCF => pcf(half / size),
+        // An (N + 1)-texel footprint from ((N + 1) / 2)^2 bilinear compares two
+        // texels apart: each already weighs four texels, so one texel apart
+        // (N^2 compares) would sample every texel four times.
+        SHADOW_FILTER_PCF => grid(kernel.div_ceil(2), 2.0 / size),
         SHADOW_FILTER_PCSS => {
             let (near, r) = (shadow.lens.near, shadow.light_radius.max(0.0));
             // The cone from the point to the light's disc, where it leaves the
@@ -367,7 +366,9 @@ pub fn shadow_visibility(position: DVec3, normal: DVec3, lights: &Lights, map: &
             } else {
                 r * (z - blocker).max(0.0)
             };
-            pcf((penumbra * uv_per_world(&shadow, z)).max(half / size))
+            // N x N compares over the penumbra, at least one texel apart.
+            let radius = (penumbra * uv_per_world(&shadow, z)).max(half / size);
+            grid(kernel, if half > 0.0 { radius / half } else { 0.0 })
         }
         _ => tap(uv),
     }

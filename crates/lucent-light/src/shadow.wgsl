@@ -173,9 +173,10 @@ fn shadow_uv_per_world(z: f32) -> f32 {
     return 1.0 / max(shadow_texel_world(z) * lights.shadow_params.z, 1e-30);
 }
 
-fn shadow_pcf(
+fn shadow_grid(
     uv: vec2<f32>,
-    radius: f32,
+    taps: u32,
+    step: f32,
     p: vec3<f32>,
     n: vec3<f32>,
     d: f32,
@@ -184,20 +185,15 @@ fn shadow_pcf(
     compare: sampler_comparison,
     depths: texture_2d<f32>,
 ) -> f32 {
-    let kernel = clamp(shadow_kernel(), 1u, SHADOW_MAX_KERNEL);
-    let half = f32(kernel - 1u) * 0.5;
+    let centre = f32(taps - 1u) * 0.5;
     var sum = 0.0;
-    for (var j = 0u; j < kernel; j++) {
-        for (var i = 0u; i < kernel; i++) {
-            var offset = vec2<f32>(0.0);
-            if (half > 0.0) {
-                offset = vec2<f32>(f32(i) - half, f32(j) - half) * (radius / half);
-            }
-            let at = uv + offset;
+    for (var j = 0u; j < taps; j++) {
+        for (var i = 0u; i < taps; i++) {
+            let at = uv + (vec2<f32>(f32(i), f32(j)) - centre) * step;
             sum += shadow_tap(at, p, n, d, z, map, compare, depths);
         }
     }
-    return sum / f32(kernel * kernel);
+    return sum / f32(taps * taps);
 }
 
 fn shadow_visibility(
@@ -242,7 +238,7 @@ fn shadow_visibility(
         return select(0.0, 1.0, shadow_tap_reference(centre, p, n, s.z, z) <= stored);
     }
     if (method == SHADOW_FILTER_PCF) {
-        return shadow_pcf(uv, half / size, p, n, s.z, z, map, compare, depths);
+        return shadow_grid(uv, (kernel + 1u) / 2u, 2.0 / size, p, n, s.z, z, map, compare, depths);
     }
     if (method == SHADOW_FILTER_PCSS) {
         let near = lights.shadow_lens.x;
@@ -275,7 +271,7 @@ fn shadow_visibility(
             penumbra = r * max(z - blocker, 0.0) / max(blocker, 1e-30);
         }
         let radius = max(penumbra * shadow_uv_per_world(z), half / size);
-        return shadow_pcf(uv, radius, p, n, s.z, z, map, compare, depths);
+        return shadow_grid(uv, kernel, select(0.0, radius / half, half > 0.0), p, n, s.z, z, map, compare, depths);
     }
     return shadow_tap(uv, p, n, s.z, z, map, compare, depths);
 }
