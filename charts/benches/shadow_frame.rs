@@ -51,14 +51,14 @@ fn main() {
     let mut lit = ForwardRenderer::new(&ctx, target.format());
     lit.prepare(&ctx, &lit_scene).unwrap();
     let mut depth = ShadowPass::new(&ctx);
-    depth.prepare(&ctx, &scene, light.view_projection(), DepthBias::POLYGON_OFFSET).unwrap();
+    depth.prepare(&ctx, &scene, &light, DepthBias::POLYGON_OFFSET, false).unwrap();
     let map = GpuTexture::shadow_map(&ctx, "bench map", MAP, &[]);
     let (mut ratios, mut frames, mut bare) = (Vec::new(), Vec::new(), Vec::new());
     for round in 0..=rounds {
         // A fresh demo: its first frame draws the map, the next three reuse it.
         let (_, times, _) = render_image::<HwShadowMap>(&ctx, &knobs, (FRAME, FRAME), 4).unwrap();
         let frame = times.pass_median_ms("shadow map").unwrap() + times.pass_median_ms("eye").unwrap();
-        let d = timed(&ctx, "depth", |e, t| depth.encode(&scene, &lit, e, &map.view, t.pass("depth")).unwrap());
+        let d = timed(&ctx, "depth", |e, t| depth.encode(&scene, &lit, e, &map.view, None, t.pass("depth")).unwrap());
         let l =
             timed(&ctx, "lit", |e, t| lit.encode(&lit_scene, e, &target.color_view, &target.depth_view, t.pass("lit")));
         if round == 0 {

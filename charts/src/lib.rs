@@ -167,12 +167,12 @@ pub const SWEEPS: &[SweepDef] = &[
     },
     SweepDef {
         name: "shadow",
-        about: "the hwshadowmap demo's hard shadows: map size 256 to 2048 x filter (none, 2x2, 3x3 and 5x5 PCF) x bias (slope-scaled, adaptive), the fraction of lit receivers whose shadow state is wrong against lucent-reference's shadow rays from the same point light, against the GPU time of the depth pass plus the eye pass at 512x512",
+        about: "the hwshadowmap demo's hard shadows: map size 256 to 2048 x filter (none, 2x2, 3x3 and 5x5 PCF, VSM) x bias (slope-scaled, adaptive), the fraction of lit receivers whose shadow state is wrong against lucent-reference's shadow rays from the same point light, against the GPU time of the depth pass plus the eye pass at 512x512",
         run: Runner::Gpu(|ctx| sweeps::shadow::run(ctx).map(Into::into)),
     },
     SweepDef {
         name: "shadow-soft",
-        about: "soft shadows: 2x2, 3x3, 5x5, 7x7 PCF and PCSS at maps of 512 to 2048 (adaptive bias), the mean visibility error in the penumbra against lucent-reference's disc light of radius 0.15 (256 shadow rays per pixel), against the GPU time",
+        about: "soft shadows: 2x2, 3x3, 5x5, 7x7 PCF, PCSS and VSM (blur radius 2, bleed reduction 0.2) at maps of 512 to 2048 (adaptive bias), the mean visibility error in the penumbra against lucent-reference's disc light of radius 0.15 (256 shadow rays per pixel), against the GPU time",
         run: Runner::Gpu(|ctx| sweeps::shadow::run_soft(ctx).map(Into::into)),
     },
     SweepDef {

@@ -148,3 +148,42 @@ fn pcss_is_closer_to_the_area_light_than_any_fixed_pcf_kernel() {
         );
     }
 }
+
+/// Over the umbra (receivers the reference leaves in full shadow), the
+/// 95th percentile of the visibility drawn, and the acne fraction.
+fn umbra_p95(sets: &[String], reference: &lucent_reference::Image) -> (f32, f64) {
+    let gpu = gpu_visibility(ctx(), sets, reference.width).unwrap();
+    let mut umbra: Vec<f32> =
+        gpu.iter().zip(&reference.linear).filter(|(_, r)| r[2] > 0.5 && r[0] == 0.0).map(|(g, _)| *g).collect();
+    assert!(umbra.len() > 5000, "only {} umbra pixels", umbra.len());
+    umbra.sort_by(f32::total_cmp);
+    (umbra[umbra.len() * 95 / 100], shadow_errors(&gpu, &reference.linear, None).unwrap().acne_fraction())
+}
+
+#[test]
+#[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
+fn vsm_bleeds_light_where_shadows_overlap_and_the_reduction_trades_it_for_acne() {
+    // At 35 degrees the box's and the sphere's shadows overlap on the floor:
+    // a filtered texel there mixes two occluder depths, and Chebyshev's
+    // bound lets light through (Lauritzen's light bleeding).
+    let at = |extra: &[&str]| {
+        let mut s = sets(extra);
+        s.push("elevation=35".into());
+        s
+    };
+    let reference = reference_visibility(&at(&[]), 384, 0.0, 1).unwrap();
+    let (pcf, _) = umbra_p95(&at(&["filter=pcf3"]), &reference);
+    let (bleeding, acne_plain) = umbra_p95(&at(&["filter=vsm", "vsm_bleed=0"]), &reference);
+    let (reduced, _) = umbra_p95(&at(&["filter=vsm", "vsm_bleed=0.2"]), &reference);
+    let (_, acne_strong) = umbra_p95(&at(&["filter=vsm", "vsm_bleed=0.5"]), &reference);
+    eprintln!(
+        "umbra p95: pcf3 {pcf:.4}, VSM {bleeding:.4}, VSM reduced 0.2 {reduced:.4}; acne {acne_plain:.5} -> {acne_strong:.5} at 0.5"
+    );
+    assert!(pcf < 0.01, "3x3 PCF lets {pcf} through in the umbra");
+    assert!(bleeding > 0.05, "VSM without reduction bleeds only {bleeding} in the umbra");
+    assert!(reduced < 0.01, "a reduction of 0.2 still bleeds {reduced}");
+    assert!(
+        acne_strong > 5.0 * acne_plain.max(1e-4),
+        "a reduction of 0.5 did not darken lit texels: {acne_plain} -> {acne_strong}"
+    );
+}

@@ -12,13 +12,14 @@
 use crate::{Demo, DemoError, FrameTarget, KnobSpec, Knobs, Orbit, ProjectorDemo};
 use glam::{DVec3, Mat4, Vec3};
 use lucent_gpu::{
-    DEPTH_FORMAT, DepthBias, DepthMapView, ForwardRenderer, GpuContext, GpuTexture, PassTimer, ShadowPass, TextureSlot,
-    comparison_sampler, wgpu,
+    DEPTH_FORMAT, DepthBias, DepthMapView, ForwardRenderer, GpuContext, GpuTexture, MomentBlur, PassTimer, ShadowPass,
+    TextureSlot, comparison_sampler, wgpu,
 };
 use lucent_graph::{Access, Executor, FrameGraph, GraphError, PassStatus, Sub, TextureDesc};
 use lucent_light::{
     Material, Model, SHADOW_BIAS_ADAPTIVE, SHADOW_BIAS_CONSTANT, SHADOW_BIAS_NORMAL_OFFSET, SHADOW_BIAS_SLOPE,
-    SHADOW_FILTER_HARDWARE, SHADOW_FILTER_NONE, SHADOW_FILTER_PCF, SHADOW_FILTER_PCSS, SHADOWED_VISIBILITY,
+    SHADOW_FILTER_HARDWARE, SHADOW_FILTER_NONE, SHADOW_FILTER_PCF, SHADOW_FILTER_PCSS, SHADOW_FILTER_VSM,
+    SHADOWED_VISIBILITY,
 };
 use lucent_math::Perspective;
 use lucent_projector::{Lens, Projector};
@@ -50,19 +51,24 @@ pub struct HwShadowMap {
     /// The map texture last bound to the renderer, rebound only when the
     /// graph hands out another (the size changed).
     bound_map: Option<wgpu::Texture>,
+    /// The same for VSM's moments.
+    bound_moments: Option<wgpu::Texture>,
+    moments_sampler: wgpu::Sampler,
+    moment_blur: MomentBlur,
     /// How many frames drew the depth pass.
     pub shadow_draws: u64,
     frames: u64,
 }
 
 /// The filter knob's choices and their `(filter, kernel)`.
-pub const FILTERS: [(&str, u32, u32); 6] = [
+pub const FILTERS: [(&str, u32, u32); 7] = [
     ("none", SHADOW_FILTER_NONE, 1),
     ("hardware", SHADOW_FILTER_HARDWARE, 1),
     ("pcf3", SHADOW_FILTER_PCF, 3),
     ("pcf5", SHADOW_FILTER_PCF, 5),
     ("pcf7", SHADOW_FILTER_PCF, 7),
     ("pcss", SHADOW_FILTER_PCSS, 7),
+    ("vsm", SHADOW_FILTER_VSM, 1),
 ];
 
 /// The bias knob's choices and their schemes.
@@ -128,6 +134,7 @@ impl HwShadowMap {
             bias,
             light_radius: knobs.float("light_radius"),
             depth_test: knobs.choice("view") != "camera",
+            bleed_reduction: knobs.float("vsm_bleed"),
         })
     }
 
@@ -221,7 +228,7 @@ impl Demo for HwShadowMap {
             KnobSpec::int("map_size", "shadow map texels per side", 64, 4096, 1024),
             KnobSpec::choice(
                 "filter",
-                "none (one texel), hardware 2x2 compare, NxN PCF, or PCSS sized by the light's radius",
+                "none (one texel), hardware 2x2 compare, NxN PCF, PCSS sized by the light's radius, or VSM (prefiltered moments)",
                 &FILTER_NAMES,
                 2,
             ),
@@ -263,6 +270,21 @@ impl Demo for HwShadowMap {
                 1.5,
             ),
             KnobSpec::float("adaptive_epsilon", "the adaptive scheme's margin, world units", 0.0, 0.2, 0.001, 0.01),
+            KnobSpec::int(
+                "vsm_blur",
+                "VSM: the moments' box blur radius in texels (0: only the bilinear fetch)",
+                0,
+                8,
+                2,
+            ),
+            KnobSpec::float(
+                "vsm_bleed",
+                "VSM: the part of Chebyshev's bound cut away as light bleeding (0 none; more darkens penumbrae)",
+                0.0,
+                0.9,
+                0.05,
+                0.2,
+            ),
             KnobSpec::float(
                 "light_radius",
                 "PCSS: the spot light's radius, world units (the area light it stands for)",
@@ -306,6 +328,9 @@ impl Demo for HwShadowMap {
             knobs: knobs.clone(),
             slide: None,
             bound_map: None,
+            bound_moments: None,
+            moments_sampler: lucent_gpu::moments_sampler(ctx),
+            moment_blur: MomentBlur::new(ctx)?,
             shadow_draws: 0,
             frames: 0,
         })
@@ -356,15 +381,18 @@ impl Demo for HwShadowMap {
         let light_vp = light.projector.view_projection();
         let bias = Self::depth_bias(&self.knobs);
         let needs_map = matches!(view, "shadowed" | "depth" | "visibility");
+        let vsm = light.filter == SHADOW_FILTER_VSM && view != "depth";
+        let blur = self.knobs.int("vsm_blur") as u32;
         if needs_map {
-            self.shadow.prepare(ctx, &self.scene, light_vp, bias)?;
+            self.shadow.prepare(ctx, &self.scene, &light.projector, bias, vsm)?;
         }
         let size = light.size;
         let max = ctx.device.limits().max_texture_dimension_2d;
         if size > max {
             return Err(DemoError::Usage(format!("knob map_size = {size} exceeds this device's {max}; lower it")));
         }
-        let key = ShadowPass::content_key(&self.scene, light_vp, bias, size);
+        let variant = if vsm { 1 + (u64::from(blur) << 8) } else { 0 };
+        let key = ShadowPass::content_key(&self.scene, light_vp, bias, size, variant);
         let timer = &RefCell::new(timer);
         let fail = |e: lucent_gpu::GpuError| GraphError::Invalid(e.to_string());
         // The depth pass reads the renderer's meshes, the eye pass binds the
@@ -372,17 +400,40 @@ impl Demo for HwShadowMap {
         let renderer = &RefCell::new(&mut self.renderer);
         let (scene, shadow, depth_view) = (&self.scene, &self.shadow, &self.depth_view);
         let (comparison, bound_map) = (&self.comparison, &mut self.bound_map);
+        let (moments_sampler, bound_moments) = (&self.moments_sampler, &mut self.bound_moments);
+        let moment_blur = &RefCell::new(&mut self.moment_blur);
         let (near, far) = light.projector.lens().depth_range();
         let perspective = matches!(light.projector.lens(), Lens::Perspective { .. });
         let mut g = FrameGraph::new();
         let screen =
             g.external("screen", TextureDesc::d2(target.size.0, target.size.1, target.format), target.color.clone());
         let map = needs_map.then(|| g.persistent("shadow map", TextureDesc::d2(size, size, DEPTH_FORMAT), key));
+        let moments = (needs_map && vsm && view != "depth")
+            .then(|| g.persistent("shadow moments", TextureDesc::d2(size, size, lucent_gpu::MOMENTS_FORMAT), key));
         if let Some(map) = map {
-            g.pass("shadow map").write(map, Sub::All, Access::Depth).record(move |pc| {
+            let mut pass = g.pass("shadow map").write(map, Sub::All, Access::Depth);
+            if let Some(moments) = moments {
+                // The blur reads it too; the eye pass's read gives it that usage.
+                pass = pass.write(moments, Sub::All, Access::Color);
+            }
+            pass.record(move |pc| {
                 let depth = pc.view(map, Sub::All)?.clone();
+                let target = match moments {
+                    Some(m) => Some(GpuTexture {
+                        texture: pc.texture(m)?.clone(),
+                        view: pc.view(m, Sub::All)?.clone(),
+                        sampler: moments_sampler.clone(),
+                    }),
+                    None => None,
+                };
                 let mut t = timer.borrow_mut();
-                shadow.encode(scene, &renderer.borrow(), pc.encoder, &depth, t.pass("shadow map")).map_err(fail)
+                let writes = t.pass("shadow map");
+                let moments_view = target.as_ref().map(|m| &m.view);
+                shadow.encode(scene, &renderer.borrow(), pc.encoder, &depth, moments_view, writes).map_err(fail)?;
+                if let Some(target) = &target {
+                    moment_blur.borrow_mut().encode(ctx, pc.encoder, target, blur);
+                }
+                Ok(())
             });
         }
         if view == "depth" {
@@ -409,6 +460,9 @@ impl Demo for HwShadowMap {
             if let Some(map) = map {
                 eye = eye.read(map, Sub::All, Access::Sampled);
             }
+            if let Some(moments) = moments {
+                eye = eye.read(moments, Sub::All, Access::Sampled);
+            }
             eye.write(screen, Sub::All, Access::Color).record(move |pc| {
                 let mut renderer = renderer.borrow_mut();
                 if let Some(map) = map {
@@ -418,6 +472,15 @@ impl Demo for HwShadowMap {
                         let gpu = GpuTexture { texture: texture.clone(), view, sampler: comparison.clone() };
                         renderer.set_shadow_map(ctx, &gpu).map_err(fail)?;
                         *bound_map = Some(texture);
+                    }
+                }
+                if let Some(moments) = moments {
+                    let texture = pc.texture(moments)?.clone();
+                    if bound_moments.as_ref() != Some(&texture) {
+                        let view = pc.view(moments, Sub::All)?.clone();
+                        let gpu = GpuTexture { texture: texture.clone(), view, sampler: moments_sampler.clone() };
+                        renderer.set_shadow_moments(ctx, &gpu).map_err(fail)?;
+                        *bound_moments = Some(texture);
                     }
                 }
                 let mut t = timer.borrow_mut();

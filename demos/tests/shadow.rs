@@ -20,6 +20,8 @@ fn golden_hwshadowmap_views() {
         ("hwshadowmap-pcss", &["filter=pcss", "bias=adaptive", "light_radius=0.3"]),
         ("hwshadowmap-slide", &["slide=checker", "filter=hardware"]),
         ("hwshadowmap-low-light-no-filter", &["elevation=15", "filter=none", "map_size=256"]),
+        // VSM's light bleeding where the box's and the sphere's shadows overlap.
+        ("hwshadowmap-vsm-bleeding", &["filter=vsm", "vsm_bleed=0", "elevation=35"]),
     ] {
         golden::<HwShadowMap>(name, extra);
     }

@@ -81,7 +81,7 @@ fn owned(list: &[&str]) -> Vec<String> {
 /// Map sizes swept by the hard-shadow chart.
 pub const MAP_SIZES: [u32; 4] = [256, 512, 1024, 2048];
 /// Filters swept by the hard-shadow chart.
-pub const HARD_FILTERS: [&str; 4] = ["none", "hardware", "pcf3", "pcf5"];
+pub const HARD_FILTERS: [&str; 5] = ["none", "hardware", "pcf3", "pcf5", "vsm"];
 /// Bias schemes swept.
 pub const SCHEMES: [&str; 4] = ["slope", "constant", "normal_offset", "adaptive"];
 
@@ -138,7 +138,7 @@ pub fn run_soft(ctx: &GpuContext) -> Result<Sweep, String> {
     let base = owned(&["bias=adaptive", &format!("light_radius={SOFT_RADIUS}")]);
     let reference = reference_visibility(&base, SIZE, SOFT_RADIUS, SOFT_SAMPLES)?;
     let mut settings = Vec::new();
-    for filter in ["hardware", "pcf3", "pcf5", "pcf7", "pcss"] {
+    for filter in ["hardware", "pcf3", "pcf5", "pcf7", "pcss", "vsm"] {
         for size in [512, 1024, 2048] {
             let mut s = base.clone();
             s.extend(owned(&[&format!("filter={filter}"), &format!("map_size={size}")]));

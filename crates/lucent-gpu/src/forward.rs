@@ -255,6 +255,11 @@ impl ForwardRenderer {
         self.set_shared(ctx, TextureSlot::ShadowMap, map)
     }
 
+    /// The shadow map's VSM moments every object sees, now and when added.
+    pub fn set_shadow_moments(&mut self, ctx: &GpuContext, moments: &GpuTexture) -> Result<(), GpuError> {
+        self.set_shared(ctx, TextureSlot::ShadowMoments, moments)
+    }
+
     fn set_shared(&mut self, ctx: &GpuContext, slot: TextureSlot, texture: &GpuTexture) -> Result<(), GpuError> {
         self.default_textures.set(slot, texture);
         for i in 0..self.objects.len() {

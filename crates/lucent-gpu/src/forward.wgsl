@@ -30,6 +30,9 @@ struct Object {
 // The same map as plain floats, for textureLoad (which GLSL cannot do on a
 // depth texture).
 @group(2) @binding(8) var shadow_depths: texture_2d<f32>;
+// Its VSM moments (1x1 at the far plane by default).
+@group(2) @binding(9) var shadow_moments: texture_2d<f32>;
+@group(2) @binding(10) var shadow_moments_sampler: sampler;
 
 struct VertexIn {
     @location(0) position: vec3<f32>,

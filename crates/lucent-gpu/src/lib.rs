@@ -34,12 +34,12 @@ pub use error::GpuError;
 pub use forward::{ForwardRenderer, ObjectUniforms};
 pub use mesh::{GpuMesh, VERTEX_LAYOUT};
 pub use probe::{GpuSurface, ModelSample, evaluate_model};
-pub use shadow::{DepthBias, DepthMapView, SHADOW_WGSL, ShadowPass};
+pub use shadow::{DepthBias, DepthMapView, MomentBlur, SHADOW_WGSL, ShadowPass};
 pub use target::{
     COLOR_FORMAT, DEPTH_FORMAT, RenderTarget, depth_texture, read_depth, read_texture, read_texture_rgba8,
 };
 
-pub use texture::{GpuTexture, TextureSlot, comparison_sampler};
+pub use texture::{GpuTexture, MOMENTS_FORMAT, TextureSlot, comparison_sampler, moments_sampler};
 pub use timer::PassTimer;
 
 pub use wgpu;

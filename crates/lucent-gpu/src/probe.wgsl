@@ -18,6 +18,8 @@ struct Sample {
 @group(0) @binding(8) var shadow_map: texture_depth_2d;
 @group(0) @binding(9) var shadow_sampler: sampler_comparison;
 @group(0) @binding(10) var shadow_depths: texture_2d<f32>;
+@group(0) @binding(11) var shadow_moments: texture_2d<f32>;
+@group(0) @binding(12) var shadow_moments_sampler: sampler;
 // The models read `lights` at module scope; each invocation copies its own
 // sample's lights here first: the probe checks accuracy, and a pass reads
 // its uniform in place instead.

@@ -34,6 +34,9 @@ impl DepthBias {
     }
 }
 
+const MOMENTS_TARGET: [Option<wgpu::ColorTargetState>; 1] =
+    [Some(wgpu::ColorTargetState { format: crate::MOMENTS_FORMAT, blend: None, write_mask: wgpu::ColorWrites::ALL })];
+
 struct Caster {
     buffer: wgpu::Buffer,
     group: wgpu::BindGroup,
@@ -41,14 +44,15 @@ struct Caster {
 
 /// Draws the casters of a scene into a depth map from a light.
 ///
-/// The pipeline is rebuilt only when the bias changes; per frame the pass
-/// writes one matrix per caster. Whether the map needs redrawing at all is
+/// The pipeline is rebuilt only when the bias or the output changes (depth
+/// alone, or depth and VSM moments); per frame the pass writes one matrix
+/// per caster. Whether the map needs redrawing at all is
 /// the caller's (a lucent-graph persistent resource keyed by
 /// [`ShadowPass::content_key`]).
 pub struct ShadowPass {
     layout: wgpu::BindGroupLayout,
     pipeline_layout: wgpu::PipelineLayout,
-    pipeline: Option<(DepthBias, wgpu::RenderPipeline)>,
+    pipeline: Option<((DepthBias, bool), wgpu::RenderPipeline)>,
     casters: Vec<Caster>,
 }
 
@@ -76,8 +80,12 @@ impl ShadowPass {
         Self { layout, pipeline_layout, pipeline: None, casters: Vec::new() }
     }
 
-    fn build(&self, ctx: &GpuContext, bias: DepthBias) -> Result<wgpu::RenderPipeline, GpuError> {
-        let what = "the shadow map's depth-only pipeline";
+    fn build(&self, ctx: &GpuContext, bias: DepthBias, moments: bool) -> Result<wgpu::RenderPipeline, GpuError> {
+        let what = if moments {
+            "the shadow map's depth and moments pipeline"
+        } else {
+            "the shadow map's depth-only pipeline"
+        };
         ctx.checked(what, |device| {
             let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
                 label: Some(what),
@@ -88,7 +96,7 @@ impl ShadowPass {
                 layout: Some(&self.pipeline_layout),
                 vertex: wgpu::VertexState {
                     module: &module,
-                    entry_point: Some("vs_depth"),
+                    entry_point: Some(if moments { "vs_moments" } else { "vs_depth" }),
                     compilation_options: Default::default(),
                     buffers: &[Some(VERTEX_LAYOUT)],
                 },
@@ -103,30 +111,40 @@ impl ShadowPass {
                     bias: bias.state(),
                 }),
                 multisample: Default::default(),
-                fragment: None,
+                fragment: moments.then(|| wgpu::FragmentState {
+                    module: &module,
+                    entry_point: Some("fs_moments"),
+                    compilation_options: Default::default(),
+                    targets: &MOMENTS_TARGET,
+                }),
                 multiview_mask: None,
                 cache: None,
             })
         })
     }
 
-    /// Writes each caster's object -> light clip matrix for `light_view_projection`
-    /// (`lucent_projector::Projector::view_projection`) and makes the
-    /// pipeline for `bias` if it is new.
+    /// Writes each caster's object -> light clip matrix for `light` and
+    /// makes the pipeline for `bias` (and, with `moments`, for VSM's moments
+    /// as well as depth) if it is new.
     pub fn prepare(
         &mut self,
         ctx: &GpuContext,
         scene: &Scene,
-        light_view_projection: Mat4,
+        light: &lucent_projector::Projector,
         bias: DepthBias,
+        moments: bool,
     ) -> Result<(), GpuError> {
-        if self.pipeline.as_ref().is_none_or(|(b, _)| *b != bias) {
-            self.pipeline = Some((bias, self.build(ctx, bias)?));
+        if self.pipeline.as_ref().is_none_or(|(k, _)| *k != (bias, moments)) {
+            self.pipeline = Some(((bias, moments), self.build(ctx, bias, moments)?));
         }
+        let light_view_projection = light.view_projection();
+        let (near, far) = light.lens().depth_range();
+        let perspective = matches!(light.lens(), lucent_projector::Lens::Perspective { .. });
+        let lens = [near, far, if perspective { 1.0 } else { 0.0 }, 0.0];
         while self.casters.len() < scene.objects.len() {
             let buffer = ctx.device.create_buffer(&wgpu::BufferDescriptor {
                 label: Some("shadow caster"),
-                size: std::mem::size_of::<[[f32; 4]; 4]>() as u64,
+                size: std::mem::size_of::<[[f32; 4]; 5]>() as u64,
                 usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
                 mapped_at_creation: false,
             });
@@ -139,28 +157,50 @@ impl ShadowPass {
         }
         for (object, caster) in scene.objects.iter().zip(&self.casters) {
             let m = light_view_projection * object.transform;
-            ctx.queue.write_buffer(&caster.buffer, 0, bytemuck::bytes_of(&m.to_cols_array_2d()));
+            let mut uniform = [[0.0f32; 4]; 5];
+            uniform[..4].copy_from_slice(&m.to_cols_array_2d());
+            uniform[4] = lens;
+            ctx.queue.write_buffer(&caster.buffer, 0, bytemuck::bytes_of(&uniform));
         }
         Ok(())
     }
 
-    /// Records the pass into `depth` (cleared to the far plane), drawing the
-    /// meshes `meshes` uploaded for `scene`; call [`Self::prepare`] and
-    /// `meshes.prepare` first.
+    /// Records the pass into `depth` (cleared to the far plane), and into
+    /// `moments` (cleared to the far plane's (1, 1)) when the pass was
+    /// prepared for them, drawing the meshes `meshes` uploaded for `scene`;
+    /// call [`Self::prepare`] and `meshes.prepare` first.
     pub fn encode(
         &self,
         scene: &Scene,
         meshes: &ForwardRenderer,
         encoder: &mut wgpu::CommandEncoder,
         depth: &wgpu::TextureView,
+        moments: Option<&wgpu::TextureView>,
         timestamps: Option<wgpu::RenderPassTimestampWrites<'_>>,
     ) -> Result<(), GpuError> {
-        let Some((_, pipeline)) = &self.pipeline else {
+        let Some(((_, with_moments), pipeline)) = &self.pipeline else {
             return Err(GpuError::Scene("ShadowPass::encode before prepare".into()));
         };
+        if *with_moments != moments.is_some() {
+            return Err(GpuError::Scene(
+                "ShadowPass::encode: give a moments target exactly when prepared with moments".into(),
+            ));
+        }
+        let far = wgpu::Color { r: 1.0, g: 1.0, b: 0.0, a: 1.0 };
+        let color: Vec<_> = moments
+            .into_iter()
+            .map(|view| {
+                Some(wgpu::RenderPassColorAttachment {
+                    view,
+                    depth_slice: None,
+                    resolve_target: None,
+                    ops: wgpu::Operations { load: wgpu::LoadOp::Clear(far), store: wgpu::StoreOp::Store },
+                })
+            })
+            .collect();
         let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
             label: Some("shadow map"),
-            color_attachments: &[],
+            color_attachments: &color,
             depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
                 view: depth,
                 depth_ops: Some(wgpu::Operations { load: wgpu::LoadOp::Clear(1.0), store: wgpu::StoreOp::Store }),
@@ -185,8 +225,10 @@ impl ShadowPass {
     }
 
     /// A number that changes whenever the map's content would: the light's
-    /// matrix, every caster's transform and mesh, the bias and the size.
-    pub fn content_key(scene: &Scene, light_view_projection: Mat4, bias: DepthBias, size: u32) -> u64 {
+    /// matrix, every caster's transform and mesh, the bias, the size, and
+    /// `variant`, whatever else the caller draws into the map (whether it
+    /// has moments, and their blur).
+    pub fn content_key(scene: &Scene, light_view_projection: Mat4, bias: DepthBias, size: u32, variant: u64) -> u64 {
         use std::hash::{Hash, Hasher};
         let mut h = std::collections::hash_map::DefaultHasher::new();
         let bits = |m: &[f32]| m.iter().map(|v| v.to_bits()).collect::<Vec<u32>>();
@@ -194,8 +236,108 @@ impl ShadowPass {
         for o in &scene.objects {
             (o.mesh.0, bits(&o.transform.to_cols_array())).hash(&mut h);
         }
-        (bias.constant, bias.slope_scale.to_bits(), size).hash(&mut h);
+        (bias.constant, bias.slope_scale.to_bits(), size, variant).hash(&mut h);
         h.finish()
+    }
+}
+
+/// The prefilter of VSM's moments: a box blur of `2 r + 1` texels, along x
+/// into a scratch texture of the same size, then along y back into the
+/// moments. A filtered moment is still a moment, which is the point of VSM:
+/// the blur is done once per map, not once per pixel looked up.
+pub struct MomentBlur {
+    pipeline: wgpu::RenderPipeline,
+    uniforms: [wgpu::Buffer; 2],
+    scratch: Option<crate::GpuTexture>,
+}
+
+impl MomentBlur {
+    /// The blur's pipeline.
+    pub fn new(ctx: &GpuContext) -> Result<Self, GpuError> {
+        let what = "the VSM moments blur";
+        let pipeline = ctx.checked(what, |device| {
+            let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+                label: Some(what),
+                source: wgpu::ShaderSource::Wgsl(SHADOW_WGSL.into()),
+            });
+            device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+                label: Some(what),
+                layout: None,
+                vertex: wgpu::VertexState {
+                    module: &module,
+                    entry_point: Some("vs_fullscreen"),
+                    compilation_options: Default::default(),
+                    buffers: &[],
+                },
+                primitive: Default::default(),
+                depth_stencil: None,
+                multisample: Default::default(),
+                fragment: Some(wgpu::FragmentState {
+                    module: &module,
+                    entry_point: Some("fs_blur"),
+                    compilation_options: Default::default(),
+                    targets: &[Some(crate::MOMENTS_FORMAT.into())],
+                }),
+                multiview_mask: None,
+                cache: None,
+            })
+        })?;
+        let uniform = |label| {
+            ctx.device.create_buffer(&wgpu::BufferDescriptor {
+                label: Some(label),
+                size: 16,
+                usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+                mapped_at_creation: false,
+            })
+        };
+        Ok(Self { pipeline, uniforms: [uniform("blur along x"), uniform("blur along y")], scratch: None })
+    }
+
+    /// Records the blur of `moments` (`size` texels a side) by `radius`
+    /// texels; nothing for radius 0.
+    pub fn encode(
+        &mut self,
+        ctx: &GpuContext,
+        encoder: &mut wgpu::CommandEncoder,
+        moments: &crate::GpuTexture,
+        radius: u32,
+    ) {
+        if radius == 0 {
+            return;
+        }
+        let size = moments.texture.width();
+        if self.scratch.as_ref().is_none_or(|s| s.texture.width() != size) {
+            self.scratch = Some(crate::GpuTexture::shadow_moments(ctx, "VSM blur scratch", size));
+        }
+        let scratch = self.scratch.as_ref().expect("made above");
+        for (i, (source, target)) in [(moments, scratch), (scratch, moments)].into_iter().enumerate() {
+            let axis = if i == 0 { [1.0f32, 0.0] } else { [0.0, 1.0] };
+            ctx.queue.write_buffer(&self.uniforms[i], 0, bytemuck::cast_slice(&[axis[0], axis[1], radius as f32, 0.0]));
+            let group = ctx.device.create_bind_group(&wgpu::BindGroupDescriptor {
+                label: Some("VSM blur"),
+                layout: &self.pipeline.get_bind_group_layout(0),
+                entries: &[
+                    wgpu::BindGroupEntry { binding: 0, resource: self.uniforms[i].as_entire_binding() },
+                    wgpu::BindGroupEntry { binding: 1, resource: wgpu::BindingResource::TextureView(&source.view) },
+                ],
+            });
+            let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+                label: Some("VSM blur"),
+                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                    view: &target.view,
+                    depth_slice: None,
+                    resolve_target: None,
+                    ops: wgpu::Operations { load: wgpu::LoadOp::Load, store: wgpu::StoreOp::Store },
+                })],
+                depth_stencil_attachment: None,
+                timestamp_writes: None,
+                occlusion_query_set: None,
+                multiview_mask: None,
+            });
+            pass.set_pipeline(&self.pipeline);
+            pass.set_bind_group(0, &group, &[]);
+            pass.draw(0..3, 0..1);
+        }
     }
 }
 

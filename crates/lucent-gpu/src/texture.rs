@@ -30,6 +30,14 @@ fn clamp_linear(ctx: &GpuContext) -> wgpu::Sampler {
     })
 }
 
+/// Format of VSM moments maps.
+pub const MOMENTS_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba16Float;
+
+/// The sampler VSM moments are read through: linear, clamped.
+pub fn moments_sampler(ctx: &GpuContext) -> wgpu::Sampler {
+    clamp_linear(ctx)
+}
+
 /// The shadow map's sampler: `LessEqual` (lit where the point's depth is at
 /// or before the stored one), bilinear over four texels, clamped.
 pub fn comparison_sampler(ctx: &GpuContext) -> wgpu::Sampler {
@@ -84,6 +92,32 @@ impl GpuTexture {
             ..Default::default()
         });
         Self { view, texture, sampler: clamp_linear(ctx) }
+    }
+
+    /// 1x1 VSM moments at the far plane, (1, 1), bound where a scene has none.
+    pub fn far_moments(ctx: &GpuContext) -> Self {
+        let texel: Vec<u8> =
+            [1.0f32, 1.0, 0.0, 1.0].iter().flat_map(|&v| half::f16::from_f32(v).to_le_bytes()).collect();
+        Self::rgba8(ctx, "lucent far moments", 1, 1, &texel, wgpu::TextureFormat::Rgba16Float)
+    }
+
+    /// A `size` x `size` moments map for variance shadow maps (`Rgba16Float`,
+    /// the widest format every backend can both render to and filter),
+    /// drawn by [`crate::ShadowPass`] and read through a linear sampler.
+    pub fn shadow_moments(ctx: &GpuContext, label: &str, size: u32) -> Self {
+        let texture = ctx.device.create_texture(&wgpu::TextureDescriptor {
+            label: Some(label),
+            size: wgpu::Extent3d { width: size, height: size, depth_or_array_layers: 1 },
+            mip_level_count: 1,
+            sample_count: 1,
+            dimension: wgpu::TextureDimension::D2,
+            format: MOMENTS_FORMAT,
+            usage: wgpu::TextureUsages::RENDER_ATTACHMENT
+                | wgpu::TextureUsages::TEXTURE_BINDING
+                | wgpu::TextureUsages::COPY_SRC,
+            view_formats: &[],
+        });
+        Self { view: texture.create_view(&Default::default()), texture, sampler: clamp_linear(ctx) }
     }
 
     /// A 1x1 depth map at the far plane (1.0), bound where a scene has no
@@ -287,6 +321,9 @@ pub enum TextureSlot {
     /// The shadow light's depth map (`shadow_map`), a `Depth32Float`
     /// texture read through a comparison sampler ([`GpuTexture::shadow_map`]).
     ShadowMap,
+    /// The shadow map's moments for VSM (`shadow_moments`), an `Rgba16Float`
+    /// texture read through a linear, clamped sampler.
+    ShadowMoments,
 }
 
 /// The textures bound for one object, in the order of the WGSL bindings.
@@ -296,6 +333,7 @@ pub(crate) struct MaterialTextures {
     pub normal: GpuTexture,
     pub environment: GpuTexture,
     pub shadow: GpuTexture,
+    pub moments: GpuTexture,
 }
 
 impl MaterialTextures {
@@ -305,6 +343,7 @@ impl MaterialTextures {
             normal: GpuTexture::flat_normal(ctx),
             environment: GpuTexture::white_cube(ctx),
             shadow: GpuTexture::far_depth(ctx),
+            moments: GpuTexture::far_moments(ctx),
         }
     }
 
@@ -314,6 +353,7 @@ impl MaterialTextures {
             TextureSlot::Normal => self.normal = texture.clone(),
             TextureSlot::Environment => self.environment = texture.clone(),
             TextureSlot::ShadowMap => self.shadow = texture.clone(),
+            TextureSlot::ShadowMoments => self.moments = texture.clone(),
         }
     }
 
@@ -322,7 +362,8 @@ impl MaterialTextures {
     /// sampler, and the shadow map again as plain floats: `textureLoad` of a
     /// depth texture has no GLSL form, so the raw depths (PCSS's blocker
     /// search, the unfiltered lookup) are read through a float binding.
-    pub fn layout_entries(first: u32, visibility: wgpu::ShaderStages) -> [wgpu::BindGroupLayoutEntry; 9] {
+    /// Then the moments of variance shadow maps and their sampler.
+    pub fn layout_entries(first: u32, visibility: wgpu::ShaderStages) -> [wgpu::BindGroupLayoutEntry; 11] {
         let texture = |binding, view_dimension| wgpu::BindGroupLayoutEntry {
             binding,
             visibility,
@@ -373,10 +414,12 @@ impl MaterialTextures {
                 },
                 count: None,
             },
+            texture(first + 9, d2),
+            sampler(first + 10),
         ]
     }
 
-    pub fn bind_entries(&self, first: u32) -> [wgpu::BindGroupEntry<'_>; 9] {
+    pub fn bind_entries(&self, first: u32) -> [wgpu::BindGroupEntry<'_>; 11] {
         fn view(binding: u32, t: &GpuTexture) -> wgpu::BindGroupEntry<'_> {
             wgpu::BindGroupEntry { binding, resource: wgpu::BindingResource::TextureView(&t.view) }
         }
@@ -393,6 +436,8 @@ impl MaterialTextures {
             view(first + 6, &self.shadow),
             samp(first + 7, &self.shadow),
             view(first + 8, &self.shadow),
+            view(first + 9, &self.moments),
+            samp(first + 10, &self.moments),
         ]
     }
 }

@@ -8,13 +8,15 @@ mod common;
 
 use common::ctx;
 use lucent_gpu::{
-    DepthBias, ForwardRenderer, GpuTexture, ModelSample, ShadowPass, TextureSlot, evaluate_model, read_depth,
+    DepthBias, ForwardRenderer, GpuTexture, ModelSample, MomentBlur, ShadowPass, TextureSlot, evaluate_model,
+    read_depth, read_texture,
 };
 use lucent_light::glam::DVec3;
 use lucent_light::{
-    DepthGrid, DepthMap, Light, Lights, Material, Model, ModelInput, ModelTextures, SHADOW_BIAS_ADAPTIVE,
+    DepthGrid, DepthMap, Light, Lights, Lut2d, Material, Model, ModelInput, ModelTextures, SHADOW_BIAS_ADAPTIVE,
     SHADOW_BIAS_CONSTANT, SHADOW_BIAS_NORMAL_OFFSET, SHADOW_BIAS_SLOPE, SHADOW_FILTER_HARDWARE, SHADOW_FILTER_NONE,
-    SHADOW_FILTER_PCF, SHADOW_FILTER_PCSS, SHADOWED_VISIBILITY, SplitMix64, SurfacePoint, shadowed,
+    SHADOW_FILTER_PCF, SHADOW_FILTER_PCSS, SHADOW_FILTER_VSM, SHADOWED_VISIBILITY, ShadowMaps, SplitMix64,
+    SurfacePoint, WHITE, shadowed,
 };
 use lucent_projector::Projector;
 use lucent_scene::glam::{Mat4, Vec3};
@@ -45,19 +47,40 @@ fn light(scene: &Scene) -> Projector {
         .unwrap()
 }
 
+/// A map drawn by the shadow pass, on the GPU and read back: depth, and
+/// VSM's moments blurred by one texel.
+struct Maps {
+    depth: GpuTexture,
+    moments: GpuTexture,
+    depth_grid: DepthGrid,
+    moments_grid: Lut2d,
+}
+
 /// Draws the map with `bias` and returns it on the GPU and read back.
-fn draw_map(scene: &Scene, light: &Projector, bias: DepthBias) -> (GpuTexture, DepthGrid) {
+fn draw_map(scene: &Scene, light: &Projector, bias: DepthBias) -> Maps {
     let ctx = ctx();
     let mut renderer = ForwardRenderer::new(ctx, lucent_gpu::COLOR_FORMAT);
     renderer.prepare(ctx, scene).unwrap();
     let mut pass = ShadowPass::new(ctx);
-    pass.prepare(ctx, scene, light.view_projection(), bias).unwrap();
-    let map = GpuTexture::shadow_map(ctx, "test shadow map", SIZE, &[]);
+    pass.prepare(ctx, scene, light, bias, true).unwrap();
+    let depth = GpuTexture::shadow_map(ctx, "test shadow map", SIZE, &[]);
+    let moments = GpuTexture::shadow_moments(ctx, "test moments", SIZE);
     let mut encoder = ctx.device.create_command_encoder(&Default::default());
-    pass.encode(scene, &renderer, &mut encoder, &map.view, None).unwrap();
+    pass.encode(scene, &renderer, &mut encoder, &depth.view, Some(&moments.view), None).unwrap();
+    MomentBlur::new(ctx).unwrap().encode(ctx, &mut encoder, &moments, 1);
     ctx.queue.submit([encoder.finish()]);
-    let depths = read_depth(ctx, &map.texture).unwrap();
-    (map.clone(), DepthGrid::new(SIZE as usize, SIZE as usize, depths).unwrap())
+    let depths = read_depth(ctx, &depth.texture).unwrap();
+    let halves = read_texture(ctx, &moments.texture).unwrap();
+    let texels: Vec<[f32; 4]> = halves
+        .chunks_exact(8)
+        .map(|t| std::array::from_fn(|c| half::f16::from_le_bytes([t[2 * c], t[2 * c + 1]]).to_f32()))
+        .collect();
+    Maps {
+        depth_grid: DepthGrid::new(SIZE as usize, SIZE as usize, depths).unwrap(),
+        moments_grid: Lut2d::new(SIZE as usize, SIZE as usize, texels).unwrap(),
+        depth,
+        moments,
+    }
 }
 
 /// Random points on the floor, the box and the sphere (eye space, with
@@ -118,8 +141,13 @@ fn gpu_shadow_lookup_agrees_with_the_f64_twin_for_every_filter_and_bias() {
     let light_eye = Light::point(view.transform_point3(DVec3::new(2.0, 4.0, 3.0)), DVec3::ONE);
     let mut rng = SplitMix64(0x5AD0);
     let points = points(&scene, &mut rng, 1600);
-    let filters =
-        [(SHADOW_FILTER_NONE, 1), (SHADOW_FILTER_HARDWARE, 1), (SHADOW_FILTER_PCF, 3), (SHADOW_FILTER_PCSS, 5)];
+    let filters = [
+        (SHADOW_FILTER_NONE, 1),
+        (SHADOW_FILTER_HARDWARE, 1),
+        (SHADOW_FILTER_PCF, 3),
+        (SHADOW_FILTER_PCSS, 5),
+        (SHADOW_FILTER_VSM, 1),
+    ];
     let schemes = [
         (SHADOW_BIAS_CONSTANT, 0.03, DepthBias::NONE),
         (SHADOW_BIAS_SLOPE, 0.0, DepthBias::POLYGON_OFFSET),
@@ -128,7 +156,8 @@ fn gpu_shadow_lookup_agrees_with_the_f64_twin_for_every_filter_and_bias() {
     ];
     let mut report = Vec::new();
     for (scheme, amount, depth_bias) in schemes {
-        let (gpu_map, grid) = draw_map(&scene, &projector, depth_bias);
+        let maps = draw_map(&scene, &projector, depth_bias);
+        let bound = [(TextureSlot::ShadowMap, &maps.depth), (TextureSlot::ShadowMoments, &maps.moments)];
         for (filter, kernel) in filters {
             let shadow = ShadowLight {
                 projector,
@@ -139,6 +168,7 @@ fn gpu_shadow_lookup_agrees_with_the_f64_twin_for_every_filter_and_bias() {
                 bias: amount,
                 light_radius: 0.2,
                 depth_test: true,
+                bleed_reduction: 0.2,
             };
             let mut lights = Lights::new(DVec3::ZERO, vec![light_eye]).unwrap();
             lights.shadow = Some(shadow.lookup(&scene.camera.frame));
@@ -148,16 +178,16 @@ fn gpu_shadow_lookup_agrees_with_the_f64_twin_for_every_filter_and_bias() {
                 .map(|&(p, n)| ModelInput { surface: SurfacePoint::new(p, n), material, lights: lights.clone() })
                 .collect();
             let samples: Vec<ModelSample> = inputs.iter().map(ModelSample::from).collect();
-            let gpu = evaluate_model(ctx(), Model::Shadowed, &samples, &[(TextureSlot::ShadowMap, &gpu_map)]).unwrap();
+            let gpu = evaluate_model(ctx(), Model::Shadowed, &samples, &bound).unwrap();
             let (mut excused, mut partial, mut dark, mut worst) = (0, 0, 0, 0.0f64);
             for ((input, g), i) in inputs.iter().zip(&gpu).zip(0..) {
                 let g = f64::from(g[0]);
                 assert!(g.is_finite() && (0.0..=1.0).contains(&g), "visibility {g} at case {i}");
                 let cpu = |shift: f64| {
-                    let map = Shifted(&grid, shift);
-                    let textures = ModelTextures { shadow: &map, ..ModelTextures::default() };
+                    let map = Shifted(&maps.depth_grid, shift);
+                    let shadow_maps = ShadowMaps { depth: &map, moments: &maps.moments_grid };
                     let s = &input.surface;
-                    shadowed(s.normal, s.position, &material, &input.lights, textures.albedo, textures.shadow).x
+                    shadowed(s.normal, s.position, &material, &input.lights, &WHITE, &shadow_maps).x
                 };
                 let (lo, mid, hi) = (cpu(-2e-5), cpu(0.0), cpu(2e-5));
                 assert!(mid.is_finite());
@@ -198,7 +228,7 @@ fn points_behind_the_light_get_no_spot_light_and_stay_finite() {
     let projector = light(&scene);
     let view = scene.camera.view().as_dmat4();
     let light_eye = Light::point(view.transform_point3(DVec3::new(2.0, 4.0, 3.0)), DVec3::ONE);
-    let (gpu_map, _) = draw_map(&scene, &projector, DepthBias::POLYGON_OFFSET);
+    let maps = draw_map(&scene, &projector, DepthBias::POLYGON_OFFSET);
     let shadow = ShadowLight {
         projector,
         size: SIZE,
@@ -208,6 +238,7 @@ fn points_behind_the_light_get_no_spot_light_and_stay_finite() {
         bias: 0.0,
         light_radius: 0.0,
         depth_test: true,
+        bleed_reduction: 0.0,
     };
     let mut lights = Lights::new(DVec3::ZERO, vec![light_eye]).unwrap();
     lights.shadow = Some(shadow.lookup(&scene.camera.frame));
@@ -225,7 +256,7 @@ fn points_behind_the_light_get_no_spot_light_and_stay_finite() {
         })
         .collect();
     let samples: Vec<ModelSample> = behind.iter().map(ModelSample::from).collect();
-    let gpu = evaluate_model(ctx(), Model::Shadowed, &samples, &[(TextureSlot::ShadowMap, &gpu_map)]).unwrap();
+    let gpu = evaluate_model(ctx(), Model::Shadowed, &samples, &[(TextureSlot::ShadowMap, &maps.depth)]).unwrap();
     for (g, input) in gpu.iter().zip(&behind) {
         assert_eq!(g[..3], [0.0; 3], "a point behind the spot light is lit");
         let cpu = Model::Shadowed.shade(&input.surface, &input.material, &input.lights, &ModelTextures::default());

@@ -48,7 +48,7 @@ pub struct GpuLights {
     pub shadow_inverse: [[f32; 4]; 4],
     /// near, far, texel size, 1 for a perspective lens.
     pub shadow_lens: [f32; 4],
-    /// Bias amount, light radius, map size, unused.
+    /// Bias amount, light radius, map size, VSM bleed reduction.
     pub shadow_params: [f32; 4],
     /// x = 1 with a shadow light (2: its cone without the depth test),
     /// y filter, z bias scheme, w kernel.
@@ -106,7 +106,7 @@ impl From<&Lights> for GpuLights {
             }),
             shadow_params: lights
                 .shadow
-                .map_or([0.0; 4], |s| [s.bias as f32, s.light_radius as f32, s.size as f32, 0.0]),
+                .map_or([0.0; 4], |s| [s.bias as f32, s.light_radius as f32, s.size as f32, s.bleed_reduction as f32]),
             shadow_flags: crate::shadow_pipeline_constants(lights),
         }
     }

@@ -78,12 +78,13 @@ pub use projector::{
     PROJECTION_BEHIND, PROJECTION_INSIDE, PROJECTION_OUTSIDE, projected, projective_lookup, slide_color,
 };
 pub use shadow::{
-    ConstantDepth, DepthGrid, DepthMap, FAR_DEPTH, SHADOW_BIAS_ADAPTIVE, SHADOW_BIAS_CONSTANT,
+    ConstantDepth, DepthGrid, DepthMap, FAR_DEPTH, FAR_MOMENTS, SHADOW_BIAS_ADAPTIVE, SHADOW_BIAS_CONSTANT,
     SHADOW_BIAS_NORMAL_OFFSET, SHADOW_BIAS_SLOPE, SHADOW_FILTER_HARDWARE, SHADOW_FILTER_NONE, SHADOW_FILTER_PCF,
-    SHADOW_FILTER_PCSS, SHADOW_MAX_KERNEL, SHADOW_OVERRIDES, SHADOW_PCSS_MAX_SEARCH_UV, SHADOW_PCSS_SEARCH,
-    SHADOWED_VISIBILITY, ShadowLens, ShadowLookup, shadow_compare_bilinear, shadow_compare_linear,
-    shadow_compare_texel, shadow_depth, shadow_in_cone, shadow_linear, shadow_pipeline_constants, shadow_plane_depth,
-    shadow_texel_world, shadow_visibility, shadowed, spot_factor,
+    SHADOW_FILTER_PCSS, SHADOW_FILTER_VSM, SHADOW_MAX_KERNEL, SHADOW_OVERRIDES, SHADOW_PCSS_MAX_SEARCH_UV,
+    SHADOW_PCSS_SEARCH, SHADOWED_VISIBILITY, ShadowLens, ShadowLookup, ShadowMaps, VSM_MIN_VARIANCE,
+    shadow_compare_bilinear, shadow_compare_linear, shadow_compare_texel, shadow_depth, shadow_in_cone, shadow_linear,
+    shadow_moment_depth, shadow_pipeline_constants, shadow_plane_depth, shadow_texel_world, shadow_visibility,
+    shadowed, spot_factor, vsm_visibility,
 };
 pub use shiny::{phong, shiny};
 pub use texture::{

@@ -91,7 +91,7 @@ impl Model {
             Model::Projected => "projected(s.normal, s.position, m, material_texture, material_sampler)",
             Model::Shadowed => {
                 "shadowed(s.normal, s.position, m, material_texture, material_sampler, shadow_map, shadow_sampler, \
-                 shadow_depths)"
+                 shadow_depths, shadow_moments, shadow_moments_sampler)"
             }
         }
     }
@@ -145,7 +145,10 @@ impl Model {
             Model::Dispersion => dispersion(s.normal, s.position, material, lights, textures.environment),
             Model::Skybox => skybox(s.position, material, lights, textures.environment),
             Model::Projected => projected(s.normal, s.position, material, lights, texture),
-            Model::Shadowed => shadowed(s.normal, s.position, material, lights, texture, textures.shadow),
+            Model::Shadowed => {
+                let maps = crate::ShadowMaps { depth: textures.shadow, moments: textures.moments };
+                shadowed(s.normal, s.position, material, lights, texture, &maps)
+            }
         }
     }
 }

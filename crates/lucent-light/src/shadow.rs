@@ -28,6 +28,20 @@ pub const SHADOW_FILTER_PCF: u32 = 2;
 /// the penumbra an area light of [`ShadowLookup::light_radius`] would cast.
 pub const SHADOW_FILTER_PCSS: u32 = 3;
 
+/// Variance shadow maps (Donnelly and Lauritzen 2006): the map also holds
+/// the first two moments of the normalised linear depth, prefiltered (a
+/// box blur of [`ShadowLookup::kernel`] texels), and the lookup is
+/// Chebyshev's upper bound on the lit fraction. Soft for the price of one
+/// filtered fetch, it bleeds light where two occluders overlap in depth;
+/// [`ShadowLookup::bleed_reduction`] trades that for darker penumbrae.
+pub const SHADOW_FILTER_VSM: u32 = 4;
+
+/// The smallest variance the VSM lookup believes, in normalised depth
+/// squared: the moments are half floats (11 significant bits), so on a
+/// flat receiver `E[z^2] - E[z]^2` is rounding noise of about this size and
+/// would shadow the surface itself.
+pub const VSM_MIN_VARIANCE: f64 = 2e-4;
+
 /// The reference depth moved towards the light by [`ShadowLookup::bias`] world units.
 pub const SHADOW_BIAS_CONSTANT: u32 = 0;
 /// The map was drawn with the hardware's slope-scaled depth bias (polygon
@@ -147,6 +161,44 @@ pub struct ShadowLookup {
     pub light_radius: f64,
     /// Off: the light's cone without the depth test (the unshadowed view).
     pub depth_test: bool,
+    /// VSM: the part of Chebyshev's bound cut away as light bleeding, in
+    /// [0, 1): visibility is `(p - r) / (1 - r)`, clamped.
+    pub bleed_reduction: f64,
+}
+
+/// The maps a shadow lookup reads: the depth map, and for VSM the moments
+/// `(z, z^2)` of the normalised linear depth ([`shadow_moment_depth`]),
+/// filtered bilinearly and clamped as the GPU samples them.
+#[derive(Clone, Copy)]
+pub struct ShadowMaps<'a> {
+    /// The depth map (`z / w` per texel).
+    pub depth: &'a dyn DepthMap,
+    /// The moments map.
+    pub moments: &'a dyn TextureSampler,
+}
+
+/// The moments bound when there are none: every texel at the far plane.
+pub static FAR_MOMENTS: crate::ConstantTexture = crate::ConstantTexture(DVec4::new(1.0, 1.0, 0.0, 1.0));
+
+/// The depth VSM's moments are taken of: distance along the light's axis
+/// mapped linearly from near (0) to far (1), so that a variance means the
+/// same anywhere in the range (the perspective `z / w` would crowd it at far).
+pub fn shadow_moment_depth(lens: &ShadowLens, z: f64) -> f64 {
+    (z - lens.near) / (lens.far - lens.near)
+}
+
+/// Chebyshev's upper bound on the fraction of a filtered texel's depths at
+/// or beyond `t`, from its moments `(m1, m2)`, with `bleed_reduction` cut
+/// away; 1 where `t` is at or before the mean.
+pub fn vsm_visibility(m1: f64, m2: f64, t: f64, bleed_reduction: f64) -> f64 {
+    if !(t > m1) {
+        return 1.0;
+    }
+    let variance = (m2 - m1 * m1).max(VSM_MIN_VARIANCE);
+    let d = t - m1;
+    let p = variance / (variance + d * d);
+    let r = bleed_reduction.clamp(0.0, 0.99);
+    ((p - r) / (1.0 - r)).clamp(0.0, 1.0)
 }
 
 impl ShadowLookup {
@@ -281,7 +333,8 @@ fn uv_per_world(shadow: &ShadowLookup, z: f64) -> f64 {
 /// The fraction of the shadow light that reaches eye-space `position`
 /// (normal `normal`), by the lookup's filter and bias: 1 where there is no
 /// shadow map, behind the light, off the map or beyond its far plane.
-pub fn shadow_visibility(position: DVec3, normal: DVec3, lights: &Lights, map: &dyn DepthMap) -> f64 {
+pub fn shadow_visibility(position: DVec3, normal: DVec3, lights: &Lights, maps: &ShadowMaps<'_>) -> f64 {
+    let map = maps.depth;
     let Some(shadow) = lights.shadow else { return 1.0 };
     if !shadow.depth_test {
         return 1.0;
@@ -370,6 +423,11 @@ pub fn shadow_visibility(position: DVec3, normal: DVec3, lights: &Lights, map: &
             let radius = (penumbra * uv_per_world(&shadow, z)).max(half / size);
             grid(kernel, if half > 0.0 { radius / half } else { 0.0 })
         }
+        SHADOW_FILTER_VSM => {
+            let m = maps.moments.sample(uv);
+            let bias = if shadow.scheme == SHADOW_BIAS_CONSTANT { shadow.bias } else { 0.0 };
+            vsm_visibility(m.x, m.y, shadow_moment_depth(&shadow.lens, z - bias), shadow.bleed_reduction)
+        }
         _ => tap(uv),
     }
 }
@@ -396,7 +454,7 @@ pub const SHADOW_OVERRIDES: [&str; 4] = ["SHADOW_MODE", "SHADOW_METHOD", "SHADOW
 pub fn shadow_pipeline_constants(lights: &Lights) -> [u32; 4] {
     match lights.shadow {
         None => [0, SHADOW_FILTER_HARDWARE, SHADOW_BIAS_SLOPE, 1],
-        Some(s) => [if s.depth_test { 1 } else { 2 }, s.filter, s.scheme, s.kernel],
+        Some(s) => [if s.depth_test { 1 } else { 2 }, s.filter, s.scheme, s.kernel.clamp(1, SHADOW_MAX_KERNEL)],
     }
 }
 
@@ -413,9 +471,9 @@ pub fn shadowed(
     material: &Material,
     lights: &Lights,
     slide: &dyn TextureSampler,
-    map: &dyn DepthMap,
+    maps: &ShadowMaps<'_>,
 ) -> DVec3 {
-    let visibility = shadow_visibility(position, normal, lights, map);
+    let visibility = shadow_visibility(position, normal, lights, maps);
     if material.options[0] == SHADOWED_VISIBILITY {
         return DVec3::splat(visibility);
     }

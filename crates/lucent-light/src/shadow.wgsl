@@ -5,6 +5,8 @@ const SHADOW_FILTER_NONE: u32 = 0u;
 const SHADOW_FILTER_HARDWARE: u32 = 1u;
 const SHADOW_FILTER_PCF: u32 = 2u;
 const SHADOW_FILTER_PCSS: u32 = 3u;
+const SHADOW_FILTER_VSM: u32 = 4u;
+const VSM_MIN_VARIANCE: f32 = 2e-4;
 const SHADOW_BIAS_CONSTANT: u32 = 0u;
 const SHADOW_BIAS_SLOPE: u32 = 1u;
 const SHADOW_BIAS_NORMAL_OFFSET: u32 = 2u;
@@ -45,7 +47,7 @@ fn shadow_kernel() -> u32 {
 
 // lights.shadow_lens: x near, y far, z texel (world units per texel at unit
 // distance, or anywhere for an orthographic lens), w 1 for perspective.
-// lights.shadow_params: x bias amount, y light radius, z map size.
+// lights.shadow_params: x bias amount, y light radius, z map size, w VSM bleed reduction.
 // lights.shadow_flags: x 1 with a shadow light (2: cone only, no depth
 // test), y filter, z bias scheme, w kernel.
 
@@ -72,6 +74,21 @@ fn shadow_linear(d: f32) -> f32 {
         return far * near / denom;
     }
     return near + d * (far - near);
+}
+
+fn shadow_moment_depth(z: f32) -> f32 {
+    return (z - lights.shadow_lens.x) / (lights.shadow_lens.y - lights.shadow_lens.x);
+}
+
+fn vsm_visibility(m1: f32, m2: f32, t: f32, bleed_reduction: f32) -> f32 {
+    if (!(t > m1)) {
+        return 1.0;
+    }
+    let variance = max(m2 - m1 * m1, VSM_MIN_VARIANCE);
+    let d = t - m1;
+    let p = variance / (variance + d * d);
+    let r = clamp(bleed_reduction, 0.0, 0.99);
+    return clamp((p - r) / (1.0 - r), 0.0, 1.0);
 }
 
 fn shadow_texel_world(z: f32) -> f32 {
@@ -202,6 +219,8 @@ fn shadow_visibility(
     map: texture_depth_2d,
     compare: sampler_comparison,
     depths: texture_2d<f32>,
+    moments: texture_2d<f32>,
+    moments_sampler: sampler,
 ) -> f32 {
     if (shadow_mode() != 1u) {
         return 1.0;
@@ -273,6 +292,11 @@ fn shadow_visibility(
         let radius = max(penumbra * shadow_uv_per_world(z), half / size);
         return shadow_grid(uv, kernel, select(0.0, radius / half, half > 0.0), p, n, s.z, z, map, compare, depths);
     }
+    if (method == SHADOW_FILTER_VSM) {
+        let m = textureSampleLevel(moments, moments_sampler, uv, 0.0);
+        let bias = select(0.0, lights.shadow_params.x, shadow_scheme() == SHADOW_BIAS_CONSTANT);
+        return vsm_visibility(m.x, m.y, shadow_moment_depth(z - bias), lights.shadow_params.w);
+    }
     return shadow_tap(uv, p, n, s.z, z, map, compare, depths);
 }
 
@@ -295,8 +319,10 @@ fn shadowed(
     map: texture_depth_2d,
     compare: sampler_comparison,
     depths: texture_2d<f32>,
+    moments: texture_2d<f32>,
+    moments_sampler: sampler,
 ) -> vec3<f32> {
-    let visibility = shadow_visibility(position, normal, map, compare, depths);
+    let visibility = shadow_visibility(position, normal, map, compare, depths, moments, moments_sampler);
     if (material.options.x == SHADOWED_VISIBILITY) {
         return vec3<f32>(visibility);
     }

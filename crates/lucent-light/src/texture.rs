@@ -41,6 +41,8 @@ pub struct ModelTextures<'a> {
     pub environment: &'a dyn CubeSampler,
     /// The shadow light's depth map.
     pub shadow: &'a dyn crate::DepthMap,
+    /// Its moments, for variance shadow maps.
+    pub moments: &'a dyn TextureSampler,
 }
 
 /// The white texture the forward pass binds when an object has none.
@@ -53,7 +55,13 @@ pub static WHITE_CUBE: ConstantCube = ConstantCube(DVec4::ONE);
 impl Default for ModelTextures<'static> {
     /// What the forward pass binds by default: white, flat, white.
     fn default() -> Self {
-        Self { albedo: &WHITE, normal: &FLAT_NORMAL, environment: &WHITE_CUBE, shadow: &crate::FAR_DEPTH }
+        Self {
+            albedo: &WHITE,
+            normal: &FLAT_NORMAL,
+            environment: &WHITE_CUBE,
+            shadow: &crate::FAR_DEPTH,
+            moments: &crate::FAR_MOMENTS,
+        }
     }
 }
 

@@ -73,6 +73,11 @@ fn uniform_layouts_match_the_rust_structs() {
             ("probe".into(), std::mem::offset_of!(GpuLights, probe) as u32),
             ("projector".into(), std::mem::offset_of!(GpuLights, projector) as u32),
             ("projector_flags".into(), std::mem::offset_of!(GpuLights, projector_flags) as u32),
+            ("shadow".into(), std::mem::offset_of!(GpuLights, shadow) as u32),
+            ("shadow_inverse".into(), std::mem::offset_of!(GpuLights, shadow_inverse) as u32),
+            ("shadow_lens".into(), std::mem::offset_of!(GpuLights, shadow_lens) as u32),
+            ("shadow_params".into(), std::mem::offset_of!(GpuLights, shadow_params) as u32),
+            ("shadow_flags".into(), std::mem::offset_of!(GpuLights, shadow_flags) as u32),
         ]
     );
     let (size, members) = struct_layout(&m, "Material");

@@ -142,6 +142,8 @@ pub struct ShadowLight {
     pub light_radius: f64,
     /// Off: the light's cone without the depth test.
     pub depth_test: bool,
+    /// VSM: how much of Chebyshev's bound is cut away as light bleeding, in [0, 1).
+    pub bleed_reduction: f64,
 }
 
 impl ShadowLight {
@@ -175,6 +177,7 @@ impl ShadowLight {
             bias: self.bias,
             light_radius: self.light_radius,
             depth_test: self.depth_test,
+            bleed_reduction: self.bleed_reduction,
         }
     }
 }
