@@ -191,8 +191,9 @@ pub fn shadow_moment_depth(lens: &ShadowLens, z: f64) -> f64 {
 /// or beyond `t`, from its moments `(m1, m2)`, with `bleed_reduction` cut
 /// away; 1 where `t` is at or before the mean.
 pub fn vsm_visibility(m1: f64, m2: f64, t: f64, bleed_reduction: f64) -> f64 {
-    // NaN compares false: lit, never NaN.
-    if t.is_nan() || t <= m1 {
+    // Moments or a depth that are not numbers (a corrupt map) read as lit,
+    // never as NaN.
+    if !(t.is_finite() && m1.is_finite() && m2.is_finite()) || t <= m1 {
         return 1.0;
     }
     let variance = (m2 - m1 * m1).max(VSM_MIN_VARIANCE);

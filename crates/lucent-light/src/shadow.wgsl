@@ -81,7 +81,8 @@ fn shadow_moment_depth(z: f32) -> f32 {
 }
 
 fn vsm_visibility(m1: f32, m2: f32, t: f32, bleed_reduction: f32) -> f32 {
-    if (!(t > m1)) {
+    // Not-a-number or infinite moments read as lit (x - x is 0 only for finite x).
+    if (!(t - t == 0.0 && m1 - m1 == 0.0 && m2 - m2 == 0.0) || t <= m1) {
         return 1.0;
     }
     let variance = max(m2 - m1 * m1, VSM_MIN_VARIANCE);
