@@ -32,7 +32,7 @@ fn bad_knobs_are_refused_with_the_knob_named() {
     for (set, expect) in [
         ("map_size=0", "map_size"),
         ("map_size=100000", "map_size"),
-        ("filter=vsm", "filter"),
+        ("filter=evsm", "filter"),
         ("bias=polygon", "bias"),
         ("elevation=-5", "elevation"),
         ("fov=180", "fov"),
