@@ -187,3 +187,31 @@ fn vsm_bleeds_light_where_shadows_overlap_and_the_reduction_trades_it_for_acne()
         "a reduction of 0.5 did not darken lit texels: {acne_plain} -> {acne_strong}"
     );
 }
+
+#[test]
+fn the_composed_shadowed_reference_is_the_ray_traced_render_for_a_point_light() {
+    // reference_shaded scales the direct light by the traced visibility;
+    // for the point light that is exactly what the ray tracer's own shadow
+    // rays do, so the soft-shadow reference is built the same way.
+    let size = 128;
+    let visibility = reference_visibility(&[], size, 0.0, 1).unwrap();
+    let composed = lucent_charts::sweeps::shadow::reference_shaded(&[], &visibility).unwrap();
+    let knobs = knobs(&[]).unwrap();
+    let mut scene = HwShadowMap::scene(&knobs).unwrap();
+    scene.camera = HwShadowMap::initial_view().camera(1.0);
+    let traced = lucent_reference::render(
+        &scene,
+        &lucent_reference::RenderSettings::new(size, size),
+        &lucent_reference::Uniform(lucent_reference::glam::DVec3::ZERO),
+    )
+    .unwrap()
+    .to_srgb8();
+    let different = composed.pixels().zip(traced.pixels()).filter(|(a, b)| a != b).count();
+    assert!(different * 1000 < (size * size) as usize, "{different} pixels differ");
+    // And a visibility of 0 everywhere leaves only the ambient light: darker.
+    let mut none = visibility.clone();
+    none.linear.iter_mut().for_each(|p| p[0] = 0.0);
+    let dark = lucent_charts::sweeps::shadow::reference_shaded(&[], &none).unwrap();
+    let darker = dark.pixels().zip(composed.pixels()).filter(|(d, c)| d[0] + 20 < c[0]).count();
+    assert!(darker * 4 > (size * size) as usize, "only {darker} pixels lost their direct light");
+}

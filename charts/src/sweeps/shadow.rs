@@ -51,6 +51,37 @@ pub fn reference_visibility(sets: &[String], size: u32, radius: f64, samples: u3
     light_visibility(&scene, &RenderSettings::new(size, size), &light).map_err(|e| e.to_string())
 }
 
+/// lucent-reference's shadowed image under a light whose visibility is
+/// `visibility` (from [`reference_visibility`]): the point light's
+/// unshadowed shading (the spot's cone included) with its direct part scaled
+/// by the traced visibility, over the ambient part. For a disc light this is
+/// the soft shadow PCSS approximates.
+pub fn reference_shaded(sets: &[String], visibility: &Image) -> Result<image::RgbaImage, String> {
+    let knobs = knobs(sets)?;
+    let mut scene = HwShadowMap::scene(&knobs).map_err(|e| e.to_string())?;
+    scene.camera = HwShadowMap::initial_view().camera(1.0);
+    let settings = RenderSettings { shadows: false, ..RenderSettings::new(visibility.width, visibility.height) };
+    let env = lucent_reference::Uniform(glam::DVec3::ZERO);
+    let lit = lucent_reference::render(&scene, &settings, &env).map_err(|e| e.to_string())?;
+    let position = HwShadowMap::light_position(&knobs);
+    scene.lights[0] = lucent_scene::WorldLight::point(position, glam::Vec3::ZERO);
+    let ambient = lucent_reference::render(&scene, &settings, &env).map_err(|e| e.to_string())?;
+    let mut out = image::RgbaImage::new(visibility.width, visibility.height);
+    for (i, px) in out.pixels_mut().enumerate() {
+        let (l, a, v) = (lit.linear[i], ambient.linear[i], visibility.linear[i][0]);
+        let c = |k: usize| lucent_reference::srgb_encode(a[k] + (l[k] - a[k]) * v);
+        *px = image::Rgba([c(0), c(1), c(2), 255]);
+    }
+    Ok(out)
+}
+
+/// FLIP mean of the GPU's shadowed image for `sets` against [`reference_shaded`].
+pub fn shaded_flip(ctx: &GpuContext, sets: &[String], reference: &image::RgbaImage) -> Result<f64, String> {
+    let size = (reference.width(), reference.height());
+    let (gpu, _, _) = render_image::<HwShadowMap>(ctx, &knobs(sets)?, size, 1).map_err(|e| e.to_string())?;
+    Ok(f64::from(lucent_eval::flip(reference, &gpu).map_err(|e| e.to_string())?.stats.mean))
+}
+
 /// The shadow map's errors for `sets` against `reference`, over `object`'s
 /// receivers (every object's for `None`).
 pub fn errors(
@@ -137,6 +168,7 @@ pub fn run_soft(ctx: &GpuContext) -> Result<Sweep, String> {
     );
     let base = owned(&["bias=adaptive", &format!("light_radius={SOFT_RADIUS}")]);
     let reference = reference_visibility(&base, SIZE, SOFT_RADIUS, SOFT_SAMPLES)?;
+    let shaded = reference_shaded(&base, &reference)?;
     let mut settings = Vec::new();
     for filter in ["hardware", "pcf3", "pcf5", "pcf7", "pcss", "vsm"] {
         for size in [512, 1024, 2048] {
@@ -154,6 +186,7 @@ pub fn run_soft(ctx: &GpuContext) -> Result<Sweep, String> {
             ("filter", value("filter")),
             ("p99", format!("{:.4}", e.p99_abs)),
             ("mean_all", format!("{:.5}", e.mean_abs)),
+            ("flip", format!("{:.5}", shaded_flip(ctx, sets, &shaded)?)),
         ];
         sweep.push(format!("{} {}", value("map_size"), value("filter")), &setting, ms, e.penumbra_mean_abs);
     }
