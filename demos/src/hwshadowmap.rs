@@ -187,7 +187,12 @@ impl HwShadowMap {
             Lens::Perspective { fov_y, near, far, .. } => (fov_y, near, far),
             Lens::Orthographic { near, far, .. } => (1.0, near.max(0.01), far),
         };
-        Camera { frame: projector.frame(), lens: Perspective { fov_y, aspect, near, far }, mirrored: false }
+        Camera {
+            frame: projector.frame(),
+            lens: Perspective { fov_y, aspect, near, far },
+            mirrored: false,
+            shear: glam::Vec2::ZERO,
+        }
     }
 }
 

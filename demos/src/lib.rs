@@ -6,6 +6,7 @@
 //! crates, so a demo stays a page of scene setup.
 
 mod cli;
+mod depthoffield;
 mod dispersion;
 mod environment;
 mod envmap;
@@ -30,6 +31,7 @@ mod view;
 mod window;
 
 pub use cli::{Options, usage};
+pub use depthoffield::DepthOfFieldDemo;
 pub use dispersion::GlslDispersion;
 pub use environment::{
     CUBE_MAPS, CUBE_PRESET, CUBE_SIZE, add_skybox, environment_cube, inward_sphere, skybox_transform,

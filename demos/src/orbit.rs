@@ -48,6 +48,7 @@ impl Orbit {
                 far: self.distance * 4.0 + 10.0,
             },
             mirrored: false,
+            shear: glam::Vec2::ZERO,
         }
     }
 

@@ -67,6 +67,9 @@ pub struct ForwardRenderer {
     objects: Vec<ObjectSlot>,
     /// Clear colour (linear RGB).
     pub background: wgpu::Color,
+    /// Whether [`Self::encode`] keeps the depth buffer for later passes
+    /// (depth of field reads it); by default it is discarded.
+    pub keep_depth: bool,
 }
 
 fn uniform_entry(binding: u32, visibility: wgpu::ShaderStages) -> wgpu::BindGroupLayoutEntry {
@@ -137,6 +140,7 @@ impl ForwardRenderer {
             meshes: Vec::new(),
             objects: Vec::new(),
             background: wgpu::Color { r: 0.02, g: 0.02, b: 0.03, a: 1.0 },
+            keep_depth: false,
         }
     }
 
@@ -335,7 +339,10 @@ impl ForwardRenderer {
             })],
             depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
                 view: depth,
-                depth_ops: Some(wgpu::Operations { load: wgpu::LoadOp::Clear(1.0), store: wgpu::StoreOp::Discard }),
+                depth_ops: Some(wgpu::Operations {
+                    load: wgpu::LoadOp::Clear(1.0),
+                    store: if self.keep_depth { wgpu::StoreOp::Store } else { wgpu::StoreOp::Discard },
+                }),
                 stencil_ops: None,
             }),
             timestamp_writes: timestamps,

@@ -18,6 +18,7 @@
 
 mod compute;
 mod context;
+mod dof;
 mod error;
 mod forward;
 mod mesh;
@@ -30,6 +31,7 @@ mod timer;
 
 pub use compute::WgslProbe;
 pub use context::{AdapterRequest, GpuContext, available_adapters, parse_backends};
+pub use dof::{DOF_FORMAT, DOF_WGSL, DepthOfField, DofInputs, DofPass, DofUniforms, dof_depth, dof_target};
 pub use error::GpuError;
 pub use forward::{ForwardRenderer, ObjectUniforms};
 pub use mesh::{GpuMesh, VERTEX_LAYOUT};

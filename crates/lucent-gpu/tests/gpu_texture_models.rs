@@ -390,7 +390,7 @@ fn gpu_a_flat_normal_map_gives_the_geometric_shading() {
 fn plane_scene(model: Model, material: Material, mikktspace: bool, to_light: Vec3) -> Scene {
     let frame = lucent_math::Frame::look_at(Vec3::new(0.0, 3.0, 0.0), Vec3::ZERO, Vec3::NEG_Z);
     let lens = lucent_math::Perspective { fov_y: 60f32.to_radians(), aspect: 1.0, near: 0.1, far: 10.0 };
-    let mut scene = Scene::new(Camera { frame, lens, mirrored: false });
+    let mut scene = Scene::new(Camera { frame, lens, mirrored: false, shear: lucent_scene::glam::Vec2::ZERO });
     let mut plane = Mesh::plane(3.0, 3.0, 1);
     if mikktspace {
         plane.compute_tangents();

@@ -1,6 +1,6 @@
 //! A pinhole camera: a frame in the world plus a lens.
 
-use glam::{Mat4, Vec3};
+use glam::{Mat4, Vec2, Vec3, Vec4};
 use lucent_math::{Frame, Perspective, PerspectiveError};
 
 /// A camera placed in the world.
@@ -16,6 +16,11 @@ pub struct Camera {
     /// mirrored image also reverses triangle winding, which renderers must
     /// account for when culling.
     pub mirrored: bool,
+    /// The image plane's shear: a pinhole moved across a lens aperture by
+    /// `offset` (eye x, y) keeps the plane at distance `F` where it was by
+    /// shearing its frustum by `offset / F` ([`Camera::through_lens`]). Zero
+    /// for an ordinary camera.
+    pub shear: Vec2,
 }
 
 /// The cube-map face table of Vulkan, WebGPU and OpenGL, for face index
@@ -38,6 +43,7 @@ impl Camera {
             frame: Frame::look_at(eye, target, Vec3::Y),
             lens: Perspective { fov_y: 45f32.to_radians(), aspect, near: 0.1, far: 100.0 },
             mirrored: false,
+            shear: Vec2::ZERO,
         }
     }
 
@@ -59,6 +65,7 @@ impl Camera {
             frame: Frame::new(rotation, center),
             lens: Perspective { fov_y: std::f32::consts::FRAC_PI_2, aspect: 1.0, near, far },
             mirrored: true,
+            shear: Vec2::ZERO,
         }
     }
 
@@ -67,9 +74,23 @@ impl Camera {
         self.frame.inverse().to_mat4()
     }
 
-    /// Eye -> clip (wgpu depth), mirrored left to right if `mirrored`.
+    /// Eye -> clip (wgpu depth), mirrored left to right if `mirrored`, its
+    /// frustum sheared by `shear`.
     pub fn projection(&self) -> Result<Mat4, PerspectiveError> {
-        let p = self.lens.to_mat4()?;
+        let shear = Mat4::from_cols(Vec4::X, Vec4::Y, Vec4::new(-self.shear.x, -self.shear.y, 1.0, 0.0), Vec4::W);
+        let p = self.lens.to_mat4()? * shear;
         Ok(if self.mirrored { Mat4::from_scale(Vec3::new(-1.0, 1.0, 1.0)) * p } else { p })
+    }
+
+    /// This camera's pinhole moved to point `offset` (eye x, y) of a lens
+    /// aperture, looking through the same window on the plane at eye depth
+    /// `focus`: points on that plane land on the same pixels, everything
+    /// else shifts in proportion to its distance from it. Averaging such
+    /// frames over the aperture is the accumulation depth of field.
+    pub fn through_lens(&self, offset: Vec2, focus: f32) -> Camera {
+        let mut c = *self;
+        c.frame.origin += self.frame.rotation * offset.extend(0.0);
+        c.shear = offset / focus;
+        c
     }
 }

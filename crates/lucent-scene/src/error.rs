@@ -7,6 +7,16 @@ use thiserror::Error;
 /// Why a mesh or scene could not be loaded or used.
 #[derive(Debug, Error)]
 pub enum SceneError {
+    /// A thin lens that cannot form an image.
+    #[error("lens {what} = {value} is invalid; use {expect}")]
+    Lens {
+        /// Which parameter.
+        what: &'static str,
+        /// Its value.
+        value: f64,
+        /// What it must be.
+        expect: &'static str,
+    },
     /// The file could not be opened or read.
     #[error("cannot read {path}: {source}; check that the file exists and is readable")]
     Io {

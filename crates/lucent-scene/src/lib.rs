@@ -23,6 +23,7 @@ mod normals;
 mod procedural;
 mod scene;
 mod tangents;
+mod thin_lens;
 
 pub use camera::{CUBE_FACES, Camera};
 pub use error::SceneError;
@@ -30,5 +31,6 @@ pub use load::{GltfOptions, load_gltf, load_gltf_with, load_obj, save_gltf, save
 pub use mesh::{Aabb, Mesh, Vertex};
 pub use procedural::MAX_DIVISIONS;
 pub use scene::{MeshId, Object, Scene, ShadowLight, Slide, Surface, WorldLight};
+pub use thin_lens::{ThinLens, circle_of_confusion, concentric_disk};
 
 pub use glam;

@@ -305,5 +305,6 @@ pub fn kind(e: &SceneError) -> &'static str {
         SceneError::Empty { .. } => "Empty",
         SceneError::InvalidMesh { .. } => "InvalidMesh",
         SceneError::OutsideFolder { .. } => "OutsideFolder",
+        SceneError::Lens { .. } => "Lens",
     }
 }

@@ -1,0 +1,265 @@
+//! Depth of field after the scene pass (`dof.wgsl`): the circle of
+//! confusion from the depth buffer next to the colour, the original's
+//! blur-and-mix, a depth-aware gather at full or half resolution, the
+//! accumulation of pinhole frames, and the debug views.
+//!
+//! Every pass is a full-screen triangle with the same bindings (the
+//! parameters, a source, the depth buffer, the sharp image and a linear
+//! sampler), so one layout serves them all; each pass kind has its own
+//! uniform buffer, so passes recorded into one encoder keep their own
+//! parameters.
+
+use crate::{GpuContext, GpuError};
+use std::collections::HashMap;
+
+/// The WGSL of the passes.
+pub const DOF_WGSL: &str = include_str!("dof.wgsl");
+
+/// Format of the intermediate images (colour and signed circle of confusion).
+pub const DOF_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba16Float;
+
+/// WGSL `Dof`.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
+pub struct DofUniforms {
+    /// coc scale, focus distance, largest radius (pixels), camera near.
+    pub lens: [f32; 4],
+    /// camera far, gather samples, accumulation weight 1 / N, view (0 image, 1 distance, 2 blurriness).
+    pub options: [f32; 4],
+    /// blur axis xy; source texels per output pixel zw.
+    pub axis: [f32; 4],
+}
+
+/// A pass of [`DepthOfField`], by its fragment entry point.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum DofPass {
+    /// Colour plus signed circle of confusion (`DOF_FORMAT`).
+    Coc,
+    /// The original's box blur along x.
+    BlurX,
+    /// The same along y.
+    BlurY,
+    /// The original's mix of sharp and blurred by blurriness.
+    Composite,
+    /// The depth-aware gather.
+    Gather,
+    /// Half resolution to full, bilinearly.
+    Upsample,
+    /// One pinhole frame added with weight 1 / N (additive blending).
+    Accumulate,
+    /// To the screen, or a debug view.
+    Present,
+}
+
+impl DofPass {
+    fn entry(self) -> &'static str {
+        match self {
+            DofPass::Coc => "fs_coc",
+            DofPass::BlurX | DofPass::BlurY => "fs_blur",
+            DofPass::Composite => "fs_composite",
+            DofPass::Gather => "fs_gather",
+            DofPass::Upsample => "fs_upsample",
+            DofPass::Accumulate => "fs_accumulate",
+            DofPass::Present => "fs_present",
+        }
+    }
+}
+
+/// The inputs of one pass.
+pub struct DofInputs<'a> {
+    /// What the pass filters.
+    pub source: &'a wgpu::TextureView,
+    /// The scene's depth buffer (`Depth32Float`, bound as floats).
+    pub depth: &'a wgpu::TextureView,
+    /// The colour-and-coc image (the composite mixes towards it, the views read it).
+    pub sharp: &'a wgpu::TextureView,
+}
+
+/// The depth-of-field passes' pipelines, for one screen format.
+pub struct DepthOfField {
+    layout: wgpu::BindGroupLayout,
+    pipelines: HashMap<DofPass, wgpu::RenderPipeline>,
+    buffers: HashMap<DofPass, wgpu::Buffer>,
+    sampler: wgpu::Sampler,
+}
+
+fn entry(binding: u32, ty: wgpu::BindingType) -> wgpu::BindGroupLayoutEntry {
+    wgpu::BindGroupLayoutEntry { binding, visibility: wgpu::ShaderStages::FRAGMENT, ty, count: None }
+}
+
+fn texture(filterable: bool) -> wgpu::BindingType {
+    wgpu::BindingType::Texture {
+        sample_type: wgpu::TextureSampleType::Float { filterable },
+        view_dimension: wgpu::TextureViewDimension::D2,
+        multisampled: false,
+    }
+}
+
+impl DepthOfField {
+    /// Every pass, the last drawing into `screen_format`.
+    pub fn new(ctx: &GpuContext, screen_format: wgpu::TextureFormat) -> Result<Self, GpuError> {
+        let layout = ctx.device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("depth of field"),
+            entries: &[
+                entry(
+                    0,
+                    wgpu::BindingType::Buffer {
+                        ty: wgpu::BufferBindingType::Uniform,
+                        has_dynamic_offset: false,
+                        min_binding_size: None,
+                    },
+                ),
+                entry(1, texture(true)),
+                entry(2, texture(false)),
+                entry(3, texture(true)),
+                entry(4, wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering)),
+            ],
+        });
+        let pipeline_layout = ctx.device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: Some("depth of field"),
+            bind_group_layouts: &[Some(&layout)],
+            immediate_size: 0,
+        });
+        let module = ctx.checked("the depth-of-field shader", |device| {
+            device.create_shader_module(wgpu::ShaderModuleDescriptor {
+                label: Some("depth of field"),
+                source: wgpu::ShaderSource::Wgsl(DOF_WGSL.into()),
+            })
+        })?;
+        let add = wgpu::BlendComponent {
+            src_factor: wgpu::BlendFactor::One,
+            dst_factor: wgpu::BlendFactor::One,
+            operation: wgpu::BlendOperation::Add,
+        };
+        let mut pipelines = HashMap::new();
+        let mut buffers = HashMap::new();
+        for pass in [
+            DofPass::Coc,
+            DofPass::BlurX,
+            DofPass::BlurY,
+            DofPass::Composite,
+            DofPass::Gather,
+            DofPass::Upsample,
+            DofPass::Accumulate,
+            DofPass::Present,
+        ] {
+            let format = if pass == DofPass::Present { screen_format } else { DOF_FORMAT };
+            let blend = (pass == DofPass::Accumulate).then_some(wgpu::BlendState { color: add, alpha: add });
+            let what = format!("the depth-of-field {pass:?} pipeline");
+            let pipeline = ctx.checked(&what, |device| {
+                device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+                    label: Some(&what),
+                    layout: Some(&pipeline_layout),
+                    vertex: wgpu::VertexState {
+                        module: &module,
+                        entry_point: Some("vs_fullscreen"),
+                        compilation_options: Default::default(),
+                        buffers: &[],
+                    },
+                    primitive: Default::default(),
+                    depth_stencil: None,
+                    multisample: Default::default(),
+                    fragment: Some(wgpu::FragmentState {
+                        module: &module,
+                        entry_point: Some(pass.entry()),
+                        compilation_options: Default::default(),
+                        targets: &[Some(wgpu::ColorTargetState { format, blend, write_mask: wgpu::ColorWrites::ALL })],
+                    }),
+                    multiview_mask: None,
+                    cache: None,
+                })
+            })?;
+            pipelines.insert(pass, pipeline);
+            buffers.insert(
+                pass,
+                ctx.device.create_buffer(&wgpu::BufferDescriptor {
+                    label: Some(&what),
+                    size: std::mem::size_of::<DofUniforms>() as u64,
+                    usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+                    mapped_at_creation: false,
+                }),
+            );
+        }
+        let sampler = ctx.device.create_sampler(&wgpu::SamplerDescriptor {
+            label: Some("depth of field"),
+            mag_filter: wgpu::FilterMode::Linear,
+            min_filter: wgpu::FilterMode::Linear,
+            ..Default::default()
+        });
+        Ok(Self { layout, pipelines, buffers, sampler })
+    }
+
+    /// Records `pass` reading `inputs` into `target`, cleared first unless
+    /// the pass accumulates (`clear` false keeps what is there).
+    #[allow(clippy::too_many_arguments)]
+    pub fn encode(
+        &self,
+        ctx: &GpuContext,
+        encoder: &mut wgpu::CommandEncoder,
+        pass: DofPass,
+        uniforms: &DofUniforms,
+        inputs: &DofInputs<'_>,
+        target: &wgpu::TextureView,
+        clear: bool,
+        timestamps: Option<wgpu::RenderPassTimestampWrites<'_>>,
+    ) {
+        let buffer = &self.buffers[&pass];
+        ctx.queue.write_buffer(buffer, 0, bytemuck::bytes_of(uniforms));
+        let group = ctx.device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("depth of field"),
+            layout: &self.layout,
+            entries: &[
+                wgpu::BindGroupEntry { binding: 0, resource: buffer.as_entire_binding() },
+                wgpu::BindGroupEntry { binding: 1, resource: wgpu::BindingResource::TextureView(inputs.source) },
+                wgpu::BindGroupEntry { binding: 2, resource: wgpu::BindingResource::TextureView(inputs.depth) },
+                wgpu::BindGroupEntry { binding: 3, resource: wgpu::BindingResource::TextureView(inputs.sharp) },
+                wgpu::BindGroupEntry { binding: 4, resource: wgpu::BindingResource::Sampler(&self.sampler) },
+            ],
+        });
+        let load = if clear { wgpu::LoadOp::Clear(wgpu::Color::TRANSPARENT) } else { wgpu::LoadOp::Load };
+        let mut rp = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+            label: Some("depth of field"),
+            color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                view: target,
+                depth_slice: None,
+                resolve_target: None,
+                ops: wgpu::Operations { load, store: wgpu::StoreOp::Store },
+            })],
+            depth_stencil_attachment: None,
+            timestamp_writes: timestamps,
+            occlusion_query_set: None,
+            multiview_mask: None,
+        });
+        rp.set_pipeline(&self.pipelines[&pass]);
+        rp.set_bind_group(0, &group, &[]);
+        rp.draw(0..3, 0..1);
+    }
+}
+
+/// A `width` x `height` [`DOF_FORMAT`] image a pass can draw into and the next read.
+pub fn dof_target(ctx: &GpuContext, label: &str, width: u32, height: u32) -> wgpu::Texture {
+    ctx.device.create_texture(&wgpu::TextureDescriptor {
+        label: Some(label),
+        size: wgpu::Extent3d { width: width.max(1), height: height.max(1), depth_or_array_layers: 1 },
+        mip_level_count: 1,
+        sample_count: 1,
+        dimension: wgpu::TextureDimension::D2,
+        format: DOF_FORMAT,
+        usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::TEXTURE_BINDING,
+        view_formats: &[],
+    })
+}
+
+/// A depth buffer the scene pass keeps and the passes read.
+pub fn dof_depth(ctx: &GpuContext, width: u32, height: u32) -> wgpu::Texture {
+    ctx.device.create_texture(&wgpu::TextureDescriptor {
+        label: Some("depth of field depth"),
+        size: wgpu::Extent3d { width: width.max(1), height: height.max(1), depth_or_array_layers: 1 },
+        mip_level_count: 1,
+        sample_count: 1,
+        dimension: wgpu::TextureDimension::D2,
+        format: crate::DEPTH_FORMAT,
+        usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::TEXTURE_BINDING,
+        view_formats: &[],
+    })
+}

@@ -1,0 +1,331 @@
+//! The `depthoffield` demo (9.d3d.depthoffield): a thin lens's blur around
+//! the plane in focus, three ways after the same scene pass.
+//!
+//! - `original`: as HLSL_DepthOfField, the blurriness is written next to
+//!   the colour (alpha), a blurred copy is made, and each pixel mixes sharp
+//!   and blurred by its blurriness (halos at every depth edge);
+//! - `gather`: each pixel gathers the samples whose circle of confusion
+//!   covers it, a sample behind it spreading no farther than the pixel's own
+//!   circle (sharp foregrounds keep their edges), at full or half resolution;
+//! - `accumulation`: N pinhole frames through points of the aperture, each
+//!   sheared to keep the focal plane fixed, averaged (the brute force answer,
+//!   and what the ray-traced reference computes with hundreds of samples).
+//!
+//! The circle of confusion is lucent-scene's `ThinLens::circle_of_confusion`,
+//! twinned in lucent-gpu's `dof.wgsl`.
+
+use crate::{Demo, DemoError, FrameTarget, KnobSpec, Knobs, Orbit};
+use glam::{DVec3, Mat4, Vec2, Vec3};
+use lucent_gpu::{
+    DOF_FORMAT, DepthOfField, DofInputs, DofPass, DofUniforms, ForwardRenderer, GpuContext, PassTimer, dof_depth,
+    dof_target, wgpu,
+};
+use lucent_light::{Material, Model};
+use lucent_scene::{Camera, Mesh, Object, Scene, Surface, ThinLens, WorldLight};
+
+/// The images the passes hand on, remade when the target's size changes.
+struct Images {
+    size: (u32, u32),
+    scene: wgpu::TextureView,
+    depth: wgpu::TextureView,
+    coc: wgpu::TextureView,
+    a: wgpu::TextureView,
+    b: wgpu::TextureView,
+    half: wgpu::TextureView,
+}
+
+impl Images {
+    fn new(ctx: &GpuContext, (w, h): (u32, u32)) -> Self {
+        let view = |t: wgpu::Texture| t.create_view(&Default::default());
+        Self {
+            size: (w, h),
+            scene: view(dof_target(ctx, "dof scene", w, h)),
+            depth: view(dof_depth(ctx, w, h)),
+            coc: view(dof_target(ctx, "dof colour and coc", w, h)),
+            a: view(dof_target(ctx, "dof a", w, h)),
+            b: view(dof_target(ctx, "dof b", w, h)),
+            half: view(dof_target(ctx, "dof half", w.div_ceil(2), h.div_ceil(2))),
+        }
+    }
+}
+
+/// The depth-of-field scene, its lens and its passes.
+pub struct DepthOfFieldDemo {
+    renderer: ForwardRenderer,
+    scene: Scene,
+    dof: DepthOfField,
+    images: Option<Images>,
+    lens: ThinLens,
+    knobs: Knobs,
+}
+
+/// The golden angle, radians: successive samples of a Fibonacci spiral.
+const GOLDEN_ANGLE: f32 = 2.399_963_3;
+
+impl DepthOfFieldDemo {
+    /// The lens the knobs describe; a focus distance inside the focal length
+    /// is a usage error naming the knobs.
+    /// `pinhole=true` is an infinite f-stop: no blur at all.
+    pub fn lens(knobs: &Knobs) -> Result<ThinLens, DemoError> {
+        let f_stop = if knobs.boolean("pinhole") { f64::INFINITY } else { knobs.float("f_stop") };
+        ThinLens::new(knobs.float("focal_length"), knobs.float("focus_distance"), f_stop)
+            .map_err(|e| DemoError::Usage(format!("{e} (knobs focal_length, focus_distance, f_stop)")))
+    }
+
+    /// A tabletop: a row of spheres and boxes 5 to 9 cm across, from 0.7 to
+    /// 2.5 m in front of the camera, on a plain floor, lit by one key light
+    /// and ambient. Real lenses blur visibly at this scale (a 50 mm f/1.4
+    /// focused at 1.2 m draws circles of 10 pixels at 512).
+    pub fn scene() -> Scene {
+        const S: f32 = 0.15;
+        let mut scene = Scene::new(Camera::looking_at(Vec3::new(0.0, 1.0, 0.0), Vec3::new(0.0, 0.8, -5.0), 1.0));
+        let floor = scene.add_mesh(Mesh::plane(40.0, 40.0, 1));
+        let sphere = scene.add_mesh(Mesh::sphere(0.35, 32, 16));
+        let cube = scene.add_mesh(Mesh::cube(0.6));
+        let mut push = |mesh, at: Vec3, color: [f64; 3]| {
+            scene.objects.push(Object {
+                mesh,
+                transform: Mat4::from_translation(at * S) * Mat4::from_scale(Vec3::splat(S)),
+                model: Model::Shiny,
+                material: Material::lecture_plastic(DVec3::from_array(color)),
+                surface: Surface::Lit,
+            });
+        };
+        push(floor, Vec3::ZERO, [0.55, 0.55, 0.5]);
+        push(sphere, Vec3::new(-0.45, 0.75, -1.2), [0.9, 0.3, 0.2]);
+        push(cube, Vec3::new(0.5, 0.3, -2.2), [0.95, 0.8, 0.25]);
+        push(sphere, Vec3::new(-0.6, 0.35, -3.5), [0.3, 0.8, 0.35]);
+        push(cube, Vec3::new(0.7, 0.3, -5.0), [0.25, 0.5, 0.95]);
+        push(sphere, Vec3::new(-1.2, 0.35, -8.0), [0.85, 0.45, 0.9]);
+        push(cube, Vec3::new(1.6, 0.3, -13.0), [0.9, 0.9, 0.9]);
+        scene.lights.push(WorldLight::point(Vec3::new(2.0, 4.0, 1.0) * S, Vec3::splat(0.9)));
+        scene.ambient = Vec3::splat(0.25);
+        scene
+    }
+
+    /// The orbit's camera with the lens's field of view.
+    pub fn camera(lens: &ThinLens, orbit: &Camera) -> Camera {
+        let mut c = *orbit;
+        c.lens.fov_y = lens.fov_y() as f32;
+        c
+    }
+
+    /// The aperture points of the accumulation: a Fibonacci spiral of `n`
+    /// points, evenly spread over the disc; the centre alone for a pinhole.
+    pub fn aperture_points(lens: &ThinLens, n: u32) -> Vec<Vec2> {
+        let radius = lens.aperture_radius() as f32;
+        if radius == 0.0 {
+            return vec![Vec2::ZERO];
+        }
+        (0..n.max(1))
+            .map(|k| {
+                let r = ((k as f32 + 0.5) / n as f32).sqrt() * radius;
+                let a = k as f32 * GOLDEN_ANGLE;
+                Vec2::new(a.cos(), a.sin()) * r
+            })
+            .collect()
+    }
+
+    fn uniforms(&self, camera: &Camera, height: u32) -> DofUniforms {
+        let view = match self.knobs.choice("view") {
+            "distance" => 1.0,
+            "blurriness" => 2.0,
+            _ => 0.0,
+        };
+        DofUniforms {
+            lens: [
+                self.lens.coc_scale(height) as f32,
+                self.lens.focus_distance as f32,
+                self.knobs.float("max_radius") as f32,
+                camera.lens.near,
+            ],
+            options: [camera.lens.far, self.knobs.int("samples") as f32, 1.0, view],
+            axis: [0.0, 0.0, 1.0, 1.0],
+        }
+    }
+}
+
+impl Demo for DepthOfFieldDemo {
+    const NAME: &'static str = "depthoffield";
+
+    fn knob_specs() -> Vec<KnobSpec> {
+        vec![
+            KnobSpec::float("focal_length", "focal length, millimetres (full-frame sensor)", 18.0, 200.0, 5.0, 50.0),
+            KnobSpec::float("focus_distance", "distance of the plane in focus, metres", 0.1, 100.0, 0.05, 1.2),
+            KnobSpec::float("f_stop", "the f-number: larger is a smaller aperture, less blur", 1.0, 64.0, 0.5, 1.4),
+            KnobSpec::boolean("pinhole", "an infinite f-stop: every method gives the sharp image", false),
+            KnobSpec::choice(
+                "method",
+                "original (blur mixed by blurriness), gather (depth-aware), accumulation (N pinhole frames)",
+                &["gather", "original", "accumulation"],
+                0,
+            ),
+            KnobSpec::int("samples", "gather taps, or accumulation frames", 1, 256, 48),
+            KnobSpec::float("max_radius", "the largest circle of confusion drawn, pixels", 1.0, 32.0, 1.0, 16.0),
+            KnobSpec::choice("resolution", "gather at full or half resolution", &["full", "half"], 0),
+            KnobSpec::choice(
+                "view",
+                "the image, the distance, or the blurriness (circle over the largest radius)",
+                &["image", "distance", "blurriness"],
+                0,
+            ),
+        ]
+    }
+
+    fn initial_view() -> Orbit {
+        Orbit { target: Vec3::new(0.0, 0.075, -0.75), yaw: 0.12, pitch: 0.09, distance: 1.3, ..Orbit::default() }
+    }
+
+    fn new(ctx: &GpuContext, format: wgpu::TextureFormat, knobs: &Knobs) -> Result<Self, DemoError> {
+        let mut renderer = ForwardRenderer::new(ctx, DOF_FORMAT);
+        renderer.keep_depth = true;
+        renderer.background = wgpu::Color { r: 0.55, g: 0.65, b: 0.8, a: 1.0 };
+        Ok(Self {
+            renderer,
+            scene: Self::scene(),
+            dof: DepthOfField::new(ctx, format)?,
+            images: None,
+            lens: Self::lens(knobs)?,
+            knobs: knobs.clone(),
+        })
+    }
+
+    fn knobs_changed(&mut self, knobs: &mut Knobs) -> Result<(), DemoError> {
+        self.lens = Self::lens(knobs)?;
+        self.knobs = knobs.clone();
+        Ok(())
+    }
+
+    fn passes(&self) -> Vec<&'static str> {
+        match self.knobs.choice("method") {
+            "original" => vec!["scene", "coc", "blur x", "blur y", "composite", "present"],
+            "accumulation" => vec!["scene", "accumulate", "present"],
+            _ if self.knobs.choice("resolution") == "half" => vec!["scene", "coc", "gather", "upsample", "present"],
+            _ => vec!["scene", "coc", "gather", "present"],
+        }
+    }
+
+    fn render(
+        &mut self,
+        ctx: &GpuContext,
+        camera: &Camera,
+        target: &FrameTarget<'_>,
+        encoder: &mut wgpu::CommandEncoder,
+        timer: &mut PassTimer,
+    ) -> Result<(), DemoError> {
+        if self.images.as_ref().is_none_or(|i| i.size != target.size) {
+            self.images = Some(Images::new(ctx, target.size));
+        }
+        let images = self.images.as_ref().expect("made above");
+        let camera = Self::camera(&self.lens, camera);
+        let u = self.uniforms(&camera, target.size.1);
+        let inputs = |source| DofInputs { source, depth: &images.depth, sharp: &images.coc };
+        let method = self.knobs.choice("method");
+        let pinhole_views = self.knobs.choice("view") != "image";
+        if method == "accumulation" && !pinhole_views {
+            let points = Self::aperture_points(&self.lens, self.knobs.int("samples") as u32);
+            let weight = 1.0 / points.len() as f32;
+            let last = points.len() - 1;
+            for (k, &offset) in points.iter().enumerate() {
+                self.scene.camera = camera.through_lens(offset, self.lens.focus_distance as f32);
+                self.renderer.prepare(ctx, &self.scene)?;
+                // Each frame's uniforms are written before its own submission;
+                // the last frame goes into the caller's encoder.
+                let mut own = ctx.device.create_command_encoder(&Default::default());
+                let e = if k == last { &mut *encoder } else { &mut own };
+                let scene_time = if k == 0 { timer.pass("scene") } else { None };
+                self.renderer.encode(&self.scene, e, &images.scene, &images.depth, scene_time);
+                let accumulate_time = if k == 0 { timer.pass("accumulate") } else { None };
+                let w = DofUniforms { options: [u.options[0], u.options[1], weight, 0.0], ..u };
+                self.dof.encode(
+                    ctx,
+                    e,
+                    DofPass::Accumulate,
+                    &w,
+                    &inputs(&images.scene),
+                    &images.a,
+                    k == 0,
+                    accumulate_time,
+                );
+                if k != last {
+                    ctx.queue.submit([own.finish()]);
+                }
+            }
+            self.dof.encode(
+                ctx,
+                encoder,
+                DofPass::Present,
+                &u,
+                &inputs(&images.a),
+                target.color,
+                true,
+                timer.pass("present"),
+            );
+            return Ok(());
+        }
+        self.scene.camera = camera;
+        self.renderer.prepare(ctx, &self.scene)?;
+        self.renderer.encode(&self.scene, encoder, &images.scene, &images.depth, timer.pass("scene"));
+        // The coc pass draws the image the others read as `sharp`: it reads the scene there instead.
+        let coc_inputs = DofInputs { source: &images.scene, depth: &images.depth, sharp: &images.scene };
+        self.dof.encode(ctx, encoder, DofPass::Coc, &u, &coc_inputs, &images.coc, true, timer.pass("coc"));
+        let result = if pinhole_views {
+            &images.coc
+        } else if method == "original" {
+            let x = DofUniforms { axis: [1.0, 0.0, 1.0, 1.0], ..u };
+            let y = DofUniforms { axis: [0.0, 1.0, 1.0, 1.0], ..u };
+            self.dof.encode(
+                ctx,
+                encoder,
+                DofPass::BlurX,
+                &x,
+                &inputs(&images.coc),
+                &images.a,
+                true,
+                timer.pass("blur x"),
+            );
+            self.dof.encode(
+                ctx,
+                encoder,
+                DofPass::BlurY,
+                &y,
+                &inputs(&images.a),
+                &images.b,
+                true,
+                timer.pass("blur y"),
+            );
+            let t = timer.pass("composite");
+            self.dof.encode(ctx, encoder, DofPass::Composite, &u, &inputs(&images.b), &images.a, true, t);
+            &images.a
+        } else if self.knobs.choice("resolution") == "half" {
+            let g = DofUniforms { axis: [0.0, 0.0, 2.0, 2.0], ..u };
+            self.dof.encode(
+                ctx,
+                encoder,
+                DofPass::Gather,
+                &g,
+                &inputs(&images.coc),
+                &images.half,
+                true,
+                timer.pass("gather"),
+            );
+            let t = timer.pass("upsample");
+            self.dof.encode(ctx, encoder, DofPass::Upsample, &u, &inputs(&images.half), &images.a, true, t);
+            &images.a
+        } else {
+            self.dof.encode(
+                ctx,
+                encoder,
+                DofPass::Gather,
+                &u,
+                &inputs(&images.coc),
+                &images.a,
+                true,
+                timer.pass("gather"),
+            );
+            &images.a
+        };
+        self.dof.encode(ctx, encoder, DofPass::Present, &u, &inputs(result), target.color, true, timer.pass("present"));
+        Ok(())
+    }
+}
