@@ -1,0 +1,139 @@
+//! The `depthoffield` demo: the GPU's circle of confusion against the CPU's
+//! on the floor, a pinhole drawing the sharp image exactly by every method,
+//! focus at the near plane and at 100 m staying finite, and golden images
+//! of every method and view.
+
+mod common;
+
+use common::{ctx, golden};
+use lucent_demos::{Demo, DepthOfFieldDemo, knobs_for, render_float, render_image};
+use lucent_gpu::{ForwardRenderer, RenderTarget, wgpu};
+use lucent_reference::{CameraRays, glam::DVec2};
+
+const SIZE: u32 = 256;
+
+fn sets(list: &[&str]) -> Vec<String> {
+    list.iter().map(|s| s.to_string()).collect()
+}
+
+#[test]
+#[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
+fn gpu_circle_of_confusion_matches_the_cpu_lens_on_the_floor() {
+    let s = sets(&["view=blurriness", "max_radius=32"]);
+    let knobs = knobs_for::<DepthOfFieldDemo>(&s).unwrap();
+    let lens = DepthOfFieldDemo::lens(&knobs).unwrap();
+    let gpu = render_float::<DepthOfFieldDemo>(ctx(), &knobs, (SIZE, SIZE)).unwrap();
+    let distance_knobs = knobs_for::<DepthOfFieldDemo>(&sets(&["view=distance"])).unwrap();
+    let distance = render_float::<DepthOfFieldDemo>(ctx(), &distance_knobs, (SIZE, SIZE)).unwrap();
+    let camera = DepthOfFieldDemo::camera(&lens, &DepthOfFieldDemo::initial_view().camera(1.0));
+    let (near, far) = (f64::from(camera.lens.near), f64::from(camera.lens.far));
+    let rays = CameraRays::new(&camera, SIZE, SIZE, None).unwrap();
+    let view = camera.view().as_dmat4();
+    // The floor is y = 0; pixels whose floor point is hidden by an object
+    // are told apart by the distance view: the depth the GPU drew there is
+    // not the floor's.
+    let (mut compared, mut worst, mut floor, mut exact_depth) = (0, 0.0f64, 0, 0);
+    let mut spread = (f64::INFINITY, 0.0f64);
+    for y in 0..SIZE {
+        for x in 0..SIZE {
+            let i = ((y * SIZE + x) * 4) as usize;
+            // The circle the GPU drew against the CPU's at the depth it drew.
+            let drawn = near + f64::from(distance[i]) * (far - near);
+            let cpu = lens.circle_of_confusion(drawn, SIZE).min(32.0);
+            let g = f64::from(gpu[i]) * 32.0;
+            compared += 1;
+            worst = worst.max((g - cpu).abs() / cpu.max(1.0));
+            spread = (spread.0.min(cpu), spread.1.max(cpu));
+            // And the depth it drew on the floor against the ray's exact one.
+            let (o, d) = rays.world_ray(f64::from(x) + 0.5, f64::from(y) + 0.5, DVec2::ZERO);
+            if d.y < 0.0 {
+                let p = o + d * (-o.y / d.y);
+                let depth = -view.transform_point3(p).z;
+                if p.x.abs() < 3.0 && p.z.abs() < 3.0 && (drawn - depth).abs() < 0.02 * depth {
+                    floor += 1;
+                    exact_depth += usize::from((drawn - depth).abs() < 2e-3 * depth);
+                }
+            }
+        }
+    }
+    eprintln!(
+        "{compared} pixels, circles {:.2} to {:.2} px, worst relative error {worst:.2e}; \
+         {exact_depth} of {floor} floor pixels at their exact depth within 0.2%",
+        spread.0, spread.1
+    );
+    assert!(spread.0 < 0.5 && spread.1 > 5.0, "the circles do not span the range: {spread:?}");
+    // The distance view's half floats hold the depth to about 1 mm at 15 m.
+    assert!(worst < 1e-2, "GPU and CPU circles differ by {worst:.2e} relative");
+    assert!(floor > 20_000 && exact_depth * 100 > floor * 99, "{exact_depth} of {floor} floor pixels at their depth");
+}
+
+#[test]
+#[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
+fn a_pinhole_gives_the_sharp_image_by_every_method() {
+    let render = |method: &str| {
+        let knobs = knobs_for::<DepthOfFieldDemo>(&sets(&["pinhole=true", &format!("method={method}")])).unwrap();
+        render_image::<DepthOfFieldDemo>(ctx(), &knobs, (SIZE, SIZE), 1).unwrap().0
+    };
+    let gather = render("gather");
+    assert_eq!(gather, render("original"), "the original's mix is not the sharp image");
+    assert_eq!(gather, render("accumulation"), "the accumulation is not the sharp image");
+    // The plain forward pass of the same scene and camera, straight to sRGB.
+    let knobs = knobs_for::<DepthOfFieldDemo>(&sets(&["pinhole=true"])).unwrap();
+    let lens = DepthOfFieldDemo::lens(&knobs).unwrap();
+    let mut scene = DepthOfFieldDemo::scene();
+    scene.camera = DepthOfFieldDemo::camera(&lens, &DepthOfFieldDemo::initial_view().camera(1.0));
+    let target = RenderTarget::new(ctx(), SIZE, SIZE).unwrap();
+    let mut renderer = ForwardRenderer::new(ctx(), target.format());
+    renderer.background = wgpu::Color { r: 0.55, g: 0.65, b: 0.8, a: 1.0 };
+    let sharp = renderer.render_to_image(ctx(), &scene, &target).unwrap();
+    let worst = gather.as_raw().iter().zip(sharp.as_raw()).map(|(a, b)| a.abs_diff(*b)).max().unwrap();
+    // The demo's image passes through half floats; one 8-bit step at most.
+    assert!(worst <= 1, "the pinhole image differs from the forward pass by {worst} steps");
+    // Not vacuous: with the lens open the image changes.
+    let open = knobs_for::<DepthOfFieldDemo>(&[]).unwrap();
+    let blurred = render_image::<DepthOfFieldDemo>(ctx(), &open, (SIZE, SIZE), 1).unwrap().0;
+    let changed = blurred.as_raw().iter().zip(sharp.as_raw()).filter(|(a, b)| a.abs_diff(**b) > 8).count();
+    assert!(changed > 2000, "an f/1.4 lens changed only {changed} channels");
+}
+
+#[test]
+#[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
+fn focus_at_the_near_plane_and_far_away_stays_finite() {
+    for focus in ["focus_distance=0.1", "focus_distance=100"] {
+        for method in ["gather", "original", "accumulation"] {
+            for resolution in ["full", "half"] {
+                let s = sets(&[focus, &format!("method={method}"), &format!("resolution={resolution}"), "samples=8"]);
+                let knobs = knobs_for::<DepthOfFieldDemo>(&s).unwrap();
+                let image = render_float::<DepthOfFieldDemo>(ctx(), &knobs, (64, 64)).unwrap();
+                assert!(
+                    image.iter().all(|v| v.is_finite() && *v >= 0.0 && *v <= 1.5),
+                    "{s:?}: a value not finite or out of range"
+                );
+            }
+        }
+    }
+}
+
+#[test]
+#[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
+fn golden_depthoffield_methods_and_views() {
+    for (name, extra) in [
+        ("depthoffield", &[][..]),
+        ("depthoffield-original", &["method=original"]),
+        ("depthoffield-accumulation", &["method=accumulation", "samples=32"]),
+        ("depthoffield-half", &["resolution=half"]),
+        ("depthoffield-near-focus", &["focus_distance=0.75", "f_stop=2"]),
+        ("depthoffield-blurriness", &["view=blurriness"]),
+        ("depthoffield-distance", &["view=distance"]),
+    ] {
+        golden::<DepthOfFieldDemo>(name, extra);
+    }
+}
+
+#[test]
+fn bad_lens_knobs_are_refused_by_name() {
+    for (set, expect) in [("f_stop=0", "f_stop"), ("focal_length=5000", "focal_length"), ("method=bokeh", "method")] {
+        let err = knobs_for::<DepthOfFieldDemo>(&[set.to_string()]).map(|_| ()).unwrap_err().to_string();
+        assert!(err.contains(expect), "{set}: {err}");
+    }
+}
