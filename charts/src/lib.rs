@@ -166,6 +166,11 @@ pub const SWEEPS: &[SweepDef] = &[
         run: Runner::Gpu(|ctx| sweeps::reflection::run(ctx, "reflection-centred", glam::Vec3::ZERO).map(Into::into)),
     },
     SweepDef {
+        name: "dof",
+        about: "the depthoffield demo (50 mm, f/1.4, focused at 1.2 m) by the original's blur and mix, the depth-aware gather at 16 to 128 taps and at half resolution, and the accumulation of 4 to 64 pinhole frames, against lucent-reference's thin lens traced with 256 samples per pixel, by FLIP mean, against the GPU time of the demo's passes at 256x256 (the pinhole's FLIP is the floor: antialiasing and rounding)",
+        run: Runner::Gpu(|ctx| sweeps::dof::run(ctx).map(Into::into)),
+    },
+    SweepDef {
         name: "shadow",
         about: "the hwshadowmap demo's hard shadows: map size 256 to 2048 x filter (none, 2x2, 3x3 and 5x5 PCF, VSM) x bias (slope-scaled, adaptive), the fraction of lit receivers whose shadow state is wrong against lucent-reference's shadow rays from the same point light, against the GPU time of the depth pass plus the eye pass at 512x512",
         run: Runner::Gpu(|ctx| sweeps::shadow::run(ctx).map(Into::into)),

@@ -17,8 +17,8 @@
 use crate::{Demo, DemoError, FrameTarget, KnobSpec, Knobs, Orbit};
 use glam::{DVec3, Mat4, Vec2, Vec3};
 use lucent_gpu::{
-    DOF_FORMAT, DepthOfField, DofInputs, DofPass, DofUniforms, ForwardRenderer, GpuContext, PassTimer, dof_depth,
-    dof_target, wgpu,
+    DOF_FORMAT, DepthOfField, DofAccumulator, DofInputs, DofPass, DofUniforms, ForwardRenderer, GpuContext, PassTimer,
+    dof_depth, dof_target, wgpu,
 };
 use lucent_light::{Material, Model};
 use lucent_scene::{Camera, Mesh, Object, Scene, Surface, ThinLens, WorldLight};
@@ -54,6 +54,7 @@ pub struct DepthOfFieldDemo {
     renderer: ForwardRenderer,
     scene: Scene,
     dof: DepthOfField,
+    accumulator: DofAccumulator,
     images: Option<Images>,
     lens: ThinLens,
     knobs: Knobs,
@@ -184,6 +185,7 @@ impl Demo for DepthOfFieldDemo {
             renderer,
             scene: Self::scene(),
             dof: DepthOfField::new(ctx, format)?,
+            accumulator: DofAccumulator::new(ctx)?,
             images: None,
             lens: Self::lens(knobs)?,
             knobs: knobs.clone(),
@@ -235,22 +237,13 @@ impl Demo for DepthOfFieldDemo {
                 let e = if k == last { &mut *encoder } else { &mut own };
                 let scene_time = if k == 0 { timer.pass("scene") } else { None };
                 self.renderer.encode(&self.scene, e, &images.scene, &images.depth, scene_time);
-                let accumulate_time = if k == 0 { timer.pass("accumulate") } else { None };
-                let w = DofUniforms { options: [u.options[0], u.options[1], weight, 0.0], ..u };
-                self.dof.encode(
-                    ctx,
-                    e,
-                    DofPass::Accumulate,
-                    &w,
-                    &inputs(&images.scene),
-                    &images.a,
-                    k == 0,
-                    accumulate_time,
-                );
+                let accumulate_time = if k == 0 { timer.compute_pass("accumulate") } else { None };
+                self.accumulator.add(ctx, e, &images.scene, images.size, weight, k == 0, accumulate_time);
                 if k != last {
                     ctx.queue.submit([own.finish()]);
                 }
             }
+            self.accumulator.resolve(ctx, encoder, &images.a, images.size);
             self.dof.encode(
                 ctx,
                 encoder,

@@ -2,6 +2,7 @@
 
 pub mod diffuse;
 pub mod dispersion;
+pub mod dof;
 pub mod fresnel;
 pub mod kajiya_kay;
 pub mod mipmap;

@@ -245,7 +245,9 @@ pub fn dof_target(ctx: &GpuContext, label: &str, width: u32, height: u32) -> wgp
         sample_count: 1,
         dimension: wgpu::TextureDimension::D2,
         format: DOF_FORMAT,
-        usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::TEXTURE_BINDING,
+        usage: wgpu::TextureUsages::RENDER_ATTACHMENT
+            | wgpu::TextureUsages::TEXTURE_BINDING
+            | wgpu::TextureUsages::STORAGE_BINDING,
         view_formats: &[],
     })
 }
@@ -262,4 +264,123 @@ pub fn dof_depth(ctx: &GpuContext, width: u32, height: u32) -> wgpu::Texture {
         usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::TEXTURE_BINDING,
         view_formats: &[],
     })
+}
+
+/// The WGSL of the f32 accumulation.
+pub const DOF_ACCUMULATE_WGSL: &str = include_str!("dof_accumulate.wgsl");
+
+/// Sums pinhole frames in f32 (a storage buffer) and writes the result once
+/// into a [`DOF_FORMAT`] image: half-float blending would round at every one
+/// of N additions.
+pub struct DofAccumulator {
+    add: wgpu::ComputePipeline,
+    resolve: wgpu::ComputePipeline,
+    uniform: wgpu::Buffer,
+    sum: Option<((u32, u32), wgpu::Buffer)>,
+}
+
+impl DofAccumulator {
+    /// The two compute pipelines.
+    pub fn new(ctx: &GpuContext) -> Result<Self, GpuError> {
+        let what = "the depth-of-field accumulation";
+        let module = ctx.checked(what, |device| {
+            device.create_shader_module(wgpu::ShaderModuleDescriptor {
+                label: Some(what),
+                source: wgpu::ShaderSource::Wgsl(DOF_ACCUMULATE_WGSL.into()),
+            })
+        })?;
+        let pipeline = |entry: &str| {
+            ctx.checked(what, |device| {
+                device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
+                    label: Some(what),
+                    layout: None,
+                    module: &module,
+                    entry_point: Some(entry),
+                    compilation_options: Default::default(),
+                    cache: None,
+                })
+            })
+        };
+        let uniform = ctx.device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some(what),
+            size: 16,
+            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        Ok(Self { add: pipeline("cs_add")?, resolve: pipeline("cs_resolve")?, uniform, sum: None })
+    }
+
+    fn sum(&mut self, ctx: &GpuContext, size: (u32, u32)) -> &wgpu::Buffer {
+        if self.sum.as_ref().is_none_or(|(s, _)| *s != size) {
+            let buffer = ctx.device.create_buffer(&wgpu::BufferDescriptor {
+                label: Some("depth-of-field sum"),
+                size: u64::from(size.0) * u64::from(size.1) * 16,
+                usage: wgpu::BufferUsages::STORAGE,
+                mapped_at_creation: false,
+            });
+            self.sum = Some((size, buffer));
+        }
+        &self.sum.as_ref().expect("made above").1
+    }
+
+    /// Records `frame` (`size` pixels) added with `weight`, replacing the
+    /// sum when `first`. The parameters are written at once, so each frame
+    /// must be submitted before the next is recorded.
+    #[allow(clippy::too_many_arguments)]
+    pub fn add(
+        &mut self,
+        ctx: &GpuContext,
+        encoder: &mut wgpu::CommandEncoder,
+        frame: &wgpu::TextureView,
+        size: (u32, u32),
+        weight: f32,
+        first: bool,
+        timestamps: Option<wgpu::ComputePassTimestampWrites<'_>>,
+    ) {
+        let params = [weight, if first { 1.0 } else { 0.0 }, size.0 as f32, 0.0];
+        ctx.queue.write_buffer(&self.uniform, 0, bytemuck::cast_slice(&params));
+        let sum = self.sum(ctx, size).clone();
+        let group = ctx.device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("depth-of-field add"),
+            layout: &self.add.get_bind_group_layout(0),
+            entries: &[
+                wgpu::BindGroupEntry { binding: 0, resource: self.uniform.as_entire_binding() },
+                wgpu::BindGroupEntry { binding: 1, resource: wgpu::BindingResource::TextureView(frame) },
+                wgpu::BindGroupEntry { binding: 2, resource: sum.as_entire_binding() },
+            ],
+        });
+        let mut pass = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor {
+            label: Some("depth-of-field add"),
+            timestamp_writes: timestamps,
+        });
+        pass.set_pipeline(&self.add);
+        pass.set_bind_group(0, &group, &[]);
+        pass.dispatch_workgroups(size.0.div_ceil(8), size.1.div_ceil(8), 1);
+    }
+
+    /// Records the sum written into `target` (a [`dof_target`] of the frames' size).
+    pub fn resolve(
+        &mut self,
+        ctx: &GpuContext,
+        encoder: &mut wgpu::CommandEncoder,
+        target: &wgpu::TextureView,
+        size: (u32, u32),
+    ) {
+        let sum = self.sum(ctx, size).clone();
+        let group = ctx.device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("depth-of-field resolve"),
+            layout: &self.resolve.get_bind_group_layout(0),
+            entries: &[
+                wgpu::BindGroupEntry { binding: 2, resource: sum.as_entire_binding() },
+                wgpu::BindGroupEntry { binding: 3, resource: wgpu::BindingResource::TextureView(target) },
+            ],
+        });
+        let mut pass = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor {
+            label: Some("depth-of-field resolve"),
+            timestamp_writes: None,
+        });
+        pass.set_pipeline(&self.resolve);
+        pass.set_bind_group(0, &group, &[]);
+        pass.dispatch_workgroups(size.0.div_ceil(8), size.1.div_ceil(8), 1);
+    }
 }

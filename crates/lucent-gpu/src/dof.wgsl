@@ -84,7 +84,16 @@ fn fs_composite(@builtin(position) pixel: vec4<f32>) -> @location(0) vec4<f32> {
 // largest radius counts where its own disc covers this pixel. A sample in
 // front (more negative, or nearer) spreads with its own circle; one behind
 // the pixel spreads only as far as the pixel's own circle, so a sharp
-// foreground keeps its edge over a blurred background.
+// foreground keeps its edge over a blurred background. Each sample stands
+// for the 1 / density pixels around it and spreads its light over its
+// disc, so it weighs `1 / max(density * pi c^2, 1)`: a blurred foreground
+// then covers half of a sharp pixel at its disc's edge, as it does through
+// a real lens, instead of being outvoted by the pixel itself.
+fn gather_weight(coc: f32, count: u32) -> f32 {
+    let density_area = f32(count) * coc * coc / max(dof.lens.z * dof.lens.z, 1e-6);
+    return 1.0 / max(density_area, 1.0);
+}
+
 @fragment
 fn fs_gather(@builtin(position) pixel: vec4<f32>) -> @location(0) vec4<f32> {
     // Source texels per output pixel: 1, or 2 at half resolution.
@@ -92,7 +101,8 @@ fn fs_gather(@builtin(position) pixel: vec4<f32>) -> @location(0) vec4<f32> {
     let here = texel(source, vec2<i32>(pixel.xy * scale));
     let here_coc = abs(here.a);
     let count = u32(dof.options.y);
-    var sum = vec4<f32>(here.rgb, 1.0);
+    let own = gather_weight(here_coc, count);
+    var sum = vec4<f32>(here.rgb * own, own);
     for (var i = 1u; i < count; i++) {
         let t = (f32(i) + 0.5) / f32(count);
         let radius = sqrt(t) * dof.lens.z;
@@ -105,7 +115,7 @@ fn fs_gather(@builtin(position) pixel: vec4<f32>) -> @location(0) vec4<f32> {
         let reach = select(min(s_coc, here_coc), s_coc, s.a < here.a);
         // Coverage of the pixel by the sample's disc, softened over a pixel;
         // nothing at all from a sharp sample, so a pinhole is exact.
-        let w = select(0.0, clamp(reach - radius + 0.5, 0.0, 1.0), reach > 0.0);
+        let w = select(0.0, clamp(reach - radius + 0.5, 0.0, 1.0), reach > 0.0) * gather_weight(s_coc, count);
         sum += vec4<f32>(s.rgb * w, w);
     }
     return vec4<f32>(sum.rgb / sum.a, here.a);

@@ -31,7 +31,10 @@ mod timer;
 
 pub use compute::WgslProbe;
 pub use context::{AdapterRequest, GpuContext, available_adapters, parse_backends};
-pub use dof::{DOF_FORMAT, DOF_WGSL, DepthOfField, DofInputs, DofPass, DofUniforms, dof_depth, dof_target};
+pub use dof::{
+    DOF_ACCUMULATE_WGSL, DOF_FORMAT, DOF_WGSL, DepthOfField, DofAccumulator, DofInputs, DofPass, DofUniforms,
+    dof_depth, dof_target,
+};
 pub use error::GpuError;
 pub use forward::{ForwardRenderer, ObjectUniforms};
 pub use mesh::{GpuMesh, VERTEX_LAYOUT};
