@@ -31,14 +31,18 @@ fn main() {
             // N - 1 frames cost the same.
             let n = sets.iter().find_map(|s| s.strip_prefix("samples=")).and_then(|n| n.parse::<f64>().ok());
             let n = if sets.iter().any(|s| s == "method=accumulation") { n.unwrap_or(1.0) } else { 1.0 };
-            let per_frame: f64 = passes.iter().filter(|p| **p != "present").filter_map(|p| times.pass_median_ms(p)).sum();
+            let per_frame: f64 =
+                passes.iter().filter(|p| **p != "present").filter_map(|p| times.pass_median_ms(p)).sum();
             let frame = per_frame * n + times.pass_median_ms("present").unwrap_or(0.0);
             if round > 0 {
                 ratios[i].push(frame / scene);
             }
         }
     }
-    println!("depth of field at {SIZE}x{SIZE} on {}, frame / scene pass, median over {rounds} rounds (range):", ctx.describe());
+    println!(
+        "depth of field at {SIZE}x{SIZE} on {}, frame / scene pass, median over {rounds} rounds (range):",
+        ctx.describe()
+    );
     for ((name, _), r) in methods.iter().zip(&mut ratios) {
         r.sort_by(f64::total_cmp);
         println!("{name:<16} {:6.2}  ({:.2} to {:.2})", r[r.len() / 2], r[0], r[r.len() - 1]);
