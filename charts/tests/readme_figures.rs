@@ -71,3 +71,54 @@ fn the_fresnel_figures_are_the_charts() {
     let naive = number(row("naive Schlick inside"), "inside_mean");
     assert_says(&readme, &format!("(mean error {naive:.2} inside)"));
 }
+
+#[test]
+fn the_depth_of_field_figures_are_the_chart() {
+    let readme = readme();
+    let dof = csv("dof");
+    let error = |label: &str| {
+        number(dof.iter().find(|r| r["label"] == label).unwrap_or_else(|| panic!("no row {label}")), "error")
+    };
+    assert_says(&readme, &format!("the FLIP mean is {:.3} for no blur at all", error("pinhole")));
+    assert_says(&readme, &format!("{:.3} for the original's blurred copy", error("original")));
+    assert_says(
+        &readme,
+        &format!(
+            "{:.3}, {:.3} and {:.3} for the gather at 16, 48 and 128 taps ({:.3} at half resolution with 48)",
+            error("gather 16"),
+            error("gather 48"),
+            error("gather 128"),
+            error("gather 48 half")
+        ),
+    );
+    assert_says(
+        &readme,
+        &format!(
+            "{:.3}, {:.3} and {:.3} for 4, 16 and 64 accumulated",
+            error("accumulation 4"),
+            error("accumulation 16"),
+            error("accumulation 64")
+        ),
+    );
+}
+
+#[test]
+fn the_shadow_stability_figures_are_the_charts() {
+    let readme = readme();
+    let percent = |v: f64| format!("{:.3}%", 100.0 * v);
+    let series = |name: &str, scheme: &str| -> Vec<(f64, f64)> {
+        csv(name).iter().filter(|r| r["series"] == scheme).map(|r| (number(r, "x"), number(r, "y"))).collect()
+    };
+    let range = |points: &[(f64, f64)]| {
+        let lo = points.iter().map(|p| p.1).fold(f64::INFINITY, f64::min);
+        let hi = points.iter().map(|p| p.1).fold(0.0, f64::max);
+        (lo, hi)
+    };
+    let (lo, hi) = range(&series("shadow-stability", "slope"));
+    assert_says(&readme, &format!("{} to {} of the lit floor wrong from 2 to 90 degrees", percent(lo), percent(hi)));
+    let (lo, hi) = range(&series("shadow-stability-range", "slope"));
+    assert_says(&readme, &format!("{} to {} as far / near grows from 10 to 100,000", percent(lo), percent(hi)));
+    let at = |points: Vec<(f64, f64)>, x: f64| points.iter().find(|p| (p.0 - x).abs() < 1e-9).expect("the point").1;
+    let adaptive = at(series("shadow-stability-range", "adaptive"), 5.0);
+    assert_says(&readme, &format!("breaks at far / near 100,000 ({:.1}%", 100.0 * adaptive));
+}
