@@ -241,6 +241,44 @@ impl ShadowPass {
     }
 }
 
+/// A full-screen triangle of `shadow.wgsl` drawing fragment `entry` into
+/// `format`, with `layout` or (`None`) the layout its bindings imply.
+fn fullscreen_pipeline(
+    ctx: &GpuContext,
+    what: &str,
+    layout: Option<&wgpu::PipelineLayout>,
+    entry: &str,
+    format: wgpu::TextureFormat,
+) -> Result<wgpu::RenderPipeline, GpuError> {
+    ctx.checked(what, |device| {
+        let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some(what),
+            source: wgpu::ShaderSource::Wgsl(SHADOW_WGSL.into()),
+        });
+        device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+            label: Some(what),
+            layout,
+            vertex: wgpu::VertexState {
+                module: &module,
+                entry_point: Some("vs_fullscreen"),
+                compilation_options: Default::default(),
+                buffers: &[],
+            },
+            primitive: Default::default(),
+            depth_stencil: None,
+            multisample: Default::default(),
+            fragment: Some(wgpu::FragmentState {
+                module: &module,
+                entry_point: Some(entry),
+                compilation_options: Default::default(),
+                targets: &[Some(format.into())],
+            }),
+            multiview_mask: None,
+            cache: None,
+        })
+    })
+}
+
 /// The prefilter of VSM's moments: a box blur of `2 r + 1` texels, along x
 /// into a scratch texture of the same size, then along y back into the
 /// moments. A filtered moment is still a moment, which is the point of VSM:
@@ -255,33 +293,7 @@ impl MomentBlur {
     /// The blur's pipeline.
     pub fn new(ctx: &GpuContext) -> Result<Self, GpuError> {
         let what = "the VSM moments blur";
-        let pipeline = ctx.checked(what, |device| {
-            let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-                label: Some(what),
-                source: wgpu::ShaderSource::Wgsl(SHADOW_WGSL.into()),
-            });
-            device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-                label: Some(what),
-                layout: None,
-                vertex: wgpu::VertexState {
-                    module: &module,
-                    entry_point: Some("vs_fullscreen"),
-                    compilation_options: Default::default(),
-                    buffers: &[],
-                },
-                primitive: Default::default(),
-                depth_stencil: None,
-                multisample: Default::default(),
-                fragment: Some(wgpu::FragmentState {
-                    module: &module,
-                    entry_point: Some("fs_blur"),
-                    compilation_options: Default::default(),
-                    targets: &[Some(crate::MOMENTS_FORMAT.into())],
-                }),
-                multiview_mask: None,
-                cache: None,
-            })
-        })?;
+        let pipeline = fullscreen_pipeline(ctx, what, None, "fs_blur", crate::MOMENTS_FORMAT)?;
         let uniform = |label| {
             ctx.device.create_buffer(&wgpu::BufferDescriptor {
                 label: Some(label),
@@ -345,33 +357,7 @@ impl MomentBlur {
 /// the depths' bits are drawn into an `R32Uint` target, which can.
 pub(crate) fn read_depth_by_drawing(ctx: &GpuContext, texture: &wgpu::Texture) -> Result<Vec<f32>, GpuError> {
     let what = "the depth readback pipeline";
-    let pipeline = ctx.checked(what, |device| {
-        let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-            label: Some(what),
-            source: wgpu::ShaderSource::Wgsl(SHADOW_WGSL.into()),
-        });
-        device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-            label: Some(what),
-            layout: None,
-            vertex: wgpu::VertexState {
-                module: &module,
-                entry_point: Some("vs_fullscreen"),
-                compilation_options: Default::default(),
-                buffers: &[],
-            },
-            primitive: Default::default(),
-            depth_stencil: None,
-            multisample: Default::default(),
-            fragment: Some(wgpu::FragmentState {
-                module: &module,
-                entry_point: Some("fs_copy_depth"),
-                compilation_options: Default::default(),
-                targets: &[Some(wgpu::TextureFormat::R32Uint.into())],
-            }),
-            multiview_mask: None,
-            cache: None,
-        })
-    })?;
+    let pipeline = fullscreen_pipeline(ctx, what, None, "fs_copy_depth", wgpu::TextureFormat::R32Uint)?;
     let target =
         crate::RenderTarget::with_format(ctx, texture.width(), texture.height(), wgpu::TextureFormat::R32Uint)?;
     let view = texture.create_view(&Default::default());
@@ -446,33 +432,7 @@ impl DepthMapView {
             bind_group_layouts: &[Some(&layout)],
             immediate_size: 0,
         });
-        let pipeline = ctx.checked(what, |device| {
-            let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-                label: Some(what),
-                source: wgpu::ShaderSource::Wgsl(SHADOW_WGSL.into()),
-            });
-            device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-                label: Some(what),
-                layout: Some(&pipeline_layout),
-                vertex: wgpu::VertexState {
-                    module: &module,
-                    entry_point: Some("vs_fullscreen"),
-                    compilation_options: Default::default(),
-                    buffers: &[],
-                },
-                primitive: Default::default(),
-                depth_stencil: None,
-                multisample: Default::default(),
-                fragment: Some(wgpu::FragmentState {
-                    module: &module,
-                    entry_point: Some("fs_depth_view"),
-                    compilation_options: Default::default(),
-                    targets: &[Some(format.into())],
-                }),
-                multiview_mask: None,
-                cache: None,
-            })
-        })?;
+        let pipeline = fullscreen_pipeline(ctx, what, Some(&pipeline_layout), "fs_depth_view", format)?;
         let uniform = ctx.device.create_buffer(&wgpu::BufferDescriptor {
             label: Some(what),
             size: 16,

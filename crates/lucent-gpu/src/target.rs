@@ -108,6 +108,31 @@ pub fn read_texture(ctx: &GpuContext, texture: &wgpu::Texture) -> Result<Vec<u8>
         .block_copy_size(None)
         .filter(|_| format.block_dimensions() == (1, 1))
         .ok_or(GpuError::ReadbackFormat(format))?;
+    read_rows(ctx, texture, wgpu::TextureAspect::All, texel)
+}
+
+/// Reads a [`DEPTH_FORMAT`] texture (a shadow map) as depths, row by row
+/// (row 0 is v = 0, the top of the light's view).
+pub fn read_depth(ctx: &GpuContext, texture: &wgpu::Texture) -> Result<Vec<f32>, GpuError> {
+    if texture.format() != DEPTH_FORMAT {
+        return Err(GpuError::ReadbackFormat(texture.format()));
+    }
+    let copies = wgpu::DownlevelFlags::DEPTH_TEXTURE_AND_BUFFER_COPIES;
+    if !ctx.adapter.get_downlevel_capabilities().flags.contains(copies) {
+        return crate::shadow::read_depth_by_drawing(ctx, texture);
+    }
+    let bytes = read_rows(ctx, texture, wgpu::TextureAspect::DepthOnly, 4)?;
+    Ok(bytes.chunks_exact(4).map(|b| f32::from_le_bytes([b[0], b[1], b[2], b[3]])).collect())
+}
+
+/// Copies `aspect` of mip 0 into a buffer and returns its rows of `texel`
+/// bytes per texel without wgpu's row padding.
+fn read_rows(
+    ctx: &GpuContext,
+    texture: &wgpu::Texture,
+    aspect: wgpu::TextureAspect,
+    texel: u32,
+) -> Result<Vec<u8>, GpuError> {
     let (width, height) = (texture.width(), texture.height());
     let row = width * texel;
     let stride = row.div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT) * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
@@ -119,7 +144,7 @@ pub fn read_texture(ctx: &GpuContext, texture: &wgpu::Texture) -> Result<Vec<u8>
     });
     let mut encoder = ctx.device.create_command_encoder(&Default::default());
     encoder.copy_texture_to_buffer(
-        texture.as_image_copy(),
+        wgpu::TexelCopyTextureInfo { texture, mip_level: 0, origin: wgpu::Origin3d::ZERO, aspect },
         wgpu::TexelCopyBufferInfo {
             buffer: &buffer,
             layout: wgpu::TexelCopyBufferLayout {
@@ -136,58 +161,6 @@ pub fn read_texture(ctx: &GpuContext, texture: &wgpu::Texture) -> Result<Vec<u8>
         for y in 0..height as usize {
             let start = y * stride as usize;
             out.extend_from_slice(&bytes[start..start + row as usize]);
-        }
-        out
-    })
-}
-
-/// Reads a [`DEPTH_FORMAT`] texture (a shadow map) as depths, row by row
-/// (row 0 is v = 0, the top of the light's view).
-pub fn read_depth(ctx: &GpuContext, texture: &wgpu::Texture) -> Result<Vec<f32>, GpuError> {
-    if texture.format() != DEPTH_FORMAT {
-        return Err(GpuError::ReadbackFormat(texture.format()));
-    }
-    let copies = wgpu::DownlevelFlags::DEPTH_TEXTURE_AND_BUFFER_COPIES;
-    if !ctx.adapter.get_downlevel_capabilities().flags.contains(copies) {
-        return crate::shadow::read_depth_by_drawing(ctx, texture);
-    }
-    let (width, height) = (texture.width(), texture.height());
-    let row = width * 4;
-    let stride = row.div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT) * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
-    let buffer = ctx.device.create_buffer(&wgpu::BufferDescriptor {
-        label: Some("lucent depth readback"),
-        size: u64::from(stride) * u64::from(height),
-        usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
-        mapped_at_creation: false,
-    });
-    let mut encoder = ctx.device.create_command_encoder(&Default::default());
-    encoder.copy_texture_to_buffer(
-        wgpu::TexelCopyTextureInfo {
-            texture,
-            mip_level: 0,
-            origin: wgpu::Origin3d::ZERO,
-            aspect: wgpu::TextureAspect::DepthOnly,
-        },
-        wgpu::TexelCopyBufferInfo {
-            buffer: &buffer,
-            layout: wgpu::TexelCopyBufferLayout {
-                offset: 0,
-                bytes_per_row: Some(stride),
-                rows_per_image: Some(height),
-            },
-        },
-        wgpu::Extent3d { width, height, depth_or_array_layers: 1 },
-    );
-    ctx.queue.submit([encoder.finish()]);
-    map_and_copy(ctx, &buffer, |bytes| {
-        let mut out = Vec::with_capacity((width * height) as usize);
-        for y in 0..height as usize {
-            let start = y * stride as usize;
-            out.extend(
-                bytes[start..start + row as usize]
-                    .chunks_exact(4)
-                    .map(|b| f32::from_le_bytes([b[0], b[1], b[2], b[3]])),
-            );
         }
         out
     })
