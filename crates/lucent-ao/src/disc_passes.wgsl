@@ -1,0 +1,44 @@
+// The element passes of Bunnell's method, appended to disc.wgsl: every
+// element's AO from the others (cs_elements, twin of disc.rs
+// `element_pass`), then every node's weight from its leaves (cs_nodes, twin
+// of `node_pass`) for the next pass.
+
+@group(0) @binding(2) var<storage, read> disc_elements: array<DiscNode>;
+@group(0) @binding(3) var<storage, read_write> disc_leaf_ao: array<f32>;
+@group(0) @binding(4) var<storage, read_write> disc_node_ao: array<f32>;
+@group(0) @binding(5) var<uniform> disc_params: DiscParams;
+
+@compute @workgroup_size(64)
+fn cs_elements(@builtin(global_invocation_id) id: vec3<u32>) {
+    let k = id.x;
+    if k >= disc_params.count {
+        return;
+    }
+    let e = disc_elements[k];
+    disc_leaf_ao[k] = disc_ambient(disc_gather(e.position, e.normal, k, disc_params));
+}
+
+fn node_weight(node: DiscNode) -> f32 {
+    var sum = 0.0;
+    var area = 0.0;
+    var plain = 0.0;
+    for (var k = node.first; k < node.first + node.count; k += 1u) {
+        let v = disc_leaf_ao[k];
+        sum += disc_elements[k].area * v;
+        area += disc_elements[k].area;
+        plain += v;
+    }
+    if area > 0.0 {
+        return sum / area;
+    }
+    return plain / f32(node.count);
+}
+
+@compute @workgroup_size(64)
+fn cs_nodes(@builtin(global_invocation_id) id: vec3<u32>) {
+    let i = id.x;
+    if i >= disc_params.count {
+        return;
+    }
+    disc_node_ao[i] = node_weight(disc_nodes[i]);
+}
