@@ -52,7 +52,7 @@ impl DiscParams {
                 expected: "use 0 (every element) or a finite factor such as 2",
             });
         }
-        if !(self.max_distance > 0.0) {
+        if self.max_distance.is_nan() || self.max_distance <= 0.0 {
             return Err(AoError::Setting {
                 name: "max_distance",
                 value: f64::from(self.max_distance),
@@ -69,7 +69,7 @@ impl DiscParams {
 pub fn disc_occlusion(p: Vec3, n: Vec3, disc: &DiscNode) -> f32 {
     let v = Vec3::from(disc.position) - p;
     let d2 = v.length_squared();
-    if !(d2 > COINCIDENT) {
+    if d2.is_nan() || d2 <= COINCIDENT {
         return 0.0;
     }
     let w = v / d2.sqrt();

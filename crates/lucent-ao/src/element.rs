@@ -40,7 +40,7 @@ pub fn elements_from_triangles(
     if positions.len() != normals.len() {
         return Err(AoError::Normals { positions: positions.len(), normals: normals.len() });
     }
-    if indices.len() % 3 != 0 {
+    if !indices.len().is_multiple_of(3) {
         return Err(AoError::Triangles(indices.len()));
     }
     if positions.len() > MAX_ELEMENTS {

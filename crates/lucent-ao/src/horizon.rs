@@ -40,7 +40,7 @@ pub fn slice_frame(n: Vec3, v: Vec3, d: Vec3) -> SliceFrame {
     let axis = v.cross(ortho);
     let n_p = n - axis * n.dot(axis);
     let projected = n_p.length();
-    if !(projected > 1e-6) {
+    if projected.is_nan() || projected <= 1e-6 {
         return none;
     }
     let cos_gamma = (n_p.dot(v) / projected).clamp(-1.0, 1.0);

@@ -22,8 +22,11 @@ fn disc(position: Vec3, normal: Vec3, area: f32) -> DiscNode {
     }
 }
 
+/// Positions, normals and indices of a mesh.
+type Part = (Vec<[f32; 3]>, Vec<[f32; 3]>, Vec<u32>);
+
 /// A grid of `n` x `n` quads of side `size`, at height `y`, facing `normal_y` (+1 up, -1 down).
-fn grid(n: u32, size: f32, y: f32, normal_y: f32) -> (Vec<[f32; 3]>, Vec<[f32; 3]>, Vec<u32>) {
+fn grid(n: u32, size: f32, y: f32, normal_y: f32) -> Part {
     let mut p = Vec::new();
     for j in 0..=n {
         for i in 0..=n {
@@ -45,7 +48,7 @@ fn grid(n: u32, size: f32, y: f32, normal_y: f32) -> (Vec<[f32; 3]>, Vec<[f32; 3
     (p.clone(), vec![[0.0, normal_y, 0.0]; p.len()], idx)
 }
 
-fn elements(parts: &[(Vec<[f32; 3]>, Vec<[f32; 3]>, Vec<u32>)]) -> Vec<Element> {
+fn elements(parts: &[Part]) -> Vec<Element> {
     parts.iter().flat_map(|(p, n, i)| elements_from_triangles(p, n, i, Mat4::IDENTITY).unwrap()).collect()
 }
 
