@@ -171,6 +171,11 @@ pub const SWEEPS: &[SweepDef] = &[
         run: Runner::Gpu(|ctx| sweeps::dof::run(ctx).map(Into::into)),
     },
     SweepDef {
+        name: "ao",
+        about: "the dynamicao demo: Bunnell's discs at 1, 2 and 3 passes (tree, opening 2 and 4, and flat) and GTAO at 2x4 to 8x16 slices x steps with and without its denoise, against lucent-reference's traced AO with 256 cosine rays per pixel and the same maximum distance (0.5 m), by mean absolute AO error over the surface pixels (FLIP of the grey AO in the CSV), against the GPU time of the demo's passes at 256x256",
+        run: Runner::Gpu(|ctx| sweeps::ao::run(ctx).map(Into::into)),
+    },
+    SweepDef {
         name: "shadow",
         about: "the hwshadowmap demo's hard shadows: map size 256 to 2048 x filter (none, 2x2, 3x3 and 5x5 PCF, VSM) x bias (slope-scaled, adaptive), the fraction of lit receivers whose shadow state is wrong against lucent-reference's shadow rays from the same point light, against the GPU time of the depth pass plus the eye pass at 512x512",
         run: Runner::Gpu(|ctx| sweeps::shadow::run(ctx).map(Into::into)),

@@ -8,6 +8,7 @@
 mod cli;
 mod depthoffield;
 mod dispersion;
+mod dynamicao;
 mod environment;
 mod envmap;
 mod error;
@@ -33,6 +34,7 @@ mod window;
 pub use cli::{Options, usage};
 pub use depthoffield::DepthOfFieldDemo;
 pub use dispersion::GlslDispersion;
+pub use dynamicao::{AoFrame, DynamicAo, torus_pose};
 pub use environment::{
     CUBE_MAPS, CUBE_PRESET, CUBE_SIZE, add_skybox, environment_cube, inward_sphere, skybox_transform,
 };

@@ -1,5 +1,6 @@
 //! One module per technique.
 
+pub mod ao;
 pub mod diffuse;
 pub mod dispersion;
 pub mod dof;

@@ -2,20 +2,32 @@
 // element's AO from the others (cs_elements, twin of disc.rs
 // `element_pass`), then every node's weight from its leaves (cs_nodes, twin
 // of `node_pass`) for the next pass.
+//
+// Both write one buffer, leaves first and nodes from `node_offset` on (a
+// multiple of 64, so the next pass can bind the node part as its
+// `disc_weights`): four storage buffers in all, the most downlevel devices
+// allow a stage.
+
+struct DiscPass {
+    walk: DiscParams,
+    node_offset: u32,
+    pad0: u32,
+    pad1: u32,
+    pad2: u32,
+}
 
 @group(0) @binding(2) var<storage, read> disc_elements: array<DiscNode>;
-@group(0) @binding(3) var<storage, read_write> disc_leaf_ao: array<f32>;
-@group(0) @binding(4) var<storage, read_write> disc_node_ao: array<f32>;
-@group(0) @binding(5) var<uniform> disc_params: DiscParams;
+@group(0) @binding(3) var<storage, read_write> disc_ao: array<f32>;
+@group(0) @binding(4) var<uniform> disc_pass: DiscPass;
 
 @compute @workgroup_size(64)
 fn cs_elements(@builtin(global_invocation_id) id: vec3<u32>) {
     let k = id.x;
-    if k >= disc_params.count {
+    if k >= disc_pass.walk.count {
         return;
     }
     let e = disc_elements[k];
-    disc_leaf_ao[k] = disc_ambient(disc_gather(e.position, e.normal, k, disc_params));
+    disc_ao[k] = disc_ambient(disc_gather(e.position, e.normal, k, disc_pass.walk));
 }
 
 fn node_weight(node: DiscNode) -> f32 {
@@ -23,7 +35,7 @@ fn node_weight(node: DiscNode) -> f32 {
     var area = 0.0;
     var plain = 0.0;
     for (var k = node.first; k < node.first + node.count; k += 1u) {
-        let v = disc_leaf_ao[k];
+        let v = disc_ao[k];
         sum += disc_elements[k].area * v;
         area += disc_elements[k].area;
         plain += v;
@@ -37,8 +49,8 @@ fn node_weight(node: DiscNode) -> f32 {
 @compute @workgroup_size(64)
 fn cs_nodes(@builtin(global_invocation_id) id: vec3<u32>) {
     let i = id.x;
-    if i >= disc_params.count {
+    if i >= disc_pass.walk.count {
         return;
     }
-    disc_node_ao[i] = node_weight(disc_nodes[i]);
+    disc_ao[disc_pass.node_offset + i] = node_weight(disc_nodes[i]);
 }

@@ -12,7 +12,6 @@
 //! slices spread evenly around `v` gives the cosine-weighted AO: the same
 //! quantity lucent-reference traces, so the two can be compared directly.
 
-use crate::element::safe_normalize;
 use glam::Vec3;
 
 /// One slice's frame: where the projected normal points and the horizons
@@ -36,7 +35,14 @@ pub struct SliceFrame {
 /// count, rather than a NaN.
 pub fn slice_frame(n: Vec3, v: Vec3, d: Vec3) -> SliceFrame {
     let none = SliceFrame { gamma: 0.0, projected: 0.0, low_cos: [0.0, 0.0] };
-    let Some(ortho) = safe_normalize(d - v * d.dot(v)) else { return none };
+    // Within about 0.006 degrees of the view vector the slice's plane is
+    // rounding noise, and so would be its answer.
+    let o = d - v * d.dot(v);
+    let o_len = o.length();
+    if o_len.is_nan() || o_len <= 1e-4 {
+        return none;
+    }
+    let ortho = o / o_len;
     let axis = v.cross(ortho);
     let n_p = n - axis * n.dot(axis);
     let projected = n_p.length();

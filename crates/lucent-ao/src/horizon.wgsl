@@ -11,7 +11,7 @@ fn slice_frame(n: vec3<f32>, v: vec3<f32>, d: vec3<f32>) -> SliceFrame {
     let none = SliceFrame(0.0, 0.0, vec2<f32>(0.0));
     let o = d - v * dot(d, v);
     let o_len = length(o);
-    if !(o_len > 1e-20) {
+    if !(o_len > 1e-4) {
         return none;
     }
     let ortho = o / o_len;

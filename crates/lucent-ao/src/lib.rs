@@ -48,9 +48,9 @@ pub const DISC_PASSES_WGSL: &str = include_str!("disc_passes.wgsl");
 /// The WGSL of [`slice_frame`], [`slice_arc`] and [`slice_visibility`].
 pub const HORIZON_WGSL: &str = include_str!("horizon.wgsl");
 
-/// Most disc elements: a dispatch of 64-wide workgroups addresses
-/// 65535 * 64 of them on downlevel limits, and 2^21 stays below.
-pub const MAX_ELEMENTS: usize = 1 << 21;
+/// Most disc elements: their tree has 2n - 1 nodes, and one dispatch of
+/// 64-wide workgroups addresses 65535 * 64 on downlevel limits.
+pub const MAX_ELEMENTS: usize = 1 << 20;
 
 /// Most evaluations [`disc_passes`] chains: the chapter's two, and a third.
 pub const MAX_PASSES: u32 = 3;

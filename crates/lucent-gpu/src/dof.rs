@@ -120,12 +120,7 @@ impl DepthOfField {
             bind_group_layouts: &[Some(&layout)],
             immediate_size: 0,
         });
-        let module = ctx.checked("the depth-of-field shader", |device| {
-            device.create_shader_module(wgpu::ShaderModuleDescriptor {
-                label: Some("depth of field"),
-                source: wgpu::ShaderSource::Wgsl(DOF_WGSL.into()),
-            })
-        })?;
+        let module = crate::fullscreen::module(ctx, "the depth-of-field shader", DOF_WGSL)?;
         let add = wgpu::BlendComponent {
             src_factor: wgpu::BlendFactor::One,
             dst_factor: wgpu::BlendFactor::One,
@@ -146,29 +141,15 @@ impl DepthOfField {
             let format = if pass == DofPass::Present { screen_format } else { DOF_FORMAT };
             let blend = (pass == DofPass::Accumulate).then_some(wgpu::BlendState { color: add, alpha: add });
             let what = format!("the depth-of-field {pass:?} pipeline");
-            let pipeline = ctx.checked(&what, |device| {
-                device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-                    label: Some(&what),
-                    layout: Some(&pipeline_layout),
-                    vertex: wgpu::VertexState {
-                        module: &module,
-                        entry_point: Some("vs_fullscreen"),
-                        compilation_options: Default::default(),
-                        buffers: &[],
-                    },
-                    primitive: Default::default(),
-                    depth_stencil: None,
-                    multisample: Default::default(),
-                    fragment: Some(wgpu::FragmentState {
-                        module: &module,
-                        entry_point: Some(pass.entry()),
-                        compilation_options: Default::default(),
-                        targets: &[Some(wgpu::ColorTargetState { format, blend, write_mask: wgpu::ColorWrites::ALL })],
-                    }),
-                    multiview_mask: None,
-                    cache: None,
-                })
-            })?;
+            let pipeline = crate::fullscreen::fullscreen_pipeline(
+                ctx,
+                &what,
+                &module,
+                Some(&pipeline_layout),
+                pass.entry(),
+                format,
+                blend,
+            )?;
             pipelines.insert(pass, pipeline);
             buffers.insert(
                 pass,

@@ -16,11 +16,13 @@
 //! # Ok::<(), lucent_gpu::GpuError>(())
 //! ```
 
+mod ao;
 mod compute;
 mod context;
 mod dof;
 mod error;
 mod forward;
+mod fullscreen;
 mod mesh;
 mod probe;
 pub mod shader;
@@ -29,6 +31,10 @@ mod target;
 mod texture;
 mod timer;
 
+pub use ao::{
+    AO_FORMAT, AO_WGSL, AoGeometry, AoImages, AoScreen, DiscAo, DiscUniforms, GBUFFER_FORMATS, GBUFFER_WGSL, ScreenAo,
+    ScreenPass, ao_element_wgsl, ao_screen_wgsl, read_ao, scene_elements,
+};
 pub use compute::WgslProbe;
 pub use context::{AdapterRequest, GpuContext, available_adapters, parse_backends};
 pub use dof::{

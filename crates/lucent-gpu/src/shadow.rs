@@ -250,33 +250,8 @@ fn fullscreen_pipeline(
     entry: &str,
     format: wgpu::TextureFormat,
 ) -> Result<wgpu::RenderPipeline, GpuError> {
-    ctx.checked(what, |device| {
-        let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-            label: Some(what),
-            source: wgpu::ShaderSource::Wgsl(SHADOW_WGSL.into()),
-        });
-        device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-            label: Some(what),
-            layout,
-            vertex: wgpu::VertexState {
-                module: &module,
-                entry_point: Some("vs_fullscreen"),
-                compilation_options: Default::default(),
-                buffers: &[],
-            },
-            primitive: Default::default(),
-            depth_stencil: None,
-            multisample: Default::default(),
-            fragment: Some(wgpu::FragmentState {
-                module: &module,
-                entry_point: Some(entry),
-                compilation_options: Default::default(),
-                targets: &[Some(format.into())],
-            }),
-            multiview_mask: None,
-            cache: None,
-        })
-    })
+    let module = crate::fullscreen::module(ctx, what, SHADOW_WGSL)?;
+    crate::fullscreen::fullscreen_pipeline(ctx, what, &module, layout, entry, format, None)
 }
 
 /// The prefilter of VSM's moments: a box blur of `2 r + 1` texels, along x

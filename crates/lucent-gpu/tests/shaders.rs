@@ -57,3 +57,31 @@ fn backend_names_are_checked() {
     insta::assert_snapshot!(errors.join("\n"));
     assert!(AdapterRequest::default().with_backend("dx11").is_err());
 }
+
+#[test]
+fn the_ao_shaders_validate_and_match_their_rust_structs() {
+    use lucent_gpu::{AoScreen, DiscUniforms, GBUFFER_WGSL, ao_element_wgsl, ao_screen_wgsl};
+    let mut s = String::new();
+    for (name, source) in [("gbuffer", GBUFFER_WGSL.to_string()), ("ao screen", ao_screen_wgsl()), ("ao elements", ao_element_wgsl())]
+    {
+        let module = validate(name, &source);
+        let entries: Vec<String> = module.entry_points.iter().map(|e| format!("{:?} {}", e.stage, e.name)).collect();
+        writeln!(s, "{name}: {}", entries.join(", ")).unwrap();
+        for (_, v) in module.global_variables.iter() {
+            if let Some(b) = &v.binding {
+                writeln!(s, "  @group({}) @binding({}) {}", b.group, b.binding, v.name.as_deref().unwrap_or("?")).unwrap();
+            }
+        }
+    }
+    let screen = validate("ao screen", &ao_screen_wgsl());
+    let (size, members) = struct_size(&screen, "AoScreen");
+    assert_eq!(size as usize, std::mem::size_of::<AoScreen>());
+    writeln!(s, "struct AoScreen (size {size}): {}", members.join(", ")).unwrap();
+    let (size, members) = struct_size(&screen, "DiscParams");
+    assert_eq!(size as usize, std::mem::size_of::<DiscUniforms>());
+    writeln!(s, "struct DiscParams (size {size}): {}", members.join(", ")).unwrap();
+    let gbuffer = validate("gbuffer", GBUFFER_WGSL);
+    let (size, members) = struct_size(&gbuffer, "GObject");
+    writeln!(s, "struct GObject (size {size}): {}", members.join(", ")).unwrap();
+    insta::assert_snapshot!(s);
+}

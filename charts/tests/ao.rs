@@ -1,0 +1,98 @@
+//! Where the AO methods fail, on the `dynamicao` scene against
+//! lucent-reference's traced AO (256 rays per pixel, the same maximum
+//! distance): Bunnell's second pass, which should undo the first pass's
+//! double shadowing, makes this scene worse, and says why; GTAO darkens the
+//! floor behind silhouettes (screen-space haloes), where the discs do not.
+
+use lucent_charts::sweeps::ao;
+use lucent_demos::AoFrame;
+use std::sync::OnceLock;
+
+const SIZE: u32 = 128;
+
+fn sets(s: &[&str]) -> Vec<String> {
+    s.iter().map(|s| s.to_string()).chain(["animate=false".to_string()]).collect()
+}
+
+fn ctx() -> &'static lucent_gpu::GpuContext {
+    static CTX: OnceLock<lucent_gpu::GpuContext> = OnceLock::new();
+    CTX.get_or_init(|| {
+        lucent_gpu::GpuContext::headless(&lucent_gpu::AdapterRequest::from_env().unwrap())
+            .unwrap_or_else(|e| panic!("needs a GPU adapter: {e}"))
+    })
+}
+
+fn reference() -> &'static [f32] {
+    static REFERENCE: OnceLock<Vec<f32>> = OnceLock::new();
+    REFERENCE.get_or_init(|| ao::reference(&sets(&[]), SIZE, ao::REFERENCE_RAYS).unwrap())
+}
+
+fn mean_error(sets_: &[&str]) -> f64 {
+    ao::error(&ao::gpu(ctx(), &sets(sets_), SIZE).unwrap(), reference(), SIZE).unwrap().0
+}
+
+#[test]
+#[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
+fn bunnells_second_pass_does_not_help_a_scene_of_objects_over_a_floor() {
+    let e: Vec<f64> = (1..=3).map(|p| mean_error(&["method=disc", &format!("passes={p}")])).collect();
+    eprintln!("disc mean |AO error| by passes 1, 2, 3: {e:.4?}");
+    // The first pass is close to the truth (the reference's own noise at
+    // 256 rays is about 0.004): one object seldom hides another here.
+    assert!(e[0] < 0.02, "{e:?}");
+    // The second is worse, not better: the torus's underside and the
+    // sphere's lower half are shadowed by the floor, so the second pass
+    // counts them as weak occluders of that same floor, and the floor under
+    // them brightens. It discounts an occluder for shadow it casts on the
+    // receiver itself (lucent-ao's thin-plate test shows it in isolation);
+    // the double shadowing it corrects needs occluders stacked above one
+    // another. The third pass swings back between the two.
+    assert!(e[1] > 1.5 * e[0], "{e:?}");
+    assert!(e[0] < e[2] && e[2] < e[1], "{e:?}");
+}
+
+/// The floor pixels just behind a silhouette: within 4 pixels of a pixel
+/// more than 10% nearer (in wgpu depth, which grows with distance).
+fn behind_silhouettes(frame: &AoFrame) -> Vec<bool> {
+    let n = SIZE as i32;
+    (0..n * n)
+        .map(|i| {
+            let (x, y) = (i % n, i / n);
+            let d = frame.depth[i as usize];
+            frame.surface[i as usize]
+                && (-4..=4).any(|dy| {
+                    (-4..=4).any(|dx| {
+                        let (qx, qy) = (x + dx, y + dy);
+                        (0..n).contains(&qx) && (0..n).contains(&qy) && {
+                            let q = frame.depth[(qy * n + qx) as usize];
+                            (1.0 - q) > 1.1 * (1.0 - d)
+                        }
+                    })
+                })
+        })
+        .collect()
+}
+
+#[test]
+#[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
+fn screen_space_ao_darkens_the_floor_behind_silhouettes() {
+    let signed = |method: &[&str]| {
+        let frame = ao::gpu(ctx(), &sets(method), SIZE).unwrap();
+        let band = behind_silhouettes(&frame);
+        let (sum, count) = frame
+            .ao
+            .iter()
+            .zip(reference())
+            .zip(&band)
+            .filter(|(_, b)| **b)
+            .fold((0.0, 0), |(s, n), ((a, r), _)| (s + f64::from(a - r), n + 1));
+        (sum / f64::from(count), count)
+    };
+    let (gtao, count) = signed(&["method=gtao", "slices=8", "steps=16"]);
+    let (disc, _) = signed(&["method=disc", "passes=1"]);
+    eprintln!("{count} pixels behind silhouettes: mean signed AO error, GTAO 8x16 {gtao:.4}, disc 1 pass {disc:.4}");
+    assert!(count > 200, "{count}");
+    // GTAO takes the nearer surface for a solid of infinite thickness: the
+    // floor behind the torus's rim sees a horizon that the traced rays pass
+    // under. The discs know the torus's far side.
+    assert!(gtao < -0.02 && gtao < disc - 0.015, "GTAO {gtao}, disc {disc}");
+}

@@ -1,0 +1,789 @@
+//! Ambient occlusion on the GPU, after lucent-ao: a geometry pass that
+//! keeps what each pixel sees (`gbuffer.wgsl`), Bunnell's element passes
+//! (lucent-ao's `disc_passes.wgsl`, compute) and per-pixel gather, and
+//! GTAO's horizon search with its denoise (`ao.wgsl`).
+//!
+//! Every AO image holds the AO in red and the view depth in green
+//! ([`AO_FORMAT`]), so the denoise and the present pass read any of them.
+
+use crate::{GpuContext, GpuError, GpuMesh, VERTEX_LAYOUT};
+use glam::Mat3;
+use lucent_ao::{DISC_PASSES_WGSL, DISC_WGSL, DiscNode, DiscParams, DiscTree, Element, HORIZON_WGSL};
+use lucent_scene::Scene;
+
+/// The WGSL of the geometry pass.
+pub const GBUFFER_WGSL: &str = include_str!("gbuffer.wgsl");
+
+/// The WGSL of the full-screen passes; it is appended to lucent-ao's
+/// `DISC_WGSL` and `HORIZON_WGSL` ([`ao_screen_wgsl`]).
+pub const AO_WGSL: &str = include_str!("ao.wgsl");
+
+/// Format of the AO images: AO in red, view depth in green.
+pub const AO_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba16Float;
+
+/// The geometry pass's colour targets: view-space normal, albedo (and
+/// depth, from which positions are reconstructed).
+pub const GBUFFER_FORMATS: [wgpu::TextureFormat; 2] =
+    [wgpu::TextureFormat::Rgba16Float, wgpu::TextureFormat::Rgba8Unorm];
+
+/// The whole module of the full-screen passes.
+pub fn ao_screen_wgsl() -> String {
+    [DISC_WGSL, HORIZON_WGSL, AO_WGSL].join("\n")
+}
+
+/// The whole module of the element passes.
+pub fn ao_element_wgsl() -> String {
+    [DISC_WGSL, DISC_PASSES_WGSL].join("\n")
+}
+
+/// The disc elements of every object of `scene`, in object order, each
+/// mesh's vertices placed by its object's transform.
+pub fn scene_elements(scene: &Scene) -> Result<Vec<Element>, GpuError> {
+    let mut out = Vec::new();
+    for (i, object) in scene.objects.iter().enumerate() {
+        let mesh = scene.meshes.get(object.mesh.0).ok_or_else(|| {
+            GpuError::Scene(format!(
+                "object {i} refers to mesh {} but the scene has {}",
+                object.mesh.0,
+                scene.meshes.len()
+            ))
+        })?;
+        let positions: Vec<[f32; 3]> = mesh.vertices.iter().map(|v| v.position).collect();
+        let normals: Vec<[f32; 3]> = mesh.vertices.iter().map(|v| v.normal).collect();
+        let elements = lucent_ao::elements_from_triangles(&positions, &normals, &mesh.indices, object.transform)
+            .map_err(|e| GpuError::Scene(format!("mesh {} of object {i}: {e}", mesh.name)))?;
+        out.extend(elements);
+    }
+    Ok(out)
+}
+
+/// The images one AO frame draws, for one size.
+pub struct AoImages {
+    /// Width and height.
+    pub size: (u32, u32),
+    /// View-space normal facing the camera ([`GBUFFER_FORMATS`]\[0\]).
+    pub normal: wgpu::Texture,
+    /// Albedo.
+    pub albedo: wgpu::Texture,
+    /// The geometry pass's depth buffer, 1 where no surface is; the passes
+    /// reconstruct view-space positions from it.
+    pub depth: wgpu::Texture,
+    /// The AO as computed (GTAO's is noisy).
+    pub raw: wgpu::Texture,
+    /// The AO after the denoise, or the disc gather's.
+    pub ao: wgpu::Texture,
+}
+
+impl AoImages {
+    /// Every image at `width` x `height`.
+    pub fn new(ctx: &GpuContext, width: u32, height: u32) -> Self {
+        let make = |label, format, extra| {
+            ctx.device.create_texture(&wgpu::TextureDescriptor {
+                label: Some(label),
+                size: wgpu::Extent3d { width, height, depth_or_array_layers: 1 },
+                mip_level_count: 1,
+                sample_count: 1,
+                dimension: wgpu::TextureDimension::D2,
+                format,
+                usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::TEXTURE_BINDING | extra,
+                view_formats: &[],
+            })
+        };
+        let copy = wgpu::TextureUsages::COPY_SRC;
+        Self {
+            size: (width, height),
+            normal: make("ao normal", GBUFFER_FORMATS[0], copy),
+            albedo: make("ao albedo", GBUFFER_FORMATS[1], copy),
+            depth: make("ao depth", crate::DEPTH_FORMAT, copy),
+            raw: make("ao raw", AO_FORMAT, copy),
+            ao: make("ao", AO_FORMAT, copy),
+        }
+    }
+}
+
+fn view(t: &wgpu::Texture) -> wgpu::TextureView {
+    t.create_view(&Default::default())
+}
+
+/// WGSL `GObject`.
+#[repr(C)]
+#[derive(Clone, Copy, bytemuck::Pod, bytemuck::Zeroable)]
+struct GObject {
+    clip_from_object: [[f32; 4]; 4],
+    view_from_object: [[f32; 4]; 4],
+    normal_from_object: [[f32; 4]; 3],
+    albedo: [f32; 4],
+}
+
+/// Uniforms of consecutive objects sit this far apart (wgpu's largest
+/// required uniform offset alignment).
+const OBJECT_STRIDE: u64 = 256;
+
+/// The geometry pass: each object's view-space position, normal and
+/// albedo, with no lighting at all.
+pub struct AoGeometry {
+    pipeline: wgpu::RenderPipeline,
+    layout: wgpu::BindGroupLayout,
+    meshes: Vec<(String, usize, GpuMesh)>,
+    uniforms: Option<(wgpu::Buffer, wgpu::BindGroup, usize)>,
+}
+
+impl AoGeometry {
+    /// The pass's pipeline.
+    pub fn new(ctx: &GpuContext) -> Result<Self, GpuError> {
+        let what = "the AO geometry pass";
+        let layout = ctx.device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some(what),
+            entries: &[wgpu::BindGroupLayoutEntry {
+                binding: 0,
+                visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
+                ty: wgpu::BindingType::Buffer {
+                    ty: wgpu::BufferBindingType::Uniform,
+                    has_dynamic_offset: true,
+                    min_binding_size: wgpu::BufferSize::new(std::mem::size_of::<GObject>() as u64),
+                },
+                count: None,
+            }],
+        });
+        let pipeline = ctx.checked(what, |device| {
+            let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+                label: Some(what),
+                source: wgpu::ShaderSource::Wgsl(GBUFFER_WGSL.into()),
+            });
+            let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+                label: Some(what),
+                bind_group_layouts: &[Some(&layout)],
+                immediate_size: 0,
+            });
+            device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+                label: Some(what),
+                layout: Some(&pipeline_layout),
+                vertex: wgpu::VertexState {
+                    module: &module,
+                    entry_point: Some("vs_gbuffer"),
+                    compilation_options: Default::default(),
+                    buffers: &[Some(VERTEX_LAYOUT)],
+                },
+                // No culling: thin occluders are seen from both sides, and
+                // the fragment shader turns each normal to the camera.
+                primitive: wgpu::PrimitiveState { cull_mode: None, ..Default::default() },
+                depth_stencil: Some(wgpu::DepthStencilState {
+                    format: crate::DEPTH_FORMAT,
+                    depth_write_enabled: Some(true),
+                    depth_compare: Some(wgpu::CompareFunction::Less),
+                    stencil: Default::default(),
+                    bias: Default::default(),
+                }),
+                multisample: Default::default(),
+                fragment: Some(wgpu::FragmentState {
+                    module: &module,
+                    entry_point: Some("fs_gbuffer"),
+                    compilation_options: Default::default(),
+                    targets: &GBUFFER_FORMATS.map(|f| Some(f.into())),
+                }),
+                multiview_mask: None,
+                cache: None,
+            })
+        })?;
+        Ok(Self { pipeline, layout, meshes: Vec::new(), uniforms: None })
+    }
+
+    /// Uploads the meshes `scene` has that this pass has not seen (by
+    /// name and size, so another scene's meshes are uploaded afresh) and
+    /// writes every object's matrices for `scene.camera`.
+    pub fn prepare(&mut self, ctx: &GpuContext, scene: &Scene) -> Result<(), GpuError> {
+        let projection = scene.camera.projection().map_err(|e| GpuError::Scene(format!("the AO camera: {e}")))?;
+        let view_from_world = scene.camera.view();
+        for (i, mesh) in scene.meshes.iter().enumerate() {
+            let same = self.meshes.get(i).is_some_and(|(name, n, _)| *name == mesh.name && *n == mesh.indices.len());
+            if !same {
+                self.meshes.truncate(i);
+                self.meshes.push((mesh.name.clone(), mesh.indices.len(), GpuMesh::upload(ctx, mesh)?));
+            }
+        }
+        let count = scene.objects.len().max(1);
+        if self.uniforms.as_ref().is_none_or(|(_, _, n)| *n < count) {
+            let buffer = ctx.device.create_buffer(&wgpu::BufferDescriptor {
+                label: Some("ao objects"),
+                size: OBJECT_STRIDE * count as u64,
+                usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+                mapped_at_creation: false,
+            });
+            let bind = ctx.device.create_bind_group(&wgpu::BindGroupDescriptor {
+                label: Some("ao objects"),
+                layout: &self.layout,
+                entries: &[wgpu::BindGroupEntry {
+                    binding: 0,
+                    resource: wgpu::BindingResource::Buffer(wgpu::BufferBinding {
+                        buffer: &buffer,
+                        offset: 0,
+                        size: wgpu::BufferSize::new(std::mem::size_of::<GObject>() as u64),
+                    }),
+                }],
+            });
+            self.uniforms = Some((buffer, bind, count));
+        }
+        let (buffer, _, _) = self.uniforms.as_ref().expect("made above");
+        let mut bytes = vec![0u8; OBJECT_STRIDE as usize * count];
+        for (i, object) in scene.objects.iter().enumerate() {
+            if object.mesh.0 >= scene.meshes.len() {
+                return Err(GpuError::Scene(format!(
+                    "object {i} refers to mesh {} but the scene has {} meshes",
+                    object.mesh.0,
+                    scene.meshes.len()
+                )));
+            }
+            let view_from_object = view_from_world * object.transform;
+            let n = Mat3::from_mat4(view_from_object).inverse().transpose();
+            let c = object.material.color.as_vec3();
+            let g = GObject {
+                clip_from_object: (projection * view_from_object).to_cols_array_2d(),
+                view_from_object: view_from_object.to_cols_array_2d(),
+                normal_from_object: [n.x_axis, n.y_axis, n.z_axis].map(|a| a.extend(0.0).to_array()),
+                albedo: [c.x, c.y, c.z, 1.0],
+            };
+            let at = i * OBJECT_STRIDE as usize;
+            bytes[at..at + std::mem::size_of::<GObject>()].copy_from_slice(bytemuck::bytes_of(&g));
+        }
+        ctx.queue.write_buffer(buffer, 0, &bytes);
+        Ok(())
+    }
+
+    /// Draws every object of `scene` (as prepared) into `images`.
+    pub fn encode(
+        &self,
+        scene: &Scene,
+        encoder: &mut wgpu::CommandEncoder,
+        images: &AoImages,
+        timestamps: Option<wgpu::RenderPassTimestampWrites<'_>>,
+    ) {
+        let views = [&images.normal, &images.albedo].map(view);
+        let depth = view(&images.depth);
+        let attachments = views.each_ref().map(|v| {
+            Some(wgpu::RenderPassColorAttachment {
+                view: v,
+                depth_slice: None,
+                resolve_target: None,
+                ops: wgpu::Operations {
+                    load: wgpu::LoadOp::Clear(wgpu::Color::TRANSPARENT),
+                    store: wgpu::StoreOp::Store,
+                },
+            })
+        });
+        let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+            label: Some("ao geometry"),
+            color_attachments: &attachments,
+            depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
+                view: &depth,
+                depth_ops: Some(wgpu::Operations { load: wgpu::LoadOp::Clear(1.0), store: wgpu::StoreOp::Store }),
+                stencil_ops: None,
+            }),
+            timestamp_writes: timestamps,
+            occlusion_query_set: None,
+            multiview_mask: None,
+        });
+        let Some((_, bind, _)) = &self.uniforms else { return };
+        pass.set_pipeline(&self.pipeline);
+        for (i, object) in scene.objects.iter().enumerate() {
+            let Some((_, _, mesh)) = self.meshes.get(object.mesh.0) else { continue };
+            pass.set_bind_group(0, bind, &[(i as u64 * OBJECT_STRIDE) as u32]);
+            mesh.draw(&mut pass);
+        }
+    }
+}
+
+/// WGSL `DiscParams`: lucent-ao's [`DiscParams`] for one dispatch or gather.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
+pub struct DiscUniforms {
+    /// [`DiscParams::opening`].
+    pub opening: f32,
+    /// [`DiscParams::max_distance`], infinity as `f32::MAX`.
+    pub max_distance: f32,
+    /// 1 when occluders are weighted by the previous pass.
+    pub weighted: u32,
+    /// The elements or nodes a dispatch covers.
+    pub count: u32,
+}
+
+impl DiscUniforms {
+    /// `params` for a dispatch over `count`.
+    pub fn new(params: &DiscParams, weighted: bool, count: u32) -> Self {
+        Self {
+            opening: params.opening,
+            max_distance: params.max_distance.min(f32::MAX),
+            weighted: u32::from(weighted),
+            count,
+        }
+    }
+}
+
+/// WGSL `AoScreen`: the parameters of every full-screen AO pass.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
+pub struct AoScreen {
+    /// View -> world (the disc gather works in world space).
+    pub world_from_view: [[f32; 4]; 4],
+    /// Clip -> view: positions from the depth buffer.
+    pub view_from_clip: [[f32; 4]; 4],
+    /// Pixels per unit of view-space length at distance 1, width, height, maximum distance.
+    pub lens: [f32; 4],
+    /// GTAO's slices, steps per side, largest search radius in pixels; the view (0 image, 1 AO only).
+    pub gtao: [f32; 4],
+    /// The per-pixel gather's walk and weights.
+    pub disc: DiscUniforms,
+    /// Background colour; w unused.
+    pub sky: [f32; 4],
+}
+
+impl AoScreen {
+    /// The parameters for `scene.camera` at `size`; `disc` and `weighted`
+    /// describe the gather, `gtao` is `[slices, steps, largest radius]`.
+    pub fn new(
+        scene: &Scene,
+        size: (u32, u32),
+        disc: &DiscParams,
+        weighted: bool,
+        gtao: [f32; 3],
+        ao_only: bool,
+        sky: [f32; 3],
+    ) -> Result<Self, GpuError> {
+        let projection = scene.camera.projection().map_err(|e| GpuError::Scene(format!("the AO camera: {e}")))?;
+        let fov = scene.camera.lens.fov_y;
+        let scale = size.1 as f32 / (2.0 * (fov * 0.5).tan());
+        Ok(Self {
+            world_from_view: scene.camera.view().inverse().to_cols_array_2d(),
+            view_from_clip: projection.inverse().to_cols_array_2d(),
+            lens: [scale, size.0 as f32, size.1 as f32, disc.max_distance.min(f32::MAX)],
+            gtao: [gtao[0], gtao[1], gtao[2], if ao_only { 1.0 } else { 0.0 }],
+            disc: DiscUniforms::new(disc, weighted, 0),
+            sky: [sky[0], sky[1], sky[2], 0.0],
+        })
+    }
+}
+
+/// A full-screen AO pass, by its fragment entry point.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum ScreenPass {
+    /// GTAO into the raw image.
+    Gtao,
+    /// The raw image denoised into the AO image.
+    Denoise,
+    /// An AO image to the screen, as the image or the AO alone.
+    Present,
+}
+
+/// The full-screen passes and their shared bindings.
+pub struct ScreenAo {
+    screen_layout: wgpu::BindGroupLayout,
+    disc_layout: wgpu::BindGroupLayout,
+    empty: wgpu::BindGroup,
+    gtao: wgpu::RenderPipeline,
+    denoise: wgpu::RenderPipeline,
+    present: wgpu::RenderPipeline,
+    disc_pixel: wgpu::RenderPipeline,
+    uniforms: wgpu::Buffer,
+}
+
+fn storage(binding: u32, read_only: bool, visibility: wgpu::ShaderStages) -> wgpu::BindGroupLayoutEntry {
+    wgpu::BindGroupLayoutEntry {
+        binding,
+        visibility,
+        ty: wgpu::BindingType::Buffer {
+            ty: wgpu::BufferBindingType::Storage { read_only },
+            has_dynamic_offset: false,
+            min_binding_size: None,
+        },
+        count: None,
+    }
+}
+
+fn uniform(binding: u32, visibility: wgpu::ShaderStages) -> wgpu::BindGroupLayoutEntry {
+    wgpu::BindGroupLayoutEntry {
+        binding,
+        visibility,
+        ty: wgpu::BindingType::Buffer {
+            ty: wgpu::BufferBindingType::Uniform,
+            has_dynamic_offset: false,
+            min_binding_size: None,
+        },
+        count: None,
+    }
+}
+
+impl ScreenAo {
+    /// Every full-screen pass, the present pass drawing into `screen_format`.
+    pub fn new(ctx: &GpuContext, screen_format: wgpu::TextureFormat) -> Result<Self, GpuError> {
+        let fragment = wgpu::ShaderStages::FRAGMENT;
+        let texture = |binding| wgpu::BindGroupLayoutEntry {
+            binding,
+            visibility: fragment,
+            ty: wgpu::BindingType::Texture {
+                sample_type: wgpu::TextureSampleType::Float { filterable: false },
+                view_dimension: wgpu::TextureViewDimension::D2,
+                multisampled: false,
+            },
+            count: None,
+        };
+        let screen_layout = ctx.device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("ao screen"),
+            entries: &[uniform(0, fragment), texture(1), texture(2), texture(3), texture(4)],
+        });
+        let disc_layout = ctx.device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("ao discs"),
+            entries: &[storage(0, true, fragment), storage(1, true, fragment)],
+        });
+        let empty_layout = ctx
+            .device
+            .create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor { label: Some("ao none"), entries: &[] });
+        let empty = ctx.device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("ao none"),
+            layout: &empty_layout,
+            entries: &[],
+        });
+        let module = crate::fullscreen::module(ctx, "the AO shader", &ao_screen_wgsl())?;
+        let build = |entry: &str, first: &wgpu::BindGroupLayout, format: wgpu::TextureFormat| {
+            let what = format!("the AO pass {entry}");
+            let layout = ctx.device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+                label: Some(&what),
+                bind_group_layouts: &[Some(first), Some(&screen_layout)],
+                immediate_size: 0,
+            });
+            crate::fullscreen::fullscreen_pipeline(ctx, &what, &module, Some(&layout), entry, format, None)
+        };
+        let gtao = build("fs_gtao", &empty_layout, AO_FORMAT)?;
+        let denoise = build("fs_denoise", &empty_layout, AO_FORMAT)?;
+        let present = build("fs_present", &empty_layout, screen_format)?;
+        let disc_pixel = build("fs_disc_pixel", &disc_layout, AO_FORMAT)?;
+        let uniforms = ctx.device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("ao screen"),
+            size: std::mem::size_of::<AoScreen>() as u64,
+            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        Ok(Self { screen_layout, disc_layout, empty, gtao, denoise, present, disc_pixel, uniforms })
+    }
+
+    /// Sets the parameters every pass recorded after it (in this
+    /// submission) reads.
+    pub fn write(&self, ctx: &GpuContext, screen: &AoScreen) {
+        ctx.queue.write_buffer(&self.uniforms, 0, bytemuck::bytes_of(screen));
+    }
+
+    fn screen_group(&self, ctx: &GpuContext, images: &AoImages, input: &wgpu::Texture) -> wgpu::BindGroup {
+        let views = [&images.depth, &images.normal, &images.albedo, input].map(view);
+        let mut entries = vec![wgpu::BindGroupEntry { binding: 0, resource: self.uniforms.as_entire_binding() }];
+        for (i, v) in views.iter().enumerate() {
+            entries
+                .push(wgpu::BindGroupEntry { binding: i as u32 + 1, resource: wgpu::BindingResource::TextureView(v) });
+        }
+        ctx.device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("ao screen"),
+            layout: &self.screen_layout,
+            entries: &entries,
+        })
+    }
+
+    /// Records `pass`: GTAO writes `images.raw`, the denoise reads it and
+    /// writes `images.ao`, and the present pass shows `images.ao` (or
+    /// `images.raw` when `raw`) into `target`.
+    #[allow(clippy::too_many_arguments)]
+    pub fn encode(
+        &self,
+        ctx: &GpuContext,
+        encoder: &mut wgpu::CommandEncoder,
+        pass: ScreenPass,
+        images: &AoImages,
+        raw: bool,
+        target: &wgpu::TextureView,
+        timestamps: Option<wgpu::RenderPassTimestampWrites<'_>>,
+    ) {
+        let (pipeline, input, output) = match pass {
+            ScreenPass::Gtao => (&self.gtao, &images.ao, Some(&images.raw)),
+            ScreenPass::Denoise => (&self.denoise, &images.raw, Some(&images.ao)),
+            ScreenPass::Present => (&self.present, if raw { &images.raw } else { &images.ao }, None),
+        };
+        let out = output.map(view);
+        let group = self.screen_group(ctx, images, input);
+        draw(encoder, pipeline, [&self.empty, &group], out.as_ref().unwrap_or(target), timestamps);
+    }
+}
+
+fn draw(
+    encoder: &mut wgpu::CommandEncoder,
+    pipeline: &wgpu::RenderPipeline,
+    groups: [&wgpu::BindGroup; 2],
+    target: &wgpu::TextureView,
+    timestamps: Option<wgpu::RenderPassTimestampWrites<'_>>,
+) {
+    let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+        label: Some("ao"),
+        color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+            view: target,
+            depth_slice: None,
+            resolve_target: None,
+            ops: wgpu::Operations { load: wgpu::LoadOp::Clear(wgpu::Color::BLACK), store: wgpu::StoreOp::Store },
+        })],
+        depth_stencil_attachment: None,
+        timestamp_writes: timestamps,
+        occlusion_query_set: None,
+        multiview_mask: None,
+    });
+    pass.set_pipeline(pipeline);
+    pass.set_bind_group(0, groups[0], &[]);
+    pass.set_bind_group(1, groups[1], &[]);
+    pass.draw(0..3, 0..1);
+}
+
+/// WGSL `DiscPass`: one element or node dispatch.
+#[repr(C)]
+#[derive(Clone, Copy, bytemuck::Pod, bytemuck::Zeroable)]
+struct DiscPassUniforms {
+    walk: DiscUniforms,
+    node_offset: u32,
+    pad: [u32; 3],
+}
+
+/// The tree's buffers on the GPU, sized for one element count.
+struct DiscBuffers {
+    elements: usize,
+    nodes: wgpu::Buffer,
+    leaves: wgpu::Buffer,
+    /// Where the node weights start in each AO buffer, in floats: the leaf
+    /// count rounded up so that the node part can be bound on its own.
+    node_offset: u32,
+    /// Each element pass's output, leaves then nodes; passes alternate.
+    ao: [wgpu::Buffer; 2],
+}
+
+impl DiscBuffers {
+    fn node_count(&self) -> u32 {
+        (2 * self.elements - 1) as u32
+    }
+
+    /// The node weights the gather after `passes` evaluations reads.
+    fn weights(&self, passes: u32) -> wgpu::BindingResource<'_> {
+        wgpu::BindingResource::Buffer(wgpu::BufferBinding {
+            buffer: &self.ao[(passes.max(1) as usize - 1) % 2],
+            offset: u64::from(self.node_offset) * 4,
+            size: wgpu::BufferSize::new(u64::from(self.node_count()) * 4),
+        })
+    }
+}
+
+/// Bunnell's method on the GPU: the tree uploaded whenever the geometry
+/// moves, the element passes (compute) and the per-pixel gather.
+pub struct DiscAo {
+    elements_pipeline: wgpu::ComputePipeline,
+    nodes_pipeline: wgpu::ComputePipeline,
+    layout: wgpu::BindGroupLayout,
+    /// One uniform buffer per dispatch: elements and nodes, for passes 1 and 2.
+    params: [wgpu::Buffer; 4],
+    buffers: Option<DiscBuffers>,
+}
+
+impl DiscAo {
+    /// The element passes' pipelines.
+    pub fn new(ctx: &GpuContext) -> Result<Self, GpuError> {
+        let compute = wgpu::ShaderStages::COMPUTE;
+        let layout = ctx.device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("disc passes"),
+            entries: &[
+                storage(0, true, compute),
+                storage(1, true, compute),
+                storage(2, true, compute),
+                storage(3, false, compute),
+                uniform(4, compute),
+            ],
+        });
+        let source = ao_element_wgsl();
+        let build = |entry: &str| {
+            let what = format!("the disc pass {entry}");
+            ctx.checked(&what, |device| {
+                let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+                    label: Some(&what),
+                    source: wgpu::ShaderSource::Wgsl(source.as_str().into()),
+                });
+                let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+                    label: Some(&what),
+                    bind_group_layouts: &[Some(&layout)],
+                    immediate_size: 0,
+                });
+                device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
+                    label: Some(&what),
+                    layout: Some(&pipeline_layout),
+                    module: &module,
+                    entry_point: Some(entry),
+                    compilation_options: Default::default(),
+                    cache: None,
+                })
+            })
+        };
+        let params = std::array::from_fn(|_| {
+            ctx.device.create_buffer(&wgpu::BufferDescriptor {
+                label: Some("disc pass"),
+                size: std::mem::size_of::<DiscPassUniforms>() as u64,
+                usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+                mapped_at_creation: false,
+            })
+        });
+        Ok(Self {
+            elements_pipeline: build("cs_elements")?,
+            nodes_pipeline: build("cs_nodes")?,
+            layout,
+            params,
+            buffers: None,
+        })
+    }
+
+    /// Uploads `tree` (its size may differ from the last one's).
+    pub fn upload(&mut self, ctx: &GpuContext, tree: &DiscTree) -> Result<(), GpuError> {
+        let n = tree.elements.len();
+        let node_bytes = (tree.nodes.len() * std::mem::size_of::<DiscNode>()) as u64;
+        let limit = ctx.device.limits().max_storage_buffer_binding_size;
+        if node_bytes > limit {
+            return Err(GpuError::Scene(format!(
+                "{n} disc elements need a {node_bytes}-byte tree, more than this device's {limit}-byte storage buffers; use coarser meshes"
+            )));
+        }
+        if self.buffers.as_ref().is_none_or(|b| b.elements != n) {
+            let make = |label, size: u64, usage| {
+                ctx.device.create_buffer(&wgpu::BufferDescriptor {
+                    label: Some(label),
+                    size: size.max(4),
+                    usage: wgpu::BufferUsages::STORAGE | usage,
+                    mapped_at_creation: false,
+                })
+            };
+            let dst = wgpu::BufferUsages::COPY_DST;
+            let align = ctx.device.limits().min_storage_buffer_offset_alignment as usize / 4;
+            let node_offset = n.div_ceil(align) * align;
+            let ao_bytes = ((node_offset + tree.nodes.len()) * 4) as u64;
+            self.buffers = Some(DiscBuffers {
+                elements: n,
+                nodes: make("disc nodes", node_bytes, dst),
+                leaves: make("disc leaves", (n * std::mem::size_of::<DiscNode>()) as u64, dst),
+                node_offset: node_offset as u32,
+                ao: [
+                    make("disc ao a", ao_bytes, wgpu::BufferUsages::COPY_SRC),
+                    make("disc ao b", ao_bytes, wgpu::BufferUsages::COPY_SRC),
+                ],
+            });
+        }
+        let b = self.buffers.as_ref().expect("made above");
+        ctx.queue.write_buffer(&b.nodes, 0, bytemuck::cast_slice(&tree.nodes));
+        ctx.queue.write_buffer(&b.leaves, 0, bytemuck::cast_slice(&tree.elements));
+        Ok(())
+    }
+
+    /// Records the `passes - 1` element passes (each elements then nodes)
+    /// that the final gather of `passes` evaluations needs; nothing for one.
+    /// The timestamps span them all.
+    pub fn encode_passes(
+        &self,
+        ctx: &GpuContext,
+        encoder: &mut wgpu::CommandEncoder,
+        passes: u32,
+        params: &DiscParams,
+        timestamps: Option<wgpu::ComputePassTimestampWrites<'_>>,
+    ) -> Result<(), GpuError> {
+        params.validate().map_err(|e| GpuError::Scene(e.to_string()))?;
+        if passes == 0 || passes > lucent_ao::MAX_PASSES {
+            return Err(GpuError::Scene(format!("disc AO passes = {passes}; use 1, 2 or 3")));
+        }
+        let Some(b) = &self.buffers else {
+            return Err(GpuError::Scene("DiscAo::encode_passes before upload: upload a tree first".into()));
+        };
+        let mut pass = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor {
+            label: Some("disc passes"),
+            timestamp_writes: timestamps,
+        });
+        for k in 1..passes {
+            // Pass k writes the buffer the gather after k + 1 evaluations reads.
+            let out = &b.ao[k as usize % 2];
+            for (stage, count) in [(0usize, b.elements as u32), (1, b.node_count())] {
+                let buffer = &self.params[2 * (k as usize - 1) + stage];
+                let p = DiscPassUniforms {
+                    walk: DiscUniforms::new(params, k > 1, count),
+                    node_offset: b.node_offset,
+                    pad: [0; 3],
+                };
+                ctx.queue.write_buffer(buffer, 0, bytemuck::bytes_of(&p));
+                let group = ctx.device.create_bind_group(&wgpu::BindGroupDescriptor {
+                    label: Some("disc pass"),
+                    layout: &self.layout,
+                    entries: &[
+                        wgpu::BindGroupEntry { binding: 0, resource: b.nodes.as_entire_binding() },
+                        wgpu::BindGroupEntry { binding: 1, resource: b.weights(k) },
+                        wgpu::BindGroupEntry { binding: 2, resource: b.leaves.as_entire_binding() },
+                        wgpu::BindGroupEntry { binding: 3, resource: out.as_entire_binding() },
+                        wgpu::BindGroupEntry { binding: 4, resource: buffer.as_entire_binding() },
+                    ],
+                });
+                pass.set_pipeline(if stage == 0 { &self.elements_pipeline } else { &self.nodes_pipeline });
+                pass.set_bind_group(0, &group, &[]);
+                pass.dispatch_workgroups(count.div_ceil(64), 1, 1);
+            }
+        }
+        Ok(())
+    }
+
+    /// Records the per-pixel gather of `passes` evaluations into
+    /// `images.ao` (its parameters are `screen`'s [`AoScreen::disc`]).
+    pub fn encode_pixels(
+        &self,
+        ctx: &GpuContext,
+        encoder: &mut wgpu::CommandEncoder,
+        screen: &ScreenAo,
+        passes: u32,
+        images: &AoImages,
+        timestamps: Option<wgpu::RenderPassTimestampWrites<'_>>,
+    ) -> Result<(), GpuError> {
+        let Some(b) = &self.buffers else {
+            return Err(GpuError::Scene("DiscAo::encode_pixels before upload: upload a tree first".into()));
+        };
+        let group = ctx.device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("disc pixels"),
+            layout: &screen.disc_layout,
+            entries: &[
+                wgpu::BindGroupEntry { binding: 0, resource: b.nodes.as_entire_binding() },
+                wgpu::BindGroupEntry { binding: 1, resource: b.weights(passes) },
+            ],
+        });
+        let screen_group = screen.screen_group(ctx, images, &images.raw);
+        draw(encoder, &screen.disc_pixel, [&group, &screen_group], &view(&images.ao), timestamps);
+        Ok(())
+    }
+
+    /// Reads back what the element passes of a `passes`-evaluation frame
+    /// left for the final gather: each element's AO from the last element
+    /// pass (leaf order) and each node's weight, to compare with lucent-ao's
+    /// CPU twin. Nothing to read for one pass.
+    pub fn read_last_pass(&self, ctx: &GpuContext, passes: u32) -> Result<(Vec<f32>, Vec<f32>), GpuError> {
+        let Some(b) = &self.buffers else {
+            return Err(GpuError::Scene("DiscAo::read_last_pass before upload: upload a tree first".into()));
+        };
+        let all = read_buffer(ctx, &b.ao[(passes.max(1) as usize - 1) % 2])?;
+        let start = b.node_offset as usize;
+        Ok((all[..b.elements].to_vec(), all[start..start + b.node_count() as usize].to_vec()))
+    }
+}
+
+fn read_buffer(ctx: &GpuContext, buffer: &wgpu::Buffer) -> Result<Vec<f32>, GpuError> {
+    let readback = ctx.device.create_buffer(&wgpu::BufferDescriptor {
+        label: Some("ao readback"),
+        size: buffer.size(),
+        usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
+        mapped_at_creation: false,
+    });
+    let mut encoder = ctx.device.create_command_encoder(&Default::default());
+    encoder.copy_buffer_to_buffer(buffer, 0, &readback, 0, buffer.size());
+    ctx.queue.submit([encoder.finish()]);
+    crate::target::map_and_copy(ctx, &readback, bytemuck::pod_collect_to_vec)
+}
+
+/// Reads an [`AO_FORMAT`] image's AO channel, row by row.
+pub fn read_ao(ctx: &GpuContext, texture: &wgpu::Texture) -> Result<Vec<f32>, GpuError> {
+    let bytes = crate::read_texture(ctx, texture)?;
+    Ok(bytes.chunks_exact(8).map(|t| half::f16::from_le_bytes([t[0], t[1]]).to_f32()).collect())
+}

@@ -1,0 +1,52 @@
+//! The one way lucent-gpu builds a full-screen pass: a vertex-less
+//! triangle (`vs_fullscreen` of the pass's own module) and one fragment
+//! entry point drawing into one colour target, no depth.
+
+use crate::{GpuContext, GpuError};
+
+/// A pipeline of `module`'s `vs_fullscreen` and fragment `entry` into
+/// `format` with `blend`, under `layout` or (`None`) the layout its
+/// bindings imply. Errors name `what`.
+pub(crate) fn fullscreen_pipeline(
+    ctx: &GpuContext,
+    what: &str,
+    module: &wgpu::ShaderModule,
+    layout: Option<&wgpu::PipelineLayout>,
+    entry: &str,
+    format: wgpu::TextureFormat,
+    blend: Option<wgpu::BlendState>,
+) -> Result<wgpu::RenderPipeline, GpuError> {
+    ctx.checked(what, |device| {
+        device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+            label: Some(what),
+            layout,
+            vertex: wgpu::VertexState {
+                module,
+                entry_point: Some("vs_fullscreen"),
+                compilation_options: Default::default(),
+                buffers: &[],
+            },
+            primitive: Default::default(),
+            depth_stencil: None,
+            multisample: Default::default(),
+            fragment: Some(wgpu::FragmentState {
+                module,
+                entry_point: Some(entry),
+                compilation_options: Default::default(),
+                targets: &[Some(wgpu::ColorTargetState { format, blend, write_mask: wgpu::ColorWrites::ALL })],
+            }),
+            multiview_mask: None,
+            cache: None,
+        })
+    })
+}
+
+/// Compiles `source` as a shader module named `what`.
+pub(crate) fn module(ctx: &GpuContext, what: &str, source: &str) -> Result<wgpu::ShaderModule, GpuError> {
+    ctx.checked(what, |device| {
+        device.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some(what),
+            source: wgpu::ShaderSource::Wgsl(source.into()),
+        })
+    })
+}

@@ -1,0 +1,53 @@
+// The geometry pass of the AO demo: what the screen-space passes read, per
+// pixel, instead of lighting it. The view-space unit normal facing the
+// camera and the albedo for the final image; positions come from the depth
+// buffer (GL cannot render to 32-bit float colour targets, and the depth's
+// precision is ample).
+
+struct GObject {
+    clip_from_object: mat4x4<f32>,
+    view_from_object: mat4x4<f32>,
+    normal_from_object: mat3x3<f32>,
+    albedo: vec4<f32>,
+}
+
+@group(0) @binding(0) var<uniform> object: GObject;
+
+struct GVarying {
+    @builtin(position) clip: vec4<f32>,
+    @location(0) view_position: vec3<f32>,
+    @location(1) normal: vec3<f32>,
+}
+
+@vertex
+fn vs_gbuffer(@location(0) position: vec3<f32>, @location(1) normal: vec3<f32>) -> GVarying {
+    var out: GVarying;
+    out.clip = object.clip_from_object * vec4<f32>(position, 1.0);
+    out.view_position = (object.view_from_object * vec4<f32>(position, 1.0)).xyz;
+    out.normal = object.normal_from_object * normal;
+    return out;
+}
+
+struct GTargets {
+    @location(0) normal: vec4<f32>,
+    @location(1) albedo: vec4<f32>,
+}
+
+@fragment
+fn fs_gbuffer(in: GVarying, @builtin(front_facing) front: bool) -> GTargets {
+    // A zero interpolated normal (opposite vertex normals) falls back to
+    // the face's own, from the position's derivatives.
+    var n = in.normal;
+    let face = cross(dpdx(in.view_position), dpdy(in.view_position));
+    if !(dot(n, n) > 1e-20) {
+        n = face;
+    }
+    n = n * inverseSqrt(max(dot(n, n), 1e-30));
+    if !front {
+        n = -n;
+    }
+    var out: GTargets;
+    out.normal = vec4<f32>(n, 0.0);
+    out.albedo = object.albedo;
+    return out;
+}

@@ -1,0 +1,299 @@
+//! The `dynamicao` demo (9.gl.dynamicao): ambient occlusion that follows a
+//! torus moving over a floor next to a resting sphere, two ways after the
+//! same geometry pass.
+//!
+//! - `disc`: Bunnell's method (GPU Gems 2, chapter 14). Every vertex is a
+//!   disc element; the elements are rebuilt into lucent-ao's tree whenever
+//!   the torus moves. Each element pass computes every element's AO from
+//!   the others (the tree takes distant groups as one disc, or `flat` walks
+//!   all), the next weighting each occluder by its own AO to undo the first
+//!   pass's double shadowing; a last gather per pixel makes the image.
+//!   `passes` counts every evaluation, that last one included.
+//! - `gtao`: what engines ship instead, horizon-based screen-space AO in
+//!   the style of XeGTAO (slices and steps per side, a 4x4 denoise). It
+//!   sees only what is on screen.
+//!
+//! Both measure the same thing as lucent-reference's traced AO: the
+//! cosine-weighted fraction of the hemisphere that is open within
+//! `max_distance`.
+
+use crate::{Demo, DemoError, FrameTarget, KnobSpec, Knobs, Orbit};
+use glam::{DVec3, Mat4, Quat, Vec3};
+use lucent_ao::{DiscParams, DiscTree};
+use lucent_gpu::{AoGeometry, AoImages, AoScreen, DiscAo, GpuContext, PassTimer, ScreenAo, ScreenPass, wgpu};
+use lucent_light::{Material, Model};
+use lucent_scene::{Camera, Mesh, MeshId, Object, Scene, Surface};
+
+/// The background, linear.
+const SKY: [f32; 3] = [0.55, 0.65, 0.8];
+
+/// Where the torus is at time `t` (seconds): circling over the floor,
+/// bobbing and tilting, so that its contact shadow sweeps and changes. Its
+/// lowest point stays at least 2.5 cm above the floor (tilt at most 0.8
+/// rad: 0.3 sin(0.8) + 0.1 below a centre at 0.34 or higher).
+pub fn torus_pose(t: f32) -> Mat4 {
+    let at = Vec3::new(0.15 + 0.4 * t.cos(), 0.42 + 0.08 * (2.0 * t).sin(), 0.05 + 0.35 * t.sin());
+    Mat4::from_translation(at) * Mat4::from_quat(Quat::from_rotation_y(t) * Quat::from_rotation_x(0.5 + 0.3 * t.sin()))
+}
+
+/// The AO of one frame, row by row from the top-left.
+#[derive(Clone, Debug, PartialEq)]
+pub struct AoFrame {
+    /// AO per pixel, in [0, 1]; 1 where no surface is.
+    pub ao: Vec<f32>,
+    /// Whether the pixel sees a surface.
+    pub surface: Vec<bool>,
+    /// The geometry pass's depth buffer (wgpu's [0, 1]; 1 where no surface is).
+    pub depth: Vec<f32>,
+}
+
+/// The AO demo and its passes.
+pub struct DynamicAo {
+    scene: Scene,
+    torus: usize,
+    geometry: AoGeometry,
+    screen: ScreenAo,
+    disc: DiscAo,
+    images: Option<AoImages>,
+    /// The time and detail the uploaded tree was built for.
+    built: Option<(u32, i64)>,
+    /// How many times the elements were rebuilt and uploaded.
+    rebuilds: u64,
+    elements: usize,
+    frame: u64,
+    knobs: Knobs,
+}
+
+impl DynamicAo {
+    /// The scene at `detail` (1 is about 1.6k elements; the count grows as
+    /// its square) with the torus at time `t`: a 2.4 m floor, a resting
+    /// sphere and the torus, seen from above and in front.
+    pub fn scene(detail: u32, t: f32) -> Scene {
+        let d = detail.max(1);
+        let mut scene = Scene::new(Camera::looking_at(Vec3::new(0.3, 1.7, 2.2), Vec3::new(0.0, 0.15, 0.0), 1.0));
+        let floor = scene.add_mesh(Mesh::plane(2.4, 2.4, 16 * d));
+        let sphere = scene.add_mesh(Mesh::sphere(0.28, 20 * d, 10 * d));
+        let torus = scene.add_mesh(Mesh::torus(0.3, 0.1, 24 * d, 12 * d));
+        let mut push = |mesh: MeshId, transform, color: [f64; 3]| {
+            scene.objects.push(Object {
+                mesh,
+                transform,
+                model: Model::Diffuse,
+                material: Material { color: DVec3::from_array(color), ..Material::default() },
+                surface: Surface::Lit,
+            });
+        };
+        push(floor, Mat4::IDENTITY, [0.8, 0.8, 0.78]);
+        push(sphere, Mat4::from_translation(Vec3::new(-0.75, 0.28, -0.35)), [0.85, 0.4, 0.3]);
+        push(torus, torus_pose(t), [0.35, 0.6, 0.9]);
+        scene.ambient = Vec3::ONE;
+        scene
+    }
+
+    fn time(&self) -> f32 {
+        let t = self.knobs.float("time") as f32;
+        if self.knobs.boolean("animate") { t + self.frame as f32 * 0.05 } else { t }
+    }
+
+    /// The walk and the distance the knobs describe.
+    pub fn disc_params(knobs: &Knobs) -> DiscParams {
+        let opening = if knobs.choice("hierarchy") == "flat" { 0.0 } else { knobs.float("opening") as f32 };
+        DiscParams { opening, max_distance: knobs.float("max_distance") as f32 }
+    }
+
+    /// The demo's scene for `knobs` as its first frame sees it: the torus
+    /// at `time`, the camera of the initial view. This is what the ground
+    /// truth traces.
+    pub fn first_frame_scene(knobs: &Knobs, aspect: f32) -> Scene {
+        let mut scene = Self::scene(knobs.int("detail") as u32, knobs.float("time") as f32);
+        scene.camera = Self::initial_view().camera(aspect);
+        scene
+    }
+
+    /// One frame for `knobs` at `size` from the initial view: its AO per
+    /// pixel, what the image is lit by before the present pass.
+    pub fn render_ao(ctx: &GpuContext, knobs: &Knobs, size: (u32, u32)) -> Result<AoFrame, DemoError> {
+        let target = lucent_gpu::RenderTarget::new(ctx, size.0, size.1)?;
+        let mut demo = Self::new(ctx, target.format(), knobs)?;
+        let frame = FrameTarget { color: &target.color_view, format: target.format(), depth: &target.depth_view, size };
+        let camera = Self::initial_view().camera(frame.aspect());
+        let mut timer = PassTimer::new(ctx, 8);
+        let mut encoder = ctx.device.create_command_encoder(&Default::default());
+        demo.render(ctx, &camera, &frame, &mut encoder, &mut timer)?;
+        ctx.queue.submit([encoder.finish()]);
+        let images = demo.images.as_ref().expect("made by render");
+        let raw = knobs.choice("method") == "gtao" && !knobs.boolean("denoise");
+        let ao = lucent_gpu::read_ao(ctx, if raw { &images.raw } else { &images.ao })?;
+        let depth = lucent_gpu::read_depth(ctx, &images.depth)?;
+        let surface = depth.iter().map(|&d| d < 1.0).collect();
+        Ok(AoFrame { ao, surface, depth })
+    }
+
+    /// The images of the last frame (the AO is `ao`, or `raw` for GTAO
+    /// without its denoise).
+    pub fn images(&self) -> Option<&AoImages> {
+        self.images.as_ref()
+    }
+
+    /// How many times the elements were rebuilt and uploaded: once per
+    /// frame in which the torus moved, never otherwise.
+    pub fn rebuilds(&self) -> u64 {
+        self.rebuilds
+    }
+
+    /// The number of disc elements of the last tree built.
+    pub fn element_count(&self) -> usize {
+        self.elements
+    }
+}
+
+impl Demo for DynamicAo {
+    const NAME: &'static str = "dynamicao";
+
+    fn knob_specs() -> Vec<KnobSpec> {
+        vec![
+            KnobSpec::choice(
+                "method",
+                "disc (Bunnell's elements, follows off-screen geometry) or gtao (screen-space horizons)",
+                &["disc", "gtao"],
+                0,
+            ),
+            KnobSpec::int("passes", "disc: evaluations, 1 plain, 2 weighted by the first (the chapter's), 3", 1, 3, 2),
+            KnobSpec::choice(
+                "hierarchy",
+                "disc: far groups of elements as one disc (tree) or every element (flat)",
+                &["tree", "flat"],
+                0,
+            ),
+            KnobSpec::float("opening", "disc tree: a group is one disc beyond this many radii", 0.5, 16.0, 0.5, 2.0),
+            KnobSpec::int(
+                "detail",
+                "disc elements: tessellation level (about 1.6k elements times its square)",
+                1,
+                6,
+                2,
+            ),
+            KnobSpec::int("slices", "gtao: screen directions per pixel", 1, 16, 4),
+            KnobSpec::int("steps", "gtao: depth samples per direction and side", 1, 32, 8),
+            KnobSpec::boolean("denoise", "gtao: average the 4x4 noise pattern (edge-aware)", true),
+            KnobSpec::float("max_distance", "occluders farther than this do not count, metres", 0.05, 5.0, 0.05, 0.5),
+            KnobSpec::choice("view", "the ambient-lit image, or the AO alone", &["image", "ao"], 0),
+            KnobSpec::float("time", "the torus's time, seconds", 0.0, 100.0, 0.1, 2.0),
+            KnobSpec::boolean("animate", "move the torus each frame", true),
+        ]
+    }
+
+    fn initial_view() -> Orbit {
+        Orbit { target: Vec3::new(-0.1, 0.1, 0.0), yaw: 0.25, pitch: 0.7, distance: 3.0, ..Orbit::default() }
+    }
+
+    fn new(ctx: &GpuContext, format: wgpu::TextureFormat, knobs: &Knobs) -> Result<Self, DemoError> {
+        let detail = knobs.int("detail") as u32;
+        let scene = Self::scene(detail, knobs.float("time") as f32);
+        Ok(Self {
+            torus: scene.objects.len() - 1,
+            scene,
+            geometry: AoGeometry::new(ctx)?,
+            screen: ScreenAo::new(ctx, format)?,
+            disc: DiscAo::new(ctx)?,
+            images: None,
+            built: None,
+            rebuilds: 0,
+            elements: 0,
+            frame: 0,
+            knobs: knobs.clone(),
+        })
+    }
+
+    fn knobs_changed(&mut self, knobs: &mut Knobs) -> Result<(), DemoError> {
+        Self::disc_params(knobs)
+            .validate()
+            .map_err(|e| DemoError::Usage(format!("{e} (knobs opening, max_distance)")))?;
+        if knobs.int("detail") != self.knobs.int("detail") {
+            let camera = self.scene.camera;
+            self.scene = Self::scene(knobs.int("detail") as u32, knobs.float("time") as f32);
+            self.scene.camera = camera;
+        }
+        self.knobs = knobs.clone();
+        Ok(())
+    }
+
+    fn passes(&self) -> Vec<&'static str> {
+        match self.knobs.choice("method") {
+            "gtao" if self.knobs.boolean("denoise") => vec!["geometry", "gtao", "denoise", "present"],
+            "gtao" => vec!["geometry", "gtao", "present"],
+            _ if self.knobs.int("passes") > 1 => vec!["geometry", "elements", "disc pixels", "present"],
+            _ => vec!["geometry", "disc pixels", "present"],
+        }
+    }
+
+    fn animating(&self) -> bool {
+        self.knobs.boolean("animate")
+    }
+
+    fn report(&self) -> Option<String> {
+        (self.knobs.choice("method") == "disc")
+            .then(|| format!("disc elements: {}, tree rebuilt and uploaded {} times", self.elements, self.rebuilds))
+    }
+
+    fn render(
+        &mut self,
+        ctx: &GpuContext,
+        camera: &Camera,
+        target: &FrameTarget<'_>,
+        encoder: &mut wgpu::CommandEncoder,
+        timer: &mut PassTimer,
+    ) -> Result<(), DemoError> {
+        let t = self.time();
+        self.frame += 1;
+        self.scene.objects[self.torus].transform = torus_pose(t);
+        self.scene.camera = *camera;
+        if self.images.as_ref().is_none_or(|i| i.size != target.size) {
+            self.images = Some(AoImages::new(ctx, target.size.0, target.size.1));
+        }
+        let images = self.images.as_ref().expect("made above");
+        let params = Self::disc_params(&self.knobs);
+        let passes = self.knobs.int("passes") as u32;
+        let disc = self.knobs.choice("method") == "disc";
+        // The elements move only with the torus: rebuild them when it did.
+        let key = (t.to_bits(), self.knobs.int("detail"));
+        if disc && self.built != Some(key) {
+            let elements = lucent_gpu::scene_elements(&self.scene)?;
+            let tree = DiscTree::build(&elements).map_err(|e| DemoError::Usage(e.to_string()))?;
+            self.disc.upload(ctx, &tree)?;
+            self.elements = elements.len();
+            self.built = Some(key);
+            self.rebuilds += 1;
+        }
+        self.geometry.prepare(ctx, &self.scene)?;
+        self.geometry.encode(&self.scene, encoder, images, timer.pass("geometry"));
+        let radius_limit = 0.25 * target.size.1 as f32;
+        let screen = AoScreen::new(
+            &self.scene,
+            target.size,
+            &params,
+            passes > 1,
+            [self.knobs.int("slices") as f32, self.knobs.int("steps") as f32, radius_limit],
+            self.knobs.choice("view") == "ao",
+            SKY,
+        )?;
+        self.screen.write(ctx, &screen);
+        let mut raw = false;
+        if disc {
+            if passes > 1 {
+                self.disc.encode_passes(ctx, encoder, passes, &params, timer.compute_pass("elements"))?;
+            }
+            self.disc.encode_pixels(ctx, encoder, &self.screen, passes, images, timer.pass("disc pixels"))?;
+        } else {
+            self.screen.encode(ctx, encoder, ScreenPass::Gtao, images, false, target.color, timer.pass("gtao"));
+            if self.knobs.boolean("denoise") {
+                let t = timer.pass("denoise");
+                self.screen.encode(ctx, encoder, ScreenPass::Denoise, images, false, target.color, t);
+            } else {
+                raw = true;
+            }
+        }
+        self.screen.encode(ctx, encoder, ScreenPass::Present, images, raw, target.color, timer.pass("present"));
+        Ok(())
+    }
+}
