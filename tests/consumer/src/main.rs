@@ -63,6 +63,29 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let plan = g.compile(&History::default())?;
     assert_eq!(plan.executed().count(), 2, "the pass whose result reaches no output is culled");
 
+    // The README's lucent-ao snippet: a sphere resting on a floor darkens
+    // the floor around where it touches.
+    use lucent_ao::{DiscParams, DiscTree, disc_ambient, disc_gather, disc_passes, elements_from_triangles};
+    let mut elements = Vec::new();
+    for (mesh, at) in [(Mesh::plane(3.0, 3.0, 24), Vec3::ZERO), (Mesh::sphere(0.5, 24, 12), Vec3::new(0.0, 0.5, 0.0))] {
+        let positions: Vec<[f32; 3]> = mesh.vertices.iter().map(|v| v.position).collect();
+        let normals: Vec<[f32; 3]> = mesh.vertices.iter().map(|v| v.normal).collect();
+        let to_world = lucent_math::glam::Mat4::from_translation(at);
+        elements.extend(elements_from_triangles(&positions, &normals, &mesh.indices, to_world)?);
+    }
+    let tree = DiscTree::build(&elements)?;
+    let params = DiscParams { opening: 2.0, max_distance: 1.0 };
+    let weights = disc_passes(&tree, 2, &params)?;
+    let ao = |x: f32| {
+        disc_ambient(disc_gather(&tree.nodes, weights.as_deref(), Vec3::new(x, 0.0, 0.0), Vec3::Y, u32::MAX, &params))
+    };
+    assert!(
+        ao(0.3) < 0.9 && ao(0.3) < ao(0.7) && ao(1.4) > 0.95,
+        "near the sphere {}, far from it {}",
+        ao(0.3),
+        ao(1.4)
+    );
+
     // A texture, CPU only.
     let checker = lucent_texture::checker(
         16,
