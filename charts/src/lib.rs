@@ -172,7 +172,7 @@ pub const SWEEPS: &[SweepDef] = &[
     },
     SweepDef {
         name: "ao",
-        about: "the dynamicao demo: Bunnell's discs at 1, 2 and 3 passes (tree, opening 2 and 4, and flat) and GTAO at 2x4 to 8x16 slices x steps with and without its denoise, against lucent-reference's traced AO with 256 cosine rays per pixel and the same maximum distance (0.5 m), by mean absolute AO error over the surface pixels (FLIP of the grey AO in the CSV), against the GPU time of the demo's passes at 256x256",
+        about: "the dynamicao demo: no AO, Bunnell's discs at 1, 2 and 3 passes (tree with opening 2 and 4, flat; 0.85k, 3.2k and 12k elements) and GTAO at 2x4 to 8x16 slices x steps with and without its denoise, against lucent-reference's traced AO with 1024 cosine rays per pixel and the same maximum distance (0.5 m), by mean absolute AO error over the surface pixels (FLIP of the grey AO in the CSV), against the frame's wall time at 256x256 (lavapipe's compute timestamps are not usable)",
         run: Runner::Gpu(|ctx| sweeps::ao::run(ctx).map(Into::into)),
     },
     SweepDef {

@@ -1,5 +1,5 @@
 //! Where the AO methods fail, on the `dynamicao` scene against
-//! lucent-reference's traced AO (256 rays per pixel, the same maximum
+//! lucent-reference's traced AO (1024 rays per pixel, the same maximum
 //! distance): Bunnell's second pass, which should undo the first pass's
 //! double shadowing, makes this scene worse, and says why; GTAO darkens the
 //! floor behind silhouettes (screen-space haloes), where the discs do not.
@@ -36,8 +36,9 @@ fn mean_error(sets_: &[&str]) -> f64 {
 fn bunnells_second_pass_does_not_help_a_scene_of_objects_over_a_floor() {
     let e: Vec<f64> = (1..=3).map(|p| mean_error(&["method=disc", &format!("passes={p}")])).collect();
     eprintln!("disc mean |AO error| by passes 1, 2, 3: {e:.4?}");
-    // The first pass is close to the truth (the reference's own noise at
-    // 256 rays is about 0.004): one object seldom hides another here.
+    // The first pass is close to the truth (0.0087 measured; the
+    // reference's own noise at 1024 rays is about 0.002): one object seldom
+    // hides another here.
     assert!(e[0] < 0.02, "{e:?}");
     // The second is worse, not better: the torus's underside and the
     // sphere's lower half are shadowed by the floor, so the second pass

@@ -65,7 +65,7 @@ pub struct DynamicAo {
 }
 
 impl DynamicAo {
-    /// The scene at `detail` (1 is about 1.6k elements; the count grows as
+    /// The scene at `detail` (1 is 845 elements, 2 is 3.2k; the count grows as
     /// its square) with the torus at time `t`: a 2.4 m floor, a resting
     /// sphere and the torus, seen from above and in front.
     pub fn scene(detail: u32, t: f32) -> Scene {
@@ -154,8 +154,8 @@ impl Demo for DynamicAo {
         vec![
             KnobSpec::choice(
                 "method",
-                "disc (Bunnell's elements, follows off-screen geometry) or gtao (screen-space horizons)",
-                &["disc", "gtao"],
+                "disc (Bunnell's elements, follows off-screen geometry), gtao (screen-space horizons), or none (no occlusion: the baseline)",
+                &["disc", "gtao", "none"],
                 0,
             ),
             KnobSpec::int("passes", "disc: evaluations, 1 plain, 2 weighted by the first (the chapter's), 3", 1, 3, 2),
@@ -166,13 +166,7 @@ impl Demo for DynamicAo {
                 0,
             ),
             KnobSpec::float("opening", "disc tree: a group is one disc beyond this many radii", 0.5, 16.0, 0.5, 2.0),
-            KnobSpec::int(
-                "detail",
-                "disc elements: tessellation level (about 1.6k elements times its square)",
-                1,
-                6,
-                2,
-            ),
+            KnobSpec::int("detail", "disc elements: tessellation level (about 800 elements times its square)", 1, 6, 2),
             KnobSpec::int("slices", "gtao: screen directions per pixel", 1, 16, 4),
             KnobSpec::int("steps", "gtao: depth samples per direction and side", 1, 32, 8),
             KnobSpec::boolean("denoise", "gtao: average the 4x4 noise pattern (edge-aware)", true),
@@ -222,6 +216,7 @@ impl Demo for DynamicAo {
         match self.knobs.choice("method") {
             "gtao" if self.knobs.boolean("denoise") => vec!["geometry", "gtao", "denoise", "present"],
             "gtao" => vec!["geometry", "gtao", "present"],
+            "none" => vec!["geometry", "present"],
             _ if self.knobs.int("passes") > 1 => vec!["geometry", "elements", "disc pixels", "present"],
             _ => vec!["geometry", "disc pixels", "present"],
         }
@@ -279,7 +274,9 @@ impl Demo for DynamicAo {
         )?;
         self.screen.write(ctx, &screen);
         let mut raw = false;
-        if disc {
+        if self.knobs.choice("method") == "none" {
+            lucent_gpu::clear_ao(encoder, images);
+        } else if disc {
             if passes > 1 {
                 self.disc.encode_passes(ctx, encoder, passes, &params, timer.compute_pass("elements"))?;
             }

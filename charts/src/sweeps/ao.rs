@@ -1,8 +1,10 @@
 //! Ambient occlusion (the `dynamicao` demo) against lucent-reference's
-//! traced AO: the same scene, camera and maximum distance, 256 cosine
+//! traced AO: the same scene, camera and maximum distance, 1024 cosine
 //! rays per pixel, by mean absolute AO error over the pixels that see a
-//! surface and by FLIP of the AO as a grey image, against the GPU time of
-//! the demo's passes.
+//! surface and by FLIP of the AO as a grey image, against the frame's wall
+//! time from submit to idle. Not timestamps: lavapipe's timestamps around
+//! a compute pass do not bracket its dispatches, and Bunnell's element
+//! passes are compute.
 
 use super::interleaved_medians;
 use lucent_demos::{AoFrame, DynamicAo, knobs_for, render_image};
@@ -12,8 +14,9 @@ use lucent_reference::{AoSettings, RenderSettings, ambient_occlusion};
 
 /// Image side.
 pub const SIZE: u32 = 256;
-/// Rays per pixel of the reference.
-pub const REFERENCE_RAYS: u32 = 256;
+/// Rays per pixel of the reference: its own noise is then about 0.002 in
+/// mean absolute AO, a fifth of the best method's error.
+pub const REFERENCE_RAYS: u32 = 1024;
 
 /// The traced AO of the demo's first frame for `sets` at `size`, row by row.
 pub fn reference(sets: &[String], size: u32, rays: u32) -> Result<Vec<f32>, String> {
@@ -58,7 +61,10 @@ pub fn error(frame: &AoFrame, reference: &[f32], size: u32) -> Result<(f64, f64)
 /// Each method's settings the chart sweeps.
 pub fn settings() -> Vec<(String, Vec<String>)> {
     [
+        ("no AO", vec!["method=none"]),
         ("disc 1 pass", vec!["method=disc", "passes=1"]),
+        ("disc 1 pass detail 1", vec!["method=disc", "passes=1", "detail=1"]),
+        ("disc 1 pass detail 4", vec!["method=disc", "passes=1", "detail=4"]),
         ("disc 2 passes", vec!["method=disc", "passes=2"]),
         ("disc 3 passes", vec!["method=disc", "passes=3"]),
         ("disc 2 passes flat", vec!["method=disc", "passes=2", "hierarchy=flat"]),
@@ -81,16 +87,16 @@ pub fn settings() -> Vec<(String, Vec<String>)> {
 pub fn run(ctx: &GpuContext) -> Result<Sweep, String> {
     let mut sweep = Sweep::new(
         "ao",
-        "ao: dynamicao vs lucent-reference traced AO (256 rays per pixel, max distance 0.5 m)",
+        "ao: dynamicao vs traced AO (1024 rays, 0.5 m)",
         "mean absolute AO error against the traced AO",
-        "GPU time of the demo's passes, 256x256",
+        "frame wall time (submit to idle), 256x256",
     );
     let settings = settings();
     let reference = reference(&settings[0].1, SIZE, REFERENCE_RAYS)?;
     let costs = interleaved_medians(settings.len(), |i| {
         let knobs = knobs_for::<DynamicAo>(&settings[i].1).map_err(|e| e.to_string())?;
-        let (_, times, passes) = render_image::<DynamicAo>(ctx, &knobs, (SIZE, SIZE), 3).map_err(|e| e.to_string())?;
-        Ok(passes.iter().filter_map(|p| times.pass_median_ms(p)).sum())
+        let (_, times, _) = render_image::<DynamicAo>(ctx, &knobs, (SIZE, SIZE), 4).map_err(|e| e.to_string())?;
+        times.median_ms().ok_or_else(|| "no frame time".to_string())
     })?;
     for ((label, sets), ms) in settings.iter().zip(costs) {
         let (mean, flip) = error(&gpu(ctx, sets, SIZE)?, &reference, SIZE)?;

@@ -101,6 +101,28 @@ impl AoImages {
     }
 }
 
+/// Fills `images.ao` with AO 1 (nothing occluded): the frame without
+/// ambient occlusion, to compare the methods with.
+pub fn clear_ao(encoder: &mut wgpu::CommandEncoder, images: &AoImages) {
+    let target = view(&images.ao);
+    encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+        label: Some("ao none"),
+        color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+            view: &target,
+            depth_slice: None,
+            resolve_target: None,
+            ops: wgpu::Operations {
+                load: wgpu::LoadOp::Clear(wgpu::Color { r: 1.0, g: 0.0, b: 0.0, a: 1.0 }),
+                store: wgpu::StoreOp::Store,
+            },
+        })],
+        depth_stencil_attachment: None,
+        timestamp_writes: None,
+        occlusion_query_set: None,
+        multiview_mask: None,
+    });
+}
+
 fn view(t: &wgpu::Texture) -> wgpu::TextureView {
     t.create_view(&Default::default())
 }

@@ -33,7 +33,7 @@ mod timer;
 
 pub use ao::{
     AO_FORMAT, AO_WGSL, AoGeometry, AoImages, AoScreen, DiscAo, DiscUniforms, GBUFFER_FORMATS, GBUFFER_WGSL, ScreenAo,
-    ScreenPass, ao_element_wgsl, ao_screen_wgsl, read_ao, scene_elements,
+    ScreenPass, ao_element_wgsl, ao_screen_wgsl, clear_ao, read_ao, scene_elements,
 };
 pub use compute::WgslProbe;
 pub use context::{AdapterRequest, GpuContext, available_adapters, parse_backends};

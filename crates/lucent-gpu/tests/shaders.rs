@@ -62,14 +62,16 @@ fn backend_names_are_checked() {
 fn the_ao_shaders_validate_and_match_their_rust_structs() {
     use lucent_gpu::{AoScreen, DiscUniforms, GBUFFER_WGSL, ao_element_wgsl, ao_screen_wgsl};
     let mut s = String::new();
-    for (name, source) in [("gbuffer", GBUFFER_WGSL.to_string()), ("ao screen", ao_screen_wgsl()), ("ao elements", ao_element_wgsl())]
+    for (name, source) in
+        [("gbuffer", GBUFFER_WGSL.to_string()), ("ao screen", ao_screen_wgsl()), ("ao elements", ao_element_wgsl())]
     {
         let module = validate(name, &source);
         let entries: Vec<String> = module.entry_points.iter().map(|e| format!("{:?} {}", e.stage, e.name)).collect();
         writeln!(s, "{name}: {}", entries.join(", ")).unwrap();
         for (_, v) in module.global_variables.iter() {
             if let Some(b) = &v.binding {
-                writeln!(s, "  @group({}) @binding({}) {}", b.group, b.binding, v.name.as_deref().unwrap_or("?")).unwrap();
+                writeln!(s, "  @group({}) @binding({}) {}", b.group, b.binding, v.name.as_deref().unwrap_or("?"))
+                    .unwrap();
             }
         }
     }
