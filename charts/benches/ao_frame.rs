@@ -48,11 +48,13 @@ fn main() {
     // PART=1 or PART=2 runs one of the two measurements.
     let only: Option<u32> = std::env::var("PART").ok().and_then(|p| p.parse().ok());
     let ctx = GpuContext::headless(&AdapterRequest::from_env().unwrap()).unwrap();
-    let methods: [(&str, &[&str]); 7] = [
+    let methods: [(&str, &[&str]); 9] = [
         ("none", &["method=none"]),
         ("disc 1 pass", &["method=disc", "passes=1"]),
         ("disc 2 passes", &["method=disc", "passes=2"]),
         ("disc 3 passes", &["method=disc", "passes=3"]),
+        ("disc 1 per vertex", &["method=disc", "passes=1", "ao_at=vertex"]),
+        ("disc 2 per vertex", &["method=disc", "passes=2", "ao_at=vertex"]),
         ("gtao 2x4", &["method=gtao", "slices=2", "steps=4"]),
         ("gtao 4x8", &["method=gtao", "slices=4", "steps=8"]),
         ("gtao 8x16", &["method=gtao", "slices=8", "steps=16"]),

@@ -97,3 +97,16 @@ fn screen_space_ao_darkens_the_floor_behind_silhouettes() {
     // under. The discs know the torus's far side.
     assert!(gtao < -0.02 && gtao < disc - 0.015, "GTAO {gtao}, disc {disc}");
 }
+
+#[test]
+#[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
+fn the_vertices_ao_interpolated_is_as_good_as_a_gather_per_pixel_until_the_mesh_is_coarse() {
+    let pixel = mean_error(&["method=disc", "passes=1"]);
+    let vertex = mean_error(&["method=disc", "passes=1", "ao_at=vertex"]);
+    let coarse = mean_error(&["method=disc", "passes=1", "ao_at=vertex", "detail=1"]);
+    eprintln!("disc 1 pass: per pixel {pixel:.4}, per vertex {vertex:.4}, per vertex at detail 1 {coarse:.4}");
+    // At 3.2k elements (floor cells 7.5 cm, against a 0.5 m maximum
+    // distance) the AO varies slowly enough across a triangle.
+    assert!((vertex - pixel).abs() < 0.003, "pixel {pixel}, vertex {vertex}");
+    assert!(coarse > vertex, "coarse {coarse}, vertex {vertex}");
+}

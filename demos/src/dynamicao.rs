@@ -7,8 +7,10 @@
 //!   the torus moves. Each element pass computes every element's AO from
 //!   the others (the tree takes distant groups as one disc, or `flat` walks
 //!   all), the next weighting each occluder by its own AO to undo the first
-//!   pass's double shadowing; a last gather per pixel makes the image.
-//!   `passes` counts every evaluation, that last one included.
+//!   pass's double shadowing; a last gather per pixel makes the image
+//!   (`ao_at=pixel`), or the vertices' AO is interpolated over the
+//!   triangles (`ao_at=vertex`, the chapter's cheap final step). `passes`
+//!   counts every evaluation, the per-pixel one included.
 //! - `gtao`: what engines ship instead, horizon-based screen-space AO in
 //!   the style of XeGTAO (slices and steps per side, a 4x4 denoise). It
 //!   sees only what is on screen.
@@ -160,6 +162,12 @@ impl Demo for DynamicAo {
             ),
             KnobSpec::int("passes", "disc: evaluations, 1 plain, 2 weighted by the first (the chapter's), 3", 1, 3, 2),
             KnobSpec::choice(
+                "ao_at",
+                "disc: the last evaluation per pixel (a gather each), or per vertex and interpolated (the chapter's cheap final step)",
+                &["pixel", "vertex"],
+                0,
+            ),
+            KnobSpec::choice(
                 "hierarchy",
                 "disc: far groups of elements as one disc (tree) or every element (flat)",
                 &["tree", "flat"],
@@ -217,6 +225,7 @@ impl Demo for DynamicAo {
             "gtao" if self.knobs.boolean("denoise") => vec!["geometry", "gtao", "denoise", "present"],
             "gtao" => vec!["geometry", "gtao", "present"],
             "none" => vec!["geometry", "present"],
+            _ if self.knobs.choice("ao_at") == "vertex" => vec!["elements", "geometry", "vertex ao", "present"],
             _ if self.knobs.int("passes") > 1 => vec!["geometry", "elements", "disc pixels", "present"],
             _ => vec!["geometry", "disc pixels", "present"],
         }
@@ -260,8 +269,14 @@ impl Demo for DynamicAo {
             self.built = Some(key);
             self.rebuilds += 1;
         }
+        let per_vertex = disc && self.knobs.choice("ao_at") == "vertex";
+        if per_vertex {
+            // The vertices' AO first: the geometry pass interpolates it.
+            self.disc.encode_vertex_ao(ctx, encoder, passes, &params, timer.compute_pass("elements"))?;
+        }
         self.geometry.prepare(ctx, &self.scene)?;
-        self.geometry.encode(&self.scene, encoder, images, timer.pass("geometry"));
+        let vertex_ao = if per_vertex { self.disc.vertex_ao() } else { None };
+        self.geometry.encode(&self.scene, encoder, images, vertex_ao, timer.pass("geometry"));
         let radius_limit = 0.25 * target.size.1 as f32;
         let screen = AoScreen::new(
             &self.scene,
@@ -276,6 +291,9 @@ impl Demo for DynamicAo {
         let mut raw = false;
         if self.knobs.choice("method") == "none" {
             lucent_gpu::clear_ao(encoder, images);
+        } else if per_vertex {
+            let t = timer.pass("vertex ao");
+            self.screen.encode(ctx, encoder, ScreenPass::VertexAo, images, false, target.color, t);
         } else if disc {
             if passes > 1 {
                 self.disc.encode_passes(ctx, encoder, passes, &params, timer.compute_pass("elements"))?;

@@ -46,7 +46,7 @@ fn the_occlusion_follows_the_torus() {
     // better than the other time's: stale elements or a stale image would not.
     let (a, b) = (sets(&["time=2"]), sets(&["time=4.5"]));
     let (truth_a, truth_b) = (traced(&a), traced(&b));
-    for method in ["method=disc", "method=gtao"] {
+    for method in ["method=disc", "method=gtao", "ao_at=vertex"] {
         let render = |s: &[String]| {
             let mut s = s.to_vec();
             s.push(method.into());
@@ -101,6 +101,8 @@ fn every_method_stays_finite_and_in_range_at_the_extremes() {
         (&["method=disc", "passes=3", "max_distance=0.05"], 0),
         (&["method=disc", "passes=3", "hierarchy=flat", "detail=1"], 50),
         (&["method=disc", "passes=2", "opening=0.5"], 50),
+        (&["method=disc", "passes=3", "ao_at=vertex", "max_distance=5"], 200),
+        (&["method=disc", "passes=1", "ao_at=vertex", "detail=1", "hierarchy=flat"], 50),
         (&["method=gtao", "slices=1", "steps=1"], 20),
         (&["method=gtao", "slices=16", "steps=32", "max_distance=5"], 200),
         (&["method=gtao", "denoise=false", "max_distance=0.05"], 0),
@@ -125,6 +127,7 @@ fn golden_dynamicao_methods_and_views() {
         ("dynamicao", &["animate=false"][..]),
         ("dynamicao-ao", &["animate=false", "view=ao"]),
         ("dynamicao-one-pass", &["animate=false", "view=ao", "passes=1"]),
+        ("dynamicao-vertex", &["animate=false", "view=ao", "passes=1", "ao_at=vertex"]),
         ("dynamicao-flat", &["animate=false", "view=ao", "hierarchy=flat", "passes=3"]),
         ("dynamicao-moved", &["animate=false", "view=ao", "time=4.5"]),
         ("dynamicao-gtao", &["animate=false", "method=gtao"]),
@@ -144,6 +147,7 @@ fn bad_knobs_are_refused_by_name() {
         ("opening=-1", "opening"),
         ("slices=0", "slices"),
         ("hierarchy=bvh", "hierarchy"),
+        ("ao_at=face", "ao_at"),
     ] {
         let err = knobs_for::<DynamicAo>(&[set.to_string()]).map(|_| ()).unwrap_err().to_string();
         assert!(err.contains(expect), "{set}: {err}");

@@ -3,7 +3,11 @@
 // `element_pass`), then every node's weight from its leaves (cs_nodes, twin
 // of `node_pass`) for the next pass.
 //
-// Both write one buffer, leaves first and nodes from `node_offset` on (a
+// cs_scatter puts the leaves' AO back in input order (one value per mesh
+// vertex) when the AO is interpolated from the vertices instead of
+// gathered per pixel.
+//
+// Both passes write one buffer, leaves first and nodes from `node_offset` on (a
 // multiple of 64, so the next pass can bind the node part as its
 // `disc_weights`): four storage buffers in all, the most downlevel devices
 // allow a stage.
@@ -19,6 +23,8 @@ struct DiscPass {
 @group(0) @binding(2) var<storage, read> disc_elements: array<DiscNode>;
 @group(0) @binding(3) var<storage, read_write> disc_ao: array<f32>;
 @group(0) @binding(4) var<uniform> disc_pass: DiscPass;
+@group(0) @binding(5) var<storage, read> disc_order: array<u32>;
+@group(0) @binding(6) var<storage, read_write> disc_vertex_ao: array<f32>;
 
 @compute @workgroup_size(64)
 fn cs_elements(@builtin(global_invocation_id) id: vec3<u32>) {
@@ -53,4 +59,16 @@ fn cs_nodes(@builtin(global_invocation_id) id: vec3<u32>) {
         return;
     }
     disc_ao[disc_pass.node_offset + i] = node_weight(disc_nodes[i]);
+}
+
+// Each element's AO back in the order of the input elements (the meshes'
+// vertices, object after object), for the geometry pass to interpolate:
+// twin of tree.rs `DiscTree::input_order`.
+@compute @workgroup_size(64)
+fn cs_scatter(@builtin(global_invocation_id) id: vec3<u32>) {
+    let k = id.x;
+    if k >= disc_pass.walk.count {
+        return;
+    }
+    disc_vertex_ao[disc_order[k]] = disc_ao[k];
 }

@@ -107,6 +107,19 @@ impl DiscTree {
     }
 }
 
+impl DiscTree {
+    /// `leaf_values` (leaf order) back in the order of the elements the
+    /// tree was built from: one value per mesh vertex, as a renderer that
+    /// interpolates AO over triangles wants it. Twin of WGSL `cs_scatter`.
+    pub fn input_order(&self, leaf_values: &[f32]) -> Vec<f32> {
+        let mut out = vec![1.0; self.order.len()];
+        for (&i, &v) in self.order.iter().zip(leaf_values) {
+            out[i as usize] = v;
+        }
+        out
+    }
+}
+
 /// The weight of `node`: its leaves' values (leaf order) averaged by area,
 /// or the plain mean where they have no area. A group of occluders must
 /// count for the average of what its members would. Twin of WGSL

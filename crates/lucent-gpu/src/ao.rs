@@ -148,7 +148,18 @@ pub struct AoGeometry {
     layout: wgpu::BindGroupLayout,
     meshes: Vec<(String, usize, GpuMesh)>,
     uniforms: Option<(wgpu::Buffer, wgpu::BindGroup, usize)>,
+    /// AO 1 for every vertex of the largest mesh: what the pass reads when
+    /// the AO is not interpolated from the vertices.
+    ones: Option<(wgpu::Buffer, usize)>,
 }
+
+/// The per-vertex AO the geometry pass interpolates: one `f32` per vertex
+/// (location 4), the scene's meshes one object after another.
+const VERTEX_AO_LAYOUT: wgpu::VertexBufferLayout<'static> = wgpu::VertexBufferLayout {
+    array_stride: 4,
+    step_mode: wgpu::VertexStepMode::Vertex,
+    attributes: &wgpu::vertex_attr_array![4 => Float32],
+};
 
 impl AoGeometry {
     /// The pass's pipeline.
@@ -184,7 +195,7 @@ impl AoGeometry {
                     module: &module,
                     entry_point: Some("vs_gbuffer"),
                     compilation_options: Default::default(),
-                    buffers: &[Some(VERTEX_LAYOUT)],
+                    buffers: &[Some(VERTEX_LAYOUT), Some(VERTEX_AO_LAYOUT)],
                 },
                 // No culling: thin occluders are seen from both sides, and
                 // the fragment shader turns each normal to the camera.
@@ -207,7 +218,7 @@ impl AoGeometry {
                 cache: None,
             })
         })?;
-        Ok(Self { pipeline, layout, meshes: Vec::new(), uniforms: None })
+        Ok(Self { pipeline, layout, meshes: Vec::new(), uniforms: None, ones: None })
     }
 
     /// Uploads the meshes `scene` has that this pass has not seen (by
@@ -245,6 +256,16 @@ impl AoGeometry {
             });
             self.uniforms = Some((buffer, bind, count));
         }
+        let largest = scene.meshes.iter().map(|m| m.vertices.len()).max().unwrap_or(0).max(1);
+        if self.ones.as_ref().is_none_or(|(_, n)| *n < largest) {
+            use wgpu::util::DeviceExt;
+            let ones = ctx.device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                label: Some("ao ones"),
+                contents: bytemuck::cast_slice(&vec![1.0f32; largest]),
+                usage: wgpu::BufferUsages::VERTEX,
+            });
+            self.ones = Some((ones, largest));
+        }
         let (buffer, _, _) = self.uniforms.as_ref().expect("made above");
         let mut bytes = vec![0u8; OBJECT_STRIDE as usize * count];
         for (i, object) in scene.objects.iter().enumerate() {
@@ -271,12 +292,15 @@ impl AoGeometry {
         Ok(())
     }
 
-    /// Draws every object of `scene` (as prepared) into `images`.
+    /// Draws every object of `scene` (as prepared) into `images`, with
+    /// `vertex_ao` (one value per vertex, object after object, as
+    /// [`DiscAo::vertex_ao`] holds it) in the normal's w, or 1.
     pub fn encode(
         &self,
         scene: &Scene,
         encoder: &mut wgpu::CommandEncoder,
         images: &AoImages,
+        vertex_ao: Option<&wgpu::Buffer>,
         timestamps: Option<wgpu::RenderPassTimestampWrites<'_>>,
     ) {
         let views = [&images.normal, &images.albedo].map(view);
@@ -304,12 +328,19 @@ impl AoGeometry {
             occlusion_query_set: None,
             multiview_mask: None,
         });
-        let Some((_, bind, _)) = &self.uniforms else { return };
+        let (Some((_, bind, _)), Some((ones, _))) = (&self.uniforms, &self.ones) else { return };
         pass.set_pipeline(&self.pipeline);
+        let mut first_vertex = 0u64;
         for (i, object) in scene.objects.iter().enumerate() {
             let Some((_, _, mesh)) = self.meshes.get(object.mesh.0) else { continue };
+            let vertices = scene.meshes[object.mesh.0].vertices.len() as u64;
             pass.set_bind_group(0, bind, &[(i as u64 * OBJECT_STRIDE) as u32]);
+            match vertex_ao {
+                Some(ao) => pass.set_vertex_buffer(1, ao.slice(first_vertex * 4..(first_vertex + vertices) * 4)),
+                None => pass.set_vertex_buffer(1, ones.slice(..vertices * 4)),
+            }
             mesh.draw(&mut pass);
+            first_vertex += vertices;
         }
     }
 }
@@ -391,6 +422,8 @@ pub enum ScreenPass {
     Gtao,
     /// The raw image denoised into the AO image.
     Denoise,
+    /// The AO interpolated from the vertices (the geometry pass's normal w) into the AO image.
+    VertexAo,
     /// An AO image to the screen, as the image or the AO alone.
     Present,
 }
@@ -402,6 +435,7 @@ pub struct ScreenAo {
     empty: wgpu::BindGroup,
     gtao: wgpu::RenderPipeline,
     denoise: wgpu::RenderPipeline,
+    vertex_ao: wgpu::RenderPipeline,
     present: wgpu::RenderPipeline,
     disc_pixel: wgpu::RenderPipeline,
     uniforms: wgpu::Buffer,
@@ -475,6 +509,7 @@ impl ScreenAo {
         };
         let gtao = build("fs_gtao", &empty_layout, AO_FORMAT)?;
         let denoise = build("fs_denoise", &empty_layout, AO_FORMAT)?;
+        let vertex_ao = build("fs_vertex_ao", &empty_layout, AO_FORMAT)?;
         let present = build("fs_present", &empty_layout, screen_format)?;
         let disc_pixel = build("fs_disc_pixel", &disc_layout, AO_FORMAT)?;
         let uniforms = ctx.device.create_buffer(&wgpu::BufferDescriptor {
@@ -483,7 +518,7 @@ impl ScreenAo {
             usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
             mapped_at_creation: false,
         });
-        Ok(Self { screen_layout, disc_layout, empty, gtao, denoise, present, disc_pixel, uniforms })
+        Ok(Self { screen_layout, disc_layout, empty, gtao, denoise, vertex_ao, present, disc_pixel, uniforms })
     }
 
     /// Sets the parameters every pass recorded after it (in this
@@ -523,6 +558,7 @@ impl ScreenAo {
         let (pipeline, input, output) = match pass {
             ScreenPass::Gtao => (&self.gtao, &images.ao, Some(&images.raw)),
             ScreenPass::Denoise => (&self.denoise, &images.raw, Some(&images.ao)),
+            ScreenPass::VertexAo => (&self.vertex_ao, &images.raw, Some(&images.ao)),
             ScreenPass::Present => (&self.present, if raw { &images.raw } else { &images.ao }, None),
         };
         let out = output.map(view);
@@ -576,6 +612,10 @@ struct DiscBuffers {
     node_offset: u32,
     /// Each element pass's output, leaves then nodes; passes alternate.
     ao: [wgpu::Buffer; 2],
+    /// `DiscTree::order`: leaf -> input element.
+    order: wgpu::Buffer,
+    /// The last element pass's AO in input order (one per mesh vertex).
+    vertex_ao: wgpu::Buffer,
 }
 
 impl DiscBuffers {
@@ -598,9 +638,12 @@ impl DiscBuffers {
 pub struct DiscAo {
     elements_pipeline: wgpu::ComputePipeline,
     nodes_pipeline: wgpu::ComputePipeline,
+    scatter_pipeline: wgpu::ComputePipeline,
     layout: wgpu::BindGroupLayout,
-    /// One uniform buffer per dispatch: elements and nodes, for passes 1 and 2.
-    params: [wgpu::Buffer; 4],
+    scatter_layout: wgpu::BindGroupLayout,
+    /// One uniform buffer per dispatch: elements and nodes for each of up
+    /// to three element passes, then the scatter.
+    params: [wgpu::Buffer; 7],
     buffers: Option<DiscBuffers>,
 }
 
@@ -618,8 +661,17 @@ impl DiscAo {
                 uniform(4, compute),
             ],
         });
+        let scatter_layout = ctx.device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("disc scatter"),
+            entries: &[
+                storage(3, false, compute),
+                uniform(4, compute),
+                storage(5, true, compute),
+                storage(6, false, compute),
+            ],
+        });
         let source = ao_element_wgsl();
-        let build = |entry: &str| {
+        let build = |entry: &str, layout: &wgpu::BindGroupLayout| {
             let what = format!("the disc pass {entry}");
             ctx.checked(&what, |device| {
                 let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
@@ -628,7 +680,7 @@ impl DiscAo {
                 });
                 let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
                     label: Some(&what),
-                    bind_group_layouts: &[Some(&layout)],
+                    bind_group_layouts: &[Some(layout)],
                     immediate_size: 0,
                 });
                 device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
@@ -650,9 +702,11 @@ impl DiscAo {
             })
         });
         Ok(Self {
-            elements_pipeline: build("cs_elements")?,
-            nodes_pipeline: build("cs_nodes")?,
+            elements_pipeline: build("cs_elements", &layout)?,
+            nodes_pipeline: build("cs_nodes", &layout)?,
+            scatter_pipeline: build("cs_scatter", &scatter_layout)?,
             layout,
+            scatter_layout,
             params,
             buffers: None,
         })
@@ -690,17 +744,24 @@ impl DiscAo {
                     make("disc ao a", ao_bytes, wgpu::BufferUsages::COPY_SRC),
                     make("disc ao b", ao_bytes, wgpu::BufferUsages::COPY_SRC),
                 ],
+                order: make("disc order", (n * 4) as u64, dst),
+                vertex_ao: make(
+                    "disc vertex ao",
+                    (n * 4) as u64,
+                    wgpu::BufferUsages::VERTEX | wgpu::BufferUsages::COPY_SRC,
+                ),
             });
         }
         let b = self.buffers.as_ref().expect("made above");
         ctx.queue.write_buffer(&b.nodes, 0, bytemuck::cast_slice(&tree.nodes));
         ctx.queue.write_buffer(&b.leaves, 0, bytemuck::cast_slice(&tree.elements));
+        ctx.queue.write_buffer(&b.order, 0, bytemuck::cast_slice(&tree.order));
         Ok(())
     }
 
     /// Records the `passes - 1` element passes (each elements then nodes)
-    /// that the final gather of `passes` evaluations needs; nothing for one.
-    /// The timestamps span them all.
+    /// that the final per-pixel gather of `passes` evaluations needs;
+    /// nothing for one. The timestamps span them all.
     pub fn encode_passes(
         &self,
         ctx: &GpuContext,
@@ -709,24 +770,87 @@ impl DiscAo {
         params: &DiscParams,
         timestamps: Option<wgpu::ComputePassTimestampWrites<'_>>,
     ) -> Result<(), GpuError> {
-        params.validate().map_err(|e| GpuError::Scene(e.to_string()))?;
-        if passes == 0 || passes > lucent_ao::MAX_PASSES {
-            return Err(GpuError::Scene(format!("disc AO passes = {passes}; use 1, 2 or 3")));
-        }
-        let Some(b) = &self.buffers else {
-            return Err(GpuError::Scene("DiscAo::encode_passes before upload: upload a tree first".into()));
-        };
+        let b = self.checked(params, passes)?;
         let mut pass = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor {
             label: Some("disc passes"),
             timestamp_writes: timestamps,
         });
-        for k in 1..passes {
-            // Pass k writes the buffer the gather after k + 1 evaluations reads.
+        self.record(ctx, &mut pass, b, passes - 1, params);
+        Ok(())
+    }
+
+    /// Records `passes` element passes and puts the last one's AO in input
+    /// order into [`Self::vertex_ao`], for the geometry pass to interpolate
+    /// (the chapter's cheap final step: no gather per pixel).
+    pub fn encode_vertex_ao(
+        &self,
+        ctx: &GpuContext,
+        encoder: &mut wgpu::CommandEncoder,
+        passes: u32,
+        params: &DiscParams,
+        timestamps: Option<wgpu::ComputePassTimestampWrites<'_>>,
+    ) -> Result<(), GpuError> {
+        let b = self.checked(params, passes)?;
+        let mut pass = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor {
+            label: Some("disc vertices"),
+            timestamp_writes: timestamps,
+        });
+        self.record(ctx, &mut pass, b, passes, params);
+        let buffer = &self.params[6];
+        let p = DiscPassUniforms {
+            walk: DiscUniforms::new(params, false, b.elements as u32),
+            node_offset: b.node_offset,
+            pad: [0; 3],
+        };
+        ctx.queue.write_buffer(buffer, 0, bytemuck::bytes_of(&p));
+        let group = ctx.device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("disc scatter"),
+            layout: &self.scatter_layout,
+            entries: &[
+                wgpu::BindGroupEntry { binding: 3, resource: b.ao[passes as usize % 2].as_entire_binding() },
+                wgpu::BindGroupEntry { binding: 4, resource: buffer.as_entire_binding() },
+                wgpu::BindGroupEntry { binding: 5, resource: b.order.as_entire_binding() },
+                wgpu::BindGroupEntry { binding: 6, resource: b.vertex_ao.as_entire_binding() },
+            ],
+        });
+        pass.set_pipeline(&self.scatter_pipeline);
+        pass.set_bind_group(0, &group, &[]);
+        pass.dispatch_workgroups((b.elements as u32).div_ceil(64), 1, 1);
+        Ok(())
+    }
+
+    /// The AO per input element (mesh vertex) of the last
+    /// [`Self::encode_vertex_ao`], once a tree is uploaded.
+    pub fn vertex_ao(&self) -> Option<&wgpu::Buffer> {
+        self.buffers.as_ref().map(|b| &b.vertex_ao)
+    }
+
+    fn checked(&self, params: &DiscParams, passes: u32) -> Result<&DiscBuffers, GpuError> {
+        params.validate().map_err(|e| GpuError::Scene(e.to_string()))?;
+        if passes == 0 || passes > lucent_ao::MAX_PASSES {
+            return Err(GpuError::Scene(format!("disc AO passes = {passes}; use 1, 2 or 3")));
+        }
+        self.buffers
+            .as_ref()
+            .ok_or_else(|| GpuError::Scene("the disc passes were recorded before upload: upload a tree first".into()))
+    }
+
+    /// Records `count` element passes into `pass`: pass k writes the buffer
+    /// the evaluation after it reads.
+    fn record(
+        &self,
+        ctx: &GpuContext,
+        pass: &mut wgpu::ComputePass<'_>,
+        b: &DiscBuffers,
+        count: u32,
+        params: &DiscParams,
+    ) {
+        for k in 1..=count {
             let out = &b.ao[k as usize % 2];
-            for (stage, count) in [(0usize, b.elements as u32), (1, b.node_count())] {
+            for (stage, n) in [(0usize, b.elements as u32), (1, b.node_count())] {
                 let buffer = &self.params[2 * (k as usize - 1) + stage];
                 let p = DiscPassUniforms {
-                    walk: DiscUniforms::new(params, k > 1, count),
+                    walk: DiscUniforms::new(params, k > 1, n),
                     node_offset: b.node_offset,
                     pad: [0; 3],
                 };
@@ -744,10 +868,9 @@ impl DiscAo {
                 });
                 pass.set_pipeline(if stage == 0 { &self.elements_pipeline } else { &self.nodes_pipeline });
                 pass.set_bind_group(0, &group, &[]);
-                pass.dispatch_workgroups(count.div_ceil(64), 1, 1);
+                pass.dispatch_workgroups(n.div_ceil(64), 1, 1);
             }
         }
-        Ok(())
     }
 
     /// Records the per-pixel gather of `passes` evaluations into
@@ -775,6 +898,14 @@ impl DiscAo {
         let screen_group = screen.screen_group(ctx, images, &images.raw);
         draw(encoder, &screen.disc_pixel, [&group, &screen_group], &view(&images.ao), timestamps);
         Ok(())
+    }
+
+    /// Reads back [`Self::vertex_ao`].
+    pub fn read_vertex_ao(&self, ctx: &GpuContext) -> Result<Vec<f32>, GpuError> {
+        let Some(b) = &self.buffers else {
+            return Err(GpuError::Scene("DiscAo::read_vertex_ao before upload: upload a tree first".into()));
+        };
+        read_buffer(ctx, &b.vertex_ao)
     }
 
     /// Reads back what the element passes of a `passes`-evaluation frame

@@ -61,6 +61,18 @@ fn fs_disc_pixel(@builtin(position) frag: vec4<f32>) -> @location(0) vec4<f32> {
     return ao_texel(disc_ambient(disc_gather(p, n, DISC_NO_LEAF, screen.disc)), -g.z);
 }
 
+// The AO interpolated from the vertices, which the geometry pass kept in
+// the normal's w.
+@fragment
+fn fs_vertex_ao(@builtin(position) frag: vec4<f32>) -> @location(0) vec4<f32> {
+    let px = vec2<i32>(frag.xy);
+    let g = view_position(px);
+    if g.w == 0.0 {
+        return ao_texel(1.0, 0.0);
+    }
+    return ao_texel(textureLoad(g_normal, px, 0).w, -g.z);
+}
+
 // A 4x4 ordered-dither value in [0, 1): neighbours differ as much as
 // possible, so the 4x4 denoise averages every rotation once.
 fn bayer4(px: vec2<i32>) -> f32 {

@@ -1,6 +1,7 @@
 // The geometry pass of the AO demo: what the screen-space passes read, per
 // pixel, instead of lighting it. The view-space unit normal facing the
-// camera and the albedo for the final image; positions come from the depth
+// camera (and in w the AO interpolated from the vertices, where that is
+// how it is computed) and the albedo for the final image; positions come from the depth
 // buffer (GL cannot render to 32-bit float colour targets, and the depth's
 // precision is ample).
 
@@ -17,14 +18,18 @@ struct GVarying {
     @builtin(position) clip: vec4<f32>,
     @location(0) view_position: vec3<f32>,
     @location(1) normal: vec3<f32>,
+    @location(2) ao: f32,
 }
 
+// `ao` is the vertex's disc AO when the AO is interpolated from the
+// vertices, 1 otherwise.
 @vertex
-fn vs_gbuffer(@location(0) position: vec3<f32>, @location(1) normal: vec3<f32>) -> GVarying {
+fn vs_gbuffer(@location(0) position: vec3<f32>, @location(1) normal: vec3<f32>, @location(4) ao: f32) -> GVarying {
     var out: GVarying;
     out.clip = object.clip_from_object * vec4<f32>(position, 1.0);
     out.view_position = (object.view_from_object * vec4<f32>(position, 1.0)).xyz;
     out.normal = object.normal_from_object * normal;
+    out.ao = ao;
     return out;
 }
 
@@ -47,7 +52,7 @@ fn fs_gbuffer(in: GVarying, @builtin(front_facing) front: bool) -> GTargets {
         n = -n;
     }
     var out: GTargets;
-    out.normal = vec4<f32>(n, 0.0);
+    out.normal = vec4<f32>(n, clamp(in.ao, 0.0, 1.0));
     out.albedo = object.albedo;
     return out;
 }

@@ -65,6 +65,43 @@ fn element_passes_match_the_cpu_twin() {
 
 #[test]
 #[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
+fn the_vertices_ao_is_the_last_element_pass_in_mesh_order_and_is_interpolated() {
+    let c = ctx();
+    let scene = scene();
+    let tree = DiscTree::build(&scene_elements(&scene).unwrap()).unwrap();
+    let params = DiscParams { opening: 2.0, max_distance: 0.6 };
+    let mut disc = DiscAo::new(c).unwrap();
+    disc.upload(c, &tree).unwrap();
+    let size = 64;
+    let images = AoImages::new(c, size, size);
+    let mut geometry = AoGeometry::new(c).unwrap();
+    geometry.prepare(c, &scene).unwrap();
+    for passes in 1..=3 {
+        encode(|e| {
+            disc.encode_vertex_ao(c, e, passes, &params, None).unwrap();
+            geometry.encode(&scene, e, &images, disc.vertex_ao(), None);
+        });
+        let gpu = disc.read_vertex_ao(c).unwrap();
+        let before = disc_passes(&tree, passes, &params).unwrap();
+        let cpu = tree.input_order(&element_pass(&tree, before.as_deref(), &params));
+        let worst = gpu.iter().zip(&cpu).map(|(g, c)| (g - c).abs()).fold(0.0f32, f32::max);
+        assert!(worst < 2e-5, "passes {passes}: {worst}");
+        // The geometry pass interpolates it: every drawn pixel's w lies
+        // within the range of the vertices' AO, and some are occluded.
+        let normal = read_texture(c, &images.normal).unwrap();
+        let depth = read_depth(c, &images.depth).unwrap();
+        let (lo, hi) = cpu.iter().fold((1.0f32, 0.0f32), |(lo, hi), &a| (lo.min(a), hi.max(a)));
+        let drawn: Vec<f32> = (0..depth.len())
+            .filter(|&i| depth[i] < 1.0)
+            .map(|i| half::f16::from_le_bytes([normal[i * 8 + 6], normal[i * 8 + 7]]).to_f32())
+            .collect();
+        assert!(drawn.iter().all(|&a| a >= lo - 1e-3 && a <= hi + 1e-3), "outside [{lo}, {hi}]");
+        assert!(drawn.iter().any(|&a| a < 0.8), "nothing occluded");
+    }
+}
+
+#[test]
+#[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
 fn the_pixel_gather_matches_the_cpu_twin_at_the_drawn_positions() {
     let c = ctx();
     let scene = scene();
@@ -83,7 +120,7 @@ fn the_pixel_gather_matches_the_cpu_twin_at_the_drawn_positions() {
             AoScreen::new(&scene, (size, size), &params, passes > 1, [4.0, 8.0, 16.0], true, [0.0; 3]).unwrap();
         screen.write(c, &uniforms);
         encode(|e| {
-            geometry.encode(&scene, e, &images, None);
+            geometry.encode(&scene, e, &images, None, None);
             disc.encode_passes(c, e, passes, &params, None).unwrap();
             disc.encode_pixels(c, e, &screen, passes, &images, None).unwrap();
         });
