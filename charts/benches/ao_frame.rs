@@ -4,7 +4,9 @@
 //!    without AO (`method=none`: the geometry pass and the present pass)
 //!    at the same size, wall time from submit to idle, round-robin over
 //!    the methods;
-//! 2. the wall time of one Bunnell element pass (every element's AO from all
+//! 2. what a frame in which the torus moved adds on the CPU (the elements
+//!    and their tree rebuilt, and uploaded), by element count;
+//! 3. the wall time of one Bunnell element pass (every element's AO from all
 //!    the others, then the node weights) as the element count doubles,
 //!    flat and with the tree: the flat pass should grow as n^2 (4x per
 //!    doubling), the tree's as about n log n (a little over 2x).
@@ -14,7 +16,7 @@
 //! from submit to idle).
 //!
 //! `cargo bench -p lucent-charts --bench ao_frame` (ROUNDS=N to change the 5
-//! rounds, PART=1 or 2 for one measurement).
+//! rounds, PART=1 for the first two measurements, PART=2 for the third).
 
 use lucent_ao::{DiscParams, DiscTree, Element};
 use lucent_demos::{DynamicAo, knobs_for, render_image};
@@ -86,6 +88,27 @@ fn main() {
     for ((name, _), r) in methods.iter().zip(&mut ratios).filter(|_| only != Some(2)) {
         let (m, lo, hi) = median(r);
         println!("{name:<16} {m:7.2}  ({lo:.2} to {hi:.2})");
+    }
+
+    // What a moving object costs on the CPU each frame it moves: the
+    // elements from the scene's meshes, the tree, and the upload.
+    if only != Some(2) {
+        let mut disc = DiscAo::new(&ctx).unwrap();
+        println!("rebuilding the disc elements and tree on the CPU and uploading them, median of 21:");
+        for detail in 1..=4 {
+            let scene = DynamicAo::scene(detail, 2.0);
+            let mut ms: Vec<f64> = (0..21)
+                .map(|_| {
+                    let start = std::time::Instant::now();
+                    let tree = DiscTree::build(&lucent_gpu::scene_elements(&scene).unwrap()).unwrap();
+                    disc.upload(&ctx, &tree).unwrap();
+                    start.elapsed().as_secs_f64() * 1e3
+                })
+                .collect();
+            let n = lucent_gpu::scene_elements(&scene).unwrap().len();
+            let (m, lo, hi) = median(&mut ms);
+            println!("detail {detail}, {n:>6} elements: {m:6.2} ms ({lo:.2} to {hi:.2})");
+        }
     }
 
     let counts = [1024usize, 2048, 4096, 8192, 16384];

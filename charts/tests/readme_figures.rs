@@ -122,3 +122,34 @@ fn the_shadow_stability_figures_are_the_charts() {
     let adaptive = at(series("shadow-stability-range", "adaptive"), 5.0);
     assert_says(&readme, &format!("breaks at far / near 100,000 ({:.1}%", 100.0 * adaptive));
 }
+
+#[test]
+fn the_ambient_occlusion_figures_are_the_chart() {
+    let readme = readme();
+    let ao = csv("ao");
+    let error = |label: &str| {
+        number(ao.iter().find(|r| r["label"] == label).unwrap_or_else(|| panic!("no row {label}")), "error")
+    };
+    assert_says(
+        &readme,
+        &format!("the mean absolute AO error over the surface pixels is {:.3} with no AO at all", error("no AO")),
+    );
+    assert_says(
+        &readme,
+        &format!(
+            "{:.4} for Bunnell's discs at one pass with the vertices' AO interpolated (3.2k elements; {:.4} at 12k), {:.4} with a gather per pixel instead",
+            error("disc 1 pass per vertex"),
+            error("disc 1 pass per vertex detail 4"),
+            error("disc 1 pass")
+        ),
+    );
+    let gtao = ["gtao 2x4", "gtao 4x8", "gtao 8x16"].map(error);
+    let (lo, hi) = gtao.iter().fold((f64::INFINITY, 0.0f64), |(lo, hi), &e| (lo.min(e), hi.max(e)));
+    assert_says(
+        &readme,
+        &format!(
+            "{lo:.3} to {hi:.3} for GTAO from 2x4 to 8x16 slices x steps ({:.3} for 4x8 without its denoise)",
+            error("gtao 4x8 raw")
+        ),
+    );
+}
