@@ -1,6 +1,7 @@
 //! The `dynamicao` demo: the AO follows the torus, the elements are
 //! rebuilt only when it moved, every method's output stays finite and in
-//! [0, 1] at the knobs' extremes (screen edges included), and golden
+//! [0, 1] at the knobs' extremes (GTAO searching off the screen's edges
+//! included), and golden
 //! images of every method and view.
 
 mod common;
@@ -106,7 +107,8 @@ fn every_method_stays_finite_and_in_range_at_the_extremes() {
         (&["method=gtao", "slices=1", "steps=1"], 20),
         (&["method=gtao", "slices=16", "steps=32", "max_distance=5"], 200),
         (&["method=gtao", "denoise=false", "max_distance=0.05"], 0),
-        // The torus by the right edge of the screen: GTAO's horizons run off it.
+        // A reach of 2 m puts GTAO's search radius at its limit (a quarter of
+        // the screen): every pixel within 32 of an edge searches off screen.
         (&["method=gtao", "time=0.3", "max_distance=2"], 100),
     ];
     for (case, fewest) in cases {
