@@ -110,3 +110,26 @@ fn the_vertices_ao_interpolated_is_as_good_as_a_gather_per_pixel_until_the_mesh_
     assert!((vertex - pixel).abs() < 0.003, "pixel {pixel}, vertex {vertex}");
     assert!(coarse > vertex, "coarse {coarse}, vertex {vertex}");
 }
+
+#[test]
+#[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
+fn two_runs_of_the_timing_agree_within_their_intervals() {
+    // The ao sweep's timing, run twice on three of its settings at 128x128:
+    // each setting's two intervals must overlap, and the settings that
+    // differ by 3x must still separate.
+    let all = ao::settings();
+    let pick: Vec<(String, Vec<String>)> = ["no AO", "disc 1 pass per vertex", "gtao 8x16"]
+        .iter()
+        .map(|l| all.iter().find(|(label, _)| label == l).unwrap().clone())
+        .collect();
+    let first = ao::frame_times(ctx(), &pick, SIZE, lucent_charts::sweeps::INTERVAL_ROUNDS).unwrap();
+    let second = ao::frame_times(ctx(), &pick, SIZE, lucent_charts::sweeps::INTERVAL_ROUNDS).unwrap();
+    for ((label, _), (a, b)) in pick.iter().zip(first.iter().zip(&second)) {
+        eprintln!(
+            "{label}: {:.2} [{:.2}, {:.2}] then {:.2} [{:.2}, {:.2}] ms",
+            a.median, a.lo, a.hi, b.median, b.lo, b.hi
+        );
+        assert!(!a.separated(b), "{label}: the two runs disagree beyond their intervals");
+    }
+    assert!(first[0].separated(&first[2]) && second[0].separated(&second[2]), "no AO and GTAO 8x16 tie");
+}

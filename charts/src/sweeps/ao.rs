@@ -6,7 +6,7 @@
 //! a compute pass do not bracket its dispatches, and Bunnell's element
 //! passes are compute.
 
-use super::interleaved_medians;
+use super::{INTERVAL_ROUNDS, interleaved_intervals};
 use lucent_demos::{AoFrame, DynamicAo, knobs_for, render_image};
 use lucent_eval::Sweep;
 use lucent_gpu::GpuContext;
@@ -86,6 +86,22 @@ pub fn settings() -> Vec<(String, Vec<String>)> {
     .collect()
 }
 
+/// Each setting's frame wall time at `size`, in `rounds` interleaved
+/// rounds (each round's time the median of 3 frames after a warm-up one):
+/// the median and its confidence interval.
+pub fn frame_times(
+    ctx: &GpuContext,
+    settings: &[(String, Vec<String>)],
+    size: u32,
+    rounds: usize,
+) -> Result<Vec<lucent_eval::Interval>, String> {
+    interleaved_intervals(settings.len(), rounds, |i| {
+        let knobs = knobs_for::<DynamicAo>(&settings[i].1).map_err(|e| e.to_string())?;
+        let (_, times, _) = render_image::<DynamicAo>(ctx, &knobs, (size, size), 4).map_err(|e| e.to_string())?;
+        times.median_ms().ok_or_else(|| "no frame time".to_string())
+    })
+}
+
 /// The methods at their quality knobs.
 pub fn run(ctx: &GpuContext) -> Result<Sweep, String> {
     let mut sweep = Sweep::new(
@@ -96,14 +112,10 @@ pub fn run(ctx: &GpuContext) -> Result<Sweep, String> {
     );
     let settings = settings();
     let reference = reference(&settings[0].1, SIZE, REFERENCE_RAYS)?;
-    let costs = interleaved_medians(settings.len(), |i| {
-        let knobs = knobs_for::<DynamicAo>(&settings[i].1).map_err(|e| e.to_string())?;
-        let (_, times, _) = render_image::<DynamicAo>(ctx, &knobs, (SIZE, SIZE), 4).map_err(|e| e.to_string())?;
-        times.median_ms().ok_or_else(|| "no frame time".to_string())
-    })?;
-    for ((label, sets), ms) in settings.iter().zip(costs) {
+    let costs = frame_times(ctx, &settings, SIZE, INTERVAL_ROUNDS)?;
+    for ((label, sets), time) in settings.iter().zip(costs) {
         let (mean, flip) = error(&gpu(ctx, sets, SIZE)?, &reference, SIZE)?;
-        sweep.push(label.clone(), &[("settings", sets.join(" ")), ("flip", format!("{flip:.4}"))], ms, mean);
+        sweep.push_timed(label.clone(), &[("settings", sets.join(" ")), ("flip", format!("{flip:.4}"))], &time, mean);
     }
     Ok(sweep)
 }

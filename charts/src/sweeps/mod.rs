@@ -42,3 +42,25 @@ pub fn interleaved_medians(
     }
     samples.iter().map(|s| lucent_eval::median_after_warmup(s, 0).ok_or_else(|| "no finite time".to_string())).collect()
 }
+
+/// Rounds of timing per setting for [`interleaved_intervals`]: 9 is the
+/// fewest for which the interval between the second-smallest and the
+/// second-largest time holds the median with 95% confidence (96.1%).
+pub const INTERVAL_ROUNDS: usize = 9;
+
+/// [`interleaved_medians`] with `rounds` rounds, and each setting's median
+/// with its confidence interval (`lucent_eval::median_interval`): two
+/// settings rank only where their intervals separate.
+pub fn interleaved_intervals(
+    settings: usize,
+    rounds: usize,
+    mut time: impl FnMut(usize) -> Result<f64, String>,
+) -> Result<Vec<lucent_eval::Interval>, String> {
+    let mut samples = vec![Vec::with_capacity(rounds); settings];
+    for _ in 0..rounds {
+        for (i, s) in samples.iter_mut().enumerate() {
+            s.push(time(i)?);
+        }
+    }
+    samples.iter().map(|s| lucent_eval::median_interval(s).ok_or_else(|| "no finite time".to_string())).collect()
+}

@@ -219,7 +219,8 @@ impl Figure for ParetoChart<'_> {
     {
         let sweep = self.0;
         root.fill(&WHITE).map_err(|e| e.to_string())?;
-        let (t0, t1) = range(sweep.points.iter().map(|p| p.ms));
+        let spans = || sweep.points.iter().flat_map(|p| p.ms_interval.map_or([p.ms, p.ms], |(lo, hi)| [lo, hi]));
+        let (t0, t1) = range(spans());
         let pad_t = (t1 - t0) * 0.12;
         let x = (t0 - pad_t).max(0.0)..t1 + pad_t;
         let y = YAxis::new(sweep.points.iter().map(|p| p.error), wants_log(sweep));
@@ -233,7 +234,11 @@ impl Figure for ParetoChart<'_> {
                 let mut chart = $chart;
                 draw_mesh!(
                     chart,
-                    "time per frame (ms, median)",
+                    if sweep.points.iter().any(|p| p.ms_interval.is_some()) {
+                        "time per frame (ms, median and 95% interval over rounds)"
+                    } else {
+                        "time per frame (ms, median)"
+                    },
                     sweep.error_label.as_str(),
                     &|x| format!("{x:.2}"),
                     &|y| { axis_number(*y) }
@@ -257,6 +262,14 @@ impl Figure for ParetoChart<'_> {
                     .map_err(|e| e.to_string())?;
                 let (xr, yr) = area.get_pixel_range();
                 let offsets = place_labels(&centres, &sizes, ((xr.start, yr.start), (xr.end, yr.end)));
+                // Each time's confidence interval, as a horizontal bar:
+                // settings whose bars overlap tie on time.
+                for (i, p) in sweep.points.iter().enumerate() {
+                    let Some((lo, hi)) = p.ms_interval else { continue };
+                    let color = if front.contains(&i) { FRONT } else { OFF_FRONT };
+                    let bar = PathElement::new(vec![(lo, p.error), (hi, p.error)], color.stroke_width(2));
+                    chart.draw_series(std::iter::once(bar)).map_err(|e| e.to_string())?;
+                }
                 for (i, p) in sweep.points.iter().enumerate() {
                     let color = if front.contains(&i) { FRONT } else { OFF_FRONT };
                     let marker = EmptyElement::at((p.ms, p.error))

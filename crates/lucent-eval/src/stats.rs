@@ -14,6 +14,61 @@ pub fn median_after_warmup(samples: &[f64], warmup: usize) -> Option<f64> {
     Some(if v.len().is_multiple_of(2) { 0.5 * (v[mid - 1] + v[mid]) } else { v[mid] })
 }
 
+/// A median with a distribution-free confidence interval: the interval
+/// between two order statistics of the samples, which holds the true median
+/// with probability `confidence` whatever the distribution (the samples
+/// need only be independent draws of it).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Interval {
+    /// The samples' median.
+    pub median: f64,
+    /// Lower end.
+    pub lo: f64,
+    /// Upper end.
+    pub hi: f64,
+    /// Probability that [lo, hi] holds the true median: at least 0.95 from
+    /// 6 samples on; below that the full range, and what it covers (0.94
+    /// for 5 samples, 0.75 for 3).
+    pub confidence: f64,
+}
+
+impl Interval {
+    /// Whether the two intervals share no point: only then does one
+    /// setting rank above the other.
+    pub fn separated(&self, other: &Interval) -> bool {
+        self.hi < other.lo || other.hi < self.lo
+    }
+}
+
+/// The median of the finite `samples` and the narrowest interval between
+/// order statistics `x(j)` and `x(n - 1 - j)` that holds the true median
+/// with probability 0.95 (`1 - 2 P(Binomial(n, 1/2) <= j)`), or the full
+/// range when even that is less. `None` without finite samples.
+pub fn median_interval(samples: &[f64]) -> Option<Interval> {
+    let mut v: Vec<f64> = samples.iter().copied().filter(|x| x.is_finite()).collect();
+    if v.is_empty() {
+        return None;
+    }
+    v.sort_by(f64::total_cmp);
+    let n = v.len();
+    let median = median_after_warmup(&v, 0)?;
+    // P(Binomial(n, 1/2) <= j), accumulated term by term.
+    let coverage = |j: usize| {
+        let mut term = 0.5f64.powi(n as i32);
+        let mut cdf = term;
+        for k in 0..j {
+            term *= (n - k) as f64 / (k + 1) as f64;
+            cdf += term;
+        }
+        1.0 - 2.0 * cdf
+    };
+    let mut j = 0;
+    while j + 1 < n / 2 && coverage(j + 1) >= 0.95 {
+        j += 1;
+    }
+    Some(Interval { median, lo: v[j], hi: v[n - 1 - j], confidence: coverage(j) })
+}
+
 /// Fraction of positions where two masks disagree: for shadows, the share
 /// of pixels classified lit in one image and shadowed in the other.
 pub fn misclassified_fraction(reference: &[bool], test: &[bool]) -> Result<f64, crate::EvalError> {

@@ -12,6 +12,10 @@ pub struct SweepPoint {
     pub setting: Vec<(String, String)>,
     /// Cost: frame or pass time in milliseconds (median).
     pub ms: f64,
+    /// The median's confidence interval in milliseconds, where the time was
+    /// measured in rounds ([`crate::median_interval`]); settings whose
+    /// intervals overlap tie on time.
+    pub ms_interval: Option<(f64, f64)>,
     /// Error against the ground truth (the sweep says which metric).
     pub error: f64,
 }
@@ -49,29 +53,61 @@ impl Sweep {
             label: label.into(),
             setting: setting.iter().map(|(k, v)| (k.to_string(), v.clone())).collect(),
             ms,
+            ms_interval: None,
             error,
         });
     }
 
-    /// Indices of the Pareto front, by increasing time: the points that no
-    /// other point beats on both time and error. A point with NaN in either
-    /// is never on the front.
+    /// [`Self::push`] with the time measured in rounds: the median and its
+    /// confidence interval.
+    pub fn push_timed(
+        &mut self,
+        label: impl Into<String>,
+        setting: &[(&str, String)],
+        time: &crate::Interval,
+        error: f64,
+    ) {
+        self.push(label, setting, time.median, error);
+        self.points.last_mut().expect("pushed").ms_interval = Some((time.lo, time.hi));
+    }
+
+    /// The time interval of point `i`: its confidence interval, or the
+    /// single median.
+    fn span(&self, i: usize) -> (f64, f64) {
+        let p = &self.points[i];
+        p.ms_interval.unwrap_or((p.ms, p.ms))
+    }
+
+    /// Whether point `j` beats point `i`: no worse on error, not surely
+    /// slower (its interval does not lie wholly above `i`'s), and better on
+    /// one of them (less error, or surely faster). Without intervals this
+    /// is the usual dominance.
+    fn dominates(&self, j: usize, i: usize) -> bool {
+        let (pj, pi) = (&self.points[j], &self.points[i]);
+        let ((lo_j, hi_j), (lo_i, hi_i)) = (self.span(j), self.span(i));
+        let surely_faster = hi_j < lo_i;
+        pj.error <= pi.error && lo_j <= hi_i && (pj.error < pi.error || surely_faster)
+    }
+
+    /// Indices of the Pareto front, by increasing time: the points no
+    /// other point beats ([`Self::dominates`]: with intervals, a setting is
+    /// faster than another only when their intervals separate, so settings
+    /// that tie on time are ranked by error alone). A point with NaN in
+    /// either is never on the front.
     pub fn pareto_front(&self) -> Vec<usize> {
-        let mut idx: Vec<usize> = (0..self.points.len())
-            .filter(|&i| self.points[i].ms.is_finite() && self.points[i].error.is_finite())
+        let finite = |i: usize| self.points[i].ms.is_finite() && self.points[i].error.is_finite();
+        let mut front: Vec<usize> = (0..self.points.len())
+            .filter(|&i| finite(i))
+            .filter(|&i| !(0..self.points.len()).any(|j| j != i && finite(j) && self.dominates(j, i)))
             .collect();
-        idx.sort_by(|&a, &b| {
+        front.sort_by(|&a, &b| {
             let (pa, pb) = (&self.points[a], &self.points[b]);
             pa.ms.total_cmp(&pb.ms).then(pa.error.total_cmp(&pb.error))
         });
-        let mut front = Vec::new();
-        let mut best = f64::INFINITY;
-        for i in idx {
-            if self.points[i].error < best {
-                best = self.points[i].error;
-                front.push(i);
-            }
-        }
+        // Equal points: keep the first.
+        front.dedup_by(|a, b| {
+            self.points[*a].ms == self.points[*b].ms && self.points[*a].error == self.points[*b].error
+        });
         front
     }
 
@@ -94,8 +130,14 @@ impl Sweep {
             }
         }
         let mut s = String::new();
-        let header: Vec<&str> =
-            ["label"].into_iter().chain(keys.iter().copied()).chain(["ms", "error", "pareto"]).collect();
+        let intervals = self.points.iter().any(|p| p.ms_interval.is_some());
+        let time_columns: &[&str] = if intervals { &["ms", "ms_lo", "ms_hi"] } else { &["ms"] };
+        let header: Vec<&str> = ["label"]
+            .into_iter()
+            .chain(keys.iter().copied())
+            .chain(time_columns.iter().copied())
+            .chain(["error", "pareto"])
+            .collect();
         writeln!(s, "{}", header.join(",")).unwrap();
         for (i, p) in self.points.iter().enumerate() {
             let mut row = vec![csv_field(&p.label)];
@@ -103,6 +145,13 @@ impl Sweep {
                 row.push(p.setting.iter().find(|(n, _)| n == k).map(|(_, v)| csv_field(v)).unwrap_or_default());
             }
             row.push(format!("{:.6}", p.ms));
+            if intervals {
+                let (lo, hi) = p
+                    .ms_interval
+                    .map_or((String::new(), String::new()), |(lo, hi)| (format!("{lo:.6}"), format!("{hi:.6}")));
+                row.push(lo);
+                row.push(hi);
+            }
             row.push(format!("{:.6e}", p.error));
             row.push(front.contains(&i).to_string());
             writeln!(s, "{}", row.join(",")).unwrap();
