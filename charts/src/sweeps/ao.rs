@@ -115,7 +115,7 @@ pub fn run(ctx: &GpuContext) -> Result<Sweep, String> {
     let costs = frame_times(ctx, &settings, SIZE, INTERVAL_ROUNDS)?;
     for ((label, sets), time) in settings.iter().zip(costs) {
         let (mean, flip) = error(&gpu(ctx, sets, SIZE)?, &reference, SIZE)?;
-        sweep.push_timed(label.clone(), &[("settings", sets.join(" ")), ("flip", format!("{flip:.4}"))], &time, mean);
+        sweep.push(label.clone(), &[("settings", sets.join(" ")), ("flip", format!("{flip:.4}"))], time, mean);
     }
     Ok(sweep)
 }

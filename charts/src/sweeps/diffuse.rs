@@ -11,7 +11,8 @@ const SIZES: [u32; 3] = [128, 256, 512];
 
 /// Error is the FLIP mean of the GPU image against lucent-reference's image
 /// of the same scene and size (no shadows, as the forward pass has none);
-/// time is the median GPU time of the forward pass.
+/// time is the GPU time of the forward pass, the median of interleaved
+/// rounds with its interval.
 pub fn run(ctx: &GpuContext) -> Result<Sweep, String> {
     let mut sweep = Sweep::new(
         "diffuse",
@@ -20,15 +21,19 @@ pub fn run(ctx: &GpuContext) -> Result<Sweep, String> {
         "forward pass",
     );
     let knobs = knobs_for::<Diffuse>(&[]).map_err(|e| e.to_string())?;
-    for size in SIZES {
-        let (gpu, times, _) = render_image::<Diffuse>(ctx, &knobs, (size, size), 31).map_err(|e| e.to_string())?;
+    let times = super::interleaved_times(SIZES.len(), |i| {
+        let (_, times, _) =
+            render_image::<Diffuse>(ctx, &knobs, (SIZES[i], SIZES[i]), 11).map_err(|e| e.to_string())?;
+        times.pass_median_ms("forward").or(times.median_ms()).ok_or_else(|| "no frame time".into())
+    })?;
+    for (size, time) in SIZES.into_iter().zip(times) {
+        let (gpu, _, _) = render_image::<Diffuse>(ctx, &knobs, (size, size), 1).map_err(|e| e.to_string())?;
         let mut scene = Diffuse::scene(&knobs).map_err(|e| e.to_string())?;
         scene.camera = Diffuse::initial_view().camera(1.0);
         let settings = RenderSettings { shadows: false, ..RenderSettings::new(size, size) };
         let reference = render(&scene, &settings, &Uniform(DVec3::ZERO)).map_err(|e| e.to_string())?.to_srgb8();
         let error = f64::from(flip(&reference, &gpu).map_err(|e| e.to_string())?.stats.mean);
-        let ms = times.pass_median_ms("forward").or(times.median_ms()).ok_or("no frame time")?;
-        sweep.push(format!("{size} px"), &[("size", format!("{size}x{size}"))], ms, error);
+        sweep.push(format!("{size} px"), &[("size", format!("{size}x{size}"))], time, error);
     }
     Ok(sweep)
 }

@@ -8,13 +8,13 @@
 //! GPU, with only `method` and `wavelengths` changed. The error is the FLIP
 //! mean of the whole image against the 64-wavelength image (the sphere
 //! covers about 45% of it; the background is the same in both); the cost is
-//! the median GPU time of the forward pass (31 frames, the first left out,
-//! median of [`super::TIMING_ROUNDS`] interleaved rounds). The per-channel
+//! the median GPU time of the forward pass (11 frames, the first left out,
+//! median of [`super::INTERVAL_ROUNDS`] interleaved rounds). The per-channel
 //! method refracts the three ratios themselves, the spectral ones a Cauchy
 //! index fitted through them, so N = 3 differs from the reference by that
 //! fit as well as by its sampling.
 
-use super::interleaved_medians;
+use super::interleaved_times;
 use lucent_demos::{GlslDispersion, knobs_for, render_image};
 use lucent_eval::{Sweep, flip};
 use lucent_gpu::GpuContext;
@@ -37,8 +37,8 @@ pub fn run(ctx: &GpuContext) -> Result<Sweep, String> {
         render_image::<GlslDispersion>(ctx, &knobs, (256, 256), frames).map_err(|e| e.to_string())
     };
     let (reference, _, _) = render(REFERENCE, 1)?;
-    let times = interleaved_medians(COUNTS.len(), |i| {
-        let (_, times, _) = render(COUNTS[i], 31)?;
+    let times = interleaved_times(COUNTS.len(), |i| {
+        let (_, times, _) = render(COUNTS[i], 11)?;
         times.pass_median_ms("forward").or(times.median_ms()).ok_or_else(|| "no frame time".into())
     })?;
     let mut sweep = Sweep::new(

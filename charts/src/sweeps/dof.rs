@@ -3,7 +3,7 @@
 //! camera traced with 256 lens and pixel samples per pixel, by FLIP mean,
 //! against the GPU time of the demo's passes at 256x256.
 
-use super::interleaved_medians;
+use super::interleaved_times;
 use lucent_demos::{Demo, DepthOfFieldDemo, knobs_for, render_image};
 use lucent_eval::Sweep;
 use lucent_gpu::GpuContext;
@@ -62,7 +62,7 @@ pub fn run(ctx: &GpuContext) -> Result<Sweep, String> {
     .into_iter()
     .map(|(label, s)| (label.to_string(), s.into_iter().map(String::from).collect()))
     .collect();
-    let costs = interleaved_medians(settings.len(), |i| {
+    let costs = interleaved_times(settings.len(), |i| {
         let knobs = knobs_for::<DepthOfFieldDemo>(&settings[i].1).map_err(|e| e.to_string())?;
         let (_, times, passes) =
             render_image::<DepthOfFieldDemo>(ctx, &knobs, (SIZE, SIZE), 3).map_err(|e| e.to_string())?;

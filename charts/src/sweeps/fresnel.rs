@@ -15,13 +15,13 @@
 //! `fresnel_dielectric` on the same inputs against f64 (and so the log axis
 //! has something to draw). The cost of each is the GPU time of a compute
 //! pass evaluating it on all the inputs (timestamp queries; median of 9
-//! runs, of [`super::TIMING_ROUNDS`] interleaved rounds).
+//! runs, of [`super::INTERVAL_ROUNDS`] interleaved rounds).
 //!
 //! The naive Schlick, `R0 + (1 - R0)(1 - cos_i)^5` with the incident
 //! cosine even inside the medium, is drawn too, for what it gets wrong:
 //! it never reflects totally.
 
-use super::interleaved_medians;
+use super::interleaved_times;
 use lucent_eval::Sweep;
 use lucent_gpu::{GpuContext, PassTimer, WgslProbe};
 use lucent_light::{fresnel_dielectric, fresnel_schlick, wgsl};
@@ -122,7 +122,7 @@ pub fn run(ctx: &GpuContext) -> Result<Sweep, String> {
         .collect::<Result<Vec<_>, _>>()?;
     let mut timer = PassTimer::new(ctx, 1);
     let mut exact_gpu = Vec::new();
-    let times = interleaved_medians(probes.len(), |i| {
+    let times = interleaved_times(probes.len(), |i| {
         let mut runs = Vec::with_capacity(RUNS);
         for _ in 0..RUNS {
             let out = probes[i].run(ctx, Some(&mut timer)).map_err(err)?;

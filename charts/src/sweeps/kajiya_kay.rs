@@ -3,7 +3,7 @@
 //! against the analytic model, each against the GPU time of the `hlslanis`
 //! demo's forward pass.
 
-use super::{as_uploaded, interleaved_medians};
+use super::{as_uploaded, interleaved_times};
 use lucent_demos::{HlslAnis, knobs_for, render_image};
 use lucent_eval::Sweep;
 use lucent_gpu::{GpuContext, ModelSample, evaluate_model};
@@ -56,12 +56,12 @@ pub fn gpu_error(ctx: &GpuContext, inputs: &[ModelInput]) -> Result<(f64, f64), 
     })))
 }
 
-/// Median GPU time of the `hlslanis` forward pass at 256x256 (31 frames,
+/// Median GPU time of the `hlslanis` forward pass at 256x256 (11 frames,
 /// the first left out) with the knobs `sets`; [`run`] takes the median of
-/// [`super::TIMING_ROUNDS`] interleaved rounds of it.
+/// [`super::INTERVAL_ROUNDS`] interleaved rounds of it.
 fn forward_ms(ctx: &GpuContext, sets: &[String]) -> Result<f64, String> {
     let knobs = knobs_for::<HlslAnis>(sets).map_err(|e| e.to_string())?;
-    let (_, times, _) = render_image::<HlslAnis>(ctx, &knobs, (256, 256), 31).map_err(|e| e.to_string())?;
+    let (_, times, _) = render_image::<HlslAnis>(ctx, &knobs, (256, 256), 11).map_err(|e| e.to_string())?;
     times.pass_median_ms("forward").or(times.median_ms()).ok_or_else(|| "no frame time".into())
 }
 
@@ -80,7 +80,7 @@ pub fn run(ctx: &GpuContext) -> Result<Sweep, String> {
     let exponent = format!("exponent={EXPONENT}");
     let mut knobs = vec![vec!["method=analytic".to_string(), exponent.clone()]];
     knobs.extend(LUT_SIZES.map(|size| vec!["method=lut".into(), format!("lut_size={size}"), exponent.clone()]));
-    let times = interleaved_medians(knobs.len(), |i| forward_ms(ctx, &knobs[i]))?;
+    let times = interleaved_times(knobs.len(), |i| forward_ms(ctx, &knobs[i]))?;
     let (max, mean) = gpu_error(ctx, &inputs)?;
     sweep.push(
         "analytic",

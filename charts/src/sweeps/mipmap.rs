@@ -14,7 +14,7 @@
 //! average out over 64 samples). It does not favour the mipmapped settings:
 //! their blur is a whole pixel wide and isotropic, the reference's is not.
 
-use super::interleaved_medians;
+use super::interleaved_times;
 use lucent_demos::{Demo, FrameTarget, TextureDemo, knobs_for, render_image};
 use lucent_eval::{Sweep, flip};
 use lucent_gpu::{GpuContext, PassTimer, RenderTarget, read_texture, wgpu};
@@ -66,18 +66,18 @@ pub fn reference(ctx: &GpuContext) -> Result<image::RgbaImage, String> {
     }))
 }
 
-/// Median GPU time of the demo's forward pass at `SIZE` (31 frames, the
+/// Median GPU time of the demo's forward pass at `SIZE` (11 frames, the
 /// first left out) with the knobs `sets`.
 fn forward_ms(ctx: &GpuContext, sets: &[&str]) -> Result<f64, String> {
     let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
     let knobs = knobs_for::<TextureDemo>(&sets).map_err(|e| e.to_string())?;
-    let (_, times, _) = render_image::<TextureDemo>(ctx, &knobs, (SIZE, SIZE), 31).map_err(|e| e.to_string())?;
+    let (_, times, _) = render_image::<TextureDemo>(ctx, &knobs, (SIZE, SIZE), 11).map_err(|e| e.to_string())?;
     times.pass_median_ms("forward").or(times.median_ms()).ok_or_else(|| "no frame time".into())
 }
 
 /// `mipmap`: FLIP mean against the supersampled reference of each setting,
 /// against the forward pass's GPU time (the median of
-/// [`super::TIMING_ROUNDS`] interleaved rounds).
+/// [`super::INTERVAL_ROUNDS`] interleaved rounds).
 pub fn run(ctx: &GpuContext) -> Result<Sweep, String> {
     let mut sweep = Sweep::new(
         "mipmap",
@@ -86,7 +86,7 @@ pub fn run(ctx: &GpuContext) -> Result<Sweep, String> {
         "texture forward pass, 256x256",
     );
     let reference = reference(ctx)?;
-    let times = interleaved_medians(SETTINGS.len(), |i| forward_ms(ctx, &SETTINGS[i].1))?;
+    let times = interleaved_times(SETTINGS.len(), |i| forward_ms(ctx, &SETTINGS[i].1))?;
     for ((label, sets), ms) in SETTINGS.iter().zip(times) {
         let sets_owned: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
         let knobs = knobs_for::<TextureDemo>(&sets_owned).map_err(|e| e.to_string())?;

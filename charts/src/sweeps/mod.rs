@@ -21,26 +21,18 @@ pub fn as_uploaded(lut: &Lut2d) -> Lut2d {
     lut.map(|t| t.map(|v| half::f16::from_f32(v).to_f32()))
 }
 
-/// Rounds of timing per setting: see [`interleaved_medians`].
-pub const TIMING_ROUNDS: usize = 3;
-
-/// Times `settings` settings in [`TIMING_ROUNDS`] interleaved rounds (every
-/// setting once per round, in order) and returns each setting's median over
-/// the rounds. `time(i)` is one measurement of setting `i` (itself a median
-/// over frames). On a shared machine a burst of load then lands on one
-/// round of several settings rather than on every frame of one, and the
-/// median over rounds drops it.
-pub fn interleaved_medians(
+/// Times `settings` settings in [`INTERVAL_ROUNDS`] interleaved rounds
+/// (every setting once per round, in order) and returns each setting's
+/// median with its 95% interval. `time(i)` is one measurement of setting
+/// `i` (itself a median over frames). On a shared machine a burst of load
+/// then lands on one round of several settings rather than on every frame
+/// of one; the median over rounds drops it, and the interval says how far
+/// apart two settings must be to rank.
+pub fn interleaved_times(
     settings: usize,
-    mut time: impl FnMut(usize) -> Result<f64, String>,
-) -> Result<Vec<f64>, String> {
-    let mut samples = vec![Vec::with_capacity(TIMING_ROUNDS); settings];
-    for _ in 0..TIMING_ROUNDS {
-        for (i, s) in samples.iter_mut().enumerate() {
-            s.push(time(i)?);
-        }
-    }
-    samples.iter().map(|s| lucent_eval::median_after_warmup(s, 0).ok_or_else(|| "no finite time".to_string())).collect()
+    time: impl FnMut(usize) -> Result<f64, String>,
+) -> Result<Vec<lucent_eval::Interval>, String> {
+    interleaved_intervals(settings, INTERVAL_ROUNDS, time)
 }
 
 /// Rounds of timing per setting for [`interleaved_intervals`]: 9 is the
@@ -48,7 +40,7 @@ pub fn interleaved_medians(
 /// second-largest time holds the median with 95% confidence (96.1%).
 pub const INTERVAL_ROUNDS: usize = 9;
 
-/// [`interleaved_medians`] with `rounds` rounds, and each setting's median
+/// [`interleaved_times`] with `rounds` rounds: each setting's median
 /// with its confidence interval (`lucent_eval::median_interval`): two
 /// settings rank only where their intervals separate.
 pub fn interleaved_intervals(

@@ -6,10 +6,10 @@
 //! light's depth range grows.
 //!
 //! The cost is the frame that draws the map: the depth pass (drawn once per
-//! demo, so each round of [`super::interleaved_medians`] times a fresh
+//! demo, so each round of [`super::interleaved_times`] times a fresh
 //! demo) plus the eye pass's median over the round's frames.
 
-use super::interleaved_medians;
+use super::interleaved_times;
 use crate::SeriesChart;
 use lucent_demos::{Demo, HwShadowMap, Knobs, SHADOW_TARGET, knobs_for, render_float, render_image};
 use lucent_eval::{ShadowErrors, Sweep, shadow_errors};
@@ -94,9 +94,10 @@ pub fn errors(
     shadow_errors(&gpu, &reference.linear, object).map_err(|e| e.to_string())
 }
 
-/// Median cost of a frame that draws the map, per setting, interleaved.
-fn frame_costs(ctx: &GpuContext, settings: &[Vec<String>]) -> Result<Vec<f64>, String> {
-    interleaved_medians(settings.len(), |i| {
+/// Median cost of a frame that draws the map, with its interval, per
+/// setting, interleaved.
+fn frame_costs(ctx: &GpuContext, settings: &[Vec<String>]) -> Result<Vec<lucent_eval::Interval>, String> {
+    interleaved_times(settings.len(), |i| {
         let (_, times, _) = render_image::<HwShadowMap>(ctx, &knobs(&settings[i])?, (TIMING_SIZE, TIMING_SIZE), 4)
             .map_err(|e| e.to_string())?;
         let map = times.pass_median_ms("shadow map").ok_or("no shadow-map time")?;

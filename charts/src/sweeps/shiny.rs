@@ -9,8 +9,9 @@ use lucent_light::{Model, ModelTextures, random_inputs};
 const EXPONENTS: [f64; 10] = [1.0, 2.0, 4.0, 8.0, 16.0, 32.0, 64.0, 128.0, 256.0, 512.0];
 
 /// Sweeps the exponent: error is the largest |GPU - f64| over 10,000 random
-/// inputs at that exponent; time is the median GPU time of the `shiny`
-/// demo's forward pass at 256x256.
+/// inputs at that exponent; time is the GPU time of the `shiny` demo's
+/// forward pass at 256x256, the median of interleaved rounds with its
+/// interval.
 pub fn run(ctx: &GpuContext) -> Result<Sweep, String> {
     let mut sweep = Sweep::new(
         "shiny",
@@ -18,7 +19,12 @@ pub fn run(ctx: &GpuContext) -> Result<Sweep, String> {
         "max |GPU - f64| over 10k inputs",
         "forward pass, 256x256",
     );
-    for e in EXPONENTS {
+    let times = super::interleaved_times(EXPONENTS.len(), |i| {
+        let knobs = knobs_for::<Shiny>(&[format!("exponent={}", EXPONENTS[i])]).map_err(|e| e.to_string())?;
+        let (_, times, _) = render_image::<Shiny>(ctx, &knobs, (256, 256), 11).map_err(|e| e.to_string())?;
+        times.pass_median_ms("forward").or(times.median_ms()).ok_or_else(|| "no frame time".into())
+    })?;
+    for (e, time) in EXPONENTS.into_iter().zip(times) {
         let inputs = random_inputs(10_000, 7, (e, e));
         let samples: Vec<ModelSample> = inputs.iter().map(ModelSample::from).collect();
         let gpu = evaluate_model(ctx, Model::Shiny, &samples, &[]).map_err(|e| e.to_string())?;
@@ -31,10 +37,7 @@ pub fn run(ctx: &GpuContext) -> Result<Sweep, String> {
                     .max_element()
             })
             .fold(0.0, f64::max);
-        let knobs = knobs_for::<Shiny>(&[format!("exponent={e}")]).map_err(|e| e.to_string())?;
-        let (_, times, _) = render_image::<Shiny>(ctx, &knobs, (256, 256), 31).map_err(|e| e.to_string())?;
-        let ms = times.pass_median_ms("forward").or(times.median_ms()).ok_or("no frame time")?;
-        sweep.push(format!("e={e}"), &[("exponent", e.to_string())], ms, error);
+        sweep.push(format!("e={e}"), &[("exponent", e.to_string())], time, error);
     }
     Ok(sweep)
 }

@@ -17,7 +17,7 @@
 //! a forward pass drawing a bubble; `thinfilm-thickness` charts the error
 //! against thickness.
 
-use super::{as_uploaded, interleaved_medians};
+use super::{as_uploaded, interleaved_times};
 use crate::SeriesChart;
 use glam::{DVec3, Mat4, Vec3};
 use lucent_demos::FrameTimes;
@@ -202,8 +202,8 @@ pub fn time_bubble(
 }
 
 /// `thinfilm`: each method's mean ΔE2000 against the median GPU time of a
-/// forward pass drawing the 256x256 bubble (31 frames, the first left out;
-/// the median of [`super::TIMING_ROUNDS`] interleaved rounds).
+/// forward pass drawing the 256x256 bubble (11 frames, the first left out;
+/// the median of [`super::INTERVAL_ROUNDS`] interleaved rounds).
 pub fn run(ctx: &GpuContext) -> Result<Sweep, String> {
     let mut sweep = Sweep::new(
         "thinfilm",
@@ -213,8 +213,8 @@ pub fn run(ctx: &GpuContext) -> Result<Sweep, String> {
     );
     let fringes = as_uploaded(&fringe_table());
     let methods = Method::all();
-    let times = interleaved_medians(methods.len(), |i| {
-        let (times, _) = time_bubble(ctx, methods[i], 256, 31)?;
+    let times = interleaved_times(methods.len(), |i| {
+        let (times, _) = time_bubble(ctx, methods[i], 256, 11)?;
         times.pass_median_ms("forward").or(times.median_ms()).ok_or_else(|| "no frame time".into())
     })?;
     for (method, ms) in methods.into_iter().zip(times) {

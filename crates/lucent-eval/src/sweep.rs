@@ -20,6 +20,35 @@ pub struct SweepPoint {
     pub error: f64,
 }
 
+/// A setting's cost: a median in milliseconds, with its confidence
+/// interval when it was measured in rounds (from a
+/// [`crate::Interval`]; a bare `f64` has none).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Timed {
+    /// The median, milliseconds.
+    pub ms: f64,
+    /// Its confidence interval, milliseconds.
+    pub interval: Option<(f64, f64)>,
+}
+
+impl From<f64> for Timed {
+    fn from(ms: f64) -> Self {
+        Self { ms, interval: None }
+    }
+}
+
+impl From<crate::Interval> for Timed {
+    fn from(i: crate::Interval) -> Self {
+        Self { ms: i.median, interval: Some((i.lo, i.hi)) }
+    }
+}
+
+impl From<&crate::Interval> for Timed {
+    fn from(i: &crate::Interval) -> Self {
+        (*i).into()
+    }
+}
+
 /// A named sweep with its axes' meaning.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Sweep {
@@ -48,27 +77,15 @@ impl Sweep {
     }
 
     /// Records a measurement.
-    pub fn push(&mut self, label: impl Into<String>, setting: &[(&str, String)], ms: f64, error: f64) {
+    pub fn push(&mut self, label: impl Into<String>, setting: &[(&str, String)], time: impl Into<Timed>, error: f64) {
+        let time = time.into();
         self.points.push(SweepPoint {
             label: label.into(),
             setting: setting.iter().map(|(k, v)| (k.to_string(), v.clone())).collect(),
-            ms,
-            ms_interval: None,
+            ms: time.ms,
+            ms_interval: time.interval,
             error,
         });
-    }
-
-    /// [`Self::push`] with the time measured in rounds: the median and its
-    /// confidence interval.
-    pub fn push_timed(
-        &mut self,
-        label: impl Into<String>,
-        setting: &[(&str, String)],
-        time: &crate::Interval,
-        error: f64,
-    ) {
-        self.push(label, setting, time.median, error);
-        self.points.last_mut().expect("pushed").ms_interval = Some((time.lo, time.hi));
     }
 
     /// The time interval of point `i`: its confidence interval, or the

@@ -67,12 +67,12 @@ fn settings_whose_times_overlap_are_ranked_by_error_alone() {
     let interval = |median: f64, lo: f64, hi: f64| lucent_eval::Interval { median, lo, hi, confidence: 0.95 };
     let mut sweep = Sweep::new("t", "t", "error", "time");
     // a is faster by median but ties with b within noise; b is more accurate.
-    sweep.push_timed("a", &[], &interval(10.0, 8.0, 14.0), 0.02);
-    sweep.push_timed("b", &[], &interval(12.0, 9.0, 15.0), 0.01);
+    sweep.push("a", &[], interval(10.0, 8.0, 14.0), 0.02);
+    sweep.push("b", &[], interval(12.0, 9.0, 15.0), 0.01);
     // c is surely faster than both, and worse: it stays on the front.
-    sweep.push_timed("c", &[], &interval(3.0, 2.9, 3.1), 0.05);
+    sweep.push("c", &[], interval(3.0, 2.9, 3.1), 0.05);
     // d is surely slower than b and worse: dominated.
-    sweep.push_timed("d", &[], &interval(30.0, 29.0, 31.0), 0.015);
+    sweep.push("d", &[], interval(30.0, 29.0, 31.0), 0.015);
     let front: Vec<&str> = sweep.pareto_front().iter().map(|&i| sweep.points[i].label.as_str()).collect();
     assert_eq!(front, ["c", "b"]);
     // Without intervals a's lower median would keep it on the front.
