@@ -152,4 +152,45 @@ fn the_ambient_occlusion_figures_are_the_chart() {
             error("gtao 4x8 raw")
         ),
     );
+    let row = |label: &str| ao.iter().find(|r| r["label"] == label).unwrap_or_else(|| panic!("no row {label}"));
+    let ms = |label: &str| number(row(label), "ms");
+    let span = |label: &str| (number(row(label), "ms_lo"), number(row(label), "ms_hi"));
+    assert_says(
+        &readme,
+        &format!(
+            "{:.0} ms with the per-vertex discs, {:.0} ms with GTAO 4x8 and {:.0} ms with the per-pixel gather, against {:.1} ms without AO",
+            ms("disc 1 pass per vertex"),
+            ms("gtao 4x8"),
+            (ms("disc 1 pass") / 10.0).round() * 10.0,
+            ms("no AO")
+        ),
+    );
+    // The ties the README names must be ties in the CSV's intervals.
+    let overlap = |a: &str, b: &str| {
+        let ((a0, a1), (b0, b1)) = (span(a), span(b));
+        a0 <= b1 && b0 <= a1
+    };
+    assert!(overlap("gtao 2x4", "disc 1 pass per vertex") && overlap("gtao 4x8", "gtao 4x8 raw"));
+    assert!(overlap("disc 1 pass", "disc 1 pass detail 1") && overlap("disc 1 pass", "disc 1 pass detail 4"));
+    let (g, d) = (span("gtao 2x4"), span("disc 1 pass per vertex"));
+    assert_says(
+        &readme,
+        &format!(
+            "({:.0} ms, interval {:.0} to {:.0}, against {:.0}, {:.0} to {:.0})",
+            ms("gtao 2x4"),
+            g.0,
+            g.1,
+            ms("disc 1 pass per vertex"),
+            d.0,
+            d.1
+        ),
+    );
+    assert_says(
+        &readme,
+        &format!(
+            "(4x8 with and without it: {:.0} and {:.0} ms, intervals overlapping)",
+            ms("gtao 4x8"),
+            ms("gtao 4x8 raw")
+        ),
+    );
 }
