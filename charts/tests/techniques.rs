@@ -124,12 +124,15 @@ fn gpu_the_thin_film_sweep_writes_one_row_per_method() {
     let csv = std::fs::read_to_string(out.join("thinfilm.csv")).unwrap();
     let mut lines = csv.lines();
     let header: Vec<&str> = lines.next().unwrap().split(',').collect();
-    assert_eq!(header, ["label", "method", "wavelengths", "max_de2000", "ms", "error", "pareto"]);
+    assert_eq!(header, ["label", "method", "wavelengths", "max_de2000", "ms", "ms_lo", "ms_hi", "error", "pareto"]);
     let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
     let labels: Vec<&str> = rows.iter().map(|r| r[0]).collect();
     assert_eq!(labels, ["RGB", "texture", "N=4", "N=8", "N=16", "N=32", "N=64"], "{csv}");
-    let (ms, err) = (|r: &[&str]| r[4].parse::<f64>().unwrap(), |r: &[&str]| r[5].parse::<f64>().unwrap());
-    assert!(rows.iter().all(|r| ms(r) > 0.0 && err(r).is_finite()), "{csv}");
+    let num = |r: &[&str], i: usize| r[i].parse::<f64>().unwrap();
+    let err = |r: &[&str]| num(r, 7);
+    // Each median lies inside its interval.
+    assert!(rows.iter().all(|r| 0.0 < num(r, 5) && num(r, 5) <= num(r, 4) && num(r, 4) <= num(r, 6)), "{csv}");
+    assert!(rows.iter().all(|r| err(r).is_finite()), "{csv}");
     assert!(err(&rows[5]) < err(&rows[2]), "N=32 is not below N=4:\n{csv}");
     let index = std::fs::read_to_string(out.join("index.md")).unwrap();
     assert!(index.contains("![thinfilm](thinfilm.svg)"));
@@ -165,14 +168,30 @@ fn gpu_the_kajiya_kay_sweep_writes_one_row_per_setting() {
     let csv = std::fs::read_to_string(out.join("kajiyakay.csv")).unwrap();
     let mut lines = csv.lines();
     let header: Vec<&str> = lines.next().unwrap().split(',').collect();
-    assert_eq!(header, ["label", "method", "lut_size", "exponent", "compared", "mean_error", "ms", "error", "pareto"]);
+    assert_eq!(
+        header,
+        [
+            "label",
+            "method",
+            "lut_size",
+            "exponent",
+            "compared",
+            "mean_error",
+            "ms",
+            "ms_lo",
+            "ms_hi",
+            "error",
+            "pareto"
+        ]
+    );
     let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
     assert_eq!(rows.len(), 1 + LUT_SIZES.len(), "{csv}");
-    let err = |label: &str| rows.iter().find(|r| r[0] == label).unwrap()[7].parse::<f64>().unwrap();
+    let err = |label: &str| rows.iter().find(|r| r[0] == label).unwrap()[9].parse::<f64>().unwrap();
     assert!(err("LUT 256") < err("LUT 8"), "{csv}");
     // The analytic WGSL is an f32 evaluation of the same formula.
     assert!(err("analytic") < 1e-3, "{csv}");
-    assert!(rows.iter().all(|r| r[6].parse::<f64>().unwrap() > 0.0), "{csv}");
+    let num = |r: &[&str], i: usize| r[i].parse::<f64>().unwrap();
+    assert!(rows.iter().all(|r| 0.0 < num(r, 7) && num(r, 7) <= num(r, 6) && num(r, 6) <= num(r, 8)), "{csv}");
 }
 
 #[test]
