@@ -830,9 +830,14 @@ impl DiscAo {
         if passes == 0 || passes > lucent_ao::MAX_PASSES {
             return Err(GpuError::Scene(format!("disc AO passes = {passes}; use 1, 2 or 3")));
         }
+        self.uploaded("the disc passes")
+    }
+
+    /// The uploaded tree's buffers, or an error naming `what` was asked too early.
+    fn uploaded(&self, what: &str) -> Result<&DiscBuffers, GpuError> {
         self.buffers
             .as_ref()
-            .ok_or_else(|| GpuError::Scene("the disc passes were recorded before upload: upload a tree first".into()))
+            .ok_or_else(|| GpuError::Scene(format!("{what} before upload: upload a tree first (DiscAo::upload)")))
     }
 
     /// Records `count` element passes into `pass`: pass k writes the buffer
@@ -884,9 +889,7 @@ impl DiscAo {
         images: &AoImages,
         timestamps: Option<wgpu::RenderPassTimestampWrites<'_>>,
     ) -> Result<(), GpuError> {
-        let Some(b) = &self.buffers else {
-            return Err(GpuError::Scene("DiscAo::encode_pixels before upload: upload a tree first".into()));
-        };
+        let b = self.uploaded("DiscAo::encode_pixels")?;
         let group = ctx.device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some("disc pixels"),
             layout: &screen.disc_layout,
@@ -902,9 +905,7 @@ impl DiscAo {
 
     /// Reads back [`Self::vertex_ao`].
     pub fn read_vertex_ao(&self, ctx: &GpuContext) -> Result<Vec<f32>, GpuError> {
-        let Some(b) = &self.buffers else {
-            return Err(GpuError::Scene("DiscAo::read_vertex_ao before upload: upload a tree first".into()));
-        };
+        let b = self.uploaded("DiscAo::read_vertex_ao")?;
         read_buffer(ctx, &b.vertex_ao)
     }
 
@@ -913,9 +914,7 @@ impl DiscAo {
     /// pass (leaf order) and each node's weight, to compare with lucent-ao's
     /// CPU twin. Nothing to read for one pass.
     pub fn read_last_pass(&self, ctx: &GpuContext, passes: u32) -> Result<(Vec<f32>, Vec<f32>), GpuError> {
-        let Some(b) = &self.buffers else {
-            return Err(GpuError::Scene("DiscAo::read_last_pass before upload: upload a tree first".into()));
-        };
+        let b = self.uploaded("DiscAo::read_last_pass")?;
         let all = read_buffer(ctx, &b.ao[(passes.max(1) as usize - 1) % 2])?;
         let start = b.node_offset as usize;
         Ok((all[..b.elements].to_vec(), all[start..start + b.node_count() as usize].to_vec()))
