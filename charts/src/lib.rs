@@ -115,13 +115,18 @@ pub const SWEEPS: &[SweepDef] = &[
     },
     SweepDef {
         name: "thinfilm",
-        about: "thin-film colour of a soap film (1.33 in air) by RGB, the fringe texture and N = 4 to 64 wavelengths: mean CIEDE2000 against 128 wavelengths over 0 to 2000 nm and n.v = 1, 0.8, 0.6, 0.4, and the GPU time of a forward pass drawing a 256x256 bubble",
+        about: "thin-film colour of a soap film (1.33 in air) by RGB, the fringe texture and N = 4 to 128 wavelengths: mean CIEDE2000 against lucent-reference's spectral film (exact reflectance every 1 nm, tabulated CIE 1931 functions) over 0 to 2000 nm and n.v = 1, 0.8, 0.6, 0.4, and the GPU time of a forward pass drawing a 256x256 bubble",
         run: Runner::Gpu(|ctx| sweeps::thin_film::run(ctx).map(Into::into)),
     },
     SweepDef {
         name: "thinfilm-thickness",
         about: "the same thin-film errors against film thickness (mean over the four view cosines), one line per method; CPU only",
         run: Runner::Cpu(|| sweeps::thin_film::run_thickness().map(Into::into)),
+    },
+    SweepDef {
+        name: "cie-fit",
+        about: "the analytic fit of the CIE 1931 functions that the real-time spectral methods use, minus the tabulated 1 nm functions that lucent-reference integrates with, as a fraction of each function's peak; CPU only",
+        run: Runner::Cpu(|| sweeps::cie::run_fit().map(Into::into)),
     },
     SweepDef {
         name: "kajiyakay",

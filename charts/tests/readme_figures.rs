@@ -194,3 +194,51 @@ fn the_ambient_occlusion_figures_are_the_chart() {
         ),
     );
 }
+
+/// Two significant figures, as the README writes errors: 17, 8.0, 0.78.
+fn two_figures(x: f64) -> String {
+    if x >= 10.0 {
+        format!("{x:.0}")
+    } else if x >= 1.0 {
+        format!("{x:.1}")
+    } else {
+        format!("{x:.2}")
+    }
+}
+
+#[test]
+fn the_thin_film_figures_are_the_chart() {
+    let readme = readme();
+    let film = csv("thinfilm");
+    let row = |label: &str| film.iter().find(|r| r["label"] == label).unwrap_or_else(|| panic!("no row {label}"));
+    let error = |label: &str| two_figures(number(row(label), "error"));
+    assert_says(
+        &readme,
+        &format!(
+            "is {} for one wavelength per channel (RGB), {} for the original's fringe",
+            error("RGB"),
+            error("texture")
+        ),
+    );
+    let spectral: Vec<String> = ["N=4", "N=8", "N=16", "N=32", "N=64"].map(error).to_vec();
+    assert_says(
+        &readme,
+        &format!(
+            "texture, and {} and {} for 4, 8, 16, 32, 64 and 128 wavelengths",
+            spectral.join(", "),
+            error("N=128")
+        ),
+    );
+    let ms = |label: &str| number(row(label), "ms");
+    let (rgb, n32) = (row("RGB"), row("N=32"));
+    assert!(number(rgb, "ms_hi") < number(n32, "ms_lo"), "the README says the intervals are apart");
+    assert_says(
+        &readme,
+        &format!(
+            "32 cost {:.1} times RGB ({:.1} against {:.1} ms a frame, intervals apart)",
+            ms("N=32") / ms("RGB"),
+            ms("N=32"),
+            ms("RGB")
+        ),
+    );
+}

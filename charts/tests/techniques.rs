@@ -25,16 +25,25 @@ fn film_error(method: Method, range: std::ops::RangeInclusive<f64>) -> f64 {
     mean(thicknesses().into_iter().zip(e).filter(|(d, _)| range.contains(d)).flat_map(|(_, e)| e))
 }
 
+/// Against the CIE-table reference, the spectral method's error falls
+/// with N until it meets the error of its fitted CIE functions (about 0.19,
+/// lucent-reference's tests measure the same from the other side), and
+/// then stays there: more wavelengths cannot buy back the fit.
 #[test]
-fn spectral_film_error_falls_with_the_wavelength_count() {
+fn spectral_film_error_falls_with_the_wavelength_count_to_the_fits_floor() {
     let all = 0.0..=2000.0;
-    let by_n: Vec<(u32, f64)> = [4, 8, 16, 32, 64].map(|n| (n, film_error(Method::Spectral(n), all.clone()))).to_vec();
+    let by_n: Vec<(u32, f64)> =
+        [4, 8, 16, 32, 64, 128].map(|n| (n, film_error(Method::Spectral(n), all.clone()))).to_vec();
     eprintln!("mean CIEDE2000 by wavelength count: {by_n:?}");
-    for w in by_n.windows(2) {
+    for w in by_n[..4].windows(2) {
         assert!(w[1].1 < w[0].1, "N={} ({}) is not below N={} ({})", w[1].0, w[1].1, w[0].0, w[0].1);
     }
     // 32 wavelengths are below what anyone can see; 4 are not.
-    assert!(by_n[3].1 < 0.1 && by_n[0].1 > 5.0, "{by_n:?}");
+    assert!(by_n[3].1 < 0.3 && by_n[0].1 > 5.0, "{by_n:?}");
+    // 32, 64 and 128 sit on the fit's floor, within 3% of each other.
+    let floor = by_n[5].1;
+    assert!((0.15..0.25).contains(&floor), "{by_n:?}");
+    assert!(by_n[3..].iter().all(|(_, e)| (e / floor - 1.0).abs() < 0.03), "{by_n:?}");
 }
 
 #[test]
@@ -117,7 +126,7 @@ fn the_thickness_chart_runs_on_the_cpu_with_a_row_per_point() {
 fn gpu_the_thin_film_sweep_writes_one_row_per_method() {
     let out = out_dir("thinfilm-test");
     let written = run(&["thinfilm".to_string()], &out).unwrap_or_else(|e| panic!("{e}"));
-    assert!(written.iter().any(|l| l.starts_with("thinfilm: 7 points")), "{written:?}");
+    assert!(written.iter().any(|l| l.starts_with("thinfilm: 8 points")), "{written:?}");
     for ext in ["svg", "png", "csv"] {
         assert!(out.join(format!("thinfilm.{ext}")).exists(), "thinfilm.{ext} missing");
     }
@@ -127,7 +136,7 @@ fn gpu_the_thin_film_sweep_writes_one_row_per_method() {
     assert_eq!(header, ["label", "method", "wavelengths", "max_de2000", "ms", "ms_lo", "ms_hi", "error", "pareto"]);
     let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
     let labels: Vec<&str> = rows.iter().map(|r| r[0]).collect();
-    assert_eq!(labels, ["RGB", "texture", "N=4", "N=8", "N=16", "N=32", "N=64"], "{csv}");
+    assert_eq!(labels, ["RGB", "texture", "N=4", "N=8", "N=16", "N=32", "N=64", "N=128"], "{csv}");
     let num = |r: &[&str], i: usize| r[i].parse::<f64>().unwrap();
     let err = |r: &[&str]| num(r, 7);
     // Each median lies inside its interval.

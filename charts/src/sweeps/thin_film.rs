@@ -1,6 +1,15 @@
 //! Thin-film colour (9.ogl.glslthinfil): the RGB method, the fringe
-//! texture and N-wavelength spectral sums against a 128-wavelength spectral
-//! reference, for a soap film in air.
+//! texture and N-wavelength spectral sums against lucent-reference's
+//! spectral ground truth, for a soap film in air.
+//!
+//! The reference is the film's exact reflectance every 1 nm from 360 to
+//! 830 nm summed with the tabulated CIE 1931 functions
+//! (`lucent_reference::thin_film_color` with `Spectrum::cie_1931(1.0)`,
+//! what `render_spectral` shades a traced film with; its own error is below
+//! a CIEDE2000 of 0.002, tested). The spectral methods use lucent-light's
+//! analytic fit of the CIE functions, so as N grows their error falls to
+//! the fit's own, about 0.19, and no further: that floor is the price of
+//! the fit, and N = 128 is drawn to show it.
 //!
 //! The error of a method is the CIEDE2000 difference between its film
 //! colour and the reference's, over films 0 to 2000 nm thick (every 10 nm)
@@ -25,8 +34,8 @@ use lucent_eval::{Sweep, delta_e2000, linear_srgb_to_lab};
 use lucent_gpu::{ForwardRenderer, GpuContext, GpuTexture, PassTimer, RenderTarget, TextureSlot};
 use lucent_light::{
     FILM_RGB, FILM_SPECTRAL, FILM_TEXTURE, Lut2d, Material, Model, THIN_FILM_MAX_SAMPLES, film_color, fringe_texture,
-    thin_film_spectral,
 };
+use lucent_reference::{Spectrum, thin_film_color};
 use lucent_scene::{Camera, Mesh, Object, Scene, Surface, WorldLight};
 use std::time::Instant;
 
@@ -40,8 +49,8 @@ pub const VIEW_COSINES: [f64; 4] = [1.0, 0.8, 0.6, 0.4];
 pub const MAX_THICKNESS_NM: f64 = 2000.0;
 /// Thickness step, in nm.
 pub const THICKNESS_STEP_NM: f64 = 10.0;
-/// Wavelengths of the reference.
-pub const REFERENCE_SAMPLES: u32 = 128;
+/// The reference's wavelength step, nm (the CIE table's own).
+pub const REFERENCE_STEP_NM: f64 = 1.0;
 /// Texels of the fringe texture.
 pub const FRINGE_TEXELS: usize = 256;
 /// The fringe texture's largest view depth: the thickest film over the
@@ -50,8 +59,9 @@ pub const FRINGE_TEXELS: usize = 256;
 pub const FRINGE_MAX_DEPTH_NM: f64 = MAX_THICKNESS_NM / 0.4;
 /// The film thickness of the timed bubble (the cost does not depend on it).
 pub const BUBBLE_THICKNESS_NM: f64 = 1000.0;
-/// The wavelength counts of the spectral method (64 as a check on the trend).
-pub const SPECTRAL_COUNTS: [u32; 5] = [4, 8, 16, 32, 64];
+/// The wavelength counts of the spectral method (64 and 128 show the
+/// floor of the fitted CIE functions).
+pub const SPECTRAL_COUNTS: [u32; 6] = [4, 8, 16, 32, 64, 128];
 
 /// A way of colouring the film.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -128,17 +138,23 @@ fn lab(rgb: DVec3) -> [f64; 3] {
     linear_srgb_to_lab(rgb.to_array())
 }
 
-/// ΔE2000 of `method`'s film colour against the 128-wavelength reference,
-/// at each thickness of [`thicknesses`] (outer) and each of
-/// [`VIEW_COSINES`] (inner). The CPU evaluates every method in f64
+/// The reference colour of the film `thickness_nm` thick at `cos_i`.
+pub fn reference_color(spectrum: &Spectrum, cos_i: f64, thickness_nm: f64) -> DVec3 {
+    thin_film_color(cos_i, thickness_nm, N_FILM, N_SUBSTRATE, spectrum)
+}
+
+/// ΔE2000 of `method`'s film colour against the reference
+/// ([`reference_color`]), at each thickness of [`thicknesses`] (outer) and
+/// each of [`VIEW_COSINES`] (inner). The CPU evaluates every method in f64
 /// (`film_color`), the texture method through the half-float table.
 pub fn errors(method: Method, fringes: &Lut2d) -> Vec<[f64; 4]> {
+    let spectrum = Spectrum::cie_1931(REFERENCE_STEP_NM).expect("1 nm is a valid step");
     thicknesses()
         .into_iter()
         .map(|d| {
             let material = method.material(DVec3::ZERO, DVec3::ONE, 1.0, d);
             VIEW_COSINES.map(|c| {
-                let reference = thin_film_spectral(c, d, N_FILM, N_SUBSTRATE, REFERENCE_SAMPLES);
+                let reference = reference_color(&spectrum, c, d);
                 delta_e2000(lab(film_color(c, &material, fringes)), lab(reference))
             })
         })
@@ -207,8 +223,8 @@ pub fn time_bubble(
 pub fn run(ctx: &GpuContext) -> Result<Sweep, String> {
     let mut sweep = Sweep::new(
         "thinfilm",
-        "thin film: RGB, fringe texture and N wavelengths vs 128",
-        "mean CIEDE2000 vs 128 wavelengths",
+        "thin film: RGB, fringe texture and N wavelengths vs the CIE-table spectral reference",
+        "mean CIEDE2000 vs spectral reference (CIE 1931 table, 1 nm)",
         "forward pass, 256x256 bubble",
     );
     let fringes = as_uploaded(&fringe_table());
@@ -260,9 +276,9 @@ pub fn run_thickness() -> Result<SeriesChart, String> {
         .collect();
     Ok(SeriesChart {
         name: "thinfilm-thickness".into(),
-        title: "thin film: CIEDE2000 vs 128 wavelengths, mean over n.v = 1, 0.8, 0.6, 0.4".into(),
+        title: "thin film: CIEDE2000 vs the CIE-table spectral reference, mean over n.v = 1, 0.8, 0.6, 0.4".into(),
         x_label: "film thickness (nm), soap film 1.33 in air".into(),
-        y_label: "CIEDE2000 against 128 wavelengths".into(),
+        y_label: "CIEDE2000 against the spectral reference".into(),
         series,
         log_y: true,
     })

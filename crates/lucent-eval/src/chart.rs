@@ -377,7 +377,15 @@ impl Figure for SeriesChart<'_> {
         macro_rules! body {
             ($chart:expr) => {{
                 let mut chart = $chart;
-                draw_mesh!(chart, self.x_label, self.y_label, &|x| tick_number(*x), &|y| tick_number(*y));
+                // A linear axis through zero puts its zero tick a rounding
+                // error off 0; label it 0.
+                let zero = match y {
+                    YAxis::Linear(lo, hi) => (hi - lo) * 1e-9,
+                    YAxis::Log(..) => 0.0,
+                };
+                draw_mesh!(chart, self.x_label, self.y_label, &|x| tick_number(*x), &|y| {
+                    tick_number(if y.abs() < zero { 0.0 } else { *y })
+                });
                 for (i, (name, points)) in self.series.iter().enumerate() {
                     let style = PALETTE[i % PALETTE.len()].stroke_width(2);
                     // A log axis cannot show zero or negative values: the

@@ -42,9 +42,26 @@ pub fn thin_film_surface(
     lights: &Lights,
     fringe: &dyn TextureSampler,
 ) -> DVec3 {
+    thin_film_surface_with(normal, position, material, lights, |n_dot_v| film_color(n_dot_v, material, fringe))
+}
+
+/// [`thin_film_surface`] with the film's reflectance colour at `n.v` given
+/// by `film` instead of the material's method. The surface is linear in
+/// that colour, so a spectral renderer can pass one wavelength's
+/// reflectance as grey, trace once per wavelength and sum the passes with
+/// the wavelengths' colours (lucent-reference's `render_spectral` does):
+/// the film is then judged against its spectrum, not against its own
+/// method. CPU only (WGSL has no closures).
+pub fn thin_film_surface_with(
+    normal: DVec3,
+    position: DVec3,
+    material: &Material,
+    lights: &Lights,
+    film: impl Fn(f64) -> DVec3,
+) -> DVec3 {
     let n = safe_normalize(normal);
     let v = safe_normalize(-position);
-    let film = film_color(n.dot(v).max(0.0), material, fringe);
+    let film = film(n.dot(v).max(0.0));
     let mut diffuse = lights.ambient;
     let mut reflected = material.specular;
     for light in lights.items() {

@@ -56,7 +56,7 @@ pub use dispersion::{
     DISPERSION_SPECTRAL, dispersion, dispersion_cauchy, dispersion_eta, dispersion_refracted,
 };
 pub use error::LightError;
-pub use film::{FILM_RGB, FILM_SPECTRAL, FILM_TEXTURE, film_color, thin_film_surface};
+pub use film::{FILM_RGB, FILM_SPECTRAL, FILM_TEXTURE, film_color, thin_film_surface, thin_film_surface_with};
 pub use fresnel::{
     FRESNEL_GRAZING_COS, FRESNEL_MIN_INDEX_RATIO, fresnel_dielectric, fresnel_polarized, fresnel_schlick, refract_dir,
 };

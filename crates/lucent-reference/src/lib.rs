@@ -34,6 +34,7 @@
 //! ```
 
 mod camera;
+mod cie;
 mod environment;
 mod error;
 mod geometry;
@@ -46,6 +47,7 @@ pub mod bvh;
 pub mod sampling;
 
 pub use camera::{CameraRay, CameraRays, Lens};
+pub use cie::{CIE_TABLE_MAX_NM, CIE_TABLE_MIN_NM, cie_1931, cie_1931_table};
 pub use environment::{Environment, EnvironmentCube, FaceColors, Uniform};
 pub use error::ReferenceError;
 pub use ray::Ray;
@@ -53,7 +55,7 @@ pub use render::{
     AoSettings, Background, Image, MAX_DEPTH, MAX_PIXELS, RenderSettings, RenderStats, ambient_occlusion, render,
     render_textured, srgb_encode,
 };
-pub use spectral::{Dispersion, NoDispersion, SpectralSample, Spectrum, render_spectral};
+pub use spectral::{Dispersion, NoDispersion, SpectralSample, Spectrum, render_spectral, thin_film_color};
 pub use visibility::{DiscLight, light_visibility};
 
 pub use glam;

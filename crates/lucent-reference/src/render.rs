@@ -277,7 +277,6 @@ pub(crate) enum Mode {
 pub(crate) struct Pass {
     /// The wavelength this pass traces, for surfaces whose reflectance
     /// depends on it.
-    #[expect(dead_code, reason = "read by the thin-film surfaces of a later issue")]
     pub wavelength_nm: Option<f64>,
     /// Index of refraction of each object (1 where it is not a dielectric).
     pub iors: Vec<f64>,
@@ -568,7 +567,17 @@ impl Tracer<'_> {
         let environment = EnvironmentCube(self.env);
         let textures =
             lucent_light::ModelTextures { albedo: self.albedo, environment: &environment, ..Default::default() };
-        object.model.shade(&point, &object.material, &lights, &textures)
+        match (object.model, self.pass.wavelength_nm) {
+            // A film in a spectral pass: its exact reflectance at this
+            // wavelength, whatever colour method the material names.
+            (lucent_light::Model::ThinFilm, Some(lambda)) => {
+                let p = object.material.params;
+                lucent_light::thin_film_surface_with(point.normal, point.position, &object.material, &lights, |c| {
+                    DVec3::splat(lucent_light::thin_film_reflectance(c, p.x, p.y, p.z, lambda))
+                })
+            }
+            _ => object.model.shade(&point, &object.material, &lights, &textures),
+        }
     }
 
     /// The lights of `mask` seen from `origin`, with the ambient term scaled by `open`.

@@ -10,9 +10,16 @@
 //! Every pass sees the same random numbers, so noise does not turn into
 //! colour fringes.
 //!
-//! Later issues fill this in: a dispersion model for glass (Cauchy or
-//! Sellmeier) and thin-film surfaces, which will read the pass's wavelength.
+//! What depends on the wavelength: every dielectric's index (a
+//! [`Dispersion`] model), and every thin-film surface
+//! (`Model::ThinFilm`), whose film is shaded by its exact reflectance at the
+//! pass's wavelength whatever colour method its material names. With
+//! [`Spectrum::cie_1931`] the passes' colours come from the tabulated CIE
+//! functions ([`crate::cie_1931`]), so the render is the ground truth of a
+//! real-time method's spectral sampling and of its fitted matching
+//! functions alike. [`thin_film_color`] is the same sum for one flat film.
 
+use crate::cie::{CIE_TABLE_MAX_NM, CIE_TABLE_MIN_NM, cie_1931};
 use crate::render::{Mode, Pass, run};
 use crate::{Environment, Image, ReferenceError, RenderSettings};
 use glam::DVec3;
@@ -56,7 +63,7 @@ impl Spectrum {
     /// evenly spaced wavelengths in each of blue (400-500), green (500-600)
     /// and red (600-700), each adding `1 / per_band` to its own channel, so
     /// the weights of each channel sum to 1. Enough to see dispersion;
-    /// colour-accurate weights (CIE matching functions) are a later issue's.
+    /// for colour use [`Spectrum::cie_1931`].
     pub fn rgb_bands(per_band: usize) -> Self {
         let n = per_band.max(1);
         let w = 1.0 / n as f64;
@@ -72,10 +79,65 @@ impl Spectrum {
         Self { samples }
     }
 
+    /// Every `step_nm` nanometres from 360 to 830 nm (the CIE table's
+    /// range; the last sample at or below 830), each weighted by its colour
+    /// under an equal-energy illuminant: the tabulated CIE 1931 functions
+    /// ([`crate::cie_1931`]) to XYZ, scaled so that the sum of all samples
+    /// is D65 white, to linear sRGB (lucent-light's
+    /// `xyz_to_srgb_white_balanced`). So the weights of each channel sum to
+    /// 1, a grey scene renders as its RGB render, and a reflectance of 1 at
+    /// every wavelength gives (1, 1, 1). A step of 1 nm uses the table's own
+    /// rows; `step_nm` must be finite and in [0.05, 470].
+    pub fn cie_1931(step_nm: f64) -> Result<Self, ReferenceError> {
+        let span = CIE_TABLE_MAX_NM - CIE_TABLE_MIN_NM;
+        if !(step_nm.is_finite() && (0.05..=span).contains(&step_nm)) {
+            return Err(ReferenceError::Spectrum(format!(
+                "cie_1931 step {step_nm} nm is out of range; use a step from 0.05 to {span} nm (1 nm is the table's own)"
+            )));
+        }
+        let count = (span / step_nm + 1e-9).floor() as usize + 1;
+        let wavelengths: Vec<f64> = (0..count).map(|k| CIE_TABLE_MIN_NM + k as f64 * step_nm).collect();
+        let white: DVec3 = wavelengths.iter().map(|&l| cie_1931(l)).sum();
+        let samples = wavelengths
+            .into_iter()
+            .map(|l| SpectralSample {
+                wavelength_nm: l,
+                weight: lucent_light::xyz_to_srgb_white_balanced(cie_1931(l), white),
+            })
+            .collect();
+        Ok(Self { samples })
+    }
+
     /// The samples.
     pub fn samples(&self) -> &[SpectralSample] {
         &self.samples
     }
+
+    /// The linear sRGB of a spectrum `f(wavelength_nm)`: `sum_k w_k f(l_k)`.
+    /// With [`Spectrum::cie_1931`] that is the colour of a reflectance `f`.
+    /// Non-finite values of `f` count as 0.
+    pub fn integrate(&self, f: impl Fn(f64) -> f64) -> DVec3 {
+        self.samples
+            .iter()
+            .map(|s| {
+                let v = f(s.wavelength_nm);
+                s.weight * if v.is_finite() { v } else { 0.0 }
+            })
+            .sum()
+    }
+}
+
+/// The colour of a flat thin film (index `n_film`, `thickness_nm` thick, on
+/// a substrate of index `n_substrate`, in air) seen at incidence cosine
+/// `cos_i`: its exact reflectance (lucent-light's
+/// `thin_film_reflectance`, Airy's sum for each polarisation) at every
+/// wavelength of `spectrum`, summed with the spectrum's colours. With
+/// [`Spectrum::cie_1931`]`(1.0)` this is what [`render_spectral`] shades a
+/// thin-film surface's film with, pixel for pixel (a test checks the
+/// rendered sphere against it), and the ground truth of the thin-film
+/// chart.
+pub fn thin_film_color(cos_i: f64, thickness_nm: f64, n_film: f64, n_substrate: f64, spectrum: &Spectrum) -> DVec3 {
+    spectrum.integrate(|l| lucent_light::thin_film_reflectance(cos_i, thickness_nm, n_film, n_substrate, l))
 }
 
 /// How a dielectric's index of refraction varies with wavelength.
