@@ -18,9 +18,11 @@ fn gpu_the_shiny_sweep_writes_its_chart() {
     assert_eq!(rows.len(), 10, "one row per exponent:\n{csv}");
     // Time and error are real numbers, and the error grows with the exponent
     // (f32 pow's relative error scales with e), from e=1 to e=512.
-    // Columns: label, exponent, ms, ms_lo, ms_hi, error, pareto.
+    // Columns: label, exponent, ms, ms_lo, ms_hi, alu_ops, fetches, error, pareto.
     let field = |row: &str, i: usize| row.split(',').nth(i).unwrap().parse::<f64>().unwrap();
-    let err = |row: &str| field(row, 5);
+    let err = |row: &str| field(row, 7);
+    // `pow` is one operation whatever the exponent: every setting executes the same.
+    assert!(rows.iter().all(|r| field(r, 5) == field(rows[0], 5) && field(r, 5) > 100.0), "{csv}");
     assert!(rows.iter().all(|r| 0.0 < field(r, 3) && field(r, 3) <= field(r, 2) && field(r, 2) <= field(r, 4)));
     assert!(rows.iter().all(|r| err(r).is_finite()));
     assert!(err(rows[9]) > err(rows[0]), "{csv}");

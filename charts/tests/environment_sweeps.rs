@@ -64,7 +64,7 @@ fn gpu_the_fresnel_and_dispersion_sweeps_write_their_rows() {
     let out = out_dir("environment-sweeps-test");
     let written = run(&["fresnel".to_string(), "dispersion".to_string()], &out).unwrap_or_else(|e| panic!("{e}"));
     assert!(written.iter().any(|l| l.starts_with("fresnel: 3 points")), "{written:?}");
-    assert!(written.iter().any(|l| l.starts_with("dispersion: 4 points")), "{written:?}");
+    assert!(written.iter().any(|l| l.starts_with("dispersion: 6 points")), "{written:?}");
     let rows = csv(&out, "fresnel");
     let labels: Vec<&str> = rows[1..].iter().map(|r| r[0].as_str()).collect();
     // One measure for every point: the worst error over the grid.
@@ -75,9 +75,48 @@ fn gpu_the_fresnel_and_dispersion_sweeps_write_their_rows() {
     assert!(error(&rows[1]) < 1e-3 && (error(&rows[2]) - 1.0).abs() < 1e-6, "{rows:?}");
     let rows = csv(&out, "dispersion");
     let labels: Vec<&str> = rows[1..].iter().map(|r| r[0].as_str()).collect();
-    assert_eq!(labels, ["N=3 (per channel)", "N=4", "N=8", "N=16"]);
-    // More wavelengths, closer to 64.
-    assert!(error(&rows[4]) < error(&rows[3]) && error(&rows[3]) < error(&rows[1]), "{rows:?}");
+    assert_eq!(labels, ["N=3 (per channel)", "N=4", "N=8", "N=16", "N=32", "N=64"]);
+    let column = |name: &str| rows[0].iter().position(|h| h == name).unwrap_or_else(|| panic!("no {name}"));
+    let value = |r: &[String], name: &str| r[column(name)].parse::<f64>().unwrap();
+    // Against the traced spectrum: 8 wavelengths beat one per channel, 16
+    // beat 8, and from 16 on the error stays within 3% (the Fresnel mix's
+    // floor), while 4 wavelengths are worse than per channel (ghosts).
+    let e: Vec<f64> = rows[1..].iter().map(|r| error(r)).collect();
+    assert!(e[2] < e[0] && e[3] < e[2] && e[1] > e[0], "{rows:?}");
+    assert!(e[3..].iter().all(|x| (x / e[5] - 1.0).abs() < 0.03), "{rows:?}");
+    // Most of that floor is there without dispersion too: the mix by
+    // (1 - n.v)^p instead of Fresnel's reflectance.
+    let floor = value(&rows[1], "no_dispersion_floor");
+    assert!(floor < e[5] && floor > 0.6 * e[5], "floor {floor}: {rows:?}");
+    // The reference has converged: half its step changes it by far less.
+    assert!(value(&rows[1], "reference_self") < 0.1 * (e[0] - e[5]), "{rows:?}");
+    // Solid glass (both interfaces) is a different image altogether.
+    assert!(rows[1..].iter().all(|r| value(r, "flip_vs_solid_glass") > 0.25), "{rows:?}");
+}
+
+/// The dispersion chart's reference traces the demos' one-interface glass
+/// with the same camera, mesh and cube map: with the exact Fresnel term the
+/// GPU's `fresnel` demo and lucent-reference's trace with `max_depth` 0
+/// agree to a FLIP mean of 0.0009 (p99 0.011) on lavapipe and 0.0018 (p99
+/// 0.043) on llvmpipe's GL, whose cube maps are filtered with seams, so
+/// what the dispersion chart measures is the method, not the setup.
+#[test]
+#[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
+fn gpu_the_traced_one_interface_glass_is_the_fresnel_demo() {
+    use lucent_demos::{Fresnel, environment_cube, knobs_for, render_image, skybox_transform};
+    use lucent_reference::{Background, CubeEnvironment, RenderSettings, render};
+    let sets = ["method=exact".to_string(), "cubemap=checker".to_string()];
+    let knobs = knobs_for::<Fresnel>(&sets).unwrap();
+    let (drawn, _, _) = render_image::<Fresnel>(&ctx(), &knobs, (256, 256), 1).unwrap();
+    let mut scene = Fresnel::scene(&knobs).unwrap();
+    scene.objects[0].transform = skybox_transform(&scene.camera);
+    let cube = environment_cube("checker").unwrap();
+    let settings =
+        RenderSettings { background: Background::Environment, max_depth: 0, ..RenderSettings::new(256, 256) };
+    let traced = render(&scene, &settings, &CubeEnvironment(&cube)).unwrap().to_srgb8();
+    let f = lucent_eval::flip(&traced, &drawn).unwrap().stats;
+    eprintln!("fresnel demo (exact) against the one-interface trace: {f:?}");
+    assert!(f.mean < 0.003 && f.p99 < 0.05, "{f:?}");
 }
 
 #[test]

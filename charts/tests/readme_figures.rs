@@ -242,3 +242,262 @@ fn the_thin_film_figures_are_the_chart() {
         ),
     );
 }
+
+/// The row of `rows` labelled `label`.
+fn row<'a>(
+    rows: &'a [std::collections::HashMap<String, String>],
+    label: &str,
+) -> &'a std::collections::HashMap<String, String> {
+    rows.iter().find(|r| r["label"] == label).unwrap_or_else(|| panic!("no row {label}"))
+}
+
+/// Whether the 95% intervals of two rows overlap (a tie).
+fn ties(a: &std::collections::HashMap<String, String>, b: &std::collections::HashMap<String, String>) -> bool {
+    number(a, "ms_lo") <= number(b, "ms_hi") && number(b, "ms_lo") <= number(a, "ms_hi")
+}
+
+#[test]
+fn the_fresnel_timings_are_the_chart() {
+    let readme = readme();
+    let f = csv("fresnel");
+    let (exact, schlick, naive) =
+        (row(&f, "exact in f32 on the GPU"), row(&f, "Schlick"), row(&f, "naive Schlick inside"));
+    assert!(ties(exact, schlick) && ties(schlick, naive) && ties(exact, naive), "the README says all three tie");
+    assert_says(
+        &readme,
+        &format!(
+            "{:.1} ms exact, {:.1} ms Schlick, {:.1} ms naive Schlick",
+            number(exact, "ms"),
+            number(schlick, "ms"),
+            number(naive, "ms")
+        ),
+    );
+}
+
+#[test]
+fn the_dispersion_figures_are_the_chart() {
+    let readme = readme();
+    let d = csv("dispersion");
+    let e = |label: &str| number(row(&d, label), "error");
+    assert_says(&readme, &format!("changes it by a FLIP mean of {:.5})", number(&d[0], "reference_self")));
+    assert_says(
+        &readme,
+        &format!(
+            "the FLIP mean is {:.3} for one wavelength per channel, {:.2} for 4 (ghost images), {:.3} for 8 and {:.3} for 16, 32 and 64",
+            e("N=3 (per channel)"),
+            e("N=4"),
+            e("N=8"),
+            e("N=16")
+        ),
+    );
+    for label in ["N=32", "N=64"] {
+        assert_eq!(format!("{:.3}", e(label)), format!("{:.3}", e("N=16")), "{label}");
+    }
+    assert_says(&readme, &format!("without dispersion is {:.3} off", number(&d[0], "no_dispersion_floor")));
+    let ms = |label: &str| number(row(&d, label), "ms");
+    assert_says(
+        &readme,
+        &format!(
+            "on lavapipe cost {:.1} times as much ({:.0} against {:.1} ms a frame)",
+            ms("N=16") / ms("N=3 (per channel)"),
+            ms("N=16"),
+            ms("N=3 (per channel)")
+        ),
+    );
+    assert!(number(row(&d, "N=3 (per channel)"), "ms_hi") < number(row(&d, "N=16"), "ms_lo"));
+    let solid: Vec<f64> = d.iter().map(|r| number(r, "flip_vs_solid_glass")).collect();
+    let (lo, hi) = solid.iter().fold((f64::INFINITY, 0.0f64), |(l, h), &v| (l.min(v), h.max(v)));
+    assert_says(&readme, &format!("every setting is {lo:.2} to {hi:.2} off"));
+}
+
+#[test]
+fn the_kajiya_kay_figures_are_the_chart() {
+    let readme = readme();
+    let k = csv("kajiyakay");
+    let e = |label: &str| number(row(&k, label), "error");
+    assert_says(&readme, &format!("falls from {:.1} at 4 texels to {:.3} at 256", e("LUT 4"), e("LUT 256")));
+    assert_says(&readme, &format!("analytic WGSL is within {:.1e} of f64", e("analytic")));
+    let ms: Vec<f64> = k.iter().map(|r| number(r, "ms")).collect();
+    let (lo, hi) = ms.iter().fold((f64::INFINITY, 0.0f64), |(l, h), &v| (l.min(v), h.max(v)));
+    assert_says(&readme, &format!("(medians {lo:.1} to {hi:.1} ms, intervals overlapping)"));
+    let analytic = row(&k, "analytic");
+    assert!(k.iter().all(|r| ties(r, analytic)), "the README says every setting ties with the analytic model");
+}
+
+#[test]
+fn the_texture_filter_figures_are_the_chart() {
+    let readme = readme();
+    let m = csv("mipmap");
+    let e = |label: &str| number(row(&m, label), "error");
+    assert_says(
+        &readme,
+        &format!(
+            "the FLIP mean is {:.3} for nearest texels of level 0, {:.3} for bilinear, {:.3} for the nearest mip level and {:.3} for trilinear",
+            e("nearest"),
+            e("linear"),
+            e("nearest mip"),
+            e("trilinear")
+        ),
+    );
+    let (tri, nearest) = (row(&m, "trilinear"), row(&m, "nearest"));
+    assert_says(
+        &readme,
+        &format!(
+            "it costs {:.1} ms a frame on lavapipe against {:.1} for nearest texels",
+            number(tri, "ms"),
+            number(nearest, "ms")
+        ),
+    );
+    assert!(!ties(tri, nearest), "the README says trilinear's and nearest's intervals separate");
+    assert!(ties(tri, row(&m, "linear")) && ties(tri, row(&m, "nearest mip")), "the README says these tie");
+}
+
+#[test]
+fn the_mirror_figures_are_the_chart() {
+    let readme = readme();
+    let m = csv("mirror");
+    let at = |x: f64| -> Vec<f64> {
+        m.iter().filter(|r| (number(r, "x") - x).abs() < 1e-9).map(|r| number(r, "y")).collect()
+    };
+    let span = |v: Vec<f64>| v.iter().fold((f64::INFINITY, 0.0f64), |(l, h), &y| (l.min(y), h.max(y)));
+    let (c0, _) = span(at(0.0));
+    let (_, t1) = span(at(0.1));
+    assert_says(&readme, &format!("has doubled ({c0:.2} to {t1:.2})"));
+    let (q0, q1) = span(at(0.25));
+    assert!((q0 - 0.2).abs() < 0.03 && (q1 - 0.2).abs() < 0.03, "the README says it saturates near 0.2: {q0} to {q1}");
+}
+
+#[test]
+fn the_shadow_map_figures_are_the_chart() {
+    let readme = readme();
+    let s = csv("shadow");
+    let pct = |label: &str, digits: usize| format!("{:.*}%", digits, 100.0 * number(row(&s, label), "error"));
+    assert_says(&readme, &format!("the worst is VSM on a 256 map ({}", pct("256 vsm slope", 2)));
+    assert_says(
+        &readme,
+        &format!(
+            "({} at 256 to {} at 2048 for one-texel lookups)",
+            pct("256 none slope", 2),
+            pct("2048 none slope", 3)
+        ),
+    );
+    assert_says(&readme, &format!("the slope-scaled bias: {} wrong", pct("256 hardware slope", 2)));
+    assert_says(&readme, &format!("a 2048 map with 5x5 PCF ({} wrong)", pct("2048 pcf5 slope", 3)));
+    assert_says(
+        &readme,
+        &format!(
+            "a 1024 map with the 2x2 compare or 3x3 PCF ({}, {} wrong)",
+            pct("1024 hardware slope", 3),
+            pct("1024 pcf3 slope", 3)
+        ),
+    );
+    let worst = s.iter().map(|r| number(r, "error")).fold(0.0, f64::max);
+    assert!(worst < 0.005, "the README says every setting stays under 0.5%: {worst}");
+}
+
+#[test]
+fn the_soft_shadow_figures_are_the_chart() {
+    let readme = readme();
+    let s = csv("shadow-soft");
+    let e = |label: &str| number(row(&s, label), "error");
+    assert_says(&readme, &format!("is {:.3} for PCSS at maps of 1024 and 2048", e("1024 pcss")));
+    assert_eq!(format!("{:.3}", e("2048 pcss")), format!("{:.3}", e("1024 pcss")));
+    assert_says(&readme, &format!("3x3 PCF {:.2} at 512 and {:.2} at 2048", e("512 pcf3"), e("2048 pcf3")));
+    assert_says(&readme, &format!("7x7 {:.3} at 512", e("512 pcf7")));
+    assert_says(&readme, &format!("and {:.2} at 2048. VSM", e("2048 pcf7")));
+    assert_says(&readme, &format!("a fixed kernel, {:.2} at 512 to {:.2} at 2048", e("512 vsm"), e("2048 vsm")));
+}
+
+/// The operation counts the README quotes are the CSVs' `alu_ops` and
+/// `fetches` columns.
+#[test]
+fn the_counted_costs_are_the_charts() {
+    let readme = readme();
+    let ops = |chart: &str, label: &str| {
+        let rows = csv(chart);
+        let r = row(&rows, label);
+        (number(r, "alu_ops"), number(r, "fetches"))
+    };
+    let thousands = |v: f64| format!("{:.1}k", v / 1e3);
+    let (exact, schlick) = (ops("fresnel", "exact in f32 on the GPU").0, ops("fresnel", "Schlick").0);
+    assert_says(
+        &readme,
+        &format!(
+            "Schlick executes {:.1} operations per evaluation against the exact equations' {:.1}, a difference of {:.1} operations",
+            schlick,
+            exact,
+            exact - schlick
+        ),
+    );
+    let (rgb, texture, n4, n32) =
+        (ops("thinfilm", "RGB"), ops("thinfilm", "texture"), ops("thinfilm", "N=4"), ops("thinfilm", "N=32"));
+    assert_eq!(texture.1, 1.0);
+    let per_wavelength = (n32.0 - ops("thinfilm", "N=16").0) / 16.0;
+    assert_says(
+        &readme,
+        &format!(
+            "RGB executes {:.0} operations, the texture {:.0} and a fetch, and the spectral method {:.0} at N = 4 and {} at N = 32, growing by {:.0} per wavelength",
+            rgb.0,
+            texture.0,
+            n4.0,
+            thousands(n32.0),
+            per_wavelength
+        ),
+    );
+    let (n16, rgb3) = (ops("dispersion", "N=16"), ops("dispersion", "N=3 (per channel)"));
+    assert_says(
+        &readme,
+        &format!(
+            "16 execute {} operations and {:.0} cube-map fetches per pixel against {:.0} and {:.0} for per channel",
+            thousands(n16.0),
+            n16.1,
+            rgb3.0,
+            rgb3.1
+        ),
+    );
+    let (analytic, lut) = (ops("kajiyakay", "analytic"), ops("kajiyakay", "LUT 16"));
+    assert_says(
+        &readme,
+        &format!(
+            "the table saves {:.0} of the analytic model's {:.0} operations per pixel for {:.1} fetches",
+            analytic.0 - lut.0,
+            analytic.0,
+            lut.1
+        ),
+    );
+    let shiny = csv("shiny");
+    let alu: Vec<f64> = shiny.iter().map(|r| number(r, "alu_ops")).collect();
+    assert!(alu.iter().all(|a| *a == alu[0]), "the README says every exponent executes the same: {alu:?}");
+    assert_says(&readme, &format!("executes the same {:.0} operations per pixel", alu[0]));
+}
+
+#[test]
+fn the_reflection_figures_are_the_charts() {
+    let readme = readme();
+    let span = |chart: &str, parallax: &str| {
+        csv(chart)
+            .iter()
+            .filter(|r| r["parallax"] == parallax)
+            .map(|r| number(r, "error"))
+            .fold((f64::INFINITY, 0.0f64), |(l, h), e| (l.min(e), h.max(e)))
+    };
+    let (centre, off) = (span("reflection-centred", "off"), span("reflection", "off"));
+    // One figure for every face size: the spread must round away.
+    assert_eq!(format!("{:.2}", centre.0), format!("{:.2}", centre.1), "{centre:?}");
+    assert_eq!(format!("{:.2}", off.0), format!("{:.2}", off.1), "{off:?}");
+    assert_says(
+        &readme,
+        &format!(
+            "0.8 away from that point and the walls are near: without correction the reflection's FLIP mean against the ray-traced mirror is {:.2} at the room's centre and {:.2} with the mirror 2 from one wall",
+            centre.0, off.0
+        ),
+    );
+    let (boxed_centre, boxed_off) = (span("reflection-centred", "box"), span("reflection", "box"));
+    assert_says(
+        &readme,
+        &format!(
+            "brings it to {:.2} to {:.2} at the centre and {:.2} to {:.2} off-centre",
+            boxed_centre.0, boxed_centre.1, boxed_off.0, boxed_off.1
+        ),
+    );
+}

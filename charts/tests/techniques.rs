@@ -1,7 +1,7 @@
 //! The thin-film and Kajiya-Kay sweeps: their files, one CSV row per
 //! setting, and the science each chart exists to show.
 
-use lucent_charts::sweeps::kajiya_kay::{LUT_SIZES, inputs, lut_error};
+use lucent_charts::sweeps::kajiya_kay::{LUT_SIZES, gpu_lut_error, inputs, lut_error};
 use lucent_charts::sweeps::thin_film::{Method, errors, fringe_table, thicknesses};
 use lucent_charts::sweeps::{as_uploaded, thin_film};
 use lucent_charts::{SWEEPS, run};
@@ -77,6 +77,23 @@ fn the_texture_method_is_close_at_normal_incidence_only() {
     assert!(normal < 1.0 && oblique > 5.0 * normal, "{normal} {oblique}");
 }
 
+/// The chart draws the GPU's filtered lookup; its error is the CPU twin's
+/// to within what the hardware's fixed-point filter weights add.
+#[test]
+#[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
+fn gpu_the_lookup_on_the_gpu_has_the_cpu_twins_error() {
+    let ctx = lucent_gpu::GpuContext::headless(&lucent_gpu::AdapterRequest::from_env().unwrap())
+        .unwrap_or_else(|e| panic!("needs a GPU adapter: {e}"));
+    let inputs = inputs();
+    for size in LUT_SIZES {
+        let (cpu_max, cpu_mean) = lut_error(size, &inputs);
+        let (gpu_max, gpu_mean) = gpu_lut_error(&ctx, size, &inputs).unwrap();
+        eprintln!("LUT {size}: max {cpu_max:.4} CPU, {gpu_max:.4} GPU; mean {cpu_mean:.3e} CPU, {gpu_mean:.3e} GPU");
+        assert!((gpu_max - cpu_max).abs() < 0.02 * cpu_max.max(0.5), "LUT {size}: max {gpu_max} vs {cpu_max}");
+        assert!((gpu_mean - cpu_mean).abs() < 0.05 * cpu_mean + 2e-5, "LUT {size}: mean {gpu_mean} vs {cpu_mean}");
+    }
+}
+
 #[test]
 fn the_lut_error_falls_with_its_resolution() {
     let inputs = inputs();
@@ -133,16 +150,40 @@ fn gpu_the_thin_film_sweep_writes_one_row_per_method() {
     let csv = std::fs::read_to_string(out.join("thinfilm.csv")).unwrap();
     let mut lines = csv.lines();
     let header: Vec<&str> = lines.next().unwrap().split(',').collect();
-    assert_eq!(header, ["label", "method", "wavelengths", "max_de2000", "ms", "ms_lo", "ms_hi", "error", "pareto"]);
+    assert_eq!(
+        header,
+        [
+            "label",
+            "method",
+            "wavelengths",
+            "max_de2000",
+            "ms",
+            "ms_lo",
+            "ms_hi",
+            "alu_ops",
+            "fetches",
+            "error",
+            "pareto"
+        ]
+    );
     let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
     let labels: Vec<&str> = rows.iter().map(|r| r[0]).collect();
     assert_eq!(labels, ["RGB", "texture", "N=4", "N=8", "N=16", "N=32", "N=64", "N=128"], "{csv}");
     let num = |r: &[&str], i: usize| r[i].parse::<f64>().unwrap();
-    let err = |r: &[&str]| num(r, 7);
+    let err = |r: &[&str]| num(r, 9);
     // Each median lies inside its interval.
     assert!(rows.iter().all(|r| 0.0 < num(r, 5) && num(r, 5) <= num(r, 4) && num(r, 4) <= num(r, 6)), "{csv}");
     assert!(rows.iter().all(|r| err(r).is_finite()), "{csv}");
     assert!(err(&rows[5]) < err(&rows[2]), "N=32 is not below N=4:\n{csv}");
+    // The counted cost: the texture method is one fetch, the spectral
+    // method's arithmetic doubles with N (its loop), whatever the timings.
+    let alu = |r: &[&str]| num(r, 7);
+    assert_eq!(num(&rows[1], 8), 1.0, "{csv}");
+    assert!(alu(&rows[1]) < alu(&rows[0]) && alu(&rows[0]) < alu(&rows[2]), "{csv}");
+    for w in rows[2..].windows(2) {
+        let ratio = alu(&w[1]) / alu(&w[0]);
+        assert!((1.5..2.0).contains(&ratio), "{} / {}: {ratio}\n{csv}", w[1][0], w[0][0]);
+    }
     let index = std::fs::read_to_string(out.join("index.md")).unwrap();
     assert!(index.contains("![thinfilm](thinfilm.svg)"));
 }
@@ -189,18 +230,26 @@ fn gpu_the_kajiya_kay_sweep_writes_one_row_per_setting() {
             "ms",
             "ms_lo",
             "ms_hi",
+            "alu_ops",
+            "fetches",
             "error",
             "pareto"
         ]
     );
     let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
     assert_eq!(rows.len(), 1 + LUT_SIZES.len(), "{csv}");
-    let err = |label: &str| rows.iter().find(|r| r[0] == label).unwrap()[9].parse::<f64>().unwrap();
+    let err = |label: &str| rows.iter().find(|r| r[0] == label).unwrap()[11].parse::<f64>().unwrap();
     assert!(err("LUT 256") < err("LUT 8"), "{csv}");
     // The analytic WGSL is an f32 evaluation of the same formula.
     assert!(err("analytic") < 1e-3, "{csv}");
     let num = |r: &[&str], i: usize| r[i].parse::<f64>().unwrap();
     assert!(rows.iter().all(|r| 0.0 < num(r, 7) && num(r, 7) <= num(r, 6) && num(r, 6) <= num(r, 8)), "{csv}");
+    // Every table size does the same work: one fetch per light instead of
+    // the analytic model's arithmetic.
+    let row = |label: &str| rows.iter().find(|r| r[0] == label).unwrap();
+    assert_eq!(num(row("analytic"), 10), 0.0, "{csv}");
+    assert!(rows[1..].iter().all(|r| r[9..11] == row("LUT 4")[9..11] && num(r, 10) >= 1.0), "{csv}");
+    assert!(num(row("LUT 4"), 9) < num(row("analytic"), 9), "{csv}");
 }
 
 #[test]

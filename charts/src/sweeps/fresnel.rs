@@ -13,9 +13,11 @@
 //! `fresnel_dielectric`); the exact formula has no error of its own, so its
 //! point shows what the GPU's f32 costs it instead: the WGSL
 //! `fresnel_dielectric` on the same inputs against f64 (and so the log axis
-//! has something to draw). The cost of each is the GPU time of a compute
-//! pass evaluating it on all the inputs (timestamp queries; median of 9
-//! runs, of [`super::INTERVAL_ROUNDS`] interleaved rounds).
+//! has something to draw). The cost of each is the wall time of a compute
+//! dispatch evaluating it on all the inputs, submit to idle
+//! (`WgslProbe::time_dispatch`: lavapipe's timestamps do not bracket a
+//! compute dispatch); median of 9 runs, of [`super::INTERVAL_ROUNDS`]
+//! interleaved rounds.
 //!
 //! The naive Schlick, `R0 + (1 - R0)(1 - cos_i)^5` with the incident
 //! cosine even inside the medium, is drawn too, for what it gets wrong:
@@ -23,7 +25,7 @@
 
 use super::interleaved_times;
 use lucent_eval::Sweep;
-use lucent_gpu::{GpuContext, PassTimer, WgslProbe};
+use lucent_gpu::{GpuContext, WgslProbe};
 use lucent_light::{fresnel_dielectric, fresnel_schlick, wgsl};
 
 /// Angle step of the grid, degrees.
@@ -93,6 +95,33 @@ fn cs_main(@builtin(global_invocation_id) id: vec3<u32>) {{
     )
 }
 
+/// [`shader`] made to count what `function` executes per evaluation
+/// (lucent-gpu's `instrument_wgsl`): it writes `(alu, fetches)` instead.
+fn cost_shader(function: &str) -> Result<String, String> {
+    let source = shader(function)
+        .replace(
+            "@group(0) @binding(0)",
+            "var<private> lucent_alu_ops: u32;\nvar<private> lucent_fetches: u32;\n@group(0) @binding(0)",
+        )
+        .replace(
+            &format!("outputs[id.x] = vec4<f32>({function}(f.x, f.y, f.z), 0.0, 0.0, 0.0);"),
+            &format!(
+                "let r = {function}(f.x, f.y, f.z);\n    outputs[id.x] = vec4<f32>(f32(lucent_alu_ops), f32(lucent_fetches), r, 0.0);"
+            ),
+        );
+    lucent_gpu::instrument_wgsl(&source).map_err(|e| e.to_string())
+}
+
+/// The mean operations per evaluation of `function` over `inputs`.
+pub fn ops(ctx: &GpuContext, function: &str, inputs: &[Input]) -> Result<lucent_eval::Ops, String> {
+    let probe = WgslProbe::new(ctx, &format!("fresnel cost: {function}"), &cost_shader(function)?, inputs, None)
+        .map_err(|e| e.to_string())?;
+    let out = probe.run(ctx, None).map_err(|e| e.to_string())?;
+    let n = out.len().max(1) as f64;
+    let (alu, fetches) = out.iter().fold((0.0, 0.0), |(a, f), o| (a + f64::from(o[0]), f + f64::from(o[1])));
+    Ok(lucent_eval::Ops { alu: alu / n, fetches: fetches / n })
+}
+
 /// Largest and mean absolute difference of `f` from the exact reflectance
 /// over `inputs`, and the (angle in degrees, eta_i, eta_t) of the largest.
 pub fn error_of(inputs: &[Input], f: impl Fn(f64, f64, f64) -> f64) -> (f64, f64, (f64, f64, f64)) {
@@ -120,17 +149,11 @@ pub fn run(ctx: &GpuContext) -> Result<Sweep, String> {
         .iter()
         .map(|f| WgslProbe::new(ctx, &format!("fresnel sweep: {f}"), &shader(f), &inputs, None).map_err(err))
         .collect::<Result<Vec<_>, _>>()?;
-    let mut timer = PassTimer::new(ctx, 1);
-    let mut exact_gpu = Vec::new();
+    let exact_gpu = probes[0].run(ctx, None).map_err(err)?;
     let times = interleaved_times(probes.len(), |i| {
         let mut runs = Vec::with_capacity(RUNS);
         for _ in 0..RUNS {
-            let out = probes[i].run(ctx, Some(&mut timer)).map_err(err)?;
-            let ms = timer.read(ctx).map_err(err)?.first().map(|p| p.1);
-            runs.push(ms.ok_or("the adapter has no timestamp queries")?);
-            if i == 0 && exact_gpu.is_empty() {
-                exact_gpu = out;
-            }
+            runs.push(probes[i].time_dispatch(ctx).map_err(err)?.as_secs_f64() * 1e3);
         }
         lucent_eval::median_after_warmup(&runs, 1).ok_or_else(|| "no finite time".to_string())
     })?;
@@ -152,9 +175,9 @@ pub fn run(ctx: &GpuContext) -> Result<Sweep, String> {
 
     let mut sweep = Sweep::new(
         "fresnel",
-        "Fresnel: Schlick vs exact, 0-90 degrees, n 1.0-2.5, outside and inside",
+        "Fresnel: Schlick vs exact, n 1.0-2.5, both sides",
         "largest |R - exact| over the grid",
-        "GPU compute pass, 1.08M evaluations",
+        "dispatch wall time, 1.08M inputs",
     );
     let at = |a: (f64, f64, f64)| format!("{:.2} deg, {:.3} -> {:.3}", a.0, a.1, a.2);
     sweep.push(
@@ -163,6 +186,7 @@ pub fn run(ctx: &GpuContext) -> Result<Sweep, String> {
         times[0],
         f32_max,
     );
+    sweep.set_last_ops(ops(ctx, functions[0], &inputs)?);
     sweep.push(
         "Schlick",
         &[
@@ -177,12 +201,14 @@ pub fn run(ctx: &GpuContext) -> Result<Sweep, String> {
         times[1],
         s_max,
     );
+    sweep.set_last_ops(ops(ctx, functions[1], &inputs)?);
     sweep.push(
         "naive Schlick inside",
         &[("function", "schlick_naive".into()), ("at", at(naive_at)), ("inside_mean", format!("{naive_mean:.4}"))],
         times[2],
         naive_max,
     );
+    sweep.set_last_ops(ops(ctx, functions[2], &inputs)?);
     Ok(sweep)
 }
 

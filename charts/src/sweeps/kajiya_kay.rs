@@ -1,12 +1,12 @@
 //! Kajiya-Kay anisotropy (9.d3d.hlslanis): the analytic WGSL against its
-//! f64 reference, and the original's lookup table at several resolutions
-//! against the analytic model, each against the GPU time of the `hlslanis`
-//! demo's forward pass.
+//! f64 reference, and the original's lookup table at several resolutions,
+//! read on the GPU through its filtered lookup, against the analytic model
+//! in f64, each against the GPU time of the `hlslanis` demo's forward pass.
 
 use super::{as_uploaded, interleaved_times};
 use lucent_demos::{HlslAnis, knobs_for, render_image};
 use lucent_eval::Sweep;
-use lucent_gpu::{GpuContext, ModelSample, evaluate_model};
+use lucent_gpu::{GpuContext, GpuTexture, ModelSample, TextureSlot, evaluate_model};
 use lucent_light::{Model, ModelInput, ModelTextures, aniso_lut_table, random_inputs};
 
 /// The exponent of every input: the table bakes one in, and 48 is the
@@ -32,8 +32,10 @@ fn summary(errors: impl Iterator<Item = f64>) -> (f64, f64) {
 /// (max, mean) over `inputs` of the largest channel of
 /// |lookup method - analytic|, both on the CPU in f64, the lookup method
 /// reading the `size` x `size` table for [`EXPONENT`] rounded to half floats
-/// as it is uploaded. This is the method's own error: resolution, bilinear
-/// filtering and half-float storage.
+/// as it is uploaded: the method's own error (resolution, bilinear
+/// filtering and half-float storage) as the CPU twin models it. The chart
+/// measures the GPU's lookup instead ([`gpu_lut_error`]); a test checks the
+/// two agree.
 pub fn lut_error(size: usize, inputs: &[ModelInput]) -> (f64, f64) {
     let table = as_uploaded(&aniso_lut_table(size, EXPONENT));
     let plain = ModelTextures::default();
@@ -42,6 +44,25 @@ pub fn lut_error(size: usize, inputs: &[ModelInput]) -> (f64, f64) {
             .abs()
             .max_element()
     }))
+}
+
+/// (max, mean) over `inputs` of the largest channel of |GPU lookup -
+/// analytic f64|: the WGSL `AnisoLut` model evaluated on the GPU
+/// (`evaluate_model`), reading the `size` x `size` table uploaded as the
+/// demo uploads it and filtered by the GPU's sampler, against the f64
+/// analytic model. This is what the chart draws: the hardware's filtering
+/// (fixed-point weights) and f32 arithmetic included.
+pub fn gpu_lut_error(ctx: &GpuContext, size: usize, inputs: &[ModelInput]) -> Result<(f64, f64), String> {
+    let table = aniso_lut_table(size, EXPONENT);
+    let texture = GpuTexture::from_lut(ctx, "kajiya-kay table", &table).map_err(|e| e.to_string())?;
+    let samples: Vec<ModelSample> = inputs.iter().map(ModelSample::from).collect();
+    let gpu = evaluate_model(ctx, Model::AnisoLut, &samples, &[(TextureSlot::Albedo, &texture)])
+        .map_err(|e| e.to_string())?;
+    Ok(summary(inputs.iter().zip(&gpu).map(|(i, g)| {
+        (i.shade(Model::KajiyaKay, &ModelTextures::default()) - glam::Vec3::from_slice(&g[..3]).as_dvec3())
+            .abs()
+            .max_element()
+    })))
 }
 
 /// (max, mean) over `inputs` of the largest channel of |WGSL - f64| of the
@@ -94,20 +115,25 @@ pub fn run(ctx: &GpuContext) -> Result<Sweep, String> {
         times[0],
         max,
     );
+    let material = lucent_light::Material { exponent: EXPONENT, ..inputs[0].material };
+    sweep.set_last_ops(super::model_ops(ctx, Model::KajiyaKay, &material, &[])?);
     for (size, ms) in LUT_SIZES.into_iter().zip(&times[1..]) {
-        let (max, mean) = lut_error(size, &inputs);
+        let (max, mean) = gpu_lut_error(ctx, size, &inputs)?;
         sweep.push(
             format!("LUT {size}"),
             &[
                 ("method", "lut".into()),
                 ("lut_size", size.to_string()),
                 ("exponent", EXPONENT.to_string()),
-                ("compared", "f16 table vs analytic (f64)".into()),
+                ("compared", "GPU lookup of the f16 table vs analytic (f64)".into()),
                 ("mean_error", format!("{mean:.4e}")),
             ],
             *ms,
             max,
         );
+        let table = GpuTexture::from_lut(ctx, "kajiya-kay table", &aniso_lut_table(size, EXPONENT))
+            .map_err(|e| e.to_string())?;
+        sweep.set_last_ops(super::model_ops(ctx, Model::AnisoLut, &material, &[(TextureSlot::Albedo, &table)])?);
     }
     Ok(sweep)
 }

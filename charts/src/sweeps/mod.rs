@@ -57,3 +57,30 @@ pub fn interleaved_intervals(
     }
     samples.iter().map(|s| lucent_eval::median_interval(s).ok_or_else(|| "no finite time".to_string())).collect()
 }
+
+/// Inputs [`model_ops`] counts over: random points, lights and views
+/// (lucent-light's `random_inputs`).
+pub const OPS_INPUTS: usize = 256;
+
+/// What `model` with `material` executes per shaded pixel on the GPU, the
+/// mean over [`OPS_INPUTS`] random inputs with that material (lucent-gpu's
+/// `model_cost`: counted from the shader's IR as it runs, so it follows
+/// the material's method and loop counts). Textures as in
+/// `evaluate_model`.
+pub fn model_ops(
+    ctx: &lucent_gpu::GpuContext,
+    model: lucent_light::Model,
+    material: &lucent_light::Material,
+    textures: &[(lucent_gpu::TextureSlot, &lucent_gpu::GpuTexture)],
+) -> Result<lucent_eval::Ops, String> {
+    let samples: Vec<lucent_gpu::ModelSample> = lucent_light::random_inputs(OPS_INPUTS, 0x0C05_7000, (16.0, 16.0))
+        .into_iter()
+        .map(|mut i| {
+            i.material = *material;
+            lucent_gpu::ModelSample::from(&i)
+        })
+        .collect();
+    let counts = lucent_gpu::model_cost(ctx, model, &samples, textures).map_err(|e| e.to_string())?;
+    let mean = lucent_gpu::OpCount::mean(&counts);
+    Ok(lucent_eval::Ops { alu: mean.alu, fetches: mean.fetches })
+}

@@ -8,8 +8,9 @@
 //! `Surface::Mirror`, without shadows (the forward pass has none). The
 //! error is the FLIP mean over the sphere's pixels, as in the `mirror`
 //! sweep; the cost is the sum of the demo's passes' median GPU times (the
-//! six faces and the main pass).
+//! six faces and the main pass), timed in interleaved rounds.
 
+use super::interleaved_times;
 use super::mirror::{SIZE, sphere_flip, sphere_mask};
 use glam::Vec3;
 use lucent_demos::{Demo, Reflection, knobs_for, render_image};
@@ -43,30 +44,38 @@ pub fn run(ctx: &GpuContext, name: &str, at: Vec3) -> Result<Sweep, String> {
     run_sizes(ctx, name, at, &FACE_SIZES)
 }
 
-/// [`run`] over the face sizes `sizes`.
+/// [`run`] over the face sizes `sizes`. Each setting's error comes from
+/// one frame; its cost is the sum of the demo's passes' median GPU times
+/// over 5 frames, in [`INTERVAL_ROUNDS`](super::INTERVAL_ROUNDS) rounds
+/// interleaved with the other settings.
 pub fn run_sizes(ctx: &GpuContext, name: &str, at: Vec3, sizes: &[u32]) -> Result<Sweep, String> {
     let title = format!("reflection: live cube map vs ray-traced mirror at ({}, {}, {})", at.x, at.y, at.z);
     let mut sweep = Sweep::new(name, &title, "FLIP mean over the mirror", "6 face passes + main pass, 256x256");
     let (traced, mask) = reference(at)?;
-    for parallax in ["off", "box"] {
-        for &size in sizes {
-            let sets = [
-                format!("face_size={size}"),
-                format!("parallax={parallax}"),
-                format!("mirror_x={}", at.x),
-                format!("mirror_z={}", at.z),
-                "animate=false".into(),
-                "update=every-frame".into(),
-            ];
-            let knobs = knobs_for::<Reflection>(&sets).map_err(|e| e.to_string())?;
-            let (gpu, times, passes) =
-                render_image::<Reflection>(ctx, &knobs, (SIZE, SIZE), 7).map_err(|e| e.to_string())?;
-            let ms: f64 = passes.iter().filter_map(|p| times.pass_median_ms(p)).sum();
-            let ms = if ms > 0.0 { ms } else { times.median_ms().ok_or("no frame time")? };
-            let error = sphere_flip(&traced, &gpu, &mask)?;
-            let label = if parallax == "box" { format!("{size} box") } else { format!("{size}") };
-            sweep.push(label, &[("face_size", size.to_string()), ("parallax", parallax.to_string())], ms, error);
-        }
+    let settings: Vec<(&str, u32)> =
+        ["off", "box"].into_iter().flat_map(|p| sizes.iter().map(move |&s| (p, s))).collect();
+    let render = |(parallax, size): (&str, u32), frames: u32| {
+        let sets = [
+            format!("face_size={size}"),
+            format!("parallax={parallax}"),
+            format!("mirror_x={}", at.x),
+            format!("mirror_z={}", at.z),
+            "animate=false".into(),
+            "update=every-frame".into(),
+        ];
+        let knobs = knobs_for::<Reflection>(&sets).map_err(|e| e.to_string())?;
+        render_image::<Reflection>(ctx, &knobs, (SIZE, SIZE), frames).map_err(|e| e.to_string())
+    };
+    let times = interleaved_times(settings.len(), |i| {
+        let (_, times, passes) = render(settings[i], 5)?;
+        let ms: f64 = passes.iter().filter_map(|p| times.pass_median_ms(p)).sum();
+        if ms > 0.0 { Ok(ms) } else { times.median_ms().ok_or_else(|| "no frame time".to_string()) }
+    })?;
+    for (&(parallax, size), ms) in settings.iter().zip(times) {
+        let (gpu, _, _) = render((parallax, size), 1)?;
+        let error = sphere_flip(&traced, &gpu, &mask)?;
+        let label = if parallax == "box" { format!("{size} box") } else { format!("{size}") };
+        sweep.push(label, &[("face_size", size.to_string()), ("parallax", parallax.to_string())], ms, error);
     }
     Ok(sweep)
 }

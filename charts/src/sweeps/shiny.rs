@@ -38,6 +38,9 @@ pub fn run(ctx: &GpuContext) -> Result<Sweep, String> {
             })
             .fold(0.0, f64::max);
         sweep.push(format!("e={e}"), &[("exponent", e.to_string())], time, error);
+        let mut material = inputs[0].material;
+        material.exponent = e;
+        sweep.set_last_ops(super::model_ops(ctx, Model::Shiny, &material, &[])?);
     }
     Ok(sweep)
 }

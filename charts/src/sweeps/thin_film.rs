@@ -223,7 +223,7 @@ pub fn time_bubble(
 pub fn run(ctx: &GpuContext) -> Result<Sweep, String> {
     let mut sweep = Sweep::new(
         "thinfilm",
-        "thin film: RGB, fringe texture and N wavelengths vs the CIE-table spectral reference",
+        "thin film: RGB, fringe texture and N wavelengths vs spectral reference",
         "mean CIEDE2000 vs spectral reference (CIE 1931 table, 1 nm)",
         "forward pass, 256x256 bubble",
     );
@@ -252,6 +252,15 @@ pub fn run(ctx: &GpuContext) -> Result<Sweep, String> {
             ms,
             mean_de,
         );
+        let material = method.material(DVec3::ZERO, DVec3::new(0.55, 0.6, 0.7), 64.0, BUBBLE_THICKNESS_NM);
+        let fringe_texture =
+            GpuTexture::from_lut(ctx, "thin-film fringes", &fringe_table()).map_err(|e| e.to_string())?;
+        sweep.set_last_ops(super::model_ops(
+            ctx,
+            Model::ThinFilm,
+            &material,
+            &[(TextureSlot::Albedo, &fringe_texture)],
+        )?);
     }
     Ok(sweep)
 }

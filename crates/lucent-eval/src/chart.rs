@@ -257,7 +257,7 @@ impl Figure for ParetoChart<'_> {
                 let sizes = sweep
                     .points
                     .iter()
-                    .map(|p| area.estimate_text_size(&p.label, &font).map(|(w, h)| (w as i32, h as i32)))
+                    .map(|p| area.estimate_text_size(&point_text(p), &font).map(|(w, h)| (w as i32, h as i32)))
                     .collect::<Result<Vec<_>, _>>()
                     .map_err(|e| e.to_string())?;
                 let (xr, yr) = area.get_pixel_range();
@@ -274,7 +274,7 @@ impl Figure for ParetoChart<'_> {
                     let color = if front.contains(&i) { FRONT } else { OFF_FRONT };
                     let marker = EmptyElement::at((p.ms, p.error))
                         + Circle::new((0, 0), 5, color.filled())
-                        + Text::new(p.label.clone(), offsets[i], font.clone());
+                        + Text::new(point_text(p), offsets[i], font.clone());
                     chart.draw_series(std::iter::once(marker)).map_err(|e| e.to_string())?;
                 }
                 draw_legend(&mut chart, legend_at.clone())?;
@@ -282,6 +282,14 @@ impl Figure for ParetoChart<'_> {
         }
         with_y_axis!(builder, x, y, body);
         root.present().map_err(|e| e.to_string())
+    }
+}
+
+/// A point's label, with what it executes per pixel where that was counted.
+fn point_text(p: &crate::SweepPoint) -> String {
+    match p.ops {
+        Some(ops) => format!("{} ({})", p.label, ops.note()),
+        None => p.label.clone(),
     }
 }
 

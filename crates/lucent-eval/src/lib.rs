@@ -33,4 +33,4 @@ pub use golden::{GoldenReport, Tolerance, bless_requested, check_golden};
 pub use metrics::{FlipResult, FlipStats, flip, psnr, rmse};
 pub use shadow::{ShadowErrors, shadow_errors};
 pub use stats::{Interval, median_after_warmup, median_interval, misclassified_fraction};
-pub use sweep::{Sweep, SweepPoint, Timed};
+pub use sweep::{Ops, Sweep, SweepPoint, Timed};

@@ -18,6 +18,39 @@ pub struct SweepPoint {
     pub ms_interval: Option<(f64, f64)>,
     /// Error against the ground truth (the sweep says which metric).
     pub error: f64,
+    /// What the setting executes per shaded pixel (or per evaluation), where
+    /// the sweep counted it: a cost that does not depend on the machine's
+    /// load, so settings a software rasteriser cannot separate in time can
+    /// still be ranked as a GPU would run them.
+    pub ops: Option<Ops>,
+}
+
+/// Operations a setting executes per shaded pixel, counted from its
+/// shader's IR as it runs (lucent-gpu's `model_cost`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Ops {
+    /// Arithmetic operations, one per component.
+    pub alu: f64,
+    /// Texture fetches.
+    pub fetches: f64,
+}
+
+impl Ops {
+    /// "2.7k ALU" or "333 ALU + 1 fetch": the chart's note next to a label.
+    pub fn note(&self) -> String {
+        let alu = if self.alu >= 1e4 {
+            format!("{:.0}k", self.alu / 1e3)
+        } else if self.alu >= 1e3 {
+            format!("{:.1}k", self.alu / 1e3)
+        } else {
+            format!("{:.0}", self.alu)
+        };
+        match self.fetches {
+            f if f <= 0.0 => format!("{alu} ALU"),
+            f if (f - 1.0).abs() < 0.05 => format!("{alu} ALU + 1 fetch"),
+            f => format!("{alu} ALU + {f:.1} fetches"),
+        }
+    }
 }
 
 /// A setting's cost: a median in milliseconds, with its confidence
@@ -85,7 +118,16 @@ impl Sweep {
             ms: time.ms,
             ms_interval: time.interval,
             error,
+            ops: None,
         });
+    }
+
+    /// Records what the last pushed setting executes per shaded pixel
+    /// ([`SweepPoint::ops`]); nothing when no setting was pushed yet.
+    pub fn set_last_ops(&mut self, ops: Ops) {
+        if let Some(p) = self.points.last_mut() {
+            p.ops = Some(ops);
+        }
     }
 
     /// The time interval of point `i`: its confidence interval, or the
@@ -134,8 +176,9 @@ impl Sweep {
         self.pareto_front().into_iter().map(|i| &self.points[i]).find(|p| p.error <= budget)
     }
 
-    /// CSV with one row per setting: the knob columns, then ms, error and
-    /// whether the point is on the Pareto front.
+    /// CSV with one row per setting: the knob columns, then ms (with its
+    /// interval where measured), the operation counts where counted, error
+    /// and whether the point is on the Pareto front.
     pub fn to_csv(&self) -> String {
         let front = self.pareto_front();
         let mut keys: Vec<&str> = Vec::new();
@@ -149,10 +192,13 @@ impl Sweep {
         let mut s = String::new();
         let intervals = self.points.iter().any(|p| p.ms_interval.is_some());
         let time_columns: &[&str] = if intervals { &["ms", "ms_lo", "ms_hi"] } else { &["ms"] };
+        let counted = self.points.iter().any(|p| p.ops.is_some());
+        let ops_columns: &[&str] = if counted { &["alu_ops", "fetches"] } else { &[] };
         let header: Vec<&str> = ["label"]
             .into_iter()
             .chain(keys.iter().copied())
             .chain(time_columns.iter().copied())
+            .chain(ops_columns.iter().copied())
             .chain(["error", "pareto"])
             .collect();
         writeln!(s, "{}", header.join(",")).unwrap();
@@ -168,6 +214,13 @@ impl Sweep {
                     .map_or((String::new(), String::new()), |(lo, hi)| (format!("{lo:.6}"), format!("{hi:.6}")));
                 row.push(lo);
                 row.push(hi);
+            }
+            if counted {
+                let (alu, fetches) = p
+                    .ops
+                    .map_or((String::new(), String::new()), |o| (format!("{:.1}", o.alu), format!("{:.2}", o.fetches)));
+                row.push(alu);
+                row.push(fetches);
             }
             row.push(format!("{:.6e}", p.error));
             row.push(front.contains(&i).to_string());

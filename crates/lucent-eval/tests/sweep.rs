@@ -1,6 +1,6 @@
 //! Sweeps, Pareto fronts, budgets, CSV and charts.
 
-use lucent_eval::{Sweep, median_after_warmup, misclassified_fraction, write_chart, write_series_chart};
+use lucent_eval::{Ops, Sweep, median_after_warmup, misclassified_fraction, write_chart, write_series_chart};
 
 fn sample() -> Sweep {
     let mut s = Sweep::new("demo", "a made-up technique", "FLIP mean", "wall time");
@@ -111,4 +111,27 @@ fn a_series_chart_without_points_is_an_error() {
     let dir = std::env::temp_dir();
     assert!(write_series_chart("none", "t", "x", "y", &[], false, &dir).is_err());
     assert!(write_series_chart("none", "t", "x", "y", &[("a".into(), vec![])], true, &dir).is_err());
+}
+
+/// Counted operations go into their own CSV columns and into the label the
+/// chart draws; a sweep without them keeps its columns.
+#[test]
+fn counted_operations_are_columns_and_notes() {
+    let mut sweep = Sweep::new("counted", "a made-up technique", "FLIP mean", "wall time");
+    sweep.push("q=1", &[("quality", "1".into())], 1.0, 0.3);
+    sweep.push("q=2", &[("quality", "2".into())], 2.0, 0.1);
+    assert!(!sweep.to_csv().contains("alu_ops"));
+    sweep.set_last_ops(Ops { alu: 2658.4, fetches: 0.0 });
+    let csv = sweep.to_csv();
+    let mut lines = csv.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let (alu, fetches) =
+        (header.iter().position(|h| *h == "alu_ops").unwrap(), header.iter().position(|h| *h == "fetches").unwrap());
+    let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
+    let last = rows.last().unwrap();
+    assert_eq!((last[alu], last[fetches]), ("2658.4", "0.00"), "{csv}");
+    assert!(rows[..rows.len() - 1].iter().all(|r| r[alu].is_empty()), "{csv}");
+    assert_eq!(Ops { alu: 2658.4, fetches: 0.0 }.note(), "2.7k ALU");
+    assert_eq!(Ops { alu: 327.0, fetches: 1.0 }.note(), "327 ALU + 1 fetch");
+    assert_eq!(Ops { alu: 18964.0, fetches: 4.43 }.note(), "19k ALU + 4.4 fetches");
 }

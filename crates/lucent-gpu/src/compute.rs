@@ -160,6 +160,27 @@ impl WgslProbe {
         Ok(Self { pipeline, bind_group, outputs, readback, count })
     }
 
+    /// The wall time of one dispatch over every input, from submit until
+    /// the device is idle, with nothing read back. This is the cost to
+    /// chart where timestamps cannot be trusted: on lavapipe a compute
+    /// pass's timestamps do not bracket its dispatch (they report
+    /// microseconds for work that takes milliseconds).
+    pub fn time_dispatch(&self, ctx: &GpuContext) -> Result<std::time::Duration, GpuError> {
+        let mut encoder = ctx.device.create_command_encoder(&Default::default());
+        {
+            let mut pass = encoder
+                .begin_compute_pass(&wgpu::ComputePassDescriptor { label: Some("wgsl probe"), timestamp_writes: None });
+            pass.set_pipeline(&self.pipeline);
+            pass.set_bind_group(0, &self.bind_group, &[]);
+            pass.dispatch_workgroups(self.count.div_ceil(64) as u32, 1, 1);
+        }
+        let command = encoder.finish();
+        let start = std::time::Instant::now();
+        ctx.queue.submit([command]);
+        ctx.wait_idle()?;
+        Ok(start.elapsed())
+    }
+
     /// Runs the shader over every input and reads the results back. With a
     /// `timer`, the pass is timed as "compute" (read it with
     /// [`PassTimer::read`] afterwards).

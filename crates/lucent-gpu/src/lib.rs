@@ -19,6 +19,7 @@
 mod ao;
 mod compute;
 mod context;
+mod cost;
 mod dof;
 mod error;
 mod forward;
@@ -37,6 +38,7 @@ pub use ao::{
 };
 pub use compute::WgslProbe;
 pub use context::{AdapterRequest, GpuContext, available_adapters, parse_backends};
+pub use cost::{ALU_COUNTER, FETCH_COUNTER, OpCount, instrument_wgsl, model_cost};
 pub use dof::{
     DOF_ACCUMULATE_WGSL, DOF_FORMAT, DOF_WGSL, DepthOfField, DofAccumulator, DofInputs, DofPass, DofUniforms,
     dof_depth, dof_target,

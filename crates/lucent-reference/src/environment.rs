@@ -23,6 +23,20 @@ impl Environment for Uniform {
     }
 }
 
+/// Surroundings read from a cube map that lighting models also read (any
+/// `lucent_light::CubeSampler`, such as lucent-texture's `CubeMap`): the
+/// reverse of [`EnvironmentCube`]. Escaping rays see the map's colour along
+/// their direction, so a reference render of an environment-mapped scene
+/// and the GPU's image share the surroundings exactly.
+#[derive(Clone, Copy)]
+pub struct CubeEnvironment<'a>(pub &'a (dyn lucent_light::CubeSampler + Sync));
+
+impl Environment for CubeEnvironment<'_> {
+    fn radiance(&self, dir_world: DVec3) -> DVec3 {
+        self.0.sample_dir(dir_world).truncate()
+    }
+}
+
 /// A procedural cube map: one colour per face of the direction cube, with
 /// a gradient across each face.
 ///

@@ -48,7 +48,7 @@ pub mod sampling;
 
 pub use camera::{CameraRay, CameraRays, Lens};
 pub use cie::{CIE_TABLE_MAX_NM, CIE_TABLE_MIN_NM, cie_1931, cie_1931_table};
-pub use environment::{Environment, EnvironmentCube, FaceColors, Uniform};
+pub use environment::{CubeEnvironment, Environment, EnvironmentCube, FaceColors, Uniform};
 pub use error::ReferenceError;
 pub use ray::Ray;
 pub use render::{
