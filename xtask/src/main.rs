@@ -6,6 +6,7 @@
 use std::process::{Command, ExitCode};
 
 mod bench;
+mod fuzz;
 
 /// The crates with GPU tests, run again on every backend after the first.
 const GPU_CRATES: [&str; 3] = ["lucent-gpu", "lucent-demos", "lucent-charts"];
@@ -26,6 +27,9 @@ usage: cargo xtask <command>
   bench [OPTIONS]    every demo's frame time at 512 and 1024 on Vulkan and GL, round-robin over
                      many rounds, with 95% intervals and paired ratios (--help for options,
                      --against DIR to compare with another build's demo binaries)
+  fuzz TARGET [--minutes M]
+                     coverage-guided fuzzing of a loader with AFL++ (cargo install cargo-afl);
+                     TARGET: obj, gltf, png, jpeg, hdr, cube_cross, equirect, cli
   adapters           the GPU adapters wgpu can see on this machine
   assets             rewrite assets/ (meshes, textures, cube maps the project makes itself)
 ";
@@ -198,6 +202,10 @@ fn main() -> ExitCode {
         Some("bench") => {
             let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).parent().expect("xtask sits in the workspace");
             bench::run(root, &args[1..], catalog().iter().map(|e| e.name.to_string()).collect(), cargo())
+        }
+        Some("fuzz") => {
+            let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).parent().expect("xtask sits in the workspace");
+            fuzz::run(root, &args[1..], cargo)
         }
         Some("adapters") => {
             let mut cmd = cargo();

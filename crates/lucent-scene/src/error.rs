@@ -61,7 +61,7 @@ pub enum SceneError {
     #[error(
         "{path} refers to `{uri}`, outside the model's folder {folder}; lucent reads only data: URIs and files in \
          that folder, so a model cannot read arbitrary files. Move the buffer beside the model, or load a model \
-         you trust with load_gltf_with(path, GltfOptions {{ confine_to_folder: false }})"
+         you trust with load_gltf_with(path, GltfOptions {{ confine_to_folder: false, ..Default::default() }})"
     )]
     OutsideFolder {
         /// The model file.
@@ -70,6 +70,23 @@ pub enum SceneError {
         uri: String,
         /// The folder its references must stay in.
         folder: PathBuf,
+    },
+    /// The file is larger, or claims more vertices or indices, than its
+    /// [`crate::MeshLimits`] allow; found before the allocation.
+    #[error(
+        "{path} has {count} {what}, over lucent's limit of {limit}; raise MeshLimits::{field} if the file is trusted"
+    )]
+    OverLimit {
+        /// The file.
+        path: PathBuf,
+        /// What was counted ("bytes", "vertices", "indices").
+        what: &'static str,
+        /// How many the file has or claims.
+        count: u64,
+        /// The limit.
+        limit: u64,
+        /// The [`crate::MeshLimits`] field to raise.
+        field: &'static str,
     },
     /// The file parsed but holds no triangles lucent can draw.
     #[error("{path} contains no triangle meshes; export the model with triangulated geometry")]

@@ -27,7 +27,10 @@ mod thin_lens;
 
 pub use camera::{CUBE_FACES, Camera};
 pub use error::SceneError;
-pub use load::{GltfOptions, load_gltf, load_gltf_with, load_obj, save_gltf, save_obj};
+pub use load::{
+    GltfOptions, MeshLimits, load_gltf, load_gltf_with, load_obj, load_obj_with, parse_gltf, parse_obj, save_gltf,
+    save_obj,
+};
 pub use mesh::{Aabb, Mesh, Vertex};
 pub use procedural::MAX_DIVISIONS;
 pub use scene::{MeshId, Object, Scene, ShadowLight, Slide, Surface, WorldLight};

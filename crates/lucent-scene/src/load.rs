@@ -11,8 +11,8 @@ mod base64;
 mod gltf_file;
 mod obj;
 
-pub use gltf_file::{GltfOptions, load_gltf, load_gltf_with, save_gltf};
-pub use obj::{load_obj, save_obj};
+pub use gltf_file::{GltfOptions, load_gltf, load_gltf_with, parse_gltf, save_gltf};
+pub use obj::{load_obj, load_obj_with, parse_obj, save_obj};
 
 use crate::tangents::orthonormal_tangent;
 use crate::{Mesh, SceneError};
@@ -66,9 +66,51 @@ pub(crate) fn validate_mesh(m: &Mesh) -> Result<(), SceneError> {
     Ok(())
 }
 
-/// Reads the whole file, naming it in the error.
-fn read_file(path: &Path) -> Result<Vec<u8>, SceneError> {
-    std::fs::read(path).map_err(|source| SceneError::Io { path: path.to_owned(), source })
+/// How much a mesh file may make lucent read and build. Each is checked
+/// before the allocation it bounds: the file's size from its metadata, the
+/// vertex and index counts from the OBJ text or the glTF accessors, so a
+/// file that claims a billion faces fails with [`SceneError::OverLimit`]
+/// instead of exhausting memory. The defaults fit any model a real-time
+/// renderer draws; raise them for trusted files that need more.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct MeshLimits {
+    /// The largest file, in bytes (default 1 GiB).
+    pub file_bytes: u64,
+    /// The most vertices of one mesh (default 2^25, 33.5 million).
+    pub vertices: u64,
+    /// The most indices of one mesh, three per triangle (default 3 * 2^25).
+    pub indices: u64,
+}
+
+impl Default for MeshLimits {
+    fn default() -> Self {
+        Self { file_bytes: 1 << 30, vertices: 1 << 25, indices: 3 << 25 }
+    }
+}
+
+impl MeshLimits {
+    /// `count` of `what` against `limit` (the field `field`), for `path`.
+    pub(crate) fn check(
+        path: &Path,
+        what: &'static str,
+        count: u64,
+        limit: u64,
+        field: &'static str,
+    ) -> Result<(), SceneError> {
+        if count > limit {
+            return Err(SceneError::OverLimit { path: path.to_owned(), what, count, limit, field });
+        }
+        Ok(())
+    }
+}
+
+/// Reads the whole file, naming it in the error, after checking its size
+/// against `limits`.
+fn read_file(path: &Path, limits: &MeshLimits) -> Result<Vec<u8>, SceneError> {
+    let io = |source| SceneError::Io { path: path.to_owned(), source };
+    let size = std::fs::metadata(path).map_err(io)?.len();
+    MeshLimits::check(path, "bytes", size, limits.file_bytes, "file_bytes")?;
+    std::fs::read(path).map_err(io)
 }
 
 /// Creates (or truncates) a file to write, naming it in the error.

@@ -292,7 +292,7 @@ fn gltf_buffers_outside_the_models_folder_are_refused_unless_allowed() {
         std::os::unix::fs::symlink(&outside, model.join("link.bin")).unwrap();
         cases.push(("a link leading out", "link.bin".to_string()));
     }
-    let open = GltfOptions { confine_to_folder: false };
+    let open = GltfOptions { confine_to_folder: false, ..GltfOptions::default() };
     for (what, uri) in &cases {
         let path = write(&model.join(format!("{}.gltf", what.replace(' ', "-"))), gltf_json(&dir, &cube, Some(uri)));
         let e = load_gltf(&path).expect_err(what);
@@ -309,4 +309,54 @@ fn gltf_buffers_outside_the_models_folder_are_refused_unless_allowed() {
     assert_eq!(load_gltf(&beside).unwrap()[0].indices, cube.indices);
     save_gltf(&cube, model.join("embedded.gltf")).unwrap();
     assert_eq!(load_gltf(model.join("embedded.gltf")).unwrap()[0].indices, cube.indices);
+}
+
+/// A file that claims more than its limits allow fails with `OverLimit`
+/// before anything is built, naming the count and the field to raise: the
+/// file size (from its metadata), the vertices an OBJ declares, the indices
+/// its faces imply (a fan of k corners is k - 2 triangles), and the counts a
+/// glTF's accessors claim (2^31 positions with no data behind them).
+#[test]
+fn files_over_their_limits_fail_before_allocating() {
+    use lucent_scene::{GltfOptions, MeshLimits, load_gltf_with, load_obj_with, parse_gltf, parse_obj};
+    let dir = scratch("mesh_limits");
+    let over = |e: SceneError, what: &str, field: &str| {
+        let message = e.to_string();
+        assert!(matches!(e, SceneError::OverLimit { .. }), "{message}");
+        assert!(message.contains(what) && message.contains(&format!("MeshLimits::{field}")), "{message}");
+    };
+    let triangle = write(&dir.join("triangle.obj"), "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+    let small = MeshLimits { file_bytes: 16, ..MeshLimits::default() };
+    over(load_obj_with(&triangle, &small).unwrap_err(), "32 bytes", "file_bytes");
+    assert_eq!(load_obj_with(&triangle, &MeshLimits { file_bytes: 32, ..small }).unwrap().len(), 1);
+
+    let few = MeshLimits { vertices: 2, ..MeshLimits::default() };
+    over(parse_obj(b"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", "t.obj", &few).unwrap_err(), "3 vertices", "vertices");
+    // One face of 1000 corners implies 998 triangles, 2994 indices.
+    let mut fan = String::new();
+    for k in 0..1000 {
+        let a = k as f32 * std::f32::consts::TAU / 1000.0;
+        fan += &format!("v {} {} 0\n", a.cos(), a.sin());
+    }
+    fan += &format!("f {}\n", (1..=1000).map(|i| i.to_string()).collect::<Vec<_>>().join(" "));
+    let tight = MeshLimits { indices: 2993, ..MeshLimits::default() };
+    over(parse_obj(fan.as_bytes(), "fan.obj", &tight).unwrap_err(), "2994 indices", "indices");
+    let meshes = parse_obj(fan.as_bytes(), "fan.obj", &MeshLimits { indices: 2994, ..tight }).unwrap();
+    assert_eq!(meshes[0].indices.len(), 2994);
+
+    let huge = r#"{"asset":{"version":"2.0"},"buffers":[{"byteLength":12}],
+        "bufferViews":[{"buffer":0,"byteLength":12}],
+        "accessors":[{"bufferView":0,"componentType":5126,"count":2147483648,"type":"VEC3","min":[0,0,0],"max":[1,1,1]}],
+        "meshes":[{"primitives":[{"attributes":{"POSITION":0}}]}]}"#;
+    over(
+        parse_gltf(huge.as_bytes(), dir.join("huge.gltf"), GltfOptions::default()).unwrap_err(),
+        "2147483648 vertices",
+        "vertices",
+    );
+    let path = write(&dir.join("huge.gltf"), huge);
+    let e = load_gltf_with(
+        &path,
+        GltfOptions { limits: MeshLimits { file_bytes: 100, ..MeshLimits::default() }, ..GltfOptions::default() },
+    );
+    over(e.unwrap_err(), "bytes", "file_bytes");
 }

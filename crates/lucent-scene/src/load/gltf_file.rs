@@ -8,7 +8,7 @@
 //! [`check_buffer_uris`] and [`check_accessor`].
 
 use super::{Given, base64, check_savable, create_file, finish, mesh_name, parse_error, read_file, write_error};
-use crate::{Aabb, Mesh, SceneError, Vertex};
+use crate::{Aabb, Mesh, MeshLimits, SceneError, Vertex};
 use glam::Vec3;
 use gltf::accessor::{Accessor, DataType, Dimensions};
 use gltf::buffer;
@@ -53,26 +53,38 @@ pub struct GltfOptions {
     /// that a model from elsewhere cannot make lucent read any file on the
     /// machine. On by default; turn it off only for files you trust.
     pub confine_to_folder: bool,
+    /// The file size and the vertex and index counts its accessors may
+    /// claim, checked before any buffer is read.
+    pub limits: MeshLimits,
 }
 
 impl Default for GltfOptions {
     fn default() -> Self {
-        Self { confine_to_folder: true }
+        Self { confine_to_folder: true, limits: MeshLimits::default() }
     }
 }
 
 /// [`load_gltf`] with explicit [`GltfOptions`].
 pub fn load_gltf_with(path: impl AsRef<Path>, options: GltfOptions) -> Result<Vec<Mesh>, SceneError> {
     let path = path.as_ref();
-    let bytes = read_file(path)?;
+    parse_gltf(&read_file(path, &options.limits)?, path, options)
+}
+
+/// [`load_gltf_with`] of a file's bytes already in memory (`.gltf` JSON or
+/// `.glb`); `path` names it in messages and is where its external buffers
+/// are looked for (inside its folder, under `options`).
+pub fn parse_gltf(bytes: &[u8], path: impl AsRef<Path>, options: GltfOptions) -> Result<Vec<Mesh>, SceneError> {
+    let path = path.as_ref();
+    MeshLimits::check(path, "bytes", bytes.len() as u64, options.limits.file_bytes, "file_bytes")?;
     let err = |reason: String| parse_error(path, FORMAT, format!("{reason}; re-export the model as glTF 2.0"));
     if bytes.is_empty() {
         return Err(err("the file is empty".into()));
     }
-    check_glb_header(&bytes).map_err(err)?;
+    check_glb_header(bytes).map_err(err)?;
     let gltf::Gltf { document, blob } =
-        gltf::Gltf::from_slice_without_validation(&bytes).map_err(|e| err(describe(e)))?;
+        gltf::Gltf::from_slice_without_validation(bytes).map_err(|e| err(describe(e)))?;
     check_position_indices(document.as_json()).map_err(err)?;
+    check_counts(document.as_json(), path, &options.limits)?;
     let document = gltf::Document::from_json(document.into_json()).map_err(|e| err(describe(e)))?;
     let base = path.parent().unwrap_or(Path::new("."));
     check_buffer_uris(&document, path, base, options)?;
@@ -150,6 +162,28 @@ fn check_position_indices(root: &gltf::json::Root) -> Result<(), String> {
                         root.accessors.len()
                     ));
                 }
+            }
+        }
+    }
+    Ok(())
+}
+
+/// The vertex and index counts each primitive's accessors claim, against
+/// `limits`, before any buffer is read (a POSITION accessor of count 2^31
+/// fails here, not in an allocation).
+fn check_counts(root: &gltf::json::Root, path: &Path, limits: &MeshLimits) -> Result<(), SceneError> {
+    use gltf::json::mesh::Semantic;
+    use gltf::json::validation::Checked;
+    let count = |index: usize| root.accessors.get(index).map_or(0, |a| a.count.0);
+    for mesh in &root.meshes {
+        for primitive in &mesh.primitives {
+            for (semantic, index) in &primitive.attributes {
+                if matches!(semantic, Checked::Valid(Semantic::Positions)) {
+                    MeshLimits::check(path, "vertices", count(index.value()), limits.vertices, "vertices")?;
+                }
+            }
+            if let Some(index) = &primitive.indices {
+                MeshLimits::check(path, "indices", count(index.value()), limits.indices, "indices")?;
             }
         }
     }

@@ -6,7 +6,7 @@
 //! normal, UV) exactly, but not necessarily the vertex order.
 
 use super::{Given, check_savable, create_file, finish, mesh_name, parse_error, read_file, write_error};
-use crate::{Mesh, SceneError, Vertex};
+use crate::{Mesh, MeshLimits, SceneError, Vertex};
 use std::io::Write;
 use std::path::Path;
 
@@ -26,9 +26,23 @@ const SLOTS: [(&str, &str); 3] =
 /// ([`Mesh::compute_tangents`]), and without UVs each vertex gets UV (0, 0)
 /// and an arbitrary tangent. UVs are kept as stored, without flipping v.
 pub fn load_obj(path: impl AsRef<Path>) -> Result<Vec<Mesh>, SceneError> {
+    load_obj_with(path, &MeshLimits::default())
+}
+
+/// [`load_obj`] under explicit [`MeshLimits`].
+pub fn load_obj_with(path: impl AsRef<Path>, limits: &MeshLimits) -> Result<Vec<Mesh>, SceneError> {
     let path = path.as_ref();
-    let bytes = read_file(path)?;
-    let text = std::str::from_utf8(&bytes).map_err(|e| {
+    parse_obj(&read_file(path, limits)?, path, limits)
+}
+
+/// [`load_obj`] of a file's bytes already in memory; `path` names it in
+/// messages and meshes. The bytes are checked against `limits` first: their
+/// length, the vertices they declare (`v` lines) and the indices their
+/// faces imply (3 per triangle of each fan), before anything is built.
+pub fn parse_obj(bytes: &[u8], path: impl AsRef<Path>, limits: &MeshLimits) -> Result<Vec<Mesh>, SceneError> {
+    let path = path.as_ref();
+    MeshLimits::check(path, "bytes", bytes.len() as u64, limits.file_bytes, "file_bytes")?;
+    let text = std::str::from_utf8(bytes).map_err(|e| {
         let at = e.valid_up_to();
         parse_error(
             path,
@@ -49,6 +63,7 @@ pub fn load_obj(path: impl AsRef<Path>) -> Result<Vec<Mesh>, SceneError> {
     } else {
         text
     };
+    check_counts(text, path, limits)?;
     check_faces(text).map_err(|reason| parse_error(path, FORMAT, reason))?;
     let options = tobj::LoadOptions { single_index: true, triangulate: true, ignore_points: true, ignore_lines: true };
     // Material libraries are never opened: lucent does not use them, and
@@ -137,6 +152,24 @@ fn convert(src: tobj::Mesh, name: String, label: &str, path: &Path) -> Result<Me
 ///
 /// Absolute indices may point forward, as `tobj` allows; relative ones count
 /// back from the line they are on.
+/// The vertices the text declares and the indices its faces imply, against
+/// `limits`: a face of `k` corners is `k - 2` triangles. (tobj's single-index
+/// mode makes one vertex per distinct corner, so the index count bounds the
+/// vertices it builds too.)
+fn check_counts(text: &str, path: &Path, limits: &MeshLimits) -> Result<(), SceneError> {
+    let (mut positions, mut indices) = (0u64, 0u64);
+    for line in text.lines() {
+        let mut words = line.split_whitespace();
+        match words.next() {
+            Some("v") => positions += 1,
+            Some("f") => indices += 3 * (words.count() as u64).saturating_sub(2),
+            _ => {}
+        }
+    }
+    MeshLimits::check(path, "vertices", positions, limits.vertices, "vertices")?;
+    MeshLimits::check(path, "indices", indices, limits.indices, "indices")
+}
+
 fn check_faces(text: &str) -> Result<(), String> {
     let mut totals = [0usize; 3];
     for line in text.lines() {

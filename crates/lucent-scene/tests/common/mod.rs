@@ -306,5 +306,6 @@ pub fn kind(e: &SceneError) -> &'static str {
         SceneError::InvalidMesh { .. } => "InvalidMesh",
         SceneError::OutsideFolder { .. } => "OutsideFolder",
         SceneError::Lens { .. } => "Lens",
+        SceneError::OverLimit { .. } => "OverLimit",
     }
 }
