@@ -84,3 +84,17 @@ fn gpu_the_highlight_turns_by_the_spin_angle() {
         assert!(moved > both / 20, "spin {angle}: the highlight did not move ({moved} of {both} pixels changed)");
     }
 }
+
+/// A demo whose device is lost part-way ends with the device-lost message,
+/// neither a panic nor a hang (the device is destroyed on purpose here).
+#[test]
+#[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
+fn gpu_a_demo_on_a_lost_device_ends_with_a_message() {
+    let ctx = ctx();
+    let knobs = lucent_demos::knobs_for::<lucent_demos::HlslAnis>(&[]).unwrap();
+    lucent_demos::render_image::<lucent_demos::HlslAnis>(&ctx, &knobs, (32, 32), 1).expect("renders before the loss");
+    ctx.device.destroy();
+    let e = lucent_demos::render_image::<lucent_demos::HlslAnis>(&ctx, &knobs, (32, 32), 2)
+        .expect_err("a lost device must not render");
+    assert!(e.to_string().contains("the GPU device was lost"), "{e}");
+}

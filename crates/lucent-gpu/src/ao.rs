@@ -258,12 +258,8 @@ impl AoGeometry {
         }
         let largest = scene.meshes.iter().map(|m| m.vertices.len()).max().unwrap_or(0).max(1);
         if self.ones.as_ref().is_none_or(|(_, n)| *n < largest) {
-            use wgpu::util::DeviceExt;
-            let ones = ctx.device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-                label: Some("ao ones"),
-                contents: bytemuck::cast_slice(&vec![1.0f32; largest]),
-                usage: wgpu::BufferUsages::VERTEX,
-            });
+            let ones =
+                ctx.buffer_with("ao ones", bytemuck::cast_slice(&vec![1.0f32; largest]), wgpu::BufferUsages::VERTEX);
             self.ones = Some((ones, largest));
         }
         let (buffer, _, _) = self.uniforms.as_ref().expect("made above");

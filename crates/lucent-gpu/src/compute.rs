@@ -6,7 +6,6 @@
 
 use crate::target::map_and_copy;
 use crate::{GpuContext, GpuError, GpuTexture, PassTimer};
-use wgpu::util::DeviceExt;
 
 /// A compute pipeline over a fixed array of inputs, ready to run (and be
 /// timed) any number of times.
@@ -127,11 +126,7 @@ impl WgslProbe {
                 compilation_options: Default::default(),
                 cache: None,
             });
-            let input_buffer = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-                label: Some(what),
-                contents: bytemuck::cast_slice(inputs),
-                usage: wgpu::BufferUsages::STORAGE,
-            });
+            let input_buffer = ctx.buffer_with(what, bytemuck::cast_slice(inputs), wgpu::BufferUsages::STORAGE);
             let size = (count * std::mem::size_of::<[f32; 4]>()) as u64;
             let outputs = device.create_buffer(&wgpu::BufferDescriptor {
                 label: Some(what),

@@ -2,6 +2,7 @@
 
 use crate::GpuError;
 use std::fmt::Write;
+use std::sync::{Arc, Mutex};
 
 /// Which adapter to open: a set of backends and an optional name filter.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -65,6 +66,37 @@ pub struct GpuContext {
     pub device: wgpu::Device,
     /// Its queue.
     pub queue: wgpu::Queue,
+    /// What went wrong outside an error scope, kept for [`Self::wait_idle`].
+    faults: Arc<Faults>,
+}
+
+/// A lost device and the errors no scope caught. wgpu's default is to
+/// panic on an uncaptured error and to say nothing of a lost device; lucent
+/// records both here and [`GpuContext::wait_idle`] returns them, so a GPU
+/// fault ends a program with a message instead of a panic or a hang.
+#[derive(Default)]
+struct Faults {
+    lost: Mutex<Option<String>>,
+    uncaptured: Mutex<Vec<String>>,
+}
+
+impl Faults {
+    fn watch(device: &wgpu::Device) -> Arc<Self> {
+        let faults = Arc::new(Self::default());
+        let on_lost = Arc::clone(&faults);
+        device.set_device_lost_callback(move |reason, message| {
+            if let Ok(mut lost) = on_lost.lost.lock() {
+                *lost = Some(format!("{reason:?}: {message}"));
+            }
+        });
+        let on_error = Arc::clone(&faults);
+        device.on_uncaptured_error(Arc::new(move |e: wgpu::Error| {
+            if let Ok(mut errors) = on_error.uncaptured.lock() {
+                errors.push(e.to_string());
+            }
+        }));
+        faults
+    }
 }
 
 impl GpuContext {
@@ -104,7 +136,8 @@ impl GpuContext {
         };
         let (device, queue) = pollster::block_on(adapter.request_device(&desc))
             .map_err(|source| GpuError::Device { adapter: describe(&adapter.get_info()), source })?;
-        Ok(Self { instance, adapter, device, queue })
+        let faults = Faults::watch(&device);
+        Ok(Self { instance, adapter, device, queue, faults })
     }
 
     /// "Vulkan: llvmpipe (LLVM 15.0.6, 256 bits) [Cpu]".
@@ -117,9 +150,49 @@ impl GpuContext {
         self.adapter.get_info().backend
     }
 
-    /// Blocks until the GPU has finished all submitted work.
+    /// Blocks until the GPU has finished all submitted work, then reports a
+    /// lost device ([`GpuError::DeviceLost`]) or the first error no scope
+    /// caught since the last call ([`GpuError::Validation`]).
     pub fn wait_idle(&self) -> Result<(), GpuError> {
-        self.device.poll(wgpu::PollType::wait_indefinitely()).map(|_| ()).map_err(|e| GpuError::Readback(e.to_string()))
+        let polled = self.device.poll(wgpu::PollType::wait_indefinitely());
+        self.fault()?;
+        polled.map(|_| ()).map_err(|e| GpuError::Readback(e.to_string()))
+    }
+
+    /// A buffer holding `contents` (padded to 4 bytes), for `usage` (plus
+    /// `COPY_DST`). Written through the queue rather than mapped at
+    /// creation as `wgpu::util::DeviceExt::create_buffer_init` does, which
+    /// panics on a lost device; here a lost device shows at the next
+    /// [`Self::wait_idle`] instead.
+    pub fn buffer_with(&self, label: &str, contents: &[u8], usage: wgpu::BufferUsages) -> wgpu::Buffer {
+        let size =
+            (contents.len() as u64).next_multiple_of(wgpu::COPY_BUFFER_ALIGNMENT).max(wgpu::COPY_BUFFER_ALIGNMENT);
+        let buffer = self.device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some(label),
+            size,
+            usage: usage | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        if !contents.is_empty() {
+            let mut padded = contents.to_vec();
+            padded.resize(size as usize, 0);
+            self.queue.write_buffer(&buffer, 0, &padded);
+        }
+        buffer
+    }
+
+    /// A lost device, or the first error no scope caught (which it clears).
+    pub fn fault(&self) -> Result<(), GpuError> {
+        if let Some(reason) = self.faults.lost.lock().ok().and_then(|l| l.clone()) {
+            return Err(GpuError::DeviceLost { reason });
+        }
+        let first = self.faults.uncaptured.lock().ok().and_then(|mut e| (!e.is_empty()).then(|| e.remove(0)));
+        match first {
+            Some(message) => {
+                Err(GpuError::Validation { what: "a GPU command outside any error scope".into(), message })
+            }
+            None => Ok(()),
+        }
     }
 
     /// Runs `f` inside a validation error scope, turning wgpu's validation

@@ -59,4 +59,13 @@ pub enum GpuError {
     /// The scene cannot be drawn as given.
     #[error("{0}")]
     Scene(String),
+    /// The device is gone (a driver reset, a removed GPU, or
+    /// `Device::destroy`); nothing more can run on it.
+    #[error(
+        "the GPU device was lost ({reason}); nothing more can be drawn on it: restart the program, and check the driver if it happens again"
+    )]
+    DeviceLost {
+        /// wgpu's reason and message.
+        reason: String,
+    },
 }

@@ -287,7 +287,12 @@ impl ForwardRenderer {
         for mesh in &scene.meshes[self.meshes.len().min(scene.meshes.len())..] {
             self.meshes.push(GpuMesh::upload(ctx, mesh)?);
         }
-        for object in &scene.objects {
+        for (i, object) in scene.objects.iter().enumerate() {
+            object.material.validate().map_err(|e| {
+                GpuError::Scene(format!(
+                    "object {i} has an invalid material: {e}; build it with Material::new or fix the field"
+                ))
+            })?;
             if object.mesh.0 >= scene.meshes.len() {
                 return Err(GpuError::Scene(format!(
                     "an object refers to mesh {} but the scene has {} meshes",

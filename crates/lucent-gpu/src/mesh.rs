@@ -2,7 +2,6 @@
 
 use crate::{GpuContext, GpuError};
 use lucent_scene::{Mesh, Vertex};
-use wgpu::util::DeviceExt;
 
 /// How [`Vertex`] is laid out in a vertex buffer: locations 0 to 3 are
 /// position, normal, uv and tangent.
@@ -28,16 +27,8 @@ impl GpuMesh {
         mesh.validate().map_err(|e| GpuError::Scene(e.to_string()))?;
         let index_count = u32::try_from(mesh.indices.len())
             .map_err(|_| GpuError::Scene(format!("mesh {} has more than 2^32 indices", mesh.name)))?;
-        let vertices = ctx.device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-            label: Some(&mesh.name),
-            contents: bytemuck::cast_slice(&mesh.vertices),
-            usage: wgpu::BufferUsages::VERTEX,
-        });
-        let indices = ctx.device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-            label: Some(&mesh.name),
-            contents: bytemuck::cast_slice(&mesh.indices),
-            usage: wgpu::BufferUsages::INDEX,
-        });
+        let vertices = ctx.buffer_with(&mesh.name, bytemuck::cast_slice(&mesh.vertices), wgpu::BufferUsages::VERTEX);
+        let indices = ctx.buffer_with(&mesh.name, bytemuck::cast_slice(&mesh.indices), wgpu::BufferUsages::INDEX);
         Ok(Self { vertices, indices, index_count })
     }
 

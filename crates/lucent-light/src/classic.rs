@@ -15,7 +15,7 @@ use glam::DVec3;
 pub fn classic(normal: DVec3, position: DVec3, material: &Material, lights: &Lights) -> DVec3 {
     let n = safe_normalize(normal);
     let v = safe_normalize(-position);
-    let mut out = material.params.truncate() * lights.ambient;
+    let mut out = material.params.truncate() * lights.ambient();
     for light in lights.items() {
         let l = light.to_light(position);
         out += light.color * (material.color * lambert(n, l) + material.specular * phong(n, l, v, material.exponent));

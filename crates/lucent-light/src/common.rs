@@ -52,7 +52,7 @@ pub struct Lights {
     /// which is the lecture's "crude" model of indirect light: with one
     /// white light and `ambient = 0.2`, `shiny` is exactly the lecture's
     /// `uColor * (diffuse + 0.2)`.
-    pub ambient: DVec3,
+    ambient: DVec3,
     items: Vec<Light>,
     /// Eye to world rotation, for models that look up an environment map
     /// stored in world directions (the mirror, glass): the lecture's "frame
@@ -117,6 +117,19 @@ impl Lights {
             projector: None,
             shadow: None,
         })
+    }
+
+    /// The ambient light colour (finite: [`Lights::new`] and
+    /// [`Lights::set_ambient`] check it).
+    pub fn ambient(&self) -> DVec3 {
+        self.ambient
+    }
+
+    /// Replaces the ambient light colour, which must be finite.
+    pub fn set_ambient(&mut self, ambient: DVec3) -> Result<(), LightError> {
+        check_finite("ambient", ambient.extend(0.0))?;
+        self.ambient = ambient;
+        Ok(())
     }
 
     /// The lights, without the ambient term.
@@ -187,6 +200,20 @@ impl Material {
             return Err(LightError::Exponent(exponent));
         }
         Ok(Self { color, specular, exponent, params: DVec4::ZERO, options: [0; 4] })
+    }
+
+    /// Checks what [`Material::new`] and [`Material::with_params`] check,
+    /// for a material whose public fields were set directly: finite
+    /// colours and params, an exponent that is finite and not negative.
+    /// The renderers call it on every object before drawing.
+    pub fn validate(&self) -> Result<(), LightError> {
+        check_finite("material colour", self.color.extend(0.0))?;
+        check_finite("specular colour", self.specular.extend(0.0))?;
+        check_finite("material params", self.params)?;
+        if !(self.exponent.is_finite() && self.exponent >= 0.0) {
+            return Err(LightError::Exponent(self.exponent));
+        }
+        Ok(())
     }
 
     /// This material with model-specific `params`, checked to be finite.

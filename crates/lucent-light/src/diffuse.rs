@@ -17,7 +17,7 @@ pub fn lambert(n: DVec3, l: DVec3) -> f64 {
 /// everywhere.
 pub fn diffuse(normal: DVec3, position: DVec3, material: &Material, lights: &Lights) -> DVec3 {
     let n = safe_normalize(normal);
-    let mut light = lights.ambient;
+    let mut light = lights.ambient();
     for l in lights.items() {
         light += l.color * lambert(n, l.to_light(position));
     }

@@ -62,7 +62,7 @@ pub fn thin_film_surface_with(
     let n = safe_normalize(normal);
     let v = safe_normalize(-position);
     let film = film(n.dot(v).max(0.0));
-    let mut diffuse = lights.ambient;
+    let mut diffuse = lights.ambient();
     let mut reflected = material.specular;
     for light in lights.items() {
         let l = light.to_light(position);

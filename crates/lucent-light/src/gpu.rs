@@ -86,7 +86,7 @@ impl From<&Lights> for GpuLights {
             *slot = l.into();
         }
         Self {
-            ambient: lights.ambient.as_vec3().extend(1.0).to_array(),
+            ambient: lights.ambient().as_vec3().extend(1.0).to_array(),
             count: lights.items().len() as u32,
             _pad: [0; 3],
             items,

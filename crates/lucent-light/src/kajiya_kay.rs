@@ -62,7 +62,7 @@ pub fn kajiya_kay(normal: DVec3, tangent: DVec3, position: DVec3, material: &Mat
     let n = safe_normalize(normal);
     let t = brush_direction(tangent, n, material.params.x);
     let v = safe_normalize(-position);
-    let mut diffuse = lights.ambient;
+    let mut diffuse = lights.ambient();
     let mut specular = DVec3::ZERO;
     for light in lights.items() {
         let l = light.to_light(position);
@@ -100,7 +100,7 @@ pub fn aniso_lut(
     let n = safe_normalize(normal);
     let t = brush_direction(tangent, n, material.params.x);
     let v = safe_normalize(-position);
-    let mut diffuse = lights.ambient;
+    let mut diffuse = lights.ambient();
     let mut specular = DVec3::ZERO;
     for light in lights.items() {
         let l = light.to_light(position);

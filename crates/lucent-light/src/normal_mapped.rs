@@ -123,7 +123,7 @@ pub fn normal_mapped(
     let n = perturbed_normal(normal, tangent, mapped);
     let v = safe_normalize(-position);
     let color = material.color * albedo.sample_grad(uv, dx, dy).truncate();
-    let mut diffuse = lights.ambient;
+    let mut diffuse = lights.ambient();
     let mut specular = DVec3::ZERO;
     for light in lights.items() {
         let l = light.to_light(position);

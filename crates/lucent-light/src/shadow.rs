@@ -480,7 +480,7 @@ pub fn shadowed(
         return DVec3::splat(visibility);
     }
     let n = safe_normalize(normal);
-    let mut light = lights.ambient;
+    let mut light = lights.ambient();
     for (i, l) in lights.items().iter().enumerate() {
         let mut c = l.color * lambert(n, l.to_light(position));
         if i == 0 {

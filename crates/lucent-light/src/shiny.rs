@@ -28,7 +28,7 @@ pub fn phong(n: DVec3, l: DVec3, v: DVec3, exponent: f64) -> f64 {
 pub fn shiny(normal: DVec3, position: DVec3, material: &Material, lights: &Lights) -> DVec3 {
     let n = safe_normalize(normal);
     let v = safe_normalize(-position);
-    let mut diffuse = lights.ambient;
+    let mut diffuse = lights.ambient();
     let mut specular = DVec3::ZERO;
     for light in lights.items() {
         let l = light.to_light(position);

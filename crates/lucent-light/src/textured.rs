@@ -31,7 +31,7 @@ pub fn textured(
     let n = safe_normalize(normal);
     let v = safe_normalize(-position);
     let texel = material.color * albedo.sample_grad(uv, uv_grad.xy(), uv_grad.zw()).truncate();
-    let mut diffuse = lights.ambient;
+    let mut diffuse = lights.ambient();
     let mut specular = DVec3::ZERO;
     for light in lights.items() {
         let l = light.to_light(position);

@@ -70,7 +70,7 @@ fn a_flat_normal_map_gives_exactly_the_geometric_shading() {
         assert_eq!(Model::NormalMapped.shade(s, &off, &case.lights, &textures), geometric, "case {i}: strength 0");
         // With an albedo and one light, the flat map is textured's separate
         // specular bit for bit (the same sum in the same order).
-        let one = Lights::new(case.lights.ambient, case.lights.items()[..1].to_vec()).unwrap();
+        let one = Lights::new(case.lights.ambient(), case.lights.items()[..1].to_vec()).unwrap();
         let albedo = pattern();
         let separate = off.with_options([SEPARATE_SPECULAR, 0, 0, 0]);
         let mapped = normal_mapped(

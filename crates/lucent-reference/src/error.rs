@@ -128,6 +128,14 @@ pub enum ReferenceError {
         /// The ior given (or computed by a dispersion model).
         ior: f64,
     },
+    /// An object's material has a field out of range (set directly).
+    #[error("object {object} has an invalid material: {source}; build it with Material::new or fix the field")]
+    Material {
+        /// Its index in `Scene::objects`.
+        object: usize,
+        /// What is wrong with it.
+        source: LightError,
+    },
     /// A spectrum the spectral renderer cannot integrate over.
     #[error("spectrum: {0}")]
     Spectrum(String),

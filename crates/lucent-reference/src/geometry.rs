@@ -88,6 +88,7 @@ impl Geometry {
                 mesh: object.mesh.0,
                 meshes: scene.meshes.len(),
             })?;
+            object.material.validate().map_err(|source| ReferenceError::Material { object: index, source })?;
             let invalid =
                 |reason: String| ReferenceError::InvalidMesh { object: index, mesh: mesh.name.clone(), reason };
             if !mesh.indices.len().is_multiple_of(3) {

@@ -318,7 +318,7 @@ pub(crate) fn run(
     let light_sets = (0..1usize << items.len())
         .map(|mask| {
             let visible = items.iter().enumerate().filter(|(i, _)| mask >> i & 1 == 1).map(|(_, l)| *l).collect();
-            Lights::new(eye_lights.ambient, visible).map(|mut l| {
+            Lights::new(eye_lights.ambient(), visible).map(|mut l| {
                 l.environment = eye_lights.environment;
                 l.projector = eye_lights.projector;
                 // The shadow light's cone (and slide) still shape its light;
@@ -338,7 +338,7 @@ pub(crate) fn run(
             settings,
             camera: &camera,
             lights: items,
-            ambient: eye_lights.ambient,
+            ambient: eye_lights.ambient(),
             light_sets: &light_sets,
             pass,
         })

@@ -348,3 +348,14 @@ fn pixels_outside_the_image_are_none_not_the_next_row() {
     let message = panic.downcast_ref::<String>().cloned().unwrap_or_default();
     assert_eq!(message, "pixel (3, 0) is outside the 3x2 image");
 }
+
+/// A material whose fields were set out of range is refused by name before
+/// anything is traced.
+#[test]
+fn an_invalid_material_is_an_error_naming_the_object() {
+    let mut scene = small_scene();
+    scene.objects[0].material.exponent = f64::NAN;
+    let e = render(&scene, &RenderSettings::new(8, 8), &FaceColors::default()).unwrap_err();
+    assert!(matches!(e, ReferenceError::Material { object: 0, .. }), "{e}");
+    assert!(e.to_string().contains("object 0 has an invalid material"), "{e}");
+}
