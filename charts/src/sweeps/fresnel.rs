@@ -98,13 +98,17 @@ fn cs_main(@builtin(global_invocation_id) id: vec3<u32>) {{
 /// [`shader`] made to count what `function` executes per evaluation
 /// (lucent-gpu's `instrument_wgsl`): it writes `(alu, fetches)` instead.
 fn cost_shader(function: &str) -> Result<String, String> {
+    let result = format!("outputs[id.x] = vec4<f32>({function}(f.x, f.y, f.z), 0.0, 0.0, 0.0);");
+    if !shader(function).contains(&result) {
+        return Err(format!("the fresnel sweep's shader no longer writes `{result}`; update cost_shader"));
+    }
     let source = shader(function)
         .replace(
             "@group(0) @binding(0)",
             "var<private> lucent_alu_ops: u32;\nvar<private> lucent_fetches: u32;\n@group(0) @binding(0)",
         )
         .replace(
-            &format!("outputs[id.x] = vec4<f32>({function}(f.x, f.y, f.z), 0.0, 0.0, 0.0);"),
+            &result,
             &format!(
                 "let r = {function}(f.x, f.y, f.z);\n    outputs[id.x] = vec4<f32>(f32(lucent_alu_ops), f32(lucent_fetches), r, 0.0);"
             ),

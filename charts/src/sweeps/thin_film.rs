@@ -229,6 +229,8 @@ pub fn run(ctx: &GpuContext) -> Result<Sweep, String> {
     );
     let fringes = as_uploaded(&fringe_table());
     let methods = Method::all();
+    // The fringe texture the counted probe binds (read by the texture method only).
+    let fringes_gpu = GpuTexture::from_lut(ctx, "thin-film fringes", &fringe_table()).map_err(|e| e.to_string())?;
     let times = interleaved_times(methods.len(), |i| {
         let (times, _) = time_bubble(ctx, methods[i], 256, 11)?;
         times.pass_median_ms("forward").or(times.median_ms()).ok_or_else(|| "no frame time".into())
@@ -253,14 +255,7 @@ pub fn run(ctx: &GpuContext) -> Result<Sweep, String> {
             mean_de,
         );
         let material = method.material(DVec3::ZERO, DVec3::new(0.55, 0.6, 0.7), 64.0, BUBBLE_THICKNESS_NM);
-        let fringe_texture =
-            GpuTexture::from_lut(ctx, "thin-film fringes", &fringe_table()).map_err(|e| e.to_string())?;
-        sweep.set_last_ops(super::model_ops(
-            ctx,
-            Model::ThinFilm,
-            &material,
-            &[(TextureSlot::Albedo, &fringe_texture)],
-        )?);
+        sweep.set_last_ops(super::model_ops(ctx, Model::ThinFilm, &material, &[(TextureSlot::Albedo, &fringes_gpu)])?);
     }
     Ok(sweep)
 }
