@@ -5,7 +5,9 @@
 //! mesh with a material, lights, an ambient term and a camera. Meshes come
 //! from procedural generators or from OBJ and glTF files; every loader
 //! returns a [`SceneError`] naming the file and the problem instead of
-//! panicking on a bad file.
+//! panicking on a bad file. What is safe to repair (triangles without area,
+//! zero or NaN normals) is repaired and logged as a warning through the
+//! `log` crate ([`Mesh::repair`]); install any logger to see it.
 //!
 //! ```
 //! use lucent_scene::{Mesh, Scene, Object, Camera, WorldLight, glam::Vec3};
@@ -21,6 +23,7 @@ mod load;
 mod mesh;
 mod normals;
 mod procedural;
+mod repair;
 mod scene;
 mod tangents;
 mod thin_lens;
@@ -33,6 +36,7 @@ pub use load::{
 };
 pub use mesh::{Aabb, Mesh, Vertex};
 pub use procedural::MAX_DIVISIONS;
+pub use repair::Repairs;
 pub use scene::{MeshId, Object, Scene, ShadowLight, Slide, Surface, WorldLight};
 pub use thin_lens::{ThinLens, circle_of_confusion, concentric_disk};
 

@@ -145,6 +145,7 @@ struct Given {
 }
 
 /// Completes a freshly read mesh: unit normals (computed when absent),
+/// the [`Mesh::repair`]s (logged as a warning that names the counts),
 /// tangents (kept, computed from UVs, or arbitrary without UVs), then the
 /// checks of [`validate_mesh`].
 fn finish(mut mesh: Mesh, given: Given) -> Result<Mesh, SceneError> {
@@ -152,12 +153,17 @@ fn finish(mut mesh: Mesh, given: Given) -> Result<Mesh, SceneError> {
         for v in &mut mesh.vertices {
             let n = Vec3::from(v.normal);
             if (n.length() - 1.0).abs() > KEEP_TOLERANCE {
-                // A zero normal stays zero and is reported by validate_mesh.
+                // A zero or NaN normal becomes zero here and is replaced
+                // by the faces' normal in repair.
                 v.normal = n.normalize_or_zero().to_array();
             }
         }
     } else {
         mesh.compute_normals();
+    }
+    let repairs = mesh.repair();
+    if !repairs.is_empty() {
+        log::warn!("mesh {}: {repairs}", mesh.name);
     }
     if given.tangents && given.normals {
         for v in &mut mesh.vertices {

@@ -72,7 +72,9 @@ impl Mesh {
     }
 
     /// Checks what the renderer relies on: whole triangles, indices in
-    /// range, finite attributes, unit normals.
+    /// range, finite attributes, unit normals. The loaders run
+    /// [`Mesh::repair`] first, so what this refuses in a loaded mesh is what
+    /// cannot be repaired (an index out of range, a NaN position or UV).
     pub fn validate(&self) -> Result<(), SceneError> {
         crate::load::validate_mesh(self)
     }

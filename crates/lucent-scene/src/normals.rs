@@ -18,6 +18,15 @@ impl Mesh {
     /// edge) keep separate normals. Triangles with an index out of range are
     /// skipped; [`Mesh::validate`] reports them.
     pub fn compute_normals(&mut self) {
+        let smooth = self.smooth_normals();
+        for (v, n) in self.vertices.iter_mut().zip(smooth) {
+            v.normal = n.to_array();
+        }
+    }
+
+    /// The unit area-weighted normal of every vertex ([`LONELY_NORMAL`]
+    /// where no usable triangle touches it), leaving the mesh as it is.
+    pub(crate) fn smooth_normals(&self) -> Vec<Vec3> {
         let mut sums = vec![Vec3::ZERO; self.vertices.len()];
         for tri in self.indices.chunks_exact(3) {
             let [a, b, c] = [tri[0], tri[1], tri[2]].map(|i| i as usize);
@@ -33,8 +42,6 @@ impl Mesh {
                 }
             }
         }
-        for (v, n) in self.vertices.iter_mut().zip(sums) {
-            v.normal = n.try_normalize().unwrap_or(LONELY_NORMAL).to_array();
-        }
+        sums.into_iter().map(|n| n.try_normalize().unwrap_or(LONELY_NORMAL)).collect()
     }
 }

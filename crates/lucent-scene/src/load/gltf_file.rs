@@ -38,7 +38,10 @@ const GLTF_W: f32 = -1.0;
 /// specification asks, stored tangents are ignored and recomputed; missing
 /// tangents are computed with MikkTSpace ([`Mesh::compute_tangents`]).
 /// Stored tangents have their `w` negated into this crate's convention (see
-/// [`save_gltf`]). Sparse accessors are refused with an error.
+/// [`save_gltf`]). Sparse accessors are refused with an error. Triangles
+/// without area are removed and zero or NaN normals replaced
+/// ([`Mesh::repair`], logged as a warning with the counts); NaN or infinite
+/// positions and UVs are refused with [`SceneError::InvalidMesh`].
 ///
 /// Buffer URIs must stay inside the model's folder (see [`GltfOptions`]).
 pub fn load_gltf(path: impl AsRef<Path>) -> Result<Vec<Mesh>, SceneError> {
@@ -100,6 +103,8 @@ pub fn parse_gltf(bytes: &[u8], path: impl AsRef<Path>, options: GltfOptions) ->
             }
         }
     }
+    // A mesh whose every triangle had no area is empty after its repair.
+    meshes.retain(|m| !m.indices.is_empty());
     if meshes.is_empty() {
         return Err(SceneError::Empty { path: path.to_owned() });
     }

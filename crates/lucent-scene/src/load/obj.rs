@@ -25,6 +25,9 @@ const SLOTS: [(&str, &str); 3] =
 /// computed ([`Mesh::compute_normals`]), tangents always are
 /// ([`Mesh::compute_tangents`]), and without UVs each vertex gets UV (0, 0)
 /// and an arbitrary tangent. UVs are kept as stored, without flipping v.
+/// Triangles without area are removed and zero or NaN normals replaced
+/// ([`Mesh::repair`], logged as a warning with the counts); NaN or infinite
+/// positions and UVs are refused with [`SceneError::InvalidMesh`].
 pub fn load_obj(path: impl AsRef<Path>) -> Result<Vec<Mesh>, SceneError> {
     load_obj_with(path, &MeshLimits::default())
 }
@@ -78,6 +81,8 @@ pub fn parse_obj(bytes: &[u8], path: impl AsRef<Path>, limits: &MeshLimits) -> R
         let name = mesh_name(path, meshes.len(), named);
         meshes.push(convert(model.mesh, name, &label, path)?);
     }
+    // A mesh whose every triangle had no area is empty after its repair.
+    meshes.retain(|m| !m.indices.is_empty());
     if meshes.is_empty() {
         return Err(SceneError::Empty { path: path.to_owned() });
     }
