@@ -18,11 +18,11 @@ pub struct SeparateSpecular {
     wanted: &'static str,
 }
 
-/// How the albedo is sampled: bilinear, repeating, level 0 (the model reads
-/// level 0, as the lecture's shaders do).
-pub const PRESET: SamplerPreset = SamplerPreset::new(Filter::Linear, false, Wrap::Repeat);
-
 impl SeparateSpecular {
+    /// How the albedo is sampled: bilinear, repeating, level 0 (the model
+    /// reads level 0, as the lecture's shaders do).
+    pub const SAMPLER: SamplerPreset = SamplerPreset::new(Filter::Linear, false, Wrap::Repeat);
+
     /// The albedo the `texture` knob's value asks for: a dark-and-bright
     /// checker, so that highlights cross both kinds of texel, or plain white.
     pub fn albedo(texture: &str) -> Result<Texture2d, DemoError> {
@@ -124,7 +124,7 @@ impl Demo for SeparateSpecular {
     ) -> Result<(), DemoError> {
         self.view.prepare(ctx, camera)?;
         if self.texture.as_ref().is_none_or(|(_, made_for)| *made_for != self.wanted) {
-            let texture = GpuTexture::from_texture2d(ctx, &Self::albedo(self.wanted)?, &PRESET)?;
+            let texture = GpuTexture::from_texture2d(ctx, &Self::albedo(self.wanted)?, &Self::SAMPLER)?;
             self.view.set_texture_everywhere(ctx, TextureSlot::Albedo, &texture)?;
             self.texture = Some((texture, self.wanted));
         }

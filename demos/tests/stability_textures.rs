@@ -1,5 +1,5 @@
-//! The texture demos rendered into a float target at their extreme knobs:
-//! no pixel is NaN or infinite.
+//! The texture demos at their extreme knobs: no pixel is NaN or infinite,
+//! and each draws its golden; knob changes match a fresh demo.
 
 mod common;
 
@@ -7,31 +7,34 @@ use common::render_f32;
 use lucent_demos::{Demo, FrameTarget, NormalMap, TextureDemo, knobs_for};
 use lucent_gpu::{GpuContext, PassTimer, RenderTarget, read_texture};
 
+/// Finite, and the golden the case drew when blessed
+/// (`tests/golden/stability-*.png`, looked at): the filters' ground truth
+/// (the box-filtered footprint) is charted by `cargo xtask chart mipmap`,
+/// and these pin what each extreme draws.
+fn case<D: Demo>(name: &str, sets: &[&str]) {
+    let bad = render_f32::<D>(sets).iter().filter(|v| !v.is_finite()).count();
+    assert_eq!(bad, 0, "{name}: {bad} non-finite channel values");
+    common::golden::<D>(&format!("stability-{name}"), sets);
+}
+
 #[test]
 #[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
-fn gpu_no_nan_or_inf_pixels_at_the_extreme_knobs() {
-    let cases: Vec<(&str, Vec<f32>)> = vec![
-        // The densest tiling: hundreds of texels per pixel at the horizon,
-        // levels past the chain's end, without and with mipmaps.
-        ("texture tiling 64 nearest", render_f32::<TextureDemo>(&["tiling=64", "filter=nearest", "mipmaps=off"])),
-        ("texture tiling 64 trilinear", render_f32::<TextureDemo>(&["tiling=64", "mode=diffuse"])),
-        // The sparsest: magnified far beyond level 0, every wrap mode.
-        ("texture tiling 0.5 clamp", render_f32::<TextureDemo>(&["tiling=0.5", "wrap=clamp"])),
-        ("texture tiling 0.5 mirror", render_f32::<TextureDemo>(&["tiling=0.5", "wrap=mirror", "pattern=grid"])),
-        ("texture brick diffuse", render_f32::<TextureDemo>(&["pattern=brick", "mode=diffuse", "filter=nearest"])),
-        // Light at the horizon and straight above or below, the tightest and
-        // broadest highlights, both strengths, the wrong green convention.
-        ("normalmap grazing light", render_f32::<NormalMap>(&["light_elevation=0", "exponent=512"])),
-        ("normalmap light above", render_f32::<NormalMap>(&["light_elevation=90", "exponent=1"])),
-        ("normalmap light below", render_f32::<NormalMap>(&["light_elevation=-90", "strength=1"])),
-        ("normalmap strength 0", render_f32::<NormalMap>(&["strength=0", "compare=off"])),
-        ("normalmap directx", render_f32::<NormalMap>(&["green=directx", "light_azimuth=180"])),
-    ];
-    for (name, pixels) in cases {
-        let bad = pixels.iter().filter(|v| !v.is_finite()).count();
-        assert_eq!(bad, 0, "{name}: {bad} non-finite channel values");
-        assert!(pixels.iter().any(|v| *v > 0.05), "{name}: image is black, nothing was drawn");
-    }
+fn gpu_the_extreme_knobs_are_finite_and_their_goldens() {
+    // The densest tiling: hundreds of texels per pixel at the horizon,
+    // levels past the chain's end, without and with mipmaps.
+    case::<TextureDemo>("texture-tiling-64-nearest", &["tiling=64", "filter=nearest", "mipmaps=off"]);
+    case::<TextureDemo>("texture-tiling-64-trilinear", &["tiling=64", "mode=diffuse"]);
+    // The sparsest: magnified far beyond level 0, every wrap mode.
+    case::<TextureDemo>("texture-tiling-0.5-clamp", &["tiling=0.5", "wrap=clamp"]);
+    case::<TextureDemo>("texture-tiling-0.5-mirror", &["tiling=0.5", "wrap=mirror", "pattern=grid"]);
+    case::<TextureDemo>("texture-brick-diffuse", &["pattern=brick", "mode=diffuse", "filter=nearest"]);
+    // Light at the horizon and straight above or below, the tightest and
+    // broadest highlights, both strengths, the wrong green convention.
+    case::<NormalMap>("normalmap-grazing-light", &["light_elevation=0", "exponent=512"]);
+    case::<NormalMap>("normalmap-light-above", &["light_elevation=90", "exponent=1"]);
+    case::<NormalMap>("normalmap-light-below", &["light_elevation=-90", "strength=1"]);
+    case::<NormalMap>("normalmap-strength-0", &["strength=0", "compare=off"]);
+    case::<NormalMap>("normalmap-directx", &["green=directx", "light_azimuth=180"]);
 }
 
 /// One frame of `demo` into `target` (sRGB), read back.

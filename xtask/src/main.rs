@@ -168,7 +168,8 @@ fn test(extra: &[String]) -> Result<(), String> {
 
 fn bless() -> Result<(), String> {
     let mut cmd = cargo();
-    cmd.args(["test", "--package", "lucent-demos", "--test", "golden*"]).env("LUCENT_BLESS", "1");
+    cmd.args(["test", "--package", "lucent-demos", "--test", "golden*", "--test", "stability*"])
+        .env("LUCENT_BLESS", "1");
     status(cmd)?;
     println!(
         "xtask bless: references rewritten under demos/tests/golden/. Look at every changed image (git status) before committing it."

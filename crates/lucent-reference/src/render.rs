@@ -533,9 +533,11 @@ impl Tracer<'_> {
         let object = &self.geometry.objects[sp.object];
         match object.surface {
             Surface::Lit => self.lit(sp, object, origin, rng, stats),
+            // A mirror reflects its material's colour of what it sees, as
+            // lucent-light's mirror model tints the cube map.
             Surface::Mirror => {
                 let r = mirror(dir, shading_normal(sp), sp.ng);
-                self.secondary(sp.origin(true), r, depth + 1, weight, rng, stats)
+                object.material.color * self.secondary(sp.origin(true), r, depth + 1, weight, rng, stats)
             }
             Surface::Dielectric { .. } => self.dielectric(sp, dir, depth, weight, rng, stats),
         }

@@ -177,7 +177,9 @@ fn mirror_sphere_reflects_the_cube_map_along_the_analytic_bounce() {
     let env = FaceColors::default();
     let mut scene = Scene::new(Camera::looking_at(Vec3::new(0.4, 0.9, 3.2), Vec3::ZERO, 1.0));
     let sphere = scene.add_mesh(Mesh::sphere(1.0, 256, 128));
-    scene.objects.push(Object { surface: Surface::Mirror, ..Object::new(sphere) });
+    // A white mirror: the trace tints what a mirror sees by its colour.
+    let white = Material::mirror(DVec3::ONE, 0).unwrap();
+    scene.objects.push(Object { surface: Surface::Mirror, material: white, ..Object::new(sphere) });
     let background = DVec3::new(0.02, 0.02, 0.03);
     let settings =
         RenderSettings { background: Background::Color(background), max_depth: 4, ..RenderSettings::new(160, 160) };

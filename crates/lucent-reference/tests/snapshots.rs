@@ -60,6 +60,7 @@ fn pixel_scene() -> Scene {
     scene.objects.push(Object {
         transform: Mat4::from_translation(Vec3::new(0.7, 0.6, 0.0)),
         surface: Surface::Mirror,
+        material: Material::mirror(DVec3::ONE, 0).unwrap(),
         ..Object::new(sphere)
     });
     scene.objects.push(Object { material: Material::matte(DVec3::new(0.5, 0.6, 0.5)), ..Object::new(plane) });

@@ -18,7 +18,8 @@ pub enum Surface {
     /// Shaded by the object's model, lights occluded by shadows.
     #[default]
     Lit,
-    /// A perfect mirror.
+    /// A perfect mirror, tinted by the material's colour (as
+    /// `lucent_light::Material::mirror` tints the cube map on the GPU).
     Mirror,
     /// A smooth dielectric (glass, water) that reflects and refracts.
     Dielectric {
