@@ -16,6 +16,8 @@
 use crate::Ray;
 use glam::Vec3;
 
+mod wide;
+
 /// A triangle as its three vertices.
 pub type Triangle = [Vec3; 3];
 
@@ -29,8 +31,6 @@ const TRAVERSAL_COST: f32 = 1.0;
 /// Below this depth splits are SAH; deeper ones take the object median,
 /// which bounds the depth (and so the traversal stack) by 64 + 32.
 const SAH_DEPTH: usize = 64;
-/// Traversal stack size: more than the deepest possible tree.
-const STACK: usize = 128;
 /// `1 + 2 gamma(3)` for f32: widening a slab test's far distance by this
 /// covers the rounding of its subtractions and multiplications.
 const ROBUST: f32 = 1.0 + 2.0 * (3.0 * (f32::EPSILON * 0.5)) / (1.0 - 3.0 * (f32::EPSILON * 0.5));
@@ -63,7 +63,8 @@ impl Bounds {
     }
 }
 
-/// One flattened node: 32 bytes, two to a cache line.
+/// One node of the binary tree as built; the traversals walk its
+/// four-wide collapse (`wide.rs`).
 #[derive(Clone, Copy, Debug, PartialEq)]
 struct Node {
     min: Vec3,
@@ -114,7 +115,10 @@ pub struct BvhStats {
 /// A bounding volume hierarchy over a triangle soup.
 #[derive(Clone, Debug)]
 pub struct Bvh {
+    /// The binary tree as built (kept for [`Bvh::stats`]).
     nodes: Vec<Node>,
+    /// The same tree collapsed four-wide, which the traversals walk.
+    wide: Vec<wide::Node4>,
     triangles: Vec<Triangle>,
     ids: Vec<u32>,
 }
@@ -142,7 +146,8 @@ impl Bvh {
         }
         let ids: Vec<u32> = prims.iter().map(|p| p.id).collect();
         let triangles = ids.iter().map(|&i| triangles[i as usize]).collect();
-        Bvh { nodes, triangles, ids }
+        let wide = wide::collapse(&nodes);
+        Bvh { nodes, wide, triangles, ids }
     }
 
     /// The triangles in traversal order; [`Hit::prim`] indexes this.
@@ -156,111 +161,24 @@ impl Bvh {
         self.ids[prim as usize] as usize
     }
 
-    /// The closest hit with `t_min < t < t_max`, if any.
+    /// The closest hit with `t_min < t < t_max`, if any. Where two
+    /// triangles are hit at the same distance (a ray through a shared edge)
+    /// the lower [`Hit::prim`] wins, so the answer does not depend on the
+    /// order the tree is walked in.
     pub fn intersect(&self, ray: &Ray, t_min: f32, t_max: f32) -> Option<Hit> {
         if !ray.valid || self.triangles.is_empty() {
             return None;
         }
-        let mut best: Option<Hit> = None;
-        let mut t_far = t_max;
-        let mut stack = [(0u32, 0f32); STACK];
-        let mut sp = 0;
-        let mut node = 0usize;
-        slab(&self.nodes[0], ray, t_min, t_far)?;
-        loop {
-            let n = &self.nodes[node];
-            if n.count > 0 {
-                let first = n.offset as usize;
-                for (i, tri) in self.triangles[first..first + n.count as usize].iter().enumerate() {
-                    let t_best = best.map_or(f64::from(t_max), |h| h.t);
-                    if let Some((t, bary)) = intersect_triangle(ray, tri, f64::from(t_min), t_best) {
-                        best = Some(Hit { t, prim: (first + i) as u32, bary });
-                        t_far = t_far.min(t as f32);
-                    }
-                }
-            } else {
-                let (left, right) = (node + 1, n.offset as usize);
-                let tl = slab(&self.nodes[left], ray, t_min, t_far);
-                let tr = slab(&self.nodes[right], ray, t_min, t_far);
-                match (tl, tr) {
-                    (Some(a), Some(b)) => {
-                        let (near, far, t_far_child) = if a <= b { (left, right, b) } else { (right, left, a) };
-                        stack[sp] = (far as u32, t_far_child);
-                        sp += 1;
-                        node = near;
-                        continue;
-                    }
-                    (Some(_), None) => {
-                        node = left;
-                        continue;
-                    }
-                    (None, Some(_)) => {
-                        node = right;
-                        continue;
-                    }
-                    (None, None) => {}
-                }
-            }
-            // Pop the next subtree that can still hold a closer hit.
-            loop {
-                if sp == 0 {
-                    return best;
-                }
-                sp -= 1;
-                let (next, t_entry) = stack[sp];
-                if t_entry <= t_far * ROBUST {
-                    node = next as usize;
-                    break;
-                }
-            }
-        }
+        wide::intersect(&self.wide, &self.triangles, ray, t_min, t_max)
     }
 
     /// Whether anything lies strictly between `t_min` and `t_max`: the
-    /// shadow-ray query, which can stop at the first hit it finds.
+    /// shadow-ray query, which stops at the first hit it finds.
     pub fn occluded(&self, ray: &Ray, t_min: f32, t_max: f32) -> bool {
-        if !ray.valid || self.triangles.is_empty() || slab(&self.nodes[0], ray, t_min, t_max).is_none() {
+        if !ray.valid || self.triangles.is_empty() {
             return false;
         }
-        let mut stack = [0u32; STACK];
-        let mut sp = 0;
-        let mut node = 0usize;
-        loop {
-            let n = &self.nodes[node];
-            if n.count > 0 {
-                let first = n.offset as usize;
-                let tris = &self.triangles[first..first + n.count as usize];
-                if tris.iter().any(|t| intersect_triangle(ray, t, f64::from(t_min), f64::from(t_max)).is_some()) {
-                    return true;
-                }
-            } else {
-                let (left, right) = (node + 1, n.offset as usize);
-                let hit_left = slab(&self.nodes[left], ray, t_min, t_max).is_some();
-                let hit_right = slab(&self.nodes[right], ray, t_min, t_max).is_some();
-                match (hit_left, hit_right) {
-                    (true, true) => {
-                        stack[sp] = right as u32;
-                        sp += 1;
-                        node = left;
-                        continue;
-                    }
-                    (true, false) => {
-                        node = left;
-                        continue;
-                    }
-                    (false, true) => {
-                        node = right;
-                        continue;
-                    }
-                    (false, false) => {}
-                }
-            }
-            if sp == 0 {
-                return false;
-            }
-            sp -= 1;
-            node = stack[sp] as usize;
-        }
+        wide::occluded(&self.wide, &self.triangles, ray, t_min, t_max)
     }
 
     /// Shape statistics.
@@ -417,17 +335,6 @@ fn partition(prims: &mut [Prim], left: impl Fn(&Prim) -> bool) -> usize {
         }
     }
     i
-}
-
-/// The slab test: the entry distance if the ray meets the node's box within
-/// `(t_min, t_max)`.
-#[inline]
-fn slab(node: &Node, ray: &Ray, t_min: f32, t_max: f32) -> Option<f32> {
-    let t0 = (node.min - ray.origin) * ray.inv_dir;
-    let t1 = (node.max - ray.origin) * ray.inv_dir;
-    let near = t0.min(t1).max_element().max(t_min);
-    let far = (t0.max(t1).min_element() * ROBUST).min(t_max);
-    (near <= far).then_some(near)
 }
 
 /// Woop, Benthin and Wald's watertight ray-triangle test.

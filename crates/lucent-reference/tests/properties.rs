@@ -262,6 +262,44 @@ fn bvh_finds_what_brute_force_finds() {
     assert!(!Bvh::build(&[]).occluded(&Ray::new(Vec3::ZERO, Vec3::X), 0.0, f32::INFINITY));
 }
 
+/// A ray through a shared edge or vertex hits every triangle there at the
+/// same distance; the hit returned is the one with the lowest index, as
+/// brute force over every triangle finds it, so the answer does not depend
+/// on the order the tree is walked in (or on its shape).
+#[test]
+fn ties_on_shared_edges_go_to_the_lowest_triangle() {
+    let plane = Mesh::plane(4.0, 4.0, 16);
+    let soup: Vec<Triangle> = plane
+        .indices
+        .chunks_exact(3)
+        .map(|t| [t[0], t[1], t[2]].map(|i| Vec3::from(plane.vertices[i as usize].position)))
+        .collect();
+    let bvh = Bvh::build(&soup);
+    let singles: Vec<Bvh> = bvh.triangles().iter().map(|t| Bvh::build(std::slice::from_ref(t))).collect();
+    let mut rng = Rng::new(7);
+    let mut ties = 0;
+    for i in 0..400 {
+        // A grid vertex or the middle of a grid edge, from above at a slant.
+        let (gx, gz) = ((rng.next_f64() * 16.0).floor() as f32, (rng.next_f64() * 16.0).floor() as f32);
+        let half = if i % 2 == 0 { 0.0 } else { 0.5 };
+        let target = Vec3::new(-2.0 + 0.25 * (gx + half), 0.0, -2.0 + 0.25 * gz);
+        let origin = target + Vec3::new(rng.next_f64() as f32 - 0.5, 1.0, rng.next_f64() as f32 - 0.5);
+        let ray = Ray::new(origin, target - origin);
+        let hits: Vec<(f64, u32)> = singles
+            .iter()
+            .enumerate()
+            .filter_map(|(k, b)| b.intersect(&ray, 0.0, f32::INFINITY).map(|h| (h.t, k as u32)))
+            .collect();
+        let Some(&first) = hits.iter().min_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1))) else { continue };
+        if hits.iter().filter(|h| h.0 == first.0).count() > 1 {
+            ties += 1;
+        }
+        let found = bvh.intersect(&ray, 0.0, f32::INFINITY).expect("the brute force hit");
+        assert_eq!((found.t, found.prim), first, "ray {i}: {hits:?}");
+    }
+    assert!(ties > 100, "only {ties} rays met a shared edge: the test is too easy");
+}
+
 /// With an index that does not vary and weights summing to one per
 /// channel, the spectral render is the RGB render; with dispersion the glass
 /// changes and nothing else does.
