@@ -1,32 +1,34 @@
-//! Rays per second of the reference tracer on a 10,000-triangle scene.
+//! Rays per second of the reference tracer on its benchmark scene
+//! (`lucent_reference::benchmark`: a sphere on a plane, a point and a
+//! directional light, hard shadows), its BVH build times, its scaling
+//! over threads, and Mitsuba 3 on the same triangles in the same run.
 //!
-//! `cargo bench -p lucent-reference --bench rays` prints, for a sphere of
-//! 9,800 triangles on a plane of 200, lit by a point and a directional light
-//! with hard shadows: the rays traced (primary plus shadow), the best wall
-//! time of three renders (BVH build included) and their ratio, then the time
-//! of a 256x256 render with 64 ambient-occlusion rays per pixel. It asserts
-//! nothing: timings depend on the machine and its load.
+//! `cargo bench -p lucent-reference --bench rays` prints:
+//! - the BVH build at 10^4, 10^5 and 10^6 triangles (best of three), and
+//!   each time over `n log2 n` relative to 10^4's (1.0 is n log n growth);
+//! - 256x256 at 32 samples per pixel, 10^4 triangles, prepared once
+//!   (`Prepared`), on 1 and 2 threads in interleaved rounds: the median
+//!   rays per second (primary plus shadow) with the lowest and highest;
+//! - 1024x1024 at 1 sample, and ambient occlusion at 64 rays per pixel;
+//! - where `python3 -c "import mitsuba"` works (`pip install mitsuba`),
+//!   Mitsuba 3's `scalar_rgb` and `llvm_ad_rgb` variants (the latter needs
+//!   a libLLVM that can lower `fmaximum`, 17 or later: Debian 12's
+//!   `apt-get install libllvm19`; the bench points Dr.Jit at the newest
+//!   libLLVM in the system's library folder unless `DRJIT_LIBLLVM_PATH`
+//!   is set) rendering the same
+//!   triangles, camera, lights and samples with its `direct` integrator,
+//!   interleaved with lucent's renders, and the ratio of the medians. A
+//!   variant that cannot run is reported as skipped, with why.
+//!
+//! It asserts nothing: timings depend on the machine and its load.
 
 use lucent_reference::bvh::Bvh;
 use lucent_reference::glam::DVec3;
-use lucent_reference::{AoSettings, RenderSettings, Uniform, ambient_occlusion, render};
-use lucent_scene::glam::{Mat4, Vec3};
-use lucent_scene::{Camera, Mesh, Object, Scene, WorldLight};
+use lucent_reference::{AoSettings, Prepared, RenderSettings, Uniform, benchmark};
+use std::fmt::Write as _;
+use std::path::Path;
+use std::process::Command;
 use std::time::Instant;
-
-fn scene() -> Scene {
-    let mut scene = Scene::new(Camera::looking_at(Vec3::new(0.0, 1.5, 4.0), Vec3::new(0.0, 0.3, 0.0), 1.0));
-    let sphere = scene.add_mesh(Mesh::sphere(1.0, 100, 50));
-    let plane = scene.add_mesh(Mesh::plane(8.0, 8.0, 10));
-    let mut ball = Object::new(sphere);
-    ball.transform = Mat4::from_translation(Vec3::new(0.0, 1.0, 0.0));
-    scene.objects.push(ball);
-    scene.objects.push(Object::new(plane));
-    scene.lights.push(WorldLight::point(Vec3::new(2.0, 4.0, 3.0), Vec3::splat(0.8)));
-    scene.lights.push(WorldLight::directional(Vec3::new(-1.0, 2.0, 1.0), Vec3::splat(0.3)));
-    scene.ambient = Vec3::splat(0.1);
-    scene
-}
 
 fn best_of<T>(runs: usize, mut f: impl FnMut() -> T) -> (f64, T) {
     let mut best = f64::INFINITY;
@@ -40,40 +42,50 @@ fn best_of<T>(runs: usize, mut f: impl FnMut() -> T) -> (f64, T) {
     (best, last.expect("at least one run"))
 }
 
-fn main() {
-    let scene = scene();
-    let triangles: usize = scene.objects.iter().map(|o| scene.meshes[o.mesh.0].triangle_count()).sum();
-    let threads = rayon::current_num_threads();
-    println!("scene: {triangles} triangles, 2 lights, shadows on; {threads} threads");
+fn median(v: &mut [f64]) -> f64 {
+    v.sort_by(f64::total_cmp);
+    v[v.len() / 2]
+}
 
-    let soup: Vec<[Vec3; 3]> = scene
-        .objects
-        .iter()
-        .flat_map(|o| {
-            let m = &scene.meshes[o.mesh.0];
-            m.indices
-                .chunks_exact(3)
-                .map(|t| {
-                    [t[0], t[1], t[2]]
-                        .map(|i| o.transform.transform_point3(Vec3::from(m.vertices[i as usize].position)))
-                })
-                .collect::<Vec<_>>()
-        })
-        .collect();
-    let (build, bvh) = best_of(5, || Bvh::build(&soup));
-    let stats = bvh.stats();
-    println!(
-        "bvh: {:.2} ms, {} nodes, {} leaves, depth {}, SAH cost {:.1}",
-        build * 1e3,
-        stats.nodes,
-        stats.leaves,
-        stats.depth,
-        stats.sah_cost
-    );
+/// Rounds of the interleaved comparisons.
+const ROUNDS: usize = 5;
+
+fn in_pool<T: Send>(threads: usize, f: impl FnOnce() -> T + Send) -> T {
+    rayon::ThreadPoolBuilder::new().num_threads(threads).build().expect("a thread pool").install(f)
+}
+
+fn main() {
+    println!("lucent-reference rays bench on {} threads available", rayon::current_num_threads());
+    build_times();
+    let scene = benchmark::scene(10_000);
+    let prepared = Prepared::new(&scene).expect("a valid scene");
+    let env = Uniform(DVec3::ZERO);
+    println!("scene: {} triangles, 2 lights, shadows on", benchmark::triangle_count(&scene));
+
+    // 256x256 at 32 samples, 1 and 2 threads, interleaved.
+    let settings = RenderSettings { samples_per_pixel: 32, ..RenderSettings::new(256, 256) };
+    let mut rates = [Vec::new(), Vec::new()];
+    let mut rays = 0;
+    for _ in 0..ROUNDS {
+        for (k, threads) in [1, 2].into_iter().enumerate() {
+            let t = Instant::now();
+            let image = in_pool(threads, || prepared.render(&settings, &env).expect("valid settings"));
+            let seconds = t.elapsed().as_secs_f64();
+            rays = image.stats.primary + image.stats.shadow;
+            rates[k].push(rays as f64 / seconds / 1e6);
+        }
+    }
+    for (k, threads) in [1, 2].into_iter().enumerate() {
+        let lo = rates[k].iter().copied().fold(f64::INFINITY, f64::min);
+        let hi = rates[k].iter().copied().fold(0.0, f64::max);
+        println!(
+            "render 256x256 x 32 spp, {threads} thread(s): {rays} rays, median {:.2} M rays/s (range {lo:.2} to {hi:.2}, {ROUNDS} rounds)",
+            median(&mut rates[k])
+        );
+    }
 
     let settings = RenderSettings::new(1024, 1024);
-    let env = Uniform(DVec3::ZERO);
-    let (seconds, image) = best_of(3, || render(&scene, &settings, &env).expect("valid scene"));
+    let (seconds, image) = best_of(3, || prepared.render(&settings, &env).expect("valid settings"));
     let s = image.stats;
     let rays = s.primary + s.shadow;
     println!(
@@ -85,11 +97,134 @@ fn main() {
 
     let ao =
         RenderSettings { ao: Some(AoSettings { samples: 64, max_distance: 2.0 }), ..RenderSettings::new(256, 256) };
-    let (seconds, image) = best_of(3, || ambient_occlusion(&scene, &ao).expect("valid scene"));
+    let (seconds, image) = best_of(3, || prepared.ambient_occlusion(&ao).expect("valid settings"));
     let s = image.stats;
     println!(
         "ambient occlusion 256x256, 64 rays per pixel: {} rays in {seconds:.3} s: {:.2} M rays/s",
         s.rays(),
         s.rays() as f64 / seconds / 1e6
     );
+
+    mitsuba(&scene, &prepared);
+}
+
+/// The BVH build at 10^4, 10^5 and 10^6 triangles.
+fn build_times() {
+    let mut first: Option<f64> = None;
+    for n in [10_000usize, 100_000, 1_000_000] {
+        let soup = benchmark::world_triangles(&benchmark::scene(n));
+        let (seconds, bvh) = best_of(3, || Bvh::build(&soup));
+        let m = soup.len() as f64;
+        let per = seconds / (m * m.log2());
+        let growth = per / *first.get_or_insert(per);
+        let stats = bvh.stats();
+        println!(
+            "bvh build, {} triangles: {:.1} ms ({} nodes, depth {}, SAH cost {:.1}); time / (n log2 n) is {growth:.2}x that of 10^4",
+            soup.len(),
+            seconds * 1e3,
+            stats.nodes,
+            stats.depth,
+            stats.sah_cost
+        );
+    }
+}
+
+/// Mitsuba 3 on the same triangles, interleaved with lucent's renders.
+fn mitsuba(scene: &lucent_scene::Scene, prepared: &Prepared) {
+    let python = std::env::var("LUCENT_PYTHON").unwrap_or_else(|_| "python3".into());
+    let found = Command::new(&python).args(["-c", "import mitsuba"]).output();
+    if !found.is_ok_and(|o| o.status.success()) {
+        println!("mitsuba: skipped, `{python} -c \"import mitsuba\"` fails (pip install mitsuba to compare)");
+        return;
+    }
+    let dir = std::env::temp_dir().join(format!("lucent-rays-bench-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("a temporary folder");
+    let obj = dir.join("benchmark.obj");
+    std::fs::write(&obj, obj_text(&benchmark::world_triangles(scene))).expect("write the OBJ");
+    let script = Path::new(env!("CARGO_MANIFEST_DIR")).join("benches/mitsuba_peer.py");
+    let (width, height, spp) = (256u32, 256u32, 32u32);
+    let settings = RenderSettings { samples_per_pixel: spp, ..RenderSettings::new(width, height) };
+    let env = Uniform(DVec3::ZERO);
+    for variant in ["scalar_rgb", "llvm_ad_rgb"] {
+        let (mut ours, mut theirs) = (Vec::new(), Vec::new());
+        let mut failure = None;
+        for _ in 0..ROUNDS {
+            let t = Instant::now();
+            let image = prepared.render(&settings, &env).expect("valid settings");
+            ours.push(t.elapsed().as_secs_f64());
+            let _ = image;
+            let mut command = Command::new(&python);
+            if let Some(llvm) = newest_libllvm() {
+                command.env("DRJIT_LIBLLVM_PATH", llvm);
+            }
+            let out = command
+                .arg(&script)
+                .arg(&obj)
+                .args([width, height, spp].map(|v| v.to_string()))
+                .args([variant, "1"])
+                .output()
+                .expect("run python");
+            let text = String::from_utf8_lossy(&out.stdout);
+            match text.lines().find_map(|l| l.strip_prefix("seconds ")).and_then(|s| s.trim().parse::<f64>().ok()) {
+                Some(s) if out.status.success() => theirs.push(s),
+                _ => {
+                    let err = String::from_utf8_lossy(&out.stderr);
+                    failure = Some(err.lines().rev().find(|l| !l.trim().is_empty()).unwrap_or("no output").to_string());
+                    break;
+                }
+            }
+        }
+        if let Some(why) = failure {
+            println!("mitsuba {variant}: skipped, it failed: {why}");
+            continue;
+        }
+        let (a, b) = (median(&mut ours), median(&mut theirs));
+        let rays = prepared.render(&settings, &env).map(|i| i.stats.primary + i.stats.shadow).unwrap_or(0);
+        println!(
+            "mitsuba {variant}: 256x256 x 32 spp in {b:.3} s (median of {ROUNDS}), lucent {a:.3} s in the same rounds: \
+             lucent takes {:.2}x Mitsuba's time; at lucent's {rays} rays that is {:.2} M rays/s for Mitsuba, {:.2} for lucent",
+            a / b,
+            rays as f64 / b / 1e6,
+            rays as f64 / a / 1e6
+        );
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// The libLLVM with the highest major version in the system's library
+/// folder, unless `DRJIT_LIBLLVM_PATH` already names one (Dr.Jit would
+/// otherwise take the first it finds, which may be too old).
+fn newest_libllvm() -> Option<std::path::PathBuf> {
+    if std::env::var_os("DRJIT_LIBLLVM_PATH").is_some() {
+        return None;
+    }
+    let dir = Path::new("/usr/lib/x86_64-linux-gnu");
+    let major = |name: &str| -> Option<u32> {
+        let rest = name.strip_prefix("libLLVM")?.trim_start_matches(['-', '.']);
+        let rest = rest.strip_prefix("so.").unwrap_or(rest);
+        rest.split(|c: char| !c.is_ascii_digit()).next()?.parse().ok()
+    };
+    std::fs::read_dir(dir)
+        .ok()?
+        .filter_map(|e| e.ok())
+        .filter_map(|e| {
+            let name = e.file_name().into_string().ok()?;
+            Some((major(&name)?, e.path()))
+        })
+        .max_by_key(|(m, _)| *m)
+        .map(|(_, p)| p)
+}
+
+/// `triangles` as an OBJ file: three vertices per triangle, no sharing.
+fn obj_text(triangles: &[lucent_reference::bvh::Triangle]) -> String {
+    let mut s = String::with_capacity(triangles.len() * 100);
+    for t in triangles {
+        for v in t {
+            let _ = writeln!(s, "v {} {} {}", v.x, v.y, v.z);
+        }
+    }
+    for k in 0..triangles.len() {
+        let _ = writeln!(s, "f {} {} {}", 3 * k + 1, 3 * k + 2, 3 * k + 3);
+    }
+    s
 }

@@ -43,6 +43,7 @@ mod render;
 mod spectral;
 mod visibility;
 
+pub mod benchmark;
 pub mod bvh;
 pub mod sampling;
 
@@ -52,8 +53,8 @@ pub use environment::{CubeEnvironment, Environment, EnvironmentCube, FaceColors,
 pub use error::ReferenceError;
 pub use ray::Ray;
 pub use render::{
-    AoSettings, Background, Image, MAX_DEPTH, MAX_PIXELS, RenderSettings, RenderStats, ambient_occlusion, render,
-    render_textured, srgb_encode,
+    AoSettings, Background, Image, MAX_DEPTH, MAX_PIXELS, Prepared, RenderSettings, RenderStats, ambient_occlusion,
+    render, render_textured, srgb_encode,
 };
 pub use spectral::{Dispersion, NoDispersion, SpectralSample, Spectrum, render_spectral, thin_film_color};
 pub use visibility::{DiscLight, light_visibility};

@@ -297,6 +297,39 @@ impl Pass {
     }
 }
 
+/// A scene with its world-space triangles and BVH built once, to render
+/// it many times: with other settings, samples or environments, as the
+/// charts and tests do, without paying the build each time (for a million
+/// triangles it costs more than a small render). The scene's camera and
+/// lights are read at each render; its meshes and transforms only here.
+pub struct Prepared<'a> {
+    scene: &'a Scene,
+    geometry: Geometry,
+}
+
+impl<'a> Prepared<'a> {
+    /// Builds the geometry of `scene`.
+    pub fn new(scene: &'a Scene) -> Result<Self, ReferenceError> {
+        Ok(Self { scene, geometry: Geometry::new(scene)? })
+    }
+
+    /// [`render`] of the prepared scene.
+    pub fn render(&self, settings: &RenderSettings, env: &dyn Environment) -> Result<Image, ReferenceError> {
+        run_with(self.scene, &self.geometry, settings, env, &lucent_light::WHITE, Mode::Shade, |objects| {
+            Ok(vec![Pass::rgb(objects)])
+        })
+    }
+
+    /// [`ambient_occlusion`] of the prepared scene.
+    pub fn ambient_occlusion(&self, settings: &RenderSettings) -> Result<Image, ReferenceError> {
+        let ao = settings.ao.ok_or(ReferenceError::AoMissing)?;
+        let env = crate::Uniform(DVec3::ZERO);
+        run_with(self.scene, &self.geometry, settings, &env, &lucent_light::WHITE, Mode::Ao(ao), |objects| {
+            Ok(vec![Pass::rgb(objects)])
+        })
+    }
+}
+
 /// Validates, prepares the scene, and traces every pass of every pixel in
 /// parallel over rows.
 pub(crate) fn run(
@@ -308,9 +341,23 @@ pub(crate) fn run(
     passes: impl FnOnce(&[ObjectData]) -> Result<Vec<Pass>, ReferenceError>,
 ) -> Result<Image, ReferenceError> {
     settings.validate()?;
+    let geometry = Geometry::new(scene)?;
+    run_with(scene, &geometry, settings, env, albedo, mode, passes)
+}
+
+/// [`run`] on geometry built before.
+fn run_with(
+    scene: &Scene,
+    geometry: &Geometry,
+    settings: &RenderSettings,
+    env: &dyn Environment,
+    albedo: &(dyn TextureSampler + Sync),
+    mode: Mode,
+    passes: impl FnOnce(&[ObjectData]) -> Result<Vec<Pass>, ReferenceError>,
+) -> Result<Image, ReferenceError> {
+    settings.validate()?;
     let camera = CameraRays::new(&scene.camera, settings.width, settings.height, settings.lens)?;
     let eye_lights = scene.eye_lights()?;
-    let geometry = Geometry::new(scene)?;
     let passes = passes(&geometry.objects)?;
     let items = eye_lights.items();
     // Every subset of the lights, by bit mask, so that shading a pixel with
@@ -332,7 +379,7 @@ pub(crate) fn run(
     let tracers: Vec<Tracer> = passes
         .iter()
         .map(|pass| Tracer {
-            geometry: &geometry,
+            geometry,
             env,
             albedo,
             settings,
