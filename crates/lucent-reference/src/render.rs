@@ -310,6 +310,8 @@ pub struct Prepared<'a> {
 impl<'a> Prepared<'a> {
     /// Builds the geometry of `scene`.
     pub fn new(scene: &'a Scene) -> Result<Self, ReferenceError> {
+        // As in `run`: a broken camera is named before the geometry built in its space.
+        CameraRays::new(&scene.camera, 1, 1, None)?;
         Ok(Self { scene, geometry: Geometry::new(scene)? })
     }
 
@@ -341,6 +343,9 @@ pub(crate) fn run(
     passes: impl FnOnce(&[ObjectData]) -> Result<Vec<Pass>, ReferenceError>,
 ) -> Result<Image, ReferenceError> {
     settings.validate()?;
+    // The camera is checked before the geometry, which is built in its
+    // eye space, so that a broken camera is named as such.
+    CameraRays::new(&scene.camera, settings.width, settings.height, settings.lens)?;
     let geometry = Geometry::new(scene)?;
     run_with(scene, &geometry, settings, env, albedo, mode, passes)
 }

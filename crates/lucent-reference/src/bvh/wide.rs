@@ -59,16 +59,19 @@ impl<T: Copy + Default> Stack<T> {
     }
 }
 
-/// Four child boxes in structure-of-arrays form, and what each child is.
+/// Four child boxes in structure-of-arrays form, and what each child is:
+/// 128 bytes, aligned to start a cache line, so a visit touches two.
 #[derive(Clone, Copy, Debug)]
+#[repr(align(64))]
 pub(super) struct Node4 {
-    /// `min[axis]` holds the four children's lower bounds on that axis.
-    min: [Vec4; 3],
-    max: [Vec4; 3],
+    /// `bounds[0][axis]` holds the four children's lower bounds on that
+    /// axis, `bounds[1][axis]` their upper bounds: indexed by side, so a
+    /// ray picks its near and far planes by the signs of its direction.
+    bounds: [[Vec4; 3]; 2],
     /// Interior child: index of its wide node. Leaf: first triangle.
     child: [u32; WIDTH],
-    /// Triangles of a leaf child; 0 for an interior child.
-    count: [u32; WIDTH],
+    /// Triangles of a leaf child (at most `MAX_LEAF`); 0 for an interior child.
+    count: [u8; WIDTH],
     /// Bit `i` set when child `i` exists.
     valid: u32,
 }
@@ -122,16 +125,16 @@ fn build(nodes: &[Node], index: usize, wide: &mut Vec<Node4>) -> u32 {
 /// The wide node over the binary `children`, interior ones pointing at
 /// `interior(slot)`.
 fn node4(nodes: &[Node], children: &[usize], interior: impl Fn(usize) -> u32) -> Node4 {
-    let mut n = Node4 { min: [Vec4::ZERO; 3], max: [Vec4::ZERO; 3], child: [0; WIDTH], count: [0; WIDTH], valid: 0 };
+    let mut n = Node4 { bounds: [[Vec4::ZERO; 3]; 2], child: [0; WIDTH], count: [0; WIDTH], valid: 0 };
     for (slot, &c) in children.iter().enumerate() {
         let b = &nodes[c];
         for axis in 0..3 {
-            n.min[axis][slot] = b.min[axis];
-            n.max[axis][slot] = b.max[axis];
+            n.bounds[0][axis][slot] = b.min[axis];
+            n.bounds[1][axis][slot] = b.max[axis];
         }
         if b.count > 0 {
             n.child[slot] = b.offset;
-            n.count[slot] = b.count;
+            n.count[slot] = u8::try_from(b.count).expect("the build makes leaves of at most MAX_LEAF triangles");
         } else {
             n.child[slot] = interior(slot);
         }
@@ -140,10 +143,14 @@ fn node4(nodes: &[Node], children: &[usize], interior: impl Fn(usize) -> u32) ->
     n
 }
 
-/// A ray's origin and inverse direction splatted across the lanes.
+/// A ray's origin and inverse direction splatted across the lanes, and
+/// which side of a box it meets first on each axis.
 struct Lanes {
     origin: [Vec4; 3],
     inv_dir: [Vec4; 3],
+    /// 0 where the direction is positive (the lower bound is met first),
+    /// 1 where it is negative.
+    near: [usize; 3],
 }
 
 impl Lanes {
@@ -152,22 +159,24 @@ impl Lanes {
         Self {
             origin: [Vec4::splat(o.x), Vec4::splat(o.y), Vec4::splat(o.z)],
             inv_dir: [Vec4::splat(d.x), Vec4::splat(d.y), Vec4::splat(d.z)],
+            // The inverse direction is never zero (see `Ray::inv_dir`).
+            near: [d.x, d.y, d.z].map(|v| usize::from(v < 0.0)),
         }
     }
 
     /// The entry distances of the four boxes and the mask of those the ray
-    /// meets within `(t_min, t_max)`: the binary tree's slab test per lane.
+    /// meets within `(t_min, t_max)`. The binary tree's slab test per lane,
+    /// with the same results: on each axis the near plane's distance is
+    /// the smaller of the two (the planes are ordered by the direction's
+    /// sign), and scaling the far distance by `ROBUST` after the minimum
+    /// over the axes rounds to the same value as before it (rounding is
+    /// monotonic).
     #[inline]
     fn slab(&self, n: &Node4, t_min: f32, t_max: f32) -> (Vec4, u32) {
-        let t0x = (n.min[0] - self.origin[0]) * self.inv_dir[0];
-        let t1x = (n.max[0] - self.origin[0]) * self.inv_dir[0];
-        let t0y = (n.min[1] - self.origin[1]) * self.inv_dir[1];
-        let t1y = (n.max[1] - self.origin[1]) * self.inv_dir[1];
-        let t0z = (n.min[2] - self.origin[2]) * self.inv_dir[2];
-        let t1z = (n.max[2] - self.origin[2]) * self.inv_dir[2];
-        let near = t0x.min(t1x).max(t0y.min(t1y)).max(t0z.min(t1z)).max(Vec4::splat(t_min));
-        let far = (t0x.max(t1x) * ROBUST).min((t0y.max(t1y)) * ROBUST).min(t0z.max(t1z) * ROBUST);
-        let far = far.min(Vec4::splat(t_max));
+        let t = |side: usize, axis: usize| (n.bounds[side & 1][axis] - self.origin[axis]) * self.inv_dir[axis];
+        let [nx, ny, nz] = self.near;
+        let near = t(nx, 0).max(t(ny, 1)).max(t(nz, 2)).max(Vec4::splat(t_min));
+        let far = (t(1 - nx, 0).min(t(1 - ny, 1)).min(t(1 - nz, 2)) * ROBUST).min(Vec4::splat(t_max));
         (near, near.cmple(far).bitmask() & n.valid)
     }
 }
@@ -216,10 +225,10 @@ pub(super) fn intersect(wide: &[Node4], triangles: &[Triangle], ray: &Ray, t_min
             }
             if k > 0 {
                 for &(t, slot) in &hits[..k - 1] {
-                    stack.push((n.child[slot], n.count[slot], t));
+                    stack.push((n.child[slot], u32::from(n.count[slot]), t));
                 }
                 let slot = hits[k - 1].1;
-                current = (n.child[slot], n.count[slot]);
+                current = (n.child[slot], u32::from(n.count[slot]));
                 continue;
             }
         }
