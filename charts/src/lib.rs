@@ -12,7 +12,7 @@
 
 pub mod sweeps;
 
-use lucent_eval::{Sweep, write_chart, write_series_chart};
+use lucent_eval::{Sweep, write_chart, write_interval_chart, write_series_chart};
 use lucent_gpu::{AdapterRequest, GpuContext};
 use std::fmt::Write;
 use std::path::{Path, PathBuf};
@@ -35,6 +35,22 @@ pub struct SeriesChart {
     pub log_y: bool,
 }
 
+/// Lines of a measured median against x with their intervals, as
+/// `write_interval_chart` draws them (speed against scene size, say).
+#[derive(Clone, Debug, PartialEq)]
+pub struct IntervalChart {
+    /// Name, used for files.
+    pub name: String,
+    /// The chart's caption.
+    pub title: String,
+    /// What x is.
+    pub x_label: String,
+    /// What y is.
+    pub y_label: String,
+    /// `(name, points)` per line, each point a median with its interval.
+    pub series: Vec<(String, Vec<(f64, lucent_eval::Interval)>)>,
+}
+
 /// What a sweep produces.
 #[derive(Clone, Debug, PartialEq)]
 pub enum SweepOutput {
@@ -42,6 +58,14 @@ pub enum SweepOutput {
     Pareto(Sweep),
     /// Lines of one quantity against another.
     Series(SeriesChart),
+    /// Lines of measured medians with intervals.
+    Intervals(IntervalChart),
+}
+
+impl From<IntervalChart> for SweepOutput {
+    fn from(s: IntervalChart) -> Self {
+        SweepOutput::Intervals(s)
+    }
 }
 
 impl From<Sweep> for SweepOutput {
@@ -77,6 +101,12 @@ impl SweepOutput {
                     .map_err(|e| e.to_string())?;
                 let points: usize = c.series.iter().map(|(_, p)| p.len()).sum();
                 Ok(format!("{name}: {} series, {points} points; wrote {}", c.series.len(), list(files)))
+            }
+            SweepOutput::Intervals(c) => {
+                let files = write_interval_chart(&c.name, &c.title, &c.x_label, &c.y_label, &c.series, out)
+                    .map_err(|e| e.to_string())?;
+                let points: usize = c.series.iter().map(|(_, p)| p.len()).sum();
+                Ok(format!("{name}: {} series, {points} medians with intervals; wrote {}", c.series.len(), list(files)))
             }
         }
     }
@@ -179,6 +209,16 @@ pub const SWEEPS: &[SweepDef] = &[
         name: "ao",
         about: "the dynamicao demo: no AO, Bunnell's discs at 1, 2 and 3 passes (tree with opening 2 and 4, flat; 0.85k, 3.2k and 12k elements) and GTAO at 2x4 to 8x16 slices x steps with and without its denoise, against lucent-reference's traced AO with 1024 cosine rays per pixel and the same maximum distance (0.5 m), by mean absolute AO error over the surface pixels (FLIP of the grey AO in the CSV), against the frame's wall time at 256x256 (lavapipe's compute timestamps are not usable)",
         run: Runner::Gpu(|ctx| sweeps::ao::run(ctx).map(Into::into)),
+    },
+    SweepDef {
+        name: "reference-speed",
+        about: "lucent-reference on its benchmark scene (a sphere on a plane, a point and a directional light, hard shadows) at 10^4, 10^5 and 10^6 triangles, 256x256 at 8 samples per pixel with the geometry prepared once: primary plus shadow rays per second on 1 and 2 threads, medians of 9 interleaved rounds with 95% intervals (the charts' dev build: lucent-reference at opt-level 3 with debug assertions; `cargo bench -p lucent-reference --bench rays` gives release figures); CPU only",
+        run: Runner::Cpu(|| sweeps::reference::run_speed().map(Into::into)),
+    },
+    SweepDef {
+        name: "reference-build",
+        about: "lucent-reference's BVH build (binned SAH, then the four-wide collapse) at 10^4, 10^5 and 10^6 triangles: microseconds per triangle, medians of 9 interleaved rounds with 95% intervals, against what n log2 n growth from 10^4 would give; CPU only",
+        run: Runner::Cpu(|| sweeps::reference::run_build().map(Into::into)),
     },
     SweepDef {
         name: "shadow",

@@ -3,7 +3,7 @@
 
 use lucent_charts::sweeps::fresnel::{error_of, grid, schlick_naive};
 use lucent_charts::sweeps::mirror::{self, OFFSETS};
-use lucent_charts::{SweepOutput, run};
+use lucent_charts::run;
 use lucent_gpu::{AdapterRequest, GpuContext};
 use lucent_light::fresnel_schlick;
 use std::path::PathBuf;
@@ -122,10 +122,7 @@ fn gpu_the_traced_one_interface_glass_is_the_fresnel_demo() {
 #[test]
 #[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
 fn gpu_the_mirror_error_grows_away_from_the_capture_point() {
-    let chart = match SweepOutput::from(mirror::run(&ctx()).unwrap_or_else(|e| panic!("{e}"))) {
-        SweepOutput::Series(c) => c,
-        SweepOutput::Pareto(_) => unreachable!("the mirror sweep is a series chart"),
-    };
+    let chart = mirror::run(&ctx()).unwrap_or_else(|e| panic!("{e}"));
     assert_eq!(chart.series.len(), 3);
     for (name, points) in &chart.series {
         assert_eq!(points.len(), OFFSETS.len(), "{name}");

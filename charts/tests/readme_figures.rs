@@ -501,3 +501,38 @@ fn the_reflection_figures_are_the_charts() {
         ),
     );
 }
+
+#[test]
+fn the_reference_speed_figures_are_the_charts() {
+    let readme = readme();
+    let speed = csv("reference-speed");
+    let at = |series: &str, k: usize| {
+        let rows: Vec<_> = speed.iter().filter(|r| r["series"] == series).collect();
+        assert_eq!(rows.len(), 3, "{series}: {rows:?}");
+        number(rows[k], "median")
+    };
+    let (one, two) = ((at("1 thread", 0), at("2 threads", 0)), (at("1 thread", 2), at("2 threads", 2)));
+    assert_says(
+        &readme,
+        &format!(
+            "traces {:.1} M primary and shadow rays per second on one thread and {:.1} M on two at 10,000 triangles, \
+             falling to {:.1} and {:.1} M at 1,000,000 triangles",
+            one.0, one.1, two.0, two.1
+        ),
+    );
+    assert_says(
+        &readme,
+        &format!("two threads give {:.1} times one thread at 10^4 and {:.1} at 10^6", one.1 / one.0, two.1 / two.0),
+    );
+    let build = csv("reference-build");
+    let get = |series: &str, k: usize| number(build.iter().filter(|r| r["series"] == series).nth(k).unwrap(), "median");
+    let (small, large, ideal) = (get("measured", 0), get("measured", 2), get("n log2 n growth from 10^4", 2));
+    assert!(large <= ideal, "the committed build grows faster than n log2 n: {large} > {ideal}");
+    assert_says(
+        &readme,
+        &format!(
+            "The build costs {small:.2} microseconds per triangle at 10^4 and {large:.2} at 10^6, under the \
+             {ideal:.2} that n log2 n growth"
+        ),
+    );
+}

@@ -3,7 +3,7 @@
 //! charts of one quantity against another, one line per series.
 
 use crate::sweep::csv_field;
-use crate::{EvalError, Sweep};
+use crate::{EvalError, Interval, Sweep};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use std::fmt::Write;
@@ -330,6 +330,9 @@ struct SeriesChart<'a> {
     y_label: &'a str,
     series: &'a [(String, Vec<(f64, f64)>)],
     log_y: bool,
+    /// Per series, `(x, lo, hi)` bars drawn through its points (intervals
+    /// of a measured median); empty for none.
+    bars: &'a [Vec<(f64, f64, f64)>],
 }
 
 impl SeriesChart<'_> {
@@ -377,8 +380,12 @@ impl Figure for SeriesChart<'_> {
     {
         root.fill(&WHITE).map_err(|e| e.to_string())?;
         let points = || self.series.iter().flat_map(|(_, p)| p.iter().copied());
+        let bar_ends = || self.bars.iter().flatten().flat_map(|&(x, lo, hi)| [(x, lo), (x, hi)]);
         let (x0, x1) = range(points().map(|p| p.0));
-        let y = YAxis::new(points().map(|p| p.1), self.log_y);
+        // Room for the bars' caps at the first and last points.
+        let pad = if self.bars.is_empty() { 0.0 } else { 0.03 * (x1 - x0) };
+        let (x0, x1) = (x0 - pad, x1 + pad);
+        let y = YAxis::new(points().chain(bar_ends()).map(|p| p.1), self.log_y);
         let corner = self.legend_corner((x0, x1), y);
         let mut builder = ChartBuilder::on(&root);
         builder.caption(self.title, ("sans-serif", 18)).margin(16).x_label_area_size(44).y_label_area_size(72);
@@ -408,6 +415,23 @@ impl Figure for SeriesChart<'_> {
                         .map_err(|e| e.to_string())?
                         .label(name.as_str())
                         .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], style));
+                    let bars = self.bars.get(i).map(Vec::as_slice).unwrap_or_default();
+                    let cap = 0.006 * (x1 - x0);
+                    let finite = |&&(x, lo, hi): &&(f64, f64, f64)| {
+                        x.is_finite() && lo.is_finite() && hi.is_finite() && (!self.log_y || lo > 0.0)
+                    };
+                    for &(x, lo, hi) in bars.iter().filter(finite) {
+                        let style = PALETTE[i % PALETTE.len()].stroke_width(1);
+                        for segment in [
+                            vec![(x, lo), (x, hi)],
+                            vec![(x - cap, lo), (x + cap, lo)],
+                            vec![(x - cap, hi), (x + cap, hi)],
+                        ] {
+                            chart
+                                .draw_series(std::iter::once(PathElement::new(segment, style)))
+                                .map_err(|e| e.to_string())?;
+                        }
+                    }
                 }
                 draw_legend(&mut chart, corner)?;
             }};
@@ -478,8 +502,38 @@ pub fn write_series_chart(
     if series.iter().all(|(_, p)| p.is_empty()) {
         return Err(EvalError::Chart { path: dir.join(name), reason: "the chart has no points".into() });
     }
-    let figure = SeriesChart { title, x_label, y_label, series, log_y };
+    let figure = SeriesChart { title, x_label, y_label, series, log_y, bars: &[] };
     write_figure(dir, name, &figure, &series_csv(series))
+}
+
+/// [`write_series_chart`] of measured medians with their intervals: each
+/// series' line goes through the medians, with a bar from `lo` to `hi` at
+/// each point. The CSV has the columns `series,x,median,lo,hi,confidence`.
+pub fn write_interval_chart(
+    name: &str,
+    title: &str,
+    x_label: &str,
+    y_label: &str,
+    series: &[(String, Vec<(f64, Interval)>)],
+    dir: impl AsRef<Path>,
+) -> Result<[PathBuf; 3], EvalError> {
+    let dir = dir.as_ref();
+    if series.iter().all(|(_, p)| p.is_empty()) {
+        return Err(EvalError::Chart { path: dir.join(name), reason: "the chart has no points".into() });
+    }
+    let lines: Vec<(String, Vec<(f64, f64)>)> =
+        series.iter().map(|(n, p)| (n.clone(), p.iter().map(|(x, i)| (*x, i.median)).collect())).collect();
+    let bars: Vec<Vec<(f64, f64, f64)>> =
+        series.iter().map(|(_, p)| p.iter().map(|(x, i)| (*x, i.lo, i.hi)).collect()).collect();
+    let figure = SeriesChart { title, x_label, y_label, series: &lines, log_y: false, bars: &bars };
+    let mut csv = String::from("series,x,median,lo,hi,confidence\n");
+    for (n, points) in series {
+        for (x, i) in points {
+            let _ =
+                writeln!(csv, "{},{x},{:.6e},{:.6e},{:.6e},{:.3}", csv_field(n), i.median, i.lo, i.hi, i.confidence);
+        }
+    }
+    write_figure(dir, name, &figure, &csv)
 }
 
 #[cfg(test)]

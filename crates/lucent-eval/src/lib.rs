@@ -26,7 +26,7 @@ mod shadow;
 mod stats;
 mod sweep;
 
-pub use chart::{write_chart, write_series_chart};
+pub use chart::{write_chart, write_interval_chart, write_series_chart};
 pub use color::{D65_WHITE, XYZ_FROM_LINEAR_SRGB, delta_e2000, linear_srgb_to_lab};
 pub use error::EvalError;
 pub use golden::{GoldenReport, Tolerance, bless_requested, check_golden};

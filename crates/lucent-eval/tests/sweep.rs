@@ -1,6 +1,9 @@
 //! Sweeps, Pareto fronts, budgets, CSV and charts.
 
-use lucent_eval::{Ops, Sweep, median_after_warmup, misclassified_fraction, write_chart, write_series_chart};
+use lucent_eval::{
+    Interval, Ops, Sweep, median_after_warmup, misclassified_fraction, write_chart, write_interval_chart,
+    write_series_chart,
+};
 
 fn sample() -> Sweep {
     let mut s = Sweep::new("demo", "a made-up technique", "FLIP mean", "wall time");
@@ -104,6 +107,34 @@ fn series_charts_are_written_as_svg_png_and_csv() {
             insta::assert_snapshot!(text);
         }
     }
+}
+
+/// Medians with intervals: the CSV keeps every end, and the bars are
+/// drawn, reaching beyond the line (the axis includes their ends).
+#[test]
+fn interval_charts_draw_bars_and_keep_the_ends() {
+    let dir = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("interval-chart-test");
+    let i = |median: f64, lo: f64, hi: f64| Interval { median, lo, hi, confidence: 0.961 };
+    let series = vec![("speed".to_string(), vec![(4.0, i(3.0, 2.5, 3.1)), (5.0, i(2.4, 2.2, 9.0))])];
+    let [_, png, csv] = write_interval_chart("intervals", "speed", "log10 n", "M rays/s", &series, &dir).unwrap();
+    let text = std::fs::read_to_string(&csv).unwrap();
+    assert_eq!(text.lines().next(), Some("series,x,median,lo,hi,confidence"), "{text}");
+    assert!(text.contains("speed,5,2.400000e0,2.200000e0,9.000000e0,0.961"), "{text}");
+    // The axis reaches the bar's end at 9, so the line (3 to 2.4) stays
+    // in the lower part of the plot, and the bar at x = 5 (the right edge)
+    // rises above it into the upper part.
+    let img = image::open(&png).unwrap().to_rgb8();
+    let red: Vec<(u32, u32)> = img
+        .enumerate_pixels()
+        .filter(|(_, _, p)| p[0] > 190 && p[1] < 60 && p[2] < 60)
+        .map(|(x, y, _)| (x, y))
+        .collect();
+    let highest =
+        |keep: &dyn Fn(u32) -> bool| red.iter().filter(|(x, _)| keep(*x)).map(|(_, y)| *y).min().unwrap_or(600);
+    let (line, bar) = (highest(&|x| (200..600).contains(&x)), highest(&|x| x > 800));
+    assert!(line > 300, "the line's highest pixel is at row {line}: the axis does not reach the bar's end");
+    assert!(bar < 150, "the highest red pixel at the right is at row {bar}: no bar reaches 9");
+    assert!(write_interval_chart("none", "t", "x", "y", &[], &dir).is_err());
 }
 
 #[test]
