@@ -1,9 +1,9 @@
 //! The environment-mapping sweeps (`fresnel`, `dispersion`, `mirror`):
 //! their files, their rows, and what each chart exists to show.
 
+use lucent_charts::run;
 use lucent_charts::sweeps::fresnel::{error_of, grid, schlick_naive};
 use lucent_charts::sweeps::mirror::{self, OFFSETS};
-use lucent_charts::run;
 use lucent_gpu::{AdapterRequest, GpuContext};
 use lucent_light::fresnel_schlick;
 use std::path::PathBuf;

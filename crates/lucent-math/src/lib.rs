@@ -21,10 +21,12 @@
 mod bounce;
 mod frame;
 mod projection;
+mod sampler;
 
 pub use bounce::{bounce, bounce_f64};
 pub use frame::{Frame, ObjectToEye, normal_matrix};
 pub use projection::{Perspective, PerspectiveError, perspective_wgpu};
+pub use sampler::{CubeSampler, TextureSampler};
 
 /// Re-exported so that users name the same `glam` version as lucent.
 pub use glam;

@@ -1,4 +1,4 @@
-//! [`CubeMap`] as the lighting models' [`lucent_light::CubeSampler`].
+//! [`CubeMap`] as the lighting models' [`lucent_math::CubeSampler`].
 
 use crate::cube::{CubeFace, CubeMap};
 use glam::{DVec3, DVec4, Vec2, Vec4};
@@ -19,7 +19,7 @@ use glam::{DVec3, DVec4, Vec2, Vec4};
 /// fraction of the step between neighbouring texels, within a texel of a
 /// corner.) A zero or non-finite direction reads the centre of +Z (see
 /// [`CubeMap::direction_to_face_uv`]); the models never pass one.
-impl lucent_light::CubeSampler for CubeMap {
+impl lucent_math::CubeSampler for CubeMap {
     fn sample_dir(&self, dir: DVec3) -> DVec4 {
         let n = self.size();
         let (face, uv) = CubeMap::direction_to_face_uv(dir.as_vec3());
@@ -65,7 +65,7 @@ fn seamless_texel(cube: &CubeMap, face: CubeFace, i: i64, j: i64, n: u32) -> Vec
 mod tests {
     use crate::{Role, TexelFormat};
     use glam::DVec3;
-    use lucent_light::CubeSampler;
+    use lucent_math::CubeSampler;
 
     #[test]
     fn the_cube_sampler_is_the_bilinear_level_zero_sample() {

@@ -229,7 +229,7 @@ impl Sampled<'_> {
     }
 }
 
-impl lucent_light::TextureSampler for Sampled<'_> {
+impl lucent_math::TextureSampler for Sampled<'_> {
     fn sample(&self, uv: glam::DVec2) -> glam::DVec4 {
         self.texture.sample_level(self.preset.filter, self.preset.wrap, uv.as_vec2(), 0).as_dvec4()
     }
