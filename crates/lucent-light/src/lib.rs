@@ -34,6 +34,8 @@ mod mirror;
 mod model;
 mod normal_mapped;
 mod projector;
+#[cfg(feature = "test-util")]
+mod random;
 mod shadow;
 mod shiny;
 mod texture;
@@ -62,7 +64,7 @@ pub use fresnel::{
 };
 pub use glass::{GLASS_EXACT, GLASS_MAX_IOR, GLASS_MIN_IOR, GLASS_SCHLICK, glass, glass_fresnel};
 pub use gpu::{GpuLight, GpuLights, GpuMaterial};
-pub use inputs::{ModelInput, SplitMix64, random_inputs};
+pub use inputs::ModelInput;
 pub use kajiya_kay::{
     aniso_lut, aniso_lut_table, aniso_lut_uv, brush_direction, kajiya_kay, kajiya_kay_terms, self_shadow,
 };
@@ -77,6 +79,8 @@ pub use normal_mapped::{
 pub use projector::{
     PROJECTION_BEHIND, PROJECTION_INSIDE, PROJECTION_OUTSIDE, projected, projective_lookup, slide_color,
 };
+#[cfg(feature = "test-util")]
+pub use random::{SplitMix64, random_inputs};
 pub use shadow::{
     ConstantDepth, DepthGrid, DepthMap, FAR_DEPTH, FAR_MOMENTS, SHADOW_BIAS_ADAPTIVE, SHADOW_BIAS_CONSTANT,
     SHADOW_BIAS_NORMAL_OFFSET, SHADOW_BIAS_SLOPE, SHADOW_FILTER_HARDWARE, SHADOW_FILTER_NONE, SHADOW_FILTER_PCF,
