@@ -31,6 +31,10 @@ pub enum DemoError {
     /// The GPU backend failed.
     #[error(transparent)]
     Gpu(#[from] GpuError),
+    /// A frame graph could not be planned or recorded (a pass's GPU error
+    /// is its source).
+    #[error(transparent)]
+    Graph(#[from] lucent_graph::GraphError),
     /// A mesh or scene input was bad.
     #[error(transparent)]
     Scene(#[from] SceneError),

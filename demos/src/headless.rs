@@ -26,6 +26,7 @@ pub fn render_image<D: Demo>(
         demo.render(ctx, &camera, &frame, &mut encoder, &mut timer)?;
         timer.resolve(&mut encoder);
         ctx.queue.submit([encoder.finish()]);
+        demo.submitted();
         ctx.wait_idle()?;
         let wall = start.elapsed();
         times.push(wall, &timer.read(ctx)?);
@@ -61,6 +62,7 @@ pub fn render_float<D: Demo>(ctx: &GpuContext, knobs: &Knobs, size: (u32, u32)) 
     let camera = D::initial_view().camera(frame.aspect());
     demo.render(ctx, &camera, &frame, &mut encoder, &mut PassTimer::new(ctx, 32))?;
     ctx.queue.submit([encoder.finish()]);
+    demo.submitted();
     let bytes = lucent_gpu::read_texture(ctx, &target.color)?;
     Ok(bytes.chunks_exact(2).map(|c| half::f16::from_le_bytes([c[0], c[1]]).to_f32()).collect())
 }

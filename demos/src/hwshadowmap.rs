@@ -15,7 +15,7 @@ use lucent_gpu::{
     DEPTH_FORMAT, DepthBias, DepthMapView, ForwardRenderer, GpuContext, GpuTexture, MomentBlur, PassTimer, ShadowPass,
     TextureSlot, comparison_sampler, wgpu,
 };
-use lucent_graph::{Access, Executor, FrameGraph, GraphError, PassStatus, Sub, TextureDesc};
+use lucent_graph::{Access, Executor, FrameGraph, PassStatus, Sub, TextureDesc};
 use lucent_light::{
     Material, Model, SHADOW_BIAS_ADAPTIVE, SHADOW_BIAS_CONSTANT, SHADOW_BIAS_NORMAL_OFFSET, SHADOW_BIAS_SLOPE,
     SHADOW_FILTER_HARDWARE, SHADOW_FILTER_NONE, SHADOW_FILTER_PCF, SHADOW_FILTER_PCSS, SHADOW_FILTER_VSM,
@@ -349,6 +349,10 @@ impl Demo for HwShadowMap {
         Ok(())
     }
 
+    fn submitted(&mut self) {
+        self.executor.submitted();
+    }
+
     fn passes(&self) -> Vec<&'static str> {
         match self.knobs.choice("view") {
             "camera" | "light" => vec!["eye"],
@@ -399,7 +403,6 @@ impl Demo for HwShadowMap {
         let variant = if vsm { 1 + (u64::from(blur) << 8) } else { 0 };
         let key = ShadowPass::content_key(&self.scene, light_vp, bias, size, variant);
         let timer = &RefCell::new(timer);
-        let fail = |e: lucent_gpu::GpuError| GraphError::Invalid(e.to_string());
         // The depth pass reads the renderer's meshes, the eye pass binds the
         // map to it; the graph runs them one after the other.
         let renderer = &RefCell::new(&mut self.renderer);
@@ -434,7 +437,7 @@ impl Demo for HwShadowMap {
                 let mut t = timer.borrow_mut();
                 let writes = t.pass("shadow map");
                 let moments_view = target.as_ref().map(|m| &m.view);
-                shadow.encode(scene, &renderer.borrow(), pc.encoder, &depth, moments_view, writes).map_err(fail)?;
+                shadow.encode(scene, &renderer.borrow(), pc.encoder, &depth, moments_view, writes)?;
                 if let Some(target) = &target {
                     moment_blur.borrow_mut().encode(ctx, pc.encoder, target, blur);
                 }
@@ -475,7 +478,7 @@ impl Demo for HwShadowMap {
                     if bound_map.as_ref() != Some(&texture) {
                         let view = pc.view(map, Sub::All)?.clone();
                         let gpu = GpuTexture { texture: texture.clone(), view, sampler: comparison.clone() };
-                        renderer.set_shadow_map(ctx, &gpu).map_err(fail)?;
+                        renderer.set_shadow_map(ctx, &gpu)?;
                         *bound_map = Some(texture);
                     }
                 }
@@ -484,7 +487,7 @@ impl Demo for HwShadowMap {
                     if bound_moments.as_ref() != Some(&texture) {
                         let view = pc.view(moments, Sub::All)?.clone();
                         let gpu = GpuTexture { texture: texture.clone(), view, sampler: moments_sampler.clone() };
-                        renderer.set_shadow_moments(ctx, &gpu).map_err(fail)?;
+                        renderer.set_shadow_moments(ctx, &gpu)?;
                         *bound_moments = Some(texture);
                     }
                 }
@@ -493,8 +496,7 @@ impl Demo for HwShadowMap {
                 Ok(())
             });
         }
-        let plan =
-            self.executor.run(g, &ctx.device, &ctx.queue, encoder).map_err(|e| DemoError::Usage(e.to_string()))?;
+        let plan = self.executor.run(g, &ctx.device, &ctx.queue, encoder)?;
         if needs_map && plan.passes[0].status == PassStatus::Run {
             self.shadow_draws += 1;
         }

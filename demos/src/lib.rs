@@ -118,6 +118,11 @@ pub trait Demo: Sized + 'static {
         false
     }
 
+    /// Called after the frame `render` recorded was submitted, so that a
+    /// demo that skips unchanged persistent work (through lucent-graph's
+    /// `Executor::submitted`) does so only for work that reached the queue.
+    fn submitted(&mut self) {}
+
     /// A line on what the demo did over the frames it drew (printed after
     /// the timings), such as how often a cached result was redrawn.
     fn report(&self) -> Option<String> {

@@ -9,7 +9,7 @@
 use crate::{Demo, DemoError, FrameTarget, KnobSpec, Knobs, Orbit};
 use glam::{DVec3, Mat4, Quat, Vec3};
 use lucent_gpu::{ForwardRenderer, GpuContext, GpuTexture, PassTimer, TextureSlot, wgpu};
-use lucent_graph::{Access, Executor, FrameGraph, GraphError, PassStatus, Sub, TextureDesc};
+use lucent_graph::{Access, Executor, FrameGraph, PassStatus, Sub, TextureDesc};
 use lucent_light::{Material, Model, SEPARATE_SPECULAR};
 use lucent_scene::{Camera, Mesh, Object, Scene, Surface, WorldLight};
 use std::cell::RefCell;
@@ -143,6 +143,10 @@ impl Demo for PbufferToTexture {
         Ok(())
     }
 
+    fn submitted(&mut self) {
+        self.executor.submitted();
+    }
+
     fn passes(&self) -> Vec<&'static str> {
         vec!["offscreen", "textured cube"]
     }
@@ -180,12 +184,11 @@ impl Demo for PbufferToTexture {
         let offscreen_depth = g.transient("offscreen depth", TextureDesc::d2(size, size, lucent_gpu::DEPTH_FORMAT));
         let screen =
             g.external("screen", TextureDesc::d2(target.size.0, target.size.1, target.format), target.color.clone());
-        let fail = |e: lucent_gpu::GpuError| GraphError::Invalid(e.to_string());
         g.pass("offscreen")
             .write(offscreen, Sub::All, Access::Color)
             .write(offscreen_depth, Sub::All, Access::Depth)
             .record(|pc| {
-                inner.prepare(ctx, inner_scene).map_err(fail)?;
+                inner.prepare(ctx, inner_scene)?;
                 let (color, depth) =
                     (pc.view(offscreen, Sub::All)?.clone(), pc.view(offscreen_depth, Sub::All)?.clone());
                 let mut t = timer.borrow_mut();
@@ -201,14 +204,13 @@ impl Demo for PbufferToTexture {
                     view: pc.view(offscreen, Sub::All)?.clone(),
                     sampler,
                 };
-                outer.prepare(ctx, outer_scene).map_err(fail)?;
-                outer.set_texture(ctx, 0, TextureSlot::Albedo, &texture).map_err(fail)?;
+                outer.prepare(ctx, outer_scene)?;
+                outer.set_texture(ctx, 0, TextureSlot::Albedo, &texture)?;
                 let mut t = timer.borrow_mut();
                 outer.encode(outer_scene, pc.encoder, target.color, target.depth, t.pass("textured cube"));
                 Ok(())
             });
-        let plan =
-            self.executor.run(g, &ctx.device, &ctx.queue, encoder).map_err(|e| DemoError::Usage(e.to_string()))?;
+        let plan = self.executor.run(g, &ctx.device, &ctx.queue, encoder)?;
         if plan.passes[0].status == PassStatus::Run {
             self.offscreen_draws += 1;
         }

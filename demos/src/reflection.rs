@@ -10,7 +10,7 @@
 use crate::{Demo, DemoError, FrameTarget, KnobSpec, Knobs, Orbit};
 use glam::{DVec3, Mat4, Quat, Vec3};
 use lucent_gpu::{DEPTH_FORMAT, ForwardRenderer, GpuContext, GpuTexture, PassTimer, wgpu};
-use lucent_graph::{Access, Executor, FrameGraph, GraphError, PassStatus, Sub, TextureDesc};
+use lucent_graph::{Access, Executor, FrameGraph, PassStatus, Sub, TextureDesc};
 use lucent_light::{ENV_FRAME_WORLD, EnvironmentProxy, Material, Model};
 use lucent_scene::{Camera, Mesh, MeshId, Object, Scene, Surface, WorldLight};
 use std::cell::RefCell;
@@ -232,6 +232,10 @@ impl Demo for Reflection {
         Ok(())
     }
 
+    fn submitted(&mut self) {
+        self.executor.submitted();
+    }
+
     fn passes(&self) -> Vec<&'static str> {
         let mut passes = FACE_PASSES.to_vec();
         passes.push("main");
@@ -275,7 +279,6 @@ impl Demo for Reflection {
         self.scene.camera = camera;
         let (size, key, at) = (self.face_size, self.cube_key(), self.mirror_at);
         let timer = RefCell::new(timer);
-        let fail = |e: lucent_gpu::GpuError| GraphError::Invalid(e.to_string());
         let mut g = FrameGraph::new();
         let cube = g.persistent("reflection cube", TextureDesc::cube(size, CUBE_FORMAT), key);
         let face_depth = g.transient("face depth", TextureDesc::d2(size, size, DEPTH_FORMAT));
@@ -288,7 +291,7 @@ impl Demo for Reflection {
                 .write(cube, Sub::Face(face as u32), Access::Color)
                 .write(face_depth, Sub::All, Access::Depth)
                 .record(move |pc| {
-                    renderer.prepare(ctx, view).map_err(fail)?;
+                    renderer.prepare(ctx, view)?;
                     let (color, depth) =
                         (pc.view(cube, Sub::Face(face as u32))?.clone(), pc.view(face_depth, Sub::All)?.clone());
                     let mut t = timer.borrow_mut();
@@ -298,15 +301,14 @@ impl Demo for Reflection {
         }
         let (main, scene, sampler) = (&mut self.main, &self.scene, self.sampler.clone());
         g.pass("main").read(cube, Sub::All, Access::Sampled).write(screen, Sub::All, Access::Color).record(|pc| {
-            main.prepare(ctx, scene).map_err(fail)?;
+            main.prepare(ctx, scene)?;
             let env = GpuTexture { texture: pc.texture(cube)?.clone(), view: pc.cube_view(cube)?.clone(), sampler };
-            main.set_environment(ctx, &env).map_err(fail)?;
+            main.set_environment(ctx, &env)?;
             let mut t = timer.borrow_mut();
             main.encode(scene, pc.encoder, target.color, target.depth, t.pass("main"));
             Ok(())
         });
-        let plan =
-            self.executor.run(g, &ctx.device, &ctx.queue, encoder).map_err(|e| DemoError::Usage(e.to_string()))?;
+        let plan = self.executor.run(g, &ctx.device, &ctx.queue, encoder)?;
         let faces_run =
             plan.passes.iter().filter(|p| p.name.starts_with("cube face") && p.status == PassStatus::Run).count();
         self.face_passes.push(faces_run);

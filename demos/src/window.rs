@@ -100,6 +100,7 @@ impl<D: Demo> App<D> {
         r.demo.render(&r.ctx, &camera, &target, &mut encoder, &mut r.timer)?;
         r.timer.resolve(&mut encoder);
         r.ctx.queue.submit([encoder.finish()]);
+        r.demo.submitted();
         r.ctx.wait_idle()?;
         let wall = start.elapsed();
         self.times.push(wall, &r.timer.read(&r.ctx)?);

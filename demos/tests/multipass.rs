@@ -18,6 +18,7 @@ fn frames<D: Demo>(ctx: &GpuContext, sets: &[&str], n: usize) -> D {
         demo.render(ctx, &D::initial_view().camera(1.0), &frame, &mut encoder, &mut timer).unwrap();
         timer.resolve(&mut encoder);
         ctx.queue.submit([encoder.finish()]);
+        demo.submitted();
     }
     demo
 }

@@ -32,7 +32,7 @@ fn pass(
     }
     if record {
         let (target, sub, access) = writes[0];
-        b.record(move |pc| begin(pc, target, sub, access));
+        b.record(move |pc| Ok(begin(pc, target, sub, access)?));
     }
 }
 

@@ -49,10 +49,7 @@ impl PassContext<'_> {
 }
 
 fn undeclared(resource: ResourceId, sub: Sub) -> GraphError {
-    GraphError::Invalid(format!(
-        "a pass asked for resource #{} ({sub}) without declaring it; declare it with read() or write()",
-        resource.index()
-    ))
+    GraphError::Undeclared { resource: resource.index(), sub: sub.to_string() }
 }
 
 struct Kept {
@@ -68,6 +65,9 @@ pub struct Executor {
     kept: HashMap<String, Kept>,
     pool: Vec<Kept>,
     history: History,
+    /// The last plan run, to commit to the history once its frame is
+    /// submitted ([`Executor::submitted`]).
+    pending: Option<Plan>,
 }
 
 fn create(device: &wgpu::Device, label: &str, desc: TextureDesc, usage: TextureUsages) -> wgpu::Texture {
@@ -109,9 +109,21 @@ impl Executor {
         self.kept.get(name).map(|k| &k.texture)
     }
 
-    /// Plans `graph`, creates or reuses its textures, records every pass
-    /// that runs into `encoder`, and remembers what persistent textures now
-    /// hold. Returns the plan it carried out.
+    /// Records that the frame of the last [`Self::run`] was submitted: the
+    /// persistent textures it drew now hold their current keys, and later
+    /// frames skip their passes until a key changes. Until it is called (a
+    /// frame whose encoder was dropped, say) the history does not claim
+    /// content that was never submitted, and the next frame draws it again.
+    pub fn submitted(&mut self) {
+        if let Some(plan) = self.pending.take() {
+            plan.commit(&mut self.history);
+        }
+    }
+
+    /// Plans `graph`, creates or reuses its textures and records every pass
+    /// that runs into `encoder`. Returns the plan it carried out; call
+    /// [`Self::submitted`] after submitting `encoder` so that unchanged
+    /// persistent work is skipped from then on.
     pub fn run(
         &mut self,
         mut graph: FrameGraph<'_>,
@@ -202,13 +214,15 @@ impl Executor {
             }
         }
 
+        // A frame that was run but never submitted leaves nothing to commit.
+        self.pending = None;
         for i in plan.executed().collect::<Vec<_>>() {
             if let Some(record) = graph.passes[i].record.take() {
                 let mut ctx = PassContext { device, queue, encoder, views: &views, textures: &by_resource };
-                record(&mut ctx)?;
+                record(&mut ctx).map_err(|source| GraphError::Pass { pass: graph.passes[i].name.clone(), source })?;
             }
         }
-        plan.commit(&mut self.history);
+        self.pending = Some(plan.clone());
         Ok(plan)
     }
 }

@@ -5,7 +5,7 @@ use crate::{Access, GraphError, History, Plan, Residency, ResourceId, Sub, Textu
 
 /// What a pass records when it runs (execution only).
 #[cfg(feature = "execute")]
-pub(crate) type RecordFn<'a> = Box<dyn FnOnce(&mut crate::PassContext<'_>) -> Result<(), GraphError> + 'a>;
+pub(crate) type RecordFn<'a> = Box<dyn FnOnce(&mut crate::PassContext<'_>) -> Result<(), crate::RecordError> + 'a>;
 
 /// A declared pass.
 pub(crate) struct PassDecl<'a> {
@@ -118,9 +118,11 @@ impl<'a> PassBuilder<'_, 'a> {
         self
     }
 
-    /// What the pass records when it runs.
+    /// What the pass records when it runs. Its error (any error: `?` on a
+    /// GPU call works) comes back from the executor as [`GraphError::Pass`]
+    /// naming this pass.
     #[cfg(feature = "execute")]
-    pub fn record(self, f: impl FnOnce(&mut crate::PassContext<'_>) -> Result<(), GraphError> + 'a) -> Self {
+    pub fn record(self, f: impl FnOnce(&mut crate::PassContext<'_>) -> Result<(), crate::RecordError> + 'a) -> Self {
         self.graph.passes[self.index].record = Some(Box::new(f));
         self
     }

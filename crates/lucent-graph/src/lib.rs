@@ -32,7 +32,7 @@ mod graph;
 mod plan;
 mod resource;
 
-pub use error::GraphError;
+pub use error::{GraphError, RecordError};
 #[cfg(feature = "execute")]
 pub use execute::{Executor, PassContext};
 pub use graph::{FrameGraph, PassBuilder};

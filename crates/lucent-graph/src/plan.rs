@@ -172,20 +172,92 @@ impl fmt::Display for Plan {
     }
 }
 
-/// The dependency edges and checks, then culling, lifetimes and pooling.
-pub(crate) fn compile(graph: &FrameGraph<'_>, history: &History) -> Result<Plan, GraphError> {
+/// Every resource's descriptor, and that no two share a name.
+fn check_resources(graph: &FrameGraph<'_>) -> Result<(), GraphError> {
+    for (k, r) in graph.resources.iter().enumerate() {
+        let d = r.desc;
+        let bad = |reason: String| GraphError::BadDescriptor {
+            resource: r.name.clone(),
+            width: d.width,
+            height: d.height,
+            layers: d.layers,
+            mip_levels: d.mip_levels,
+            reason,
+        };
+        if d.width == 0 || d.height == 0 || d.layers == 0 {
+            return Err(bad("every side and the layer count must be at least 1".into()));
+        }
+        // A full chain halves the larger side down to one texel.
+        let full_chain = 32 - d.width.max(d.height).leading_zeros();
+        if d.mip_levels == 0 || d.mip_levels > full_chain {
+            return Err(bad(format!("the mip levels must be 1 to {full_chain} (the full chain of this size)")));
+        }
+        if graph.resources[..k].iter().any(|o| o.name == r.name) {
+            return Err(GraphError::DuplicateName { resource: r.name.clone() });
+        }
+    }
+    Ok(())
+}
+
+/// Every use of every pass: a resource of this graph, a part the texture
+/// has, an access its format allows.
+fn check_uses(graph: &FrameGraph<'_>) -> Result<(), GraphError> {
     let res = &graph.resources;
-    let name = |id: ResourceId| res.get(id.index()).map(|r| r.name.clone());
     for p in &graph.passes {
         for u in p.reads.iter().chain(&p.writes) {
-            if u.resource.index() >= res.len() {
+            let Some(r) = res.get(u.resource.index()) else {
                 return Err(GraphError::Invalid(format!(
-                    "pass {:?} uses resource #{} of another graph",
+                    "pass {:?} uses resource #{} of another graph; use the handles of the graph the pass is added to",
                     p.name,
                     u.resource.index()
                 )));
+            };
+            let d = r.desc;
+            let (layer, level) = match u.sub {
+                crate::Sub::All => (None, None),
+                crate::Sub::Face(f) => (Some(f), None),
+                crate::Sub::Mip(m) => (None, Some(m)),
+                crate::Sub::FaceMip(f, m) => (Some(f), Some(m)),
+            };
+            if layer.is_some_and(|f| f >= d.layers) || level.is_some_and(|m| m >= d.mip_levels) {
+                return Err(GraphError::OutOfRange {
+                    pass: p.name.clone(),
+                    resource: r.name.clone(),
+                    sub: u.sub.to_string(),
+                    layers: d.layers,
+                    mip_levels: d.mip_levels,
+                    max_layer: d.layers - 1,
+                    max_level: d.mip_levels - 1,
+                });
+            }
+            let depth = d.format.is_depth_stencil_format();
+            let fix = match u.access {
+                crate::Access::Depth if !depth => Some("give a depth attachment a depth format (Depth32Float)"),
+                crate::Access::Color if depth => Some("draw colour into a colour format, depth as Access::Depth"),
+                crate::Access::Storage if depth => Some("use a colour format (R32Float) for a storage texture"),
+                _ => None,
+            };
+            if let Some(fix) = fix {
+                return Err(GraphError::WrongFormat {
+                    pass: p.name.clone(),
+                    resource: r.name.clone(),
+                    format: format!("{:?}", d.format),
+                    access: format!("{:?}", u.access),
+                    fix,
+                });
             }
         }
+    }
+    Ok(())
+}
+
+/// The dependency edges and checks, then culling, lifetimes and pooling.
+pub(crate) fn compile(graph: &FrameGraph<'_>, history: &History) -> Result<Plan, GraphError> {
+    check_resources(graph)?;
+    check_uses(graph)?;
+    let res = &graph.resources;
+    let name = |id: ResourceId| res.get(id.index()).map(|r| r.name.clone());
+    for p in &graph.passes {
         for (a, w) in p.writes.iter().enumerate() {
             if let Some(v) = p.writes[a + 1..].iter().find(|v| v.resource == w.resource && v.sub.overlaps(w.sub)) {
                 return Err(GraphError::DoubleWrite {

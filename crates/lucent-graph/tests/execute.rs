@@ -114,10 +114,69 @@ fn gpu_a_persistent_cube_is_drawn_once_and_kept() {
             wgpu::Extent3d { width: 8, height: 8, depth_or_array_layers: 1 },
         );
         ctx.queue.submit([ctx2.finish()]);
+        exec.submitted();
         let drawn = faces_drawn.get() - before;
         let expected = if frame == 0 || key == 2 { 6 } else { 0 };
         assert_eq!(drawn, expected, "frame {frame}: {drawn} face passes ran\n{plan}");
         let pixels = read_texture(&ctx, &screen_tex).unwrap();
         assert_eq!(&pixels[..4], &[255, 255, 0, 255], "frame {frame}: face 3 lost its content");
     }
+}
+
+/// The history claims a persistent texture's content only once its frame
+/// was submitted: a frame whose encoder is dropped leaves the next frame to
+/// draw it again, instead of skipping work that never reached the queue.
+#[test]
+#[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
+fn gpu_the_history_is_committed_only_after_submission() {
+    let ctx = ctx();
+    let mut exec = Executor::new();
+    let draws = Cell::new(0);
+    let mut frame = |submit: bool| {
+        let mut g = FrameGraph::new();
+        let kept = g.persistent("kept", DESC, 7);
+        let screen = g.output("screen", DESC);
+        let draws = &draws;
+        g.pass("draw kept").write(kept, Sub::All, Access::Color).record(move |c| {
+            draws.set(draws.get() + 1);
+            clear(c, kept, Sub::All, [0.0, 0.0, 1.0]);
+            Ok(())
+        });
+        g.pass("show").read(kept, Sub::All, Access::Sampled).write(screen, Sub::All, Access::Color).record(move |c| {
+            clear(c, screen, Sub::All, [0.0, 1.0, 0.0]);
+            Ok(())
+        });
+        let mut encoder = ctx.device.create_command_encoder(&Default::default());
+        exec.run(g, &ctx.device, &ctx.queue, &mut encoder).unwrap();
+        if submit {
+            ctx.queue.submit([encoder.finish()]);
+            exec.submitted();
+        }
+    };
+    frame(false); // dropped: nothing reached the queue
+    frame(true); // so this one draws the texture again
+    frame(true); // and this one keeps it
+    assert_eq!(draws.get(), 2);
+    assert_eq!(exec.history().key("kept"), Some(7));
+}
+
+/// A pass whose recording fails comes back as `GraphError::Pass` naming
+/// the pass, with the recording's own error as its source, not a string.
+#[test]
+#[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
+fn gpu_a_failing_pass_is_named_and_keeps_its_error() {
+    #[derive(Debug, thiserror::Error)]
+    #[error("the pipeline is missing")]
+    struct Missing;
+    let ctx = ctx();
+    let mut exec = Executor::new();
+    let mut g = FrameGraph::new();
+    let screen = g.output("screen", DESC);
+    g.pass("shade").write(screen, Sub::All, Access::Color).record(|_| Err(Missing.into()));
+    let mut encoder = ctx.device.create_command_encoder(&Default::default());
+    let e = exec.run(g, &ctx.device, &ctx.queue, &mut encoder).unwrap_err();
+    assert_eq!(e.to_string(), "pass \"shade\" could not be recorded: the pipeline is missing");
+    let source = std::error::Error::source(&e).expect("a source");
+    assert!(source.downcast_ref::<Missing>().is_some(), "the source is not the pass's own error: {source:?}");
+    assert!(matches!(e, lucent_graph::GraphError::Pass { ref pass, .. } if pass == "shade"));
 }

@@ -158,6 +158,91 @@ fn misuse_is_reported_at_compile_time() {
     insta::assert_snapshot!(errors.iter().map(ToString::to_string).collect::<Vec<_>>().join("\n"));
 }
 
+/// Descriptors that cannot exist, names used twice, parts a texture does
+/// not have and accesses its format forbids: each is a typed error naming
+/// the pass and the resource, found before anything reaches wgpu.
+#[test]
+fn impossible_resources_and_uses_are_typed_errors() {
+    let compile = |build: &dyn Fn(&mut FrameGraph<'_>)| {
+        let mut g = FrameGraph::new();
+        build(&mut g);
+        g.compile(&History::default()).unwrap_err()
+    };
+    let errors = [
+        compile(&|g| {
+            g.output("empty", TextureDesc::d2(0, 64, TextureFormat::Rgba8Unorm));
+        }),
+        compile(&|g| {
+            g.output("no layers", TextureDesc { layers: 0, ..COLOR });
+        }),
+        compile(&|g| {
+            // 64x32 has 7 levels (64, 32, ..., 1); 8 cannot exist.
+            g.output("long chain", TextureDesc { mip_levels: 8, ..TextureDesc::d2(64, 32, TextureFormat::Rgba8Unorm) });
+        }),
+        compile(&|g| {
+            g.output("same", COLOR);
+            g.transient("same", COLOR);
+        }),
+        compile(&|g| {
+            let cube = g.output("cube", TextureDesc::cube(32, TextureFormat::Rgba8Unorm));
+            g.pass("seventh face").write(cube, Sub::Face(6), Access::Color);
+        }),
+        compile(&|g| {
+            let t =
+                g.output("mipped", TextureDesc { mip_levels: 3, ..TextureDesc::d2(8, 8, TextureFormat::Rgba8Unorm) });
+            g.pass("fourth level").write(t, Sub::FaceMip(0, 3), Access::Color);
+        }),
+        compile(&|g| {
+            let d = g.output("colour as depth", COLOR);
+            g.pass("depth prepass").write(d, Sub::All, Access::Depth);
+        }),
+        compile(&|g| {
+            let d = g.output("depth as colour", TextureDesc::d2(64, 64, TextureFormat::Depth32Float));
+            g.pass("shade").write(d, Sub::All, Access::Color);
+        }),
+        compile(&|g| {
+            let mut other = FrameGraph::new();
+            other.output("a", COLOR);
+            let foreign = other.output("b", COLOR);
+            g.output("screen", COLOR);
+            g.pass("blit").write(foreign, Sub::All, Access::Color);
+        }),
+    ];
+    let kinds: Vec<&str> = errors
+        .iter()
+        .map(|e| match e {
+            GraphError::BadDescriptor { .. } => "BadDescriptor",
+            GraphError::DuplicateName { .. } => "DuplicateName",
+            GraphError::OutOfRange { .. } => "OutOfRange",
+            GraphError::WrongFormat { .. } => "WrongFormat",
+            GraphError::Invalid(_) => "Invalid",
+            _ => "other",
+        })
+        .collect();
+    assert_eq!(
+        kinds,
+        [
+            "BadDescriptor",
+            "BadDescriptor",
+            "BadDescriptor",
+            "DuplicateName",
+            "OutOfRange",
+            "OutOfRange",
+            "WrongFormat",
+            "WrongFormat",
+            "Invalid"
+        ]
+    );
+    insta::assert_snapshot!(errors.iter().map(ToString::to_string).collect::<Vec<_>>().join("\n"));
+    // The full chain itself is fine, as are the last face and level.
+    let mut g = FrameGraph::new();
+    let t = g.output("chain", TextureDesc { mip_levels: 7, ..TextureDesc::d2(64, 32, TextureFormat::Rgba8Unorm) });
+    let cube = g.output("cube", TextureDesc::cube(32, TextureFormat::Rgba8Unorm));
+    g.pass("last level").write(t, Sub::Mip(6), Access::Color);
+    g.pass("last face").write(cube, Sub::Face(5), Access::Color);
+    assert_eq!(g.compile(&History::default()).unwrap().executed().count(), 2);
+}
+
 #[test]
 fn faces_and_mips_are_separate_parts() {
     assert!(!Sub::Face(0).overlaps(Sub::Face(1)));
