@@ -271,10 +271,43 @@ fn build(nodes: &mut Vec<Node>, prims: &mut [Prim], start: usize, depth: usize) 
         }
     };
     let (left, right) = prims.split_at_mut(mid);
-    build(nodes, left, start, depth + 1);
-    let right_index = nodes.len();
-    build(nodes, right, start + mid, depth + 1);
+    let right_index = if n >= PARALLEL_PRIMS {
+        // The two halves are built on two threads into trees of their own,
+        // then appended in the order the sequential build pushes them, so
+        // the tree is the same node for node.
+        let subtree = |prims: &mut [Prim], start: usize| {
+            let mut own = Vec::new();
+            build(&mut own, prims, start, depth + 1);
+            own
+        };
+        let (l, r) = rayon::join(|| subtree(left, start), || subtree(right, start + mid));
+        append(nodes, l);
+        let right_index = nodes.len();
+        append(nodes, r);
+        right_index
+    } else {
+        build(nodes, left, start, depth + 1);
+        let right_index = nodes.len();
+        build(nodes, right, start + mid, depth + 1);
+        right_index
+    };
     nodes[index] = Node { min: bounds.min, offset: right_index as u32, max: bounds.max, count: 0 };
+}
+
+/// Subtrees with at least this many triangles build their halves in
+/// parallel; below it the threads' hand-off costs more than it saves.
+const PARALLEL_PRIMS: usize = 4096;
+
+/// Appends a subtree built on its own (root at its index 0) to `nodes`:
+/// its interior nodes' child indices move by where it lands.
+fn append(nodes: &mut Vec<Node>, subtree: Vec<Node>) {
+    let base = nodes.len() as u32;
+    nodes.extend(subtree.into_iter().map(|mut n| {
+        if n.count == 0 {
+            n.offset += base;
+        }
+        n
+    }));
 }
 
 fn bin_of(c: f32, min: f32, scale: f32) -> usize {

@@ -262,6 +262,24 @@ fn bvh_finds_what_brute_force_finds() {
     assert!(!Bvh::build(&[]).occluded(&Ray::new(Vec3::ZERO, Vec3::X), 0.0, f32::INFINITY));
 }
 
+/// The build splits its larger subtrees over threads; the tree is the same
+/// on 1, 2 or 3 of them: the same triangle order, the same nodes.
+#[test]
+fn the_bvh_is_the_same_on_any_number_of_threads() {
+    let soup = random_soup(&mut Rng::new(11), 30_000);
+    let build = |threads: usize| {
+        rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap().install(|| Bvh::build(&soup))
+    };
+    let one = build(1);
+    for threads in [2, 3] {
+        let other = build(threads);
+        assert!(other.triangles() == one.triangles(), "{threads} threads order the triangles differently");
+        assert_eq!(format!("{:?}", other.stats()), format!("{:?}", one.stats()), "{threads} threads");
+        let ids = |b: &Bvh| (0..soup.len() as u32).map(|p| b.original_index(p)).collect::<Vec<_>>();
+        assert_eq!(ids(&other), ids(&one), "{threads} threads");
+    }
+}
+
 /// A ray through a shared edge or vertex hits every triangle there at the
 /// same distance; the hit returned is the one with the lowest index, as
 /// brute force over every triangle finds it, so the answer does not depend
