@@ -18,8 +18,9 @@ use glam::Vec4;
 /// Children per node.
 const WIDTH: usize = 4;
 /// Entries a traversal stack holds before it spills to the heap: three per
-/// level of a tree 16 wide levels deep (the benchmark scene's is 9). A
-/// larger array would cost its initialisation on every ray.
+/// level of a tree 16 wide levels deep (the benchmark scene's binary tree
+/// is 16 deep, its wide one about half that). A larger array would cost
+/// its initialisation on every ray.
 const INLINE: usize = 48;
 
 /// A last-in first-out stack that lives on the call stack up to
@@ -269,4 +270,33 @@ pub(super) fn occluded(wide: &[Node4], triangles: &[Triangle], ray: &Ray, t_min:
         }
     }
     false
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{INLINE, Stack};
+
+    /// Past its inline entries the stack spills to the heap and still pops
+    /// last in, first out (a degenerate tree needs it; no test scene is
+    /// deep enough to reach it through a traversal).
+    #[test]
+    fn the_stack_spills_and_stays_last_in_first_out() {
+        let mut stack: Stack<u32> = Stack::new();
+        let n = 3 * INLINE as u32 + 5;
+        for v in 0..n {
+            stack.push(v);
+        }
+        assert_eq!(stack.spill.len(), n as usize - INLINE);
+        let popped: Vec<u32> = std::iter::from_fn(|| stack.pop()).collect();
+        assert_eq!(popped, (0..n).rev().collect::<Vec<_>>());
+        // Interleaved pushes and pops across the boundary.
+        for v in 0..INLINE as u32 + 2 {
+            stack.push(v);
+        }
+        assert_eq!(stack.pop(), Some(INLINE as u32 + 1));
+        stack.push(99);
+        assert_eq!(stack.pop(), Some(99));
+        assert_eq!(stack.pop(), Some(INLINE as u32));
+        assert_eq!(stack.pop(), Some(INLINE as u32 - 1));
+    }
 }
