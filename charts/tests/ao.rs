@@ -122,8 +122,22 @@ fn two_runs_of_the_timing_agree_within_their_intervals() {
         .iter()
         .map(|l| all.iter().find(|(label, _)| label == l).unwrap().clone())
         .collect();
-    let first = ao::frame_times(ctx(), &pick, SIZE, lucent_charts::sweeps::INTERVAL_ROUNDS).unwrap();
-    let second = ao::frame_times(ctx(), &pick, SIZE, lucent_charts::sweeps::INTERVAL_ROUNDS).unwrap();
+    // The two runs take their rounds in turn (after one round to warm up
+    // the pipelines), so a change in the machine's load between them lands
+    // on both instead of separating them.
+    ao::frame_times(ctx(), &pick, SIZE, 1).unwrap();
+    let (mut a, mut b) = (vec![Vec::new(); pick.len()], vec![Vec::new(); pick.len()]);
+    for _ in 0..lucent_charts::sweeps::INTERVAL_ROUNDS {
+        for run in [&mut a, &mut b] {
+            for (samples, t) in run.iter_mut().zip(ao::frame_times(ctx(), &pick, SIZE, 1).unwrap()) {
+                samples.push(t.median);
+            }
+        }
+    }
+    let intervals = |run: &[Vec<f64>]| -> Vec<lucent_eval::Interval> {
+        run.iter().map(|s| lucent_eval::median_interval(s).expect("finite times")).collect()
+    };
+    let (first, second) = (intervals(&a), intervals(&b));
     for ((label, _), (a, b)) in pick.iter().zip(first.iter().zip(&second)) {
         eprintln!(
             "{label}: {:.2} [{:.2}, {:.2}] then {:.2} [{:.2}, {:.2}] ms",
