@@ -4,8 +4,9 @@
 //! over threads, and Mitsuba 3 on the same triangles in the same run.
 //!
 //! `cargo bench -p lucent-reference --bench rays` prints:
-//! - the BVH build at 10^4, 10^5 and 10^6 triangles (best of three), and
-//!   each time over `n log2 n` relative to 10^4's (1.0 is n log n growth);
+//! - the BVH build at 10^4, 10^5 and 10^6 triangles on 2 threads and on 1
+//!   (best of three, interleaved), and the 2-thread time over `n log2 n`
+//!   relative to 10^4's (1.0 is n log n growth);
 //! - 256x256 at 32 samples per pixel, 10^4 triangles, prepared once
 //!   (`Prepared`), on 1 and 2 threads in interleaved rounds: the median
 //!   rays per second (primary plus shadow) with the lowest and highest;
@@ -113,15 +114,27 @@ fn build_times() {
     let mut first: Option<f64> = None;
     for n in [10_000usize, 100_000, 1_000_000] {
         let soup = benchmark::world_triangles(&benchmark::scene(n));
-        let (seconds, bvh) = best_of(3, || Bvh::build(&soup));
+        // Best of three on 2 threads and on 1, interleaved.
+        let (mut two, mut one) = (f64::INFINITY, f64::INFINITY);
+        let mut bvh = None;
+        for _ in 0..3 {
+            let t = Instant::now();
+            bvh = Some(in_pool(2, || Bvh::build(&soup)));
+            two = two.min(t.elapsed().as_secs_f64());
+            let t = Instant::now();
+            std::hint::black_box(in_pool(1, || Bvh::build(&soup)));
+            one = one.min(t.elapsed().as_secs_f64());
+        }
         let m = soup.len() as f64;
-        let per = seconds / (m * m.log2());
+        let per = two / (m * m.log2());
         let growth = per / *first.get_or_insert(per);
-        let stats = bvh.stats();
+        let stats = bvh.expect("three builds").stats();
         println!(
-            "bvh build, {} triangles: {:.1} ms ({} nodes, depth {}, SAH cost {:.1}); time / (n log2 n) is {growth:.2}x that of 10^4",
+            "bvh build, {} triangles: {:.1} ms on 2 threads, {:.1} ms on 1 ({} nodes, depth {}, SAH cost {:.1}); \
+             time / (n log2 n) is {growth:.2}x that of 10^4",
             soup.len(),
-            seconds * 1e3,
+            two * 1e3,
+            one * 1e3,
             stats.nodes,
             stats.depth,
             stats.sah_cost
