@@ -251,10 +251,52 @@ fn check_uses(graph: &FrameGraph<'_>) -> Result<(), GraphError> {
     Ok(())
 }
 
-/// The dependency edges and checks, then culling, lifetimes and pooling.
+/// The stages of [`FrameGraph::compile`](crate::FrameGraph::compile), in
+/// order: validation, what is up to date, the dependency edges, culling,
+/// lifetimes and usages, pooling.
 pub(crate) fn compile(graph: &FrameGraph<'_>, history: &History) -> Result<Plan, GraphError> {
     check_resources(graph)?;
     check_uses(graph)?;
+    check_self_dependencies(graph)?;
+    let up_to_date = up_to_date(graph, history);
+    let deps = dependencies(graph, history)?;
+    let live = cull(graph, &deps, &up_to_date);
+    let passes: Vec<PlannedPass> = graph
+        .passes
+        .iter()
+        .enumerate()
+        .map(|(i, p)| PlannedPass {
+            name: p.name.clone(),
+            status: if up_to_date[i] {
+                PassStatus::UpToDate
+            } else if live[i] {
+                PassStatus::Run
+            } else {
+                PassStatus::Culled
+            },
+        })
+        .collect();
+
+    let (spans, usage, drawn) = lifetimes(graph, &live);
+    let (physical, assigned) = pool(graph, &spans, &usage);
+    let res = &graph.resources;
+    let resources = res
+        .iter()
+        .enumerate()
+        .map(|(k, r)| PlannedResource {
+            name: r.name.clone(),
+            desc: r.desc,
+            residency: r.residency,
+            span: spans[k],
+            physical: assigned[k],
+            drawn: drawn[k],
+        })
+        .collect();
+    Ok(Plan { passes, resources, physical })
+}
+
+/// A pass writing one part twice, or reading what it writes itself.
+fn check_self_dependencies(graph: &FrameGraph<'_>) -> Result<(), GraphError> {
     let res = &graph.resources;
     let name = |id: ResourceId| res.get(id.index()).map(|r| r.name.clone());
     for p in &graph.passes {
@@ -273,10 +315,14 @@ pub(crate) fn compile(graph: &FrameGraph<'_>, history: &History) -> Result<Plan,
             }
         }
     }
+    Ok(())
+}
 
-    // A pass is up to date when what it writes is persistent and already
-    // holds the current key, apart from scratch targets (a depth buffer no
-    // other pass reads); it then needs none of its inputs.
+/// Whether each pass is up to date: what it writes is persistent and
+/// already holds the current key, apart from scratch targets (a depth
+/// buffer no other pass reads); it then needs none of its inputs.
+fn up_to_date(graph: &FrameGraph<'_>, history: &History) -> Vec<bool> {
+    let res = &graph.resources;
     let read_elsewhere = |i: usize, w: &crate::Use| {
         graph
             .passes
@@ -284,7 +330,7 @@ pub(crate) fn compile(graph: &FrameGraph<'_>, history: &History) -> Result<Plan,
             .enumerate()
             .any(|(j, q)| j != i && q.reads.iter().any(|r| r.resource == w.resource && r.sub.overlaps(w.sub)))
     };
-    let up_to_date: Vec<bool> = graph
+    graph
         .passes
         .iter()
         .enumerate()
@@ -303,9 +349,14 @@ pub(crate) fn compile(graph: &FrameGraph<'_>, history: &History) -> Result<Plan,
             });
             !p.side_effect && kept && all
         })
-        .collect();
+        .collect()
+}
 
-    // Each read depends on every earlier writer of an overlapping part.
+/// Each pass's dependencies: for every read, the earlier passes that write
+/// an overlapping part. A read of what nobody wrote and nothing kept is an
+/// error, and so is a read of what only a later pass writes.
+fn dependencies(graph: &FrameGraph<'_>, history: &History) -> Result<Vec<Vec<usize>>, GraphError> {
+    let res = &graph.resources;
     let mut deps: Vec<Vec<usize>> = vec![Vec::new(); graph.passes.len()];
     for (i, p) in graph.passes.iter().enumerate() {
         for r in &p.reads {
@@ -331,8 +382,14 @@ pub(crate) fn compile(graph: &FrameGraph<'_>, history: &History) -> Result<Plan,
             deps[i].extend(writers);
         }
     }
+    Ok(deps)
+}
 
-    // Cull backwards from the passes that write outputs or have side effects.
+/// Which passes run: marked backwards from the passes that write outputs
+/// or have side effects, through their dependencies, stopping at passes
+/// that are up to date.
+fn cull(graph: &FrameGraph<'_>, deps: &[Vec<usize>], up_to_date: &[bool]) -> Vec<bool> {
+    let res = &graph.resources;
     let mut live = vec![false; graph.passes.len()];
     let mut stack: Vec<usize> = graph
         .passes
@@ -350,23 +407,18 @@ pub(crate) fn compile(graph: &FrameGraph<'_>, history: &History) -> Result<Plan,
         live[i] = true;
         stack.extend(deps[i].iter().copied());
     }
-    let passes: Vec<PlannedPass> = graph
-        .passes
-        .iter()
-        .enumerate()
-        .map(|(i, p)| PlannedPass {
-            name: p.name.clone(),
-            status: if up_to_date[i] {
-                PassStatus::UpToDate
-            } else if live[i] {
-                PassStatus::Run
-            } else {
-                PassStatus::Culled
-            },
-        })
-        .collect();
+    live
+}
 
-    // Lifetimes and usages, over the passes that run.
+/// Per resource: the span of running passes that use it, the usages it
+/// needs, and whether a running pass writes it.
+type Lifetimes = (Vec<Option<(usize, usize)>>, Vec<TextureUsages>, Vec<bool>);
+
+/// Each resource's span over the passes that run, its usages (kept
+/// textures need every usage any frame may ask of them), and whether it
+/// is drawn this frame.
+fn lifetimes(graph: &FrameGraph<'_>, live: &[bool]) -> Lifetimes {
+    let res = &graph.resources;
     let mut spans: Vec<Option<(usize, usize)>> = vec![None; res.len()];
     let mut usage = vec![TextureUsages::empty(); res.len()];
     for (i, p) in graph.passes.iter().enumerate() {
@@ -395,7 +447,16 @@ pub(crate) fn compile(graph: &FrameGraph<'_>, history: &History) -> Result<Plan,
             }
         }
     }
+    (spans, usage, drawn)
+}
 
+/// The physical textures and which one each resource lives in.
+fn pool(
+    graph: &FrameGraph<'_>,
+    spans: &[Option<(usize, usize)>],
+    usage: &[TextureUsages],
+) -> (Vec<PhysicalTexture>, Vec<Option<usize>>) {
+    let res = &graph.resources;
     // Pooling: transients by descriptor, first come first served, into the
     // first texture whose last resident ended before this one starts.
     let mut physical: Vec<PhysicalTexture> = Vec::new();
@@ -430,17 +491,5 @@ pub(crate) fn compile(graph: &FrameGraph<'_>, history: &History) -> Result<Plan,
         ends[p] = end;
         assigned[k] = Some(p);
     }
-    let resources = res
-        .iter()
-        .enumerate()
-        .map(|(k, r)| PlannedResource {
-            name: r.name.clone(),
-            desc: r.desc,
-            residency: r.residency,
-            span: spans[k],
-            physical: assigned[k],
-            drawn: drawn[k],
-        })
-        .collect();
-    Ok(Plan { passes, resources, physical })
+    (physical, assigned)
 }
