@@ -65,9 +65,10 @@ pub struct Executor {
     kept: HashMap<String, Kept>,
     pool: Vec<Kept>,
     history: History,
-    /// The last plan run, to commit to the history once its frame is
-    /// submitted ([`Executor::submitted`]).
-    pending: Option<Plan>,
+    /// What the last run drew into persistent textures (name, key), to
+    /// commit to the history once its frame is submitted
+    /// ([`Executor::submitted`]).
+    pending: Vec<(String, u64)>,
 }
 
 fn create(device: &wgpu::Device, label: &str, desc: TextureDesc, usage: TextureUsages) -> wgpu::Texture {
@@ -115,9 +116,7 @@ impl Executor {
     /// frame whose encoder was dropped, say) the history does not claim
     /// content that was never submitted, and the next frame draws it again.
     pub fn submitted(&mut self) {
-        if let Some(plan) = self.pending.take() {
-            plan.commit(&mut self.history);
-        }
+        self.history.record(std::mem::take(&mut self.pending));
     }
 
     /// Plans `graph`, creates or reuses its textures and records every pass
@@ -215,14 +214,14 @@ impl Executor {
         }
 
         // A frame that was run but never submitted leaves nothing to commit.
-        self.pending = None;
+        self.pending.clear();
         for i in plan.executed().collect::<Vec<_>>() {
             if let Some(record) = graph.passes[i].record.take() {
                 let mut ctx = PassContext { device, queue, encoder, views: &views, textures: &by_resource };
                 record(&mut ctx).map_err(|source| GraphError::Pass { pass: graph.passes[i].name.clone(), source })?;
             }
         }
-        self.pending = Some(plan.clone());
+        self.pending = plan.drawn_keys();
         Ok(plan)
     }
 }

@@ -20,6 +20,11 @@ impl History {
         self.drawn.get(name).copied()
     }
 
+    /// Records that each named persistent resource now holds its key.
+    pub(crate) fn record(&mut self, drawn: impl IntoIterator<Item = (String, u64)>) {
+        self.drawn.extend(drawn);
+    }
+
     /// Forgets everything (after the textures were lost, say).
     pub fn clear(&mut self) {
         self.drawn.clear();
@@ -109,11 +114,19 @@ impl Plan {
     /// Records that the persistent resources drawn this frame now hold
     /// their current keys; call once the frame was submitted.
     pub fn commit(&self, history: &mut History) {
-        for r in &self.resources {
-            if let (Residency::Persistent { key }, true) = (r.residency, r.drawn) {
-                history.drawn.insert(r.name.clone(), key);
-            }
-        }
+        history.record(self.drawn_keys());
+    }
+
+    /// The persistent resources drawn this frame, with the keys they were
+    /// drawn with: what [`Self::commit`] records.
+    pub(crate) fn drawn_keys(&self) -> Vec<(String, u64)> {
+        self.resources
+            .iter()
+            .filter_map(|r| match (r.residency, r.drawn) {
+                (Residency::Persistent { key }, true) => Some((r.name.clone(), key)),
+                _ => None,
+            })
+            .collect()
     }
 }
 

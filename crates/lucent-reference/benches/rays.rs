@@ -160,12 +160,12 @@ fn mitsuba(scene: &lucent_scene::Scene, prepared: &Prepared) {
     let env = Uniform(DVec3::ZERO);
     for variant in ["scalar_rgb", "llvm_ad_rgb"] {
         let (mut ours, mut theirs) = (Vec::new(), Vec::new());
-        let mut failure = None;
+        let (mut failure, mut rays) = (None, 0);
         for _ in 0..ROUNDS {
             let t = Instant::now();
             let image = prepared.render(&settings, &env).expect("valid settings");
             ours.push(t.elapsed().as_secs_f64());
-            let _ = image;
+            rays = image.stats.primary + image.stats.shadow;
             let mut command = Command::new(&python);
             if let Some(llvm) = newest_libllvm() {
                 command.env("DRJIT_LIBLLVM_PATH", llvm);
@@ -192,7 +192,6 @@ fn mitsuba(scene: &lucent_scene::Scene, prepared: &Prepared) {
             continue;
         }
         let (a, b) = (median(&mut ours), median(&mut theirs));
-        let rays = prepared.render(&settings, &env).map(|i| i.stats.primary + i.stats.shadow).unwrap_or(0);
         println!(
             "mitsuba {variant}: 256x256 x 32 spp in {b:.3} s (median of {ROUNDS}), lucent {a:.3} s in the same rounds: \
              lucent takes {:.2}x Mitsuba's time; at lucent's {rays} rays that is {:.2} M rays/s for Mitsuba, {:.2} for lucent",
