@@ -97,9 +97,10 @@ fn gpu_the_fresnel_and_dispersion_sweeps_write_their_rows() {
 /// The dispersion chart's reference traces the demos' one-interface glass
 /// with the same camera, mesh and cube map: with the exact Fresnel term the
 /// GPU's `fresnel` demo and lucent-reference's trace with `max_depth` 0
-/// agree to a FLIP mean of 0.0009 (p99 0.011) on lavapipe and 0.0018 (p99
-/// 0.043) on llvmpipe's GL, whose cube maps are filtered with seams, so
-/// what the dispersion chart measures is the method, not the setup.
+/// agree to a FLIP mean of 0.0009 (p99 0.011) on lavapipe and on llvmpipe's
+/// GL alike (GL's was 0.0018, p99 0.043, before lucent-gpu enabled seamless
+/// cube maps there), so what the dispersion chart measures is the method,
+/// not the setup.
 #[test]
 #[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
 fn gpu_the_traced_one_interface_glass_is_the_fresnel_demo() {
@@ -116,7 +117,7 @@ fn gpu_the_traced_one_interface_glass_is_the_fresnel_demo() {
     let traced = render(&scene, &settings, &CubeEnvironment(&cube)).unwrap().to_srgb8();
     let f = lucent_eval::flip(&traced, &drawn).unwrap().stats;
     eprintln!("fresnel demo (exact) against the one-interface trace: {f:?}");
-    assert!(f.mean < 0.003 && f.p99 < 0.05, "{f:?}");
+    assert!(f.mean < 0.002 && f.p99 < 0.025, "{f:?}");
 }
 
 #[test]

@@ -4,9 +4,6 @@
 use lucent_eval::{Tolerance, flip};
 use std::process::Command;
 
-/// The demos whose default image reads a cube map (see `Tolerance::CUBE_MAP_SEAMS`).
-const CUBE_MAPPED: [&str; 4] = ["envmap", "fresnel", "glsldispersion", "reflection"];
-
 #[test]
 #[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
 fn gpu_binaries_write_a_png_and_report_frame_times() {
@@ -41,8 +38,7 @@ fn gpu_binaries_write_a_png_and_report_frame_times() {
         let golden = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/golden").join(format!("{name}.png"));
         let golden = image::open(&golden).unwrap_or_else(|e| panic!("{name}: no golden {}: {e}", golden.display()));
         let s = flip(&golden.to_rgba8(), &image::open(&png).unwrap().to_rgba8()).unwrap().stats;
-        let tolerance = if CUBE_MAPPED.contains(&name) { Tolerance::CUBE_MAP_SEAMS } else { Tolerance::default() };
-        assert!(tolerance.admits(&s), "{name}: the binary's default image differs from its golden: {s:?}");
+        assert!(Tolerance::default().admits(&s), "{name}: the binary's default image differs from its golden: {s:?}");
     }
     std::fs::remove_dir_all(&dir).unwrap();
 }

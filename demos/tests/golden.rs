@@ -5,7 +5,7 @@
 
 mod common;
 
-use common::{golden, golden_cube};
+use common::golden;
 use lucent_demos::{
     Diffuse, GlslThinFilm, HlslAnis, MaterialChart, PbufferToTexture, Reflection, SeparateSpecular, Shiny,
 };
@@ -98,12 +98,12 @@ fn golden_pbuffertotexture_small_nearest() {
 #[test]
 #[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
 fn golden_reflection() {
-    golden_cube::<Reflection>("reflection", &[]);
+    golden::<Reflection>("reflection", &[]);
 }
 
 #[test]
 #[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
 fn golden_reflection_off_centre_with_and_without_parallax() {
-    golden_cube::<Reflection>("reflection-off-centre", &["mirror_x=2", "mirror_z=-1.5"]);
-    golden_cube::<Reflection>("reflection-off-centre-parallax", &["mirror_x=2", "mirror_z=-1.5", "parallax=box"]);
+    golden::<Reflection>("reflection-off-centre", &["mirror_x=2", "mirror_z=-1.5"]);
+    golden::<Reflection>("reflection-off-centre-parallax", &["mirror_x=2", "mirror_z=-1.5", "parallax=box"]);
 }

@@ -8,43 +8,43 @@
 
 mod common;
 
-use common::golden_cube;
+use common::golden;
 use lucent_demos::{EnvMap, Fresnel, GlslDispersion};
 
 #[test]
 #[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
 fn golden_envmap() {
-    golden_cube::<EnvMap>("envmap", &[]);
+    golden::<EnvMap>("envmap", &[]);
 }
 
 #[test]
 #[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
 fn golden_envmap_in_the_eye_frame() {
     // The lecture's lookup: the mirrors reflect a sky turned with the camera.
-    golden_cube::<EnvMap>("envmap-eye-frame", &["frame=eye"]);
+    golden::<EnvMap>("envmap-eye-frame", &["frame=eye"]);
 }
 
 #[test]
 #[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
 fn golden_fresnel() {
-    golden_cube::<Fresnel>("fresnel", &[]);
+    golden::<Fresnel>("fresnel", &[]);
 }
 
 #[test]
 #[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
 fn golden_fresnel_index_one() {
     // Exact: invisible. Schlick: a faint rim, (1 - cos)^5.
-    golden_cube::<Fresnel>("fresnel-ior-1", &["ior=1.0"]);
+    golden::<Fresnel>("fresnel-ior-1", &["ior=1.0"]);
 }
 
 #[test]
 #[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
 fn golden_glsldispersion() {
-    golden_cube::<GlslDispersion>("glsldispersion", &[]);
+    golden::<GlslDispersion>("glsldispersion", &[]);
 }
 
 #[test]
 #[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
 fn golden_glsldispersion_16_wavelengths() {
-    golden_cube::<GlslDispersion>("glsldispersion-16-wavelengths", &["method=spectral", "wavelengths=16"]);
+    golden::<GlslDispersion>("glsldispersion-16-wavelengths", &["method=spectral", "wavelengths=16"]);
 }

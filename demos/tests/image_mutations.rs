@@ -112,8 +112,8 @@ fn gpu_a_textured_golden_fails_each_mutation() {
 
 #[test]
 #[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
-fn gpu_a_cube_mapped_golden_fails_each_mutation_under_its_looser_tolerance() {
-    check("envmap", render::<EnvMap>(), Tolerance::CUBE_MAP_SEAMS);
+fn gpu_a_cube_mapped_golden_fails_each_mutation() {
+    check("envmap", render::<EnvMap>(), Tolerance::default());
 }
 
 #[test]

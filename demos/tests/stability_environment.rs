@@ -69,7 +69,7 @@ fn gpu_the_extreme_knobs_are_finite_and_the_one_bounce_trace() {
 fn gpu_the_methods_far_from_the_trace_are_finite_and_their_goldens() {
     fn case<D: Demo>(name: &str, sets: &[&str]) {
         assert!(render_f32::<D>(sets).iter().all(|v| v.is_finite()), "{name}: non-finite values");
-        common::golden_cube::<D>(name, sets);
+        common::golden::<D>(name, sets);
     }
     case::<EnvMap>("stability-envmap-faces-eye", &["cubemap=faces", "frame=eye"]);
     case::<Fresnel>("stability-fresnel-ior-2.5-schlick", &["ior=2.5", "method=schlick"]);

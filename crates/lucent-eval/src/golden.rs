@@ -22,12 +22,6 @@ impl Tolerance {
     pub fn admits(&self, stats: &FlipStats) -> bool {
         stats.mean <= self.mean && stats.p99 <= self.p99 && stats.p999 <= self.p999
     }
-
-    /// For images of cube maps on backends that filter them differently:
-    /// desktop GL without `GL_TEXTURE_CUBE_MAP_SEAMLESS` filters each face
-    /// on its own, and the seams put the GL goldens at FLIP mean 0.004,
-    /// p99 0.067, p99.9 0.113 against the Vulkan references.
-    pub const CUBE_MAP_SEAMS: Tolerance = Tolerance { mean: 0.01, p99: 0.12, p999: 0.2 };
 }
 
 impl Default for Tolerance {

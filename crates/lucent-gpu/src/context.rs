@@ -137,6 +137,7 @@ impl GpuContext {
         let (device, queue) = pollster::block_on(adapter.request_device(&desc))
             .map_err(|source| GpuError::Device { adapter: describe(&adapter.get_info()), source })?;
         let faults = Faults::watch(&device);
+        crate::gl_seamless::enable(&device);
         Ok(Self { instance, adapter, device, queue, faults })
     }
 

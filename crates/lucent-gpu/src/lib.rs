@@ -24,6 +24,7 @@ mod dof;
 mod error;
 mod forward;
 mod fullscreen;
+mod gl_seamless;
 mod mesh;
 mod probe;
 pub mod shader;

@@ -64,42 +64,14 @@ fn random_rotation(rng: &mut SplitMix64) -> DMat3 {
     DMat3::from_quat(DQuat::from_axis_angle(axis, rng.range(-3.2, 3.2))).as_mat3().as_dmat3()
 }
 
-/// Bilinear filtering of level 0 that stays on the direction's face,
-/// clamping at its edges: what a cube map reads through wgpu's GL backend.
-///
-/// Desktop OpenGL filters cube maps seamlessly only with
-/// `glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS)`, which wgpu-hal 30 does not
-/// call (GLES 3 is always seamless; llvmpipe through EGL gives a desktop
-/// 4.5 core context). So within half a texel of a face edge GL reads the
-/// face's own edge texels where Vulkan (and WebGPU) blend in the
-/// neighbouring face.
-struct PerFace<'a>(&'a CubeMap);
-
-impl CubeSampler for PerFace<'_> {
-    fn sample_dir(&self, dir: DVec3) -> DVec4 {
-        let cube = self.0;
-        let n = cube.size() as i64;
-        let (face, uv) = CubeMap::direction_to_face_uv(dir.as_vec3());
-        let (u, v) = (uv.x * n as f32 - 0.5, uv.y * n as f32 - 0.5);
-        let (i0, j0) = (u.floor() as i64, v.floor() as i64);
-        let (a, b) = (u - u.floor(), v - v.floor());
-        let t = |i: i64, j: i64| cube.face(face).texel(0, i.clamp(0, n - 1) as u32, j.clamp(0, n - 1) as u32);
-        let top = t(i0, j0).lerp(t(i0 + 1, j0), a);
-        let bottom = t(i0, j0 + 1).lerp(t(i0 + 1, j0 + 1), a);
-        top.lerp(bottom, b).as_dvec4()
-    }
-}
-
 /// Runs `model` on the GPU reading `gpu_cube` and compares with the CPU
-/// reading `cube` (seamlessly; per face on GL, see [`PerFace`]); returns
+/// reading `cube` (seamless bilinear, on every backend); returns
 /// the worst absolute error.
 fn compare(model: Model, cases: &[ModelInput], cube: &CubeMap, gpu_cube: &GpuTexture, tolerance: f64) -> f64 {
     let samples: Vec<ModelSample> = cases.iter().map(ModelSample::from).collect();
     let gpu = evaluate_model(ctx(), model, &samples, &[(TextureSlot::Environment, gpu_cube)])
         .unwrap_or_else(|e| panic!("{e}"));
-    let per_face = PerFace(cube);
-    let environment: &dyn CubeSampler = if ctx().backend() == lucent_gpu::wgpu::Backend::Gl { &per_face } else { cube };
-    let textures = ModelTextures { environment, ..ModelTextures::default() };
+    let textures = ModelTextures { environment: cube, ..ModelTextures::default() };
     let mut worst = 0.0f64;
     for (i, (case, g)) in cases.iter().zip(&gpu).enumerate() {
         let cpu = case.shade(model, &textures);

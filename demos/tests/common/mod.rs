@@ -26,13 +26,6 @@ pub fn golden<D: Demo>(name: &str, sets: &[&str]) {
     golden_within::<D>(name, sets, Tolerance::default());
 }
 
-/// [`golden`] for an image that reads a cube map, which desktop GL filters
-/// with seams (see `Tolerance::CUBE_MAP_SEAMS`).
-#[allow(dead_code)]
-pub fn golden_cube<D: Demo>(name: &str, sets: &[&str]) {
-    golden_within::<D>(name, sets, Tolerance::CUBE_MAP_SEAMS);
-}
-
 /// [`golden`] with its own tolerance.
 #[allow(dead_code)]
 pub fn golden_within<D: Demo>(name: &str, sets: &[&str], tolerance: Tolerance) {
@@ -66,7 +59,7 @@ pub fn render_f32<D: Demo>(sets: &[&str]) -> Vec<f32> {
 }
 
 /// A stability case's limits, set from the spread measured on lavapipe and
-/// on llvmpipe's GL (whose cube maps are filtered with seams), two to three
+/// on llvmpipe's GL, two to three
 /// times the larger: rasterised and traced silhouettes differ by a few
 /// pixels, which is the floor of every case.
 #[allow(dead_code)]

@@ -1,0 +1,2 @@
+//! Only resolved, never built: see Cargo.toml.
+fn main() {}
