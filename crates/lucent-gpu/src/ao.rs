@@ -918,16 +918,7 @@ impl DiscAo {
 }
 
 fn read_buffer(ctx: &GpuContext, buffer: &wgpu::Buffer) -> Result<Vec<f32>, GpuError> {
-    let readback = ctx.device.create_buffer(&wgpu::BufferDescriptor {
-        label: Some("ao readback"),
-        size: buffer.size(),
-        usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
-        mapped_at_creation: false,
-    });
-    let mut encoder = ctx.device.create_command_encoder(&Default::default());
-    encoder.copy_buffer_to_buffer(buffer, 0, &readback, 0, buffer.size());
-    ctx.queue.submit([encoder.finish()]);
-    crate::target::map_and_copy(ctx, &readback, bytemuck::pod_collect_to_vec)
+    crate::read_buffer(ctx, buffer).map(|bytes| bytemuck::pod_collect_to_vec(&bytes))
 }
 
 /// Reads an [`AO_FORMAT`] image's AO channel, row by row.

@@ -50,7 +50,7 @@ pub use mesh::{GpuMesh, VERTEX_LAYOUT};
 pub use probe::{GpuSurface, ModelSample, evaluate_model};
 pub use shadow::{DepthBias, DepthMapView, MomentBlur, SHADOW_WGSL, ShadowPass};
 pub use target::{
-    COLOR_FORMAT, DEPTH_FORMAT, RenderTarget, depth_texture, read_depth, read_texture, read_texture_rgba8,
+    COLOR_FORMAT, DEPTH_FORMAT, RenderTarget, depth_texture, read_buffer, read_depth, read_texture, read_texture_rgba8,
 };
 
 pub use texture::{GpuTexture, MOMENTS_FORMAT, TextureSlot, comparison_sampler, moments_sampler};

@@ -168,6 +168,21 @@ fn read_rows(
 
 /// Maps a whole `MAP_READ` buffer, blocks until it is ready, and hands the
 /// bytes to `f`.
+/// Reads a buffer back (it needs `COPY_SRC`): copies it into a mappable
+/// one, waits for the GPU and returns its bytes.
+pub fn read_buffer(ctx: &GpuContext, buffer: &wgpu::Buffer) -> Result<Vec<u8>, GpuError> {
+    let readback = ctx.device.create_buffer(&wgpu::BufferDescriptor {
+        label: Some("lucent buffer readback"),
+        size: buffer.size(),
+        usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
+        mapped_at_creation: false,
+    });
+    let mut encoder = ctx.device.create_command_encoder(&Default::default());
+    encoder.copy_buffer_to_buffer(buffer, 0, &readback, 0, buffer.size());
+    ctx.queue.submit([encoder.finish()]);
+    map_and_copy(ctx, &readback, <[u8]>::to_vec)
+}
+
 pub(crate) fn map_and_copy<T>(
     ctx: &GpuContext,
     buffer: &wgpu::Buffer,

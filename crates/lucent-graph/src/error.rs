@@ -117,6 +117,38 @@ pub enum GraphError {
         source: RecordError,
     },
     /// A handle from another graph.
-    #[error("{0}")]
-    Invalid(String),
+    #[error(
+        "pass {pass:?} uses resource #{resource} of another graph; use the handles of the graph the pass is added to"
+    )]
+    ForeignResource {
+        /// The pass.
+        pass: String,
+        /// The handle's index.
+        resource: usize,
+    },
+    /// A buffer descriptor that cannot exist.
+    #[error("buffer {resource:?} is {size} bytes: {reason}")]
+    BadBuffer {
+        /// The buffer.
+        resource: String,
+        /// Its size in bytes.
+        size: u64,
+        /// What is wrong, and what would be right.
+        reason: String,
+    },
+    /// A texture used as a buffer or a buffer as a texture (a handle of
+    /// another graph whose index names the other kind here).
+    #[error("pass {pass:?} uses {resource:?}, a {kind}, as {access}; {fix}")]
+    WrongKind {
+        /// The pass.
+        pass: String,
+        /// The resource.
+        resource: String,
+        /// What the resource is: "texture" or "buffer".
+        kind: &'static str,
+        /// The access.
+        access: String,
+        /// What to do.
+        fix: &'static str,
+    },
 }

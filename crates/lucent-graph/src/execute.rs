@@ -2,9 +2,9 @@
 //! passes' recordings in order.
 
 use crate::graph::FrameGraph;
-use crate::{GraphError, History, Plan, ResourceId, Sub, TextureDesc};
+use crate::{BufferDesc, BufferId, GraphError, History, Plan, ResourceId, Sub, TextureDesc};
 use std::collections::HashMap;
-use wgpu_types::TextureUsages;
+use wgpu_types::{BufferUsages, TextureUsages};
 
 /// What a pass sees while it records.
 pub struct PassContext<'a> {
@@ -16,6 +16,7 @@ pub struct PassContext<'a> {
     pub encoder: &'a mut wgpu::CommandEncoder,
     views: &'a Views,
     textures: &'a HashMap<ResourceId, wgpu::Texture>,
+    buffers: &'a HashMap<ResourceId, wgpu::Buffer>,
 }
 
 #[derive(Clone, Copy, PartialEq, Eq, Hash)]
@@ -42,6 +43,11 @@ impl PassContext<'_> {
         self.textures.get(&resource).ok_or_else(|| undeclared(resource, Sub::All))
     }
 
+    /// The buffer behind `buffer`, to bind or copy.
+    pub fn buffer(&self, buffer: BufferId) -> Result<&wgpu::Buffer, GraphError> {
+        self.buffers.get(&buffer.0).ok_or_else(|| undeclared(buffer.0, Sub::All))
+    }
+
     /// A cube view of a cube-map resource, for sampling.
     pub fn cube_view(&self, resource: ResourceId) -> Result<&wgpu::TextureView, GraphError> {
         self.views.get(&(resource, Sub::All, ViewKind::Cube)).ok_or_else(|| undeclared(resource, Sub::All))
@@ -58,12 +64,20 @@ struct Kept {
     texture: wgpu::Texture,
 }
 
+struct KeptBuffer {
+    desc: BufferDesc,
+    usage: BufferUsages,
+    buffer: wgpu::Buffer,
+}
+
 /// Runs frame graphs: keeps persistent textures and the history of what
 /// they hold, and a pool of transient textures reused from frame to frame.
 #[derive(Default)]
 pub struct Executor {
     kept: HashMap<String, Kept>,
     pool: Vec<Kept>,
+    kept_buffers: HashMap<String, KeptBuffer>,
+    buffer_pool: Vec<KeptBuffer>,
     history: History,
     /// What the last run drew into persistent textures (name, key), to
     /// commit to the history once its frame is submitted
@@ -81,6 +95,15 @@ fn create(device: &wgpu::Device, label: &str, desc: TextureDesc, usage: TextureU
         format: desc.format,
         usage,
         view_formats: &[],
+    })
+}
+
+fn create_buffer(device: &wgpu::Device, label: &str, desc: BufferDesc, usage: BufferUsages) -> wgpu::Buffer {
+    device.create_buffer(&wgpu::BufferDescriptor {
+        label: Some(label),
+        size: desc.size,
+        usage,
+        mapped_at_creation: false,
     })
 }
 
@@ -105,9 +128,19 @@ impl Executor {
         self.pool.len()
     }
 
+    /// How many transient buffers the pool holds (reused across frames).
+    pub fn pooled_buffers(&self) -> usize {
+        self.buffer_pool.len()
+    }
+
     /// A persistent or output texture by name (to read an output back).
     pub fn texture(&self, name: &str) -> Option<&wgpu::Texture> {
         self.kept.get(name).map(|k| &k.texture)
+    }
+
+    /// A persistent or output buffer by name (to copy results out).
+    pub fn buffer(&self, name: &str) -> Option<&wgpu::Buffer> {
+        self.kept_buffers.get(name).map(|k| &k.buffer)
     }
 
     /// Records that the frame of the last [`Self::run`] was submitted: the
@@ -142,6 +175,15 @@ impl Executor {
             .filter(|(name, _)| !externals.contains(name))
             .filter(|(name, p)| self.kept.get(*name).is_none_or(|k| k.desc != p.desc || !k.usage.contains(p.usage)))
             .map(|(name, _)| name.clone())
+            .chain(
+                plan.buffers
+                    .iter()
+                    .filter_map(|b| b.kept_as.as_ref().map(|name| (name, b)))
+                    .filter(|(name, b)| {
+                        self.kept_buffers.get(*name).is_none_or(|k| k.desc != b.desc || !k.usage.contains(b.usage))
+                    })
+                    .map(|(name, _)| name.clone()),
+            )
             .collect();
         if !stale.is_empty() {
             self.history.forget(&stale);
@@ -187,10 +229,12 @@ impl Executor {
         }
         self.pool = used;
         self.pool.extend(free);
+        let buffers = self.buffers(&plan, device);
 
         // Views for every declared use of the passes that run.
         let mut views: Views = HashMap::new();
         let mut by_resource: HashMap<ResourceId, wgpu::Texture> = HashMap::new();
+        let mut buffer_of: HashMap<ResourceId, wgpu::Buffer> = HashMap::new();
         for i in plan.executed() {
             let pass = &graph.passes[i];
             for u in pass.reads.iter().chain(&pass.writes) {
@@ -199,10 +243,16 @@ impl Executor {
                     continue;
                 }
                 let r = &plan.resources[u.resource.index()];
+                let Some(desc) = r.desc.texture() else {
+                    if let Some(p) = r.physical {
+                        buffer_of.entry(u.resource).or_insert_with(|| buffers[p].clone());
+                    }
+                    continue;
+                };
                 let Some(Some(texture)) = r.physical.map(|p| &textures[p]) else { continue };
                 by_resource.entry(u.resource).or_insert_with(|| texture.clone());
-                views.entry((u.resource, u.sub, ViewKind::Plain)).or_insert_with(|| plain_view(texture, r.desc, u.sub));
-                if r.desc.is_cube() && u.sub == Sub::All && u.access == crate::Access::Sampled {
+                views.entry((u.resource, u.sub, ViewKind::Plain)).or_insert_with(|| plain_view(texture, desc, u.sub));
+                if desc.is_cube() && u.sub == Sub::All && u.access == crate::Access::Sampled {
                     views.entry((u.resource, Sub::All, ViewKind::Cube)).or_insert_with(|| {
                         texture.create_view(&wgpu::TextureViewDescriptor {
                             dimension: Some(wgpu::TextureViewDimension::Cube),
@@ -217,12 +267,53 @@ impl Executor {
         self.pending.clear();
         for i in plan.executed().collect::<Vec<_>>() {
             if let Some(record) = graph.passes[i].record.take() {
-                let mut ctx = PassContext { device, queue, encoder, views: &views, textures: &by_resource };
+                let mut ctx =
+                    PassContext { device, queue, encoder, views: &views, textures: &by_resource, buffers: &buffer_of };
                 record(&mut ctx).map_err(|source| GraphError::Pass { pass: graph.passes[i].name.clone(), source })?;
             }
         }
         self.pending = plan.drawn_keys();
         Ok(plan)
+    }
+}
+
+impl Executor {
+    /// The plan's physical buffers: kept ones by name (created or grown
+    /// when the plan asks for more), transients from the pool.
+    fn buffers(&mut self, plan: &Plan, device: &wgpu::Device) -> Vec<wgpu::Buffer> {
+        let mut free: Vec<KeptBuffer> = std::mem::take(&mut self.buffer_pool);
+        let mut used: Vec<KeptBuffer> = Vec::new();
+        let mut buffers = Vec::with_capacity(plan.buffers.len());
+        for b in &plan.buffers {
+            let buffer = match &b.kept_as {
+                Some(name) => {
+                    let old = self.kept_buffers.get(name);
+                    if !old.is_some_and(|k| k.desc == b.desc && k.usage.contains(b.usage)) {
+                        let usage = b.usage | old.map_or(BufferUsages::empty(), |k| k.usage);
+                        let buffer = create_buffer(device, name, b.desc, usage);
+                        self.kept_buffers.insert(name.clone(), KeptBuffer { desc: b.desc, usage, buffer });
+                    }
+                    self.kept_buffers[name].buffer.clone()
+                }
+                None => {
+                    let k = match free.iter().position(|k| k.desc == b.desc && k.usage.contains(b.usage)) {
+                        Some(i) => free.swap_remove(i),
+                        None => KeptBuffer {
+                            desc: b.desc,
+                            usage: b.usage,
+                            buffer: create_buffer(device, "lucent transient buffer", b.desc, b.usage),
+                        },
+                    };
+                    let buffer = k.buffer.clone();
+                    used.push(k);
+                    buffer
+                }
+            };
+            buffers.push(buffer);
+        }
+        self.buffer_pool = used;
+        self.buffer_pool.extend(free);
+        buffers
     }
 }
 

@@ -1,7 +1,10 @@
 //! Building a frame: resources, then passes in submission order.
 
 use crate::resource::ResourceInfo;
-use crate::{Access, GraphError, History, Plan, Residency, ResourceId, Sub, TextureDesc, Use};
+use crate::{
+    Access, BufferAccess, BufferDesc, BufferId, GraphError, History, Plan, Residency, ResourceDesc, ResourceId, Sub,
+    TextureDesc, Use,
+};
 
 /// What a pass records when it runs (execution only).
 #[cfg(feature = "execute")]
@@ -36,25 +39,41 @@ impl<'a> FrameGraph<'a> {
         Self::default()
     }
 
-    fn resource(&mut self, name: &str, desc: TextureDesc, residency: Residency) -> ResourceId {
+    fn resource(&mut self, name: &str, desc: ResourceDesc, residency: Residency) -> ResourceId {
         self.resources.push(ResourceInfo { name: name.to_string(), desc, residency });
         ResourceId(self.resources.len() as u32 - 1)
     }
 
     /// A texture produced and consumed within the frame.
     pub fn transient(&mut self, name: &str, desc: TextureDesc) -> ResourceId {
-        self.resource(name, desc, Residency::Transient)
+        self.resource(name, ResourceDesc::Texture(desc), Residency::Transient)
     }
 
     /// A texture kept across frames, redrawn only when `key` changes.
     /// `name` identifies it from frame to frame.
     pub fn persistent(&mut self, name: &str, desc: TextureDesc, key: u64) -> ResourceId {
-        self.resource(name, desc, Residency::Persistent { key })
+        self.resource(name, ResourceDesc::Texture(desc), Residency::Persistent { key })
     }
 
     /// A texture the frame exists to produce.
     pub fn output(&mut self, name: &str, desc: TextureDesc) -> ResourceId {
-        self.resource(name, desc, Residency::Output)
+        self.resource(name, ResourceDesc::Texture(desc), Residency::Output)
+    }
+
+    /// A buffer produced and consumed within the frame (the elements of an
+    /// AO pass, a gather's tile list); pooled like transient textures.
+    pub fn transient_buffer(&mut self, name: &str, desc: BufferDesc) -> BufferId {
+        BufferId(self.resource(name, ResourceDesc::Buffer(desc), Residency::Transient))
+    }
+
+    /// A buffer kept across frames, refilled only when `key` changes.
+    pub fn persistent_buffer(&mut self, name: &str, desc: BufferDesc, key: u64) -> BufferId {
+        BufferId(self.resource(name, ResourceDesc::Buffer(desc), Residency::Persistent { key }))
+    }
+
+    /// A buffer the frame exists to produce (results to read back).
+    pub fn output_buffer(&mut self, name: &str, desc: BufferDesc) -> BufferId {
+        BufferId(self.resource(name, ResourceDesc::Buffer(desc), Residency::Output))
     }
 
     /// An output drawn into a view the caller owns, such as the window's
@@ -110,6 +129,16 @@ impl<'a> PassBuilder<'_, 'a> {
     pub fn write(self, resource: ResourceId, sub: Sub, access: Access) -> Self {
         self.graph.passes[self.index].writes.push(Use { resource, sub, access });
         self
+    }
+
+    /// The pass reads `buffer` as `access`.
+    pub fn read_buffer(self, buffer: BufferId, access: BufferAccess) -> Self {
+        self.read(buffer.0, Sub::All, Access::Buffer(access))
+    }
+
+    /// The pass writes `buffer` as `access`.
+    pub fn write_buffer(self, buffer: BufferId, access: BufferAccess) -> Self {
+        self.write(buffer.0, Sub::All, Access::Buffer(access))
     }
 
     /// Keeps the pass even when no output depends on it.

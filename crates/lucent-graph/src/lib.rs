@@ -36,7 +36,9 @@ pub use error::{GraphError, RecordError};
 #[cfg(feature = "execute")]
 pub use execute::{Executor, PassContext};
 pub use graph::{FrameGraph, PassBuilder};
-pub use plan::{History, PassStatus, PhysicalTexture, Plan, PlannedPass, PlannedResource};
-pub use resource::{Access, Residency, ResourceId, Sub, TextureDesc, Use};
+pub use plan::{History, PassStatus, PhysicalBuffer, PhysicalTexture, Plan, PlannedPass, PlannedResource};
+pub use resource::{
+    Access, BufferAccess, BufferDesc, BufferId, Residency, ResourceDesc, ResourceId, Sub, TextureDesc, Use,
+};
 
 pub use wgpu_types;

@@ -2,10 +2,10 @@
 //! up-to-date persistent work, lifetimes, pooling and usages.
 
 use crate::graph::FrameGraph;
-use crate::{GraphError, Residency, ResourceId, TextureDesc};
+use crate::{Access, BufferDesc, GraphError, Residency, ResourceDesc, ResourceId, TextureDesc};
 use std::collections::HashMap;
 use std::fmt;
-use wgpu_types::TextureUsages;
+use wgpu_types::{BufferUsages, TextureUsages};
 
 /// What persistent resources hold: the key each was last drawn with.
 /// Kept by the caller from frame to frame and updated by [`Plan::commit`].
@@ -64,12 +64,13 @@ pub struct PlannedResource {
     /// Its name.
     pub name: String,
     /// Its descriptor.
-    pub desc: TextureDesc,
+    pub desc: ResourceDesc,
     /// How long it lives.
     pub residency: Residency,
     /// First and last running pass that uses it, if any.
     pub span: Option<(usize, usize)>,
-    /// The physical texture it lives in, if it is used at all.
+    /// The physical texture ([`Plan::physical`]) or buffer
+    /// ([`Plan::buffers`]) it lives in, if it is used at all.
     pub physical: Option<usize>,
     /// Whether a running pass writes it this frame.
     pub drawn: bool,
@@ -89,6 +90,20 @@ pub struct PhysicalTexture {
     pub kept_as: Option<String>,
 }
 
+/// A buffer the executor creates (or reuses from its pool).
+#[derive(Clone, Debug, PartialEq)]
+pub struct PhysicalBuffer {
+    /// The descriptor shared by its residents.
+    pub desc: BufferDesc,
+    /// The union of its residents' accesses.
+    pub usage: BufferUsages,
+    /// The resources it holds, at disjoint times.
+    pub residents: Vec<ResourceId>,
+    /// Persistent and output buffers keep their own memory across frames,
+    /// under their resource's name.
+    pub kept_as: Option<String>,
+}
+
 /// A compiled frame.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Plan {
@@ -98,6 +113,8 @@ pub struct Plan {
     pub resources: Vec<PlannedResource>,
     /// The physical textures.
     pub physical: Vec<PhysicalTexture>,
+    /// The physical buffers.
+    pub buffers: Vec<PhysicalBuffer>,
 }
 
 impl Plan {
@@ -141,6 +158,19 @@ fn usage_names(u: TextureUsages) -> String {
     names.iter().filter(|(f, _)| u.contains(*f)).map(|(_, n)| *n).collect::<Vec<_>>().join("+")
 }
 
+fn buffer_usage_names(u: BufferUsages) -> String {
+    let names = [
+        (BufferUsages::STORAGE, "storage"),
+        (BufferUsages::UNIFORM, "uniform"),
+        (BufferUsages::VERTEX, "vertex"),
+        (BufferUsages::INDEX, "index"),
+        (BufferUsages::INDIRECT, "indirect"),
+        (BufferUsages::COPY_SRC, "copy-src"),
+        (BufferUsages::COPY_DST, "copy-dst"),
+    ];
+    names.iter().filter(|(f, _)| u.contains(*f)).map(|(_, n)| *n).collect::<Vec<_>>().join("+")
+}
+
 impl fmt::Display for Plan {
     /// A readable plan: passes with their status, resources with their
     /// lifetime and physical texture, and the physical textures.
@@ -162,7 +192,9 @@ impl fmt::Display for Plan {
                 Residency::Output => "output".to_string(),
             };
             let span = r.span.map_or("unused".to_string(), |(a, b)| format!("passes {a}..={b}"));
-            let physical = r.physical.map_or("-".to_string(), |p| format!("#{p}"));
+            // Buffers are numbered apart from textures: b#0 is the first buffer.
+            let prefix = if r.desc.buffer().is_some() { "b#" } else { "#" };
+            let physical = r.physical.map_or("-".to_string(), |p| format!("{prefix}{p}"));
             writeln!(f, "  {:<16} {:<24} {span:<16} {physical}", r.name, kind)?;
         }
         writeln!(f, "physical textures:")?;
@@ -181,6 +213,13 @@ impl fmt::Display for Plan {
                 names.join(", ")
             )?;
         }
+        if !self.buffers.is_empty() {
+            writeln!(f, "physical buffers:")?;
+        }
+        for (i, b) in self.buffers.iter().enumerate() {
+            let names: Vec<&str> = b.residents.iter().map(|r| self.resources[r.index()].name.as_str()).collect();
+            writeln!(f, "  b#{i} {} bytes [{}] holds {}", b.desc.size, buffer_usage_names(b.usage), names.join(", "))?;
+        }
         Ok(())
     }
 }
@@ -188,7 +227,19 @@ impl fmt::Display for Plan {
 /// Every resource's descriptor, and that no two share a name.
 fn check_resources(graph: &FrameGraph<'_>) -> Result<(), GraphError> {
     for (k, r) in graph.resources.iter().enumerate() {
-        let d = r.desc;
+        if graph.resources[..k].iter().any(|o| o.name == r.name) {
+            return Err(GraphError::DuplicateName { resource: r.name.clone() });
+        }
+        let d = match r.desc {
+            ResourceDesc::Texture(d) => d,
+            ResourceDesc::Buffer(b) => {
+                if b.size < 4 || b.size % 4 != 0 {
+                    let reason = "a buffer must be at least 4 bytes and a multiple of 4 (round the size up)".into();
+                    return Err(GraphError::BadBuffer { resource: r.name.clone(), size: b.size, reason });
+                }
+                continue;
+            }
+        };
         let bad = |reason: String| GraphError::BadDescriptor {
             resource: r.name.clone(),
             width: d.width,
@@ -205,9 +256,6 @@ fn check_resources(graph: &FrameGraph<'_>) -> Result<(), GraphError> {
         if d.mip_levels == 0 || d.mip_levels > full_chain {
             return Err(bad(format!("the mip levels must be 1 to {full_chain} (the full chain of this size)")));
         }
-        if graph.resources[..k].iter().any(|o| o.name == r.name) {
-            return Err(GraphError::DuplicateName { resource: r.name.clone() });
-        }
     }
     Ok(())
 }
@@ -219,13 +267,28 @@ fn check_uses(graph: &FrameGraph<'_>) -> Result<(), GraphError> {
     for p in &graph.passes {
         for u in p.reads.iter().chain(&p.writes) {
             let Some(r) = res.get(u.resource.index()) else {
-                return Err(GraphError::Invalid(format!(
-                    "pass {:?} uses resource #{} of another graph; use the handles of the graph the pass is added to",
-                    p.name,
-                    u.resource.index()
-                )));
+                return Err(GraphError::ForeignResource { pass: p.name.clone(), resource: u.resource.index() });
             };
-            let d = r.desc;
+            let wrong_kind = |kind, fix| GraphError::WrongKind {
+                pass: p.name.clone(),
+                resource: r.name.clone(),
+                kind,
+                access: format!("{:?}", u.access),
+                fix,
+            };
+            let d = match (r.desc, u.access) {
+                (ResourceDesc::Texture(d), a) if !matches!(a, Access::Buffer(_)) => d,
+                (ResourceDesc::Buffer(_), Access::Buffer(_)) => continue,
+                (ResourceDesc::Texture(_), _) => {
+                    return Err(wrong_kind(
+                        "texture",
+                        "declare buffers with the *_buffer methods and use them as such",
+                    ));
+                }
+                (ResourceDesc::Buffer(_), _) => {
+                    return Err(wrong_kind("buffer", "use read_buffer / write_buffer with a BufferAccess"));
+                }
+            };
             let (layer, level) = match u.sub {
                 crate::Sub::All => (None, None),
                 crate::Sub::Face(f) => (Some(f), None),
@@ -291,7 +354,7 @@ pub(crate) fn compile(graph: &FrameGraph<'_>, history: &History) -> Result<Plan,
         .collect();
 
     let (spans, usage, drawn) = lifetimes(graph, &live);
-    let (physical, assigned) = pool(graph, &spans, &usage);
+    let (physical, buffers, assigned) = pool(graph, &spans, &usage);
     let res = &graph.resources;
     let resources = res
         .iter()
@@ -305,7 +368,7 @@ pub(crate) fn compile(graph: &FrameGraph<'_>, history: &History) -> Result<Plan,
             drawn: drawn[k],
         })
         .collect();
-    Ok(Plan { passes, resources, physical })
+    Ok(Plan { passes, resources, physical, buffers })
 }
 
 /// A pass writing one part twice, or reading what it writes itself.
@@ -423,9 +486,27 @@ fn cull(graph: &FrameGraph<'_>, deps: &[Vec<usize>], up_to_date: &[bool]) -> Vec
     live
 }
 
+/// The usages a resource needs: a texture's or a buffer's.
+#[derive(Clone, Copy)]
+struct Usages {
+    texture: TextureUsages,
+    buffer: BufferUsages,
+}
+
+impl Usages {
+    const NONE: Usages = Usages { texture: TextureUsages::empty(), buffer: BufferUsages::empty() };
+
+    fn add(&mut self, access: Access) {
+        match access {
+            Access::Buffer(b) => self.buffer |= b.usage(),
+            a => self.texture |= a.usage(),
+        }
+    }
+}
+
 /// Per resource: the span of running passes that use it, the usages it
 /// needs, and whether a running pass writes it.
-type Lifetimes = (Vec<Option<(usize, usize)>>, Vec<TextureUsages>, Vec<bool>);
+type Lifetimes = (Vec<Option<(usize, usize)>>, Vec<Usages>, Vec<bool>);
 
 /// Each resource's span over the passes that run, its usages (kept
 /// textures need every usage any frame may ask of them), and whether it
@@ -433,13 +514,13 @@ type Lifetimes = (Vec<Option<(usize, usize)>>, Vec<TextureUsages>, Vec<bool>);
 fn lifetimes(graph: &FrameGraph<'_>, live: &[bool]) -> Lifetimes {
     let res = &graph.resources;
     let mut spans: Vec<Option<(usize, usize)>> = vec![None; res.len()];
-    let mut usage = vec![TextureUsages::empty(); res.len()];
+    let mut usage = vec![Usages::NONE; res.len()];
     for (i, p) in graph.passes.iter().enumerate() {
         for u in p.reads.iter().chain(&p.writes) {
             let k = u.resource.index();
             // Kept textures need every usage any frame may ask of them.
             if live[i] || res[k].residency != Residency::Transient {
-                usage[k] |= u.access.usage();
+                usage[k].add(u.access);
             }
             if live[i] {
                 spans[k] = Some(spans[k].map_or((i, i), |(a, b)| (a.min(i), b.max(i))));
@@ -449,7 +530,8 @@ fn lifetimes(graph: &FrameGraph<'_>, live: &[bool]) -> Lifetimes {
     // Outputs are what the caller presents or reads back.
     for (k, r) in res.iter().enumerate() {
         if r.residency == Residency::Output {
-            usage[k] |= TextureUsages::COPY_SRC;
+            usage[k].texture |= TextureUsages::COPY_SRC;
+            usage[k].buffer |= BufferUsages::COPY_SRC;
         }
     }
     let mut drawn = vec![false; res.len()];
@@ -463,46 +545,65 @@ fn lifetimes(graph: &FrameGraph<'_>, live: &[bool]) -> Lifetimes {
     (spans, usage, drawn)
 }
 
-/// The physical textures and which one each resource lives in.
-fn pool(
-    graph: &FrameGraph<'_>,
-    spans: &[Option<(usize, usize)>],
-    usage: &[TextureUsages],
-) -> (Vec<PhysicalTexture>, Vec<Option<usize>>) {
+/// The physical textures and buffers, and which one each resource lives in
+/// (an index into the list of its kind).
+type Pooled = (Vec<PhysicalTexture>, Vec<PhysicalBuffer>, Vec<Option<usize>>);
+
+/// Pools transients by descriptor, first come first served, into the first
+/// physical resource of the same descriptor whose last resident ended
+/// before this one starts; persistent and output resources get their own.
+fn pool(graph: &FrameGraph<'_>, spans: &[Option<(usize, usize)>], usage: &[Usages]) -> Pooled {
     let res = &graph.resources;
-    // Pooling: transients by descriptor, first come first served, into the
-    // first texture whose last resident ended before this one starts.
     let mut physical: Vec<PhysicalTexture> = Vec::new();
+    let mut buffers: Vec<PhysicalBuffer> = Vec::new();
     let mut assigned: Vec<Option<usize>> = vec![None; res.len()];
-    let mut ends: Vec<usize> = Vec::new();
+    // (descriptor, kept, end of the last resident) per physical resource of
+    // either kind, with its index in its own list.
+    let mut slots: Vec<(ResourceDesc, bool, usize, usize)> = Vec::new();
     let mut order: Vec<usize> = (0..res.len()).filter(|&k| spans[k].is_some()).collect();
     order.sort_by_key(|&k| spans[k].map(|s| s.0));
     for k in order {
         let (start, end) = spans[k].expect("filtered above");
         let r = &res[k];
-        let slot = (r.residency == Residency::Transient)
-            .then(|| {
-                (0..physical.len())
-                    .find(|&p| physical[p].kept_as.is_none() && physical[p].desc == r.desc && ends[p] < start)
-            })
-            .flatten();
-        let p = match slot {
-            Some(p) => p,
+        let transient = r.residency == Residency::Transient;
+        let kept_as = (!transient).then(|| r.name.clone());
+        let slot = if transient {
+            slots.iter().position(|&(desc, kept, last, _)| !kept && desc == r.desc && last < start)
+        } else {
+            None
+        };
+        let s = match slot {
+            Some(s) => s,
             None => {
-                physical.push(PhysicalTexture {
-                    desc: r.desc,
-                    usage: TextureUsages::empty(),
-                    residents: Vec::new(),
-                    kept_as: (r.residency != Residency::Transient).then(|| r.name.clone()),
-                });
-                ends.push(0);
-                physical.len() - 1
+                let index = match r.desc {
+                    ResourceDesc::Texture(desc) => {
+                        let residents = Vec::new();
+                        physical.push(PhysicalTexture { desc, usage: TextureUsages::empty(), residents, kept_as });
+                        physical.len() - 1
+                    }
+                    ResourceDesc::Buffer(desc) => {
+                        let residents = Vec::new();
+                        buffers.push(PhysicalBuffer { desc, usage: BufferUsages::empty(), residents, kept_as });
+                        buffers.len() - 1
+                    }
+                };
+                slots.push((r.desc, !transient, 0, index));
+                slots.len() - 1
             }
         };
-        physical[p].residents.push(ResourceId(k as u32));
-        physical[p].usage |= usage[k];
-        ends[p] = end;
-        assigned[k] = Some(p);
+        let index = slots[s].3;
+        slots[s].2 = end;
+        match r.desc {
+            ResourceDesc::Texture(_) => {
+                physical[index].residents.push(ResourceId(k as u32));
+                physical[index].usage |= usage[k].texture;
+            }
+            ResourceDesc::Buffer(_) => {
+                buffers[index].residents.push(ResourceId(k as u32));
+                buffers[index].usage |= usage[k].buffer;
+            }
+        }
+        assigned[k] = Some(index);
     }
-    (physical, assigned)
+    (physical, buffers, assigned)
 }

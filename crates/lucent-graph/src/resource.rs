@@ -1,7 +1,7 @@
 //! Resources, their parts, and how passes use them.
 
 use std::fmt;
-use wgpu_types::{TextureFormat, TextureUsages};
+use wgpu_types::{BufferUsages, TextureFormat, TextureUsages};
 
 /// What a texture is: size, format, layers and mips. Physical textures are
 /// pooled by this descriptor, so two transients with the same one and
@@ -34,6 +34,61 @@ impl TextureDesc {
     /// Whether this is a cube map.
     pub fn is_cube(&self) -> bool {
         self.layers == 6 && self.width == self.height
+    }
+}
+
+/// What a buffer is: its size. Physical buffers are pooled by size, so
+/// two transients of one size with disjoint lifetimes share memory.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct BufferDesc {
+    /// Size in bytes: at least 4 and a multiple of 4 (what copies and
+    /// storage bindings need).
+    pub size: u64,
+}
+
+impl BufferDesc {
+    /// A buffer of `size` bytes.
+    pub const fn bytes(size: u64) -> Self {
+        Self { size }
+    }
+}
+
+/// A resource's descriptor: a texture or a buffer.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum ResourceDesc {
+    /// A texture.
+    Texture(TextureDesc),
+    /// A buffer.
+    Buffer(BufferDesc),
+}
+
+impl ResourceDesc {
+    /// The texture descriptor, if it is a texture.
+    pub fn texture(&self) -> Option<TextureDesc> {
+        match *self {
+            ResourceDesc::Texture(d) => Some(d),
+            ResourceDesc::Buffer(_) => None,
+        }
+    }
+
+    /// The buffer descriptor, if it is a buffer.
+    pub fn buffer(&self) -> Option<BufferDesc> {
+        match *self {
+            ResourceDesc::Buffer(d) => Some(d),
+            ResourceDesc::Texture(_) => None,
+        }
+    }
+}
+
+/// A buffer of one graph. A type of its own, so that a buffer cannot be
+/// passed where a texture is meant ([`crate::PassBuilder::read_buffer`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct BufferId(pub(crate) ResourceId);
+
+impl BufferId {
+    /// Index in the graph's resource list (textures and buffers share it).
+    pub fn index(self) -> usize {
+        self.0.index()
     }
 }
 
@@ -125,10 +180,12 @@ pub enum Access {
     CopySrc,
     /// The destination of a copy.
     CopyDst,
+    /// A use of a buffer (declared with the `*_buffer` methods).
+    Buffer(BufferAccess),
 }
 
 impl Access {
-    /// The texture usage this access needs.
+    /// The texture usage this access needs (none for a buffer access).
     pub fn usage(self) -> TextureUsages {
         match self {
             Access::Color | Access::Depth => TextureUsages::RENDER_ATTACHMENT,
@@ -136,6 +193,41 @@ impl Access {
             Access::Storage => TextureUsages::STORAGE_BINDING,
             Access::CopySrc => TextureUsages::COPY_SRC,
             Access::CopyDst => TextureUsages::COPY_DST,
+            Access::Buffer(_) => TextureUsages::empty(),
+        }
+    }
+}
+
+/// How a pass touches a buffer.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum BufferAccess {
+    /// A storage binding (read, write or both).
+    Storage,
+    /// A uniform binding.
+    Uniform,
+    /// Vertex data.
+    Vertex,
+    /// Index data.
+    Index,
+    /// Indirect draw or dispatch arguments.
+    Indirect,
+    /// The source of a copy.
+    CopySrc,
+    /// The destination of a copy (or of `clear_buffer`).
+    CopyDst,
+}
+
+impl BufferAccess {
+    /// The buffer usage this access needs.
+    pub fn usage(self) -> BufferUsages {
+        match self {
+            BufferAccess::Storage => BufferUsages::STORAGE,
+            BufferAccess::Uniform => BufferUsages::UNIFORM,
+            BufferAccess::Vertex => BufferUsages::VERTEX,
+            BufferAccess::Index => BufferUsages::INDEX,
+            BufferAccess::Indirect => BufferUsages::INDIRECT,
+            BufferAccess::CopySrc => BufferUsages::COPY_SRC,
+            BufferAccess::CopyDst => BufferUsages::COPY_DST,
         }
     }
 }
@@ -155,6 +247,6 @@ pub struct Use {
 #[derive(Clone, Debug, PartialEq)]
 pub(crate) struct ResourceInfo {
     pub name: String,
-    pub desc: TextureDesc,
+    pub desc: ResourceDesc,
     pub residency: Residency,
 }

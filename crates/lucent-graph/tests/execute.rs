@@ -1,10 +1,11 @@
 //! Executing plans on the GPU: culled passes do not record, pooled
-//! textures are reused, and a persistent cube is drawn once and kept.
+//! textures and buffers are reused, and a persistent cube or buffer is
+//! drawn once and kept.
 
 use lucent_gpu::wgpu;
-use lucent_gpu::{AdapterRequest, GpuContext, read_texture};
+use lucent_gpu::{AdapterRequest, GpuContext, read_buffer, read_texture};
 use lucent_graph::wgpu_types::TextureFormat;
-use lucent_graph::{Access, Executor, FrameGraph, PassContext, Sub, TextureDesc};
+use lucent_graph::{Access, BufferAccess, BufferDesc, BufferId, Executor, FrameGraph, PassContext, Sub, TextureDesc};
 use std::cell::Cell;
 
 const DESC: TextureDesc = TextureDesc::d2(8, 8, TextureFormat::Rgba8Unorm);
@@ -179,4 +180,52 @@ fn gpu_a_failing_pass_is_named_and_keeps_its_error() {
     let source = std::error::Error::source(&e).expect("a source");
     assert!(source.downcast_ref::<Missing>().is_some(), "the source is not the pass's own error: {source:?}");
     assert!(matches!(e, lucent_graph::GraphError::Pass { ref pass, .. } if pass == "shade"));
+}
+
+/// A persistent buffer is filled only when its key changes and keeps its
+/// content in between; a transient buffer between two copies comes from
+/// the pool every frame; the output buffer holds the result each frame.
+#[test]
+#[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
+fn gpu_buffers_are_kept_pooled_and_read_back() {
+    let ctx = ctx();
+    let mut exec = Executor::new();
+    let fills = Cell::new(0);
+    const SIZE: BufferDesc = BufferDesc::bytes(64);
+    for (frame, key) in [(0, 1u64), (1, 1), (2, 2), (3, 2)] {
+        let mut g = FrameGraph::new();
+        let table = g.persistent_buffer("table", SIZE, key);
+        let scratch = g.transient_buffer("scratch", SIZE);
+        let result = g.output_buffer("result", SIZE);
+        let fills = &fills;
+        g.pass("fill").write_buffer(table, BufferAccess::CopyDst).record(move |pc| {
+            fills.set(fills.get() + 1);
+            let words: Vec<u32> = (0..16).map(|i| i * 10 + key as u32).collect();
+            let bytes: Vec<u8> = words.iter().flat_map(|w| w.to_le_bytes()).collect();
+            pc.queue.write_buffer(pc.buffer(table)?, 0, &bytes);
+            Ok(())
+        });
+        copy_pass(&mut g, "to scratch", table, scratch);
+        copy_pass(&mut g, "to result", scratch, result);
+        let before = fills.get();
+        let mut encoder = ctx.device.create_command_encoder(&Default::default());
+        let plan = exec.run(g, &ctx.device, &ctx.queue, &mut encoder).unwrap();
+        ctx.queue.submit([encoder.finish()]);
+        exec.submitted();
+        let expected_fills = if frame == 0 || frame == 2 { 1 } else { 0 };
+        assert_eq!(fills.get() - before, expected_fills, "frame {frame}\n{plan}");
+        let bytes = read_buffer(&ctx, exec.buffer("result").unwrap()).unwrap();
+        let words: Vec<u32> = bytes.chunks_exact(4).map(|c| u32::from_le_bytes(c.try_into().unwrap())).collect();
+        assert_eq!(words, (0..16).map(|i| i * 10 + key as u32).collect::<Vec<_>>(), "frame {frame}");
+        assert_eq!(exec.pooled_buffers(), 1, "frame {frame}: one transient buffer, reused");
+    }
+}
+
+/// A pass that copies all of buffer `from` into `to`.
+fn copy_pass(g: &mut FrameGraph<'_>, name: &str, from: BufferId, to: BufferId) {
+    g.pass(name).read_buffer(from, BufferAccess::CopySrc).write_buffer(to, BufferAccess::CopyDst).record(move |pc| {
+        let (a, b) = (pc.buffer(from)?.clone(), pc.buffer(to)?.clone());
+        pc.encoder.copy_buffer_to_buffer(&a, 0, &b, 0, a.size());
+        Ok(())
+    });
 }

@@ -1,8 +1,8 @@
 //! Planning without a device: culling, lifetimes, pooling, usages,
 //! up-to-date persistent resources, and every misuse as an error.
 
-use lucent_graph::wgpu_types::{TextureFormat, TextureUsages};
-use lucent_graph::{Access, FrameGraph, GraphError, History, PassStatus, Sub, TextureDesc};
+use lucent_graph::wgpu_types::{BufferUsages, TextureFormat, TextureUsages};
+use lucent_graph::{Access, BufferAccess, BufferDesc, FrameGraph, GraphError, History, PassStatus, Sub, TextureDesc};
 
 const COLOR: TextureDesc = TextureDesc::d2(256, 256, TextureFormat::Rgba8Unorm);
 const DEPTH: TextureDesc = TextureDesc::d2(256, 256, TextureFormat::Depth32Float);
@@ -207,6 +207,26 @@ fn impossible_resources_and_uses_are_typed_errors() {
             g.output("screen", COLOR);
             g.pass("blit").write(foreign, Sub::All, Access::Color);
         }),
+        compile(&|g| {
+            g.output_buffer("odd", BufferDesc::bytes(6));
+        }),
+        compile(&|g| {
+            g.output_buffer("nothing", BufferDesc::bytes(0));
+        }),
+        compile(&|g| {
+            // A texture handle of another graph whose index is a buffer here.
+            let mut other = FrameGraph::new();
+            let foreign = other.output("texture", COLOR);
+            g.output_buffer("results", BufferDesc::bytes(64));
+            g.pass("shade").write(foreign, Sub::All, Access::Color);
+        }),
+        compile(&|g| {
+            // And a buffer handle whose index is a texture here.
+            let mut other = FrameGraph::new();
+            let foreign = other.output_buffer("buffer", BufferDesc::bytes(64));
+            g.output("screen", COLOR);
+            g.pass("copy").write_buffer(foreign, BufferAccess::CopyDst);
+        }),
     ];
     let kinds: Vec<&str> = errors
         .iter()
@@ -215,7 +235,9 @@ fn impossible_resources_and_uses_are_typed_errors() {
             GraphError::DuplicateName { .. } => "DuplicateName",
             GraphError::OutOfRange { .. } => "OutOfRange",
             GraphError::WrongFormat { .. } => "WrongFormat",
-            GraphError::Invalid(_) => "Invalid",
+            GraphError::ForeignResource { .. } => "ForeignResource",
+            GraphError::BadBuffer { .. } => "BadBuffer",
+            GraphError::WrongKind { .. } => "WrongKind",
             _ => "other",
         })
         .collect();
@@ -230,7 +252,11 @@ fn impossible_resources_and_uses_are_typed_errors() {
             "OutOfRange",
             "WrongFormat",
             "WrongFormat",
-            "Invalid"
+            "ForeignResource",
+            "BadBuffer",
+            "BadBuffer",
+            "WrongKind",
+            "WrongKind"
         ]
     );
     insta::assert_snapshot!(errors.iter().map(ToString::to_string).collect::<Vec<_>>().join("\n"));
@@ -257,4 +283,39 @@ fn faces_and_mips_are_separate_parts() {
         g.pass(&format!("face {f}")).write(cube, Sub::Face(f), Access::Color);
     }
     assert_eq!(g.compile(&History::default()).unwrap().executed().count(), 6);
+}
+
+/// Buffers take part in the graph as textures do: a pass reading a buffer
+/// depends on the pass that wrote it, a chain nothing reads is culled,
+/// transient buffers of one size with disjoint lifetimes share memory, and
+/// each physical buffer's usages are the union of its accesses.
+#[test]
+fn buffers_are_planned_culled_and_pooled_like_textures() {
+    let mut g = FrameGraph::new();
+    let elements = g.transient_buffer("elements", BufferDesc::bytes(4096));
+    let nodes = g.transient_buffer("nodes", BufferDesc::bytes(1024));
+    let occlusion = g.transient_buffer("occlusion", BufferDesc::bytes(4096));
+    let unused = g.transient_buffer("debug copy", BufferDesc::bytes(4096));
+    let results = g.output_buffer("results", BufferDesc::bytes(4096));
+    let screen = g.output("screen", COLOR);
+    g.pass("elements").write_buffer(elements, BufferAccess::Storage);
+    g.pass("nodes").read_buffer(elements, BufferAccess::Storage).write_buffer(nodes, BufferAccess::Storage);
+    g.pass("debug").read_buffer(nodes, BufferAccess::CopySrc).write_buffer(unused, BufferAccess::CopyDst);
+    g.pass("gather").read_buffer(nodes, BufferAccess::Storage).write_buffer(occlusion, BufferAccess::Storage);
+    g.pass("copy out").read_buffer(occlusion, BufferAccess::CopySrc).write_buffer(results, BufferAccess::CopyDst);
+    g.pass("shade").read_buffer(occlusion, BufferAccess::Storage).write(screen, Sub::All, Access::Color);
+    let plan = g.compile(&History::default()).unwrap();
+    let status: Vec<PassStatus> = plan.passes.iter().map(|p| p.status).collect();
+    assert_eq!(
+        status,
+        [PassStatus::Run, PassStatus::Run, PassStatus::Culled, PassStatus::Run, PassStatus::Run, PassStatus::Run]
+    );
+    // "elements" ends at pass 1 and "occlusion" starts at pass 3: one buffer.
+    assert_eq!(plan.resources[0].physical, plan.resources[2].physical);
+    assert_eq!(plan.resources[3].physical, None, "the culled pass's buffer is never made");
+    assert_eq!(plan.buffers.len(), 3, "elements+occlusion, nodes, results");
+    let shared = &plan.buffers[plan.resources[0].physical.unwrap()];
+    assert_eq!(shared.usage, BufferUsages::STORAGE | BufferUsages::COPY_SRC);
+    assert_eq!(plan.physical.len(), 1, "buffers take no texture");
+    insta::assert_snapshot!(plan.to_string());
 }
