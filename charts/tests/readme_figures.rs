@@ -252,6 +252,11 @@ fn row<'a>(
 }
 
 /// Whether the 95% intervals of two rows overlap (a tie).
+/// The labels of a sweep's Pareto front, in the CSV's order.
+fn front(rows: &[std::collections::HashMap<String, String>]) -> Vec<&str> {
+    rows.iter().filter(|r| r["pareto"] == "true").map(|r| r["label"].as_str()).collect()
+}
+
 fn ties(a: &std::collections::HashMap<String, String>, b: &std::collections::HashMap<String, String>) -> bool {
     number(a, "ms_lo") <= number(b, "ms_hi") && number(b, "ms_lo") <= number(a, "ms_hi")
 }
@@ -348,8 +353,12 @@ fn the_texture_filter_figures_are_the_chart() {
             number(nearest, "ms")
         ),
     );
-    assert!(!ties(tri, nearest), "the README says trilinear's and nearest's intervals separate");
-    assert!(ties(tri, row(&m, "linear")) && ties(tri, row(&m, "nearest mip")), "the README says these tie");
+    assert_says(&readme, &format!("{:.1} for nearest texels of level 0, and ties with all", number(nearest, "ms")));
+    assert!(
+        ["nearest", "linear", "nearest mip"].iter().all(|l| ties(tri, row(&m, l))),
+        "the README says trilinear ties with the other three"
+    );
+    assert_eq!(front(&m), ["trilinear"], "the README says trilinear is the whole front");
 }
 
 #[test]
@@ -382,15 +391,24 @@ fn the_shadow_map_figures_are_the_chart() {
         ),
     );
     assert_says(&readme, &format!("the slope-scaled bias: {} wrong", pct("256 hardware slope", 2)));
-    assert_says(&readme, &format!("a 2048 map with 5x5 PCF ({} wrong)", pct("2048 pcf5 slope", 3)));
+    let ms = |label: &str| number(row(&s, label), "ms");
     assert_says(
         &readme,
         &format!(
-            "a 1024 map with the 2x2 compare or 3x3 PCF ({}, {} wrong)",
+            "holds two points: a 1024 map with the 2x2 compare ({} wrong, {:.0} ms) and a 2048 map with 5x5 PCF ({} wrong, {:.0} ms",
             pct("1024 hardware slope", 3),
-            pct("1024 pcf3 slope", 3)
+            ms("1024 hardware slope"),
+            pct("2048 pcf5 slope", 3),
+            ms("2048 pcf5 slope")
         ),
     );
+    assert_eq!(front(&s), ["1024 hardware slope", "2048 pcf5 slope"], "the README names the front");
+    assert!(!ties(row(&s, "1024 hardware slope"), row(&s, "2048 pcf5 slope")), "the README says they separate");
+    assert_says(&readme, &format!("3x3 PCF on the same map ({} wrong) ties with it", pct("1024 pcf3 slope", 3)));
+    assert!(ties(row(&s, "1024 pcf3 slope"), row(&s, "1024 hardware slope")), "the README says these tie");
+    let slope: Vec<f64> = s.iter().filter(|r| r["bias"] == "slope").map(|r| number(r, "ms")).collect();
+    let (lo, hi) = slope.iter().fold((f64::INFINITY, 0.0f64), |(l, h), &v| (l.min(v), h.max(v)));
+    assert_says(&readme, &format!("settings cost {lo:.0} to {hi:.0} ms for the depth and eye passes"));
     let worst = s.iter().map(|r| number(r, "error")).fold(0.0, f64::max);
     assert!(worst < 0.005, "the README says every setting stays under 0.5%: {worst}");
 }
@@ -535,4 +553,37 @@ fn the_reference_speed_figures_are_the_charts() {
              {ideal:.2} that n log2 n growth"
         ),
     );
+}
+
+/// Every committed sweep's `pareto` column is the front lucent-eval's rule
+/// gives for its committed times and errors: a CSV written by an older
+/// rule, or edited by hand, fails here.
+#[test]
+fn every_committed_front_is_the_rule_applied_to_its_rows() {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../docs/charts");
+    let mut checked = 0;
+    for entry in std::fs::read_dir(&dir).unwrap() {
+        let path = entry.unwrap().path();
+        let Some(name) = path.file_name().and_then(|n| n.to_str()).and_then(|n| n.strip_suffix(".csv")) else {
+            continue;
+        };
+        let rows = csv(name);
+        if rows.first().is_none_or(|r| !r.contains_key("pareto") || !r.contains_key("ms_lo")) {
+            continue;
+        }
+        let mut sweep = lucent_eval::Sweep::new(name, name, "error", "time");
+        for r in &rows {
+            let (median, lo, hi) = (number(r, "ms"), number(r, "ms_lo"), number(r, "ms_hi"));
+            let interval = lucent_eval::Interval { median, lo, hi, confidence: 0.95 };
+            sweep.push(r["label"].clone(), &[], interval, number(r, "error"));
+        }
+        let rule: Vec<&str> = sweep.pareto_front().into_iter().map(|i| rows[i]["label"].as_str()).collect();
+        let mut committed = front(&rows);
+        let mut sorted_rule = rule.clone();
+        committed.sort_unstable();
+        sorted_rule.sort_unstable();
+        assert_eq!(sorted_rule, committed, "{name}.csv: its pareto column is not the rule's front");
+        checked += 1;
+    }
+    assert!(checked >= 12, "only {checked} sweeps with intervals found");
 }

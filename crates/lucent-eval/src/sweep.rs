@@ -149,24 +149,31 @@ impl Sweep {
     }
 
     /// Indices of the Pareto front, by increasing time: the points no
-    /// other point beats ([`Self::dominates`]: with intervals, a setting is
-    /// faster than another only when their intervals separate, so settings
-    /// that tie on time are ranked by error alone). A point with NaN in
-    /// either is never on the front.
+    /// point of the front beats ([`Self::dominates`]: with intervals, a
+    /// setting is faster than another only when their intervals separate,
+    /// so settings that tie on time are ranked by error alone). A point
+    /// with NaN in either is never on the front.
+    ///
+    /// With intervals, "beats" is not transitive: A may tie B on time, B
+    /// tie C, and A still be surely faster than C, so C beats B on error,
+    /// B beats A, and yet nothing on the front beats A. So the front is
+    /// built in order of error (ties by median time, then index), each
+    /// point joining unless a point already on it beats it: a point is
+    /// knocked off only by one that stays. Without intervals this is the
+    /// usual front.
     pub fn pareto_front(&self) -> Vec<usize> {
-        let finite = |i: usize| self.points[i].ms.is_finite() && self.points[i].error.is_finite();
-        let mut front: Vec<usize> = (0..self.points.len())
-            .filter(|&i| finite(i))
-            .filter(|&i| !(0..self.points.len()).any(|j| j != i && finite(j) && self.dominates(j, i)))
-            .collect();
-        front.sort_by(|&a, &b| {
-            let (pa, pb) = (&self.points[a], &self.points[b]);
-            pa.ms.total_cmp(&pb.ms).then(pa.error.total_cmp(&pb.error))
-        });
+        let p = &self.points;
+        let mut order: Vec<usize> = (0..p.len()).filter(|&i| p[i].ms.is_finite() && p[i].error.is_finite()).collect();
+        order.sort_by(|&a, &b| p[a].error.total_cmp(&p[b].error).then(p[a].ms.total_cmp(&p[b].ms)).then(a.cmp(&b)));
+        let mut front: Vec<usize> = Vec::new();
+        for i in order {
+            if !front.iter().any(|&j| self.dominates(j, i)) {
+                front.push(i);
+            }
+        }
+        front.sort_by(|&a, &b| p[a].ms.total_cmp(&p[b].ms).then(p[a].error.total_cmp(&p[b].error)));
         // Equal points: keep the first.
-        front.dedup_by(|a, b| {
-            self.points[*a].ms == self.points[*b].ms && self.points[*a].error == self.points[*b].error
-        });
+        front.dedup_by(|a, b| p[*a].ms == p[*b].ms && p[*a].error == p[*b].error);
         front
     }
 

@@ -86,3 +86,21 @@ fn settings_whose_times_overlap_are_ranked_by_error_alone() {
     assert!(csv.starts_with("label,ms,ms_lo,ms_hi,error,pareto\n"), "{csv}");
     assert!(csv.contains("a,10.000000,8.000000,14.000000,2.000000e-2,false"), "{csv}");
 }
+
+/// Ties on time do not chain: the texture method ties N = 8 on time, N = 8
+/// ties N = 16, yet the texture method is surely faster than N = 16 (the
+/// committed thin-film run had this shape). N = 16 beats N = 8 on error and
+/// N = 8 beats the texture method, but N = 8 is off the front, so nothing
+/// that stays on it beats the texture method: it must stay.
+#[test]
+fn a_point_leaves_the_front_only_for_one_that_stays() {
+    let interval = |median: f64, lo: f64, hi: f64| lucent_eval::Interval { median, lo, hi, confidence: 0.95 };
+    let mut sweep = Sweep::new("t", "t", "error", "time");
+    sweep.push("texture", &[], interval(7.0, 6.8, 7.3), 14.0);
+    sweep.push("N=8", &[], interval(7.3, 7.2, 7.6), 8.0);
+    sweep.push("N=16", &[], interval(7.6, 7.5, 8.0), 0.78);
+    let front: Vec<&str> = sweep.pareto_front().iter().map(|&i| sweep.points[i].label.as_str()).collect();
+    assert_eq!(front, ["texture", "N=16"]);
+    assert_eq!(sweep.cheapest_within(10.0).unwrap().label, "N=16");
+    assert_eq!(sweep.cheapest_within(20.0).unwrap().label, "texture");
+}
