@@ -1,4 +1,4 @@
-//! `cargo xtask`: the project's commands (demo, list, test, bless, chart, bench, assets, adapters).
+//! `cargo xtask`: the project's commands (demo, list, test, bless, chart, report, bench, assets, adapters).
 //!
 //! It stays light on purpose (no dependencies, no GPU crates), so every
 //! command starts at once; the work is done by cargo and the demo binaries.
@@ -7,6 +7,7 @@ use std::process::{Command, ExitCode};
 
 mod bench;
 mod fuzz;
+mod report;
 
 /// The crates with GPU tests, run again on every backend after the first.
 const GPU_CRATES: [&str; 3] = ["lucent-gpu", "lucent-demos", "lucent-charts"];
@@ -24,6 +25,10 @@ usage: cargo xtask <command>
   bless              re-render the golden reference images (look at each before committing)
   chart NAME... | all
                      run technique sweeps; writes target/charts/NAME.{svg,png,csv} and index.md
+  report [--charts DIR] [--out DIR]
+                     run every sweep and write target/report/index.html: every chart, each sweep's
+                     Pareto front as a table, every golden image (--charts docs/charts: the
+                     committed charts, without running the sweeps)
   bench [OPTIONS]    every demo's frame time at 512 and 1024 on Vulkan and GL, round-robin over
                      many rounds, with 95% intervals and paired ratios (--help for options,
                      --against DIR to compare with another build's demo binaries)
@@ -203,6 +208,10 @@ fn main() -> ExitCode {
         Some("bench") => {
             let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).parent().expect("xtask sits in the workspace");
             bench::run(root, &args[1..], catalog().iter().map(|e| e.name.to_string()).collect(), cargo())
+        }
+        Some("report") => {
+            let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).parent().expect("xtask sits in the workspace");
+            report::run(root, &args[1..], cargo)
         }
         Some("fuzz") => {
             let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).parent().expect("xtask sits in the workspace");
