@@ -15,7 +15,7 @@ use lucent_gpu::{
     DEPTH_FORMAT, DepthBias, DepthMapView, ForwardRenderer, GpuContext, GpuTexture, MomentBlur, PassTimer, ShadowPass,
     TextureSlot, comparison_sampler, wgpu,
 };
-use lucent_graph::{Access, Executor, FrameGraph, PassStatus, Sub, TextureDesc};
+use lucent_graph::{Access, Executor, FrameGraph, PassStatus, Plan, Sub, TextureDesc};
 use lucent_light::{
     Material, Model, SHADOW_BIAS_ADAPTIVE, SHADOW_BIAS_CONSTANT, SHADOW_BIAS_NORMAL_OFFSET, SHADOW_BIAS_SLOPE,
     SHADOW_FILTER_HARDWARE, SHADOW_FILTER_NONE, SHADOW_FILTER_PCF, SHADOW_FILTER_PCSS, SHADOW_FILTER_VSM,
@@ -58,6 +58,8 @@ pub struct HwShadowMap {
     /// How many frames drew the depth pass.
     pub shadow_draws: u64,
     frames: u64,
+    /// The plan of the last frame (what ran, what was skipped or culled).
+    pub last_plan: Option<Plan>,
 }
 
 /// The filter knob's choices and their `(filter, kernel)`.
@@ -168,7 +170,10 @@ impl HwShadowMap {
                 DVec3::new(0.6, 0.85, 0.5),
             ),
         ];
-        for (mesh, transform, color) in objects {
+        // Every mesh is added whatever `casters` says, so a renderer that saw
+        // one scene keeps the same mesh indices for the other.
+        let kept = if knobs.choice("casters") == "none" { 1 } else { objects.len() };
+        for (mesh, transform, color) in objects.into_iter().take(kept) {
             let material = Material::matte(color).with_options([view_only, 0, 0, 0]);
             scene.objects.push(Object { mesh, transform, model: Model::Shadowed, material, surface: Surface::Lit });
         }
@@ -315,6 +320,12 @@ impl Demo for HwShadowMap {
                 0,
             ),
             KnobSpec::choice("slide", "a slide the spot light projects, or none", &["none", "checker", "grid"], 0),
+            KnobSpec::choice(
+                "casters",
+                "the cube, sphere and torus over the floor, or the floor alone (nothing to cast a shadow: no shadow pass)",
+                &["objects", "none"],
+                0,
+            ),
         ]
     }
 
@@ -338,6 +349,7 @@ impl Demo for HwShadowMap {
             moment_blur: MomentBlur::new(ctx)?,
             shadow_draws: 0,
             frames: 0,
+            last_plan: None,
         })
     }
 
@@ -357,6 +369,7 @@ impl Demo for HwShadowMap {
         match self.knobs.choice("view") {
             "camera" | "light" => vec!["eye"],
             "depth" => vec!["shadow map", "depth view"],
+            _ if !self.scene.may_cast_shadows() => vec!["eye"],
             _ => vec!["shadow map", "eye"],
         }
     }
@@ -389,7 +402,17 @@ impl Demo for HwShadowMap {
         }
         let light_vp = light.projector.view_projection();
         let bias = Self::depth_bias(&self.knobs);
-        let needs_map = matches!(view, "shadowed" | "depth" | "visibility");
+        // The depth view shows the map whatever it holds; the lit views need
+        // it only if something can cast a shadow (not a floor on its own).
+        let needs_map = match view {
+            "depth" => true,
+            "shadowed" | "visibility" => self.scene.may_cast_shadows(),
+            _ => false,
+        };
+        if !needs_map && self.bound_map.take().is_some() {
+            // A map bound for an earlier scene would still shadow this one.
+            self.renderer.set_shadow_map(ctx, &GpuTexture::far_depth(ctx))?;
+        }
         let vsm = light.filter == SHADOW_FILTER_VSM && view != "depth";
         let blur = self.knobs.int("vsm_blur") as u32;
         if needs_map {
@@ -501,6 +524,7 @@ impl Demo for HwShadowMap {
             self.shadow_draws += 1;
         }
         self.frames += 1;
+        self.last_plan = Some(plan);
         Ok(())
     }
 }

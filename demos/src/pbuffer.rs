@@ -9,7 +9,7 @@
 use crate::{Demo, DemoError, FrameTarget, KnobSpec, Knobs, Orbit};
 use glam::{DVec3, Mat4, Quat, Vec3};
 use lucent_gpu::{ForwardRenderer, GpuContext, GpuTexture, PassTimer, TextureSlot, wgpu};
-use lucent_graph::{Access, Executor, FrameGraph, PassStatus, Sub, TextureDesc};
+use lucent_graph::{Access, Executor, FrameGraph, PassStatus, Plan, Sub, TextureDesc};
 use lucent_light::{Material, Model, SEPARATE_SPECULAR};
 use lucent_scene::{Camera, Mesh, Object, Scene, Surface, WorldLight};
 use std::cell::RefCell;
@@ -30,6 +30,8 @@ pub struct PbufferToTexture {
     /// How many times the offscreen pass ran (the plan skips it when its
     /// content is up to date).
     pub offscreen_draws: u64,
+    /// The plan of the last frame (what ran, what was skipped or culled).
+    pub last_plan: Option<Plan>,
 }
 
 const INNER_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8UnormSrgb;
@@ -130,6 +132,7 @@ impl Demo for PbufferToTexture {
             animate: false,
             frame: 0,
             offscreen_draws: 0,
+            last_plan: None,
         };
         demo.knobs_changed(&mut knobs.clone())?;
         Ok(demo)
@@ -215,6 +218,7 @@ impl Demo for PbufferToTexture {
             self.offscreen_draws += 1;
         }
         self.frame += 1;
+        self.last_plan = Some(plan);
         Ok(())
     }
 }

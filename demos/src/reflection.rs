@@ -10,7 +10,7 @@
 use crate::{Demo, DemoError, FrameTarget, KnobSpec, Knobs, Orbit};
 use glam::{DVec3, Mat4, Quat, Vec3};
 use lucent_gpu::{DEPTH_FORMAT, ForwardRenderer, GpuContext, GpuTexture, PassTimer, wgpu};
-use lucent_graph::{Access, Executor, FrameGraph, PassStatus, Sub, TextureDesc};
+use lucent_graph::{Access, Executor, FrameGraph, PassStatus, Plan, Sub, TextureDesc};
 use lucent_light::{ENV_FRAME_WORLD, EnvironmentProxy, Material, Model};
 use lucent_scene::{Camera, Mesh, MeshId, Object, Scene, Surface, WorldLight};
 use std::cell::RefCell;
@@ -61,6 +61,8 @@ pub struct Reflection {
     frame: u64,
     /// Cube-face passes run on each frame drawn so far.
     pub face_passes: Vec<usize>,
+    /// The plan of the last frame (what ran, what was skipped or culled).
+    pub last_plan: Option<Plan>,
 }
 
 /// The walls' colours, by the cube face that looks at them (+X, -X, +Y,
@@ -188,6 +190,12 @@ impl Demo for Reflection {
             ),
             KnobSpec::float("mirror_x", "the mirror's offset from the room's centre along x", -2.5, 2.5, 0.25, 0.0),
             KnobSpec::float("mirror_z", "the mirror's offset along z", -2.5, 2.5, 0.25, 0.0),
+            KnobSpec::choice(
+                "mirror",
+                "the mirror sphere, or none (nothing reads the cube map: its six passes are culled)",
+                &["sphere", "none"],
+                0,
+            ),
         ]
     }
 
@@ -214,6 +222,7 @@ impl Demo for Reflection {
             mirror_at: Vec3::ZERO,
             frame: 0,
             face_passes: Vec::new(),
+            last_plan: None,
         };
         demo.knobs_changed(&mut knobs.clone())?;
         Ok(demo)
@@ -229,6 +238,12 @@ impl Demo for Reflection {
         self.animate = knobs.boolean("animate");
         self.parallax = knobs.choice("parallax") == "box";
         self.mirror_at = Vec3::new(knobs.float("mirror_x") as f32, 0.0, knobs.float("mirror_z") as f32);
+        // The mirror is the scene's last object; its mesh stays either way,
+        // so the renderer's mesh indices do not change with the knob.
+        self.scene = Self::scene(self.time(), self.mirror_at, self.parallax);
+        if knobs.choice("mirror") == "none" {
+            self.scene.objects.pop();
+        }
         Ok(())
     }
 
@@ -271,7 +286,11 @@ impl Demo for Reflection {
                 object.transform = pose;
             }
         }
-        self.scene.objects[MOVING + poses.len()].transform = Mat4::from_translation(self.mirror_at);
+        if let Some(mirror) = self.scene.objects.get_mut(MOVING + poses.len()) {
+            mirror.transform = Mat4::from_translation(self.mirror_at);
+        }
+        // The cube map is read only by what looks the environment up.
+        let reads_cube = self.scene.objects.iter().any(|o| o.model.uses_environment());
         self.scene.environment_proxy = self.parallax.then(|| proxy(self.mirror_at));
         // The orbit circles the mirror, wherever it stands.
         let mut camera = *camera;
@@ -300,10 +319,16 @@ impl Demo for Reflection {
                 });
         }
         let (main, scene, sampler) = (&mut self.main, &self.scene, self.sampler.clone());
-        g.pass("main").read(cube, Sub::All, Access::Sampled).write(screen, Sub::All, Access::Color).record(|pc| {
+        let mut main_pass = g.pass("main");
+        if reads_cube {
+            main_pass = main_pass.read(cube, Sub::All, Access::Sampled);
+        }
+        main_pass.write(screen, Sub::All, Access::Color).record(|pc| {
             main.prepare(ctx, scene)?;
-            let env = GpuTexture { texture: pc.texture(cube)?.clone(), view: pc.cube_view(cube)?.clone(), sampler };
-            main.set_environment(ctx, &env)?;
+            if reads_cube {
+                let env = GpuTexture { texture: pc.texture(cube)?.clone(), view: pc.cube_view(cube)?.clone(), sampler };
+                main.set_environment(ctx, &env)?;
+            }
             let mut t = timer.borrow_mut();
             main.encode(scene, pc.encoder, target.color, target.depth, t.pass("main"));
             Ok(())
@@ -313,6 +338,7 @@ impl Demo for Reflection {
             plan.passes.iter().filter(|p| p.name.starts_with("cube face") && p.status == PassStatus::Run).count();
         self.face_passes.push(faces_run);
         self.frame += 1;
+        self.last_plan = Some(plan);
         Ok(())
     }
 }

@@ -1,6 +1,6 @@
 //! Multipass demos through lucent-graph: what is redrawn, and when.
 
-use lucent_demos::{Demo, FrameTarget, PbufferToTexture, Reflection, knobs_for};
+use lucent_demos::{Demo, FrameTarget, HwShadowMap, PbufferToTexture, Reflection, knobs_for};
 use lucent_gpu::{AdapterRequest, ForwardRenderer, GpuContext, PassTimer, RenderTarget, wgpu};
 use lucent_scene::Camera;
 
@@ -100,4 +100,72 @@ fn gpu_the_six_face_cameras_land_on_the_right_faces() {
             assert_eq!(nearest_wall([p[0], p[1], p[2]]), face, "face {face}, texel ({x}, {y}) shows {p:?}");
         }
     }
+}
+
+/// A plan as text with the persistent keys (hashes of float state, which
+/// may differ in the last bit between CPUs) left out.
+fn plan_text(plan: &lucent_graph::Plan) -> String {
+    plan.to_string()
+        .lines()
+        .map(|l| match l.find("persistent key 0x") {
+            Some(at) => {
+                let end = l[at + 17..].find(' ').map_or(l.len(), |e| at + 17 + e);
+                format!("{}persistent key [hash]{}", &l[..at], &l[end..])
+            }
+            None => l.to_string(),
+        })
+        .collect::<Vec<_>>()
+        .join("\n")
+}
+
+/// What the scene does not need is not built: without the mirror nothing
+/// reads the cube map, so its six face passes are culled; the plans with
+/// and without it are snapshots.
+#[test]
+#[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
+fn gpu_a_scene_without_a_mirror_builds_no_cube_capture() {
+    let ctx = GpuContext::headless(&AdapterRequest::from_env().unwrap()).unwrap_or_else(|e| panic!("needs a GPU: {e}"));
+    let with = frames::<Reflection>(&ctx, &["face_size=16"], 1);
+    let without = frames::<Reflection>(&ctx, &["face_size=16", "mirror=none"], 1);
+    assert_eq!((with.face_passes.as_slice(), without.face_passes.as_slice()), (&[6][..], &[0][..]));
+    insta::assert_snapshot!("reflection_with_mirror", plan_text(with.last_plan.as_ref().unwrap()));
+    insta::assert_snapshot!("reflection_without_mirror", plan_text(without.last_plan.as_ref().unwrap()));
+}
+
+/// A floor on its own can shadow nothing: no shadow-map pass is declared,
+/// and the image is the unshadowed one.
+#[test]
+#[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
+fn gpu_a_scene_without_casters_builds_no_shadow_pass() {
+    let ctx = GpuContext::headless(&AdapterRequest::from_env().unwrap()).unwrap_or_else(|e| panic!("needs a GPU: {e}"));
+    let with = frames::<HwShadowMap>(&ctx, &["map_size=256"], 1);
+    let without = frames::<HwShadowMap>(&ctx, &["map_size=256", "casters=none"], 1);
+    assert_eq!((with.shadow_draws, without.shadow_draws), (1, 0));
+    insta::assert_snapshot!("hwshadowmap_with_casters", plan_text(with.last_plan.as_ref().unwrap()));
+    insta::assert_snapshot!("hwshadowmap_without_casters", plan_text(without.last_plan.as_ref().unwrap()));
+    // Without the pass the floor is lit as if shadows were off: the same
+    // image as the camera view, which never shadows.
+    let image = |sets: &[&str]| {
+        let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
+        let knobs = knobs_for::<HwShadowMap>(&sets).unwrap();
+        lucent_demos::render_image::<HwShadowMap>(&ctx, &knobs, (64, 64), 1).unwrap().0
+    };
+    let shadowed = image(&["map_size=256", "casters=none"]);
+    assert_eq!(shadowed, image(&["map_size=256", "casters=none", "view=camera"]));
+    assert_ne!(shadowed, image(&["map_size=256"]), "the casters are gone from the image");
+}
+
+/// A static scene redraws no persistent target: the third frame of a still
+/// room skips its six faces, of a still offscreen scene its offscreen
+/// pass; the moving room redraws them.
+#[test]
+#[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
+fn gpu_a_static_scene_redraws_no_persistent_target() {
+    let ctx = GpuContext::headless(&AdapterRequest::from_env().unwrap()).unwrap_or_else(|e| panic!("needs a GPU: {e}"));
+    let still = frames::<Reflection>(&ctx, &["face_size=16", "update=on-change", "animate=false"], 3);
+    let moving = frames::<Reflection>(&ctx, &["face_size=16", "update=on-change", "animate=true"], 3);
+    let offscreen = frames::<PbufferToTexture>(&ctx, &["animate=false"], 3);
+    insta::assert_snapshot!("reflection_still_third_frame", plan_text(still.last_plan.as_ref().unwrap()));
+    insta::assert_snapshot!("reflection_moving_third_frame", plan_text(moving.last_plan.as_ref().unwrap()));
+    insta::assert_snapshot!("pbuffer_still_third_frame", plan_text(offscreen.last_plan.as_ref().unwrap()));
 }

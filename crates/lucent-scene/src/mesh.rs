@@ -71,6 +71,21 @@ impl Mesh {
         Aabb::from_points(self.vertices.iter().map(|v| Vec3::from(v.position)))
     }
 
+    /// Whether every vertex lies on one plane (to a millionth of the mesh's
+    /// extent). A flat mesh cannot shadow itself: its front faces all face
+    /// one way, and a light behind the plane reaches none of them anyway.
+    pub fn is_flat(&self) -> bool {
+        let Some(bounds) = self.bounds() else { return true };
+        let p = |i: u32| self.vertices.get(i as usize).map(|v| Vec3::from(v.position));
+        let normal = self.indices.chunks_exact(3).find_map(|t| {
+            let (a, b, c) = (p(t[0])?, p(t[1])?, p(t[2])?);
+            (b - a).cross(c - a).try_normalize().map(|n| (n, a))
+        });
+        let Some((n, origin)) = normal else { return true };
+        let tolerance = 1e-6 * (bounds.max - bounds.min).length().max(f32::MIN_POSITIVE);
+        self.vertices.iter().all(|v| (Vec3::from(v.position) - origin).dot(n).abs() <= tolerance)
+    }
+
     /// Checks what the renderer relies on: whole triangles, indices in
     /// range, finite attributes, unit normals. The loaders run
     /// [`Mesh::repair`] first, so what this refuses in a loaded mesh is what

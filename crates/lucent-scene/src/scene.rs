@@ -214,6 +214,18 @@ impl Scene {
         MeshId(self.meshes.len() - 1)
     }
 
+    /// Whether anything in the scene can cast a shadow on anything: false
+    /// when it holds at most one object and that one is flat (a floor on
+    /// its own), so a renderer can leave the shadow pass out. Conservative:
+    /// a lone convex object casts none either but counts as a caster.
+    pub fn may_cast_shadows(&self) -> bool {
+        match self.objects.as_slice() {
+            [] => false,
+            [only] => self.meshes.get(only.mesh.0).is_some_and(|m| !m.is_flat()),
+            _ => true,
+        }
+    }
+
     /// The lights in eye space, ready for the models, with the camera's eye
     /// -> world rotation in [`Lights::environment`] (for the models that
     /// look up a cube map stored by world direction).

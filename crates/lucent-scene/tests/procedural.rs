@@ -171,3 +171,35 @@ fn mikktspace_agrees_with_the_analytic_tangents() {
         }
     }
 }
+
+/// Only a plane is flat, wherever it is turned and however finely it is
+/// cut; so only a lone plane is a scene that can cast no shadow.
+#[test]
+fn only_flat_meshes_alone_cast_no_shadows() {
+    use lucent_scene::{Camera, Object, Scene};
+    let flat: Vec<bool> = all().iter().map(Mesh::is_flat).collect();
+    assert_eq!(flat, [false, false, false, false, true, true, false]);
+    // A plane turned off the axes and moved stays flat; bend one vertex
+    // by a thousandth of its size and it is not.
+    let mut plane = Mesh::plane(4.0, 2.0, 4);
+    let turn = lucent_scene::glam::Mat4::from_rotation_x(0.7) * lucent_scene::glam::Mat4::from_translation(Vec3::ONE);
+    for v in &mut plane.vertices {
+        v.position = turn.transform_point3(Vec3::from(v.position)).to_array();
+    }
+    assert!(plane.is_flat());
+    plane.vertices[7].position[1] += 0.004;
+    assert!(!plane.is_flat());
+
+    let mut scene = Scene::new(Camera::looking_at(Vec3::new(0.0, 2.0, 5.0), Vec3::ZERO, 1.0));
+    assert!(!scene.may_cast_shadows(), "an empty scene");
+    let floor = scene.add_mesh(Mesh::plane(8.0, 8.0, 1));
+    let ball = scene.add_mesh(Mesh::sphere(0.5, 16, 8));
+    scene.objects.push(Object::new(floor));
+    assert!(!scene.may_cast_shadows(), "a floor alone");
+    scene.objects.push(Object::new(ball));
+    assert!(scene.may_cast_shadows(), "a ball over the floor");
+    scene.objects.remove(0);
+    assert!(scene.may_cast_shadows(), "a ball alone counts (conservatively)");
+    scene.objects[0].mesh = lucent_scene::MeshId(9);
+    assert!(!scene.may_cast_shadows(), "a dangling mesh index is no caster (the renderer refuses it)");
+}
