@@ -18,6 +18,9 @@ pub struct Options {
     pub backend: Option<String>,
     /// `--set name=value`, in order.
     pub sets: Vec<String>,
+    /// `--set quality=auto:ERR`: choose the quality knobs by the error
+    /// budget ERR (see `lucent_demos::choose`).
+    pub quality: Option<f64>,
     /// `--knobs`: list the knobs and exit.
     pub list_knobs: bool,
     /// `--help`.
@@ -33,6 +36,7 @@ impl Default for Options {
             frames: 1,
             backend: None,
             sets: Vec::new(),
+            quality: None,
             list_knobs: false,
             help: false,
         }
@@ -50,6 +54,9 @@ pub fn usage(name: &str) -> String {
          \x20 --frames N       render N frames and print the median frame time (default 1)\n\
          \x20 --backend B      vulkan or gl; overrides WGPU_BACKEND (WGPU_ADAPTER_NAME picks a device)\n\
          \x20 --set k=v        set a knob; repeatable\n\
+         \x20 --set quality=auto:ERR\n\
+         \x20                  (demos with quality knobs) the cheapest setting whose error against the\n\
+         \x20                  ground truth is within ERR, from a sweep on this scene, cached on disk\n\
          \x20 --knobs          list every knob with its range and default\n"
     )
 }
@@ -66,6 +73,15 @@ fn parse_size(s: &str) -> Result<(u32, u32), DemoError> {
 }
 
 impl Options {
+    /// One `--set`: a knob, or `quality=auto:ERR`.
+    fn set(&mut self, assignment: String) -> Result<(), DemoError> {
+        match assignment.strip_prefix("quality=") {
+            Some(value) => self.quality = Some(crate::parse_quality(value)?),
+            None => self.sets.push(assignment),
+        }
+        Ok(())
+    }
+
     /// Parses the arguments after the program name.
     pub fn parse(args: impl IntoIterator<Item = String>) -> Result<Self, DemoError> {
         let mut o = Options::default();
@@ -91,8 +107,8 @@ impl Options {
                         })?;
                 }
                 "--backend" => o.backend = Some(value("vulkan or gl")?),
-                "--set" => o.sets.push(value("knob=value")?),
-                s if s.starts_with("--set=") => o.sets.push(s["--set=".len()..].to_string()),
+                "--set" => o.set(value("knob=value")?)?,
+                s if s.starts_with("--set=") => o.set(s["--set=".len()..].to_string())?,
                 "--knobs" => o.list_knobs = true,
                 "--help" | "-h" => o.help = true,
                 other => return Err(DemoError::Usage(format!("unknown argument {other:?}; see --help"))),

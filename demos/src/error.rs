@@ -35,6 +35,9 @@ pub enum DemoError {
     /// is its source).
     #[error(transparent)]
     Graph(#[from] lucent_graph::GraphError),
+    /// The ground truth could not be traced.
+    #[error(transparent)]
+    Reference(#[from] lucent_reference::ReferenceError),
     /// A mesh or scene input was bad.
     #[error(transparent)]
     Scene(#[from] SceneError),

@@ -40,10 +40,20 @@ pub fn render_image<D: Demo>(
 pub fn run_headless<D: Demo>(opts: &Options, knobs: Knobs) -> Result<String, DemoError> {
     let out = opts.check_output(D::NAME)?;
     let ctx = GpuContext::headless(&adapter_request(opts)?)?;
+    let mut knobs = knobs;
+    let mut chose = String::new();
+    if let (Some(budget), Some(space)) = (opts.quality, D::quality_space(&knobs)) {
+        let choice = crate::choose::<D>(&ctx, &knobs, budget, opts.size)?;
+        chose = choice.describe(D::NAME, budget, space.error);
+        for s in &choice.chosen.sets {
+            knobs.set(s)?;
+        }
+    }
     let (image, times, passes) = render_image::<D>(&ctx, &knobs, opts.size, opts.frames)?;
     image.save(&out).map_err(|e| DemoError::Output { path: out.display().to_string(), reason: e.to_string() })?;
-    let mut report =
-        format!("{}: wrote {} ({}x{}) on {}\n", D::NAME, out.display(), opts.size.0, opts.size.1, ctx.describe());
+    let mut report = chose;
+    report +=
+        &format!("{}: wrote {} ({}x{}) on {}\n", D::NAME, out.display(), opts.size.0, opts.size.1, ctx.describe());
     if opts.frames > 1 {
         report += &times.report(&passes, &ctx.describe());
     }

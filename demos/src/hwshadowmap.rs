@@ -9,7 +9,7 @@
 //! that need no map (the unshadowed camera, the light's own view) do not
 //! declare it, so the depth pass does not run for them.
 
-use crate::{Demo, DemoError, FrameTarget, KnobSpec, Knobs, Orbit, ProjectorDemo};
+use crate::{Demo, DemoError, FrameTarget, KnobSpec, Knobs, Orbit, ProjectorDemo, QualitySpace};
 use glam::{DVec3, Mat4, Vec3};
 use lucent_gpu::{
     DEPTH_FORMAT, DepthBias, DepthMapView, ForwardRenderer, GpuContext, GpuTexture, MomentBlur, PassTimer, ShadowPass,
@@ -331,6 +331,22 @@ impl Demo for HwShadowMap {
 
     fn initial_view() -> Orbit {
         Orbit { target: Vec3::new(0.0, 0.4, 0.0), yaw: 0.7, pitch: 0.55, distance: 8.5, ..Orbit::default() }
+    }
+
+    /// Map size and filter, the bias left as set: the hard-shadow chart's
+    /// settings for one scheme.
+    fn quality_space(_knobs: &Knobs) -> Option<QualitySpace> {
+        let mut candidates = Vec::new();
+        for size in [256, 512, 1024, 2048] {
+            for filter in ["none", "hardware", "pcf3", "pcf5", "vsm"] {
+                candidates.push(vec![format!("map_size={size}"), format!("filter={filter}")]);
+            }
+        }
+        Some(QualitySpace { candidates, error: "the fraction of lit receivers in the wrong shadow state" })
+    }
+
+    fn quality_errors(ctx: &GpuContext, base: &Knobs, candidates: &[Knobs]) -> Result<Vec<f64>, DemoError> {
+        crate::wrong_shadow_fractions(ctx, base, candidates)
     }
 
     fn new(ctx: &GpuContext, format: wgpu::TextureFormat, knobs: &Knobs) -> Result<Self, DemoError> {

@@ -5,6 +5,7 @@
 //! scene from them, and records its passes. Techniques live in the library
 //! crates, so a demo stays a page of scene setup.
 
+mod auto;
 mod cli;
 mod depthoffield;
 mod dispersion;
@@ -25,12 +26,14 @@ mod pbuffer;
 mod projector;
 mod reflection;
 mod separate_specular;
+mod shadow_truth;
 mod texture_demo;
 mod thin_film;
 mod timing;
 mod view;
 mod window;
 
+pub use auto::{Choice, Measured, QualitySpace, cache_dir, choose, parse_quality, pick};
 pub use cli::{Options, usage};
 pub use depthoffield::DepthOfFieldDemo;
 pub use dispersion::GlslDispersion;
@@ -53,6 +56,7 @@ pub use pbuffer::PbufferToTexture;
 pub use projector::ProjectorDemo;
 pub use reflection::{Reflection, Update, WALL_COLORS, reflection_mirror_radius};
 pub use separate_specular::SeparateSpecular;
+pub use shadow_truth::{QUALITY_SIZE, shadow_visibility, traced_shadow_visibility, wrong_shadow_fractions};
 pub use texture_demo::TextureDemo;
 pub use thin_film::GlslThinFilm;
 pub use timing::FrameTimes;
@@ -129,6 +133,19 @@ pub trait Demo: Sized + 'static {
         None
     }
 
+    /// The quality knobs `--set quality=auto:ERR` chooses among for the
+    /// scene of `knobs`; `None` (the default) where the demo has none.
+    fn quality_space(_knobs: &Knobs) -> Option<QualitySpace> {
+        None
+    }
+
+    /// The error of each of `candidates` (the knobs of `base` with one
+    /// candidate applied) against the technique's ground truth for the
+    /// scene of `base`: what automatic quality holds to the budget.
+    fn quality_errors(_ctx: &GpuContext, _base: &Knobs, _candidates: &[Knobs]) -> Result<Vec<f64>, DemoError> {
+        Err(DemoError::Usage(format!("demo {} has no automatic quality", Self::NAME)))
+    }
+
     /// Records one frame seen by `camera` into `encoder`, taking each
     /// pass's timestamp writes from `timer`.
     fn render(
@@ -160,6 +177,12 @@ pub fn main_for<D: Demo>() {
             return Ok(());
         }
         let knobs = knobs_for::<D>(&opts.sets)?;
+        if opts.quality.is_some() && D::quality_space(&knobs).is_none() {
+            return Err(DemoError::Usage(format!(
+                "demo {} has no automatic quality; set its knobs yourself (see --knobs), or drop quality=auto",
+                D::NAME
+            )));
+        }
         if opts.list_knobs {
             print!("{knobs}");
             return Ok(());

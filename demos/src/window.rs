@@ -11,7 +11,8 @@ use winit::keyboard::{Key, NamedKey};
 use winit::window::{Window, WindowId};
 
 const KEYS: &str = "keys: drag = orbit, wheel = zoom, Tab / Shift+Tab = select knob, \
-Up / Down (or + / -) = change it, R = reset knobs, Esc = quit";
+Up / Down (or + / -) = change it, R = reset knobs, A = automatic quality on / off \
+(with --set quality=auto:ERR), Esc = quit";
 
 struct Running<D: Demo> {
     window: Arc<Window>,
@@ -35,6 +36,9 @@ struct App<D: Demo> {
     error: Option<DemoError>,
     times: FrameTimes,
     frames_drawn: u32,
+    /// The knobs as they were before automatic quality was switched on
+    /// (the A key), to go back to when it is switched off.
+    manual: Option<Knobs>,
 }
 
 fn depth_view(ctx: &GpuContext, w: u32, h: u32) -> wgpu::TextureView {
@@ -125,6 +129,7 @@ impl<D: Demo> App<D> {
                 "+" | "=" => self.knobs.nudge(self.selected, 1),
                 "-" | "_" => self.knobs.nudge(self.selected, -1),
                 "r" | "R" => self.knobs.reset(),
+                "a" | "A" => self.toggle_auto()?,
                 _ => {}
             },
             _ => {}
@@ -135,6 +140,42 @@ impl<D: Demo> App<D> {
                 r.demo.knobs_changed(&mut self.knobs)?;
                 r.window.request_redraw();
             }
+        }
+        Ok(())
+    }
+
+    fn start_auto(&mut self) -> Result<(), DemoError> {
+        self.toggle_auto()?;
+        if let Some(r) = self.running.as_mut() {
+            r.demo.knobs_changed(&mut self.knobs)?;
+        }
+        Ok(())
+    }
+
+    /// The A key: the cheapest setting within the budget for the scene as
+    /// the knobs now describe it, or back to the knobs from before.
+    fn toggle_auto(&mut self) -> Result<(), DemoError> {
+        if let Some(manual) = self.manual.take() {
+            self.knobs = manual;
+            println!("{}: automatic quality off", D::NAME);
+            return Ok(());
+        }
+        let (Some(budget), Some(space)) = (self.opts.quality, D::quality_space(&self.knobs)) else {
+            let why = if D::quality_space(&self.knobs).is_some() {
+                "start it with --set quality=auto:ERR to give the error budget"
+            } else {
+                "this demo has no quality knobs to choose"
+            };
+            println!("{}: automatic quality: {why}", D::NAME);
+            return Ok(());
+        };
+        let Some(r) = self.running.as_ref() else { return Ok(()) };
+        println!("{}: measuring the quality sweep on this scene (cached for next time)...", D::NAME);
+        let choice = crate::choose::<D>(&r.ctx, &self.knobs, budget, (r.config.width, r.config.height))?;
+        print!("{}", choice.describe(D::NAME, budget, space.error));
+        self.manual = Some(self.knobs.clone());
+        for s in &choice.chosen.sets {
+            self.knobs.set(s)?;
         }
         Ok(())
     }
@@ -208,6 +249,13 @@ impl<D: Demo> ApplicationHandler for App<D> {
             Ok(r) => {
                 r.window.request_redraw();
                 self.running = Some(r);
+                // --set quality=auto:ERR starts with automatic quality on.
+                if self.opts.quality.is_some() {
+                    if let Err(e) = self.start_auto() {
+                        self.error = Some(e);
+                        event_loop.exit();
+                    }
+                }
             }
             Err(e) => {
                 self.error = Some(e);
@@ -240,6 +288,7 @@ pub fn run_window<D: Demo>(opts: &Options, knobs: Knobs) -> Result<(), DemoError
         error: None,
         times: FrameTimes::default(),
         frames_drawn: 0,
+        manual: None,
     };
     event_loop.run_app(&mut app).map_err(|e| DemoError::Window(e.to_string()))?;
     if let Some(e) = app.error {

@@ -11,10 +11,10 @@
 
 use super::interleaved_times;
 use crate::SeriesChart;
-use lucent_demos::{Demo, HwShadowMap, Knobs, SHADOW_TARGET, knobs_for, render_float, render_image};
+use lucent_demos::{Demo, HwShadowMap, Knobs, knobs_for, render_image};
 use lucent_eval::{ShadowErrors, Sweep, shadow_errors};
 use lucent_gpu::GpuContext;
-use lucent_reference::{DiscLight, Image, RenderSettings, light_visibility};
+use lucent_reference::{Image, RenderSettings};
 
 /// Image side of the error measurements.
 pub const SIZE: u32 = 384;
@@ -31,24 +31,17 @@ pub fn knobs(sets: &[String]) -> Result<Knobs, String> {
     knobs_for::<HwShadowMap>(sets).map_err(|e| e.to_string())
 }
 
-/// The shadow map's visibility in every pixel of the demo's initial view.
+/// The shadow map's visibility in every pixel of the demo's initial view
+/// (`lucent_demos::shadow_visibility`).
 pub fn gpu_visibility(ctx: &GpuContext, sets: &[String], size: u32) -> Result<Vec<f32>, String> {
-    let mut sets = sets.to_vec();
-    sets.push("view=visibility".into());
-    let rgba = render_float::<HwShadowMap>(ctx, &knobs(&sets)?, (size, size)).map_err(|e| e.to_string())?;
-    Ok(rgba.chunks_exact(4).map(|p| p[0]).collect())
+    lucent_demos::shadow_visibility(ctx, &knobs(sets)?, size).map_err(|e| e.to_string())
 }
 
-/// lucent-reference's visibility of the demo's light in the same pixels: a
-/// disc of `radius` facing the scene with `samples` rays, or (radius 0) the
-/// point light itself.
+/// lucent-reference's visibility of the demo's light in the same pixels
+/// (`lucent_demos::traced_shadow_visibility`): a disc of `radius` with
+/// `samples` rays, or (radius 0) the point light itself.
 pub fn reference_visibility(sets: &[String], size: u32, radius: f64, samples: u32) -> Result<Image, String> {
-    let knobs = knobs(sets)?;
-    let mut scene = HwShadowMap::scene(&knobs).map_err(|e| e.to_string())?;
-    scene.camera = HwShadowMap::initial_view().camera(1.0);
-    let center = HwShadowMap::light_position(&knobs).as_dvec3();
-    let light = DiscLight { center, axis: SHADOW_TARGET.as_dvec3() - center, radius, samples };
-    light_visibility(&scene, &RenderSettings::new(size, size), &light).map_err(|e| e.to_string())
+    lucent_demos::traced_shadow_visibility(&knobs(sets)?, size, radius, samples).map_err(|e| e.to_string())
 }
 
 /// lucent-reference's shadowed image under a light whose visibility is

@@ -1,0 +1,278 @@
+//! Automatic quality: `--set quality=auto:ERR` picks the cheapest setting of
+//! a demo's quality knobs whose error against the technique's ground truth
+//! is within ERR, for the scene the other knobs describe, on this adapter.
+//!
+//! The pick comes from a sweep measured on that scene (each candidate's
+//! error from [`Demo::quality_errors`], its frame cost timed in interleaved
+//! rounds with a 95% interval), never from a table written by hand. The
+//! sweep is cached on disk, keyed by demo, knobs, candidates, image size and
+//! adapter, so a second run with the same scene reads it instead of
+//! measuring again. "Cheapest" is lucent-eval's rule: a setting is faster
+//! than another only where their time intervals separate, so among settings
+//! that tie on time the one with less error is taken.
+
+use crate::{Demo, DemoError, Knobs, render_image};
+use lucent_eval::{Interval, Sweep};
+use lucent_gpu::GpuContext;
+use std::fmt::Write as _;
+use std::path::PathBuf;
+
+/// What a demo lets `quality=auto` choose among.
+#[derive(Clone, Debug, PartialEq)]
+pub struct QualitySpace {
+    /// The candidate settings, each a list of `knob=value` applied over the
+    /// user's knobs.
+    pub candidates: Vec<Vec<String>>,
+    /// What the error measures, for the printout.
+    pub error: &'static str,
+}
+
+/// Timing rounds per candidate: 9 is the fewest for which the interval
+/// from the second-smallest to the second-largest time holds the median
+/// with 95% confidence (96.1%), the charts' rule too.
+pub const ROUNDS: usize = 9;
+/// Frames per timed render; the first (pipeline compilation) is left out.
+pub const FRAMES: u32 = 3;
+/// Bumped when the measurement changes, so old caches are not read.
+const CACHE_FORMAT: &str = "lucent auto-quality sweep v1";
+
+/// One measured candidate.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Measured {
+    /// Its `knob=value` settings.
+    pub sets: Vec<String>,
+    /// Frame cost: median, and its 95% interval, in milliseconds.
+    pub ms: f64,
+    /// Lower end of the interval.
+    pub lo: f64,
+    /// Upper end.
+    pub hi: f64,
+    /// Error against the ground truth.
+    pub error: f64,
+}
+
+impl Measured {
+    fn label(&self) -> String {
+        self.sets.join(" ")
+    }
+}
+
+/// What `quality=auto:ERR` chose.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Choice {
+    /// The cheapest candidate within the budget.
+    pub chosen: Measured,
+    /// The next cheaper candidate on the Pareto front, whose error is over
+    /// the budget (none when the chosen one is the cheapest of all).
+    pub next_cheaper: Option<Measured>,
+    /// The whole sweep.
+    pub sweep: Vec<Measured>,
+    /// Whether the sweep was read from the cache.
+    pub cached: bool,
+    /// The cache file.
+    pub cache: PathBuf,
+}
+
+impl Choice {
+    /// The lines a demo prints about its choice.
+    pub fn describe(&self, demo: &str, budget: f64, what: &str) -> String {
+        let mut s = String::new();
+        let m = &self.chosen;
+        let _ = writeln!(
+            s,
+            "{demo}: quality=auto:{budget}: chose {}: error {:.3e} ({what}), frame {:.2} ms [{:.2}, {:.2}]",
+            m.label(),
+            m.error,
+            m.ms,
+            m.lo,
+            m.hi
+        );
+        match &self.next_cheaper {
+            Some(n) => {
+                let _ = writeln!(
+                    s,
+                    "{demo}: the next cheaper setting, {} ({:.2} ms), has error {:.3e}, over the budget",
+                    n.label(),
+                    n.ms,
+                    n.error
+                );
+            }
+            None => {
+                let _ = writeln!(s, "{demo}: no setting is surely cheaper (the faster ones tie with it within noise)");
+            }
+        }
+        let how = if self.cached { "read from" } else { "measured and written to" };
+        let _ = writeln!(s, "{demo}: the sweep of {} settings was {how} {}", self.sweep.len(), self.cache.display());
+        s
+    }
+}
+
+/// Splits `quality=auto:ERR` off the `--set` list.
+pub fn parse_quality(value: &str) -> Result<f64, DemoError> {
+    let bad = || {
+        DemoError::Usage(format!(
+            "--set quality={value}: expected auto:ERR with ERR the error budget, a number above 0 (such as auto:0.005)"
+        ))
+    };
+    let budget: f64 = value.strip_prefix("auto:").ok_or_else(bad)?.trim().parse().map_err(|_| bad())?;
+    if budget.is_finite() && budget > 0.0 { Ok(budget) } else { Err(bad()) }
+}
+
+/// Where sweeps are cached: `LUCENT_CACHE_DIR`, else the platform's cache
+/// folder (`$XDG_CACHE_HOME/lucent`, `~/.cache/lucent`), else the temp folder.
+pub fn cache_dir() -> PathBuf {
+    if let Some(dir) = std::env::var_os("LUCENT_CACHE_DIR") {
+        return PathBuf::from(dir);
+    }
+    if let Some(dir) = std::env::var_os("XDG_CACHE_HOME") {
+        return PathBuf::from(dir).join("lucent");
+    }
+    if let Some(home) = std::env::var_os("HOME") {
+        return PathBuf::from(home).join(".cache/lucent");
+    }
+    std::env::temp_dir().join("lucent-cache")
+}
+
+/// FNV-1a, 64 bits: a key that is the same on every run and every build
+/// (std's hashers promise neither).
+fn fnv1a(text: &str) -> u64 {
+    text.bytes().fold(0xcbf2_9ce4_8422_2325, |h, b| (h ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3))
+}
+
+fn parse_cache(text: &str) -> Option<Vec<Measured>> {
+    let mut lines = text.lines();
+    if lines.next()? != CACHE_FORMAT {
+        return None;
+    }
+    lines
+        .filter(|l| !l.trim().is_empty())
+        .map(|l| {
+            let f: Vec<&str> = l.split('\t').collect();
+            let [sets, ms, lo, hi, error] = f.as_slice() else { return None };
+            let num = |s: &str| s.parse::<f64>().ok().filter(|v| v.is_finite());
+            Some(Measured {
+                sets: sets.split(' ').map(String::from).collect(),
+                ms: num(ms)?,
+                lo: num(lo)?,
+                hi: num(hi)?,
+                error: num(error)?,
+            })
+        })
+        .collect()
+}
+
+fn write_cache(rows: &[Measured]) -> String {
+    let mut s = format!("{CACHE_FORMAT}\n");
+    for m in rows {
+        let _ = writeln!(s, "{}\t{}\t{}\t{}\t{}", m.label(), m.ms, m.lo, m.hi, m.error);
+    }
+    s
+}
+
+/// The knobs of `base` with `sets` applied over them.
+fn with_sets(base: &Knobs, sets: &[String]) -> Result<Knobs, DemoError> {
+    let mut k = base.clone();
+    for s in sets {
+        k.set(s)?;
+    }
+    Ok(k)
+}
+
+/// A frame's cost: the sum of its passes' GPU times where the adapter has
+/// timestamps, else the wall time from submit to idle.
+fn frame_ms<D: Demo>(ctx: &GpuContext, knobs: &Knobs, size: (u32, u32)) -> Result<f64, DemoError> {
+    let (_, times, passes) = render_image::<D>(ctx, knobs, size, FRAMES)?;
+    let gpu: Option<f64> = passes.iter().map(|p| times.pass_median_ms(p)).sum();
+    gpu.or_else(|| times.median_ms()).ok_or_else(|| DemoError::Usage("no frame time was measured".into()))
+}
+
+/// Measures every candidate of `space` on the scene of `base`: its error,
+/// then its frame cost at `size` in [`ROUNDS`] interleaved rounds.
+fn measure<D: Demo>(
+    ctx: &GpuContext,
+    base: &Knobs,
+    space: &QualitySpace,
+    size: (u32, u32),
+) -> Result<Vec<Measured>, DemoError> {
+    let knobs: Vec<Knobs> = space.candidates.iter().map(|c| with_sets(base, c)).collect::<Result<_, _>>()?;
+    let errors = D::quality_errors(ctx, base, &knobs)?;
+    if errors.len() != knobs.len() || errors.iter().any(|e| !e.is_finite()) {
+        return Err(DemoError::Usage(format!("{}: the quality errors are not one finite number per setting", D::NAME)));
+    }
+    let mut samples = vec![Vec::with_capacity(ROUNDS); knobs.len()];
+    for _ in 0..ROUNDS {
+        for (k, s) in knobs.iter().zip(&mut samples) {
+            s.push(frame_ms::<D>(ctx, k, size)?);
+        }
+    }
+    space
+        .candidates
+        .iter()
+        .zip(samples)
+        .zip(errors)
+        .map(|((sets, s), error)| {
+            let i = lucent_eval::median_interval(&s).ok_or_else(|| DemoError::Usage("no finite frame time".into()))?;
+            Ok(Measured { sets: sets.clone(), ms: i.median, lo: i.lo, hi: i.hi, error })
+        })
+        .collect()
+}
+
+/// The cheapest setting within `budget` among `rows`, and the next cheaper
+/// front setting that is over it.
+pub fn pick(rows: &[Measured], budget: f64) -> Option<(usize, Option<usize>)> {
+    let mut sweep = Sweep::new("auto", "auto", "error", "frame");
+    for m in rows {
+        let interval = Interval { median: m.ms, lo: m.lo, hi: m.hi, confidence: 0.95 };
+        sweep.push(m.label(), &[], interval, m.error);
+    }
+    let front = sweep.pareto_front();
+    let at = front.iter().position(|&i| rows[i].error <= budget)?;
+    Some((front[at], at.checked_sub(1).map(|p| front[p])))
+}
+
+/// Chooses the cheapest setting of `D`'s quality knobs within `budget` for
+/// the scene of `base`, at image `size`, measuring the sweep or reading it
+/// from the cache.
+pub fn choose<D: Demo>(ctx: &GpuContext, base: &Knobs, budget: f64, size: (u32, u32)) -> Result<Choice, DemoError> {
+    let space = D::quality_space(base).ok_or_else(|| {
+        DemoError::Usage(format!(
+            "demo {} has no automatic quality; set its knobs yourself (see --knobs), or drop quality=auto",
+            D::NAME
+        ))
+    })?;
+    let key_text = format!(
+        "{CACHE_FORMAT}\n{}\n{base}\n{:?}\n{}x{}\n{}",
+        D::NAME,
+        space.candidates,
+        size.0,
+        size.1,
+        ctx.describe()
+    );
+    let cache = cache_dir().join(format!("{}-{:016x}.tsv", D::NAME, fnv1a(&key_text)));
+    let read = std::fs::read_to_string(&cache).ok().and_then(|t| parse_cache(&t));
+    let (rows, cached) = match read.filter(|r| r.len() == space.candidates.len()) {
+        Some(rows) => (rows, true),
+        None => {
+            let rows = measure::<D>(ctx, base, &space, size)?;
+            // A cache that cannot be written costs the next run a sweep, not
+            // this one its result.
+            if std::fs::create_dir_all(cache.parent().unwrap_or(&cache)).is_ok() {
+                if let Err(e) = std::fs::write(&cache, write_cache(&rows)) {
+                    eprintln!("{}: cannot cache the quality sweep in {}: {e}", D::NAME, cache.display());
+                }
+            }
+            (rows, false)
+        }
+    };
+    let best = rows.iter().min_by(|a, b| a.error.total_cmp(&b.error)).expect("candidates are not empty");
+    let (chosen, next) = pick(&rows, budget).ok_or_else(|| {
+        DemoError::Usage(format!(
+            "quality=auto:{budget}: no setting of {} is within {budget} on this scene; the best, {}, has {} {:.3e}: raise the budget",
+            D::NAME,
+            best.label(),
+            space.error,
+            best.error
+        ))
+    })?;
+    Ok(Choice { chosen: rows[chosen].clone(), next_cheaper: next.map(|n| rows[n].clone()), sweep: rows, cached, cache })
+}

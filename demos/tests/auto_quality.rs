@@ -1,0 +1,129 @@
+//! Automatic quality (`--set quality=auto:ERR`): the pick is the cheapest
+//! setting within the budget in a sweep measured on the scene, its error is
+//! what the ground truth says, and a second run reads the cached sweep.
+
+use lucent_demos::{HwShadowMap, Measured, knobs_for, parse_quality, pick, wrong_shadow_fractions};
+use std::process::Command;
+
+fn row(sets: &str, ms: f64, lo: f64, hi: f64, error: f64) -> Measured {
+    Measured { sets: sets.split(' ').map(String::from).collect(), ms, lo, hi, error }
+}
+
+#[test]
+fn the_pick_is_the_cheapest_within_the_budget_by_the_interval_rule() {
+    let rows = [
+        row("q=1", 10.0, 9.0, 11.0, 0.05),
+        row("q=2", 20.0, 19.0, 21.0, 0.01),
+        // Ties with q=2 on time and has less error: q=2 is off the front.
+        row("q=3", 20.5, 18.5, 22.0, 0.004),
+        row("q=4", 40.0, 39.0, 41.0, 0.001),
+    ];
+    assert_eq!(pick(&rows, 0.1), Some((0, None)), "everything fits: the cheapest");
+    assert_eq!(pick(&rows, 0.02), Some((2, Some(0))), "q=2 ties with q=3, which has less error");
+    assert_eq!(pick(&rows, 0.002), Some((3, Some(2))));
+    assert_eq!(pick(&rows, 0.0001), None);
+}
+
+#[test]
+fn quality_budgets_are_checked() {
+    assert_eq!(parse_quality("auto:0.005").unwrap(), 0.005);
+    for bad in ["auto:", "auto:-1", "auto:0", "auto:nan", "best", "0.005"] {
+        let e = parse_quality(bad).unwrap_err().to_string();
+        assert!(e.contains("expected auto:ERR"), "{bad}: {e}");
+    }
+}
+
+fn run(cache: &std::path::Path, args: &[&str]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_hwshadowmap"))
+        .env("LUCENT_CACHE_DIR", cache)
+        .args(["--size", "256x256"])
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+/// The sweep a run printed that it wrote or read.
+fn sweep_of(stdout: &str) -> (std::path::PathBuf, Vec<Measured>) {
+    let path = stdout.lines().find_map(|l| l.split(" written to ").nth(1).or(l.split(" read from ").nth(1))).unwrap();
+    let path = std::path::PathBuf::from(path.trim());
+    let text = std::fs::read_to_string(&path).unwrap();
+    let rows = text
+        .lines()
+        .skip(1)
+        .map(|l| {
+            let f: Vec<&str> = l.split('\t').collect();
+            let n = |i: usize| f[i].parse::<f64>().unwrap();
+            row(f[0], n(1), n(2), n(3), n(4))
+        })
+        .collect();
+    (path, rows)
+}
+
+fn chosen(stdout: &str) -> String {
+    let line = stdout.lines().find(|l| l.contains(": chose ")).unwrap_or_else(|| panic!("no choice in {stdout}"));
+    line.split(": chose ").nth(1).unwrap().split(':').next().unwrap().to_string()
+}
+
+#[test]
+#[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
+fn gpu_hwshadowmap_picks_the_cheapest_map_within_the_budget_and_caches_the_sweep() {
+    let dir = std::env::temp_dir().join(format!("lucent-auto-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let png = dir.join("a.png");
+    std::fs::create_dir_all(&dir).unwrap();
+    let png = png.to_str().unwrap();
+
+    let first = run(&dir, &["--set", "quality=auto:0.005", "--out", png]);
+    assert!(first.status.success(), "{}", String::from_utf8_lossy(&first.stderr));
+    let out = String::from_utf8_lossy(&first.stdout).into_owned();
+    assert!(out.contains("measured and written to"), "{out}");
+    let (cache, rows) = sweep_of(&out);
+    assert_eq!(rows.len(), 20, "four map sizes by five filters");
+    let mut picked = Vec::new();
+    for (budget, args) in [(0.005, None), (0.0008, Some("quality=auto:0.0008"))] {
+        let text = match args {
+            None => out.clone(),
+            Some(q) => {
+                let again = run(&dir, &["--set", q, "--out", png]);
+                assert!(again.status.success(), "{}", String::from_utf8_lossy(&again.stderr));
+                String::from_utf8_lossy(&again.stdout).into_owned()
+            }
+        };
+        let label = chosen(&text);
+        let c = rows.iter().find(|r| r.sets.join(" ") == label).unwrap_or_else(|| panic!("{label} not in the sweep"));
+        assert!(c.error <= budget, "{label}: {} over {budget}", c.error);
+        // The cheapest: the interval rule's pick, and no setting within the
+        // budget is surely faster.
+        let (i, _) = pick(&rows, budget).unwrap();
+        assert_eq!(rows[i].sets, c.sets);
+        let faster = rows.iter().find(|r| r.error <= budget && r.hi < c.lo);
+        assert!(faster.is_none(), "{faster:?} is within {budget} and surely faster than {label}");
+        // Its error is the ground truth's: measured again, the same.
+        let sets: Vec<String> = c.sets.clone();
+        let knobs = knobs_for::<HwShadowMap>(&[]).unwrap();
+        let ctx = lucent_gpu::GpuContext::headless(&lucent_gpu::AdapterRequest::from_env().unwrap()).unwrap();
+        let candidate = knobs_for::<HwShadowMap>(&sets).unwrap();
+        let again = wrong_shadow_fractions(&ctx, &knobs, &[candidate]).unwrap()[0];
+        assert!((again - c.error).abs() < 1e-12, "{label}: {again} against the sweep's {}", c.error);
+        eprintln!("budget {budget}: {label}, error {:.2e}, {:.1} ms [{:.1}, {:.1}]", c.error, c.ms, c.lo, c.hi);
+        picked.push(c.error);
+    }
+    assert!(picked[1] <= picked[0], "a tighter budget never takes more error: {picked:?}");
+    let bytes = std::fs::read(&cache).unwrap();
+    let second = run(&dir, &["--set", "quality=auto:0.005", "--out", png]);
+    let out2 = String::from_utf8_lossy(&second.stdout).into_owned();
+    assert!(out2.contains(&format!("read from {}", cache.display())), "{out2}");
+    assert_eq!(chosen(&out2), chosen(&out));
+    assert_eq!(std::fs::read(&cache).unwrap(), bytes, "a cached sweep is not measured again");
+    // A budget nothing meets says what to do.
+    let none = run(&dir, &["--set", "quality=auto:1e-9", "--out", png]);
+    assert_eq!(none.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&none.stderr);
+    assert!(err.contains("no setting of hwshadowmap is within") && err.contains("raise the budget"), "{err}");
+    // A demo without quality knobs refuses it.
+    let shiny = Command::new(env!("CARGO_BIN_EXE_shiny")).args(["--set", "quality=auto:0.01", "--out", png]).output();
+    let shiny = shiny.unwrap();
+    assert_eq!(shiny.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&shiny.stderr).contains("has no automatic quality"));
+    std::fs::remove_dir_all(&dir).unwrap();
+}
