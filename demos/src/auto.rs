@@ -179,10 +179,11 @@ fn with_sets(base: &Knobs, sets: &[String]) -> Result<Knobs, DemoError> {
 }
 
 /// A frame's cost: the sum of its passes' GPU times where the adapter has
-/// timestamps, else the wall time from submit to idle.
-fn frame_ms<D: Demo>(ctx: &GpuContext, knobs: &Knobs, size: (u32, u32)) -> Result<f64, DemoError> {
+/// timestamps, else the wall time from submit to idle ([`Demo::quality_cost`]'s
+/// default).
+pub(crate) fn frame_ms<D: Demo>(ctx: &GpuContext, knobs: &Knobs, size: (u32, u32)) -> Result<f64, DemoError> {
     let (_, times, passes) = render_image::<D>(ctx, knobs, size, FRAMES)?;
-    let gpu: Option<f64> = passes.iter().map(|p| times.pass_median_ms(p)).sum();
+    let gpu: Option<f64> = if passes.is_empty() { None } else { passes.iter().map(|p| times.pass_median_ms(p)).sum() };
     gpu.or_else(|| times.median_ms()).ok_or_else(|| DemoError::Usage("no frame time was measured".into()))
 }
 
@@ -202,7 +203,7 @@ fn measure<D: Demo>(
     let mut samples = vec![Vec::with_capacity(ROUNDS); knobs.len()];
     for _ in 0..ROUNDS {
         for (k, s) in knobs.iter().zip(&mut samples) {
-            s.push(frame_ms::<D>(ctx, k, size)?);
+            s.push(D::quality_cost(ctx, k, size)?);
         }
     }
     space

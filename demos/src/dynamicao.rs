@@ -189,6 +189,39 @@ impl Demo for DynamicAo {
         Orbit { target: Vec3::new(-0.1, 0.1, 0.0), yaw: 0.25, pitch: 0.7, distance: 3.0, ..Orbit::default() }
     }
 
+    /// Each method at its quality knobs (the AO chart's, at the scene's
+    /// own detail, which is geometry rather than quality).
+    fn quality_space(_knobs: &Knobs) -> Option<crate::QualitySpace> {
+        let candidates = [
+            "method=disc passes=1",
+            "method=disc passes=2",
+            "method=disc passes=3",
+            "method=disc passes=1 ao_at=vertex",
+            "method=disc passes=2 ao_at=vertex",
+            "method=gtao slices=2 steps=4",
+            "method=gtao slices=4 steps=8",
+            "method=gtao slices=8 steps=16",
+        ];
+        let candidates = candidates.iter().map(|c| c.split(' ').map(String::from).collect()).collect();
+        Some(crate::QualitySpace { candidates, error: "mean absolute AO against the traced AO" })
+    }
+
+    fn quality_errors(ctx: &GpuContext, base: &Knobs, candidates: &[Knobs]) -> Result<Vec<f64>, DemoError> {
+        let size = crate::QUALITY_SIZE;
+        let reference = crate::traced_ao(base, size, crate::AO_REFERENCE_RAYS)?;
+        candidates
+            .iter()
+            .map(|k| {
+                let frame = Self::render_ao(ctx, k, (size, size))?;
+                Ok(crate::ao_error(&frame.ao, &frame.surface, &reference))
+            })
+            .collect()
+    }
+
+    fn quality_cost(ctx: &GpuContext, knobs: &Knobs, size: (u32, u32)) -> Result<f64, DemoError> {
+        crate::ao_cost(ctx, knobs, size)
+    }
+
     fn new(ctx: &GpuContext, format: wgpu::TextureFormat, knobs: &Knobs) -> Result<Self, DemoError> {
         let detail = knobs.int("detail") as u32;
         let scene = Self::scene(detail, knobs.float("time") as f32);

@@ -5,10 +5,12 @@
 //! scene from them, and records its passes. Techniques live in the library
 //! crates, so a demo stays a page of scene setup.
 
+mod ao_truth;
 mod auto;
 mod cli;
 mod depthoffield;
 mod dispersion;
+mod dof_truth;
 mod dynamicao;
 mod environment;
 mod envmap;
@@ -33,10 +35,12 @@ mod timing;
 mod view;
 mod window;
 
+pub use ao_truth::{AO_REFERENCE_RAYS, ao_cost, ao_error, traced_ao};
 pub use auto::{Choice, Measured, QualitySpace, cache_dir, choose, parse_quality, pick};
 pub use cli::{Options, usage};
 pub use depthoffield::DepthOfFieldDemo;
 pub use dispersion::GlslDispersion;
+pub use dof_truth::{DOF_REFERENCE_SAMPLES, depth_of_field_cost, depth_of_field_flip, traced_depth_of_field};
 pub use dynamicao::{AoFrame, DynamicAo, torus_pose};
 pub use environment::{
     CUBE_MAPS, CUBE_PRESET, CUBE_SIZE, add_skybox, environment_cube, inward_sphere, skybox_transform,
@@ -144,6 +148,13 @@ pub trait Demo: Sized + 'static {
     /// scene of `base`: what automatic quality holds to the budget.
     fn quality_errors(_ctx: &GpuContext, _base: &Knobs, _candidates: &[Knobs]) -> Result<Vec<f64>, DemoError> {
         Err(DemoError::Usage(format!("demo {} has no automatic quality", Self::NAME)))
+    }
+
+    /// What one frame of `knobs` at `size` costs, in milliseconds, for
+    /// automatic quality: by default the sum of its passes' GPU times where
+    /// the adapter has timestamps, else the wall time from submit to idle.
+    fn quality_cost(ctx: &GpuContext, knobs: &Knobs, size: (u32, u32)) -> Result<f64, DemoError> {
+        crate::auto::frame_ms::<Self>(ctx, knobs, size)
     }
 
     /// Records one frame seen by `camera` into `encoder`, taking each

@@ -18,7 +18,8 @@ usage: cargo xtask bench [--demos a,b,..] [--sizes 512,1024] [--backends vulkan,
 
   Runs each demo headless (--frames N --size S --backend B) once per round, round-robin over
   every configuration, and prints the median frame time of each with a 95% interval over
-  the rounds, and the GL/Vulkan ratio per demo and size.
+  the rounds, each demo's frame time over the sum of its passes' GPU times (the overhead
+  around its passes), and the GL/Vulkan ratio per demo and size.
   --against DIR  also runs the demo binaries in DIR (built from another commit, e.g.
                  `git worktree add ../old <rev>` and `cargo build -p lucent-demos --bins`
                  there) in the same rounds, and prints baseline/current ratios.
@@ -109,13 +110,37 @@ pub fn median_interval(values: &[f64]) -> (f64, f64, f64) {
     (median, v[lo], v[n - 1 - lo])
 }
 
+/// The frame-over-passes ratio above which a demo's overhead is to be
+/// found and removed, or explained.
+const OVERHEAD_LIMIT: f64 = 1.3;
+
 struct Config {
     demo: String,
     size: u32,
     backend: String,
 }
 
-fn frame_ms(bin: &Path, c: &Config, frames: u32, out: &Path) -> Result<f64, String> {
+/// One run of a demo: its median frame time (wall, submit to idle) and the
+/// sum of its passes' median GPU times, where the adapter has timestamps.
+struct Run {
+    frame_ms: f64,
+    passes_ms: Option<f64>,
+}
+
+/// Reads a demo's `--frames` report: "frame: median X ms ..." and one
+/// "PASS: median X ms GPU time ..." line per timed pass.
+fn parse_run(stdout: &str) -> Option<Run> {
+    let frame_ms = stdout.lines().find_map(|l| l.strip_prefix("frame: median ")?.split(' ').next()?.parse().ok())?;
+    let passes: Vec<f64> = stdout
+        .lines()
+        .filter(|l| l.contains(" ms GPU time"))
+        .filter_map(|l| l.split(": median ").nth(1)?.split(' ').next()?.parse().ok())
+        .collect();
+    let passes_ms = (!passes.is_empty()).then(|| passes.iter().sum());
+    Some(Run { frame_ms, passes_ms })
+}
+
+fn run_demo(bin: &Path, c: &Config, frames: u32, out: &Path) -> Result<Run, String> {
     let size = format!("{0}x{0}", c.size);
     let output = crate::with_mesa_runtime(Command::new(bin))
         .args(["--frames", &frames.to_string(), "--size", &size, "--backend", &c.backend, "--out"])
@@ -132,10 +157,7 @@ fn frame_ms(bin: &Path, c: &Config, frames: u32, out: &Path) -> Result<f64, Stri
             String::from_utf8_lossy(&output.stderr)
         ));
     }
-    stdout
-        .lines()
-        .find_map(|l| l.strip_prefix("frame: median ")?.split(' ').next()?.parse().ok())
-        .ok_or_else(|| format!("{} printed no frame time:\n{stdout}", bin.display()))
+    parse_run(&stdout).ok_or_else(|| format!("{} printed no frame time:\n{stdout}", bin.display()))
 }
 
 fn show(v: &[f64]) -> String {
@@ -167,8 +189,10 @@ pub fn run(root: &Path, args: &[String], demos: Vec<String>, cargo: Command) -> 
         .flat_map(|d| o.sizes.iter().map(move |&s| (d, s)))
         .flat_map(|(d, s)| o.backends.iter().map(move |b| Config { demo: d.clone(), size: s, backend: b.clone() }))
         .collect();
-    // times[config][build] = one median frame time per round.
+    // times[config][build] = one median frame time per round; over[config]
+    // = the current build's frame time over its passes' GPU time, per round.
     let mut times = vec![vec![Vec::new(); builds.len()]; configs.len()];
+    let mut over: Vec<Vec<f64>> = vec![Vec::new(); configs.len()];
     for round in 0..o.rounds {
         eprintln!("xtask bench: round {} of {}", round + 1, o.rounds);
         for (ci, c) in configs.iter().enumerate() {
@@ -178,11 +202,17 @@ pub fn run(root: &Path, args: &[String], demos: Vec<String>, cargo: Command) -> 
                 if round % 2 == 0 { (0..builds.len()).collect() } else { (0..builds.len()).rev().collect() };
             for bi in order {
                 let bin = builds[bi].1.join(&c.demo);
-                times[ci][bi].push(frame_ms(&bin, c, o.frames, &image)?);
+                let run = run_demo(&bin, c, o.frames, &image)?;
+                times[ci][bi].push(run.frame_ms);
+                if bi == builds.len() - 1 {
+                    if let Some(passes) = run.passes_ms.filter(|&p| p > 0.0) {
+                        over[ci].push(run.frame_ms / passes);
+                    }
+                }
             }
         }
     }
-    let mut csv = String::from("demo,size,backend,build,round,frame_ms\n");
+    let mut csv = String::from("demo,size,backend,build,round,frame_ms,frame_over_passes\n");
     println!(
         "frame time, ms: median over {} rounds [95% interval], each round the median of {} frames after the first",
         o.rounds,
@@ -193,13 +223,30 @@ pub fn run(root: &Path, args: &[String], demos: Vec<String>, cargo: Command) -> 
         for (bi, (name, _)) in builds.iter().enumerate() {
             line += &format!("  {name} {}", show(&times[ci][bi]));
             for (r, t) in times[ci][bi].iter().enumerate() {
-                csv += &format!("{},{},{},{name},{r},{t:.4}\n", c.demo, c.size, c.backend);
+                let ratio = if bi == builds.len() - 1 { over[ci].get(r).map(|v| format!("{v:.4}")) } else { None };
+                csv +=
+                    &format!("{},{},{},{name},{r},{t:.4},{}\n", c.demo, c.size, c.backend, ratio.unwrap_or_default());
             }
         }
         if builds.len() == 2 {
             line += &format!("  baseline/current {}", show(&ratios(&times[ci][0], &times[ci][1])));
         }
         println!("{line}");
+    }
+    println!(
+        "frame over its passes: the wall time from submit to idle over the sum of the passes' GPU times \
+         (timestamps), paired by round; 1 is a frame that costs only its passes, and what is above 1 is \
+         the work around them (uniform writes, encoding, submission, readback); above {OVERHEAD_LIMIT} is \
+         flagged"
+    );
+    for (ci, c) in configs.iter().enumerate() {
+        if over[ci].len() < 3 {
+            println!("{:<18} {:>4} {:<6}  no GPU timestamps for its passes", c.demo, c.size, c.backend);
+            continue;
+        }
+        let (m, _, _) = median_interval(&over[ci]);
+        let flag = if m > OVERHEAD_LIMIT { "  above the limit" } else { "" };
+        println!("{:<18} {:>4} {:<6}  {}{flag}", c.demo, c.size, c.backend, show(&over[ci]));
     }
     if let (Some(vk), Some(gl)) =
         (o.backends.iter().position(|b| b == "vulkan"), o.backends.iter().position(|b| b == "gl"))
@@ -220,7 +267,19 @@ pub fn run(root: &Path, args: &[String], demos: Vec<String>, cargo: Command) -> 
 
 #[cfg(test)]
 mod tests {
-    use super::median_interval;
+    use super::{median_interval, parse_run};
+
+    #[test]
+    fn a_report_gives_the_frame_and_the_sum_of_its_passes() {
+        let out = "shiny: wrote a.png\nshadow map: median 1.5 ms GPU time (timestamp queries) over 3 frames\n\
+                   eye: median 2.5 ms GPU time (timestamp queries) over 3 frames\n\
+                   frame: median 5.0 ms wall time from submit to idle over 3 frames\n";
+        let r = parse_run(out).unwrap();
+        assert_eq!((r.frame_ms, r.passes_ms), (5.0, Some(4.0)));
+        let bare = parse_run("eye: no GPU timestamps on this adapter\nframe: median 3.0 ms wall time\n").unwrap();
+        assert_eq!((bare.frame_ms, bare.passes_ms), (3.0, None));
+        assert!(parse_run("nothing").is_none());
+    }
 
     #[test]
     fn the_interval_is_the_binomial_order_statistics() {

@@ -7,27 +7,20 @@
 //! passes are compute.
 
 use super::{INTERVAL_ROUNDS, interleaved_intervals};
-use lucent_demos::{AoFrame, DynamicAo, knobs_for, render_image};
+use lucent_demos::{AoFrame, DynamicAo, knobs_for};
 use lucent_eval::Sweep;
 use lucent_gpu::GpuContext;
-use lucent_reference::{AoSettings, RenderSettings, ambient_occlusion};
 
 /// Image side.
 pub const SIZE: u32 = 256;
-/// Rays per pixel of the reference: its own noise is then about 0.002 in
-/// mean absolute AO, a fifth of the best method's error.
-pub const REFERENCE_RAYS: u32 = 1024;
+/// Rays per pixel of the reference (`lucent_demos::AO_REFERENCE_RAYS`).
+pub const REFERENCE_RAYS: u32 = lucent_demos::AO_REFERENCE_RAYS;
 
-/// The traced AO of the demo's first frame for `sets` at `size`, row by row.
+/// The traced AO of the demo's first frame for `sets` at `size`, row by row
+/// (`lucent_demos::traced_ao`).
 pub fn reference(sets: &[String], size: u32, rays: u32) -> Result<Vec<f32>, String> {
     let knobs = knobs_for::<DynamicAo>(sets).map_err(|e| e.to_string())?;
-    let scene = DynamicAo::first_frame_scene(&knobs, 1.0);
-    let settings = RenderSettings {
-        ao: Some(AoSettings { samples: rays, max_distance: knobs.float("max_distance") }),
-        ..RenderSettings::new(size, size)
-    };
-    let image = ambient_occlusion(&scene, &settings).map_err(|e| e.to_string())?;
-    Ok(image.linear.iter().map(|p| p[0]).collect())
+    lucent_demos::traced_ao(&knobs, size, rays).map_err(|e| e.to_string())
 }
 
 /// The demo's AO for `sets` at `size`.
@@ -47,15 +40,9 @@ pub fn grey(ao: &[f32], size: u32) -> image::RgbaImage {
 /// Mean absolute AO error over the surface pixels, and the FLIP mean of
 /// the two as grey images.
 pub fn error(frame: &AoFrame, reference: &[f32], size: u32) -> Result<(f64, f64), String> {
-    let (sum, n) = frame
-        .ao
-        .iter()
-        .zip(reference)
-        .zip(&frame.surface)
-        .filter(|(_, s)| **s)
-        .fold((0.0, 0usize), |(sum, n), ((a, r), _)| (sum + f64::from((a - r).abs()), n + 1));
+    let mean = lucent_demos::ao_error(&frame.ao, &frame.surface, reference);
     let flip = lucent_eval::flip(&grey(reference, size), &grey(&frame.ao, size)).map_err(|e| e.to_string())?;
-    Ok((sum / n.max(1) as f64, f64::from(flip.stats.mean)))
+    Ok((mean, f64::from(flip.stats.mean)))
 }
 
 /// Each method's settings the chart sweeps.
@@ -97,8 +84,7 @@ pub fn frame_times(
 ) -> Result<Vec<lucent_eval::Interval>, String> {
     interleaved_intervals(settings.len(), rounds, |i| {
         let knobs = knobs_for::<DynamicAo>(&settings[i].1).map_err(|e| e.to_string())?;
-        let (_, times, _) = render_image::<DynamicAo>(ctx, &knobs, (size, size), 4).map_err(|e| e.to_string())?;
-        times.median_ms().ok_or_else(|| "no frame time".to_string())
+        lucent_demos::ao_cost(ctx, &knobs, (size, size)).map_err(|e| e.to_string())
     })
 }
 

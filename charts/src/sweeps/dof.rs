@@ -4,39 +4,26 @@
 //! against the GPU time of the demo's passes at 256x256.
 
 use super::interleaved_times;
-use lucent_demos::{Demo, DepthOfFieldDemo, knobs_for, render_image};
+use lucent_demos::{DepthOfFieldDemo, knobs_for};
 use lucent_eval::Sweep;
 use lucent_gpu::GpuContext;
-use lucent_reference::{Background, Lens, RenderSettings, Uniform, glam::DVec3, render};
 
 /// Image side.
 pub const SIZE: u32 = 256;
 /// Lens and pixel samples per pixel of the reference.
-pub const REFERENCE_SAMPLES: u32 = 256;
+pub const REFERENCE_SAMPLES: u32 = lucent_demos::DOF_REFERENCE_SAMPLES;
 
-/// lucent-reference's render of the demo's scene through its lens for `sets`.
+/// lucent-reference's render of the demo's scene through its lens for `sets`
+/// (`lucent_demos::traced_depth_of_field`).
 pub fn reference(sets: &[String], samples: u32) -> Result<image::RgbaImage, String> {
     let knobs = knobs_for::<DepthOfFieldDemo>(sets).map_err(|e| e.to_string())?;
-    let lens = DepthOfFieldDemo::lens(&knobs).map_err(|e| e.to_string())?;
-    let mut scene = DepthOfFieldDemo::scene();
-    scene.camera = DepthOfFieldDemo::camera(&lens, &DepthOfFieldDemo::initial_view().camera(1.0));
-    let settings = RenderSettings {
-        // The forward pass has no shadows; the demo clears to this sky.
-        shadows: false,
-        background: Background::Color(DVec3::new(0.55, 0.65, 0.8)),
-        lens: Some(Lens { aperture_radius: lens.aperture_radius(), focus_distance: lens.focus_distance }),
-        samples_per_pixel: samples,
-        ..RenderSettings::new(SIZE, SIZE)
-    };
-    Ok(render(&scene, &settings, &Uniform(DVec3::ZERO)).map_err(|e| e.to_string())?.to_srgb8())
+    lucent_demos::traced_depth_of_field(&knobs, SIZE, samples).map_err(|e| e.to_string())
 }
 
 /// FLIP mean and 99th percentile of the demo's image for `sets` against `reference`.
 pub fn error(ctx: &GpuContext, sets: &[String], reference: &image::RgbaImage) -> Result<(f64, f64), String> {
     let knobs = knobs_for::<DepthOfFieldDemo>(sets).map_err(|e| e.to_string())?;
-    let (gpu, _, _) = render_image::<DepthOfFieldDemo>(ctx, &knobs, (SIZE, SIZE), 1).map_err(|e| e.to_string())?;
-    let s = lucent_eval::flip(reference, &gpu).map_err(|e| e.to_string())?.stats;
-    Ok((f64::from(s.mean), f64::from(s.p99)))
+    lucent_demos::depth_of_field_flip(ctx, &knobs, reference).map_err(|e| e.to_string())
 }
 
 /// The methods at their quality knobs.
@@ -64,23 +51,7 @@ pub fn run(ctx: &GpuContext) -> Result<Sweep, String> {
     .collect();
     let costs = interleaved_times(settings.len(), |i| {
         let knobs = knobs_for::<DepthOfFieldDemo>(&settings[i].1).map_err(|e| e.to_string())?;
-        let (_, times, passes) =
-            render_image::<DepthOfFieldDemo>(ctx, &knobs, (SIZE, SIZE), 3).map_err(|e| e.to_string())?;
-        // The accumulation times its first frame's scene and accumulate
-        // passes; each of its N frames costs the same.
-        let n = if settings[i].1.iter().any(|s| s == "method=accumulation") {
-            settings[i]
-                .1
-                .iter()
-                .find_map(|s| s.strip_prefix("samples="))
-                .and_then(|n| n.parse::<f64>().ok())
-                .unwrap_or(1.0)
-        } else {
-            1.0
-        };
-        let per_frame: f64 = passes.iter().filter(|p| **p != "present").filter_map(|p| times.pass_median_ms(p)).sum();
-        let present = times.pass_median_ms("present").unwrap_or(0.0);
-        Ok(per_frame * n + present)
+        lucent_demos::depth_of_field_cost(ctx, &knobs, (SIZE, SIZE)).map_err(|e| e.to_string())
     })?;
     for ((label, sets), ms) in settings.iter().zip(costs) {
         let (mean, p99) = error(ctx, sets, &reference)?;

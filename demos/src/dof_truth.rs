@@ -1,0 +1,51 @@
+//! The `depthoffield` demo against its ground truth: lucent-reference's
+//! thin lens (the same aperture `f / (2 N)` and focal plane, the same camera)
+//! traced with many lens and pixel samples, compared by FLIP. The depth of
+//! field chart and automatic quality both measure with these.
+
+use crate::{Demo, DemoError, DepthOfFieldDemo, Knobs, render_image};
+use lucent_gpu::GpuContext;
+use lucent_reference::{Background, Lens, RenderSettings, Uniform, glam::DVec3, render};
+
+/// Lens and pixel samples per pixel of the traced reference.
+pub const DOF_REFERENCE_SAMPLES: u32 = 256;
+
+/// lucent-reference's render of the demo's scene through the lens of
+/// `knobs`, `size` square, with `samples` lens and pixel samples per pixel.
+pub fn traced_depth_of_field(knobs: &Knobs, size: u32, samples: u32) -> Result<image::RgbaImage, DemoError> {
+    let lens = DepthOfFieldDemo::lens(knobs)?;
+    let mut scene = DepthOfFieldDemo::scene();
+    scene.camera = DepthOfFieldDemo::camera(&lens, &DepthOfFieldDemo::initial_view().camera(1.0));
+    let settings = RenderSettings {
+        // The forward pass has no shadows; the demo clears to this sky.
+        shadows: false,
+        background: Background::Color(DVec3::new(0.55, 0.65, 0.8)),
+        lens: Some(Lens { aperture_radius: lens.aperture_radius(), focus_distance: lens.focus_distance }),
+        samples_per_pixel: samples,
+        ..RenderSettings::new(size, size)
+    };
+    Ok(render(&scene, &settings, &Uniform(DVec3::ZERO))?.to_srgb8())
+}
+
+/// FLIP mean and 99th percentile of the demo's image for `knobs` against
+/// `reference` (of the same size).
+pub fn depth_of_field_flip(
+    ctx: &GpuContext,
+    knobs: &Knobs,
+    reference: &image::RgbaImage,
+) -> Result<(f64, f64), DemoError> {
+    let size = (reference.width(), reference.height());
+    let (gpu, _, _) = render_image::<DepthOfFieldDemo>(ctx, knobs, size, 1)?;
+    let s = lucent_eval::flip(reference, &gpu).map_err(|e| DemoError::Usage(format!("FLIP: {e}")))?.stats;
+    Ok((f64::from(s.mean), f64::from(s.p99)))
+}
+
+/// A frame's cost for `knobs`: its passes' GPU time, an accumulation's
+/// scene and accumulate passes once per accumulated frame (its first frame
+/// times them once; each of the N costs the same).
+pub fn depth_of_field_cost(ctx: &GpuContext, knobs: &Knobs, size: (u32, u32)) -> Result<f64, DemoError> {
+    let (_, times, passes) = render_image::<DepthOfFieldDemo>(ctx, knobs, size, 3)?;
+    let n = if knobs.choice("method") == "accumulation" { knobs.int("samples") as f64 } else { 1.0 };
+    let per_frame: f64 = passes.iter().filter(|p| **p != "present").filter_map(|p| times.pass_median_ms(p)).sum();
+    Ok(per_frame * n + times.pass_median_ms("present").unwrap_or(0.0))
+}
