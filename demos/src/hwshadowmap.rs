@@ -333,13 +333,18 @@ impl Demo for HwShadowMap {
         Orbit { target: Vec3::new(0.0, 0.4, 0.0), yaw: 0.7, pitch: 0.55, distance: 8.5, ..Orbit::default() }
     }
 
-    /// Map size and filter, the bias left as set: the hard-shadow chart's
-    /// settings for one scheme.
+    /// Map size, filter and bias scheme: the hard-shadow chart's settings.
     fn quality_space(_knobs: &Knobs) -> Option<QualitySpace> {
         let mut candidates = Vec::new();
-        for size in [256, 512, 1024, 2048] {
-            for filter in ["none", "hardware", "pcf3", "pcf5", "vsm"] {
-                candidates.push(vec![format!("map_size={size}"), format!("filter={filter}")]);
+        for bias in ["slope", "adaptive"] {
+            for size in [256, 512, 1024, 2048] {
+                for filter in ["none", "hardware", "pcf3", "pcf5", "vsm"] {
+                    candidates.push(vec![
+                        format!("map_size={size}"),
+                        format!("filter={filter}"),
+                        format!("bias={bias}"),
+                    ]);
+                }
             }
         }
         Some(QualitySpace { candidates, error: "the fraction of lit receivers in the wrong shadow state" })

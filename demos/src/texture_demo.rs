@@ -155,6 +155,20 @@ impl Demo for TextureDemo {
         Orbit { target: Vec3::new(0.0, 0.0, 0.0), pitch: 0.2, distance: 30.0, ..Orbit::default() }
     }
 
+    /// Filter and mipmaps: the mipmap chart's settings.
+    fn quality_space(_knobs: &Knobs) -> Option<crate::QualitySpace> {
+        let candidates = ["filter=nearest mipmaps=off", "filter=linear mipmaps=off", "filter=nearest mipmaps=on"];
+        let mut candidates: Vec<Vec<String>> =
+            candidates.iter().map(|c| c.split(' ').map(String::from).collect()).collect();
+        candidates.push(vec!["filter=linear".into(), "mipmaps=on".into()]);
+        Some(crate::QualitySpace { candidates, error: "FLIP mean against the 8x8-supersampled reference" })
+    }
+
+    fn quality_errors(ctx: &GpuContext, base: &Knobs, candidates: &[Knobs]) -> Result<Vec<f64>, DemoError> {
+        let reference = crate::supersampled_texture(ctx, base, crate::QUALITY_SIZE)?;
+        candidates.iter().map(|k| crate::texture_flip(ctx, k, &reference)).collect()
+    }
+
     fn new(ctx: &GpuContext, format: wgpu::TextureFormat, knobs: &Knobs) -> Result<Self, DemoError> {
         let view = ForwardView::new(ctx, format, Self::scene(knobs));
         let planes = vec![(knobs.float("tiling"), MeshId(0))];

@@ -127,6 +127,38 @@ pub fn front_rows(csv: &str) -> Option<Vec<[String; 4]>> {
     Some(rows)
 }
 
+/// The bench's rounds summarised per (demo, size, backend, build): the
+/// median frame time and the median frame-over-passes ratio.
+type BenchRow = ([String; 4], f64, Option<f64>);
+
+fn median(mut v: Vec<f64>) -> Option<f64> {
+    v.sort_by(f64::total_cmp);
+    let n = v.len();
+    (n > 0).then(|| if n % 2 == 1 { v[n / 2] } else { 0.5 * (v[n / 2 - 1] + v[n / 2]) })
+}
+
+/// Summarises `target/bench/frames.csv` (one row per round).
+pub fn bench_rows(csv: &str) -> Vec<BenchRow> {
+    let mut groups: Vec<([String; 4], Vec<f64>, Vec<f64>)> = Vec::new();
+    for line in csv.lines().skip(1).filter(|l| !l.trim().is_empty()) {
+        let f = csv_fields(line);
+        let get = |i: usize| f.get(i).cloned().unwrap_or_default();
+        let key = [get(0), get(1), get(2), get(3)];
+        let Ok(ms) = get(5).parse::<f64>() else { continue };
+        let ratio = get(6).parse::<f64>().ok();
+        let at = match groups.iter().position(|g| g.0 == key) {
+            Some(i) => i,
+            None => {
+                groups.push((key, Vec::new(), Vec::new()));
+                groups.len() - 1
+            }
+        };
+        groups[at].1.push(ms);
+        groups[at].2.extend(ratio);
+    }
+    groups.into_iter().filter_map(|(k, ms, r)| Some((k, median(ms)?, median(r)))).collect()
+}
+
 fn escape(s: &str) -> String {
     s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
 }
@@ -247,14 +279,23 @@ pub fn write(charts: &Path, goldens: &Path, bench_csv: &Path, out: &Path) -> Res
     html.push_str("</div>\n");
 
     if let Ok(bench) = std::fs::read_to_string(bench_csv) {
-        html.push_str("<h2 id=\"bench\">Demo frame times</h2>\n<p>From <code>cargo xtask bench</code>.</p>\n<table>\n");
-        for (i, line) in bench.lines().filter(|l| !l.trim().is_empty()).enumerate() {
-            let cell = if i == 0 { "th" } else { "td" };
-            html.push_str("<tr>");
-            for f in csv_fields(line) {
-                let _ = write!(html, "<{cell}>{}</{cell}>", escape(&f));
-            }
-            html.push_str("</tr>\n");
+        html.push_str(
+            "<h2 id=\"bench\">Demo frame times</h2>\n<p>From <code>cargo xtask bench</code>: each demo's median \
+             frame time over its rounds, and its frame time over the sum of its passes' GPU times (1 is a frame \
+             that costs only its passes).</p>\n<table>\n<tr><th>demo</th><th>size</th><th>backend</th>\
+             <th>build</th><th>frame ms</th><th>frame / passes</th></tr>\n",
+        );
+        for r in bench_rows(&bench) {
+            let _ = writeln!(
+                html,
+                "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{:.2}</td><td>{}</td></tr>",
+                escape(&r.0[0]),
+                escape(&r.0[1]),
+                escape(&r.0[2]),
+                escape(&r.0[3]),
+                r.1,
+                r.2.map_or("-".to_string(), |v| format!("{v:.2}"))
+            );
         }
         html.push_str("</table>\n");
     }
@@ -381,6 +422,17 @@ mod tests {
         let (loaded, all) = images_loaded(&chromium(&["--dump-dom"], &page));
         assert_eq!((loaded, all), (all - 1, charts.len() + goldens));
         std::fs::remove_dir_all(&out).unwrap();
+    }
+
+    #[test]
+    fn bench_rounds_are_summarised_per_demo() {
+        let csv = "demo,size,backend,build,round,frame_ms,frame_over_passes\n\
+                   shiny,512,vulkan,current,0,10.0,1.1\nshiny,512,vulkan,current,1,12.0,1.3\n\
+                   shiny,512,vulkan,current,2,11.0,1.2\ndiffuse,512,gl,current,0,5.0,\n";
+        let rows = bench_rows(csv);
+        assert_eq!(rows.len(), 2);
+        assert_eq!((rows[0].1, rows[0].2), (11.0, Some(1.2)));
+        assert_eq!((rows[1].0[0].as_str(), rows[1].2), ("diffuse", None));
     }
 
     #[test]

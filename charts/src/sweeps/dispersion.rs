@@ -30,17 +30,15 @@
 
 use super::interleaved_times;
 use image::RgbaImage;
-use lucent_demos::{GlslDispersion, environment_cube, knobs_for, render_image, skybox_transform};
+use lucent_demos::{GlslDispersion, knobs_for, render_image};
 use lucent_eval::{Sweep, flip};
 use lucent_gpu::GpuContext;
-use lucent_light::{dispersion_cauchy, dispersion_eta};
-use lucent_reference::{Background, CubeEnvironment, RenderSettings, Spectrum, render_spectral};
 
 /// The wavelength counts of the chart; 3 is the per-channel method.
 pub const COUNTS: [u32; 6] = [3, 4, 8, 16, 32, 64];
 /// The reference's wavelength step, nm: halving it changes the reference
 /// by a FLIP mean of [`run`]'s `reference_self` column.
-pub const REFERENCE_STEP_NM: f64 = 5.0;
+pub const REFERENCE_STEP_NM: f64 = lucent_demos::DISPERSION_STEP_NM;
 /// Image size of the sweep.
 pub const SIZE: u32 = 256;
 
@@ -51,19 +49,10 @@ pub fn sets(n: u32) -> Vec<String> {
 
 /// lucent-reference's spectral render of the demo's scene with the knob
 /// settings `sets` at `size`, every `step_nm`, tracing `max_depth` bounces
-/// (0: one interface).
+/// (0: one interface; `lucent_demos::traced_dispersion`).
 pub fn reference(sets: &[String], size: u32, step_nm: f64, max_depth: u32) -> Result<RgbaImage, String> {
     let knobs = knobs_for::<GlslDispersion>(sets).map_err(|e| e.to_string())?;
-    let mut scene = GlslDispersion::scene(&knobs).map_err(|e| e.to_string())?;
-    scene.objects[0].transform = skybox_transform(&scene.camera);
-    let cube = environment_cube(knobs.choice("cubemap")).map_err(|e| e.to_string())?;
-    let cauchy = dispersion_cauchy(glam::DVec3::from_array(knobs.color("eta")));
-    let glass = move |_: usize, _: f64, nm: f64| 1.0 / dispersion_eta(nm, cauchy);
-    let settings = RenderSettings { background: Background::Environment, max_depth, ..RenderSettings::new(size, size) };
-    let spectrum = Spectrum::cie_1931(step_nm).map_err(|e| e.to_string())?;
-    let image =
-        render_spectral(&scene, &settings, &CubeEnvironment(&cube), &spectrum, &glass).map_err(|e| e.to_string())?;
-    Ok(image.to_srgb8())
+    lucent_demos::traced_dispersion(&knobs, size, step_nm, max_depth).map_err(|e| e.to_string())
 }
 
 /// `dispersion`: FLIP mean against the one-interface spectral reference,

@@ -15,15 +15,14 @@
 //! their blur is a whole pixel wide and isotropic, the reference's is not.
 
 use super::interleaved_times;
-use lucent_demos::{Demo, FrameTarget, TextureDemo, knobs_for, render_image};
+use lucent_demos::{TextureDemo, knobs_for, render_image};
 use lucent_eval::{Sweep, flip};
-use lucent_gpu::{GpuContext, PassTimer, RenderTarget, read_texture, wgpu};
-use lucent_reference::srgb_encode;
+use lucent_gpu::GpuContext;
 
 /// Output size, and the reference's supersampling factor per axis.
 pub const SIZE: u32 = 256;
 /// Samples per output pixel along each axis in the reference.
-pub const SUPERSAMPLE: u32 = 8;
+pub const SUPERSAMPLE: u32 = lucent_demos::TEXTURE_SUPERSAMPLE;
 
 /// The swept settings: label and the `texture` demo's knobs.
 pub const SETTINGS: [(&str, [&str; 2]); 4] = [
@@ -35,35 +34,10 @@ pub const SETTINGS: [(&str, [&str; 2]); 4] = [
 
 /// The reference: the demo at `SIZE * SUPERSAMPLE` with trilinear
 /// mipmapping, in linear half floats, box-averaged to `SIZE` and encoded to
-/// sRGB 8-bit.
+/// sRGB 8-bit (`lucent_demos::supersampled_texture`).
 pub fn reference(ctx: &GpuContext) -> Result<image::RgbaImage, String> {
-    let big = SIZE * SUPERSAMPLE;
-    let knobs = knobs_for::<TextureDemo>(&["filter=linear".into(), "mipmaps=on".into()]).map_err(|e| e.to_string())?;
-    let target =
-        RenderTarget::with_format(ctx, big, big, wgpu::TextureFormat::Rgba16Float).map_err(|e| e.to_string())?;
-    let mut demo = TextureDemo::new(ctx, target.format(), &knobs).map_err(|e| e.to_string())?;
-    let frame =
-        FrameTarget { color: &target.color_view, format: target.format(), depth: &target.depth_view, size: (big, big) };
-    let mut encoder = ctx.device.create_command_encoder(&Default::default());
-    let camera = TextureDemo::initial_view().camera(1.0);
-    demo.render(ctx, &camera, &frame, &mut encoder, &mut PassTimer::new(ctx, 1)).map_err(|e| e.to_string())?;
-    ctx.queue.submit([encoder.finish()]);
-    let bytes = read_texture(ctx, &target.color).map_err(|e| e.to_string())?;
-    let halves: Vec<f32> =
-        bytes.chunks_exact(2).map(|c| half::f16::from_le_bytes([c[0], c[1]]).to_f32()).collect::<Vec<_>>();
-    let n = (SUPERSAMPLE * SUPERSAMPLE) as f32;
-    Ok(image::RgbaImage::from_fn(SIZE, SIZE, |x, y| {
-        let mut sum = [0.0f32; 3];
-        for j in 0..SUPERSAMPLE {
-            for i in 0..SUPERSAMPLE {
-                let p = (((y * SUPERSAMPLE + j) * big + x * SUPERSAMPLE + i) * 4) as usize;
-                for (c, s) in sum.iter_mut().enumerate() {
-                    *s += halves[p + c];
-                }
-            }
-        }
-        image::Rgba([srgb_encode(sum[0] / n), srgb_encode(sum[1] / n), srgb_encode(sum[2] / n), 255])
-    }))
+    let knobs = knobs_for::<TextureDemo>(&[]).map_err(|e| e.to_string())?;
+    lucent_demos::supersampled_texture(ctx, &knobs, SIZE).map_err(|e| e.to_string())
 }
 
 /// Median GPU time of the demo's forward pass at `SIZE` (11 frames, the

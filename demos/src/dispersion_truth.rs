@@ -1,0 +1,39 @@
+//! The `glsldispersion` demo against its ground truth: lucent-reference's
+//! spectral trace of the same glass (the same camera, mesh and cube map),
+//! one pass per wavelength with the glass's Cauchy index at it, coloured by
+//! the tabulated CIE 1931 functions, compared by FLIP. The dispersion chart
+//! and automatic quality both measure with these.
+
+use crate::{DemoError, GlslDispersion, Knobs, environment_cube, render_image, skybox_transform};
+use lucent_gpu::GpuContext;
+use lucent_light::{dispersion_cauchy, dispersion_eta};
+use lucent_reference::{Background, CubeEnvironment, RenderSettings, Spectrum, render_spectral};
+
+/// The reference's wavelength step, nm.
+pub const DISPERSION_STEP_NM: f64 = 5.0;
+
+/// lucent-reference's spectral render of the scene of `knobs` at `size`,
+/// every `step_nm`, tracing `max_depth` bounces (0: one interface, the
+/// demo's optics).
+pub fn traced_dispersion(
+    knobs: &Knobs,
+    size: u32,
+    step_nm: f64,
+    max_depth: u32,
+) -> Result<image::RgbaImage, DemoError> {
+    let mut scene = GlslDispersion::scene(knobs)?;
+    scene.objects[0].transform = skybox_transform(&scene.camera);
+    let cube = environment_cube(knobs.choice("cubemap"))?;
+    let cauchy = dispersion_cauchy(glam::DVec3::from_array(knobs.color("eta")));
+    let glass = move |_: usize, _: f64, nm: f64| 1.0 / dispersion_eta(nm, cauchy);
+    let settings = RenderSettings { background: Background::Environment, max_depth, ..RenderSettings::new(size, size) };
+    let spectrum = Spectrum::cie_1931(step_nm)?;
+    Ok(render_spectral(&scene, &settings, &CubeEnvironment(&cube), &spectrum, &glass)?.to_srgb8())
+}
+
+/// FLIP mean of the demo's image for `knobs` against `reference`.
+pub fn dispersion_flip(ctx: &GpuContext, knobs: &Knobs, reference: &image::RgbaImage) -> Result<f64, DemoError> {
+    let (gpu, _, _) = render_image::<GlslDispersion>(ctx, knobs, (reference.width(), reference.height()), 1)?;
+    let s = lucent_eval::flip(reference, &gpu).map_err(|e| DemoError::Usage(format!("FLIP: {e}")))?.stats;
+    Ok(f64::from(s.mean))
+}
