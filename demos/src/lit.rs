@@ -6,7 +6,7 @@ use crate::{Demo, DemoError, FrameTarget, KnobSpec, Knobs};
 use glam::{DVec3, Mat4, Quat, Vec3};
 use lucent_gpu::{GpuContext, PassTimer, wgpu};
 use lucent_light::{Material, Model};
-use lucent_scene::{Camera, Mesh, Object, Scene, Surface, WorldLight};
+use lucent_scene::{Camera, Mesh, Object, Scene, ScreenTolerance, Surface, WorldLight, pixels_per_unit};
 use std::marker::PhantomData;
 
 /// Knobs both demos share: the light rig and the surface colour.
@@ -47,18 +47,19 @@ fn light_rig(knobs: &Knobs) -> Vec<WorldLight> {
 /// A sphere on the left and a tilted torus on the right, shaded by `model`.
 fn lit_scene(model: Model, material: Material, knobs: &Knobs) -> Scene {
     let mut scene = Scene::new(Camera::looking_at(Vec3::new(0.0, 2.0, 6.0), Vec3::ZERO, 1.0));
-    let sphere = scene.add_mesh(Mesh::sphere(1.0, 48, 24));
-    let torus = scene.add_mesh(Mesh::torus(0.8, 0.32, 48, 24));
+    let sphere = scene.add_mesh(Mesh::sphere(SPHERE.0, 48, 24));
+    // What `LitDemo::tessellate` cuts for screens up to about 800 pixels tall.
+    let torus = scene.add_mesh(Mesh::torus(TORUS.0, TORUS.1, 48, 48));
     scene.objects.push(Object {
         mesh: sphere,
-        transform: Mat4::from_translation(Vec3::new(-1.2, 0.0, 0.0)),
+        transform: Mat4::from_translation(SPHERE.1),
         model,
         material,
         surface: Surface::Lit,
     });
     scene.objects.push(Object {
         mesh: torus,
-        transform: Mat4::from_rotation_translation(Quat::from_rotation_x(1.1), Vec3::new(1.3, 0.0, 0.0)),
+        transform: Mat4::from_rotation_translation(Quat::from_rotation_x(1.1), TORUS.2),
         model,
         material,
         surface: Surface::Lit,
@@ -134,7 +135,14 @@ impl LitRecipe for ShinyRecipe {
 pub struct LitDemo<R> {
     view: ForwardView,
     recipe: PhantomData<R>,
+    /// The sphere's and the torus's triangle counts as last cut for the
+    /// screen (see [`LitDemo::tessellate`]).
+    pub triangles: [usize; 2],
 }
+
+/// The sphere's radius and centre, the torus's radii and centre.
+const SPHERE: (f32, Vec3) = (1.0, Vec3::new(-1.2, 0.0, 0.0));
+const TORUS: (f32, f32, Vec3) = (0.8, 0.32, Vec3::new(1.3, 0.0, 0.0));
 
 /// The `diffuse` demo.
 pub type Diffuse = LitDemo<DiffuseRecipe>;
@@ -148,6 +156,28 @@ impl<R: LitRecipe> LitDemo<R> {
         let (model, material) = R::material(knobs)?;
         Ok(lit_scene(model, material, knobs))
     }
+
+    /// Cuts the sphere and the torus as finely as `camera` at a viewport
+    /// `height` pixels tall needs for their silhouettes to stay within half
+    /// a pixel of the true surfaces (`lucent_scene::ScreenTolerance`), and
+    /// uploads them where that changed: no finer than the screen shows,
+    /// nor coarser. Returns the triangle counts.
+    pub fn tessellate(&mut self, ctx: &GpuContext, camera: &Camera, height: u32) -> Result<[usize; 2], DemoError> {
+        let tol = ScreenTolerance::default();
+        let sphere = Mesh::sphere_on_screen(SPHERE.0, pixels_per_unit(camera, height, SPHERE.1, SPHERE.0), tol);
+        let outer = TORUS.0 + TORUS.1;
+        let torus = Mesh::torus_on_screen(TORUS.0, TORUS.1, pixels_per_unit(camera, height, TORUS.2, outer), tol);
+        for (i, mesh) in [sphere, torus].into_iter().enumerate() {
+            if self.view.scene.meshes[i].triangle_count() != mesh.triangle_count() {
+                if self.view.renderer.mesh(i).is_some() {
+                    self.view.renderer.replace_mesh(ctx, i, &mesh)?;
+                }
+                self.view.scene.meshes[i] = mesh;
+            }
+        }
+        self.triangles = [self.view.scene.meshes[0].triangle_count(), self.view.scene.meshes[1].triangle_count()];
+        Ok(self.triangles)
+    }
 }
 
 impl<R: LitRecipe> Demo for LitDemo<R> {
@@ -158,7 +188,7 @@ impl<R: LitRecipe> Demo for LitDemo<R> {
     }
 
     fn new(ctx: &GpuContext, format: wgpu::TextureFormat, knobs: &Knobs) -> Result<Self, DemoError> {
-        Ok(Self { view: ForwardView::new(ctx, format, Self::scene(knobs)?), recipe: PhantomData })
+        Ok(Self { view: ForwardView::new(ctx, format, Self::scene(knobs)?), recipe: PhantomData, triangles: [0; 2] })
     }
 
     /// Rebuilds lights and materials from the knobs; meshes stay uploaded.
@@ -185,6 +215,7 @@ impl<R: LitRecipe> Demo for LitDemo<R> {
         encoder: &mut wgpu::CommandEncoder,
         timer: &mut PassTimer,
     ) -> Result<(), DemoError> {
+        self.tessellate(ctx, camera, target.size.1)?;
         self.view.draw(ctx, camera, target, encoder, timer)
     }
 }

@@ -169,3 +169,40 @@ fn gpu_a_static_scene_redraws_no_persistent_target() {
     insta::assert_snapshot!("reflection_moving_third_frame", plan_text(moving.last_plan.as_ref().unwrap()));
     insta::assert_snapshot!("pbuffer_still_third_frame", plan_text(offscreen.last_plan.as_ref().unwrap()));
 }
+
+/// A mesh is cut no finer than its screen size needs: the lit demos' sphere
+/// and torus keep 48 segments (7.5 degrees between normals) up to the size
+/// where half a pixel of silhouette needs more, then grow with the screen;
+/// the counts per screen height are a snapshot, and a re-cut mesh is
+/// uploaded again and drawn.
+#[test]
+#[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
+fn gpu_the_lit_meshes_follow_their_screen_size() {
+    let ctx = GpuContext::headless(&AdapterRequest::from_env().unwrap()).unwrap_or_else(|e| panic!("needs a GPU: {e}"));
+    let knobs = knobs_for::<lucent_demos::Shiny>(&[]).unwrap();
+    let camera = lucent_demos::Shiny::initial_view().camera(1.0);
+    let mut demo = lucent_demos::Shiny::new(&ctx, wgpu::TextureFormat::Rgba8UnormSrgb, &knobs).unwrap();
+    let mut lines = Vec::new();
+    for height in [128u32, 256, 512, 1024, 2048, 4096] {
+        let [sphere, torus] = demo.tessellate(&ctx, &camera, height).unwrap();
+        lines.push(format!("{height} px: sphere {sphere} triangles, torus {torus}"));
+    }
+    insta::assert_snapshot!(lines.join("\n"));
+    let counts = |h| demo_counts(&ctx, h);
+    assert_eq!(counts(256), counts(512), "both within the normal step's 48 segments");
+    assert!(counts(2048)[0] > counts(512)[0] && counts(2048)[1] > counts(512)[1]);
+    // Drawn after a re-cut: a 1024 frame after a 256 one, through the renderer's re-upload.
+    let sets: Vec<String> = Vec::new();
+    let k = knobs_for::<lucent_demos::Shiny>(&sets).unwrap();
+    let (small, _, _) = lucent_demos::render_image::<lucent_demos::Shiny>(&ctx, &k, (256, 256), 1).unwrap();
+    let (big, _, _) = lucent_demos::render_image::<lucent_demos::Shiny>(&ctx, &k, (1600, 1600), 1).unwrap();
+    let lit = |img: &image::RgbaImage| img.pixels().filter(|p| p[0] > 100).count() as f64 / img.len() as f64 * 4.0;
+    assert!((lit(&small) - lit(&big)).abs() < 0.01, "the same coverage at both sizes: {} {}", lit(&small), lit(&big));
+}
+
+fn demo_counts(ctx: &GpuContext, height: u32) -> [usize; 2] {
+    let knobs = knobs_for::<lucent_demos::Shiny>(&[]).unwrap();
+    let camera = lucent_demos::Shiny::initial_view().camera(1.0);
+    let mut demo = lucent_demos::Shiny::new(ctx, wgpu::TextureFormat::Rgba8UnormSrgb, &knobs).unwrap();
+    demo.tessellate(ctx, &camera, height).unwrap()
+}

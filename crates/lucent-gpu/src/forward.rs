@@ -279,6 +279,17 @@ impl ForwardRenderer {
         self.meshes.get(index)
     }
 
+    /// Uploads `mesh` again as the scene's mesh `index`, for a scene that
+    /// replaced one of its meshes (re-tessellated for a new screen size):
+    /// [`Self::prepare`] uploads only meshes it has not seen, by index.
+    pub fn replace_mesh(&mut self, ctx: &GpuContext, index: usize, mesh: &lucent_scene::Mesh) -> Result<(), GpuError> {
+        let slot = self.meshes.get_mut(index).ok_or_else(|| {
+            GpuError::Scene(format!("replace_mesh: no mesh {index} was uploaded; call prepare with the scene first"))
+        })?;
+        *slot = GpuMesh::upload(ctx, mesh)?;
+        Ok(())
+    }
+
     /// Uploads what is new in `scene` and writes this frame's uniforms.
     pub fn prepare(&mut self, ctx: &GpuContext, scene: &Scene) -> Result<(), GpuError> {
         let lights = scene.eye_lights().map_err(|e| GpuError::Scene(e.to_string()))?;

@@ -26,6 +26,7 @@ mod procedural;
 mod repair;
 mod scene;
 mod tangents;
+mod tessellation;
 mod thin_lens;
 
 pub use camera::{CUBE_FACES, Camera};
@@ -38,6 +39,7 @@ pub use mesh::{Aabb, Mesh, Vertex};
 pub use procedural::MAX_DIVISIONS;
 pub use repair::Repairs;
 pub use scene::{MeshId, Object, Scene, ShadowLight, Slide, Surface, WorldLight};
+pub use tessellation::{ScreenTolerance, chord_error, pixels_per_unit};
 pub use thin_lens::{ThinLens, circle_of_confusion, concentric_disk};
 
 pub use glam;
