@@ -258,3 +258,26 @@ fn every_new_sweep_is_listed() {
         assert!(SWEEPS.iter().any(|s| s.name == name), "{name}");
     }
 }
+
+/// Automatic quality judges the thin-film demo's methods at its one
+/// thickness with the chart's ground truth: at a thickness of the chart's
+/// grid the two give the same error (RGB and spectral, which read no
+/// fringe table; the demo's table is its own).
+#[test]
+fn the_demos_film_error_is_the_charts_at_its_thickness() {
+    let grid = thicknesses();
+    let at = grid.iter().position(|&d| d == 500.0).unwrap();
+    for (method, sets) in [
+        (Method::Rgb, vec!["method=rgb"]),
+        (Method::Spectral(16), vec!["method=spectral", "wavelengths=16"]),
+        (Method::Spectral(128), vec!["method=spectral", "wavelengths=128"]),
+    ] {
+        let chart = errors(method, &fringe_table())[at];
+        let chart = chart.iter().sum::<f64>() / chart.len() as f64;
+        let mut sets: Vec<String> = sets.into_iter().map(String::from).collect();
+        sets.extend(["thickness=500".into(), "n_film=1.33".into(), "n_substrate=1".into()]);
+        let knobs = lucent_demos::knobs_for::<lucent_demos::GlslThinFilm>(&sets).unwrap();
+        let demo = lucent_demos::film_error(&knobs).unwrap();
+        assert!((demo - chart).abs() < 1e-9, "{method:?}: demo {demo}, chart {chart}");
+    }
+}

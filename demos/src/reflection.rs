@@ -203,6 +203,24 @@ impl Demo for Reflection {
         Orbit { pitch: 0.25, distance: 3.4, ..Orbit::default() }
     }
 
+    /// Face size and parallax correction: the reflection chart's settings.
+    /// (The update rate's error is temporal, a cube map some frames old;
+    /// the sweep judges one frame.)
+    fn quality_space(_knobs: &Knobs) -> Option<crate::QualitySpace> {
+        let mut candidates = Vec::new();
+        for parallax in ["off", "box"] {
+            for size in [32, 64, 128, 256, 512, 1024] {
+                candidates.push(vec![format!("face_size={size}"), format!("parallax={parallax}")]);
+            }
+        }
+        Some(crate::QualitySpace { candidates, error: "FLIP mean over the mirror against the traced room" })
+    }
+
+    fn quality_errors(ctx: &GpuContext, base: &Knobs, candidates: &[Knobs]) -> Result<Vec<f64>, DemoError> {
+        let traced = crate::traced_reflection(base, crate::QUALITY_SIZE)?;
+        candidates.iter().map(|k| crate::reflection_error(ctx, k, &traced)).collect()
+    }
+
     fn new(ctx: &GpuContext, format: wgpu::TextureFormat, knobs: &Knobs) -> Result<Self, DemoError> {
         let mut demo = Self {
             faces: (0..6).map(|_| ForwardRenderer::new(ctx, CUBE_FORMAT)).collect(),

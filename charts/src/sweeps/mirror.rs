@@ -28,13 +28,12 @@
 //! gives the forward pass's median GPU time).
 
 use crate::SeriesChart;
-use glam::{DVec2, DVec3, Mat3, Mat4, Quat, Vec3};
+use glam::{DVec3, Mat3, Mat4, Quat, Vec3};
 use image::RgbaImage;
 use lucent_demos::FrameTimes;
-use lucent_eval::flip;
 use lucent_gpu::{ForwardRenderer, GpuContext, GpuTexture, PassTimer, RenderTarget};
 use lucent_light::{ENV_FRAME_WORLD, Material, Model};
-use lucent_reference::{Background, CameraRays, Environment, RenderSettings, render};
+use lucent_reference::{Background, Environment, RenderSettings, render};
 use lucent_scene::{Camera, Mesh, Object, Scene, Surface, WorldLight};
 use lucent_texture::{CubeFace, CubeMap, Role, SamplerPreset, TexelFormat};
 use std::time::Instant;
@@ -153,17 +152,10 @@ pub fn mirror_scene(d: f32) -> Scene {
     scene
 }
 
-/// Which pixels see the mirror sphere well inside its silhouette.
+/// Which pixels see the mirror sphere well inside its silhouette
+/// (`lucent_demos::sphere_mask` at [`SIZE`]).
 pub fn sphere_mask(camera: &Camera, centre: Vec3, radius: f32) -> Result<Vec<bool>, String> {
-    let rays = CameraRays::new(camera, SIZE, SIZE, None).map_err(|e| e.to_string())?;
-    let (c, r) = (centre.as_dvec3(), f64::from(radius));
-    Ok((0..SIZE * SIZE)
-        .map(|i| {
-            let (o, d) = rays.world_ray(f64::from(i % SIZE) + 0.5, f64::from(i / SIZE) + 0.5, DVec2::ZERO);
-            let along = (c - o).dot(d);
-            along > 0.0 && ((c - o) - d * along).length() < 0.95 * r
-        })
-        .collect())
+    lucent_demos::sphere_mask(camera, SIZE, centre, radius).map_err(|e| e.to_string())
 }
 
 /// Draws `scene` with `cube` as the environment `frames` times; the last
@@ -205,15 +197,7 @@ pub fn traced_view(d: f32) -> Result<RgbaImage, String> {
 
 /// The FLIP mean over the sphere (see the module documentation).
 pub fn sphere_flip(reference: &RgbaImage, gpu: &RgbaImage, mask: &[bool]) -> Result<f64, String> {
-    let mut pasted = reference.clone();
-    for (i, (p, &m)) in pasted.pixels_mut().zip(mask).enumerate() {
-        if m {
-            *p = *gpu.get_pixel(i as u32 % SIZE, i as u32 / SIZE);
-        }
-    }
-    let covered = mask.iter().filter(|&&m| m).count() as f64 / mask.len() as f64;
-    let mean = f64::from(flip(reference, &pasted).map_err(|e| e.to_string())?.stats.mean);
-    Ok(mean / covered.max(1e-9))
+    lucent_demos::masked_flip(reference, gpu, mask).map_err(|e| e.to_string())
 }
 
 /// `mirror`: the FLIP mean over the sphere against the mirror's offset,
@@ -255,6 +239,8 @@ pub fn run(ctx: &GpuContext) -> Result<SeriesChart, String> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use glam::DVec2;
+    use lucent_reference::CameraRays;
 
     /// Image pixel (size - 1 - x, y) of a face camera looks along the
     /// direction `CubeMap::texel_direction` gives texel (x, y).

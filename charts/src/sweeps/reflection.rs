@@ -11,12 +11,11 @@
 //! six faces and the main pass), timed in interleaved rounds.
 
 use super::interleaved_times;
-use super::mirror::{SIZE, sphere_flip, sphere_mask};
+use super::mirror::{SIZE, sphere_flip};
 use glam::Vec3;
-use lucent_demos::{Demo, Reflection, knobs_for, render_image};
+use lucent_demos::{Reflection, knobs_for, render_image};
 use lucent_eval::Sweep;
 use lucent_gpu::GpuContext;
-use lucent_reference::{RenderSettings, Uniform, glam::DVec3, render};
 
 /// Face sizes swept.
 pub const FACE_SIZES: [u32; 6] = [32, 64, 128, 256, 512, 1024];
@@ -24,19 +23,11 @@ pub const FACE_SIZES: [u32; 6] = [32, 64, 128, 256, 512, 1024];
 /// with the orbit camera (3.4 behind it) still inside the room.
 pub const OFF_CENTRE: Vec3 = Vec3::new(2.0, 0.0, -1.5);
 
-fn camera(at: Vec3) -> lucent_scene::Camera {
-    let mut camera = Reflection::initial_view().camera(1.0);
-    camera.frame.origin += at;
-    camera
-}
-
 /// The ray-traced view of the mirror at `at` and which pixels are the sphere.
 fn reference(at: Vec3) -> Result<(image::RgbaImage, Vec<bool>), String> {
-    let mut scene = Reflection::scene(0.0, at, false);
-    scene.camera = camera(at);
-    let settings = RenderSettings { shadows: false, max_depth: 2, ..RenderSettings::new(SIZE, SIZE) };
-    let image = render(&scene, &settings, &Uniform(DVec3::ZERO)).map_err(|e| e.to_string())?.to_srgb8();
-    Ok((image, sphere_mask(&scene.camera, at, lucent_demos::reflection_mirror_radius())?))
+    let sets = [format!("mirror_x={}", at.x), format!("mirror_z={}", at.z)];
+    let knobs = knobs_for::<Reflection>(&sets).map_err(|e| e.to_string())?;
+    lucent_demos::traced_reflection(&knobs, SIZE).map_err(|e| e.to_string())
 }
 
 /// One chart: the mirror at `at`, every face size, parallax off and on.

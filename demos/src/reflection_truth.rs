@@ -1,0 +1,75 @@
+//! The `reflection` demo's live cube map against its ground truth:
+//! lucent-reference traces the same room with the sphere as a true mirror
+//! (`Surface::Mirror`, no shadows, as the forward pass has none), and the
+//! error is the FLIP mean over the mirror's pixels. The reflection and
+//! mirror charts and automatic quality all measure with these.
+
+use crate::{Demo, DemoError, Knobs, Reflection, reflection_mirror_radius, render_image};
+use glam::{DVec2, Vec3};
+use image::RgbaImage;
+use lucent_gpu::GpuContext;
+use lucent_reference::{CameraRays, RenderSettings, Uniform, glam::DVec3, render};
+use lucent_scene::Camera;
+
+/// Which of `size` x `size` pixels seen by `camera` look at the sphere
+/// of `radius` at `centre`, well inside its silhouette (95% of the radius,
+/// so that edge pixels, which mix the mirror and what is behind it, do not
+/// count).
+pub fn sphere_mask(camera: &Camera, size: u32, centre: Vec3, radius: f32) -> Result<Vec<bool>, DemoError> {
+    let rays = CameraRays::new(camera, size, size, None)?;
+    let (c, r) = (centre.as_dvec3(), f64::from(radius));
+    Ok((0..size * size)
+        .map(|i| {
+            let (o, d) = rays.world_ray(f64::from(i % size) + 0.5, f64::from(i / size) + 0.5, DVec2::ZERO);
+            let along = (c - o).dot(d);
+            along > 0.0 && ((c - o) - d * along).length() < 0.95 * r
+        })
+        .collect())
+}
+
+/// FLIP mean of `gpu` against `reference` over the `mask` pixels: the GPU's
+/// pixels pasted into the reference where the mask is set, the image's
+/// FLIP mean divided by the masked fraction.
+pub fn masked_flip(reference: &RgbaImage, gpu: &RgbaImage, mask: &[bool]) -> Result<f64, DemoError> {
+    let width = reference.width();
+    let mut pasted = reference.clone();
+    for (i, (p, &m)) in pasted.pixels_mut().zip(mask).enumerate() {
+        if m {
+            *p = *gpu.get_pixel(i as u32 % width, i as u32 / width);
+        }
+    }
+    let covered = mask.iter().filter(|&&m| m).count() as f64 / mask.len().max(1) as f64;
+    let stats = lucent_eval::flip(reference, &pasted).map_err(|e| DemoError::Usage(format!("FLIP: {e}")))?.stats;
+    Ok(f64::from(stats.mean) / covered.max(1e-9))
+}
+
+/// The mirror's centre the knobs put it at.
+fn mirror_at(knobs: &Knobs) -> Vec3 {
+    Vec3::new(knobs.float("mirror_x") as f32, 0.0, knobs.float("mirror_z") as f32)
+}
+
+/// The demo's first-frame camera for the mirror at `at` (the orbit circles
+/// the mirror).
+pub fn reflection_camera(at: Vec3) -> Camera {
+    let mut camera = Reflection::initial_view().camera(1.0);
+    camera.frame.origin += at;
+    camera
+}
+
+/// The traced first frame of the room of `knobs` at `size`, and which
+/// pixels are the mirror.
+pub fn traced_reflection(knobs: &Knobs, size: u32) -> Result<(RgbaImage, Vec<bool>), DemoError> {
+    let at = mirror_at(knobs);
+    let mut scene = Reflection::scene(0.0, at, false);
+    scene.camera = reflection_camera(at);
+    let settings = RenderSettings { shadows: false, max_depth: 2, ..RenderSettings::new(size, size) };
+    let image = render(&scene, &settings, &Uniform(DVec3::ZERO))?.to_srgb8();
+    Ok((image, sphere_mask(&scene.camera, size, at, reflection_mirror_radius())?))
+}
+
+/// The error of the demo's first frame for `knobs` against `traced`.
+pub fn reflection_error(ctx: &GpuContext, knobs: &Knobs, traced: &(RgbaImage, Vec<bool>)) -> Result<f64, DemoError> {
+    let size = (traced.0.width(), traced.0.height());
+    let (gpu, _, _) = render_image::<Reflection>(ctx, knobs, size, 1)?;
+    masked_flip(&traced.0, &gpu, &traced.1)
+}
