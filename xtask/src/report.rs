@@ -127,6 +127,18 @@ pub fn front_rows(csv: &str) -> Option<Vec<[String; 4]>> {
     Some(rows)
 }
 
+/// The error budgets each front row is chosen for: from its own error up
+/// to the error of the next faster row (rows by increasing time), so the
+/// fastest row takes every budget above its error.
+pub fn budget_ranges(rows: &[[String; 4]]) -> Vec<String> {
+    (0..rows.len())
+        .map(|i| match i.checked_sub(1) {
+            None => format!("&ge; {}", rows[i][3]),
+            Some(p) => format!("{} to {}", rows[i][3], rows[p][3]),
+        })
+        .collect()
+}
+
 /// The bench's rounds summarised per (demo, size, backend, build): the
 /// median frame time and the median frame-over-passes ratio.
 type BenchRow = ([String; 4], f64, Option<f64>);
@@ -208,9 +220,9 @@ pub fn write(charts: &Path, goldens: &Path, bench_csv: &Path, out: &Path) -> Res
     let _ = writeln!(
         html,
         "<p>Every technique's chart (time against error where the technique has quality knobs, with 95% \
-         intervals), the Pareto front of each sweep as a table (each front setting is the cheapest one for \
-         error budgets from its error up to the next faster setting's), and the {} golden images the tests \
-         compare against. Timings are from a software rasteriser unless the charts were made on a GPU: \
+         intervals), the Pareto front of each sweep as a table of the setting chosen for each range of error \
+         budgets (what <code>--set quality=auto:ERR</code> picks from the same kind of sweep on the scene at \
+         hand), and the {} golden images the tests compare against. Timings are from a software rasteriser unless the charts were made on a GPU: \
          compare them only within one chart.</p>",
         golden_files.len()
     );
@@ -246,14 +258,15 @@ pub fn write(charts: &Path, goldens: &Path, bench_csv: &Path, out: &Path) -> Res
         if let Some(rows) = front_rows(&csv) {
             let _ = writeln!(
                 fronts,
-                "<h3>{}</h3>\n<table>\n<tr><th>setting</th><th>median ms [95% interval]</th>\
-                 <th>counted per pixel</th><th>error</th></tr>",
+                "<h3>{}</h3>\n<table>\n<tr><th>chosen for error budgets</th><th>setting</th>\
+                 <th>median ms [95% interval]</th><th>counted per pixel</th><th>error</th></tr>",
                 escape(&c.name)
             );
-            for [setting, time, ops, err] in rows {
+            let budgets = budget_ranges(&rows);
+            for ([setting, time, ops, err], budget) in rows.into_iter().zip(budgets) {
                 let _ = writeln!(
                     fronts,
-                    "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
+                    "<tr><td>{budget}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
                     escape(&setting),
                     escape(&time),
                     escape(&ops),
@@ -382,6 +395,7 @@ mod tests {
         assert_eq!(rows[0], ["fast", "1.00 [0.90, 1.10]", "10 ops + 1.0 fetches", "0.5000"].map(String::from));
         assert_eq!(rows[1][0], "best");
         assert!(front_rows("series,x,y\na,1,2\n").is_none(), "a series chart has no front");
+        assert_eq!(budget_ranges(&rows), ["&ge; 0.5000", "0.0100 to 0.5000"]);
     }
 
     /// The page built from the committed charts lists every chart of
