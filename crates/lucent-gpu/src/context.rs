@@ -196,6 +196,12 @@ impl GpuContext {
         }
     }
 
+    /// Whether the device was lost, after a poll that lets wgpu report it.
+    fn is_lost(&self) -> bool {
+        let _ = self.device.poll(wgpu::PollType::Poll);
+        self.faults.lost.lock().ok().is_some_and(|l| l.is_some())
+    }
+
     /// Runs `f` inside a validation error scope, turning wgpu's validation
     /// errors (which would otherwise panic) into [`GpuError::Validation`].
     pub fn checked<T>(&self, what: &str, f: impl FnOnce(&wgpu::Device) -> T) -> Result<T, GpuError> {
@@ -208,6 +214,12 @@ impl GpuContext {
         let second = pollster::block_on(internal.pop());
         match first.or(second) {
             None => Ok(value),
+            // On a lost device every object is invalid: say what happened
+            // rather than what it broke (a poll runs the lost callback).
+            Some(_) if self.is_lost() => {
+                let reason = self.faults.lost.lock().ok().and_then(|l| l.clone()).unwrap_or_default();
+                Err(GpuError::DeviceLost { reason })
+            }
             Some(e) => Err(GpuError::Validation { what: what.to_string(), message: e.to_string() }),
         }
     }

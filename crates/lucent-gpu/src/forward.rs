@@ -64,6 +64,9 @@ pub struct ForwardRenderer {
     lights: wgpu::Buffer,
     frame_group: wgpu::BindGroup,
     meshes: Vec<GpuMesh>,
+    /// What each uploaded mesh was ([`crate::mesh::fingerprint`]), to refuse
+    /// a scene whose mesh at that index is another.
+    mesh_keys: Vec<u64>,
     objects: Vec<ObjectSlot>,
     /// Clear colour (linear RGB).
     pub background: wgpu::Color,
@@ -138,6 +141,7 @@ impl ForwardRenderer {
             lights,
             frame_group,
             meshes: Vec::new(),
+            mesh_keys: Vec::new(),
             objects: Vec::new(),
             background: wgpu::Color { r: 0.02, g: 0.02, b: 0.03, a: 1.0 },
             keep_depth: false,
@@ -287,6 +291,7 @@ impl ForwardRenderer {
             GpuError::Scene(format!("replace_mesh: no mesh {index} was uploaded; call prepare with the scene first"))
         })?;
         *slot = GpuMesh::upload(ctx, mesh)?;
+        self.mesh_keys[index] = crate::mesh::fingerprint(mesh);
         Ok(())
     }
 
@@ -294,9 +299,22 @@ impl ForwardRenderer {
     pub fn prepare(&mut self, ctx: &GpuContext, scene: &Scene) -> Result<(), GpuError> {
         let lights = scene.eye_lights().map_err(|e| GpuError::Scene(e.to_string()))?;
         self.shadow = lucent_light::shadow_pipeline_constants(&lights);
-        // Meshes are immutable once added to a scene, so only new ones move.
+        // Meshes are immutable once added to a scene, so only new ones move;
+        // one the renderer has under the same index must be the same mesh,
+        // or it would draw the other scene's.
+        for (i, (mesh, key)) in scene.meshes.iter().zip(&self.mesh_keys).enumerate() {
+            if crate::mesh::fingerprint(mesh) != *key {
+                return Err(GpuError::Scene(format!(
+                    "mesh {i} ({}) is not the mesh this renderer uploaded as mesh {i}: it was made for another \
+                     scene or changed since; draw each scene with its own ForwardRenderer, or call replace_mesh \
+                     after changing a mesh",
+                    mesh.name
+                )));
+            }
+        }
         for mesh in &scene.meshes[self.meshes.len().min(scene.meshes.len())..] {
             self.meshes.push(GpuMesh::upload(ctx, mesh)?);
+            self.mesh_keys.push(crate::mesh::fingerprint(mesh));
         }
         for (i, object) in scene.objects.iter().enumerate() {
             object.material.validate().map_err(|e| {

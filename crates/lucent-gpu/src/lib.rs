@@ -46,7 +46,7 @@ pub use dof::{
 };
 pub use error::GpuError;
 pub use forward::{ForwardRenderer, ObjectUniforms};
-pub use mesh::{GpuMesh, VERTEX_LAYOUT};
+pub use mesh::{GpuMesh, VERTEX_LAYOUT, check_fits, fingerprint};
 pub use probe::{GpuSurface, ModelSample, evaluate_model};
 pub use shadow::{DepthBias, DepthMapView, MomentBlur, SHADOW_WGSL, ShadowPass};
 pub use target::{

@@ -22,13 +22,21 @@ pub struct GpuMesh {
 }
 
 impl GpuMesh {
-    /// Validates and uploads `mesh`.
+    /// Validates and uploads `mesh`: a mesh whose buffers would exceed the
+    /// device's `max_buffer_size` is an error naming the mesh and the
+    /// limit, and the buffers are made inside an error scope.
     pub fn upload(ctx: &GpuContext, mesh: &Mesh) -> Result<Self, GpuError> {
         mesh.validate().map_err(|e| GpuError::Scene(e.to_string()))?;
         let index_count = u32::try_from(mesh.indices.len())
             .map_err(|_| GpuError::Scene(format!("mesh {} has more than 2^32 indices", mesh.name)))?;
-        let vertices = ctx.buffer_with(&mesh.name, bytemuck::cast_slice(&mesh.vertices), wgpu::BufferUsages::VERTEX);
-        let indices = ctx.buffer_with(&mesh.name, bytemuck::cast_slice(&mesh.indices), wgpu::BufferUsages::INDEX);
+        check_fits(mesh, ctx.device.limits().max_buffer_size)?;
+        let what = format!("uploading mesh {}", mesh.name);
+        let (vertices, indices) = ctx.checked(&what, |_| {
+            let vertices =
+                ctx.buffer_with(&mesh.name, bytemuck::cast_slice(&mesh.vertices), wgpu::BufferUsages::VERTEX);
+            let indices = ctx.buffer_with(&mesh.name, bytemuck::cast_slice(&mesh.indices), wgpu::BufferUsages::INDEX);
+            (vertices, indices)
+        })?;
         Ok(Self { vertices, indices, index_count })
     }
 
@@ -38,4 +46,46 @@ impl GpuMesh {
         pass.set_index_buffer(self.indices.slice(..), wgpu::IndexFormat::Uint32);
         pass.draw_indexed(0..self.index_count, 0, 0..1);
     }
+}
+
+/// Whether `mesh`'s vertex and index buffers fit a device whose largest
+/// buffer is `max_buffer_size` bytes.
+pub fn check_fits(mesh: &Mesh, max_buffer_size: u64) -> Result<(), GpuError> {
+    let vertex_bytes = (mesh.vertices.len() as u64).saturating_mul(std::mem::size_of::<Vertex>() as u64);
+    let index_bytes = (mesh.indices.len() as u64).saturating_mul(4);
+    for (what, bytes) in [("vertex", vertex_bytes), ("index", index_bytes)] {
+        if bytes > max_buffer_size {
+            return Err(GpuError::Scene(format!(
+                "mesh {}: its {what} buffer would be {bytes} bytes, over this device's max_buffer_size of \
+                 {max_buffer_size}; split the mesh or simplify it",
+                mesh.name
+            )));
+        }
+    }
+    Ok(())
+}
+
+/// A cheap fingerprint of `mesh`'s content: its counts, and the bits of up
+/// to 64 vertices and 64 indices spread over it. Two meshes that differ in
+/// size, or anywhere a sample falls, differ; the forward renderer compares
+/// it each frame to see that a scene's mesh is the one it uploaded.
+pub fn fingerprint(mesh: &Mesh) -> u64 {
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    let mut eat = |v: u64| {
+        for b in v.to_le_bytes() {
+            h = (h ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3);
+        }
+    };
+    eat(mesh.vertices.len() as u64);
+    eat(mesh.indices.len() as u64);
+    let step = |n: usize| (n / 64).max(1);
+    for v in mesh.vertices.iter().step_by(step(mesh.vertices.len())) {
+        for x in v.position.iter().chain(&v.normal).chain(&v.uv) {
+            eat(u64::from(x.to_bits()));
+        }
+    }
+    for &i in mesh.indices.iter().step_by(step(mesh.indices.len())) {
+        eat(u64::from(i));
+    }
+    h
 }

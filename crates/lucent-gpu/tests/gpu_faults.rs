@@ -77,3 +77,49 @@ fn gpu_an_invalid_material_is_refused_by_the_forward_renderer() {
     let e = renderer.prepare(&ctx, &scene).unwrap_err().to_string();
     assert!(e.contains("object 1 has an invalid material"), "{e}");
 }
+
+/// One renderer, two scenes: the second scene's mesh 0 is another mesh, so
+/// drawing it with the meshes the renderer uploaded for the first would be
+/// the wrong image; it is an error naming the mesh instead. Re-uploading it
+/// (`replace_mesh`) or a renderer per scene draws it.
+#[test]
+#[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
+fn gpu_a_scene_the_renderer_did_not_upload_is_refused_not_drawn_wrong() {
+    use lucent_scene::{Camera, Mesh, Object, Scene, glam::Vec3};
+    let ctx = ctx();
+    let scene_with = |mesh: Mesh| {
+        let mut scene = Scene::new(Camera::looking_at(Vec3::new(0.0, 0.0, 3.0), Vec3::ZERO, 1.0));
+        let id = scene.add_mesh(mesh);
+        scene.objects.push(Object::new(id));
+        scene
+    };
+    let (cube, ball) = (scene_with(Mesh::cube(1.0)), scene_with(Mesh::sphere(0.8, 24, 12)));
+    let target = RenderTarget::new(&ctx, 32, 32).unwrap();
+    let mut renderer = lucent_gpu::ForwardRenderer::new(&ctx, target.format());
+    let first = renderer.render_to_image(&ctx, &cube, &target).unwrap();
+    let e = renderer.render_to_image(&ctx, &ball, &target).unwrap_err().to_string();
+    assert!(e.contains("mesh 0 (sphere) is not the mesh this renderer uploaded"), "{e}");
+    // The same scene again, and a copy of it, are the same meshes.
+    renderer.render_to_image(&ctx, &cube, &target).unwrap();
+    renderer.render_to_image(&ctx, &cube.clone(), &target).unwrap();
+    // Told of the change, the renderer draws the ball; so does a fresh one.
+    renderer.replace_mesh(&ctx, 0, &ball.meshes[0]).unwrap();
+    let replaced = renderer.render_to_image(&ctx, &ball, &target).unwrap();
+    let fresh = lucent_gpu::ForwardRenderer::new(&ctx, target.format()).render_to_image(&ctx, &ball, &target).unwrap();
+    assert_eq!(replaced, fresh);
+    assert_ne!(replaced, first);
+    // A mesh edited in place is caught too.
+    let mut edited = ball.clone();
+    edited.meshes[0].vertices[0].position[0] += 0.1;
+    assert!(renderer.render_to_image(&ctx, &edited, &target).is_err());
+}
+
+#[test]
+fn a_mesh_over_the_buffer_limit_is_an_error_naming_it() {
+    let mesh = lucent_scene::Mesh::sphere(1.0, 32, 16);
+    let bytes = mesh.vertices.len() as u64 * std::mem::size_of::<lucent_scene::Vertex>() as u64;
+    assert!(lucent_gpu::check_fits(&mesh, bytes).is_ok());
+    let e = lucent_gpu::check_fits(&mesh, bytes - 1).unwrap_err().to_string();
+    assert!(e.contains("mesh sphere") && e.contains("max_buffer_size") && e.contains("split the mesh"), "{e}");
+    assert!(lucent_gpu::fingerprint(&mesh) != lucent_gpu::fingerprint(&lucent_scene::Mesh::sphere(1.0, 32, 17)));
+}
