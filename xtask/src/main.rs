@@ -10,7 +10,7 @@ mod fuzz;
 mod report;
 
 /// The crates with GPU tests, run again on every backend after the first.
-const GPU_CRATES: [&str; 3] = ["lucent-gpu", "lucent-demos", "lucent-charts"];
+const GPU_CRATES: [&str; 4] = ["lucent-gpu", "lucent-graph", "lucent-demos", "lucent-charts"];
 
 const CATALOG: &str = include_str!("../../demos/catalog.tsv");
 

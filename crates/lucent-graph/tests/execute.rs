@@ -70,6 +70,76 @@ fn gpu_culled_passes_do_not_record_and_textures_are_pooled() {
     }
 }
 
+/// Samples `cube` along -Y (the centre of face 3) into every pixel of
+/// `target`: how a test reads what a kept cube holds on every backend (wgpu
+/// 30's GL backend cannot copy out of a cube map).
+fn show_face_3(c: &mut PassContext<'_>, cube: lucent_graph::ResourceId, target: lucent_graph::ResourceId) {
+    const WGSL: &str = "
+@group(0) @binding(0) var cube: texture_cube<f32>;
+@group(0) @binding(1) var nearest: sampler;
+@vertex fn vs(@builtin(vertex_index) i: u32) -> @builtin(position) vec4<f32> {
+    let p = vec2<f32>(f32((i << 1u) & 2u), f32(i & 2u));
+    return vec4<f32>(p * 2.0 - 1.0, 0.0, 1.0);
+}
+@fragment fn fs() -> @location(0) vec4<f32> {
+    return textureSampleLevel(cube, nearest, vec3<f32>(0.0, -1.0, 0.0), 0.0);
+}";
+    let module = c.device.create_shader_module(wgpu::ShaderModuleDescriptor {
+        label: Some("show face 3"),
+        source: wgpu::ShaderSource::Wgsl(WGSL.into()),
+    });
+    let pipeline = c.device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+        label: Some("show face 3"),
+        layout: None,
+        vertex: wgpu::VertexState {
+            module: &module,
+            entry_point: Some("vs"),
+            compilation_options: Default::default(),
+            buffers: &[],
+        },
+        primitive: Default::default(),
+        depth_stencil: None,
+        multisample: Default::default(),
+        fragment: Some(wgpu::FragmentState {
+            module: &module,
+            entry_point: Some("fs"),
+            compilation_options: Default::default(),
+            targets: &[Some(TextureFormat::Rgba8Unorm.into())],
+        }),
+        multiview_mask: None,
+        cache: None,
+    });
+    let sampler = c.device.create_sampler(&Default::default());
+    let group = c.device.create_bind_group(&wgpu::BindGroupDescriptor {
+        label: None,
+        layout: &pipeline.get_bind_group_layout(0),
+        entries: &[
+            wgpu::BindGroupEntry {
+                binding: 0,
+                resource: wgpu::BindingResource::TextureView(c.cube_view(cube).unwrap()),
+            },
+            wgpu::BindGroupEntry { binding: 1, resource: wgpu::BindingResource::Sampler(&sampler) },
+        ],
+    });
+    let view = c.view(target, Sub::All).unwrap().clone();
+    let mut pass = c.encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+        label: None,
+        color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+            view: &view,
+            depth_slice: None,
+            resolve_target: None,
+            ops: wgpu::Operations { load: wgpu::LoadOp::Clear(wgpu::Color::BLACK), store: wgpu::StoreOp::Store },
+        })],
+        depth_stencil_attachment: None,
+        timestamp_writes: None,
+        occlusion_query_set: None,
+        multiview_mask: None,
+    });
+    pass.set_pipeline(&pipeline);
+    pass.set_bind_group(0, &group, &[]);
+    pass.draw(0..3, 0..1);
+}
+
 #[test]
 #[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
 fn gpu_a_persistent_cube_is_drawn_once_and_kept() {
@@ -90,36 +160,20 @@ fn gpu_a_persistent_cube_is_drawn_once_and_kept() {
                 Ok(())
             });
         }
-        // Reading the whole cube needs every face; the copy of face 3 below
-        // shows what the cube holds.
-        g.pass("show").read(cube, Sub::All, Access::Sampled).read(cube, Sub::Face(3), Access::CopySrc).write(
-            screen,
-            Sub::All,
-            Access::CopyDst,
-        );
+        // Reading the whole cube needs every face; the pass shows face 3.
+        g.pass("show").read(cube, Sub::All, Access::Sampled).write(screen, Sub::All, Access::Color).record(move |c| {
+            show_face_3(c, cube, screen);
+            Ok(())
+        });
         let mut encoder = ctx.device.create_command_encoder(&Default::default());
         let before = faces_drawn.get();
         let plan = exec.run(g, &ctx.device, &ctx.queue, &mut encoder).unwrap();
-        // The copy is recorded outside the graph's closures here: the kept
-        // textures are reachable by name.
-        let (cube_tex, screen_tex) = (exec.texture("cube").unwrap().clone(), exec.texture("screen").unwrap().clone());
-        let mut ctx2 = encoder;
-        ctx2.copy_texture_to_texture(
-            wgpu::TexelCopyTextureInfo {
-                texture: &cube_tex,
-                mip_level: 0,
-                origin: wgpu::Origin3d { x: 0, y: 0, z: 3 },
-                aspect: wgpu::TextureAspect::All,
-            },
-            screen_tex.as_image_copy(),
-            wgpu::Extent3d { width: 8, height: 8, depth_or_array_layers: 1 },
-        );
-        ctx.queue.submit([ctx2.finish()]);
+        ctx.queue.submit([encoder.finish()]);
         exec.submitted();
         let drawn = faces_drawn.get() - before;
         let expected = if frame == 0 || key == 2 { 6 } else { 0 };
         assert_eq!(drawn, expected, "frame {frame}: {drawn} face passes ran\n{plan}");
-        let pixels = read_texture(&ctx, &screen_tex).unwrap();
+        let pixels = read_texture(&ctx, exec.texture("screen").unwrap()).unwrap();
         assert_eq!(&pixels[..4], &[255, 255, 0, 255], "frame {frame}: face 3 lost its content");
     }
 }
