@@ -7,12 +7,12 @@
 //! rounds with a 95% interval), never from a table written by hand. The
 //! sweep is cached on disk, keyed by demo, knobs, candidates, image size and
 //! adapter, so a second run with the same scene reads it instead of
-//! measuring again. "Cheapest" is lucent-eval's rule: a setting is faster
-//! than another only where their time intervals separate, so among settings
-//! that tie on time the one with less error is taken.
+//! measuring again. "Cheapest" respects the noise ([`pick`]): a setting
+//! is faster than another only where their time intervals separate, and
+//! among the settings that tie for cheapest the one with less error is
+//! taken.
 
 use crate::{Demo, DemoError, Knobs, render_image};
-use lucent_eval::{Interval, Sweep};
 use lucent_gpu::GpuContext;
 use std::fmt::Write as _;
 use std::path::PathBuf;
@@ -219,16 +219,27 @@ fn measure<D: Demo>(
 }
 
 /// The cheapest setting within `budget` among `rows`, and the next cheaper
-/// front setting that is over it.
+/// setting, which is over it.
+///
+/// "Cheapest" with noisy times: the settings within the budget that no
+/// other setting within the budget is surely faster than (its interval
+/// lying wholly below theirs) all tie for cheapest; of those the one with
+/// the least error is taken (accuracy for free), then the lowest median.
+/// So no setting within the budget is ever surely faster than the pick.
+/// The next cheaper setting is the slowest of those over the budget whose
+/// median is below the pick's.
 pub fn pick(rows: &[Measured], budget: f64) -> Option<(usize, Option<usize>)> {
-    let mut sweep = Sweep::new("auto", "auto", "error", "frame");
-    for m in rows {
-        let interval = Interval { median: m.ms, lo: m.lo, hi: m.hi, confidence: 0.95 };
-        sweep.push(m.label(), &[], interval, m.error);
-    }
-    let front = sweep.pareto_front();
-    let at = front.iter().position(|&i| rows[i].error <= budget)?;
-    Some((front[at], at.checked_sub(1).map(|p| front[p])))
+    let within: Vec<usize> = (0..rows.len()).filter(|&i| rows[i].error <= budget).collect();
+    let fastest_hi = within.iter().map(|&i| rows[i].hi).fold(f64::INFINITY, f64::min);
+    let chosen = within
+        .iter()
+        .copied()
+        .filter(|&i| rows[i].lo <= fastest_hi)
+        .min_by(|&a, &b| rows[a].error.total_cmp(&rows[b].error).then(rows[a].ms.total_cmp(&rows[b].ms)))?;
+    let next = (0..rows.len())
+        .filter(|&i| rows[i].error > budget && rows[i].ms < rows[chosen].ms)
+        .max_by(|&a, &b| rows[a].ms.total_cmp(&rows[b].ms));
+    Some((chosen, next))
 }
 
 /// Chooses the cheapest setting of `D`'s quality knobs within `budget` for

@@ -14,7 +14,7 @@ fn the_pick_is_the_cheapest_within_the_budget_by_the_interval_rule() {
     let rows = [
         row("q=1", 10.0, 9.0, 11.0, 0.05),
         row("q=2", 20.0, 19.0, 21.0, 0.01),
-        // Ties with q=2 on time and has less error: q=2 is off the front.
+        // Ties with q=2 on time and has less error: taken over it.
         row("q=3", 20.5, 18.5, 22.0, 0.004),
         row("q=4", 40.0, 39.0, 41.0, 0.001),
     ];
@@ -22,6 +22,12 @@ fn the_pick_is_the_cheapest_within_the_budget_by_the_interval_rule() {
     assert_eq!(pick(&rows, 0.02), Some((2, Some(0))), "q=2 ties with q=3, which has less error");
     assert_eq!(pick(&rows, 0.002), Some((3, Some(2))));
     assert_eq!(pick(&rows, 0.0001), None);
+    // Ties do not chain: a is surely faster than c though a ties b and b
+    // ties c, and c has the least error; the pick is one nothing within
+    // the budget is surely faster than (a or b), here b, the more accurate.
+    let chain =
+        [row("a", 10.0, 9.0, 12.0, 0.003), row("b", 12.5, 11.5, 14.0, 0.002), row("c", 15.0, 13.5, 16.0, 0.001)];
+    assert_eq!(pick(&chain, 0.01), Some((1, None)));
 }
 
 #[test]

@@ -146,7 +146,7 @@ const OBJECT_STRIDE: u64 = 256;
 pub struct AoGeometry {
     pipeline: wgpu::RenderPipeline,
     layout: wgpu::BindGroupLayout,
-    meshes: Vec<(String, usize, GpuMesh)>,
+    meshes: Vec<(u64, GpuMesh)>,
     uniforms: Option<(wgpu::Buffer, wgpu::BindGroup, usize)>,
     /// AO 1 for every vertex of the largest mesh: what the pass reads when
     /// the AO is not interpolated from the vertices.
@@ -228,10 +228,10 @@ impl AoGeometry {
         let projection = scene.camera.projection().map_err(|e| GpuError::Scene(format!("the AO camera: {e}")))?;
         let view_from_world = scene.camera.view();
         for (i, mesh) in scene.meshes.iter().enumerate() {
-            let same = self.meshes.get(i).is_some_and(|(name, n, _)| *name == mesh.name && *n == mesh.indices.len());
-            if !same {
+            let key = crate::mesh::fingerprint(mesh);
+            if self.meshes.get(i).is_none_or(|(k, _)| *k != key) {
                 self.meshes.truncate(i);
-                self.meshes.push((mesh.name.clone(), mesh.indices.len(), GpuMesh::upload(ctx, mesh)?));
+                self.meshes.push((key, GpuMesh::upload(ctx, mesh)?));
             }
         }
         let count = scene.objects.len().max(1);
@@ -328,7 +328,7 @@ impl AoGeometry {
         pass.set_pipeline(&self.pipeline);
         let mut first_vertex = 0u64;
         for (i, object) in scene.objects.iter().enumerate() {
-            let Some((_, _, mesh)) = self.meshes.get(object.mesh.0) else { continue };
+            let Some((_, mesh)) = self.meshes.get(object.mesh.0) else { continue };
             let vertices = scene.meshes[object.mesh.0].vertices.len() as u64;
             pass.set_bind_group(0, bind, &[(i as u64 * OBJECT_STRIDE) as u32]);
             match vertex_ao {
