@@ -27,6 +27,14 @@ pub struct QualitySpace {
     pub error: &'static str,
 }
 
+impl QualitySpace {
+    /// A space from one line of space-separated `knob=value` per candidate.
+    pub fn from_lines(lines: &[&str], error: &'static str) -> Self {
+        let candidates = lines.iter().map(|l| l.split_whitespace().map(String::from).collect()).collect();
+        Self { candidates, error }
+    }
+}
+
 /// Timing rounds per candidate: 9 is the fewest for which the interval
 /// from the second-smallest to the second-largest time holds the median
 /// with 95% confidence (96.1%), the charts' rule too.

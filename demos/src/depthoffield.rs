@@ -189,8 +189,7 @@ impl Demo for DepthOfFieldDemo {
             "method=accumulation samples=16",
             "method=accumulation samples=64",
         ];
-        let candidates = candidates.iter().map(|c| c.split(' ').map(String::from).collect()).collect();
-        Some(crate::QualitySpace { candidates, error: "FLIP mean against the traced thin lens" })
+        Some(crate::QualitySpace::from_lines(&candidates, "FLIP mean against the traced thin lens"))
     }
 
     fn quality_errors(ctx: &GpuContext, base: &Knobs, candidates: &[Knobs]) -> Result<Vec<f64>, DemoError> {

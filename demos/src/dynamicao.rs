@@ -202,8 +202,7 @@ impl Demo for DynamicAo {
             "method=gtao slices=4 steps=8",
             "method=gtao slices=8 steps=16",
         ];
-        let candidates = candidates.iter().map(|c| c.split(' ').map(String::from).collect()).collect();
-        Some(crate::QualitySpace { candidates, error: "mean absolute AO against the traced AO" })
+        Some(crate::QualitySpace::from_lines(&candidates, "mean absolute AO against the traced AO"))
     }
 
     fn quality_errors(ctx: &GpuContext, base: &Knobs, candidates: &[Knobs]) -> Result<Vec<f64>, DemoError> {

@@ -157,11 +157,13 @@ impl Demo for TextureDemo {
 
     /// Filter and mipmaps: the mipmap chart's settings.
     fn quality_space(_knobs: &Knobs) -> Option<crate::QualitySpace> {
-        let candidates = ["filter=nearest mipmaps=off", "filter=linear mipmaps=off", "filter=nearest mipmaps=on"];
-        let mut candidates: Vec<Vec<String>> =
-            candidates.iter().map(|c| c.split(' ').map(String::from).collect()).collect();
-        candidates.push(vec!["filter=linear".into(), "mipmaps=on".into()]);
-        Some(crate::QualitySpace { candidates, error: "FLIP mean against the 8x8-supersampled reference" })
+        let candidates = [
+            "filter=nearest mipmaps=off",
+            "filter=linear mipmaps=off",
+            "filter=nearest mipmaps=on",
+            "filter=linear mipmaps=on",
+        ];
+        Some(crate::QualitySpace::from_lines(&candidates, "FLIP mean against the 8x8-supersampled reference"))
     }
 
     fn quality_errors(ctx: &GpuContext, base: &Knobs, candidates: &[Knobs]) -> Result<Vec<f64>, DemoError> {

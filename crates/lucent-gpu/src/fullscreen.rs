@@ -7,7 +7,7 @@ use crate::{GpuContext, GpuError};
 /// A pipeline of `module`'s `vs_fullscreen` and fragment `entry` into
 /// `format` with `blend`, under `layout` or (`None`) the layout its
 /// bindings imply. Errors name `what`.
-pub(crate) fn fullscreen_pipeline(
+pub fn fullscreen_pipeline(
     ctx: &GpuContext,
     what: &str,
     module: &wgpu::ShaderModule,
@@ -41,8 +41,9 @@ pub(crate) fn fullscreen_pipeline(
     })
 }
 
-/// Compiles `source` as a shader module named `what`.
-pub(crate) fn module(ctx: &GpuContext, what: &str, source: &str) -> Result<wgpu::ShaderModule, GpuError> {
+/// Compiles `source` as a shader module named `what` (inside an error
+/// scope: a WGSL error is a [`GpuError`], not a panic).
+pub fn module(ctx: &GpuContext, what: &str, source: &str) -> Result<wgpu::ShaderModule, GpuError> {
     ctx.checked(what, |device| {
         device.create_shader_module(wgpu::ShaderModuleDescriptor {
             label: Some(what),

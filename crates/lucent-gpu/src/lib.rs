@@ -46,6 +46,7 @@ pub use dof::{
 };
 pub use error::GpuError;
 pub use forward::{ForwardRenderer, ObjectUniforms};
+pub use fullscreen::{fullscreen_pipeline, module as shader_module};
 pub use mesh::{GpuMesh, VERTEX_LAYOUT, check_fits, fingerprint};
 pub use probe::{GpuSurface, ModelSample, evaluate_model};
 pub use shadow::{DepthBias, DepthMapView, MomentBlur, SHADOW_WGSL, ShadowPass};

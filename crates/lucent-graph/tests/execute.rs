@@ -73,42 +73,26 @@ fn gpu_culled_passes_do_not_record_and_textures_are_pooled() {
 /// Samples `cube` along -Y (the centre of face 3) into every pixel of
 /// `target`: how a test reads what a kept cube holds on every backend (wgpu
 /// 30's GL backend cannot copy out of a cube map).
-fn show_face_3(c: &mut PassContext<'_>, cube: lucent_graph::ResourceId, target: lucent_graph::ResourceId) {
+fn show_face_3(
+    ctx: &GpuContext,
+    c: &mut PassContext<'_>,
+    cube: lucent_graph::ResourceId,
+    target: lucent_graph::ResourceId,
+) {
     const WGSL: &str = "
 @group(0) @binding(0) var cube: texture_cube<f32>;
 @group(0) @binding(1) var nearest: sampler;
-@vertex fn vs(@builtin(vertex_index) i: u32) -> @builtin(position) vec4<f32> {
+@vertex fn vs_fullscreen(@builtin(vertex_index) i: u32) -> @builtin(position) vec4<f32> {
     let p = vec2<f32>(f32((i << 1u) & 2u), f32(i & 2u));
     return vec4<f32>(p * 2.0 - 1.0, 0.0, 1.0);
 }
 @fragment fn fs() -> @location(0) vec4<f32> {
     return textureSampleLevel(cube, nearest, vec3<f32>(0.0, -1.0, 0.0), 0.0);
 }";
-    let module = c.device.create_shader_module(wgpu::ShaderModuleDescriptor {
-        label: Some("show face 3"),
-        source: wgpu::ShaderSource::Wgsl(WGSL.into()),
-    });
-    let pipeline = c.device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-        label: Some("show face 3"),
-        layout: None,
-        vertex: wgpu::VertexState {
-            module: &module,
-            entry_point: Some("vs"),
-            compilation_options: Default::default(),
-            buffers: &[],
-        },
-        primitive: Default::default(),
-        depth_stencil: None,
-        multisample: Default::default(),
-        fragment: Some(wgpu::FragmentState {
-            module: &module,
-            entry_point: Some("fs"),
-            compilation_options: Default::default(),
-            targets: &[Some(TextureFormat::Rgba8Unorm.into())],
-        }),
-        multiview_mask: None,
-        cache: None,
-    });
+    let module = lucent_gpu::shader_module(ctx, "show face 3", WGSL).unwrap();
+    let pipeline =
+        lucent_gpu::fullscreen_pipeline(ctx, "show face 3", &module, None, "fs", TextureFormat::Rgba8Unorm, None)
+            .unwrap();
     let sampler = c.device.create_sampler(&Default::default());
     let group = c.device.create_bind_group(&wgpu::BindGroupDescriptor {
         label: None,
@@ -161,8 +145,9 @@ fn gpu_a_persistent_cube_is_drawn_once_and_kept() {
             });
         }
         // Reading the whole cube needs every face; the pass shows face 3.
+        let ctx_ref = &ctx;
         g.pass("show").read(cube, Sub::All, Access::Sampled).write(screen, Sub::All, Access::Color).record(move |c| {
-            show_face_3(c, cube, screen);
+            show_face_3(ctx_ref, c, cube, screen);
             Ok(())
         });
         let mut encoder = ctx.device.create_command_encoder(&Default::default());
