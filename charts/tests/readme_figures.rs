@@ -170,7 +170,7 @@ fn the_ambient_occlusion_figures_are_the_chart() {
         let ((a0, a1), (b0, b1)) = (span(a), span(b));
         a0 <= b1 && b0 <= a1
     };
-    assert!(overlap("gtao 2x4", "disc 1 pass per vertex") && overlap("gtao 4x8", "gtao 4x8 raw"));
+    assert!(!overlap("gtao 2x4", "disc 1 pass per vertex") && !overlap("gtao 4x8", "gtao 4x8 raw"));
     assert!(overlap("disc 1 pass", "disc 1 pass detail 1") && overlap("disc 1 pass", "disc 1 pass detail 4"));
     let (g, d) = (span("gtao 2x4"), span("disc 1 pass per vertex"));
     assert_says(
@@ -185,12 +185,34 @@ fn the_ambient_occlusion_figures_are_the_chart() {
             d.1
         ),
     );
+    let count = |label: &str, column: &str| number(row(label), column);
     assert_says(
         &readme,
         &format!(
-            "(4x8 with and without it: {:.0} and {:.0} ms, intervals overlapping)",
+            "it executes {:.0} operations and {:.1} fetches per pixel against their {:.0} and {:.1}",
+            count("gtao 2x4", "alu_ops"),
+            count("gtao 2x4", "fetches"),
+            count("disc 1 pass per vertex", "alu_ops"),
+            count("disc 1 pass per vertex", "fetches")
+        ),
+    );
+    assert_says(
+        &readme,
+        &format!(
+            "(4x8 with and without it: {:.0} and {:.0} ms, intervals apart; {:.1} against {:.1} invocations per pixel)",
             ms("gtao 4x8"),
-            ms("gtao 4x8 raw")
+            ms("gtao 4x8 raw"),
+            count("gtao 4x8", "invocations"),
+            count("gtao 4x8 raw", "invocations")
+        ),
+    );
+    assert_says(
+        &readme,
+        &format!(
+            "though it executes {:.0}, {:.0} and {:.0} operations per pixel",
+            count("disc 1 pass detail 1", "alu_ops"),
+            count("disc 1 pass", "alu_ops"),
+            count("disc 1 pass detail 4", "alu_ops")
         ),
     );
 }
@@ -344,21 +366,31 @@ fn the_texture_filter_figures_are_the_chart() {
             e("trilinear")
         ),
     );
-    let (tri, nearest) = (row(&m, "trilinear"), row(&m, "nearest"));
+    let (tri, nearest, mip) = (row(&m, "trilinear"), row(&m, "nearest"), row(&m, "nearest mip"));
     assert_says(
         &readme,
         &format!(
-            "it costs {:.1} ms a frame on lavapipe against {:.1} for nearest texels",
+            "it costs {:.1} ms a frame on lavapipe against {:.1} for nearest texels of level 0 and {:.1} for the nearest mip level, whose interval it clears",
             number(tri, "ms"),
-            number(nearest, "ms")
+            number(nearest, "ms"),
+            number(mip, "ms")
         ),
     );
-    assert_says(&readme, &format!("{:.1} for nearest texels of level 0, and ties with all", number(nearest, "ms")));
-    assert!(
-        ["nearest", "linear", "nearest mip"].iter().all(|l| ties(tri, row(&m, l))),
-        "the README says trilinear ties with the other three"
+    assert!(!ties(tri, mip), "the README says trilinear's interval clears the nearest mip level's");
+    assert_eq!(front(&m), ["nearest mip", "trilinear"], "the README says the front is those two");
+    let counts = |r: &std::collections::HashMap<String, String>| {
+        (r["invocations"].clone(), r["alu_ops"].clone(), r["fetches"].clone())
+    };
+    assert!(m.iter().all(|r| counts(r) == counts(tri)), "the README says the four execute the same");
+    assert_says(
+        &readme,
+        &format!(
+            "execute the same per pixel ({:.2} invocations, {:.0} ALU and {:.2} fetches)",
+            number(tri, "invocations"),
+            number(tri, "alu_ops"),
+            number(tri, "fetches")
+        ),
     );
-    assert_eq!(front(&m), ["trilinear"], "the README says trilinear is the whole front");
 }
 
 #[test]
@@ -395,17 +427,38 @@ fn the_shadow_map_figures_are_the_chart() {
     assert_says(
         &readme,
         &format!(
-            "holds two points: a 1024 map with the 2x2 compare ({} wrong, {:.0} ms) and a 2048 map with 5x5 PCF ({} wrong, {:.0} ms",
-            pct("1024 hardware slope", 3),
-            ms("1024 hardware slope"),
+            "holds two points: a 512 map with the 2x2 compare ({} wrong, {:.0} ms) and a 2048 map with 5x5 PCF ({} wrong, {:.0} ms",
+            pct("512 hardware slope", 3),
+            ms("512 hardware slope"),
             pct("2048 pcf5 slope", 3),
             ms("2048 pcf5 slope")
         ),
     );
-    assert_eq!(front(&s), ["1024 hardware slope", "2048 pcf5 slope"], "the README names the front");
-    assert!(!ties(row(&s, "1024 hardware slope"), row(&s, "2048 pcf5 slope")), "the README says they separate");
-    assert_says(&readme, &format!("3x3 PCF on the same map ({} wrong) ties with it", pct("1024 pcf3 slope", 3)));
-    assert!(ties(row(&s, "1024 pcf3 slope"), row(&s, "1024 hardware slope")), "the README says these tie");
+    assert_eq!(front(&s), ["512 hardware slope", "2048 pcf5 slope"], "the README names the front");
+    assert!(!ties(row(&s, "512 hardware slope"), row(&s, "2048 pcf5 slope")), "the README says they separate");
+    let count = |label: &str, column: &str| number(row(&s, label), column);
+    assert_says(
+        &readme,
+        &format!(
+            "executes {:.0} operations and {:.1} fetches with the 2x2 compare, {:.0} and {:.1} with 3x3 PCF and {:.0} and {:.1} with 5x5",
+            count("1024 hardware slope", "alu_ops"),
+            count("1024 hardware slope", "fetches"),
+            count("1024 pcf3 slope", "alu_ops"),
+            count("1024 pcf3 slope", "fetches"),
+            count("1024 pcf5 slope", "alu_ops"),
+            count("1024 pcf5 slope", "fetches")
+        ),
+    );
+    assert_says(
+        &readme,
+        &format!(
+            "shades {:.2}, {:.2} and {:.2} invocations per pixel for maps of 512, 1024 and 2048",
+            count("512 hardware slope", "invocations"),
+            count("1024 hardware slope", "invocations"),
+            count("2048 hardware slope", "invocations")
+        ),
+    );
+    assert_says(&readme, &format!("unless the budget is under {}", pct("512 hardware slope", 3)));
     let slope: Vec<f64> = s.iter().filter(|r| r["bias"] == "slope").map(|r| number(r, "ms")).collect();
     let (lo, hi) = slope.iter().fold((f64::INFINITY, 0.0f64), |(l, h), &v| (l.min(v), h.max(v)));
     assert_says(&readme, &format!("settings cost {lo:.0} to {hi:.0} ms for the depth and eye passes"));
@@ -508,6 +561,18 @@ fn the_reflection_figures_are_the_charts() {
         &format!(
             "0.8 away from that point and the walls are near: without correction the reflection's FLIP mean against the ray-traced mirror is {:.2} at the room's centre and {:.2} with the mirror 2 from one wall",
             centre.0, off.0
+        ),
+    );
+    let off_centre = csv("reflection");
+    let invocations: Vec<String> = ["64", "128", "256", "512", "1024"]
+        .iter()
+        .map(|size| format!("{:.2}", number(row(&off_centre, size), "invocations")))
+        .collect();
+    assert_says(
+        &readme,
+        &format!(
+            "a frame shades {}, {}, {}, {} and {} invocations per pixel of the 256x256 image",
+            invocations[0], invocations[1], invocations[2], invocations[3], invocations[4]
         ),
     );
     let (boxed_centre, boxed_off) = (span("reflection-centred", "box"), span("reflection", "box"));

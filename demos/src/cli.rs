@@ -14,6 +14,9 @@ pub struct Options {
     pub size: (u32, u32),
     /// `--frames N`: frames to render (and time).
     pub frames: u32,
+    /// `--bare`: with `--frames`, also time the frame's counted work done
+    /// bare (`lucent_gpu::BareFrame`), interleaved with the frames.
+    pub bare: bool,
     /// `--backend vulkan|gl`: overrides `WGPU_BACKEND`.
     pub backend: Option<String>,
     /// `--set name=value`, in order.
@@ -34,6 +37,7 @@ impl Default for Options {
             window: false,
             size: (512, 512),
             frames: 1,
+            bare: false,
             backend: None,
             sets: Vec::new(),
             quality: None,
@@ -46,12 +50,14 @@ impl Default for Options {
 /// The usage text of demo `name`.
 pub fn usage(name: &str) -> String {
     format!(
-        "usage: {name} [--out FILE.png | --window] [--size WxH] [--frames N] [--backend vulkan|gl]\n\
+        "usage: {name} [--out FILE.png | --window] [--size WxH] [--frames N [--bare]] [--backend vulkan|gl]\n\
          \x20           [--set knob=value]... [--knobs]\n\n\
          \x20 --out FILE.png   render headless and write a PNG (the default when there is no display: {name}.png)\n\
          \x20 --window         open a window with an orbit camera and knob keys\n\
          \x20 --size WxH       image or window size (default 512x512)\n\
          \x20 --frames N       render N frames and print the median frame time (default 1)\n\
+         \x20 --bare           with --frames: also time the frame's counted work done bare (full-screen\n\
+         \x20                  passes of the same invocations, arithmetic and fetches), after each frame\n\
          \x20 --backend B      vulkan or gl; overrides WGPU_BACKEND (WGPU_ADAPTER_NAME picks a device)\n\
          \x20 --set k=v        set a knob; repeatable\n\
          \x20 --set quality=auto:ERR\n\
@@ -106,6 +112,7 @@ impl Options {
                             DemoError::Usage(format!("--frames expects a whole number >= 1, got {v:?}"))
                         })?;
                 }
+                "--bare" => o.bare = true,
                 "--backend" => o.backend = Some(value("vulkan or gl")?),
                 "--set" => o.set(value("knob=value")?)?,
                 s if s.starts_with("--set=") => o.set(s["--set=".len()..].to_string())?,
@@ -119,6 +126,11 @@ impl Options {
         }
         if let Some(out) = &o.out {
             check_png_name(out)?;
+        }
+        if o.bare && (o.frames < 2 || o.window) {
+            return Err(DemoError::Usage(
+                "--bare times frames headless: give it with --frames N (N >= 2) and without --window".into(),
+            ));
         }
         Ok(o)
     }

@@ -2,7 +2,7 @@
 
 use crate::{Demo, DemoError, FrameTarget, FrameTimes, Knobs, Options, adapter_request};
 use image::RgbaImage;
-use lucent_gpu::{GpuContext, PassTimer, RenderTarget, read_texture_rgba8};
+use lucent_gpu::{BareFrame, FrameOps, GpuContext, PassTimer, RenderTarget, read_texture_rgba8};
 use std::time::Instant;
 
 /// Renders `frames` frames of `D` at `size` and returns the last one, with
@@ -13,13 +13,68 @@ pub fn render_image<D: Demo>(
     size: (u32, u32),
     frames: u32,
 ) -> Result<(RgbaImage, FrameTimes, Vec<&'static str>), DemoError> {
+    render_frames::<D>(ctx, knobs, size, frames, |_| Ok(()))
+}
+
+/// What frame number `frame` (from 1) of `D` at `size` executes, per
+/// pixel of its image, on `counting`, a context made with
+/// `GpuContext::count_operations`: the charts' cost that does not depend
+/// on the machine's load. Take the frame the chart times: the second where
+/// timings leave the first out (it draws what later frames may keep), the
+/// first where the cost is the frame that draws a kept target.
+pub fn frame_ops<D: Demo>(
+    counting: &GpuContext,
+    knobs: &Knobs,
+    size: (u32, u32),
+    frame: u32,
+) -> Result<lucent_eval::Ops, DemoError> {
+    let counted = count_frame::<D>(counting, knobs, size, frame)?;
+    let (invocations, alu, fetches) = counted.per_pixel(u64::from(size.0) * u64::from(size.1));
+    Ok(lucent_eval::Ops { alu, fetches, invocations: Some(invocations) })
+}
+
+/// [`frame_ops`]' totals, not yet divided by the pixels.
+fn count_frame<D: Demo>(
+    counting: &GpuContext,
+    knobs: &Knobs,
+    size: (u32, u32),
+    frame: u32,
+) -> Result<FrameOps, DemoError> {
+    let mut counted = FrameOps::default();
+    counting.take_frame_ops()?;
+    render_frames::<D>(counting, knobs, size, frame.max(1), |i| {
+        let ops = counting.take_frame_ops()?;
+        if i + 1 == frame.max(1) {
+            counted = ops;
+        }
+        Ok(())
+    })?;
+    Ok(counted)
+}
+
+/// `--bare`: the second frame's counted work (on a counting context of
+/// `opts`' adapter), and a [`BareFrame`] of it on `ctx`.
+fn bare_frame<D: Demo>(opts: &Options, ctx: &GpuContext, knobs: &Knobs) -> Result<(FrameOps, BareFrame), DemoError> {
+    let counting = GpuContext::headless(&adapter_request(opts)?)?.count_operations();
+    let ops = count_frame::<D>(&counting, knobs, opts.size, 2)?;
+    Ok((ops, BareFrame::new(ctx, &ops, opts.size)?))
+}
+
+/// [`render_image`], calling `after(i)` once frame `i` is done on the GPU.
+fn render_frames<D: Demo>(
+    ctx: &GpuContext,
+    knobs: &Knobs,
+    size: (u32, u32),
+    frames: u32,
+    mut after: impl FnMut(u32) -> Result<(), DemoError>,
+) -> Result<(RgbaImage, FrameTimes, Vec<&'static str>), DemoError> {
     let target = RenderTarget::new(ctx, size.0, size.1)?;
     let mut demo = D::new(ctx, target.format(), knobs)?;
     let frame = FrameTarget { color: &target.color_view, format: target.format(), depth: &target.depth_view, size };
     let camera = D::initial_view().camera(frame.aspect());
     let mut times = FrameTimes::default();
     let mut timer = PassTimer::new(ctx, 32);
-    for _ in 0..frames.max(1) {
+    for i in 0..frames.max(1) {
         let start = Instant::now();
         timer.begin_frame();
         let mut encoder = ctx.device.create_command_encoder(&Default::default());
@@ -30,6 +85,7 @@ pub fn render_image<D: Demo>(
         ctx.wait_idle()?;
         let wall = start.elapsed();
         times.push(wall, &timer.read(ctx)?);
+        after(i)?;
     }
     let image = read_texture_rgba8(ctx, &target.color)?;
     times.set_note(demo.report());
@@ -49,13 +105,36 @@ pub fn run_headless<D: Demo>(opts: &Options, knobs: Knobs) -> Result<String, Dem
             knobs.set(s)?;
         }
     }
-    let (image, times, passes) = render_image::<D>(&ctx, &knobs, opts.size, opts.frames)?;
+    let bare = if opts.bare { Some(bare_frame::<D>(opts, &ctx, &knobs)?) } else { None };
+    let mut bare_ms = Vec::new();
+    // Each frame is followed by its bare twin, so both see the same load.
+    let (image, times, passes) = render_frames::<D>(&ctx, &knobs, opts.size, opts.frames, |_| {
+        if let Some((_, frame)) = &bare {
+            let start = Instant::now();
+            let mut encoder = ctx.device.create_command_encoder(&Default::default());
+            frame.encode(&mut encoder);
+            ctx.queue.submit([encoder.finish()]);
+            ctx.wait_idle()?;
+            bare_ms.push(start.elapsed().as_secs_f64() * 1e3);
+        }
+        Ok(())
+    })?;
     image.save(&out).map_err(|e| DemoError::Output { path: out.display().to_string(), reason: e.to_string() })?;
     let mut report = chose;
     report +=
         &format!("{}: wrote {} ({}x{}) on {}\n", D::NAME, out.display(), opts.size.0, opts.size.1, ctx.describe());
     if opts.frames > 1 {
         report += &times.report(&passes, &ctx.describe());
+    }
+    if let (Some((ops, frame)), Some(ms)) = (&bare, lucent_eval::median_after_warmup(&bare_ms, 1)) {
+        let (inv, alu, fetches) = ops.per_pixel(u64::from(opts.size.0) * u64::from(opts.size.1));
+        let (iterations, fetch) = frame.work();
+        report += &format!(
+            "bare: median {ms:.3} ms wall time for the frame's counted work done bare ({inv:.2} invocations, \
+             {alu:.0} ALU and {fetches:.1} fetches per pixel: full-screen passes of {iterations} iterations and \
+             {fetch} fetches per fragment) over {} frames\n",
+            bare_ms.len().saturating_sub(1)
+        );
     }
     Ok(report)
 }

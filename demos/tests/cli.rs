@@ -38,6 +38,7 @@ fn bad_command_lines_are_explained() {
         &["--frames", "0"],
         &["--out"],
         &["--window", "--out", "a.png"],
+        &["--bare", "--out", "a.png"],
         &["--bogus"],
     ];
     let msgs: Vec<String> = cases.iter().map(|c| format!("{c:?} -> {}", parse(c).unwrap_err())).collect();

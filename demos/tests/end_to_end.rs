@@ -1,5 +1,6 @@
 //! The demo binaries run headless as a user would run them: each reports
-//! its frame times, and its default image is its golden.
+//! its frame times and the time of its counted work done bare, and its
+//! default image is its golden.
 
 use lucent_eval::{Tolerance, flip};
 use std::process::Command;
@@ -17,7 +18,7 @@ fn gpu_binaries_write_a_png_and_report_frame_times() {
     for name in names {
         let png = dir.join(format!("{name}.png"));
         let out = Command::new(bins.join(name))
-            .args(["--size", "96x64", "--frames", "3", "--out"])
+            .args(["--size", "96x64", "--frames", "3", "--bare", "--out"])
             .arg(&png)
             .output()
             .unwrap();
@@ -26,6 +27,8 @@ fn gpu_binaries_write_a_png_and_report_frame_times() {
         assert!(stdout.contains("frame: median"), "{name}: {stdout}");
         // One line per pass: its GPU time, or why there is none.
         assert!(stdout.contains("GPU time") || stdout.contains("no GPU timestamps"), "{name}: {stdout}");
+        // Its counted work done bare: every pipeline of the demo was built counted.
+        assert!(stdout.contains("bare: median") && stdout.contains("invocations"), "{name}: {stdout}");
         let img = image::open(&png).unwrap();
         assert_eq!((img.width(), img.height()), (96, 64));
         // The default image, as the golden tests render it (256x256, one frame).

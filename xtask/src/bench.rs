@@ -16,10 +16,12 @@ const USAGE: &str = "\
 usage: cargo xtask bench [--demos a,b,..] [--sizes 512,1024] [--backends vulkan,gl]
                          [--rounds N] [--frames N] [--against DIR]
 
-  Runs each demo headless (--frames N --size S --backend B) once per round, round-robin over
-  every configuration, and prints the median frame time of each with a 95% interval over
+  Runs each demo headless (--frames N --size S --backend B --bare) once per round, round-robin
+  over every configuration, and prints the median frame time of each with a 95% interval over
   the rounds, each demo's frame time over the sum of its passes' GPU times (the overhead
-  around its passes), and the GL/Vulkan ratio per demo and size.
+  around its passes), its frame time over its counted work done bare (the same shader
+  invocations, arithmetic and fetches as full-screen passes, timed after each frame: the
+  overhead against the limit), and the GL/Vulkan ratio per demo and size.
   --against DIR  also runs the demo binaries in DIR (built from another commit, e.g.
                  `git worktree add ../old <rev>` and `cargo build -p lucent-demos --bins`
                  there) in the same rounds, and prints baseline/current ratios.
@@ -120,11 +122,13 @@ struct Config {
     backend: String,
 }
 
-/// One run of a demo: its median frame time (wall, submit to idle) and the
-/// sum of its passes' median GPU times, where the adapter has timestamps.
+/// One run of a demo: its median frame time (wall, submit to idle), the
+/// sum of its passes' median GPU times, where the adapter has timestamps,
+/// and the median wall time of its counted work done bare.
 struct Run {
     frame_ms: f64,
     passes_ms: Option<f64>,
+    bare_ms: Option<f64>,
 }
 
 /// Reads a demo's `--frames` report: "frame: median X ms ..." and one
@@ -137,13 +141,14 @@ fn parse_run(stdout: &str) -> Option<Run> {
         .filter_map(|l| l.split(": median ").nth(1)?.split(' ').next()?.parse().ok())
         .collect();
     let passes_ms = (!passes.is_empty()).then(|| passes.iter().sum());
-    Some(Run { frame_ms, passes_ms })
+    let bare_ms = stdout.lines().find_map(|l| l.strip_prefix("bare: median ")?.split(' ').next()?.parse().ok());
+    Some(Run { frame_ms, passes_ms, bare_ms })
 }
 
 fn run_demo(bin: &Path, c: &Config, frames: u32, out: &Path) -> Result<Run, String> {
     let size = format!("{0}x{0}", c.size);
     let output = crate::with_mesa_runtime(Command::new(bin))
-        .args(["--frames", &frames.to_string(), "--size", &size, "--backend", &c.backend, "--out"])
+        .args(["--frames", &frames.to_string(), "--bare", "--size", &size, "--backend", &c.backend, "--out"])
         .arg(out)
         .output()
         .map_err(|e| format!("cannot run {}: {e}", bin.display()))?;
@@ -193,6 +198,8 @@ pub fn run(root: &Path, args: &[String], demos: Vec<String>, cargo: Command) -> 
     // = the current build's frame time over its passes' GPU time, per round.
     let mut times = vec![vec![Vec::new(); builds.len()]; configs.len()];
     let mut over: Vec<Vec<f64>> = vec![Vec::new(); configs.len()];
+    // over_bare[config] = the current build's frame time over its bare twin's, per round.
+    let mut over_bare: Vec<Vec<f64>> = vec![Vec::new(); configs.len()];
     for round in 0..o.rounds {
         eprintln!("xtask bench: round {} of {}", round + 1, o.rounds);
         for (ci, c) in configs.iter().enumerate() {
@@ -208,11 +215,14 @@ pub fn run(root: &Path, args: &[String], demos: Vec<String>, cargo: Command) -> 
                     if let Some(passes) = run.passes_ms.filter(|&p| p > 0.0) {
                         over[ci].push(run.frame_ms / passes);
                     }
+                    if let Some(bare) = run.bare_ms.filter(|&b| b > 0.0) {
+                        over_bare[ci].push(run.frame_ms / bare);
+                    }
                 }
             }
         }
     }
-    let mut csv = String::from("demo,size,backend,build,round,frame_ms,frame_over_passes\n");
+    let mut csv = String::from("demo,size,backend,build,round,frame_ms,frame_over_passes,frame_over_bare\n");
     println!(
         "frame time, ms: median over {} rounds [95% interval], each round the median of {} frames after the first",
         o.rounds,
@@ -223,9 +233,16 @@ pub fn run(root: &Path, args: &[String], demos: Vec<String>, cargo: Command) -> 
         for (bi, (name, _)) in builds.iter().enumerate() {
             line += &format!("  {name} {}", show(&times[ci][bi]));
             for (r, t) in times[ci][bi].iter().enumerate() {
-                let ratio = if bi == builds.len() - 1 { over[ci].get(r).map(|v| format!("{v:.4}")) } else { None };
-                csv +=
-                    &format!("{},{},{},{name},{r},{t:.4},{}\n", c.demo, c.size, c.backend, ratio.unwrap_or_default());
+                let current = bi == builds.len() - 1;
+                let ratio = |v: &[f64]| if current { v.get(r).map(|v| format!("{v:.4}")) } else { None };
+                csv += &format!(
+                    "{},{},{},{name},{r},{t:.4},{},{}\n",
+                    c.demo,
+                    c.size,
+                    c.backend,
+                    ratio(&over[ci]).unwrap_or_default(),
+                    ratio(&over_bare[ci]).unwrap_or_default()
+                );
             }
         }
         if builds.len() == 2 {
@@ -247,6 +264,21 @@ pub fn run(root: &Path, args: &[String], demos: Vec<String>, cargo: Command) -> 
         let (m, _, _) = median_interval(&over[ci]);
         let flag = if m > OVERHEAD_LIMIT { "  above the limit" } else { "" };
         println!("{:<18} {:>4} {:<6}  {}{flag}", c.demo, c.size, c.backend, show(&over[ci]));
+    }
+    println!(
+        "frame over its counted work done bare: the frame's wall time over that of full-screen passes \
+         executing the same shader invocations, arithmetic and fetches (lucent_gpu::BareFrame), paired \
+         by round; what is above 1 is what the counts leave out (vertex work, rasterising, targets, \
+         copies, submissions); above {OVERHEAD_LIMIT} is flagged"
+    );
+    for (ci, c) in configs.iter().enumerate() {
+        if over_bare[ci].len() < 3 {
+            println!("{:<18} {:>4} {:<6}  no bare time", c.demo, c.size, c.backend);
+            continue;
+        }
+        let (m, _, _) = median_interval(&over_bare[ci]);
+        let flag = if m > OVERHEAD_LIMIT { "  above the limit" } else { "" };
+        println!("{:<18} {:>4} {:<6}  {}{flag}", c.demo, c.size, c.backend, show(&over_bare[ci]));
     }
     if let (Some(vk), Some(gl)) =
         (o.backends.iter().position(|b| b == "vulkan"), o.backends.iter().position(|b| b == "gl"))
@@ -275,7 +307,9 @@ mod tests {
                    eye: median 2.5 ms GPU time (timestamp queries) over 3 frames\n\
                    frame: median 5.0 ms wall time from submit to idle over 3 frames\n";
         let r = parse_run(out).unwrap();
-        assert_eq!((r.frame_ms, r.passes_ms), (5.0, Some(4.0)));
+        assert_eq!((r.frame_ms, r.passes_ms, r.bare_ms), (5.0, Some(4.0), None));
+        let with_bare = format!("{out}bare: median 2.5 ms wall time for the frame's counted work done bare\n");
+        assert_eq!(parse_run(&with_bare).unwrap().bare_ms, Some(2.5));
         let bare = parse_run("eye: no GPU timestamps on this adapter\nframe: median 3.0 ms wall time\n").unwrap();
         assert_eq!((bare.frame_ms, bare.passes_ms), (3.0, None));
         assert!(parse_run("nothing").is_none());

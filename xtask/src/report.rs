@@ -140,8 +140,9 @@ pub fn budget_ranges(rows: &[[String; 4]]) -> Vec<String> {
 }
 
 /// The bench's rounds summarised per (demo, size, backend, build): the
-/// median frame time and the median frame-over-passes ratio.
-type BenchRow = ([String; 4], f64, Option<f64>);
+/// median frame time, the median frame-over-passes ratio and the median
+/// frame-over-bare ratio.
+type BenchRow = ([String; 4], f64, Option<f64>, Option<f64>);
 
 fn median(mut v: Vec<f64>) -> Option<f64> {
     v.sort_by(f64::total_cmp);
@@ -151,24 +152,27 @@ fn median(mut v: Vec<f64>) -> Option<f64> {
 
 /// Summarises `target/bench/frames.csv` (one row per round).
 pub fn bench_rows(csv: &str) -> Vec<BenchRow> {
-    let mut groups: Vec<([String; 4], Vec<f64>, Vec<f64>)> = Vec::new();
+    // (key, frame times, frame-over-passes ratios, frame-over-bare ratios)
+    type Rounds = ([String; 4], Vec<f64>, Vec<f64>, Vec<f64>);
+    let mut groups: Vec<Rounds> = Vec::new();
     for line in csv.lines().skip(1).filter(|l| !l.trim().is_empty()) {
         let f = csv_fields(line);
         let get = |i: usize| f.get(i).cloned().unwrap_or_default();
         let key = [get(0), get(1), get(2), get(3)];
         let Ok(ms) = get(5).parse::<f64>() else { continue };
-        let ratio = get(6).parse::<f64>().ok();
+        let (ratio, bare) = (get(6).parse::<f64>().ok(), get(7).parse::<f64>().ok());
         let at = match groups.iter().position(|g| g.0 == key) {
             Some(i) => i,
             None => {
-                groups.push((key, Vec::new(), Vec::new()));
+                groups.push((key, Vec::new(), Vec::new(), Vec::new()));
                 groups.len() - 1
             }
         };
         groups[at].1.push(ms);
         groups[at].2.extend(ratio);
+        groups[at].3.extend(bare);
     }
-    groups.into_iter().filter_map(|(k, ms, r)| Some((k, median(ms)?, median(r)))).collect()
+    groups.into_iter().filter_map(|(k, ms, r, b)| Some((k, median(ms)?, median(r), median(b)))).collect()
 }
 
 fn escape(s: &str) -> String {
@@ -294,20 +298,23 @@ pub fn write(charts: &Path, goldens: &Path, bench_csv: &Path, out: &Path) -> Res
     if let Ok(bench) = std::fs::read_to_string(bench_csv) {
         html.push_str(
             "<h2 id=\"bench\">Demo frame times</h2>\n<p>From <code>cargo xtask bench</code>: each demo's median \
-             frame time over its rounds, and its frame time over the sum of its passes' GPU times (1 is a frame \
-             that costs only its passes).</p>\n<table>\n<tr><th>demo</th><th>size</th><th>backend</th>\
-             <th>build</th><th>frame ms</th><th>frame / passes</th></tr>\n",
+             frame time over its rounds, its frame time over the sum of its passes' GPU times (1 is a frame \
+             that costs only its passes), and over its counted work done bare (the same shader invocations, \
+             arithmetic and fetches as plain full-screen passes: the cost against the limit).</p>\n<table>\n\
+             <tr><th>demo</th><th>size</th><th>backend</th><th>build</th><th>frame ms</th><th>frame / passes</th>\
+             <th>frame / bare</th></tr>\n",
         );
         for r in bench_rows(&bench) {
             let _ = writeln!(
                 html,
-                "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{:.2}</td><td>{}</td></tr>",
+                "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{:.2}</td><td>{}</td><td>{}</td></tr>",
                 escape(&r.0[0]),
                 escape(&r.0[1]),
                 escape(&r.0[2]),
                 escape(&r.0[3]),
                 r.1,
-                r.2.map_or("-".to_string(), |v| format!("{v:.2}"))
+                r.2.map_or("-".to_string(), |v| format!("{v:.2}")),
+                r.3.map_or("-".to_string(), |v| format!("{v:.2}"))
             );
         }
         html.push_str("</table>\n");
@@ -440,13 +447,13 @@ mod tests {
 
     #[test]
     fn bench_rounds_are_summarised_per_demo() {
-        let csv = "demo,size,backend,build,round,frame_ms,frame_over_passes\n\
-                   shiny,512,vulkan,current,0,10.0,1.1\nshiny,512,vulkan,current,1,12.0,1.3\n\
-                   shiny,512,vulkan,current,2,11.0,1.2\ndiffuse,512,gl,current,0,5.0,\n";
+        let csv = "demo,size,backend,build,round,frame_ms,frame_over_passes,frame_over_bare\n\
+                   shiny,512,vulkan,current,0,10.0,1.1,2.0\nshiny,512,vulkan,current,1,12.0,1.3,2.4\n\
+                   shiny,512,vulkan,current,2,11.0,1.2,2.2\ndiffuse,512,gl,current,0,5.0,,\n";
         let rows = bench_rows(csv);
         assert_eq!(rows.len(), 2);
-        assert_eq!((rows[0].1, rows[0].2), (11.0, Some(1.2)));
-        assert_eq!((rows[1].0[0].as_str(), rows[1].2), ("diffuse", None));
+        assert_eq!((rows[0].1, rows[0].2, rows[0].3), (11.0, Some(1.2), Some(2.2)));
+        assert_eq!((rows[1].0[0].as_str(), rows[1].2, rows[1].3), ("diffuse", None, None));
     }
 
     #[test]

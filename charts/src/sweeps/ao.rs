@@ -99,9 +99,11 @@ pub fn run(ctx: &GpuContext) -> Result<Sweep, String> {
     let settings = settings();
     let reference = reference(&settings[0].1, SIZE, REFERENCE_RAYS)?;
     let costs = frame_times(ctx, &settings, SIZE, INTERVAL_ROUNDS)?;
+    let counting = super::counting_context()?;
     for ((label, sets), time) in settings.iter().zip(costs) {
         let (mean, flip) = error(&gpu(ctx, sets, SIZE)?, &reference, SIZE)?;
         sweep.push(label.clone(), &[("settings", sets.join(" ")), ("flip", format!("{flip:.4}"))], time, mean);
+        sweep.set_last_ops(super::frame_ops::<DynamicAo>(&counting, sets, SIZE, 2)?);
     }
     Ok(sweep)
 }

@@ -26,6 +26,7 @@ pub fn run(ctx: &GpuContext) -> Result<Sweep, String> {
             render_image::<Diffuse>(ctx, &knobs, (SIZES[i], SIZES[i]), 11).map_err(|e| e.to_string())?;
         times.pass_median_ms("forward").or(times.median_ms()).ok_or_else(|| "no frame time".into())
     })?;
+    let counting = super::counting_context()?;
     for (size, time) in SIZES.into_iter().zip(times) {
         let (gpu, _, _) = render_image::<Diffuse>(ctx, &knobs, (size, size), 1).map_err(|e| e.to_string())?;
         let mut scene = Diffuse::scene(&knobs).map_err(|e| e.to_string())?;
@@ -34,6 +35,7 @@ pub fn run(ctx: &GpuContext) -> Result<Sweep, String> {
         let reference = render(&scene, &settings, &Uniform(DVec3::ZERO)).map_err(|e| e.to_string())?.to_srgb8();
         let error = f64::from(flip(&reference, &gpu).map_err(|e| e.to_string())?.stats.mean);
         sweep.push(format!("{size} px"), &[("size", format!("{size}x{size}"))], time, error);
+        sweep.set_last_ops(super::frame_ops::<Diffuse>(&counting, &[], size, 2)?);
     }
     Ok(sweep)
 }

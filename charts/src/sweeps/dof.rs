@@ -53,9 +53,11 @@ pub fn run(ctx: &GpuContext) -> Result<Sweep, String> {
         let knobs = knobs_for::<DepthOfFieldDemo>(&settings[i].1).map_err(|e| e.to_string())?;
         lucent_demos::depth_of_field_cost(ctx, &knobs, (SIZE, SIZE)).map_err(|e| e.to_string())
     })?;
+    let counting = super::counting_context()?;
     for ((label, sets), ms) in settings.iter().zip(costs) {
         let (mean, p99) = error(ctx, sets, &reference)?;
         sweep.push(label.clone(), &[("settings", sets.join(" ")), ("p99", format!("{p99:.4}"))], ms, mean);
+        sweep.set_last_ops(super::frame_ops::<DepthOfFieldDemo>(&counting, sets, SIZE, 2)?);
     }
     Ok(sweep)
 }

@@ -123,7 +123,7 @@ pub fn ops(ctx: &GpuContext, function: &str, inputs: &[Input]) -> Result<lucent_
     let out = probe.run(ctx, None).map_err(|e| e.to_string())?;
     let n = out.len().max(1) as f64;
     let (alu, fetches) = out.iter().fold((0.0, 0.0), |(a, f), o| (a + f64::from(o[0]), f + f64::from(o[1])));
-    Ok(lucent_eval::Ops { alu: alu / n, fetches: fetches / n })
+    Ok(lucent_eval::Ops { alu: alu / n, fetches: fetches / n, invocations: None })
 }
 
 /// Largest and mean absolute difference of `f` from the exact reflectance

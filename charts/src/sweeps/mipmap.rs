@@ -61,6 +61,7 @@ pub fn run(ctx: &GpuContext) -> Result<Sweep, String> {
     );
     let reference = reference(ctx)?;
     let times = interleaved_times(SETTINGS.len(), |i| forward_ms(ctx, &SETTINGS[i].1))?;
+    let counting = super::counting_context()?;
     for ((label, sets), ms) in SETTINGS.iter().zip(times) {
         let sets_owned: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
         let knobs = knobs_for::<TextureDemo>(&sets_owned).map_err(|e| e.to_string())?;
@@ -72,6 +73,7 @@ pub fn run(ctx: &GpuContext) -> Result<Sweep, String> {
             ms,
             f64::from(stats.mean),
         );
+        sweep.set_last_ops(super::frame_ops::<TextureDemo>(&counting, &sets_owned, SIZE, 2)?);
     }
     Ok(sweep)
 }

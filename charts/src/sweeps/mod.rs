@@ -59,6 +59,26 @@ pub fn interleaved_intervals(
     samples.iter().map(|s| lucent_eval::median_interval(s).ok_or_else(|| "no finite time".to_string())).collect()
 }
 
+/// A context on the charts' adapter (the same `WGPU_BACKEND` and
+/// `WGPU_ADAPTER_NAME`) that counts what every frame executes
+/// (`GpuContext::count_operations`), for `lucent_demos::frame_ops`; its
+/// frames are never timed.
+pub fn counting_context() -> Result<lucent_gpu::GpuContext, String> {
+    let request = lucent_gpu::AdapterRequest::from_env().map_err(|e| e.to_string())?;
+    Ok(lucent_gpu::GpuContext::headless(&request).map_err(|e| e.to_string())?.count_operations())
+}
+
+/// `lucent_demos::frame_ops` with its error as text.
+pub fn frame_ops<D: lucent_demos::Demo>(
+    counting: &lucent_gpu::GpuContext,
+    sets: &[String],
+    size: u32,
+    frame: u32,
+) -> Result<lucent_eval::Ops, String> {
+    let knobs = lucent_demos::knobs_for::<D>(sets).map_err(|e| e.to_string())?;
+    lucent_demos::frame_ops::<D>(counting, &knobs, (size, size), frame).map_err(|e| e.to_string())
+}
+
 /// Inputs [`model_ops`] counts over: random points, lights and views
 /// (lucent-light's `random_inputs`).
 pub const OPS_INPUTS: usize = 256;
@@ -83,5 +103,5 @@ pub fn model_ops(
         .collect();
     let counts = lucent_gpu::model_cost(ctx, model, &samples, textures).map_err(|e| e.to_string())?;
     let mean = lucent_gpu::OpCount::mean(&counts);
-    Ok(lucent_eval::Ops { alu: mean.alu, fetches: mean.fetches })
+    Ok(lucent_eval::Ops { alu: mean.alu, fetches: mean.fetches, invocations: None })
 }

@@ -45,16 +45,18 @@ pub fn run_sizes(ctx: &GpuContext, name: &str, at: Vec3, sizes: &[u32]) -> Resul
     let (traced, mask) = reference(at)?;
     let settings: Vec<(&str, u32)> =
         ["off", "box"].into_iter().flat_map(|p| sizes.iter().map(move |&s| (p, s))).collect();
-    let render = |(parallax, size): (&str, u32), frames: u32| {
-        let sets = [
+    let sets = |(parallax, size): (&str, u32)| {
+        vec![
             format!("face_size={size}"),
             format!("parallax={parallax}"),
             format!("mirror_x={}", at.x),
             format!("mirror_z={}", at.z),
             "animate=false".into(),
             "update=every-frame".into(),
-        ];
-        let knobs = knobs_for::<Reflection>(&sets).map_err(|e| e.to_string())?;
+        ]
+    };
+    let render = |setting: (&str, u32), frames: u32| {
+        let knobs = knobs_for::<Reflection>(&sets(setting)).map_err(|e| e.to_string())?;
         render_image::<Reflection>(ctx, &knobs, (SIZE, SIZE), frames).map_err(|e| e.to_string())
     };
     let times = interleaved_times(settings.len(), |i| {
@@ -62,11 +64,13 @@ pub fn run_sizes(ctx: &GpuContext, name: &str, at: Vec3, sizes: &[u32]) -> Resul
         let ms: f64 = passes.iter().filter_map(|p| times.pass_median_ms(p)).sum();
         if ms > 0.0 { Ok(ms) } else { times.median_ms().ok_or_else(|| "no frame time".to_string()) }
     })?;
+    let counting = super::counting_context()?;
     for (&(parallax, size), ms) in settings.iter().zip(times) {
         let (gpu, _, _) = render((parallax, size), 1)?;
         let error = sphere_flip(&traced, &gpu, &mask)?;
         let label = if parallax == "box" { format!("{size} box") } else { format!("{size}") };
         sweep.push(label, &[("face_size", size.to_string()), ("parallax", parallax.to_string())], ms, error);
+        sweep.set_last_ops(super::frame_ops::<Reflection>(&counting, &sets((parallax, size)), SIZE, 2)?);
     }
     Ok(sweep)
 }

@@ -134,6 +134,7 @@ pub fn run(ctx: &GpuContext) -> Result<Sweep, String> {
         }
     }
     let costs = frame_costs(ctx, &settings)?;
+    let counting = super::counting_context()?;
     for (sets, ms) in settings.iter().zip(costs) {
         let e = errors(ctx, sets, &reference, None)?;
         let value = |k: &str| sets.iter().find_map(|s| s.strip_prefix(&format!("{k}="))).unwrap_or("").to_string();
@@ -146,6 +147,7 @@ pub fn run(ctx: &GpuContext) -> Result<Sweep, String> {
             ("leaks", format!("{:.6}", e.leak_fraction())),
         ];
         sweep.push(label, &setting, ms, e.wrong_fraction());
+        sweep.set_last_ops(super::frame_ops::<HwShadowMap>(&counting, sets, TIMING_SIZE, 1)?);
     }
     Ok(sweep)
 }
@@ -172,6 +174,7 @@ pub fn run_soft(ctx: &GpuContext) -> Result<Sweep, String> {
         }
     }
     let costs = frame_costs(ctx, &settings)?;
+    let counting = super::counting_context()?;
     for (sets, ms) in settings.iter().zip(costs) {
         let e = errors(ctx, sets, &reference, None)?;
         let value = |k: &str| sets.iter().find_map(|s| s.strip_prefix(&format!("{k}="))).unwrap_or("").to_string();
@@ -183,6 +186,7 @@ pub fn run_soft(ctx: &GpuContext) -> Result<Sweep, String> {
             ("flip", format!("{:.5}", shaded_flip(ctx, sets, &shaded)?)),
         ];
         sweep.push(format!("{} {}", value("map_size"), value("filter")), &setting, ms, e.penumbra_mean_abs);
+        sweep.set_last_ops(super::frame_ops::<HwShadowMap>(&counting, sets, TIMING_SIZE, 1)?);
     }
     Ok(sweep)
 }

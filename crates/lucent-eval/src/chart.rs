@@ -252,12 +252,17 @@ impl Figure for ParetoChart<'_> {
                     .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], FRONT.stroke_width(2)));
                 let area = chart.plotting_area();
                 let font: TextStyle = ("sans-serif", 12).into();
-                let centres: Vec<(i32, i32)> =
-                    sweep.points.iter().map(|p| chart.backend_coord(&(p.ms, p.error))).collect();
-                let sizes = sweep
+                let texts: Vec<String> = sweep
                     .points
                     .iter()
-                    .map(|p| area.estimate_text_size(&point_text(p), &font).map(|(w, h)| (w as i32, h as i32)))
+                    .enumerate()
+                    .map(|(i, p)| point_text(p, &front, i, sweep.points.len()))
+                    .collect();
+                let centres: Vec<(i32, i32)> =
+                    sweep.points.iter().map(|p| chart.backend_coord(&(p.ms, p.error))).collect();
+                let sizes = texts
+                    .iter()
+                    .map(|t| area.estimate_text_size(t, &font).map(|(w, h)| (w as i32, h as i32)))
                     .collect::<Result<Vec<_>, _>>()
                     .map_err(|e| e.to_string())?;
                 let (xr, yr) = area.get_pixel_range();
@@ -274,7 +279,7 @@ impl Figure for ParetoChart<'_> {
                     let color = if front.contains(&i) { FRONT } else { OFF_FRONT };
                     let marker = EmptyElement::at((p.ms, p.error))
                         + Circle::new((0, 0), 5, color.filled())
-                        + Text::new(point_text(p), offsets[i], font.clone());
+                        + Text::new(texts[i].clone(), offsets[i], font.clone());
                     chart.draw_series(std::iter::once(marker)).map_err(|e| e.to_string())?;
                 }
                 draw_legend(&mut chart, legend_at.clone())?;
@@ -285,11 +290,16 @@ impl Figure for ParetoChart<'_> {
     }
 }
 
-/// A point's label, with what it executes per pixel where that was counted.
-fn point_text(p: &crate::SweepPoint) -> String {
+/// Points above which only the front's labels carry their counts: forty
+/// labels with counts cover the plot (the CSV has every count).
+const COUNTED_LABELS: usize = 16;
+
+/// Point `i`'s label, with what it executes per pixel where that was
+/// counted (on a crowded chart, for the front's points only).
+fn point_text(p: &crate::SweepPoint, front: &[usize], i: usize, points: usize) -> String {
     match p.ops {
-        Some(ops) => format!("{} ({})", p.label, ops.note()),
-        None => p.label.clone(),
+        Some(ops) if points <= COUNTED_LABELS || front.contains(&i) => format!("{} ({})", p.label, ops.note()),
+        _ => p.label.clone(),
     }
 }
 

@@ -26,13 +26,19 @@ pub struct SweepPoint {
 }
 
 /// Operations a setting executes per shaded pixel, counted from its
-/// shader's IR as it runs (lucent-gpu's `model_cost`).
+/// shader's IR as it runs: one model's (lucent-gpu's `model_cost`), or a
+/// whole frame's divided by the image's pixels (`GpuContext::count_operations`),
+/// which then also gives the shader invocations per pixel.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Ops {
     /// Arithmetic operations, one per component.
     pub alu: f64,
     /// Texture fetches.
     pub fetches: f64,
+    /// Fragment and compute invocations per pixel of the image, where the
+    /// count is a whole frame's (every pass, a shadow map's or a cube
+    /// face's fragments included); `None` for one model's evaluation.
+    pub invocations: Option<f64>,
 }
 
 impl Ops {
@@ -45,10 +51,14 @@ impl Ops {
         } else {
             format!("{:.0}", self.alu)
         };
-        match self.fetches {
+        let work = match self.fetches {
             f if f <= 0.0 => format!("{alu} ALU"),
             f if (f - 1.0).abs() < 0.05 => format!("{alu} ALU + 1 fetch"),
             f => format!("{alu} ALU + {f:.1} fetches"),
+        };
+        match self.invocations {
+            Some(n) => format!("{n:.2} inv, {work}"),
+            None => work,
         }
     }
 }
@@ -200,7 +210,12 @@ impl Sweep {
         let intervals = self.points.iter().any(|p| p.ms_interval.is_some());
         let time_columns: &[&str] = if intervals { &["ms", "ms_lo", "ms_hi"] } else { &["ms"] };
         let counted = self.points.iter().any(|p| p.ops.is_some());
-        let ops_columns: &[&str] = if counted { &["alu_ops", "fetches"] } else { &[] };
+        let invocations = self.points.iter().any(|p| p.ops.is_some_and(|o| o.invocations.is_some()));
+        let ops_columns: &[&str] = match (counted, invocations) {
+            (true, true) => &["invocations", "alu_ops", "fetches"],
+            (true, false) => &["alu_ops", "fetches"],
+            (false, _) => &[],
+        };
         let header: Vec<&str> = ["label"]
             .into_iter()
             .chain(keys.iter().copied())
@@ -221,6 +236,9 @@ impl Sweep {
                     .map_or((String::new(), String::new()), |(lo, hi)| (format!("{lo:.6}"), format!("{hi:.6}")));
                 row.push(lo);
                 row.push(hi);
+            }
+            if invocations {
+                row.push(p.ops.and_then(|o| o.invocations).map(|n| format!("{n:.3}")).unwrap_or_default());
             }
             if counted {
                 let (alu, fetches) = p

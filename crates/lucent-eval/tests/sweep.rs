@@ -152,7 +152,7 @@ fn counted_operations_are_columns_and_notes() {
     sweep.push("q=1", &[("quality", "1".into())], 1.0, 0.3);
     sweep.push("q=2", &[("quality", "2".into())], 2.0, 0.1);
     assert!(!sweep.to_csv().contains("alu_ops"));
-    sweep.set_last_ops(Ops { alu: 2658.4, fetches: 0.0 });
+    sweep.set_last_ops(Ops { alu: 2658.4, fetches: 0.0, invocations: None });
     let csv = sweep.to_csv();
     let mut lines = csv.lines();
     let header: Vec<&str> = lines.next().unwrap().split(',').collect();
@@ -162,7 +162,24 @@ fn counted_operations_are_columns_and_notes() {
     let last = rows.last().unwrap();
     assert_eq!((last[alu], last[fetches]), ("2658.4", "0.00"), "{csv}");
     assert!(rows[..rows.len() - 1].iter().all(|r| r[alu].is_empty()), "{csv}");
-    assert_eq!(Ops { alu: 2658.4, fetches: 0.0 }.note(), "2.7k ALU");
-    assert_eq!(Ops { alu: 327.0, fetches: 1.0 }.note(), "327 ALU + 1 fetch");
-    assert_eq!(Ops { alu: 18964.0, fetches: 4.43 }.note(), "19k ALU + 4.4 fetches");
+    assert_eq!(Ops { alu: 2658.4, fetches: 0.0, invocations: None }.note(), "2.7k ALU");
+    assert_eq!(Ops { alu: 327.0, fetches: 1.0, invocations: None }.note(), "327 ALU + 1 fetch");
+    assert_eq!(Ops { alu: 18964.0, fetches: 4.43, invocations: None }.note(), "19k ALU + 4.4 fetches");
+    assert!(!csv.contains("invocations"), "{csv}");
+}
+
+/// A frame's count per pixel also gives the invocations per pixel: a
+/// column of its own and the start of the note.
+#[test]
+fn a_frames_count_adds_its_invocations() {
+    let mut sweep = Sweep::new("frame", "a made-up frame", "FLIP mean", "frame time");
+    sweep.push("a", &[], 1.0, 0.3);
+    sweep.set_last_ops(Ops { alu: 450.0, fetches: 12.0, invocations: Some(1.25) });
+    let csv = sweep.to_csv();
+    let mut lines = csv.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let row: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let at = |name: &str| row[header.iter().position(|h| *h == name).unwrap_or_else(|| panic!("{name}: {csv}"))];
+    assert_eq!((at("invocations"), at("alu_ops"), at("fetches")), ("1.250", "450.0", "12.00"), "{csv}");
+    assert_eq!(Ops { alu: 450.0, fetches: 12.0, invocations: Some(1.25) }.note(), "1.25 inv, 450 ALU + 12.0 fetches");
 }

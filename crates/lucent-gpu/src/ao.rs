@@ -151,6 +151,8 @@ pub struct AoGeometry {
     /// AO 1 for every vertex of the largest mesh: what the pass reads when
     /// the AO is not interpolated from the vertices.
     ones: Option<(wgpu::Buffer, usize)>,
+    /// The operation totals on a counting context (`GpuContext::count_operations`).
+    counter: Option<wgpu::BindGroup>,
 }
 
 /// The per-vertex AO the geometry pass interpolates: one `f32` per vertex
@@ -178,14 +180,11 @@ impl AoGeometry {
                 count: None,
             }],
         });
+        let module = crate::frame_cost::module(ctx, what, GBUFFER_WGSL, 1)?;
         let pipeline = ctx.checked(what, |device| {
-            let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-                label: Some(what),
-                source: wgpu::ShaderSource::Wgsl(GBUFFER_WGSL.into()),
-            });
             let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
                 label: Some(what),
-                bind_group_layouts: &[Some(&layout)],
+                bind_group_layouts: &crate::frame_cost::counted_layouts(ctx, &[Some(&layout)]),
                 immediate_size: 0,
             });
             device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
@@ -218,7 +217,8 @@ impl AoGeometry {
                 cache: None,
             })
         })?;
-        Ok(Self { pipeline, layout, meshes: Vec::new(), uniforms: None, ones: None })
+        let counter = crate::frame_cost::group(ctx);
+        Ok(Self { pipeline, layout, meshes: Vec::new(), uniforms: None, ones: None, counter })
     }
 
     /// Uploads the meshes `scene` has that this pass has not seen (by
@@ -326,6 +326,9 @@ impl AoGeometry {
         });
         let (Some((_, bind, _)), Some((ones, _))) = (&self.uniforms, &self.ones) else { return };
         pass.set_pipeline(&self.pipeline);
+        if let Some(counter) = &self.counter {
+            pass.set_bind_group(1, counter, &[]);
+        }
         let mut first_vertex = 0u64;
         for (i, object) in scene.objects.iter().enumerate() {
             let Some((_, mesh)) = self.meshes.get(object.mesh.0) else { continue };
@@ -493,12 +496,12 @@ impl ScreenAo {
             layout: &empty_layout,
             entries: &[],
         });
-        let module = crate::fullscreen::module(ctx, "the AO shader", &ao_screen_wgsl())?;
+        let module = crate::frame_cost::module(ctx, "the AO shader", &ao_screen_wgsl(), 2)?;
         let build = |entry: &str, first: &wgpu::BindGroupLayout, format: wgpu::TextureFormat| {
             let what = format!("the AO pass {entry}");
             let layout = ctx.device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
                 label: Some(&what),
-                bind_group_layouts: &[Some(first), Some(&screen_layout)],
+                bind_group_layouts: &crate::frame_cost::counted_layouts(ctx, &[Some(first), Some(&screen_layout)]),
                 immediate_size: 0,
             });
             crate::fullscreen::fullscreen_pipeline(ctx, &what, &module, Some(&layout), entry, format, None)
@@ -559,11 +562,12 @@ impl ScreenAo {
         };
         let out = output.map(view);
         let group = self.screen_group(ctx, images, input);
-        draw(encoder, pipeline, [&self.empty, &group], out.as_ref().unwrap_or(target), timestamps);
+        draw(ctx, encoder, pipeline, [&self.empty, &group], out.as_ref().unwrap_or(target), timestamps);
     }
 }
 
 fn draw(
+    ctx: &GpuContext,
     encoder: &mut wgpu::CommandEncoder,
     pipeline: &wgpu::RenderPipeline,
     groups: [&wgpu::BindGroup; 2],
@@ -586,6 +590,7 @@ fn draw(
     pass.set_pipeline(pipeline);
     pass.set_bind_group(0, groups[0], &[]);
     pass.set_bind_group(1, groups[1], &[]);
+    crate::frame_cost::bind_render(ctx, &mut pass, 2);
     pass.draw(0..3, 0..1);
 }
 
@@ -669,14 +674,11 @@ impl DiscAo {
         let source = ao_element_wgsl();
         let build = |entry: &str, layout: &wgpu::BindGroupLayout| {
             let what = format!("the disc pass {entry}");
+            let module = crate::frame_cost::module(ctx, &what, &source, 1)?;
             ctx.checked(&what, |device| {
-                let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-                    label: Some(&what),
-                    source: wgpu::ShaderSource::Wgsl(source.as_str().into()),
-                });
                 let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
                     label: Some(&what),
-                    bind_group_layouts: &[Some(layout)],
+                    bind_group_layouts: &crate::frame_cost::counted_layouts(ctx, &[Some(layout)]),
                     immediate_size: 0,
                 });
                 device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
@@ -811,6 +813,7 @@ impl DiscAo {
         });
         pass.set_pipeline(&self.scatter_pipeline);
         pass.set_bind_group(0, &group, &[]);
+        crate::frame_cost::bind_compute(ctx, &mut pass, 1);
         pass.dispatch_workgroups((b.elements as u32).div_ceil(64), 1, 1);
         Ok(())
     }
@@ -869,6 +872,7 @@ impl DiscAo {
                 });
                 pass.set_pipeline(if stage == 0 { &self.elements_pipeline } else { &self.nodes_pipeline });
                 pass.set_bind_group(0, &group, &[]);
+                crate::frame_cost::bind_compute(ctx, pass, 1);
                 pass.dispatch_workgroups(n.div_ceil(64), 1, 1);
             }
         }
@@ -895,7 +899,7 @@ impl DiscAo {
             ],
         });
         let screen_group = screen.screen_group(ctx, images, &images.raw);
-        draw(encoder, &screen.disc_pixel, [&group, &screen_group], &view(&images.ao), timestamps);
+        draw(ctx, encoder, &screen.disc_pixel, [&group, &screen_group], &view(&images.ao), timestamps);
         Ok(())
     }
 

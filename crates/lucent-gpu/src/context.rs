@@ -68,6 +68,9 @@ pub struct GpuContext {
     pub queue: wgpu::Queue,
     /// What went wrong outside an error scope, kept for [`Self::wait_idle`].
     faults: Arc<Faults>,
+    /// The operation totals every counted shader adds to, on a context
+    /// made by [`Self::count_operations`].
+    counter: Option<crate::frame_cost::FrameCounter>,
 }
 
 /// A lost device and the errors no scope caught. wgpu's default is to
@@ -125,9 +128,16 @@ impl GpuContext {
     fn open(instance: wgpu::Instance, adapter: wgpu::Adapter) -> Result<Self, GpuError> {
         // Ask only for what lucent uses: downlevel limits run on GL ES 3.1
         // class hardware, raised to the adapter's texture sizes. Timestamp
-        // queries are taken when offered, for per-pass timing.
-        let limits = wgpu::Limits::downlevel_defaults().using_resolution(adapter.limits());
-        let features = adapter.features() & wgpu::Features::TIMESTAMP_QUERY;
+        // queries are taken when offered, for per-pass timing, and forced
+        // early depth tests, for counting only the fragments a GPU shades
+        // (`count_operations`).
+        let mut limits = wgpu::Limits::downlevel_defaults().using_resolution(adapter.limits());
+        // Counting (`count_operations`) binds one more storage buffer per
+        // pipeline than the pipeline's own, which downlevel limits leave
+        // no room for in the AO passes.
+        let stage = adapter.limits().max_storage_buffers_per_shader_stage;
+        limits.max_storage_buffers_per_shader_stage = limits.max_storage_buffers_per_shader_stage.max(stage.min(8));
+        let features = adapter.features() & (wgpu::Features::TIMESTAMP_QUERY | wgpu::Features::SHADER_EARLY_DEPTH_TEST);
         let desc = wgpu::DeviceDescriptor {
             label: Some("lucent"),
             required_features: features,
@@ -138,7 +148,36 @@ impl GpuContext {
             .map_err(|source| GpuError::Device { adapter: describe(&adapter.get_info()), source })?;
         let faults = Faults::watch(&device);
         crate::gl_seamless::enable(&device);
-        Ok(Self { instance, adapter, device, queue, faults })
+        Ok(Self { instance, adapter, device, queue, faults, counter: None })
+    }
+
+    /// This context, from now on building every fragment and compute
+    /// shader of lucent-gpu's pipelines counted (see
+    /// [`crate::counted_wgsl`]): pipelines made after this call count what
+    /// they execute, and [`Self::take_frame_ops`] reads the totals. For
+    /// the charts' load-independent cost; do not time frames on it. A
+    /// fragment behind one drawn before it is not counted where the
+    /// device can force early depth tests (Vulkan, GL 4.2 or GLES 3.1 and
+    /// up); elsewhere it is. The totals are the context's, shared by
+    /// everything drawn on it: count one frame at a time.
+    pub fn count_operations(mut self) -> Self {
+        self.counter = Some(crate::frame_cost::FrameCounter::new(&self.device));
+        self
+    }
+
+    pub(crate) fn counter(&self) -> Option<&crate::frame_cost::FrameCounter> {
+        self.counter.as_ref()
+    }
+
+    /// What the counted shaders executed since the last call (or since
+    /// [`Self::count_operations`]), after the GPU finished; the totals
+    /// start again from zero.
+    pub fn take_frame_ops(&self) -> Result<crate::FrameOps, GpuError> {
+        let counter = self.counter.as_ref().ok_or_else(|| GpuError::Validation {
+            what: "take_frame_ops".into(),
+            message: "this context counts nothing; make it with GpuContext::count_operations first".into(),
+        })?;
+        counter.take(self)
     }
 
     /// "Vulkan: llvmpipe (LLVM 15.0.6, 256 bits) [Cpu]".

@@ -53,7 +53,7 @@ impl OpCount {
     }
 }
 
-fn invalid(what: &str, e: impl std::fmt::Display) -> GpuError {
+pub(crate) fn invalid(what: &str, e: impl std::fmt::Display) -> GpuError {
     GpuError::Validation { what: what.to_string(), message: e.to_string() }
 }
 
@@ -159,7 +159,10 @@ fn instrument_block(
     }
 }
 
-fn parse_and_validate(source: &str, what: &str) -> Result<(naga::Module, naga::valid::ModuleInfo), GpuError> {
+pub(crate) fn parse_and_validate(
+    source: &str,
+    what: &str,
+) -> Result<(naga::Module, naga::valid::ModuleInfo), GpuError> {
     let module = naga::front::wgsl::parse_str(source).map_err(|e| invalid(what, e.emit_to_string(source)))?;
     let info = naga::valid::Validator::new(naga::valid::ValidationFlags::all(), naga::valid::Capabilities::all())
         .validate(&module)
@@ -189,26 +192,40 @@ pub fn instrument_wgsl(source: &str) -> Result<String, GpuError> {
             })
     };
     let (alu_var, fetch_var) = (global(ALU_COUNTER)?, global(FETCH_COUNTER)?);
-    let types = module.types.clone();
     let handles: Vec<Handle<naga::Function>> = module.functions.iter().map(|(h, _)| h).collect();
     for handle in handles {
-        let function = &mut module.functions[handle];
-        let fi = &info[handle];
-        let costs: Vec<(u64, u64)> =
-            function.expressions.iter().map(|(h, _)| expression_cost(function, fi, &types, h)).collect();
-        let cost = |h: Handle<Expression>| costs.get(h.index()).copied().unwrap_or((0, 0));
-        let counters = Counters {
-            alu: function.expressions.append(Expression::GlobalVariable(alu_var), Span::UNDEFINED),
-            fetches: function.expressions.append(Expression::GlobalVariable(fetch_var), Span::UNDEFINED),
-        };
-        let mut body = std::mem::take(&mut function.body);
-        instrument_block(&mut body, &mut function.expressions, &cost, &counters);
-        function.body = body;
+        instrument_function(&mut module.functions[handle], &info[handle], &module.types, alu_var, fetch_var);
     }
+    write_validated(&module)
+}
+
+/// Makes `function` (whose analysis is `fi`) count what it executes into
+/// the private globals `alu_var` and `fetch_var`.
+pub(crate) fn instrument_function(
+    function: &mut naga::Function,
+    fi: &naga::valid::FunctionInfo,
+    types: &naga::UniqueArena<naga::Type>,
+    alu_var: Handle<naga::GlobalVariable>,
+    fetch_var: Handle<naga::GlobalVariable>,
+) {
+    let costs: Vec<(u64, u64)> =
+        function.expressions.iter().map(|(h, _)| expression_cost(function, fi, types, h)).collect();
+    let cost = |h: Handle<Expression>| costs.get(h.index()).copied().unwrap_or((0, 0));
+    let counters = Counters {
+        alu: function.expressions.append(Expression::GlobalVariable(alu_var), Span::UNDEFINED),
+        fetches: function.expressions.append(Expression::GlobalVariable(fetch_var), Span::UNDEFINED),
+    };
+    let mut body = std::mem::take(&mut function.body);
+    instrument_block(&mut body, &mut function.expressions, &cost, &counters);
+    function.body = body;
+}
+
+/// `module` validated again and written back as WGSL.
+pub(crate) fn write_validated(module: &naga::Module) -> Result<String, GpuError> {
     let info = naga::valid::Validator::new(naga::valid::ValidationFlags::all(), naga::valid::Capabilities::all())
-        .validate(&module)
+        .validate(module)
         .map_err(|e| invalid("the instrumented shader", format!("{e:?}")))?;
-    naga::back::wgsl::write_string(&module, &info, naga::back::wgsl::WriterFlags::empty())
+    naga::back::wgsl::write_string(module, &info, naga::back::wgsl::WriterFlags::empty())
         .map_err(|e| invalid("the instrumented shader", e))
 }
 

@@ -117,10 +117,10 @@ impl DepthOfField {
         });
         let pipeline_layout = ctx.device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
             label: Some("depth of field"),
-            bind_group_layouts: &[Some(&layout)],
+            bind_group_layouts: &crate::frame_cost::counted_layouts(ctx, &[Some(&layout)]),
             immediate_size: 0,
         });
-        let module = crate::fullscreen::module(ctx, "the depth-of-field shader", DOF_WGSL)?;
+        let module = crate::frame_cost::module(ctx, "the depth-of-field shader", DOF_WGSL, 1)?;
         let add = wgpu::BlendComponent {
             src_factor: wgpu::BlendFactor::One,
             dst_factor: wgpu::BlendFactor::One,
@@ -213,6 +213,7 @@ impl DepthOfField {
         });
         rp.set_pipeline(&self.pipelines[&pass]);
         rp.set_bind_group(0, &group, &[]);
+        crate::frame_cost::bind_render(ctx, &mut rp, 1);
         rp.draw(0..3, 0..1);
     }
 }
@@ -264,12 +265,7 @@ impl DofAccumulator {
     /// The two compute pipelines.
     pub fn new(ctx: &GpuContext) -> Result<Self, GpuError> {
         let what = "the depth-of-field accumulation";
-        let module = ctx.checked(what, |device| {
-            device.create_shader_module(wgpu::ShaderModuleDescriptor {
-                label: Some(what),
-                source: wgpu::ShaderSource::Wgsl(DOF_ACCUMULATE_WGSL.into()),
-            })
-        })?;
+        let module = crate::frame_cost::module(ctx, what, DOF_ACCUMULATE_WGSL, 1)?;
         let pipeline = |entry: &str| {
             ctx.checked(what, |device| {
                 device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
@@ -336,6 +332,7 @@ impl DofAccumulator {
         });
         pass.set_pipeline(&self.add);
         pass.set_bind_group(0, &group, &[]);
+        crate::frame_cost::bind_compute_implied(ctx, &mut pass, &self.add, 1);
         pass.dispatch_workgroups(size.0.div_ceil(8), size.1.div_ceil(8), 1);
     }
 
@@ -362,6 +359,7 @@ impl DofAccumulator {
         });
         pass.set_pipeline(&self.resolve);
         pass.set_bind_group(0, &group, &[]);
+        crate::frame_cost::bind_compute_implied(ctx, &mut pass, &self.resolve, 1);
         pass.dispatch_workgroups(size.0.div_ceil(8), size.1.div_ceil(8), 1);
     }
 }

@@ -73,6 +73,9 @@ pub struct ForwardRenderer {
     /// Whether [`Self::encode`] keeps the depth buffer for later passes
     /// (depth of field reads it); by default it is discarded.
     pub keep_depth: bool,
+    /// The operation totals, bound after the three groups on a counting
+    /// context (`GpuContext::count_operations`).
+    counter: Option<wgpu::BindGroup>,
 }
 
 fn uniform_entry(binding: u32, visibility: wgpu::ShaderStages) -> wgpu::BindGroupLayoutEntry {
@@ -115,7 +118,10 @@ impl ForwardRenderer {
         });
         let pipeline_layout = ctx.device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
             label: Some("forward"),
-            bind_group_layouts: &[Some(&frame_layout), Some(&object_layout), Some(&texture_layout)],
+            bind_group_layouts: &crate::frame_cost::counted_layouts(
+                ctx,
+                &[Some(&frame_layout), Some(&object_layout), Some(&texture_layout)],
+            ),
             immediate_size: 0,
         });
         let camera = uniform_buffer(ctx, "forward camera", std::mem::size_of::<[[f32; 4]; 4]>());
@@ -129,6 +135,7 @@ impl ForwardRenderer {
             ],
         });
         Self {
+            counter: crate::frame_cost::group(ctx),
             format,
 
             object_layout,
@@ -176,11 +183,8 @@ impl ForwardRenderer {
             Vec::new()
         };
         let options = wgpu::PipelineCompilationOptions { constants: &constants, ..Default::default() };
+        let module = crate::frame_cost::module(ctx, &what, &source, 3)?;
         let pipeline = ctx.checked(&what, |device| {
-            let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-                label: Some(&what),
-                source: wgpu::ShaderSource::Wgsl(source.into()),
-            });
             device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
                 label: Some(&what),
                 layout: Some(&self.pipeline_layout),
@@ -384,6 +388,9 @@ impl ForwardRenderer {
             multiview_mask: None,
         });
         pass.set_bind_group(0, &self.frame_group, &[]);
+        if let Some(counter) = &self.counter {
+            pass.set_bind_group(3, counter, &[]);
+        }
         for (object, slot) in scene.objects.iter().zip(&self.objects) {
             let Some(pipeline) = self.pipelines.get(&self.key(object.model, scene.camera.mirrored)) else { continue };
             pass.set_pipeline(pipeline);

@@ -17,12 +17,14 @@
 //! ```
 
 mod ao;
+mod bare;
 mod compute;
 mod context;
 mod cost;
 mod dof;
 mod error;
 mod forward;
+mod frame_cost;
 mod fullscreen;
 mod gl_seamless;
 mod mesh;
@@ -37,6 +39,7 @@ pub use ao::{
     AO_FORMAT, AO_WGSL, AoGeometry, AoImages, AoScreen, DiscAo, DiscUniforms, GBUFFER_FORMATS, GBUFFER_WGSL, ScreenAo,
     ScreenPass, ao_element_wgsl, ao_screen_wgsl, clear_ao, read_ao, scene_elements,
 };
+pub use bare::{BARE_ALU_BASE, BARE_ALU_PER_FETCH, BARE_ALU_PER_ITERATION, BARE_WGSL, BareFrame, bare_work};
 pub use compute::WgslProbe;
 pub use context::{AdapterRequest, GpuContext, available_adapters, parse_backends};
 pub use cost::{ALU_COUNTER, FETCH_COUNTER, OpCount, instrument_wgsl, model_cost};
@@ -46,6 +49,7 @@ pub use dof::{
 };
 pub use error::GpuError;
 pub use forward::{ForwardRenderer, ObjectUniforms};
+pub use frame_cost::{FrameOps, counted_wgsl};
 pub use fullscreen::{fullscreen_pipeline, module as shader_module};
 pub use mesh::{GpuMesh, VERTEX_LAYOUT, check_fits, fingerprint};
 pub use probe::{GpuSurface, ModelSample, evaluate_model};

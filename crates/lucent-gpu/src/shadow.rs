@@ -54,6 +54,8 @@ pub struct ShadowPass {
     pipeline_layout: wgpu::PipelineLayout,
     pipeline: Option<((DepthBias, bool), wgpu::RenderPipeline)>,
     casters: Vec<Caster>,
+    /// The operation totals on a counting context (`GpuContext::count_operations`).
+    counter: Option<wgpu::BindGroup>,
 }
 
 impl ShadowPass {
@@ -74,10 +76,11 @@ impl ShadowPass {
         });
         let pipeline_layout = ctx.device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
             label: Some("shadow"),
-            bind_group_layouts: &[Some(&layout)],
+            bind_group_layouts: &crate::frame_cost::counted_layouts(ctx, &[Some(&layout)]),
             immediate_size: 0,
         });
-        Self { layout, pipeline_layout, pipeline: None, casters: Vec::new() }
+        let counter = crate::frame_cost::group(ctx);
+        Self { layout, pipeline_layout, pipeline: None, casters: Vec::new(), counter }
     }
 
     fn build(&self, ctx: &GpuContext, bias: DepthBias, moments: bool) -> Result<wgpu::RenderPipeline, GpuError> {
@@ -86,11 +89,15 @@ impl ShadowPass {
         } else {
             "the shadow map's depth-only pipeline"
         };
+        let module = crate::frame_cost::module(ctx, what, SHADOW_WGSL, 1)?;
+        // A counting context counts the depth-only pass's fragments through
+        // an empty fragment stage.
+        let fragment = match (moments, self.counter.is_some()) {
+            (true, _) => Some(("fs_moments", &MOMENTS_TARGET[..])),
+            (false, true) => Some(("fs_depth_only", &[][..])),
+            (false, false) => None,
+        };
         ctx.checked(what, |device| {
-            let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-                label: Some(what),
-                source: wgpu::ShaderSource::Wgsl(SHADOW_WGSL.into()),
-            });
             device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
                 label: Some(what),
                 layout: Some(&self.pipeline_layout),
@@ -111,11 +118,11 @@ impl ShadowPass {
                     bias: bias.state(),
                 }),
                 multisample: Default::default(),
-                fragment: moments.then(|| wgpu::FragmentState {
+                fragment: fragment.map(|(entry, targets)| wgpu::FragmentState {
                     module: &module,
-                    entry_point: Some("fs_moments"),
+                    entry_point: Some(entry),
                     compilation_options: Default::default(),
-                    targets: &MOMENTS_TARGET,
+                    targets,
                 }),
                 multiview_mask: None,
                 cache: None,
@@ -219,6 +226,9 @@ impl ShadowPass {
                 ))
             })?;
             pass.set_bind_group(0, &caster.group, &[]);
+            if let Some(counter) = &self.counter {
+                pass.set_bind_group(1, counter, &[]);
+            }
             mesh.draw(&mut pass);
         }
         Ok(())
@@ -250,7 +260,7 @@ fn fullscreen_pipeline(
     entry: &str,
     format: wgpu::TextureFormat,
 ) -> Result<wgpu::RenderPipeline, GpuError> {
-    let module = crate::fullscreen::module(ctx, what, SHADOW_WGSL)?;
+    let module = crate::frame_cost::module(ctx, what, SHADOW_WGSL, 1)?;
     crate::fullscreen::fullscreen_pipeline(ctx, what, &module, layout, entry, format, None)
 }
 
@@ -308,21 +318,10 @@ impl MomentBlur {
                     wgpu::BindGroupEntry { binding: 1, resource: wgpu::BindingResource::TextureView(&source.view) },
                 ],
             });
-            let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-                label: Some("VSM blur"),
-                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                    view: &target.view,
-                    depth_slice: None,
-                    resolve_target: None,
-                    ops: wgpu::Operations { load: wgpu::LoadOp::Load, store: wgpu::StoreOp::Store },
-                })],
-                depth_stencil_attachment: None,
-                timestamp_writes: None,
-                occlusion_query_set: None,
-                multiview_mask: None,
-            });
+            let mut pass = crate::fullscreen::begin_pass(encoder, "VSM blur", &target.view, wgpu::LoadOp::Load);
             pass.set_pipeline(&self.pipeline);
             pass.set_bind_group(0, &group, &[]);
+            crate::frame_cost::bind_render_implied(ctx, &mut pass, &self.pipeline, 1);
             pass.draw(0..3, 0..1);
         }
     }
@@ -358,6 +357,7 @@ pub(crate) fn read_depth_by_drawing(ctx: &GpuContext, texture: &wgpu::Texture) -
         });
         pass.set_pipeline(&pipeline);
         pass.set_bind_group(0, &group, &[]);
+        crate::frame_cost::bind_render_implied(ctx, &mut pass, &pipeline, 1);
         pass.draw(0..3, 0..1);
     }
     ctx.queue.submit([encoder.finish()]);
@@ -404,7 +404,7 @@ impl DepthMapView {
         });
         let pipeline_layout = ctx.device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
             label: Some(what),
-            bind_group_layouts: &[Some(&layout)],
+            bind_group_layouts: &crate::frame_cost::counted_layouts(ctx, &[Some(&layout)]),
             immediate_size: 0,
         });
         let pipeline = fullscreen_pipeline(ctx, what, Some(&pipeline_layout), "fs_depth_view", format)?;
@@ -455,6 +455,7 @@ impl DepthMapView {
         });
         pass.set_pipeline(&self.pipeline);
         pass.set_bind_group(0, &group, &[]);
+        crate::frame_cost::bind_render_implied(ctx, &mut pass, &self.pipeline, 1);
         pass.draw(0..3, 0..1);
     }
 }

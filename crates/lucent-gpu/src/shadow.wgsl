@@ -15,6 +15,12 @@ fn vs_depth(@location(0) position: vec3<f32>) -> @builtin(position) vec4<f32> {
     return caster.light_clip * vec4<f32>(position, 1.0);
 }
 
+// Only on a counting context (GpuContext::count_operations): the depth-only
+// pass's fragment stage, so that the fragments it rasterises are counted.
+// It writes nothing; the depth is the rasteriser's either way.
+@fragment
+fn fs_depth_only() {}
+
 struct MomentsOut {
     @builtin(position) clip: vec4<f32>,
     // lucent-light's shadow_moment_depth: linear from near (0) to far (1).

@@ -7,9 +7,13 @@ use naga::valid::{Capabilities, ValidationFlags, Validator};
 use std::fmt::Write;
 
 fn validate(name: &str, source: &str) -> naga::Module {
+    validate_with(name, source, Capabilities::default())
+}
+
+fn validate_with(name: &str, source: &str, capabilities: Capabilities) -> naga::Module {
     let module =
         naga::front::wgsl::parse_str(source).unwrap_or_else(|e| panic!("{name}: {}", e.emit_to_string(source)));
-    Validator::new(ValidationFlags::all(), Capabilities::default())
+    Validator::new(ValidationFlags::all(), capabilities)
         .validate(&module)
         .unwrap_or_else(|e| panic!("{name}: {}", e.emit_to_string(source)));
     module
@@ -85,5 +89,49 @@ fn the_ao_shaders_validate_and_match_their_rust_structs() {
     let gbuffer = validate("gbuffer", GBUFFER_WGSL);
     let (size, members) = struct_size(&gbuffer, "GObject");
     writeln!(s, "struct GObject (size {size}): {}", members.join(", ")).unwrap();
+    insta::assert_snapshot!(s);
+}
+
+/// Every shader lucent-gpu builds a pipeline from can be counted
+/// (`GpuContext::count_operations` builds them so): the counted source
+/// validates, and each fragment and compute entry point flushes its totals
+/// into the group after the pipeline's own. The snapshot lists, per shader,
+/// the entry points that count and those whose depth test is forced early.
+#[test]
+fn every_pipeline_shader_can_be_counted() {
+    let mut shaders: Vec<(String, String, u32)> = lucent_gpu::shader::MODELS
+        .iter()
+        .map(|&model| (format!("forward / {model:?}"), compose(model, FORWARD), 3))
+        .collect();
+    shaders.extend([
+        ("shadow".to_string(), lucent_gpu::SHADOW_WGSL.to_string(), 1),
+        ("dof".to_string(), lucent_gpu::DOF_WGSL.to_string(), 1),
+        ("dof accumulate".to_string(), lucent_gpu::DOF_ACCUMULATE_WGSL.to_string(), 1),
+        ("gbuffer".to_string(), lucent_gpu::GBUFFER_WGSL.to_string(), 1),
+        ("ao screen".to_string(), lucent_gpu::ao_screen_wgsl(), 2),
+        ("ao elements".to_string(), lucent_gpu::ao_element_wgsl(), 1),
+    ]);
+    let mut s = String::new();
+    for (name, source, group) in &shaders {
+        let counted = lucent_gpu::counted_wgsl(source, *group).unwrap_or_else(|e| panic!("{name}: {e}"));
+        // The device feature SHADER_EARLY_DEPTH_TEST, which a counting context takes where offered.
+        let module = validate_with(name, &counted, Capabilities::default() | Capabilities::EARLY_DEPTH_TEST);
+        let totals = module
+            .global_variables
+            .iter()
+            .find(|(_, g)| g.name.as_deref() == Some("lucent_frame_totals"))
+            .and_then(|(_, g)| g.binding)
+            .unwrap_or_else(|| panic!("{name}: no totals"));
+        assert_eq!((totals.group, totals.binding), (*group, 0), "{name}");
+        if !name.starts_with("forward") || name.ends_with("Diffuse") {
+            let entries: Vec<String> = module
+                .entry_points
+                .iter()
+                .filter(|e| matches!(e.stage, naga::ShaderStage::Fragment | naga::ShaderStage::Compute))
+                .map(|e| format!("{}{}", e.name, if e.early_depth_test.is_some() { " (early depth)" } else { "" }))
+                .collect();
+            writeln!(s, "{name}: {}", entries.join(", ")).unwrap();
+        }
+    }
     insta::assert_snapshot!(s);
 }

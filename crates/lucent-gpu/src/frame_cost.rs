@@ -1,0 +1,364 @@
+//! What a whole frame executes, counted on the GPU as it runs: the cost
+//! axis of the charts whose settings change passes, targets and sample
+//! counts rather than one lighting model.
+//!
+//! [`crate::model_cost`] counts one model over chosen inputs; a frame of
+//! shadow mapping, depth of field or AO is several passes, each shading a
+//! number of fragments (or running a number of compute invocations) that
+//! the settings decide. A context opened with
+//! [`GpuContext::count_operations`] builds every fragment and compute
+//! shader of lucent-gpu's pipelines counted ([`counted_wgsl`]): each
+//! invocation counts its arithmetic and fetches as [`crate::instrument_wgsl`]
+//! does, entry point included, and adds them, and itself, to a 64-bit
+//! total in a storage buffer before it returns. [`GpuContext::take_frame_ops`]
+//! reads the totals and starts again from zero. A depth-only pass gets an
+//! empty fragment shader in this mode, so that what it rasterises counts
+//! as invocations. Vertex shaders are not counted (WebGPU gives them no
+//! writable storage); their work scales with triangles, not with the
+//! settings these charts sweep.
+//!
+//! Counting changes what runs (atomics on one address), so a counting
+//! context is for counting only: time frames on another.
+
+use crate::cost::{instrument_function, invalid, parse_and_validate, write_validated};
+use crate::{GpuContext, GpuError};
+use naga::{Block, Handle, ShaderStage, Span, Statement};
+
+/// The storage array of a counted shader: (invocations, arithmetic
+/// operations, texture fetches), each a 64-bit total as two `u32` (low,
+/// then carries).
+const TOTALS: &str = "lucent_frame_totals";
+const FLUSH: &str = "lucent_flush_counts";
+const ADD: &str = "lucent_add_count";
+
+/// The declarations a counted shader starts with, its storage array bound
+/// at `group`.
+fn prelude(group: u32) -> String {
+    format!(
+        "var<private> {alu}: u32;
+var<private> {fetches}: u32;
+@group({group}) @binding(0) var<storage, read_write> {TOTALS}: array<atomic<u32>, 6>;
+fn {ADD}(i: u32, amount: u32) {{
+    let before = atomicAdd(&{TOTALS}[i], amount);
+    if before + amount < before {{
+        atomicAdd(&{TOTALS}[i + 1u], 1u);
+    }}
+}}
+fn {FLUSH}() {{
+    {ADD}(0u, 1u);
+    {ADD}(2u, {alu});
+    {ADD}(4u, {fetches});
+}}
+",
+        alu = crate::ALU_COUNTER,
+        fetches = crate::FETCH_COUNTER,
+    )
+}
+
+/// Everything one frame (or whatever ran since the last
+/// [`GpuContext::take_frame_ops`]) executed in counted shaders.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct FrameOps {
+    /// Fragment and compute invocations.
+    pub invocations: u64,
+    /// Arithmetic operations, one per component ([`crate::instrument_wgsl`]).
+    pub alu: u64,
+    /// Texture fetches.
+    pub fetches: u64,
+}
+
+impl FrameOps {
+    /// `(invocations, alu, fetches)` each divided by `pixels`: the frame's
+    /// work per pixel of its image, comparable across settings that move
+    /// work between passes.
+    pub fn per_pixel(&self, pixels: u64) -> (f64, f64, f64) {
+        let n = pixels.max(1) as f64;
+        (self.invocations as f64 / n, self.alu as f64 / n, self.fetches as f64 / n)
+    }
+}
+
+/// `source`, a module whose fragment and compute entry points are to be
+/// counted, with its storage array bound at `@group(group) @binding(0)`
+/// (the group after the ones the pipeline's layout already has; see
+/// [`counted_layouts`]). Vertex entry points are left as they are. A
+/// fragment entry point that neither discards nor writes depth gets
+/// `@early_depth_test(force)`, which needs the device feature
+/// `SHADER_EARLY_DEPTH_TEST`.
+pub fn counted_wgsl(source: &str, group: u32) -> Result<String, GpuError> {
+    counted(source, group, true)
+}
+
+/// [`counted_wgsl`], forcing early depth tests only when `early_depth` (the
+/// device has `SHADER_EARLY_DEPTH_TEST`).
+fn counted(source: &str, group: u32, early_depth: bool) -> Result<String, GpuError> {
+    let what = "the shader to count";
+    let text = format!("{}\n{source}", prelude(group));
+    let (mut module, info) = parse_and_validate(&text, what)?;
+    let global =
+        |name: &str| {
+            module.global_variables.iter().find(|(_, g)| g.name.as_deref() == Some(name)).map(|(h, _)| h).ok_or_else(
+                || invalid(what, format!("lost its counter {name} (does it declare its own of that name?)")),
+            )
+        };
+    let (alu, fetches) = (global(crate::ALU_COUNTER)?, global(crate::FETCH_COUNTER)?);
+    let function = |name: &str| module.functions.iter().find(|(_, f)| f.name.as_deref() == Some(name)).map(|(h, _)| h);
+    let flush = function(FLUSH).ok_or_else(|| invalid(what, "lost its flush function"))?;
+    let own = [Some(flush), function(ADD)];
+    let handles: Vec<Handle<naga::Function>> =
+        module.functions.iter().map(|(h, _)| h).filter(|h| !own.contains(&Some(*h))).collect();
+    for handle in handles {
+        instrument_function(&mut module.functions[handle], &info[handle], &module.types, alu, fetches);
+    }
+    let mut early = Vec::new();
+    for (i, entry) in module.entry_points.iter_mut().enumerate() {
+        if !matches!(entry.stage, ShaderStage::Fragment | ShaderStage::Compute) {
+            continue;
+        }
+        instrument_function(&mut entry.function, info.get_entry_point(i), &module.types, alu, fetches);
+        let mut body = std::mem::take(&mut entry.function.body);
+        let discards = flush_before_leaving(&mut body, flush);
+        if !matches!(body.last(), Some(Statement::Return { .. } | Statement::Kill)) {
+            body.push(flush_call(flush), Span::UNDEFINED);
+        }
+        entry.function.body = body;
+        if early_depth && entry.stage == ShaderStage::Fragment && !discards && !source.contains("frag_depth") {
+            early.push(entry.name.clone());
+        }
+    }
+    let mut written = write_validated(&module)?;
+    // A fragment shader that writes storage runs before the depth test
+    // unless told otherwise, so an occluded fragment would be counted as
+    // shaded, which no GPU with early depth testing does. Forcing the test
+    // early changes nothing else where the shader neither discards nor
+    // writes depth. naga reads the attribute but does not write it back.
+    for name in early {
+        let plain = format!("@fragment \nfn {name}(");
+        if !written.contains(&plain) {
+            return Err(invalid(what, format!("naga wrote fragment entry point {name} in an unexpected form")));
+        }
+        written = written.replace(&plain, &format!("@early_depth_test(force) @fragment \nfn {name}("));
+    }
+    Ok(written)
+}
+
+fn flush_call(flush: Handle<naga::Function>) -> Statement {
+    Statement::Call { function: flush, arguments: Vec::new(), result: None }
+}
+
+/// Puts a call of `flush` before every `return` and `discard` in `block`,
+/// nested blocks included; true if there was a `discard`.
+fn flush_before_leaving(block: &mut Block, flush: Handle<naga::Function>) -> bool {
+    let mut out = Block::with_capacity(block.len());
+    let mut discards = false;
+    for (mut statement, span) in std::mem::take(block).span_into_iter() {
+        match &mut statement {
+            Statement::Return { .. } => out.push(flush_call(flush), span),
+            Statement::Kill => {
+                out.push(flush_call(flush), span);
+                discards = true;
+            }
+            Statement::Block(b) => discards |= flush_before_leaving(b, flush),
+            Statement::If { accept, reject, .. } => {
+                discards |= flush_before_leaving(accept, flush);
+                discards |= flush_before_leaving(reject, flush);
+            }
+            Statement::Switch { cases, .. } => {
+                for c in cases.iter_mut() {
+                    discards |= flush_before_leaving(&mut c.body, flush);
+                }
+            }
+            Statement::Loop { body, continuing, .. } => {
+                discards |= flush_before_leaving(body, flush);
+                discards |= flush_before_leaving(continuing, flush);
+            }
+            _ => {}
+        }
+        out.push(statement, span);
+    }
+    *block = out;
+    discards
+}
+
+/// The counter a counting context binds into every counted pipeline.
+pub(crate) struct FrameCounter {
+    buffer: wgpu::Buffer,
+    layout: wgpu::BindGroupLayout,
+    group: wgpu::BindGroup,
+}
+
+impl FrameCounter {
+    pub(crate) fn new(device: &wgpu::Device) -> Self {
+        let buffer = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("lucent frame operation totals"),
+            size: 6 * 4,
+            usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_SRC | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("lucent frame operation totals"),
+            entries: &[wgpu::BindGroupLayoutEntry {
+                binding: 0,
+                visibility: wgpu::ShaderStages::FRAGMENT | wgpu::ShaderStages::COMPUTE,
+                ty: wgpu::BindingType::Buffer {
+                    ty: wgpu::BufferBindingType::Storage { read_only: false },
+                    has_dynamic_offset: false,
+                    min_binding_size: None,
+                },
+                count: None,
+            }],
+        });
+        let group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("lucent frame operation totals"),
+            layout: &layout,
+            entries: &[wgpu::BindGroupEntry { binding: 0, resource: buffer.as_entire_binding() }],
+        });
+        Self { buffer, layout, group }
+    }
+
+    pub(crate) fn take(&self, ctx: &GpuContext) -> Result<FrameOps, GpuError> {
+        let bytes = crate::read_buffer(ctx, &self.buffer)?;
+        ctx.queue.write_buffer(&self.buffer, 0, &[0u8; 24]);
+        let word = |i: usize| {
+            u64::from(u32::from_le_bytes([bytes[4 * i], bytes[4 * i + 1], bytes[4 * i + 2], bytes[4 * i + 3]]))
+        };
+        let total = |i: usize| word(i) | word(i + 1) << 32;
+        Ok(FrameOps { invocations: total(0), alu: total(2), fetches: total(4) })
+    }
+}
+
+/// A shader module of `source` for a pipeline whose layout has `groups`
+/// bind groups: counted ([`counted_wgsl`], its totals at group `groups`)
+/// on a counting context, as it is on any other. Errors name `what`.
+pub(crate) fn module(ctx: &GpuContext, what: &str, source: &str, groups: u32) -> Result<wgpu::ShaderModule, GpuError> {
+    match ctx.counter() {
+        Some(_) => {
+            let early = ctx.device.features().contains(wgpu::Features::SHADER_EARLY_DEPTH_TEST);
+            crate::fullscreen::module(ctx, what, &counted(source, groups, early)?)
+        }
+        None => crate::fullscreen::module(ctx, what, source),
+    }
+}
+
+/// `layouts` and, on a counting context, the totals' layout after them.
+pub(crate) fn counted_layouts<'a>(
+    ctx: &'a GpuContext,
+    layouts: &[Option<&'a wgpu::BindGroupLayout>],
+) -> Vec<Option<&'a wgpu::BindGroupLayout>> {
+    let mut all = layouts.to_vec();
+    if let Some(counter) = ctx.counter() {
+        all.push(Some(&counter.layout));
+    }
+    all
+}
+
+/// The totals' bind group on a counting context, for a pass whose
+/// pipeline [`module`] built to set after its own groups; `None` on any
+/// other. Kept by the pass's owner, so encoding needs no context.
+pub(crate) fn group(ctx: &GpuContext) -> Option<wgpu::BindGroup> {
+    ctx.counter().map(|c| c.group.clone())
+}
+
+/// [`group`] for a pipeline with an implied layout, whose layout at the
+/// totals' index is `layout` (`pipeline.get_bind_group_layout(index)`).
+pub(crate) fn implied_group(
+    ctx: &GpuContext,
+    layout: impl FnOnce() -> wgpu::BindGroupLayout,
+) -> Option<wgpu::BindGroup> {
+    ctx.counter().map(|counter| {
+        ctx.device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("lucent frame operation totals"),
+            layout: &layout(),
+            entries: &[wgpu::BindGroupEntry { binding: 0, resource: counter.buffer.as_entire_binding() }],
+        })
+    })
+}
+
+/// Binds the totals at `group` of a pass whose pipeline has an implied
+/// layout (`layout: None`), on a counting context: the group is made for
+/// the layout the pipeline implied.
+pub(crate) fn bind_render_implied(
+    ctx: &GpuContext,
+    pass: &mut wgpu::RenderPass<'_>,
+    pipeline: &wgpu::RenderPipeline,
+    group: u32,
+) {
+    if let Some(bound) = implied_group(ctx, || pipeline.get_bind_group_layout(group)) {
+        pass.set_bind_group(group, &bound, &[]);
+    }
+}
+
+/// [`bind_render_implied`] for a compute pass.
+pub(crate) fn bind_compute_implied(
+    ctx: &GpuContext,
+    pass: &mut wgpu::ComputePass<'_>,
+    pipeline: &wgpu::ComputePipeline,
+    group: u32,
+) {
+    if let Some(bound) = implied_group(ctx, || pipeline.get_bind_group_layout(group)) {
+        pass.set_bind_group(group, &bound, &[]);
+    }
+}
+
+/// Binds the totals at `group` of a pass whose pipeline layout
+/// [`counted_layouts`] made, on a counting context.
+pub(crate) fn bind_render(ctx: &GpuContext, pass: &mut wgpu::RenderPass<'_>, group: u32) {
+    if let Some(counter) = ctx.counter() {
+        pass.set_bind_group(group, &counter.group, &[]);
+    }
+}
+
+/// [`bind_render`] for a compute pass.
+pub(crate) fn bind_compute(ctx: &GpuContext, pass: &mut wgpu::ComputePass<'_>, group: u32) {
+    if let Some(counter) = ctx.counter() {
+        pass.set_bind_group(group, &counter.group, &[]);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::counted_wgsl;
+
+    const SHADER: &str = "
+@vertex fn vs(@builtin(vertex_index) i: u32) -> @builtin(position) vec4<f32> { return vec4<f32>(f32(i)); }
+fn shade(x: f32) -> f32 { return x * 2.0 + 1.0; }
+@fragment fn fs(@builtin(position) p: vec4<f32>) -> @location(0) vec4<f32> {
+    if p.x < 1.0 { discard; }
+    if p.y < 2.0 { return vec4<f32>(0.0); }
+    return vec4<f32>(shade(p.x));
+}
+@compute @workgroup_size(1) fn cs() { let a = shade(1.0); }
+";
+
+    #[test]
+    fn every_way_out_of_a_counted_entry_point_flushes_and_vertex_shaders_are_left_alone() {
+        let counted = counted_wgsl(SHADER, 2).unwrap_or_else(|e| panic!("{e}"));
+        assert!(counted.contains("@group(2) @binding(0)"), "{counted}");
+        // Fragment: before the discard and before both returns; compute: at the end.
+        assert_eq!(counted.matches("lucent_flush_counts();").count(), 4, "{counted}");
+        // It discards, so its depth test is not forced early.
+        assert!(!counted.contains("early_depth_test"), "{counted}");
+        let vs = &counted[counted.find("fn vs(").unwrap()..];
+        let vs = &vs[..vs.find('}').unwrap()];
+        assert!(!vs.contains("lucent_"), "the vertex shader was changed:\n{vs}");
+        // The helper counts its multiply and add when called.
+        let shade = &counted[counted.find("fn shade(").unwrap()..];
+        assert!(shade[..shade.find('}').unwrap()].contains("lucent_alu_ops"), "{counted}");
+    }
+
+    #[test]
+    fn a_fragment_shader_that_neither_discards_nor_writes_depth_is_depth_tested_before_it_counts() {
+        let source = SHADER.replace("if p.x < 1.0 { discard; }", "");
+        let counted = counted_wgsl(&source, 0).unwrap_or_else(|e| panic!("{e}"));
+        let module = naga::front::wgsl::parse_str(&counted).unwrap_or_else(|e| panic!("{e}\n{counted}"));
+        let fs = module.entry_points.iter().find(|e| e.name == "fs").expect("fs");
+        assert_eq!(fs.early_depth_test, Some(naga::EarlyDepthTest::Force), "{counted}");
+        let cs = module.entry_points.iter().find(|e| e.name == "cs").expect("cs");
+        assert_eq!(cs.early_depth_test, None);
+    }
+
+    #[test]
+    fn a_shader_that_will_not_parse_is_an_error_naming_it() {
+        let e = counted_wgsl("fn broken( {", 0).unwrap_err().to_string();
+        assert!(e.contains("the shader to count"), "{e}");
+    }
+}
