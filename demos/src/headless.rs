@@ -13,7 +13,7 @@ pub fn render_image<D: Demo>(
     size: (u32, u32),
     frames: u32,
 ) -> Result<(RgbaImage, FrameTimes, Vec<&'static str>), DemoError> {
-    render_frames::<D>(ctx, knobs, size, frames, |_| Ok(()))
+    render_frames::<D>(ctx, knobs, size, frames, |_, _| Ok(()))
 }
 
 /// What frame number `frame` (from 1) of `D` at `size` executes, per
@@ -42,7 +42,7 @@ fn count_frame<D: Demo>(
 ) -> Result<FrameOps, DemoError> {
     let mut counted = FrameOps::default();
     counting.take_frame_ops()?;
-    render_frames::<D>(counting, knobs, size, frame.max(1), |i| {
+    render_frames::<D>(counting, knobs, size, frame.max(1), |i, _| {
         let ops = counting.take_frame_ops()?;
         if i + 1 == frame.max(1) {
             counted = ops;
@@ -60,13 +60,14 @@ fn bare_frame<D: Demo>(opts: &Options, ctx: &GpuContext, knobs: &Knobs) -> Resul
     Ok((ops, BareFrame::new(ctx, &ops, opts.size)?))
 }
 
-/// [`render_image`], calling `after(i)` once frame `i` is done on the GPU.
-fn render_frames<D: Demo>(
+/// [`render_image`], calling `after(i, target)` once frame `i` is done on
+/// the GPU (`target` holds it).
+pub(crate) fn render_frames<D: Demo>(
     ctx: &GpuContext,
     knobs: &Knobs,
     size: (u32, u32),
     frames: u32,
-    mut after: impl FnMut(u32) -> Result<(), DemoError>,
+    mut after: impl FnMut(u32, &RenderTarget) -> Result<(), DemoError>,
 ) -> Result<(RgbaImage, FrameTimes, Vec<&'static str>), DemoError> {
     let target = RenderTarget::new(ctx, size.0, size.1)?;
     let mut demo = D::new(ctx, target.format(), knobs)?;
@@ -85,7 +86,7 @@ fn render_frames<D: Demo>(
         ctx.wait_idle()?;
         let wall = start.elapsed();
         times.push(wall, &timer.read(ctx)?);
-        after(i)?;
+        after(i, &target)?;
     }
     let image = read_texture_rgba8(ctx, &target.color)?;
     times.set_note(demo.report());
@@ -108,7 +109,7 @@ pub fn run_headless<D: Demo>(opts: &Options, knobs: Knobs) -> Result<String, Dem
     let bare = if opts.bare { Some(bare_frame::<D>(opts, &ctx, &knobs)?) } else { None };
     let mut bare_ms = Vec::new();
     // Each frame is followed by its bare twin, so both see the same load.
-    let (image, times, passes) = render_frames::<D>(&ctx, &knobs, opts.size, opts.frames, |_| {
+    let (image, times, passes) = render_frames::<D>(&ctx, &knobs, opts.size, opts.frames, |_, _| {
         if let Some((_, frame)) = &bare {
             let start = Instant::now();
             let mut encoder = ctx.device.create_command_encoder(&Default::default());

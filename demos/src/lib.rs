@@ -65,7 +65,10 @@ pub use orbit::Orbit;
 pub use pbuffer::PbufferToTexture;
 pub use projector::ProjectorDemo;
 pub use reflection::{Reflection, Update, WALL_COLORS, reflection_mirror_radius};
-pub use reflection_truth::{masked_flip, reflection_camera, reflection_error, sphere_mask, traced_reflection};
+pub use reflection_truth::{
+    REFLECTION_FRAMES, masked_flip, reflection_camera, reflection_error, reflection_frame_errors, sphere_mask,
+    traced_reflection, traced_reflection_at,
+};
 pub use separate_specular::SeparateSpecular;
 pub use shadow_truth::{QUALITY_SIZE, shadow_visibility, traced_shadow_visibility, wrong_shadow_fractions};
 pub use texture_demo::TextureDemo;

@@ -157,7 +157,12 @@ impl Reflection {
     }
 
     fn time(&self) -> f32 {
-        if self.animate { self.frame as f32 * 0.05 } else { 0.0 }
+        if self.animate { Self::time_of_frame(self.frame) } else { 0.0 }
+    }
+
+    /// The room's time at frame `frame` of an animated run (the first is 0).
+    pub fn time_of_frame(frame: u64) -> f32 {
+        frame as f32 * 0.05
     }
 
     /// The cube map's key: what the faces would show, by the update policy.
@@ -203,22 +208,67 @@ impl Demo for Reflection {
         Orbit { pitch: 0.25, distance: 3.4, ..Orbit::default() }
     }
 
-    /// Face size and parallax correction: the reflection chart's settings.
-    /// (The update rate's error is temporal, a cube map some frames old;
-    /// the sweep judges one frame.)
-    fn quality_space(_knobs: &Knobs) -> Option<crate::QualitySpace> {
+    /// Face size and parallax correction, the reflection chart's settings;
+    /// in a moving room also the update rate (every frame, or every 2nd,
+    /// 4th or 8th), whose error is temporal: each setting is judged over
+    /// [`crate::REFLECTION_FRAMES`] frames against the room traced at each,
+    /// and costed per frame on average (a skipped capture costs nothing).
+    fn quality_space(knobs: &Knobs) -> Option<crate::QualitySpace> {
         let mut candidates = Vec::new();
+        let moving = knobs.boolean("animate");
+        let (sizes, updates): (&[u32], &[u32]) =
+            if moving { (&[64, 128, 256, 512], &[1, 2, 4, 8]) } else { (&[32, 64, 128, 256, 512, 1024], &[]) };
         for parallax in ["off", "box"] {
-            for size in [32, 64, 128, 256, 512, 1024] {
-                candidates.push(vec![format!("face_size={size}"), format!("parallax={parallax}")]);
+            for size in sizes {
+                let base = vec![format!("face_size={size}"), format!("parallax={parallax}")];
+                if updates.is_empty() {
+                    candidates.push(base.clone());
+                }
+                for n in updates {
+                    let mut c = base.clone();
+                    c.extend(match n {
+                        1 => vec!["update=every-frame".to_string()],
+                        n => vec!["update=every-n".to_string(), format!("update_every={n}")],
+                    });
+                    candidates.push(c);
+                }
             }
         }
-        Some(crate::QualitySpace { candidates, error: "FLIP mean over the mirror against the traced room" })
+        let error = if moving {
+            "FLIP mean over the mirror against the traced room, over 8 frames of its motion"
+        } else {
+            "FLIP mean over the mirror against the traced room"
+        };
+        Some(crate::QualitySpace { candidates, error })
     }
 
     fn quality_errors(ctx: &GpuContext, base: &Knobs, candidates: &[Knobs]) -> Result<Vec<f64>, DemoError> {
-        let traced = crate::traced_reflection(base, crate::QUALITY_SIZE)?;
-        candidates.iter().map(|k| crate::reflection_error(ctx, k, &traced)).collect()
+        if !base.boolean("animate") {
+            let traced = crate::traced_reflection(base, crate::QUALITY_SIZE)?;
+            return candidates.iter().map(|k| crate::reflection_error(ctx, k, &traced)).collect();
+        }
+        let traced: Vec<_> = (0..u64::from(crate::REFLECTION_FRAMES))
+            .map(|k| crate::traced_reflection_at(base, crate::QUALITY_SIZE, k))
+            .collect::<Result<_, _>>()?;
+        candidates
+            .iter()
+            .map(|k| {
+                let errors = crate::reflection_frame_errors(ctx, k, &traced)?;
+                Ok(errors.iter().sum::<f64>() / errors.len().max(1) as f64)
+            })
+            .collect()
+    }
+
+    /// In a moving room, the mean per frame over a whole update cycle
+    /// after the first frame (which always captures): a capture every Nth
+    /// frame costs a frame an Nth of it. In a still room the default.
+    fn quality_cost(ctx: &GpuContext, knobs: &Knobs, size: (u32, u32)) -> Result<f64, DemoError> {
+        if !knobs.boolean("animate") {
+            return crate::auto::frame_ms::<Self>(ctx, knobs, size);
+        }
+        let (_, times, passes) = crate::render_image::<Self>(ctx, knobs, size, crate::REFLECTION_FRAMES + 1)?;
+        let gpu: Option<f64> = passes.iter().map(|p| times.pass_mean_per_frame_ms(p)).sum();
+        gpu.or_else(|| times.median_ms()).ok_or_else(|| DemoError::Usage("no frame time was measured".into()))
     }
 
     fn new(ctx: &GpuContext, format: wgpu::TextureFormat, knobs: &Knobs) -> Result<Self, DemoError> {

@@ -10,6 +10,7 @@ use image::RgbaImage;
 use lucent_gpu::GpuContext;
 use lucent_reference::{CameraRays, RenderSettings, Uniform, glam::DVec3, render};
 use lucent_scene::Camera;
+use std::cell::RefCell;
 
 /// Which of `size` x `size` pixels seen by `camera` look at the sphere
 /// of `radius` at `centre`, well inside its silhouette (95% of the radius,
@@ -59,8 +60,19 @@ pub fn reflection_camera(at: Vec3) -> Camera {
 /// The traced first frame of the room of `knobs` at `size`, and which
 /// pixels are the mirror.
 pub fn traced_reflection(knobs: &Knobs, size: u32) -> Result<(RgbaImage, Vec<bool>), DemoError> {
+    traced_reflection_at(knobs, size, 0)
+}
+
+/// Frames over which an animated room's reflection is judged: a whole
+/// cycle of the slowest update rate automatic quality sweeps (every 8th).
+pub const REFLECTION_FRAMES: u32 = 8;
+
+/// [`traced_reflection`] at the demo's frame `frame`, the room's contents
+/// where the demo has moved them by then (`Reflection::time_of_frame`).
+pub fn traced_reflection_at(knobs: &Knobs, size: u32, frame: u64) -> Result<(RgbaImage, Vec<bool>), DemoError> {
     let at = mirror_at(knobs);
-    let mut scene = Reflection::scene(0.0, at, false);
+    let t = if knobs.boolean("animate") { Reflection::time_of_frame(frame) } else { 0.0 };
+    let mut scene = Reflection::scene(t, at, false);
     scene.camera = reflection_camera(at);
     let settings = RenderSettings { shadows: false, max_depth: 2, ..RenderSettings::new(size, size) };
     let image = render(&scene, &settings, &Uniform(DVec3::ZERO))?.to_srgb8();
@@ -72,4 +84,26 @@ pub fn reflection_error(ctx: &GpuContext, knobs: &Knobs, traced: &(RgbaImage, Ve
     let size = (traced.0.width(), traced.0.height());
     let (gpu, _, _) = render_image::<Reflection>(ctx, knobs, size, 1)?;
     masked_flip(&traced.0, &gpu, &traced.1)
+}
+
+/// The error of each of the demo's frames 0 to `traced.len() - 1` against
+/// the traced room at that frame (`traced[k]` from
+/// [`traced_reflection_at`]): with the faces redrawn every Nth frame, the
+/// frames between see a cube some frames old while the room moves on.
+/// Their mean is an update rate's error.
+pub fn reflection_frame_errors(
+    ctx: &GpuContext,
+    knobs: &Knobs,
+    traced: &[(RgbaImage, Vec<bool>)],
+) -> Result<Vec<f64>, DemoError> {
+    let Some(first) = traced.first() else { return Ok(Vec::new()) };
+    let size = (first.0.width(), first.0.height());
+    let errors = RefCell::new(Vec::with_capacity(traced.len()));
+    crate::headless::render_frames::<Reflection>(ctx, knobs, size, traced.len() as u32, |k, target| {
+        let gpu = lucent_gpu::read_texture_rgba8(ctx, &target.color)?;
+        let (image, mask) = &traced[k as usize];
+        errors.borrow_mut().push(masked_flip(image, &gpu, mask)?);
+        Ok(())
+    })?;
+    Ok(errors.into_inner())
 }

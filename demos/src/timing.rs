@@ -10,6 +10,8 @@ use std::time::Duration;
 pub struct FrameTimes {
     wall_ms: Vec<f64>,
     passes: Vec<(&'static str, Vec<f64>)>,
+    /// For each pass, the frames (indices into `wall_ms`) it ran in.
+    ran_in: Vec<(&'static str, Vec<usize>)>,
     /// The demo's own line on the frames (see `Demo::report`).
     note: Option<String>,
 }
@@ -18,10 +20,15 @@ impl FrameTimes {
     /// Records one frame.
     pub fn push(&mut self, wall: Duration, passes: &[(&'static str, f64)]) {
         self.wall_ms.push(wall.as_secs_f64() * 1e3);
+        let frame = self.wall_ms.len() - 1;
         for &(name, ms) in passes {
             match self.passes.iter_mut().find(|(n, _)| *n == name) {
                 Some((_, v)) => v.push(ms),
                 None => self.passes.push((name, vec![ms])),
+            }
+            match self.ran_in.iter_mut().find(|(n, _)| *n == name) {
+                Some((_, v)) => v.push(frame),
+                None => self.ran_in.push((name, vec![frame])),
             }
         }
     }
@@ -58,6 +65,19 @@ impl FrameTimes {
         median_after_warmup(v, usize::from(v.len() > 1))
     }
 
+    /// Mean GPU time of pass `name` per frame over the frames after the
+    /// first, a frame that skipped it (its kept result was up to date)
+    /// counting zero: what a pass run every Nth frame costs a frame on
+    /// average, where its median over the frames it ran in is its cost
+    /// when it runs. `None` if it was not timed or there is one frame.
+    pub fn pass_mean_per_frame_ms(&self, name: &str) -> Option<f64> {
+        let (_, times) = self.passes.iter().find(|(n, _)| *n == name)?;
+        let (_, frames) = self.ran_in.iter().find(|(n, _)| *n == name)?;
+        let later = self.wall_ms.len().checked_sub(1).filter(|&n| n > 0)?;
+        let sum: f64 = times.iter().zip(frames).filter(|(_, f)| **f > 0).map(|(t, _)| t).sum();
+        Some(sum / later as f64)
+    }
+
     /// The lines printed by `--frames N`: one per pass, then the frame.
     pub fn report(&self, passes: &[&str], device: &str) -> String {
         let frames = self.len().saturating_sub(self.warmup());
@@ -91,5 +111,26 @@ impl FrameTimes {
             s.push('\n');
         }
         s
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::FrameTimes;
+    use std::time::Duration;
+
+    /// A pass that ran in frames 0, 4 and 8 of 9 costs the eight frames
+    /// after the first its two later runs, an eighth each on average.
+    #[test]
+    fn a_pass_run_every_nth_frame_costs_a_frame_its_share() {
+        let mut t = FrameTimes::default();
+        for frame in 0..9 {
+            let capture = [("capture", 10.0 + frame as f64), ("main", 1.0)];
+            let passes = if frame % 4 == 0 { &capture[..] } else { &capture[1..] };
+            t.push(Duration::from_millis(5), passes);
+        }
+        assert_eq!(t.pass_mean_per_frame_ms("capture"), Some((14.0 + 18.0) / 8.0));
+        assert_eq!(t.pass_mean_per_frame_ms("main"), Some(1.0));
+        assert_eq!(t.pass_mean_per_frame_ms("absent"), None);
     }
 }
