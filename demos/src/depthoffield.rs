@@ -259,9 +259,20 @@ impl Demo for DepthOfFieldDemo {
                 // the last frame goes into the caller's encoder.
                 let mut own = ctx.device.create_command_encoder(&Default::default());
                 let e = if k == last { &mut *encoder } else { &mut own };
-                let scene_time = if k == 0 { timer.pass("scene") } else { None };
+                // Later frames are timed with the first but counted to their pass.
+                let scene_time = if k == 0 {
+                    timer.pass("scene")
+                } else {
+                    timer.attribute("scene");
+                    None
+                };
                 self.renderer.encode(&self.scene, e, &images.scene, &images.depth, scene_time);
-                let accumulate_time = if k == 0 { timer.compute_pass("accumulate") } else { None };
+                let accumulate_time = if k == 0 {
+                    timer.compute_pass("accumulate")
+                } else {
+                    timer.attribute("accumulate");
+                    None
+                };
                 self.accumulator.add(ctx, e, &images.scene, images.size, weight, k == 0, accumulate_time);
                 if k != last {
                     ctx.queue.submit([own.finish()]);

@@ -2,7 +2,7 @@
 
 use crate::{Demo, DemoError, FrameTarget, FrameTimes, Knobs, Options, adapter_request};
 use image::RgbaImage;
-use lucent_gpu::{BareFrame, FrameOps, GpuContext, PassTimer, RenderTarget, read_texture_rgba8};
+use lucent_gpu::{FrameOps, GpuContext, PassTimer, RenderTarget, read_texture_rgba8};
 use std::time::Instant;
 
 /// Renders `frames` frames of `D` at `size` and returns the last one, with
@@ -52,14 +52,6 @@ fn count_frame<D: Demo>(
     Ok(counted)
 }
 
-/// `--bare`: the second frame's counted work (on a counting context of
-/// `opts`' adapter), and a [`BareFrame`] of it on `ctx`.
-fn bare_frame<D: Demo>(opts: &Options, ctx: &GpuContext, knobs: &Knobs) -> Result<(FrameOps, BareFrame), DemoError> {
-    let counting = GpuContext::headless(&adapter_request(opts)?)?.count_operations();
-    let ops = count_frame::<D>(&counting, knobs, opts.size, 2)?;
-    Ok((ops, BareFrame::new(ctx, &ops, opts.size)?))
-}
-
 /// [`render_image`], calling `after(i, target)` once frame `i` is done on
 /// the GPU (`target` holds it).
 pub(crate) fn render_frames<D: Demo>(
@@ -106,19 +98,11 @@ pub fn run_headless<D: Demo>(opts: &Options, knobs: Knobs) -> Result<String, Dem
             knobs.set(s)?;
         }
     }
-    let bare = if opts.bare { Some(bare_frame::<D>(opts, &ctx, &knobs)?) } else { None };
-    let mut bare_ms = Vec::new();
+    let mut bare = if opts.bare { Some(crate::bare::BareTwin::new::<D>(opts, &ctx, &knobs)?) } else { None };
     // Each frame is followed by its bare twin, so both see the same load.
-    let (image, times, passes) = render_frames::<D>(&ctx, &knobs, opts.size, opts.frames, |_, _| {
-        if let Some((_, frame)) = &bare {
-            let start = Instant::now();
-            let mut encoder = ctx.device.create_command_encoder(&Default::default());
-            frame.encode(&mut encoder);
-            ctx.queue.submit([encoder.finish()]);
-            ctx.wait_idle()?;
-            bare_ms.push(start.elapsed().as_secs_f64() * 1e3);
-        }
-        Ok(())
+    let (image, times, passes) = render_frames::<D>(&ctx, &knobs, opts.size, opts.frames, |_, _| match &mut bare {
+        Some(twin) => twin.run(&ctx),
+        None => Ok(()),
     })?;
     image.save(&out).map_err(|e| DemoError::Output { path: out.display().to_string(), reason: e.to_string() })?;
     let mut report = chose;
@@ -127,15 +111,8 @@ pub fn run_headless<D: Demo>(opts: &Options, knobs: Knobs) -> Result<String, Dem
     if opts.frames > 1 {
         report += &times.report(&passes, &ctx.describe());
     }
-    if let (Some((ops, frame)), Some(ms)) = (&bare, lucent_eval::median_after_warmup(&bare_ms, 1)) {
-        let (inv, alu, fetches) = ops.per_pixel(u64::from(opts.size.0) * u64::from(opts.size.1));
-        let (iterations, fetch) = frame.work();
-        report += &format!(
-            "bare: median {ms:.3} ms wall time for the frame's counted work done bare ({inv:.2} invocations, \
-             {alu:.0} ALU and {fetches:.1} fetches per pixel: full-screen passes of {iterations} iterations and \
-             {fetch} fetches per fragment) over {} frames\n",
-            bare_ms.len().saturating_sub(1)
-        );
+    if let Some(twin) = &bare {
+        report += &twin.report(u64::from(opts.size.0) * u64::from(opts.size.1));
     }
     Ok(report)
 }

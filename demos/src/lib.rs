@@ -7,6 +7,7 @@
 
 mod ao_truth;
 mod auto;
+mod bare;
 mod cli;
 mod depthoffield;
 mod dispersion;

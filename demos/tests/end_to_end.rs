@@ -29,6 +29,12 @@ fn gpu_binaries_write_a_png_and_report_frame_times() {
         assert!(stdout.contains("GPU time") || stdout.contains("no GPU timestamps"), "{name}: {stdout}");
         // Its counted work done bare: every pipeline of the demo was built counted.
         assert!(stdout.contains("bare: median") && stdout.contains("invocations"), "{name}: {stdout}");
+        // And each counted pass's twin, named as the pass is.
+        let twins: Vec<&str> = stdout.lines().filter_map(|l| l.strip_prefix("bare ")?.split(':').next()).collect();
+        assert!(!twins.is_empty(), "{name}: no pass's twin: {stdout}");
+        let timed = |t: &str| stdout.lines().any(|l| l.starts_with(&format!("{t}: ")));
+        let untimed = "(before any timed pass)";
+        assert!(twins.iter().all(|t| *t == untimed || timed(t)), "{name}: a twin of no pass: {stdout}");
         let img = image::open(&png).unwrap();
         assert_eq!((img.width(), img.height()), (96, 64));
         // The default image, as the golden tests render it (256x256, one frame).

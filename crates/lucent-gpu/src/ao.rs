@@ -152,7 +152,7 @@ pub struct AoGeometry {
     /// the AO is not interpolated from the vertices.
     ones: Option<(wgpu::Buffer, usize)>,
     /// The operation totals on a counting context (`GpuContext::count_operations`).
-    counter: Option<wgpu::BindGroup>,
+    counter: Option<crate::frame_cost::CounterGroup>,
 }
 
 /// The per-vertex AO the geometry pass interpolates: one `f32` per vertex
@@ -327,7 +327,7 @@ impl AoGeometry {
         let (Some((_, bind, _)), Some((ones, _))) = (&self.uniforms, &self.ones) else { return };
         pass.set_pipeline(&self.pipeline);
         if let Some(counter) = &self.counter {
-            pass.set_bind_group(1, counter, &[]);
+            counter.bind(&mut pass, 1);
         }
         let mut first_vertex = 0u64;
         for (i, object) in scene.objects.iter().enumerate() {

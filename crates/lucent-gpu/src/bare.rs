@@ -102,13 +102,15 @@ impl BareFrame {
         self.work
     }
 
-    /// Records the bare passes into `encoder`.
-    pub fn encode(&self, encoder: &mut wgpu::CommandEncoder) {
+    /// Records the bare passes into `encoder`, each timed by `timer` as
+    /// `name` (their times add up to the twin's).
+    pub fn encode(&self, encoder: &mut wgpu::CommandEncoder, timer: &mut crate::PassTimer, name: &'static str) {
         let view = self.target.create_view(&Default::default());
         let (full, rows) = self.passes;
         let width = self.target.width();
         for k in 0..full + u64::from(rows > 0) {
-            let mut pass = crate::fullscreen::begin_pass(encoder, "bare frame", &view, wgpu::LoadOp::Load);
+            let mut pass =
+                crate::fullscreen::begin_pass(encoder, "bare frame", &view, wgpu::LoadOp::Load, timer.pass(name));
             pass.set_pipeline(&self.pipeline);
             pass.set_bind_group(0, &self.group, &[]);
             if let Some(counter) = &self.counter {

@@ -173,6 +173,19 @@ impl GpuContext {
     /// [`Self::count_operations`]), after the GPU finished; the totals
     /// start again from zero.
     pub fn take_frame_ops(&self) -> Result<crate::FrameOps, GpuError> {
+        let passes = self.take_pass_ops()?;
+        Ok(passes.iter().fold(crate::FrameOps::default(), |sum, (_, o)| crate::FrameOps {
+            invocations: sum.invocations + o.invocations,
+            alu: sum.alu + o.alu,
+            fetches: sum.fetches + o.fetches,
+        }))
+    }
+
+    /// [`Self::take_frame_ops`] pass by pass: each named pass's totals
+    /// (work is counted to the pass `PassTimer` last handed timestamps to,
+    /// or last `attribute`d), in the order the passes first ran, with the
+    /// work before any named pass first where there was some.
+    pub fn take_pass_ops(&self) -> Result<Vec<(&'static str, crate::FrameOps)>, GpuError> {
         let counter = self.counter.as_ref().ok_or_else(|| GpuError::Validation {
             what: "take_frame_ops".into(),
             message: "this context counts nothing; make it with GpuContext::count_operations first".into(),

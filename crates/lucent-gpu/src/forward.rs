@@ -75,7 +75,7 @@ pub struct ForwardRenderer {
     pub keep_depth: bool,
     /// The operation totals, bound after the three groups on a counting
     /// context (`GpuContext::count_operations`).
-    counter: Option<wgpu::BindGroup>,
+    counter: Option<crate::frame_cost::CounterGroup>,
 }
 
 fn uniform_entry(binding: u32, visibility: wgpu::ShaderStages) -> wgpu::BindGroupLayoutEntry {
@@ -389,7 +389,7 @@ impl ForwardRenderer {
         });
         pass.set_bind_group(0, &self.frame_group, &[]);
         if let Some(counter) = &self.counter {
-            pass.set_bind_group(3, counter, &[]);
+            counter.bind(&mut pass, 3);
         }
         for (object, slot) in scene.objects.iter().zip(&self.objects) {
             let Some(pipeline) = self.pipelines.get(&self.key(object.model, scene.camera.mirrored)) else { continue };

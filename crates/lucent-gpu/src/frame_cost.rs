@@ -23,6 +23,8 @@
 use crate::cost::{instrument_function, invalid, parse_and_validate, write_validated};
 use crate::{GpuContext, GpuError};
 use naga::{Block, Handle, ShaderStage, Span, Statement};
+use std::sync::atomic::{AtomicU32, Ordering};
+use std::sync::{Arc, Mutex};
 
 /// The storage array of a counted shader: (invocations, arithmetic
 /// operations, texture fetches), each a 64-bit total as two `u32` (low,
@@ -179,18 +181,77 @@ fn flush_before_leaving(block: &mut Block, flush: Handle<naga::Function>) -> boo
     discards
 }
 
-/// The counter a counting context binds into every counted pipeline.
+/// Bytes between two passes' totals in the counter's buffer: WebGPU's
+/// largest `min_storage_buffer_offset_alignment`, so a dynamic offset of
+/// any slot is valid on every device.
+const SLOT_STRIDE: u64 = 256;
+/// Passes a frame's totals are kept apart for; later passes share the last.
+const SLOTS: u32 = 64;
+/// Bytes of one pass's totals (six `u32`).
+const TOTALS_SIZE: u64 = 24;
+/// The slot of work recorded before any named pass.
+const UNNAMED: &str = "(before any timed pass)";
+
+/// Which pass the work being recorded belongs to: `PassTimer` enters a
+/// pass's name as it hands out the pass's timestamps, and every counted
+/// pipeline bound after that adds to that pass's totals.
+pub(crate) struct Slots {
+    current: AtomicU32,
+    names: Mutex<Vec<&'static str>>,
+}
+
+impl Slots {
+    /// From now on, counted work goes to pass `name`.
+    pub(crate) fn enter(&self, name: &'static str) {
+        let Ok(mut names) = self.names.lock() else { return };
+        let slot = match names.iter().position(|n| *n == name) {
+            Some(i) => i,
+            None if (names.len() as u32) < SLOTS => {
+                names.push(name);
+                names.len() - 1
+            }
+            None => names.len() - 1,
+        };
+        self.current.store(slot as u32, Ordering::Relaxed);
+    }
+
+    fn offset(&self) -> u32 {
+        (u64::from(self.current.load(Ordering::Relaxed)) * SLOT_STRIDE) as u32
+    }
+}
+
+/// The counter a counting context binds into every counted pipeline: one
+/// slot of totals per pass, chosen by a dynamic offset when bound.
 pub(crate) struct FrameCounter {
     buffer: wgpu::Buffer,
     layout: wgpu::BindGroupLayout,
     group: wgpu::BindGroup,
+    slots: Arc<Slots>,
+}
+
+/// The totals' bind group as a pass's owner keeps it, binding the slot of
+/// the pass being recorded.
+pub(crate) struct CounterGroup {
+    group: wgpu::BindGroup,
+    slots: Arc<Slots>,
+}
+
+impl CounterGroup {
+    /// Binds the totals at `index` of a render pass, at the current pass's slot.
+    pub(crate) fn bind(&self, pass: &mut wgpu::RenderPass<'_>, index: u32) {
+        pass.set_bind_group(index, &self.group, &[self.slots.offset()]);
+    }
+}
+
+fn totals_binding(buffer: &wgpu::Buffer, offset: u64) -> wgpu::BindingResource<'_> {
+    wgpu::BindingResource::Buffer(wgpu::BufferBinding { buffer, offset, size: wgpu::BufferSize::new(TOTALS_SIZE) })
 }
 
 impl FrameCounter {
     pub(crate) fn new(device: &wgpu::Device) -> Self {
         let buffer = device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("lucent frame operation totals"),
-            size: 6 * 4,
+            size: u64::from(SLOTS) * SLOT_STRIDE,
             usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_SRC | wgpu::BufferUsages::COPY_DST,
             mapped_at_creation: false,
         });
@@ -201,8 +262,8 @@ impl FrameCounter {
                 visibility: wgpu::ShaderStages::FRAGMENT | wgpu::ShaderStages::COMPUTE,
                 ty: wgpu::BindingType::Buffer {
                     ty: wgpu::BufferBindingType::Storage { read_only: false },
-                    has_dynamic_offset: false,
-                    min_binding_size: None,
+                    has_dynamic_offset: true,
+                    min_binding_size: wgpu::BufferSize::new(TOTALS_SIZE),
                 },
                 count: None,
             }],
@@ -210,19 +271,37 @@ impl FrameCounter {
         let group = device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some("lucent frame operation totals"),
             layout: &layout,
-            entries: &[wgpu::BindGroupEntry { binding: 0, resource: buffer.as_entire_binding() }],
+            entries: &[wgpu::BindGroupEntry { binding: 0, resource: totals_binding(&buffer, 0) }],
         });
-        Self { buffer, layout, group }
+        let slots = Arc::new(Slots { current: AtomicU32::new(0), names: Mutex::new(vec![UNNAMED]) });
+        Self { buffer, layout, group, slots }
     }
 
-    pub(crate) fn take(&self, ctx: &GpuContext) -> Result<FrameOps, GpuError> {
+    pub(crate) fn slots(&self) -> Arc<Slots> {
+        Arc::clone(&self.slots)
+    }
+
+    /// Each pass's totals since the last call, in the order the passes were
+    /// first entered (the unnamed slot first, where it has any), and a
+    /// fresh start from zero.
+    pub(crate) fn take(&self, ctx: &GpuContext) -> Result<Vec<(&'static str, FrameOps)>, GpuError> {
         let bytes = crate::read_buffer(ctx, &self.buffer)?;
-        ctx.queue.write_buffer(&self.buffer, 0, &[0u8; 24]);
+        ctx.queue.write_buffer(&self.buffer, 0, &vec![0u8; bytes.len()]);
+        self.slots.current.store(0, Ordering::Relaxed);
         let word = |i: usize| {
             u64::from(u32::from_le_bytes([bytes[4 * i], bytes[4 * i + 1], bytes[4 * i + 2], bytes[4 * i + 3]]))
         };
-        let total = |i: usize| word(i) | word(i + 1) << 32;
-        Ok(FrameOps { invocations: total(0), alu: total(2), fetches: total(4) })
+        let names = self.slots.names.lock().map(|n| n.clone()).unwrap_or_default();
+        Ok(names
+            .iter()
+            .enumerate()
+            .map(|(slot, name)| {
+                let base = slot * SLOT_STRIDE as usize / 4;
+                let total = |i: usize| word(base + i) | word(base + i + 1) << 32;
+                (*name, FrameOps { invocations: total(0), alu: total(2), fetches: total(4) })
+            })
+            .filter(|(name, ops)| *name != UNNAMED || *ops != FrameOps::default())
+            .collect())
     }
 }
 
@@ -254,8 +333,8 @@ pub(crate) fn counted_layouts<'a>(
 /// The totals' bind group on a counting context, for a pass whose
 /// pipeline [`module`] built to set after its own groups; `None` on any
 /// other. Kept by the pass's owner, so encoding needs no context.
-pub(crate) fn group(ctx: &GpuContext) -> Option<wgpu::BindGroup> {
-    ctx.counter().map(|c| c.group.clone())
+pub(crate) fn group(ctx: &GpuContext) -> Option<CounterGroup> {
+    ctx.counter().map(|c| CounterGroup { group: c.group.clone(), slots: c.slots() })
 }
 
 /// [`group`] for a pipeline with an implied layout, whose layout at the
@@ -303,14 +382,14 @@ pub(crate) fn bind_compute_implied(
 /// [`counted_layouts`] made, on a counting context.
 pub(crate) fn bind_render(ctx: &GpuContext, pass: &mut wgpu::RenderPass<'_>, group: u32) {
     if let Some(counter) = ctx.counter() {
-        pass.set_bind_group(group, &counter.group, &[]);
+        pass.set_bind_group(group, &counter.group, &[counter.slots.offset()]);
     }
 }
 
 /// [`bind_render`] for a compute pass.
 pub(crate) fn bind_compute(ctx: &GpuContext, pass: &mut wgpu::ComputePass<'_>, group: u32) {
     if let Some(counter) = ctx.counter() {
-        pass.set_bind_group(group, &counter.group, &[]);
+        pass.set_bind_group(group, &counter.group, &[counter.slots.offset()]);
     }
 }
 

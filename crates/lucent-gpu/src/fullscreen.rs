@@ -53,12 +53,13 @@ pub fn module(ctx: &GpuContext, what: &str, source: &str) -> Result<wgpu::Shader
 }
 
 /// A pass drawing into `view` alone (no depth), loading it as `load`, for
-/// a full-screen triangle.
+/// a full-screen triangle, timed by `timestamps`.
 pub(crate) fn begin_pass<'e>(
     encoder: &'e mut wgpu::CommandEncoder,
     label: &str,
     view: &wgpu::TextureView,
     load: wgpu::LoadOp<wgpu::Color>,
+    timestamps: Option<wgpu::RenderPassTimestampWrites<'_>>,
 ) -> wgpu::RenderPass<'e> {
     encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
         label: Some(label),
@@ -69,7 +70,7 @@ pub(crate) fn begin_pass<'e>(
             ops: wgpu::Operations { load, store: wgpu::StoreOp::Store },
         })],
         depth_stencil_attachment: None,
-        timestamp_writes: None,
+        timestamp_writes: timestamps,
         occlusion_query_set: None,
         multiview_mask: None,
     })

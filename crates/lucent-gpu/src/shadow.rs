@@ -55,7 +55,7 @@ pub struct ShadowPass {
     pipeline: Option<((DepthBias, bool), wgpu::RenderPipeline)>,
     casters: Vec<Caster>,
     /// The operation totals on a counting context (`GpuContext::count_operations`).
-    counter: Option<wgpu::BindGroup>,
+    counter: Option<crate::frame_cost::CounterGroup>,
 }
 
 impl ShadowPass {
@@ -227,7 +227,7 @@ impl ShadowPass {
             })?;
             pass.set_bind_group(0, &caster.group, &[]);
             if let Some(counter) = &self.counter {
-                pass.set_bind_group(1, counter, &[]);
+                counter.bind(&mut pass, 1);
             }
             mesh.draw(&mut pass);
         }
@@ -318,7 +318,7 @@ impl MomentBlur {
                     wgpu::BindGroupEntry { binding: 1, resource: wgpu::BindingResource::TextureView(&source.view) },
                 ],
             });
-            let mut pass = crate::fullscreen::begin_pass(encoder, "VSM blur", &target.view, wgpu::LoadOp::Load);
+            let mut pass = crate::fullscreen::begin_pass(encoder, "VSM blur", &target.view, wgpu::LoadOp::Load, None);
             pass.set_pipeline(&self.pipeline);
             pass.set_bind_group(0, &group, &[]);
             crate::frame_cost::bind_render_implied(ctx, &mut pass, &self.pipeline, 1);
@@ -455,7 +455,7 @@ impl DepthMapView {
         });
         pass.set_pipeline(&self.pipeline);
         pass.set_bind_group(0, &group, &[]);
-        crate::frame_cost::bind_render_implied(ctx, &mut pass, &self.pipeline, 1);
+        crate::frame_cost::bind_render(ctx, &mut pass, 1);
         pass.draw(0..3, 0..1);
     }
 }

@@ -21,6 +21,8 @@ pub struct PassTimer {
     queries: Option<Queries>,
     names: Vec<&'static str>,
     capacity: u32,
+    /// On a counting context, where the passes' counted work goes.
+    counting: Option<std::sync::Arc<crate::frame_cost::Slots>>,
 }
 
 impl PassTimer {
@@ -52,7 +54,7 @@ impl PassTimer {
                 period_ns: f64::from(ctx.queue.get_timestamp_period()),
             }
         });
-        Self { queries, names: Vec::new(), capacity }
+        Self { queries, names: Vec::new(), capacity, counting: ctx.counter().map(|c| c.slots()) }
     }
 
     /// True when passes are timed on the GPU.
@@ -65,7 +67,18 @@ impl PassTimer {
         self.names.clear();
     }
 
+    /// Counts the work recorded from now on to pass `name`, on a counting
+    /// context (`GpuContext::take_pass_ops`), without timing it: for a
+    /// pass recorded again in a frame without timestamps of its own (an
+    /// accumulation's later frames).
+    pub fn attribute(&self, name: &'static str) {
+        if let Some(slots) = &self.counting {
+            slots.enter(name);
+        }
+    }
+
     fn slot(&mut self, name: &'static str) -> Option<(&wgpu::QuerySet, u32)> {
+        self.attribute(name);
         if self.names.len() as u32 >= self.capacity {
             return None;
         }

@@ -91,6 +91,17 @@ fn gpu_totals_are_exact_past_32_bits() {
 /// Two full-view quads, one behind the other, drawn in `order` by the
 /// forward renderer into `size`; returns the totals and the picture.
 fn quads(ctx: &GpuContext, near_first: bool, size: (u32, u32)) -> (FrameOps, Vec<u8>) {
+    let scene = quad_scene(near_first, size);
+    let target = RenderTarget::new(ctx, size.0, size.1).unwrap_or_else(|e| panic!("{e}"));
+    let mut renderer = ForwardRenderer::new(ctx, target.format());
+    renderer.render(ctx, &scene, &target).unwrap_or_else(|e| panic!("{e}"));
+    let image = lucent_gpu::read_texture(ctx, &target.color).unwrap_or_else(|e| panic!("{e}"));
+    let ops = ctx.take_frame_ops().unwrap_or_default();
+    (ops, image)
+}
+
+/// The two quads of [`quads`], the near one first or last.
+fn quad_scene(near_first: bool, size: (u32, u32)) -> Scene {
     let mut scene = Scene::new(Camera::looking_at(Vec3::new(0.0, 0.0, 3.0), Vec3::ZERO, size.0 as f32 / size.1 as f32));
     let plane = scene.add_mesh(Mesh::plane(100.0, 100.0, 1));
     let facing = |z: f32| Mat4::from_translation(Vec3::new(0.0, 0.0, z)) * Mat4::from_rotation_x(90f32.to_radians());
@@ -100,12 +111,35 @@ fn quads(ctx: &GpuContext, near_first: bool, size: (u32, u32)) -> (FrameOps, Vec
         object.transform = transform;
         scene.objects.push(object);
     }
-    let target = RenderTarget::new(ctx, size.0, size.1).unwrap_or_else(|e| panic!("{e}"));
-    let mut renderer = ForwardRenderer::new(ctx, target.format());
-    renderer.render(ctx, &scene, &target).unwrap_or_else(|e| panic!("{e}"));
-    let image = lucent_gpu::read_texture(ctx, &target.color).unwrap_or_else(|e| panic!("{e}"));
-    let ops = ctx.take_frame_ops().unwrap_or_default();
-    (ops, image)
+    scene
+}
+
+/// Work is counted to the pass the timer last handed timestamps to: two
+/// passes in one submission keep their own totals, and their sum is the
+/// frame's.
+#[test]
+#[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
+fn gpu_each_timed_pass_keeps_its_own_totals() {
+    let counting = ctx().count_operations();
+    let size = (32, 24);
+    let pixels = u64::from(size.0 * size.1);
+    let target = RenderTarget::new(&counting, size.0, size.1).unwrap_or_else(|e| panic!("{e}"));
+    let mut timer = lucent_gpu::PassTimer::new(&counting, 4);
+    let scenes = [quad_scene(true, size), quad_scene(false, size)];
+    let mut renderers: Vec<ForwardRenderer> =
+        scenes.iter().map(|_| ForwardRenderer::new(&counting, target.format())).collect();
+    counting.take_pass_ops().unwrap();
+    let mut encoder = counting.device.create_command_encoder(&Default::default());
+    for ((renderer, scene), name) in renderers.iter_mut().zip(&scenes).zip(["front first", "back first"]) {
+        renderer.prepare(&counting, scene).unwrap_or_else(|e| panic!("{e}"));
+        renderer.encode(scene, &mut encoder, &target.color_view, &target.depth_view, timer.pass(name));
+    }
+    timer.resolve(&mut encoder);
+    counting.queue.submit([encoder.finish()]);
+    let passes = counting.take_pass_ops().unwrap_or_else(|e| panic!("{e}"));
+    let invocations: Vec<(&str, u64)> = passes.iter().map(|(n, o)| (*n, o.invocations)).collect();
+    assert_eq!(invocations, [("front first", pixels), ("back first", 2 * pixels)]);
+    assert_eq!(counting.take_frame_ops().unwrap(), FrameOps::default(), "taken, the totals start from zero");
 }
 
 /// Each visible fragment is shaded once; a fragment behind an earlier one
@@ -148,7 +182,7 @@ fn gpu_a_bare_frame_executes_the_counted_work() {
     assert_eq!(bare.work(), lucent_gpu::bare_work(&frame));
     counting.take_frame_ops().unwrap();
     let mut encoder = counting.device.create_command_encoder(&Default::default());
-    bare.encode(&mut encoder);
+    bare.encode(&mut encoder, &mut lucent_gpu::PassTimer::new(&counting, 8), "bare");
     counting.queue.submit([encoder.finish()]);
     let done = counting.take_frame_ops().unwrap_or_else(|e| panic!("{e}"));
     assert_eq!(done.invocations, invocations, "2.5 screens are two passes and half a screen of rows");
