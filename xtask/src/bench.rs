@@ -137,7 +137,8 @@ fn parse_run(stdout: &str) -> Option<Run> {
     let frame_ms = stdout.lines().find_map(|l| l.strip_prefix("frame: median ")?.split(' ').next()?.parse().ok())?;
     let passes: Vec<f64> = stdout
         .lines()
-        .filter(|l| l.contains(" ms GPU time"))
+        // The demo's own passes; not their bare twins' lines ("bare NAME: ...").
+        .filter(|l| l.contains(" ms GPU time") && !l.starts_with("bare "))
         .filter_map(|l| l.split(": median ").nth(1)?.split(' ').next()?.parse().ok())
         .collect();
     let passes_ms = (!passes.is_empty()).then(|| passes.iter().sum());
@@ -308,8 +309,12 @@ mod tests {
                    frame: median 5.0 ms wall time from submit to idle over 3 frames\n";
         let r = parse_run(out).unwrap();
         assert_eq!((r.frame_ms, r.passes_ms, r.bare_ms), (5.0, Some(4.0), None));
-        let with_bare = format!("{out}bare: median 2.5 ms wall time for the frame's counted work done bare\n");
-        assert_eq!(parse_run(&with_bare).unwrap().bare_ms, Some(2.5));
+        let with_bare = format!(
+            "{out}bare: median 2.5 ms wall time for the frame's counted work done bare\n\
+             bare eye: median 2.0 ms GPU time for its counted work\n"
+        );
+        let r = parse_run(&with_bare).unwrap();
+        assert_eq!((r.bare_ms, r.passes_ms), (Some(2.5), Some(4.0)), "a twin's time is not a pass's");
         let bare = parse_run("eye: no GPU timestamps on this adapter\nframe: median 3.0 ms wall time\n").unwrap();
         assert_eq!((bare.frame_ms, bare.passes_ms), (3.0, None));
         assert!(parse_run("nothing").is_none());
