@@ -198,19 +198,7 @@ impl DepthOfField {
             ],
         });
         let load = if clear { wgpu::LoadOp::Clear(wgpu::Color::TRANSPARENT) } else { wgpu::LoadOp::Load };
-        let mut rp = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-            label: Some("depth of field"),
-            color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                view: target,
-                depth_slice: None,
-                resolve_target: None,
-                ops: wgpu::Operations { load, store: wgpu::StoreOp::Store },
-            })],
-            depth_stencil_attachment: None,
-            timestamp_writes: timestamps,
-            occlusion_query_set: None,
-            multiview_mask: None,
-        });
+        let mut rp = crate::fullscreen::begin_pass(encoder, "depth of field", target, load, timestamps);
         rp.set_pipeline(&self.pipelines[&pass]);
         rp.set_bind_group(0, &group, &[]);
         crate::frame_cost::bind_render(ctx, &mut rp, 1);

@@ -342,19 +342,13 @@ pub(crate) fn read_depth_by_drawing(ctx: &GpuContext, texture: &wgpu::Texture) -
     });
     let mut encoder = ctx.device.create_command_encoder(&Default::default());
     {
-        let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-            label: Some(what),
-            color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                view: &target.color_view,
-                depth_slice: None,
-                resolve_target: None,
-                ops: wgpu::Operations { load: wgpu::LoadOp::Clear(wgpu::Color::BLACK), store: wgpu::StoreOp::Store },
-            })],
-            depth_stencil_attachment: None,
-            timestamp_writes: None,
-            occlusion_query_set: None,
-            multiview_mask: None,
-        });
+        let mut pass = crate::fullscreen::begin_pass(
+            &mut encoder,
+            what,
+            &target.color_view,
+            wgpu::LoadOp::Clear(wgpu::Color::BLACK),
+            None,
+        );
         pass.set_pipeline(&pipeline);
         pass.set_bind_group(0, &group, &[]);
         crate::frame_cost::bind_render_implied(ctx, &mut pass, &pipeline, 1);
@@ -440,19 +434,13 @@ impl DepthMapView {
                 wgpu::BindGroupEntry { binding: 1, resource: wgpu::BindingResource::TextureView(map) },
             ],
         });
-        let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-            label: Some("depth map view"),
-            color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                view: color,
-                depth_slice: None,
-                resolve_target: None,
-                ops: wgpu::Operations { load: wgpu::LoadOp::Clear(wgpu::Color::BLACK), store: wgpu::StoreOp::Store },
-            })],
-            depth_stencil_attachment: None,
-            timestamp_writes: timestamps,
-            occlusion_query_set: None,
-            multiview_mask: None,
-        });
+        let mut pass = crate::fullscreen::begin_pass(
+            encoder,
+            "depth map view",
+            color,
+            wgpu::LoadOp::Clear(wgpu::Color::BLACK),
+            timestamps,
+        );
         pass.set_pipeline(&self.pipeline);
         pass.set_bind_group(0, &group, &[]);
         crate::frame_cost::bind_render(ctx, &mut pass, 1);
