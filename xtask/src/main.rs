@@ -10,7 +10,8 @@ mod fuzz;
 mod report;
 
 /// The crates with GPU tests, run again on every backend after the first.
-const GPU_CRATES: [&str; 4] = ["lucent-gpu", "lucent-graph", "lucent-demos", "lucent-charts"];
+const GPU_CRATES: [&str; 5] =
+    ["lucent-gpu", "lucent-graph", "lucent-demos", "lucent-charts", "lucent-example-oren-nayar"];
 
 const CATALOG: &str = include_str!("../../demos/catalog.tsv");
 

@@ -157,7 +157,14 @@ impl ForwardRenderer {
 
     /// The models whose pipelines exist, in a stable order.
     pub fn built_models(&self) -> Vec<Model> {
-        crate::shader::MODELS.into_iter().filter(|m| self.pipelines.keys().any(|(k, _, _)| k == m)).collect()
+        let mut models: Vec<Model> = Vec::new();
+        for (m, _, _) in self.pipelines.keys() {
+            if !models.contains(m) {
+                models.push(*m);
+            }
+        }
+        models.sort_by_key(|m| (Model::ALL.iter().position(|b| b == m).unwrap_or(Model::ALL.len()), m.name()));
+        models
     }
 
     /// How many meshes have been uploaded.

@@ -1,7 +1,7 @@
 //! WGSL sources of lucent-gpu and how they are composed with the models.
 //!
-//! WGSL has no `#include`, so a shader is assembled from text: the lighting
-//! models of `lucent-light`, a one-line `shade(Surface, Material)` that
+//! WGSL has no `#include`, so a shader is assembled from text: the parts of
+//! `lucent-light` the chosen lighting model needs, a one-line `shade(Surface, Material)` that
 //! calls the chosen model with what it needs, and the entry points, which
 //! call `shade` and so work with every model. The entry declares the
 //! module-scope `lights` the models read.
@@ -13,7 +13,8 @@ pub const FORWARD: &str = include_str!("forward.wgsl");
 /// The compute entry point that evaluates a model on arbitrary inputs.
 pub const PROBE: &str = include_str!("probe.wgsl");
 
-/// The models, then `shade` bound to `model`, then `entry`. The entry must
+/// `model`'s WGSL (only the parts of lucent-light it needs, and a custom
+/// model's own text), then `shade` bound to it, then `entry`. The entry must
 /// declare `lights: Lights` at module scope, and `material_texture:
 /// texture_2d<f32>` and `material_sampler`, which the models that read a
 /// texture are given.
@@ -21,7 +22,7 @@ pub fn compose(model: Model, entry: &str) -> String {
     format!(
         "{models}\n// lucent: `shade` is the {model:?} model.\n\
          fn shade(s: Surface, m: Material) -> vec3<f32> {{\n    return {call};\n}}\n\n{entry}",
-        models = lucent_light::wgsl::all_models(),
+        models = model.wgsl(),
         call = model.wgsl_call(),
     )
 }

@@ -71,7 +71,7 @@ pub use kajiya_kay::{
 pub use mirror::{
     ENV_FRAME_EYE, ENV_FRAME_WORLD, environment_direction, environment_sample, mirror, parallax_direction, skybox,
 };
-pub use model::Model;
+pub use model::{CustomModel, Model};
 pub use normal_mapped::{
     NORMAL_MAP_DIRECTX, NORMAL_MAP_MIN_LENGTH2, NORMAL_MAP_OPENGL, TANGENT_MIN_SIN2, normal_mapped, perturbed_normal,
     tangent_space_normal,
@@ -153,27 +153,125 @@ pub mod wgsl {
     pub const SHADOW: &str = include_str!("shadow.wgsl");
 
     /// Every model in one module, ready to be prepended to an entry point
-    /// that declares `lights`.
+    /// that declares `lights` (what validation tests compile; a pipeline
+    /// compiles only its model's parts, [`assemble`]).
     pub fn all_models() -> String {
-        [
-            COMMON,
-            DIFFUSE,
-            SHINY,
-            CLASSIC,
-            TEXTURED,
-            KAJIYA_KAY,
-            FRESNEL,
-            CIE,
-            THIN_FILM,
-            FILM,
-            UNLIT,
-            NORMAL_MAPPED,
-            MIRROR,
-            GLASS,
-            DISPERSION,
-            PROJECTOR,
-            SHADOW,
-        ]
-        .join("\n")
+        assemble(&Part::ALL)
+    }
+
+    /// One of the WGSL files above, as a unit a shader includes whole.
+    #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+    pub enum Part {
+        /// [`COMMON`].
+        Common,
+        /// [`DIFFUSE`].
+        Diffuse,
+        /// [`SHINY`].
+        Shiny,
+        /// [`CLASSIC`].
+        Classic,
+        /// [`TEXTURED`].
+        Textured,
+        /// [`KAJIYA_KAY`].
+        KajiyaKay,
+        /// [`FRESNEL`].
+        Fresnel,
+        /// [`CIE`].
+        Cie,
+        /// [`THIN_FILM`].
+        ThinFilm,
+        /// [`FILM`].
+        Film,
+        /// [`UNLIT`].
+        Unlit,
+        /// [`NORMAL_MAPPED`].
+        NormalMapped,
+        /// [`MIRROR`].
+        Mirror,
+        /// [`GLASS`].
+        Glass,
+        /// [`DISPERSION`].
+        Dispersion,
+        /// [`PROJECTOR`].
+        Projector,
+        /// [`SHADOW`].
+        Shadow,
+    }
+
+    impl Part {
+        /// Every part, in the order a shader includes them (each after
+        /// what it needs).
+        pub const ALL: [Part; 17] = [
+            Part::Common,
+            Part::Diffuse,
+            Part::Shiny,
+            Part::Classic,
+            Part::Textured,
+            Part::KajiyaKay,
+            Part::Fresnel,
+            Part::Cie,
+            Part::ThinFilm,
+            Part::Film,
+            Part::Unlit,
+            Part::NormalMapped,
+            Part::Mirror,
+            Part::Glass,
+            Part::Dispersion,
+            Part::Projector,
+            Part::Shadow,
+        ];
+
+        /// The WGSL text.
+        pub fn source(self) -> &'static str {
+            match self {
+                Part::Common => COMMON,
+                Part::Diffuse => DIFFUSE,
+                Part::Shiny => SHINY,
+                Part::Classic => CLASSIC,
+                Part::Textured => TEXTURED,
+                Part::KajiyaKay => KAJIYA_KAY,
+                Part::Fresnel => FRESNEL,
+                Part::Cie => CIE,
+                Part::ThinFilm => THIN_FILM,
+                Part::Film => FILM,
+                Part::Unlit => UNLIT,
+                Part::NormalMapped => NORMAL_MAPPED,
+                Part::Mirror => MIRROR,
+                Part::Glass => GLASS,
+                Part::Dispersion => DISPERSION,
+                Part::Projector => PROJECTOR,
+                Part::Shadow => SHADOW,
+            }
+        }
+
+        /// The parts this one calls directly (as each constant's doc says).
+        pub fn needs(self) -> &'static [Part] {
+            match self {
+                Part::Common | Part::Cie => &[],
+                Part::Diffuse | Part::Fresnel | Part::KajiyaKay | Part::Unlit | Part::Mirror => &[Part::Common],
+                Part::Shiny | Part::Projector => &[Part::Common, Part::Diffuse],
+                Part::Classic | Part::Textured | Part::NormalMapped => &[Part::Shiny],
+                Part::ThinFilm => &[Part::Cie],
+                Part::Film => &[Part::Shiny, Part::ThinFilm],
+                Part::Glass => &[Part::Fresnel, Part::Mirror],
+                Part::Dispersion => &[Part::Fresnel, Part::Cie, Part::Mirror],
+                Part::Shadow => &[Part::Common, Part::Diffuse, Part::Projector],
+            }
+        }
+    }
+
+    /// `parts` and everything they need, each once, in [`Part::ALL`]'s
+    /// order, as one WGSL text. `Common` is always included: every entry
+    /// point uses its `Surface`, `Material` and `Lights`.
+    pub fn assemble(parts: &[Part]) -> String {
+        let mut wanted = [false; Part::ALL.len()];
+        let mut stack: Vec<Part> = parts.to_vec();
+        stack.push(Part::Common);
+        while let Some(p) = stack.pop() {
+            if !std::mem::replace(&mut wanted[p as usize], true) {
+                stack.extend_from_slice(p.needs());
+            }
+        }
+        Part::ALL.iter().filter(|p| wanted[**p as usize]).map(|p| p.source()).collect::<Vec<_>>().join("\n")
     }
 }

@@ -1,6 +1,7 @@
 //! The lighting models a forward pipeline can be built for, and how each is
 //! called from WGSL and on the CPU.
 
+use crate::wgsl::Part;
 use crate::{
     Lights, Material, ModelTextures, SurfacePoint, aniso_lut, classic, diffuse, dispersion, glass, kajiya_kay, mirror,
     normal_mapped, projected, shadowed, shiny, skybox, textured, thin_film_surface, unlit,
@@ -44,6 +45,74 @@ pub enum Model {
     /// the scene's shadow map (`Lights::shadow`) and projects the object's
     /// texture when the scene has a slide projector.
     Shadowed,
+    /// A model defined outside lucent: its own WGSL and CPU twin.
+    Custom(&'static CustomModel),
+}
+
+/// A lighting model another crate adds, used like a built-in one: put
+/// `Model::Custom(&MY_MODEL)` on an object and the forward renderer, the
+/// compute probe and lucent-reference shade with it.
+///
+/// The WGSL half is `wgsl`, which defines the model's functions and may
+/// call those of `needs` (lucent-light's own parts: `Surface`, `Material`,
+/// `lights`, `safe_normalize` and `safe_pow` come with
+/// [`crate::wgsl::Part::Common`], always included); `call` is the
+/// expression that shades a fragment, given a `Surface` `s` and a
+/// `Material` `m`, exactly as [`Model::wgsl_call`] is for the built-in
+/// models. The CPU half is `shade`, with [`Model::shade`]'s signature. A
+/// model is known by its `name`: two models of one name are one model to
+/// a pipeline cache.
+///
+/// ```
+/// use lucent_light::{CustomModel, Model, glam::DVec3, wgsl::Part};
+/// static FLAT: CustomModel = CustomModel {
+///     name: "flat",
+///     wgsl: "fn flat(m: Material) -> vec3<f32> { return m.color; }",
+///     call: "flat(m)",
+///     needs: &[Part::Common],
+///     shade: |_, m, _, _| m.color,
+///     uses_texture: false,
+///     uses_environment: false,
+/// };
+/// let model = Model::Custom(&FLAT);
+/// assert_eq!(model.name(), "flat");
+/// ```
+pub struct CustomModel {
+    /// Its name, unique among the models a renderer draws.
+    pub name: &'static str,
+    /// The WGSL that defines it.
+    pub wgsl: &'static str,
+    /// The WGSL expression that shades with it, in terms of `s: Surface`
+    /// and `m: Material` (and the bound textures).
+    pub call: &'static str,
+    /// The parts of lucent-light's WGSL that `wgsl` calls.
+    pub needs: &'static [crate::wgsl::Part],
+    /// The CPU twin.
+    pub shade: fn(&SurfacePoint, &Material, &Lights, &ModelTextures<'_>) -> DVec3,
+    /// Whether it reads the object's texture (`material_texture`).
+    pub uses_texture: bool,
+    /// Whether it reads the environment cube map (`environment_texture`).
+    pub uses_environment: bool,
+}
+
+impl PartialEq for CustomModel {
+    fn eq(&self, other: &Self) -> bool {
+        self.name == other.name
+    }
+}
+
+impl Eq for CustomModel {}
+
+impl std::hash::Hash for CustomModel {
+    fn hash<H: std::hash::Hasher>(&self, state: &mut H) {
+        self.name.hash(state);
+    }
+}
+
+impl std::fmt::Debug for CustomModel {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{}", self.name)
+    }
 }
 
 impl Model {
@@ -72,6 +141,7 @@ impl Model {
     /// `material_texture` with `material_sampler`.
     pub fn wgsl_call(self) -> &'static str {
         match self {
+            Model::Custom(m) => m.call,
             Model::Diffuse => "diffuse(s.normal, s.position, m)",
             Model::Shiny => "shiny(s.normal, s.position, m)",
             Model::Classic => "classic(s.normal, s.position, m)",
@@ -96,14 +166,58 @@ impl Model {
         }
     }
 
+    /// The name of a custom model, else the built-in one's variant name.
+    pub fn name(self) -> String {
+        match self {
+            Model::Custom(m) => m.name.to_string(),
+            _ => format!("{self:?}"),
+        }
+    }
+
+    /// The parts of lucent-light's WGSL the model's call needs; a pipeline
+    /// compiles these (and what they need), not every model.
+    pub fn wgsl_parts(self) -> &'static [Part] {
+        match self {
+            Model::Diffuse => &[Part::Diffuse],
+            Model::Shiny => &[Part::Shiny],
+            Model::Classic => &[Part::Classic],
+            Model::Textured => &[Part::Textured],
+            Model::KajiyaKay | Model::AnisoLut => &[Part::KajiyaKay],
+            Model::ThinFilm => &[Part::Film],
+            Model::Unlit => &[Part::Unlit],
+            Model::NormalMapped => &[Part::NormalMapped],
+            Model::Mirror | Model::Skybox => &[Part::Mirror],
+            Model::Glass => &[Part::Glass],
+            Model::Dispersion => &[Part::Dispersion],
+            Model::Projected => &[Part::Projector],
+            Model::Shadowed => &[Part::Shadow],
+            Model::Custom(m) => m.needs,
+        }
+    }
+
+    /// The model's WGSL: its parts, and a custom model's own text after them.
+    pub fn wgsl(self) -> String {
+        let parts = crate::wgsl::assemble(self.wgsl_parts());
+        match self {
+            Model::Custom(m) => format!("{parts}\n// lucent: the custom model {}.\n{}", m.name, m.wgsl),
+            _ => parts,
+        }
+    }
+
     /// Whether the model reads the environment cube map
     /// (`environment_texture`, [`ModelTextures::environment`]).
     pub fn uses_environment(self) -> bool {
-        matches!(self, Model::Mirror | Model::Glass | Model::Dispersion | Model::Skybox)
+        match self {
+            Model::Custom(m) => m.uses_environment,
+            _ => matches!(self, Model::Mirror | Model::Glass | Model::Dispersion | Model::Skybox),
+        }
     }
 
     /// Whether the model reads the object's texture.
     pub fn uses_texture(self) -> bool {
+        if let Model::Custom(m) = self {
+            return m.uses_texture;
+        }
         matches!(
             self,
             Model::Textured
@@ -121,6 +235,7 @@ impl Model {
     pub fn shade(self, s: &SurfacePoint, material: &Material, lights: &Lights, textures: &ModelTextures<'_>) -> DVec3 {
         let texture = textures.albedo;
         match self {
+            Model::Custom(m) => (m.shade)(s, material, lights, textures),
             Model::Diffuse => diffuse(s.normal, s.position, material, lights),
             Model::Shiny => shiny(s.normal, s.position, material, lights),
             Model::Classic => classic(s.normal, s.position, material, lights),

@@ -1,7 +1,8 @@
 //! The WGSL twins compile with naga, and their uniform layouts match the
 //! Rust structs byte for byte.
 
-use lucent_light::{GpuLight, GpuLights, GpuMaterial, wgsl};
+use lucent_light::wgsl::Part;
+use lucent_light::{CustomModel, GpuLight, GpuLights, GpuMaterial, Model, wgsl};
 use naga::{
     TypeInner,
     valid::{Capabilities, ValidationFlags, Validator},
@@ -32,24 +33,93 @@ fn struct_layout(module: &naga::Module, name: &str) -> (u32, Vec<(String, u32)>)
     }
 }
 
-#[test]
-fn each_model_file_validates_with_its_prerequisites() {
-    // Each file must also stand on the files it documents as prerequisites.
-    for (name, source) in [
-        ("common", [wgsl::COMMON, wgsl::PRIVATE_LIGHTS].join("\n")),
-        ("diffuse", [wgsl::COMMON, wgsl::PRIVATE_LIGHTS, wgsl::DIFFUSE].join("\n")),
-        ("shiny", [wgsl::COMMON, wgsl::PRIVATE_LIGHTS, wgsl::DIFFUSE, wgsl::SHINY].join("\n")),
-        ("classic", [wgsl::COMMON, wgsl::PRIVATE_LIGHTS, wgsl::DIFFUSE, wgsl::SHINY, wgsl::CLASSIC].join("\n")),
-        ("textured", [wgsl::COMMON, wgsl::PRIVATE_LIGHTS, wgsl::DIFFUSE, wgsl::SHINY, wgsl::TEXTURED].join("\n")),
-        ("kajiya_kay", [wgsl::COMMON, wgsl::PRIVATE_LIGHTS, wgsl::KAJIYA_KAY].join("\n")),
-        ("all", [wgsl::all_models().as_str(), wgsl::PRIVATE_LIGHTS].join("\n")),
-    ] {
-        let module =
-            naga::front::wgsl::parse_str(&source).unwrap_or_else(|e| panic!("{name}: {}", e.emit_to_string(&source)));
-        Validator::new(ValidationFlags::all(), Capabilities::default())
-            .validate(&module)
-            .unwrap_or_else(|e| panic!("{name}: {}", e.emit_to_string(&source)));
+fn validates(source: &str) -> Result<naga::Module, String> {
+    let module = naga::front::wgsl::parse_str(source).map_err(|e| e.emit_to_string(source))?;
+    Validator::new(ValidationFlags::all(), Capabilities::default())
+        .validate(&module)
+        .map_err(|e| e.emit_to_string(source))?;
+    Ok(module)
+}
+
+/// The parts in `parts` and their closure, without `left_out`, in order.
+fn closure_without(parts: &[Part], left_out: Option<Part>) -> Vec<Part> {
+    let mut wanted = Vec::new();
+    let mut stack = parts.to_vec();
+    while let Some(p) = stack.pop() {
+        if Some(p) != left_out && !wanted.contains(&p) {
+            wanted.push(p);
+            stack.extend_from_slice(p.needs());
+        }
     }
+    Part::ALL.into_iter().filter(|p| wanted.contains(p)).collect()
+}
+
+fn text(parts: &[Part]) -> String {
+    let mut s: Vec<&str> = parts.iter().map(|p| p.source()).collect();
+    s.push(wgsl::PRIVATE_LIGHTS);
+    s.join("\n")
+}
+
+#[test]
+fn each_part_validates_with_what_it_needs_and_not_without() {
+    let mut checked = 0;
+    for part in Part::ALL {
+        let source = wgsl::assemble(&[part]);
+        validates(&[source.as_str(), wgsl::PRIVATE_LIGHTS].join("\n")).unwrap_or_else(|e| panic!("{part:?}: {e}"));
+        // Each need that nothing else brings in must be needed: the part
+        // without it does not compile.
+        for &need in part.needs() {
+            let without = closure_without(&[part], Some(need));
+            if part != Part::Cie && !without.contains(&need) && need != Part::Common {
+                assert!(
+                    validates(&text(&without)).is_err(),
+                    "{part:?} compiles without {need:?}, which it says it needs"
+                );
+                checked += 1;
+            }
+        }
+    }
+    // Shiny, Classic, Textured, NormalMapped, ThinFilm, Film, Glass and
+    // Dispersion (twice each where two needs are their own).
+    assert!(checked >= 10, "only {checked} needs were checked");
+    validates(&[wgsl::all_models().as_str(), wgsl::PRIVATE_LIGHTS].join("\n")).unwrap();
+}
+
+#[test]
+fn a_model_compiles_only_the_parts_it_needs() {
+    let all = wgsl::all_models().lines().count();
+    let mut table = String::new();
+    for model in Model::ALL {
+        let source = model.wgsl();
+        validates(&[source.as_str(), wgsl::PRIVATE_LIGHTS].join("\n")).unwrap_or_else(|e| panic!("{model:?}: {e}"));
+        writeln!(table, "{model:?}: {} of {all} lines", source.lines().count()).unwrap();
+    }
+    assert!(!Model::Diffuse.wgsl().contains("fn shiny("));
+    assert!(Model::Diffuse.wgsl().lines().count() * 3 < all);
+    insta::assert_snapshot!(table);
+}
+
+#[test]
+fn a_custom_model_brings_its_own_wgsl_after_the_parts_it_names() {
+    static HALF: CustomModel = CustomModel {
+        name: "half_lambert",
+        wgsl: "fn half_lambert(n: vec3<f32>, p: vec3<f32>, m: Material) -> vec3<f32> {\n    \
+               return m.color * (0.5 + 0.5 * dot(safe_normalize(n), safe_normalize(-p)));\n}",
+        call: "half_lambert(s.normal, s.position, m)",
+        needs: &[Part::Common],
+        shade: |_, m, _, _| m.color * 0.5,
+        uses_texture: false,
+        uses_environment: false,
+    };
+    let model = Model::Custom(&HALF);
+    let source = model.wgsl();
+    assert!(source.ends_with(HALF.wgsl) && source.starts_with(wgsl::COMMON), "{source}");
+    validates(&[source.as_str(), wgsl::PRIVATE_LIGHTS].join("\n")).unwrap();
+    assert_eq!(model.wgsl_call(), HALF.call);
+    assert_eq!(model.name(), "half_lambert");
+    assert!(!model.uses_texture() && !model.uses_environment());
+    // Without the part it names, its WGSL does not compile.
+    assert!(validates(&[HALF.wgsl, wgsl::PRIVATE_LIGHTS].join("\n")).is_err());
 }
 
 #[test]
