@@ -18,15 +18,13 @@ const FRAME: u32 = 1024;
 const MAP: u32 = 2048;
 
 /// GPU milliseconds of `name` in one frame recorded by `record`.
-fn timed(ctx: &GpuContext, name: &'static str, record: impl FnOnce(&mut wgpu::CommandEncoder, &mut PassTimer)) -> f64 {
-    let mut timer = PassTimer::new(ctx, 4);
-    timer.begin_frame();
-    let mut encoder = ctx.device.create_command_encoder(&Default::default());
-    record(&mut encoder, &mut timer);
-    timer.resolve(&mut encoder);
-    ctx.queue.submit([encoder.finish()]);
-    ctx.wait_idle().unwrap();
-    timer.read(ctx).unwrap().into_iter().find(|(n, _)| *n == name).map(|(_, ms)| ms).expect("timestamp queries")
+fn timed(
+    ctx: &GpuContext,
+    name: &'static str,
+    record: impl FnOnce(&mut wgpu::CommandEncoder, &mut PassTimer) -> Result<(), lucent_gpu::GpuError>,
+) -> f64 {
+    let frame = PassTimer::new(ctx, 4).time_frame(ctx, record).unwrap();
+    frame.passes.into_iter().find(|(n, _)| *n == name).map(|(_, ms)| ms).expect("timestamp queries")
 }
 
 fn median(v: &mut [f64]) -> f64 {
@@ -49,7 +47,7 @@ fn main() {
         o.model = Model::Textured;
     }
     let mut lit = ForwardRenderer::new(&ctx, target.format());
-    lit.prepare(&ctx, &lit_scene).unwrap();
+    let lit_view = lit.prepare(&ctx, &lit_scene).unwrap();
     let mut depth = ShadowPass::new(&ctx);
     depth.prepare(&ctx, &scene, &light, DepthBias::POLYGON_OFFSET, false).unwrap();
     let map = GpuTexture::shadow_map(&ctx, "bench map", MAP, &[]);
@@ -58,9 +56,9 @@ fn main() {
         // A fresh demo: its first frame draws the map, the next three reuse it.
         let (_, times, _) = render_image::<HwShadowMap>(&ctx, &knobs, (FRAME, FRAME), 4).unwrap();
         let frame = times.pass_median_ms("shadow map").unwrap() + times.pass_median_ms("eye").unwrap();
-        let d = timed(&ctx, "depth", |e, t| depth.encode(&scene, &lit, e, &map.view, None, t.pass("depth")).unwrap());
+        let d = timed(&ctx, "depth", |e, t| depth.encode(&scene, &lit, e, &map.view, None, t.pass("depth")));
         let l =
-            timed(&ctx, "lit", |e, t| lit.encode(&lit_scene, e, &target.color_view, &target.depth_view, t.pass("lit")));
+            timed(&ctx, "lit", |e, t| lit.encode(&lit_view, e, &target.color_view, &target.depth_view, t.pass("lit")));
         if round == 0 {
             continue; // warm-up: pipelines and caches
         }

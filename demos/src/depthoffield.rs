@@ -254,7 +254,7 @@ impl Demo for DepthOfFieldDemo {
             let last = points.len() - 1;
             for (k, &offset) in points.iter().enumerate() {
                 self.scene.camera = camera.through_lens(offset, self.lens.focus_distance as f32);
-                self.renderer.prepare(ctx, &self.scene)?;
+                let view = self.renderer.prepare(ctx, &self.scene)?;
                 // Each frame's uniforms are written before its own submission;
                 // the last frame goes into the caller's encoder.
                 let mut own = ctx.device.create_command_encoder(&Default::default());
@@ -266,7 +266,7 @@ impl Demo for DepthOfFieldDemo {
                     timer.attribute("scene");
                     None
                 };
-                self.renderer.encode(&self.scene, e, &images.scene, &images.depth, scene_time);
+                self.renderer.encode(&view, e, &images.scene, &images.depth, scene_time)?;
                 let accumulate_time = if k == 0 {
                     timer.compute_pass("accumulate")
                 } else {
@@ -292,8 +292,8 @@ impl Demo for DepthOfFieldDemo {
             return Ok(());
         }
         self.scene.camera = camera;
-        self.renderer.prepare(ctx, &self.scene)?;
-        self.renderer.encode(&self.scene, encoder, &images.scene, &images.depth, timer.pass("scene"));
+        let view = self.renderer.prepare(ctx, &self.scene)?;
+        self.renderer.encode(&view, encoder, &images.scene, &images.depth, timer.pass("scene"))?;
         // The coc pass draws the image the others read as `sharp`: it reads the scene there instead.
         let coc_inputs = DofInputs { source: &images.scene, depth: &images.depth, sharp: &images.scene };
         self.dof.encode(ctx, encoder, DofPass::Coc, &u, &coc_inputs, &images.coc, true, timer.pass("coc"));

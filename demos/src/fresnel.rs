@@ -129,7 +129,7 @@ impl Demo for Fresnel {
         self.view.scene.objects[self.skybox].transform = skybox_transform(camera);
         self.view.prepare(ctx, camera)?;
         self.cube.bind(ctx, &mut self.view, self.wanted)?;
-        self.view.encode(target, encoder, timer);
+        self.view.encode(target, encoder, timer)?;
         Ok(())
     }
 }

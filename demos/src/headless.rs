@@ -3,7 +3,6 @@
 use crate::{Demo, DemoError, FrameTarget, FrameTimes, Knobs, Options, adapter_request};
 use image::RgbaImage;
 use lucent_gpu::{FrameOps, GpuContext, PassTimer, RenderTarget, read_texture_rgba8};
-use std::time::Instant;
 
 /// Renders `frames` frames of `D` at `size` and returns the last one, with
 /// the frame times. Used by the command line and by the golden tests.
@@ -68,16 +67,9 @@ pub(crate) fn render_frames<D: Demo>(
     let mut times = FrameTimes::default();
     let mut timer = PassTimer::new(ctx, 32);
     for i in 0..frames.max(1) {
-        let start = Instant::now();
-        timer.begin_frame();
-        let mut encoder = ctx.device.create_command_encoder(&Default::default());
-        demo.render(ctx, &camera, &frame, &mut encoder, &mut timer)?;
-        timer.resolve(&mut encoder);
-        ctx.queue.submit([encoder.finish()]);
+        let timed = timer.time_frame(ctx, |encoder, timer| demo.render(ctx, &camera, &frame, encoder, timer))?;
         demo.submitted();
-        ctx.wait_idle()?;
-        let wall = start.elapsed();
-        times.push(wall, &timer.read(ctx)?);
+        times.push(timed.wall, &timed.passes);
         after(i, &target)?;
     }
     let image = read_texture_rgba8(ctx, &target.color)?;

@@ -144,7 +144,7 @@ impl Demo for HlslAnis {
             self.view.set_texture_everywhere(ctx, TextureSlot::Albedo, &texture)?;
             self.lut = Some((texture, self.wanted));
         }
-        self.view.encode(target, encoder, timer);
+        self.view.encode(target, encoder, timer)?;
         Ok(())
     }
 }

@@ -411,7 +411,7 @@ impl Demo for HwShadowMap {
         let light = self.scene.shadow.expect("the scene has its shadow light");
         self.scene.camera =
             if view == "light" { Self::light_camera(&light.projector, target.aspect()) } else { *camera };
-        self.renderer.prepare(ctx, &self.scene)?;
+        let eye_view = self.renderer.prepare(ctx, &self.scene)?;
         let wanted = self.knobs.choice("slide");
         if wanted != "none" && self.slide.as_ref().is_none_or(|(_, made)| *made != wanted) {
             let texture =
@@ -536,7 +536,7 @@ impl Demo for HwShadowMap {
                     }
                 }
                 let mut t = timer.borrow_mut();
-                renderer.encode(scene, pc.encoder, target.color, target.depth, t.pass("eye"));
+                renderer.encode(&eye_view, pc.encoder, target.color, target.depth, t.pass("eye"))?;
                 Ok(())
             });
         }

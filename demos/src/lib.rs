@@ -36,7 +36,6 @@ mod shadow_truth;
 mod texture_demo;
 mod texture_truth;
 mod thin_film;
-mod timing;
 mod view;
 mod window;
 
@@ -60,6 +59,7 @@ pub use hlslanis::HlslAnis;
 pub use hwshadowmap::{BIASES, FILTERS, FIXED_FAR, FIXED_NEAR, HwShadowMap, SHADOW_TARGET, world_vertices};
 pub use knobs::{KnobKind, KnobSpec, KnobValue, Knobs};
 pub use lit::{Diffuse, DiffuseRecipe, LitDemo, LitRecipe, Shiny, ShinyRecipe};
+pub use lucent_eval::FrameTimes;
 pub use material::{ChartEntry, MaterialChart};
 pub use normal_map::NormalMap;
 pub use orbit::Orbit;
@@ -75,7 +75,6 @@ pub use shadow_truth::{QUALITY_SIZE, shadow_visibility, traced_shadow_visibility
 pub use texture_demo::TextureDemo;
 pub use texture_truth::{TEXTURE_SUPERSAMPLE, supersampled_texture, texture_flip};
 pub use thin_film::GlslThinFilm;
-pub use timing::FrameTimes;
 pub use window::run_window;
 
 use lucent_gpu::{GpuContext, PassTimer, wgpu};

@@ -177,7 +177,7 @@ impl Demo for NormalMap {
             }
         }
         self.bound = self.bound.max(count);
-        self.view.encode(target, encoder, timer);
+        self.view.encode(target, encoder, timer)?;
         Ok(())
     }
 }

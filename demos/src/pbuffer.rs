@@ -191,11 +191,11 @@ impl Demo for PbufferToTexture {
             .write(offscreen, Sub::All, Access::Color)
             .write(offscreen_depth, Sub::All, Access::Depth)
             .record(|pc| {
-                inner.prepare(ctx, inner_scene)?;
+                let view = inner.prepare(ctx, inner_scene)?;
                 let (color, depth) =
                     (pc.view(offscreen, Sub::All)?.clone(), pc.view(offscreen_depth, Sub::All)?.clone());
                 let mut t = timer.borrow_mut();
-                inner.encode(inner_scene, pc.encoder, &color, &depth, t.pass("offscreen"));
+                inner.encode(&view, pc.encoder, &color, &depth, t.pass("offscreen"))?;
                 Ok(())
             });
         g.pass("textured cube")
@@ -207,10 +207,10 @@ impl Demo for PbufferToTexture {
                     view: pc.view(offscreen, Sub::All)?.clone(),
                     sampler,
                 };
-                outer.prepare(ctx, outer_scene)?;
+                let view = outer.prepare(ctx, outer_scene)?;
                 outer.set_texture(ctx, 0, TextureSlot::Albedo, &texture)?;
                 let mut t = timer.borrow_mut();
-                outer.encode(outer_scene, pc.encoder, target.color, target.depth, t.pass("textured cube"));
+                outer.encode(&view, pc.encoder, target.color, target.depth, t.pass("textured cube"))?;
                 Ok(())
             });
         let plan = self.executor.run(g, &ctx.device, &ctx.queue, encoder)?;

@@ -170,7 +170,7 @@ impl Demo for ProjectorDemo {
             self.view.set_texture_everywhere(ctx, TextureSlot::Albedo, &texture)?;
             self.slide = Some((texture, self.wanted.clone()));
         }
-        self.view.encode(target, encoder, timer);
+        self.view.encode(target, encoder, timer)?;
         Ok(())
     }
 }

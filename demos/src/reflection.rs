@@ -9,7 +9,9 @@
 
 use crate::{Demo, DemoError, FrameTarget, KnobSpec, Knobs, Orbit};
 use glam::{DVec3, Mat4, Quat, Vec3};
-use lucent_gpu::{DEPTH_FORMAT, ForwardRenderer, GpuContext, GpuTexture, PassTimer, wgpu};
+use lucent_gpu::{
+    CUBE_FACE_PASSES, CubeCapture, DEPTH_FORMAT, ForwardRenderer, GpuContext, GpuTexture, PassTimer, TextureSlot, wgpu,
+};
 use lucent_graph::{Access, Executor, FrameGraph, PassStatus, Plan, Sub, TextureDesc};
 use lucent_light::{ENV_FRAME_WORLD, EnvironmentProxy, Material, Model};
 use lucent_scene::{Camera, Mesh, MeshId, Object, Scene, Surface, WorldLight};
@@ -20,9 +22,8 @@ pub const ROOM: f32 = 4.0;
 /// The mirror sphere's radius.
 pub const MIRROR_RADIUS: f32 = 0.8;
 const CUBE_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8UnormSrgb;
-/// The six face passes' names, as the timer reports them.
-const FACE_PASSES: [&str; 6] =
-    ["cube face 0", "cube face 1", "cube face 2", "cube face 3", "cube face 4", "cube face 5"];
+/// The main pass's view of the renderer (the faces are views 0 to 5).
+const MAIN_VIEW: usize = 6;
 
 /// The mirror sphere's radius (for tools that mask it).
 pub fn reflection_mirror_radius() -> f32 {
@@ -42,13 +43,11 @@ pub enum Update {
 
 /// The mirror in the moving room.
 pub struct Reflection {
-    /// One renderer per face: each records its own uniforms in the same
-    /// submission, so they cannot share one set of buffers.
-    faces: Vec<ForwardRenderer>,
-    /// The room as each face camera sees it (made once; poses and cameras
-    /// are updated in place).
-    face_scenes: Vec<Scene>,
-    main: ForwardRenderer,
+    /// Draws the six faces (views 0 to 5) and the main pass (view 6) in
+    /// one submission, with one set of meshes and pipelines.
+    renderer: ForwardRenderer,
+    /// The room the faces see (made once; poses are updated in place).
+    room: Scene,
     scene: Scene,
     executor: Executor,
     /// How the main pass samples the cube map (made once).
@@ -273,9 +272,8 @@ impl Demo for Reflection {
 
     fn new(ctx: &GpuContext, format: wgpu::TextureFormat, knobs: &Knobs) -> Result<Self, DemoError> {
         let mut demo = Self {
-            faces: (0..6).map(|_| ForwardRenderer::new(ctx, CUBE_FORMAT)).collect(),
-            main: ForwardRenderer::new(ctx, format),
-            face_scenes: (0..6).map(|_| Self::room(0.0)).collect(),
+            renderer: ForwardRenderer::new(ctx, format),
+            room: Self::room(0.0),
             scene: Self::scene(0.0, Vec3::ZERO, false),
             executor: Executor::new(),
             sampler: ctx.device.create_sampler(&wgpu::SamplerDescriptor {
@@ -320,7 +318,7 @@ impl Demo for Reflection {
     }
 
     fn passes(&self) -> Vec<&'static str> {
-        let mut passes = FACE_PASSES.to_vec();
+        let mut passes = CUBE_FACE_PASSES.to_vec();
         passes.push("main");
         passes
     }
@@ -349,13 +347,14 @@ impl Demo for Reflection {
         let t = self.time();
         // Only the poses change from frame to frame; meshes stay uploaded.
         let poses = Self::moving(t);
-        for scene in self.face_scenes.iter_mut().chain(std::iter::once(&mut self.scene)) {
+        for scene in [&mut self.room, &mut self.scene] {
             for (object, pose) in scene.objects[MOVING..].iter_mut().zip(poses) {
                 object.transform = pose;
             }
         }
-        if let Some(mirror) = self.scene.objects.get_mut(MOVING + poses.len()) {
-            mirror.transform = Mat4::from_translation(self.mirror_at);
+        let mirror = MOVING + poses.len();
+        if let Some(object) = self.scene.objects.get_mut(mirror) {
+            object.transform = Mat4::from_translation(self.mirror_at);
         }
         // The cube map is read only by what looks the environment up.
         let reads_cube = self.scene.objects.iter().any(|o| o.model.uses_environment());
@@ -364,41 +363,44 @@ impl Demo for Reflection {
         let mut camera = *camera;
         camera.frame.origin += self.mirror_at;
         self.scene.camera = camera;
-        let (size, key, at) = (self.face_size, self.cube_key(), self.mirror_at);
-        let timer = RefCell::new(timer);
+        let (size, key) = (self.face_size, self.cube_key());
+        let capture = CubeCapture { at: self.mirror_at, near: 0.05, far: 4.0 * ROOM, first_view: 0 };
+        // The passes run one after another; each borrows the renderer in turn.
+        let shared = RefCell::new((timer, &mut self.renderer, &mut self.room));
         let mut g = FrameGraph::new();
         let cube = g.persistent("reflection cube", TextureDesc::cube(size, CUBE_FORMAT), key);
         let face_depth = g.transient("face depth", TextureDesc::d2(size, size, DEPTH_FORMAT));
         let screen =
             g.external("screen", TextureDesc::d2(target.size.0, target.size.1, target.format), target.color.clone());
-        for (face, (renderer, view)) in self.faces.iter_mut().zip(&mut self.face_scenes).enumerate() {
-            let timer = &timer;
-            view.camera = Camera::cube_face(at, face, 0.05, 4.0 * ROOM);
-            g.pass(FACE_PASSES[face])
+        for (face, name) in CUBE_FACE_PASSES.into_iter().enumerate() {
+            let shared = &shared;
+            g.pass(name)
                 .write(cube, Sub::Face(face as u32), Access::Color)
                 .write(face_depth, Sub::All, Access::Depth)
                 .record(move |pc| {
-                    renderer.prepare(ctx, view)?;
-                    let (color, depth) =
-                        (pc.view(cube, Sub::Face(face as u32))?.clone(), pc.view(face_depth, Sub::All)?.clone());
-                    let mut t = timer.borrow_mut();
-                    renderer.encode(view, pc.encoder, &color, &depth, t.pass(FACE_PASSES[face]));
+                    let (timer, renderer, room) = &mut *shared.borrow_mut();
+                    let view = capture.prepare_face(ctx, renderer, room, face, CUBE_FORMAT)?;
+                    let color = pc.view(cube, Sub::Face(face as u32))?.clone();
+                    let depth = pc.view(face_depth, Sub::All)?.clone();
+                    renderer.encode(&view, pc.encoder, &color, &depth, timer.pass(name))?;
                     Ok(())
                 });
         }
-        let (main, scene, sampler) = (&mut self.main, &self.scene, self.sampler.clone());
+        let (scene, sampler) = (&self.scene, self.sampler.clone());
         let mut main_pass = g.pass("main");
         if reads_cube {
             main_pass = main_pass.read(cube, Sub::All, Access::Sampled);
         }
         main_pass.write(screen, Sub::All, Access::Color).record(|pc| {
-            main.prepare(ctx, scene)?;
+            let (timer, renderer, _) = &mut *shared.borrow_mut();
+            let view = renderer.prepare_view(ctx, scene, MAIN_VIEW, target.format)?;
             if reads_cube {
+                // The mirror alone reads the cube: the faces that draw into
+                // it must not have it bound.
                 let env = GpuTexture { texture: pc.texture(cube)?.clone(), view: pc.cube_view(cube)?.clone(), sampler };
-                main.set_environment(ctx, &env)?;
+                renderer.set_texture(ctx, mirror, TextureSlot::Environment, &env)?;
             }
-            let mut t = timer.borrow_mut();
-            main.encode(scene, pc.encoder, target.color, target.depth, t.pass("main"));
+            renderer.encode(&view, pc.encoder, target.color, target.depth, timer.pass("main"))?;
             Ok(())
         });
         let plan = self.executor.run(g, &ctx.device, &ctx.queue, encoder)?;

@@ -128,7 +128,7 @@ impl Demo for SeparateSpecular {
             self.view.set_texture_everywhere(ctx, TextureSlot::Albedo, &texture)?;
             self.texture = Some((texture, self.wanted));
         }
-        self.view.encode(target, encoder, timer);
+        self.view.encode(target, encoder, timer)?;
         Ok(())
     }
 }

@@ -225,7 +225,7 @@ impl Demo for TextureDemo {
             self.view.set_texture_everywhere(ctx, TextureSlot::Albedo, texture)?;
             self.bound = Some(preset);
         }
-        self.view.encode(target, encoder, timer);
+        self.view.encode(target, encoder, timer)?;
         Ok(())
     }
 }

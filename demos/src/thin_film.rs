@@ -163,7 +163,7 @@ impl Demo for GlslThinFilm {
             self.view.renderer.set_texture(ctx, 0, TextureSlot::Albedo, &texture)?;
             self.fringes = Some((texture, key(self.indices)));
         }
-        self.view.encode(target, encoder, timer);
+        self.view.encode(target, encoder, timer)?;
         Ok(())
     }
 }

@@ -1,25 +1,27 @@
 //! A scene drawn by the forward pass: what most demos are.
 
 use crate::{DemoError, FrameTarget};
-use lucent_gpu::{ForwardRenderer, GpuContext, GpuTexture, PassTimer, TextureSlot, wgpu};
+use lucent_gpu::{ForwardRenderer, GpuContext, GpuTexture, PassTimer, PreparedView, TextureSlot, wgpu};
 use lucent_scene::{Camera, Scene};
 
 /// A scene and the renderer that draws it.
 pub(crate) struct ForwardView {
     pub scene: Scene,
     pub renderer: ForwardRenderer,
+    /// What the last [`Self::prepare`] made ready.
+    prepared: Option<PreparedView>,
 }
 
 impl ForwardView {
     pub fn new(ctx: &GpuContext, format: wgpu::TextureFormat, scene: Scene) -> Self {
-        Self { scene, renderer: ForwardRenderer::new(ctx, format) }
+        Self { scene, renderer: ForwardRenderer::new(ctx, format), prepared: None }
     }
 
     /// Uploads what is new and writes the frame's uniforms for `camera`;
     /// textures can be bound between this and [`Self::encode`].
     pub fn prepare(&mut self, ctx: &GpuContext, camera: &Camera) -> Result<(), DemoError> {
         self.scene.camera = *camera;
-        self.renderer.prepare(ctx, &self.scene)?;
+        self.prepared = Some(self.renderer.prepare(ctx, &self.scene)?);
         Ok(())
     }
 
@@ -37,9 +39,18 @@ impl ForwardView {
         Ok(())
     }
 
-    /// Records the forward pass, timed as "forward".
-    pub fn encode(&self, target: &FrameTarget<'_>, encoder: &mut wgpu::CommandEncoder, timer: &mut PassTimer) {
-        self.renderer.encode(&self.scene, encoder, target.color, target.depth, timer.pass("forward"));
+    /// Records the forward pass, timed as "forward"; call [`Self::prepare`] first.
+    pub fn encode(
+        &self,
+        target: &FrameTarget<'_>,
+        encoder: &mut wgpu::CommandEncoder,
+        timer: &mut PassTimer,
+    ) -> Result<(), DemoError> {
+        let view = self.prepared.as_ref().ok_or_else(|| {
+            DemoError::Usage("a forward view was encoded before it was prepared (a bug in the demo)".into())
+        })?;
+        self.renderer.encode(view, encoder, target.color, target.depth, timer.pass("forward"))?;
+        Ok(())
     }
 
     /// [`Self::prepare`] then [`Self::encode`].
@@ -52,7 +63,6 @@ impl ForwardView {
         timer: &mut PassTimer,
     ) -> Result<(), DemoError> {
         self.prepare(ctx, camera)?;
-        self.encode(target, encoder, timer);
-        Ok(())
+        self.encode(target, encoder, timer)
     }
 }

@@ -36,7 +36,6 @@ use lucent_light::{ENV_FRAME_WORLD, Material, Model};
 use lucent_reference::{Background, Environment, RenderSettings, render};
 use lucent_scene::{Camera, Mesh, Object, Scene, Surface, WorldLight};
 use lucent_texture::{CubeFace, CubeMap, Role, SamplerPreset, TexelFormat};
-use std::time::Instant;
 
 /// The surroundings' distance from the capture point.
 pub const RADIUS: f32 = 10.0;
@@ -175,15 +174,13 @@ pub fn gpu_view(
     let mut timer = PassTimer::new(ctx, 4);
     let mut times = FrameTimes::default();
     for _ in 0..frames.max(1) {
-        let start = Instant::now();
-        timer.begin_frame();
-        renderer.prepare(ctx, scene).map_err(err)?;
-        let mut encoder = ctx.device.create_command_encoder(&Default::default());
-        renderer.encode(scene, &mut encoder, &target.color_view, &target.depth_view, timer.pass("forward"));
-        timer.resolve(&mut encoder);
-        ctx.queue.submit([encoder.finish()]);
-        ctx.wait_idle().map_err(err)?;
-        times.push(start.elapsed(), &timer.read(ctx).map_err(err)?);
+        let view = renderer.prepare(ctx, scene).map_err(err)?;
+        let timed = timer
+            .time_frame(ctx, |encoder, timer| {
+                renderer.encode(&view, encoder, &target.color_view, &target.depth_view, timer.pass("forward"))
+            })
+            .map_err(err)?;
+        times.push(timed.wall, &timed.passes);
     }
     Ok((lucent_gpu::read_texture_rgba8(ctx, &target.color).map_err(err)?, times))
 }

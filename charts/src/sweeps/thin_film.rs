@@ -37,7 +37,6 @@ use lucent_light::{
 };
 use lucent_reference::{Spectrum, thin_film_color};
 use lucent_scene::{Camera, Mesh, Object, Scene, Surface, WorldLight};
-use std::time::Instant;
 
 /// The soap film: index 1.33 in air on both sides.
 pub const N_FILM: f64 = 1.33;
@@ -203,15 +202,13 @@ pub fn time_bubble(
     let mut timer = PassTimer::new(ctx, 4);
     let mut times = FrameTimes::default();
     for _ in 0..frames.max(1) {
-        let start = Instant::now();
-        timer.begin_frame();
-        renderer.prepare(ctx, &scene).map_err(err)?;
-        let mut encoder = ctx.device.create_command_encoder(&Default::default());
-        renderer.encode(&scene, &mut encoder, &target.color_view, &target.depth_view, timer.pass("forward"));
-        timer.resolve(&mut encoder);
-        ctx.queue.submit([encoder.finish()]);
-        ctx.wait_idle().map_err(err)?;
-        times.push(start.elapsed(), &timer.read(ctx).map_err(err)?);
+        let view = renderer.prepare(ctx, &scene).map_err(err)?;
+        let timed = timer
+            .time_frame(ctx, |encoder, timer| {
+                renderer.encode(&view, encoder, &target.color_view, &target.depth_view, timer.pass("forward"))
+            })
+            .map_err(err)?;
+        times.push(timed.wall, &timed.passes);
     }
     let image = lucent_gpu::read_texture_rgba8(ctx, &target.color).map_err(err)?;
     Ok((times, image))

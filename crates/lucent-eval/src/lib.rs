@@ -25,6 +25,7 @@ mod metrics;
 mod shadow;
 mod stats;
 mod sweep;
+mod timing;
 
 pub use chart::{write_chart, write_interval_chart, write_series_chart};
 pub use color::{D65_WHITE, XYZ_FROM_LINEAR_SRGB, delta_e2000, linear_srgb_to_lab};
@@ -34,3 +35,4 @@ pub use metrics::{FlipResult, FlipStats, flip, psnr, rmse};
 pub use shadow::{ShadowErrors, shadow_errors};
 pub use stats::{Interval, median_after_warmup, median_interval, misclassified_fraction};
 pub use sweep::{Ops, Sweep, SweepPoint, Timed};
+pub use timing::FrameTimes;

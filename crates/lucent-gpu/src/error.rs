@@ -59,6 +59,21 @@ pub enum GpuError {
     /// The scene cannot be drawn as given.
     #[error("{0}")]
     Scene(String),
+    /// A [`crate::PreparedView`] encoded by a renderer that did not prepare it.
+    #[error("view {index} was prepared by another ForwardRenderer; encode a view with the renderer that prepared it")]
+    ForeignView {
+        /// The view's index.
+        index: usize,
+    },
+    /// A [`crate::PreparedView`] whose index was prepared again since.
+    #[error(
+        "view {index} was prepared again since this handle was made (it now draws what the later prepare saw); \
+         encode the handle the latest prepare_view returned, or give each view its own index"
+    )]
+    StaleView {
+        /// The view's index.
+        index: usize,
+    },
     /// The device is gone (a driver reset, a removed GPU, or
     /// `Device::destroy`); nothing more can run on it.
     #[error(

@@ -32,37 +32,83 @@ impl ObjectUniforms {
     }
 }
 
+/// What an object keeps across views: its textures and their bind group.
 struct ObjectSlot {
-    buffer: wgpu::Buffer,
-    bind_group: wgpu::BindGroup,
-    /// The object's textures and the environment, and their bind group.
     textures: MaterialTextures,
     texture_group: wgpu::BindGroup,
+}
+
+/// One object to draw in a prepared view.
+struct Draw {
+    pipeline: (Model, bool, [u32; 4], wgpu::TextureFormat),
+    mesh: usize,
+    object: usize,
+}
+
+/// The uniforms and draw list of one view (a camera's pass): each view has
+/// its own, so several views can be recorded into one submission.
+struct ViewSlot {
+    camera: wgpu::Buffer,
+    lights: wgpu::Buffer,
+    frame_group: wgpu::BindGroup,
+    /// Every object's [`ObjectUniforms`], `stride` bytes apart (bound with
+    /// a dynamic offset).
+    objects: wgpu::Buffer,
+    object_group: wgpu::BindGroup,
+    capacity: usize,
+    draws: Vec<Draw>,
+    /// Bumped by each prepare, so a handle of an earlier one is refused.
+    generation: u64,
+}
+
+/// A view that [`ForwardRenderer::prepare_view`] made ready: the scene's
+/// objects as its camera saw them when it was prepared. It is a handle,
+/// not the data: it belongs to one renderer, and preparing the same view
+/// index again makes it stale; [`ForwardRenderer::encode`] refuses both.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct PreparedView {
+    renderer: u64,
+    index: usize,
+    generation: u64,
+}
+
+impl PreparedView {
+    /// The view index it was prepared under.
+    pub fn index(&self) -> usize {
+        self.index
+    }
 }
 
 /// Draws a [`Scene`] with one pipeline per lighting model it uses.
 ///
 /// Work is split by how often it changes: meshes are uploaded the first
 /// time a scene shows them and never again, pipelines are built only for
-/// the models the scene uses, and each frame writes nothing but the small
-/// camera, light and object uniforms.
+/// the models (and target formats) the scene is drawn with, and each frame
+/// writes nothing but the small camera, light and object uniforms.
+///
+/// One renderer draws any number of views in one submission (six cube
+/// faces and the screen): each view index has its own uniforms and draw
+/// list, so preparing view 1 does not change what view 0 draws. Meshes are
+/// shared by all views, so every scene a renderer draws must agree on the
+/// meshes it shares (the room and the room with a mirror added do).
 pub struct ForwardRenderer {
+    /// Tells this renderer's [`PreparedView`]s from another's.
+    id: u64,
     format: wgpu::TextureFormat,
     object_layout: wgpu::BindGroupLayout,
     texture_layout: wgpu::BindGroupLayout,
     /// What a new object starts with (the scene's environment included).
     default_textures: MaterialTextures,
     pipeline_layout: wgpu::PipelineLayout,
+    frame_layout: wgpu::BindGroupLayout,
     /// Keyed by model, by whether the camera is mirrored (which reverses
-    /// the winding of every triangle on screen) and, for the `Shadowed`
-    /// model, by the shadow configuration its pipeline is specialised to
-    /// (`lucent_light::shadow_pipeline_constants`).
-    pipelines: HashMap<(Model, bool, [u32; 4]), wgpu::RenderPipeline>,
-    /// The shadow configuration of the last [`Self::prepare`].
-    shadow: [u32; 4],
-    camera: wgpu::Buffer,
-    lights: wgpu::Buffer,
-    frame_group: wgpu::BindGroup,
+    /// the winding of every triangle on screen), for the `Shadowed` model
+    /// by the shadow configuration its pipeline is specialised to
+    /// (`lucent_light::shadow_pipeline_constants`), and by target format.
+    pipelines: HashMap<(Model, bool, [u32; 4], wgpu::TextureFormat), wgpu::RenderPipeline>,
+    views: Vec<ViewSlot>,
+    /// Bytes between two objects' uniforms (the device's offset alignment).
+    stride: u64,
     meshes: Vec<GpuMesh>,
     /// What each uploaded mesh was ([`crate::mesh::fingerprint`]), to refuse
     /// a scene whose mesh at that index is another.
@@ -78,18 +124,21 @@ pub struct ForwardRenderer {
     counter: Option<crate::frame_cost::CounterGroup>,
 }
 
-fn uniform_entry(binding: u32, visibility: wgpu::ShaderStages) -> wgpu::BindGroupLayoutEntry {
+fn uniform_entry(binding: u32, visibility: wgpu::ShaderStages, has_dynamic_offset: bool) -> wgpu::BindGroupLayoutEntry {
     wgpu::BindGroupLayoutEntry {
         binding,
         visibility,
         ty: wgpu::BindingType::Buffer {
             ty: wgpu::BufferBindingType::Uniform,
-            has_dynamic_offset: false,
+            has_dynamic_offset,
             min_binding_size: None,
         },
         count: None,
     }
 }
+
+/// Renderer ids, so a handle of one renderer is refused by another.
+static NEXT_RENDERER: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(1);
 
 fn uniform_buffer(ctx: &GpuContext, label: &str, size: usize) -> wgpu::Buffer {
     ctx.device.create_buffer(&wgpu::BufferDescriptor {
@@ -106,11 +155,11 @@ impl ForwardRenderer {
         let vf = wgpu::ShaderStages::VERTEX_FRAGMENT;
         let frame_layout = ctx.device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("forward frame"),
-            entries: &[uniform_entry(0, vf), uniform_entry(1, vf)],
+            entries: &[uniform_entry(0, vf, false), uniform_entry(1, vf, false)],
         });
         let object_layout = ctx.device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("forward object"),
-            entries: &[uniform_entry(0, vf)],
+            entries: &[uniform_entry(0, vf, true)],
         });
         let texture_layout = ctx.device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("forward texture"),
@@ -124,29 +173,21 @@ impl ForwardRenderer {
             ),
             immediate_size: 0,
         });
-        let camera = uniform_buffer(ctx, "forward camera", std::mem::size_of::<[[f32; 4]; 4]>());
-        let lights = uniform_buffer(ctx, "forward lights", std::mem::size_of::<GpuLights>());
-        let frame_group = ctx.device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("forward frame"),
-            layout: &frame_layout,
-            entries: &[
-                wgpu::BindGroupEntry { binding: 0, resource: camera.as_entire_binding() },
-                wgpu::BindGroupEntry { binding: 1, resource: lights.as_entire_binding() },
-            ],
-        });
+        let align = u64::from(ctx.device.limits().min_uniform_buffer_offset_alignment);
+        let stride = (std::mem::size_of::<ObjectUniforms>() as u64).div_ceil(align) * align;
         Self {
+            id: NEXT_RENDERER.fetch_add(1, std::sync::atomic::Ordering::Relaxed),
             counter: crate::frame_cost::group(ctx),
             format,
+            frame_layout,
+            views: Vec::new(),
+            stride,
 
             object_layout,
             default_textures: MaterialTextures::defaults(ctx),
             texture_layout,
             pipeline_layout,
             pipelines: HashMap::new(),
-            shadow: [0; 4],
-            camera,
-            lights,
-            frame_group,
             meshes: Vec::new(),
             mesh_keys: Vec::new(),
             objects: Vec::new(),
@@ -158,7 +199,7 @@ impl ForwardRenderer {
     /// The models whose pipelines exist, in a stable order.
     pub fn built_models(&self) -> Vec<Model> {
         let mut models: Vec<Model> = Vec::new();
-        for (m, _, _) in self.pipelines.keys() {
+        for (m, _, _, _) in self.pipelines.keys() {
             if !models.contains(m) {
                 models.push(*m);
             }
@@ -172,20 +213,30 @@ impl ForwardRenderer {
         self.meshes.len()
     }
 
-    /// The key of `model`'s pipeline: only `Shadowed` is specialised.
-    fn key(&self, model: Model, mirrored: bool) -> (Model, bool, [u32; 4]) {
-        (model, mirrored, if model == Model::Shadowed { self.shadow } else { [u32::MAX; 4] })
+    /// The key of `model`'s pipeline: only `Shadowed` is specialised to
+    /// the shadow configuration `shadow`.
+    fn key(
+        model: Model,
+        mirrored: bool,
+        shadow: [u32; 4],
+        format: wgpu::TextureFormat,
+    ) -> (Model, bool, [u32; 4], wgpu::TextureFormat) {
+        (model, mirrored, if model == Model::Shadowed { shadow } else { [u32::MAX; 4] }, format)
     }
 
-    fn pipeline(&mut self, ctx: &GpuContext, model: Model, mirrored: bool) -> Result<(), GpuError> {
-        let key = self.key(model, mirrored);
+    fn pipeline(
+        &mut self,
+        ctx: &GpuContext,
+        key: (Model, bool, [u32; 4], wgpu::TextureFormat),
+    ) -> Result<(), GpuError> {
         if self.pipelines.contains_key(&key) {
             return Ok(());
         }
+        let (model, mirrored, shadow, format) = key;
         let source = compose(model, FORWARD);
         let what = format!("the forward pipeline for the {model:?} model");
         let constants: Vec<(&str, f64)> = if model == Model::Shadowed {
-            lucent_light::SHADOW_OVERRIDES.into_iter().zip(self.shadow.map(f64::from)).collect()
+            lucent_light::SHADOW_OVERRIDES.into_iter().zip(shadow.map(f64::from)).collect()
         } else {
             Vec::new()
         };
@@ -218,7 +269,7 @@ impl ForwardRenderer {
                     module: &module,
                     entry_point: Some("fs_main"),
                     compilation_options: options,
-                    targets: &[Some(self.format.into())],
+                    targets: &[Some(format.into())],
                 }),
                 multiview_mask: None,
                 cache: None,
@@ -306,10 +357,30 @@ impl ForwardRenderer {
         Ok(())
     }
 
-    /// Uploads what is new in `scene` and writes this frame's uniforms.
-    pub fn prepare(&mut self, ctx: &GpuContext, scene: &Scene) -> Result<(), GpuError> {
+    /// [`Self::prepare_view`] as view 0 for targets of the renderer's
+    /// format: what a renderer that draws one view a frame calls.
+    pub fn prepare(&mut self, ctx: &GpuContext, scene: &Scene) -> Result<PreparedView, GpuError> {
+        self.prepare_view(ctx, scene, 0, self.format)
+    }
+
+    /// Uploads what is new in `scene` and writes the uniforms of view
+    /// `index` for targets of `format`: the camera, the lights and every
+    /// object as the camera sees them now. The view keeps them, and the
+    /// list of what to draw, until the same index is prepared again, so
+    /// one renderer records many views in one submission. The uniforms
+    /// reach the GPU at the next submission: preparing an index again
+    /// before the submission that encodes it changes what that pass draws,
+    /// so give each view of a submission its own index (a handle of the
+    /// earlier prepare is refused by [`Self::encode`] as stale).
+    pub fn prepare_view(
+        &mut self,
+        ctx: &GpuContext,
+        scene: &Scene,
+        index: usize,
+        format: wgpu::TextureFormat,
+    ) -> Result<PreparedView, GpuError> {
         let lights = scene.eye_lights().map_err(|e| GpuError::Scene(e.to_string()))?;
-        self.shadow = lucent_light::shadow_pipeline_constants(&lights);
+        let shadow = lucent_light::shadow_pipeline_constants(&lights);
         // Meshes are immutable once added to a scene, so only new ones move;
         // one the renderer has under the same index must be the same mesh,
         // or it would draw the other scene's.
@@ -317,16 +388,13 @@ impl ForwardRenderer {
             if crate::mesh::fingerprint(mesh) != *key {
                 return Err(GpuError::Scene(format!(
                     "mesh {i} ({}) is not the mesh this renderer uploaded as mesh {i}: it was made for another \
-                     scene or changed since; draw each scene with its own ForwardRenderer, or call replace_mesh \
-                     after changing a mesh",
+                     scene or changed since; draw scenes whose meshes differ with their own ForwardRenderer, or \
+                     call replace_mesh after changing a mesh",
                     mesh.name
                 )));
             }
         }
-        for mesh in &scene.meshes[self.meshes.len().min(scene.meshes.len())..] {
-            self.meshes.push(GpuMesh::upload(ctx, mesh)?);
-            self.mesh_keys.push(crate::mesh::fingerprint(mesh));
-        }
+        let mut draws = Vec::with_capacity(scene.objects.len());
         for (i, object) in scene.objects.iter().enumerate() {
             object.material.validate().map_err(|e| {
                 GpuError::Scene(format!(
@@ -335,45 +403,95 @@ impl ForwardRenderer {
             })?;
             if object.mesh.0 >= scene.meshes.len() {
                 return Err(GpuError::Scene(format!(
-                    "an object refers to mesh {} but the scene has {} meshes",
+                    "object {i} refers to mesh {} but the scene has {} meshes",
                     object.mesh.0,
                     scene.meshes.len()
                 )));
             }
-            self.pipeline(ctx, object.model, scene.camera.mirrored)?;
-        }
-        while self.objects.len() < scene.objects.len() {
-            let buffer = uniform_buffer(ctx, "forward object", std::mem::size_of::<ObjectUniforms>());
-            let bind_group = ctx.device.create_bind_group(&wgpu::BindGroupDescriptor {
-                label: Some("forward object"),
-                layout: &self.object_layout,
-                entries: &[wgpu::BindGroupEntry { binding: 0, resource: buffer.as_entire_binding() }],
+            draws.push(Draw {
+                pipeline: Self::key(object.model, scene.camera.mirrored, shadow, format),
+                mesh: object.mesh.0,
+                object: i,
             });
-            let textures = self.default_textures.clone();
-            let texture_group = self.texture_group(ctx, &textures);
-            self.objects.push(ObjectSlot { buffer, bind_group, textures, texture_group });
         }
         let projection = scene.camera.projection().map_err(|e| GpuError::Scene(e.to_string()))?;
-        ctx.queue.write_buffer(&self.camera, 0, bytemuck::bytes_of(&projection.to_cols_array_2d()));
-        ctx.queue.write_buffer(&self.lights, 0, bytemuck::bytes_of(&GpuLights::from(&lights)));
-        for (object, slot) in scene.objects.iter().zip(&self.objects) {
+        for mesh in &scene.meshes[self.meshes.len().min(scene.meshes.len())..] {
+            self.meshes.push(GpuMesh::upload(ctx, mesh)?);
+            self.mesh_keys.push(crate::mesh::fingerprint(mesh));
+        }
+        for draw in &draws {
+            self.pipeline(ctx, draw.pipeline)?;
+        }
+        while self.objects.len() < scene.objects.len() {
+            let textures = self.default_textures.clone();
+            let texture_group = self.texture_group(ctx, &textures);
+            self.objects.push(ObjectSlot { textures, texture_group });
+        }
+        while self.views.len() <= index {
+            self.views.push(self.view_slot(ctx, 16));
+        }
+        if self.views[index].capacity < scene.objects.len() {
+            let generation = self.views[index].generation;
+            self.views[index] = self.view_slot(ctx, scene.objects.len().next_power_of_two());
+            self.views[index].generation = generation;
+        }
+        let view = &mut self.views[index];
+        ctx.queue.write_buffer(&view.camera, 0, bytemuck::bytes_of(&projection.to_cols_array_2d()));
+        ctx.queue.write_buffer(&view.lights, 0, bytemuck::bytes_of(&GpuLights::from(&lights)));
+        let mut bytes = vec![0u8; self.stride as usize * scene.objects.len()];
+        for (object, chunk) in scene.objects.iter().zip(bytes.chunks_mut(self.stride as usize)) {
             let chain = ObjectToEye::new(object.transform, &scene.camera.frame);
             let uniforms = ObjectUniforms::new(&chain, GpuMaterial::from(&object.material));
-            ctx.queue.write_buffer(&slot.buffer, 0, bytemuck::bytes_of(&uniforms));
+            chunk[..std::mem::size_of::<ObjectUniforms>()].copy_from_slice(bytemuck::bytes_of(&uniforms));
         }
-        Ok(())
+        if !bytes.is_empty() {
+            ctx.queue.write_buffer(&view.objects, 0, &bytes);
+        }
+        view.draws = draws;
+        view.generation += 1;
+        Ok(PreparedView { renderer: self.id, index, generation: view.generation })
     }
 
-    /// Records the pass into `encoder`; call [`Self::prepare`] first.
-    /// `timestamps` come from [`crate::PassTimer::pass`].
+    fn view_slot(&self, ctx: &GpuContext, capacity: usize) -> ViewSlot {
+        let camera = uniform_buffer(ctx, "forward camera", std::mem::size_of::<[[f32; 4]; 4]>());
+        let lights = uniform_buffer(ctx, "forward lights", std::mem::size_of::<GpuLights>());
+        let frame_group = ctx.device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("forward frame"),
+            layout: &self.frame_layout,
+            entries: &[
+                wgpu::BindGroupEntry { binding: 0, resource: camera.as_entire_binding() },
+                wgpu::BindGroupEntry { binding: 1, resource: lights.as_entire_binding() },
+            ],
+        });
+        let objects = uniform_buffer(ctx, "forward objects", self.stride as usize * capacity);
+        let object_group = ctx.device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("forward object"),
+            layout: &self.object_layout,
+            entries: &[wgpu::BindGroupEntry {
+                binding: 0,
+                resource: wgpu::BindingResource::Buffer(wgpu::BufferBinding {
+                    buffer: &objects,
+                    offset: 0,
+                    size: wgpu::BufferSize::new(std::mem::size_of::<ObjectUniforms>() as u64),
+                }),
+            }],
+        });
+        ViewSlot { camera, lights, frame_group, objects, object_group, capacity, draws: Vec::new(), generation: 0 }
+    }
+
+    /// Records `view` (from [`Self::prepare_view`] of this renderer, not
+    /// since prepared again) into `encoder`, drawing into `color` (of the
+    /// format it was prepared for) and `depth`. `timestamps` come from
+    /// [`crate::PassTimer::pass`].
     pub fn encode(
         &self,
-        scene: &Scene,
+        view: &PreparedView,
         encoder: &mut wgpu::CommandEncoder,
         color: &wgpu::TextureView,
         depth: &wgpu::TextureView,
         timestamps: Option<wgpu::RenderPassTimestampWrites<'_>>,
-    ) {
+    ) -> Result<(), GpuError> {
+        let slot = self.view(view)?;
         let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
             label: Some("forward"),
             color_attachments: &[Some(wgpu::RenderPassColorAttachment {
@@ -394,24 +512,36 @@ impl ForwardRenderer {
             occlusion_query_set: None,
             multiview_mask: None,
         });
-        pass.set_bind_group(0, &self.frame_group, &[]);
+        pass.set_bind_group(0, &slot.frame_group, &[]);
         if let Some(counter) = &self.counter {
             counter.bind(&mut pass, 3);
         }
-        for (object, slot) in scene.objects.iter().zip(&self.objects) {
-            let Some(pipeline) = self.pipelines.get(&self.key(object.model, scene.camera.mirrored)) else { continue };
-            pass.set_pipeline(pipeline);
-            pass.set_bind_group(1, &slot.bind_group, &[]);
-            pass.set_bind_group(2, &slot.texture_group, &[]);
-            self.meshes[object.mesh.0].draw(&mut pass);
+        for draw in &slot.draws {
+            pass.set_pipeline(&self.pipelines[&draw.pipeline]);
+            pass.set_bind_group(1, &slot.object_group, &[(draw.object as u64 * self.stride) as u32]);
+            pass.set_bind_group(2, &self.objects[draw.object].texture_group, &[]);
+            self.meshes[draw.mesh].draw(&mut pass);
         }
+        Ok(())
+    }
+
+    /// The slot of `view`, if it is this renderer's and current.
+    fn view(&self, view: &PreparedView) -> Result<&ViewSlot, GpuError> {
+        if view.renderer != self.id {
+            return Err(GpuError::ForeignView { index: view.index });
+        }
+        let slot = &self.views[view.index];
+        if slot.generation != view.generation {
+            return Err(GpuError::StaleView { index: view.index });
+        }
+        Ok(slot)
     }
 
     /// Prepares, draws into `target` and submits one frame.
     pub fn render(&mut self, ctx: &GpuContext, scene: &Scene, target: &RenderTarget) -> Result<(), GpuError> {
-        self.prepare(ctx, scene)?;
+        let view = self.prepare_view(ctx, scene, 0, target.format())?;
         let mut encoder = ctx.device.create_command_encoder(&Default::default());
-        self.encode(scene, &mut encoder, &target.color_view, &target.depth_view, None);
+        self.encode(&view, &mut encoder, &target.color_view, &target.depth_view, None)?;
         ctx.queue.submit([encoder.finish()]);
         Ok(())
     }

@@ -18,6 +18,7 @@
 
 mod ao;
 mod bare;
+mod capture;
 mod compute;
 mod context;
 mod cost;
@@ -40,6 +41,7 @@ pub use ao::{
     ScreenPass, ao_element_wgsl, ao_screen_wgsl, clear_ao, read_ao, scene_elements,
 };
 pub use bare::{BARE_ALU_BASE, BARE_ALU_PER_FETCH, BARE_ALU_PER_ITERATION, BARE_WGSL, BareFrame, bare_work};
+pub use capture::{CUBE_FACE_PASSES, CUBE_FACE_WGSL, CubeCapture, CubeTarget};
 pub use compute::WgslProbe;
 pub use context::{AdapterRequest, GpuContext, available_adapters, parse_backends};
 pub use cost::{ALU_COUNTER, FETCH_COUNTER, OpCount, instrument_wgsl, model_cost};
@@ -48,17 +50,18 @@ pub use dof::{
     dof_depth, dof_target,
 };
 pub use error::GpuError;
-pub use forward::{ForwardRenderer, ObjectUniforms};
+pub use forward::{ForwardRenderer, ObjectUniforms, PreparedView};
 pub use frame_cost::{FrameOps, counted_wgsl};
 pub use fullscreen::{fullscreen_pipeline, module as shader_module};
 pub use mesh::{GpuMesh, VERTEX_LAYOUT, check_fits, fingerprint};
 pub use probe::{GpuSurface, ModelSample, evaluate_model};
 pub use shadow::{DepthBias, DepthMapView, MomentBlur, SHADOW_WGSL, ShadowPass};
 pub use target::{
-    COLOR_FORMAT, DEPTH_FORMAT, RenderTarget, depth_texture, read_buffer, read_depth, read_texture, read_texture_rgba8,
+    COLOR_FORMAT, DEPTH_FORMAT, RenderTarget, depth_texture, read_buffer, read_depth, read_texture, read_texture_layer,
+    read_texture_rgba8,
 };
 
 pub use texture::{GpuTexture, MOMENTS_FORMAT, TextureSlot, comparison_sampler, moments_sampler};
-pub use timer::PassTimer;
+pub use timer::{PassTimer, TimedFrame};
 
 pub use wgpu;

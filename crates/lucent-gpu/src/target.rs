@@ -103,12 +103,23 @@ pub fn depth_texture(ctx: &GpuContext, width: u32, height: u32) -> wgpu::Texture
 /// 256 bytes, so a 257-pixel RGBA row occupies 1280 bytes in the buffer,
 /// not 1028; the padding is stripped here.
 pub fn read_texture(ctx: &GpuContext, texture: &wgpu::Texture) -> Result<Vec<u8>, GpuError> {
+    read_texture_layer(ctx, texture, 0)
+}
+
+/// [`read_texture`] of array layer `layer` (a cube map's face).
+pub fn read_texture_layer(ctx: &GpuContext, texture: &wgpu::Texture, layer: u32) -> Result<Vec<u8>, GpuError> {
     let format = texture.format();
     let texel = format
         .block_copy_size(None)
         .filter(|_| format.block_dimensions() == (1, 1))
         .ok_or(GpuError::ReadbackFormat(format))?;
-    read_rows(ctx, texture, wgpu::TextureAspect::All, texel)
+    if layer >= texture.depth_or_array_layers() {
+        return Err(GpuError::Readback(format!(
+            "layer {layer} of a texture of {} layers; read a layer below that",
+            texture.depth_or_array_layers()
+        )));
+    }
+    read_rows(ctx, texture, wgpu::TextureAspect::All, texel, layer)
 }
 
 /// Reads a [`DEPTH_FORMAT`] texture (a shadow map) as depths, row by row
@@ -121,7 +132,7 @@ pub fn read_depth(ctx: &GpuContext, texture: &wgpu::Texture) -> Result<Vec<f32>,
     if !ctx.adapter.get_downlevel_capabilities().flags.contains(copies) {
         return crate::shadow::read_depth_by_drawing(ctx, texture);
     }
-    let bytes = read_rows(ctx, texture, wgpu::TextureAspect::DepthOnly, 4)?;
+    let bytes = read_rows(ctx, texture, wgpu::TextureAspect::DepthOnly, 4, 0)?;
     Ok(bytes.chunks_exact(4).map(|b| f32::from_le_bytes([b[0], b[1], b[2], b[3]])).collect())
 }
 
@@ -132,6 +143,7 @@ fn read_rows(
     texture: &wgpu::Texture,
     aspect: wgpu::TextureAspect,
     texel: u32,
+    layer: u32,
 ) -> Result<Vec<u8>, GpuError> {
     let (width, height) = (texture.width(), texture.height());
     let row = width * texel;
@@ -144,7 +156,7 @@ fn read_rows(
     });
     let mut encoder = ctx.device.create_command_encoder(&Default::default());
     encoder.copy_texture_to_buffer(
-        wgpu::TexelCopyTextureInfo { texture, mip_level: 0, origin: wgpu::Origin3d::ZERO, aspect },
+        wgpu::TexelCopyTextureInfo { texture, mip_level: 0, origin: wgpu::Origin3d { x: 0, y: 0, z: layer }, aspect },
         wgpu::TexelCopyBufferInfo {
             buffer: &buffer,
             layout: wgpu::TexelCopyBufferLayout {

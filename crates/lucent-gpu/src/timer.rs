@@ -134,3 +134,35 @@ impl PassTimer {
             .collect())
     }
 }
+
+/// One frame [`PassTimer::time_frame`] ran: its wall time from the start
+/// of recording until the GPU was idle, and each pass's GPU time (empty
+/// without timestamp queries).
+#[derive(Clone, Debug, PartialEq)]
+pub struct TimedFrame {
+    /// Recording, submission and GPU work, until idle.
+    pub wall: std::time::Duration,
+    /// `(pass name, milliseconds)` in the order the passes were recorded.
+    pub passes: Vec<(&'static str, f64)>,
+}
+
+impl PassTimer {
+    /// Records one frame with `record` (which takes each pass's timestamps
+    /// from the timer it is given), submits it, waits for the GPU and reads
+    /// the times: the measurement loop every timed frame of lucent runs.
+    pub fn time_frame<E: From<GpuError>>(
+        &mut self,
+        ctx: &GpuContext,
+        record: impl FnOnce(&mut wgpu::CommandEncoder, &mut PassTimer) -> Result<(), E>,
+    ) -> Result<TimedFrame, E> {
+        let start = std::time::Instant::now();
+        self.begin_frame();
+        let mut encoder = ctx.device.create_command_encoder(&Default::default());
+        record(&mut encoder, self)?;
+        self.resolve(&mut encoder);
+        ctx.queue.submit([encoder.finish()]);
+        ctx.wait_idle()?;
+        let wall = start.elapsed();
+        Ok(TimedFrame { wall, passes: self.read(ctx)? })
+    }
+}

@@ -131,8 +131,8 @@ fn gpu_each_timed_pass_keeps_its_own_totals() {
     counting.take_pass_ops().unwrap();
     let mut encoder = counting.device.create_command_encoder(&Default::default());
     for ((renderer, scene), name) in renderers.iter_mut().zip(&scenes).zip(["front first", "back first"]) {
-        renderer.prepare(&counting, scene).unwrap_or_else(|e| panic!("{e}"));
-        renderer.encode(scene, &mut encoder, &target.color_view, &target.depth_view, timer.pass(name));
+        let view = renderer.prepare(&counting, scene).unwrap_or_else(|e| panic!("{e}"));
+        renderer.encode(&view, &mut encoder, &target.color_view, &target.depth_view, timer.pass(name)).unwrap();
     }
     timer.resolve(&mut encoder);
     counting.queue.submit([encoder.finish()]);

@@ -1,7 +1,9 @@
 //! Frame and pass times, reported as medians because software rasterisers
 //! and shared machines are noisy (single frames vary by 2x on lavapipe).
+//! GPU-free: lucent-gpu's `PassTimer::time_frame` gives the figures of
+//! one frame, and this keeps them.
 
-use lucent_eval::median_after_warmup;
+use crate::median_after_warmup;
 use std::time::Duration;
 
 /// Times of rendered frames: the wall time from submit until the GPU is

@@ -1,0 +1,111 @@
+//! One forward renderer, many views in one submission: each view keeps its
+//! own uniforms and draw list, a handle of another renderer or of an
+//! earlier prepare is refused, and a cube capture through one renderer is
+//! the six face renders made one by one.
+
+mod common;
+
+use common::ctx;
+use lucent_gpu::{CubeCapture, CubeTarget, ForwardRenderer, GpuError, PassTimer, RenderTarget, read_texture_rgba8};
+use lucent_light::{Material, Model};
+use lucent_scene::glam::{DVec3, Mat4, Vec3};
+use lucent_scene::{Camera, Mesh, Object, Scene, WorldLight};
+
+/// A red ball, and (with `extra`) a blue cube beside it: the second scene
+/// shares the first's meshes and adds one.
+fn scene(extra: bool, eye: Vec3) -> Scene {
+    let mut scene = Scene::new(Camera::looking_at(eye, Vec3::ZERO, 1.0));
+    let ball = scene.add_mesh(Mesh::sphere(0.8, 24, 12));
+    let mut red = Object::new(ball);
+    red.material = Material::matte(DVec3::new(0.9, 0.1, 0.1));
+    scene.objects.push(red);
+    if extra {
+        let cube = scene.add_mesh(Mesh::cube(0.6));
+        let mut blue = Object::new(cube);
+        blue.transform = Mat4::from_translation(Vec3::new(1.2, 0.0, 0.0));
+        blue.model = Model::Shiny;
+        blue.material = Material::lecture_plastic(DVec3::new(0.1, 0.2, 0.9));
+        scene.objects.push(blue);
+    }
+    scene.lights.push(WorldLight::point(Vec3::new(2.0, 3.0, 3.0), Vec3::ONE));
+    scene
+}
+
+#[test]
+#[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
+fn gpu_two_views_in_one_submission_draw_what_each_was_prepared_with() {
+    let ctx = ctx();
+    let (a, b) = (scene(false, Vec3::new(0.0, 0.0, 3.0)), scene(true, Vec3::new(1.0, 1.0, 4.0)));
+    let targets = [RenderTarget::new(ctx, 48, 48).unwrap(), RenderTarget::new(ctx, 48, 48).unwrap()];
+    let mut renderer = ForwardRenderer::new(ctx, targets[0].format());
+    let views = [
+        renderer.prepare_view(ctx, &a, 0, targets[0].format()).unwrap(),
+        renderer.prepare_view(ctx, &b, 1, targets[1].format()).unwrap(),
+    ];
+    let mut encoder = ctx.device.create_command_encoder(&Default::default());
+    for (view, t) in views.iter().zip(&targets) {
+        renderer.encode(view, &mut encoder, &t.color_view, &t.depth_view, None).unwrap();
+    }
+    ctx.queue.submit([encoder.finish()]);
+    let together: Vec<_> = targets.iter().map(|t| read_texture_rgba8(ctx, &t.color).unwrap()).collect();
+    // Each scene alone, on a renderer of its own.
+    let alone: Vec<_> = [&a, &b]
+        .iter()
+        .map(|s| ForwardRenderer::new(ctx, targets[0].format()).render_to_image(ctx, s, &targets[0]).unwrap())
+        .collect();
+    assert_eq!(together, alone, "a view drew another view's camera or objects");
+    assert_ne!(alone[0], alone[1]);
+    assert_eq!(renderer.built_models(), [Model::Diffuse, Model::Shiny]);
+}
+
+#[test]
+#[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
+fn gpu_a_stale_or_foreign_view_is_an_error_not_a_wrong_image() {
+    let ctx = ctx();
+    let target = RenderTarget::new(ctx, 32, 32).unwrap();
+    let (a, b) = (scene(false, Vec3::new(0.0, 0.0, 3.0)), scene(true, Vec3::new(0.0, 0.0, 3.0)));
+    let mut renderer = ForwardRenderer::new(ctx, target.format());
+    let mut other = ForwardRenderer::new(ctx, target.format());
+    let old = renderer.prepare(ctx, &a).unwrap();
+    let new = renderer.prepare(ctx, &b).unwrap();
+    let theirs = other.prepare(ctx, &a).unwrap();
+    let mut encoder = ctx.device.create_command_encoder(&Default::default());
+    let mut encode = |r: &ForwardRenderer, v| r.encode(v, &mut encoder, &target.color_view, &target.depth_view, None);
+    assert!(matches!(encode(&renderer, &old), Err(GpuError::StaleView { index: 0 })));
+    assert!(matches!(encode(&renderer, &theirs), Err(GpuError::ForeignView { index: 0 })));
+    assert!(matches!(encode(&other, &new), Err(GpuError::ForeignView { .. })));
+    encode(&renderer, &new).unwrap();
+    encode(&other, &theirs).unwrap();
+    let e = GpuError::StaleView { index: 0 }.to_string();
+    assert!(e.contains("prepared again") && e.contains("latest prepare_view"), "{e}");
+}
+
+#[test]
+#[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
+fn gpu_a_cube_capture_through_one_renderer_is_six_face_renders() {
+    let ctx = ctx();
+    let size = 32;
+    let format = lucent_gpu::wgpu::TextureFormat::Rgba8UnormSrgb;
+    let mut room = scene(true, Vec3::ZERO);
+    room.ambient = Vec3::splat(0.2);
+    let capture = CubeCapture { at: Vec3::new(0.0, 0.0, 2.5), near: 0.05, far: 20.0, first_view: 3 };
+    let cube = CubeTarget::new(ctx, size, format).unwrap();
+    let mut renderer = ForwardRenderer::new(ctx, format);
+    let mut encoder = ctx.device.create_command_encoder(&Default::default());
+    capture.encode(ctx, &mut renderer, &mut room, &cube, &mut encoder, &mut PassTimer::new(ctx, 8)).unwrap();
+    ctx.queue.submit([encoder.finish()]);
+    let target = RenderTarget::new(ctx, size, size).unwrap();
+    let mut lit = 0;
+    for face in 0..6 {
+        room.camera = Camera::cube_face(capture.at, face, capture.near, capture.far);
+        let alone = ForwardRenderer::new(ctx, format).render_to_image(ctx, &room, &target).unwrap();
+        let captured = cube.read_face(ctx, face).unwrap();
+        assert_eq!(captured, alone.as_raw().as_slice(), "face {face}");
+        lit += usize::from(alone.pixels().any(|p| p[0] > 100 || p[2] > 100));
+    }
+    // Looking back at the ball and cube from +z: the -Z face sees them.
+    assert!(lit >= 1, "no face saw the objects");
+    let bad = capture.prepare_face(ctx, &mut renderer, &mut room, 6, format);
+    assert!(bad.unwrap_err().to_string().contains("faces are 0 to 5"));
+    assert!(matches!(CubeTarget::new(ctx, 0, format), Err(GpuError::TargetSize { .. })));
+}
