@@ -15,8 +15,7 @@
 //! spectrum. The default surroundings are a grey checker, so every colour
 //! is the glass's dispersion.
 
-use crate::environment::{BoundCube, CUBE_MAPS, add_skybox, skybox_transform};
-use crate::view::ForwardView;
+use crate::environment::{CUBE_MAPS, EnvironmentView};
 use crate::{Demo, DemoError, FrameTarget, KnobSpec, Knobs, Orbit};
 use glam::{DVec3, Mat4};
 use lucent_gpu::{GpuContext, PassTimer, wgpu};
@@ -25,10 +24,7 @@ use lucent_scene::{Camera, Mesh, Object, Scene, Surface};
 
 /// A dispersive glass sphere.
 pub struct GlslDispersion {
-    view: ForwardView,
-    skybox: usize,
-    cube: BoundCube,
-    wanted: &'static str,
+    env: EnvironmentView,
 }
 
 impl GlslDispersion {
@@ -48,7 +44,7 @@ impl GlslDispersion {
     /// The scene: the skybox (object 0) and the sphere.
     pub fn scene(knobs: &Knobs) -> Result<Scene, DemoError> {
         let mut scene = Scene::new(Self::initial_view().camera(1.0));
-        add_skybox(&mut scene);
+        scene.add_skybox();
         let sphere = scene.add_mesh(Mesh::sphere(1.4, 128, 64));
         scene.objects.push(Object {
             mesh: sphere,
@@ -118,22 +114,13 @@ impl Demo for GlslDispersion {
     }
 
     fn new(ctx: &GpuContext, format: wgpu::TextureFormat, knobs: &Knobs) -> Result<Self, DemoError> {
-        Ok(Self {
-            view: ForwardView::new(ctx, format, Self::scene(knobs)?),
-            skybox: 0,
-            cube: BoundCube::default(),
-            wanted: knobs.choice("cubemap"),
-        })
+        Ok(Self { env: EnvironmentView::new(ctx, format, Self::scene(knobs)?, knobs.choice("cubemap"))? })
     }
 
     fn knobs_changed(&mut self, knobs: &mut Knobs) -> Result<(), DemoError> {
-        self.view.scene.objects[1].material = Self::material(knobs)?;
-        self.wanted = knobs.choice("cubemap");
+        self.env.view.scene.objects[1].material = Self::material(knobs)?;
+        self.env.wanted = knobs.choice("cubemap");
         Ok(())
-    }
-
-    fn passes(&self) -> Vec<&'static str> {
-        vec!["forward"]
     }
 
     fn render(
@@ -144,10 +131,6 @@ impl Demo for GlslDispersion {
         encoder: &mut wgpu::CommandEncoder,
         timer: &mut PassTimer,
     ) -> Result<(), DemoError> {
-        self.view.scene.objects[self.skybox].transform = skybox_transform(camera);
-        self.view.prepare(ctx, camera)?;
-        self.cube.bind(ctx, &mut self.view, self.wanted)?;
-        self.view.encode(target, encoder, timer)?;
-        Ok(())
+        self.env.render(ctx, camera, target, encoder, timer)
     }
 }

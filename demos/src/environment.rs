@@ -1,18 +1,13 @@
 //! What the environment-mapping demos (`envmap`, `fresnel`,
-//! `glsldispersion`) share: the cube maps a `cubemap` knob chooses, the
-//! skybox they are drawn on, and binding a cube to the forward pass once.
-//!
-//! The skybox is an inward-facing sphere centred on the eye, shaded by
-//! `Model::Skybox` (the cube map looked up along the view ray, turned to the
-//! world frame): since the lookup depends only on the direction, the sphere
-//! can be any size between the near and far planes and behind the scene.
+//! `glsldispersion`) share: the cube maps a `cubemap` knob chooses, and
+//! their frame (lucent-scene's skybox, the cube bound to the forward pass
+//! once, the pass), written once in [`EnvironmentView`].
 
-use crate::DemoError;
 use crate::view::ForwardView;
-use glam::{DVec3, Mat4, Vec3, Vec4};
-use lucent_gpu::{GpuContext, GpuTexture};
-use lucent_light::{ENV_FRAME_WORLD, Material, Model};
-use lucent_scene::{Camera, Mesh, Object, Scene, Surface};
+use crate::{DemoError, FrameTarget};
+use glam::{Vec3, Vec4};
+use lucent_gpu::{GpuContext, GpuTexture, PassTimer, wgpu};
+use lucent_scene::{Camera, Scene};
 use lucent_texture::{CubeFace, CubeMap, Role, SamplerPreset, TexelFormat, sky_cube};
 
 /// Texels per face of the demos' cube maps.
@@ -62,40 +57,55 @@ pub fn environment_cube(name: &str) -> Result<CubeMap, DemoError> {
 /// level 0; cube maps wrap seamlessly whatever the preset says).
 pub const CUBE_PRESET: SamplerPreset = SamplerPreset::LINEAR_CLAMP;
 
-/// A unit sphere whose triangles face inwards (each winding reversed, each
-/// normal negated), so that the forward pass's back-face culling keeps the
-/// inside.
-pub fn inward_sphere() -> Mesh {
-    let mut mesh = Mesh::sphere(1.0, 48, 24);
-    for tri in mesh.indices.chunks_exact_mut(3) {
-        tri.swap(1, 2);
-    }
-    for v in &mut mesh.vertices {
-        v.normal = v.normal.map(|c| -c);
-    }
-    mesh.name = "inward sphere".into();
-    mesh
+/// The skybox: lucent-scene's (re-exported for the demos' callers).
+pub use lucent_scene::skybox_transform;
+
+/// What `envmap`, `fresnel` and `glsldispersion` draw: a scene with the
+/// skybox added, lit by the cube map the `cubemap` knob names.
+pub(crate) struct EnvironmentView {
+    pub view: ForwardView,
+    skybox: usize,
+    cube: BoundCube,
+    /// The cube map the knobs ask for.
+    pub wanted: &'static str,
 }
 
-/// Adds the skybox to `scene` and returns its object index.
-pub fn add_skybox(scene: &mut Scene) -> usize {
-    let mesh = scene.add_mesh(inward_sphere());
-    scene.objects.push(Object {
-        mesh,
-        transform: Mat4::IDENTITY,
-        model: Model::Skybox,
-        material: Material::mirror(DVec3::ONE, ENV_FRAME_WORLD).expect("white is a valid tint"),
-        surface: Surface::Lit,
-    });
-    scene.objects.len() - 1
-}
+impl EnvironmentView {
+    /// `scene`, which holds a skybox ([`Scene::add_skybox`]), showing the
+    /// cube map `wanted`.
+    pub fn new(
+        ctx: &GpuContext,
+        format: wgpu::TextureFormat,
+        scene: Scene,
+        wanted: &'static str,
+    ) -> Result<Self, DemoError> {
+        let skybox = scene
+            .objects
+            .iter()
+            .position(|o| o.model == lucent_light::Model::Skybox)
+            .ok_or_else(|| DemoError::Usage("an environment demo's scene has no skybox".into()))?;
+        Ok(Self { view: ForwardView::new(ctx, format, scene), skybox, cube: BoundCube::default(), wanted })
+    }
 
-/// The skybox's transform for `camera`: centred on the eye, with a radius
-/// half way to the far plane (past every object of the demos, whose orbit
-/// keeps far at 4 times the distance plus 10).
-pub fn skybox_transform(camera: &Camera) -> Mat4 {
-    let radius = 0.5 * (camera.lens.near + camera.lens.far);
-    Mat4::from_scale_rotation_translation(Vec3::splat(radius), glam::Quat::IDENTITY, camera.frame.origin)
+    /// The skybox's object index.
+    pub fn skybox(&self) -> usize {
+        self.skybox
+    }
+
+    /// The skybox moved to the eye, the cube map bound, the forward pass recorded.
+    pub fn render(
+        &mut self,
+        ctx: &GpuContext,
+        camera: &Camera,
+        target: &FrameTarget<'_>,
+        encoder: &mut wgpu::CommandEncoder,
+        timer: &mut PassTimer,
+    ) -> Result<(), DemoError> {
+        self.view.scene.objects[self.skybox].transform = skybox_transform(camera);
+        self.view.prepare(ctx, camera)?;
+        self.cube.bind(ctx, &mut self.view, self.wanted)?;
+        self.view.encode(target, encoder, timer)
+    }
 }
 
 /// The cube map bound to a forward view, rebuilt only when the knob asking

@@ -7,8 +7,7 @@
 //! mirrors then reflect a sky that does not match the one behind them (and
 //! the reflection follows the camera when the view orbits).
 
-use crate::environment::{BoundCube, CUBE_MAPS, add_skybox, skybox_transform};
-use crate::view::ForwardView;
+use crate::environment::{CUBE_MAPS, EnvironmentView};
 use crate::{Demo, DemoError, FrameTarget, KnobSpec, Knobs, Orbit};
 use glam::{DVec3, Mat4, Quat, Vec3};
 use lucent_gpu::{GpuContext, PassTimer, wgpu};
@@ -17,10 +16,7 @@ use lucent_scene::{Camera, Mesh, Object, Scene, Surface};
 
 /// Mirrors in a cube map.
 pub struct EnvMap {
-    view: ForwardView,
-    skybox: usize,
-    cube: BoundCube,
-    wanted: &'static str,
+    env: EnvironmentView,
 }
 
 impl EnvMap {
@@ -34,7 +30,7 @@ impl EnvMap {
     /// tilted mirror torus on the right.
     pub fn scene(knobs: &Knobs) -> Result<Scene, DemoError> {
         let mut scene = Scene::new(Self::initial_view().camera(1.0));
-        add_skybox(&mut scene);
+        scene.add_skybox();
         let material = Self::material(knobs)?;
         let sphere = scene.add_mesh(Mesh::sphere(1.0, 96, 48));
         let torus = scene.add_mesh(Mesh::torus(0.8, 0.32, 96, 48));
@@ -82,27 +78,19 @@ impl Demo for EnvMap {
     }
 
     fn new(ctx: &GpuContext, format: wgpu::TextureFormat, knobs: &Knobs) -> Result<Self, DemoError> {
-        Ok(Self {
-            view: ForwardView::new(ctx, format, Self::scene(knobs)?),
-            skybox: 0,
-            cube: BoundCube::default(),
-            wanted: knobs.choice("cubemap"),
-        })
+        Ok(Self { env: EnvironmentView::new(ctx, format, Self::scene(knobs)?, knobs.choice("cubemap"))? })
     }
 
     fn knobs_changed(&mut self, knobs: &mut Knobs) -> Result<(), DemoError> {
         let material = Self::material(knobs)?;
-        for (i, o) in self.view.scene.objects.iter_mut().enumerate() {
-            if i != self.skybox {
+        let skybox = self.env.skybox();
+        for (i, o) in self.env.view.scene.objects.iter_mut().enumerate() {
+            if i != skybox {
                 o.material = material;
             }
         }
-        self.wanted = knobs.choice("cubemap");
+        self.env.wanted = knobs.choice("cubemap");
         Ok(())
-    }
-
-    fn passes(&self) -> Vec<&'static str> {
-        vec!["forward"]
     }
 
     fn render(
@@ -113,10 +101,6 @@ impl Demo for EnvMap {
         encoder: &mut wgpu::CommandEncoder,
         timer: &mut PassTimer,
     ) -> Result<(), DemoError> {
-        self.view.scene.objects[self.skybox].transform = skybox_transform(camera);
-        self.view.prepare(ctx, camera)?;
-        self.cube.bind(ctx, &mut self.view, self.wanted)?;
-        self.view.encode(target, encoder, timer)?;
-        Ok(())
+        self.env.render(ctx, camera, target, encoder, timer)
     }
 }

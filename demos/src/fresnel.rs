@@ -10,8 +10,7 @@
 //! Schlick's keeps a faint reflecting rim, `(1 - cos)^5`, which it has for
 //! every pair of equal indices.
 
-use crate::environment::{BoundCube, CUBE_MAPS, add_skybox, skybox_transform};
-use crate::view::ForwardView;
+use crate::environment::{CUBE_MAPS, EnvironmentView};
 use crate::{Demo, DemoError, FrameTarget, KnobSpec, Knobs, Orbit};
 use glam::{DVec3, Mat4, Vec3};
 use lucent_gpu::{GpuContext, PassTimer, wgpu};
@@ -20,10 +19,7 @@ use lucent_scene::{Camera, Mesh, Object, Scene, Surface};
 
 /// Glass spheres, exact Fresnel and Schlick's.
 pub struct Fresnel {
-    view: ForwardView,
-    skybox: usize,
-    cube: BoundCube,
-    wanted: &'static str,
+    env: EnvironmentView,
 }
 
 impl Fresnel {
@@ -44,7 +40,7 @@ impl Fresnel {
     /// The scene: the skybox (object 0), then one sphere per method.
     pub fn scene(knobs: &Knobs) -> Result<Scene, DemoError> {
         let mut scene = Scene::new(Self::initial_view().camera(1.0));
-        add_skybox(&mut scene);
+        scene.add_skybox();
         let sphere = scene.add_mesh(Mesh::sphere(1.0, 96, 48));
         let methods = Self::methods(knobs);
         let step = 2.25;
@@ -94,12 +90,7 @@ impl Demo for Fresnel {
     }
 
     fn new(ctx: &GpuContext, format: wgpu::TextureFormat, knobs: &Knobs) -> Result<Self, DemoError> {
-        Ok(Self {
-            view: ForwardView::new(ctx, format, Self::scene(knobs)?),
-            skybox: 0,
-            cube: BoundCube::default(),
-            wanted: knobs.choice("cubemap"),
-        })
+        Ok(Self { env: EnvironmentView::new(ctx, format, Self::scene(knobs)?, knobs.choice("cubemap"))? })
     }
 
     fn knobs_changed(&mut self, knobs: &mut Knobs) -> Result<(), DemoError> {
@@ -107,15 +98,11 @@ impl Demo for Fresnel {
         // scene numbers its meshes as this one does), keep the meshes
         // (uploaded once), the skybox and the camera.
         let fresh = Self::scene(knobs)?;
-        let scene = &mut self.view.scene;
+        let scene = &mut self.env.view.scene;
         scene.objects.truncate(1);
         scene.objects.extend(fresh.objects.into_iter().skip(1));
-        self.wanted = knobs.choice("cubemap");
+        self.env.wanted = knobs.choice("cubemap");
         Ok(())
-    }
-
-    fn passes(&self) -> Vec<&'static str> {
-        vec!["forward"]
     }
 
     fn render(
@@ -126,10 +113,6 @@ impl Demo for Fresnel {
         encoder: &mut wgpu::CommandEncoder,
         timer: &mut PassTimer,
     ) -> Result<(), DemoError> {
-        self.view.scene.objects[self.skybox].transform = skybox_transform(camera);
-        self.view.prepare(ctx, camera)?;
-        self.cube.bind(ctx, &mut self.view, self.wanted)?;
-        self.view.encode(target, encoder, timer)?;
-        Ok(())
+        self.env.render(ctx, camera, target, encoder, timer)
     }
 }

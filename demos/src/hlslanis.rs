@@ -125,10 +125,6 @@ impl Demo for HlslAnis {
         Ok(())
     }
 
-    fn passes(&self) -> Vec<&'static str> {
-        vec!["forward"]
-    }
-
     fn render(
         &mut self,
         ctx: &GpuContext,

@@ -47,9 +47,7 @@ pub use dispersion::GlslDispersion;
 pub use dispersion_truth::{DISPERSION_STEP_NM, dispersion_flip, traced_dispersion};
 pub use dof_truth::{DOF_REFERENCE_SAMPLES, depth_of_field_cost, depth_of_field_flip, traced_depth_of_field};
 pub use dynamicao::{AoFrame, DynamicAo, torus_pose};
-pub use environment::{
-    CUBE_MAPS, CUBE_PRESET, CUBE_SIZE, add_skybox, environment_cube, inward_sphere, skybox_transform,
-};
+pub use environment::{CUBE_MAPS, CUBE_PRESET, CUBE_SIZE, environment_cube, skybox_transform};
 pub use envmap::EnvMap;
 pub use error::DemoError;
 pub use film_truth::{FILM_VIEW_COSINES, film_error};
@@ -128,8 +126,11 @@ pub trait Demo: Sized + 'static {
     /// material chart shows the newly selected sphere's parameters).
     fn knobs_changed(&mut self, knobs: &mut Knobs) -> Result<(), DemoError>;
 
-    /// Names of the passes [`Demo::render`] records, for timing reports.
-    fn passes(&self) -> Vec<&'static str>;
+    /// Names of the passes [`Demo::render`] records, for timing reports:
+    /// by default the one forward pass most demos are.
+    fn passes(&self) -> Vec<&'static str> {
+        vec!["forward"]
+    }
 
     /// Whether the picture changes by itself (an animation): the window then
     /// redraws continuously instead of only on input.

@@ -203,10 +203,6 @@ impl<R: LitRecipe> Demo for LitDemo<R> {
         Ok(())
     }
 
-    fn passes(&self) -> Vec<&'static str> {
-        vec!["forward"]
-    }
-
     fn render(
         &mut self,
         ctx: &GpuContext,

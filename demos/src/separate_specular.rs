@@ -110,10 +110,6 @@ impl Demo for SeparateSpecular {
         Ok(())
     }
 
-    fn passes(&self) -> Vec<&'static str> {
-        vec!["forward"]
-    }
-
     fn render(
         &mut self,
         ctx: &GpuContext,

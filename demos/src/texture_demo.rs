@@ -197,10 +197,6 @@ impl Demo for TextureDemo {
         Ok(())
     }
 
-    fn passes(&self) -> Vec<&'static str> {
-        vec!["forward"]
-    }
-
     fn render(
         &mut self,
         ctx: &GpuContext,

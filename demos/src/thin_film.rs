@@ -145,10 +145,6 @@ impl Demo for GlslThinFilm {
         Ok(())
     }
 
-    fn passes(&self) -> Vec<&'static str> {
-        vec!["forward"]
-    }
-
     fn render(
         &mut self,
         ctx: &GpuContext,
