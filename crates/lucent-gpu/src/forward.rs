@@ -290,7 +290,9 @@ impl ForwardRenderer {
     /// Gives object `index` of the scene `texture` in `slot` (an albedo, a
     /// lookup table, a normal map), which the models that read it sample.
     /// Call after [`Self::prepare`] has seen the object; the binding stays
-    /// until replaced, so a texture is uploaded and bound once.
+    /// until replaced, so a texture is uploaded and bound once, and binding
+    /// the texture already bound there makes nothing new (a caller may bind
+    /// what a frame graph hands it every frame).
     pub fn set_texture(
         &mut self,
         ctx: &GpuContext,
@@ -298,14 +300,17 @@ impl ForwardRenderer {
         slot: TextureSlot,
         texture: &GpuTexture,
     ) -> Result<(), GpuError> {
-        let mut textures = self
+        let bound = &self
             .objects
             .get(index)
             .ok_or_else(|| {
                 GpuError::Scene(format!("set_texture: no object {index}; call prepare with the scene first"))
             })?
-            .textures
-            .clone();
+            .textures;
+        if bound.get(slot) == texture {
+            return Ok(());
+        }
+        let mut textures = bound.clone();
         textures.set(slot, texture);
         let group = self.texture_group(ctx, &textures);
         let object = &mut self.objects[index];

@@ -5,8 +5,9 @@ use lucent_light::Lut2d;
 use wgpu::util::DeviceExt;
 
 /// A sampled texture: the texture, a view of it, and its sampler. Cheap
-/// to clone (wgpu handles are shared).
-#[derive(Clone, Debug)]
+/// to clone (wgpu handles are shared); equal when it is the same three
+/// handles.
+#[derive(Clone, Debug, PartialEq)]
 pub struct GpuTexture {
     /// The texture.
     pub texture: wgpu::Texture,
@@ -290,21 +291,23 @@ impl GpuTexture {
             return Err(GpuError::TargetSize { width, height, max });
         }
         let halves: Vec<u16> = lut.texels().iter().flatten().map(|&v| half::f16::from_f32(v).to_bits()).collect();
-        let texture = ctx.device.create_texture_with_data(
-            &ctx.queue,
-            &wgpu::TextureDescriptor {
-                label: Some(label),
-                size: wgpu::Extent3d { width, height, depth_or_array_layers: 1 },
-                mip_level_count: 1,
-                sample_count: 1,
-                dimension: wgpu::TextureDimension::D2,
-                format: wgpu::TextureFormat::Rgba16Float,
-                usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST,
-                view_formats: &[],
-            },
-            wgpu::util::TextureDataOrder::LayerMajor,
-            bytemuck::cast_slice(&halves),
-        );
+        let texture = ctx.checked(&format!("uploading the table {label}"), |device| {
+            device.create_texture_with_data(
+                &ctx.queue,
+                &wgpu::TextureDescriptor {
+                    label: Some(label),
+                    size: wgpu::Extent3d { width, height, depth_or_array_layers: 1 },
+                    mip_level_count: 1,
+                    sample_count: 1,
+                    dimension: wgpu::TextureDimension::D2,
+                    format: wgpu::TextureFormat::Rgba16Float,
+                    usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST,
+                    view_formats: &[],
+                },
+                wgpu::util::TextureDataOrder::LayerMajor,
+                bytemuck::cast_slice(&halves),
+            )
+        })?;
         Ok(Self { view: texture.create_view(&Default::default()), texture, sampler: clamp_linear(ctx) })
     }
 }
@@ -344,6 +347,16 @@ impl MaterialTextures {
             environment: GpuTexture::white_cube(ctx),
             shadow: GpuTexture::far_depth(ctx),
             moments: GpuTexture::far_moments(ctx),
+        }
+    }
+
+    pub fn get(&self, slot: TextureSlot) -> &GpuTexture {
+        match slot {
+            TextureSlot::Albedo => &self.albedo,
+            TextureSlot::Normal => &self.normal,
+            TextureSlot::Environment => &self.environment,
+            TextureSlot::ShadowMap => &self.shadow,
+            TextureSlot::ShadowMoments => &self.moments,
         }
     }
 
