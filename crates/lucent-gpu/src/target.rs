@@ -65,6 +65,18 @@ impl RenderTarget {
         })
     }
 
+    /// The colour target as a texture another pass samples through
+    /// `preset` (render to texture: draw into the target, then bind this
+    /// as an object's albedo). It shares the target's texture, so what is
+    /// drawn next into the target is what is sampled next.
+    pub fn texture(&self, ctx: &GpuContext, preset: &lucent_texture::SamplerPreset) -> crate::GpuTexture {
+        crate::GpuTexture {
+            texture: self.color.clone(),
+            view: self.color_view.clone(),
+            sampler: ctx.device.create_sampler(&preset.descriptor()),
+        }
+    }
+
     /// Width and height in pixels.
     pub fn size(&self) -> (u32, u32) {
         (self.color.width(), self.color.height())

@@ -109,3 +109,45 @@ fn gpu_a_cube_capture_through_one_renderer_is_six_face_renders() {
     assert!(bad.unwrap_err().to_string().contains("faces are 0 to 5"));
     assert!(matches!(CubeTarget::new(ctx, 0, format), Err(GpuError::TargetSize { .. })));
 }
+
+#[test]
+#[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
+fn gpu_a_render_target_drawn_in_one_view_is_the_texture_of_the_next() {
+    use lucent_scene::glam::Quat;
+    let ctx = ctx();
+    let inner = RenderTarget::new(ctx, 32, 32).unwrap();
+    let outer = RenderTarget::new(ctx, 32, 32).unwrap();
+    // The red ball alone fills the middle of the offscreen image ...
+    let ball = scene(false, Vec3::new(0.0, 0.0, 2.0));
+    // ... which an unlit plane facing the camera shows, filling the screen.
+    let mut screen = Scene::new(Camera::looking_at(Vec3::new(0.0, 3.0, 0.0), Vec3::ZERO, 1.0));
+    let plane = screen.add_mesh(Mesh::plane(4.0, 4.0, 1));
+    let mut shown = Object::new(plane);
+    shown.model = Model::Unlit;
+    shown.material = Material::matte(DVec3::ONE);
+    shown.transform = Mat4::from_quat(Quat::IDENTITY);
+    screen.objects.push(shown);
+    let mut renderer = ForwardRenderer::new(ctx, inner.format());
+    let first = renderer.prepare_view(ctx, &ball, 0, inner.format()).unwrap();
+    let second = renderer.prepare_view(ctx, &screen, 1, outer.format());
+    // The two scenes' mesh 0 differ: one renderer cannot draw both.
+    assert!(second.is_err());
+    let mut outer_renderer = ForwardRenderer::new(ctx, outer.format());
+    let second = outer_renderer.prepare(ctx, &screen).unwrap();
+    let texture = inner.texture(ctx, &lucent_texture::SamplerPreset::LINEAR_CLAMP);
+    outer_renderer.set_texture(ctx, 0, lucent_gpu::TextureSlot::Albedo, &texture).unwrap();
+    let mut encoder = ctx.device.create_command_encoder(&Default::default());
+    renderer.encode(&first, &mut encoder, &inner.color_view, &inner.depth_view, None).unwrap();
+    outer_renderer.encode(&second, &mut encoder, &outer.color_view, &outer.depth_view, None).unwrap();
+    ctx.queue.submit([encoder.finish()]);
+    let offscreen = read_texture_rgba8(ctx, &inner.color).unwrap();
+    let shown = read_texture_rgba8(ctx, &outer.color).unwrap();
+    let centre = offscreen.get_pixel(16, 16);
+    assert!(centre[0] > 2 * centre[2].max(10), "the ball is red: {centre:?}");
+    let middle = shown.get_pixel(16, 16);
+    let diff = |a: u8, b: u8| a.abs_diff(b);
+    assert!(
+        diff(middle[0], centre[0]) <= 24 && diff(middle[2], centre[2]) <= 24,
+        "the plane shows the offscreen image: {middle:?} against {centre:?}"
+    );
+}
