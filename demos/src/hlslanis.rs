@@ -2,7 +2,7 @@
 //! with the brushing, by analytic Kajiya-Kay or by the original sample's
 //! lookup table.
 
-use crate::view::ForwardView;
+use crate::view::{ForwardView, KnobTexture};
 use crate::{Demo, DemoError, FrameTarget, KnobSpec, Knobs, Orbit};
 use glam::{DVec3, DVec4, Mat4, Quat, Vec3};
 use lucent_gpu::{GpuContext, GpuTexture, PassTimer, TextureSlot, wgpu};
@@ -15,7 +15,7 @@ pub struct HlslAnis {
     view: ForwardView,
     /// The table and the (size, exponent) it was built for, so that it is
     /// rebuilt only when one of them changes.
-    lut: Option<(GpuTexture, TableKey)>,
+    lut: KnobTexture<TableKey>,
     /// The (size, exponent) the knobs ask for.
     wanted: TableKey,
 }
@@ -110,7 +110,8 @@ impl Demo for HlslAnis {
     }
 
     fn new(ctx: &GpuContext, format: wgpu::TextureFormat, knobs: &Knobs) -> Result<Self, DemoError> {
-        Ok(Self { view: ForwardView::new(ctx, format, Self::scene(knobs)?), lut: None, wanted: TableKey::of(knobs) })
+        let lut = KnobTexture::new(TextureSlot::Albedo);
+        Ok(Self { view: ForwardView::new(ctx, format, Self::scene(knobs)?), lut, wanted: TableKey::of(knobs) })
     }
 
     fn knobs_changed(&mut self, knobs: &mut Knobs) -> Result<(), DemoError> {
@@ -134,13 +135,9 @@ impl Demo for HlslAnis {
         timer: &mut PassTimer,
     ) -> Result<(), DemoError> {
         self.view.prepare(ctx, camera)?;
-        if self.lut.as_ref().is_none_or(|(_, key)| *key != self.wanted) {
-            let TableKey { size, exponent } = self.wanted;
-            let texture = GpuTexture::from_lut(ctx, "aniso lookup table", &aniso_lut_table(size, exponent))?;
-            self.view.set_texture_everywhere(ctx, TextureSlot::Albedo, &texture)?;
-            self.lut = Some((texture, self.wanted));
-        }
-        self.view.encode(target, encoder, timer)?;
-        Ok(())
+        self.lut.bind(ctx, &mut self.view, &self.wanted, |&TableKey { size, exponent }| {
+            Ok(GpuTexture::from_lut(ctx, "aniso lookup table", &aniso_lut_table(size, exponent))?)
+        })?;
+        self.view.encode(target, encoder, timer)
     }
 }

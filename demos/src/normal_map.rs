@@ -24,8 +24,6 @@ pub struct NormalMap {
     /// The albedo and normal map, uploaded once and bound to every object
     /// the renderer has seen.
     textures: Option<(GpuTexture, GpuTexture)>,
-    /// How many objects the bound textures cover.
-    bound: usize,
 }
 
 /// How both textures are read: trilinear and tiling, so the bricks stay
@@ -137,7 +135,7 @@ impl Demo for NormalMap {
     }
 
     fn new(ctx: &GpuContext, format: wgpu::TextureFormat, knobs: &Knobs) -> Result<Self, DemoError> {
-        Ok(Self { view: ForwardView::new(ctx, format, Self::scene(knobs)?), textures: None, bound: 0 })
+        Ok(Self { view: ForwardView::new(ctx, format, Self::scene(knobs)?), textures: None })
     }
 
     fn knobs_changed(&mut self, knobs: &mut Knobs) -> Result<(), DemoError> {
@@ -158,21 +156,15 @@ impl Demo for NormalMap {
     ) -> Result<(), DemoError> {
         self.view.prepare(ctx, camera)?;
         if self.textures.is_none() {
+            // Uploaded and bound once; objects added later (compare turned
+            // back on) get them too.
             let (albedo, normals) = Self::textures()?;
             let albedo = GpuTexture::from_texture2d(ctx, &albedo, &PRESET)?;
             let normals = GpuTexture::from_texture2d(ctx, &normals, &PRESET)?;
+            self.view.set_texture_everywhere(ctx, TextureSlot::Albedo, &albedo)?;
+            self.view.set_texture_everywhere(ctx, TextureSlot::Normal, &normals)?;
             self.textures = Some((albedo, normals));
         }
-        // Objects the renderer has not seen before (compare turned back on)
-        // get the textures too; the uploads are never repeated.
-        let count = self.view.scene.objects.len();
-        if let Some((albedo, normals)) = &self.textures {
-            for i in self.bound..count {
-                self.view.renderer.set_texture(ctx, i, TextureSlot::Albedo, albedo)?;
-                self.view.renderer.set_texture(ctx, i, TextureSlot::Normal, normals)?;
-            }
-        }
-        self.bound = self.bound.max(count);
         self.view.encode(target, encoder, timer)?;
         Ok(())
     }

@@ -3,7 +3,7 @@
 //! texture coordinates on the meshes, and a pillar behind the projector that
 //! shows the back-projection when points behind it are not rejected.
 
-use crate::view::ForwardView;
+use crate::view::{ForwardView, KnobTexture};
 use crate::{Demo, DemoError, FrameTarget, KnobSpec, Knobs, Orbit};
 use glam::{DVec3, DVec4, Mat4, Vec3, Vec4};
 use lucent_gpu::{GpuContext, GpuTexture, PassTimer, TextureSlot, wgpu};
@@ -17,7 +17,7 @@ pub struct ProjectorDemo {
     view: ForwardView,
     /// The uploaded slide and what it holds (a pattern's name or a file's
     /// path): re-uploaded only when that changes.
-    slide: Option<(GpuTexture, String)>,
+    slide: KnobTexture<String>,
     wanted: String,
 }
 
@@ -139,7 +139,8 @@ impl Demo for ProjectorDemo {
         // A bad file is reported before any frame is drawn.
         let wanted = Self::slide_source(knobs);
         Self::slide(&wanted)?;
-        Ok(Self { view: ForwardView::new(ctx, format, Self::scene(knobs)?), slide: None, wanted })
+        let slide = KnobTexture::new(TextureSlot::Albedo);
+        Ok(Self { view: ForwardView::new(ctx, format, Self::scene(knobs)?), slide, wanted })
     }
 
     fn knobs_changed(&mut self, knobs: &mut Knobs) -> Result<(), DemoError> {
@@ -161,12 +162,9 @@ impl Demo for ProjectorDemo {
         timer: &mut PassTimer,
     ) -> Result<(), DemoError> {
         self.view.prepare(ctx, camera)?;
-        if self.slide.as_ref().is_none_or(|(_, made_for)| *made_for != self.wanted) {
-            let texture = GpuTexture::from_texture2d(ctx, &Self::slide(&self.wanted)?, &SamplerPreset::LINEAR_CLAMP)?;
-            self.view.set_texture_everywhere(ctx, TextureSlot::Albedo, &texture)?;
-            self.slide = Some((texture, self.wanted.clone()));
-        }
-        self.view.encode(target, encoder, timer)?;
-        Ok(())
+        self.slide.bind(ctx, &mut self.view, &self.wanted, |name| {
+            Ok(GpuTexture::from_texture2d(ctx, &Self::slide(name)?, &SamplerPreset::LINEAR_CLAMP)?)
+        })?;
+        self.view.encode(target, encoder, timer)
     }
 }

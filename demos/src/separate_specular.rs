@@ -2,7 +2,7 @@
 //! spheres lit with the highlight added before the texture (left, old
 //! fixed-function GL) and after it (right, GL 1.2's separate specular).
 
-use crate::view::ForwardView;
+use crate::view::{ForwardView, KnobTexture};
 use crate::{Demo, DemoError, FrameTarget, KnobSpec, Knobs, Orbit};
 use glam::{DVec3, Mat4, Vec3, Vec4};
 use lucent_gpu::{GpuContext, GpuTexture, PassTimer, TextureSlot, wgpu};
@@ -14,7 +14,7 @@ use lucent_texture::{Filter, Role, SamplerPreset, Texture2d, Wrap, checker};
 pub struct SeparateSpecular {
     view: ForwardView,
     /// The texture and the knob value it was made for.
-    texture: Option<(GpuTexture, &'static str)>,
+    texture: KnobTexture<&'static str>,
     wanted: &'static str,
 }
 
@@ -96,16 +96,13 @@ impl Demo for SeparateSpecular {
 
     fn new(ctx: &GpuContext, format: wgpu::TextureFormat, knobs: &Knobs) -> Result<Self, DemoError> {
         let wanted = knobs.choice("texture");
-        Ok(Self { view: ForwardView::new(ctx, format, Self::scene(knobs)?), texture: None, wanted })
+        let texture = KnobTexture::new(TextureSlot::Albedo);
+        Ok(Self { view: ForwardView::new(ctx, format, Self::scene(knobs)?), texture, wanted })
     }
 
     fn knobs_changed(&mut self, knobs: &mut Knobs) -> Result<(), DemoError> {
-        let fresh = Self::scene(knobs)?;
-        if fresh.objects.len() != self.view.scene.objects.len() {
-            // Another layout: a new renderer binds the texture afresh.
-            self.texture = None;
-        }
-        self.view.scene.objects = fresh.objects;
+        // Objects added by another layout get the bound texture too.
+        self.view.scene.objects = Self::scene(knobs)?.objects;
         self.wanted = knobs.choice("texture");
         Ok(())
     }
@@ -119,12 +116,9 @@ impl Demo for SeparateSpecular {
         timer: &mut PassTimer,
     ) -> Result<(), DemoError> {
         self.view.prepare(ctx, camera)?;
-        if self.texture.as_ref().is_none_or(|(_, made_for)| *made_for != self.wanted) {
-            let texture = GpuTexture::from_texture2d(ctx, &Self::albedo(self.wanted)?, &Self::SAMPLER)?;
-            self.view.set_texture_everywhere(ctx, TextureSlot::Albedo, &texture)?;
-            self.texture = Some((texture, self.wanted));
-        }
-        self.view.encode(target, encoder, timer)?;
-        Ok(())
+        self.texture.bind(ctx, &mut self.view, &self.wanted, |name| {
+            Ok(GpuTexture::from_texture2d(ctx, &Self::albedo(name)?, &Self::SAMPLER)?)
+        })?;
+        self.view.encode(target, encoder, timer)
     }
 }

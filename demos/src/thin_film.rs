@@ -3,7 +3,7 @@
 //! indices are knobs, so the same sphere can be a soap film in air (1.33 on
 //! 1.0) or an oil film on water (1.47 on 1.33).
 
-use crate::view::ForwardView;
+use crate::view::{ForwardView, KnobTexture};
 use crate::{Demo, DemoError, FrameTarget, KnobSpec, Knobs, Orbit};
 use glam::{DVec3, Mat4, Vec3};
 use lucent_gpu::{GpuContext, GpuTexture, PassTimer, TextureSlot, wgpu};
@@ -20,7 +20,7 @@ pub const FRINGE_MAX_DEPTH_NM: f64 = 8000.0;
 pub struct GlslThinFilm {
     view: ForwardView,
     /// The fringe texture and the (film, substrate) indices it was made for.
-    fringes: Option<(GpuTexture, (u64, u64))>,
+    fringes: KnobTexture<(u64, u64)>,
     indices: (f64, f64),
 }
 
@@ -134,7 +134,7 @@ impl Demo for GlslThinFilm {
     fn new(ctx: &GpuContext, format: wgpu::TextureFormat, knobs: &Knobs) -> Result<Self, DemoError> {
         Ok(Self {
             view: ForwardView::new(ctx, format, Self::scene(knobs)?),
-            fringes: None,
+            fringes: KnobTexture::new(TextureSlot::Albedo),
             indices: Self::indices(knobs),
         })
     }
@@ -154,12 +154,10 @@ impl Demo for GlslThinFilm {
         timer: &mut PassTimer,
     ) -> Result<(), DemoError> {
         self.view.prepare(ctx, camera)?;
-        if self.fringes.as_ref().is_none_or(|(_, k)| *k != key(self.indices)) {
-            let texture = GpuTexture::from_lut(ctx, "thin-film fringes", &Self::fringe_table(self.indices))?;
-            self.view.renderer.set_texture(ctx, 0, TextureSlot::Albedo, &texture)?;
-            self.fringes = Some((texture, key(self.indices)));
-        }
-        self.view.encode(target, encoder, timer)?;
-        Ok(())
+        let indices = self.indices;
+        self.fringes.bind(ctx, &mut self.view, &key(indices), |_| {
+            Ok(GpuTexture::from_lut(ctx, "thin-film fringes", &Self::fringe_table(indices))?)
+        })?;
+        self.view.encode(target, encoder, timer)
     }
 }

@@ -25,18 +25,15 @@ impl ForwardView {
         Ok(())
     }
 
-    /// Binds `texture` in `slot` for every object of the scene (a demo's one
-    /// albedo, slide or lookup table); call after [`Self::prepare`].
+    /// Binds `texture` in `slot` for every object of the scene, now and
+    /// when added (a demo's one albedo, slide or lookup table).
     pub fn set_texture_everywhere(
         &mut self,
         ctx: &GpuContext,
         slot: TextureSlot,
         texture: &GpuTexture,
     ) -> Result<(), DemoError> {
-        for i in 0..self.scene.objects.len() {
-            self.renderer.set_texture(ctx, i, slot, texture)?;
-        }
-        Ok(())
+        Ok(self.renderer.set_texture_for_all(ctx, slot, texture)?)
     }
 
     /// Records the forward pass, timed as "forward"; call [`Self::prepare`] first.
@@ -64,5 +61,37 @@ impl ForwardView {
     ) -> Result<(), DemoError> {
         self.prepare(ctx, camera)?;
         self.encode(target, encoder, timer)
+    }
+}
+
+/// A texture a demo makes from its knobs and binds to every object: made
+/// again, and rebound, only when the knobs it depends on (its key) change.
+pub(crate) struct KnobTexture<K> {
+    slot: TextureSlot,
+    made: Option<(GpuTexture, K)>,
+}
+
+impl<K: PartialEq + Clone> KnobTexture<K> {
+    /// Nothing made yet; the texture goes in `slot`.
+    pub fn new(slot: TextureSlot) -> Self {
+        Self { slot, made: None }
+    }
+
+    /// Makes the texture for `key` with `make` unless it was made for that
+    /// key last, and binds it to every object of `view`; call after
+    /// [`ForwardView::prepare`].
+    pub fn bind(
+        &mut self,
+        ctx: &GpuContext,
+        view: &mut ForwardView,
+        key: &K,
+        make: impl FnOnce(&K) -> Result<GpuTexture, DemoError>,
+    ) -> Result<(), DemoError> {
+        if self.made.as_ref().is_none_or(|(_, made_for)| made_for != key) {
+            let texture = make(key)?;
+            view.set_texture_everywhere(ctx, self.slot, &texture)?;
+            self.made = Some((texture, key.clone()));
+        }
+        Ok(())
     }
 }

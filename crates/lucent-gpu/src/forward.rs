@@ -321,21 +321,28 @@ impl ForwardRenderer {
 
     /// The environment cube map every object sees, now and when added.
     pub fn set_environment(&mut self, ctx: &GpuContext, cube: &GpuTexture) -> Result<(), GpuError> {
-        self.set_shared(ctx, TextureSlot::Environment, cube)
+        self.set_texture_for_all(ctx, TextureSlot::Environment, cube)
     }
 
     /// The shadow light's depth map every object sees, now and when added
     /// ([`GpuTexture::shadow_map`], drawn by [`crate::ShadowPass`]).
     pub fn set_shadow_map(&mut self, ctx: &GpuContext, map: &GpuTexture) -> Result<(), GpuError> {
-        self.set_shared(ctx, TextureSlot::ShadowMap, map)
+        self.set_texture_for_all(ctx, TextureSlot::ShadowMap, map)
     }
 
     /// The shadow map's VSM moments every object sees, now and when added.
     pub fn set_shadow_moments(&mut self, ctx: &GpuContext, moments: &GpuTexture) -> Result<(), GpuError> {
-        self.set_shared(ctx, TextureSlot::ShadowMoments, moments)
+        self.set_texture_for_all(ctx, TextureSlot::ShadowMoments, moments)
     }
 
-    fn set_shared(&mut self, ctx: &GpuContext, slot: TextureSlot, texture: &GpuTexture) -> Result<(), GpuError> {
+    /// `texture` in `slot` for every object, now and when added (a demo's
+    /// one albedo, slide or lookup table; the environment; the shadow map).
+    pub fn set_texture_for_all(
+        &mut self,
+        ctx: &GpuContext,
+        slot: TextureSlot,
+        texture: &GpuTexture,
+    ) -> Result<(), GpuError> {
         self.default_textures.set(slot, texture);
         for i in 0..self.objects.len() {
             self.set_texture(ctx, i, slot, texture)?;
