@@ -251,14 +251,11 @@ impl Demo for DepthOfFieldDemo {
         if method == "accumulation" && !pinhole_views {
             let points = Self::aperture_points(&self.lens, self.knobs.int("samples") as u32);
             let weight = 1.0 / points.len() as f32;
-            let last = points.len() - 1;
             for (k, &offset) in points.iter().enumerate() {
                 self.scene.camera = camera.through_lens(offset, self.lens.focus_distance as f32);
-                let view = self.renderer.prepare(ctx, &self.scene)?;
-                // Each frame's uniforms are written before its own submission;
-                // the last frame goes into the caller's encoder.
-                let mut own = ctx.device.create_command_encoder(&Default::default());
-                let e = if k == last { &mut *encoder } else { &mut own };
+                // Each pinhole frame is a view of its own (its own uniforms),
+                // so the whole accumulation goes into the caller's submission.
+                let view = self.renderer.prepare_view(ctx, &self.scene, k, lucent_gpu::DOF_FORMAT)?;
                 // Later frames are timed with the first but counted to their pass.
                 let scene_time = if k == 0 {
                     timer.pass("scene")
@@ -266,17 +263,14 @@ impl Demo for DepthOfFieldDemo {
                     timer.attribute("scene");
                     None
                 };
-                self.renderer.encode(&view, e, &images.scene, &images.depth, scene_time)?;
+                self.renderer.encode(&view, encoder, &images.scene, &images.depth, scene_time)?;
                 let accumulate_time = if k == 0 {
                     timer.compute_pass("accumulate")
                 } else {
                     timer.attribute("accumulate");
                     None
                 };
-                self.accumulator.add(ctx, e, &images.scene, images.size, weight, k == 0, accumulate_time);
-                if k != last {
-                    ctx.queue.submit([own.finish()]);
-                }
+                self.accumulator.add(ctx, encoder, &images.scene, images.size, weight, k == 0, accumulate_time);
             }
             self.accumulator.resolve(ctx, encoder, &images.a, images.size);
             self.dof.encode(

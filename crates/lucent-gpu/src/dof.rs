@@ -245,7 +245,11 @@ pub const DOF_ACCUMULATE_WGSL: &str = include_str!("dof_accumulate.wgsl");
 pub struct DofAccumulator {
     add: wgpu::ComputePipeline,
     resolve: wgpu::ComputePipeline,
-    uniform: wgpu::Buffer,
+    /// One parameter buffer per frame added since the last resolve, so
+    /// that every frame of an accumulation goes into one submission.
+    uniforms: Vec<wgpu::Buffer>,
+    /// Frames added since the last resolve.
+    added: usize,
     sum: Option<((u32, u32), wgpu::Buffer)>,
 }
 
@@ -266,13 +270,13 @@ impl DofAccumulator {
                 })
             })
         };
-        let uniform = ctx.device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some(what),
-            size: 16,
-            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
-            mapped_at_creation: false,
-        });
-        Ok(Self { add: pipeline("cs_add")?, resolve: pipeline("cs_resolve")?, uniform, sum: None })
+        Ok(Self {
+            add: pipeline("cs_add")?,
+            resolve: pipeline("cs_resolve")?,
+            uniforms: Vec::new(),
+            added: 0,
+            sum: None,
+        })
     }
 
     fn sum(&mut self, ctx: &GpuContext, size: (u32, u32)) -> &wgpu::Buffer {
@@ -289,8 +293,9 @@ impl DofAccumulator {
     }
 
     /// Records `frame` (`size` pixels) added with `weight`, replacing the
-    /// sum when `first`. The parameters are written at once, so each frame
-    /// must be submitted before the next is recorded.
+    /// sum when `first`. Each frame added before [`Self::resolve`] keeps
+    /// its own parameters, so a whole accumulation (N forward views and N
+    /// additions) can be recorded into one submission.
     #[allow(clippy::too_many_arguments)]
     pub fn add(
         &mut self,
@@ -303,13 +308,24 @@ impl DofAccumulator {
         timestamps: Option<wgpu::ComputePassTimestampWrites<'_>>,
     ) {
         let params = [weight, if first { 1.0 } else { 0.0 }, size.0 as f32, 0.0];
-        ctx.queue.write_buffer(&self.uniform, 0, bytemuck::cast_slice(&params));
+        if self.uniforms.len() <= self.added {
+            self.uniforms.push(ctx.device.create_buffer(&wgpu::BufferDescriptor {
+                label: Some("depth-of-field add"),
+                size: 16,
+                usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+                mapped_at_creation: false,
+            }));
+        }
+        let uniform = &self.uniforms[self.added];
+        self.added += 1;
+        ctx.queue.write_buffer(uniform, 0, bytemuck::cast_slice(&params));
+        let uniform = uniform.clone();
         let sum = self.sum(ctx, size).clone();
         let group = ctx.device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some("depth-of-field add"),
             layout: &self.add.get_bind_group_layout(0),
             entries: &[
-                wgpu::BindGroupEntry { binding: 0, resource: self.uniform.as_entire_binding() },
+                wgpu::BindGroupEntry { binding: 0, resource: uniform.as_entire_binding() },
                 wgpu::BindGroupEntry { binding: 1, resource: wgpu::BindingResource::TextureView(frame) },
                 wgpu::BindGroupEntry { binding: 2, resource: sum.as_entire_binding() },
             ],
@@ -332,6 +348,7 @@ impl DofAccumulator {
         target: &wgpu::TextureView,
         size: (u32, u32),
     ) {
+        self.added = 0;
         let sum = self.sum(ctx, size).clone();
         let group = ctx.device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some("depth-of-field resolve"),
