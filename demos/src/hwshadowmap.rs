@@ -21,7 +21,6 @@ use lucent_light::{
     SHADOW_FILTER_HARDWARE, SHADOW_FILTER_NONE, SHADOW_FILTER_PCF, SHADOW_FILTER_PCSS, SHADOW_FILTER_VSM,
     SHADOWED_VISIBILITY,
 };
-use lucent_math::Perspective;
 use lucent_projector::{Lens, Projector};
 use lucent_scene::{Camera, Mesh, Object, Scene, ShadowLight, Slide, Surface, WorldLight};
 use lucent_texture::SamplerPreset;
@@ -108,7 +107,7 @@ impl HwShadowMap {
         if knobs.choice("fit") == "fixed" {
             return Ok(spot);
         }
-        let fitted = spot.with_fitted_depth(&world_vertices(scene)).map_err(fail)?;
+        let fitted = spot.with_fitted_depth(&scene.world_vertices()).map_err(fail)?;
         if knobs.choice("fit") == "ratio" {
             let (_, far) = fitted.lens().depth_range();
             let near = far / knobs.float("far_over_near") as f32;
@@ -185,31 +184,6 @@ impl HwShadowMap {
             .flatten();
         Ok(scene)
     }
-
-    /// The camera at the light, seeing what its depth pass sees.
-    pub fn light_camera(projector: &Projector, aspect: f32) -> Camera {
-        let (fov_y, near, far) = match projector.lens() {
-            Lens::Perspective { fov_y, near, far, .. } => (fov_y, near, far),
-            Lens::Orthographic { near, far, .. } => (1.0, near.max(0.01), far),
-        };
-        Camera {
-            frame: projector.frame(),
-            lens: Perspective { fov_y, aspect, near, far },
-            mirrored: false,
-            shear: glam::Vec2::ZERO,
-        }
-    }
-}
-
-/// Every vertex of the scene in world space: what a fitted frustum must hold.
-pub fn world_vertices(scene: &Scene) -> Vec<Vec3> {
-    scene
-        .objects
-        .iter()
-        .flat_map(|o| {
-            scene.meshes[o.mesh.0].vertices.iter().map(move |v| o.transform.transform_point3(v.position.into()))
-        })
-        .collect()
 }
 
 impl Demo for HwShadowMap {
@@ -410,7 +384,7 @@ impl Demo for HwShadowMap {
         let view = self.knobs.choice("view");
         let light = self.scene.shadow.expect("the scene has its shadow light");
         self.scene.camera =
-            if view == "light" { Self::light_camera(&light.projector, target.aspect()) } else { *camera };
+            if view == "light" { Camera::at_projector(&light.projector, target.aspect()) } else { *camera };
         let eye_view = self.renderer.prepare(ctx, &self.scene)?;
         let wanted = self.knobs.choice("slide");
         if wanted != "none" && self.slide.as_ref().is_none_or(|(_, made)| *made != wanted) {

@@ -54,7 +54,7 @@ pub use film_truth::{FILM_VIEW_COSINES, film_error};
 pub use fresnel::Fresnel;
 pub use headless::{frame_ops, render_float, render_image, run_headless};
 pub use hlslanis::HlslAnis;
-pub use hwshadowmap::{BIASES, FILTERS, FIXED_FAR, FIXED_NEAR, HwShadowMap, SHADOW_TARGET, world_vertices};
+pub use hwshadowmap::{BIASES, FILTERS, FIXED_FAR, FIXED_NEAR, HwShadowMap, SHADOW_TARGET};
 pub use knobs::{KnobKind, KnobSpec, KnobValue, Knobs};
 pub use lit::{Diffuse, DiffuseRecipe, LitDemo, LitRecipe, Shiny, ShinyRecipe};
 pub use lucent_eval::FrameTimes;

@@ -30,7 +30,7 @@
 use crate::SeriesChart;
 use glam::{DVec3, Mat3, Mat4, Quat, Vec3};
 use image::RgbaImage;
-use lucent_demos::FrameTimes;
+use lucent_eval::FrameTimes;
 use lucent_gpu::{ForwardRenderer, GpuContext, GpuTexture, PassTimer, RenderTarget};
 use lucent_light::{ENV_FRAME_WORLD, Material, Model};
 use lucent_reference::{Background, Environment, RenderSettings, render};

@@ -29,7 +29,7 @@
 use super::{as_uploaded, interleaved_times};
 use crate::SeriesChart;
 use glam::{DVec3, Mat4, Vec3};
-use lucent_demos::FrameTimes;
+use lucent_eval::FrameTimes;
 use lucent_eval::{Sweep, delta_e2000, linear_srgb_to_lab};
 use lucent_gpu::{ForwardRenderer, GpuContext, GpuTexture, PassTimer, RenderTarget, TextureSlot};
 use lucent_light::{

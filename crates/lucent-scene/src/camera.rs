@@ -69,6 +69,23 @@ impl Camera {
         }
     }
 
+    /// The camera at a projector or shadow light, seeing what its depth
+    /// pass sees (an orthographic lens is shown through a 1-radian
+    /// perspective from its pose), for an image of `aspect`.
+    pub fn at_projector(projector: &lucent_projector::Projector, aspect: f32) -> Self {
+        use lucent_projector::Lens;
+        let (fov_y, near, far) = match projector.lens() {
+            Lens::Perspective { fov_y, near, far, .. } => (fov_y, near, far),
+            Lens::Orthographic { near, far, .. } => (1.0, near.max(0.01), far),
+        };
+        Self {
+            frame: projector.frame(),
+            lens: Perspective { fov_y, aspect, near, far },
+            mirrored: false,
+            shear: Vec2::ZERO,
+        }
+    }
+
     /// World -> eye.
     pub fn view(&self) -> Mat4 {
         self.frame.inverse().to_mat4()

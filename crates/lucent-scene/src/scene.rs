@@ -214,6 +214,17 @@ impl Scene {
         MeshId(self.meshes.len() - 1)
     }
 
+    /// Every vertex of every object in world space: what a light's
+    /// frustum fitted to the scene must hold
+    /// (`lucent_projector::Projector::with_fitted_depth`).
+    pub fn world_vertices(&self) -> Vec<Vec3> {
+        self.objects
+            .iter()
+            .filter_map(|o| Some((o, self.meshes.get(o.mesh.0)?)))
+            .flat_map(|(o, mesh)| mesh.vertices.iter().map(move |v| o.transform.transform_point3(v.position.into())))
+            .collect()
+    }
+
     /// Whether anything in the scene can cast a shadow on anything: false
     /// when it holds at most one object and that one is flat (a floor on
     /// its own), so a renderer can leave the shadow pass out. Conservative:

@@ -33,3 +33,29 @@ fn face_cameras_look_along_their_texels() {
         assert!((uv.x - 0.75).abs() < 1e-6 && (uv.y - 0.625).abs() < 1e-6, "{face:?}: {uv}");
     }
 }
+
+/// A camera at a spot light sees what its depth pass sees: the same
+/// clip-space matrix as the projector's `Ps * Ms`.
+#[test]
+fn a_camera_at_a_projector_has_its_view_projection() {
+    use lucent_projector::Projector;
+    let spot = Projector::perspective(Vec3::new(2.0, 3.0, 1.0), Vec3::ZERO, Vec3::Y, 0.9, 1.0, 0.5, 12.0).unwrap();
+    let camera = lucent_scene::Camera::at_projector(&spot, 1.0);
+    let clip = camera.projection().unwrap() * camera.view();
+    assert!(clip.abs_diff_eq(spot.view_projection(), 1e-5), "{clip} against {}", spot.view_projection());
+}
+
+#[test]
+fn world_vertices_are_every_object_vertex_moved_by_its_transform() {
+    use lucent_scene::{Mesh, Object, Scene};
+    let mut scene = Scene::new(lucent_scene::Camera::looking_at(Vec3::Z * 3.0, Vec3::ZERO, 1.0));
+    let cube = scene.add_mesh(Mesh::cube(1.0));
+    let mut moved = Object::new(cube);
+    moved.transform = glam::Mat4::from_translation(Vec3::new(10.0, 0.0, 0.0));
+    scene.objects.extend([Object::new(cube), moved]);
+    let n = scene.meshes[0].vertices.len();
+    let points = scene.world_vertices();
+    assert_eq!(points.len(), 2 * n);
+    assert!(points[..n].iter().all(|p| p.abs().max_element() <= 0.5 + 1e-6));
+    assert!(points[n..].iter().all(|p| (p.x - 10.0).abs() <= 0.5 + 1e-6));
+}
