@@ -26,7 +26,6 @@ pub mod knobs;
 mod lit;
 mod material;
 mod normal_map;
-mod orbit;
 mod pbuffer;
 mod projector;
 mod reflection;
@@ -58,9 +57,9 @@ pub use hwshadowmap::{BIASES, FILTERS, FIXED_FAR, FIXED_NEAR, HwShadowMap, SHADO
 pub use knobs::{KnobKind, KnobSpec, KnobValue, Knobs};
 pub use lit::{Diffuse, DiffuseRecipe, LitDemo, LitRecipe, Shiny, ShinyRecipe};
 pub use lucent_eval::FrameTimes;
+pub use lucent_scene::Orbit;
 pub use material::{ChartEntry, MaterialChart};
 pub use normal_map::NormalMap;
-pub use orbit::Orbit;
 pub use pbuffer::PbufferToTexture;
 pub use projector::ProjectorDemo;
 pub use reflection::{Reflection, Update, WALL_COLORS, reflection_mirror_radius};

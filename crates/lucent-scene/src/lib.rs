@@ -22,6 +22,7 @@ mod error;
 mod load;
 mod mesh;
 mod normals;
+mod orbit;
 mod procedural;
 mod repair;
 mod scene;
@@ -37,6 +38,7 @@ pub use load::{
     save_obj,
 };
 pub use mesh::{Aabb, Mesh, Vertex};
+pub use orbit::Orbit;
 pub use procedural::MAX_DIVISIONS;
 pub use repair::Repairs;
 pub use scene::{MeshId, Object, Scene, ShadowLight, Slide, Surface, WorldLight};

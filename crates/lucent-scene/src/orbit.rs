@@ -1,8 +1,9 @@
-//! The orbit camera of the window mode (and the fixed view of headless runs).
+//! An orbit camera: what a viewer drags around a scene (and, fixed, the
+//! view a headless render starts from).
 
+use crate::Camera;
 use glam::Vec3;
 use lucent_math::{Frame, Perspective};
-use lucent_scene::Camera;
 
 /// A camera circling a target: drag to orbit, scroll to zoom.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -54,12 +55,18 @@ impl Orbit {
 
     /// Mouse drag by (dx, dy) pixels.
     pub fn drag(&mut self, dx: f32, dy: f32) {
+        if !(dx.is_finite() && dy.is_finite()) {
+            return;
+        }
         self.yaw -= dx * 0.01;
         self.pitch = (self.pitch + dy * 0.01).clamp(-PITCH_LIMIT, PITCH_LIMIT);
     }
 
     /// Scroll by `lines` (positive zooms in).
     pub fn zoom(&mut self, lines: f32) {
+        if !lines.is_finite() {
+            return;
+        }
         self.distance = (self.distance * 0.9f32.powf(lines)).clamp(0.5, 100.0);
     }
 }
