@@ -1,5 +1,6 @@
 //! The wgpu backend of lucent: a context (headless or windowed), render
-//! targets with readback, mesh upload, and the forward-lit pass.
+//! targets with readback, mesh upload, the forward-lit pass, live cube-map
+//! capture, and the passes of the lecture's techniques.
 //!
 //! The adapter follows the usual wgpu environment variables, so the same
 //! binary runs on a real GPU or on Mesa's software drivers:
@@ -14,6 +15,24 @@
 //! let mut renderer = ForwardRenderer::new(&ctx, target.format());
 //! let image = renderer.render_to_image(&ctx, &scene(), &target)?;
 //! # Ok::<(), lucent_gpu::GpuError>(())
+//! ```
+//!
+//! One renderer draws many views into one submission: here a cube map
+//! captured from a point (views 0 to 5) and the screen that reads it
+//! (view 6); each `PreparedView` draws what was prepared for it.
+//!
+//! ```no_run
+//! use lucent_gpu::{CubeCapture, CubeTarget, ForwardRenderer, GpuContext, PassTimer, RenderTarget, TextureSlot};
+//! # fn run(ctx: &GpuContext, room: &mut lucent_scene::Scene, scene: &lucent_scene::Scene, target: &RenderTarget, mirror: usize) -> Result<(), lucent_gpu::GpuError> {
+//! let (cube, mut renderer) = (CubeTarget::new(ctx, 256, target.format())?, ForwardRenderer::new(ctx, target.format()));
+//! let capture = CubeCapture { at: lucent_scene::glam::Vec3::ZERO, near: 0.05, far: 50.0, first_view: 0 };
+//! let mut encoder = ctx.device.create_command_encoder(&Default::default());
+//! capture.encode(ctx, &mut renderer, room, &cube, &mut encoder, &mut PassTimer::new(ctx, 8))?;
+//! let view = renderer.prepare_view(ctx, scene, 6, target.format())?;
+//! renderer.set_texture(ctx, mirror, TextureSlot::Environment, &cube.cube)?;
+//! renderer.encode(&view, &mut encoder, &target.color_view, &target.depth_view, None)?;
+//! ctx.queue.submit([encoder.finish()]);
+//! # Ok(()) }
 //! ```
 
 mod ao;
