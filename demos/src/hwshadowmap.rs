@@ -12,8 +12,8 @@
 use crate::{Demo, DemoError, FrameTarget, KnobSpec, Knobs, Orbit, ProjectorDemo, QualitySpace};
 use glam::{DVec3, Mat4, Vec3};
 use lucent_gpu::{
-    DEPTH_FORMAT, DepthBias, DepthMapView, ForwardRenderer, GpuContext, GpuTexture, MomentBlur, PassTimer, ShadowPass,
-    TextureSlot, comparison_sampler, wgpu,
+    DEPTH_FORMAT, DepthBias, DepthMapView, ForwardRenderer, GpuContext, GpuTexture, PassTimer, ShadowMaps, ShadowPass,
+    TextureSlot, wgpu,
 };
 use lucent_graph::{Access, Executor, FrameGraph, PassStatus, Plan, Sub, TextureDesc};
 use lucent_light::{
@@ -43,17 +43,11 @@ pub struct HwShadowMap {
     shadow: ShadowPass,
     depth_view: DepthMapView,
     executor: Executor,
-    comparison: wgpu::Sampler,
+    /// The map and moments as the eye pass reads them, bound once.
+    maps: ShadowMaps,
     knobs: Knobs,
     /// The slide uploaded for the `slide` knob, re-uploaded when it changes.
     slide: Option<(GpuTexture, &'static str)>,
-    /// The map texture last bound to the renderer, rebound only when the
-    /// graph hands out another (the size changed).
-    bound_map: Option<wgpu::Texture>,
-    /// The same for VSM's moments.
-    bound_moments: Option<wgpu::Texture>,
-    moments_sampler: wgpu::Sampler,
-    moment_blur: MomentBlur,
     /// How many frames drew the depth pass.
     pub shadow_draws: u64,
     frames: u64,
@@ -335,13 +329,9 @@ impl Demo for HwShadowMap {
             shadow: ShadowPass::new(ctx),
             depth_view: DepthMapView::new(ctx, format)?,
             executor: Executor::new(),
-            comparison: comparison_sampler(ctx),
+            maps: ShadowMaps::new(ctx)?,
             knobs: knobs.clone(),
             slide: None,
-            bound_map: None,
-            bound_moments: None,
-            moments_sampler: lucent_gpu::moments_sampler(ctx),
-            moment_blur: MomentBlur::new(ctx)?,
             shadow_draws: 0,
             frames: 0,
             last_plan: None,
@@ -404,9 +394,8 @@ impl Demo for HwShadowMap {
             "shadowed" | "visibility" => self.scene.may_cast_shadows(),
             _ => false,
         };
-        if !needs_map && self.bound_map.take().is_some() {
-            // A map bound for an earlier scene would still shadow this one.
-            self.renderer.set_shadow_map(ctx, &GpuTexture::far_depth(ctx))?;
+        if !needs_map {
+            self.maps.bind(ctx, &mut self.renderer, None, None)?;
         }
         let vsm = light.filter == SHADOW_FILTER_VSM && view != "depth";
         let blur = self.knobs.int("vsm_blur") as u32;
@@ -425,9 +414,7 @@ impl Demo for HwShadowMap {
         // map to it; the graph runs them one after the other.
         let renderer = &RefCell::new(&mut self.renderer);
         let (scene, shadow, depth_view) = (&self.scene, &self.shadow, &self.depth_view);
-        let (comparison, bound_map) = (&self.comparison, &mut self.bound_map);
-        let (moments_sampler, bound_moments) = (&self.moments_sampler, &mut self.bound_moments);
-        let moment_blur = &RefCell::new(&mut self.moment_blur);
+        let maps = &RefCell::new(&mut self.maps);
         let (near, far) = light.projector.lens().depth_range();
         let perspective = matches!(light.projector.lens(), Lens::Perspective { .. });
         let mut g = FrameGraph::new();
@@ -444,21 +431,23 @@ impl Demo for HwShadowMap {
             }
             pass.record(move |pc| {
                 let depth = pc.view(map, Sub::All)?.clone();
-                let target = match moments {
-                    Some(m) => Some(GpuTexture {
-                        texture: pc.texture(m)?.clone(),
-                        view: pc.view(m, Sub::All)?.clone(),
-                        sampler: moments_sampler.clone(),
-                    }),
+                let moments = match moments {
+                    Some(m) => Some((pc.texture(m)?.clone(), pc.view(m, Sub::All)?.clone())),
                     None => None,
                 };
                 let mut t = timer.borrow_mut();
                 let writes = t.pass("shadow map");
-                let moments_view = target.as_ref().map(|m| &m.view);
-                shadow.encode(scene, &renderer.borrow(), pc.encoder, &depth, moments_view, writes)?;
-                if let Some(target) = &target {
-                    moment_blur.borrow_mut().encode(ctx, pc.encoder, target, blur);
-                }
+                maps.borrow_mut().encode(
+                    ctx,
+                    pc.encoder,
+                    shadow,
+                    scene,
+                    &renderer.borrow(),
+                    &depth,
+                    moments,
+                    blur,
+                    writes,
+                )?;
                 Ok(())
             });
         }
@@ -491,24 +480,11 @@ impl Demo for HwShadowMap {
             }
             eye.write(screen, Sub::All, Access::Color).record(move |pc| {
                 let mut renderer = renderer.borrow_mut();
-                if let Some(map) = map {
-                    let texture = pc.texture(map)?.clone();
-                    if bound_map.as_ref() != Some(&texture) {
-                        let view = pc.view(map, Sub::All)?.clone();
-                        let gpu = GpuTexture { texture: texture.clone(), view, sampler: comparison.clone() };
-                        renderer.set_shadow_map(ctx, &gpu)?;
-                        *bound_map = Some(texture);
-                    }
-                }
-                if let Some(moments) = moments {
-                    let texture = pc.texture(moments)?.clone();
-                    if bound_moments.as_ref() != Some(&texture) {
-                        let view = pc.view(moments, Sub::All)?.clone();
-                        let gpu = GpuTexture { texture: texture.clone(), view, sampler: moments_sampler.clone() };
-                        renderer.set_shadow_moments(ctx, &gpu)?;
-                        *bound_moments = Some(texture);
-                    }
-                }
+                let sampled = |id| -> Result<_, lucent_graph::GraphError> {
+                    Ok((pc.texture(id)?.clone(), pc.view(id, Sub::All)?.clone()))
+                };
+                let (map, moments) = (map.map(sampled).transpose()?, moments.map(sampled).transpose()?);
+                maps.borrow_mut().bind(ctx, &mut renderer, map, moments)?;
                 let mut t = timer.borrow_mut();
                 renderer.encode(&eye_view, pc.encoder, target.color, target.depth, t.pass("eye"))?;
                 Ok(())

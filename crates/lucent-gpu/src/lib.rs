@@ -51,6 +51,7 @@ mod mesh;
 mod probe;
 pub mod shader;
 mod shadow;
+mod shadow_maps;
 mod target;
 mod texture;
 mod timer;
@@ -75,6 +76,7 @@ pub use fullscreen::{fullscreen_pipeline, module as shader_module};
 pub use mesh::{GpuMesh, VERTEX_LAYOUT, check_fits, fingerprint};
 pub use probe::{GpuSurface, ModelSample, evaluate_model};
 pub use shadow::{DepthBias, DepthMapView, MomentBlur, SHADOW_WGSL, ShadowPass};
+pub use shadow_maps::ShadowMaps;
 pub use target::{
     COLOR_FORMAT, DEPTH_FORMAT, RenderTarget, depth_texture, read_buffer, read_depth, read_texture, read_texture_layer,
     read_texture_rgba8,

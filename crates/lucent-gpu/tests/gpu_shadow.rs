@@ -8,7 +8,7 @@ mod common;
 
 use common::ctx;
 use lucent_gpu::{
-    DepthBias, ForwardRenderer, GpuTexture, ModelSample, MomentBlur, ShadowPass, TextureSlot, evaluate_model,
+    DepthBias, ForwardRenderer, GpuTexture, ModelSample, ShadowPass, TextureSlot, evaluate_model,
     read_depth, read_texture,
 };
 use lucent_light::glam::DVec3;
@@ -66,8 +66,11 @@ fn draw_map(scene: &Scene, light: &Projector, bias: DepthBias) -> Maps {
     let depth = GpuTexture::shadow_map(ctx, "test shadow map", SIZE, &[]);
     let moments = GpuTexture::shadow_moments(ctx, "test moments", SIZE);
     let mut encoder = ctx.device.create_command_encoder(&Default::default());
-    pass.encode(scene, &renderer, &mut encoder, &depth.view, Some(&moments.view), None).unwrap();
-    MomentBlur::new(ctx).unwrap().encode(ctx, &mut encoder, &moments, 1);
+    let vsm = Some((moments.texture.clone(), moments.view.clone()));
+    lucent_gpu::ShadowMaps::new(ctx)
+        .unwrap()
+        .encode(ctx, &mut encoder, &pass, scene, &renderer, &depth.view, vsm, 1, None)
+        .unwrap();
     ctx.queue.submit([encoder.finish()]);
     let depths = read_depth(ctx, &depth.texture).unwrap();
     let halves = read_texture(ctx, &moments.texture).unwrap();
@@ -268,4 +271,50 @@ fn points_behind_the_light_get_no_spot_light_and_stay_finite() {
     let lit =
         Model::Shadowed.shade(&unshadowed.surface, &unshadowed.material, &unshadowed.lights, &ModelTextures::default());
     assert!(lit.x > 0.1, "{lit}");
+}
+
+/// `ShadowMaps::bind` gives the eye pass the map (shadows appear), and
+/// `None` gives it the far-plane map again: the picture of a renderer that
+/// never had a map, so a map of an earlier scene cannot linger.
+#[test]
+#[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
+fn gpu_shadow_maps_bind_the_map_and_unbind_it_to_nothing() {
+    let ctx = ctx();
+    let mut scene = scene();
+    let light = light(&scene);
+    scene.lights.push(lucent_scene::WorldLight::point(light.frame().origin, Vec3::ONE));
+    scene.shadow = Some(ShadowLight {
+        projector: light,
+        size: SIZE,
+        filter: SHADOW_FILTER_HARDWARE,
+        kernel: 1,
+        scheme: SHADOW_BIAS_SLOPE,
+        bias: 0.0,
+        light_radius: 0.0,
+        depth_test: true,
+        bleed_reduction: 0.0,
+    });
+    for o in &mut scene.objects {
+        o.model = Model::Shadowed;
+    }
+    let target = lucent_gpu::RenderTarget::new(ctx, 64, 64).unwrap();
+    let mut renderer = ForwardRenderer::new(ctx, target.format());
+    renderer.prepare(ctx, &scene).unwrap();
+    let mut pass = ShadowPass::new(ctx);
+    pass.prepare(ctx, &scene, &light, DepthBias::POLYGON_OFFSET, false).unwrap();
+    let map = GpuTexture::shadow_map(ctx, "bound map", SIZE, &[]);
+    let mut maps = lucent_gpu::ShadowMaps::new(ctx).unwrap();
+    let mut encoder = ctx.device.create_command_encoder(&Default::default());
+    maps.encode(ctx, &mut encoder, &pass, &scene, &renderer, &map.view, None, 0, None).unwrap();
+    ctx.queue.submit([encoder.finish()]);
+    let unshadowed = renderer.render_to_image(ctx, &scene, &target).unwrap();
+    maps.bind(ctx, &mut renderer, Some((map.texture.clone(), map.view.clone())), None).unwrap();
+    let shadowed = renderer.render_to_image(ctx, &scene, &target).unwrap();
+    maps.bind(ctx, &mut renderer, None, None).unwrap();
+    let unbound = renderer.render_to_image(ctx, &scene, &target).unwrap();
+    let darker = unshadowed.pixels().zip(shadowed.pixels()).filter(|(a, b)| a[0] > b[0].saturating_add(20)).count();
+    // 21 pixels of 4096 at this size (the sphere's and the box's shadows
+    // on the floor); none without the map bound.
+    assert!(darker >= 12, "the map casts shadows: {darker} pixels darker");
+    assert_eq!(unbound, unshadowed, "unbinding leaves no shadow behind");
 }
