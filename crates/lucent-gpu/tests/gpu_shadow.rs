@@ -8,8 +8,8 @@ mod common;
 
 use common::ctx;
 use lucent_gpu::{
-    DepthBias, ForwardRenderer, GpuTexture, ModelSample, ShadowPass, TextureSlot, evaluate_model,
-    read_depth, read_texture,
+    DepthBias, ForwardRenderer, GpuTexture, ModelSample, ShadowPass, TextureSlot, evaluate_model, read_depth,
+    read_texture,
 };
 use lucent_light::glam::DVec3;
 use lucent_light::{

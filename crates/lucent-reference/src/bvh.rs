@@ -2,9 +2,10 @@
 //!
 //! Built top-down with the surface area heuristic over 16 centroid bins per
 //! axis, flattened depth-first (the left child follows its parent, the
-//! parent stores the right child's index), and traversed near child first
-//! for closest hits and in any order for shadow rays, which stop at the
-//! first hit.
+//! parent stores the right child's index), collapsed four-wide, and
+//! traversed near child first for closest hits and in any order for shadow
+//! rays, which stop at the first hit; one ray at a time or four together
+//! (`intersect4`, `occluded4`: the same answers, for coherent rays faster).
 //!
 //! Robustness is what a ground truth needs most, so both tests are
 //! conservative: triangles use the watertight test of Woop, Benthin and Wald
@@ -16,6 +17,7 @@
 use crate::Ray;
 use glam::Vec3;
 
+mod packet;
 mod wide;
 
 /// A triangle as its three vertices.
@@ -179,6 +181,29 @@ impl Bvh {
             return false;
         }
         wide::occluded(&self.wide, &self.triangles, ray, t_min, t_max)
+    }
+
+    /// [`Self::intersect`] of four rays at once (lane `i` is ray `i`, with
+    /// its own `t_min[i]` and `t_max[i]`), walked together: the same four
+    /// hits, faster when the rays are coherent.
+    pub fn intersect4(&self, rays: &[Ray; 4], t_min: [f32; 4], t_max: [f32; 4]) -> [Option<Hit>; 4] {
+        let active = (0..4).filter(|&i| rays[i].valid).fold(0u32, |m, i| m | 1 << i);
+        if active == 0 || self.triangles.is_empty() {
+            return [None; 4];
+        }
+        packet::intersect(&self.wide, &self.triangles, rays, t_min, t_max, active)
+    }
+
+    /// [`Self::occluded`] of four rays at once (lane `i` is ray `i`, with
+    /// its own `t_min[i]` and `t_max[i]`), walked together: the same four
+    /// answers, faster when the rays are coherent.
+    pub fn occluded4(&self, rays: &[Ray; 4], t_min: [f32; 4], t_max: [f32; 4]) -> [bool; 4] {
+        let active = (0..4).filter(|&i| rays[i].valid).fold(0u32, |m, i| m | 1 << i);
+        if active == 0 || self.triangles.is_empty() {
+            return [false; 4];
+        }
+        let hit = packet::occluded(&self.wide, &self.triangles, rays, t_min, t_max, active);
+        std::array::from_fn(|i| hit >> i & 1 == 1)
     }
 
     /// Shape statistics.

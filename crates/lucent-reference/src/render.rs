@@ -432,18 +432,22 @@ fn pixel(tracers: &[Tracer], mode: Mode, settings: &RenderSettings, x: u32, y: u
     for tracer in tracers {
         let mut rng = Rng::for_pixel(settings.seed, x, y);
         let mut sum = DVec3::ZERO;
-        for _ in 0..spp {
-            // Drawn whether used or not, so that the numbers the rest of the
-            // path draws do not depend on the lens or the sample count.
-            let jitter = rng.next_2d();
-            let lens = rng.next_2d();
-            let at = if spp == 1 { DVec2::splat(0.5) } else { jitter };
-            let ray = tracer.camera.eye_ray(f64::from(x) + at.x, f64::from(y) + at.y, lens);
+        let mut done = 0;
+        // Four samples at a time where their rays can be walked together
+        // (see `primary4`); it says how many it finished.
+        let packets = matches!(mode, Mode::Shade) && settings.ao.is_none();
+        while done < spp {
+            if packets && spp - done >= 4 {
+                done += tracer.primary4((x, y), &mut rng, &mut sum, stats);
+                continue;
+            }
+            let ray = tracer.camera_ray(x, y, &mut rng);
             sum += match mode {
                 Mode::Shade => tracer.primary(&ray, &mut rng, stats),
                 Mode::Ao(ao) => DVec3::splat(tracer.primary_ao(&ray, &ao, &mut rng, stats)),
                 Mode::Visibility(light) => tracer.primary_visibility(&ray, &light, &mut rng, stats),
             };
+            done += 1;
         }
         total += tracer.pass.weight * (sum / f64::from(spp));
     }
@@ -462,6 +466,63 @@ struct Tracer<'a> {
     /// `light_sets[mask]`: the lights whose bit is set in `mask`, seen from the eye.
     light_sets: &'a [Lights],
     pass: &'a Pass,
+}
+
+/// The shadow ray from `sp` to `light` and its length, or `None` where the
+/// light is below the surface's plane (the surface shadows itself).
+fn shadow_ray(sp: &SurfacePoint, light: &Light) -> Option<(Ray, f32)> {
+    let w = light.position.w;
+    let to_light = light.position.truncate() - sp.p * w;
+    if to_light.dot(sp.ng) <= 0.0 {
+        return None;
+    }
+    let origin = sp.origin(true);
+    let (dir, t_max) = if w == 0.0 {
+        (safe_normalize(to_light), f64::INFINITY)
+    } else {
+        let v = light.position.truncate() / w - origin;
+        let d = v.length();
+        (v / d, d)
+    };
+    Some((ray(origin, dir), t_max as f32))
+}
+
+/// Shadow rays gathered four at a time and traced together
+/// (`Bvh::occluded4`), counting those that reach their end.
+#[derive(Default)]
+struct ShadowBatch {
+    rays: [Option<(Ray, f32)>; 4],
+    len: usize,
+    open: u32,
+}
+
+impl ShadowBatch {
+    fn push(&mut self, bvh: &crate::bvh::Bvh, ray: Ray, t_max: f32) {
+        self.rays[self.len] = Some((ray, t_max));
+        self.len += 1;
+        if self.len == 4 {
+            self.flush(bvh);
+        }
+    }
+
+    fn flush(&mut self, bvh: &crate::bvh::Bvh) {
+        if self.len == 0 {
+            return;
+        }
+        // Unused lanes carry a ray that hits nothing and are not counted.
+        let none = Ray::new(glam::Vec3::ZERO, glam::Vec3::ZERO);
+        let rays = self.rays.map(|r| r.map_or(none, |(ray, _)| ray));
+        let t_max = self.rays.map(|r| r.map_or(0.0, |(_, t)| t));
+        let hit = bvh.occluded4(&rays, [0.0; 4], t_max);
+        self.open += (0..self.len).filter(|&i| !hit[i]).count() as u32;
+        self.rays = [None; 4];
+        self.len = 0;
+    }
+
+    fn finish(mut self, bvh: &crate::bvh::Bvh) -> u32 {
+        self.flush(bvh);
+        self.open
+    }
 }
 
 fn ray(origin: DVec3, dir: DVec3) -> Ray {
@@ -490,13 +551,104 @@ impl Tracer<'_> {
         if l.is_finite() { l } else { DVec3::ZERO }
     }
 
+    /// The camera ray of a sample of pixel `(x, y)`, from the sample's
+    /// two draws.
+    fn camera_ray(&self, x: u32, y: u32, rng: &mut Rng) -> CameraRay {
+        // Drawn whether used or not, so that the numbers the rest of the
+        // path draws do not depend on the lens or the sample count.
+        let jitter = rng.next_2d();
+        let lens = rng.next_2d();
+        let at = if self.settings.samples_per_pixel == 1 { DVec2::splat(0.5) } else { jitter };
+        self.camera.eye_ray(f64::from(x) + at.x, f64::from(y) + at.y, lens)
+    }
+
+    /// Four samples of pixel `(x, y)` added to `sum`, their camera rays and
+    /// then their shadow rays to each light walked four at a time
+    /// (`Bvh::intersect4`, `Bvh::occluded4`), with the numbers and the sum
+    /// of the one-sample path, bit for bit.
+    ///
+    /// The four rays are drawn before any is shaded, which is what the
+    /// one-sample path draws only if shading draws nothing (a lit surface
+    /// without AO does not; a glass may): after each sample the generator
+    /// must be where the next sample's draws began, and where it is not,
+    /// the samples after it are dropped and redrawn one at a time.
+    /// Returns how many samples were finished (1 to 4).
+    fn primary4(&self, (x, y): (u32, u32), rng: &mut Rng, sum: &mut DVec3, stats: &mut RenderStats) -> u32 {
+        let mut draws = rng.clone();
+        let mut after = [(); 4].map(|_| Rng::new(0));
+        let rays: [CameraRay; 4] = std::array::from_fn(|k| {
+            let ray = self.camera_ray(x, y, &mut draws);
+            after[k] = draws.clone();
+            ray
+        });
+        let packet = rays.map(|r| ray(r.origin, r.dir));
+        let hits = self.geometry.bvh.intersect4(&packet, rays.map(|r| r.t_min as f32), rays.map(|r| r.t_max as f32));
+        let points = std::array::from_fn(|k| hits[k].map(|h| self.geometry.surface(&h, rays[k].dir)));
+        let (masks, shadow_rays) = self.light_masks4(&points);
+        for k in 0..4 {
+            if k > 0 && *rng != after[k - 1] {
+                // Sample k - 1 drew numbers: sample k starts from here.
+                return k as u32;
+            }
+            *rng = after[k].clone();
+            stats.primary += 1;
+            *sum += match &points[k] {
+                None => self.miss(&rays[k]),
+                Some(sp) => match self.geometry.objects[sp.object].surface {
+                    Surface::Lit => {
+                        stats.shadow += shadow_rays[k];
+                        self.lit_with(sp, &self.geometry.objects[sp.object], rays[k].origin, masks[k], 1.0)
+                    }
+                    _ => self.shade(sp, rays[k].origin, rays[k].dir, 0, 1.0, rng, stats),
+                },
+            };
+        }
+        4
+    }
+
+    /// For each lit point of `points`, the lights its shadow rays reach
+    /// (as [`Self::lit`]'s mask) and how many rays that took, each light's
+    /// four rays walked together.
+    fn light_masks4(&self, points: &[Option<SurfacePoint>; 4]) -> ([usize; 4], [u64; 4]) {
+        let lit =
+            |k: usize| points[k].as_ref().filter(|sp| matches!(self.geometry.objects[sp.object].surface, Surface::Lit));
+        let (mut masks, mut counts) = ([0usize; 4], [0u64; 4]);
+        let none = Ray::new(glam::Vec3::ZERO, glam::Vec3::ZERO);
+        for (i, light) in self.lights.iter().enumerate() {
+            if !self.settings.shadows {
+                masks.iter_mut().for_each(|m| *m |= 1 << i);
+                continue;
+            }
+            let rays: [Option<(Ray, f32)>; 4] = std::array::from_fn(|k| lit(k).and_then(|sp| shadow_ray(sp, light)));
+            let hit = self.geometry.bvh.occluded4(
+                &rays.map(|r| r.map_or(none, |(ray, _)| ray)),
+                [0.0; 4],
+                rays.map(|r| r.map_or(0.0, |(_, t)| t)),
+            );
+            for k in 0..4 {
+                if rays[k].is_some() {
+                    counts[k] += 1;
+                    if !hit[k] {
+                        masks[k] |= 1 << i;
+                    }
+                }
+            }
+        }
+        (masks, counts)
+    }
+
+    /// What a camera ray that hits nothing sees.
+    fn miss(&self, r: &CameraRay) -> DVec3 {
+        match self.settings.background {
+            Background::Color(c) => c,
+            Background::Environment => self.environment(r.dir),
+        }
+    }
+
     fn primary(&self, r: &CameraRay, rng: &mut Rng, stats: &mut RenderStats) -> DVec3 {
         stats.primary += 1;
         match self.geometry.bvh.intersect(&ray(r.origin, r.dir), r.t_min as f32, r.t_max as f32) {
-            None => match self.settings.background {
-                Background::Color(c) => c,
-                Background::Environment => self.environment(r.dir),
-            },
+            None => self.miss(r),
             Some(hit) => {
                 let sp = self.geometry.surface(&hit, r.dir);
                 self.shade(&sp, r.origin, r.dir, 0, 1.0, rng, stats)
@@ -532,7 +684,9 @@ impl Tracer<'_> {
         let (t, b) = orthonormal_basis(light.axis);
         // A jittered grid over the unit square, mapped onto the disc.
         let side = (f64::from(light.samples)).sqrt().ceil() as u32;
-        let mut visible = 0u32;
+        // The shadow rays to the disc's samples share their origin and
+        // nearly their direction: traced four at a time.
+        let mut batch = ShadowBatch::default();
         for k in 0..light.samples {
             let u = rng.next_2d();
             let cell = DVec2::new(f64::from(k % side), f64::from(k / side));
@@ -542,10 +696,12 @@ impl Tracer<'_> {
             } else {
                 light.center
             };
-            if self.unshadowed(&sp, &Light::point(on_disc, DVec3::ONE), stats) {
-                visible += 1;
+            if let Some((ray, t_max)) = shadow_ray(&sp, &Light::point(on_disc, DVec3::ONE)) {
+                stats.shadow += 1;
+                batch.push(&self.geometry.bvh, ray, t_max);
             }
         }
+        let visible = batch.finish(&self.geometry.bvh);
         let object = sp.object as f64 + 1.0;
         DVec3::new(f64::from(visible) / f64::from(light.samples), object, if facing { 1.0 } else { 0.0 })
     }
@@ -606,6 +762,12 @@ impl Tracer<'_> {
             }
         }
         let open = self.settings.ao.map_or(1.0, |ao| self.ao_visibility(sp, &ao, rng, s));
+        self.lit_with(sp, object, origin, mask, open)
+    }
+
+    /// [`Self::lit`] with the lights of `mask` reaching the point and the
+    /// ambient scaled by `open`.
+    fn lit_with(&self, sp: &SurfacePoint, object: &ObjectData, origin: DVec3, mask: usize, open: f64) -> DVec3 {
         let lights = self.lights_from(origin, mask, open);
         // The models put the viewer at the origin, so shade in a frame
         // translated to the ray's origin (the identity for a pinhole camera ray).
@@ -669,21 +831,9 @@ impl Tracer<'_> {
     /// Whether `light` reaches the point: it must be above the surface's
     /// plane (else the surface shadows itself) and nothing may lie between.
     fn unshadowed(&self, sp: &SurfacePoint, light: &Light, stats: &mut RenderStats) -> bool {
-        let w = light.position.w;
-        let to_light = light.position.truncate() - sp.p * w;
-        if to_light.dot(sp.ng) <= 0.0 {
-            return false;
-        }
-        let origin = sp.origin(true);
-        let (dir, t_max) = if w == 0.0 {
-            (safe_normalize(to_light), f64::INFINITY)
-        } else {
-            let v = light.position.truncate() / w - origin;
-            let d = v.length();
-            (v / d, d)
-        };
+        let Some((ray, t_max)) = shadow_ray(sp, light) else { return false };
         stats.shadow += 1;
-        !self.geometry.bvh.occluded(&ray(origin, dir), 0.0, t_max as f32)
+        !self.geometry.bvh.occluded(&ray, 0.0, t_max)
     }
 
     /// The fraction of cosine-weighted rays over the geometric normal's
@@ -692,14 +842,15 @@ impl Tracer<'_> {
         let (t, b) = orthonormal_basis(sp.ng);
         let origin = sp.origin(true).as_vec3();
         let t_max = ao.max_distance as f32;
-        let mut open = 0u32;
+        // All leave one point: traced four at a time (the directions are
+        // drawn in the same order either way, so the image is the same).
+        let mut batch = ShadowBatch::default();
         for _ in 0..ao.samples {
             let l = cosine_hemisphere(rng.next_2d());
             let d = t * l.x + b * l.y + sp.ng * l.z;
-            if !self.geometry.bvh.occluded(&Ray::new(origin, d.as_vec3()), 0.0, t_max) {
-                open += 1;
-            }
+            batch.push(&self.geometry.bvh, Ray::new(origin, d.as_vec3()), t_max);
         }
+        let open = batch.finish(&self.geometry.bvh);
         stats.ao += u64::from(ao.samples);
         f64::from(open) / f64::from(ao.samples)
     }

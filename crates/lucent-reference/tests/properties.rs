@@ -415,3 +415,54 @@ fn an_invalid_material_is_an_error_naming_the_object() {
     assert!(matches!(e, ReferenceError::Material { object: 0, .. }), "{e}");
     assert!(e.to_string().contains("object 0 has an invalid material"), "{e}");
 }
+
+/// Four rays walked together answer exactly as each walked alone: the same
+/// closest hit (distance, triangle and barycentrics, bit for bit, ties on
+/// shared edges included) and the same occlusion, for coherent rays (one
+/// point's neighbourhood), incoherent ones (random directions), rays with
+/// their own ranges, and lanes that hold a degenerate ray.
+#[test]
+fn four_rays_walked_together_answer_as_each_alone() {
+    let scene = lucent_reference::benchmark::scene(2_000);
+    let plane = Mesh::plane(4.0, 4.0, 16);
+    let mut soup = lucent_reference::benchmark::world_triangles(&scene);
+    soup.extend(plane.indices.chunks_exact(3).map(|t| {
+        [t[0], t[1], t[2]].map(|i| Vec3::from(plane.vertices[i as usize].position) + Vec3::new(0.0, 0.001, 0.0))
+    }));
+    let bvh = Bvh::build(&soup);
+    let mut rng = Rng::new(11);
+    let mut f = || rng.next_f64() as f32;
+    let (mut hits, mut blocked, mut ties) = (0, 0, 0);
+    for i in 0..3000 {
+        let coherent = i % 3 != 0;
+        let base = Vec3::new(4.0 * f() - 2.0, 2.0 + f(), 4.0 * f() - 2.0);
+        let aim = Vec3::new(f() - 0.5, -1.0, f() - 0.5);
+        let rays: [Ray; 4] = std::array::from_fn(|k| {
+            if i % 7 == 0 && k == 2 {
+                return Ray::new(base, Vec3::ZERO); // hits nothing
+            }
+            if i % 5 == 0 && k == 1 {
+                // Through a grid vertex of the plane: a tie between triangles.
+                let target = Vec3::new(-2.0 + 0.25 * (f() * 16.0).floor(), 0.001, -2.0 + 0.25 * (f() * 16.0).floor());
+                return Ray::new(base, target - base);
+            }
+            let d = if coherent { aim + 0.01 * Vec3::new(f(), f(), f()) } else { Vec3::new(f(), f(), f()) - 0.5 };
+            Ray::new(base + 0.01 * Vec3::new(f(), f(), f()), d)
+        });
+        let t_min = std::array::from_fn(|k| if k == 3 { 0.5 * f() } else { 0.0 });
+        let t_max = std::array::from_fn(|k| if k == 0 { 1.0 + 4.0 * f() } else { f32::INFINITY });
+        let together = bvh.intersect4(&rays, t_min, t_max);
+        let occluded = bvh.occluded4(&rays, t_min, t_max);
+        for k in 0..4 {
+            let alone = bvh.intersect(&rays[k], t_min[k], t_max[k]);
+            let key =
+                |h: Option<lucent_reference::bvh::Hit>| h.map(|h| (h.t.to_bits(), h.prim, h.bary.map(f64::to_bits)));
+            assert_eq!(key(together[k]), key(alone), "ray {i} lane {k}");
+            assert_eq!(occluded[k], bvh.occluded(&rays[k], t_min[k], t_max[k]), "ray {i} lane {k}");
+            hits += usize::from(alone.is_some());
+            blocked += usize::from(occluded[k]);
+            ties += usize::from(i % 5 == 0 && k == 1 && alone.is_some());
+        }
+    }
+    assert!(hits > 4000 && blocked > 4000 && ties > 300, "{hits} hits, {blocked} blocked, {ties} ties");
+}

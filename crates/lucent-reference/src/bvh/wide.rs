@@ -16,7 +16,7 @@ use crate::bvh::Hit;
 use glam::Vec4;
 
 /// Children per node.
-const WIDTH: usize = 4;
+pub(super) const WIDTH: usize = 4;
 /// Entries a traversal stack holds before it spills to the heap: three per
 /// level of a tree 16 wide levels deep (the benchmark scene's binary tree
 /// is 16 deep, its wide one about half that). A larger array would cost
@@ -26,19 +26,19 @@ const INLINE: usize = 48;
 /// A last-in first-out stack that lives on the call stack up to
 /// [`INLINE`] entries and spills beyond (a degenerate tree can be 96
 /// levels deep); `Vec::new` allocates nothing until it is used.
-struct Stack<T: Copy + Default> {
+pub(super) struct Stack<T: Copy + Default> {
     inline: [T; INLINE],
     len: usize,
     spill: Vec<T>,
 }
 
 impl<T: Copy + Default> Stack<T> {
-    fn new() -> Self {
+    pub(super) fn new() -> Self {
         Self { inline: [T::default(); INLINE], len: 0, spill: Vec::new() }
     }
 
     #[inline]
-    fn push(&mut self, v: T) {
+    pub(super) fn push(&mut self, v: T) {
         if self.len < INLINE {
             self.inline[self.len] = v;
             self.len += 1;
@@ -48,7 +48,7 @@ impl<T: Copy + Default> Stack<T> {
     }
 
     #[inline]
-    fn pop(&mut self) -> Option<T> {
+    pub(super) fn pop(&mut self) -> Option<T> {
         if let Some(v) = self.spill.pop() {
             return Some(v);
         }
@@ -68,13 +68,13 @@ pub(super) struct Node4 {
     /// `bounds[0][axis]` holds the four children's lower bounds on that
     /// axis, `bounds[1][axis]` their upper bounds: indexed by side, so a
     /// ray picks its near and far planes by the signs of its direction.
-    bounds: [[Vec4; 3]; 2],
+    pub(super) bounds: [[Vec4; 3]; 2],
     /// Interior child: index of its wide node. Leaf: first triangle.
-    child: [u32; WIDTH],
+    pub(super) child: [u32; WIDTH],
     /// Triangles of a leaf child (at most `MAX_LEAF`); 0 for an interior child.
-    count: [u8; WIDTH],
+    pub(super) count: [u8; WIDTH],
     /// Bit `i` set when child `i` exists.
-    valid: u32,
+    pub(super) valid: u32,
 }
 
 /// Collapses the binary tree `nodes` (root at 0) into wide nodes, root at 0.

@@ -1,0 +1,220 @@
+//! Four rays walked through the wide tree together, one ray per SIMD lane:
+//! each visit loads a node once and tests its boxes against all four rays,
+//! so coherent rays (one pixel's samples, their shadow rays to one light)
+//! share the walk's memory traffic and bookkeeping.
+//!
+//! Each lane computes exactly what the one-ray walk computes for that ray:
+//! the same slab arithmetic (the nearer plane is the smaller of the two,
+//! which is the plane the one-ray test picks by the direction's sign), the
+//! same widened far distance and the same triangle test. So a lane's answer
+//! is the one-ray answer, bit for bit.
+
+use super::wide::{Node4, WIDTH};
+use std::cell::RefCell;
+
+thread_local! {
+    /// The walks' stacks, kept per thread: a packet's entries are four
+    /// times a ray's, and an inline array that large costs its copy on
+    /// every call. Taken for a walk and put back after.
+    static OCCLUDED_STACK: RefCell<Vec<(u32, u32)>> = const { RefCell::new(Vec::new()) };
+    static CLOSEST_STACK: RefCell<Vec<(u32, u32, u32, Vec4)>> = const { RefCell::new(Vec::new()) };
+}
+use super::{Hit, ROBUST, Triangle, intersect_triangle};
+use crate::Ray;
+use glam::Vec4;
+
+/// Four rays in structure-of-arrays form.
+pub(super) struct Packet {
+    origin: [Vec4; 3],
+    inv_dir: [Vec4; 3],
+}
+
+impl Packet {
+    pub(super) fn new(rays: &[Ray; 4]) -> Self {
+        let lane = |f: &dyn Fn(&Ray) -> f32| Vec4::new(f(&rays[0]), f(&rays[1]), f(&rays[2]), f(&rays[3]));
+        Self {
+            origin: [lane(&|r| r.origin.x), lane(&|r| r.origin.y), lane(&|r| r.origin.z)],
+            inv_dir: [lane(&|r| r.inv_dir.x), lane(&|r| r.inv_dir.y), lane(&|r| r.inv_dir.z)],
+        }
+    }
+
+    /// The lanes whose ray meets child `slot` of `n` within `(t_min, t_max)`.
+    #[inline]
+    fn slab(&self, n: &Node4, slot: usize, t_min: Vec4, t_max: Vec4) -> u32 {
+        self.entry(n, slot, t_min, t_max).1
+    }
+
+    /// The entry distance of each lane into child `slot` of `n`, and the
+    /// lanes that meet it within `(t_min, t_max)`.
+    #[inline]
+    fn entry(&self, n: &Node4, slot: usize, t_min: Vec4, t_max: Vec4) -> (Vec4, u32) {
+        let t = |side: usize, axis: usize| {
+            (Vec4::splat(n.bounds[side][axis][slot]) - self.origin[axis]) * self.inv_dir[axis]
+        };
+        let (x0, x1, y0, y1, z0, z1) = (t(0, 0), t(1, 0), t(0, 1), t(1, 1), t(0, 2), t(1, 2));
+        // As the one-ray test: the near planes' maximum, then t_min; the far
+        // planes' minimum, widened, then t_max.
+        let near = x0.min(x1).max(y0.min(y1)).max(z0.min(z1)).max(t_min);
+        let far = (x0.max(x1).min(y0.max(y1)).min(z0.max(z1)) * ROBUST).min(t_max);
+        (near, near.cmple(far).bitmask())
+    }
+}
+
+/// For each of the four rays in `active` (a lane mask), whether anything
+/// lies in its `(t_min, t_max)`; see [`super::Bvh::occluded`].
+pub(super) fn occluded(
+    wide: &[Node4],
+    triangles: &[Triangle],
+    rays: &[Ray; 4],
+    t_min: [f32; 4],
+    t_max: [f32; 4],
+    active: u32,
+) -> u32 {
+    let mut stack = OCCLUDED_STACK.take();
+    stack.clear();
+    let hit = walk_occluded(wide, triangles, rays, (t_min, t_max), active, &mut stack);
+    OCCLUDED_STACK.set(stack);
+    hit
+}
+
+fn walk_occluded(
+    wide: &[Node4],
+    triangles: &[Triangle],
+    rays: &[Ray; 4],
+    (t_min, t_max): ([f32; 4], [f32; 4]),
+    mut active: u32,
+    stack: &mut Vec<(u32, u32)>,
+) -> u32 {
+    let packet = Packet::new(rays);
+    let (lo, hi) = (Vec4::from_array(t_min), Vec4::from_array(t_max));
+    let mut hit = 0u32;
+    stack.push((0, active));
+    while let Some((node, mask)) = stack.pop() {
+        let mask = mask & active;
+        if mask == 0 {
+            continue;
+        }
+        let n = &wide[node as usize];
+        let mut slots = n.valid;
+        while slots != 0 {
+            let slot = slots.trailing_zeros() as usize;
+            slots &= slots - 1;
+            let lanes = packet.slab(n, slot, lo, hi) & active & mask;
+            if lanes == 0 {
+                continue;
+            }
+            let count = n.count[slot] as usize;
+            if count == 0 {
+                stack.push((n.child[slot], lanes));
+                continue;
+            }
+            let first = n.child[slot] as usize;
+            let tris = &triangles[first..first + count];
+            let mut lanes = lanes;
+            while lanes != 0 {
+                let lane = lanes.trailing_zeros() as usize;
+                lanes &= lanes - 1;
+                let (t0, t1) = (f64::from(t_min[lane]), f64::from(t_max[lane]));
+                if tris.iter().any(|t| intersect_triangle(&rays[lane], t, t0, t1).is_some()) {
+                    hit |= 1 << lane;
+                }
+            }
+            active &= !hit;
+            if active == 0 {
+                return hit;
+            }
+        }
+    }
+    hit
+}
+
+/// For each of the four rays in `active`, the closest hit in its `(t_min,
+/// t_max)`; see [`super::Bvh::intersect`].
+pub(super) fn intersect(
+    wide: &[Node4],
+    triangles: &[Triangle],
+    rays: &[Ray; 4],
+    t_min: [f32; 4],
+    t_max: [f32; 4],
+    active: u32,
+) -> [Option<Hit>; 4] {
+    let mut stack = CLOSEST_STACK.take();
+    stack.clear();
+    let best = walk_closest(wide, triangles, rays, (t_min, t_max), active, &mut stack);
+    CLOSEST_STACK.set(stack);
+    best
+}
+
+fn walk_closest(
+    wide: &[Node4],
+    triangles: &[Triangle],
+    rays: &[Ray; 4],
+    (t_min, t_max): ([f32; 4], [f32; 4]),
+    active: u32,
+    stack: &mut Vec<(u32, u32, u32, Vec4)>,
+) -> [Option<Hit>; 4] {
+    let packet = Packet::new(rays);
+    let lo = Vec4::from_array(t_min);
+    let mut best: [Option<Hit>; 4] = [None; 4];
+    let mut t_far = t_max;
+    // (node or leaf, triangle count, lanes, their entry distances).
+    stack.push((0, 0, active, Vec4::ZERO));
+    while let Some((child, count, lanes, entry)) = stack.pop() {
+        // Lanes whose closest hit so far lies before this box's entry drop out.
+        let far = Vec4::from_array(t_far) * ROBUST;
+        let lanes = lanes & entry.cmple(far).bitmask();
+        if lanes == 0 {
+            continue;
+        }
+        if count > 0 {
+            let first = child as usize;
+            let mut todo = lanes;
+            while todo != 0 {
+                let lane = todo.trailing_zeros() as usize;
+                todo &= todo - 1;
+                let ray = &rays[lane];
+                for (i, tri) in triangles[first..first + count as usize].iter().enumerate() {
+                    let prim = (first + i) as u32;
+                    let b = &mut best[lane];
+                    let t_best = b.map_or(f64::from(t_max[lane]), |h| h.t.next_up());
+                    if let Some((t, bary)) = intersect_triangle(ray, tri, f64::from(t_min[lane]), t_best)
+                        && b.is_none_or(|h| t < h.t || prim < h.prim)
+                    {
+                        *b = Some(Hit { t, prim, bary });
+                        t_far[lane] = t_far[lane].min(t as f32);
+                    }
+                }
+            }
+            continue;
+        }
+        let n = &wide[child as usize];
+        let hi = Vec4::from_array(t_far);
+        // The children any lane meets, nearest (for the lowest lane) last.
+        let mut hits = [(0f32, 0usize, 0u32, Vec4::ZERO); WIDTH];
+        let mut k = 0;
+        let mut slots = n.valid;
+        let lead = lanes.trailing_zeros() as usize;
+        while slots != 0 {
+            let slot = slots.trailing_zeros() as usize;
+            slots &= slots - 1;
+            let (near, mask) = packet.entry(n, slot, lo, hi);
+            let mask = mask & lanes;
+            if mask == 0 {
+                continue;
+            }
+            let key = if mask >> lead & 1 == 1 { near[lead] } else { f32::INFINITY };
+            let item = (key, slot, mask, near);
+            let mut j = k;
+            while j > 0 && hits[j - 1].0 < key {
+                hits[j] = hits[j - 1];
+                j -= 1;
+            }
+            hits[j] = item;
+            k += 1;
+        }
+        for &(_, slot, mask, near) in &hits[..k] {
+            stack.push((n.child[slot], u32::from(n.count[slot]), mask, near));
+        }
+    }
+    best
+}
