@@ -511,8 +511,12 @@ impl ShadowBatch {
         }
         // Unused lanes carry a ray that hits nothing and are not counted.
         let none = Ray::new(glam::Vec3::ZERO, glam::Vec3::ZERO);
-        let rays = self.rays.map(|r| r.map_or(none, |(ray, _)| ray));
-        let t_max = self.rays.map(|r| r.map_or(0.0, |(_, t)| t));
+        let (mut rays, mut t_max) = ([none; 4], [0f32; 4]);
+        for (k, r) in self.rays.iter().enumerate() {
+            if let Some((ray, t)) = r {
+                (rays[k], t_max[k]) = (*ray, *t);
+            }
+        }
         let hit = bvh.occluded4(&rays, [0.0; 4], t_max);
         self.open += (0..self.len).filter(|&i| !hit[i]).count() as u32;
         self.rays = [None; 4];
@@ -574,16 +578,26 @@ impl Tracer<'_> {
     /// the samples after it are dropped and redrawn one at a time.
     /// Returns how many samples were finished (1 to 4).
     fn primary4(&self, (x, y): (u32, u32), rng: &mut Rng, sum: &mut DVec3, stats: &mut RenderStats) -> u32 {
+        // Filled in place: `array::from_fn` of these copies each again.
         let mut draws = rng.clone();
-        let mut after = [(); 4].map(|_| Rng::new(0));
-        let rays: [CameraRay; 4] = std::array::from_fn(|k| {
-            let ray = self.camera_ray(x, y, &mut draws);
+        let mut after = [rng.clone(), rng.clone(), rng.clone(), rng.clone()];
+        let none = Ray::new(glam::Vec3::ZERO, glam::Vec3::ZERO);
+        let mut rays = [self.camera_ray(x, y, &mut draws); 4];
+        after[0] = draws.clone();
+        for k in 1..4 {
+            rays[k] = self.camera_ray(x, y, &mut draws);
             after[k] = draws.clone();
-            ray
-        });
-        let packet = rays.map(|r| ray(r.origin, r.dir));
-        let hits = self.geometry.bvh.intersect4(&packet, rays.map(|r| r.t_min as f32), rays.map(|r| r.t_max as f32));
-        let points = std::array::from_fn(|k| hits[k].map(|h| self.geometry.surface(&h, rays[k].dir)));
+        }
+        let (mut packet, mut t_min, mut t_max) = ([none; 4], [0f32; 4], [0f32; 4]);
+        for k in 0..4 {
+            packet[k] = ray(rays[k].origin, rays[k].dir);
+            (t_min[k], t_max[k]) = (rays[k].t_min as f32, rays[k].t_max as f32);
+        }
+        let hits = self.geometry.bvh.intersect4(&packet, t_min, t_max);
+        let mut points: [Option<SurfacePoint>; 4] = [None; 4];
+        for k in 0..4 {
+            points[k] = hits[k].map(|h| self.geometry.surface(&h, rays[k].dir));
+        }
         let (masks, shadow_rays) = self.light_masks4(&points);
         for k in 0..4 {
             if k > 0 && *rng != after[k - 1] {
@@ -619,14 +633,15 @@ impl Tracer<'_> {
                 masks.iter_mut().for_each(|m| *m |= 1 << i);
                 continue;
             }
-            let rays: [Option<(Ray, f32)>; 4] = std::array::from_fn(|k| lit(k).and_then(|sp| shadow_ray(sp, light)));
-            let hit = self.geometry.bvh.occluded4(
-                &rays.map(|r| r.map_or(none, |(ray, _)| ray)),
-                [0.0; 4],
-                rays.map(|r| r.map_or(0.0, |(_, t)| t)),
-            );
+            let (mut rays, mut t_max, mut traced) = ([none; 4], [0f32; 4], [false; 4]);
             for k in 0..4 {
-                if rays[k].is_some() {
+                if let Some((ray, t)) = lit(k).and_then(|sp| shadow_ray(sp, light)) {
+                    (rays[k], t_max[k], traced[k]) = (ray, t, true);
+                }
+            }
+            let hit = self.geometry.bvh.occluded4(&rays, [0.0; 4], t_max);
+            for k in 0..4 {
+                if traced[k] {
                     counts[k] += 1;
                     if !hit[k] {
                         masks[k] |= 1 << i;
