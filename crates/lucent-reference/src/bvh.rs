@@ -414,10 +414,26 @@ fn intersect_triangle(ray: &Ray, tri: &Triangle, t_min: f64, t_max: f64) -> Opti
     let (ax, ay) = (a[kx] - s.x * a[kz], a[ky] - s.y * a[kz]);
     let (bx, by) = (b[kx] - s.x * b[kz], b[ky] - s.y * b[kz]);
     let (cx, cy) = (c[kx] - s.x * c[kz], c[ky] - s.y * c[kz]);
-    let mut u = f64::from(cx * by - cy * bx);
-    let mut v = f64::from(ax * cy - ay * cx);
-    let mut w = f64::from(bx * ay - by * ax);
+    let edges = [cx * by - cy * bx, ax * cy - ay * cx, bx * ay - by * ax];
+    finish_triangle(ray, tri, edges, t_min, t_max)
+}
+
+/// The rest of [`intersect_triangle`] from its three f32 edge functions
+/// `edges` (computed here, or four rays at a time by the packet walk with
+/// the same operations): the exact recomputation where one is zero, the
+/// inside test, and the distance and barycentrics in f64.
+#[inline]
+fn finish_triangle(ray: &Ray, tri: &Triangle, edges: [f32; 3], t_min: f64, t_max: f64) -> Option<(f64, [f64; 3])> {
+    let [kx, ky, kz] = ray.k;
+    let a = tri[0] - ray.origin;
+    let b = tri[1] - ray.origin;
+    let c = tri[2] - ray.origin;
+    let s = ray.shear;
+    let [mut u, mut v, mut w] = edges.map(f64::from);
     if u == 0.0 || v == 0.0 || w == 0.0 {
+        let (ax, ay) = (a[kx] - s.x * a[kz], a[ky] - s.y * a[kz]);
+        let (bx, by) = (b[kx] - s.x * b[kz], b[ky] - s.y * b[kz]);
+        let (cx, cy) = (c[kx] - s.x * c[kz], c[ky] - s.y * c[kz]);
         let d = |p: f32, q: f32, r: f32, s: f32| f64::from(p) * f64::from(q) - f64::from(r) * f64::from(s);
         u = d(cx, by, cy, bx);
         v = d(ax, cy, ay, cx);

@@ -19,7 +19,7 @@ thread_local! {
     static OCCLUDED_STACK: RefCell<Vec<(u32, u32)>> = const { RefCell::new(Vec::new()) };
     static CLOSEST_STACK: RefCell<Vec<(u32, u32, u32, Vec4)>> = const { RefCell::new(Vec::new()) };
 }
-use super::{Hit, ROBUST, Triangle, intersect_triangle};
+use super::{Hit, ROBUST, Triangle, finish_triangle, intersect_triangle};
 use crate::Ray;
 use glam::Vec4;
 
@@ -27,15 +27,45 @@ use glam::Vec4;
 pub(super) struct Packet {
     origin: [Vec4; 3],
     inv_dir: [Vec4; 3],
+    /// The triangle test's shear of each ray (`Ray::shear` x and y).
+    shear: [Vec4; 2],
+    /// The triangle test's axis permutation, when all four rays share it
+    /// (coherent rays do): their edge functions are then computed together.
+    shared_k: Option<[usize; 3]>,
 }
 
 impl Packet {
     pub(super) fn new(rays: &[Ray; 4]) -> Self {
         let lane = |f: &dyn Fn(&Ray) -> f32| Vec4::new(f(&rays[0]), f(&rays[1]), f(&rays[2]), f(&rays[3]));
+        let k = rays[0].k;
         Self {
             origin: [lane(&|r| r.origin.x), lane(&|r| r.origin.y), lane(&|r| r.origin.z)],
             inv_dir: [lane(&|r| r.inv_dir.x), lane(&|r| r.inv_dir.y), lane(&|r| r.inv_dir.z)],
+            shear: [lane(&|r| r.shear.x), lane(&|r| r.shear.y)],
+            shared_k: rays.iter().all(|r| r.k == k).then_some(k),
         }
+    }
+
+    /// The watertight test's three f32 edge functions of `tri` for all four
+    /// rays, which share the permutation `k`: lane by lane the operations
+    /// `intersect_triangle` does. Also the lanes worth finishing: an edge
+    /// that rounds to zero must be recomputed exactly, and otherwise the
+    /// ray is inside only if no two edges have opposite signs.
+    #[inline]
+    fn edges(&self, tri: &Triangle, [kx, ky, kz]: [usize; 3]) -> ([Vec4; 3], u32) {
+        let [sx, sy] = self.shear;
+        let project = |v: glam::Vec3| {
+            let rel = |axis: usize| Vec4::splat(v[axis]) - self.origin[axis];
+            let (x, y, z) = (rel(kx), rel(ky), rel(kz));
+            (x - sx * z, y - sy * z)
+        };
+        let ((ax, ay), (bx, by), (cx, cy)) = (project(tri[0]), project(tri[1]), project(tri[2]));
+        let (u, v, w) = (cx * by - cy * bx, ax * cy - ay * cx, bx * ay - by * ax);
+        let zero = Vec4::ZERO;
+        let any_zero = u.cmpeq(zero) | v.cmpeq(zero) | w.cmpeq(zero);
+        let negative = u.cmplt(zero) | v.cmplt(zero) | w.cmplt(zero);
+        let positive = u.cmpgt(zero) | v.cmpgt(zero) | w.cmpgt(zero);
+        ([u, v, w], (any_zero | !(negative & positive)).bitmask())
     }
 
     /// The lanes whose ray meets child `slot` of `n` within `(t_min, t_max)`.
@@ -110,13 +140,29 @@ fn walk_occluded(
             }
             let first = n.child[slot] as usize;
             let tris = &triangles[first..first + count];
-            let mut lanes = lanes;
-            while lanes != 0 {
-                let lane = lanes.trailing_zeros() as usize;
-                lanes &= lanes - 1;
-                let (t0, t1) = (f64::from(t_min[lane]), f64::from(t_max[lane]));
-                if tris.iter().any(|t| intersect_triangle(&rays[lane], t, t0, t1).is_some()) {
-                    hit |= 1 << lane;
+            if let Some(k) = packet.shared_k {
+                // Triangle by triangle, the four rays' edges at once.
+                for tri in tris {
+                    let ([u, v, w], worth) = packet.edges(tri, k);
+                    let mut todo = worth & lanes & !hit;
+                    while todo != 0 {
+                        let lane = todo.trailing_zeros() as usize;
+                        todo &= todo - 1;
+                        let (t0, t1) = (f64::from(t_min[lane]), f64::from(t_max[lane]));
+                        if finish_triangle(&rays[lane], tri, [u[lane], v[lane], w[lane]], t0, t1).is_some() {
+                            hit |= 1 << lane;
+                        }
+                    }
+                }
+            } else {
+                let mut lanes = lanes;
+                while lanes != 0 {
+                    let lane = lanes.trailing_zeros() as usize;
+                    lanes &= lanes - 1;
+                    let (t0, t1) = (f64::from(t_min[lane]), f64::from(t_max[lane]));
+                    if tris.iter().any(|t| intersect_triangle(&rays[lane], t, t0, t1).is_some()) {
+                        hit |= 1 << lane;
+                    }
                 }
             }
             active &= !hit;
@@ -126,6 +172,18 @@ fn walk_occluded(
         }
     }
     hit
+}
+
+/// One lane's candidate hit: kept if nearer than its best, or as near with
+/// a lower triangle index (the one-ray walk's rule).
+#[inline]
+fn consider(best: &mut Option<Hit>, t_far: &mut f32, prim: u32, found: Option<(f64, [f64; 3])>) {
+    if let Some((t, bary)) = found
+        && best.is_none_or(|h| t < h.t || prim < h.prim)
+    {
+        *best = Some(Hit { t, prim, bary });
+        *t_far = t_far.min(t as f32);
+    }
 }
 
 /// For each of the four rays in `active`, the closest hit in its `(t_min,
@@ -168,20 +226,32 @@ fn walk_closest(
         }
         if count > 0 {
             let first = child as usize;
-            let mut todo = lanes;
-            while todo != 0 {
-                let lane = todo.trailing_zeros() as usize;
-                todo &= todo - 1;
-                let ray = &rays[lane];
-                for (i, tri) in triangles[first..first + count as usize].iter().enumerate() {
+            let leaf = &triangles[first..first + count as usize];
+            let t_best = |b: &Option<Hit>, lane: usize| b.map_or(f64::from(t_max[lane]), |h| h.t.next_up());
+            if let Some(k) = packet.shared_k {
+                for (i, tri) in leaf.iter().enumerate() {
                     let prim = (first + i) as u32;
-                    let b = &mut best[lane];
-                    let t_best = b.map_or(f64::from(t_max[lane]), |h| h.t.next_up());
-                    if let Some((t, bary)) = intersect_triangle(ray, tri, f64::from(t_min[lane]), t_best)
-                        && b.is_none_or(|h| t < h.t || prim < h.prim)
-                    {
-                        *b = Some(Hit { t, prim, bary });
-                        t_far[lane] = t_far[lane].min(t as f32);
+                    let ([u, v, w], worth) = packet.edges(tri, k);
+                    let mut todo = worth & lanes;
+                    while todo != 0 {
+                        let lane = todo.trailing_zeros() as usize;
+                        todo &= todo - 1;
+                        let edges = [u[lane], v[lane], w[lane]];
+                        let found =
+                            finish_triangle(&rays[lane], tri, edges, f64::from(t_min[lane]), t_best(&best[lane], lane));
+                        consider(&mut best[lane], &mut t_far[lane], prim, found);
+                    }
+                }
+            } else {
+                let mut todo = lanes;
+                while todo != 0 {
+                    let lane = todo.trailing_zeros() as usize;
+                    todo &= todo - 1;
+                    for (i, tri) in leaf.iter().enumerate() {
+                        let prim = (first + i) as u32;
+                        let found =
+                            intersect_triangle(&rays[lane], tri, f64::from(t_min[lane]), t_best(&best[lane], lane));
+                        consider(&mut best[lane], &mut t_far[lane], prim, found);
                     }
                 }
             }
