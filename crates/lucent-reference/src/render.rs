@@ -317,18 +317,32 @@ impl<'a> Prepared<'a> {
 
     /// [`render`] of the prepared scene.
     pub fn render(&self, settings: &RenderSettings, env: &dyn Environment) -> Result<Image, ReferenceError> {
-        run_with(self.scene, &self.geometry, settings, env, &lucent_light::WHITE, Mode::Shade, |objects| {
-            Ok(vec![Pass::rgb(objects)])
-        })
+        run_with(
+            self.scene,
+            &self.geometry,
+            settings,
+            env,
+            &lucent_light::WHITE,
+            Mode::Shade,
+            Walk::Packets,
+            |objects| Ok(vec![Pass::rgb(objects)]),
+        )
     }
 
     /// [`ambient_occlusion`] of the prepared scene.
     pub fn ambient_occlusion(&self, settings: &RenderSettings) -> Result<Image, ReferenceError> {
         let ao = settings.ao.ok_or(ReferenceError::AoMissing)?;
         let env = crate::Uniform(DVec3::ZERO);
-        run_with(self.scene, &self.geometry, settings, &env, &lucent_light::WHITE, Mode::Ao(ao), |objects| {
-            Ok(vec![Pass::rgb(objects)])
-        })
+        run_with(
+            self.scene,
+            &self.geometry,
+            settings,
+            &env,
+            &lucent_light::WHITE,
+            Mode::Ao(ao),
+            Walk::Packets,
+            |objects| Ok(vec![Pass::rgb(objects)]),
+        )
     }
 }
 
@@ -347,7 +361,16 @@ pub(crate) fn run(
     // eye space, so that a broken camera is named as such.
     CameraRays::new(&scene.camera, settings.width, settings.height, settings.lens)?;
     let geometry = Geometry::new(scene)?;
-    run_with(scene, &geometry, settings, env, albedo, mode, passes)
+    run_with(scene, &geometry, settings, env, albedo, mode, Walk::Packets, passes)
+}
+
+/// How camera rays are walked: four together where that gives the same
+/// numbers (the renders), or one at a time (what tests compare them with).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Walk {
+    Packets,
+    #[cfg_attr(not(test), allow(dead_code))]
+    OneRay,
 }
 
 /// [`run`] on geometry built before.
@@ -358,6 +381,7 @@ fn run_with(
     env: &dyn Environment,
     albedo: &(dyn TextureSampler + Sync),
     mode: Mode,
+    walk: Walk,
     passes: impl FnOnce(&[ObjectData]) -> Result<Vec<Pass>, ReferenceError>,
 ) -> Result<Image, ReferenceError> {
     settings.validate()?;
@@ -410,10 +434,26 @@ fn run_with(
         .enumerate()
         .map(|(y, row)| {
             let mut stats = RenderStats::default();
-            for (x, out) in row.iter_mut().enumerate() {
-                let v = pixel(&tracers, mode, settings, x as u32, y as u32, &mut stats);
+            let store = |out: &mut [f32; 3], v: DVec3| {
                 let v = v.as_vec3();
                 *out = if v.is_finite() { v.to_array() } else { [0.0; 3] };
+            };
+            // At one sample a pixel, four neighbours of the row are traced
+            // together (`pixels4`); else a pixel's samples are (`primary4`).
+            let packets = walk == Walk::Packets;
+            let rows_of_four = packets && matches!(mode, Mode::Shade) && settings.samples_per_pixel == 1;
+            let mut x = 0;
+            while x < row.len() {
+                if rows_of_four && x + 4 <= row.len() {
+                    let xs = [x, x + 1, x + 2, x + 3].map(|x| x as u32);
+                    for (k, v) in pixels4(&tracers, settings, xs, y as u32, &mut stats).into_iter().enumerate() {
+                        store(&mut row[x + k], v);
+                    }
+                    x += 4;
+                    continue;
+                }
+                store(&mut row[x], pixel(&tracers, mode, settings, packets, (x as u32, y as u32), &mut stats));
+                x += 1;
             }
             progress.inc();
             stats
@@ -423,10 +463,32 @@ fn run_with(
     Ok(Image { width: settings.width, height: settings.height, linear, stats })
 }
 
+/// [`pixel`] of four pixels of row `y` at one sample each.
+fn pixels4(tracers: &[Tracer], settings: &RenderSettings, xs: [u32; 4], y: u32, stats: &mut RenderStats) -> [DVec3; 4] {
+    let mut total = [DVec3::ZERO; 4];
+    for tracer in tracers {
+        let mut rngs = xs.map(|x| Rng::for_pixel(settings.seed, x, y));
+        let values = tracer.pixels4(xs, y, &mut rngs, stats);
+        for k in 0..4 {
+            // As `pixel` sums and averages its one sample.
+            let sum = DVec3::ZERO + values[k];
+            total[k] += tracer.pass.weight * (sum / f64::from(settings.samples_per_pixel));
+        }
+    }
+    total
+}
+
 /// The pixel's value: each pass restarts the pixel's random sequence, so
 /// passes that differ only in a wavelength-dependent quantity see the same
 /// samples (and a spectral render of a grey scene equals the RGB render).
-fn pixel(tracers: &[Tracer], mode: Mode, settings: &RenderSettings, x: u32, y: u32, stats: &mut RenderStats) -> DVec3 {
+fn pixel(
+    tracers: &[Tracer],
+    mode: Mode,
+    settings: &RenderSettings,
+    packets: bool,
+    (x, y): (u32, u32),
+    stats: &mut RenderStats,
+) -> DVec3 {
     let spp = settings.samples_per_pixel;
     let mut total = DVec3::ZERO;
     for tracer in tracers {
@@ -435,7 +497,7 @@ fn pixel(tracers: &[Tracer], mode: Mode, settings: &RenderSettings, x: u32, y: u
         let mut done = 0;
         // Four samples at a time where their rays can be walked together
         // (see `primary4`); it says how many it finished.
-        let packets = matches!(mode, Mode::Shade) && settings.ao.is_none();
+        let packets = packets && matches!(mode, Mode::Shade) && settings.ao.is_none();
         while done < spp {
             if packets && spp - done >= 4 {
                 done += tracer.primary4((x, y), &mut rng, &mut sum, stats);
@@ -452,6 +514,14 @@ fn pixel(tracers: &[Tracer], mode: Mode, settings: &RenderSettings, x: u32, y: u
         total += tracer.pass.weight * (sum / f64::from(spp));
     }
     total
+}
+
+/// Four camera rays traced together: what they hit, and for lit points the
+/// lights that reach them (a [`Tracer::lit`] mask) and the shadow rays that took.
+struct Traced4 {
+    points: [Option<SurfacePoint>; 4],
+    masks: [usize; 4],
+    shadow_rays: [u64; 4],
 }
 
 struct Tracer<'a> {
@@ -581,13 +651,45 @@ impl Tracer<'_> {
         // Filled in place: `array::from_fn` of these copies each again.
         let mut draws = rng.clone();
         let mut after = [rng.clone(), rng.clone(), rng.clone(), rng.clone()];
-        let none = Ray::new(glam::Vec3::ZERO, glam::Vec3::ZERO);
         let mut rays = [self.camera_ray(x, y, &mut draws); 4];
         after[0] = draws.clone();
         for k in 1..4 {
             rays[k] = self.camera_ray(x, y, &mut draws);
             after[k] = draws.clone();
         }
+        let traced = self.trace4(&rays);
+        for k in 0..4 {
+            if k > 0 && *rng != after[k - 1] {
+                // Sample k - 1 drew numbers: sample k starts from here.
+                return k as u32;
+            }
+            *rng = after[k].clone();
+            *sum += self.shade_lane(&traced, &rays[k], k, rng, stats);
+        }
+        4
+    }
+
+    /// Four pixels of one row at one sample each, their camera rays and
+    /// shadow rays walked together. Each pixel draws from its own generator,
+    /// in its own order, so this is the one-pixel path exactly, whatever
+    /// shading draws.
+    fn pixels4(&self, xs: [u32; 4], y: u32, rngs: &mut [Rng; 4], stats: &mut RenderStats) -> [DVec3; 4] {
+        let mut rays = [self.camera_ray(xs[0], y, &mut rngs[0]); 4];
+        for k in 1..4 {
+            rays[k] = self.camera_ray(xs[k], y, &mut rngs[k]);
+        }
+        let traced = self.trace4(&rays);
+        let mut out = [DVec3::ZERO; 4];
+        for k in 0..4 {
+            out[k] = self.shade_lane(&traced, &rays[k], k, &mut rngs[k], stats);
+        }
+        out
+    }
+
+    /// The four camera rays' hits, and for the lit ones the lights their
+    /// shadow rays reach and how many rays that took.
+    fn trace4(&self, rays: &[CameraRay; 4]) -> Traced4 {
+        let none = Ray::new(glam::Vec3::ZERO, glam::Vec3::ZERO);
         let (mut packet, mut t_min, mut t_max) = ([none; 4], [0f32; 4], [0f32; 4]);
         for k in 0..4 {
             packet[k] = ray(rays[k].origin, rays[k].dir);
@@ -599,25 +701,30 @@ impl Tracer<'_> {
             points[k] = hits[k].map(|h| self.geometry.surface(&h, rays[k].dir));
         }
         let (masks, shadow_rays) = self.light_masks4(&points);
-        for k in 0..4 {
-            if k > 0 && *rng != after[k - 1] {
-                // Sample k - 1 drew numbers: sample k starts from here.
-                return k as u32;
+        Traced4 { points, masks, shadow_rays }
+    }
+
+    /// What camera ray `r`, lane `lane` of `traced`, brings back: as
+    /// [`Self::primary`] with its shadow rays already traced.
+    fn shade_lane(
+        &self,
+        traced: &Traced4,
+        r: &CameraRay,
+        lane: usize,
+        rng: &mut Rng,
+        stats: &mut RenderStats,
+    ) -> DVec3 {
+        stats.primary += 1;
+        let Some(sp) = &traced.points[lane] else { return self.miss(r) };
+        let object = &self.geometry.objects[sp.object];
+        match object.surface {
+            Surface::Lit => {
+                stats.shadow += traced.shadow_rays[lane];
+                let open = self.settings.ao.map_or(1.0, |ao| self.ao_visibility(sp, &ao, rng, stats));
+                self.lit_with(sp, object, r.origin, traced.masks[lane], open)
             }
-            *rng = after[k].clone();
-            stats.primary += 1;
-            *sum += match &points[k] {
-                None => self.miss(&rays[k]),
-                Some(sp) => match self.geometry.objects[sp.object].surface {
-                    Surface::Lit => {
-                        stats.shadow += shadow_rays[k];
-                        self.lit_with(sp, &self.geometry.objects[sp.object], rays[k].origin, masks[k], 1.0)
-                    }
-                    _ => self.shade(sp, rays[k].origin, rays[k].dir, 0, 1.0, rng, stats),
-                },
-            };
+            _ => self.shade(sp, r.origin, r.dir, 0, 1.0, rng, stats),
         }
-        4
     }
 
     /// For each lit point of `points`, the lights its shadow rays reach
@@ -933,6 +1040,61 @@ impl Progress {
     fn finish(&self) {
         if let Some(bar) = &self.0 {
             bar.finish_and_clear();
+        }
+    }
+}
+
+#[cfg(test)]
+mod walks {
+    use super::*;
+    use crate::{Background, FaceColors};
+    use lucent_scene::glam::{Mat4, Vec3};
+    use lucent_scene::{Mesh, Object};
+
+    fn both(scene: &Scene, settings: &RenderSettings, env: &dyn Environment) -> (Image, Image) {
+        let geometry = Geometry::new(scene).unwrap();
+        let run = |walk| {
+            run_with(scene, &geometry, settings, env, &lucent_light::WHITE, Mode::Shade, walk, |objects| {
+                Ok(vec![Pass::rgb(objects)])
+            })
+            .unwrap()
+        };
+        (run(Walk::Packets), run(Walk::OneRay))
+    }
+
+    /// Four pixels, or four samples of a pixel, walked together give the
+    /// image and the ray counts of one ray at a time, bit for bit: lit
+    /// surfaces with shadows, AO (whose rays draw random numbers), a mirror
+    /// and a glass (whose paths draw them too), a lens, a row whose width
+    /// is not a multiple of four, one and several samples.
+    #[test]
+    fn packets_render_what_one_ray_at_a_time_renders() {
+        let mut scene = crate::benchmark::scene(2_000);
+        let ball = scene.add_mesh(Mesh::sphere(0.5, 24, 12));
+        for (x, surface) in [(-1.3, Surface::Mirror), (1.3, Surface::Dielectric { ior: 1.5 })] {
+            let mut o = Object::new(ball);
+            o.transform = Mat4::from_translation(Vec3::new(x, 0.5, 0.5));
+            o.surface = surface;
+            scene.objects.push(o);
+        }
+        let env = FaceColors::default();
+        let base = RenderSettings { background: Background::Environment, ..RenderSettings::new(31, 23) };
+        let cases = [
+            base,
+            RenderSettings { samples_per_pixel: 6, ..base },
+            RenderSettings { ao: Some(AoSettings { samples: 4, max_distance: 1.0 }), ..base },
+            RenderSettings {
+                lens: Some(crate::Lens { aperture_radius: 0.1, focus_distance: 4.0 }),
+                samples_per_pixel: 9,
+                ..base
+            },
+        ];
+        for (i, settings) in cases.iter().enumerate() {
+            let (packets, one) = both(&scene, settings, &env);
+            let bits = |img: &Image| img.linear.iter().flatten().map(|c| c.to_bits()).collect::<Vec<_>>();
+            assert!(bits(&packets) == bits(&one), "case {i}: the images differ");
+            assert_eq!(packets.stats, one.stats, "case {i}");
+            assert!(one.stats.secondary > 0 && one.stats.shadow > 0, "case {i}: {:?}", one.stats);
         }
     }
 }
