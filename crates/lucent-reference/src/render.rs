@@ -374,6 +374,7 @@ pub(crate) enum Walk {
 }
 
 /// [`run`] on geometry built before.
+#[allow(clippy::too_many_arguments)]
 fn run_with(
     scene: &Scene,
     geometry: &Geometry,
