@@ -16,46 +16,15 @@
 
 use crate::{Demo, DemoError, FrameTarget, KnobSpec, Knobs, Orbit};
 use glam::{DVec3, Mat4, Vec2, Vec3};
-use lucent_gpu::{
-    DOF_FORMAT, DepthOfField, DofAccumulator, DofInputs, DofPass, DofUniforms, ForwardRenderer, GpuContext, PassTimer,
-    dof_depth, dof_target, wgpu,
-};
+use lucent_gpu::{DOF_FORMAT, DofFrame, DofMethod, DofUniforms, ForwardRenderer, GpuContext, PassTimer, wgpu};
 use lucent_light::{Material, Model};
 use lucent_scene::{Camera, Mesh, Object, Scene, Surface, ThinLens, WorldLight};
-
-/// The images the passes hand on, remade when the target's size changes.
-struct Images {
-    size: (u32, u32),
-    scene: wgpu::TextureView,
-    depth: wgpu::TextureView,
-    coc: wgpu::TextureView,
-    a: wgpu::TextureView,
-    b: wgpu::TextureView,
-    half: wgpu::TextureView,
-}
-
-impl Images {
-    fn new(ctx: &GpuContext, (w, h): (u32, u32)) -> Self {
-        let view = |t: wgpu::Texture| t.create_view(&Default::default());
-        Self {
-            size: (w, h),
-            scene: view(dof_target(ctx, "dof scene", w, h)),
-            depth: view(dof_depth(ctx, w, h)),
-            coc: view(dof_target(ctx, "dof colour and coc", w, h)),
-            a: view(dof_target(ctx, "dof a", w, h)),
-            b: view(dof_target(ctx, "dof b", w, h)),
-            half: view(dof_target(ctx, "dof half", w.div_ceil(2), h.div_ceil(2))),
-        }
-    }
-}
 
 /// The depth-of-field scene, its lens and its passes.
 pub struct DepthOfFieldDemo {
     renderer: ForwardRenderer,
     scene: Scene,
-    dof: DepthOfField,
-    accumulator: DofAccumulator,
-    images: Option<Images>,
+    frame: DofFrame,
     lens: ThinLens,
     knobs: Knobs,
 }
@@ -125,6 +94,22 @@ impl DepthOfFieldDemo {
                 Vec2::new(a.cos(), a.sin()) * r
             })
             .collect()
+    }
+
+    /// The method the knobs ask for; a debug view shows the colour and
+    /// circle of confusion before any blur.
+    fn method(&self) -> DofMethod {
+        if self.knobs.choice("view") != "image" {
+            return DofMethod::CocOnly;
+        }
+        match self.knobs.choice("method") {
+            "original" => DofMethod::Original,
+            "accumulation" => DofMethod::Accumulation {
+                aperture: Self::aperture_points(&self.lens, self.knobs.int("samples") as u32),
+                focus: self.lens.focus_distance as f32,
+            },
+            _ => DofMethod::Gather { half: self.knobs.choice("resolution") == "half" },
+        }
     }
 
     fn uniforms(&self, camera: &Camera, height: u32) -> DofUniforms {
@@ -208,9 +193,7 @@ impl Demo for DepthOfFieldDemo {
         Ok(Self {
             renderer,
             scene: Self::scene(),
-            dof: DepthOfField::new(ctx, format)?,
-            accumulator: DofAccumulator::new(ctx)?,
-            images: None,
+            frame: DofFrame::new(ctx, format)?,
             lens: Self::lens(knobs)?,
             knobs: knobs.clone(),
         })
@@ -223,12 +206,7 @@ impl Demo for DepthOfFieldDemo {
     }
 
     fn passes(&self) -> Vec<&'static str> {
-        match self.knobs.choice("method") {
-            "original" => vec!["scene", "coc", "blur x", "blur y", "composite", "present"],
-            "accumulation" => vec!["scene", "accumulate", "present"],
-            _ if self.knobs.choice("resolution") == "half" => vec!["scene", "coc", "gather", "upsample", "present"],
-            _ => vec!["scene", "coc", "gather", "present"],
-        }
+        self.method().passes()
     }
 
     fn render(
@@ -239,115 +217,21 @@ impl Demo for DepthOfFieldDemo {
         encoder: &mut wgpu::CommandEncoder,
         timer: &mut PassTimer,
     ) -> Result<(), DemoError> {
-        if self.images.as_ref().is_none_or(|i| i.size != target.size) {
-            self.images = Some(Images::new(ctx, target.size));
-        }
-        let images = self.images.as_ref().expect("made above");
         let camera = Self::camera(&self.lens, camera);
-        let u = self.uniforms(&camera, target.size.1);
-        let inputs = |source| DofInputs { source, depth: &images.depth, sharp: &images.coc };
-        let method = self.knobs.choice("method");
-        let pinhole_views = self.knobs.choice("view") != "image";
-        if method == "accumulation" && !pinhole_views {
-            let points = Self::aperture_points(&self.lens, self.knobs.int("samples") as u32);
-            let weight = 1.0 / points.len() as f32;
-            for (k, &offset) in points.iter().enumerate() {
-                self.scene.camera = camera.through_lens(offset, self.lens.focus_distance as f32);
-                // Each pinhole frame is a view of its own (its own uniforms),
-                // so the whole accumulation goes into the caller's submission.
-                let view = self.renderer.prepare_view(ctx, &self.scene, k, lucent_gpu::DOF_FORMAT)?;
-                // Later frames are timed with the first but counted to their pass.
-                let scene_time = if k == 0 {
-                    timer.pass("scene")
-                } else {
-                    timer.attribute("scene");
-                    None
-                };
-                self.renderer.encode(&view, encoder, &images.scene, &images.depth, scene_time)?;
-                let accumulate_time = if k == 0 {
-                    timer.compute_pass("accumulate")
-                } else {
-                    timer.attribute("accumulate");
-                    None
-                };
-                self.accumulator.add(ctx, encoder, &images.scene, images.size, weight, k == 0, accumulate_time);
-            }
-            self.accumulator.resolve(ctx, encoder, &images.a, images.size);
-            self.dof.encode(
-                ctx,
-                encoder,
-                DofPass::Present,
-                &u,
-                &inputs(&images.a),
-                target.color,
-                true,
-                timer.pass("present"),
-            );
-            return Ok(());
-        }
-        self.scene.camera = camera;
-        let view = self.renderer.prepare(ctx, &self.scene)?;
-        self.renderer.encode(&view, encoder, &images.scene, &images.depth, timer.pass("scene"))?;
-        // The coc pass draws the image the others read as `sharp`: it reads the scene there instead.
-        let coc_inputs = DofInputs { source: &images.scene, depth: &images.depth, sharp: &images.scene };
-        self.dof.encode(ctx, encoder, DofPass::Coc, &u, &coc_inputs, &images.coc, true, timer.pass("coc"));
-        let result = if pinhole_views {
-            &images.coc
-        } else if method == "original" {
-            let x = DofUniforms { axis: [1.0, 0.0, 1.0, 1.0], ..u };
-            let y = DofUniforms { axis: [0.0, 1.0, 1.0, 1.0], ..u };
-            self.dof.encode(
-                ctx,
-                encoder,
-                DofPass::BlurX,
-                &x,
-                &inputs(&images.coc),
-                &images.a,
-                true,
-                timer.pass("blur x"),
-            );
-            self.dof.encode(
-                ctx,
-                encoder,
-                DofPass::BlurY,
-                &y,
-                &inputs(&images.a),
-                &images.b,
-                true,
-                timer.pass("blur y"),
-            );
-            let t = timer.pass("composite");
-            self.dof.encode(ctx, encoder, DofPass::Composite, &u, &inputs(&images.b), &images.a, true, t);
-            &images.a
-        } else if self.knobs.choice("resolution") == "half" {
-            let g = DofUniforms { axis: [0.0, 0.0, 2.0, 2.0], ..u };
-            self.dof.encode(
-                ctx,
-                encoder,
-                DofPass::Gather,
-                &g,
-                &inputs(&images.coc),
-                &images.half,
-                true,
-                timer.pass("gather"),
-            );
-            let t = timer.pass("upsample");
-            self.dof.encode(ctx, encoder, DofPass::Upsample, &u, &inputs(&images.half), &images.a, true, t);
-            &images.a
-        } else {
-            self.dof.encode(
-                ctx,
-                encoder,
-                DofPass::Gather,
-                &u,
-                &inputs(&images.coc),
-                &images.a,
-                true,
-                timer.pass("gather"),
-            );
-            &images.a
-        };
-        self.dof.encode(ctx, encoder, DofPass::Present, &u, &inputs(result), target.color, true, timer.pass("present"));
+        let uniforms = self.uniforms(&camera, target.size.1);
+        let method = self.method();
+        let into = (target.color, target.size);
+        self.frame.encode(
+            ctx,
+            encoder,
+            &mut self.renderer,
+            &mut self.scene,
+            camera,
+            &method,
+            &uniforms,
+            into,
+            timer,
+        )?;
         Ok(())
     }
 }

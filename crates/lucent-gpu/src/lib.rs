@@ -42,6 +42,7 @@ mod compute;
 mod context;
 mod cost;
 mod dof;
+mod dof_frame;
 mod error;
 mod forward;
 mod frame_cost;
@@ -69,6 +70,7 @@ pub use dof::{
     DOF_ACCUMULATE_WGSL, DOF_FORMAT, DOF_WGSL, DepthOfField, DofAccumulator, DofInputs, DofPass, DofUniforms,
     dof_depth, dof_target,
 };
+pub use dof_frame::{DofFrame, DofMethod};
 pub use error::GpuError;
 pub use forward::{ForwardRenderer, ObjectUniforms, PreparedView};
 pub use frame_cost::{FrameOps, counted_wgsl};
