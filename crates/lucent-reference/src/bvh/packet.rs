@@ -74,6 +74,20 @@ impl Packet {
         self.entry(n, slot, t_min, t_max).1
     }
 
+    /// The lanes of `lanes` worth testing against `tri`, and the four rays'
+    /// edge functions where they share the permutation that computes them
+    /// together; without it every lane is tested alone.
+    #[inline]
+    fn candidates(&self, tri: &Triangle, lanes: u32) -> (Option<[Vec4; 3]>, u32) {
+        match self.shared_k {
+            Some(k) => {
+                let (edges, worth) = self.edges(tri, k);
+                (Some(edges), worth & lanes)
+            }
+            None => (None, lanes),
+        }
+    }
+
     /// The entry distance of each lane into child `slot` of `n`, and the
     /// lanes that meet it within `(t_min, t_max)`.
     #[inline]
@@ -139,28 +153,13 @@ fn walk_occluded(
                 continue;
             }
             let first = n.child[slot] as usize;
-            let tris = &triangles[first..first + count];
-            if let Some(k) = packet.shared_k {
-                // Triangle by triangle, the four rays' edges at once.
-                for tri in tris {
-                    let ([u, v, w], worth) = packet.edges(tri, k);
-                    let mut todo = worth & lanes & !hit;
-                    while todo != 0 {
-                        let lane = todo.trailing_zeros() as usize;
-                        todo &= todo - 1;
-                        let (t0, t1) = (f64::from(t_min[lane]), f64::from(t_max[lane]));
-                        if finish_triangle(&rays[lane], tri, [u[lane], v[lane], w[lane]], t0, t1).is_some() {
-                            hit |= 1 << lane;
-                        }
-                    }
-                }
-            } else {
-                let mut lanes = lanes;
-                while lanes != 0 {
-                    let lane = lanes.trailing_zeros() as usize;
-                    lanes &= lanes - 1;
-                    let (t0, t1) = (f64::from(t_min[lane]), f64::from(t_max[lane]));
-                    if tris.iter().any(|t| intersect_triangle(&rays[lane], t, t0, t1).is_some()) {
+            for tri in &triangles[first..first + count] {
+                let (edges, mut todo) = packet.candidates(tri, lanes & !hit);
+                while todo != 0 {
+                    let lane = todo.trailing_zeros() as usize;
+                    todo &= todo - 1;
+                    let range = (f64::from(t_min[lane]), f64::from(t_max[lane]));
+                    if lane_hit(rays, lane, tri, edges.as_ref(), range).is_some() {
                         hit |= 1 << lane;
                     }
                 }
@@ -172,6 +171,22 @@ fn walk_occluded(
         }
     }
     hit
+}
+
+/// `tri` against the ray of `lane` within `(t_min, t_max)`: finished from
+/// the four rays' shared `edges` where there are some, else tested alone.
+#[inline]
+fn lane_hit(
+    rays: &[Ray; 4],
+    lane: usize,
+    tri: &Triangle,
+    edges: Option<&[Vec4; 3]>,
+    (t_min, t_max): (f64, f64),
+) -> Option<(f64, [f64; 3])> {
+    match edges {
+        Some([u, v, w]) => finish_triangle(&rays[lane], tri, [u[lane], v[lane], w[lane]], t_min, t_max),
+        None => intersect_triangle(&rays[lane], tri, t_min, t_max),
+    }
 }
 
 /// One lane's candidate hit: kept if nearer than its best, or as near with
@@ -228,31 +243,15 @@ fn walk_closest(
             let first = child as usize;
             let leaf = &triangles[first..first + count as usize];
             let t_best = |b: &Option<Hit>, lane: usize| b.map_or(f64::from(t_max[lane]), |h| h.t.next_up());
-            if let Some(k) = packet.shared_k {
-                for (i, tri) in leaf.iter().enumerate() {
-                    let prim = (first + i) as u32;
-                    let ([u, v, w], worth) = packet.edges(tri, k);
-                    let mut todo = worth & lanes;
-                    while todo != 0 {
-                        let lane = todo.trailing_zeros() as usize;
-                        todo &= todo - 1;
-                        let edges = [u[lane], v[lane], w[lane]];
-                        let found =
-                            finish_triangle(&rays[lane], tri, edges, f64::from(t_min[lane]), t_best(&best[lane], lane));
-                        consider(&mut best[lane], &mut t_far[lane], prim, found);
-                    }
-                }
-            } else {
-                let mut todo = lanes;
+            for (i, tri) in leaf.iter().enumerate() {
+                let prim = (first + i) as u32;
+                let (edges, mut todo) = packet.candidates(tri, lanes);
                 while todo != 0 {
                     let lane = todo.trailing_zeros() as usize;
                     todo &= todo - 1;
-                    for (i, tri) in leaf.iter().enumerate() {
-                        let prim = (first + i) as u32;
-                        let found =
-                            intersect_triangle(&rays[lane], tri, f64::from(t_min[lane]), t_best(&best[lane], lane));
-                        consider(&mut best[lane], &mut t_far[lane], prim, found);
-                    }
+                    let range = (f64::from(t_min[lane]), t_best(&best[lane], lane));
+                    let found = lane_hit(rays, lane, tri, edges.as_ref(), range);
+                    consider(&mut best[lane], &mut t_far[lane], prim, found);
                 }
             }
             continue;
