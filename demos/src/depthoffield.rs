@@ -135,27 +135,17 @@ impl Demo for DepthOfFieldDemo {
     const NAME: &'static str = "depthoffield";
 
     fn knob_specs() -> Vec<KnobSpec> {
-        vec![
-            KnobSpec::float("focal_length", "focal length, millimetres (full-frame sensor)", 18.0, 200.0, 5.0, 50.0),
-            KnobSpec::float("focus_distance", "distance of the plane in focus, metres", 0.1, 100.0, 0.05, 1.2),
-            KnobSpec::float("f_stop", "the f-number: larger is a smaller aperture, less blur", 1.0, 64.0, 0.5, 1.4),
-            KnobSpec::boolean("pinhole", "an infinite f-stop: every method gives the sharp image", false),
-            KnobSpec::choice(
-                "method",
-                "original (blur mixed by blurriness), gather (depth-aware), accumulation (N pinhole frames)",
-                &["gather", "original", "accumulation"],
-                0,
-            ),
-            KnobSpec::int("samples", "gather taps, or accumulation frames", 1, 256, 48),
-            KnobSpec::float("max_radius", "the largest circle of confusion drawn, pixels", 1.0, 32.0, 1.0, 16.0),
-            KnobSpec::choice("resolution", "gather at full or half resolution", &["full", "half"], 0),
-            KnobSpec::choice(
-                "view",
-                "the image, the distance, or the blurriness (circle over the largest radius)",
-                &["image", "distance", "blurriness"],
-                0,
-            ),
-        ]
+        crate::knob_table! {
+            float focal_length(18.0, 200.0, 5.0, 50.0) "focal length, millimetres (full-frame sensor)";
+            float focus_distance(0.1, 100.0, 0.05, 1.2) "distance of the plane in focus, metres";
+            float f_stop(1.0, 64.0, 0.5, 1.4) "the f-number: larger is a smaller aperture, less blur";
+            boolean pinhole(false) "an infinite f-stop: every method gives the sharp image";
+            choice method(&["gather", "original", "accumulation"], 0) "original (blur mixed by blurriness), gather (depth-aware), accumulation (N pinhole frames)";
+            int samples(1, 256, 48) "gather taps, or accumulation frames";
+            float max_radius(1.0, 32.0, 1.0, 16.0) "the largest circle of confusion drawn, pixels";
+            choice resolution(&["full", "half"], 0) "gather at full or half resolution";
+            choice view(&["image", "distance", "blurriness"], 0) "the image, the distance, or the blurriness (circle over the largest radius)";
+        }
     }
 
     fn initial_view() -> Orbit {

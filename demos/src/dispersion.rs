@@ -61,36 +61,13 @@ impl Demo for GlslDispersion {
     const NAME: &'static str = "glsldispersion";
 
     fn knob_specs() -> Vec<KnobSpec> {
-        vec![
-            KnobSpec::color(
-                "eta",
-                "per-channel n_outside / n_inside (index = 1 / eta) for red, green, blue; the original's 0.65,0.67,0.69",
-                1.5,
-                [0.65, 0.67, 0.69],
-            ),
-            KnobSpec::float(
-                "fresnel_power",
-                "the reflection is mixed in by (1 - n.v)^fresnel_power",
-                0.0,
-                10.0,
-                0.5,
-                5.0,
-            ),
-            KnobSpec::choice(
-                "method",
-                "rgb: one wavelength per channel (the original); spectral: N wavelengths with the CIE functions",
-                &["rgb", "spectral"],
-                0,
-            ),
-            KnobSpec::int(
-                "wavelengths",
-                "wavelength count of the spectral method (rgb always uses 3)",
-                1,
-                i64::from(DISPERSION_MAX_SAMPLES),
-                16,
-            ),
-            KnobSpec::choice("cubemap", "the surroundings", CUBE_MAPS, 2),
-        ]
+        crate::knob_table! {
+            color eta(1.5, [0.65, 0.67, 0.69]) "per-channel n_outside / n_inside (index = 1 / eta) for red, green, blue; the original's 0.65,0.67,0.69";
+            float fresnel_power(0.0, 10.0, 0.5, 5.0) "the reflection is mixed in by (1 - n.v)^fresnel_power";
+            choice method(&["rgb", "spectral"], 0) "rgb: one wavelength per channel (the original); spectral: N wavelengths with the CIE functions";
+            int wavelengths(1, i64::from(DISPERSION_MAX_SAMPLES), 16) "wavelength count of the spectral method (rgb always uses 3)";
+            choice cubemap(CUBE_MAPS, 2) "the surroundings";
+        }
     }
 
     fn initial_view() -> Orbit {

@@ -153,36 +153,21 @@ impl Demo for DynamicAo {
     const NAME: &'static str = "dynamicao";
 
     fn knob_specs() -> Vec<KnobSpec> {
-        vec![
-            KnobSpec::choice(
-                "method",
-                "disc (Bunnell's elements, follows off-screen geometry), gtao (screen-space horizons), or none (no occlusion: the baseline)",
-                &["disc", "gtao", "none"],
-                0,
-            ),
-            KnobSpec::int("passes", "disc: evaluations, 1 plain, 2 weighted by the first (the chapter's), 3", 1, 3, 2),
-            KnobSpec::choice(
-                "ao_at",
-                "disc: the last evaluation per pixel (a gather each), or per vertex and interpolated (the chapter's cheap final step)",
-                &["pixel", "vertex"],
-                0,
-            ),
-            KnobSpec::choice(
-                "hierarchy",
-                "disc: far groups of elements as one disc (tree) or every element (flat)",
-                &["tree", "flat"],
-                0,
-            ),
-            KnobSpec::float("opening", "disc tree: a group is one disc beyond this many radii", 0.5, 16.0, 0.5, 2.0),
-            KnobSpec::int("detail", "disc elements: tessellation level (about 800 elements times its square)", 1, 6, 2),
-            KnobSpec::int("slices", "gtao: screen directions per pixel", 1, 16, 4),
-            KnobSpec::int("steps", "gtao: depth samples per direction and side", 1, 32, 8),
-            KnobSpec::boolean("denoise", "gtao: average the 4x4 noise pattern (edge-aware)", true),
-            KnobSpec::float("max_distance", "occluders farther than this do not count, metres", 0.05, 5.0, 0.05, 0.5),
-            KnobSpec::choice("view", "the ambient-lit image, or the AO alone", &["image", "ao"], 0),
-            KnobSpec::float("time", "the torus's time, seconds", 0.0, 100.0, 0.1, 2.0),
-            KnobSpec::boolean("animate", "move the torus each frame", true),
-        ]
+        crate::knob_table! {
+            choice method(&["disc", "gtao", "none"], 0) "disc (Bunnell's elements, follows off-screen geometry), gtao (screen-space horizons), or none (no occlusion: the baseline)";
+            int passes(1, 3, 2) "disc: evaluations, 1 plain, 2 weighted by the first (the chapter's), 3";
+            choice ao_at(&["pixel", "vertex"], 0) "disc: the last evaluation per pixel (a gather each), or per vertex and interpolated (the chapter's cheap final step)";
+            choice hierarchy(&["tree", "flat"], 0) "disc: far groups of elements as one disc (tree) or every element (flat)";
+            float opening(0.5, 16.0, 0.5, 2.0) "disc tree: a group is one disc beyond this many radii";
+            int detail(1, 6, 2) "disc elements: tessellation level (about 800 elements times its square)";
+            int slices(1, 16, 4) "gtao: screen directions per pixel";
+            int steps(1, 32, 8) "gtao: depth samples per direction and side";
+            boolean denoise(true) "gtao: average the 4x4 noise pattern (edge-aware)";
+            float max_distance(0.05, 5.0, 0.05, 0.5) "occluders farther than this do not count, metres";
+            choice view(&["image", "ao"], 0) "the ambient-lit image, or the AO alone";
+            float time(0.0, 100.0, 0.1, 2.0) "the torus's time, seconds";
+            boolean animate(true) "move the torus each frame";
+        }
     }
 
     fn initial_view() -> Orbit {

@@ -56,21 +56,11 @@ impl Demo for EnvMap {
     const NAME: &'static str = "envmap";
 
     fn knob_specs() -> Vec<KnobSpec> {
-        vec![
-            KnobSpec::choice(
-                "cubemap",
-                "the surroundings: the labelled sky, one solid colour per face, or a grey checker",
-                CUBE_MAPS,
-                0,
-            ),
-            KnobSpec::choice(
-                "frame",
-                "world: B(v) turned from eye to world space before the lookup; eye: the lecture's eye-space lookup",
-                &["world", "eye"],
-                0,
-            ),
-            KnobSpec::color("tint", "the mirror's colour (white reflects everything)", 1.0, [1.0, 1.0, 1.0]),
-        ]
+        crate::knob_table! {
+            choice cubemap(CUBE_MAPS, 0) "the surroundings: the labelled sky, one solid colour per face, or a grey checker";
+            choice frame(&["world", "eye"], 0) "world: B(v) turned from eye to world space before the lookup; eye: the lecture's eye-space lookup";
+            color tint(1.0, [1.0, 1.0, 1.0]) "the mirror's colour (white reflects everything)";
+        }
     }
 
     fn initial_view() -> Orbit {

@@ -66,23 +66,11 @@ impl Demo for Fresnel {
     const NAME: &'static str = "fresnel";
 
     fn knob_specs() -> Vec<KnobSpec> {
-        vec![
-            KnobSpec::float(
-                "ior",
-                "index of refraction of the glass (1 air, 1.33 water, 1.5 glass)",
-                1.0,
-                2.5,
-                0.05,
-                1.5,
-            ),
-            KnobSpec::choice(
-                "method",
-                "the Fresnel term: both side by side (exact left, Schlick right), or one",
-                &["both", "exact", "schlick"],
-                0,
-            ),
-            KnobSpec::choice("cubemap", "the surroundings", CUBE_MAPS, 0),
-        ]
+        crate::knob_table! {
+            float ior(1.0, 2.5, 0.05, 1.5) "index of refraction of the glass (1 air, 1.33 water, 1.5 glass)";
+            choice method(&["both", "exact", "schlick"], 0) "the Fresnel term: both side by side (exact left, Schlick right), or one";
+            choice cubemap(CUBE_MAPS, 0) "the surroundings";
+        }
     }
 
     fn initial_view() -> Orbit {

@@ -82,27 +82,15 @@ impl Demo for HlslAnis {
     const NAME: &'static str = "hlslanis";
 
     fn knob_specs() -> Vec<KnobSpec> {
-        vec![
-            KnobSpec::choice(
-                "method",
-                "analytic Kajiya-Kay, or the original's lookup table of (t.l, t.v)",
-                &["analytic", "lut"],
-                0,
-            ),
-            KnobSpec::float("exponent", "specular exponent along the brushing cone", 1.0, 512.0, 8.0, 48.0),
-            KnobSpec::float(
-                "brush_angle",
-                "brushing direction about the normal, degrees from the mesh tangent",
-                -180.0,
-                180.0,
-                15.0,
-                0.0,
-            ),
-            KnobSpec::float("spin", "turns the plate about its normal, degrees", -180.0, 180.0, 15.0, 0.0),
-            KnobSpec::int("lut_size", "texels per side of the lookup table", 2, 1024, 64),
-            KnobSpec::color("color", "diffuse colour", 1.0, [0.25, 0.25, 0.28]),
-            KnobSpec::color("specular", "highlight colour", 1.0, [0.8, 0.75, 0.65]),
-        ]
+        crate::knob_table! {
+            choice method(&["analytic", "lut"], 0) "analytic Kajiya-Kay, or the original's lookup table of (t.l, t.v)";
+            float exponent(1.0, 512.0, 8.0, 48.0) "specular exponent along the brushing cone";
+            float brush_angle(-180.0, 180.0, 15.0, 0.0) "brushing direction about the normal, degrees from the mesh tangent";
+            float spin(-180.0, 180.0, 15.0, 0.0) "turns the plate about its normal, degrees";
+            int lut_size(2, 1024, 64) "texels per side of the lookup table";
+            color color(1.0, [0.25, 0.25, 0.28]) "diffuse colour";
+            color specular(1.0, [0.8, 0.75, 0.65]) "highlight colour";
+        }
     }
 
     fn initial_view() -> Orbit {

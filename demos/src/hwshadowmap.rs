@@ -202,99 +202,27 @@ impl Demo for HwShadowMap {
             }
             names
         };
-        vec![
-            KnobSpec::int("map_size", "shadow map texels per side", 64, 4096, 1024),
-            KnobSpec::choice(
-                "filter",
-                "none (one texel), hardware 2x2 compare, NxN PCF, PCSS sized by the light's radius, or VSM (prefiltered moments)",
-                &FILTER_NAMES,
-                2,
-            ),
-            KnobSpec::choice(
-                "bias",
-                "constant (world units), slope (the hardware's polygon offset), normal_offset (texels), adaptive (receiver plane)",
-                &BIAS_NAMES,
-                1,
-            ),
-            KnobSpec::float(
-                "constant_bias",
-                "the constant scheme's offset towards the light, world units",
-                0.0,
-                1.0,
-                0.005,
-                0.05,
-            ),
-            KnobSpec::float(
-                "slope_scale",
-                "the slope scheme's factor on the depth slope per texel",
-                0.0,
-                20.0,
-                0.5,
-                2.5,
-            ),
-            KnobSpec::int(
-                "slope_units",
-                "the slope scheme's constant, in the depth format's smallest steps",
-                0,
-                100_000,
-                10,
-            ),
-            KnobSpec::float(
-                "normal_offset",
-                "the normal_offset scheme's offset along the normal, texels",
-                0.0,
-                8.0,
-                0.25,
-                1.5,
-            ),
-            KnobSpec::float("adaptive_epsilon", "the adaptive scheme's margin, world units", 0.0, 0.2, 0.001, 0.01),
-            KnobSpec::int(
-                "vsm_blur",
-                "VSM: the moments' box blur radius in texels (0: only the bilinear fetch)",
-                0,
-                8,
-                2,
-            ),
-            KnobSpec::float(
-                "vsm_bleed",
-                "VSM: the part of Chebyshev's bound cut away as light bleeding (0 none; more darkens penumbrae)",
-                0.0,
-                0.9,
-                0.05,
-                0.2,
-            ),
-            KnobSpec::float(
-                "light_radius",
-                "PCSS: the spot light's radius, world units (the area light it stands for)",
-                0.0,
-                1.0,
-                0.05,
-                0.15,
-            ),
-            KnobSpec::float("elevation", "the light's elevation above the floor, degrees", 2.0, 90.0, 1.0, 55.0),
-            KnobSpec::float("distance", "the light's distance from the scene's centre", 2.0, 12.0, 0.25, 5.0),
-            KnobSpec::float("fov", "the spot light's field of view, degrees", 10.0, 120.0, 5.0, 70.0),
-            KnobSpec::choice(
-                "fit",
-                "near and far fitted to the scene, the original's fixed 0.5 and 5, or the fitted far over far_over_near",
-                &["fitted", "fixed", "ratio"],
-                0,
-            ),
-            KnobSpec::float("far_over_near", "fit=ratio: far / near of the light's frustum", 2.0, 1e6, 10.0, 1000.0),
-            KnobSpec::choice(
-                "view",
-                "camera (no shadows), shadowed, the light's view, the depth map, or the visibility alone",
-                &["shadowed", "camera", "light", "depth", "visibility"],
-                0,
-            ),
-            KnobSpec::choice("slide", "a slide the spot light projects, or none", &["none", "checker", "grid"], 0),
-            KnobSpec::choice(
-                "casters",
-                "the cube, sphere and torus over the floor, or the floor alone (nothing to cast a shadow: no shadow pass)",
-                &["objects", "none"],
-                0,
-            ),
-        ]
+        crate::knob_table! {
+            int map_size(64, 4096, 1024) "shadow map texels per side";
+            choice filter(&FILTER_NAMES, 2) "none (one texel), hardware 2x2 compare, NxN PCF, PCSS sized by the light's radius, or VSM (prefiltered moments)";
+            choice bias(&BIAS_NAMES, 1) "constant (world units), slope (the hardware's polygon offset), normal_offset (texels), adaptive (receiver plane)";
+            float constant_bias(0.0, 1.0, 0.005, 0.05) "the constant scheme's offset towards the light, world units";
+            float slope_scale(0.0, 20.0, 0.5, 2.5) "the slope scheme's factor on the depth slope per texel";
+            int slope_units(0, 100_000, 10) "the slope scheme's constant, in the depth format's smallest steps";
+            float normal_offset(0.0, 8.0, 0.25, 1.5) "the normal_offset scheme's offset along the normal, texels";
+            float adaptive_epsilon(0.0, 0.2, 0.001, 0.01) "the adaptive scheme's margin, world units";
+            int vsm_blur(0, 8, 2) "VSM: the moments' box blur radius in texels (0: only the bilinear fetch)";
+            float vsm_bleed(0.0, 0.9, 0.05, 0.2) "VSM: the part of Chebyshev's bound cut away as light bleeding (0 none; more darkens penumbrae)";
+            float light_radius(0.0, 1.0, 0.05, 0.15) "PCSS: the spot light's radius, world units (the area light it stands for)";
+            float elevation(2.0, 90.0, 1.0, 55.0) "the light's elevation above the floor, degrees";
+            float distance(2.0, 12.0, 0.25, 5.0) "the light's distance from the scene's centre";
+            float fov(10.0, 120.0, 5.0, 70.0) "the spot light's field of view, degrees";
+            choice fit(&["fitted", "fixed", "ratio"], 0) "near and far fitted to the scene, the original's fixed 0.5 and 5, or the fitted far over far_over_near";
+            float far_over_near(2.0, 1e6, 10.0, 1000.0) "fit=ratio: far / near of the light's frustum";
+            choice view(&["shadowed", "camera", "light", "depth", "visibility"], 0) "camera (no shadows), shadowed, the light's view, the depth map, or the visibility alone";
+            choice slide(&["none", "checker", "grid"], 0) "a slide the spot light projects, or none";
+            choice casters(&["objects", "none"], 0) "the cube, sphere and torus over the floor, or the floor alone (nothing to cast a shadow: no shadow pass)";
+        }
     }
 
     fn initial_view() -> Orbit {

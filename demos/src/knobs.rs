@@ -7,6 +7,19 @@
 use crate::DemoError;
 use std::fmt;
 
+/// A demo's knobs as a table, one knob a line: `kind name(args) "help";`,
+/// where `kind` and `args` are those of the [`KnobSpec`] constructor of that
+/// name after its name and help (`float exposure(0.0, 4.0, 0.1, 1.0) "...";`
+/// is `KnobSpec::float("exposure", "...", 0.0, 4.0, 0.1, 1.0)`). A table
+/// reads as the `--knobs` listing does, where rustfmt would spread each
+/// constructor call over eight lines.
+#[macro_export]
+macro_rules! knob_table {
+    ($($kind:ident $name:ident($($arg:expr),* $(,)?) $help:literal;)*) => {
+        vec![$($crate::KnobSpec::$kind(stringify!($name), $help $(, $arg)*)),*]
+    };
+}
+
 /// What values a knob takes.
 #[derive(Clone, Debug, PartialEq)]
 pub enum KnobKind {

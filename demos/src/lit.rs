@@ -11,16 +11,16 @@ use std::marker::PhantomData;
 
 /// Knobs both demos share: the light rig and the surface colour.
 fn light_knobs(ambient: f64) -> Vec<KnobSpec> {
-    vec![
-        KnobSpec::choice("light", "the key light: a point, or a direction at infinity", &["point", "directional"], 0),
-        KnobSpec::float("light_azimuth", "key light angle about +y, degrees", -180.0, 180.0, 15.0, 35.0),
-        KnobSpec::float("light_elevation", "key light angle above the horizon, degrees", -90.0, 90.0, 10.0, 40.0),
-        KnobSpec::float("light_distance", "point light distance from the centre", 0.5, 20.0, 0.5, 5.0),
-        KnobSpec::color("light_color", "key light colour and intensity", 4.0, [1.0, 1.0, 1.0]),
-        KnobSpec::int("lights", "number of lights: the key light plus up to 3 coloured fill lights", 1, 4, 1),
-        KnobSpec::float("ambient", "grey ambient light, reflected by the surface colour", 0.0, 1.0, 0.05, ambient),
-        KnobSpec::color("color", "surface colour (uColor)", 1.0, [0.85, 0.45, 0.25]),
-    ]
+    crate::knob_table! {
+        choice light(&["point", "directional"], 0) "the key light: a point, or a direction at infinity";
+        float light_azimuth(-180.0, 180.0, 15.0, 35.0) "key light angle about +y, degrees";
+        float light_elevation(-90.0, 90.0, 10.0, 40.0) "key light angle above the horizon, degrees";
+        float light_distance(0.5, 20.0, 0.5, 5.0) "point light distance from the centre";
+        color light_color(4.0, [1.0, 1.0, 1.0]) "key light colour and intensity";
+        int lights(1, 4, 1) "number of lights: the key light plus up to 3 coloured fill lights";
+        float ambient(0.0, 1.0, 0.05, ambient) "grey ambient light, reflected by the surface colour";
+        color color(1.0, [0.85, 0.45, 0.25]) "surface colour (uColor)";
+    }
 }
 
 /// The world-space lights the knobs describe.

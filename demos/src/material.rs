@@ -129,13 +129,13 @@ impl Demo for MaterialChart {
 
     fn knob_specs() -> Vec<KnobSpec> {
         let base = ChartEntry::at(0);
-        vec![
-            KnobSpec::int("selected", "which sphere the other knobs edit: row-major, 0 top left to 15", 0, 15, 0),
-            KnobSpec::float("ambient", "ambient reflectance of the selected sphere", 0.0, 1.0, 0.05, base.ambient),
-            KnobSpec::float("diffuse", "diffuse reflectance of the selected sphere", 0.0, 1.0, 0.05, base.diffuse),
-            KnobSpec::float("specular", "specular reflectance of the selected sphere", 0.0, 1.0, 0.05, base.specular),
-            KnobSpec::float("shininess", "Phong exponent of the selected sphere", 0.0, 512.0, 8.0, base.shininess),
-        ]
+        crate::knob_table! {
+            int selected(0, 15, 0) "which sphere the other knobs edit: row-major, 0 top left to 15";
+            float ambient(0.0, 1.0, 0.05, base.ambient) "ambient reflectance of the selected sphere";
+            float diffuse(0.0, 1.0, 0.05, base.diffuse) "diffuse reflectance of the selected sphere";
+            float specular(0.0, 1.0, 0.05, base.specular) "specular reflectance of the selected sphere";
+            float shininess(0.0, 512.0, 8.0, base.shininess) "Phong exponent of the selected sphere";
+        }
     }
 
     fn initial_view() -> Orbit {

@@ -96,38 +96,14 @@ impl Demo for NormalMap {
     const NAME: &'static str = "normalmap";
 
     fn knob_specs() -> Vec<KnobSpec> {
-        vec![
-            KnobSpec::float(
-                "strength",
-                "the map's strength: 0 is the geometric normal, 1 the map's",
-                0.0,
-                1.0,
-                0.1,
-                1.0,
-            ),
-            KnobSpec::float("light_azimuth", "light angle about +y, degrees", -180.0, 180.0, 15.0, 60.0),
-            KnobSpec::float(
-                "light_elevation",
-                "light angle above the horizon, degrees (low light shows the bumps)",
-                -90.0,
-                90.0,
-                10.0,
-                25.0,
-            ),
-            KnobSpec::float("exponent", "Phong exponent of the highlight", 1.0, 512.0, 8.0, 32.0),
-            KnobSpec::choice(
-                "compare",
-                "beside the geometric normals, or the mapped sphere alone",
-                &["side", "off"],
-                0,
-            ),
-            KnobSpec::choice(
-                "green",
-                "the map's green convention: opengl (right for this map, as glTF), or directx (bumps become dents)",
-                &["opengl", "directx"],
-                0,
-            ),
-        ]
+        crate::knob_table! {
+            float strength(0.0, 1.0, 0.1, 1.0) "the map's strength: 0 is the geometric normal, 1 the map's";
+            float light_azimuth(-180.0, 180.0, 15.0, 60.0) "light angle about +y, degrees";
+            float light_elevation(-90.0, 90.0, 10.0, 25.0) "light angle above the horizon, degrees (low light shows the bumps)";
+            float exponent(1.0, 512.0, 8.0, 32.0) "Phong exponent of the highlight";
+            choice compare(&["side", "off"], 0) "beside the geometric normals, or the mapped sphere alone";
+            choice green(&["opengl", "directx"], 0) "the map's green convention: opengl (right for this map, as glTF), or directx (bumps become dents)";
+        }
     }
 
     fn initial_view() -> Orbit {

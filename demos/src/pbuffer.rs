@@ -105,11 +105,11 @@ impl Demo for PbufferToTexture {
     const NAME: &'static str = "pbuffertotexture";
 
     fn knob_specs() -> Vec<KnobSpec> {
-        vec![
-            KnobSpec::int("size", "offscreen target size in pixels (square)", 8, 2048, 256),
-            KnobSpec::choice("filter", "how the cube samples the offscreen image", &["linear", "nearest"], 0),
-            KnobSpec::boolean("animate", "move the offscreen scene and the cube each frame", true),
-        ]
+        crate::knob_table! {
+            int size(8, 2048, 256) "offscreen target size in pixels (square)";
+            choice filter(&["linear", "nearest"], 0) "how the cube samples the offscreen image";
+            boolean animate(true) "move the offscreen scene and the cube each frame";
+        }
     }
 
     fn initial_view() -> Orbit {

@@ -99,36 +99,20 @@ impl Demo for ProjectorDemo {
     const NAME: &'static str = "projector";
 
     fn knob_specs() -> Vec<KnobSpec> {
-        vec![
-            KnobSpec::float("projector_x", "where the projector stands, x", -8.0, 8.0, 0.25, 0.0),
-            KnobSpec::float("projector_y", "where the projector stands, y", -2.0, 8.0, 0.25, 2.5),
-            KnobSpec::float("projector_z", "where the projector stands, z", -8.0, 8.0, 0.25, 3.5),
-            KnobSpec::float("target_x", "the point it aims at, x", -8.0, 8.0, 0.25, 0.0),
-            KnobSpec::float("target_y", "the point it aims at, y", -2.0, 8.0, 0.25, 0.3),
-            KnobSpec::float("target_z", "the point it aims at, z", -8.0, 8.0, 0.25, 0.0),
-            KnobSpec::float("fov", "the slide's vertical field of view, degrees", 5.0, 170.0, 5.0, 40.0),
-            KnobSpec::float("aspect", "the slide's width over its height", 0.25, 4.0, 0.25, 1.25),
-            KnobSpec::choice(
-                "image",
-                "the slide: a checker, a grid of lines, or bricks",
-                &["checker", "grid", "brick"],
-                0,
-            ),
-            KnobSpec::file("image_file", "a PNG, JPEG or HDR file to project instead of the pattern"),
-            KnobSpec::boolean(
-                "reject_behind",
-                "points behind the projector (w <= 0) get no slide; off shows the lecture's back-projection",
-                true,
-            ),
-            KnobSpec::float(
-                "blend",
-                "0 the surface's own shading, 1 the slide alone (the lecture's shader)",
-                0.0,
-                1.0,
-                0.1,
-                0.7,
-            ),
-        ]
+        crate::knob_table! {
+            float projector_x(-8.0, 8.0, 0.25, 0.0) "where the projector stands, x";
+            float projector_y(-2.0, 8.0, 0.25, 2.5) "where the projector stands, y";
+            float projector_z(-8.0, 8.0, 0.25, 3.5) "where the projector stands, z";
+            float target_x(-8.0, 8.0, 0.25, 0.0) "the point it aims at, x";
+            float target_y(-2.0, 8.0, 0.25, 0.3) "the point it aims at, y";
+            float target_z(-8.0, 8.0, 0.25, 0.0) "the point it aims at, z";
+            float fov(5.0, 170.0, 5.0, 40.0) "the slide's vertical field of view, degrees";
+            float aspect(0.25, 4.0, 0.25, 1.25) "the slide's width over its height";
+            choice image(&["checker", "grid", "brick"], 0) "the slide: a checker, a grid of lines, or bricks";
+            file image_file() "a PNG, JPEG or HDR file to project instead of the pattern";
+            boolean reject_behind(true) "points behind the projector (w <= 0) get no slide; off shows the lecture's back-projection";
+            float blend(0.0, 1.0, 0.1, 0.7) "0 the surface's own shading, 1 the slide alone (the lecture's shader)";
+        }
     }
 
     fn initial_view() -> Orbit {

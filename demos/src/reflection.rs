@@ -181,26 +181,16 @@ impl Demo for Reflection {
     const NAME: &'static str = "reflection";
 
     fn knob_specs() -> Vec<KnobSpec> {
-        vec![
-            KnobSpec::int("face_size", "cube-map face size in pixels", 8, 1024, 128),
-            KnobSpec::choice("update", "when the six faces are redrawn", &["every-frame", "every-n", "on-change"], 0),
-            KnobSpec::int("update_every", "N of update=every-n", 1, 120, 4),
-            KnobSpec::boolean("animate", "move the room's contents", true),
-            KnobSpec::choice(
-                "parallax",
-                "correct the lookup against the room's box (Lagarde 2012), or not",
-                &["off", "box"],
-                0,
-            ),
-            KnobSpec::float("mirror_x", "the mirror's offset from the room's centre along x", -2.5, 2.5, 0.25, 0.0),
-            KnobSpec::float("mirror_z", "the mirror's offset along z", -2.5, 2.5, 0.25, 0.0),
-            KnobSpec::choice(
-                "mirror",
-                "the mirror sphere, or none (nothing reads the cube map: its six passes are culled)",
-                &["sphere", "none"],
-                0,
-            ),
-        ]
+        crate::knob_table! {
+            int face_size(8, 1024, 128) "cube-map face size in pixels";
+            choice update(&["every-frame", "every-n", "on-change"], 0) "when the six faces are redrawn";
+            int update_every(1, 120, 4) "N of update=every-n";
+            boolean animate(true) "move the room's contents";
+            choice parallax(&["off", "box"], 0) "correct the lookup against the room's box (Lagarde 2012), or not";
+            float mirror_x(-2.5, 2.5, 0.25, 0.0) "the mirror's offset from the room's centre along x";
+            float mirror_z(-2.5, 2.5, 0.25, 0.0) "the mirror's offset along z";
+            choice mirror(&["sphere", "none"], 0) "the mirror sphere, or none (nothing reads the cube map: its six passes are culled)";
+        }
     }
 
     fn initial_view() -> Orbit {

@@ -72,22 +72,12 @@ impl Demo for SeparateSpecular {
     const NAME: &'static str = "separatespecular";
 
     fn knob_specs() -> Vec<KnobSpec> {
-        vec![
-            KnobSpec::choice(
-                "separate",
-                "both side by side (single sum left), or only off or on",
-                &["both", "off", "on"],
-                0,
-            ),
-            KnobSpec::choice(
-                "texture",
-                "the checker albedo, or plain white (the two versions then agree)",
-                &["on", "off"],
-                0,
-            ),
-            KnobSpec::float("exponent", "Phong exponent", 1.0, 512.0, 8.0, 40.0),
-            KnobSpec::color("specular", "highlight colour", 1.0, [0.9, 0.9, 0.9]),
-        ]
+        crate::knob_table! {
+            choice separate(&["both", "off", "on"], 0) "both side by side (single sum left), or only off or on";
+            choice texture(&["on", "off"], 0) "the checker albedo, or plain white (the two versions then agree)";
+            float exponent(1.0, 512.0, 8.0, 40.0) "Phong exponent";
+            color specular(1.0, [0.9, 0.9, 0.9]) "highlight colour";
+        }
     }
 
     fn initial_view() -> Orbit {

@@ -114,39 +114,14 @@ impl Demo for TextureDemo {
     const NAME: &'static str = "texture";
 
     fn knob_specs() -> Vec<KnobSpec> {
-        vec![
-            KnobSpec::choice(
-                "mode",
-                "the texel sent straight to the framebuffer, or used as the diffuse colour",
-                &["unlit", "diffuse"],
-                0,
-            ),
-            KnobSpec::choice(
-                "filter",
-                "texel filtering: nearest, or bilinear (trilinear with mipmaps)",
-                &["nearest", "linear"],
-                1,
-            ),
-            KnobSpec::choice(
-                "mipmaps",
-                "read the mip chain (on) or level 0 only, which aliases far away (off)",
-                &["on", "off"],
-                0,
-            ),
-            KnobSpec::choice(
-                "wrap",
-                "what lies outside [0, 1]: tiles, the edge texels, mirrored tiles",
-                &["repeat", "clamp", "mirror"],
-                0,
-            ),
-            KnobSpec::float("tiling", "how many times the texture repeats across the plane", 0.5, 64.0, 2.0, 32.0),
-            KnobSpec::choice(
-                "pattern",
-                "the texture: a checker, a grid of lines, or bricks",
-                &["checker", "grid", "brick"],
-                0,
-            ),
-        ]
+        crate::knob_table! {
+            choice mode(&["unlit", "diffuse"], 0) "the texel sent straight to the framebuffer, or used as the diffuse colour";
+            choice filter(&["nearest", "linear"], 1) "texel filtering: nearest, or bilinear (trilinear with mipmaps)";
+            choice mipmaps(&["on", "off"], 0) "read the mip chain (on) or level 0 only, which aliases far away (off)";
+            choice wrap(&["repeat", "clamp", "mirror"], 0) "what lies outside [0, 1]: tiles, the edge texels, mirrored tiles";
+            float tiling(0.5, 64.0, 2.0, 32.0) "how many times the texture repeats across the plane";
+            choice pattern(&["checker", "grid", "brick"], 0) "the texture: a checker, a grid of lines, or bricks";
+        }
     }
 
     fn initial_view() -> Orbit {

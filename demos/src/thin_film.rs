@@ -82,35 +82,16 @@ impl Demo for GlslThinFilm {
     const NAME: &'static str = "glslthinfilm";
 
     fn knob_specs() -> Vec<KnobSpec> {
-        vec![
-            KnobSpec::float(
-                "thickness",
-                "film thickness in nm (the original's 0 to 0.25 was in micrometres)",
-                0.0,
-                2000.0,
-                20.0,
-                380.0,
-            ),
-            KnobSpec::choice(
-                "method",
-                "one wavelength per channel, N wavelengths with the CIE functions, or the original's fringe texture",
-                &["rgb", "spectral", "texture"],
-                1,
-            ),
-            KnobSpec::int("wavelengths", "wavelength count of the spectral method", 1, 128, 32),
-            KnobSpec::float("n_film", "film index: 1.33 soap water, 1.47 oil", 1.0, 2.5, 0.01, 1.33),
-            KnobSpec::float(
-                "n_substrate",
-                "index behind the film: 1.0 air (a bubble), 1.33 water",
-                1.0,
-                2.5,
-                0.01,
-                1.0,
-            ),
-            KnobSpec::float("exponent", "specular exponent of the light's highlight", 1.0, 512.0, 8.0, 64.0),
-            KnobSpec::color("color", "surface colour under the film", 1.0, [0.0, 0.0, 0.0]),
-            KnobSpec::color("sky", "colour of the surroundings the film reflects", 1.0, [0.55, 0.6, 0.7]),
-        ]
+        crate::knob_table! {
+            float thickness(0.0, 2000.0, 20.0, 380.0) "film thickness in nm (the original's 0 to 0.25 was in micrometres)";
+            choice method(&["rgb", "spectral", "texture"], 1) "one wavelength per channel, N wavelengths with the CIE functions, or the original's fringe texture";
+            int wavelengths(1, 128, 32) "wavelength count of the spectral method";
+            float n_film(1.0, 2.5, 0.01, 1.33) "film index: 1.33 soap water, 1.47 oil";
+            float n_substrate(1.0, 2.5, 0.01, 1.0) "index behind the film: 1.0 air (a bubble), 1.33 water";
+            float exponent(1.0, 512.0, 8.0, 64.0) "specular exponent of the light's highlight";
+            color color(1.0, [0.0, 0.0, 0.0]) "surface colour under the film";
+            color sky(1.0, [0.55, 0.6, 0.7]) "colour of the surroundings the film reflects";
+        }
     }
 
     fn initial_view() -> Orbit {
