@@ -30,9 +30,28 @@ pub struct QualitySpace {
 impl QualitySpace {
     /// A space from one line of space-separated `knob=value` per candidate.
     pub fn from_lines(lines: &[&str], error: &'static str) -> Self {
-        let candidates = lines.iter().map(|l| l.split_whitespace().map(String::from).collect()).collect();
+        let candidates = lines.iter().map(|l| setting(l)).collect();
         Self { candidates, error }
     }
+
+    /// Every combination of one setting from each axis, the last axis
+    /// varying fastest: a sweep of knobs that do not depend on each other.
+    /// A setting is a line of space-separated `knob=value`, as in
+    /// [`QualitySpace::from_lines`] (an empty one sets nothing).
+    pub fn grid(axes: &[&[&str]], error: &'static str) -> Self {
+        let mut candidates = vec![Vec::new()];
+        for axis in axes {
+            candidates = (candidates.into_iter())
+                .flat_map(|c: Vec<String>| axis.iter().map(move |v| [c.clone(), setting(v)].concat()))
+                .collect();
+        }
+        Self { candidates, error }
+    }
+}
+
+/// The `knob=value` assignments of a line.
+fn setting(line: &str) -> Vec<String> {
+    line.split_whitespace().map(String::from).collect()
 }
 
 /// Timing rounds per candidate: 9 is the fewest for which the interval

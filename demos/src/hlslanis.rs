@@ -123,7 +123,7 @@ impl Demo for HlslAnis {
         timer: &mut PassTimer,
     ) -> Result<(), DemoError> {
         self.view.prepare(ctx, camera)?;
-        self.lut.bind(ctx, &mut self.view, &self.wanted, |&TableKey { size, exponent }| {
+        self.lut.bind(ctx, &mut self.view.renderer, &self.wanted, |&TableKey { size, exponent }| {
             Ok(GpuTexture::from_lut(ctx, "aniso lookup table", &aniso_lut_table(size, exponent))?)
         })?;
         self.view.encode(target, encoder, timer)

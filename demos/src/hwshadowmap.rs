@@ -9,22 +9,20 @@
 //! that need no map (the unshadowed camera, the light's own view) do not
 //! declare it, so the depth pass does not run for them.
 
+use crate::view::KnobTexture;
 use crate::{Demo, DemoError, FrameTarget, KnobSpec, Knobs, Orbit, ProjectorDemo, QualitySpace};
 use glam::{DVec3, Mat4, Vec3};
 use lucent_gpu::{
-    DEPTH_FORMAT, DepthBias, DepthMapView, ForwardRenderer, GpuContext, GpuTexture, PassTimer, ShadowMaps, ShadowPass,
-    TextureSlot, wgpu,
+    DepthBias, ForwardRenderer, GpuContext, GpuTexture, MapSettings, PassTimer, ShadowFrame, ShadowView, TextureSlot,
+    wgpu,
 };
-use lucent_graph::{Access, Executor, FrameGraph, PassStatus, Plan, Sub, TextureDesc};
-use lucent_light::{
-    Material, Model, SHADOW_BIAS_ADAPTIVE, SHADOW_BIAS_CONSTANT, SHADOW_BIAS_NORMAL_OFFSET, SHADOW_BIAS_SLOPE,
-    SHADOW_FILTER_HARDWARE, SHADOW_FILTER_NONE, SHADOW_FILTER_PCF, SHADOW_FILTER_PCSS, SHADOW_FILTER_VSM,
-    SHADOWED_VISIBILITY,
-};
-use lucent_projector::{Lens, Projector};
+use lucent_light::{Material, Model, SHADOWED_VISIBILITY};
+use lucent_light::{SHADOW_BIAS_ADAPTIVE as ADAPTIVE, SHADOW_BIAS_CONSTANT as CONSTANT, SHADOW_BIAS_NORMAL_OFFSET};
+use lucent_light::{SHADOW_BIAS_SLOPE, SHADOW_FILTER_HARDWARE, SHADOW_FILTER_NONE, SHADOW_FILTER_PCF as PCF};
+use lucent_light::{SHADOW_FILTER_PCSS, SHADOW_FILTER_VSM};
+use lucent_projector::{Projector, ProjectorError};
 use lucent_scene::{Camera, Mesh, Object, Scene, ShadowLight, Slide, Surface, WorldLight};
 use lucent_texture::SamplerPreset;
-use std::cell::RefCell;
 
 /// Where the spot light aims.
 pub const SHADOW_TARGET: Vec3 = Vec3::new(0.0, 0.3, 0.0);
@@ -36,43 +34,33 @@ pub const FIXED_NEAR: f32 = 0.5;
 /// See [`FIXED_NEAR`].
 pub const FIXED_FAR: f32 = 5.0;
 
-/// The spot-lit scene, its depth pass and its views.
+/// The spot-lit scene and its shadow-mapped frame.
 pub struct HwShadowMap {
     renderer: ForwardRenderer,
     scene: Scene,
-    shadow: ShadowPass,
-    depth_view: DepthMapView,
-    executor: Executor,
-    /// The map and moments as the eye pass reads them, bound once.
-    maps: ShadowMaps,
+    /// The depth pass, the map it keeps and the eye pass.
+    pub frame: ShadowFrame,
     knobs: Knobs,
-    /// The slide uploaded for the `slide` knob, re-uploaded when it changes.
-    slide: Option<(GpuTexture, &'static str)>,
-    /// How many frames drew the depth pass.
-    pub shadow_draws: u64,
-    frames: u64,
-    /// The plan of the last frame (what ran, what was skipped or culled).
-    pub last_plan: Option<Plan>,
+    /// The slide for the `slide` knob, made again when it changes.
+    slide: KnobTexture<&'static str>,
 }
 
-/// The filter knob's choices and their `(filter, kernel)`.
-pub const FILTERS: [(&str, u32, u32); 7] = [
-    ("none", SHADOW_FILTER_NONE, 1),
-    ("hardware", SHADOW_FILTER_HARDWARE, 1),
-    ("pcf3", SHADOW_FILTER_PCF, 3),
-    ("pcf5", SHADOW_FILTER_PCF, 5),
-    ("pcf7", SHADOW_FILTER_PCF, 7),
-    ("pcss", SHADOW_FILTER_PCSS, 7),
-    ("vsm", SHADOW_FILTER_VSM, 1),
+/// The filter knob's choices, and each one's `(filter, kernel)` in [`FILTER_MODES`].
+pub const FILTERS: [&str; 7] = ["none", "hardware", "pcf3", "pcf5", "pcf7", "pcss", "vsm"];
+/// See [`FILTERS`].
+pub const FILTER_MODES: [(u32, u32); 7] = [
+    (SHADOW_FILTER_NONE, 1),
+    (SHADOW_FILTER_HARDWARE, 1),
+    (PCF, 3),
+    (PCF, 5),
+    (PCF, 7),
+    (SHADOW_FILTER_PCSS, 7),
+    (SHADOW_FILTER_VSM, 1),
 ];
-
-/// The bias knob's choices and their schemes.
-pub const BIASES: [(&str, u32); 4] = [
-    ("constant", SHADOW_BIAS_CONSTANT),
-    ("slope", SHADOW_BIAS_SLOPE),
-    ("normal_offset", SHADOW_BIAS_NORMAL_OFFSET),
-    ("adaptive", SHADOW_BIAS_ADAPTIVE),
-];
+/// The bias knob's choices, and each one's scheme in [`BIAS_SCHEMES`].
+pub const BIASES: [&str; 4] = ["constant", "slope", "normal_offset", "adaptive"];
+/// See [`BIASES`].
+pub const BIAS_SCHEMES: [u32; 4] = [CONSTANT, SHADOW_BIAS_SLOPE, SHADOW_BIAS_NORMAL_OFFSET, ADAPTIVE];
 
 impl HwShadowMap {
     /// The light's position for the `elevation` (degrees) and `distance` knobs.
@@ -89,48 +77,35 @@ impl HwShadowMap {
     /// near plane pulled in to far / `far_over_near`, which spends the depth
     /// buffer's precision near the light where nothing is.
     pub fn projector(knobs: &Knobs, scene: &Scene) -> Result<Projector, DemoError> {
-        let position = Self::light_position(knobs);
         // Straight down, the up vector must not be the view direction.
         let up = if knobs.float("elevation") > 89.0 { Vec3::Z } else { Vec3::Y };
-        let fov = (knobs.float("fov") as f32).to_radians();
-        let fail = |e: lucent_projector::ProjectorError| {
-            DemoError::Usage(format!("{e} (knobs elevation, distance, fov, fit)"))
-        };
+        let (position, fov) = (Self::light_position(knobs), (knobs.float("fov") as f32).to_radians());
+        let fail = |e: ProjectorError| DemoError::Usage(format!("{e} (knobs elevation, distance, fov, fit)"));
         let spot =
             Projector::perspective(position, SHADOW_TARGET, up, fov, 1.0, FIXED_NEAR, FIXED_FAR).map_err(fail)?;
-        if knobs.choice("fit") == "fixed" {
-            return Ok(spot);
+        let fitted = || spot.with_fitted_depth(&scene.world_vertices()).map_err(fail);
+        match knobs.choice("fit") {
+            "fixed" => Ok(spot),
+            "ratio" => fitted()?.with_depth_ratio(knobs.float("far_over_near") as f32).map_err(fail),
+            _ => fitted(),
         }
-        let fitted = spot.with_fitted_depth(&scene.world_vertices()).map_err(fail)?;
-        if knobs.choice("fit") == "ratio" {
-            let (_, far) = fitted.lens().depth_range();
-            let near = far / knobs.float("far_over_near") as f32;
-            return Projector::perspective(position, SHADOW_TARGET, up, fov, 1.0, near, far).map_err(fail);
-        }
-        Ok(fitted)
     }
 
     /// The [`ShadowLight`] the knobs describe for `scene`.
     pub fn shadow_light(knobs: &Knobs, scene: &Scene) -> Result<ShadowLight, DemoError> {
-        let (_, filter, kernel) = FILTERS.iter().find(|f| f.0 == knobs.choice("filter")).copied().expect("a choice");
-        let (_, scheme) = BIASES.iter().find(|b| b.0 == knobs.choice("bias")).copied().expect("a choice");
+        let index = |names: &[&str], knob| names.iter().position(|n| *n == knobs.choice(knob)).expect("a choice");
+        let (filter, kernel) = FILTER_MODES[index(&FILTERS, "filter")];
+        let scheme = BIAS_SCHEMES[index(&BIASES, "bias")];
         let bias = match scheme {
-            SHADOW_BIAS_CONSTANT => knobs.float("constant_bias"),
+            CONSTANT => knobs.float("constant_bias"),
             SHADOW_BIAS_NORMAL_OFFSET => knobs.float("normal_offset"),
-            SHADOW_BIAS_ADAPTIVE => knobs.float("adaptive_epsilon"),
+            ADAPTIVE => knobs.float("adaptive_epsilon"),
             _ => 0.0,
         };
-        Ok(ShadowLight {
-            projector: Self::projector(knobs, scene)?,
-            size: knobs.int("map_size") as u32,
-            filter,
-            kernel,
-            scheme,
-            bias,
-            light_radius: knobs.float("light_radius"),
-            depth_test: knobs.choice("view") != "camera",
-            bleed_reduction: knobs.float("vsm_bleed"),
-        })
+        let (projector, size) = (Self::projector(knobs, scene)?, knobs.int("map_size") as u32);
+        let (light_radius, bleed_reduction) = (knobs.float("light_radius"), knobs.float("vsm_bleed"));
+        let depth_test = knobs.choice("view") != "camera";
+        Ok(ShadowLight { projector, size, filter, kernel, scheme, bias, light_radius, depth_test, bleed_reduction })
     }
 
     /// The hardware bias the map is drawn with: the `slope` scheme's
@@ -184,28 +159,10 @@ impl Demo for HwShadowMap {
     const NAME: &'static str = "hwshadowmap";
 
     fn knob_specs() -> Vec<KnobSpec> {
-        const FILTER_NAMES: [&str; FILTERS.len()] = {
-            let mut names = [""; FILTERS.len()];
-            let mut i = 0;
-            while i < FILTERS.len() {
-                names[i] = FILTERS[i].0;
-                i += 1;
-            }
-            names
-        };
-        const BIAS_NAMES: [&str; BIASES.len()] = {
-            let mut names = [""; BIASES.len()];
-            let mut i = 0;
-            while i < BIASES.len() {
-                names[i] = BIASES[i].0;
-                i += 1;
-            }
-            names
-        };
         crate::knob_table! {
             int map_size(64, 4096, 1024) "shadow map texels per side";
-            choice filter(&FILTER_NAMES, 2) "none (one texel), hardware 2x2 compare, NxN PCF, PCSS sized by the light's radius, or VSM (prefiltered moments)";
-            choice bias(&BIAS_NAMES, 1) "constant (world units), slope (the hardware's polygon offset), normal_offset (texels), adaptive (receiver plane)";
+            choice filter(&FILTERS, 2) "none (one texel), hardware 2x2 compare, NxN PCF, PCSS sized by the light's radius, or VSM (prefiltered moments)";
+            choice bias(&BIASES, 1) "constant (world units), slope (the hardware's polygon offset), normal_offset (texels), adaptive (receiver plane)";
             float constant_bias(0.0, 1.0, 0.005, 0.05) "the constant scheme's offset towards the light, world units";
             float slope_scale(0.0, 20.0, 0.5, 2.5) "the slope scheme's factor on the depth slope per texel";
             int slope_units(0, 100_000, 10) "the slope scheme's constant, in the depth format's smallest steps";
@@ -231,19 +188,12 @@ impl Demo for HwShadowMap {
 
     /// Map size, filter and bias scheme: the hard-shadow chart's settings.
     fn quality_space(_knobs: &Knobs) -> Option<QualitySpace> {
-        let mut candidates = Vec::new();
-        for bias in ["slope", "adaptive"] {
-            for size in [256, 512, 1024, 2048] {
-                for filter in ["none", "hardware", "pcf3", "pcf5", "vsm"] {
-                    candidates.push(vec![
-                        format!("map_size={size}"),
-                        format!("filter={filter}"),
-                        format!("bias={bias}"),
-                    ]);
-                }
-            }
-        }
-        Some(QualitySpace { candidates, error: "the fraction of lit receivers in the wrong shadow state" })
+        let axes: [&[&str]; 3] = [
+            &["bias=slope", "bias=adaptive"],
+            &["map_size=256", "map_size=512", "map_size=1024", "map_size=2048"],
+            &["filter=none", "filter=hardware", "filter=pcf3", "filter=pcf5", "filter=vsm"],
+        ];
+        Some(QualitySpace::grid(&axes, "the fraction of lit receivers in the wrong shadow state"))
     }
 
     fn quality_errors(ctx: &GpuContext, base: &Knobs, candidates: &[Knobs]) -> Result<Vec<f64>, DemoError> {
@@ -251,19 +201,9 @@ impl Demo for HwShadowMap {
     }
 
     fn new(ctx: &GpuContext, format: wgpu::TextureFormat, knobs: &Knobs) -> Result<Self, DemoError> {
-        Ok(Self {
-            renderer: ForwardRenderer::new(ctx, format),
-            scene: Self::scene(knobs)?,
-            shadow: ShadowPass::new(ctx),
-            depth_view: DepthMapView::new(ctx, format)?,
-            executor: Executor::new(),
-            maps: ShadowMaps::new(ctx)?,
-            knobs: knobs.clone(),
-            slide: None,
-            shadow_draws: 0,
-            frames: 0,
-            last_plan: None,
-        })
+        let (renderer, scene, frame) =
+            (ForwardRenderer::new(ctx, format), Self::scene(knobs)?, ShadowFrame::new(ctx, format)?);
+        Ok(Self { renderer, scene, frame, knobs: knobs.clone(), slide: KnobTexture::new(TextureSlot::Albedo) })
     }
 
     fn knobs_changed(&mut self, knobs: &mut Knobs) -> Result<(), DemoError> {
@@ -275,20 +215,15 @@ impl Demo for HwShadowMap {
     }
 
     fn submitted(&mut self) {
-        self.executor.submitted();
+        self.frame.submitted();
     }
 
     fn passes(&self) -> Vec<&'static str> {
-        match self.knobs.choice("view") {
-            "camera" | "light" => vec!["eye"],
-            "depth" => vec!["shadow map", "depth view"],
-            _ if !self.scene.may_cast_shadows() => vec!["eye"],
-            _ => vec!["shadow map", "eye"],
-        }
+        self.view().passes(&self.scene)
     }
 
     fn report(&self) -> Option<String> {
-        Some(format!("the depth pass ran in {} of {} frames", self.shadow_draws, self.frames))
+        Some(format!("the depth pass ran in {} of {} frames", self.frame.map_draws, self.frame.frames))
     }
 
     fn render(
@@ -299,131 +234,34 @@ impl Demo for HwShadowMap {
         encoder: &mut wgpu::CommandEncoder,
         timer: &mut PassTimer,
     ) -> Result<(), DemoError> {
-        let view = self.knobs.choice("view");
-        let light = self.scene.shadow.expect("the scene has its shadow light");
-        self.scene.camera =
-            if view == "light" { Camera::at_projector(&light.projector, target.aspect()) } else { *camera };
-        let eye_view = self.renderer.prepare(ctx, &self.scene)?;
-        let wanted = self.knobs.choice("slide");
-        if wanted != "none" && self.slide.as_ref().is_none_or(|(_, made)| *made != wanted) {
-            let texture =
-                GpuTexture::from_texture2d(ctx, &ProjectorDemo::slide(wanted)?, &SamplerPreset::LINEAR_CLAMP)?;
-            for i in 0..self.scene.objects.len() {
-                self.renderer.set_texture(ctx, i, TextureSlot::Albedo, &texture)?;
-            }
-            self.slide = Some((texture, wanted));
-        }
-        let light_vp = light.projector.view_projection();
-        let bias = Self::depth_bias(&self.knobs);
-        // The depth view shows the map whatever it holds; the lit views need
-        // it only if something can cast a shadow (not a floor on its own).
-        let needs_map = match view {
-            "depth" => true,
-            "shadowed" | "visibility" => self.scene.may_cast_shadows(),
-            _ => false,
-        };
-        if !needs_map {
-            self.maps.bind(ctx, &mut self.renderer, None, None)?;
-        }
-        let vsm = light.filter == SHADOW_FILTER_VSM && view != "depth";
-        let blur = self.knobs.int("vsm_blur") as u32;
-        if needs_map {
-            self.shadow.prepare(ctx, &self.scene, &light.projector, bias, vsm)?;
-        }
-        let size = light.size;
+        let (light, size) = (self.scene.shadow.expect("the scene has its shadow light"), self.knobs.int("map_size"));
         let max = ctx.device.limits().max_texture_dimension_2d;
-        if size > max {
+        if size > i64::from(max) {
             return Err(DemoError::Usage(format!("knob map_size = {size} exceeds this device's {max}; lower it")));
         }
-        let variant = if vsm { 1 + (u64::from(blur) << 8) } else { 0 };
-        let key = ShadowPass::content_key(&self.scene, light_vp, bias, size, variant);
-        let timer = &RefCell::new(timer);
-        // The depth pass reads the renderer's meshes, the eye pass binds the
-        // map to it; the graph runs them one after the other.
-        let renderer = &RefCell::new(&mut self.renderer);
-        let (scene, shadow, depth_view) = (&self.scene, &self.shadow, &self.depth_view);
-        let maps = &RefCell::new(&mut self.maps);
-        let (near, far) = light.projector.lens().depth_range();
-        let perspective = matches!(light.projector.lens(), Lens::Perspective { .. });
-        let mut g = FrameGraph::new();
-        let screen =
-            g.external("screen", TextureDesc::d2(target.size.0, target.size.1, target.format), target.color.clone());
-        let map = needs_map.then(|| g.persistent("shadow map", TextureDesc::d2(size, size, DEPTH_FORMAT), key));
-        let moments = (needs_map && vsm && view != "depth")
-            .then(|| g.persistent("shadow moments", TextureDesc::d2(size, size, lucent_gpu::MOMENTS_FORMAT), key));
-        if let Some(map) = map {
-            let mut pass = g.pass("shadow map").write(map, Sub::All, Access::Depth);
-            if let Some(moments) = moments {
-                // The blur reads it too; the eye pass's read gives it that usage.
-                pass = pass.write(moments, Sub::All, Access::Color);
-            }
-            pass.record(move |pc| {
-                let depth = pc.view(map, Sub::All)?.clone();
-                let moments = match moments {
-                    Some(m) => Some((pc.texture(m)?.clone(), pc.view(m, Sub::All)?.clone())),
-                    None => None,
-                };
-                let mut t = timer.borrow_mut();
-                let writes = t.pass("shadow map");
-                maps.borrow_mut().encode(
-                    ctx,
-                    pc.encoder,
-                    shadow,
-                    scene,
-                    &renderer.borrow(),
-                    &depth,
-                    moments,
-                    blur,
-                    writes,
-                )?;
-                Ok(())
-            });
+        let from_light = self.knobs.choice("view") == "light";
+        self.scene.camera = if from_light { Camera::at_projector(&light.projector, target.aspect()) } else { *camera };
+        let eye = self.renderer.prepare(ctx, &self.scene)?;
+        let slide = self.knobs.choice("slide");
+        if slide != "none" {
+            self.slide.bind(ctx, &mut self.renderer, &slide, |name| {
+                Ok(GpuTexture::from_texture2d(ctx, &ProjectorDemo::slide(name)?, &SamplerPreset::LINEAR_CLAMP)?)
+            })?;
         }
-        if view == "depth" {
-            let map = map.expect("declared for the depth view");
-            g.pass("depth view").read(map, Sub::All, Access::Sampled).write(screen, Sub::All, Access::Color).record(
-                move |pc| {
-                    let view = pc.view(map, Sub::All)?.clone();
-                    let mut t = timer.borrow_mut();
-                    let side = target.size.0.min(target.size.1);
-                    depth_view.encode(
-                        ctx,
-                        pc.encoder,
-                        &view,
-                        (near, far, perspective),
-                        target.color,
-                        side,
-                        t.pass("depth view"),
-                    );
-                    Ok(())
-                },
-            );
-        } else {
-            let mut eye = g.pass("eye");
-            if let Some(map) = map {
-                eye = eye.read(map, Sub::All, Access::Sampled);
-            }
-            if let Some(moments) = moments {
-                eye = eye.read(moments, Sub::All, Access::Sampled);
-            }
-            eye.write(screen, Sub::All, Access::Color).record(move |pc| {
-                let mut renderer = renderer.borrow_mut();
-                let sampled = |id| -> Result<_, lucent_graph::GraphError> {
-                    Ok((pc.texture(id)?.clone(), pc.view(id, Sub::All)?.clone()))
-                };
-                let (map, moments) = (map.map(sampled).transpose()?, moments.map(sampled).transpose()?);
-                maps.borrow_mut().bind(ctx, &mut renderer, map, moments)?;
-                let mut t = timer.borrow_mut();
-                renderer.encode(&eye_view, pc.encoder, target.color, target.depth, t.pass("eye"))?;
-                Ok(())
-            });
-        }
-        let plan = self.executor.run(g, &ctx.device, &ctx.queue, encoder)?;
-        if needs_map && plan.passes[0].status == PassStatus::Run {
-            self.shadow_draws += 1;
-        }
-        self.frames += 1;
-        self.last_plan = Some(plan);
+        let settings = MapSettings { bias: Self::depth_bias(&self.knobs), vsm_blur: self.knobs.int("vsm_blur") as u32 };
+        let view = self.view();
+        self.frame.encode(ctx, &mut self.renderer, &self.scene, &eye, view, settings, target, encoder, timer)?;
         Ok(())
+    }
+}
+
+impl HwShadowMap {
+    /// What the `view` knob shows of the frame.
+    fn view(&self) -> ShadowView {
+        match self.knobs.choice("view") {
+            "depth" => ShadowView::DepthMap,
+            "camera" | "light" => ShadowView::Unshadowed,
+            _ => ShadowView::Shadowed,
+        }
     }
 }

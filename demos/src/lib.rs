@@ -57,6 +57,8 @@ pub use hwshadowmap::{BIASES, FILTERS, FIXED_FAR, FIXED_NEAR, HwShadowMap, SHADO
 pub use knobs::{KnobKind, KnobSpec, KnobValue, Knobs};
 pub use lit::{Diffuse, DiffuseRecipe, LitDemo, LitRecipe, Shiny, ShinyRecipe};
 pub use lucent_eval::FrameTimes;
+/// Where a frame is drawn (lucent-gpu's, so the library's frames take it).
+pub use lucent_gpu::FrameTarget;
 pub use lucent_scene::Orbit;
 pub use material::{ChartEntry, MaterialChart};
 pub use normal_map::NormalMap;
@@ -64,8 +66,8 @@ pub use pbuffer::PbufferToTexture;
 pub use projector::ProjectorDemo;
 pub use reflection::{Reflection, Update, WALL_COLORS, reflection_mirror_radius};
 pub use reflection_truth::{
-    REFLECTION_FRAMES, masked_flip, reflection_camera, reflection_error, reflection_frame_errors, sphere_mask,
-    traced_reflection, traced_reflection_at,
+    REFLECTION_FRAMES, masked_flip, reflection_camera, reflection_error, reflection_frame_errors,
+    reflection_quality_cost, reflection_quality_errors, sphere_mask, traced_reflection, traced_reflection_at,
 };
 pub use separate_specular::SeparateSpecular;
 pub use shadow_truth::{QUALITY_SIZE, shadow_visibility, traced_shadow_visibility, wrong_shadow_fractions};
@@ -80,25 +82,6 @@ use lucent_scene::Camera;
 /// The demo catalog: `name<TAB>lecture alias<TAB>one-line description`.
 /// `cargo xtask list` prints it and a test checks it against the binaries.
 pub const CATALOG: &str = include_str!("../catalog.tsv");
-
-/// Where a frame is drawn.
-pub struct FrameTarget<'a> {
-    /// Colour attachment.
-    pub color: &'a wgpu::TextureView,
-    /// Its format.
-    pub format: wgpu::TextureFormat,
-    /// Depth attachment of the same size.
-    pub depth: &'a wgpu::TextureView,
-    /// Width and height in pixels.
-    pub size: (u32, u32),
-}
-
-impl FrameTarget<'_> {
-    /// Width over height.
-    pub fn aspect(&self) -> f32 {
-        self.size.0 as f32 / self.size.1 as f32
-    }
-}
 
 /// One lecture demo.
 pub trait Demo: Sized + 'static {

@@ -146,7 +146,7 @@ impl Demo for ProjectorDemo {
         timer: &mut PassTimer,
     ) -> Result<(), DemoError> {
         self.view.prepare(ctx, camera)?;
-        self.slide.bind(ctx, &mut self.view, &self.wanted, |name| {
+        self.slide.bind(ctx, &mut self.view.renderer, &self.wanted, |name| {
             Ok(GpuTexture::from_texture2d(ctx, &Self::slide(name)?, &SamplerPreset::LINEAR_CLAMP)?)
         })?;
         self.view.encode(target, encoder, timer)

@@ -7,23 +7,17 @@
 //! policy: every frame, every Nth frame, or only when something moved. A
 //! box proxy (the room's walls) can correct the lookup for parallax.
 
-use crate::{Demo, DemoError, FrameTarget, KnobSpec, Knobs, Orbit};
+use crate::{Demo, DemoError, FrameTarget, KnobSpec, Knobs, Orbit, QualitySpace};
 use glam::{DVec3, Mat4, Quat, Vec3};
-use lucent_gpu::{
-    CUBE_FACE_PASSES, CubeCapture, DEPTH_FORMAT, ForwardRenderer, GpuContext, GpuTexture, PassTimer, TextureSlot, wgpu,
-};
-use lucent_graph::{Access, Executor, FrameGraph, PassStatus, Plan, Sub, TextureDesc};
+use lucent_gpu::{CubeCapture, CubeFaces, ForwardRenderer, GpuContext, PassTimer, ReflectionFrame, wgpu};
 use lucent_light::{ENV_FRAME_WORLD, EnvironmentProxy, Material, Model};
 use lucent_scene::{Camera, Mesh, MeshId, Object, Scene, Surface, WorldLight};
-use std::cell::RefCell;
 
 /// Half the room's side: the walls are at +-ROOM.
 pub const ROOM: f32 = 4.0;
 /// The mirror sphere's radius.
 pub const MIRROR_RADIUS: f32 = 0.8;
 const CUBE_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8UnormSrgb;
-/// The main pass's view of the renderer (the faces are views 0 to 5).
-const MAIN_VIEW: usize = 6;
 
 /// The mirror sphere's radius (for tools that mask it).
 pub fn reflection_mirror_radius() -> f32 {
@@ -49,19 +43,14 @@ pub struct Reflection {
     /// The room the faces see (made once; poses are updated in place).
     room: Scene,
     scene: Scene,
-    executor: Executor,
-    /// How the main pass samples the cube map (made once).
-    sampler: wgpu::Sampler,
+    /// The face passes, the main pass and the cube they keep.
+    pub frame: ReflectionFrame,
     face_size: u32,
     update: Update,
     animate: bool,
     parallax: bool,
     mirror_at: Vec3,
-    frame: u64,
-    /// Cube-face passes run on each frame drawn so far.
-    pub face_passes: Vec<usize>,
-    /// The plan of the last frame (what ran, what was skipped or culled).
-    pub last_plan: Option<Plan>,
+    frames: u64,
 }
 
 /// The walls' colours, by the cube face that looks at them (+X, -X, +Y,
@@ -156,7 +145,7 @@ impl Reflection {
     }
 
     fn time(&self) -> f32 {
-        if self.animate { Self::time_of_frame(self.frame) } else { 0.0 }
+        if self.animate { Self::time_of_frame(self.frames) } else { 0.0 }
     }
 
     /// The room's time at frame `frame` of an animated run (the first is 0).
@@ -167,8 +156,8 @@ impl Reflection {
     /// The cube map's key: what the faces would show, by the update policy.
     fn cube_key(&self) -> u64 {
         let pose = match self.update {
-            Update::EveryFrame => self.frame,
-            Update::EveryNth(n) => self.frame / n.max(1),
+            Update::EveryFrame => self.frames,
+            Update::EveryNth(n) => self.frames / n.max(1),
             // Only the room's motion changes the faces.
             Update::OnChange => self.time().to_bits().into(),
         };
@@ -202,62 +191,27 @@ impl Demo for Reflection {
     /// 4th or 8th), whose error is temporal: each setting is judged over
     /// [`crate::REFLECTION_FRAMES`] frames against the room traced at each,
     /// and costed per frame on average (a skipped capture costs nothing).
-    fn quality_space(knobs: &Knobs) -> Option<crate::QualitySpace> {
-        let mut candidates = Vec::new();
-        let moving = knobs.boolean("animate");
-        let (sizes, updates): (&[u32], &[u32]) =
-            if moving { (&[64, 128, 256, 512], &[1, 2, 4, 8]) } else { (&[32, 64, 128, 256, 512, 1024], &[]) };
-        for parallax in ["off", "box"] {
-            for size in sizes {
-                let base = vec![format!("face_size={size}"), format!("parallax={parallax}")];
-                if updates.is_empty() {
-                    candidates.push(base.clone());
-                }
-                for n in updates {
-                    let mut c = base.clone();
-                    c.extend(match n {
-                        1 => vec!["update=every-frame".to_string()],
-                        n => vec!["update=every-n".to_string(), format!("update_every={n}")],
-                    });
-                    candidates.push(c);
-                }
-            }
-        }
-        let error = if moving {
-            "FLIP mean over the mirror against the traced room, over 8 frames of its motion"
-        } else {
-            "FLIP mean over the mirror against the traced room"
-        };
-        Some(crate::QualitySpace { candidates, error })
+    fn quality_space(knobs: &Knobs) -> Option<QualitySpace> {
+        let parallax: &[&str] = &["parallax=off", "parallax=box"];
+        let sizes =
+            ["face_size=32", "face_size=64", "face_size=128", "face_size=256", "face_size=512", "face_size=1024"];
+        let every = ["update=every-frame", "update=every-n update_every=2", "update=every-n update_every=4"];
+        let updates = [every.as_slice(), &["update=every-n update_every=8"]].concat();
+        Some(match knobs.boolean("animate") {
+            true => QualitySpace::grid(
+                &[parallax, &sizes[1..5], &updates],
+                "FLIP mean over the mirror against the traced room, over 8 frames of its motion",
+            ),
+            false => QualitySpace::grid(&[parallax, &sizes], "FLIP mean over the mirror against the traced room"),
+        })
     }
 
     fn quality_errors(ctx: &GpuContext, base: &Knobs, candidates: &[Knobs]) -> Result<Vec<f64>, DemoError> {
-        if !base.boolean("animate") {
-            let traced = crate::traced_reflection(base, crate::QUALITY_SIZE)?;
-            return candidates.iter().map(|k| crate::reflection_error(ctx, k, &traced)).collect();
-        }
-        let traced: Vec<_> = (0..u64::from(crate::REFLECTION_FRAMES))
-            .map(|k| crate::traced_reflection_at(base, crate::QUALITY_SIZE, k))
-            .collect::<Result<_, _>>()?;
-        candidates
-            .iter()
-            .map(|k| {
-                let errors = crate::reflection_frame_errors(ctx, k, &traced)?;
-                Ok(errors.iter().sum::<f64>() / errors.len().max(1) as f64)
-            })
-            .collect()
+        crate::reflection_quality_errors(ctx, base, candidates)
     }
 
-    /// In a moving room, the mean per frame over a whole update cycle
-    /// after the first frame (which always captures): a capture every Nth
-    /// frame costs a frame an Nth of it. In a still room the default.
     fn quality_cost(ctx: &GpuContext, knobs: &Knobs, size: (u32, u32)) -> Result<f64, DemoError> {
-        if !knobs.boolean("animate") {
-            return crate::auto::frame_ms::<Self>(ctx, knobs, size);
-        }
-        let (_, times, passes) = crate::render_image::<Self>(ctx, knobs, size, crate::REFLECTION_FRAMES + 1)?;
-        let gpu: Option<f64> = passes.iter().map(|p| times.pass_mean_per_frame_ms(p)).sum();
-        gpu.or_else(|| times.median_ms()).ok_or_else(|| DemoError::Usage("no frame time was measured".into()))
+        crate::reflection_quality_cost(ctx, knobs, size)
     }
 
     fn new(ctx: &GpuContext, format: wgpu::TextureFormat, knobs: &Knobs) -> Result<Self, DemoError> {
@@ -265,20 +219,13 @@ impl Demo for Reflection {
             renderer: ForwardRenderer::new(ctx, format),
             room: Self::room(0.0),
             scene: Self::scene(0.0, Vec3::ZERO, false),
-            executor: Executor::new(),
-            sampler: ctx.device.create_sampler(&wgpu::SamplerDescriptor {
-                mag_filter: wgpu::FilterMode::Linear,
-                min_filter: wgpu::FilterMode::Linear,
-                ..Default::default()
-            }),
+            frame: ReflectionFrame::new(ctx, CUBE_FORMAT),
             face_size: 0,
             update: Update::EveryFrame,
             animate: true,
             parallax: false,
             mirror_at: Vec3::ZERO,
-            frame: 0,
-            face_passes: Vec::new(),
-            last_plan: None,
+            frames: 0,
         };
         demo.knobs_changed(&mut knobs.clone())?;
         Ok(demo)
@@ -304,13 +251,11 @@ impl Demo for Reflection {
     }
 
     fn submitted(&mut self) {
-        self.executor.submitted();
+        self.frame.submitted();
     }
 
     fn passes(&self) -> Vec<&'static str> {
-        let mut passes = CUBE_FACE_PASSES.to_vec();
-        passes.push("main");
-        passes
+        ReflectionFrame::passes()
     }
 
     fn animating(&self) -> bool {
@@ -318,11 +263,11 @@ impl Demo for Reflection {
     }
 
     fn report(&self) -> Option<String> {
-        let first = self.face_passes.first().copied().unwrap_or(0);
-        let later: usize = self.face_passes.iter().skip(1).sum();
+        let (first, later) = self.frame.face_passes.split_first().map_or((0, &[][..]), |(f, l)| (*f, l));
+        let later_sum: usize = later.iter().sum();
         Some(format!(
-            "cube-face passes run: {first} on the first frame, {later} on the {} frames after it",
-            self.face_passes.len().saturating_sub(1)
+            "cube-face passes run: {first} on the first frame, {later_sum} on the {} frames after it",
+            later.len()
         ))
     }
 
@@ -334,71 +279,25 @@ impl Demo for Reflection {
         encoder: &mut wgpu::CommandEncoder,
         timer: &mut PassTimer,
     ) -> Result<(), DemoError> {
-        let t = self.time();
         // Only the poses change from frame to frame; meshes stay uploaded.
-        let poses = Self::moving(t);
+        let poses = Self::moving(self.time());
         for scene in [&mut self.room, &mut self.scene] {
             for (object, pose) in scene.objects[MOVING..].iter_mut().zip(poses) {
                 object.transform = pose;
             }
         }
-        let mirror = MOVING + poses.len();
-        if let Some(object) = self.scene.objects.get_mut(mirror) {
-            object.transform = Mat4::from_translation(self.mirror_at);
+        if let Some(mirror) = self.scene.objects.get_mut(MOVING + poses.len()) {
+            mirror.transform = Mat4::from_translation(self.mirror_at);
         }
-        // The cube map is read only by what looks the environment up.
-        let reads_cube = self.scene.objects.iter().any(|o| o.model.uses_environment());
         self.scene.environment_proxy = self.parallax.then(|| proxy(self.mirror_at));
         // The orbit circles the mirror, wherever it stands.
-        let mut camera = *camera;
-        camera.frame.origin += self.mirror_at;
-        self.scene.camera = camera;
-        let (size, key) = (self.face_size, self.cube_key());
+        self.scene.camera = *camera;
+        self.scene.camera.frame.origin += self.mirror_at;
         let capture = CubeCapture { at: self.mirror_at, near: 0.05, far: 4.0 * ROOM, first_view: 0 };
-        // The passes run one after another; each borrows the renderer in turn.
-        let shared = RefCell::new((timer, &mut self.renderer, &mut self.room));
-        let mut g = FrameGraph::new();
-        let cube = g.persistent("reflection cube", TextureDesc::cube(size, CUBE_FORMAT), key);
-        let face_depth = g.transient("face depth", TextureDesc::d2(size, size, DEPTH_FORMAT));
-        let screen =
-            g.external("screen", TextureDesc::d2(target.size.0, target.size.1, target.format), target.color.clone());
-        for (face, name) in CUBE_FACE_PASSES.into_iter().enumerate() {
-            let shared = &shared;
-            g.pass(name)
-                .write(cube, Sub::Face(face as u32), Access::Color)
-                .write(face_depth, Sub::All, Access::Depth)
-                .record(move |pc| {
-                    let (timer, renderer, room) = &mut *shared.borrow_mut();
-                    let view = capture.prepare_face(ctx, renderer, room, face, CUBE_FORMAT)?;
-                    let color = pc.view(cube, Sub::Face(face as u32))?.clone();
-                    let depth = pc.view(face_depth, Sub::All)?.clone();
-                    renderer.encode(&view, pc.encoder, &color, &depth, timer.pass(name))?;
-                    Ok(())
-                });
-        }
-        let (scene, sampler) = (&self.scene, self.sampler.clone());
-        let mut main_pass = g.pass("main");
-        if reads_cube {
-            main_pass = main_pass.read(cube, Sub::All, Access::Sampled);
-        }
-        main_pass.write(screen, Sub::All, Access::Color).record(|pc| {
-            let (timer, renderer, _) = &mut *shared.borrow_mut();
-            let view = renderer.prepare_view(ctx, scene, MAIN_VIEW, target.format)?;
-            if reads_cube {
-                // The mirror alone reads the cube: the faces that draw into
-                // it must not have it bound.
-                let env = GpuTexture { texture: pc.texture(cube)?.clone(), view: pc.cube_view(cube)?.clone(), sampler };
-                renderer.set_texture(ctx, mirror, TextureSlot::Environment, &env)?;
-            }
-            renderer.encode(&view, pc.encoder, target.color, target.depth, timer.pass("main"))?;
-            Ok(())
-        });
-        let plan = self.executor.run(g, &ctx.device, &ctx.queue, encoder)?;
-        let faces_run =
-            plan.passes.iter().filter(|p| p.name.starts_with("cube face") && p.status == PassStatus::Run).count();
-        self.face_passes.push(faces_run);
-        self.frame += 1;
-        self.last_plan = Some(plan);
+        let faces = CubeFaces { capture, size: self.face_size, key: self.cube_key() };
+        let (renderer, room, scene) = (&mut self.renderer, &mut self.room, &self.scene);
+        self.frame.encode(ctx, renderer, room, scene, faces, target, encoder, timer)?;
+        self.frames += 1;
         Ok(())
     }
 }

@@ -107,3 +107,37 @@ pub fn reflection_frame_errors(
     })?;
     Ok(errors.into_inner())
 }
+
+/// Automatic quality's errors for the reflection: in a still room each
+/// candidate's FLIP over the mirror against one traced frame; in a moving
+/// room the mean over [`crate::REFLECTION_FRAMES`] frames against the room
+/// traced at each (a stale cube is judged by the frames it serves).
+pub fn reflection_quality_errors(ctx: &GpuContext, base: &Knobs, candidates: &[Knobs]) -> Result<Vec<f64>, DemoError> {
+    if !base.boolean("animate") {
+        let traced = traced_reflection(base, crate::QUALITY_SIZE)?;
+        return candidates.iter().map(|k| reflection_error(ctx, k, &traced)).collect();
+    }
+    let traced: Vec<_> = (0..u64::from(crate::REFLECTION_FRAMES))
+        .map(|k| traced_reflection_at(base, crate::QUALITY_SIZE, k))
+        .collect::<Result<_, _>>()?;
+    candidates
+        .iter()
+        .map(|k| {
+            let errors = reflection_frame_errors(ctx, k, &traced)?;
+            Ok(errors.iter().sum::<f64>() / errors.len().max(1) as f64)
+        })
+        .collect()
+}
+
+/// Automatic quality's cost for the reflection: in a moving room the mean
+/// per frame over a whole update cycle after the first frame (which always
+/// captures), so a capture every Nth frame costs a frame an Nth of it; in a
+/// still room a frame's.
+pub fn reflection_quality_cost(ctx: &GpuContext, knobs: &Knobs, size: (u32, u32)) -> Result<f64, DemoError> {
+    if !knobs.boolean("animate") {
+        return crate::auto::frame_ms::<Reflection>(ctx, knobs, size);
+    }
+    let (_, times, passes) = render_image::<Reflection>(ctx, knobs, size, crate::REFLECTION_FRAMES + 1)?;
+    let gpu: Option<f64> = passes.iter().map(|p| times.pass_mean_per_frame_ms(p)).sum();
+    gpu.or_else(|| times.median_ms()).ok_or_else(|| DemoError::Usage("no frame time was measured".into()))
+}

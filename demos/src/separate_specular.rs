@@ -106,7 +106,7 @@ impl Demo for SeparateSpecular {
         timer: &mut PassTimer,
     ) -> Result<(), DemoError> {
         self.view.prepare(ctx, camera)?;
-        self.texture.bind(ctx, &mut self.view, &self.wanted, |name| {
+        self.texture.bind(ctx, &mut self.view.renderer, &self.wanted, |name| {
             Ok(GpuTexture::from_texture2d(ctx, &Self::albedo(name)?, &Self::SAMPLER)?)
         })?;
         self.view.encode(target, encoder, timer)

@@ -136,7 +136,7 @@ impl Demo for GlslThinFilm {
     ) -> Result<(), DemoError> {
         self.view.prepare(ctx, camera)?;
         let indices = self.indices;
-        self.fringes.bind(ctx, &mut self.view, &key(indices), |_| {
+        self.fringes.bind(ctx, &mut self.view.renderer, &key(indices), |_| {
             Ok(GpuTexture::from_lut(ctx, "thin-film fringes", &Self::fringe_table(indices))?)
         })?;
         self.view.encode(target, encoder, timer)

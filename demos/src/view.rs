@@ -78,18 +78,17 @@ impl<K: PartialEq + Clone> KnobTexture<K> {
     }
 
     /// Makes the texture for `key` with `make` unless it was made for that
-    /// key last, and binds it to every object of `view`; call after
-    /// [`ForwardView::prepare`].
+    /// key last, and binds it to every object `renderer` draws.
     pub fn bind(
         &mut self,
         ctx: &GpuContext,
-        view: &mut ForwardView,
+        renderer: &mut ForwardRenderer,
         key: &K,
         make: impl FnOnce(&K) -> Result<GpuTexture, DemoError>,
     ) -> Result<(), DemoError> {
         if self.made.as_ref().is_none_or(|(_, made_for)| made_for != key) {
             let texture = make(key)?;
-            view.set_texture_everywhere(ctx, self.slot, &texture)?;
+            renderer.set_texture_for_all(ctx, self.slot, &texture)?;
             self.made = Some((texture, key.clone()));
         }
         Ok(())

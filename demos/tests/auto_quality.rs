@@ -2,7 +2,7 @@
 //! setting within the budget in a sweep measured on the scene, its error is
 //! what the ground truth says, and a second run reads the cached sweep.
 
-use lucent_demos::{HwShadowMap, Measured, knobs_for, parse_quality, pick, wrong_shadow_fractions};
+use lucent_demos::{Demo, HwShadowMap, Measured, QualitySpace, knobs_for, parse_quality, pick, wrong_shadow_fractions};
 use std::process::Command;
 
 fn row(sets: &str, ms: f64, lo: f64, hi: f64, error: f64) -> Measured {
@@ -28,6 +28,21 @@ fn the_pick_is_the_cheapest_within_the_budget_by_the_interval_rule() {
     let chain =
         [row("a", 10.0, 9.0, 12.0, 0.003), row("b", 12.5, 11.5, 14.0, 0.002), row("c", 15.0, 13.5, 16.0, 0.001)];
     assert_eq!(pick(&chain, 0.01), Some((1, None)));
+}
+
+#[test]
+fn a_grid_holds_every_combination_once_the_last_axis_fastest() {
+    let grid = QualitySpace::grid(&[&["a=1", "a=2 c=0"], &["b=x", "", "b=z"]], "e");
+    let lines: Vec<String> = grid.candidates.iter().map(|c| c.join(" ")).collect();
+    assert_eq!(lines, ["a=1 b=x", "a=1", "a=1 b=z", "a=2 c=0 b=x", "a=2 c=0", "a=2 c=0 b=z"]);
+    // The shadow demo's sweep: 2 biases x 4 sizes x 5 filters, none twice,
+    // each a valid setting of its knobs.
+    let space = HwShadowMap::quality_space(&knobs_for::<HwShadowMap>(&[]).unwrap()).unwrap();
+    let distinct: std::collections::HashSet<_> = space.candidates.iter().collect();
+    assert_eq!((space.candidates.len(), distinct.len()), (40, 40));
+    for c in &space.candidates {
+        knobs_for::<HwShadowMap>(c).unwrap();
+    }
 }
 
 #[test]

@@ -35,7 +35,7 @@ fn gpu_the_offscreen_image_is_drawn_only_when_it_changes() {
 #[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
 fn gpu_cube_faces_are_redrawn_by_the_update_policy() {
     let ctx = GpuContext::headless(&AdapterRequest::from_env().unwrap()).unwrap_or_else(|e| panic!("needs a GPU: {e}"));
-    let runs = |sets: &[&str]| frames::<Reflection>(&ctx, sets, 8).face_passes;
+    let runs = |sets: &[&str]| frames::<Reflection>(&ctx, sets, 8).frame.face_passes;
     // Nothing moves: six faces on the first frame, none after.
     assert_eq!(runs(&["update=on-change", "animate=false", "face_size=16"]), [6, 0, 0, 0, 0, 0, 0, 0]);
     // The room moves but the policy says every 4th frame.
@@ -127,9 +127,9 @@ fn gpu_a_scene_without_a_mirror_builds_no_cube_capture() {
     let ctx = GpuContext::headless(&AdapterRequest::from_env().unwrap()).unwrap_or_else(|e| panic!("needs a GPU: {e}"));
     let with = frames::<Reflection>(&ctx, &["face_size=16"], 1);
     let without = frames::<Reflection>(&ctx, &["face_size=16", "mirror=none"], 1);
-    assert_eq!((with.face_passes.as_slice(), without.face_passes.as_slice()), (&[6][..], &[0][..]));
-    insta::assert_snapshot!("reflection_with_mirror", plan_text(with.last_plan.as_ref().unwrap()));
-    insta::assert_snapshot!("reflection_without_mirror", plan_text(without.last_plan.as_ref().unwrap()));
+    assert_eq!((with.frame.face_passes.as_slice(), without.frame.face_passes.as_slice()), (&[6][..], &[0][..]));
+    insta::assert_snapshot!("reflection_with_mirror", plan_text(with.frame.last_plan.as_ref().unwrap()));
+    insta::assert_snapshot!("reflection_without_mirror", plan_text(without.frame.last_plan.as_ref().unwrap()));
 }
 
 /// A floor on its own can shadow nothing: no shadow-map pass is declared,
@@ -140,9 +140,9 @@ fn gpu_a_scene_without_casters_builds_no_shadow_pass() {
     let ctx = GpuContext::headless(&AdapterRequest::from_env().unwrap()).unwrap_or_else(|e| panic!("needs a GPU: {e}"));
     let with = frames::<HwShadowMap>(&ctx, &["map_size=256"], 1);
     let without = frames::<HwShadowMap>(&ctx, &["map_size=256", "casters=none"], 1);
-    assert_eq!((with.shadow_draws, without.shadow_draws), (1, 0));
-    insta::assert_snapshot!("hwshadowmap_with_casters", plan_text(with.last_plan.as_ref().unwrap()));
-    insta::assert_snapshot!("hwshadowmap_without_casters", plan_text(without.last_plan.as_ref().unwrap()));
+    assert_eq!((with.frame.map_draws, without.frame.map_draws), (1, 0));
+    insta::assert_snapshot!("hwshadowmap_with_casters", plan_text(with.frame.last_plan.as_ref().unwrap()));
+    insta::assert_snapshot!("hwshadowmap_without_casters", plan_text(without.frame.last_plan.as_ref().unwrap()));
     // Without the pass the floor is lit as if shadows were off: the same
     // image as the camera view, which never shadows.
     let image = |sets: &[&str]| {
@@ -165,8 +165,8 @@ fn gpu_a_static_scene_redraws_no_persistent_target() {
     let still = frames::<Reflection>(&ctx, &["face_size=16", "update=on-change", "animate=false"], 3);
     let moving = frames::<Reflection>(&ctx, &["face_size=16", "update=on-change", "animate=true"], 3);
     let offscreen = frames::<PbufferToTexture>(&ctx, &["animate=false"], 3);
-    insta::assert_snapshot!("reflection_still_third_frame", plan_text(still.last_plan.as_ref().unwrap()));
-    insta::assert_snapshot!("reflection_moving_third_frame", plan_text(moving.last_plan.as_ref().unwrap()));
+    insta::assert_snapshot!("reflection_still_third_frame", plan_text(still.frame.last_plan.as_ref().unwrap()));
+    insta::assert_snapshot!("reflection_moving_third_frame", plan_text(moving.frame.last_plan.as_ref().unwrap()));
     insta::assert_snapshot!("pbuffer_still_third_frame", plan_text(offscreen.last_plan.as_ref().unwrap()));
 }
 

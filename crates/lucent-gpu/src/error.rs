@@ -56,6 +56,10 @@ pub enum GpuError {
         /// wgpu's message.
         message: String,
     },
+    /// A multipass frame could not be planned or recorded (a pass's own
+    /// error is its source).
+    #[error(transparent)]
+    Graph(#[from] lucent_graph::GraphError),
     /// The scene cannot be drawn as given.
     #[error("{0}")]
     Scene(String),

@@ -50,8 +50,10 @@ mod fullscreen;
 mod gl_seamless;
 mod mesh;
 mod probe;
+mod reflection_frame;
 pub mod shader;
 mod shadow;
+mod shadow_frame;
 mod shadow_maps;
 mod target;
 mod texture;
@@ -77,11 +79,13 @@ pub use frame_cost::{FrameOps, counted_wgsl};
 pub use fullscreen::{fullscreen_pipeline, module as shader_module};
 pub use mesh::{GpuMesh, VERTEX_LAYOUT, check_fits, fingerprint};
 pub use probe::{GpuSurface, ModelSample, evaluate_model};
+pub use reflection_frame::{CubeFaces, REFLECTION_MAIN_PASS, ReflectionFrame};
 pub use shadow::{DepthBias, DepthMapView, MomentBlur, SHADOW_WGSL, ShadowPass};
+pub use shadow_frame::{MapSettings, ShadowFrame, ShadowView};
 pub use shadow_maps::ShadowMaps;
 pub use target::{
-    COLOR_FORMAT, DEPTH_FORMAT, RenderTarget, depth_texture, read_buffer, read_depth, read_texture, read_texture_layer,
-    read_texture_rgba8,
+    COLOR_FORMAT, DEPTH_FORMAT, FrameTarget, RenderTarget, depth_texture, read_buffer, read_depth, read_texture,
+    read_texture_layer, read_texture_rgba8,
 };
 
 pub use texture::{GpuTexture, MOMENTS_FORMAT, TextureSlot, comparison_sampler, moments_sampler};

@@ -238,3 +238,24 @@ pub fn read_texture_rgba8(ctx: &GpuContext, texture: &wgpu::Texture) -> Result<R
     RgbaImage::from_raw(texture.width(), texture.height(), bytes)
         .ok_or_else(|| GpuError::Readback("texture size and pixel count disagree".into()))
 }
+
+/// Where a frame is drawn: a colour attachment and a depth attachment of
+/// the same size (a window's surface or a [`RenderTarget`]).
+#[derive(Clone, Copy)]
+pub struct FrameTarget<'a> {
+    /// Colour attachment.
+    pub color: &'a wgpu::TextureView,
+    /// Its format.
+    pub format: wgpu::TextureFormat,
+    /// Depth attachment of the same size.
+    pub depth: &'a wgpu::TextureView,
+    /// Width and height in pixels.
+    pub size: (u32, u32),
+}
+
+impl FrameTarget<'_> {
+    /// Width over height.
+    pub fn aspect(&self) -> f32 {
+        self.size.0 as f32 / self.size.1 as f32
+    }
+}

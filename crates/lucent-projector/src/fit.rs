@@ -128,6 +128,23 @@ impl Projector {
         Projector::new(self.frame(), lens)
     }
 
+    /// The same pose, lens and far plane with the near plane pulled to
+    /// `far / far_over_near`: a perspective depth map spends its precision
+    /// near the light, so a smaller ratio (a near plane farther out) puts
+    /// more of it where the receivers are. An orthographic lens, whose depth
+    /// is linear, keeps its range. A ratio that is not finite and above 1 is
+    /// [`ProjectorError::DepthRange`] naming the near plane it would give.
+    pub fn with_depth_ratio(&self, far_over_near: f32) -> Result<Projector, ProjectorError> {
+        let Lens::Perspective { fov_y, aspect, far, .. } = self.lens() else {
+            return Ok(*self);
+        };
+        let near = far / far_over_near;
+        if !(far_over_near.is_finite() && far_over_near > 1.0) {
+            return Err(ProjectorError::DepthRange { near, far });
+        }
+        Projector::new(self.frame(), Lens::Perspective { fov_y, aspect, near, far })
+    }
+
     /// A spot light at `position` aimed at `target`, fitted to `points`: the
     /// narrowest symmetric field of view (for the slide's `aspect`) that
     /// contains every point in front of the light, and near and far touching

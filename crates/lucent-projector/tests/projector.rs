@@ -256,3 +256,28 @@ fn refitting_the_depth_keeps_the_cone_and_tightens_the_range() {
     let (near, far) = flat.lens().depth_range();
     assert!(far > near && far - near < 1e-3, "{near} {far}");
 }
+
+#[test]
+fn a_depth_ratio_moves_the_near_plane_alone() {
+    let p = slide();
+    let pulled = p.with_depth_ratio(1000.0).unwrap();
+    let (Lens::Perspective { fov_y, aspect, near, far }, Lens::Perspective { fov_y: f0, aspect: a0, far: far0, .. }) =
+        (pulled.lens(), p.lens())
+    else {
+        panic!("not perspective")
+    };
+    assert_eq!((fov_y, aspect, far, pulled.frame()), (f0, a0, far0, p.frame()));
+    assert_eq!(near, far0 / 1000.0);
+    // The same frustum as a perspective projector made with that near plane.
+    let made =
+        Projector::perspective(Vec3::new(1.0, 4.0, 3.0), Vec3::new(0.0, 0.5, -1.0), Vec3::Y, 0.9, 1.5, near, far)
+            .unwrap();
+    assert_eq!(pulled.view_projection(), made.view_projection());
+    // A ratio at or below 1 (near at or past far) or not finite is refused.
+    for bad in [1.0, 0.5, 0.0, -3.0, f32::NAN, f32::INFINITY] {
+        assert!(matches!(p.with_depth_ratio(bad), Err(ProjectorError::DepthRange { .. })), "{bad}");
+    }
+    // An orthographic lens's depth is linear: nothing to move.
+    let flat = Projector::fit_directional(Vec3::NEG_Y, Vec3::Z, &[Vec3::ZERO, Vec3::X, Vec3::Z]).unwrap();
+    assert_eq!(flat.with_depth_ratio(10.0).unwrap(), flat);
+}

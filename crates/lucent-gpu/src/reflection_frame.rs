@@ -1,0 +1,140 @@
+//! A whole frame of live reflection mapping: the scene around a point drawn
+//! into the six faces of a cube map kept between frames, then the screen,
+//! whose environment-mapped objects read that cube, planned by lucent-graph.
+//!
+//! The cube is a persistent graph resource under a key the caller chooses
+//! (what the faces would show under its update policy), so a frame whose
+//! key did not change draws no face; a screen on which nothing reads the
+//! environment declares no read, so the six face passes are culled and no
+//! cube is made.
+
+use crate::{
+    CUBE_FACE_PASSES, CubeCapture, DEPTH_FORMAT, ForwardRenderer, FrameTarget, GpuContext, GpuError, GpuTexture,
+    PassTimer, TextureSlot,
+};
+use lucent_graph::{Access, Executor, FrameGraph, PassStatus, Plan, Sub, TextureDesc};
+use lucent_scene::Scene;
+use std::cell::RefCell;
+
+/// What the faces of one frame are drawn as.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CubeFaces {
+    /// Where the faces are captured from, and the renderer's view indices
+    /// they take (`first_view..first_view + 6`; the screen takes the next).
+    pub capture: CubeCapture,
+    /// Texels per side of a face.
+    pub size: u32,
+    /// What the faces would show: the cube is drawn again only when it
+    /// changes (a frame counter redraws every frame, a pose only on motion).
+    pub key: u64,
+}
+
+/// The face passes, the main pass and the cube they share between frames.
+pub struct ReflectionFrame {
+    executor: Executor,
+    /// How the main pass samples the cube.
+    sampler: wgpu::Sampler,
+    format: wgpu::TextureFormat,
+    /// Face passes run in each frame recorded so far.
+    pub face_passes: Vec<usize>,
+    /// The plan of the last frame (what ran, what was skipped or culled).
+    pub last_plan: Option<Plan>,
+}
+
+/// The timer's name of the pass that draws the screen.
+pub const REFLECTION_MAIN_PASS: &str = "main";
+
+impl ReflectionFrame {
+    /// A frame whose cube has faces of `format` (a colour format the
+    /// renderer can draw and the environment models can filter).
+    pub fn new(ctx: &GpuContext, format: wgpu::TextureFormat) -> Self {
+        let sampler = ctx.device.create_sampler(&wgpu::SamplerDescriptor {
+            label: Some("reflection cube"),
+            mag_filter: wgpu::FilterMode::Linear,
+            min_filter: wgpu::FilterMode::Linear,
+            ..Default::default()
+        });
+        Self { executor: Executor::new(), sampler, format, face_passes: Vec::new(), last_plan: None }
+    }
+
+    /// The passes a frame may record, in order.
+    pub fn passes() -> Vec<&'static str> {
+        let mut passes = CUBE_FACE_PASSES.to_vec();
+        passes.push(REFLECTION_MAIN_PASS);
+        passes
+    }
+
+    /// Records one frame: `room` (what the faces see; its camera becomes
+    /// each face's) into the cube when `faces.key` changed and something in
+    /// `scene` reads the environment, then `scene` (seen by its own camera)
+    /// into `target`, its environment-mapped objects bound to the cube.
+    /// Call [`ReflectionFrame::submitted`] once the encoder is submitted.
+    #[allow(clippy::too_many_arguments)]
+    pub fn encode(
+        &mut self,
+        ctx: &GpuContext,
+        renderer: &mut ForwardRenderer,
+        room: &mut Scene,
+        scene: &Scene,
+        faces: CubeFaces,
+        target: &FrameTarget<'_>,
+        encoder: &mut wgpu::CommandEncoder,
+        timer: &mut PassTimer,
+    ) -> Result<&Plan, GpuError> {
+        let readers: Vec<usize> =
+            (0..scene.objects.len()).filter(|&i| scene.objects[i].model.uses_environment()).collect();
+        let (format, capture, size) = (self.format, faces.capture, faces.size);
+        // The passes run one after another; each borrows the renderer in turn.
+        let shared = RefCell::new((timer, renderer, room));
+        let mut g = FrameGraph::new();
+        let cube = g.persistent("reflection cube", TextureDesc::cube(size, format), faces.key);
+        let face_depth = g.transient("face depth", TextureDesc::d2(size, size, DEPTH_FORMAT));
+        let screen =
+            g.external("screen", TextureDesc::d2(target.size.0, target.size.1, target.format), target.color.clone());
+        for (face, name) in CUBE_FACE_PASSES.into_iter().enumerate() {
+            let shared = &shared;
+            g.pass(name)
+                .write(cube, Sub::Face(face as u32), Access::Color)
+                .write(face_depth, Sub::All, Access::Depth)
+                .record(move |pc| {
+                    let (timer, renderer, room) = &mut *shared.borrow_mut();
+                    let view = capture.prepare_face(ctx, renderer, room, face, format)?;
+                    let color = pc.view(cube, Sub::Face(face as u32))?.clone();
+                    let depth = pc.view(face_depth, Sub::All)?.clone();
+                    renderer.encode(&view, pc.encoder, &color, &depth, timer.pass(name))?;
+                    Ok(())
+                });
+        }
+        let sampler = &self.sampler;
+        let mut main_pass = g.pass(REFLECTION_MAIN_PASS);
+        if !readers.is_empty() {
+            main_pass = main_pass.read(cube, Sub::All, Access::Sampled);
+        }
+        main_pass.write(screen, Sub::All, Access::Color).record(|pc| {
+            let (timer, renderer, _) = &mut *shared.borrow_mut();
+            let view = renderer.prepare_view(ctx, scene, capture.first_view + 6, target.format)?;
+            if !readers.is_empty() {
+                // Only the screen's readers have the cube bound: the faces
+                // that draw into it must not.
+                let (texture, view) = (pc.texture(cube)?.clone(), pc.cube_view(cube)?.clone());
+                let env = GpuTexture { texture, view, sampler: sampler.clone() };
+                for &i in &readers {
+                    renderer.set_texture(ctx, i, TextureSlot::Environment, &env)?;
+                }
+            }
+            renderer.encode(&view, pc.encoder, target.color, target.depth, timer.pass(REFLECTION_MAIN_PASS))?;
+            Ok(())
+        });
+        let plan = self.executor.run(g, &ctx.device, &ctx.queue, encoder)?;
+        let faces_run =
+            plan.passes.iter().filter(|p| p.name.starts_with("cube face") && p.status == PassStatus::Run).count();
+        self.face_passes.push(faces_run);
+        Ok(self.last_plan.insert(plan))
+    }
+
+    /// Tells the graph that the last recorded frame was submitted: only then
+    /// does the kept cube count as holding what its key says.
+    pub fn submitted(&mut self) {
+        self.executor.submitted();
+    }
+}
