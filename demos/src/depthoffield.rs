@@ -14,9 +14,9 @@
 //! The circle of confusion is lucent-scene's `ThinLens::circle_of_confusion`,
 //! twinned in lucent-gpu's `dof.wgsl`.
 
-use crate::{Demo, DemoError, FrameTarget, KnobSpec, Knobs, Orbit};
+use crate::{Demo, DemoError, Frame, KnobSpec, Knobs, Orbit};
 use glam::{DVec3, Mat4, Vec2, Vec3};
-use lucent_gpu::{DOF_FORMAT, DofFrame, DofMethod, DofUniforms, ForwardRenderer, GpuContext, PassTimer, wgpu};
+use lucent_gpu::{DOF_FORMAT, DofFrame, DofMethod, DofUniforms, ForwardRenderer, GpuContext, wgpu};
 use lucent_light::{Material, Model};
 use lucent_scene::{Camera, Mesh, Object, Scene, Surface, ThinLens, WorldLight};
 
@@ -199,14 +199,8 @@ impl Demo for DepthOfFieldDemo {
         self.method().passes()
     }
 
-    fn render(
-        &mut self,
-        ctx: &GpuContext,
-        camera: &Camera,
-        target: &FrameTarget<'_>,
-        encoder: &mut wgpu::CommandEncoder,
-        timer: &mut PassTimer,
-    ) -> Result<(), DemoError> {
+    fn render(&mut self, camera: &Camera, frame: Frame<'_>) -> Result<(), DemoError> {
+        let Frame { ctx, target, encoder, timer } = frame;
         let camera = Self::camera(&self.lens, camera);
         let uniforms = self.uniforms(&camera, target.size.1);
         let method = self.method();

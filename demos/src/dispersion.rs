@@ -16,9 +16,9 @@
 //! is the glass's dispersion.
 
 use crate::environment::{CUBE_MAPS, EnvironmentView};
-use crate::{Demo, DemoError, FrameTarget, KnobSpec, Knobs, Orbit};
+use crate::{Demo, DemoError, Frame, KnobSpec, Knobs, Orbit};
 use glam::{DVec3, Mat4};
-use lucent_gpu::{GpuContext, PassTimer, wgpu};
+use lucent_gpu::{GpuContext, wgpu};
 use lucent_light::{DISPERSION_MAX_SAMPLES, DISPERSION_RGB, DISPERSION_SPECTRAL, Material, Model};
 use lucent_scene::{Camera, Mesh, Object, Scene, Surface};
 
@@ -100,14 +100,7 @@ impl Demo for GlslDispersion {
         Ok(())
     }
 
-    fn render(
-        &mut self,
-        ctx: &GpuContext,
-        camera: &Camera,
-        target: &FrameTarget<'_>,
-        encoder: &mut wgpu::CommandEncoder,
-        timer: &mut PassTimer,
-    ) -> Result<(), DemoError> {
-        self.env.render(ctx, camera, target, encoder, timer)
+    fn render(&mut self, camera: &Camera, frame: Frame<'_>) -> Result<(), DemoError> {
+        self.env.render(camera, frame)
     }
 }

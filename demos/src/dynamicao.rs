@@ -19,7 +19,7 @@
 //! cosine-weighted fraction of the hemisphere that is open within
 //! `max_distance`.
 
-use crate::{Demo, DemoError, FrameTarget, KnobSpec, Knobs, Orbit};
+use crate::{Demo, DemoError, Frame, FrameTarget, KnobSpec, Knobs, Orbit};
 use glam::{DVec3, Mat4, Quat, Vec3};
 use lucent_ao::{DiscParams, DiscTree};
 use lucent_gpu::{AoGeometry, AoImages, AoScreen, DiscAo, GpuContext, PassTimer, ScreenAo, ScreenPass, wgpu};
@@ -121,7 +121,7 @@ impl DynamicAo {
         let camera = Self::initial_view().camera(frame.aspect());
         let mut timer = PassTimer::new(ctx, 8);
         let mut encoder = ctx.device.create_command_encoder(&Default::default());
-        demo.render(ctx, &camera, &frame, &mut encoder, &mut timer)?;
+        demo.render(&camera, Frame { ctx, target: &frame, encoder: &mut encoder, timer: &mut timer })?;
         ctx.queue.submit([encoder.finish()]);
         let images = demo.images.as_ref().expect("made by render");
         let raw = knobs.choice("method") == "gtao" && !knobs.boolean("denoise");
@@ -257,14 +257,8 @@ impl Demo for DynamicAo {
             .then(|| format!("disc elements: {}, tree rebuilt and uploaded {} times", self.elements, self.rebuilds))
     }
 
-    fn render(
-        &mut self,
-        ctx: &GpuContext,
-        camera: &Camera,
-        target: &FrameTarget<'_>,
-        encoder: &mut wgpu::CommandEncoder,
-        timer: &mut PassTimer,
-    ) -> Result<(), DemoError> {
+    fn render(&mut self, camera: &Camera, frame: Frame<'_>) -> Result<(), DemoError> {
+        let Frame { ctx, target, encoder, timer } = frame;
         let t = self.time();
         self.frame += 1;
         self.scene.objects[self.torus].transform = torus_pose(t);

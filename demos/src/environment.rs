@@ -4,9 +4,9 @@
 //! once, the pass), written once in [`EnvironmentView`].
 
 use crate::view::ForwardView;
-use crate::{DemoError, FrameTarget};
+use crate::{DemoError, Frame};
 use glam::{Vec3, Vec4};
-use lucent_gpu::{GpuContext, GpuTexture, PassTimer, wgpu};
+use lucent_gpu::{GpuContext, GpuTexture, wgpu};
 use lucent_scene::{Camera, Scene};
 use lucent_texture::{CubeFace, CubeMap, Role, SamplerPreset, TexelFormat, sky_cube};
 
@@ -93,14 +93,8 @@ impl EnvironmentView {
     }
 
     /// The skybox moved to the eye, the cube map bound, the forward pass recorded.
-    pub fn render(
-        &mut self,
-        ctx: &GpuContext,
-        camera: &Camera,
-        target: &FrameTarget<'_>,
-        encoder: &mut wgpu::CommandEncoder,
-        timer: &mut PassTimer,
-    ) -> Result<(), DemoError> {
+    pub fn render(&mut self, camera: &Camera, frame: Frame<'_>) -> Result<(), DemoError> {
+        let Frame { ctx, target, encoder, timer } = frame;
         self.view.scene.objects[self.skybox].transform = skybox_transform(camera);
         self.view.prepare(ctx, camera)?;
         self.cube.bind(ctx, &mut self.view, self.wanted)?;

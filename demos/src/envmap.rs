@@ -8,9 +8,9 @@
 //! the reflection follows the camera when the view orbits).
 
 use crate::environment::{CUBE_MAPS, EnvironmentView};
-use crate::{Demo, DemoError, FrameTarget, KnobSpec, Knobs, Orbit};
+use crate::{Demo, DemoError, Frame, KnobSpec, Knobs, Orbit};
 use glam::{DVec3, Mat4, Quat, Vec3};
-use lucent_gpu::{GpuContext, PassTimer, wgpu};
+use lucent_gpu::{GpuContext, wgpu};
 use lucent_light::{ENV_FRAME_EYE, ENV_FRAME_WORLD, Material, Model};
 use lucent_scene::{Camera, Mesh, Object, Scene, Surface};
 
@@ -83,14 +83,7 @@ impl Demo for EnvMap {
         Ok(())
     }
 
-    fn render(
-        &mut self,
-        ctx: &GpuContext,
-        camera: &Camera,
-        target: &FrameTarget<'_>,
-        encoder: &mut wgpu::CommandEncoder,
-        timer: &mut PassTimer,
-    ) -> Result<(), DemoError> {
-        self.env.render(ctx, camera, target, encoder, timer)
+    fn render(&mut self, camera: &Camera, frame: Frame<'_>) -> Result<(), DemoError> {
+        self.env.render(camera, frame)
     }
 }

@@ -11,9 +11,9 @@
 //! every pair of equal indices.
 
 use crate::environment::{CUBE_MAPS, EnvironmentView};
-use crate::{Demo, DemoError, FrameTarget, KnobSpec, Knobs, Orbit};
+use crate::{Demo, DemoError, Frame, KnobSpec, Knobs, Orbit};
 use glam::{DVec3, Mat4, Vec3};
-use lucent_gpu::{GpuContext, PassTimer, wgpu};
+use lucent_gpu::{GpuContext, wgpu};
 use lucent_light::{GLASS_EXACT, GLASS_SCHLICK, Material, Model};
 use lucent_scene::{Camera, Mesh, Object, Scene, Surface};
 
@@ -93,14 +93,7 @@ impl Demo for Fresnel {
         Ok(())
     }
 
-    fn render(
-        &mut self,
-        ctx: &GpuContext,
-        camera: &Camera,
-        target: &FrameTarget<'_>,
-        encoder: &mut wgpu::CommandEncoder,
-        timer: &mut PassTimer,
-    ) -> Result<(), DemoError> {
-        self.env.render(ctx, camera, target, encoder, timer)
+    fn render(&mut self, camera: &Camera, frame: Frame<'_>) -> Result<(), DemoError> {
+        self.env.render(camera, frame)
     }
 }

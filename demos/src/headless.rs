@@ -1,6 +1,6 @@
 //! Rendering without a window: to an image, to a PNG, and timed.
 
-use crate::{Demo, DemoError, FrameTarget, FrameTimes, Knobs, Options, adapter_request};
+use crate::{Demo, DemoError, Frame, FrameTarget, FrameTimes, Knobs, Options, adapter_request};
 use image::RgbaImage;
 use lucent_gpu::{FrameOps, GpuContext, PassTimer, RenderTarget, read_texture_rgba8};
 
@@ -67,7 +67,8 @@ pub(crate) fn render_frames<D: Demo>(
     let mut times = FrameTimes::default();
     let mut timer = PassTimer::new(ctx, 32);
     for i in 0..frames.max(1) {
-        let timed = timer.time_frame(ctx, |encoder, timer| demo.render(ctx, &camera, &frame, encoder, timer))?;
+        let timed = timer
+            .time_frame(ctx, |encoder, timer| demo.render(&camera, Frame { ctx, target: &frame, encoder, timer }))?;
         demo.submitted();
         times.push(timed.wall, &timed.passes);
         after(i, &target)?;
@@ -119,7 +120,7 @@ pub fn render_float<D: Demo>(ctx: &GpuContext, knobs: &Knobs, size: (u32, u32)) 
     let frame = FrameTarget { color: &target.color_view, format: target.format(), depth: &target.depth_view, size };
     let mut encoder = ctx.device.create_command_encoder(&Default::default());
     let camera = D::initial_view().camera(frame.aspect());
-    demo.render(ctx, &camera, &frame, &mut encoder, &mut PassTimer::new(ctx, 32))?;
+    demo.render(&camera, Frame { ctx, target: &frame, encoder: &mut encoder, timer: &mut PassTimer::new(ctx, 32) })?;
     ctx.queue.submit([encoder.finish()]);
     demo.submitted();
     let bytes = lucent_gpu::read_texture(ctx, &target.color)?;

@@ -3,9 +3,9 @@
 //! lookup table.
 
 use crate::view::{ForwardView, KnobTexture};
-use crate::{Demo, DemoError, FrameTarget, KnobSpec, Knobs, Orbit};
+use crate::{Demo, DemoError, Frame, KnobSpec, Knobs, Orbit};
 use glam::{DVec3, DVec4, Mat4, Quat, Vec3};
-use lucent_gpu::{GpuContext, GpuTexture, PassTimer, TextureSlot, wgpu};
+use lucent_gpu::{GpuContext, GpuTexture, TextureSlot, wgpu};
 use lucent_light::{Lut2d, Material, Model, aniso_lut_table};
 use lucent_scene::{Camera, Mesh, Object, Scene, Surface, WorldLight};
 
@@ -114,14 +114,8 @@ impl Demo for HlslAnis {
         Ok(())
     }
 
-    fn render(
-        &mut self,
-        ctx: &GpuContext,
-        camera: &Camera,
-        target: &FrameTarget<'_>,
-        encoder: &mut wgpu::CommandEncoder,
-        timer: &mut PassTimer,
-    ) -> Result<(), DemoError> {
+    fn render(&mut self, camera: &Camera, frame: Frame<'_>) -> Result<(), DemoError> {
+        let Frame { ctx, target, encoder, timer } = frame;
         self.view.prepare(ctx, camera)?;
         self.lut.bind(ctx, &mut self.view.renderer, &self.wanted, |&TableKey { size, exponent }| {
             Ok(GpuTexture::from_lut(ctx, "aniso lookup table", &aniso_lut_table(size, exponent))?)

@@ -10,11 +10,10 @@
 //! declare it, so the depth pass does not run for them.
 
 use crate::view::KnobTexture;
-use crate::{Demo, DemoError, FrameTarget, KnobSpec, Knobs, Orbit, ProjectorDemo, QualitySpace};
+use crate::{Demo, DemoError, Frame, KnobSpec, Knobs, Orbit, ProjectorDemo, QualitySpace};
 use glam::{DVec3, Mat4, Vec3};
 use lucent_gpu::{
-    DepthBias, ForwardRenderer, GpuContext, GpuTexture, MapSettings, PassTimer, ShadowFrame, ShadowView, TextureSlot,
-    wgpu,
+    DepthBias, ForwardRenderer, GpuContext, GpuTexture, MapSettings, ShadowFrame, ShadowView, TextureSlot, wgpu,
 };
 use lucent_light::{Material, Model, SHADOWED_VISIBILITY};
 use lucent_light::{SHADOW_BIAS_ADAPTIVE as ADAPTIVE, SHADOW_BIAS_CONSTANT as CONSTANT, SHADOW_BIAS_NORMAL_OFFSET};
@@ -226,14 +225,8 @@ impl Demo for HwShadowMap {
         Some(format!("the depth pass ran in {} of {} frames", self.frame.map_draws, self.frame.frames))
     }
 
-    fn render(
-        &mut self,
-        ctx: &GpuContext,
-        camera: &Camera,
-        target: &FrameTarget<'_>,
-        encoder: &mut wgpu::CommandEncoder,
-        timer: &mut PassTimer,
-    ) -> Result<(), DemoError> {
+    fn render(&mut self, camera: &Camera, frame: Frame<'_>) -> Result<(), DemoError> {
+        let Frame { ctx, target, encoder, timer } = frame;
         let (light, size) = (self.scene.shadow.expect("the scene has its shadow light"), self.knobs.int("map_size"));
         let max = ctx.device.limits().max_texture_dimension_2d;
         if size > i64::from(max) {

@@ -153,14 +153,21 @@ pub trait Demo: Sized + 'static {
 
     /// Records one frame seen by `camera` into `encoder`, taking each
     /// pass's timestamp writes from `timer`.
-    fn render(
-        &mut self,
-        ctx: &GpuContext,
-        camera: &Camera,
-        target: &FrameTarget<'_>,
-        encoder: &mut wgpu::CommandEncoder,
-        timer: &mut PassTimer,
-    ) -> Result<(), DemoError>;
+    fn render(&mut self, camera: &Camera, frame: Frame<'_>) -> Result<(), DemoError>;
+}
+
+/// What a demo records one frame with: the device, where the frame goes,
+/// the encoder its passes go into and the timer that hands out each pass's
+/// timestamps.
+pub struct Frame<'a> {
+    /// The device.
+    pub ctx: &'a GpuContext,
+    /// The colour and depth attachments.
+    pub target: &'a FrameTarget<'a>,
+    /// The frame's one encoder.
+    pub encoder: &'a mut wgpu::CommandEncoder,
+    /// Timestamps by pass name.
+    pub timer: &'a mut PassTimer,
 }
 
 /// Knobs of `D` with `sets` applied in order.

@@ -2,9 +2,9 @@
 //! and a torus, drawn by the forward-lit pass.
 
 use crate::view::ForwardView;
-use crate::{Demo, DemoError, FrameTarget, KnobSpec, Knobs};
+use crate::{Demo, DemoError, Frame, KnobSpec, Knobs};
 use glam::{DVec3, Mat4, Quat, Vec3};
-use lucent_gpu::{GpuContext, PassTimer, wgpu};
+use lucent_gpu::{GpuContext, wgpu};
 use lucent_light::{Material, Model};
 use lucent_scene::{Camera, Mesh, Object, Scene, ScreenTolerance, Surface, WorldLight, pixels_per_unit};
 use std::marker::PhantomData;
@@ -203,14 +203,8 @@ impl<R: LitRecipe> Demo for LitDemo<R> {
         Ok(())
     }
 
-    fn render(
-        &mut self,
-        ctx: &GpuContext,
-        camera: &Camera,
-        target: &FrameTarget<'_>,
-        encoder: &mut wgpu::CommandEncoder,
-        timer: &mut PassTimer,
-    ) -> Result<(), DemoError> {
+    fn render(&mut self, camera: &Camera, frame: Frame<'_>) -> Result<(), DemoError> {
+        let Frame { ctx, target, encoder, timer } = frame;
         self.tessellate(ctx, camera, target.size.1)?;
         self.view.draw(ctx, camera, target, encoder, timer)
     }

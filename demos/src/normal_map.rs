@@ -10,9 +10,9 @@
 //! and it is what glTF and every baker produce.
 
 use crate::view::ForwardView;
-use crate::{Demo, DemoError, FrameTarget, KnobSpec, Knobs, Orbit};
+use crate::{Demo, DemoError, Frame, KnobSpec, Knobs, Orbit};
 use glam::{DVec3, Mat4, Quat, Vec2, Vec3};
-use lucent_gpu::{GpuContext, GpuTexture, PassTimer, TextureSlot, wgpu};
+use lucent_gpu::{GpuContext, GpuTexture, TextureSlot, wgpu};
 use lucent_light::{Material, Model, NORMAL_MAP_DIRECTX, NORMAL_MAP_OPENGL};
 use lucent_scene::{Camera, Mesh, Object, Scene, Surface, WorldLight};
 use lucent_texture::{SamplerPreset, Texture2d, brick};
@@ -122,14 +122,8 @@ impl Demo for NormalMap {
         Ok(())
     }
 
-    fn render(
-        &mut self,
-        ctx: &GpuContext,
-        camera: &Camera,
-        target: &FrameTarget<'_>,
-        encoder: &mut wgpu::CommandEncoder,
-        timer: &mut PassTimer,
-    ) -> Result<(), DemoError> {
+    fn render(&mut self, camera: &Camera, frame: Frame<'_>) -> Result<(), DemoError> {
+        let Frame { ctx, target, encoder, timer } = frame;
         self.view.prepare(ctx, camera)?;
         if self.textures.is_none() {
             // Uploaded and bound once; objects added later (compare turned

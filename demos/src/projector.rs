@@ -4,9 +4,9 @@
 //! shows the back-projection when points behind it are not rejected.
 
 use crate::view::{ForwardView, KnobTexture};
-use crate::{Demo, DemoError, FrameTarget, KnobSpec, Knobs, Orbit};
+use crate::{Demo, DemoError, Frame, KnobSpec, Knobs, Orbit};
 use glam::{DVec3, DVec4, Mat4, Vec3, Vec4};
-use lucent_gpu::{GpuContext, GpuTexture, PassTimer, TextureSlot, wgpu};
+use lucent_gpu::{GpuContext, GpuTexture, TextureSlot, wgpu};
 use lucent_light::{Material, Model};
 use lucent_projector::Projector;
 use lucent_scene::{Camera, Mesh, Object, Scene, Slide, Surface, WorldLight};
@@ -137,14 +137,8 @@ impl Demo for ProjectorDemo {
         Ok(())
     }
 
-    fn render(
-        &mut self,
-        ctx: &GpuContext,
-        camera: &Camera,
-        target: &FrameTarget<'_>,
-        encoder: &mut wgpu::CommandEncoder,
-        timer: &mut PassTimer,
-    ) -> Result<(), DemoError> {
+    fn render(&mut self, camera: &Camera, frame: Frame<'_>) -> Result<(), DemoError> {
+        let Frame { ctx, target, encoder, timer } = frame;
         self.view.prepare(ctx, camera)?;
         self.slide.bind(ctx, &mut self.view.renderer, &self.wanted, |name| {
             Ok(GpuTexture::from_texture2d(ctx, &Self::slide(name)?, &SamplerPreset::LINEAR_CLAMP)?)

@@ -7,9 +7,9 @@
 //! policy: every frame, every Nth frame, or only when something moved. A
 //! box proxy (the room's walls) can correct the lookup for parallax.
 
-use crate::{Demo, DemoError, FrameTarget, KnobSpec, Knobs, Orbit, QualitySpace};
+use crate::{Demo, DemoError, Frame, KnobSpec, Knobs, Orbit, QualitySpace};
 use glam::{DVec3, Mat4, Quat, Vec3};
-use lucent_gpu::{CubeCapture, CubeFaces, ForwardRenderer, GpuContext, PassTimer, ReflectionFrame, wgpu};
+use lucent_gpu::{CubeCapture, CubeFaces, ForwardRenderer, GpuContext, ReflectionFrame, wgpu};
 use lucent_light::{ENV_FRAME_WORLD, EnvironmentProxy, Material, Model};
 use lucent_scene::{Camera, Mesh, MeshId, Object, Scene, Surface, WorldLight};
 
@@ -271,14 +271,8 @@ impl Demo for Reflection {
         ))
     }
 
-    fn render(
-        &mut self,
-        ctx: &GpuContext,
-        camera: &Camera,
-        target: &FrameTarget<'_>,
-        encoder: &mut wgpu::CommandEncoder,
-        timer: &mut PassTimer,
-    ) -> Result<(), DemoError> {
+    fn render(&mut self, camera: &Camera, frame: Frame<'_>) -> Result<(), DemoError> {
+        let Frame { ctx, target, encoder, timer } = frame;
         // Only the poses change from frame to frame; meshes stay uploaded.
         let poses = Self::moving(self.time());
         for scene in [&mut self.room, &mut self.scene] {

@@ -3,9 +3,9 @@
 //! fixed-function GL) and after it (right, GL 1.2's separate specular).
 
 use crate::view::{ForwardView, KnobTexture};
-use crate::{Demo, DemoError, FrameTarget, KnobSpec, Knobs, Orbit};
+use crate::{Demo, DemoError, Frame, KnobSpec, Knobs, Orbit};
 use glam::{DVec3, Mat4, Vec3, Vec4};
-use lucent_gpu::{GpuContext, GpuTexture, PassTimer, TextureSlot, wgpu};
+use lucent_gpu::{GpuContext, GpuTexture, TextureSlot, wgpu};
 use lucent_light::{Material, Model, SEPARATE_SPECULAR, SINGLE_SUM};
 use lucent_scene::{Camera, Mesh, Object, Scene, Surface, WorldLight};
 use lucent_texture::{Filter, Role, SamplerPreset, Texture2d, Wrap, checker};
@@ -97,14 +97,8 @@ impl Demo for SeparateSpecular {
         Ok(())
     }
 
-    fn render(
-        &mut self,
-        ctx: &GpuContext,
-        camera: &Camera,
-        target: &FrameTarget<'_>,
-        encoder: &mut wgpu::CommandEncoder,
-        timer: &mut PassTimer,
-    ) -> Result<(), DemoError> {
+    fn render(&mut self, camera: &Camera, frame: Frame<'_>) -> Result<(), DemoError> {
+        let Frame { ctx, target, encoder, timer } = frame;
         self.view.prepare(ctx, camera)?;
         self.texture.bind(ctx, &mut self.view.renderer, &self.wanted, |name| {
             Ok(GpuTexture::from_texture2d(ctx, &Self::albedo(name)?, &Self::SAMPLER)?)

@@ -5,9 +5,9 @@
 //! many texels and the sampler's filtering, mipmaps and wrapping show.
 
 use crate::view::ForwardView;
-use crate::{Demo, DemoError, FrameTarget, KnobSpec, Knobs, Orbit};
+use crate::{Demo, DemoError, Frame, KnobSpec, Knobs, Orbit};
 use glam::{DVec3, Mat4, Vec2, Vec3, Vec4};
-use lucent_gpu::{GpuContext, GpuTexture, PassTimer, TextureSlot, wgpu};
+use lucent_gpu::{GpuContext, GpuTexture, TextureSlot, wgpu};
 use lucent_light::{Material, Model};
 use lucent_scene::{Camera, Mesh, MeshId, Object, Scene, Surface, WorldLight};
 use lucent_texture::{Filter, Role, SamplerPreset, Texture2d, Wrap, brick, checker, grid};
@@ -172,14 +172,8 @@ impl Demo for TextureDemo {
         Ok(())
     }
 
-    fn render(
-        &mut self,
-        ctx: &GpuContext,
-        camera: &Camera,
-        target: &FrameTarget<'_>,
-        encoder: &mut wgpu::CommandEncoder,
-        timer: &mut PassTimer,
-    ) -> Result<(), DemoError> {
+    fn render(&mut self, camera: &Camera, frame: Frame<'_>) -> Result<(), DemoError> {
+        let Frame { ctx, target, encoder, timer } = frame;
         self.view.prepare(ctx, camera)?;
         let (pattern, preset) = self.wanted;
         let fresh_texture = self.texture.as_ref().is_none_or(|(_, made_for)| *made_for != pattern);

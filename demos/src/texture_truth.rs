@@ -5,7 +5,7 @@
 //! pixel wide), compared by FLIP. The mipmap chart and automatic quality
 //! both measure with these.
 
-use crate::{Demo, DemoError, FrameTarget, Knobs, TextureDemo, render_image};
+use crate::{Demo, DemoError, Frame, FrameTarget, Knobs, TextureDemo, render_image};
 use lucent_gpu::{GpuContext, PassTimer, RenderTarget, read_texture, wgpu};
 use lucent_reference::srgb_encode;
 
@@ -25,7 +25,7 @@ pub fn supersampled_texture(ctx: &GpuContext, knobs: &Knobs, size: u32) -> Resul
         FrameTarget { color: &target.color_view, format: target.format(), depth: &target.depth_view, size: (big, big) };
     let mut encoder = ctx.device.create_command_encoder(&Default::default());
     let camera = TextureDemo::initial_view().camera(1.0);
-    demo.render(ctx, &camera, &frame, &mut encoder, &mut PassTimer::new(ctx, 1))?;
+    demo.render(&camera, Frame { ctx, target: &frame, encoder: &mut encoder, timer: &mut PassTimer::new(ctx, 1) })?;
     ctx.queue.submit([encoder.finish()]);
     let bytes = read_texture(ctx, &target.color)?;
     let halves: Vec<f32> = bytes.chunks_exact(2).map(|c| half::f16::from_le_bytes([c[0], c[1]]).to_f32()).collect();

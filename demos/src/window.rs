@@ -1,6 +1,6 @@
 //! The interactive window: orbit camera, knob keys, redraw on change.
 
-use crate::{Demo, DemoError, FrameTarget, FrameTimes, Knobs, Options, Orbit, adapter_request};
+use crate::{Demo, DemoError, Frame, FrameTarget, FrameTimes, Knobs, Options, Orbit, adapter_request};
 use lucent_gpu::{GpuContext, PassTimer, wgpu};
 use std::sync::Arc;
 use std::time::Instant;
@@ -101,7 +101,7 @@ impl<D: Demo> App<D> {
         let start = Instant::now();
         r.timer.begin_frame();
         let mut encoder = r.ctx.device.create_command_encoder(&Default::default());
-        r.demo.render(&r.ctx, &camera, &target, &mut encoder, &mut r.timer)?;
+        r.demo.render(&camera, Frame { ctx: &r.ctx, target: &target, encoder: &mut encoder, timer: &mut r.timer })?;
         r.timer.resolve(&mut encoder);
         r.ctx.queue.submit([encoder.finish()]);
         r.demo.submitted();

@@ -7,7 +7,7 @@
 mod common;
 
 use common::{ctx, golden};
-use lucent_demos::{Demo, DynamicAo, FrameTarget, knobs_for};
+use lucent_demos::{Demo, DynamicAo, Frame, FrameTarget, knobs_for};
 use lucent_gpu::{PassTimer, RenderTarget};
 use lucent_reference::{AoSettings, RenderSettings, ambient_occlusion};
 
@@ -84,7 +84,8 @@ fn the_elements_are_rebuilt_only_when_the_torus_moved() {
         let mut timer = PassTimer::new(ctx(), 8);
         for _ in 0..4 {
             let mut encoder = ctx().device.create_command_encoder(&Default::default());
-            demo.render(ctx(), &camera, &frame, &mut encoder, &mut timer).unwrap();
+            demo.render(&camera, Frame { ctx: ctx(), target: &frame, encoder: &mut encoder, timer: &mut timer })
+                .unwrap();
             ctx().queue.submit([encoder.finish()]);
         }
         assert_eq!(demo.rebuilds(), expected, "animate={animate}");

@@ -1,6 +1,6 @@
 //! Multipass demos through lucent-graph: what is redrawn, and when.
 
-use lucent_demos::{Demo, FrameTarget, HwShadowMap, PbufferToTexture, Reflection, knobs_for};
+use lucent_demos::{Demo, Frame, FrameTarget, HwShadowMap, PbufferToTexture, Reflection, knobs_for};
 use lucent_gpu::{AdapterRequest, ForwardRenderer, GpuContext, PassTimer, RenderTarget, wgpu};
 use lucent_scene::Camera;
 
@@ -15,7 +15,11 @@ fn frames<D: Demo>(ctx: &GpuContext, sets: &[&str], n: usize) -> D {
     for _ in 0..n {
         timer.begin_frame();
         let mut encoder = ctx.device.create_command_encoder(&Default::default());
-        demo.render(ctx, &D::initial_view().camera(1.0), &frame, &mut encoder, &mut timer).unwrap();
+        demo.render(
+            &D::initial_view().camera(1.0),
+            Frame { ctx, target: &frame, encoder: &mut encoder, timer: &mut timer },
+        )
+        .unwrap();
         timer.resolve(&mut encoder);
         ctx.queue.submit([encoder.finish()]);
         demo.submitted();

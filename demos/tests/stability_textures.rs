@@ -4,7 +4,7 @@
 mod common;
 
 use common::render_f32;
-use lucent_demos::{Demo, FrameTarget, NormalMap, TextureDemo, knobs_for};
+use lucent_demos::{Demo, Frame, FrameTarget, NormalMap, TextureDemo, knobs_for};
 use lucent_gpu::{GpuContext, PassTimer, RenderTarget, read_texture};
 
 /// Finite, and the golden the case drew when blessed
@@ -43,7 +43,11 @@ fn frame<D: Demo>(ctx: &GpuContext, demo: &mut D, target: &RenderTarget) -> Vec<
     let frame =
         FrameTarget { color: &target.color_view, format: target.format(), depth: &target.depth_view, size: (w, h) };
     let mut encoder = ctx.device.create_command_encoder(&Default::default());
-    demo.render(ctx, &D::initial_view().camera(1.0), &frame, &mut encoder, &mut PassTimer::new(ctx, 1)).unwrap();
+    demo.render(
+        &D::initial_view().camera(1.0),
+        Frame { ctx, target: &frame, encoder: &mut encoder, timer: &mut PassTimer::new(ctx, 1) },
+    )
+    .unwrap();
     ctx.queue.submit([encoder.finish()]);
     read_texture(ctx, &target.color).unwrap()
 }
