@@ -21,8 +21,8 @@
 
 use crate::{Demo, DemoError, Frame, FrameTarget, KnobSpec, Knobs, Orbit};
 use glam::{DVec3, Mat4, Quat, Vec3};
-use lucent_ao::{DiscParams, DiscTree};
-use lucent_gpu::{AoGeometry, AoImages, AoScreen, DiscAo, GpuContext, PassTimer, ScreenAo, ScreenPass, wgpu};
+use lucent_ao::DiscParams;
+use lucent_gpu::{AoFrameRecorder, AoImages, AoMethod, AoSettings, GpuContext, PassTimer, wgpu};
 use lucent_light::{Material, Model};
 use lucent_scene::{Camera, Mesh, MeshId, Object, Scene, Surface};
 
@@ -53,16 +53,9 @@ pub struct AoFrame {
 pub struct DynamicAo {
     scene: Scene,
     torus: usize,
-    geometry: AoGeometry,
-    screen: ScreenAo,
-    disc: DiscAo,
-    images: Option<AoImages>,
-    /// The time and detail the uploaded tree was built for.
-    built: Option<(u32, i64)>,
-    /// How many times the elements were rebuilt and uploaded.
-    rebuilds: u64,
-    elements: usize,
-    frame: u64,
+    /// The geometry pass, the AO method's passes and the present pass.
+    pub frame: AoFrameRecorder,
+    frames: u64,
     knobs: Knobs,
 }
 
@@ -94,13 +87,25 @@ impl DynamicAo {
 
     fn time(&self) -> f32 {
         let t = self.knobs.float("time") as f32;
-        if self.knobs.boolean("animate") { t + self.frame as f32 * 0.05 } else { t }
+        if self.knobs.boolean("animate") { t + self.frames as f32 * 0.05 } else { t }
     }
 
     /// The walk and the distance the knobs describe.
     pub fn disc_params(knobs: &Knobs) -> DiscParams {
         let opening = if knobs.choice("hierarchy") == "flat" { 0.0 } else { knobs.float("opening") as f32 };
         DiscParams { opening, max_distance: knobs.float("max_distance") as f32 }
+    }
+
+    /// The method the knobs describe.
+    pub fn method(knobs: &Knobs) -> AoMethod {
+        let (passes, per_vertex) = (knobs.int("passes") as u32, knobs.choice("ao_at") == "vertex");
+        let (slices, steps, denoise) =
+            (knobs.int("slices") as u32, knobs.int("steps") as u32, knobs.boolean("denoise"));
+        match knobs.choice("method") {
+            "none" => AoMethod::None,
+            "gtao" => AoMethod::Gtao { slices, steps, denoise },
+            _ => AoMethod::Disc { passes, per_vertex },
+        }
     }
 
     /// The demo's scene for `knobs` as its first frame sees it: the torus
@@ -123,8 +128,8 @@ impl DynamicAo {
         let mut encoder = ctx.device.create_command_encoder(&Default::default());
         demo.render(&camera, Frame { ctx, target: &frame, encoder: &mut encoder, timer: &mut timer })?;
         ctx.queue.submit([encoder.finish()]);
-        let images = demo.images.as_ref().expect("made by render");
-        let raw = knobs.choice("method") == "gtao" && !knobs.boolean("denoise");
+        let images = demo.frame.images().expect("made by render");
+        let raw = AoFrameRecorder::shows_raw(&Self::method(knobs));
         let ao = lucent_gpu::read_ao(ctx, if raw { &images.raw } else { &images.ao })?;
         let depth = lucent_gpu::read_depth(ctx, &images.depth)?;
         let surface = depth.iter().map(|&d| d < 1.0).collect();
@@ -134,18 +139,7 @@ impl DynamicAo {
     /// The images of the last frame (the AO is `ao`, or `raw` for GTAO
     /// without its denoise).
     pub fn images(&self) -> Option<&AoImages> {
-        self.images.as_ref()
-    }
-
-    /// How many times the elements were rebuilt and uploaded: once per
-    /// frame in which the torus moved, never otherwise.
-    pub fn rebuilds(&self) -> u64 {
-        self.rebuilds
-    }
-
-    /// The number of disc elements of the last tree built.
-    pub fn element_count(&self) -> usize {
-        self.elements
+        self.frame.images()
     }
 }
 
@@ -207,21 +201,9 @@ impl Demo for DynamicAo {
     }
 
     fn new(ctx: &GpuContext, format: wgpu::TextureFormat, knobs: &Knobs) -> Result<Self, DemoError> {
-        let detail = knobs.int("detail") as u32;
-        let scene = Self::scene(detail, knobs.float("time") as f32);
-        Ok(Self {
-            torus: scene.objects.len() - 1,
-            scene,
-            geometry: AoGeometry::new(ctx)?,
-            screen: ScreenAo::new(ctx, format)?,
-            disc: DiscAo::new(ctx)?,
-            images: None,
-            built: None,
-            rebuilds: 0,
-            elements: 0,
-            frame: 0,
-            knobs: knobs.clone(),
-        })
+        let scene = Self::scene(knobs.int("detail") as u32, knobs.float("time") as f32);
+        let frame = AoFrameRecorder::new(ctx, format)?;
+        Ok(Self { torus: scene.objects.len() - 1, scene, frame, frames: 0, knobs: knobs.clone() })
     }
 
     fn knobs_changed(&mut self, knobs: &mut Knobs) -> Result<(), DemoError> {
@@ -238,14 +220,7 @@ impl Demo for DynamicAo {
     }
 
     fn passes(&self) -> Vec<&'static str> {
-        match self.knobs.choice("method") {
-            "gtao" if self.knobs.boolean("denoise") => vec!["geometry", "gtao", "denoise", "present"],
-            "gtao" => vec!["geometry", "gtao", "present"],
-            "none" => vec!["geometry", "present"],
-            _ if self.knobs.choice("ao_at") == "vertex" => vec!["elements", "geometry", "vertex ao", "present"],
-            _ if self.knobs.int("passes") > 1 => vec!["geometry", "elements", "disc pixels", "present"],
-            _ => vec!["geometry", "disc pixels", "present"],
-        }
+        Self::method(&self.knobs).passes()
     }
 
     fn animating(&self) -> bool {
@@ -253,73 +228,17 @@ impl Demo for DynamicAo {
     }
 
     fn report(&self) -> Option<String> {
+        let (elements, rebuilds) = (self.frame.elements, self.frame.rebuilds);
         (self.knobs.choice("method") == "disc")
-            .then(|| format!("disc elements: {}, tree rebuilt and uploaded {} times", self.elements, self.rebuilds))
+            .then(|| format!("disc elements: {elements}, tree rebuilt and uploaded {rebuilds} times"))
     }
 
     fn render(&mut self, camera: &Camera, frame: Frame<'_>) -> Result<(), DemoError> {
-        let Frame { ctx, target, encoder, timer } = frame;
-        let t = self.time();
-        self.frame += 1;
-        self.scene.objects[self.torus].transform = torus_pose(t);
+        self.scene.objects[self.torus].transform = torus_pose(self.time());
+        self.frames += 1;
         self.scene.camera = *camera;
-        if self.images.as_ref().is_none_or(|i| i.size != target.size) {
-            self.images = Some(AoImages::new(ctx, target.size.0, target.size.1));
-        }
-        let images = self.images.as_ref().expect("made above");
-        let params = Self::disc_params(&self.knobs);
-        let passes = self.knobs.int("passes") as u32;
-        let disc = self.knobs.choice("method") == "disc";
-        // The elements move only with the torus: rebuild them when it did.
-        let key = (t.to_bits(), self.knobs.int("detail"));
-        if disc && self.built != Some(key) {
-            let elements = lucent_gpu::scene_elements(&self.scene)?;
-            let tree = DiscTree::build(&elements).map_err(|e| DemoError::Usage(e.to_string()))?;
-            self.disc.upload(ctx, &tree)?;
-            self.elements = elements.len();
-            self.built = Some(key);
-            self.rebuilds += 1;
-        }
-        let per_vertex = disc && self.knobs.choice("ao_at") == "vertex";
-        if per_vertex {
-            // The vertices' AO first: the geometry pass interpolates it.
-            self.disc.encode_vertex_ao(ctx, encoder, passes, &params, timer.compute_pass("elements"))?;
-        }
-        self.geometry.prepare(ctx, &self.scene)?;
-        let vertex_ao = if per_vertex { self.disc.vertex_ao() } else { None };
-        self.geometry.encode(&self.scene, encoder, images, vertex_ao, timer.pass("geometry"));
-        let radius_limit = 0.25 * target.size.1 as f32;
-        let screen = AoScreen::new(
-            &self.scene,
-            target.size,
-            &params,
-            passes > 1,
-            [self.knobs.int("slices") as f32, self.knobs.int("steps") as f32, radius_limit],
-            self.knobs.choice("view") == "ao",
-            SKY,
-        )?;
-        self.screen.write(ctx, &screen);
-        let mut raw = false;
-        if self.knobs.choice("method") == "none" {
-            lucent_gpu::clear_ao(encoder, images);
-        } else if per_vertex {
-            let t = timer.pass("vertex ao");
-            self.screen.encode(ctx, encoder, ScreenPass::VertexAo, images, false, target.color, t);
-        } else if disc {
-            if passes > 1 {
-                self.disc.encode_passes(ctx, encoder, passes, &params, timer.compute_pass("elements"))?;
-            }
-            self.disc.encode_pixels(ctx, encoder, &self.screen, passes, images, timer.pass("disc pixels"))?;
-        } else {
-            self.screen.encode(ctx, encoder, ScreenPass::Gtao, images, false, target.color, timer.pass("gtao"));
-            if self.knobs.boolean("denoise") {
-                let t = timer.pass("denoise");
-                self.screen.encode(ctx, encoder, ScreenPass::Denoise, images, false, target.color, t);
-            } else {
-                raw = true;
-            }
-        }
-        self.screen.encode(ctx, encoder, ScreenPass::Present, images, raw, target.color, timer.pass("present"));
-        Ok(())
+        let (method, params) = (Self::method(&self.knobs), Self::disc_params(&self.knobs));
+        let settings = AoSettings { method, params, ao_only: self.knobs.choice("view") == "ao", background: SKY };
+        Ok(self.frame.encode(frame.ctx, &self.scene, &settings, frame.target, frame.encoder, frame.timer)?)
     }
 }

@@ -88,8 +88,8 @@ fn the_elements_are_rebuilt_only_when_the_torus_moved() {
                 .unwrap();
             ctx().queue.submit([encoder.finish()]);
         }
-        assert_eq!(demo.rebuilds(), expected, "animate={animate}");
-        assert!(demo.element_count() > 3000, "{} elements", demo.element_count());
+        assert_eq!(demo.frame.rebuilds, expected, "animate={animate}");
+        assert!(demo.frame.elements > 3000, "{} elements", demo.frame.elements);
     }
 }
 

@@ -36,6 +36,7 @@
 //! ```
 
 mod ao;
+mod ao_frame;
 mod bare;
 mod capture;
 mod compute;
@@ -63,6 +64,7 @@ pub use ao::{
     AO_FORMAT, AO_WGSL, AoGeometry, AoImages, AoScreen, DiscAo, DiscUniforms, GBUFFER_FORMATS, GBUFFER_WGSL, ScreenAo,
     ScreenPass, ao_element_wgsl, ao_screen_wgsl, clear_ao, read_ao, scene_elements,
 };
+pub use ao_frame::{AoFrameRecorder, AoMethod, AoSettings};
 pub use bare::{BARE_ALU_BASE, BARE_ALU_PER_FETCH, BARE_ALU_PER_ITERATION, BARE_WGSL, BareFrame, bare_work};
 pub use capture::{CUBE_FACE_PASSES, CUBE_FACE_WGSL, CubeCapture, CubeTarget};
 pub use compute::WgslProbe;
