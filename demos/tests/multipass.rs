@@ -31,8 +31,8 @@ fn frames<D: Demo>(ctx: &GpuContext, sets: &[&str], n: usize) -> D {
 #[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
 fn gpu_the_offscreen_image_is_drawn_only_when_it_changes() {
     let ctx = GpuContext::headless(&AdapterRequest::from_env().unwrap()).unwrap_or_else(|e| panic!("needs a GPU: {e}"));
-    assert_eq!(frames::<PbufferToTexture>(&ctx, &["animate=false"], 5).offscreen_draws, 1);
-    assert_eq!(frames::<PbufferToTexture>(&ctx, &["animate=true"], 5).offscreen_draws, 5);
+    assert_eq!(frames::<PbufferToTexture>(&ctx, &["animate=false"], 5).frame.offscreen_draws, 1);
+    assert_eq!(frames::<PbufferToTexture>(&ctx, &["animate=true"], 5).frame.offscreen_draws, 5);
 }
 
 #[test]
@@ -171,7 +171,7 @@ fn gpu_a_static_scene_redraws_no_persistent_target() {
     let offscreen = frames::<PbufferToTexture>(&ctx, &["animate=false"], 3);
     insta::assert_snapshot!("reflection_still_third_frame", plan_text(still.frame.last_plan.as_ref().unwrap()));
     insta::assert_snapshot!("reflection_moving_third_frame", plan_text(moving.frame.last_plan.as_ref().unwrap()));
-    insta::assert_snapshot!("pbuffer_still_third_frame", plan_text(offscreen.last_plan.as_ref().unwrap()));
+    insta::assert_snapshot!("pbuffer_still_third_frame", plan_text(offscreen.frame.last_plan.as_ref().unwrap()));
 }
 
 /// A mesh is cut no finer than its screen size needs: the lit demos' sphere

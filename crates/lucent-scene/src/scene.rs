@@ -54,6 +54,12 @@ impl Object {
             surface: Surface::Lit,
         }
     }
+
+    /// A lit object: `mesh` placed by `transform`, shaded by `model` with
+    /// `material` (what most scenes are made of, one line each).
+    pub fn lit(mesh: MeshId, transform: Mat4, model: Model, material: Material) -> Self {
+        Self { mesh, transform, model, material, surface: Surface::Lit }
+    }
 }
 
 /// A light in world coordinates.
