@@ -18,7 +18,7 @@ use crate::{Demo, DemoError, Frame, KnobSpec, Knobs, Orbit};
 use glam::{DVec3, Mat4, Vec2, Vec3};
 use lucent_gpu::{DOF_FORMAT, DofFrame, DofMethod, DofUniforms, ForwardRenderer, GpuContext, wgpu};
 use lucent_light::{Material, Model};
-use lucent_scene::{Camera, Mesh, Object, Scene, Surface, ThinLens, WorldLight};
+use lucent_scene::{Camera, Mesh, Object, Scene, ThinLens, WorldLight};
 
 /// The depth-of-field scene, its lens and its passes.
 pub struct DepthOfFieldDemo {
@@ -53,13 +53,12 @@ impl DepthOfFieldDemo {
         let sphere = scene.add_mesh(Mesh::sphere(0.35, 32, 16));
         let cube = scene.add_mesh(Mesh::cube(0.6));
         let mut push = |mesh, at: Vec3, color: [f64; 3]| {
-            scene.objects.push(Object {
+            scene.objects.push(Object::lit(
                 mesh,
-                transform: Mat4::from_translation(at * S) * Mat4::from_scale(Vec3::splat(S)),
-                model: Model::Shiny,
-                material: Material::lecture_plastic(DVec3::from_array(color)),
-                surface: Surface::Lit,
-            });
+                Mat4::from_translation(at * S) * Mat4::from_scale(Vec3::splat(S)),
+                Model::Shiny,
+                Material::lecture_plastic(DVec3::from_array(color)),
+            ));
         };
         push(floor, Vec3::ZERO, [0.55, 0.55, 0.5]);
         push(sphere, Vec3::new(-0.45, 0.75, -1.2), [0.9, 0.3, 0.2]);

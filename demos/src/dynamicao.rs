@@ -24,7 +24,7 @@ use glam::{DVec3, Mat4, Quat, Vec3};
 use lucent_ao::DiscParams;
 use lucent_gpu::{AoFrameRecorder, AoImages, AoMethod, AoSettings, GpuContext, PassTimer, wgpu};
 use lucent_light::{Material, Model};
-use lucent_scene::{Camera, Mesh, MeshId, Object, Scene, Surface};
+use lucent_scene::{Camera, Mesh, MeshId, Object, Scene};
 
 /// The background, linear.
 const SKY: [f32; 3] = [0.55, 0.65, 0.8];
@@ -70,13 +70,12 @@ impl DynamicAo {
         let sphere = scene.add_mesh(Mesh::sphere(0.28, 20 * d, 10 * d));
         let torus = scene.add_mesh(Mesh::torus(0.3, 0.1, 24 * d, 12 * d));
         let mut push = |mesh: MeshId, transform, color: [f64; 3]| {
-            scene.objects.push(Object {
+            scene.objects.push(Object::lit(
                 mesh,
                 transform,
-                model: Model::Diffuse,
-                material: Material { color: DVec3::from_array(color), ..Material::default() },
-                surface: Surface::Lit,
-            });
+                Model::Diffuse,
+                Material { color: DVec3::from_array(color), ..Material::default() },
+            ));
         };
         push(floor, Mat4::IDENTITY, [0.8, 0.8, 0.78]);
         push(sphere, Mat4::from_translation(Vec3::new(-0.75, 0.28, -0.35)), [0.85, 0.4, 0.3]);

@@ -7,7 +7,7 @@ use crate::{Demo, DemoError, Frame, KnobSpec, Knobs, Orbit};
 use glam::{DVec3, DVec4, Mat4, Quat, Vec3};
 use lucent_gpu::{GpuContext, GpuTexture, TextureSlot, wgpu};
 use lucent_light::{Lut2d, Material, Model, aniso_lut_table};
-use lucent_scene::{Camera, Mesh, Object, Scene, Surface, WorldLight};
+use lucent_scene::{Camera, Mesh, Object, Scene, WorldLight};
 
 /// Brushed metal: a square plate that spins about its normal, and a sphere
 /// brushed along its parallels.
@@ -58,20 +58,18 @@ impl HlslAnis {
         let plate = scene.add_mesh(Mesh::plane(2.4, 2.4, 16));
         let ball = scene.add_mesh(Mesh::sphere(0.8, 64, 32));
         let spin = Quat::from_rotation_y(knobs.float("spin").to_radians() as f32);
-        scene.objects.push(Object {
-            mesh: plate,
-            transform: Mat4::from_rotation_translation(spin, Vec3::new(-1.35, -0.2, 0.0)),
+        scene.objects.push(Object::lit(
+            plate,
+            Mat4::from_rotation_translation(spin, Vec3::new(-1.35, -0.2, 0.0)),
             model,
             material,
-            surface: Surface::Lit,
-        });
-        scene.objects.push(Object {
-            mesh: ball,
-            transform: Mat4::from_rotation_translation(Quat::from_rotation_x(0.9), Vec3::new(1.5, 0.3, 0.0)),
+        ));
+        scene.objects.push(Object::lit(
+            ball,
+            Mat4::from_rotation_translation(Quat::from_rotation_x(0.9), Vec3::new(1.5, 0.3, 0.0)),
             model,
             material,
-            surface: Surface::Lit,
-        });
+        ));
         scene.lights.push(WorldLight::point(Vec3::new(-2.0, 3.0, 1.0), Vec3::ONE));
         scene.ambient = Vec3::splat(0.05);
         Ok(scene)

@@ -20,7 +20,7 @@ use lucent_light::{SHADOW_BIAS_ADAPTIVE as ADAPTIVE, SHADOW_BIAS_CONSTANT as CON
 use lucent_light::{SHADOW_BIAS_SLOPE, SHADOW_FILTER_HARDWARE, SHADOW_FILTER_NONE, SHADOW_FILTER_PCF as PCF};
 use lucent_light::{SHADOW_FILTER_PCSS, SHADOW_FILTER_VSM};
 use lucent_projector::{Projector, ProjectorError};
-use lucent_scene::{Camera, Mesh, Object, Scene, ShadowLight, Slide, Surface, WorldLight};
+use lucent_scene::{Camera, Mesh, Object, Scene, ShadowLight, Slide, WorldLight};
 use lucent_texture::SamplerPreset;
 
 /// Where the spot light aims.
@@ -142,7 +142,7 @@ impl HwShadowMap {
         let kept = if knobs.choice("casters") == "none" { 1 } else { objects.len() };
         for (mesh, transform, color) in objects.into_iter().take(kept) {
             let material = Material::matte(color).with_options([view_only, 0, 0, 0]);
-            scene.objects.push(Object { mesh, transform, model: Model::Shadowed, material, surface: Surface::Lit });
+            scene.objects.push(Object::lit(mesh, transform, Model::Shadowed, material));
         }
         scene.lights.push(WorldLight::point(Self::light_position(knobs), Vec3::splat(1.0)));
         scene.ambient = Vec3::splat(0.12);

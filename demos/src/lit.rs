@@ -6,7 +6,7 @@ use crate::{Demo, DemoError, Frame, KnobSpec, Knobs};
 use glam::{DVec3, Mat4, Quat, Vec3};
 use lucent_gpu::{GpuContext, wgpu};
 use lucent_light::{Material, Model};
-use lucent_scene::{Camera, Mesh, Object, Scene, ScreenTolerance, Surface, WorldLight, pixels_per_unit};
+use lucent_scene::{Camera, Mesh, Object, Scene, ScreenTolerance, WorldLight, pixels_per_unit};
 use std::marker::PhantomData;
 
 /// Knobs both demos share: the light rig and the surface colour.
@@ -50,20 +50,13 @@ fn lit_scene(model: Model, material: Material, knobs: &Knobs) -> Scene {
     let sphere = scene.add_mesh(Mesh::sphere(SPHERE.0, 48, 24));
     // What `LitDemo::tessellate` cuts for screens up to about 800 pixels tall.
     let torus = scene.add_mesh(Mesh::torus(TORUS.0, TORUS.1, 48, 48));
-    scene.objects.push(Object {
-        mesh: sphere,
-        transform: Mat4::from_translation(SPHERE.1),
+    scene.objects.push(Object::lit(sphere, Mat4::from_translation(SPHERE.1), model, material));
+    scene.objects.push(Object::lit(
+        torus,
+        Mat4::from_rotation_translation(Quat::from_rotation_x(1.1), TORUS.2),
         model,
         material,
-        surface: Surface::Lit,
-    });
-    scene.objects.push(Object {
-        mesh: torus,
-        transform: Mat4::from_rotation_translation(Quat::from_rotation_x(1.1), TORUS.2),
-        model,
-        material,
-        surface: Surface::Lit,
-    });
+    ));
     scene.lights = light_rig(knobs);
     scene.ambient = Vec3::splat(knobs.float("ambient") as f32);
     scene

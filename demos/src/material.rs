@@ -7,7 +7,7 @@ use crate::{Demo, DemoError, Frame, KnobSpec, Knobs, Orbit};
 use glam::{DVec3, Mat4, Vec3};
 use lucent_gpu::{GpuContext, wgpu};
 use lucent_light::{Material, Model};
-use lucent_scene::{Camera, Mesh, Object, Scene, Surface, WorldLight};
+use lucent_scene::{Camera, Mesh, Object, Scene, WorldLight};
 
 /// Spheres per row and rows.
 pub const GRID: usize = 4;
@@ -110,13 +110,7 @@ impl MaterialChart {
         let mut scene = Scene::new(Camera::looking_at(Vec3::new(0.0, 0.0, 14.0), Vec3::ZERO, 1.0));
         let sphere = scene.add_mesh(Mesh::sphere(0.95, 40, 20));
         for (i, e) in entries.iter().enumerate() {
-            scene.objects.push(Object {
-                mesh: sphere,
-                transform: sphere_transform(i, selected),
-                model: Model::Classic,
-                material: e.material()?,
-                surface: Surface::Lit,
-            });
+            scene.objects.push(Object::lit(sphere, sphere_transform(i, selected), Model::Classic, e.material()?));
         }
         scene.lights.push(WorldLight::point(Vec3::new(-6.0, 7.0, 9.0), Vec3::ONE));
         scene.ambient = Vec3::splat(0.5);

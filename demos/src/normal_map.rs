@@ -14,7 +14,7 @@ use crate::{Demo, DemoError, Frame, KnobSpec, Knobs, Orbit};
 use glam::{DVec3, Mat4, Quat, Vec2, Vec3};
 use lucent_gpu::{GpuContext, GpuTexture, TextureSlot, wgpu};
 use lucent_light::{Material, Model, NORMAL_MAP_DIRECTX, NORMAL_MAP_OPENGL};
-use lucent_scene::{Camera, Mesh, Object, Scene, Surface, WorldLight};
+use lucent_scene::{Camera, Mesh, Object, Scene, WorldLight};
 use lucent_texture::{SamplerPreset, Texture2d, brick};
 
 /// A normal-mapped brick sphere (left) and the same sphere with the map at
@@ -75,13 +75,7 @@ impl NormalMap {
         let at = |x: f32| Mat4::from_rotation_translation(spin, Vec3::new(x, 0.0, 0.0));
         let mapped = Self::material(knobs, knobs.float("strength"))?;
         let x = if side { -1.15 } else { 0.0 };
-        let object = |transform, material| Object {
-            mesh: sphere,
-            transform,
-            model: Model::NormalMapped,
-            material,
-            surface: Surface::Lit,
-        };
+        let object = |transform, material| Object::lit(sphere, transform, Model::NormalMapped, material);
         scene.objects.push(object(at(x), mapped));
         if side {
             scene.objects.push(object(at(1.15), Self::material(knobs, 0.0)?));

@@ -9,7 +9,7 @@ use glam::{DVec3, DVec4, Mat4, Vec3, Vec4};
 use lucent_gpu::{GpuContext, GpuTexture, TextureSlot, wgpu};
 use lucent_light::{Material, Model};
 use lucent_projector::Projector;
-use lucent_scene::{Camera, Mesh, Object, Scene, Slide, Surface, WorldLight};
+use lucent_scene::{Camera, Mesh, Object, Scene, Slide, WorldLight};
 use lucent_texture::{Role, SamplerPreset, Texture2d, brick, checker, grid};
 
 /// The slide projector's scene and the slide it throws.
@@ -86,7 +86,7 @@ impl ProjectorDemo {
         ];
         for (mesh, transform, color) in objects {
             let material = Self::material(knobs, color)?;
-            scene.objects.push(Object { mesh, transform, model: Model::Projected, material, surface: Surface::Lit });
+            scene.objects.push(Object::lit(mesh, transform, Model::Projected, material));
         }
         scene.lights.push(WorldLight::directional(Vec3::new(0.3, 1.0, 0.5), Vec3::splat(0.5)));
         scene.ambient = Vec3::splat(0.15);

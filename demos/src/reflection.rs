@@ -100,24 +100,12 @@ impl Reflection {
         let mut scene = Scene::new(Camera::looking_at(Vec3::new(0.0, 0.0, 3.0), Vec3::ZERO, 1.0));
         let wall = scene.add_mesh(Mesh::plane(2.0 * ROOM, 2.0 * ROOM, 8));
         for (transform, color) in wall_transforms() {
-            scene.objects.push(Object {
-                mesh: wall,
-                transform,
-                model: Model::Diffuse,
-                material: Material::matte(DVec3::from_array(color)),
-                surface: Surface::Lit,
-            });
+            scene.objects.push(Object::lit(wall, transform, Model::Diffuse, Material::matte(DVec3::from_array(color))));
         }
         let torus = scene.add_mesh(Mesh::torus(0.7, 0.25, 48, 16));
         let ball = scene.add_mesh(Mesh::sphere(0.5, 32, 16));
         let plastic = |c: [f64; 3]| Material::lecture_plastic(DVec3::from_array(c));
-        let shiny = |mesh: MeshId, transform, color| Object {
-            mesh,
-            transform,
-            model: Model::Shiny,
-            material: plastic(color),
-            surface: Surface::Lit,
-        };
+        let shiny = |mesh: MeshId, transform, color| Object::lit(mesh, transform, Model::Shiny, plastic(color));
         let [torus_at, ball_at, other_at] = Self::moving(t);
         scene.objects.push(shiny(torus, torus_at, [0.9, 0.5, 0.1]));
         scene.objects.push(shiny(ball, ball_at, [0.2, 0.4, 0.95]));

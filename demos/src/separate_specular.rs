@@ -7,7 +7,7 @@ use crate::{Demo, DemoError, Frame, KnobSpec, Knobs, Orbit};
 use glam::{DVec3, Mat4, Vec3, Vec4};
 use lucent_gpu::{GpuContext, GpuTexture, TextureSlot, wgpu};
 use lucent_light::{Material, Model, SEPARATE_SPECULAR, SINGLE_SUM};
-use lucent_scene::{Camera, Mesh, Object, Scene, Surface, WorldLight};
+use lucent_scene::{Camera, Mesh, Object, Scene, WorldLight};
 use lucent_texture::{Filter, Role, SamplerPreset, Texture2d, Wrap, checker};
 
 /// Single sum on the left, separate specular on the right.
@@ -53,14 +53,12 @@ impl SeparateSpecular {
         let step = 2.3;
         let first = -(versions.len() as f32 - 1.0) * 0.5 * step;
         for (i, option) in versions.into_iter().enumerate() {
-            scene.objects.push(Object {
-                mesh: sphere,
-                transform: Mat4::from_translation(Vec3::new(first + i as f32 * step, 0.0, 0.0))
-                    * Mat4::from_rotation_y(0.6),
-                model: Model::Textured,
-                material: base.with_options([option, 0, 0, 0]),
-                surface: Surface::Lit,
-            });
+            scene.objects.push(Object::lit(
+                sphere,
+                Mat4::from_translation(Vec3::new(first + i as f32 * step, 0.0, 0.0)) * Mat4::from_rotation_y(0.6),
+                Model::Textured,
+                base.with_options([option, 0, 0, 0]),
+            ));
         }
         scene.lights.push(WorldLight::point(Vec3::new(2.0, 3.0, 6.0), Vec3::ONE));
         scene.ambient = Vec3::splat(0.1);

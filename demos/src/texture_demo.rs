@@ -9,7 +9,7 @@ use crate::{Demo, DemoError, Frame, KnobSpec, Knobs, Orbit};
 use glam::{DVec3, Mat4, Vec2, Vec3, Vec4};
 use lucent_gpu::{GpuContext, GpuTexture, TextureSlot, wgpu};
 use lucent_light::{Material, Model};
-use lucent_scene::{Camera, Mesh, MeshId, Object, Scene, Surface, WorldLight};
+use lucent_scene::{Camera, Mesh, MeshId, Object, Scene, WorldLight};
 use lucent_texture::{Filter, Role, SamplerPreset, Texture2d, Wrap, brick, checker, grid};
 
 /// The receding plane (and a small sphere near the eye) with the texture
@@ -101,7 +101,7 @@ impl TextureDemo {
         let plane = scene.add_mesh(Self::plane(knobs.float("tiling")));
         let sphere = scene.add_mesh(Mesh::sphere(1.5, 48, 24));
         let (model, material) = Self::material(knobs);
-        let place = |mesh, transform| Object { mesh, transform, model, material, surface: Surface::Lit };
+        let place = |mesh, transform| Object::lit(mesh, transform, model, material);
         scene.objects.push(place(plane, Mat4::from_translation(Vec3::new(0.0, 0.0, PLANE_Z))));
         scene.objects.push(place(sphere, Mat4::from_translation(Vec3::new(3.5, 1.5, 16.0))));
         scene.lights.push(WorldLight::directional(Vec3::new(-0.4, 1.0, 0.6), Vec3::ONE));

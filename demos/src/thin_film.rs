@@ -8,7 +8,7 @@ use crate::{Demo, DemoError, Frame, KnobSpec, Knobs, Orbit};
 use glam::{DVec3, Mat4, Vec3};
 use lucent_gpu::{GpuContext, GpuTexture, TextureSlot, wgpu};
 use lucent_light::{FILM_RGB, FILM_SPECTRAL, FILM_TEXTURE, Lut2d, Material, Model, fringe_texture};
-use lucent_scene::{Camera, Mesh, Object, Scene, Surface, WorldLight};
+use lucent_scene::{Camera, Mesh, Object, Scene, WorldLight};
 
 /// The fringe texture's width (texels) and largest view depth (nm): deep
 /// enough for the thickest film at n.v = 0.25.
@@ -61,13 +61,7 @@ impl GlslThinFilm {
     pub fn scene(knobs: &Knobs) -> Result<Scene, DemoError> {
         let mut scene = Scene::new(Camera::looking_at(Vec3::new(0.0, 1.0, 5.0), Vec3::ZERO, 1.0));
         let mesh = scene.add_mesh(Mesh::sphere(1.3, 96, 48));
-        scene.objects.push(Object {
-            mesh,
-            transform: Mat4::IDENTITY,
-            model: Model::ThinFilm,
-            material: Self::material(knobs)?,
-            surface: Surface::Lit,
-        });
+        scene.objects.push(Object::lit(mesh, Mat4::IDENTITY, Model::ThinFilm, Self::material(knobs)?));
         scene.lights.push(WorldLight::point(Vec3::new(-3.0, 4.0, 4.0), Vec3::ONE));
         scene.ambient = Vec3::splat(0.02);
         Ok(scene)
