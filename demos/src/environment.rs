@@ -94,11 +94,11 @@ impl EnvironmentView {
 
     /// The skybox moved to the eye, the cube map bound, the forward pass recorded.
     pub fn render(&mut self, camera: &Camera, frame: Frame<'_>) -> Result<(), DemoError> {
-        let Frame { ctx, target, encoder, timer } = frame;
+        let ctx = frame.ctx;
         self.view.scene.objects[self.skybox].transform = skybox_transform(camera);
         self.view.prepare(ctx, camera)?;
         self.cube.bind(ctx, &mut self.view, self.wanted)?;
-        self.view.encode(target, encoder, timer)
+        self.view.encode(frame)
     }
 }
 

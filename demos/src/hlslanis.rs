@@ -113,11 +113,11 @@ impl Demo for HlslAnis {
     }
 
     fn render(&mut self, camera: &Camera, frame: Frame<'_>) -> Result<(), DemoError> {
-        let Frame { ctx, target, encoder, timer } = frame;
+        let ctx = frame.ctx;
         self.view.prepare(ctx, camera)?;
         self.lut.bind(ctx, &mut self.view.renderer, &self.wanted, |&TableKey { size, exponent }| {
             Ok(GpuTexture::from_lut(ctx, "aniso lookup table", &aniso_lut_table(size, exponent))?)
         })?;
-        self.view.encode(target, encoder, timer)
+        self.view.encode(frame)
     }
 }

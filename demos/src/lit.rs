@@ -197,8 +197,7 @@ impl<R: LitRecipe> Demo for LitDemo<R> {
     }
 
     fn render(&mut self, camera: &Camera, frame: Frame<'_>) -> Result<(), DemoError> {
-        let Frame { ctx, target, encoder, timer } = frame;
-        self.tessellate(ctx, camera, target.size.1)?;
-        self.view.draw(ctx, camera, target, encoder, timer)
+        self.tessellate(frame.ctx, camera, frame.target.size.1)?;
+        self.view.draw(camera, frame)
     }
 }

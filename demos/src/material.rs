@@ -26,17 +26,15 @@ const BASE: [f64; 4] = [0.2, 0.7, 0.5, 32.0];
 /// The hue of each row, so that rows read apart.
 const HUES: [[f64; 3]; GRID] = [[0.9, 0.35, 0.2], [0.25, 0.6, 0.9], [0.35, 0.8, 0.35], [0.85, 0.75, 0.3]];
 
-/// The four edited parameters of one sphere.
+/// The knobs that edit the selected sphere, in [`ChartEntry::values`] order.
+const PARAMETERS: [&str; 4] = ["ambient", "diffuse", "specular", "shininess"];
+
+/// One sphere of the chart.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ChartEntry {
-    /// Ambient reflectance, times the row's hue.
-    pub ambient: f64,
-    /// Diffuse reflectance, times the row's hue.
-    pub diffuse: f64,
-    /// Specular reflectance (white).
-    pub specular: f64,
-    /// Phong exponent.
-    pub shininess: f64,
+    /// Ambient and diffuse reflectance (times the hue), specular
+    /// reflectance (white) and the Phong exponent.
+    pub values: [f64; 4],
     /// The row's hue.
     pub hue: DVec3,
 }
@@ -44,36 +42,28 @@ pub struct ChartEntry {
 impl ChartEntry {
     fn at(index: usize) -> Self {
         let (row, col) = (index / GRID, index % GRID);
-        let mut p = BASE;
-        p[row] = ROWS[row].1[col];
-        Self { ambient: p[0], diffuse: p[1], specular: p[2], shininess: p[3], hue: DVec3::from_array(HUES[row]) }
+        let mut values = BASE;
+        values[row] = ROWS[row].1[col];
+        Self { values, hue: DVec3::from_array(HUES[row]) }
     }
 
     fn material(&self) -> Result<Material, DemoError> {
-        Material::classic(self.hue * self.ambient, self.hue * self.diffuse, DVec3::splat(self.specular), self.shininess)
+        let [ambient, diffuse, specular, shininess] = self.values;
+        Material::classic(self.hue * ambient, self.hue * diffuse, DVec3::splat(specular), shininess)
             .map_err(|e| DemoError::Usage(e.to_string()))
     }
 
+    /// The knobs show this sphere's values.
     fn show(&self, knobs: &mut Knobs) {
-        knobs.put_float("ambient", self.ambient);
-        knobs.put_float("diffuse", self.diffuse);
-        knobs.put_float("specular", self.specular);
-        knobs.put_float("shininess", self.shininess);
+        PARAMETERS.iter().zip(self.values).for_each(|(name, v)| knobs.put_float(name, v));
     }
 
+    /// This sphere takes the knobs' values (with `only_set`, those the user set).
     fn edit(&mut self, knobs: &Knobs, only_set: bool) {
-        let take = |name: &str| !only_set || knobs.was_set(name);
-        if take("ambient") {
-            self.ambient = knobs.float("ambient");
-        }
-        if take("diffuse") {
-            self.diffuse = knobs.float("diffuse");
-        }
-        if take("specular") {
-            self.specular = knobs.float("specular");
-        }
-        if take("shininess") {
-            self.shininess = knobs.float("shininess");
+        for (name, v) in PARAMETERS.iter().zip(&mut self.values) {
+            if !only_set || knobs.was_set(name) {
+                *v = knobs.float(name);
+            }
         }
     }
 }
@@ -122,13 +112,13 @@ impl Demo for MaterialChart {
     const NAME: &'static str = "material";
 
     fn knob_specs() -> Vec<KnobSpec> {
-        let base = ChartEntry::at(0);
+        let [ambient, diffuse, specular, shininess] = ChartEntry::at(0).values;
         crate::knob_table! {
             int selected(0, 15, 0) "which sphere the other knobs edit: row-major, 0 top left to 15";
-            float ambient(0.0, 1.0, 0.05, base.ambient) "ambient reflectance of the selected sphere";
-            float diffuse(0.0, 1.0, 0.05, base.diffuse) "diffuse reflectance of the selected sphere";
-            float specular(0.0, 1.0, 0.05, base.specular) "specular reflectance of the selected sphere";
-            float shininess(0.0, 512.0, 8.0, base.shininess) "Phong exponent of the selected sphere";
+            float ambient(0.0, 1.0, 0.05, ambient) "ambient reflectance of the selected sphere";
+            float diffuse(0.0, 1.0, 0.05, diffuse) "diffuse reflectance of the selected sphere";
+            float specular(0.0, 1.0, 0.05, specular) "specular reflectance of the selected sphere";
+            float shininess(0.0, 512.0, 8.0, shininess) "Phong exponent of the selected sphere";
         }
     }
 
@@ -163,7 +153,6 @@ impl Demo for MaterialChart {
     }
 
     fn render(&mut self, camera: &Camera, frame: Frame<'_>) -> Result<(), DemoError> {
-        let Frame { ctx, target, encoder, timer } = frame;
-        self.view.draw(ctx, camera, target, encoder, timer)
+        self.view.draw(camera, frame)
     }
 }

@@ -117,7 +117,7 @@ impl Demo for NormalMap {
     }
 
     fn render(&mut self, camera: &Camera, frame: Frame<'_>) -> Result<(), DemoError> {
-        let Frame { ctx, target, encoder, timer } = frame;
+        let ctx = frame.ctx;
         self.view.prepare(ctx, camera)?;
         if self.textures.is_none() {
             // Uploaded and bound once; objects added later (compare turned
@@ -129,7 +129,7 @@ impl Demo for NormalMap {
             self.view.set_texture_everywhere(ctx, TextureSlot::Normal, &normals)?;
             self.textures = Some((albedo, normals));
         }
-        self.view.encode(target, encoder, timer)?;
+        self.view.encode(frame)?;
         Ok(())
     }
 }

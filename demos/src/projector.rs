@@ -138,11 +138,11 @@ impl Demo for ProjectorDemo {
     }
 
     fn render(&mut self, camera: &Camera, frame: Frame<'_>) -> Result<(), DemoError> {
-        let Frame { ctx, target, encoder, timer } = frame;
+        let ctx = frame.ctx;
         self.view.prepare(ctx, camera)?;
         self.slide.bind(ctx, &mut self.view.renderer, &self.wanted, |name| {
             Ok(GpuTexture::from_texture2d(ctx, &Self::slide(name)?, &SamplerPreset::LINEAR_CLAMP)?)
         })?;
-        self.view.encode(target, encoder, timer)
+        self.view.encode(frame)
     }
 }

@@ -96,11 +96,11 @@ impl Demo for SeparateSpecular {
     }
 
     fn render(&mut self, camera: &Camera, frame: Frame<'_>) -> Result<(), DemoError> {
-        let Frame { ctx, target, encoder, timer } = frame;
+        let ctx = frame.ctx;
         self.view.prepare(ctx, camera)?;
         self.texture.bind(ctx, &mut self.view.renderer, &self.wanted, |name| {
             Ok(GpuTexture::from_texture2d(ctx, &Self::albedo(name)?, &Self::SAMPLER)?)
         })?;
-        self.view.encode(target, encoder, timer)
+        self.view.encode(frame)
     }
 }

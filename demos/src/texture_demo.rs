@@ -173,7 +173,7 @@ impl Demo for TextureDemo {
     }
 
     fn render(&mut self, camera: &Camera, frame: Frame<'_>) -> Result<(), DemoError> {
-        let Frame { ctx, target, encoder, timer } = frame;
+        let ctx = frame.ctx;
         self.view.prepare(ctx, camera)?;
         let (pattern, preset) = self.wanted;
         let fresh_texture = self.texture.as_ref().is_none_or(|(_, made_for)| *made_for != pattern);
@@ -190,7 +190,7 @@ impl Demo for TextureDemo {
             self.view.set_texture_everywhere(ctx, TextureSlot::Albedo, texture)?;
             self.bound = Some(preset);
         }
-        self.view.encode(target, encoder, timer)?;
+        self.view.encode(frame)?;
         Ok(())
     }
 }

@@ -121,12 +121,12 @@ impl Demo for GlslThinFilm {
     }
 
     fn render(&mut self, camera: &Camera, frame: Frame<'_>) -> Result<(), DemoError> {
-        let Frame { ctx, target, encoder, timer } = frame;
+        let ctx = frame.ctx;
         self.view.prepare(ctx, camera)?;
         let indices = self.indices;
         self.fringes.bind(ctx, &mut self.view.renderer, &key(indices), |_| {
             Ok(GpuTexture::from_lut(ctx, "thin-film fringes", &Self::fringe_table(indices))?)
         })?;
-        self.view.encode(target, encoder, timer)
+        self.view.encode(frame)
     }
 }

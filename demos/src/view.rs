@@ -1,7 +1,7 @@
 //! A scene drawn by the forward pass: what most demos are.
 
-use crate::{DemoError, FrameTarget};
-use lucent_gpu::{ForwardRenderer, GpuContext, GpuTexture, PassTimer, PreparedView, TextureSlot, wgpu};
+use crate::{DemoError, Frame};
+use lucent_gpu::{ForwardRenderer, GpuContext, GpuTexture, PreparedView, TextureSlot, wgpu};
 use lucent_scene::{Camera, Scene};
 
 /// A scene and the renderer that draws it.
@@ -37,12 +37,8 @@ impl ForwardView {
     }
 
     /// Records the forward pass, timed as "forward"; call [`Self::prepare`] first.
-    pub fn encode(
-        &self,
-        target: &FrameTarget<'_>,
-        encoder: &mut wgpu::CommandEncoder,
-        timer: &mut PassTimer,
-    ) -> Result<(), DemoError> {
+    pub fn encode(&self, frame: Frame<'_>) -> Result<(), DemoError> {
+        let Frame { target, encoder, timer, .. } = frame;
         let view = self.prepared.as_ref().ok_or_else(|| {
             DemoError::Usage("a forward view was encoded before it was prepared (a bug in the demo)".into())
         })?;
@@ -51,16 +47,9 @@ impl ForwardView {
     }
 
     /// [`Self::prepare`] then [`Self::encode`].
-    pub fn draw(
-        &mut self,
-        ctx: &GpuContext,
-        camera: &Camera,
-        target: &FrameTarget<'_>,
-        encoder: &mut wgpu::CommandEncoder,
-        timer: &mut PassTimer,
-    ) -> Result<(), DemoError> {
-        self.prepare(ctx, camera)?;
-        self.encode(target, encoder, timer)
+    pub fn draw(&mut self, camera: &Camera, frame: Frame<'_>) -> Result<(), DemoError> {
+        self.prepare(frame.ctx, camera)?;
+        self.encode(frame)
     }
 }
 
