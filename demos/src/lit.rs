@@ -1,5 +1,6 @@
-//! The `diffuse` and `shiny` demos: the lecture's two shaders on a sphere
-//! and a torus, drawn by the forward-lit pass.
+//! What the `diffuse` and `shiny` demos share: a sphere and a torus under
+//! a light rig, drawn by the forward-lit pass and cut as finely as the
+//! screen shows; each demo gives its model and its knobs.
 
 use crate::view::ForwardView;
 use crate::{Demo, DemoError, Frame, KnobSpec, Knobs};
@@ -10,7 +11,7 @@ use lucent_scene::{Camera, Mesh, Object, Scene, ScreenTolerance, WorldLight, pix
 use std::marker::PhantomData;
 
 /// Knobs both demos share: the light rig and the surface colour.
-fn light_knobs(ambient: f64) -> Vec<KnobSpec> {
+pub(crate) fn light_knobs(ambient: f64) -> Vec<KnobSpec> {
     crate::knob_table! {
         choice light(&["point", "directional"], 0) "the key light: a point, or a direction at infinity";
         float light_azimuth(-180.0, 180.0, 15.0, 35.0) "key light angle about +y, degrees";
@@ -51,18 +52,15 @@ fn lit_scene(model: Model, material: Material, knobs: &Knobs) -> Scene {
     // What `LitDemo::tessellate` cuts for screens up to about 800 pixels tall.
     let torus = scene.add_mesh(Mesh::torus(TORUS.0, TORUS.1, 48, 48));
     scene.objects.push(Object::lit(sphere, Mat4::from_translation(SPHERE.1), model, material));
-    scene.objects.push(Object::lit(
-        torus,
-        Mat4::from_rotation_translation(Quat::from_rotation_x(1.1), TORUS.2),
-        model,
-        material,
-    ));
+    let tilted = Mat4::from_rotation_translation(Quat::from_rotation_x(1.1), TORUS.2);
+    scene.objects.push(Object::lit(torus, tilted, model, material));
     scene.lights = light_rig(knobs);
     scene.ambient = Vec3::splat(knobs.float("ambient") as f32);
     scene
 }
 
-fn color(knobs: &Knobs, name: &str) -> DVec3 {
+/// The colour knob `name`.
+pub(crate) fn color(knobs: &Knobs, name: &str) -> DVec3 {
     DVec3::from_array(knobs.color(name))
 }
 
@@ -77,53 +75,6 @@ pub trait LitRecipe: 'static {
     fn material(knobs: &Knobs) -> Result<(Model, Material), DemoError>;
 }
 
-/// The lecture's diffuse shader.
-pub struct DiffuseRecipe;
-
-impl LitRecipe for DiffuseRecipe {
-    const NAME: &'static str = "diffuse";
-
-    fn knob_specs() -> Vec<KnobSpec> {
-        light_knobs(0.0)
-    }
-
-    fn material(knobs: &Knobs) -> Result<(Model, Material), DemoError> {
-        Ok((Model::Diffuse, Material::matte(color(knobs, "color"))))
-    }
-}
-
-/// The lecture's shiny shader.
-pub struct ShinyRecipe;
-
-impl LitRecipe for ShinyRecipe {
-    const NAME: &'static str = "shiny";
-
-    fn knob_specs() -> Vec<KnobSpec> {
-        let mut k = light_knobs(0.2);
-        k.push(KnobSpec::float(
-            "exponent",
-            "Phong exponent: larger is a tighter highlight (0 gives pow(0,0) = 1)",
-            0.0,
-            512.0,
-            8.0,
-            64.0,
-        ));
-        k.push(KnobSpec::color(
-            "specular",
-            "highlight colour, independent of the surface colour",
-            1.0,
-            [0.4, 0.4, 0.4],
-        ));
-        k
-    }
-
-    fn material(knobs: &Knobs) -> Result<(Model, Material), DemoError> {
-        let m = Material::new(color(knobs, "color"), color(knobs, "specular"), knobs.float("exponent"))
-            .map_err(|e| DemoError::Usage(e.to_string()))?;
-        Ok((Model::Shiny, m))
-    }
-}
-
 /// A demo that is one [`Scene`] drawn by the forward pass.
 pub struct LitDemo<R> {
     view: ForwardView,
@@ -136,11 +87,6 @@ pub struct LitDemo<R> {
 /// The sphere's radius and centre, the torus's radii and centre.
 const SPHERE: (f32, Vec3) = (1.0, Vec3::new(-1.2, 0.0, 0.0));
 const TORUS: (f32, f32, Vec3) = (0.8, 0.32, Vec3::new(1.3, 0.0, 0.0));
-
-/// The `diffuse` demo.
-pub type Diffuse = LitDemo<DiffuseRecipe>;
-/// The `shiny` demo.
-pub type Shiny = LitDemo<ShinyRecipe>;
 
 impl<R: LitRecipe> LitDemo<R> {
     /// The scene for the given knobs (what the demo draws, for tests and
