@@ -38,7 +38,7 @@ impl GlslDispersion {
             method,
             knobs.int("wavelengths") as u32,
         )
-        .map_err(|e| DemoError::Usage(e.to_string()))
+        .map_err(DemoError::from)
     }
 
     /// The scene: the skybox (object 0) and the sphere.

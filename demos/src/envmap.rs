@@ -23,7 +23,7 @@ impl EnvMap {
     /// The mirrors' material: `tint`, in the frame the `frame` knob picks.
     pub fn material(knobs: &Knobs) -> Result<Material, DemoError> {
         let frame = if knobs.choice("frame") == "eye" { ENV_FRAME_EYE } else { ENV_FRAME_WORLD };
-        Material::mirror(DVec3::from_array(knobs.color("tint")), frame).map_err(|e| DemoError::Usage(e.to_string()))
+        Material::mirror(DVec3::from_array(knobs.color("tint")), frame).map_err(DemoError::from)
     }
 
     /// The scene: the skybox (object 0), a mirror sphere on the left and a

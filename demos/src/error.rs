@@ -38,6 +38,12 @@ pub enum DemoError {
     /// The ground truth could not be traced.
     #[error(transparent)]
     Reference(#[from] lucent_reference::ReferenceError),
+    /// A material or light the knobs describe is not physical.
+    #[error(transparent)]
+    Light(#[from] lucent_light::LightError),
+    /// A texture could not be read or made.
+    #[error(transparent)]
+    Texture(#[from] lucent_texture::TextureError),
     /// A mesh or scene input was bad.
     #[error(transparent)]
     Scene(#[from] SceneError),

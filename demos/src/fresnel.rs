@@ -34,7 +34,7 @@ impl Fresnel {
 
     /// The glass of `method` at the knobs' index.
     pub fn material(knobs: &Knobs, method: u32) -> Result<Material, DemoError> {
-        Material::glass(DVec3::ONE, knobs.float("ior"), method).map_err(|e| DemoError::Usage(e.to_string()))
+        Material::glass(DVec3::ONE, knobs.float("ior"), method).map_err(DemoError::from)
     }
 
     /// The scene: the skybox (object 0), then one sphere per method.

@@ -51,8 +51,7 @@ impl HlslAnis {
     pub fn scene(knobs: &Knobs) -> Result<Scene, DemoError> {
         let rgb = |n: &str| DVec3::from_array(knobs.color(n));
         let material = Material::new(rgb("color"), rgb("specular"), knobs.float("exponent"))
-            .and_then(|m| m.with_params(DVec4::new(knobs.float("brush_angle").to_radians(), 0.0, 0.0, 0.0)))
-            .map_err(|e| DemoError::Usage(e.to_string()))?;
+            .and_then(|m| m.with_params(DVec4::new(knobs.float("brush_angle").to_radians(), 0.0, 0.0, 0.0)))?;
         let model = Self::model(knobs);
         let mut scene = Scene::new(Camera::looking_at(Vec3::new(0.0, 3.0, 5.0), Vec3::ZERO, 1.0));
         let plate = scene.add_mesh(Mesh::plane(2.4, 2.4, 16));

@@ -50,7 +50,7 @@ impl ChartEntry {
     fn material(&self) -> Result<Material, DemoError> {
         let [ambient, diffuse, specular, shininess] = self.values;
         Material::classic(self.hue * ambient, self.hue * diffuse, DVec3::splat(specular), shininess)
-            .map_err(|e| DemoError::Usage(e.to_string()))
+            .map_err(DemoError::from)
     }
 
     /// The knobs show this sphere's values.

@@ -35,7 +35,7 @@ impl NormalMap {
     /// OpenGL convention), 256x256 with their mip chains; the normal map's
     /// chain is renormalised.
     pub fn textures() -> Result<(Texture2d, Texture2d), DemoError> {
-        let (albedo, normals) = brick(256).map_err(|e| DemoError::Usage(e.to_string()))?;
+        let (albedo, normals) = brick(256)?;
         Ok((albedo.with_mips(), normals.with_mips()))
     }
 
@@ -55,7 +55,7 @@ impl NormalMap {
     fn material(knobs: &Knobs, strength: f64) -> Result<Material, DemoError> {
         let green = if knobs.choice("green") == "directx" { NORMAL_MAP_DIRECTX } else { NORMAL_MAP_OPENGL };
         Material::normal_mapped(DVec3::ONE, DVec3::splat(0.35), knobs.float("exponent"), strength, green)
-            .map_err(|e| DemoError::Usage(e.to_string()))
+            .map_err(DemoError::from)
     }
 
     /// The directional light the azimuth and elevation knobs point at.

@@ -56,13 +56,11 @@ impl ProjectorDemo {
             "brick" => brick(256).map(|(albedo, _)| albedo),
             _ => checker(256, 4, warm, cool, Role::Color),
         };
-        texture.map_err(|e| DemoError::Usage(e.to_string()))
+        texture.map_err(DemoError::from)
     }
 
     fn material(knobs: &Knobs, color: DVec3) -> Result<Material, DemoError> {
-        Material::matte(color)
-            .with_params(DVec4::new(knobs.float("blend"), 0.0, 0.0, 0.0))
-            .map_err(|e| DemoError::Usage(e.to_string()))
+        Material::matte(color).with_params(DVec4::new(knobs.float("blend"), 0.0, 0.0, 0.0)).map_err(DemoError::from)
     }
 
     /// Floor, box, sphere and the pillar behind the projector, every one

@@ -30,7 +30,7 @@ impl SeparateSpecular {
             "off" => (Vec4::ONE, Vec4::ONE),
             _ => (Vec4::new(0.45, 0.04, 0.03, 1.0), Vec4::new(0.95, 0.8, 0.2, 1.0)),
         };
-        checker(256, 8, a, b, Role::Color).map_err(|e| DemoError::Usage(e.to_string()))
+        checker(256, 8, a, b, Role::Color).map_err(DemoError::from)
     }
 
     /// Which of the two versions are drawn, left to right.
@@ -45,8 +45,7 @@ impl SeparateSpecular {
     /// The scene for the given knobs.
     pub fn scene(knobs: &Knobs) -> Result<Scene, DemoError> {
         let spec = DVec3::from_array(knobs.color("specular"));
-        let base =
-            Material::new(DVec3::ONE, spec, knobs.float("exponent")).map_err(|e| DemoError::Usage(e.to_string()))?;
+        let base = Material::new(DVec3::ONE, spec, knobs.float("exponent"))?;
         let mut scene = Scene::new(Camera::looking_at(Vec3::new(0.0, 0.0, 6.0), Vec3::ZERO, 1.0));
         let sphere = scene.add_mesh(Mesh::sphere(1.0, 64, 32));
         let versions = Self::versions(knobs);

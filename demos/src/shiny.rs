@@ -24,8 +24,7 @@ impl LitRecipe for ShinyRecipe {
     }
 
     fn material(knobs: &Knobs) -> Result<(Model, Material), DemoError> {
-        let m = Material::new(color(knobs, "color"), color(knobs, "specular"), knobs.float("exponent"))
-            .map_err(|e| DemoError::Usage(e.to_string()))?;
+        let m = Material::new(color(knobs, "color"), color(knobs, "specular"), knobs.float("exponent"))?;
         Ok((Model::Shiny, m))
     }
 }

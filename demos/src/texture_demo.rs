@@ -4,29 +4,23 @@
 //! on a plane that recedes to the horizon, where too few pixels cover too
 //! many texels and the sampler's filtering, mipmaps and wrapping show.
 
-use crate::view::ForwardView;
+use crate::view::{ForwardView, KnobTexture};
 use crate::{Demo, DemoError, Frame, KnobSpec, Knobs, Orbit};
 use glam::{DVec3, Mat4, Vec2, Vec3, Vec4};
 use lucent_gpu::{GpuContext, GpuTexture, TextureSlot, wgpu};
 use lucent_light::{Material, Model};
-use lucent_scene::{Camera, Mesh, MeshId, Object, Scene, WorldLight};
-use lucent_texture::{Filter, Role, SamplerPreset, Texture2d, Wrap, brick, checker, grid};
+use lucent_scene::{Camera, Mesh, Object, Scene, WorldLight};
+use lucent_texture::{Role, SamplerPreset, Texture2d, brick, checker, grid};
 
 /// The receding plane (and a small sphere near the eye) with the texture
 /// the knobs pick, read through the sampler they describe.
 pub struct TextureDemo {
     view: ForwardView,
-    /// The uploaded texture and the pattern it holds: re-uploaded only when
-    /// the pattern changes.
-    texture: Option<(GpuTexture, &'static str)>,
-    /// The preset of the sampler bound now: a new sampler (and nothing
-    /// else) when filter, mipmaps or wrap change.
-    bound: Option<SamplerPreset>,
+    /// The pattern's texture, uploaded again only when the pattern changes
+    /// (filter, mipmaps and wrap change only the sampler).
+    texture: KnobTexture<&'static str>,
     /// What the knobs ask for.
     wanted: (&'static str, SamplerPreset),
-    /// The plane mesh for each tiling used so far, so that changing the
-    /// tiling back and forth uploads nothing new.
-    planes: Vec<(f64, MeshId)>,
 }
 
 /// Side of the ground plane: far past the far plane of the initial view, so
@@ -43,31 +37,22 @@ const TEXTURE_Z: f32 = 14.0;
 
 impl TextureDemo {
     /// The sampler the `filter`, `mipmaps` and `wrap` knobs describe.
-    pub fn preset(knobs: &Knobs) -> SamplerPreset {
-        let filter = match knobs.choice("filter") {
-            "nearest" => Filter::Nearest,
-            _ => Filter::Linear,
-        };
-        let wrap = match knobs.choice("wrap") {
-            "clamp" => Wrap::Clamp,
-            "mirror" => Wrap::Mirror,
-            _ => Wrap::Repeat,
-        };
-        SamplerPreset::new(filter, knobs.choice("mipmaps") == "on", wrap)
+    pub fn preset(knobs: &Knobs) -> Result<SamplerPreset, DemoError> {
+        let (filter, wrap) = (knobs.choice("filter").parse()?, knobs.choice("wrap").parse()?);
+        Ok(SamplerPreset::new(filter, knobs.choice("mipmaps") == "on", wrap))
     }
 
     /// The 256x256 sRGB texture of `pattern`, with its full mip chain
     /// (averaged in linear light); whether the chain is read is the
     /// sampler's business.
     pub fn texture(pattern: &str) -> Result<Texture2d, DemoError> {
-        let light = Vec4::new(0.9, 0.88, 0.8, 1.0);
-        let dark = Vec4::new(0.05, 0.07, 0.12, 1.0);
+        let (light, dark) = (Vec4::new(0.9, 0.88, 0.8, 1.0), Vec4::new(0.05, 0.07, 0.12, 1.0));
         let texture = match pattern {
             "grid" => grid(256, 8, 6.0, dark, light, Role::Color),
             "brick" => brick(256).map(|(albedo, _)| albedo),
             _ => checker(256, 8, light, dark, Role::Color),
         };
-        Ok(texture.map_err(|e| DemoError::Usage(e.to_string()))?.with_mips())
+        Ok(texture?.with_mips())
     }
 
     /// The ground plane with the texture repeated `tiling` times across it,
@@ -75,23 +60,17 @@ impl TextureDemo {
     /// coordinates are (0.5, 0.5), so one copy sits in the middle of the view
     /// and the wrap mode decides what surrounds it.
     pub fn plane(tiling: f64) -> Mesh {
-        let mut plane = Mesh::plane(PLANE_SIZE, PLANE_SIZE, 1);
         // The plane's own uv at (0, 0, TEXTURE_Z).
         let origin = Vec2::new(0.5, 0.5 + (TEXTURE_Z - PLANE_Z) / PLANE_SIZE);
-        for v in &mut plane.vertices {
-            v.uv = ((Vec2::from(v.uv) - origin) * tiling as f32 + 0.5).to_array();
-        }
-        plane.name = format!("plane x{tiling}");
-        plane
+        let plane = Mesh::plane(PLANE_SIZE, PLANE_SIZE, 1).tiled(tiling as f32, origin);
+        Mesh { name: format!("plane x{tiling}"), ..plane }
     }
 
     /// The model and material the `mode` knob picks: the texel itself, or
     /// the texel as the diffuse colour with no highlight.
     pub fn material(knobs: &Knobs) -> (Model, Material) {
-        match knobs.choice("mode") {
-            "diffuse" => (Model::Textured, Material::matte(DVec3::ONE)),
-            _ => (Model::Unlit, Material::matte(DVec3::ONE)),
-        }
+        let model = if knobs.choice("mode") == "diffuse" { Model::Textured } else { Model::Unlit };
+        (model, Material::matte(DVec3::ONE))
     }
 
     /// The scene for the given knobs: the plane (mesh 0) and the sphere
@@ -125,20 +104,14 @@ impl Demo for TextureDemo {
     }
 
     fn initial_view() -> Orbit {
-        // Low over the plane, looking a little down: the horizon in the
-        // upper third.
+        // Low over the plane, looking a little down: the horizon in the upper third.
         Orbit { target: Vec3::new(0.0, 0.0, 0.0), pitch: 0.2, distance: 30.0, ..Orbit::default() }
     }
 
     /// Filter and mipmaps: the mipmap chart's settings.
     fn quality_space(_knobs: &Knobs) -> Option<crate::QualitySpace> {
-        let candidates = [
-            "filter=nearest mipmaps=off",
-            "filter=linear mipmaps=off",
-            "filter=nearest mipmaps=on",
-            "filter=linear mipmaps=on",
-        ];
-        Some(crate::QualitySpace::from_lines(&candidates, "FLIP mean against the 8x8-supersampled reference"))
+        let axes: [&[&str]; 2] = [&["mipmaps=off", "mipmaps=on"], &["filter=nearest", "filter=linear"]];
+        Some(crate::QualitySpace::grid(&axes, "FLIP mean against the 8x8-supersampled reference"))
     }
 
     fn quality_errors(ctx: &GpuContext, base: &Knobs, candidates: &[Knobs]) -> Result<Vec<f64>, DemoError> {
@@ -148,27 +121,20 @@ impl Demo for TextureDemo {
 
     fn new(ctx: &GpuContext, format: wgpu::TextureFormat, knobs: &Knobs) -> Result<Self, DemoError> {
         let view = ForwardView::new(ctx, format, Self::scene(knobs));
-        let planes = vec![(knobs.float("tiling"), MeshId(0))];
-        let wanted = (knobs.choice("pattern"), Self::preset(knobs));
-        Ok(Self { view, texture: None, bound: None, wanted, planes })
+        let wanted = (knobs.choice("pattern"), Self::preset(knobs)?);
+        Ok(Self { view, texture: KnobTexture::new(TextureSlot::Albedo), wanted })
     }
 
     fn knobs_changed(&mut self, knobs: &mut Knobs) -> Result<(), DemoError> {
         let (model, material) = Self::material(knobs);
-        let tiling = knobs.float("tiling");
-        let plane = match self.planes.iter().find(|(t, _)| *t == tiling) {
-            Some(&(_, id)) => id,
-            None => {
-                let id = self.view.scene.add_mesh(Self::plane(tiling));
-                self.planes.push((tiling, id));
-                id
-            }
-        };
-        self.view.scene.objects[0].mesh = plane;
+        // Each tiling's plane is made once: going back to one uploads nothing.
+        let plane = Self::plane(knobs.float("tiling"));
+        let scene = &mut self.view.scene;
+        scene.objects[0].mesh = scene.find_mesh(&plane.name).unwrap_or_else(|| scene.add_mesh(plane));
         for o in &mut self.view.scene.objects {
             (o.model, o.material) = (model, material);
         }
-        self.wanted = (knobs.choice("pattern"), Self::preset(knobs));
+        self.wanted = (knobs.choice("pattern"), Self::preset(knobs)?);
         Ok(())
     }
 
@@ -176,21 +142,9 @@ impl Demo for TextureDemo {
         let ctx = frame.ctx;
         self.view.prepare(ctx, camera)?;
         let (pattern, preset) = self.wanted;
-        let fresh_texture = self.texture.as_ref().is_none_or(|(_, made_for)| *made_for != pattern);
-        if fresh_texture {
-            let texture = GpuTexture::from_texture2d(ctx, &Self::texture(pattern)?, &preset)?;
-            self.texture = Some((texture, pattern));
-        }
-        if fresh_texture || self.bound != Some(preset) {
-            let (texture, _) = self.texture.as_mut().expect("made above");
-            if !fresh_texture {
-                // The same texels through another sampler.
-                texture.sampler = ctx.device.create_sampler(&preset.descriptor());
-            }
-            self.view.set_texture_everywhere(ctx, TextureSlot::Albedo, texture)?;
-            self.bound = Some(preset);
-        }
-        self.view.encode(frame)?;
-        Ok(())
+        self.texture.bind_sampled(ctx, &mut self.view.renderer, &pattern, preset, |pattern| {
+            Ok(GpuTexture::from_texture2d(ctx, &Self::texture(pattern)?, &preset)?)
+        })?;
+        self.view.encode(frame)
     }
 }

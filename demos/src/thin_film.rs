@@ -54,7 +54,7 @@ impl GlslThinFilm {
             knobs.int("wavelengths") as u32,
             FRINGE_MAX_DEPTH_NM,
         )
-        .map_err(|e| DemoError::Usage(e.to_string()))
+        .map_err(DemoError::from)
     }
 
     /// The scene for the given knobs.

@@ -3,6 +3,7 @@
 use crate::{DemoError, Frame};
 use lucent_gpu::{ForwardRenderer, GpuContext, GpuTexture, PreparedView, TextureSlot, wgpu};
 use lucent_scene::{Camera, Scene};
+use lucent_texture::SamplerPreset;
 
 /// A scene and the renderer that draws it.
 pub(crate) struct ForwardView {
@@ -58,12 +59,14 @@ impl ForwardView {
 pub(crate) struct KnobTexture<K> {
     slot: TextureSlot,
     made: Option<(GpuTexture, K)>,
+    /// The sampler bound with it, for [`Self::bind_sampled`].
+    preset: Option<SamplerPreset>,
 }
 
 impl<K: PartialEq + Clone> KnobTexture<K> {
     /// Nothing made yet; the texture goes in `slot`.
     pub fn new(slot: TextureSlot) -> Self {
-        Self { slot, made: None }
+        Self { slot, made: None, preset: None }
     }
 
     /// Makes the texture for `key` with `make` unless it was made for that
@@ -79,6 +82,32 @@ impl<K: PartialEq + Clone> KnobTexture<K> {
             let texture = make(key)?;
             renderer.set_texture_for_all(ctx, self.slot, &texture)?;
             self.made = Some((texture, key.clone()));
+        }
+        Ok(())
+    }
+
+    /// As [`Self::bind`] for a texture read through `preset`: when only
+    /// the preset changed, the same texels are bound again through a new
+    /// sampler, and nothing is uploaded.
+    pub fn bind_sampled(
+        &mut self,
+        ctx: &GpuContext,
+        renderer: &mut ForwardRenderer,
+        key: &K,
+        preset: SamplerPreset,
+        make: impl FnOnce(&K) -> Result<GpuTexture, DemoError>,
+    ) -> Result<(), DemoError> {
+        let fresh = self.made.as_ref().is_none_or(|(_, made_for)| made_for != key);
+        if fresh {
+            self.made = Some((make(key)?, key.clone()));
+        }
+        if fresh || self.preset != Some(preset) {
+            let (texture, _) = self.made.as_mut().expect("made above");
+            if !fresh {
+                texture.sampler = ctx.device.create_sampler(&preset.descriptor());
+            }
+            renderer.set_texture_for_all(ctx, self.slot, texture)?;
+            self.preset = Some(preset);
         }
         Ok(())
     }

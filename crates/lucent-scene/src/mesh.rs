@@ -66,6 +66,17 @@ impl Mesh {
         self.indices.len() / 3
     }
 
+    /// The same mesh with its texture repeated `tiling` times across it,
+    /// one copy centred on the texture coordinate `about` (which becomes
+    /// (0.5, 0.5)): what a sampler's wrap mode then repeats, clamps or
+    /// mirrors around that copy.
+    pub fn tiled(mut self, tiling: f32, about: glam::Vec2) -> Mesh {
+        for v in &mut self.vertices {
+            v.uv = ((glam::Vec2::from(v.uv) - about) * tiling + 0.5).to_array();
+        }
+        self
+    }
+
     /// Object-space bounds, or `None` for an empty mesh.
     pub fn bounds(&self) -> Option<Aabb> {
         Aabb::from_points(self.vertices.iter().map(|v| Vec3::from(v.position)))

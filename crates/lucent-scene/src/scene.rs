@@ -220,6 +220,12 @@ impl Scene {
         MeshId(self.meshes.len() - 1)
     }
 
+    /// The first mesh named `name`, if the scene holds one: what a scene
+    /// that makes meshes on demand looks up before making one again.
+    pub fn find_mesh(&self, name: &str) -> Option<MeshId> {
+        self.meshes.iter().position(|m| m.name == name).map(MeshId)
+    }
+
     /// Every vertex of every object in world space: what a light's
     /// frustum fitted to the scene must hold
     /// (`lucent_projector::Projector::with_fitted_depth`).

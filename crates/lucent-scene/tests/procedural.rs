@@ -203,3 +203,30 @@ fn only_flat_meshes_alone_cast_no_shadows() {
     scene.objects[0].mesh = lucent_scene::MeshId(9);
     assert!(!scene.may_cast_shadows(), "a dangling mesh index is no caster (the renderer refuses it)");
 }
+
+#[test]
+fn a_tiled_mesh_repeats_its_texture_about_the_given_point() {
+    let plane = Mesh::plane(2.0, 2.0, 2);
+    let about = lucent_scene::glam::Vec2::new(0.5, 1.0);
+    let tiled = plane.clone().tiled(4.0, about);
+    for (a, b) in plane.vertices.iter().zip(&tiled.vertices) {
+        let (u, v) = (lucent_scene::glam::Vec2::from(a.uv), lucent_scene::glam::Vec2::from(b.uv));
+        assert_eq!(v, (u - about) * 4.0 + 0.5, "{u} -> {v}");
+        assert_eq!((a.position, a.normal), (b.position, b.normal));
+    }
+    // The point itself lands on the middle of a copy.
+    let at = plane.vertices.iter().position(|v| v.uv == [0.5, 1.0]).expect("a vertex at (0.5, 1)");
+    assert_eq!(tiled.vertices[at].uv, [0.5, 0.5]);
+    assert_eq!(tiled.indices, plane.indices);
+}
+
+#[test]
+fn a_mesh_is_found_by_its_name() {
+    let mut scene = lucent_scene::Scene::new(lucent_scene::Camera::looking_at(Vec3::Z, Vec3::ZERO, 1.0));
+    let a = scene.add_mesh(Mesh::cube(1.0));
+    let b = scene.add_mesh(Mesh { name: "floor".into(), ..Mesh::plane(1.0, 1.0, 1) });
+    scene.add_mesh(Mesh { name: "floor".into(), ..Mesh::plane(2.0, 2.0, 1) });
+    assert_eq!(scene.find_mesh(&scene.meshes[0].name.clone()), Some(a));
+    assert_eq!(scene.find_mesh("floor"), Some(b), "the first of that name");
+    assert_eq!(scene.find_mesh("wall"), None);
+}

@@ -148,6 +148,16 @@ pub enum TextureError {
         /// The limits it broke.
         limits: crate::TextureLimits,
     },
+    /// A filter or wrap mode named by a word lucent-texture does not know.
+    #[error("unknown {what} {given:?}; use one of: {valid}")]
+    UnknownName {
+        /// "filter" or "wrap mode".
+        what: &'static str,
+        /// The word given.
+        given: String,
+        /// The words accepted.
+        valid: &'static str,
+    },
     /// A texture larger than the device can hold.
     #[error(
         "{name} is {width}x{height}, larger than the device's max_texture_dimension_2d limit of {limit}; \

@@ -28,6 +28,35 @@ pub enum Wrap {
     Mirror,
 }
 
+/// `nearest` or `linear`, as a command line or a settings file says it.
+impl std::str::FromStr for Filter {
+    type Err = crate::TextureError;
+    fn from_str(name: &str) -> Result<Self, Self::Err> {
+        match name {
+            "nearest" => Ok(Self::Nearest),
+            "linear" => Ok(Self::Linear),
+            _ => Err(crate::TextureError::UnknownName { what: "filter", given: name.into(), valid: "nearest, linear" }),
+        }
+    }
+}
+
+/// `repeat`, `clamp` or `mirror`.
+impl std::str::FromStr for Wrap {
+    type Err = crate::TextureError;
+    fn from_str(name: &str) -> Result<Self, Self::Err> {
+        match name {
+            "repeat" => Ok(Self::Repeat),
+            "clamp" => Ok(Self::Clamp),
+            "mirror" => Ok(Self::Mirror),
+            _ => Err(crate::TextureError::UnknownName {
+                what: "wrap mode",
+                given: name.into(),
+                valid: "repeat, clamp, mirror",
+            }),
+        }
+    }
+}
+
 /// A sampler preset: filter, mipmaps on or off, and wrapping on both axes.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub struct SamplerPreset {

@@ -132,3 +132,16 @@ fn preset_descriptors() {
     );
     assert_eq!(SamplerPreset::all().count(), 12);
 }
+
+#[test]
+fn filters_and_wraps_parse_from_their_names_and_refuse_others() {
+    assert_eq!(["nearest", "linear"].map(|n| n.parse::<Filter>().unwrap()), [Filter::Nearest, Filter::Linear]);
+    assert_eq!(
+        ["repeat", "clamp", "mirror"].map(|n| n.parse::<Wrap>().unwrap()),
+        [Wrap::Repeat, Wrap::Clamp, Wrap::Mirror]
+    );
+    let e = "trilinear".parse::<Filter>().unwrap_err().to_string();
+    assert_eq!(e, "unknown filter \"trilinear\"; use one of: nearest, linear");
+    let e = "Repeat".parse::<Wrap>().unwrap_err().to_string();
+    assert_eq!(e, "unknown wrap mode \"Repeat\"; use one of: repeat, clamp, mirror");
+}
