@@ -12,13 +12,9 @@ use lucent_scene::{Camera, Mesh, Object, Scene, WorldLight};
 /// Spheres per row and rows.
 pub const GRID: usize = 4;
 
-/// What each row varies, with the four values along it.
-const ROWS: [(&str, [f64; GRID]); GRID] = [
-    ("ambient", [0.0, 0.25, 0.5, 1.0]),
-    ("diffuse", [0.1, 0.4, 0.7, 1.0]),
-    ("specular", [0.0, 0.25, 0.5, 1.0]),
-    ("shininess", [4.0, 16.0, 64.0, 256.0]),
-];
+/// The four values along each row: row r varies the r-th of [`PARAMETERS`].
+const ROWS: [[f64; GRID]; GRID] =
+    [[0.0, 0.25, 0.5, 1.0], [0.1, 0.4, 0.7, 1.0], [0.0, 0.25, 0.5, 1.0], [4.0, 16.0, 64.0, 256.0]];
 
 /// The base of every sphere: the row's parameter replaces one of these.
 const BASE: [f64; 4] = [0.2, 0.7, 0.5, 32.0];
@@ -32,8 +28,7 @@ const PARAMETERS: [&str; 4] = ["ambient", "diffuse", "specular", "shininess"];
 /// One sphere of the chart.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ChartEntry {
-    /// Ambient and diffuse reflectance (times the hue), specular
-    /// reflectance (white) and the Phong exponent.
+    /// Ambient and diffuse reflectance (times the hue), specular (white), Phong exponent.
     pub values: [f64; 4],
     /// The row's hue.
     pub hue: DVec3,
@@ -43,14 +38,13 @@ impl ChartEntry {
     fn at(index: usize) -> Self {
         let (row, col) = (index / GRID, index % GRID);
         let mut values = BASE;
-        values[row] = ROWS[row].1[col];
+        values[row] = ROWS[row][col];
         Self { values, hue: DVec3::from_array(HUES[row]) }
     }
 
     fn material(&self) -> Result<Material, DemoError> {
         let [ambient, diffuse, specular, shininess] = self.values;
-        Material::classic(self.hue * ambient, self.hue * diffuse, DVec3::splat(specular), shininess)
-            .map_err(DemoError::from)
+        Ok(Material::classic(self.hue * ambient, self.hue * diffuse, DVec3::splat(specular), shininess)?)
     }
 
     /// The knobs show this sphere's values.
@@ -68,17 +62,16 @@ impl ChartEntry {
     }
 }
 
-/// The material chart.
+/// The material chart: its spheres, the one selected, and their view.
 pub struct MaterialChart {
     entries: Vec<ChartEntry>,
     selected: usize,
     view: ForwardView,
 }
 
+/// Where sphere `index` stands, 2.3 apart in the grid.
 fn sphere_transform(index: usize, selected: usize) -> Mat4 {
-    let (row, col) = (index / GRID, index % GRID);
-    let spacing = 2.3;
-    let offset = (GRID as f32 - 1.0) * 0.5;
+    let (row, col, spacing, offset) = (index / GRID, index % GRID, 2.3, (GRID as f32 - 1.0) * 0.5);
     let at = Vec3::new((col as f32 - offset) * spacing, (offset - row as f32) * spacing, 0.0);
     // The selected sphere stands out a little, so that editing shows where.
     let scale = if index == selected { 1.12 } else { 1.0 };
@@ -132,8 +125,7 @@ impl Demo for MaterialChart {
 
     fn new(ctx: &GpuContext, format: wgpu::TextureFormat, knobs: &Knobs) -> Result<Self, DemoError> {
         let (entries, selected) = Self::entries(knobs);
-        let scene = Self::scene(&entries, selected)?;
-        Ok(Self { entries, selected, view: ForwardView::new(ctx, format, scene) })
+        Ok(Self { view: ForwardView::new(ctx, format, Self::scene(&entries, selected)?), entries, selected })
     }
 
     fn knobs_changed(&mut self, knobs: &mut Knobs) -> Result<(), DemoError> {
