@@ -15,27 +15,22 @@
 //! twinned in lucent-gpu's `dof.wgsl`.
 
 use crate::{Demo, DemoError, Frame, KnobSpec, Knobs, Orbit};
-use glam::{DVec3, Mat4, Vec2, Vec3};
-use lucent_gpu::{DOF_FORMAT, DofFrame, DofMethod, DofUniforms, ForwardRenderer, GpuContext, wgpu};
+use glam::{DVec3, Mat4, Quat, Vec3};
+use lucent_gpu::{DofFrame, DofMethod, DofUniforms, DofView, GpuContext, wgpu};
 use lucent_light::{Material, Model};
 use lucent_scene::{Camera, Mesh, Object, Scene, ThinLens, WorldLight};
 
 /// The depth-of-field scene, its lens and its passes.
 pub struct DepthOfFieldDemo {
-    renderer: ForwardRenderer,
     scene: Scene,
     frame: DofFrame,
     lens: ThinLens,
     knobs: Knobs,
 }
 
-/// The golden angle, radians: successive samples of a Fibonacci spiral.
-const GOLDEN_ANGLE: f32 = 2.399_963_3;
-
 impl DepthOfFieldDemo {
-    /// The lens the knobs describe; a focus distance inside the focal length
-    /// is a usage error naming the knobs.
-    /// `pinhole=true` is an infinite f-stop: no blur at all.
+    /// The lens the knobs describe (`pinhole=true` is an infinite f-stop); a
+    /// focus distance inside the focal length is a usage error naming the knobs.
     pub fn lens(knobs: &Knobs) -> Result<ThinLens, DemoError> {
         let f_stop = if knobs.boolean("pinhole") { f64::INFINITY } else { knobs.float("f_stop") };
         ThinLens::new(knobs.float("focal_length"), knobs.float("focus_distance"), f_stop)
@@ -53,12 +48,9 @@ impl DepthOfFieldDemo {
         let sphere = scene.add_mesh(Mesh::sphere(0.35, 32, 16));
         let cube = scene.add_mesh(Mesh::cube(0.6));
         let mut push = |mesh, at: Vec3, color: [f64; 3]| {
-            scene.objects.push(Object::lit(
-                mesh,
-                Mat4::from_translation(at * S) * Mat4::from_scale(Vec3::splat(S)),
-                Model::Shiny,
-                Material::lecture_plastic(DVec3::from_array(color)),
-            ));
+            let placed = Mat4::from_scale_rotation_translation(Vec3::splat(S), Quat::IDENTITY, at * S);
+            let plastic = Material::lecture_plastic(DVec3::from_array(color));
+            scene.objects.push(Object::lit(mesh, placed, Model::Shiny, plastic));
         };
         push(floor, Vec3::ZERO, [0.55, 0.55, 0.5]);
         push(sphere, Vec3::new(-0.45, 0.75, -1.2), [0.9, 0.3, 0.2]);
@@ -72,61 +64,24 @@ impl DepthOfFieldDemo {
         scene
     }
 
-    /// The orbit's camera with the lens's field of view.
-    pub fn camera(lens: &ThinLens, orbit: &Camera) -> Camera {
-        let mut c = *orbit;
-        c.lens.fov_y = lens.fov_y() as f32;
-        c
-    }
-
-    /// The aperture points of the accumulation: a Fibonacci spiral of `n`
-    /// points, evenly spread over the disc; the centre alone for a pinhole.
-    pub fn aperture_points(lens: &ThinLens, n: u32) -> Vec<Vec2> {
-        let radius = lens.aperture_radius() as f32;
-        if radius == 0.0 {
-            return vec![Vec2::ZERO];
-        }
-        (0..n.max(1))
-            .map(|k| {
-                let r = ((k as f32 + 0.5) / n as f32).sqrt() * radius;
-                let a = k as f32 * GOLDEN_ANGLE;
-                Vec2::new(a.cos(), a.sin()) * r
-            })
-            .collect()
-    }
-
     /// The method the knobs ask for; a debug view shows the colour and
     /// circle of confusion before any blur.
     fn method(&self) -> DofMethod {
-        if self.knobs.choice("view") != "image" {
-            return DofMethod::CocOnly;
-        }
-        match self.knobs.choice("method") {
-            "original" => DofMethod::Original,
-            "accumulation" => DofMethod::Accumulation {
-                aperture: Self::aperture_points(&self.lens, self.knobs.int("samples") as u32),
-                focus: self.lens.focus_distance as f32,
-            },
-            _ => DofMethod::Gather { half: self.knobs.choice("resolution") == "half" },
+        let (lens, samples) = (&self.lens, self.knobs.int("samples") as u32);
+        match (self.knobs.choice("view"), self.knobs.choice("method")) {
+            ("image", "original") => DofMethod::Original,
+            ("image", "accumulation") => {
+                DofMethod::Accumulation { aperture: lens.aperture_spiral(samples), focus: lens.focus_distance as f32 }
+            }
+            ("image", _) => DofMethod::Gather { half: self.knobs.choice("resolution") == "half" },
+            _ => DofMethod::CocOnly,
         }
     }
 
     fn uniforms(&self, camera: &Camera, height: u32) -> DofUniforms {
-        let view = match self.knobs.choice("view") {
-            "distance" => 1.0,
-            "blurriness" => 2.0,
-            _ => 0.0,
-        };
-        DofUniforms {
-            lens: [
-                self.lens.coc_scale(height) as f32,
-                self.lens.focus_distance as f32,
-                self.knobs.float("max_radius") as f32,
-                camera.lens.near,
-            ],
-            options: [camera.lens.far, self.knobs.int("samples") as f32, 1.0, view],
-            axis: [0.0, 0.0, 1.0, 1.0],
-        }
+        let view = [DofView::Image, DofView::Distance, DofView::Blurriness][self.knobs.choice_index("view")];
+        let (max_radius, samples) = (self.knobs.float("max_radius") as f32, self.knobs.int("samples") as u32);
+        DofUniforms::for_lens(&self.lens, camera, height, (max_radius, samples), view)
     }
 }
 
@@ -153,17 +108,7 @@ impl Demo for DepthOfFieldDemo {
 
     /// Method and samples: the depth of field chart's settings.
     fn quality_space(_knobs: &Knobs) -> Option<crate::QualitySpace> {
-        let candidates = [
-            "method=original",
-            "method=gather samples=16",
-            "method=gather samples=48",
-            "method=gather samples=128",
-            "method=gather samples=48 resolution=half",
-            "method=accumulation samples=4",
-            "method=accumulation samples=16",
-            "method=accumulation samples=64",
-        ];
-        Some(crate::QualitySpace::from_lines(&candidates, "FLIP mean against the traced thin lens"))
+        Some(crate::QualitySpace::from_lines(&crate::DOF_SETTINGS, "FLIP mean against the traced thin lens"))
     }
 
     fn quality_errors(ctx: &GpuContext, base: &Knobs, candidates: &[Knobs]) -> Result<Vec<f64>, DemoError> {
@@ -176,16 +121,9 @@ impl Demo for DepthOfFieldDemo {
     }
 
     fn new(ctx: &GpuContext, format: wgpu::TextureFormat, knobs: &Knobs) -> Result<Self, DemoError> {
-        let mut renderer = ForwardRenderer::new(ctx, DOF_FORMAT);
-        renderer.keep_depth = true;
-        renderer.background = wgpu::Color { r: 0.55, g: 0.65, b: 0.8, a: 1.0 };
-        Ok(Self {
-            renderer,
-            scene: Self::scene(),
-            frame: DofFrame::new(ctx, format)?,
-            lens: Self::lens(knobs)?,
-            knobs: knobs.clone(),
-        })
+        let mut frame = DofFrame::new(ctx, format)?;
+        frame.renderer.background = wgpu::Color { r: 0.55, g: 0.65, b: 0.8, a: 1.0 };
+        Ok(Self { scene: Self::scene(), frame, lens: Self::lens(knobs)?, knobs: knobs.clone() })
     }
 
     fn knobs_changed(&mut self, knobs: &mut Knobs) -> Result<(), DemoError> {
@@ -200,21 +138,10 @@ impl Demo for DepthOfFieldDemo {
 
     fn render(&mut self, camera: &Camera, frame: Frame<'_>) -> Result<(), DemoError> {
         let Frame { ctx, target, encoder, timer } = frame;
-        let camera = Self::camera(&self.lens, camera);
-        let uniforms = self.uniforms(&camera, target.size.1);
-        let method = self.method();
+        let camera = self.lens.camera(camera);
+        let (uniforms, method) = (self.uniforms(&camera, target.size.1), self.method());
         let into = (target.color, target.size);
-        self.frame.encode(
-            ctx,
-            encoder,
-            &mut self.renderer,
-            &mut self.scene,
-            camera,
-            &method,
-            &uniforms,
-            into,
-            timer,
-        )?;
+        self.frame.encode(ctx, encoder, &mut self.scene, camera, &method, &uniforms, into, timer)?;
         Ok(())
     }
 }

@@ -7,6 +7,19 @@ use crate::{Demo, DemoError, DepthOfFieldDemo, Knobs, render_image};
 use lucent_gpu::GpuContext;
 use lucent_reference::{Background, Lens, RenderSettings, Uniform, glam::DVec3, render};
 
+/// The methods at their quality knobs: what the depth-of-field chart
+/// sweeps and automatic quality picks among.
+pub const DOF_SETTINGS: [&str; 8] = [
+    "method=original",
+    "method=gather samples=16",
+    "method=gather samples=48",
+    "method=gather samples=128",
+    "method=gather samples=48 resolution=half",
+    "method=accumulation samples=4",
+    "method=accumulation samples=16",
+    "method=accumulation samples=64",
+];
+
 /// Lens and pixel samples per pixel of the traced reference.
 pub const DOF_REFERENCE_SAMPLES: u32 = 256;
 
@@ -15,7 +28,7 @@ pub const DOF_REFERENCE_SAMPLES: u32 = 256;
 pub fn traced_depth_of_field(knobs: &Knobs, size: u32, samples: u32) -> Result<image::RgbaImage, DemoError> {
     let lens = DepthOfFieldDemo::lens(knobs)?;
     let mut scene = DepthOfFieldDemo::scene();
-    scene.camera = DepthOfFieldDemo::camera(&lens, &DepthOfFieldDemo::initial_view().camera(1.0));
+    scene.camera = lens.camera(&DepthOfFieldDemo::initial_view().camera(1.0));
     let settings = RenderSettings {
         // The forward pass has no shadows; the demo clears to this sky.
         shadows: false,

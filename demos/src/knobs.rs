@@ -278,6 +278,15 @@ impl Knobs {
         }
     }
 
+    /// The position of a choice knob's selection in its list: what indexes
+    /// a table of what each choice means, declared in the same order.
+    pub fn choice_index(&self, name: &str) -> usize {
+        match self.value(name) {
+            KnobValue::Choice(c) => *c,
+            other => panic!("knob {name} is {other:?}, not a choice"),
+        }
+    }
+
     /// A file knob's path, `None` when it names no file.
     pub fn file(&self, name: &str) -> Option<&str> {
         match self.value(name) {

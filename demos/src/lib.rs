@@ -47,7 +47,9 @@ pub use depthoffield::DepthOfFieldDemo;
 pub use diffuse::{Diffuse, DiffuseRecipe};
 pub use dispersion::GlslDispersion;
 pub use dispersion_truth::{DISPERSION_STEP_NM, dispersion_flip, traced_dispersion};
-pub use dof_truth::{DOF_REFERENCE_SAMPLES, depth_of_field_cost, depth_of_field_flip, traced_depth_of_field};
+pub use dof_truth::{
+    DOF_REFERENCE_SAMPLES, DOF_SETTINGS, depth_of_field_cost, depth_of_field_flip, traced_depth_of_field,
+};
 pub use dynamicao::{AoFrame, DynamicAo, torus_pose};
 pub use environment::{CUBE_MAPS, CUBE_PRESET, CUBE_SIZE, environment_cube, skybox_transform};
 pub use envmap::EnvMap;

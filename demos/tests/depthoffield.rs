@@ -25,7 +25,7 @@ fn gpu_circle_of_confusion_matches_the_cpu_lens_on_the_floor() {
     let gpu = render_float::<DepthOfFieldDemo>(ctx(), &knobs, (SIZE, SIZE)).unwrap();
     let distance_knobs = knobs_for::<DepthOfFieldDemo>(&sets(&["view=distance"])).unwrap();
     let distance = render_float::<DepthOfFieldDemo>(ctx(), &distance_knobs, (SIZE, SIZE)).unwrap();
-    let camera = DepthOfFieldDemo::camera(&lens, &DepthOfFieldDemo::initial_view().camera(1.0));
+    let camera = lens.camera(&DepthOfFieldDemo::initial_view().camera(1.0));
     let (near, far) = (f64::from(camera.lens.near), f64::from(camera.lens.far));
     let rays = CameraRays::new(&camera, SIZE, SIZE, None).unwrap();
     let view = camera.view().as_dmat4();
@@ -81,7 +81,7 @@ fn a_pinhole_gives_the_sharp_image_by_every_method() {
     let knobs = knobs_for::<DepthOfFieldDemo>(&sets(&["pinhole=true"])).unwrap();
     let lens = DepthOfFieldDemo::lens(&knobs).unwrap();
     let mut scene = DepthOfFieldDemo::scene();
-    scene.camera = DepthOfFieldDemo::camera(&lens, &DepthOfFieldDemo::initial_view().camera(1.0));
+    scene.camera = lens.camera(&DepthOfFieldDemo::initial_view().camera(1.0));
     let target = RenderTarget::new(ctx(), SIZE, SIZE).unwrap();
     let mut renderer = ForwardRenderer::new(ctx(), target.format());
     renderer.background = wgpu::Color { r: 0.55, g: 0.65, b: 0.8, a: 1.0 };

@@ -35,20 +35,15 @@ pub fn run(ctx: &GpuContext) -> Result<Sweep, String> {
         "GPU time of the demo's passes, 256x256",
     );
     let reference = reference(&[], REFERENCE_SAMPLES)?;
-    let settings: Vec<(String, Vec<String>)> = [
-        ("original", vec!["method=original"]),
-        ("gather 16", vec!["method=gather", "samples=16"]),
-        ("gather 48", vec!["method=gather", "samples=48"]),
-        ("gather 128", vec!["method=gather", "samples=128"]),
-        ("gather 48 half", vec!["method=gather", "samples=48", "resolution=half"]),
-        ("accumulation 4", vec!["method=accumulation", "samples=4"]),
-        ("accumulation 16", vec!["method=accumulation", "samples=16"]),
-        ("accumulation 64", vec!["method=accumulation", "samples=64"]),
-        ("pinhole", vec!["pinhole=true"]),
-    ]
-    .into_iter()
-    .map(|(label, s)| (label.to_string(), s.into_iter().map(String::from).collect()))
-    .collect();
+    // Labelled by their values: "method=gather samples=48 resolution=half" is "gather 48 half".
+    let label = |line: &str| line.split(' ').filter_map(|kv| Some(kv.split_once('=')?.1)).collect::<Vec<_>>().join(" ");
+    let settings: Vec<(String, Vec<String>)> = (lucent_demos::DOF_SETTINGS.iter().copied())
+        .chain(["pinhole=true"])
+        .map(|line| {
+            let label = if line == "pinhole=true" { "pinhole".to_string() } else { label(line) };
+            (label, line.split(' ').map(String::from).collect())
+        })
+        .collect();
     let costs = interleaved_times(settings.len(), |i| {
         let knobs = knobs_for::<DepthOfFieldDemo>(&settings[i].1).map_err(|e| e.to_string())?;
         lucent_demos::depth_of_field_cost(ctx, &knobs, (SIZE, SIZE)).map_err(|e| e.to_string())

@@ -30,6 +30,41 @@ pub struct DofUniforms {
     pub axis: [f32; 4],
 }
 
+/// What a depth-of-field frame shows.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum DofView {
+    /// The blurred image.
+    Image,
+    /// The eye distance, as grey levels.
+    Distance,
+    /// The blurriness: the circle of confusion over the largest radius.
+    Blurriness,
+}
+
+impl DofUniforms {
+    /// The uniforms of a frame through `lens` seen by `camera` (its near
+    /// and far planes) at a viewport `height` pixels tall: circles up to
+    /// `max_radius` pixels, `samples` gather taps.
+    pub fn for_lens(
+        lens: &lucent_scene::ThinLens,
+        camera: &lucent_scene::Camera,
+        height: u32,
+        (max_radius, samples): (f32, u32),
+        view: DofView,
+    ) -> Self {
+        let view = match view {
+            DofView::Image => 0.0,
+            DofView::Distance => 1.0,
+            DofView::Blurriness => 2.0,
+        };
+        Self {
+            lens: [lens.coc_scale(height) as f32, lens.focus_distance as f32, max_radius, camera.lens.near],
+            options: [camera.lens.far, samples as f32, 1.0, view],
+            axis: [0.0, 0.0, 1.0, 1.0],
+        }
+    }
+}
+
 /// A pass of [`DepthOfField`], by its fragment entry point.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum DofPass {

@@ -75,6 +75,9 @@ impl Images {
 
 /// The depth-of-field passes, their accumulator and their images.
 pub struct DofFrame {
+    /// Draws the scene into the frame's images ([`DOF_FORMAT`], its depth
+    /// kept for the passes that read it); its background is the frame's.
+    pub renderer: ForwardRenderer,
     dof: DepthOfField,
     accumulator: DofAccumulator,
     images: Option<Images>,
@@ -84,20 +87,21 @@ impl DofFrame {
     /// Pipelines presenting to `screen_format`; the images come with the
     /// first frame.
     pub fn new(ctx: &GpuContext, screen_format: wgpu::TextureFormat) -> Result<Self, GpuError> {
-        Ok(Self { dof: DepthOfField::new(ctx, screen_format)?, accumulator: DofAccumulator::new(ctx)?, images: None })
+        let mut renderer = ForwardRenderer::new(ctx, DOF_FORMAT);
+        renderer.keep_depth = true;
+        let (dof, accumulator) = (DepthOfField::new(ctx, screen_format)?, DofAccumulator::new(ctx)?);
+        Ok(Self { renderer, dof, accumulator, images: None })
     }
 
     /// Records one frame of `scene` seen by `camera` (the lens's field of
-    /// view already set) into `target` (`size` pixels) by `method`, drawing
-    /// the scene through `renderer` (made for [`DOF_FORMAT`]); `uniforms`
-    /// are the lens's (`DofUniforms`). The scene's camera is left at the
-    /// last view drawn.
+    /// view already set) into `target` (`size` pixels) by `method`;
+    /// `uniforms` are the lens's ([`DofUniforms::for_lens`]). The scene's
+    /// camera is left at the last view drawn.
     #[allow(clippy::too_many_arguments)]
     pub fn encode(
         &mut self,
         ctx: &GpuContext,
         encoder: &mut wgpu::CommandEncoder,
-        renderer: &mut ForwardRenderer,
         scene: &mut Scene,
         camera: Camera,
         method: &DofMethod,
@@ -110,7 +114,7 @@ impl DofFrame {
         }
         let images = self.images.as_ref().expect("made above");
         let u = *uniforms;
-        let (dof, accumulator) = (&self.dof, &mut self.accumulator);
+        let (dof, accumulator, renderer) = (&self.dof, &mut self.accumulator, &mut self.renderer);
         let inputs = |source| DofInputs { source, depth: &images.depth, sharp: &images.coc };
         if let DofMethod::Accumulation { aperture, focus } = method {
             let weight = 1.0 / aperture.len().max(1) as f32;

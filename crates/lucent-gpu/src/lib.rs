@@ -72,7 +72,7 @@ pub use compute::WgslProbe;
 pub use context::{AdapterRequest, GpuContext, available_adapters, parse_backends};
 pub use cost::{ALU_COUNTER, FETCH_COUNTER, OpCount, instrument_wgsl, model_cost};
 pub use dof::{
-    DOF_ACCUMULATE_WGSL, DOF_FORMAT, DOF_WGSL, DepthOfField, DofAccumulator, DofInputs, DofPass, DofUniforms,
+    DOF_ACCUMULATE_WGSL, DOF_FORMAT, DOF_WGSL, DepthOfField, DofAccumulator, DofInputs, DofPass, DofUniforms, DofView,
     dof_depth, dof_target,
 };
 pub use dof_frame::{DofFrame, DofMethod};

@@ -4,7 +4,7 @@
 mod common;
 
 use common::ctx;
-use lucent_gpu::{DOF_FORMAT, DofFrame, DofMethod, DofUniforms, ForwardRenderer, PassTimer, RenderTarget};
+use lucent_gpu::{DofFrame, DofMethod, DofUniforms, PassTimer, RenderTarget};
 use lucent_scene::glam::{Vec2, Vec3};
 use lucent_scene::{Camera, Mesh, Object, Scene, WorldLight};
 
@@ -22,7 +22,6 @@ fn gpu_every_method_records_the_passes_it_names() {
     let ctx = ctx();
     let target = RenderTarget::new(ctx, 48, 48).unwrap();
     let mut frame = DofFrame::new(ctx, target.format()).unwrap();
-    let mut renderer = ForwardRenderer::new(ctx, DOF_FORMAT);
     let mut scene = scene();
     let camera = scene.camera;
     let uniforms = DofUniforms {
@@ -42,7 +41,7 @@ fn gpu_every_method_records_the_passes_it_names() {
         let timed = timer
             .time_frame(ctx, |encoder, timer| {
                 let into = (&target.color_view, target.size());
-                frame.encode(ctx, encoder, &mut renderer, &mut scene, camera, method, &uniforms, into, timer)
+                frame.encode(ctx, encoder, &mut scene, camera, method, &uniforms, into, timer)
             })
             .unwrap();
         let names: Vec<&str> = timed.passes.iter().map(|(n, _)| *n).collect();

@@ -87,6 +87,33 @@ impl ThinLens {
     pub fn aperture_point(&self, sample: Vec2) -> Vec2 {
         concentric_disk(sample) * self.aperture_radius() as f32
     }
+
+    /// `camera` with this lens's field of view (the sensor behind the lens
+    /// sees what a pinhole at its centre would).
+    pub fn camera(&self, camera: &crate::Camera) -> crate::Camera {
+        let mut c = *camera;
+        c.lens.fov_y = self.fov_y() as f32;
+        c
+    }
+
+    /// `n` pinholes spread evenly over the aperture (metres in the lens
+    /// plane) on a Fibonacci spiral, which covers the disc more evenly than
+    /// random points for any `n`; the centre alone for a pinhole lens.
+    pub fn aperture_spiral(&self, n: u32) -> Vec<Vec2> {
+        /// The golden angle, radians: successive points of the spiral.
+        const GOLDEN_ANGLE: f32 = 2.399_963_3;
+        let radius = self.aperture_radius() as f32;
+        if radius == 0.0 {
+            return vec![Vec2::ZERO];
+        }
+        (0..n.max(1))
+            .map(|k| {
+                let r = ((k as f32 + 0.5) / n as f32).sqrt() * radius;
+                let a = k as f32 * GOLDEN_ANGLE;
+                Vec2::new(a.cos(), a.sin()) * r
+            })
+            .collect()
+    }
 }
 
 /// The circle of confusion's radius in pixels for eye depth `depth`, focus

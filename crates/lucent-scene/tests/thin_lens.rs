@@ -88,3 +88,35 @@ fn aperture_points_fill_the_disc() {
     assert_eq!(concentric_disk(Vec2::splat(0.5)), Vec2::ZERO);
     assert!((concentric_disk(Vec2::new(1.0, 0.5)).length() - 1.0).abs() < 1e-6);
 }
+
+#[test]
+fn the_aperture_spiral_spreads_n_points_over_the_disc() {
+    let lens = ThinLens::new(50.0, 1.2, 1.4).unwrap();
+    let r = lens.aperture_radius() as f32;
+    for n in [1, 4, 16, 64] {
+        let points = lens.aperture_spiral(n);
+        assert_eq!(points.len(), n as usize);
+        assert!(points.iter().all(|p| p.length() <= r * 1.000_001), "{n}: a point outside {r}");
+        // Even spread: as many points in the inner half of the area as in the outer.
+        let inner = points.iter().filter(|p| p.length() < r * std::f32::consts::FRAC_1_SQRT_2).count();
+        assert!(inner.abs_diff(n as usize / 2) <= 1, "{n}: {inner} in the inner half");
+        // Their mean is near the centre: the lens is not tilted.
+        let mean = points.iter().sum::<Vec2>() / n as f32;
+        assert!(n < 16 || mean.length() < 0.1 * r, "{n}: mean {mean}");
+    }
+    let pinhole = ThinLens::new(50.0, 1.2, f64::INFINITY).unwrap();
+    assert_eq!(pinhole.aperture_spiral(16), vec![Vec2::ZERO]);
+}
+
+#[test]
+fn the_lens_camera_keeps_the_pose_and_takes_the_lens_field_of_view() {
+    let lens = ThinLens::new(85.0, 2.0, 2.0).unwrap();
+    let orbit = lucent_scene::Camera::looking_at(
+        lucent_scene::glam::Vec3::new(1.0, 2.0, 3.0),
+        lucent_scene::glam::Vec3::ZERO,
+        1.5,
+    );
+    let camera = lens.camera(&orbit);
+    assert_eq!(camera.lens.fov_y, lens.fov_y() as f32);
+    assert_eq!((camera.frame, camera.lens.aspect, camera.lens.near), (orbit.frame, orbit.lens.aspect, orbit.lens.near));
+}
