@@ -3,8 +3,8 @@
 //! absolute AO over the pixels that see a surface. The AO chart and
 //! automatic quality both measure with these.
 
-use crate::{DemoError, DynamicAo, Knobs, render_image};
-use lucent_gpu::GpuContext;
+use crate::{DemoError, DynamicAo, Knobs, Quality, QualitySpace, render_image, render_once};
+use lucent_gpu::{AoFrameRecorder, GpuContext, RenderTarget};
 use lucent_reference::{AoSettings, RenderSettings, ambient_occlusion};
 
 /// Rays per pixel of the traced AO: its own noise is then about 0.002 in
@@ -19,6 +19,38 @@ pub fn traced_ao(knobs: &Knobs, size: u32, rays: u32) -> Result<Vec<f32>, DemoEr
         ..RenderSettings::new(size, size)
     };
     Ok(ambient_occlusion(&scene, &settings)?.linear.iter().map(|p| p[0]).collect())
+}
+
+/// The AO of one frame, row by row from the top-left.
+#[derive(Clone, Debug, PartialEq)]
+pub struct AoFrame {
+    /// AO per pixel, in [0, 1]; 1 where no surface is.
+    pub ao: Vec<f32>,
+    /// Whether the pixel sees a surface.
+    pub surface: Vec<bool>,
+    /// The geometry pass's depth buffer (wgpu's [0, 1]; 1 where no surface is).
+    pub depth: Vec<f32>,
+}
+
+/// The demo's first frame for `knobs` at `size` from the initial view: its
+/// AO per pixel, what the image is lit by before the present pass.
+pub fn render_ao(ctx: &GpuContext, knobs: &Knobs, size: (u32, u32)) -> Result<AoFrame, DemoError> {
+    let demo = render_once::<DynamicAo>(ctx, knobs, &RenderTarget::new(ctx, size.0, size.1)?)?;
+    let images = demo.frame.images().expect("made by render");
+    let raw = AoFrameRecorder::shows_raw(&DynamicAo::method(knobs));
+    let ao = lucent_gpu::read_ao(ctx, if raw { &images.raw } else { &images.ao })?;
+    let depth = lucent_gpu::read_depth(ctx, &images.depth)?;
+    let surface = depth.iter().map(|&d| d < 1.0).collect();
+    Ok(AoFrame { ao, surface, depth })
+}
+
+/// Automatic quality's errors for the AO: each candidate's first frame
+/// against the AO traced with [`AO_REFERENCE_RAYS`].
+pub fn ao_quality_errors(ctx: &GpuContext, base: &Knobs, candidates: &[Knobs]) -> Result<Vec<f64>, DemoError> {
+    let size = crate::QUALITY_SIZE;
+    let reference = traced_ao(base, size, AO_REFERENCE_RAYS)?;
+    let error = |k| render_ao(ctx, k, (size, size)).map(|frame| ao_error(&frame.ao, &frame.surface, &reference));
+    candidates.iter().map(error).collect()
 }
 
 /// Mean absolute difference of `ao` from `reference` over the `surface`
@@ -39,4 +71,23 @@ pub fn ao_error(ao: &[f32], surface: &[bool], reference: &[f32]) -> f64 {
 pub fn ao_cost(ctx: &GpuContext, knobs: &Knobs, size: (u32, u32)) -> Result<f64, DemoError> {
     let (_, times, _) = render_image::<DynamicAo>(ctx, knobs, size, 4)?;
     times.median_ms().ok_or_else(|| DemoError::Usage("no frame time was measured".into()))
+}
+
+/// `dynamicao`'s automatic quality: each method at its quality knobs (the AO
+/// chart's, at the scene's own detail, which is geometry rather than
+/// quality), judged by the mean absolute AO against the traced AO.
+pub const AO_QUALITY: Quality = Quality { space: ao_space, errors: ao_quality_errors, cost: ao_cost };
+
+fn ao_space(_: &Knobs) -> QualitySpace {
+    let candidates = [
+        "method=disc passes=1",
+        "method=disc passes=2",
+        "method=disc passes=3",
+        "method=disc passes=1 ao_at=vertex",
+        "method=disc passes=2 ao_at=vertex",
+        "method=gtao slices=2 steps=4",
+        "method=gtao slices=4 steps=8",
+        "method=gtao slices=8 steps=16",
+    ];
+    QualitySpace::from_lines(&candidates, "mean absolute AO against the traced AO")
 }

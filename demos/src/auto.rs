@@ -27,6 +27,21 @@ pub struct QualitySpace {
     pub error: &'static str,
 }
 
+/// A demo's automatic quality: the settings it chooses among for a scene,
+/// their error against the technique's ground truth, and their cost. Each
+/// demo's is defined next to its ground truth (`*_truth.rs`).
+#[derive(Clone, Copy)]
+pub struct Quality {
+    /// The candidates for the scene the knobs describe, and what their error measures.
+    pub space: fn(&Knobs) -> QualitySpace,
+    /// The error of each candidate (the base knobs with one candidate
+    /// applied) against the ground truth for the base knobs' scene.
+    pub errors: fn(&GpuContext, &Knobs, &[Knobs]) -> Result<Vec<f64>, DemoError>,
+    /// What one frame of the knobs costs at a size, in milliseconds
+    /// ([`frame_ms`] for most demos).
+    pub cost: fn(&GpuContext, &Knobs, (u32, u32)) -> Result<f64, DemoError>,
+}
+
 impl QualitySpace {
     /// A space from one line of space-separated `knob=value` per candidate.
     pub fn from_lines(lines: &[&str], error: &'static str) -> Self {
@@ -206,9 +221,8 @@ fn with_sets(base: &Knobs, sets: &[String]) -> Result<Knobs, DemoError> {
 }
 
 /// A frame's cost: the sum of its passes' GPU times where the adapter has
-/// timestamps, else the wall time from submit to idle ([`Demo::quality_cost`]'s
-/// default).
-pub(crate) fn frame_ms<D: Demo>(ctx: &GpuContext, knobs: &Knobs, size: (u32, u32)) -> Result<f64, DemoError> {
+/// timestamps, else the wall time from submit to idle.
+pub fn frame_ms<D: Demo>(ctx: &GpuContext, knobs: &Knobs, size: (u32, u32)) -> Result<f64, DemoError> {
     let (_, times, passes) = render_image::<D>(ctx, knobs, size, FRAMES)?;
     let gpu: Option<f64> = if passes.is_empty() { None } else { passes.iter().map(|p| times.pass_median_ms(p)).sum() };
     gpu.or_else(|| times.median_ms()).ok_or_else(|| DemoError::Usage("no frame time was measured".into()))
@@ -219,18 +233,18 @@ pub(crate) fn frame_ms<D: Demo>(ctx: &GpuContext, knobs: &Knobs, size: (u32, u32
 fn measure<D: Demo>(
     ctx: &GpuContext,
     base: &Knobs,
-    space: &QualitySpace,
+    (quality, space): (&Quality, &QualitySpace),
     size: (u32, u32),
 ) -> Result<Vec<Measured>, DemoError> {
     let knobs: Vec<Knobs> = space.candidates.iter().map(|c| with_sets(base, c)).collect::<Result<_, _>>()?;
-    let errors = D::quality_errors(ctx, base, &knobs)?;
+    let errors = (quality.errors)(ctx, base, &knobs)?;
     if errors.len() != knobs.len() || errors.iter().any(|e| !e.is_finite()) {
         return Err(DemoError::Usage(format!("{}: the quality errors are not one finite number per setting", D::NAME)));
     }
     let mut samples = vec![Vec::with_capacity(ROUNDS); knobs.len()];
     for _ in 0..ROUNDS {
         for (k, s) in knobs.iter().zip(&mut samples) {
-            s.push(D::quality_cost(ctx, k, size)?);
+            s.push((quality.cost)(ctx, k, size)?);
         }
     }
     space
@@ -273,12 +287,13 @@ pub fn pick(rows: &[Measured], budget: f64) -> Option<(usize, Option<usize>)> {
 /// the scene of `base`, at image `size`, measuring the sweep or reading it
 /// from the cache.
 pub fn choose<D: Demo>(ctx: &GpuContext, base: &Knobs, budget: f64, size: (u32, u32)) -> Result<Choice, DemoError> {
-    let space = D::quality_space(base).ok_or_else(|| {
+    let quality = D::QUALITY.ok_or_else(|| {
         DemoError::Usage(format!(
             "demo {} has no automatic quality; set its knobs yourself (see --knobs), or drop quality=auto",
             D::NAME
         ))
     })?;
+    let space = (quality.space)(base);
     let key_text = format!(
         "{CACHE_FORMAT}\n{}\n{base}\n{:?}\n{}x{}\n{}",
         D::NAME,
@@ -292,7 +307,7 @@ pub fn choose<D: Demo>(ctx: &GpuContext, base: &Knobs, budget: f64, size: (u32, 
     let (rows, cached) = match read.filter(|r| r.len() == space.candidates.len()) {
         Some(rows) => (rows, true),
         None => {
-            let rows = measure::<D>(ctx, base, &space, size)?;
+            let rows = measure::<D>(ctx, base, (&quality, &space), size)?;
             // A cache that cannot be written costs the next run a sweep, not
             // this one its result.
             if std::fs::create_dir_all(cache.parent().unwrap_or(&cache)).is_ok() {

@@ -106,19 +106,7 @@ impl Demo for DepthOfFieldDemo {
         Orbit { target: Vec3::new(0.0, 0.075, -0.75), yaw: 0.12, pitch: 0.09, distance: 1.3, ..Orbit::default() }
     }
 
-    /// Method and samples: the depth of field chart's settings.
-    fn quality_space(_knobs: &Knobs) -> Option<crate::QualitySpace> {
-        Some(crate::QualitySpace::from_lines(&crate::DOF_SETTINGS, "FLIP mean against the traced thin lens"))
-    }
-
-    fn quality_errors(ctx: &GpuContext, base: &Knobs, candidates: &[Knobs]) -> Result<Vec<f64>, DemoError> {
-        let reference = crate::traced_depth_of_field(base, crate::QUALITY_SIZE, crate::DOF_REFERENCE_SAMPLES)?;
-        candidates.iter().map(|k| Ok(crate::depth_of_field_flip(ctx, k, &reference)?.0)).collect()
-    }
-
-    fn quality_cost(ctx: &GpuContext, knobs: &Knobs, size: (u32, u32)) -> Result<f64, DemoError> {
-        crate::depth_of_field_cost(ctx, knobs, size)
-    }
+    const QUALITY: Option<crate::Quality> = Some(crate::DOF_QUALITY);
 
     fn new(ctx: &GpuContext, format: wgpu::TextureFormat, knobs: &Knobs) -> Result<Self, DemoError> {
         let mut frame = DofFrame::new(ctx, format)?;

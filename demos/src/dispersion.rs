@@ -74,21 +74,7 @@ impl Demo for GlslDispersion {
         Orbit { yaw: 0.3, pitch: 0.25, distance: 4.8, ..Orbit::default() }
     }
 
-    /// One wavelength per channel, or 4 to 64 sampled: the dispersion
-    /// chart's settings.
-    fn quality_space(_knobs: &Knobs) -> Option<crate::QualitySpace> {
-        let mut candidates = vec![vec!["method=rgb".to_string()]];
-        for n in [4, 8, 16, 32, 64] {
-            candidates.push(vec!["method=spectral".into(), format!("wavelengths={n}")]);
-        }
-        Some(crate::QualitySpace { candidates, error: "FLIP mean against the spectral trace (CIE 1931 table)" })
-    }
-
-    fn quality_errors(ctx: &GpuContext, base: &Knobs, candidates: &[Knobs]) -> Result<Vec<f64>, DemoError> {
-        let step = crate::DISPERSION_STEP_NM;
-        let reference = crate::traced_dispersion(base, crate::QUALITY_SIZE, step, 0)?;
-        candidates.iter().map(|k| crate::dispersion_flip(ctx, k, &reference)).collect()
-    }
+    const QUALITY: Option<crate::Quality> = Some(crate::DISPERSION_QUALITY);
 
     fn new(ctx: &GpuContext, format: wgpu::TextureFormat, knobs: &Knobs) -> Result<Self, DemoError> {
         Ok(Self { env: EnvironmentView::new(ctx, format, Self::scene(knobs)?, knobs.choice("cubemap"))? })

@@ -4,7 +4,9 @@
 //! the tabulated CIE 1931 functions, compared by FLIP. The dispersion chart
 //! and automatic quality both measure with these.
 
-use crate::{DemoError, GlslDispersion, Knobs, environment_cube, render_image, skybox_transform};
+use crate::{
+    DemoError, GlslDispersion, Knobs, Quality, QualitySpace, environment_cube, frame_ms, render_image, skybox_transform,
+};
 use lucent_gpu::GpuContext;
 use lucent_light::{dispersion_cauchy, dispersion_eta};
 use lucent_reference::{Background, CubeEnvironment, RenderSettings, Spectrum, render_spectral};
@@ -36,4 +38,24 @@ pub fn dispersion_flip(ctx: &GpuContext, knobs: &Knobs, reference: &image::RgbaI
     let (gpu, _, _) = render_image::<GlslDispersion>(ctx, knobs, (reference.width(), reference.height()), 1)?;
     let s = lucent_eval::flip(reference, &gpu).map_err(|e| DemoError::Usage(format!("FLIP: {e}")))?.stats;
     Ok(f64::from(s.mean))
+}
+
+/// `glsldispersion`'s automatic quality: per channel or a number of
+/// wavelengths, judged by FLIP against the spectral trace.
+pub const DISPERSION_QUALITY: Quality =
+    Quality { space: dispersion_space, errors: dispersion_quality_errors, cost: frame_ms::<GlslDispersion> };
+
+fn dispersion_space(_: &Knobs) -> QualitySpace {
+    let axes: [&[&str]; 2] = [
+        &["method=spectral"],
+        &["wavelengths=4", "wavelengths=8", "wavelengths=16", "wavelengths=32", "wavelengths=64"],
+    ];
+    let mut space = QualitySpace::grid(&axes, "FLIP mean against the spectral trace (CIE 1931 table)");
+    space.candidates.insert(0, vec!["method=rgb".into()]);
+    space
+}
+
+fn dispersion_quality_errors(ctx: &GpuContext, base: &Knobs, candidates: &[Knobs]) -> Result<Vec<f64>, DemoError> {
+    let reference = traced_dispersion(base, crate::QUALITY_SIZE, DISPERSION_STEP_NM, 0)?;
+    candidates.iter().map(|k| dispersion_flip(ctx, k, &reference)).collect()
 }

@@ -3,7 +3,7 @@
 //! traced with many lens and pixel samples, compared by FLIP. The depth of
 //! field chart and automatic quality both measure with these.
 
-use crate::{Demo, DemoError, DepthOfFieldDemo, Knobs, render_image};
+use crate::{Demo, DemoError, DepthOfFieldDemo, Knobs, Quality, QualitySpace, render_image};
 use lucent_gpu::GpuContext;
 use lucent_reference::{Background, Lens, RenderSettings, Uniform, glam::DVec3, render};
 
@@ -61,4 +61,17 @@ pub fn depth_of_field_cost(ctx: &GpuContext, knobs: &Knobs, size: (u32, u32)) ->
     let n = if knobs.choice("method") == "accumulation" { knobs.int("samples") as f64 } else { 1.0 };
     let per_frame: f64 = passes.iter().filter(|p| **p != "present").filter_map(|p| times.pass_median_ms(p)).sum();
     Ok(per_frame * n + times.pass_median_ms("present").unwrap_or(0.0))
+}
+
+/// `depthoffield`'s automatic quality: [`DOF_SETTINGS`], judged by FLIP
+/// against the thin lens traced with [`DOF_REFERENCE_SAMPLES`].
+pub const DOF_QUALITY: Quality = Quality { space: dof_space, errors: dof_quality_errors, cost: depth_of_field_cost };
+
+fn dof_space(_: &Knobs) -> QualitySpace {
+    QualitySpace::from_lines(&DOF_SETTINGS, "FLIP mean against the traced thin lens")
+}
+
+fn dof_quality_errors(ctx: &GpuContext, base: &Knobs, candidates: &[Knobs]) -> Result<Vec<f64>, DemoError> {
+    let reference = traced_depth_of_field(base, crate::QUALITY_SIZE, DOF_REFERENCE_SAMPLES)?;
+    candidates.iter().map(|k| Ok(depth_of_field_flip(ctx, k, &reference)?.0)).collect()
 }

@@ -19,10 +19,10 @@
 //! cosine-weighted fraction of the hemisphere that is open within
 //! `max_distance`.
 
-use crate::{Demo, DemoError, Frame, FrameTarget, KnobSpec, Knobs, Orbit};
+use crate::{Demo, DemoError, Frame, KnobSpec, Knobs, Orbit};
 use glam::{DVec3, Mat4, Quat, Vec3};
 use lucent_ao::DiscParams;
-use lucent_gpu::{AoFrameRecorder, AoImages, AoMethod, AoSettings, GpuContext, PassTimer, wgpu};
+use lucent_gpu::{AoFrameRecorder, AoImages, AoMethod, AoSettings, GpuContext, wgpu};
 use lucent_light::{Material, Model};
 use lucent_scene::{Camera, Mesh, MeshId, Object, Scene};
 
@@ -36,17 +36,6 @@ const SKY: [f32; 3] = [0.55, 0.65, 0.8];
 pub fn torus_pose(t: f32) -> Mat4 {
     let at = Vec3::new(0.15 + 0.4 * t.cos(), 0.42 + 0.08 * (2.0 * t).sin(), 0.05 + 0.35 * t.sin());
     Mat4::from_translation(at) * Mat4::from_quat(Quat::from_rotation_y(t) * Quat::from_rotation_x(0.5 + 0.3 * t.sin()))
-}
-
-/// The AO of one frame, row by row from the top-left.
-#[derive(Clone, Debug, PartialEq)]
-pub struct AoFrame {
-    /// AO per pixel, in [0, 1]; 1 where no surface is.
-    pub ao: Vec<f32>,
-    /// Whether the pixel sees a surface.
-    pub surface: Vec<bool>,
-    /// The geometry pass's depth buffer (wgpu's [0, 1]; 1 where no surface is).
-    pub depth: Vec<f32>,
 }
 
 /// The AO demo and its passes.
@@ -116,25 +105,6 @@ impl DynamicAo {
         scene
     }
 
-    /// One frame for `knobs` at `size` from the initial view: its AO per
-    /// pixel, what the image is lit by before the present pass.
-    pub fn render_ao(ctx: &GpuContext, knobs: &Knobs, size: (u32, u32)) -> Result<AoFrame, DemoError> {
-        let target = lucent_gpu::RenderTarget::new(ctx, size.0, size.1)?;
-        let mut demo = Self::new(ctx, target.format(), knobs)?;
-        let frame = FrameTarget { color: &target.color_view, format: target.format(), depth: &target.depth_view, size };
-        let camera = Self::initial_view().camera(frame.aspect());
-        let mut timer = PassTimer::new(ctx, 8);
-        let mut encoder = ctx.device.create_command_encoder(&Default::default());
-        demo.render(&camera, Frame { ctx, target: &frame, encoder: &mut encoder, timer: &mut timer })?;
-        ctx.queue.submit([encoder.finish()]);
-        let images = demo.frame.images().expect("made by render");
-        let raw = AoFrameRecorder::shows_raw(&Self::method(knobs));
-        let ao = lucent_gpu::read_ao(ctx, if raw { &images.raw } else { &images.ao })?;
-        let depth = lucent_gpu::read_depth(ctx, &images.depth)?;
-        let surface = depth.iter().map(|&d| d < 1.0).collect();
-        Ok(AoFrame { ao, surface, depth })
-    }
-
     /// The images of the last frame (the AO is `ao`, or `raw` for GTAO
     /// without its denoise).
     pub fn images(&self) -> Option<&AoImages> {
@@ -167,37 +137,7 @@ impl Demo for DynamicAo {
         Orbit { target: Vec3::new(-0.1, 0.1, 0.0), yaw: 0.25, pitch: 0.7, distance: 3.0, ..Orbit::default() }
     }
 
-    /// Each method at its quality knobs (the AO chart's, at the scene's
-    /// own detail, which is geometry rather than quality).
-    fn quality_space(_knobs: &Knobs) -> Option<crate::QualitySpace> {
-        let candidates = [
-            "method=disc passes=1",
-            "method=disc passes=2",
-            "method=disc passes=3",
-            "method=disc passes=1 ao_at=vertex",
-            "method=disc passes=2 ao_at=vertex",
-            "method=gtao slices=2 steps=4",
-            "method=gtao slices=4 steps=8",
-            "method=gtao slices=8 steps=16",
-        ];
-        Some(crate::QualitySpace::from_lines(&candidates, "mean absolute AO against the traced AO"))
-    }
-
-    fn quality_errors(ctx: &GpuContext, base: &Knobs, candidates: &[Knobs]) -> Result<Vec<f64>, DemoError> {
-        let size = crate::QUALITY_SIZE;
-        let reference = crate::traced_ao(base, size, crate::AO_REFERENCE_RAYS)?;
-        candidates
-            .iter()
-            .map(|k| {
-                let frame = Self::render_ao(ctx, k, (size, size))?;
-                Ok(crate::ao_error(&frame.ao, &frame.surface, &reference))
-            })
-            .collect()
-    }
-
-    fn quality_cost(ctx: &GpuContext, knobs: &Knobs, size: (u32, u32)) -> Result<f64, DemoError> {
-        crate::ao_cost(ctx, knobs, size)
-    }
+    const QUALITY: Option<crate::Quality> = Some(crate::AO_QUALITY);
 
     fn new(ctx: &GpuContext, format: wgpu::TextureFormat, knobs: &Knobs) -> Result<Self, DemoError> {
         let scene = Self::scene(knobs.int("detail") as u32, knobs.float("time") as f32);

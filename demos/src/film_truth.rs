@@ -6,7 +6,7 @@
 //! shows. The thin-film chart judges its methods the same way over a
 //! range of thicknesses; automatic quality judges them at the demo's one.
 
-use crate::{DemoError, GlslThinFilm, Knobs};
+use crate::{DemoError, GlslThinFilm, Knobs, Quality, QualitySpace, frame_ms};
 use glam::DVec3;
 use lucent_eval::{delta_e2000, linear_srgb_to_lab};
 use lucent_light::film_color;
@@ -34,4 +34,24 @@ pub fn film_error(knobs: &Knobs) -> Result<f64, DemoError> {
         })
         .sum();
     Ok(sum / FILM_VIEW_COSINES.len() as f64)
+}
+
+/// `glslthinfilm`'s automatic quality: RGB, the fringe texture, or a number
+/// of wavelengths, judged by the mean CIEDE2000 against the exact film.
+pub const FILM_QUALITY: Quality =
+    Quality { space: film_space, errors: film_quality_errors, cost: frame_ms::<GlslThinFilm> };
+
+fn film_space(_: &Knobs) -> QualitySpace {
+    let wavelengths: &[&str] =
+        &["wavelengths=4", "wavelengths=8", "wavelengths=16", "wavelengths=32", "wavelengths=64", "wavelengths=128"];
+    let mut space = QualitySpace::grid(
+        &[&["method=spectral"], wavelengths],
+        "mean CIEDE2000 against the exact film (CIE 1931 table)",
+    );
+    space.candidates.splice(0..0, [vec!["method=rgb".into()], vec!["method=texture".into()]]);
+    space
+}
+
+fn film_quality_errors(_: &lucent_gpu::GpuContext, _: &Knobs, candidates: &[Knobs]) -> Result<Vec<f64>, DemoError> {
+    candidates.iter().map(film_error).collect()
 }

@@ -116,13 +116,22 @@ pub fn run_headless<D: Demo>(opts: &Options, knobs: Knobs) -> Result<String, Dem
 /// this is how a demo's output is scanned for non-finite values.
 pub fn render_float<D: Demo>(ctx: &GpuContext, knobs: &Knobs, size: (u32, u32)) -> Result<Vec<f32>, DemoError> {
     let target = RenderTarget::with_format(ctx, size.0, size.1, lucent_gpu::wgpu::TextureFormat::Rgba16Float)?;
+    render_once::<D>(ctx, knobs, &target)?;
+    let bytes = lucent_gpu::read_texture(ctx, &target.color)?;
+    Ok(bytes.chunks_exact(2).map(|c| half::f16::from_le_bytes([c[0], c[1]]).to_f32()).collect())
+}
+
+/// Draws `D`'s first frame for `knobs`, from its initial view, into
+/// `target` and submits it; returns the demo, whose passes' images can then
+/// be read back.
+pub fn render_once<D: Demo>(ctx: &GpuContext, knobs: &Knobs, target: &RenderTarget) -> Result<D, DemoError> {
     let mut demo = D::new(ctx, target.format(), knobs)?;
+    let size = target.size();
     let frame = FrameTarget { color: &target.color_view, format: target.format(), depth: &target.depth_view, size };
     let mut encoder = ctx.device.create_command_encoder(&Default::default());
     let camera = D::initial_view().camera(frame.aspect());
     demo.render(&camera, Frame { ctx, target: &frame, encoder: &mut encoder, timer: &mut PassTimer::new(ctx, 32) })?;
     ctx.queue.submit([encoder.finish()]);
     demo.submitted();
-    let bytes = lucent_gpu::read_texture(ctx, &target.color)?;
-    Ok(bytes.chunks_exact(2).map(|c| half::f16::from_le_bytes([c[0], c[1]]).to_f32()).collect())
+    Ok(demo)
 }

@@ -10,7 +10,7 @@
 //! declare it, so the depth pass does not run for them.
 
 use crate::view::KnobTexture;
-use crate::{Demo, DemoError, Frame, KnobSpec, Knobs, Orbit, ProjectorDemo, QualitySpace};
+use crate::{Demo, DemoError, Frame, KnobSpec, Knobs, Orbit, ProjectorDemo};
 use glam::{DVec3, Mat4, Vec3};
 use lucent_gpu::{
     DepthBias, ForwardRenderer, GpuContext, GpuTexture, MapSettings, ShadowFrame, ShadowView, TextureSlot, wgpu,
@@ -185,19 +185,7 @@ impl Demo for HwShadowMap {
         Orbit { target: Vec3::new(0.0, 0.4, 0.0), yaw: 0.7, pitch: 0.55, distance: 8.5, ..Orbit::default() }
     }
 
-    /// Map size, filter and bias scheme: the hard-shadow chart's settings.
-    fn quality_space(_knobs: &Knobs) -> Option<QualitySpace> {
-        let axes: [&[&str]; 3] = [
-            &["bias=slope", "bias=adaptive"],
-            &["map_size=256", "map_size=512", "map_size=1024", "map_size=2048"],
-            &["filter=none", "filter=hardware", "filter=pcf3", "filter=pcf5", "filter=vsm"],
-        ];
-        Some(QualitySpace::grid(&axes, "the fraction of lit receivers in the wrong shadow state"))
-    }
-
-    fn quality_errors(ctx: &GpuContext, base: &Knobs, candidates: &[Knobs]) -> Result<Vec<f64>, DemoError> {
-        crate::wrong_shadow_fractions(ctx, base, candidates)
-    }
+    const QUALITY: Option<crate::Quality> = Some(crate::SHADOW_QUALITY);
 
     fn new(ctx: &GpuContext, format: wgpu::TextureFormat, knobs: &Knobs) -> Result<Self, DemoError> {
         let (renderer, scene, frame) =

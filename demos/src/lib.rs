@@ -40,23 +40,25 @@ mod thin_film;
 mod view;
 mod window;
 
-pub use ao_truth::{AO_REFERENCE_RAYS, ao_cost, ao_error, traced_ao};
-pub use auto::{Choice, Measured, QualitySpace, cache_dir, choose, parse_quality, pick};
+pub use ao_truth::{
+    AO_QUALITY, AO_REFERENCE_RAYS, AoFrame, ao_cost, ao_error, ao_quality_errors, render_ao, traced_ao,
+};
+pub use auto::{Choice, Measured, Quality, QualitySpace, cache_dir, choose, frame_ms, parse_quality, pick};
 pub use cli::{Options, usage};
 pub use depthoffield::DepthOfFieldDemo;
 pub use diffuse::{Diffuse, DiffuseRecipe};
 pub use dispersion::GlslDispersion;
-pub use dispersion_truth::{DISPERSION_STEP_NM, dispersion_flip, traced_dispersion};
+pub use dispersion_truth::{DISPERSION_QUALITY, DISPERSION_STEP_NM, dispersion_flip, traced_dispersion};
 pub use dof_truth::{
-    DOF_REFERENCE_SAMPLES, DOF_SETTINGS, depth_of_field_cost, depth_of_field_flip, traced_depth_of_field,
+    DOF_QUALITY, DOF_REFERENCE_SAMPLES, DOF_SETTINGS, depth_of_field_cost, depth_of_field_flip, traced_depth_of_field,
 };
-pub use dynamicao::{AoFrame, DynamicAo, torus_pose};
+pub use dynamicao::{DynamicAo, torus_pose};
 pub use environment::{CUBE_MAPS, CUBE_PRESET, CUBE_SIZE, environment_cube, skybox_transform};
 pub use envmap::EnvMap;
 pub use error::DemoError;
-pub use film_truth::{FILM_VIEW_COSINES, film_error};
+pub use film_truth::{FILM_QUALITY, FILM_VIEW_COSINES, film_error};
 pub use fresnel::Fresnel;
-pub use headless::{frame_ops, render_float, render_image, run_headless};
+pub use headless::{frame_ops, render_float, render_image, render_once, run_headless};
 pub use hlslanis::HlslAnis;
 pub use hwshadowmap::{BIASES, FILTERS, FIXED_FAR, FIXED_NEAR, HwShadowMap, SHADOW_TARGET};
 pub use knobs::{KnobKind, KnobSpec, KnobValue, Knobs};
@@ -71,14 +73,16 @@ pub use pbuffer::PbufferToTexture;
 pub use projector::ProjectorDemo;
 pub use reflection::{Reflection, Update, WALL_COLORS, reflection_mirror_radius};
 pub use reflection_truth::{
-    REFLECTION_FRAMES, masked_flip, reflection_camera, reflection_error, reflection_frame_errors,
+    REFLECTION_FRAMES, REFLECTION_QUALITY, masked_flip, reflection_camera, reflection_error, reflection_frame_errors,
     reflection_quality_cost, reflection_quality_errors, sphere_mask, traced_reflection, traced_reflection_at,
 };
 pub use separate_specular::SeparateSpecular;
-pub use shadow_truth::{QUALITY_SIZE, shadow_visibility, traced_shadow_visibility, wrong_shadow_fractions};
+pub use shadow_truth::{
+    QUALITY_SIZE, SHADOW_QUALITY, shadow_visibility, traced_shadow_visibility, wrong_shadow_fractions,
+};
 pub use shiny::{Shiny, ShinyRecipe};
 pub use texture_demo::TextureDemo;
-pub use texture_truth::{TEXTURE_SUPERSAMPLE, supersampled_texture, texture_flip};
+pub use texture_truth::{TEXTURE_QUALITY, TEXTURE_SUPERSAMPLE, supersampled_texture, texture_flip};
 pub use thin_film::GlslThinFilm;
 pub use window::run_window;
 
@@ -137,24 +141,14 @@ pub trait Demo: Sized + 'static {
         None
     }
 
-    /// The quality knobs `--set quality=auto:ERR` chooses among for the
-    /// scene of `knobs`; `None` (the default) where the demo has none.
-    fn quality_space(_knobs: &Knobs) -> Option<QualitySpace> {
-        None
-    }
+    /// Automatic quality (`--set quality=auto:ERR`): what it chooses
+    /// among, measured how; `None` (the default) where the demo has none.
+    const QUALITY: Option<Quality> = None;
 
-    /// The error of each of `candidates` (the knobs of `base` with one
-    /// candidate applied) against the technique's ground truth for the
-    /// scene of `base`: what automatic quality holds to the budget.
-    fn quality_errors(_ctx: &GpuContext, _base: &Knobs, _candidates: &[Knobs]) -> Result<Vec<f64>, DemoError> {
-        Err(DemoError::Usage(format!("demo {} has no automatic quality", Self::NAME)))
-    }
-
-    /// What one frame of `knobs` at `size` costs, in milliseconds, for
-    /// automatic quality: by default the sum of its passes' GPU times where
-    /// the adapter has timestamps, else the wall time from submit to idle.
-    fn quality_cost(ctx: &GpuContext, knobs: &Knobs, size: (u32, u32)) -> Result<f64, DemoError> {
-        crate::auto::frame_ms::<Self>(ctx, knobs, size)
+    /// The quality knobs automatic quality chooses among for the scene of
+    /// `knobs`, if the demo has automatic quality.
+    fn quality_space(knobs: &Knobs) -> Option<QualitySpace> {
+        Self::QUALITY.map(|q| (q.space)(knobs))
     }
 
     /// Records one frame seen by `camera` into `encoder`, taking each

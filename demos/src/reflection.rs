@@ -7,7 +7,7 @@
 //! policy: every frame, every Nth frame, or only when something moved. A
 //! box proxy (the room's walls) can correct the lookup for parallax.
 
-use crate::{Demo, DemoError, Frame, KnobSpec, Knobs, Orbit, QualitySpace};
+use crate::{Demo, DemoError, Frame, KnobSpec, Knobs, Orbit};
 use glam::{DVec3, Mat4, Quat, Vec3};
 use lucent_gpu::{CubeCapture, CubeFaces, ForwardRenderer, GpuContext, ReflectionFrame, wgpu};
 use lucent_light::{ENV_FRAME_WORLD, EnvironmentProxy, Material, Model};
@@ -174,33 +174,7 @@ impl Demo for Reflection {
         Orbit { pitch: 0.25, distance: 3.4, ..Orbit::default() }
     }
 
-    /// Face size and parallax correction, the reflection chart's settings;
-    /// in a moving room also the update rate (every frame, or every 2nd,
-    /// 4th or 8th), whose error is temporal: each setting is judged over
-    /// [`crate::REFLECTION_FRAMES`] frames against the room traced at each,
-    /// and costed per frame on average (a skipped capture costs nothing).
-    fn quality_space(knobs: &Knobs) -> Option<QualitySpace> {
-        let parallax: &[&str] = &["parallax=off", "parallax=box"];
-        let sizes =
-            ["face_size=32", "face_size=64", "face_size=128", "face_size=256", "face_size=512", "face_size=1024"];
-        let every = ["update=every-frame", "update=every-n update_every=2", "update=every-n update_every=4"];
-        let updates = [every.as_slice(), &["update=every-n update_every=8"]].concat();
-        Some(match knobs.boolean("animate") {
-            true => QualitySpace::grid(
-                &[parallax, &sizes[1..5], &updates],
-                "FLIP mean over the mirror against the traced room, over 8 frames of its motion",
-            ),
-            false => QualitySpace::grid(&[parallax, &sizes], "FLIP mean over the mirror against the traced room"),
-        })
-    }
-
-    fn quality_errors(ctx: &GpuContext, base: &Knobs, candidates: &[Knobs]) -> Result<Vec<f64>, DemoError> {
-        crate::reflection_quality_errors(ctx, base, candidates)
-    }
-
-    fn quality_cost(ctx: &GpuContext, knobs: &Knobs, size: (u32, u32)) -> Result<f64, DemoError> {
-        crate::reflection_quality_cost(ctx, knobs, size)
-    }
+    const QUALITY: Option<crate::Quality> = Some(crate::REFLECTION_QUALITY);
 
     fn new(ctx: &GpuContext, format: wgpu::TextureFormat, knobs: &Knobs) -> Result<Self, DemoError> {
         let mut demo = Self {

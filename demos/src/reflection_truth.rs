@@ -4,7 +4,7 @@
 //! error is the FLIP mean over the mirror's pixels. The reflection and
 //! mirror charts and automatic quality all measure with these.
 
-use crate::{Demo, DemoError, Knobs, Reflection, reflection_mirror_radius, render_image};
+use crate::{Demo, DemoError, Knobs, Quality, QualitySpace, Reflection, reflection_mirror_radius, render_image};
 use glam::{DVec2, Vec3};
 use image::RgbaImage;
 use lucent_gpu::GpuContext;
@@ -140,4 +140,26 @@ pub fn reflection_quality_cost(ctx: &GpuContext, knobs: &Knobs, size: (u32, u32)
     let (_, times, passes) = render_image::<Reflection>(ctx, knobs, size, crate::REFLECTION_FRAMES + 1)?;
     let gpu: Option<f64> = passes.iter().map(|p| times.pass_mean_per_frame_ms(p)).sum();
     gpu.or_else(|| times.median_ms()).ok_or_else(|| DemoError::Usage("no frame time was measured".into()))
+}
+
+/// `reflection`'s automatic quality: face size and parallax correction (the
+/// reflection chart's settings), and in a moving room the update rate too,
+/// whose error is temporal: each setting is judged over
+/// [`REFLECTION_FRAMES`] frames against the room traced at each, and costed
+/// per frame on average (a skipped capture costs nothing).
+pub const REFLECTION_QUALITY: Quality =
+    Quality { space: reflection_space, errors: reflection_quality_errors, cost: reflection_quality_cost };
+
+fn reflection_space(knobs: &Knobs) -> QualitySpace {
+    let parallax: &[&str] = &["parallax=off", "parallax=box"];
+    let sizes = ["face_size=32", "face_size=64", "face_size=128", "face_size=256", "face_size=512", "face_size=1024"];
+    let every = ["update=every-frame", "update=every-n update_every=2", "update=every-n update_every=4"];
+    let updates = [every.as_slice(), &["update=every-n update_every=8"]].concat();
+    match knobs.boolean("animate") {
+        true => QualitySpace::grid(
+            &[parallax, &sizes[1..5], &updates],
+            "FLIP mean over the mirror against the traced room, over 8 frames of its motion",
+        ),
+        false => QualitySpace::grid(&[parallax, &sizes], "FLIP mean over the mirror against the traced room"),
+    }
 }

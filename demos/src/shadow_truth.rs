@@ -3,7 +3,7 @@
 //! the same light in the same pixels. The shadow charts and automatic
 //! quality (`--set quality=auto:ERR`) both measure with these.
 
-use crate::{Demo, DemoError, HwShadowMap, Knobs, SHADOW_TARGET, render_float};
+use crate::{Demo, DemoError, HwShadowMap, Knobs, Quality, QualitySpace, SHADOW_TARGET, frame_ms, render_float};
 use lucent_gpu::GpuContext;
 use lucent_reference::{DiscLight, Image, RenderSettings, light_visibility};
 
@@ -46,4 +46,18 @@ pub fn wrong_shadow_fractions(ctx: &GpuContext, base: &Knobs, candidates: &[Knob
             Ok(e.wrong_fraction())
         })
         .collect()
+}
+
+/// `hwshadowmap`'s automatic quality: map size, filter and bias scheme (the
+/// hard-shadow chart's settings), judged by the wrong-shadow fraction.
+pub const SHADOW_QUALITY: Quality =
+    Quality { space: shadow_space, errors: wrong_shadow_fractions, cost: frame_ms::<HwShadowMap> };
+
+fn shadow_space(_: &Knobs) -> QualitySpace {
+    let axes: [&[&str]; 3] = [
+        &["bias=slope", "bias=adaptive"],
+        &["map_size=256", "map_size=512", "map_size=1024", "map_size=2048"],
+        &["filter=none", "filter=hardware", "filter=pcf3", "filter=pcf5", "filter=vsm"],
+    ];
+    QualitySpace::grid(&axes, "the fraction of lit receivers in the wrong shadow state")
 }

@@ -108,16 +108,7 @@ impl Demo for TextureDemo {
         Orbit { target: Vec3::new(0.0, 0.0, 0.0), pitch: 0.2, distance: 30.0, ..Orbit::default() }
     }
 
-    /// Filter and mipmaps: the mipmap chart's settings.
-    fn quality_space(_knobs: &Knobs) -> Option<crate::QualitySpace> {
-        let axes: [&[&str]; 2] = [&["mipmaps=off", "mipmaps=on"], &["filter=nearest", "filter=linear"]];
-        Some(crate::QualitySpace::grid(&axes, "FLIP mean against the 8x8-supersampled reference"))
-    }
-
-    fn quality_errors(ctx: &GpuContext, base: &Knobs, candidates: &[Knobs]) -> Result<Vec<f64>, DemoError> {
-        let reference = crate::supersampled_texture(ctx, base, crate::QUALITY_SIZE)?;
-        candidates.iter().map(|k| crate::texture_flip(ctx, k, &reference)).collect()
-    }
+    const QUALITY: Option<crate::Quality> = Some(crate::TEXTURE_QUALITY);
 
     fn new(ctx: &GpuContext, format: wgpu::TextureFormat, knobs: &Knobs) -> Result<Self, DemoError> {
         let view = ForwardView::new(ctx, format, Self::scene(knobs));

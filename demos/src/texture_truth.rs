@@ -5,8 +5,8 @@
 //! pixel wide), compared by FLIP. The mipmap chart and automatic quality
 //! both measure with these.
 
-use crate::{Demo, DemoError, Frame, FrameTarget, Knobs, TextureDemo, render_image};
-use lucent_gpu::{GpuContext, PassTimer, RenderTarget, read_texture, wgpu};
+use crate::{DemoError, Knobs, Quality, QualitySpace, TextureDemo, frame_ms, render_image};
+use lucent_gpu::{GpuContext, RenderTarget, read_texture, wgpu};
 use lucent_reference::srgb_encode;
 
 /// Samples per output pixel along each axis in the reference.
@@ -20,13 +20,7 @@ pub fn supersampled_texture(ctx: &GpuContext, knobs: &Knobs, size: u32) -> Resul
     knobs.set("filter=linear")?;
     knobs.set("mipmaps=on")?;
     let target = RenderTarget::with_format(ctx, big, big, wgpu::TextureFormat::Rgba16Float)?;
-    let mut demo = TextureDemo::new(ctx, target.format(), &knobs)?;
-    let frame =
-        FrameTarget { color: &target.color_view, format: target.format(), depth: &target.depth_view, size: (big, big) };
-    let mut encoder = ctx.device.create_command_encoder(&Default::default());
-    let camera = TextureDemo::initial_view().camera(1.0);
-    demo.render(&camera, Frame { ctx, target: &frame, encoder: &mut encoder, timer: &mut PassTimer::new(ctx, 1) })?;
-    ctx.queue.submit([encoder.finish()]);
+    crate::render_once::<TextureDemo>(ctx, &knobs, &target)?;
     let bytes = read_texture(ctx, &target.color)?;
     let halves: Vec<f32> = bytes.chunks_exact(2).map(|c| half::f16::from_le_bytes([c[0], c[1]]).to_f32()).collect();
     let n = (s * s) as f32;
@@ -49,4 +43,19 @@ pub fn texture_flip(ctx: &GpuContext, knobs: &Knobs, reference: &image::RgbaImag
     let (gpu, _, _) = render_image::<TextureDemo>(ctx, knobs, (reference.width(), reference.height()), 1)?;
     let s = lucent_eval::flip(reference, &gpu).map_err(|e| DemoError::Usage(format!("FLIP: {e}")))?.stats;
     Ok(f64::from(s.mean))
+}
+
+/// `texture`'s automatic quality: filter and mipmaps (the mipmap chart's
+/// settings), judged by FLIP against the supersampled reference.
+pub const TEXTURE_QUALITY: Quality =
+    Quality { space: texture_space, errors: texture_quality_errors, cost: frame_ms::<TextureDemo> };
+
+fn texture_space(_: &Knobs) -> QualitySpace {
+    let axes: [&[&str]; 2] = [&["mipmaps=off", "mipmaps=on"], &["filter=nearest", "filter=linear"]];
+    QualitySpace::grid(&axes, "FLIP mean against the 8x8-supersampled reference")
+}
+
+fn texture_quality_errors(ctx: &GpuContext, base: &Knobs, candidates: &[Knobs]) -> Result<Vec<f64>, DemoError> {
+    let reference = supersampled_texture(ctx, base, crate::QUALITY_SIZE)?;
+    candidates.iter().map(|k| texture_flip(ctx, k, &reference)).collect()
 }

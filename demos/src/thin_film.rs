@@ -92,19 +92,7 @@ impl Demo for GlslThinFilm {
         Orbit { pitch: 0.25, distance: 4.6, ..Orbit::default() }
     }
 
-    /// RGB, the fringe texture, or 4 to 128 wavelengths: the thin-film
-    /// chart's methods.
-    fn quality_space(_knobs: &Knobs) -> Option<crate::QualitySpace> {
-        let mut candidates = vec![vec!["method=rgb".to_string()], vec!["method=texture".to_string()]];
-        for n in [4, 8, 16, 32, 64, 128] {
-            candidates.push(vec!["method=spectral".into(), format!("wavelengths={n}")]);
-        }
-        Some(crate::QualitySpace { candidates, error: "mean CIEDE2000 against the exact film (CIE 1931 table)" })
-    }
-
-    fn quality_errors(_ctx: &GpuContext, _base: &Knobs, candidates: &[Knobs]) -> Result<Vec<f64>, DemoError> {
-        candidates.iter().map(crate::film_error).collect()
-    }
+    const QUALITY: Option<crate::Quality> = Some(crate::FILM_QUALITY);
 
     fn new(ctx: &GpuContext, format: wgpu::TextureFormat, knobs: &Knobs) -> Result<Self, DemoError> {
         Ok(Self {

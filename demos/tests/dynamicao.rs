@@ -51,7 +51,7 @@ fn the_occlusion_follows_the_torus() {
         let render = |s: &[String]| {
             let mut s = s.to_vec();
             s.push(method.into());
-            DynamicAo::render_ao(ctx(), &knobs_for::<DynamicAo>(&s).unwrap(), (SIZE, SIZE)).unwrap()
+            lucent_demos::render_ao(ctx(), &knobs_for::<DynamicAo>(&s).unwrap(), (SIZE, SIZE)).unwrap()
         };
         let (at_a, at_b) = (render(&a), render(&b));
         let (now, stale) =
@@ -114,7 +114,7 @@ fn every_method_stays_finite_and_in_range_at_the_extremes() {
     ];
     for (case, fewest) in cases {
         let knobs = knobs_for::<DynamicAo>(&sets(case)).unwrap();
-        let frame = DynamicAo::render_ao(ctx(), &knobs, (SIZE, SIZE)).unwrap();
+        let frame = lucent_demos::render_ao(ctx(), &knobs, (SIZE, SIZE)).unwrap();
         let bad = frame.ao.iter().filter(|a| !(a.is_finite() && (0.0..=1.0).contains(*a))).count();
         assert_eq!(bad, 0, "{case:?}: {bad} pixels outside [0, 1] or not finite");
         let occluded = frame.ao.iter().zip(&frame.surface).filter(|(a, s)| **s && **a < 0.9).count();

@@ -26,7 +26,7 @@ pub fn reference(sets: &[String], size: u32, rays: u32) -> Result<Vec<f32>, Stri
 /// The demo's AO for `sets` at `size`.
 pub fn gpu(ctx: &GpuContext, sets: &[String], size: u32) -> Result<AoFrame, String> {
     let knobs = knobs_for::<DynamicAo>(sets).map_err(|e| e.to_string())?;
-    DynamicAo::render_ao(ctx, &knobs, (size, size)).map_err(|e| e.to_string())
+    lucent_demos::render_ao(ctx, &knobs, (size, size)).map_err(|e| e.to_string())
 }
 
 /// AO as a grey sRGB image, as the `view=ao` present pass shows it.
