@@ -71,7 +71,7 @@ pub use material::{ChartEntry, MaterialChart};
 pub use normal_map::NormalMap;
 pub use pbuffer::PbufferToTexture;
 pub use projector::ProjectorDemo;
-pub use reflection::{Reflection, Update, WALL_COLORS, reflection_mirror_radius};
+pub use reflection::{MIRROR_RADIUS, Reflection, WALL_COLORS};
 pub use reflection_truth::{
     REFLECTION_FRAMES, REFLECTION_QUALITY, masked_flip, reflection_camera, reflection_error, reflection_frame_errors,
     reflection_quality_cost, reflection_quality_errors, sphere_mask, traced_reflection, traced_reflection_at,

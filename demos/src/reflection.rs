@@ -3,13 +3,14 @@
 //! the mirror's centre, six 90-degree faces, then looked up through the
 //! envmap model.
 //!
-//! The cube map is a persistent lucent-graph resource keyed by the update
-//! policy: every frame, every Nth frame, or only when something moved. A
-//! box proxy (the room's walls) can correct the lookup for parallax.
+//! The cube map is kept between frames (lucent-gpu's `ReflectionFrame`) and
+//! redrawn by the update policy: every frame, every Nth frame, or only when
+//! something moved. A box proxy (the room's walls) can correct the lookup
+//! for parallax.
 
 use crate::{Demo, DemoError, Frame, KnobSpec, Knobs, Orbit};
 use glam::{DVec3, Mat4, Quat, Vec3};
-use lucent_gpu::{CubeCapture, CubeFaces, ForwardRenderer, GpuContext, ReflectionFrame, wgpu};
+use lucent_gpu::{CubeCapture, CubeFaces, CubeUpdate, ForwardRenderer, GpuContext, ReflectionFrame, wgpu};
 use lucent_light::{ENV_FRAME_WORLD, EnvironmentProxy, Material, Model};
 use lucent_scene::{Camera, Mesh, MeshId, Object, Scene, Surface, WorldLight};
 
@@ -18,22 +19,6 @@ pub const ROOM: f32 = 4.0;
 /// The mirror sphere's radius.
 pub const MIRROR_RADIUS: f32 = 0.8;
 const CUBE_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8UnormSrgb;
-
-/// The mirror sphere's radius (for tools that mask it).
-pub fn reflection_mirror_radius() -> f32 {
-    MIRROR_RADIUS
-}
-
-/// How often the cube map is redrawn.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Update {
-    /// Every frame.
-    EveryFrame,
-    /// Every Nth frame.
-    EveryNth(u64),
-    /// Only when the room's contents moved.
-    OnChange,
-}
 
 /// The mirror in the moving room.
 pub struct Reflection {
@@ -45,12 +30,7 @@ pub struct Reflection {
     scene: Scene,
     /// The face passes, the main pass and the cube they keep.
     pub frame: ReflectionFrame,
-    face_size: u32,
-    update: Update,
-    animate: bool,
-    parallax: bool,
-    mirror_at: Vec3,
-    frames: u64,
+    knobs: Knobs,
 }
 
 /// The walls' colours, by the cube face that looks at them (+X, -X, +Y,
@@ -133,7 +113,8 @@ impl Reflection {
     }
 
     fn time(&self) -> f32 {
-        if self.animate { Self::time_of_frame(self.frames) } else { 0.0 }
+        let frames = self.frame.face_passes.len() as u64;
+        if self.knobs.boolean("animate") { Self::time_of_frame(frames) } else { 0.0 }
     }
 
     /// The room's time at frame `frame` of an animated run (the first is 0).
@@ -141,16 +122,9 @@ impl Reflection {
         frame as f32 * 0.05
     }
 
-    /// The cube map's key: what the faces would show, by the update policy.
-    fn cube_key(&self) -> u64 {
-        let pose = match self.update {
-            Update::EveryFrame => self.frames,
-            Update::EveryNth(n) => self.frames / n.max(1),
-            // Only the room's motion changes the faces.
-            Update::OnChange => self.time().to_bits().into(),
-        };
-        let at = self.mirror_at.to_array().map(f32::to_bits);
-        pose ^ (u64::from(self.face_size) << 32) ^ u64::from(at[0] ^ at[1].rotate_left(11) ^ at[2].rotate_left(22))
+    /// Where the mirror stands for `knobs`.
+    pub fn mirror_at(knobs: &Knobs) -> Vec3 {
+        Vec3::new(knobs.float("mirror_x") as f32, 0.0, knobs.float("mirror_z") as f32)
     }
 }
 
@@ -177,35 +151,18 @@ impl Demo for Reflection {
     const QUALITY: Option<crate::Quality> = Some(crate::REFLECTION_QUALITY);
 
     fn new(ctx: &GpuContext, format: wgpu::TextureFormat, knobs: &Knobs) -> Result<Self, DemoError> {
-        let mut demo = Self {
-            renderer: ForwardRenderer::new(ctx, format),
-            room: Self::room(0.0),
-            scene: Self::scene(0.0, Vec3::ZERO, false),
-            frame: ReflectionFrame::new(ctx, CUBE_FORMAT),
-            face_size: 0,
-            update: Update::EveryFrame,
-            animate: true,
-            parallax: false,
-            mirror_at: Vec3::ZERO,
-            frames: 0,
-        };
+        let (renderer, room, frame) =
+            (ForwardRenderer::new(ctx, format), Self::room(0.0), ReflectionFrame::new(ctx, CUBE_FORMAT));
+        let mut demo = Self { renderer, room, scene: Self::scene(0.0, Vec3::ZERO, false), frame, knobs: knobs.clone() };
         demo.knobs_changed(&mut knobs.clone())?;
         Ok(demo)
     }
 
     fn knobs_changed(&mut self, knobs: &mut Knobs) -> Result<(), DemoError> {
-        self.face_size = knobs.int("face_size") as u32;
-        self.update = match knobs.choice("update") {
-            "every-n" => Update::EveryNth(knobs.int("update_every") as u64),
-            "on-change" => Update::OnChange,
-            _ => Update::EveryFrame,
-        };
-        self.animate = knobs.boolean("animate");
-        self.parallax = knobs.choice("parallax") == "box";
-        self.mirror_at = Vec3::new(knobs.float("mirror_x") as f32, 0.0, knobs.float("mirror_z") as f32);
+        self.knobs = knobs.clone();
         // The mirror is the scene's last object; its mesh stays either way,
         // so the renderer's mesh indices do not change with the knob.
-        self.scene = Self::scene(self.time(), self.mirror_at, self.parallax);
+        self.scene = Self::scene(self.time(), Self::mirror_at(knobs), knobs.choice("parallax") == "box");
         if knobs.choice("mirror") == "none" {
             self.scene.objects.pop();
         }
@@ -221,7 +178,7 @@ impl Demo for Reflection {
     }
 
     fn animating(&self) -> bool {
-        self.animate
+        self.knobs.boolean("animate")
     }
 
     fn report(&self) -> Option<String> {
@@ -242,18 +199,23 @@ impl Demo for Reflection {
                 object.transform = pose;
             }
         }
+        let at = Self::mirror_at(&self.knobs);
         if let Some(mirror) = self.scene.objects.get_mut(MOVING + poses.len()) {
-            mirror.transform = Mat4::from_translation(self.mirror_at);
+            mirror.transform = Mat4::from_translation(at);
         }
-        self.scene.environment_proxy = self.parallax.then(|| proxy(self.mirror_at));
+        self.scene.environment_proxy = (self.knobs.choice("parallax") == "box").then(|| proxy(at));
         // The orbit circles the mirror, wherever it stands.
         self.scene.camera = *camera;
-        self.scene.camera.frame.origin += self.mirror_at;
-        let capture = CubeCapture { at: self.mirror_at, near: 0.05, far: 4.0 * ROOM, first_view: 0 };
-        let faces = CubeFaces { capture, size: self.face_size, key: self.cube_key() };
+        self.scene.camera.frame.origin += at;
+        let update = match self.knobs.choice("update") {
+            "every-n" => CubeUpdate::EveryNth(self.knobs.int("update_every") as u64),
+            "on-change" => CubeUpdate::OnChange,
+            _ => CubeUpdate::EveryFrame,
+        };
+        let capture = CubeCapture { at, near: 0.05, far: 4.0 * ROOM, first_view: 0 };
+        let faces = CubeFaces { capture, size: self.knobs.int("face_size") as u32, update };
         let (renderer, room, scene) = (&mut self.renderer, &mut self.room, &self.scene);
         self.frame.encode(ctx, renderer, room, scene, faces, target, encoder, timer)?;
-        self.frames += 1;
         Ok(())
     }
 }

@@ -4,7 +4,7 @@
 //! error is the FLIP mean over the mirror's pixels. The reflection and
 //! mirror charts and automatic quality all measure with these.
 
-use crate::{Demo, DemoError, Knobs, Quality, QualitySpace, Reflection, reflection_mirror_radius, render_image};
+use crate::{Demo, DemoError, Knobs, Quality, QualitySpace, Reflection, render_image};
 use glam::{DVec2, Vec3};
 use image::RgbaImage;
 use lucent_gpu::GpuContext;
@@ -44,11 +44,6 @@ pub fn masked_flip(reference: &RgbaImage, gpu: &RgbaImage, mask: &[bool]) -> Res
     Ok(f64::from(stats.mean) / covered.max(1e-9))
 }
 
-/// The mirror's centre the knobs put it at.
-fn mirror_at(knobs: &Knobs) -> Vec3 {
-    Vec3::new(knobs.float("mirror_x") as f32, 0.0, knobs.float("mirror_z") as f32)
-}
-
 /// The demo's first-frame camera for the mirror at `at` (the orbit circles
 /// the mirror).
 pub fn reflection_camera(at: Vec3) -> Camera {
@@ -70,13 +65,13 @@ pub const REFLECTION_FRAMES: u32 = 8;
 /// [`traced_reflection`] at the demo's frame `frame`, the room's contents
 /// where the demo has moved them by then (`Reflection::time_of_frame`).
 pub fn traced_reflection_at(knobs: &Knobs, size: u32, frame: u64) -> Result<(RgbaImage, Vec<bool>), DemoError> {
-    let at = mirror_at(knobs);
+    let at = Reflection::mirror_at(knobs);
     let t = if knobs.boolean("animate") { Reflection::time_of_frame(frame) } else { 0.0 };
     let mut scene = Reflection::scene(t, at, false);
     scene.camera = reflection_camera(at);
     let settings = RenderSettings { shadows: false, max_depth: 2, ..RenderSettings::new(size, size) };
     let image = render(&scene, &settings, &Uniform(DVec3::ZERO))?.to_srgb8();
-    Ok((image, sphere_mask(&scene.camera, size, at, reflection_mirror_radius())?))
+    Ok((image, sphere_mask(&scene.camera, size, at, crate::MIRROR_RADIUS)?))
 }
 
 /// The error of the demo's first frame for `knobs` against `traced`.

@@ -83,7 +83,7 @@ pub use fullscreen::{fullscreen_pipeline, module as shader_module};
 pub use mesh::{GpuMesh, VERTEX_LAYOUT, check_fits, fingerprint};
 pub use offscreen_frame::{OFFSCREEN_PASSES, OffscreenFrame, OffscreenImage};
 pub use probe::{GpuSurface, ModelSample, evaluate_model};
-pub use reflection_frame::{CubeFaces, REFLECTION_MAIN_PASS, ReflectionFrame};
+pub use reflection_frame::{CubeFaces, CubeUpdate, REFLECTION_MAIN_PASS, ReflectionFrame};
 pub use shadow::{DepthBias, DepthMapView, MomentBlur, SHADOW_WGSL, ShadowPass};
 pub use shadow_frame::{MapSettings, ShadowFrame, ShadowView};
 pub use shadow_maps::ShadowMaps;

@@ -2,11 +2,10 @@
 //! into the six faces of a cube map kept between frames, then the screen,
 //! whose environment-mapped objects read that cube, planned by lucent-graph.
 //!
-//! The cube is a persistent graph resource under a key the caller chooses
-//! (what the faces would show under its update policy), so a frame whose
-//! key did not change draws no face; a screen on which nothing reads the
-//! environment declares no read, so the six face passes are culled and no
-//! cube is made.
+//! The cube is a persistent graph resource keyed by what its faces would
+//! show under the update policy, so a frame whose key did not change draws
+//! no face; a screen on which nothing reads the environment declares no
+//! read, so the six face passes are culled and no cube is made.
 
 use crate::{
     CUBE_FACE_PASSES, CubeCapture, DEPTH_FORMAT, ForwardRenderer, FrameTarget, GpuContext, GpuError, GpuTexture,
@@ -16,6 +15,17 @@ use lucent_graph::{Access, Executor, FrameGraph, PassStatus, Plan, Sub, TextureD
 use lucent_scene::Scene;
 use std::cell::RefCell;
 
+/// When the cube's faces are drawn again.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum CubeUpdate {
+    /// Every frame.
+    EveryFrame,
+    /// Every Nth frame (the first frame always draws); N of 0 is 1.
+    EveryNth(u64),
+    /// Only when what the faces see moved (an object's pose or mesh).
+    OnChange,
+}
+
 /// What the faces of one frame are drawn as.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct CubeFaces {
@@ -24,9 +34,25 @@ pub struct CubeFaces {
     pub capture: CubeCapture,
     /// Texels per side of a face.
     pub size: u32,
-    /// What the faces would show: the cube is drawn again only when it
-    /// changes (a frame counter redraws every frame, a pose only on motion).
-    pub key: u64,
+    /// When they are drawn again (a change of `capture` or `size` always
+    /// draws them).
+    pub update: CubeUpdate,
+}
+
+impl CubeFaces {
+    /// The cube's graph key at frame `frame` (counted from 0) of `room`:
+    /// what the faces would show under the update policy.
+    pub fn key(&self, frame: u64, room: &Scene) -> u64 {
+        let pose = match self.update {
+            CubeUpdate::EveryFrame => frame,
+            CubeUpdate::EveryNth(n) => frame / n.max(1),
+            CubeUpdate::OnChange => crate::ao_frame::geometry_key(room),
+        };
+        let at = self.capture.at.to_array().map(f32::to_bits);
+        let (near, far) = (self.capture.near.to_bits(), self.capture.far.to_bits());
+        let place = u64::from(at[0] ^ at[1].rotate_left(11) ^ at[2].rotate_left(22) ^ near.rotate_left(5) ^ far);
+        pose ^ (u64::from(self.size) << 32) ^ place.rotate_left(17)
+    }
 }
 
 /// The face passes, the main pass and the cube they share between frames.
@@ -35,7 +61,8 @@ pub struct ReflectionFrame {
     /// How the main pass samples the cube.
     sampler: wgpu::Sampler,
     format: wgpu::TextureFormat,
-    /// Face passes run in each frame recorded so far.
+    /// Face passes run in each frame recorded so far (its length is the
+    /// frame count the update policy counts by).
     pub face_passes: Vec<usize>,
     /// The plan of the last frame (what ran, what was skipped or culled).
     pub last_plan: Option<Plan>,
@@ -65,8 +92,8 @@ impl ReflectionFrame {
     }
 
     /// Records one frame: `room` (what the faces see; its camera becomes
-    /// each face's) into the cube when `faces.key` changed and something in
-    /// `scene` reads the environment, then `scene` (seen by its own camera)
+    /// each face's) into the cube when [`CubeFaces::key`] changed and
+    /// something in `scene` reads the environment, then `scene` (seen by its own camera)
     /// into `target`, its environment-mapped objects bound to the cube.
     /// Call [`ReflectionFrame::submitted`] once the encoder is submitted.
     #[allow(clippy::too_many_arguments)]
@@ -85,9 +112,10 @@ impl ReflectionFrame {
             (0..scene.objects.len()).filter(|&i| scene.objects[i].model.uses_environment()).collect();
         let (format, capture, size) = (self.format, faces.capture, faces.size);
         // The passes run one after another; each borrows the renderer in turn.
+        let key = faces.key(self.face_passes.len() as u64, room);
         let shared = RefCell::new((timer, renderer, room));
         let mut g = FrameGraph::new();
-        let cube = g.persistent("reflection cube", TextureDesc::cube(size, format), faces.key);
+        let cube = g.persistent("reflection cube", TextureDesc::cube(size, format), key);
         let face_depth = g.transient("face depth", TextureDesc::d2(size, size, DEPTH_FORMAT));
         let screen =
             g.external("screen", TextureDesc::d2(target.size.0, target.size.1, target.format), target.color.clone());
