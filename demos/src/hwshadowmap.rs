@@ -15,10 +15,10 @@ use glam::{DVec3, Mat4, Vec3};
 use lucent_gpu::{
     DepthBias, ForwardRenderer, GpuContext, GpuTexture, MapSettings, ShadowFrame, ShadowView, TextureSlot, wgpu,
 };
-use lucent_light::{Material, Model, SHADOWED_VISIBILITY};
-use lucent_light::{SHADOW_BIAS_ADAPTIVE as ADAPTIVE, SHADOW_BIAS_CONSTANT as CONSTANT, SHADOW_BIAS_NORMAL_OFFSET};
-use lucent_light::{SHADOW_BIAS_SLOPE, SHADOW_FILTER_HARDWARE, SHADOW_FILTER_NONE, SHADOW_FILTER_PCF as PCF};
-use lucent_light::{SHADOW_FILTER_PCSS, SHADOW_FILTER_VSM};
+use lucent_light::{Material, Model, SHADOW_BIAS_NAMES as BIASES, SHADOW_FILTER_NAMES as FILTERS, SHADOWED_VISIBILITY};
+use lucent_light::{
+    SHADOW_BIAS_ADAPTIVE, SHADOW_BIAS_CONSTANT, SHADOW_BIAS_NORMAL_OFFSET, SHADOW_BIAS_SCHEMES, SHADOW_FILTER_MODES,
+};
 use lucent_projector::{Projector, ProjectorError};
 use lucent_scene::{Camera, Mesh, Object, Scene, ShadowLight, Slide, WorldLight};
 use lucent_texture::SamplerPreset;
@@ -43,23 +43,6 @@ pub struct HwShadowMap {
     /// The slide for the `slide` knob, made again when it changes.
     slide: KnobTexture<&'static str>,
 }
-
-/// The filter knob's choices, and each one's `(filter, kernel)` in [`FILTER_MODES`].
-pub const FILTERS: [&str; 7] = ["none", "hardware", "pcf3", "pcf5", "pcf7", "pcss", "vsm"];
-/// See [`FILTERS`].
-pub const FILTER_MODES: [(u32, u32); 7] = [
-    (SHADOW_FILTER_NONE, 1),
-    (SHADOW_FILTER_HARDWARE, 1),
-    (PCF, 3),
-    (PCF, 5),
-    (PCF, 7),
-    (SHADOW_FILTER_PCSS, 7),
-    (SHADOW_FILTER_VSM, 1),
-];
-/// The bias knob's choices, and each one's scheme in [`BIAS_SCHEMES`].
-pub const BIASES: [&str; 4] = ["constant", "slope", "normal_offset", "adaptive"];
-/// See [`BIASES`].
-pub const BIAS_SCHEMES: [u32; 4] = [CONSTANT, SHADOW_BIAS_SLOPE, SHADOW_BIAS_NORMAL_OFFSET, ADAPTIVE];
 
 impl HwShadowMap {
     /// The light's position for the `elevation` (degrees) and `distance` knobs.
@@ -92,13 +75,12 @@ impl HwShadowMap {
 
     /// The [`ShadowLight`] the knobs describe for `scene`.
     pub fn shadow_light(knobs: &Knobs, scene: &Scene) -> Result<ShadowLight, DemoError> {
-        let index = |names: &[&str], knob| names.iter().position(|n| *n == knobs.choice(knob)).expect("a choice");
-        let (filter, kernel) = FILTER_MODES[index(&FILTERS, "filter")];
-        let scheme = BIAS_SCHEMES[index(&BIASES, "bias")];
+        let (filter, kernel) = SHADOW_FILTER_MODES[knobs.choice_index("filter")];
+        let scheme = SHADOW_BIAS_SCHEMES[knobs.choice_index("bias")];
         let bias = match scheme {
-            CONSTANT => knobs.float("constant_bias"),
+            SHADOW_BIAS_CONSTANT => knobs.float("constant_bias"),
             SHADOW_BIAS_NORMAL_OFFSET => knobs.float("normal_offset"),
-            ADAPTIVE => knobs.float("adaptive_epsilon"),
+            SHADOW_BIAS_ADAPTIVE => knobs.float("adaptive_epsilon"),
             _ => 0.0,
         };
         let (projector, size) = (Self::projector(knobs, scene)?, knobs.int("map_size") as u32);
@@ -237,12 +219,10 @@ impl Demo for HwShadowMap {
 }
 
 impl HwShadowMap {
-    /// What the `view` knob shows of the frame.
+    /// What the `view` knob shows of the frame (the light's view and the
+    /// visibility alone are views of the scene too).
     fn view(&self) -> ShadowView {
-        match self.knobs.choice("view") {
-            "depth" => ShadowView::DepthMap,
-            "camera" | "light" => ShadowView::Unshadowed,
-            _ => ShadowView::Shadowed,
-        }
+        use ShadowView::{DepthMap, Shadowed, Unshadowed};
+        [Shadowed, Unshadowed, Unshadowed, DepthMap, Shadowed][self.knobs.choice_index("view")]
     }
 }

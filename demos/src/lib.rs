@@ -60,7 +60,7 @@ pub use film_truth::{FILM_QUALITY, FILM_VIEW_COSINES, film_error};
 pub use fresnel::Fresnel;
 pub use headless::{frame_ops, render_float, render_image, render_once, run_headless};
 pub use hlslanis::HlslAnis;
-pub use hwshadowmap::{BIASES, FILTERS, FIXED_FAR, FIXED_NEAR, HwShadowMap, SHADOW_TARGET};
+pub use hwshadowmap::{FIXED_FAR, FIXED_NEAR, HwShadowMap, SHADOW_TARGET};
 pub use knobs::{KnobKind, KnobSpec, KnobValue, Knobs};
 pub use lit::{LitDemo, LitRecipe};
 pub use lucent_eval::FrameTimes;
