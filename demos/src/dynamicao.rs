@@ -22,7 +22,7 @@
 use crate::{Demo, DemoError, Frame, KnobSpec, Knobs, Orbit};
 use glam::{DVec3, Mat4, Quat, Vec3};
 use lucent_ao::DiscParams;
-use lucent_gpu::{AoFrameRecorder, AoImages, AoMethod, AoSettings, GpuContext, wgpu};
+use lucent_gpu::{AoFrameRecorder, AoMethod, AoSettings, GpuContext, wgpu};
 use lucent_light::{Material, Model};
 use lucent_scene::{Camera, Mesh, MeshId, Object, Scene};
 
@@ -59,12 +59,8 @@ impl DynamicAo {
         let sphere = scene.add_mesh(Mesh::sphere(0.28, 20 * d, 10 * d));
         let torus = scene.add_mesh(Mesh::torus(0.3, 0.1, 24 * d, 12 * d));
         let mut push = |mesh: MeshId, transform, color: [f64; 3]| {
-            scene.objects.push(Object::lit(
-                mesh,
-                transform,
-                Model::Diffuse,
-                Material { color: DVec3::from_array(color), ..Material::default() },
-            ));
+            let material = Material { color: DVec3::from_array(color), ..Material::default() };
+            scene.objects.push(Object::lit(mesh, transform, Model::Diffuse, material));
         };
         push(floor, Mat4::IDENTITY, [0.8, 0.8, 0.78]);
         push(sphere, Mat4::from_translation(Vec3::new(-0.75, 0.28, -0.35)), [0.85, 0.4, 0.3]);
@@ -103,12 +99,6 @@ impl DynamicAo {
         let mut scene = Self::scene(knobs.int("detail") as u32, knobs.float("time") as f32);
         scene.camera = Self::initial_view().camera(aspect);
         scene
-    }
-
-    /// The images of the last frame (the AO is `ao`, or `raw` for GTAO
-    /// without its denoise).
-    pub fn images(&self) -> Option<&AoImages> {
-        self.frame.images()
     }
 }
 
