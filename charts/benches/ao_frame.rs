@@ -19,8 +19,8 @@
 //! rounds, PART=1 for the first two measurements, PART=2 for the third).
 
 use lucent_ao::{DiscParams, DiscTree, Element};
-use lucent_demos::{DynamicAo, knobs_for, render_image};
 use lucent_gpu::{AdapterRequest, DiscAo, GpuContext};
+use lucent_lecture::{DynamicAo, knobs_for, render_image};
 use lucent_scene::glam::Vec3;
 
 const SIZE: u32 = 1024;

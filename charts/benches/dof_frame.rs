@@ -4,8 +4,8 @@
 //!
 //! `cargo bench -p lucent-charts --bench dof_frame` (ROUNDS=N to change the 5 rounds).
 
-use lucent_demos::{DepthOfFieldDemo, knobs_for, render_image};
 use lucent_gpu::{AdapterRequest, GpuContext};
+use lucent_lecture::{DepthOfFieldDemo, knobs_for, render_image};
 
 const SIZE: u32 = 1024;
 

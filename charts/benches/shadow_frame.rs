@@ -8,10 +8,10 @@
 //! `cargo bench -p lucent-charts --bench shadow_frame` (ROUNDS=N to change
 //! the 9 rounds).
 
-use lucent_demos::{Demo, HwShadowMap, knobs_for, render_image};
 use lucent_gpu::{
     AdapterRequest, DepthBias, ForwardRenderer, GpuContext, GpuTexture, PassTimer, RenderTarget, ShadowPass,
 };
+use lucent_lecture::{Demo, HwShadowMap, knobs_for, render_image};
 use lucent_light::Model;
 
 const FRAME: u32 = 1024;

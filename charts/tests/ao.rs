@@ -5,7 +5,7 @@
 //! floor behind silhouettes (screen-space haloes), where the discs do not.
 
 use lucent_charts::sweeps::ao;
-use lucent_demos::AoFrame;
+use lucent_lecture::AoFrame;
 use std::sync::OnceLock;
 
 const SIZE: u32 = 128;

@@ -6,8 +6,8 @@
 //! background.
 
 use lucent_charts::sweeps::dof::{SIZE, reference};
-use lucent_demos::{Demo, DepthOfFieldDemo, knobs_for, render_float, render_image};
 use lucent_gpu::{AdapterRequest, GpuContext};
+use lucent_lecture::{Demo, DepthOfFieldDemo, knobs_for, render_float, render_image};
 use std::sync::OnceLock;
 
 fn ctx() -> &'static GpuContext {

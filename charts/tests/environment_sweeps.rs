@@ -104,7 +104,7 @@ fn gpu_the_fresnel_and_dispersion_sweeps_write_their_rows() {
 #[test]
 #[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
 fn gpu_the_traced_one_interface_glass_is_the_fresnel_demo() {
-    use lucent_demos::{Fresnel, environment_cube, knobs_for, render_image};
+    use lucent_lecture::{Fresnel, environment_cube, knobs_for, render_image};
     use lucent_reference::{Background, CubeEnvironment, RenderSettings, render};
     use lucent_scene::skybox_transform;
     let sets = ["method=exact".to_string(), "cubemap=checker".to_string()];

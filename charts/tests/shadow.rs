@@ -3,9 +3,9 @@
 //! contact between a box and its shadow, and PCSS against an area light.
 
 use lucent_charts::sweeps::shadow::{errors, gpu_visibility, knobs, reference_visibility};
-use lucent_demos::{Demo, HwShadowMap};
 use lucent_eval::shadow_errors;
 use lucent_gpu::{AdapterRequest, GpuContext};
+use lucent_lecture::{Demo, HwShadowMap};
 use lucent_scene::glam;
 use std::sync::OnceLock;
 

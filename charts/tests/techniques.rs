@@ -276,8 +276,8 @@ fn the_demos_film_error_is_the_charts_at_its_thickness() {
         let chart = chart.iter().sum::<f64>() / chart.len() as f64;
         let mut sets: Vec<String> = sets.into_iter().map(String::from).collect();
         sets.extend(["thickness=500".into(), "n_film=1.33".into(), "n_substrate=1".into()]);
-        let knobs = lucent_demos::knobs_for::<lucent_demos::GlslThinFilm>(&sets).unwrap();
-        let demo = lucent_demos::film_error(&knobs).unwrap();
+        let knobs = lucent_lecture::knobs_for::<lucent_lecture::GlslThinFilm>(&sets).unwrap();
+        let demo = lucent_lecture::film_error(&knobs).unwrap();
         assert!((demo - chart).abs() < 1e-9, "{method:?}: demo {demo}, chart {chart}");
     }
 }

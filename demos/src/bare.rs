@@ -23,7 +23,7 @@ impl BareTwin {
         let counting = GpuContext::headless(&adapter_request(opts)?)?.count_operations();
         let mut counted = Vec::new();
         counting.take_pass_ops()?;
-        crate::headless::render_frames::<D>(&counting, knobs, opts.size, 2, |i, _| {
+        crate::render_frames::<D>(&counting, knobs, opts.size, 2, |i, _| {
             let passes = counting.take_pass_ops()?;
             if i == 1 {
                 counted = passes;

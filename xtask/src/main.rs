@@ -10,8 +10,8 @@ mod fuzz;
 mod report;
 
 /// The crates with GPU tests, run again on every backend after the first.
-const GPU_CRATES: [&str; 5] =
-    ["lucent-gpu", "lucent-graph", "lucent-demos", "lucent-charts", "lucent-example-oren-nayar"];
+const GPU_CRATES: [&str; 6] =
+    ["lucent-gpu", "lucent-graph", "lucent-lecture", "lucent-demos", "lucent-charts", "lucent-example-oren-nayar"];
 
 const CATALOG: &str = include_str!("../../demos/catalog.tsv");
 

@@ -7,26 +7,26 @@
 //! passes are compute.
 
 use super::{INTERVAL_ROUNDS, interleaved_intervals};
-use lucent_demos::{AoFrame, DynamicAo, knobs_for};
 use lucent_eval::Sweep;
 use lucent_gpu::GpuContext;
+use lucent_lecture::{AoFrame, DynamicAo, knobs_for};
 
 /// Image side.
 pub const SIZE: u32 = 256;
-/// Rays per pixel of the reference (`lucent_demos::AO_REFERENCE_RAYS`).
-pub const REFERENCE_RAYS: u32 = lucent_demos::AO_REFERENCE_RAYS;
+/// Rays per pixel of the reference (`lucent_lecture::AO_REFERENCE_RAYS`).
+pub const REFERENCE_RAYS: u32 = lucent_lecture::AO_REFERENCE_RAYS;
 
 /// The traced AO of the demo's first frame for `sets` at `size`, row by row
-/// (`lucent_demos::traced_ao`).
+/// (`lucent_lecture::traced_ao`).
 pub fn reference(sets: &[String], size: u32, rays: u32) -> Result<Vec<f32>, String> {
     let knobs = knobs_for::<DynamicAo>(sets).map_err(|e| e.to_string())?;
-    lucent_demos::traced_ao(&knobs, size, rays).map_err(|e| e.to_string())
+    lucent_lecture::traced_ao(&knobs, size, rays).map_err(|e| e.to_string())
 }
 
 /// The demo's AO for `sets` at `size`.
 pub fn gpu(ctx: &GpuContext, sets: &[String], size: u32) -> Result<AoFrame, String> {
     let knobs = knobs_for::<DynamicAo>(sets).map_err(|e| e.to_string())?;
-    lucent_demos::render_ao(ctx, &knobs, (size, size)).map_err(|e| e.to_string())
+    lucent_lecture::render_ao(ctx, &knobs, (size, size)).map_err(|e| e.to_string())
 }
 
 /// AO as a grey sRGB image, as the `view=ao` present pass shows it.
@@ -40,7 +40,7 @@ pub fn grey(ao: &[f32], size: u32) -> image::RgbaImage {
 /// Mean absolute AO error over the surface pixels, and the FLIP mean of
 /// the two as grey images.
 pub fn error(frame: &AoFrame, reference: &[f32], size: u32) -> Result<(f64, f64), String> {
-    let mean = lucent_demos::ao_error(&frame.ao, &frame.surface, reference);
+    let mean = lucent_lecture::ao_error(&frame.ao, &frame.surface, reference);
     let flip = lucent_eval::flip(&grey(reference, size), &grey(&frame.ao, size)).map_err(|e| e.to_string())?;
     Ok((mean, f64::from(flip.stats.mean)))
 }
@@ -84,7 +84,7 @@ pub fn frame_times(
 ) -> Result<Vec<lucent_eval::Interval>, String> {
     interleaved_intervals(settings.len(), rounds, |i| {
         let knobs = knobs_for::<DynamicAo>(&settings[i].1).map_err(|e| e.to_string())?;
-        lucent_demos::ao_cost(ctx, &knobs, (size, size)).map_err(|e| e.to_string())
+        lucent_lecture::ao_cost(ctx, &knobs, (size, size)).map_err(|e| e.to_string())
     })
 }
 

@@ -2,9 +2,9 @@
 //! error should stay flat (nothing in the scene is approximate) while the
 //! cost grows with the pixel count.
 
-use lucent_demos::{Demo, Diffuse, knobs_for, render_image};
 use lucent_eval::{Sweep, flip};
 use lucent_gpu::GpuContext;
+use lucent_lecture::{Demo, Diffuse, knobs_for, render_image};
 use lucent_reference::{RenderSettings, Uniform, glam::DVec3, render};
 
 const SIZES: [u32; 3] = [128, 256, 512];

@@ -30,15 +30,15 @@
 
 use super::interleaved_times;
 use image::RgbaImage;
-use lucent_demos::{GlslDispersion, knobs_for, render_image};
 use lucent_eval::{Sweep, flip};
 use lucent_gpu::GpuContext;
+use lucent_lecture::{GlslDispersion, knobs_for, render_image};
 
 /// The wavelength counts of the chart; 3 is the per-channel method.
 pub const COUNTS: [u32; 6] = [3, 4, 8, 16, 32, 64];
 /// The reference's wavelength step, nm: halving it changes the reference
 /// by a FLIP mean of [`run`]'s `reference_self` column.
-pub const REFERENCE_STEP_NM: f64 = lucent_demos::DISPERSION_STEP_NM;
+pub const REFERENCE_STEP_NM: f64 = lucent_lecture::DISPERSION_STEP_NM;
 /// Image size of the sweep.
 pub const SIZE: u32 = 256;
 
@@ -49,10 +49,10 @@ pub fn sets(n: u32) -> Vec<String> {
 
 /// lucent-reference's spectral render of the demo's scene with the knob
 /// settings `sets` at `size`, every `step_nm`, tracing `max_depth` bounces
-/// (0: one interface; `lucent_demos::traced_dispersion`).
+/// (0: one interface; `lucent_lecture::traced_dispersion`).
 pub fn reference(sets: &[String], size: u32, step_nm: f64, max_depth: u32) -> Result<RgbaImage, String> {
     let knobs = knobs_for::<GlslDispersion>(sets).map_err(|e| e.to_string())?;
-    lucent_demos::traced_dispersion(&knobs, size, step_nm, max_depth).map_err(|e| e.to_string())
+    lucent_lecture::traced_dispersion(&knobs, size, step_nm, max_depth).map_err(|e| e.to_string())
 }
 
 /// `dispersion`: FLIP mean against the one-interface spectral reference,

@@ -4,9 +4,9 @@
 //! in f64, each against the GPU time of the `hlslanis` demo's forward pass.
 
 use super::{as_uploaded, interleaved_times};
-use lucent_demos::{HlslAnis, knobs_for, render_image};
 use lucent_eval::Sweep;
 use lucent_gpu::{GpuContext, GpuTexture, ModelSample, TextureSlot, evaluate_model};
+use lucent_lecture::{HlslAnis, knobs_for, render_image};
 use lucent_light::{Model, ModelInput, ModelTextures, aniso_lut_table, random_inputs};
 
 /// The exponent of every input: the table bakes one in, and 48 is the

@@ -15,14 +15,14 @@
 //! their blur is a whole pixel wide and isotropic, the reference's is not.
 
 use super::interleaved_times;
-use lucent_demos::{TextureDemo, knobs_for, render_image};
 use lucent_eval::{Sweep, flip};
 use lucent_gpu::GpuContext;
+use lucent_lecture::{TextureDemo, knobs_for, render_image};
 
 /// Output size, and the reference's supersampling factor per axis.
 pub const SIZE: u32 = 256;
 /// Samples per output pixel along each axis in the reference.
-pub const SUPERSAMPLE: u32 = lucent_demos::TEXTURE_SUPERSAMPLE;
+pub const SUPERSAMPLE: u32 = lucent_lecture::TEXTURE_SUPERSAMPLE;
 
 /// The swept settings: label and the `texture` demo's knobs.
 pub const SETTINGS: [(&str, [&str; 2]); 4] = [
@@ -34,10 +34,10 @@ pub const SETTINGS: [(&str, [&str; 2]); 4] = [
 
 /// The reference: the demo at `SIZE * SUPERSAMPLE` with trilinear
 /// mipmapping, in linear half floats, box-averaged to `SIZE` and encoded to
-/// sRGB 8-bit (`lucent_demos::supersampled_texture`).
+/// sRGB 8-bit (`lucent_lecture::supersampled_texture`).
 pub fn reference(ctx: &GpuContext) -> Result<image::RgbaImage, String> {
     let knobs = knobs_for::<TextureDemo>(&[]).map_err(|e| e.to_string())?;
-    lucent_demos::supersampled_texture(ctx, &knobs, SIZE).map_err(|e| e.to_string())
+    lucent_lecture::supersampled_texture(ctx, &knobs, SIZE).map_err(|e| e.to_string())
 }
 
 /// Median GPU time of the demo's forward pass at `SIZE` (11 frames, the

@@ -152,9 +152,9 @@ pub fn mirror_scene(d: f32) -> Scene {
 }
 
 /// Which pixels see the mirror sphere well inside its silhouette
-/// (`lucent_demos::sphere_mask` at [`SIZE`]).
+/// (`lucent_lecture::sphere_mask` at [`SIZE`]).
 pub fn sphere_mask(camera: &Camera, centre: Vec3, radius: f32) -> Result<Vec<bool>, String> {
-    lucent_demos::sphere_mask(camera, SIZE, centre, radius).map_err(|e| e.to_string())
+    lucent_lecture::sphere_mask(camera, SIZE, centre, radius).map_err(|e| e.to_string())
 }
 
 /// Draws `scene` with `cube` as the environment `frames` times; the last
@@ -194,7 +194,7 @@ pub fn traced_view(d: f32) -> Result<RgbaImage, String> {
 
 /// The FLIP mean over the sphere (see the module documentation).
 pub fn sphere_flip(reference: &RgbaImage, gpu: &RgbaImage, mask: &[bool]) -> Result<f64, String> {
-    lucent_demos::masked_flip(reference, gpu, mask).map_err(|e| e.to_string())
+    lucent_lecture::masked_flip(reference, gpu, mask).map_err(|e| e.to_string())
 }
 
 /// `mirror`: the FLIP mean over the sphere against the mirror's offset,

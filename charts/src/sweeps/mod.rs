@@ -61,22 +61,22 @@ pub fn interleaved_intervals(
 
 /// A context on the charts' adapter (the same `WGPU_BACKEND` and
 /// `WGPU_ADAPTER_NAME`) that counts what every frame executes
-/// (`GpuContext::count_operations`), for `lucent_demos::frame_ops`; its
+/// (`GpuContext::count_operations`), for `lucent_lecture::frame_ops`; its
 /// frames are never timed.
 pub fn counting_context() -> Result<lucent_gpu::GpuContext, String> {
     let request = lucent_gpu::AdapterRequest::from_env().map_err(|e| e.to_string())?;
     Ok(lucent_gpu::GpuContext::headless(&request).map_err(|e| e.to_string())?.count_operations())
 }
 
-/// `lucent_demos::frame_ops` with its error as text.
-pub fn frame_ops<D: lucent_demos::Demo>(
+/// `lucent_lecture::frame_ops` with its error as text.
+pub fn frame_ops<D: lucent_lecture::Demo>(
     counting: &lucent_gpu::GpuContext,
     sets: &[String],
     size: u32,
     frame: u32,
 ) -> Result<lucent_eval::Ops, String> {
-    let knobs = lucent_demos::knobs_for::<D>(sets).map_err(|e| e.to_string())?;
-    lucent_demos::frame_ops::<D>(counting, &knobs, (size, size), frame).map_err(|e| e.to_string())
+    let knobs = lucent_lecture::knobs_for::<D>(sets).map_err(|e| e.to_string())?;
+    lucent_lecture::frame_ops::<D>(counting, &knobs, (size, size), frame).map_err(|e| e.to_string())
 }
 
 /// Inputs [`model_ops`] counts over: random points, lights and views

@@ -13,9 +13,9 @@
 use super::interleaved_times;
 use super::mirror::{SIZE, sphere_flip};
 use glam::Vec3;
-use lucent_demos::{Reflection, knobs_for, render_image};
 use lucent_eval::Sweep;
 use lucent_gpu::GpuContext;
+use lucent_lecture::{Reflection, knobs_for, render_image};
 
 /// Face sizes swept.
 pub const FACE_SIZES: [u32; 6] = [32, 64, 128, 256, 512, 1024];
@@ -27,7 +27,7 @@ pub const OFF_CENTRE: Vec3 = Vec3::new(2.0, 0.0, -1.5);
 fn reference(at: Vec3) -> Result<(image::RgbaImage, Vec<bool>), String> {
     let sets = [format!("mirror_x={}", at.x), format!("mirror_z={}", at.z)];
     let knobs = knobs_for::<Reflection>(&sets).map_err(|e| e.to_string())?;
-    lucent_demos::traced_reflection(&knobs, SIZE).map_err(|e| e.to_string())
+    lucent_lecture::traced_reflection(&knobs, SIZE).map_err(|e| e.to_string())
 }
 
 /// One chart: the mirror at `at`, every face size, parallax off and on.

@@ -11,9 +11,9 @@
 
 use super::interleaved_times;
 use crate::SeriesChart;
-use lucent_demos::{Demo, HwShadowMap, Knobs, knobs_for, render_image};
 use lucent_eval::{ShadowErrors, Sweep, shadow_errors};
 use lucent_gpu::GpuContext;
+use lucent_lecture::{Demo, HwShadowMap, Knobs, knobs_for, render_image};
 use lucent_reference::{Image, RenderSettings};
 
 /// Image side of the error measurements.
@@ -32,16 +32,16 @@ pub fn knobs(sets: &[String]) -> Result<Knobs, String> {
 }
 
 /// The shadow map's visibility in every pixel of the demo's initial view
-/// (`lucent_demos::shadow_visibility`).
+/// (`lucent_lecture::shadow_visibility`).
 pub fn gpu_visibility(ctx: &GpuContext, sets: &[String], size: u32) -> Result<Vec<f32>, String> {
-    lucent_demos::shadow_visibility(ctx, &knobs(sets)?, size).map_err(|e| e.to_string())
+    lucent_lecture::shadow_visibility(ctx, &knobs(sets)?, size).map_err(|e| e.to_string())
 }
 
 /// lucent-reference's visibility of the demo's light in the same pixels
-/// (`lucent_demos::traced_shadow_visibility`): a disc of `radius` with
+/// (`lucent_lecture::traced_shadow_visibility`): a disc of `radius` with
 /// `samples` rays, or (radius 0) the point light itself.
 pub fn reference_visibility(sets: &[String], size: u32, radius: f64, samples: u32) -> Result<Image, String> {
-    lucent_demos::traced_shadow_visibility(&knobs(sets)?, size, radius, samples).map_err(|e| e.to_string())
+    lucent_lecture::traced_shadow_visibility(&knobs(sets)?, size, radius, samples).map_err(|e| e.to_string())
 }
 
 /// lucent-reference's shadowed image under a light whose visibility is

@@ -1,9 +1,9 @@
 //! The shiny model's exponent: WGSL `pow(x, e)` is `exp2(e * log2(x))` in
 //! f32, so its error grows with `e`; the cost of the forward pass does not.
 
-use lucent_demos::{Shiny, knobs_for, render_image};
 use lucent_eval::Sweep;
 use lucent_gpu::{GpuContext, ModelSample, evaluate_model};
+use lucent_lecture::{Shiny, knobs_for, render_image};
 use lucent_light::{Model, ModelTextures, random_inputs};
 
 const EXPONENTS: [f64; 10] = [1.0, 2.0, 4.0, 8.0, 16.0, 32.0, 64.0, 128.0, 256.0, 512.0];

@@ -1,6 +1,6 @@
 //! Rendering without a window: to an image, to a PNG, and timed.
 
-use crate::{Demo, DemoError, Frame, FrameTarget, FrameTimes, Knobs, Options, adapter_request};
+use crate::{Demo, DemoError, Frame, FrameTarget, FrameTimes, Knobs};
 use image::RgbaImage;
 use lucent_gpu::{FrameOps, GpuContext, PassTimer, RenderTarget, read_texture_rgba8};
 
@@ -53,7 +53,7 @@ fn count_frame<D: Demo>(
 
 /// [`render_image`], calling `after(i, target)` once frame `i` is done on
 /// the GPU (`target` holds it).
-pub(crate) fn render_frames<D: Demo>(
+pub fn render_frames<D: Demo>(
     ctx: &GpuContext,
     knobs: &Knobs,
     size: (u32, u32),
@@ -76,38 +76,6 @@ pub(crate) fn render_frames<D: Demo>(
     let image = read_texture_rgba8(ctx, &target.color)?;
     times.set_note(demo.report());
     Ok((image, times, demo.passes()))
-}
-
-/// `--out`: renders headless, writes the PNG and returns what to print.
-pub fn run_headless<D: Demo>(opts: &Options, knobs: Knobs) -> Result<String, DemoError> {
-    let out = opts.check_output(D::NAME)?;
-    let ctx = GpuContext::headless(&adapter_request(opts)?)?;
-    let mut knobs = knobs;
-    let mut chose = String::new();
-    if let (Some(budget), Some(space)) = (opts.quality, D::quality_space(&knobs)) {
-        let choice = crate::choose::<D>(&ctx, &knobs, budget, opts.size)?;
-        chose = choice.describe(D::NAME, budget, space.error);
-        for s in &choice.chosen.sets {
-            knobs.set(s)?;
-        }
-    }
-    let mut bare = if opts.bare { Some(crate::bare::BareTwin::new::<D>(opts, &ctx, &knobs)?) } else { None };
-    // Each frame is followed by its bare twin, so both see the same load.
-    let (image, times, passes) = render_frames::<D>(&ctx, &knobs, opts.size, opts.frames, |_, _| match &mut bare {
-        Some(twin) => twin.run(&ctx),
-        None => Ok(()),
-    })?;
-    image.save(&out).map_err(|e| DemoError::Output { path: out.display().to_string(), reason: e.to_string() })?;
-    let mut report = chose;
-    report +=
-        &format!("{}: wrote {} ({}x{}) on {}\n", D::NAME, out.display(), opts.size.0, opts.size.1, ctx.describe());
-    if opts.frames > 1 {
-        report += &times.report(&passes, &ctx.describe());
-    }
-    if let Some(twin) = &bare {
-        report += &twin.report(u64::from(opts.size.0) * u64::from(opts.size.1));
-    }
-    Ok(report)
 }
 
 /// Renders one frame of `D` at `size` into an Rgba16Float target and

@@ -27,6 +27,11 @@ pub struct QualitySpace {
     pub error: &'static str,
 }
 
+/// Each candidate's error against the ground truth for the base knobs' scene.
+pub type QualityErrors = fn(&GpuContext, &Knobs, &[Knobs]) -> Result<Vec<f64>, DemoError>;
+/// One frame's cost for some knobs at a size, in milliseconds.
+pub type QualityCost = fn(&GpuContext, &Knobs, (u32, u32)) -> Result<f64, DemoError>;
+
 /// A demo's automatic quality: the settings it chooses among for a scene,
 /// their error against the technique's ground truth, and their cost. Each
 /// demo's is defined next to its ground truth (`*_truth.rs`).
@@ -36,10 +41,10 @@ pub struct Quality {
     pub space: fn(&Knobs) -> QualitySpace,
     /// The error of each candidate (the base knobs with one candidate
     /// applied) against the ground truth for the base knobs' scene.
-    pub errors: fn(&GpuContext, &Knobs, &[Knobs]) -> Result<Vec<f64>, DemoError>,
+    pub errors: QualityErrors,
     /// What one frame of the knobs costs at a size, in milliseconds
     /// ([`frame_ms`] for most demos).
-    pub cost: fn(&GpuContext, &Knobs, (u32, u32)) -> Result<f64, DemoError>,
+    pub cost: QualityCost,
 }
 
 impl QualitySpace {

@@ -1,0 +1,181 @@
+//! The lecture's demos as a library: each demo's scene, knobs, passes and
+//! ground truth, drawn headless into any wgpu target (no window, no
+//! command line; those are the `lucent-demos` binaries').
+//!
+//! A demo is a type implementing [`Demo`]: it declares its knobs, builds its
+//! scene from them, and records its passes through the library crates'
+//! frames, so a demo stays a page of scene setup. The charts measure these.
+//!
+//! ```no_run
+//! use lucent_lecture::{HwShadowMap, knobs_for, render_image};
+//! let ctx = lucent_gpu::GpuContext::headless(&lucent_gpu::AdapterRequest::from_env()?)?;
+//! let knobs = knobs_for::<HwShadowMap>(&["filter=pcf5".into(), "map_size=2048".into()])?;
+//! let (image, times, passes) = render_image::<HwShadowMap>(&ctx, &knobs, (512, 512), 3)?;
+//! image.save("shadow.png")?;
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
+
+mod ao_truth;
+mod auto;
+mod depthoffield;
+mod diffuse;
+mod dispersion;
+mod dispersion_truth;
+mod dof_truth;
+mod dynamicao;
+mod environment;
+mod envmap;
+mod error;
+mod film_truth;
+mod fresnel;
+mod headless;
+mod hlslanis;
+mod hwshadowmap;
+pub mod knobs;
+mod lit;
+mod material;
+mod normal_map;
+mod pbuffer;
+mod projector;
+mod reflection;
+mod reflection_truth;
+mod separate_specular;
+mod shadow_truth;
+mod shiny;
+mod texture_demo;
+mod texture_truth;
+mod thin_film;
+mod view;
+
+pub use ao_truth::{
+    AO_QUALITY, AO_REFERENCE_RAYS, AoFrame, ao_cost, ao_error, ao_quality_errors, render_ao, traced_ao,
+};
+pub use auto::{Choice, Measured, Quality, QualitySpace, cache_dir, choose, frame_ms, parse_quality, pick};
+pub use depthoffield::DepthOfFieldDemo;
+pub use diffuse::{Diffuse, DiffuseRecipe};
+pub use dispersion::GlslDispersion;
+pub use dispersion_truth::{DISPERSION_QUALITY, DISPERSION_STEP_NM, dispersion_flip, traced_dispersion};
+pub use dof_truth::{
+    DOF_QUALITY, DOF_REFERENCE_SAMPLES, DOF_SETTINGS, depth_of_field_cost, depth_of_field_flip, traced_depth_of_field,
+};
+pub use dynamicao::{DynamicAo, torus_pose};
+pub use environment::{CUBE_MAPS, CUBE_PRESET, CUBE_SIZE, environment_cube, skybox_transform};
+pub use envmap::EnvMap;
+pub use error::DemoError;
+pub use film_truth::{FILM_QUALITY, FILM_VIEW_COSINES, film_error};
+pub use fresnel::Fresnel;
+pub use headless::{frame_ops, render_float, render_frames, render_image, render_once};
+pub use hlslanis::HlslAnis;
+pub use hwshadowmap::{FIXED_FAR, FIXED_NEAR, HwShadowMap, SHADOW_TARGET};
+pub use knobs::{KnobKind, KnobSpec, KnobValue, Knobs};
+pub use lit::{LitDemo, LitRecipe};
+pub use lucent_eval::FrameTimes;
+/// Where a frame is drawn (lucent-gpu's, so the library's frames take it).
+pub use lucent_gpu::FrameTarget;
+pub use lucent_scene::Orbit;
+pub use material::{ChartEntry, MaterialChart};
+pub use normal_map::NormalMap;
+pub use pbuffer::PbufferToTexture;
+pub use projector::ProjectorDemo;
+pub use reflection::{MIRROR_RADIUS, Reflection, WALL_COLORS};
+pub use reflection_truth::{
+    REFLECTION_FRAMES, REFLECTION_QUALITY, masked_flip, reflection_camera, reflection_error, reflection_frame_errors,
+    reflection_quality_cost, reflection_quality_errors, sphere_mask, traced_reflection, traced_reflection_at,
+};
+pub use separate_specular::SeparateSpecular;
+pub use shadow_truth::{
+    QUALITY_SIZE, SHADOW_QUALITY, shadow_visibility, traced_shadow_visibility, wrong_shadow_fractions,
+};
+pub use shiny::{Shiny, ShinyRecipe};
+pub use texture_demo::TextureDemo;
+pub use texture_truth::{TEXTURE_QUALITY, TEXTURE_SUPERSAMPLE, supersampled_texture, texture_flip};
+pub use thin_film::GlslThinFilm;
+
+use lucent_gpu::{GpuContext, PassTimer, wgpu};
+use lucent_scene::Camera;
+
+/// One lecture demo.
+pub trait Demo: Sized + 'static {
+    /// Name in the catalog and on the command line.
+    const NAME: &'static str;
+
+    /// The demo's knobs.
+    fn knob_specs() -> Vec<KnobSpec>;
+
+    /// The view the demo starts from.
+    fn initial_view() -> Orbit {
+        Orbit::default()
+    }
+
+    /// The key bindings the demo adds to the framework's (for the window).
+    fn extra_keys() -> &'static str {
+        ""
+    }
+
+    /// Builds GPU resources for targets of `format`.
+    fn new(ctx: &GpuContext, format: wgpu::TextureFormat, knobs: &Knobs) -> Result<Self, DemoError>;
+
+    /// Called after any knob changed. A demo may write values back (the
+    /// material chart shows the newly selected sphere's parameters).
+    fn knobs_changed(&mut self, knobs: &mut Knobs) -> Result<(), DemoError>;
+
+    /// Names of the passes [`Demo::render`] records, for timing reports:
+    /// by default the one forward pass most demos are.
+    fn passes(&self) -> Vec<&'static str> {
+        vec!["forward"]
+    }
+
+    /// Whether the picture changes by itself (an animation): the window then
+    /// redraws continuously instead of only on input.
+    fn animating(&self) -> bool {
+        false
+    }
+
+    /// Called after the frame `render` recorded was submitted, so that a
+    /// demo that skips unchanged persistent work (through lucent-graph's
+    /// `Executor::submitted`) does so only for work that reached the queue.
+    fn submitted(&mut self) {}
+
+    /// A line on what the demo did over the frames it drew (printed after
+    /// the timings), such as how often a cached result was redrawn.
+    fn report(&self) -> Option<String> {
+        None
+    }
+
+    /// Automatic quality (`--set quality=auto:ERR`): what it chooses
+    /// among, measured how; `None` (the default) where the demo has none.
+    const QUALITY: Option<Quality> = None;
+
+    /// The quality knobs automatic quality chooses among for the scene of
+    /// `knobs`, if the demo has automatic quality.
+    fn quality_space(knobs: &Knobs) -> Option<QualitySpace> {
+        Self::QUALITY.map(|q| (q.space)(knobs))
+    }
+
+    /// Records one frame seen by `camera` into `encoder`, taking each
+    /// pass's timestamp writes from `timer`.
+    fn render(&mut self, camera: &Camera, frame: Frame<'_>) -> Result<(), DemoError>;
+}
+
+/// What a demo records one frame with: the device, where the frame goes,
+/// the encoder its passes go into and the timer that hands out each pass's
+/// timestamps.
+pub struct Frame<'a> {
+    /// The device.
+    pub ctx: &'a GpuContext,
+    /// The colour and depth attachments.
+    pub target: &'a FrameTarget<'a>,
+    /// The frame's one encoder.
+    pub encoder: &'a mut wgpu::CommandEncoder,
+    /// Timestamps by pass name.
+    pub timer: &'a mut PassTimer,
+}
+
+/// Knobs of `D` with `sets` applied in order.
+pub fn knobs_for<D: Demo>(sets: &[String]) -> Result<Knobs, DemoError> {
+    let mut knobs = Knobs::new(D::NAME, D::knob_specs());
+    for s in sets {
+        knobs.set(s)?;
+    }
+    Ok(knobs)
+}

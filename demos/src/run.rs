@@ -1,0 +1,78 @@
+//! The demo binaries' runner: the command line, then headless or a window.
+
+use crate::{Demo, DemoError, Knobs, Options, knobs_for, render_frames, run_window, usage};
+use lucent_gpu::GpuContext;
+
+/// The `main` of every demo binary: parses the command line, runs the demo
+/// headless or in a window, and turns every error into a message and exit
+/// status 2 instead of a panic.
+pub fn main_for<D: Demo>() {
+    let result = Options::parse(std::env::args().skip(1)).and_then(|opts| {
+        if opts.help {
+            print!("{}", usage(D::NAME));
+            return Ok(());
+        }
+        let knobs = knobs_for::<D>(&opts.sets)?;
+        if opts.quality.is_some() && D::quality_space(&knobs).is_none() {
+            return Err(DemoError::Usage(format!(
+                "demo {} has no automatic quality; set its knobs yourself (see --knobs), or drop quality=auto",
+                D::NAME
+            )));
+        }
+        if opts.list_knobs {
+            print!("{knobs}");
+            return Ok(());
+        }
+        let has_display = std::env::var_os("DISPLAY").is_some() || std::env::var_os("WAYLAND_DISPLAY").is_some();
+        if opts.window || (opts.out.is_none() && has_display) {
+            run_window::<D>(&opts, knobs)
+        } else {
+            run_headless::<D>(&opts, knobs).map(|report| print!("{report}"))
+        }
+    });
+    if let Err(e) = result {
+        eprintln!("{}: {e}", D::NAME);
+        std::process::exit(2);
+    }
+}
+
+/// The adapter request of `opts`: `--backend` over `WGPU_BACKEND`.
+pub fn adapter_request(opts: &Options) -> Result<lucent_gpu::AdapterRequest, DemoError> {
+    let req = lucent_gpu::AdapterRequest::from_env()?;
+    Ok(match &opts.backend {
+        Some(b) => req.with_backend(b)?,
+        None => req,
+    })
+}
+
+/// `--out`: renders headless, writes the PNG and returns what to print.
+pub fn run_headless<D: Demo>(opts: &Options, knobs: Knobs) -> Result<String, DemoError> {
+    let out = opts.check_output(D::NAME)?;
+    let ctx = GpuContext::headless(&adapter_request(opts)?)?;
+    let mut knobs = knobs;
+    let mut chose = String::new();
+    if let (Some(budget), Some(space)) = (opts.quality, D::quality_space(&knobs)) {
+        let choice = crate::choose::<D>(&ctx, &knobs, budget, opts.size)?;
+        chose = choice.describe(D::NAME, budget, space.error);
+        for s in &choice.chosen.sets {
+            knobs.set(s)?;
+        }
+    }
+    let mut bare = if opts.bare { Some(crate::bare::BareTwin::new::<D>(opts, &ctx, &knobs)?) } else { None };
+    // Each frame is followed by its bare twin, so both see the same load.
+    let (image, times, passes) = render_frames::<D>(&ctx, &knobs, opts.size, opts.frames, |_, _| match &mut bare {
+        Some(twin) => twin.run(&ctx),
+        None => Ok(()),
+    })?;
+    image.save(&out).map_err(|e| DemoError::Output { path: out.display().to_string(), reason: e.to_string() })?;
+    let mut report = chose;
+    report +=
+        &format!("{}: wrote {} ({}x{}) on {}\n", D::NAME, out.display(), opts.size.0, opts.size.1, ctx.describe());
+    if opts.frames > 1 {
+        report += &times.report(&passes, &ctx.describe());
+    }
+    if let Some(twin) = &bare {
+        report += &twin.report(u64::from(opts.size.0) * u64::from(opts.size.1));
+    }
+    Ok(report)
+}
