@@ -9,7 +9,7 @@
 use crate::{GpuContext, GpuError, GpuMesh, VERTEX_LAYOUT};
 use glam::Mat3;
 use lucent_ao::{DISC_PASSES_WGSL, DISC_WGSL, DiscNode, DiscParams, DiscTree, Element, HORIZON_WGSL};
-use lucent_scene::Scene;
+use lucent_scene::{Scene, SceneError};
 
 /// The WGSL of the geometry pass.
 pub const GBUFFER_WGSL: &str = include_str!("gbuffer.wgsl");
@@ -41,13 +41,7 @@ pub fn ao_element_wgsl() -> String {
 pub fn scene_elements(scene: &Scene) -> Result<Vec<Element>, GpuError> {
     let mut out = Vec::new();
     for (i, object) in scene.objects.iter().enumerate() {
-        let mesh = scene.meshes.get(object.mesh.0).ok_or_else(|| {
-            GpuError::Scene(format!(
-                "object {i} refers to mesh {} but the scene has {}",
-                object.mesh.0,
-                scene.meshes.len()
-            ))
-        })?;
+        let mesh = scene.mesh(object.mesh).map_err(|e| SceneError::Object { object: i, source: Box::new(e) })?;
         let positions: Vec<[f32; 3]> = mesh.vertices.iter().map(|v| v.position).collect();
         let normals: Vec<[f32; 3]> = mesh.vertices.iter().map(|v| v.normal).collect();
         let elements = lucent_ao::elements_from_triangles(&positions, &normals, &mesh.indices, object.transform)
@@ -265,13 +259,7 @@ impl AoGeometry {
         let (buffer, _, _) = self.uniforms.as_ref().expect("made above");
         let mut bytes = vec![0u8; OBJECT_STRIDE as usize * count];
         for (i, object) in scene.objects.iter().enumerate() {
-            if object.mesh.0 >= scene.meshes.len() {
-                return Err(GpuError::Scene(format!(
-                    "object {i} refers to mesh {} but the scene has {} meshes",
-                    object.mesh.0,
-                    scene.meshes.len()
-                )));
-            }
+            scene.mesh(object.mesh).map_err(|e| SceneError::Object { object: i, source: Box::new(e) })?;
             let view_from_object = view_from_world * object.transform;
             let n = Mat3::from_mat4(view_from_object).inverse().transpose();
             let c = object.material.color.as_vec3();
@@ -331,8 +319,11 @@ impl AoGeometry {
         }
         let mut first_vertex = 0u64;
         for (i, object) in scene.objects.iter().enumerate() {
-            let Some((_, mesh)) = self.meshes.get(object.mesh.0) else { continue };
-            let vertices = scene.meshes[object.mesh.0].vertices.len() as u64;
+            // `prepare` checked every handle; a scene changed since draws what it can.
+            let (Some((_, mesh)), Ok(source)) = (self.meshes.get(object.mesh.index()), scene.mesh(object.mesh)) else {
+                continue;
+            };
+            let vertices = source.vertices.len() as u64;
             pass.set_bind_group(0, bind, &[(i as u64 * OBJECT_STRIDE) as u32]);
             match vertex_ao {
                 Some(ao) => pass.set_vertex_buffer(1, ao.slice(first_vertex * 4..(first_vertex + vertices) * 4)),

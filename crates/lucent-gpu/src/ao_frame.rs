@@ -180,7 +180,7 @@ pub(crate) fn geometry_key(scene: &Scene) -> u64 {
     let mut h = std::collections::hash_map::DefaultHasher::new();
     for o in &scene.objects {
         o.transform.to_cols_array().map(f32::to_bits).hash(&mut h);
-        scene.meshes.get(o.mesh.0).map(fingerprint).hash(&mut h);
+        scene.mesh(o.mesh).ok().map(fingerprint).hash(&mut h);
     }
     h.finish()
 }

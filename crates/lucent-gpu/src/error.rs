@@ -60,6 +60,10 @@ pub enum GpuError {
     /// error is its source).
     #[error(transparent)]
     Graph(#[from] lucent_graph::GraphError),
+    /// An object's mesh is not one of its scene's (a handle of another
+    /// scene, or one past the end of its meshes).
+    #[error(transparent)]
+    SceneInput(#[from] lucent_scene::SceneError),
     /// The scene cannot be drawn as given.
     #[error("{0}")]
     Scene(String),

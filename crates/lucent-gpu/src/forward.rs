@@ -6,7 +6,7 @@ use crate::{DEPTH_FORMAT, GpuContext, GpuError, GpuMesh, GpuTexture, RenderTarge
 use bytemuck::{Pod, Zeroable};
 use lucent_light::{GpuLights, GpuMaterial, Model};
 use lucent_math::ObjectToEye;
-use lucent_scene::Scene;
+use lucent_scene::{Scene, SceneError};
 use std::collections::HashMap;
 
 /// WGSL `Object` of `forward.wgsl`.
@@ -413,16 +413,10 @@ impl ForwardRenderer {
                     "object {i} has an invalid material: {e}; build it with Material::new or fix the field"
                 ))
             })?;
-            if object.mesh.0 >= scene.meshes.len() {
-                return Err(GpuError::Scene(format!(
-                    "object {i} refers to mesh {} but the scene has {} meshes",
-                    object.mesh.0,
-                    scene.meshes.len()
-                )));
-            }
+            scene.mesh(object.mesh).map_err(|e| SceneError::Object { object: i, source: Box::new(e) })?;
             draws.push(Draw {
                 pipeline: Self::key(object.model, scene.camera.mirrored, shadow, format),
-                mesh: object.mesh.0,
+                mesh: object.mesh.index(),
                 object: i,
             });
         }

@@ -219,10 +219,10 @@ impl ShadowPass {
         });
         pass.set_pipeline(pipeline);
         for (object, caster) in scene.objects.iter().zip(&self.casters) {
-            let mesh = meshes.mesh(object.mesh.0).ok_or_else(|| {
+            let mesh = meshes.mesh(object.mesh.index()).ok_or_else(|| {
                 GpuError::Scene(format!(
                     "shadow pass: mesh {} is not uploaded; prepare the renderer first",
-                    object.mesh.0
+                    object.mesh.index()
                 ))
             })?;
             pass.set_bind_group(0, &caster.group, &[]);
@@ -244,7 +244,7 @@ impl ShadowPass {
         let bits = |m: &[f32]| m.iter().map(|v| v.to_bits()).collect::<Vec<u32>>();
         bits(&light_view_projection.to_cols_array()).hash(&mut h);
         for o in &scene.objects {
-            (o.mesh.0, bits(&o.transform.to_cols_array())).hash(&mut h);
+            (o.mesh.index(), bits(&o.transform.to_cols_array())).hash(&mut h);
         }
         (bias.constant, bias.slope_scale.to_bits(), size, variant).hash(&mut h);
         h.finish()

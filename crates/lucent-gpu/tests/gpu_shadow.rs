@@ -39,7 +39,9 @@ fn light(scene: &Scene) -> Projector {
     let vertices: Vec<Vec3> = scene
         .objects
         .iter()
-        .flat_map(|o| scene.meshes[o.mesh.0].vertices.iter().map(|v| o.transform.transform_point3(v.position.into())))
+        .flat_map(|o| {
+            scene.mesh(o.mesh).unwrap().vertices.iter().map(|v| o.transform.transform_point3(v.position.into()))
+        })
         .collect();
     Projector::perspective(Vec3::new(2.0, 4.0, 3.0), Vec3::ZERO, Vec3::Y, 1.0, 1.0, 0.5, 20.0)
         .unwrap()

@@ -80,6 +80,26 @@ fn gpu_a_stale_or_foreign_view_is_an_error_not_a_wrong_image() {
     assert!(e.contains("prepared again") && e.contains("latest prepare_view"), "{e}");
 }
 
+/// A mesh handle carried from one scene to another is refused where the
+/// index alone would have drawn the other scene's mesh at that index.
+#[test]
+#[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
+fn gpu_another_scenes_mesh_handle_is_an_error_not_a_wrong_image() {
+    let ctx = ctx();
+    let target = RenderTarget::new(ctx, 32, 32).unwrap();
+    let (a, mut b) = (scene(false, Vec3::new(0.0, 0.0, 3.0)), scene(true, Vec3::new(0.0, 0.0, 3.0)));
+    // b's cube (its mesh 1) drawn with a's ball handle (a's mesh 0): b has a
+    // mesh 0 too, its own ball, which is what an index would draw.
+    b.objects[1].mesh = a.objects[0].mesh;
+    let mut renderer = ForwardRenderer::new(ctx, target.format());
+    let e = renderer.prepare(ctx, &b).err().expect("another scene's handle is refused");
+    assert!(matches!(&e, GpuError::SceneInput(lucent_scene::SceneError::Object { object: 1, .. })), "{e}");
+    assert!(e.to_string().contains("belongs to another Scene"), "{e}");
+    // The same scene with its own handle draws.
+    b.objects[1].mesh = b.objects[0].mesh;
+    renderer.prepare(ctx, &b).unwrap();
+}
+
 #[test]
 #[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
 fn gpu_a_cube_capture_through_one_renderer_is_six_face_renders() {

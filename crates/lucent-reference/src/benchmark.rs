@@ -46,7 +46,7 @@ pub fn world_triangles(scene: &Scene) -> Vec<Triangle> {
     scene
         .objects
         .iter()
-        .filter_map(|o| scene.meshes.get(o.mesh.0).map(|m| (o, m)))
+        .filter_map(|o| scene.mesh(o.mesh).ok().map(|m| (o, m)))
         .flat_map(|(o, m)| {
             m.indices.chunks_exact(3).filter_map(move |t| {
                 let corner =
@@ -59,5 +59,5 @@ pub fn world_triangles(scene: &Scene) -> Vec<Triangle> {
 
 /// How many triangles `scene` has.
 pub fn triangle_count(scene: &Scene) -> usize {
-    scene.objects.iter().filter_map(|o| scene.meshes.get(o.mesh.0)).map(Mesh::triangle_count).sum()
+    scene.objects.iter().filter_map(|o| scene.mesh(o.mesh).ok()).map(Mesh::triangle_count).sum()
 }

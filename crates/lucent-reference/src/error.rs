@@ -82,18 +82,13 @@ pub enum ReferenceError {
     /// The scene's lights cannot be turned into eye-space lights.
     #[error("scene lights: {0}")]
     Lights(#[from] LightError),
-    /// An object names a mesh the scene does not have.
-    #[error(
-        "object {object} refers to mesh {mesh}, but the scene has {meshes} meshes; \
-         add the mesh with Scene::add_mesh and use the MeshId it returns"
-    )]
-    MissingMesh {
+    /// An object's mesh is not one of the scene's.
+    #[error("object {object}: {source}")]
+    Mesh {
         /// Index of the object in `Scene::objects`.
         object: usize,
-        /// The mesh index it names.
-        mesh: usize,
-        /// How many meshes there are.
-        meshes: usize,
+        /// What is wrong with its handle.
+        source: lucent_scene::SceneError,
     },
     /// A mesh that cannot be traced.
     #[error("object {object} uses mesh {mesh:?}: {reason}")]

@@ -83,11 +83,7 @@ impl Geometry {
         let mut data: Vec<TriangleData> = Vec::new();
         let mut objects = Vec::with_capacity(scene.objects.len());
         for (index, object) in scene.objects.iter().enumerate() {
-            let mesh = scene.meshes.get(object.mesh.0).ok_or(ReferenceError::MissingMesh {
-                object: index,
-                mesh: object.mesh.0,
-                meshes: scene.meshes.len(),
-            })?;
+            let mesh = scene.mesh(object.mesh).map_err(|source| ReferenceError::Mesh { object: index, source })?;
             object.material.validate().map_err(|source| ReferenceError::Material { object: index, source })?;
             let invalid =
                 |reason: String| ReferenceError::InvalidMesh { object: index, mesh: mesh.name.clone(), reason };

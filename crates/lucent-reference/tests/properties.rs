@@ -136,22 +136,20 @@ fn degenerate_inputs_give_finite_images() {
     for surface in [Surface::Lit, Surface::Mirror, Surface::Dielectric { ior: 1.5 }] {
         scene.objects.push(Object { surface, ..Object::new(junk) });
     }
-    let sphere = scene.meshes.len() - 2;
-    let flat = Object {
-        mesh: lucent_scene::MeshId(sphere),
-        transform: Mat4::from_scale(Vec3::new(0.0, 1.0, 1.0)),
-        ..Object::new(lucent_scene::MeshId(sphere))
-    };
+    // The small scene's sphere (the mesh before the junk), by an object that uses it.
+    let sphere_index = scene.meshes.len() - 2;
+    let sphere = scene.objects.iter().map(|o| o.mesh).find(|m| m.index() == sphere_index).expect("the sphere is drawn");
+    let flat = Object { transform: Mat4::from_scale(Vec3::new(0.0, 1.0, 1.0)), ..Object::new(sphere) };
     scene.objects.push(flat);
     scene.objects.push(Object {
         transform: Mat4::from_translation(Vec3::new(0.0, 0.6, 2.0)),
         surface: Surface::Dielectric { ior: 1e6 },
-        ..Object::new(lucent_scene::MeshId(sphere))
+        ..Object::new(sphere)
     });
     scene.objects.push(Object {
         transform: Mat4::from_translation(Vec3::new(0.7, 0.6, 2.0)),
         surface: Surface::Dielectric { ior: 1e-3 },
-        ..Object::new(lucent_scene::MeshId(sphere))
+        ..Object::new(sphere)
     });
     // On the floor, and at the eye.
     scene.lights.push(WorldLight::point(Vec3::new(0.5, 0.0, 0.5), Vec3::ONE));

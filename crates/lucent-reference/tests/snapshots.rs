@@ -6,7 +6,7 @@ use lucent_reference::bvh::{Bvh, BvhStats};
 use lucent_reference::glam::DVec3;
 use lucent_reference::{AoSettings, Background, Lens, RenderSettings, Spectrum, Uniform, ambient_occlusion, render};
 use lucent_scene::glam::{Mat4, Vec3};
-use lucent_scene::{Camera, Mesh, MeshId, Object, Scene, Surface, Vertex, WorldLight};
+use lucent_scene::{Camera, Mesh, Object, Scene, Surface, Vertex, WorldLight};
 use std::fmt::Write;
 
 fn summary(s: &BvhStats) -> String {
@@ -143,7 +143,13 @@ fn error_messages() {
     bad.lights = vec![WorldLight::point(Vec3::Y, Vec3::ONE); 9];
     case("nine lights", &bad, &ok);
     let mut bad = scene.clone();
-    bad.objects.push(Object::new(MeshId(7)));
+    let elsewhere = Scene::new(bad.camera).add_mesh(Mesh::cube(1.0));
+    bad.objects.push(Object::new(elsewhere));
+    case("another scene's mesh", &bad, &ok);
+    let mut bad = scene.clone();
+    let cut = bad.add_mesh(Mesh::cube(1.0));
+    bad.meshes.pop();
+    bad.objects.push(Object::new(cut));
     case("missing mesh", &bad, &ok);
     let mut bad = scene.clone();
     let broken =

@@ -94,6 +94,31 @@ pub enum SceneError {
         /// The file.
         path: PathBuf,
     },
+    /// A [`crate::MeshId`] used with a scene it was not made by.
+    #[error(
+        "mesh handle {index} belongs to another Scene; add the mesh to this scene with Scene::add_mesh and use the handle it returns"
+    )]
+    ForeignMesh {
+        /// The handle's index.
+        index: usize,
+    },
+    /// A [`crate::MeshId`] past the end of its scene's meshes (the list was
+    /// cut after the handle was made).
+    #[error("mesh {index} does not exist: the scene has {meshes} meshes; keep every mesh an object uses")]
+    MissingMesh {
+        /// The handle's index.
+        index: usize,
+        /// How many meshes the scene holds.
+        meshes: usize,
+    },
+    /// What is wrong with one object of a scene.
+    #[error("object {object}: {source}")]
+    Object {
+        /// The object's index in `Scene::objects`.
+        object: usize,
+        /// What is wrong.
+        source: Box<crate::SceneError>,
+    },
     /// A mesh breaks an invariant the renderer relies on.
     #[error("mesh {mesh}: {reason}")]
     InvalidMesh {

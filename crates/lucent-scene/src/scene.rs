@@ -4,9 +4,27 @@ use crate::{Camera, Mesh};
 use glam::{DVec3, Mat4, Vec3};
 use lucent_light::{Light, LightError, Lights, Material, Model};
 
-/// Index of a mesh in [`Scene::meshes`].
+/// A mesh of one [`Scene`]: its index in [`Scene::meshes`] and the scene it
+/// was added to, so that a handle carried to another scene is an error
+/// ([`SceneError::ForeignMesh`](crate::SceneError::ForeignMesh)) rather
+/// than whatever mesh that scene holds at the index. Made only by
+/// [`Scene::add_mesh`] and [`Scene::find_mesh`]; a clone of a scene takes
+/// the handles of the scene it was cloned from.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub struct MeshId(pub usize);
+pub struct MeshId {
+    scene: u64,
+    index: usize,
+}
+
+impl MeshId {
+    /// The mesh's index in its scene's [`Scene::meshes`].
+    pub fn index(self) -> usize {
+        self.index
+    }
+}
+
+/// Every scene's identity, unique in the process.
+static NEXT_SCENE: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(1);
 
 /// How light leaves a surface beyond the local lighting model.
 ///
@@ -105,9 +123,12 @@ impl WorldLight {
     }
 }
 
-/// Everything one frame draws.
-#[derive(Clone, Debug, PartialEq)]
+/// Everything one frame draws. Two scenes are equal when what they hold is;
+/// which scene a [`MeshId`] belongs to is not compared.
+#[derive(Clone, Debug)]
 pub struct Scene {
+    /// Which scene the [`MeshId`]s it hands out belong to.
+    id: u64,
     /// Mesh storage; objects refer to it by [`MeshId`] so instances share data.
     pub meshes: Vec<Mesh>,
     /// What is drawn.
@@ -126,6 +147,14 @@ pub struct Scene {
     /// The shadow map the `Shadowed` model reads for the first light, if the
     /// scene has one.
     pub shadow: Option<ShadowLight>,
+}
+
+impl PartialEq for Scene {
+    fn eq(&self, other: &Self) -> bool {
+        (&self.meshes, &self.objects, &self.lights, self.ambient, &self.camera)
+            == (&other.meshes, &other.objects, &other.lights, other.ambient, &other.camera)
+            && (self.environment_proxy, self.slide, self.shadow) == (other.environment_proxy, other.slide, other.shadow)
+    }
 }
 
 /// A light that casts shadows through a depth map: where the map is drawn
@@ -203,6 +232,7 @@ impl Scene {
     /// An empty scene seen by `camera`.
     pub fn new(camera: Camera) -> Self {
         Self {
+            id: NEXT_SCENE.fetch_add(1, std::sync::atomic::Ordering::Relaxed),
             meshes: Vec::new(),
             objects: Vec::new(),
             lights: Vec::new(),
@@ -214,16 +244,33 @@ impl Scene {
         }
     }
 
-    /// Stores a mesh and returns its id.
+    /// Stores a mesh and returns its handle.
     pub fn add_mesh(&mut self, mesh: Mesh) -> MeshId {
         self.meshes.push(mesh);
-        MeshId(self.meshes.len() - 1)
+        MeshId { scene: self.id, index: self.meshes.len() - 1 }
+    }
+
+    /// The mesh `id` names: an error if the handle is another scene's, or
+    /// if [`Scene::meshes`] no longer holds its index.
+    pub fn mesh(&self, id: MeshId) -> Result<&Mesh, crate::SceneError> {
+        if id.scene != self.id {
+            return Err(crate::SceneError::ForeignMesh { index: id.index });
+        }
+        self.meshes.get(id.index).ok_or(crate::SceneError::MissingMesh { index: id.index, meshes: self.meshes.len() })
+    }
+
+    /// Checks that every object's mesh is one of this scene's.
+    pub fn check_meshes(&self) -> Result<(), crate::SceneError> {
+        for (object, o) in self.objects.iter().enumerate() {
+            self.mesh(o.mesh).map_err(|source| crate::SceneError::Object { object, source: Box::new(source) })?;
+        }
+        Ok(())
     }
 
     /// The first mesh named `name`, if the scene holds one: what a scene
     /// that makes meshes on demand looks up before making one again.
     pub fn find_mesh(&self, name: &str) -> Option<MeshId> {
-        self.meshes.iter().position(|m| m.name == name).map(MeshId)
+        self.meshes.iter().position(|m| m.name == name).map(|index| MeshId { scene: self.id, index })
     }
 
     /// Every vertex of every object in world space: what a light's
@@ -232,7 +279,7 @@ impl Scene {
     pub fn world_vertices(&self) -> Vec<Vec3> {
         self.objects
             .iter()
-            .filter_map(|o| Some((o, self.meshes.get(o.mesh.0)?)))
+            .filter_map(|o| Some((o, self.mesh(o.mesh).ok()?)))
             .flat_map(|(o, mesh)| mesh.vertices.iter().map(move |v| o.transform.transform_point3(v.position.into())))
             .collect()
     }
@@ -244,7 +291,7 @@ impl Scene {
     pub fn may_cast_shadows(&self) -> bool {
         match self.objects.as_slice() {
             [] => false,
-            [only] => self.meshes.get(only.mesh.0).is_some_and(|m| !m.is_flat()),
+            [only] => self.mesh(only.mesh).is_ok_and(|m| !m.is_flat()),
             _ => true,
         }
     }

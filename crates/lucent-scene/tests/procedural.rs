@@ -200,8 +200,37 @@ fn only_flat_meshes_alone_cast_no_shadows() {
     assert!(scene.may_cast_shadows(), "a ball over the floor");
     scene.objects.remove(0);
     assert!(scene.may_cast_shadows(), "a ball alone counts (conservatively)");
-    scene.objects[0].mesh = lucent_scene::MeshId(9);
-    assert!(!scene.may_cast_shadows(), "a dangling mesh index is no caster (the renderer refuses it)");
+    let other = Scene::new(scene.camera).add_mesh(Mesh::cube(1.0));
+    scene.objects[0].mesh = other;
+    assert!(!scene.may_cast_shadows(), "another scene's mesh is no caster (the renderer refuses it)");
+}
+
+#[test]
+fn a_mesh_handle_works_only_in_its_own_scene() {
+    use lucent_scene::{Camera, Object, Scene};
+    let camera = Camera::looking_at(Vec3::new(0.0, 2.0, 5.0), Vec3::ZERO, 1.0);
+    let (mut a, mut b) = (Scene::new(camera), Scene::new(camera));
+    let cube = a.add_mesh(Mesh::cube(1.0));
+    let plane = b.add_mesh(Mesh::plane(1.0, 1.0, 1));
+    assert_eq!((cube.index(), plane.index()), (0, 0), "the same index in both");
+    assert_eq!(a.mesh(cube).unwrap().name, "cube");
+    // b holds a mesh at index 0, but the handle is a's: an error, not b's plane.
+    let e = b.mesh(cube).unwrap_err();
+    assert!(matches!(e, lucent_scene::SceneError::ForeignMesh { index: 0 }), "{e}");
+    assert!(e.to_string().contains("Scene::add_mesh"), "{e}");
+    b.objects.push(Object::new(cube));
+    let e = b.check_meshes().unwrap_err().to_string();
+    assert!(e.starts_with("object 0: mesh handle 0 belongs to another Scene"), "{e}");
+    // A clone shares the handles; a cut mesh list is reported, not indexed.
+    let mut c = a.clone();
+    assert_eq!(c.mesh(cube).unwrap(), a.mesh(cube).unwrap());
+    c.meshes.clear();
+    assert!(matches!(c.mesh(cube), Err(lucent_scene::SceneError::MissingMesh { index: 0, meshes: 0 })));
+    // Equality is about content, not identity.
+    let (mut d, mut e) = (Scene::new(camera), Scene::new(camera));
+    d.add_mesh(Mesh::cube(1.0));
+    e.add_mesh(Mesh::cube(1.0));
+    assert_eq!(d, e);
 }
 
 #[test]

@@ -307,5 +307,8 @@ pub fn kind(e: &SceneError) -> &'static str {
         SceneError::OutsideFolder { .. } => "OutsideFolder",
         SceneError::Lens { .. } => "Lens",
         SceneError::OverLimit { .. } => "OverLimit",
+        SceneError::ForeignMesh { .. } => "ForeignMesh",
+        SceneError::MissingMesh { .. } => "MissingMesh",
+        SceneError::Object { .. } => "Object",
     }
 }
