@@ -92,7 +92,7 @@ fn gpu_another_scenes_mesh_handle_is_an_error_not_a_wrong_image() {
     // mesh 0 too, its own ball, which is what an index would draw.
     b.objects[1].mesh = a.objects[0].mesh;
     let mut renderer = ForwardRenderer::new(ctx, target.format());
-    let e = renderer.prepare(ctx, &b).err().expect("another scene's handle is refused");
+    let e = renderer.prepare(ctx, &b).expect_err("another scene's handle is refused");
     assert!(matches!(&e, GpuError::SceneInput(lucent_scene::SceneError::Object { object: 1, .. })), "{e}");
     assert!(e.to_string().contains("belongs to another Scene"), "{e}");
     // The same scene with its own handle draws.
