@@ -160,6 +160,13 @@ impl ReflectionFrame {
         Ok(self.last_plan.insert(plan))
     }
 
+    /// How many face passes ran: on the first frame, and on all after it.
+    pub fn report(&self) -> String {
+        let (first, later) = self.face_passes.split_first().map_or((0, &[][..]), |(f, l)| (*f, l));
+        let (runs, frames) = (later.iter().sum::<usize>(), later.len());
+        format!("cube-face passes run: {first} on the first frame, {runs} on the {frames} frames after it")
+    }
+
     /// Tells the graph that the last recorded frame was submitted: only then
     /// does the kept cube count as holding what its key says.
     pub fn submitted(&mut self) {

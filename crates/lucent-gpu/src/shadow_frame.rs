@@ -184,6 +184,11 @@ impl ShadowFrame {
         Ok(self.last_plan.insert(plan))
     }
 
+    /// How often the depth pass ran.
+    pub fn report(&self) -> String {
+        format!("the depth pass ran in {} of {} frames", self.map_draws, self.frames)
+    }
+
     /// Tells the graph that the last recorded frame was submitted: only then
     /// does the kept map count as holding what its key says.
     pub fn submitted(&mut self) {

@@ -192,7 +192,7 @@ impl Demo for HwShadowMap {
     }
 
     fn report(&self) -> Option<String> {
-        Some(format!("the depth pass ran in {} of {} frames", self.frame.map_draws, self.frame.frames))
+        Some(self.frame.report())
     }
 
     fn render(&mut self, camera: &Camera, frame: Frame<'_>) -> Result<(), DemoError> {

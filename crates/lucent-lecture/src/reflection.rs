@@ -182,12 +182,7 @@ impl Demo for Reflection {
     }
 
     fn report(&self) -> Option<String> {
-        let (first, later) = self.frame.face_passes.split_first().map_or((0, &[][..]), |(f, l)| (*f, l));
-        let later_sum: usize = later.iter().sum();
-        Some(format!(
-            "cube-face passes run: {first} on the first frame, {later_sum} on the {} frames after it",
-            later.len()
-        ))
+        Some(self.frame.report())
     }
 
     fn render(&mut self, camera: &Camera, frame: Frame<'_>) -> Result<(), DemoError> {
@@ -199,12 +194,8 @@ impl Demo for Reflection {
                 object.transform = pose;
             }
         }
+        // The orbit circles the mirror, wherever it stands (the knobs placed it).
         let at = Self::mirror_at(&self.knobs);
-        if let Some(mirror) = self.scene.objects.get_mut(MOVING + poses.len()) {
-            mirror.transform = Mat4::from_translation(at);
-        }
-        self.scene.environment_proxy = (self.knobs.choice("parallax") == "box").then(|| proxy(at));
-        // The orbit circles the mirror, wherever it stands.
         self.scene.camera = *camera;
         self.scene.camera.frame.origin += at;
         let update = match self.knobs.choice("update") {
