@@ -159,7 +159,7 @@ impl Sweep {
     }
 
     /// Indices of the Pareto front, by increasing time: the points no
-    /// point of the front beats ([`Self::dominates`]: with intervals, a
+    /// point of the front beats (`dominates`: with intervals, a
     /// setting is faster than another only when their intervals separate,
     /// so settings that tie on time are ranked by error alone). A point
     /// with NaN in either is never on the front.

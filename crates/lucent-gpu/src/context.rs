@@ -193,7 +193,7 @@ impl GpuContext {
         counter.take(self)
     }
 
-    /// "Vulkan: llvmpipe (LLVM 15.0.6, 256 bits) [Cpu]".
+    /// "Vulkan: llvmpipe (LLVM 15.0.6, 256 bits) \[Cpu\]".
     pub fn describe(&self) -> String {
         describe(&self.adapter.get_info())
     }

@@ -82,7 +82,7 @@ impl FrameOps {
 /// `source`, a module whose fragment and compute entry points are to be
 /// counted, with its storage array bound at `@group(group) @binding(0)`
 /// (the group after the ones the pipeline's layout already has; see
-/// [`counted_layouts`]). Vertex entry points are left as they are. A
+/// `counted_layouts`). Vertex entry points are left as they are. A
 /// fragment entry point that neither discards nor writes depth gets
 /// `@early_depth_test(force)`, which needs the device feature
 /// `SHADER_EARLY_DEPTH_TEST`.
