@@ -17,7 +17,14 @@ use lucent_scene::Scene;
 pub enum AoMethod {
     /// No occlusion (AO 1 everywhere): the baseline.
     None,
-    /// Bunnell's disc elements, one per vertex (GPU Gems 2, chapter 14).
+    /// Bunnell's method (GPU Gems 2, chapter 14): every vertex is a disc
+    /// element, the elements in lucent-ao's tree (rebuilt when the geometry
+    /// moves). Each element pass computes every element's AO from the
+    /// others (the tree takes distant groups as one disc; an opening of 0
+    /// walks them all), the next weighting each occluder by its own AO to
+    /// undo the first pass's double shadowing; a last gather per pixel makes
+    /// the image, or the vertices' AO is interpolated over the triangles
+    /// (`per_vertex`, the chapter's cheap final step).
     Disc {
         /// Evaluations: 1 plain, 2 weighted by the first, 3 (the last is
         /// the per-pixel gather unless `per_vertex`).
@@ -26,7 +33,9 @@ pub enum AoMethod {
         /// instead of a gather per pixel.
         per_vertex: bool,
     },
-    /// Horizon-based screen-space AO in the style of XeGTAO.
+    /// What engines ship instead: horizon-based screen-space AO in the style
+    /// of XeGTAO (slices and steps per side, a 4x4 denoise). It sees only
+    /// what is on screen.
     Gtao {
         /// Screen directions per pixel.
         slices: u32,
@@ -101,6 +110,11 @@ impl AoFrameRecorder {
     /// Whether a frame of `method` presents the raw AO image.
     pub fn shows_raw(method: &AoMethod) -> bool {
         matches!(method, AoMethod::Gtao { denoise: false, .. })
+    }
+
+    /// How many disc elements the last tree had and how often it was built.
+    pub fn report(&self) -> String {
+        format!("disc elements: {}, tree rebuilt and uploaded {} times", self.elements, self.rebuilds)
     }
 
     /// Records one frame of `scene`, seen by its camera, into `target`.

@@ -3,7 +3,7 @@
 //! absolute AO over the pixels that see a surface. The AO chart and
 //! automatic quality both measure with these.
 
-use crate::{DemoError, DynamicAo, Knobs, Quality, QualitySpace, render_image, render_once};
+use crate::{Demo, DemoError, DynamicAo, Knobs, Quality, QualitySpace, render_image, render_once};
 use lucent_gpu::{AoFrameRecorder, GpuContext, RenderTarget};
 use lucent_reference::{AoSettings, RenderSettings, ambient_occlusion};
 
@@ -11,9 +11,17 @@ use lucent_reference::{AoSettings, RenderSettings, ambient_occlusion};
 /// mean absolute AO, a fifth of the best method's error.
 pub const AO_REFERENCE_RAYS: u32 = 1024;
 
+/// The demo's scene for `knobs` as its first frame sees it: the torus at
+/// `time`, the camera of the initial view. This is what the truth traces.
+pub fn ao_first_frame_scene(knobs: &Knobs, aspect: f32) -> lucent_scene::Scene {
+    let mut scene = DynamicAo::scene(knobs.int("detail") as u32, knobs.float("time") as f32);
+    scene.camera = DynamicAo::initial_view().camera(aspect);
+    scene
+}
+
 /// The traced AO of the demo's first frame for `knobs` at `size`, row by row.
 pub fn traced_ao(knobs: &Knobs, size: u32, rays: u32) -> Result<Vec<f32>, DemoError> {
-    let scene = DynamicAo::first_frame_scene(knobs, 1.0);
+    let scene = ao_first_frame_scene(knobs, 1.0);
     let settings = RenderSettings {
         ao: Some(AoSettings { samples: rays, max_distance: knobs.float("max_distance") }),
         ..RenderSettings::new(size, size)

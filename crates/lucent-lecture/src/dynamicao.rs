@@ -1,23 +1,10 @@
 //! The `dynamicao` demo (9.gl.dynamicao): ambient occlusion that follows a
 //! torus moving over a floor next to a resting sphere, two ways after the
-//! same geometry pass.
-//!
-//! - `disc`: Bunnell's method (GPU Gems 2, chapter 14). Every vertex is a
-//!   disc element; the elements are rebuilt into lucent-ao's tree whenever
-//!   the torus moves. Each element pass computes every element's AO from
-//!   the others (the tree takes distant groups as one disc, or `flat` walks
-//!   all), the next weighting each occluder by its own AO to undo the first
-//!   pass's double shadowing; a last gather per pixel makes the image
-//!   (`ao_at=pixel`), or the vertices' AO is interpolated over the
-//!   triangles (`ao_at=vertex`, the chapter's cheap final step). `passes`
-//!   counts every evaluation, the per-pixel one included.
-//! - `gtao`: what engines ship instead, horizon-based screen-space AO in
-//!   the style of XeGTAO (slices and steps per side, a 4x4 denoise). It
-//!   sees only what is on screen.
-//!
-//! Both measure the same thing as lucent-reference's traced AO: the
-//! cosine-weighted fraction of the hemisphere that is open within
-//! `max_distance`.
+//! same geometry pass: `disc`, Bunnell's elements (GPU Gems 2, chapter 14),
+//! which follow off-screen geometry, and `gtao`, the screen-space horizons
+//! engines ship (lucent-gpu's `AoMethod` says how each works). Both measure
+//! what lucent-reference's traced AO does: the cosine-weighted fraction of
+//! the hemisphere that is open within `max_distance`.
 
 use crate::{Demo, DemoError, Frame, KnobSpec, Knobs, Orbit};
 use glam::{DVec3, Mat4, Quat, Vec3};
@@ -91,15 +78,6 @@ impl DynamicAo {
             _ => AoMethod::Disc { passes, per_vertex },
         }
     }
-
-    /// The demo's scene for `knobs` as its first frame sees it: the torus
-    /// at `time`, the camera of the initial view. This is what the ground
-    /// truth traces.
-    pub fn first_frame_scene(knobs: &Knobs, aspect: f32) -> Scene {
-        let mut scene = Self::scene(knobs.int("detail") as u32, knobs.float("time") as f32);
-        scene.camera = Self::initial_view().camera(aspect);
-        scene
-    }
 }
 
 impl Demo for DynamicAo {
@@ -157,9 +135,7 @@ impl Demo for DynamicAo {
     }
 
     fn report(&self) -> Option<String> {
-        let (elements, rebuilds) = (self.frame.elements, self.frame.rebuilds);
-        (self.knobs.choice("method") == "disc")
-            .then(|| format!("disc elements: {elements}, tree rebuilt and uploaded {rebuilds} times"))
+        (self.knobs.choice("method") == "disc").then(|| self.frame.report())
     }
 
     fn render(&mut self, camera: &Camera, frame: Frame<'_>) -> Result<(), DemoError> {

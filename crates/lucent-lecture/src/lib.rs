@@ -48,7 +48,8 @@ mod thin_film;
 mod view;
 
 pub use ao_truth::{
-    AO_QUALITY, AO_REFERENCE_RAYS, AoFrame, ao_cost, ao_error, ao_quality_errors, render_ao, traced_ao,
+    AO_QUALITY, AO_REFERENCE_RAYS, AoFrame, ao_cost, ao_error, ao_first_frame_scene, ao_quality_errors, render_ao,
+    traced_ao,
 };
 pub use auto::{Choice, Measured, Quality, QualitySpace, cache_dir, choose, frame_ms, parse_quality, pick};
 pub use depthoffield::DepthOfFieldDemo;
