@@ -4,7 +4,7 @@
 mod common;
 
 use common::render_f32;
-use lucent_demos::{Demo, Frame, FrameTarget, NormalMap, TextureDemo, knobs_for};
+use lucent_demos::{Demo, Frame, FrameTarget, Fresnel, NormalMap, SeparateSpecular, TextureDemo, knobs_for};
 use lucent_gpu::{GpuContext, PassTimer, RenderTarget, read_texture};
 
 /// Finite, and the golden the case drew when blessed
@@ -96,4 +96,8 @@ fn gpu_knob_changes_match_a_fresh_demo() {
             &["green=directx", "light_azimuth=-90"],
         ],
     );
+    // Knobs that change how many objects there are rebuild them from a
+    // fresh scene, whose meshes the running scene adopts (Scene::adopt).
+    knob_changes_match_a_fresh_demo::<SeparateSpecular>(ctx, &[&["separate=on"], &["separate=both", "texture=off"]]);
+    knob_changes_match_a_fresh_demo::<Fresnel>(ctx, &[&["method=exact"], &["method=both", "ior=1.33"]]);
 }

@@ -82,13 +82,14 @@ impl Demo for Fresnel {
     }
 
     fn knobs_changed(&mut self, knobs: &mut Knobs) -> Result<(), DemoError> {
-        // The number of spheres can change: rebuild the objects (the fresh
-        // scene numbers its meshes as this one does), keep the meshes
-        // (uploaded once), the skybox and the camera.
+        // The number of spheres can change: rebuild the objects, keep the
+        // meshes (uploaded once), the skybox and the camera.
         let fresh = Self::scene(knobs)?;
         let scene = &mut self.env.view.scene;
+        let spheres: Vec<_> =
+            fresh.objects[1..].iter().map(|o| scene.adopt(&fresh, o.clone())).collect::<Result<_, _>>()?;
         scene.objects.truncate(1);
-        scene.objects.extend(fresh.objects.into_iter().skip(1));
+        scene.objects.extend(spheres);
         self.env.wanted = knobs.choice("cubemap");
         Ok(())
     }

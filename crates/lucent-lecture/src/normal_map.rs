@@ -111,7 +111,7 @@ impl Demo for NormalMap {
     fn knobs_changed(&mut self, knobs: &mut Knobs) -> Result<(), DemoError> {
         let fresh = Self::scene(knobs)?;
         let scene = &mut self.view.scene;
-        scene.objects = fresh.objects;
+        scene.objects = fresh.objects.iter().map(|o| scene.adopt(&fresh, o.clone())).collect::<Result<_, _>>()?;
         scene.lights = fresh.lights;
         Ok(())
     }

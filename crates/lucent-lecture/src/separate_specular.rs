@@ -89,7 +89,8 @@ impl Demo for SeparateSpecular {
 
     fn knobs_changed(&mut self, knobs: &mut Knobs) -> Result<(), DemoError> {
         // Objects added by another layout get the bound texture too.
-        self.view.scene.objects = Self::scene(knobs)?.objects;
+        let (fresh, scene) = (Self::scene(knobs)?, &mut self.view.scene);
+        scene.objects = fresh.objects.iter().map(|o| scene.adopt(&fresh, o.clone())).collect::<Result<_, _>>()?;
         self.wanted = knobs.choice("texture");
         Ok(())
     }

@@ -259,6 +259,20 @@ impl Scene {
         self.meshes.get(id.index).ok_or(crate::SceneError::MissingMesh { index: id.index, meshes: self.meshes.len() })
     }
 
+    /// `object` of `other` as an object of this scene: its mesh handle
+    /// turned into this scene's handle at the same index, which must hold an
+    /// equal mesh (else [`SceneError::ForeignMesh`](crate::SceneError::ForeignMesh)).
+    /// What a scene rebuilt from new settings uses to keep the meshes, and
+    /// their uploads, that this one already has.
+    pub fn adopt(&self, other: &Scene, object: Object) -> Result<Object, crate::SceneError> {
+        let theirs = other.mesh(object.mesh)?;
+        let mine = MeshId { scene: self.id, index: object.mesh.index };
+        match self.mesh(mine) {
+            Ok(m) if m == theirs => Ok(Object { mesh: mine, ..object }),
+            _ => Err(crate::SceneError::ForeignMesh { index: object.mesh.index }),
+        }
+    }
+
     /// Checks that every object's mesh is one of this scene's.
     pub fn check_meshes(&self) -> Result<(), crate::SceneError> {
         for (object, o) in self.objects.iter().enumerate() {

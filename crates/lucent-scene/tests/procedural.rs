@@ -259,3 +259,21 @@ fn a_mesh_is_found_by_its_name() {
     assert_eq!(scene.find_mesh("floor"), Some(b), "the first of that name");
     assert_eq!(scene.find_mesh("wall"), None);
 }
+
+#[test]
+fn a_scene_adopts_the_objects_of_one_built_the_same_way() {
+    use lucent_scene::{Camera, Object, Scene, SceneError};
+    let build = |n: usize| {
+        let mut s = Scene::new(Camera::looking_at(Vec3::new(0.0, 2.0, 5.0), Vec3::ZERO, 1.0));
+        let ball = s.add_mesh(Mesh::sphere(0.5, 16, 8));
+        s.objects.extend((0..n).map(|_| Object::new(ball)));
+        s
+    };
+    let (kept, fresh) = (build(1), build(3));
+    let adopted: Vec<Object> = fresh.objects.iter().map(|o| kept.adopt(&fresh, o.clone()).unwrap()).collect();
+    assert!(adopted.iter().all(|o| kept.mesh(o.mesh).is_ok() && fresh.mesh(o.mesh).is_err()));
+    // A scene whose mesh at that index differs does not adopt it.
+    let mut other = build(1);
+    other.meshes[0] = Mesh::cube(1.0);
+    assert!(matches!(other.adopt(&fresh, fresh.objects[0].clone()), Err(SceneError::ForeignMesh { index: 0 })));
+}
