@@ -7,7 +7,6 @@
 
 use crate::{
     AoGeometry, AoImages, AoScreen, DiscAo, FrameTarget, GpuContext, GpuError, PassTimer, ScreenAo, ScreenPass,
-    fingerprint,
 };
 use lucent_ao::{DiscParams, DiscTree};
 use lucent_scene::Scene;
@@ -137,7 +136,7 @@ impl AoFrameRecorder {
             _ => (1, false),
         };
         let disc = matches!(settings.method, AoMethod::Disc { .. });
-        let key = geometry_key(scene);
+        let key = crate::mesh::geometry_key(scene);
         if disc && self.built != Some(key) {
             let elements = crate::scene_elements(scene)?;
             let tree = DiscTree::build(&elements).map_err(|e| GpuError::Scene(format!("the AO elements: {e}")))?;
@@ -184,17 +183,4 @@ impl AoFrameRecorder {
         self.screen.encode(ctx, encoder, ScreenPass::Present, images, raw, color, timer.pass("present"));
         Ok(())
     }
-}
-
-/// A number that changes whenever the disc elements (or what a cube face
-/// sees) would: every object's mesh (by its content's fingerprint) and
-/// transform.
-pub(crate) fn geometry_key(scene: &Scene) -> u64 {
-    use std::hash::{Hash, Hasher};
-    let mut h = std::collections::hash_map::DefaultHasher::new();
-    for o in &scene.objects {
-        o.transform.to_cols_array().map(f32::to_bits).hash(&mut h);
-        scene.mesh(o.mesh).ok().map(fingerprint).hash(&mut h);
-    }
-    h.finish()
 }

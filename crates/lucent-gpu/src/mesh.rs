@@ -89,3 +89,16 @@ pub fn fingerprint(mesh: &Mesh) -> u64 {
     }
     h
 }
+
+/// A number that changes whenever the disc elements (or what a cube face
+/// sees) would: every object's mesh (by its content's fingerprint) and
+/// transform.
+pub(crate) fn geometry_key(scene: &lucent_scene::Scene) -> u64 {
+    use std::hash::{Hash, Hasher};
+    let mut h = std::collections::hash_map::DefaultHasher::new();
+    for o in &scene.objects {
+        o.transform.to_cols_array().map(f32::to_bits).hash(&mut h);
+        scene.mesh(o.mesh).ok().map(fingerprint).hash(&mut h);
+    }
+    h.finish()
+}

@@ -46,7 +46,7 @@ impl CubeFaces {
         let pose = match self.update {
             CubeUpdate::EveryFrame => frame,
             CubeUpdate::EveryNth(n) => frame / n.max(1),
-            CubeUpdate::OnChange => crate::ao_frame::geometry_key(room),
+            CubeUpdate::OnChange => crate::mesh::geometry_key(room),
         };
         let at = self.capture.at.to_array().map(f32::to_bits);
         let (near, far) = (self.capture.near.to_bits(), self.capture.far.to_bits());

@@ -4,9 +4,7 @@
 //! the tabulated CIE 1931 functions, compared by FLIP. The dispersion chart
 //! and automatic quality both measure with these.
 
-use crate::{
-    DemoError, GlslDispersion, Knobs, Quality, QualitySpace, environment_cube, frame_ms, render_image, skybox_transform,
-};
+use crate::{DemoError, GlslDispersion, Knobs, Quality, QualitySpace, environment_cube, frame_ms, skybox_transform};
 use lucent_gpu::GpuContext;
 use lucent_light::{dispersion_cauchy, dispersion_eta};
 use lucent_reference::{Background, CubeEnvironment, RenderSettings, Spectrum, render_spectral};
@@ -35,9 +33,7 @@ pub fn traced_dispersion(
 
 /// FLIP mean of the demo's image for `knobs` against `reference`.
 pub fn dispersion_flip(ctx: &GpuContext, knobs: &Knobs, reference: &image::RgbaImage) -> Result<f64, DemoError> {
-    let (gpu, _, _) = render_image::<GlslDispersion>(ctx, knobs, (reference.width(), reference.height()), 1)?;
-    let s = lucent_eval::flip(reference, &gpu).map_err(|e| DemoError::Usage(format!("FLIP: {e}")))?.stats;
-    Ok(f64::from(s.mean))
+    crate::flip_of::<GlslDispersion>(ctx, knobs, reference)
 }
 
 /// `glsldispersion`'s automatic quality: per channel or a number of

@@ -89,6 +89,14 @@ pub fn render_float<D: Demo>(ctx: &GpuContext, knobs: &Knobs, size: (u32, u32)) 
     Ok(bytes.chunks_exact(2).map(|c| half::f16::from_le_bytes([c[0], c[1]]).to_f32()).collect())
 }
 
+/// FLIP mean of `D`'s first frame for `knobs` against `reference`, at
+/// the reference's size: how the image-comparing truths judge a setting.
+pub fn flip_of<D: Demo>(ctx: &GpuContext, knobs: &Knobs, reference: &RgbaImage) -> Result<f64, DemoError> {
+    let (gpu, _, _) = render_image::<D>(ctx, knobs, (reference.width(), reference.height()), 1)?;
+    let s = lucent_eval::flip(reference, &gpu).map_err(|e| DemoError::Usage(format!("FLIP: {e}")))?.stats;
+    Ok(f64::from(s.mean))
+}
+
 /// Draws `D`'s first frame for `knobs`, from its initial view, into
 /// `target` and submits it; returns the demo, whose passes' images can then
 /// be read back.

@@ -65,7 +65,7 @@ pub use envmap::EnvMap;
 pub use error::DemoError;
 pub use film_truth::{FILM_QUALITY, FILM_VIEW_COSINES, film_error};
 pub use fresnel::Fresnel;
-pub use headless::{frame_ops, render_float, render_frames, render_image, render_once};
+pub use headless::{flip_of, frame_ops, render_float, render_frames, render_image, render_once};
 pub use hlslanis::HlslAnis;
 pub use hwshadowmap::{FIXED_FAR, FIXED_NEAR, HwShadowMap, SHADOW_TARGET};
 pub use knobs::{KnobKind, KnobSpec, KnobValue, Knobs};

@@ -5,7 +5,7 @@
 //! pixel wide), compared by FLIP. The mipmap chart and automatic quality
 //! both measure with these.
 
-use crate::{DemoError, Knobs, Quality, QualitySpace, TextureDemo, frame_ms, render_image};
+use crate::{DemoError, Knobs, Quality, QualitySpace, TextureDemo, frame_ms};
 use lucent_gpu::{GpuContext, RenderTarget, read_texture, wgpu};
 use lucent_reference::srgb_encode;
 
@@ -40,9 +40,7 @@ pub fn supersampled_texture(ctx: &GpuContext, knobs: &Knobs, size: u32) -> Resul
 
 /// FLIP mean of the demo's image for `knobs` against `reference`.
 pub fn texture_flip(ctx: &GpuContext, knobs: &Knobs, reference: &image::RgbaImage) -> Result<f64, DemoError> {
-    let (gpu, _, _) = render_image::<TextureDemo>(ctx, knobs, (reference.width(), reference.height()), 1)?;
-    let s = lucent_eval::flip(reference, &gpu).map_err(|e| DemoError::Usage(format!("FLIP: {e}")))?.stats;
-    Ok(f64::from(s.mean))
+    crate::flip_of::<TextureDemo>(ctx, knobs, reference)
 }
 
 /// `texture`'s automatic quality: filter and mipmaps (the mipmap chart's
