@@ -4,8 +4,10 @@
 //! axis, flattened depth-first (the left child follows its parent, the
 //! parent stores the right child's index), collapsed four-wide, and
 //! traversed near child first for closest hits and in any order for shadow
-//! rays, which stop at the first hit; one ray at a time or four together
-//! (`intersect4`, `occluded4`: the same answers, for coherent rays faster).
+//! rays, which stop at the first hit; one ray at a time, four together
+//! (`intersect4`, `occluded4`), or up to 32 coherent rays as a beam that
+//! tests each node once for all of them (`intersect_coherent`,
+//! `occluded_coherent`): the same answers, for coherent rays faster.
 //!
 //! Robustness is what a ground truth needs most, so both tests are
 //! conservative: triangles use the watertight test of Woop, Benthin and Wald
@@ -17,6 +19,7 @@
 use crate::Ray;
 use glam::Vec3;
 
+mod beam;
 mod packet;
 mod wide;
 
@@ -206,6 +209,81 @@ impl Bvh {
         std::array::from_fn(|i| hit >> i & 1 == 1)
     }
 
+    /// [`Self::intersect`] of any number of rays (ray `i` with its own
+    /// `t_min[i]` and `t_max[i]`, its hit written to `hits[i]`), walked
+    /// together up to 32 at a time as beams: each node is tested once
+    /// against the interval bounding the beam's rays, and each ray gets its
+    /// own exact answer at the leaves, the one-ray answer bit for bit. Made
+    /// for coherent rays, a pixel's samples and their shadow rays, which
+    /// share almost all of their walk; rays whose directions differ in sign
+    /// on an axis are walked four at a time instead.
+    ///
+    /// Panics if the four slices differ in length.
+    pub fn intersect_coherent(&self, rays: &[Ray], t_min: &[f32], t_max: &[f32], hits: &mut [Option<Hit>]) {
+        assert!(hits.len() == rays.len(), "one hit per ray");
+        hits.fill(None);
+        self.each_beam(rays, t_min, t_max, |beam, at, (rays, t_min, t_max), active| match beam {
+            Some(b) => beam::intersect(&self.wide, &self.triangles, (b, rays), (t_min, t_max), active, &mut hits[at]),
+            None => {
+                for (k, four) in fours(rays, t_min, t_max).enumerate() {
+                    let found = self.intersect4(&four.0, four.1, four.2);
+                    let out = &mut hits[at.start + 4 * k..at.end.min(at.start + 4 * k + 4)];
+                    out.copy_from_slice(&found[..out.len()]);
+                }
+            }
+        });
+    }
+
+    /// [`Self::occluded`] of any number of rays (ray `i` with its own
+    /// `t_min[i]` and `t_max[i]`, its answer written to `occluded[i]`),
+    /// walked together up to 32 at a time as beams; see
+    /// [`Self::intersect_coherent`].
+    ///
+    /// Panics if the four slices differ in length.
+    pub fn occluded_coherent(&self, rays: &[Ray], t_min: &[f32], t_max: &[f32], occluded: &mut [bool]) {
+        assert!(occluded.len() == rays.len(), "one answer per ray");
+        occluded.fill(false);
+        self.each_beam(rays, t_min, t_max, |beam, at, (rays, t_min, t_max), active| {
+            let hit = match beam {
+                Some(b) => beam::occluded(&self.wide, &self.triangles, (b, rays), (t_min, t_max), active),
+                None => fours(rays, t_min, t_max).enumerate().fold(0, |hit, (k, four)| {
+                    let found = self.occluded4(&four.0, four.1, four.2);
+                    (0..4).fold(hit, |h, i| h | u32::from(found[i]) << (4 * k + i))
+                }),
+            };
+            for (k, o) in occluded[at].iter_mut().enumerate() {
+                *o = hit >> k & 1 == 1;
+            }
+        });
+    }
+
+    /// Calls `walk` for each run of up to 32 rays that holds a valid one:
+    /// with their beam (`None` where their directions differ in sign on an
+    /// axis), where they lie in `rays`, the run and its ranges, and its
+    /// valid lanes.
+    fn each_beam<'r>(
+        &self,
+        rays: &'r [Ray],
+        t_min: &'r [f32],
+        t_max: &'r [f32],
+        mut walk: impl FnMut(&Option<beam::Beam>, std::ops::Range<usize>, (&'r [Ray], &'r [f32], &'r [f32]), u32),
+    ) {
+        let n = rays.len();
+        assert!(t_min.len() == n && t_max.len() == n, "one range per ray");
+        if self.triangles.is_empty() {
+            return;
+        }
+        for start in (0..n).step_by(beam::LANES) {
+            let at = start..n.min(start + beam::LANES);
+            let run = (&rays[at.clone()], &t_min[at.clone()], &t_max[at.clone()]);
+            let active = valid_lanes(run.0);
+            if active != 0 {
+                // Passed by reference: moving the beam would copy it.
+                walk(&beam::Beam::new(run.0, active), at, run, active);
+            }
+        }
+    }
+
     /// Shape statistics.
     pub fn stats(&self) -> BvhStats {
         let root_area = f64::from(self.node_bounds(0).half_area());
@@ -245,6 +323,41 @@ impl Bvh {
     fn node_bounds(&self, i: usize) -> Bounds {
         Bounds { min: self.nodes[i].min, max: self.nodes[i].max }
     }
+}
+
+/// The distance past which boxes are culled once a hit at `t` is found.
+///
+/// A box that holds an equally near triangle (a tie on a shared edge or
+/// vertex, which the lower index must win) has its entry at or before `t`
+/// exactly, but its f32 entry distance may round past `t` rounded to f32:
+/// the next f32 up, widened like the slab test's far distance, keeps that
+/// box, so which of two tied triangles a walk finds first cannot decide
+/// the answer.
+fn cull_distance(t: f64) -> f32 {
+    (t as f32).next_up() * ROBUST
+}
+
+/// The lanes of `rays` (at most 32) that hold a valid ray.
+fn valid_lanes(rays: &[Ray]) -> u32 {
+    rays.iter().enumerate().filter(|(_, r)| r.valid).fold(0, |m, (k, _)| m | 1 << k)
+}
+
+/// `rays` (at most 32) and their ranges cut into fours, the last padded
+/// with rays that hit nothing.
+fn fours<'a>(
+    rays: &'a [Ray],
+    t_min: &'a [f32],
+    t_max: &'a [f32],
+) -> impl Iterator<Item = ([Ray; 4], [f32; 4], [f32; 4])> + 'a {
+    let none = Ray::new(Vec3::ZERO, Vec3::ZERO);
+    (0..rays.len().div_ceil(4)).map(move |g| {
+        let pick = |k: usize| 4 * g + k;
+        (
+            std::array::from_fn(|k| rays.get(pick(k)).copied().unwrap_or(none)),
+            std::array::from_fn(|k| t_min.get(pick(k)).copied().unwrap_or(0.0)),
+            std::array::from_fn(|k| t_max.get(pick(k)).copied().unwrap_or(0.0)),
+        )
+    })
 }
 
 /// Builds the subtree of `prims` (whose first element is global index
@@ -405,8 +518,8 @@ fn partition(prims: &mut [Prim], left: impl Fn(&Prim) -> bool) -> usize {
 /// f64, where the products are exact. Distance and barycentrics are then
 /// computed in f64. Both windings are hit.
 #[inline]
-fn intersect_triangle(ray: &Ray, tri: &Triangle, t_min: f64, t_max: f64) -> Option<(f64, [f64; 3])> {
-    let [kx, ky, kz] = ray.k;
+fn intersect_triangle(ray: &Ray, tri: &Triangle, t_min: f64, t_max: f64) -> Option<Crossing> {
+    let [kx, ky, kz] = ray.k.map(usize::from);
     let a = tri[0] - ray.origin;
     let b = tri[1] - ray.origin;
     let c = tri[2] - ray.origin;
@@ -423,8 +536,8 @@ fn intersect_triangle(ray: &Ray, tri: &Triangle, t_min: f64, t_max: f64) -> Opti
 /// the same operations): the exact recomputation where one is zero, the
 /// inside test, and the distance and barycentrics in f64.
 #[inline]
-fn finish_triangle(ray: &Ray, tri: &Triangle, edges: [f32; 3], t_min: f64, t_max: f64) -> Option<(f64, [f64; 3])> {
-    let [kx, ky, kz] = ray.k;
+fn finish_triangle(ray: &Ray, tri: &Triangle, edges: [f32; 3], t_min: f64, t_max: f64) -> Option<Crossing> {
+    let [kx, ky, kz] = ray.k.map(usize::from);
     let a = tri[0] - ray.origin;
     let b = tri[1] - ray.origin;
     let c = tri[2] - ray.origin;
@@ -452,7 +565,25 @@ fn finish_triangle(ray: &Ray, tri: &Triangle, edges: [f32; 3], t_min: f64, t_max
     if !(t > t_min && t < t_max) {
         return None;
     }
-    let inv = 1.0 / det;
-    let (b1, b2) = (v * inv, w * inv);
-    Some((t, [1.0 - b1 - b2, b1, b2]))
+    Some(Crossing { t, v, w, det })
+}
+
+/// Where a ray crosses a triangle: its distance, and what its barycentric
+/// weights are made from, which only a hit that is kept needs.
+#[derive(Clone, Copy, Debug)]
+struct Crossing {
+    t: f64,
+    v: f64,
+    w: f64,
+    det: f64,
+}
+
+impl Crossing {
+    /// The hit on triangle `prim`.
+    #[inline]
+    fn hit(self, prim: u32) -> Hit {
+        let inv = 1.0 / self.det;
+        let (b1, b2) = (self.v * inv, self.w * inv);
+        Hit { t: self.t, prim, bary: [1.0 - b1 - b2, b1, b2] }
+    }
 }

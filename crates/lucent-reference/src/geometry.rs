@@ -29,6 +29,10 @@ pub(crate) struct TriangleData {
     /// Largest coordinate magnitude of the vertices: the scale of the
     /// rounding error of a hit on this triangle.
     pub scale: f32,
+    /// The unit geometric normal on the side of the winding, in f64 from
+    /// the f32 vertices (zero for a degenerate triangle): worked out once
+    /// here instead of at every hit.
+    pub normal: DVec3,
 }
 
 #[derive(Clone, Copy, Debug)]
@@ -143,6 +147,8 @@ impl Geometry {
                 let [a, b, c] = if mirrored { [t[0], t[2], t[1]] } else { [t[0], t[1], t[2]] }.map(|i| i as usize);
                 let tri = [eye[a], eye[b], eye[c]];
                 let scale = tri.iter().map(|p| p.abs().max_element()).fold(0.0, f32::max);
+                let [pa, pb, pc] = tri.map(|v| v.as_dvec3());
+                let normal = lucent_light::safe_normalize((pb - pa).cross(pc - pa));
                 positions.push(tri);
                 data.push(TriangleData {
                     normals: [normals[a], normals[b], normals[c]],
@@ -150,6 +156,7 @@ impl Geometry {
                     uvs: [a, b, c].map(|i| Vec2::from(mesh.vertices[i].uv)),
                     object: index as u32,
                     scale,
+                    normal,
                 });
             }
             objects.push(ObjectData { model: object.model, material: object.material, surface: object.surface });
@@ -162,7 +169,9 @@ impl Geometry {
         Ok(Self { bvh, triangles, objects })
     }
 
-    /// Resolves a hit of a ray travelling along `dir`.
+    /// Resolves a hit of a ray travelling along `dir`. Inlined: it is
+    /// called once a hit and its result is large, so a call would copy it.
+    #[inline(always)]
     pub fn surface(&self, hit: &Hit, dir: DVec3) -> SurfacePoint {
         let tri = &self.bvh.triangles()[hit.prim as usize];
         let data = &self.triangles[hit.prim as usize];
@@ -171,7 +180,7 @@ impl Geometry {
         // From the barycentrics rather than origin + t dir: the point then
         // lies on the triangle's plane to f64 precision.
         let p = w0 * a + w1 * b + w2 * c;
-        let mut ng = lucent_light::safe_normalize((b - a).cross(c - a));
+        let mut ng = data.normal;
         let [n0, n1, n2] = data.normals.map(|n| n.as_dvec3());
         let mut ns = w0 * n0 + w1 * n1 + w2 * n2;
         let front = ng.dot(dir) <= 0.0;

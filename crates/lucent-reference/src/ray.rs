@@ -15,8 +15,9 @@ pub struct Ray {
     pub(crate) inv_dir: Vec3,
     /// The watertight triangle test's axis permutation: `kz` is the
     /// dominant axis of `dir`, `kx` and `ky` the others (swapped to keep
-    /// the winding when `dir[kz] < 0`).
-    pub(crate) k: [usize; 3],
+    /// the winding when `dir[kz] < 0`). Bytes, to keep a ray small: the
+    /// walks copy rays into packets and beams.
+    pub(crate) k: [u8; 3],
     /// The shear that maps `dir` to +z: `(dir[kx] / dir[kz], dir[ky] / dir[kz], 1 / dir[kz])`.
     pub(crate) shear: Vec3,
     /// False for a zero or non-finite direction, which hits nothing.
@@ -28,8 +29,10 @@ impl Ray {
     /// origin) gives a ray that hits nothing, instead of NaN hits.
     pub fn new(origin: Vec3, dir: Vec3) -> Self {
         let valid = origin.is_finite() && dir.is_finite() && dir != Vec3::ZERO;
+        // The divisions three lanes at a time: each lane is the IEEE
+        // quotient the scalar division gives.
         let inv = |d: f32| if d == 0.0 { f32::MAX.copysign(d) } else { 1.0 / d };
-        let inv_dir = Vec3::new(inv(dir.x), inv(dir.y), inv(dir.z));
+        let inv = Vec3::new(inv(dir.x), inv(dir.y), inv(dir.z));
         let a = dir.abs();
         let kz = if a.x >= a.y && a.x >= a.z {
             0
@@ -44,7 +47,8 @@ impl Ray {
             std::mem::swap(&mut kx, &mut ky);
         }
         let shear = if valid { Vec3::new(dir[kx] / dir[kz], dir[ky] / dir[kz], 1.0 / dir[kz]) } else { Vec3::ZERO };
-        Self { origin, dir, inv_dir, k: [kx, ky, kz], shear, valid }
+        let k = [kx as u8, ky as u8, kz as u8];
+        Self { origin, dir, inv_dir: inv, k, shear, valid }
     }
 
     /// Where the ray starts.

@@ -435,25 +435,30 @@ fn run_with(
         .enumerate()
         .map(|(y, row)| {
             let mut stats = RenderStats::default();
+            // The beams' arrays, made once a row rather than once a beam.
+            let mut scratch = Box::new(Scratch::new());
             let store = |out: &mut [f32; 3], v: DVec3| {
                 let v = v.as_vec3();
                 *out = if v.is_finite() { v.to_array() } else { [0.0; 3] };
             };
-            // At one sample a pixel, four neighbours of the row are traced
-            // together (`pixels4`); else a pixel's samples are (`primary4`).
+            // At one sample a pixel, neighbours of the row are traced
+            // together (`pixel_row`); else a pixel's samples are (`primary_beam`).
             let packets = walk == Walk::Packets;
-            let rows_of_four = packets && matches!(mode, Mode::Shade) && settings.samples_per_pixel == 1;
+            let rows = packets && matches!(mode, Mode::Shade) && settings.samples_per_pixel == 1;
             let mut x = 0;
             while x < row.len() {
-                if rows_of_four && x + 4 <= row.len() {
-                    let xs = [x, x + 1, x + 2, x + 3].map(|x| x as u32);
-                    for (k, v) in pixels4(&tracers, settings, xs, y as u32, &mut stats).into_iter().enumerate() {
-                        store(&mut row[x + k], v);
+                if rows && x + 1 < row.len() {
+                    let n = ROW_BEAM.min(row.len() - x);
+                    let mut values = [DVec3::ZERO; ROW_BEAM];
+                    pixel_row(&tracers, settings, (x as u32, y as u32), &mut values[..n], &mut scratch, &mut stats);
+                    for (k, v) in values[..n].iter().enumerate() {
+                        store(&mut row[x + k], *v);
                     }
-                    x += 4;
+                    x += n;
                     continue;
                 }
-                store(&mut row[x], pixel(&tracers, mode, settings, packets, (x as u32, y as u32), &mut stats));
+                let at = (x as u32, y as u32);
+                store(&mut row[x], pixel(&tracers, mode, settings, packets, at, &mut scratch, &mut stats));
                 x += 1;
             }
             progress.inc();
@@ -464,19 +469,29 @@ fn run_with(
     Ok(Image { width: settings.width, height: settings.height, linear, stats })
 }
 
-/// [`pixel`] of four pixels of row `y` at one sample each.
-fn pixels4(tracers: &[Tracer], settings: &RenderSettings, xs: [u32; 4], y: u32, stats: &mut RenderStats) -> [DVec3; 4] {
-    let mut total = [DVec3::ZERO; 4];
+/// Pixels of a row traced together at one sample each.
+const ROW_BEAM: usize = 16;
+
+/// [`pixel`] of `out.len()` pixels of a row from `(x, y)` at one sample each.
+fn pixel_row(
+    tracers: &[Tracer],
+    settings: &RenderSettings,
+    (x, y): (u32, u32),
+    out: &mut [DVec3],
+    scratch: &mut Scratch,
+    stats: &mut RenderStats,
+) {
+    out.fill(DVec3::ZERO);
     for tracer in tracers {
-        let mut rngs = xs.map(|x| Rng::for_pixel(settings.seed, x, y));
-        let values = tracer.pixels4(xs, y, &mut rngs, stats);
-        for k in 0..4 {
+        let mut rngs: [Rng; ROW_BEAM] = std::array::from_fn(|k| Rng::for_pixel(settings.seed, x + k as u32, y));
+        let mut values = [DVec3::ZERO; ROW_BEAM];
+        tracer.pixel_row((x, y), &mut rngs[..out.len()], &mut values[..out.len()], scratch, stats);
+        for (total, v) in out.iter_mut().zip(values) {
             // As `pixel` sums and averages its one sample.
-            let sum = DVec3::ZERO + values[k];
-            total[k] += tracer.pass.weight * (sum / f64::from(settings.samples_per_pixel));
+            let sum = DVec3::ZERO + v;
+            *total += tracer.pass.weight * (sum / f64::from(settings.samples_per_pixel));
         }
     }
-    total
 }
 
 /// The pixel's value: each pass restarts the pixel's random sequence, so
@@ -488,6 +503,7 @@ fn pixel(
     settings: &RenderSettings,
     packets: bool,
     (x, y): (u32, u32),
+    scratch: &mut Scratch,
     stats: &mut RenderStats,
 ) -> DVec3 {
     let spp = settings.samples_per_pixel;
@@ -496,12 +512,19 @@ fn pixel(
         let mut rng = Rng::for_pixel(settings.seed, x, y);
         let mut sum = DVec3::ZERO;
         let mut done = 0;
-        // Four samples at a time where their rays can be walked together
-        // (see `primary4`); it says how many it finished.
+        // Up to a beam of samples at a time where their rays can be walked
+        // together (see `primary_beam`); it says how many it finished. Once
+        // shading draws numbers (which wastes the rest of a beam), four.
         let packets = packets && matches!(mode, Mode::Shade) && settings.ao.is_none();
+        let mut beam = SAMPLE_BEAM;
         while done < spp {
             if packets && spp - done >= 4 {
-                done += tracer.primary4((x, y), &mut rng, &mut sum, stats);
+                let n = beam.min((spp - done) as usize);
+                let finished = tracer.primary_beam((x, y), n, &mut rng, &mut sum, scratch, stats);
+                if (finished as usize) < n {
+                    beam = 4;
+                }
+                done += finished;
                 continue;
             }
             let ray = tracer.camera_ray(x, y, &mut rng);
@@ -517,12 +540,53 @@ fn pixel(
     total
 }
 
-/// Four camera rays traced together: what they hit, and for lit points the
-/// lights that reach them (a [`Tracer::lit`] mask) and the shadow rays that took.
-struct Traced4 {
-    points: [Option<SurfacePoint>; 4],
-    masks: [usize; 4],
-    shadow_rays: [u64; 4],
+/// A pixel's samples traced together, at most.
+const SAMPLE_BEAM: usize = 32;
+/// Rays a beam of camera rays holds.
+const BEAM: usize = if SAMPLE_BEAM > ROW_BEAM { SAMPLE_BEAM } else { ROW_BEAM };
+
+/// What a beam of camera rays needs: the rays, their hits, and for lit
+/// points the lights that reach them (a [`Tracer::lit`] mask) and the
+/// shadow rays that took. Kept between beams, so that tracing one fills
+/// arrays instead of building and moving them.
+struct Scratch {
+    camera: [CameraRay; BEAM],
+    /// The generator after each sample's draws.
+    after: [Rng; BEAM],
+    rays: [Ray; BEAM],
+    t_min: [f32; BEAM],
+    t_max: [f32; BEAM],
+    hits: [Option<crate::bvh::Hit>; BEAM],
+    points: [Option<SurfacePoint>; BEAM],
+    masks: [usize; BEAM],
+    shadow_rays: [u64; BEAM],
+    /// One light's shadow rays, side by side, and the point each leaves.
+    shadow: [Ray; BEAM],
+    shadow_t: [f32; BEAM],
+    from: [usize; BEAM],
+    blocked: [bool; BEAM],
+}
+
+impl Scratch {
+    fn new() -> Self {
+        let none = Ray::new(glam::Vec3::ZERO, glam::Vec3::ZERO);
+        let camera = CameraRay { origin: DVec3::ZERO, dir: DVec3::Z, t_min: 0.0, t_max: 0.0 };
+        Self {
+            camera: [camera; BEAM],
+            after: std::array::from_fn(|_| Rng::new(0)),
+            rays: [none; BEAM],
+            t_min: [0.0; BEAM],
+            t_max: [0.0; BEAM],
+            hits: [None; BEAM],
+            points: [None; BEAM],
+            masks: [0; BEAM],
+            shadow_rays: [0; BEAM],
+            shadow: [none; BEAM],
+            shadow_t: [0.0; BEAM],
+            from: [0; BEAM],
+            blocked: [false; BEAM],
+        }
+    }
 }
 
 struct Tracer<'a> {
@@ -637,84 +701,84 @@ impl Tracer<'_> {
         self.camera.eye_ray(f64::from(x) + at.x, f64::from(y) + at.y, lens)
     }
 
-    /// Four samples of pixel `(x, y)` added to `sum`, their camera rays and
-    /// then their shadow rays to each light walked four at a time
-    /// (`Bvh::intersect4`, `Bvh::occluded4`), with the numbers and the sum
-    /// of the one-sample path, bit for bit.
+    /// `n` samples of pixel `(x, y)` (4 to a beam) added to `sum`, their
+    /// camera rays and then their shadow rays to each light walked together
+    /// (`Bvh::intersect_coherent`, `Bvh::occluded_coherent`), with the
+    /// numbers and the sum of the one-sample path, bit for bit.
     ///
-    /// The four rays are drawn before any is shaded, which is what the
+    /// The rays are drawn before any is shaded, which is what the
     /// one-sample path draws only if shading draws nothing (a lit surface
     /// without AO does not; a glass may): after each sample the generator
     /// must be where the next sample's draws began, and where it is not,
     /// the samples after it are dropped and redrawn one at a time.
-    /// Returns how many samples were finished (1 to 4).
-    fn primary4(&self, (x, y): (u32, u32), rng: &mut Rng, sum: &mut DVec3, stats: &mut RenderStats) -> u32 {
-        // Filled in place: `array::from_fn` of these copies each again.
+    /// Returns how many samples were finished (1 to `n`).
+    fn primary_beam(
+        &self,
+        (x, y): (u32, u32),
+        n: usize,
+        rng: &mut Rng,
+        sum: &mut DVec3,
+        scratch: &mut Scratch,
+        stats: &mut RenderStats,
+    ) -> u32 {
         let mut draws = rng.clone();
-        let mut after = [rng.clone(), rng.clone(), rng.clone(), rng.clone()];
-        let mut rays = [self.camera_ray(x, y, &mut draws); 4];
-        after[0] = draws.clone();
-        for k in 1..4 {
-            rays[k] = self.camera_ray(x, y, &mut draws);
-            after[k] = draws.clone();
+        for k in 0..n {
+            scratch.camera[k] = self.camera_ray(x, y, &mut draws);
+            scratch.after[k].clone_from(&draws);
         }
-        let traced = self.trace4(&rays);
-        for k in 0..4 {
-            if k > 0 && *rng != after[k - 1] {
+        self.trace(n, scratch);
+        for k in 0..n {
+            if k > 0 && *rng != scratch.after[k - 1] {
                 // Sample k - 1 drew numbers: sample k starts from here.
                 return k as u32;
             }
-            *rng = after[k].clone();
-            *sum += self.shade_lane(&traced, &rays[k], k, rng, stats);
+            rng.clone_from(&scratch.after[k]);
+            *sum += self.shade_lane(scratch, k, rng, stats);
         }
-        4
+        n as u32
     }
 
-    /// Four pixels of one row at one sample each, their camera rays and
-    /// shadow rays walked together. Each pixel draws from its own generator,
-    /// in its own order, so this is the one-pixel path exactly, whatever
-    /// shading draws.
-    fn pixels4(&self, xs: [u32; 4], y: u32, rngs: &mut [Rng; 4], stats: &mut RenderStats) -> [DVec3; 4] {
-        let mut rays = [self.camera_ray(xs[0], y, &mut rngs[0]); 4];
-        for k in 1..4 {
-            rays[k] = self.camera_ray(xs[k], y, &mut rngs[k]);
+    /// Pixels of one row from `(x, y)` at one sample each, their camera
+    /// rays and shadow rays walked together. Each pixel draws from its own
+    /// generator, in its own order, so this is the one-pixel path exactly,
+    /// whatever shading draws.
+    fn pixel_row(
+        &self,
+        (x, y): (u32, u32),
+        rngs: &mut [Rng],
+        out: &mut [DVec3],
+        scratch: &mut Scratch,
+        stats: &mut RenderStats,
+    ) {
+        let n = rngs.len();
+        for (k, rng) in rngs.iter_mut().enumerate() {
+            scratch.camera[k] = self.camera_ray(x + k as u32, y, rng);
         }
-        let traced = self.trace4(&rays);
-        let mut out = [DVec3::ZERO; 4];
-        for k in 0..4 {
-            out[k] = self.shade_lane(&traced, &rays[k], k, &mut rngs[k], stats);
+        self.trace(n, scratch);
+        for k in 0..n {
+            out[k] = self.shade_lane(scratch, k, &mut rngs[k], stats);
         }
-        out
     }
 
-    /// The four camera rays' hits, and for the lit ones the lights their
-    /// shadow rays reach and how many rays that took.
-    fn trace4(&self, rays: &[CameraRay; 4]) -> Traced4 {
-        let none = Ray::new(glam::Vec3::ZERO, glam::Vec3::ZERO);
-        let (mut packet, mut t_min, mut t_max) = ([none; 4], [0f32; 4], [0f32; 4]);
-        for k in 0..4 {
-            packet[k] = ray(rays[k].origin, rays[k].dir);
-            (t_min[k], t_max[k]) = (rays[k].t_min as f32, rays[k].t_max as f32);
+    /// The hits of the first `n` camera rays of `s`, and for the lit ones
+    /// the lights their shadow rays reach and how many rays that took.
+    fn trace(&self, n: usize, s: &mut Scratch) {
+        for k in 0..n {
+            let r = &s.camera[k];
+            s.rays[k] = ray(r.origin, r.dir);
+            (s.t_min[k], s.t_max[k]) = (r.t_min as f32, r.t_max as f32);
         }
-        let hits = self.geometry.bvh.intersect4(&packet, t_min, t_max);
-        let mut points: [Option<SurfacePoint>; 4] = [None; 4];
-        for k in 0..4 {
-            points[k] = hits[k].map(|h| self.geometry.surface(&h, rays[k].dir));
+        self.geometry.bvh.intersect_coherent(&s.rays[..n], &s.t_min[..n], &s.t_max[..n], &mut s.hits[..n]);
+        for k in 0..n {
+            s.points[k] = s.hits[k].map(|h| self.geometry.surface(&h, s.camera[k].dir));
         }
-        let (masks, shadow_rays) = self.light_masks4(&points);
-        Traced4 { points, masks, shadow_rays }
+        self.light_masks(n, s);
     }
 
     /// What camera ray `r`, lane `lane` of `traced`, brings back: as
     /// [`Self::primary`] with its shadow rays already traced.
-    fn shade_lane(
-        &self,
-        traced: &Traced4,
-        r: &CameraRay,
-        lane: usize,
-        rng: &mut Rng,
-        stats: &mut RenderStats,
-    ) -> DVec3 {
+    fn shade_lane(&self, traced: &Scratch, lane: usize, rng: &mut Rng, stats: &mut RenderStats) -> DVec3 {
+        let r = &traced.camera[lane];
         stats.primary += 1;
         let Some(sp) = &traced.points[lane] else { return self.miss(r) };
         let object = &self.geometry.objects[sp.object];
@@ -728,36 +792,35 @@ impl Tracer<'_> {
         }
     }
 
-    /// For each lit point of `points`, the lights its shadow rays reach
-    /// (as [`Self::lit`]'s mask) and how many rays that took, each light's
-    /// four rays walked together.
-    fn light_masks4(&self, points: &[Option<SurfacePoint>; 4]) -> ([usize; 4], [u64; 4]) {
-        let lit =
-            |k: usize| points[k].as_ref().filter(|sp| matches!(self.geometry.objects[sp.object].surface, Surface::Lit));
-        let (mut masks, mut counts) = ([0usize; 4], [0u64; 4]);
-        let none = Ray::new(glam::Vec3::ZERO, glam::Vec3::ZERO);
+    /// For each lit point of the first `n` of `s`, the lights its shadow
+    /// rays reach (as [`Self::lit`]'s mask) and how many rays that took,
+    /// each light's rays walked together.
+    fn light_masks(&self, n: usize, s: &mut Scratch) {
+        s.masks[..n].fill(0);
+        s.shadow_rays[..n].fill(0);
+        if !self.settings.shadows {
+            s.masks[..n].fill((1usize << self.lights.len()) - 1);
+            return;
+        }
         for (i, light) in self.lights.iter().enumerate() {
-            if !self.settings.shadows {
-                masks.iter_mut().for_each(|m| *m |= 1 << i);
-                continue;
-            }
-            let (mut rays, mut t_max, mut traced) = ([none; 4], [0f32; 4], [false; 4]);
-            for k in 0..4 {
-                if let Some((ray, t)) = lit(k).and_then(|sp| shadow_ray(sp, light)) {
-                    (rays[k], t_max[k], traced[k]) = (ray, t, true);
+            let mut m = 0;
+            for k in 0..n {
+                let lit =
+                    s.points[k].as_ref().filter(|sp| matches!(self.geometry.objects[sp.object].surface, Surface::Lit));
+                if let Some((ray, t)) = lit.and_then(|sp| shadow_ray(sp, light)) {
+                    (s.shadow[m], s.shadow_t[m], s.from[m]) = (ray, t, k);
+                    m += 1;
                 }
             }
-            let hit = self.geometry.bvh.occluded4(&rays, [0.0; 4], t_max);
-            for k in 0..4 {
-                if traced[k] {
-                    counts[k] += 1;
-                    if !hit[k] {
-                        masks[k] |= 1 << i;
-                    }
+            let bvh = &self.geometry.bvh;
+            bvh.occluded_coherent(&s.shadow[..m], &[0.0; BEAM][..m], &s.shadow_t[..m], &mut s.blocked[..m]);
+            for j in 0..m {
+                s.shadow_rays[s.from[j]] += 1;
+                if !s.blocked[j] {
+                    s.masks[s.from[j]] |= 1 << i;
                 }
             }
         }
-        (masks, counts)
     }
 
     /// What a camera ray that hits nothing sees.
@@ -1063,11 +1126,11 @@ mod walks {
         (run(Walk::Packets), run(Walk::OneRay))
     }
 
-    /// Four pixels, or four samples of a pixel, walked together give the
+    /// Pixels of a row, or samples of a pixel, walked together give the
     /// image and the ray counts of one ray at a time, bit for bit: lit
     /// surfaces with shadows, AO (whose rays draw random numbers), a mirror
-    /// and a glass (whose paths draw them too), a lens, a row whose width
-    /// is not a multiple of four, one and several samples.
+    /// and a glass (whose paths draw them too), a lens, a row that is not a
+    /// whole number of beams, one sample, a few, and more than a beam holds.
     #[test]
     fn packets_render_what_one_ray_at_a_time_renders() {
         let mut scene = crate::benchmark::scene(2_000);
@@ -1083,6 +1146,7 @@ mod walks {
         let cases = [
             base,
             RenderSettings { samples_per_pixel: 6, ..base },
+            RenderSettings { samples_per_pixel: 37, ..base },
             RenderSettings { ao: Some(AoSettings { samples: 4, max_distance: 1.0 }), ..base },
             RenderSettings {
                 lens: Some(crate::Lens { aperture_radius: 0.1, focus_distance: 4.0 }),

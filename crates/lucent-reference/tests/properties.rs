@@ -414,6 +414,18 @@ fn an_invalid_material_is_an_error_naming_the_object() {
     assert!(e.to_string().contains("object 0 has an invalid material"), "{e}");
 }
 
+/// The 2,000-triangle benchmark scene with a 16x16 grid of triangle
+/// pairs just above its floor, whose shared vertices and edges make ties.
+fn benchmark_with_grid() -> Bvh {
+    let scene = lucent_reference::benchmark::scene(2_000);
+    let plane = Mesh::plane(4.0, 4.0, 16);
+    let mut soup = lucent_reference::benchmark::world_triangles(&scene);
+    soup.extend(plane.indices.chunks_exact(3).map(|t| {
+        [t[0], t[1], t[2]].map(|i| Vec3::from(plane.vertices[i as usize].position) + Vec3::new(0.0, 0.001, 0.0))
+    }));
+    Bvh::build(&soup)
+}
+
 /// Four rays walked together answer exactly as each walked alone: the same
 /// closest hit (distance, triangle and barycentrics, bit for bit, ties on
 /// shared edges included) and the same occlusion, for coherent rays (one
@@ -421,13 +433,7 @@ fn an_invalid_material_is_an_error_naming_the_object() {
 /// their own ranges, and lanes that hold a degenerate ray.
 #[test]
 fn four_rays_walked_together_answer_as_each_alone() {
-    let scene = lucent_reference::benchmark::scene(2_000);
-    let plane = Mesh::plane(4.0, 4.0, 16);
-    let mut soup = lucent_reference::benchmark::world_triangles(&scene);
-    soup.extend(plane.indices.chunks_exact(3).map(|t| {
-        [t[0], t[1], t[2]].map(|i| Vec3::from(plane.vertices[i as usize].position) + Vec3::new(0.0, 0.001, 0.0))
-    }));
-    let bvh = Bvh::build(&soup);
+    let bvh = benchmark_with_grid();
     let mut rng = Rng::new(11);
     let mut f = || rng.next_f64() as f32;
     let (mut hits, mut blocked, mut ties) = (0, 0, 0);
@@ -463,4 +469,108 @@ fn four_rays_walked_together_answer_as_each_alone() {
         }
     }
     assert!(hits > 4000 && blocked > 4000 && ties > 300, "{hits} hits, {blocked} blocked, {ties} ties");
+}
+
+/// Rays walked together as beams (`intersect_coherent`, `occluded_coherent`)
+/// answer exactly as each walked alone, bit for bit: beams of 1 to 40 rays
+/// (past 32 they are cut into two), from one point or a small patch,
+/// within a narrow cone or spread over every direction (whose signs differ,
+/// which the beam hands to the four-ray walk), with their own ranges, ties
+/// on shared edges and lanes that hold a degenerate ray.
+#[test]
+fn beams_of_rays_answer_as_each_ray_alone() {
+    let bvh = benchmark_with_grid();
+    let mut rng = Rng::new(23);
+    let mut f = || rng.next_f64() as f32;
+    let (mut hits, mut blocked, mut ties, mut beams) = (0, 0, 0, 0);
+    for i in 0..600 {
+        let n = 1 + i % 40;
+        let kind = i % 4; // 0, 1: narrow cone; 2: one origin, wide cone; 3: any direction
+        let base = Vec3::new(4.0 * f() - 2.0, 2.0 + f(), 4.0 * f() - 2.0);
+        let aim = Vec3::new(f() - 0.5, -1.0, f() - 0.5);
+        let rays: Vec<Ray> = (0..n)
+            .map(|k| {
+                if i % 7 == 0 && k == 2 {
+                    return Ray::new(base, Vec3::ZERO); // hits nothing
+                }
+                if i % 5 == 0 && k % 8 == 1 {
+                    let target =
+                        Vec3::new(-2.0 + 0.25 * (f() * 16.0).floor(), 0.001, -2.0 + 0.25 * (f() * 16.0).floor());
+                    return Ray::new(base, target - base);
+                }
+                let d = match kind {
+                    0 | 1 => aim + 0.02 * Vec3::new(f(), f(), f()),
+                    2 => aim + 0.4 * Vec3::new(f() - 0.5, 0.0, f() - 0.5),
+                    _ => Vec3::new(f(), f(), f()) - 0.5,
+                };
+                let origin = if kind == 2 { base } else { base + 0.01 * Vec3::new(f(), f(), f()) };
+                Ray::new(origin, d)
+            })
+            .collect();
+        let t_min: Vec<f32> = (0..n).map(|k| if k % 4 == 3 { 0.5 * f() } else { 0.0 }).collect();
+        let t_max: Vec<f32> = (0..n).map(|k| if k % 3 == 0 { 1.0 + 4.0 * f() } else { f32::INFINITY }).collect();
+        let mut together = vec![None; n];
+        let mut occluded = vec![true; n];
+        bvh.intersect_coherent(&rays, &t_min, &t_max, &mut together);
+        bvh.occluded_coherent(&rays, &t_min, &t_max, &mut occluded);
+        beams += usize::from(kind < 3);
+        for k in 0..n {
+            let alone = bvh.intersect(&rays[k], t_min[k], t_max[k]);
+            let key =
+                |h: Option<lucent_reference::bvh::Hit>| h.map(|h| (h.t.to_bits(), h.prim, h.bary.map(f64::to_bits)));
+            assert_eq!(key(together[k]), key(alone), "beam {i} ray {k} of {n}");
+            assert_eq!(occluded[k], bvh.occluded(&rays[k], t_min[k], t_max[k]), "beam {i} ray {k} of {n}");
+            hits += usize::from(alone.is_some());
+            blocked += usize::from(occluded[k]);
+            ties += usize::from(i % 5 == 0 && k % 8 == 1 && alone.is_some());
+        }
+    }
+    assert!(hits > 6000 && blocked > 6000 && ties > 200 && beams > 400, "{hits} hits, {blocked} blocked, {ties} ties");
+}
+
+/// The beams' f32 estimate of a hit's distance, which spares the f64 finish
+/// for triangles certainly outside a ray's range, rejects nothing the
+/// finish keeps: ranges that end or begin within an f32 step of the ray's
+/// own hit give the one-ray answer, bit for bit, shadow and closest hits.
+#[test]
+fn ranges_ending_at_the_hit_answer_as_each_ray_alone() {
+    let scene = lucent_reference::benchmark::scene(2_000);
+    let bvh = Bvh::build(&lucent_reference::benchmark::world_triangles(&scene));
+    let mut rng = Rng::new(5);
+    let mut f = || rng.next_f64() as f32;
+    let (mut edge_cases, mut kept) = (0, 0);
+    for i in 0..400 {
+        let base = Vec3::new(4.0 * f() - 2.0, 2.0 + f(), 4.0 * f() - 2.0);
+        let aim = Vec3::new(f() - 0.5, -1.0, f() - 0.5);
+        let rays: Vec<Ray> = (0..32).map(|_| Ray::new(base, aim + 0.02 * Vec3::new(f(), f(), f()))).collect();
+        let hit_t: Vec<Option<f32>> =
+            rays.iter().map(|r| bvh.intersect(r, 0.0, f32::INFINITY).map(|h| h.t as f32)).collect();
+        // Each ray's range ends (or, odd beams, begins) one of a few f32 steps around its hit.
+        let step = |t: f32, k: usize| match k % 4 {
+            0 => t.next_down(),
+            1 => t,
+            2 => t.next_up(),
+            _ => t.next_up().next_up(),
+        };
+        let (mut t_min, mut t_max) = (vec![0.0f32; 32], vec![f32::INFINITY; 32]);
+        for k in 0..32 {
+            if let Some(t) = hit_t[k] {
+                if i % 2 == 0 { t_max[k] = step(t, k) } else { t_min[k] = step(t, k) }
+            }
+        }
+        let mut together = vec![None; 32];
+        let mut occluded = vec![false; 32];
+        bvh.intersect_coherent(&rays, &t_min, &t_max, &mut together);
+        bvh.occluded_coherent(&rays, &t_min, &t_max, &mut occluded);
+        for k in 0..32 {
+            let alone = bvh.intersect(&rays[k], t_min[k], t_max[k]);
+            let key = |h: Option<lucent_reference::bvh::Hit>| h.map(|h| (h.t.to_bits(), h.prim));
+            assert_eq!(key(together[k]), key(alone), "beam {i} ray {k}");
+            assert_eq!(occluded[k], bvh.occluded(&rays[k], t_min[k], t_max[k]), "beam {i} ray {k}");
+            edge_cases += usize::from(hit_t[k].is_some());
+            kept += usize::from(hit_t[k].is_some() && alone.is_some_and(|h| h.t as f32 == hit_t[k].unwrap()));
+        }
+    }
+    // Both sides of the boundary occur: hits kept at their own distance and hits cut off.
+    assert!(edge_cases > 8000 && kept > 1000 && kept < edge_cases - 1000, "{edge_cases} cases, {kept} kept");
 }

@@ -19,7 +19,7 @@ thread_local! {
     static OCCLUDED_STACK: RefCell<Vec<(u32, u32)>> = const { RefCell::new(Vec::new()) };
     static CLOSEST_STACK: RefCell<Vec<(u32, u32, u32, Vec4)>> = const { RefCell::new(Vec::new()) };
 }
-use super::{Hit, ROBUST, Triangle, finish_triangle, intersect_triangle};
+use super::{Crossing, Hit, ROBUST, Triangle, finish_triangle, intersect_triangle};
 use crate::Ray;
 use glam::Vec4;
 
@@ -27,8 +27,8 @@ use glam::Vec4;
 pub(super) struct Packet {
     origin: [Vec4; 3],
     inv_dir: [Vec4; 3],
-    /// The triangle test's shear of each ray (`Ray::shear` x and y).
-    shear: [Vec4; 2],
+    /// The triangle test's shear of each ray (`Ray::shear`).
+    shear: [Vec4; 3],
     /// The triangle test's axis permutation, when all four rays share it
     /// (coherent rays do): their edge functions are then computed together.
     shared_k: Option<[usize; 3]>,
@@ -37,35 +37,48 @@ pub(super) struct Packet {
 impl Packet {
     pub(super) fn new(rays: &[Ray; 4]) -> Self {
         let lane = |f: &dyn Fn(&Ray) -> f32| Vec4::new(f(&rays[0]), f(&rays[1]), f(&rays[2]), f(&rays[3]));
-        let k = rays[0].k;
+        let k = rays[0].k.map(usize::from);
         Self {
             origin: [lane(&|r| r.origin.x), lane(&|r| r.origin.y), lane(&|r| r.origin.z)],
             inv_dir: [lane(&|r| r.inv_dir.x), lane(&|r| r.inv_dir.y), lane(&|r| r.inv_dir.z)],
-            shear: [lane(&|r| r.shear.x), lane(&|r| r.shear.y)],
-            shared_k: rays.iter().all(|r| r.k == k).then_some(k),
+            shear: [lane(&|r| r.shear.x), lane(&|r| r.shear.y), lane(&|r| r.shear.z)],
+            shared_k: rays.iter().all(|r| r.k == rays[0].k).then_some(k),
         }
     }
 
     /// The watertight test's three f32 edge functions of `tri` for all four
     /// rays, which share the permutation `k`: lane by lane the operations
     /// `intersect_triangle` does. Also the lanes worth finishing: an edge
-    /// that rounds to zero must be recomputed exactly, and otherwise the
-    /// ray is inside only if no two edges have opposite signs.
+    /// that rounds to zero must be recomputed exactly; otherwise the ray is
+    /// inside only if no two edges have opposite signs, and its distance,
+    /// estimated here in f32, must not be certainly outside `(t_min, t_far)`.
+    ///
+    /// The estimate is conservative: the f64 finish computes the distance
+    /// from these same edges and coordinates, so the two differ only by
+    /// their rounding, at most about 8 f32 epsilons of
+    /// `|sz| (|u az| + |v bz| + |w cz|) / |det|`; a margin of 1e-5 times
+    /// that (over 80 such bounds) rejects only lanes the finish rejects.
     #[inline]
-    fn edges(&self, tri: &Triangle, [kx, ky, kz]: [usize; 3]) -> ([Vec4; 3], u32) {
-        let [sx, sy] = self.shear;
+    fn edges(&self, tri: &Triangle, [kx, ky, kz]: [usize; 3], t_min: Vec4, t_far: Vec4) -> ([Vec4; 3], u32) {
+        let [sx, sy, sz] = self.shear;
         let project = |v: glam::Vec3| {
             let rel = |axis: usize| Vec4::splat(v[axis]) - self.origin[axis];
             let (x, y, z) = (rel(kx), rel(ky), rel(kz));
-            (x - sx * z, y - sy * z)
+            (x - sx * z, y - sy * z, z)
         };
-        let ((ax, ay), (bx, by), (cx, cy)) = (project(tri[0]), project(tri[1]), project(tri[2]));
+        let ((ax, ay, az), (bx, by, bz), (cx, cy, cz)) = (project(tri[0]), project(tri[1]), project(tri[2]));
         let (u, v, w) = (cx * by - cy * bx, ax * cy - ay * cx, bx * ay - by * ax);
         let zero = Vec4::ZERO;
         let any_zero = u.cmpeq(zero) | v.cmpeq(zero) | w.cmpeq(zero);
         let negative = u.cmplt(zero) | v.cmplt(zero) | w.cmplt(zero);
         let positive = u.cmpgt(zero) | v.cmpgt(zero) | w.cmpgt(zero);
-        ([u, v, w], (any_zero | !(negative & positive)).bitmask())
+        let inside = !(negative & positive);
+        let (ua, vb, wc) = (u * az, v * bz, w * cz);
+        let r = sz / (u + v + w);
+        let t = (ua + vb + wc) * r;
+        let margin = (ua.abs() + vb.abs() + wc.abs()) * r.abs() * 1e-5;
+        let outside = (t - margin).cmpge(t_far) | (t + margin).cmple(t_min);
+        ([u, v, w], (any_zero | (inside & !outside)).bitmask())
     }
 
     /// The lanes whose ray meets child `slot` of `n` within `(t_min, t_max)`.
@@ -78,10 +91,15 @@ impl Packet {
     /// edge functions where they share the permutation that computes them
     /// together; without it every lane is tested alone.
     #[inline]
-    fn candidates(&self, tri: &Triangle, lanes: u32) -> (Option<[Vec4; 3]>, u32) {
+    pub(super) fn candidates(
+        &self,
+        tri: &Triangle,
+        lanes: u32,
+        (t_min, t_far): (Vec4, Vec4),
+    ) -> (Option<[Vec4; 3]>, u32) {
         match self.shared_k {
             Some(k) => {
-                let (edges, worth) = self.edges(tri, k);
+                let (edges, worth) = self.edges(tri, k, t_min, t_far);
                 (Some(edges), worth & lanes)
             }
             None => (None, lanes),
@@ -154,7 +172,7 @@ fn walk_occluded(
             }
             let first = n.child[slot] as usize;
             for tri in &triangles[first..first + count] {
-                let (edges, mut todo) = packet.candidates(tri, lanes & !hit);
+                let (edges, mut todo) = packet.candidates(tri, lanes & !hit, (lo, hi));
                 while todo != 0 {
                     let lane = todo.trailing_zeros() as usize;
                     todo &= todo - 1;
@@ -176,13 +194,13 @@ fn walk_occluded(
 /// `tri` against the ray of `lane` within `(t_min, t_max)`: finished from
 /// the four rays' shared `edges` where there are some, else tested alone.
 #[inline]
-fn lane_hit(
-    rays: &[Ray; 4],
+pub(super) fn lane_hit(
+    rays: &[Ray],
     lane: usize,
     tri: &Triangle,
     edges: Option<&[Vec4; 3]>,
     (t_min, t_max): (f64, f64),
-) -> Option<(f64, [f64; 3])> {
+) -> Option<Crossing> {
     match edges {
         Some([u, v, w]) => finish_triangle(&rays[lane], tri, [u[lane], v[lane], w[lane]], t_min, t_max),
         None => intersect_triangle(&rays[lane], tri, t_min, t_max),
@@ -192,12 +210,12 @@ fn lane_hit(
 /// One lane's candidate hit: kept if nearer than its best, or as near with
 /// a lower triangle index (the one-ray walk's rule).
 #[inline]
-fn consider(best: &mut Option<Hit>, t_far: &mut f32, prim: u32, found: Option<(f64, [f64; 3])>) {
-    if let Some((t, bary)) = found
-        && best.is_none_or(|h| t < h.t || prim < h.prim)
+pub(super) fn consider(best: &mut Option<Hit>, t_far: &mut f32, prim: u32, found: Option<Crossing>) {
+    if let Some(c) = found
+        && best.is_none_or(|h| c.t < h.t || prim < h.prim)
     {
-        *best = Some(Hit { t, prim, bary });
-        *t_far = t_far.min(t as f32);
+        *best = Some(c.hit(prim));
+        *t_far = t_far.min(super::cull_distance(c.t));
     }
 }
 
@@ -245,7 +263,7 @@ fn walk_closest(
             let t_best = |b: &Option<Hit>, lane: usize| b.map_or(f64::from(t_max[lane]), |h| h.t.next_up());
             for (i, tri) in leaf.iter().enumerate() {
                 let prim = (first + i) as u32;
-                let (edges, mut todo) = packet.candidates(tri, lanes);
+                let (edges, mut todo) = packet.candidates(tri, lanes, (lo, Vec4::from_array(t_far)));
                 while todo != 0 {
                     let lane = todo.trailing_zeros() as usize;
                     todo &= todo - 1;

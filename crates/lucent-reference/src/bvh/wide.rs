@@ -197,39 +197,18 @@ pub(super) fn intersect(wide: &[Node4], triangles: &[Triangle], ray: &Ray, t_min
             for (i, tri) in triangles[first..first + count as usize].iter().enumerate() {
                 let prim = (first + i) as u32;
                 let t_best = best.map_or(f64::from(t_max), |h| h.t.next_up());
-                if let Some((t, bary)) = intersect_triangle(ray, tri, f64::from(t_min), t_best)
-                    && best.is_none_or(|b| t < b.t || prim < b.prim)
+                if let Some(c) = intersect_triangle(ray, tri, f64::from(t_min), t_best)
+                    && best.is_none_or(|b| c.t < b.t || prim < b.prim)
                 {
-                    best = Some(Hit { t, prim, bary });
-                    t_far = t_far.min(t as f32);
+                    best = Some(c.hit(prim));
+                    t_far = t_far.min(super::cull_distance(c.t));
                 }
             }
         } else {
             let n = &wide[child as usize];
-            let (near, mut mask) = lanes.slab(n, t_min, t_far);
-            // The boxes hit, sorted farthest first (insertion sort of at
-            // most four); all but the nearest are pushed, the nearest is
-            // walked next.
-            let mut hits = [(0f32, 0usize); WIDTH];
-            let mut k = 0;
-            while mask != 0 {
-                let slot = mask.trailing_zeros() as usize;
-                mask &= mask - 1;
-                let entry = (near[slot], slot);
-                let mut j = k;
-                while j > 0 && hits[j - 1].0 < entry.0 {
-                    hits[j] = hits[j - 1];
-                    j -= 1;
-                }
-                hits[j] = entry;
-                k += 1;
-            }
-            if k > 0 {
-                for &(t, slot) in &hits[..k - 1] {
-                    stack.push((n.child[slot], u32::from(n.count[slot]), t));
-                }
-                let slot = hits[k - 1].1;
-                current = (n.child[slot], u32::from(n.count[slot]));
+            let (near, mask) = lanes.slab(n, t_min, t_far);
+            if let Some(next) = descend(n, near, mask, &mut stack) {
+                current = next;
                 continue;
             }
         }
@@ -244,6 +223,36 @@ pub(super) fn intersect(wide: &[Node4], triangles: &[Triangle], ray: &Ray, t_min
             }
         }
     }
+}
+
+/// Of the children of `n` in `mask`, entered at distances `near`: pushes
+/// all but the nearest onto `stack`, farthest first (an insertion sort of
+/// at most four), and returns the nearest (child, triangle count) to walk
+/// next; `None` for an empty mask.
+#[inline]
+pub(super) fn descend(n: &Node4, near: Vec4, mut mask: u32, stack: &mut Stack<(u32, u32, f32)>) -> Option<(u32, u32)> {
+    let mut hits = [(0f32, 0usize); WIDTH];
+    let mut k = 0;
+    while mask != 0 {
+        let slot = mask.trailing_zeros() as usize;
+        mask &= mask - 1;
+        let entry = (near[slot], slot);
+        let mut j = k;
+        while j > 0 && hits[j - 1].0 < entry.0 {
+            hits[j] = hits[j - 1];
+            j -= 1;
+        }
+        hits[j] = entry;
+        k += 1;
+    }
+    if k == 0 {
+        return None;
+    }
+    for &(t, slot) in &hits[..k - 1] {
+        stack.push((n.child[slot], u32::from(n.count[slot]), t));
+    }
+    let slot = hits[k - 1].1;
+    Some((n.child[slot], u32::from(n.count[slot])))
 }
 
 /// Whether anything lies in `(t_min, t_max)`; see [`super::Bvh::occluded`].

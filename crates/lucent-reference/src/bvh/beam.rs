@@ -1,0 +1,275 @@
+//! Up to 32 coherent rays walked as one beam: a node's four boxes are
+//! tested once against the interval that bounds every ray of the beam
+//! (their origins' box and their inverse directions' box), not once per
+//! ray, so the walk's cost is about one ray's however many rays share it.
+//!
+//! The interval test is conservative: rounding is monotonic, so a ray whose
+//! origin and inverse direction lie inside the beam's boxes computes slab
+//! distances inside the beam's distance interval, and a box any ray's own
+//! slab test passes, the beam's passes too. The walk therefore visits every
+//! leaf each ray's own walk would visit (and perhaps a few more), and the
+//! leaves are where each ray gets its exact answer: its own slab test of the
+//! leaf's box, then the triangles, lane by lane the one-ray arithmetic
+//! (`packet.rs`). The closest hit is the nearest over the leaves visited,
+//! ties to the lower triangle index, so visiting more leaves changes
+//! nothing: each ray's answer is its one-ray answer, bit for bit.
+//!
+//! Where the rays' directions differ in sign on an axis the interval of
+//! inverse directions spans nearly all of f32 and the beam would visit
+//! most of the tree; such rays are walked four at a time instead.
+
+use super::packet::{Packet, consider, lane_hit};
+use super::wide::{Node4, Stack, descend};
+use super::{Hit, ROBUST, Triangle};
+use crate::Ray;
+use glam::Vec4;
+
+/// Rays a beam holds; a lane mask is a `u32`.
+pub(super) const LANES: usize = 32;
+/// Four-ray packets a beam holds.
+const GROUPS: usize = LANES / 4;
+
+/// The rays of a beam, four to a [`Packet`], and the interval bounding them.
+pub(super) struct Beam {
+    packets: [Packet; GROUPS],
+    /// Packets in use.
+    groups: usize,
+    /// Per axis, 0 where every direction is positive (the lower plane is
+    /// met first), 1 where every one is negative.
+    near: [usize; 3],
+    /// Per axis, the origin bound that gives the near plane's smallest
+    /// distance (the largest origin for positive directions) and the one
+    /// that gives the far plane's largest distance, splatted.
+    origin_for_near: [Vec4; 3],
+    origin_for_far: [Vec4; 3],
+    /// Per axis, the smallest and largest inverse direction, splatted.
+    inv_lo: [Vec4; 3],
+    inv_hi: [Vec4; 3],
+}
+
+impl Beam {
+    /// The beam of `rays` (at most [`LANES`]), whose lanes in `active` are
+    /// valid rays; `None` where their directions differ in sign on an axis.
+    pub(super) fn new(rays: &[Ray], active: u32) -> Option<Self> {
+        debug_assert!(!rays.is_empty() && rays.len() <= LANES && active != 0);
+        let lead = &rays[active.trailing_zeros() as usize];
+        let (mut o_lo, mut o_hi) = (lead.origin, lead.origin);
+        let (mut i_lo, mut i_hi) = (lead.inv_dir, lead.inv_dir);
+        for (k, r) in rays.iter().enumerate() {
+            if active >> k & 1 == 1 {
+                (o_lo, o_hi) = (o_lo.min(r.origin), o_hi.max(r.origin));
+                (i_lo, i_hi) = (i_lo.min(r.inv_dir), i_hi.max(r.inv_dir));
+            }
+        }
+        // The inverse direction is never zero (see `Ray::inv_dir`).
+        let positive = i_lo.cmpgt(glam::Vec3::ZERO);
+        let negative = i_hi.cmplt(glam::Vec3::ZERO);
+        if (positive | negative).bitmask() != 0b111 {
+            return None;
+        }
+        let groups = rays.len().div_ceil(4);
+        // A partial last packet repeats the lead ray; its lanes are never active.
+        let packets = std::array::from_fn(|g| {
+            let lane = |k: usize| rays.get(4 * g + k).filter(|_| active >> (4 * g + k) & 1 == 1).unwrap_or(lead);
+            Packet::new(&[*lane(0), *lane(1), *lane(2), *lane(3)])
+        });
+        let pos = positive.bitmask();
+        let pick = |axis: usize, when_positive: f32, when_negative: f32| {
+            Vec4::splat(if pos >> axis & 1 == 1 { when_positive } else { when_negative })
+        };
+        Some(Self {
+            packets,
+            groups,
+            near: [0, 1, 2].map(|axis| usize::from(pos >> axis & 1 == 0)),
+            origin_for_near: [0, 1, 2].map(|a| pick(a, o_hi[a], o_lo[a])),
+            origin_for_far: [0, 1, 2].map(|a| pick(a, o_lo[a], o_hi[a])),
+            inv_lo: [0, 1, 2].map(|a| Vec4::splat(i_lo[a])),
+            inv_hi: [0, 1, 2].map(|a| Vec4::splat(i_hi[a])),
+        })
+    }
+
+    /// The smallest entry distance any ray can have into each of `n`'s
+    /// boxes, and the boxes some ray may meet within `(t_min, t_max)`.
+    ///
+    /// On an axis a ray's near-plane distance is `(b - o) * inv`, rounded;
+    /// over the beam's boxes of `o` and `inv` the exact product is smallest
+    /// at a corner, and rounding keeps that order, so the smaller of the
+    /// two corner products (at the origin bound that makes `b - o` least
+    /// favourable) is at most every ray's value. The far plane likewise.
+    #[inline]
+    fn slab(&self, n: &Node4, t_min: f32, t_max: f32) -> (Vec4, u32) {
+        let near_axis = |axis: usize| {
+            let d = n.bounds[self.near[axis]][axis] - self.origin_for_near[axis];
+            (d * self.inv_lo[axis]).min(d * self.inv_hi[axis])
+        };
+        let far_axis = |axis: usize| {
+            let d = n.bounds[1 - self.near[axis]][axis] - self.origin_for_far[axis];
+            (d * self.inv_lo[axis]).max(d * self.inv_hi[axis])
+        };
+        let near = near_axis(0).max(near_axis(1)).max(near_axis(2)).max(Vec4::splat(t_min));
+        let far = (far_axis(0).min(far_axis(1)).min(far_axis(2)) * ROBUST).min(Vec4::splat(t_max));
+        (near, near.cmple(far).bitmask() & n.valid)
+    }
+}
+
+/// What the walks keep of the rays' ranges: the smallest `t_min` (the
+/// beam's lower limit) and each ray's far limit, four to a vector, which
+/// for closest hits shrinks to the nearest hit found.
+struct Ranges {
+    lo: f32,
+    t_min: [Vec4; GROUPS],
+    t_far: [Vec4; GROUPS],
+}
+
+impl Ranges {
+    fn new(t_min: &[f32], t_max: &[f32], active: u32) -> Self {
+        let lane = |v: &[f32], k: usize, off: f32| if active >> k & 1 == 1 { v[k] } else { off };
+        let lo = (0..t_min.len()).map(|k| lane(t_min, k, f32::INFINITY)).fold(f32::INFINITY, f32::min);
+        let group = |v: &[f32], off: f32| -> [Vec4; GROUPS] {
+            std::array::from_fn(|g| {
+                Vec4::from_array(std::array::from_fn(|i| {
+                    let k = 4 * g + i;
+                    if k < v.len() { lane(v, k, off) } else { off }
+                }))
+            })
+        };
+        Self { lo, t_min: group(t_min, f32::INFINITY), t_far: group(t_max, f32::NEG_INFINITY) }
+    }
+
+    /// The largest `t_far` of the lanes in `active`.
+    fn hi(&self, groups: usize, active: u32) -> f32 {
+        (0..groups)
+            .filter(|g| active >> (4 * g) & 0xf != 0)
+            .map(|g| self.t_far[g].max_element())
+            .fold(f32::NEG_INFINITY, f32::max)
+    }
+
+    /// Packet `g`'s `(t_min, t_far)`.
+    fn of(&self, g: usize) -> (Vec4, Vec4) {
+        (self.t_min[g], self.t_far[g])
+    }
+
+    fn far(&self, lane: usize) -> f32 {
+        self.t_far[lane / 4][lane % 4]
+    }
+
+    fn set_far(&mut self, lane: usize, t: f32) {
+        let (g, i) = (lane / 4, lane % 4);
+        self.t_far[g][i] = t;
+    }
+}
+
+/// For each ray of `rays` in `active`, whether anything lies in its
+/// `(t_min, t_max)`, as a lane mask; see [`super::Bvh::occluded`].
+pub(super) fn occluded(
+    wide: &[Node4],
+    triangles: &[Triangle],
+    (beam, rays): (&Beam, &[Ray]),
+    (t_min, t_max): (&[f32], &[f32]),
+    mut active: u32,
+) -> u32 {
+    let ranges = Ranges::new(t_min, t_max, active);
+    let hi = ranges.hi(beam.groups, active);
+    let mut hit = 0u32;
+    let mut stack: Stack<u32> = Stack::new();
+    stack.push(0);
+    while let Some(node) = stack.pop() {
+        let n = &wide[node as usize];
+        let (_, mut mask) = beam.slab(n, ranges.lo, hi);
+        while mask != 0 {
+            let slot = mask.trailing_zeros() as usize;
+            mask &= mask - 1;
+            let count = n.count[slot] as usize;
+            if count == 0 {
+                stack.push(n.child[slot]);
+                continue;
+            }
+            let first = n.child[slot] as usize;
+            for tri in &triangles[first..first + count] {
+                for g in 0..beam.groups {
+                    let open = active >> (4 * g) & 0xf;
+                    if open == 0 {
+                        continue;
+                    }
+                    let (edges, mut todo) = beam.packets[g].candidates(tri, open, ranges.of(g));
+                    while todo != 0 {
+                        let lane = todo.trailing_zeros() as usize;
+                        todo &= todo - 1;
+                        let k = 4 * g + lane;
+                        let range = (f64::from(t_min[k]), f64::from(t_max[k]));
+                        if lane_hit(&rays[4 * g..], lane, tri, edges.as_ref(), range).is_some() {
+                            hit |= 1 << k;
+                        }
+                    }
+                }
+                active &= !hit;
+                if active == 0 {
+                    return hit;
+                }
+            }
+        }
+    }
+    hit
+}
+
+/// For each ray of `rays` in `active`, the closest hit in its `(t_min,
+/// t_max)`, written to `best`; see [`super::Bvh::intersect`].
+pub(super) fn intersect(
+    wide: &[Node4],
+    triangles: &[Triangle],
+    (beam, rays): (&Beam, &[Ray]),
+    (t_min, t_max): (&[f32], &[f32]),
+    active: u32,
+    best: &mut [Option<Hit>],
+) {
+    let mut ranges = Ranges::new(t_min, t_max, active);
+    let mut hi = ranges.hi(beam.groups, active);
+    // (child, count, entry distance); count 0 is a wide node.
+    let mut stack: Stack<(u32, u32, f32)> = Stack::new();
+    let mut current = (0u32, 0u32);
+    loop {
+        let (child, count) = current;
+        if count > 0 {
+            let first = child as usize;
+            for (i, tri) in triangles[first..first + count as usize].iter().enumerate() {
+                let prim = (first + i) as u32;
+                for g in 0..beam.groups {
+                    let lanes = active >> (4 * g) & 0xf;
+                    if lanes == 0 {
+                        continue;
+                    }
+                    let (edges, mut todo) = beam.packets[g].candidates(tri, lanes, ranges.of(g));
+                    while todo != 0 {
+                        let lane = todo.trailing_zeros() as usize;
+                        todo &= todo - 1;
+                        let k = 4 * g + lane;
+                        let t_best = best[k].map_or(f64::from(t_max[k]), |h| h.t.next_up());
+                        let found = lane_hit(&rays[4 * g..], lane, tri, edges.as_ref(), (f64::from(t_min[k]), t_best));
+                        let mut t_far = ranges.far(k);
+                        consider(&mut best[k], &mut t_far, prim, found);
+                        ranges.set_far(k, t_far);
+                    }
+                }
+            }
+            hi = ranges.hi(beam.groups, active);
+        } else {
+            let n = &wide[child as usize];
+            let (near, mask) = beam.slab(n, ranges.lo, hi);
+            // As the one-ray walk: the nearest box next, the others pushed.
+            if let Some(next) = descend(n, near, mask, &mut stack) {
+                current = next;
+                continue;
+            }
+        }
+        // Pop the next subtree that can still hold a closer hit for some ray.
+        loop {
+            let Some((child, count, entry)) = stack.pop() else {
+                return;
+            };
+            if entry <= hi * ROBUST {
+                current = (child, count);
+                break;
+            }
+        }
+    }
+}
