@@ -27,6 +27,11 @@ pub struct Ray {
 impl Ray {
     /// A ray from `origin` along `dir`. A zero or non-finite `dir` (or
     /// origin) gives a ray that hits nothing, instead of NaN hits.
+    ///
+    /// Always inlined: the tracer makes rays straight into its arrays, and
+    /// a ray returned from a call is read back in other widths than it was
+    /// written, which stalls every load of it.
+    #[inline(always)]
     pub fn new(origin: Vec3, dir: Vec3) -> Self {
         let valid = origin.is_finite() && dir.is_finite() && dir != Vec3::ZERO;
         // The divisions three lanes at a time: each lane is the IEEE

@@ -606,20 +606,50 @@ struct Tracer<'a> {
 /// The shadow ray from `sp` to `light` and its length, or `None` where the
 /// light is below the surface's plane (the surface shadows itself).
 fn shadow_ray(sp: &SurfacePoint, light: &Light) -> Option<(Ray, f32)> {
-    let w = light.position.w;
-    let to_light = light.position.truncate() - sp.p * w;
-    if to_light.dot(sp.ng) <= 0.0 {
-        return None;
+    ShadowTarget::of(light).ray_from(sp)
+}
+
+/// What every shadow ray to one light shares, worked out once for a beam
+/// of them: the point light's position, or the directional light's unit
+/// direction. The rays are the ones [`shadow_ray`] makes, bit for bit.
+struct ShadowTarget {
+    position: glam::DVec4,
+    /// A point light's position, `position.xyz / w`.
+    point: DVec3,
+    /// A directional light's unit direction, where no component of its
+    /// vector is zero (a zero's sign in `xyz - p * 0` would depend on the
+    /// point, and with it the sign the ray's inverse direction takes).
+    direction: Option<DVec3>,
+}
+
+impl ShadowTarget {
+    fn of(light: &Light) -> Self {
+        let (position, w) = (light.position, light.position.w);
+        let xyz = position.truncate();
+        let point = if w == 0.0 { DVec3::ZERO } else { xyz / w };
+        let direction = (w == 0.0 && xyz.cmpne(DVec3::ZERO).all()).then(|| safe_normalize(xyz));
+        Self { position, point, direction }
     }
-    let origin = sp.origin(true);
-    let (dir, t_max) = if w == 0.0 {
-        (safe_normalize(to_light), f64::INFINITY)
-    } else {
-        let v = light.position.truncate() / w - origin;
-        let d = v.length();
-        (v / d, d)
-    };
-    Some((ray(origin, dir), t_max as f32))
+
+    /// The shadow ray from `sp` and its length, or `None` where the light
+    /// is below the surface's plane.
+    #[inline]
+    fn ray_from(&self, sp: &SurfacePoint) -> Option<(Ray, f32)> {
+        let w = self.position.w;
+        let to_light = self.position.truncate() - sp.p * w;
+        if to_light.dot(sp.ng) <= 0.0 {
+            return None;
+        }
+        let origin = sp.origin(true);
+        let (dir, t_max) = if w == 0.0 {
+            (self.direction.unwrap_or_else(|| safe_normalize(to_light)), f64::INFINITY)
+        } else {
+            let v = self.point - origin;
+            let d = v.length();
+            (v / d, d)
+        };
+        Some((ray(origin, dir), t_max as f32))
+    }
 }
 
 /// Shadow rays gathered four at a time and traced together
@@ -664,6 +694,7 @@ impl ShadowBatch {
     }
 }
 
+#[inline(always)]
 fn ray(origin: DVec3, dir: DVec3) -> Ray {
     Ray::new(origin.as_vec3(), dir.as_vec3())
 }
@@ -803,11 +834,12 @@ impl Tracer<'_> {
             return;
         }
         for (i, light) in self.lights.iter().enumerate() {
+            let target = ShadowTarget::of(light);
             let mut m = 0;
             for k in 0..n {
                 let lit =
                     s.points[k].as_ref().filter(|sp| matches!(self.geometry.objects[sp.object].surface, Surface::Lit));
-                if let Some((ray, t)) = lit.and_then(|sp| shadow_ray(sp, light)) {
+                if let Some((ray, t)) = lit.and_then(|sp| target.ray_from(sp)) {
                     (s.shadow[m], s.shadow_t[m], s.from[m]) = (ray, t, k);
                     m += 1;
                 }
