@@ -34,8 +34,6 @@ impl Ray {
     #[inline(always)]
     pub fn new(origin: Vec3, dir: Vec3) -> Self {
         let valid = origin.is_finite() && dir.is_finite() && dir != Vec3::ZERO;
-        // The divisions three lanes at a time: each lane is the IEEE
-        // quotient the scalar division gives.
         let inv = |d: f32| if d == 0.0 { f32::MAX.copysign(d) } else { 1.0 / d };
         let inv = Vec3::new(inv(dir.x), inv(dir.y), inv(dir.z));
         let a = dir.abs();
