@@ -85,7 +85,7 @@ pub use offscreen_frame::{OFFSCREEN_PASSES, OffscreenFrame, OffscreenImage};
 pub use probe::{GpuSurface, ModelSample, evaluate_model};
 pub use reflection_frame::{CubeFaces, CubeUpdate, REFLECTION_MAIN_PASS, ReflectionFrame};
 pub use shadow::{DepthBias, DepthMapView, MomentBlur, SHADOW_WGSL, ShadowPass};
-pub use shadow_frame::{MapSettings, ShadowFrame, ShadowView};
+pub use shadow_frame::{ShadowFrame, ShadowView};
 pub use shadow_maps::ShadowMaps;
 pub use target::{
     COLOR_FORMAT, DEPTH_FORMAT, FrameTarget, RenderTarget, depth_texture, read_buffer, read_depth, read_texture,

@@ -13,9 +13,8 @@ use crate::{
     PassTimer, PreparedView, ShadowMaps, ShadowPass,
 };
 use lucent_graph::{Access, Executor, FrameGraph, GraphError, PassStatus, Plan, Sub, TextureDesc};
-use lucent_light::SHADOW_FILTER_VSM;
 use lucent_projector::Lens;
-use lucent_scene::{Scene, ShadowLight};
+use lucent_scene::{Scene, ShadowBias, ShadowFilter, ShadowLight};
 use std::cell::RefCell;
 
 /// What the eye pass shows of a scene with a shadow light.
@@ -29,13 +28,17 @@ pub enum ShadowView {
     DepthMap,
 }
 
-/// How the depth pass draws the map.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct MapSettings {
-    /// The hardware polygon offset the map is drawn with.
-    pub bias: DepthBias,
-    /// VSM: the moments' box blur radius in texels.
-    pub vsm_blur: u32,
+/// How the depth pass draws the map for `light`: the slope scheme's
+/// polygon offset (no offset for the schemes that bias in the lookup) and
+/// VSM's blur radius. Both come from the light, so the map and its lookup
+/// cannot disagree about the bias.
+fn map_settings(light: &ShadowLight) -> (DepthBias, Option<u32>) {
+    let bias = match light.bias {
+        ShadowBias::Slope { units, slope_scale } => DepthBias { constant: units, slope_scale },
+        _ => DepthBias::NONE,
+    };
+    let blur = if let ShadowFilter::Vsm { blur, .. } = light.filter { Some(blur) } else { None };
+    (bias, blur)
 }
 
 /// The depth pass, the eye pass and what they keep between frames.
@@ -101,7 +104,6 @@ impl ShadowFrame {
         scene: &Scene,
         eye: &PreparedView,
         view: ShadowView,
-        settings: MapSettings,
         target: &FrameTarget<'_>,
         encoder: &mut wgpu::CommandEncoder,
         timer: &mut PassTimer,
@@ -112,16 +114,19 @@ impl ShadowFrame {
         if !needs_map {
             self.maps.bind(ctx, renderer, None, None)?;
         }
-        let vsm = light.filter == SHADOW_FILTER_VSM && view != ShadowView::DepthMap;
+        let (bias, blur) = map_settings(&light);
+        // The depth view shows the depth alone: no moments for it.
+        let vsm_blur = blur.filter(|_| view != ShadowView::DepthMap);
+        let vsm = vsm_blur.is_some();
         let max = ctx.device.limits().max_texture_dimension_2d;
         if light.size == 0 || light.size > max {
             return Err(GpuError::TargetSize { width: light.size, height: light.size, max });
         }
         if needs_map {
-            self.shadow.prepare(ctx, scene, &light.projector, settings.bias, vsm)?;
+            self.shadow.prepare(ctx, scene, &light.projector, bias, vsm)?;
         }
-        let variant = if vsm { 1 + (u64::from(settings.vsm_blur) << 8) } else { 0 };
-        let key = ShadowPass::content_key(scene, light.projector.view_projection(), settings.bias, light.size, variant);
+        let variant = vsm_blur.map_or(0, |blur| 1 + (u64::from(blur) << 8));
+        let key = ShadowPass::content_key(scene, light.projector.view_projection(), bias, light.size, variant);
         let mut g = FrameGraph::new();
         let screen =
             g.external("screen", TextureDesc::d2(target.size.0, target.size.1, target.format), target.color.clone());
@@ -144,7 +149,7 @@ impl ShadowFrame {
                     moments.map(|m| Ok::<_, GraphError>((pc.texture(m)?.clone(), pc.view(m, Sub::All)?.clone())));
                 let (timer, renderer, maps) = &mut *shared.borrow_mut();
                 let writes = timer.pass("shadow map");
-                let blur = settings.vsm_blur;
+                let blur = vsm_blur.unwrap_or(0);
                 maps.encode(ctx, pc.encoder, shadow, scene, renderer, &depth, moments.transpose()?, blur, writes)?;
                 Ok(())
             });

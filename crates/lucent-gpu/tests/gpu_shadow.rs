@@ -13,14 +13,12 @@ use lucent_gpu::{
 };
 use lucent_light::glam::DVec3;
 use lucent_light::{
-    DepthGrid, DepthMap, Light, Lights, Lut2d, Material, Model, ModelInput, ModelTextures, SHADOW_BIAS_ADAPTIVE,
-    SHADOW_BIAS_CONSTANT, SHADOW_BIAS_NORMAL_OFFSET, SHADOW_BIAS_SLOPE, SHADOW_FILTER_HARDWARE, SHADOW_FILTER_NONE,
-    SHADOW_FILTER_PCF, SHADOW_FILTER_PCSS, SHADOW_FILTER_VSM, SHADOWED_VISIBILITY, ShadowMaps, SplitMix64,
-    SurfacePoint, WHITE, shadowed,
+    DepthGrid, DepthMap, Light, Lights, Lut2d, Material, Model, ModelInput, ModelTextures, SHADOWED_VISIBILITY,
+    ShadowMaps, SplitMix64, SurfacePoint, WHITE, shadowed,
 };
 use lucent_projector::Projector;
 use lucent_scene::glam::{Mat4, Vec3};
-use lucent_scene::{Camera, Mesh, Object, Scene, ShadowLight};
+use lucent_scene::{Camera, Mesh, Object, Scene, ShadowBias, ShadowFilter, ShadowLight};
 
 const SIZE: u32 = 96;
 
@@ -147,34 +145,25 @@ fn gpu_shadow_lookup_agrees_with_the_f64_twin_for_every_filter_and_bias() {
     let mut rng = SplitMix64(0x5AD0);
     let points = points(&scene, &mut rng, 1600);
     let filters = [
-        (SHADOW_FILTER_NONE, 1),
-        (SHADOW_FILTER_HARDWARE, 1),
-        (SHADOW_FILTER_PCF, 3),
-        (SHADOW_FILTER_PCSS, 5),
-        (SHADOW_FILTER_VSM, 1),
+        ShadowFilter::Nearest,
+        ShadowFilter::Hardware,
+        ShadowFilter::Pcf { taps: 3 },
+        ShadowFilter::Pcss { light_radius: 0.2 },
+        ShadowFilter::Vsm { blur: 0, bleed_reduction: 0.2 },
     ];
+    let (offset, slope_scale) = (DepthBias::POLYGON_OFFSET.constant, DepthBias::POLYGON_OFFSET.slope_scale);
     let schemes = [
-        (SHADOW_BIAS_CONSTANT, 0.03, DepthBias::NONE),
-        (SHADOW_BIAS_SLOPE, 0.0, DepthBias::POLYGON_OFFSET),
-        (SHADOW_BIAS_NORMAL_OFFSET, 1.0, DepthBias::NONE),
-        (SHADOW_BIAS_ADAPTIVE, 0.005, DepthBias::NONE),
+        (ShadowBias::Constant(0.03), DepthBias::NONE),
+        (ShadowBias::Slope { units: offset, slope_scale }, DepthBias::POLYGON_OFFSET),
+        (ShadowBias::NormalOffset(1.0), DepthBias::NONE),
+        (ShadowBias::Adaptive(0.005), DepthBias::NONE),
     ];
     let mut report = Vec::new();
-    for (scheme, amount, depth_bias) in schemes {
+    for (scheme, depth_bias) in schemes {
         let maps = draw_map(&scene, &projector, depth_bias);
         let bound = [(TextureSlot::ShadowMap, &maps.depth), (TextureSlot::ShadowMoments, &maps.moments)];
-        for (filter, kernel) in filters {
-            let shadow = ShadowLight {
-                projector,
-                size: SIZE,
-                filter,
-                kernel,
-                scheme,
-                bias: amount,
-                light_radius: 0.2,
-                depth_test: true,
-                bleed_reduction: 0.2,
-            };
+        for filter in filters {
+            let shadow = ShadowLight { projector, size: SIZE, filter, bias: scheme, depth_test: true };
             let mut lights = Lights::new(DVec3::ZERO, vec![light_eye]).unwrap();
             lights.shadow = Some(shadow.lookup(&scene.camera.frame));
             let material = Material::matte(DVec3::ONE).with_options([SHADOWED_VISIBILITY, 0, 0, 0]);
@@ -207,20 +196,23 @@ fn gpu_shadow_lookup_agrees_with_the_f64_twin_for_every_filter_and_bias() {
                     excused += 1;
                     assert!(
                         g >= lo.min(hi) - 0.02 && g <= lo.max(hi) + 0.02,
-                        "filter {filter} scheme {scheme} case {i}: GPU {g}, CPU {mid} (bracket {lo}..{hi})"
+                        "filter {filter:?} scheme {scheme:?} case {i}: GPU {g}, CPU {mid} (bracket {lo}..{hi})"
                     );
                 } else {
                     worst = worst.max(error);
                 }
             }
             let n = inputs.len();
-            report.push(format!("filter {filter} scheme {scheme}: worst {worst:.4}, {excused}/{n} at ties"));
+            report.push(format!("filter {filter:?} scheme {scheme:?}: worst {worst:.4}, {excused}/{n} at ties"));
             // Not vacuous: shadows, penumbrae (for the filtered lookups) and few ties.
-            assert!(dark > n / 20, "filter {filter} scheme {scheme}: only {dark} shadowed points");
-            if filter != SHADOW_FILTER_NONE {
-                assert!(partial > n / 100, "filter {filter} scheme {scheme}: only {partial} partly lit points");
+            assert!(dark > n / 20, "filter {filter:?} scheme {scheme:?}: only {dark} shadowed points");
+            if filter != ShadowFilter::Nearest {
+                assert!(partial > n / 100, "filter {filter:?} scheme {scheme:?}: only {partial} partly lit points");
             }
-            assert!(excused * 50 < n, "filter {filter} scheme {scheme}: {excused} of {n} cases only agree at a tie");
+            assert!(
+                excused * 50 < n,
+                "filter {filter:?} scheme {scheme:?}: {excused} of {n} cases only agree at a tie"
+            );
         }
     }
     eprintln!("{}", report.join("\n"));
@@ -234,17 +226,8 @@ fn points_behind_the_light_get_no_spot_light_and_stay_finite() {
     let view = scene.camera.view().as_dmat4();
     let light_eye = Light::point(view.transform_point3(DVec3::new(2.0, 4.0, 3.0)), DVec3::ONE);
     let maps = draw_map(&scene, &projector, DepthBias::POLYGON_OFFSET);
-    let shadow = ShadowLight {
-        projector,
-        size: SIZE,
-        filter: SHADOW_FILTER_PCF,
-        kernel: 3,
-        scheme: SHADOW_BIAS_SLOPE,
-        bias: 0.0,
-        light_radius: 0.0,
-        depth_test: true,
-        bleed_reduction: 0.0,
-    };
+    let bias = ShadowBias::Slope { units: 0, slope_scale: 0.0 };
+    let shadow = ShadowLight { projector, size: SIZE, filter: ShadowFilter::Pcf { taps: 3 }, bias, depth_test: true };
     let mut lights = Lights::new(DVec3::ZERO, vec![light_eye]).unwrap();
     lights.shadow = Some(shadow.lookup(&scene.camera.frame));
     // Points behind the light, facing it: lit by a plain point light, but
@@ -285,17 +268,9 @@ fn gpu_shadow_maps_bind_the_map_and_unbind_it_to_nothing() {
     let mut scene = scene();
     let light = light(&scene);
     scene.lights.push(lucent_scene::WorldLight::point(light.frame().origin, Vec3::ONE));
-    scene.shadow = Some(ShadowLight {
-        projector: light,
-        size: SIZE,
-        filter: SHADOW_FILTER_HARDWARE,
-        kernel: 1,
-        scheme: SHADOW_BIAS_SLOPE,
-        bias: 0.0,
-        light_radius: 0.0,
-        depth_test: true,
-        bleed_reduction: 0.0,
-    });
+    let bias = ShadowBias::Slope { units: 0, slope_scale: 0.0 };
+    scene.shadow =
+        Some(ShadowLight { projector: light, size: SIZE, filter: ShadowFilter::Hardware, bias, depth_test: true });
     for o in &mut scene.objects {
         o.model = Model::Shadowed;
     }

@@ -12,15 +12,10 @@
 use crate::view::KnobTexture;
 use crate::{Demo, DemoError, Frame, KnobSpec, Knobs, Orbit, ProjectorDemo};
 use glam::{DVec3, Mat4, Vec3};
-use lucent_gpu::{
-    DepthBias, ForwardRenderer, GpuContext, GpuTexture, MapSettings, ShadowFrame, ShadowView, TextureSlot, wgpu,
-};
-use lucent_light::{Material, Model, SHADOW_BIAS_NAMES as BIASES, SHADOW_FILTER_NAMES as FILTERS, SHADOWED_VISIBILITY};
-use lucent_light::{
-    SHADOW_BIAS_ADAPTIVE, SHADOW_BIAS_CONSTANT, SHADOW_BIAS_NORMAL_OFFSET, SHADOW_BIAS_SCHEMES, SHADOW_FILTER_MODES,
-};
+use lucent_gpu::{ForwardRenderer, GpuContext, GpuTexture, ShadowFrame, ShadowView, TextureSlot, wgpu};
+use lucent_light::{Material, Model, SHADOWED_VISIBILITY};
 use lucent_projector::{Projector, ProjectorError};
-use lucent_scene::{Camera, Mesh, Object, Scene, ShadowLight, Slide, WorldLight};
+use lucent_scene::{Camera, Mesh, Object, Scene, ShadowBias, ShadowFilter, ShadowLight, Slide, WorldLight};
 use lucent_texture::SamplerPreset;
 
 /// Where the spot light aims.
@@ -45,6 +40,11 @@ pub struct HwShadowMap {
 }
 
 impl HwShadowMap {
+    /// The `filter` knob's choices ("pcf5" is 5x5 PCF).
+    pub const FILTERS: [&str; 7] = ["none", "hardware", "pcf3", "pcf5", "pcf7", "pcss", "vsm"];
+    /// The `bias` knob's choices.
+    pub const BIASES: [&str; 4] = ["constant", "slope", "normal_offset", "adaptive"];
+
     /// The light's position for the `elevation` (degrees) and `distance` knobs.
     pub fn light_position(knobs: &Knobs) -> Vec3 {
         let elevation = (knobs.float("elevation") as f32).to_radians();
@@ -73,30 +73,29 @@ impl HwShadowMap {
         }
     }
 
-    /// The [`ShadowLight`] the knobs describe for `scene`.
+    /// The [`ShadowLight`] the knobs describe for `scene`: each filter
+    /// and bias scheme with the amounts it reads.
     pub fn shadow_light(knobs: &Knobs, scene: &Scene) -> Result<ShadowLight, DemoError> {
-        let (filter, kernel) = SHADOW_FILTER_MODES[knobs.choice_index("filter")];
-        let scheme = SHADOW_BIAS_SCHEMES[knobs.choice_index("bias")];
-        let bias = match scheme {
-            SHADOW_BIAS_CONSTANT => knobs.float("constant_bias"),
-            SHADOW_BIAS_NORMAL_OFFSET => knobs.float("normal_offset"),
-            SHADOW_BIAS_ADAPTIVE => knobs.float("adaptive_epsilon"),
-            _ => 0.0,
+        let filter = match knobs.choice("filter") {
+            "none" => ShadowFilter::Nearest,
+            "hardware" => ShadowFilter::Hardware,
+            "pcf3" => ShadowFilter::Pcf { taps: 3 },
+            "pcf5" => ShadowFilter::Pcf { taps: 5 },
+            "pcf7" => ShadowFilter::Pcf { taps: 7 },
+            "pcss" => ShadowFilter::Pcss { light_radius: knobs.float("light_radius") },
+            _ => ShadowFilter::Vsm { blur: knobs.int("vsm_blur") as u32, bleed_reduction: knobs.float("vsm_bleed") },
+        };
+        let bias = match knobs.choice("bias") {
+            "constant" => ShadowBias::Constant(knobs.float("constant_bias")),
+            "slope" => ShadowBias::Slope {
+                units: knobs.int("slope_units") as i32,
+                slope_scale: knobs.float("slope_scale") as f32,
+            },
+            "normal_offset" => ShadowBias::NormalOffset(knobs.float("normal_offset")),
+            _ => ShadowBias::Adaptive(knobs.float("adaptive_epsilon")),
         };
         let (projector, size) = (Self::projector(knobs, scene)?, knobs.int("map_size") as u32);
-        let (light_radius, bleed_reduction) = (knobs.float("light_radius"), knobs.float("vsm_bleed"));
-        let depth_test = knobs.choice("view") != "camera";
-        Ok(ShadowLight { projector, size, filter, kernel, scheme, bias, light_radius, depth_test, bleed_reduction })
-    }
-
-    /// The hardware bias the map is drawn with: the `slope` scheme's
-    /// polygon offset, none for the others (they bias in the lookup).
-    pub fn depth_bias(knobs: &Knobs) -> DepthBias {
-        if knobs.choice("bias") == "slope" {
-            DepthBias { constant: knobs.int("slope_units") as i32, slope_scale: knobs.float("slope_scale") as f32 }
-        } else {
-            DepthBias::NONE
-        }
+        Ok(ShadowLight { projector, size, filter, bias, depth_test: knobs.choice("view") != "camera" })
     }
 
     /// A floor, a box standing on it, a sphere and a floating torus, all
@@ -142,8 +141,8 @@ impl Demo for HwShadowMap {
     fn knob_specs() -> Vec<KnobSpec> {
         crate::knob_table! {
             int map_size(64, 4096, 1024) "shadow map texels per side";
-            choice filter(&FILTERS, 2) "none (one texel), hardware 2x2 compare, NxN PCF, PCSS sized by the light's radius, or VSM (prefiltered moments)";
-            choice bias(&BIASES, 1) "constant (world units), slope (the hardware's polygon offset), normal_offset (texels), adaptive (receiver plane)";
+            choice filter(&Self::FILTERS, 2) "none (one texel), hardware 2x2 compare, NxN PCF, PCSS sized by the light's radius, or VSM (prefiltered moments)";
+            choice bias(&Self::BIASES, 1) "constant (world units), slope (the hardware's polygon offset), normal_offset (texels), adaptive (receiver plane)";
             float constant_bias(0.0, 1.0, 0.005, 0.05) "the constant scheme's offset towards the light, world units";
             float slope_scale(0.0, 20.0, 0.5, 2.5) "the slope scheme's factor on the depth slope per texel";
             int slope_units(0, 100_000, 10) "the slope scheme's constant, in the depth format's smallest steps";
@@ -211,9 +210,8 @@ impl Demo for HwShadowMap {
                 Ok(GpuTexture::from_texture2d(ctx, &ProjectorDemo::slide(name)?, &SamplerPreset::LINEAR_CLAMP)?)
             })?;
         }
-        let settings = MapSettings { bias: Self::depth_bias(&self.knobs), vsm_blur: self.knobs.int("vsm_blur") as u32 };
         let view = self.view();
-        self.frame.encode(ctx, &mut self.renderer, &self.scene, &eye, view, settings, target, encoder, timer)?;
+        self.frame.encode(ctx, &mut self.renderer, &self.scene, &eye, view, target, encoder, timer)?;
         Ok(())
     }
 }

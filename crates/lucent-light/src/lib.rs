@@ -83,13 +83,12 @@ pub use projector::{
 pub use random::{SplitMix64, random_inputs};
 pub use shadow::{
     ConstantDepth, DepthGrid, DepthMap, FAR_DEPTH, FAR_MOMENTS, SHADOW_BIAS_ADAPTIVE, SHADOW_BIAS_CONSTANT,
-    SHADOW_BIAS_NAMES, SHADOW_BIAS_NORMAL_OFFSET, SHADOW_BIAS_SCHEMES, SHADOW_BIAS_SLOPE, SHADOW_FILTER_HARDWARE,
-    SHADOW_FILTER_MODES, SHADOW_FILTER_NAMES, SHADOW_FILTER_NONE, SHADOW_FILTER_PCF, SHADOW_FILTER_PCSS,
-    SHADOW_FILTER_VSM, SHADOW_MAX_KERNEL, SHADOW_OVERRIDES, SHADOW_PCSS_MAX_SEARCH_UV, SHADOW_PCSS_SEARCH,
-    SHADOWED_VISIBILITY, ShadowLens, ShadowLookup, ShadowMaps, VSM_MIN_VARIANCE, shadow_compare_bilinear,
-    shadow_compare_linear, shadow_compare_texel, shadow_depth, shadow_in_cone, shadow_linear, shadow_moment_depth,
-    shadow_pipeline_constants, shadow_plane_depth, shadow_texel_world, shadow_visibility, shadowed, spot_factor,
-    vsm_visibility,
+    SHADOW_BIAS_NORMAL_OFFSET, SHADOW_BIAS_SLOPE, SHADOW_FILTER_HARDWARE, SHADOW_FILTER_NONE, SHADOW_FILTER_PCF,
+    SHADOW_FILTER_PCSS, SHADOW_FILTER_VSM, SHADOW_MAX_KERNEL, SHADOW_OVERRIDES, SHADOW_PCSS_MAX_SEARCH_UV,
+    SHADOW_PCSS_SEARCH, SHADOWED_VISIBILITY, ShadowLens, ShadowLookup, ShadowMaps, VSM_MIN_VARIANCE,
+    shadow_compare_bilinear, shadow_compare_linear, shadow_compare_texel, shadow_depth, shadow_in_cone, shadow_linear,
+    shadow_moment_depth, shadow_pipeline_constants, shadow_plane_depth, shadow_texel_world, shadow_visibility,
+    shadowed, spot_factor, vsm_visibility,
 };
 pub use shiny::{phong, shiny};
 pub use texture::{

@@ -56,25 +56,6 @@ pub const SHADOW_BIAS_NORMAL_OFFSET: u32 = 2;
 /// however coarse the map.
 pub const SHADOW_BIAS_ADAPTIVE: u32 = 3;
 
-/// The filters by the names a person picks them with ("pcf5" is 5x5 PCF),
-/// each one's `(filter, kernel)` at the same index of [`SHADOW_FILTER_MODES`].
-pub const SHADOW_FILTER_NAMES: [&str; 7] = ["none", "hardware", "pcf3", "pcf5", "pcf7", "pcss", "vsm"];
-/// See [`SHADOW_FILTER_NAMES`]; PCSS searches and filters with up to 7x7.
-pub const SHADOW_FILTER_MODES: [(u32, u32); 7] = [
-    (SHADOW_FILTER_NONE, 1),
-    (SHADOW_FILTER_HARDWARE, 1),
-    (SHADOW_FILTER_PCF, 3),
-    (SHADOW_FILTER_PCF, 5),
-    (SHADOW_FILTER_PCF, 7),
-    (SHADOW_FILTER_PCSS, 7),
-    (SHADOW_FILTER_VSM, 1),
-];
-/// The bias schemes by name, each one's scheme at the same index of [`SHADOW_BIAS_SCHEMES`].
-pub const SHADOW_BIAS_NAMES: [&str; 4] = ["constant", "slope", "normal_offset", "adaptive"];
-/// See [`SHADOW_BIAS_NAMES`].
-pub const SHADOW_BIAS_SCHEMES: [u32; 4] =
-    [SHADOW_BIAS_CONSTANT, SHADOW_BIAS_SLOPE, SHADOW_BIAS_NORMAL_OFFSET, SHADOW_BIAS_ADAPTIVE];
-
 /// Largest PCF or PCSS kernel side.
 pub const SHADOW_MAX_KERNEL: u32 = 9;
 /// Blocker-search taps per side of PCSS.

@@ -41,7 +41,7 @@ pub use mesh::{Aabb, Mesh, Vertex};
 pub use orbit::Orbit;
 pub use procedural::MAX_DIVISIONS;
 pub use repair::Repairs;
-pub use scene::{MeshId, Object, Scene, ShadowLight, Slide, Surface, WorldLight};
+pub use scene::{MeshId, Object, Scene, ShadowBias, ShadowFilter, ShadowLight, Slide, Surface, WorldLight};
 pub use skybox::skybox_transform;
 pub use tessellation::{ScreenTolerance, chord_error, pixels_per_unit};
 pub use thin_lens::{ThinLens, circle_of_confusion, concentric_disk};

@@ -166,20 +166,92 @@ pub struct ShadowLight {
     pub projector: lucent_projector::Projector,
     /// Texels per side of the map.
     pub size: u32,
-    /// `lucent_light::SHADOW_FILTER_*`.
-    pub filter: u32,
-    /// Taps per side of PCF and PCSS.
-    pub kernel: u32,
-    /// `lucent_light::SHADOW_BIAS_*`.
-    pub scheme: u32,
-    /// The scheme's amount (world units or texels, see the scheme).
-    pub bias: f64,
-    /// PCSS: the area light's radius in world units.
-    pub light_radius: f64,
+    /// How the eye pass filters the map's depth comparisons.
+    pub filter: ShadowFilter,
+    /// How a receiver is kept from shadowing itself.
+    pub bias: ShadowBias,
     /// Off: the light's cone without the depth test.
     pub depth_test: bool,
-    /// VSM: how much of Chebyshev's bound is cut away as light bleeding, in [0, 1).
-    pub bleed_reduction: f64,
+}
+
+/// How the eye pass filters a shadow map's depth comparisons. Each filter
+/// carries the amounts only it reads, so a setting cannot name an amount
+/// its filter ignores.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum ShadowFilter {
+    /// One texel: hard, aliased edges.
+    Nearest,
+    /// The comparison sampler's 2x2 taps, bilinearly weighted.
+    Hardware,
+    /// Percentage-closer filtering over `taps` x `taps` texels (1 to
+    /// `lucent_light::SHADOW_MAX_KERNEL`; more is clamped).
+    Pcf {
+        /// Taps per side.
+        taps: u32,
+    },
+    /// Percentage-closer soft shadows: a blocker search, then a PCF up to
+    /// 7x7 sized by the penumbra of an area light of `light_radius`.
+    Pcss {
+        /// The area light's radius, world units.
+        light_radius: f64,
+    },
+    /// Variance shadow maps: the depth's first two moments, box-blurred,
+    /// bounded by Chebyshev's inequality.
+    Vsm {
+        /// The moments' blur radius in texels (0: only the bilinear fetch).
+        blur: u32,
+        /// The part of the bound cut away as light bleeding, in [0, 1).
+        bleed_reduction: f64,
+    },
+}
+
+/// How a receiver is kept from shadowing itself (shadow acne).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum ShadowBias {
+    /// The receiver's depth moved towards the light, world units.
+    Constant(f64),
+    /// The map drawn with the rasteriser's polygon offset, which the
+    /// shadow pass applies (the lookup adds nothing).
+    Slope {
+        /// Constant offset, in the depth format's smallest steps.
+        units: i32,
+        /// Factor on the depth slope.
+        slope_scale: f32,
+    },
+    /// The lookup point moved along the surface normal, texels.
+    NormalOffset(f64),
+    /// The receiver's plane depth at the texel, with a margin in world units.
+    Adaptive(f64),
+}
+
+impl ShadowFilter {
+    /// lucent-light's `(SHADOW_FILTER_*, taps per side)` for the models.
+    pub fn mode(&self) -> (u32, u32) {
+        use lucent_light::{SHADOW_FILTER_HARDWARE, SHADOW_FILTER_NONE, SHADOW_FILTER_PCF};
+        use lucent_light::{SHADOW_FILTER_PCSS, SHADOW_FILTER_VSM};
+        match *self {
+            ShadowFilter::Nearest => (SHADOW_FILTER_NONE, 1),
+            ShadowFilter::Hardware => (SHADOW_FILTER_HARDWARE, 1),
+            ShadowFilter::Pcf { taps } => (SHADOW_FILTER_PCF, taps),
+            // The search and the filter with up to 7x7 taps.
+            ShadowFilter::Pcss { .. } => (SHADOW_FILTER_PCSS, 7),
+            ShadowFilter::Vsm { .. } => (SHADOW_FILTER_VSM, 1),
+        }
+    }
+}
+
+impl ShadowBias {
+    /// lucent-light's `(SHADOW_BIAS_*, amount)` for the models: the slope
+    /// scheme's amount is 0, its offset is in the map.
+    pub fn scheme(&self) -> (u32, f64) {
+        use lucent_light::{SHADOW_BIAS_ADAPTIVE, SHADOW_BIAS_CONSTANT, SHADOW_BIAS_NORMAL_OFFSET, SHADOW_BIAS_SLOPE};
+        match *self {
+            ShadowBias::Constant(a) => (SHADOW_BIAS_CONSTANT, a),
+            ShadowBias::Slope { .. } => (SHADOW_BIAS_SLOPE, 0.0),
+            ShadowBias::NormalOffset(a) => (SHADOW_BIAS_NORMAL_OFFSET, a),
+            ShadowBias::Adaptive(a) => (SHADOW_BIAS_ADAPTIVE, a),
+        }
+    }
 }
 
 impl ShadowLight {
@@ -202,18 +274,23 @@ impl ShadowLight {
                 texel: f64::from(top - bottom) / size,
             },
         };
+        let ((filter, kernel), (scheme, bias)) = (self.filter.mode(), self.bias.scheme());
         lucent_light::ShadowLookup {
             eye_to_shadow,
             shadow_to_eye: eye_to_shadow.inverse(),
             lens,
             size: self.size.max(1),
-            filter: self.filter,
-            kernel: self.kernel,
-            scheme: self.scheme,
-            bias: self.bias,
-            light_radius: self.light_radius,
+            filter,
+            kernel,
+            scheme,
+            bias,
+            light_radius: if let ShadowFilter::Pcss { light_radius } = self.filter { light_radius } else { 0.0 },
             depth_test: self.depth_test,
-            bleed_reduction: self.bleed_reduction,
+            bleed_reduction: if let ShadowFilter::Vsm { bleed_reduction, .. } = self.filter {
+                bleed_reduction
+            } else {
+                0.0
+            },
         }
     }
 }

@@ -64,3 +64,46 @@ fn loader_error_messages() {
     }
     insta::assert_snapshot!(s);
 }
+
+/// What each typed shadow setting hands the models: lucent-light's filter
+/// code and taps, its bias scheme and amount, and the PCSS radius and VSM
+/// bleed reduction, which only their own filter carries (the others read
+/// none, so none is passed). Reviewed: PCSS keeps its 7x7 search and
+/// filter, the slope scheme's amount is 0 (its offset is in the map).
+#[test]
+fn shadow_settings_as_the_models_see_them() {
+    use lucent_scene::{ShadowBias, ShadowFilter, ShadowLight};
+    let projector = lucent_projector::Projector::perspective(
+        glam::Vec3::new(0.0, 4.0, 0.0),
+        glam::Vec3::ZERO,
+        glam::Vec3::Z,
+        1.0,
+        1.0,
+        0.5,
+        10.0,
+    )
+    .unwrap();
+    let filters = [
+        ShadowFilter::Nearest,
+        ShadowFilter::Hardware,
+        ShadowFilter::Pcf { taps: 5 },
+        ShadowFilter::Pcss { light_radius: 0.15 },
+        ShadowFilter::Vsm { blur: 2, bleed_reduction: 0.2 },
+    ];
+    let biases = [
+        ShadowBias::Constant(0.05),
+        ShadowBias::Slope { units: 10, slope_scale: 2.5 },
+        ShadowBias::NormalOffset(1.5),
+        ShadowBias::Adaptive(0.01),
+    ];
+    let eye = lucent_math::Frame::default();
+    let mut lines = Vec::new();
+    for (filter, bias) in filters.iter().zip(biases.iter().cycle()) {
+        let l = ShadowLight { projector, size: 512, filter: *filter, bias: *bias, depth_test: true }.lookup(&eye);
+        lines.push(format!(
+            "{filter:?} / {bias:?}: filter {} taps {} scheme {} amount {} radius {} bleed {}",
+            l.filter, l.kernel, l.scheme, l.bias, l.light_radius, l.bleed_reduction
+        ));
+    }
+    insta::assert_snapshot!(lines.join("\n"));
+}
