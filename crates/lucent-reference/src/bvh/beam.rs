@@ -19,7 +19,7 @@
 //! most of the tree; such rays are walked four at a time instead.
 
 use super::packet::{Packet, consider, lane_hit};
-use super::wide::{Node4, Stack, descend};
+use super::wide::{Node4, Stack};
 use super::{Hit, ROBUST, Triangle};
 use crate::Ray;
 use glam::Vec4;
@@ -68,11 +68,13 @@ impl Beam {
             return None;
         }
         let groups = rays.len().div_ceil(4);
-        // A partial last packet repeats the lead ray; its lanes are never active.
-        let packets = std::array::from_fn(|g| {
+        // A partial last packet repeats the lead ray; its lanes are never
+        // active. Places past the rays stay empty.
+        let mut packets = [Packet::EMPTY; GROUPS];
+        for (g, packet) in packets.iter_mut().enumerate().take(groups) {
             let lane = |k: usize| rays.get(4 * g + k).filter(|_| active >> (4 * g + k) & 1 == 1).unwrap_or(lead);
-            Packet::new(&[*lane(0), *lane(1), *lane(2), *lane(3)])
-        });
+            *packet = Packet::new(&[*lane(0), *lane(1), *lane(2), *lane(3)]);
+        }
         let pos = positive.bitmask();
         let pick = |axis: usize, when_positive: f32, when_negative: f32| {
             Vec4::splat(if pos >> axis & 1 == 1 { when_positive } else { when_negative })
@@ -112,6 +114,25 @@ impl Beam {
     }
 }
 
+impl Beam {
+    /// The lanes of `active` whose rays meet leaf `slot` of `n` within
+    /// their own ranges: the one-ray slab test, four lanes at a time. Where
+    /// leaves are small against the beam (dense meshes), most rays miss
+    /// most of the leaves the beam's interval meets.
+    #[inline]
+    fn leaf_lanes(&self, n: &Node4, slot: usize, ranges: &Ranges, active: u32) -> u32 {
+        let mut lanes = 0;
+        for g in 0..self.groups {
+            let open = active >> (4 * g) & 0xf;
+            if open != 0 {
+                let (t_min, t_far) = ranges.of(g);
+                lanes |= (self.packets[g].slab(n, slot, t_min, t_far) & open) << (4 * g);
+            }
+        }
+        lanes
+    }
+}
+
 /// What the walks keep of the rays' ranges: the smallest `t_min` (the
 /// beam's lower limit) and each ray's far limit, four to a vector, which
 /// for closest hits shrinks to the nearest hit found.
@@ -126,12 +147,14 @@ impl Ranges {
         let lane = |v: &[f32], k: usize, off: f32| if active >> k & 1 == 1 { v[k] } else { off };
         let lo = (0..t_min.len()).map(|k| lane(t_min, k, f32::INFINITY)).fold(f32::INFINITY, f32::min);
         let group = |v: &[f32], off: f32| -> [Vec4; GROUPS] {
-            std::array::from_fn(|g| {
-                Vec4::from_array(std::array::from_fn(|i| {
+            let mut out = [Vec4::splat(off); GROUPS];
+            for (g, o) in out.iter_mut().enumerate().take(v.len().div_ceil(4)) {
+                *o = Vec4::from_array(std::array::from_fn(|i| {
                     let k = 4 * g + i;
                     if k < v.len() { lane(v, k, off) } else { off }
-                }))
-            })
+                }));
+            }
+            out
         };
         Self { lo, t_min: group(t_min, f32::INFINITY), t_far: group(t_max, f32::NEG_INFINITY) }
     }
@@ -185,9 +208,10 @@ pub(super) fn occluded(
                 continue;
             }
             let first = n.child[slot] as usize;
+            let lanes = beam.leaf_lanes(n, slot, &ranges, active);
             for tri in &triangles[first..first + count] {
                 for g in 0..beam.groups {
-                    let open = active >> (4 * g) & 0xf;
+                    let open = (lanes & !hit) >> (4 * g) & 0xf;
                     if open == 0 {
                         continue;
                     }
@@ -224,21 +248,22 @@ pub(super) fn intersect(
 ) {
     let mut ranges = Ranges::new(t_min, t_max, active);
     let mut hi = ranges.hi(beam.groups, active);
-    // (child, count, entry distance); count 0 is a wide node.
-    let mut stack: Stack<(u32, u32, f32)> = Stack::new();
-    let mut current = (0u32, 0u32);
+    // (wide node, or a leaf's first triangle; triangle count, 0 for a
+    // node; entry distance; for a leaf, the lanes whose rays meet it).
+    let mut stack: Stack<(u32, u32, f32, u32)> = Stack::new();
+    let mut current = (0u32, 0u32, active);
     loop {
-        let (child, count) = current;
+        let (child, count, lanes) = current;
         if count > 0 {
             let first = child as usize;
             for (i, tri) in triangles[first..first + count as usize].iter().enumerate() {
                 let prim = (first + i) as u32;
                 for g in 0..beam.groups {
-                    let lanes = active >> (4 * g) & 0xf;
-                    if lanes == 0 {
+                    let open = lanes >> (4 * g) & 0xf;
+                    if open == 0 {
                         continue;
                     }
-                    let (edges, mut todo) = beam.packets[g].candidates(tri, lanes, ranges.of(g));
+                    let (edges, mut todo) = beam.packets[g].candidates(tri, open, ranges.of(g));
                     while todo != 0 {
                         let lane = todo.trailing_zeros() as usize;
                         todo &= todo - 1;
@@ -254,20 +279,44 @@ pub(super) fn intersect(
             hi = ranges.hi(beam.groups, active);
         } else {
             let n = &wide[child as usize];
-            let (near, mask) = beam.slab(n, ranges.lo, hi);
-            // As the one-ray walk: the nearest box next, the others pushed.
-            if let Some(next) = descend(n, near, mask, &mut stack) {
-                current = next;
+            let (near, mut mask) = beam.slab(n, ranges.lo, hi);
+            // As the one-ray walk: the boxes met, sorted farthest first, all
+            // but the nearest pushed, the nearest walked next; leaves only
+            // with the lanes that meet them, and none that no lane meets.
+            let mut hits = [(0f32, 0usize, 0u32); 4];
+            let mut k = 0;
+            while mask != 0 {
+                let slot = mask.trailing_zeros() as usize;
+                mask &= mask - 1;
+                let lanes = if n.count[slot] > 0 { beam.leaf_lanes(n, slot, &ranges, active) } else { active };
+                if lanes == 0 {
+                    continue;
+                }
+                let entry = (near[slot], slot, lanes);
+                let mut j = k;
+                while j > 0 && hits[j - 1].0 < entry.0 {
+                    hits[j] = hits[j - 1];
+                    j -= 1;
+                }
+                hits[j] = entry;
+                k += 1;
+            }
+            if k > 0 {
+                for &(t, slot, lanes) in &hits[..k - 1] {
+                    stack.push((n.child[slot], u32::from(n.count[slot]), t, lanes));
+                }
+                let (_, slot, lanes) = hits[k - 1];
+                current = (n.child[slot], u32::from(n.count[slot]), lanes);
                 continue;
             }
         }
         // Pop the next subtree that can still hold a closer hit for some ray.
         loop {
-            let Some((child, count, entry)) = stack.pop() else {
+            let Some((child, count, entry, lanes)) = stack.pop() else {
                 return;
             };
             if entry <= hi * ROBUST {
-                current = (child, count);
+                current = (child, count, lanes);
                 break;
             }
         }

@@ -24,6 +24,7 @@ use crate::Ray;
 use glam::Vec4;
 
 /// Four rays in structure-of-arrays form.
+#[derive(Clone, Copy)]
 pub(super) struct Packet {
     origin: [Vec4; 3],
     inv_dir: [Vec4; 3],
@@ -35,6 +36,10 @@ pub(super) struct Packet {
 }
 
 impl Packet {
+    /// A packet of nothing, to fill a beam's unused places.
+    pub(super) const EMPTY: Packet =
+        Packet { origin: [Vec4::ZERO; 3], inv_dir: [Vec4::ZERO; 3], shear: [Vec4::ZERO; 3], shared_k: None };
+
     pub(super) fn new(rays: &[Ray; 4]) -> Self {
         let lane = |f: &dyn Fn(&Ray) -> f32| Vec4::new(f(&rays[0]), f(&rays[1]), f(&rays[2]), f(&rays[3]));
         let k = rays[0].k.map(usize::from);
@@ -83,7 +88,7 @@ impl Packet {
 
     /// The lanes whose ray meets child `slot` of `n` within `(t_min, t_max)`.
     #[inline]
-    fn slab(&self, n: &Node4, slot: usize, t_min: Vec4, t_max: Vec4) -> u32 {
+    pub(super) fn slab(&self, n: &Node4, slot: usize, t_min: Vec4, t_max: Vec4) -> u32 {
         self.entry(n, slot, t_min, t_max).1
     }
 
