@@ -19,7 +19,7 @@
 //! most of the tree; such rays are walked four at a time instead.
 
 use super::packet::{Packet, consider, lane_hit};
-use super::wide::{Node4, Stack};
+use super::wide::{Node4, Stack, WIDTH, insert_farthest_first};
 use super::{Hit, ROBUST, Triangle};
 use crate::Ray;
 use glam::Vec4;
@@ -283,7 +283,7 @@ pub(super) fn intersect(
             // As the one-ray walk: the boxes met, sorted farthest first, all
             // but the nearest pushed, the nearest walked next; leaves only
             // with the lanes that meet them, and none that no lane meets.
-            let mut hits = [(0f32, 0usize, 0u32); 4];
+            let mut hits = [(0f32, (0usize, 0u32)); WIDTH];
             let mut k = 0;
             while mask != 0 {
                 let slot = mask.trailing_zeros() as usize;
@@ -292,20 +292,13 @@ pub(super) fn intersect(
                 if lanes == 0 {
                     continue;
                 }
-                let entry = (near[slot], slot, lanes);
-                let mut j = k;
-                while j > 0 && hits[j - 1].0 < entry.0 {
-                    hits[j] = hits[j - 1];
-                    j -= 1;
-                }
-                hits[j] = entry;
-                k += 1;
+                k = insert_farthest_first(&mut hits, k, (near[slot], (slot, lanes)));
             }
             if k > 0 {
-                for &(t, slot, lanes) in &hits[..k - 1] {
+                for &(t, (slot, lanes)) in &hits[..k - 1] {
                     stack.push((n.child[slot], u32::from(n.count[slot]), t, lanes));
                 }
-                let (_, slot, lanes) = hits[k - 1];
+                let (_, (slot, lanes)) = hits[k - 1];
                 current = (n.child[slot], u32::from(n.count[slot]), lanes);
                 continue;
             }

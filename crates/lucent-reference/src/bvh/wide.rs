@@ -236,14 +236,7 @@ pub(super) fn descend(n: &Node4, near: Vec4, mut mask: u32, stack: &mut Stack<(u
     while mask != 0 {
         let slot = mask.trailing_zeros() as usize;
         mask &= mask - 1;
-        let entry = (near[slot], slot);
-        let mut j = k;
-        while j > 0 && hits[j - 1].0 < entry.0 {
-            hits[j] = hits[j - 1];
-            j -= 1;
-        }
-        hits[j] = entry;
-        k += 1;
+        k = insert_farthest_first(&mut hits, k, (near[slot], slot));
     }
     if k == 0 {
         return None;
@@ -253,6 +246,20 @@ pub(super) fn descend(n: &Node4, near: Vec4, mut mask: u32, stack: &mut Stack<(u
     }
     let slot = hits[k - 1].1;
     Some((n.child[slot], u32::from(n.count[slot])))
+}
+
+/// Inserts `entry` (entry distance first) among the first `k` of `hits`,
+/// kept sorted farthest first, and returns the new count: an insertion
+/// sort of at most four boxes.
+#[inline]
+pub(super) fn insert_farthest_first<T: Copy>(hits: &mut [(f32, T); WIDTH], k: usize, entry: (f32, T)) -> usize {
+    let mut j = k;
+    while j > 0 && hits[j - 1].0 < entry.0 {
+        hits[j] = hits[j - 1];
+        j -= 1;
+    }
+    hits[j] = entry;
+    k + 1
 }
 
 /// Whether anything lies in `(t_min, t_max)`; see [`super::Bvh::occluded`].
