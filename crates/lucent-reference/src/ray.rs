@@ -54,6 +54,16 @@ impl Ray {
         Self { origin, dir, inv_dir: inv, k, shear, valid }
     }
 
+    /// This ray moved to start at `origin`: what `Ray::new(origin, dir)`
+    /// gives for this ray's `dir`, without its divisions again (a
+    /// directional light's shadow rays share one direction). `self` must
+    /// have a finite origin, so that its validity is its direction's.
+    #[inline(always)]
+    pub(crate) fn moved_to(&self, origin: Vec3) -> Ray {
+        let valid = self.valid && origin.is_finite();
+        Ray { origin, shear: if valid { self.shear } else { Vec3::ZERO }, valid, ..*self }
+    }
+
     /// Where the ray starts.
     pub fn origin(&self) -> Vec3 {
         self.origin

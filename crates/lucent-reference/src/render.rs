@@ -616,10 +616,12 @@ struct ShadowTarget {
     position: glam::DVec4,
     /// A point light's position, `position.xyz / w`.
     point: DVec3,
-    /// A directional light's unit direction, where no component of its
-    /// vector is zero (a zero's sign in `xyz - p * 0` would depend on the
-    /// point, and with it the sign the ray's inverse direction takes).
-    direction: Option<DVec3>,
+    /// A directional light's shadow ray from the origin, where no
+    /// component of its vector is zero (a zero's sign in `xyz - p * 0`
+    /// would depend on the point, and with it the sign the ray's inverse
+    /// direction takes): every shadow ray to it is this ray moved, so its
+    /// normalisation and divisions are done once.
+    parallel: Option<Ray>,
 }
 
 impl ShadowTarget {
@@ -627,8 +629,8 @@ impl ShadowTarget {
         let (position, w) = (light.position, light.position.w);
         let xyz = position.truncate();
         let point = if w == 0.0 { DVec3::ZERO } else { xyz / w };
-        let direction = (w == 0.0 && xyz.cmpne(DVec3::ZERO).all()).then(|| safe_normalize(xyz));
-        Self { position, point, direction }
+        let parallel = (w == 0.0 && xyz.cmpne(DVec3::ZERO).all()).then(|| ray(DVec3::ZERO, safe_normalize(xyz)));
+        Self { position, point, parallel }
     }
 
     /// The shadow ray from `sp` and its length, or `None` where the light
@@ -641,8 +643,11 @@ impl ShadowTarget {
             return None;
         }
         let origin = sp.origin(true);
+        if let Some(parallel) = &self.parallel {
+            return Some((parallel.moved_to(origin.as_vec3()), f32::INFINITY));
+        }
         let (dir, t_max) = if w == 0.0 {
-            (self.direction.unwrap_or_else(|| safe_normalize(to_light)), f64::INFINITY)
+            (safe_normalize(to_light), f64::INFINITY)
         } else {
             let v = self.point - origin;
             let d = v.length();
