@@ -16,8 +16,7 @@ pub fn classic(normal: DVec3, position: DVec3, material: &Material, lights: &Lig
     let n = safe_normalize(normal);
     let v = safe_normalize(-position);
     let mut out = material.params.truncate() * lights.ambient();
-    for light in lights.items() {
-        let l = light.to_light(position);
+    for (light, l) in lights.towards(position) {
         out += light.color * (material.color * lambert(n, l) + material.specular * phong(n, l, v, material.exponent));
     }
     out

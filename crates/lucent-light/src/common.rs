@@ -54,6 +54,9 @@ pub struct Lights {
     /// `uColor * (diffuse + 0.2)`.
     ambient: DVec3,
     items: Vec<Light>,
+    /// Each directional light's unit direction (`to_light` from any
+    /// finite point), worked out once: every shaded point needs it.
+    directions: [Option<DVec3>; MAX_LIGHTS],
     /// Eye to world rotation, for models that look up an environment map
     /// stored in world directions (the mirror, glass): the lecture's "frame
     /// changes may be needed". The identity unless a scene sets it.
@@ -108,14 +111,36 @@ impl Lights {
             check_finite("light position", l.position)?;
             check_finite("light colour", l.color.extend(0.0))?;
         }
+        let mut directions = [None; MAX_LIGHTS];
+        for (d, l) in directions.iter_mut().zip(&items) {
+            let xyz = l.position.truncate();
+            // `xyz - p * 0` is `xyz` for every finite `p` only where no
+            // component is zero (else the zero's sign depends on `p`).
+            if l.position.w == 0.0 && xyz.cmpne(DVec3::ZERO).all() {
+                *d = Some(safe_normalize(xyz));
+            }
+        }
         Ok(Self {
             ambient,
             items,
+            directions,
             environment: DMat3::IDENTITY,
             eye_world: DVec3::ZERO,
             proxy: None,
             projector: None,
             shadow: None,
+        })
+    }
+
+    /// Each light with its unit direction from `position`
+    /// ([`Light::to_light`], the same bits): a directional light's is
+    /// worked out once, when the lights are made.
+    #[inline]
+    pub fn towards(&self, position: DVec3) -> impl Iterator<Item = (&Light, DVec3)> {
+        let finite = position.is_finite();
+        self.items.iter().zip(&self.directions).map(move |(l, d)| match d {
+            Some(d) if finite => (l, *d),
+            _ => (l, l.to_light(position)),
         })
     }
 

@@ -18,8 +18,8 @@ pub fn lambert(n: DVec3, l: DVec3) -> f64 {
 pub fn diffuse(normal: DVec3, position: DVec3, material: &Material, lights: &Lights) -> DVec3 {
     let n = safe_normalize(normal);
     let mut light = lights.ambient();
-    for l in lights.items() {
-        light += l.color * lambert(n, l.to_light(position));
+    for (l, to_light) in lights.towards(position) {
+        light += l.color * lambert(n, to_light);
     }
     material.color * light
 }

@@ -64,8 +64,7 @@ pub fn thin_film_surface_with(
     let film = film(n.dot(v).max(0.0));
     let mut diffuse = lights.ambient();
     let mut reflected = material.specular;
-    for light in lights.items() {
-        let l = light.to_light(position);
+    for (light, l) in lights.towards(position) {
         diffuse += light.color * lambert(n, l);
         reflected += light.color * phong(n, l, v, material.exponent);
     }

@@ -64,8 +64,7 @@ pub fn kajiya_kay(normal: DVec3, tangent: DVec3, position: DVec3, material: &Mat
     let v = safe_normalize(-position);
     let mut diffuse = lights.ambient();
     let mut specular = DVec3::ZERO;
-    for light in lights.items() {
-        let l = light.to_light(position);
+    for (light, l) in lights.towards(position) {
         let k = kajiya_kay_terms(t.dot(l), t.dot(v), material.exponent) * self_shadow(n, l);
         diffuse += light.color * k.x;
         specular += light.color * k.y;
@@ -102,8 +101,7 @@ pub fn aniso_lut(
     let v = safe_normalize(-position);
     let mut diffuse = lights.ambient();
     let mut specular = DVec3::ZERO;
-    for light in lights.items() {
-        let l = light.to_light(position);
+    for (light, l) in lights.towards(position) {
         let k = lut.sample(aniso_lut_uv(t.dot(l), t.dot(v))).truncate().truncate() * self_shadow(n, l);
         diffuse += light.color * k.x;
         specular += light.color * k.y;

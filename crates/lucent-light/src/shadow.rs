@@ -481,8 +481,8 @@ pub fn shadowed(
     }
     let n = safe_normalize(normal);
     let mut light = lights.ambient();
-    for (i, l) in lights.items().iter().enumerate() {
-        let mut c = l.color * lambert(n, l.to_light(position));
+    for (i, (l, to_light)) in lights.towards(position).enumerate() {
+        let mut c = l.color * lambert(n, to_light);
         if i == 0 {
             c *= spot_factor(position, lights, slide) * visibility;
         }

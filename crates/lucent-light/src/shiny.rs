@@ -30,8 +30,7 @@ pub fn shiny(normal: DVec3, position: DVec3, material: &Material, lights: &Light
     let v = safe_normalize(-position);
     let mut diffuse = lights.ambient();
     let mut specular = DVec3::ZERO;
-    for light in lights.items() {
-        let l = light.to_light(position);
+    for (light, l) in lights.towards(position) {
         diffuse += light.color * lambert(n, l);
         specular += light.color * phong(n, l, v, material.exponent);
     }

@@ -33,8 +33,7 @@ pub fn textured(
     let texel = material.color * albedo.sample_grad(uv, uv_grad.xy(), uv_grad.zw()).truncate();
     let mut diffuse = lights.ambient();
     let mut specular = DVec3::ZERO;
-    for light in lights.items() {
-        let l = light.to_light(position);
+    for (light, l) in lights.towards(position) {
         diffuse += light.color * lambert(n, l);
         specular += light.color * phong(n, l, v, material.exponent) * material.specular;
     }

@@ -1,7 +1,7 @@
 //! The CPU references: the lecture's shaders exactly, their extensions, and
 //! finite output at every degenerate input.
 
-use lucent_light::glam::DVec3;
+use lucent_light::glam::{DVec3, DVec4};
 use lucent_light::{
     Light, LightError, Lights, MAX_LIGHTS, Material, Model, ModelTextures, SurfacePoint, diffuse, phong,
     safe_normalize, safe_pow, shiny,
@@ -186,4 +186,38 @@ fn reference_values() {
         writeln!(s, "n={n:.2} p={p:.2}\n  diffuse={d:.9}\n  shiny  ={sh:.9}").unwrap();
     }
     insta::assert_snapshot!(s);
+}
+
+/// `Lights::towards` gives each light's `Light::to_light`, bit for bit,
+/// though a directional light's direction is worked out once: for points
+/// anywhere (negative zeros, huge, NaN and infinite ones included) and for
+/// directional lights with and without a zero component, whose sign in
+/// `xyz - p * 0` depends on the point.
+#[test]
+fn lights_towards_a_point_are_to_light_bit_for_bit() {
+    let lights = Lights::new(
+        DVec3::ZERO,
+        vec![
+            Light { position: DVec4::new(1.0, 2.0, -3.0, 0.0), color: DVec3::ONE },
+            Light { position: DVec4::new(0.0, 1.0, -1.0, 0.0), color: DVec3::ONE },
+            Light { position: DVec4::new(-0.0, 0.0, 2.0, 0.0), color: DVec3::ONE },
+            Light::point(DVec3::new(1.0, 2.0, 3.0), DVec3::ONE),
+            Light { position: DVec4::new(2.0, 4.0, 6.0, 2.0), color: DVec3::ONE },
+        ],
+    )
+    .unwrap();
+    let points = [
+        DVec3::ZERO,
+        DVec3::new(-0.0, 1.0, -0.0),
+        DVec3::new(0.3, -2.0, 5.0),
+        DVec3::splat(1e300),
+        DVec3::new(f64::NAN, 0.0, 1.0),
+        DVec3::new(0.0, f64::INFINITY, 1.0),
+    ];
+    let bits = |v: DVec3| v.to_array().map(f64::to_bits);
+    for p in points {
+        let towards: Vec<_> = lights.towards(p).map(|(_, d)| bits(d)).collect();
+        let each: Vec<_> = lights.items().iter().map(|l| bits(l.to_light(p))).collect();
+        assert_eq!(towards, each, "at {p}");
+    }
 }
