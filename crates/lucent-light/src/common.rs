@@ -28,6 +28,15 @@ pub struct Light {
 }
 
 impl Light {
+    /// A directional light's unit direction where it is
+    /// [`Light::to_light`] of every finite point, bit for bit: `xyz - p * 0`
+    /// is `xyz` only where no component is zero (else the zero's sign
+    /// depends on `p`). `None` for a point light and for such a direction.
+    pub fn fixed_direction(&self) -> Option<DVec3> {
+        let xyz = self.position.truncate();
+        (self.position.w == 0.0 && xyz.cmpne(DVec3::ZERO).all()).then(|| safe_normalize(xyz))
+    }
+
     /// A point light at `position` (eye space).
     pub fn point(position: DVec3, color: DVec3) -> Self {
         Self { position: position.extend(1.0), color }
@@ -113,12 +122,7 @@ impl Lights {
         }
         let mut directions = [None; MAX_LIGHTS];
         for (d, l) in directions.iter_mut().zip(&items) {
-            let xyz = l.position.truncate();
-            // `xyz - p * 0` is `xyz` for every finite `p` only where no
-            // component is zero (else the zero's sign depends on `p`).
-            if l.position.w == 0.0 && xyz.cmpne(DVec3::ZERO).all() {
-                *d = Some(safe_normalize(xyz));
-            }
+            *d = l.fixed_direction();
         }
         Ok(Self {
             ambient,

@@ -616,11 +616,10 @@ struct ShadowTarget {
     position: glam::DVec4,
     /// A point light's position, `position.xyz / w`.
     point: DVec3,
-    /// A directional light's shadow ray from the origin, where no
-    /// component of its vector is zero (a zero's sign in `xyz - p * 0`
-    /// would depend on the point, and with it the sign the ray's inverse
-    /// direction takes): every shadow ray to it is this ray moved, so its
-    /// normalisation and divisions are done once.
+    /// A directional light's shadow ray from the origin, where its
+    /// direction is the same from every point (`Light::fixed_direction`):
+    /// every shadow ray to it is this ray moved, so its normalisation and
+    /// divisions are done once.
     parallel: Option<Ray>,
 }
 
@@ -629,7 +628,7 @@ impl ShadowTarget {
         let (position, w) = (light.position, light.position.w);
         let xyz = position.truncate();
         let point = if w == 0.0 { DVec3::ZERO } else { xyz / w };
-        let parallel = (w == 0.0 && xyz.cmpne(DVec3::ZERO).all()).then(|| ray(DVec3::ZERO, safe_normalize(xyz)));
+        let parallel = light.fixed_direction().map(|d| ray(DVec3::ZERO, d));
         Self { position, point, parallel }
     }
 
