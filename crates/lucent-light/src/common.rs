@@ -49,6 +49,7 @@ impl Light {
 
     /// Unit vector from the surface point `p` towards the light, or zero if
     /// the light sits on the point.
+    #[inline]
     pub fn to_light(&self, p: DVec3) -> DVec3 {
         safe_normalize(self.position.truncate() - p * self.position.w)
     }
@@ -150,6 +151,7 @@ impl Lights {
 
     /// The ambient light colour (finite: [`Lights::new`] and
     /// [`Lights::set_ambient`] check it).
+    #[inline]
     pub fn ambient(&self) -> DVec3 {
         self.ambient
     }
@@ -279,6 +281,7 @@ fn check_finite(what: &'static str, v: DVec4) -> Result<(), LightError> {
 /// hardware). An interpolated normal can be zero where opposite vertex normals
 /// meet, and the light vector is zero when the light sits on the surface; both
 /// then contribute no light instead of a NaN pixel.
+#[inline]
 pub fn safe_normalize(v: DVec3) -> DVec3 {
     let len2 = v.length_squared();
     if len2 > NORMALIZE_EPSILON { v / len2.sqrt() } else { DVec3::ZERO }

@@ -5,6 +5,7 @@ use glam::DVec3;
 
 /// `max(0, n . l)`: the fraction of a light's photons that a patch facing
 /// `n` intercepts from direction `l` (both unit, or zero).
+#[inline]
 pub fn lambert(n: DVec3, l: DVec3) -> f64 {
     n.dot(l).max(0.0)
 }
@@ -15,6 +16,7 @@ pub fn lambert(n: DVec3, l: DVec3) -> f64 {
 /// With one white light and no ambient this is the lecture's shader exactly.
 /// The view vector is not used: a diffuse surface looks the same from
 /// everywhere.
+#[inline]
 pub fn diffuse(normal: DVec3, position: DVec3, material: &Material, lights: &Lights) -> DVec3 {
     let n = safe_normalize(normal);
     let mut light = lights.ambient();

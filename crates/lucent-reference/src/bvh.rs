@@ -266,20 +266,21 @@ impl Bvh {
         rays: &'r [Ray],
         t_min: &'r [f32],
         t_max: &'r [f32],
-        mut walk: impl FnMut(&Option<beam::Beam>, std::ops::Range<usize>, (&'r [Ray], &'r [f32], &'r [f32]), u32),
+        mut walk: impl FnMut(Option<&beam::Beam>, std::ops::Range<usize>, (&'r [Ray], &'r [f32], &'r [f32]), u32),
     ) {
         let n = rays.len();
         assert!(t_min.len() == n && t_max.len() == n, "one range per ray");
         if self.triangles.is_empty() {
             return;
         }
+        let mut beam = beam::Beam::EMPTY;
         for start in (0..n).step_by(beam::LANES) {
             let at = start..n.min(start + beam::LANES);
             let run = (&rays[at.clone()], &t_min[at.clone()], &t_max[at.clone()]);
             let active = valid_lanes(run.0);
             if active != 0 {
-                // Passed by reference: moving the beam would copy it.
-                walk(&beam::Beam::new(run.0, active), at, run, active);
+                let coherent = beam.fill(run.0, active);
+                walk(coherent.then_some(&beam), at, run, active);
             }
         }
     }
@@ -535,7 +536,7 @@ fn intersect_triangle(ray: &Ray, tri: &Triangle, t_min: f64, t_max: f64) -> Opti
 /// `edges` (computed here, or four rays at a time by the packet walk with
 /// the same operations): the exact recomputation where one is zero, the
 /// inside test, and the distance and barycentrics in f64.
-#[inline]
+#[inline(always)]
 fn finish_triangle(ray: &Ray, tri: &Triangle, edges: [f32; 3], t_min: f64, t_max: f64) -> Option<Crossing> {
     let [kx, ky, kz] = ray.k.map(usize::from);
     let a = tri[0] - ray.origin;

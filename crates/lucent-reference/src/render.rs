@@ -634,7 +634,7 @@ impl ShadowTarget {
 
     /// The shadow ray from `sp` and its length, or `None` where the light
     /// is below the surface's plane.
-    #[inline]
+    #[inline(always)]
     fn ray_from(&self, sp: &SurfacePoint) -> Option<(Ray, f32)> {
         let w = self.position.w;
         let to_light = self.position.truncate() - sp.p * w;

@@ -48,9 +48,22 @@ pub(super) struct Beam {
 }
 
 impl Beam {
-    /// The beam of `rays` (at most [`LANES`]), whose lanes in `active` are
-    /// valid rays; `None` where their directions differ in sign on an axis.
-    pub(super) fn new(rays: &[Ray], active: u32) -> Option<Self> {
+    /// A beam of nothing, to be [`Beam::fill`]ed.
+    pub(super) const EMPTY: Beam = Beam {
+        packets: [Packet::EMPTY; GROUPS],
+        groups: 0,
+        near: [0; 3],
+        origin_for_near: [Vec4::ZERO; 3],
+        origin_for_far: [Vec4::ZERO; 3],
+        inv_lo: [Vec4::ZERO; 3],
+        inv_hi: [Vec4::ZERO; 3],
+    };
+
+    /// Makes this the beam of `rays` (at most [`LANES`]), whose lanes in
+    /// `active` are valid rays; false, and unusable, where their directions
+    /// differ in sign on an axis. Filled in place: a beam is over a
+    /// kilobyte, and returning one copied it for every walk.
+    pub(super) fn fill(&mut self, rays: &[Ray], active: u32) -> bool {
         debug_assert!(!rays.is_empty() && rays.len() <= LANES && active != 0);
         let lead = &rays[active.trailing_zeros() as usize];
         let (mut o_lo, mut o_hi) = (lead.origin, lead.origin);
@@ -65,13 +78,12 @@ impl Beam {
         let positive = i_lo.cmpgt(glam::Vec3::ZERO);
         let negative = i_hi.cmplt(glam::Vec3::ZERO);
         if (positive | negative).bitmask() != 0b111 {
-            return None;
+            return false;
         }
-        let groups = rays.len().div_ceil(4);
+        self.groups = rays.len().div_ceil(4);
         // A partial last packet repeats the lead ray; its lanes are never
-        // active. Places past the rays stay empty.
-        let mut packets = [Packet::EMPTY; GROUPS];
-        for (g, packet) in packets.iter_mut().enumerate().take(groups) {
+        // active. Packets past the rays are not read.
+        for (g, packet) in self.packets.iter_mut().enumerate().take(self.groups) {
             let lane = |k: usize| rays.get(4 * g + k).filter(|_| active >> (4 * g + k) & 1 == 1).unwrap_or(lead);
             *packet = Packet::new(&[*lane(0), *lane(1), *lane(2), *lane(3)]);
         }
@@ -79,15 +91,12 @@ impl Beam {
         let pick = |axis: usize, when_positive: f32, when_negative: f32| {
             Vec4::splat(if pos >> axis & 1 == 1 { when_positive } else { when_negative })
         };
-        Some(Self {
-            packets,
-            groups,
-            near: [0, 1, 2].map(|axis| usize::from(pos >> axis & 1 == 0)),
-            origin_for_near: [0, 1, 2].map(|a| pick(a, o_hi[a], o_lo[a])),
-            origin_for_far: [0, 1, 2].map(|a| pick(a, o_lo[a], o_hi[a])),
-            inv_lo: [0, 1, 2].map(|a| Vec4::splat(i_lo[a])),
-            inv_hi: [0, 1, 2].map(|a| Vec4::splat(i_hi[a])),
-        })
+        self.near = [0, 1, 2].map(|axis| usize::from(pos >> axis & 1 == 0));
+        self.origin_for_near = [0, 1, 2].map(|a| pick(a, o_hi[a], o_lo[a]));
+        self.origin_for_far = [0, 1, 2].map(|a| pick(a, o_lo[a], o_hi[a]));
+        self.inv_lo = [0, 1, 2].map(|a| Vec4::splat(i_lo[a]));
+        self.inv_hi = [0, 1, 2].map(|a| Vec4::splat(i_hi[a]));
+        true
     }
 
     /// The smallest entry distance any ray can have into each of `n`'s
