@@ -66,26 +66,28 @@ impl Beam {
     pub(super) fn fill(&mut self, rays: &[Ray], active: u32) -> bool {
         debug_assert!(!rays.is_empty() && rays.len() <= LANES && active != 0);
         let lead = &rays[active.trailing_zeros() as usize];
-        let (mut o_lo, mut o_hi) = (lead.origin, lead.origin);
-        let (mut i_lo, mut i_hi) = (lead.inv_dir, lead.inv_dir);
-        for (k, r) in rays.iter().enumerate() {
-            if active >> k & 1 == 1 {
-                (o_lo, o_hi) = (o_lo.min(r.origin), o_hi.max(r.origin));
-                (i_lo, i_hi) = (i_lo.min(r.inv_dir), i_hi.max(r.inv_dir));
-            }
+        self.groups = rays.len().div_ceil(4);
+        // A partial last packet repeats the lead ray, and so does every
+        // lane not in `active`; those lanes are never walked, and their
+        // values bound nothing the active rays do not. Packets past the
+        // rays are not read.
+        for (g, packet) in self.packets.iter_mut().enumerate().take(self.groups) {
+            let lane = |k: usize| rays.get(4 * g + k).filter(|_| active >> (4 * g + k) & 1 == 1).unwrap_or(lead);
+            *packet = Packet::of([lane(0), lane(1), lane(2), lane(3)]);
         }
+        // The interval: lane-wise over the packets, then across the lanes.
+        let mut bounds = [[Vec4::INFINITY; 3], [Vec4::NEG_INFINITY; 3], [Vec4::INFINITY; 3], [Vec4::NEG_INFINITY; 3]];
+        for packet in &self.packets[..self.groups] {
+            packet.widen(&mut bounds);
+        }
+        let across = |v: &[Vec4; 3], f: fn(Vec4) -> f32| glam::Vec3::new(f(v[0]), f(v[1]), f(v[2]));
+        let (o_lo, o_hi) = (across(&bounds[0], Vec4::min_element), across(&bounds[1], Vec4::max_element));
+        let (i_lo, i_hi) = (across(&bounds[2], Vec4::min_element), across(&bounds[3], Vec4::max_element));
         // The inverse direction is never zero (see `Ray::inv_dir`).
         let positive = i_lo.cmpgt(glam::Vec3::ZERO);
         let negative = i_hi.cmplt(glam::Vec3::ZERO);
         if (positive | negative).bitmask() != 0b111 {
             return false;
-        }
-        self.groups = rays.len().div_ceil(4);
-        // A partial last packet repeats the lead ray; its lanes are never
-        // active. Packets past the rays are not read.
-        for (g, packet) in self.packets.iter_mut().enumerate().take(self.groups) {
-            let lane = |k: usize| rays.get(4 * g + k).filter(|_| active >> (4 * g + k) & 1 == 1).unwrap_or(lead);
-            *packet = Packet::new(&[*lane(0), *lane(1), *lane(2), *lane(3)]);
         }
         let pos = positive.bitmask();
         let pick = |axis: usize, when_positive: f32, when_negative: f32| {

@@ -41,13 +41,40 @@ impl Packet {
         Packet { origin: [Vec4::ZERO; 3], inv_dir: [Vec4::ZERO; 3], shear: [Vec4::ZERO; 3], shared_k: None };
 
     pub(super) fn new(rays: &[Ray; 4]) -> Self {
-        let lane = |f: &dyn Fn(&Ray) -> f32| Vec4::new(f(&rays[0]), f(&rays[1]), f(&rays[2]), f(&rays[3]));
+        Self::of(rays.each_ref())
+    }
+
+    /// The packet of four rays held elsewhere (a beam's lanes), without
+    /// copying them together first.
+    #[inline]
+    pub(super) fn of(rays: [&Ray; 4]) -> Self {
+        // The four rays' vectors as a matrix's columns: its transpose's
+        // rows are the lanes (shuffles, not twelve inserts a field).
+        let lanes = |f: fn(&Ray) -> glam::Vec3| {
+            let column = |k: usize| f(rays[k]).extend(0.0);
+            let m = glam::Mat4::from_cols(column(0), column(1), column(2), column(3)).transpose();
+            [m.x_axis, m.y_axis, m.z_axis]
+        };
         let k = rays[0].k.map(usize::from);
         Self {
-            origin: [lane(&|r| r.origin.x), lane(&|r| r.origin.y), lane(&|r| r.origin.z)],
-            inv_dir: [lane(&|r| r.inv_dir.x), lane(&|r| r.inv_dir.y), lane(&|r| r.inv_dir.z)],
-            shear: [lane(&|r| r.shear.x), lane(&|r| r.shear.y), lane(&|r| r.shear.z)],
+            origin: lanes(|r| r.origin),
+            inv_dir: lanes(|r| r.inv_dir),
+            shear: lanes(|r| r.shear),
             shared_k: rays.iter().all(|r| r.k == rays[0].k).then_some(k),
+        }
+    }
+
+    /// Per axis, the smallest and largest origin and inverse direction of
+    /// the four lanes, lane-wise against `bounds` (a beam's interval, four
+    /// packets at a time).
+    #[inline]
+    pub(super) fn widen(&self, bounds: &mut [[Vec4; 3]; 4]) {
+        let [o_lo, o_hi, i_lo, i_hi] = bounds;
+        for axis in 0..3 {
+            o_lo[axis] = o_lo[axis].min(self.origin[axis]);
+            o_hi[axis] = o_hi[axis].max(self.origin[axis]);
+            i_lo[axis] = i_lo[axis].min(self.inv_dir[axis]);
+            i_hi[axis] = i_hi[axis].max(self.inv_dir[axis]);
         }
     }
 
