@@ -155,19 +155,15 @@ struct Ranges {
 
 impl Ranges {
     fn new(t_min: &[f32], t_max: &[f32], active: u32) -> Self {
-        let lane = |v: &[f32], k: usize, off: f32| if active >> k & 1 == 1 { v[k] } else { off };
-        let lo = (0..t_min.len()).map(|k| lane(t_min, k, f32::INFINITY)).fold(f32::INFINITY, f32::min);
-        let group = |v: &[f32], off: f32| -> [Vec4; GROUPS] {
-            let mut out = [Vec4::splat(off); GROUPS];
-            for (g, o) in out.iter_mut().enumerate().take(v.len().div_ceil(4)) {
-                *o = Vec4::from_array(std::array::from_fn(|i| {
-                    let k = 4 * g + i;
-                    if k < v.len() { lane(v, k, off) } else { off }
-                }));
+        // Lanes past the rays, or not in `active`, get an empty range.
+        let (mut near, mut far) = ([f32::INFINITY; LANES], [f32::NEG_INFINITY; LANES]);
+        for k in 0..t_min.len() {
+            if active >> k & 1 == 1 {
+                (near[k], far[k]) = (t_min[k], t_max[k]);
             }
-            out
-        };
-        Self { lo, t_min: group(t_min, f32::INFINITY), t_far: group(t_max, f32::NEG_INFINITY) }
+        }
+        let group = |v: &[f32; LANES]| -> [Vec4; GROUPS] { std::array::from_fn(|g| Vec4::from_slice(&v[4 * g..])) };
+        Self { lo: near.iter().copied().fold(f32::INFINITY, f32::min), t_min: group(&near), t_far: group(&far) }
     }
 
     /// The largest `t_far` of the lanes in `active`.
