@@ -31,6 +31,7 @@ mod fresnel;
 mod headless;
 mod hlslanis;
 mod hwshadowmap;
+mod hwshadowmap_scene;
 pub mod knobs;
 mod lit;
 mod material;
@@ -38,6 +39,7 @@ mod normal_map;
 mod pbuffer;
 mod projector;
 mod reflection;
+mod reflection_room;
 mod reflection_truth;
 mod separate_specular;
 mod shadow_truth;
@@ -67,7 +69,8 @@ pub use film_truth::{FILM_QUALITY, FILM_VIEW_COSINES, film_error};
 pub use fresnel::Fresnel;
 pub use headless::{flip_of, frame_ops, render_float, render_frames, render_image, render_once};
 pub use hlslanis::HlslAnis;
-pub use hwshadowmap::{FIXED_FAR, FIXED_NEAR, HwShadowMap, SHADOW_TARGET};
+pub use hwshadowmap::HwShadowMap;
+pub use hwshadowmap_scene::{FIXED_FAR, FIXED_NEAR, SHADOW_TARGET};
 pub use knobs::{KnobKind, KnobSpec, KnobValue, Knobs};
 pub use lit::{LitDemo, LitRecipe};
 pub use lucent_eval::FrameTimes;
@@ -78,7 +81,8 @@ pub use material::{ChartEntry, MaterialChart};
 pub use normal_map::NormalMap;
 pub use pbuffer::PbufferToTexture;
 pub use projector::ProjectorDemo;
-pub use reflection::{MIRROR_RADIUS, Reflection, WALL_COLORS};
+pub use reflection::Reflection;
+pub use reflection_room::{MIRROR_RADIUS, ROOM, WALL_COLORS};
 pub use reflection_truth::{
     REFLECTION_FRAMES, REFLECTION_QUALITY, masked_flip, reflection_camera, reflection_error, reflection_frame_errors,
     reflection_quality_cost, reflection_quality_errors, sphere_mask, traced_reflection, traced_reflection_at,
