@@ -51,8 +51,8 @@ fn median(v: &mut [f64]) -> f64 {
 /// Rounds of the interleaved comparisons.
 const ROUNDS: usize = 5;
 
-fn in_pool<T: Send>(threads: usize, f: impl FnOnce() -> T + Send) -> T {
-    rayon::ThreadPoolBuilder::new().num_threads(threads).build().expect("a thread pool").install(f)
+fn pool(threads: usize) -> rayon::ThreadPool {
+    rayon::ThreadPoolBuilder::new().num_threads(threads).build().expect("a thread pool")
 }
 
 fn main() {
@@ -67,10 +67,13 @@ fn main() {
     let settings = RenderSettings { samples_per_pixel: 32, ..RenderSettings::new(256, 256) };
     let mut rates = [Vec::new(), Vec::new()];
     let mut rays = 0;
+    // The pools are made once, outside the timings: starting threads is
+    // not rendering.
+    let pools = [1, 2].map(pool);
     for _ in 0..ROUNDS {
-        for (k, threads) in [1, 2].into_iter().enumerate() {
+        for (k, pool) in pools.iter().enumerate() {
             let t = Instant::now();
-            let image = in_pool(threads, || prepared.render(&settings, &env).expect("valid settings"));
+            let image = pool.install(|| prepared.render(&settings, &env).expect("valid settings"));
             let seconds = t.elapsed().as_secs_f64();
             rays = image.stats.primary + image.stats.shadow;
             rates[k].push(rays as f64 / seconds / 1e6);
@@ -112,6 +115,7 @@ fn main() {
 /// The BVH build at 10^4, 10^5 and 10^6 triangles.
 fn build_times() {
     let mut first: Option<f64> = None;
+    let (two_threads, one_thread) = (pool(2), pool(1));
     for n in [10_000usize, 100_000, 1_000_000] {
         let soup = benchmark::world_triangles(&benchmark::scene(n));
         // Best of three on 2 threads and on 1, interleaved.
@@ -119,10 +123,10 @@ fn build_times() {
         let mut bvh = None;
         for _ in 0..3 {
             let t = Instant::now();
-            bvh = Some(in_pool(2, || Bvh::build(&soup)));
+            bvh = Some(two_threads.install(|| Bvh::build(&soup)));
             two = two.min(t.elapsed().as_secs_f64());
             let t = Instant::now();
-            std::hint::black_box(in_pool(1, || Bvh::build(&soup)));
+            std::hint::black_box(one_thread.install(|| Bvh::build(&soup)));
             one = one.min(t.elapsed().as_secs_f64());
         }
         let m = soup.len() as f64;
