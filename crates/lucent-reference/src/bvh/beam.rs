@@ -157,13 +157,17 @@ impl Ranges {
     fn new(t_min: &[f32], t_max: &[f32], active: u32) -> Self {
         // Lanes past the rays, or not in `active`, get an empty range.
         let (mut near, mut far) = ([f32::INFINITY; LANES], [f32::NEG_INFINITY; LANES]);
-        for k in 0..t_min.len() {
-            if active >> k & 1 == 1 {
-                (near[k], far[k]) = (t_min[k], t_max[k]);
-            }
-        }
+        let n = t_min.len();
+        near[..n].copy_from_slice(t_min);
+        far[..n].copy_from_slice(t_max);
         let group = |v: &[f32; LANES]| -> [Vec4; GROUPS] { std::array::from_fn(|g| Vec4::from_slice(&v[4 * g..])) };
-        Self { lo: near.iter().copied().fold(f32::INFINITY, f32::min), t_min: group(&near), t_far: group(&far) }
+        let (mut t_min, mut t_far) = (group(&near), group(&far));
+        for (g, (lo, hi)) in t_min.iter_mut().zip(&mut t_far).enumerate() {
+            let on = glam::BVec4A::from_array(std::array::from_fn(|i| active >> (4 * g + i) & 1 == 1));
+            (*lo, *hi) = (Vec4::select(on, *lo, Vec4::INFINITY), Vec4::select(on, *hi, Vec4::NEG_INFINITY));
+        }
+        let lo = t_min.iter().fold(Vec4::INFINITY, |m, v| m.min(*v)).min_element();
+        Self { lo, t_min, t_far }
     }
 
     /// The largest `t_far` of the lanes in `active`.
