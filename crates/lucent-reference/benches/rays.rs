@@ -24,8 +24,8 @@
 //! It asserts nothing: timings depend on the machine and its load.
 
 use lucent_reference::bvh::Bvh;
-use lucent_reference::glam::DVec3;
-use lucent_reference::{AoSettings, Prepared, RenderSettings, Uniform, benchmark};
+use lucent_reference::glam::{DVec2, DVec3, Vec3};
+use lucent_reference::{AoSettings, CameraRays, Prepared, Ray, RenderSettings, Uniform, benchmark};
 use std::fmt::Write as _;
 use std::path::Path;
 use std::process::Command;
@@ -88,6 +88,8 @@ fn main() {
         );
     }
 
+    walks_alone(&scene, &prepared, &settings, &pools[0]);
+
     let settings = RenderSettings::new(1024, 1024);
     let (seconds, image) = best_of(3, || prepared.render(&settings, &env).expect("valid settings"));
     let s = image.stats;
@@ -110,6 +112,81 @@ fn main() {
     );
 
     mitsuba(&scene, &prepared);
+}
+
+/// A beam of rays with their ranges, as the walks take them.
+type Beam = (Vec<Ray>, Vec<f32>, Vec<f32>);
+
+/// How much of a render the BVH walks are: the rays of `settings` (each
+/// pixel's jittered camera rays as one beam, then the shadow rays from
+/// their hits to each light as one beam a light), gathered once in world
+/// space, then only walked, one thread, interleaved with one-thread renders.
+fn walks_alone(scene: &lucent_scene::Scene, prepared: &Prepared, settings: &RenderSettings, one: &rayon::ThreadPool) {
+    let bvh = Bvh::build(&benchmark::world_triangles(scene));
+    let (w, h, spp) = (settings.width, settings.height, settings.samples_per_pixel);
+    let camera = CameraRays::new(&scene.camera, w, h, None).expect("the benchmark's camera");
+    let (point, sun) = (Vec3::new(2.0, 4.0, 3.0), Vec3::new(-1.0, 2.0, 1.0).normalize());
+    let beam = |rays: Vec<(Ray, f32)>| -> Beam {
+        (rays.iter().map(|r| r.0).collect(), vec![0.0; rays.len()], rays.iter().map(|r| r.1).collect())
+    };
+    let (mut cameras, mut shadows) = (Vec::new(), Vec::new());
+    for (x, y) in (0..h).flat_map(|y| (0..w).map(move |x| (x, y))) {
+        let mut rng = lucent_reference::sampling::Rng::for_pixel(settings.seed, x, y);
+        let rays: Vec<(Ray, f32)> = (0..spp)
+            .map(|_| {
+                let j = rng.next_2d();
+                let (o, d) = camera.world_ray(f64::from(x) + j.x, f64::from(y) + j.y, DVec2::ZERO);
+                (Ray::new(o.as_vec3(), d.as_vec3()), f32::MAX)
+            })
+            .collect();
+        let eye = beam(rays);
+        let mut hits = vec![None; eye.0.len()];
+        bvh.intersect_coherent(&eye.0, &eye.1, &eye.2, &mut hits);
+        let (mut to_point, mut to_sun) = (Vec::new(), Vec::new());
+        for (ray, hit) in eye.0.iter().zip(&hits).filter_map(|(r, h)| h.map(|h| (r, h))) {
+            let [a, b, c] = bvh.triangles()[hit.prim as usize];
+            let n = (b - a).cross(c - a).normalize();
+            let n = if n.dot(ray.dir()) > 0.0 { -n } else { n };
+            let o = ray.origin() + ray.dir() * hit.t as f32 + n * 1e-4;
+            let v = point - o;
+            if v.dot(n) > 0.0 {
+                to_point.push((Ray::new(o, v.normalize()), v.length()));
+            }
+            if sun.dot(n) > 0.0 {
+                to_sun.push((Ray::new(o, sun), f32::INFINITY));
+            }
+        }
+        cameras.push(eye);
+        shadows.extend([to_point, to_sun].into_iter().filter(|s| !s.is_empty()).map(beam));
+    }
+    let count = |beams: &[Beam]| beams.iter().map(|b| b.0.len()).sum::<usize>();
+    let rays = count(&cameras) + count(&shadows);
+    let (mut walks, mut renders, mut shares) = (Vec::new(), Vec::new(), Vec::new());
+    let longest = cameras.iter().chain(&shadows).map(|b| b.0.len()).max().unwrap_or(0);
+    let (mut hits, mut blocked) = (vec![None; longest], vec![false; longest]);
+    for _ in 0..ROUNDS {
+        let t = Instant::now();
+        for (r, lo, hi) in &cameras {
+            bvh.intersect_coherent(r, lo, hi, &mut hits[..r.len()]);
+        }
+        for (r, lo, hi) in &shadows {
+            bvh.occluded_coherent(r, lo, hi, &mut blocked[..r.len()]);
+        }
+        let walk = t.elapsed().as_secs_f64();
+        let t = Instant::now();
+        let image = one.install(|| prepared.render(settings, &Uniform(DVec3::ZERO)).expect("valid settings"));
+        let render = t.elapsed().as_secs_f64();
+        walks.push(rays as f64 / walk / 1e6);
+        renders.push((image.stats.primary + image.stats.shadow) as f64 / render / 1e6);
+        shares.push(walk / render);
+    }
+    println!(
+        "walks alone, 1 thread (the render's {rays} rays gathered first, no set-up or shading): median {:.2} M rays/s, \
+         the render in the same rounds {:.2}: the walks are {:.0}% of its time",
+        median(&mut walks),
+        median(&mut renders),
+        100.0 * median(&mut shares)
+    );
 }
 
 /// The BVH build at 10^4, 10^5 and 10^6 triangles.
