@@ -170,12 +170,10 @@ impl Ranges {
         Self { lo, t_min, t_far }
     }
 
-    /// The largest `t_far` of the lanes in `active`.
-    fn hi(&self, groups: usize, active: u32) -> f32 {
-        (0..groups)
-            .filter(|g| active >> (4 * g) & 0xf != 0)
-            .map(|g| self.t_far[g].max_element())
-            .fold(f32::NEG_INFINITY, f32::max)
+    /// The largest `t_far` of the first `groups` packets' lanes: those of
+    /// rays the walk does not answer hold minus infinity from the start.
+    fn hi(&self, groups: usize) -> f32 {
+        self.t_far[..groups].iter().fold(Vec4::NEG_INFINITY, |m, v| m.max(*v)).max_element()
     }
 
     /// Packet `g`'s `(t_min, t_far)`.
@@ -203,7 +201,7 @@ pub(super) fn occluded(
     mut active: u32,
 ) -> u32 {
     let ranges = Ranges::new(t_min, t_max, active);
-    let hi = ranges.hi(beam.groups, active);
+    let hi = ranges.hi(beam.groups);
     let mut hit = 0u32;
     let mut stack: Stack<u32> = Stack::new();
     stack.push(0);
@@ -258,7 +256,7 @@ pub(super) fn intersect(
     best: &mut [Option<Hit>],
 ) {
     let mut ranges = Ranges::new(t_min, t_max, active);
-    let mut hi = ranges.hi(beam.groups, active);
+    let mut hi = ranges.hi(beam.groups);
     // (wide node, or a leaf's first triangle; triangle count, 0 for a
     // node; entry distance; for a leaf, the lanes whose rays meet it).
     let mut stack: Stack<(u32, u32, f32, u32)> = Stack::new();
@@ -287,7 +285,7 @@ pub(super) fn intersect(
                     }
                 }
             }
-            hi = ranges.hi(beam.groups, active);
+            hi = ranges.hi(beam.groups);
         } else {
             let n = &wide[child as usize];
             let (near, mut mask) = beam.slab(n, ranges.lo, hi);
