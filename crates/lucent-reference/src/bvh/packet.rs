@@ -64,9 +64,9 @@ impl Packet {
         }
     }
 
-    /// Per axis, the smallest and largest origin and inverse direction of
-    /// the four lanes, lane-wise against `bounds` (a beam's interval, four
-    /// packets at a time).
+    /// Widens `bounds` (per axis: the smallest and largest origin, the
+    /// smallest and largest inverse direction, each lane by itself) by this
+    /// packet's rays: a beam's interval before it is taken across lanes.
     #[inline]
     pub(super) fn widen(&self, bounds: &mut [[Vec4; 3]; 4]) {
         let [o_lo, o_hi, i_lo, i_hi] = bounds;
