@@ -26,6 +26,17 @@ pub struct Options {
     pub quality: Option<f64>,
     /// `--knobs`: list the knobs and exit.
     pub list_knobs: bool,
+    /// `--replay FILE.png`: render the image a window's screenshot was
+    /// made from (its knobs, camera, size and frame), headless.
+    pub replay: Option<PathBuf>,
+    /// `--no-overlay`: the window starts with its overlay hidden (F1 shows it).
+    pub no_overlay: bool,
+    /// `--shots DIR`: where the window's F12 writes screenshots (default:
+    /// the current folder).
+    pub shots: Option<PathBuf>,
+    /// The camera to render from instead of the demo's initial view (a
+    /// replay's).
+    pub orbit: Option<crate::Orbit>,
     /// `--help`.
     pub help: bool,
 }
@@ -42,6 +53,10 @@ impl Default for Options {
             sets: Vec::new(),
             quality: None,
             list_knobs: false,
+            replay: None,
+            shots: None,
+            no_overlay: false,
+            orbit: None,
             help: false,
         }
     }
@@ -51,9 +66,10 @@ impl Default for Options {
 pub fn usage(name: &str) -> String {
     format!(
         "usage: {name} [--out FILE.png | --window] [--size WxH] [--frames N [--bare]] [--backend vulkan|gl]\n\
-         \x20           [--set knob=value]... [--knobs]\n\n\
+         \x20           [--set knob=value]... [--knobs] [--replay SHOT.png]\n\n\
          \x20 --out FILE.png   render headless and write a PNG (the default when there is no display: {name}.png)\n\
-         \x20 --window         open a window with an orbit camera and knob keys\n\
+         \x20 --window         open a window: the overlay (F1) has every knob, the frame and pass times;\n\
+         \x20                  drag to orbit, wheel to zoom, F12 writes a screenshot that --replay renders\n\
          \x20 --size WxH       image or window size (default 512x512)\n\
          \x20 --frames N       render N frames and print the median frame time (default 1)\n\
          \x20 --bare           with --frames: also time the frame's counted work done bare (full-screen\n\
@@ -63,7 +79,12 @@ pub fn usage(name: &str) -> String {
          \x20 --set quality=auto:ERR\n\
          \x20                  (demos with quality knobs) the cheapest setting whose error against the\n\
          \x20                  ground truth is within ERR, from a sweep on this scene, cached on disk\n\
-         \x20 --knobs          list every knob with its range and default\n"
+         \x20 --knobs          list every knob with its range and default\n\
+         \x20 --no-overlay     start the window with its overlay hidden (F1 shows it)\n\
+         \x20 --shots DIR      where the window's F12 writes its screenshots (default: the current folder)\n\
+         \x20 --replay SHOT.png\n\
+         \x20                  render headless the image a window's F12 screenshot was made from (the\n\
+         \x20                  knobs, camera, size and frame stored in it); --set applies on top\n"
     )
 }
 
@@ -91,6 +112,7 @@ impl Options {
     /// Parses the arguments after the program name.
     pub fn parse(args: impl IntoIterator<Item = String>) -> Result<Self, DemoError> {
         let mut o = Options::default();
+        let mut sized = false;
         let mut args = args.into_iter();
         while let Some(arg) = args.next() {
             // Accept both "--flag value" and "--flag=value".
@@ -104,7 +126,10 @@ impl Options {
             match flag.as_str() {
                 "--out" | "-o" => o.out = Some(PathBuf::from(value("a file name such as out.png")?)),
                 "--window" => o.window = true,
-                "--size" => o.size = parse_size(&value("WxH")?)?,
+                "--size" => {
+                    o.size = parse_size(&value("WxH")?)?;
+                    sized = true;
+                }
                 "--frames" => {
                     let v = value("a frame count")?;
                     o.frames =
@@ -117,6 +142,9 @@ impl Options {
                 "--set" => o.set(value("knob=value")?)?,
                 s if s.starts_with("--set=") => o.set(s["--set=".len()..].to_string())?,
                 "--knobs" => o.list_knobs = true,
+                "--no-overlay" => o.no_overlay = true,
+                "--shots" => o.shots = Some(PathBuf::from(value("a folder for the window's screenshots")?)),
+                "--replay" => o.replay = Some(PathBuf::from(value("a screenshot such as hwshadowmap-1.png")?)),
                 "--help" | "-h" => o.help = true,
                 other => return Err(DemoError::Usage(format!("unknown argument {other:?}; see --help"))),
             }
@@ -126,6 +154,11 @@ impl Options {
         }
         if let Some(out) = &o.out {
             check_png_name(out)?;
+        }
+        if o.replay.is_some() && (o.window || sized) {
+            return Err(DemoError::Usage(
+                "--replay renders headless at the screenshot's size and frame; drop --window and --size".into(),
+            ));
         }
         if o.bare && (o.frames < 2 || o.window) {
             return Err(DemoError::Usage(

@@ -4,13 +4,23 @@
 
 mod bare;
 mod cli;
+#[cfg(feature = "window")]
+pub mod gui;
+mod output;
+#[cfg(feature = "window")]
+pub mod overlay;
+mod replay;
 mod run;
+#[cfg(feature = "window")]
 mod window;
 
 pub use cli::{Options, usage};
 pub use lucent_lecture::*;
+pub use output::write_atomically;
+pub use replay::Replay;
 pub use run::{adapter_request, main_for, run_headless};
-pub use window::run_window;
+#[cfg(feature = "window")]
+pub use window::{COMPOSITE_WGSL, run_window};
 
 /// The demo catalog: `name<TAB>lecture alias<TAB>one-line description`.
 /// `cargo xtask list` prints it and a test checks it against the binaries.

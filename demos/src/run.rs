@@ -1,16 +1,19 @@
 //! The demo binaries' runner: the command line, then headless or a window.
 
-use crate::{Demo, DemoError, Knobs, Options, knobs_for, render_frames, run_window, usage};
+use crate::{Demo, DemoError, Knobs, Options, knobs_for, render_frames_from, usage};
 use lucent_gpu::GpuContext;
 
 /// The `main` of every demo binary: parses the command line, runs the demo
 /// headless or in a window, and turns every error into a message and exit
 /// status 2 instead of a panic.
 pub fn main_for<D: Demo>() {
-    let result = Options::parse(std::env::args().skip(1)).and_then(|opts| {
+    let result = Options::parse(std::env::args().skip(1)).and_then(|mut opts| {
         if opts.help {
             print!("{}", usage(D::NAME));
             return Ok(());
+        }
+        if let Some(shot) = opts.replay.clone() {
+            replaying::<D>(&mut opts, &shot)?;
         }
         let knobs = knobs_for::<D>(&opts.sets)?;
         if opts.quality.is_some() && D::quality_space(&knobs).is_none() {
@@ -24,8 +27,8 @@ pub fn main_for<D: Demo>() {
             return Ok(());
         }
         let has_display = std::env::var_os("DISPLAY").is_some() || std::env::var_os("WAYLAND_DISPLAY").is_some();
-        if opts.window || (opts.out.is_none() && has_display) {
-            run_window::<D>(&opts, knobs)
+        if opts.window || (opts.out.is_none() && opts.replay.is_none() && has_display) {
+            window::<D>(&opts, knobs)
         } else {
             run_headless::<D>(&opts, knobs).map(|report| print!("{report}"))
         }
@@ -34,6 +37,48 @@ pub fn main_for<D: Demo>() {
         eprintln!("{}: {e}", D::NAME);
         std::process::exit(2);
     }
+}
+
+#[cfg(feature = "window")]
+fn window<D: Demo>(opts: &Options, knobs: Knobs) -> Result<(), DemoError> {
+    crate::run_window::<D>(opts, knobs)
+}
+
+/// Built without the `window` feature (as `cargo xtask demo` builds headless
+/// runs): say how to get a window instead of opening none.
+#[cfg(not(feature = "window"))]
+fn window<D: Demo>(opts: &Options, knobs: Knobs) -> Result<(), DemoError> {
+    if !opts.window {
+        // No --out but a display: headless is what this build can do.
+        return run_headless::<D>(opts, knobs).map(|report| print!("{report}"));
+    }
+    Err(DemoError::Usage(format!(
+        "this build of {} has no window (the `window` feature is off); run `cargo xtask demo {} --window`, \
+         or render headless with --out FILE.png",
+        D::NAME,
+        D::NAME
+    )))
+}
+
+/// `--replay SHOT.png`: the screenshot's knobs (before the command line's
+/// own `--set`s), camera, size and frame count.
+fn replaying<D: Demo>(opts: &mut Options, shot: &std::path::Path) -> Result<(), DemoError> {
+    let replay = crate::Replay::read(shot)?;
+    if replay.demo != D::NAME {
+        return Err(DemoError::Usage(format!(
+            "--replay {}: the screenshot is of {}, not {}; run `cargo xtask demo {} --replay {}`",
+            shot.display(),
+            replay.demo,
+            D::NAME,
+            replay.demo,
+            shot.display()
+        )));
+    }
+    opts.sets = replay.sets.iter().cloned().chain(opts.sets.drain(..)).collect();
+    opts.orbit = Some(replay.orbit);
+    opts.size = replay.size;
+    opts.frames = replay.frame;
+    Ok(())
 }
 
 /// The adapter request of `opts`: `--backend` over `WGPU_BACKEND`.
@@ -60,10 +105,12 @@ pub fn run_headless<D: Demo>(opts: &Options, knobs: Knobs) -> Result<String, Dem
     }
     let mut bare = if opts.bare { Some(crate::bare::BareTwin::new::<D>(opts, &ctx, &knobs)?) } else { None };
     // Each frame is followed by its bare twin, so both see the same load.
-    let (image, times, passes) = render_frames::<D>(&ctx, &knobs, opts.size, opts.frames, |_, _| match &mut bare {
-        Some(twin) => twin.run(&ctx),
-        None => Ok(()),
-    })?;
+    let view = opts.orbit.unwrap_or_else(D::initial_view);
+    let (image, times, passes) =
+        render_frames_from::<D>(&ctx, &knobs, opts.size, opts.frames, view, |_, _| match &mut bare {
+            Some(twin) => twin.run(&ctx),
+            None => Ok(()),
+        })?;
     image.save(&out).map_err(|e| DemoError::Output { path: out.display().to_string(), reason: e.to_string() })?;
     let mut report = chose;
     report +=

@@ -166,3 +166,45 @@ fn knob_steps_stay_on_their_grid() {
     }
     assert_eq!(k.float("blend"), 0.0, "exactly 0, not 6.9e-17");
 }
+
+/// What the overlay's widgets write: checked against the knob table like
+/// `--set`, and every knob's assignment reads back as the same knobs.
+#[test]
+fn widget_values_are_checked_and_assignments_read_back() {
+    use lucent_demos::KnobValue;
+    let mut k = knobs_for::<Shiny>(&[]).unwrap();
+    let exponent = k.position("exponent").unwrap();
+    let light = k.position("light").unwrap();
+    let specular = k.position("specular").unwrap();
+    k.put(exponent, KnobValue::Float(100.5)).unwrap();
+    k.put(light, KnobValue::Choice(1)).unwrap();
+    k.put(specular, KnobValue::Color([0.1, 0.2, 0.30000000000000004])).unwrap();
+    let refused = [
+        (exponent, KnobValue::Float(513.0)),
+        (exponent, KnobValue::Float(f64::NAN)),
+        (exponent, KnobValue::Bool(true)),
+        (light, KnobValue::Choice(2)),
+        (specular, KnobValue::Color([0.5, 1.5, 0.5])),
+        (99, KnobValue::Float(1.0)),
+    ];
+    let msgs: Vec<String> =
+        refused.iter().map(|(i, v)| format!("{i} {v:?} -> {}", k.put(*i, *v).unwrap_err())).collect();
+    insta::assert_snapshot!(msgs.join("\n"));
+    let sets = k.assignments();
+    assert_eq!(sets, ["light=directional", "exponent=100.5", "specular=0.1,0.2,0.30000000000000004"]);
+    assert_eq!(knobs_for::<Shiny>(&sets).unwrap(), k, "the assignments give the same knobs back");
+    // A float slider's value is put on its knob's grid.
+    assert_eq!(k.specs()[exponent].on_grid(100.7), 104.0, "steps of 8 from 0");
+}
+
+#[test]
+fn replay_and_window_options_parse() {
+    let o = parse(&["--replay", "shot.png", "--set", "filter=pcf5", "--out", "r.png"]).unwrap();
+    assert_eq!(o.replay.as_deref(), Some(std::path::Path::new("shot.png")));
+    let o = parse(&["--window", "--no-overlay", "--shots", "/tmp"]).unwrap();
+    assert!(o.no_overlay && o.shots.is_some());
+    for bad in [&["--replay", "a.png", "--size", "64x64"][..], &["--replay", "a.png", "--window"]] {
+        let e = parse(bad).unwrap_err().to_string();
+        assert!(e.contains("--replay renders headless at the screenshot's size"), "{e}");
+    }
+}

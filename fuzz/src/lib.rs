@@ -87,10 +87,10 @@ pub fn hdr(data: &[u8]) {
 /// An image file (any format the loaders read) assembled as a horizontal
 /// cube-map cross.
 pub fn cube_cross(data: &[u8]) {
-    if let Some(t) = image(data, "fuzz-cross.png") {
-        if let Ok(cube) = CubeMap::from_horizontal_cross(&t) {
-            assert_eq!(cube.size() * 4, t.width());
-        }
+    if let Some(t) = image(data, "fuzz-cross.png")
+        && let Ok(cube) = CubeMap::from_horizontal_cross(&t)
+    {
+        assert_eq!(cube.size() * 4, t.width());
     }
 }
 

@@ -108,7 +108,13 @@ fn demo(args: &[String]) -> Result<ExitCode, String> {
         .find(|e| e.name == name || e.alias == name)
         .ok_or_else(|| format!("no demo called {name:?}; one of: {} (see cargo xtask list)", names()))?;
     let mut cmd = cargo();
-    cmd.args(["run", "--quiet", "--package", "lucent-demos", "--bin", entry.name, "--"]).args(&args[1..]);
+    cmd.args(["run", "--quiet", "--package", "lucent-demos", "--bin", entry.name]);
+    // A headless run builds without the window and its toolkit (winit,
+    // egui): a first image does not wait for them to compile.
+    if !wants_window(&args[1..]) {
+        cmd.arg("--no-default-features");
+    }
+    cmd.arg("--").args(&args[1..]);
     let status = cmd.status().map_err(|e| format!("cannot run cargo: {e}"))?;
     Ok(match status.code() {
         Some(0) => ExitCode::SUCCESS,
@@ -116,6 +122,19 @@ fn demo(args: &[String]) -> Result<ExitCode, String> {
         // Killed by a signal: no code to pass on.
         None => ExitCode::FAILURE,
     })
+}
+
+/// Whether a demo run with `args` opens a window: `--window`, or no
+/// headless request (`--out`, `--replay`, `--knobs`, `--help`) while a
+/// display is there, as the demo binaries decide.
+fn wants_window(args: &[String]) -> bool {
+    let flag = |names: &[&str]| args.iter().any(|a| names.iter().any(|n| a == n || a.starts_with(&format!("{n}="))));
+    if flag(&["--window"]) {
+        return true;
+    }
+    let headless = flag(&["--out", "-o", "--replay", "--knobs", "--help", "-h"]);
+    let display = std::env::var_os("DISPLAY").is_some() || std::env::var_os("WAYLAND_DISPLAY").is_some();
+    !headless && display
 }
 
 fn names() -> String {

@@ -35,4 +35,4 @@ pub use metrics::{FlipResult, FlipStats, flip, psnr, rmse};
 pub use shadow::{ShadowErrors, shadow_errors};
 pub use stats::{Interval, median_after_warmup, median_interval, misclassified_fraction};
 pub use sweep::{Ops, Sweep, SweepPoint, Timed};
-pub use timing::FrameTimes;
+pub use timing::{FrameTimes, RecentFrames};

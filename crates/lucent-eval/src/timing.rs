@@ -116,10 +116,116 @@ impl FrameTimes {
     }
 }
 
+/// The last frames of a running window, for a live readout of the frame
+/// time and each pass's GPU time as a median with its 95% interval.
+///
+/// Only the newest `capacity` frames count, so a setting changed a few
+/// frames ago is what the figures show once its frames fill the window; a
+/// pass that did not run in a frame (its kept result was up to date)
+/// keeps the times of the frames it ran in, its cost when it runs.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RecentFrames {
+    capacity: usize,
+    wall_ms: std::collections::VecDeque<f64>,
+    passes: Vec<(&'static str, std::collections::VecDeque<f64>)>,
+    /// The passes timed in the newest frame.
+    last: Vec<&'static str>,
+}
+
+impl RecentFrames {
+    /// Keeps the newest `capacity` frames (at least one).
+    pub fn new(capacity: usize) -> Self {
+        Self { capacity: capacity.max(1), wall_ms: Default::default(), passes: Vec::new(), last: Vec::new() }
+    }
+
+    /// Records one frame: its wall time and each timed pass's GPU time.
+    pub fn push(&mut self, wall: Duration, passes: &[(&'static str, f64)]) {
+        if self.wall_ms.len() == self.capacity {
+            self.wall_ms.pop_front();
+        }
+        self.wall_ms.push_back(wall.as_secs_f64() * 1e3);
+        self.last.clear();
+        for &(name, ms) in passes {
+            let times = match self.passes.iter_mut().find(|(n, _)| *n == name) {
+                Some((_, v)) => v,
+                None => {
+                    self.passes.push((name, Default::default()));
+                    &mut self.passes.last_mut().expect("just pushed").1
+                }
+            };
+            if times.len() == self.capacity {
+                times.pop_front();
+            }
+            times.push_back(ms);
+            self.last.push(name);
+        }
+    }
+
+    /// Forgets every frame (after a change that makes the old times another setting's).
+    pub fn clear(&mut self) {
+        self.wall_ms.clear();
+        self.passes.clear();
+        self.last.clear();
+    }
+
+    /// Frames held.
+    pub fn len(&self) -> usize {
+        self.wall_ms.len()
+    }
+
+    /// True when no frame is held.
+    pub fn is_empty(&self) -> bool {
+        self.wall_ms.is_empty()
+    }
+
+    /// The wall time per frame: median and 95% interval.
+    pub fn frame(&self) -> Option<crate::Interval> {
+        crate::median_interval(&self.wall_ms.iter().copied().collect::<Vec<_>>())
+    }
+
+    /// Pass `name`'s GPU time over the frames it ran in: median and 95% interval.
+    pub fn pass(&self, name: &str) -> Option<crate::Interval> {
+        let (_, v) = self.passes.iter().find(|(n, _)| *n == name)?;
+        crate::median_interval(&v.iter().copied().collect::<Vec<_>>())
+    }
+
+    /// How many of the held frames pass `name` was timed in.
+    pub fn pass_runs(&self, name: &str) -> usize {
+        self.passes.iter().find(|(n, _)| *n == name).map_or(0, |(_, v)| v.len())
+    }
+
+    /// Whether pass `name` was timed in the newest frame.
+    pub fn ran_last(&self, name: &str) -> bool {
+        self.last.contains(&name)
+    }
+}
+
 #[cfg(test)]
 mod tests {
-    use super::FrameTimes;
+    use super::{FrameTimes, RecentFrames};
     use std::time::Duration;
+
+    /// Only the newest frames count, and a pass skipped in a frame keeps
+    /// the times of the frames it ran in.
+    #[test]
+    fn recent_frames_hold_the_newest_and_a_skipped_pass_keeps_its_runs() {
+        let mut r = RecentFrames::new(5);
+        for frame in 0..12 {
+            let passes = [("eye", frame as f64), ("map", 100.0)];
+            let ran = if frame == 0 { &passes[..] } else { &passes[..1] };
+            r.push(Duration::from_millis(frame), ran);
+        }
+        assert_eq!(r.len(), 5);
+        // Frames 7 to 11: the median is 9, the five samples' full range its interval.
+        let frame = r.frame().unwrap();
+        assert_eq!((frame.median, frame.lo, frame.hi), (9.0, 7.0, 11.0));
+        assert_eq!(r.pass("eye").unwrap().median, 9.0);
+        assert_eq!(r.pass("map").unwrap().median, 100.0);
+        assert_eq!(r.pass_runs("map"), 1);
+        assert!(r.ran_last("eye") && !r.ran_last("map"));
+        r.clear();
+        assert!(r.is_empty() && r.pass("eye").is_none());
+    }
 
     /// A pass that ran in frames 0, 4 and 8 of 9 costs the eight frames
     /// after the first its two later runs, an eighth each on average.

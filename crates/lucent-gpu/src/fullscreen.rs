@@ -54,7 +54,7 @@ pub fn module(ctx: &GpuContext, what: &str, source: &str) -> Result<wgpu::Shader
 
 /// A pass drawing into `view` alone (no depth), loading it as `load`, for
 /// a full-screen triangle, timed by `timestamps`.
-pub(crate) fn begin_pass<'e>(
+pub fn begin_pass<'e>(
     encoder: &'e mut wgpu::CommandEncoder,
     label: &str,
     view: &wgpu::TextureView,

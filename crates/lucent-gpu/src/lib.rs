@@ -79,7 +79,7 @@ pub use dof_frame::{DofFrame, DofMethod};
 pub use error::GpuError;
 pub use forward::{ForwardRenderer, ObjectUniforms, PreparedView};
 pub use frame_cost::{FrameOps, counted_wgsl};
-pub use fullscreen::{fullscreen_pipeline, module as shader_module};
+pub use fullscreen::{begin_pass, fullscreen_pipeline, module as shader_module};
 pub use mesh::{GpuMesh, VERTEX_LAYOUT, check_fits, fingerprint};
 pub use offscreen_frame::{OFFSCREEN_PASSES, OffscreenFrame, OffscreenImage};
 pub use probe::{GpuSurface, ModelSample, evaluate_model};

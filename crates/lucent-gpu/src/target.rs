@@ -226,15 +226,20 @@ pub(crate) fn map_and_copy<T>(
     Ok(value)
 }
 
-/// Reads an 8-bit RGBA texture (sRGB or not) into an image; the bytes are
-/// exactly what the texture stores.
+/// Reads an 8-bit RGBA or BGRA texture (sRGB or not) into an RGBA image;
+/// the bytes are exactly what the texture stores, BGRA's put in RGBA order.
 pub fn read_texture_rgba8(ctx: &GpuContext, texture: &wgpu::Texture) -> Result<RgbaImage, GpuError> {
     use wgpu::TextureFormat as F;
-    match texture.format() {
-        F::Rgba8Unorm | F::Rgba8UnormSrgb => {}
+    let bgra = match texture.format() {
+        F::Rgba8Unorm | F::Rgba8UnormSrgb => false,
+        // A window's surface is often BGRA.
+        F::Bgra8Unorm | F::Bgra8UnormSrgb => true,
         other => return Err(GpuError::ReadbackFormat(other)),
+    };
+    let mut bytes = read_texture(ctx, texture)?;
+    if bgra {
+        bytes.chunks_exact_mut(4).for_each(|p| p.swap(0, 2));
     }
-    let bytes = read_texture(ctx, texture)?;
     RgbaImage::from_raw(texture.width(), texture.height(), bytes)
         .ok_or_else(|| GpuError::Readback("texture size and pixel count disagree".into()))
 }

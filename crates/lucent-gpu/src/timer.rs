@@ -108,11 +108,11 @@ impl PassTimer {
     /// Records the copy of this frame's timestamps; call after the last
     /// pass and before `submit`.
     pub fn resolve(&self, encoder: &mut wgpu::CommandEncoder) {
-        if let (Some(q), n) = (&self.queries, self.names.len() as u32) {
-            if n > 0 {
-                encoder.resolve_query_set(&q.set, 0..n * 2, &q.resolve, 0);
-                encoder.copy_buffer_to_buffer(&q.resolve, 0, &q.readback, 0, u64::from(n) * 16);
-            }
+        if let (Some(q), n) = (&self.queries, self.names.len() as u32)
+            && n > 0
+        {
+            encoder.resolve_query_set(&q.set, 0..n * 2, &q.resolve, 0);
+            encoder.copy_buffer_to_buffer(&q.resolve, 0, &q.readback, 0, u64::from(n) * 16);
         }
     }
 

@@ -315,10 +315,10 @@ pub fn choose<D: Demo>(ctx: &GpuContext, base: &Knobs, budget: f64, size: (u32, 
             let rows = measure::<D>(ctx, base, (&quality, &space), size)?;
             // A cache that cannot be written costs the next run a sweep, not
             // this one its result.
-            if std::fs::create_dir_all(cache.parent().unwrap_or(&cache)).is_ok() {
-                if let Err(e) = std::fs::write(&cache, write_cache(&rows)) {
-                    eprintln!("{}: cannot cache the quality sweep in {}: {e}", D::NAME, cache.display());
-                }
+            if std::fs::create_dir_all(cache.parent().unwrap_or(&cache)).is_ok()
+                && let Err(e) = std::fs::write(&cache, write_cache(&rows))
+            {
+                eprintln!("{}: cannot cache the quality sweep in {}: {e}", D::NAME, cache.display());
             }
             (rows, false)
         }

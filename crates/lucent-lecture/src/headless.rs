@@ -1,6 +1,6 @@
 //! Rendering without a window: to an image, to a PNG, and timed.
 
-use crate::{Demo, DemoError, Frame, FrameTarget, FrameTimes, Knobs};
+use crate::{Demo, DemoError, Frame, FrameTarget, FrameTimes, Knobs, Orbit};
 use image::RgbaImage;
 use lucent_gpu::{FrameOps, GpuContext, PassTimer, RenderTarget, read_texture_rgba8};
 
@@ -58,12 +58,25 @@ pub fn render_frames<D: Demo>(
     knobs: &Knobs,
     size: (u32, u32),
     frames: u32,
+    after: impl FnMut(u32, &RenderTarget) -> Result<(), DemoError>,
+) -> Result<(RgbaImage, FrameTimes, Vec<&'static str>), DemoError> {
+    render_frames_from::<D>(ctx, knobs, size, frames, D::initial_view(), after)
+}
+
+/// [`render_frames`] seen from `view` instead of the demo's initial view
+/// (a window's camera, replayed from its screenshot).
+pub fn render_frames_from<D: Demo>(
+    ctx: &GpuContext,
+    knobs: &Knobs,
+    size: (u32, u32),
+    frames: u32,
+    view: Orbit,
     mut after: impl FnMut(u32, &RenderTarget) -> Result<(), DemoError>,
 ) -> Result<(RgbaImage, FrameTimes, Vec<&'static str>), DemoError> {
     let target = RenderTarget::new(ctx, size.0, size.1)?;
     let mut demo = D::new(ctx, target.format(), knobs)?;
     let frame = FrameTarget { color: &target.color_view, format: target.format(), depth: &target.depth_view, size };
-    let camera = D::initial_view().camera(frame.aspect());
+    let camera = view.camera(frame.aspect());
     let mut times = FrameTimes::default();
     let mut timer = PassTimer::new(ctx, 32);
     for i in 0..frames.max(1) {

@@ -114,6 +114,16 @@ impl KnobSpec {
         Self { name, help, kind: KnobKind::Color { max }, default: KnobValue::Color(default) }
     }
 
+    /// `x` on a float knob's grid of steps from its minimum, within its
+    /// range (what a key press or a slider's drag should store; `x` itself
+    /// for other kinds).
+    pub fn on_grid(&self, x: f64) -> f64 {
+        match self.kind {
+            KnobKind::Float { min, max, step } => snap(x, min, max, step),
+            _ => x,
+        }
+    }
+
     /// "0..=512 (step 8)", "point | directional", ...
     pub fn range(&self) -> String {
         match &self.kind {
@@ -131,7 +141,9 @@ impl KnobSpec {
             (KnobValue::Float(x), _) => format!("{x}"),
             (KnobValue::Int(x), _) => format!("{x}"),
             (KnobValue::Bool(b), _) => format!("{b}"),
-            (KnobValue::Choice(i), KnobKind::Choice(c)) => c.get(*i).copied().unwrap_or("?").to_string(),
+            (KnobValue::Choice(i), KnobKind::Choice(c)) => {
+                c.get(*i).map_or_else(|| format!("choice #{i}"), |c| c.to_string())
+            }
             (KnobValue::Color([r, g, b]), _) => format!("{r},{g},{b}"),
             (KnobValue::Choice(i), _) => format!("{i}"),
             (KnobValue::File(0), _) => "none".into(),
@@ -332,11 +344,78 @@ impl Knobs {
     /// what a knob shows, such as the values of a newly selected object).
     pub fn put_float(&mut self, name: &str, value: f64) {
         let i = self.index(name).unwrap_or_else(|e| panic!("{e}"));
-        if let KnobKind::Float { min, max, .. } = self.specs[i].kind {
-            if value.is_finite() {
-                self.values[i] = KnobValue::Float(value.clamp(min, max));
-            }
+        if let KnobKind::Float { min, max, .. } = self.specs[i].kind
+            && value.is_finite()
+        {
+            self.values[i] = KnobValue::Float(value.clamp(min, max));
         }
+    }
+
+    /// The position of knob `name` in [`Self::specs`], if the demo has it.
+    pub fn position(&self, name: &str) -> Option<usize> {
+        self.specs.iter().position(|s| s.name == name)
+    }
+
+    /// Knob `index`'s value (`None` past the last knob).
+    pub fn value_at(&self, index: usize) -> Option<KnobValue> {
+        self.values.get(index).copied()
+    }
+
+    /// The path of file knob `index`, `None` when it names no file.
+    pub fn path_at(&self, index: usize) -> Option<&str> {
+        match self.values.get(index)? {
+            KnobValue::File(0) => None,
+            KnobValue::File(i) => self.paths.get(*i).map(String::as_str),
+            _ => None,
+        }
+    }
+
+    /// Sets knob `index` to `value`, checked against its declaration as
+    /// `--set` checks text: a number outside its range, a choice past its
+    /// list or a value of another kind is refused, naming the knob. What a
+    /// widget of the window's overlay writes.
+    pub fn put(&mut self, index: usize, value: KnobValue) -> Result<(), DemoError> {
+        let spec = self.specs.get(index).ok_or_else(|| {
+            DemoError::Usage(format!("demo {} has {} knobs; there is no knob #{index}", self.demo, self.specs.len()))
+        })?;
+        let bad =
+            || DemoError::KnobValue { knob: spec.name.to_string(), value: spec.format(&value), expected: spec.range() };
+        let ok = match (&spec.kind, value) {
+            (KnobKind::Float { min, max, .. }, KnobValue::Float(x)) => x.is_finite() && (*min..=*max).contains(&x),
+            (KnobKind::Int { min, max }, KnobValue::Int(x)) => (*min..=*max).contains(&x),
+            (KnobKind::Bool, KnobValue::Bool(_)) => true,
+            (KnobKind::Choice(c), KnobValue::Choice(i)) => i < c.len(),
+            (KnobKind::Color { max }, KnobValue::Color(rgb)) => {
+                rgb.iter().all(|c| c.is_finite() && (0.0..=*max).contains(c))
+            }
+            // A file knob takes a path, through `set`.
+            _ => false,
+        };
+        if !ok {
+            return Err(bad());
+        }
+        self.values[index] = value;
+        self.touched[index] = true;
+        Ok(())
+    }
+
+    /// Knob `index` as `name=value`, in the form [`Self::set`] reads back
+    /// (floats print as the shortest text that parses to the same `f64`).
+    pub fn assignment(&self, index: usize) -> Option<String> {
+        let spec = self.specs.get(index)?;
+        let value = match self.values[index] {
+            KnobValue::File(0) => String::new(),
+            KnobValue::File(i) => self.paths[i].clone(),
+            v => spec.format(&v),
+        };
+        Some(format!("{}={value}", spec.name))
+    }
+
+    /// The knobs the user set, as `name=value` assignments that
+    /// [`Self::set`] applied in order gives these knobs back (a screenshot
+    /// stores them to replay the image).
+    pub fn assignments(&self) -> Vec<String> {
+        (0..self.specs.len()).filter(|&i| self.touched[i]).filter_map(|i| self.assignment(i)).collect()
     }
 
     /// Puts every knob back to its default.

@@ -67,7 +67,7 @@ pub use envmap::EnvMap;
 pub use error::DemoError;
 pub use film_truth::{FILM_QUALITY, FILM_VIEW_COSINES, film_error};
 pub use fresnel::Fresnel;
-pub use headless::{flip_of, frame_ops, render_float, render_frames, render_image, render_once};
+pub use headless::{flip_of, frame_ops, render_float, render_frames, render_frames_from, render_image, render_once};
 pub use hlslanis::HlslAnis;
 pub use hwshadowmap::HwShadowMap;
 pub use hwshadowmap_scene::{FIXED_FAR, FIXED_NEAR, SHADOW_TARGET};
@@ -130,6 +130,15 @@ pub trait Demo: Sized + 'static {
         vec!["forward"]
     }
 
+    /// What happened to each of the passes of [`Demo::passes`] in the last
+    /// frame: run, culled because nothing on screen needed it, or kept
+    /// from an earlier frame because what it draws did not change. The
+    /// window's overlay shows it; `None` (the default) where the demo
+    /// does not know more than which passes were timed.
+    fn pass_states(&self) -> Option<Vec<(String, PassState)>> {
+        None
+    }
+
     /// Whether the picture changes by itself (an animation): the window then
     /// redraws continuously instead of only on input.
     fn animating(&self) -> bool {
@@ -160,6 +169,34 @@ pub trait Demo: Sized + 'static {
     /// Records one frame seen by `camera` into `encoder`, taking each
     /// pass's timestamp writes from `timer`.
     fn render(&mut self, camera: &Camera, frame: Frame<'_>) -> Result<(), DemoError>;
+}
+
+/// What became of a pass in a frame (see [`Demo::pass_states`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum PassState {
+    /// It was recorded and ran.
+    Ran,
+    /// Nothing that reaches the screen needed it, so it was not recorded.
+    Culled,
+    /// It draws a kept target whose inputs did not change: the result of
+    /// an earlier frame was used.
+    Kept,
+}
+
+impl PassState {
+    /// The graph's status as the overlay names it.
+    pub fn of(status: lucent_graph::PassStatus) -> Self {
+        match status {
+            lucent_graph::PassStatus::Run => Self::Ran,
+            lucent_graph::PassStatus::Culled => Self::Culled,
+            lucent_graph::PassStatus::UpToDate => Self::Kept,
+        }
+    }
+
+    /// The states of a graph-planned frame's passes.
+    pub fn of_plan(plan: &lucent_graph::Plan) -> Vec<(String, Self)> {
+        plan.passes.iter().map(|p| (p.name.clone(), Self::of(p.status))).collect()
+    }
 }
 
 /// What a demo records one frame with: the device, where the frame goes,

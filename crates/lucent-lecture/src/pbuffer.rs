@@ -109,6 +109,10 @@ impl Demo for PbufferToTexture {
         self.frame.submitted();
     }
 
+    fn pass_states(&self) -> Option<Vec<(String, crate::PassState)>> {
+        self.frame.last_plan.as_ref().map(crate::PassState::of_plan)
+    }
+
     fn passes(&self) -> Vec<&'static str> {
         OFFSCREEN_PASSES.to_vec()
     }

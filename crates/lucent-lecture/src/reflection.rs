@@ -82,6 +82,10 @@ impl Demo for Reflection {
         self.frame.submitted();
     }
 
+    fn pass_states(&self) -> Option<Vec<(String, crate::PassState)>> {
+        self.frame.last_plan.as_ref().map(crate::PassState::of_plan)
+    }
+
     fn passes(&self) -> Vec<&'static str> {
         ReflectionFrame::passes()
     }

@@ -115,10 +115,10 @@ impl Geometry {
             if !object.transform.is_finite() {
                 return Err(ReferenceError::Transform { object: index });
             }
-            if let Surface::Dielectric { ior } = object.surface {
-                if !(ior.is_finite() && ior > 0.0) {
-                    return Err(ReferenceError::Ior { object: index, ior: f64::from(ior) });
-                }
+            if let Surface::Dielectric { ior } = object.surface
+                && !(ior.is_finite() && ior > 0.0)
+            {
+                return Err(ReferenceError::Ior { object: index, ior: f64::from(ior) });
             }
             let chain = ObjectToEye::new(object.transform, &scene.camera.frame);
             let model_view = chain.model_view.as_dmat4();

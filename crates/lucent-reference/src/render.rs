@@ -123,10 +123,10 @@ impl RenderSettings {
         if let Some(lens) = self.lens {
             lens.validate()?;
         }
-        if let Background::Color(c) = self.background {
-            if !c.is_finite() {
-                return Err(ReferenceError::Background(c.to_array()));
-            }
+        if let Background::Color(c) = self.background
+            && !c.is_finite()
+        {
+            return Err(ReferenceError::Background(c.to_array()));
         }
         if self.max_depth > MAX_DEPTH {
             return Err(ReferenceError::MaxDepth { depth: self.max_depth, max: MAX_DEPTH });
@@ -1104,11 +1104,10 @@ impl Tracer<'_> {
         let eta = eta_i / eta_t;
         let through = refract_dir(dir, n, eta)
             .and_then(|t| if t.dot(sp.ng) < 0.0 { Some(t) } else { refract_dir(dir, sp.ng, eta) });
-        if let Some(t) = through {
-            if (1.0 - f) * weight > MIN_WEIGHT {
-                l += (1.0 - f)
-                    * self.secondary(sp.origin(false), safe_normalize(t), depth + 1, weight * (1.0 - f), rng, s);
-            }
+        if let Some(t) = through
+            && (1.0 - f) * weight > MIN_WEIGHT
+        {
+            l += (1.0 - f) * self.secondary(sp.origin(false), safe_normalize(t), depth + 1, weight * (1.0 - f), rng, s);
         }
         l
     }

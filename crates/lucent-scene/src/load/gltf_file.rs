@@ -159,14 +159,14 @@ fn check_position_indices(root: &gltf::json::Root) -> Result<(), String> {
     use gltf::json::validation::Checked;
     for (m, mesh) in root.meshes.iter().enumerate() {
         for (p, primitive) in mesh.primitives.iter().enumerate() {
-            if let Some(index) = primitive.attributes.get(&Checked::Valid(Semantic::Positions)) {
-                if index.value() >= root.accessors.len() {
-                    return Err(format!(
-                        "mesh {m} primitive {p}: its POSITION refers to accessor {}, but the file has {} accessors",
-                        index.value(),
-                        root.accessors.len()
-                    ));
-                }
+            if let Some(index) = primitive.attributes.get(&Checked::Valid(Semantic::Positions))
+                && index.value() >= root.accessors.len()
+            {
+                return Err(format!(
+                    "mesh {m} primitive {p}: its POSITION refers to accessor {}, but the file has {} accessors",
+                    index.value(),
+                    root.accessors.len()
+                ));
             }
         }
     }

@@ -1,0 +1,288 @@
+//! The window's overlay: every knob as a widget made from the demo's knob
+//! table, the frame and pass times with their intervals, and what became of
+//! each pass this frame.
+//!
+//! It is plain egui over a [`Knobs`] and a few read-only facts, with no
+//! window in it, so the same panel is drawn in the window and, for its
+//! snapshot test, into an offscreen target ([`crate::gui::Painter`]).
+
+use crate::{KnobKind, KnobValue, Knobs, PassState};
+use egui::{Color32, RichText};
+use lucent_eval::{Interval, RecentFrames};
+
+/// What the overlay shows besides the knobs.
+pub struct OverlayView<'a> {
+    /// The demo's name.
+    pub demo: &'static str,
+    /// The adapter, as `GpuContext::describe` gives it.
+    pub adapter: &'a str,
+    /// The last frames' wall and pass times.
+    pub recent: &'a RecentFrames,
+    /// Each pass of the last frame and what became of it.
+    pub passes: &'a [(String, PassState)],
+    /// Automatic quality: `None` where the demo has none, else whether it is on.
+    pub auto: Option<bool>,
+    /// Lines to show under the panel's title (errors and their fixes).
+    pub messages: &'a [String],
+}
+
+/// What the user asked for through the overlay this frame.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Action {
+    /// One or more knobs changed (already written to the knobs).
+    KnobsChanged,
+    /// Every knob back to its default.
+    Reset,
+    /// Automatic quality on or off (the A key's button).
+    ToggleAuto,
+    /// Write a screenshot (the F12 key's button).
+    Screenshot,
+    /// Load `path` into file knob `index` (the field's Load button or Enter).
+    LoadFile {
+        /// The knob.
+        index: usize,
+        /// What was typed.
+        path: String,
+    },
+}
+
+/// The overlay's own state between frames: whether it is shown and what is
+/// typed in the file fields.
+pub struct Overlay {
+    /// F1 hides and shows it.
+    pub visible: bool,
+    /// The text of each knob's file field (empty for other knobs).
+    file_fields: Vec<String>,
+    /// Where the panel was drawn by the last [`Self::show`], in points.
+    pub panel: Option<egui::Rect>,
+    /// Where each knob's widget was drawn by the last [`Self::show`], in
+    /// points, by knob name (and each open drop-down's items as
+    /// `knob=choice`, the buttons by their labels): what the window's tests
+    /// click on (`LUCENT_OVERLAY_LAYOUT`).
+    pub layout: Vec<(String, egui::Rect)>,
+}
+
+/// The overlay's look: compact, and an opaque panel with square corners
+/// and no shadow, so that the window can lay its cached image over a frame
+/// as a plain copy of one rectangle (see `window::layer`).
+pub fn style(ctx: &egui::Context) {
+    ctx.all_styles_mut(|s| {
+        s.spacing.item_spacing = egui::vec2(6.0, 3.0);
+        s.spacing.interact_size.y = 16.0;
+        s.visuals.window_fill = Color32::from_gray(24);
+        s.visuals.window_corner_radius = egui::CornerRadius::ZERO;
+        s.visuals.window_shadow = egui::Shadow::NONE;
+        s.visuals.popup_shadow = egui::Shadow::NONE;
+    });
+}
+
+/// Frames the timing figures are taken over.
+pub const RECENT_FRAMES: usize = 32;
+
+impl Overlay {
+    /// An overlay for `knobs`, shown or hidden, each file field holding its
+    /// knob's path.
+    pub fn new(knobs: &Knobs, visible: bool) -> Self {
+        let mut o = Self { visible, file_fields: Vec::new(), panel: None, layout: Vec::new() };
+        o.sync_files(knobs);
+        o
+    }
+
+    /// Puts each file knob's path into its field (after a reset or a load
+    /// from elsewhere, such as a dropped file).
+    pub fn sync_files(&mut self, knobs: &Knobs) {
+        self.file_fields = (0..knobs.specs().len()).map(|i| knobs.path_at(i).unwrap_or_default().to_string()).collect();
+    }
+
+    /// Draws the panel and applies widget edits to `knobs`; returns what
+    /// else was asked for. [`Self::panel`] then holds where the panel is.
+    pub fn show(&mut self, ctx: &egui::Context, view: &OverlayView<'_>, knobs: &mut Knobs) -> Vec<Action> {
+        let mut actions = Vec::new();
+        self.panel = None;
+        self.layout.clear();
+        if !self.visible {
+            return actions;
+        }
+        let height = ctx.content_rect().height() - 24.0;
+        let shown = egui::Window::new(format!("lucent · {}", view.demo))
+            .default_pos([8.0, 8.0])
+            .default_width(280.0)
+            .max_height(height.max(120.0))
+            .resizable(true)
+            .collapsible(true)
+            .vscroll(true)
+            .show(ctx, |ui| {
+                for m in view.messages {
+                    ui.label(RichText::new(m).color(Color32::from_rgb(255, 140, 120)));
+                }
+                ui.small(view.adapter);
+                ui.horizontal(|ui| {
+                    let reset = ui.button("Reset knobs").on_hover_text("R: every knob back to its default");
+                    self.layout.push(("Reset knobs".into(), reset.rect));
+                    if reset.clicked() {
+                        actions.push(Action::Reset);
+                    }
+                    if let Some(on) = view.auto {
+                        let label = if on { "Auto quality: on" } else { "Auto quality" };
+                        let help = "A: the cheapest setting within --set quality=auto:ERR's budget, or back";
+                        let auto = ui.selectable_label(on, label).on_hover_text(help);
+                        self.layout.push(("Auto quality".into(), auto.rect));
+                        if auto.clicked() {
+                            actions.push(Action::ToggleAuto);
+                        }
+                    }
+                    let shot = ui.button("Screenshot").on_hover_text("F12: a PNG that --replay renders again");
+                    self.layout.push(("Screenshot".into(), shot.rect));
+                    if shot.clicked() {
+                        actions.push(Action::Screenshot);
+                    }
+                });
+                egui::CollapsingHeader::new("Knobs").default_open(true).show(ui, |ui| {
+                    self.knob_grid(ui, knobs, &mut actions);
+                });
+                egui::CollapsingHeader::new("Frame").default_open(true).show(ui, |ui| {
+                    timing(ui, view);
+                });
+                ui.small("F1 hides this panel; drag outside it to orbit, wheel to zoom");
+            });
+        self.panel = shown.map(|r| r.response.rect);
+        actions
+    }
+
+    fn knob_grid(&mut self, ui: &mut egui::Ui, knobs: &mut Knobs, actions: &mut Vec<Action>) {
+        let specs = knobs.specs().to_vec();
+        let mut layout = Vec::new();
+        egui::Grid::new("knobs").num_columns(2).striped(true).show(ui, |ui| {
+            for (i, spec) in specs.iter().enumerate() {
+                ui.label(spec.name).on_hover_text(spec.help);
+                let Some(value) = knobs.value_at(i) else { continue };
+                let cell = ui.scope(|ui| match spec.kind {
+                    KnobKind::File => {
+                        self.file_field(ui, i, actions);
+                        None
+                    }
+                    _ => widget(ui, spec, value, &mut layout),
+                });
+                layout.push((spec.name.to_string(), cell.response.rect));
+                // The widgets keep within the knob's range, so `put` only
+                // refuses what a widget cannot produce.
+                if let Some(v) = cell.inner
+                    && knobs.put(i, v).is_ok()
+                {
+                    actions.push(Action::KnobsChanged);
+                }
+                ui.end_row();
+            }
+        });
+        self.layout.extend(layout);
+    }
+
+    fn file_field(&mut self, ui: &mut egui::Ui, index: usize, actions: &mut Vec<Action>) {
+        let Some(text) = self.file_fields.get_mut(index) else { return };
+        ui.horizontal(|ui| {
+            let field = ui.add(egui::TextEdit::singleline(text).hint_text("a file, or drop one").desired_width(150.0));
+            let entered = field.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter));
+            if ui.button("Load").clicked() || entered {
+                actions.push(Action::LoadFile { index, path: text.trim().to_string() });
+            }
+        });
+    }
+}
+
+/// The widget of a knob that is not a file, and the value it was moved to.
+/// A choice's drop-down items are added to `layout` as `name=choice`.
+fn widget(
+    ui: &mut egui::Ui,
+    spec: &crate::KnobSpec,
+    value: KnobValue,
+    layout: &mut Vec<(String, egui::Rect)>,
+) -> Option<KnobValue> {
+    match (&spec.kind, value) {
+        (KnobKind::Float { min, max, step }, KnobValue::Float(old)) => {
+            let (wide, mut x) = (*min > 0.0 && max / min > 1000.0, old);
+            let slider = egui::Slider::new(&mut x, *min..=*max).logarithmic(wide);
+            let slider = if wide { slider } else { slider.step_by(*step) };
+            let changed = ui.add(slider).changed();
+            // egui rounds a value to its step in its own way and calls that
+            // a change; only a move to another step is one.
+            let x = if wide { x } else { spec.on_grid(x) };
+            (changed && x != old).then_some(KnobValue::Float(x))
+        }
+        (KnobKind::Int { min, max }, KnobValue::Int(mut x)) => {
+            let wide = (max - min) > 10_000;
+            ui.add(egui::Slider::new(&mut x, *min..=*max).logarithmic(wide)).changed().then_some(KnobValue::Int(x))
+        }
+        (KnobKind::Bool, KnobValue::Bool(mut b)) => ui.checkbox(&mut b, "").changed().then_some(KnobValue::Bool(b)),
+        (KnobKind::Choice(names), KnobValue::Choice(mut c)) => {
+            let before = c;
+            egui::ComboBox::from_id_salt(spec.name).selected_text(names.get(c).copied().unwrap_or("?")).show_ui(
+                ui,
+                |ui| {
+                    for (j, name) in names.iter().enumerate() {
+                        let item = ui.selectable_value(&mut c, j, *name);
+                        layout.push((format!("{}={name}", spec.name), item.rect));
+                    }
+                },
+            );
+            (c != before).then_some(KnobValue::Choice(c))
+        }
+        (KnobKind::Color { max }, KnobValue::Color(rgb)) => color(ui, rgb, *max),
+        _ => None,
+    }
+}
+
+/// A colour knob: egui's picker (linear RGB) where channels stop at 1, three
+/// numbers beside a swatch where they go further (a light's intensity, an
+/// index ratio).
+fn color(ui: &mut egui::Ui, rgb: [f64; 3], max: f64) -> Option<KnobValue> {
+    if max == 1.0 {
+        let mut c = rgb.map(|x| x as f32);
+        return ui.color_edit_button_rgb(&mut c).changed().then(|| KnobValue::Color(c.map(f64::from)));
+    }
+    let mut c = rgb;
+    let mut changed = false;
+    ui.horizontal(|ui| {
+        let swatch = egui::Rgba::from_rgb(c[0].min(1.0) as f32, c[1].min(1.0) as f32, c[2].min(1.0) as f32);
+        let (rect, _) = ui.allocate_exact_size(egui::vec2(16.0, 16.0), egui::Sense::hover());
+        ui.painter().rect_filled(rect, 2.0, Color32::from(swatch));
+        for x in &mut c {
+            changed |= ui.add(egui::DragValue::new(x).range(0.0..=max).speed(0.01).max_decimals(3)).changed();
+        }
+    });
+    changed.then_some(KnobValue::Color(c))
+}
+
+/// "4.21 ms [4.02, 4.63]": a median and its 95% interval.
+fn ms(i: &Interval) -> String {
+    format!("{:.2} ms [{:.2}, {:.2}]", i.median, i.lo, i.hi)
+}
+
+fn timing(ui: &mut egui::Ui, view: &OverlayView<'_>) {
+    let frames = view.recent.len();
+    match view.recent.frame() {
+        Some(f) => ui.label(format!("frame {} over {frames} frames (submit to idle)", ms(&f))),
+        None => ui.label("no frame yet"),
+    };
+    egui::Grid::new("passes").num_columns(3).striped(true).show(ui, |ui| {
+        ui.strong("pass");
+        ui.strong("this frame");
+        ui.strong("GPU time, median [95%]");
+        ui.end_row();
+        for (name, state) in view.passes {
+            ui.label(name);
+            let (text, colour) = match state {
+                PassState::Ran => ("ran", Color32::from_rgb(140, 220, 140)),
+                PassState::Culled => ("culled", Color32::from_rgb(170, 170, 170)),
+                PassState::Kept => ("kept", Color32::from_rgb(140, 190, 255)),
+            };
+            ui.label(RichText::new(text).color(colour));
+            match view.recent.pass(name) {
+                Some(i) => ui.label(format!("{} ({} runs)", ms(&i), view.recent.pass_runs(name))),
+                // The cached panel copied onto the surface: a copy, no pass to time.
+                None if name == "overlay" => ui.label("copied, not a pass"),
+                None => ui.label("not timed"),
+            };
+            ui.end_row();
+        }
+    });
+}

@@ -1,0 +1,470 @@
+//! The interactive window: the demo under an orbit camera with the
+//! overlay over it (every knob, the frame and pass times, what each pass
+//! did), redrawn when something changed.
+
+mod layer;
+mod surface;
+
+pub use layer::COMPOSITE_WGSL;
+
+use crate::overlay::{Action, Overlay, OverlayView, RECENT_FRAMES};
+use crate::{Demo, DemoError, FrameTimes, Knobs, Options, Orbit, PassState};
+use lucent_eval::RecentFrames;
+use std::time::{Duration, Instant};
+use surface::Running;
+use winit::application::ApplicationHandler;
+use winit::event::{ElementState, MouseButton, MouseScrollDelta, WindowEvent};
+use winit::event_loop::{ActiveEventLoop, ControlFlow, EventLoop};
+use winit::keyboard::{Key, NamedKey};
+use winit::window::WindowId;
+
+const KEYS: &str = "keys: drag = orbit, wheel = zoom, F1 = hide or show the overlay, F12 = screenshot, R = reset knobs, \
+A = automatic quality on / off (with --set quality=auto:ERR), Esc = quit";
+
+/// Frames drawn after a change, so that the overlay's times are the new
+/// setting's; then the window waits for the next change.
+const MEASURE_FRAMES: usize = 12;
+
+/// How often the overlay's figures are redrawn while frames go on without
+/// anything else in the overlay changing (an animation, an orbit drag):
+/// redrawing the panel costs as much as a frame on a software rasteriser,
+/// laying the cached one over a frame a millisecond.
+const FIGURES_EVERY: Duration = Duration::from_secs(1);
+
+struct App<D: Demo> {
+    opts: Options,
+    knobs: Knobs,
+    orbit: Orbit,
+    dragging: bool,
+    cursor: Option<(f64, f64)>,
+    running: Option<Running<D>>,
+    error: Option<DemoError>,
+    /// Every frame, for the `--frames N` report.
+    times: FrameTimes,
+    /// The frames since the last change, for the overlay.
+    recent: RecentFrames,
+    frames_drawn: u32,
+    /// The knobs as they were before automatic quality was switched on
+    /// (the A key), to go back to when it is switched off.
+    manual: Option<Knobs>,
+    overlay: Overlay,
+    /// What went wrong and can be fixed without closing the window.
+    messages: Vec<String>,
+    /// When egui asked to be drawn again.
+    repaint_at: Option<Instant>,
+    /// A screenshot is taken of the next frame.
+    shot_requested: bool,
+    /// The overlay must run egui again: input reached it, or what it shows
+    /// changed from outside (knobs by key, a message, the measured figures).
+    ui_due: bool,
+    /// When egui last ran.
+    last_ui: Option<Instant>,
+}
+
+impl<D: Demo> App<D> {
+    fn request_redraw(&self) {
+        if let Some(r) = &self.running {
+            r.window.request_redraw();
+        }
+    }
+
+    /// The knobs changed (a widget, a key, a reset): the demo rebuilds what
+    /// depends on them and the times start again.
+    fn knobs_changed(&mut self) -> Result<(), DemoError> {
+        if let Some(r) = self.running.as_mut() {
+            r.demo.knobs_changed(&mut self.knobs)?;
+        }
+        self.recent.clear();
+        self.ui_due = true;
+        self.request_redraw();
+        Ok(())
+    }
+
+    /// One frame: egui's pass over the knobs first, so that an edit shows
+    /// in the frame it was made in, then the demo and the overlay.
+    fn redraw(&mut self) -> Result<(), DemoError> {
+        let Some(r) = self.running.as_ref() else { return Ok(()) };
+        let stale = self.last_ui.is_none_or(|t| t.elapsed() >= FIGURES_EVERY);
+        let egui_asked = self.repaint_at.is_some_and(|t| t <= Instant::now());
+        let ui = self.overlay.visible && (self.ui_due || stale || egui_asked || !r.overlay_cached());
+        let output = if ui { Some(self.run_ui()?) } else { None };
+        let Some(r) = self.running.as_mut() else { return Ok(()) };
+        let camera = self.orbit.camera(aspect(r.size()));
+        let shot = std::mem::take(&mut self.shot_requested);
+        let Some(drawn) = r.draw(&camera, output, self.overlay.visible, shot)? else {
+            self.shot_requested |= shot;
+            r.window.request_redraw();
+            return Ok(());
+        };
+        if ui {
+            self.repaint_at =
+                drawn.repaint_after.filter(|d| *d < Duration::from_secs(3600)).map(|d| Instant::now() + d);
+        }
+        if let Some(image) = drawn.image {
+            let frame = self.frames_drawn + 1;
+            let adapter = r.ctx.describe();
+            self.messages = vec![match image.and_then(|image| self.save_shot(&image, frame, adapter)) {
+                Ok(line) => line,
+                Err(e) => format!("screenshot: {e}"),
+            }];
+            println!("{}: {}", D::NAME, self.messages[0]);
+            self.ui_due = true;
+            self.request_redraw();
+        }
+        self.times.push(drawn.wall, &drawn.passes);
+        self.recent.push(drawn.wall, &drawn.passes);
+        self.frames_drawn += 1;
+        if let Some(path) = std::env::var_os("LUCENT_WINDOW_STATUS") {
+            self.write_status(std::path::Path::new(&path))?;
+        }
+        Ok(())
+    }
+
+    /// The test hook `LUCENT_WINDOW_STATUS=FILE`: after each frame, how many
+    /// were drawn, whether the overlay shows, the knobs set and the last
+    /// message, so that a test knows when its input has been drawn.
+    fn write_status(&self, path: &std::path::Path) -> Result<(), DemoError> {
+        let mut text = format!("frames={}\noverlay={}\n", self.frames_drawn, self.overlay.visible);
+        for set in self.knobs.assignments() {
+            text += &format!("set={set}\n");
+        }
+        for m in &self.messages {
+            text += &format!("message={}\n", m.replace('\n', " "));
+        }
+        crate::write_atomically(path, |w| std::io::Write::write_all(w, text.as_bytes()))
+    }
+
+    /// One pass of egui over the overlay, its edits applied to the knobs.
+    fn run_ui(&mut self) -> Result<(egui::FullOutput, Option<egui::Rect>), DemoError> {
+        let r = self.running.as_mut().expect("the window is open");
+        self.ui_due = false;
+        self.last_ui = Some(Instant::now());
+        let raw = r.input.take_egui_input(&r.window);
+        let mut passes = r.demo.pass_states().unwrap_or_else(|| {
+            let names = r.demo.passes();
+            names.iter().map(|n| (n.to_string(), PassState::Ran)).collect()
+        });
+        // The overlay's own two passes: egui, now, into the cached panel, and
+        // the cached panel laid over every frame.
+        passes.extend([("overlay ui".into(), PassState::Ran), ("overlay".into(), PassState::Ran)]);
+        let adapter = r.ctx.describe();
+        let view = OverlayView {
+            demo: D::NAME,
+            adapter: &adapter,
+            recent: &self.recent,
+            passes: &passes,
+            auto: D::QUALITY.map(|_| self.manual.is_some()),
+            messages: &self.messages,
+        };
+        let mut actions = Vec::new();
+        let output = r.egui.run_ui(raw, |ui| actions = self.overlay.show(ui.ctx(), &view, &mut self.knobs));
+        let mut output = output;
+        r.input.handle_platform_output(&r.window, std::mem::take(&mut output.platform_output));
+        if let Some(path) = std::env::var_os("LUCENT_OVERLAY_LAYOUT") {
+            write_layout(std::path::Path::new(&path), &self.overlay, output.pixels_per_point)?;
+        }
+        for action in actions {
+            self.act(action)?;
+        }
+        Ok((output, self.overlay.panel))
+    }
+
+    fn act(&mut self, action: Action) -> Result<(), DemoError> {
+        match action {
+            Action::KnobsChanged => self.knobs_changed(),
+            Action::Reset => {
+                self.knobs.reset();
+                self.overlay.sync_files(&self.knobs);
+                self.knobs_changed()
+            }
+            Action::ToggleAuto => {
+                self.toggle_auto()?;
+                self.knobs_changed()
+            }
+            Action::Screenshot => {
+                self.shot_requested = true;
+                self.request_redraw();
+                Ok(())
+            }
+            Action::LoadFile { index, path } => {
+                let name = self.knobs.specs()[index].name;
+                let before = self.knobs.clone();
+                self.knobs.set(&format!("{name}={path}"))?;
+                if let Err(e) = self.knobs_changed() {
+                    // A file that does not load leaves the old scene.
+                    self.messages = vec![format!("{e}")];
+                    self.knobs = before;
+                    self.overlay.sync_files(&self.knobs);
+                    return self.knobs_changed();
+                }
+                self.messages.clear();
+                Ok(())
+            }
+        }
+    }
+
+    fn key(&mut self, key: &Key, event_loop: &ActiveEventLoop) -> Result<(), DemoError> {
+        match key {
+            Key::Named(NamedKey::Escape) => event_loop.exit(),
+            Key::Named(NamedKey::F12) => self.act(Action::Screenshot)?,
+            Key::Named(NamedKey::F1) => {
+                self.overlay.visible = !self.overlay.visible;
+                self.ui_due = true;
+                self.request_redraw();
+            }
+            Key::Character(c) => match c.as_str() {
+                "r" | "R" => self.act(Action::Reset)?,
+                "a" | "A" => self.act(Action::ToggleAuto)?,
+                _ => {}
+            },
+            _ => {}
+        }
+        Ok(())
+    }
+
+    /// Writes frame `frame`'s image with its replay, to the first free
+    /// `NAME-shot-K.png` in the screenshot folder; returns what to tell.
+    fn save_shot(&self, image: &image::RgbaImage, frame: u32, adapter: String) -> Result<String, DemoError> {
+        let folder = self.opts.shots.clone().unwrap_or_else(|| ".".into());
+        let path = (1..)
+            .map(|k| folder.join(format!("{}-shot-{k}.png", D::NAME)))
+            .find(|p| !p.exists())
+            .expect("some name is free");
+        let size = (image.width(), image.height());
+        let replay = crate::Replay {
+            demo: D::NAME.to_string(),
+            sets: self.knobs.assignments(),
+            orbit: self.orbit,
+            size,
+            frame,
+            adapter,
+        };
+        replay.write_png(&path, image)?;
+        Ok(format!(
+            "wrote {}; `cargo xtask demo {} --replay {}` renders it again",
+            path.display(),
+            D::NAME,
+            path.display()
+        ))
+    }
+
+    /// The A key: the cheapest setting within the budget for the scene as
+    /// the knobs now describe it, or back to the knobs from before.
+    fn toggle_auto(&mut self) -> Result<(), DemoError> {
+        if let Some(manual) = self.manual.take() {
+            self.knobs = manual;
+            println!("{}: automatic quality off", D::NAME);
+            return Ok(());
+        }
+        let (Some(budget), Some(space)) = (self.opts.quality, D::quality_space(&self.knobs)) else {
+            let why = if D::quality_space(&self.knobs).is_some() {
+                "start it with --set quality=auto:ERR to give the error budget"
+            } else {
+                "this demo has no quality knobs to choose"
+            };
+            self.messages = vec![format!("automatic quality: {why}")];
+            println!("{}: automatic quality: {why}", D::NAME);
+            return Ok(());
+        };
+        let Some(r) = self.running.as_ref() else { return Ok(()) };
+        println!("{}: measuring the quality sweep on this scene (cached for next time)...", D::NAME);
+        let choice = crate::choose::<D>(&r.ctx, &self.knobs, budget, r.size())?;
+        print!("{}", choice.describe(D::NAME, budget, space.error));
+        self.manual = Some(self.knobs.clone());
+        for s in &choice.chosen.sets {
+            self.knobs.set(s)?;
+        }
+        Ok(())
+    }
+
+    fn handle(&mut self, event_loop: &ActiveEventLoop, event: WindowEvent) -> Result<(), DemoError> {
+        let consumed = match self.running.as_mut() {
+            // egui asks to repaint after every redraw; what it needs of a
+            // frame it says in the frame's output instead.
+            Some(_) if matches!(event, WindowEvent::RedrawRequested) => false,
+            Some(r) => {
+                let response = r.input.on_window_event(&r.window, &event);
+                // Over the overlay the mouse is the overlay's, not the camera's.
+                let over = self.overlay.visible && r.egui.egui_wants_pointer_input() && !self.dragging;
+                // The pointer moving over the scene changes nothing egui shows.
+                let moved_elsewhere = matches!(event, WindowEvent::CursorMoved { .. }) && !over;
+                if response.repaint && self.overlay.visible && !moved_elsewhere {
+                    self.ui_due = true;
+                    r.window.request_redraw();
+                }
+                response.consumed || over
+            }
+            None => false,
+        };
+        match event {
+            WindowEvent::CloseRequested => event_loop.exit(),
+            WindowEvent::Resized(size) => {
+                if let Some(r) = self.running.as_mut() {
+                    r.resize(size.width, size.height);
+                }
+                self.recent.clear();
+                self.request_redraw();
+            }
+            WindowEvent::RedrawRequested => {
+                self.redraw()?;
+                self.after_frame(event_loop);
+            }
+            WindowEvent::KeyboardInput { event, .. } if event.state == ElementState::Pressed => {
+                // A focused slider or drop-down leaves the keys to the window;
+                // a text field being typed in keeps the letters.
+                let typing = self.running.as_ref().is_some_and(|r| r.egui.text_edit_focused());
+                let letter = matches!(event.logical_key, Key::Character(_));
+                if !(typing && letter) {
+                    self.key(&event.logical_key, event_loop)?
+                }
+            }
+            WindowEvent::MouseInput { state, button: MouseButton::Left, .. } => {
+                self.dragging = state == ElementState::Pressed && !consumed;
+            }
+            WindowEvent::CursorMoved { position, .. } => {
+                if let (true, Some((x, y))) = (self.dragging, self.cursor) {
+                    self.orbit.drag((position.x - x) as f32, (position.y - y) as f32);
+                    self.recent.clear();
+                    self.request_redraw();
+                }
+                self.cursor = Some((position.x, position.y));
+            }
+            WindowEvent::MouseWheel { delta, .. } if !consumed => {
+                let lines = match delta {
+                    MouseScrollDelta::LineDelta(_, y) => y,
+                    MouseScrollDelta::PixelDelta(p) => (p.y / 40.0) as f32,
+                };
+                self.orbit.zoom(lines);
+                self.recent.clear();
+                self.request_redraw();
+            }
+            _ => {}
+        }
+        Ok(())
+    }
+
+    /// What to draw next: with `--frames N`, N frames back to back and
+    /// exit; otherwise frames while the demo animates or its new setting's
+    /// times are measured, then nothing until the next change.
+    fn after_frame(&mut self, event_loop: &ActiveEventLoop) {
+        let Some(r) = &self.running else { return };
+        if self.opts.frames > 1 {
+            if self.frames_drawn >= self.opts.frames {
+                event_loop.exit();
+            } else {
+                r.window.request_redraw();
+            }
+        } else if r.demo.animating() || self.recent.len() < MEASURE_FRAMES {
+            r.window.request_redraw();
+        } else if self.recent.len() == MEASURE_FRAMES {
+            // The new setting is measured: one more frame shows its figures.
+            self.ui_due = true;
+            r.window.request_redraw();
+        }
+    }
+}
+
+/// The test hook `LUCENT_OVERLAY_LAYOUT=FILE`: after each pass of egui, where
+/// the panel and each widget are, one `name x y width height` a line in
+/// window pixels, so that a test drives the overlay with real pointer
+/// events at the right places.
+fn write_layout(path: &std::path::Path, overlay: &Overlay, pixels_per_point: f32) -> Result<(), DemoError> {
+    let mut text = String::new();
+    for (name, r) in overlay.panel.iter().map(|p| ("panel".to_string(), *p)).chain(overlay.layout.iter().cloned()) {
+        let r = r * pixels_per_point;
+        text += &format!("{name}\t{}\t{}\t{}\t{}\n", r.min.x, r.min.y, r.width(), r.height());
+    }
+    crate::write_atomically(path, |w| std::io::Write::write_all(w, text.as_bytes()))
+}
+
+fn aspect((w, h): (u32, u32)) -> f32 {
+    w.max(1) as f32 / h.max(1) as f32
+}
+
+impl<D: Demo> ApplicationHandler for App<D> {
+    fn resumed(&mut self, event_loop: &ActiveEventLoop) {
+        if self.running.is_some() {
+            return;
+        }
+        match Running::<D>::open(event_loop, &self.opts, &self.knobs) {
+            Ok(r) => {
+                println!("{}: {} on {}", D::NAME, KEYS, r.ctx.describe());
+                let extra = D::extra_keys();
+                if !extra.is_empty() {
+                    println!("{}: {extra}", D::NAME);
+                }
+                r.window.request_redraw();
+                self.running = Some(r);
+                // --set quality=auto:ERR starts with automatic quality on.
+                if self.opts.quality.is_some()
+                    && let Err(e) = self.act(Action::ToggleAuto)
+                {
+                    self.error = Some(e);
+                    event_loop.exit();
+                }
+            }
+            Err(e) => {
+                self.error = Some(e);
+                event_loop.exit();
+            }
+        }
+    }
+
+    fn window_event(&mut self, event_loop: &ActiveEventLoop, _id: WindowId, event: WindowEvent) {
+        if let Err(e) = self.handle(event_loop, event) {
+            self.error = Some(e);
+            event_loop.exit();
+        }
+    }
+
+    fn about_to_wait(&mut self, event_loop: &ActiveEventLoop) {
+        match self.repaint_at {
+            Some(at) if at <= Instant::now() => {
+                self.repaint_at = None;
+                self.ui_due = true;
+                self.request_redraw();
+                event_loop.set_control_flow(ControlFlow::Wait);
+            }
+            Some(at) => event_loop.set_control_flow(ControlFlow::WaitUntil(at)),
+            None => event_loop.set_control_flow(ControlFlow::Wait),
+        }
+    }
+}
+
+/// `--window`: runs `D` interactively until the window closes.
+pub fn run_window<D: Demo>(opts: &Options, knobs: Knobs) -> Result<(), DemoError> {
+    let event_loop = EventLoop::new().map_err(|e| DemoError::Window(e.to_string()))?;
+    event_loop.set_control_flow(ControlFlow::Wait);
+    let mut app = App::<D> {
+        opts: opts.clone(),
+        overlay: Overlay::new(&knobs, !opts.no_overlay),
+        knobs,
+        orbit: D::initial_view(),
+        dragging: false,
+        cursor: None,
+        running: None,
+        error: None,
+        times: FrameTimes::default(),
+        recent: RecentFrames::new(RECENT_FRAMES),
+        frames_drawn: 0,
+        manual: None,
+        messages: Vec::new(),
+        repaint_at: None,
+        shot_requested: false,
+        ui_due: true,
+        last_ui: None,
+    };
+    event_loop.run_app(&mut app).map_err(|e| DemoError::Window(e.to_string()))?;
+    if let Some(e) = app.error {
+        return Err(e);
+    }
+    if opts.frames > 1
+        && let Some(r) = &app.running
+    {
+        app.times.set_note(r.demo.report());
+        let mut passes = r.demo.passes();
+        passes.extend(["overlay ui", "overlay"]);
+        print!("{}", app.times.report(&passes, &r.ctx.describe()));
+    }
+    Ok(())
+}

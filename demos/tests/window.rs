@@ -1,0 +1,176 @@
+#![cfg(feature = "window")]
+//! The demo window, tried as a person uses it: a real window on an X server
+//! of the test's own (Xvfb), real pointer and key events, and what the X
+//! server then shows. They run on the backend `WGPU_BACKEND` names, as the
+//! other GPU tests; a window that cannot open fails them.
+
+#[path = "window/harness.rs"]
+mod harness;
+#[path = "window/xwd.rs"]
+mod xwd;
+
+use harness::DemoWindow;
+use image::RgbaImage;
+use lucent_demos::{Demo, HwShadowMap, Replay, knobs_for, render_frames_from};
+use lucent_eval::{Tolerance, flip};
+use lucent_gpu::{AdapterRequest, GpuContext};
+use std::path::PathBuf;
+use std::sync::{Mutex, OnceLock};
+
+/// One window at a time: the pointer and the keyboard are the display's,
+/// and the machine has two cores.
+static ONE_AT_A_TIME: Mutex<()> = Mutex::new(());
+
+const HWSHADOWMAP: &str = env!("CARGO_BIN_EXE_hwshadowmap");
+/// Wide enough for the overlay's panel and some of the scene beside it.
+const SIZE: &str = "480x360";
+
+fn ctx() -> &'static GpuContext {
+    static CTX: OnceLock<GpuContext> = OnceLock::new();
+    CTX.get_or_init(|| {
+        let req = AdapterRequest::from_env().unwrap_or_else(|e| panic!("{e}"));
+        GpuContext::headless(&req).unwrap_or_else(|e| panic!("the window tests need a GPU adapter: {e}"))
+    })
+}
+
+/// Where failing comparisons leave their images.
+fn out_dir() -> PathBuf {
+    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("window-tests");
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+fn read(path: &std::path::Path) -> RgbaImage {
+    image::open(path).unwrap_or_else(|e| panic!("{}: {e}", path.display())).to_rgba8()
+}
+
+/// The share of pixels that differ between two images of one size, inside
+/// `rect` (`[x, y, w, h]`) or outside it.
+fn differing(a: &RgbaImage, b: &RgbaImage, rect: [u32; 4], inside: bool) -> f64 {
+    assert_eq!(a.dimensions(), b.dimensions());
+    let [rx, ry, rw, rh] = rect;
+    let (mut n, mut diff) = (0u64, 0u64);
+    for (x, y, p) in a.enumerate_pixels() {
+        let within = x >= rx && x < rx + rw && y >= ry && y < ry + rh;
+        if within == inside {
+            n += 1;
+            let q = b.get_pixel(x, y);
+            if (0..3).any(|c| p[c].abs_diff(q[c]) > 2) {
+                diff += 1;
+            }
+        }
+    }
+    diff as f64 / n.max(1) as f64
+}
+
+fn panel(w: &DemoWindow) -> [u32; 4] {
+    let [x, y, pw, ph] = w.layout()["panel"];
+    [x as u32, y as u32, pw as u32, ph as u32]
+}
+
+/// `rect` and the few pixels around it that its anti-aliased border
+/// (the stroke and egui's feathering) touches.
+fn with_border([x, y, w, h]: [u32; 4]) -> [u32; 4] {
+    let m = 3;
+    [x.saturating_sub(m), y.saturating_sub(m), w + 2 * m, h + 2 * m]
+}
+
+/// The overlay is drawn over the demo's image and only there, F1 hides it
+/// and shows it again, and the F12 screenshot is the demo's image without it.
+#[test]
+#[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
+fn the_overlay_is_drawn_over_the_scene_and_f1_hides_it() {
+    let _one = ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
+    let mut w = DemoWindow::open(HWSHADOWMAP, &["--size", SIZE]);
+    let shown = w.capture();
+    shown.save(out_dir().join("overlay-hwshadowmap.png")).unwrap();
+    if lucent_eval::bless_requested() {
+        let docs = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../docs/overlay.png");
+        shown.save(&docs).unwrap();
+        eprintln!("blessed {}", docs.display());
+    }
+    let scene = read(&w.screenshot());
+    let panel = panel(&w);
+    assert_eq!(shown.dimensions(), scene.dimensions(), "the screenshot is the window's size");
+    let inside = differing(&shown, &scene, panel, true);
+    let outside = differing(&shown, &scene, with_border(panel), false);
+    assert!(inside > 0.5, "the panel covers the scene: {:.0}% of its pixels differ", inside * 100.0);
+    assert!(outside < 0.002, "outside the panel the window is the scene: {:.2}% differ", outside * 100.0);
+
+    let status = w.key("F1");
+    assert!(!status.overlay, "F1 hides the overlay");
+    let hidden = w.capture();
+    let everywhere = differing(&hidden, &scene, [0, 0, 0, 0], false);
+    assert!(everywhere < 0.002, "with the overlay hidden the window is the scene: {:.2}% differ", everywhere * 100.0);
+    let status = w.key("F1");
+    assert!(status.overlay, "F1 shows it again");
+    let again = w.capture();
+    assert!(differing(&again, &scene, panel, true) > 0.5, "the panel is back");
+    assert!(differing(&again, &scene, with_border(panel), false) < 0.002, "and only the panel");
+}
+
+/// A choice made in the overlay's drop-down renders as `--set` does, and
+/// the screenshot says so.
+#[test]
+#[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
+fn a_knob_changed_in_the_overlay_renders_as_set_does() {
+    let _one = ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
+    let mut w = DemoWindow::open(HWSHADOWMAP, &["--size", SIZE]);
+    let before = read(&w.screenshot());
+    w.click("filter");
+    let status = w.click("filter=pcss");
+    assert!(status.sets.contains(&"filter=pcss".to_string()), "the drop-down set the knob: {status:?}");
+    let shot = w.screenshot();
+    let after = read(&shot);
+    let replay = Replay::read(&shot).unwrap();
+    assert_eq!(replay.sets, ["filter=pcss"]);
+
+    let knobs = knobs_for::<HwShadowMap>(&["filter=pcss".to_string()]).unwrap();
+    let size = after.dimensions();
+    let (set, _, _) =
+        render_frames_from::<HwShadowMap>(ctx(), &knobs, size, 1, HwShadowMap::initial_view(), |_, _| Ok(())).unwrap();
+    let same = flip(&set, &after).unwrap().stats;
+    let changed = flip(&before, &after).unwrap().stats;
+    if !Tolerance::default().admits(&same) {
+        after.save(out_dir().join("overlay-filter-window.png")).unwrap();
+        set.save(out_dir().join("overlay-filter-set.png")).unwrap();
+    }
+    assert!(Tolerance::default().admits(&same), "the window's image is --set filter=pcss's: {same:?}");
+    assert!(changed.mean > 4.0 * same.mean.max(0.001), "soft shadows change the image: {changed:?}");
+}
+
+/// An orbit drag over the scene moves the camera, one over the overlay
+/// does not, and the screenshot replays headless to the same image.
+#[test]
+#[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
+fn the_camera_orbits_outside_the_overlay_and_a_screenshot_replays() {
+    let _one = ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
+    let mut w = DemoWindow::open(HWSHADOWMAP, &["--size", SIZE]);
+    let [x, _, pw, _] = panel(&w);
+    // From a button (released off it: no click), across the panel.
+    let [bx, by, bw, bh] = w.layout()["Reset knobs"];
+    let inside = (bx + bw / 2.0, by + bh / 2.0);
+    w.drag(inside, (inside.0 + 80.0, inside.1 + 60.0));
+    let still = Replay::read(&w.screenshot()).unwrap();
+    assert_eq!(still.orbit, HwShadowMap::initial_view(), "a drag over the overlay leaves the camera");
+
+    let size: Vec<u32> = SIZE.split('x').map(|v| v.parse().unwrap()).collect();
+    let right = ((x + pw) as f32 + (size[0] - x - pw) as f32 / 2.0, size[1] as f32 / 2.0);
+    w.drag(right, (right.0 - 40.0, right.1 + 30.0));
+    let shot = w.screenshot();
+    let moved = Replay::read(&shot).unwrap();
+    assert_ne!(moved.orbit, HwShadowMap::initial_view(), "a drag over the scene orbits");
+
+    let replayed = out_dir().join("replayed.png");
+    let out = std::process::Command::new(HWSHADOWMAP)
+        .arg("--replay")
+        .arg(&shot)
+        .arg("--out")
+        .arg(&replayed)
+        .env_remove("DISPLAY")
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "--replay failed: {}", String::from_utf8_lossy(&out.stderr));
+    let s = flip(&read(&shot), &read(&replayed)).unwrap().stats;
+    assert!(Tolerance::default().admits(&s), "the replay is the window's image, within the golden tolerance: {s:?}");
+}

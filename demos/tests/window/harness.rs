@@ -1,0 +1,303 @@
+//! A demo window under a display of the test's own (Xvfb), driven with
+//! real X input events (xdotool's XTEST events go through the same winit
+//! and egui handlers as a person's) and looked at through the X server
+//! (xwd) and the window's own F12 screenshots.
+//!
+//! Two test hooks of the window say where to click and when a frame has
+//! been drawn (`LUCENT_OVERLAY_LAYOUT`, `LUCENT_WINDOW_STATUS`); they only
+//! report, every event still comes from the X server.
+
+use image::RgbaImage;
+use std::collections::HashMap;
+use std::path::{Path, PathBuf};
+use std::process::{Child, Command, Stdio};
+use std::time::{Duration, Instant};
+
+/// How long a step may take on a loaded 2-core machine (a window's first
+/// frame compiles its pipelines).
+const PATIENCE: Duration = Duration::from_secs(90);
+
+fn tool(name: &str) -> Command {
+    let mut c = Command::new(name);
+    c.stdin(Stdio::null());
+    c
+}
+
+/// Fails with what to install when a tool the window tests use is missing.
+fn require(name: &str, package: &str) {
+    let found = tool("sh").args(["-c", &format!("command -v {name}")]).output().is_ok_and(|o| o.status.success());
+    assert!(found, "the window tests need `{name}` (Debian package {package}); .ci/run installs it");
+}
+
+/// An X server of the test's own.
+pub struct Display {
+    server: Child,
+    pub name: String,
+}
+
+impl Display {
+    /// Starts Xvfb on the first free display number from 90.
+    pub fn start() -> Self {
+        for tool in [("Xvfb", "xvfb"), ("xdotool", "xdotool"), ("xwd", "x11-apps")] {
+            require(tool.0, tool.1);
+        }
+        for n in 90..140 {
+            let socket = PathBuf::from(format!("/tmp/.X11-unix/X{n}"));
+            if socket.exists() || Path::new(&format!("/tmp/.X{n}-lock")).exists() {
+                continue;
+            }
+            let name = format!(":{n}");
+            let mut server = tool("Xvfb")
+                .args([&name, "-screen", "0", "1024x768x24", "-nolisten", "tcp"])
+                .stdout(Stdio::null())
+                .stderr(Stdio::null())
+                .spawn()
+                .expect("Xvfb starts");
+            let start = Instant::now();
+            while start.elapsed() < Duration::from_secs(20) {
+                // The socket appears before the server takes connections: ask it something.
+                let answers = || {
+                    tool("xdotool")
+                        .arg("getdisplaygeometry")
+                        .env("DISPLAY", &name)
+                        .output()
+                        .is_ok_and(|o| o.status.success())
+                };
+                if socket.exists() && answers() {
+                    return Self { server, name };
+                }
+                if let Ok(Some(_)) = server.try_wait() {
+                    break;
+                }
+                std::thread::sleep(Duration::from_millis(50));
+            }
+            let _ = server.kill();
+            let _ = server.wait();
+        }
+        panic!("no Xvfb display could be started on :90 to :139");
+    }
+}
+
+impl Drop for Display {
+    fn drop(&mut self) {
+        let _ = self.server.kill();
+        let _ = self.server.wait();
+    }
+}
+
+/// A running demo window on a display of its own.
+pub struct DemoWindow {
+    child: Child,
+    /// Dropped after the window's process (fields drop in order).
+    display: Display,
+    pub dir: PathBuf,
+    window: String,
+    last_frames: u64,
+}
+
+/// The window's status file, parsed.
+#[derive(Clone, Debug, Default)]
+pub struct Status {
+    pub frames: u64,
+    pub overlay: bool,
+    pub sets: Vec<String>,
+    pub messages: Vec<String>,
+}
+
+impl DemoWindow {
+    /// Opens demo binary `bin` with `args` in a window on a new display,
+    /// and waits until its overlay has been laid out and drawing has stopped.
+    pub fn open(bin: &str, args: &[&str]) -> Self {
+        let display = Display::start();
+        let dir = std::env::temp_dir().join(format!(
+            "lucent-window-{}-{}",
+            std::process::id(),
+            Path::new(bin).file_name().unwrap().to_string_lossy()
+        ));
+        let _ = std::fs::remove_dir_all(&dir);
+        std::fs::create_dir_all(&dir).unwrap();
+        let child = tool(bin)
+            .args(["--window", "--shots"])
+            .arg(&dir)
+            .args(args)
+            .env("DISPLAY", &display.name)
+            .env("LUCENT_OVERLAY_LAYOUT", dir.join("layout.tsv"))
+            .env("LUCENT_WINDOW_STATUS", dir.join("status.txt"))
+            .stdout(Stdio::piped())
+            .stderr(Stdio::piped())
+            .spawn()
+            .unwrap_or_else(|e| panic!("cannot start {bin}: {e}"));
+        let mut w = Self { child, display, dir, window: String::new(), last_frames: 0 };
+        let title = format!("lucent: {}", Path::new(bin).file_name().unwrap().to_string_lossy());
+        let start = Instant::now();
+        while w.window.is_empty() {
+            w.check_alive();
+            assert!(start.elapsed() < PATIENCE, "no window titled {title:?} appeared");
+            let out = w.xdotool(&["search", "--name", &title]);
+            w.window = out.lines().next().unwrap_or_default().trim().to_string();
+            std::thread::sleep(Duration::from_millis(100));
+        }
+        w.xdotool(&["windowfocus", "--sync", &w.window.clone()]);
+        w.settle();
+        w
+    }
+
+    fn xdotool(&self, args: &[&str]) -> String {
+        let out = tool("xdotool").args(args).env("DISPLAY", &self.display.name).output().expect("xdotool runs");
+        String::from_utf8_lossy(&out.stdout).into_owned()
+    }
+
+    fn check_alive(&mut self) {
+        if let Ok(Some(status)) = self.child.try_wait() {
+            let mut err = String::new();
+            if let Some(mut e) = self.child.stderr.take() {
+                let _ = std::io::Read::read_to_string(&mut e, &mut err);
+            }
+            panic!("the demo window exited ({status}):\n{err}");
+        }
+    }
+
+    pub fn status(&self) -> Status {
+        let text = std::fs::read_to_string(self.dir.join("status.txt")).unwrap_or_default();
+        let mut s = Status::default();
+        for line in text.lines() {
+            match line.split_once('=') {
+                Some(("frames", v)) => s.frames = v.parse().unwrap_or(0),
+                Some(("overlay", v)) => s.overlay = v == "true",
+                Some(("set", v)) => s.sets.push(v.to_string()),
+                Some(("message", v)) => s.messages.push(v.to_string()),
+                _ => {}
+            }
+        }
+        s
+    }
+
+    /// Waits until the window has drawn a frame since the last wait and
+    /// then drawn nothing for half a second (after a change it measures
+    /// its new setting over a dozen frames, then waits for input).
+    pub fn settle(&mut self) -> Status {
+        let start = Instant::now();
+        let mut quiet_since = Instant::now();
+        let mut seen = self.status().frames;
+        loop {
+            self.check_alive();
+            let now = self.status();
+            if now.frames != seen {
+                seen = now.frames;
+                quiet_since = Instant::now();
+            }
+            if seen > self.last_frames && quiet_since.elapsed() > Duration::from_millis(500) {
+                self.last_frames = seen;
+                return now;
+            }
+            assert!(start.elapsed() < PATIENCE, "the window did not draw and settle (frames: {seen})");
+            std::thread::sleep(Duration::from_millis(50));
+        }
+    }
+
+    /// [`Self::settle`], counting only frames after frame `seen`.
+    fn settle_after(&mut self, seen: u64) -> Status {
+        self.last_frames = self.last_frames.min(seen.saturating_sub(1));
+        self.settle()
+    }
+
+    /// Where the overlay's widgets are, by name, `[x, y, width, height]` in window pixels.
+    pub fn layout(&self) -> HashMap<String, [f32; 4]> {
+        let text = std::fs::read_to_string(self.dir.join("layout.tsv")).unwrap_or_default();
+        text.lines()
+            .filter_map(|l| {
+                let f: Vec<&str> = l.split('\t').collect();
+                let n: Vec<f32> = f.get(1..5)?.iter().map(|v| v.parse().ok()).collect::<Option<_>>()?;
+                Some((f[0].to_string(), [n[0], n[1], n[2], n[3]]))
+            })
+            .collect()
+    }
+
+    /// A left click at the centre of widget `name`, then the frames it causes.
+    pub fn click(&mut self, name: &str) -> Status {
+        let layout = self.layout();
+        let [x, y, w, h] = *layout.get(name).unwrap_or_else(|| panic!("no widget {name:?} in {layout:?}"));
+        self.click_at(x + w / 2.0, y + h / 2.0)
+    }
+
+    pub fn click_at(&mut self, x: f32, y: f32) -> Status {
+        let (x, y) = (x.round().to_string(), y.round().to_string());
+        let win = self.window.clone();
+        self.xdotool(&["mousemove", "--window", &win, &x, &y]);
+        std::thread::sleep(Duration::from_millis(100));
+        self.xdotool(&["click", "1"]);
+        self.settle()
+    }
+
+    /// A left-button drag from `from` to `to`, window pixels, in steps.
+    pub fn drag(&mut self, from: (f32, f32), to: (f32, f32)) -> Status {
+        let win = self.window.clone();
+        let at = |p: (f32, f32)| [p.0.round().to_string(), p.1.round().to_string()];
+        let [x, y] = at(from);
+        self.xdotool(&["mousemove", "--window", &win, &x, &y]);
+        self.xdotool(&["mousedown", "1"]);
+        for k in 1..=8 {
+            let t = k as f32 / 8.0;
+            let [x, y] = at((from.0 + (to.0 - from.0) * t, from.1 + (to.1 - from.1) * t));
+            self.xdotool(&["mousemove", "--window", &win, &x, &y]);
+            std::thread::sleep(Duration::from_millis(30));
+        }
+        self.xdotool(&["mouseup", "1"]);
+        self.settle()
+    }
+
+    /// A key press (xdotool's key names: F1, F12, a, ...).
+    pub fn key(&mut self, key: &str) -> Status {
+        let win = self.window.clone();
+        self.xdotool(&["windowfocus", "--sync", &win]);
+        self.xdotool(&["key", key]);
+        self.settle()
+    }
+
+    /// What the X server shows of the window now.
+    pub fn capture(&self) -> RgbaImage {
+        let out = tool("xwd")
+            .args(["-id", &self.window, "-silent"])
+            .env("DISPLAY", &self.display.name)
+            .output()
+            .expect("xwd runs");
+        assert!(out.status.success(), "xwd failed: {}", String::from_utf8_lossy(&out.stderr));
+        super::xwd::decode(&out.stdout).unwrap_or_else(|e| panic!("xwd's image: {e}"))
+    }
+
+    /// F12, and the screenshot it wrote.
+    pub fn screenshot(&mut self) -> PathBuf {
+        let before: Vec<PathBuf> = self.shots();
+        self.key("F12");
+        let start = Instant::now();
+        loop {
+            // Written, and the frame that says so in the overlay drawn.
+            let new = self.shots().into_iter().find(|p| !before.contains(p));
+            if let Some(new) = new.filter(|p| self.status().messages.iter().any(|m| m.contains(&*p.to_string_lossy())))
+            {
+                self.settle_after(self.status().frames);
+                return new;
+            }
+            assert!(start.elapsed() < PATIENCE, "F12 wrote no screenshot; status: {:?}", self.status());
+            std::thread::sleep(Duration::from_millis(50));
+        }
+    }
+
+    fn shots(&self) -> Vec<PathBuf> {
+        let mut v: Vec<PathBuf> = std::fs::read_dir(&self.dir)
+            .unwrap()
+            .filter_map(|e| e.ok().map(|e| e.path()))
+            .filter(|p| p.extension().is_some_and(|e| e == "png"))
+            .collect();
+        v.sort();
+        v
+    }
+}
+
+impl Drop for DemoWindow {
+    fn drop(&mut self) {
+        let _ = self.child.kill();
+        let _ = self.child.wait();
+        let _ = std::fs::remove_dir_all(&self.dir);
+    }
+}
