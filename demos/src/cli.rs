@@ -26,6 +26,10 @@ pub struct Options {
     pub quality: Option<f64>,
     /// `--knobs`: list the knobs and exit.
     pub list_knobs: bool,
+    /// `--model FILE`: the `model` knob, for the demos that have it.
+    pub model: Option<String>,
+    /// `--environment FILE`: the `environment` knob, for the cube-map demos.
+    pub environment: Option<String>,
     /// `--replay FILE.png`: render the image a window's screenshot was
     /// made from (its knobs, camera, size and frame), headless.
     pub replay: Option<PathBuf>,
@@ -53,6 +57,8 @@ impl Default for Options {
             sets: Vec::new(),
             quality: None,
             list_knobs: false,
+            model: None,
+            environment: None,
             replay: None,
             shots: None,
             no_overlay: false,
@@ -62,8 +68,19 @@ impl Default for Options {
     }
 }
 
-/// The usage text of demo `name`.
-pub fn usage(name: &str) -> String {
+/// The usage text of demo `name`, saying whether it takes `--model` and
+/// `--environment` (`knobs` are its knob table).
+pub fn usage(name: &str, knobs: &[crate::KnobSpec]) -> String {
+    let has = |knob: &str| knobs.iter().any(|k| k.name == knob);
+    let takes = |knob: &str, demos: &str| {
+        if has(knob) {
+            format!("\n                   {name} takes it")
+        } else {
+            format!("\n                   {name} does not take it; it is for {demos}")
+        }
+    };
+    let model = takes("model", MODEL_DEMOS);
+    let environment = takes("environment", ENVIRONMENT_DEMOS);
     format!(
         "usage: {name} [--out FILE.png | --window] [--size WxH] [--frames N [--bare]] [--backend vulkan|gl]\n\
          \x20           [--set knob=value]... [--knobs] [--replay SHOT.png]\n\n\
@@ -80,6 +97,11 @@ pub fn usage(name: &str) -> String {
          \x20                  (demos with quality knobs) the cheapest setting whose error against the\n\
          \x20                  ground truth is within ERR, from a sweep on this scene, cached on disk\n\
          \x20 --knobs          list every knob with its range and default\n\
+         \x20 --model FILE     your own OBJ, glTF or GLB model in place of the demo's objects, framed by\n\
+         \x20                  their bounds, with their materials (the same as --set model=FILE){model}\n\
+         \x20 --environment FILE\n\
+         \x20                  your own sky for the cube-map demos: an HDR, PNG or JPEG equirectangular\n\
+         \x20                  panorama (2:1) or horizontal cross (4:3){environment}\n\
          \x20 --no-overlay     start the window with its overlay hidden (F1 shows it)\n\
          \x20 --shots DIR      where the window's F12 writes its screenshots (default: the current folder)\n\
          \x20 --replay SHOT.png\n\
@@ -87,6 +109,11 @@ pub fn usage(name: &str) -> String {
          \x20                  knobs, camera, size and frame stored in it); --set applies on top\n"
     )
 }
+
+/// The demos that take `--model`.
+pub const MODEL_DEMOS: &str = "every demo but texture (whose subject is its plane's filtering)";
+/// The demos that take `--environment`.
+pub const ENVIRONMENT_DEMOS: &str = "envmap, fresnel, glsldispersion";
 
 fn parse_size(s: &str) -> Result<(u32, u32), DemoError> {
     let bad = || DemoError::Usage(format!("--size expects WxH with each side in 1..=8192, such as 512x512; got {s:?}"));
@@ -142,6 +169,8 @@ impl Options {
                 "--set" => o.set(value("knob=value")?)?,
                 s if s.starts_with("--set=") => o.set(s["--set=".len()..].to_string())?,
                 "--knobs" => o.list_knobs = true,
+                "--model" => o.model = Some(value("an OBJ, glTF or GLB file")?),
+                "--environment" => o.environment = Some(value("an HDR, PNG or JPEG panorama or cube cross")?),
                 "--no-overlay" => o.no_overlay = true,
                 "--shots" => o.shots = Some(PathBuf::from(value("a folder for the window's screenshots")?)),
                 "--replay" => o.replay = Some(PathBuf::from(value("a screenshot such as hwshadowmap-1.png")?)),

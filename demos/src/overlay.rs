@@ -6,7 +6,7 @@
 //! window in it, so the same panel is drawn in the window and, for its
 //! snapshot test, into an offscreen target ([`crate::gui::Painter`]).
 
-use crate::{KnobKind, KnobValue, Knobs, PassState};
+use crate::{KnobKind, KnobValue, Knobs, PassStatus, PlannedPass};
 use egui::{Color32, RichText};
 use lucent_eval::{Interval, RecentFrames};
 
@@ -19,7 +19,7 @@ pub struct OverlayView<'a> {
     /// The last frames' wall and pass times.
     pub recent: &'a RecentFrames,
     /// Each pass of the last frame and what became of it.
-    pub passes: &'a [(String, PassState)],
+    pub passes: &'a [PlannedPass],
     /// Automatic quality: `None` where the demo has none, else whether it is on.
     pub auto: Option<bool>,
     /// Lines to show under the panel's title (errors and their fixes).
@@ -268,12 +268,12 @@ fn timing(ui: &mut egui::Ui, view: &OverlayView<'_>) {
         ui.strong("this frame");
         ui.strong("GPU time, median [95%]");
         ui.end_row();
-        for (name, state) in view.passes {
+        for PlannedPass { name, status } in view.passes {
             ui.label(name);
-            let (text, colour) = match state {
-                PassState::Ran => ("ran", Color32::from_rgb(140, 220, 140)),
-                PassState::Culled => ("culled", Color32::from_rgb(170, 170, 170)),
-                PassState::Kept => ("kept", Color32::from_rgb(140, 190, 255)),
+            let (text, colour) = match status {
+                PassStatus::Run => ("ran", Color32::from_rgb(140, 220, 140)),
+                PassStatus::Culled => ("culled", Color32::from_rgb(170, 170, 170)),
+                PassStatus::UpToDate => ("kept", Color32::from_rgb(140, 190, 255)),
             };
             ui.label(RichText::new(text).color(colour));
             match view.recent.pass(name) {

@@ -9,8 +9,18 @@ use lucent_gpu::GpuContext;
 pub fn main_for<D: Demo>() {
     let result = Options::parse(std::env::args().skip(1)).and_then(|mut opts| {
         if opts.help {
-            print!("{}", usage(D::NAME));
+            print!("{}", usage(D::NAME, &D::knob_table()));
             return Ok(());
+        }
+        for (flag, knob, file, demos) in [
+            ("--model", "model", opts.model.take(), crate::cli::MODEL_DEMOS),
+            ("--environment", "environment", opts.environment.take(), crate::cli::ENVIRONMENT_DEMOS),
+        ] {
+            let Some(file) = file else { continue };
+            if !D::knob_table().iter().any(|k| k.name == knob) {
+                return Err(DemoError::Usage(format!("demo {} does not take {flag}; it is for {demos}", D::NAME)));
+            }
+            opts.sets.push(format!("{knob}={file}"));
         }
         if let Some(shot) = opts.replay.clone() {
             replaying::<D>(&mut opts, &shot)?;

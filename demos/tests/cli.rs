@@ -208,3 +208,33 @@ fn replay_and_window_options_parse() {
         assert!(e.contains("--replay renders headless at the screenshot's size"), "{e}");
     }
 }
+
+/// `--help` says which demos take `--model` and `--environment`, and each
+/// demo's own answer is what its knobs say.
+#[test]
+fn help_says_which_demos_take_a_model_and_a_sky() {
+    let folder = std::path::Path::new(env!("CARGO_BIN_EXE_diffuse")).parent().unwrap().to_path_buf();
+    let mut takes = Vec::new();
+    for name in catalog_names() {
+        let help = Command::new(folder.join(&name)).arg("--help").output().unwrap();
+        let help = String::from_utf8_lossy(&help.stdout).into_owned();
+        let knobs = Command::new(folder.join(&name)).arg("--knobs").output().unwrap();
+        let knobs = String::from_utf8_lossy(&knobs.stdout).into_owned();
+        for knob in ["model", "environment"] {
+            let listed = knobs.lines().any(|l| l.trim_start().starts_with(&format!("{knob} ")));
+            let says = help.matches(&format!("{name} takes it")).count()
+                + help.matches(&format!("{name} does not take it")).count();
+            assert_eq!(says, 2, "{name} --help says for both options whether it takes them:\n{help}");
+            if listed {
+                takes.push(format!("{name} {knob}"));
+            }
+        }
+        let model_says = help.split("--model FILE").nth(1).unwrap().split("--environment").next().unwrap().to_string();
+        let has_model = knobs.lines().any(|l| l.trim_start().starts_with("model "));
+        assert_eq!(model_says.contains(&format!("{name} takes it")), has_model, "{name}: --help and --knobs agree");
+    }
+    insta::assert_snapshot!(takes.join("\n"));
+    let out = Command::new(folder.join("texture")).args(["--model", "a.obj"]).output().unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("demo texture does not take --model"));
+}

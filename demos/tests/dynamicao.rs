@@ -24,7 +24,7 @@ fn traced(sets: &[String]) -> Vec<f32> {
         ao: Some(AoSettings { samples: 256, max_distance: knobs.float("max_distance") }),
         ..RenderSettings::new(SIZE, SIZE)
     };
-    let image = ambient_occlusion(&lucent_demos::ao_first_frame_scene(&knobs, 1.0), &settings).unwrap();
+    let image = ambient_occlusion(&lucent_demos::ao_first_frame_scene(&knobs, 1.0).unwrap(), &settings).unwrap();
     image.linear.iter().map(|p| p[0]).collect()
 }
 

@@ -6,6 +6,8 @@
 
 #[path = "window/harness.rs"]
 mod harness;
+#[path = "window/xdnd.rs"]
+mod xdnd;
 #[path = "window/xwd.rs"]
 mod xwd;
 
@@ -104,9 +106,11 @@ fn the_overlay_is_drawn_over_the_scene_and_f1_hides_it() {
     assert!(everywhere < 0.002, "with the overlay hidden the window is the scene: {:.2}% differ", everywhere * 100.0);
     let status = w.key("F1");
     assert!(status.overlay, "F1 shows it again");
-    let again = w.capture();
+    // The figures it shows now may be wider or narrower than before.
+    let (again, panel) = (w.capture(), self::panel(&w));
     assert!(differing(&again, &scene, panel, true) > 0.5, "the panel is back");
-    assert!(differing(&again, &scene, with_border(panel), false) < 0.002, "and only the panel");
+    let outside = differing(&again, &scene, with_border(panel), false);
+    assert!(outside < 0.002, "and only the panel: {:.2}% differ outside it", outside * 100.0);
 }
 
 /// A choice made in the overlay's drop-down renders as `--set` does, and
@@ -173,4 +177,48 @@ fn the_camera_orbits_outside_the_overlay_and_a_screenshot_replays() {
     assert!(out.status.success(), "--replay failed: {}", String::from_utf8_lossy(&out.stderr));
     let s = flip(&read(&shot), &read(&replayed)).unwrap().stats;
     assert!(Tolerance::default().admits(&s), "the replay is the window's image, within the golden tolerance: {s:?}");
+}
+
+/// The shared models nobody here made (see their README and licences).
+fn shared_model(name: &str) -> PathBuf {
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../shared/models").join(name);
+    assert!(path.exists(), "{} is missing: the window tests read the shared models beside the project", path.display());
+    path
+}
+
+/// A model dropped on the window takes the place of the demo's objects as
+/// `--model` does; a file that does not load leaves the scene and says why.
+#[test]
+#[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
+fn a_dropped_model_appears_and_a_bad_one_leaves_the_scene() {
+    let _one = ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
+    let mut w = DemoWindow::open(HWSHADOWMAP, &["--size", SIZE]);
+    let bunny = shared_model("bunny/bunny.obj");
+    let bad = out_dir().join("not-a-model.obj");
+    std::fs::write(&bad, "v 1 2\nf 1 2 9\n").unwrap();
+    let size: Vec<i16> = SIZE.split('x').map(|v| v.parse().unwrap()).collect();
+    let over_scene = (size[0] - 40, size[1] / 2);
+    let status = w.drop_file(&bunny, over_scene);
+    assert!(status.sets.iter().any(|s| s.starts_with("model=") && s.ends_with("bunny.obj")), "{status:?}");
+    let shot = w.screenshot();
+    let dropped = read(&shot);
+    let knobs = knobs_for::<HwShadowMap>(&[format!("model={}", bunny.display())]).unwrap();
+    let (set, _, _) = render_frames_from::<HwShadowMap>(
+        ctx(),
+        &knobs,
+        dropped.dimensions(),
+        1,
+        HwShadowMap::initial_view(),
+        |_, _| Ok(()),
+    )
+    .unwrap();
+    let s = flip(&set, &dropped).unwrap().stats;
+    assert!(Tolerance::default().admits(&s), "the dropped model renders as --model does: {s:?}");
+
+    let status = w.drop_file(&bad, over_scene);
+    assert!(status.messages.iter().any(|m| m.contains("not-a-model.obj")), "the error names the file: {status:?}");
+    assert!(status.sets.iter().any(|s| s.ends_with("bunny.obj")), "the knob keeps the model that loaded");
+    let after = read(&w.screenshot());
+    let s = flip(&dropped, &after).unwrap().stats;
+    assert!(s.mean < 0.001, "the old scene stays: {s:?}");
 }

@@ -84,6 +84,9 @@ pub struct AoFrameRecorder {
     pub rebuilds: u64,
     /// The number of disc elements of the last tree built.
     pub elements: usize,
+    /// Whether the last frame built and uploaded the tree (its geometry
+    /// moved) rather than keeping the one uploaded before.
+    pub rebuilt_last: bool,
 }
 
 impl AoFrameRecorder {
@@ -97,6 +100,7 @@ impl AoFrameRecorder {
             built: None,
             rebuilds: 0,
             elements: 0,
+            rebuilt_last: false,
         })
     }
 
@@ -109,6 +113,20 @@ impl AoFrameRecorder {
     /// Whether a frame of `method` presents the raw AO image.
     pub fn shows_raw(method: &AoMethod) -> bool {
         matches!(method, AoMethod::Gtao { denoise: false, .. })
+    }
+
+    /// What became of each of `method`'s passes in the last frame: every
+    /// pass runs, and the disc tree (built on the CPU and uploaded, first
+    /// in the list) is kept while the geometry stands still.
+    pub fn pass_states(&self, method: &AoMethod) -> Vec<lucent_graph::PlannedPass> {
+        use lucent_graph::{PassStatus, PlannedPass};
+        let run = |name: &str| PlannedPass { name: name.to_string(), status: PassStatus::Run };
+        let mut states: Vec<PlannedPass> = method.passes().into_iter().map(run).collect();
+        if matches!(method, AoMethod::Disc { .. }) {
+            let status = if self.rebuilt_last { PassStatus::Run } else { PassStatus::UpToDate };
+            states.insert(0, PlannedPass { name: "disc tree (CPU)".into(), status });
+        }
+        states
     }
 
     /// How many disc elements the last tree had and how often it was built.
@@ -137,7 +155,8 @@ impl AoFrameRecorder {
         };
         let disc = matches!(settings.method, AoMethod::Disc { .. });
         let key = crate::mesh::geometry_key(scene);
-        if disc && self.built != Some(key) {
+        self.rebuilt_last = disc && self.built != Some(key);
+        if self.rebuilt_last {
             let elements = crate::scene_elements(scene)?;
             let tree = DiscTree::build(&elements).map_err(|e| GpuError::Scene(format!("the AO elements: {e}")))?;
             self.disc.upload(ctx, &tree)?;

@@ -13,15 +13,15 @@ pub const AO_REFERENCE_RAYS: u32 = 1024;
 
 /// The demo's scene for `knobs` as its first frame sees it: the torus at
 /// `time`, the camera of the initial view. This is what the truth traces.
-pub fn ao_first_frame_scene(knobs: &Knobs, aspect: f32) -> lucent_scene::Scene {
-    let mut scene = DynamicAo::scene(knobs.int("detail") as u32, knobs.float("time") as f32);
+pub fn ao_first_frame_scene(knobs: &Knobs, aspect: f32) -> Result<lucent_scene::Scene, DemoError> {
+    let mut scene = DynamicAo::scene_for(knobs)?;
     scene.camera = DynamicAo::initial_view().camera(aspect);
-    scene
+    Ok(scene)
 }
 
 /// The traced AO of the demo's first frame for `knobs` at `size`, row by row.
 pub fn traced_ao(knobs: &Knobs, size: u32, rays: u32) -> Result<Vec<f32>, DemoError> {
-    let scene = ao_first_frame_scene(knobs, 1.0);
+    let scene = ao_first_frame_scene(knobs, 1.0)?;
     let settings = RenderSettings {
         ao: Some(AoSettings { samples: rays, max_distance: knobs.float("max_distance") }),
         ..RenderSettings::new(size, size)

@@ -64,6 +64,14 @@ impl DepthOfFieldDemo {
         scene
     }
 
+    /// [`Self::scene`] with the `model` knob's model in place of the spheres and boxes.
+    pub fn scene_for(knobs: &Knobs) -> Result<Scene, DemoError> {
+        let mut scene = Self::scene();
+        let meshes = [scene.objects[1].mesh, scene.objects[2].mesh];
+        crate::user_files::put_model(&mut scene, knobs, &meshes)?;
+        Ok(scene)
+    }
+
     /// The method the knobs ask for; a debug view shows the colour and
     /// circle of confusion before any blur.
     fn method(&self) -> DofMethod {
@@ -87,6 +95,7 @@ impl DepthOfFieldDemo {
 
 impl Demo for DepthOfFieldDemo {
     const NAME: &'static str = "depthoffield";
+    const TAKES_MODEL: bool = true;
 
     fn knob_specs() -> Vec<KnobSpec> {
         crate::knob_table! {
@@ -111,7 +120,7 @@ impl Demo for DepthOfFieldDemo {
     fn new(ctx: &GpuContext, format: wgpu::TextureFormat, knobs: &Knobs) -> Result<Self, DemoError> {
         let mut frame = DofFrame::new(ctx, format)?;
         frame.renderer.background = wgpu::Color { r: 0.55, g: 0.65, b: 0.8, a: 1.0 };
-        Ok(Self { scene: Self::scene(), frame, lens: Self::lens(knobs)?, knobs: knobs.clone() })
+        Ok(Self { scene: Self::scene_for(knobs)?, frame, lens: Self::lens(knobs)?, knobs: knobs.clone() })
     }
 
     fn knobs_changed(&mut self, knobs: &mut Knobs) -> Result<(), DemoError> {

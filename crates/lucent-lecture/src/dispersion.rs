@@ -53,12 +53,15 @@ impl GlslDispersion {
             material: Self::material(knobs)?,
             surface: Surface::Dielectric { ior: (1.0 / knobs.color("eta")[1].max(1e-3)) as f32 },
         });
+        crate::user_files::put_model(&mut scene, knobs, &[sphere])?;
         Ok(scene)
     }
 }
 
 impl Demo for GlslDispersion {
     const NAME: &'static str = "glsldispersion";
+    const TAKES_MODEL: bool = true;
+    const TAKES_ENVIRONMENT: bool = true;
 
     fn knob_specs() -> Vec<KnobSpec> {
         crate::knob_table! {
@@ -77,7 +80,7 @@ impl Demo for GlslDispersion {
     const QUALITY: Option<crate::Quality> = Some(crate::DISPERSION_QUALITY);
 
     fn new(ctx: &GpuContext, format: wgpu::TextureFormat, knobs: &Knobs) -> Result<Self, DemoError> {
-        Ok(Self { env: EnvironmentView::new(ctx, format, Self::scene(knobs)?, knobs.choice("cubemap"))? })
+        Ok(Self { env: EnvironmentView::new(ctx, format, Self::scene(knobs)?, knobs)? })
     }
 
     fn knobs_changed(&mut self, knobs: &mut Knobs) -> Result<(), DemoError> {

@@ -27,7 +27,7 @@ pub const DOF_REFERENCE_SAMPLES: u32 = 256;
 /// `knobs`, `size` square, with `samples` lens and pixel samples per pixel.
 pub fn traced_depth_of_field(knobs: &Knobs, size: u32, samples: u32) -> Result<image::RgbaImage, DemoError> {
     let lens = DepthOfFieldDemo::lens(knobs)?;
-    let mut scene = DepthOfFieldDemo::scene();
+    let mut scene = DepthOfFieldDemo::scene_for(knobs)?;
     scene.camera = lens.camera(&DepthOfFieldDemo::initial_view().camera(1.0));
     let settings = RenderSettings {
         // The forward pass has no shadows; the demo clears to this sky.

@@ -1,29 +1,17 @@
-//! The `dynamicao` demo (9.gl.dynamicao): ambient occlusion that follows a
-//! torus moving over a floor next to a resting sphere, two ways after the
-//! same geometry pass: `disc`, Bunnell's elements (GPU Gems 2, chapter 14),
-//! which follow off-screen geometry, and `gtao`, the screen-space horizons
-//! engines ship (lucent-gpu's `AoMethod` says how each works). Both measure
-//! what lucent-reference's traced AO does: the cosine-weighted fraction of
-//! the hemisphere that is open within `max_distance`.
+//! The `dynamicao` demo (9.gl.dynamicao): AO that follows a torus moving over
+//! a floor beside a sphere, after one geometry pass: `disc`, Bunnell's
+//! elements (GPU Gems 2, ch. 14), or `gtao`, screen-space horizons (see
+//! lucent-gpu's `AoMethod`). Both measure what lucent-reference's traced AO
+//! does: the cosine-weighted open hemisphere within `max_distance`.
 
-use crate::{Demo, DemoError, Frame, KnobSpec, Knobs, Orbit};
-use glam::{DVec3, Mat4, Quat, Vec3};
+use crate::{Demo, DemoError, Frame, KnobSpec, Knobs, Orbit, torus_pose};
+use glam::Vec3;
 use lucent_ao::DiscParams;
 use lucent_gpu::{AoFrameRecorder, AoMethod, AoSettings, GpuContext, wgpu};
-use lucent_light::{Material, Model};
-use lucent_scene::{Camera, Mesh, MeshId, Object, Scene};
+use lucent_scene::{Camera, Scene};
 
 /// The background, linear.
 const SKY: [f32; 3] = [0.55, 0.65, 0.8];
-
-/// Where the torus is at time `t` (seconds): circling over the floor,
-/// bobbing and tilting, so that its contact shadow sweeps and changes. Its
-/// lowest point stays at least 2.5 cm above the floor (tilt at most 0.8
-/// rad: 0.3 sin(0.8) + 0.1 below a centre at 0.34 or higher).
-pub fn torus_pose(t: f32) -> Mat4 {
-    let at = Vec3::new(0.15 + 0.4 * t.cos(), 0.42 + 0.08 * (2.0 * t).sin(), 0.05 + 0.35 * t.sin());
-    Mat4::from_translation(at) * Mat4::from_quat(Quat::from_rotation_y(t) * Quat::from_rotation_x(0.5 + 0.3 * t.sin()))
-}
 
 /// The AO demo and its passes.
 pub struct DynamicAo {
@@ -36,26 +24,6 @@ pub struct DynamicAo {
 }
 
 impl DynamicAo {
-    /// The scene at `detail` (1 is 845 elements, 2 is 3.2k; the count grows as
-    /// its square) with the torus at time `t`: a 2.4 m floor, a resting
-    /// sphere and the torus, seen from above and in front.
-    pub fn scene(detail: u32, t: f32) -> Scene {
-        let d = detail.max(1);
-        let mut scene = Scene::new(Camera::looking_at(Vec3::new(0.3, 1.7, 2.2), Vec3::new(0.0, 0.15, 0.0), 1.0));
-        let floor = scene.add_mesh(Mesh::plane(2.4, 2.4, 16 * d));
-        let sphere = scene.add_mesh(Mesh::sphere(0.28, 20 * d, 10 * d));
-        let torus = scene.add_mesh(Mesh::torus(0.3, 0.1, 24 * d, 12 * d));
-        let mut push = |mesh: MeshId, transform, color: [f64; 3]| {
-            let material = Material { color: DVec3::from_array(color), ..Material::default() };
-            scene.objects.push(Object::lit(mesh, transform, Model::Diffuse, material));
-        };
-        push(floor, Mat4::IDENTITY, [0.8, 0.8, 0.78]);
-        push(sphere, Mat4::from_translation(Vec3::new(-0.75, 0.28, -0.35)), [0.85, 0.4, 0.3]);
-        push(torus, torus_pose(t), [0.35, 0.6, 0.9]);
-        scene.ambient = Vec3::ONE;
-        scene
-    }
-
     fn time(&self) -> f32 {
         let t = self.knobs.float("time") as f32;
         if self.knobs.boolean("animate") { t + self.frames as f32 * 0.05 } else { t }
@@ -82,6 +50,7 @@ impl DynamicAo {
 
 impl Demo for DynamicAo {
     const NAME: &'static str = "dynamicao";
+    const TAKES_MODEL: bool = true;
 
     fn knob_specs() -> Vec<KnobSpec> {
         crate::knob_table! {
@@ -108,7 +77,7 @@ impl Demo for DynamicAo {
     const QUALITY: Option<crate::Quality> = Some(crate::AO_QUALITY);
 
     fn new(ctx: &GpuContext, format: wgpu::TextureFormat, knobs: &Knobs) -> Result<Self, DemoError> {
-        let scene = Self::scene(knobs.int("detail") as u32, knobs.float("time") as f32);
+        let scene = Self::scene_for(knobs)?;
         let frame = AoFrameRecorder::new(ctx, format)?;
         Ok(Self { torus: scene.objects.len() - 1, scene, frame, frames: 0, knobs: knobs.clone() })
     }
@@ -119,7 +88,7 @@ impl Demo for DynamicAo {
             .map_err(|e| DemoError::Usage(format!("{e} (knobs opening, max_distance)")))?;
         if knobs.int("detail") != self.knobs.int("detail") {
             let camera = self.scene.camera;
-            self.scene = Self::scene(knobs.int("detail") as u32, knobs.float("time") as f32);
+            self.scene = Self::scene_for(knobs)?;
             self.scene.camera = camera;
         }
         self.knobs = knobs.clone();
@@ -132,6 +101,10 @@ impl Demo for DynamicAo {
 
     fn animating(&self) -> bool {
         self.knobs.boolean("animate")
+    }
+
+    fn pass_states(&self) -> Option<Vec<crate::PlannedPass>> {
+        Some(self.frame.pass_states(&Self::method(&self.knobs)))
     }
 
     fn report(&self) -> Option<String> {

@@ -4,7 +4,7 @@
 //! once, the pass), written once in [`EnvironmentView`].
 
 use crate::view::ForwardView;
-use crate::{DemoError, Frame};
+use crate::{DemoError, Frame, Knobs};
 use glam::{Vec3, Vec4};
 use lucent_gpu::{GpuContext, GpuTexture, wgpu};
 use lucent_scene::{Camera, Scene};
@@ -72,19 +72,15 @@ pub(crate) struct EnvironmentView {
 
 impl EnvironmentView {
     /// `scene`, which holds a skybox ([`Scene::add_skybox`]), showing the
-    /// cube map `wanted`.
-    pub fn new(
-        ctx: &GpuContext,
-        format: wgpu::TextureFormat,
-        scene: Scene,
-        wanted: &'static str,
-    ) -> Result<Self, DemoError> {
+    /// `environment` knob's file or else the cube map the `cubemap` knob names.
+    pub fn new(ctx: &GpuContext, format: wgpu::TextureFormat, scene: Scene, knobs: &Knobs) -> Result<Self, DemoError> {
         let skybox = scene
             .objects
             .iter()
             .position(|o| o.model == lucent_light::Model::Skybox)
             .ok_or_else(|| DemoError::Usage("an environment demo's scene has no skybox".into()))?;
-        Ok(Self { view: ForwardView::new(ctx, format, scene), skybox, cube: BoundCube::default(), wanted })
+        let cube = BoundCube { bound: None, user: crate::user_files::user_environment(knobs, CUBE_SIZE)? };
+        Ok(Self { view: ForwardView::new(ctx, format, scene), skybox, cube, wanted: knobs.choice("cubemap") })
     }
 
     /// The skybox's object index.
@@ -107,6 +103,8 @@ impl EnvironmentView {
 #[derive(Default)]
 pub(crate) struct BoundCube {
     bound: Option<(&'static str, GpuTexture)>,
+    /// A user's sky, which takes the place of every named cube map.
+    pub user: Option<CubeMap>,
 }
 
 impl BoundCube {
@@ -119,10 +117,14 @@ impl BoundCube {
         view: &mut ForwardView,
         name: &'static str,
     ) -> Result<(), DemoError> {
+        let name = if self.user.is_some() { "environment" } else { name };
         if self.bound.as_ref().is_some_and(|(n, _)| *n == name) {
             return Ok(());
         }
-        let texture = GpuTexture::from_cube(ctx, &environment_cube(name)?, &CUBE_PRESET)?;
+        let texture = match &self.user {
+            Some(cube) => GpuTexture::from_cube(ctx, cube, &CUBE_PRESET)?,
+            None => GpuTexture::from_cube(ctx, &environment_cube(name)?, &CUBE_PRESET)?,
+        };
         view.renderer.set_environment(ctx, &texture)?;
         self.bound = Some((name, texture));
         Ok(())

@@ -48,12 +48,15 @@ impl EnvMap {
             material,
             surface: Surface::Mirror,
         });
+        crate::user_files::put_model(&mut scene, knobs, &[sphere, torus])?;
         Ok(scene)
     }
 }
 
 impl Demo for EnvMap {
     const NAME: &'static str = "envmap";
+    const TAKES_MODEL: bool = true;
+    const TAKES_ENVIRONMENT: bool = true;
 
     fn knob_specs() -> Vec<KnobSpec> {
         crate::knob_table! {
@@ -68,7 +71,7 @@ impl Demo for EnvMap {
     }
 
     fn new(ctx: &GpuContext, format: wgpu::TextureFormat, knobs: &Knobs) -> Result<Self, DemoError> {
-        Ok(Self { env: EnvironmentView::new(ctx, format, Self::scene(knobs)?, knobs.choice("cubemap"))? })
+        Ok(Self { env: EnvironmentView::new(ctx, format, Self::scene(knobs)?, knobs)? })
     }
 
     fn knobs_changed(&mut self, knobs: &mut Knobs) -> Result<(), DemoError> {

@@ -58,12 +58,15 @@ impl Fresnel {
                 surface: Surface::Dielectric { ior: knobs.float("ior") as f32 },
             });
         }
+        crate::user_files::put_model(&mut scene, knobs, &[sphere])?;
         Ok(scene)
     }
 }
 
 impl Demo for Fresnel {
     const NAME: &'static str = "fresnel";
+    const TAKES_MODEL: bool = true;
+    const TAKES_ENVIRONMENT: bool = true;
 
     fn knob_specs() -> Vec<KnobSpec> {
         crate::knob_table! {
@@ -78,7 +81,7 @@ impl Demo for Fresnel {
     }
 
     fn new(ctx: &GpuContext, format: wgpu::TextureFormat, knobs: &Knobs) -> Result<Self, DemoError> {
-        Ok(Self { env: EnvironmentView::new(ctx, format, Self::scene(knobs)?, knobs.choice("cubemap"))? })
+        Ok(Self { env: EnvironmentView::new(ctx, format, Self::scene(knobs)?, knobs)? })
     }
 
     fn knobs_changed(&mut self, knobs: &mut Knobs) -> Result<(), DemoError> {

@@ -71,12 +71,14 @@ impl HlslAnis {
         ));
         scene.lights.push(WorldLight::point(Vec3::new(-2.0, 3.0, 1.0), Vec3::ONE));
         scene.ambient = Vec3::splat(0.05);
+        crate::user_files::put_model(&mut scene, knobs, &[ball])?;
         Ok(scene)
     }
 }
 
 impl Demo for HlslAnis {
     const NAME: &'static str = "hlslanis";
+    const TAKES_MODEL: bool = true;
 
     fn knob_specs() -> Vec<KnobSpec> {
         crate::knob_table! {

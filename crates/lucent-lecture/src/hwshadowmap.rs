@@ -29,6 +29,7 @@ pub struct HwShadowMap {
 
 impl Demo for HwShadowMap {
     const NAME: &'static str = "hwshadowmap";
+    const TAKES_MODEL: bool = true;
 
     fn knob_specs() -> Vec<KnobSpec> {
         crate::knob_table! {
@@ -78,8 +79,8 @@ impl Demo for HwShadowMap {
         self.frame.submitted();
     }
 
-    fn pass_states(&self) -> Option<Vec<(String, crate::PassState)>> {
-        self.frame.last_plan.as_ref().map(crate::PassState::of_plan)
+    fn pass_states(&self) -> Option<Vec<crate::PlannedPass>> {
+        self.frame.last_plan.as_ref().map(|plan| plan.passes.clone())
     }
 
     fn passes(&self) -> Vec<&'static str> {

@@ -23,6 +23,7 @@ mod dispersion;
 mod dispersion_truth;
 mod dof_truth;
 mod dynamicao;
+mod dynamicao_scene;
 mod environment;
 mod envmap;
 mod error;
@@ -47,6 +48,7 @@ mod shiny;
 mod texture_demo;
 mod texture_truth;
 mod thin_film;
+pub mod user_files;
 mod view;
 
 pub use ao_truth::{
@@ -61,7 +63,8 @@ pub use dispersion_truth::{DISPERSION_QUALITY, DISPERSION_STEP_NM, dispersion_fl
 pub use dof_truth::{
     DOF_QUALITY, DOF_REFERENCE_SAMPLES, DOF_SETTINGS, depth_of_field_cost, depth_of_field_flip, traced_depth_of_field,
 };
-pub use dynamicao::{DynamicAo, torus_pose};
+pub use dynamicao::DynamicAo;
+pub use dynamicao_scene::torus_pose;
 pub use environment::{CUBE_MAPS, CUBE_PRESET, CUBE_SIZE, environment_cube, skybox_transform};
 pub use envmap::EnvMap;
 pub use error::DemoError;
@@ -76,6 +79,9 @@ pub use lit::{LitDemo, LitRecipe};
 pub use lucent_eval::FrameTimes;
 /// Where a frame is drawn (lucent-gpu's, so the library's frames take it).
 pub use lucent_gpu::FrameTarget;
+/// What became of each pass of a frame (lucent-graph's, which the
+/// graph-planned frames report as planned and the others say themselves).
+pub use lucent_graph::{PassStatus, PlannedPass};
 pub use lucent_scene::Orbit;
 pub use material::{ChartEntry, MaterialChart};
 pub use normal_map::NormalMap;
@@ -107,6 +113,28 @@ pub trait Demo: Sized + 'static {
     /// The demo's knobs.
     fn knob_specs() -> Vec<KnobSpec>;
 
+    /// Whether the demo takes a user's model (the `model` knob, `--model`):
+    /// its scene puts it in place of its own meshes
+    /// ([`user_files::put_model`]).
+    const TAKES_MODEL: bool = false;
+
+    /// Whether the demo takes a user's sky (the `environment` knob,
+    /// `--environment`): a cube-map demo's.
+    const TAKES_ENVIRONMENT: bool = false;
+
+    /// Every knob: [`Demo::knob_specs`] and the file knobs of
+    /// [`Demo::TAKES_MODEL`] and [`Demo::TAKES_ENVIRONMENT`].
+    fn knob_table() -> Vec<KnobSpec> {
+        let mut knobs = Self::knob_specs();
+        if Self::TAKES_MODEL {
+            knobs.push(user_files::model_knob());
+        }
+        if Self::TAKES_ENVIRONMENT {
+            knobs.push(user_files::environment_knob());
+        }
+        knobs
+    }
+
     /// The view the demo starts from.
     fn initial_view() -> Orbit {
         Orbit::default()
@@ -135,7 +163,7 @@ pub trait Demo: Sized + 'static {
     /// from an earlier frame because what it draws did not change. The
     /// window's overlay shows it; `None` (the default) where the demo
     /// does not know more than which passes were timed.
-    fn pass_states(&self) -> Option<Vec<(String, PassState)>> {
+    fn pass_states(&self) -> Option<Vec<PlannedPass>> {
         None
     }
 
@@ -171,34 +199,6 @@ pub trait Demo: Sized + 'static {
     fn render(&mut self, camera: &Camera, frame: Frame<'_>) -> Result<(), DemoError>;
 }
 
-/// What became of a pass in a frame (see [`Demo::pass_states`]).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum PassState {
-    /// It was recorded and ran.
-    Ran,
-    /// Nothing that reaches the screen needed it, so it was not recorded.
-    Culled,
-    /// It draws a kept target whose inputs did not change: the result of
-    /// an earlier frame was used.
-    Kept,
-}
-
-impl PassState {
-    /// The graph's status as the overlay names it.
-    pub fn of(status: lucent_graph::PassStatus) -> Self {
-        match status {
-            lucent_graph::PassStatus::Run => Self::Ran,
-            lucent_graph::PassStatus::Culled => Self::Culled,
-            lucent_graph::PassStatus::UpToDate => Self::Kept,
-        }
-    }
-
-    /// The states of a graph-planned frame's passes.
-    pub fn of_plan(plan: &lucent_graph::Plan) -> Vec<(String, Self)> {
-        plan.passes.iter().map(|p| (p.name.clone(), Self::of(p.status))).collect()
-    }
-}
-
 /// What a demo records one frame with: the device, where the frame goes,
 /// the encoder its passes go into and the timer that hands out each pass's
 /// timestamps.
@@ -215,7 +215,7 @@ pub struct Frame<'a> {
 
 /// Knobs of `D` with `sets` applied in order.
 pub fn knobs_for<D: Demo>(sets: &[String]) -> Result<Knobs, DemoError> {
-    let mut knobs = Knobs::new(D::NAME, D::knob_specs());
+    let mut knobs = Knobs::new(D::NAME, D::knob_table());
     for s in sets {
         knobs.set(s)?;
     }

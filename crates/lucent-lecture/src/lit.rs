@@ -82,6 +82,9 @@ pub struct LitDemo<R> {
     /// The sphere's and the torus's triangle counts as last cut for the
     /// screen (see [`LitDemo::tessellate`]).
     pub triangles: [usize; 2],
+    /// Whether the `model` knob put a user's model in place of the sphere
+    /// and the torus.
+    user_model: bool,
 }
 
 /// The sphere's radius and centre, the torus's radii and centre.
@@ -93,7 +96,10 @@ impl<R: LitRecipe> LitDemo<R> {
     /// for the reference renderer).
     pub fn scene(knobs: &Knobs) -> Result<Scene, DemoError> {
         let (model, material) = R::material(knobs)?;
-        Ok(lit_scene(model, material, knobs))
+        let mut scene = lit_scene(model, material, knobs);
+        let meshes: Vec<_> = scene.objects.iter().map(|o| o.mesh).collect();
+        crate::user_files::put_model(&mut scene, knobs, &meshes)?;
+        Ok(scene)
     }
 
     /// Cuts the sphere and the torus as finely as `camera` at a viewport
@@ -102,6 +108,10 @@ impl<R: LitRecipe> LitDemo<R> {
     /// uploads them where that changed: no finer than the screen shows,
     /// nor coarser. Returns the triangle counts.
     pub fn tessellate(&mut self, ctx: &GpuContext, camera: &Camera, height: u32) -> Result<[usize; 2], DemoError> {
+        if self.user_model {
+            // A user's model is drawn as it was made.
+            return Ok(self.triangles);
+        }
         let tol = ScreenTolerance::default();
         let sphere = Mesh::sphere_on_screen(SPHERE.0, pixels_per_unit(camera, height, SPHERE.1, SPHERE.0), tol);
         let outer = TORUS.0 + TORUS.1;
@@ -126,8 +136,12 @@ impl<R: LitRecipe> Demo for LitDemo<R> {
         R::knob_specs()
     }
 
+    const TAKES_MODEL: bool = true;
+
     fn new(ctx: &GpuContext, format: wgpu::TextureFormat, knobs: &Knobs) -> Result<Self, DemoError> {
-        Ok(Self { view: ForwardView::new(ctx, format, Self::scene(knobs)?), recipe: PhantomData, triangles: [0; 2] })
+        let (view, user_model) =
+            (ForwardView::new(ctx, format, Self::scene(knobs)?), crate::user_files::model_path(knobs).is_some());
+        Ok(Self { view, recipe: PhantomData, triangles: [0; 2], user_model })
     }
 
     /// Rebuilds lights and materials from the knobs; meshes stay uploaded.

@@ -1,6 +1,5 @@
-//! The `material` demo (gldemos.material): the classic material chart, a
-//! grid of spheres whose rows vary ambient, diffuse and specular
-//! reflectance and shininess, with the selected sphere editable.
+//! The `material` demo (gldemos.material): the classic material chart, spheres whose
+//! rows vary ambient, diffuse, specular and shininess, the selected one editable.
 
 use crate::view::ForwardView;
 use crate::{Demo, DemoError, Frame, KnobSpec, Knobs, Orbit};
@@ -11,14 +10,12 @@ use lucent_scene::{Camera, Mesh, Object, Scene, WorldLight};
 
 /// Spheres per row and rows.
 pub const GRID: usize = 4;
-
 /// The four values along each row: row r varies the r-th of [`PARAMETERS`].
 const ROWS: [[f64; GRID]; GRID] =
     [[0.0, 0.25, 0.5, 1.0], [0.1, 0.4, 0.7, 1.0], [0.0, 0.25, 0.5, 1.0], [4.0, 16.0, 64.0, 256.0]];
 
 /// The base of every sphere: the row's parameter replaces one of these.
 const BASE: [f64; 4] = [0.2, 0.7, 0.5, 32.0];
-
 /// The hue of each row, so that rows read apart.
 const HUES: [[f64; 3]; GRID] = [[0.9, 0.35, 0.2], [0.25, 0.6, 0.9], [0.35, 0.8, 0.35], [0.85, 0.75, 0.3]];
 
@@ -79,8 +76,7 @@ fn sphere_transform(index: usize, selected: usize) -> Mat4 {
 }
 
 impl MaterialChart {
-    /// The chart's materials after the knobs: the selected sphere takes the
-    /// knobs the user set.
+    /// The chart's materials after the knobs: the selected sphere takes those set.
     pub fn entries(knobs: &Knobs) -> (Vec<ChartEntry>, usize) {
         let mut entries: Vec<ChartEntry> = (0..GRID * GRID).map(ChartEntry::at).collect();
         let selected = knobs.int("selected") as usize;
@@ -103,6 +99,7 @@ impl MaterialChart {
 
 impl Demo for MaterialChart {
     const NAME: &'static str = "material";
+    const TAKES_MODEL: bool = true;
 
     fn knob_specs() -> Vec<KnobSpec> {
         let [ambient, diffuse, specular, shininess] = ChartEntry::at(0).values;
@@ -125,7 +122,10 @@ impl Demo for MaterialChart {
 
     fn new(ctx: &GpuContext, format: wgpu::TextureFormat, knobs: &Knobs) -> Result<Self, DemoError> {
         let (entries, selected) = Self::entries(knobs);
-        Ok(Self { view: ForwardView::new(ctx, format, Self::scene(&entries, selected)?), entries, selected })
+        let mut scene = Self::scene(&entries, selected)?;
+        let sphere = scene.objects[0].mesh;
+        crate::user_files::put_model(&mut scene, knobs, &[sphere])?;
+        Ok(Self { view: ForwardView::new(ctx, format, scene), entries, selected })
     }
 
     fn knobs_changed(&mut self, knobs: &mut Knobs) -> Result<(), DemoError> {

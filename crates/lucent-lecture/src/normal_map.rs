@@ -82,12 +82,14 @@ impl NormalMap {
         }
         scene.lights.push(Self::light(knobs));
         scene.ambient = Vec3::splat(0.08);
+        crate::user_files::put_model(&mut scene, knobs, &[sphere])?;
         Ok(scene)
     }
 }
 
 impl Demo for NormalMap {
     const NAME: &'static str = "normalmap";
+    const TAKES_MODEL: bool = true;
 
     fn knob_specs() -> Vec<KnobSpec> {
         crate::knob_table! {

@@ -72,6 +72,7 @@ impl PbufferToTexture {
 
 impl Demo for PbufferToTexture {
     const NAME: &'static str = "pbuffertotexture";
+    const TAKES_MODEL: bool = true;
 
     fn knob_specs() -> Vec<KnobSpec> {
         crate::knob_table! {
@@ -89,8 +90,10 @@ impl Demo for PbufferToTexture {
         let mut frame = OffscreenFrame::new(ctx, INNER_FORMAT);
         // A light backdrop, so the offscreen image reads as a picture on the cube.
         frame.renderer.background = wgpu::Color { r: 0.55, g: 0.65, b: 0.8, a: 1.0 };
-        let (inner_scene, outer, outer_scene) =
+        let (mut inner_scene, outer, outer_scene) =
             (Self::inner_scene(), ForwardRenderer::new(ctx, format), Self::outer_scene());
+        let meshes: Vec<_> = inner_scene.objects.iter().map(|o| o.mesh).collect();
+        crate::user_files::put_model(&mut inner_scene, knobs, &meshes)?;
         let (size, filter) = (0, wgpu::FilterMode::Linear);
         let mut demo = Self { inner_scene, outer, outer_scene, frame, size, filter, animate: false, frames: 0 };
         demo.knobs_changed(&mut knobs.clone())?;
@@ -109,8 +112,8 @@ impl Demo for PbufferToTexture {
         self.frame.submitted();
     }
 
-    fn pass_states(&self) -> Option<Vec<(String, crate::PassState)>> {
-        self.frame.last_plan.as_ref().map(crate::PassState::of_plan)
+    fn pass_states(&self) -> Option<Vec<crate::PlannedPass>> {
+        self.frame.last_plan.as_ref().map(|plan| plan.passes.clone())
     }
 
     fn passes(&self) -> Vec<&'static str> {

@@ -86,6 +86,7 @@ impl ProjectorDemo {
             let material = Self::material(knobs, color)?;
             scene.objects.push(Object::lit(mesh, transform, Model::Projected, material));
         }
+        crate::user_files::put_model(&mut scene, knobs, &[sphere])?;
         scene.lights.push(WorldLight::directional(Vec3::new(0.3, 1.0, 0.5), Vec3::splat(0.5)));
         scene.ambient = Vec3::splat(0.15);
         scene.slide = Some(Slide { projector: Self::projector(knobs)?, reject_behind: knobs.boolean("reject_behind") });
@@ -95,6 +96,7 @@ impl ProjectorDemo {
 
 impl Demo for ProjectorDemo {
     const NAME: &'static str = "projector";
+    const TAKES_MODEL: bool = true;
 
     fn knob_specs() -> Vec<KnobSpec> {
         crate::knob_table! {

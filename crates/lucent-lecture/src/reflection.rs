@@ -39,6 +39,7 @@ impl Reflection {
 
 impl Demo for Reflection {
     const NAME: &'static str = "reflection";
+    const TAKES_MODEL: bool = true;
 
     fn knob_specs() -> Vec<KnobSpec> {
         crate::knob_table! {
@@ -72,6 +73,8 @@ impl Demo for Reflection {
         // The mirror is the scene's last object; its mesh stays either way,
         // so the renderer's mesh indices do not change with the knob.
         self.scene = Self::scene(self.time(), Self::mirror_at(knobs), knobs.choice("parallax") == "box");
+        let mirror = self.scene.objects[self.scene.objects.len() - 1].mesh;
+        crate::user_files::put_model(&mut self.scene, knobs, &[mirror])?;
         if knobs.choice("mirror") == "none" {
             self.scene.objects.pop();
         }
@@ -82,8 +85,8 @@ impl Demo for Reflection {
         self.frame.submitted();
     }
 
-    fn pass_states(&self) -> Option<Vec<(String, crate::PassState)>> {
-        self.frame.last_plan.as_ref().map(crate::PassState::of_plan)
+    fn pass_states(&self) -> Option<Vec<crate::PlannedPass>> {
+        self.frame.last_plan.as_ref().map(|plan| plan.passes.clone())
     }
 
     fn passes(&self) -> Vec<&'static str> {

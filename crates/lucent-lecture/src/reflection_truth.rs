@@ -68,6 +68,8 @@ pub fn traced_reflection_at(knobs: &Knobs, size: u32, frame: u64) -> Result<(Rgb
     let at = Reflection::mirror_at(knobs);
     let t = if knobs.boolean("animate") { Reflection::time_of_frame(frame) } else { 0.0 };
     let mut scene = Reflection::scene(t, at, false);
+    let mirror = scene.objects[scene.objects.len() - 1].mesh;
+    crate::user_files::put_model(&mut scene, knobs, &[mirror])?;
     scene.camera = reflection_camera(at);
     let settings = RenderSettings { shadows: false, max_depth: 2, ..RenderSettings::new(size, size) };
     let image = render(&scene, &settings, &Uniform(DVec3::ZERO))?.to_srgb8();

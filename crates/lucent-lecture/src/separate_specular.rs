@@ -59,6 +59,7 @@ impl SeparateSpecular {
                 base.with_options([option, 0, 0, 0]),
             ));
         }
+        crate::user_files::put_model(&mut scene, knobs, &[sphere])?;
         scene.lights.push(WorldLight::point(Vec3::new(2.0, 3.0, 6.0), Vec3::ONE));
         scene.ambient = Vec3::splat(0.1);
         Ok(scene)
@@ -67,6 +68,7 @@ impl SeparateSpecular {
 
 impl Demo for SeparateSpecular {
     const NAME: &'static str = "separatespecular";
+    const TAKES_MODEL: bool = true;
 
     fn knob_specs() -> Vec<KnobSpec> {
         crate::knob_table! {

@@ -64,6 +64,7 @@ impl GlslThinFilm {
         scene.objects.push(Object::lit(mesh, Mat4::IDENTITY, Model::ThinFilm, Self::material(knobs)?));
         scene.lights.push(WorldLight::point(Vec3::new(-3.0, 4.0, 4.0), Vec3::ONE));
         scene.ambient = Vec3::splat(0.02);
+        crate::user_files::put_model(&mut scene, knobs, &[mesh])?;
         Ok(scene)
     }
 }
@@ -74,6 +75,7 @@ fn key(indices: (f64, f64)) -> (u64, u64) {
 
 impl Demo for GlslThinFilm {
     const NAME: &'static str = "glslthinfilm";
+    const TAKES_MODEL: bool = true;
 
     fn knob_specs() -> Vec<KnobSpec> {
         crate::knob_table! {

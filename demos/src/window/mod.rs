@@ -8,7 +8,7 @@ mod surface;
 pub use layer::COMPOSITE_WGSL;
 
 use crate::overlay::{Action, Overlay, OverlayView, RECENT_FRAMES};
-use crate::{Demo, DemoError, FrameTimes, Knobs, Options, Orbit, PassState};
+use crate::{Demo, DemoError, FrameTimes, Knobs, Options, Orbit, PassStatus, PlannedPass};
 use lucent_eval::RecentFrames;
 use std::time::{Duration, Instant};
 use surface::Running;
@@ -140,13 +140,11 @@ impl<D: Demo> App<D> {
         self.ui_due = false;
         self.last_ui = Some(Instant::now());
         let raw = r.input.take_egui_input(&r.window);
-        let mut passes = r.demo.pass_states().unwrap_or_else(|| {
-            let names = r.demo.passes();
-            names.iter().map(|n| (n.to_string(), PassState::Ran)).collect()
-        });
+        let ran = |name: &str| PlannedPass { name: name.to_string(), status: PassStatus::Run };
+        let mut passes = r.demo.pass_states().unwrap_or_else(|| r.demo.passes().into_iter().map(ran).collect());
         // The overlay's own two passes: egui, now, into the cached panel, and
         // the cached panel laid over every frame.
-        passes.extend([("overlay ui".into(), PassState::Ran), ("overlay".into(), PassState::Ran)]);
+        passes.extend([ran("overlay ui"), ran("overlay")]);
         let adapter = r.ctx.describe();
         let view = OverlayView {
             demo: D::NAME,
@@ -186,19 +184,57 @@ impl<D: Demo> App<D> {
                 self.request_redraw();
                 Ok(())
             }
-            Action::LoadFile { index, path } => {
-                let name = self.knobs.specs()[index].name;
-                let before = self.knobs.clone();
-                self.knobs.set(&format!("{name}={path}"))?;
-                if let Err(e) = self.knobs_changed() {
-                    // A file that does not load leaves the old scene.
-                    self.messages = vec![format!("{e}")];
-                    self.knobs = before;
-                    self.overlay.sync_files(&self.knobs);
-                    return self.knobs_changed();
+            Action::LoadFile { index, path } => self.load_file(index, &path),
+        }
+    }
+
+    /// Puts `path` into file knob `index` and builds the demo again (a new
+    /// model or sky means new meshes and textures). A file that does not
+    /// load leaves the old scene and knob, and says why in the overlay.
+    fn load_file(&mut self, index: usize, path: &str) -> Result<(), DemoError> {
+        let name = self.knobs.specs()[index].name;
+        let mut knobs = self.knobs.clone();
+        let built = knobs.set(&format!("{name}={path}")).and_then(|()| match self.running.as_ref() {
+            Some(r) => D::new(&r.ctx, r.config.format, &knobs).map(Some),
+            None => Ok(None),
+        });
+        match built {
+            Ok(demo) => {
+                if let (Some(r), Some(demo)) = (self.running.as_mut(), demo) {
+                    r.demo = demo;
                 }
+                self.knobs = knobs;
                 self.messages.clear();
-                Ok(())
+            }
+            Err(e) => {
+                eprintln!("{}: {e}", D::NAME);
+                self.messages = vec![format!("{e}")];
+            }
+        }
+        self.overlay.sync_files(&self.knobs);
+        self.knobs_changed()
+    }
+
+    /// A file dropped on the window: a model for the `model` knob, an image
+    /// for the `environment` knob or else the demo's first file knob.
+    fn dropped(&mut self, path: &std::path::Path) -> Result<(), DemoError> {
+        let ext = path.extension().map(|e| e.to_string_lossy().to_ascii_lowercase()).unwrap_or_default();
+        let wanted: &[&str] = match ext.as_str() {
+            "obj" | "gltf" | "glb" => &["model"],
+            "png" | "jpg" | "jpeg" | "hdr" => &["environment", "image_file"],
+            _ => &[],
+        };
+        let knob = wanted.iter().find_map(|k| self.knobs.position(k));
+        match knob {
+            Some(index) => self.load_file(index, &path.to_string_lossy()),
+            None => {
+                self.messages = vec![format!(
+                    "{}: {} takes no such file; drop an OBJ, glTF or GLB model{}",
+                    path.display(),
+                    D::NAME,
+                    if D::TAKES_ENVIRONMENT { ", or an HDR, PNG or JPEG sky" } else { "" }
+                )];
+                self.knobs_changed()
             }
         }
     }
@@ -298,6 +334,7 @@ impl<D: Demo> App<D> {
         };
         match event {
             WindowEvent::CloseRequested => event_loop.exit(),
+            WindowEvent::DroppedFile(path) => self.dropped(&path)?,
             WindowEvent::Resized(size) => {
                 if let Some(r) = self.running.as_mut() {
                     r.resize(size.width, size.height);

@@ -254,6 +254,14 @@ impl DemoWindow {
         self.settle()
     }
 
+    /// Drops `path` on the window at window pixel (`x`, `y`), as a file
+    /// manager does, then waits for the frames it causes.
+    pub fn drop_file(&mut self, path: &Path, at: (i16, i16)) -> Status {
+        let target: u32 = self.window.parse().expect("xdotool gives decimal window ids");
+        super::xdnd::drop_file(&self.display.name, target, at, path).unwrap_or_else(|e| panic!("{e}"));
+        self.settle()
+    }
+
     /// What the X server shows of the window now.
     pub fn capture(&self) -> RgbaImage {
         let out = tool("xwd")
