@@ -30,6 +30,9 @@ pub struct Options {
     pub model: Option<String>,
     /// `--environment FILE`: the `environment` knob, for the cube-map demos.
     pub environment: Option<String>,
+    /// `--shader FILE`: WGSL functions in place of the demo's lighting-model
+    /// functions of the same names (watched for edits in the window).
+    pub shader: Option<PathBuf>,
     /// `--replay FILE.png`: render the image a window's screenshot was
     /// made from (its knobs, camera, size and frame), headless.
     pub replay: Option<PathBuf>,
@@ -59,6 +62,7 @@ impl Default for Options {
             list_knobs: false,
             model: None,
             environment: None,
+            shader: None,
             replay: None,
             shots: None,
             no_overlay: false,
@@ -104,6 +108,11 @@ pub fn usage(name: &str, knobs: &[crate::KnobSpec]) -> String {
          \x20                  panorama (2:1) or horizontal cross (4:3){environment}\n\
          \x20 --no-overlay     start the window with its overlay hidden (F1 shows it)\n\
          \x20 --shots DIR      where the window's F12 writes its screenshots (default: the current folder)\n\
+         \x20 --shader FILE    WGSL functions that take the place of the demo's lighting-model functions\n\
+         \x20                  of the same names (copy one, with its signature, from its file in\n\
+         \x20                  crates/lucent-light/src; demos/shaders/half-lambert.wgsl is one); the\n\
+         \x20                  window watches it and the demo's own WGSL files, and takes each edit that\n\
+         \x20                  naga validates, or shows the error and keeps drawing\n\
          \x20 --replay SHOT.png\n\
          \x20                  render headless the image a window's F12 screenshot was made from (the\n\
          \x20                  knobs, camera, size and frame stored in it); --set applies on top\n"
@@ -171,6 +180,7 @@ impl Options {
                 "--knobs" => o.list_knobs = true,
                 "--model" => o.model = Some(value("an OBJ, glTF or GLB file")?),
                 "--environment" => o.environment = Some(value("an HDR, PNG or JPEG panorama or cube cross")?),
+                "--shader" => o.shader = Some(PathBuf::from(value("a WGSL file of lighting-model functions")?)),
                 "--no-overlay" => o.no_overlay = true,
                 "--shots" => o.shots = Some(PathBuf::from(value("a folder for the window's screenshots")?)),
                 "--replay" => o.replay = Some(PathBuf::from(value("a screenshot such as hwshadowmap-1.png")?)),

@@ -24,6 +24,8 @@ pub struct OverlayView<'a> {
     pub auto: Option<bool>,
     /// Lines to show under the panel's title (errors and their fixes).
     pub messages: &'a [String],
+    /// What the window watches of the demo's WGSL, one line.
+    pub shaders: &'a str,
 }
 
 /// What the user asked for through the overlay this frame.
@@ -107,6 +109,7 @@ impl Overlay {
         let shown = egui::Window::new(format!("lucent · {}", view.demo))
             .default_pos([8.0, 8.0])
             .default_width(280.0)
+            .default_height(height.max(120.0))
             .max_height(height.max(120.0))
             .resizable(true)
             .collapsible(true)
@@ -198,13 +201,12 @@ fn widget(
     layout: &mut Vec<(String, egui::Rect)>,
 ) -> Option<KnobValue> {
     match (&spec.kind, value) {
-        (KnobKind::Float { min, max, step }, KnobValue::Float(old)) => {
+        (KnobKind::Float { min, max, .. }, KnobValue::Float(old)) => {
             let (wide, mut x) = (*min > 0.0 && max / min > 1000.0, old);
-            let slider = egui::Slider::new(&mut x, *min..=*max).logarithmic(wide);
-            let slider = if wide { slider } else { slider.step_by(*step) };
-            let changed = ui.add(slider).changed();
-            // egui rounds a value to its step in its own way and calls that
-            // a change; only a move to another step is one.
+            // No egui `step_by`: it rounds a value that is off its grid (a
+            // default of 35 on steps of 15 from -180) and calls that a
+            // change. The knob's own grid is applied to what the user moved.
+            let changed = ui.add(egui::Slider::new(&mut x, *min..=*max).logarithmic(wide)).changed();
             let x = if wide { x } else { spec.on_grid(x) };
             (changed && x != old).then_some(KnobValue::Float(x))
         }
@@ -258,6 +260,9 @@ fn ms(i: &Interval) -> String {
 }
 
 fn timing(ui: &mut egui::Ui, view: &OverlayView<'_>) {
+    if !view.shaders.is_empty() {
+        ui.small(view.shaders);
+    }
     let frames = view.recent.len();
     match view.recent.frame() {
         Some(f) => ui.label(format!("frame {} over {frames} frames (submit to idle)", ms(&f))),

@@ -103,7 +103,17 @@ pub fn adapter_request(opts: &Options) -> Result<lucent_gpu::AdapterRequest, Dem
 /// `--out`: renders headless, writes the PNG and returns what to print.
 pub fn run_headless<D: Demo>(opts: &Options, knobs: Knobs) -> Result<String, DemoError> {
     let out = opts.check_output(D::NAME)?;
-    let ctx = GpuContext::headless(&adapter_request(opts)?)?;
+    let mut ctx = GpuContext::headless(&adapter_request(opts)?)?;
+    if let Some(shader) = &opts.shader {
+        // Read and checked before anything is drawn: a broken file is an
+        // error with its line and column, exit status 2.
+        let text = std::fs::read_to_string(shader).map_err(|e| DemoError::Output {
+            path: shader.display().to_string(),
+            reason: format!("--shader cannot read it ({e}); give a WGSL file that exists"),
+        })?;
+        ctx = ctx.live_shaders();
+        ctx.live().expect("made live").replace_functions(&shader.display().to_string(), &text)?;
+    }
     let mut knobs = knobs;
     let mut chose = String::new();
     if let (Some(budget), Some(space)) = (opts.quality, D::quality_space(&knobs)) {

@@ -222,3 +222,92 @@ fn a_dropped_model_appears_and_a_bad_one_leaves_the_scene() {
     let s = flip(&dropped, &after).unwrap().stats;
     assert!(s.mean < 0.001, "the old scene stays: {s:?}");
 }
+
+const DIFFUSE: &str = env!("CARGO_BIN_EXE_diffuse");
+
+/// `path` after `f` edited its text; the modification time moves on, so
+/// the window's look at it sees the edit.
+fn edit(path: &std::path::Path, f: impl Fn(&str) -> String) {
+    let text = std::fs::read_to_string(path).unwrap();
+    std::thread::sleep(std::time::Duration::from_millis(20));
+    std::fs::write(path, f(&text)).unwrap();
+}
+
+/// `--shader`, edited while the window runs: a typo shows its file, line
+/// and column while the last good image stays; the fix is drawn, as
+/// headless `--shader` draws it.
+#[test]
+#[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
+fn an_edited_shader_is_drawn_and_a_broken_one_keeps_the_last_image() {
+    let _one = ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
+    let shader = out_dir().join("my-lambert.wgsl");
+    let example = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("shaders/half-lambert.wgsl");
+    std::fs::copy(&example, &shader).unwrap();
+    let mut w = DemoWindow::open(DIFFUSE, &["--size", SIZE, "--shader", shader.to_str().unwrap()]);
+    let first = read(&w.screenshot());
+
+    edit(&shader, |t| t.replace("return h * h;", "return h * hh;"));
+    let line = std::fs::read_to_string(&shader).unwrap().lines().position(|l| l.contains("h * hh")).unwrap() + 1;
+    let place = format!("my-lambert.wgsl:{line}:");
+    let status = w.wait_for_message(|m| m.contains(&place));
+    assert!(status.messages.iter().any(|m| m.contains("hh")), "the error says what is wrong: {status:?}");
+    let s = flip(&first, &read(&w.screenshot())).unwrap().stats;
+    assert!(s.mean < 1e-4, "the last good image stays: {s:?}");
+
+    edit(&shader, |t| t.replace("return h * hh;", "return h;"));
+    w.wait_for_message(|m| m.contains("shader: took"));
+    let fixed = read(&w.screenshot());
+    let changed = flip(&first, &fixed).unwrap().stats;
+    assert!(changed.mean > 0.005, "the edit is drawn: {changed:?}");
+    let headless = out_dir().join("headless-shader.png");
+    let out = std::process::Command::new(DIFFUSE)
+        .args(["--shader", shader.to_str().unwrap(), "--size", SIZE, "--out", headless.to_str().unwrap()])
+        .env_remove("DISPLAY")
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let s = flip(&read(&headless), &fixed).unwrap().stats;
+    fixed.save(out_dir().join("window-shader.png")).unwrap();
+    assert!(Tolerance::default().admits(&s), "the window draws what headless --shader draws: {s:?}");
+}
+
+/// The demo's own WGSL files, edited in a copy of the source tree
+/// (`LUCENT_WGSL_ROOT`): a model's file rebuilds its pipelines, a broken
+/// edit is shown with its place, a technique's file builds the demo again.
+#[test]
+#[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
+fn the_demos_own_wgsl_files_are_watched() {
+    let _one = ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
+    let root = out_dir().join("source-copy");
+    let workspace = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..");
+    for file in ["crates/lucent-light/src/shadow.wgsl", "crates/lucent-gpu/src/shadow.wgsl"] {
+        let to = root.join(file);
+        std::fs::create_dir_all(to.parent().unwrap()).unwrap();
+        std::fs::copy(workspace.join(file), &to).unwrap();
+    }
+    let mut w = DemoWindow::open_with(HWSHADOWMAP, &["--size", SIZE], &[("LUCENT_WGSL_ROOT", &root)]);
+    let first = read(&w.screenshot());
+    let model = root.join("crates/lucent-light/src/shadow.wgsl");
+    edit(&model, |t| t.replacen("fn shadowed(", "fn shadowed(oops", 1));
+    let status = w.wait_for_message(|m| m.contains("lucent-light/src/shadow.wgsl:"));
+    assert!(!status.messages.is_empty());
+    let s = flip(&first, &read(&w.screenshot())).unwrap().stats;
+    assert!(s.mean < 1e-4, "the last good image stays: {s:?}");
+    // A darker spot light: every lit pixel changes.
+    edit(&model, |t| {
+        t.replacen("fn shadowed(oops", "fn shadowed(", 1).replacen(
+            "return material.color * light;",
+            "return 0.5 * material.color * light;",
+            1,
+        )
+    });
+    w.wait_for_message(|m| m.contains("shader: took shadow.wgsl"));
+    let darker = read(&w.screenshot());
+    assert!(flip(&first, &darker).unwrap().stats.mean > 0.005, "the edit is drawn");
+
+    let technique = root.join("crates/lucent-gpu/src/shadow.wgsl");
+    edit(&technique, |t| format!("{t}\n// an edit that changes nothing drawn\n"));
+    w.wait_for_message(|m| m.contains("shader: took shadow.wgsl") && m.contains("modules"));
+    let s = flip(&darker, &read(&w.screenshot())).unwrap().stats;
+    assert!(s.mean < 1e-4, "the technique made again draws the same: {s:?}");
+}

@@ -48,6 +48,14 @@ pub const DISC_PASSES_WGSL: &str = include_str!("disc_passes.wgsl");
 /// The WGSL of [`slice_frame`], [`slice_arc`] and [`slice_visibility`].
 pub const HORIZON_WGSL: &str = include_str!("horizon.wgsl");
 
+/// Each WGSL file above with the path it was compiled from (what a
+/// live-shader window watches for edits).
+pub const WGSL_FILES: [(&str, &str); 3] = [
+    (concat!(env!("CARGO_MANIFEST_DIR"), "/src/disc.wgsl"), DISC_WGSL),
+    (concat!(env!("CARGO_MANIFEST_DIR"), "/src/disc_passes.wgsl"), DISC_PASSES_WGSL),
+    (concat!(env!("CARGO_MANIFEST_DIR"), "/src/horizon.wgsl"), HORIZON_WGSL),
+];
+
 /// Most disc elements: their tree has 2n - 1 nodes, and one dispatch of
 /// 64-wide workgroups addresses 65535 * 64 on downlevel limits.
 pub const MAX_ELEMENTS: usize = 1 << 20;

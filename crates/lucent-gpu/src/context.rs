@@ -71,6 +71,9 @@ pub struct GpuContext {
     /// The operation totals every counted shader adds to, on a context
     /// made by [`Self::count_operations`].
     counter: Option<crate::frame_cost::FrameCounter>,
+    /// What WGSL files were edited while it runs, on a context made with
+    /// [`Self::live_shaders`].
+    live: Option<crate::live::LiveShaders>,
 }
 
 /// A lost device and the errors no scope caught. wgpu's default is to
@@ -148,7 +151,7 @@ impl GpuContext {
             .map_err(|source| GpuError::Device { adapter: describe(&adapter.get_info()), source })?;
         let faults = Faults::watch(&device);
         crate::gl_seamless::enable(&device);
-        Ok(Self { instance, adapter, device, queue, faults, counter: None })
+        Ok(Self { instance, adapter, device, queue, faults, counter: None, live: None })
     }
 
     /// This context, from now on building every fragment and compute
@@ -163,6 +166,20 @@ impl GpuContext {
     pub fn count_operations(mut self) -> Self {
         self.counter = Some(crate::frame_cost::FrameCounter::new(&self.device));
         self
+    }
+
+    /// This context, from now on remembering which of lucent's WGSL files
+    /// each module it compiles holds, so that a file edited while the
+    /// program runs can be checked and taken ([`crate::live`]): what a demo
+    /// window makes.
+    pub fn live_shaders(mut self) -> Self {
+        self.live = Some(crate::live::LiveShaders::default());
+        self
+    }
+
+    /// The live-shader record, on a context made with [`Self::live_shaders`].
+    pub fn live(&self) -> Option<&crate::live::LiveShaders> {
+        self.live.as_ref()
     }
 
     pub(crate) fn counter(&self) -> Option<&crate::frame_cost::FrameCounter> {

@@ -106,6 +106,8 @@ pub struct ForwardRenderer {
     /// by the shadow configuration its pipeline is specialised to
     /// (`lucent_light::shadow_pipeline_constants`), and by target format.
     pipelines: HashMap<(Model, bool, [u32; 4], wgpu::TextureFormat), wgpu::RenderPipeline>,
+    /// The live-shader generation each pipeline was built at ([`crate::live`]).
+    built_at: HashMap<(Model, bool, [u32; 4], wgpu::TextureFormat), u64>,
     views: Vec<ViewSlot>,
     /// Bytes between two objects' uniforms (the device's offset alignment).
     stride: u64,
@@ -188,6 +190,7 @@ impl ForwardRenderer {
             texture_layout,
             pipeline_layout,
             pipelines: HashMap::new(),
+            built_at: HashMap::new(),
             meshes: Vec::new(),
             mesh_keys: Vec::new(),
             objects: Vec::new(),
@@ -229,12 +232,19 @@ impl ForwardRenderer {
         ctx: &GpuContext,
         key: (Model, bool, [u32; 4], wgpu::TextureFormat),
     ) -> Result<(), GpuError> {
+        let (model, mirrored, shadow, format) = key;
+        let what = format!("the forward pipeline for the {model:?} model");
+        // A live context's edited model files: the pipelines that hold them are built again.
+        if let (Some(live), Some(built)) = (ctx.live(), self.built_at.get(&key))
+            && live.changed_since(&what, *built)
+        {
+            self.pipelines.remove(&key);
+        }
         if self.pipelines.contains_key(&key) {
             return Ok(());
         }
-        let (model, mirrored, shadow, format) = key;
+        let generation = ctx.live().map_or(0, |l| l.generation());
         let source = compose(model, FORWARD);
-        let what = format!("the forward pipeline for the {model:?} model");
         let constants: Vec<(&str, f64)> = if model == Model::Shadowed {
             lucent_light::SHADOW_OVERRIDES.into_iter().zip(shadow.map(f64::from)).collect()
         } else {
@@ -276,6 +286,7 @@ impl ForwardRenderer {
             })
         })?;
         self.pipelines.insert(key, pipeline);
+        self.built_at.insert(key, generation);
         Ok(())
     }
 

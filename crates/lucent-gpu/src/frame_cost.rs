@@ -312,7 +312,8 @@ pub(crate) fn module(ctx: &GpuContext, what: &str, source: &str, groups: u32) ->
     match ctx.counter() {
         Some(_) => {
             let early = ctx.device.features().contains(wgpu::Features::SHADER_EARLY_DEPTH_TEST);
-            crate::fullscreen::module(ctx, what, &counted(source, groups, early)?)
+            let live = ctx.live().map(|l| l.compose(what, source));
+            crate::fullscreen::raw_module(ctx, what, &counted(live.as_deref().unwrap_or(source), groups, early)?)
         }
         None => crate::fullscreen::module(ctx, what, source),
     }

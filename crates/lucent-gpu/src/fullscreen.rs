@@ -44,6 +44,14 @@ pub fn fullscreen_pipeline(
 /// Compiles `source` as a shader module named `what` (inside an error
 /// scope: a WGSL error is a [`GpuError`], not a panic).
 pub fn module(ctx: &GpuContext, what: &str, source: &str) -> Result<wgpu::ShaderModule, GpuError> {
+    match ctx.live() {
+        Some(live) => raw_module(ctx, what, &live.compose(what, source)),
+        None => raw_module(ctx, what, source),
+    }
+}
+
+/// [`module`] without live shaders: `source` exactly.
+pub(crate) fn raw_module(ctx: &GpuContext, what: &str, source: &str) -> Result<wgpu::ShaderModule, GpuError> {
     ctx.checked(what, |device| {
         device.create_shader_module(wgpu::ShaderModuleDescriptor {
             label: Some(what),

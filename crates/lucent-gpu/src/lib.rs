@@ -49,6 +49,7 @@ mod forward;
 mod frame_cost;
 mod fullscreen;
 mod gl_seamless;
+pub mod live;
 mod mesh;
 mod offscreen_frame;
 mod probe;

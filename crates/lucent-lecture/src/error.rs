@@ -28,6 +28,10 @@ pub enum DemoError {
         /// What it accepts.
         expected: String,
     },
+    /// A WGSL file given or edited (`--shader`, a watched source) does not
+    /// validate; nothing was built from it.
+    #[error("{0}; nothing was built from it: fix the WGSL there")]
+    Shader(#[from] lucent_gpu::live::ShaderError),
     /// The GPU backend failed.
     #[error(transparent)]
     Gpu(#[from] GpuError),

@@ -244,6 +244,35 @@ pub mod wgsl {
             }
         }
 
+        /// The source file the part was compiled from, by its path at build
+        /// time (what a live-shader window watches for edits).
+        pub fn path(self) -> &'static str {
+            macro_rules! path {
+                ($file:literal) => {
+                    concat!(env!("CARGO_MANIFEST_DIR"), "/src/", $file)
+                };
+            }
+            match self {
+                Part::Common => path!("common.wgsl"),
+                Part::Diffuse => path!("diffuse.wgsl"),
+                Part::Shiny => path!("shiny.wgsl"),
+                Part::Classic => path!("classic.wgsl"),
+                Part::Textured => path!("textured.wgsl"),
+                Part::KajiyaKay => path!("kajiya_kay.wgsl"),
+                Part::Fresnel => path!("fresnel.wgsl"),
+                Part::Cie => path!("cie.wgsl"),
+                Part::ThinFilm => path!("thin_film.wgsl"),
+                Part::Film => path!("film.wgsl"),
+                Part::Unlit => path!("unlit.wgsl"),
+                Part::NormalMapped => path!("normal_mapped.wgsl"),
+                Part::Mirror => path!("mirror.wgsl"),
+                Part::Glass => path!("glass.wgsl"),
+                Part::Dispersion => path!("dispersion.wgsl"),
+                Part::Projector => path!("projector.wgsl"),
+                Part::Shadow => path!("shadow.wgsl"),
+            }
+        }
+
         /// The parts this one calls directly (as each constant's doc says).
         pub fn needs(self) -> &'static [Part] {
             match self {

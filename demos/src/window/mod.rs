@@ -4,6 +4,7 @@
 
 mod layer;
 mod surface;
+mod watch;
 
 pub use layer::COMPOSITE_WGSL;
 
@@ -59,6 +60,11 @@ struct App<D: Demo> {
     ui_due: bool,
     /// When egui last ran.
     last_ui: Option<Instant>,
+    /// The WGSL files watched for edits.
+    watch: watch::Watch,
+    /// The files an edit replaced since the last frame drawn: put back if
+    /// a pipeline then fails to build from them.
+    just_replaced: Vec<&'static str>,
 }
 
 impl<D: Demo> App<D> {
@@ -91,7 +97,22 @@ impl<D: Demo> App<D> {
         let Some(r) = self.running.as_mut() else { return Ok(()) };
         let camera = self.orbit.camera(aspect(r.size()));
         let shot = std::mem::take(&mut self.shot_requested);
-        let Some(drawn) = r.draw(&camera, output, self.overlay.visible, shot)? else {
+        let drawn = match r.draw(&camera, output, self.overlay.visible, shot) {
+            Ok(drawn) => drawn,
+            // An edit naga took but a pipeline did not: back to the last good text.
+            Err(e) if !self.just_replaced.is_empty() => {
+                if let Some(live) = r.ctx.live() {
+                    self.just_replaced.drain(..).for_each(|p| live.restore(p));
+                }
+                self.messages = vec![format!("shader: {e}; the last good shaders draw again")];
+                self.ui_due = true;
+                r.window.request_redraw();
+                return Ok(());
+            }
+            Err(e) => return Err(e),
+        };
+        self.just_replaced.clear();
+        let Some(drawn) = drawn else {
             self.shot_requested |= shot;
             r.window.request_redraw();
             return Ok(());
@@ -146,6 +167,14 @@ impl<D: Demo> App<D> {
         // the cached panel laid over every frame.
         passes.extend([ran("overlay ui"), ran("overlay")]);
         let adapter = r.ctx.describe();
+        let (watched, found) = self.watch.watched();
+        let shaders = match (&self.opts.shader, found) {
+            (Some(s), _) => {
+                format!("WGSL: --shader {} and {} of the demo's files watched", s.display(), found.saturating_sub(1))
+            }
+            (None, 0) => format!("WGSL: none of the demo's {watched} files is where it was built"),
+            (None, n) => format!("WGSL: {n} of the demo's files watched; save an edit to see it"),
+        };
         let view = OverlayView {
             demo: D::NAME,
             adapter: &adapter,
@@ -153,6 +182,7 @@ impl<D: Demo> App<D> {
             passes: &passes,
             auto: D::QUALITY.map(|_| self.manual.is_some()),
             messages: &self.messages,
+            shaders: &shaders,
         };
         let mut actions = Vec::new();
         let output = r.egui.run_ui(raw, |ui| actions = self.overlay.show(ui.ctx(), &view, &mut self.knobs));
@@ -255,6 +285,65 @@ impl<D: Demo> App<D> {
             },
             _ => {}
         }
+        Ok(())
+    }
+
+    /// The `--shader` file, once the window is open.
+    fn first_shader(&mut self) -> Result<(), DemoError> {
+        let Some(path) = self.opts.shader.clone() else { return Ok(()) };
+        self.take_shader(watch::Changed::User(path))
+    }
+
+    /// Looks at the watched WGSL files and takes the edits naga validates.
+    fn shaders_changed(&mut self) -> Result<(), DemoError> {
+        let Some(r) = self.running.as_ref() else { return Ok(()) };
+        let Some(live) = r.ctx.live() else { return Ok(()) };
+        for change in self.watch.poll(live) {
+            self.take_shader(change)?;
+        }
+        Ok(())
+    }
+
+    /// Checks one changed file and takes it: a model's file rebuilds the
+    /// forward pipelines that hold it at the next frame, a technique's
+    /// builds the demo again. A broken edit is shown and changes nothing.
+    fn take_shader(&mut self, change: watch::Changed) -> Result<(), DemoError> {
+        let Some(r) = self.running.as_ref() else { return Ok(()) };
+        let Some(live) = r.ctx.live() else { return Ok(()) };
+        let taken = match &change {
+            watch::Changed::Source(path) => watch::read(&watch::source_path(path))
+                .and_then(|text| live.replace(path, &text).map(|r| vec![r]).map_err(|e| e.to_string())),
+            watch::Changed::User(path) => watch::read(path)
+                .and_then(|text| live.replace_functions(&path.display().to_string(), &text).map_err(|e| e.to_string())),
+        };
+        self.ui_due = true;
+        self.request_redraw();
+        let replaced = match taken {
+            Ok(replaced) => replaced,
+            Err(e) => {
+                eprintln!("{}: {e}", D::NAME);
+                self.messages = vec![format!("shader: {e}")];
+                return Ok(());
+            }
+        };
+        let modules: usize = replaced.iter().map(|r| r.modules.len()).sum();
+        let files: Vec<&str> = replaced.iter().map(|r| r.path.rsplit('/').next().unwrap_or(r.path)).collect();
+        self.messages = vec![format!("shader: took {} ({modules} modules hold it)", files.join(", "))];
+        self.just_replaced = replaced.iter().map(|r| r.path).collect();
+        if replaced.iter().any(|r| !r.model) {
+            // A technique's pipelines are made with the technique.
+            let r = self.running.as_mut().expect("checked above");
+            match D::new(&r.ctx, r.config.format, &self.knobs) {
+                Ok(demo) => r.demo = demo,
+                Err(e) => {
+                    if let Some(live) = r.ctx.live() {
+                        self.just_replaced.drain(..).for_each(|p| live.restore(p));
+                    }
+                    self.messages = vec![format!("shader: {e}; the last good shaders draw again")];
+                }
+            }
+        }
+        self.recent.clear();
         Ok(())
     }
 
@@ -432,6 +521,11 @@ impl<D: Demo> ApplicationHandler for App<D> {
                 }
                 r.window.request_redraw();
                 self.running = Some(r);
+                if let Err(e) = self.first_shader() {
+                    self.error = Some(e);
+                    event_loop.exit();
+                    return;
+                }
                 // --set quality=auto:ERR starts with automatic quality on.
                 if self.opts.quality.is_some()
                     && let Err(e) = self.act(Action::ToggleAuto)
@@ -455,16 +549,21 @@ impl<D: Demo> ApplicationHandler for App<D> {
     }
 
     fn about_to_wait(&mut self, event_loop: &ActiveEventLoop) {
-        match self.repaint_at {
-            Some(at) if at <= Instant::now() => {
-                self.repaint_at = None;
-                self.ui_due = true;
-                self.request_redraw();
-                event_loop.set_control_flow(ControlFlow::Wait);
-            }
-            Some(at) => event_loop.set_control_flow(ControlFlow::WaitUntil(at)),
-            None => event_loop.set_control_flow(ControlFlow::Wait),
+        if Instant::now() >= self.watch.next
+            && let Err(e) = self.shaders_changed()
+        {
+            self.error = Some(e);
+            event_loop.exit();
+            return;
         }
+        if self.repaint_at.is_some_and(|at| at <= Instant::now()) {
+            self.repaint_at = None;
+            self.ui_due = true;
+            self.request_redraw();
+        }
+        // Wake for egui's next repaint or the next look at the watched files.
+        let wake = self.repaint_at.map_or(self.watch.next, |at| at.min(self.watch.next));
+        event_loop.set_control_flow(ControlFlow::WaitUntil(wake));
     }
 }
 
@@ -490,6 +589,8 @@ pub fn run_window<D: Demo>(opts: &Options, knobs: Knobs) -> Result<(), DemoError
         shot_requested: false,
         ui_due: true,
         last_ui: None,
+        watch: watch::Watch::new(opts.shader.clone()),
+        just_replaced: Vec::new(),
     };
     event_loop.run_app(&mut app).map_err(|e| DemoError::Window(e.to_string()))?;
     if let Some(e) = app.error {

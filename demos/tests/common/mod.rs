@@ -32,8 +32,15 @@ pub fn golden_within<D: Demo>(name: &str, sets: &[&str], tolerance: Tolerance) {
     let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
     let knobs = knobs_for::<D>(&sets).unwrap();
     let (image, _, _) = render_image::<D>(ctx(), &knobs, (256, 256), 1).unwrap_or_else(|e| panic!("{e}"));
+    check(name, &image, tolerance);
+}
+
+/// Compares `image` with `tests/golden/NAME.png` (or rewrites it under
+/// `LUCENT_BLESS=1`).
+#[allow(dead_code)]
+pub fn check(name: &str, image: &RgbaImage, tolerance: Tolerance) {
     let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/golden").join(format!("{name}.png"));
-    match check_golden(&path, &image, tolerance) {
+    match check_golden(&path, image, tolerance) {
         Ok(GoldenReport::Matched(s)) => {
             eprintln!(
                 "{name}: FLIP mean {:.5}, p99 {:.4}, p99.9 {:.4}, max {:.4} on {}",

@@ -43,7 +43,15 @@ impl Display {
         }
         for n in 90..140 {
             let socket = PathBuf::from(format!("/tmp/.X11-unix/X{n}"));
-            if socket.exists() || Path::new(&format!("/tmp/.X{n}-lock")).exists() {
+            let lock = PathBuf::from(format!("/tmp/.X{n}-lock"));
+            // A lock whose server is gone (killed without a chance to clean
+            // up) is stale: its display number is free again.
+            let holder = std::fs::read_to_string(&lock).ok().and_then(|p| p.trim().parse::<u32>().ok());
+            if holder.is_some_and(|pid| !Path::new(&format!("/proc/{pid}")).exists()) {
+                let _ = std::fs::remove_file(&lock);
+                let _ = std::fs::remove_file(&socket);
+            }
+            if socket.exists() || lock.exists() {
                 continue;
             }
             let name = format!(":{n}");
@@ -79,7 +87,16 @@ impl Display {
 }
 
 impl Drop for Display {
+    /// SIGTERM, so that Xvfb removes its lock and socket.
     fn drop(&mut self) {
+        let _ = tool("kill").args(["-TERM", &self.server.id().to_string()]).status();
+        let start = Instant::now();
+        while start.elapsed() < Duration::from_secs(5) {
+            if let Ok(Some(_)) = self.server.try_wait() {
+                return;
+            }
+            std::thread::sleep(Duration::from_millis(20));
+        }
         let _ = self.server.kill();
         let _ = self.server.wait();
     }
@@ -108,6 +125,11 @@ impl DemoWindow {
     /// Opens demo binary `bin` with `args` in a window on a new display,
     /// and waits until its overlay has been laid out and drawing has stopped.
     pub fn open(bin: &str, args: &[&str]) -> Self {
+        Self::open_with(bin, args, &[])
+    }
+
+    /// [`Self::open`] with more environment variables for the demo.
+    pub fn open_with(bin: &str, args: &[&str], env: &[(&str, &Path)]) -> Self {
         let display = Display::start();
         let dir = std::env::temp_dir().join(format!(
             "lucent-window-{}-{}",
@@ -123,6 +145,7 @@ impl DemoWindow {
             .env("DISPLAY", &display.name)
             .env("LUCENT_OVERLAY_LAYOUT", dir.join("layout.tsv"))
             .env("LUCENT_WINDOW_STATUS", dir.join("status.txt"))
+            .envs(env.iter().copied())
             .stdout(Stdio::piped())
             .stderr(Stdio::piped())
             .spawn()
@@ -199,6 +222,20 @@ impl DemoWindow {
     fn settle_after(&mut self, seen: u64) -> Status {
         self.last_frames = self.last_frames.min(seen.saturating_sub(1));
         self.settle()
+    }
+
+    /// Waits until the window says, in one of its messages, something
+    /// `says` accepts, then until it settles.
+    pub fn wait_for_message(&mut self, says: impl Fn(&str) -> bool) -> Status {
+        let start = Instant::now();
+        loop {
+            self.check_alive();
+            if self.status().messages.iter().any(|m| says(m)) {
+                return self.settle_after(self.status().frames);
+            }
+            assert!(start.elapsed() < PATIENCE, "the window never said it; status: {:?}", self.status());
+            std::thread::sleep(Duration::from_millis(50));
+        }
     }
 
     /// Where the overlay's widgets are, by name, `[x, y, width, height]` in window pixels.
