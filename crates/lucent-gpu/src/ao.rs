@@ -365,6 +365,9 @@ impl DiscUniforms {
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
 pub struct AoScreen {
+    /// Never read by a shader, and first, as [`lucent_light::GpuLights::reserved`]
+    /// (else lavapipe 22.3 compiles `fs_disc_pixel` anew every frame).
+    pub reserved: [u32; 4],
     /// View -> world (the disc gather works in world space).
     pub world_from_view: [[f32; 4]; 4],
     /// Clip -> view: positions from the depth buffer.
@@ -395,6 +398,7 @@ impl AoScreen {
         let fov = scene.camera.lens.fov_y;
         let scale = size.1 as f32 / (2.0 * (fov * 0.5).tan());
         Ok(Self {
+            reserved: [0; 4],
             world_from_view: scene.camera.view().inverse().to_cols_array_2d(),
             view_from_clip: projection.inverse().to_cols_array_2d(),
             lens: [scale, size.0 as f32, size.1 as f32, disc.max_distance.min(f32::MAX)],

@@ -4,6 +4,8 @@
 // present pass (the image, or the AO alone).
 
 struct AoScreen {
+    // Never read, and first: lucent-light's `GpuLights::reserved` says why.
+    reserved: vec4<u32>,
     world_from_view: mat4x4<f32>,
     view_from_clip: mat4x4<f32>,
     // pixels per unit of view-space length at distance 1, width, height, max distance

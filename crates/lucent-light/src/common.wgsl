@@ -15,12 +15,14 @@ struct Light {
 //
 // Models never take `Lights` as a parameter: they read the module-scope
 // `lights`, which the entry point declares (the forward pass's uniform, a
-// probe's private copy). A by-value copy of this 656-byte struct, indexed by
+// probe's private copy). A by-value copy of this 672-byte struct, indexed by
 // the loop counter, is a function-local array indexed dynamically: lavapipe
 // spills it to memory on every fragment (3.4x the frame time), and real GPUs
 // spill it to local memory. The CPU twins take `lights` as their last
 // light-related argument; the signatures are otherwise the same.
 struct Lights {
+    // Never read, and first: `GpuLights::reserved` says why.
+    reserved: vec4<u32>,
     ambient: vec4<f32>,
     count: u32,
     items: array<Light, MAX_LIGHTS>,

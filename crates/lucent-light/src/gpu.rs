@@ -20,6 +20,15 @@ pub struct GpuLight {
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq, Pod, Zeroable)]
 pub struct GpuLights {
+    /// Never read by a shader, and first. lavapipe in Mesa 22.3 compiles a
+    /// new copy of a fragment shader that branches on a uniform at every
+    /// draw that binds a pipeline or a uniform buffer, and never frees it
+    /// (`update_inline_shader_state`), unless inlining leaves the shader
+    /// unchanged the first time, when it stops for good. What it inlines is
+    /// always the first word of the lowest uniform buffer a branch reads,
+    /// whatever the branch reads (an indexing slip in
+    /// `lvp_find_inlinable_uniforms`): here, this word.
+    pub reserved: [u32; 4],
     /// rgb ambient; a is unused.
     pub ambient: [f32; 4],
     /// Number of valid entries in `items`.
@@ -86,6 +95,7 @@ impl From<&Lights> for GpuLights {
             *slot = l.into();
         }
         Self {
+            reserved: [0; 4],
             ambient: lights.ambient().as_vec3().extend(1.0).to_array(),
             count: lights.items().len() as u32,
             _pad: [0; 3],

@@ -130,7 +130,7 @@ fn the_guard_rejects_the_old_by_value_signature() {
     assert_eq!(
         found,
         [
-            "diffuse_by_value: parameter lights takes Lights (656 bytes) by value",
+            "diffuse_by_value: parameter lights takes Lights (672 bytes) by value",
             "diffuse_by_value: indexes an array in its by-value parameter lights with a dynamic index",
         ]
     );

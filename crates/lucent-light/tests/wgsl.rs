@@ -133,8 +133,9 @@ fn uniform_layouts_match_the_rust_structs() {
     assert_eq!(
         members,
         [
-            ("ambient".into(), 0),
-            ("count".into(), 16),
+            ("reserved".into(), 0),
+            ("ambient".into(), 16),
+            ("count".into(), 32),
             ("items".into(), std::mem::offset_of!(GpuLights, items) as u32),
             ("environment".into(), std::mem::offset_of!(GpuLights, environment) as u32),
             ("eye_world".into(), std::mem::offset_of!(GpuLights, eye_world) as u32),
