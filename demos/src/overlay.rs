@@ -26,6 +26,24 @@ pub struct OverlayView<'a> {
     pub messages: &'a [String],
     /// What the window watches of the demo's WGSL, one line.
     pub shaders: &'a str,
+    /// The live error: `None` where the demo has no ground truth to offer.
+    pub truth: Option<TruthView<'a>>,
+}
+
+/// What the overlay shows of the live error.
+pub struct TruthView<'a> {
+    /// Whether it is on.
+    pub on: bool,
+    /// Which ground truth (shown when it is on).
+    pub name: &'a str,
+    /// "pass 3 of 16, 4.2 s", or why it stopped.
+    pub progress: &'a str,
+    /// FLIP of the GPU's image against it so far.
+    pub stats: Option<lucent_eval::FlipStats>,
+    /// The GPU's image, the truth so far and FLIP's error map, as egui textures.
+    pub images: Option<[egui::TextureId; 3]>,
+    /// The images' size in pixels.
+    pub size: [f32; 2],
 }
 
 /// What the user asked for through the overlay this frame.
@@ -39,6 +57,8 @@ pub enum Action {
     ToggleAuto,
     /// Write a screenshot (the F12 key's button).
     Screenshot,
+    /// The live error on or off (the G key's check box).
+    ToggleTruth,
     /// Load `path` into file knob `index` (the field's Load button or Enter).
     LoadFile {
         /// The knob.
@@ -57,6 +77,11 @@ pub struct Overlay {
     file_fields: Vec<String>,
     /// Where the panel was drawn by the last [`Self::show`], in points.
     pub panel: Option<egui::Rect>,
+    /// How the live error is shown: the three images side by side, or the
+    /// GPU's and the truth's split at `split` of the width.
+    pub side_by_side: bool,
+    /// Where the split view cuts, 0 to 1.
+    pub split: f32,
     /// Where each knob's widget was drawn by the last [`Self::show`], in
     /// points, by knob name (and each open drop-down's items as
     /// `knob=choice`, the buttons by their labels): what the window's tests
@@ -85,7 +110,8 @@ impl Overlay {
     /// An overlay for `knobs`, shown or hidden, each file field holding its
     /// knob's path.
     pub fn new(knobs: &Knobs, visible: bool) -> Self {
-        let mut o = Self { visible, file_fields: Vec::new(), panel: None, layout: Vec::new() };
+        let mut o =
+            Self { visible, file_fields: Vec::new(), panel: None, layout: Vec::new(), side_by_side: true, split: 0.5 };
         o.sync_files(knobs);
         o
     }
@@ -140,6 +166,14 @@ impl Overlay {
                         actions.push(Action::Screenshot);
                     }
                 });
+                if let Some(t) = &view.truth {
+                    let mut on = t.on;
+                    let check = ui.checkbox(&mut on, "Compare with the ground truth (G)");
+                    self.layout.push(("ground truth".into(), check.rect));
+                    if check.changed() {
+                        actions.push(Action::ToggleTruth);
+                    }
+                }
                 egui::CollapsingHeader::new("Knobs").default_open(true).show(ui, |ui| {
                     self.knob_grid(ui, knobs, &mut actions);
                 });
@@ -149,7 +183,53 @@ impl Overlay {
                 ui.small("F1 hides this panel; drag outside it to orbit, wheel to zoom");
             });
         self.panel = shown.map(|r| r.response.rect);
+        if let Some(t) = view.truth.as_ref().filter(|t| t.on) {
+            self.truth_window(ctx, t);
+        }
         actions
+    }
+
+    /// The live error's window: which truth, how far it has come, FLIP,
+    /// and the GPU's image, the truth and the difference.
+    fn truth_window(&mut self, ctx: &egui::Context, t: &TruthView<'_>) {
+        let screen = ctx.content_rect();
+        egui::Window::new("Ground truth")
+            .default_pos([screen.width() * 0.5, 8.0])
+            .default_width(screen.width() * 0.45)
+            .resizable(true)
+            .show(ctx, |ui| {
+                ui.label(RichText::new(t.name).small());
+                ui.label(t.progress);
+                if let Some(s) = t.stats {
+                    ui.strong(format!("FLIP mean {:.4}, 99th percentile {:.4}", s.mean, s.p99));
+                }
+                ui.horizontal(|ui| {
+                    ui.radio_value(&mut self.side_by_side, true, "GPU | truth | difference");
+                    ui.radio_value(&mut self.side_by_side, false, "split");
+                });
+                let Some([gpu, truth, difference]) = t.images else { return };
+                let width = ui.available_width();
+                if self.side_by_side {
+                    let each = ((width - 12.0) / 3.0).max(16.0);
+                    let size = egui::vec2(each, each * t.size[1] / t.size[0].max(1.0));
+                    ui.horizontal(|ui| {
+                        for id in [gpu, truth, difference] {
+                            ui.add(egui::Image::new((id, size)));
+                        }
+                    });
+                    ui.small("left to right: the GPU, the ground truth, FLIP's error (black: none)");
+                } else {
+                    ui.add(egui::Slider::new(&mut self.split, 0.0..=1.0).text("GPU | truth"));
+                    let size = egui::vec2(width, width * t.size[1] / t.size[0].max(1.0));
+                    let (rect, _) = ui.allocate_exact_size(size, egui::Sense::hover());
+                    let cut = rect.left() + rect.width() * self.split;
+                    let (left, right) = (rect.with_max_x(cut), rect.with_min_x(cut));
+                    let uv = |a: f32, b: f32| egui::Rect::from_min_max(egui::pos2(a, 0.0), egui::pos2(b, 1.0));
+                    ui.painter().image(gpu, left, uv(0.0, self.split), Color32::WHITE);
+                    ui.painter().image(truth, right, uv(self.split, 1.0), Color32::WHITE);
+                    ui.painter().vline(cut, rect.y_range(), egui::Stroke::new(1.0, Color32::WHITE));
+                }
+            });
     }
 
     fn knob_grid(&mut self, ui: &mut egui::Ui, knobs: &mut Knobs, actions: &mut Vec<Action>) {

@@ -19,6 +19,14 @@ fn view<'a>(demo: &'static str, recent: &'a RecentFrames, passes: &'a [PlannedPa
         auto: Some(false),
         messages: &[],
         shaders: "WGSL: 3 of the demo's files watched; save an edit to see it",
+        truth: Some(lucent_demos::overlay::TruthView {
+            on: false,
+            name: "",
+            progress: "",
+            stats: None,
+            images: None,
+            size: [1.0, 1.0],
+        }),
     }
 }
 

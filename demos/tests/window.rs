@@ -311,3 +311,37 @@ fn the_demos_own_wgsl_files_are_watched() {
     let s = flip(&darker, &read(&w.screenshot())).unwrap().stats;
     assert!(s.mean < 1e-4, "the technique made again draws the same: {s:?}");
 }
+
+/// The live error: the view's ground truth traced while the window goes on
+/// drawing, compared by FLIP, and traced again when the view changes.
+#[test]
+#[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
+fn the_live_error_traces_the_view_and_follows_it() {
+    let _one = ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
+    let mut w = DemoWindow::open(HWSHADOWMAP, &["--size", SIZE]);
+    w.click("ground truth");
+    let first = w.wait_for("the point light's visibility traced", |s| s.truth.is_some_and(|(k, n, _, _)| k == n));
+    let (_, _, mean, p99) = first.truth.unwrap();
+    // The shadow map against the traced point light: the same shadows, but
+    // for a few pixels along their edges (PCF blurs them over 3x3 texels).
+    assert!(mean > 0.0 && mean < 0.05 && p99 < 0.9, "FLIP mean {mean}, p99 {p99}");
+
+    // A soft light: 16 passes of disc samples. Frames keep coming while it traces.
+    w.click("filter");
+    w.click("filter=pcss");
+    let before = w.status().frames;
+    let [x, _, pw, _] = panel(&w);
+    let size: Vec<u32> = SIZE.split('x').map(|v| v.parse().unwrap()).collect();
+    let right = ((x + pw) as f32 + (size[0] - x - pw) as f32 / 2.0, size[1] as f32 / 2.0);
+    let tracing = w.status();
+    let dragged = w.drag(right, (right.0 - 30.0, right.1 + 20.0));
+    assert!(dragged.frames > before, "the window drew while the truth was traced: {tracing:?} {dragged:?}");
+    let soft = w.wait_for("the disc light's visibility traced for the new view", |s| {
+        s.truth.is_some_and(|(k, n, m, _)| k == n && n == 16 && m != mean)
+    });
+    let (_, _, soft_mean, _) = soft.truth.unwrap();
+    // PCSS's penumbrae are approximate (the shadow chart's penumbra error is
+    // 0.08); a truth that does not match the view (another camera, the
+    // traced background left white, the object index in green) gave 0.44 to 0.71.
+    assert!(soft_mean < 0.2, "PCSS against the traced disc light: FLIP mean {soft_mean}");
+}

@@ -95,6 +95,7 @@ impl DepthOfFieldDemo {
 
 impl Demo for DepthOfFieldDemo {
     const NAME: &'static str = "depthoffield";
+    const TRUTH: Option<crate::view_truths::TruthFn> = Some(crate::view_truths::depth_of_field);
     const TAKES_MODEL: bool = true;
 
     fn knob_specs() -> Vec<KnobSpec> {

@@ -60,6 +60,7 @@ impl GlslDispersion {
 
 impl Demo for GlslDispersion {
     const NAME: &'static str = "glsldispersion";
+    const TRUTH: Option<crate::view_truths::TruthFn> = Some(crate::view_truths::dispersion);
     const TAKES_MODEL: bool = true;
     const TAKES_ENVIRONMENT: bool = true;
 

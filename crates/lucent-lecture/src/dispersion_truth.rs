@@ -21,14 +21,31 @@ pub fn traced_dispersion(
     step_nm: f64,
     max_depth: u32,
 ) -> Result<image::RgbaImage, DemoError> {
+    let camera = GlslDispersion::scene(knobs)?.camera;
+    Ok(traced_dispersion_seen(knobs, camera, (size, size), step_nm, max_depth)?.to_srgb8())
+}
+
+/// [`traced_dispersion`] seen by `camera` at `size`, in linear RGB.
+pub fn traced_dispersion_seen(
+    knobs: &Knobs,
+    camera: lucent_scene::Camera,
+    size: (u32, u32),
+    step_nm: f64,
+    max_depth: u32,
+) -> Result<lucent_reference::Image, DemoError> {
     let mut scene = GlslDispersion::scene(knobs)?;
+    scene.camera = camera;
     scene.objects[0].transform = skybox_transform(&scene.camera);
-    let cube = environment_cube(knobs.choice("cubemap"))?;
+    let cube = match crate::user_files::user_environment(knobs, crate::CUBE_SIZE)? {
+        Some(cube) => cube,
+        None => environment_cube(knobs.choice("cubemap"))?,
+    };
     let cauchy = dispersion_cauchy(glam::DVec3::from_array(knobs.color("eta")));
     let glass = move |_: usize, _: f64, nm: f64| 1.0 / dispersion_eta(nm, cauchy);
-    let settings = RenderSettings { background: Background::Environment, max_depth, ..RenderSettings::new(size, size) };
+    let settings =
+        RenderSettings { background: Background::Environment, max_depth, ..RenderSettings::new(size.0, size.1) };
     let spectrum = Spectrum::cie_1931(step_nm)?;
-    Ok(render_spectral(&scene, &settings, &CubeEnvironment(&cube), &spectrum, &glass)?.to_srgb8())
+    Ok(render_spectral(&scene, &settings, &CubeEnvironment(&cube), &spectrum, &glass)?)
 }
 
 /// FLIP mean of the demo's image for `knobs` against `reference`.

@@ -50,6 +50,7 @@ impl DynamicAo {
 
 impl Demo for DynamicAo {
     const NAME: &'static str = "dynamicao";
+    const TRUTH: Option<crate::view_truths::TruthFn> = Some(crate::view_truths::dynamic_ao);
     const TAKES_MODEL: bool = true;
 
     fn knob_specs() -> Vec<KnobSpec> {

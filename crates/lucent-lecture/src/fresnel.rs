@@ -65,6 +65,8 @@ impl Fresnel {
 
 impl Demo for Fresnel {
     const NAME: &'static str = "fresnel";
+    const TRUTH: Option<crate::view_truths::TruthFn> =
+        Some(|k, v, s| crate::view_truths::environment(Self::scene(k), k, v, s));
     const TAKES_MODEL: bool = true;
     const TAKES_ENVIRONMENT: bool = true;
 

@@ -29,6 +29,7 @@ pub struct HwShadowMap {
 
 impl Demo for HwShadowMap {
     const NAME: &'static str = "hwshadowmap";
+    const TRUTH: Option<crate::view_truths::TruthFn> = Some(crate::view_truths::hwshadowmap);
     const TAKES_MODEL: bool = true;
 
     fn knob_specs() -> Vec<KnobSpec> {

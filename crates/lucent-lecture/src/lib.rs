@@ -35,6 +35,7 @@ mod hwshadowmap;
 mod hwshadowmap_scene;
 pub mod knobs;
 mod lit;
+pub mod live_truth;
 mod material;
 mod normal_map;
 mod pbuffer;
@@ -50,6 +51,7 @@ mod texture_truth;
 mod thin_film;
 pub mod user_files;
 mod view;
+pub mod view_truths;
 
 pub use ao_truth::{
     AO_QUALITY, AO_REFERENCE_RAYS, AoFrame, ao_cost, ao_error, ao_first_frame_scene, ao_quality_errors, render_ao,
@@ -134,6 +136,10 @@ pub trait Demo: Sized + 'static {
         }
         knobs
     }
+
+    /// The ground truth the window's live error traces for a view
+    /// ([`view_truths`]); `None` where the demo has none to offer.
+    const TRUTH: Option<view_truths::TruthFn> = None;
 
     /// The view the demo starts from.
     fn initial_view() -> Orbit {

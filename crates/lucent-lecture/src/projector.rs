@@ -96,6 +96,7 @@ impl ProjectorDemo {
 
 impl Demo for ProjectorDemo {
     const NAME: &'static str = "projector";
+    const TRUTH: Option<crate::view_truths::TruthFn> = Some(crate::view_truths::projector);
     const TAKES_MODEL: bool = true;
 
     fn knob_specs() -> Vec<KnobSpec> {

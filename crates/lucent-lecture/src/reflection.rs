@@ -39,6 +39,7 @@ impl Reflection {
 
 impl Demo for Reflection {
     const NAME: &'static str = "reflection";
+    const TRUTH: Option<crate::view_truths::TruthFn> = Some(crate::view_truths::reflection);
     const TAKES_MODEL: bool = true;
 
     fn knob_specs() -> Vec<KnobSpec> {

@@ -75,6 +75,7 @@ fn key(indices: (f64, f64)) -> (u64, u64) {
 
 impl Demo for GlslThinFilm {
     const NAME: &'static str = "glslthinfilm";
+    const TRUTH: Option<crate::view_truths::TruthFn> = Some(crate::view_truths::thin_film);
     const TAKES_MODEL: bool = true;
 
     fn knob_specs() -> Vec<KnobSpec> {

@@ -4,6 +4,7 @@
 
 mod layer;
 mod surface;
+mod truth;
 mod watch;
 
 pub use layer::COMPOSITE_WGSL;
@@ -65,7 +66,19 @@ struct App<D: Demo> {
     /// The files an edit replaced since the last frame drawn: put back if
     /// a pipeline then fails to build from them.
     just_replaced: Vec<&'static str>,
+    /// The live error: asked for, and what is being traced.
+    truth_on: bool,
+    live: Option<truth::LiveError>,
+    /// The GPU's image, the truth and the difference as egui textures, and
+    /// the passes they show.
+    truth_textures: Option<([egui::TextureHandle; 3], u32)>,
+    /// When the view (knobs, camera, size) last changed: a truth is traced
+    /// once it has stood still a moment, not for every step of a drag.
+    view_changed: Instant,
 }
+
+/// How long a view stands still before its ground truth is traced.
+const TRUTH_SETTLE: Duration = Duration::from_millis(400);
 
 impl<D: Demo> App<D> {
     fn request_redraw(&self) {
@@ -82,6 +95,7 @@ impl<D: Demo> App<D> {
         }
         self.recent.clear();
         self.ui_due = true;
+        self.view_changed = Instant::now();
         self.request_redraw();
         Ok(())
     }
@@ -89,6 +103,7 @@ impl<D: Demo> App<D> {
     /// One frame: egui's pass over the knobs first, so that an edit shows
     /// in the frame it was made in, then the demo and the overlay.
     fn redraw(&mut self) -> Result<(), DemoError> {
+        self.update_truth();
         let Some(r) = self.running.as_ref() else { return Ok(()) };
         let stale = self.last_ui.is_none_or(|t| t.elapsed() >= FIGURES_EVERY);
         let egui_asked = self.repaint_at.is_some_and(|t| t <= Instant::now());
@@ -113,7 +128,11 @@ impl<D: Demo> App<D> {
         };
         self.just_replaced.clear();
         let Some(drawn) = drawn else {
+            // No texture to draw into this time: what was asked for, and the
+            // overlay egui just laid out (its cache still holds the last
+            // one), come with the next frame.
             self.shot_requested |= shot;
+            self.ui_due |= ui;
             r.window.request_redraw();
             return Ok(());
         };
@@ -152,6 +171,9 @@ impl<D: Demo> App<D> {
         for m in &self.messages {
             text += &format!("message={}\n", m.replace('\n', " "));
         }
+        if let Some(u) = self.live.as_ref().and_then(|l| l.latest.as_ref()) {
+            text += &format!("truth={} {} {} {}\n", u.passes, u.of, u.stats.mean, u.stats.p99);
+        }
         crate::write_atomically(path, |w| std::io::Write::write_all(w, text.as_bytes()))
     }
 
@@ -175,6 +197,30 @@ impl<D: Demo> App<D> {
             (None, 0) => format!("WGSL: none of the demo's {watched} files is where it was built"),
             (None, n) => format!("WGSL: {n} of the demo's files watched; save an edit to see it"),
         };
+        let textures = truth_textures(&self.live, &mut self.truth_textures, &r.egui);
+        let progress = match &self.live {
+            Some(l) if l.failed.is_some() => format!("tracing failed: {}", l.failed.as_deref().unwrap_or_default()),
+            Some(l) => match &l.latest {
+                Some(u) => format!(
+                    "pass {} of {}, {:.1} s{}",
+                    u.passes,
+                    u.of,
+                    u.seconds,
+                    if u.passes == u.of { ", done" } else { "; the GPU's frames go on meanwhile" }
+                ),
+                None => "tracing the first pass on the worker threads...".into(),
+            },
+            None => "waiting for the view to stand still".into(),
+        };
+        let truth_name = self.live.as_ref().map_or(String::new(), |l| l.name.clone());
+        let truth = D::TRUTH.map(|_| crate::overlay::TruthView {
+            on: self.truth_on,
+            name: &truth_name,
+            progress: &progress,
+            stats: self.live.as_ref().and_then(|l| l.latest.as_ref()).map(|u| u.stats),
+            images: textures,
+            size: self.live.as_ref().map_or([1.0, 1.0], |l| [l.gpu.width() as f32, l.gpu.height() as f32]),
+        });
         let view = OverlayView {
             demo: D::NAME,
             adapter: &adapter,
@@ -183,6 +229,7 @@ impl<D: Demo> App<D> {
             auto: D::QUALITY.map(|_| self.manual.is_some()),
             messages: &self.messages,
             shaders: &shaders,
+            truth,
         };
         let mut actions = Vec::new();
         let output = r.egui.run_ui(raw, |ui| actions = self.overlay.show(ui.ctx(), &view, &mut self.knobs));
@@ -215,6 +262,13 @@ impl<D: Demo> App<D> {
                 Ok(())
             }
             Action::LoadFile { index, path } => self.load_file(index, &path),
+            Action::ToggleTruth => {
+                self.truth_on = !self.truth_on && D::TRUTH.is_some();
+                self.view_changed = Instant::now() - TRUTH_SETTLE;
+                self.ui_due = true;
+                self.request_redraw();
+                Ok(())
+            }
         }
     }
 
@@ -281,11 +335,55 @@ impl<D: Demo> App<D> {
             Key::Character(c) => match c.as_str() {
                 "r" | "R" => self.act(Action::Reset)?,
                 "a" | "A" => self.act(Action::ToggleAuto)?,
+                "g" | "G" => self.act(Action::ToggleTruth)?,
                 _ => {}
             },
             _ => {}
         }
         Ok(())
+    }
+
+    /// The live error: a truth traced for the view once it stands still,
+    /// again when it changes; what arrived since the last look taken.
+    fn update_truth(&mut self) {
+        let (Some(truth_fn), Some(r)) = (D::TRUTH, self.running.as_ref()) else { return };
+        if !self.truth_on {
+            (self.live, self.truth_textures) = (None, None);
+            return;
+        }
+        let size = r.size();
+        let key = format!("{:?} {:?} {size:?}", self.knobs.assignments(), self.orbit);
+        if self.live.as_ref().is_some_and(|l| l.key == key) {
+            if self.live.as_mut().is_some_and(|l| l.poll()) {
+                self.ui_due = true;
+            }
+            return;
+        }
+        let settled = self.view_changed + TRUTH_SETTLE;
+        if Instant::now() < settled {
+            self.repaint_at = Some(self.repaint_at.map_or(settled, |t| t.min(settled)));
+            return;
+        }
+        let started = (|| {
+            let truth = truth_fn(&self.knobs, &self.orbit, size)?;
+            let mut knobs = self.knobs.clone();
+            for s in &truth.gpu_sets {
+                knobs.set(s)?;
+            }
+            let (gpu, _, _) = crate::render_frames_from::<D>(&r.ctx, &knobs, size, 1, self.orbit, |_, _| Ok(()))?;
+            // One core stays with the window and its rasteriser.
+            let threads = std::thread::available_parallelism().map_or(1, |n| n.get().saturating_sub(1).max(1));
+            Ok::<_, DemoError>(truth::LiveError::start(truth, gpu, key, threads))
+        })();
+        self.truth_textures = None;
+        self.ui_due = true;
+        match started {
+            Ok(live) => self.live = Some(live),
+            Err(e) => {
+                self.messages = vec![format!("ground truth: {e}")];
+                self.truth_on = false;
+            }
+        }
     }
 
     /// The `--shader` file, once the window is open.
@@ -428,6 +526,7 @@ impl<D: Demo> App<D> {
                 if let Some(r) = self.running.as_mut() {
                     r.resize(size.width, size.height);
                 }
+                self.view_changed = Instant::now();
                 self.recent.clear();
                 self.request_redraw();
             }
@@ -450,6 +549,7 @@ impl<D: Demo> App<D> {
             WindowEvent::CursorMoved { position, .. } => {
                 if let (true, Some((x, y))) = (self.dragging, self.cursor) {
                     self.orbit.drag((position.x - x) as f32, (position.y - y) as f32);
+                    self.view_changed = Instant::now();
                     self.recent.clear();
                     self.request_redraw();
                 }
@@ -461,6 +561,7 @@ impl<D: Demo> App<D> {
                     MouseScrollDelta::PixelDelta(p) => (p.y / 40.0) as f32,
                 };
                 self.orbit.zoom(lines);
+                self.view_changed = Instant::now();
                 self.recent.clear();
                 self.request_redraw();
             }
@@ -488,6 +589,28 @@ impl<D: Demo> App<D> {
             r.window.request_redraw();
         }
     }
+}
+
+/// The live error's three images as egui textures, loaded again when a new
+/// pass arrived.
+fn truth_textures(
+    live: &Option<truth::LiveError>,
+    textures: &mut Option<([egui::TextureHandle; 3], u32)>,
+    egui: &egui::Context,
+) -> Option<[egui::TextureId; 3]> {
+    let live = live.as_ref()?;
+    let update = live.latest.as_ref()?;
+    if textures.as_ref().is_none_or(|(_, passes)| *passes != update.passes) {
+        let rgba = |i: &image::RgbaImage| {
+            egui::ColorImage::from_rgba_unmultiplied([i.width() as usize, i.height() as usize], i.as_raw())
+        };
+        let diff = image::DynamicImage::ImageRgb8(update.difference.clone()).to_rgba8();
+        let load = |name: &str, image: egui::ColorImage| egui.load_texture(name, image, egui::TextureOptions::LINEAR);
+        let handles =
+            [load("gpu", rgba(&live.gpu)), load("truth", rgba(&update.truth)), load("difference", rgba(&diff))];
+        *textures = Some((handles, update.passes));
+    }
+    textures.as_ref().map(|(h, _)| [h[0].id(), h[1].id(), h[2].id()])
 }
 
 /// The test hook `LUCENT_OVERLAY_LAYOUT=FILE`: after each pass of egui, where
@@ -549,6 +672,10 @@ impl<D: Demo> ApplicationHandler for App<D> {
     }
 
     fn about_to_wait(&mut self, event_loop: &ActiveEventLoop) {
+        if self.live.as_mut().is_some_and(|l| l.poll()) {
+            self.ui_due = true;
+            self.request_redraw();
+        }
         if Instant::now() >= self.watch.next
             && let Err(e) = self.shaders_changed()
         {
@@ -591,6 +718,10 @@ pub fn run_window<D: Demo>(opts: &Options, knobs: Knobs) -> Result<(), DemoError
         last_ui: None,
         watch: watch::Watch::new(opts.shader.clone()),
         just_replaced: Vec::new(),
+        truth_on: false,
+        live: None,
+        truth_textures: None,
+        view_changed: Instant::now(),
     };
     event_loop.run_app(&mut app).map_err(|e| DemoError::Window(e.to_string()))?;
     if let Some(e) = app.error {

@@ -119,6 +119,8 @@ pub struct Status {
     pub overlay: bool,
     pub sets: Vec<String>,
     pub messages: Vec<String>,
+    /// The live error: passes traced, of how many, FLIP mean and 99th percentile.
+    pub truth: Option<(u32, u32, f32, f32)>,
 }
 
 impl DemoWindow {
@@ -189,6 +191,17 @@ impl DemoWindow {
                 Some(("overlay", v)) => s.overlay = v == "true",
                 Some(("set", v)) => s.sets.push(v.to_string()),
                 Some(("message", v)) => s.messages.push(v.to_string()),
+                Some(("truth", v)) => {
+                    let f: Vec<&str> = v.split(' ').collect();
+                    s.truth = (|| {
+                        Some((
+                            f.first()?.parse().ok()?,
+                            f.get(1)?.parse().ok()?,
+                            f.get(2)?.parse().ok()?,
+                            f.get(3)?.parse().ok()?,
+                        ))
+                    })();
+                }
                 _ => {}
             }
         }
@@ -238,6 +251,21 @@ impl DemoWindow {
         }
     }
 
+    /// Waits until the window's status satisfies `done` (frames keep
+    /// coming or not), then until it settles.
+    pub fn wait_for(&mut self, what: &str, done: impl Fn(&Status) -> bool) -> Status {
+        let start = Instant::now();
+        loop {
+            self.check_alive();
+            let s = self.status();
+            if done(&s) {
+                return self.settle_after(s.frames);
+            }
+            assert!(start.elapsed() < PATIENCE * 2, "waited in vain for {what}; status: {s:?}");
+            std::thread::sleep(Duration::from_millis(100));
+        }
+    }
+
     /// Where the overlay's widgets are, by name, `[x, y, width, height]` in window pixels.
     pub fn layout(&self) -> HashMap<String, [f32; 4]> {
         let text = std::fs::read_to_string(self.dir.join("layout.tsv")).unwrap_or_default();
@@ -250,10 +278,27 @@ impl DemoWindow {
             .collect()
     }
 
-    /// A left click at the centre of widget `name`, then the frames it causes.
+    /// A left click at the centre of widget `name`, then the frames it
+    /// causes. The widget must have stood still for a moment (a drop-down
+    /// just opened is laid out over egui's next passes).
     pub fn click(&mut self, name: &str) -> Status {
-        let layout = self.layout();
-        let [x, y, w, h] = *layout.get(name).unwrap_or_else(|| panic!("no widget {name:?} in {layout:?}"));
+        let start = Instant::now();
+        let rect = loop {
+            let first = self.layout().get(name).copied();
+            std::thread::sleep(Duration::from_millis(200));
+            let second = self.layout().get(name).copied();
+            match (first, second) {
+                (Some(a), Some(b)) if a == b => break a,
+                _ => {}
+            }
+            assert!(start.elapsed() < PATIENCE, "no widget {name:?} stood still in {:?}", self.layout());
+        };
+        let [x, y, w, h] = rect;
+        let [px, py, pw, ph] = self.layout()["panel"];
+        let inside = |[x, y, w, h]: [f32; 4]| x >= px && y >= py && x + w <= px + pw && y + h <= py + ph;
+        // A drop-down's items lie outside the panel; its other widgets must
+        // be in sight, not scrolled away.
+        assert!(name.contains('=') || inside(rect), "widget {name:?} at {rect:?} is out of the panel's sight");
         self.click_at(x + w / 2.0, y + h / 2.0)
     }
 
