@@ -38,6 +38,8 @@ pub struct Options {
     pub replay: Option<PathBuf>,
     /// `--no-overlay`: the window starts with its overlay hidden (F1 shows it).
     pub no_overlay: bool,
+    /// `--truth`: the window starts with the live error on (G turns it off).
+    pub truth: bool,
     /// `--shots DIR`: where the window's F12 writes screenshots (default:
     /// the current folder).
     pub shots: Option<PathBuf>,
@@ -66,6 +68,7 @@ impl Default for Options {
             replay: None,
             shots: None,
             no_overlay: false,
+            truth: false,
             orbit: None,
             help: false,
         }
@@ -107,6 +110,8 @@ pub fn usage(name: &str, knobs: &[crate::KnobSpec]) -> String {
          \x20                  your own sky for the cube-map demos: an HDR, PNG or JPEG equirectangular\n\
          \x20                  panorama (2:1) or horizontal cross (4:3){environment}\n\
          \x20 --no-overlay     start the window with its overlay hidden (F1 shows it)\n\
+         \x20 --truth          start the window with the live error on: the view's ground truth traced on\n\
+         \x20                  worker threads and compared with the GPU's image (G turns it off)\n\
          \x20 --shots DIR      where the window's F12 writes its screenshots (default: the current folder)\n\
          \x20 --shader FILE    WGSL functions that take the place of the demo's lighting-model functions\n\
          \x20                  of the same names (copy one, with its signature, from its file in\n\
@@ -182,6 +187,7 @@ impl Options {
                 "--environment" => o.environment = Some(value("an HDR, PNG or JPEG panorama or cube cross")?),
                 "--shader" => o.shader = Some(PathBuf::from(value("a WGSL file of lighting-model functions")?)),
                 "--no-overlay" => o.no_overlay = true,
+                "--truth" => o.truth = true,
                 "--shots" => o.shots = Some(PathBuf::from(value("a folder for the window's screenshots")?)),
                 "--replay" => o.replay = Some(PathBuf::from(value("a screenshot such as hwshadowmap-1.png")?)),
                 "--help" | "-h" => o.help = true,

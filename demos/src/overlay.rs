@@ -36,6 +36,9 @@ pub struct TruthView<'a> {
     pub on: bool,
     /// Which ground truth (shown when it is on).
     pub name: &'a str,
+    /// The knobs the GPU's image of the comparison was drawn with
+    /// (`view=visibility`), where it is not the frame on screen.
+    pub gpu_view: &'a str,
     /// "pass 3 of 16, 4.2 s", or why it stopped.
     pub progress: &'a str,
     /// FLIP of the GPU's image against it so far.
@@ -193,12 +196,18 @@ impl Overlay {
     /// and the GPU's image, the truth and the difference.
     fn truth_window(&mut self, ctx: &egui::Context, t: &TruthView<'_>) {
         let screen = ctx.content_rect();
+        // Beside the panel, not under it.
+        // (The rect egui reports is inside the panel's frame and stroke.)
+        let left = self.panel.map_or(screen.width() * 0.5, |p| p.right() + 20.0);
         egui::Window::new("Ground truth")
-            .default_pos([screen.width() * 0.5, 8.0])
-            .default_width(screen.width() * 0.45)
+            .default_pos([left, 8.0])
+            .default_width((screen.width() - left - 8.0).max(160.0))
             .resizable(true)
             .show(ctx, |ui| {
                 ui.label(RichText::new(t.name).small());
+                if !t.gpu_view.is_empty() {
+                    ui.small(format!("against the GPU's {}", t.gpu_view));
+                }
                 ui.label(t.progress);
                 if let Some(s) = t.stats {
                     ui.strong(format!("FLIP mean {:.4}, 99th percentile {:.4}", s.mean, s.p99));

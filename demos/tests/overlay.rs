@@ -22,6 +22,7 @@ fn view<'a>(demo: &'static str, recent: &'a RecentFrames, passes: &'a [PlannedPa
         truth: Some(lucent_demos::overlay::TruthView {
             on: false,
             name: "",
+            gpu_view: "",
             progress: "",
             stats: None,
             images: None,

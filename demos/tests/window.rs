@@ -86,11 +86,6 @@ fn the_overlay_is_drawn_over_the_scene_and_f1_hides_it() {
     let mut w = DemoWindow::open(HWSHADOWMAP, &["--size", SIZE]);
     let shown = w.capture();
     shown.save(out_dir().join("overlay-hwshadowmap.png")).unwrap();
-    if lucent_eval::bless_requested() {
-        let docs = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../docs/overlay.png");
-        shown.save(&docs).unwrap();
-        eprintln!("blessed {}", docs.display());
-    }
     let scene = read(&w.screenshot());
     let panel = panel(&w);
     assert_eq!(shown.dimensions(), scene.dimensions(), "the screenshot is the window's size");
@@ -318,6 +313,8 @@ fn the_demos_own_wgsl_files_are_watched() {
 #[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
 fn the_live_error_traces_the_view_and_follows_it() {
     let _one = ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
+    // Large enough for the README's picture of the overlay and the live error.
+    const SIZE: &str = "760x520";
     let mut w = DemoWindow::open(HWSHADOWMAP, &["--size", SIZE]);
     w.click("ground truth");
     let first = w.wait_for("the point light's visibility traced", |s| s.truth.is_some_and(|(k, n, _, _)| k == n));
@@ -340,8 +337,57 @@ fn the_live_error_traces_the_view_and_follows_it() {
         s.truth.is_some_and(|(k, n, m, _)| k == n && n == 16 && m != mean)
     });
     let (_, _, soft_mean, _) = soft.truth.unwrap();
+    let picture = w.capture();
+    picture.save(out_dir().join("live-error.png")).unwrap();
+    if lucent_eval::bless_requested() {
+        let docs = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../docs/overlay.png");
+        picture.save(&docs).unwrap();
+        eprintln!("blessed {}", docs.display());
+    }
     // PCSS's penumbrae are approximate (the shadow chart's penumbra error is
     // 0.08); a truth that does not match the view (another camera, the
     // traced background left white, the object index in green) gave 0.44 to 0.71.
     assert!(soft_mean < 0.2, "PCSS against the traced disc light: FLIP mean {soft_mean}");
+}
+
+/// The A key picks what headless `--set quality=auto:ERR` picks (the same
+/// sweep, read from the cache the headless run wrote), and gives the
+/// user's knobs back when pressed again.
+#[test]
+#[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
+fn the_a_key_picks_what_headless_automatic_quality_picks() {
+    let _one = ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
+    let cache = out_dir().join("auto-quality-cache");
+    let _ = std::fs::remove_dir_all(&cache);
+    let budget = "quality=auto:0.005";
+    let headless = std::process::Command::new(HWSHADOWMAP)
+        .args(["--set", budget, "--size", "128x128", "--out"])
+        .arg(out_dir().join("auto.png"))
+        .env("LUCENT_CACHE_DIR", &cache)
+        .env_remove("DISPLAY")
+        .output()
+        .unwrap();
+    assert!(headless.status.success(), "{}", String::from_utf8_lossy(&headless.stderr));
+    let stdout = String::from_utf8_lossy(&headless.stdout);
+    let line = stdout.lines().find(|l| l.contains(": chose ")).unwrap_or_else(|| panic!("no choice in {stdout}"));
+    let mut chosen: Vec<String> =
+        line.split(": chose ").nth(1).unwrap().split(':').next().unwrap().split(' ').map(String::from).collect();
+    chosen.sort();
+
+    let mut w = DemoWindow::open_with(
+        HWSHADOWMAP,
+        &["--size", "128x128", "--set", budget, "--set", "filter=pcf5"],
+        &[("LUCENT_CACHE_DIR", &cache)],
+    );
+    let sorted = |s: &harness::Status| {
+        let mut v = s.sets.clone();
+        v.sort();
+        v
+    };
+    // Started with automatic quality on: the choice over the user's filter.
+    assert_eq!(sorted(&w.status()), chosen, "the window starts with the headless choice");
+    let off = w.key("a");
+    assert_eq!(off.sets, ["filter=pcf5"], "A gives the user's knobs back");
+    let on = w.key("a");
+    assert_eq!(sorted(&on), chosen, "and A again takes the same choice");
 }

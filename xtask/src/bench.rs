@@ -25,7 +25,15 @@ usage: cargo xtask bench [--demos a,b,..] [--sizes 512,1024] [--backends vulkan,
   --against DIR  also runs the demo binaries in DIR (built from another commit, e.g.
                  `git worktree add ../old <rev>` and `cargo build -p lucent-demos --bins`
                  there) in the same rounds, and prints baseline/current ratios.
-  Writes target/bench/frames.csv.";
+  Writes target/bench/frames.csv.
+
+usage: cargo xtask bench --overlay [--demos a,b,..] [--sizes 512] [--backends vulkan,gl] [--rounds N] [--frames N]
+
+  What the window's overlay and its live error cost: each demo in a window (on DISPLAY, or on an
+  Xvfb of its own) for N frames without the overlay, with it, and with it and the live error
+  tracing the view's ground truth, round-robin; prints each one's median frame time with a 95%
+  interval, the ratios to the bare window paired by round, and the overlay's egui pass (run only
+  when the panel changes) amortised over the frames.";
 
 struct Options {
     demos: Vec<String>,
@@ -177,6 +185,9 @@ fn ratios(a: &[f64], b: &[f64]) -> Vec<f64> {
 
 /// Runs the bench; `root` is the workspace, `demos` the catalog's names.
 pub fn run(root: &Path, args: &[String], demos: Vec<String>, cargo: Command) -> Result<(), String> {
+    if args.first().is_some_and(|a| a == "--overlay") {
+        return overlay(root, &args[1..], demos, cargo);
+    }
     let o = parse(args, demos)?;
     let mut build = cargo;
     build.args(["build", "--quiet", "--package", "lucent-demos", "--bins"]);
@@ -295,6 +306,134 @@ pub fn run(root: &Path, args: &[String], demos: Vec<String>, cargo: Command) -> 
     let csv_path = out_dir.join("frames.csv");
     std::fs::write(&csv_path, csv).map_err(|e| format!("cannot write {}: {e}", csv_path.display()))?;
     println!("xtask bench: every round in {}", csv_path.display());
+    Ok(())
+}
+
+/// One window run's figures: the frame's median, and the egui pass's median
+/// and the frames it ran in.
+struct WindowRun {
+    frame_ms: f64,
+    ui: Option<(f64, usize, usize)>,
+}
+
+fn parse_window(stdout: &str) -> Option<WindowRun> {
+    let frame_ms = stdout.lines().find_map(|l| l.strip_prefix("frame: median ")?.split(' ').next()?.parse().ok())?;
+    // "overlay ui: ran in K of N frames (...), median X ms GPU time"
+    let ui = stdout.lines().find_map(|l| {
+        let rest = l.strip_prefix("overlay ui: ran in ")?;
+        let mut words = rest.split(' ');
+        let k: usize = words.next()?.parse().ok()?;
+        let n: usize = words.nth(1)?.parse().ok()?;
+        let ms: f64 = rest.split("median ").nth(1)?.split(' ').next()?.parse().ok()?;
+        Some((ms, k, n))
+    });
+    Some(WindowRun { frame_ms, ui })
+}
+
+/// An X display for the windows: `DISPLAY`, or an Xvfb started here.
+struct Screen {
+    name: String,
+    server: Option<std::process::Child>,
+}
+
+impl Screen {
+    fn open() -> Result<Self, String> {
+        if let Some(d) = std::env::var_os("DISPLAY") {
+            return Ok(Self { name: d.to_string_lossy().into_owned(), server: None });
+        }
+        let name = ":77".to_string();
+        let server = Command::new("Xvfb")
+            .args([&name, "-screen", "0", "1280x1024x24", "-nolisten", "tcp"])
+            .stdout(std::process::Stdio::null())
+            .stderr(std::process::Stdio::null())
+            .spawn()
+            .map_err(|e| format!("no DISPLAY and cannot start Xvfb ({e}); apt-get install xvfb"))?;
+        std::thread::sleep(std::time::Duration::from_secs(1));
+        Ok(Self { name, server: Some(server) })
+    }
+}
+
+impl Drop for Screen {
+    fn drop(&mut self) {
+        if let Some(s) = &mut self.server {
+            let _ = Command::new("kill").args(["-TERM", &s.id().to_string()]).status();
+            let _ = s.wait();
+        }
+    }
+}
+
+/// `cargo xtask bench --overlay`.
+fn overlay(root: &Path, args: &[String], demos: Vec<String>, cargo: Command) -> Result<(), String> {
+    let mut o = parse(args, demos)?;
+    if !args.iter().any(|a| a == "--sizes") {
+        o.sizes = vec![512];
+    }
+    if !args.iter().any(|a| a == "--frames") {
+        o.frames = 40;
+    }
+    let mut build = cargo;
+    build.args(["build", "--quiet", "--package", "lucent-demos", "--bins"]);
+    crate::status(build)?;
+    let target = std::env::var_os("CARGO_TARGET_DIR").map_or_else(|| root.join("target"), PathBuf::from);
+    let screen = Screen::open()?;
+    const VARIANTS: [(&str, &[&str]); 3] =
+        [("bare", &["--no-overlay"]), ("overlay", &[]), ("overlay + truth", &["--truth"])];
+    let configs: Vec<Config> = o
+        .demos
+        .iter()
+        .flat_map(|d| o.sizes.iter().map(move |&s| (d, s)))
+        .flat_map(|(d, s)| o.backends.iter().map(move |b| Config { demo: d.clone(), size: s, backend: b.clone() }))
+        .collect();
+    // frames[config][variant] per round; ui[config] the overlay's amortised egui pass per round.
+    let mut frames = vec![vec![Vec::new(); VARIANTS.len()]; configs.len()];
+    let mut ui = vec![Vec::new(); configs.len()];
+    for round in 0..o.rounds {
+        eprintln!("xtask bench --overlay: round {} of {}", round + 1, o.rounds);
+        for (ci, c) in configs.iter().enumerate() {
+            let size = format!("{0}x{0}", c.size);
+            for k in 0..VARIANTS.len() {
+                let vi = (k + round) % VARIANTS.len();
+                let bin = target.join("debug").join(&c.demo);
+                let out = crate::with_mesa_runtime(Command::new(&bin))
+                    .args(["--window", "--frames", &o.frames.to_string(), "--size", &size, "--backend", &c.backend])
+                    .args(VARIANTS[vi].1)
+                    .env("DISPLAY", &screen.name)
+                    .output()
+                    .map_err(|e| format!("cannot run {}: {e}", bin.display()))?;
+                let stdout = String::from_utf8_lossy(&out.stdout);
+                if !out.status.success() {
+                    return Err(format!("{} failed:\n{stdout}{}", bin.display(), String::from_utf8_lossy(&out.stderr)));
+                }
+                let run =
+                    parse_window(&stdout).ok_or_else(|| format!("{} printed no frame time:\n{stdout}", c.demo))?;
+                frames[ci][vi].push(run.frame_ms);
+                if let (1, Some((ms, k, n))) = (vi, run.ui) {
+                    ui[ci].push(ms * k as f64 / n.max(1) as f64);
+                }
+            }
+        }
+    }
+    println!(
+        "window frame time, ms: median over {} rounds [95% interval], each round the median of {} frames after the first",
+        o.rounds,
+        o.frames - 1
+    );
+    for (ci, c) in configs.iter().enumerate() {
+        let mut line = format!("{:<18} {:>4} {:<6}", c.demo, c.size, c.backend);
+        for (vi, (name, _)) in VARIANTS.iter().enumerate() {
+            line += &format!("  {name} {}", show(&frames[ci][vi]));
+        }
+        println!("{line}");
+        let over = ratios(&frames[ci][1], &frames[ci][0]);
+        let truth = ratios(&frames[ci][2], &frames[ci][0]);
+        let amortised = if ui[ci].len() >= 3 { show(&ui[ci]) } else { "n/a".into() };
+        println!(
+            "{:<30}  overlay/bare {}  (overlay + truth)/bare {}  egui pass amortised over the frames {amortised} ms",
+            "",
+            show(&over),
+            show(&truth)
+        );
+    }
     Ok(())
 }
 

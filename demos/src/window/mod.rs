@@ -213,9 +213,11 @@ impl<D: Demo> App<D> {
             None => "waiting for the view to stand still".into(),
         };
         let truth_name = self.live.as_ref().map_or(String::new(), |l| l.name.clone());
+        let gpu_view = self.live.as_ref().map_or(String::new(), |l| l.gpu_sets.join(" "));
         let truth = D::TRUTH.map(|_| crate::overlay::TruthView {
             on: self.truth_on,
             name: &truth_name,
+            gpu_view: &gpu_view,
             progress: &progress,
             stats: self.live.as_ref().and_then(|l| l.latest.as_ref()).map(|u| u.stats),
             images: textures,
@@ -718,7 +720,7 @@ pub fn run_window<D: Demo>(opts: &Options, knobs: Knobs) -> Result<(), DemoError
         last_ui: None,
         watch: watch::Watch::new(opts.shader.clone()),
         just_replaced: Vec::new(),
-        truth_on: false,
+        truth_on: opts.truth && D::TRUTH.is_some(),
         live: None,
         truth_textures: None,
         view_changed: Instant::now(),

@@ -31,6 +31,8 @@ pub struct Update {
 pub struct LiveError {
     /// Which truth.
     pub name: String,
+    /// The knobs the GPU's image was drawn with over the view's.
+    pub gpu_sets: Vec<String>,
     /// The GPU's image of the view.
     pub gpu: Arc<RgbaImage>,
     /// What the view was (knobs, camera, size), to know when it is stale.
@@ -49,7 +51,7 @@ impl LiveError {
         let (send, updates) = channel();
         let cancel = Arc::new(AtomicBool::new(false));
         let (stop, gpu) = (cancel.clone(), Arc::new(gpu));
-        let (name, reference) = (truth.name.clone(), gpu.clone());
+        let (name, gpu_sets, reference) = (truth.name.clone(), truth.gpu_sets.clone(), gpu.clone());
         std::thread::spawn(move || {
             let pool = match rayon::ThreadPoolBuilder::new().num_threads(threads).build() {
                 Ok(pool) => pool,
@@ -92,7 +94,7 @@ impl LiveError {
                 }
             }
         });
-        Self { name, gpu, key, latest: None, failed: None, updates, cancel }
+        Self { name, gpu_sets, gpu, key, latest: None, failed: None, updates, cancel }
     }
 
     /// Takes what arrived; true when something did.

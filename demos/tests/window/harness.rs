@@ -41,7 +41,12 @@ impl Display {
         for tool in [("Xvfb", "xvfb"), ("xdotool", "xdotool"), ("xwd", "x11-apps")] {
             require(tool.0, tool.1);
         }
-        for n in 90..140 {
+        // A number is never used twice in one test process: a server that
+        // is still shutting down could answer for the new one.
+        static NEXT: std::sync::atomic::AtomicU32 = std::sync::atomic::AtomicU32::new(90);
+        loop {
+            let n = NEXT.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+            assert!(n < 190, "no Xvfb display could be started on :90 to :189");
             let socket = PathBuf::from(format!("/tmp/.X11-unix/X{n}"));
             let lock = PathBuf::from(format!("/tmp/.X{n}-lock"));
             // A lock whose server is gone (killed without a chance to clean
@@ -71,7 +76,7 @@ impl Display {
                         .output()
                         .is_ok_and(|o| o.status.success())
                 };
-                if socket.exists() && answers() {
+                if socket.exists() && answers() && matches!(server.try_wait(), Ok(None)) {
                     return Self { server, name };
                 }
                 if let Ok(Some(_)) = server.try_wait() {
@@ -82,7 +87,6 @@ impl Display {
             let _ = server.kill();
             let _ = server.wait();
         }
-        panic!("no Xvfb display could be started on :90 to :139");
     }
 }
 
