@@ -193,7 +193,10 @@ fn test(extra: &[String]) -> Result<(), String> {
 
 fn bless() -> Result<(), String> {
     let mut cmd = cargo();
-    cmd.args(["test", "--package", "lucent-demos", "--test", "golden*", "--test", "stability*"])
+    // The goldens, the overlay's, and the README's picture of the window
+    // (docs/overlay.png, taken by the live-error window test under Xvfb).
+    cmd.args(["test", "--package", "lucent-demos", "--test", "golden*", "--test", "stability*", "--test", "overlay"])
+        .args(["--test", "window"])
         .env("LUCENT_BLESS", "1");
     status(cmd)?;
     println!(
