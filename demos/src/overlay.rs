@@ -137,7 +137,11 @@ impl Overlay {
         let height = ctx.content_rect().height() - 24.0;
         let shown = egui::Window::new(format!("lucent · {}", view.demo))
             .default_pos([8.0, 8.0])
-            .default_width(280.0)
+            // One width, whatever the figures say: a panel that widened as
+            // a time grew a digit would re-wrap its lines and move every
+            // widget under the pointer (egui windows only ever grow).
+            .min_width(PANEL_WIDTH)
+            .max_width(PANEL_WIDTH)
             .default_height(height.max(120.0))
             .max_height(height.max(120.0))
             .resizable(true)
@@ -147,7 +151,8 @@ impl Overlay {
                 for m in view.messages {
                     ui.label(RichText::new(m).color(Color32::from_rgb(255, 140, 120)));
                 }
-                ui.small(view.adapter);
+                // One line, whatever the adapter's name: the full name on hover.
+                ui.add(egui::Label::new(RichText::new(view.adapter).small()).truncate());
                 ui.horizontal(|ui| {
                     let reset = ui.button("Reset knobs").on_hover_text("R: every knob back to its default");
                     self.layout.push(("Reset knobs".into(), reset.rect));
@@ -343,6 +348,9 @@ fn color(ui: &mut egui::Ui, rgb: [f64; 3], max: f64) -> Option<KnobValue> {
     changed.then_some(KnobValue::Color(c))
 }
 
+/// The panel's width in points: the knob grid's labels and widgets fit.
+const PANEL_WIDTH: f32 = 356.0;
+
 /// "4.21 ms [4.02, 4.63]": a median and its 95% interval.
 fn ms(i: &Interval) -> String {
     format!("{:.2} ms [{:.2}, {:.2}]", i.median, i.lo, i.hi)
@@ -357,6 +365,11 @@ fn timing(ui: &mut egui::Ui, view: &OverlayView<'_>) {
         Some(f) => ui.label(format!("frame {} over {frames} frames (submit to idle)", ms(&f))),
         None => ui.label("no frame yet"),
     };
+    // Scrolled sideways rather than widening the panel.
+    egui::ScrollArea::horizontal().id_salt("passes").show(ui, |ui| passes(ui, view));
+}
+
+fn passes(ui: &mut egui::Ui, view: &OverlayView<'_>) {
     egui::Grid::new("passes").num_columns(3).striped(true).show(ui, |ui| {
         ui.strong("pass");
         ui.strong("this frame");

@@ -36,57 +36,32 @@ pub struct Display {
 }
 
 impl Display {
-    /// Starts Xvfb on the first free display number from 90.
+    /// Starts an Xvfb that picks a free display number itself and says
+    /// which (`-displayfd`) only once it takes connections: no number is
+    /// guessed, so none can be one that a server still shutting down
+    /// answers for, or one that another process takes in between.
     pub fn start() -> Self {
         for tool in [("Xvfb", "xvfb"), ("xdotool", "xdotool"), ("xwd", "x11-apps")] {
             require(tool.0, tool.1);
         }
-        // A number is never used twice in one test process: a server that
-        // is still shutting down could answer for the new one.
-        static NEXT: std::sync::atomic::AtomicU32 = std::sync::atomic::AtomicU32::new(90);
-        loop {
-            let n = NEXT.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
-            assert!(n < 190, "no Xvfb display could be started on :90 to :189");
-            let socket = PathBuf::from(format!("/tmp/.X11-unix/X{n}"));
-            let lock = PathBuf::from(format!("/tmp/.X{n}-lock"));
-            // A lock whose server is gone (killed without a chance to clean
-            // up) is stale: its display number is free again.
-            let holder = std::fs::read_to_string(&lock).ok().and_then(|p| p.trim().parse::<u32>().ok());
-            if holder.is_some_and(|pid| !Path::new(&format!("/proc/{pid}")).exists()) {
-                let _ = std::fs::remove_file(&lock);
-                let _ = std::fs::remove_file(&socket);
-            }
-            if socket.exists() || lock.exists() {
-                continue;
-            }
-            let name = format!(":{n}");
-            let mut server = tool("Xvfb")
-                .args([&name, "-screen", "0", "1024x768x24", "-nolisten", "tcp"])
-                .stdout(Stdio::null())
-                .stderr(Stdio::null())
-                .spawn()
-                .expect("Xvfb starts");
-            let start = Instant::now();
-            while start.elapsed() < Duration::from_secs(20) {
-                // The socket appears before the server takes connections: ask it something.
-                let answers = || {
-                    tool("xdotool")
-                        .arg("getdisplaygeometry")
-                        .env("DISPLAY", &name)
-                        .output()
-                        .is_ok_and(|o| o.status.success())
-                };
-                if socket.exists() && answers() && matches!(server.try_wait(), Ok(None)) {
-                    return Self { server, name };
-                }
-                if let Ok(Some(_)) = server.try_wait() {
-                    break;
-                }
-                std::thread::sleep(Duration::from_millis(50));
-            }
-            let _ = server.kill();
-            let _ = server.wait();
+        let mut server = tool("Xvfb")
+            .args(["-displayfd", "1", "-screen", "0", "1024x768x24", "-nolisten", "tcp"])
+            .stdout(Stdio::piped())
+            .stderr(Stdio::null())
+            .spawn()
+            .expect("Xvfb starts");
+        let mut said = String::new();
+        let mut out = server.stdout.take().expect("Xvfb's stdout is piped");
+        // Xvfb writes the number and a newline; a server that cannot start closes the pipe.
+        let mut byte = [0u8; 1];
+        while std::io::Read::read(&mut out, &mut byte).is_ok_and(|n| n == 1) && byte[0] != b'\n' {
+            said.push(byte[0] as char);
         }
+        let number: u32 = said.trim().parse().unwrap_or_else(|_| {
+            let _ = server.kill();
+            panic!("Xvfb did not say which display it took (it said {said:?}): is it installed and can it write /tmp/.X11-unix?")
+        });
+        Self { server, name: format!(":{number}") }
     }
 }
 
@@ -303,7 +278,19 @@ impl DemoWindow {
         // A drop-down's items lie outside the panel; its other widgets must
         // be in sight, not scrolled away.
         assert!(name.contains('=') || inside(rect), "widget {name:?} at {rect:?} is out of the panel's sight");
-        self.click_at(x + w / 2.0, y + h / 2.0)
+        let (x, y) = (x + w / 2.0, y + h / 2.0);
+        let win = self.window.clone();
+        self.xdotool(&["mousemove", "--window", &win, &x.round().to_string(), &y.round().to_string()]);
+        std::thread::sleep(Duration::from_millis(300));
+        // The overlay has been drawn again with the pointer over it: the
+        // widget must still be where it was (a panel that moves its widgets
+        // under a still pointer is a fault of the overlay, not of the test).
+        let now = self.layout().get(name).copied();
+        assert!(
+            now.is_some_and(|r| r[..2] == rect[..2]),
+            "widget {name:?} moved under the pointer from {rect:?} to {now:?}"
+        );
+        self.click_at(x, y)
     }
 
     pub fn click_at(&mut self, x: f32, y: f32) -> Status {
