@@ -277,7 +277,8 @@ pub fn run(names: &[String], out: &Path) -> Result<Vec<String>, String> {
     }
     std::fs::create_dir_all(out).map_err(|e| format!("cannot create {}: {e}", out.display()))?;
     let index = out.join("index.md");
-    std::fs::write(&index, index_md(out)).map_err(|e| format!("cannot write {}: {e}", index.display()))?;
+    lucent_file::write_atomically(&index, |w| std::io::Write::write_all(w, index_md(out).as_bytes()))
+        .map_err(|e| e.to_string())?;
     let on = ctx.map(|c| format!(" on {}", c.describe())).unwrap_or_default();
     written.push(format!("wrote {}{on}", index.display()));
     Ok(written)

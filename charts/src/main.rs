@@ -24,14 +24,16 @@ fn main() -> ExitCode {
         return usage("name a sweep, or all");
     }
     match run(&names, &out) {
-        Ok(written) => {
-            for line in written {
-                println!("{line}");
+        Ok(written) => match lucent_file::print(&(written.join("\n") + "\n")) {
+            Ok(()) => ExitCode::SUCCESS,
+            Err(e) if e.is_closed_pipe() => ExitCode::SUCCESS,
+            Err(e) => {
+                lucent_file::note(&format!("lucent-chart: {e}"));
+                ExitCode::from(2)
             }
-            ExitCode::SUCCESS
-        }
+        },
         Err(e) => {
-            eprintln!("lucent-chart: {e}");
+            lucent_file::note(&format!("lucent-chart: {e}"));
             ExitCode::from(2)
         }
     }
@@ -39,9 +41,9 @@ fn main() -> ExitCode {
 
 fn usage(problem: &str) -> ExitCode {
     if !problem.is_empty() {
-        eprintln!("lucent-chart: {problem}");
+        lucent_file::note(&format!("lucent-chart: {problem}"));
     }
     let names: Vec<&str> = SWEEPS.iter().map(|s| s.name).collect();
-    eprintln!("usage: lucent-chart NAME... | all [--out DIR]   (sweeps: {})", names.join(", "));
+    lucent_file::note(&format!("usage: lucent-chart NAME... | all [--out DIR]   (sweeps: {})", names.join(", ")));
     ExitCode::from(if problem.is_empty() { 0 } else { 2 })
 }

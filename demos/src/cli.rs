@@ -224,6 +224,17 @@ impl Options {
             _ => PathBuf::from("."),
         };
         let unwritable = |reason: String| DemoError::Output { path: out.display().to_string(), reason };
+        // Found now, not after every frame was drawn.
+        if out.file_name().is_some_and(|n| n.len() > 255) {
+            return Err(unwritable(
+                "its name is longer than the 255 bytes a file name may have; choose a shorter one".into(),
+            ));
+        }
+        if std::fs::metadata(&out).is_ok_and(|m| m.permissions().readonly()) {
+            return Err(unwritable(
+                "it exists and is read-only, so lucent leaves it alone; make it writable or choose another name".into(),
+            ));
+        }
         if !folder.is_dir() {
             return Err(unwritable(format!(
                 "the folder {} does not exist; create it or write somewhere else",

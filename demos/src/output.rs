@@ -2,38 +2,32 @@
 //! success and never leaves half a file under the name asked for.
 
 use crate::DemoError;
-use std::fs::File;
-use std::io::{BufWriter, Write};
+use std::io::Write;
 use std::path::Path;
 
-/// Writes `path` through a temporary file in the same folder: `write`
-/// fills it, then it is flushed, synced and renamed over `path`. Any error
-/// on the way (a full disk, a file-size limit) is returned naming `path`,
-/// the temporary file is removed and whatever `path` held stays as it was.
+/// Writes `path` through lucent-file (a temporary file in the same folder,
+/// flushed, synced and renamed over `path`): any error on the way (a full
+/// disk, a file-size limit) names `path`, and whatever `path` held stays.
 pub fn write_atomically(
     path: &Path,
-    write: impl FnOnce(&mut BufWriter<File>) -> std::io::Result<()>,
+    write: impl FnOnce(&mut dyn Write) -> std::io::Result<()>,
 ) -> Result<(), DemoError> {
-    let fail = |e: std::io::Error| DemoError::Output { path: path.display().to_string(), reason: e.to_string() };
-    let folder = match path.parent() {
-        Some(p) if !p.as_os_str().is_empty() => p,
-        _ => Path::new("."),
+    lucent_file::write_atomically(path, write).map_err(|e| written(path, e))
+}
+
+/// An 8-bit image as PNG, the same way.
+pub fn write_png(path: &Path, image: &image::RgbaImage) -> Result<(), DemoError> {
+    lucent_eval::write_png(path, image).map_err(|e| written(path, e))
+}
+
+fn written(path: &Path, e: lucent_file::FileError) -> DemoError {
+    let reason = match e {
+        lucent_file::FileError::Write { source, .. } => format!(
+            "{source}; nothing was written under that name (an old file there is as it was): free some space, raise the file-size limit or choose another folder"
+        ),
+        other => other.to_string(),
     };
-    let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_else(|| "out".into());
-    let temp = folder.join(format!(".{name}.{}.lucent-tmp", std::process::id()));
-    let result = (|| {
-        let file = File::create(&temp)?;
-        let mut out = BufWriter::new(file);
-        write(&mut out)?;
-        out.flush()?;
-        let file = out.into_inner().map_err(|e| e.into_error())?;
-        file.sync_all()?;
-        std::fs::rename(&temp, path)
-    })();
-    if result.is_err() {
-        let _ = std::fs::remove_file(&temp);
-    }
-    result.map_err(fail)
+    DemoError::Output { path: path.display().to_string(), reason }
 }
 
 #[cfg(test)]
@@ -49,7 +43,6 @@ mod tests {
         let path = dir.join("a.png");
         std::fs::write(&path, b"the good image").unwrap();
         let e = write_atomically(&path, |w| {
-            use std::io::Write;
             w.write_all(b"half")?;
             Err(std::io::Error::other("disk full"))
         })

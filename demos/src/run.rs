@@ -5,12 +5,13 @@ use lucent_gpu::GpuContext;
 
 /// The `main` of every demo binary: parses the command line, runs the demo
 /// headless or in a window, and turns every error into a message and exit
-/// status 2 instead of a panic.
+/// status 2 instead of a panic. What it prints goes out at the end, through
+/// lucent-file: a reader that has gone (`--knobs | head -1`) ends the
+/// program quietly, a standard output that fails otherwise is status 2.
 pub fn main_for<D: Demo>() {
     let result = Options::parse(std::env::args().skip(1)).and_then(|mut opts| {
         if opts.help {
-            print!("{}", usage(D::NAME, &D::knob_table()));
-            return Ok(());
+            return Ok(usage(D::NAME, &D::knob_table()));
         }
         for (flag, knob, file, demos) in [
             ("--model", "model", opts.model.take(), crate::cli::MODEL_DEMOS),
@@ -33,20 +34,23 @@ pub fn main_for<D: Demo>() {
             )));
         }
         if opts.list_knobs {
-            print!("{knobs}");
-            return Ok(());
+            return Ok(knobs.to_string());
         }
         let has_display = std::env::var_os("DISPLAY").is_some() || std::env::var_os("WAYLAND_DISPLAY").is_some();
         if opts.window || (opts.out.is_none() && opts.replay.is_none() && has_display) {
-            window::<D>(&opts, knobs)
+            window::<D>(&opts, knobs).map(|()| String::new())
         } else {
-            run_headless::<D>(&opts, knobs).map(|report| print!("{report}"))
+            run_headless::<D>(&opts, knobs)
         }
     });
-    if let Err(e) = result {
-        eprintln!("{}: {e}", D::NAME);
-        std::process::exit(2);
-    }
+    let failed = match result.map(|text| lucent_file::print(&text)) {
+        Ok(Ok(())) => return,
+        Ok(Err(e)) if e.is_closed_pipe() => return,
+        Ok(Err(e)) => e.to_string(),
+        Err(e) => e.to_string(),
+    };
+    lucent_file::note(&format!("{}: {failed}", D::NAME));
+    std::process::exit(2);
 }
 
 #[cfg(feature = "window")]
@@ -60,7 +64,7 @@ fn window<D: Demo>(opts: &Options, knobs: Knobs) -> Result<(), DemoError> {
 fn window<D: Demo>(opts: &Options, knobs: Knobs) -> Result<(), DemoError> {
     if !opts.window {
         // No --out but a display: headless is what this build can do.
-        return run_headless::<D>(opts, knobs).map(|report| print!("{report}"));
+        return run_headless::<D>(opts, knobs).map(|report| say(&report));
     }
     Err(DemoError::Usage(format!(
         "this build of {} has no window (the `window` feature is off); run `cargo xtask demo {} --window`, \
@@ -131,7 +135,7 @@ pub fn run_headless<D: Demo>(opts: &Options, knobs: Knobs) -> Result<String, Dem
             Some(twin) => twin.run(&ctx),
             None => Ok(()),
         })?;
-    image.save(&out).map_err(|e| DemoError::Output { path: out.display().to_string(), reason: e.to_string() })?;
+    crate::output::write_png(&out, &image)?;
     let mut report = chose;
     report +=
         &format!("{}: wrote {} ({}x{}) on {}\n", D::NAME, out.display(), opts.size.0, opts.size.1, ctx.describe());
@@ -142,4 +146,10 @@ pub fn run_headless<D: Demo>(opts: &Options, knobs: Knobs) -> Result<String, Dem
         report += &twin.report(u64::from(opts.size.0) * u64::from(opts.size.1));
     }
     Ok(report)
+}
+
+/// Prints what the window (or a headless run inside it) reports as it goes;
+/// a standard output that is gone or full is no reason to stop drawing.
+pub(crate) fn say(text: &str) {
+    let _ = lucent_file::print(text);
 }

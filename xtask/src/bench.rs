@@ -304,7 +304,8 @@ pub fn run(root: &Path, args: &[String], demos: Vec<String>, cargo: Command) -> 
         }
     }
     let csv_path = out_dir.join("frames.csv");
-    std::fs::write(&csv_path, csv).map_err(|e| format!("cannot write {}: {e}", csv_path.display()))?;
+    lucent_file::write_atomically(&csv_path, |w| std::io::Write::write_all(w, csv.as_bytes()))
+        .map_err(|e| e.to_string())?;
     println!("xtask bench: every round in {}", csv_path.display());
     Ok(())
 }

@@ -327,7 +327,8 @@ pub fn write(charts: &Path, goldens: &Path, bench_csv: &Path, out: &Path) -> Res
          document.body.dataset.imagesLoaded = ok + '/' + all.length;\n});\n</script>\n</body>\n</html>\n",
     );
     let page = out.join("index.html");
-    std::fs::write(&page, html).map_err(|e| format!("cannot write {}: {e}", page.display()))?;
+    lucent_file::write_atomically(&page, |w| std::io::Write::write_all(w, html.as_bytes()))
+        .map_err(|e| e.to_string())?;
     Ok(page)
 }
 

@@ -214,8 +214,9 @@ pub fn run(ctx: &GpuContext) -> Result<SeriesChart, String> {
             if std::env::var_os("LUCENT_CHART_IMAGES").is_some() {
                 let dir = std::path::Path::new("target/charts/mirror-views");
                 let _ = std::fs::create_dir_all(dir);
-                let _ = gpu.save(dir.join(format!("gpu-{size}-d{d}.png")));
-                let _ = reference.save(dir.join(format!("traced-d{d}.png")));
+                for (image, name) in [(&gpu, format!("gpu-{size}-d{d}.png")), (reference, format!("traced-d{d}.png"))] {
+                    lucent_eval::write_png(&dir.join(name), image).map_err(|e| e.to_string())?;
+                }
             }
             // d as written (0.1, not its f32 value 0.10000000149).
             points.push(((f64::from(d) * 1e4).round() / 1e4, sphere_flip(reference, &gpu, &mask)?));

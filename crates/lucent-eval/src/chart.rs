@@ -462,9 +462,20 @@ fn write_figure(dir: &Path, name: &str, figure: &impl Figure, csv: &str) -> Resu
         let path = path.to_path_buf();
         move |reason: String| EvalError::Chart { path, reason }
     };
-    figure.draw(SVGBackend::new(&svg, (900, 600)).into_drawing_area()).map_err(fail(&svg))?;
-    figure.draw(BitMapBackend::new(&png, (900, 600)).into_drawing_area()).map_err(fail(&png))?;
-    std::fs::write(&csv_path, csv).map_err(|e| fail(&csv_path)(e.to_string()))?;
+    // Drawn in memory and written through lucent-file, so that a full disk
+    // is an error and an old chart is never left half overwritten.
+    let mut text = String::new();
+    figure.draw(SVGBackend::with_string(&mut text, (900, 600)).into_drawing_area()).map_err(fail(&svg))?;
+    let write = |path: &Path, bytes: &[u8]| {
+        lucent_file::write_atomically(path, |out| std::io::Write::write_all(out, bytes))
+            .map_err(|e| fail(path)(e.to_string()))
+    };
+    write(&svg, text.as_bytes())?;
+    let mut pixels = vec![0u8; 900 * 600 * 3];
+    figure.draw(BitMapBackend::with_buffer(&mut pixels, (900, 600)).into_drawing_area()).map_err(fail(&png))?;
+    let bitmap = image::RgbImage::from_raw(900, 600, pixels).expect("900x600 RGB");
+    crate::write_png(&png, &bitmap).map_err(|e| fail(&png)(e.to_string()))?;
+    write(&csv_path, csv.as_bytes())?;
     Ok([svg, png, csv_path])
 }
 

@@ -1,7 +1,8 @@
 //! Comparing a rendered image with a committed reference PNG.
 
 use crate::{EvalError, FlipStats, flip};
-use image::RgbaImage;
+use image::codecs::png::PngEncoder;
+use image::{ImageBuffer, ImageEncoder, PixelWithColorType, RgbaImage};
 use std::path::{Path, PathBuf};
 
 /// The largest FLIP differences a golden test accepts.
@@ -55,22 +56,21 @@ fn sibling(reference: &Path, suffix: &str) -> PathBuf {
     reference.with_file_name(format!("{stem}-{suffix}.png"))
 }
 
-fn save(img: &impl ImageSave, path: &Path) -> Result<(), EvalError> {
-    img.save_png(path).map_err(|e| EvalError::Image { path: path.to_path_buf(), reason: e.to_string() })
+fn save<P: PixelWithColorType<Subpixel = u8>>(img: &ImageBuffer<P, Vec<u8>>, path: &Path) -> Result<(), EvalError> {
+    write_png(path, img).map_err(|e| EvalError::Image { path: path.to_path_buf(), reason: e.to_string() })
 }
 
-trait ImageSave {
-    fn save_png(&self, path: &Path) -> image::ImageResult<()>;
-}
-impl ImageSave for RgbaImage {
-    fn save_png(&self, path: &Path) -> image::ImageResult<()> {
-        self.save(path)
-    }
-}
-impl ImageSave for image::RgbImage {
-    fn save_png(&self, path: &Path) -> image::ImageResult<()> {
-        self.save(path)
-    }
+/// Writes an 8-bit image as PNG through lucent-file: a failed write (a full
+/// disk) is an error naming the file and never leaves half an image.
+pub fn write_png<P: PixelWithColorType<Subpixel = u8>>(
+    path: &Path,
+    image: &ImageBuffer<P, Vec<u8>>,
+) -> Result<(), lucent_file::FileError> {
+    lucent_file::write_atomically(path, |out| {
+        PngEncoder::new(out)
+            .write_image(image.as_raw(), image.width(), image.height(), P::COLOR_TYPE)
+            .map_err(std::io::Error::other)
+    })
 }
 
 /// Compares `actual` with the PNG at `reference`.

@@ -30,7 +30,7 @@ mod timing;
 pub use chart::{write_chart, write_interval_chart, write_series_chart};
 pub use color::{D65_WHITE, XYZ_FROM_LINEAR_SRGB, delta_e2000, linear_srgb_to_lab};
 pub use error::EvalError;
-pub use golden::{GoldenReport, Tolerance, bless_requested, check_golden};
+pub use golden::{GoldenReport, Tolerance, bless_requested, check_golden, write_png};
 pub use metrics::{FlipResult, FlipStats, flip, psnr, rmse};
 pub use shadow::{ShadowErrors, shadow_errors};
 pub use stats::{Interval, median_after_warmup, median_interval, misclassified_fraction};

@@ -308,17 +308,32 @@ pub fn choose<D: Demo>(ctx: &GpuContext, base: &Knobs, budget: f64, size: (u32, 
         ctx.describe()
     );
     let cache = cache_dir().join(format!("{}-{:016x}.tsv", D::NAME, fnv1a(&key_text)));
-    let read = std::fs::read_to_string(&cache).ok().and_then(|t| parse_cache(&t));
-    let (rows, cached) = match read.filter(|r| r.len() == space.candidates.len()) {
+    // A cache row is taken only for the candidate it names: a damaged or
+    // edited file is measured again, never read as knobs.
+    let fits = |rows: &Vec<Measured>| {
+        rows.len() == space.candidates.len()
+            && rows.iter().zip(&space.candidates).all(|(m, c)| m.label() == c.join(" "))
+    };
+    let read = std::fs::read_to_string(&cache).ok().map(|t| parse_cache(&t).filter(fits));
+    if let Some(None) = read {
+        lucent_file::note(&format!(
+            "{}: the quality cache {} does not hold this sweep (damaged, or written by another version); measuring it again",
+            D::NAME,
+            cache.display()
+        ));
+    }
+    let (rows, cached) = match read.flatten() {
         Some(rows) => (rows, true),
         None => {
             let rows = measure::<D>(ctx, base, (&quality, &space), size)?;
             // A cache that cannot be written costs the next run a sweep, not
             // this one its result.
             if std::fs::create_dir_all(cache.parent().unwrap_or(&cache)).is_ok()
-                && let Err(e) = std::fs::write(&cache, write_cache(&rows))
+                && let Err(e) = lucent_file::write_atomically(&cache, |w| {
+                    std::io::Write::write_all(w, write_cache(&rows).as_bytes())
+                })
             {
-                eprintln!("{}: cannot cache the quality sweep in {}: {e}", D::NAME, cache.display());
+                lucent_file::note(&format!("{}: cannot cache the quality sweep in {}: {e}", D::NAME, cache.display()));
             }
             (rows, false)
         }

@@ -16,7 +16,14 @@ fn save_png(texture: &Texture2d, path: &Path) -> Result<(), String> {
     let level = &texture.mips()[0];
     let image = image::RgbaImage::from_raw(level.width(), level.height(), level.bytes().to_vec())
         .ok_or_else(|| format!("{}: not 8-bit RGBA", texture.name()))?;
-    image.save(path).map_err(|e| format!("{}: {e}", path.display()))
+    write_png(&image, path)
+}
+
+/// Written whole or not at all (lucent-file), a full disk an error.
+fn write_png(image: &image::RgbaImage, path: &Path) -> Result<(), String> {
+    let mut png = std::io::Cursor::new(Vec::new());
+    image.write_to(&mut png, image::ImageFormat::Png).map_err(|e| format!("{}: {e}", path.display()))?;
+    lucent_file::write_atomically(path, |w| w.write_all(png.get_ref())).map_err(|e| e.to_string())
 }
 
 fn cross(faces: &[Texture2d; 6], size: u32) -> image::RgbaImage {
@@ -72,7 +79,7 @@ fn run(dir: &Path) -> Result<Vec<PathBuf>, String> {
         written.push(path);
     }
     let path = dir.join("cubemaps/sky-cross.png");
-    cross(cube.faces(), 64).save(&path).map_err(|e| format!("{}: {e}", path.display()))?;
+    write_png(&cross(cube.faces(), 64), &path)?;
     written.push(path);
     Ok(written)
 }

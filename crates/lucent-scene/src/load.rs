@@ -17,8 +17,7 @@ pub use obj::{load_obj, load_obj_with, parse_obj, save_obj};
 use crate::tangents::orthonormal_tangent;
 use crate::{Mesh, SceneError};
 use glam::{Vec3, Vec4};
-use std::fs::File;
-use std::io::BufWriter;
+use std::io::Write;
 use std::path::Path;
 
 /// How far from 1 a normal's length may be before the renderer's lighting
@@ -107,20 +106,28 @@ impl MeshLimits {
 /// Reads the whole file, naming it in the error, after checking its size
 /// against `limits`.
 fn read_file(path: &Path, limits: &MeshLimits) -> Result<Vec<u8>, SceneError> {
-    let io = |source| SceneError::Io { path: path.to_owned(), source };
-    let size = std::fs::metadata(path).map_err(io)?.len();
-    MeshLimits::check(path, "bytes", size, limits.file_bytes, "file_bytes")?;
-    std::fs::read(path).map_err(io)
+    // Once, bounded: the size from metadata before a byte is read, and a
+    // pipe or device cut at the bound.
+    lucent_file::read_bounded(path, limits.file_bytes).map_err(|e| match e {
+        lucent_file::FileError::TooLarge { size, limit, .. } => {
+            SceneError::OverLimit { path: path.to_owned(), what: "bytes", count: size, limit, field: "file_bytes" }
+        }
+        lucent_file::FileError::Read { source, .. } => SceneError::Io { path: path.to_owned(), source },
+        lucent_file::FileError::Folder { .. } => SceneError::Io {
+            path: path.to_owned(),
+            source: std::io::Error::new(std::io::ErrorKind::IsADirectory, "it is a folder, not a file"),
+        },
+        other => SceneError::Io { path: path.to_owned(), source: std::io::Error::other(other.to_string()) },
+    })
 }
 
-/// Creates (or truncates) a file to write, naming it in the error.
-fn create_file(path: &Path) -> Result<BufWriter<File>, SceneError> {
-    File::create(path).map(BufWriter::new).map_err(write_error(path))
-}
-
-/// Names the file in a write error.
-fn write_error(path: &Path) -> impl Fn(std::io::Error) -> SceneError + '_ {
-    move |source| SceneError::Write { path: path.to_owned(), source }
+/// Writes `path` through lucent-file: a failure part-way leaves whatever
+/// the file held, and every error (a full disk's included) names it.
+fn write_file(path: &Path, fill: impl FnOnce(&mut dyn Write) -> std::io::Result<()>) -> Result<(), SceneError> {
+    lucent_file::write_atomically(path, fill).map_err(|e| match e {
+        lucent_file::FileError::Write { path, source } => SceneError::Write { path, source },
+        other => SceneError::Write { path: path.to_owned(), source: std::io::Error::other(other.to_string()) },
+    })
 }
 
 fn parse_error(path: &Path, format: &'static str, reason: impl Into<String>) -> SceneError {

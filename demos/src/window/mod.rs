@@ -147,7 +147,7 @@ impl<D: Demo> App<D> {
                 Ok(line) => line,
                 Err(e) => format!("screenshot: {e}"),
             }];
-            println!("{}: {}", D::NAME, self.messages[0]);
+            crate::run::say(&format!("{}: {}\n", D::NAME, self.messages[0]));
             self.ui_due = true;
             self.request_redraw();
         }
@@ -293,7 +293,7 @@ impl<D: Demo> App<D> {
                 self.messages.clear();
             }
             Err(e) => {
-                eprintln!("{}: {e}", D::NAME);
+                lucent_file::note(&format!("{}: {e}", D::NAME));
                 self.messages = vec![format!("{e}")];
             }
         }
@@ -421,7 +421,7 @@ impl<D: Demo> App<D> {
         let replaced = match taken {
             Ok(replaced) => replaced,
             Err(e) => {
-                eprintln!("{}: {e}", D::NAME);
+                lucent_file::note(&format!("{}: {e}", D::NAME));
                 self.messages = vec![format!("shader: {e}")];
                 return Ok(());
             }
@@ -478,7 +478,7 @@ impl<D: Demo> App<D> {
     fn toggle_auto(&mut self) -> Result<(), DemoError> {
         if let Some(manual) = self.manual.take() {
             self.knobs = manual;
-            println!("{}: automatic quality off", D::NAME);
+            crate::run::say(&format!("{}: automatic quality off\n", D::NAME));
             return Ok(());
         }
         let (Some(budget), Some(space)) = (self.opts.quality, D::quality_space(&self.knobs)) else {
@@ -488,13 +488,13 @@ impl<D: Demo> App<D> {
                 "this demo has no quality knobs to choose"
             };
             self.messages = vec![format!("automatic quality: {why}")];
-            println!("{}: automatic quality: {why}", D::NAME);
+            crate::run::say(&format!("{}: automatic quality: {why}\n", D::NAME));
             return Ok(());
         };
         let Some(r) = self.running.as_ref() else { return Ok(()) };
-        println!("{}: measuring the quality sweep on this scene (cached for next time)...", D::NAME);
+        crate::run::say(&format!("{}: measuring the quality sweep on this scene (cached for next time)...\n", D::NAME));
         let choice = crate::choose::<D>(&r.ctx, &self.knobs, budget, r.size())?;
-        print!("{}", choice.describe(D::NAME, budget, space.error));
+        crate::run::say(&choice.describe(D::NAME, budget, space.error));
         self.manual = Some(self.knobs.clone());
         for s in &choice.chosen.sets {
             self.knobs.set(s)?;
@@ -639,10 +639,10 @@ impl<D: Demo> ApplicationHandler for App<D> {
         }
         match Running::<D>::open(event_loop, &self.opts, &self.knobs) {
             Ok(r) => {
-                println!("{}: {} on {}", D::NAME, KEYS, r.ctx.describe());
+                crate::run::say(&format!("{}: {} on {}\n", D::NAME, KEYS, r.ctx.describe()));
                 let extra = D::extra_keys();
                 if !extra.is_empty() {
-                    println!("{}: {extra}", D::NAME);
+                    crate::run::say(&format!("{}: {extra}\n", D::NAME));
                 }
                 r.window.request_redraw();
                 self.running = Some(r);
@@ -735,7 +735,7 @@ pub fn run_window<D: Demo>(opts: &Options, knobs: Knobs) -> Result<(), DemoError
         app.times.set_note(r.demo.report());
         let mut passes = r.demo.passes();
         passes.extend(["overlay ui", "overlay"]);
-        print!("{}", app.times.report(&passes, &r.ctx.describe()));
+        crate::run::say(&app.times.report(&passes, &r.ctx.describe()));
     }
     Ok(())
 }

@@ -64,7 +64,10 @@ impl<D: Demo> Running<D> {
         if let Some(srgb) = caps.formats.iter().copied().find(wgpu::TextureFormat::is_srgb) {
             config.format = srgb;
         } else {
-            eprintln!("{}: no sRGB surface format; colours will look darker than in --out images", D::NAME);
+            lucent_file::note(&format!(
+                "{}: no sRGB surface format; colours will look darker than in --out images",
+                D::NAME
+            ));
         }
         // GL surfaces take no other view format: there egui draws into the
         // sRGB view with its linear-framebuffer shader, blending in linear

@@ -28,7 +28,10 @@ fn run(out: &str, roughness: f64) -> Result<(), Box<dyn std::error::Error>> {
         &lucent_example_oren_nayar::scene(roughness),
         &target,
     )?;
-    image.save(out)?;
+    // Written whole or not at all, and a full disk is an error, not "wrote".
+    let mut png = std::io::Cursor::new(Vec::new());
+    image.write_to(&mut png, image::ImageFormat::Png)?;
+    lucent_file::write_atomically(out.as_ref(), |w| std::io::Write::write_all(w, png.get_ref()))?;
     println!("wrote {out} (roughness {roughness} rad) on {}", ctx.describe());
     Ok(())
 }

@@ -7,7 +7,7 @@
 //! which it would panic: see [`check_glb_header`], [`check_position_indices`],
 //! [`check_buffer_uris`] and [`check_accessor`].
 
-use super::{Given, base64, check_savable, create_file, finish, mesh_name, parse_error, read_file, write_error};
+use super::{Given, base64, check_savable, finish, mesh_name, parse_error, read_file, write_file};
 use crate::{Aabb, Mesh, MeshLimits, SceneError, Vertex};
 use glam::Vec3;
 use gltf::accessor::{Accessor, DataType, Dimensions};
@@ -123,8 +123,7 @@ pub fn parse_gltf(bytes: &[u8], path: impl AsRef<Path>, options: GltfOptions) ->
 pub fn save_gltf(mesh: &Mesh, path: impl AsRef<Path>) -> Result<(), SceneError> {
     let path = path.as_ref();
     check_savable(mesh)?;
-    let mut out = create_file(path)?;
-    write_gltf(mesh, &mut out).and_then(|()| out.flush()).map_err(write_error(path))
+    write_file(path, |mut out| write_gltf(mesh, &mut out))
 }
 
 /// `gltf`'s error, said as what is wrong with the file.

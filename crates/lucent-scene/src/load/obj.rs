@@ -5,7 +5,7 @@
 //! so a save and load round trip reproduces every triangle corner (position,
 //! normal, UV) exactly, but not necessarily the vertex order.
 
-use super::{Given, check_savable, create_file, finish, mesh_name, parse_error, read_file, write_error};
+use super::{Given, check_savable, finish, mesh_name, parse_error, read_file, write_file};
 use crate::{Mesh, MeshLimits, SceneError, Vertex};
 use std::io::Write;
 use std::path::Path;
@@ -96,8 +96,7 @@ pub fn parse_obj(bytes: &[u8], path: impl AsRef<Path>, limits: &MeshLimits) -> R
 pub fn save_obj(mesh: &Mesh, path: impl AsRef<Path>) -> Result<(), SceneError> {
     let path = path.as_ref();
     check_savable(mesh)?;
-    let mut out = create_file(path)?;
-    write_obj(mesh, &mut out).and_then(|()| out.flush()).map_err(write_error(path))
+    write_file(path, |mut out| write_obj(mesh, &mut out))
 }
 
 fn write_obj(mesh: &Mesh, out: &mut impl Write) -> std::io::Result<()> {
