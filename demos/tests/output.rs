@@ -125,3 +125,35 @@ fn a_read_only_file_and_a_long_name_are_refused_before_rendering() {
     }
     assert_eq!(std::fs::read(&locked).unwrap(), b"keep me");
 }
+
+/// The projector's `image_file` is read once (it was read twice: a FIFO hung
+/// and `/dev/stdin` failed as "not a PNG"), and a file named like a pattern
+/// is that file, not the pattern.
+#[test]
+#[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
+fn a_slide_from_standard_input_and_a_file_named_like_a_pattern() {
+    let dir = folder("slide");
+    // A plain red slide, written by lucent-eval's writer.
+    let red = image::RgbaImage::from_pixel(16, 16, image::Rgba([255, 0, 0, 255]));
+    lucent_eval::write_png(&dir.join("checker"), &red).unwrap();
+    let projector = env!("CARGO_BIN_EXE_projector");
+    let run = |set: &str, stdin: Stdio, out: &str| {
+        Command::new(projector)
+            .args(["--size", "64x64", "--set", set, "--out", out])
+            .current_dir(&dir)
+            .stdin(stdin)
+            .env_remove("DISPLAY")
+            .output()
+            .unwrap()
+    };
+    let piped = run("image_file=/dev/stdin", std::fs::File::open(dir.join("checker")).unwrap().into(), "stdin.png");
+    assert!(piped.status.success(), "{}", said(&piped));
+    let file = run("image_file=checker", Stdio::null(), "file.png");
+    assert!(file.status.success(), "{}", said(&file));
+    let pattern = run("image=checker", Stdio::null(), "pattern.png");
+    assert!(pattern.status.success(), "{}", said(&pattern));
+    let read = |name: &str| image::open(dir.join(name)).unwrap().to_rgba8();
+    assert_eq!(read("stdin.png"), read("file.png"), "the slide through standard input is the file's");
+    let differ = read("file.png").pixels().zip(read("pattern.png").pixels()).filter(|(a, b)| a != b).count();
+    assert!(differ > 64 * 64 / 20, "the red file is not the checker pattern: {differ} pixels differ");
+}

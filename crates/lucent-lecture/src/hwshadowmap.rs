@@ -105,7 +105,7 @@ impl Demo for HwShadowMap {
         let slide = self.knobs.choice("slide");
         if slide != "none" {
             self.slide.bind(ctx, &mut self.renderer, &slide, |name| {
-                Ok(GpuTexture::from_texture2d(ctx, &ProjectorDemo::slide(name)?, &SamplerPreset::LINEAR_CLAMP)?)
+                Ok(GpuTexture::from_texture2d(ctx, &ProjectorDemo::pattern(name)?, &SamplerPreset::LINEAR_CLAMP)?)
             })?;
         }
         let view = self.view();

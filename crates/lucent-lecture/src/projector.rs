@@ -17,8 +17,21 @@ pub struct ProjectorDemo {
     view: ForwardView,
     /// The uploaded slide and what it holds (a pattern's name or a file's
     /// path): re-uploaded only when that changes.
-    slide: KnobTexture<String>,
-    wanted: String,
+    slide: KnobTexture<SlideSource>,
+    wanted: SlideSource,
+    /// The slide `new` read to check it, uploaded by the first frame: a
+    /// file is read once (a pipe can be read only once).
+    preloaded: Option<Texture2d>,
+}
+
+/// What the slide shows. A file and a pattern are different things even
+/// when a file is named `checker`: `image_file=checker` reads that file.
+#[derive(Clone, Debug, PartialEq)]
+pub enum SlideSource {
+    /// One of the `image` knob's patterns.
+    Pattern(String),
+    /// The `image_file` knob's file.
+    File(String),
 }
 
 impl ProjectorDemo {
@@ -36,19 +49,27 @@ impl ProjectorDemo {
 
     /// What the slide shows: the `image_file` knob's file if set, else the
     /// `image` knob's pattern.
-    pub fn slide_source(knobs: &Knobs) -> String {
-        knobs.file("image_file").map_or_else(|| knobs.choice("image").to_string(), String::from)
+    pub fn slide_source(knobs: &Knobs) -> SlideSource {
+        match knobs.file("image_file") {
+            Some(file) => SlideSource::File(file.to_string()),
+            None => SlideSource::Pattern(knobs.choice("image").to_string()),
+        }
     }
 
     /// The slide from `source`: a file (PNG, JPEG or HDR, within lucent's
-    /// texture limits) or one of the patterns at 256x256 sRGB. It is read
-    /// at level 0, so no mips.
-    pub fn slide(source: &str) -> Result<Texture2d, DemoError> {
-        if !["checker", "grid", "brick"].contains(&source) {
-            return lucent_texture::load(source, Role::Color)
-                .map_err(|e| DemoError::Usage(format!("knob image_file: {e}")));
+    /// texture limits, read once) or one of the patterns. It is read at
+    /// level 0, so no mips.
+    pub fn slide(source: &SlideSource) -> Result<Texture2d, DemoError> {
+        match source {
+            SlideSource::File(file) => {
+                lucent_texture::load(file, Role::Color).map_err(|e| DemoError::Usage(format!("knob image_file: {e}")))
+            }
+            SlideSource::Pattern(name) => Self::pattern(name),
         }
-        let pattern = source;
+    }
+
+    /// One of the patterns (`checker`, `grid`, `brick`) at 256x256 sRGB.
+    pub fn pattern(pattern: &str) -> Result<Texture2d, DemoError> {
         let warm = Vec4::new(1.0, 0.85, 0.3, 1.0);
         let cool = Vec4::new(0.1, 0.3, 0.9, 1.0);
         let texture = match pattern {
@@ -123,9 +144,9 @@ impl Demo for ProjectorDemo {
     fn new(ctx: &GpuContext, format: wgpu::TextureFormat, knobs: &Knobs) -> Result<Self, DemoError> {
         // A bad file is reported before any frame is drawn.
         let wanted = Self::slide_source(knobs);
-        Self::slide(&wanted)?;
+        let preloaded = Some(Self::slide(&wanted)?);
         let slide = KnobTexture::new(TextureSlot::Albedo);
-        Ok(Self { view: ForwardView::new(ctx, format, Self::scene(knobs)?), slide, wanted })
+        Ok(Self { view: ForwardView::new(ctx, format, Self::scene(knobs)?), slide, wanted, preloaded })
     }
 
     fn knobs_changed(&mut self, knobs: &mut Knobs) -> Result<(), DemoError> {
@@ -134,15 +155,25 @@ impl Demo for ProjectorDemo {
         for o in &mut self.view.scene.objects {
             o.material = Self::material(knobs, o.material.color)?;
         }
-        self.wanted = Self::slide_source(knobs);
+        let wanted = Self::slide_source(knobs);
+        if wanted != self.wanted {
+            // The preloaded slide is of the old source.
+            self.preloaded = None;
+        }
+        self.wanted = wanted;
         Ok(())
     }
 
     fn render(&mut self, camera: &Camera, frame: Frame<'_>) -> Result<(), DemoError> {
         let ctx = frame.ctx;
         self.view.prepare(ctx, camera)?;
-        self.slide.bind(ctx, &mut self.view.renderer, &self.wanted, |name| {
-            Ok(GpuTexture::from_texture2d(ctx, &Self::slide(name)?, &SamplerPreset::LINEAR_CLAMP)?)
+        let preloaded = &mut self.preloaded;
+        self.slide.bind(ctx, &mut self.view.renderer, &self.wanted, |source| {
+            let texture = match preloaded.take() {
+                Some(t) => t,
+                None => Self::slide(source)?,
+            };
+            Ok(GpuTexture::from_texture2d(ctx, &texture, &SamplerPreset::LINEAR_CLAMP)?)
         })?;
         self.view.encode(frame)
     }

@@ -15,6 +15,18 @@ pub enum TextureError {
         /// The OS error.
         source: std::io::Error,
     },
+    /// The file is larger than any image within the limits can be.
+    #[error(
+        "{path} is {size} bytes, more than the {limit} bytes any image within lucent's texture limits takes; give a smaller image, or raise TextureLimits"
+    )]
+    FileTooLarge {
+        /// The file.
+        path: PathBuf,
+        /// Its size (or the bytes read from a pipe before the bound).
+        size: u64,
+        /// The bound, `TextureLimits::file_bytes`.
+        limit: u64,
+    },
     /// The file is not a valid image of the format it was read as: truncated,
     /// corrupt, too large to decode, or of another format than the loader
     /// called expects.

@@ -38,6 +38,14 @@ impl TextureLimits {
         Ok(())
     }
 
+    /// The largest file read for a texture under these limits: the largest
+    /// image at 8 bytes a texel (16-bit RGBA) stored without compression,
+    /// and 1 MiB for headers and chunks. A file over it is refused from its
+    /// size before a byte is read; a pipe is cut there.
+    pub fn file_bytes(&self) -> u64 {
+        self.max_texels.saturating_mul(8).saturating_add(1 << 20)
+    }
+
     /// The decoder's own limits: the same sides, and an allocation cap of
     /// the largest decoded image (16 bytes a texel, f32 RGBA) plus slack for
     /// the decoder's buffers.

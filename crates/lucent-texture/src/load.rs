@@ -52,7 +52,7 @@ pub fn load(path: impl AsRef<Path>, role: Role) -> Result<Texture2d, TextureErro
 /// [`load`] under `limits`.
 pub fn load_with(path: impl AsRef<Path>, role: Role, limits: &TextureLimits) -> Result<Texture2d, TextureError> {
     let path = path.as_ref();
-    let bytes = read(path)?;
+    let bytes = read(path, limits)?;
     let kind = sniff(&bytes, path)?;
     decode_as(&bytes, kind, path, role, limits)
 }
@@ -85,7 +85,7 @@ pub fn decode_with(bytes: &[u8], name: &str, role: Role, limits: &TextureLimits)
 }
 
 fn load_expecting(path: &Path, expected: Kind, role: Role) -> Result<Texture2d, TextureError> {
-    let bytes = read(path)?;
+    let bytes = read(path, &TextureLimits::default())?;
     if image::guess_format(&bytes).is_err() {
         // Unrecognisable bytes go to the decoder asked for, which says what is wrong.
         return decode_as(&bytes, expected, path, role, &TextureLimits::default());
@@ -103,8 +103,23 @@ fn load_expecting(path: &Path, expected: Kind, role: Role) -> Result<Texture2d, 
     }
 }
 
-fn read(path: &Path) -> Result<Vec<u8>, TextureError> {
-    std::fs::read(path).map_err(|source| TextureError::Io { path: path.to_owned(), source })
+/// Once, bounded by `limits`' file size (lucent-file): a 1 GB file is
+/// refused before it is read, and `/dev/stdin` or a pipe can be given.
+fn read(path: &Path, limits: &TextureLimits) -> Result<Vec<u8>, TextureError> {
+    lucent_file::read_bounded(path, limits.file_bytes()).map_err(|e| match e {
+        lucent_file::FileError::TooLarge { size, limit, .. } => {
+            TextureError::FileTooLarge { path: path.to_owned(), size, limit }
+        }
+        lucent_file::FileError::Read { source, .. } => TextureError::Io { path: path.to_owned(), source },
+        lucent_file::FileError::Folder { .. } => TextureError::Io {
+            path: path.to_owned(),
+            source: std::io::Error::new(std::io::ErrorKind::IsADirectory, "it is a folder, not a file"),
+        },
+        other => TextureError::Io {
+            path: path.to_owned(),
+            source: std::io::Error::new(std::io::ErrorKind::InvalidInput, other.to_string()),
+        },
+    })
 }
 
 /// The format from the magic bytes, falling back to the extension so that a

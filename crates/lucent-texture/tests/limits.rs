@@ -95,3 +95,38 @@ fn absurd_sizes_and_overflowing_raw_data_are_errors_not_panics() {
     // Ordinary sizes still work.
     assert!(CubeMap::from_equirect(&panorama, 4).is_ok());
 }
+
+/// A file larger than any image within the limits can be is refused from
+/// its size, before a byte is read (it was read whole first: 1.1 GB
+/// resident for a 1 GB file); a pipe is read once, through the bound.
+#[test]
+fn a_huge_file_is_refused_unread_and_a_pipe_is_read_once() {
+    let dir = std::env::temp_dir().join(format!("lucent-texture-files-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let huge = dir.join("huge.png");
+    // Sparse: 1 GiB in size, nothing on disk.
+    std::fs::File::create(&huge).unwrap().set_len(1 << 30).unwrap();
+    let start = Instant::now();
+    let r = lucent_texture::load(&huge, Role::Color);
+    assert!(start.elapsed() < Duration::from_millis(200), "refused from its size: {:?}", start.elapsed());
+    let limit = TextureLimits::default().file_bytes();
+    assert!(
+        matches!(&r, Err(TextureError::FileTooLarge { size, limit: l, .. }) if *size == 1 << 30 && *l == limit),
+        "{r:?}"
+    );
+    let e = r.unwrap_err().to_string();
+    assert!(e.contains("huge.png") && e.contains("give a smaller image"), "{e}");
+
+    let fifo = dir.join("slide.png");
+    let _ = std::fs::remove_file(&fifo);
+    assert!(std::process::Command::new("mkfifo").arg(&fifo).status().unwrap().success());
+    let bytes = png(5, 3);
+    let writer = {
+        let fifo = fifo.clone();
+        std::thread::spawn(move || std::fs::write(fifo, bytes).unwrap())
+    };
+    let t = lucent_texture::load(&fifo, Role::Color).unwrap();
+    assert_eq!((t.width(), t.height()), (5, 3));
+    writer.join().unwrap();
+    std::fs::remove_dir_all(&dir).unwrap();
+}

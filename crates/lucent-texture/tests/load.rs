@@ -243,6 +243,7 @@ fn kind(e: &TextureError) -> &'static str {
         TextureError::EquirectProportions { .. } => "EquirectProportions",
         TextureError::TooLarge { .. } => "TooLarge",
         TextureError::OverLimit { .. } => "OverLimit",
+        TextureError::FileTooLarge { .. } => "FileTooLarge",
         TextureError::UnknownName { .. } => "UnknownName",
     }
 }
