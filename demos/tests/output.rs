@@ -157,3 +157,39 @@ fn a_slide_from_standard_input_and_a_file_named_like_a_pattern() {
     let differ = read("file.png").pixels().zip(read("pattern.png").pixels()).filter(|(a, b)| a != b).count();
     assert!(differ > 64 * 64 / 20, "the red file is not the checker pattern: {differ} pixels differ");
 }
+
+/// Out of memory under an address-space limit: wherever it runs out (opening
+/// the device, the device's memory, the staging buffer, the readback's
+/// allocation, where it aborted), an error with status 2 that says so and
+/// what to do, and no image; a limit that is enough renders. Where each
+/// limit runs out moves from run to run, so the limits span the range.
+#[test]
+#[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
+fn out_of_memory_is_an_error() {
+    let dir = folder("memory");
+    let out = dir.join("big.png");
+    let mut ran_out = 0;
+    for limit in ["1000000000", "1500000000", "1800000000", "2000000000"] {
+        let _ = std::fs::remove_file(&out);
+        let o = Command::new("prlimit")
+            .arg(format!("--as={limit}"))
+            .arg(DIFFUSE)
+            .args(["--size", "8192x8192", "--out"])
+            .arg(&out)
+            .env_remove("DISPLAY")
+            .output()
+            .expect("prlimit (util-linux) runs");
+        no_panic(&o);
+        if o.status.success() {
+            assert_eq!(image::image_dimensions(&out).unwrap(), (8192, 8192), "under {limit} bytes it rendered");
+            continue;
+        }
+        assert_eq!(o.status.code(), Some(2), "under {limit} bytes: {:?} {}", o.status, said(&o));
+        let err = String::from_utf8_lossy(&o.stderr);
+        let oom = err.contains("out of memory") && err.contains("smaller --size");
+        assert!(oom || err.contains("device was lost"), "under {limit} bytes: {err}");
+        ran_out += usize::from(oom);
+        assert!(!out.exists(), "nothing is written");
+    }
+    assert!(ran_out > 0, "at least one limit is said as out of memory");
+}

@@ -147,8 +147,15 @@ impl GpuContext {
             required_limits: limits,
             ..Default::default()
         };
-        let (device, queue) = pollster::block_on(adapter.request_device(&desc))
-            .map_err(|source| GpuError::Device { adapter: describe(&adapter.get_info()), source })?;
+        let (device, queue) = pollster::block_on(adapter.request_device(&desc)).map_err(|source| {
+            match source.to_string().to_ascii_lowercase().contains("memory") {
+                // A process at its memory limit cannot even open a device.
+                true => {
+                    GpuError::OutOfMemory { what: format!("opening {}", describe(&adapter.get_info())), bytes: None }
+                }
+                false => GpuError::Device { adapter: describe(&adapter.get_info()), source },
+            }
+        })?;
         let faults = Faults::watch(&device);
         crate::gl_seamless::enable(&device);
         Ok(Self { instance, adapter, device, queue, faults, counter: None, live: None })
@@ -258,9 +265,7 @@ impl GpuContext {
         }
         let first = self.faults.uncaptured.lock().ok().and_then(|mut e| (!e.is_empty()).then(|| e.remove(0)));
         match first {
-            Some(message) => {
-                Err(GpuError::Validation { what: "a GPU command outside any error scope".into(), message })
-            }
+            Some(message) => Err(classify("a GPU command outside any error scope", message)),
             None => Ok(()),
         }
     }
@@ -289,8 +294,19 @@ impl GpuContext {
                 let reason = self.faults.lost.lock().ok().and_then(|l| l.clone()).unwrap_or_default();
                 Err(GpuError::DeviceLost { reason })
             }
-            Some(e) => Err(GpuError::Validation { what: what.to_string(), message: e.to_string() }),
+            Some(e) => Err(classify(what, e.to_string())),
         }
+    }
+}
+
+/// wgpu's error as lucent's: running out of memory is said as that (wgpu
+/// reports a texture or buffer the driver could not allocate as a
+/// validation error whose message says "Out of Memory").
+fn classify(what: &str, message: String) -> GpuError {
+    if message.to_ascii_lowercase().contains("out of memory") {
+        GpuError::OutOfMemory { what: what.to_string(), bytes: None }
+    } else {
+        GpuError::Validation { what: what.to_string(), message }
     }
 }
 

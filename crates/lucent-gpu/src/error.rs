@@ -48,6 +48,18 @@ pub enum GpuError {
     /// Mapping a buffer for readback failed.
     #[error("reading the GPU result back failed: {0}")]
     Readback(String),
+    /// The device or the process ran out of memory: wgpu's out-of-memory
+    /// error, or a host allocation sized by the image (the readback).
+    #[error(
+        "out of memory in {what}{}: render at a smaller --size, lower the knobs that size maps and targets, or raise the memory limit",
+        .bytes.map(|b| format!(" ({:.1} MB)", b as f64 / 1e6)).unwrap_or_default()
+    )]
+    OutOfMemory {
+        /// What was being made.
+        what: String,
+        /// How large it was, where known.
+        bytes: Option<u64>,
+    },
     /// wgpu reported a validation error (a bad shader, a bad binding).
     #[error("wgpu validation error in {what}: {message}")]
     Validation {

@@ -159,6 +159,13 @@ fn read_rows(
 ) -> Result<Vec<u8>, GpuError> {
     let (width, height) = (texture.width(), texture.height());
     let row = width * texel;
+    // Sized by the user's --size: an allocation the process has no room
+    // for is an error, not an abort.
+    let bytes = u64::from(row) * u64::from(height);
+    let out_of_memory =
+        || GpuError::OutOfMemory { what: format!("the readback of a {width}x{height} image"), bytes: Some(bytes) };
+    let mut out = Vec::new();
+    out.try_reserve_exact(usize::try_from(bytes).map_err(|_| out_of_memory())?).map_err(|_| out_of_memory())?;
     let stride = row.div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT) * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
     let buffer = ctx.device.create_buffer(&wgpu::BufferDescriptor {
         label: Some("lucent readback"),
@@ -181,7 +188,6 @@ fn read_rows(
     );
     ctx.queue.submit([encoder.finish()]);
     map_and_copy(ctx, &buffer, |bytes| {
-        let mut out = Vec::with_capacity((row * height) as usize);
         for y in 0..height as usize {
             let start = y * stride as usize;
             out.extend_from_slice(&bytes[start..start + row as usize]);
