@@ -259,9 +259,27 @@ pub fn run(names: &[String], out: &Path) -> Result<Vec<String>, String> {
             })
             .collect::<Result<_, _>>()?
     };
+    // Found before the first sweep, not after the last: a folder that
+    // cannot be made (`/proc/...`) or written.
+    std::fs::create_dir_all(out).map_err(|e| format!("cannot create {}: {e}; choose another --out", out.display()))?;
+    let probe = out.join(format!(".lucent-chart-{}.write-check", std::process::id()));
+    lucent_file::write_atomically(&probe, |_| Ok(())).map_err(|e| e.to_string())?;
+    let _ = std::fs::remove_file(&probe);
     let mut ctx: Option<GpuContext> = None;
     let mut written = Vec::new();
-    for def in chosen {
+    let start = std::time::Instant::now();
+    let count = chosen.len();
+    for (k, def) in chosen.into_iter().enumerate() {
+        if count > 1 {
+            let so_far = start.elapsed().as_secs();
+            lucent_file::note(&format!(
+                "lucent-chart: sweep {} of {count}, {} ({} min {} s so far)",
+                k + 1,
+                def.name,
+                so_far / 60,
+                so_far % 60
+            ));
+        }
         let output = match def.run {
             Runner::Cpu(f) => f(),
             Runner::Gpu(f) => {

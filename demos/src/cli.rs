@@ -3,6 +3,12 @@
 use crate::DemoError;
 use std::path::PathBuf;
 
+/// The most frames `--frames` takes: a frame-time median settles within a
+/// few hundred, and a count in the billions is a typo that would run for
+/// days (at 100,000 a 512x512 frame of 20 ms runs half an hour, with its
+/// progress on standard error).
+pub const MAX_FRAMES: u32 = 100_000;
+
 /// Parsed demo options.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Options {
@@ -95,7 +101,7 @@ pub fn usage(name: &str, knobs: &[crate::KnobSpec]) -> String {
          \x20 --window         open a window: the overlay (F1) has every knob, the frame and pass times;\n\
          \x20                  drag to orbit, wheel to zoom, F12 writes a screenshot that --replay renders\n\
          \x20 --size WxH       image or window size (default 512x512)\n\
-         \x20 --frames N       render N frames and print the median frame time (default 1)\n\
+         \x20 --frames N       render N frames (1 to 100000) and print the median frame time (default 1)\n\
          \x20 --bare           with --frames: also time the frame's counted work done bare (full-screen\n\
          \x20                  passes of the same invocations, arithmetic and fetches), after each frame\n\
          \x20 --backend B      vulkan or gl; overrides WGPU_BACKEND (WGPU_ADAPTER_NAME picks a device)\n\
@@ -173,10 +179,11 @@ impl Options {
                 }
                 "--frames" => {
                     let v = value("a frame count")?;
-                    o.frames =
-                        v.parse().ok().filter(|n| *n >= 1).ok_or_else(|| {
-                            DemoError::Usage(format!("--frames expects a whole number >= 1, got {v:?}"))
-                        })?;
+                    o.frames = v.parse().ok().filter(|n| (1..=MAX_FRAMES).contains(n)).ok_or_else(|| {
+                        DemoError::Usage(format!(
+                            "--frames expects a whole number from 1 to {MAX_FRAMES}, got {v:?}; timings settle within a few hundred"
+                        ))
+                    })?;
                 }
                 "--bare" => o.bare = true,
                 "--backend" => o.backend = Some(value("vulkan or gl")?),

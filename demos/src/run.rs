@@ -97,11 +97,7 @@ fn replaying<D: Demo>(opts: &mut Options, shot: &std::path::Path) -> Result<(), 
 
 /// The adapter request of `opts`: `--backend` over `WGPU_BACKEND`.
 pub fn adapter_request(opts: &Options) -> Result<lucent_gpu::AdapterRequest, DemoError> {
-    let req = lucent_gpu::AdapterRequest::from_env()?;
-    Ok(match &opts.backend {
-        Some(b) => req.with_backend(b)?,
-        None => req,
-    })
+    Ok(lucent_gpu::AdapterRequest::from_option_or_env(opts.backend.as_deref())?)
 }
 
 /// `--out`: renders headless, writes the PNG and returns what to print.
@@ -130,11 +126,14 @@ pub fn run_headless<D: Demo>(opts: &Options, knobs: Knobs) -> Result<String, Dem
     let mut bare = if opts.bare { Some(crate::bare::BareTwin::new::<D>(opts, &ctx, &knobs)?) } else { None };
     // Each frame is followed by its bare twin, so both see the same load.
     let view = opts.orbit.unwrap_or_else(D::initial_view);
-    let (image, times, passes) =
-        render_frames_from::<D>(&ctx, &knobs, opts.size, opts.frames, view, |_, _| match &mut bare {
+    let mut progress = lucent_lecture::Progress::new(format!("{}: frames", D::NAME), u64::from(opts.frames));
+    let (image, times, passes) = render_frames_from::<D>(&ctx, &knobs, opts.size, opts.frames, view, |i, _| {
+        progress.step(&format!("frame {}", i + 1));
+        match &mut bare {
             Some(twin) => twin.run(&ctx),
             None => Ok(()),
-        })?;
+        }
+    })?;
     crate::output::write_png(&out, &image)?;
     let mut report = chose;
     report +=

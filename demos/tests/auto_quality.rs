@@ -146,5 +146,47 @@ fn gpu_hwshadowmap_picks_the_cheapest_map_within_the_budget_and_caches_the_sweep
     let shiny = shiny.unwrap();
     assert_eq!(shiny.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&shiny.stderr).contains("has no automatic quality"));
+    // The sweep said where it was as it went (plain lines off a terminal).
+    let stderr = String::from_utf8_lossy(&first.stderr);
+    assert!(
+        stderr
+            .lines()
+            .any(|l| l.starts_with("hwshadowmap: the quality sweep: ") && l.contains(" of ") && l.contains("left")),
+        "the sweep said where it was: {stderr}"
+    );
+    // A damaged cache (a row naming a knob hwshadowmap lacks) is measured
+    // again, naming the file, instead of failing with "has no knob bogus".
+    // The run is stopped once it says so: the sweep is tested above.
+    let first_line = String::from_utf8_lossy(&bytes).lines().next().unwrap().to_string();
+    std::fs::write(&cache, format!("{first_line}\nbogus=1\t1\t1\t1\t0.001\n")).unwrap();
+    let mut again = Command::new(env!("CARGO_BIN_EXE_hwshadowmap"))
+        .env("LUCENT_CACHE_DIR", &dir)
+        .args(["--size", "256x256", "--set", "quality=auto:0.005", "--out", png])
+        .stderr(std::process::Stdio::piped())
+        .stdout(std::process::Stdio::null())
+        .spawn()
+        .unwrap();
+    let err = std::io::BufReader::new(again.stderr.take().unwrap());
+    let said = std::io::BufRead::lines(err).map_while(Result::ok).find(|l| l.contains("does not hold this sweep"));
+    let _ = again.kill();
+    let _ = again.wait();
+    let said = said.expect("the damaged cache is named");
+    assert!(said.contains(&cache.display().to_string()) && said.contains("measuring it again"), "{said}");
     std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// A sweep that could not be cached says so, not "written to".
+#[test]
+fn an_uncached_sweep_is_not_said_to_be_written() {
+    let m = Measured { sets: vec!["map_size=512".into()], ms: 1.0, lo: 0.9, hi: 1.1, error: 0.001 };
+    let choice = lucent_demos::Choice {
+        chosen: m.clone(),
+        next_cheaper: None,
+        sweep: vec![m],
+        cached: false,
+        cache: "/proc/lucent/hwshadowmap.tsv".into(),
+        not_cached: Some("cannot create /proc/lucent: No such file or directory (os error 2)".into()),
+    };
+    let said = choice.describe("hwshadowmap", 0.005, "wrong-shadow fraction");
+    assert!(!said.contains("written to") && said.contains("could not be cached in /proc/lucent"), "{said}");
 }

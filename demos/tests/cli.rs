@@ -36,6 +36,8 @@ fn bad_command_lines_are_explained() {
         &["--size", "big"],
         &["--size", "0x10"],
         &["--frames", "0"],
+        &["--frames", "4294967295"],
+        &["--frames", "100001"],
         &["--out"],
         &["--window", "--out", "a.png"],
         &["--bare", "--out", "a.png"],
@@ -237,4 +239,67 @@ fn help_says_which_demos_take_a_model_and_a_sky() {
     let out = Command::new(folder.join("texture")).args(["--model", "a.obj"]).output().unwrap();
     assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stderr).contains("demo texture does not take --model"));
+}
+
+/// `--backend` overrides `WGPU_BACKEND`, as `--help` says, even when the
+/// variable holds a name no backend has; without the option, the bad
+/// variable is an error that names it.
+#[test]
+#[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
+fn the_backend_option_beats_a_bad_variable_and_a_bad_variable_is_named() {
+    let dir = std::env::temp_dir().join(format!("lucent-cli-backend-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let backend = std::env::var("WGPU_BACKEND").unwrap_or_else(|_| "vulkan".into());
+    let out = Command::new(env!("CARGO_BIN_EXE_diffuse"))
+        .args(["--backend", &backend, "--size", "16x16", "--out"])
+        .arg(dir.join("d.png"))
+        .env("WGPU_BACKEND", "bogus")
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let out = Command::new(env!("CARGO_BIN_EXE_diffuse"))
+        .args(["--size", "16x16", "--out"])
+        .arg(dir.join("e.png"))
+        .env("WGPU_BACKEND", "bogus")
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("unknown backend \"bogus\" in WGPU_BACKEND"), "{err}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// No adapter on the backend asked for: the advice is about other
+/// backends and drivers, never to use the backend that was just tried.
+#[test]
+fn no_adapter_advice_never_names_the_backend_tried() {
+    let out = Command::new(env!("CARGO_BIN_EXE_diffuse"))
+        .args(["--backend", "metal", "--size", "16x16", "--out", "/tmp/lucent-never-written.png"])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("no GPU adapter found") && err.contains("--backend vulkan"), "{err}");
+    assert!(!err.contains("--backend metal"), "{err}");
+}
+
+/// `--window` where no display answers: status 2 and winit's reason
+/// without winit's source path, naming the display it tried.
+#[test]
+fn a_window_without_a_display_says_so_plainly() {
+    for display in [None, Some(":77")] {
+        let mut cmd = Command::new(env!("CARGO_BIN_EXE_diffuse"));
+        cmd.arg("--window").env_remove("WAYLAND_DISPLAY").env_remove("DISPLAY");
+        if let Some(d) = display {
+            cmd.env("DISPLAY", d);
+        }
+        let out = cmd.output().unwrap();
+        assert_eq!(out.status.code(), Some(2));
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(err.contains("cannot open a window") && err.contains("--out FILE.png"), "{err}");
+        assert!(!err.contains(".rs:") && !err.contains(".;"), "no source path, no stray full stop: {err}");
+        if display.is_some() {
+            assert!(err.contains("DISPLAY=:77"), "{err}");
+        }
+    }
 }

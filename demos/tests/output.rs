@@ -8,11 +8,27 @@ use std::process::{Command, Output, Stdio};
 
 const DIFFUSE: &str = env!("CARGO_BIN_EXE_diffuse");
 
-fn folder(name: &str) -> PathBuf {
+/// A fresh folder of the test's own, removed when the test is done.
+struct Folder(PathBuf);
+
+impl std::ops::Deref for Folder {
+    type Target = Path;
+    fn deref(&self) -> &Path {
+        &self.0
+    }
+}
+
+impl Drop for Folder {
+    fn drop(&mut self) {
+        let _ = std::fs::remove_dir_all(&self.0);
+    }
+}
+
+fn folder(name: &str) -> Folder {
     let dir = std::env::temp_dir().join(format!("lucent-output-{}-{name}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(&dir).unwrap();
-    dir
+    Folder(dir)
 }
 
 fn said(out: &Output) -> String {
@@ -68,7 +84,7 @@ fn a_file_size_limit_leaves_the_old_image() {
     assert_eq!(o.status.code(), Some(2), "{}", said(&o));
     assert!(said(&o).contains("File too large") && said(&o).contains("x.png"), "{}", said(&o));
     assert_eq!(std::fs::read(&out).unwrap(), good, "the old image is intact");
-    let left: Vec<_> = std::fs::read_dir(&dir).unwrap().map(|e| e.unwrap().file_name()).collect();
+    let left: Vec<_> = std::fs::read_dir(&*dir).unwrap().map(|e| e.unwrap().file_name()).collect();
     assert_eq!(left, ["x.png"], "no temporary file is left");
 }
 
@@ -140,7 +156,7 @@ fn a_slide_from_standard_input_and_a_file_named_like_a_pattern() {
     let run = |set: &str, stdin: Stdio, out: &str| {
         Command::new(projector)
             .args(["--size", "64x64", "--set", set, "--out", out])
-            .current_dir(&dir)
+            .current_dir(&*dir)
             .stdin(stdin)
             .env_remove("DISPLAY")
             .output()

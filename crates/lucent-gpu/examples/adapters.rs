@@ -9,7 +9,7 @@ use lucent_gpu::{AdapterRequest, GpuContext, available_adapters};
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let request = match args.as_slice() {
-        [flag, backend] if flag == "--backend" => AdapterRequest::from_env().and_then(|r| r.with_backend(backend)),
+        [flag, backend] if flag == "--backend" => AdapterRequest::from_option_or_env(Some(backend)),
         [] => AdapterRequest::from_env(),
         _ => {
             eprintln!("usage: adapters [--backend vulkan|gl]");

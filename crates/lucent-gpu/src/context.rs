@@ -23,9 +23,21 @@ impl AdapterRequest {
     /// `WGPU_BACKEND` and `WGPU_ADAPTER_NAME`, unlike wgpu's own parser,
     /// reject an unknown backend name instead of silently searching nothing.
     pub fn from_env() -> Result<Self, GpuError> {
+        Self::from_option_or_env(None)
+    }
+
+    /// A program's `--backend` option over the environment: when the option
+    /// is given, `WGPU_BACKEND` is not read at all (a bad value there must
+    /// not beat the option that overrides it).
+    pub fn from_option_or_env(option: Option<&str>) -> Result<Self, GpuError> {
         let mut req = Self::default();
-        if let Ok(list) = std::env::var("WGPU_BACKEND") {
-            req.backends = parse_backends(&list)?;
+        match option {
+            Some(list) => req.backends = parse(list, "--backend")?,
+            None => {
+                if let Ok(list) = std::env::var("WGPU_BACKEND") {
+                    req.backends = parse(&list, "WGPU_BACKEND")?;
+                }
+            }
         }
         req.adapter_name = std::env::var("WGPU_ADAPTER_NAME").ok().filter(|s| !s.is_empty());
         Ok(req)
@@ -38,8 +50,26 @@ impl AdapterRequest {
     }
 }
 
+/// What to install, or which other backend to try, after none of
+/// `searched` gave an adapter.
+fn install_hint(searched: wgpu::Backends) -> String {
+    let vulkan = "install Mesa's software Vulkan driver (`apt-get install mesa-vulkan-drivers`, giving lavapipe)";
+    let gl =
+        "install Mesa's OpenGL through EGL (`apt-get install libegl1 libegl-mesa0 libgl1-mesa-dri`, giving llvmpipe)";
+    match (searched.contains(wgpu::Backends::VULKAN), searched.contains(wgpu::Backends::GL)) {
+        (true, true) => format!("{vulkan}, or {gl}"),
+        (true, false) => format!("{vulkan}, or try OpenGL with `--backend gl` (WGPU_BACKEND=gl) after you {gl}"),
+        (false, true) => format!("{gl}, or try Vulkan with `--backend vulkan` after you {vulkan}"),
+        (false, false) => format!("ask for vulkan or gl (`--backend vulkan`); {vulkan}"),
+    }
+}
+
 /// Parses "vulkan", "gl", "vulkan,gl" and wgpu's aliases.
 pub fn parse_backends(list: &str) -> Result<wgpu::Backends, GpuError> {
+    parse(list, "the backend list")
+}
+
+fn parse(list: &str, from: &'static str) -> Result<wgpu::Backends, GpuError> {
     let mut backends = wgpu::Backends::empty();
     for name in list.split(',').map(str::trim).filter(|s| !s.is_empty()) {
         backends |= match name.to_ascii_lowercase().as_str() {
@@ -47,11 +77,11 @@ pub fn parse_backends(list: &str) -> Result<wgpu::Backends, GpuError> {
             "gl" | "gles" | "opengl" => wgpu::Backends::GL,
             "metal" | "mtl" => wgpu::Backends::METAL,
             "dx12" | "d3d12" => wgpu::Backends::DX12,
-            _ => return Err(GpuError::UnknownBackend(name.to_string())),
+            _ => return Err(GpuError::UnknownBackend { name: name.to_string(), from }),
         };
     }
     if backends.is_empty() {
-        return Err(GpuError::UnknownBackend(list.to_string()));
+        return Err(GpuError::UnknownBackend { name: list.to_string(), from });
     }
     Ok(backends)
 }
@@ -379,6 +409,7 @@ fn choose_adapter(
                 .map(|n| format!(" matching WGPU_ADAPTER_NAME={n:?}"))
                 .unwrap_or_default(),
             available,
+            hint: install_hint(req.backends),
         }
     })
 }

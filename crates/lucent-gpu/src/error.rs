@@ -6,9 +6,7 @@ pub enum GpuError {
     /// No adapter matched the request.
     #[error(
         "no GPU adapter found for backends {backends}{name_note}; adapters present: {available}.\n\
-         On a machine without a GPU, install Mesa's software Vulkan driver \
-         (`apt-get install mesa-vulkan-drivers`, giving lavapipe), or use OpenGL through EGL \
-         with `--backend gl` (WGPU_BACKEND=gl, giving llvmpipe)"
+         On a machine without a GPU, {hint}"
     )]
     NoAdapter {
         /// The backends that were searched.
@@ -17,10 +15,18 @@ pub enum GpuError {
         name_note: String,
         /// Every adapter seen, on any backend, or "none".
         available: String,
+        /// What to install or try, for the backends that were searched (no
+        /// advice to use the backend that was just tried).
+        hint: String,
     },
     /// A backend name that wgpu does not know.
-    #[error("unknown backend {0:?}; use one of: vulkan, gl (also: metal, dx12)")]
-    UnknownBackend(String),
+    #[error("unknown backend {name:?} in {from}; use one of: vulkan, gl (also: metal, dx12)")]
+    UnknownBackend {
+        /// The name given.
+        name: String,
+        /// Where it was given: `WGPU_BACKEND`, `--backend`, or a list.
+        from: &'static str,
+    },
     /// The adapter refused to create a device.
     #[error("the adapter {adapter} could not create a device: {source}")]
     Device {

@@ -118,6 +118,8 @@ pub struct Choice {
     pub cached: bool,
     /// The cache file.
     pub cache: PathBuf,
+    /// Why a measured sweep could not be written to the cache, if it could not.
+    pub not_cached: Option<String>,
 }
 
 impl Choice {
@@ -148,8 +150,14 @@ impl Choice {
                 let _ = writeln!(s, "{demo}: no setting is surely cheaper (the faster ones tie with it within noise)");
             }
         }
-        let how = if self.cached { "read from" } else { "measured and written to" };
-        let _ = writeln!(s, "{demo}: the sweep of {} settings was {how} {}", self.sweep.len(), self.cache.display());
+        let (n, cache) = (self.sweep.len(), self.cache.display());
+        let _ = match (&self.not_cached, self.cached) {
+            (_, true) => writeln!(s, "{demo}: the sweep of {n} settings was read from {cache}"),
+            (None, false) => writeln!(s, "{demo}: the sweep of {n} settings was measured and written to {cache}"),
+            (Some(why), false) => {
+                writeln!(s, "{demo}: the sweep of {n} settings was measured, but could not be cached in {cache}: {why}")
+            }
+        };
         s
     }
 }
@@ -242,14 +250,19 @@ fn measure<D: Demo>(
     size: (u32, u32),
 ) -> Result<Vec<Measured>, DemoError> {
     let knobs: Vec<Knobs> = space.candidates.iter().map(|c| with_sets(base, c)).collect::<Result<_, _>>()?;
+    // One to five minutes on a software rasteriser: say where it is.
+    let mut progress =
+        crate::Progress::new(format!("{}: the quality sweep", D::NAME), 1 + (ROUNDS * knobs.len()) as u64);
     let errors = (quality.errors)(ctx, base, &knobs)?;
+    progress.step(&format!("the error of {} settings", knobs.len()));
     if errors.len() != knobs.len() || errors.iter().any(|e| !e.is_finite()) {
         return Err(DemoError::Usage(format!("{}: the quality errors are not one finite number per setting", D::NAME)));
     }
     let mut samples = vec![Vec::with_capacity(ROUNDS); knobs.len()];
-    for _ in 0..ROUNDS {
-        for (k, s) in knobs.iter().zip(&mut samples) {
+    for round in 0..ROUNDS {
+        for (i, (k, s)) in knobs.iter().zip(&mut samples).enumerate() {
             s.push((quality.cost)(ctx, k, size)?);
+            progress.step(&format!("timing round {} of {ROUNDS}, setting {} of {}", round + 1, i + 1, knobs.len()));
         }
     }
     space
@@ -322,20 +335,22 @@ pub fn choose<D: Demo>(ctx: &GpuContext, base: &Knobs, budget: f64, size: (u32, 
             cache.display()
         ));
     }
-    let (rows, cached) = match read.flatten() {
-        Some(rows) => (rows, true),
+    let (rows, cached, not_cached) = match read.flatten() {
+        Some(rows) => (rows, true, None),
         None => {
             let rows = measure::<D>(ctx, base, (&quality, &space), size)?;
             // A cache that cannot be written costs the next run a sweep, not
-            // this one its result.
-            if std::fs::create_dir_all(cache.parent().unwrap_or(&cache)).is_ok()
-                && let Err(e) = lucent_file::write_atomically(&cache, |w| {
-                    std::io::Write::write_all(w, write_cache(&rows).as_bytes())
-                })
-            {
-                lucent_file::note(&format!("{}: cannot cache the quality sweep in {}: {e}", D::NAME, cache.display()));
-            }
-            (rows, false)
+            // this one its result; the report says which it was.
+            let folder = cache.parent().unwrap_or(&cache);
+            let written = std::fs::create_dir_all(folder)
+                .map_err(|e| format!("cannot create {}: {e}", folder.display()))
+                .and_then(|()| {
+                    lucent_file::write_atomically(&cache, |w| {
+                        std::io::Write::write_all(w, write_cache(&rows).as_bytes())
+                    })
+                    .map_err(|e| e.to_string())
+                });
+            (rows, false, written.err())
         }
     };
     let best = rows.iter().min_by(|a, b| a.error.total_cmp(&b.error)).expect("candidates are not empty");
@@ -348,5 +363,12 @@ pub fn choose<D: Demo>(ctx: &GpuContext, base: &Knobs, budget: f64, size: (u32, 
             best.error
         ))
     })?;
-    Ok(Choice { chosen: rows[chosen].clone(), next_cheaper: next.map(|n| rows[n].clone()), sweep: rows, cached, cache })
+    Ok(Choice {
+        chosen: rows[chosen].clone(),
+        next_cheaper: next.map(|n| rows[n].clone()),
+        sweep: rows,
+        cached,
+        cache,
+        not_cached,
+    })
 }

@@ -698,7 +698,7 @@ impl<D: Demo> ApplicationHandler for App<D> {
 
 /// `--window`: runs `D` interactively until the window closes.
 pub fn run_window<D: Demo>(opts: &Options, knobs: Knobs) -> Result<(), DemoError> {
-    let event_loop = EventLoop::new().map_err(|e| DemoError::Window(e.to_string()))?;
+    let event_loop = EventLoop::new().map_err(|e| DemoError::Window(window_error(&e.to_string())))?;
     event_loop.set_control_flow(ControlFlow::Wait);
     let mut app = App::<D> {
         opts: opts.clone(),
@@ -725,7 +725,7 @@ pub fn run_window<D: Demo>(opts: &Options, knobs: Knobs) -> Result<(), DemoError
         truth_textures: None,
         view_changed: Instant::now(),
     };
-    event_loop.run_app(&mut app).map_err(|e| DemoError::Window(e.to_string()))?;
+    event_loop.run_app(&mut app).map_err(|e| DemoError::Window(window_error(&e.to_string())))?;
     if let Some(e) = app.error {
         return Err(e);
     }
@@ -738,4 +738,22 @@ pub fn run_window<D: Demo>(opts: &Options, knobs: Knobs) -> Result<(), DemoError
         crate::run::say(&app.times.report(&passes, &r.ctx.describe()));
     }
     Ok(())
+}
+
+/// winit's error as a user should read it: without the "os error at
+/// SOURCE-FILE:LINE:" of its own source it prefixes, and naming the
+/// display it could not reach.
+pub(crate) fn window_error(winit: &str) -> String {
+    let said = match winit.find(".rs:") {
+        Some(at) => {
+            let rest = &winit[at + 4..];
+            rest.split_once(": ").map_or(rest, |(_, m)| m).to_string()
+        }
+        None => winit.to_string(),
+    };
+    let said = said.trim_end_matches('.').to_string();
+    match std::env::var("DISPLAY") {
+        Ok(display) if said.contains("X server") => format!("{said} at DISPLAY={display}"),
+        _ => said,
+    }
 }

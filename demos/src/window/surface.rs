@@ -47,7 +47,9 @@ impl<D: Demo> Running<D> {
         let attrs = Window::default_attributes()
             .with_title(format!("lucent: {}", D::NAME))
             .with_inner_size(winit::dpi::PhysicalSize::new(w, h));
-        let window = Arc::new(event_loop.create_window(attrs).map_err(|e| DemoError::Window(e.to_string()))?);
+        let window = Arc::new(
+            event_loop.create_window(attrs).map_err(|e| DemoError::Window(super::window_error(&e.to_string())))?,
+        );
         let display = Box::new(event_loop.owned_display_handle());
         let (ctx, surface) = GpuContext::windowed(&adapter_request(opts)?, display, window.clone())?;
         // The window takes edits of the demo's WGSL files as it runs.
