@@ -181,7 +181,7 @@ impl AoGeometry {
                 bind_group_layouts: &crate::frame_cost::counted_layouts(ctx, &[Some(&layout)]),
                 immediate_size: 0,
             });
-            device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+            ctx.tally(crate::Made::RenderPipeline, device).create_render_pipeline(&wgpu::RenderPipelineDescriptor {
                 label: Some(what),
                 layout: Some(&pipeline_layout),
                 vertex: wgpu::VertexState {
@@ -665,14 +665,16 @@ impl DiscAo {
                     bind_group_layouts: &crate::frame_cost::counted_layouts(ctx, &[Some(layout)]),
                     immediate_size: 0,
                 });
-                device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
-                    label: Some(&what),
-                    layout: Some(&pipeline_layout),
-                    module: &module,
-                    entry_point: Some(entry),
-                    compilation_options: Default::default(),
-                    cache: None,
-                })
+                ctx.tally(crate::Made::ComputePipeline, device).create_compute_pipeline(
+                    &wgpu::ComputePipelineDescriptor {
+                        label: Some(&what),
+                        layout: Some(&pipeline_layout),
+                        module: &module,
+                        entry_point: Some(entry),
+                        compilation_options: Default::default(),
+                        cache: None,
+                    },
+                )
             })
         };
         let params = std::array::from_fn(|_| {

@@ -114,18 +114,21 @@ impl WgslProbe {
                 bind_group_layouts: &[Some(&layout)],
                 immediate_size: 0,
             });
-            let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-                label: Some(what),
-                source: wgpu::ShaderSource::Wgsl(source.into()),
-            });
-            let pipeline = device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
-                label: Some(what),
-                layout: Some(&pipeline_layout),
-                module: &module,
-                entry_point: Some("cs_main"),
-                compilation_options: Default::default(),
-                cache: None,
-            });
+            let module =
+                ctx.tally(crate::Made::ShaderModule, device).create_shader_module(wgpu::ShaderModuleDescriptor {
+                    label: Some(what),
+                    source: wgpu::ShaderSource::Wgsl(source.into()),
+                });
+            let pipeline = ctx.tally(crate::Made::ComputePipeline, device).create_compute_pipeline(
+                &wgpu::ComputePipelineDescriptor {
+                    label: Some(what),
+                    layout: Some(&pipeline_layout),
+                    module: &module,
+                    entry_point: Some("cs_main"),
+                    compilation_options: Default::default(),
+                    cache: None,
+                },
+            );
             let input_buffer = ctx.buffer_with(what, bytemuck::cast_slice(inputs), wgpu::BufferUsages::STORAGE);
             let size = (count * std::mem::size_of::<[f32; 4]>()) as u64;
             let outputs = device.create_buffer(&wgpu::BufferDescriptor {

@@ -98,6 +98,8 @@ pub struct GpuContext {
     pub queue: wgpu::Queue,
     /// What went wrong outside an error scope, kept for [`Self::wait_idle`].
     faults: Arc<Faults>,
+    /// Pipelines and shader modules made, by [`Made`].
+    made: [std::sync::atomic::AtomicU64; 3],
     /// The operation totals every counted shader adds to, on a context
     /// made by [`Self::count_operations`].
     counter: Option<crate::frame_cost::FrameCounter>,
@@ -188,7 +190,7 @@ impl GpuContext {
         })?;
         let faults = Faults::watch(&device);
         crate::gl_seamless::enable(&device);
-        Ok(Self { instance, adapter, device, queue, faults, counter: None, live: None })
+        Ok(Self { instance, adapter, device, queue, faults, made: Default::default(), counter: None, live: None })
     }
 
     /// This context, from now on building every fragment and compute
@@ -306,6 +308,28 @@ impl GpuContext {
         self.faults.lost.lock().ok().is_some_and(|l| l.is_some())
     }
 
+    /// Counts a pipeline or shader module about to be made with `device`
+    /// (this context's) and hands `device` back: every creation in
+    /// lucent-gpu goes through here, so a test can assert that frames
+    /// after the first make none ([`Self::made`]).
+    pub(crate) fn tally<'a>(&self, what: Made, device: &'a wgpu::Device) -> &'a wgpu::Device {
+        let i = what as usize;
+        self.made[i].fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+        device
+    }
+
+    /// How many render pipelines, compute pipelines and shader modules this
+    /// context has made so far. Drawing a frame again with nothing changed
+    /// must make none: a driver compiles each one (lavapipe, per pass).
+    pub fn made(&self) -> MadeCounts {
+        let read = |m: Made| self.made[m as usize].load(std::sync::atomic::Ordering::Relaxed);
+        MadeCounts {
+            render_pipelines: read(Made::RenderPipeline),
+            compute_pipelines: read(Made::ComputePipeline),
+            shader_modules: read(Made::ShaderModule),
+        }
+    }
+
     /// Runs `f` inside a validation error scope, turning wgpu's validation
     /// errors (which would otherwise panic) into [`GpuError::Validation`].
     pub fn checked<T>(&self, what: &str, f: impl FnOnce(&wgpu::Device) -> T) -> Result<T, GpuError> {
@@ -412,4 +436,23 @@ fn choose_adapter(
             hint: install_hint(req.backends),
         }
     })
+}
+
+/// What [`GpuContext::tally`] counts.
+#[derive(Clone, Copy, Debug)]
+pub(crate) enum Made {
+    RenderPipeline = 0,
+    ComputePipeline = 1,
+    ShaderModule = 2,
+}
+
+/// Pipelines and shader modules a context has made ([`GpuContext::made`]).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct MadeCounts {
+    /// Render pipelines.
+    pub render_pipelines: u64,
+    /// Compute pipelines.
+    pub compute_pipelines: u64,
+    /// Shader modules.
+    pub shader_modules: u64,
 }

@@ -295,14 +295,16 @@ impl DofAccumulator {
         let module = crate::frame_cost::module(ctx, what, DOF_ACCUMULATE_WGSL, 1)?;
         let pipeline = |entry: &str| {
             ctx.checked(what, |device| {
-                device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
-                    label: Some(what),
-                    layout: None,
-                    module: &module,
-                    entry_point: Some(entry),
-                    compilation_options: Default::default(),
-                    cache: None,
-                })
+                ctx.tally(crate::Made::ComputePipeline, device).create_compute_pipeline(
+                    &wgpu::ComputePipelineDescriptor {
+                        label: Some(what),
+                        layout: None,
+                        module: &module,
+                        entry_point: Some(entry),
+                        compilation_options: Default::default(),
+                        cache: None,
+                    },
+                )
             })
         };
         Ok(Self {

@@ -253,7 +253,7 @@ impl ForwardRenderer {
         let options = wgpu::PipelineCompilationOptions { constants: &constants, ..Default::default() };
         let module = crate::frame_cost::module(ctx, &what, &source, 3)?;
         let pipeline = ctx.checked(&what, |device| {
-            device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+            ctx.tally(crate::Made::RenderPipeline, device).create_render_pipeline(&wgpu::RenderPipelineDescriptor {
                 label: Some(&what),
                 layout: Some(&self.pipeline_layout),
                 vertex: wgpu::VertexState {

@@ -17,7 +17,7 @@ pub fn fullscreen_pipeline(
     blend: Option<wgpu::BlendState>,
 ) -> Result<wgpu::RenderPipeline, GpuError> {
     ctx.checked(what, |device| {
-        device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+        ctx.tally(crate::Made::RenderPipeline, device).create_render_pipeline(&wgpu::RenderPipelineDescriptor {
             label: Some(what),
             layout,
             vertex: wgpu::VertexState {
@@ -53,7 +53,7 @@ pub fn module(ctx: &GpuContext, what: &str, source: &str) -> Result<wgpu::Shader
 /// [`module`] without live shaders: `source` exactly.
 pub(crate) fn raw_module(ctx: &GpuContext, what: &str, source: &str) -> Result<wgpu::ShaderModule, GpuError> {
     ctx.checked(what, |device| {
-        device.create_shader_module(wgpu::ShaderModuleDescriptor {
+        ctx.tally(crate::Made::ShaderModule, device).create_shader_module(wgpu::ShaderModuleDescriptor {
             label: Some(what),
             source: wgpu::ShaderSource::Wgsl(source.into()),
         })

@@ -70,7 +70,8 @@ pub use ao_frame::{AoFrameRecorder, AoMethod, AoSettings};
 pub use bare::{BARE_ALU_BASE, BARE_ALU_PER_FETCH, BARE_ALU_PER_ITERATION, BARE_WGSL, BareFrame, bare_work};
 pub use capture::{CUBE_FACE_PASSES, CUBE_FACE_WGSL, CubeCapture, CubeTarget};
 pub use compute::WgslProbe;
-pub use context::{AdapterRequest, GpuContext, available_adapters, parse_backends};
+pub(crate) use context::Made;
+pub use context::{AdapterRequest, GpuContext, MadeCounts, available_adapters, parse_backends};
 pub use cost::{ALU_COUNTER, FETCH_COUNTER, OpCount, instrument_wgsl, model_cost};
 pub use dof::{
     DOF_ACCUMULATE_WGSL, DOF_FORMAT, DOF_WGSL, DepthOfField, DofAccumulator, DofInputs, DofPass, DofUniforms, DofView,

@@ -98,7 +98,7 @@ impl ShadowPass {
             (false, false) => None,
         };
         ctx.checked(what, |device| {
-            device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+            ctx.tally(crate::Made::RenderPipeline, device).create_render_pipeline(&wgpu::RenderPipelineDescriptor {
                 label: Some(what),
                 layout: Some(&self.pipeline_layout),
                 vertex: wgpu::VertexState {
