@@ -47,3 +47,41 @@ fn sixty_more_frames_take_no_more_memory() {
         assert!(grew < BOUND, "{name} grew {:.1} MB over 60 frames (at most {} MB)", grew as f64 / 1e6, BOUND >> 20);
     }
 }
+
+/// RSS after the 5th and the 50th fresh instance of `D`, each drawing two
+/// frames and dropping every GPU resource it made.
+fn instances<D: Demo>() -> (u64, u64) {
+    let knobs = knobs_for::<D>(&[]).unwrap();
+    let (mut at5, mut at50) = (0, 0);
+    for i in 1..=50 {
+        render_frames::<D>(common::ctx(), &knobs, (64, 64), 2, |_, _| Ok(())).unwrap();
+        match i {
+            5 => at5 = resident(),
+            50 => at50 = resident(),
+            _ => {}
+        }
+    }
+    (at5, at50)
+}
+
+/// A sweep renders a demo again and again in one process (`cargo xtask
+/// chart all` makes hundreds of instances): each instance must give back
+/// what it allocated. It grew about 13 MB an instance on lavapipe, and the
+/// report's process was killed at 24 GB.
+#[test]
+#[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
+fn fifty_instances_take_no_more_memory_than_five() {
+    // 45 instances of the old growth were about 600 MB; measured now: 0.6 MB
+    // (Vulkan) and 3.3 MB (GL) for reflection, 0.1 and 0.5 for material.
+    const BOUND: i64 = 16 << 20;
+    for (name, (at5, at50)) in [("reflection", instances::<Reflection>()), ("material", instances::<MaterialChart>())] {
+        let grew = at50 as i64 - at5 as i64;
+        eprintln!("{name}: {:.1} MB after 5 instances, {:.1} MB after 50", at5 as f64 / 1e6, at50 as f64 / 1e6);
+        assert!(
+            grew < BOUND,
+            "{name} grew {:.1} MB from the 5th to the 50th instance (at most {} MB)",
+            grew as f64 / 1e6,
+            BOUND >> 20
+        );
+    }
+}
