@@ -33,6 +33,7 @@ fn require(name: &str, package: &str) {
 pub struct Display {
     server: Child,
     pub name: String,
+    log: PathBuf,
 }
 
 impl Display {
@@ -44,10 +45,16 @@ impl Display {
         for tool in [("Xvfb", "xvfb"), ("xdotool", "xdotool"), ("xwd", "x11-apps")] {
             require(tool.0, tool.1);
         }
+        // Its own log, read when something goes wrong.
+        static NEXT: std::sync::atomic::AtomicU32 = std::sync::atomic::AtomicU32::new(0);
+        let k = NEXT.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+        let log = std::env::temp_dir().join(format!("lucent-xvfb-{}-{k}.log", std::process::id()));
+        // Only the socket file: no TCP and no abstract socket (`local`), which
+        // a server that has not finished shutting down can still hold.
         let mut server = tool("Xvfb")
-            .args(["-displayfd", "1", "-screen", "0", "1024x768x24", "-nolisten", "tcp"])
+            .args(["-displayfd", "1", "-screen", "0", "1024x768x24", "-nolisten", "tcp", "-nolisten", "local"])
             .stdout(Stdio::piped())
-            .stderr(Stdio::null())
+            .stderr(std::fs::File::create(&log).map(Stdio::from).unwrap_or(Stdio::null()))
             .spawn()
             .expect("Xvfb starts");
         let mut said = String::new();
@@ -59,9 +66,40 @@ impl Display {
         }
         let number: u32 = said.trim().parse().unwrap_or_else(|_| {
             let _ = server.kill();
-            panic!("Xvfb did not say which display it took (it said {said:?}): is it installed and can it write /tmp/.X11-unix?")
+            panic!(
+                "Xvfb did not say which display it took (it said {said:?}): is it installed and can it write /tmp/.X11-unix? Its log: {}",
+                std::fs::read_to_string(&log).unwrap_or_default()
+            )
         });
-        Self { server, name: format!(":{number}") }
+        let display = Self { server, name: format!(":{number}"), log };
+        // A client of its own is served before the demo is started.
+        let start = Instant::now();
+        while !display.answers() {
+            assert!(
+                start.elapsed() < Duration::from_secs(20),
+                "Xvfb {} never answered a client; its log: {}",
+                display.name,
+                display.log()
+            );
+            std::thread::sleep(Duration::from_millis(50));
+        }
+        display
+    }
+
+    /// Whether a client connects and is answered.
+    pub fn answers(&self) -> bool {
+        tool("xdotool")
+            .arg("getdisplaygeometry")
+            .env("DISPLAY", &self.name)
+            .stdout(Stdio::null())
+            .stderr(Stdio::null())
+            .status()
+            .is_ok_and(|s| s.success())
+    }
+
+    /// What Xvfb wrote to its standard error.
+    pub fn log(&self) -> String {
+        std::fs::read_to_string(&self.log).unwrap_or_default()
     }
 }
 
@@ -72,12 +110,13 @@ impl Drop for Display {
         let start = Instant::now();
         while start.elapsed() < Duration::from_secs(5) {
             if let Ok(Some(_)) = self.server.try_wait() {
-                return;
+                break;
             }
             std::thread::sleep(Duration::from_millis(20));
         }
         let _ = self.server.kill();
         let _ = self.server.wait();
+        let _ = std::fs::remove_file(&self.log);
     }
 }
 
@@ -111,7 +150,6 @@ impl DemoWindow {
 
     /// [`Self::open`] with more environment variables for the demo.
     pub fn open_with(bin: &str, args: &[&str], env: &[(&str, &Path)]) -> Self {
-        let display = Display::start();
         let dir = std::env::temp_dir().join(format!(
             "lucent-window-{}-{}",
             std::process::id(),
@@ -119,20 +157,57 @@ impl DemoWindow {
         ));
         let _ = std::fs::remove_dir_all(&dir);
         std::fs::create_dir_all(&dir).unwrap();
-        let child = tool(bin)
-            .args(["--window", "--shots"])
-            .arg(&dir)
-            .args(args)
-            .env("DISPLAY", &display.name)
-            .env("LUCENT_OVERLAY_LAYOUT", dir.join("layout.tsv"))
-            .env("LUCENT_WINDOW_STATUS", dir.join("status.txt"))
-            .envs(env.iter().copied())
-            .stdout(Stdio::piped())
-            .stderr(Stdio::piped())
-            .spawn()
-            .unwrap_or_else(|e| panic!("cannot start {bin}: {e}"));
-        let mut w = Self { child, display, dir, window: String::new(), last_frames: 0 };
+        let spawn = |display: &Display| {
+            tool(bin)
+                .args(["--window", "--shots"])
+                .arg(&dir)
+                .args(args)
+                .env("DISPLAY", &display.name)
+                .env("LUCENT_OVERLAY_LAYOUT", dir.join("layout.tsv"))
+                .env("LUCENT_WINDOW_STATUS", dir.join("status.txt"))
+                .envs(env.iter().copied())
+                .stdout(Stdio::piped())
+                .stderr(Stdio::piped())
+                .spawn()
+                .unwrap_or_else(|e| panic!("cannot start {bin}: {e}"))
+        };
+        // A demo that found no X server on a display that had just answered
+        // xdotool: said with the server's state and log, and tried once more
+        // on a new display (it was seen twice in CI, on GL, never here).
         let title = format!("lucent: {}", Path::new(bin).file_name().unwrap().to_string_lossy());
+        let shown = |display: &Display| {
+            let out = tool("xdotool").args(["search", "--name", &title]).env("DISPLAY", &display.name).output();
+            out.is_ok_and(|o| !o.stdout.is_empty())
+        };
+        let mut display = Display::start();
+        let mut child = spawn(&display);
+        for attempt in 0.. {
+            // It connects first thing: until it has a window or has exited.
+            let start = Instant::now();
+            let exited = loop {
+                match child.try_wait() {
+                    Ok(Some(status)) => break Some(status),
+                    _ if shown(&display) || start.elapsed() > PATIENCE => break None,
+                    _ => std::thread::sleep(Duration::from_millis(100)),
+                }
+            };
+            let Some(status) = exited else { break };
+            let mut err = String::new();
+            if let Some(mut e) = child.stderr.take() {
+                let _ = std::io::Read::read_to_string(&mut e, &mut err);
+            }
+            let no_server = err.contains("connection to X server");
+            assert!(no_server && attempt == 0, "the demo window exited ({status}):\n{err}");
+            eprintln!(
+                "{bin} found no X server at {} (it answers xdotool now: {}; Xvfb's log: {:?}); once more on a new display",
+                display.name,
+                display.answers(),
+                display.log()
+            );
+            display = Display::start();
+            child = spawn(&display);
+        }
+        let mut w = Self { child, display, dir, window: String::new(), last_frames: 0 };
         let start = Instant::now();
         while w.window.is_empty() {
             w.check_alive();
