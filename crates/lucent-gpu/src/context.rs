@@ -100,6 +100,8 @@ pub struct GpuContext {
     faults: Arc<Faults>,
     /// Pipelines and shader modules made, by [`Made`].
     made: [std::sync::atomic::AtomicU64; 3],
+    /// Held by whoever draws on a GL context ([`Self::one_at_a_time`]).
+    gl_turn: Mutex<()>,
     /// The operation totals every counted shader adds to, on a context
     /// made by [`Self::count_operations`].
     counter: Option<crate::frame_cost::FrameCounter>,
@@ -190,7 +192,17 @@ impl GpuContext {
         })?;
         let faults = Faults::watch(&device);
         crate::gl_seamless::enable(&device);
-        Ok(Self { instance, adapter, device, queue, faults, made: Default::default(), counter: None, live: None })
+        Ok(Self {
+            instance,
+            adapter,
+            device,
+            queue,
+            faults,
+            made: Default::default(),
+            gl_turn: Mutex::new(()),
+            counter: None,
+            live: None,
+        })
     }
 
     /// This context, from now on building every fragment and compute
@@ -262,6 +274,10 @@ impl GpuContext {
     /// Blocks until the GPU has finished all submitted work, then reports a
     /// lost device ([`GpuError::DeviceLost`]) or the first error no scope
     /// caught since the last call ([`GpuError::Validation`]).
+    ///
+    /// On GL it holds wgpu-hal's one context lock for the whole wait, which
+    /// other threads' calls give up on after 6 s: threads sharing a GL
+    /// context take turns ([`Self::one_at_a_time`]).
     pub fn wait_idle(&self) -> Result<(), GpuError> {
         let polled = self.device.poll(wgpu::PollType::wait_indefinitely());
         self.fault()?;
@@ -306,6 +322,19 @@ impl GpuContext {
     fn is_lost(&self) -> bool {
         let _ = self.device.poll(wgpu::PollType::Poll);
         self.faults.lost.lock().ok().is_some_and(|l| l.is_some())
+    }
+
+    /// On GL, this context's turn: held for a whole piece of GPU work (a
+    /// headless frame, from making its resources to reading it back), so
+    /// that threads sharing the context take turns. wgpu-hal keeps the one
+    /// GL context behind a lock that a call gives up on, with a panic, after
+    /// 6 s, and one long submission (dynamicao's extremes on a loaded
+    /// machine) holds it that long; a thread waiting for its turn here
+    /// waits without a limit. `None` on other backends, whose devices are
+    /// used from many threads at once. Not re-entrant: take it once, at the
+    /// top (lucent-lecture's `render_frames_from` does).
+    pub fn one_at_a_time(&self) -> Option<std::sync::MutexGuard<'_, ()>> {
+        (self.backend() == wgpu::Backend::Gl).then(|| self.gl_turn.lock().unwrap_or_else(|e| e.into_inner()))
     }
 
     /// Counts a pipeline or shader module about to be made with `device`

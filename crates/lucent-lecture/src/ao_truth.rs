@@ -43,6 +43,8 @@ pub struct AoFrame {
 /// The demo's first frame for `knobs` at `size` from the initial view: its
 /// AO per pixel, what the image is lit by before the present pass.
 pub fn render_ao(ctx: &GpuContext, knobs: &Knobs, size: (u32, u32)) -> Result<AoFrame, DemoError> {
+    // The frame and its readback in one turn of a shared GL context.
+    let _turn = ctx.one_at_a_time();
     let demo = render_once::<DynamicAo>(ctx, knobs, &RenderTarget::new(ctx, size.0, size.1)?)?;
     let images = demo.frame.images().expect("made by render");
     let raw = AoFrameRecorder::shows_raw(&DynamicAo::method(knobs));

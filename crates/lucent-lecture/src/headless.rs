@@ -73,6 +73,8 @@ pub fn render_frames_from<D: Demo>(
     view: Orbit,
     mut after: impl FnMut(u32, &RenderTarget) -> Result<(), DemoError>,
 ) -> Result<(RgbaImage, FrameTimes, Vec<&'static str>), DemoError> {
+    // Threads sharing a GL context take turns, a whole run at a time.
+    let _turn = ctx.one_at_a_time();
     let target = RenderTarget::new(ctx, size.0, size.1)?;
     let mut demo = D::new(ctx, target.format(), knobs)?;
     let frame = FrameTarget { color: &target.color_view, format: target.format(), depth: &target.depth_view, size };
@@ -96,6 +98,7 @@ pub fn render_frames_from<D: Demo>(
 /// every backend can render to them (GL cannot render to Rgba32Float), so
 /// this is how a demo's output is scanned for non-finite values.
 pub fn render_float<D: Demo>(ctx: &GpuContext, knobs: &Knobs, size: (u32, u32)) -> Result<Vec<f32>, DemoError> {
+    let _turn = ctx.one_at_a_time();
     let target = RenderTarget::with_format(ctx, size.0, size.1, lucent_gpu::wgpu::TextureFormat::Rgba16Float)?;
     render_once::<D>(ctx, knobs, &target)?;
     let bytes = lucent_gpu::read_texture(ctx, &target.color)?;
@@ -112,7 +115,8 @@ pub fn flip_of<D: Demo>(ctx: &GpuContext, knobs: &Knobs, reference: &RgbaImage) 
 
 /// Draws `D`'s first frame for `knobs`, from its initial view, into
 /// `target` and submits it; returns the demo, whose passes' images can then
-/// be read back.
+/// be read back. On a GL context shared by threads, hold
+/// `ctx.one_at_a_time()` across this and the readback.
 pub fn render_once<D: Demo>(ctx: &GpuContext, knobs: &Knobs, target: &RenderTarget) -> Result<D, DemoError> {
     let mut demo = D::new(ctx, target.format(), knobs)?;
     let size = target.size();

@@ -19,6 +19,7 @@ pub fn supersampled_texture(ctx: &GpuContext, knobs: &Knobs, size: u32) -> Resul
     let mut knobs = knobs.clone();
     knobs.set("filter=linear")?;
     knobs.set("mipmaps=on")?;
+    let _turn = ctx.one_at_a_time();
     let target = RenderTarget::with_format(ctx, big, big, wgpu::TextureFormat::Rgba16Float)?;
     crate::render_once::<TextureDemo>(ctx, &knobs, &target)?;
     let bytes = read_texture(ctx, &target.color)?;
