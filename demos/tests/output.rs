@@ -3,32 +3,14 @@
 //! read-only file and an over-long name. Every failure is a message and exit
 //! status 2 (a gone reader is a quiet exit), never a panic, never "wrote".
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::{Command, Output, Stdio};
 
 const DIFFUSE: &str = env!("CARGO_BIN_EXE_diffuse");
 
-/// A fresh folder of the test's own, removed when the test is done.
-struct Folder(PathBuf);
-
-impl std::ops::Deref for Folder {
-    type Target = Path;
-    fn deref(&self) -> &Path {
-        &self.0
-    }
-}
-
-impl Drop for Folder {
-    fn drop(&mut self) {
-        let _ = std::fs::remove_dir_all(&self.0);
-    }
-}
-
-fn folder(name: &str) -> Folder {
-    let dir = std::env::temp_dir().join(format!("lucent-output-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    Folder(dir)
+/// A fresh folder for one test's files, removed when the test is done.
+fn folder(test: &str) -> lucent_file::Scratch {
+    lucent_file::Scratch::new("lucent-output", test).expect("create scratch dir")
 }
 
 fn said(out: &Output) -> String {

@@ -20,10 +20,12 @@
 
 mod error;
 mod read;
+mod scratch;
 mod streams;
 mod write;
 
 pub use error::FileError;
 pub use read::read_bounded;
+pub use scratch::Scratch;
 pub use streams::{note, print};
 pub use write::write_atomically;

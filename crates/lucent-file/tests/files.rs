@@ -8,27 +8,9 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::time::Duration;
 
-/// A fresh folder of the test's own, removed when the test is done.
-struct Folder(PathBuf);
-
-impl std::ops::Deref for Folder {
-    type Target = Path;
-    fn deref(&self) -> &Path {
-        &self.0
-    }
-}
-
-impl Drop for Folder {
-    fn drop(&mut self) {
-        let _ = std::fs::remove_dir_all(&self.0);
-    }
-}
-
-fn folder(name: &str) -> Folder {
-    let dir = std::env::temp_dir().join(format!("lucent-file-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    Folder(dir)
+/// A fresh folder for one test's files, removed when the test is done.
+fn folder(test: &str) -> lucent_file::Scratch {
+    lucent_file::Scratch::new("lucent-file", test).expect("create scratch dir")
 }
 
 /// The folder's entries other than `keep`: stray temporary files.

@@ -6,28 +6,9 @@ use lucent_scene::{Mesh, SceneError, Vertex, load_gltf, load_obj, save_gltf};
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 
-/// A fresh folder for one test's files, under the system temp dir so that
-/// parallel tests and parallel runs never share one; removed when dropped.
-pub struct Scratch(PathBuf);
-
-impl std::ops::Deref for Scratch {
-    type Target = Path;
-    fn deref(&self) -> &Path {
-        &self.0
-    }
-}
-
-impl Drop for Scratch {
-    fn drop(&mut self) {
-        let _ = std::fs::remove_dir_all(&self.0);
-    }
-}
-
-pub fn scratch(test: &str) -> Scratch {
-    let dir = std::env::temp_dir().join(format!("lucent-scene-{}-{test}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).expect("create scratch dir");
-    Scratch(dir)
+/// A fresh folder for one test's files, removed when the test is done.
+pub fn scratch(test: &str) -> lucent_file::Scratch {
+    lucent_file::Scratch::new("lucent-scene", test).expect("create scratch dir")
 }
 
 pub fn corners(m: &Mesh) -> impl Iterator<Item = [usize; 3]> + '_ {

@@ -1,30 +1,9 @@
 //! Scratch folders and small helpers shared by the test files.
 #![allow(dead_code)]
 
-use std::path::{Path, PathBuf};
-
-/// A fresh folder for one test's files, under the system temp dir so that
-/// parallel tests and parallel runs never share one; removed when dropped.
-pub struct Scratch(PathBuf);
-
-impl std::ops::Deref for Scratch {
-    type Target = Path;
-    fn deref(&self) -> &Path {
-        &self.0
-    }
-}
-
-impl Drop for Scratch {
-    fn drop(&mut self) {
-        let _ = std::fs::remove_dir_all(&self.0);
-    }
-}
-
-pub fn scratch(test: &str) -> Scratch {
-    let dir = std::env::temp_dir().join(format!("lucent-texture-{}-{test}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).expect("create scratch dir");
-    Scratch(dir)
+/// A fresh folder for one test's files, removed when the test is done.
+pub fn scratch(test: &str) -> lucent_file::Scratch {
+    lucent_file::Scratch::new("lucent-texture", test).expect("create scratch dir")
 }
 
 /// Fixed precision with negative zero folded, so that snapshots are stable.
