@@ -20,6 +20,21 @@ pub fn write_png(path: &Path, image: &image::RgbaImage) -> Result<(), DemoError>
     lucent_eval::write_png(path, image).map_err(|e| written(path, e))
 }
 
+/// The most a WGSL file may hold: lucent's largest is a few kilobytes.
+const WGSL_BYTES: u64 = 1 << 20;
+
+/// A WGSL file's text, read once with a bound on its size (a pipe, or
+/// `/dev/zero` given by mistake, is cut there instead of filling memory).
+pub(crate) fn read_wgsl(path: &Path) -> Result<String, String> {
+    let bytes = lucent_file::read_bounded(path, WGSL_BYTES).map_err(|e| match e {
+        lucent_file::FileError::TooLarge { .. } => {
+            format!("{}: too large for a WGSL file (at most {WGSL_BYTES} bytes)", path.display())
+        }
+        other => other.to_string(),
+    })?;
+    String::from_utf8(bytes).map_err(|e| format!("{}: it is not UTF-8 text ({e}); WGSL files are", path.display()))
+}
+
 fn written(path: &Path, e: lucent_file::FileError) -> DemoError {
     let reason = match e {
         lucent_file::FileError::Write { source, .. } => format!(

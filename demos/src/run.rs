@@ -103,16 +103,19 @@ pub fn adapter_request(opts: &Options) -> Result<lucent_gpu::AdapterRequest, Dem
 /// `--out`: renders headless, writes the PNG and returns what to print.
 pub fn run_headless<D: Demo>(opts: &Options, knobs: Knobs) -> Result<String, DemoError> {
     let out = opts.check_output(D::NAME)?;
+    // Read before a device is opened, checked by naga once it is: a broken
+    // file is an error with its line and column, exit status 2.
+    let shader = match &opts.shader {
+        Some(path) => Some((
+            path,
+            crate::output::read_wgsl(path).map_err(|reason| DemoError::Usage(format!("--shader: {reason}")))?,
+        )),
+        None => None,
+    };
     let mut ctx = GpuContext::headless(&adapter_request(opts)?)?;
-    if let Some(shader) = &opts.shader {
-        // Read and checked before anything is drawn: a broken file is an
-        // error with its line and column, exit status 2.
-        let text = std::fs::read_to_string(shader).map_err(|e| DemoError::Output {
-            path: shader.display().to_string(),
-            reason: format!("--shader cannot read it ({e}); give a WGSL file that exists"),
-        })?;
+    if let Some((path, text)) = shader {
         ctx = ctx.live_shaders();
-        ctx.live().expect("made live").replace_functions(&shader.display().to_string(), &text)?;
+        ctx.live().expect("made live").replace_functions(&path.display().to_string(), &text)?;
     }
     let mut knobs = knobs;
     let mut chose = String::new();

@@ -2,6 +2,7 @@
 //! is reported before a GPU is touched).
 
 use lucent_demos::{CATALOG, Demo, DemoError, Diffuse, Options, Shiny, knobs_for};
+use std::path::Path;
 use std::process::Command;
 
 fn parse(args: &[&str]) -> Result<Options, DemoError> {
@@ -302,4 +303,26 @@ fn a_window_without_a_display_says_so_plainly() {
             assert!(err.contains("DISPLAY=:77"), "{err}");
         }
     }
+}
+
+/// `--shader` is read once with a bound, before a device is opened:
+/// `/dev/zero` is cut at 1 MB (it filled memory), bytes that are not UTF-8
+/// are named as such.
+#[test]
+fn a_shader_file_is_bounded_and_checked_before_rendering() {
+    let bad = std::env::temp_dir().join(format!("lucent-cli-bad-{}.wgsl", std::process::id()));
+    std::fs::write(&bad, [0xff, 0xfe, b'\n']).unwrap();
+    for (file, says) in [(Path::new("/dev/zero"), "too large for a WGSL file"), (bad.as_path(), "not UTF-8")] {
+        let out = Command::new(env!("CARGO_BIN_EXE_diffuse"))
+            .arg("--shader")
+            .arg(file)
+            .args(["--out", "/tmp/lucent-never-written.png"])
+            .env("WGPU_BACKEND", "metal")
+            .output()
+            .unwrap();
+        assert_eq!(out.status.code(), Some(2));
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(err.contains("--shader") && err.contains(says) && !err.contains("adapter"), "{err}");
+    }
+    std::fs::remove_file(&bad).unwrap();
 }

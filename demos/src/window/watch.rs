@@ -13,7 +13,6 @@ pub const POLL: Duration = Duration::from_millis(300);
 
 /// The largest WGSL file read (a shader file is a few kilobytes; anything
 /// far larger is not one).
-const MAX_BYTES: u64 = 1 << 20;
 
 /// A file that changed since the last look.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -83,15 +82,7 @@ impl Watch {
     }
 }
 
-/// A WGSL file's text, read with a bound on its size.
+/// A WGSL file's text (see [`crate::output::read_wgsl`]).
 pub fn read(path: &Path) -> Result<String, String> {
-    let meta = std::fs::metadata(path).map_err(|e| format!("{}: cannot read it ({e})", path.display()))?;
-    if meta.len() > MAX_BYTES {
-        return Err(format!(
-            "{}: {} bytes is too large for a WGSL file (at most {MAX_BYTES})",
-            path.display(),
-            meta.len()
-        ));
-    }
-    std::fs::read_to_string(path).map_err(|e| format!("{}: cannot read it as UTF-8 text ({e})", path.display()))
+    crate::output::read_wgsl(path)
 }
