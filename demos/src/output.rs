@@ -20,7 +20,8 @@ pub fn write_png(path: &Path, image: &image::RgbaImage) -> Result<(), DemoError>
     lucent_eval::write_png(path, image).map_err(|e| written(path, e))
 }
 
-/// The most a WGSL file may hold: lucent's largest is a few kilobytes.
+/// The largest WGSL file read: lucent's largest is a few kilobytes, and
+/// anything far larger is not a shader.
 const WGSL_BYTES: u64 = 1 << 20;
 
 /// A WGSL file's text, read once with a bound on its size (a pipe, or

@@ -11,9 +11,6 @@ use std::time::{Duration, Instant, SystemTime};
 /// How often the files are looked at.
 pub const POLL: Duration = Duration::from_millis(300);
 
-/// The largest WGSL file read (a shader file is a few kilobytes; anything
-/// far larger is not one).
-
 /// A file that changed since the last look.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub enum Changed {
