@@ -34,13 +34,18 @@ pub struct Display {
     server: Child,
     pub name: String,
     log: PathBuf,
+    /// What `xdotool getdisplaygeometry` says on this server.
+    geometry: String,
 }
 
 impl Display {
     /// Starts an Xvfb that picks a free display number itself and says
     /// which (`-displayfd`) only once it takes connections: no number is
-    /// guessed, so none can be one that a server still shutting down
-    /// answers for, or one that another process takes in between.
+    /// guessed. It listens on the abstract socket as well as the socket
+    /// file: a number is taken only where both bind, and an abstract socket
+    /// cannot be unlinked by another server, so two servers never share a
+    /// number (with the socket file alone, a second Xvfb took the same
+    /// number and replaced the first one's file).
     pub fn start() -> Self {
         for tool in [("Xvfb", "xvfb"), ("xdotool", "xdotool"), ("xwd", "x11-apps")] {
             require(tool.0, tool.1);
@@ -49,10 +54,10 @@ impl Display {
         static NEXT: std::sync::atomic::AtomicU32 = std::sync::atomic::AtomicU32::new(0);
         let k = NEXT.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
         let log = std::env::temp_dir().join(format!("lucent-xvfb-{}-{k}.log", std::process::id()));
-        // Only the socket file: no TCP and no abstract socket (`local`), which
-        // a server that has not finished shutting down can still hold.
+        // A screen height of its own: the server that answers is this one.
+        let height = 768 + (std::process::id() * 7 + k) % 200;
         let mut server = tool("Xvfb")
-            .args(["-displayfd", "1", "-screen", "0", "1024x768x24", "-nolisten", "tcp", "-nolisten", "local"])
+            .args(["-displayfd", "1", "-screen", "0", &format!("1024x{height}x24"), "-nolisten", "tcp"])
             .stdout(Stdio::piped())
             .stderr(std::fs::File::create(&log).map(Stdio::from).unwrap_or(Stdio::null()))
             .spawn()
@@ -71,30 +76,54 @@ impl Display {
                 std::fs::read_to_string(&log).unwrap_or_default()
             )
         });
-        let display = Self { server, name: format!(":{number}"), log };
+        let mut display = Self { server, name: format!(":{number}"), log, geometry: format!("1024 {height}") };
         // A client of its own is served before the demo is started.
         let start = Instant::now();
         while !display.answers() {
-            assert!(
-                start.elapsed() < Duration::from_secs(20),
-                "Xvfb {} never answered a client; its log: {}",
-                display.name,
-                display.log()
-            );
+            if start.elapsed() > Duration::from_secs(20) {
+                let state = display.state();
+                panic!("Xvfb {} never answered a client as itself; {state}", display.name);
+            }
             std::thread::sleep(Duration::from_millis(50));
         }
         display
     }
 
-    /// Whether a client connects and is answered.
+    /// Whether a client connects and is answered by this server (its screen
+    /// size is this server's own).
     pub fn answers(&self) -> bool {
         tool("xdotool")
             .arg("getdisplaygeometry")
             .env("DISPLAY", &self.name)
-            .stdout(Stdio::null())
             .stderr(Stdio::null())
-            .status()
-            .is_ok_and(|s| s.success())
+            .output()
+            .is_ok_and(|o| o.status.success() && String::from_utf8_lossy(&o.stdout).trim() == self.geometry)
+    }
+
+    /// What a failure message needs: whether the server still runs, what
+    /// xdotool sees there, the X sockets the kernel knows and Xvfb's log.
+    pub fn state(&mut self) -> String {
+        let running = matches!(self.server.try_wait(), Ok(None));
+        let seen = tool("xdotool")
+            .arg("getdisplaygeometry")
+            .env("DISPLAY", &self.name)
+            .output()
+            .map(|o| {
+                format!("{}{}", String::from_utf8_lossy(&o.stdout).trim(), String::from_utf8_lossy(&o.stderr).trim())
+            })
+            .unwrap_or_default();
+        let sockets: Vec<String> = std::fs::read_to_string("/proc/net/unix")
+            .unwrap_or_default()
+            .lines()
+            .filter(|l| l.contains(".X11-unix"))
+            .filter_map(|l| l.split_whitespace().last().map(str::to_string))
+            .collect();
+        format!(
+            "Xvfb pid {} running: {running}; its screen is {:?}, xdotool there says {seen:?}; X sockets: {sockets:?}; Xvfb's log: {:?}",
+            self.server.id(),
+            self.geometry,
+            self.log()
+        )
     }
 
     /// What Xvfb wrote to its standard error.
@@ -172,8 +201,10 @@ impl DemoWindow {
                 .unwrap_or_else(|e| panic!("cannot start {bin}: {e}"))
         };
         // A demo that found no X server on a display that had just answered
-        // xdotool: said with the server's state and log, and tried once more
-        // on a new display (it was seen twice in CI, on GL, never here).
+        // as the test's own: said with the server's state, and tried once
+        // more on a new display. (Seen in CI while the servers listened on the
+        // socket file alone: a second Xvfb took a number in use and replaced
+        // the first one's socket file; see `Display::start`.)
         let title = format!("lucent: {}", Path::new(bin).file_name().unwrap().to_string_lossy());
         let shown = |display: &Display| {
             let out = tool("xdotool").args(["search", "--name", &title]).env("DISPLAY", &display.name).output();
@@ -197,13 +228,13 @@ impl DemoWindow {
                 let _ = std::io::Read::read_to_string(&mut e, &mut err);
             }
             let no_server = err.contains("connection to X server");
-            assert!(no_server && attempt == 0, "the demo window exited ({status}):\n{err}");
-            eprintln!(
-                "{bin} found no X server at {} (it answers xdotool now: {}; Xvfb's log: {:?}); once more on a new display",
-                display.name,
-                display.answers(),
-                display.log()
+            let state = display.state();
+            assert!(
+                no_server && attempt == 0,
+                "the demo window exited ({status}):\n{err}\nX server {}: {state}",
+                display.name
             );
+            eprintln!("{bin} found no X server at {} ({state}); once more on a new display", display.name);
             display = Display::start();
             child = spawn(&display);
         }
