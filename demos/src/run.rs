@@ -27,11 +27,8 @@ pub fn main_for<D: Demo>() {
             replaying::<D>(&mut opts, &shot)?;
         }
         let knobs = knobs_for::<D>(&opts.sets)?;
-        if opts.quality.is_some() && D::quality_space(&knobs).is_none() {
-            return Err(DemoError::Usage(format!(
-                "demo {} has no automatic quality; set its knobs yourself (see --knobs), or drop quality=auto",
-                D::NAME
-            )));
+        if opts.quality.is_some() {
+            has_quality::<D>(&knobs)?;
         }
         if opts.list_knobs {
             return Ok(knobs.to_string());
@@ -51,6 +48,45 @@ pub fn main_for<D: Demo>() {
     };
     lucent_file::note(&format!("{}: {failed}", D::NAME));
     std::process::exit(2);
+}
+
+/// Fails unless `D` has automatic quality for `knobs` in this build.
+#[cfg(feature = "truth")]
+fn has_quality<D: Demo>(knobs: &Knobs) -> Result<(), DemoError> {
+    match D::quality_space(knobs) {
+        Some(_) => Ok(()),
+        None => Err(DemoError::Usage(format!(
+            "demo {} has no automatic quality; set its knobs yourself (see --knobs), or drop quality=auto",
+            D::NAME
+        ))),
+    }
+}
+
+/// Automatic quality measures with the ground truths, which a build
+/// without the `truth` feature leaves out so that a first image compiles
+/// sooner.
+#[cfg(not(feature = "truth"))]
+fn has_quality<D: Demo>(_: &Knobs) -> Result<(), DemoError> {
+    Err(DemoError::Usage(format!(
+        "quality=auto needs the ground truths, and this {name} was built without them (feature `truth`): \
+         run it through `cargo xtask demo {name} ...`, which builds them in when quality=auto is set, \
+         or build it with `cargo build -p lucent-demos --features truth --bin {name}`",
+        name = D::NAME
+    )))
+}
+
+/// `quality=auto:ERR`: sets the chosen quality knobs and says what was chosen.
+#[cfg(feature = "truth")]
+fn choose_quality<D: Demo>(opts: &Options, ctx: &GpuContext, mut knobs: Knobs) -> Result<(Knobs, String), DemoError> {
+    let (Some(budget), Some(space)) = (opts.quality, D::quality_space(&knobs)) else {
+        return Ok((knobs, String::new()));
+    };
+    let choice = crate::choose::<D>(ctx, &knobs, budget, opts.size)?;
+    for s in &choice.chosen.sets {
+        knobs.set(s)?;
+    }
+    let said = choice.describe(D::NAME, budget, space.error);
+    Ok((knobs, said))
 }
 
 #[cfg(feature = "window")]
@@ -117,15 +153,10 @@ pub fn run_headless<D: Demo>(opts: &Options, knobs: Knobs) -> Result<String, Dem
         ctx = ctx.live_shaders();
         ctx.live().expect("made live").replace_functions(&path.display().to_string(), &text)?;
     }
-    let mut knobs = knobs;
-    let mut chose = String::new();
-    if let (Some(budget), Some(space)) = (opts.quality, D::quality_space(&knobs)) {
-        let choice = crate::choose::<D>(&ctx, &knobs, budget, opts.size)?;
-        chose = choice.describe(D::NAME, budget, space.error);
-        for s in &choice.chosen.sets {
-            knobs.set(s)?;
-        }
-    }
+    #[cfg(feature = "truth")]
+    let (knobs, chose) = choose_quality::<D>(opts, &ctx, knobs)?;
+    #[cfg(not(feature = "truth"))]
+    let chose = String::new();
     let mut bare = if opts.bare { Some(crate::bare::BareTwin::new::<D>(opts, &ctx, &knobs)?) } else { None };
     // Each frame is followed by its bare twin, so both see the same load.
     let view = opts.orbit.unwrap_or_else(D::initial_view);

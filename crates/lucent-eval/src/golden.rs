@@ -1,8 +1,10 @@
 //! Comparing a rendered image with a committed reference PNG.
 
-use crate::{EvalError, FlipStats, flip};
+#[cfg(feature = "flip")]
+use crate::EvalError;
+use crate::FlipStats;
 use image::codecs::png::PngEncoder;
-use image::{ImageBuffer, ImageEncoder, PixelWithColorType, RgbaImage};
+use image::{ImageBuffer, ImageEncoder, PixelWithColorType};
 use std::path::{Path, PathBuf};
 
 /// The largest FLIP differences a golden test accepts.
@@ -51,11 +53,13 @@ pub fn bless_requested() -> bool {
     std::env::var("LUCENT_BLESS").is_ok_and(|v| v == "1")
 }
 
+#[cfg(feature = "flip")]
 fn sibling(reference: &Path, suffix: &str) -> PathBuf {
     let stem = reference.file_stem().and_then(|s| s.to_str()).unwrap_or("image");
     reference.with_file_name(format!("{stem}-{suffix}.png"))
 }
 
+#[cfg(feature = "flip")]
 fn save<P: PixelWithColorType<Subpixel = u8>>(img: &ImageBuffer<P, Vec<u8>>, path: &Path) -> Result<(), EvalError> {
     write_png(path, img).map_err(|e| EvalError::Image { path: path.to_path_buf(), reason: e.to_string() })
 }
@@ -78,9 +82,10 @@ pub fn write_png<P: PixelWithColorType<Subpixel = u8>>(
 /// On a mismatch, `NAME-actual.png` and `NAME-difference.png` (the FLIP
 /// error map) are written next to the reference so that the failure can be
 /// looked at. With `LUCENT_BLESS=1` the reference is replaced instead.
+#[cfg(feature = "flip")]
 pub fn check_golden(
     reference: impl AsRef<Path>,
-    actual: &RgbaImage,
+    actual: &image::RgbaImage,
     tolerance: Tolerance,
 ) -> Result<GoldenReport, EvalError> {
     let reference = reference.as_ref();
@@ -98,7 +103,7 @@ pub fn check_golden(
     let expected = image::open(reference)
         .map_err(|e| EvalError::Image { path: reference.to_path_buf(), reason: e.to_string() })?
         .to_rgba8();
-    let result = flip(&expected, actual)?;
+    let result = crate::flip(&expected, actual)?;
     let s = result.stats;
     // Remove stale failure images so that only current failures leave files.
     let (actual_path, diff_path) = (sibling(reference, "actual"), sibling(reference, "difference"));

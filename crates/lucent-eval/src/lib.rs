@@ -17,6 +17,7 @@
 //! # Ok::<(), lucent_eval::EvalError>(())
 //! ```
 
+#[cfg(feature = "chart")]
 mod chart;
 mod color;
 mod error;
@@ -27,11 +28,16 @@ mod stats;
 mod sweep;
 mod timing;
 
+#[cfg(feature = "chart")]
 pub use chart::{write_chart, write_interval_chart, write_series_chart};
 pub use color::{D65_WHITE, XYZ_FROM_LINEAR_SRGB, delta_e2000, linear_srgb_to_lab};
 pub use error::EvalError;
-pub use golden::{GoldenReport, Tolerance, bless_requested, check_golden, write_png};
-pub use metrics::{FlipResult, FlipStats, flip, psnr, rmse};
+#[cfg(feature = "flip")]
+pub use golden::check_golden;
+pub use golden::{GoldenReport, Tolerance, bless_requested, write_png};
+#[cfg(feature = "flip")]
+pub use metrics::flip;
+pub use metrics::{FlipResult, FlipStats, psnr, rmse};
 pub use shadow::{ShadowErrors, shadow_errors};
 pub use stats::{Interval, median_after_warmup, median_interval, misclassified_fraction};
 pub use sweep::{Ops, Sweep, SweepPoint, Timed};

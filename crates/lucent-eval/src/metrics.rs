@@ -39,6 +39,7 @@ fn same_size(reference: &RgbaImage, test: &RgbaImage) -> Result<(), EvalError> {
 /// FLIP of `test` against `reference` (alpha is ignored), viewed at
 /// nv-flip's default of 67 pixels per degree (a 0.7 m viewing distance from
 /// a 24-inch 4K monitor).
+#[cfg(feature = "flip")]
 pub fn flip(reference: &RgbaImage, test: &RgbaImage) -> Result<FlipResult, EvalError> {
     same_size(reference, test)?;
     let (w, h) = reference.dimensions();

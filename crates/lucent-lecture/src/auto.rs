@@ -162,17 +162,6 @@ impl Choice {
     }
 }
 
-/// Splits `quality=auto:ERR` off the `--set` list.
-pub fn parse_quality(value: &str) -> Result<f64, DemoError> {
-    let bad = || {
-        DemoError::Usage(format!(
-            "--set quality={value}: expected auto:ERR with ERR the error budget, a number above 0 (such as auto:0.005)"
-        ))
-    };
-    let budget: f64 = value.strip_prefix("auto:").ok_or_else(bad)?.trim().parse().map_err(|_| bad())?;
-    if budget.is_finite() && budget > 0.0 { Ok(budget) } else { Err(bad()) }
-}
-
 /// Where sweeps are cached: `LUCENT_CACHE_DIR`, else the platform's cache
 /// folder (`$XDG_CACHE_HOME/lucent`, `~/.cache/lucent`), else the temp folder.
 pub fn cache_dir() -> PathBuf {

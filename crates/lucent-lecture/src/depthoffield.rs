@@ -95,6 +95,7 @@ impl DepthOfFieldDemo {
 
 impl Demo for DepthOfFieldDemo {
     const NAME: &'static str = "depthoffield";
+    #[cfg(feature = "truth")]
     const TRUTH: Option<crate::view_truths::TruthFn> = Some(crate::view_truths::depth_of_field);
     const TAKES_MODEL: bool = true;
 
@@ -116,6 +117,7 @@ impl Demo for DepthOfFieldDemo {
         Orbit { target: Vec3::new(0.0, 0.075, -0.75), yaw: 0.12, pitch: 0.09, distance: 1.3, ..Orbit::default() }
     }
 
+    #[cfg(feature = "truth")]
     const QUALITY: Option<crate::Quality> = Some(crate::DOF_QUALITY);
 
     fn new(ctx: &GpuContext, format: wgpu::TextureFormat, knobs: &Knobs) -> Result<Self, DemoError> {

@@ -60,6 +60,7 @@ impl GlslDispersion {
 
 impl Demo for GlslDispersion {
     const NAME: &'static str = "glsldispersion";
+    #[cfg(feature = "truth")]
     const TRUTH: Option<crate::view_truths::TruthFn> = Some(crate::view_truths::dispersion);
     const TAKES_MODEL: bool = true;
     const TAKES_ENVIRONMENT: bool = true;
@@ -78,6 +79,7 @@ impl Demo for GlslDispersion {
         Orbit { yaw: 0.3, pitch: 0.25, distance: 4.8, ..Orbit::default() }
     }
 
+    #[cfg(feature = "truth")]
     const QUALITY: Option<crate::Quality> = Some(crate::DISPERSION_QUALITY);
 
     fn new(ctx: &GpuContext, format: wgpu::TextureFormat, knobs: &Knobs) -> Result<Self, DemoError> {

@@ -50,6 +50,7 @@ impl DynamicAo {
 
 impl Demo for DynamicAo {
     const NAME: &'static str = "dynamicao";
+    #[cfg(feature = "truth")]
     const TRUTH: Option<crate::view_truths::TruthFn> = Some(crate::view_truths::dynamic_ao);
     const TAKES_MODEL: bool = true;
 
@@ -75,6 +76,7 @@ impl Demo for DynamicAo {
         Orbit { target: Vec3::new(-0.1, 0.1, 0.0), yaw: 0.25, pitch: 0.7, distance: 3.0, ..Orbit::default() }
     }
 
+    #[cfg(feature = "truth")]
     const QUALITY: Option<crate::Quality> = Some(crate::AO_QUALITY);
 
     fn new(ctx: &GpuContext, format: wgpu::TextureFormat, knobs: &Knobs) -> Result<Self, DemoError> {

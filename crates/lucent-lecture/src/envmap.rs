@@ -55,6 +55,7 @@ impl EnvMap {
 
 impl Demo for EnvMap {
     const NAME: &'static str = "envmap";
+    #[cfg(feature = "truth")]
     const TRUTH: Option<crate::view_truths::TruthFn> =
         Some(|k, v, s| crate::view_truths::environment(Self::scene(k), k, v, s));
     const TAKES_MODEL: bool = true;

@@ -40,6 +40,7 @@ pub enum DemoError {
     #[error(transparent)]
     Graph(#[from] lucent_graph::GraphError),
     /// The ground truth could not be traced.
+    #[cfg(feature = "truth")]
     #[error(transparent)]
     Reference(#[from] lucent_reference::ReferenceError),
     /// A material or light the knobs describe is not physical.

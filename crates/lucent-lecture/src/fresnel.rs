@@ -65,6 +65,7 @@ impl Fresnel {
 
 impl Demo for Fresnel {
     const NAME: &'static str = "fresnel";
+    #[cfg(feature = "truth")]
     const TRUTH: Option<crate::view_truths::TruthFn> =
         Some(|k, v, s| crate::view_truths::environment(Self::scene(k), k, v, s));
     const TAKES_MODEL: bool = true;

@@ -107,6 +107,7 @@ pub fn render_float<D: Demo>(ctx: &GpuContext, knobs: &Knobs, size: (u32, u32)) 
 
 /// FLIP mean of `D`'s first frame for `knobs` against `reference`, at
 /// the reference's size: how the image-comparing truths judge a setting.
+#[cfg(feature = "truth")]
 pub fn flip_of<D: Demo>(ctx: &GpuContext, knobs: &Knobs, reference: &RgbaImage) -> Result<f64, DemoError> {
     let (gpu, _, _) = render_image::<D>(ctx, knobs, (reference.width(), reference.height()), 1)?;
     let s = lucent_eval::flip(reference, &gpu).map_err(|e| DemoError::Usage(format!("FLIP: {e}")))?.stats;

@@ -78,6 +78,7 @@ impl HlslAnis {
 
 impl Demo for HlslAnis {
     const NAME: &'static str = "hlslanis";
+    #[cfg(feature = "truth")]
     const TRUTH: Option<crate::view_truths::TruthFn> = Some(crate::view_truths::hlslanis);
     const TAKES_MODEL: bool = true;
 

@@ -29,6 +29,7 @@ pub struct HwShadowMap {
 
 impl Demo for HwShadowMap {
     const NAME: &'static str = "hwshadowmap";
+    #[cfg(feature = "truth")]
     const TRUTH: Option<crate::view_truths::TruthFn> = Some(crate::view_truths::hwshadowmap);
     const TAKES_MODEL: bool = true;
 
@@ -60,6 +61,7 @@ impl Demo for HwShadowMap {
         Orbit { target: Vec3::new(0.0, 0.4, 0.0), yaw: 0.7, pitch: 0.55, distance: 8.5, ..Orbit::default() }
     }
 
+    #[cfg(feature = "truth")]
     const QUALITY: Option<crate::Quality> = Some(crate::SHADOW_QUALITY);
 
     fn new(ctx: &GpuContext, format: wgpu::TextureFormat, knobs: &Knobs) -> Result<Self, DemoError> {

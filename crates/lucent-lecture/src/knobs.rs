@@ -459,3 +459,15 @@ fn snap(x: f64, min: f64, max: f64, step: f64) -> f64 {
     let on_grid = if step > 0.0 { min + ((x - min) / step).round() * step } else { x };
     ((on_grid * 1e9).round() / 1e9).clamp(min, max)
 }
+
+/// The budget of `--set quality=auto:ERR` (automatic quality, which builds
+/// with the `truth` feature, chooses the knobs within it).
+pub fn parse_quality(value: &str) -> Result<f64, DemoError> {
+    let bad = || {
+        DemoError::Usage(format!(
+            "--set quality={value}: expected auto:ERR with ERR the error budget, a number above 0 (such as auto:0.005)"
+        ))
+    };
+    let budget: f64 = value.strip_prefix("auto:").ok_or_else(bad)?.trim().parse().map_err(|_| bad())?;
+    if budget.is_finite() && budget > 0.0 { Ok(budget) } else { Err(bad()) }
+}

@@ -15,18 +15,23 @@
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 
+#[cfg(feature = "truth")]
 mod ao_truth;
+#[cfg(feature = "truth")]
 mod auto;
 mod depthoffield;
 mod diffuse;
 mod dispersion;
+#[cfg(feature = "truth")]
 mod dispersion_truth;
+#[cfg(feature = "truth")]
 mod dof_truth;
 mod dynamicao;
 mod dynamicao_scene;
 mod environment;
 mod envmap;
 mod error;
+#[cfg(feature = "truth")]
 mod film_truth;
 mod fresnel;
 mod headless;
@@ -35,6 +40,7 @@ mod hwshadowmap;
 mod hwshadowmap_scene;
 pub mod knobs;
 mod lit;
+#[cfg(feature = "truth")]
 pub mod live_truth;
 mod material;
 mod normal_map;
@@ -43,26 +49,34 @@ mod progress;
 mod projector;
 mod reflection;
 mod reflection_room;
+#[cfg(feature = "truth")]
 mod reflection_truth;
 mod separate_specular;
+#[cfg(feature = "truth")]
 mod shadow_truth;
 mod shiny;
 mod texture_demo;
+#[cfg(feature = "truth")]
 mod texture_truth;
 mod thin_film;
 pub mod user_files;
 mod view;
+#[cfg(feature = "truth")]
 pub mod view_truths;
 
+#[cfg(feature = "truth")]
 pub use ao_truth::{
     AO_QUALITY, AO_REFERENCE_RAYS, AoFrame, ao_cost, ao_error, ao_first_frame_scene, ao_quality_errors, render_ao,
     traced_ao,
 };
-pub use auto::{Choice, Measured, Quality, QualitySpace, cache_dir, choose, frame_ms, parse_quality, pick};
+#[cfg(feature = "truth")]
+pub use auto::{Choice, Measured, Quality, QualitySpace, cache_dir, choose, frame_ms, pick};
 pub use depthoffield::DepthOfFieldDemo;
 pub use diffuse::{Diffuse, DiffuseRecipe};
 pub use dispersion::GlslDispersion;
+#[cfg(feature = "truth")]
 pub use dispersion_truth::{DISPERSION_QUALITY, DISPERSION_STEP_NM, dispersion_flip, traced_dispersion};
+#[cfg(feature = "truth")]
 pub use dof_truth::{
     DOF_QUALITY, DOF_REFERENCE_SAMPLES, DOF_SETTINGS, depth_of_field_cost, depth_of_field_flip, traced_depth_of_field,
 };
@@ -71,13 +85,16 @@ pub use dynamicao_scene::torus_pose;
 pub use environment::{CUBE_MAPS, CUBE_PRESET, CUBE_SIZE, environment_cube, skybox_transform};
 pub use envmap::EnvMap;
 pub use error::DemoError;
+#[cfg(feature = "truth")]
 pub use film_truth::{FILM_QUALITY, FILM_VIEW_COSINES, film_error};
 pub use fresnel::Fresnel;
-pub use headless::{flip_of, frame_ops, render_float, render_frames, render_frames_from, render_image, render_once};
+#[cfg(feature = "truth")]
+pub use headless::flip_of;
+pub use headless::{frame_ops, render_float, render_frames, render_frames_from, render_image, render_once};
 pub use hlslanis::HlslAnis;
 pub use hwshadowmap::HwShadowMap;
 pub use hwshadowmap_scene::{FIXED_FAR, FIXED_NEAR, SHADOW_TARGET};
-pub use knobs::{KnobKind, KnobSpec, KnobValue, Knobs};
+pub use knobs::{KnobKind, KnobSpec, KnobValue, Knobs, parse_quality};
 pub use lit::{LitDemo, LitRecipe};
 pub use lucent_eval::FrameTimes;
 /// Where a frame is drawn (lucent-gpu's, so the library's frames take it).
@@ -93,16 +110,19 @@ pub use progress::Progress;
 pub use projector::ProjectorDemo;
 pub use reflection::Reflection;
 pub use reflection_room::{MIRROR_RADIUS, ROOM, WALL_COLORS};
+#[cfg(feature = "truth")]
 pub use reflection_truth::{
     REFLECTION_FRAMES, REFLECTION_QUALITY, masked_flip, reflection_camera, reflection_error, reflection_frame_errors,
     reflection_quality_cost, reflection_quality_errors, sphere_mask, traced_reflection, traced_reflection_at,
 };
 pub use separate_specular::SeparateSpecular;
+#[cfg(feature = "truth")]
 pub use shadow_truth::{
     QUALITY_SIZE, SHADOW_QUALITY, shadow_visibility, traced_shadow_visibility, wrong_shadow_fractions,
 };
 pub use shiny::{Shiny, ShinyRecipe};
 pub use texture_demo::TextureDemo;
+#[cfg(feature = "truth")]
 pub use texture_truth::{TEXTURE_QUALITY, TEXTURE_SUPERSAMPLE, supersampled_texture, texture_flip};
 pub use thin_film::GlslThinFilm;
 
@@ -141,6 +161,7 @@ pub trait Demo: Sized + 'static {
 
     /// The ground truth the window's live error traces for a view
     /// ([`view_truths`]); `None` where the demo has none to offer.
+    #[cfg(feature = "truth")]
     const TRUTH: Option<view_truths::TruthFn> = None;
 
     /// The view the demo starts from.
@@ -194,10 +215,12 @@ pub trait Demo: Sized + 'static {
 
     /// Automatic quality (`--set quality=auto:ERR`): what it chooses
     /// among, measured how; `None` (the default) where the demo has none.
+    #[cfg(feature = "truth")]
     const QUALITY: Option<Quality> = None;
 
     /// The quality knobs automatic quality chooses among for the scene of
     /// `knobs`, if the demo has automatic quality.
+    #[cfg(feature = "truth")]
     fn quality_space(knobs: &Knobs) -> Option<QualitySpace> {
         Self::QUALITY.map(|q| (q.space)(knobs))
     }

@@ -131,6 +131,7 @@ impl<R: LitRecipe> LitDemo<R> {
 
 impl<R: LitRecipe> Demo for LitDemo<R> {
     const NAME: &'static str = R::NAME;
+    #[cfg(feature = "truth")]
     const TRUTH: Option<crate::view_truths::TruthFn> = Some(crate::view_truths::lit::<R>);
 
     fn knob_specs() -> Vec<KnobSpec> {

@@ -99,6 +99,7 @@ impl MaterialChart {
 
 impl Demo for MaterialChart {
     const NAME: &'static str = "material";
+    #[cfg(feature = "truth")]
     const TRUTH: Option<crate::view_truths::TruthFn> = Some(crate::view_truths::material);
     const TAKES_MODEL: bool = true;
 

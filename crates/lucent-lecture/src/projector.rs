@@ -117,6 +117,7 @@ impl ProjectorDemo {
 
 impl Demo for ProjectorDemo {
     const NAME: &'static str = "projector";
+    #[cfg(feature = "truth")]
     const TRUTH: Option<crate::view_truths::TruthFn> = Some(crate::view_truths::projector);
     const TAKES_MODEL: bool = true;
 

@@ -39,6 +39,7 @@ impl Reflection {
 
 impl Demo for Reflection {
     const NAME: &'static str = "reflection";
+    #[cfg(feature = "truth")]
     const TRUTH: Option<crate::view_truths::TruthFn> = Some(crate::view_truths::reflection);
     const TAKES_MODEL: bool = true;
 
@@ -59,6 +60,7 @@ impl Demo for Reflection {
         Orbit { pitch: 0.25, distance: 3.4, ..Orbit::default() }
     }
 
+    #[cfg(feature = "truth")]
     const QUALITY: Option<crate::Quality> = Some(crate::REFLECTION_QUALITY);
 
     fn new(ctx: &GpuContext, format: wgpu::TextureFormat, knobs: &Knobs) -> Result<Self, DemoError> {

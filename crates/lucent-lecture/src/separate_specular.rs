@@ -68,6 +68,7 @@ impl SeparateSpecular {
 
 impl Demo for SeparateSpecular {
     const NAME: &'static str = "separatespecular";
+    #[cfg(feature = "truth")]
     const TRUTH: Option<crate::view_truths::TruthFn> = Some(crate::view_truths::separate_specular);
     const TAKES_MODEL: bool = true;
 

@@ -108,6 +108,7 @@ impl Demo for TextureDemo {
         Orbit { target: Vec3::new(0.0, 0.0, 0.0), pitch: 0.2, distance: 30.0, ..Orbit::default() }
     }
 
+    #[cfg(feature = "truth")]
     const QUALITY: Option<crate::Quality> = Some(crate::TEXTURE_QUALITY);
 
     fn new(ctx: &GpuContext, format: wgpu::TextureFormat, knobs: &Knobs) -> Result<Self, DemoError> {

@@ -75,6 +75,7 @@ fn key(indices: (f64, f64)) -> (u64, u64) {
 
 impl Demo for GlslThinFilm {
     const NAME: &'static str = "glslthinfilm";
+    #[cfg(feature = "truth")]
     const TRUTH: Option<crate::view_truths::TruthFn> = Some(crate::view_truths::thin_film);
     const TAKES_MODEL: bool = true;
 
@@ -95,6 +96,7 @@ impl Demo for GlslThinFilm {
         Orbit { pitch: 0.25, distance: 4.6, ..Orbit::default() }
     }
 
+    #[cfg(feature = "truth")]
     const QUALITY: Option<crate::Quality> = Some(crate::FILM_QUALITY);
 
     fn new(ctx: &GpuContext, format: wgpu::TextureFormat, knobs: &Knobs) -> Result<Self, DemoError> {
