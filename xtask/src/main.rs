@@ -13,6 +13,36 @@ mod report;
 const GPU_CRATES: [&str; 6] =
     ["lucent-gpu", "lucent-graph", "lucent-lecture", "lucent-demos", "lucent-charts", "lucent-example-oren-nayar"];
 
+/// `cargo xtask test --quick`, the edit-test loop's suite: each crate's
+/// unit tests (`--lib`), its snapshot tests, and one GPU test of each crate
+/// with GPU tests, on one backend. The third field filters test names (the
+/// arguments after `--`), so a package appears twice where only one target
+/// is filtered. What it leaves out (goldens on
+/// every demo, stability sweeps, windows, charts) the full suite runs.
+const QUICK: &[(&str, &[&str], &str)] = &[
+    ("lucent-math", &["--lib", "--test", "snapshots"], ""),
+    (
+        "lucent-light",
+        &["--lib", "--test", "cie", "--test", "fresnel", "--test", "optics_wgsl", "--test", "reference"],
+        "",
+    ),
+    ("lucent-light", &["--test", "shadow", "--test", "thin_film", "--test", "wgsl"], ""),
+    ("lucent-projector", &["--lib", "--test", "projector"], ""),
+    ("lucent-ao", &["--lib", "--test", "disc", "--test", "horizon"], ""),
+    ("lucent-eval", &["--lib", "--test", "metrics", "--test", "sweep"], ""),
+    ("lucent-file", &["--lib", "--test", "files"], ""),
+    ("lucent-scene", &["--lib", "--test", "snapshots", "--test", "tessellation", "--test", "thin_lens"], ""),
+    ("lucent-texture", &["--lib", "--test", "cube", "--test", "load", "--test", "mips", "--test", "procedural"], ""),
+    ("lucent-texture", &["--test", "sampler"], ""),
+    ("lucent-graph", &["--lib", "--test", "plan"], ""),
+    ("lucent-reference", &["--lib", "--test", "snapshots"], ""),
+    ("lucent-gpu", &["--lib", "--test", "shaders", "--test", "gpu_readback"], ""),
+    ("lucent-lecture", &["--lib", "--test", "quality"], ""),
+    ("lucent-demos", &["--lib", "--test", "cli", "--test", "multipass", "--test", "shaders"], ""),
+    ("lucent-demos", &["--test", "golden"], "golden_diffuse"),
+    ("lucent-example-oren-nayar", &["--test", "model"], "gpu_the_forward_renderer"),
+];
+
 const CATALOG: &str = include_str!("../../demos/catalog.tsv");
 
 const HELP: &str = "\
@@ -22,7 +52,8 @@ usage: cargo xtask <command>
                      ARGS go to the demo: --out FILE.png, --window, --size WxH, --frames N,
                      --backend vulkan|gl, --set knob=value, --knobs
   list               every demo with a one-line description
-  test               the whole test suite, on every GPU backend present (Vulkan, GL)
+  test [--quick]     the whole test suite, on every GPU backend present (Vulkan, GL); --quick:
+                     each crate's unit and snapshot tests and one GPU test per crate, one backend
   bless              re-render the golden reference images (look at each before committing)
   chart NAME... | all
                      run technique sweeps; writes target/charts/NAME.{svg,png,csv} and index.md
@@ -111,8 +142,13 @@ fn demo(args: &[String]) -> Result<ExitCode, String> {
     cmd.args(["run", "--quiet", "--package", "lucent-demos", "--bin", entry.name]);
     // A headless run builds without the window and its toolkit (winit,
     // egui): a first image does not wait for them to compile.
+    // Nor without quality=auto the ground truths it measures with (the
+    // tracer, FLIP): feature `truth`.
     if !wants_window(&args[1..]) {
         cmd.arg("--no-default-features");
+        if wants_quality(&args[1..]) {
+            cmd.args(["--features", "truth"]);
+        }
     }
     cmd.arg("--").args(&args[1..]);
     let status = cmd.status().map_err(|e| format!("cannot run cargo: {e}"))?;
@@ -137,6 +173,11 @@ fn wants_window(args: &[String]) -> bool {
     !headless && display
 }
 
+/// Whether `args` ask for automatic quality (`--set quality=auto:ERR`).
+fn wants_quality(args: &[String]) -> bool {
+    args.iter().any(|a| a.starts_with("quality=") || a.starts_with("--set=quality="))
+}
+
 fn names() -> String {
     catalog().iter().map(|e| e.name).collect::<Vec<_>>().join(", ")
 }
@@ -158,6 +199,9 @@ fn backend_present(backend: &str) -> bool {
 }
 
 fn test(extra: &[String]) -> Result<(), String> {
+    if extra.first().is_some_and(|a| a == "--quick") {
+        return quick(&extra[1..]);
+    }
     if std::env::var("LUCENT_SKIP_GPU").is_ok_and(|v| v == "1") {
         println!("xtask test: LUCENT_SKIP_GPU=1, GPU tests are compiled as ignored");
         let mut cmd = cargo();
@@ -189,6 +233,39 @@ fn test(extra: &[String]) -> Result<(), String> {
         status(cmd)?;
     }
     Ok(())
+}
+
+/// The quick suite ([`QUICK`]) on the first GPU backend present.
+fn quick(extra: &[String]) -> Result<(), String> {
+    let skip = std::env::var("LUCENT_SKIP_GPU").is_ok_and(|v| v == "1");
+    let backend =
+        if skip {
+            None
+        } else {
+            let found = ["vulkan", "gl"].into_iter().find(|b| backend_present(b));
+            Some(found.ok_or(
+                "no GPU adapter on Vulkan or GL (see `cargo xtask test`); LUCENT_SKIP_GPU=1 runs the CPU tests",
+            )?)
+        };
+    println!("xtask test --quick: unit, snapshot and one GPU test per crate, on {}", backend.unwrap_or("no GPU"));
+    let start = std::time::Instant::now();
+    let mut failed = Vec::new();
+    for (package, targets, filter) in QUICK {
+        let mut cmd = cargo();
+        cmd.args(["test", "--quiet", "--package", package]).args(*targets).args(extra);
+        if !filter.is_empty() {
+            cmd.args(["--", filter]);
+        }
+        if let Some(b) = backend {
+            cmd.env("WGPU_BACKEND", b);
+        }
+        if let Err(e) = status(cmd) {
+            failed.push(e);
+        }
+    }
+    let crates = QUICK.iter().map(|q| q.0).collect::<std::collections::BTreeSet<_>>().len();
+    println!("xtask test --quick: {} runs over {crates} crates in {:.0} s", QUICK.len(), start.elapsed().as_secs_f64());
+    if failed.is_empty() { Ok(()) } else { Err(failed.join("\n")) }
 }
 
 fn bless() -> Result<(), String> {
