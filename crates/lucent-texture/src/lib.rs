@@ -9,11 +9,12 @@
 //! are linear. Nothing here touches a device, and bad input is a
 //! [`TextureError`] naming the input and the problem, never a panic.
 //!
-//! From another project:
+//! From another project, on a clone of lucent (the README's "Using one crate
+//! from another project"; `tests/consumer` builds this way in CI):
 //!
 //! ```toml
 //! [dependencies]
-//! lucent-texture = { git = "https://github.com/lucent-rs/lucent" }
+//! lucent-texture = { path = "path/to/lucent/crates/lucent-texture" }
 //! ```
 //!
 //! ```
