@@ -342,14 +342,24 @@ impl Screen {
         if let Some(d) = std::env::var_os("DISPLAY") {
             return Ok(Self { name: d.to_string_lossy().into_owned(), server: None });
         }
-        let name = ":77".to_string();
-        let server = Command::new("Xvfb")
-            .args([&name, "-screen", "0", "1280x1024x24", "-nolisten", "tcp"])
-            .stdout(std::process::Stdio::null())
+        // Xvfb picks a free number and says which once it takes connections
+        // (`-displayfd`); with its abstract socket as well as the file, no
+        // two servers ever share one.
+        let mut server = Command::new("Xvfb")
+            .args(["-displayfd", "1", "-screen", "0", "1280x1024x24", "-nolisten", "tcp"])
+            .stdout(std::process::Stdio::piped())
             .stderr(std::process::Stdio::null())
             .spawn()
             .map_err(|e| format!("no DISPLAY and cannot start Xvfb ({e}); apt-get install xvfb"))?;
-        std::thread::sleep(std::time::Duration::from_secs(1));
+        let mut said = String::new();
+        if let Some(out) = server.stdout.take() {
+            let _ = std::io::BufRead::read_line(&mut std::io::BufReader::new(out), &mut said);
+        }
+        let Ok(number) = said.trim().parse::<u32>() else {
+            let _ = server.kill();
+            return Err(format!("Xvfb did not say which display it took (it said {said:?})"));
+        };
+        let name = format!(":{number}");
         Ok(Self { name, server: Some(server) })
     }
 }
