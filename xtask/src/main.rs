@@ -34,12 +34,13 @@ const QUICK: &[(&str, &[&str], &str)] = &[
     ("lucent-scene", &["--lib", "--test", "snapshots", "--test", "tessellation", "--test", "thin_lens"], ""),
     ("lucent-texture", &["--lib", "--test", "cube", "--test", "load", "--test", "mips", "--test", "procedural"], ""),
     ("lucent-texture", &["--test", "sampler"], ""),
-    ("lucent-graph", &["--lib", "--test", "plan"], ""),
+    ("lucent-graph", &["--lib", "--test", "plan", "--test", "execute"], ""),
     ("lucent-reference", &["--lib", "--test", "snapshots"], ""),
     ("lucent-gpu", &["--lib", "--test", "shaders", "--test", "gpu_readback"], ""),
     ("lucent-lecture", &["--lib", "--test", "quality"], ""),
     ("lucent-demos", &["--lib", "--test", "cli", "--test", "multipass", "--test", "shaders"], ""),
     ("lucent-demos", &["--test", "golden"], "golden_diffuse"),
+    ("lucent-charts", &["--lib", "--test", "charts"], ""),
     ("lucent-example-oren-nayar", &["--test", "model"], "gpu_the_forward_renderer"),
 ];
 
@@ -142,8 +143,8 @@ fn demo(args: &[String]) -> Result<ExitCode, String> {
     cmd.args(["run", "--quiet", "--package", "lucent-demos", "--bin", entry.name]);
     // A headless run builds without the window and its toolkit (winit,
     // egui): a first image does not wait for them to compile.
-    // Nor without quality=auto the ground truths it measures with (the
-    // tracer, FLIP): feature `truth`.
+    // Nor with the ground truths (feature `truth`: the tracer, FLIP)
+    // unless quality=auto measures with them.
     if !wants_window(&args[1..]) {
         cmd.arg("--no-default-features");
         if wants_quality(&args[1..]) {
