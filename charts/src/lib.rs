@@ -293,13 +293,19 @@ pub fn run(names: &[String], out: &Path) -> Result<Vec<String>, String> {
         .map_err(|e| format!("sweep {}: {e}", def.name))?;
         written.push(output.write(def.name, out)?);
     }
+    let index = write_index(out)?;
+    let on = ctx.map(|c| format!(" on {}", c.describe())).unwrap_or_default();
+    written.push(format!("wrote {}{on}", index.display()));
+    Ok(written)
+}
+
+/// Writes `out/index.md` (and `out` if it is not there), whole or not at all.
+fn write_index(out: &Path) -> Result<PathBuf, String> {
     std::fs::create_dir_all(out).map_err(|e| format!("cannot create {}: {e}", out.display()))?;
     let index = out.join("index.md");
     lucent_file::write_atomically(&index, |w| std::io::Write::write_all(w, index_md(out).as_bytes()))
         .map_err(|e| e.to_string())?;
-    let on = ctx.map(|c| format!(" on {}", c.describe())).unwrap_or_default();
-    written.push(format!("wrote {}{on}", index.display()));
-    Ok(written)
+    Ok(index)
 }
 
 /// `index.md`: every chart present in `out`, so that charts from earlier
@@ -321,4 +327,21 @@ fn index_md(out: &Path) -> String {
         }
     }
     s
+}
+
+#[cfg(test)]
+mod tests {
+    /// The charts' index under a full device, a file-size limit and a kill
+    /// part-way (the charts themselves are lucent-eval's, tested there).
+    #[test]
+    fn the_index_is_never_lost() {
+        lucent_file::faults::assert_writer_keeps_files("tests::the_index_is_never_lost", "index.md", |index, v| {
+            // Version 1 lists one chart more: its SVG is there.
+            let dir = index.parent().unwrap();
+            let svg = dir.join(format!("{}.svg", super::SWEEPS[0].name));
+            if v == 1 { std::fs::write(&svg, "<svg/>") } else { std::fs::remove_file(&svg).or(Ok(())) }
+                .map_err(|e| e.to_string())?;
+            super::write_index(dir)
+        });
+    }
 }

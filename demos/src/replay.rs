@@ -182,6 +182,32 @@ mod tests {
         assert_eq!(Replay::parse(&r.to_text(), Path::new("x.png")).unwrap(), r);
     }
 
+    /// The writer of every demo image (`--out` and the window's F12) under
+    /// a full device, a file-size limit and a kill part-way.
+    #[test]
+    fn a_demo_image_is_never_lost() {
+        lucent_file::faults::assert_writer_keeps_files(
+            "replay::tests::a_demo_image_is_never_lost",
+            "shot.png",
+            |path, v| {
+                let replay = Replay {
+                    demo: "diffuse".into(),
+                    sets: vec![],
+                    orbit: Orbit::default(),
+                    size: (64, 64),
+                    frame: 1 + v as u32,
+                    adapter: "none".into(),
+                };
+                // Noise-like pixels: the PNG stays large, and the limit cuts its image data.
+                let image = RgbaImage::from_fn(64, 64, |x, y| {
+                    let h = lucent_file::faults::noise(x + 64 * y);
+                    image::Rgba([(h >> 8) as u8, (h >> 16) as u8, (h >> 24) as u8, 255])
+                });
+                replay.write_png(path, &image)
+            },
+        );
+    }
+
     #[test]
     fn a_broken_replay_names_the_file_and_what_is_wrong() {
         let p = Path::new("shot.png");

@@ -303,9 +303,7 @@ pub fn run(root: &Path, args: &[String], demos: Vec<String>, cargo: Command) -> 
             println!("{:<18} {:>4}  {}", c.demo, c.size, show(&r));
         }
     }
-    let csv_path = out_dir.join("frames.csv");
-    lucent_file::write_atomically(&csv_path, |w| std::io::Write::write_all(w, csv.as_bytes()))
-        .map_err(|e| e.to_string())?;
+    let csv_path = write_rounds(&out_dir, &csv)?;
     println!("xtask bench: every round in {}", csv_path.display());
     Ok(())
 }
@@ -448,9 +446,32 @@ fn overlay(root: &Path, args: &[String], demos: Vec<String>, cargo: Command) -> 
     Ok(())
 }
 
+/// Writes `out_dir/frames.csv`, whole or not at all.
+fn write_rounds(out_dir: &Path, csv: &str) -> Result<PathBuf, String> {
+    let path = out_dir.join("frames.csv");
+    lucent_file::write_atomically(&path, |w| std::io::Write::write_all(w, csv.as_bytes()))
+        .map_err(|e| e.to_string())?;
+    Ok(path)
+}
+
 #[cfg(test)]
 mod tests {
-    use super::{median_interval, parse_run};
+    use super::{median_interval, parse_run, write_rounds};
+
+    /// The rounds' CSV under a full device, a file-size limit and a kill
+    /// part-way: the old file whole, every failure said naming it.
+    #[test]
+    fn the_rounds_are_never_lost() {
+        lucent_file::faults::assert_writer_keeps_files(
+            "bench::tests::the_rounds_are_never_lost",
+            "frames.csv",
+            |path, v| {
+                let rows: String =
+                    (0..50 + 50 * v as usize).map(|r| format!("shiny,64,gl,current,{r},1.0,,\n")).collect();
+                write_rounds(path.parent().unwrap(), &format!("demo,size,backend,build,round,frame_ms\n{rows}"))
+            },
+        );
+    }
 
     #[test]
     fn a_report_gives_the_frame_and_the_sum_of_its_passes() {

@@ -187,7 +187,11 @@ fn copy_dir_files(from: &Path, to: &Path, keep: impl Fn(&Path) -> bool) -> Resul
         let path = entry.map_err(|e| format!("cannot read {}: {e}", from.display()))?.path();
         if path.is_file() && keep(&path) {
             let name = path.file_name().expect("a file has a name").to_string_lossy().to_string();
-            std::fs::copy(&path, to.join(&name)).map_err(|e| format!("cannot copy {}: {e}", path.display()))?;
+            // Through lucent-file as every file lucent writes: a copy cut
+            // short (a full disk) is an error and leaves the old copy.
+            let bytes = std::fs::read(&path).map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+            lucent_file::write_atomically(&to.join(&name), |w| std::io::Write::write_all(w, &bytes))
+                .map_err(|e| e.to_string())?;
             names.push(name);
         }
     }
@@ -444,6 +448,31 @@ mod tests {
         let (loaded, all) = images_loaded(&chromium(&["--dump-dom"], &page));
         assert_eq!((loaded, all), (all - 1, charts.len() + goldens));
         std::fs::remove_dir_all(&out).unwrap();
+    }
+
+    /// The report's page and its copies under a full device, a file-size
+    /// limit and a kill part-way: the old page whole, every failure said.
+    #[test]
+    fn the_report_is_never_lost() {
+        let root = root();
+        let bench = scratch("fault-bench");
+        std::fs::create_dir_all(&bench).unwrap();
+        let csv = bench.join("frames.csv");
+        std::fs::write(
+            &csv,
+            "demo,size,backend,build,round,frame_ms,frame_over_passes,frame_over_bare\nshiny,64,gl,current,0,1.0,,\n",
+        )
+        .unwrap();
+        lucent_file::faults::assert_writer_keeps_files(
+            "report::tests::the_report_is_never_lost",
+            "index.html",
+            |page, v| {
+                // Version 1 with the bench table, version 0 without.
+                let bench_csv = if v == 1 { csv.clone() } else { bench.join("none.csv") };
+                write(&root.join("docs/charts"), &root.join("demos/tests/golden"), &bench_csv, page.parent().unwrap())
+            },
+        );
+        std::fs::remove_dir_all(&bench).unwrap();
     }
 
     #[test]

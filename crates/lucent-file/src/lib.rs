@@ -19,6 +19,7 @@
 //! ```
 
 mod error;
+pub mod faults;
 mod read;
 mod scratch;
 mod streams;

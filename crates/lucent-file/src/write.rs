@@ -68,6 +68,9 @@ fn resolve(path: &Path) -> std::io::Result<PathBuf> {
     Err(std::io::Error::other("too many levels of symbolic links"))
 }
 
+/// How a temporary file's name ends, so that a stray one is recognised.
+pub(crate) const TEMPORARY: &str = ".lucent-tmp";
+
 /// `.NAME.PID.K.lucent-tmp` in the target's folder: the same file system,
 /// so the rename is atomic; hidden, and named so a stray one is recognised.
 fn temporary_beside(target: &Path) -> PathBuf {
@@ -84,5 +87,5 @@ fn temporary_beside(target: &Path) -> PathBuf {
     }
     name.truncate(end);
     let k = NEXT.fetch_add(1, Ordering::Relaxed);
-    folder.join(format!(".{name}.{}.{k}.lucent-tmp", std::process::id()))
+    folder.join(format!(".{name}.{}.{k}{TEMPORARY}", std::process::id()))
 }

@@ -218,3 +218,46 @@ fn a_name_at_the_length_limit_is_written() {
     write_atomically(&dir.join(&name), |w| w.write_all(b"x")).unwrap();
     assert_eq!(std::fs::read(dir.join(&name)).unwrap(), b"x");
 }
+
+/// Version `v` of a 20 KB file: different bytes for each version.
+fn version(v: u8) -> Vec<u8> {
+    (0..20_000u32).map(|i| (i % 251) as u8 ^ (v * 0x5a)).collect()
+}
+
+/// The fault check on lucent-file's own writer.
+#[test]
+fn the_writer_keeps_files_under_every_fault() {
+    lucent_file::faults::assert_writer_keeps_files("the_writer_keeps_files_under_every_fault", "x.bin", |path, v| {
+        write_atomically(path, |w| w.write_all(&version(v)))
+    });
+}
+
+/// The check itself, on a writer that writes in place: the limit leaves
+/// half a file, which it must catch.
+#[test]
+#[should_panic(expected = "the old file changed")]
+fn the_fault_check_catches_a_writer_that_writes_in_place() {
+    lucent_file::faults::assert_writer_keeps_files(
+        "the_fault_check_catches_a_writer_that_writes_in_place",
+        "x.bin",
+        |path, v| std::fs::write(path, version(v)).map_err(|e| format!("{}: {e}", path.display())),
+    );
+}
+
+/// The check on a writer that is atomic except while it is killed: a kill
+/// part-way leaves half a file, which it must catch.
+#[test]
+#[should_panic(expected = "neither version whole")]
+fn the_fault_check_catches_a_writer_killed_part_way() {
+    lucent_file::faults::assert_writer_keeps_files(
+        "the_fault_check_catches_a_writer_killed_part_way",
+        "x.bin",
+        |path, v| {
+            if std::env::var("LUCENT_FAULT_ROLE").as_deref() == Ok("loop") {
+                std::fs::write(path, version(v)).map_err(|e| format!("{}: {e}", path.display()))
+            } else {
+                write_atomically(path, |w| w.write_all(&version(v))).map_err(|e| e.to_string())
+            }
+        },
+    );
+}

@@ -15,7 +15,7 @@
 use crate::{Demo, DemoError, Knobs, render_image};
 use lucent_gpu::GpuContext;
 use std::fmt::Write as _;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 /// What a demo lets `quality=auto` choose among.
 #[derive(Clone, Debug, PartialEq)]
@@ -213,6 +213,14 @@ fn write_cache(rows: &[Measured]) -> String {
     s
 }
 
+/// Writes the cache file (and its folder), whole or not at all.
+fn store_cache(cache: &Path, rows: &[Measured]) -> Result<(), String> {
+    let folder = cache.parent().unwrap_or(cache);
+    std::fs::create_dir_all(folder).map_err(|e| format!("cannot create {}: {e}", folder.display()))?;
+    lucent_file::write_atomically(cache, |w| std::io::Write::write_all(w, write_cache(rows).as_bytes()))
+        .map_err(|e| e.to_string())
+}
+
 /// The knobs of `base` with `sets` applied over them.
 fn with_sets(base: &Knobs, sets: &[String]) -> Result<Knobs, DemoError> {
     let mut k = base.clone();
@@ -330,15 +338,7 @@ pub fn choose<D: Demo>(ctx: &GpuContext, base: &Knobs, budget: f64, size: (u32, 
             let rows = measure::<D>(ctx, base, (&quality, &space), size)?;
             // A cache that cannot be written costs the next run a sweep, not
             // this one its result; the report says which it was.
-            let folder = cache.parent().unwrap_or(&cache);
-            let written = std::fs::create_dir_all(folder)
-                .map_err(|e| format!("cannot create {}: {e}", folder.display()))
-                .and_then(|()| {
-                    lucent_file::write_atomically(&cache, |w| {
-                        std::io::Write::write_all(w, write_cache(&rows).as_bytes())
-                    })
-                    .map_err(|e| e.to_string())
-                });
+            let written = store_cache(&cache, &rows);
             (rows, false, written.err())
         }
     };
@@ -360,4 +360,31 @@ pub fn choose<D: Demo>(ctx: &GpuContext, base: &Knobs, budget: f64, size: (u32, 
         cache,
         not_cached,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{Measured, store_cache};
+
+    /// The quality cache under a full device, a file-size limit and a kill
+    /// part-way: the old cache whole, every failure said naming the file.
+    #[test]
+    fn a_quality_cache_is_never_lost() {
+        lucent_file::faults::assert_writer_keeps_files(
+            "auto::tests::a_quality_cache_is_never_lost",
+            "sweep.tsv",
+            |path, v| {
+                let rows: Vec<Measured> = (0..200 + 100 * v as usize)
+                    .map(|k| Measured {
+                        sets: vec![format!("samples={k}")],
+                        ms: k as f64,
+                        lo: 0.9,
+                        hi: 1.1,
+                        error: 0.01,
+                    })
+                    .collect();
+                store_cache(path, &rows)
+            },
+        );
+    }
 }

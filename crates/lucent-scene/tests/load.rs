@@ -360,3 +360,19 @@ fn files_over_their_limits_fail_before_allocating() {
     );
     over(e.unwrap_err(), "bytes", "file_bytes");
 }
+
+/// Exported meshes under a full device, a file-size limit and a kill
+/// part-way: the old file whole, every failure an error naming the file.
+#[test]
+fn an_exported_obj_is_never_lost() {
+    lucent_file::faults::assert_writer_keeps_files("an_exported_obj_is_never_lost", "model.obj", |path, v| {
+        save_obj(&Mesh::sphere(1.0, 16 + 8 * v as u32, 12), path)
+    });
+}
+
+#[test]
+fn an_exported_gltf_is_never_lost() {
+    lucent_file::faults::assert_writer_keeps_files("an_exported_gltf_is_never_lost", "model.gltf", |path, v| {
+        save_gltf(&Mesh::sphere(1.0, 16 + 8 * v as u32, 12), path)
+    });
+}
