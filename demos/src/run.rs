@@ -139,20 +139,7 @@ pub fn adapter_request(opts: &Options) -> Result<lucent_gpu::AdapterRequest, Dem
 /// `--out`: renders headless, writes the PNG and returns what to print.
 pub fn run_headless<D: Demo>(opts: &Options, knobs: Knobs) -> Result<String, DemoError> {
     let out = opts.check_output(D::NAME)?;
-    // Read before a device is opened, checked by naga once it is: a broken
-    // file is an error with its line and column, exit status 2.
-    let shader = match &opts.shader {
-        Some(path) => Some((
-            path,
-            crate::output::read_wgsl(path).map_err(|reason| DemoError::Usage(format!("--shader: {reason}")))?,
-        )),
-        None => None,
-    };
-    let mut ctx = GpuContext::headless(&adapter_request(opts)?)?;
-    if let Some((path, text)) = shader {
-        ctx = ctx.live_shaders();
-        ctx.live().expect("made live").replace_functions(&path.display().to_string(), &text)?;
-    }
+    let ctx = headless_context(opts)?;
     #[cfg(feature = "truth")]
     let (knobs, chose) = choose_quality::<D>(opts, &ctx, knobs)?;
     #[cfg(not(feature = "truth"))]
@@ -179,6 +166,27 @@ pub fn run_headless<D: Demo>(opts: &Options, knobs: Knobs) -> Result<String, Dem
         report += &twin.report(u64::from(opts.size.0) * u64::from(opts.size.1));
     }
     Ok(report)
+}
+
+/// A headless context for `opts`: its backend, and `--shader`'s functions
+/// in place of the lighting models' (the window's quality sweep measures
+/// on one of these too). The file is read before a device is opened and
+/// checked by naga once it is: a broken file is an error with its line and
+/// column, exit status 2.
+pub(crate) fn headless_context(opts: &Options) -> Result<GpuContext, DemoError> {
+    let shader = match &opts.shader {
+        Some(path) => Some((
+            path,
+            crate::output::read_wgsl(path).map_err(|reason| DemoError::Usage(format!("--shader: {reason}")))?,
+        )),
+        None => None,
+    };
+    let mut ctx = GpuContext::headless(&adapter_request(opts)?)?;
+    if let Some((path, text)) = shader {
+        ctx = ctx.live_shaders();
+        ctx.live().expect("made live").replace_functions(&path.display().to_string(), &text)?;
+    }
+    Ok(ctx)
 }
 
 /// Prints what the window (or a headless run inside it) reports as it goes;

@@ -350,18 +350,53 @@ fn the_live_error_traces_the_view_and_follows_it() {
     assert!(soft_mean < 0.2, "PCSS against the traced disc light: FLIP mean {soft_mean}");
 }
 
-/// The A key picks what headless `--set quality=auto:ERR` picks (the same
-/// sweep, read from the cache the headless run wrote), and gives the
-/// user's knobs back when pressed again.
+/// The A key measures the quality sweep on a worker while the window goes
+/// on drawing, its overlay saying which step it is on, how many are left
+/// and the time left; it picks what headless `--set quality=auto:ERR` picks
+/// from the same sweep (read from the cache the window wrote), and gives
+/// the user's knobs back when pressed again.
 #[test]
 #[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
-fn the_a_key_picks_what_headless_automatic_quality_picks() {
+fn the_a_key_measures_on_a_worker_and_picks_what_headless_automatic_quality_picks() {
     let _one = ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
     let cache = out_dir().join("auto-quality-cache");
     let _ = std::fs::remove_dir_all(&cache);
     let budget = "quality=auto:0.005";
+    let sorted = |sets: &[String]| {
+        let mut v = sets.to_vec();
+        v.sort();
+        v
+    };
+    let step = |s: &harness::Status| {
+        s.messages.iter().find(|m| m.contains("the quality sweep: ") && m.contains(" left")).cloned()
+    };
+    // Started with automatic quality on and nothing cached: it measures.
+    let mut w = DemoWindow::open_with(
+        HWSHADOWMAP,
+        &["--size", "128x128", "--set", budget, "--set", "filter=pcf5"],
+        &[("LUCENT_CACHE_DIR", &cache)],
+    );
+    // Watched without waiting for the window to settle: it draws whenever
+    // the sweep's line changes.
+    let mut seen: Vec<(u64, String)> = Vec::new();
+    let start = std::time::Instant::now();
+    while w.status().sets == ["filter=pcf5"] {
+        let s = w.status();
+        if let Some(m) = step(&s).filter(|m| seen.last().is_none_or(|(_, last)| last != m)) {
+            seen.push((s.frames, m));
+        }
+        assert!(start.elapsed() < std::time::Duration::from_secs(600), "no choice after 10 minutes: {seen:?}");
+        std::thread::sleep(std::time::Duration::from_millis(50));
+    }
+    let ends = || format!("{} lines, first {:?}, last {:?}", seen.len(), seen.first(), seen.last());
+    let timing = seen.iter().filter(|(_, m)| m.contains(" (timing round ")).count();
+    assert!(timing >= 3, "the timing steps shown as they went: {}", ends());
+    assert!(seen.windows(2).all(|p| p[1].0 > p[0].0), "each new line drawn in a frame of its own: {}", ends());
+    let done = w.settle();
+    assert!(done.messages.iter().any(|m| m.starts_with("automatic quality: chose ")), "{done:?}");
+
     let headless = std::process::Command::new(HWSHADOWMAP)
-        .args(["--set", budget, "--size", "128x128", "--out"])
+        .args(["--set", budget, "--set", "filter=pcf5", "--size", "128x128", "--out"])
         .arg(out_dir().join("auto.png"))
         .env("LUCENT_CACHE_DIR", &cache)
         .env_remove("DISPLAY")
@@ -369,25 +404,15 @@ fn the_a_key_picks_what_headless_automatic_quality_picks() {
         .unwrap();
     assert!(headless.status.success(), "{}", String::from_utf8_lossy(&headless.stderr));
     let stdout = String::from_utf8_lossy(&headless.stdout);
+    assert!(stdout.contains("was read from"), "headless reads the sweep the window measured: {stdout}");
     let line = stdout.lines().find(|l| l.contains(": chose ")).unwrap_or_else(|| panic!("no choice in {stdout}"));
-    let mut chosen: Vec<String> =
+    let chosen: Vec<String> =
         line.split(": chose ").nth(1).unwrap().split(':').next().unwrap().split(' ').map(String::from).collect();
-    chosen.sort();
+    assert_eq!(sorted(&done.sets), sorted(&chosen), "the window took the headless choice");
 
-    let mut w = DemoWindow::open_with(
-        HWSHADOWMAP,
-        &["--size", "128x128", "--set", budget, "--set", "filter=pcf5"],
-        &[("LUCENT_CACHE_DIR", &cache)],
-    );
-    let sorted = |s: &harness::Status| {
-        let mut v = s.sets.clone();
-        v.sort();
-        v
-    };
-    // Started with automatic quality on: the choice over the user's filter.
-    assert_eq!(sorted(&w.status()), chosen, "the window starts with the headless choice");
     let off = w.key("a");
     assert_eq!(off.sets, ["filter=pcf5"], "A gives the user's knobs back");
-    let on = w.key("a");
-    assert_eq!(sorted(&on), chosen, "and A again takes the same choice");
+    w.key("a");
+    let on = w.wait_for("the cached choice", |s| s.sets != ["filter=pcf5"]);
+    assert_eq!(sorted(&on.sets), sorted(&chosen), "and A again takes the same choice");
 }

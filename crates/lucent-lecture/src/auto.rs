@@ -12,7 +12,7 @@
 //! among the settings that tie for cheapest the one with less error is
 //! taken.
 
-use crate::{Demo, DemoError, Knobs, render_image};
+use crate::{Demo, DemoError, Knobs, ProgressLine, render_image};
 use lucent_gpu::GpuContext;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
@@ -245,11 +245,14 @@ fn measure<D: Demo>(
     base: &Knobs,
     (quality, space): (&Quality, &QualitySpace),
     size: (u32, u32),
+    shown: Option<&ProgressLine>,
 ) -> Result<Vec<Measured>, DemoError> {
     let knobs: Vec<Knobs> = space.candidates.iter().map(|c| with_sets(base, c)).collect::<Result<_, _>>()?;
     // One to five minutes on a software rasteriser: say where it is.
     let mut progress =
-        crate::Progress::new(format!("{}: the quality sweep", D::NAME), 1 + (ROUNDS * knobs.len()) as u64);
+        crate::Progress::new(format!("{}: the quality sweep", D::NAME), 1 + (ROUNDS * knobs.len()) as u64)
+            .shown_in(shown);
+    progress.doing(&format!("the error of {} settings against the ground truth", knobs.len()));
     let errors = (quality.errors)(ctx, base, &knobs)?;
     progress.step(&format!("the error of {} settings", knobs.len()));
     if errors.len() != knobs.len() || errors.iter().any(|e| !e.is_finite()) {
@@ -302,6 +305,18 @@ pub fn pick(rows: &[Measured], budget: f64) -> Option<(usize, Option<usize>)> {
 /// the scene of `base`, at image `size`, measuring the sweep or reading it
 /// from the cache.
 pub fn choose<D: Demo>(ctx: &GpuContext, base: &Knobs, budget: f64, size: (u32, u32)) -> Result<Choice, DemoError> {
+    choose_shown::<D>(ctx, base, budget, size, None)
+}
+
+/// [`choose`], keeping `shown` at the sweep's latest step for another
+/// thread to show (the window's overlay, while its worker measures).
+pub fn choose_shown<D: Demo>(
+    ctx: &GpuContext,
+    base: &Knobs,
+    budget: f64,
+    size: (u32, u32),
+    shown: Option<&ProgressLine>,
+) -> Result<Choice, DemoError> {
     let quality = D::QUALITY.ok_or_else(|| {
         DemoError::Usage(format!(
             "demo {} has no automatic quality; set its knobs yourself (see --knobs), or drop quality=auto",
@@ -335,7 +350,7 @@ pub fn choose<D: Demo>(ctx: &GpuContext, base: &Knobs, budget: f64, size: (u32, 
     let (rows, cached, not_cached) = match read.flatten() {
         Some(rows) => (rows, true, None),
         None => {
-            let rows = measure::<D>(ctx, base, (&quality, &space), size)?;
+            let rows = measure::<D>(ctx, base, (&quality, &space), size, shown)?;
             // A cache that cannot be written costs the next run a sweep, not
             // this one its result; the report says which it was.
             let written = store_cache(&cache, &rows);

@@ -70,7 +70,7 @@ pub use ao_truth::{
     traced_ao,
 };
 #[cfg(feature = "truth")]
-pub use auto::{Choice, Measured, Quality, QualitySpace, cache_dir, choose, frame_ms, pick};
+pub use auto::{Choice, Measured, Quality, QualitySpace, cache_dir, choose, choose_shown, frame_ms, pick};
 pub use depthoffield::DepthOfFieldDemo;
 pub use diffuse::{Diffuse, DiffuseRecipe};
 pub use dispersion::GlslDispersion;
@@ -106,7 +106,7 @@ pub use lucent_scene::Orbit;
 pub use material::{ChartEntry, MaterialChart};
 pub use normal_map::NormalMap;
 pub use pbuffer::PbufferToTexture;
-pub use progress::Progress;
+pub use progress::{Progress, ProgressLine};
 pub use projector::ProjectorDemo;
 pub use reflection::Reflection;
 pub use reflection_room::{MIRROR_RADIUS, ROOM, WALL_COLORS};

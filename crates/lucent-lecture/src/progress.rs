@@ -4,6 +4,7 @@
 
 use indicatif::{ProgressBar, ProgressStyle};
 use std::io::IsTerminal;
+use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
 /// Work shorter than this says nothing.
@@ -20,19 +21,63 @@ pub struct Progress {
     last_line: Option<Instant>,
     bar: Option<ProgressBar>,
     terminal: bool,
+    shown: Option<ProgressLine>,
+}
+
+/// The latest line of a piece of work, for another thread to show: the
+/// window's overlay shows the quality sweep its worker measures.
+#[derive(Clone, Debug, Default)]
+pub struct ProgressLine(Arc<Mutex<Option<String>>>);
+
+impl ProgressLine {
+    /// "WHAT: 12 of 40 (STEP), about 1 min 5 s left", once a step is done.
+    pub fn latest(&self) -> Option<String> {
+        self.0.lock().unwrap_or_else(|e| e.into_inner()).clone()
+    }
+
+    fn set(&self, line: String) {
+        *self.0.lock().unwrap_or_else(|e| e.into_inner()) = Some(line);
+    }
 }
 
 impl Progress {
     /// Starts counting `total` steps of `what` ("diffuse: the quality sweep").
     pub fn new(what: impl Into<String>, total: u64) -> Self {
         let terminal = std::io::stderr().is_terminal();
-        Self { what: what.into(), total, done: 0, start: Instant::now(), last_line: None, bar: None, terminal }
+        Self {
+            what: what.into(),
+            total,
+            done: 0,
+            start: Instant::now(),
+            last_line: None,
+            bar: None,
+            terminal,
+            shown: None,
+        }
+    }
+
+    /// Also keeps `line` at the latest step, every step (a window shows it).
+    pub fn shown_in(mut self, line: Option<&ProgressLine>) -> Self {
+        self.shown = line.cloned();
+        self
+    }
+
+    /// Says which step has begun, for a step long enough to want saying
+    /// before it ends (the errors of a sweep against its ground truth):
+    /// in the shown line only; the bar and the plain lines count steps done.
+    pub fn doing(&self, step: &str) {
+        if let Some(shown) = &self.shown {
+            shown.set(format!("{}: {} of {} done, now {step}", self.what, self.done, self.total));
+        }
     }
 
     /// One more step done, `step` saying which ("setting 3 of 12, round 2").
     pub fn step(&mut self, step: &str) {
         self.done = (self.done + 1).min(self.total);
         let elapsed = self.start.elapsed();
+        if let Some(shown) = &self.shown {
+            shown.set(self.line(step, elapsed));
+        }
         if elapsed < QUIET_FOR || self.done == self.total {
             return;
         }

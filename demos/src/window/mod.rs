@@ -49,6 +49,8 @@ struct App<D: Demo> {
     /// The knobs as they were before automatic quality was switched on
     /// (the A key), to go back to when it is switched off.
     manual: Option<Knobs>,
+    /// The quality sweep being measured for the A key, on a worker.
+    sweep: Option<Sweep>,
     overlay: Overlay,
     /// What went wrong and can be fixed without closing the window.
     messages: Vec<String>,
@@ -76,6 +78,26 @@ struct App<D: Demo> {
     /// once it has stood still a moment, not for every step of a drag.
     view_changed: Instant,
 }
+
+/// The A key's quality sweep, measured on a worker thread with a headless
+/// context of its own (the same adapter, and so the same cache key as a
+/// headless `quality=auto` run), so that the window keeps answering for the
+/// minutes it takes, and shows where it is in the overlay. While it runs
+/// the window draws a frame only when the sweep's line changes (about one
+/// per candidate frame cost measured), so the timings see little of it;
+/// on GL the worker's context is its own, so neither waits on the other's
+/// context lock.
+struct Sweep {
+    worker: std::thread::JoinHandle<Result<crate::Choice, DemoError>>,
+    line: crate::ProgressLine,
+    shown: Option<String>,
+    started: Instant,
+    budget: f64,
+    error_name: &'static str,
+}
+
+/// How often the window looks at a running sweep.
+const SWEEP_POLL: Duration = Duration::from_millis(200);
 
 /// How long a view stands still before its ground truth is traced.
 const TRUTH_SETTLE: Duration = Duration::from_millis(400);
@@ -491,15 +513,69 @@ impl<D: Demo> App<D> {
             crate::run::say(&format!("{}: automatic quality: {why}\n", D::NAME));
             return Ok(());
         };
+        if self.sweep.is_some() {
+            self.messages = vec!["automatic quality: the sweep is still being measured".into()];
+            return Ok(());
+        }
         let Some(r) = self.running.as_ref() else { return Ok(()) };
-        crate::run::say(&format!("{}: measuring the quality sweep on this scene (cached for next time)...\n", D::NAME));
-        let choice = crate::choose::<D>(&r.ctx, &self.knobs, budget, r.size())?;
-        crate::run::say(&choice.describe(D::NAME, budget, space.error));
+        let said = "automatic quality: measuring the quality sweep on this scene (cached for next time)";
+        crate::run::say(&format!("{}: {said}...\n", D::NAME));
+        self.messages = vec![format!("{said}...")];
+        let line = crate::ProgressLine::default();
+        let (opts, knobs, size, shown) = (self.opts.clone(), self.knobs.clone(), r.size(), line.clone());
+        let worker = std::thread::Builder::new()
+            .name("quality sweep".into())
+            .spawn(move || {
+                let ctx = crate::run::headless_context(&opts)?;
+                crate::choose_shown::<D>(&ctx, &knobs, budget, size, Some(&shown))
+            })
+            .map_err(|e| DemoError::Usage(format!("automatic quality: cannot start its worker thread: {e}")))?;
+        self.sweep =
+            Some(Sweep { worker, line, shown: None, started: Instant::now(), budget, error_name: space.error });
+        Ok(())
+    }
+
+    /// Shows where the sweep is, and takes its choice when it is done.
+    fn poll_sweep(&mut self) -> Result<(), DemoError> {
+        let Some(sweep) = self.sweep.as_mut() else { return Ok(()) };
+        if !sweep.worker.is_finished() {
+            // The line, and the seconds so far once a second: a step (the
+            // errors against the ground truth) can take minutes.
+            let so_far = sweep.started.elapsed().as_secs();
+            let latest = sweep.line.latest().map(|l| format!("{l} ({so_far} s so far)"));
+            if latest.is_some() && latest != sweep.shown {
+                sweep.shown = latest.clone();
+                self.messages = latest.into_iter().collect();
+                self.ui_due = true;
+                self.request_redraw();
+            }
+            return Ok(());
+        }
+        let sweep = self.sweep.take().expect("looked at above");
+        let choice = sweep
+            .worker
+            .join()
+            .map_err(|_| DemoError::Usage("automatic quality: the sweep's worker panicked".into()))?;
+        self.ui_due = true;
+        self.request_redraw();
+        let choice = match choice {
+            Ok(choice) => choice,
+            // A budget no setting meets, a device that would not open: said
+            // in the overlay, and the knobs stay the user's.
+            Err(e) => {
+                self.messages = vec![format!("automatic quality: {e}")];
+                crate::run::say(&format!("{}: automatic quality: {e}\n", D::NAME));
+                return Ok(());
+            }
+        };
+        let described = choice.describe(D::NAME, sweep.budget, sweep.error_name);
+        crate::run::say(&described);
+        self.messages = vec![format!("automatic quality: chose {}", choice.chosen.sets.join(" "))];
         self.manual = Some(self.knobs.clone());
         for s in &choice.chosen.sets {
             self.knobs.set(s)?;
         }
-        Ok(())
+        self.knobs_changed()
     }
 
     fn handle(&mut self, event_loop: &ActiveEventLoop, event: WindowEvent) -> Result<(), DemoError> {
@@ -678,6 +754,11 @@ impl<D: Demo> ApplicationHandler for App<D> {
             self.ui_due = true;
             self.request_redraw();
         }
+        if let Err(e) = self.poll_sweep() {
+            self.error = Some(e);
+            event_loop.exit();
+            return;
+        }
         if Instant::now() >= self.watch.next
             && let Err(e) = self.shaders_changed()
         {
@@ -691,7 +772,10 @@ impl<D: Demo> ApplicationHandler for App<D> {
             self.request_redraw();
         }
         // Wake for egui's next repaint or the next look at the watched files.
-        let wake = self.repaint_at.map_or(self.watch.next, |at| at.min(self.watch.next));
+        let mut wake = self.repaint_at.map_or(self.watch.next, |at| at.min(self.watch.next));
+        if self.sweep.is_some() {
+            wake = wake.min(Instant::now() + SWEEP_POLL);
+        }
         event_loop.set_control_flow(ControlFlow::WaitUntil(wake));
     }
 }
@@ -713,6 +797,7 @@ pub fn run_window<D: Demo>(opts: &Options, knobs: Knobs) -> Result<(), DemoError
         recent: RecentFrames::new(RECENT_FRAMES),
         frames_drawn: 0,
         manual: None,
+        sweep: None,
         messages: Vec::new(),
         repaint_at: None,
         shot_requested: false,
