@@ -84,6 +84,8 @@ fn run(dir: &Path) -> Result<Vec<PathBuf>, String> {
     Ok(written)
 }
 
+// In the test build the harness is the entry point.
+#[cfg_attr(test, allow(dead_code))]
 fn main() {
     let dir = std::env::args().nth(1).map_or_else(|| PathBuf::from("assets"), PathBuf::from);
     match run(&dir) {
@@ -96,5 +98,18 @@ fn main() {
             eprintln!("make_assets: {e}");
             std::process::exit(2);
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    /// The assets' PNG writer under a full device, a file-size limit and a
+    /// kill part-way (the meshes' writers are lucent-scene's, tested there).
+    #[test]
+    fn an_asset_is_never_lost() {
+        lucent_file::faults::assert_writer_keeps_files("tests::an_asset_is_never_lost", "brick.png", |path, v| {
+            let (albedo, _) = lucent_texture::brick(64 + 64 * v as u32).map_err(|e| e.to_string())?;
+            super::save_png(&albedo, path)
+        });
     }
 }
