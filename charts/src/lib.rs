@@ -261,6 +261,9 @@ pub fn run(names: &[String], out: &Path) -> Result<Vec<String>, String> {
     };
     // Found before the first sweep, not after the last: a folder that
     // cannot be made (`/proc/...`) or written.
+    if out.exists() && !out.is_dir() {
+        return Err(format!("--out {} is a file, not a folder; choose a folder for the charts", out.display()));
+    }
     std::fs::create_dir_all(out).map_err(|e| format!("cannot create {}: {e}; choose another --out", out.display()))?;
     let probe = out.join(format!(".lucent-chart-{}.write-check", std::process::id()));
     lucent_file::write_atomically(&probe, |_| Ok(())).map_err(|e| e.to_string())?;
@@ -331,6 +334,21 @@ fn index_md(out: &Path) -> String {
 
 #[cfg(test)]
 mod tests {
+    /// A folder that cannot hold the charts is said before the first sweep
+    /// (no GPU is opened): a file in its place, one that cannot be made.
+    #[test]
+    fn a_bad_out_folder_is_said_before_any_sweep() {
+        let dir = lucent_file::Scratch::new("lucent-charts", "bad-out").unwrap();
+        let file = dir.join("a-file");
+        std::fs::write(&file, b"").unwrap();
+        let start = std::time::Instant::now();
+        let e = super::run(&["mipmap".into()], &file).unwrap_err();
+        assert!(e.contains("a-file is a file, not a folder"), "{e}");
+        let e = super::run(&["mipmap".into()], std::path::Path::new("/proc/lucent-charts")).unwrap_err();
+        assert!(e.contains("cannot create /proc/lucent-charts"), "{e}");
+        assert!(start.elapsed().as_secs() < 5, "found before sweeping");
+    }
+
     /// The charts' index under a full device, a file-size limit and a kill
     /// part-way (the charts themselves are lucent-eval's, tested there).
     #[test]

@@ -243,10 +243,8 @@ impl Options {
             ));
         }
         if !folder.is_dir() {
-            return Err(unwritable(format!(
-                "the folder {} does not exist; create it or write somewhere else",
-                folder.display()
-            )));
+            let what = if folder.exists() { "is a file, not a folder" } else { "does not exist" };
+            return Err(unwritable(format!("{} {what}; create the folder or write somewhere else", folder.display())));
         }
         // Writing a probe file is the only check that holds for every kind
         // of permission (modes, read-only mounts, ACLs).

@@ -140,6 +140,11 @@ fn the_output_is_checked_before_anything_is_rendered() {
     let o = parse(&["--out", dir.join("ok.PNG").to_str().unwrap()]).unwrap();
     assert_eq!(o.check_output("diffuse").unwrap(), dir.join("ok.PNG"));
     assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 0, "the write check leaves nothing behind");
+    // A file where the folder should be is said as that, not as missing.
+    std::fs::write(dir.join("a-file"), b"").unwrap();
+    let o = parse(&["--out", dir.join("a-file/x.png").to_str().unwrap()]).unwrap();
+    let e = o.check_output("diffuse").unwrap_err().to_string();
+    assert!(e.contains("a-file is a file, not a folder"), "{e}");
     std::fs::remove_dir_all(&dir).unwrap();
     // The binary says so with status 2, and no GPU is needed to find out.
     let out = Command::new(env!("CARGO_BIN_EXE_diffuse"))
