@@ -10,8 +10,15 @@ mod fuzz;
 mod report;
 
 /// The crates with GPU tests, run again on every backend after the first.
-const GPU_CRATES: [&str; 6] =
-    ["lucent-gpu", "lucent-graph", "lucent-lecture", "lucent-demos", "lucent-charts", "lucent-example-oren-nayar"];
+const GPU_CRATES: [&str; 7] = [
+    "lucent-gpu",
+    "lucent-multipass",
+    "lucent-graph",
+    "lucent-lecture",
+    "lucent-demos",
+    "lucent-charts",
+    "lucent-example-oren-nayar",
+];
 
 /// `cargo xtask test --quick`, the edit-test loop's suite: each crate's
 /// unit tests (`--lib`), its snapshot tests, and one GPU test of each crate
@@ -37,6 +44,7 @@ const QUICK: &[(&str, &[&str], &str)] = &[
     ("lucent-graph", &["--lib", "--test", "plan", "--test", "execute"], ""),
     ("lucent-reference", &["--lib", "--test", "snapshots"], ""),
     ("lucent-gpu", &["--lib", "--test", "shaders", "--test", "gpu_readback"], ""),
+    ("lucent-multipass", &["--lib", "--test", "shaders", "--test", "gpu_dof_frame"], ""),
     ("lucent-lecture", &["--lib", "--test", "quality"], ""),
     ("lucent-demos", &["--lib", "--test", "cli", "--test", "multipass", "--test", "shaders"], ""),
     ("lucent-demos", &["--test", "golden"], "golden_diffuse"),

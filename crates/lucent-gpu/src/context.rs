@@ -223,8 +223,15 @@ impl GpuContext {
     /// each module it compiles holds, so that a file edited while the
     /// program runs can be checked and taken ([`crate::live`]): what a demo
     /// window makes.
-    pub fn live_shaders(mut self) -> Self {
-        self.live = Some(crate::live::LiveShaders::default());
+    pub fn live_shaders(self) -> Self {
+        self.live_shaders_with(&[])
+    }
+
+    /// [`Self::live_shaders`], also knowing the WGSL files of crates built
+    /// on this one (`(path, text)`, as `lucent_multipass::WGSL_FILES`), so
+    /// that their edits are taken too.
+    pub fn live_shaders_with(mut self, more: &[(&'static str, &'static str)]) -> Self {
+        self.live = Some(crate::live::LiveShaders::with_files(more));
         self
     }
 
@@ -341,7 +348,7 @@ impl GpuContext {
     /// (this context's) and hands `device` back: every creation in
     /// lucent-gpu goes through here, so a test can assert that frames
     /// after the first make none ([`Self::made`]).
-    pub(crate) fn tally<'a>(&self, what: Made, device: &'a wgpu::Device) -> &'a wgpu::Device {
+    pub fn tally<'a>(&self, what: Made, device: &'a wgpu::Device) -> &'a wgpu::Device {
         let i = what as usize;
         self.made[i].fetch_add(1, std::sync::atomic::Ordering::Relaxed);
         device
@@ -469,9 +476,12 @@ fn choose_adapter(
 
 /// What [`GpuContext::tally`] counts.
 #[derive(Clone, Copy, Debug)]
-pub(crate) enum Made {
+pub enum Made {
+    /// A render pipeline.
     RenderPipeline = 0,
+    /// A compute pipeline.
     ComputePipeline = 1,
+    /// A shader module.
     ShaderModule = 2,
 }
 

@@ -90,6 +90,33 @@ pub fn counted_wgsl(source: &str, group: u32) -> Result<String, GpuError> {
     counted(source, group, true)
 }
 
+/// What counting makes of `source` (its totals at `group`), for a
+/// shader's reflection snapshot: the fragment and compute entry points,
+/// each marked "(early depth)" where its depth test is forced early. The
+/// counted text is validated with only what a device offers (the default
+/// capabilities and `SHADER_EARLY_DEPTH_TEST`, which a counting context
+/// takes where offered), and its totals must sit at `group`, binding 0.
+pub fn counted_entry_points(source: &str, group: u32) -> Result<Vec<String>, GpuError> {
+    let what = "the counted shader";
+    let counted = counted_wgsl(source, group)?;
+    let module = naga::front::wgsl::parse_str(&counted).map_err(|e| invalid(what, e.emit_to_string(&counted)))?;
+    let capabilities = naga::valid::Capabilities::default() | naga::valid::Capabilities::EARLY_DEPTH_TEST;
+    naga::valid::Validator::new(naga::valid::ValidationFlags::all(), capabilities)
+        .validate(&module)
+        .map_err(|e| invalid(what, e.emit_to_string(&counted)))?;
+    let totals =
+        module.global_variables.iter().find(|(_, g)| g.name.as_deref() == Some(TOTALS)).and_then(|(_, g)| g.binding);
+    if totals != Some(naga::ResourceBinding { group, binding: 0 }) {
+        return Err(invalid(what, format!("its totals are at {totals:?}, not at group {group}, binding 0")));
+    }
+    Ok(module
+        .entry_points
+        .iter()
+        .filter(|e| matches!(e.stage, ShaderStage::Fragment | ShaderStage::Compute))
+        .map(|e| format!("{}{}", e.name, if e.early_depth_test.is_some() { " (early depth)" } else { "" }))
+        .collect())
+}
+
 /// [`counted_wgsl`], forcing early depth tests only when `early_depth` (the
 /// device has `SHADER_EARLY_DEPTH_TEST`).
 fn counted(source: &str, group: u32, early_depth: bool) -> Result<String, GpuError> {
@@ -308,7 +335,7 @@ impl FrameCounter {
 /// A shader module of `source` for a pipeline whose layout has `groups`
 /// bind groups: counted ([`counted_wgsl`], its totals at group `groups`)
 /// on a counting context, as it is on any other. Errors name `what`.
-pub(crate) fn module(ctx: &GpuContext, what: &str, source: &str, groups: u32) -> Result<wgpu::ShaderModule, GpuError> {
+pub fn module(ctx: &GpuContext, what: &str, source: &str, groups: u32) -> Result<wgpu::ShaderModule, GpuError> {
     match ctx.counter() {
         Some(_) => {
             let early = ctx.device.features().contains(wgpu::Features::SHADER_EARLY_DEPTH_TEST);
@@ -320,7 +347,7 @@ pub(crate) fn module(ctx: &GpuContext, what: &str, source: &str, groups: u32) ->
 }
 
 /// `layouts` and, on a counting context, the totals' layout after them.
-pub(crate) fn counted_layouts<'a>(
+pub fn counted_layouts<'a>(
     ctx: &'a GpuContext,
     layouts: &[Option<&'a wgpu::BindGroupLayout>],
 ) -> Vec<Option<&'a wgpu::BindGroupLayout>> {
@@ -356,7 +383,7 @@ pub(crate) fn implied_group(
 /// Binds the totals at `group` of a pass whose pipeline has an implied
 /// layout (`layout: None`), on a counting context: the group is made for
 /// the layout the pipeline implied.
-pub(crate) fn bind_render_implied(
+pub fn bind_render_implied(
     ctx: &GpuContext,
     pass: &mut wgpu::RenderPass<'_>,
     pipeline: &wgpu::RenderPipeline,
@@ -368,7 +395,7 @@ pub(crate) fn bind_render_implied(
 }
 
 /// [`bind_render_implied`] for a compute pass.
-pub(crate) fn bind_compute_implied(
+pub fn bind_compute_implied(
     ctx: &GpuContext,
     pass: &mut wgpu::ComputePass<'_>,
     pipeline: &wgpu::ComputePipeline,
@@ -381,14 +408,14 @@ pub(crate) fn bind_compute_implied(
 
 /// Binds the totals at `group` of a pass whose pipeline layout
 /// [`counted_layouts`] made, on a counting context.
-pub(crate) fn bind_render(ctx: &GpuContext, pass: &mut wgpu::RenderPass<'_>, group: u32) {
+pub fn bind_render(ctx: &GpuContext, pass: &mut wgpu::RenderPass<'_>, group: u32) {
     if let Some(counter) = ctx.counter() {
         pass.set_bind_group(group, &counter.group, &[counter.slots.offset()]);
     }
 }
 
 /// [`bind_render`] for a compute pass.
-pub(crate) fn bind_compute(ctx: &GpuContext, pass: &mut wgpu::ComputePass<'_>, group: u32) {
+pub fn bind_compute(ctx: &GpuContext, pass: &mut wgpu::ComputePass<'_>, group: u32) {
     if let Some(counter) = ctx.counter() {
         pass.set_bind_group(group, &counter.group, &[counter.slots.offset()]);
     }

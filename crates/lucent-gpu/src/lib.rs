@@ -42,8 +42,6 @@ mod capture;
 mod compute;
 mod context;
 mod cost;
-mod dof;
-mod dof_frame;
 mod error;
 mod forward;
 mod frame_cost;
@@ -73,14 +71,9 @@ pub use compute::WgslProbe;
 pub(crate) use context::Made;
 pub use context::{AdapterRequest, GpuContext, MadeCounts, available_adapters, parse_backends};
 pub use cost::{ALU_COUNTER, FETCH_COUNTER, OpCount, instrument_wgsl, model_cost};
-pub use dof::{
-    DOF_ACCUMULATE_WGSL, DOF_FORMAT, DOF_WGSL, DepthOfField, DofAccumulator, DofInputs, DofPass, DofUniforms, DofView,
-    dof_depth, dof_target,
-};
-pub use dof_frame::{DofFrame, DofMethod};
 pub use error::GpuError;
 pub use forward::{ForwardRenderer, ObjectUniforms, PreparedView};
-pub use frame_cost::{FrameOps, counted_wgsl};
+pub use frame_cost::{FrameOps, counted_entry_points, counted_wgsl};
 pub use fullscreen::{begin_pass, fullscreen_pipeline, module as shader_module};
 pub use mesh::{GpuMesh, VERTEX_LAYOUT, check_fits, fingerprint};
 pub use offscreen_frame::{OFFSCREEN_PASSES, OffscreenFrame, OffscreenImage};
@@ -98,3 +91,15 @@ pub use texture::{GpuTexture, MOMENTS_FORMAT, TextureSlot, comparison_sampler, m
 pub use timer::{PassTimer, TimedFrame};
 
 pub use wgpu;
+
+/// What a technique outside this crate builds its passes with (lucent-multipass's
+/// depth of field does), so that they are what lucent-gpu's own passes are: counted
+/// on a context that counts operations ([`GpuContext::count_operations`]; a plain
+/// module and no extra group on any other), tallied by [`GpuContext::made`], and
+/// recorded by a live-shader context.
+pub mod low_level {
+    pub use crate::context::Made;
+    pub use crate::frame_cost::{
+        bind_compute, bind_compute_implied, bind_render, bind_render_implied, counted_layouts, module as counted_module,
+    };
+}

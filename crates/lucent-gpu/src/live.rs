@@ -51,8 +51,6 @@ pub fn wgsl_files() -> Vec<WgslFile> {
         "capture.wgsl" => crate::CUBE_FACE_WGSL,
         "ao.wgsl" => crate::AO_WGSL,
         "gbuffer.wgsl" => crate::GBUFFER_WGSL,
-        "dof.wgsl" => crate::DOF_WGSL,
-        "dof_accumulate.wgsl" => crate::DOF_ACCUMULATE_WGSL,
         "bare.wgsl" => crate::BARE_WGSL,
     ]);
     files
@@ -102,7 +100,17 @@ pub struct LiveShaders {
 
 impl Default for LiveShaders {
     fn default() -> Self {
-        Self { files: wgsl_files(), state: Mutex::default() }
+        Self::with_files(&[])
+    }
+}
+
+impl LiveShaders {
+    /// lucent-gpu's files ([`wgsl_files`]) and `more` (`(path, text)`: the
+    /// files of a crate built on lucent-gpu, such as lucent-multipass).
+    pub fn with_files(more: &[(&'static str, &'static str)]) -> Self {
+        let mut files = wgsl_files();
+        files.extend(more.iter().map(|&(path, text)| WgslFile { path, text, model: false }));
+        Self { files, state: Mutex::default() }
     }
 }
 

@@ -3,31 +3,10 @@
 
 use lucent_gpu::shader::{FORWARD, MODELS, PROBE, compose};
 use lucent_gpu::{ModelSample, ObjectUniforms};
-use naga::valid::{Capabilities, ValidationFlags, Validator};
 use std::fmt::Write;
 
-fn validate(name: &str, source: &str) -> naga::Module {
-    validate_with(name, source, Capabilities::default())
-}
-
-fn validate_with(name: &str, source: &str, capabilities: Capabilities) -> naga::Module {
-    let module =
-        naga::front::wgsl::parse_str(source).unwrap_or_else(|e| panic!("{name}: {}", e.emit_to_string(source)));
-    Validator::new(ValidationFlags::all(), capabilities)
-        .validate(&module)
-        .unwrap_or_else(|e| panic!("{name}: {}", e.emit_to_string(source)));
-    module
-}
-
-fn struct_size(module: &naga::Module, name: &str) -> (u32, Vec<String>) {
-    let ty = module.types.iter().find(|(_, t)| t.name.as_deref() == Some(name)).expect(name).1;
-    match &ty.inner {
-        naga::TypeInner::Struct { members, span } => {
-            (*span, members.iter().map(|m| format!("{}@{}", m.name.as_deref().unwrap_or("?"), m.offset)).collect())
-        }
-        _ => panic!("{name} is not a struct"),
-    }
-}
+mod wgsl_check;
+use wgsl_check::{struct_size, validate};
 
 #[test]
 fn every_shader_validates_for_every_model() {
@@ -105,31 +84,14 @@ fn every_pipeline_shader_can_be_counted() {
         .collect();
     shaders.extend([
         ("shadow".to_string(), lucent_gpu::SHADOW_WGSL.to_string(), 1),
-        ("dof".to_string(), lucent_gpu::DOF_WGSL.to_string(), 1),
-        ("dof accumulate".to_string(), lucent_gpu::DOF_ACCUMULATE_WGSL.to_string(), 1),
         ("gbuffer".to_string(), lucent_gpu::GBUFFER_WGSL.to_string(), 1),
         ("ao screen".to_string(), lucent_gpu::ao_screen_wgsl(), 2),
         ("ao elements".to_string(), lucent_gpu::ao_element_wgsl(), 1),
     ]);
     let mut s = String::new();
     for (name, source, group) in &shaders {
-        let counted = lucent_gpu::counted_wgsl(source, *group).unwrap_or_else(|e| panic!("{name}: {e}"));
-        // The device feature SHADER_EARLY_DEPTH_TEST, which a counting context takes where offered.
-        let module = validate_with(name, &counted, Capabilities::default() | Capabilities::EARLY_DEPTH_TEST);
-        let totals = module
-            .global_variables
-            .iter()
-            .find(|(_, g)| g.name.as_deref() == Some("lucent_frame_totals"))
-            .and_then(|(_, g)| g.binding)
-            .unwrap_or_else(|| panic!("{name}: no totals"));
-        assert_eq!((totals.group, totals.binding), (*group, 0), "{name}");
+        let entries = lucent_gpu::counted_entry_points(source, *group).unwrap_or_else(|e| panic!("{name}: {e}"));
         if !name.starts_with("forward") || name.ends_with("Diffuse") {
-            let entries: Vec<String> = module
-                .entry_points
-                .iter()
-                .filter(|e| matches!(e.stage, naga::ShaderStage::Fragment | naga::ShaderStage::Compute))
-                .map(|e| format!("{}{}", e.name, if e.early_depth_test.is_some() { " (early depth)" } else { "" }))
-                .collect();
             writeln!(s, "{name}: {}", entries.join(", ")).unwrap();
         }
     }

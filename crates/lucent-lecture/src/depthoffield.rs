@@ -12,12 +12,13 @@
 //!   and what the ray-traced reference computes with hundreds of samples).
 //!
 //! The circle of confusion is lucent-scene's `ThinLens::circle_of_confusion`,
-//! twinned in lucent-gpu's `dof.wgsl`.
+//! twinned in lucent-multipass's `dof/dof.wgsl`.
 
 use crate::{Demo, DemoError, Frame, KnobSpec, Knobs, Orbit};
 use glam::{DVec3, Mat4, Quat, Vec3};
-use lucent_gpu::{DofFrame, DofMethod, DofUniforms, DofView, GpuContext, wgpu};
+use lucent_gpu::{GpuContext, wgpu};
 use lucent_light::{Material, Model};
+use lucent_multipass::dof::{DofFrame, DofMethod, DofUniforms, DofView};
 use lucent_scene::{Camera, Mesh, Object, Scene, ThinLens, WorldLight};
 
 /// The depth-of-field scene, its lens and its passes.

@@ -7,7 +7,7 @@
 //! the pinhole image of that plane. The field of view follows from the
 //! sensor and the image distance `f' = f F / (F - f)`, as in a camera
 //! focused at `F`. The circle of confusion is written once here and once in
-//! `lucent-gpu`'s `dof.wgsl` (`circle_of_confusion`), and a test checks the
+//! `lucent-multipass`'s `dof/dof.wgsl` (`circle_of_confusion`), and a test checks the
 //! two against each other.
 
 use crate::SceneError;

@@ -4,7 +4,8 @@
 mod common;
 
 use common::ctx;
-use lucent_gpu::{DofFrame, DofMethod, DofUniforms, PassTimer, RenderTarget};
+use lucent_gpu::{PassTimer, RenderTarget};
+use lucent_multipass::dof::{DofFrame, DofMethod, DofUniforms};
 use lucent_scene::glam::{Vec2, Vec3};
 use lucent_scene::{Camera, Mesh, Object, Scene, WorldLight};
 

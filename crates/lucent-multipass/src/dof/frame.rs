@@ -3,11 +3,9 @@
 //! renderer with a thin lens records each frame, so a caller chooses the
 //! method and the lens and this picks the passes.
 
-use crate::{
-    DOF_FORMAT, DepthOfField, DofAccumulator, DofInputs, DofPass, DofUniforms, ForwardRenderer, GpuContext, GpuError,
-    PassTimer, dof_depth, dof_target,
-};
+use super::{DOF_FORMAT, DepthOfField, DofAccumulator, DofInputs, DofPass, DofUniforms, dof_depth, dof_target};
 use glam::Vec2;
+use lucent_gpu::{ForwardRenderer, GpuContext, GpuError, PassTimer, wgpu};
 use lucent_scene::{Camera, Scene};
 
 /// How a frame's blur is made.

@@ -9,7 +9,8 @@
 //! uniform buffer, so passes recorded into one encoder keep their own
 //! parameters.
 
-use crate::{GpuContext, GpuError};
+use lucent_gpu::low_level::{Made, bind_compute_implied, bind_render, counted_layouts, counted_module};
+use lucent_gpu::{GpuContext, GpuError, wgpu};
 use std::collections::HashMap;
 
 /// The WGSL of the passes.
@@ -152,10 +153,10 @@ impl DepthOfField {
         });
         let pipeline_layout = ctx.device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
             label: Some("depth of field"),
-            bind_group_layouts: &crate::frame_cost::counted_layouts(ctx, &[Some(&layout)]),
+            bind_group_layouts: &counted_layouts(ctx, &[Some(&layout)]),
             immediate_size: 0,
         });
-        let module = crate::frame_cost::module(ctx, "the depth-of-field shader", DOF_WGSL, 1)?;
+        let module = counted_module(ctx, "the depth-of-field shader", DOF_WGSL, 1)?;
         let add = wgpu::BlendComponent {
             src_factor: wgpu::BlendFactor::One,
             dst_factor: wgpu::BlendFactor::One,
@@ -176,7 +177,7 @@ impl DepthOfField {
             let format = if pass == DofPass::Present { screen_format } else { DOF_FORMAT };
             let blend = (pass == DofPass::Accumulate).then_some(wgpu::BlendState { color: add, alpha: add });
             let what = format!("the depth-of-field {pass:?} pipeline");
-            let pipeline = crate::fullscreen::fullscreen_pipeline(
+            let pipeline = lucent_gpu::fullscreen_pipeline(
                 ctx,
                 &what,
                 &module,
@@ -233,10 +234,10 @@ impl DepthOfField {
             ],
         });
         let load = if clear { wgpu::LoadOp::Clear(wgpu::Color::TRANSPARENT) } else { wgpu::LoadOp::Load };
-        let mut rp = crate::fullscreen::begin_pass(encoder, "depth of field", target, load, timestamps);
+        let mut rp = lucent_gpu::begin_pass(encoder, "depth of field", target, load, timestamps);
         rp.set_pipeline(&self.pipelines[&pass]);
         rp.set_bind_group(0, &group, &[]);
-        crate::frame_cost::bind_render(ctx, &mut rp, 1);
+        bind_render(ctx, &mut rp, 1);
         rp.draw(0..3, 0..1);
     }
 }
@@ -265,7 +266,7 @@ pub fn dof_depth(ctx: &GpuContext, width: u32, height: u32) -> wgpu::Texture {
         mip_level_count: 1,
         sample_count: 1,
         dimension: wgpu::TextureDimension::D2,
-        format: crate::DEPTH_FORMAT,
+        format: lucent_gpu::DEPTH_FORMAT,
         usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::TEXTURE_BINDING,
         view_formats: &[],
     })
@@ -292,19 +293,17 @@ impl DofAccumulator {
     /// The two compute pipelines.
     pub fn new(ctx: &GpuContext) -> Result<Self, GpuError> {
         let what = "the depth-of-field accumulation";
-        let module = crate::frame_cost::module(ctx, what, DOF_ACCUMULATE_WGSL, 1)?;
+        let module = counted_module(ctx, what, DOF_ACCUMULATE_WGSL, 1)?;
         let pipeline = |entry: &str| {
             ctx.checked(what, |device| {
-                ctx.tally(crate::Made::ComputePipeline, device).create_compute_pipeline(
-                    &wgpu::ComputePipelineDescriptor {
-                        label: Some(what),
-                        layout: None,
-                        module: &module,
-                        entry_point: Some(entry),
-                        compilation_options: Default::default(),
-                        cache: None,
-                    },
-                )
+                ctx.tally(Made::ComputePipeline, device).create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
+                    label: Some(what),
+                    layout: None,
+                    module: &module,
+                    entry_point: Some(entry),
+                    compilation_options: Default::default(),
+                    cache: None,
+                })
             })
         };
         Ok(Self {
@@ -373,7 +372,7 @@ impl DofAccumulator {
         });
         pass.set_pipeline(&self.add);
         pass.set_bind_group(0, &group, &[]);
-        crate::frame_cost::bind_compute_implied(ctx, &mut pass, &self.add, 1);
+        bind_compute_implied(ctx, &mut pass, &self.add, 1);
         pass.dispatch_workgroups(size.0.div_ceil(8), size.1.div_ceil(8), 1);
     }
 
@@ -401,7 +400,7 @@ impl DofAccumulator {
         });
         pass.set_pipeline(&self.resolve);
         pass.set_bind_group(0, &group, &[]);
-        crate::frame_cost::bind_compute_implied(ctx, &mut pass, &self.resolve, 1);
+        bind_compute_implied(ctx, &mut pass, &self.resolve, 1);
         pass.dispatch_workgroups(size.0.div_ceil(8), size.1.div_ceil(8), 1);
     }
 }
