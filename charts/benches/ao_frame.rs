@@ -19,8 +19,9 @@
 //! rounds, PART=1 for the first two measurements, PART=2 for the third).
 
 use lucent_ao::{DiscParams, DiscTree, Element};
-use lucent_gpu::{AdapterRequest, DiscAo, GpuContext};
+use lucent_gpu::{AdapterRequest, GpuContext};
 use lucent_lecture::{DynamicAo, knobs_for, render_image};
+use lucent_multipass::ao::DiscAo;
 use lucent_scene::glam::Vec3;
 
 const SIZE: u32 = 1024;
@@ -100,12 +101,12 @@ fn main() {
             let mut ms: Vec<f64> = (0..21)
                 .map(|_| {
                     let start = std::time::Instant::now();
-                    let tree = DiscTree::build(&lucent_gpu::scene_elements(&scene).unwrap()).unwrap();
+                    let tree = DiscTree::build(&lucent_multipass::ao::scene_elements(&scene).unwrap()).unwrap();
                     disc.upload(&ctx, &tree).unwrap();
                     start.elapsed().as_secs_f64() * 1e3
                 })
                 .collect();
-            let n = lucent_gpu::scene_elements(&scene).unwrap().len();
+            let n = lucent_multipass::ao::scene_elements(&scene).unwrap().len();
             let (m, lo, hi) = median(&mut ms);
             println!("detail {detail}, {n:>6} elements: {m:6.2} ms ({lo:.2} to {hi:.2})");
         }

@@ -183,7 +183,7 @@ pub(crate) fn headless_context(opts: &Options) -> Result<GpuContext, DemoError> 
     };
     let mut ctx = GpuContext::headless(&adapter_request(opts)?)?;
     if let Some((path, text)) = shader {
-        ctx = ctx.live_shaders_with(&lucent_multipass::WGSL_FILES);
+        ctx = ctx.live_shaders_with(&lucent_multipass::wgsl_files());
         ctx.live().expect("made live").replace_functions(&path.display().to_string(), &text)?;
     }
     Ok(ctx)

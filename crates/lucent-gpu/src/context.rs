@@ -228,7 +228,7 @@ impl GpuContext {
     }
 
     /// [`Self::live_shaders`], also knowing the WGSL files of crates built
-    /// on this one (`(path, text)`, as `lucent_multipass::WGSL_FILES`), so
+    /// on this one (`(path, text)`, as `lucent_multipass::wgsl_files()`), so
     /// that their edits are taken too.
     pub fn live_shaders_with(mut self, more: &[(&'static str, &'static str)]) -> Self {
         self.live = Some(crate::live::LiveShaders::with_files(more));

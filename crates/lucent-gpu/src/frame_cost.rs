@@ -258,14 +258,14 @@ pub(crate) struct FrameCounter {
 
 /// The totals' bind group as a pass's owner keeps it, binding the slot of
 /// the pass being recorded.
-pub(crate) struct CounterGroup {
+pub struct CounterGroup {
     group: wgpu::BindGroup,
     slots: Arc<Slots>,
 }
 
 impl CounterGroup {
     /// Binds the totals at `index` of a render pass, at the current pass's slot.
-    pub(crate) fn bind(&self, pass: &mut wgpu::RenderPass<'_>, index: u32) {
+    pub fn bind(&self, pass: &mut wgpu::RenderPass<'_>, index: u32) {
         pass.set_bind_group(index, &self.group, &[self.slots.offset()]);
     }
 }
@@ -361,7 +361,7 @@ pub fn counted_layouts<'a>(
 /// The totals' bind group on a counting context, for a pass whose
 /// pipeline [`module`] built to set after its own groups; `None` on any
 /// other. Kept by the pass's owner, so encoding needs no context.
-pub(crate) fn group(ctx: &GpuContext) -> Option<CounterGroup> {
+pub fn group(ctx: &GpuContext) -> Option<CounterGroup> {
     ctx.counter().map(|c| CounterGroup { group: c.group.clone(), slots: c.slots() })
 }
 

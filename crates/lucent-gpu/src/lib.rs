@@ -1,6 +1,7 @@
 //! The wgpu backend of lucent: a context (headless or windowed), render
 //! targets with readback, mesh upload, the forward-lit pass, live cube-map
-//! capture, and the passes of the lecture's techniques.
+//! capture, and the passes of the lecture's shadow, reflection and
+//! render-to-texture techniques (the others are lucent-multipass's).
 //!
 //! The adapter follows the usual wgpu environment variables, so the same
 //! binary runs on a real GPU or on Mesa's software drivers:
@@ -35,8 +36,6 @@
 //! # Ok(()) }
 //! ```
 
-mod ao;
-mod ao_frame;
 mod bare;
 mod capture;
 mod compute;
@@ -60,11 +59,6 @@ mod target;
 mod texture;
 mod timer;
 
-pub use ao::{
-    AO_FORMAT, AO_WGSL, AoGeometry, AoImages, AoScreen, DiscAo, DiscUniforms, GBUFFER_FORMATS, GBUFFER_WGSL, ScreenAo,
-    ScreenPass, ao_element_wgsl, ao_screen_wgsl, clear_ao, read_ao, scene_elements,
-};
-pub use ao_frame::{AoFrameRecorder, AoMethod, AoSettings};
 pub use bare::{BARE_ALU_BASE, BARE_ALU_PER_FETCH, BARE_ALU_PER_ITERATION, BARE_WGSL, BareFrame, bare_work};
 pub use capture::{CUBE_FACE_PASSES, CUBE_FACE_WGSL, CubeCapture, CubeTarget};
 pub use compute::WgslProbe;
@@ -75,7 +69,7 @@ pub use error::GpuError;
 pub use forward::{ForwardRenderer, ObjectUniforms, PreparedView};
 pub use frame_cost::{FrameOps, counted_entry_points, counted_wgsl};
 pub use fullscreen::{begin_pass, fullscreen_pipeline, module as shader_module};
-pub use mesh::{GpuMesh, VERTEX_LAYOUT, check_fits, fingerprint};
+pub use mesh::{GpuMesh, VERTEX_LAYOUT, check_fits, fingerprint, geometry_key};
 pub use offscreen_frame::{OFFSCREEN_PASSES, OffscreenFrame, OffscreenImage};
 pub use probe::{GpuSurface, ModelSample, evaluate_model};
 pub use reflection_frame::{CubeFaces, CubeUpdate, REFLECTION_MAIN_PASS, ReflectionFrame};
@@ -100,6 +94,7 @@ pub use wgpu;
 pub mod low_level {
     pub use crate::context::Made;
     pub use crate::frame_cost::{
-        bind_compute, bind_compute_implied, bind_render, bind_render_implied, counted_layouts, module as counted_module,
+        CounterGroup, bind_compute, bind_compute_implied, bind_render, bind_render_implied, counted_layouts,
+        group as counter_group, module as counted_module,
     };
 }

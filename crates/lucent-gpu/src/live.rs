@@ -38,7 +38,6 @@ pub fn wgsl_files() -> Vec<WgslFile> {
         .iter()
         .map(|p| WgslFile { path: p.path(), text: p.source(), model: true })
         .collect();
-    files.extend(lucent_ao::WGSL_FILES.iter().map(|(path, text)| gpu(path, text)));
     macro_rules! own {
         ($($file:literal => $text:expr),* $(,)?) => {
             [$(gpu(concat!(env!("CARGO_MANIFEST_DIR"), "/src/", $file), $text)),*]
@@ -49,8 +48,6 @@ pub fn wgsl_files() -> Vec<WgslFile> {
         "probe.wgsl" => crate::shader::PROBE,
         "shadow.wgsl" => crate::SHADOW_WGSL,
         "capture.wgsl" => crate::CUBE_FACE_WGSL,
-        "ao.wgsl" => crate::AO_WGSL,
-        "gbuffer.wgsl" => crate::GBUFFER_WGSL,
         "bare.wgsl" => crate::BARE_WGSL,
     ]);
     files

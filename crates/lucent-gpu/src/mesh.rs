@@ -93,7 +93,7 @@ pub fn fingerprint(mesh: &Mesh) -> u64 {
 /// A number that changes whenever the disc elements (or what a cube face
 /// sees) would: every object's mesh (by its content's fingerprint) and
 /// transform.
-pub(crate) fn geometry_key(scene: &lucent_scene::Scene) -> u64 {
+pub fn geometry_key(scene: &lucent_scene::Scene) -> u64 {
     use std::hash::{Hash, Hasher};
     let mut h = std::collections::hash_map::DefaultHasher::new();
     for o in &scene.objects {

@@ -41,36 +41,6 @@ fn backend_names_are_checked() {
     assert!(AdapterRequest::default().with_backend("dx11").is_err());
 }
 
-#[test]
-fn the_ao_shaders_validate_and_match_their_rust_structs() {
-    use lucent_gpu::{AoScreen, DiscUniforms, GBUFFER_WGSL, ao_element_wgsl, ao_screen_wgsl};
-    let mut s = String::new();
-    for (name, source) in
-        [("gbuffer", GBUFFER_WGSL.to_string()), ("ao screen", ao_screen_wgsl()), ("ao elements", ao_element_wgsl())]
-    {
-        let module = validate(name, &source);
-        let entries: Vec<String> = module.entry_points.iter().map(|e| format!("{:?} {}", e.stage, e.name)).collect();
-        writeln!(s, "{name}: {}", entries.join(", ")).unwrap();
-        for (_, v) in module.global_variables.iter() {
-            if let Some(b) = &v.binding {
-                writeln!(s, "  @group({}) @binding({}) {}", b.group, b.binding, v.name.as_deref().unwrap_or("?"))
-                    .unwrap();
-            }
-        }
-    }
-    let screen = validate("ao screen", &ao_screen_wgsl());
-    let (size, members) = struct_size(&screen, "AoScreen");
-    assert_eq!(size as usize, std::mem::size_of::<AoScreen>());
-    writeln!(s, "struct AoScreen (size {size}): {}", members.join(", ")).unwrap();
-    let (size, members) = struct_size(&screen, "DiscParams");
-    assert_eq!(size as usize, std::mem::size_of::<DiscUniforms>());
-    writeln!(s, "struct DiscParams (size {size}): {}", members.join(", ")).unwrap();
-    let gbuffer = validate("gbuffer", GBUFFER_WGSL);
-    let (size, members) = struct_size(&gbuffer, "GObject");
-    writeln!(s, "struct GObject (size {size}): {}", members.join(", ")).unwrap();
-    insta::assert_snapshot!(s);
-}
-
 /// Every shader lucent-gpu builds a pipeline from can be counted
 /// (`GpuContext::count_operations` builds them so): the counted source
 /// validates, and each fragment and compute entry point flushes its totals
@@ -82,12 +52,7 @@ fn every_pipeline_shader_can_be_counted() {
         .iter()
         .map(|&model| (format!("forward / {model:?}"), compose(model, FORWARD), 3))
         .collect();
-    shaders.extend([
-        ("shadow".to_string(), lucent_gpu::SHADOW_WGSL.to_string(), 1),
-        ("gbuffer".to_string(), lucent_gpu::GBUFFER_WGSL.to_string(), 1),
-        ("ao screen".to_string(), lucent_gpu::ao_screen_wgsl(), 2),
-        ("ao elements".to_string(), lucent_gpu::ao_element_wgsl(), 1),
-    ]);
+    shaders.extend([("shadow".to_string(), lucent_gpu::SHADOW_WGSL.to_string(), 1)]);
     let mut s = String::new();
     for (name, source, group) in &shaders {
         let entries = lucent_gpu::counted_entry_points(source, *group).unwrap_or_else(|e| panic!("{name}: {e}"));

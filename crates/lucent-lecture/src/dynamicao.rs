@@ -7,7 +7,8 @@
 use crate::{Demo, DemoError, Frame, KnobSpec, Knobs, Orbit, torus_pose};
 use glam::Vec3;
 use lucent_ao::DiscParams;
-use lucent_gpu::{AoFrameRecorder, AoMethod, AoSettings, GpuContext, wgpu};
+use lucent_gpu::{GpuContext, wgpu};
+use lucent_multipass::ao::{AoFrameRecorder, AoMethod, AoSettings};
 use lucent_scene::{Camera, Scene};
 
 /// The background, linear.

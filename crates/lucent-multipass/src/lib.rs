@@ -2,6 +2,11 @@
 //! technique lives in one place: its passes, its WGSL next to them, and the
 //! whole frame a renderer records with it.
 //!
+//! - [`ao`]: ambient occlusion after lucent-ao: a geometry pass into a
+//!   small G-buffer, Bunnell's disc elements (their tree's passes in
+//!   compute, the per-pixel gather) or GTAO with its denoise, and the
+//!   present pass; the whole frame rebuilds the disc tree only when the
+//!   geometry moved.
 //! - [`dof`]: depth of field after the scene pass, by the original's blur
 //!   and mix, a depth-aware gather (full or half resolution) or the
 //!   accumulation of pinhole frames through the aperture.
@@ -18,13 +23,21 @@
 //! A technique builds its pipelines through `lucent_gpu::low_level`, so
 //! operation counting, the made-per-frame tally and live shaders see its
 //! passes as they see lucent-gpu's own; a live-shader context knows its
-//! files when made with `GpuContext::live_shaders_with(&WGSL_FILES)`.
+//! files when made with `GpuContext::live_shaders_with(&wgsl_files())`.
 
+pub mod ao;
 pub mod dof;
 
-/// Every WGSL file of this crate with the path it was compiled from (what a
-/// live-shader context takes edits of).
-pub const WGSL_FILES: [(&str, &str); 2] = [
-    (concat!(env!("CARGO_MANIFEST_DIR"), "/src/dof/dof.wgsl"), dof::DOF_WGSL),
-    (concat!(env!("CARGO_MANIFEST_DIR"), "/src/dof/dof_accumulate.wgsl"), dof::DOF_ACCUMULATE_WGSL),
-];
+/// Every WGSL file the techniques' pipelines are assembled from (this
+/// crate's and lucent-ao's), with the path it was compiled from: what a
+/// live-shader context takes edits of.
+pub fn wgsl_files() -> Vec<(&'static str, &'static str)> {
+    let mut files = vec![
+        (concat!(env!("CARGO_MANIFEST_DIR"), "/src/ao/ao.wgsl"), ao::AO_WGSL),
+        (concat!(env!("CARGO_MANIFEST_DIR"), "/src/ao/gbuffer.wgsl"), ao::GBUFFER_WGSL),
+        (concat!(env!("CARGO_MANIFEST_DIR"), "/src/dof/dof.wgsl"), dof::DOF_WGSL),
+        (concat!(env!("CARGO_MANIFEST_DIR"), "/src/dof/dof_accumulate.wgsl"), dof::DOF_ACCUMULATE_WGSL),
+    ];
+    files.extend(lucent_ao::WGSL_FILES);
+    files
+}

@@ -1,6 +1,6 @@
 //! The techniques' WGSL, validated by naga on the CPU: each file parses and
-//! validates, its uniform struct has the size and layout the Rust side
-//! writes, and each can be counted (`GpuContext::count_operations` builds
+//! validates, its uniform structs have the size and layout the Rust side
+//! writes (with the bindings in a snapshot), and each can be counted (`GpuContext::count_operations` builds
 //! them so). The snapshot lists the entry points that count and those
 //! whose depth test is forced early.
 
@@ -19,10 +19,48 @@ fn the_depth_of_field_uniforms_are_what_the_rust_side_writes() {
 }
 
 #[test]
+fn the_ao_shaders_validate_and_match_their_rust_structs() {
+    use lucent_multipass::ao::{AoScreen, DiscUniforms, GBUFFER_WGSL, ao_element_wgsl, ao_screen_wgsl};
+    let mut s = String::new();
+    for (name, source) in
+        [("gbuffer", GBUFFER_WGSL.to_string()), ("ao screen", ao_screen_wgsl()), ("ao elements", ao_element_wgsl())]
+    {
+        let module = validate(name, &source);
+        let entries: Vec<String> = module.entry_points.iter().map(|e| format!("{:?} {}", e.stage, e.name)).collect();
+        writeln!(s, "{name}: {}", entries.join(", ")).unwrap();
+        for (_, v) in module.global_variables.iter() {
+            if let Some(b) = &v.binding {
+                writeln!(s, "  @group({}) @binding({}) {}", b.group, b.binding, v.name.as_deref().unwrap_or("?"))
+                    .unwrap();
+            }
+        }
+    }
+    let screen = validate("ao screen", &ao_screen_wgsl());
+    let (size, members) = struct_size(&screen, "AoScreen");
+    assert_eq!(size as usize, std::mem::size_of::<AoScreen>());
+    writeln!(s, "struct AoScreen (size {size}): {}", members.join(", ")).unwrap();
+    let (size, members) = struct_size(&screen, "DiscParams");
+    assert_eq!(size as usize, std::mem::size_of::<DiscUniforms>());
+    writeln!(s, "struct DiscParams (size {size}): {}", members.join(", ")).unwrap();
+    let gbuffer = validate("gbuffer", GBUFFER_WGSL);
+    let (size, members) = struct_size(&gbuffer, "GObject");
+    writeln!(s, "struct GObject (size {size}): {}", members.join(", ")).unwrap();
+    insta::assert_snapshot!(s);
+}
+
+#[test]
 fn every_pipeline_shader_can_be_counted() {
     let mut s = String::new();
-    for (name, source) in [("dof", DOF_WGSL), ("dof accumulate", DOF_ACCUMULATE_WGSL)] {
-        let entries = lucent_gpu::counted_entry_points(source, 1).unwrap_or_else(|e| panic!("{name}: {e}"));
+    use lucent_multipass::ao::{GBUFFER_WGSL, ao_element_wgsl, ao_screen_wgsl};
+    let shaders = [
+        ("dof", DOF_WGSL.to_string(), 1),
+        ("dof accumulate", DOF_ACCUMULATE_WGSL.to_string(), 1),
+        ("gbuffer", GBUFFER_WGSL.to_string(), 1),
+        ("ao screen", ao_screen_wgsl(), 2),
+        ("ao elements", ao_element_wgsl(), 1),
+    ];
+    for (name, source, group) in &shaders {
+        let entries = lucent_gpu::counted_entry_points(source, *group).unwrap_or_else(|e| panic!("{name}: {e}"));
         writeln!(s, "{name}: {}", entries.join(", ")).unwrap();
     }
     insta::assert_snapshot!(s);

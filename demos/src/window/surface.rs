@@ -53,7 +53,7 @@ impl<D: Demo> Running<D> {
         let display = Box::new(event_loop.owned_display_handle());
         let (ctx, surface) = GpuContext::windowed(&adapter_request(opts)?, display, window.clone())?;
         // The window takes edits of the demo's WGSL files as it runs.
-        let ctx = ctx.live_shaders_with(&lucent_multipass::WGSL_FILES);
+        let ctx = ctx.live_shaders_with(&lucent_multipass::wgsl_files());
         let size = window.inner_size();
         let mut config = surface
             .get_default_config(&ctx.adapter, size.width.max(1), size.height.max(1))

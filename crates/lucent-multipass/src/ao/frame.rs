@@ -5,10 +5,9 @@
 //! a frame whose geometry changed (an object moved, or a mesh was cut
 //! again), so a still scene pays for its tree once.
 
-use crate::{
-    AoGeometry, AoImages, AoScreen, DiscAo, FrameTarget, GpuContext, GpuError, PassTimer, ScreenAo, ScreenPass,
-};
+use super::{AoGeometry, AoImages, AoScreen, DiscAo, ScreenAo, ScreenPass};
 use lucent_ao::{DiscParams, DiscTree};
+use lucent_gpu::{FrameTarget, GpuContext, GpuError, PassTimer, wgpu};
 use lucent_scene::Scene;
 
 /// How a frame's AO is computed.
@@ -154,10 +153,10 @@ impl AoFrameRecorder {
             _ => (1, false),
         };
         let disc = matches!(settings.method, AoMethod::Disc { .. });
-        let key = crate::mesh::geometry_key(scene);
+        let key = lucent_gpu::geometry_key(scene);
         self.rebuilt_last = disc && self.built != Some(key);
         if self.rebuilt_last {
-            let elements = crate::scene_elements(scene)?;
+            let elements = super::scene_elements(scene)?;
             let tree = DiscTree::build(&elements).map_err(|e| GpuError::Scene(format!("the AO elements: {e}")))?;
             self.disc.upload(ctx, &tree)?;
             (self.elements, self.built, self.rebuilds) = (elements.len(), Some(key), self.rebuilds + 1);
@@ -179,7 +178,7 @@ impl AoFrameRecorder {
         self.screen.write(ctx, &uniforms);
         let color = target.color;
         match settings.method {
-            AoMethod::None => crate::clear_ao(encoder, images),
+            AoMethod::None => super::clear_ao(encoder, images),
             AoMethod::Disc { per_vertex: true, .. } => {
                 let t = timer.pass("vertex ao");
                 self.screen.encode(ctx, encoder, ScreenPass::VertexAo, images, false, color, t);

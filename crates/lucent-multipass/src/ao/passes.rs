@@ -6,9 +6,12 @@
 //! Every AO image holds the AO in red and the view depth in green
 //! ([`AO_FORMAT`]), so the denoise and the present pass read any of them.
 
-use crate::{GpuContext, GpuError, GpuMesh, VERTEX_LAYOUT};
 use glam::Mat3;
 use lucent_ao::{DISC_PASSES_WGSL, DISC_WGSL, DiscNode, DiscParams, DiscTree, Element, HORIZON_WGSL};
+use lucent_gpu::low_level::{
+    CounterGroup, Made, bind_compute, bind_render, counted_layouts, counted_module, counter_group,
+};
+use lucent_gpu::{GpuContext, GpuError, GpuMesh, VERTEX_LAYOUT, wgpu};
 use lucent_scene::{Scene, SceneError};
 
 /// The WGSL of the geometry pass.
@@ -88,7 +91,7 @@ impl AoImages {
             size: (width, height),
             normal: make("ao normal", GBUFFER_FORMATS[0], copy),
             albedo: make("ao albedo", GBUFFER_FORMATS[1], copy),
-            depth: make("ao depth", crate::DEPTH_FORMAT, copy),
+            depth: make("ao depth", lucent_gpu::DEPTH_FORMAT, copy),
             raw: make("ao raw", AO_FORMAT, copy),
             ao: make("ao", AO_FORMAT, copy),
         }
@@ -146,7 +149,7 @@ pub struct AoGeometry {
     /// the AO is not interpolated from the vertices.
     ones: Option<(wgpu::Buffer, usize)>,
     /// The operation totals on a counting context (`GpuContext::count_operations`).
-    counter: Option<crate::frame_cost::CounterGroup>,
+    counter: Option<CounterGroup>,
 }
 
 /// The per-vertex AO the geometry pass interpolates: one `f32` per vertex
@@ -174,14 +177,14 @@ impl AoGeometry {
                 count: None,
             }],
         });
-        let module = crate::frame_cost::module(ctx, what, GBUFFER_WGSL, 1)?;
+        let module = counted_module(ctx, what, GBUFFER_WGSL, 1)?;
         let pipeline = ctx.checked(what, |device| {
             let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
                 label: Some(what),
-                bind_group_layouts: &crate::frame_cost::counted_layouts(ctx, &[Some(&layout)]),
+                bind_group_layouts: &counted_layouts(ctx, &[Some(&layout)]),
                 immediate_size: 0,
             });
-            ctx.tally(crate::Made::RenderPipeline, device).create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+            ctx.tally(Made::RenderPipeline, device).create_render_pipeline(&wgpu::RenderPipelineDescriptor {
                 label: Some(what),
                 layout: Some(&pipeline_layout),
                 vertex: wgpu::VertexState {
@@ -194,7 +197,7 @@ impl AoGeometry {
                 // the fragment shader turns each normal to the camera.
                 primitive: wgpu::PrimitiveState { cull_mode: None, ..Default::default() },
                 depth_stencil: Some(wgpu::DepthStencilState {
-                    format: crate::DEPTH_FORMAT,
+                    format: lucent_gpu::DEPTH_FORMAT,
                     depth_write_enabled: Some(true),
                     depth_compare: Some(wgpu::CompareFunction::Less),
                     stencil: Default::default(),
@@ -211,7 +214,7 @@ impl AoGeometry {
                 cache: None,
             })
         })?;
-        let counter = crate::frame_cost::group(ctx);
+        let counter = counter_group(ctx);
         Ok(Self { pipeline, layout, meshes: Vec::new(), uniforms: None, ones: None, counter })
     }
 
@@ -222,7 +225,7 @@ impl AoGeometry {
         let projection = scene.camera.projection().map_err(|e| GpuError::Scene(format!("the AO camera: {e}")))?;
         let view_from_world = scene.camera.view();
         for (i, mesh) in scene.meshes.iter().enumerate() {
-            let key = crate::mesh::fingerprint(mesh);
+            let key = lucent_gpu::fingerprint(mesh);
             if self.meshes.get(i).is_none_or(|(k, _)| *k != key) {
                 self.meshes.truncate(i);
                 self.meshes.push((key, GpuMesh::upload(ctx, mesh)?));
@@ -491,15 +494,15 @@ impl ScreenAo {
             layout: &empty_layout,
             entries: &[],
         });
-        let module = crate::frame_cost::module(ctx, "the AO shader", &ao_screen_wgsl(), 2)?;
+        let module = counted_module(ctx, "the AO shader", &ao_screen_wgsl(), 2)?;
         let build = |entry: &str, first: &wgpu::BindGroupLayout, format: wgpu::TextureFormat| {
             let what = format!("the AO pass {entry}");
             let layout = ctx.device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
                 label: Some(&what),
-                bind_group_layouts: &crate::frame_cost::counted_layouts(ctx, &[Some(first), Some(&screen_layout)]),
+                bind_group_layouts: &counted_layouts(ctx, &[Some(first), Some(&screen_layout)]),
                 immediate_size: 0,
             });
-            crate::fullscreen::fullscreen_pipeline(ctx, &what, &module, Some(&layout), entry, format, None)
+            lucent_gpu::fullscreen_pipeline(ctx, &what, &module, Some(&layout), entry, format, None)
         };
         let gtao = build("fs_gtao", &empty_layout, AO_FORMAT)?;
         let denoise = build("fs_denoise", &empty_layout, AO_FORMAT)?;
@@ -569,12 +572,11 @@ fn draw(
     target: &wgpu::TextureView,
     timestamps: Option<wgpu::RenderPassTimestampWrites<'_>>,
 ) {
-    let mut pass =
-        crate::fullscreen::begin_pass(encoder, "ao", target, wgpu::LoadOp::Clear(wgpu::Color::BLACK), timestamps);
+    let mut pass = lucent_gpu::begin_pass(encoder, "ao", target, wgpu::LoadOp::Clear(wgpu::Color::BLACK), timestamps);
     pass.set_pipeline(pipeline);
     pass.set_bind_group(0, groups[0], &[]);
     pass.set_bind_group(1, groups[1], &[]);
-    crate::frame_cost::bind_render(ctx, &mut pass, 2);
+    bind_render(ctx, &mut pass, 2);
     pass.draw(0..3, 0..1);
 }
 
@@ -658,23 +660,21 @@ impl DiscAo {
         let source = ao_element_wgsl();
         let build = |entry: &str, layout: &wgpu::BindGroupLayout| {
             let what = format!("the disc pass {entry}");
-            let module = crate::frame_cost::module(ctx, &what, &source, 1)?;
+            let module = counted_module(ctx, &what, &source, 1)?;
             ctx.checked(&what, |device| {
                 let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
                     label: Some(&what),
-                    bind_group_layouts: &crate::frame_cost::counted_layouts(ctx, &[Some(layout)]),
+                    bind_group_layouts: &counted_layouts(ctx, &[Some(layout)]),
                     immediate_size: 0,
                 });
-                ctx.tally(crate::Made::ComputePipeline, device).create_compute_pipeline(
-                    &wgpu::ComputePipelineDescriptor {
-                        label: Some(&what),
-                        layout: Some(&pipeline_layout),
-                        module: &module,
-                        entry_point: Some(entry),
-                        compilation_options: Default::default(),
-                        cache: None,
-                    },
-                )
+                ctx.tally(Made::ComputePipeline, device).create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
+                    label: Some(&what),
+                    layout: Some(&pipeline_layout),
+                    module: &module,
+                    entry_point: Some(entry),
+                    compilation_options: Default::default(),
+                    cache: None,
+                })
             })
         };
         let params = std::array::from_fn(|_| {
@@ -799,7 +799,7 @@ impl DiscAo {
         });
         pass.set_pipeline(&self.scatter_pipeline);
         pass.set_bind_group(0, &group, &[]);
-        crate::frame_cost::bind_compute(ctx, &mut pass, 1);
+        bind_compute(ctx, &mut pass, 1);
         pass.dispatch_workgroups((b.elements as u32).div_ceil(64), 1, 1);
         Ok(())
     }
@@ -858,7 +858,7 @@ impl DiscAo {
                 });
                 pass.set_pipeline(if stage == 0 { &self.elements_pipeline } else { &self.nodes_pipeline });
                 pass.set_bind_group(0, &group, &[]);
-                crate::frame_cost::bind_compute(ctx, pass, 1);
+                bind_compute(ctx, pass, 1);
                 pass.dispatch_workgroups(n.div_ceil(64), 1, 1);
             }
         }
@@ -908,11 +908,11 @@ impl DiscAo {
 }
 
 fn read_buffer(ctx: &GpuContext, buffer: &wgpu::Buffer) -> Result<Vec<f32>, GpuError> {
-    crate::read_buffer(ctx, buffer).map(|bytes| bytemuck::pod_collect_to_vec(&bytes))
+    lucent_gpu::read_buffer(ctx, buffer).map(|bytes| bytemuck::pod_collect_to_vec(&bytes))
 }
 
 /// Reads an [`AO_FORMAT`] image's AO channel, row by row.
 pub fn read_ao(ctx: &GpuContext, texture: &wgpu::Texture) -> Result<Vec<f32>, GpuError> {
-    let bytes = crate::read_texture(ctx, texture)?;
+    let bytes = lucent_gpu::read_texture(ctx, texture)?;
     Ok(bytes.chunks_exact(8).map(|t| half::f16::from_le_bytes([t[0], t[1]]).to_f32()).collect())
 }

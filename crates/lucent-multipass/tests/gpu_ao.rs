@@ -7,10 +7,9 @@ mod common;
 
 use common::ctx;
 use lucent_ao::{DiscParams, DiscTree, HORIZON_WGSL, disc_ambient, disc_gather, disc_passes, element_pass};
-use lucent_gpu::{
-    AoGeometry, AoImages, AoScreen, DiscAo, ScreenAo, WgslProbe, read_ao, read_depth, read_texture, scene_elements,
-};
+use lucent_gpu::{WgslProbe, read_depth, read_texture};
 use lucent_light::SplitMix64;
+use lucent_multipass::ao::{AoGeometry, AoImages, AoScreen, DiscAo, ScreenAo, read_ao, scene_elements};
 use lucent_scene::glam::{Mat4, Quat, Vec3, Vec4};
 use lucent_scene::{Camera, Mesh, Object, Scene};
 
