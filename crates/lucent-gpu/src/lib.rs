@@ -1,6 +1,6 @@
 //! The wgpu backend of lucent: a context (headless or windowed), render
-//! targets with readback, mesh upload, the forward-lit pass, live cube-map
-//! capture, and the passes of the lecture's shadow, reflection and
+//! targets with readback, mesh upload, the forward-lit pass (many views in
+//! one submission), and the passes of the lecture's shadow and
 //! render-to-texture techniques (the others are lucent-multipass's).
 //!
 //! The adapter follows the usual wgpu environment variables, so the same
@@ -17,27 +17,8 @@
 //! let image = renderer.render_to_image(&ctx, &scene(), &target)?;
 //! # Ok::<(), lucent_gpu::GpuError>(())
 //! ```
-//!
-//! One renderer draws many views into one submission: here a cube map
-//! captured from a point (views 0 to 5) and the screen that reads it
-//! (view 6); each `PreparedView` draws what was prepared for it.
-//!
-//! ```no_run
-//! use lucent_gpu::{CubeCapture, CubeTarget, ForwardRenderer, GpuContext, PassTimer, RenderTarget, TextureSlot};
-//! # fn run(ctx: &GpuContext, room: &mut lucent_scene::Scene, scene: &lucent_scene::Scene, target: &RenderTarget, mirror: usize) -> Result<(), lucent_gpu::GpuError> {
-//! let (cube, mut renderer) = (CubeTarget::new(ctx, 256, target.format())?, ForwardRenderer::new(ctx, target.format()));
-//! let capture = CubeCapture { at: lucent_scene::glam::Vec3::ZERO, near: 0.05, far: 50.0, first_view: 0 };
-//! let mut encoder = ctx.device.create_command_encoder(&Default::default());
-//! capture.encode(ctx, &mut renderer, room, &cube, &mut encoder, &mut PassTimer::new(ctx, 8))?;
-//! let view = renderer.prepare_view(ctx, scene, 6, target.format())?;
-//! renderer.set_texture(ctx, mirror, TextureSlot::Environment, &cube.cube)?;
-//! renderer.encode(&view, &mut encoder, &target.color_view, &target.depth_view, None)?;
-//! ctx.queue.submit([encoder.finish()]);
-//! # Ok(()) }
-//! ```
 
 mod bare;
-mod capture;
 mod compute;
 mod context;
 mod cost;
@@ -50,7 +31,6 @@ pub mod live;
 mod mesh;
 mod offscreen_frame;
 mod probe;
-mod reflection_frame;
 pub mod shader;
 mod shadow;
 mod shadow_frame;
@@ -60,7 +40,6 @@ mod texture;
 mod timer;
 
 pub use bare::{BARE_ALU_BASE, BARE_ALU_PER_FETCH, BARE_ALU_PER_ITERATION, BARE_WGSL, BareFrame, bare_work};
-pub use capture::{CUBE_FACE_PASSES, CUBE_FACE_WGSL, CubeCapture, CubeTarget};
 pub use compute::WgslProbe;
 pub(crate) use context::Made;
 pub use context::{AdapterRequest, GpuContext, MadeCounts, available_adapters, parse_backends};
@@ -72,7 +51,6 @@ pub use fullscreen::{begin_pass, fullscreen_pipeline, module as shader_module};
 pub use mesh::{GpuMesh, VERTEX_LAYOUT, check_fits, fingerprint, geometry_key};
 pub use offscreen_frame::{OFFSCREEN_PASSES, OffscreenFrame, OffscreenImage};
 pub use probe::{GpuSurface, ModelSample, evaluate_model};
-pub use reflection_frame::{CubeFaces, CubeUpdate, REFLECTION_MAIN_PASS, ReflectionFrame};
 pub use shadow::{DepthBias, DepthMapView, MomentBlur, SHADOW_WGSL, ShadowPass};
 pub use shadow_frame::{ShadowFrame, ShadowView};
 pub use shadow_maps::ShadowMaps;

@@ -47,7 +47,6 @@ pub fn wgsl_files() -> Vec<WgslFile> {
         "forward.wgsl" => crate::shader::FORWARD,
         "probe.wgsl" => crate::shader::PROBE,
         "shadow.wgsl" => crate::SHADOW_WGSL,
-        "capture.wgsl" => crate::CUBE_FACE_WGSL,
         "bare.wgsl" => crate::BARE_WGSL,
     ]);
     files

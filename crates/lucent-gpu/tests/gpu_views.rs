@@ -1,12 +1,12 @@
 //! One forward renderer, many views in one submission: each view keeps its
-//! own uniforms and draw list, a handle of another renderer or of an
-//! earlier prepare is refused, and a cube capture through one renderer is
-//! the six face renders made one by one.
+//! own uniforms and draw list, and a handle of another renderer or of an
+//! earlier prepare is refused (a cube capture through one renderer is
+//! lucent-multipass's test).
 
 mod common;
 
 use common::ctx;
-use lucent_gpu::{CubeCapture, CubeTarget, ForwardRenderer, GpuError, PassTimer, RenderTarget, read_texture_rgba8};
+use lucent_gpu::{ForwardRenderer, GpuError, RenderTarget, read_texture_rgba8};
 use lucent_light::{Material, Model};
 use lucent_scene::glam::{DVec3, Mat4, Vec3};
 use lucent_scene::{Camera, Mesh, Object, Scene, WorldLight};
@@ -98,36 +98,6 @@ fn gpu_another_scenes_mesh_handle_is_an_error_not_a_wrong_image() {
     // The same scene with its own handle draws.
     b.objects[1].mesh = b.objects[0].mesh;
     renderer.prepare(ctx, &b).unwrap();
-}
-
-#[test]
-#[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
-fn gpu_a_cube_capture_through_one_renderer_is_six_face_renders() {
-    let ctx = ctx();
-    let size = 32;
-    let format = lucent_gpu::wgpu::TextureFormat::Rgba8UnormSrgb;
-    let mut room = scene(true, Vec3::ZERO);
-    room.ambient = Vec3::splat(0.2);
-    let capture = CubeCapture { at: Vec3::new(0.0, 0.0, 2.5), near: 0.05, far: 20.0, first_view: 3 };
-    let cube = CubeTarget::new(ctx, size, format).unwrap();
-    let mut renderer = ForwardRenderer::new(ctx, format);
-    let mut encoder = ctx.device.create_command_encoder(&Default::default());
-    capture.encode(ctx, &mut renderer, &mut room, &cube, &mut encoder, &mut PassTimer::new(ctx, 8)).unwrap();
-    ctx.queue.submit([encoder.finish()]);
-    let target = RenderTarget::new(ctx, size, size).unwrap();
-    let mut lit = 0;
-    for face in 0..6 {
-        room.camera = Camera::cube_face(capture.at, face, capture.near, capture.far);
-        let alone = ForwardRenderer::new(ctx, format).render_to_image(ctx, &room, &target).unwrap();
-        let captured = cube.read_face(ctx, face).unwrap();
-        assert_eq!(captured, alone.as_raw().as_slice(), "face {face}");
-        lit += usize::from(alone.pixels().any(|p| p[0] > 100 || p[2] > 100));
-    }
-    // Looking back at the ball and cube from +z: the -Z face sees them.
-    assert!(lit >= 1, "no face saw the objects");
-    let bad = capture.prepare_face(ctx, &mut renderer, &mut room, 6, format);
-    assert!(bad.unwrap_err().to_string().contains("faces are 0 to 5"));
-    assert!(matches!(CubeTarget::new(ctx, 0, format), Err(GpuError::TargetSize { .. })));
 }
 
 #[test]

@@ -62,13 +62,3 @@ fn every_pipeline_shader_can_be_counted() {
     }
     insta::assert_snapshot!(s);
 }
-
-#[test]
-fn the_cube_face_readback_shader_validates_and_matches_its_uniforms() {
-    let module = validate("cube face readback", lucent_gpu::CUBE_FACE_WGSL);
-    let (size, members) = struct_size(&module, "Face");
-    // capture.rs writes four vec4s: axis, s, t and the size.
-    assert_eq!((size, members.len()), (64, 4), "{members:?}");
-    let entries: Vec<&str> = module.entry_points.iter().map(|e| e.name.as_str()).collect();
-    assert_eq!(entries, ["vs_fullscreen", "fs_face"]);
-}

@@ -11,7 +11,8 @@
 use crate::reflection_room::{MOVING, ROOM};
 use crate::{Demo, DemoError, Frame, KnobSpec, Knobs, Orbit};
 use glam::Vec3;
-use lucent_gpu::{CubeCapture, CubeFaces, CubeUpdate, ForwardRenderer, GpuContext, ReflectionFrame, wgpu};
+use lucent_gpu::{ForwardRenderer, GpuContext, wgpu};
+use lucent_multipass::reflection::{CubeCapture, CubeFaces, CubeUpdate, ReflectionFrame};
 use lucent_scene::{Camera, Scene};
 
 const CUBE_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8UnormSrgb;

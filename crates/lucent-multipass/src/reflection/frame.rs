@@ -7,9 +7,9 @@
 //! no face; a screen on which nothing reads the environment declares no
 //! read, so the six face passes are culled and no cube is made.
 
-use crate::{
-    CUBE_FACE_PASSES, CubeCapture, DEPTH_FORMAT, ForwardRenderer, FrameTarget, GpuContext, GpuError, GpuTexture,
-    PassTimer, TextureSlot,
+use super::{CUBE_FACE_PASSES, CubeCapture};
+use lucent_gpu::{
+    DEPTH_FORMAT, ForwardRenderer, FrameTarget, GpuContext, GpuError, GpuTexture, PassTimer, TextureSlot, wgpu,
 };
 use lucent_graph::{Access, Executor, FrameGraph, PassStatus, Plan, Sub, TextureDesc};
 use lucent_scene::Scene;
@@ -46,7 +46,7 @@ impl CubeFaces {
         let pose = match self.update {
             CubeUpdate::EveryFrame => frame,
             CubeUpdate::EveryNth(n) => frame / n.max(1),
-            CubeUpdate::OnChange => crate::mesh::geometry_key(room),
+            CubeUpdate::OnChange => lucent_gpu::geometry_key(room),
         };
         let at = self.capture.at.to_array().map(f32::to_bits);
         let (near, far) = (self.capture.near.to_bits(), self.capture.far.to_bits());

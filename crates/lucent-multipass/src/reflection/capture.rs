@@ -5,8 +5,8 @@
 //! `first_view..first_view + 6`), so they share its meshes and pipelines
 //! and go into the same submission as the pass that reads the cube.
 
-use crate::{DEPTH_FORMAT, ForwardRenderer, GpuContext, GpuError, GpuTexture, PassTimer, PreparedView};
 use glam::Vec3;
+use lucent_gpu::{DEPTH_FORMAT, ForwardRenderer, GpuContext, GpuError, GpuTexture, PassTimer, PreparedView, wgpu};
 use lucent_scene::{Camera, Scene};
 
 /// The timer's names of the six face passes.
@@ -149,8 +149,8 @@ impl CubeTarget {
             .get(face)
             .ok_or_else(|| GpuError::Scene(format!("cube face {face} does not exist; faces are 0 to 5 (+X to -Z)")))?;
         let what = "reading a cube face";
-        let module = crate::fullscreen::module(ctx, what, CUBE_FACE_WGSL)?;
-        let pipeline = crate::fullscreen::fullscreen_pipeline(ctx, what, &module, None, "fs_face", self.format, None)?;
+        let module = lucent_gpu::shader_module(ctx, what, CUBE_FACE_WGSL)?;
+        let pipeline = lucent_gpu::fullscreen_pipeline(ctx, what, &module, None, "fs_face", self.format, None)?;
         let uniforms: [[f32; 4]; 4] =
             [axis.extend(0.0).into(), s.extend(0.0).into(), t.extend(0.0).into(), [self.size as f32, 0.0, 0.0, 0.0]];
         let buffer = ctx.buffer_with(what, bytemuck::cast_slice(&uniforms), wgpu::BufferUsages::UNIFORM);
@@ -164,10 +164,10 @@ impl CubeTarget {
                 wgpu::BindGroupEntry { binding: 2, resource: buffer.as_entire_binding() },
             ],
         });
-        let target = crate::RenderTarget::with_format(ctx, self.size, self.size, self.format)?;
+        let target = lucent_gpu::RenderTarget::with_format(ctx, self.size, self.size, self.format)?;
         let mut encoder = ctx.device.create_command_encoder(&Default::default());
         {
-            let mut pass = crate::fullscreen::begin_pass(
+            let mut pass = lucent_gpu::begin_pass(
                 &mut encoder,
                 what,
                 &target.color_view,
@@ -179,7 +179,7 @@ impl CubeTarget {
             pass.draw(0..3, 0..1);
         }
         ctx.queue.submit([encoder.finish()]);
-        crate::read_texture(ctx, &target.color)
+        lucent_gpu::read_texture(ctx, &target.color)
     }
 }
 
