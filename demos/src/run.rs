@@ -194,3 +194,16 @@ pub(crate) fn headless_context(opts: &Options) -> Result<GpuContext, DemoError> 
 pub(crate) fn say(text: &str) {
     let _ = lucent_file::print(text);
 }
+
+#[cfg(all(test, not(feature = "truth")))]
+mod tests {
+    /// A build without the ground truths (what `cargo xtask demo` builds
+    /// unless quality=auto is set) answers quality=auto with how to get
+    /// them, not with a panic or a silent manual setting.
+    #[test]
+    fn quality_auto_without_the_truths_says_how_to_build_them() {
+        let knobs = crate::knobs_for::<crate::HwShadowMap>(&[]).unwrap();
+        let e = super::has_quality::<crate::HwShadowMap>(&knobs).unwrap_err().to_string();
+        assert!(e.contains("cargo xtask demo hwshadowmap") && e.contains("--features truth"), "{e}");
+    }
+}

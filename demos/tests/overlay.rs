@@ -1,7 +1,7 @@
-#![cfg(feature = "window")]
 //! The overlay without a window: its widgets leave every knob as it is
 //! until someone moves one (CPU only), and its picture is a golden image
 //! (egui's predictable rendering, the same on every backend).
+#![cfg(feature = "window")]
 
 mod common;
 

@@ -1,6 +1,6 @@
-#![cfg(feature = "window")]
 //! The window's own WGSL validates with naga and binds what the window
 //! binds (CPU only).
+#![cfg(feature = "window")]
 
 #[test]
 fn the_overlay_composite_validates_and_reads_one_texture() {

@@ -1,8 +1,8 @@
-#![cfg(feature = "window")]
 //! The demo window, tried as a person uses it: a real window on an X server
 //! of the test's own (Xvfb), real pointer and key events, and what the X
 //! server then shows. They run on the backend `WGPU_BACKEND` names, as the
 //! other GPU tests; a window that cannot open fails them.
+#![cfg(feature = "window")]
 
 #[path = "window/harness.rs"]
 mod harness;

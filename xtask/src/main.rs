@@ -215,7 +215,8 @@ fn test(extra: &[String]) -> Result<(), String> {
         println!("xtask test: LUCENT_SKIP_GPU=1, GPU tests are compiled as ignored");
         let mut cmd = cargo();
         cmd.args(["test", "--workspace", "--no-fail-fast"]).args(extra);
-        return status(cmd);
+        status(cmd)?;
+        return headless_build_tests();
     }
     let backends: Vec<&str> = ["vulkan", "gl"].into_iter().filter(|b| backend_present(b)).collect();
     println!(
@@ -241,7 +242,17 @@ fn test(extra: &[String]) -> Result<(), String> {
         cmd.args(extra).env("WGPU_BACKEND", b);
         status(cmd)?;
     }
-    Ok(())
+    headless_build_tests()
+}
+
+/// The demos' unit tests as `cargo xtask demo` builds them without
+/// quality=auto (no `truth`, no `window`): what only that build does, such
+/// as answering quality=auto with how to get the ground truths.
+fn headless_build_tests() -> Result<(), String> {
+    println!("xtask test: the headless demo build's unit tests (no default features)");
+    let mut cmd = cargo();
+    cmd.args(["test", "--quiet", "--package", "lucent-demos", "--no-default-features", "--lib"]);
+    status(cmd)
 }
 
 /// The quick suite ([`QUICK`]) on the first GPU backend present.
