@@ -8,11 +8,10 @@
 //! `cargo bench -p lucent-charts --bench shadow_frame` (ROUNDS=N to change
 //! the 9 rounds).
 
-use lucent_gpu::{
-    AdapterRequest, DepthBias, ForwardRenderer, GpuContext, GpuTexture, PassTimer, RenderTarget, ShadowPass,
-};
+use lucent_gpu::{AdapterRequest, ForwardRenderer, GpuContext, GpuTexture, PassTimer, RenderTarget};
 use lucent_lecture::{Demo, HwShadowMap, knobs_for, render_image};
 use lucent_light::Model;
+use lucent_multipass::shadow::{DepthBias, ShadowPass};
 
 const FRAME: u32 = 1024;
 const MAP: u32 = 2048;

@@ -275,7 +275,7 @@ fn the_demos_own_wgsl_files_are_watched() {
     let _one = ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
     let root = out_dir().join("source-copy");
     let workspace = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..");
-    for file in ["crates/lucent-light/src/shadow.wgsl", "crates/lucent-gpu/src/shadow.wgsl"] {
+    for file in ["crates/lucent-light/src/shadow.wgsl", "crates/lucent-multipass/src/shadow/shadow.wgsl"] {
         let to = root.join(file);
         std::fs::create_dir_all(to.parent().unwrap()).unwrap();
         std::fs::copy(workspace.join(file), &to).unwrap();
@@ -300,7 +300,7 @@ fn the_demos_own_wgsl_files_are_watched() {
     let darker = read(&w.screenshot());
     assert!(flip(&first, &darker).unwrap().stats.mean > 0.005, "the edit is drawn");
 
-    let technique = root.join("crates/lucent-gpu/src/shadow.wgsl");
+    let technique = root.join("crates/lucent-multipass/src/shadow/shadow.wgsl");
     edit(&technique, |t| format!("{t}\n// an edit that changes nothing drawn\n"));
     w.wait_for_message(|m| m.contains("shader: took shadow.wgsl") && m.contains("modules"));
     let s = flip(&darker, &read(&w.screenshot())).unwrap().stats;

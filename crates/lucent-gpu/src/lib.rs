@@ -1,7 +1,8 @@
 //! The wgpu backend of lucent: a context (headless or windowed), render
 //! targets with readback, mesh upload, the forward-lit pass (many views in
-//! one submission), and the passes of the lecture's shadow and
-//! render-to-texture techniques (the others are lucent-multipass's).
+//! one submission), and the render-to-texture frame; the multipass
+//! techniques (shadow mapping, reflection, AO, depth of field) are
+//! lucent-multipass's, built on this crate.
 //!
 //! The adapter follows the usual wgpu environment variables, so the same
 //! binary runs on a real GPU or on Mesa's software drivers:
@@ -22,6 +23,7 @@ mod bare;
 mod compute;
 mod context;
 mod cost;
+mod depth_readback;
 mod error;
 mod forward;
 mod frame_cost;
@@ -32,9 +34,6 @@ mod mesh;
 mod offscreen_frame;
 mod probe;
 pub mod shader;
-mod shadow;
-mod shadow_frame;
-mod shadow_maps;
 mod target;
 mod texture;
 mod timer;
@@ -44,6 +43,7 @@ pub use compute::WgslProbe;
 pub(crate) use context::Made;
 pub use context::{AdapterRequest, GpuContext, MadeCounts, available_adapters, parse_backends};
 pub use cost::{ALU_COUNTER, FETCH_COUNTER, OpCount, instrument_wgsl, model_cost};
+pub use depth_readback::DEPTH_READBACK_WGSL;
 pub use error::GpuError;
 pub use forward::{ForwardRenderer, ObjectUniforms, PreparedView};
 pub use frame_cost::{FrameOps, counted_entry_points, counted_wgsl};
@@ -51,9 +51,6 @@ pub use fullscreen::{begin_pass, fullscreen_pipeline, module as shader_module};
 pub use mesh::{GpuMesh, VERTEX_LAYOUT, check_fits, fingerprint, geometry_key};
 pub use offscreen_frame::{OFFSCREEN_PASSES, OffscreenFrame, OffscreenImage};
 pub use probe::{GpuSurface, ModelSample, evaluate_model};
-pub use shadow::{DepthBias, DepthMapView, MomentBlur, SHADOW_WGSL, ShadowPass};
-pub use shadow_frame::{ShadowFrame, ShadowView};
-pub use shadow_maps::ShadowMaps;
 pub use target::{
     COLOR_FORMAT, DEPTH_FORMAT, FrameTarget, RenderTarget, depth_texture, read_buffer, read_depth, read_texture,
     read_texture_layer, read_texture_rgba8,

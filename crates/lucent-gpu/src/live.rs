@@ -46,7 +46,7 @@ pub fn wgsl_files() -> Vec<WgslFile> {
     files.extend(own![
         "forward.wgsl" => crate::shader::FORWARD,
         "probe.wgsl" => crate::shader::PROBE,
-        "shadow.wgsl" => crate::SHADOW_WGSL,
+        "depth_readback.wgsl" => crate::DEPTH_READBACK_WGSL,
         "bare.wgsl" => crate::BARE_WGSL,
     ]);
     files

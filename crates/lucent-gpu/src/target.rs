@@ -142,7 +142,7 @@ pub fn read_depth(ctx: &GpuContext, texture: &wgpu::Texture) -> Result<Vec<f32>,
     }
     let copies = wgpu::DownlevelFlags::DEPTH_TEXTURE_AND_BUFFER_COPIES;
     if !ctx.adapter.get_downlevel_capabilities().flags.contains(copies) {
-        return crate::shadow::read_depth_by_drawing(ctx, texture);
+        return crate::depth_readback::read_depth_by_drawing(ctx, texture);
     }
     let bytes = read_rows(ctx, texture, wgpu::TextureAspect::DepthOnly, 4, 0)?;
     Ok(bytes.chunks_exact(4).map(|b| f32::from_le_bytes([b[0], b[1], b[2], b[3]])).collect())

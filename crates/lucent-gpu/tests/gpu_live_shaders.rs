@@ -1,7 +1,8 @@
 //! Live shaders: an edited WGSL file is checked before it reaches a
 //! pipeline. A broken edit is an error with the file, line and column, and
 //! the pipelines keep drawing what they drew; a good one rebuilds the
-//! pipelines that hold the file, and only those.
+//! pipelines that hold the file, and only those (a technique's file, in a
+//! crate built on lucent-gpu, is lucent-multipass's test).
 
 use lucent_gpu::live::with_functions;
 use lucent_gpu::{AdapterRequest, ForwardRenderer, GpuContext, RenderTarget};
@@ -81,25 +82,6 @@ fn a_broken_edit_is_refused_with_its_place_and_a_good_one_rebuilds_only_its_pipe
 
     live.restore(path);
     assert_eq!(renderer.render_to_image(&ctx, &scene, &target).unwrap(), first, "restored, the first image again");
-}
-
-/// A technique's file is checked in the modules that hold it and says it
-/// is not a model's, whose technique is then made again.
-#[test]
-#[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
-fn a_technique_file_is_checked_where_it_was_compiled() {
-    let ctx = ctx();
-    let live = ctx.live().unwrap();
-    let _blur = lucent_gpu::MomentBlur::new(&ctx).unwrap();
-    let file =
-        live.files_used().into_iter().find(|f| f.path.ends_with("lucent-gpu/src/shadow.wgsl")).expect("compiled");
-    assert!(!file.model);
-    let e = live.replace(file.path, &file.text.replace("fn ", "fn fn ")).unwrap_err();
-    assert!(e.path.ends_with("shadow.wgsl") && e.line > 0, "{e}");
-    let done = live.replace(file.path, &format!("{}\n// an edit that changes nothing\n", file.text)).unwrap();
-    assert!(!done.model && !done.modules.is_empty(), "{done:?}");
-    let e = live.replace("/nowhere/x.wgsl", "").unwrap_err();
-    assert!(e.to_string().contains("not one of lucent's WGSL files"), "{e}");
 }
 
 /// `--shader`'s functions: in place of the model's of the same name, a

@@ -52,7 +52,7 @@ fn every_pipeline_shader_can_be_counted() {
         .iter()
         .map(|&model| (format!("forward / {model:?}"), compose(model, FORWARD), 3))
         .collect();
-    shaders.extend([("shadow".to_string(), lucent_gpu::SHADOW_WGSL.to_string(), 1)]);
+    shaders.extend([("depth readback".to_string(), lucent_gpu::DEPTH_READBACK_WGSL.to_string(), 1)]);
     let mut s = String::new();
     for (name, source, group) in &shaders {
         let entries = lucent_gpu::counted_entry_points(source, *group).unwrap_or_else(|e| panic!("{name}: {e}"));

@@ -12,7 +12,8 @@
 use crate::view::KnobTexture;
 use crate::{Demo, DemoError, Frame, KnobSpec, Knobs, Orbit, ProjectorDemo};
 use glam::Vec3;
-use lucent_gpu::{ForwardRenderer, GpuContext, GpuTexture, ShadowFrame, ShadowView, TextureSlot, wgpu};
+use lucent_gpu::{ForwardRenderer, GpuContext, GpuTexture, TextureSlot, wgpu};
+use lucent_multipass::shadow::{ShadowFrame, ShadowView};
 use lucent_scene::{Camera, Scene};
 use lucent_texture::SamplerPreset;
 

@@ -10,6 +10,9 @@
 //! - [`dof`]: depth of field after the scene pass, by the original's blur
 //!   and mix, a depth-aware gather (full or half resolution) or the
 //!   accumulation of pinhole frames through the aperture.
+//! - [`shadow`]: shadow mapping: every caster's depth from the light
+//!   (VSM's moments and their blur), the map kept while nothing moved, the
+//!   eye pass that compares against it, and the map's grey debug view.
 //! - [`reflection`]: a cube map captured live from a point and the frame
 //!   that redraws it by its update policy (every frame, every Nth, on a
 //!   change of what the faces see) before the pass that reflects it.
@@ -31,6 +34,7 @@
 pub mod ao;
 pub mod dof;
 pub mod reflection;
+pub mod shadow;
 
 /// Every WGSL file the techniques' pipelines are assembled from (this
 /// crate's and lucent-ao's), with the path it was compiled from: what a
@@ -42,6 +46,7 @@ pub fn wgsl_files() -> Vec<(&'static str, &'static str)> {
         (concat!(env!("CARGO_MANIFEST_DIR"), "/src/dof/dof.wgsl"), dof::DOF_WGSL),
         (concat!(env!("CARGO_MANIFEST_DIR"), "/src/dof/dof_accumulate.wgsl"), dof::DOF_ACCUMULATE_WGSL),
         (concat!(env!("CARGO_MANIFEST_DIR"), "/src/reflection/capture.wgsl"), reflection::CUBE_FACE_WGSL),
+        (concat!(env!("CARGO_MANIFEST_DIR"), "/src/shadow/shadow.wgsl"), shadow::SHADOW_WGSL),
     ];
     files.extend(lucent_ao::WGSL_FILES);
     files

@@ -58,6 +58,7 @@ fn every_pipeline_shader_can_be_counted() {
         ("gbuffer", GBUFFER_WGSL.to_string(), 1),
         ("ao screen", ao_screen_wgsl(), 2),
         ("ao elements", ao_element_wgsl(), 1),
+        ("shadow", lucent_multipass::shadow::SHADOW_WGSL.to_string(), 1),
     ];
     for (name, source, group) in &shaders {
         let entries = lucent_gpu::counted_entry_points(source, *group).unwrap_or_else(|e| panic!("{name}: {e}"));

@@ -103,11 +103,3 @@ fn fs_depth_view(@builtin(position) pixel: vec4<f32>) -> @location(0) vec4<f32> 
     let grey = clamp((z - near) / (far - near), 0.0, 1.0);
     return vec4<f32>(vec3<f32>(grey), 1.0);
 }
-
-// A depth map copied bit for bit into an R32Uint target: how depths are
-// read back where a depth texture cannot be copied to a buffer and float
-// targets cannot be rendered to (GL).
-@fragment
-fn fs_copy_depth(@builtin(position) pixel: vec4<f32>) -> @location(0) vec4<u32> {
-    return vec4<u32>(bitcast<u32>(textureLoad(depth_map, vec2<i32>(pixel.xy), 0).r), 0u, 0u, 1u);
-}

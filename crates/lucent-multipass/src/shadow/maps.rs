@@ -8,7 +8,8 @@
 //! their passes and binds them to a [`ForwardRenderer`] only when the
 //! textures it is handed change.
 
-use crate::{ForwardRenderer, GpuContext, GpuError, GpuTexture, MomentBlur, ShadowPass};
+use super::{MomentBlur, ShadowPass};
+use lucent_gpu::{ForwardRenderer, GpuContext, GpuError, GpuTexture, wgpu};
 use lucent_scene::Scene;
 
 /// A shadow light's maps as the forward pass reads them.
@@ -25,8 +26,8 @@ impl ShadowMaps {
     /// The samplers, the blur's pipeline and the far-plane map.
     pub fn new(ctx: &GpuContext) -> Result<Self, GpuError> {
         Ok(Self {
-            comparison: crate::comparison_sampler(ctx),
-            moments_sampler: crate::moments_sampler(ctx),
+            comparison: lucent_gpu::comparison_sampler(ctx),
+            moments_sampler: lucent_gpu::moments_sampler(ctx),
             blur: MomentBlur::new(ctx)?,
             far_depth: GpuTexture::far_depth(ctx),
             bound_map: None,

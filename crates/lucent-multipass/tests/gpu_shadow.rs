@@ -7,15 +7,13 @@
 mod common;
 
 use common::ctx;
-use lucent_gpu::{
-    DepthBias, ForwardRenderer, GpuTexture, ModelSample, ShadowPass, TextureSlot, evaluate_model, read_depth,
-    read_texture,
-};
+use lucent_gpu::{ForwardRenderer, GpuTexture, ModelSample, TextureSlot, evaluate_model, read_depth, read_texture};
 use lucent_light::glam::DVec3;
 use lucent_light::{
     DepthGrid, DepthMap, Light, Lights, Lut2d, Material, Model, ModelInput, ModelTextures, SHADOWED_VISIBILITY,
     ShadowMaps, SplitMix64, SurfacePoint, WHITE, shadowed,
 };
+use lucent_multipass::shadow::{DepthBias, ShadowPass};
 use lucent_projector::Projector;
 use lucent_scene::glam::{Mat4, Vec3};
 use lucent_scene::{Camera, Mesh, Object, Scene, ShadowBias, ShadowFilter, ShadowLight};
@@ -67,7 +65,7 @@ fn draw_map(scene: &Scene, light: &Projector, bias: DepthBias) -> Maps {
     let moments = GpuTexture::shadow_moments(ctx, "test moments", SIZE);
     let mut encoder = ctx.device.create_command_encoder(&Default::default());
     let vsm = Some((moments.texture.clone(), moments.view.clone()));
-    lucent_gpu::ShadowMaps::new(ctx)
+    lucent_multipass::shadow::ShadowMaps::new(ctx)
         .unwrap()
         .encode(ctx, &mut encoder, &pass, scene, &renderer, &depth.view, vsm, 1, None)
         .unwrap();
@@ -280,7 +278,7 @@ fn gpu_shadow_maps_bind_the_map_and_unbind_it_to_nothing() {
     let mut pass = ShadowPass::new(ctx);
     pass.prepare(ctx, &scene, &light, DepthBias::POLYGON_OFFSET, false).unwrap();
     let map = GpuTexture::shadow_map(ctx, "bound map", SIZE, &[]);
-    let mut maps = lucent_gpu::ShadowMaps::new(ctx).unwrap();
+    let mut maps = lucent_multipass::shadow::ShadowMaps::new(ctx).unwrap();
     let mut encoder = ctx.device.create_command_encoder(&Default::default());
     maps.encode(ctx, &mut encoder, &pass, &scene, &renderer, &map.view, None, 0, None).unwrap();
     ctx.queue.submit([encoder.finish()]);

@@ -2,8 +2,11 @@
 //! which the `Shadowed` model then compares against (lucent-light's
 //! `shadow.rs`), and a grey view of that map.
 
-use crate::{DEPTH_FORMAT, ForwardRenderer, GpuContext, GpuError, VERTEX_LAYOUT};
 use glam::Mat4;
+use lucent_gpu::low_level::{
+    CounterGroup, Made, bind_render, bind_render_implied, counted_layouts, counted_module, counter_group,
+};
+use lucent_gpu::{DEPTH_FORMAT, ForwardRenderer, GpuContext, GpuError, VERTEX_LAYOUT, wgpu};
 use lucent_scene::Scene;
 
 /// The depth-only pass's WGSL (and the depth map's debug view).
@@ -34,8 +37,11 @@ impl DepthBias {
     }
 }
 
-const MOMENTS_TARGET: [Option<wgpu::ColorTargetState>; 1] =
-    [Some(wgpu::ColorTargetState { format: crate::MOMENTS_FORMAT, blend: None, write_mask: wgpu::ColorWrites::ALL })];
+const MOMENTS_TARGET: [Option<wgpu::ColorTargetState>; 1] = [Some(wgpu::ColorTargetState {
+    format: lucent_gpu::MOMENTS_FORMAT,
+    blend: None,
+    write_mask: wgpu::ColorWrites::ALL,
+})];
 
 struct Caster {
     buffer: wgpu::Buffer,
@@ -55,7 +61,7 @@ pub struct ShadowPass {
     pipeline: Option<((DepthBias, bool), wgpu::RenderPipeline)>,
     casters: Vec<Caster>,
     /// The operation totals on a counting context (`GpuContext::count_operations`).
-    counter: Option<crate::frame_cost::CounterGroup>,
+    counter: Option<CounterGroup>,
 }
 
 impl ShadowPass {
@@ -76,10 +82,10 @@ impl ShadowPass {
         });
         let pipeline_layout = ctx.device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
             label: Some("shadow"),
-            bind_group_layouts: &crate::frame_cost::counted_layouts(ctx, &[Some(&layout)]),
+            bind_group_layouts: &counted_layouts(ctx, &[Some(&layout)]),
             immediate_size: 0,
         });
-        let counter = crate::frame_cost::group(ctx);
+        let counter = counter_group(ctx);
         Self { layout, pipeline_layout, pipeline: None, casters: Vec::new(), counter }
     }
 
@@ -89,7 +95,7 @@ impl ShadowPass {
         } else {
             "the shadow map's depth-only pipeline"
         };
-        let module = crate::frame_cost::module(ctx, what, SHADOW_WGSL, 1)?;
+        let module = counted_module(ctx, what, SHADOW_WGSL, 1)?;
         // A counting context counts the depth-only pass's fragments through
         // an empty fragment stage.
         let fragment = match (moments, self.counter.is_some()) {
@@ -98,7 +104,7 @@ impl ShadowPass {
             (false, false) => None,
         };
         ctx.checked(what, |device| {
-            ctx.tally(crate::Made::RenderPipeline, device).create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+            ctx.tally(Made::RenderPipeline, device).create_render_pipeline(&wgpu::RenderPipelineDescriptor {
                 label: Some(what),
                 layout: Some(&self.pipeline_layout),
                 vertex: wgpu::VertexState {
@@ -260,8 +266,8 @@ fn fullscreen_pipeline(
     entry: &str,
     format: wgpu::TextureFormat,
 ) -> Result<wgpu::RenderPipeline, GpuError> {
-    let module = crate::frame_cost::module(ctx, what, SHADOW_WGSL, 1)?;
-    crate::fullscreen::fullscreen_pipeline(ctx, what, &module, layout, entry, format, None)
+    let module = counted_module(ctx, what, SHADOW_WGSL, 1)?;
+    lucent_gpu::fullscreen_pipeline(ctx, what, &module, layout, entry, format, None)
 }
 
 /// The prefilter of VSM's moments: a box blur of `2 r + 1` texels, along x
@@ -271,14 +277,14 @@ fn fullscreen_pipeline(
 pub struct MomentBlur {
     pipeline: wgpu::RenderPipeline,
     uniforms: [wgpu::Buffer; 2],
-    scratch: Option<crate::GpuTexture>,
+    scratch: Option<lucent_gpu::GpuTexture>,
 }
 
 impl MomentBlur {
     /// The blur's pipeline.
     pub fn new(ctx: &GpuContext) -> Result<Self, GpuError> {
         let what = "the VSM moments blur";
-        let pipeline = fullscreen_pipeline(ctx, what, None, "fs_blur", crate::MOMENTS_FORMAT)?;
+        let pipeline = fullscreen_pipeline(ctx, what, None, "fs_blur", lucent_gpu::MOMENTS_FORMAT)?;
         let uniform = |label| {
             ctx.device.create_buffer(&wgpu::BufferDescriptor {
                 label: Some(label),
@@ -296,7 +302,7 @@ impl MomentBlur {
         &mut self,
         ctx: &GpuContext,
         encoder: &mut wgpu::CommandEncoder,
-        moments: &crate::GpuTexture,
+        moments: &lucent_gpu::GpuTexture,
         radius: u32,
     ) {
         if radius == 0 {
@@ -304,7 +310,7 @@ impl MomentBlur {
         }
         let size = moments.texture.width();
         if self.scratch.as_ref().is_none_or(|s| s.texture.width() != size) {
-            self.scratch = Some(crate::GpuTexture::shadow_moments(ctx, "VSM blur scratch", size));
+            self.scratch = Some(lucent_gpu::GpuTexture::shadow_moments(ctx, "VSM blur scratch", size));
         }
         let scratch = self.scratch.as_ref().expect("made above");
         for (i, (source, target)) in [(moments, scratch), (scratch, moments)].into_iter().enumerate() {
@@ -318,45 +324,13 @@ impl MomentBlur {
                     wgpu::BindGroupEntry { binding: 1, resource: wgpu::BindingResource::TextureView(&source.view) },
                 ],
             });
-            let mut pass = crate::fullscreen::begin_pass(encoder, "VSM blur", &target.view, wgpu::LoadOp::Load, None);
+            let mut pass = lucent_gpu::begin_pass(encoder, "VSM blur", &target.view, wgpu::LoadOp::Load, None);
             pass.set_pipeline(&self.pipeline);
             pass.set_bind_group(0, &group, &[]);
-            crate::frame_cost::bind_render_implied(ctx, &mut pass, &self.pipeline, 1);
+            bind_render_implied(ctx, &mut pass, &self.pipeline, 1);
             pass.draw(0..3, 0..1);
         }
     }
-}
-
-/// [`crate::read_depth`] where depth textures cannot be copied to buffers:
-/// the depths' bits are drawn into an `R32Uint` target, which can.
-pub(crate) fn read_depth_by_drawing(ctx: &GpuContext, texture: &wgpu::Texture) -> Result<Vec<f32>, GpuError> {
-    let what = "the depth readback pipeline";
-    let pipeline = fullscreen_pipeline(ctx, what, None, "fs_copy_depth", wgpu::TextureFormat::R32Uint)?;
-    let target =
-        crate::RenderTarget::with_format(ctx, texture.width(), texture.height(), wgpu::TextureFormat::R32Uint)?;
-    let view = texture.create_view(&Default::default());
-    let group = ctx.device.create_bind_group(&wgpu::BindGroupDescriptor {
-        label: Some(what),
-        layout: &pipeline.get_bind_group_layout(0),
-        entries: &[wgpu::BindGroupEntry { binding: 1, resource: wgpu::BindingResource::TextureView(&view) }],
-    });
-    let mut encoder = ctx.device.create_command_encoder(&Default::default());
-    {
-        let mut pass = crate::fullscreen::begin_pass(
-            &mut encoder,
-            what,
-            &target.color_view,
-            wgpu::LoadOp::Clear(wgpu::Color::BLACK),
-            None,
-        );
-        pass.set_pipeline(&pipeline);
-        pass.set_bind_group(0, &group, &[]);
-        crate::frame_cost::bind_render_implied(ctx, &mut pass, &pipeline, 1);
-        pass.draw(0..3, 0..1);
-    }
-    ctx.queue.submit([encoder.finish()]);
-    let bytes = crate::read_texture(ctx, &target.color)?;
-    Ok(bytes.chunks_exact(4).map(|b| f32::from_bits(u32::from_le_bytes([b[0], b[1], b[2], b[3]]))).collect())
 }
 
 /// Draws a depth map as grey (near black, far white, linear in distance)
@@ -398,7 +372,7 @@ impl DepthMapView {
         });
         let pipeline_layout = ctx.device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
             label: Some(what),
-            bind_group_layouts: &crate::frame_cost::counted_layouts(ctx, &[Some(&layout)]),
+            bind_group_layouts: &counted_layouts(ctx, &[Some(&layout)]),
             immediate_size: 0,
         });
         let pipeline = fullscreen_pipeline(ctx, what, Some(&pipeline_layout), "fs_depth_view", format)?;
@@ -434,7 +408,7 @@ impl DepthMapView {
                 wgpu::BindGroupEntry { binding: 1, resource: wgpu::BindingResource::TextureView(map) },
             ],
         });
-        let mut pass = crate::fullscreen::begin_pass(
+        let mut pass = lucent_gpu::begin_pass(
             encoder,
             "depth map view",
             color,
@@ -443,7 +417,7 @@ impl DepthMapView {
         );
         pass.set_pipeline(&self.pipeline);
         pass.set_bind_group(0, &group, &[]);
-        crate::frame_cost::bind_render(ctx, &mut pass, 1);
+        bind_render(ctx, &mut pass, 1);
         pass.draw(0..3, 0..1);
     }
 }

@@ -8,9 +8,9 @@
 //! depth pass; a view that needs no map (an unshadowed one, or a scene
 //! with nothing that can cast a shadow) declares none, so none is made.
 
-use crate::{
-    DEPTH_FORMAT, DepthBias, DepthMapView, ForwardRenderer, FrameTarget, GpuContext, GpuError, MOMENTS_FORMAT,
-    PassTimer, PreparedView, ShadowMaps, ShadowPass,
+use super::{DepthBias, DepthMapView, ShadowMaps, ShadowPass};
+use lucent_gpu::{
+    DEPTH_FORMAT, ForwardRenderer, FrameTarget, GpuContext, GpuError, MOMENTS_FORMAT, PassTimer, PreparedView, wgpu,
 };
 use lucent_graph::{Access, Executor, FrameGraph, GraphError, PassStatus, Plan, Sub, TextureDesc};
 use lucent_projector::Lens;
