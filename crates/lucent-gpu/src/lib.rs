@@ -1,8 +1,8 @@
 //! The wgpu backend of lucent: a context (headless or windowed), render
 //! targets with readback, mesh upload, the forward-lit pass (many views in
-//! one submission), and the render-to-texture frame; the multipass
-//! techniques (shadow mapping, reflection, AO, depth of field) are
-//! lucent-multipass's, built on this crate.
+//! one submission), full-screen passes, timers and operation counting; the
+//! multipass techniques (shadow mapping, reflection, AO, depth of field)
+//! are lucent-multipass's, built on this crate.
 //!
 //! The adapter follows the usual wgpu environment variables, so the same
 //! binary runs on a real GPU or on Mesa's software drivers:
@@ -31,7 +31,6 @@ mod fullscreen;
 mod gl_seamless;
 pub mod live;
 mod mesh;
-mod offscreen_frame;
 mod probe;
 pub mod shader;
 mod target;
@@ -49,7 +48,6 @@ pub use forward::{ForwardRenderer, ObjectUniforms, PreparedView};
 pub use frame_cost::{FrameOps, counted_entry_points, counted_wgsl};
 pub use fullscreen::{begin_pass, fullscreen_pipeline, module as shader_module};
 pub use mesh::{GpuMesh, VERTEX_LAYOUT, check_fits, fingerprint, geometry_key};
-pub use offscreen_frame::{OFFSCREEN_PASSES, OffscreenFrame, OffscreenImage};
 pub use probe::{GpuSurface, ModelSample, evaluate_model};
 pub use target::{
     COLOR_FORMAT, DEPTH_FORMAT, FrameTarget, RenderTarget, depth_texture, read_buffer, read_depth, read_texture,

@@ -45,6 +45,7 @@ pub mod live_truth;
 mod material;
 mod normal_map;
 mod pbuffer;
+mod pbuffer_frame;
 mod progress;
 mod projector;
 mod reflection;

@@ -6,9 +6,10 @@
 //! shows: with `animate=false` it is drawn once and every later frame only
 //! draws the cube.
 
+use crate::pbuffer_frame::{OFFSCREEN_PASSES, OffscreenFrame, OffscreenImage};
 use crate::{Demo, DemoError, Frame, KnobSpec, Knobs, Orbit};
 use glam::{DVec3, Mat4, Quat, Vec3};
-use lucent_gpu::{ForwardRenderer, GpuContext, OFFSCREEN_PASSES, OffscreenFrame, OffscreenImage, wgpu};
+use lucent_gpu::{ForwardRenderer, GpuContext, wgpu};
 use lucent_light::{Material, Model, SEPARATE_SPECULAR};
 use lucent_scene::{Camera, Mesh, Object, Scene, WorldLight};
 

@@ -6,7 +6,9 @@
 //! chooses (what it shows), so a frame whose key did not change draws only
 //! the screen.
 
-use crate::{DEPTH_FORMAT, ForwardRenderer, FrameTarget, GpuContext, GpuError, GpuTexture, PassTimer, TextureSlot};
+use lucent_gpu::{
+    DEPTH_FORMAT, ForwardRenderer, FrameTarget, GpuContext, GpuError, GpuTexture, PassTimer, TextureSlot, wgpu,
+};
 use lucent_graph::{Access, Executor, FrameGraph, PassStatus, Plan, Sub, TextureDesc};
 use lucent_scene::Scene;
 use std::cell::RefCell;
