@@ -18,11 +18,18 @@
 //!   change of what the faces see) before the pass that reflects it.
 //!
 //! ```no_run
-//! use lucent_gpu::{AdapterRequest, GpuContext, RenderTarget};
-//! use lucent_multipass::dof::DofFrame;
+//! use lucent_gpu::{AdapterRequest, GpuContext, PassTimer, RenderTarget};
+//! use lucent_multipass::dof::{DofFrame, DofMethod, DofUniforms, DofView};
+//! # fn scene() -> lucent_scene::Scene { unimplemented!() }
 //! let ctx = GpuContext::headless(&AdapterRequest::from_env()?)?;
-//! let target = RenderTarget::new(&ctx, 256, 256)?;
-//! let frame = DofFrame::new(&ctx, target.format())?;
+//! let (target, mut scene) = (RenderTarget::new(&ctx, 256, 256)?, scene());
+//! let mut frame = DofFrame::new(&ctx, target.format())?;
+//! let (camera, lens) = (scene.camera, lucent_scene::ThinLens::new(50.0, 3.0, 2.8)?);
+//! let uniforms = DofUniforms::for_lens(&lens, &camera, 256, (8.0, 48), DofView::Image);
+//! let method = DofMethod::Gather { half: true };
+//! PassTimer::new(&ctx, 16).time_frame(&ctx, |encoder, timer| {
+//!     frame.encode(&ctx, encoder, &mut scene, camera, &method, &uniforms, (&target.color_view, target.size()), timer)
+//! })?;
 //! # Ok::<(), lucent_gpu::GpuError>(())
 //! ```
 //!
