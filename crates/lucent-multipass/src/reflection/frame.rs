@@ -154,8 +154,11 @@ impl ReflectionFrame {
             Ok(())
         });
         let plan = self.executor.run(g, &ctx.device, &ctx.queue, encoder)?;
-        let faces_run =
-            plan.passes.iter().filter(|p| p.name.starts_with("cube face") && p.status == PassStatus::Run).count();
+        let faces_run = plan
+            .passes
+            .iter()
+            .filter(|p| CUBE_FACE_PASSES.contains(&p.name.as_str()) && p.status == PassStatus::Run)
+            .count();
         self.face_passes.push(faces_run);
         Ok(self.last_plan.insert(plan))
     }
