@@ -1,15 +1,20 @@
-//! Ambient occlusion on the GPU after lucent-ao: the passes (`passes.rs`:
-//! the geometry pass of `gbuffer.wgsl`, Bunnell's element passes from
-//! lucent-ao's `disc_passes.wgsl` in compute with the per-pixel gather,
-//! GTAO's horizon search and its denoise from `ao.wgsl`) and the whole
-//! frame (`frame.rs`: the geometry pass, one method, the present pass; the
-//! disc tree rebuilt only in a frame whose geometry changed).
+//! Ambient occlusion on the GPU after lucent-ao, a file a part: the
+//! geometry pass (`gbuffer.rs`, `gbuffer.wgsl`), Bunnell's disc elements
+//! and their tree's passes in compute (`disc.rs`), the full-screen passes:
+//! the disc gather per pixel, GTAO's horizon search, its denoise and the
+//! present pass (`screen.rs`, `ao.wgsl`), what they share (`common.rs`:
+//! the images and their readback), and the whole frame (`frame.rs`: the
+//! geometry pass, one method, the present pass; the disc tree rebuilt only
+//! in a frame whose geometry changed).
 
+mod common;
+mod disc;
 mod frame;
-mod passes;
+mod gbuffer;
+mod screen;
 
+pub use common::{AO_FORMAT, AoImages, clear_ao, read_ao};
+pub use disc::{DiscAo, DiscUniforms, ao_element_wgsl, scene_elements};
 pub use frame::{AoFrameRecorder, AoMethod, AoSettings};
-pub use passes::{
-    AO_FORMAT, AO_WGSL, AoGeometry, AoImages, AoScreen, DiscAo, DiscUniforms, GBUFFER_FORMATS, GBUFFER_WGSL, ScreenAo,
-    ScreenPass, ao_element_wgsl, ao_screen_wgsl, clear_ao, read_ao, scene_elements,
-};
+pub use gbuffer::{AoGeometry, GBUFFER_FORMATS, GBUFFER_WGSL};
+pub use screen::{AO_WGSL, AoScreen, ScreenAo, ScreenPass, ao_screen_wgsl};
