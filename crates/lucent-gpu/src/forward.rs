@@ -336,7 +336,7 @@ impl ForwardRenderer {
     }
 
     /// The shadow light's depth map every object sees, now and when added
-    /// ([`GpuTexture::shadow_map`], drawn by [`crate::ShadowPass`]).
+    /// ([`GpuTexture::shadow_map`], drawn by lucent-multipass's `ShadowPass`).
     pub fn set_shadow_map(&mut self, ctx: &GpuContext, map: &GpuTexture) -> Result<(), GpuError> {
         self.set_texture_for_all(ctx, TextureSlot::ShadowMap, map)
     }

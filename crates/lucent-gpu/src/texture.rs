@@ -104,7 +104,7 @@ impl GpuTexture {
 
     /// A `size` x `size` moments map for variance shadow maps (`Rgba16Float`,
     /// the widest format every backend can both render to and filter),
-    /// drawn by [`crate::ShadowPass`] and read through a linear sampler.
+    /// drawn by lucent-multipass's `ShadowPass` and read through a linear sampler.
     pub fn shadow_moments(ctx: &GpuContext, label: &str, size: u32) -> Self {
         let texture = ctx.device.create_texture(&wgpu::TextureDescriptor {
             label: Some(label),
