@@ -1,5 +1,5 @@
 //! The ground truth of a view, traced while a window runs: what a demo's
-//! [`crate::Demo::truth`] hands the window, which traces it pass by pass on
+//! [`crate::Demo::TRUTH`] hands the window, which traces it pass by pass on
 //! worker threads and compares each pass's image with the GPU's.
 
 use crate::{DemoError, Orbit};

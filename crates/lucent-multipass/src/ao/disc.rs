@@ -341,7 +341,7 @@ impl DiscAo {
     }
 
     /// Records the per-pixel gather of `passes` evaluations into
-    /// `images.ao` (its parameters are `screen`'s [`AoScreen::disc`]).
+    /// `images.ao` (its parameters are `screen`'s [`AoScreen::disc`](super::AoScreen::disc)).
     pub fn encode_pixels(
         &self,
         ctx: &GpuContext,

@@ -174,7 +174,7 @@ impl AoGeometry {
 
     /// Draws every object of `scene` (as prepared) into `images`, with
     /// `vertex_ao` (one value per vertex, object after object, as
-    /// [`DiscAo::vertex_ao`] holds it) in the normal's w, or 1.
+    /// [`DiscAo::vertex_ao`](super::DiscAo::vertex_ao) holds it) in the normal's w, or 1.
     pub fn encode(
         &self,
         scene: &Scene,

@@ -22,7 +22,7 @@ pub fn ao_screen_wgsl() -> String {
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
 pub struct AoScreen {
-    /// Never read by a shader, and first, as [`lucent_light::GpuLights::reserved`]
+    /// Never read by a shader, and first, as `lucent_light::GpuLights::reserved`
     /// (else lavapipe 22.3 compiles `fs_disc_pixel` anew every frame).
     pub reserved: [u32; 4],
     /// View -> world (the disc gather works in world space).
