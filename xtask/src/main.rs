@@ -41,7 +41,7 @@ const QUICK: &[(&str, &[&str], &str)] = &[
     ("lucent-scene", &["--lib", "--test", "snapshots", "--test", "tessellation", "--test", "thin_lens"], ""),
     ("lucent-texture", &["--lib", "--test", "cube", "--test", "load", "--test", "mips", "--test", "procedural"], ""),
     ("lucent-texture", &["--test", "sampler"], ""),
-    ("lucent-graph", &["--lib", "--test", "plan", "--test", "execute"], ""),
+    ("lucent-graph", &["--features", "execute", "--lib", "--test", "plan", "--test", "execute"], ""),
     ("lucent-reference", &["--lib", "--test", "snapshots"], ""),
     ("lucent-gpu", &["--lib", "--test", "shaders", "--test", "gpu_readback"], ""),
     ("lucent-multipass", &["--lib", "--test", "shaders", "--test", "gpu_dof_frame"], ""),
