@@ -59,6 +59,21 @@ pub fn gltf(data: &[u8]) {
     let _ = std::fs::create_dir_all(&folder);
     let options = GltfOptions { confine_to_folder: true, limits: mesh_limits() };
     check_meshes(lucent_scene::parse_gltf(data, folder.join("fuzz.gltf"), options));
+    // The same bytes as a placed scene: node hierarchies (cycles, depth,
+    // instancing past the vertex limit), materials and images too.
+    if let Ok(scene) = lucent_scene::parse_gltf_scene(data, folder.join("fuzz.gltf"), options) {
+        assert!(!scene.parts.is_empty(), "a success has a part");
+        let placed: usize = scene.parts.iter().map(|p| p.mesh.vertices.len()).sum();
+        assert!(placed as u64 <= options.limits.vertices, "placed vertices within the limit");
+        for part in &scene.parts {
+            part.mesh.validate().expect("a loaded part is valid");
+            assert!(part.to_world.is_finite(), "a finite placement");
+            assert!(part.material.is_none_or(|m| m < scene.materials.len()), "a material the file has");
+        }
+        for m in &scene.materials {
+            assert!(m.base_color_texture.is_none_or(|t| t.image < scene.images.len()), "an image the file has");
+        }
+    }
 }
 
 fn image(data: &[u8], name: &str) -> Option<lucent_texture::Texture2d> {

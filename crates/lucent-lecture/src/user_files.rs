@@ -64,12 +64,14 @@ fn stamp(path: &str) -> Result<Stamp, DemoError> {
     Ok((meta.len(), meta.modified().ok()))
 }
 
-/// Every mesh of an OBJ, glTF or GLB file, in one mesh.
+/// Every mesh of an OBJ, glTF or GLB file, in one mesh; a glTF file's
+/// primitives placed by its nodes (a model's root often turns Z-up into
+/// Y-up or scales centimetres to metres, and a part may be instanced).
 pub fn load_model(path: &Path) -> Result<Mesh, DemoError> {
     let ext = path.extension().map(|e| e.to_string_lossy().to_ascii_lowercase()).unwrap_or_default();
     let meshes = match ext.as_str() {
         "obj" => lucent_scene::load_obj(path)?,
-        "gltf" | "glb" => lucent_scene::load_gltf(path)?,
+        "gltf" | "glb" => vec![lucent_scene::load_gltf_scene(path)?.world_mesh(path.display().to_string())],
         _ => {
             return Err(DemoError::Usage(format!(
                 "knob model: {} is not an OBJ, glTF or GLB file (by its extension); give one of those",

@@ -34,8 +34,9 @@ mod thin_lens;
 pub use camera::{CUBE_FACES, Camera};
 pub use error::SceneError;
 pub use load::{
-    GltfOptions, MeshLimits, load_gltf, load_gltf_with, load_obj, load_obj_with, parse_gltf, parse_obj, save_gltf,
-    save_obj,
+    GltfImage, GltfMaterial, GltfOptions, GltfPart, GltfSampler, GltfScene, GltfTexture, GltfWrap, MeshLimits,
+    load_gltf, load_gltf_scene, load_gltf_scene_with, load_gltf_with, load_obj, load_obj_with, parse_gltf,
+    parse_gltf_scene, parse_obj, save_gltf, save_obj,
 };
 pub use mesh::{Aabb, Mesh, Vertex};
 pub use orbit::Orbit;

@@ -9,9 +9,14 @@
 
 mod base64;
 mod gltf_file;
+mod gltf_scene;
 mod obj;
 
 pub use gltf_file::{GltfOptions, load_gltf, load_gltf_with, parse_gltf, save_gltf};
+pub use gltf_scene::{
+    GltfImage, GltfMaterial, GltfPart, GltfSampler, GltfScene, GltfTexture, GltfWrap, load_gltf_scene,
+    load_gltf_scene_with, parse_gltf_scene,
+};
 pub use obj::{load_obj, load_obj_with, parse_obj, save_obj};
 
 use crate::tangents::orthonormal_tangent;

@@ -77,6 +77,43 @@ impl Mesh {
         self
     }
 
+    /// The mesh moved by `m` (a glTF node's world matrix): positions by
+    /// `m`, normals by its normal matrix, tangents by its linear part, kept
+    /// unit and orthogonal. A mirroring `m` (negative determinant) turns
+    /// the triangles' winding back to counter-clockwise from outside and
+    /// flips the tangent frame's handedness, as glTF asks. A normal or
+    /// tangent that `m` collapses (a scale of zero) keeps its old
+    /// direction rather than becoming NaN.
+    pub fn transformed(&self, m: glam::Mat4) -> Mesh {
+        let normals = lucent_math::normal_matrix(m);
+        let linear = glam::Mat3::from_mat4(m);
+        let mirrored = linear.determinant() < 0.0;
+        let vertices = self
+            .vertices
+            .iter()
+            .map(|v| {
+                let n0 = Vec3::from(v.normal);
+                let n = (normals * n0).try_normalize().unwrap_or(n0);
+                let t0 = Vec3::from_slice(&v.tangent[..3]);
+                let t = linear * t0;
+                let t = (t - n * n.dot(t)).try_normalize().unwrap_or(t0);
+                let w = if mirrored { -v.tangent[3] } else { v.tangent[3] };
+                Vertex {
+                    position: m.transform_point3(Vec3::from(v.position)).to_array(),
+                    normal: n.to_array(),
+                    uv: v.uv,
+                    tangent: [t.x, t.y, t.z, w],
+                }
+            })
+            .collect();
+        let indices = if mirrored {
+            self.indices.chunks_exact(3).flat_map(|t| [t[0], t[2], t[1]]).collect()
+        } else {
+            self.indices.clone()
+        };
+        Mesh { name: self.name.clone(), vertices, indices }
+    }
+
     /// Object-space bounds, or `None` for an empty mesh.
     pub fn bounds(&self) -> Option<Aabb> {
         Aabb::from_points(self.vertices.iter().map(|v| Vec3::from(v.position)))

@@ -16,7 +16,7 @@ use gltf::mesh::{Mode, Primitive, Semantic};
 use std::io::{self, Write};
 use std::path::Path;
 
-const FORMAT: &str = "glTF";
+pub(super) const FORMAT: &str = "glTF";
 
 /// glTF's tangent `w` relative to this crate's. glTF normal textures put +y
 /// up in the image, that is towards -v since glTF's UV origin is the top
@@ -78,21 +78,8 @@ pub fn load_gltf_with(path: impl AsRef<Path>, options: GltfOptions) -> Result<Ve
 /// are looked for (inside its folder, under `options`).
 pub fn parse_gltf(bytes: &[u8], path: impl AsRef<Path>, options: GltfOptions) -> Result<Vec<Mesh>, SceneError> {
     let path = path.as_ref();
-    MeshLimits::check(path, "bytes", bytes.len() as u64, options.limits.file_bytes, "file_bytes")?;
+    let Opened { document, buffers, .. } = open_document(bytes, path, options)?;
     let err = |reason: String| parse_error(path, FORMAT, format!("{reason}; re-export the model as glTF 2.0"));
-    if bytes.is_empty() {
-        return Err(err("the file is empty".into()));
-    }
-    check_glb_header(bytes).map_err(err)?;
-    let gltf::Gltf { document, blob } =
-        gltf::Gltf::from_slice_without_validation(bytes).map_err(|e| err(describe(e)))?;
-    check_position_indices(document.as_json()).map_err(err)?;
-    check_counts(document.as_json(), path, &options.limits)?;
-    let document = gltf::Document::from_json(document.into_json()).map_err(|e| err(describe(e)))?;
-    let base = path.parent().unwrap_or(Path::new("."));
-    check_buffer_uris(&document, path, base, options)?;
-    let buffers =
-        gltf::import_buffers(&document, Some(base), blob).map_err(|e| err(format!("cannot load its buffers: {e}")))?;
     let mut meshes = Vec::new();
     for mesh in document.meshes() {
         for primitive in mesh.primitives() {
@@ -109,6 +96,37 @@ pub fn parse_gltf(bytes: &[u8], path: impl AsRef<Path>, options: GltfOptions) ->
         return Err(SceneError::Empty { path: path.to_owned() });
     }
     Ok(meshes)
+}
+
+/// A glTF document that passed the checks before its buffers were read,
+/// with its buffers and the folder they were read from.
+pub(super) struct Opened {
+    pub(super) document: gltf::Document,
+    pub(super) buffers: Vec<buffer::Data>,
+    pub(super) base: std::path::PathBuf,
+}
+
+/// Parses and validates `bytes` and reads the buffers, after every check
+/// that keeps the `gltf` crate from panicking or reading outside the
+/// model's folder: what [`parse_gltf`] and [`super::parse_gltf_scene`]
+/// share.
+pub(super) fn open_document(bytes: &[u8], path: &Path, options: GltfOptions) -> Result<Opened, SceneError> {
+    MeshLimits::check(path, "bytes", bytes.len() as u64, options.limits.file_bytes, "file_bytes")?;
+    let err = |reason: String| parse_error(path, FORMAT, format!("{reason}; re-export the model as glTF 2.0"));
+    if bytes.is_empty() {
+        return Err(err("the file is empty".into()));
+    }
+    check_glb_header(bytes).map_err(err)?;
+    let gltf::Gltf { document, blob } =
+        gltf::Gltf::from_slice_without_validation(bytes).map_err(|e| err(describe(e)))?;
+    check_position_indices(document.as_json()).map_err(err)?;
+    check_counts(document.as_json(), path, &options.limits)?;
+    let document = gltf::Document::from_json(document.into_json()).map_err(|e| err(describe(e)))?;
+    let base = path.parent().unwrap_or(Path::new(".")).to_owned();
+    check_buffer_uris(&document, path, &base, options)?;
+    let buffers =
+        gltf::import_buffers(&document, Some(&base), blob).map_err(|e| err(format!("cannot load its buffers: {e}")))?;
+    Ok(Opened { document, buffers, base })
 }
 
 /// Writes `mesh` as a self-contained `.gltf` (JSON) file whatever the
@@ -204,11 +222,6 @@ fn check_buffer_uris(
     base: &Path,
     options: GltfOptions,
 ) -> Result<(), SceneError> {
-    let outside = |uri: &str| SceneError::OutsideFolder {
-        path: path.to_owned(),
-        uri: uri.to_owned(),
-        folder: if base.as_os_str().is_empty() { Path::new(".").to_owned() } else { base.to_owned() },
-    };
     for buffer in document.buffers() {
         let buffer::Source::Uri(uri) = buffer.source() else { continue };
         if uri.starts_with("data:") {
@@ -218,37 +231,63 @@ fn check_buffer_uris(
             // `file:` (which `gltf` reads, absolute paths included) or a
             // scheme `gltf` reports as an error itself.
             if options.confine_to_folder {
-                return Err(outside(uri));
+                return Err(outside(path, base, uri));
             }
             continue;
         }
-        let Some(relative) = percent_decode(uri) else {
-            let reason = format!(
-                "buffer {} has the URI `{uri}`, whose %-escapes are not UTF-8; rename the file",
-                buffer.index()
-            );
-            return Err(parse_error(path, FORMAT, reason));
-        };
-        let escapes = Path::new(&relative)
-            .components()
-            .any(|c| !matches!(c, std::path::Component::Normal(_) | std::path::Component::CurDir));
-        if options.confine_to_folder && (escapes || relative.starts_with('\\')) {
-            return Err(outside(uri));
-        }
-        let referenced = base.join(relative);
-        let problem = match std::fs::metadata(&referenced) {
-            Ok(meta) if meta.is_file() => {
-                if options.confine_to_folder && !inside(&referenced, base) {
-                    return Err(outside(uri)); // a link that leads out of the folder
-                }
-                continue;
-            }
-            Ok(_) => io::Error::new(io::ErrorKind::InvalidInput, "it is not a file"),
-            Err(e) => e,
-        };
-        return Err(SceneError::MissingReference { path: path.to_owned(), referenced, source: problem });
+        uri_reference(path, base, &format!("buffer {}", buffer.index()), uri, options)?;
     }
     Ok(())
+}
+
+fn outside(path: &Path, base: &Path, uri: &str) -> SceneError {
+    SceneError::OutsideFolder {
+        path: path.to_owned(),
+        uri: uri.to_owned(),
+        folder: if base.as_os_str().is_empty() { Path::new(".").to_owned() } else { base.to_owned() },
+    }
+}
+
+/// The file a relative URI of the model at `path` names, once it is known
+/// to exist, to be a file and (under `options`) to lie inside `base`, the
+/// model's folder: buffers and images alike.
+pub(super) fn uri_reference(
+    path: &Path,
+    base: &Path,
+    what: &str,
+    uri: &str,
+    options: GltfOptions,
+) -> Result<std::path::PathBuf, SceneError> {
+    if uri.contains(':') {
+        if options.confine_to_folder {
+            return Err(outside(path, base, uri));
+        }
+        let reason =
+            format!("{what} has the URI `{uri}`, which names a scheme lucent does not read; use a relative path");
+        return Err(parse_error(path, FORMAT, reason));
+    }
+    let Some(relative) = percent_decode(uri) else {
+        let reason = format!("{what} has the URI `{uri}`, whose %-escapes are not UTF-8; rename the file");
+        return Err(parse_error(path, FORMAT, reason));
+    };
+    let escapes = Path::new(&relative)
+        .components()
+        .any(|c| !matches!(c, std::path::Component::Normal(_) | std::path::Component::CurDir));
+    if options.confine_to_folder && (escapes || relative.starts_with('\\')) {
+        return Err(outside(path, base, uri));
+    }
+    let referenced = base.join(relative);
+    let problem = match std::fs::metadata(&referenced) {
+        Ok(meta) if meta.is_file() => {
+            if options.confine_to_folder && !inside(&referenced, base) {
+                return Err(outside(path, base, uri)); // a link that leads out of the folder
+            }
+            return Ok(referenced);
+        }
+        Ok(_) => io::Error::new(io::ErrorKind::InvalidInput, "it is not a file"),
+        Err(e) => e,
+    };
+    Err(SceneError::MissingReference { path: path.to_owned(), referenced, source: problem })
 }
 
 /// Whether `file`, links resolved, lies in `folder`, links resolved.
@@ -332,7 +371,11 @@ fn check_accessor(
 }
 
 /// One primitive as a mesh still to [`finish`], or `None` for points and lines.
-fn read_primitive(p: &Primitive, buffers: &[buffer::Data], name: String) -> Result<Option<(Mesh, Given)>, String> {
+pub(super) fn read_primitive(
+    p: &Primitive,
+    buffers: &[buffer::Data],
+    name: String,
+) -> Result<Option<(Mesh, Given)>, String> {
     let mode = p.mode();
     if !matches!(mode, Mode::Triangles | Mode::TriangleStrip | Mode::TriangleFan) {
         return Ok(None);
