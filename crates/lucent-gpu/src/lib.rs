@@ -20,6 +20,7 @@
 //! ```
 
 mod bare;
+pub mod bind;
 mod compute;
 mod context;
 mod cost;
