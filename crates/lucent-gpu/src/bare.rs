@@ -78,15 +78,16 @@ impl BareFrame {
             address_mode_v: wgpu::AddressMode::Repeat,
             ..Default::default()
         });
-        let group = ctx.device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some(what),
-            layout: &pipeline.get_bind_group_layout(0),
-            entries: &[
-                wgpu::BindGroupEntry { binding: 0, resource: uniform.as_entire_binding() },
-                wgpu::BindGroupEntry { binding: 1, resource: wgpu::BindingResource::TextureView(&image.view) },
-                wgpu::BindGroupEntry { binding: 2, resource: wgpu::BindingResource::Sampler(&sampler) },
+        let group = crate::bind::group(
+            &ctx.device,
+            what,
+            &pipeline.get_bind_group_layout(0),
+            &[
+                uniform.as_entire_binding(),
+                wgpu::BindingResource::TextureView(&image.view),
+                wgpu::BindingResource::Sampler(&sampler),
             ],
-        });
+        );
         let counter = crate::frame_cost::implied_group(ctx, || pipeline.get_bind_group_layout(1));
         let work = bare_work(ops);
         let (w, h) = (u64::from(size.0.max(1)), u64::from(size.1.max(1)));
