@@ -23,11 +23,9 @@ pub(crate) fn read_depth_by_drawing(ctx: &GpuContext, texture: &wgpu::Texture) -
     let target =
         crate::RenderTarget::with_format(ctx, texture.width(), texture.height(), wgpu::TextureFormat::R32Uint)?;
     let view = texture.create_view(&Default::default());
-    let group = ctx.device.create_bind_group(&wgpu::BindGroupDescriptor {
-        label: Some(what),
-        layout: &pipeline.get_bind_group_layout(0),
-        entries: &[wgpu::BindGroupEntry { binding: 1, resource: wgpu::BindingResource::TextureView(&view) }],
-    });
+    // `depth_readback.wgsl` declares its one binding at 1.
+    let layout = pipeline.get_bind_group_layout(0);
+    let group = crate::bind::group_from(&ctx.device, what, &layout, 1, &[wgpu::BindingResource::TextureView(&view)]);
     let mut encoder = ctx.device.create_command_encoder(&Default::default());
     {
         let mut pass = crate::fullscreen::begin_pass(
