@@ -282,24 +282,15 @@ impl FrameCounter {
             usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_SRC | wgpu::BufferUsages::COPY_DST,
             mapped_at_creation: false,
         });
-        let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-            label: Some("lucent frame operation totals"),
-            entries: &[wgpu::BindGroupLayoutEntry {
-                binding: 0,
-                visibility: wgpu::ShaderStages::FRAGMENT | wgpu::ShaderStages::COMPUTE,
-                ty: wgpu::BindingType::Buffer {
-                    ty: wgpu::BufferBindingType::Storage { read_only: false },
-                    has_dynamic_offset: true,
-                    min_binding_size: wgpu::BufferSize::new(TOTALS_SIZE),
-                },
-                count: None,
-            }],
-        });
-        let group = device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("lucent frame operation totals"),
-            layout: &layout,
-            entries: &[wgpu::BindGroupEntry { binding: 0, resource: totals_binding(&buffer, 0) }],
-        });
+        let label = "lucent frame operation totals";
+        let totals = wgpu::BindingType::Buffer {
+            ty: wgpu::BufferBindingType::Storage { read_only: false },
+            has_dynamic_offset: true,
+            min_binding_size: wgpu::BufferSize::new(TOTALS_SIZE),
+        };
+        let layout =
+            crate::bind::layout(device, label, wgpu::ShaderStages::FRAGMENT | wgpu::ShaderStages::COMPUTE, &[totals]);
+        let group = crate::bind::group(device, label, &layout, &[totals_binding(&buffer, 0)]);
         let slots = Arc::new(Slots { current: AtomicU32::new(0), names: Mutex::new(vec![UNNAMED]) });
         Self { buffer, layout, group, slots }
     }
@@ -372,11 +363,12 @@ pub(crate) fn implied_group(
     layout: impl FnOnce() -> wgpu::BindGroupLayout,
 ) -> Option<wgpu::BindGroup> {
     ctx.counter().map(|counter| {
-        ctx.device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("lucent frame operation totals"),
-            layout: &layout(),
-            entries: &[wgpu::BindGroupEntry { binding: 0, resource: counter.buffer.as_entire_binding() }],
-        })
+        crate::bind::group(
+            &ctx.device,
+            "lucent frame operation totals",
+            &layout(),
+            &[counter.buffer.as_entire_binding()],
+        )
     })
 }
 
