@@ -5,7 +5,7 @@
 //! lighting model ([`crate::evaluate_model`]).
 
 use crate::target::map_and_copy;
-use crate::{GpuContext, GpuError, GpuTexture, PassTimer};
+use crate::{GpuContext, GpuError, GpuTexture, PassTimer, bind};
 
 /// A compute pipeline over a fixed array of inputs, ready to run (and be
 /// timed) any number of times.
@@ -41,34 +41,14 @@ impl WgslProbe {
         inputs: &[I],
         environment: Option<&GpuTexture>,
     ) -> Result<Self, GpuError> {
-        let (layout, bind): (Vec<_>, Vec<_>) = match environment {
+        let (types, resources): (Vec<_>, Vec<_>) = match environment {
             Some(env) => (
-                vec![
-                    wgpu::BindGroupLayoutEntry {
-                        binding: 2,
-                        visibility: wgpu::ShaderStages::COMPUTE,
-                        ty: wgpu::BindingType::Texture {
-                            sample_type: wgpu::TextureSampleType::Float { filterable: true },
-                            view_dimension: wgpu::TextureViewDimension::Cube,
-                            multisampled: false,
-                        },
-                        count: None,
-                    },
-                    wgpu::BindGroupLayoutEntry {
-                        binding: 3,
-                        visibility: wgpu::ShaderStages::COMPUTE,
-                        ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering),
-                        count: None,
-                    },
-                ],
-                vec![
-                    wgpu::BindGroupEntry { binding: 2, resource: wgpu::BindingResource::TextureView(&env.view) },
-                    wgpu::BindGroupEntry { binding: 3, resource: wgpu::BindingResource::Sampler(&env.sampler) },
-                ],
+                vec![bind::texture(true, wgpu::TextureViewDimension::Cube), bind::FILTERING_SAMPLER],
+                vec![wgpu::BindingResource::TextureView(&env.view), wgpu::BindingResource::Sampler(&env.sampler)],
             ),
             None => (Vec::new(), Vec::new()),
         };
-        Self::with_bindings(ctx, what, source, inputs, &layout, &bind)
+        Self::with_bindings(ctx, what, source, inputs, &types, &resources)
     }
 
     /// [`Self::new`] with any further bindings from binding 2 on (the
@@ -78,8 +58,8 @@ impl WgslProbe {
         what: &str,
         source: &str,
         inputs: &[I],
-        extra_layout: &[wgpu::BindGroupLayoutEntry],
-        extra_bind: &[wgpu::BindGroupEntry<'_>],
+        extra_types: &[wgpu::BindingType],
+        extra_resources: &[wgpu::BindingResource<'_>],
     ) -> Result<Self, GpuError> {
         if inputs.is_empty() {
             return Err(GpuError::Scene(format!("{what}: no inputs to evaluate")));
@@ -93,22 +73,11 @@ impl WgslProbe {
             )));
         }
         let (pipeline, bind_group, outputs, readback) = ctx.checked(what, |device| {
-            let storage = |binding, read_only| wgpu::BindGroupLayoutEntry {
-                binding,
-                visibility: wgpu::ShaderStages::COMPUTE,
-                ty: wgpu::BindingType::Buffer {
-                    ty: wgpu::BufferBindingType::Storage { read_only },
-                    has_dynamic_offset: false,
-                    min_binding_size: None,
-                },
-                count: None,
-            };
             // An explicit layout: an automatic one would drop the bindings
             // a shader declares but does not read.
-            let mut entries = vec![storage(0, true), storage(1, false)];
-            entries.extend_from_slice(extra_layout);
-            let layout = device
-                .create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor { label: Some(what), entries: &entries });
+            let mut types = vec![bind::storage(true), bind::storage(false)];
+            types.extend_from_slice(extra_types);
+            let layout = bind::layout(device, what, wgpu::ShaderStages::COMPUTE, &types);
             let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
                 label: Some(what),
                 bind_group_layouts: &[Some(&layout)],
@@ -143,16 +112,9 @@ impl WgslProbe {
                 usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
                 mapped_at_creation: false,
             });
-            let mut bind = vec![
-                wgpu::BindGroupEntry { binding: 0, resource: input_buffer.as_entire_binding() },
-                wgpu::BindGroupEntry { binding: 1, resource: outputs.as_entire_binding() },
-            ];
-            bind.extend_from_slice(extra_bind);
-            let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
-                label: Some(what),
-                layout: &layout,
-                entries: &bind,
-            });
+            let mut resources = vec![input_buffer.as_entire_binding(), outputs.as_entire_binding()];
+            resources.extend_from_slice(extra_resources);
+            let bind_group = bind::group(device, what, &layout, &resources);
             (pipeline, bind_group, outputs, readback)
         })?;
         Ok(Self { pipeline, bind_group, outputs, readback, count })

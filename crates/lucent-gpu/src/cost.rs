@@ -270,14 +270,8 @@ pub fn model_cost(
     })?;
     let source = instrument_wgsl(&crate::shader::compose(model, &probe))?;
     let what = format!("the cost probe for the {model:?} model");
-    let probe = WgslProbe::with_bindings(
-        ctx,
-        &what,
-        &source,
-        samples,
-        &MaterialTextures::layout_entries(2, wgpu::ShaderStages::COMPUTE),
-        &bound.bind_entries(2),
-    )?;
+    let probe =
+        WgslProbe::with_bindings(ctx, &what, &source, samples, &MaterialTextures::BINDING_TYPES, &bound.resources())?;
     Ok(probe.run(ctx, None)?.into_iter().map(|v| OpCount { alu: f64::from(v[0]), fetches: f64::from(v[1]) }).collect())
 }
 

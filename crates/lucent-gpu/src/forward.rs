@@ -2,7 +2,9 @@
 
 use crate::shader::{FORWARD, compose};
 use crate::texture::{MaterialTextures, TextureSlot};
-use crate::{DEPTH_FORMAT, GpuContext, GpuError, GpuMesh, GpuTexture, RenderTarget, VERTEX_LAYOUT, read_texture_rgba8};
+use crate::{
+    DEPTH_FORMAT, GpuContext, GpuError, GpuMesh, GpuTexture, RenderTarget, VERTEX_LAYOUT, bind, read_texture_rgba8,
+};
 use bytemuck::{Pod, Zeroable};
 use lucent_light::{GpuLights, GpuMaterial, Model};
 use lucent_math::ObjectToEye;
@@ -163,10 +165,12 @@ impl ForwardRenderer {
             label: Some("forward object"),
             entries: &[uniform_entry(0, vf, true)],
         });
-        let texture_layout = ctx.device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-            label: Some("forward texture"),
-            entries: &MaterialTextures::layout_entries(0, wgpu::ShaderStages::FRAGMENT),
-        });
+        let texture_layout = bind::layout(
+            &ctx.device,
+            "forward texture",
+            wgpu::ShaderStages::FRAGMENT,
+            &MaterialTextures::BINDING_TYPES,
+        );
         let pipeline_layout = ctx.device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
             label: Some("forward"),
             bind_group_layouts: &crate::frame_cost::counted_layouts(
@@ -291,11 +295,7 @@ impl ForwardRenderer {
     }
 
     fn texture_group(&self, ctx: &GpuContext, textures: &MaterialTextures) -> wgpu::BindGroup {
-        ctx.device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("forward textures"),
-            layout: &self.texture_layout,
-            entries: &textures.bind_entries(0),
-        })
+        bind::group(&ctx.device, "forward textures", &self.texture_layout, &textures.resources())
     }
 
     /// Gives object `index` of the scene `texture` in `slot` (an albedo, a

@@ -79,8 +79,8 @@ pub fn evaluate_model(
         &what,
         &compose(model, PROBE),
         samples,
-        &MaterialTextures::layout_entries(2, wgpu::ShaderStages::COMPUTE),
-        &bound.bind_entries(2),
+        &MaterialTextures::BINDING_TYPES,
+        &bound.resources(),
     )?;
     probe.run(ctx, None)
 }

@@ -1,6 +1,6 @@
 //! Textures on the GPU, with the sampler they are read through.
 
-use crate::{GpuContext, GpuError};
+use crate::{GpuContext, GpuError, bind};
 use lucent_light::Lut2d;
 use wgpu::util::DeviceExt;
 
@@ -370,87 +370,54 @@ impl MaterialTextures {
         }
     }
 
-    /// Layout entries from `first` on: albedo, its sampler, normal map, its
-    /// sampler, environment cube, its sampler, shadow map, its comparison
-    /// sampler, and the shadow map again as plain floats: `textureLoad` of a
-    /// depth texture has no GLSL form, so the raw depths (PCSS's blocker
-    /// search, the unfiltered lookup) are read through a float binding.
-    /// Then the moments of variance shadow maps and their sampler.
-    pub fn layout_entries(first: u32, visibility: wgpu::ShaderStages) -> [wgpu::BindGroupLayoutEntry; 11] {
-        let texture = |binding, view_dimension| wgpu::BindGroupLayoutEntry {
-            binding,
-            visibility,
-            ty: wgpu::BindingType::Texture {
-                sample_type: wgpu::TextureSampleType::Float { filterable: true },
-                view_dimension,
-                multisampled: false,
-            },
-            count: None,
-        };
-        let sampler = |binding| wgpu::BindGroupLayoutEntry {
-            binding,
-            visibility,
-            ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering),
-            count: None,
-        };
+    /// The bindings' types, in binding order: albedo, its sampler, normal
+    /// map, its sampler, environment cube, its sampler, shadow map, its
+    /// comparison sampler, and the shadow map again as plain floats:
+    /// `textureLoad` of a depth texture has no GLSL form, so the raw depths
+    /// (PCSS's blocker search, the unfiltered lookup) are read through a
+    /// float binding. Then the moments of variance shadow maps and their
+    /// sampler.
+    pub const BINDING_TYPES: [wgpu::BindingType; 11] = {
         let d2 = wgpu::TextureViewDimension::D2;
         [
-            texture(first, d2),
-            sampler(first + 1),
-            texture(first + 2, d2),
-            sampler(first + 3),
-            texture(first + 4, wgpu::TextureViewDimension::Cube),
-            sampler(first + 5),
-            wgpu::BindGroupLayoutEntry {
-                binding: first + 6,
-                visibility,
-                ty: wgpu::BindingType::Texture {
-                    sample_type: wgpu::TextureSampleType::Depth,
-                    view_dimension: d2,
-                    multisampled: false,
-                },
-                count: None,
+            bind::texture(true, d2),
+            bind::FILTERING_SAMPLER,
+            bind::texture(true, d2),
+            bind::FILTERING_SAMPLER,
+            bind::texture(true, wgpu::TextureViewDimension::Cube),
+            bind::FILTERING_SAMPLER,
+            wgpu::BindingType::Texture {
+                sample_type: wgpu::TextureSampleType::Depth,
+                view_dimension: d2,
+                multisampled: false,
             },
-            wgpu::BindGroupLayoutEntry {
-                binding: first + 7,
-                visibility,
-                ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Comparison),
-                count: None,
-            },
-            wgpu::BindGroupLayoutEntry {
-                binding: first + 8,
-                visibility,
-                ty: wgpu::BindingType::Texture {
-                    sample_type: wgpu::TextureSampleType::Float { filterable: false },
-                    view_dimension: d2,
-                    multisampled: false,
-                },
-                count: None,
-            },
-            texture(first + 9, d2),
-            sampler(first + 10),
+            wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Comparison),
+            bind::texture(false, d2),
+            bind::texture(true, d2),
+            bind::FILTERING_SAMPLER,
         ]
-    }
+    };
 
-    pub fn bind_entries(&self, first: u32) -> [wgpu::BindGroupEntry<'_>; 11] {
-        fn view(binding: u32, t: &GpuTexture) -> wgpu::BindGroupEntry<'_> {
-            wgpu::BindGroupEntry { binding, resource: wgpu::BindingResource::TextureView(&t.view) }
+    /// What [`Self::BINDING_TYPES`] binds, in the same order.
+    pub fn resources(&self) -> [wgpu::BindingResource<'_>; 11] {
+        fn view(t: &GpuTexture) -> wgpu::BindingResource<'_> {
+            wgpu::BindingResource::TextureView(&t.view)
         }
-        fn samp(binding: u32, t: &GpuTexture) -> wgpu::BindGroupEntry<'_> {
-            wgpu::BindGroupEntry { binding, resource: wgpu::BindingResource::Sampler(&t.sampler) }
+        fn sampler(t: &GpuTexture) -> wgpu::BindingResource<'_> {
+            wgpu::BindingResource::Sampler(&t.sampler)
         }
         [
-            view(first, &self.albedo),
-            samp(first + 1, &self.albedo),
-            view(first + 2, &self.normal),
-            samp(first + 3, &self.normal),
-            view(first + 4, &self.environment),
-            samp(first + 5, &self.environment),
-            view(first + 6, &self.shadow),
-            samp(first + 7, &self.shadow),
-            view(first + 8, &self.shadow),
-            view(first + 9, &self.moments),
-            samp(first + 10, &self.moments),
+            view(&self.albedo),
+            sampler(&self.albedo),
+            view(&self.normal),
+            sampler(&self.normal),
+            view(&self.environment),
+            sampler(&self.environment),
+            view(&self.shadow),
+            sampler(&self.shadow),
+            view(&self.shadow),
+            view(&self.moments),
+            sampler(&self.moments),
         ]
     }
 }
