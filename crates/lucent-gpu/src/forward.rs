@@ -128,19 +128,6 @@ pub struct ForwardRenderer {
     counter: Option<crate::frame_cost::CounterGroup>,
 }
 
-fn uniform_entry(binding: u32, visibility: wgpu::ShaderStages, has_dynamic_offset: bool) -> wgpu::BindGroupLayoutEntry {
-    wgpu::BindGroupLayoutEntry {
-        binding,
-        visibility,
-        ty: wgpu::BindingType::Buffer {
-            ty: wgpu::BufferBindingType::Uniform,
-            has_dynamic_offset,
-            min_binding_size: None,
-        },
-        count: None,
-    }
-}
-
 /// Renderer ids, so a handle of one renderer is refused by another.
 static NEXT_RENDERER: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(1);
 
@@ -157,14 +144,14 @@ impl ForwardRenderer {
     /// A renderer drawing into targets of `format`.
     pub fn new(ctx: &GpuContext, format: wgpu::TextureFormat) -> Self {
         let vf = wgpu::ShaderStages::VERTEX_FRAGMENT;
-        let frame_layout = ctx.device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-            label: Some("forward frame"),
-            entries: &[uniform_entry(0, vf, false), uniform_entry(1, vf, false)],
-        });
-        let object_layout = ctx.device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-            label: Some("forward object"),
-            entries: &[uniform_entry(0, vf, true)],
-        });
+        let frame_layout = bind::layout(&ctx.device, "forward frame", vf, &[bind::UNIFORM, bind::UNIFORM]);
+        // One buffer for every object, each drawn at its own offset.
+        let object = wgpu::BindingType::Buffer {
+            ty: wgpu::BufferBindingType::Uniform,
+            has_dynamic_offset: true,
+            min_binding_size: None,
+        };
+        let object_layout = bind::layout(&ctx.device, "forward object", vf, &[object]);
         let texture_layout = bind::layout(
             &ctx.device,
             "forward texture",
@@ -472,27 +459,19 @@ impl ForwardRenderer {
     fn view_slot(&self, ctx: &GpuContext, capacity: usize) -> ViewSlot {
         let camera = uniform_buffer(ctx, "forward camera", std::mem::size_of::<[[f32; 4]; 4]>());
         let lights = uniform_buffer(ctx, "forward lights", std::mem::size_of::<GpuLights>());
-        let frame_group = ctx.device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("forward frame"),
-            layout: &self.frame_layout,
-            entries: &[
-                wgpu::BindGroupEntry { binding: 0, resource: camera.as_entire_binding() },
-                wgpu::BindGroupEntry { binding: 1, resource: lights.as_entire_binding() },
-            ],
-        });
+        let frame_group = bind::group(
+            &ctx.device,
+            "forward frame",
+            &self.frame_layout,
+            &[camera.as_entire_binding(), lights.as_entire_binding()],
+        );
         let objects = uniform_buffer(ctx, "forward objects", self.stride as usize * capacity);
-        let object_group = ctx.device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("forward object"),
-            layout: &self.object_layout,
-            entries: &[wgpu::BindGroupEntry {
-                binding: 0,
-                resource: wgpu::BindingResource::Buffer(wgpu::BufferBinding {
-                    buffer: &objects,
-                    offset: 0,
-                    size: wgpu::BufferSize::new(std::mem::size_of::<ObjectUniforms>() as u64),
-                }),
-            }],
+        let object = wgpu::BindingResource::Buffer(wgpu::BufferBinding {
+            buffer: &objects,
+            offset: 0,
+            size: wgpu::BufferSize::new(std::mem::size_of::<ObjectUniforms>() as u64),
         });
+        let object_group = bind::group(&ctx.device, "forward object", &self.object_layout, &[object]);
         ViewSlot { camera, lights, frame_group, objects, object_group, capacity, draws: Vec::new(), generation: 0 }
     }
 
