@@ -3,11 +3,11 @@
 //! passes that weight each occluder by its own AO (lucent-ao's
 //! `disc_passes.wgsl`, compute).
 
-use super::common::{AoImages, read_buffer, storage, uniform, view};
+use super::common::{AoImages, read_buffer, view};
 use super::screen::{ScreenAo, draw};
 use lucent_ao::{DISC_PASSES_WGSL, DISC_WGSL, DiscNode, DiscParams, DiscTree, Element};
 use lucent_gpu::low_level::{Made, bind_compute, counted_layouts, counted_module};
-use lucent_gpu::{GpuContext, GpuError, wgpu};
+use lucent_gpu::{GpuContext, GpuError, bind, wgpu};
 use lucent_scene::{Scene, SceneError};
 
 /// The whole module of the element passes.
@@ -114,25 +114,12 @@ impl DiscAo {
     /// The element passes' pipelines.
     pub fn new(ctx: &GpuContext) -> Result<Self, GpuError> {
         let compute = wgpu::ShaderStages::COMPUTE;
-        let layout = ctx.device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-            label: Some("disc passes"),
-            entries: &[
-                storage(0, true, compute),
-                storage(1, true, compute),
-                storage(2, true, compute),
-                storage(3, false, compute),
-                uniform(4, compute),
-            ],
-        });
-        let scatter_layout = ctx.device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-            label: Some("disc scatter"),
-            entries: &[
-                storage(3, false, compute),
-                uniform(4, compute),
-                storage(5, true, compute),
-                storage(6, false, compute),
-            ],
-        });
+        let (read, write) = (bind::storage(true), bind::storage(false));
+        let layout = bind::layout(&ctx.device, "disc passes", compute, &[read, read, read, write, bind::UNIFORM]);
+        // The scatter is in the element passes' module: their AO and
+        // parameters at bindings 3 and 4, then its own at 5 and 6.
+        let scatter_layout =
+            bind::layout_from(&ctx.device, "disc scatter", compute, 3, &[write, bind::UNIFORM, read, write]);
         let source = ao_element_wgsl();
         let build = |entry: &str, layout: &wgpu::BindGroupLayout| {
             let what = format!("the disc pass {entry}");
@@ -263,16 +250,18 @@ impl DiscAo {
             pad: [0; 3],
         };
         ctx.queue.write_buffer(buffer, 0, bytemuck::bytes_of(&p));
-        let group = ctx.device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("disc scatter"),
-            layout: &self.scatter_layout,
-            entries: &[
-                wgpu::BindGroupEntry { binding: 3, resource: b.ao[passes as usize % 2].as_entire_binding() },
-                wgpu::BindGroupEntry { binding: 4, resource: buffer.as_entire_binding() },
-                wgpu::BindGroupEntry { binding: 5, resource: b.order.as_entire_binding() },
-                wgpu::BindGroupEntry { binding: 6, resource: b.vertex_ao.as_entire_binding() },
+        let group = bind::group_from(
+            &ctx.device,
+            "disc scatter",
+            &self.scatter_layout,
+            3,
+            &[
+                b.ao[passes as usize % 2].as_entire_binding(),
+                buffer.as_entire_binding(),
+                b.order.as_entire_binding(),
+                b.vertex_ao.as_entire_binding(),
             ],
-        });
+        );
         pass.set_pipeline(&self.scatter_pipeline);
         pass.set_bind_group(0, &group, &[]);
         bind_compute(ctx, &mut pass, 1);
@@ -321,17 +310,18 @@ impl DiscAo {
                     pad: [0; 3],
                 };
                 ctx.queue.write_buffer(buffer, 0, bytemuck::bytes_of(&p));
-                let group = ctx.device.create_bind_group(&wgpu::BindGroupDescriptor {
-                    label: Some("disc pass"),
-                    layout: &self.layout,
-                    entries: &[
-                        wgpu::BindGroupEntry { binding: 0, resource: b.nodes.as_entire_binding() },
-                        wgpu::BindGroupEntry { binding: 1, resource: b.weights(k) },
-                        wgpu::BindGroupEntry { binding: 2, resource: b.leaves.as_entire_binding() },
-                        wgpu::BindGroupEntry { binding: 3, resource: out.as_entire_binding() },
-                        wgpu::BindGroupEntry { binding: 4, resource: buffer.as_entire_binding() },
+                let group = bind::group(
+                    &ctx.device,
+                    "disc pass",
+                    &self.layout,
+                    &[
+                        b.nodes.as_entire_binding(),
+                        b.weights(k),
+                        b.leaves.as_entire_binding(),
+                        out.as_entire_binding(),
+                        buffer.as_entire_binding(),
                     ],
-                });
+                );
                 pass.set_pipeline(if stage == 0 { &self.elements_pipeline } else { &self.nodes_pipeline });
                 pass.set_bind_group(0, &group, &[]);
                 bind_compute(ctx, pass, 1);
@@ -352,14 +342,12 @@ impl DiscAo {
         timestamps: Option<wgpu::RenderPassTimestampWrites<'_>>,
     ) -> Result<(), GpuError> {
         let b = self.uploaded("DiscAo::encode_pixels")?;
-        let group = ctx.device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("disc pixels"),
-            layout: &screen.disc_layout,
-            entries: &[
-                wgpu::BindGroupEntry { binding: 0, resource: b.nodes.as_entire_binding() },
-                wgpu::BindGroupEntry { binding: 1, resource: b.weights(passes) },
-            ],
-        });
+        let group = bind::group(
+            &ctx.device,
+            "disc pixels",
+            &screen.disc_layout,
+            &[b.nodes.as_entire_binding(), b.weights(passes)],
+        );
         let screen_group = screen.screen_group(ctx, images, &images.raw);
         draw(ctx, encoder, &screen.disc_pixel, [&group, &screen_group], &view(&images.ao), timestamps);
         Ok(())
