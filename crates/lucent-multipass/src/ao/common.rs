@@ -1,6 +1,6 @@
 //! What every AO pass shares: the images one frame draws (AO in red, view
 //! depth in green, [`AO_FORMAT`], so the denoise and the present pass read
-//! any of them), their readback, and the bind-group layout entries.
+//! any of them) and their readback.
 
 use super::GBUFFER_FORMATS;
 use lucent_gpu::{GpuContext, GpuError, wgpu};
@@ -76,32 +76,6 @@ pub fn clear_ao(encoder: &mut wgpu::CommandEncoder, images: &AoImages) {
 
 pub(super) fn view(t: &wgpu::Texture) -> wgpu::TextureView {
     t.create_view(&Default::default())
-}
-
-pub(super) fn storage(binding: u32, read_only: bool, visibility: wgpu::ShaderStages) -> wgpu::BindGroupLayoutEntry {
-    wgpu::BindGroupLayoutEntry {
-        binding,
-        visibility,
-        ty: wgpu::BindingType::Buffer {
-            ty: wgpu::BufferBindingType::Storage { read_only },
-            has_dynamic_offset: false,
-            min_binding_size: None,
-        },
-        count: None,
-    }
-}
-
-pub(super) fn uniform(binding: u32, visibility: wgpu::ShaderStages) -> wgpu::BindGroupLayoutEntry {
-    wgpu::BindGroupLayoutEntry {
-        binding,
-        visibility,
-        ty: wgpu::BindingType::Buffer {
-            ty: wgpu::BufferBindingType::Uniform,
-            has_dynamic_offset: false,
-            min_binding_size: None,
-        },
-        count: None,
-    }
 }
 
 pub(super) fn read_buffer(ctx: &GpuContext, buffer: &wgpu::Buffer) -> Result<Vec<f32>, GpuError> {

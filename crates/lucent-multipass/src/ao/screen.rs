@@ -2,11 +2,11 @@
 //! `HORIZON_WGSL`): the disc gather per pixel, the vertices' AO, GTAO's
 //! horizon search, its 4x4 edge-aware denoise and the present pass.
 
-use super::common::{AO_FORMAT, AoImages, storage, uniform, view};
+use super::common::{AO_FORMAT, AoImages, view};
 use super::disc::DiscUniforms;
 use lucent_ao::{DISC_WGSL, DiscParams, HORIZON_WGSL};
 use lucent_gpu::low_level::{bind_render, counted_layouts, counted_module};
-use lucent_gpu::{GpuContext, GpuError, wgpu};
+use lucent_gpu::{GpuContext, GpuError, bind, wgpu};
 use lucent_scene::Scene;
 
 /// The WGSL of the full-screen passes; it is appended to lucent-ao's
@@ -96,32 +96,13 @@ impl ScreenAo {
     /// Every full-screen pass, the present pass drawing into `screen_format`.
     pub fn new(ctx: &GpuContext, screen_format: wgpu::TextureFormat) -> Result<Self, GpuError> {
         let fragment = wgpu::ShaderStages::FRAGMENT;
-        let texture = |binding| wgpu::BindGroupLayoutEntry {
-            binding,
-            visibility: fragment,
-            ty: wgpu::BindingType::Texture {
-                sample_type: wgpu::TextureSampleType::Float { filterable: false },
-                view_dimension: wgpu::TextureViewDimension::D2,
-                multisampled: false,
-            },
-            count: None,
-        };
-        let screen_layout = ctx.device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-            label: Some("ao screen"),
-            entries: &[uniform(0, fragment), texture(1), texture(2), texture(3), texture(4)],
-        });
-        let disc_layout = ctx.device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-            label: Some("ao discs"),
-            entries: &[storage(0, true, fragment), storage(1, true, fragment)],
-        });
-        let empty_layout = ctx
-            .device
-            .create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor { label: Some("ao none"), entries: &[] });
-        let empty = ctx.device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("ao none"),
-            layout: &empty_layout,
-            entries: &[],
-        });
+        let texture = bind::texture(false, wgpu::TextureViewDimension::D2);
+        let screen_layout =
+            bind::layout(&ctx.device, "ao screen", fragment, &[bind::UNIFORM, texture, texture, texture, texture]);
+        let disc = bind::storage(true);
+        let disc_layout = bind::layout(&ctx.device, "ao discs", fragment, &[disc, disc]);
+        let empty_layout = bind::layout(&ctx.device, "ao none", fragment, &[]);
+        let empty = bind::group(&ctx.device, "ao none", &empty_layout, &[]);
         let module = counted_module(ctx, "the AO shader", &ao_screen_wgsl(), 2)?;
         let build = |entry: &str, first: &wgpu::BindGroupLayout, format: wgpu::TextureFormat| {
             let what = format!("the AO pass {entry}");
@@ -154,16 +135,9 @@ impl ScreenAo {
 
     pub(super) fn screen_group(&self, ctx: &GpuContext, images: &AoImages, input: &wgpu::Texture) -> wgpu::BindGroup {
         let views = [&images.depth, &images.normal, &images.albedo, input].map(view);
-        let mut entries = vec![wgpu::BindGroupEntry { binding: 0, resource: self.uniforms.as_entire_binding() }];
-        for (i, v) in views.iter().enumerate() {
-            entries
-                .push(wgpu::BindGroupEntry { binding: i as u32 + 1, resource: wgpu::BindingResource::TextureView(v) });
-        }
-        ctx.device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("ao screen"),
-            layout: &self.screen_layout,
-            entries: &entries,
-        })
+        let mut resources = vec![self.uniforms.as_entire_binding()];
+        resources.extend(views.iter().map(wgpu::BindingResource::TextureView));
+        bind::group(&ctx.device, "ao screen", &self.screen_layout, &resources)
     }
 
     /// Records `pass`: GTAO writes `images.raw`, the denoise reads it and
