@@ -6,7 +6,7 @@
 use super::common::{AoImages, view};
 use glam::Mat3;
 use lucent_gpu::low_level::{CounterGroup, Made, counted_layouts, counted_module, counter_group};
-use lucent_gpu::{GpuContext, GpuError, GpuMesh, VERTEX_LAYOUT, wgpu};
+use lucent_gpu::{GpuContext, GpuError, GpuMesh, VERTEX_LAYOUT, bind, wgpu};
 use lucent_scene::{Scene, SceneError};
 
 /// The WGSL of the geometry pass.
@@ -57,19 +57,13 @@ impl AoGeometry {
     /// The pass's pipeline.
     pub fn new(ctx: &GpuContext) -> Result<Self, GpuError> {
         let what = "the AO geometry pass";
-        let layout = ctx.device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-            label: Some(what),
-            entries: &[wgpu::BindGroupLayoutEntry {
-                binding: 0,
-                visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
-                ty: wgpu::BindingType::Buffer {
-                    ty: wgpu::BufferBindingType::Uniform,
-                    has_dynamic_offset: true,
-                    min_binding_size: wgpu::BufferSize::new(std::mem::size_of::<GObject>() as u64),
-                },
-                count: None,
-            }],
-        });
+        // One buffer for every object, each drawn at its own offset.
+        let object = wgpu::BindingType::Buffer {
+            ty: wgpu::BufferBindingType::Uniform,
+            has_dynamic_offset: true,
+            min_binding_size: wgpu::BufferSize::new(std::mem::size_of::<GObject>() as u64),
+        };
+        let layout = bind::layout(&ctx.device, what, wgpu::ShaderStages::VERTEX_FRAGMENT, &[object]);
         let module = counted_module(ctx, what, GBUFFER_WGSL, 1)?;
         let pipeline = ctx.checked(what, |device| {
             let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
@@ -132,19 +126,13 @@ impl AoGeometry {
                 usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
                 mapped_at_creation: false,
             });
-            let bind = ctx.device.create_bind_group(&wgpu::BindGroupDescriptor {
-                label: Some("ao objects"),
-                layout: &self.layout,
-                entries: &[wgpu::BindGroupEntry {
-                    binding: 0,
-                    resource: wgpu::BindingResource::Buffer(wgpu::BufferBinding {
-                        buffer: &buffer,
-                        offset: 0,
-                        size: wgpu::BufferSize::new(std::mem::size_of::<GObject>() as u64),
-                    }),
-                }],
+            let object = wgpu::BindingResource::Buffer(wgpu::BufferBinding {
+                buffer: &buffer,
+                offset: 0,
+                size: wgpu::BufferSize::new(std::mem::size_of::<GObject>() as u64),
             });
-            self.uniforms = Some((buffer, bind, count));
+            let group = bind::group(&ctx.device, "ao objects", &self.layout, &[object]);
+            self.uniforms = Some((buffer, group, count));
         }
         let largest = scene.meshes.iter().map(|m| m.vertices.len()).max().unwrap_or(0).max(1);
         if self.ones.as_ref().is_none_or(|(_, n)| *n < largest) {
