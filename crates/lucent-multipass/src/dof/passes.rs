@@ -10,7 +10,7 @@
 //! parameters.
 
 use lucent_gpu::low_level::{Made, bind_compute_implied, bind_render, counted_layouts, counted_module};
-use lucent_gpu::{GpuContext, GpuError, wgpu};
+use lucent_gpu::{GpuContext, GpuError, bind, wgpu};
 use std::collections::HashMap;
 
 /// The WGSL of the passes.
@@ -119,38 +119,17 @@ pub struct DepthOfField {
     sampler: wgpu::Sampler,
 }
 
-fn entry(binding: u32, ty: wgpu::BindingType) -> wgpu::BindGroupLayoutEntry {
-    wgpu::BindGroupLayoutEntry { binding, visibility: wgpu::ShaderStages::FRAGMENT, ty, count: None }
-}
-
-fn texture(filterable: bool) -> wgpu::BindingType {
-    wgpu::BindingType::Texture {
-        sample_type: wgpu::TextureSampleType::Float { filterable },
-        view_dimension: wgpu::TextureViewDimension::D2,
-        multisampled: false,
-    }
-}
-
 impl DepthOfField {
     /// Every pass, the last drawing into `screen_format`.
     pub fn new(ctx: &GpuContext, screen_format: wgpu::TextureFormat) -> Result<Self, GpuError> {
-        let layout = ctx.device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-            label: Some("depth of field"),
-            entries: &[
-                entry(
-                    0,
-                    wgpu::BindingType::Buffer {
-                        ty: wgpu::BufferBindingType::Uniform,
-                        has_dynamic_offset: false,
-                        min_binding_size: None,
-                    },
-                ),
-                entry(1, texture(true)),
-                entry(2, texture(false)),
-                entry(3, texture(true)),
-                entry(4, wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering)),
-            ],
-        });
+        let texture = |filterable| bind::texture(filterable, wgpu::TextureViewDimension::D2);
+        // The source, the depth buffer (floats, which do not filter) and the sharp image.
+        let layout = bind::layout(
+            &ctx.device,
+            "depth of field",
+            wgpu::ShaderStages::FRAGMENT,
+            &[bind::UNIFORM, texture(true), texture(false), texture(true), bind::FILTERING_SAMPLER],
+        );
         let pipeline_layout = ctx.device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
             label: Some("depth of field"),
             bind_group_layouts: &counted_layouts(ctx, &[Some(&layout)]),
@@ -222,17 +201,18 @@ impl DepthOfField {
     ) {
         let buffer = &self.buffers[&pass];
         ctx.queue.write_buffer(buffer, 0, bytemuck::bytes_of(uniforms));
-        let group = ctx.device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("depth of field"),
-            layout: &self.layout,
-            entries: &[
-                wgpu::BindGroupEntry { binding: 0, resource: buffer.as_entire_binding() },
-                wgpu::BindGroupEntry { binding: 1, resource: wgpu::BindingResource::TextureView(inputs.source) },
-                wgpu::BindGroupEntry { binding: 2, resource: wgpu::BindingResource::TextureView(inputs.depth) },
-                wgpu::BindGroupEntry { binding: 3, resource: wgpu::BindingResource::TextureView(inputs.sharp) },
-                wgpu::BindGroupEntry { binding: 4, resource: wgpu::BindingResource::Sampler(&self.sampler) },
+        let group = bind::group(
+            &ctx.device,
+            "depth of field",
+            &self.layout,
+            &[
+                buffer.as_entire_binding(),
+                wgpu::BindingResource::TextureView(inputs.source),
+                wgpu::BindingResource::TextureView(inputs.depth),
+                wgpu::BindingResource::TextureView(inputs.sharp),
+                wgpu::BindingResource::Sampler(&self.sampler),
             ],
-        });
+        );
         let load = if clear { wgpu::LoadOp::Clear(wgpu::Color::TRANSPARENT) } else { wgpu::LoadOp::Load };
         let mut rp = lucent_gpu::begin_pass(encoder, "depth of field", target, load, timestamps);
         rp.set_pipeline(&self.pipelines[&pass]);
@@ -357,15 +337,12 @@ impl DofAccumulator {
         ctx.queue.write_buffer(uniform, 0, bytemuck::cast_slice(&params));
         let uniform = uniform.clone();
         let sum = self.sum(ctx, size).clone();
-        let group = ctx.device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("depth-of-field add"),
-            layout: &self.add.get_bind_group_layout(0),
-            entries: &[
-                wgpu::BindGroupEntry { binding: 0, resource: uniform.as_entire_binding() },
-                wgpu::BindGroupEntry { binding: 1, resource: wgpu::BindingResource::TextureView(frame) },
-                wgpu::BindGroupEntry { binding: 2, resource: sum.as_entire_binding() },
-            ],
-        });
+        let group = bind::group(
+            &ctx.device,
+            "depth-of-field add",
+            &self.add.get_bind_group_layout(0),
+            &[uniform.as_entire_binding(), wgpu::BindingResource::TextureView(frame), sum.as_entire_binding()],
+        );
         let mut pass = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor {
             label: Some("depth-of-field add"),
             timestamp_writes: timestamps,
@@ -386,14 +363,14 @@ impl DofAccumulator {
     ) {
         self.added = 0;
         let sum = self.sum(ctx, size).clone();
-        let group = ctx.device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("depth-of-field resolve"),
-            layout: &self.resolve.get_bind_group_layout(0),
-            entries: &[
-                wgpu::BindGroupEntry { binding: 2, resource: sum.as_entire_binding() },
-                wgpu::BindGroupEntry { binding: 3, resource: wgpu::BindingResource::TextureView(target) },
-            ],
-        });
+        // `cs_resolve` reads the sum at binding 2 of the module it shares with `cs_add`.
+        let group = bind::group_from(
+            &ctx.device,
+            "depth-of-field resolve",
+            &self.resolve.get_bind_group_layout(0),
+            2,
+            &[sum.as_entire_binding(), wgpu::BindingResource::TextureView(target)],
+        );
         let mut pass = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor {
             label: Some("depth-of-field resolve"),
             timestamp_writes: None,
