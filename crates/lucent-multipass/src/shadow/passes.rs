@@ -6,7 +6,7 @@ use glam::Mat4;
 use lucent_gpu::low_level::{
     CounterGroup, Made, bind_render, bind_render_implied, counted_layouts, counted_module, counter_group,
 };
-use lucent_gpu::{DEPTH_FORMAT, ForwardRenderer, GpuContext, GpuError, VERTEX_LAYOUT, wgpu};
+use lucent_gpu::{DEPTH_FORMAT, ForwardRenderer, GpuContext, GpuError, VERTEX_LAYOUT, bind, wgpu};
 use lucent_scene::Scene;
 
 /// The depth-only pass's WGSL (and the depth map's debug view).
@@ -67,19 +67,7 @@ pub struct ShadowPass {
 impl ShadowPass {
     /// A pass with no pipeline yet.
     pub fn new(ctx: &GpuContext) -> Self {
-        let layout = ctx.device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-            label: Some("shadow caster"),
-            entries: &[wgpu::BindGroupLayoutEntry {
-                binding: 0,
-                visibility: wgpu::ShaderStages::VERTEX,
-                ty: wgpu::BindingType::Buffer {
-                    ty: wgpu::BufferBindingType::Uniform,
-                    has_dynamic_offset: false,
-                    min_binding_size: None,
-                },
-                count: None,
-            }],
-        });
+        let layout = bind::layout(&ctx.device, "shadow caster", wgpu::ShaderStages::VERTEX, &[bind::UNIFORM]);
         let pipeline_layout = ctx.device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
             label: Some("shadow"),
             bind_group_layouts: &counted_layouts(ctx, &[Some(&layout)]),
@@ -161,11 +149,7 @@ impl ShadowPass {
                 usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
                 mapped_at_creation: false,
             });
-            let group = ctx.device.create_bind_group(&wgpu::BindGroupDescriptor {
-                label: Some("shadow caster"),
-                layout: &self.layout,
-                entries: &[wgpu::BindGroupEntry { binding: 0, resource: buffer.as_entire_binding() }],
-            });
+            let group = bind::group(&ctx.device, "shadow caster", &self.layout, &[buffer.as_entire_binding()]);
             self.casters.push(Caster { buffer, group });
         }
         for (object, caster) in scene.objects.iter().zip(&self.casters) {
@@ -316,14 +300,12 @@ impl MomentBlur {
         for (i, (source, target)) in [(moments, scratch), (scratch, moments)].into_iter().enumerate() {
             let axis = if i == 0 { [1.0f32, 0.0] } else { [0.0, 1.0] };
             ctx.queue.write_buffer(&self.uniforms[i], 0, bytemuck::cast_slice(&[axis[0], axis[1], radius as f32, 0.0]));
-            let group = ctx.device.create_bind_group(&wgpu::BindGroupDescriptor {
-                label: Some("VSM blur"),
-                layout: &self.pipeline.get_bind_group_layout(0),
-                entries: &[
-                    wgpu::BindGroupEntry { binding: 0, resource: self.uniforms[i].as_entire_binding() },
-                    wgpu::BindGroupEntry { binding: 1, resource: wgpu::BindingResource::TextureView(&source.view) },
-                ],
-            });
+            let group = bind::group(
+                &ctx.device,
+                "VSM blur",
+                &self.pipeline.get_bind_group_layout(0),
+                &[self.uniforms[i].as_entire_binding(), wgpu::BindingResource::TextureView(&source.view)],
+            );
             let mut pass = lucent_gpu::begin_pass(encoder, "VSM blur", &target.view, wgpu::LoadOp::Load, None);
             pass.set_pipeline(&self.pipeline);
             pass.set_bind_group(0, &group, &[]);
@@ -345,31 +327,9 @@ impl DepthMapView {
     /// A view drawing into targets of `format`.
     pub fn new(ctx: &GpuContext, format: wgpu::TextureFormat) -> Result<Self, GpuError> {
         let what = "the depth map view";
-        let layout = ctx.device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-            label: Some(what),
-            entries: &[
-                wgpu::BindGroupLayoutEntry {
-                    binding: 0,
-                    visibility: wgpu::ShaderStages::FRAGMENT,
-                    ty: wgpu::BindingType::Buffer {
-                        ty: wgpu::BufferBindingType::Uniform,
-                        has_dynamic_offset: false,
-                        min_binding_size: None,
-                    },
-                    count: None,
-                },
-                wgpu::BindGroupLayoutEntry {
-                    binding: 1,
-                    visibility: wgpu::ShaderStages::FRAGMENT,
-                    ty: wgpu::BindingType::Texture {
-                        sample_type: wgpu::TextureSampleType::Float { filterable: false },
-                        view_dimension: wgpu::TextureViewDimension::D2,
-                        multisampled: false,
-                    },
-                    count: None,
-                },
-            ],
-        });
+        // The map is read as plain floats, which do not filter.
+        let map = bind::texture(false, wgpu::TextureViewDimension::D2);
+        let layout = bind::layout(&ctx.device, what, wgpu::ShaderStages::FRAGMENT, &[bind::UNIFORM, map]);
         let pipeline_layout = ctx.device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
             label: Some(what),
             bind_group_layouts: &counted_layouts(ctx, &[Some(&layout)]),
@@ -400,14 +360,12 @@ impl DepthMapView {
     ) {
         let lens = [near, far, if perspective { 1.0 } else { 0.0 }, side as f32];
         ctx.queue.write_buffer(&self.uniform, 0, bytemuck::cast_slice(&lens));
-        let group = ctx.device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("depth map view"),
-            layout: &self.layout,
-            entries: &[
-                wgpu::BindGroupEntry { binding: 0, resource: self.uniform.as_entire_binding() },
-                wgpu::BindGroupEntry { binding: 1, resource: wgpu::BindingResource::TextureView(map) },
-            ],
-        });
+        let group = bind::group(
+            &ctx.device,
+            "depth map view",
+            &self.layout,
+            &[self.uniform.as_entire_binding(), wgpu::BindingResource::TextureView(map)],
+        );
         let mut pass = lucent_gpu::begin_pass(
             encoder,
             "depth map view",
