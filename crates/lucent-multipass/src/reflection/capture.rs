@@ -6,7 +6,9 @@
 //! and go into the same submission as the pass that reads the cube.
 
 use glam::Vec3;
-use lucent_gpu::{DEPTH_FORMAT, ForwardRenderer, GpuContext, GpuError, GpuTexture, PassTimer, PreparedView, wgpu};
+use lucent_gpu::{
+    DEPTH_FORMAT, ForwardRenderer, GpuContext, GpuError, GpuTexture, PassTimer, PreparedView, bind, wgpu,
+};
 use lucent_scene::{Camera, Scene};
 
 /// The timer's names of the six face passes.
@@ -155,15 +157,16 @@ impl CubeTarget {
             [axis.extend(0.0).into(), s.extend(0.0).into(), t.extend(0.0).into(), [self.size as f32, 0.0, 0.0, 0.0]];
         let buffer = ctx.buffer_with(what, bytemuck::cast_slice(&uniforms), wgpu::BufferUsages::UNIFORM);
         let nearest = ctx.device.create_sampler(&Default::default());
-        let group = ctx.device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some(what),
-            layout: &pipeline.get_bind_group_layout(0),
-            entries: &[
-                wgpu::BindGroupEntry { binding: 0, resource: wgpu::BindingResource::TextureView(&self.cube.view) },
-                wgpu::BindGroupEntry { binding: 1, resource: wgpu::BindingResource::Sampler(&nearest) },
-                wgpu::BindGroupEntry { binding: 2, resource: buffer.as_entire_binding() },
+        let group = bind::group(
+            &ctx.device,
+            what,
+            &pipeline.get_bind_group_layout(0),
+            &[
+                wgpu::BindingResource::TextureView(&self.cube.view),
+                wgpu::BindingResource::Sampler(&nearest),
+                buffer.as_entire_binding(),
             ],
-        });
+        );
         let target = lucent_gpu::RenderTarget::with_format(ctx, self.size, self.size, self.format)?;
         let mut encoder = ctx.device.create_command_encoder(&Default::default());
         {
