@@ -2,7 +2,7 @@
 //! 32 bits, one count per shaded fragment (none for a hidden one), and
 //! pictures unchanged by counting.
 
-use lucent_gpu::{AdapterRequest, ForwardRenderer, FrameOps, GpuContext, RenderTarget, counted_wgsl, wgpu};
+use lucent_gpu::{AdapterRequest, ForwardRenderer, FrameOps, GpuContext, RenderTarget, bind, counted_wgsl, wgpu};
 use lucent_scene::glam::{Mat4, Vec3};
 use lucent_scene::{Camera, Mesh, Object, Scene};
 
@@ -46,11 +46,7 @@ fn run_looping(ctx: &GpuContext, workgroups: u32) -> FrameOps {
     let sink = storage(16, wgpu::BufferUsages::empty());
     let totals = storage(24, wgpu::BufferUsages::COPY_SRC);
     let group = |index: u32, buffer: &wgpu::Buffer| {
-        ctx.device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: None,
-            layout: &pipeline.get_bind_group_layout(index),
-            entries: &[wgpu::BindGroupEntry { binding: 0, resource: buffer.as_entire_binding() }],
-        })
+        bind::group(&ctx.device, "counted loop", &pipeline.get_bind_group_layout(index), &[buffer.as_entire_binding()])
     };
     let (sink_group, totals_group) = (group(0, &sink), group(1, &totals));
     let mut encoder = ctx.device.create_command_encoder(&Default::default());
