@@ -8,6 +8,11 @@
 //! a module and so take up bindings part way along (a compute pass over
 //! bindings 3 to 6 of `disc_passes.wgsl`).
 //!
+//! They take a `wgpu::Device` rather than a [`crate::GpuContext`], so that
+//! they serve where only the device is at hand: inside
+//! [`crate::GpuContext::checked`], or for the operation counter, made while
+//! its context is being set up.
+//!
 //! ```no_run
 //! use lucent_gpu::{bind, wgpu};
 //! # fn f(device: &wgpu::Device, params: &wgpu::Buffer, view: &wgpu::TextureView, sampler: &wgpu::Sampler) {
@@ -50,8 +55,8 @@ pub fn group_from(
 }
 
 /// A bind group layout of `types` at bindings 0, 1, 2, … in the order
-/// given, each seen by the stages `visibility` (every layout here gives
-/// all its bindings the same stages) and none an array.
+/// given, each seen by the stages `visibility` (no layout in lucent needs
+/// stages per binding) and none an array.
 pub fn layout(
     device: &wgpu::Device,
     label: &str,
@@ -79,7 +84,7 @@ pub fn layout_from(
 
 /// A uniform buffer at a fixed offset, with no minimum size: wgpu then
 /// checks the bound range against the shader's struct at each draw or
-/// dispatch, so one layout needs no size of its own.
+/// dispatch, so the layout need not repeat the struct's size.
 pub const UNIFORM: wgpu::BindingType = wgpu::BindingType::Buffer {
     ty: wgpu::BufferBindingType::Uniform,
     has_dynamic_offset: false,
