@@ -140,11 +140,9 @@ impl OverlayLayer {
         dest: &wgpu::TextureView,
         size: (u32, u32),
     ) {
-        let group = ctx.device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("frame laid on the surface"),
-            layout: &self.pipeline.get_bind_group_layout(0),
-            entries: &[wgpu::BindGroupEntry { binding: 0, resource: wgpu::BindingResource::TextureView(source) }],
-        });
+        let layout = self.pipeline.get_bind_group_layout(0);
+        let resources = [wgpu::BindingResource::TextureView(source)];
+        let group = lucent_gpu::bind::group(&ctx.device, "frame laid on the surface", &layout, &resources);
         let clear = wgpu::LoadOp::Clear(Default::default());
         let mut pass = lucent_gpu::begin_pass(encoder, "frame laid on the surface", dest, clear, None);
         pass.set_pipeline(&self.pipeline);
@@ -167,11 +165,9 @@ impl OverlayLayer {
             view_formats: &[],
         });
         let view = texture.create_view(&Default::default());
-        let group = ctx.device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("overlay composite"),
-            layout: &self.pipeline.get_bind_group_layout(0),
-            entries: &[wgpu::BindGroupEntry { binding: 0, resource: wgpu::BindingResource::TextureView(&view) }],
-        });
+        let layout = self.pipeline.get_bind_group_layout(0);
+        let resources = [wgpu::BindingResource::TextureView(&view)];
+        let group = lucent_gpu::bind::group(&ctx.device, "overlay composite", &layout, &resources);
         Cache { size: (width, height), texture, view, group, rect: None, opaque: None }
     }
 }
