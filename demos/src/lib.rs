@@ -2,6 +2,10 @@
 //! windowed runner and the orbit camera's keys, around lucent-lecture's
 //! demos (re-exported here, so a binary is one line: `main_for::<Diffuse>()`).
 
+#[cfg(feature = "measure")]
+mod bare;
+#[cfg(not(feature = "measure"))]
+#[path = "bare_absent.rs"]
 mod bare;
 mod cli;
 #[cfg(feature = "window")]

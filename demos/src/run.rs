@@ -206,4 +206,19 @@ mod tests {
         let e = super::has_quality::<crate::HwShadowMap>(&knobs).unwrap_err().to_string();
         assert!(e.contains("cargo xtask demo hwshadowmap") && e.contains("--features truth"), "{e}");
     }
+
+    /// The same build has no operation counting either (lucent-gpu's
+    /// `measure` feature): `--bare` says which build has it, before any
+    /// frame is drawn or file written.
+    #[test]
+    #[cfg(not(feature = "measure"))]
+    #[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
+    fn bare_without_measurement_says_which_build_has_it() {
+        let out = std::env::temp_dir().join(format!("lucent-bare-absent-{}.png", std::process::id()));
+        let opts = crate::Options { out: Some(out.clone()), frames: 2, bare: true, ..Default::default() };
+        let knobs = crate::knobs_for::<crate::Diffuse>(&[]).unwrap();
+        let e = super::run_headless::<crate::Diffuse>(&opts, knobs).unwrap_err().to_string();
+        assert!(e.contains("cargo xtask bench --demos diffuse") && e.contains("--features measure"), "{e}");
+        assert!(!out.exists(), "no image is written for a run that cannot do what was asked");
+    }
 }

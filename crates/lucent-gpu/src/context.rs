@@ -104,7 +104,9 @@ pub struct GpuContext {
     gl_turn: Mutex<()>,
     /// The operation totals every counted shader adds to, on a context
     /// made by [`Self::count_operations`].
-    counter: Option<crate::frame_cost::FrameCounter>,
+    /// The operation counter, on a context made with `count_operations`
+    /// (the `measure` feature; always `None` without it).
+    pub(crate) counter: Option<crate::hook::FrameCounter>,
     /// What WGSL files were edited while it runs, on a context made with
     /// [`Self::live_shaders`].
     live: Option<crate::live::LiveShaders>,
@@ -205,20 +207,6 @@ impl GpuContext {
         })
     }
 
-    /// This context, from now on building every fragment and compute
-    /// shader of lucent-gpu's pipelines counted (see
-    /// [`crate::counted_wgsl`]): pipelines made after this call count what
-    /// they execute, and [`Self::take_frame_ops`] reads the totals. For
-    /// the charts' load-independent cost; do not time frames on it. A
-    /// fragment behind one drawn before it is not counted where the
-    /// device can force early depth tests (Vulkan, GL 4.2 or GLES 3.1 and
-    /// up); elsewhere it is. The totals are the context's, shared by
-    /// everything drawn on it: count one frame at a time.
-    pub fn count_operations(mut self) -> Self {
-        self.counter = Some(crate::frame_cost::FrameCounter::new(&self.device));
-        self
-    }
-
     /// This context, from now on remembering which of lucent's WGSL files
     /// each module it compiles holds, so that a file edited while the
     /// program runs can be checked and taken ([`crate::live`]): what a demo
@@ -240,32 +228,8 @@ impl GpuContext {
         self.live.as_ref()
     }
 
-    pub(crate) fn counter(&self) -> Option<&crate::frame_cost::FrameCounter> {
+    pub(crate) fn counter(&self) -> Option<&crate::hook::FrameCounter> {
         self.counter.as_ref()
-    }
-
-    /// What the counted shaders executed since the last call (or since
-    /// [`Self::count_operations`]), after the GPU finished; the totals
-    /// start again from zero.
-    pub fn take_frame_ops(&self) -> Result<crate::FrameOps, GpuError> {
-        let passes = self.take_pass_ops()?;
-        Ok(passes.iter().fold(crate::FrameOps::default(), |sum, (_, o)| crate::FrameOps {
-            invocations: sum.invocations + o.invocations,
-            alu: sum.alu + o.alu,
-            fetches: sum.fetches + o.fetches,
-        }))
-    }
-
-    /// [`Self::take_frame_ops`] pass by pass: each named pass's totals
-    /// (work is counted to the pass `PassTimer` last handed timestamps to,
-    /// or last `attribute`d), in the order the passes first ran, with the
-    /// work before any named pass first where there was some.
-    pub fn take_pass_ops(&self) -> Result<Vec<(&'static str, crate::FrameOps)>, GpuError> {
-        let counter = self.counter.as_ref().ok_or_else(|| GpuError::Validation {
-            what: "take_frame_ops".into(),
-            message: "this context counts nothing; make it with GpuContext::count_operations first".into(),
-        })?;
-        counter.take(self)
     }
 
     /// "Vulkan: llvmpipe (LLVM 15.0.6, 256 bits) \[Cpu\]".

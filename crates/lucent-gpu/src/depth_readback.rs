@@ -10,7 +10,7 @@ pub const DEPTH_READBACK_WGSL: &str = include_str!("depth_readback.wgsl");
 /// the depths' bits are drawn into an `R32Uint` target, which can.
 pub(crate) fn read_depth_by_drawing(ctx: &GpuContext, texture: &wgpu::Texture) -> Result<Vec<f32>, GpuError> {
     let what = "the depth readback pipeline";
-    let module = crate::frame_cost::module(ctx, what, DEPTH_READBACK_WGSL, 1)?;
+    let module = crate::hook::module(ctx, what, DEPTH_READBACK_WGSL, 1)?;
     let pipeline = crate::fullscreen::fullscreen_pipeline(
         ctx,
         what,
@@ -37,7 +37,7 @@ pub(crate) fn read_depth_by_drawing(ctx: &GpuContext, texture: &wgpu::Texture) -
         );
         pass.set_pipeline(&pipeline);
         pass.set_bind_group(0, &group, &[]);
-        crate::frame_cost::bind_render_implied(ctx, &mut pass, &pipeline, 1);
+        crate::hook::bind_render_implied(ctx, &mut pass, &pipeline, 1);
         pass.draw(0..3, 0..1);
     }
     ctx.queue.submit([encoder.finish()]);

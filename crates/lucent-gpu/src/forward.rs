@@ -125,7 +125,7 @@ pub struct ForwardRenderer {
     pub keep_depth: bool,
     /// The operation totals, bound after the three groups on a counting
     /// context (`GpuContext::count_operations`).
-    counter: Option<crate::frame_cost::CounterGroup>,
+    counter: Option<crate::hook::CounterGroup>,
 }
 
 /// Renderer ids, so a handle of one renderer is refused by another.
@@ -160,7 +160,7 @@ impl ForwardRenderer {
         );
         let pipeline_layout = ctx.device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
             label: Some("forward"),
-            bind_group_layouts: &crate::frame_cost::counted_layouts(
+            bind_group_layouts: &crate::hook::counted_layouts(
                 ctx,
                 &[Some(&frame_layout), Some(&object_layout), Some(&texture_layout)],
             ),
@@ -170,7 +170,7 @@ impl ForwardRenderer {
         let stride = (std::mem::size_of::<ObjectUniforms>() as u64).div_ceil(align) * align;
         Self {
             id: NEXT_RENDERER.fetch_add(1, std::sync::atomic::Ordering::Relaxed),
-            counter: crate::frame_cost::group(ctx),
+            counter: crate::hook::group(ctx),
             format,
             frame_layout,
             views: Vec::new(),
@@ -242,7 +242,7 @@ impl ForwardRenderer {
             Vec::new()
         };
         let options = wgpu::PipelineCompilationOptions { constants: &constants, ..Default::default() };
-        let module = crate::frame_cost::module(ctx, &what, &source, 3)?;
+        let module = crate::hook::module(ctx, &what, &source, 3)?;
         let pipeline = ctx.checked(&what, |device| {
             ctx.tally(crate::Made::RenderPipeline, device).create_render_pipeline(&wgpu::RenderPipelineDescriptor {
                 label: Some(&what),

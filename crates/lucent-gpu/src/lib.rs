@@ -1,8 +1,10 @@
 //! The wgpu backend of lucent: a context (headless or windowed), render
 //! targets with readback, mesh upload, the forward-lit pass (many views in
-//! one submission), full-screen passes, timers and operation counting; the
+//! one submission), full-screen passes, timers and bind-group helpers; the
 //! multipass techniques (shadow mapping, reflection, AO, depth of field)
-//! are lucent-multipass's, built on this crate.
+//! are lucent-multipass's, built on this crate. Operation counting, bare
+//! twins and the compute probes are the `measure` feature's ([`measure`]),
+//! off by default: a renderer does not compile them.
 //!
 //! The adapter follows the usual wgpu environment variables, so the same
 //! binary runs on a real GPU or on Mesa's software drivers:
@@ -19,37 +21,30 @@
 //! # Ok::<(), lucent_gpu::GpuError>(())
 //! ```
 
-mod bare;
 pub mod bind;
-mod compute;
 mod context;
-mod cost;
 mod depth_readback;
 mod error;
 mod forward;
-mod frame_cost;
 mod fullscreen;
 mod gl_seamless;
+mod hook;
 pub mod live;
+#[cfg(feature = "measure")]
+pub mod measure;
 mod mesh;
-mod probe;
 pub mod shader;
 mod target;
 mod texture;
 mod timer;
 
-pub use bare::{BARE_ALU_BASE, BARE_ALU_PER_FETCH, BARE_ALU_PER_ITERATION, BARE_WGSL, BareFrame, bare_work};
-pub use compute::WgslProbe;
 pub(crate) use context::Made;
 pub use context::{AdapterRequest, GpuContext, MadeCounts, available_adapters, parse_backends};
-pub use cost::{ALU_COUNTER, FETCH_COUNTER, OpCount, instrument_wgsl, model_cost};
 pub use depth_readback::DEPTH_READBACK_WGSL;
 pub use error::GpuError;
 pub use forward::{ForwardRenderer, ObjectUniforms, PreparedView};
-pub use frame_cost::{FrameOps, counted_entry_points, counted_wgsl};
 pub use fullscreen::{begin_pass, fullscreen_pipeline, module as shader_module};
 pub use mesh::{GpuMesh, VERTEX_LAYOUT, check_fits, fingerprint, geometry_key};
-pub use probe::{GpuSurface, ModelSample, evaluate_model};
 pub use target::{
     COLOR_FORMAT, DEPTH_FORMAT, FrameTarget, RenderTarget, depth_texture, read_buffer, read_depth, read_texture,
     read_texture_layer, read_texture_rgba8,
@@ -60,14 +55,21 @@ pub use timer::{PassTimer, TimedFrame};
 
 pub use wgpu;
 
+#[cfg(feature = "measure")]
+pub use measure::{
+    ALU_COUNTER, BARE_ALU_BASE, BARE_ALU_PER_FETCH, BARE_ALU_PER_ITERATION, BARE_WGSL, BareFrame, FETCH_COUNTER,
+    FrameOps, GpuSurface, ModelSample, OpCount, WgslProbe, bare_work, counted_entry_points, counted_wgsl,
+    evaluate_model, instrument_wgsl, model_cost,
+};
+
 /// What a technique outside this crate builds its passes with (lucent-multipass's
 /// depth of field does), so that they are what lucent-gpu's own passes are: counted
-/// on a context that counts operations ([`GpuContext::count_operations`]; a plain
-/// module and no extra group on any other), tallied by [`GpuContext::made`], and
-/// recorded by a live-shader context.
+/// on a context that counts operations (`GpuContext::count_operations`, with the
+/// `measure` feature; a plain module and no extra group on any other), tallied by
+/// [`GpuContext::made`], and recorded by a live-shader context.
 pub mod low_level {
     pub use crate::context::Made;
-    pub use crate::frame_cost::{
+    pub use crate::hook::{
         CounterGroup, bind_compute, bind_compute_implied, bind_render, bind_render_implied, counted_layouts,
         group as counter_group, module as counted_module,
     };

@@ -45,9 +45,12 @@ pub fn wgsl_files() -> Vec<WgslFile> {
     }
     files.extend(own![
         "forward.wgsl" => crate::shader::FORWARD,
-        "probe.wgsl" => crate::shader::PROBE,
         "depth_readback.wgsl" => crate::DEPTH_READBACK_WGSL,
-        "bare.wgsl" => crate::BARE_WGSL,
+    ]);
+    #[cfg(feature = "measure")]
+    files.extend(own![
+        "measure/probe.wgsl" => crate::measure::PROBE,
+        "measure/bare.wgsl" => crate::BARE_WGSL,
     ]);
     files
 }

@@ -10,8 +10,8 @@ use lucent_light::Model;
 
 /// The forward-lit pass's vertex and fragment entry points.
 pub const FORWARD: &str = include_str!("forward.wgsl");
-/// The compute entry point that evaluates a model on arbitrary inputs.
-pub const PROBE: &str = include_str!("probe.wgsl");
+#[cfg(feature = "measure")]
+pub use crate::measure::PROBE;
 
 /// `model`'s WGSL (only the parts of lucent-light it needs, and a custom
 /// model's own text), then `shade` bound to it, then `entry`. The entry must

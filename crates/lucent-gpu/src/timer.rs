@@ -22,7 +22,7 @@ pub struct PassTimer {
     names: Vec<&'static str>,
     capacity: u32,
     /// On a counting context, where the passes' counted work goes.
-    counting: Option<std::sync::Arc<crate::frame_cost::Slots>>,
+    counting: Option<std::sync::Arc<crate::hook::Slots>>,
 }
 
 impl PassTimer {

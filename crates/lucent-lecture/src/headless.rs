@@ -2,7 +2,7 @@
 
 use crate::{Demo, DemoError, Frame, FrameTarget, FrameTimes, Knobs, Orbit};
 use image::RgbaImage;
-use lucent_gpu::{FrameOps, GpuContext, PassTimer, RenderTarget, read_texture_rgba8};
+use lucent_gpu::{GpuContext, PassTimer, RenderTarget, read_texture_rgba8};
 
 /// Renders `frames` frames of `D` at `size` and returns the last one, with
 /// the frame times. Used by the command line and by the golden tests.
@@ -21,6 +21,7 @@ pub fn render_image<D: Demo>(
 /// on the machine's load. Take the frame the chart times: the second where
 /// timings leave the first out (it draws what later frames may keep), the
 /// first where the cost is the frame that draws a kept target.
+#[cfg(feature = "measure")]
 pub fn frame_ops<D: Demo>(
     counting: &GpuContext,
     knobs: &Knobs,
@@ -33,13 +34,14 @@ pub fn frame_ops<D: Demo>(
 }
 
 /// [`frame_ops`]' totals, not yet divided by the pixels.
+#[cfg(feature = "measure")]
 fn count_frame<D: Demo>(
     counting: &GpuContext,
     knobs: &Knobs,
     size: (u32, u32),
     frame: u32,
-) -> Result<FrameOps, DemoError> {
-    let mut counted = FrameOps::default();
+) -> Result<lucent_gpu::FrameOps, DemoError> {
+    let mut counted = lucent_gpu::FrameOps::default();
     counting.take_frame_ops()?;
     render_frames::<D>(counting, knobs, size, frame.max(1), |i, _| {
         let ops = counting.take_frame_ops()?;

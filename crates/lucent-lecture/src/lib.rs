@@ -91,7 +91,9 @@ pub use film_truth::{FILM_QUALITY, FILM_VIEW_COSINES, film_error};
 pub use fresnel::Fresnel;
 #[cfg(feature = "truth")]
 pub use headless::flip_of;
-pub use headless::{frame_ops, render_float, render_frames, render_frames_from, render_image, render_once};
+#[cfg(feature = "measure")]
+pub use headless::frame_ops;
+pub use headless::{render_float, render_frames, render_frames_from, render_image, render_once};
 pub use hlslanis::HlslAnis;
 pub use hwshadowmap::HwShadowMap;
 pub use hwshadowmap_scene::{FIXED_FAR, FIXED_NEAR, SHADOW_TARGET};

@@ -20,7 +20,7 @@
 //! Counting changes what runs (atomics on one address), so a counting
 //! context is for counting only: time frames on another.
 
-use crate::cost::{instrument_function, invalid, parse_and_validate, write_validated};
+use super::cost::{instrument_function, invalid, parse_and_validate, write_validated};
 use crate::{GpuContext, GpuError};
 use naga::{Block, Handle, ShaderStage, Span, Statement};
 use std::sync::atomic::{AtomicU32, Ordering};
@@ -242,7 +242,7 @@ impl Slots {
         self.current.store(slot as u32, Ordering::Relaxed);
     }
 
-    fn offset(&self) -> u32 {
+    pub(crate) fn offset(&self) -> u32 {
         (u64::from(self.current.load(Ordering::Relaxed)) * SLOT_STRIDE) as u32
     }
 }
@@ -254,20 +254,6 @@ pub(crate) struct FrameCounter {
     layout: wgpu::BindGroupLayout,
     group: wgpu::BindGroup,
     slots: Arc<Slots>,
-}
-
-/// The totals' bind group as a pass's owner keeps it, binding the slot of
-/// the pass being recorded.
-pub struct CounterGroup {
-    group: wgpu::BindGroup,
-    slots: Arc<Slots>,
-}
-
-impl CounterGroup {
-    /// Binds the totals at `index` of a render pass, at the current pass's slot.
-    pub fn bind(&self, pass: &mut wgpu::RenderPass<'_>, index: u32) {
-        pass.set_bind_group(index, &self.group, &[self.slots.offset()]);
-    }
 }
 
 fn totals_binding(buffer: &wgpu::Buffer, offset: u64) -> wgpu::BindingResource<'_> {
@@ -299,6 +285,32 @@ impl FrameCounter {
         Arc::clone(&self.slots)
     }
 
+    /// The totals' layout, bound after a pipeline's own groups.
+    pub(crate) fn layout(&self) -> &wgpu::BindGroupLayout {
+        &self.layout
+    }
+
+    /// The totals' group at the current pass's slot (a dynamic offset).
+    pub(crate) fn group(&self) -> &wgpu::BindGroup {
+        &self.group
+    }
+
+    /// The totals' buffer, for a pipeline with an implied layout.
+    pub(crate) fn buffer(&self) -> &wgpu::Buffer {
+        &self.buffer
+    }
+
+    /// The dynamic offset of the pass being recorded.
+    pub(crate) fn offset(&self) -> u32 {
+        self.slots.offset()
+    }
+
+    /// `source` counted with its totals at `group` ([`counted_wgsl`]),
+    /// forcing early depth tests only where the device can.
+    pub(crate) fn count(&self, ctx: &GpuContext, source: &str, group: u32) -> Result<String, GpuError> {
+        counted(source, group, ctx.device.features().contains(wgpu::Features::SHADER_EARLY_DEPTH_TEST))
+    }
+
     /// Each pass's totals since the last call, in the order the passes were
     /// first entered (the unnamed slot first, where it has any), and a
     /// fresh start from zero.
@@ -323,93 +335,43 @@ impl FrameCounter {
     }
 }
 
-/// A shader module of `source` for a pipeline whose layout has `groups`
-/// bind groups: counted ([`counted_wgsl`], its totals at group `groups`)
-/// on a counting context, as it is on any other. Errors name `what`.
-pub fn module(ctx: &GpuContext, what: &str, source: &str, groups: u32) -> Result<wgpu::ShaderModule, GpuError> {
-    match ctx.counter() {
-        Some(_) => {
-            let early = ctx.device.features().contains(wgpu::Features::SHADER_EARLY_DEPTH_TEST);
-            let live = ctx.live().map(|l| l.compose(what, source));
-            crate::fullscreen::raw_module(ctx, what, &counted(live.as_deref().unwrap_or(source), groups, early)?)
-        }
-        None => crate::fullscreen::module(ctx, what, source),
+impl GpuContext {
+    /// This context, from now on building every fragment and compute
+    /// shader of lucent-gpu's pipelines counted (see
+    /// [`counted_wgsl`]): pipelines made after this call count what
+    /// they execute, and [`Self::take_frame_ops`] reads the totals. For
+    /// the charts' load-independent cost; do not time frames on it. A
+    /// fragment behind one drawn before it is not counted where the
+    /// device can force early depth tests (Vulkan, GL 4.2 or GLES 3.1 and
+    /// up); elsewhere it is. The totals are the context's, shared by
+    /// everything drawn on it: count one frame at a time.
+    pub fn count_operations(mut self) -> Self {
+        self.counter = Some(FrameCounter::new(&self.device));
+        self
     }
-}
 
-/// `layouts` and, on a counting context, the totals' layout after them.
-pub fn counted_layouts<'a>(
-    ctx: &'a GpuContext,
-    layouts: &[Option<&'a wgpu::BindGroupLayout>],
-) -> Vec<Option<&'a wgpu::BindGroupLayout>> {
-    let mut all = layouts.to_vec();
-    if let Some(counter) = ctx.counter() {
-        all.push(Some(&counter.layout));
+    /// What the counted shaders executed since the last call (or since
+    /// [`Self::count_operations`]), after the GPU finished; the totals
+    /// start again from zero.
+    pub fn take_frame_ops(&self) -> Result<FrameOps, GpuError> {
+        let passes = self.take_pass_ops()?;
+        Ok(passes.iter().fold(FrameOps::default(), |sum, (_, o)| FrameOps {
+            invocations: sum.invocations + o.invocations,
+            alu: sum.alu + o.alu,
+            fetches: sum.fetches + o.fetches,
+        }))
     }
-    all
-}
 
-/// The totals' bind group on a counting context, for a pass whose
-/// pipeline [`module`] built to set after its own groups; `None` on any
-/// other. Kept by the pass's owner, so encoding needs no context.
-pub fn group(ctx: &GpuContext) -> Option<CounterGroup> {
-    ctx.counter().map(|c| CounterGroup { group: c.group.clone(), slots: c.slots() })
-}
-
-/// [`group`] for a pipeline with an implied layout, whose layout at the
-/// totals' index is `layout` (`pipeline.get_bind_group_layout(index)`).
-pub(crate) fn implied_group(
-    ctx: &GpuContext,
-    layout: impl FnOnce() -> wgpu::BindGroupLayout,
-) -> Option<wgpu::BindGroup> {
-    ctx.counter().map(|counter| {
-        crate::bind::group(
-            &ctx.device,
-            "lucent frame operation totals",
-            &layout(),
-            &[counter.buffer.as_entire_binding()],
-        )
-    })
-}
-
-/// Binds the totals at `group` of a pass whose pipeline has an implied
-/// layout (`layout: None`), on a counting context: the group is made for
-/// the layout the pipeline implied.
-pub fn bind_render_implied(
-    ctx: &GpuContext,
-    pass: &mut wgpu::RenderPass<'_>,
-    pipeline: &wgpu::RenderPipeline,
-    group: u32,
-) {
-    if let Some(bound) = implied_group(ctx, || pipeline.get_bind_group_layout(group)) {
-        pass.set_bind_group(group, &bound, &[]);
-    }
-}
-
-/// [`bind_render_implied`] for a compute pass.
-pub fn bind_compute_implied(
-    ctx: &GpuContext,
-    pass: &mut wgpu::ComputePass<'_>,
-    pipeline: &wgpu::ComputePipeline,
-    group: u32,
-) {
-    if let Some(bound) = implied_group(ctx, || pipeline.get_bind_group_layout(group)) {
-        pass.set_bind_group(group, &bound, &[]);
-    }
-}
-
-/// Binds the totals at `group` of a pass whose pipeline layout
-/// [`counted_layouts`] made, on a counting context.
-pub fn bind_render(ctx: &GpuContext, pass: &mut wgpu::RenderPass<'_>, group: u32) {
-    if let Some(counter) = ctx.counter() {
-        pass.set_bind_group(group, &counter.group, &[counter.slots.offset()]);
-    }
-}
-
-/// [`bind_render`] for a compute pass.
-pub fn bind_compute(ctx: &GpuContext, pass: &mut wgpu::ComputePass<'_>, group: u32) {
-    if let Some(counter) = ctx.counter() {
-        pass.set_bind_group(group, &counter.group, &[counter.slots.offset()]);
+    /// [`Self::take_frame_ops`] pass by pass: each named pass's totals
+    /// (work is counted to the pass `PassTimer` last handed timestamps to,
+    /// or last `attribute`d), in the order the passes first ran, with the
+    /// work before any named pass first where there was some.
+    pub fn take_pass_ops(&self) -> Result<Vec<(&'static str, FrameOps)>, GpuError> {
+        let counter = self.counter.as_ref().ok_or_else(|| GpuError::Validation {
+            what: "take_frame_ops".into(),
+            message: "this context counts nothing; make it with GpuContext::count_operations first".into(),
+        })?;
+        counter.take(self)
     }
 }
 

@@ -57,7 +57,7 @@ impl BareFrame {
         let target = crate::RenderTarget::with_format(ctx, size.0, size.1, wgpu::TextureFormat::Rgba8Unorm)?.color;
         // Counted on a counting context, so a test can hold the bare
         // frame's counts to the frame's.
-        let module = crate::frame_cost::module(ctx, what, BARE_WGSL, 1)?;
+        let module = crate::hook::module(ctx, what, BARE_WGSL, 1)?;
         let pipeline = crate::fullscreen::fullscreen_pipeline(
             ctx,
             what,
@@ -88,7 +88,7 @@ impl BareFrame {
                 wgpu::BindingResource::Sampler(&sampler),
             ],
         );
-        let counter = crate::frame_cost::implied_group(ctx, || pipeline.get_bind_group_layout(1));
+        let counter = crate::hook::implied_group(ctx, || pipeline.get_bind_group_layout(1));
         let work = bare_work(ops);
         let (w, h) = (u64::from(size.0.max(1)), u64::from(size.1.max(1)));
         let full = ops.invocations / (w * h);

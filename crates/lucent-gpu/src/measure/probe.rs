@@ -1,10 +1,13 @@
 //! Evaluating a lighting model's WGSL on the GPU for arbitrary inputs.
 
-use crate::shader::{PROBE, compose};
+use crate::shader::compose;
 use crate::texture::{MaterialTextures, TextureSlot};
 use crate::{GpuContext, GpuError, GpuTexture, WgslProbe};
 use bytemuck::{Pod, Zeroable};
 use lucent_light::{GpuLights, GpuMaterial, Model, ModelInput};
+
+/// The compute entry point that evaluates a model on arbitrary inputs.
+pub const PROBE: &str = include_str!("probe.wgsl");
 
 /// WGSL `Surface` of lucent-light's `common.wgsl`.
 #[repr(C)]
