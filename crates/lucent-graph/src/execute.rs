@@ -2,7 +2,7 @@
 //! passes' recordings in order.
 
 use crate::graph::FrameGraph;
-use crate::{BufferDesc, BufferId, GraphError, History, Plan, ResourceId, Sub, TextureDesc};
+use crate::{BufferDesc, BufferId, GraphError, History, Plan, ResourceId, Sub, TextureDesc, TextureId};
 use std::collections::HashMap;
 use wgpu_types::{BufferUsages, TextureUsages};
 
@@ -31,16 +31,16 @@ enum ViewKind {
 type Views = HashMap<(ResourceId, Sub, ViewKind), wgpu::TextureView>;
 
 impl PassContext<'_> {
-    /// The view of `sub` of `resource`: a 2D view of one face or level, or
+    /// The view of `sub` of `texture`: a 2D view of one face or level, or
     /// of the whole texture if it is 2D.
-    pub fn view(&self, resource: ResourceId, sub: Sub) -> Result<&wgpu::TextureView, GraphError> {
-        self.views.get(&(resource, sub, ViewKind::Plain)).ok_or_else(|| undeclared(resource, sub))
+    pub fn view(&self, texture: TextureId, sub: Sub) -> Result<&wgpu::TextureView, GraphError> {
+        self.views.get(&(texture.0, sub, ViewKind::Plain)).ok_or_else(|| undeclared(texture.0, sub))
     }
 
-    /// The texture behind `resource` (not for external outputs), to build a
+    /// The texture behind `texture` (not for external outputs), to build a
     /// sampled binding of it.
-    pub fn texture(&self, resource: ResourceId) -> Result<&wgpu::Texture, GraphError> {
-        self.textures.get(&resource).ok_or_else(|| undeclared(resource, Sub::All))
+    pub fn texture(&self, texture: TextureId) -> Result<&wgpu::Texture, GraphError> {
+        self.textures.get(&texture.0).ok_or_else(|| undeclared(texture.0, Sub::All))
     }
 
     /// The buffer behind `buffer`, to bind or copy.
@@ -49,8 +49,8 @@ impl PassContext<'_> {
     }
 
     /// A cube view of a cube-map resource, for sampling.
-    pub fn cube_view(&self, resource: ResourceId) -> Result<&wgpu::TextureView, GraphError> {
-        self.views.get(&(resource, Sub::All, ViewKind::Cube)).ok_or_else(|| undeclared(resource, Sub::All))
+    pub fn cube_view(&self, texture: TextureId) -> Result<&wgpu::TextureView, GraphError> {
+        self.views.get(&(texture.0, Sub::All, ViewKind::Cube)).ok_or_else(|| undeclared(texture.0, Sub::All))
     }
 }
 

@@ -3,7 +3,7 @@
 use crate::resource::ResourceInfo;
 use crate::{
     Access, BufferAccess, BufferDesc, BufferId, GraphError, History, Plan, Residency, ResourceDesc, ResourceId, Sub,
-    TextureDesc, Use,
+    TextureDesc, TextureId, Use,
 };
 
 /// What a pass records when it runs (execution only).
@@ -45,19 +45,19 @@ impl<'a> FrameGraph<'a> {
     }
 
     /// A texture produced and consumed within the frame.
-    pub fn transient(&mut self, name: &str, desc: TextureDesc) -> ResourceId {
-        self.resource(name, ResourceDesc::Texture(desc), Residency::Transient)
+    pub fn transient(&mut self, name: &str, desc: TextureDesc) -> TextureId {
+        TextureId(self.resource(name, ResourceDesc::Texture(desc), Residency::Transient))
     }
 
     /// A texture kept across frames, redrawn only when `key` changes.
     /// `name` identifies it from frame to frame.
-    pub fn persistent(&mut self, name: &str, desc: TextureDesc, key: u64) -> ResourceId {
-        self.resource(name, ResourceDesc::Texture(desc), Residency::Persistent { key })
+    pub fn persistent(&mut self, name: &str, desc: TextureDesc, key: u64) -> TextureId {
+        TextureId(self.resource(name, ResourceDesc::Texture(desc), Residency::Persistent { key }))
     }
 
     /// A texture the frame exists to produce.
-    pub fn output(&mut self, name: &str, desc: TextureDesc) -> ResourceId {
-        self.resource(name, ResourceDesc::Texture(desc), Residency::Output)
+    pub fn output(&mut self, name: &str, desc: TextureDesc) -> TextureId {
+        TextureId(self.resource(name, ResourceDesc::Texture(desc), Residency::Output))
     }
 
     /// A buffer produced and consumed within the frame (the elements of an
@@ -79,9 +79,9 @@ impl<'a> FrameGraph<'a> {
     /// An output drawn into a view the caller owns, such as the window's
     /// current swap-chain image: the executor creates no texture for it.
     #[cfg(feature = "execute")]
-    pub fn external(&mut self, name: &str, desc: TextureDesc, view: wgpu::TextureView) -> ResourceId {
+    pub fn external(&mut self, name: &str, desc: TextureDesc, view: wgpu::TextureView) -> TextureId {
         let id = self.output(name, desc);
-        self.externals.push((id, view));
+        self.externals.push((id.0, view));
         id
     }
 
@@ -119,26 +119,36 @@ pub struct PassBuilder<'g, 'a> {
 }
 
 impl<'a> PassBuilder<'_, 'a> {
-    /// The pass reads `sub` of `resource` as `access`.
-    pub fn read(self, resource: ResourceId, sub: Sub, access: Access) -> Self {
-        self.graph.passes[self.index].reads.push(Use { resource, sub, access });
+    /// The pass reads `sub` of `texture` as `access`.
+    pub fn read(self, texture: TextureId, sub: Sub, access: Access) -> Self {
+        self.graph.passes[self.index].reads.push(Use { resource: texture.0, sub, access });
         self
     }
 
-    /// The pass writes `sub` of `resource` as `access`.
-    pub fn write(self, resource: ResourceId, sub: Sub, access: Access) -> Self {
-        self.graph.passes[self.index].writes.push(Use { resource, sub, access });
+    /// The pass writes `sub` of `texture` as `access`.
+    pub fn write(self, texture: TextureId, sub: Sub, access: Access) -> Self {
+        self.graph.passes[self.index].writes.push(Use { resource: texture.0, sub, access });
         self
     }
 
     /// The pass reads `buffer` as `access`.
     pub fn read_buffer(self, buffer: BufferId, access: BufferAccess) -> Self {
-        self.read(buffer.0, Sub::All, Access::Buffer(access))
+        self.graph.passes[self.index].reads.push(Use {
+            resource: buffer.0,
+            sub: Sub::All,
+            access: Access::Buffer(access),
+        });
+        self
     }
 
     /// The pass writes `buffer` as `access`.
     pub fn write_buffer(self, buffer: BufferId, access: BufferAccess) -> Self {
-        self.write(buffer.0, Sub::All, Access::Buffer(access))
+        self.graph.passes[self.index].writes.push(Use {
+            resource: buffer.0,
+            sub: Sub::All,
+            access: Access::Buffer(access),
+        });
+        self
     }
 
     /// Keeps the pass even when no output depends on it.

@@ -38,7 +38,7 @@ pub use execute::{Executor, PassContext};
 pub use graph::{FrameGraph, PassBuilder};
 pub use plan::{History, PassStatus, PhysicalBuffer, PhysicalTexture, Plan, PlannedPass, PlannedResource};
 pub use resource::{
-    Access, BufferAccess, BufferDesc, BufferId, Residency, ResourceDesc, ResourceId, Sub, TextureDesc, Use,
+    Access, BufferAccess, BufferDesc, BufferId, Residency, ResourceDesc, ResourceId, Sub, TextureDesc, TextureId, Use,
 };
 
 pub use wgpu_types;

@@ -92,7 +92,34 @@ impl BufferId {
     }
 }
 
-/// A resource of one graph.
+/// A texture of one graph. A type of its own, as [`BufferId`] is, so that a
+/// texture cannot be passed where a buffer is meant, nor the reverse: the
+/// mix-up is a compile error, not a [`crate::GraphError`] at `compile`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct TextureId(pub(crate) ResourceId);
+
+impl TextureId {
+    /// Index in the graph's resource list (textures and buffers share it).
+    pub fn index(self) -> usize {
+        self.0.index()
+    }
+
+    /// The untyped resource, as a plan's [`Use`]s name it.
+    pub fn resource(self) -> ResourceId {
+        self.0
+    }
+}
+
+impl BufferId {
+    /// The untyped resource, as a plan's [`Use`]s name it.
+    pub fn resource(self) -> ResourceId {
+        self.0
+    }
+}
+
+/// A resource of one graph, texture or buffer: how a plan's [`Use`]s and
+/// physical resources name what they hold. Passes are declared with the
+/// typed [`TextureId`] and [`BufferId`].
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub struct ResourceId(pub(crate) u32);
 

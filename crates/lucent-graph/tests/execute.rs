@@ -14,7 +14,7 @@ fn ctx() -> GpuContext {
     GpuContext::headless(&AdapterRequest::from_env().unwrap()).unwrap_or_else(|e| panic!("needs a GPU adapter: {e}"))
 }
 
-fn clear(ctx: &mut PassContext<'_>, target: lucent_graph::ResourceId, sub: Sub, rgb: [f64; 3]) {
+fn clear(ctx: &mut PassContext<'_>, target: lucent_graph::TextureId, sub: Sub, rgb: [f64; 3]) {
     let view = ctx.view(target, sub).unwrap().clone();
     ctx.encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
         label: None,
@@ -76,8 +76,8 @@ fn gpu_culled_passes_do_not_record_and_textures_are_pooled() {
 fn show_face_3(
     ctx: &GpuContext,
     c: &mut PassContext<'_>,
-    cube: lucent_graph::ResourceId,
-    target: lucent_graph::ResourceId,
+    cube: lucent_graph::TextureId,
+    target: lucent_graph::TextureId,
 ) {
     const WGSL: &str = "
 @group(0) @binding(0) var cube: texture_cube<f32>;
