@@ -9,7 +9,7 @@
 
 use lucent_gpu::wgpu;
 use lucent_graph::wgpu_types::TextureFormat;
-use lucent_graph::{Access, Executor, FrameGraph, GraphError, History, PassContext, ResourceId, Sub, TextureDesc};
+use lucent_graph::{Access, Executor, FrameGraph, GraphError, History, PassContext, Sub, TextureDesc, TextureId};
 use std::time::Instant;
 
 const COLOR: TextureDesc = TextureDesc::d2(512, 512, TextureFormat::Rgba8Unorm);
@@ -19,8 +19,8 @@ const COLOR: TextureDesc = TextureDesc::d2(512, 512, TextureFormat::Rgba8Unorm);
 fn pass(
     g: &mut FrameGraph<'static>,
     name: &str,
-    reads: &[ResourceId],
-    writes: &[(ResourceId, Sub, Access)],
+    reads: &[TextureId],
+    writes: &[(TextureId, Sub, Access)],
     record: bool,
 ) {
     let mut b = g.pass(name);
@@ -36,7 +36,7 @@ fn pass(
     }
 }
 
-fn begin(pc: &mut PassContext<'_>, target: ResourceId, sub: Sub, access: Access) -> Result<(), GraphError> {
+fn begin(pc: &mut PassContext<'_>, target: TextureId, sub: Sub, access: Access) -> Result<(), GraphError> {
     let view = pc.view(target, sub)?.clone();
     let color = (access == Access::Color).then_some(wgpu::RenderPassColorAttachment {
         view: &view,
