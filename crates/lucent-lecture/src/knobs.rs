@@ -4,21 +4,8 @@
 //! `--set name=value`, prints `--knobs`, and drives the window's keys, so
 //! the three can never disagree.
 
-use crate::DemoError;
+use crate::{DemoError, KnobId, KnobSet};
 use std::fmt;
-
-/// A demo's knobs as a table, one knob a line: `kind name(args) "help";`,
-/// where `kind` and `args` are those of the [`KnobSpec`] constructor of that
-/// name after its name and help (`float exposure(0.0, 4.0, 0.1, 1.0) "...";`
-/// is `KnobSpec::float("exposure", "...", 0.0, 4.0, 0.1, 1.0)`). A table
-/// reads as the `--knobs` listing does, where rustfmt would spread each
-/// constructor call over eight lines.
-#[macro_export]
-macro_rules! knob_table {
-    ($($kind:ident $name:ident($($arg:expr),* $(,)?) $help:literal;)*) => {
-        vec![$($crate::KnobSpec::$kind(stringify!($name), $help $(, $arg)*)),*]
-    };
-}
 
 /// What values a knob takes.
 #[derive(Clone, Debug, PartialEq)]
@@ -223,6 +210,36 @@ impl Knobs {
         &self.specs
     }
 
+    /// The demo the knobs are of.
+    pub fn demo(&self) -> &'static str {
+        self.demo
+    }
+
+    /// The knobs as the demo's typed struct, read once by position (the
+    /// store must be made from `K`'s table, as [`crate::knobs_for`] makes it).
+    pub fn typed<K: KnobSet>(&self) -> K {
+        K::read(self)
+    }
+
+    /// Knob `index`'s declaration, value, and the path a file knob names.
+    pub(crate) fn slot(&self, index: usize) -> (Option<&KnobSpec>, Option<&KnobValue>, Option<&str>) {
+        let value = self.values.get(index);
+        let path = match value {
+            Some(KnobValue::File(i)) if *i > 0 => self.paths.get(*i).map(String::as_str),
+            _ => None,
+        };
+        (self.specs.get(index), value, path)
+    }
+
+    /// The position of `knob` in the table, checked against its name: a
+    /// knob of another struct's table is a bug that debug builds stop at,
+    /// and no knob otherwise.
+    fn at(&self, knob: KnobId) -> Option<usize> {
+        let ok = self.specs.get(knob.index()).is_some_and(|s| s.name == knob.name());
+        debug_assert!(ok, "demo {} has no knob {} at #{}", self.demo, knob.name(), knob.index());
+        ok.then_some(knob.index())
+    }
+
     fn index(&self, name: &str) -> Result<usize, DemoError> {
         self.specs.iter().position(|s| s.name == name).ok_or_else(|| DemoError::UnknownKnob {
             demo: self.demo.to_string(),
@@ -338,6 +355,23 @@ impl Knobs {
             }
             (_, v) => v,
         };
+    }
+
+    /// Sets float knob `knob`, clamped to its range, as the user had not
+    /// (for demos that write back what a knob shows, such as the values of
+    /// a newly selected object).
+    pub fn show_float(&mut self, knob: KnobId, value: f64) {
+        if let Some(i) = self.at(knob)
+            && let KnobKind::Float { min, max, .. } = self.specs[i].kind
+            && value.is_finite()
+        {
+            self.values[i] = KnobValue::Float(value.clamp(min, max));
+        }
+    }
+
+    /// Whether the user set `knob` rather than leaving its default.
+    pub fn user_set(&self, knob: KnobId) -> bool {
+        self.at(knob).is_some_and(|i| self.touched[i])
     }
 
     /// Sets a number knob, clamped to its range (for demos that write back

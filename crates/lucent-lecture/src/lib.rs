@@ -38,6 +38,7 @@ mod headless;
 mod hlslanis;
 mod hwshadowmap;
 mod hwshadowmap_scene;
+pub mod knob_set;
 pub mod knobs;
 mod lit;
 #[cfg(feature = "truth")]
@@ -95,6 +96,7 @@ pub use headless::{frame_ops, render_float, render_frames, render_frames_from, r
 pub use hlslanis::HlslAnis;
 pub use hwshadowmap::HwShadowMap;
 pub use hwshadowmap_scene::{FIXED_FAR, FIXED_NEAR, SHADOW_TARGET};
+pub use knob_set::{KnobChoice, KnobId, KnobSet, OnOff};
 pub use knobs::{KnobKind, KnobSpec, KnobValue, Knobs, parse_quality};
 pub use lit::{LitDemo, LitRecipe};
 pub use lucent_eval::FrameTimes;
