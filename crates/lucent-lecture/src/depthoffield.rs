@@ -14,7 +14,8 @@
 //! The circle of confusion is lucent-scene's `ThinLens::circle_of_confusion`,
 //! twinned in lucent-multipass's `dof/dof.wgsl`.
 
-use crate::{Demo, DemoError, Frame, KnobSpec, Knobs, Orbit};
+use crate::user_files::ModelFile;
+use crate::{Demo, DemoError, Frame, Knobs, Orbit};
 use glam::{DVec3, Mat4, Quat, Vec3};
 use lucent_gpu::{GpuContext, wgpu};
 use lucent_light::{Material, Model};
@@ -94,25 +95,37 @@ impl DepthOfFieldDemo {
     }
 }
 
+crate::knob_choice! {
+    /// The `method` knob: how the blur is made.
+    pub enum DofTechnique { Gather = "gather", Original = "original", Accumulation = "accumulation" }
+    /// The `resolution` knob: where the gather runs.
+    pub enum GatherResolution { Full = "full", Half = "half" }
+    /// The `view` knob: the image or what its blur is made from.
+    pub enum DofShown { Image = "image", Distance = "distance", Blurriness = "blurriness" }
+}
+
+crate::knob_table! {
+    /// The `depthoffield` demo's knobs.
+    pub struct DepthOfFieldKnobs {
+        float focal_length(18.0, 200.0, 5.0, 50.0) "focal length, millimetres (full-frame sensor)";
+        float focus_distance(0.1, 100.0, 0.05, 1.2) "distance of the plane in focus, metres";
+        float f_stop(1.0, 64.0, 0.5, 1.4) "the f-number: larger is a smaller aperture, less blur";
+        boolean pinhole(false) "an infinite f-stop: every method gives the sharp image";
+        choice method: DofTechnique(Gather) "original (blur mixed by blurriness), gather (depth-aware), accumulation (N pinhole frames)";
+        int samples: u32(1, 256, 48) "gather taps, or accumulation frames";
+        float max_radius(1.0, 32.0, 1.0, 16.0) "the largest circle of confusion drawn, pixels";
+        choice resolution: GatherResolution(Full) "gather at full or half resolution";
+        choice view: DofShown(Image) "the image, the distance, or the blurriness (circle over the largest radius)";
+        knobs model: ModelFile "a user's model in place of the spheres and boxes";
+    }
+}
+
 impl Demo for DepthOfFieldDemo {
     const NAME: &'static str = "depthoffield";
     #[cfg(feature = "truth")]
     const TRUTH: Option<crate::view_truths::TruthFn> = Some(crate::view_truths::depth_of_field);
-    const TAKES_MODEL: bool = true;
 
-    fn knob_specs() -> Vec<KnobSpec> {
-        crate::knob_table! {
-            float focal_length(18.0, 200.0, 5.0, 50.0) "focal length, millimetres (full-frame sensor)";
-            float focus_distance(0.1, 100.0, 0.05, 1.2) "distance of the plane in focus, metres";
-            float f_stop(1.0, 64.0, 0.5, 1.4) "the f-number: larger is a smaller aperture, less blur";
-            boolean pinhole(false) "an infinite f-stop: every method gives the sharp image";
-            choice method(&["gather", "original", "accumulation"], 0) "original (blur mixed by blurriness), gather (depth-aware), accumulation (N pinhole frames)";
-            int samples(1, 256, 48) "gather taps, or accumulation frames";
-            float max_radius(1.0, 32.0, 1.0, 16.0) "the largest circle of confusion drawn, pixels";
-            choice resolution(&["full", "half"], 0) "gather at full or half resolution";
-            choice view(&["image", "distance", "blurriness"], 0) "the image, the distance, or the blurriness (circle over the largest radius)";
-        }
-    }
+    type Knobs = DepthOfFieldKnobs;
 
     fn initial_view() -> Orbit {
         Orbit { target: Vec3::new(0.0, 0.075, -0.75), yaw: 0.12, pitch: 0.09, distance: 1.3, ..Orbit::default() }

@@ -1,8 +1,9 @@
 //! The `diffuse` demo (the lecture's diffuse shader): Lambert's cosine law
 //! on a sphere and a torus under the light rig the knobs describe.
 
-use crate::lit::{color, light_knobs};
-use crate::{DemoError, KnobSpec, Knobs, LitDemo, LitRecipe};
+use crate::lit::{LightRig, color};
+use crate::user_files::ModelFile;
+use crate::{DemoError, Knobs, LitDemo, LitRecipe};
 use lucent_light::{Material, Model};
 
 /// The `diffuse` demo.
@@ -11,12 +12,20 @@ pub type Diffuse = LitDemo<DiffuseRecipe>;
 /// The lecture's diffuse shader.
 pub struct DiffuseRecipe;
 
+crate::knob_table! {
+    /// The `diffuse` demo's knobs.
+    pub struct DiffuseKnobs {
+        knobs rig: LightRig "the key light and the fill lights";
+        float ambient(0.0, 1.0, 0.05, 0.0) "grey ambient light, reflected by the surface colour";
+        color color(1.0, [0.85, 0.45, 0.25]) "surface colour (uColor)";
+        knobs model: ModelFile "a user's model in place of the sphere and the torus";
+    }
+}
+
 impl LitRecipe for DiffuseRecipe {
     const NAME: &'static str = "diffuse";
 
-    fn knob_specs() -> Vec<KnobSpec> {
-        light_knobs(0.0)
-    }
+    type Knobs = DiffuseKnobs;
 
     fn material(knobs: &Knobs) -> Result<(Model, Material), DemoError> {
         Ok((Model::Diffuse, Material::matte(color(knobs, "color"))))

@@ -15,8 +15,10 @@
 //! spectrum. The default surroundings are a grey checker, so every colour
 //! is the glass's dispersion.
 
-use crate::environment::{CUBE_MAPS, EnvironmentView};
-use crate::{Demo, DemoError, Frame, KnobSpec, Knobs, Orbit};
+use crate::environment::{CubeMapName, EnvironmentView};
+use crate::user_files::{EnvironmentFile, ModelFile};
+
+use crate::{Demo, DemoError, Frame, Knobs, Orbit};
 use glam::{DVec3, Mat4};
 use lucent_gpu::{GpuContext, wgpu};
 use lucent_light::{DISPERSION_MAX_SAMPLES, DISPERSION_RGB, DISPERSION_SPECTRAL, Material, Model};
@@ -58,22 +60,30 @@ impl GlslDispersion {
     }
 }
 
+crate::knob_choice! {
+    /// The `method` knob: a wavelength per channel, or a spectrum.
+    pub enum DispersionMethod { Rgb = "rgb", Spectral = "spectral" }
+}
+
+crate::knob_table! {
+    /// The `glsldispersion` demo's knobs.
+    pub struct DispersionKnobs {
+        color eta(1.5, [0.65, 0.67, 0.69]) "per-channel n_outside / n_inside (index = 1 / eta) for red, green, blue; the original's 0.65,0.67,0.69";
+        float fresnel_power(0.0, 10.0, 0.5, 5.0) "the reflection is mixed in by (1 - n.v)^fresnel_power";
+        choice method: DispersionMethod(Rgb) "rgb: one wavelength per channel (the original); spectral: N wavelengths with the CIE functions";
+        int wavelengths: u32(1, DISPERSION_MAX_SAMPLES as i64, 16) "wavelength count of the spectral method (rgb always uses 3)";
+        choice cubemap: CubeMapName(Checker) "the surroundings";
+        knobs model: ModelFile "a user's model in place of the glass sphere";
+        knobs environment: EnvironmentFile "a user's sky in place of the cube map";
+    }
+}
+
 impl Demo for GlslDispersion {
     const NAME: &'static str = "glsldispersion";
     #[cfg(feature = "truth")]
     const TRUTH: Option<crate::view_truths::TruthFn> = Some(crate::view_truths::dispersion);
-    const TAKES_MODEL: bool = true;
-    const TAKES_ENVIRONMENT: bool = true;
 
-    fn knob_specs() -> Vec<KnobSpec> {
-        crate::knob_table! {
-            color eta(1.5, [0.65, 0.67, 0.69]) "per-channel n_outside / n_inside (index = 1 / eta) for red, green, blue; the original's 0.65,0.67,0.69";
-            float fresnel_power(0.0, 10.0, 0.5, 5.0) "the reflection is mixed in by (1 - n.v)^fresnel_power";
-            choice method(&["rgb", "spectral"], 0) "rgb: one wavelength per channel (the original); spectral: N wavelengths with the CIE functions";
-            int wavelengths(1, i64::from(DISPERSION_MAX_SAMPLES), 16) "wavelength count of the spectral method (rgb always uses 3)";
-            choice cubemap(CUBE_MAPS, 2) "the surroundings";
-        }
-    }
+    type Knobs = DispersionKnobs;
 
     fn initial_view() -> Orbit {
         Orbit { yaw: 0.3, pitch: 0.25, distance: 4.8, ..Orbit::default() }

@@ -4,7 +4,8 @@
 //! lucent-gpu's `AoMethod`). Both measure what lucent-reference's traced AO
 //! does: the cosine-weighted open hemisphere within `max_distance`.
 
-use crate::{Demo, DemoError, Frame, KnobSpec, Knobs, Orbit, torus_pose};
+use crate::user_files::ModelFile;
+use crate::{Demo, DemoError, Frame, Knobs, Orbit, torus_pose};
 use glam::Vec3;
 use lucent_ao::DiscParams;
 use lucent_gpu::{GpuContext, wgpu};
@@ -49,29 +50,43 @@ impl DynamicAo {
     }
 }
 
+crate::knob_choice! {
+    /// The `method` knob: how the occlusion is found.
+    pub enum AoTechnique { Disc = "disc", Gtao = "gtao", None = "none" }
+    /// The `ao_at` knob: where the disc method's last evaluation is made.
+    pub enum AoAt { Pixel = "pixel", Vertex = "vertex" }
+    /// The `hierarchy` knob: whether far groups of elements are one disc.
+    pub enum DiscHierarchy { Tree = "tree", Flat = "flat" }
+    /// The `view` knob: the lit image or the occlusion alone.
+    pub enum AoView { Image = "image", Ao = "ao" }
+}
+
+crate::knob_table! {
+    /// The `dynamicao` demo's knobs.
+    pub struct DynamicAoKnobs {
+        choice method: AoTechnique(Disc) "disc (Bunnell's elements, follows off-screen geometry), gtao (screen-space horizons), or none (no occlusion: the baseline)";
+        int passes: u32(1, 3, 2) "disc: evaluations, 1 plain, 2 weighted by the first (the chapter's), 3";
+        choice ao_at: AoAt(Pixel) "disc: the last evaluation per pixel (a gather each), or per vertex and interpolated (the chapter's cheap final step)";
+        choice hierarchy: DiscHierarchy(Tree) "disc: far groups of elements as one disc (tree) or every element (flat)";
+        float opening(0.5, 16.0, 0.5, 2.0) "disc tree: a group is one disc beyond this many radii";
+        int detail: u32(1, 6, 2) "disc elements: tessellation level (about 800 elements times its square)";
+        int slices: u32(1, 16, 4) "gtao: screen directions per pixel";
+        int steps: u32(1, 32, 8) "gtao: depth samples per direction and side";
+        boolean denoise(true) "gtao: average the 4x4 noise pattern (edge-aware)";
+        float max_distance(0.05, 5.0, 0.05, 0.5) "occluders farther than this do not count, metres";
+        choice view: AoView(Image) "the ambient-lit image, or the AO alone";
+        float time(0.0, 100.0, 0.1, 2.0) "the torus's time, seconds";
+        boolean animate(true) "move the torus each frame";
+        knobs model: ModelFile "a user's model in place of the sphere and the torus";
+    }
+}
+
 impl Demo for DynamicAo {
     const NAME: &'static str = "dynamicao";
     #[cfg(feature = "truth")]
     const TRUTH: Option<crate::view_truths::TruthFn> = Some(crate::view_truths::dynamic_ao);
-    const TAKES_MODEL: bool = true;
 
-    fn knob_specs() -> Vec<KnobSpec> {
-        crate::knob_table! {
-            choice method(&["disc", "gtao", "none"], 0) "disc (Bunnell's elements, follows off-screen geometry), gtao (screen-space horizons), or none (no occlusion: the baseline)";
-            int passes(1, 3, 2) "disc: evaluations, 1 plain, 2 weighted by the first (the chapter's), 3";
-            choice ao_at(&["pixel", "vertex"], 0) "disc: the last evaluation per pixel (a gather each), or per vertex and interpolated (the chapter's cheap final step)";
-            choice hierarchy(&["tree", "flat"], 0) "disc: far groups of elements as one disc (tree) or every element (flat)";
-            float opening(0.5, 16.0, 0.5, 2.0) "disc tree: a group is one disc beyond this many radii";
-            int detail(1, 6, 2) "disc elements: tessellation level (about 800 elements times its square)";
-            int slices(1, 16, 4) "gtao: screen directions per pixel";
-            int steps(1, 32, 8) "gtao: depth samples per direction and side";
-            boolean denoise(true) "gtao: average the 4x4 noise pattern (edge-aware)";
-            float max_distance(0.05, 5.0, 0.05, 0.5) "occluders farther than this do not count, metres";
-            choice view(&["image", "ao"], 0) "the ambient-lit image, or the AO alone";
-            float time(0.0, 100.0, 0.1, 2.0) "the torus's time, seconds";
-            boolean animate(true) "move the torus each frame";
-        }
-    }
+    type Knobs = DynamicAoKnobs;
 
     fn initial_view() -> Orbit {
         Orbit { target: Vec3::new(-0.1, 0.1, 0.0), yaw: 0.25, pitch: 0.7, distance: 3.0, ..Orbit::default() }

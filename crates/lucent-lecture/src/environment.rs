@@ -13,8 +13,10 @@ use lucent_texture::{CubeFace, CubeMap, Role, SamplerPreset, TexelFormat, sky_cu
 /// Texels per face of the demos' cube maps.
 pub const CUBE_SIZE: u32 = 256;
 
-/// The cube maps a `cubemap` knob offers.
-pub const CUBE_MAPS: &[&str] = &["sky", "faces", "checker"];
+crate::knob_choice! {
+    /// The cube maps a `cubemap` knob offers ([`environment_cube`]).
+    pub enum CubeMapName { Sky = "sky", Faces = "faces", Checker = "checker" }
+}
 
 /// The cube map called `name`: `sky` (lucent-texture's labelled sky, one
 /// hue per face over a sky gradient), `faces` (one solid colour per face,
@@ -108,7 +110,7 @@ pub(crate) struct BoundCube {
 }
 
 impl BoundCube {
-    /// Uploads and binds the cube map `name` (one of [`CUBE_MAPS`]) as the
+    /// Uploads and binds the cube map `name` (one of [`CubeMapName`]'s) as the
     /// environment of every object of `view`, unless it already is. Call
     /// after [`ForwardView::prepare`].
     pub(crate) fn bind(

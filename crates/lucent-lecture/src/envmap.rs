@@ -7,8 +7,10 @@
 //! mirrors then reflect a sky that does not match the one behind them (and
 //! the reflection follows the camera when the view orbits).
 
-use crate::environment::{CUBE_MAPS, EnvironmentView};
-use crate::{Demo, DemoError, Frame, KnobSpec, Knobs, Orbit};
+use crate::environment::{CubeMapName, EnvironmentView};
+use crate::user_files::{EnvironmentFile, ModelFile};
+
+use crate::{Demo, DemoError, Frame, Knobs, Orbit};
 use glam::{DVec3, Mat4, Quat, Vec3};
 use lucent_gpu::{GpuContext, wgpu};
 use lucent_light::{ENV_FRAME_EYE, ENV_FRAME_WORLD, Material, Model};
@@ -53,21 +55,29 @@ impl EnvMap {
     }
 }
 
+crate::knob_choice! {
+    /// The `frame` knob: the space the reflected vector is looked up in.
+    pub enum LookupFrame { World = "world", Eye = "eye" }
+}
+
+crate::knob_table! {
+    /// The `envmap` demo's knobs.
+    pub struct EnvMapKnobs {
+        choice cubemap: CubeMapName(Sky) "the surroundings: the labelled sky, one solid colour per face, or a grey checker";
+        choice frame: LookupFrame(World) "world: B(v) turned from eye to world space before the lookup; eye: the lecture's eye-space lookup";
+        color tint(1.0, [1.0, 1.0, 1.0]) "the mirror's colour (white reflects everything)";
+        knobs model: ModelFile "a user's model in place of the mirror sphere and torus";
+        knobs environment: EnvironmentFile "a user's sky in place of the cube map";
+    }
+}
+
 impl Demo for EnvMap {
     const NAME: &'static str = "envmap";
     #[cfg(feature = "truth")]
     const TRUTH: Option<crate::view_truths::TruthFn> =
         Some(|k, v, s| crate::view_truths::environment(Self::scene(k), k, v, s));
-    const TAKES_MODEL: bool = true;
-    const TAKES_ENVIRONMENT: bool = true;
 
-    fn knob_specs() -> Vec<KnobSpec> {
-        crate::knob_table! {
-            choice cubemap(CUBE_MAPS, 0) "the surroundings: the labelled sky, one solid colour per face, or a grey checker";
-            choice frame(&["world", "eye"], 0) "world: B(v) turned from eye to world space before the lookup; eye: the lecture's eye-space lookup";
-            color tint(1.0, [1.0, 1.0, 1.0]) "the mirror's colour (white reflects everything)";
-        }
-    }
+    type Knobs = EnvMapKnobs;
 
     fn initial_view() -> Orbit {
         Orbit { yaw: 0.75, pitch: 0.3, distance: 6.0, ..Orbit::default() }

@@ -10,8 +10,10 @@
 //! Schlick's keeps a faint reflecting rim, `(1 - cos)^5`, which it has for
 //! every pair of equal indices.
 
-use crate::environment::{CUBE_MAPS, EnvironmentView};
-use crate::{Demo, DemoError, Frame, KnobSpec, Knobs, Orbit};
+use crate::environment::{CubeMapName, EnvironmentView};
+use crate::user_files::{EnvironmentFile, ModelFile};
+
+use crate::{Demo, DemoError, Frame, Knobs, Orbit};
 use glam::{DVec3, Mat4, Vec3};
 use lucent_gpu::{GpuContext, wgpu};
 use lucent_light::{GLASS_EXACT, GLASS_SCHLICK, Material, Model};
@@ -63,21 +65,29 @@ impl Fresnel {
     }
 }
 
+crate::knob_choice! {
+    /// The `method` knob: which Fresnel terms are drawn.
+    pub enum FresnelTerm { Both = "both", Exact = "exact", Schlick = "schlick" }
+}
+
+crate::knob_table! {
+    /// The `fresnel` demo's knobs.
+    pub struct FresnelKnobs {
+        float ior(1.0, 2.5, 0.05, 1.5) "index of refraction of the glass (1 air, 1.33 water, 1.5 glass)";
+        choice method: FresnelTerm(Both) "the Fresnel term: both side by side (exact left, Schlick right), or one";
+        choice cubemap: CubeMapName(Sky) "the surroundings";
+        knobs model: ModelFile "a user's model in place of the glass spheres";
+        knobs environment: EnvironmentFile "a user's sky in place of the cube map";
+    }
+}
+
 impl Demo for Fresnel {
     const NAME: &'static str = "fresnel";
     #[cfg(feature = "truth")]
     const TRUTH: Option<crate::view_truths::TruthFn> =
         Some(|k, v, s| crate::view_truths::environment(Self::scene(k), k, v, s));
-    const TAKES_MODEL: bool = true;
-    const TAKES_ENVIRONMENT: bool = true;
 
-    fn knob_specs() -> Vec<KnobSpec> {
-        crate::knob_table! {
-            float ior(1.0, 2.5, 0.05, 1.5) "index of refraction of the glass (1 air, 1.33 water, 1.5 glass)";
-            choice method(&["both", "exact", "schlick"], 0) "the Fresnel term: both side by side (exact left, Schlick right), or one";
-            choice cubemap(CUBE_MAPS, 0) "the surroundings";
-        }
-    }
+    type Knobs = FresnelKnobs;
 
     fn initial_view() -> Orbit {
         Orbit { yaw: std::f32::consts::FRAC_PI_4, pitch: 0.12, distance: 6.5, ..Orbit::default() }

@@ -2,8 +2,9 @@
 //! with the brushing, by analytic Kajiya-Kay or by the original sample's
 //! lookup table.
 
+use crate::user_files::ModelFile;
 use crate::view::{ForwardView, KnobTexture};
-use crate::{Demo, DemoError, Frame, KnobSpec, Knobs, Orbit};
+use crate::{Demo, DemoError, Frame, Knobs, Orbit};
 use glam::{DVec3, DVec4, Mat4, Quat, Vec3};
 use lucent_gpu::{GpuContext, GpuTexture, TextureSlot, wgpu};
 use lucent_light::{Lut2d, Material, Model, aniso_lut_table};
@@ -76,23 +77,31 @@ impl HlslAnis {
     }
 }
 
+crate::knob_choice! {
+    /// The `method` knob: the highlight computed, or looked up.
+    pub enum AnisoMethod { Analytic = "analytic", Lut = "lut" }
+}
+
+crate::knob_table! {
+    /// The `hlslanis` demo's knobs.
+    pub struct HlslAnisKnobs {
+        choice method: AnisoMethod(Analytic) "analytic Kajiya-Kay, or the original's lookup table of (t.l, t.v)";
+        float exponent(1.0, 512.0, 8.0, 48.0) "specular exponent along the brushing cone";
+        float brush_angle(-180.0, 180.0, 15.0, 0.0) "brushing direction about the normal, degrees from the mesh tangent";
+        float spin(-180.0, 180.0, 15.0, 0.0) "turns the plate about its normal, degrees";
+        int lut_size: usize(2, 1024, 64) "texels per side of the lookup table";
+        color color(1.0, [0.25, 0.25, 0.28]) "diffuse colour";
+        color specular(1.0, [0.8, 0.75, 0.65]) "highlight colour";
+        knobs model: ModelFile "a user's model in place of the sphere";
+    }
+}
+
 impl Demo for HlslAnis {
     const NAME: &'static str = "hlslanis";
     #[cfg(feature = "truth")]
     const TRUTH: Option<crate::view_truths::TruthFn> = Some(crate::view_truths::hlslanis);
-    const TAKES_MODEL: bool = true;
 
-    fn knob_specs() -> Vec<KnobSpec> {
-        crate::knob_table! {
-            choice method(&["analytic", "lut"], 0) "analytic Kajiya-Kay, or the original's lookup table of (t.l, t.v)";
-            float exponent(1.0, 512.0, 8.0, 48.0) "specular exponent along the brushing cone";
-            float brush_angle(-180.0, 180.0, 15.0, 0.0) "brushing direction about the normal, degrees from the mesh tangent";
-            float spin(-180.0, 180.0, 15.0, 0.0) "turns the plate about its normal, degrees";
-            int lut_size(2, 1024, 64) "texels per side of the lookup table";
-            color color(1.0, [0.25, 0.25, 0.28]) "diffuse colour";
-            color specular(1.0, [0.8, 0.75, 0.65]) "highlight colour";
-        }
-    }
+    type Knobs = HlslAnisKnobs;
 
     fn initial_view() -> Orbit {
         Orbit { pitch: 0.6, distance: 6.5, ..Orbit::default() }

@@ -9,8 +9,9 @@
 //! that need no map (the unshadowed camera, the light's own view) do not
 //! declare it, so the depth pass does not run for them.
 
+use crate::user_files::ModelFile;
 use crate::view::KnobTexture;
-use crate::{Demo, DemoError, Frame, KnobSpec, Knobs, Orbit, ProjectorDemo};
+use crate::{Demo, DemoError, Frame, Knobs, Orbit, ProjectorDemo};
 use glam::Vec3;
 use lucent_gpu::{ForwardRenderer, GpuContext, GpuTexture, TextureSlot, wgpu};
 use lucent_multipass::shadow::{ShadowFrame, ShadowView};
@@ -28,35 +29,57 @@ pub struct HwShadowMap {
     slide: KnobTexture<&'static str>,
 }
 
+crate::knob_choice! {
+    /// The `filter` knob: how the shadow map is filtered ("pcf5" is 5x5 PCF).
+    pub enum ShadowMapFilter {
+        None = "none", Hardware = "hardware", Pcf3 = "pcf3", Pcf5 = "pcf5", Pcf7 = "pcf7", Pcss = "pcss", Vsm = "vsm",
+    }
+    /// The `bias` knob: the scheme that keeps a surface from shadowing itself.
+    pub enum ShadowMapBias { Constant = "constant", Slope = "slope", NormalOffset = "normal_offset", Adaptive = "adaptive" }
+    /// The `fit` knob: where the light's frustum has its near and far planes.
+    pub enum DepthFit { Fitted = "fitted", Fixed = "fixed", Ratio = "ratio" }
+    /// The `view` knob: what the demo shows.
+    pub enum ShadowMapView {
+        Shadowed = "shadowed", Camera = "camera", Light = "light", Depth = "depth", Visibility = "visibility",
+    }
+    /// The `slide` knob: what the spot light projects.
+    pub enum SpotSlide { None = "none", Checker = "checker", Grid = "grid" }
+    /// The `casters` knob: whether anything stands over the floor.
+    pub enum Casters { Objects = "objects", None = "none" }
+}
+
+crate::knob_table! {
+    /// The `hwshadowmap` demo's knobs.
+    pub struct HwShadowMapKnobs {
+        int map_size: u32(64, 4096, 1024) "shadow map texels per side";
+        choice filter: ShadowMapFilter(Pcf3) "none (one texel), hardware 2x2 compare, NxN PCF, PCSS sized by the light's radius, or VSM (prefiltered moments)";
+        choice bias: ShadowMapBias(Slope) "constant (world units), slope (the hardware's polygon offset), normal_offset (texels), adaptive (receiver plane)";
+        float constant_bias(0.0, 1.0, 0.005, 0.05) "the constant scheme's offset towards the light, world units";
+        float slope_scale(0.0, 20.0, 0.5, 2.5) "the slope scheme's factor on the depth slope per texel";
+        int slope_units: i32(0, 100_000, 10) "the slope scheme's constant, in the depth format's smallest steps";
+        float normal_offset(0.0, 8.0, 0.25, 1.5) "the normal_offset scheme's offset along the normal, texels";
+        float adaptive_epsilon(0.0, 0.2, 0.001, 0.01) "the adaptive scheme's margin, world units";
+        int vsm_blur: u32(0, 8, 2) "VSM: the moments' box blur radius in texels (0: only the bilinear fetch)";
+        float vsm_bleed(0.0, 0.9, 0.05, 0.2) "VSM: the part of Chebyshev's bound cut away as light bleeding (0 none; more darkens penumbrae)";
+        float light_radius(0.0, 1.0, 0.05, 0.15) "PCSS: the spot light's radius, world units (the area light it stands for)";
+        float elevation(2.0, 90.0, 1.0, 55.0) "the light's elevation above the floor, degrees";
+        float distance(2.0, 12.0, 0.25, 5.0) "the light's distance from the scene's centre";
+        float fov(10.0, 120.0, 5.0, 70.0) "the spot light's field of view, degrees";
+        choice fit: DepthFit(Fitted) "near and far fitted to the scene, the original's fixed 0.5 and 5, or the fitted far over far_over_near";
+        float far_over_near(2.0, 1e6, 10.0, 1000.0) "fit=ratio: far / near of the light's frustum";
+        choice view: ShadowMapView(Shadowed) "camera (no shadows), shadowed, the light's view, the depth map, or the visibility alone";
+        choice slide: SpotSlide(None) "a slide the spot light projects, or none";
+        choice casters: Casters(Objects) "the cube, sphere and torus over the floor, or the floor alone (nothing to cast a shadow: no shadow pass)";
+        knobs model: ModelFile "a user's model in place of the cube, the sphere and the torus";
+    }
+}
+
 impl Demo for HwShadowMap {
     const NAME: &'static str = "hwshadowmap";
     #[cfg(feature = "truth")]
     const TRUTH: Option<crate::view_truths::TruthFn> = Some(crate::view_truths::hwshadowmap);
-    const TAKES_MODEL: bool = true;
 
-    fn knob_specs() -> Vec<KnobSpec> {
-        crate::knob_table! {
-            int map_size(64, 4096, 1024) "shadow map texels per side";
-            choice filter(&Self::FILTERS, 2) "none (one texel), hardware 2x2 compare, NxN PCF, PCSS sized by the light's radius, or VSM (prefiltered moments)";
-            choice bias(&Self::BIASES, 1) "constant (world units), slope (the hardware's polygon offset), normal_offset (texels), adaptive (receiver plane)";
-            float constant_bias(0.0, 1.0, 0.005, 0.05) "the constant scheme's offset towards the light, world units";
-            float slope_scale(0.0, 20.0, 0.5, 2.5) "the slope scheme's factor on the depth slope per texel";
-            int slope_units(0, 100_000, 10) "the slope scheme's constant, in the depth format's smallest steps";
-            float normal_offset(0.0, 8.0, 0.25, 1.5) "the normal_offset scheme's offset along the normal, texels";
-            float adaptive_epsilon(0.0, 0.2, 0.001, 0.01) "the adaptive scheme's margin, world units";
-            int vsm_blur(0, 8, 2) "VSM: the moments' box blur radius in texels (0: only the bilinear fetch)";
-            float vsm_bleed(0.0, 0.9, 0.05, 0.2) "VSM: the part of Chebyshev's bound cut away as light bleeding (0 none; more darkens penumbrae)";
-            float light_radius(0.0, 1.0, 0.05, 0.15) "PCSS: the spot light's radius, world units (the area light it stands for)";
-            float elevation(2.0, 90.0, 1.0, 55.0) "the light's elevation above the floor, degrees";
-            float distance(2.0, 12.0, 0.25, 5.0) "the light's distance from the scene's centre";
-            float fov(10.0, 120.0, 5.0, 70.0) "the spot light's field of view, degrees";
-            choice fit(&["fitted", "fixed", "ratio"], 0) "near and far fitted to the scene, the original's fixed 0.5 and 5, or the fitted far over far_over_near";
-            float far_over_near(2.0, 1e6, 10.0, 1000.0) "fit=ratio: far / near of the light's frustum";
-            choice view(&["shadowed", "camera", "light", "depth", "visibility"], 0) "camera (no shadows), shadowed, the light's view, the depth map, or the visibility alone";
-            choice slide(&["none", "checker", "grid"], 0) "a slide the spot light projects, or none";
-            choice casters(&["objects", "none"], 0) "the cube, sphere and torus over the floor, or the floor alone (nothing to cast a shadow: no shadow pass)";
-        }
-    }
+    type Knobs = HwShadowMapKnobs;
 
     fn initial_view() -> Orbit {
         Orbit { target: Vec3::new(0.0, 0.4, 0.0), yaw: 0.7, pitch: 0.55, distance: 8.5, ..Orbit::default() }

@@ -20,11 +20,6 @@ pub const FIXED_NEAR: f32 = 0.5;
 pub const FIXED_FAR: f32 = 5.0;
 
 impl HwShadowMap {
-    /// The `filter` knob's choices ("pcf5" is 5x5 PCF).
-    pub const FILTERS: [&str; 7] = ["none", "hardware", "pcf3", "pcf5", "pcf7", "pcss", "vsm"];
-    /// The `bias` knob's choices.
-    pub const BIASES: [&str; 4] = ["constant", "slope", "normal_offset", "adaptive"];
-
     /// The light's position for the `elevation` (degrees) and `distance` knobs.
     pub fn light_position(knobs: &Knobs) -> Vec3 {
         let elevation = (knobs.float("elevation") as f32).to_radians();

@@ -73,32 +73,34 @@ pub use ao_truth::{
 };
 #[cfg(feature = "truth")]
 pub use auto::{Choice, Measured, Quality, QualitySpace, cache_dir, choose, choose_shown, frame_ms, pick};
-pub use depthoffield::DepthOfFieldDemo;
-pub use diffuse::{Diffuse, DiffuseRecipe};
-pub use dispersion::GlslDispersion;
+pub use depthoffield::{DepthOfFieldDemo, DepthOfFieldKnobs, DofShown, DofTechnique, GatherResolution};
+pub use diffuse::{Diffuse, DiffuseKnobs, DiffuseRecipe};
+pub use dispersion::{DispersionKnobs, DispersionMethod, GlslDispersion};
 #[cfg(feature = "truth")]
 pub use dispersion_truth::{DISPERSION_QUALITY, DISPERSION_STEP_NM, dispersion_flip, traced_dispersion};
 #[cfg(feature = "truth")]
 pub use dof_truth::{
     DOF_QUALITY, DOF_REFERENCE_SAMPLES, DOF_SETTINGS, depth_of_field_cost, depth_of_field_flip, traced_depth_of_field,
 };
-pub use dynamicao::DynamicAo;
+pub use dynamicao::{AoAt, AoTechnique, AoView, DiscHierarchy, DynamicAo, DynamicAoKnobs};
 pub use dynamicao_scene::torus_pose;
-pub use environment::{CUBE_MAPS, CUBE_PRESET, CUBE_SIZE, environment_cube, skybox_transform};
-pub use envmap::EnvMap;
+pub use environment::{CUBE_PRESET, CUBE_SIZE, CubeMapName, environment_cube, skybox_transform};
+pub use envmap::{EnvMap, EnvMapKnobs, LookupFrame};
 pub use error::DemoError;
 #[cfg(feature = "truth")]
 pub use film_truth::{FILM_QUALITY, FILM_VIEW_COSINES, film_error};
-pub use fresnel::Fresnel;
+pub use fresnel::{Fresnel, FresnelKnobs, FresnelTerm};
 #[cfg(feature = "truth")]
 pub use headless::flip_of;
 pub use headless::{frame_ops, render_float, render_frames, render_frames_from, render_image, render_once};
-pub use hlslanis::HlslAnis;
-pub use hwshadowmap::HwShadowMap;
+pub use hlslanis::{AnisoMethod, HlslAnis, HlslAnisKnobs};
+pub use hwshadowmap::{
+    Casters, DepthFit, HwShadowMap, HwShadowMapKnobs, ShadowMapBias, ShadowMapFilter, ShadowMapView, SpotSlide,
+};
 pub use hwshadowmap_scene::{FIXED_FAR, FIXED_NEAR, SHADOW_TARGET};
 pub use knob_set::{KnobChoice, KnobId, KnobSet, OnOff};
 pub use knobs::{KnobKind, KnobSpec, KnobValue, Knobs, parse_quality};
-pub use lit::{LitDemo, LitRecipe};
+pub use lit::{KeyLight, LightRig, LitDemo, LitRecipe};
 pub use lucent_eval::FrameTimes;
 /// Where a frame is drawn (lucent-gpu's, so the library's frames take it).
 pub use lucent_gpu::FrameTarget;
@@ -106,28 +108,28 @@ pub use lucent_gpu::FrameTarget;
 /// graph-planned frames report as planned and the others say themselves).
 pub use lucent_graph::{PassStatus, PlannedPass};
 pub use lucent_scene::Orbit;
-pub use material::{ChartEntry, MaterialChart};
-pub use normal_map::NormalMap;
-pub use pbuffer::PbufferToTexture;
+pub use material::{ChartEntry, MaterialChart, MaterialKnobs};
+pub use normal_map::{Compare, GreenConvention, NormalMap, NormalMapKnobs};
+pub use pbuffer::{OffscreenFilter, PbufferKnobs, PbufferToTexture};
 pub use progress::{Progress, ProgressLine};
-pub use projector::ProjectorDemo;
-pub use reflection::Reflection;
+pub use projector::{Pattern, ProjectorDemo, ProjectorKnobs};
+pub use reflection::{MirrorShown, Parallax, Reflection, ReflectionKnobs, UpdatePolicy};
 pub use reflection_room::{MIRROR_RADIUS, ROOM, WALL_COLORS};
 #[cfg(feature = "truth")]
 pub use reflection_truth::{
     REFLECTION_FRAMES, REFLECTION_QUALITY, masked_flip, reflection_camera, reflection_error, reflection_frame_errors,
     reflection_quality_cost, reflection_quality_errors, sphere_mask, traced_reflection, traced_reflection_at,
 };
-pub use separate_specular::SeparateSpecular;
+pub use separate_specular::{SeparateShown, SeparateSpecular, SeparateSpecularKnobs};
 #[cfg(feature = "truth")]
 pub use shadow_truth::{
     QUALITY_SIZE, SHADOW_QUALITY, shadow_visibility, traced_shadow_visibility, wrong_shadow_fractions,
 };
-pub use shiny::{Shiny, ShinyRecipe};
-pub use texture_demo::TextureDemo;
+pub use shiny::{Shiny, ShinyKnobs, ShinyRecipe};
+pub use texture_demo::{TexelFilter, TexelMode, TexelWrap, TextureDemo, TextureKnobs};
 #[cfg(feature = "truth")]
 pub use texture_truth::{TEXTURE_QUALITY, TEXTURE_SUPERSAMPLE, supersampled_texture, texture_flip};
-pub use thin_film::GlslThinFilm;
+pub use thin_film::{FilmMethod, GlslThinFilm, ThinFilmKnobs};
 
 use lucent_gpu::{GpuContext, PassTimer, wgpu};
 use lucent_scene::Camera;
@@ -137,29 +139,17 @@ pub trait Demo: Sized + 'static {
     /// Name in the catalog and on the command line.
     const NAME: &'static str;
 
-    /// The demo's knobs.
-    fn knob_specs() -> Vec<KnobSpec>;
+    /// The demo's knobs: one struct declared with [`knob_table!`], whose
+    /// table is the demo's `--knobs` and which [`Demo::new`] and
+    /// [`Demo::knobs_changed`] read from the store ([`Knobs::typed`]). A
+    /// demo that takes a user's model or sky (the `model` and `environment`
+    /// knobs, `--model`, `--environment`) nests [`user_files::ModelFile`] or
+    /// [`user_files::EnvironmentFile`] in it.
+    type Knobs: KnobSet;
 
-    /// Whether the demo takes a user's model (the `model` knob, `--model`):
-    /// its scene puts it in place of its own meshes
-    /// ([`user_files::put_model`]).
-    const TAKES_MODEL: bool = false;
-
-    /// Whether the demo takes a user's sky (the `environment` knob,
-    /// `--environment`): a cube-map demo's.
-    const TAKES_ENVIRONMENT: bool = false;
-
-    /// Every knob: [`Demo::knob_specs`] and the file knobs of
-    /// [`Demo::TAKES_MODEL`] and [`Demo::TAKES_ENVIRONMENT`].
+    /// Every knob: the table of [`Demo::Knobs`].
     fn knob_table() -> Vec<KnobSpec> {
-        let mut knobs = Self::knob_specs();
-        if Self::TAKES_MODEL {
-            knobs.push(user_files::model_knob());
-        }
-        if Self::TAKES_ENVIRONMENT {
-            knobs.push(user_files::environment_knob());
-        }
-        knobs
+        Self::Knobs::specs()
     }
 
     /// The ground truth the window's live error traces for a view

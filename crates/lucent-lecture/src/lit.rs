@@ -3,24 +3,27 @@
 //! screen shows; each demo gives its model and its knobs.
 
 use crate::view::ForwardView;
-use crate::{Demo, DemoError, Frame, KnobSpec, Knobs};
+use crate::{Demo, DemoError, Frame, KnobSet, Knobs};
 use glam::{DVec3, Mat4, Quat, Vec3};
 use lucent_gpu::{GpuContext, wgpu};
 use lucent_light::{Material, Model};
 use lucent_scene::{Camera, Mesh, Object, Scene, ScreenTolerance, WorldLight, pixels_per_unit};
 use std::marker::PhantomData;
 
-/// Knobs both demos share: the light rig and the surface colour.
-pub(crate) fn light_knobs(ambient: f64) -> Vec<KnobSpec> {
-    crate::knob_table! {
-        choice light(&["point", "directional"], 0) "the key light: a point, or a direction at infinity";
+crate::knob_choice! {
+    /// The `light` knob: what the key light is.
+    pub enum KeyLight { Point = "point", Directional = "directional" }
+}
+
+crate::knob_table! {
+    /// The light rig both lit demos start their knobs with.
+    pub struct LightRig {
+        choice light: KeyLight(Point) "the key light: a point, or a direction at infinity";
         float light_azimuth(-180.0, 180.0, 15.0, 35.0) "key light angle about +y, degrees";
         float light_elevation(-90.0, 90.0, 10.0, 40.0) "key light angle above the horizon, degrees";
         float light_distance(0.5, 20.0, 0.5, 5.0) "point light distance from the centre";
         color light_color(4.0, [1.0, 1.0, 1.0]) "key light colour and intensity";
-        int lights(1, 4, 1) "number of lights: the key light plus up to 3 coloured fill lights";
-        float ambient(0.0, 1.0, 0.05, ambient) "grey ambient light, reflected by the surface colour";
-        color color(1.0, [0.85, 0.45, 0.25]) "surface colour (uColor)";
+        int lights: usize(1, 4, 1) "number of lights: the key light plus up to 3 coloured fill lights";
     }
 }
 
@@ -70,7 +73,7 @@ pub trait LitRecipe: 'static {
     /// Demo name.
     const NAME: &'static str;
     /// Every knob of the demo.
-    fn knob_specs() -> Vec<KnobSpec>;
+    type Knobs: KnobSet;
     /// The model and material the knobs describe.
     fn material(knobs: &Knobs) -> Result<(Model, Material), DemoError>;
 }
@@ -134,11 +137,7 @@ impl<R: LitRecipe> Demo for LitDemo<R> {
     #[cfg(feature = "truth")]
     const TRUTH: Option<crate::view_truths::TruthFn> = Some(crate::view_truths::lit::<R>);
 
-    fn knob_specs() -> Vec<KnobSpec> {
-        R::knob_specs()
-    }
-
-    const TAKES_MODEL: bool = true;
+    type Knobs = R::Knobs;
 
     fn new(ctx: &GpuContext, format: wgpu::TextureFormat, knobs: &Knobs) -> Result<Self, DemoError> {
         let (view, user_model) =

@@ -1,8 +1,9 @@
 //! The `material` demo (gldemos.material): the classic material chart, spheres whose
 //! rows vary ambient, diffuse, specular and shininess, the selected one editable.
 
+use crate::user_files::ModelFile;
 use crate::view::ForwardView;
-use crate::{Demo, DemoError, Frame, KnobSpec, Knobs, Orbit};
+use crate::{Demo, DemoError, Frame, Knobs, Orbit};
 use glam::{DVec3, Mat4, Vec3};
 use lucent_gpu::{GpuContext, wgpu};
 use lucent_light::{Material, Model};
@@ -97,22 +98,25 @@ impl MaterialChart {
     }
 }
 
+crate::knob_table! {
+    /// The `material` demo's knobs: the selected sphere, and its values
+    /// (the first sphere's by default).
+    pub struct MaterialKnobs {
+        int selected: usize(0, 15, 0) "which sphere the other knobs edit: row-major, 0 top left to 15";
+        float ambient(0.0, 1.0, 0.05, ChartEntry::at(0).values[0]) "ambient reflectance of the selected sphere";
+        float diffuse(0.0, 1.0, 0.05, ChartEntry::at(0).values[1]) "diffuse reflectance of the selected sphere";
+        float specular(0.0, 1.0, 0.05, ChartEntry::at(0).values[2]) "specular reflectance of the selected sphere";
+        float shininess(0.0, 512.0, 8.0, ChartEntry::at(0).values[3]) "Phong exponent of the selected sphere";
+        knobs model: ModelFile "a user's model in place of the spheres";
+    }
+}
+
 impl Demo for MaterialChart {
     const NAME: &'static str = "material";
     #[cfg(feature = "truth")]
     const TRUTH: Option<crate::view_truths::TruthFn> = Some(crate::view_truths::material);
-    const TAKES_MODEL: bool = true;
 
-    fn knob_specs() -> Vec<KnobSpec> {
-        let [ambient, diffuse, specular, shininess] = ChartEntry::at(0).values;
-        crate::knob_table! {
-            int selected(0, 15, 0) "which sphere the other knobs edit: row-major, 0 top left to 15";
-            float ambient(0.0, 1.0, 0.05, ambient) "ambient reflectance of the selected sphere";
-            float diffuse(0.0, 1.0, 0.05, diffuse) "diffuse reflectance of the selected sphere";
-            float specular(0.0, 1.0, 0.05, specular) "specular reflectance of the selected sphere";
-            float shininess(0.0, 512.0, 8.0, shininess) "Phong exponent of the selected sphere";
-        }
-    }
+    type Knobs = MaterialKnobs;
 
     fn initial_view() -> Orbit {
         Orbit { pitch: 0.0, distance: 14.0, ..Orbit::default() }

@@ -9,8 +9,9 @@
 //! inputs); a tangent-space map needs only the interpolated tangent frame,
 //! and it is what glTF and every baker produce.
 
+use crate::user_files::ModelFile;
 use crate::view::ForwardView;
-use crate::{Demo, DemoError, Frame, KnobSpec, Knobs, Orbit};
+use crate::{Demo, DemoError, Frame, Knobs, Orbit};
 use glam::{DVec3, Mat4, Quat, Vec2, Vec3};
 use lucent_gpu::{GpuContext, GpuTexture, TextureSlot, wgpu};
 use lucent_light::{Material, Model, NORMAL_MAP_DIRECTX, NORMAL_MAP_OPENGL};
@@ -87,20 +88,30 @@ impl NormalMap {
     }
 }
 
+crate::knob_choice! {
+    /// The `compare` knob: the geometric sphere beside the mapped one, or not.
+    pub enum Compare { Side = "side", Off = "off" }
+    /// The `green` knob: which way the map's green channel points.
+    pub enum GreenConvention { Opengl = "opengl", Directx = "directx" }
+}
+
+crate::knob_table! {
+    /// The `normalmap` demo's knobs.
+    pub struct NormalMapKnobs {
+        float strength(0.0, 1.0, 0.1, 1.0) "the map's strength: 0 is the geometric normal, 1 the map's";
+        float light_azimuth(-180.0, 180.0, 15.0, 60.0) "light angle about +y, degrees";
+        float light_elevation(-90.0, 90.0, 10.0, 25.0) "light angle above the horizon, degrees (low light shows the bumps)";
+        float exponent(1.0, 512.0, 8.0, 32.0) "Phong exponent of the highlight";
+        choice compare: Compare(Side) "beside the geometric normals, or the mapped sphere alone";
+        choice green: GreenConvention(Opengl) "the map's green convention: opengl (right for this map, as glTF), or directx (bumps become dents)";
+        knobs model: ModelFile "a user's model in place of the spheres";
+    }
+}
+
 impl Demo for NormalMap {
     const NAME: &'static str = "normalmap";
-    const TAKES_MODEL: bool = true;
 
-    fn knob_specs() -> Vec<KnobSpec> {
-        crate::knob_table! {
-            float strength(0.0, 1.0, 0.1, 1.0) "the map's strength: 0 is the geometric normal, 1 the map's";
-            float light_azimuth(-180.0, 180.0, 15.0, 60.0) "light angle about +y, degrees";
-            float light_elevation(-90.0, 90.0, 10.0, 25.0) "light angle above the horizon, degrees (low light shows the bumps)";
-            float exponent(1.0, 512.0, 8.0, 32.0) "Phong exponent of the highlight";
-            choice compare(&["side", "off"], 0) "beside the geometric normals, or the mapped sphere alone";
-            choice green(&["opengl", "directx"], 0) "the map's green convention: opengl (right for this map, as glTF), or directx (bumps become dents)";
-        }
-    }
+    type Knobs = NormalMapKnobs;
 
     fn initial_view() -> Orbit {
         Orbit { pitch: 0.1, distance: 6.2, ..Orbit::default() }

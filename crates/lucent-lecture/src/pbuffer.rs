@@ -7,7 +7,8 @@
 //! draws the cube.
 
 use crate::pbuffer_frame::{OFFSCREEN_PASSES, OffscreenFrame, OffscreenImage};
-use crate::{Demo, DemoError, Frame, KnobSpec, Knobs, Orbit};
+use crate::user_files::ModelFile;
+use crate::{Demo, DemoError, Frame, Knobs, Orbit};
 use glam::{DVec3, Mat4, Quat, Vec3};
 use lucent_gpu::{ForwardRenderer, GpuContext, wgpu};
 use lucent_light::{Material, Model, SEPARATE_SPECULAR};
@@ -71,17 +72,25 @@ impl PbufferToTexture {
     }
 }
 
+crate::knob_choice! {
+    /// The `filter` knob: how the cube samples the offscreen image.
+    pub enum OffscreenFilter { Linear = "linear", Nearest = "nearest" }
+}
+
+crate::knob_table! {
+    /// The `pbuffertotexture` demo's knobs.
+    pub struct PbufferKnobs {
+        int size: u32(8, 2048, 256) "offscreen target size in pixels (square)";
+        choice filter: OffscreenFilter(Linear) "how the cube samples the offscreen image";
+        boolean animate(true) "move the offscreen scene and the cube each frame";
+        knobs model: ModelFile "a user's model in place of the offscreen torus and ball";
+    }
+}
+
 impl Demo for PbufferToTexture {
     const NAME: &'static str = "pbuffertotexture";
-    const TAKES_MODEL: bool = true;
 
-    fn knob_specs() -> Vec<KnobSpec> {
-        crate::knob_table! {
-            int size(8, 2048, 256) "offscreen target size in pixels (square)";
-            choice filter(&["linear", "nearest"], 0) "how the cube samples the offscreen image";
-            boolean animate(true) "move the offscreen scene and the cube each frame";
-        }
-    }
+    type Knobs = PbufferKnobs;
 
     fn initial_view() -> Orbit {
         Orbit { pitch: 0.3, distance: 5.0, ..Orbit::default() }

@@ -3,8 +3,9 @@
 //! texture coordinates on the meshes, and a pillar behind the projector that
 //! shows the back-projection when points behind it are not rejected.
 
+use crate::user_files::ModelFile;
 use crate::view::{ForwardView, KnobTexture};
-use crate::{Demo, DemoError, Frame, KnobSpec, Knobs, Orbit};
+use crate::{Demo, DemoError, Frame, Knobs, Orbit};
 use glam::{DVec3, DVec4, Mat4, Vec3, Vec4};
 use lucent_gpu::{GpuContext, GpuTexture, TextureSlot, wgpu};
 use lucent_light::{Material, Model};
@@ -115,28 +116,36 @@ impl ProjectorDemo {
     }
 }
 
+crate::knob_choice! {
+    /// A generated picture: the projector's slide, the texture demo's texture.
+    pub enum Pattern { Checker = "checker", Grid = "grid", Brick = "brick" }
+}
+
+crate::knob_table! {
+    /// The `projector` demo's knobs.
+    pub struct ProjectorKnobs {
+        float projector_x(-8.0, 8.0, 0.25, 0.0) "where the projector stands, x";
+        float projector_y(-2.0, 8.0, 0.25, 2.5) "where the projector stands, y";
+        float projector_z(-8.0, 8.0, 0.25, 3.5) "where the projector stands, z";
+        float target_x(-8.0, 8.0, 0.25, 0.0) "the point it aims at, x";
+        float target_y(-2.0, 8.0, 0.25, 0.3) "the point it aims at, y";
+        float target_z(-8.0, 8.0, 0.25, 0.0) "the point it aims at, z";
+        float fov(5.0, 170.0, 5.0, 40.0) "the slide's vertical field of view, degrees";
+        float aspect(0.25, 4.0, 0.25, 1.25) "the slide's width over its height";
+        choice image: Pattern(Checker) "the slide: a checker, a grid of lines, or bricks";
+        file image_file() "a PNG, JPEG or HDR file to project instead of the pattern";
+        boolean reject_behind(true) "points behind the projector (w <= 0) get no slide; off shows the lecture's back-projection";
+        float blend(0.0, 1.0, 0.1, 0.7) "0 the surface's own shading, 1 the slide alone (the lecture's shader)";
+        knobs model: ModelFile "a user's model in place of the sphere";
+    }
+}
+
 impl Demo for ProjectorDemo {
     const NAME: &'static str = "projector";
     #[cfg(feature = "truth")]
     const TRUTH: Option<crate::view_truths::TruthFn> = Some(crate::view_truths::projector);
-    const TAKES_MODEL: bool = true;
 
-    fn knob_specs() -> Vec<KnobSpec> {
-        crate::knob_table! {
-            float projector_x(-8.0, 8.0, 0.25, 0.0) "where the projector stands, x";
-            float projector_y(-2.0, 8.0, 0.25, 2.5) "where the projector stands, y";
-            float projector_z(-8.0, 8.0, 0.25, 3.5) "where the projector stands, z";
-            float target_x(-8.0, 8.0, 0.25, 0.0) "the point it aims at, x";
-            float target_y(-2.0, 8.0, 0.25, 0.3) "the point it aims at, y";
-            float target_z(-8.0, 8.0, 0.25, 0.0) "the point it aims at, z";
-            float fov(5.0, 170.0, 5.0, 40.0) "the slide's vertical field of view, degrees";
-            float aspect(0.25, 4.0, 0.25, 1.25) "the slide's width over its height";
-            choice image(&["checker", "grid", "brick"], 0) "the slide: a checker, a grid of lines, or bricks";
-            file image_file() "a PNG, JPEG or HDR file to project instead of the pattern";
-            boolean reject_behind(true) "points behind the projector (w <= 0) get no slide; off shows the lecture's back-projection";
-            float blend(0.0, 1.0, 0.1, 0.7) "0 the surface's own shading, 1 the slide alone (the lecture's shader)";
-        }
-    }
+    type Knobs = ProjectorKnobs;
 
     fn initial_view() -> Orbit {
         Orbit { target: Vec3::new(0.0, 1.5, 2.0), yaw: 0.9, pitch: 0.35, distance: 13.0, ..Orbit::default() }

@@ -9,7 +9,8 @@
 //! for parallax.
 
 use crate::reflection_room::{MOVING, ROOM};
-use crate::{Demo, DemoError, Frame, KnobSpec, Knobs, Orbit};
+use crate::user_files::ModelFile;
+use crate::{Demo, DemoError, Frame, Knobs, Orbit};
 use glam::Vec3;
 use lucent_gpu::{ForwardRenderer, GpuContext, wgpu};
 use lucent_multipass::reflection::{CubeCapture, CubeFaces, CubeUpdate, ReflectionFrame};
@@ -38,24 +39,36 @@ impl Reflection {
     }
 }
 
+crate::knob_choice! {
+    /// The `update` knob: when the six faces are redrawn.
+    pub enum UpdatePolicy { EveryFrame = "every-frame", EveryN = "every-n", OnChange = "on-change" }
+    /// The `parallax` knob: whether the lookup is corrected against the room's box.
+    pub enum Parallax { Off = "off", Box = "box" }
+    /// The `mirror` knob: the mirror sphere, or nothing reading the cube.
+    pub enum MirrorShown { Sphere = "sphere", None = "none" }
+}
+
+crate::knob_table! {
+    /// The `reflection` demo's knobs.
+    pub struct ReflectionKnobs {
+        int face_size: u32(8, 1024, 128) "cube-map face size in pixels";
+        choice update: UpdatePolicy(EveryFrame) "when the six faces are redrawn";
+        int update_every: u64(1, 120, 4) "N of update=every-n";
+        boolean animate(true) "move the room's contents";
+        choice parallax: Parallax(Off) "correct the lookup against the room's box (Lagarde 2012), or not";
+        float mirror_x(-2.5, 2.5, 0.25, 0.0) "the mirror's offset from the room's centre along x";
+        float mirror_z(-2.5, 2.5, 0.25, 0.0) "the mirror's offset along z";
+        choice mirror: MirrorShown(Sphere) "the mirror sphere, or none (nothing reads the cube map: its six passes are culled)";
+        knobs model: ModelFile "a user's model in place of the mirror sphere";
+    }
+}
+
 impl Demo for Reflection {
     const NAME: &'static str = "reflection";
     #[cfg(feature = "truth")]
     const TRUTH: Option<crate::view_truths::TruthFn> = Some(crate::view_truths::reflection);
-    const TAKES_MODEL: bool = true;
 
-    fn knob_specs() -> Vec<KnobSpec> {
-        crate::knob_table! {
-            int face_size(8, 1024, 128) "cube-map face size in pixels";
-            choice update(&["every-frame", "every-n", "on-change"], 0) "when the six faces are redrawn";
-            int update_every(1, 120, 4) "N of update=every-n";
-            boolean animate(true) "move the room's contents";
-            choice parallax(&["off", "box"], 0) "correct the lookup against the room's box (Lagarde 2012), or not";
-            float mirror_x(-2.5, 2.5, 0.25, 0.0) "the mirror's offset from the room's centre along x";
-            float mirror_z(-2.5, 2.5, 0.25, 0.0) "the mirror's offset along z";
-            choice mirror(&["sphere", "none"], 0) "the mirror sphere, or none (nothing reads the cube map: its six passes are culled)";
-        }
-    }
+    type Knobs = ReflectionKnobs;
 
     fn initial_view() -> Orbit {
         Orbit { pitch: 0.25, distance: 3.4, ..Orbit::default() }

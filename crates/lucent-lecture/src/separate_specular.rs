@@ -2,8 +2,9 @@
 //! spheres lit with the highlight added before the texture (left, old
 //! fixed-function GL) and after it (right, GL 1.2's separate specular).
 
+use crate::user_files::ModelFile;
 use crate::view::{ForwardView, KnobTexture};
-use crate::{Demo, DemoError, Frame, KnobSpec, Knobs, Orbit};
+use crate::{Demo, DemoError, Frame, Knobs, OnOff, Orbit};
 use glam::{DVec3, Mat4, Vec3, Vec4};
 use lucent_gpu::{GpuContext, GpuTexture, TextureSlot, wgpu};
 use lucent_light::{Material, Model, SEPARATE_SPECULAR, SINGLE_SUM};
@@ -66,20 +67,28 @@ impl SeparateSpecular {
     }
 }
 
+crate::knob_choice! {
+    /// The `separate` knob: which of the two versions are drawn.
+    pub enum SeparateShown { Both = "both", Off = "off", On = "on" }
+}
+
+crate::knob_table! {
+    /// The `separatespecular` demo's knobs.
+    pub struct SeparateSpecularKnobs {
+        choice separate: SeparateShown(Both) "both side by side (single sum left), or only off or on";
+        choice texture: OnOff(On) "the checker albedo, or plain white (the two versions then agree)";
+        float exponent(1.0, 512.0, 8.0, 40.0) "Phong exponent";
+        color specular(1.0, [0.9, 0.9, 0.9]) "highlight colour";
+        knobs model: ModelFile "a user's model in place of the spheres";
+    }
+}
+
 impl Demo for SeparateSpecular {
     const NAME: &'static str = "separatespecular";
     #[cfg(feature = "truth")]
     const TRUTH: Option<crate::view_truths::TruthFn> = Some(crate::view_truths::separate_specular);
-    const TAKES_MODEL: bool = true;
 
-    fn knob_specs() -> Vec<KnobSpec> {
-        crate::knob_table! {
-            choice separate(&["both", "off", "on"], 0) "both side by side (single sum left), or only off or on";
-            choice texture(&["on", "off"], 0) "the checker albedo, or plain white (the two versions then agree)";
-            float exponent(1.0, 512.0, 8.0, 40.0) "Phong exponent";
-            color specular(1.0, [0.9, 0.9, 0.9]) "highlight colour";
-        }
-    }
+    type Knobs = SeparateSpecularKnobs;
 
     fn initial_view() -> Orbit {
         Orbit { pitch: 0.15, distance: 6.2, ..Orbit::default() }

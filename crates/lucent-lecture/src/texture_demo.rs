@@ -4,8 +4,9 @@
 //! on a plane that recedes to the horizon, where too few pixels cover too
 //! many texels and the sampler's filtering, mipmaps and wrapping show.
 
+use crate::projector::Pattern;
 use crate::view::{ForwardView, KnobTexture};
-use crate::{Demo, DemoError, Frame, KnobSpec, Knobs, Orbit};
+use crate::{Demo, DemoError, Frame, Knobs, OnOff, Orbit};
 use glam::{DVec3, Mat4, Vec2, Vec3, Vec4};
 use lucent_gpu::{GpuContext, GpuTexture, TextureSlot, wgpu};
 use lucent_light::{Material, Model};
@@ -89,19 +90,31 @@ impl TextureDemo {
     }
 }
 
+crate::knob_choice! {
+    /// The `mode` knob: what the texel is.
+    pub enum TexelMode { Unlit = "unlit", Diffuse = "diffuse" }
+    /// The `filter` knob: how texels are filtered.
+    pub enum TexelFilter { Nearest = "nearest", Linear = "linear" }
+    /// The `wrap` knob: what lies outside [0, 1].
+    pub enum TexelWrap { Repeat = "repeat", Clamp = "clamp", Mirror = "mirror" }
+}
+
+crate::knob_table! {
+    /// The `texture` demo's knobs.
+    pub struct TextureKnobs {
+        choice mode: TexelMode(Unlit) "the texel sent straight to the framebuffer, or used as the diffuse colour";
+        choice filter: TexelFilter(Linear) "texel filtering: nearest, or bilinear (trilinear with mipmaps)";
+        choice mipmaps: OnOff(On) "read the mip chain (on) or level 0 only, which aliases far away (off)";
+        choice wrap: TexelWrap(Repeat) "what lies outside [0, 1]: tiles, the edge texels, mirrored tiles";
+        float tiling(0.5, 64.0, 2.0, 32.0) "how many times the texture repeats across the plane";
+        choice pattern: Pattern(Checker) "the texture: a checker, a grid of lines, or bricks";
+    }
+}
+
 impl Demo for TextureDemo {
     const NAME: &'static str = "texture";
 
-    fn knob_specs() -> Vec<KnobSpec> {
-        crate::knob_table! {
-            choice mode(&["unlit", "diffuse"], 0) "the texel sent straight to the framebuffer, or used as the diffuse colour";
-            choice filter(&["nearest", "linear"], 1) "texel filtering: nearest, or bilinear (trilinear with mipmaps)";
-            choice mipmaps(&["on", "off"], 0) "read the mip chain (on) or level 0 only, which aliases far away (off)";
-            choice wrap(&["repeat", "clamp", "mirror"], 0) "what lies outside [0, 1]: tiles, the edge texels, mirrored tiles";
-            float tiling(0.5, 64.0, 2.0, 32.0) "how many times the texture repeats across the plane";
-            choice pattern(&["checker", "grid", "brick"], 0) "the texture: a checker, a grid of lines, or bricks";
-        }
-    }
+    type Knobs = TextureKnobs;
 
     fn initial_view() -> Orbit {
         // Low over the plane, looking a little down: the horizon in the upper third.

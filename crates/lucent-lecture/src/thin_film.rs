@@ -3,8 +3,9 @@
 //! indices are knobs, so the same sphere can be a soap film in air (1.33 on
 //! 1.0) or an oil film on water (1.47 on 1.33).
 
+use crate::user_files::ModelFile;
 use crate::view::{ForwardView, KnobTexture};
-use crate::{Demo, DemoError, Frame, KnobSpec, Knobs, Orbit};
+use crate::{Demo, DemoError, Frame, Knobs, Orbit};
 use glam::{DVec3, Mat4, Vec3};
 use lucent_gpu::{GpuContext, GpuTexture, TextureSlot, wgpu};
 use lucent_light::{FILM_RGB, FILM_SPECTRAL, FILM_TEXTURE, Lut2d, Material, Model, fringe_texture};
@@ -73,24 +74,32 @@ fn key(indices: (f64, f64)) -> (u64, u64) {
     (indices.0.to_bits(), indices.1.to_bits())
 }
 
+crate::knob_choice! {
+    /// The `method` knob: how the film's colour is found.
+    pub enum FilmMethod { Rgb = "rgb", Spectral = "spectral", Texture = "texture" }
+}
+
+crate::knob_table! {
+    /// The `glslthinfilm` demo's knobs.
+    pub struct ThinFilmKnobs {
+        float thickness(0.0, 2000.0, 20.0, 380.0) "film thickness in nm (the original's 0 to 0.25 was in micrometres)";
+        choice method: FilmMethod(Spectral) "one wavelength per channel, N wavelengths with the CIE functions, or the original's fringe texture";
+        int wavelengths: u32(1, 128, 32) "wavelength count of the spectral method";
+        float n_film(1.0, 2.5, 0.01, 1.33) "film index: 1.33 soap water, 1.47 oil";
+        float n_substrate(1.0, 2.5, 0.01, 1.0) "index behind the film: 1.0 air (a bubble), 1.33 water";
+        float exponent(1.0, 512.0, 8.0, 64.0) "specular exponent of the light's highlight";
+        color color(1.0, [0.0, 0.0, 0.0]) "surface colour under the film";
+        color sky(1.0, [0.55, 0.6, 0.7]) "colour of the surroundings the film reflects";
+        knobs model: ModelFile "a user's model in place of the bubble";
+    }
+}
+
 impl Demo for GlslThinFilm {
     const NAME: &'static str = "glslthinfilm";
     #[cfg(feature = "truth")]
     const TRUTH: Option<crate::view_truths::TruthFn> = Some(crate::view_truths::thin_film);
-    const TAKES_MODEL: bool = true;
 
-    fn knob_specs() -> Vec<KnobSpec> {
-        crate::knob_table! {
-            float thickness(0.0, 2000.0, 20.0, 380.0) "film thickness in nm (the original's 0 to 0.25 was in micrometres)";
-            choice method(&["rgb", "spectral", "texture"], 1) "one wavelength per channel, N wavelengths with the CIE functions, or the original's fringe texture";
-            int wavelengths(1, 128, 32) "wavelength count of the spectral method";
-            float n_film(1.0, 2.5, 0.01, 1.33) "film index: 1.33 soap water, 1.47 oil";
-            float n_substrate(1.0, 2.5, 0.01, 1.0) "index behind the film: 1.0 air (a bubble), 1.33 water";
-            float exponent(1.0, 512.0, 8.0, 64.0) "specular exponent of the light's highlight";
-            color color(1.0, [0.0, 0.0, 0.0]) "surface colour under the film";
-            color sky(1.0, [0.55, 0.6, 0.7]) "colour of the surroundings the film reflects";
-        }
-    }
+    type Knobs = ThinFilmKnobs;
 
     fn initial_view() -> Orbit {
         Orbit { pitch: 0.25, distance: 4.6, ..Orbit::default() }

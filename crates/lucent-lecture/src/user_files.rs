@@ -7,27 +7,27 @@
 //! materials and models, so the demo's frame, its textures and its ground
 //! truth see the same scene they always do, with another shape in it.
 
-use crate::{DemoError, KnobSpec, Knobs};
+use crate::{DemoError, Knobs};
 use glam::Vec3;
 use lucent_scene::{Aabb, Mesh, MeshId, Scene};
 use lucent_texture::{CubeMap, Role};
 use std::path::Path;
 use std::sync::{Arc, Mutex};
 
-/// The `model` knob ([`crate::Demo::TAKES_MODEL`] adds it to a demo's knobs).
-pub fn model_knob() -> KnobSpec {
-    KnobSpec::file(
-        "model",
-        "an OBJ, glTF or GLB file drawn in place of the demo's objects, scaled into each one's bounds, with its material",
-    )
+crate::knob_table! {
+    /// The `model` knob, which a demo that takes a user's model nests in its
+    /// knobs (last, as `knobs model: ModelFile "...";`).
+    pub struct ModelFile {
+        file model() "an OBJ, glTF or GLB file drawn in place of the demo's objects, scaled into each one's bounds, with its material";
+    }
 }
 
-/// The `environment` knob ([`crate::Demo::TAKES_ENVIRONMENT`] adds it).
-pub fn environment_knob() -> KnobSpec {
-    KnobSpec::file(
-        "environment",
-        "a sky to reflect and refract instead of the cubemap knob's: an HDR, PNG or JPEG equirectangular panorama (2:1) or horizontal cube cross (4:3)",
-    )
+crate::knob_table! {
+    /// The `environment` knob, which a cube-map demo nests in its knobs
+    /// after [`ModelFile`].
+    pub struct EnvironmentFile {
+        file environment() "a sky to reflect and refract instead of the cubemap knob's: an HDR, PNG or JPEG equirectangular panorama (2:1) or horizontal cube cross (4:3)";
+    }
 }
 
 /// The file the `model` knob names, if the demo has the knob and it names one.

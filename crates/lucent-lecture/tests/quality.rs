@@ -52,5 +52,8 @@ fn a_choice_index_is_the_selection_position_in_its_list() {
     knobs.set("view=depth").unwrap();
     assert_eq!((knobs.choice("view"), knobs.choice_index("view")), ("depth", 3));
     knobs.set("filter=vsm").unwrap();
-    assert_eq!(HwShadowMap::FILTERS[knobs.choice_index("filter")], "vsm");
+    assert_eq!(
+        <lucent_lecture::ShadowMapFilter as lucent_lecture::KnobChoice>::NAMES[knobs.choice_index("filter")],
+        "vsm"
+    );
 }

@@ -340,7 +340,7 @@ impl<D: Demo> App<D> {
                     "{}: {} takes no such file; drop an OBJ, glTF or GLB model{}",
                     path.display(),
                     D::NAME,
-                    if D::TAKES_ENVIRONMENT { ", or an HDR, PNG or JPEG sky" } else { "" }
+                    if self.knobs.position("environment").is_some() { ", or an HDR, PNG or JPEG sky" } else { "" }
                 )];
                 self.knobs_changed()
             }
