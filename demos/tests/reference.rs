@@ -15,7 +15,7 @@ fn gpu_diffuse_matches_the_ray_traced_reference() {
     for sets in [vec![], vec!["light=directional".to_string(), "lights=4".to_string(), "ambient=0.1".to_string()]] {
         let knobs = knobs_for::<Diffuse>(&sets).unwrap();
         let (gpu, _, _) = render_image::<Diffuse>(&ctx, &knobs, (256, 256), 1).unwrap();
-        let mut scene = Diffuse::scene(&knobs).unwrap();
+        let mut scene = Diffuse::scene(&knobs.typed()).unwrap();
         scene.camera = Diffuse::initial_view().camera(1.0);
         // The forward pass has no shadows; the reference is asked for the
         // same light transport.

@@ -56,7 +56,7 @@ fn gpu_the_failure_points_are_finite_and_the_exact_formulas() {
         // pow(0, 0) on every pixel whose bounce vector faces away.
         (
             "shiny exponent 0",
-            against_trace::<Shiny>(&["exponent=0"], Shiny::scene, None),
+            against_trace::<Shiny>(&["exponent=0"], |k| Shiny::scene(&k.typed()), None),
             common::limit(0.006, 0.04, 0.06),
         ),
         // A point light at the centre of the sphere: every sphere pixel has
@@ -66,7 +66,7 @@ fn gpu_the_failure_points_are_finite_and_the_exact_formulas() {
             "shiny light at centre",
             against_trace::<Shiny>(
                 &["light_distance=0.5", "light_elevation=0", "light_azimuth=-90"],
-                Shiny::scene,
+                |k| Shiny::scene(&k.typed()),
                 None,
             ),
             common::limit(0.002, 0.03, 0.04),
@@ -74,13 +74,21 @@ fn gpu_the_failure_points_are_finite_and_the_exact_formulas() {
         // Light from straight above: grazing on every silhouette.
         (
             "diffuse grazing",
-            against_trace::<Diffuse>(&["light=directional", "light_elevation=90"], Diffuse::scene, None),
+            against_trace::<Diffuse>(
+                &["light=directional", "light_elevation=90"],
+                |k| Diffuse::scene(&k.typed()),
+                None,
+            ),
             common::limit(0.006, 0.04, 0.05),
         ),
         // The brightest rig: several lights at full intensity.
         (
             "diffuse bright rig",
-            against_trace::<Diffuse>(&["lights=4", "light_color=4,4,4", "ambient=1"], Diffuse::scene, None),
+            against_trace::<Diffuse>(
+                &["lights=4", "light_color=4,4,4", "ambient=1"],
+                |k| Diffuse::scene(&k.typed()),
+                None,
+            ),
             common::limit(0.003, 0.03, 0.06),
         ),
         // A sphere with shininess 0 in the material chart: pow(0, 0) again.

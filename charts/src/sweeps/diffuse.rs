@@ -29,7 +29,7 @@ pub fn run(ctx: &GpuContext) -> Result<Sweep, String> {
     let counting = super::counting_context()?;
     for (size, time) in SIZES.into_iter().zip(times) {
         let (gpu, _, _) = render_image::<Diffuse>(ctx, &knobs, (size, size), 1).map_err(|e| e.to_string())?;
-        let mut scene = Diffuse::scene(&knobs).map_err(|e| e.to_string())?;
+        let mut scene = Diffuse::scene(&knobs.typed()).map_err(|e| e.to_string())?;
         scene.camera = Diffuse::initial_view().camera(1.0);
         let settings = RenderSettings { shadows: false, ..RenderSettings::new(size, size) };
         let reference = render(&scene, &settings, &Uniform(DVec3::ZERO)).map_err(|e| e.to_string())?.to_srgb8();

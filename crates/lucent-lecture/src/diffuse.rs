@@ -1,9 +1,10 @@
 //! The `diffuse` demo (the lecture's diffuse shader): Lambert's cosine law
 //! on a sphere and a torus under the light rig the knobs describe.
 
-use crate::lit::{LightRig, color};
+use crate::lit::{LightRig, LitKnobs};
 use crate::user_files::ModelFile;
-use crate::{DemoError, Knobs, LitDemo, LitRecipe};
+use crate::{DemoError, LitDemo, LitRecipe};
+use glam::DVec3;
 use lucent_light::{Material, Model};
 
 /// The `diffuse` demo.
@@ -27,7 +28,11 @@ impl LitRecipe for DiffuseRecipe {
 
     type Knobs = DiffuseKnobs;
 
-    fn material(knobs: &Knobs) -> Result<(Model, Material), DemoError> {
-        Ok((Model::Diffuse, Material::matte(color(knobs, "color"))))
+    fn lit(knobs: &DiffuseKnobs) -> LitKnobs<'_> {
+        LitKnobs { rig: &knobs.rig, ambient: knobs.ambient, model: &knobs.model }
+    }
+
+    fn material(knobs: &DiffuseKnobs) -> Result<(Model, Material), DemoError> {
+        Ok((Model::Diffuse, Material::matte(DVec3::from_array(knobs.color))))
     }
 }

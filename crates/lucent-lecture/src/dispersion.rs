@@ -55,7 +55,7 @@ impl GlslDispersion {
             material: Self::material(knobs)?,
             surface: Surface::Dielectric { ior: (1.0 / knobs.color("eta")[1].max(1e-3)) as f32 },
         });
-        crate::user_files::put_model(&mut scene, knobs, &[sphere])?;
+        crate::user_files::put_model(&mut scene, &crate::user_files::model_of(knobs), &[sphere])?;
         Ok(scene)
     }
 }

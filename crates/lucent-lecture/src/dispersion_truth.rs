@@ -36,7 +36,7 @@ pub fn traced_dispersion_seen(
     let mut scene = GlslDispersion::scene(knobs)?;
     scene.camera = camera;
     scene.objects[0].transform = skybox_transform(&scene.camera);
-    let cube = match crate::user_files::user_environment(knobs, crate::CUBE_SIZE)? {
+    let cube = match crate::user_files::user_environment(&crate::user_files::environment_of(knobs), crate::CUBE_SIZE)? {
         Some(cube) => cube,
         None => environment_cube(knobs.choice("cubemap"))?,
     };

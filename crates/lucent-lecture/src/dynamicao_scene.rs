@@ -41,7 +41,7 @@ impl DynamicAo {
     pub fn scene_for(knobs: &Knobs) -> Result<Scene, DemoError> {
         let mut scene = Self::scene(knobs.int("detail") as u32, knobs.float("time") as f32);
         let meshes = [scene.objects[1].mesh, scene.objects[2].mesh];
-        crate::user_files::put_model(&mut scene, knobs, &meshes)?;
+        crate::user_files::put_model(&mut scene, &crate::user_files::model_of(knobs), &meshes)?;
         Ok(scene)
     }
 }

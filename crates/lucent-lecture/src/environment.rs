@@ -81,7 +81,10 @@ impl EnvironmentView {
             .iter()
             .position(|o| o.model == lucent_light::Model::Skybox)
             .ok_or_else(|| DemoError::Usage("an environment demo's scene has no skybox".into()))?;
-        let cube = BoundCube { bound: None, user: crate::user_files::user_environment(knobs, CUBE_SIZE)? };
+        let cube = BoundCube {
+            bound: None,
+            user: crate::user_files::user_environment(&crate::user_files::environment_of(knobs), CUBE_SIZE)?,
+        };
         Ok(Self { view: ForwardView::new(ctx, format, scene), skybox, cube, wanted: knobs.choice("cubemap") })
     }
 

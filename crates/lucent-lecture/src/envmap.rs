@@ -50,7 +50,7 @@ impl EnvMap {
             material,
             surface: Surface::Mirror,
         });
-        crate::user_files::put_model(&mut scene, knobs, &[sphere, torus])?;
+        crate::user_files::put_model(&mut scene, &crate::user_files::model_of(knobs), &[sphere, torus])?;
         Ok(scene)
     }
 }

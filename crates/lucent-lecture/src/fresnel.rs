@@ -60,7 +60,7 @@ impl Fresnel {
                 surface: Surface::Dielectric { ior: knobs.float("ior") as f32 },
             });
         }
-        crate::user_files::put_model(&mut scene, knobs, &[sphere])?;
+        crate::user_files::put_model(&mut scene, &crate::user_files::model_of(knobs), &[sphere])?;
         Ok(scene)
     }
 }

@@ -72,7 +72,7 @@ impl HlslAnis {
         ));
         scene.lights.push(WorldLight::point(Vec3::new(-2.0, 3.0, 1.0), Vec3::ONE));
         scene.ambient = Vec3::splat(0.05);
-        crate::user_files::put_model(&mut scene, knobs, &[ball])?;
+        crate::user_files::put_model(&mut scene, &crate::user_files::model_of(knobs), &[ball])?;
         Ok(scene)
     }
 }

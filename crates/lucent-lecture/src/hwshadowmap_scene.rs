@@ -100,7 +100,7 @@ impl HwShadowMap {
             let material = Material::matte(color).with_options([view_only, 0, 0, 0]);
             scene.objects.push(Object::lit(mesh, transform, Model::Shadowed, material));
         }
-        crate::user_files::put_model(&mut scene, knobs, &[cube, sphere, torus])?;
+        crate::user_files::put_model(&mut scene, &crate::user_files::model_of(knobs), &[cube, sphere, torus])?;
         scene.lights.push(WorldLight::point(Self::light_position(knobs), Vec3::splat(1.0)));
         scene.ambient = Vec3::splat(0.12);
         scene.shadow = Some(Self::shadow_light(knobs, &scene)?);

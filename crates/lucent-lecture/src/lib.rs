@@ -100,7 +100,7 @@ pub use hwshadowmap::{
 pub use hwshadowmap_scene::{FIXED_FAR, FIXED_NEAR, SHADOW_TARGET};
 pub use knob_set::{KnobChoice, KnobId, KnobSet, OnOff};
 pub use knobs::{KnobKind, KnobSpec, KnobValue, Knobs, parse_quality};
-pub use lit::{KeyLight, LightRig, LitDemo, LitRecipe};
+pub use lit::{KeyLight, LightRig, LitDemo, LitKnobs, LitRecipe};
 pub use lucent_eval::FrameTimes;
 /// Where a frame is drawn (lucent-gpu's, so the library's frames take it).
 pub use lucent_gpu::FrameTarget;

@@ -2,9 +2,10 @@
 //! a light rig, drawn by the forward-lit pass and cut as finely as the
 //! screen shows; each demo gives its model and its knobs.
 
+use crate::user_files::ModelFile;
 use crate::view::ForwardView;
 use crate::{Demo, DemoError, Frame, KnobSet, Knobs};
-use glam::{DVec3, Mat4, Quat, Vec3};
+use glam::{Mat4, Quat, Vec3};
 use lucent_gpu::{GpuContext, wgpu};
 use lucent_light::{Material, Model};
 use lucent_scene::{Camera, Mesh, Object, Scene, ScreenTolerance, WorldLight, pixels_per_unit};
@@ -27,15 +28,14 @@ crate::knob_table! {
     }
 }
 
-/// The world-space lights the knobs describe.
-fn light_rig(knobs: &Knobs) -> Vec<WorldLight> {
-    let (az, el) =
-        (knobs.float("light_azimuth").to_radians() as f32, knobs.float("light_elevation").to_radians() as f32);
+/// The world-space lights the rig describes.
+fn light_rig(rig: &LightRig) -> Vec<WorldLight> {
+    let (az, el) = (rig.light_azimuth.to_radians() as f32, rig.light_elevation.to_radians() as f32);
     let dir = Vec3::new(az.sin() * el.cos(), el.sin(), az.cos() * el.cos());
-    let color = Vec3::from_array(knobs.color("light_color").map(|c| c as f32));
-    let key = match knobs.choice("light") {
-        "directional" => WorldLight::directional(dir, color),
-        _ => WorldLight::point(dir * knobs.float("light_distance") as f32, color),
+    let color = Vec3::from_array(rig.light_color.map(|c| c as f32));
+    let key = match rig.light {
+        KeyLight::Directional => WorldLight::directional(dir, color),
+        KeyLight::Point => WorldLight::point(dir * rig.light_distance as f32, color),
     };
     // Fill lights: fixed, coloured, from the other side, so that "several
     // lights" and "light colour" are visible at a glance.
@@ -44,12 +44,11 @@ fn light_rig(knobs: &Knobs) -> Vec<WorldLight> {
         WorldLight::point(Vec3::new(0.0, -3.0, 3.0), Vec3::new(0.1, 0.4, 0.1)),
         WorldLight::directional(Vec3::new(0.3, 0.2, -1.0), Vec3::new(0.15, 0.2, 0.6)),
     ];
-    let n = (knobs.int("lights") - 1) as usize;
-    std::iter::once(key).chain(fills.into_iter().take(n)).collect()
+    std::iter::once(key).chain(fills.into_iter().take(rig.lights.saturating_sub(1))).collect()
 }
 
 /// A sphere on the left and a tilted torus on the right, shaded by `model`.
-fn lit_scene(model: Model, material: Material, knobs: &Knobs) -> Scene {
+fn lit_scene(model: Model, material: Material, lit: &LitKnobs<'_>) -> Scene {
     let mut scene = Scene::new(Camera::looking_at(Vec3::new(0.0, 2.0, 6.0), Vec3::ZERO, 1.0));
     let sphere = scene.add_mesh(Mesh::sphere(SPHERE.0, 48, 24));
     // What `LitDemo::tessellate` cuts for screens up to about 800 pixels tall.
@@ -57,14 +56,21 @@ fn lit_scene(model: Model, material: Material, knobs: &Knobs) -> Scene {
     scene.objects.push(Object::lit(sphere, Mat4::from_translation(SPHERE.1), model, material));
     let tilted = Mat4::from_rotation_translation(Quat::from_rotation_x(1.1), TORUS.2);
     scene.objects.push(Object::lit(torus, tilted, model, material));
-    scene.lights = light_rig(knobs);
-    scene.ambient = Vec3::splat(knobs.float("ambient") as f32);
+    scene.lights = light_rig(lit.rig);
+    scene.ambient = Vec3::splat(lit.ambient as f32);
     scene
 }
 
-/// The colour knob `name`.
-pub(crate) fn color(knobs: &Knobs, name: &str) -> DVec3 {
-    DVec3::from_array(knobs.color(name))
+/// The knobs every lit demo has, whatever else its recipe adds: the rig,
+/// the grey ambient (whose default differs between the demos, so each
+/// declares its own) and the user's model.
+pub struct LitKnobs<'a> {
+    /// The key and fill lights.
+    pub rig: &'a LightRig,
+    /// The `ambient` knob.
+    pub ambient: f64,
+    /// The `model` knob.
+    pub model: &'a ModelFile,
 }
 
 /// What tells the lit demos apart: a name, knobs, and a model with its
@@ -74,8 +80,10 @@ pub trait LitRecipe: 'static {
     const NAME: &'static str;
     /// Every knob of the demo.
     type Knobs: KnobSet;
+    /// The knobs the lit scene reads of every lit demo.
+    fn lit(knobs: &Self::Knobs) -> LitKnobs<'_>;
     /// The model and material the knobs describe.
-    fn material(knobs: &Knobs) -> Result<(Model, Material), DemoError>;
+    fn material(knobs: &Self::Knobs) -> Result<(Model, Material), DemoError>;
 }
 
 /// A demo that is one [`Scene`] drawn by the forward pass.
@@ -97,11 +105,11 @@ const TORUS: (f32, f32, Vec3) = (0.8, 0.32, Vec3::new(1.3, 0.0, 0.0));
 impl<R: LitRecipe> LitDemo<R> {
     /// The scene for the given knobs (what the demo draws, for tests and
     /// for the reference renderer).
-    pub fn scene(knobs: &Knobs) -> Result<Scene, DemoError> {
-        let (model, material) = R::material(knobs)?;
-        let mut scene = lit_scene(model, material, knobs);
+    pub fn scene(knobs: &R::Knobs) -> Result<Scene, DemoError> {
+        let (lit, (model, material)) = (R::lit(knobs), R::material(knobs)?);
+        let mut scene = lit_scene(model, material, &lit);
         let meshes: Vec<_> = scene.objects.iter().map(|o| o.mesh).collect();
-        crate::user_files::put_model(&mut scene, knobs, &meshes)?;
+        crate::user_files::put_model(&mut scene, lit.model, &meshes)?;
         Ok(scene)
     }
 
@@ -140,14 +148,19 @@ impl<R: LitRecipe> Demo for LitDemo<R> {
     type Knobs = R::Knobs;
 
     fn new(ctx: &GpuContext, format: wgpu::TextureFormat, knobs: &Knobs) -> Result<Self, DemoError> {
-        let (view, user_model) =
-            (ForwardView::new(ctx, format, Self::scene(knobs)?), crate::user_files::model_path(knobs).is_some());
-        Ok(Self { view, recipe: PhantomData, triangles: [0; 2], user_model })
+        let knobs: R::Knobs = knobs.typed();
+        let user_model = R::lit(&knobs).model.path().is_some();
+        Ok(Self {
+            view: ForwardView::new(ctx, format, Self::scene(&knobs)?),
+            recipe: PhantomData,
+            triangles: [0; 2],
+            user_model,
+        })
     }
 
     /// Rebuilds lights and materials from the knobs; meshes stay uploaded.
     fn knobs_changed(&mut self, knobs: &mut Knobs) -> Result<(), DemoError> {
-        let fresh = Self::scene(knobs)?;
+        let fresh = Self::scene(&knobs.typed())?;
         let scene = &mut self.view.scene;
         scene.lights = fresh.lights;
         scene.ambient = fresh.ambient;

@@ -130,7 +130,7 @@ impl Demo for MaterialChart {
         let (entries, selected) = Self::entries(knobs);
         let mut scene = Self::scene(&entries, selected)?;
         let sphere = scene.objects[0].mesh;
-        crate::user_files::put_model(&mut scene, knobs, &[sphere])?;
+        crate::user_files::put_model(&mut scene, &crate::user_files::model_of(knobs), &[sphere])?;
         Ok(Self { view: ForwardView::new(ctx, format, scene), entries, selected })
     }
 

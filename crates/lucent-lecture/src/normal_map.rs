@@ -83,7 +83,7 @@ impl NormalMap {
         }
         scene.lights.push(Self::light(knobs));
         scene.ambient = Vec3::splat(0.08);
-        crate::user_files::put_model(&mut scene, knobs, &[sphere])?;
+        crate::user_files::put_model(&mut scene, &crate::user_files::model_of(knobs), &[sphere])?;
         Ok(scene)
     }
 }

@@ -103,7 +103,7 @@ impl Demo for PbufferToTexture {
         let (mut inner_scene, outer, outer_scene) =
             (Self::inner_scene(), ForwardRenderer::new(ctx, format), Self::outer_scene());
         let meshes: Vec<_> = inner_scene.objects.iter().map(|o| o.mesh).collect();
-        crate::user_files::put_model(&mut inner_scene, knobs, &meshes)?;
+        crate::user_files::put_model(&mut inner_scene, &crate::user_files::model_of(knobs), &meshes)?;
         let (size, filter) = (0, wgpu::FilterMode::Linear);
         let mut demo = Self { inner_scene, outer, outer_scene, frame, size, filter, animate: false, frames: 0 };
         demo.knobs_changed(&mut knobs.clone())?;

@@ -108,7 +108,7 @@ impl ProjectorDemo {
             let material = Self::material(knobs, color)?;
             scene.objects.push(Object::lit(mesh, transform, Model::Projected, material));
         }
-        crate::user_files::put_model(&mut scene, knobs, &[sphere])?;
+        crate::user_files::put_model(&mut scene, &crate::user_files::model_of(knobs), &[sphere])?;
         scene.lights.push(WorldLight::directional(Vec3::new(0.3, 1.0, 0.5), Vec3::splat(0.5)));
         scene.ambient = Vec3::splat(0.15);
         scene.slide = Some(Slide { projector: Self::projector(knobs)?, reject_behind: knobs.boolean("reject_behind") });

@@ -91,7 +91,7 @@ impl Demo for Reflection {
         // so the renderer's mesh indices do not change with the knob.
         self.scene = Self::scene(self.time(), Self::mirror_at(knobs), knobs.choice("parallax") == "box");
         let mirror = self.scene.objects[self.scene.objects.len() - 1].mesh;
-        crate::user_files::put_model(&mut self.scene, knobs, &[mirror])?;
+        crate::user_files::put_model(&mut self.scene, &crate::user_files::model_of(knobs), &[mirror])?;
         if knobs.choice("mirror") == "none" {
             self.scene.objects.pop();
         }

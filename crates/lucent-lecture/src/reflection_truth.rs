@@ -69,7 +69,7 @@ pub fn traced_reflection_at(knobs: &Knobs, size: u32, frame: u64) -> Result<(Rgb
     let t = if knobs.boolean("animate") { Reflection::time_of_frame(frame) } else { 0.0 };
     let mut scene = Reflection::scene(t, at, false);
     let mirror = scene.objects[scene.objects.len() - 1].mesh;
-    crate::user_files::put_model(&mut scene, knobs, &[mirror])?;
+    crate::user_files::put_model(&mut scene, &crate::user_files::model_of(knobs), &[mirror])?;
     scene.camera = reflection_camera(at);
     let settings = RenderSettings { shadows: false, max_depth: 2, ..RenderSettings::new(size, size) };
     let image = render(&scene, &settings, &Uniform(DVec3::ZERO))?.to_srgb8();

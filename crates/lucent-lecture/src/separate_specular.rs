@@ -60,7 +60,7 @@ impl SeparateSpecular {
                 base.with_options([option, 0, 0, 0]),
             ));
         }
-        crate::user_files::put_model(&mut scene, knobs, &[sphere])?;
+        crate::user_files::put_model(&mut scene, &crate::user_files::model_of(knobs), &[sphere])?;
         scene.lights.push(WorldLight::point(Vec3::new(2.0, 3.0, 6.0), Vec3::ONE));
         scene.ambient = Vec3::splat(0.1);
         Ok(scene)

@@ -1,9 +1,10 @@
 //! The `shiny` demo (the lecture's shiny shader): Phong's highlight over
 //! the diffuse term, on a sphere and a torus under the light rig.
 
-use crate::lit::{LightRig, color};
+use crate::lit::{LightRig, LitKnobs};
 use crate::user_files::ModelFile;
-use crate::{DemoError, Knobs, LitDemo, LitRecipe};
+use crate::{DemoError, LitDemo, LitRecipe};
+use glam::DVec3;
 use lucent_light::{Material, Model};
 
 /// The `shiny` demo.
@@ -29,8 +30,12 @@ impl LitRecipe for ShinyRecipe {
 
     type Knobs = ShinyKnobs;
 
-    fn material(knobs: &Knobs) -> Result<(Model, Material), DemoError> {
-        let m = Material::new(color(knobs, "color"), color(knobs, "specular"), knobs.float("exponent"))?;
+    fn lit(knobs: &ShinyKnobs) -> LitKnobs<'_> {
+        LitKnobs { rig: &knobs.rig, ambient: knobs.ambient, model: &knobs.model }
+    }
+
+    fn material(knobs: &ShinyKnobs) -> Result<(Model, Material), DemoError> {
+        let m = Material::new(DVec3::from_array(knobs.color), DVec3::from_array(knobs.specular), knobs.exponent)?;
         Ok((Model::Shiny, m))
     }
 }

@@ -65,7 +65,7 @@ impl GlslThinFilm {
         scene.objects.push(Object::lit(mesh, Mat4::IDENTITY, Model::ThinFilm, Self::material(knobs)?));
         scene.lights.push(WorldLight::point(Vec3::new(-3.0, 4.0, 4.0), Vec3::ONE));
         scene.ambient = Vec3::splat(0.02);
-        crate::user_files::put_model(&mut scene, knobs, &[mesh])?;
+        crate::user_files::put_model(&mut scene, &crate::user_files::model_of(knobs), &[mesh])?;
         Ok(scene)
     }
 }

@@ -11,7 +11,7 @@ use crate::{DemoError, Knobs};
 use glam::Vec3;
 use lucent_scene::{Aabb, Mesh, MeshId, Scene};
 use lucent_texture::{CubeMap, Role};
-use std::path::Path;
+use std::path::{Path, PathBuf};
 use std::sync::{Arc, Mutex};
 
 crate::knob_table! {
@@ -30,17 +30,36 @@ crate::knob_table! {
     }
 }
 
-/// The file the `model` knob names, if the demo has the knob and it names one.
-pub fn model_path(knobs: &Knobs) -> Option<&str> {
-    knobs.position("model").and_then(|i| knobs.path_at(i))
+impl ModelFile {
+    /// The file the `model` knob names, if it names one.
+    pub fn path(&self) -> Option<&Path> {
+        self.model.as_deref()
+    }
 }
 
-/// The model of the `model` knob, its meshes merged into one, or `None`
-/// when the knob names no file. A file is read once per content (its size
-/// and modification time), however often the knobs change.
-pub fn user_model(knobs: &Knobs) -> Result<Option<Arc<Mesh>>, DemoError> {
-    let Some(path) = model_path(knobs) else { return Ok(None) };
-    static LAST: Mutex<Option<(String, Stamp, Arc<Mesh>)>> = Mutex::new(None);
+impl EnvironmentFile {
+    /// The file the `environment` knob names, if it names one.
+    pub fn path(&self) -> Option<&Path> {
+        self.environment.as_deref()
+    }
+}
+
+/// The `model` knob of `knobs` (a demo's store), while demos move to their structs.
+pub(crate) fn model_of(knobs: &Knobs) -> ModelFile {
+    ModelFile { model: knobs.position("model").and_then(|i| knobs.path_at(i)).map(PathBuf::from) }
+}
+
+/// The `environment` knob of `knobs`, while demos move to their structs.
+pub(crate) fn environment_of(knobs: &Knobs) -> EnvironmentFile {
+    EnvironmentFile { environment: knobs.position("environment").and_then(|i| knobs.path_at(i)).map(PathBuf::from) }
+}
+
+/// The model `file` names, its meshes merged into one, or `None` when it
+/// names no file. A file is read once per content (its size and
+/// modification time), however often the knobs change.
+pub fn user_model(file: &ModelFile) -> Result<Option<Arc<Mesh>>, DemoError> {
+    let Some(path) = file.path() else { return Ok(None) };
+    static LAST: Mutex<Option<(PathBuf, Stamp, Arc<Mesh>)>> = Mutex::new(None);
     let stamp = stamp(path)?;
     let mut last = LAST.lock().unwrap_or_else(|e| e.into_inner());
     if let Some((p, s, mesh)) = last.as_ref()
@@ -49,17 +68,20 @@ pub fn user_model(knobs: &Knobs) -> Result<Option<Arc<Mesh>>, DemoError> {
     {
         return Ok(Some(mesh.clone()));
     }
-    let mesh = Arc::new(load_model(Path::new(path))?);
-    *last = Some((path.to_string(), stamp, mesh.clone()));
+    let mesh = Arc::new(load_model(path)?);
+    *last = Some((path.to_path_buf(), stamp, mesh.clone()));
     Ok(Some(mesh))
 }
 
 /// A file's size and modification time: what says it changed.
 type Stamp = (u64, Option<std::time::SystemTime>);
 
-fn stamp(path: &str) -> Result<Stamp, DemoError> {
+fn stamp(path: &Path) -> Result<Stamp, DemoError> {
     let meta = std::fs::metadata(path).map_err(|e| {
-        DemoError::Usage(format!("knob model: cannot read {path} ({e}); give an OBJ, glTF or GLB file that exists"))
+        DemoError::Usage(format!(
+            "knob model: cannot read {} ({e}); give an OBJ, glTF or GLB file that exists",
+            path.display()
+        ))
     })?;
     Ok((meta.len(), meta.modified().ok()))
 }
@@ -105,12 +127,12 @@ pub fn fitted(model: &Mesh, onto: Aabb) -> Mesh {
     mesh
 }
 
-/// Puts the `model` knob's model in place of each of `meshes` of `scene`,
-/// each fitted into the bounds of the mesh it replaces (so its objects
-/// keep their place, size, material and model). Nothing happens when the
-/// knob names no file. Returns whether a model was put in.
-pub fn put_model(scene: &mut Scene, knobs: &Knobs, meshes: &[MeshId]) -> Result<bool, DemoError> {
-    let Some(model) = user_model(knobs)? else { return Ok(false) };
+/// Puts the model of the `model` knob `file` in place of each of `meshes`
+/// of `scene`, each fitted into the bounds of the mesh it replaces (so its
+/// objects keep their place, size, material and model). Nothing happens
+/// when the knob names no file. Returns whether a model was put in.
+pub fn put_model(scene: &mut Scene, file: &ModelFile, meshes: &[MeshId]) -> Result<bool, DemoError> {
+    let Some(model) = user_model(file)? else { return Ok(false) };
     for id in meshes {
         let bounds = scene.mesh(*id)?.bounds().expect("the demos' own meshes have triangles");
         scene.meshes[id.index()] = fitted(&model, bounds);
@@ -118,11 +140,11 @@ pub fn put_model(scene: &mut Scene, knobs: &Knobs, meshes: &[MeshId]) -> Result<
     Ok(true)
 }
 
-/// The cube map of the `environment` knob, `face_size` texels a face, or
-/// `None` when the knob names no file. A 2:1 image is an equirectangular
-/// panorama, a 4:3 one a horizontal cross.
-pub fn user_environment(knobs: &Knobs, face_size: u32) -> Result<Option<CubeMap>, DemoError> {
-    let Some(path) = knobs.position("environment").and_then(|i| knobs.path_at(i)) else { return Ok(None) };
+/// The cube map of the `environment` knob `file`, `face_size` texels a
+/// face, or `None` when the knob names no file. A 2:1 image is an
+/// equirectangular panorama, a 4:3 one a horizontal cross.
+pub fn user_environment(file: &EnvironmentFile, face_size: u32) -> Result<Option<CubeMap>, DemoError> {
+    let Some(path) = file.path() else { return Ok(None) };
     let image = lucent_texture::load(path, Role::Color)?;
     let (w, h) = (image.width(), image.height());
     let cube = if w == 2 * h {
@@ -131,8 +153,9 @@ pub fn user_environment(knobs: &Knobs, face_size: u32) -> Result<Option<CubeMap>
         CubeMap::from_horizontal_cross(&image)?
     } else {
         return Err(DemoError::Usage(format!(
-            "knob environment: {path} is {w}x{h}; an environment is an equirectangular panorama twice as wide as \
-             it is high, or a horizontal cube cross of 4 by 3 faces"
+            "knob environment: {} is {w}x{h}; an environment is an equirectangular panorama twice as wide as \
+             it is high, or a horizontal cube cross of 4 by 3 faces",
+            path.display()
         )));
     };
     Ok(Some(cube))

@@ -23,7 +23,7 @@ fn camera(view: &Orbit, (w, h): (u32, u32)) -> Camera {
 
 /// `diffuse` and `shiny`.
 pub fn lit<R: LitRecipe>(knobs: &Knobs, view: &Orbit, size: (u32, u32)) -> Result<Truth, DemoError> {
-    Ok(forward_truth(LitDemo::<R>::scene(knobs)?, view, size, Albedo::White))
+    Ok(forward_truth(LitDemo::<R>::scene(&knobs.typed())?, view, size, Albedo::White))
 }
 
 /// `material`: the chart as the knobs left it.
@@ -31,7 +31,7 @@ pub fn material(knobs: &Knobs, view: &Orbit, size: (u32, u32)) -> Result<Truth, 
     let (entries, selected) = MaterialChart::entries(knobs);
     let mut scene = MaterialChart::scene(&entries, selected)?;
     let sphere = scene.objects[0].mesh;
-    crate::user_files::put_model(&mut scene, knobs, &[sphere])?;
+    crate::user_files::put_model(&mut scene, &crate::user_files::model_of(knobs), &[sphere])?;
     Ok(forward_truth(scene, view, size, Albedo::White))
 }
 
@@ -71,7 +71,7 @@ pub fn environment(
     let mut scene = scene?;
     scene.camera = camera(view, size);
     scene.objects[0].transform = crate::skybox_transform(&scene.camera);
-    let cube = match crate::user_files::user_environment(knobs, crate::CUBE_SIZE)? {
+    let cube = match crate::user_files::user_environment(&crate::user_files::environment_of(knobs), crate::CUBE_SIZE)? {
         Some(cube) => cube,
         None => environment_cube(knobs.choice("cubemap"))?,
     };
@@ -96,7 +96,7 @@ pub fn reflection(knobs: &Knobs, view: &Orbit, size: (u32, u32)) -> Result<Truth
     let at = Reflection::mirror_at(knobs);
     let mut scene = Reflection::scene(0.0, at, false);
     let mirror = scene.objects[scene.objects.len() - 1].mesh;
-    crate::user_files::put_model(&mut scene, knobs, &[mirror])?;
+    crate::user_files::put_model(&mut scene, &crate::user_files::model_of(knobs), &[mirror])?;
     scene.camera = camera(view, size);
     // The orbit circles the mirror, wherever it stands.
     scene.camera.frame.origin += at;

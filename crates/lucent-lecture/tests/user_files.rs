@@ -2,7 +2,7 @@
 //! once, and every bad file a typed error naming it (CPU only).
 
 use lucent_lecture::user_files::{fitted, load_model, put_model, user_environment};
-use lucent_lecture::{HwShadowMap, knobs_for};
+use lucent_lecture::{EnvMapKnobs, HwShadowMap, HwShadowMapKnobs, knobs_for};
 use std::path::{Path, PathBuf};
 
 fn shared(name: &str) -> PathBuf {
@@ -54,7 +54,7 @@ fn no_model_changes_nothing() {
     let mut scene = HwShadowMap::scene(&knobs).unwrap();
     let before = scene.clone();
     let ids: Vec<_> = scene.objects.iter().map(|o| o.mesh).collect();
-    assert!(!put_model(&mut scene, &knobs, &ids).unwrap());
+    assert!(!put_model(&mut scene, &knobs.typed::<HwShadowMapKnobs>().model, &ids).unwrap());
     assert_eq!(scene, before);
 }
 
@@ -75,12 +75,12 @@ fn bad_models_and_skies_are_errors_that_name_the_file() {
     }
     let square = temp("square.png", &png(4, 4));
     let knobs = knobs_for::<lucent_lecture::EnvMap>(&[format!("environment={}", square.display())]).unwrap();
-    let e = user_environment(&knobs, 16).unwrap_err().to_string();
+    let e = user_environment(&knobs.typed::<EnvMapKnobs>().environment, 16).unwrap_err().to_string();
     assert!(e.contains("square.png is 4x4") && e.contains("twice as wide"), "{e}");
     for (w, h) in [(8, 4), (16, 12)] {
         let sky = temp(&format!("sky-{w}x{h}.png"), &png(w, h));
         let knobs = knobs_for::<lucent_lecture::EnvMap>(&[format!("environment={}", sky.display())]).unwrap();
-        let cube = user_environment(&knobs, 8).unwrap().expect("a sky");
+        let cube = user_environment(&knobs.typed::<EnvMapKnobs>().environment, 8).unwrap().expect("a sky");
         assert!(cube.size() == 8 || cube.size() == w / 4, "{w}x{h}: a cube of {}", cube.size());
     }
 }
