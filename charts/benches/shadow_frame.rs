@@ -36,7 +36,7 @@ fn main() {
     let ctx = GpuContext::headless(&AdapterRequest::from_env().unwrap()).unwrap();
     let sets = ["map_size=2048".to_string(), "filter=pcf3".to_string()];
     let knobs = knobs_for::<HwShadowMap>(&sets).unwrap();
-    let mut scene = HwShadowMap::scene(&knobs).unwrap();
+    let mut scene = HwShadowMap::scene(&knobs.typed()).unwrap();
     scene.camera = HwShadowMap::initial_view().camera(1.0);
     let light = scene.shadow.unwrap().projector;
     let target = RenderTarget::new(&ctx, FRAME, FRAME).unwrap();

@@ -5,7 +5,7 @@
 use lucent_charts::sweeps::shadow::{errors, gpu_visibility, knobs, reference_visibility};
 use lucent_eval::shadow_errors;
 use lucent_gpu::{AdapterRequest, GpuContext};
-use lucent_lecture::{Demo, HwShadowMap};
+use lucent_lecture::{Demo, HwShadowMap, HwShadowMapKnobs};
 use lucent_scene::glam;
 use std::sync::OnceLock;
 
@@ -100,11 +100,11 @@ fn contact_gap(extra: &[&str], size: u32) -> (f32, usize) {
 #[test]
 #[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
 fn the_box_keeps_contact_with_its_shadow() {
-    let knobs = knobs(&sets(&["map_size=1024"])).unwrap();
+    let knobs: HwShadowMapKnobs = knobs(&sets(&["map_size=1024"])).unwrap().typed();
     let scene = HwShadowMap::scene(&knobs).unwrap();
     let lookup = scene.shadow.unwrap().lookup(&scene.camera.frame);
     // A texel's width about `distance` from the light, where the box stands.
-    let texel = (lookup.lens.texel * knobs.float("distance")) as f32;
+    let texel = (lookup.lens.texel * knobs.distance) as f32;
     for extra in [&["map_size=1024"][..], &["map_size=1024", "bias=adaptive"], &["map_size=1024", "bias=normal_offset"]]
     {
         let (gap, band) = contact_gap(extra, 768);
@@ -197,7 +197,7 @@ fn the_composed_shadowed_reference_is_the_ray_traced_render_for_a_point_light() 
     let visibility = reference_visibility(&[], size, 0.0, 1).unwrap();
     let composed = lucent_charts::sweeps::shadow::reference_shaded(&[], &visibility).unwrap();
     let knobs = knobs(&[]).unwrap();
-    let mut scene = HwShadowMap::scene(&knobs).unwrap();
+    let mut scene = HwShadowMap::scene(&knobs.typed()).unwrap();
     scene.camera = HwShadowMap::initial_view().camera(1.0);
     let traced = lucent_reference::render(
         &scene,

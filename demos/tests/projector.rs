@@ -22,9 +22,10 @@ fn gpu_and_reference(ctx: &GpuContext, sets: &[&str]) -> (image::RgbaImage, imag
     let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
     let knobs = knobs_for::<ProjectorDemo>(&sets).unwrap();
     let (gpu, _, _) = render_image::<ProjectorDemo>(ctx, &knobs, (SIZE, SIZE), 1).unwrap();
-    let mut scene = ProjectorDemo::scene(&knobs).unwrap();
+    let typed = knobs.typed();
+    let mut scene = ProjectorDemo::scene(&typed).unwrap();
     scene.camera = ProjectorDemo::initial_view().camera(1.0);
-    let slide = ProjectorDemo::slide(&ProjectorDemo::slide_source(&knobs)).unwrap();
+    let slide = ProjectorDemo::slide(&ProjectorDemo::slide_source(&typed)).unwrap();
     let sampler = Sampled { texture: &slide, preset: SamplerPreset::LINEAR_CLAMP };
     // The forward pass has no shadows.
     let settings = RenderSettings { shadows: false, ..RenderSettings::new(SIZE, SIZE) };
@@ -80,7 +81,7 @@ fn degenerate_projectors_are_refused_with_the_knobs_to_change() {
     ] {
         let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
         let knobs = knobs_for::<ProjectorDemo>(&sets).unwrap();
-        let e = ProjectorDemo::scene(&knobs).expect_err("a degenerate projector");
+        let e = ProjectorDemo::scene(&knobs.typed()).expect_err("a degenerate projector");
         let message = e.to_string();
         assert!(message.contains(expected) && message.contains("knobs projector_x"), "{message}");
     }

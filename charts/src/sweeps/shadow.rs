@@ -13,7 +13,7 @@ use super::interleaved_times;
 use crate::SeriesChart;
 use lucent_eval::{ShadowErrors, Sweep, shadow_errors};
 use lucent_gpu::GpuContext;
-use lucent_lecture::{Demo, HwShadowMap, Knobs, knobs_for, render_image};
+use lucent_lecture::{Demo, HwShadowMap, HwShadowMapKnobs, Knobs, knobs_for, render_image};
 use lucent_reference::{Image, RenderSettings};
 
 /// Image side of the error measurements.
@@ -50,7 +50,7 @@ pub fn reference_visibility(sets: &[String], size: u32, radius: f64, samples: u3
 /// by the traced visibility, over the ambient part. For a disc light this is
 /// the soft shadow PCSS approximates.
 pub fn reference_shaded(sets: &[String], visibility: &Image) -> Result<image::RgbaImage, String> {
-    let knobs = knobs(sets)?;
+    let knobs: HwShadowMapKnobs = knobs(sets)?.typed();
     let mut scene = HwShadowMap::scene(&knobs).map_err(|e| e.to_string())?;
     scene.camera = HwShadowMap::initial_view().camera(1.0);
     let settings = RenderSettings { shadows: false, ..RenderSettings::new(visibility.width, visibility.height) };

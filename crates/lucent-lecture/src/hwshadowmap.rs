@@ -9,6 +9,7 @@
 //! that need no map (the unshadowed camera, the light's own view) do not
 //! declare it, so the depth pass does not run for them.
 
+use crate::projector::Pattern;
 use crate::user_files::ModelFile;
 use crate::view::KnobTexture;
 use crate::{Demo, DemoError, Frame, Knobs, Orbit, ProjectorDemo};
@@ -24,9 +25,9 @@ pub struct HwShadowMap {
     scene: Scene,
     /// The depth pass, the map it keeps and the eye pass.
     pub frame: ShadowFrame,
-    knobs: Knobs,
+    knobs: HwShadowMapKnobs,
     /// The slide for the `slide` knob, made again when it changes.
-    slide: KnobTexture<&'static str>,
+    slide: KnobTexture<Pattern>,
 }
 
 crate::knob_choice! {
@@ -89,16 +90,17 @@ impl Demo for HwShadowMap {
     const QUALITY: Option<crate::Quality> = Some(crate::SHADOW_QUALITY);
 
     fn new(ctx: &GpuContext, format: wgpu::TextureFormat, knobs: &Knobs) -> Result<Self, DemoError> {
+        let knobs: HwShadowMapKnobs = knobs.typed();
         let (renderer, scene, frame) =
-            (ForwardRenderer::new(ctx, format), Self::scene(knobs)?, ShadowFrame::new(ctx, format)?);
-        Ok(Self { renderer, scene, frame, knobs: knobs.clone(), slide: KnobTexture::new(TextureSlot::Albedo) })
+            (ForwardRenderer::new(ctx, format), Self::scene(&knobs)?, ShadowFrame::new(ctx, format)?);
+        Ok(Self { renderer, scene, frame, knobs, slide: KnobTexture::new(TextureSlot::Albedo) })
     }
 
     fn knobs_changed(&mut self, knobs: &mut Knobs) -> Result<(), DemoError> {
+        self.knobs = knobs.typed();
         let camera = self.scene.camera;
-        self.scene = Self::scene(knobs)?;
+        self.scene = Self::scene(&self.knobs)?;
         self.scene.camera = camera;
-        self.knobs = knobs.clone();
         Ok(())
     }
 
@@ -120,18 +122,17 @@ impl Demo for HwShadowMap {
 
     fn render(&mut self, camera: &Camera, frame: Frame<'_>) -> Result<(), DemoError> {
         let Frame { ctx, target, encoder, timer } = frame;
-        let (light, size) = (self.scene.shadow.expect("the scene has its shadow light"), self.knobs.int("map_size"));
+        let (light, size) = (self.scene.shadow.expect("the scene has its shadow light"), self.knobs.map_size);
         let max = ctx.device.limits().max_texture_dimension_2d;
-        if size > i64::from(max) {
+        if size > max {
             return Err(DemoError::Usage(format!("knob map_size = {size} exceeds this device's {max}; lower it")));
         }
-        let from_light = self.knobs.choice("view") == "light";
+        let from_light = self.knobs.view == ShadowMapView::Light;
         self.scene.camera = if from_light { Camera::at_projector(&light.projector, target.aspect()) } else { *camera };
         let eye = self.renderer.prepare(ctx, &self.scene)?;
-        let slide = self.knobs.choice("slide");
-        if slide != "none" {
-            self.slide.bind(ctx, &mut self.renderer, &slide, |name| {
-                Ok(GpuTexture::from_texture2d(ctx, &ProjectorDemo::pattern(name)?, &SamplerPreset::LINEAR_CLAMP)?)
+        if let Some(pattern) = self.knobs.slide.pattern() {
+            self.slide.bind(ctx, &mut self.renderer, &pattern, |&pattern| {
+                Ok(GpuTexture::from_texture2d(ctx, &ProjectorDemo::pattern(pattern)?, &SamplerPreset::LINEAR_CLAMP)?)
             })?;
         }
         let view = self.view();
@@ -140,11 +141,26 @@ impl Demo for HwShadowMap {
     }
 }
 
+impl SpotSlide {
+    /// The pattern the spot light projects, if any.
+    fn pattern(self) -> Option<Pattern> {
+        match self {
+            SpotSlide::None => None,
+            SpotSlide::Checker => Some(Pattern::Checker),
+            SpotSlide::Grid => Some(Pattern::Grid),
+        }
+    }
+}
+
 impl HwShadowMap {
     /// What the `view` knob shows of the frame (the light's view and the
     /// visibility alone are views of the scene too).
     fn view(&self) -> ShadowView {
         use ShadowView::{DepthMap, Shadowed, Unshadowed};
-        [Shadowed, Unshadowed, Unshadowed, DepthMap, Shadowed][self.knobs.choice_index("view")]
+        match self.knobs.view {
+            ShadowMapView::Shadowed | ShadowMapView::Visibility => Shadowed,
+            ShadowMapView::Camera | ShadowMapView::Light => Unshadowed,
+            ShadowMapView::Depth => DepthMap,
+        }
     }
 }

@@ -12,6 +12,7 @@ use lucent_light::{Material, Model};
 use lucent_projector::Projector;
 use lucent_scene::{Camera, Mesh, Object, Scene, Slide, WorldLight};
 use lucent_texture::{Role, SamplerPreset, Texture2d, brick, checker, grid};
+use std::path::PathBuf;
 
 /// The slide projector's scene and the slide it throws.
 pub struct ProjectorDemo {
@@ -30,30 +31,30 @@ pub struct ProjectorDemo {
 #[derive(Clone, Debug, PartialEq)]
 pub enum SlideSource {
     /// One of the `image` knob's patterns.
-    Pattern(String),
+    Pattern(Pattern),
     /// The `image_file` knob's file.
-    File(String),
+    File(PathBuf),
 }
 
 impl ProjectorDemo {
     /// The projector the knobs describe; a degenerate one (at its target,
     /// looking straight along the up vector, a bad lens) is a usage error
     /// naming the knobs to change.
-    pub fn projector(knobs: &Knobs) -> Result<Projector, DemoError> {
-        let v = |x, y, z| Vec3::new(knobs.float(x) as f32, knobs.float(y) as f32, knobs.float(z) as f32);
-        let position = v("projector_x", "projector_y", "projector_z");
-        let target = v("target_x", "target_y", "target_z");
-        let fov = (knobs.float("fov") as f32).to_radians();
-        Projector::perspective(position, target, Vec3::Y, fov, knobs.float("aspect") as f32, 0.1, 50.0)
+    pub fn projector(knobs: &ProjectorKnobs) -> Result<Projector, DemoError> {
+        let v = |x: f64, y: f64, z: f64| Vec3::new(x as f32, y as f32, z as f32);
+        let position = v(knobs.projector_x, knobs.projector_y, knobs.projector_z);
+        let target = v(knobs.target_x, knobs.target_y, knobs.target_z);
+        let fov = (knobs.fov as f32).to_radians();
+        Projector::perspective(position, target, Vec3::Y, fov, knobs.aspect as f32, 0.1, 50.0)
             .map_err(|e| DemoError::Usage(format!("{e} (knobs projector_x/y/z, target_x/y/z, fov, aspect)")))
     }
 
     /// What the slide shows: the `image_file` knob's file if set, else the
     /// `image` knob's pattern.
-    pub fn slide_source(knobs: &Knobs) -> SlideSource {
-        match knobs.file("image_file") {
-            Some(file) => SlideSource::File(file.to_string()),
-            None => SlideSource::Pattern(knobs.choice("image").to_string()),
+    pub fn slide_source(knobs: &ProjectorKnobs) -> SlideSource {
+        match &knobs.image_file {
+            Some(file) => SlideSource::File(file.clone()),
+            None => SlideSource::Pattern(knobs.image),
         }
     }
 
@@ -65,29 +66,29 @@ impl ProjectorDemo {
             SlideSource::File(file) => {
                 lucent_texture::load(file, Role::Color).map_err(|e| DemoError::Usage(format!("knob image_file: {e}")))
             }
-            SlideSource::Pattern(name) => Self::pattern(name),
+            SlideSource::Pattern(pattern) => Self::pattern(*pattern),
         }
     }
 
     /// One of the patterns (`checker`, `grid`, `brick`) at 256x256 sRGB.
-    pub fn pattern(pattern: &str) -> Result<Texture2d, DemoError> {
+    pub fn pattern(pattern: Pattern) -> Result<Texture2d, DemoError> {
         let warm = Vec4::new(1.0, 0.85, 0.3, 1.0);
         let cool = Vec4::new(0.1, 0.3, 0.9, 1.0);
         let texture = match pattern {
-            "grid" => grid(256, 8, 6.0, Vec4::new(0.05, 0.05, 0.05, 1.0), warm, Role::Color),
-            "brick" => brick(256).map(|(albedo, _)| albedo),
-            _ => checker(256, 4, warm, cool, Role::Color),
+            Pattern::Grid => grid(256, 8, 6.0, Vec4::new(0.05, 0.05, 0.05, 1.0), warm, Role::Color),
+            Pattern::Brick => brick(256).map(|(albedo, _)| albedo),
+            Pattern::Checker => checker(256, 4, warm, cool, Role::Color),
         };
         texture.map_err(DemoError::from)
     }
 
-    fn material(knobs: &Knobs, color: DVec3) -> Result<Material, DemoError> {
-        Material::matte(color).with_params(DVec4::new(knobs.float("blend"), 0.0, 0.0, 0.0)).map_err(DemoError::from)
+    fn material(knobs: &ProjectorKnobs, color: DVec3) -> Result<Material, DemoError> {
+        Material::matte(color).with_params(DVec4::new(knobs.blend, 0.0, 0.0, 0.0)).map_err(DemoError::from)
     }
 
     /// Floor, box, sphere and the pillar behind the projector, every one
     /// `Projected`, lit dimly so the slide reads as the main light.
-    pub fn scene(knobs: &Knobs) -> Result<Scene, DemoError> {
+    pub fn scene(knobs: &ProjectorKnobs) -> Result<Scene, DemoError> {
         let mut scene = Scene::new(Camera::looking_at(Vec3::new(6.0, 4.5, 7.0), Vec3::new(0.0, 0.5, 1.0), 1.0));
         let floor = scene.add_mesh(Mesh::plane(10.0, 10.0, 1));
         let cube = scene.add_mesh(Mesh::cube(1.0));
@@ -108,10 +109,10 @@ impl ProjectorDemo {
             let material = Self::material(knobs, color)?;
             scene.objects.push(Object::lit(mesh, transform, Model::Projected, material));
         }
-        crate::user_files::put_model(&mut scene, &crate::user_files::model_of(knobs), &[sphere])?;
+        crate::user_files::put_model(&mut scene, &knobs.model, &[sphere])?;
         scene.lights.push(WorldLight::directional(Vec3::new(0.3, 1.0, 0.5), Vec3::splat(0.5)));
         scene.ambient = Vec3::splat(0.15);
-        scene.slide = Some(Slide { projector: Self::projector(knobs)?, reject_behind: knobs.boolean("reject_behind") });
+        scene.slide = Some(Slide { projector: Self::projector(knobs)?, reject_behind: knobs.reject_behind });
         Ok(scene)
     }
 }
@@ -152,20 +153,22 @@ impl Demo for ProjectorDemo {
     }
 
     fn new(ctx: &GpuContext, format: wgpu::TextureFormat, knobs: &Knobs) -> Result<Self, DemoError> {
+        let knobs: ProjectorKnobs = knobs.typed();
         // A bad file is reported before any frame is drawn.
-        let wanted = Self::slide_source(knobs);
+        let wanted = Self::slide_source(&knobs);
         let preloaded = Some(Self::slide(&wanted)?);
         let slide = KnobTexture::new(TextureSlot::Albedo);
-        Ok(Self { view: ForwardView::new(ctx, format, Self::scene(knobs)?), slide, wanted, preloaded })
+        Ok(Self { view: ForwardView::new(ctx, format, Self::scene(&knobs)?), slide, wanted, preloaded })
     }
 
     fn knobs_changed(&mut self, knobs: &mut Knobs) -> Result<(), DemoError> {
-        let projector = Self::projector(knobs)?;
-        self.view.scene.slide = Some(Slide { projector, reject_behind: knobs.boolean("reject_behind") });
+        let knobs: ProjectorKnobs = knobs.typed();
+        let projector = Self::projector(&knobs)?;
+        self.view.scene.slide = Some(Slide { projector, reject_behind: knobs.reject_behind });
         for o in &mut self.view.scene.objects {
-            o.material = Self::material(knobs, o.material.color)?;
+            o.material = Self::material(&knobs, o.material.color)?;
         }
-        let wanted = Self::slide_source(knobs);
+        let wanted = Self::slide_source(&knobs);
         if wanted != self.wanted {
             // The preloaded slide is of the old source.
             self.preloaded = None;

@@ -3,7 +3,9 @@
 //! the same light in the same pixels. The shadow charts and automatic
 //! quality (`--set quality=auto:ERR`) both measure with these.
 
-use crate::{Demo, DemoError, HwShadowMap, Knobs, Quality, QualitySpace, SHADOW_TARGET, frame_ms, render_float};
+use crate::{
+    Demo, DemoError, HwShadowMap, HwShadowMapKnobs, Knobs, Quality, QualitySpace, SHADOW_TARGET, frame_ms, render_float,
+};
 use lucent_gpu::GpuContext;
 use lucent_reference::{DiscLight, Image, RenderSettings, light_visibility};
 
@@ -20,9 +22,10 @@ pub fn shadow_visibility(ctx: &GpuContext, knobs: &Knobs, size: u32) -> Result<V
 /// disc of `radius` facing the scene with `samples` rays, or (radius 0) the
 /// point light itself. Channels as `lucent_eval::shadow_errors` reads them.
 pub fn traced_shadow_visibility(knobs: &Knobs, size: u32, radius: f64, samples: u32) -> Result<Image, DemoError> {
-    let mut scene = HwShadowMap::scene(knobs)?;
+    let knobs: HwShadowMapKnobs = knobs.typed();
+    let mut scene = HwShadowMap::scene(&knobs)?;
     scene.camera = HwShadowMap::initial_view().camera(1.0);
-    let center = HwShadowMap::light_position(knobs).as_dvec3();
+    let center = HwShadowMap::light_position(&knobs).as_dvec3();
     let light = DiscLight { center, axis: SHADOW_TARGET.as_dvec3() - center, radius, samples };
     Ok(light_visibility(&scene, &RenderSettings::new(size, size), &light)?)
 }

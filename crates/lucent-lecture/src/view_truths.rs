@@ -5,8 +5,9 @@
 
 use crate::live_truth::{Albedo, Sky, Truth, forward_truth};
 use crate::{
-    DemoError, DepthOfFieldDemo, DynamicAo, GlslThinFilm, HlslAnis, HwShadowMap, Knobs, LitDemo, LitRecipe,
-    MaterialChart, Orbit, ProjectorDemo, Reflection, SHADOW_TARGET, SeparateSpecular, environment_cube,
+    DemoError, DepthOfFieldDemo, DynamicAo, GlslThinFilm, HlslAnis, HwShadowMap, HwShadowMapKnobs, Knobs, LitDemo,
+    LitRecipe, MaterialChart, Orbit, ProjectorDemo, ProjectorKnobs, Reflection, SHADOW_TARGET, SeparateSpecular,
+    ShadowMapFilter, environment_cube,
 };
 use lucent_reference::glam::DVec3;
 use lucent_reference::{AoSettings, Background, DiscLight, Lens, RenderSettings, Uniform};
@@ -56,8 +57,9 @@ pub fn thin_film(knobs: &Knobs, view: &Orbit, size: (u32, u32)) -> Result<Truth,
 
 /// `projector`: the slide is the texture the `Projected` model throws.
 pub fn projector(knobs: &Knobs, view: &Orbit, size: (u32, u32)) -> Result<Truth, DemoError> {
-    let slide = ProjectorDemo::slide(&ProjectorDemo::slide_source(knobs))?;
-    Ok(forward_truth(ProjectorDemo::scene(knobs)?, view, size, Albedo::Texture(slide, SamplerPreset::LINEAR_CLAMP)))
+    let knobs: ProjectorKnobs = knobs.typed();
+    let slide = ProjectorDemo::slide(&ProjectorDemo::slide_source(&knobs))?;
+    Ok(forward_truth(ProjectorDemo::scene(&knobs)?, view, size, Albedo::Texture(slide, SamplerPreset::LINEAR_CLAMP)))
 }
 
 /// `envmap` and `fresnel`: the mirrors and the glass traced (the scene in
@@ -108,11 +110,12 @@ pub fn reflection(knobs: &Knobs, view: &Orbit, size: (u32, u32)) -> Result<Truth
 /// `hwshadowmap`: the light's visibility in every pixel, from the point
 /// light, or (PCSS) from a disc of the light's radius, 16 rays a pass.
 pub fn hwshadowmap(knobs: &Knobs, view: &Orbit, size: (u32, u32)) -> Result<Truth, DemoError> {
-    let mut scene = HwShadowMap::scene(knobs)?;
+    let knobs: HwShadowMapKnobs = knobs.typed();
+    let mut scene = HwShadowMap::scene(&knobs)?;
     scene.camera = camera(view, size);
-    let center = HwShadowMap::light_position(knobs).as_dvec3();
-    let area = knobs.choice("filter") == "pcss";
-    let (radius, samples, passes) = if area { (knobs.float("light_radius"), 16, 16) } else { (0.0, 1, 1) };
+    let center = HwShadowMap::light_position(&knobs).as_dvec3();
+    let area = knobs.filter == ShadowMapFilter::Pcss;
+    let (radius, samples, passes) = if area { (knobs.light_radius, 16, 16) } else { (0.0, 1, 1) };
     let light = DiscLight { center, axis: SHADOW_TARGET.as_dvec3() - center, radius, samples };
     let name = if area {
         "lucent-reference: the spot light's visibility traced from a disc of its radius (PCSS's area light)"

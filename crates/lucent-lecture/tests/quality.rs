@@ -3,8 +3,8 @@
 //! themselves reviewed as snapshots (a change to a sweep shows in review).
 
 use lucent_lecture::{
-    Demo, DepthOfFieldDemo, DynamicAo, GlslDispersion, GlslThinFilm, HwShadowMap, Knobs, QualitySpace, Reflection,
-    TextureDemo, knobs_for,
+    Demo, DepthOfFieldDemo, DynamicAo, GlslDispersion, GlslThinFilm, HwShadowMap, HwShadowMapKnobs, KnobChoice, Knobs,
+    QualitySpace, Reflection, ShadowMapFilter, ShadowMapView, TextureDemo, knobs_for,
 };
 use std::fmt::Write;
 
@@ -45,15 +45,16 @@ fn demos_without_automatic_quality_say_so() {
     assert!(lucent_lecture::Diffuse::quality_space(&knobs).is_none());
 }
 
+/// A choice knob reads as its enum's variant, whose place in the enum is
+/// the selection's place in the knob's list.
 #[test]
-fn a_choice_index_is_the_selection_position_in_its_list() {
+fn a_choice_reads_as_the_variant_at_its_place_in_the_list() {
     let mut knobs = knobs_for::<HwShadowMap>(&[]).unwrap();
-    assert_eq!((knobs.choice("view"), knobs.choice_index("view")), ("shadowed", 0));
+    let view = |k: &Knobs| k.typed::<HwShadowMapKnobs>().view;
+    assert_eq!((view(&knobs), view(&knobs).name(), view(&knobs).index()), (ShadowMapView::Shadowed, "shadowed", 0));
     knobs.set("view=depth").unwrap();
-    assert_eq!((knobs.choice("view"), knobs.choice_index("view")), ("depth", 3));
+    assert_eq!((view(&knobs), view(&knobs).name(), view(&knobs).index()), (ShadowMapView::Depth, "depth", 3));
     knobs.set("filter=vsm").unwrap();
-    assert_eq!(
-        <lucent_lecture::ShadowMapFilter as lucent_lecture::KnobChoice>::NAMES[knobs.choice_index("filter")],
-        "vsm"
-    );
+    let filter = knobs.typed::<HwShadowMapKnobs>().filter;
+    assert_eq!((filter, ShadowMapFilter::NAMES[filter.index()]), (ShadowMapFilter::Vsm, "vsm"));
 }

@@ -27,8 +27,8 @@ fn a_model_is_fitted_into_the_meshes_it_replaces() {
     let bunny = load_model(&shared("bunny/bunny.obj")).unwrap();
     assert_eq!(bunny.triangle_count(), 3674);
     let sets = vec![format!("model={}", shared("bunny/bunny.obj").display())];
-    let plain = HwShadowMap::scene(&knobs_for::<HwShadowMap>(&[]).unwrap()).unwrap();
-    let with = HwShadowMap::scene(&knobs_for::<HwShadowMap>(&sets).unwrap()).unwrap();
+    let plain = HwShadowMap::scene(&knobs_for::<HwShadowMap>(&[]).unwrap().typed()).unwrap();
+    let with = HwShadowMap::scene(&knobs_for::<HwShadowMap>(&sets).unwrap().typed()).unwrap();
     assert_eq!(plain.objects.len(), with.objects.len());
     for (a, b) in plain.objects.iter().zip(&with.objects) {
         assert_eq!((a.transform, a.material, a.model), (b.transform, b.material, b.model));
@@ -50,11 +50,11 @@ fn a_model_is_fitted_into_the_meshes_it_replaces() {
 /// Knobs without a model leave the scene alone.
 #[test]
 fn no_model_changes_nothing() {
-    let knobs = knobs_for::<HwShadowMap>(&[]).unwrap();
+    let knobs: HwShadowMapKnobs = knobs_for::<HwShadowMap>(&[]).unwrap().typed();
     let mut scene = HwShadowMap::scene(&knobs).unwrap();
     let before = scene.clone();
     let ids: Vec<_> = scene.objects.iter().map(|o| o.mesh).collect();
-    assert!(!put_model(&mut scene, &knobs.typed::<HwShadowMapKnobs>().model, &ids).unwrap());
+    assert!(!put_model(&mut scene, &knobs.model, &ids).unwrap());
     assert_eq!(scene, before);
 }
 
@@ -70,7 +70,7 @@ fn bad_models_and_skies_are_errors_that_name_the_file() {
     ];
     for (path, name) in cases {
         let knobs = knobs_for::<HwShadowMap>(&[format!("model={}", path.display())]).unwrap();
-        let e = HwShadowMap::scene(&knobs).unwrap_err().to_string();
+        let e = HwShadowMap::scene(&knobs.typed()).unwrap_err().to_string();
         assert!(e.contains(name), "{name}: {e}");
     }
     let square = temp("square.png", &png(4, 4));
