@@ -19,9 +19,9 @@ fn sets(list: &[&str]) -> Vec<String> {
 
 /// lucent-reference's traced AO of the demo's first frame for `sets`.
 fn traced(sets: &[String]) -> Vec<f32> {
-    let knobs = knobs_for::<DynamicAo>(sets).unwrap();
+    let knobs: lucent_demos::DynamicAoKnobs = knobs_for::<DynamicAo>(sets).unwrap().typed();
     let settings = RenderSettings {
-        ao: Some(AoSettings { samples: 256, max_distance: knobs.float("max_distance") }),
+        ao: Some(AoSettings { samples: 256, max_distance: knobs.max_distance }),
         ..RenderSettings::new(SIZE, SIZE)
     };
     let image = ambient_occlusion(&lucent_demos::ao_first_frame_scene(&knobs, 1.0).unwrap(), &settings).unwrap();

@@ -3,7 +3,7 @@
 //! absolute AO over the pixels that see a surface. The AO chart and
 //! automatic quality both measure with these.
 
-use crate::{Demo, DemoError, DynamicAo, Knobs, Quality, QualitySpace, render_image, render_once};
+use crate::{Demo, DemoError, DynamicAo, DynamicAoKnobs, Knobs, Quality, QualitySpace, render_image, render_once};
 use lucent_gpu::{GpuContext, RenderTarget};
 use lucent_multipass::ao::AoFrameRecorder;
 use lucent_reference::{AoSettings, RenderSettings, ambient_occlusion};
@@ -14,7 +14,7 @@ pub const AO_REFERENCE_RAYS: u32 = 1024;
 
 /// The demo's scene for `knobs` as its first frame sees it: the torus at
 /// `time`, the camera of the initial view. This is what the truth traces.
-pub fn ao_first_frame_scene(knobs: &Knobs, aspect: f32) -> Result<lucent_scene::Scene, DemoError> {
+pub fn ao_first_frame_scene(knobs: &DynamicAoKnobs, aspect: f32) -> Result<lucent_scene::Scene, DemoError> {
     let mut scene = DynamicAo::scene_for(knobs)?;
     scene.camera = DynamicAo::initial_view().camera(aspect);
     Ok(scene)
@@ -22,9 +22,10 @@ pub fn ao_first_frame_scene(knobs: &Knobs, aspect: f32) -> Result<lucent_scene::
 
 /// The traced AO of the demo's first frame for `knobs` at `size`, row by row.
 pub fn traced_ao(knobs: &Knobs, size: u32, rays: u32) -> Result<Vec<f32>, DemoError> {
-    let scene = ao_first_frame_scene(knobs, 1.0)?;
+    let knobs: DynamicAoKnobs = knobs.typed();
+    let scene = ao_first_frame_scene(&knobs, 1.0)?;
     let settings = RenderSettings {
-        ao: Some(AoSettings { samples: rays, max_distance: knobs.float("max_distance") }),
+        ao: Some(AoSettings { samples: rays, max_distance: knobs.max_distance }),
         ..RenderSettings::new(size, size)
     };
     Ok(ambient_occlusion(&scene, &settings)?.linear.iter().map(|p| p[0]).collect())
@@ -48,7 +49,7 @@ pub fn render_ao(ctx: &GpuContext, knobs: &Knobs, size: (u32, u32)) -> Result<Ao
     let _turn = ctx.one_at_a_time();
     let demo = render_once::<DynamicAo>(ctx, knobs, &RenderTarget::new(ctx, size.0, size.1)?)?;
     let images = demo.frame.images().expect("made by render");
-    let raw = AoFrameRecorder::shows_raw(&DynamicAo::method(knobs));
+    let raw = AoFrameRecorder::shows_raw(&DynamicAo::method(&knobs.typed()));
     let ao = lucent_multipass::ao::read_ao(ctx, if raw { &images.raw } else { &images.ao })?;
     let depth = lucent_gpu::read_depth(ctx, &images.depth)?;
     let surface = depth.iter().map(|&d| d < 1.0).collect();

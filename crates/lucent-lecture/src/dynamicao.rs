@@ -22,30 +22,29 @@ pub struct DynamicAo {
     /// The geometry pass, the AO method's passes and the present pass.
     pub frame: AoFrameRecorder,
     frames: u64,
-    knobs: Knobs,
+    knobs: DynamicAoKnobs,
 }
 
 impl DynamicAo {
     fn time(&self) -> f32 {
-        let t = self.knobs.float("time") as f32;
-        if self.knobs.boolean("animate") { t + self.frames as f32 * 0.05 } else { t }
+        let t = self.knobs.time as f32;
+        if self.knobs.animate { t + self.frames as f32 * 0.05 } else { t }
     }
 
     /// The walk and the distance the knobs describe.
-    pub fn disc_params(knobs: &Knobs) -> DiscParams {
-        let opening = if knobs.choice("hierarchy") == "flat" { 0.0 } else { knobs.float("opening") as f32 };
-        DiscParams { opening, max_distance: knobs.float("max_distance") as f32 }
+    pub fn disc_params(knobs: &DynamicAoKnobs) -> DiscParams {
+        let opening = if knobs.hierarchy == DiscHierarchy::Flat { 0.0 } else { knobs.opening as f32 };
+        DiscParams { opening, max_distance: knobs.max_distance as f32 }
     }
 
     /// The method the knobs describe.
-    pub fn method(knobs: &Knobs) -> AoMethod {
-        let (passes, per_vertex) = (knobs.int("passes") as u32, knobs.choice("ao_at") == "vertex");
-        let (slices, steps, denoise) =
-            (knobs.int("slices") as u32, knobs.int("steps") as u32, knobs.boolean("denoise"));
-        match knobs.choice("method") {
-            "none" => AoMethod::None,
-            "gtao" => AoMethod::Gtao { slices, steps, denoise },
-            _ => AoMethod::Disc { passes, per_vertex },
+    pub fn method(knobs: &DynamicAoKnobs) -> AoMethod {
+        let (passes, per_vertex) = (knobs.passes, knobs.ao_at == AoAt::Vertex);
+        let (slices, steps, denoise) = (knobs.slices, knobs.steps, knobs.denoise);
+        match knobs.method {
+            AoTechnique::None => AoMethod::None,
+            AoTechnique::Gtao => AoMethod::Gtao { slices, steps, denoise },
+            AoTechnique::Disc => AoMethod::Disc { passes, per_vertex },
         }
     }
 }
@@ -96,21 +95,23 @@ impl Demo for DynamicAo {
     const QUALITY: Option<crate::Quality> = Some(crate::AO_QUALITY);
 
     fn new(ctx: &GpuContext, format: wgpu::TextureFormat, knobs: &Knobs) -> Result<Self, DemoError> {
-        let scene = Self::scene_for(knobs)?;
+        let knobs: DynamicAoKnobs = knobs.typed();
+        let scene = Self::scene_for(&knobs)?;
         let frame = AoFrameRecorder::new(ctx, format)?;
-        Ok(Self { torus: scene.objects.len() - 1, scene, frame, frames: 0, knobs: knobs.clone() })
+        Ok(Self { torus: scene.objects.len() - 1, scene, frame, frames: 0, knobs })
     }
 
     fn knobs_changed(&mut self, knobs: &mut Knobs) -> Result<(), DemoError> {
-        Self::disc_params(knobs)
+        let knobs: DynamicAoKnobs = knobs.typed();
+        Self::disc_params(&knobs)
             .validate()
             .map_err(|e| DemoError::Usage(format!("{e} (knobs opening, max_distance)")))?;
-        if knobs.int("detail") != self.knobs.int("detail") {
+        if knobs.detail != self.knobs.detail {
             let camera = self.scene.camera;
-            self.scene = Self::scene_for(knobs)?;
+            self.scene = Self::scene_for(&knobs)?;
             self.scene.camera = camera;
         }
-        self.knobs = knobs.clone();
+        self.knobs = knobs;
         Ok(())
     }
 
@@ -119,7 +120,7 @@ impl Demo for DynamicAo {
     }
 
     fn animating(&self) -> bool {
-        self.knobs.boolean("animate")
+        self.knobs.animate
     }
 
     fn pass_states(&self) -> Option<Vec<crate::PlannedPass>> {
@@ -127,7 +128,7 @@ impl Demo for DynamicAo {
     }
 
     fn report(&self) -> Option<String> {
-        (self.knobs.choice("method") == "disc").then(|| self.frame.report())
+        (self.knobs.method == AoTechnique::Disc).then(|| self.frame.report())
     }
 
     fn render(&mut self, camera: &Camera, frame: Frame<'_>) -> Result<(), DemoError> {
@@ -135,7 +136,7 @@ impl Demo for DynamicAo {
         self.frames += 1;
         self.scene.camera = *camera;
         let (method, params) = (Self::method(&self.knobs), Self::disc_params(&self.knobs));
-        let settings = AoSettings { method, params, ao_only: self.knobs.choice("view") == "ao", background: SKY };
+        let settings = AoSettings { method, params, ao_only: self.knobs.view == AoView::Ao, background: SKY };
         Ok(self.frame.encode(frame.ctx, &self.scene, &settings, frame.target, frame.encoder, frame.timer)?)
     }
 }

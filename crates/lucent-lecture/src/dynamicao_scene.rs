@@ -2,7 +2,7 @@
 //! moves, which the demo, its traced ground truth, the AO chart and the
 //! tests all build from the same knobs.
 
-use crate::{DemoError, DynamicAo, Knobs};
+use crate::{DemoError, DynamicAo, DynamicAoKnobs};
 use glam::{DVec3, Mat4, Quat, Vec3};
 use lucent_light::{Material, Model};
 use lucent_scene::{Camera, Mesh, MeshId, Object, Scene};
@@ -38,10 +38,10 @@ impl DynamicAo {
 
     /// The scene the knobs describe (`detail`, `time`), with the `model`
     /// knob's model in place of the sphere and the torus.
-    pub fn scene_for(knobs: &Knobs) -> Result<Scene, DemoError> {
-        let mut scene = Self::scene(knobs.int("detail") as u32, knobs.float("time") as f32);
+    pub fn scene_for(knobs: &DynamicAoKnobs) -> Result<Scene, DemoError> {
+        let mut scene = Self::scene(knobs.detail, knobs.time as f32);
         let meshes = [scene.objects[1].mesh, scene.objects[2].mesh];
-        crate::user_files::put_model(&mut scene, &crate::user_files::model_of(knobs), &meshes)?;
+        crate::user_files::put_model(&mut scene, &knobs.model, &meshes)?;
         Ok(scene)
     }
 }

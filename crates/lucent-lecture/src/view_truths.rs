@@ -5,9 +5,9 @@
 
 use crate::live_truth::{Albedo, Sky, Truth, forward_truth};
 use crate::{
-    DemoError, DepthOfFieldDemo, DynamicAo, GlslThinFilm, HlslAnis, HwShadowMap, HwShadowMapKnobs, Knobs, LitDemo,
-    LitRecipe, MaterialChart, Orbit, ProjectorDemo, ProjectorKnobs, Reflection, SHADOW_TARGET, SeparateSpecular,
-    ShadowMapFilter, environment_cube,
+    DemoError, DepthOfFieldDemo, DynamicAo, DynamicAoKnobs, GlslThinFilm, HlslAnis, HwShadowMap, HwShadowMapKnobs,
+    Knobs, LitDemo, LitRecipe, MaterialChart, Orbit, ProjectorDemo, ProjectorKnobs, Reflection, SHADOW_TARGET,
+    SeparateSpecular, ShadowMapFilter, environment_cube,
 };
 use lucent_reference::glam::DVec3;
 use lucent_reference::{AoSettings, Background, DiscLight, Lens, RenderSettings, Uniform};
@@ -151,9 +151,10 @@ pub fn depth_of_field(knobs: &Knobs, view: &Orbit, size: (u32, u32)) -> Result<T
 
 /// `dynamicao`: the traced AO of the first frame, 64 rays a pixel a pass.
 pub fn dynamic_ao(knobs: &Knobs, view: &Orbit, size: (u32, u32)) -> Result<Truth, DemoError> {
-    let mut scene = DynamicAo::scene_for(knobs)?;
+    let knobs: DynamicAoKnobs = knobs.typed();
+    let mut scene = DynamicAo::scene_for(&knobs)?;
     scene.camera = camera(view, size);
-    let ao = AoSettings { samples: 64, max_distance: knobs.float("max_distance") };
+    let ao = AoSettings { samples: 64, max_distance: knobs.max_distance };
     let name =
         "lucent-reference: the AO traced (the cosine-weighted open hemisphere within max_distance), 64 rays a pass";
     Ok(Truth::new(name, vec!["view=ao".into()], 16, move |k| {
