@@ -28,14 +28,14 @@ pub struct Reflection {
     scene: Scene,
     /// The face passes, the main pass and the cube they keep.
     pub frame: ReflectionFrame,
-    knobs: Knobs,
+    knobs: ReflectionKnobs,
 }
 
 impl Reflection {
     /// The room's time for the frame about to be drawn.
     fn time(&self) -> f32 {
         let frames = self.frame.face_passes.len() as u64;
-        if self.knobs.boolean("animate") { Self::time_of_frame(frames) } else { 0.0 }
+        if self.knobs.animate { Self::time_of_frame(frames) } else { 0.0 }
     }
 }
 
@@ -80,19 +80,21 @@ impl Demo for Reflection {
     fn new(ctx: &GpuContext, format: wgpu::TextureFormat, knobs: &Knobs) -> Result<Self, DemoError> {
         let (renderer, room, frame) =
             (ForwardRenderer::new(ctx, format), Self::room(0.0), ReflectionFrame::new(ctx, CUBE_FORMAT));
-        let mut demo = Self { renderer, room, scene: Self::scene(0.0, Vec3::ZERO, false), frame, knobs: knobs.clone() };
+        let scene = Self::scene(0.0, Vec3::ZERO, false);
+        let mut demo = Self { renderer, room, scene, frame, knobs: knobs.typed() };
         demo.knobs_changed(&mut knobs.clone())?;
         Ok(demo)
     }
 
     fn knobs_changed(&mut self, knobs: &mut Knobs) -> Result<(), DemoError> {
-        self.knobs = knobs.clone();
+        self.knobs = knobs.typed();
+        let knobs = &self.knobs;
         // The mirror is the scene's last object; its mesh stays either way,
         // so the renderer's mesh indices do not change with the knob.
-        self.scene = Self::scene(self.time(), Self::mirror_at(knobs), knobs.choice("parallax") == "box");
+        self.scene = Self::scene(self.time(), Self::mirror_at(knobs), knobs.parallax == Parallax::Box);
         let mirror = self.scene.objects[self.scene.objects.len() - 1].mesh;
-        crate::user_files::put_model(&mut self.scene, &crate::user_files::model_of(knobs), &[mirror])?;
-        if knobs.choice("mirror") == "none" {
+        crate::user_files::put_model(&mut self.scene, &knobs.model, &[mirror])?;
+        if knobs.mirror == MirrorShown::None {
             self.scene.objects.pop();
         }
         Ok(())
@@ -111,7 +113,7 @@ impl Demo for Reflection {
     }
 
     fn animating(&self) -> bool {
-        self.knobs.boolean("animate")
+        self.knobs.animate
     }
 
     fn report(&self) -> Option<String> {
@@ -131,13 +133,13 @@ impl Demo for Reflection {
         let at = Self::mirror_at(&self.knobs);
         self.scene.camera = *camera;
         self.scene.camera.frame.origin += at;
-        let update = match self.knobs.choice("update") {
-            "every-n" => CubeUpdate::EveryNth(self.knobs.int("update_every") as u64),
-            "on-change" => CubeUpdate::OnChange,
-            _ => CubeUpdate::EveryFrame,
+        let update = match self.knobs.update {
+            UpdatePolicy::EveryN => CubeUpdate::EveryNth(self.knobs.update_every),
+            UpdatePolicy::OnChange => CubeUpdate::OnChange,
+            UpdatePolicy::EveryFrame => CubeUpdate::EveryFrame,
         };
         let capture = CubeCapture { at, near: 0.05, far: 4.0 * ROOM, first_view: 0 };
-        let faces = CubeFaces { capture, size: self.knobs.int("face_size") as u32, update };
+        let faces = CubeFaces { capture, size: self.knobs.face_size, update };
         let (renderer, room, scene) = (&mut self.renderer, &mut self.room, &self.scene);
         self.frame.encode(ctx, renderer, room, scene, faces, target, encoder, timer)?;
         Ok(())

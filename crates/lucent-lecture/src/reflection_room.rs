@@ -4,7 +4,7 @@
 //! mirror in it); its ground truth (`reflection_truth`) traces the same
 //! scene, mirror included, and the tests find a face by its wall's colour.
 
-use crate::{Knobs, Reflection};
+use crate::{Reflection, ReflectionKnobs};
 use glam::{DVec3, Mat4, Quat, Vec3};
 use lucent_light::{ENV_FRAME_WORLD, EnvironmentProxy, Material, Model};
 use lucent_scene::{Camera, Mesh, MeshId, Object, Scene, Surface, WorldLight};
@@ -96,7 +96,7 @@ impl Reflection {
     }
 
     /// Where the mirror stands for `knobs`.
-    pub fn mirror_at(knobs: &Knobs) -> Vec3 {
-        Vec3::new(knobs.float("mirror_x") as f32, 0.0, knobs.float("mirror_z") as f32)
+    pub fn mirror_at(knobs: &ReflectionKnobs) -> Vec3 {
+        Vec3::new(knobs.mirror_x as f32, 0.0, knobs.mirror_z as f32)
     }
 }

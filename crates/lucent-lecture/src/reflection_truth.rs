@@ -4,7 +4,7 @@
 //! error is the FLIP mean over the mirror's pixels. The reflection and
 //! mirror charts and automatic quality all measure with these.
 
-use crate::{Demo, DemoError, Knobs, Quality, QualitySpace, Reflection, render_image};
+use crate::{Demo, DemoError, Knobs, Quality, QualitySpace, Reflection, ReflectionKnobs, render_image};
 use glam::{DVec2, Vec3};
 use image::RgbaImage;
 use lucent_gpu::GpuContext;
@@ -65,11 +65,12 @@ pub const REFLECTION_FRAMES: u32 = 8;
 /// [`traced_reflection`] at the demo's frame `frame`, the room's contents
 /// where the demo has moved them by then (`Reflection::time_of_frame`).
 pub fn traced_reflection_at(knobs: &Knobs, size: u32, frame: u64) -> Result<(RgbaImage, Vec<bool>), DemoError> {
-    let at = Reflection::mirror_at(knobs);
-    let t = if knobs.boolean("animate") { Reflection::time_of_frame(frame) } else { 0.0 };
+    let knobs: ReflectionKnobs = knobs.typed();
+    let at = Reflection::mirror_at(&knobs);
+    let t = if knobs.animate { Reflection::time_of_frame(frame) } else { 0.0 };
     let mut scene = Reflection::scene(t, at, false);
     let mirror = scene.objects[scene.objects.len() - 1].mesh;
-    crate::user_files::put_model(&mut scene, &crate::user_files::model_of(knobs), &[mirror])?;
+    crate::user_files::put_model(&mut scene, &knobs.model, &[mirror])?;
     scene.camera = reflection_camera(at);
     let settings = RenderSettings { shadows: false, max_depth: 2, ..RenderSettings::new(size, size) };
     let image = render(&scene, &settings, &Uniform(DVec3::ZERO))?.to_srgb8();
@@ -105,12 +106,18 @@ pub fn reflection_frame_errors(
     Ok(errors.into_inner())
 }
 
+/// Whether the room of `knobs` moves: what decides how automatic quality
+/// judges the reflection.
+fn animated(knobs: &Knobs) -> bool {
+    knobs.typed::<ReflectionKnobs>().animate
+}
+
 /// Automatic quality's errors for the reflection: in a still room each
 /// candidate's FLIP over the mirror against one traced frame; in a moving
 /// room the mean over [`crate::REFLECTION_FRAMES`] frames against the room
 /// traced at each (a stale cube is judged by the frames it serves).
 pub fn reflection_quality_errors(ctx: &GpuContext, base: &Knobs, candidates: &[Knobs]) -> Result<Vec<f64>, DemoError> {
-    if !base.boolean("animate") {
+    if !animated(base) {
         let traced = traced_reflection(base, crate::QUALITY_SIZE)?;
         return candidates.iter().map(|k| reflection_error(ctx, k, &traced)).collect();
     }
@@ -131,7 +138,7 @@ pub fn reflection_quality_errors(ctx: &GpuContext, base: &Knobs, candidates: &[K
 /// captures), so a capture every Nth frame costs a frame an Nth of it; in a
 /// still room a frame's.
 pub fn reflection_quality_cost(ctx: &GpuContext, knobs: &Knobs, size: (u32, u32)) -> Result<f64, DemoError> {
-    if !knobs.boolean("animate") {
+    if !animated(knobs) {
         return crate::auto::frame_ms::<Reflection>(ctx, knobs, size);
     }
     let (_, times, passes) = render_image::<Reflection>(ctx, knobs, size, crate::REFLECTION_FRAMES + 1)?;
@@ -152,7 +159,7 @@ fn reflection_space(knobs: &Knobs) -> QualitySpace {
     let sizes = ["face_size=32", "face_size=64", "face_size=128", "face_size=256", "face_size=512", "face_size=1024"];
     let every = ["update=every-frame", "update=every-n update_every=2", "update=every-n update_every=4"];
     let updates = [every.as_slice(), &["update=every-n update_every=8"]].concat();
-    match knobs.boolean("animate") {
+    match animated(knobs) {
         true => QualitySpace::grid(
             &[parallax, &sizes[1..5], &updates],
             "FLIP mean over the mirror against the traced room, over 8 frames of its motion",

@@ -6,8 +6,8 @@
 use crate::live_truth::{Albedo, Sky, Truth, forward_truth};
 use crate::{
     DemoError, DepthOfFieldDemo, DynamicAo, DynamicAoKnobs, GlslThinFilm, HlslAnis, HwShadowMap, HwShadowMapKnobs,
-    Knobs, LitDemo, LitRecipe, MaterialChart, Orbit, ProjectorDemo, ProjectorKnobs, Reflection, SHADOW_TARGET,
-    SeparateSpecular, ShadowMapFilter, environment_cube,
+    Knobs, LitDemo, LitRecipe, MaterialChart, Orbit, ProjectorDemo, ProjectorKnobs, Reflection, ReflectionKnobs,
+    SHADOW_TARGET, SeparateSpecular, ShadowMapFilter, environment_cube,
 };
 use lucent_reference::glam::DVec3;
 use lucent_reference::{AoSettings, Background, DiscLight, Lens, RenderSettings, Uniform};
@@ -95,10 +95,11 @@ pub fn dispersion(knobs: &Knobs, view: &Orbit, size: (u32, u32)) -> Result<Truth
 
 /// `reflection`: the mirror traced among the room's real walls and objects.
 pub fn reflection(knobs: &Knobs, view: &Orbit, size: (u32, u32)) -> Result<Truth, DemoError> {
-    let at = Reflection::mirror_at(knobs);
+    let knobs: ReflectionKnobs = knobs.typed();
+    let at = Reflection::mirror_at(&knobs);
     let mut scene = Reflection::scene(0.0, at, false);
     let mirror = scene.objects[scene.objects.len() - 1].mesh;
-    crate::user_files::put_model(&mut scene, &crate::user_files::model_of(knobs), &[mirror])?;
+    crate::user_files::put_model(&mut scene, &knobs.model, &[mirror])?;
     scene.camera = camera(view, size);
     // The orbit circles the mirror, wherever it stands.
     scene.camera.frame.origin += at;
