@@ -104,15 +104,15 @@ fn gpu_the_fresnel_and_dispersion_sweeps_write_their_rows() {
 #[test]
 #[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
 fn gpu_the_traced_one_interface_glass_is_the_fresnel_demo() {
-    use lucent_lecture::{Fresnel, environment_cube, knobs_for, render_image};
+    use lucent_lecture::{CubeMapName, Fresnel, environment_cube, knobs_for, render_image};
     use lucent_reference::{Background, CubeEnvironment, RenderSettings, render};
     use lucent_scene::skybox_transform;
     let sets = ["method=exact".to_string(), "cubemap=checker".to_string()];
     let knobs = knobs_for::<Fresnel>(&sets).unwrap();
     let (drawn, _, _) = render_image::<Fresnel>(&ctx(), &knobs, (256, 256), 1).unwrap();
-    let mut scene = Fresnel::scene(&knobs).unwrap();
+    let mut scene = Fresnel::scene(&knobs.typed()).unwrap();
     scene.objects[0].transform = skybox_transform(&scene.camera);
-    let cube = environment_cube("checker").unwrap();
+    let cube = environment_cube(CubeMapName::Checker).unwrap();
     let settings =
         RenderSettings { background: Background::Environment, max_depth: 0, ..RenderSettings::new(256, 256) };
     let traced = render(&scene, &settings, &CubeEnvironment(&cube)).unwrap().to_srgb8();

@@ -31,7 +31,7 @@ fn gpu_spinning_an_isotropic_plate_changes_nothing() {
     let target = RenderTarget::new(&ctx, 256, 256).unwrap();
     let render = |spin: &str| {
         let knobs = knobs_for::<HlslAnis>(&[format!("spin={spin}")]).unwrap();
-        let mut scene = HlslAnis::scene(&knobs).unwrap();
+        let mut scene = HlslAnis::scene(&knobs.typed()).unwrap();
         scene.camera = HlslAnis::initial_view().camera(1.0);
         for o in &mut scene.objects {
             o.model = Model::Shiny;
@@ -56,7 +56,7 @@ fn gpu_the_highlight_turns_by_the_spin_angle() {
     let plate_only = |sets: &[&str]| {
         let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
         let knobs = knobs_for::<HlslAnis>(&sets).unwrap();
-        let mut scene = HlslAnis::scene(&knobs).unwrap();
+        let mut scene = HlslAnis::scene(&knobs.typed()).unwrap();
         scene.camera = HlslAnis::initial_view().camera(1.0);
         scene.objects.truncate(1);
         let mut renderer = ForwardRenderer::new(&ctx, target.format());

@@ -1,7 +1,9 @@
 //! The command line, the knobs and the catalog (CPU only: every error here
 //! is reported before a GPU is touched).
 
-use lucent_demos::{CATALOG, Demo, DemoError, Diffuse, Options, Shiny, knobs_for};
+use lucent_demos::{
+    CATALOG, Demo, DemoError, Diffuse, KeyLight, Options, ProjectorKnobs, Shiny, ShinyKnobs, knobs_for,
+};
 use std::path::Path;
 use std::process::Command;
 
@@ -77,14 +79,15 @@ fn knob_keys_step_within_range() {
     let mut k = knobs_for::<Shiny>(&["exponent=508".to_string()]).unwrap();
     let i = k.specs().iter().position(|s| s.name == "exponent").unwrap();
     k.nudge(i, 1);
-    assert_eq!(k.float("exponent"), 512.0, "clamped at the top of the range");
+    let read = |k: &lucent_demos::Knobs| k.typed::<ShinyKnobs>();
+    assert_eq!(read(&k).exponent, 512.0, "clamped at the top of the range");
     let l = k.specs().iter().position(|s| s.name == "light").unwrap();
     k.nudge(l, 1);
-    assert_eq!(k.choice("light"), "directional");
+    assert_eq!(read(&k).rig.light, KeyLight::Directional);
     k.nudge(l, 1);
-    assert_eq!(k.choice("light"), "point", "choices wrap around");
+    assert_eq!(read(&k).rig.light, KeyLight::Point, "choices wrap around");
     k.reset();
-    assert_eq!(k.float("exponent"), 64.0);
+    assert_eq!(read(&k).exponent, 64.0);
 }
 
 fn catalog_names() -> Vec<String> {
@@ -164,15 +167,16 @@ fn knob_steps_stay_on_their_grid() {
     for _ in 0..5 {
         k.nudge(i, 1);
     }
-    assert_eq!(k.float("blend"), 1.0, "clamped at the top");
+    let blend = |k: &lucent_demos::Knobs| k.typed::<ProjectorKnobs>().blend;
+    assert_eq!(blend(&k), 1.0, "clamped at the top");
     for _ in 0..7 {
         k.nudge(i, -1);
     }
-    assert_eq!(k.float("blend"), 0.3, "seven steps of 0.1 down from 1, exactly");
+    assert_eq!(blend(&k), 0.3, "seven steps of 0.1 down from 1, exactly");
     for _ in 0..3 {
         k.nudge(i, -1);
     }
-    assert_eq!(k.float("blend"), 0.0, "exactly 0, not 6.9e-17");
+    assert_eq!(blend(&k), 0.0, "exactly 0, not 6.9e-17");
 }
 
 /// What the overlay's widgets write: checked against the knob table like

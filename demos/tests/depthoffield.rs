@@ -21,7 +21,7 @@ fn sets(list: &[&str]) -> Vec<String> {
 fn gpu_circle_of_confusion_matches_the_cpu_lens_on_the_floor() {
     let s = sets(&["view=blurriness", "max_radius=32"]);
     let knobs = knobs_for::<DepthOfFieldDemo>(&s).unwrap();
-    let lens = DepthOfFieldDemo::lens(&knobs).unwrap();
+    let lens = DepthOfFieldDemo::lens(&knobs.typed()).unwrap();
     let gpu = render_float::<DepthOfFieldDemo>(ctx(), &knobs, (SIZE, SIZE)).unwrap();
     let distance_knobs = knobs_for::<DepthOfFieldDemo>(&sets(&["view=distance"])).unwrap();
     let distance = render_float::<DepthOfFieldDemo>(ctx(), &distance_knobs, (SIZE, SIZE)).unwrap();
@@ -79,7 +79,7 @@ fn a_pinhole_gives_the_sharp_image_by_every_method() {
     assert_eq!(gather, render("accumulation"), "the accumulation is not the sharp image");
     // The plain forward pass of the same scene and camera, straight to sRGB.
     let knobs = knobs_for::<DepthOfFieldDemo>(&sets(&["pinhole=true"])).unwrap();
-    let lens = DepthOfFieldDemo::lens(&knobs).unwrap();
+    let lens = DepthOfFieldDemo::lens(&knobs.typed()).unwrap();
     let mut scene = DepthOfFieldDemo::scene();
     scene.camera = lens.camera(&DepthOfFieldDemo::initial_view().camera(1.0));
     let target = RenderTarget::new(ctx(), SIZE, SIZE).unwrap();

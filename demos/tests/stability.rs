@@ -10,7 +10,10 @@
 mod common;
 
 use common::render_f32;
-use lucent_demos::{Demo, DemoError, Diffuse, GlslThinFilm, HlslAnis, Knobs, MaterialChart, SeparateSpecular, Shiny};
+use lucent_demos::{
+    ChartEntry, Demo, DemoError, Diffuse, GlslThinFilm, HlslAnis, MaterialChart, MaterialKnobs, OnOff,
+    SeparateSpecular, Shiny, knobs_for,
+};
 use lucent_eval::{FlipStats, Tolerance, flip};
 use lucent_reference::{RenderSettings, Uniform, glam::DVec3, render, render_textured};
 use lucent_scene::Scene;
@@ -26,7 +29,7 @@ const SIZE: u32 = 128;
 /// after checking the float render for non-finite values.
 fn against_trace<D: Demo>(
     sets: &[&str],
-    scene: fn(&Knobs) -> Result<Scene, DemoError>,
+    scene: fn(&D::Knobs) -> Result<Scene, DemoError>,
     albedo: Option<(Texture2d, SamplerPreset)>,
 ) -> FlipStats {
     let (drawn, _, scene) = common::finite_and_drawn::<D>(sets, SIZE, scene);
@@ -43,20 +46,23 @@ fn against_trace<D: Demo>(
     flip(&traced.unwrap_or_else(|e| panic!("{e}")).to_srgb8(), &drawn).unwrap().stats
 }
 
-fn material_chart(knobs: &Knobs) -> Result<Scene, DemoError> {
-    let (entries, selected) = MaterialChart::entries(knobs);
-    MaterialChart::scene(&entries, selected)
+/// The chart with the selected sphere showing the knobs' values (what the
+/// demo draws once the knobs have edited it).
+fn material_chart(knobs: &MaterialKnobs) -> Result<Scene, DemoError> {
+    let mut entries: Vec<ChartEntry> = MaterialChart::entries(&knobs_for::<MaterialChart>(&[]).unwrap()).0;
+    entries[knobs.selected].values = [knobs.ambient, knobs.diffuse, knobs.specular, knobs.shininess];
+    MaterialChart::scene(&entries, knobs.selected)
 }
 
 #[test]
 #[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
 fn gpu_the_failure_points_are_finite_and_the_exact_formulas() {
-    let checker = || Some((SeparateSpecular::albedo("checker").unwrap(), SeparateSpecular::SAMPLER));
+    let checker = || Some((SeparateSpecular::albedo(OnOff::On).unwrap(), SeparateSpecular::SAMPLER));
     let cases: Vec<(&str, FlipStats, Tolerance)> = vec![
         // pow(0, 0) on every pixel whose bounce vector faces away.
         (
             "shiny exponent 0",
-            against_trace::<Shiny>(&["exponent=0"], |k| Shiny::scene(&k.typed()), None),
+            against_trace::<Shiny>(&["exponent=0"], Shiny::scene, None),
             common::limit(0.006, 0.04, 0.06),
         ),
         // A point light at the centre of the sphere: every sphere pixel has
@@ -66,7 +72,7 @@ fn gpu_the_failure_points_are_finite_and_the_exact_formulas() {
             "shiny light at centre",
             against_trace::<Shiny>(
                 &["light_distance=0.5", "light_elevation=0", "light_azimuth=-90"],
-                |k| Shiny::scene(&k.typed()),
+                Shiny::scene,
                 None,
             ),
             common::limit(0.002, 0.03, 0.04),
@@ -74,21 +80,13 @@ fn gpu_the_failure_points_are_finite_and_the_exact_formulas() {
         // Light from straight above: grazing on every silhouette.
         (
             "diffuse grazing",
-            against_trace::<Diffuse>(
-                &["light=directional", "light_elevation=90"],
-                |k| Diffuse::scene(&k.typed()),
-                None,
-            ),
+            against_trace::<Diffuse>(&["light=directional", "light_elevation=90"], Diffuse::scene, None),
             common::limit(0.006, 0.04, 0.05),
         ),
         // The brightest rig: several lights at full intensity.
         (
             "diffuse bright rig",
-            against_trace::<Diffuse>(
-                &["lights=4", "light_color=4,4,4", "ambient=1"],
-                |k| Diffuse::scene(&k.typed()),
-                None,
-            ),
+            against_trace::<Diffuse>(&["lights=4", "light_color=4,4,4", "ambient=1"], Diffuse::scene, None),
             common::limit(0.003, 0.03, 0.06),
         ),
         // A sphere with shininess 0 in the material chart: pow(0, 0) again.

@@ -8,7 +8,7 @@
 mod common;
 
 use common::render_f32;
-use lucent_demos::{Demo, DemoError, EnvMap, Fresnel, GlslDispersion, Knobs, environment_cube, skybox_transform};
+use lucent_demos::{CubeMapName, Demo, DemoError, EnvMap, Fresnel, GlslDispersion, environment_cube, skybox_transform};
 use lucent_eval::{FlipStats, Tolerance, flip};
 use lucent_reference::{Background, CubeEnvironment, RenderSettings, render};
 use lucent_scene::Scene;
@@ -16,12 +16,16 @@ use lucent_scene::Scene;
 const SIZE: u32 = 128;
 
 /// FLIP of the GPU's image of `D` with `sets` against the one-bounce trace
-/// of its scene in the cube map the knob `cubemap` names, after checking
+/// of its scene in the cube map its knobs name (`cubemap`), after checking
 /// the float render for non-finite values.
-fn against_trace<D: Demo>(sets: &[&str], scene: fn(&Knobs) -> Result<Scene, DemoError>) -> FlipStats {
+fn against_trace<D: Demo>(
+    sets: &[&str],
+    scene: fn(&D::Knobs) -> Result<Scene, DemoError>,
+    cubemap: fn(&D::Knobs) -> CubeMapName,
+) -> FlipStats {
     let (drawn, knobs, mut scene) = common::finite_and_drawn::<D>(sets, SIZE, scene);
     scene.objects[0].transform = skybox_transform(&scene.camera);
-    let cube = environment_cube(knobs.choice("cubemap")).unwrap_or_else(|e| panic!("{e}"));
+    let cube = environment_cube(cubemap(&knobs.typed())).unwrap_or_else(|e| panic!("{e}"));
     let settings =
         RenderSettings { background: Background::Environment, max_depth: 0, ..RenderSettings::new(SIZE, SIZE) };
     let traced = render(&scene, &settings, &CubeEnvironment(&cube)).unwrap_or_else(|e| panic!("{e}")).to_srgb8();
@@ -33,26 +37,30 @@ fn against_trace<D: Demo>(sets: &[&str], scene: fn(&Knobs) -> Result<Scene, Demo
 fn gpu_the_extreme_knobs_are_finite_and_the_one_bounce_trace() {
     let cases: Vec<(&str, FlipStats, Tolerance)> = vec![
         // Every cube map; black and white mirrors.
-        ("envmap faces", against_trace::<EnvMap>(&["cubemap=faces"], EnvMap::scene), common::limit(0.015, 0.2, 0.3)),
+        (
+            "envmap faces",
+            against_trace::<EnvMap>(&["cubemap=faces"], EnvMap::scene, |k| k.cubemap),
+            common::limit(0.015, 0.2, 0.3),
+        ),
         (
             "envmap checker black",
-            against_trace::<EnvMap>(&["cubemap=checker", "tint=0"], EnvMap::scene),
+            against_trace::<EnvMap>(&["cubemap=checker", "tint=0"], EnvMap::scene, |k| k.cubemap),
             common::limit(0.008, 0.2, 0.6),
         ),
         (
             "envmap sky white",
-            against_trace::<EnvMap>(&["cubemap=sky", "tint=1"], EnvMap::scene),
+            against_trace::<EnvMap>(&["cubemap=sky", "tint=1"], EnvMap::scene, |k| k.cubemap),
             common::limit(0.02, 0.15, 0.25),
         ),
         // Index 1 (no interface at all) and the densest glass, exact Fresnel.
         (
             "fresnel ior 1 exact",
-            against_trace::<Fresnel>(&["ior=1", "method=exact"], Fresnel::scene),
+            against_trace::<Fresnel>(&["ior=1", "method=exact"], Fresnel::scene, |k| k.cubemap),
             common::limit(0.015, 0.06, 0.09),
         ),
         (
             "fresnel ior 2.5 exact checker",
-            against_trace::<Fresnel>(&["ior=2.5", "method=exact", "cubemap=checker"], Fresnel::scene),
+            against_trace::<Fresnel>(&["ior=2.5", "method=exact", "cubemap=checker"], Fresnel::scene, |k| k.cubemap),
             common::limit(0.003, 0.03, 0.15),
         ),
     ];

@@ -103,7 +103,7 @@ pub fn run(ctx: &GpuContext) -> Result<Sweep, String> {
             f64::from(f.mean),
         );
         let knobs = knobs_for::<GlslDispersion>(&sets(n)).map_err(|e| e.to_string())?;
-        let material = GlslDispersion::material(&knobs).map_err(|e| e.to_string())?;
+        let material = GlslDispersion::material(&knobs.typed()).map_err(|e| e.to_string())?;
         sweep.set_last_ops(super::model_ops(ctx, lucent_light::Model::Dispersion, &material, &[])?);
     }
     Ok(sweep)

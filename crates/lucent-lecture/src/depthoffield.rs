@@ -27,15 +27,15 @@ pub struct DepthOfFieldDemo {
     scene: Scene,
     frame: DofFrame,
     lens: ThinLens,
-    knobs: Knobs,
+    knobs: DepthOfFieldKnobs,
 }
 
 impl DepthOfFieldDemo {
     /// The lens the knobs describe (`pinhole=true` is an infinite f-stop); a
     /// focus distance inside the focal length is a usage error naming the knobs.
-    pub fn lens(knobs: &Knobs) -> Result<ThinLens, DemoError> {
-        let f_stop = if knobs.boolean("pinhole") { f64::INFINITY } else { knobs.float("f_stop") };
-        ThinLens::new(knobs.float("focal_length"), knobs.float("focus_distance"), f_stop)
+    pub fn lens(knobs: &DepthOfFieldKnobs) -> Result<ThinLens, DemoError> {
+        let f_stop = if knobs.pinhole { f64::INFINITY } else { knobs.f_stop };
+        ThinLens::new(knobs.focal_length, knobs.focus_distance, f_stop)
             .map_err(|e| DemoError::Usage(format!("{e} (knobs focal_length, focus_distance, f_stop)")))
     }
 
@@ -67,30 +67,36 @@ impl DepthOfFieldDemo {
     }
 
     /// [`Self::scene`] with the `model` knob's model in place of the spheres and boxes.
-    pub fn scene_for(knobs: &Knobs) -> Result<Scene, DemoError> {
+    pub fn scene_for(knobs: &DepthOfFieldKnobs) -> Result<Scene, DemoError> {
         let mut scene = Self::scene();
         let meshes = [scene.objects[1].mesh, scene.objects[2].mesh];
-        crate::user_files::put_model(&mut scene, &crate::user_files::model_of(knobs), &meshes)?;
+        crate::user_files::put_model(&mut scene, &knobs.model, &meshes)?;
         Ok(scene)
     }
 
     /// The method the knobs ask for; a debug view shows the colour and
     /// circle of confusion before any blur.
     fn method(&self) -> DofMethod {
-        let (lens, samples) = (&self.lens, self.knobs.int("samples") as u32);
-        match (self.knobs.choice("view"), self.knobs.choice("method")) {
-            ("image", "original") => DofMethod::Original,
-            ("image", "accumulation") => {
+        let (lens, samples) = (&self.lens, self.knobs.samples);
+        match (self.knobs.view, self.knobs.method) {
+            (DofShown::Image, DofTechnique::Original) => DofMethod::Original,
+            (DofShown::Image, DofTechnique::Accumulation) => {
                 DofMethod::Accumulation { aperture: lens.aperture_spiral(samples), focus: lens.focus_distance as f32 }
             }
-            ("image", _) => DofMethod::Gather { half: self.knobs.choice("resolution") == "half" },
-            _ => DofMethod::CocOnly,
+            (DofShown::Image, DofTechnique::Gather) => {
+                DofMethod::Gather { half: self.knobs.resolution == GatherResolution::Half }
+            }
+            (DofShown::Distance | DofShown::Blurriness, _) => DofMethod::CocOnly,
         }
     }
 
     fn uniforms(&self, camera: &Camera, height: u32) -> DofUniforms {
-        let view = [DofView::Image, DofView::Distance, DofView::Blurriness][self.knobs.choice_index("view")];
-        let (max_radius, samples) = (self.knobs.float("max_radius") as f32, self.knobs.int("samples") as u32);
+        let view = match self.knobs.view {
+            DofShown::Image => DofView::Image,
+            DofShown::Distance => DofView::Distance,
+            DofShown::Blurriness => DofView::Blurriness,
+        };
+        let (max_radius, samples) = (self.knobs.max_radius as f32, self.knobs.samples);
         DofUniforms::for_lens(&self.lens, camera, height, (max_radius, samples), view)
     }
 }
@@ -137,12 +143,14 @@ impl Demo for DepthOfFieldDemo {
     fn new(ctx: &GpuContext, format: wgpu::TextureFormat, knobs: &Knobs) -> Result<Self, DemoError> {
         let mut frame = DofFrame::new(ctx, format)?;
         frame.renderer.background = wgpu::Color { r: 0.55, g: 0.65, b: 0.8, a: 1.0 };
-        Ok(Self { scene: Self::scene_for(knobs)?, frame, lens: Self::lens(knobs)?, knobs: knobs.clone() })
+        let knobs: DepthOfFieldKnobs = knobs.typed();
+        Ok(Self { scene: Self::scene_for(&knobs)?, frame, lens: Self::lens(&knobs)?, knobs })
     }
 
     fn knobs_changed(&mut self, knobs: &mut Knobs) -> Result<(), DemoError> {
-        self.lens = Self::lens(knobs)?;
-        self.knobs = knobs.clone();
+        let knobs: DepthOfFieldKnobs = knobs.typed();
+        self.lens = Self::lens(&knobs)?;
+        self.knobs = knobs;
         Ok(())
     }
 

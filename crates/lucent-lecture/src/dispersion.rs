@@ -31,20 +31,17 @@ pub struct GlslDispersion {
 
 impl GlslDispersion {
     /// The sphere's material for the knobs.
-    pub fn material(knobs: &Knobs) -> Result<Material, DemoError> {
-        let method = if knobs.choice("method") == "spectral" { DISPERSION_SPECTRAL } else { DISPERSION_RGB };
-        Material::dispersion(
-            DVec3::ONE,
-            DVec3::from_array(knobs.color("eta")),
-            knobs.float("fresnel_power"),
-            method,
-            knobs.int("wavelengths") as u32,
-        )
-        .map_err(DemoError::from)
+    pub fn material(knobs: &DispersionKnobs) -> Result<Material, DemoError> {
+        let method = match knobs.method {
+            DispersionMethod::Spectral => DISPERSION_SPECTRAL,
+            DispersionMethod::Rgb => DISPERSION_RGB,
+        };
+        Material::dispersion(DVec3::ONE, DVec3::from_array(knobs.eta), knobs.fresnel_power, method, knobs.wavelengths)
+            .map_err(DemoError::from)
     }
 
     /// The scene: the skybox (object 0) and the sphere.
-    pub fn scene(knobs: &Knobs) -> Result<Scene, DemoError> {
+    pub fn scene(knobs: &DispersionKnobs) -> Result<Scene, DemoError> {
         let mut scene = Scene::new(Self::initial_view().camera(1.0));
         scene.add_skybox();
         let sphere = scene.add_mesh(Mesh::sphere(1.4, 128, 64));
@@ -53,9 +50,9 @@ impl GlslDispersion {
             transform: Mat4::IDENTITY,
             model: Model::Dispersion,
             material: Self::material(knobs)?,
-            surface: Surface::Dielectric { ior: (1.0 / knobs.color("eta")[1].max(1e-3)) as f32 },
+            surface: Surface::Dielectric { ior: (1.0 / knobs.eta[1].max(1e-3)) as f32 },
         });
-        crate::user_files::put_model(&mut scene, &crate::user_files::model_of(knobs), &[sphere])?;
+        crate::user_files::put_model(&mut scene, &knobs.model, &[sphere])?;
         Ok(scene)
     }
 }
@@ -93,12 +90,15 @@ impl Demo for GlslDispersion {
     const QUALITY: Option<crate::Quality> = Some(crate::DISPERSION_QUALITY);
 
     fn new(ctx: &GpuContext, format: wgpu::TextureFormat, knobs: &Knobs) -> Result<Self, DemoError> {
-        Ok(Self { env: EnvironmentView::new(ctx, format, Self::scene(knobs)?, knobs)? })
+        let knobs: DispersionKnobs = knobs.typed();
+        let sky = (knobs.cubemap, &knobs.environment);
+        Ok(Self { env: EnvironmentView::new(ctx, format, Self::scene(&knobs)?, sky)? })
     }
 
     fn knobs_changed(&mut self, knobs: &mut Knobs) -> Result<(), DemoError> {
-        self.env.view.scene.objects[1].material = Self::material(knobs)?;
-        self.env.wanted = knobs.choice("cubemap");
+        let knobs: DispersionKnobs = knobs.typed();
+        self.env.view.scene.objects[1].material = Self::material(&knobs)?;
+        self.env.wanted = knobs.cubemap;
         Ok(())
     }
 

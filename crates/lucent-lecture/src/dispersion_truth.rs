@@ -4,7 +4,7 @@
 //! the tabulated CIE 1931 functions, compared by FLIP. The dispersion chart
 //! and automatic quality both measure with these.
 
-use crate::{DemoError, GlslDispersion, Knobs, Quality, QualitySpace, environment_cube, frame_ms, skybox_transform};
+use crate::{DemoError, DispersionKnobs, GlslDispersion, Knobs, Quality, QualitySpace, frame_ms, skybox_transform};
 use lucent_gpu::GpuContext;
 use lucent_light::{dispersion_cauchy, dispersion_eta};
 use lucent_reference::{Background, CubeEnvironment, RenderSettings, Spectrum, render_spectral};
@@ -21,13 +21,14 @@ pub fn traced_dispersion(
     step_nm: f64,
     max_depth: u32,
 ) -> Result<image::RgbaImage, DemoError> {
-    let camera = GlslDispersion::scene(knobs)?.camera;
-    Ok(traced_dispersion_seen(knobs, camera, (size, size), step_nm, max_depth)?.to_srgb8())
+    let knobs: DispersionKnobs = knobs.typed();
+    let camera = GlslDispersion::scene(&knobs)?.camera;
+    Ok(traced_dispersion_seen(&knobs, camera, (size, size), step_nm, max_depth)?.to_srgb8())
 }
 
 /// [`traced_dispersion`] seen by `camera` at `size`, in linear RGB.
 pub fn traced_dispersion_seen(
-    knobs: &Knobs,
+    knobs: &DispersionKnobs,
     camera: lucent_scene::Camera,
     size: (u32, u32),
     step_nm: f64,
@@ -36,11 +37,8 @@ pub fn traced_dispersion_seen(
     let mut scene = GlslDispersion::scene(knobs)?;
     scene.camera = camera;
     scene.objects[0].transform = skybox_transform(&scene.camera);
-    let cube = match crate::user_files::user_environment(&crate::user_files::environment_of(knobs), crate::CUBE_SIZE)? {
-        Some(cube) => cube,
-        None => environment_cube(knobs.choice("cubemap"))?,
-    };
-    let cauchy = dispersion_cauchy(glam::DVec3::from_array(knobs.color("eta")));
+    let cube = crate::environment::surroundings(knobs.cubemap, &knobs.environment)?;
+    let cauchy = dispersion_cauchy(glam::DVec3::from_array(knobs.eta));
     let glass = move |_: usize, _: f64, nm: f64| 1.0 / dispersion_eta(nm, cauchy);
     let settings =
         RenderSettings { background: Background::Environment, max_depth, ..RenderSettings::new(size.0, size.1) };

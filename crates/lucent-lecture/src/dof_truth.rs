@@ -3,7 +3,9 @@
 //! traced with many lens and pixel samples, compared by FLIP. The depth of
 //! field chart and automatic quality both measure with these.
 
-use crate::{Demo, DemoError, DepthOfFieldDemo, Knobs, Quality, QualitySpace, render_image};
+use crate::{
+    Demo, DemoError, DepthOfFieldDemo, DepthOfFieldKnobs, DofTechnique, Knobs, Quality, QualitySpace, render_image,
+};
 use lucent_gpu::GpuContext;
 use lucent_reference::{Background, Lens, RenderSettings, Uniform, glam::DVec3, render};
 
@@ -26,8 +28,9 @@ pub const DOF_REFERENCE_SAMPLES: u32 = 256;
 /// lucent-reference's render of the demo's scene through the lens of
 /// `knobs`, `size` square, with `samples` lens and pixel samples per pixel.
 pub fn traced_depth_of_field(knobs: &Knobs, size: u32, samples: u32) -> Result<image::RgbaImage, DemoError> {
-    let lens = DepthOfFieldDemo::lens(knobs)?;
-    let mut scene = DepthOfFieldDemo::scene_for(knobs)?;
+    let knobs: DepthOfFieldKnobs = knobs.typed();
+    let lens = DepthOfFieldDemo::lens(&knobs)?;
+    let mut scene = DepthOfFieldDemo::scene_for(&knobs)?;
     scene.camera = lens.camera(&DepthOfFieldDemo::initial_view().camera(1.0));
     let settings = RenderSettings {
         // The forward pass has no shadows; the demo clears to this sky.
@@ -58,7 +61,8 @@ pub fn depth_of_field_flip(
 /// times them once; each of the N costs the same).
 pub fn depth_of_field_cost(ctx: &GpuContext, knobs: &Knobs, size: (u32, u32)) -> Result<f64, DemoError> {
     let (_, times, passes) = render_image::<DepthOfFieldDemo>(ctx, knobs, size, 3)?;
-    let n = if knobs.choice("method") == "accumulation" { knobs.int("samples") as f64 } else { 1.0 };
+    let typed: DepthOfFieldKnobs = knobs.typed();
+    let n = if typed.method == DofTechnique::Accumulation { f64::from(typed.samples) } else { 1.0 };
     let per_frame: f64 = passes.iter().filter(|p| **p != "present").filter_map(|p| times.pass_median_ms(p)).sum();
     Ok(per_frame * n + times.pass_median_ms("present").unwrap_or(0.0))
 }

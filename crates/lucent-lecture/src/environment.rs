@@ -3,8 +3,9 @@
 //! their frame (lucent-scene's skybox, the cube bound to the forward pass
 //! once, the pass), written once in [`EnvironmentView`].
 
+use crate::user_files::EnvironmentFile;
 use crate::view::ForwardView;
-use crate::{DemoError, Frame, Knobs};
+use crate::{DemoError, Frame};
 use glam::{Vec3, Vec4};
 use lucent_gpu::{GpuContext, GpuTexture, wgpu};
 use lucent_scene::{Camera, Scene};
@@ -23,10 +24,10 @@ crate::knob_choice! {
 /// the colours of lucent-reference's `FaceColors`), or `checker` (grey and
 /// white squares, 8 a face edge, with no colour of its own, so that every
 /// colour a material shows is its own).
-pub fn environment_cube(name: &str) -> Result<CubeMap, DemoError> {
+pub fn environment_cube(name: CubeMapName) -> Result<CubeMap, DemoError> {
     let bad = |e: lucent_texture::TextureError| DemoError::Usage(e.to_string());
     match name {
-        "faces" => {
+        CubeMapName::Faces => {
             const FACES: [Vec3; 6] = [
                 Vec3::new(0.9, 0.2, 0.2),
                 Vec3::new(0.2, 0.9, 0.9),
@@ -40,7 +41,7 @@ pub fn environment_cube(name: &str) -> Result<CubeMap, DemoError> {
             })
             .map_err(bad)
         }
-        "checker" => {
+        CubeMapName::Checker => {
             let cell = CUBE_SIZE / 8;
             CubeMap::from_fn("checker", CUBE_SIZE, TexelFormat::Rgba8, Role::Color, |_, x, y| {
                 if (x / cell + y / cell).is_multiple_of(2) {
@@ -51,7 +52,16 @@ pub fn environment_cube(name: &str) -> Result<CubeMap, DemoError> {
             })
             .map_err(bad)
         }
-        _ => sky_cube(CUBE_SIZE).map_err(bad),
+        CubeMapName::Sky => sky_cube(CUBE_SIZE).map_err(bad),
+    }
+}
+
+/// The surroundings a cube-map demo shows: the `environment` knob's sky if
+/// it names a file, else the cube map the `cubemap` knob names.
+pub fn surroundings(cubemap: CubeMapName, environment: &EnvironmentFile) -> Result<CubeMap, DemoError> {
+    match crate::user_files::user_environment(environment, CUBE_SIZE)? {
+        Some(cube) => Ok(cube),
+        None => environment_cube(cubemap),
     }
 }
 
@@ -69,23 +79,26 @@ pub(crate) struct EnvironmentView {
     skybox: usize,
     cube: BoundCube,
     /// The cube map the knobs ask for.
-    pub wanted: &'static str,
+    pub wanted: CubeMapName,
 }
 
 impl EnvironmentView {
     /// `scene`, which holds a skybox ([`Scene::add_skybox`]), showing the
-    /// `environment` knob's file or else the cube map the `cubemap` knob names.
-    pub fn new(ctx: &GpuContext, format: wgpu::TextureFormat, scene: Scene, knobs: &Knobs) -> Result<Self, DemoError> {
+    /// `environment` knob's file or else the cube map `wanted` (the
+    /// `cubemap` knob's).
+    pub fn new(
+        ctx: &GpuContext,
+        format: wgpu::TextureFormat,
+        scene: Scene,
+        (wanted, environment): (CubeMapName, &EnvironmentFile),
+    ) -> Result<Self, DemoError> {
         let skybox = scene
             .objects
             .iter()
             .position(|o| o.model == lucent_light::Model::Skybox)
             .ok_or_else(|| DemoError::Usage("an environment demo's scene has no skybox".into()))?;
-        let cube = BoundCube {
-            bound: None,
-            user: crate::user_files::user_environment(&crate::user_files::environment_of(knobs), CUBE_SIZE)?,
-        };
-        Ok(Self { view: ForwardView::new(ctx, format, scene), skybox, cube, wanted: knobs.choice("cubemap") })
+        let cube = BoundCube { bound: None, user: crate::user_files::user_environment(environment, CUBE_SIZE)? };
+        Ok(Self { view: ForwardView::new(ctx, format, scene), skybox, cube, wanted })
     }
 
     /// The skybox's object index.
@@ -107,7 +120,8 @@ impl EnvironmentView {
 /// for it changes.
 #[derive(Default)]
 pub(crate) struct BoundCube {
-    bound: Option<(&'static str, GpuTexture)>,
+    /// What is bound: a named cube map, or (`None`) the user's sky.
+    bound: Option<(Option<CubeMapName>, GpuTexture)>,
     /// A user's sky, which takes the place of every named cube map.
     pub user: Option<CubeMap>,
 }
@@ -120,10 +134,10 @@ impl BoundCube {
         &mut self,
         ctx: &GpuContext,
         view: &mut ForwardView,
-        name: &'static str,
+        name: CubeMapName,
     ) -> Result<(), DemoError> {
-        let name = if self.user.is_some() { "environment" } else { name };
-        if self.bound.as_ref().is_some_and(|(n, _)| *n == name) {
+        let shown = if self.user.is_some() { None } else { Some(name) };
+        if self.bound.as_ref().is_some_and(|(n, _)| *n == shown) {
             return Ok(());
         }
         let texture = match &self.user {
@@ -131,7 +145,7 @@ impl BoundCube {
             None => GpuTexture::from_cube(ctx, &environment_cube(name)?, &CUBE_PRESET)?,
         };
         view.renderer.set_environment(ctx, &texture)?;
-        self.bound = Some((name, texture));
+        self.bound = Some((shown, texture));
         Ok(())
     }
 }

@@ -23,14 +23,17 @@ pub struct EnvMap {
 
 impl EnvMap {
     /// The mirrors' material: `tint`, in the frame the `frame` knob picks.
-    pub fn material(knobs: &Knobs) -> Result<Material, DemoError> {
-        let frame = if knobs.choice("frame") == "eye" { ENV_FRAME_EYE } else { ENV_FRAME_WORLD };
-        Material::mirror(DVec3::from_array(knobs.color("tint")), frame).map_err(DemoError::from)
+    pub fn material(knobs: &EnvMapKnobs) -> Result<Material, DemoError> {
+        let frame = match knobs.frame {
+            LookupFrame::Eye => ENV_FRAME_EYE,
+            LookupFrame::World => ENV_FRAME_WORLD,
+        };
+        Material::mirror(DVec3::from_array(knobs.tint), frame).map_err(DemoError::from)
     }
 
     /// The scene: the skybox (object 0), a mirror sphere on the left and a
     /// tilted mirror torus on the right.
-    pub fn scene(knobs: &Knobs) -> Result<Scene, DemoError> {
+    pub fn scene(knobs: &EnvMapKnobs) -> Result<Scene, DemoError> {
         let mut scene = Scene::new(Self::initial_view().camera(1.0));
         scene.add_skybox();
         let material = Self::material(knobs)?;
@@ -50,7 +53,7 @@ impl EnvMap {
             material,
             surface: Surface::Mirror,
         });
-        crate::user_files::put_model(&mut scene, &crate::user_files::model_of(knobs), &[sphere, torus])?;
+        crate::user_files::put_model(&mut scene, &knobs.model, &[sphere, torus])?;
         Ok(scene)
     }
 }
@@ -74,8 +77,10 @@ crate::knob_table! {
 impl Demo for EnvMap {
     const NAME: &'static str = "envmap";
     #[cfg(feature = "truth")]
-    const TRUTH: Option<crate::view_truths::TruthFn> =
-        Some(|k, v, s| crate::view_truths::environment(Self::scene(k), k, v, s));
+    const TRUTH: Option<crate::view_truths::TruthFn> = Some(|k, v, s| {
+        let k: EnvMapKnobs = k.typed();
+        crate::view_truths::environment(Self::scene(&k), (k.cubemap, &k.environment), v, s)
+    });
 
     type Knobs = EnvMapKnobs;
 
@@ -84,18 +89,21 @@ impl Demo for EnvMap {
     }
 
     fn new(ctx: &GpuContext, format: wgpu::TextureFormat, knobs: &Knobs) -> Result<Self, DemoError> {
-        Ok(Self { env: EnvironmentView::new(ctx, format, Self::scene(knobs)?, knobs)? })
+        let knobs: EnvMapKnobs = knobs.typed();
+        let sky = (knobs.cubemap, &knobs.environment);
+        Ok(Self { env: EnvironmentView::new(ctx, format, Self::scene(&knobs)?, sky)? })
     }
 
     fn knobs_changed(&mut self, knobs: &mut Knobs) -> Result<(), DemoError> {
-        let material = Self::material(knobs)?;
+        let knobs: EnvMapKnobs = knobs.typed();
+        let material = Self::material(&knobs)?;
         let skybox = self.env.skybox();
         for (i, o) in self.env.view.scene.objects.iter_mut().enumerate() {
             if i != skybox {
                 o.material = material;
             }
         }
-        self.env.wanted = knobs.choice("cubemap");
+        self.env.wanted = knobs.cubemap;
         Ok(())
     }
 

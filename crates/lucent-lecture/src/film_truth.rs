@@ -6,7 +6,7 @@
 //! shows. The thin-film chart judges its methods the same way over a
 //! range of thicknesses; automatic quality judges them at the demo's one.
 
-use crate::{DemoError, GlslThinFilm, Knobs, Quality, QualitySpace, frame_ms};
+use crate::{DemoError, GlslThinFilm, Knobs, Quality, QualitySpace, ThinFilmKnobs, frame_ms};
 use glam::DVec3;
 use lucent_eval::{delta_e2000, linear_srgb_to_lab};
 use lucent_light::film_color;
@@ -18,13 +18,14 @@ pub const FILM_VIEW_COSINES: [f64; 4] = [1.0, 0.8, 0.6, 0.4];
 /// Mean CIEDE2000 of the film of `knobs` by its method against the exact
 /// film, over [`FILM_VIEW_COSINES`] (white light reflected, no highlight).
 pub fn film_error(knobs: &Knobs) -> Result<f64, DemoError> {
+    let knobs: ThinFilmKnobs = knobs.typed();
     let spectrum = Spectrum::cie_1931(1.0)?;
-    let mut material = GlslThinFilm::material(knobs)?;
+    let mut material = GlslThinFilm::material(&knobs)?;
     // The film's colour alone: white reflected light, nothing underneath.
     material.color = DVec3::ZERO;
     material.specular = DVec3::ONE;
-    let fringes = GlslThinFilm::fringe_table(GlslThinFilm::indices(knobs));
-    let (thickness, (n_film, n_substrate)) = (knobs.float("thickness"), GlslThinFilm::indices(knobs));
+    let fringes = GlslThinFilm::fringe_table(GlslThinFilm::indices(&knobs));
+    let (thickness, (n_film, n_substrate)) = (knobs.thickness, GlslThinFilm::indices(&knobs));
     let lab = |c: DVec3| linear_srgb_to_lab(c.to_array());
     let sum: f64 = FILM_VIEW_COSINES
         .iter()

@@ -26,21 +26,21 @@ pub struct Fresnel {
 
 impl Fresnel {
     /// The Fresnel terms drawn, left to right.
-    pub fn methods(knobs: &Knobs) -> Vec<u32> {
-        match knobs.choice("method") {
-            "exact" => vec![GLASS_EXACT],
-            "schlick" => vec![GLASS_SCHLICK],
-            _ => vec![GLASS_EXACT, GLASS_SCHLICK],
+    pub fn methods(knobs: &FresnelKnobs) -> Vec<u32> {
+        match knobs.method {
+            FresnelTerm::Exact => vec![GLASS_EXACT],
+            FresnelTerm::Schlick => vec![GLASS_SCHLICK],
+            FresnelTerm::Both => vec![GLASS_EXACT, GLASS_SCHLICK],
         }
     }
 
     /// The glass of `method` at the knobs' index.
-    pub fn material(knobs: &Knobs, method: u32) -> Result<Material, DemoError> {
-        Material::glass(DVec3::ONE, knobs.float("ior"), method).map_err(DemoError::from)
+    pub fn material(knobs: &FresnelKnobs, method: u32) -> Result<Material, DemoError> {
+        Material::glass(DVec3::ONE, knobs.ior, method).map_err(DemoError::from)
     }
 
     /// The scene: the skybox (object 0), then one sphere per method.
-    pub fn scene(knobs: &Knobs) -> Result<Scene, DemoError> {
+    pub fn scene(knobs: &FresnelKnobs) -> Result<Scene, DemoError> {
         let mut scene = Scene::new(Self::initial_view().camera(1.0));
         scene.add_skybox();
         let sphere = scene.add_mesh(Mesh::sphere(1.0, 96, 48));
@@ -57,10 +57,10 @@ impl Fresnel {
                 transform: Mat4::from_translation(across * (first + i as f32 * step)),
                 model: Model::Glass,
                 material: Self::material(knobs, method)?,
-                surface: Surface::Dielectric { ior: knobs.float("ior") as f32 },
+                surface: Surface::Dielectric { ior: knobs.ior as f32 },
             });
         }
-        crate::user_files::put_model(&mut scene, &crate::user_files::model_of(knobs), &[sphere])?;
+        crate::user_files::put_model(&mut scene, &knobs.model, &[sphere])?;
         Ok(scene)
     }
 }
@@ -84,8 +84,10 @@ crate::knob_table! {
 impl Demo for Fresnel {
     const NAME: &'static str = "fresnel";
     #[cfg(feature = "truth")]
-    const TRUTH: Option<crate::view_truths::TruthFn> =
-        Some(|k, v, s| crate::view_truths::environment(Self::scene(k), k, v, s));
+    const TRUTH: Option<crate::view_truths::TruthFn> = Some(|k, v, s| {
+        let k: FresnelKnobs = k.typed();
+        crate::view_truths::environment(Self::scene(&k), (k.cubemap, &k.environment), v, s)
+    });
 
     type Knobs = FresnelKnobs;
 
@@ -94,19 +96,22 @@ impl Demo for Fresnel {
     }
 
     fn new(ctx: &GpuContext, format: wgpu::TextureFormat, knobs: &Knobs) -> Result<Self, DemoError> {
-        Ok(Self { env: EnvironmentView::new(ctx, format, Self::scene(knobs)?, knobs)? })
+        let knobs: FresnelKnobs = knobs.typed();
+        let sky = (knobs.cubemap, &knobs.environment);
+        Ok(Self { env: EnvironmentView::new(ctx, format, Self::scene(&knobs)?, sky)? })
     }
 
     fn knobs_changed(&mut self, knobs: &mut Knobs) -> Result<(), DemoError> {
+        let knobs: FresnelKnobs = knobs.typed();
         // The number of spheres can change: rebuild the objects, keep the
         // meshes (uploaded once), the skybox and the camera.
-        let fresh = Self::scene(knobs)?;
+        let fresh = Self::scene(&knobs)?;
         let scene = &mut self.env.view.scene;
         let spheres: Vec<_> =
             fresh.objects[1..].iter().map(|o| scene.adopt(&fresh, o.clone())).collect::<Result<_, _>>()?;
         scene.objects.truncate(1);
         scene.objects.extend(spheres);
-        self.env.wanted = knobs.choice("cubemap");
+        self.env.wanted = knobs.cubemap;
         Ok(())
     }
 

@@ -29,35 +29,35 @@ struct TableKey {
 }
 
 impl TableKey {
-    fn of(knobs: &Knobs) -> Self {
-        Self { size: knobs.int("lut_size") as usize, exponent: knobs.float("exponent") }
+    fn of(knobs: &HlslAnisKnobs) -> Self {
+        Self { size: knobs.lut_size, exponent: knobs.exponent }
     }
 }
 
 impl HlslAnis {
     /// The model the `method` knob picks.
-    pub fn model(knobs: &Knobs) -> Model {
-        match knobs.choice("method") {
-            "lut" => Model::AnisoLut,
-            _ => Model::KajiyaKay,
+    pub fn model(knobs: &HlslAnisKnobs) -> Model {
+        match knobs.method {
+            AnisoMethod::Lut => Model::AnisoLut,
+            AnisoMethod::Analytic => Model::KajiyaKay,
         }
     }
 
     /// The table the lookup method reads, for the knobs' size and exponent.
-    pub fn table(knobs: &Knobs) -> Lut2d {
-        aniso_lut_table(knobs.int("lut_size") as usize, knobs.float("exponent"))
+    pub fn table(knobs: &HlslAnisKnobs) -> Lut2d {
+        aniso_lut_table(knobs.lut_size, knobs.exponent)
     }
 
     /// The scene for the given knobs.
-    pub fn scene(knobs: &Knobs) -> Result<Scene, DemoError> {
-        let rgb = |n: &str| DVec3::from_array(knobs.color(n));
-        let material = Material::new(rgb("color"), rgb("specular"), knobs.float("exponent"))
-            .and_then(|m| m.with_params(DVec4::new(knobs.float("brush_angle").to_radians(), 0.0, 0.0, 0.0)))?;
+    pub fn scene(knobs: &HlslAnisKnobs) -> Result<Scene, DemoError> {
+        let (color, specular) = (DVec3::from_array(knobs.color), DVec3::from_array(knobs.specular));
+        let material = Material::new(color, specular, knobs.exponent)
+            .and_then(|m| m.with_params(DVec4::new(knobs.brush_angle.to_radians(), 0.0, 0.0, 0.0)))?;
         let model = Self::model(knobs);
         let mut scene = Scene::new(Camera::looking_at(Vec3::new(0.0, 3.0, 5.0), Vec3::ZERO, 1.0));
         let plate = scene.add_mesh(Mesh::plane(2.4, 2.4, 16));
         let ball = scene.add_mesh(Mesh::sphere(0.8, 64, 32));
-        let spin = Quat::from_rotation_y(knobs.float("spin").to_radians() as f32);
+        let spin = Quat::from_rotation_y(knobs.spin.to_radians() as f32);
         scene.objects.push(Object::lit(
             plate,
             Mat4::from_rotation_translation(spin, Vec3::new(-1.35, -0.2, 0.0)),
@@ -72,7 +72,7 @@ impl HlslAnis {
         ));
         scene.lights.push(WorldLight::point(Vec3::new(-2.0, 3.0, 1.0), Vec3::ONE));
         scene.ambient = Vec3::splat(0.05);
-        crate::user_files::put_model(&mut scene, &crate::user_files::model_of(knobs), &[ball])?;
+        crate::user_files::put_model(&mut scene, &knobs.model, &[ball])?;
         Ok(scene)
     }
 }
@@ -108,19 +108,21 @@ impl Demo for HlslAnis {
     }
 
     fn new(ctx: &GpuContext, format: wgpu::TextureFormat, knobs: &Knobs) -> Result<Self, DemoError> {
+        let knobs: HlslAnisKnobs = knobs.typed();
         let lut = KnobTexture::new(TextureSlot::Albedo);
-        Ok(Self { view: ForwardView::new(ctx, format, Self::scene(knobs)?), lut, wanted: TableKey::of(knobs) })
+        Ok(Self { view: ForwardView::new(ctx, format, Self::scene(&knobs)?), lut, wanted: TableKey::of(&knobs) })
     }
 
     fn knobs_changed(&mut self, knobs: &mut Knobs) -> Result<(), DemoError> {
-        let fresh = Self::scene(knobs)?;
+        let knobs: HlslAnisKnobs = knobs.typed();
+        let fresh = Self::scene(&knobs)?;
         for (o, f) in self.view.scene.objects.iter_mut().zip(fresh.objects) {
             o.model = f.model;
             o.material = f.material;
             o.transform = f.transform;
         }
         // The next frame rebuilds the table if its size or exponent changed.
-        self.wanted = TableKey::of(knobs);
+        self.wanted = TableKey::of(&knobs);
         Ok(())
     }
 

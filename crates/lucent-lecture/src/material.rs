@@ -3,7 +3,7 @@
 
 use crate::user_files::ModelFile;
 use crate::view::ForwardView;
-use crate::{Demo, DemoError, Frame, Knobs, Orbit};
+use crate::{Demo, DemoError, Frame, KnobId, Knobs, Orbit};
 use glam::{DVec3, Mat4, Vec3};
 use lucent_gpu::{GpuContext, wgpu};
 use lucent_light::{Material, Model};
@@ -21,7 +21,8 @@ const BASE: [f64; 4] = [0.2, 0.7, 0.5, 32.0];
 const HUES: [[f64; 3]; GRID] = [[0.9, 0.35, 0.2], [0.25, 0.6, 0.9], [0.35, 0.8, 0.35], [0.85, 0.75, 0.3]];
 
 /// The knobs that edit the selected sphere, in [`ChartEntry::values`] order.
-const PARAMETERS: [&str; 4] = ["ambient", "diffuse", "specular", "shininess"];
+const PARAMETERS: [KnobId; 4] =
+    [MaterialKnobs::ambient, MaterialKnobs::diffuse, MaterialKnobs::specular, MaterialKnobs::shininess];
 
 /// One sphere of the chart.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -47,14 +48,15 @@ impl ChartEntry {
 
     /// The knobs show this sphere's values.
     fn show(&self, knobs: &mut Knobs) {
-        PARAMETERS.iter().zip(self.values).for_each(|(name, v)| knobs.put_float(name, v));
+        PARAMETERS.iter().zip(self.values).for_each(|(&knob, v)| knobs.show_float(knob, v));
     }
 
-    /// This sphere takes the knobs' values (with `only_set`, those the user set).
-    fn edit(&mut self, knobs: &Knobs, only_set: bool) {
-        for (name, v) in PARAMETERS.iter().zip(&mut self.values) {
-            if !only_set || knobs.was_set(name) {
-                *v = knobs.float(name);
+    /// This sphere takes the values of `knobs` that `take` picks.
+    fn edit(&mut self, knobs: &MaterialKnobs, take: impl Fn(KnobId) -> bool) {
+        let values = [knobs.ambient, knobs.diffuse, knobs.specular, knobs.shininess];
+        for ((&knob, v), new) in PARAMETERS.iter().zip(&mut self.values).zip(values) {
+            if take(knob) {
+                *v = new;
             }
         }
     }
@@ -80,9 +82,9 @@ impl MaterialChart {
     /// The chart's materials after the knobs: the selected sphere takes those set.
     pub fn entries(knobs: &Knobs) -> (Vec<ChartEntry>, usize) {
         let mut entries: Vec<ChartEntry> = (0..GRID * GRID).map(ChartEntry::at).collect();
-        let selected = knobs.int("selected") as usize;
-        entries[selected].edit(knobs, true);
-        (entries, selected)
+        let typed: MaterialKnobs = knobs.typed();
+        entries[typed.selected].edit(&typed, |knob| knobs.user_set(knob));
+        (entries, typed.selected)
     }
 
     /// The scene for the given entries.
@@ -130,18 +132,19 @@ impl Demo for MaterialChart {
         let (entries, selected) = Self::entries(knobs);
         let mut scene = Self::scene(&entries, selected)?;
         let sphere = scene.objects[0].mesh;
-        crate::user_files::put_model(&mut scene, &crate::user_files::model_of(knobs), &[sphere])?;
+        crate::user_files::put_model(&mut scene, &knobs.typed::<MaterialKnobs>().model, &[sphere])?;
         Ok(Self { view: ForwardView::new(ctx, format, scene), entries, selected })
     }
 
     fn knobs_changed(&mut self, knobs: &mut Knobs) -> Result<(), DemoError> {
-        let selected = knobs.int("selected") as usize;
+        let typed: MaterialKnobs = knobs.typed();
+        let selected = typed.selected;
         if selected != self.selected {
             // A new selection: the knobs now show that sphere.
             self.selected = selected;
             self.entries[selected].show(knobs);
         } else {
-            self.entries[selected].edit(knobs, false);
+            self.entries[selected].edit(&typed, |_| true);
         }
         for (i, (object, entry)) in self.view.scene.objects.iter_mut().zip(&self.entries).enumerate() {
             object.material = entry.material()?;

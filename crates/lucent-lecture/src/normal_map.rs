@@ -53,28 +53,30 @@ impl NormalMap {
     }
 
     /// The material the knobs describe, at the given map strength.
-    fn material(knobs: &Knobs, strength: f64) -> Result<Material, DemoError> {
-        let green = if knobs.choice("green") == "directx" { NORMAL_MAP_DIRECTX } else { NORMAL_MAP_OPENGL };
-        Material::normal_mapped(DVec3::ONE, DVec3::splat(0.35), knobs.float("exponent"), strength, green)
+    fn material(knobs: &NormalMapKnobs, strength: f64) -> Result<Material, DemoError> {
+        let green = match knobs.green {
+            GreenConvention::Directx => NORMAL_MAP_DIRECTX,
+            GreenConvention::Opengl => NORMAL_MAP_OPENGL,
+        };
+        Material::normal_mapped(DVec3::ONE, DVec3::splat(0.35), knobs.exponent, strength, green)
             .map_err(DemoError::from)
     }
 
     /// The directional light the azimuth and elevation knobs point at.
-    fn light(knobs: &Knobs) -> WorldLight {
-        let (az, el) =
-            (knobs.float("light_azimuth").to_radians() as f32, knobs.float("light_elevation").to_radians() as f32);
+    fn light(knobs: &NormalMapKnobs) -> WorldLight {
+        let (az, el) = (knobs.light_azimuth.to_radians() as f32, knobs.light_elevation.to_radians() as f32);
         WorldLight::directional(Vec3::new(az.sin() * el.cos(), el.sin(), az.cos() * el.cos()), Vec3::ONE)
     }
 
     /// The scene for the given knobs: the mapped sphere, and with `compare`
     /// on `side` the geometric one to its right.
-    pub fn scene(knobs: &Knobs) -> Result<Scene, DemoError> {
+    pub fn scene(knobs: &NormalMapKnobs) -> Result<Scene, DemoError> {
         let mut scene = Scene::new(Camera::looking_at(Vec3::new(0.0, 0.0, 6.0), Vec3::ZERO, 1.0));
         let sphere = scene.add_mesh(Self::mesh());
-        let side = knobs.choice("compare") == "side";
+        let side = knobs.compare == Compare::Side;
         let spin = Quat::from_rotation_y(-0.5) * Quat::from_rotation_x(0.25);
         let at = |x: f32| Mat4::from_rotation_translation(spin, Vec3::new(x, 0.0, 0.0));
-        let mapped = Self::material(knobs, knobs.float("strength"))?;
+        let mapped = Self::material(knobs, knobs.strength)?;
         let x = if side { -1.15 } else { 0.0 };
         let object = |transform, material| Object::lit(sphere, transform, Model::NormalMapped, material);
         scene.objects.push(object(at(x), mapped));
@@ -83,7 +85,7 @@ impl NormalMap {
         }
         scene.lights.push(Self::light(knobs));
         scene.ambient = Vec3::splat(0.08);
-        crate::user_files::put_model(&mut scene, &crate::user_files::model_of(knobs), &[sphere])?;
+        crate::user_files::put_model(&mut scene, &knobs.model, &[sphere])?;
         Ok(scene)
     }
 }
@@ -118,11 +120,11 @@ impl Demo for NormalMap {
     }
 
     fn new(ctx: &GpuContext, format: wgpu::TextureFormat, knobs: &Knobs) -> Result<Self, DemoError> {
-        Ok(Self { view: ForwardView::new(ctx, format, Self::scene(knobs)?), textures: None })
+        Ok(Self { view: ForwardView::new(ctx, format, Self::scene(&knobs.typed())?), textures: None })
     }
 
     fn knobs_changed(&mut self, knobs: &mut Knobs) -> Result<(), DemoError> {
-        let fresh = Self::scene(knobs)?;
+        let fresh = Self::scene(&knobs.typed())?;
         let scene = &mut self.view.scene;
         scene.objects = fresh.objects.iter().map(|o| scene.adopt(&fresh, o.clone())).collect::<Result<_, _>>()?;
         scene.lights = fresh.lights;

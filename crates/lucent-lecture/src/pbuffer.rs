@@ -103,7 +103,7 @@ impl Demo for PbufferToTexture {
         let (mut inner_scene, outer, outer_scene) =
             (Self::inner_scene(), ForwardRenderer::new(ctx, format), Self::outer_scene());
         let meshes: Vec<_> = inner_scene.objects.iter().map(|o| o.mesh).collect();
-        crate::user_files::put_model(&mut inner_scene, &crate::user_files::model_of(knobs), &meshes)?;
+        crate::user_files::put_model(&mut inner_scene, &knobs.typed::<PbufferKnobs>().model, &meshes)?;
         let (size, filter) = (0, wgpu::FilterMode::Linear);
         let mut demo = Self { inner_scene, outer, outer_scene, frame, size, filter, animate: false, frames: 0 };
         demo.knobs_changed(&mut knobs.clone())?;
@@ -111,10 +111,13 @@ impl Demo for PbufferToTexture {
     }
 
     fn knobs_changed(&mut self, knobs: &mut Knobs) -> Result<(), DemoError> {
-        self.size = knobs.int("size") as u32;
-        self.filter =
-            if knobs.choice("filter") == "nearest" { wgpu::FilterMode::Nearest } else { wgpu::FilterMode::Linear };
-        self.animate = knobs.boolean("animate");
+        let knobs: PbufferKnobs = knobs.typed();
+        self.size = knobs.size;
+        self.filter = match knobs.filter {
+            OffscreenFilter::Nearest => wgpu::FilterMode::Nearest,
+            OffscreenFilter::Linear => wgpu::FilterMode::Linear,
+        };
+        self.animate = knobs.animate;
         Ok(())
     }
 

@@ -15,8 +15,8 @@ use lucent_texture::{Filter, Role, SamplerPreset, Texture2d, Wrap, checker};
 pub struct SeparateSpecular {
     view: ForwardView,
     /// The texture and the knob value it was made for.
-    texture: KnobTexture<&'static str>,
-    wanted: &'static str,
+    texture: KnobTexture<OnOff>,
+    wanted: OnOff,
 }
 
 impl SeparateSpecular {
@@ -26,27 +26,27 @@ impl SeparateSpecular {
 
     /// The albedo the `texture` knob's value asks for: a dark-and-bright
     /// checker, so that highlights cross both kinds of texel, or plain white.
-    pub fn albedo(texture: &str) -> Result<Texture2d, DemoError> {
+    pub fn albedo(texture: OnOff) -> Result<Texture2d, DemoError> {
         let (a, b) = match texture {
-            "off" => (Vec4::ONE, Vec4::ONE),
-            _ => (Vec4::new(0.45, 0.04, 0.03, 1.0), Vec4::new(0.95, 0.8, 0.2, 1.0)),
+            OnOff::Off => (Vec4::ONE, Vec4::ONE),
+            OnOff::On => (Vec4::new(0.45, 0.04, 0.03, 1.0), Vec4::new(0.95, 0.8, 0.2, 1.0)),
         };
         checker(256, 8, a, b, Role::Color).map_err(DemoError::from)
     }
 
     /// Which of the two versions are drawn, left to right.
-    fn versions(knobs: &Knobs) -> Vec<u32> {
-        match knobs.choice("separate") {
-            "off" => vec![SINGLE_SUM],
-            "on" => vec![SEPARATE_SPECULAR],
-            _ => vec![SINGLE_SUM, SEPARATE_SPECULAR],
+    fn versions(knobs: &SeparateSpecularKnobs) -> Vec<u32> {
+        match knobs.separate {
+            SeparateShown::Off => vec![SINGLE_SUM],
+            SeparateShown::On => vec![SEPARATE_SPECULAR],
+            SeparateShown::Both => vec![SINGLE_SUM, SEPARATE_SPECULAR],
         }
     }
 
     /// The scene for the given knobs.
-    pub fn scene(knobs: &Knobs) -> Result<Scene, DemoError> {
-        let spec = DVec3::from_array(knobs.color("specular"));
-        let base = Material::new(DVec3::ONE, spec, knobs.float("exponent"))?;
+    pub fn scene(knobs: &SeparateSpecularKnobs) -> Result<Scene, DemoError> {
+        let spec = DVec3::from_array(knobs.specular);
+        let base = Material::new(DVec3::ONE, spec, knobs.exponent)?;
         let mut scene = Scene::new(Camera::looking_at(Vec3::new(0.0, 0.0, 6.0), Vec3::ZERO, 1.0));
         let sphere = scene.add_mesh(Mesh::sphere(1.0, 64, 32));
         let versions = Self::versions(knobs);
@@ -60,7 +60,7 @@ impl SeparateSpecular {
                 base.with_options([option, 0, 0, 0]),
             ));
         }
-        crate::user_files::put_model(&mut scene, &crate::user_files::model_of(knobs), &[sphere])?;
+        crate::user_files::put_model(&mut scene, &knobs.model, &[sphere])?;
         scene.lights.push(WorldLight::point(Vec3::new(2.0, 3.0, 6.0), Vec3::ONE));
         scene.ambient = Vec3::splat(0.1);
         Ok(scene)
@@ -95,24 +95,25 @@ impl Demo for SeparateSpecular {
     }
 
     fn new(ctx: &GpuContext, format: wgpu::TextureFormat, knobs: &Knobs) -> Result<Self, DemoError> {
-        let wanted = knobs.choice("texture");
+        let knobs: SeparateSpecularKnobs = knobs.typed();
         let texture = KnobTexture::new(TextureSlot::Albedo);
-        Ok(Self { view: ForwardView::new(ctx, format, Self::scene(knobs)?), texture, wanted })
+        Ok(Self { view: ForwardView::new(ctx, format, Self::scene(&knobs)?), texture, wanted: knobs.texture })
     }
 
     fn knobs_changed(&mut self, knobs: &mut Knobs) -> Result<(), DemoError> {
+        let knobs: SeparateSpecularKnobs = knobs.typed();
         // Objects added by another layout get the bound texture too.
-        let (fresh, scene) = (Self::scene(knobs)?, &mut self.view.scene);
+        let (fresh, scene) = (Self::scene(&knobs)?, &mut self.view.scene);
         scene.objects = fresh.objects.iter().map(|o| scene.adopt(&fresh, o.clone())).collect::<Result<_, _>>()?;
-        self.wanted = knobs.choice("texture");
+        self.wanted = knobs.texture;
         Ok(())
     }
 
     fn render(&mut self, camera: &Camera, frame: Frame<'_>) -> Result<(), DemoError> {
         let ctx = frame.ctx;
         self.view.prepare(ctx, camera)?;
-        self.texture.bind(ctx, &mut self.view.renderer, &self.wanted, |name| {
-            Ok(GpuTexture::from_texture2d(ctx, &Self::albedo(name)?, &Self::SAMPLER)?)
+        self.texture.bind(ctx, &mut self.view.renderer, &self.wanted, |&texture| {
+            Ok(GpuTexture::from_texture2d(ctx, &Self::albedo(texture)?, &Self::SAMPLER)?)
         })?;
         self.view.encode(frame)
     }

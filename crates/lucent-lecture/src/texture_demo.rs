@@ -11,7 +11,7 @@ use glam::{DVec3, Mat4, Vec2, Vec3, Vec4};
 use lucent_gpu::{GpuContext, GpuTexture, TextureSlot, wgpu};
 use lucent_light::{Material, Model};
 use lucent_scene::{Camera, Mesh, Object, Scene, WorldLight};
-use lucent_texture::{Role, SamplerPreset, Texture2d, brick, checker, grid};
+use lucent_texture::{Filter, Role, SamplerPreset, Texture2d, Wrap, brick, checker, grid};
 
 /// The receding plane (and a small sphere near the eye) with the texture
 /// the knobs pick, read through the sampler they describe.
@@ -19,9 +19,9 @@ pub struct TextureDemo {
     view: ForwardView,
     /// The pattern's texture, uploaded again only when the pattern changes
     /// (filter, mipmaps and wrap change only the sampler).
-    texture: KnobTexture<&'static str>,
+    texture: KnobTexture<Pattern>,
     /// What the knobs ask for.
-    wanted: (&'static str, SamplerPreset),
+    wanted: (Pattern, SamplerPreset),
 }
 
 /// Side of the ground plane: far past the far plane of the initial view, so
@@ -38,20 +38,28 @@ const TEXTURE_Z: f32 = 14.0;
 
 impl TextureDemo {
     /// The sampler the `filter`, `mipmaps` and `wrap` knobs describe.
-    pub fn preset(knobs: &Knobs) -> Result<SamplerPreset, DemoError> {
-        let (filter, wrap) = (knobs.choice("filter").parse()?, knobs.choice("wrap").parse()?);
-        Ok(SamplerPreset::new(filter, knobs.choice("mipmaps") == "on", wrap))
+    pub fn preset(knobs: &TextureKnobs) -> SamplerPreset {
+        let filter = match knobs.filter {
+            TexelFilter::Nearest => Filter::Nearest,
+            TexelFilter::Linear => Filter::Linear,
+        };
+        let wrap = match knobs.wrap {
+            TexelWrap::Repeat => Wrap::Repeat,
+            TexelWrap::Clamp => Wrap::Clamp,
+            TexelWrap::Mirror => Wrap::Mirror,
+        };
+        SamplerPreset::new(filter, knobs.mipmaps == OnOff::On, wrap)
     }
 
     /// The 256x256 sRGB texture of `pattern`, with its full mip chain
     /// (averaged in linear light); whether the chain is read is the
     /// sampler's business.
-    pub fn texture(pattern: &str) -> Result<Texture2d, DemoError> {
+    pub fn texture(pattern: Pattern) -> Result<Texture2d, DemoError> {
         let (light, dark) = (Vec4::new(0.9, 0.88, 0.8, 1.0), Vec4::new(0.05, 0.07, 0.12, 1.0));
         let texture = match pattern {
-            "grid" => grid(256, 8, 6.0, dark, light, Role::Color),
-            "brick" => brick(256).map(|(albedo, _)| albedo),
-            _ => checker(256, 8, light, dark, Role::Color),
+            Pattern::Grid => grid(256, 8, 6.0, dark, light, Role::Color),
+            Pattern::Brick => brick(256).map(|(albedo, _)| albedo),
+            Pattern::Checker => checker(256, 8, light, dark, Role::Color),
         };
         Ok(texture?.with_mips())
     }
@@ -69,16 +77,19 @@ impl TextureDemo {
 
     /// The model and material the `mode` knob picks: the texel itself, or
     /// the texel as the diffuse colour with no highlight.
-    pub fn material(knobs: &Knobs) -> (Model, Material) {
-        let model = if knobs.choice("mode") == "diffuse" { Model::Textured } else { Model::Unlit };
+    pub fn material(knobs: &TextureKnobs) -> (Model, Material) {
+        let model = match knobs.mode {
+            TexelMode::Diffuse => Model::Textured,
+            TexelMode::Unlit => Model::Unlit,
+        };
         (model, Material::matte(DVec3::ONE))
     }
 
     /// The scene for the given knobs: the plane (mesh 0) and the sphere
     /// (mesh 1), lit from above and behind the eye.
-    pub fn scene(knobs: &Knobs) -> Scene {
+    pub fn scene(knobs: &TextureKnobs) -> Scene {
         let mut scene = Scene::new(Camera::looking_at(Vec3::new(0.0, 3.0, 30.0), Vec3::ZERO, 1.0));
-        let plane = scene.add_mesh(Self::plane(knobs.float("tiling")));
+        let plane = scene.add_mesh(Self::plane(knobs.tiling));
         let sphere = scene.add_mesh(Mesh::sphere(1.5, 48, 24));
         let (model, material) = Self::material(knobs);
         let place = |mesh, transform| Object::lit(mesh, transform, model, material);
@@ -125,21 +136,23 @@ impl Demo for TextureDemo {
     const QUALITY: Option<crate::Quality> = Some(crate::TEXTURE_QUALITY);
 
     fn new(ctx: &GpuContext, format: wgpu::TextureFormat, knobs: &Knobs) -> Result<Self, DemoError> {
-        let view = ForwardView::new(ctx, format, Self::scene(knobs));
-        let wanted = (knobs.choice("pattern"), Self::preset(knobs)?);
+        let knobs: TextureKnobs = knobs.typed();
+        let view = ForwardView::new(ctx, format, Self::scene(&knobs));
+        let wanted = (knobs.pattern, Self::preset(&knobs));
         Ok(Self { view, texture: KnobTexture::new(TextureSlot::Albedo), wanted })
     }
 
     fn knobs_changed(&mut self, knobs: &mut Knobs) -> Result<(), DemoError> {
-        let (model, material) = Self::material(knobs);
+        let knobs: TextureKnobs = knobs.typed();
+        let (model, material) = Self::material(&knobs);
         // Each tiling's plane is made once: going back to one uploads nothing.
-        let plane = Self::plane(knobs.float("tiling"));
+        let plane = Self::plane(knobs.tiling);
         let scene = &mut self.view.scene;
         scene.objects[0].mesh = scene.find_mesh(&plane.name).unwrap_or_else(|| scene.add_mesh(plane));
         for o in &mut self.view.scene.objects {
             (o.model, o.material) = (model, material);
         }
-        self.wanted = (knobs.choice("pattern"), Self::preset(knobs)?);
+        self.wanted = (knobs.pattern, Self::preset(&knobs));
         Ok(())
     }
 
@@ -147,7 +160,7 @@ impl Demo for TextureDemo {
         let ctx = frame.ctx;
         self.view.prepare(ctx, camera)?;
         let (pattern, preset) = self.wanted;
-        self.texture.bind_sampled(ctx, &mut self.view.renderer, &pattern, preset, |pattern| {
+        self.texture.bind_sampled(ctx, &mut self.view.renderer, &pattern, preset, |&pattern| {
             Ok(GpuTexture::from_texture2d(ctx, &Self::texture(pattern)?, &preset)?)
         })?;
         self.view.encode(frame)

@@ -27,8 +27,8 @@ pub struct GlslThinFilm {
 
 impl GlslThinFilm {
     /// Film and substrate indices.
-    pub fn indices(knobs: &Knobs) -> (f64, f64) {
-        (knobs.float("n_film"), knobs.float("n_substrate"))
+    pub fn indices(knobs: &ThinFilmKnobs) -> (f64, f64) {
+        (knobs.n_film, knobs.n_substrate)
     }
 
     /// The fringe texture of the texture method for these indices.
@@ -37,35 +37,35 @@ impl GlslThinFilm {
     }
 
     /// The film material the knobs describe.
-    pub fn material(knobs: &Knobs) -> Result<Material, DemoError> {
-        let method = match knobs.choice("method") {
-            "spectral" => FILM_SPECTRAL,
-            "texture" => FILM_TEXTURE,
-            _ => FILM_RGB,
+    pub fn material(knobs: &ThinFilmKnobs) -> Result<Material, DemoError> {
+        let method = match knobs.method {
+            FilmMethod::Spectral => FILM_SPECTRAL,
+            FilmMethod::Texture => FILM_TEXTURE,
+            FilmMethod::Rgb => FILM_RGB,
         };
         let (n_film, n_substrate) = Self::indices(knobs);
         Material::thin_film(
-            DVec3::from_array(knobs.color("color")),
-            DVec3::from_array(knobs.color("sky")),
-            knobs.float("exponent"),
-            knobs.float("thickness"),
+            DVec3::from_array(knobs.color),
+            DVec3::from_array(knobs.sky),
+            knobs.exponent,
+            knobs.thickness,
             n_film,
             n_substrate,
             method,
-            knobs.int("wavelengths") as u32,
+            knobs.wavelengths,
             FRINGE_MAX_DEPTH_NM,
         )
         .map_err(DemoError::from)
     }
 
     /// The scene for the given knobs.
-    pub fn scene(knobs: &Knobs) -> Result<Scene, DemoError> {
+    pub fn scene(knobs: &ThinFilmKnobs) -> Result<Scene, DemoError> {
         let mut scene = Scene::new(Camera::looking_at(Vec3::new(0.0, 1.0, 5.0), Vec3::ZERO, 1.0));
         let mesh = scene.add_mesh(Mesh::sphere(1.3, 96, 48));
         scene.objects.push(Object::lit(mesh, Mat4::IDENTITY, Model::ThinFilm, Self::material(knobs)?));
         scene.lights.push(WorldLight::point(Vec3::new(-3.0, 4.0, 4.0), Vec3::ONE));
         scene.ambient = Vec3::splat(0.02);
-        crate::user_files::put_model(&mut scene, &crate::user_files::model_of(knobs), &[mesh])?;
+        crate::user_files::put_model(&mut scene, &knobs.model, &[mesh])?;
         Ok(scene)
     }
 }
@@ -109,16 +109,18 @@ impl Demo for GlslThinFilm {
     const QUALITY: Option<crate::Quality> = Some(crate::FILM_QUALITY);
 
     fn new(ctx: &GpuContext, format: wgpu::TextureFormat, knobs: &Knobs) -> Result<Self, DemoError> {
+        let knobs: ThinFilmKnobs = knobs.typed();
         Ok(Self {
-            view: ForwardView::new(ctx, format, Self::scene(knobs)?),
+            view: ForwardView::new(ctx, format, Self::scene(&knobs)?),
             fringes: KnobTexture::new(TextureSlot::Albedo),
-            indices: Self::indices(knobs),
+            indices: Self::indices(&knobs),
         })
     }
 
     fn knobs_changed(&mut self, knobs: &mut Knobs) -> Result<(), DemoError> {
-        self.view.scene.objects[0].material = Self::material(knobs)?;
-        self.indices = Self::indices(knobs);
+        let knobs: ThinFilmKnobs = knobs.typed();
+        self.view.scene.objects[0].material = Self::material(&knobs)?;
+        self.indices = Self::indices(&knobs);
         Ok(())
     }
 

@@ -7,7 +7,7 @@
 //! materials and models, so the demo's frame, its textures and its ground
 //! truth see the same scene they always do, with another shape in it.
 
-use crate::{DemoError, Knobs};
+use crate::DemoError;
 use glam::Vec3;
 use lucent_scene::{Aabb, Mesh, MeshId, Scene};
 use lucent_texture::{CubeMap, Role};
@@ -42,16 +42,6 @@ impl EnvironmentFile {
     pub fn path(&self) -> Option<&Path> {
         self.environment.as_deref()
     }
-}
-
-/// The `model` knob of `knobs` (a demo's store), while demos move to their structs.
-pub(crate) fn model_of(knobs: &Knobs) -> ModelFile {
-    ModelFile { model: knobs.position("model").and_then(|i| knobs.path_at(i)).map(PathBuf::from) }
-}
-
-/// The `environment` knob of `knobs`, while demos move to their structs.
-pub(crate) fn environment_of(knobs: &Knobs) -> EnvironmentFile {
-    EnvironmentFile { environment: knobs.position("environment").and_then(|i| knobs.path_at(i)).map(PathBuf::from) }
 }
 
 /// The model `file` names, its meshes merged into one, or `None` when it

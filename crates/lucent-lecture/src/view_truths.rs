@@ -4,10 +4,12 @@
 //! wherever the user has turned the camera.
 
 use crate::live_truth::{Albedo, Sky, Truth, forward_truth};
+use crate::user_files::EnvironmentFile;
 use crate::{
-    DemoError, DepthOfFieldDemo, DynamicAo, DynamicAoKnobs, GlslThinFilm, HlslAnis, HwShadowMap, HwShadowMapKnobs,
-    Knobs, LitDemo, LitRecipe, MaterialChart, Orbit, ProjectorDemo, ProjectorKnobs, Reflection, ReflectionKnobs,
-    SHADOW_TARGET, SeparateSpecular, ShadowMapFilter, environment_cube,
+    CubeMapName, DemoError, DepthOfFieldDemo, DepthOfFieldKnobs, DispersionKnobs, DynamicAo, DynamicAoKnobs,
+    GlslThinFilm, HlslAnis, HlslAnisKnobs, HwShadowMap, HwShadowMapKnobs, Knobs, LitDemo, LitRecipe, MaterialChart,
+    MaterialKnobs, Orbit, ProjectorDemo, ProjectorKnobs, Reflection, ReflectionKnobs, SHADOW_TARGET, SeparateSpecular,
+    SeparateSpecularKnobs, ShadowMapFilter, ThinFilmKnobs,
 };
 use lucent_reference::glam::DVec3;
 use lucent_reference::{AoSettings, Background, DiscLight, Lens, RenderSettings, Uniform};
@@ -32,27 +34,30 @@ pub fn material(knobs: &Knobs, view: &Orbit, size: (u32, u32)) -> Result<Truth, 
     let (entries, selected) = MaterialChart::entries(knobs);
     let mut scene = MaterialChart::scene(&entries, selected)?;
     let sphere = scene.objects[0].mesh;
-    crate::user_files::put_model(&mut scene, &crate::user_files::model_of(knobs), &[sphere])?;
+    crate::user_files::put_model(&mut scene, &knobs.typed::<MaterialKnobs>().model, &[sphere])?;
     Ok(forward_truth(scene, view, size, Albedo::White))
 }
 
 /// `hlslanis`: the lookup method reads its table as the object's texture.
 pub fn hlslanis(knobs: &Knobs, view: &Orbit, size: (u32, u32)) -> Result<Truth, DemoError> {
-    let lut = HlslAnis::model(knobs) == lucent_light::Model::AnisoLut;
-    let albedo = if lut { Albedo::Table(HlslAnis::table(knobs)) } else { Albedo::White };
-    Ok(forward_truth(HlslAnis::scene(knobs)?, view, size, albedo))
+    let knobs: HlslAnisKnobs = knobs.typed();
+    let lut = HlslAnis::model(&knobs) == lucent_light::Model::AnisoLut;
+    let albedo = if lut { Albedo::Table(HlslAnis::table(&knobs)) } else { Albedo::White };
+    Ok(forward_truth(HlslAnis::scene(&knobs)?, view, size, albedo))
 }
 
 /// `separatespecular`: the checker, repeating.
 pub fn separate_specular(knobs: &Knobs, view: &Orbit, size: (u32, u32)) -> Result<Truth, DemoError> {
-    let albedo = Albedo::Texture(SeparateSpecular::albedo(knobs.choice("texture"))?, SeparateSpecular::SAMPLER);
-    Ok(forward_truth(SeparateSpecular::scene(knobs)?, view, size, albedo))
+    let knobs: SeparateSpecularKnobs = knobs.typed();
+    let albedo = Albedo::Texture(SeparateSpecular::albedo(knobs.texture)?, SeparateSpecular::SAMPLER);
+    Ok(forward_truth(SeparateSpecular::scene(&knobs)?, view, size, albedo))
 }
 
 /// `glslthinfilm`: the texture method reads its fringes as the texture.
 pub fn thin_film(knobs: &Knobs, view: &Orbit, size: (u32, u32)) -> Result<Truth, DemoError> {
-    let albedo = Albedo::Table(GlslThinFilm::fringe_table(GlslThinFilm::indices(knobs)));
-    Ok(forward_truth(GlslThinFilm::scene(knobs)?, view, size, albedo))
+    let knobs: ThinFilmKnobs = knobs.typed();
+    let albedo = Albedo::Table(GlslThinFilm::fringe_table(GlslThinFilm::indices(&knobs)));
+    Ok(forward_truth(GlslThinFilm::scene(&knobs)?, view, size, albedo))
 }
 
 /// `projector`: the slide is the texture the `Projected` model throws.
@@ -66,17 +71,14 @@ pub fn projector(knobs: &Knobs, view: &Orbit, size: (u32, u32)) -> Result<Truth,
 /// itself, exact Fresnel, both interfaces of the glass) under the same sky.
 pub fn environment(
     scene: Result<Scene, DemoError>,
-    knobs: &Knobs,
+    (cubemap, environment): (CubeMapName, &EnvironmentFile),
     view: &Orbit,
     size: (u32, u32),
 ) -> Result<Truth, DemoError> {
     let mut scene = scene?;
     scene.camera = camera(view, size);
     scene.objects[0].transform = crate::skybox_transform(&scene.camera);
-    let cube = match crate::user_files::user_environment(&crate::user_files::environment_of(knobs), crate::CUBE_SIZE)? {
-        Some(cube) => cube,
-        None => environment_cube(knobs.choice("cubemap"))?,
-    };
+    let cube = crate::environment::surroundings(cubemap, environment)?;
     let settings =
         RenderSettings { shadows: false, background: Background::Environment, ..RenderSettings::new(size.0, size.1) };
     let name = "lucent-reference: mirrors and glass traced (exact Fresnel, both interfaces, each object seen in the \
@@ -86,7 +88,7 @@ pub fn environment(
 
 /// `glsldispersion`: the spectral trace of the glass, one pass per wavelength.
 pub fn dispersion(knobs: &Knobs, view: &Orbit, size: (u32, u32)) -> Result<Truth, DemoError> {
-    let (knobs, camera) = (knobs.clone(), camera(view, size));
+    let (knobs, camera) = (knobs.typed::<DispersionKnobs>(), camera(view, size));
     let name = "lucent-reference: the glass traced spectrally, its Cauchy index every 5 nm, CIE 1931 colours";
     Ok(Truth::new(name, Vec::new(), 1, move |_| {
         crate::dispersion_truth::traced_dispersion_seen(&knobs, camera, size, crate::DISPERSION_STEP_NM, 0)
@@ -136,8 +138,9 @@ pub fn hwshadowmap(knobs: &Knobs, view: &Orbit, size: (u32, u32)) -> Result<Trut
 
 /// `depthoffield`: the thin lens traced, 16 lens and pixel samples a pass.
 pub fn depth_of_field(knobs: &Knobs, view: &Orbit, size: (u32, u32)) -> Result<Truth, DemoError> {
-    let lens = DepthOfFieldDemo::lens(knobs)?;
-    let mut scene = DepthOfFieldDemo::scene_for(knobs)?;
+    let knobs: DepthOfFieldKnobs = knobs.typed();
+    let lens = DepthOfFieldDemo::lens(&knobs)?;
+    let mut scene = DepthOfFieldDemo::scene_for(&knobs)?;
     scene.camera = lens.camera(&camera(view, size));
     let settings = RenderSettings {
         shadows: false,

@@ -96,14 +96,14 @@ pub fn assert_within(cases: &[(&str, FlipStats, Tolerance)], truth: &str) {
 pub fn finite_and_drawn<D: Demo>(
     sets: &[&str],
     size: u32,
-    scene: fn(&Knobs) -> Result<Scene, DemoError>,
+    scene: fn(&D::Knobs) -> Result<Scene, DemoError>,
 ) -> (RgbaImage, Knobs, Scene) {
     let bad = render_f32::<D>(sets).iter().filter(|v| !v.is_finite()).count();
     assert_eq!(bad, 0, "{} {sets:?}: {bad} non-finite channel values", D::NAME);
     let owned: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
     let knobs = knobs_for::<D>(&owned).unwrap();
     let (drawn, _, _) = render_image::<D>(ctx(), &knobs, (size, size), 1).unwrap_or_else(|e| panic!("{e}"));
-    let mut scene = scene(&knobs).unwrap_or_else(|e| panic!("{e}"));
+    let mut scene = scene(&knobs.typed()).unwrap_or_else(|e| panic!("{e}"));
     scene.camera = D::initial_view().camera(1.0);
     (drawn, knobs, scene)
 }
