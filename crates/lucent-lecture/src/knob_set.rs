@@ -237,10 +237,6 @@ macro_rules! knob_table {
             $crate::__knob_ids!([0] $($kind $field $(: $ty)?;)*);
         }
     };
-    // The table alone, as a `Vec<KnobSpec>` (while demos move to structs).
-    ($($kind:ident $name:ident($($arg:expr),* $(,)?) $help:literal;)*) => {
-        vec![$($crate::KnobSpec::$kind(stringify!($name), $help $(, $arg)*)),*]
-    };
 }
 
 /// One line of [`knob_table!`](crate::knob_table): its field's type, its
@@ -457,12 +453,8 @@ mod tests {
         );
         assert_eq!((read.shape.name(), read.shape.index(), Shape::from_index(3)), ("normal_offset", 2, None));
         let mut fresh = Knobs::new("every", Every::specs());
-        assert!(knobs.user_set(Every::shape) && !fresh.user_set(Every::shape));
-        fresh.show_float(Every::exposure, 9.0);
-        assert_eq!(
-            (fresh.typed::<Every>().exposure, fresh.user_set(Every::exposure)),
-            (4.0, false),
-            "clamped, not set"
-        );
+        assert!(knobs.was_set(Every::shape) && !fresh.was_set(Every::shape));
+        fresh.put_float(Every::exposure, 9.0);
+        assert_eq!((fresh.typed::<Every>().exposure, fresh.was_set(Every::exposure)), (4.0, false), "clamped, not set");
     }
 }

@@ -1,8 +1,12 @@
-//! Named, typed, range-checked demo parameters.
+//! Named, typed, range-checked demo parameters: the untyped store.
 //!
-//! Every demo declares its knobs once; the same declaration parses
-//! `--set name=value`, prints `--knobs`, and drives the window's keys, so
-//! the three can never disagree.
+//! Every demo declares its knobs once, as a struct
+//! ([`knob_table!`](crate::knob_table), [`crate::knob_set`]); that
+//! declaration's table is what this store parses `--set name=value` with,
+//! prints as `--knobs`, and lets the window's keys and widgets edit, so the
+//! three can never disagree. The store works over any table, by name where
+//! the user names a knob and by position otherwise; a demo never asks it
+//! for a value by name, but reads its struct from it ([`Knobs::typed`]).
 
 use crate::{DemoError, KnobId, KnobSet};
 use std::fmt;
@@ -266,73 +270,6 @@ impl Knobs {
         Ok(())
     }
 
-    fn value(&self, name: &str) -> &KnobValue {
-        // Demos only ask for knobs they declared; a typo is a programming
-        // error caught by each demo's tests, not user input.
-        let i = self.index(name).unwrap_or_else(|e| panic!("{e}"));
-        &self.values[i]
-    }
-
-    /// A float knob's value.
-    pub fn float(&self, name: &str) -> f64 {
-        match self.value(name) {
-            KnobValue::Float(x) => *x,
-            KnobValue::Int(x) => *x as f64,
-            other => panic!("knob {name} is {other:?}, not a number"),
-        }
-    }
-
-    /// An integer knob's value.
-    pub fn int(&self, name: &str) -> i64 {
-        match self.value(name) {
-            KnobValue::Int(x) => *x,
-            other => panic!("knob {name} is {other:?}, not an integer"),
-        }
-    }
-
-    /// A boolean knob's value.
-    pub fn boolean(&self, name: &str) -> bool {
-        match self.value(name) {
-            KnobValue::Bool(b) => *b,
-            other => panic!("knob {name} is {other:?}, not a boolean"),
-        }
-    }
-
-    /// The selected name of a choice knob.
-    pub fn choice(&self, name: &str) -> &'static str {
-        let i = self.index(name).unwrap_or_else(|e| panic!("{e}"));
-        match (&self.values[i], &self.specs[i].kind) {
-            (KnobValue::Choice(c), KnobKind::Choice(names)) => names[*c],
-            (other, _) => panic!("knob {name} is {other:?}, not a choice"),
-        }
-    }
-
-    /// The position of a choice knob's selection in its list: what indexes
-    /// a table of what each choice means, declared in the same order.
-    pub fn choice_index(&self, name: &str) -> usize {
-        match self.value(name) {
-            KnobValue::Choice(c) => *c,
-            other => panic!("knob {name} is {other:?}, not a choice"),
-        }
-    }
-
-    /// A file knob's path, `None` when it names no file.
-    pub fn file(&self, name: &str) -> Option<&str> {
-        match self.value(name) {
-            KnobValue::File(0) => None,
-            KnobValue::File(i) => self.paths.get(*i).map(String::as_str),
-            other => panic!("knob {name} is {other:?}, not a file"),
-        }
-    }
-
-    /// A colour knob's value.
-    pub fn color(&self, name: &str) -> [f64; 3] {
-        match self.value(name) {
-            KnobValue::Color(c) => *c,
-            other => panic!("knob {name} is {other:?}, not a colour"),
-        }
-    }
-
     /// Moves knob `index` one step up (`+1`) or down (`-1`), as a key press:
     /// numbers step within their range, booleans toggle, choices cycle, and
     /// colours scale their brightness.
@@ -360,7 +297,7 @@ impl Knobs {
     /// Sets float knob `knob`, clamped to its range, as the user had not
     /// (for demos that write back what a knob shows, such as the values of
     /// a newly selected object).
-    pub fn show_float(&mut self, knob: KnobId, value: f64) {
+    pub fn put_float(&mut self, knob: KnobId, value: f64) {
         if let Some(i) = self.at(knob)
             && let KnobKind::Float { min, max, .. } = self.specs[i].kind
             && value.is_finite()
@@ -370,19 +307,8 @@ impl Knobs {
     }
 
     /// Whether the user set `knob` rather than leaving its default.
-    pub fn user_set(&self, knob: KnobId) -> bool {
+    pub fn was_set(&self, knob: KnobId) -> bool {
         self.at(knob).is_some_and(|i| self.touched[i])
-    }
-
-    /// Sets a number knob, clamped to its range (for demos that write back
-    /// what a knob shows, such as the values of a newly selected object).
-    pub fn put_float(&mut self, name: &str, value: f64) {
-        let i = self.index(name).unwrap_or_else(|e| panic!("{e}"));
-        if let KnobKind::Float { min, max, .. } = self.specs[i].kind
-            && value.is_finite()
-        {
-            self.values[i] = KnobValue::Float(value.clamp(min, max));
-        }
     }
 
     /// The position of knob `name` in [`Self::specs`], if the demo has it.
@@ -397,11 +323,7 @@ impl Knobs {
 
     /// The path of file knob `index`, `None` when it names no file.
     pub fn path_at(&self, index: usize) -> Option<&str> {
-        match self.values.get(index)? {
-            KnobValue::File(0) => None,
-            KnobValue::File(i) => self.paths.get(*i).map(String::as_str),
-            _ => None,
-        }
+        self.slot(index).2
     }
 
     /// Sets knob `index` to `value`, checked against its declaration as
@@ -436,13 +358,12 @@ impl Knobs {
     /// Knob `index` as `name=value`, in the form [`Self::set`] reads back
     /// (floats print as the shortest text that parses to the same `f64`).
     pub fn assignment(&self, index: usize) -> Option<String> {
-        let spec = self.specs.get(index)?;
-        let value = match self.values[index] {
-            KnobValue::File(0) => String::new(),
-            KnobValue::File(i) => self.paths[i].clone(),
-            v => spec.format(&v),
+        let (spec, value, path) = self.slot(index);
+        let value = match (value?, path) {
+            (KnobValue::File(_), path) => path.unwrap_or_default().to_string(),
+            (v, _) => spec?.format(v),
         };
-        Some(format!("{}={value}", spec.name))
+        Some(format!("{}={value}", spec?.name))
     }
 
     /// The knobs the user set, as `name=value` assignments that
@@ -458,19 +379,12 @@ impl Knobs {
         self.touched.fill(false);
     }
 
-    /// Whether the user set knob `name` rather than leaving its default.
-    pub fn was_set(&self, name: &str) -> bool {
-        self.index(name).is_ok_and(|i| self.touched[i])
-    }
-
     /// "name = value" of knob `index`.
     pub fn describe(&self, index: usize) -> String {
-        match self.specs.get(index) {
-            Some(s) => match self.values[index] {
-                KnobValue::File(i) if i > 0 => format!("{} = {}", s.name, self.paths[i]),
-                v => format!("{} = {}", s.name, s.format(&v)),
-            },
-            None => String::new(),
+        match self.slot(index) {
+            (Some(s), _, Some(path)) => format!("{} = {path}", s.name),
+            (Some(s), Some(v), None) => format!("{} = {}", s.name, s.format(v)),
+            _ => String::new(),
         }
     }
 }

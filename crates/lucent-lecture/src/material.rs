@@ -48,7 +48,7 @@ impl ChartEntry {
 
     /// The knobs show this sphere's values.
     fn show(&self, knobs: &mut Knobs) {
-        PARAMETERS.iter().zip(self.values).for_each(|(&knob, v)| knobs.show_float(knob, v));
+        PARAMETERS.iter().zip(self.values).for_each(|(&knob, v)| knobs.put_float(knob, v));
     }
 
     /// This sphere takes the values of `knobs` that `take` picks.
@@ -83,7 +83,7 @@ impl MaterialChart {
     pub fn entries(knobs: &Knobs) -> (Vec<ChartEntry>, usize) {
         let mut entries: Vec<ChartEntry> = (0..GRID * GRID).map(ChartEntry::at).collect();
         let typed: MaterialKnobs = knobs.typed();
-        entries[typed.selected].edit(&typed, |knob| knobs.user_set(knob));
+        entries[typed.selected].edit(&typed, |knob| knobs.was_set(knob));
         (entries, typed.selected)
     }
 
