@@ -457,4 +457,14 @@ mod tests {
         fresh.put_float(Every::exposure, 9.0);
         assert_eq!((fresh.typed::<Every>().exposure, fresh.was_set(Every::exposure)), (4.0, false), "clamped, not set");
     }
+
+    /// Reading a store made from another table is a bug, not input: debug
+    /// builds stop at it (release builds read each field from the knob in
+    /// its place where the kinds agree, else a default, and go on).
+    #[test]
+    #[cfg(debug_assertions)]
+    #[should_panic(expected = "read as another demo's struct")]
+    fn a_store_of_another_table_stops_a_debug_build() {
+        let _ = Knobs::new("inner", Inner::specs()).typed::<Every>();
+    }
 }

@@ -245,3 +245,46 @@ pub fn knobs_for<D: Demo>(sets: &[String]) -> Result<Knobs, DemoError> {
     }
     Ok(knobs)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// `D`'s struct reads the table it declared: as many knobs, and every
+    /// knob read at its own field after a key press moved each (a knob the
+    /// reader found out of place or of another kind would stop a debug
+    /// build), then the defaults again after a reset.
+    fn reads_its_table<D: Demo>()
+    where
+        D::Knobs: PartialEq + std::fmt::Debug,
+    {
+        let mut knobs = knobs_for::<D>(&[]).unwrap_or_else(|e| panic!("{}: {e}", D::NAME));
+        assert_eq!(D::Knobs::LEN, knobs.specs().len(), "{}", D::NAME);
+        let defaults: D::Knobs = knobs.typed();
+        (0..knobs.specs().len()).for_each(|i| knobs.nudge(i, 1));
+        let _nudged: D::Knobs = knobs.typed();
+        knobs.reset();
+        assert_eq!(knobs.typed::<D::Knobs>(), defaults, "{}", D::NAME);
+    }
+
+    #[test]
+    fn every_demo_reads_its_struct_from_its_own_table() {
+        reads_its_table::<Diffuse>();
+        reads_its_table::<Shiny>();
+        reads_its_table::<MaterialChart>();
+        reads_its_table::<HlslAnis>();
+        reads_its_table::<SeparateSpecular>();
+        reads_its_table::<GlslThinFilm>();
+        reads_its_table::<ProjectorDemo>();
+        reads_its_table::<EnvMap>();
+        reads_its_table::<Fresnel>();
+        reads_its_table::<GlslDispersion>();
+        reads_its_table::<Reflection>();
+        reads_its_table::<HwShadowMap>();
+        reads_its_table::<DepthOfFieldDemo>();
+        reads_its_table::<DynamicAo>();
+        reads_its_table::<PbufferToTexture>();
+        reads_its_table::<TextureDemo>();
+        reads_its_table::<NormalMap>();
+    }
+}
