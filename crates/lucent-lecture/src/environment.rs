@@ -57,8 +57,10 @@ pub fn environment_cube(name: CubeMapName) -> Result<CubeMap, DemoError> {
 }
 
 /// The surroundings a cube-map demo shows: the `environment` knob's sky if
-/// it names a file, else the cube map the `cubemap` knob names.
-pub fn surroundings(cubemap: CubeMapName, environment: &EnvironmentFile) -> Result<CubeMap, DemoError> {
+/// it names a file, else the cube map the `cubemap` knob names (what its
+/// ground truth traces under).
+#[cfg(feature = "truth")]
+pub(crate) fn surroundings(cubemap: CubeMapName, environment: &EnvironmentFile) -> Result<CubeMap, DemoError> {
     match crate::user_files::user_environment(environment, CUBE_SIZE)? {
         Some(cube) => Ok(cube),
         None => environment_cube(cubemap),
