@@ -97,10 +97,11 @@ impl Demo for HwShadowMap {
     }
 
     fn knobs_changed(&mut self, knobs: &mut Knobs) -> Result<(), DemoError> {
-        self.knobs = knobs.typed();
+        let knobs: HwShadowMapKnobs = knobs.typed();
         let camera = self.scene.camera;
-        self.scene = Self::scene(&self.knobs)?;
+        self.scene = Self::scene(&knobs)?;
         self.scene.camera = camera;
+        self.knobs = knobs;
         Ok(())
     }
 
