@@ -14,7 +14,8 @@
 //! The circle of confusion is lucent-scene's `ThinLens::circle_of_confusion`,
 //! twinned in lucent-multipass's `dof/dof.wgsl`.
 
-use crate::{Demo, DemoError, Frame, KnobSpec, Knobs, Orbit};
+use crate::user_files::ModelFile;
+use crate::{Demo, DemoError, Frame, Knobs, Orbit};
 use glam::{DVec3, Mat4, Quat, Vec3};
 use lucent_gpu::{GpuContext, wgpu};
 use lucent_light::{Material, Model};
@@ -26,15 +27,15 @@ pub struct DepthOfFieldDemo {
     scene: Scene,
     frame: DofFrame,
     lens: ThinLens,
-    knobs: Knobs,
+    knobs: DepthOfFieldKnobs,
 }
 
 impl DepthOfFieldDemo {
     /// The lens the knobs describe (`pinhole=true` is an infinite f-stop); a
     /// focus distance inside the focal length is a usage error naming the knobs.
-    pub fn lens(knobs: &Knobs) -> Result<ThinLens, DemoError> {
-        let f_stop = if knobs.boolean("pinhole") { f64::INFINITY } else { knobs.float("f_stop") };
-        ThinLens::new(knobs.float("focal_length"), knobs.float("focus_distance"), f_stop)
+    pub fn lens(knobs: &DepthOfFieldKnobs) -> Result<ThinLens, DemoError> {
+        let f_stop = if knobs.pinhole { f64::INFINITY } else { knobs.f_stop };
+        ThinLens::new(knobs.focal_length, knobs.focus_distance, f_stop)
             .map_err(|e| DemoError::Usage(format!("{e} (knobs focal_length, focus_distance, f_stop)")))
     }
 
@@ -66,31 +67,62 @@ impl DepthOfFieldDemo {
     }
 
     /// [`Self::scene`] with the `model` knob's model in place of the spheres and boxes.
-    pub fn scene_for(knobs: &Knobs) -> Result<Scene, DemoError> {
+    pub fn scene_for(knobs: &DepthOfFieldKnobs) -> Result<Scene, DemoError> {
         let mut scene = Self::scene();
         let meshes = [scene.objects[1].mesh, scene.objects[2].mesh];
-        crate::user_files::put_model(&mut scene, knobs, &meshes)?;
+        crate::user_files::put_model(&mut scene, &knobs.model, &meshes)?;
         Ok(scene)
     }
 
     /// The method the knobs ask for; a debug view shows the colour and
     /// circle of confusion before any blur.
     fn method(&self) -> DofMethod {
-        let (lens, samples) = (&self.lens, self.knobs.int("samples") as u32);
-        match (self.knobs.choice("view"), self.knobs.choice("method")) {
-            ("image", "original") => DofMethod::Original,
-            ("image", "accumulation") => {
+        let (lens, samples) = (&self.lens, self.knobs.samples);
+        match (self.knobs.view, self.knobs.method) {
+            (DofShown::Image, DofTechnique::Original) => DofMethod::Original,
+            (DofShown::Image, DofTechnique::Accumulation) => {
                 DofMethod::Accumulation { aperture: lens.aperture_spiral(samples), focus: lens.focus_distance as f32 }
             }
-            ("image", _) => DofMethod::Gather { half: self.knobs.choice("resolution") == "half" },
-            _ => DofMethod::CocOnly,
+            (DofShown::Image, DofTechnique::Gather) => {
+                DofMethod::Gather { half: self.knobs.resolution == GatherResolution::Half }
+            }
+            (DofShown::Distance | DofShown::Blurriness, _) => DofMethod::CocOnly,
         }
     }
 
     fn uniforms(&self, camera: &Camera, height: u32) -> DofUniforms {
-        let view = [DofView::Image, DofView::Distance, DofView::Blurriness][self.knobs.choice_index("view")];
-        let (max_radius, samples) = (self.knobs.float("max_radius") as f32, self.knobs.int("samples") as u32);
+        let view = match self.knobs.view {
+            DofShown::Image => DofView::Image,
+            DofShown::Distance => DofView::Distance,
+            DofShown::Blurriness => DofView::Blurriness,
+        };
+        let (max_radius, samples) = (self.knobs.max_radius as f32, self.knobs.samples);
         DofUniforms::for_lens(&self.lens, camera, height, (max_radius, samples), view)
+    }
+}
+
+crate::knob_choice! {
+    /// The `method` knob: how the blur is made.
+    pub enum DofTechnique { Gather = "gather", Original = "original", Accumulation = "accumulation" }
+    /// The `resolution` knob: where the gather runs.
+    pub enum GatherResolution { Full = "full", Half = "half" }
+    /// The `view` knob: the image or what its blur is made from.
+    pub enum DofShown { Image = "image", Distance = "distance", Blurriness = "blurriness" }
+}
+
+crate::knob_table! {
+    /// The `depthoffield` demo's knobs.
+    pub struct DepthOfFieldKnobs {
+        float focal_length(18.0, 200.0, 5.0, 50.0) "focal length, millimetres (full-frame sensor)";
+        float focus_distance(0.1, 100.0, 0.05, 1.2) "distance of the plane in focus, metres";
+        float f_stop(1.0, 64.0, 0.5, 1.4) "the f-number: larger is a smaller aperture, less blur";
+        boolean pinhole(false) "an infinite f-stop: every method gives the sharp image";
+        choice method: DofTechnique(Gather) "original (blur mixed by blurriness), gather (depth-aware), accumulation (N pinhole frames)";
+        int samples: u32(1, 256, 48) "gather taps, or accumulation frames";
+        float max_radius(1.0, 32.0, 1.0, 16.0) "the largest circle of confusion drawn, pixels";
+        choice resolution: GatherResolution(Full) "gather at full or half resolution";
+        choice view: DofShown(Image) "the image, the distance, or the blurriness (circle over the largest radius)";
+        knobs model: ModelFile "a user's model in place of the spheres and boxes";
     }
 }
 
@@ -98,21 +130,8 @@ impl Demo for DepthOfFieldDemo {
     const NAME: &'static str = "depthoffield";
     #[cfg(feature = "truth")]
     const TRUTH: Option<crate::view_truths::TruthFn> = Some(crate::view_truths::depth_of_field);
-    const TAKES_MODEL: bool = true;
 
-    fn knob_specs() -> Vec<KnobSpec> {
-        crate::knob_table! {
-            float focal_length(18.0, 200.0, 5.0, 50.0) "focal length, millimetres (full-frame sensor)";
-            float focus_distance(0.1, 100.0, 0.05, 1.2) "distance of the plane in focus, metres";
-            float f_stop(1.0, 64.0, 0.5, 1.4) "the f-number: larger is a smaller aperture, less blur";
-            boolean pinhole(false) "an infinite f-stop: every method gives the sharp image";
-            choice method(&["gather", "original", "accumulation"], 0) "original (blur mixed by blurriness), gather (depth-aware), accumulation (N pinhole frames)";
-            int samples(1, 256, 48) "gather taps, or accumulation frames";
-            float max_radius(1.0, 32.0, 1.0, 16.0) "the largest circle of confusion drawn, pixels";
-            choice resolution(&["full", "half"], 0) "gather at full or half resolution";
-            choice view(&["image", "distance", "blurriness"], 0) "the image, the distance, or the blurriness (circle over the largest radius)";
-        }
-    }
+    type Knobs = DepthOfFieldKnobs;
 
     fn initial_view() -> Orbit {
         Orbit { target: Vec3::new(0.0, 0.075, -0.75), yaw: 0.12, pitch: 0.09, distance: 1.3, ..Orbit::default() }
@@ -124,12 +143,14 @@ impl Demo for DepthOfFieldDemo {
     fn new(ctx: &GpuContext, format: wgpu::TextureFormat, knobs: &Knobs) -> Result<Self, DemoError> {
         let mut frame = DofFrame::new(ctx, format)?;
         frame.renderer.background = wgpu::Color { r: 0.55, g: 0.65, b: 0.8, a: 1.0 };
-        Ok(Self { scene: Self::scene_for(knobs)?, frame, lens: Self::lens(knobs)?, knobs: knobs.clone() })
+        let knobs: DepthOfFieldKnobs = knobs.typed();
+        Ok(Self { scene: Self::scene_for(&knobs)?, frame, lens: Self::lens(&knobs)?, knobs })
     }
 
     fn knobs_changed(&mut self, knobs: &mut Knobs) -> Result<(), DemoError> {
-        self.lens = Self::lens(knobs)?;
-        self.knobs = knobs.clone();
+        let knobs: DepthOfFieldKnobs = knobs.typed();
+        self.lens = Self::lens(&knobs)?;
+        self.knobs = knobs;
         Ok(())
     }
 

@@ -15,8 +15,10 @@
 //! spectrum. The default surroundings are a grey checker, so every colour
 //! is the glass's dispersion.
 
-use crate::environment::{CUBE_MAPS, EnvironmentView};
-use crate::{Demo, DemoError, Frame, KnobSpec, Knobs, Orbit};
+use crate::environment::{CubeMapName, EnvironmentView};
+use crate::user_files::{EnvironmentFile, ModelFile};
+
+use crate::{Demo, DemoError, Frame, Knobs, Orbit};
 use glam::{DVec3, Mat4};
 use lucent_gpu::{GpuContext, wgpu};
 use lucent_light::{DISPERSION_MAX_SAMPLES, DISPERSION_RGB, DISPERSION_SPECTRAL, Material, Model};
@@ -29,20 +31,17 @@ pub struct GlslDispersion {
 
 impl GlslDispersion {
     /// The sphere's material for the knobs.
-    pub fn material(knobs: &Knobs) -> Result<Material, DemoError> {
-        let method = if knobs.choice("method") == "spectral" { DISPERSION_SPECTRAL } else { DISPERSION_RGB };
-        Material::dispersion(
-            DVec3::ONE,
-            DVec3::from_array(knobs.color("eta")),
-            knobs.float("fresnel_power"),
-            method,
-            knobs.int("wavelengths") as u32,
-        )
-        .map_err(DemoError::from)
+    pub fn material(knobs: &DispersionKnobs) -> Result<Material, DemoError> {
+        let method = match knobs.method {
+            DispersionMethod::Spectral => DISPERSION_SPECTRAL,
+            DispersionMethod::Rgb => DISPERSION_RGB,
+        };
+        Material::dispersion(DVec3::ONE, DVec3::from_array(knobs.eta), knobs.fresnel_power, method, knobs.wavelengths)
+            .map_err(DemoError::from)
     }
 
     /// The scene: the skybox (object 0) and the sphere.
-    pub fn scene(knobs: &Knobs) -> Result<Scene, DemoError> {
+    pub fn scene(knobs: &DispersionKnobs) -> Result<Scene, DemoError> {
         let mut scene = Scene::new(Self::initial_view().camera(1.0));
         scene.add_skybox();
         let sphere = scene.add_mesh(Mesh::sphere(1.4, 128, 64));
@@ -51,10 +50,28 @@ impl GlslDispersion {
             transform: Mat4::IDENTITY,
             model: Model::Dispersion,
             material: Self::material(knobs)?,
-            surface: Surface::Dielectric { ior: (1.0 / knobs.color("eta")[1].max(1e-3)) as f32 },
+            surface: Surface::Dielectric { ior: (1.0 / knobs.eta[1].max(1e-3)) as f32 },
         });
-        crate::user_files::put_model(&mut scene, knobs, &[sphere])?;
+        crate::user_files::put_model(&mut scene, &knobs.model, &[sphere])?;
         Ok(scene)
+    }
+}
+
+crate::knob_choice! {
+    /// The `method` knob: a wavelength per channel, or a spectrum.
+    pub enum DispersionMethod { Rgb = "rgb", Spectral = "spectral" }
+}
+
+crate::knob_table! {
+    /// The `glsldispersion` demo's knobs.
+    pub struct DispersionKnobs {
+        color eta(1.5, [0.65, 0.67, 0.69]) "per-channel n_outside / n_inside (index = 1 / eta) for red, green, blue; the original's 0.65,0.67,0.69";
+        float fresnel_power(0.0, 10.0, 0.5, 5.0) "the reflection is mixed in by (1 - n.v)^fresnel_power";
+        choice method: DispersionMethod(Rgb) "rgb: one wavelength per channel (the original); spectral: N wavelengths with the CIE functions";
+        int wavelengths: u32(1, DISPERSION_MAX_SAMPLES as i64, 16) "wavelength count of the spectral method (rgb always uses 3)";
+        choice cubemap: CubeMapName(Checker) "the surroundings";
+        knobs model: ModelFile "a user's model in place of the glass sphere";
+        knobs environment: EnvironmentFile "a user's sky in place of the cube map";
     }
 }
 
@@ -62,18 +79,8 @@ impl Demo for GlslDispersion {
     const NAME: &'static str = "glsldispersion";
     #[cfg(feature = "truth")]
     const TRUTH: Option<crate::view_truths::TruthFn> = Some(crate::view_truths::dispersion);
-    const TAKES_MODEL: bool = true;
-    const TAKES_ENVIRONMENT: bool = true;
 
-    fn knob_specs() -> Vec<KnobSpec> {
-        crate::knob_table! {
-            color eta(1.5, [0.65, 0.67, 0.69]) "per-channel n_outside / n_inside (index = 1 / eta) for red, green, blue; the original's 0.65,0.67,0.69";
-            float fresnel_power(0.0, 10.0, 0.5, 5.0) "the reflection is mixed in by (1 - n.v)^fresnel_power";
-            choice method(&["rgb", "spectral"], 0) "rgb: one wavelength per channel (the original); spectral: N wavelengths with the CIE functions";
-            int wavelengths(1, i64::from(DISPERSION_MAX_SAMPLES), 16) "wavelength count of the spectral method (rgb always uses 3)";
-            choice cubemap(CUBE_MAPS, 2) "the surroundings";
-        }
-    }
+    type Knobs = DispersionKnobs;
 
     fn initial_view() -> Orbit {
         Orbit { yaw: 0.3, pitch: 0.25, distance: 4.8, ..Orbit::default() }
@@ -83,12 +90,15 @@ impl Demo for GlslDispersion {
     const QUALITY: Option<crate::Quality> = Some(crate::DISPERSION_QUALITY);
 
     fn new(ctx: &GpuContext, format: wgpu::TextureFormat, knobs: &Knobs) -> Result<Self, DemoError> {
-        Ok(Self { env: EnvironmentView::new(ctx, format, Self::scene(knobs)?, knobs)? })
+        let knobs: DispersionKnobs = knobs.typed();
+        let sky = (knobs.cubemap, &knobs.environment);
+        Ok(Self { env: EnvironmentView::new(ctx, format, Self::scene(&knobs)?, sky)? })
     }
 
     fn knobs_changed(&mut self, knobs: &mut Knobs) -> Result<(), DemoError> {
-        self.env.view.scene.objects[1].material = Self::material(knobs)?;
-        self.env.wanted = knobs.choice("cubemap");
+        let knobs: DispersionKnobs = knobs.typed();
+        self.env.view.scene.objects[1].material = Self::material(&knobs)?;
+        self.env.wanted = knobs.cubemap;
         Ok(())
     }
 

@@ -4,7 +4,8 @@
 //! lucent-gpu's `AoMethod`). Both measure what lucent-reference's traced AO
 //! does: the cosine-weighted open hemisphere within `max_distance`.
 
-use crate::{Demo, DemoError, Frame, KnobSpec, Knobs, Orbit, torus_pose};
+use crate::user_files::ModelFile;
+use crate::{Demo, DemoError, Frame, Knobs, Orbit, torus_pose};
 use glam::Vec3;
 use lucent_ao::DiscParams;
 use lucent_gpu::{GpuContext, wgpu};
@@ -21,31 +22,61 @@ pub struct DynamicAo {
     /// The geometry pass, the AO method's passes and the present pass.
     pub frame: AoFrameRecorder,
     frames: u64,
-    knobs: Knobs,
+    knobs: DynamicAoKnobs,
 }
 
 impl DynamicAo {
     fn time(&self) -> f32 {
-        let t = self.knobs.float("time") as f32;
-        if self.knobs.boolean("animate") { t + self.frames as f32 * 0.05 } else { t }
+        let t = self.knobs.time as f32;
+        if self.knobs.animate { t + self.frames as f32 * 0.05 } else { t }
     }
 
     /// The walk and the distance the knobs describe.
-    pub fn disc_params(knobs: &Knobs) -> DiscParams {
-        let opening = if knobs.choice("hierarchy") == "flat" { 0.0 } else { knobs.float("opening") as f32 };
-        DiscParams { opening, max_distance: knobs.float("max_distance") as f32 }
+    pub fn disc_params(knobs: &DynamicAoKnobs) -> DiscParams {
+        let opening = if knobs.hierarchy == DiscHierarchy::Flat { 0.0 } else { knobs.opening as f32 };
+        DiscParams { opening, max_distance: knobs.max_distance as f32 }
     }
 
     /// The method the knobs describe.
-    pub fn method(knobs: &Knobs) -> AoMethod {
-        let (passes, per_vertex) = (knobs.int("passes") as u32, knobs.choice("ao_at") == "vertex");
-        let (slices, steps, denoise) =
-            (knobs.int("slices") as u32, knobs.int("steps") as u32, knobs.boolean("denoise"));
-        match knobs.choice("method") {
-            "none" => AoMethod::None,
-            "gtao" => AoMethod::Gtao { slices, steps, denoise },
-            _ => AoMethod::Disc { passes, per_vertex },
+    pub fn method(knobs: &DynamicAoKnobs) -> AoMethod {
+        let (passes, per_vertex) = (knobs.passes, knobs.ao_at == AoAt::Vertex);
+        let (slices, steps, denoise) = (knobs.slices, knobs.steps, knobs.denoise);
+        match knobs.method {
+            AoTechnique::None => AoMethod::None,
+            AoTechnique::Gtao => AoMethod::Gtao { slices, steps, denoise },
+            AoTechnique::Disc => AoMethod::Disc { passes, per_vertex },
         }
+    }
+}
+
+crate::knob_choice! {
+    /// The `method` knob: how the occlusion is found.
+    pub enum AoTechnique { Disc = "disc", Gtao = "gtao", None = "none" }
+    /// The `ao_at` knob: where the disc method's last evaluation is made.
+    pub enum AoAt { Pixel = "pixel", Vertex = "vertex" }
+    /// The `hierarchy` knob: whether far groups of elements are one disc.
+    pub enum DiscHierarchy { Tree = "tree", Flat = "flat" }
+    /// The `view` knob: the lit image or the occlusion alone.
+    pub enum AoView { Image = "image", Ao = "ao" }
+}
+
+crate::knob_table! {
+    /// The `dynamicao` demo's knobs.
+    pub struct DynamicAoKnobs {
+        choice method: AoTechnique(Disc) "disc (Bunnell's elements, follows off-screen geometry), gtao (screen-space horizons), or none (no occlusion: the baseline)";
+        int passes: u32(1, 3, 2) "disc: evaluations, 1 plain, 2 weighted by the first (the chapter's), 3";
+        choice ao_at: AoAt(Pixel) "disc: the last evaluation per pixel (a gather each), or per vertex and interpolated (the chapter's cheap final step)";
+        choice hierarchy: DiscHierarchy(Tree) "disc: far groups of elements as one disc (tree) or every element (flat)";
+        float opening(0.5, 16.0, 0.5, 2.0) "disc tree: a group is one disc beyond this many radii";
+        int detail: u32(1, 6, 2) "disc elements: tessellation level (about 800 elements times its square)";
+        int slices: u32(1, 16, 4) "gtao: screen directions per pixel";
+        int steps: u32(1, 32, 8) "gtao: depth samples per direction and side";
+        boolean denoise(true) "gtao: average the 4x4 noise pattern (edge-aware)";
+        float max_distance(0.05, 5.0, 0.05, 0.5) "occluders farther than this do not count, metres";
+        choice view: AoView(Image) "the ambient-lit image, or the AO alone";
+        float time(0.0, 100.0, 0.1, 2.0) "the torus's time, seconds";
+        boolean animate(true) "move the torus each frame";
+        knobs model: ModelFile "a user's model in place of the sphere and the torus";
     }
 }
 
@@ -53,25 +84,8 @@ impl Demo for DynamicAo {
     const NAME: &'static str = "dynamicao";
     #[cfg(feature = "truth")]
     const TRUTH: Option<crate::view_truths::TruthFn> = Some(crate::view_truths::dynamic_ao);
-    const TAKES_MODEL: bool = true;
 
-    fn knob_specs() -> Vec<KnobSpec> {
-        crate::knob_table! {
-            choice method(&["disc", "gtao", "none"], 0) "disc (Bunnell's elements, follows off-screen geometry), gtao (screen-space horizons), or none (no occlusion: the baseline)";
-            int passes(1, 3, 2) "disc: evaluations, 1 plain, 2 weighted by the first (the chapter's), 3";
-            choice ao_at(&["pixel", "vertex"], 0) "disc: the last evaluation per pixel (a gather each), or per vertex and interpolated (the chapter's cheap final step)";
-            choice hierarchy(&["tree", "flat"], 0) "disc: far groups of elements as one disc (tree) or every element (flat)";
-            float opening(0.5, 16.0, 0.5, 2.0) "disc tree: a group is one disc beyond this many radii";
-            int detail(1, 6, 2) "disc elements: tessellation level (about 800 elements times its square)";
-            int slices(1, 16, 4) "gtao: screen directions per pixel";
-            int steps(1, 32, 8) "gtao: depth samples per direction and side";
-            boolean denoise(true) "gtao: average the 4x4 noise pattern (edge-aware)";
-            float max_distance(0.05, 5.0, 0.05, 0.5) "occluders farther than this do not count, metres";
-            choice view(&["image", "ao"], 0) "the ambient-lit image, or the AO alone";
-            float time(0.0, 100.0, 0.1, 2.0) "the torus's time, seconds";
-            boolean animate(true) "move the torus each frame";
-        }
-    }
+    type Knobs = DynamicAoKnobs;
 
     fn initial_view() -> Orbit {
         Orbit { target: Vec3::new(-0.1, 0.1, 0.0), yaw: 0.25, pitch: 0.7, distance: 3.0, ..Orbit::default() }
@@ -81,21 +95,23 @@ impl Demo for DynamicAo {
     const QUALITY: Option<crate::Quality> = Some(crate::AO_QUALITY);
 
     fn new(ctx: &GpuContext, format: wgpu::TextureFormat, knobs: &Knobs) -> Result<Self, DemoError> {
-        let scene = Self::scene_for(knobs)?;
+        let knobs: DynamicAoKnobs = knobs.typed();
+        let scene = Self::scene_for(&knobs)?;
         let frame = AoFrameRecorder::new(ctx, format)?;
-        Ok(Self { torus: scene.objects.len() - 1, scene, frame, frames: 0, knobs: knobs.clone() })
+        Ok(Self { torus: scene.objects.len() - 1, scene, frame, frames: 0, knobs })
     }
 
     fn knobs_changed(&mut self, knobs: &mut Knobs) -> Result<(), DemoError> {
-        Self::disc_params(knobs)
+        let knobs: DynamicAoKnobs = knobs.typed();
+        Self::disc_params(&knobs)
             .validate()
             .map_err(|e| DemoError::Usage(format!("{e} (knobs opening, max_distance)")))?;
-        if knobs.int("detail") != self.knobs.int("detail") {
+        if knobs.detail != self.knobs.detail {
             let camera = self.scene.camera;
-            self.scene = Self::scene_for(knobs)?;
+            self.scene = Self::scene_for(&knobs)?;
             self.scene.camera = camera;
         }
-        self.knobs = knobs.clone();
+        self.knobs = knobs;
         Ok(())
     }
 
@@ -104,7 +120,7 @@ impl Demo for DynamicAo {
     }
 
     fn animating(&self) -> bool {
-        self.knobs.boolean("animate")
+        self.knobs.animate
     }
 
     fn pass_states(&self) -> Option<Vec<crate::PlannedPass>> {
@@ -112,7 +128,7 @@ impl Demo for DynamicAo {
     }
 
     fn report(&self) -> Option<String> {
-        (self.knobs.choice("method") == "disc").then(|| self.frame.report())
+        (self.knobs.method == AoTechnique::Disc).then(|| self.frame.report())
     }
 
     fn render(&mut self, camera: &Camera, frame: Frame<'_>) -> Result<(), DemoError> {
@@ -120,7 +136,7 @@ impl Demo for DynamicAo {
         self.frames += 1;
         self.scene.camera = *camera;
         let (method, params) = (Self::method(&self.knobs), Self::disc_params(&self.knobs));
-        let settings = AoSettings { method, params, ao_only: self.knobs.choice("view") == "ao", background: SKY };
+        let settings = AoSettings { method, params, ao_only: self.knobs.view == AoView::Ao, background: SKY };
         Ok(self.frame.encode(frame.ctx, &self.scene, &settings, frame.target, frame.encoder, frame.timer)?)
     }
 }

@@ -3,8 +3,9 @@
 //! their frame (lucent-scene's skybox, the cube bound to the forward pass
 //! once, the pass), written once in [`EnvironmentView`].
 
+use crate::user_files::EnvironmentFile;
 use crate::view::ForwardView;
-use crate::{DemoError, Frame, Knobs};
+use crate::{DemoError, Frame};
 use glam::{Vec3, Vec4};
 use lucent_gpu::{GpuContext, GpuTexture, wgpu};
 use lucent_scene::{Camera, Scene};
@@ -13,18 +14,20 @@ use lucent_texture::{CubeFace, CubeMap, Role, SamplerPreset, TexelFormat, sky_cu
 /// Texels per face of the demos' cube maps.
 pub const CUBE_SIZE: u32 = 256;
 
-/// The cube maps a `cubemap` knob offers.
-pub const CUBE_MAPS: &[&str] = &["sky", "faces", "checker"];
+crate::knob_choice! {
+    /// The cube maps a `cubemap` knob offers ([`environment_cube`]).
+    pub enum CubeMapName { Sky = "sky", Faces = "faces", Checker = "checker" }
+}
 
 /// The cube map called `name`: `sky` (lucent-texture's labelled sky, one
 /// hue per face over a sky gradient), `faces` (one solid colour per face,
 /// the colours of lucent-reference's `FaceColors`), or `checker` (grey and
 /// white squares, 8 a face edge, with no colour of its own, so that every
 /// colour a material shows is its own).
-pub fn environment_cube(name: &str) -> Result<CubeMap, DemoError> {
+pub fn environment_cube(name: CubeMapName) -> Result<CubeMap, DemoError> {
     let bad = |e: lucent_texture::TextureError| DemoError::Usage(e.to_string());
     match name {
-        "faces" => {
+        CubeMapName::Faces => {
             const FACES: [Vec3; 6] = [
                 Vec3::new(0.9, 0.2, 0.2),
                 Vec3::new(0.2, 0.9, 0.9),
@@ -38,7 +41,7 @@ pub fn environment_cube(name: &str) -> Result<CubeMap, DemoError> {
             })
             .map_err(bad)
         }
-        "checker" => {
+        CubeMapName::Checker => {
             let cell = CUBE_SIZE / 8;
             CubeMap::from_fn("checker", CUBE_SIZE, TexelFormat::Rgba8, Role::Color, |_, x, y| {
                 if (x / cell + y / cell).is_multiple_of(2) {
@@ -49,7 +52,18 @@ pub fn environment_cube(name: &str) -> Result<CubeMap, DemoError> {
             })
             .map_err(bad)
         }
-        _ => sky_cube(CUBE_SIZE).map_err(bad),
+        CubeMapName::Sky => sky_cube(CUBE_SIZE).map_err(bad),
+    }
+}
+
+/// The surroundings a cube-map demo shows: the `environment` knob's sky if
+/// it names a file, else the cube map the `cubemap` knob names (what its
+/// ground truth traces under).
+#[cfg(feature = "truth")]
+pub(crate) fn surroundings(cubemap: CubeMapName, environment: &EnvironmentFile) -> Result<CubeMap, DemoError> {
+    match crate::user_files::user_environment(environment, CUBE_SIZE)? {
+        Some(cube) => Ok(cube),
+        None => environment_cube(cubemap),
     }
 }
 
@@ -67,20 +81,26 @@ pub(crate) struct EnvironmentView {
     skybox: usize,
     cube: BoundCube,
     /// The cube map the knobs ask for.
-    pub wanted: &'static str,
+    pub wanted: CubeMapName,
 }
 
 impl EnvironmentView {
     /// `scene`, which holds a skybox ([`Scene::add_skybox`]), showing the
-    /// `environment` knob's file or else the cube map the `cubemap` knob names.
-    pub fn new(ctx: &GpuContext, format: wgpu::TextureFormat, scene: Scene, knobs: &Knobs) -> Result<Self, DemoError> {
+    /// `environment` knob's file or else the cube map `wanted` (the
+    /// `cubemap` knob's).
+    pub fn new(
+        ctx: &GpuContext,
+        format: wgpu::TextureFormat,
+        scene: Scene,
+        (wanted, environment): (CubeMapName, &EnvironmentFile),
+    ) -> Result<Self, DemoError> {
         let skybox = scene
             .objects
             .iter()
             .position(|o| o.model == lucent_light::Model::Skybox)
             .ok_or_else(|| DemoError::Usage("an environment demo's scene has no skybox".into()))?;
-        let cube = BoundCube { bound: None, user: crate::user_files::user_environment(knobs, CUBE_SIZE)? };
-        Ok(Self { view: ForwardView::new(ctx, format, scene), skybox, cube, wanted: knobs.choice("cubemap") })
+        let cube = BoundCube { bound: None, user: crate::user_files::user_environment(environment, CUBE_SIZE)? };
+        Ok(Self { view: ForwardView::new(ctx, format, scene), skybox, cube, wanted })
     }
 
     /// The skybox's object index.
@@ -102,23 +122,24 @@ impl EnvironmentView {
 /// for it changes.
 #[derive(Default)]
 pub(crate) struct BoundCube {
-    bound: Option<(&'static str, GpuTexture)>,
+    /// What is bound: a named cube map, or (`None`) the user's sky.
+    bound: Option<(Option<CubeMapName>, GpuTexture)>,
     /// A user's sky, which takes the place of every named cube map.
     pub user: Option<CubeMap>,
 }
 
 impl BoundCube {
-    /// Uploads and binds the cube map `name` (one of [`CUBE_MAPS`]) as the
+    /// Uploads and binds the cube map `name` (one of [`CubeMapName`]'s) as the
     /// environment of every object of `view`, unless it already is. Call
     /// after [`ForwardView::prepare`].
     pub(crate) fn bind(
         &mut self,
         ctx: &GpuContext,
         view: &mut ForwardView,
-        name: &'static str,
+        name: CubeMapName,
     ) -> Result<(), DemoError> {
-        let name = if self.user.is_some() { "environment" } else { name };
-        if self.bound.as_ref().is_some_and(|(n, _)| *n == name) {
+        let shown = if self.user.is_some() { None } else { Some(name) };
+        if self.bound.as_ref().is_some_and(|(n, _)| *n == shown) {
             return Ok(());
         }
         let texture = match &self.user {
@@ -126,7 +147,7 @@ impl BoundCube {
             None => GpuTexture::from_cube(ctx, &environment_cube(name)?, &CUBE_PRESET)?,
         };
         view.renderer.set_environment(ctx, &texture)?;
-        self.bound = Some((name, texture));
+        self.bound = Some((shown, texture));
         Ok(())
     }
 }

@@ -7,8 +7,10 @@
 //! mirrors then reflect a sky that does not match the one behind them (and
 //! the reflection follows the camera when the view orbits).
 
-use crate::environment::{CUBE_MAPS, EnvironmentView};
-use crate::{Demo, DemoError, Frame, KnobSpec, Knobs, Orbit};
+use crate::environment::{CubeMapName, EnvironmentView};
+use crate::user_files::{EnvironmentFile, ModelFile};
+
+use crate::{Demo, DemoError, Frame, Knobs, Orbit};
 use glam::{DVec3, Mat4, Quat, Vec3};
 use lucent_gpu::{GpuContext, wgpu};
 use lucent_light::{ENV_FRAME_EYE, ENV_FRAME_WORLD, Material, Model};
@@ -21,14 +23,17 @@ pub struct EnvMap {
 
 impl EnvMap {
     /// The mirrors' material: `tint`, in the frame the `frame` knob picks.
-    pub fn material(knobs: &Knobs) -> Result<Material, DemoError> {
-        let frame = if knobs.choice("frame") == "eye" { ENV_FRAME_EYE } else { ENV_FRAME_WORLD };
-        Material::mirror(DVec3::from_array(knobs.color("tint")), frame).map_err(DemoError::from)
+    pub fn material(knobs: &EnvMapKnobs) -> Result<Material, DemoError> {
+        let frame = match knobs.frame {
+            LookupFrame::Eye => ENV_FRAME_EYE,
+            LookupFrame::World => ENV_FRAME_WORLD,
+        };
+        Material::mirror(DVec3::from_array(knobs.tint), frame).map_err(DemoError::from)
     }
 
     /// The scene: the skybox (object 0), a mirror sphere on the left and a
     /// tilted mirror torus on the right.
-    pub fn scene(knobs: &Knobs) -> Result<Scene, DemoError> {
+    pub fn scene(knobs: &EnvMapKnobs) -> Result<Scene, DemoError> {
         let mut scene = Scene::new(Self::initial_view().camera(1.0));
         scene.add_skybox();
         let material = Self::material(knobs)?;
@@ -48,44 +53,57 @@ impl EnvMap {
             material,
             surface: Surface::Mirror,
         });
-        crate::user_files::put_model(&mut scene, knobs, &[sphere, torus])?;
+        crate::user_files::put_model(&mut scene, &knobs.model, &[sphere, torus])?;
         Ok(scene)
+    }
+}
+
+crate::knob_choice! {
+    /// The `frame` knob: the space the reflected vector is looked up in.
+    pub enum LookupFrame { World = "world", Eye = "eye" }
+}
+
+crate::knob_table! {
+    /// The `envmap` demo's knobs.
+    pub struct EnvMapKnobs {
+        choice cubemap: CubeMapName(Sky) "the surroundings: the labelled sky, one solid colour per face, or a grey checker";
+        choice frame: LookupFrame(World) "world: B(v) turned from eye to world space before the lookup; eye: the lecture's eye-space lookup";
+        color tint(1.0, [1.0, 1.0, 1.0]) "the mirror's colour (white reflects everything)";
+        knobs model: ModelFile "a user's model in place of the mirror sphere and torus";
+        knobs environment: EnvironmentFile "a user's sky in place of the cube map";
     }
 }
 
 impl Demo for EnvMap {
     const NAME: &'static str = "envmap";
     #[cfg(feature = "truth")]
-    const TRUTH: Option<crate::view_truths::TruthFn> =
-        Some(|k, v, s| crate::view_truths::environment(Self::scene(k), k, v, s));
-    const TAKES_MODEL: bool = true;
-    const TAKES_ENVIRONMENT: bool = true;
+    const TRUTH: Option<crate::view_truths::TruthFn> = Some(|k, v, s| {
+        let k: EnvMapKnobs = k.typed();
+        crate::view_truths::environment(Self::scene(&k), (k.cubemap, &k.environment), v, s)
+    });
 
-    fn knob_specs() -> Vec<KnobSpec> {
-        crate::knob_table! {
-            choice cubemap(CUBE_MAPS, 0) "the surroundings: the labelled sky, one solid colour per face, or a grey checker";
-            choice frame(&["world", "eye"], 0) "world: B(v) turned from eye to world space before the lookup; eye: the lecture's eye-space lookup";
-            color tint(1.0, [1.0, 1.0, 1.0]) "the mirror's colour (white reflects everything)";
-        }
-    }
+    type Knobs = EnvMapKnobs;
 
     fn initial_view() -> Orbit {
         Orbit { yaw: 0.75, pitch: 0.3, distance: 6.0, ..Orbit::default() }
     }
 
     fn new(ctx: &GpuContext, format: wgpu::TextureFormat, knobs: &Knobs) -> Result<Self, DemoError> {
-        Ok(Self { env: EnvironmentView::new(ctx, format, Self::scene(knobs)?, knobs)? })
+        let knobs: EnvMapKnobs = knobs.typed();
+        let sky = (knobs.cubemap, &knobs.environment);
+        Ok(Self { env: EnvironmentView::new(ctx, format, Self::scene(&knobs)?, sky)? })
     }
 
     fn knobs_changed(&mut self, knobs: &mut Knobs) -> Result<(), DemoError> {
-        let material = Self::material(knobs)?;
+        let knobs: EnvMapKnobs = knobs.typed();
+        let material = Self::material(&knobs)?;
         let skybox = self.env.skybox();
         for (i, o) in self.env.view.scene.objects.iter_mut().enumerate() {
             if i != skybox {
                 o.material = material;
             }
         }
-        self.env.wanted = knobs.choice("cubemap");
+        self.env.wanted = knobs.cubemap;
         Ok(())
     }
 

@@ -10,8 +10,10 @@
 //! Schlick's keeps a faint reflecting rim, `(1 - cos)^5`, which it has for
 //! every pair of equal indices.
 
-use crate::environment::{CUBE_MAPS, EnvironmentView};
-use crate::{Demo, DemoError, Frame, KnobSpec, Knobs, Orbit};
+use crate::environment::{CubeMapName, EnvironmentView};
+use crate::user_files::{EnvironmentFile, ModelFile};
+
+use crate::{Demo, DemoError, Frame, Knobs, Orbit};
 use glam::{DVec3, Mat4, Vec3};
 use lucent_gpu::{GpuContext, wgpu};
 use lucent_light::{GLASS_EXACT, GLASS_SCHLICK, Material, Model};
@@ -24,21 +26,21 @@ pub struct Fresnel {
 
 impl Fresnel {
     /// The Fresnel terms drawn, left to right.
-    pub fn methods(knobs: &Knobs) -> Vec<u32> {
-        match knobs.choice("method") {
-            "exact" => vec![GLASS_EXACT],
-            "schlick" => vec![GLASS_SCHLICK],
-            _ => vec![GLASS_EXACT, GLASS_SCHLICK],
+    pub fn methods(knobs: &FresnelKnobs) -> Vec<u32> {
+        match knobs.method {
+            FresnelTerm::Exact => vec![GLASS_EXACT],
+            FresnelTerm::Schlick => vec![GLASS_SCHLICK],
+            FresnelTerm::Both => vec![GLASS_EXACT, GLASS_SCHLICK],
         }
     }
 
     /// The glass of `method` at the knobs' index.
-    pub fn material(knobs: &Knobs, method: u32) -> Result<Material, DemoError> {
-        Material::glass(DVec3::ONE, knobs.float("ior"), method).map_err(DemoError::from)
+    pub fn material(knobs: &FresnelKnobs, method: u32) -> Result<Material, DemoError> {
+        Material::glass(DVec3::ONE, knobs.ior, method).map_err(DemoError::from)
     }
 
     /// The scene: the skybox (object 0), then one sphere per method.
-    pub fn scene(knobs: &Knobs) -> Result<Scene, DemoError> {
+    pub fn scene(knobs: &FresnelKnobs) -> Result<Scene, DemoError> {
         let mut scene = Scene::new(Self::initial_view().camera(1.0));
         scene.add_skybox();
         let sphere = scene.add_mesh(Mesh::sphere(1.0, 96, 48));
@@ -55,48 +57,61 @@ impl Fresnel {
                 transform: Mat4::from_translation(across * (first + i as f32 * step)),
                 model: Model::Glass,
                 material: Self::material(knobs, method)?,
-                surface: Surface::Dielectric { ior: knobs.float("ior") as f32 },
+                surface: Surface::Dielectric { ior: knobs.ior as f32 },
             });
         }
-        crate::user_files::put_model(&mut scene, knobs, &[sphere])?;
+        crate::user_files::put_model(&mut scene, &knobs.model, &[sphere])?;
         Ok(scene)
+    }
+}
+
+crate::knob_choice! {
+    /// The `method` knob: which Fresnel terms are drawn.
+    pub enum FresnelTerm { Both = "both", Exact = "exact", Schlick = "schlick" }
+}
+
+crate::knob_table! {
+    /// The `fresnel` demo's knobs.
+    pub struct FresnelKnobs {
+        float ior(1.0, 2.5, 0.05, 1.5) "index of refraction of the glass (1 air, 1.33 water, 1.5 glass)";
+        choice method: FresnelTerm(Both) "the Fresnel term: both side by side (exact left, Schlick right), or one";
+        choice cubemap: CubeMapName(Sky) "the surroundings";
+        knobs model: ModelFile "a user's model in place of the glass spheres";
+        knobs environment: EnvironmentFile "a user's sky in place of the cube map";
     }
 }
 
 impl Demo for Fresnel {
     const NAME: &'static str = "fresnel";
     #[cfg(feature = "truth")]
-    const TRUTH: Option<crate::view_truths::TruthFn> =
-        Some(|k, v, s| crate::view_truths::environment(Self::scene(k), k, v, s));
-    const TAKES_MODEL: bool = true;
-    const TAKES_ENVIRONMENT: bool = true;
+    const TRUTH: Option<crate::view_truths::TruthFn> = Some(|k, v, s| {
+        let k: FresnelKnobs = k.typed();
+        crate::view_truths::environment(Self::scene(&k), (k.cubemap, &k.environment), v, s)
+    });
 
-    fn knob_specs() -> Vec<KnobSpec> {
-        crate::knob_table! {
-            float ior(1.0, 2.5, 0.05, 1.5) "index of refraction of the glass (1 air, 1.33 water, 1.5 glass)";
-            choice method(&["both", "exact", "schlick"], 0) "the Fresnel term: both side by side (exact left, Schlick right), or one";
-            choice cubemap(CUBE_MAPS, 0) "the surroundings";
-        }
-    }
+    type Knobs = FresnelKnobs;
 
     fn initial_view() -> Orbit {
         Orbit { yaw: std::f32::consts::FRAC_PI_4, pitch: 0.12, distance: 6.5, ..Orbit::default() }
     }
 
     fn new(ctx: &GpuContext, format: wgpu::TextureFormat, knobs: &Knobs) -> Result<Self, DemoError> {
-        Ok(Self { env: EnvironmentView::new(ctx, format, Self::scene(knobs)?, knobs)? })
+        let knobs: FresnelKnobs = knobs.typed();
+        let sky = (knobs.cubemap, &knobs.environment);
+        Ok(Self { env: EnvironmentView::new(ctx, format, Self::scene(&knobs)?, sky)? })
     }
 
     fn knobs_changed(&mut self, knobs: &mut Knobs) -> Result<(), DemoError> {
+        let knobs: FresnelKnobs = knobs.typed();
         // The number of spheres can change: rebuild the objects, keep the
         // meshes (uploaded once), the skybox and the camera.
-        let fresh = Self::scene(knobs)?;
+        let fresh = Self::scene(&knobs)?;
         let scene = &mut self.env.view.scene;
         let spheres: Vec<_> =
             fresh.objects[1..].iter().map(|o| scene.adopt(&fresh, o.clone())).collect::<Result<_, _>>()?;
         scene.objects.truncate(1);
         scene.objects.extend(spheres);
-        self.env.wanted = knobs.choice("cubemap");
+        self.env.wanted = knobs.cubemap;
         Ok(())
     }
 

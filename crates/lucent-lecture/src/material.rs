@@ -1,8 +1,9 @@
 //! The `material` demo (gldemos.material): the classic material chart, spheres whose
 //! rows vary ambient, diffuse, specular and shininess, the selected one editable.
 
+use crate::user_files::ModelFile;
 use crate::view::ForwardView;
-use crate::{Demo, DemoError, Frame, KnobSpec, Knobs, Orbit};
+use crate::{Demo, DemoError, Frame, KnobId, Knobs, Orbit};
 use glam::{DVec3, Mat4, Vec3};
 use lucent_gpu::{GpuContext, wgpu};
 use lucent_light::{Material, Model};
@@ -20,7 +21,8 @@ const BASE: [f64; 4] = [0.2, 0.7, 0.5, 32.0];
 const HUES: [[f64; 3]; GRID] = [[0.9, 0.35, 0.2], [0.25, 0.6, 0.9], [0.35, 0.8, 0.35], [0.85, 0.75, 0.3]];
 
 /// The knobs that edit the selected sphere, in [`ChartEntry::values`] order.
-const PARAMETERS: [&str; 4] = ["ambient", "diffuse", "specular", "shininess"];
+const PARAMETERS: [KnobId; 4] =
+    [MaterialKnobs::ambient, MaterialKnobs::diffuse, MaterialKnobs::specular, MaterialKnobs::shininess];
 
 /// One sphere of the chart.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -46,14 +48,15 @@ impl ChartEntry {
 
     /// The knobs show this sphere's values.
     fn show(&self, knobs: &mut Knobs) {
-        PARAMETERS.iter().zip(self.values).for_each(|(name, v)| knobs.put_float(name, v));
+        PARAMETERS.iter().zip(self.values).for_each(|(&knob, v)| knobs.put_float(knob, v));
     }
 
-    /// This sphere takes the knobs' values (with `only_set`, those the user set).
-    fn edit(&mut self, knobs: &Knobs, only_set: bool) {
-        for (name, v) in PARAMETERS.iter().zip(&mut self.values) {
-            if !only_set || knobs.was_set(name) {
-                *v = knobs.float(name);
+    /// This sphere takes the values of `knobs` that `take` picks.
+    fn edit(&mut self, knobs: &MaterialKnobs, take: impl Fn(KnobId) -> bool) {
+        let values = [knobs.ambient, knobs.diffuse, knobs.specular, knobs.shininess];
+        for ((&knob, v), new) in PARAMETERS.iter().zip(&mut self.values).zip(values) {
+            if take(knob) {
+                *v = new;
             }
         }
     }
@@ -79,9 +82,9 @@ impl MaterialChart {
     /// The chart's materials after the knobs: the selected sphere takes those set.
     pub fn entries(knobs: &Knobs) -> (Vec<ChartEntry>, usize) {
         let mut entries: Vec<ChartEntry> = (0..GRID * GRID).map(ChartEntry::at).collect();
-        let selected = knobs.int("selected") as usize;
-        entries[selected].edit(knobs, true);
-        (entries, selected)
+        let typed: MaterialKnobs = knobs.typed();
+        entries[typed.selected].edit(&typed, |knob| knobs.was_set(knob));
+        (entries, typed.selected)
     }
 
     /// The scene for the given entries.
@@ -97,22 +100,25 @@ impl MaterialChart {
     }
 }
 
+crate::knob_table! {
+    /// The `material` demo's knobs: the selected sphere, and its values
+    /// (the first sphere's by default).
+    pub struct MaterialKnobs {
+        int selected: usize(0, 15, 0) "which sphere the other knobs edit: row-major, 0 top left to 15";
+        float ambient(0.0, 1.0, 0.05, ChartEntry::at(0).values[0]) "ambient reflectance of the selected sphere";
+        float diffuse(0.0, 1.0, 0.05, ChartEntry::at(0).values[1]) "diffuse reflectance of the selected sphere";
+        float specular(0.0, 1.0, 0.05, ChartEntry::at(0).values[2]) "specular reflectance of the selected sphere";
+        float shininess(0.0, 512.0, 8.0, ChartEntry::at(0).values[3]) "Phong exponent of the selected sphere";
+        knobs model: ModelFile "a user's model in place of the spheres";
+    }
+}
+
 impl Demo for MaterialChart {
     const NAME: &'static str = "material";
     #[cfg(feature = "truth")]
     const TRUTH: Option<crate::view_truths::TruthFn> = Some(crate::view_truths::material);
-    const TAKES_MODEL: bool = true;
 
-    fn knob_specs() -> Vec<KnobSpec> {
-        let [ambient, diffuse, specular, shininess] = ChartEntry::at(0).values;
-        crate::knob_table! {
-            int selected(0, 15, 0) "which sphere the other knobs edit: row-major, 0 top left to 15";
-            float ambient(0.0, 1.0, 0.05, ambient) "ambient reflectance of the selected sphere";
-            float diffuse(0.0, 1.0, 0.05, diffuse) "diffuse reflectance of the selected sphere";
-            float specular(0.0, 1.0, 0.05, specular) "specular reflectance of the selected sphere";
-            float shininess(0.0, 512.0, 8.0, shininess) "Phong exponent of the selected sphere";
-        }
-    }
+    type Knobs = MaterialKnobs;
 
     fn initial_view() -> Orbit {
         Orbit { pitch: 0.0, distance: 14.0, ..Orbit::default() }
@@ -126,18 +132,19 @@ impl Demo for MaterialChart {
         let (entries, selected) = Self::entries(knobs);
         let mut scene = Self::scene(&entries, selected)?;
         let sphere = scene.objects[0].mesh;
-        crate::user_files::put_model(&mut scene, knobs, &[sphere])?;
+        crate::user_files::put_model(&mut scene, &knobs.typed::<MaterialKnobs>().model, &[sphere])?;
         Ok(Self { view: ForwardView::new(ctx, format, scene), entries, selected })
     }
 
     fn knobs_changed(&mut self, knobs: &mut Knobs) -> Result<(), DemoError> {
-        let selected = knobs.int("selected") as usize;
+        let typed: MaterialKnobs = knobs.typed();
+        let selected = typed.selected;
         if selected != self.selected {
             // A new selection: the knobs now show that sphere.
             self.selected = selected;
             self.entries[selected].show(knobs);
         } else {
-            self.entries[selected].edit(knobs, false);
+            self.entries[selected].edit(&typed, |_| true);
         }
         for (i, (object, entry)) in self.view.scene.objects.iter_mut().zip(&self.entries).enumerate() {
             object.material = entry.material()?;

@@ -9,8 +9,9 @@
 //! inputs); a tangent-space map needs only the interpolated tangent frame,
 //! and it is what glTF and every baker produce.
 
+use crate::user_files::ModelFile;
 use crate::view::ForwardView;
-use crate::{Demo, DemoError, Frame, KnobSpec, Knobs, Orbit};
+use crate::{Demo, DemoError, Frame, Knobs, Orbit};
 use glam::{DVec3, Mat4, Quat, Vec2, Vec3};
 use lucent_gpu::{GpuContext, GpuTexture, TextureSlot, wgpu};
 use lucent_light::{Material, Model, NORMAL_MAP_DIRECTX, NORMAL_MAP_OPENGL};
@@ -52,28 +53,30 @@ impl NormalMap {
     }
 
     /// The material the knobs describe, at the given map strength.
-    fn material(knobs: &Knobs, strength: f64) -> Result<Material, DemoError> {
-        let green = if knobs.choice("green") == "directx" { NORMAL_MAP_DIRECTX } else { NORMAL_MAP_OPENGL };
-        Material::normal_mapped(DVec3::ONE, DVec3::splat(0.35), knobs.float("exponent"), strength, green)
+    fn material(knobs: &NormalMapKnobs, strength: f64) -> Result<Material, DemoError> {
+        let green = match knobs.green {
+            GreenConvention::Directx => NORMAL_MAP_DIRECTX,
+            GreenConvention::Opengl => NORMAL_MAP_OPENGL,
+        };
+        Material::normal_mapped(DVec3::ONE, DVec3::splat(0.35), knobs.exponent, strength, green)
             .map_err(DemoError::from)
     }
 
     /// The directional light the azimuth and elevation knobs point at.
-    fn light(knobs: &Knobs) -> WorldLight {
-        let (az, el) =
-            (knobs.float("light_azimuth").to_radians() as f32, knobs.float("light_elevation").to_radians() as f32);
+    fn light(knobs: &NormalMapKnobs) -> WorldLight {
+        let (az, el) = (knobs.light_azimuth.to_radians() as f32, knobs.light_elevation.to_radians() as f32);
         WorldLight::directional(Vec3::new(az.sin() * el.cos(), el.sin(), az.cos() * el.cos()), Vec3::ONE)
     }
 
     /// The scene for the given knobs: the mapped sphere, and with `compare`
     /// on `side` the geometric one to its right.
-    pub fn scene(knobs: &Knobs) -> Result<Scene, DemoError> {
+    pub fn scene(knobs: &NormalMapKnobs) -> Result<Scene, DemoError> {
         let mut scene = Scene::new(Camera::looking_at(Vec3::new(0.0, 0.0, 6.0), Vec3::ZERO, 1.0));
         let sphere = scene.add_mesh(Self::mesh());
-        let side = knobs.choice("compare") == "side";
+        let side = knobs.compare == Compare::Side;
         let spin = Quat::from_rotation_y(-0.5) * Quat::from_rotation_x(0.25);
         let at = |x: f32| Mat4::from_rotation_translation(spin, Vec3::new(x, 0.0, 0.0));
-        let mapped = Self::material(knobs, knobs.float("strength"))?;
+        let mapped = Self::material(knobs, knobs.strength)?;
         let x = if side { -1.15 } else { 0.0 };
         let object = |transform, material| Object::lit(sphere, transform, Model::NormalMapped, material);
         scene.objects.push(object(at(x), mapped));
@@ -82,36 +85,46 @@ impl NormalMap {
         }
         scene.lights.push(Self::light(knobs));
         scene.ambient = Vec3::splat(0.08);
-        crate::user_files::put_model(&mut scene, knobs, &[sphere])?;
+        crate::user_files::put_model(&mut scene, &knobs.model, &[sphere])?;
         Ok(scene)
+    }
+}
+
+crate::knob_choice! {
+    /// The `compare` knob: the geometric sphere beside the mapped one, or not.
+    pub enum Compare { Side = "side", Off = "off" }
+    /// The `green` knob: which way the map's green channel points.
+    pub enum GreenConvention { Opengl = "opengl", Directx = "directx" }
+}
+
+crate::knob_table! {
+    /// The `normalmap` demo's knobs.
+    pub struct NormalMapKnobs {
+        float strength(0.0, 1.0, 0.1, 1.0) "the map's strength: 0 is the geometric normal, 1 the map's";
+        float light_azimuth(-180.0, 180.0, 15.0, 60.0) "light angle about +y, degrees";
+        float light_elevation(-90.0, 90.0, 10.0, 25.0) "light angle above the horizon, degrees (low light shows the bumps)";
+        float exponent(1.0, 512.0, 8.0, 32.0) "Phong exponent of the highlight";
+        choice compare: Compare(Side) "beside the geometric normals, or the mapped sphere alone";
+        choice green: GreenConvention(Opengl) "the map's green convention: opengl (right for this map, as glTF), or directx (bumps become dents)";
+        knobs model: ModelFile "a user's model in place of the spheres";
     }
 }
 
 impl Demo for NormalMap {
     const NAME: &'static str = "normalmap";
-    const TAKES_MODEL: bool = true;
 
-    fn knob_specs() -> Vec<KnobSpec> {
-        crate::knob_table! {
-            float strength(0.0, 1.0, 0.1, 1.0) "the map's strength: 0 is the geometric normal, 1 the map's";
-            float light_azimuth(-180.0, 180.0, 15.0, 60.0) "light angle about +y, degrees";
-            float light_elevation(-90.0, 90.0, 10.0, 25.0) "light angle above the horizon, degrees (low light shows the bumps)";
-            float exponent(1.0, 512.0, 8.0, 32.0) "Phong exponent of the highlight";
-            choice compare(&["side", "off"], 0) "beside the geometric normals, or the mapped sphere alone";
-            choice green(&["opengl", "directx"], 0) "the map's green convention: opengl (right for this map, as glTF), or directx (bumps become dents)";
-        }
-    }
+    type Knobs = NormalMapKnobs;
 
     fn initial_view() -> Orbit {
         Orbit { pitch: 0.1, distance: 6.2, ..Orbit::default() }
     }
 
     fn new(ctx: &GpuContext, format: wgpu::TextureFormat, knobs: &Knobs) -> Result<Self, DemoError> {
-        Ok(Self { view: ForwardView::new(ctx, format, Self::scene(knobs)?), textures: None })
+        Ok(Self { view: ForwardView::new(ctx, format, Self::scene(&knobs.typed())?), textures: None })
     }
 
     fn knobs_changed(&mut self, knobs: &mut Knobs) -> Result<(), DemoError> {
-        let fresh = Self::scene(knobs)?;
+        let fresh = Self::scene(&knobs.typed())?;
         let scene = &mut self.view.scene;
         scene.objects = fresh.objects.iter().map(|o| scene.adopt(&fresh, o.clone())).collect::<Result<_, _>>()?;
         scene.lights = fresh.lights;

@@ -7,7 +7,8 @@
 //! draws the cube.
 
 use crate::pbuffer_frame::{OFFSCREEN_PASSES, OffscreenFrame, OffscreenImage};
-use crate::{Demo, DemoError, Frame, KnobSpec, Knobs, Orbit};
+use crate::user_files::ModelFile;
+use crate::{Demo, DemoError, Frame, Knobs, Orbit};
 use glam::{DVec3, Mat4, Quat, Vec3};
 use lucent_gpu::{ForwardRenderer, GpuContext, wgpu};
 use lucent_light::{Material, Model, SEPARATE_SPECULAR};
@@ -71,17 +72,25 @@ impl PbufferToTexture {
     }
 }
 
+crate::knob_choice! {
+    /// The `filter` knob: how the cube samples the offscreen image.
+    pub enum OffscreenFilter { Linear = "linear", Nearest = "nearest" }
+}
+
+crate::knob_table! {
+    /// The `pbuffertotexture` demo's knobs.
+    pub struct PbufferKnobs {
+        int size: u32(8, 2048, 256) "offscreen target size in pixels (square)";
+        choice filter: OffscreenFilter(Linear) "how the cube samples the offscreen image";
+        boolean animate(true) "move the offscreen scene and the cube each frame";
+        knobs model: ModelFile "a user's model in place of the offscreen torus and ball";
+    }
+}
+
 impl Demo for PbufferToTexture {
     const NAME: &'static str = "pbuffertotexture";
-    const TAKES_MODEL: bool = true;
 
-    fn knob_specs() -> Vec<KnobSpec> {
-        crate::knob_table! {
-            int size(8, 2048, 256) "offscreen target size in pixels (square)";
-            choice filter(&["linear", "nearest"], 0) "how the cube samples the offscreen image";
-            boolean animate(true) "move the offscreen scene and the cube each frame";
-        }
-    }
+    type Knobs = PbufferKnobs;
 
     fn initial_view() -> Orbit {
         Orbit { pitch: 0.3, distance: 5.0, ..Orbit::default() }
@@ -94,7 +103,7 @@ impl Demo for PbufferToTexture {
         let (mut inner_scene, outer, outer_scene) =
             (Self::inner_scene(), ForwardRenderer::new(ctx, format), Self::outer_scene());
         let meshes: Vec<_> = inner_scene.objects.iter().map(|o| o.mesh).collect();
-        crate::user_files::put_model(&mut inner_scene, knobs, &meshes)?;
+        crate::user_files::put_model(&mut inner_scene, &knobs.typed::<PbufferKnobs>().model, &meshes)?;
         let (size, filter) = (0, wgpu::FilterMode::Linear);
         let mut demo = Self { inner_scene, outer, outer_scene, frame, size, filter, animate: false, frames: 0 };
         demo.knobs_changed(&mut knobs.clone())?;
@@ -102,10 +111,13 @@ impl Demo for PbufferToTexture {
     }
 
     fn knobs_changed(&mut self, knobs: &mut Knobs) -> Result<(), DemoError> {
-        self.size = knobs.int("size") as u32;
-        self.filter =
-            if knobs.choice("filter") == "nearest" { wgpu::FilterMode::Nearest } else { wgpu::FilterMode::Linear };
-        self.animate = knobs.boolean("animate");
+        let knobs: PbufferKnobs = knobs.typed();
+        self.size = knobs.size;
+        self.filter = match knobs.filter {
+            OffscreenFilter::Nearest => wgpu::FilterMode::Nearest,
+            OffscreenFilter::Linear => wgpu::FilterMode::Linear,
+        };
+        self.animate = knobs.animate;
         Ok(())
     }
 

@@ -9,7 +9,8 @@
 //! for parallax.
 
 use crate::reflection_room::{MOVING, ROOM};
-use crate::{Demo, DemoError, Frame, KnobSpec, Knobs, Orbit};
+use crate::user_files::ModelFile;
+use crate::{Demo, DemoError, Frame, Knobs, Orbit};
 use glam::Vec3;
 use lucent_gpu::{ForwardRenderer, GpuContext, wgpu};
 use lucent_multipass::reflection::{CubeCapture, CubeFaces, CubeUpdate, ReflectionFrame};
@@ -27,14 +28,38 @@ pub struct Reflection {
     scene: Scene,
     /// The face passes, the main pass and the cube they keep.
     pub frame: ReflectionFrame,
-    knobs: Knobs,
+    knobs: ReflectionKnobs,
 }
 
 impl Reflection {
     /// The room's time for the frame about to be drawn.
     fn time(&self) -> f32 {
         let frames = self.frame.face_passes.len() as u64;
-        if self.knobs.boolean("animate") { Self::time_of_frame(frames) } else { 0.0 }
+        if self.knobs.animate { Self::time_of_frame(frames) } else { 0.0 }
+    }
+}
+
+crate::knob_choice! {
+    /// The `update` knob: when the six faces are redrawn.
+    pub enum UpdatePolicy { EveryFrame = "every-frame", EveryN = "every-n", OnChange = "on-change" }
+    /// The `parallax` knob: whether the lookup is corrected against the room's box.
+    pub enum Parallax { Off = "off", Box = "box" }
+    /// The `mirror` knob: the mirror sphere, or nothing reading the cube.
+    pub enum MirrorShown { Sphere = "sphere", None = "none" }
+}
+
+crate::knob_table! {
+    /// The `reflection` demo's knobs.
+    pub struct ReflectionKnobs {
+        int face_size: u32(8, 1024, 128) "cube-map face size in pixels";
+        choice update: UpdatePolicy(EveryFrame) "when the six faces are redrawn";
+        int update_every: u64(1, 120, 4) "N of update=every-n";
+        boolean animate(true) "move the room's contents";
+        choice parallax: Parallax(Off) "correct the lookup against the room's box (Lagarde 2012), or not";
+        float mirror_x(-2.5, 2.5, 0.25, 0.0) "the mirror's offset from the room's centre along x";
+        float mirror_z(-2.5, 2.5, 0.25, 0.0) "the mirror's offset along z";
+        choice mirror: MirrorShown(Sphere) "the mirror sphere, or none (nothing reads the cube map: its six passes are culled)";
+        knobs model: ModelFile "a user's model in place of the mirror sphere";
     }
 }
 
@@ -42,20 +67,8 @@ impl Demo for Reflection {
     const NAME: &'static str = "reflection";
     #[cfg(feature = "truth")]
     const TRUTH: Option<crate::view_truths::TruthFn> = Some(crate::view_truths::reflection);
-    const TAKES_MODEL: bool = true;
 
-    fn knob_specs() -> Vec<KnobSpec> {
-        crate::knob_table! {
-            int face_size(8, 1024, 128) "cube-map face size in pixels";
-            choice update(&["every-frame", "every-n", "on-change"], 0) "when the six faces are redrawn";
-            int update_every(1, 120, 4) "N of update=every-n";
-            boolean animate(true) "move the room's contents";
-            choice parallax(&["off", "box"], 0) "correct the lookup against the room's box (Lagarde 2012), or not";
-            float mirror_x(-2.5, 2.5, 0.25, 0.0) "the mirror's offset from the room's centre along x";
-            float mirror_z(-2.5, 2.5, 0.25, 0.0) "the mirror's offset along z";
-            choice mirror(&["sphere", "none"], 0) "the mirror sphere, or none (nothing reads the cube map: its six passes are culled)";
-        }
-    }
+    type Knobs = ReflectionKnobs;
 
     fn initial_view() -> Orbit {
         Orbit { pitch: 0.25, distance: 3.4, ..Orbit::default() }
@@ -67,19 +80,21 @@ impl Demo for Reflection {
     fn new(ctx: &GpuContext, format: wgpu::TextureFormat, knobs: &Knobs) -> Result<Self, DemoError> {
         let (renderer, room, frame) =
             (ForwardRenderer::new(ctx, format), Self::room(0.0), ReflectionFrame::new(ctx, CUBE_FORMAT));
-        let mut demo = Self { renderer, room, scene: Self::scene(0.0, Vec3::ZERO, false), frame, knobs: knobs.clone() };
+        let scene = Self::scene(0.0, Vec3::ZERO, false);
+        let mut demo = Self { renderer, room, scene, frame, knobs: knobs.typed() };
         demo.knobs_changed(&mut knobs.clone())?;
         Ok(demo)
     }
 
     fn knobs_changed(&mut self, knobs: &mut Knobs) -> Result<(), DemoError> {
-        self.knobs = knobs.clone();
+        self.knobs = knobs.typed();
+        let knobs = &self.knobs;
         // The mirror is the scene's last object; its mesh stays either way,
         // so the renderer's mesh indices do not change with the knob.
-        self.scene = Self::scene(self.time(), Self::mirror_at(knobs), knobs.choice("parallax") == "box");
+        self.scene = Self::scene(self.time(), Self::mirror_at(knobs), knobs.parallax == Parallax::Box);
         let mirror = self.scene.objects[self.scene.objects.len() - 1].mesh;
-        crate::user_files::put_model(&mut self.scene, knobs, &[mirror])?;
-        if knobs.choice("mirror") == "none" {
+        crate::user_files::put_model(&mut self.scene, &knobs.model, &[mirror])?;
+        if knobs.mirror == MirrorShown::None {
             self.scene.objects.pop();
         }
         Ok(())
@@ -98,7 +113,7 @@ impl Demo for Reflection {
     }
 
     fn animating(&self) -> bool {
-        self.knobs.boolean("animate")
+        self.knobs.animate
     }
 
     fn report(&self) -> Option<String> {
@@ -118,13 +133,13 @@ impl Demo for Reflection {
         let at = Self::mirror_at(&self.knobs);
         self.scene.camera = *camera;
         self.scene.camera.frame.origin += at;
-        let update = match self.knobs.choice("update") {
-            "every-n" => CubeUpdate::EveryNth(self.knobs.int("update_every") as u64),
-            "on-change" => CubeUpdate::OnChange,
-            _ => CubeUpdate::EveryFrame,
+        let update = match self.knobs.update {
+            UpdatePolicy::EveryN => CubeUpdate::EveryNth(self.knobs.update_every),
+            UpdatePolicy::OnChange => CubeUpdate::OnChange,
+            UpdatePolicy::EveryFrame => CubeUpdate::EveryFrame,
         };
         let capture = CubeCapture { at, near: 0.05, far: 4.0 * ROOM, first_view: 0 };
-        let faces = CubeFaces { capture, size: self.knobs.int("face_size") as u32, update };
+        let faces = CubeFaces { capture, size: self.knobs.face_size, update };
         let (renderer, room, scene) = (&mut self.renderer, &mut self.room, &self.scene);
         self.frame.encode(ctx, renderer, room, scene, faces, target, encoder, timer)?;
         Ok(())

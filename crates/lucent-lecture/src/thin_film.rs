@@ -3,8 +3,9 @@
 //! indices are knobs, so the same sphere can be a soap film in air (1.33 on
 //! 1.0) or an oil film on water (1.47 on 1.33).
 
+use crate::user_files::ModelFile;
 use crate::view::{ForwardView, KnobTexture};
-use crate::{Demo, DemoError, Frame, KnobSpec, Knobs, Orbit};
+use crate::{Demo, DemoError, Frame, Knobs, Orbit};
 use glam::{DVec3, Mat4, Vec3};
 use lucent_gpu::{GpuContext, GpuTexture, TextureSlot, wgpu};
 use lucent_light::{FILM_RGB, FILM_SPECTRAL, FILM_TEXTURE, Lut2d, Material, Model, fringe_texture};
@@ -26,8 +27,8 @@ pub struct GlslThinFilm {
 
 impl GlslThinFilm {
     /// Film and substrate indices.
-    pub fn indices(knobs: &Knobs) -> (f64, f64) {
-        (knobs.float("n_film"), knobs.float("n_substrate"))
+    pub fn indices(knobs: &ThinFilmKnobs) -> (f64, f64) {
+        (knobs.n_film, knobs.n_substrate)
     }
 
     /// The fringe texture of the texture method for these indices.
@@ -36,35 +37,35 @@ impl GlslThinFilm {
     }
 
     /// The film material the knobs describe.
-    pub fn material(knobs: &Knobs) -> Result<Material, DemoError> {
-        let method = match knobs.choice("method") {
-            "spectral" => FILM_SPECTRAL,
-            "texture" => FILM_TEXTURE,
-            _ => FILM_RGB,
+    pub fn material(knobs: &ThinFilmKnobs) -> Result<Material, DemoError> {
+        let method = match knobs.method {
+            FilmMethod::Spectral => FILM_SPECTRAL,
+            FilmMethod::Texture => FILM_TEXTURE,
+            FilmMethod::Rgb => FILM_RGB,
         };
         let (n_film, n_substrate) = Self::indices(knobs);
         Material::thin_film(
-            DVec3::from_array(knobs.color("color")),
-            DVec3::from_array(knobs.color("sky")),
-            knobs.float("exponent"),
-            knobs.float("thickness"),
+            DVec3::from_array(knobs.color),
+            DVec3::from_array(knobs.sky),
+            knobs.exponent,
+            knobs.thickness,
             n_film,
             n_substrate,
             method,
-            knobs.int("wavelengths") as u32,
+            knobs.wavelengths,
             FRINGE_MAX_DEPTH_NM,
         )
         .map_err(DemoError::from)
     }
 
     /// The scene for the given knobs.
-    pub fn scene(knobs: &Knobs) -> Result<Scene, DemoError> {
+    pub fn scene(knobs: &ThinFilmKnobs) -> Result<Scene, DemoError> {
         let mut scene = Scene::new(Camera::looking_at(Vec3::new(0.0, 1.0, 5.0), Vec3::ZERO, 1.0));
         let mesh = scene.add_mesh(Mesh::sphere(1.3, 96, 48));
         scene.objects.push(Object::lit(mesh, Mat4::IDENTITY, Model::ThinFilm, Self::material(knobs)?));
         scene.lights.push(WorldLight::point(Vec3::new(-3.0, 4.0, 4.0), Vec3::ONE));
         scene.ambient = Vec3::splat(0.02);
-        crate::user_files::put_model(&mut scene, knobs, &[mesh])?;
+        crate::user_files::put_model(&mut scene, &knobs.model, &[mesh])?;
         Ok(scene)
     }
 }
@@ -73,24 +74,32 @@ fn key(indices: (f64, f64)) -> (u64, u64) {
     (indices.0.to_bits(), indices.1.to_bits())
 }
 
+crate::knob_choice! {
+    /// The `method` knob: how the film's colour is found.
+    pub enum FilmMethod { Rgb = "rgb", Spectral = "spectral", Texture = "texture" }
+}
+
+crate::knob_table! {
+    /// The `glslthinfilm` demo's knobs.
+    pub struct ThinFilmKnobs {
+        float thickness(0.0, 2000.0, 20.0, 380.0) "film thickness in nm (the original's 0 to 0.25 was in micrometres)";
+        choice method: FilmMethod(Spectral) "one wavelength per channel, N wavelengths with the CIE functions, or the original's fringe texture";
+        int wavelengths: u32(1, 128, 32) "wavelength count of the spectral method";
+        float n_film(1.0, 2.5, 0.01, 1.33) "film index: 1.33 soap water, 1.47 oil";
+        float n_substrate(1.0, 2.5, 0.01, 1.0) "index behind the film: 1.0 air (a bubble), 1.33 water";
+        float exponent(1.0, 512.0, 8.0, 64.0) "specular exponent of the light's highlight";
+        color color(1.0, [0.0, 0.0, 0.0]) "surface colour under the film";
+        color sky(1.0, [0.55, 0.6, 0.7]) "colour of the surroundings the film reflects";
+        knobs model: ModelFile "a user's model in place of the bubble";
+    }
+}
+
 impl Demo for GlslThinFilm {
     const NAME: &'static str = "glslthinfilm";
     #[cfg(feature = "truth")]
     const TRUTH: Option<crate::view_truths::TruthFn> = Some(crate::view_truths::thin_film);
-    const TAKES_MODEL: bool = true;
 
-    fn knob_specs() -> Vec<KnobSpec> {
-        crate::knob_table! {
-            float thickness(0.0, 2000.0, 20.0, 380.0) "film thickness in nm (the original's 0 to 0.25 was in micrometres)";
-            choice method(&["rgb", "spectral", "texture"], 1) "one wavelength per channel, N wavelengths with the CIE functions, or the original's fringe texture";
-            int wavelengths(1, 128, 32) "wavelength count of the spectral method";
-            float n_film(1.0, 2.5, 0.01, 1.33) "film index: 1.33 soap water, 1.47 oil";
-            float n_substrate(1.0, 2.5, 0.01, 1.0) "index behind the film: 1.0 air (a bubble), 1.33 water";
-            float exponent(1.0, 512.0, 8.0, 64.0) "specular exponent of the light's highlight";
-            color color(1.0, [0.0, 0.0, 0.0]) "surface colour under the film";
-            color sky(1.0, [0.55, 0.6, 0.7]) "colour of the surroundings the film reflects";
-        }
-    }
+    type Knobs = ThinFilmKnobs;
 
     fn initial_view() -> Orbit {
         Orbit { pitch: 0.25, distance: 4.6, ..Orbit::default() }
@@ -100,16 +109,18 @@ impl Demo for GlslThinFilm {
     const QUALITY: Option<crate::Quality> = Some(crate::FILM_QUALITY);
 
     fn new(ctx: &GpuContext, format: wgpu::TextureFormat, knobs: &Knobs) -> Result<Self, DemoError> {
+        let knobs: ThinFilmKnobs = knobs.typed();
         Ok(Self {
-            view: ForwardView::new(ctx, format, Self::scene(knobs)?),
+            view: ForwardView::new(ctx, format, Self::scene(&knobs)?),
             fringes: KnobTexture::new(TextureSlot::Albedo),
-            indices: Self::indices(knobs),
+            indices: Self::indices(&knobs),
         })
     }
 
     fn knobs_changed(&mut self, knobs: &mut Knobs) -> Result<(), DemoError> {
-        self.view.scene.objects[0].material = Self::material(knobs)?;
-        self.indices = Self::indices(knobs);
+        let knobs: ThinFilmKnobs = knobs.typed();
+        self.view.scene.objects[0].material = Self::material(&knobs)?;
+        self.indices = Self::indices(&knobs);
         Ok(())
     }
 

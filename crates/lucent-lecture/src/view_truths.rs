@@ -4,9 +4,12 @@
 //! wherever the user has turned the camera.
 
 use crate::live_truth::{Albedo, Sky, Truth, forward_truth};
+use crate::user_files::EnvironmentFile;
 use crate::{
-    DemoError, DepthOfFieldDemo, DynamicAo, GlslThinFilm, HlslAnis, HwShadowMap, Knobs, LitDemo, LitRecipe,
-    MaterialChart, Orbit, ProjectorDemo, Reflection, SHADOW_TARGET, SeparateSpecular, environment_cube,
+    CubeMapName, DemoError, DepthOfFieldDemo, DepthOfFieldKnobs, DispersionKnobs, DynamicAo, DynamicAoKnobs,
+    GlslThinFilm, HlslAnis, HlslAnisKnobs, HwShadowMap, HwShadowMapKnobs, Knobs, LitDemo, LitRecipe, MaterialChart,
+    MaterialKnobs, Orbit, ProjectorDemo, ProjectorKnobs, Reflection, ReflectionKnobs, SHADOW_TARGET, SeparateSpecular,
+    SeparateSpecularKnobs, ShadowMapFilter, ThinFilmKnobs,
 };
 use lucent_reference::glam::DVec3;
 use lucent_reference::{AoSettings, Background, DiscLight, Lens, RenderSettings, Uniform};
@@ -23,7 +26,7 @@ fn camera(view: &Orbit, (w, h): (u32, u32)) -> Camera {
 
 /// `diffuse` and `shiny`.
 pub fn lit<R: LitRecipe>(knobs: &Knobs, view: &Orbit, size: (u32, u32)) -> Result<Truth, DemoError> {
-    Ok(forward_truth(LitDemo::<R>::scene(knobs)?, view, size, Albedo::White))
+    Ok(forward_truth(LitDemo::<R>::scene(&knobs.typed())?, view, size, Albedo::White))
 }
 
 /// `material`: the chart as the knobs left it.
@@ -31,50 +34,51 @@ pub fn material(knobs: &Knobs, view: &Orbit, size: (u32, u32)) -> Result<Truth, 
     let (entries, selected) = MaterialChart::entries(knobs);
     let mut scene = MaterialChart::scene(&entries, selected)?;
     let sphere = scene.objects[0].mesh;
-    crate::user_files::put_model(&mut scene, knobs, &[sphere])?;
+    crate::user_files::put_model(&mut scene, &knobs.typed::<MaterialKnobs>().model, &[sphere])?;
     Ok(forward_truth(scene, view, size, Albedo::White))
 }
 
 /// `hlslanis`: the lookup method reads its table as the object's texture.
 pub fn hlslanis(knobs: &Knobs, view: &Orbit, size: (u32, u32)) -> Result<Truth, DemoError> {
-    let lut = HlslAnis::model(knobs) == lucent_light::Model::AnisoLut;
-    let albedo = if lut { Albedo::Table(HlslAnis::table(knobs)) } else { Albedo::White };
-    Ok(forward_truth(HlslAnis::scene(knobs)?, view, size, albedo))
+    let knobs: HlslAnisKnobs = knobs.typed();
+    let lut = HlslAnis::model(&knobs) == lucent_light::Model::AnisoLut;
+    let albedo = if lut { Albedo::Table(HlslAnis::table(&knobs)) } else { Albedo::White };
+    Ok(forward_truth(HlslAnis::scene(&knobs)?, view, size, albedo))
 }
 
 /// `separatespecular`: the checker, repeating.
 pub fn separate_specular(knobs: &Knobs, view: &Orbit, size: (u32, u32)) -> Result<Truth, DemoError> {
-    let albedo = Albedo::Texture(SeparateSpecular::albedo(knobs.choice("texture"))?, SeparateSpecular::SAMPLER);
-    Ok(forward_truth(SeparateSpecular::scene(knobs)?, view, size, albedo))
+    let knobs: SeparateSpecularKnobs = knobs.typed();
+    let albedo = Albedo::Texture(SeparateSpecular::albedo(knobs.texture)?, SeparateSpecular::SAMPLER);
+    Ok(forward_truth(SeparateSpecular::scene(&knobs)?, view, size, albedo))
 }
 
 /// `glslthinfilm`: the texture method reads its fringes as the texture.
 pub fn thin_film(knobs: &Knobs, view: &Orbit, size: (u32, u32)) -> Result<Truth, DemoError> {
-    let albedo = Albedo::Table(GlslThinFilm::fringe_table(GlslThinFilm::indices(knobs)));
-    Ok(forward_truth(GlslThinFilm::scene(knobs)?, view, size, albedo))
+    let knobs: ThinFilmKnobs = knobs.typed();
+    let albedo = Albedo::Table(GlslThinFilm::fringe_table(GlslThinFilm::indices(&knobs)));
+    Ok(forward_truth(GlslThinFilm::scene(&knobs)?, view, size, albedo))
 }
 
 /// `projector`: the slide is the texture the `Projected` model throws.
 pub fn projector(knobs: &Knobs, view: &Orbit, size: (u32, u32)) -> Result<Truth, DemoError> {
-    let slide = ProjectorDemo::slide(&ProjectorDemo::slide_source(knobs))?;
-    Ok(forward_truth(ProjectorDemo::scene(knobs)?, view, size, Albedo::Texture(slide, SamplerPreset::LINEAR_CLAMP)))
+    let knobs: ProjectorKnobs = knobs.typed();
+    let slide = ProjectorDemo::slide(&ProjectorDemo::slide_source(&knobs))?;
+    Ok(forward_truth(ProjectorDemo::scene(&knobs)?, view, size, Albedo::Texture(slide, SamplerPreset::LINEAR_CLAMP)))
 }
 
 /// `envmap` and `fresnel`: the mirrors and the glass traced (the scene in
 /// itself, exact Fresnel, both interfaces of the glass) under the same sky.
 pub fn environment(
     scene: Result<Scene, DemoError>,
-    knobs: &Knobs,
+    (cubemap, environment): (CubeMapName, &EnvironmentFile),
     view: &Orbit,
     size: (u32, u32),
 ) -> Result<Truth, DemoError> {
     let mut scene = scene?;
     scene.camera = camera(view, size);
     scene.objects[0].transform = crate::skybox_transform(&scene.camera);
-    let cube = match crate::user_files::user_environment(knobs, crate::CUBE_SIZE)? {
-        Some(cube) => cube,
-        None => environment_cube(knobs.choice("cubemap"))?,
-    };
+    let cube = crate::environment::surroundings(cubemap, environment)?;
     let settings =
         RenderSettings { shadows: false, background: Background::Environment, ..RenderSettings::new(size.0, size.1) };
     let name = "lucent-reference: mirrors and glass traced (exact Fresnel, both interfaces, each object seen in the \
@@ -84,7 +88,7 @@ pub fn environment(
 
 /// `glsldispersion`: the spectral trace of the glass, one pass per wavelength.
 pub fn dispersion(knobs: &Knobs, view: &Orbit, size: (u32, u32)) -> Result<Truth, DemoError> {
-    let (knobs, camera) = (knobs.clone(), camera(view, size));
+    let (knobs, camera) = (knobs.typed::<DispersionKnobs>(), camera(view, size));
     let name = "lucent-reference: the glass traced spectrally, its Cauchy index every 5 nm, CIE 1931 colours";
     Ok(Truth::new(name, Vec::new(), 1, move |_| {
         crate::dispersion_truth::traced_dispersion_seen(&knobs, camera, size, crate::DISPERSION_STEP_NM, 0)
@@ -93,10 +97,11 @@ pub fn dispersion(knobs: &Knobs, view: &Orbit, size: (u32, u32)) -> Result<Truth
 
 /// `reflection`: the mirror traced among the room's real walls and objects.
 pub fn reflection(knobs: &Knobs, view: &Orbit, size: (u32, u32)) -> Result<Truth, DemoError> {
-    let at = Reflection::mirror_at(knobs);
+    let knobs: ReflectionKnobs = knobs.typed();
+    let at = Reflection::mirror_at(&knobs);
     let mut scene = Reflection::scene(0.0, at, false);
     let mirror = scene.objects[scene.objects.len() - 1].mesh;
-    crate::user_files::put_model(&mut scene, knobs, &[mirror])?;
+    crate::user_files::put_model(&mut scene, &knobs.model, &[mirror])?;
     scene.camera = camera(view, size);
     // The orbit circles the mirror, wherever it stands.
     scene.camera.frame.origin += at;
@@ -108,11 +113,12 @@ pub fn reflection(knobs: &Knobs, view: &Orbit, size: (u32, u32)) -> Result<Truth
 /// `hwshadowmap`: the light's visibility in every pixel, from the point
 /// light, or (PCSS) from a disc of the light's radius, 16 rays a pass.
 pub fn hwshadowmap(knobs: &Knobs, view: &Orbit, size: (u32, u32)) -> Result<Truth, DemoError> {
-    let mut scene = HwShadowMap::scene(knobs)?;
+    let knobs: HwShadowMapKnobs = knobs.typed();
+    let mut scene = HwShadowMap::scene(&knobs)?;
     scene.camera = camera(view, size);
-    let center = HwShadowMap::light_position(knobs).as_dvec3();
-    let area = knobs.choice("filter") == "pcss";
-    let (radius, samples, passes) = if area { (knobs.float("light_radius"), 16, 16) } else { (0.0, 1, 1) };
+    let center = HwShadowMap::light_position(&knobs).as_dvec3();
+    let area = knobs.filter == ShadowMapFilter::Pcss;
+    let (radius, samples, passes) = if area { (knobs.light_radius, 16, 16) } else { (0.0, 1, 1) };
     let light = DiscLight { center, axis: SHADOW_TARGET.as_dvec3() - center, radius, samples };
     let name = if area {
         "lucent-reference: the spot light's visibility traced from a disc of its radius (PCSS's area light)"
@@ -132,8 +138,9 @@ pub fn hwshadowmap(knobs: &Knobs, view: &Orbit, size: (u32, u32)) -> Result<Trut
 
 /// `depthoffield`: the thin lens traced, 16 lens and pixel samples a pass.
 pub fn depth_of_field(knobs: &Knobs, view: &Orbit, size: (u32, u32)) -> Result<Truth, DemoError> {
-    let lens = DepthOfFieldDemo::lens(knobs)?;
-    let mut scene = DepthOfFieldDemo::scene_for(knobs)?;
+    let knobs: DepthOfFieldKnobs = knobs.typed();
+    let lens = DepthOfFieldDemo::lens(&knobs)?;
+    let mut scene = DepthOfFieldDemo::scene_for(&knobs)?;
     scene.camera = lens.camera(&camera(view, size));
     let settings = RenderSettings {
         shadows: false,
@@ -148,9 +155,10 @@ pub fn depth_of_field(knobs: &Knobs, view: &Orbit, size: (u32, u32)) -> Result<T
 
 /// `dynamicao`: the traced AO of the first frame, 64 rays a pixel a pass.
 pub fn dynamic_ao(knobs: &Knobs, view: &Orbit, size: (u32, u32)) -> Result<Truth, DemoError> {
-    let mut scene = DynamicAo::scene_for(knobs)?;
+    let knobs: DynamicAoKnobs = knobs.typed();
+    let mut scene = DynamicAo::scene_for(&knobs)?;
     scene.camera = camera(view, size);
-    let ao = AoSettings { samples: 64, max_distance: knobs.float("max_distance") };
+    let ao = AoSettings { samples: 64, max_distance: knobs.max_distance };
     let name =
         "lucent-reference: the AO traced (the cosine-weighted open hemisphere within max_distance), 64 rays a pass";
     Ok(Truth::new(name, vec!["view=ao".into()], 16, move |k| {
