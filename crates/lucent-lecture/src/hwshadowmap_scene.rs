@@ -1,6 +1,6 @@
 //! The `hwshadowmap` demo's scene and the shadow light its knobs describe:
 //! the spot light's place, its projector's depth fit, filter and bias. The
-//! demo draws it; its ground truth (`shadow_truth`), the shadow charts and
+//! demo draws it; its ground truth (`hwshadowmap_truth`), the shadow charts and
 //! the frame bench trace or sweep the same scene from the same knobs.
 
 use crate::hwshadowmap::{

@@ -16,80 +16,81 @@
 //! ```
 
 #[cfg(feature = "truth")]
-mod ao_truth;
-#[cfg(feature = "truth")]
 mod auto;
 mod depthoffield;
+#[cfg(feature = "truth")]
+mod depthoffield_truth;
 mod diffuse;
-mod dispersion;
-#[cfg(feature = "truth")]
-mod dispersion_truth;
-#[cfg(feature = "truth")]
-mod dof_truth;
 mod dynamicao;
 mod dynamicao_scene;
+#[cfg(feature = "truth")]
+mod dynamicao_truth;
 mod environment;
 mod envmap;
 mod error;
-#[cfg(feature = "truth")]
-mod film_truth;
 mod fresnel;
+mod glsldispersion;
+#[cfg(feature = "truth")]
+mod glsldispersion_truth;
+mod glslthinfilm;
+#[cfg(feature = "truth")]
+mod glslthinfilm_truth;
 mod headless;
 mod hlslanis;
 mod hwshadowmap;
 mod hwshadowmap_scene;
+#[cfg(feature = "truth")]
+mod hwshadowmap_truth;
 pub mod knob_set;
 pub mod knobs;
 mod lit;
 #[cfg(feature = "truth")]
 pub mod live_truth;
 mod material;
-mod normal_map;
-mod pbuffer;
-mod pbuffer_frame;
+mod normalmap;
+mod pbuffertotexture;
+mod pbuffertotexture_frame;
 mod progress;
 mod projector;
 mod reflection;
-mod reflection_room;
+mod reflection_scene;
 #[cfg(feature = "truth")]
 mod reflection_truth;
-mod separate_specular;
-#[cfg(feature = "truth")]
-mod shadow_truth;
+mod separatespecular;
 mod shiny;
-mod texture_demo;
+mod texture;
 #[cfg(feature = "truth")]
 mod texture_truth;
-mod thin_film;
 pub mod user_files;
 mod view;
 #[cfg(feature = "truth")]
 pub mod view_truths;
 
 #[cfg(feature = "truth")]
-pub use ao_truth::{
+pub use auto::{Choice, Measured, Quality, QualitySpace, cache_dir, choose, choose_shown, frame_ms, pick};
+pub use depthoffield::{DepthOfFieldDemo, DepthOfFieldKnobs, DofShown, DofTechnique, GatherResolution};
+#[cfg(feature = "truth")]
+pub use depthoffield_truth::{
+    DOF_QUALITY, DOF_REFERENCE_SAMPLES, DOF_SETTINGS, depth_of_field_cost, depth_of_field_flip, traced_depth_of_field,
+};
+pub use diffuse::{Diffuse, DiffuseKnobs, DiffuseRecipe};
+pub use dynamicao::{AoAt, AoTechnique, AoView, DiscHierarchy, DynamicAo, DynamicAoKnobs};
+pub use dynamicao_scene::torus_pose;
+#[cfg(feature = "truth")]
+pub use dynamicao_truth::{
     AO_QUALITY, AO_REFERENCE_RAYS, AoFrame, ao_cost, ao_error, ao_first_frame_scene, ao_quality_errors, render_ao,
     traced_ao,
 };
-#[cfg(feature = "truth")]
-pub use auto::{Choice, Measured, Quality, QualitySpace, cache_dir, choose, choose_shown, frame_ms, pick};
-pub use depthoffield::{DepthOfFieldDemo, DepthOfFieldKnobs, DofShown, DofTechnique, GatherResolution};
-pub use diffuse::{Diffuse, DiffuseKnobs, DiffuseRecipe};
-pub use dispersion::{DispersionKnobs, DispersionMethod, GlslDispersion};
-#[cfg(feature = "truth")]
-pub use dispersion_truth::{DISPERSION_QUALITY, DISPERSION_STEP_NM, dispersion_flip, traced_dispersion};
-#[cfg(feature = "truth")]
-pub use dof_truth::{
-    DOF_QUALITY, DOF_REFERENCE_SAMPLES, DOF_SETTINGS, depth_of_field_cost, depth_of_field_flip, traced_depth_of_field,
-};
-pub use dynamicao::{AoAt, AoTechnique, AoView, DiscHierarchy, DynamicAo, DynamicAoKnobs};
-pub use dynamicao_scene::torus_pose;
 pub use environment::{CUBE_PRESET, CUBE_SIZE, CubeMapName, environment_cube, skybox_transform};
 pub use envmap::{EnvMap, EnvMapKnobs, LookupFrame};
 pub use error::DemoError;
-#[cfg(feature = "truth")]
-pub use film_truth::{FILM_QUALITY, FILM_VIEW_COSINES, film_error};
 pub use fresnel::{Fresnel, FresnelKnobs, FresnelTerm};
+pub use glsldispersion::{DispersionKnobs, DispersionMethod, GlslDispersion};
+#[cfg(feature = "truth")]
+pub use glsldispersion_truth::{DISPERSION_QUALITY, DISPERSION_STEP_NM, dispersion_flip, traced_dispersion};
+pub use glslthinfilm::{FilmMethod, GlslThinFilm, ThinFilmKnobs};
+#[cfg(feature = "truth")]
+pub use glslthinfilm_truth::{FILM_QUALITY, FILM_VIEW_COSINES, film_error};
 #[cfg(feature = "truth")]
 pub use headless::flip_of;
 #[cfg(feature = "measure")]
@@ -100,6 +101,10 @@ pub use hwshadowmap::{
     Casters, DepthFit, HwShadowMap, HwShadowMapKnobs, ShadowMapBias, ShadowMapFilter, ShadowMapView, SpotSlide,
 };
 pub use hwshadowmap_scene::{FIXED_FAR, FIXED_NEAR, SHADOW_TARGET};
+#[cfg(feature = "truth")]
+pub use hwshadowmap_truth::{
+    QUALITY_SIZE, SHADOW_QUALITY, shadow_visibility, traced_shadow_visibility, wrong_shadow_fractions,
+};
 pub use knob_set::{KnobChoice, KnobId, KnobSet, OnOff};
 pub use knobs::{KnobKind, KnobSpec, KnobValue, Knobs, parse_quality};
 pub use lit::{KeyLight, LightRig, LitDemo, LitKnobs, LitRecipe};
@@ -111,27 +116,22 @@ pub use lucent_gpu::FrameTarget;
 pub use lucent_graph::{PassStatus, PlannedPass};
 pub use lucent_scene::Orbit;
 pub use material::{ChartEntry, MaterialChart, MaterialKnobs};
-pub use normal_map::{Compare, GreenConvention, NormalMap, NormalMapKnobs};
-pub use pbuffer::{OffscreenFilter, PbufferKnobs, PbufferToTexture};
+pub use normalmap::{Compare, GreenConvention, NormalMap, NormalMapKnobs};
+pub use pbuffertotexture::{OffscreenFilter, PbufferKnobs, PbufferToTexture};
 pub use progress::{Progress, ProgressLine};
 pub use projector::{Pattern, ProjectorDemo, ProjectorKnobs};
 pub use reflection::{MirrorShown, Parallax, Reflection, ReflectionKnobs, UpdatePolicy};
-pub use reflection_room::{MIRROR_RADIUS, ROOM, WALL_COLORS};
+pub use reflection_scene::{MIRROR_RADIUS, ROOM, WALL_COLORS};
 #[cfg(feature = "truth")]
 pub use reflection_truth::{
     REFLECTION_FRAMES, REFLECTION_QUALITY, masked_flip, reflection_camera, reflection_error, reflection_frame_errors,
     reflection_quality_cost, reflection_quality_errors, sphere_mask, traced_reflection, traced_reflection_at,
 };
-pub use separate_specular::{SeparateShown, SeparateSpecular, SeparateSpecularKnobs};
-#[cfg(feature = "truth")]
-pub use shadow_truth::{
-    QUALITY_SIZE, SHADOW_QUALITY, shadow_visibility, traced_shadow_visibility, wrong_shadow_fractions,
-};
+pub use separatespecular::{SeparateShown, SeparateSpecular, SeparateSpecularKnobs};
 pub use shiny::{Shiny, ShinyKnobs, ShinyRecipe};
-pub use texture_demo::{TexelFilter, TexelMode, TexelWrap, TextureDemo, TextureKnobs};
+pub use texture::{TexelFilter, TexelMode, TexelWrap, TextureDemo, TextureKnobs};
 #[cfg(feature = "truth")]
 pub use texture_truth::{TEXTURE_QUALITY, TEXTURE_SUPERSAMPLE, supersampled_texture, texture_flip};
-pub use thin_film::{FilmMethod, GlslThinFilm, ThinFilmKnobs};
 
 use lucent_gpu::{GpuContext, PassTimer, wgpu};
 use lucent_scene::Camera;

@@ -8,7 +8,7 @@
 //! something moved. A box proxy (the room's walls) can correct the lookup
 //! for parallax.
 
-use crate::reflection_room::{MOVING, ROOM};
+use crate::reflection_scene::{MOVING, ROOM};
 use crate::user_files::ModelFile;
 use crate::{Demo, DemoError, Frame, Knobs, Orbit};
 use glam::Vec3;

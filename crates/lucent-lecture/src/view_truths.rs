@@ -91,7 +91,7 @@ pub fn dispersion(knobs: &Knobs, view: &Orbit, size: (u32, u32)) -> Result<Truth
     let (knobs, camera) = (knobs.typed::<DispersionKnobs>(), camera(view, size));
     let name = "lucent-reference: the glass traced spectrally, its Cauchy index every 5 nm, CIE 1931 colours";
     Ok(Truth::new(name, Vec::new(), 1, move |_| {
-        crate::dispersion_truth::traced_dispersion_seen(&knobs, camera, size, crate::DISPERSION_STEP_NM, 0)
+        crate::glsldispersion_truth::traced_dispersion_seen(&knobs, camera, size, crate::DISPERSION_STEP_NM, 0)
     }))
 }
 

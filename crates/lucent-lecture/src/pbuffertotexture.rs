@@ -6,7 +6,7 @@
 //! shows: with `animate=false` it is drawn once and every later frame only
 //! draws the cube.
 
-use crate::pbuffer_frame::{OFFSCREEN_PASSES, OffscreenFrame, OffscreenImage};
+use crate::pbuffertotexture_frame::{OFFSCREEN_PASSES, OffscreenFrame, OffscreenImage};
 use crate::user_files::ModelFile;
 use crate::{Demo, DemoError, Frame, Knobs, Orbit};
 use glam::{DVec3, Mat4, Quat, Vec3};
