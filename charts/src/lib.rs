@@ -10,6 +10,10 @@
 //! need no GPU are [`Runner::Cpu`], and the runner opens a GPU context only
 //! when a chosen sweep needs one.
 
+// Every `pub` item is reachable from outside the crate, so that `pub`
+// says what the crate exports and nothing else (`pub(crate)` otherwise).
+#![warn(unreachable_pub)]
+
 pub mod sweeps;
 
 use lucent_eval::{Sweep, write_chart, write_interval_chart, write_series_chart};

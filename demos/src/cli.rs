@@ -7,7 +7,7 @@ use std::path::PathBuf;
 /// few hundred, and a count in the billions is a typo that would run for
 /// days (at 100,000 a 512x512 frame of 20 ms runs half an hour, with its
 /// progress on standard error).
-pub const MAX_FRAMES: u32 = 100_000;
+pub(crate) const MAX_FRAMES: u32 = 100_000;
 
 /// Parsed demo options.
 #[derive(Clone, Debug, PartialEq)]
@@ -131,9 +131,9 @@ pub fn usage(name: &str, knobs: &[crate::KnobSpec]) -> String {
 }
 
 /// The demos that take `--model`.
-pub const MODEL_DEMOS: &str = "every demo but texture (whose subject is its plane's filtering)";
+pub(crate) const MODEL_DEMOS: &str = "every demo but texture (whose subject is its plane's filtering)";
 /// The demos that take `--environment`.
-pub const ENVIRONMENT_DEMOS: &str = "envmap, fresnel, glsldispersion";
+pub(crate) const ENVIRONMENT_DEMOS: &str = "envmap, fresnel, glsldispersion";
 
 fn parse_size(s: &str) -> Result<(u32, u32), DemoError> {
     let bad = || DemoError::Usage(format!("--size expects WxH with each side in 1..=8192, such as 512x512; got {s:?}"));

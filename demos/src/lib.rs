@@ -2,6 +2,10 @@
 //! windowed runner and the orbit camera's keys, around lucent-lecture's
 //! demos (re-exported here, so a binary is one line: `main_for::<Diffuse>()`).
 
+// Every `pub` item is reachable from outside the crate, so that `pub`
+// says what the crate exports and nothing else (`pub(crate)` otherwise).
+#![warn(unreachable_pub)]
+
 #[cfg(feature = "measure")]
 mod bare;
 #[cfg(not(feature = "measure"))]

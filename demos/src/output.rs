@@ -16,7 +16,7 @@ pub fn write_atomically(
 }
 
 /// An 8-bit image as PNG, the same way.
-pub fn write_png(path: &Path, image: &image::RgbaImage) -> Result<(), DemoError> {
+pub(crate) fn write_png(path: &Path, image: &image::RgbaImage) -> Result<(), DemoError> {
     lucent_eval::write_png(path, image).map_err(|e| written(path, e))
 }
 

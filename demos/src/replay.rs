@@ -8,7 +8,7 @@ use image::RgbaImage;
 use std::path::Path;
 
 /// The PNG text chunk's keyword.
-pub const KEYWORD: &str = "lucent-replay";
+pub(crate) const KEYWORD: &str = "lucent-replay";
 /// The first line of the chunk: the format, so that an old file is refused
 /// by name rather than misread.
 const HEADER: &str = "lucent replay v1";

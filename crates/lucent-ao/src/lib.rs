@@ -21,6 +21,10 @@
 //! animation at the cost of O(n log n) per change, and needs no rays and
 //! no screen: what is off screen still occludes.
 
+// Every `pub` item is reachable from outside the crate, so that `pub`
+// says what the crate exports and nothing else (`pub(crate)` otherwise).
+#![warn(unreachable_pub)]
+
 mod disc;
 mod element;
 mod error;

@@ -17,6 +17,10 @@
 //! # Ok::<(), lucent_eval::EvalError>(())
 //! ```
 
+// Every `pub` item is reachable from outside the crate, so that `pub`
+// says what the crate exports and nothing else (`pub(crate)` otherwise).
+#![warn(unreachable_pub)]
+
 #[cfg(feature = "chart")]
 mod chart;
 mod color;

@@ -18,6 +18,10 @@
 //! # Ok::<(), lucent_file::FileError>(())
 //! ```
 
+// Every `pub` item is reachable from outside the crate, so that `pub`
+// says what the crate exports and nothing else (`pub(crate)` otherwise).
+#![warn(unreachable_pub)]
+
 mod error;
 pub mod faults;
 mod read;

@@ -21,6 +21,10 @@
 //! # Ok::<(), lucent_gpu::GpuError>(())
 //! ```
 
+// Every `pub` item is reachable from outside the crate, so that `pub`
+// says what the crate exports and nothing else (`pub(crate)` otherwise).
+#![warn(unreachable_pub)]
+
 pub mod bind;
 mod context;
 mod depth_readback;

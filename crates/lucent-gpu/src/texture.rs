@@ -340,7 +340,7 @@ pub(crate) struct MaterialTextures {
 }
 
 impl MaterialTextures {
-    pub fn defaults(ctx: &GpuContext) -> Self {
+    pub(crate) fn defaults(ctx: &GpuContext) -> Self {
         Self {
             albedo: GpuTexture::white(ctx),
             normal: GpuTexture::flat_normal(ctx),
@@ -350,7 +350,7 @@ impl MaterialTextures {
         }
     }
 
-    pub fn get(&self, slot: TextureSlot) -> &GpuTexture {
+    pub(crate) fn get(&self, slot: TextureSlot) -> &GpuTexture {
         match slot {
             TextureSlot::Albedo => &self.albedo,
             TextureSlot::Normal => &self.normal,
@@ -360,7 +360,7 @@ impl MaterialTextures {
         }
     }
 
-    pub fn set(&mut self, slot: TextureSlot, texture: &GpuTexture) {
+    pub(crate) fn set(&mut self, slot: TextureSlot, texture: &GpuTexture) {
         match slot {
             TextureSlot::Albedo => self.albedo = texture.clone(),
             TextureSlot::Normal => self.normal = texture.clone(),
@@ -377,7 +377,7 @@ impl MaterialTextures {
     /// (PCSS's blocker search, the unfiltered lookup) are read through a
     /// float binding. Then the moments of variance shadow maps and their
     /// sampler.
-    pub const BINDING_TYPES: [wgpu::BindingType; 11] = {
+    pub(crate) const BINDING_TYPES: [wgpu::BindingType; 11] = {
         let d2 = wgpu::TextureViewDimension::D2;
         [
             bind::texture(true, d2),
@@ -399,7 +399,7 @@ impl MaterialTextures {
     };
 
     /// What [`Self::BINDING_TYPES`] binds, in the same order.
-    pub fn resources(&self) -> [wgpu::BindingResource<'_>; 11] {
+    pub(crate) fn resources(&self) -> [wgpu::BindingResource<'_>; 11] {
         fn view(t: &GpuTexture) -> wgpu::BindingResource<'_> {
             wgpu::BindingResource::TextureView(&t.view)
         }

@@ -25,6 +25,10 @@
 //! # Ok::<(), lucent_graph::GraphError>(())
 //! ```
 
+// Every `pub` item is reachable from outside the crate, so that `pub`
+// says what the crate exports and nothing else (`pub(crate)` otherwise).
+#![warn(unreachable_pub)]
+
 mod error;
 #[cfg(feature = "execute")]
 mod execute;

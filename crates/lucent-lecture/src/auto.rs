@@ -28,9 +28,9 @@ pub struct QualitySpace {
 }
 
 /// Each candidate's error against the ground truth for the base knobs' scene.
-pub type QualityErrors = fn(&GpuContext, &Knobs, &[Knobs]) -> Result<Vec<f64>, DemoError>;
+pub(crate) type QualityErrors = fn(&GpuContext, &Knobs, &[Knobs]) -> Result<Vec<f64>, DemoError>;
 /// One frame's cost for some knobs at a size, in milliseconds.
-pub type QualityCost = fn(&GpuContext, &Knobs, (u32, u32)) -> Result<f64, DemoError>;
+pub(crate) type QualityCost = fn(&GpuContext, &Knobs, (u32, u32)) -> Result<f64, DemoError>;
 
 /// A demo's automatic quality: the settings it chooses among for a scene,
 /// their error against the technique's ground truth, and their cost. Each
@@ -77,9 +77,9 @@ fn setting(line: &str) -> Vec<String> {
 /// Timing rounds per candidate: 9 is the fewest for which the interval
 /// from the second-smallest to the second-largest time holds the median
 /// with 95% confidence (96.1%), the charts' rule too.
-pub const ROUNDS: usize = 9;
+pub(crate) const ROUNDS: usize = 9;
 /// Frames per timed render; the first (pipeline compilation) is left out.
-pub const FRAMES: u32 = 3;
+pub(crate) const FRAMES: u32 = 3;
 /// Bumped when the measurement changes, so old caches are not read.
 const CACHE_FORMAT: &str = "lucent auto-quality sweep v1";
 

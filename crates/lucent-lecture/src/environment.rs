@@ -88,7 +88,7 @@ impl EnvironmentView {
     /// `scene`, which holds a skybox ([`Scene::add_skybox`]), showing the
     /// `environment` knob's file or else the cube map `wanted` (the
     /// `cubemap` knob's).
-    pub fn new(
+    pub(crate) fn new(
         ctx: &GpuContext,
         format: wgpu::TextureFormat,
         scene: Scene,
@@ -104,12 +104,12 @@ impl EnvironmentView {
     }
 
     /// The skybox's object index.
-    pub fn skybox(&self) -> usize {
+    pub(crate) fn skybox(&self) -> usize {
         self.skybox
     }
 
     /// The skybox moved to the eye, the cube map bound, the forward pass recorded.
-    pub fn render(&mut self, camera: &Camera, frame: Frame<'_>) -> Result<(), DemoError> {
+    pub(crate) fn render(&mut self, camera: &Camera, frame: Frame<'_>) -> Result<(), DemoError> {
         let ctx = frame.ctx;
         self.view.scene.objects[self.skybox].transform = skybox_transform(camera);
         self.view.prepare(ctx, camera)?;

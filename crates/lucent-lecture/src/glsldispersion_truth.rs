@@ -27,7 +27,7 @@ pub fn traced_dispersion(
 }
 
 /// [`traced_dispersion`] seen by `camera` at `size`, in linear RGB.
-pub fn traced_dispersion_seen(
+pub(crate) fn traced_dispersion_seen(
     knobs: &DispersionKnobs,
     camera: lucent_scene::Camera,
     size: (u32, u32),

@@ -13,9 +13,9 @@ use lucent_scene::{Camera, Mesh, Object, Scene, WorldLight};
 
 /// The fringe texture's width (texels) and largest view depth (nm): deep
 /// enough for the thickest film at n.v = 0.25.
-pub const FRINGE_TEXELS: usize = 256;
+pub(crate) const FRINGE_TEXELS: usize = 256;
 /// See [`FRINGE_TEXELS`].
-pub const FRINGE_MAX_DEPTH_NM: f64 = 8000.0;
+pub(crate) const FRINGE_MAX_DEPTH_NM: f64 = 8000.0;
 
 /// A thin film on a sphere.
 pub struct GlslThinFilm {

@@ -358,6 +358,8 @@ crate::knob_choice! {
 }
 
 #[cfg(test)]
+// The declarations below are `pub`, as a demo's are, inside a private module.
+#[allow(unreachable_pub)]
 mod tests {
     use super::{KnobChoice, KnobSet, OnOff};
     use crate::{KnobSpec, Knobs};

@@ -15,6 +15,10 @@
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 
+// Every `pub` item is reachable from outside the crate, so that `pub`
+// says what the crate exports and nothing else (`pub(crate)` otherwise).
+#![warn(unreachable_pub)]
+
 #[cfg(feature = "truth")]
 mod auto;
 mod depthoffield;

@@ -10,7 +10,7 @@ use lucent_light::{Material, Model};
 use lucent_scene::{Camera, Mesh, Object, Scene, WorldLight};
 
 /// Spheres per row and rows.
-pub const GRID: usize = 4;
+pub(crate) const GRID: usize = 4;
 /// The four values along each row: row r varies the r-th of [`PARAMETERS`].
 const ROWS: [[f64; GRID]; GRID] =
     [[0.0, 0.25, 0.5, 1.0], [0.1, 0.4, 0.7, 1.0], [0.0, 0.25, 0.5, 1.0], [4.0, 16.0, 64.0, 256.0]];

@@ -29,7 +29,7 @@ pub struct NormalMap {
 
 /// How both textures are read: trilinear and tiling, so the bricks stay
 /// crisp up close and do not shimmer at the silhouette.
-pub const PRESET: SamplerPreset = SamplerPreset::TRILINEAR_REPEAT;
+pub(crate) const PRESET: SamplerPreset = SamplerPreset::TRILINEAR_REPEAT;
 
 impl NormalMap {
     /// The brick albedo (sRGB) and its tangent-space normal map (linear,

@@ -25,7 +25,7 @@ pub struct OffscreenImage {
 }
 
 /// The timer's names of the two passes.
-pub const OFFSCREEN_PASSES: [&str; 2] = ["offscreen", "textured cube"];
+pub(crate) const OFFSCREEN_PASSES: [&str; 2] = ["offscreen", "textured cube"];
 
 /// The offscreen pass, the screen pass and the image they share.
 pub struct OffscreenFrame {

@@ -26,7 +26,7 @@ pub struct TextureDemo {
 
 /// Side of the ground plane: far past the far plane of the initial view, so
 /// the plane meets the horizon.
-pub const PLANE_SIZE: f32 = 260.0;
+pub(crate) const PLANE_SIZE: f32 = 260.0;
 
 /// Where the plane's centre is along z: it reaches from just behind the eye
 /// of the initial view (at z = 30) to past the far plane.

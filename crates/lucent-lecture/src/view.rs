@@ -14,13 +14,13 @@ pub(crate) struct ForwardView {
 }
 
 impl ForwardView {
-    pub fn new(ctx: &GpuContext, format: wgpu::TextureFormat, scene: Scene) -> Self {
+    pub(crate) fn new(ctx: &GpuContext, format: wgpu::TextureFormat, scene: Scene) -> Self {
         Self { scene, renderer: ForwardRenderer::new(ctx, format), prepared: None }
     }
 
     /// Uploads what is new and writes the frame's uniforms for `camera`;
     /// textures can be bound between this and [`Self::encode`].
-    pub fn prepare(&mut self, ctx: &GpuContext, camera: &Camera) -> Result<(), DemoError> {
+    pub(crate) fn prepare(&mut self, ctx: &GpuContext, camera: &Camera) -> Result<(), DemoError> {
         self.scene.camera = *camera;
         self.prepared = Some(self.renderer.prepare(ctx, &self.scene)?);
         Ok(())
@@ -28,7 +28,7 @@ impl ForwardView {
 
     /// Binds `texture` in `slot` for every object of the scene, now and
     /// when added (a demo's one albedo, slide or lookup table).
-    pub fn set_texture_everywhere(
+    pub(crate) fn set_texture_everywhere(
         &mut self,
         ctx: &GpuContext,
         slot: TextureSlot,
@@ -38,7 +38,7 @@ impl ForwardView {
     }
 
     /// Records the forward pass, timed as "forward"; call [`Self::prepare`] first.
-    pub fn encode(&self, frame: Frame<'_>) -> Result<(), DemoError> {
+    pub(crate) fn encode(&self, frame: Frame<'_>) -> Result<(), DemoError> {
         let Frame { target, encoder, timer, .. } = frame;
         let view = self.prepared.as_ref().ok_or_else(|| {
             DemoError::Usage("a forward view was encoded before it was prepared (a bug in the demo)".into())
@@ -48,7 +48,7 @@ impl ForwardView {
     }
 
     /// [`Self::prepare`] then [`Self::encode`].
-    pub fn draw(&mut self, camera: &Camera, frame: Frame<'_>) -> Result<(), DemoError> {
+    pub(crate) fn draw(&mut self, camera: &Camera, frame: Frame<'_>) -> Result<(), DemoError> {
         self.prepare(frame.ctx, camera)?;
         self.encode(frame)
     }
@@ -65,13 +65,13 @@ pub(crate) struct KnobTexture<K> {
 
 impl<K: PartialEq + Clone> KnobTexture<K> {
     /// Nothing made yet; the texture goes in `slot`.
-    pub fn new(slot: TextureSlot) -> Self {
+    pub(crate) fn new(slot: TextureSlot) -> Self {
         Self { slot, made: None, preset: None }
     }
 
     /// Makes the texture for `key` with `make` unless it was made for that
     /// key last, and binds it to every object `renderer` draws.
-    pub fn bind(
+    pub(crate) fn bind(
         &mut self,
         ctx: &GpuContext,
         renderer: &mut ForwardRenderer,
@@ -89,7 +89,7 @@ impl<K: PartialEq + Clone> KnobTexture<K> {
     /// As [`Self::bind`] for a texture read through `preset`: when only
     /// the preset changed, the same texels are bound again through a new
     /// sampler, and nothing is uploaded.
-    pub fn bind_sampled(
+    pub(crate) fn bind_sampled(
         &mut self,
         ctx: &GpuContext,
         renderer: &mut ForwardRenderer,

@@ -11,7 +11,7 @@ pub const MAX_LIGHTS: usize = 8;
 /// The same constant appears in `common.wgsl`. It is far below any length a
 /// mesh produces, yet far above f32's smallest normal number, so
 /// `inverseSqrt` of a length that passes it cannot overflow.
-pub const NORMALIZE_EPSILON: f64 = 1e-30;
+pub(crate) const NORMALIZE_EPSILON: f64 = 1e-30;
 
 /// A light as the shaders see it, in eye coordinates.
 ///

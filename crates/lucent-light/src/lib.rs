@@ -18,6 +18,10 @@
 //! assert_eq!(c, DVec3::new(1.0, 0.0, 0.0));
 //! ```
 
+// Every `pub` item is reachable from outside the crate, so that `pub`
+// says what the crate exports and nothing else (`pub(crate)` otherwise).
+#![warn(unreachable_pub)]
+
 mod cie;
 mod classic;
 mod common;

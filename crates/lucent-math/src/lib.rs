@@ -18,6 +18,10 @@
 //! let view = eye.inverse().to_mat4(); // world -> eye
 //! ```
 
+// Every `pub` item is reachable from outside the crate, so that `pub`
+// says what the crate exports and nothing else (`pub(crate)` otherwise).
+#![warn(unreachable_pub)]
+
 mod bounce;
 mod frame;
 mod projection;

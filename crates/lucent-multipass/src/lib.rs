@@ -38,6 +38,10 @@
 //! passes as they see lucent-gpu's own; a live-shader context knows its
 //! files when made with `GpuContext::live_shaders_with(&wgsl_files())`.
 
+// Every `pub` item is reachable from outside the crate, so that `pub`
+// says what the crate exports and nothing else (`pub(crate)` otherwise).
+#![warn(unreachable_pub)]
+
 pub mod ao;
 pub mod dof;
 pub mod reflection;

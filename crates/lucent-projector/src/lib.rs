@@ -22,6 +22,10 @@
 //! lucent's cameras, clip depth is wgpu's [0, 1], and texture v grows
 //! downwards (row 0 is the top of a wgpu texture), so the remap flips y.
 
+// Every `pub` item is reachable from outside the crate, so that `pub`
+// says what the crate exports and nothing else (`pub(crate)` otherwise).
+#![warn(unreachable_pub)]
+
 mod error;
 mod fit;
 mod lens;

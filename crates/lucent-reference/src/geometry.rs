@@ -76,13 +76,13 @@ pub(crate) struct SurfacePoint {
 
 impl SurfacePoint {
     /// Where a ray leaving on the side of `ng` (or against it) starts.
-    pub fn origin(&self, towards_ng: bool) -> DVec3 {
+    pub(crate) fn origin(&self, towards_ng: bool) -> DVec3 {
         if towards_ng { self.p + self.offset * self.ng } else { self.p - self.offset * self.ng }
     }
 }
 
 impl Geometry {
-    pub fn new(scene: &Scene) -> Result<Self, ReferenceError> {
+    pub(crate) fn new(scene: &Scene) -> Result<Self, ReferenceError> {
         let mut positions: Vec<Triangle> = Vec::new();
         let mut data: Vec<TriangleData> = Vec::new();
         let mut objects = Vec::with_capacity(scene.objects.len());
@@ -172,7 +172,7 @@ impl Geometry {
     /// Resolves a hit of a ray travelling along `dir`. Inlined: it is
     /// called once a hit and its result is large, so a call would copy it.
     #[inline(always)]
-    pub fn surface(&self, hit: &Hit, dir: DVec3) -> SurfacePoint {
+    pub(crate) fn surface(&self, hit: &Hit, dir: DVec3) -> SurfacePoint {
         let tri = &self.bvh.triangles()[hit.prim as usize];
         let data = &self.triangles[hit.prim as usize];
         let [a, b, c] = tri.map(|v| v.as_dvec3());

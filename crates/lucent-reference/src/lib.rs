@@ -33,6 +33,10 @@
 //! # Ok::<(), lucent_reference::ReferenceError>(())
 //! ```
 
+// Every `pub` item is reachable from outside the crate, so that `pub`
+// says what the crate exports and nothing else (`pub(crate)` otherwise).
+#![warn(unreachable_pub)]
+
 mod camera;
 mod cie;
 mod environment;

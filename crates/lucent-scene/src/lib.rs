@@ -17,6 +17,10 @@
 //! scene.lights.push(WorldLight::point(Vec3::new(2.0, 3.0, 2.0), Vec3::ONE));
 //! ```
 
+// Every `pub` item is reachable from outside the crate, so that `pub`
+// says what the crate exports and nothing else (`pub(crate)` otherwise).
+#![warn(unreachable_pub)]
+
 mod camera;
 mod error;
 mod load;

@@ -36,6 +36,10 @@
 //! lucent-gpu uploads these textures; this crate depends on wgpu-types only,
 //! never on wgpu, so it builds and tests without a GPU stack.
 
+// Every `pub` item is reachable from outside the crate, so that `pub`
+// says what the crate exports and nothing else (`pub(crate)` otherwise).
+#![warn(unreachable_pub)]
+
 mod color;
 mod cube;
 mod cube_build;

@@ -17,7 +17,7 @@ use lucent_gpu::{GpuContext, GpuError, PassTimer, wgpu};
 pub const COMPOSITE_WGSL: &str = include_str!("composite.wgsl");
 
 /// The overlay's cached image and the pass that lays it over a frame.
-pub struct OverlayLayer {
+pub(super) struct OverlayLayer {
     painter: Painter,
     format: wgpu::TextureFormat,
     pipeline: wgpu::RenderPipeline,
@@ -40,7 +40,7 @@ impl OverlayLayer {
     /// A layer for frames of `format`: the format egui draws in and the
     /// view of the frame the layer is laid over (the surface's non-sRGB
     /// view where it has one).
-    pub fn new(ctx: &GpuContext, format: wgpu::TextureFormat) -> Result<Self, GpuError> {
+    pub(super) fn new(ctx: &GpuContext, format: wgpu::TextureFormat) -> Result<Self, GpuError> {
         let module = lucent_gpu::shader_module(ctx, "overlay composite", COMPOSITE_WGSL)?;
         let blend = Some(wgpu::BlendState::PREMULTIPLIED_ALPHA_BLENDING);
         let pipeline =
@@ -51,7 +51,7 @@ impl OverlayLayer {
     /// Draws egui's `output` into the cache (cleared first), `size` pixels,
     /// as the pass "overlay ui" of `timer`. `panel` is where the overlay's
     /// panel was laid out, in points.
-    pub fn update(
+    pub(super) fn update(
         &mut self,
         ctx: &GpuContext,
         egui: &egui::Context,
@@ -80,18 +80,18 @@ impl OverlayLayer {
     }
 
     /// Forgets the cached image (the next frame must draw the overlay again).
-    pub fn invalidate(&mut self) {
+    pub(super) fn invalidate(&mut self) {
         self.cache = None;
     }
 
     /// Whether there is a cached image of this size to lay over a frame.
-    pub fn is_cached(&self, size: (u32, u32)) -> bool {
+    pub(super) fn is_cached(&self, size: (u32, u32)) -> bool {
         self.cache.as_ref().is_some_and(|c| c.size == size)
     }
 
     /// Drops an egui output that is not drawn, keeping egui's textures in
     /// step with its atlas.
-    pub fn skip(&mut self, ctx: &GpuContext, output: egui::FullOutput) {
+    pub(super) fn skip(&mut self, ctx: &GpuContext, output: egui::FullOutput) {
         self.painter.skip(ctx, output);
     }
 
@@ -100,7 +100,7 @@ impl OverlayLayer {
     /// (the frame takes copies) and the panel is all there is, else a
     /// blended pass timed as "overlay". Nothing is recorded when the
     /// overlay is empty.
-    pub fn composite(
+    pub(super) fn composite(
         &self,
         encoder: &mut wgpu::CommandEncoder,
         (frame, view): (&wgpu::Texture, &wgpu::TextureView),
@@ -132,7 +132,7 @@ impl OverlayLayer {
 
     /// Lays all of `source` (a view of the layer's format, `size` pixels)
     /// over `dest`: a frame drawn off screen shown on the surface.
-    pub fn lay(
+    pub(super) fn lay(
         &self,
         ctx: &GpuContext,
         encoder: &mut wgpu::CommandEncoder,

@@ -42,7 +42,7 @@ fn depth_view(ctx: &GpuContext, w: u32, h: u32) -> wgpu::TextureView {
 }
 
 impl<D: Demo> Running<D> {
-    pub fn open(event_loop: &ActiveEventLoop, opts: &Options, knobs: &crate::Knobs) -> Result<Self, DemoError> {
+    pub(super) fn open(event_loop: &ActiveEventLoop, opts: &Options, knobs: &crate::Knobs) -> Result<Self, DemoError> {
         let (w, h) = opts.size;
         let attrs = Window::default_attributes()
             .with_title(format!("lucent: {}", D::NAME))
@@ -102,11 +102,11 @@ impl<D: Demo> Running<D> {
     }
 
     /// The surface's size.
-    pub fn size(&self) -> (u32, u32) {
+    pub(super) fn size(&self) -> (u32, u32) {
         (self.config.width, self.config.height)
     }
 
-    pub fn resize(&mut self, width: u32, height: u32) {
+    pub(super) fn resize(&mut self, width: u32, height: u32) {
         if width > 0 && height > 0 {
             self.config.width = width;
             self.config.height = height;
@@ -117,7 +117,7 @@ impl<D: Demo> Running<D> {
     }
 
     /// Whether the overlay's cached image fits the surface as it is now.
-    pub fn overlay_cached(&self) -> bool {
+    pub(super) fn overlay_cached(&self) -> bool {
         self.layer.is_cached(self.size())
     }
 
@@ -125,7 +125,7 @@ impl<D: Demo> Running<D> {
     /// cached image over it, redrawn first from `ui` where egui ran this
     /// frame. `None` when the surface had no texture to draw into this
     /// time (it was reconfigured; the caller asks for another frame).
-    pub fn draw(
+    pub(super) fn draw(
         &mut self,
         camera: &Camera,
         ui: Option<(egui::FullOutput, Option<egui::Rect>)>,

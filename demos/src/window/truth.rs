@@ -12,7 +12,7 @@ use std::sync::mpsc::{Receiver, TryRecvError, channel};
 use std::time::Instant;
 
 /// What the truth has come to so far.
-pub struct Update {
+pub(super) struct Update {
     /// Passes traced, of how many.
     pub passes: u32,
     /// How many passes make the truth.
@@ -28,7 +28,7 @@ pub struct Update {
 }
 
 /// A truth being traced for one view.
-pub struct LiveError {
+pub(super) struct LiveError {
     /// Which truth.
     pub name: String,
     /// The knobs the GPU's image was drawn with over the view's.
@@ -47,7 +47,7 @@ pub struct LiveError {
 
 impl LiveError {
     /// Starts tracing `truth` on `threads` worker threads against `gpu`.
-    pub fn start(mut truth: Truth, gpu: RgbaImage, key: String, threads: usize) -> Self {
+    pub(super) fn start(mut truth: Truth, gpu: RgbaImage, key: String, threads: usize) -> Self {
         let (send, updates) = channel();
         let cancel = Arc::new(AtomicBool::new(false));
         let (stop, gpu) = (cancel.clone(), Arc::new(gpu));
@@ -98,7 +98,7 @@ impl LiveError {
     }
 
     /// Takes what arrived; true when something did.
-    pub fn poll(&mut self) -> bool {
+    pub(super) fn poll(&mut self) -> bool {
         let mut new = false;
         loop {
             match self.updates.try_recv() {

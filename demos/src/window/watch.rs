@@ -9,11 +9,11 @@ use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant, SystemTime};
 
 /// How often the files are looked at.
-pub const POLL: Duration = Duration::from_millis(300);
+pub(super) const POLL: Duration = Duration::from_millis(300);
 
 /// A file that changed since the last look.
 #[derive(Clone, Debug, PartialEq, Eq)]
-pub enum Changed {
+pub(super) enum Changed {
     /// One of lucent's WGSL files, by its build-time path.
     Source(String),
     /// The `--shader` file.
@@ -21,7 +21,7 @@ pub enum Changed {
 }
 
 /// The files watched and what they were last seen as.
-pub struct Watch {
+pub(super) struct Watch {
     user: Option<PathBuf>,
     seen: HashMap<PathBuf, Option<SystemTime>>,
     pub next: Instant,
@@ -30,7 +30,7 @@ pub struct Watch {
 impl Watch {
     /// How many files are watched, and how many of them exist where they
     /// are looked for (a binary moved from its source tree watches none).
-    pub fn watched(&self) -> (usize, usize) {
+    pub(super) fn watched(&self) -> (usize, usize) {
         (self.seen.len(), self.seen.values().filter(|t| t.is_some()).count())
     }
 }
@@ -38,7 +38,7 @@ impl Watch {
 /// Where build-time path `path` of one of lucent's WGSL files is read:
 /// itself, or under `LUCENT_WGSL_ROOT` (a copy of the source tree, as the
 /// window tests edit) at the same place relative to the workspace.
-pub fn source_path(path: &str) -> PathBuf {
+pub(super) fn source_path(path: &str) -> PathBuf {
     let workspace = Path::new(env!("CARGO_MANIFEST_DIR")).parent().unwrap_or(Path::new("/"));
     match (std::env::var_os("LUCENT_WGSL_ROOT"), Path::new(path).strip_prefix(workspace)) {
         (Some(root), Ok(relative)) => Path::new(&root).join(relative),
@@ -53,7 +53,7 @@ fn modified(path: &Path) -> Option<SystemTime> {
 impl Watch {
     /// A watch on the `--shader` file, if any, and on the demo's files as
     /// its pipelines are compiled.
-    pub fn new(user: Option<PathBuf>) -> Self {
+    pub(super) fn new(user: Option<PathBuf>) -> Self {
         let mut seen = HashMap::new();
         if let Some(u) = &user {
             seen.insert(u.clone(), modified(u));
@@ -63,7 +63,7 @@ impl Watch {
 
     /// The files that changed since the last poll. A file seen for the
     /// first time (a pipeline newly compiled from it) is noted, not reported.
-    pub fn poll(&mut self, live: &LiveShaders) -> Vec<Changed> {
+    pub(super) fn poll(&mut self, live: &LiveShaders) -> Vec<Changed> {
         self.next = Instant::now() + POLL;
         let mut changed = Vec::new();
         let sources = live.files_used().into_iter().map(|f| (source_path(f.path), Changed::Source(f.path.into())));
@@ -80,6 +80,6 @@ impl Watch {
 }
 
 /// A WGSL file's text (see [`crate::output::read_wgsl`]).
-pub fn read(path: &Path) -> Result<String, String> {
+pub(super) fn read(path: &Path) -> Result<String, String> {
     crate::output::read_wgsl(path)
 }
