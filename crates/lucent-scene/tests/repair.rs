@@ -6,36 +6,6 @@ mod common;
 use common::*;
 use lucent_scene::glam::Vec3;
 use lucent_scene::{Mesh, Repairs, SceneError, Vertex, load_gltf, load_obj};
-use std::sync::Mutex;
-
-/// Every warning logged while the tests run, so a test can find its own
-/// (the tests of this file run in parallel and name different files).
-static WARNINGS: Mutex<Vec<String>> = Mutex::new(Vec::new());
-
-struct Capture;
-
-impl log::Log for Capture {
-    fn enabled(&self, m: &log::Metadata) -> bool {
-        m.level() <= log::Level::Warn
-    }
-    fn log(&self, record: &log::Record) {
-        if self.enabled(record.metadata()) {
-            WARNINGS.lock().unwrap().push(record.args().to_string());
-        }
-    }
-    fn flush(&self) {}
-}
-
-fn capture_warnings() {
-    static LOGGER: Capture = Capture;
-    // Another test of this file may have installed it already.
-    let _ = log::set_logger(&LOGGER);
-    log::set_max_level(log::LevelFilter::Warn);
-}
-
-fn warnings_about(file: &str) -> Vec<String> {
-    WARNINGS.lock().unwrap().iter().filter(|w| w.contains(file)).cloned().collect()
-}
 
 fn vertex(p: [f32; 3], n: [f32; 3]) -> Vertex {
     Vertex { position: p, normal: n, ..Vertex::default() }

@@ -119,6 +119,7 @@ pub(super) fn open_document(bytes: &[u8], path: &Path, options: GltfOptions) -> 
     check_glb_header(bytes).map_err(err)?;
     let gltf::Gltf { document, blob } =
         gltf::Gltf::from_slice_without_validation(bytes).map_err(|e| err(describe(e)))?;
+    check_required_extensions(document.as_json()).map_err(|reason| parse_error(path, FORMAT, reason))?;
     check_position_indices(document.as_json()).map_err(err)?;
     check_counts(document.as_json(), path, &options.limits)?;
     let document = gltf::Document::from_json(document.into_json()).map_err(|e| err(describe(e)))?;
@@ -149,7 +150,24 @@ fn describe(e: gltf::Error) -> String {
     match e {
         gltf::Error::Deserialize(e) => format!("its JSON does not describe a glTF asset: {e}"),
         gltf::Error::Binary(e) => format!("its GLB container is damaged: {e}"),
-        e => e.to_string(),
+        // The validation list ends each entry with a semicolon.
+        e => e.to_string().trim_end_matches(';').to_owned(),
+    }
+}
+
+/// A file may only be read by a loader that knows every extension it marks
+/// required (the glTF specification, 3.12): compressed geometry (Draco,
+/// meshopt), quantised attributes or texture transforms read without their
+/// extension give wrong triangles or wrong texels, not a worse picture.
+/// lucent reads no extension, so each required one is refused by name.
+fn check_required_extensions(root: &gltf::json::Root) -> Result<(), String> {
+    match root.extensions_required.as_slice() {
+        [] => Ok(()),
+        names => Err(format!(
+            "it requires the extension(s) {}, which lucent does not read; re-export the model \
+             without them (for Draco or meshopt, turn off the exporter's compression)",
+            names.join(", ")
+        )),
     }
 }
 
@@ -407,6 +425,15 @@ pub(super) fn read_primitive(
     let tangents: Option<Vec<[f32; 4]>> = reader.read_tangents().map(Iterator::collect);
     let n = positions.len();
     let given = Given { normals: normals.is_some(), uvs: uvs.is_some(), tangents: tangents.is_some() };
+    if normals.is_none() {
+        // Said, not silent: glTF's rule for a primitive without normals is
+        // flat ones, and lucent makes smooth ones. (An OBJ without normals,
+        // a scan like the bunny, is the usual case there and says nothing.)
+        log::warn!(
+            "mesh {name}: it has no NORMAL attribute; computed smooth normals from its faces where glTF asks for \
+             flat ones (export normals to choose the shading)"
+        );
+    }
     let vertices = (0..n)
         .map(|i| Vertex {
             position: positions[i],

@@ -105,6 +105,17 @@ pub struct GltfImage {
     pub mime_type: Option<String>,
 }
 
+impl GltfImage {
+    /// Whether the bytes are PNG or JPEG, the formats lucent's textures
+    /// decode, by their signatures: a file's MIME type may be wrong or
+    /// absent, and a WebP or KTX2 image (extensions lucent does not read)
+    /// must not reach a decoder that would fail on it later, far from the
+    /// file's name.
+    pub fn is_readable(&self) -> bool {
+        self.bytes.starts_with(b"\x89PNG\r\n\x1a\n") || self.bytes.starts_with(&[0xff, 0xd8, 0xff])
+    }
+}
+
 impl GltfScene {
     /// Every part in world coordinates, as one mesh (indices offset),
     /// named after the file: what a renderer that draws the model as one
@@ -217,7 +228,7 @@ pub fn parse_gltf_scene(
     if parts.is_empty() {
         return Err(SceneError::Empty { path: path.to_owned() });
     }
-    let materials = document.materials().map(material).collect();
+    let mut materials: Vec<GltfMaterial> = document.materials().map(material).collect();
     let images = document
         .images()
         .map(|image| match image.source() {
@@ -248,7 +259,27 @@ pub fn parse_gltf_scene(
                 Ok(GltfImage { bytes, mime_type })
             }
         })
-        .collect::<Result<_, SceneError>>()?;
+        .collect::<Result<Vec<_>, SceneError>>()?;
+    for (k, image) in images.iter().enumerate() {
+        if image.is_readable() {
+            continue;
+        }
+        let what = image.mime_type.as_deref().map_or("neither PNG nor JPEG by its first bytes".to_owned(), |m| {
+            format!("{m}, not PNG or JPEG by its first bytes")
+        });
+        let mut users = 0;
+        for m in &mut materials {
+            if m.base_color_texture.as_ref().is_some_and(|t| t.image == k) {
+                m.base_color_texture = None;
+                users += 1;
+            }
+        }
+        log::warn!(
+            "{}: image {k} is {what}, which lucent does not read; the {users} material(s) using it keep only their \
+             base colour factor (convert the image to PNG or JPEG to see it)",
+            path.display()
+        );
+    }
     Ok(GltfScene { parts, materials, images })
 }
 

@@ -1,10 +1,44 @@
-//! Checks shared by the test files: mesh invariants and scratch folders.
+//! Checks shared by the test files: mesh invariants, scratch folders and
+//! the warnings the loaders log.
 #![allow(dead_code)]
 
 use lucent_scene::glam::{Vec2, Vec3, Vec4};
 use lucent_scene::{Mesh, SceneError, Vertex, load_gltf, load_obj, save_gltf};
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
+use std::sync::Mutex;
+
+/// Every warning logged while a test binary runs, so a test can find its
+/// own (the tests of a file run in parallel and name different files).
+static WARNINGS: Mutex<Vec<String>> = Mutex::new(Vec::new());
+
+struct Capture;
+
+impl log::Log for Capture {
+    fn enabled(&self, m: &log::Metadata) -> bool {
+        m.level() <= log::Level::Warn
+    }
+    fn log(&self, record: &log::Record) {
+        if self.enabled(record.metadata()) {
+            WARNINGS.lock().unwrap().push(record.args().to_string());
+        }
+    }
+    fn flush(&self) {}
+}
+
+/// Starts keeping warnings; call it before the load whose warning a test
+/// looks for.
+pub fn capture_warnings() {
+    static LOGGER: Capture = Capture;
+    // Another test of the binary may have installed it already.
+    let _ = log::set_logger(&LOGGER);
+    log::set_max_level(log::LevelFilter::Warn);
+}
+
+/// The warnings kept so far that contain `file`.
+pub fn warnings_about(file: &str) -> Vec<String> {
+    WARNINGS.lock().unwrap().iter().filter(|w| w.contains(file)).cloned().collect()
+}
 
 /// A fresh folder for one test's files, removed when the test is done.
 pub fn scratch(test: &str) -> lucent_file::Scratch {
