@@ -48,7 +48,7 @@ fn main() {
     let mut lit = ForwardRenderer::new(&ctx, target.format());
     let lit_view = lit.prepare(&ctx, &lit_scene).unwrap();
     let mut depth = ShadowPass::new(&ctx);
-    depth.prepare(&ctx, &scene, &light, DepthBias::POLYGON_OFFSET, false).unwrap();
+    depth.prepare(&ctx, &scene, &light, DepthBias::POLYGON_OFFSET, false, None).unwrap();
     let map = GpuTexture::shadow_map(&ctx, "bench map", MAP, &[]);
     let (mut ratios, mut frames, mut bare) = (Vec::new(), Vec::new(), Vec::new());
     for round in 0..=rounds {

@@ -53,6 +53,8 @@ pub struct IntervalChart {
     pub y_label: String,
     /// `(name, points)` per line, each point a median with its interval.
     pub series: Vec<(String, Vec<(f64, lucent_eval::Interval)>)>,
+    /// Whether the y axis is logarithmic (costs over decades of scene size).
+    pub log_y: bool,
 }
 
 /// What a sweep produces.
@@ -107,7 +109,7 @@ impl SweepOutput {
                 Ok(format!("{name}: {} series, {points} points; wrote {}", c.series.len(), list(files)))
             }
             SweepOutput::Intervals(c) => {
-                let files = write_interval_chart(&c.name, &c.title, &c.x_label, &c.y_label, &c.series, out)
+                let files = write_interval_chart(&c.name, &c.title, &c.x_label, &c.y_label, &c.series, c.log_y, out)
                     .map_err(|e| e.to_string())?;
                 let points: usize = c.series.iter().map(|(_, p)| p.len()).sum();
                 Ok(format!("{name}: {} series, {points} medians with intervals; wrote {}", c.series.len(), list(files)))
@@ -218,6 +220,26 @@ pub const SWEEPS: &[SweepDef] = &[
         name: "reference-speed",
         about: "lucent-reference on its benchmark scene (a sphere on a plane, a point and a directional light, hard shadows) at 10^4, 10^5 and 10^6 triangles, 256x256 at 8 samples per pixel with the geometry prepared once: primary plus shadow rays per second on 1 and 2 threads, medians of 9 interleaved rounds with 95% intervals (the charts' dev build: lucent-reference at opt-level 3 with debug assertions; `cargo bench -p lucent-reference --bench rays` gives release figures); CPU only",
         run: Runner::Cpu(|| sweeps::reference::run_speed().map(Into::into)),
+    },
+    SweepDef {
+        name: "scale-hwshadowmap",
+        about: "hwshadowmap on the shared bunny split 1 to 4 times (14,696 to 940,544 triangles), 256x256: each pass's GPU time, the frame's wall time, peak memory, the mesh's upload and the traced truth's build and pass, log-log against the triangles",
+        run: Runner::Gpu(|ctx| sweeps::scale::run_hwshadowmap(ctx).map(Into::into)),
+    },
+    SweepDef {
+        name: "scale-dynamicao",
+        about: "dynamicao the same way (the disc tree and its passes)",
+        run: Runner::Gpu(|ctx| sweeps::scale::run_dynamicao(ctx).map(Into::into)),
+    },
+    SweepDef {
+        name: "scale-depthoffield",
+        about: "depthoffield the same way",
+        run: Runner::Gpu(|ctx| sweeps::scale::run_depthoffield(ctx).map(Into::into)),
+    },
+    SweepDef {
+        name: "scale-reflection",
+        about: "reflection the same way (the cube faces and the eye pass)",
+        run: Runner::Gpu(|ctx| sweeps::scale::run_reflection(ctx).map(Into::into)),
     },
     SweepDef {
         name: "reference-build",

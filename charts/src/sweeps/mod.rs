@@ -11,6 +11,7 @@ pub mod mipmap;
 pub mod mirror;
 pub mod reference;
 pub mod reflection;
+pub mod scale;
 pub mod shadow;
 pub mod shiny;
 pub mod thin_film;

@@ -53,6 +53,7 @@ pub fn run_speed() -> Result<IntervalChart, String> {
         x_label: "triangles (log10: 4 is 10,000, 6 is 1,000,000)".into(),
         y_label: "M rays per second (primary + shadow)".into(),
         series,
+        log_y: false,
     })
 }
 
@@ -87,5 +88,6 @@ pub fn run_build() -> Result<IntervalChart, String> {
         x_label: "triangles (log10: 4 is 10,000, 6 is 1,000,000)".into(),
         y_label: "build time per triangle (microseconds)".into(),
         series: vec![("measured".into(), measured), ("n log2 n growth from 10^4".into(), ideal)],
+        log_y: false,
     })
 }

@@ -536,6 +536,7 @@ pub fn write_interval_chart(
     x_label: &str,
     y_label: &str,
     series: &[(String, Vec<(f64, Interval)>)],
+    log_y: bool,
     dir: impl AsRef<Path>,
 ) -> Result<[PathBuf; 3], EvalError> {
     let dir = dir.as_ref();
@@ -546,7 +547,7 @@ pub fn write_interval_chart(
         series.iter().map(|(n, p)| (n.clone(), p.iter().map(|(x, i)| (*x, i.median)).collect())).collect();
     let bars: Vec<Vec<(f64, f64, f64)>> =
         series.iter().map(|(_, p)| p.iter().map(|(x, i)| (*x, i.lo, i.hi)).collect()).collect();
-    let figure = SeriesChart { title, x_label, y_label, series: &lines, log_y: false, bars: &bars };
+    let figure = SeriesChart { title, x_label, y_label, series: &lines, log_y, bars: &bars };
     let mut csv = String::from("series,x,median,lo,hi,confidence\n");
     for (n, points) in series {
         for (x, i) in points {

@@ -116,7 +116,8 @@ fn interval_charts_draw_bars_and_keep_the_ends() {
     let dir = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("interval-chart-test");
     let i = |median: f64, lo: f64, hi: f64| Interval { median, lo, hi, confidence: 0.961 };
     let series = vec![("speed".to_string(), vec![(4.0, i(3.0, 2.5, 3.1)), (5.0, i(2.4, 2.2, 9.0))])];
-    let [_, png, csv] = write_interval_chart("intervals", "speed", "log10 n", "M rays/s", &series, &dir).unwrap();
+    let [_, png, csv] =
+        write_interval_chart("intervals", "speed", "log10 n", "M rays/s", &series, false, &dir).unwrap();
     let text = std::fs::read_to_string(&csv).unwrap();
     assert_eq!(text.lines().next(), Some("series,x,median,lo,hi,confidence"), "{text}");
     assert!(text.contains("speed,5,2.400000e0,2.200000e0,9.000000e0,0.961"), "{text}");
@@ -134,7 +135,7 @@ fn interval_charts_draw_bars_and_keep_the_ends() {
     let (line, bar) = (highest(&|x| (200..600).contains(&x)), highest(&|x| x > 800));
     assert!(line > 300, "the line's highest pixel is at row {line}: the axis does not reach the bar's end");
     assert!(bar < 150, "the highest red pixel at the right is at row {bar}: no bar reaches 9");
-    assert!(write_interval_chart("none", "t", "x", "y", &[], &dir).is_err());
+    assert!(write_interval_chart("none", "t", "x", "y", &[], false, &dir).is_err());
 }
 
 #[test]

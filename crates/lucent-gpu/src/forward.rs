@@ -3,7 +3,8 @@
 use crate::shader::{FORWARD, compose};
 use crate::texture::{MaterialTextures, TextureSlot};
 use crate::{
-    DEPTH_FORMAT, GpuContext, GpuError, GpuMesh, GpuTexture, RenderTarget, VERTEX_LAYOUT, bind, read_texture_rgba8,
+    DEPTH_FORMAT, GpuContext, GpuError, GpuLods, GpuMesh, GpuTexture, RenderTarget, VERTEX_LAYOUT, bind,
+    read_texture_rgba8,
 };
 use bytemuck::{Pod, Zeroable};
 use lucent_light::{GpuLights, GpuMaterial, Model};
@@ -44,6 +45,8 @@ struct ObjectSlot {
 struct Draw {
     pipeline: (Model, bool, [u32; 4], wgpu::TextureFormat),
     mesh: usize,
+    /// The level of detail drawn ([`GpuLods::within`]; 0 is full detail).
+    level: usize,
     object: usize,
 }
 
@@ -113,7 +116,7 @@ pub struct ForwardRenderer {
     views: Vec<ViewSlot>,
     /// Bytes between two objects' uniforms (the device's offset alignment).
     stride: u64,
-    meshes: Vec<GpuMesh>,
+    meshes: Vec<GpuLods>,
     /// What each uploaded mesh was ([`crate::mesh::fingerprint`]), to refuse
     /// a scene whose mesh at that index is another.
     mesh_keys: Vec<u64>,
@@ -352,7 +355,24 @@ impl ForwardRenderer {
     /// draw the same scene (the shadow pass); `None` before [`Self::prepare`]
     /// has seen it.
     pub fn mesh(&self, index: usize) -> Option<&GpuMesh> {
+        self.meshes.get(index).map(GpuLods::full)
+    }
+
+    /// The uploaded levels of the scene's mesh `index`, for other passes
+    /// that draw it at the detail their target can show (the shadow pass).
+    pub fn mesh_levels(&self, index: usize) -> Option<&GpuLods> {
         self.meshes.get(index)
+    }
+
+    /// The level of detail each object of view `view` draws (0: full), in
+    /// the scene's object order: what a test or a report reads.
+    pub fn drawn_levels(&self, view: &PreparedView) -> Result<Vec<usize>, GpuError> {
+        let slot = self.view(view)?;
+        let mut levels = vec![0; slot.draws.iter().map(|d| d.object + 1).max().unwrap_or(0)];
+        for d in &slot.draws {
+            levels[d.object] = d.level;
+        }
+        Ok(levels)
     }
 
     /// Uploads `mesh` again as the scene's mesh `index`, for a scene that
@@ -362,7 +382,7 @@ impl ForwardRenderer {
         let slot = self.meshes.get_mut(index).ok_or_else(|| {
             GpuError::Scene(format!("replace_mesh: no mesh {index} was uploaded; call prepare with the scene first"))
         })?;
-        *slot = GpuMesh::upload(ctx, mesh)?;
+        *slot = GpuLods::upload(ctx, mesh)?;
         self.mesh_keys[index] = crate::mesh::fingerprint(mesh);
         Ok(())
     }
@@ -371,6 +391,12 @@ impl ForwardRenderer {
     /// format: what a renderer that draws one view a frame calls.
     pub fn prepare(&mut self, ctx: &GpuContext, scene: &Scene) -> Result<PreparedView, GpuError> {
         self.prepare_view(ctx, scene, 0, self.format)
+    }
+
+    /// [`Self::prepare`] for a target `height` pixels tall, each mesh at
+    /// the detail it needs there ([`Self::prepare_view_at`]).
+    pub fn prepare_at(&mut self, ctx: &GpuContext, scene: &Scene, height: u32) -> Result<PreparedView, GpuError> {
+        self.prepare_view_at(ctx, scene, 0, self.format, Some(height))
     }
 
     /// Uploads what is new in `scene` and writes the uniforms of view
@@ -388,6 +414,23 @@ impl ForwardRenderer {
         scene: &Scene,
         index: usize,
         format: wgpu::TextureFormat,
+    ) -> Result<PreparedView, GpuError> {
+        self.prepare_view_at(ctx, scene, index, format, None)
+    }
+
+    /// [`Self::prepare_view`] for a target `height` pixels tall, when it is
+    /// given: each object draws the coarsest level of detail of its mesh
+    /// whose surface stays within half a pixel of the full mesh's there
+    /// ([`lucent_scene::allowed_error`]); meshes under
+    /// [`lucent_scene::LOD_MIN_TRIANGLES`] triangles have one level and are
+    /// drawn as they are. `None` draws every mesh at full detail.
+    pub fn prepare_view_at(
+        &mut self,
+        ctx: &GpuContext,
+        scene: &Scene,
+        index: usize,
+        format: wgpu::TextureFormat,
+        height: Option<u32>,
     ) -> Result<PreparedView, GpuError> {
         let lights = scene.eye_lights().map_err(|e| GpuError::Scene(e.to_string()))?;
         let shadow = lucent_light::shadow_pipeline_constants(&lights);
@@ -415,13 +458,22 @@ impl ForwardRenderer {
             draws.push(Draw {
                 pipeline: Self::key(object.model, scene.camera.mirrored, shadow, format),
                 mesh: object.mesh.index(),
+                level: 0,
                 object: i,
             });
         }
         let projection = scene.camera.projection().map_err(|e| GpuError::Scene(e.to_string()))?;
         for mesh in &scene.meshes[self.meshes.len().min(scene.meshes.len())..] {
-            self.meshes.push(GpuMesh::upload(ctx, mesh)?);
+            self.meshes.push(GpuLods::upload(ctx, mesh)?);
             self.mesh_keys.push(crate::mesh::fingerprint(mesh));
+        }
+        if let Some(height) = height {
+            let tolerance = lucent_scene::ScreenTolerance::default().max_error_px;
+            for draw in &mut draws {
+                let transform = scene.objects[draw.object].transform;
+                let to_clip = projection * ObjectToEye::new(transform, &scene.camera.frame).model_view;
+                draw.level = self.meshes[draw.mesh].for_target(to_clip, height, tolerance).0;
+            }
         }
         for draw in &draws {
             self.pipeline(ctx, draw.pipeline)?;
@@ -516,7 +568,7 @@ impl ForwardRenderer {
             pass.set_pipeline(&self.pipelines[&draw.pipeline]);
             pass.set_bind_group(1, &slot.object_group, &[(draw.object as u64 * self.stride) as u32]);
             pass.set_bind_group(2, &self.objects[draw.object].texture_group, &[]);
-            self.meshes[draw.mesh].draw(&mut pass);
+            self.meshes[draw.mesh].within_level(draw.level).draw(&mut pass);
         }
         Ok(())
     }

@@ -48,7 +48,7 @@ pub use depth_readback::DEPTH_READBACK_WGSL;
 pub use error::GpuError;
 pub use forward::{ForwardRenderer, ObjectUniforms, PreparedView};
 pub use fullscreen::{begin_pass, fullscreen_pipeline, module as shader_module};
-pub use mesh::{GpuMesh, VERTEX_LAYOUT, check_fits, fingerprint, geometry_key};
+pub use mesh::{GpuLods, GpuMesh, VERTEX_LAYOUT, check_fits, fingerprint, geometry_key};
 pub use target::{
     COLOR_FORMAT, DEPTH_FORMAT, FrameTarget, RenderTarget, depth_texture, read_buffer, read_depth, read_texture,
     read_texture_layer, read_texture_rgba8,

@@ -48,6 +48,78 @@ impl GpuMesh {
     }
 }
 
+/// A mesh uploaded at each of its levels of detail
+/// ([`lucent_scene::LevelsOfDetail`]): the full mesh, and for a mesh of at
+/// least [`lucent_scene::LOD_MIN_TRIANGLES`] triangles its coarser levels,
+/// each with the bound of how far its surface lies from the full one. A
+/// pass that knows how large a mesh unit is on its target draws
+/// [`Self::within`] the error it can show; one that does not draws
+/// [`Self::full`].
+pub struct GpuLods {
+    levels: Vec<(f32, GpuMesh)>,
+    /// The full mesh's bounds, so that a pass choosing a level each frame
+    /// does not walk a million vertices to find them.
+    bounds: Option<lucent_scene::Aabb>,
+}
+
+impl GpuLods {
+    /// Makes `mesh`'s levels and uploads each.
+    pub fn upload(ctx: &GpuContext, mesh: &Mesh) -> Result<Self, GpuError> {
+        let lods = lucent_scene::LevelsOfDetail::new(mesh);
+        let levels = lods
+            .levels
+            .iter()
+            .map(|level| Ok((level.max_error, GpuMesh::upload(ctx, &level.mesh)?)))
+            .collect::<Result<_, GpuError>>()?;
+        Ok(Self { levels, bounds: mesh.bounds() })
+    }
+
+    /// The level within `tolerance_px` pixels of the full mesh on a target
+    /// `height` pixels tall, drawn with `to_clip` (object to clip space):
+    /// [`Self::within`] the [`lucent_scene::allowed_error`] there.
+    pub fn for_target(&self, to_clip: glam::Mat4, height: u32, tolerance_px: f32) -> (usize, &GpuMesh) {
+        match self.bounds {
+            Some(b) if self.levels.len() > 1 => {
+                self.within(lucent_scene::allowed_error(to_clip, height, b, tolerance_px))
+            }
+            _ => (0, self.full()),
+        }
+    }
+
+    /// The full mesh.
+    pub fn full(&self) -> &GpuMesh {
+        &self.levels[0].1
+    }
+
+    /// The coarsest level whose surface is within `max_error` (mesh units)
+    /// of the full mesh's, with its index (0 is the full mesh, also for a
+    /// bound that is not a positive number).
+    pub fn within(&self, max_error: f32) -> (usize, &GpuMesh) {
+        let k = self.levels.iter().rposition(|(e, _)| *e <= max_error).unwrap_or(0);
+        (k, &self.levels[k].1)
+    }
+
+    /// Level `k`, or the coarsest there is.
+    pub fn within_level(&self, k: usize) -> &GpuMesh {
+        &self.levels[k.min(self.levels.len() - 1)].1
+    }
+
+    /// How many levels there are (1: the full mesh alone).
+    pub fn len(&self) -> usize {
+        self.levels.len()
+    }
+
+    /// Whether there are none; never, as the full mesh is always there.
+    pub fn is_empty(&self) -> bool {
+        self.levels.is_empty()
+    }
+
+    /// The indices of level `k`, if it exists: what a draw of it costs.
+    pub fn index_count(&self, k: usize) -> Option<u32> {
+        self.levels.get(k).map(|(_, m)| m.index_count)
+    }
+}
+
 /// Whether `mesh`'s vertex and index buffers fit a device whose largest
 /// buffer is `max_buffer_size` bytes.
 pub fn check_fits(mesh: &Mesh, max_buffer_size: u64) -> Result<(), GpuError> {

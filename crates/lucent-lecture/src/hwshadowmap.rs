@@ -130,7 +130,7 @@ impl Demo for HwShadowMap {
         }
         let from_light = self.knobs.view == ShadowMapView::Light;
         self.scene.camera = if from_light { Camera::at_projector(&light.projector, target.aspect()) } else { *camera };
-        let eye = self.renderer.prepare(ctx, &self.scene)?;
+        let eye = self.renderer.prepare_at(ctx, &self.scene, target.size.1)?;
         if let Some(pattern) = self.knobs.slide.pattern() {
             self.slide.bind(ctx, &mut self.renderer, &pattern, |&pattern| {
                 Ok(GpuTexture::from_texture2d(ctx, &ProjectorDemo::pattern(pattern)?, &SamplerPreset::LINEAR_CLAMP)?)

@@ -18,11 +18,13 @@ impl ForwardView {
         Self { scene, renderer: ForwardRenderer::new(ctx, format), prepared: None }
     }
 
-    /// Uploads what is new and writes the frame's uniforms for `camera`;
-    /// textures can be bound between this and [`Self::encode`].
-    pub(crate) fn prepare(&mut self, ctx: &GpuContext, camera: &Camera) -> Result<(), DemoError> {
+    /// Uploads what is new and writes the frame's uniforms for `camera` on
+    /// a target `height` pixels tall (a model far denser than that is drawn
+    /// at a level of detail within half a pixel); textures can be bound
+    /// between this and [`Self::encode`].
+    pub(crate) fn prepare(&mut self, ctx: &GpuContext, camera: &Camera, height: u32) -> Result<(), DemoError> {
         self.scene.camera = *camera;
-        self.prepared = Some(self.renderer.prepare(ctx, &self.scene)?);
+        self.prepared = Some(self.renderer.prepare_at(ctx, &self.scene, height)?);
         Ok(())
     }
 
@@ -49,7 +51,7 @@ impl ForwardView {
 
     /// [`Self::prepare`] then [`Self::encode`].
     pub(crate) fn draw(&mut self, camera: &Camera, frame: Frame<'_>) -> Result<(), DemoError> {
-        self.prepare(frame.ctx, camera)?;
+        self.prepare(frame.ctx, camera, frame.target.size.1)?;
         self.encode(frame)
     }
 }

@@ -49,7 +49,7 @@ fn gpu_a_cube_capture_through_one_renderer_is_six_face_renders() {
     }
     // From +z the objects are behind the point: the -Z face sees them.
     assert!(lit >= 1, "no face saw the objects");
-    let bad = capture.prepare_face(ctx, &mut renderer, &mut room, 6, format);
+    let bad = capture.prepare_face(ctx, &mut renderer, &mut room, 6, format, 64);
     assert!(bad.unwrap_err().to_string().contains("faces are 0 to 5"));
     assert!(matches!(CubeTarget::new(ctx, 0, format), Err(GpuError::TargetSize { .. })));
 }

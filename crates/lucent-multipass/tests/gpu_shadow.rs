@@ -60,7 +60,7 @@ fn draw_map(scene: &Scene, light: &Projector, bias: DepthBias) -> Maps {
     let mut renderer = ForwardRenderer::new(ctx, lucent_gpu::COLOR_FORMAT);
     renderer.prepare(ctx, scene).unwrap();
     let mut pass = ShadowPass::new(ctx);
-    pass.prepare(ctx, scene, light, bias, true).unwrap();
+    pass.prepare(ctx, scene, light, bias, true, None).unwrap();
     let depth = GpuTexture::shadow_map(ctx, "test shadow map", SIZE, &[]);
     let moments = GpuTexture::shadow_moments(ctx, "test moments", SIZE);
     let mut encoder = ctx.device.create_command_encoder(&Default::default());
@@ -276,7 +276,7 @@ fn gpu_shadow_maps_bind_the_map_and_unbind_it_to_nothing() {
     let mut renderer = ForwardRenderer::new(ctx, target.format());
     renderer.prepare(ctx, &scene).unwrap();
     let mut pass = ShadowPass::new(ctx);
-    pass.prepare(ctx, &scene, &light, DepthBias::POLYGON_OFFSET, false).unwrap();
+    pass.prepare(ctx, &scene, &light, DepthBias::POLYGON_OFFSET, false, None).unwrap();
     let map = GpuTexture::shadow_map(ctx, "bound map", SIZE, &[]);
     let mut maps = lucent_multipass::shadow::ShadowMaps::new(ctx).unwrap();
     let mut encoder = ctx.device.create_command_encoder(&Default::default());

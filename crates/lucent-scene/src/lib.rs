@@ -24,6 +24,7 @@
 mod camera;
 mod error;
 mod load;
+mod lod;
 mod mesh;
 mod normals;
 mod orbit;
@@ -42,13 +43,14 @@ pub use load::{
     load_gltf, load_gltf_scene, load_gltf_scene_with, load_gltf_with, load_obj, load_obj_with, parse_gltf,
     parse_gltf_scene, parse_obj, save_gltf, save_obj,
 };
+pub use lod::{LOD_MIN_TRIANGLES, Level, LevelsOfDetail};
 pub use mesh::{Aabb, Mesh, Vertex};
 pub use orbit::Orbit;
 pub use procedural::MAX_DIVISIONS;
 pub use repair::Repairs;
 pub use scene::{MeshId, Object, Scene, ShadowBias, ShadowFilter, ShadowLight, Slide, Surface, WorldLight};
 pub use skybox::skybox_transform;
-pub use tessellation::{ScreenTolerance, chord_error, pixels_per_unit};
+pub use tessellation::{ScreenTolerance, allowed_error, chord_error, pixels_per_unit};
 pub use thin_lens::{ThinLens, circle_of_confusion, concentric_disk};
 
 pub use glam;

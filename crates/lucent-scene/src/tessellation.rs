@@ -93,6 +93,28 @@ pub fn pixels_per_unit(camera: &Camera, height: u32, at: Vec3, within: f32) -> f
     if distance > camera.lens.near { focal / distance } else { focal / camera.lens.near.max(1e-6) }
 }
 
+/// The farthest, in a mesh's own units, its surface may move and stay
+/// within `tolerance_px` pixels of where it was on a target `height`
+/// pixels tall, for a mesh inside `bounds` drawn with `to_clip` (object to
+/// clip space): the bound a level of detail must meet
+/// ([`crate::LevelsOfDetail::choose`]). Any projection: a unit displacement
+/// moves normalised device y by at most `(|row1| + |y/w| |row3|) / w`, and
+/// `|y/w| <= 1` where it is seen, so the nearest `w` of the bounding sphere
+/// gives the largest scale (x likewise, with a square pixel). Zero, full
+/// detail, where the sphere reaches the eye plane or the input is not
+/// finite.
+pub fn allowed_error(to_clip: glam::Mat4, height: u32, bounds: crate::Aabb, tolerance_px: f32) -> f32 {
+    let center = (bounds.min + bounds.max) * 0.5;
+    let radius = (bounds.max - bounds.min).length() * 0.5;
+    let row = |i: usize| to_clip.row(i);
+    let w_gradient = row(3).truncate().length();
+    let nearest_w = row(3).dot(center.extend(1.0)) - radius * w_gradient;
+    let scale = row(0).truncate().length().max(row(1).truncate().length()) + w_gradient;
+    let pixels_per_unit = 0.5 * height as f32 * scale / nearest_w;
+    let allowed = tolerance_px / pixels_per_unit;
+    if nearest_w > 0.0 && allowed.is_finite() && allowed > 0.0 { allowed } else { 0.0 }
+}
+
 impl Mesh {
     /// A sphere cut as finely as `pixels_per_unit` (from [`pixels_per_unit`])
     /// and `tolerance` need: segments around, half as many rings.

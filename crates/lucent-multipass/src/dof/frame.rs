@@ -120,7 +120,7 @@ impl DofFrame {
                 scene.camera = camera.through_lens(offset, *focus);
                 // Each pinhole frame is a view of its own (its own uniforms),
                 // so the whole accumulation goes into one submission.
-                let view = renderer.prepare_view(ctx, scene, k, DOF_FORMAT)?;
+                let view = renderer.prepare_view_at(ctx, scene, k, DOF_FORMAT, Some(images.size.1))?;
                 // Later frames are timed with the first but counted to their pass.
                 let scene_time = if k == 0 {
                     timer.pass("scene")
@@ -142,7 +142,7 @@ impl DofFrame {
             return Ok(());
         }
         scene.camera = camera;
-        let view = renderer.prepare(ctx, scene)?;
+        let view = renderer.prepare_view_at(ctx, scene, 0, DOF_FORMAT, Some(images.size.1))?;
         renderer.encode(&view, encoder, &images.scene, &images.depth, timer.pass("scene"))?;
         // The coc pass draws the image the others read as `sharp`: it reads the scene there instead.
         let coc_inputs = DofInputs { source: &images.scene, depth: &images.depth, sharp: &images.scene };

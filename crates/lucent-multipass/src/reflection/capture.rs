@@ -32,7 +32,9 @@ impl CubeCapture {
     /// Prepares face `face` (0..6, +X..-Z) of the cube for `format`:
     /// `scene`'s camera becomes that face's camera
     /// ([`Camera::cube_face`]), and `renderer`'s view `first_view + face`
-    /// holds what it sees until prepared again.
+    /// holds what it sees until prepared again. `size` is the face's side
+    /// in texels: a mesh far denser than a texel is drawn at a level of
+    /// detail within half a texel of it.
     pub fn prepare_face(
         &self,
         ctx: &GpuContext,
@@ -40,12 +42,13 @@ impl CubeCapture {
         scene: &mut Scene,
         face: usize,
         format: wgpu::TextureFormat,
+        size: u32,
     ) -> Result<PreparedView, GpuError> {
         if face >= 6 {
             return Err(GpuError::Scene(format!("cube face {face} does not exist; faces are 0 to 5 (+X to -Z)")));
         }
         scene.camera = Camera::cube_face(self.at, face, self.near, self.far);
-        renderer.prepare_view(ctx, scene, self.first_view + face, format)
+        renderer.prepare_view_at(ctx, scene, self.first_view + face, format, Some(size))
     }
 
     /// Draws all six faces of `target` in `encoder`, each timed as its
@@ -62,7 +65,7 @@ impl CubeCapture {
         timer: &mut PassTimer,
     ) -> Result<(), GpuError> {
         for (face, view) in target.faces.iter().enumerate() {
-            let prepared = self.prepare_face(ctx, renderer, scene, face, target.format)?;
+            let prepared = self.prepare_face(ctx, renderer, scene, face, target.format, target.size)?;
             renderer.encode(&prepared, encoder, view, &target.depth, timer.pass(CUBE_FACE_PASSES[face]))?;
         }
         Ok(())

@@ -126,7 +126,7 @@ impl ReflectionFrame {
                 .write(face_depth, Sub::All, Access::Depth)
                 .record(move |pc| {
                     let (timer, renderer, room) = &mut *shared.borrow_mut();
-                    let view = capture.prepare_face(ctx, renderer, room, face, format)?;
+                    let view = capture.prepare_face(ctx, renderer, room, face, format, size)?;
                     let color = pc.view(cube, Sub::Face(face as u32))?.clone();
                     let depth = pc.view(face_depth, Sub::All)?.clone();
                     renderer.encode(&view, pc.encoder, &color, &depth, timer.pass(name))?;
@@ -140,7 +140,8 @@ impl ReflectionFrame {
         }
         main_pass.write(screen, Sub::All, Access::Color).record(|pc| {
             let (timer, renderer, _) = &mut *shared.borrow_mut();
-            let view = renderer.prepare_view(ctx, scene, capture.first_view + 6, target.format)?;
+            let view =
+                renderer.prepare_view_at(ctx, scene, capture.first_view + 6, target.format, Some(target.size.1))?;
             if !readers.is_empty() {
                 // Only the screen's readers have the cube bound: the faces
                 // that draw into it must not.

@@ -123,7 +123,7 @@ impl ShadowFrame {
             return Err(GpuError::TargetSize { width: light.size, height: light.size, max });
         }
         if needs_map {
-            self.shadow.prepare(ctx, scene, &light.projector, bias, vsm)?;
+            self.shadow.prepare(ctx, scene, &light.projector, bias, vsm, Some(light.size))?;
         }
         let variant = vsm_blur.map_or(0, |blur| 1 + (u64::from(blur) << 8));
         let key = ShadowPass::content_key(scene, light.projector.view_projection(), bias, light.size, variant);

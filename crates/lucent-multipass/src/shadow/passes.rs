@@ -46,6 +46,8 @@ const MOMENTS_TARGET: [Option<wgpu::ColorTargetState>; 1] = [Some(wgpu::ColorTar
 struct Caster {
     buffer: wgpu::Buffer,
     group: wgpu::BindGroup,
+    /// Object to the light's clip space, for the level of detail.
+    to_clip: Mat4,
 }
 
 /// Draws the casters of a scene into a depth map from a light.
@@ -60,6 +62,8 @@ pub struct ShadowPass {
     pipeline_layout: wgpu::PipelineLayout,
     pipeline: Option<((DepthBias, bool), wgpu::RenderPipeline)>,
     casters: Vec<Caster>,
+    /// The map's side when casters draw at the detail it can show.
+    detail: Option<u32>,
     /// The operation totals on a counting context (`GpuContext::count_operations`).
     counter: Option<CounterGroup>,
 }
@@ -74,7 +78,7 @@ impl ShadowPass {
             immediate_size: 0,
         });
         let counter = counter_group(ctx);
-        Self { layout, pipeline_layout, pipeline: None, casters: Vec::new(), counter }
+        Self { layout, pipeline_layout, pipeline: None, casters: Vec::new(), detail: None, counter }
     }
 
     fn build(&self, ctx: &GpuContext, bias: DepthBias, moments: bool) -> Result<wgpu::RenderPipeline, GpuError> {
@@ -126,7 +130,12 @@ impl ShadowPass {
 
     /// Writes each caster's object -> light clip matrix for `light` and
     /// makes the pipeline for `bias` (and, with `moments`, for VSM's moments
-    /// as well as depth) if it is new.
+    /// as well as depth) if it is new. With `detail`, the map's side in
+    /// texels, each caster draws the coarsest level of detail of its mesh
+    /// within half a texel of the full mesh in the map
+    /// ([`lucent_gpu::GpuLods::for_target`]): finer detail than a texel
+    /// cannot change which texels a caster covers by more than the
+    /// rasteriser's own rounding. `None` draws every caster at full detail.
     pub fn prepare(
         &mut self,
         ctx: &GpuContext,
@@ -134,7 +143,9 @@ impl ShadowPass {
         light: &lucent_projector::Projector,
         bias: DepthBias,
         moments: bool,
+        detail: Option<u32>,
     ) -> Result<(), GpuError> {
+        self.detail = detail;
         if self.pipeline.as_ref().is_none_or(|(k, _)| *k != (bias, moments)) {
             self.pipeline = Some(((bias, moments), self.build(ctx, bias, moments)?));
         }
@@ -150,10 +161,11 @@ impl ShadowPass {
                 mapped_at_creation: false,
             });
             let group = bind::group(&ctx.device, "shadow caster", &self.layout, &[buffer.as_entire_binding()]);
-            self.casters.push(Caster { buffer, group });
+            self.casters.push(Caster { buffer, group, to_clip: Mat4::IDENTITY });
         }
-        for (object, caster) in scene.objects.iter().zip(&self.casters) {
+        for (object, caster) in scene.objects.iter().zip(&mut self.casters) {
             let m = light_view_projection * object.transform;
+            caster.to_clip = m;
             let mut uniform = [[0.0f32; 4]; 5];
             uniform[..4].copy_from_slice(&m.to_cols_array_2d());
             uniform[4] = lens;
@@ -209,12 +221,17 @@ impl ShadowPass {
         });
         pass.set_pipeline(pipeline);
         for (object, caster) in scene.objects.iter().zip(&self.casters) {
-            let mesh = meshes.mesh(object.mesh.index()).ok_or_else(|| {
+            let levels = meshes.mesh_levels(object.mesh.index()).ok_or_else(|| {
                 GpuError::Scene(format!(
                     "shadow pass: mesh {} is not uploaded; prepare the renderer first",
                     object.mesh.index()
                 ))
             })?;
+            let tolerance = lucent_scene::ScreenTolerance::default().max_error_px;
+            let mesh = match self.detail {
+                Some(size) => levels.for_target(caster.to_clip, size, tolerance).1,
+                None => levels.full(),
+            };
             pass.set_bind_group(0, &caster.group, &[]);
             if let Some(counter) = &self.counter {
                 counter.bind(&mut pass, 1);
