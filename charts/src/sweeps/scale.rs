@@ -76,6 +76,8 @@ fn status_mib(field: &str) -> Option<f64> {
 /// less it is what the measurement added (the process already holds the
 /// driver, the earlier densities' freed pages and the charts' code).
 fn reset_peak_memory() -> Option<f64> {
+    // A control file of the kernel's, not a file anyone keeps: not a write
+    // `lucent_file::write_atomically` could make (it renames into place).
     std::fs::write("/proc/self/clear_refs", "5").ok()?;
     status_mib("VmRSS:")
 }
@@ -106,7 +108,7 @@ fn measure<D: Demo>(
     let bvh = start.elapsed().as_secs_f64() * 1e3;
     let before = reset_peak_memory();
     let (_, times, passes) = render_image::<D>(ctx, knobs, (SIZE, SIZE), FRAMES).map_err(|e| e.to_string())?;
-    let peak_mib = status_mib("VmHWM:").zip(before).map(|(peak, before)| peak - before);
+    let peak_mib = status_mib("VmHWM:").zip(before).map(|(peak, before)| (peak - before).max(0.0));
     let passes = passes.iter().filter_map(|p| Some((*p, times.pass_median_ms(p)?))).collect();
     let wall = times.median_ms().ok_or("no frame time")?;
     let truth = D::TRUTH.ok_or_else(|| format!("{} has no ground truth", D::NAME))?;

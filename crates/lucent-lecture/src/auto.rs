@@ -180,7 +180,32 @@ pub fn cache_dir() -> PathBuf {
 /// FNV-1a, 64 bits: a key that is the same on every run and every build
 /// (std's hashers promise neither).
 fn fnv1a(text: &str) -> u64 {
-    text.bytes().fold(0xcbf2_9ce4_8422_2325, |h, b| (h ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3))
+    fnv1a_bytes(text.as_bytes())
+}
+
+fn fnv1a_bytes(bytes: &[u8]) -> u64 {
+    bytes.iter().fold(0xcbf2_9ce4_8422_2325, |h, b| (h ^ u64::from(*b)).wrapping_mul(0x0100_0000_01b3))
+}
+
+/// What the scene of `base` is, for the sweep's cache: every knob's value
+/// (the scene, the light, the model's place), and for a file knob the
+/// hash of the file's bytes as well as its path, so that a model or sky
+/// edited in place is measured again while a copy of the same file at
+/// another path is not.
+fn scene_key(base: &Knobs) -> String {
+    (0..base.specs().len())
+        .filter_map(|i| {
+            let assignment = base.assignment(i)?;
+            Some(match base.path_at(i) {
+                Some(path) => match std::fs::read(path) {
+                    Ok(bytes) => format!("{assignment} #{:016x}", fnv1a_bytes(&bytes)),
+                    Err(e) => format!("{assignment} ({e})"),
+                },
+                None => assignment,
+            })
+        })
+        .collect::<Vec<_>>()
+        .join("\n")
 }
 
 fn parse_cache(text: &str) -> Option<Vec<Measured>> {
@@ -325,8 +350,9 @@ pub fn choose_shown<D: Demo>(
     })?;
     let space = (quality.space)(base);
     let key_text = format!(
-        "{CACHE_FORMAT}\n{}\n{base}\n{:?}\n{}x{}\n{}",
+        "{CACHE_FORMAT}\n{}\n{}\n{:?}\n{}x{}\n{}",
         D::NAME,
+        scene_key(base),
         space.candidates,
         size.0,
         size.1,
@@ -379,7 +405,27 @@ pub fn choose_shown<D: Demo>(
 
 #[cfg(test)]
 mod tests {
-    use super::{Measured, store_cache};
+    use super::{Measured, scene_key, store_cache};
+
+    /// The sweep's cache follows the scene: a knob the sweep does not
+    /// vary, and a model file's content, change its key; the same file
+    /// unchanged gives the same key.
+    #[test]
+    fn the_cache_key_follows_the_knobs_and_the_model_files_content() {
+        let dir = lucent_file::Scratch::new("lucent-lecture", "scene_key").unwrap();
+        let model = dir.join("model.obj");
+        std::fs::write(&model, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n").unwrap();
+        let knobs = |sets: &[String]| crate::knobs_for::<crate::HwShadowMap>(sets).unwrap();
+        let with_model = vec![format!("model={}", model.display())];
+        let key = scene_key(&knobs(&with_model));
+        assert_eq!(key, scene_key(&knobs(&with_model)), "the same scene, the same key");
+        assert_ne!(key, scene_key(&knobs(&[])), "a model changes the key");
+        let mut moved = with_model.clone();
+        moved.push("light_radius=0.3".into());
+        assert_ne!(key, scene_key(&knobs(&moved)), "a knob the sweep does not vary changes the key");
+        std::fs::write(&model, "v 0 0 0\nv 2 0 0\nv 0 1 0\nf 1 2 3\n").unwrap();
+        assert_ne!(key, scene_key(&knobs(&with_model)), "a model edited in place changes the key");
+    }
 
     /// The quality cache under a full device, a file-size limit and a kill
     /// part-way: the old cache whole, every failure said naming the file.
