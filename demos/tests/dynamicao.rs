@@ -79,6 +79,7 @@ fn the_elements_are_rebuilt_only_when_the_torus_moved() {
             format: target.format(),
             depth: &target.depth_view,
             size: (SIZE, SIZE),
+            samples: 1,
         };
         let camera = DynamicAo::initial_view().camera(1.0);
         let mut timer = PassTimer::new(ctx(), 8);

@@ -176,7 +176,13 @@ impl GpuContext {
         // no room for in the AO passes.
         let stage = adapter.limits().max_storage_buffers_per_shader_stage;
         limits.max_storage_buffers_per_shader_stage = limits.max_storage_buffers_per_shader_stage.max(stage.min(8));
-        let features = adapter.features() & (wgpu::Features::TIMESTAMP_QUERY | wgpu::Features::SHADER_EARLY_DEPTH_TEST);
+        // The adapter's own format features are taken too, so that its
+        // multisample counts beyond WebGPU's guaranteed 1 and 4 (2 and 8 on
+        // most hardware) can be asked for (`sample_counts`).
+        let features = adapter.features()
+            & (wgpu::Features::TIMESTAMP_QUERY
+                | wgpu::Features::SHADER_EARLY_DEPTH_TEST
+                | wgpu::Features::TEXTURE_ADAPTER_SPECIFIC_FORMAT_FEATURES);
         let desc = wgpu::DeviceDescriptor {
             label: Some("lucent"),
             required_features: features,
@@ -230,6 +236,39 @@ impl GpuContext {
 
     pub(crate) fn counter(&self) -> Option<&crate::hook::FrameCounter> {
         self.counter.as_ref()
+    }
+
+    /// The samples per pixel this device can draw into a colour target of
+    /// `format` with a [`crate::DEPTH_FORMAT`] depth buffer and resolve,
+    /// ascending (1 always). Asked of the device, not assumed: without the
+    /// adapter-specific format features only WebGPU's guaranteed counts are.
+    pub fn sample_counts(&self, format: wgpu::TextureFormat) -> Vec<u32> {
+        let features = |f: wgpu::TextureFormat| {
+            if self.device.features().contains(wgpu::Features::TEXTURE_ADAPTER_SPECIFIC_FORMAT_FEATURES) {
+                self.adapter.get_texture_format_features(f)
+            } else {
+                f.guaranteed_format_features(self.device.features())
+            }
+        };
+        let (color, depth) = (features(format), features(crate::DEPTH_FORMAT));
+        let resolvable = color.flags.contains(wgpu::TextureFormatFeatureFlags::MULTISAMPLE_RESOLVE);
+        color
+            .flags
+            .supported_sample_counts()
+            .into_iter()
+            .filter(|&n| n == 1 || (resolvable && depth.flags.sample_count_supported(n)))
+            .collect()
+    }
+
+    /// `samples` if this device can draw `format` with that many samples a
+    /// pixel ([`Self::sample_counts`]), else an error naming the counts it can.
+    pub fn check_samples(&self, format: wgpu::TextureFormat, samples: u32) -> Result<u32, GpuError> {
+        let supported = self.sample_counts(format);
+        if supported.contains(&samples) {
+            Ok(samples)
+        } else {
+            Err(GpuError::SampleCount { samples, format, adapter: self.describe(), supported })
+        }
     }
 
     /// "Vulkan: llvmpipe (LLVM 15.0.6, 256 bits) \[Cpu\]".

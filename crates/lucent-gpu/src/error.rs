@@ -78,6 +78,21 @@ pub enum GpuError {
     /// error is its source).
     #[error(transparent)]
     Graph(#[from] lucent_graph::GraphError),
+    /// A multisample count the device cannot draw the target's format with.
+    #[error(
+        "msaa={samples} is not supported by {adapter} for {format:?} targets; it supports {}: set msaa to one of them",
+        .supported.iter().map(u32::to_string).collect::<Vec<_>>().join(", ")
+    )]
+    SampleCount {
+        /// The count asked for.
+        samples: u32,
+        /// The colour format of the target.
+        format: wgpu::TextureFormat,
+        /// The adapter's description.
+        adapter: String,
+        /// The counts it supports for that format, ascending.
+        supported: Vec<u32>,
+    },
     /// An object's mesh is not one of its scene's (a handle of another
     /// scene, or one past the end of its meshes).
     #[error(transparent)]

@@ -42,7 +42,7 @@ struct ObjectSlot {
 
 /// One object to draw in a prepared view.
 struct Draw {
-    pipeline: (Model, bool, [u32; 4], wgpu::TextureFormat),
+    pipeline: PipelineKey,
     mesh: usize,
     object: usize,
 }
@@ -107,9 +107,11 @@ pub struct ForwardRenderer {
     /// the winding of every triangle on screen), for the `Shadowed` model
     /// by the shadow configuration its pipeline is specialised to
     /// (`lucent_light::shadow_pipeline_constants`), and by target format.
-    pipelines: HashMap<(Model, bool, [u32; 4], wgpu::TextureFormat), wgpu::RenderPipeline>,
+    pipelines: HashMap<PipelineKey, wgpu::RenderPipeline>,
     /// The live-shader generation each pipeline was built at ([`crate::live`]).
-    built_at: HashMap<(Model, bool, [u32; 4], wgpu::TextureFormat), u64>,
+    built_at: HashMap<PipelineKey, u64>,
+    /// Samples a pixel of the views prepared from now on ([`Self::set_samples`]).
+    samples: u32,
     views: Vec<ViewSlot>,
     /// Bytes between two objects' uniforms (the device's offset alignment).
     stride: u64,
@@ -127,6 +129,10 @@ pub struct ForwardRenderer {
     /// context (`GpuContext::count_operations`).
     counter: Option<crate::hook::CounterGroup>,
 }
+
+/// A forward pipeline's key: model, mirrored, shadow constants, target
+/// format and samples a pixel.
+type PipelineKey = (Model, bool, [u32; 4], wgpu::TextureFormat, u32);
 
 /// Renderer ids, so a handle of one renderer is refused by another.
 static NEXT_RENDERER: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(1);
@@ -182,6 +188,7 @@ impl ForwardRenderer {
             pipeline_layout,
             pipelines: HashMap::new(),
             built_at: HashMap::new(),
+            samples: 1,
             meshes: Vec::new(),
             mesh_keys: Vec::new(),
             objects: Vec::new(),
@@ -193,7 +200,7 @@ impl ForwardRenderer {
     /// The models whose pipelines exist, in a stable order.
     pub fn built_models(&self) -> Vec<Model> {
         let mut models: Vec<Model> = Vec::new();
-        for (m, _, _, _) in self.pipelines.keys() {
+        for (m, ..) in self.pipelines.keys() {
             if !models.contains(m) {
                 models.push(*m);
             }
@@ -209,21 +216,28 @@ impl ForwardRenderer {
 
     /// The key of `model`'s pipeline: only `Shadowed` is specialised to
     /// the shadow configuration `shadow`.
-    fn key(
-        model: Model,
-        mirrored: bool,
-        shadow: [u32; 4],
-        format: wgpu::TextureFormat,
-    ) -> (Model, bool, [u32; 4], wgpu::TextureFormat) {
-        (model, mirrored, if model == Model::Shadowed { shadow } else { [u32::MAX; 4] }, format)
+    fn key(&self, model: Model, mirrored: bool, shadow: [u32; 4], format: wgpu::TextureFormat) -> PipelineKey {
+        (model, mirrored, if model == Model::Shadowed { shadow } else { [u32::MAX; 4] }, format, self.samples)
     }
 
-    fn pipeline(
-        &mut self,
-        ctx: &GpuContext,
-        key: (Model, bool, [u32; 4], wgpu::TextureFormat),
-    ) -> Result<(), GpuError> {
-        let (model, mirrored, shadow, format) = key;
+    /// Views prepared from now on draw into attachments of `samples`
+    /// samples a pixel (1, the default: no multisampling), which a resolve
+    /// then averages into the image (`resolve_pass`). The count must be
+    /// one of `GpuContext::sample_counts` for the target's format. Each
+    /// pixel is still shaded once; only coverage and depth are sampled
+    /// `samples` times, so multisampling smooths silhouettes and nothing
+    /// inside them.
+    pub fn set_samples(&mut self, samples: u32) {
+        self.samples = samples.max(1);
+    }
+
+    /// Samples a pixel of the views prepared from now on.
+    pub fn samples(&self) -> u32 {
+        self.samples
+    }
+
+    fn pipeline(&mut self, ctx: &GpuContext, key: PipelineKey) -> Result<(), GpuError> {
+        let (model, mirrored, shadow, format, samples) = key;
         let what = format!("the forward pipeline for the {model:?} model");
         // A live context's edited model files: the pipelines that hold them are built again.
         if let (Some(live), Some(built)) = (ctx.live(), self.built_at.get(&key))
@@ -265,7 +279,7 @@ impl ForwardRenderer {
                     stencil: Default::default(),
                     bias: Default::default(),
                 }),
-                multisample: Default::default(),
+                multisample: wgpu::MultisampleState { count: samples, ..Default::default() },
                 fragment: Some(wgpu::FragmentState {
                     module: &module,
                     entry_point: Some("fs_main"),
@@ -413,7 +427,7 @@ impl ForwardRenderer {
             })?;
             scene.mesh(object.mesh).map_err(|e| SceneError::Object { object: i, source: Box::new(e) })?;
             draws.push(Draw {
-                pipeline: Self::key(object.model, scene.camera.mirrored, shadow, format),
+                pipeline: self.key(object.model, scene.camera.mirrored, shadow, format),
                 mesh: object.mesh.index(),
                 object: i,
             });

@@ -51,7 +51,7 @@ pub use fullscreen::{begin_pass, fullscreen_pipeline, module as shader_module};
 pub use mesh::{GpuMesh, VERTEX_LAYOUT, check_fits, fingerprint, geometry_key};
 pub use target::{
     COLOR_FORMAT, DEPTH_FORMAT, FrameTarget, RenderTarget, depth_texture, read_buffer, read_depth, read_texture,
-    read_texture_layer, read_texture_rgba8,
+    read_texture_layer, read_texture_rgba8, resolve_pass,
 };
 
 pub use texture::{GpuTexture, MOMENTS_FORMAT, TextureSlot, comparison_sampler, moments_sampler};

@@ -262,6 +262,12 @@ pub struct FrameTarget<'a> {
     pub depth: &'a wgpu::TextureView,
     /// Width and height in pixels.
     pub size: (u32, u32),
+    /// Samples a pixel the passes that draw geometry take (the `msaa`
+    /// knob): 1 draws straight into `color` and `depth`; more draws into
+    /// multisampled attachments of the frame's own, which a resolve pass
+    /// averages into `color` ([`resolve_pass`]). A count the device
+    /// supports for `format` (`GpuContext::check_samples`).
+    pub samples: u32,
 }
 
 impl FrameTarget<'_> {
@@ -269,4 +275,30 @@ impl FrameTarget<'_> {
     pub fn aspect(&self) -> f32 {
         self.size.0 as f32 / self.size.1 as f32
     }
+}
+
+/// Records a pass that averages each pixel's samples of `multisampled` (a
+/// colour attachment of several samples a pixel that earlier passes drew)
+/// into `into` (single-sample, of the same size and format) and keeps
+/// nothing else: the resolve, as a pass of its own so that a frame graph
+/// can plan, time and cull it like any other.
+pub fn resolve_pass(
+    encoder: &mut wgpu::CommandEncoder,
+    multisampled: &wgpu::TextureView,
+    into: &wgpu::TextureView,
+    timestamps: Option<wgpu::RenderPassTimestampWrites<'_>>,
+) {
+    let _pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+        label: Some("resolve"),
+        color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+            view: multisampled,
+            depth_slice: None,
+            resolve_target: Some(into),
+            ops: wgpu::Operations { load: wgpu::LoadOp::Load, store: wgpu::StoreOp::Discard },
+        })],
+        depth_stencil_attachment: None,
+        timestamp_writes: timestamps,
+        occlusion_query_set: None,
+        multiview_mask: None,
+    });
 }

@@ -90,7 +90,7 @@ fn create(device: &wgpu::Device, label: &str, desc: TextureDesc, usage: TextureU
         label: Some(label),
         size: wgpu::Extent3d { width: desc.width, height: desc.height, depth_or_array_layers: desc.layers },
         mip_level_count: desc.mip_levels,
-        sample_count: 1,
+        sample_count: desc.samples,
         dimension: wgpu::TextureDimension::D2,
         format: desc.format,
         usage,

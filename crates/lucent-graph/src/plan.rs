@@ -201,9 +201,12 @@ impl fmt::Display for Plan {
         for (i, p) in self.physical.iter().enumerate() {
             let d = p.desc;
             let names: Vec<&str> = p.residents.iter().map(|r| self.resources[r.index()].name.as_str()).collect();
+            // The sample count is shown only where there are several, so
+            // plans without multisampling read as they always did.
+            let samples = if d.samples > 1 { format!(" x{} samples", d.samples) } else { String::new() };
             writeln!(
                 f,
-                "  #{i} {}x{}x{} {:?} mips {} [{}] holds {}",
+                "  #{i} {}x{}x{} {:?}{samples} mips {} [{}] holds {}",
                 d.width,
                 d.height,
                 d.layers,
@@ -255,6 +258,16 @@ fn check_resources(graph: &FrameGraph<'_>) -> Result<(), GraphError> {
         let full_chain = 32 - d.width.max(d.height).leading_zeros();
         if d.mip_levels == 0 || d.mip_levels > full_chain {
             return Err(bad(format!("the mip levels must be 1 to {full_chain} (the full chain of this size)")));
+        }
+        if ![1, 2, 4, 8, 16].contains(&d.samples) {
+            return Err(bad(format!("{} samples a texel: it must be 1, 2, 4, 8 or 16", d.samples)));
+        }
+        if d.samples > 1 && (d.layers > 1 || d.mip_levels > 1) {
+            return Err(bad(format!(
+                "a texture of {} samples must have one layer and one level (draw each face into one \
+                 multisampled 2D texture and resolve it into the face)",
+                d.samples
+            )));
         }
     }
     Ok(())
@@ -311,13 +324,22 @@ fn check_uses(graph: &FrameGraph<'_>) -> Result<(), GraphError> {
                 crate::Access::Depth if !depth => Some("give a depth attachment a depth format (Depth32Float)"),
                 crate::Access::Color if depth => Some("draw colour into a colour format, depth as Access::Depth"),
                 crate::Access::Storage if depth => Some("use a colour format (R32Float) for a storage texture"),
+                crate::Access::Color | crate::Access::Depth => None,
+                _ if d.samples > 1 => Some(
+                    "a multisampled texture is only an attachment: resolve it into a single-sample texture \
+                     (a colour pass with a resolve target) and read that",
+                ),
                 _ => None,
             };
             if let Some(fix) = fix {
                 return Err(GraphError::WrongFormat {
                     pass: p.name.clone(),
                     resource: r.name.clone(),
-                    format: format!("{:?}", d.format),
+                    format: if d.samples > 1 {
+                        format!("{:?} of {} samples", d.format, d.samples)
+                    } else {
+                        format!("{:?}", d.format)
+                    },
                     access: format!("{:?}", u.access),
                     fix,
                 });

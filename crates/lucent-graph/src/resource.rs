@@ -18,17 +18,27 @@ pub struct TextureDesc {
     pub layers: u32,
     /// Mip levels, >= 1.
     pub mip_levels: u32,
+    /// Samples a texel: 1, or 2, 4, 8 or 16 for a multisampled attachment
+    /// (one layer, one level), which passes draw into and a resolve reads;
+    /// nothing samples it.
+    pub samples: u32,
 }
 
 impl TextureDesc {
     /// A 2D texture without mips.
     pub const fn d2(width: u32, height: u32, format: TextureFormat) -> Self {
-        Self { width, height, format, layers: 1, mip_levels: 1 }
+        Self { width, height, format, layers: 1, mip_levels: 1, samples: 1 }
+    }
+
+    /// This 2D texture with `samples` samples a texel: a multisampled
+    /// colour or depth attachment, resolved into a single-sample texture.
+    pub const fn multisampled(self, samples: u32) -> Self {
+        Self { samples, ..self }
     }
 
     /// A cube map: six square faces.
     pub const fn cube(size: u32, format: TextureFormat) -> Self {
-        Self { width: size, height: size, format, layers: 6, mip_levels: 1 }
+        Self { width: size, height: size, format, layers: 6, mip_levels: 1, samples: 1 }
     }
 
     /// Whether this is a cube map.

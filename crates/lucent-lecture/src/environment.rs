@@ -112,7 +112,7 @@ impl EnvironmentView {
     pub(crate) fn render(&mut self, camera: &Camera, frame: Frame<'_>) -> Result<(), DemoError> {
         let ctx = frame.ctx;
         self.view.scene.objects[self.skybox].transform = skybox_transform(camera);
-        self.view.prepare(ctx, camera)?;
+        self.view.prepare(ctx, camera, frame.target.samples)?;
         self.cube.bind(ctx, &mut self.view, self.wanted)?;
         self.view.encode(frame)
     }

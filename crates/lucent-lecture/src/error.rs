@@ -28,6 +28,18 @@ pub enum DemoError {
         /// What it accepts.
         expected: String,
     },
+    /// `msaa` above 1 on a demo whose passes read the depth buffer and do
+    /// not yet take a multisampled one.
+    #[error(
+        "demo {demo} draws at one sample a pixel: {reason}; leave msaa at 1 for it (anti-aliasing is for the \
+         other demos)"
+    )]
+    SingleSampled {
+        /// The demo.
+        demo: &'static str,
+        /// Why it does not multisample.
+        reason: &'static str,
+    },
     /// A WGSL file given or edited (`--shader`, a watched source) does not
     /// validate; nothing was built from it.
     #[error("{0}; nothing was built from it: fix the WGSL there")]

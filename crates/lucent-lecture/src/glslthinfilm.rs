@@ -126,7 +126,7 @@ impl Demo for GlslThinFilm {
 
     fn render(&mut self, camera: &Camera, frame: Frame<'_>) -> Result<(), DemoError> {
         let ctx = frame.ctx;
-        self.view.prepare(ctx, camera)?;
+        self.view.prepare(ctx, camera, frame.target.samples)?;
         let indices = self.indices;
         self.fringes.bind(ctx, &mut self.view.renderer, &key(indices), |_| {
             Ok(GpuTexture::from_lut(ctx, "thin-film fringes", &Self::fringe_table(indices))?)

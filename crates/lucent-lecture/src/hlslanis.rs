@@ -128,7 +128,7 @@ impl Demo for HlslAnis {
 
     fn render(&mut self, camera: &Camera, frame: Frame<'_>) -> Result<(), DemoError> {
         let ctx = frame.ctx;
-        self.view.prepare(ctx, camera)?;
+        self.view.prepare(ctx, camera, frame.target.samples)?;
         self.lut.bind(ctx, &mut self.view.renderer, &self.wanted, |&TableKey { size, exponent }| {
             Ok(GpuTexture::from_lut(ctx, "aniso lookup table", &aniso_lut_table(size, exponent))?)
         })?;

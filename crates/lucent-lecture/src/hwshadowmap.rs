@@ -130,6 +130,8 @@ impl Demo for HwShadowMap {
         }
         let from_light = self.knobs.view == ShadowMapView::Light;
         self.scene.camera = if from_light { Camera::at_projector(&light.projector, target.aspect()) } else { *camera };
+        // The eye pass is multisampled; the shadow map's depth pass never is.
+        self.renderer.set_samples(target.samples);
         let eye = self.renderer.prepare(ctx, &self.scene)?;
         if let Some(pattern) = self.knobs.slide.pattern() {
             self.slide.bind(ctx, &mut self.renderer, &pattern, |&pattern| {

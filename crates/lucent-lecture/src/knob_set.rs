@@ -34,7 +34,7 @@ pub trait KnobSet: Sized {
     /// The struct from a store made from [`Self::specs`]: every field its
     /// knob's current value.
     fn read(knobs: &Knobs) -> Self {
-        debug_assert_eq!(knobs.specs().len(), Self::LEN, "knobs of {} read as another demo's struct", knobs.demo());
+        debug_assert_eq!(knobs.own_len(), Self::LEN, "knobs of {} read as another demo's struct", knobs.demo());
         Self::read_from(&mut KnobReader { knobs, next: 0 })
     }
 }

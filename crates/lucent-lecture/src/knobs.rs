@@ -199,14 +199,56 @@ pub struct Knobs {
     /// The paths of file knobs; `KnobValue::File(i)` is `paths[i]`, and
     /// `paths[0]` is the empty "none".
     paths: Vec<String>,
+    /// How many of the knobs are the demo's own (its struct's); the
+    /// framework's shared knobs ([`SHARED_KNOBS`]) follow them.
+    own: usize,
 }
+
+/// The samples a pixel `msaa` may be set to; the adapter decides which of
+/// them it can draw (`GpuContext::sample_counts`), and a count it cannot
+/// is refused before a frame is drawn, naming the counts it can.
+pub const MSAA_COUNTS: [&str; 5] = ["1", "2", "4", "8", "16"];
+
+/// The knobs every demo has, after its own, which the framework reads
+/// (a demo's struct never holds them): `msaa`, the samples a pixel of
+/// every pass that draws geometry.
+pub const SHARED_KNOBS: [KnobSpec; 1] = [KnobSpec::choice(
+    "msaa",
+    "samples a pixel of every pass that draws geometry, resolved into the image (1: no anti-aliasing)",
+    &MSAA_COUNTS,
+    0,
+)];
 
 impl Knobs {
     /// Every knob at its default.
     pub fn new(demo: &'static str, specs: Vec<KnobSpec>) -> Self {
         let values = specs.iter().map(|s| s.default).collect();
         let touched = vec![false; specs.len()];
-        Self { demo, specs, values, touched, paths: vec![String::new()] }
+        let own = specs.len();
+        Self { demo, specs, values, touched, paths: vec![String::new()], own }
+    }
+
+    /// A demo's knobs `specs` followed by the framework's [`SHARED_KNOBS`],
+    /// every one at its default: what [`crate::knobs_for`] makes.
+    pub fn with_shared(demo: &'static str, mut specs: Vec<KnobSpec>) -> Self {
+        let own = specs.len();
+        specs.extend(SHARED_KNOBS);
+        Self { own, ..Self::new(demo, specs) }
+    }
+
+    /// How many knobs are the demo's own (its struct reads these).
+    pub fn own_len(&self) -> usize {
+        self.own
+    }
+
+    /// The `msaa` knob's samples a pixel (1 where the store has no shared
+    /// knobs).
+    pub fn msaa(&self) -> u32 {
+        let at = self.specs[self.own..].iter().position(|s| s.name == SHARED_KNOBS[0].name).map(|i| i + self.own);
+        match at.and_then(|i| self.values.get(i)) {
+            Some(KnobValue::Choice(i)) => MSAA_COUNTS.get(*i).and_then(|n| n.parse().ok()).unwrap_or(1),
+            _ => 1,
+        }
     }
 
     /// The declarations.

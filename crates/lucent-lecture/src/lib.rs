@@ -110,7 +110,7 @@ pub use hwshadowmap_truth::{
     QUALITY_SIZE, SHADOW_QUALITY, shadow_visibility, traced_shadow_visibility, wrong_shadow_fractions,
 };
 pub use knob_set::{KnobChoice, KnobId, KnobSet, OnOff};
-pub use knobs::{KnobKind, KnobSpec, KnobValue, Knobs, parse_quality};
+pub use knobs::{KnobKind, KnobSpec, KnobValue, Knobs, MSAA_COUNTS, SHARED_KNOBS, parse_quality};
 pub use lit::{KeyLight, LightRig, LitDemo, LitKnobs, LitRecipe};
 pub use lucent_eval::FrameTimes;
 /// Where a frame is drawn (lucent-gpu's, so the library's frames take it).
@@ -243,9 +243,10 @@ pub struct Frame<'a> {
     pub timer: &'a mut PassTimer,
 }
 
-/// Knobs of `D` with `sets` applied in order.
+/// Knobs of `D`, its own then the framework's shared ones (`msaa`), with
+/// `sets` applied in order.
 pub fn knobs_for<D: Demo>(sets: &[String]) -> Result<Knobs, DemoError> {
-    let mut knobs = Knobs::new(D::NAME, D::knob_table());
+    let mut knobs = Knobs::with_shared(D::NAME, D::knob_table());
     for s in sets {
         knobs.set(s)?;
     }
@@ -265,7 +266,8 @@ mod tests {
         D::Knobs: PartialEq + std::fmt::Debug,
     {
         let mut knobs = knobs_for::<D>(&[]).unwrap_or_else(|e| panic!("{}: {e}", D::NAME));
-        assert_eq!(D::Knobs::LEN, knobs.specs().len(), "{}", D::NAME);
+        assert_eq!(D::Knobs::LEN, knobs.own_len(), "{}", D::NAME);
+        assert_eq!(knobs.specs().len(), knobs.own_len() + SHARED_KNOBS.len(), "{}", D::NAME);
         let defaults: D::Knobs = knobs.typed();
         (0..knobs.specs().len()).for_each(|i| knobs.nudge(i, 1));
         let _nudged: D::Knobs = knobs.typed();

@@ -133,7 +133,7 @@ impl Demo for NormalMap {
 
     fn render(&mut self, camera: &Camera, frame: Frame<'_>) -> Result<(), DemoError> {
         let ctx = frame.ctx;
-        self.view.prepare(ctx, camera)?;
+        self.view.prepare(ctx, camera, frame.target.samples)?;
         if self.textures.is_none() {
             // Uploaded and bound once; objects added later (compare turned
             // back on) get them too.

@@ -10,6 +10,7 @@ use lucent_gpu::{
     DEPTH_FORMAT, ForwardRenderer, FrameTarget, GpuContext, GpuError, GpuTexture, PassTimer, TextureSlot, wgpu,
 };
 use lucent_graph::{Access, Executor, FrameGraph, PassStatus, Plan, Sub, TextureDesc};
+use lucent_multipass::msaa::{Multisampled, RESOLVE_PASS};
 use lucent_scene::Scene;
 use std::cell::RefCell;
 
@@ -26,6 +27,9 @@ pub struct OffscreenImage {
 
 /// The timer's names of the two passes.
 pub(crate) const OFFSCREEN_PASSES: [&str; 2] = ["offscreen", "textured cube"];
+
+/// The pass that resolves the multisampled offscreen picture (`msaa` above 1).
+const OFFSCREEN_RESOLVE: &str = "resolve offscreen";
 
 /// The offscreen pass, the screen pass and the image they share.
 pub struct OffscreenFrame {
@@ -77,30 +81,58 @@ impl OffscreenFrame {
         let readers: Vec<usize> =
             (0..screen.objects.len()).filter(|&i| screen.objects[i].model.uses_texture()).collect();
         let (size, inner, timer) = (image.size, &mut self.renderer, RefCell::new(timer));
+        // Both passes draw at the frame's samples a pixel, each resolved
+        // into what it draws (the kept picture, whose key says at how many
+        // samples it was drawn, and the screen).
+        let samples = target.samples;
+        inner.set_samples(samples);
+        screen_renderer.set_samples(samples);
         let mut g = FrameGraph::new();
-        let picture = g.persistent("offscreen scene", TextureDesc::d2(size, size, self.format), image.key);
-        let picture_depth = g.transient("offscreen depth", TextureDesc::d2(size, size, DEPTH_FORMAT));
+        let key = image.key ^ u64::from(samples).rotate_left(48);
+        let picture = g.persistent("offscreen scene", TextureDesc::d2(size, size, self.format), key);
+        let picture_msaa = Multisampled::declare(&mut g, "offscreen", (size, size), self.format, samples);
+        let picture_depth = match picture_msaa {
+            Some(m) => m.depth,
+            None => g.transient("offscreen depth", TextureDesc::d2(size, size, DEPTH_FORMAT)),
+        };
         let out =
             g.external("screen", TextureDesc::d2(target.size.0, target.size.1, target.format), target.color.clone());
         let [first, second] = OFFSCREEN_PASSES;
-        g.pass(first).write(picture, Sub::All, Access::Color).write(picture_depth, Sub::All, Access::Depth).record(
+        let drawn = picture_msaa.map_or(picture, |m| m.color);
+        g.pass(first).write(drawn, Sub::All, Access::Color).write(picture_depth, Sub::All, Access::Depth).record(
             |pc| {
                 let view = inner.prepare(ctx, offscreen)?;
-                let (color, depth) = (pc.view(picture, Sub::All)?.clone(), pc.view(picture_depth, Sub::All)?.clone());
+                let (color, depth) = (pc.view(drawn, Sub::All)?.clone(), pc.view(picture_depth, Sub::All)?.clone());
                 inner.encode(&view, pc.encoder, &color, &depth, timer.borrow_mut().pass(first))?;
                 Ok(())
             },
         );
-        g.pass(second).read(picture, Sub::All, Access::Sampled).write(out, Sub::All, Access::Color).record(|pc| {
+        if let Some(m) = picture_msaa {
+            m.resolve(&mut g, OFFSCREEN_RESOLVE, picture, Sub::All, &timer);
+        }
+        let screen_msaa = Multisampled::declare(&mut g, "screen", target.size, target.format, samples);
+        let pass = g.pass(second).read(picture, Sub::All, Access::Sampled);
+        let pass = match screen_msaa {
+            Some(m) => pass.write(m.color, Sub::All, Access::Color).write(m.depth, Sub::All, Access::Depth),
+            None => pass.write(out, Sub::All, Access::Color),
+        };
+        pass.record(|pc| {
             let (texture, view) = (pc.texture(picture)?.clone(), pc.view(picture, Sub::All)?.clone());
             let texture = GpuTexture { texture, view, sampler };
             let view = screen_renderer.prepare(ctx, screen)?;
             for &i in &readers {
                 screen_renderer.set_texture(ctx, i, TextureSlot::Albedo, &texture)?;
             }
-            screen_renderer.encode(&view, pc.encoder, target.color, target.depth, timer.borrow_mut().pass(second))?;
+            let (color, depth) = match screen_msaa {
+                Some(m) => (pc.view(m.color, Sub::All)?.clone(), pc.view(m.depth, Sub::All)?.clone()),
+                None => (target.color.clone(), target.depth.clone()),
+            };
+            screen_renderer.encode(&view, pc.encoder, &color, &depth, timer.borrow_mut().pass(second))?;
             Ok(())
         });
+        if let Some(m) = screen_msaa {
+            m.resolve(&mut g, RESOLVE_PASS, out, Sub::All, &timer);
+        }
         let plan = self.executor.run(g, &ctx.device, &ctx.queue, encoder)?;
         if plan.passes[0].status == PassStatus::Run {
             self.offscreen_draws += 1;

@@ -179,7 +179,7 @@ impl Demo for ProjectorDemo {
 
     fn render(&mut self, camera: &Camera, frame: Frame<'_>) -> Result<(), DemoError> {
         let ctx = frame.ctx;
-        self.view.prepare(ctx, camera)?;
+        self.view.prepare(ctx, camera, frame.target.samples)?;
         let preloaded = &mut self.preloaded;
         self.slide.bind(ctx, &mut self.view.renderer, &self.wanted, |source| {
             let texture = match preloaded.take() {

@@ -111,7 +111,7 @@ impl Demo for SeparateSpecular {
 
     fn render(&mut self, camera: &Camera, frame: Frame<'_>) -> Result<(), DemoError> {
         let ctx = frame.ctx;
-        self.view.prepare(ctx, camera)?;
+        self.view.prepare(ctx, camera, frame.target.samples)?;
         self.texture.bind(ctx, &mut self.view.renderer, &self.wanted, |&texture| {
             Ok(GpuTexture::from_texture2d(ctx, &Self::albedo(texture)?, &Self::SAMPLER)?)
         })?;

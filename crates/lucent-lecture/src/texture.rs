@@ -158,7 +158,7 @@ impl Demo for TextureDemo {
 
     fn render(&mut self, camera: &Camera, frame: Frame<'_>) -> Result<(), DemoError> {
         let ctx = frame.ctx;
-        self.view.prepare(ctx, camera)?;
+        self.view.prepare(ctx, camera, frame.target.samples)?;
         let (pattern, preset) = self.wanted;
         self.texture.bind_sampled(ctx, &mut self.view.renderer, &pattern, preset, |&pattern| {
             Ok(GpuTexture::from_texture2d(ctx, &Self::texture(pattern)?, &preset)?)

@@ -2,8 +2,11 @@
 
 use crate::{DemoError, Frame};
 use lucent_gpu::{ForwardRenderer, GpuContext, GpuTexture, PreparedView, TextureSlot, wgpu};
+use lucent_graph::{Access, Executor, FrameGraph, Sub, TextureDesc};
+use lucent_multipass::msaa::{Multisampled, RESOLVE_PASS};
 use lucent_scene::{Camera, Scene};
 use lucent_texture::SamplerPreset;
+use std::cell::RefCell;
 
 /// A scene and the renderer that draws it.
 pub(crate) struct ForwardView {
@@ -11,17 +14,22 @@ pub(crate) struct ForwardView {
     pub renderer: ForwardRenderer,
     /// What the last [`Self::prepare`] made ready.
     prepared: Option<PreparedView>,
+    /// Plans a multisampled frame: the forward pass into the pool's
+    /// multisampled attachments, then its resolve into the target.
+    executor: Executor,
 }
 
 impl ForwardView {
     pub(crate) fn new(ctx: &GpuContext, format: wgpu::TextureFormat, scene: Scene) -> Self {
-        Self { scene, renderer: ForwardRenderer::new(ctx, format), prepared: None }
+        Self { scene, renderer: ForwardRenderer::new(ctx, format), prepared: None, executor: Executor::new() }
     }
 
-    /// Uploads what is new and writes the frame's uniforms for `camera`;
-    /// textures can be bound between this and [`Self::encode`].
-    pub(crate) fn prepare(&mut self, ctx: &GpuContext, camera: &Camera) -> Result<(), DemoError> {
+    /// Uploads what is new and writes the frame's uniforms for `camera`,
+    /// for a frame of `samples` samples a pixel (its target's); textures
+    /// can be bound between this and [`Self::encode`].
+    pub(crate) fn prepare(&mut self, ctx: &GpuContext, camera: &Camera, samples: u32) -> Result<(), DemoError> {
         self.scene.camera = *camera;
+        self.renderer.set_samples(samples);
         self.prepared = Some(self.renderer.prepare(ctx, &self.scene)?);
         Ok(())
     }
@@ -37,19 +45,40 @@ impl ForwardView {
         Ok(self.renderer.set_texture_for_all(ctx, slot, texture)?)
     }
 
-    /// Records the forward pass, timed as "forward"; call [`Self::prepare`] first.
-    pub(crate) fn encode(&self, frame: Frame<'_>) -> Result<(), DemoError> {
-        let Frame { target, encoder, timer, .. } = frame;
+    /// Records the forward pass, timed as "forward"; call [`Self::prepare`]
+    /// first. At more than one sample a pixel the pass draws into
+    /// multisampled attachments and a resolve pass ("resolve") averages
+    /// them into the target; at one it draws into the target itself.
+    pub(crate) fn encode(&mut self, frame: Frame<'_>) -> Result<(), DemoError> {
+        let Frame { ctx, target, encoder, timer } = frame;
         let view = self.prepared.as_ref().ok_or_else(|| {
             DemoError::Usage("a forward view was encoded before it was prepared (a bug in the demo)".into())
         })?;
-        self.renderer.encode(view, encoder, target.color, target.depth, timer.pass("forward"))?;
+        let renderer = &self.renderer;
+        let mut g = FrameGraph::new();
+        let Some(msaa) = Multisampled::declare(&mut g, "forward", target.size, target.format, target.samples) else {
+            renderer.encode(view, encoder, target.color, target.depth, timer.pass("forward"))?;
+            return Ok(());
+        };
+        let timer = RefCell::new(timer);
+        let screen =
+            g.external("screen", TextureDesc::d2(target.size.0, target.size.1, target.format), target.color.clone());
+        let timers = &timer;
+        g.pass("forward").write(msaa.color, Sub::All, Access::Color).write(msaa.depth, Sub::All, Access::Depth).record(
+            move |pc| {
+                let (color, depth) = (pc.view(msaa.color, Sub::All)?.clone(), pc.view(msaa.depth, Sub::All)?.clone());
+                renderer.encode(view, pc.encoder, &color, &depth, timers.borrow_mut().pass("forward"))?;
+                Ok(())
+            },
+        );
+        msaa.resolve(&mut g, RESOLVE_PASS, screen, Sub::All, timers);
+        self.executor.run(g, &ctx.device, &ctx.queue, encoder).map_err(lucent_gpu::GpuError::from)?;
         Ok(())
     }
 
     /// [`Self::prepare`] then [`Self::encode`].
     pub(crate) fn draw(&mut self, camera: &Camera, frame: Frame<'_>) -> Result<(), DemoError> {
-        self.prepare(frame.ctx, camera)?;
+        self.prepare(frame.ctx, camera, frame.target.samples)?;
         self.encode(frame)
     }
 }

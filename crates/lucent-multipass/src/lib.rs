@@ -44,6 +44,7 @@
 
 pub mod ao;
 pub mod dof;
+pub mod msaa;
 pub mod reflection;
 pub mod shadow;
 

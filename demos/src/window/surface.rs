@@ -21,6 +21,9 @@ pub(super) struct Running<D: Demo> {
     overlay_format: wgpu::TextureFormat,
     depth: wgpu::TextureView,
     pub demo: D,
+    /// Samples a pixel the demo draws at (its `msaa` knob, checked
+    /// against the surface's format).
+    pub samples: u32,
     timer: PassTimer,
     pub egui: egui::Context,
     pub input: egui_winit::State,
@@ -84,6 +87,7 @@ impl<D: Demo> Running<D> {
         config.usage |= caps.usages & (wgpu::TextureUsages::COPY_SRC | wgpu::TextureUsages::COPY_DST);
         surface.configure(&ctx.device, &config);
         let depth = depth_view(&ctx, config.width, config.height);
+        let samples = ctx.check_samples(config.format, knobs.msaa())?;
         let demo = D::new(&ctx, config.format, knobs)?;
         let egui = egui::Context::default();
         crate::overlay::style(&egui);
@@ -98,7 +102,7 @@ impl<D: Demo> Running<D> {
         );
         let layer = OverlayLayer::new(&ctx, overlay_format)?;
         let timer = PassTimer::new(&ctx, 64);
-        Ok(Self { window, ctx, surface, config, overlay_format, depth, demo, timer, egui, input, layer })
+        Ok(Self { window, ctx, surface, config, overlay_format, depth, demo, samples, timer, egui, input, layer })
     }
 
     /// The surface's size.
@@ -152,7 +156,7 @@ impl<D: Demo> Running<D> {
         let readable = self.config.usage.contains(wgpu::TextureUsages::COPY_SRC);
         let offscreen = (shot && !readable).then(|| self.offscreen(size));
         let color = offscreen.as_ref().map_or(&view, |(_, v)| v);
-        let target = FrameTarget { color, format: self.config.format, depth: &self.depth, size };
+        let target = FrameTarget { color, format: self.config.format, depth: &self.depth, size, samples: self.samples };
         let start = Instant::now();
         self.timer.begin_frame();
         let mut encoder = self.ctx.device.create_command_encoder(&Default::default());

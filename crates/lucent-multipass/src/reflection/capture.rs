@@ -15,6 +15,15 @@ use lucent_scene::{Camera, Scene};
 pub const CUBE_FACE_PASSES: [&str; 6] =
     ["cube face 0", "cube face 1", "cube face 2", "cube face 3", "cube face 4", "cube face 5"];
 
+/// The timer's names of the passes that resolve each multisampled face
+/// into the cube (`msaa` above 1).
+pub const CUBE_FACE_RESOLVES: [&str; 6] =
+    ["resolve face 0", "resolve face 1", "resolve face 2", "resolve face 3", "resolve face 4", "resolve face 5"];
+
+/// The passes that copy each resolved face into its layer of the cube.
+pub const CUBE_FACE_COPIES: [&str; 6] =
+    ["copy face 0", "copy face 1", "copy face 2", "copy face 3", "copy face 4", "copy face 5"];
+
 /// Where a cube map is captured from and what its faces see.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct CubeCapture {

@@ -7,7 +7,8 @@
 //! no face; a screen on which nothing reads the environment declares no
 //! read, so the six face passes are culled and no cube is made.
 
-use super::{CUBE_FACE_PASSES, CubeCapture};
+use super::{CUBE_FACE_COPIES, CUBE_FACE_PASSES, CUBE_FACE_RESOLVES, CubeCapture};
+use crate::msaa::{Multisampled, RESOLVE_PASS};
 use lucent_gpu::{
     DEPTH_FORMAT, ForwardRenderer, FrameTarget, GpuContext, GpuError, GpuTexture, PassTimer, TextureSlot, wgpu,
 };
@@ -110,36 +111,54 @@ impl ReflectionFrame {
     ) -> Result<&Plan, GpuError> {
         let readers: Vec<usize> =
             (0..scene.objects.len()).filter(|&i| scene.objects[i].model.uses_environment()).collect();
-        let (format, capture, size) = (self.format, faces.capture, faces.size);
+        let (format, capture, size, samples) = (self.format, faces.capture, faces.size, target.samples);
+        // Faces and screen are drawn at the frame's samples a pixel; each
+        // face is resolved into its layer of the cube, the screen into the
+        // target.
+        renderer.set_samples(samples);
         // The passes run one after another; each borrows the renderer in turn.
         let key = faces.key(self.face_passes.len() as u64, room);
-        let shared = RefCell::new((timer, renderer, room));
+        let timer = RefCell::new(timer);
+        let shared = RefCell::new((renderer, room));
         let mut g = FrameGraph::new();
         let cube = g.persistent("reflection cube", TextureDesc::cube(size, format), key);
-        let face_depth = g.transient("face depth", TextureDesc::d2(size, size, DEPTH_FORMAT));
+        let face_msaa = Multisampled::declare(&mut g, "face", (size, size), format, samples);
+        let face_depth = match face_msaa {
+            Some(m) => m.depth,
+            None => g.transient("face depth", TextureDesc::d2(size, size, DEPTH_FORMAT)),
+        };
         let screen =
             g.external("screen", TextureDesc::d2(target.size.0, target.size.1, target.format), target.color.clone());
         for (face, name) in CUBE_FACE_PASSES.into_iter().enumerate() {
-            let shared = &shared;
-            g.pass(name)
-                .write(cube, Sub::Face(face as u32), Access::Color)
-                .write(face_depth, Sub::All, Access::Depth)
-                .record(move |pc| {
-                    let (timer, renderer, room) = &mut *shared.borrow_mut();
-                    let view = capture.prepare_face(ctx, renderer, room, face, format)?;
-                    let color = pc.view(cube, Sub::Face(face as u32))?.clone();
-                    let depth = pc.view(face_depth, Sub::All)?.clone();
-                    renderer.encode(&view, pc.encoder, &color, &depth, timer.pass(name))?;
-                    Ok(())
-                });
+            let (shared, timer) = (&shared, &timer);
+            let (into, sub) = face_msaa.map_or((cube, Sub::Face(face as u32)), |m| (m.color, Sub::All));
+            g.pass(name).write(into, sub, Access::Color).write(face_depth, Sub::All, Access::Depth).record(move |pc| {
+                let (renderer, room) = &mut *shared.borrow_mut();
+                let view = capture.prepare_face(ctx, renderer, room, face, format)?;
+                let color = pc.view(into, sub)?.clone();
+                let depth = pc.view(face_depth, Sub::All)?.clone();
+                renderer.encode(&view, pc.encoder, &color, &depth, timer.borrow_mut().pass(name))?;
+                Ok(())
+            });
+            if let Some(m) = face_msaa {
+                let names = (CUBE_FACE_RESOLVES[face], CUBE_FACE_COPIES[face]);
+                m.resolve_into_layer(&mut g, names, cube, face as u32, (size, format), &timer);
+            }
         }
         let sampler = &self.sampler;
+        let screen_msaa = Multisampled::declare(&mut g, "screen", target.size, target.format, samples);
         let mut main_pass = g.pass(REFLECTION_MAIN_PASS);
         if !readers.is_empty() {
             main_pass = main_pass.read(cube, Sub::All, Access::Sampled);
         }
-        main_pass.write(screen, Sub::All, Access::Color).record(|pc| {
-            let (timer, renderer, _) = &mut *shared.borrow_mut();
+        let main_pass = match screen_msaa {
+            Some(m) => main_pass.write(m.color, Sub::All, Access::Color).write(m.depth, Sub::All, Access::Depth),
+            None => main_pass.write(screen, Sub::All, Access::Color),
+        };
+        let timer_ref = &timer;
+        let shared_ref = &shared;
+        main_pass.record(move |pc| {
+            let (renderer, _) = &mut *shared_ref.borrow_mut();
             let view = renderer.prepare_view(ctx, scene, capture.first_view + 6, target.format)?;
             if !readers.is_empty() {
                 // Only the screen's readers have the cube bound: the faces
@@ -150,9 +169,21 @@ impl ReflectionFrame {
                     renderer.set_texture(ctx, i, TextureSlot::Environment, &env)?;
                 }
             }
-            renderer.encode(&view, pc.encoder, target.color, target.depth, timer.pass(REFLECTION_MAIN_PASS))?;
+            let mut timestamps = timer_ref.borrow_mut();
+            match screen_msaa {
+                Some(m) => {
+                    let (color, depth) = (pc.view(m.color, Sub::All)?.clone(), pc.view(m.depth, Sub::All)?.clone());
+                    renderer.encode(&view, pc.encoder, &color, &depth, timestamps.pass(REFLECTION_MAIN_PASS))?;
+                }
+                None => {
+                    renderer.encode(&view, pc.encoder, target.color, target.depth, timestamps.pass(REFLECTION_MAIN_PASS))?
+                }
+            }
             Ok(())
         });
+        if let Some(m) = screen_msaa {
+            m.resolve(&mut g, RESOLVE_PASS, screen, Sub::All, &timer);
+        }
         let plan = self.executor.run(g, &ctx.device, &ctx.queue, encoder)?;
         let faces_run = plan
             .passes

@@ -28,5 +28,5 @@
 mod capture;
 mod frame;
 
-pub use capture::{CUBE_FACE_PASSES, CUBE_FACE_WGSL, CubeCapture, CubeTarget};
+pub use capture::{CUBE_FACE_COPIES, CUBE_FACE_PASSES, CUBE_FACE_RESOLVES, CUBE_FACE_WGSL, CubeCapture, CubeTarget};
 pub use frame::{CubeFaces, CubeUpdate, REFLECTION_MAIN_PASS, ReflectionFrame};

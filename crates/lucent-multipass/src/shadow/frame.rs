@@ -9,6 +9,7 @@
 //! with nothing that can cast a shadow) declares none, so none is made.
 
 use super::{DepthBias, DepthMapView, ShadowMaps, ShadowPass};
+use crate::msaa::{Multisampled, RESOLVE_PASS};
 use lucent_gpu::{
     DEPTH_FORMAT, ForwardRenderer, FrameTarget, GpuContext, GpuError, MOMENTS_FORMAT, PassTimer, PreparedView, wgpu,
 };
@@ -135,8 +136,9 @@ impl ShadowFrame {
         let moments = (needs_map && vsm)
             .then(|| g.persistent("shadow moments", TextureDesc::d2(size, size, MOMENTS_FORMAT), key));
         // The passes run one after the other; each borrows what it needs in turn.
-        let shared = RefCell::new((timer, renderer, &mut self.maps));
-        let (shadow, depth_view, shared) = (&self.shadow, &self.depth_view, &shared);
+        let timer = RefCell::new(timer);
+        let shared = RefCell::new((renderer, &mut self.maps));
+        let (shadow, depth_view, shared, timers) = (&self.shadow, &self.depth_view, &shared, &timer);
         if let Some(map) = map {
             let mut pass = g.pass("shadow map").write(map, Sub::All, Access::Depth);
             if let Some(moments) = moments {
@@ -147,7 +149,8 @@ impl ShadowFrame {
                 let depth = pc.view(map, Sub::All)?.clone();
                 let moments =
                     moments.map(|m| Ok::<_, GraphError>((pc.texture(m)?.clone(), pc.view(m, Sub::All)?.clone())));
-                let (timer, renderer, maps) = &mut *shared.borrow_mut();
+                let (renderer, maps) = &mut *shared.borrow_mut();
+                let mut timer = timers.borrow_mut();
                 let writes = timer.pass("shadow map");
                 let blur = vsm_blur.unwrap_or(0);
                 maps.encode(ctx, pc.encoder, shadow, scene, renderer, &depth, moments.transpose()?, blur, writes)?;
@@ -160,26 +163,43 @@ impl ShadowFrame {
             g.pass("depth view").read(map, Sub::All, Access::Sampled).write(screen, Sub::All, Access::Color).record(
                 move |pc| {
                     let map = pc.view(map, Sub::All)?.clone();
-                    let (timer, _, _) = &mut *shared.borrow_mut();
+                    let mut timer = timers.borrow_mut();
                     let side = target.size.0.min(target.size.1);
                     depth_view.encode(ctx, pc.encoder, &map, lens, target.color, side, timer.pass("depth view"));
                     Ok(())
                 },
             );
         } else {
+            let msaa = Multisampled::declare(&mut g, "eye", target.size, target.format, target.samples);
             let mut pass = g.pass("eye");
             for id in map.into_iter().chain(moments) {
                 pass = pass.read(id, Sub::All, Access::Sampled);
             }
-            pass.write(screen, Sub::All, Access::Color).record(move |pc| {
+            // The eye pass draws at the samples `eye` was prepared for
+            // (`ForwardRenderer::set_samples`), resolved into the screen.
+            let pass = match msaa {
+                Some(m) => pass.write(m.color, Sub::All, Access::Color).write(m.depth, Sub::All, Access::Depth),
+                None => pass.write(screen, Sub::All, Access::Color),
+            };
+            pass.record(move |pc| {
                 let sampled =
                     |id| -> Result<_, GraphError> { Ok((pc.texture(id)?.clone(), pc.view(id, Sub::All)?.clone())) };
                 let (map, moments) = (map.map(sampled).transpose()?, moments.map(sampled).transpose()?);
-                let (timer, renderer, maps) = &mut *shared.borrow_mut();
+                let (renderer, maps) = &mut *shared.borrow_mut();
                 maps.bind(ctx, renderer, map, moments)?;
-                renderer.encode(eye, pc.encoder, target.color, target.depth, timer.pass("eye"))?;
+                let mut writes = timers.borrow_mut();
+                match msaa {
+                    Some(m) => {
+                        let (color, depth) = (pc.view(m.color, Sub::All)?.clone(), pc.view(m.depth, Sub::All)?.clone());
+                        renderer.encode(eye, pc.encoder, &color, &depth, writes.pass("eye"))?;
+                    }
+                    None => renderer.encode(eye, pc.encoder, target.color, target.depth, writes.pass("eye"))?,
+                }
                 Ok(())
             });
+            if let Some(m) = msaa {
+                m.resolve(&mut g, RESOLVE_PASS, screen, Sub::All, timers);
+            }
         }
         let plan = self.executor.run(g, &ctx.device, &ctx.queue, encoder)?;
         if needs_map && plan.passes[0].status == PassStatus::Run {

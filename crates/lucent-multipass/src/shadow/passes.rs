@@ -111,6 +111,11 @@ impl ShadowPass {
                     stencil: Default::default(),
                     bias: bias.state(),
                 }),
+                // Never multisampled, whatever the frame's `msaa`: the map
+                // is read by depth comparisons at one texel a lookup, and
+                // its edges are softened by the filter (PCF, VSM), not by
+                // coverage; samples would multiply its memory and fill for
+                // nothing, and a multisampled depth cannot be sampled.
                 multisample: Default::default(),
                 fragment: fragment.map(|(entry, targets)| wgpu::FragmentState {
                     module: &module,
