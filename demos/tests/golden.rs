@@ -101,6 +101,22 @@ fn golden_reflection() {
     golden::<Reflection>("reflection", &[]);
 }
 
+/// Four samples a pixel: the forward pass resolved into the image, every
+/// backend's 4x pattern smoothing the silhouettes into one golden.
+#[test]
+#[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
+fn golden_diffuse_msaa_4() {
+    golden::<Diffuse>("diffuse-msaa-4", &["msaa=4"]);
+}
+
+/// Four samples a pixel in the cube's faces (each resolved into its layer)
+/// and on the screen.
+#[test]
+#[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
+fn golden_reflection_msaa_4() {
+    golden::<Reflection>("reflection-msaa-4", &["msaa=4"]);
+}
+
 #[test]
 #[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
 fn golden_reflection_off_centre_with_and_without_parallax() {

@@ -319,3 +319,45 @@ fn buffers_are_planned_culled_and_pooled_like_textures() {
     assert_eq!(plan.physical.len(), 1, "buffers take no texture");
     insta::assert_snapshot!(plan.to_string());
 }
+
+/// A multisampled texture is a 2D attachment of 2, 4, 8 or 16 samples:
+/// another count, layers or levels are a `BadDescriptor`, and sampling or
+/// copying it (instead of its resolve) a `WrongFormat` that says to resolve
+/// it; drawn into and resolved, it plans, and its plan shows the samples.
+#[test]
+fn multisampled_textures_are_attachments_only() {
+    let msaa = TextureDesc::d2(64, 64, TextureFormat::Rgba8Unorm).multisampled(4);
+    let compile = |build: &dyn Fn(&mut FrameGraph<'_>)| {
+        let mut g = FrameGraph::new();
+        build(&mut g);
+        g.compile(&History::default())
+    };
+    let three = compile(&|g| {
+        g.output("three", TextureDesc::d2(64, 64, TextureFormat::Rgba8Unorm).multisampled(3));
+    });
+    assert!(matches!(&three, Err(GraphError::BadDescriptor { reason, .. }) if reason.contains("1, 2, 4, 8 or 16")));
+    let cube = compile(&|g| {
+        g.output("cube", TextureDesc::cube(64, TextureFormat::Rgba8Unorm).multisampled(4));
+    });
+    assert!(matches!(&cube, Err(GraphError::BadDescriptor { reason, .. }) if reason.contains("one layer")));
+    for access in [Access::Sampled, Access::CopySrc, Access::Storage] {
+        let sampled = compile(&|g| {
+            let t = g.transient("samples", msaa);
+            let out = g.output("screen", COLOR);
+            g.pass("draw").write(t, Sub::All, Access::Color);
+            g.pass("blur").read(t, Sub::All, access).write(out, Sub::All, Access::Color);
+        });
+        assert!(
+            matches!(&sampled, Err(GraphError::WrongFormat { fix, format, .. }) if fix.contains("resolve") && format.contains("4 samples")),
+            "{access:?}: {sampled:?}"
+        );
+    }
+    let plan = compile(&|g| {
+        let t = g.transient("samples", msaa);
+        let out = g.output("screen", TextureDesc::d2(64, 64, TextureFormat::Rgba8Unorm));
+        g.pass("draw").write(t, Sub::All, Access::Color);
+        g.pass("resolve").read(t, Sub::All, Access::Color).write(out, Sub::All, Access::Color);
+    })
+    .unwrap();
+    assert!(plan.to_string().contains("Rgba8Unorm x4 samples"), "{plan}");
+}
