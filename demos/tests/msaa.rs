@@ -21,8 +21,7 @@ fn traced(spp: u32) -> image::RgbaImage {
     let knobs = knobs_for::<Diffuse>(&[]).unwrap();
     let mut scene = Diffuse::scene(&knobs.typed()).unwrap();
     scene.camera = Diffuse::initial_view().camera(1.0);
-    let settings =
-        RenderSettings { shadows: false, samples_per_pixel: spp, ..RenderSettings::new(SIZE, SIZE) };
+    let settings = RenderSettings { shadows: false, samples_per_pixel: spp, ..RenderSettings::new(SIZE, SIZE) };
     render(&scene, &settings, &Uniform(DVec3::ZERO)).unwrap().to_srgb8()
 }
 
@@ -94,8 +93,12 @@ fn without_samples_the_edges_are_the_centre_samples() {
     let (edge, _) = masks(&centre, &converged);
     let knobs = knobs_for::<Diffuse>(&[]).unwrap();
     let one = render_image::<Diffuse>(&ctx, &knobs, (SIZE, SIZE), 1).unwrap().0;
-    let (to_centre, to_converged) = (masked_flip(&centre, &one, &edge).unwrap(), masked_flip(&converged, &one, &edge).unwrap());
-    assert!(to_centre < 0.5 * to_converged, "edge FLIP {to_centre:.4} to the centre samples, {to_converged:.4} to the converged");
+    let (to_centre, to_converged) =
+        (masked_flip(&centre, &one, &edge).unwrap(), masked_flip(&converged, &one, &edge).unwrap());
+    assert!(
+        to_centre < 0.5 * to_converged,
+        "edge FLIP {to_centre:.4} to the centre samples, {to_converged:.4} to the converged"
+    );
 }
 
 /// A count the adapter cannot draw is a typed error, before any frame,
@@ -126,7 +129,12 @@ fn an_unsupported_count_is_refused_naming_the_supported_ones() {
     }
     let e = knobs_for::<Reflection>(&["msaa=3".into()]).unwrap_err().to_string();
     assert!(e.contains("1 | 2 | 4 | 8 | 16"), "{e}");
-    let e = render_image::<lucent_demos::DepthOfFieldDemo>(&ctx, &knobs_for::<lucent_demos::DepthOfFieldDemo>(&["msaa=4".into()]).unwrap(), (32, 32), 1)
-        .unwrap_err();
+    let e = render_image::<lucent_demos::DepthOfFieldDemo>(
+        &ctx,
+        &knobs_for::<lucent_demos::DepthOfFieldDemo>(&["msaa=4".into()]).unwrap(),
+        (32, 32),
+        1,
+    )
+    .unwrap_err();
     assert!(matches!(e, DemoError::SingleSampled { demo: "depthoffield", .. }), "{e}");
 }

@@ -9,8 +9,13 @@ fn frames<D: Demo>(ctx: &GpuContext, sets: &[&str], n: usize) -> D {
     let knobs = knobs_for::<D>(&sets).unwrap();
     let target = RenderTarget::new(ctx, 64, 64).unwrap();
     let mut demo = D::new(ctx, target.format(), &knobs).unwrap();
-    let frame =
-        FrameTarget { color: &target.color_view, format: target.format(), depth: &target.depth_view, size: (64, 64), samples: 1 };
+    let frame = FrameTarget {
+        color: &target.color_view,
+        format: target.format(),
+        depth: &target.depth_view,
+        size: (64, 64),
+        samples: 1,
+    };
     let mut timer = PassTimer::new(ctx, 16);
     for _ in 0..n {
         timer.begin_frame();

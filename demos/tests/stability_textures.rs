@@ -40,8 +40,13 @@ fn gpu_the_extreme_knobs_are_finite_and_their_goldens() {
 /// One frame of `demo` into `target` (sRGB), read back.
 fn frame<D: Demo>(ctx: &GpuContext, demo: &mut D, target: &RenderTarget) -> Vec<u8> {
     let (w, h) = (target.color.width(), target.color.height());
-    let frame =
-        FrameTarget { color: &target.color_view, format: target.format(), depth: &target.depth_view, size: (w, h), samples: 1 };
+    let frame = FrameTarget {
+        color: &target.color_view,
+        format: target.format(),
+        depth: &target.depth_view,
+        size: (w, h),
+        samples: 1,
+    };
     let mut encoder = ctx.device.create_command_encoder(&Default::default());
     demo.render(
         &D::initial_view().camera(1.0),

@@ -160,7 +160,10 @@ impl Demo for DepthOfFieldDemo {
 
     fn render(&mut self, camera: &Camera, frame: Frame<'_>) -> Result<(), DemoError> {
         if frame.target.samples > 1 {
-            return Err(DemoError::SingleSampled { demo: Self::NAME, reason: "its blur reads the scene pass's depth as a texture, and a multisampled depth cannot be sampled (a single-sample depth of its own is not built yet)" });
+            return Err(DemoError::SingleSampled {
+                demo: Self::NAME,
+                reason: "its blur reads the scene pass's depth as a texture, and a multisampled depth cannot be sampled (a single-sample depth of its own is not built yet)",
+            });
         }
         let Frame { ctx, target, encoder, timer } = frame;
         let camera = self.lens.camera(camera);

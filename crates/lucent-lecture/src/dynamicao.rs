@@ -133,7 +133,10 @@ impl Demo for DynamicAo {
 
     fn render(&mut self, camera: &Camera, frame: Frame<'_>) -> Result<(), DemoError> {
         if frame.target.samples > 1 {
-            return Err(DemoError::SingleSampled { demo: Self::NAME, reason: "its ambient-occlusion passes read the geometry pass's depth and normals as textures, and multisampled ones cannot be sampled (a single-sample G-buffer of its own is not built yet)" });
+            return Err(DemoError::SingleSampled {
+                demo: Self::NAME,
+                reason: "its ambient-occlusion passes read the geometry pass's depth and normals as textures, and multisampled ones cannot be sampled (a single-sample G-buffer of its own is not built yet)",
+            });
         }
         self.scene.objects[self.torus].transform = torus_pose(self.time());
         self.frames += 1;

@@ -36,9 +36,14 @@ impl Multisampled {
         samples: u32,
     ) -> Option<Self> {
         (samples > 1).then(|| Self {
-            color: g.transient(&format!("{name} msaa colour"), TextureDesc::d2(size.0, size.1, format).multisampled(samples)),
-            depth: g
-                .transient(&format!("{name} msaa depth"), TextureDesc::d2(size.0, size.1, DEPTH_FORMAT).multisampled(samples)),
+            color: g.transient(
+                &format!("{name} msaa colour"),
+                TextureDesc::d2(size.0, size.1, format).multisampled(samples),
+            ),
+            depth: g.transient(
+                &format!("{name} msaa depth"),
+                TextureDesc::d2(size.0, size.1, DEPTH_FORMAT).multisampled(samples),
+            ),
         })
     }
 

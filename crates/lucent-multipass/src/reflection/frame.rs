@@ -142,7 +142,7 @@ impl ReflectionFrame {
             });
             if let Some(m) = face_msaa {
                 let names = (CUBE_FACE_RESOLVES[face], CUBE_FACE_COPIES[face]);
-                m.resolve_into_layer(&mut g, names, cube, face as u32, (size, format), &timer);
+                m.resolve_into_layer(&mut g, names, cube, face as u32, (size, format), timer);
             }
         }
         let sampler = &self.sampler;
@@ -175,9 +175,13 @@ impl ReflectionFrame {
                     let (color, depth) = (pc.view(m.color, Sub::All)?.clone(), pc.view(m.depth, Sub::All)?.clone());
                     renderer.encode(&view, pc.encoder, &color, &depth, timestamps.pass(REFLECTION_MAIN_PASS))?;
                 }
-                None => {
-                    renderer.encode(&view, pc.encoder, target.color, target.depth, timestamps.pass(REFLECTION_MAIN_PASS))?
-                }
+                None => renderer.encode(
+                    &view,
+                    pc.encoder,
+                    target.color,
+                    target.depth,
+                    timestamps.pass(REFLECTION_MAIN_PASS),
+                )?,
             }
             Ok(())
         });
