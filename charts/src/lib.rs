@@ -148,6 +148,11 @@ pub const SWEEPS: &[SweepDef] = &[
         run: Runner::Gpu(|ctx| sweeps::diffuse::run(ctx).map(Into::into)),
     },
     SweepDef {
+        name: "msaa",
+        about: "multisampling: diffuse, reflection and hwshadowmap (its visibility view) at 256x256 at every msaa count the adapter draws, FLIP against lucent-reference's 64-sample picture over the pixels that straddle a silhouette (the interior's in the CSV), against the frame's wall time and counted invocations",
+        run: Runner::Gpu(|ctx| sweeps::msaa::run(ctx).map(Into::into)),
+    },
+    SweepDef {
         name: "thinfilm",
         about: "thin-film colour of a soap film (1.33 in air) by RGB, the fringe texture and N = 4 to 128 wavelengths: mean CIEDE2000 against lucent-reference's spectral film (exact reflectance every 1 nm, tabulated CIE 1931 functions) over 0 to 2000 nm and n.v = 1, 0.8, 0.6, 0.4, and the GPU time of a forward pass drawing a 256x256 bubble",
         run: Runner::Gpu(|ctx| sweeps::thin_film::run(ctx).map(Into::into)),

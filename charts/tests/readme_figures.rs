@@ -652,3 +652,54 @@ fn every_committed_front_is_the_rule_applied_to_its_rows() {
     }
     assert!(checked >= 12, "only {checked} sweeps with intervals found");
 }
+
+#[test]
+fn the_msaa_figures_are_the_chart() {
+    let readme = readme();
+    let rows = csv("msaa");
+    let at = |demo: &str, n: &str| {
+        rows.iter().find(|r| r["demo"] == demo && r["msaa"] == n).unwrap_or_else(|| panic!("no {demo} at msaa={n}"))
+    };
+    let demos = [("diffuse", "`diffuse`"), ("reflection", "`reflection`"), ("hwshadowmap", "`hwshadowmap`")];
+    let edge: Vec<String> = demos
+        .iter()
+        .map(|(d, _)| format!("{:.4} to {:.4}", number(at(d, "1"), "error"), number(at(d, "4"), "error")))
+        .collect();
+    assert_says(
+        &readme,
+        &format!(
+            "the edge FLIP falls from {} for `diffuse`, from {} for `reflection` and from {} for `hwshadowmap`",
+            edge[0], edge[1], edge[2]
+        ),
+    );
+    let interior: Vec<f64> = demos
+        .iter()
+        .map(|(d, _)| (number(at(d, "4"), "interior_flip") - number(at(d, "1"), "interior_flip")).abs())
+        .collect();
+    assert!(interior.iter().all(|&d| d <= 3e-4), "the interior moved by {interior:?}");
+    assert_says(
+        &readme,
+        &format!(
+            "({:.5} and {:.5} for `diffuse`)",
+            number(at("diffuse", "1"), "interior_flip"),
+            number(at("diffuse", "4"), "interior_flip")
+        ),
+    );
+    let share: Vec<String> = demos
+        .iter()
+        .map(|(d, _)| {
+            let (one, four) = (number(at(d, "1"), "image_flip"), number(at(d, "4"), "image_flip"));
+            format!("{:.1}%", 100.0 * (one - four) / one)
+        })
+        .collect();
+    assert_says(
+        &readme,
+        &format!(
+            "aliasing was {} of `diffuse`'s error against the reference, {} of `reflection`'s and {} of `hwshadowmap`'s",
+            share[0], share[1], share[2]
+        ),
+    );
+    let ratios: Vec<f64> = demos.iter().map(|(d, _)| number(at(d, "4"), "ms") / number(at(d, "1"), "ms")).collect();
+    let (lo, hi) = ratios.iter().fold((f64::MAX, 0.0f64), |(lo, hi), &r| (lo.min(r), hi.max(r)));
+    assert_says(&readme, &format!("The frame takes {lo:.1} to {hi:.1} times as long"));
+}

@@ -5,9 +5,11 @@
 //! silhouettes falls and the error inside them stays; and a count the
 //! adapter cannot draw is refused, naming the counts it can.
 
-use lucent_demos::{Demo, DemoError, Diffuse, Reflection, knobs_for, masked_flip, render_image};
+use lucent_demos::{
+    DemoError, Diffuse, EDGE_REFERENCE_SAMPLES, EdgeTruth, MsaaDemo, Reflection, edge_masks, knobs_for, masked_flip,
+    render_image,
+};
 use lucent_gpu::{AdapterRequest, COLOR_FORMAT, GpuContext, GpuError};
-use lucent_reference::{RenderSettings, Uniform, glam::DVec3, render};
 
 fn ctx() -> GpuContext {
     GpuContext::headless(&AdapterRequest::from_env().unwrap()).unwrap_or_else(|e| panic!("needs a GPU adapter: {e}"))
@@ -15,71 +17,32 @@ fn ctx() -> GpuContext {
 
 const SIZE: u32 = 128;
 
-/// The diffuse demo's scene traced at `spp` samples a pixel (1: through the
-/// pixel centre, as the GPU without multisampling samples).
-fn traced(spp: u32) -> image::RgbaImage {
-    let knobs = knobs_for::<Diffuse>(&[]).unwrap();
-    let mut scene = Diffuse::scene(&knobs.typed()).unwrap();
-    scene.camera = Diffuse::initial_view().camera(1.0);
-    let settings = RenderSettings { shadows: false, samples_per_pixel: spp, ..RenderSettings::new(SIZE, SIZE) };
-    render(&scene, &settings, &Uniform(DVec3::ZERO)).unwrap().to_srgb8()
-}
-
-/// Edge pixels: where the centre sample and the converged pixel differ by
-/// more than 8 of 255 in a channel (the pixel straddles a silhouette).
-/// Interior: more than two pixels from any edge pixel.
-fn masks(centre: &image::RgbaImage, converged: &image::RgbaImage) -> (Vec<bool>, Vec<bool>) {
-    let (w, h) = (SIZE as i64, SIZE as i64);
-    let edge: Vec<bool> = centre
-        .pixels()
-        .zip(converged.pixels())
-        .map(|(a, b)| a.0.iter().zip(b.0).any(|(x, y)| (i32::from(*x) - i32::from(y)).abs() > 8))
-        .collect();
-    let near_edge = |i: i64| {
-        let (x, y) = (i % w, i / w);
-        (-2..=2).any(|dy| {
-            (-2..=2).any(|dx| {
-                let (u, v) = (x + dx, y + dy);
-                (0..w).contains(&u) && (0..h).contains(&v) && edge[(v * w + u) as usize]
-            })
-        })
-    };
-    let interior = (0..w * h).map(|i| !near_edge(i)).collect();
-    (edge, interior)
-}
-
 /// At msaa=4 the GPU's FLIP against the converged reference (64 samples a
 /// pixel) over the edge pixels falls to under 0.8 of what it is without
-/// multisampling, and over the interior it moves by less than 0.0005 (it
-/// shades once a pixel). Measured at 128x128 on Vulkan lavapipe and GL
-/// llvmpipe alike: 347 edge pixels, FLIP 0.3361 at msaa=1 and 0.2469 at
-/// msaa=4 (ratio 0.735); interior 0.00239 and 0.00251 (FLIP's filter
-/// reaches a little past the two-pixel margin). The bound leaves room for
-/// another rasteriser's sample pattern; with the samples ignored the ratio
-/// is 1.
+/// multisampling, and over the interior it moves by less than 0.0002 (it
+/// shades once a pixel). Means of the image's per-pixel FLIP, measured at
+/// 128x128 on Vulkan lavapipe and GL llvmpipe alike: 347 edge pixels, FLIP
+/// 0.0661 at msaa=1 and 0.0437 at msaa=4 (ratio 0.662); interior 0.00270
+/// and 0.00268. The bounds leave room for another rasteriser's sample
+/// pattern; with the samples ignored the ratio is 1.
 #[test]
 #[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
 fn four_samples_cut_the_error_at_edges_and_leave_the_interior() {
     let ctx = ctx();
-    let (centre, converged) = (traced(1), traced(64));
-    let (edge, interior) = masks(&centre, &converged);
-    let edges = edge.iter().filter(|&&e| e).count();
-    assert!(edges > 200 && interior.iter().filter(|&&i| i).count() > 4000, "{edges} edge pixels");
-    let gpu = |msaa: &str| {
-        let knobs = knobs_for::<Diffuse>(&[format!("msaa={msaa}")]).unwrap();
-        render_image::<Diffuse>(&ctx, &knobs, (SIZE, SIZE), 1).unwrap().0
-    };
-    let (one, four) = (gpu("1"), gpu("4"));
-    let at = |image, mask| masked_flip(&converged, image, mask).unwrap();
-    let (edge_1, edge_4) = (at(&one, &edge), at(&four, &edge));
-    let (inside_1, inside_4) = (at(&one, &interior), at(&four, &interior));
+    let truth = EdgeTruth::new(MsaaDemo::Diffuse, SIZE).unwrap();
+    let errors =
+        |msaa: &str| truth.errors(&MsaaDemo::Diffuse.render(&ctx, &[format!("msaa={msaa}")], SIZE).unwrap()).unwrap();
+    let (one, four) = (errors("1"), errors("4"));
+    let edges = one.edge_pixels;
+    assert!(edges > 200 && truth.interior_pixels() > 4000, "{edges} edge pixels");
+    let (edge_1, edge_4, inside_1, inside_4) = (one.edge, four.edge, one.interior, four.interior);
     eprintln!(
         "{edges} edge pixels: FLIP {edge_1:.4} at msaa=1, {edge_4:.4} at msaa=4 (ratio {:.3}); interior {inside_1:.5} -> {inside_4:.5} on {}",
         edge_4 / edge_1,
         ctx.describe()
     );
     assert!(edge_4 < 0.8 * edge_1, "edge FLIP {edge_4:.4} at msaa=4 against {edge_1:.4} at msaa=1");
-    assert!((inside_4 - inside_1).abs() < 5e-4, "interior FLIP moved: {inside_1:.5} -> {inside_4:.5}");
+    assert!((inside_4 - inside_1).abs() < 2e-4, "interior FLIP moved: {inside_1:.5} -> {inside_4:.5}");
 }
 
 /// The GPU without multisampling samples the pixel centre, as the tracer
@@ -89,8 +52,9 @@ fn four_samples_cut_the_error_at_edges_and_leave_the_interior() {
 #[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
 fn without_samples_the_edges_are_the_centre_samples() {
     let ctx = ctx();
-    let (centre, converged) = (traced(1), traced(64));
-    let (edge, _) = masks(&centre, &converged);
+    let (centre, converged) =
+        (MsaaDemo::Diffuse.traced(SIZE, 1).unwrap(), MsaaDemo::Diffuse.traced(SIZE, EDGE_REFERENCE_SAMPLES).unwrap());
+    let (edge, _) = edge_masks(&centre, &converged);
     let knobs = knobs_for::<Diffuse>(&[]).unwrap();
     let one = render_image::<Diffuse>(&ctx, &knobs, (SIZE, SIZE), 1).unwrap().0;
     let (to_centre, to_converged) =

@@ -9,6 +9,7 @@ pub mod fresnel;
 pub mod kajiya_kay;
 pub mod mipmap;
 pub mod mirror;
+pub mod msaa;
 pub mod reference;
 pub mod reflection;
 pub mod shadow;

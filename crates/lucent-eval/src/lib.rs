@@ -39,9 +39,9 @@ pub use error::EvalError;
 #[cfg(feature = "flip")]
 pub use golden::check_golden;
 pub use golden::{GoldenReport, Tolerance, bless_requested, write_png};
-#[cfg(feature = "flip")]
-pub use metrics::flip;
 pub use metrics::{FlipResult, FlipStats, psnr, rmse};
+#[cfg(feature = "flip")]
+pub use metrics::{flip, flip_per_pixel};
 pub use shadow::{ShadowErrors, shadow_errors};
 pub use stats::{Interval, median_after_warmup, median_interval, misclassified_fraction};
 pub use sweep::{Ops, Sweep, SweepPoint, Timed};

@@ -41,11 +41,8 @@ fn same_size(reference: &RgbaImage, test: &RgbaImage) -> Result<(), EvalError> {
 /// a 24-inch 4K monitor).
 #[cfg(feature = "flip")]
 pub fn flip(reference: &RgbaImage, test: &RgbaImage) -> Result<FlipResult, EvalError> {
-    same_size(reference, test)?;
+    let map = flip_map(reference, test)?;
     let (w, h) = reference.dimensions();
-    let r = nv_flip::FlipImageRgb8::with_data(w, h, &rgb(reference));
-    let t = nv_flip::FlipImageRgb8::with_data(w, h, &rgb(test));
-    let map = nv_flip::flip(r, t, nv_flip::DEFAULT_PIXELS_PER_DEGREE);
     let mut pool = nv_flip::FlipPool::from_image(&map);
     let stats = FlipStats {
         mean: pool.mean(),
@@ -56,6 +53,23 @@ pub fn flip(reference: &RgbaImage, test: &RgbaImage) -> Result<FlipResult, EvalE
     let colored = map.apply_color_lut(&nv_flip::magma_lut());
     let error_map = RgbImage::from_raw(w, h, colored.to_vec()).expect("nv-flip returns w*h*3 bytes");
     Ok(FlipResult { stats, error_map })
+}
+
+/// FLIP of `test` against `reference` pixel by pixel, row by row, each
+/// error in 0..=1: what [`flip`] summarises, for a mean over a part of the
+/// image (its silhouettes, say) that no filter of the error spreads into.
+#[cfg(feature = "flip")]
+pub fn flip_per_pixel(reference: &RgbaImage, test: &RgbaImage) -> Result<Vec<f32>, EvalError> {
+    Ok(flip_map(reference, test)?.to_vec())
+}
+
+#[cfg(feature = "flip")]
+fn flip_map(reference: &RgbaImage, test: &RgbaImage) -> Result<nv_flip::FlipImageFloat, EvalError> {
+    same_size(reference, test)?;
+    let (w, h) = reference.dimensions();
+    let r = nv_flip::FlipImageRgb8::with_data(w, h, &rgb(reference));
+    let t = nv_flip::FlipImageRgb8::with_data(w, h, &rgb(test));
+    Ok(nv_flip::flip(r, t, nv_flip::DEFAULT_PIXELS_PER_DEGREE))
 }
 
 /// Root-mean-square difference of the RGB channels, in [0, 1] units.

@@ -51,6 +51,8 @@ mod lit;
 #[cfg(feature = "truth")]
 pub mod live_truth;
 mod material;
+#[cfg(feature = "truth")]
+mod msaa_truth;
 mod normalmap;
 mod pbuffertotexture;
 mod pbuffertotexture_frame;
@@ -120,6 +122,8 @@ pub use lucent_gpu::FrameTarget;
 pub use lucent_graph::{PassStatus, PlannedPass};
 pub use lucent_scene::Orbit;
 pub use material::{ChartEntry, MaterialChart, MaterialKnobs};
+#[cfg(feature = "truth")]
+pub use msaa_truth::{EDGE_REFERENCE_SAMPLES, EdgeErrors, EdgeTruth, MsaaDemo, edge_masks};
 pub use normalmap::{Compare, GreenConvention, NormalMap, NormalMapKnobs};
 pub use pbuffertotexture::{OffscreenFilter, PbufferKnobs, PbufferToTexture};
 pub use progress::{Progress, ProgressLine};
