@@ -99,7 +99,7 @@ fn gpu_hwshadowmap_picks_the_cheapest_map_within_the_budget_and_caches_the_sweep
     let out = String::from_utf8_lossy(&first.stdout).into_owned();
     assert!(out.contains("measured and written to"), "{out}");
     let (cache, rows) = sweep_of(&out);
-    assert_eq!(rows.len(), 40, "four map sizes by five filters by two bias schemes");
+    assert_eq!(rows.len(), 80, "four map sizes by five filters by two bias schemes by msaa 1 and 4");
     let mut picked = Vec::new();
     for (budget, args) in [(0.005, None), (0.0008, Some("quality=auto:0.0008"))] {
         let text = match args {

@@ -50,7 +50,7 @@ fn the_update_rate_is_swept_only_in_a_moving_room() {
     let with_rate = |s: &lucent_demos::QualitySpace| {
         s.candidates.iter().filter(|c| c.iter().any(|k| k.starts_with("update"))).count()
     };
-    assert_eq!((moving.candidates.len(), with_rate(&moving)), (32, 32));
-    assert_eq!((still.candidates.len(), with_rate(&still)), (12, 0));
+    assert_eq!((moving.candidates.len(), with_rate(&moving)), (64, 64));
+    assert_eq!((still.candidates.len(), with_rate(&still)), (24, 0));
     assert!(moving.candidates.iter().any(|c| c.contains(&"update_every=8".to_string())));
 }

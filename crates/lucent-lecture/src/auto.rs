@@ -54,6 +54,15 @@ impl QualitySpace {
         Self { candidates, error }
     }
 
+    /// Every candidate at each of the `msaa` counts `counts`, the count
+    /// varying fastest.
+    pub fn with_msaa(self, counts: &[&str]) -> Self {
+        let candidates = (self.candidates.into_iter())
+            .flat_map(|c| counts.iter().map(move |n| [c.clone(), vec![format!("msaa={n}")]].concat()))
+            .collect();
+        Self { candidates, ..self }
+    }
+
     /// Every combination of one setting from each axis, the last axis
     /// varying fastest: a sweep of knobs that do not depend on each other.
     /// A setting is a line of space-separated `knob=value`, as in
@@ -323,7 +332,7 @@ pub fn choose_shown<D: Demo>(
             D::NAME
         ))
     })?;
-    let space = (quality.space)(base);
+    let space = D::quality_space(base).unwrap_or_else(|| (quality.space)(base));
     let key_text = format!(
         "{CACHE_FORMAT}\n{}\n{base}\n{:?}\n{}x{}\n{}",
         D::NAME,

@@ -133,6 +133,10 @@ impl Demo for DepthOfFieldDemo {
 
     type Knobs = DepthOfFieldKnobs;
 
+    const SINGLE_SAMPLED: Option<&'static str> = Some(
+        "its blur reads the scene pass's depth as a texture, and a multisampled depth cannot be sampled (a single-sample depth of its own is not built yet)",
+    );
+
     fn initial_view() -> Orbit {
         Orbit { target: Vec3::new(0.0, 0.075, -0.75), yaw: 0.12, pitch: 0.09, distance: 1.3, ..Orbit::default() }
     }
@@ -159,12 +163,6 @@ impl Demo for DepthOfFieldDemo {
     }
 
     fn render(&mut self, camera: &Camera, frame: Frame<'_>) -> Result<(), DemoError> {
-        if frame.target.samples > 1 {
-            return Err(DemoError::SingleSampled {
-                demo: Self::NAME,
-                reason: "its blur reads the scene pass's depth as a texture, and a multisampled depth cannot be sampled (a single-sample depth of its own is not built yet)",
-            });
-        }
         let Frame { ctx, target, encoder, timer } = frame;
         let camera = self.lens.camera(camera);
         let (uniforms, method) = (self.uniforms(&camera, target.size.1), self.method());

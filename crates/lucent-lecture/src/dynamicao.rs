@@ -87,6 +87,10 @@ impl Demo for DynamicAo {
 
     type Knobs = DynamicAoKnobs;
 
+    const SINGLE_SAMPLED: Option<&'static str> = Some(
+        "its ambient-occlusion passes read the geometry pass's depth and normals as textures, and multisampled ones cannot be sampled (a single-sample G-buffer of its own is not built yet)",
+    );
+
     fn initial_view() -> Orbit {
         Orbit { target: Vec3::new(-0.1, 0.1, 0.0), yaw: 0.25, pitch: 0.7, distance: 3.0, ..Orbit::default() }
     }
@@ -132,12 +136,6 @@ impl Demo for DynamicAo {
     }
 
     fn render(&mut self, camera: &Camera, frame: Frame<'_>) -> Result<(), DemoError> {
-        if frame.target.samples > 1 {
-            return Err(DemoError::SingleSampled {
-                demo: Self::NAME,
-                reason: "its ambient-occlusion passes read the geometry pass's depth and normals as textures, and multisampled ones cannot be sampled (a single-sample G-buffer of its own is not built yet)",
-            });
-        }
         self.scene.objects[self.torus].transform = torus_pose(self.time());
         self.frames += 1;
         self.scene.camera = *camera;

@@ -78,7 +78,7 @@ pub fn render_frames_from<D: Demo>(
     // Threads sharing a GL context take turns, a whole run at a time.
     let _turn = ctx.one_at_a_time();
     let target = RenderTarget::new(ctx, size.0, size.1)?;
-    let samples = ctx.check_samples(target.format(), knobs.msaa())?;
+    let samples = crate::frame_samples::<D>(ctx, target.format(), knobs.msaa())?;
     let mut demo = D::new(ctx, target.format(), knobs)?;
     let frame =
         FrameTarget { color: &target.color_view, format: target.format(), depth: &target.depth_view, size, samples };
@@ -123,7 +123,7 @@ pub fn flip_of<D: Demo>(ctx: &GpuContext, knobs: &Knobs, reference: &RgbaImage) 
 /// be read back. On a GL context shared by threads, hold
 /// `ctx.one_at_a_time()` across this and the readback.
 pub fn render_once<D: Demo>(ctx: &GpuContext, knobs: &Knobs, target: &RenderTarget) -> Result<D, DemoError> {
-    let samples = ctx.check_samples(target.format(), knobs.msaa())?;
+    let samples = crate::frame_samples::<D>(ctx, target.format(), knobs.msaa())?;
     let mut demo = D::new(ctx, target.format(), knobs)?;
     let size = target.size();
     let frame =

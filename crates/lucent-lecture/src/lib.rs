@@ -162,6 +162,11 @@ pub trait Demo: Sized + 'static {
         Self::Knobs::specs()
     }
 
+    /// Why the demo draws at one sample a pixel whatever its `msaa` knob
+    /// (a larger count is refused, with this reason), or `None` (the
+    /// default) where it multisamples every pass that draws geometry.
+    const SINGLE_SAMPLED: Option<&'static str> = None;
+
     /// The ground truth the window's live error traces for a view
     /// ([`view_truths`]); `None` where the demo has none to offer.
     #[cfg(feature = "truth")]
@@ -223,9 +228,16 @@ pub trait Demo: Sized + 'static {
 
     /// The quality knobs automatic quality chooses among for the scene of
     /// `knobs`, if the demo has automatic quality.
+    /// Every candidate is tried at one and at four samples a pixel (four
+    /// is what every adapter draws) where the demo multisamples
+    /// ([`Demo::SINGLE_SAMPLED`]), so a cheaper setting with anti-aliasing
+    /// can win over a costlier one without.
     #[cfg(feature = "truth")]
     fn quality_space(knobs: &Knobs) -> Option<QualitySpace> {
-        Self::QUALITY.map(|q| (q.space)(knobs))
+        Self::QUALITY.map(|q| {
+            let space = (q.space)(knobs);
+            if Self::SINGLE_SAMPLED.is_some() { space } else { space.with_msaa(&["1", "4"]) }
+        })
     }
 
     /// Records one frame seen by `camera` into `encoder`, taking each
@@ -245,6 +257,16 @@ pub struct Frame<'a> {
     pub encoder: &'a mut wgpu::CommandEncoder,
     /// Timestamps by pass name.
     pub timer: &'a mut PassTimer,
+}
+
+/// `samples` for a frame of `D` into `format` on `ctx`: a count the device
+/// draws, and 1 where the demo does not multisample.
+pub fn frame_samples<D: Demo>(ctx: &GpuContext, format: wgpu::TextureFormat, samples: u32) -> Result<u32, DemoError> {
+    let samples = ctx.check_samples(format, samples)?;
+    match D::SINGLE_SAMPLED {
+        Some(reason) if samples > 1 => Err(DemoError::SingleSampled { demo: D::NAME, reason }),
+        _ => Ok(samples),
+    }
 }
 
 /// Knobs of `D`, its own then the framework's shared ones (`msaa`), with

@@ -39,6 +39,30 @@ fn every_quality_sweep_is_a_list_of_valid_distinct_settings() {
     insta::assert_snapshot!(all.join("\n"));
 }
 
+/// `msaa` joins every sweep of a demo that multisamples, each of its own
+/// settings at 1 and at 4 samples a pixel, so a cheaper setting with
+/// anti-aliasing competes with a costlier one without; the demos that draw
+/// at one sample (depth of field, dynamic AO) sweep their own knobs alone.
+#[test]
+fn msaa_joins_the_sweep_of_every_demo_that_multisamples() {
+    fn counts<D: Demo>() -> (usize, usize, usize) {
+        let space = D::quality_space(&knobs_for::<D>(&[]).unwrap()).unwrap();
+        let at = |n: &str| space.candidates.iter().filter(|c| c.last().is_some_and(|s| s == n)).count();
+        (space.candidates.len(), at("msaa=1"), at("msaa=4"))
+    }
+    for (name, (all, one, four)) in [
+        ("hwshadowmap", counts::<HwShadowMap>()),
+        ("reflection", counts::<Reflection>()),
+        ("texture", counts::<TextureDemo>()),
+        ("glsldispersion", counts::<GlslDispersion>()),
+        ("glslthinfilm", counts::<GlslThinFilm>()),
+    ] {
+        assert!(all > 0 && one * 2 == all && four * 2 == all, "{name}: {all} candidates, {one} at 1, {four} at 4");
+    }
+    assert_eq!(counts::<DepthOfFieldDemo>().1 + counts::<DepthOfFieldDemo>().2, 0);
+    assert_eq!(counts::<DynamicAo>().1 + counts::<DynamicAo>().2, 0);
+}
+
 #[test]
 fn demos_without_automatic_quality_say_so() {
     let knobs = knobs_for::<lucent_lecture::Diffuse>(&[]).unwrap();

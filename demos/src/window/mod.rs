@@ -113,7 +113,7 @@ impl<D: Demo> App<D> {
     /// depends on them and the times start again.
     fn knobs_changed(&mut self) -> Result<(), DemoError> {
         if let Some(r) = self.running.as_mut() {
-            r.samples = r.ctx.check_samples(r.config.format, self.knobs.msaa())?;
+            r.samples = lucent_lecture::frame_samples::<D>(&r.ctx, r.config.format, self.knobs.msaa())?;
             r.demo.knobs_changed(&mut self.knobs)?;
         }
         self.recent.clear();

@@ -87,7 +87,7 @@ impl<D: Demo> Running<D> {
         config.usage |= caps.usages & (wgpu::TextureUsages::COPY_SRC | wgpu::TextureUsages::COPY_DST);
         surface.configure(&ctx.device, &config);
         let depth = depth_view(&ctx, config.width, config.height);
-        let samples = ctx.check_samples(config.format, knobs.msaa())?;
+        let samples = lucent_lecture::frame_samples::<D>(&ctx, config.format, knobs.msaa())?;
         let demo = D::new(&ctx, config.format, knobs)?;
         let egui = egui::Context::default();
         crate::overlay::style(&egui);
