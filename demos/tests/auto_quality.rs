@@ -35,11 +35,11 @@ fn a_grid_holds_every_combination_once_the_last_axis_fastest() {
     let grid = QualitySpace::grid(&[&["a=1", "a=2 c=0"], &["b=x", "", "b=z"]], "e");
     let lines: Vec<String> = grid.candidates.iter().map(|c| c.join(" ")).collect();
     assert_eq!(lines, ["a=1 b=x", "a=1", "a=1 b=z", "a=2 c=0 b=x", "a=2 c=0", "a=2 c=0 b=z"]);
-    // The shadow demo's sweep: 2 biases x 4 sizes x 5 filters, none twice,
-    // each a valid setting of its knobs.
+    // The shadow demo's sweep: 2 biases x 4 sizes x 5 filters x msaa 1 and
+    // 4, none twice, each a valid setting of its knobs.
     let space = HwShadowMap::quality_space(&knobs_for::<HwShadowMap>(&[]).unwrap()).unwrap();
     let distinct: std::collections::HashSet<_> = space.candidates.iter().collect();
-    assert_eq!((space.candidates.len(), distinct.len()), (40, 40));
+    assert_eq!((space.candidates.len(), distinct.len()), (80, 80));
     for c in &space.candidates {
         knobs_for::<HwShadowMap>(c).unwrap();
     }
