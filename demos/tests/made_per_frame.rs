@@ -71,4 +71,10 @@ nothing_made_per_frame! {
     separatespecular: SeparateSpecular;
     shiny: Shiny;
     texture: TextureDemo;
+    // Multisampled: the attachments come from the pool, the pipelines are
+    // made once for the count.
+    diffuse_msaa: Diffuse, "msaa=4";
+    reflection_msaa: Reflection, "msaa=4";
+    hwshadowmap_msaa: HwShadowMap, "msaa=4";
+    pbuffertotexture_msaa: PbufferToTexture, "msaa=4";
 }
