@@ -35,11 +35,11 @@ fn a_grid_holds_every_combination_once_the_last_axis_fastest() {
     let grid = QualitySpace::grid(&[&["a=1", "a=2 c=0"], &["b=x", "", "b=z"]], "e");
     let lines: Vec<String> = grid.candidates.iter().map(|c| c.join(" ")).collect();
     assert_eq!(lines, ["a=1 b=x", "a=1", "a=1 b=z", "a=2 c=0 b=x", "a=2 c=0", "a=2 c=0 b=z"]);
-    // The shadow demo's sweep: 2 biases x 4 sizes x 5 filters, none twice,
-    // each a valid setting of its knobs.
+    // The shadow demo's sweep: 2 biases x 4 sizes x 5 filters x msaa 1 and
+    // 4, none twice, each a valid setting of its knobs.
     let space = HwShadowMap::quality_space(&knobs_for::<HwShadowMap>(&[]).unwrap()).unwrap();
     let distinct: std::collections::HashSet<_> = space.candidates.iter().collect();
-    assert_eq!((space.candidates.len(), distinct.len()), (40, 40));
+    assert_eq!((space.candidates.len(), distinct.len()), (80, 80));
     for c in &space.candidates {
         knobs_for::<HwShadowMap>(c).unwrap();
     }
@@ -99,7 +99,7 @@ fn gpu_hwshadowmap_picks_the_cheapest_map_within_the_budget_and_caches_the_sweep
     let out = String::from_utf8_lossy(&first.stdout).into_owned();
     assert!(out.contains("measured and written to"), "{out}");
     let (cache, rows) = sweep_of(&out);
-    assert_eq!(rows.len(), 40, "four map sizes by five filters by two bias schemes");
+    assert_eq!(rows.len(), 80, "four map sizes by five filters by two bias schemes by msaa 1 and 4");
     let mut picked = Vec::new();
     for (budget, args) in [(0.005, None), (0.0008, Some("quality=auto:0.0008"))] {
         let text = match args {

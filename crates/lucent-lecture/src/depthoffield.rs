@@ -133,6 +133,10 @@ impl Demo for DepthOfFieldDemo {
 
     type Knobs = DepthOfFieldKnobs;
 
+    const SINGLE_SAMPLED: Option<&'static str> = Some(
+        "its blur reads the scene pass's depth as a texture, and a multisampled depth cannot be sampled (a single-sample depth of its own is not built yet)",
+    );
+
     fn initial_view() -> Orbit {
         Orbit { target: Vec3::new(0.0, 0.075, -0.75), yaw: 0.12, pitch: 0.09, distance: 1.3, ..Orbit::default() }
     }

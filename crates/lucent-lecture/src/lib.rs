@@ -51,6 +51,8 @@ mod lit;
 #[cfg(feature = "truth")]
 pub mod live_truth;
 mod material;
+#[cfg(feature = "truth")]
+mod msaa_truth;
 mod normalmap;
 mod pbuffertotexture;
 mod pbuffertotexture_frame;
@@ -110,7 +112,7 @@ pub use hwshadowmap_truth::{
     QUALITY_SIZE, SHADOW_QUALITY, shadow_visibility, traced_shadow_visibility, wrong_shadow_fractions,
 };
 pub use knob_set::{KnobChoice, KnobId, KnobSet, OnOff};
-pub use knobs::{KnobKind, KnobSpec, KnobValue, Knobs, parse_quality};
+pub use knobs::{KnobKind, KnobSpec, KnobValue, Knobs, MSAA_COUNTS, SHARED_KNOBS, parse_quality};
 pub use lit::{KeyLight, LightRig, LitDemo, LitKnobs, LitRecipe};
 pub use lucent_eval::FrameTimes;
 /// Where a frame is drawn (lucent-gpu's, so the library's frames take it).
@@ -120,6 +122,8 @@ pub use lucent_gpu::FrameTarget;
 pub use lucent_graph::{PassStatus, PlannedPass};
 pub use lucent_scene::Orbit;
 pub use material::{ChartEntry, MaterialChart, MaterialKnobs};
+#[cfg(feature = "truth")]
+pub use msaa_truth::{EDGE_REFERENCE_SAMPLES, EdgeErrors, EdgeTruth, MsaaDemo, edge_masks};
 pub use normalmap::{Compare, GreenConvention, NormalMap, NormalMapKnobs};
 pub use pbuffertotexture::{OffscreenFilter, PbufferKnobs, PbufferToTexture};
 pub use progress::{Progress, ProgressLine};
@@ -157,6 +161,11 @@ pub trait Demo: Sized + 'static {
     fn knob_table() -> Vec<KnobSpec> {
         Self::Knobs::specs()
     }
+
+    /// Why the demo draws at one sample a pixel whatever its `msaa` knob
+    /// (a larger count is refused, with this reason), or `None` (the
+    /// default) where it multisamples every pass that draws geometry.
+    const SINGLE_SAMPLED: Option<&'static str> = None;
 
     /// The ground truth the window's live error traces for a view
     /// ([`view_truths`]); `None` where the demo has none to offer.
@@ -219,9 +228,16 @@ pub trait Demo: Sized + 'static {
 
     /// The quality knobs automatic quality chooses among for the scene of
     /// `knobs`, if the demo has automatic quality.
+    /// Every candidate is tried at one and at four samples a pixel (four
+    /// is what every adapter draws) where the demo multisamples
+    /// ([`Demo::SINGLE_SAMPLED`]), so a cheaper setting with anti-aliasing
+    /// can win over a costlier one without.
     #[cfg(feature = "truth")]
     fn quality_space(knobs: &Knobs) -> Option<QualitySpace> {
-        Self::QUALITY.map(|q| (q.space)(knobs))
+        Self::QUALITY.map(|q| {
+            let space = (q.space)(knobs);
+            if Self::SINGLE_SAMPLED.is_some() { space } else { space.with_msaa(&["1", "4"]) }
+        })
     }
 
     /// Records one frame seen by `camera` into `encoder`, taking each
@@ -243,9 +259,20 @@ pub struct Frame<'a> {
     pub timer: &'a mut PassTimer,
 }
 
-/// Knobs of `D` with `sets` applied in order.
+/// `samples` for a frame of `D` into `format` on `ctx`: a count the device
+/// draws, and 1 where the demo does not multisample.
+pub fn frame_samples<D: Demo>(ctx: &GpuContext, format: wgpu::TextureFormat, samples: u32) -> Result<u32, DemoError> {
+    let samples = ctx.check_samples(format, samples)?;
+    match D::SINGLE_SAMPLED {
+        Some(reason) if samples > 1 => Err(DemoError::SingleSampled { demo: D::NAME, reason }),
+        _ => Ok(samples),
+    }
+}
+
+/// Knobs of `D`, its own then the framework's shared ones (`msaa`), with
+/// `sets` applied in order.
 pub fn knobs_for<D: Demo>(sets: &[String]) -> Result<Knobs, DemoError> {
-    let mut knobs = Knobs::new(D::NAME, D::knob_table());
+    let mut knobs = Knobs::with_shared(D::NAME, D::knob_table());
     for s in sets {
         knobs.set(s)?;
     }
@@ -265,7 +292,8 @@ mod tests {
         D::Knobs: PartialEq + std::fmt::Debug,
     {
         let mut knobs = knobs_for::<D>(&[]).unwrap_or_else(|e| panic!("{}: {e}", D::NAME));
-        assert_eq!(D::Knobs::LEN, knobs.specs().len(), "{}", D::NAME);
+        assert_eq!(D::Knobs::LEN, knobs.own_len(), "{}", D::NAME);
+        assert_eq!(knobs.specs().len(), knobs.own_len() + SHARED_KNOBS.len(), "{}", D::NAME);
         let defaults: D::Knobs = knobs.typed();
         (0..knobs.specs().len()).for_each(|i| knobs.nudge(i, 1));
         let _nudged: D::Knobs = knobs.typed();
