@@ -391,10 +391,19 @@ fn run_with(
     let passes = passes(&geometry.objects)?;
     let items = eye_lights.items();
     // Every subset of the lights, by bit mask, so that shading a pixel with
-    // the lights its shadow rays reached allocates nothing.
+    // the lights its shadow rays reached allocates nothing. A light that
+    // does not reach the point stays in its place with no colour, rather
+    // than leaving the list: models that treat a light by its place (the
+    // `shadowed` model's spot is the first) must see the same light there
+    // whatever else is occluded. Its terms are +0 (a colour of 0 times a
+    // finite, non-negative term), which leaves every sum's bits as they were.
     let light_sets = (0..1usize << items.len())
         .map(|mask| {
-            let visible = items.iter().enumerate().filter(|(i, _)| mask >> i & 1 == 1).map(|(_, l)| *l).collect();
+            let visible = items
+                .iter()
+                .enumerate()
+                .map(|(i, l)| if mask >> i & 1 == 1 { *l } else { Light { color: DVec3::ZERO, ..*l } })
+                .collect();
             Lights::new(eye_lights.ambient(), visible).map(|mut l| {
                 l.environment = eye_lights.environment;
                 l.projector = eye_lights.projector;
@@ -598,7 +607,8 @@ struct Tracer<'a> {
     /// Eye-space lights.
     lights: &'a [Light],
     ambient: DVec3,
-    /// `light_sets[mask]`: the lights whose bit is set in `mask`, seen from the eye.
+    /// `light_sets[mask]`: every light seen from the eye, those whose bit
+    /// is not set in `mask` with no colour.
     light_sets: &'a [Lights],
     pass: &'a Pass,
 }

@@ -323,3 +323,151 @@ fn lit_pixels_are_the_model_at_the_ray_hit() {
     }
     assert!(hits > w * h / 3);
 }
+
+/// The entry distance of the ray `o + t d` (t > 0) into the box `[lo, hi]`
+/// and the axis of the face it enters through, or `None` where it misses.
+fn ray_box(o: DVec3, d: DVec3, lo: DVec3, hi: DVec3) -> Option<(f64, usize)> {
+    let (mut near, mut far, mut axis) = (0.0f64, f64::INFINITY, 3);
+    for a in 0..3 {
+        let (t0, t1) = ((lo[a] - o[a]) / d[a], (hi[a] - o[a]) / d[a]);
+        let (t0, t1) = (t0.min(t1), t0.max(t1));
+        if t0 > near {
+            (near, axis) = (t0, a);
+        }
+        far = far.min(t1);
+    }
+    (near <= far && far > 0.0).then_some((near, axis))
+}
+
+/// Whether the segment from `p` along `d` for `t_max` passes through the
+/// box: `Some(true)` through the box shrunk by `margin`, `Some(false)` clear
+/// of the box grown by it, `None` near its edges (not classified).
+fn segment_blocked(p: DVec3, d: DVec3, t_max: f64, (lo, hi): (DVec3, DVec3), margin: f64) -> Option<bool> {
+    let through = |m: f64| ray_box(p, d, lo + m, hi - m).is_some_and(|(t, _)| t < t_max);
+    match (through(margin), through(-margin)) {
+        (true, _) => Some(true),
+        (false, false) => Some(false),
+        _ => None,
+    }
+}
+
+/// Two lights, the first the shadowing spot: a light keeps its identity
+/// whatever else is occluded. A floor and a floating box straddling the
+/// edge of the spot's square cone, lit by the spot (from straight above)
+/// and a directional fill; every surface `Shadowed`. Each classified point
+/// is `colour (ambient + spot + fill)`, where the spot's term is its
+/// Lambert term inside its cone and unblocked (else 0) and the fill's is
+/// its Lambert term unblocked (else 0). Checked on the floor in the spot's
+/// shadow inside and outside the cone, lit, outside the cone, and on the
+/// box face the spot is behind: there the fill alone must light it, not
+/// the fill cut by the spot's cone.
+#[test]
+fn a_shadowed_spot_leaves_the_fill_light_whole() {
+    let mut scene = Scene::new(Camera::looking_at(Vec3::new(7.0, 5.0, 6.0), Vec3::new(2.0, 0.0, 0.0), 1.0));
+    let floor = scene.add_mesh(Mesh::plane(30.0, 30.0, 1));
+    let cube = scene.add_mesh(Mesh::cube(1.0));
+    let centre = DVec3::new(2.0, 1.0, 0.0);
+    let (lo, hi) = (centre - 0.5, centre + 0.5);
+    let colour = DVec3::new(0.8, 0.7, 0.6);
+    let material = Material::matte(colour);
+    scene.objects.push(Object::lit(floor, Mat4::IDENTITY, Model::Shadowed, material));
+    scene.objects.push(Object::lit(cube, Mat4::from_translation(centre.as_vec3()), Model::Shadowed, material));
+    let spot = DVec3::new(0.0, 4.0, 0.0);
+    let (spot_colour, fill_colour) = (DVec3::new(1.0, 0.9, 0.8), DVec3::new(0.2, 0.3, 0.4));
+    let to_fill = DVec3::new(1.0, 2.0, 0.5);
+    scene.lights.push(WorldLight::point(spot.as_vec3(), spot_colour.as_vec3()));
+    scene.lights.push(WorldLight::directional(to_fill.as_vec3(), fill_colour.as_vec3()));
+    let ambient = 0.1;
+    scene.ambient = Vec3::splat(ambient as f32);
+    let half_fov = 30f64.to_radians();
+    let projector = lucent_projector::Projector::perspective(
+        spot.as_vec3(),
+        Vec3::ZERO,
+        Vec3::Z,
+        (2.0 * half_fov) as f32,
+        1.0,
+        0.5,
+        20.0,
+    )
+    .unwrap();
+    scene.shadow = Some(lucent_scene::ShadowLight {
+        projector,
+        size: 1024,
+        filter: lucent_scene::ShadowFilter::Hardware,
+        bias: lucent_scene::ShadowBias::Constant(0.0),
+        depth_test: true,
+    });
+    let (w, h) = (160, 120);
+    let image = render(&scene, &RenderSettings::new(w, h), &lucent_reference::Uniform(DVec3::ZERO)).unwrap();
+    let rays = CameraRays::new(&scene.camera, w, h, None).unwrap();
+    let margin = 0.03;
+    let tan = half_fov.tan();
+    // (shadowed in the cone, shadowed outside it, lit, outside the cone, the spot behind)
+    let mut counts = [0usize; 5];
+    for y in 0..h {
+        for x in 0..w {
+            let (o, d) = rays.world_ray(f64::from(x) + 0.5, f64::from(y) + 0.5, DVec2::ZERO);
+            // What the pixel sees: the box's +x face (the spot behind it), or the floor.
+            let (p, n) = match (ray_box(o, d, lo - margin, hi + margin), ray_box(o, d, lo, hi)) {
+                (Some(_), Some((t, 0))) if d.x < 0.0 => {
+                    let p = o + d * t;
+                    let inner = |a: usize| p[a] > lo[a] + margin && p[a] < hi[a] - margin;
+                    if !(inner(1) && inner(2)) {
+                        continue;
+                    }
+                    (DVec3::new(hi.x, p.y, p.z), DVec3::X)
+                }
+                (Some(_), _) => continue,
+                (None, _) if d.y < 0.0 => (o - d * (o.y / d.y), DVec3::Y),
+                (None, _) => continue,
+            };
+            // The floor ends 15 from the origin.
+            if p.x.abs().max(p.z.abs()) > 14.0 {
+                continue;
+            }
+            // The spot's cone: the square |x|, |z| <= (4 - y) tan(fov / 2).
+            let reach = (spot.y - p.y) * tan;
+            let side = p.x.abs().max(p.z.abs());
+            if (side - reach).abs() < margin {
+                continue;
+            }
+            let in_cone = side < reach;
+            let to_spot = spot - p;
+            let facing = to_spot.dot(n) > 0.0;
+            let Some(spot_blocked) = (if facing {
+                segment_blocked(p + n * (2.0 * margin), to_spot.normalize(), to_spot.length(), (lo, hi), margin)
+            } else {
+                Some(true)
+            }) else {
+                continue;
+            };
+            let Some(fill_blocked) =
+                segment_blocked(p + n * (2.0 * margin), to_fill.normalize(), 1e9, (lo, hi), margin)
+            else {
+                continue;
+            };
+            let lambert = |l: DVec3| n.dot(l.normalize()).max(0.0);
+            let spot_term = if in_cone && !spot_blocked { spot_colour * lambert(to_spot) } else { DVec3::ZERO };
+            let fill_term = if fill_blocked { DVec3::ZERO } else { fill_colour * lambert(to_fill) };
+            let expected = colour * (ambient + spot_term + fill_term);
+            let rendered = DVec3::from_array(image.pixel(x, y).map(f64::from));
+            let error = (rendered - expected).abs().max_element();
+            let class = match (n == DVec3::X, facing && !spot_blocked, in_cone) {
+                (true, _, _) => 4,
+                (false, false, true) => 0,
+                (false, false, false) => 1,
+                (false, true, true) => 2,
+                (false, true, false) => 3,
+            };
+            assert!(
+                error < 1e-4,
+                "pixel ({x}, {y}), class {class}, at {p}: rendered {rendered}, the closed form {expected}"
+            );
+            counts[class] += 1;
+        }
+    }
+    eprintln!(
+        "pixels checked (shadowed in the cone, shadowed outside, lit, outside the cone, spot behind): {counts:?}"
+    );
+    assert!(counts.iter().all(|&c| c >= 20), "every kind of point must be seen: {counts:?}");
+}
