@@ -8,8 +8,11 @@
 //!   (best of three, interleaved), and the 2-thread time over `n log2 n`
 //!   relative to 10^4's (1.0 is n log n growth);
 //! - 256x256 at 32 samples per pixel, 10^4 triangles, prepared once
-//!   (`Prepared`), on 1 and 2 threads in interleaved rounds: the median
-//!   rays per second (primary plus shadow) with the lowest and highest;
+//!   (`Prepared`), on 1 and 2 threads, and on 2 with the walks forced to
+//!   four lanes, in interleaved rounds: the median rays per second
+//!   (primary plus shadow) with the lowest and highest, and the default
+//!   width's gain over four lanes round by round;
+//! - the walks alone on the same rays at the default width and at four;
 //! - 1024x1024 at 1 sample, and ambient occlusion at 64 rays per pixel;
 //! - where `python3 -c "import mitsuba"` works (`pip install mitsuba`),
 //!   Mitsuba 3's `scalar_rgb` and `llvm_ad_rgb` variants (the latter needs
@@ -18,14 +21,15 @@
 //!   libLLVM in the system's library folder unless `DRJIT_LIBLLVM_PATH`
 //!   is set) rendering the same
 //!   triangles, camera, lights and samples with its `direct` integrator,
-//!   interleaved with lucent's renders, and the ratio of the medians. A
-//!   variant that cannot run is reported as skipped, with why.
+//!   interleaved with lucent's renders, and the ratio of the medians with
+//!   the range of the rounds' ratios. A variant that cannot run is
+//!   reported as skipped, with why.
 //!
 //! It asserts nothing: timings depend on the machine and its load.
 
 use lucent_reference::bvh::Bvh;
 use lucent_reference::glam::{DVec2, DVec3, Vec3};
-use lucent_reference::{AoSettings, CameraRays, Prepared, Ray, RenderSettings, Uniform, benchmark};
+use lucent_reference::{AoSettings, CameraRays, LaneWidth, Prepared, Ray, RenderSettings, Uniform, benchmark};
 use std::fmt::Write as _;
 use std::path::Path;
 use std::process::Command;
@@ -48,6 +52,11 @@ fn median(v: &mut [f64]) -> f64 {
     v[v.len() / 2]
 }
 
+/// The lowest and the highest of `v`.
+fn range(v: &[f64]) -> (f64, f64) {
+    (v.iter().copied().fold(f64::INFINITY, f64::min), v.iter().copied().fold(f64::NEG_INFINITY, f64::max))
+}
+
 /// Rounds of the interleaved comparisons.
 const ROUNDS: usize = 5;
 
@@ -63,15 +72,19 @@ fn main() {
     let env = Uniform(DVec3::ZERO);
     println!("scene: {} triangles, 2 lights, shadows on", benchmark::triangle_count(&scene));
 
-    // 256x256 at 32 samples, 1 and 2 threads, interleaved.
+    // 256x256 at 32 samples, 1 and 2 threads, interleaved; and 2 threads
+    // with the walks forced to four lanes, for the eight lanes' gain.
+    let four = Prepared::new(&scene).expect("a valid scene").with_lanes(LaneWidth::Four);
+    println!("lane width: {:?} (LUCENT_LANES=4 forces four)", prepared.lanes());
     let settings = RenderSettings { samples_per_pixel: 32, ..RenderSettings::new(256, 256) };
-    let mut rates = [Vec::new(), Vec::new()];
+    let mut rates = [Vec::new(), Vec::new(), Vec::new()];
     let mut rays = 0;
     // The pools are made once, outside the timings: starting threads is
     // not rendering.
     let pools = [1, 2].map(pool);
+    let runs = [(&pools[0], &prepared), (&pools[1], &prepared), (&pools[1], &four)];
     for _ in 0..ROUNDS {
-        for (k, pool) in pools.iter().enumerate() {
+        for (k, (pool, prepared)) in runs.iter().enumerate() {
             let t = Instant::now();
             let image = pool.install(|| prepared.render(&settings, &env).expect("valid settings"));
             let seconds = t.elapsed().as_secs_f64();
@@ -79,14 +92,19 @@ fn main() {
             rates[k].push(rays as f64 / seconds / 1e6);
         }
     }
-    for (k, threads) in [1, 2].into_iter().enumerate() {
-        let lo = rates[k].iter().copied().fold(f64::INFINITY, f64::min);
-        let hi = rates[k].iter().copied().fold(0.0, f64::max);
+    let gains: Vec<f64> = rates[1].iter().zip(&rates[2]).map(|(eight, four)| eight / four).collect();
+    for (k, what) in ["1 thread(s)", "2 thread(s)", "2 thread(s), four lanes"].into_iter().enumerate() {
+        let (lo, hi) = range(&rates[k]);
         println!(
-            "render 256x256 x 32 spp, {threads} thread(s): {rays} rays, median {:.2} M rays/s (range {lo:.2} to {hi:.2}, {ROUNDS} rounds)",
-            median(&mut rates[k])
+            "render 256x256 x 32 spp, {what}: {rays} rays, median {:.2} M rays/s (range {lo:.2} to {hi:.2}, {ROUNDS} rounds)",
+            median(&mut rates[k].clone())
         );
     }
+    let (lo, hi) = range(&gains);
+    println!(
+        "the default lanes over four, 2 threads, the same rounds: {:.3}x the rays per second (range {lo:.3} to {hi:.3})",
+        median(&mut gains.clone())
+    );
 
     walks_alone(&scene, &prepared, &settings, &pools[0]);
 
@@ -123,6 +141,7 @@ type Beam = (Vec<Ray>, Vec<f32>, Vec<f32>);
 /// space, then only walked, one thread, interleaved with one-thread renders.
 fn walks_alone(scene: &lucent_scene::Scene, prepared: &Prepared, settings: &RenderSettings, one: &rayon::ThreadPool) {
     let bvh = Bvh::build(&benchmark::world_triangles(scene));
+    let bvh4 = bvh.clone().with_lanes(LaneWidth::Four);
     let (w, h, spp) = (settings.width, settings.height, settings.samples_per_pixel);
     let camera = CameraRays::new(&scene.camera, w, h, None).expect("the benchmark's camera");
     let (point, sun) = (Vec3::new(2.0, 4.0, 3.0), Vec3::new(-1.0, 2.0, 1.0).normalize());
@@ -161,10 +180,10 @@ fn walks_alone(scene: &lucent_scene::Scene, prepared: &Prepared, settings: &Rend
     }
     let count = |beams: &[Beam]| beams.iter().map(|b| b.0.len()).sum::<usize>();
     let rays = count(&cameras) + count(&shadows);
-    let (mut walks, mut renders, mut shares) = (Vec::new(), Vec::new(), Vec::new());
+    let (mut walks, mut walks4, mut renders, mut shares) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
     let longest = cameras.iter().chain(&shadows).map(|b| b.0.len()).max().unwrap_or(0);
     let (mut hits, mut blocked) = (vec![None; longest], vec![false; longest]);
-    for _ in 0..ROUNDS {
+    let walk_all = |bvh: &Bvh, hits: &mut [Option<lucent_reference::bvh::Hit>], blocked: &mut [bool]| {
         let t = Instant::now();
         for (r, lo, hi) in &cameras {
             bvh.intersect_coherent(r, lo, hi, &mut hits[..r.len()]);
@@ -172,18 +191,27 @@ fn walks_alone(scene: &lucent_scene::Scene, prepared: &Prepared, settings: &Rend
         for (r, lo, hi) in &shadows {
             bvh.occluded_coherent(r, lo, hi, &mut blocked[..r.len()]);
         }
-        let walk = t.elapsed().as_secs_f64();
+        t.elapsed().as_secs_f64()
+    };
+    for _ in 0..ROUNDS {
+        let walk = walk_all(&bvh, &mut hits, &mut blocked);
+        let walk4 = walk_all(&bvh4, &mut hits, &mut blocked);
         let t = Instant::now();
         let image = one.install(|| prepared.render(settings, &Uniform(DVec3::ZERO)).expect("valid settings"));
         let render = t.elapsed().as_secs_f64();
         walks.push(rays as f64 / walk / 1e6);
+        walks4.push(rays as f64 / walk4 / 1e6);
         renders.push((image.stats.primary + image.stats.shadow) as f64 / render / 1e6);
         shares.push(walk / render);
     }
+    let ((lo, hi), (lo4, hi4)) = (range(&walks), range(&walks4));
     println!(
-        "walks alone, 1 thread (the render's {rays} rays gathered first, no set-up or shading): median {:.2} M rays/s, \
+        "walks alone, 1 thread (the render's {rays} rays gathered first, no set-up or shading): median {:.2} M rays/s \
+         (range {lo:.2} to {hi:.2}) at {:?} lanes, {:.2} (range {lo4:.2} to {hi4:.2}) at four; \
          the render in the same rounds {:.2}: the walks are {:.0}% of its time",
         median(&mut walks),
+        bvh.lanes(),
+        median(&mut walks4),
         median(&mut renders),
         100.0 * median(&mut shares)
     );
@@ -272,10 +300,13 @@ fn mitsuba(scene: &lucent_scene::Scene, prepared: &Prepared) {
             println!("mitsuba {variant}: skipped, it failed: {why}");
             continue;
         }
+        let ratios: Vec<f64> = ours.iter().zip(&theirs).map(|(a, b)| a / b).collect();
+        let (lo, hi) = range(&ratios);
         let (a, b) = (median(&mut ours), median(&mut theirs));
         println!(
             "mitsuba {variant}: 256x256 x 32 spp in {b:.3} s (median of {ROUNDS}), lucent {a:.3} s in the same rounds: \
-             lucent takes {:.2}x Mitsuba's time; at lucent's {rays} rays that is {:.2} M rays/s for Mitsuba, {:.2} for lucent",
+             lucent takes {:.2}x Mitsuba's time (round by round {lo:.2} to {hi:.2}); at lucent's {rays} rays that is \
+             {:.2} M rays/s for Mitsuba, {:.2} for lucent",
             a / b,
             rays as f64 / b / 1e6,
             rays as f64 / a / 1e6

@@ -20,8 +20,12 @@ use crate::Ray;
 use glam::Vec3;
 
 mod beam;
+mod lanes;
 mod packet;
 mod wide;
+
+pub use lanes::LaneWidth;
+use lanes::{Lanes, Simd};
 
 /// A triangle as its three vertices.
 pub type Triangle = [Vec3; 3];
@@ -126,6 +130,8 @@ pub struct Bvh {
     wide: Vec<wide::Node4>,
     triangles: Vec<Triangle>,
     ids: Vec<u32>,
+    /// The lane width of the coherent walks' leaf tests.
+    simd: Simd,
 }
 
 impl Bvh {
@@ -152,7 +158,20 @@ impl Bvh {
         let ids: Vec<u32> = prims.iter().map(|p| p.id).collect();
         let triangles = ids.iter().map(|&i| triangles[i as usize]).collect();
         let wide = wide::collapse(&nodes);
-        Bvh { nodes, wide, triangles, ids }
+        Bvh { nodes, wide, triangles, ids, simd: Simd::of(LaneWidth::detect()) }
+    }
+
+    /// This hierarchy walking its coherent rays (`intersect_coherent`,
+    /// `occluded_coherent`) `width` lanes at a time: the same answers, bit
+    /// for bit, at either width. Eight where the CPU has no AVX2 gives four.
+    pub fn with_lanes(mut self, width: LaneWidth) -> Self {
+        self.simd = Simd::of(width);
+        self
+    }
+
+    /// The lane width the coherent walks run at.
+    pub fn lanes(&self) -> LaneWidth {
+        self.simd.width()
     }
 
     /// The triangles in traversal order; [`Hit::prim`] indexes this.
@@ -222,16 +241,12 @@ impl Bvh {
     pub fn intersect_coherent(&self, rays: &[Ray], t_min: &[f32], t_max: &[f32], hits: &mut [Option<Hit>]) {
         assert!(hits.len() == rays.len(), "one hit per ray");
         hits.fill(None);
-        self.each_beam(rays, t_min, t_max, |beam, at, (rays, t_min, t_max), active| match beam {
-            Some(b) => beam::intersect(&self.wide, &self.triangles, (b, rays), (t_min, t_max), active, &mut hits[at]),
-            None => {
-                for (k, four) in fours(rays, t_min, t_max).enumerate() {
-                    let found = self.intersect4(&four.0, four.1, four.2);
-                    let out = &mut hits[at.start + 4 * k..at.end.min(at.start + 4 * k + 4)];
-                    out.copy_from_slice(&found[..out.len()]);
-                }
-            }
-        });
+        let walk = Walk { bvh: self, rays, t_min, t_max };
+        match self.simd {
+            Simd::Four => walk.intersect::<glam::Vec4>((), hits),
+            #[cfg(target_arch = "x86_64")]
+            Simd::Eight(v3) => v3.vectorize(EightWide { walk, token: v3, job: Job::Intersect(hits) }),
+        }
     }
 
     /// [`Self::occluded`] of any number of rays (ray `i` with its own
@@ -243,43 +258,37 @@ impl Bvh {
     pub fn occluded_coherent(&self, rays: &[Ray], t_min: &[f32], t_max: &[f32], occluded: &mut [bool]) {
         assert!(occluded.len() == rays.len(), "one answer per ray");
         occluded.fill(false);
-        self.each_beam(rays, t_min, t_max, |beam, at, (rays, t_min, t_max), active| {
-            let hit = match beam {
-                Some(b) => beam::occluded(&self.wide, &self.triangles, (b, rays), (t_min, t_max), active),
-                None => fours(rays, t_min, t_max).enumerate().fold(0, |hit, (k, four)| {
-                    let found = self.occluded4(&four.0, four.1, four.2);
-                    (0..4).fold(hit, |h, i| h | u32::from(found[i]) << (4 * k + i))
-                }),
-            };
-            for (k, o) in occluded[at].iter_mut().enumerate() {
-                *o = hit >> k & 1 == 1;
-            }
-        });
+        let walk = Walk { bvh: self, rays, t_min, t_max };
+        match self.simd {
+            Simd::Four => walk.occluded::<glam::Vec4>((), occluded),
+            #[cfg(target_arch = "x86_64")]
+            Simd::Eight(v3) => v3.vectorize(EightWide { walk, token: v3, job: Job::Occluded(occluded) }),
+        }
     }
 
     /// Calls `walk` for each run of up to 32 rays that holds a valid one:
     /// with their beam (`None` where their directions differ in sign on an
     /// axis), where they lie in `rays`, the run and its ranges, and its
     /// valid lanes.
-    fn each_beam<'r>(
+    #[inline(always)]
+    fn each_beam<'r, L: Lanes>(
         &self,
-        rays: &'r [Ray],
-        t_min: &'r [f32],
-        t_max: &'r [f32],
-        mut walk: impl FnMut(Option<&beam::Beam>, std::ops::Range<usize>, (&'r [Ray], &'r [f32], &'r [f32]), u32),
+        token: L::Token,
+        (rays, t_min, t_max): (&'r [Ray], &'r [f32], &'r [f32]),
+        mut walk: impl FnMut(Option<&beam::Beam<L>>, std::ops::Range<usize>, (&'r [Ray], &'r [f32], &'r [f32]), u32),
     ) {
         let n = rays.len();
         assert!(t_min.len() == n && t_max.len() == n, "one range per ray");
         if self.triangles.is_empty() {
             return;
         }
-        let mut beam = beam::Beam::EMPTY;
+        let mut beam = beam::Beam::empty(token);
         for start in (0..n).step_by(beam::LANES) {
             let at = start..n.min(start + beam::LANES);
             let run = (&rays[at.clone()], &t_min[at.clone()], &t_max[at.clone()]);
             let active = valid_lanes(run.0);
             if active != 0 {
-                let coherent = beam.fill(run.0, active);
+                let coherent = beam.fill(token, run.0, active);
                 walk(coherent.then_some(&beam), at, run, active);
             }
         }
@@ -323,6 +332,83 @@ impl Bvh {
 
     fn node_bounds(&self, i: usize) -> Bounds {
         Bounds { min: self.nodes[i].min, max: self.nodes[i].max }
+    }
+}
+
+/// One call of the coherent walks: its hierarchy and rays.
+#[derive(Clone, Copy)]
+struct Walk<'a> {
+    bvh: &'a Bvh,
+    rays: &'a [Ray],
+    t_min: &'a [f32],
+    t_max: &'a [f32],
+}
+
+impl Walk<'_> {
+    /// [`Bvh::intersect_coherent`] with `L`'s leaf tests. Always inlined,
+    /// as everything it calls in `beam.rs`: at eight lanes it must be
+    /// compiled inside the AVX2 function `pulp` runs it in.
+    #[inline(always)]
+    fn intersect<L: Lanes>(self, token: L::Token, hits: &mut [Option<Hit>]) {
+        let bvh = self.bvh;
+        bvh.each_beam::<L>(token, (self.rays, self.t_min, self.t_max), |beam, at, (rays, t_min, t_max), active| {
+            match beam {
+                Some(b) => beam::intersect(&bvh.wide, &bvh.triangles, (b, rays), (t_min, t_max), active, &mut hits[at]),
+                None => {
+                    for (k, four) in fours(rays, t_min, t_max).enumerate() {
+                        let found = bvh.intersect4(&four.0, four.1, four.2);
+                        let out = &mut hits[at.start + 4 * k..at.end.min(at.start + 4 * k + 4)];
+                        out.copy_from_slice(&found[..out.len()]);
+                    }
+                }
+            }
+        });
+    }
+
+    /// [`Bvh::occluded_coherent`] with `L`'s leaf tests; see [`Self::intersect`].
+    #[inline(always)]
+    fn occluded<L: Lanes>(self, token: L::Token, occluded: &mut [bool]) {
+        let bvh = self.bvh;
+        bvh.each_beam::<L>(token, (self.rays, self.t_min, self.t_max), |beam, at, (rays, t_min, t_max), active| {
+            let hit = match beam {
+                Some(b) => beam::occluded(&bvh.wide, &bvh.triangles, (b, rays), (t_min, t_max), active),
+                None => fours(rays, t_min, t_max).enumerate().fold(0, |hit, (k, four)| {
+                    let found = bvh.occluded4(&four.0, four.1, four.2);
+                    (0..4).fold(hit, |h, i| h | u32::from(found[i]) << (4 * k + i))
+                }),
+            };
+            for (k, o) in occluded[at].iter_mut().enumerate() {
+                *o = hit >> k & 1 == 1;
+            }
+        });
+    }
+}
+
+/// What the eight-lane walk answers into.
+#[cfg(target_arch = "x86_64")]
+enum Job<'a> {
+    Intersect(&'a mut [Option<Hit>]),
+    Occluded(&'a mut [bool]),
+}
+
+/// A coherent walk at eight lanes, for `pulp` to run compiled for AVX2.
+#[cfg(target_arch = "x86_64")]
+struct EightWide<'a> {
+    walk: Walk<'a>,
+    token: pulp::x86::V3,
+    job: Job<'a>,
+}
+
+#[cfg(target_arch = "x86_64")]
+impl pulp::NullaryFnOnce for EightWide<'_> {
+    type Output = ();
+
+    #[inline(always)]
+    fn call(self) {
+        match self.job {
+            Job::Intersect(hits) => self.walk.intersect::<lanes::Eight>(self.token, hits),
+            Job::Occluded(occluded) => self.walk.occluded::<lanes::Eight>(self.token, occluded),
+        }
     }
 }
 

@@ -51,6 +51,7 @@ pub mod benchmark;
 pub mod bvh;
 pub mod sampling;
 
+pub use bvh::LaneWidth;
 pub use camera::{CameraRay, CameraRays, Lens};
 pub use cie::{CIE_TABLE_MAX_NM, CIE_TABLE_MIN_NM, cie_1931, cie_1931_table};
 pub use environment::{CubeEnvironment, Environment, EnvironmentCube, FaceColors, Uniform};

@@ -3,7 +3,7 @@
 use crate::camera::{CameraRay, CameraRays, Lens};
 use crate::geometry::{Geometry, ObjectData, SurfacePoint};
 use crate::sampling::{Rng, concentric_disk, cosine_hemisphere, orthonormal_basis};
-use crate::{Environment, EnvironmentCube, Ray, ReferenceError};
+use crate::{Environment, EnvironmentCube, LaneWidth, Ray, ReferenceError};
 use glam::{DVec2, DVec3};
 use image::{Rgb, Rgb32FImage, Rgba, RgbaImage};
 use indicatif::{ProgressBar, ProgressStyle};
@@ -313,6 +313,19 @@ impl<'a> Prepared<'a> {
         // As in `run`: a broken camera is named before the geometry built in its space.
         CameraRays::new(&scene.camera, 1, 1, None)?;
         Ok(Self { scene, geometry: Geometry::new(scene)? })
+    }
+
+    /// This prepared scene walking its coherent rays `width` lanes at a
+    /// time (by default eight where the CPU has AVX2, four elsewhere or
+    /// with `LUCENT_LANES=4`): the same image, bit for bit, at either width.
+    pub fn with_lanes(mut self, width: LaneWidth) -> Self {
+        self.geometry.bvh = self.geometry.bvh.with_lanes(width);
+        self
+    }
+
+    /// The lane width its walks run at.
+    pub fn lanes(&self) -> LaneWidth {
+        self.geometry.bvh.lanes()
     }
 
     /// [`render`] of the prepared scene.

@@ -18,6 +18,7 @@
 //! inverse directions spans nearly all of f32 and the beam would visit
 //! most of the tree; such rays are walked four at a time instead.
 
+use super::lanes::Lanes;
 use super::packet::{Packet, consider, lane_hit};
 use super::wide::{Node4, Stack, WIDTH, insert_farthest_first};
 use super::{Hit, ROBUST, Triangle};
@@ -26,12 +27,14 @@ use glam::Vec4;
 
 /// Rays a beam holds; a lane mask is a `u32`.
 pub(super) const LANES: usize = 32;
-/// Four-ray packets a beam holds.
+/// Packets a beam holds at most (of four rays; of eight, half are used).
 const GROUPS: usize = LANES / 4;
 
-/// The rays of a beam, four to a [`Packet`], and the interval bounding them.
-pub(super) struct Beam {
-    packets: [Packet; GROUPS],
+/// The rays of a beam, `L::N` to a [`Packet`], and the interval bounding
+/// them. The interval and the node tests are four-wide whatever `L` is
+/// (a wide node has four boxes); the packets' leaf tests are `L::N` wide.
+pub(super) struct Beam<L: Lanes> {
+    packets: [Packet<L>; GROUPS],
     /// Packets in use.
     groups: usize,
     /// Per axis, 0 where every direction is positive (the lower plane is
@@ -47,42 +50,57 @@ pub(super) struct Beam {
     inv_hi: [Vec4; 3],
 }
 
-impl Beam {
+/// The bit mask of one packet's lanes.
+#[inline(always)]
+fn lane_bits<L: Lanes>() -> u32 {
+    (1 << L::N) - 1
+}
+
+impl<L: Lanes> Beam<L> {
     /// A beam of nothing, to be [`Beam::fill`]ed.
-    pub(super) const EMPTY: Beam = Beam {
-        packets: [Packet::EMPTY; GROUPS],
-        groups: 0,
-        near: [0; 3],
-        origin_for_near: [Vec4::ZERO; 3],
-        origin_for_far: [Vec4::ZERO; 3],
-        inv_lo: [Vec4::ZERO; 3],
-        inv_hi: [Vec4::ZERO; 3],
-    };
+    #[inline(always)]
+    pub(super) fn empty(token: L::Token) -> Self {
+        Beam {
+            packets: [Packet::empty(token); GROUPS],
+            groups: 0,
+            near: [0; 3],
+            origin_for_near: [Vec4::ZERO; 3],
+            origin_for_far: [Vec4::ZERO; 3],
+            inv_lo: [Vec4::ZERO; 3],
+            inv_hi: [Vec4::ZERO; 3],
+        }
+    }
 
     /// Makes this the beam of `rays` (at most [`LANES`]), whose lanes in
     /// `active` are valid rays; false, and unusable, where their directions
     /// differ in sign on an axis. Filled in place: a beam is over a
     /// kilobyte, and returning one copied it for every walk.
-    pub(super) fn fill(&mut self, rays: &[Ray], active: u32) -> bool {
+    #[inline(always)]
+    pub(super) fn fill(&mut self, token: L::Token, rays: &[Ray], active: u32) -> bool {
         debug_assert!(!rays.is_empty() && rays.len() <= LANES && active != 0);
         let lead = &rays[active.trailing_zeros() as usize];
-        self.groups = rays.len().div_ceil(4);
+        self.groups = rays.len().div_ceil(L::N);
         // A partial last packet repeats the lead ray, and so does every
         // lane not in `active`; those lanes are never walked, and their
         // values bound nothing the active rays do not. Packets past the
         // rays are not read.
         for (g, packet) in self.packets.iter_mut().enumerate().take(self.groups) {
-            let lane = |k: usize| rays.get(4 * g + k).filter(|_| active >> (4 * g + k) & 1 == 1).unwrap_or(lead);
-            *packet = Packet::of([lane(0), lane(1), lane(2), lane(3)]);
+            let lane = |k: usize| {
+                let at = L::N * g + k;
+                rays.get(at).filter(|_| active >> at & 1 == 1).unwrap_or(lead)
+            };
+            let lanes: [&Ray; 8] = std::array::from_fn(|k| if k < L::N { lane(k) } else { lead });
+            *packet = Packet::of(token, &lanes);
         }
         // The interval: lane-wise over the packets, then across the lanes.
-        let mut bounds = [[Vec4::INFINITY; 3], [Vec4::NEG_INFINITY; 3], [Vec4::INFINITY; 3], [Vec4::NEG_INFINITY; 3]];
+        let (inf, neg) = (L::splat(token, f32::INFINITY), L::splat(token, f32::NEG_INFINITY));
+        let mut bounds = [[inf; 3], [neg; 3], [inf; 3], [neg; 3]];
         for packet in &self.packets[..self.groups] {
             packet.widen(&mut bounds);
         }
-        let across = |v: &[Vec4; 3], f: fn(Vec4) -> f32| glam::Vec3::new(f(v[0]), f(v[1]), f(v[2]));
-        let (o_lo, o_hi) = (across(&bounds[0], Vec4::min_element), across(&bounds[1], Vec4::max_element));
-        let (i_lo, i_hi) = (across(&bounds[2], Vec4::min_element), across(&bounds[3], Vec4::max_element));
+        let across = |v: &[L; 3], f: fn(L) -> f32| glam::Vec3::new(f(v[0]), f(v[1]), f(v[2]));
+        let (o_lo, o_hi) = (across(&bounds[0], L::min_element), across(&bounds[1], L::max_element));
+        let (i_lo, i_hi) = (across(&bounds[2], L::min_element), across(&bounds[3], L::max_element));
         // The inverse direction is never zero (see `Ray::inv_dir`).
         let positive = i_lo.cmpgt(glam::Vec3::ZERO);
         let negative = i_hi.cmplt(glam::Vec3::ZERO);
@@ -109,7 +127,7 @@ impl Beam {
     /// at a corner, and rounding keeps that order, so the smaller of the
     /// two corner products (at the origin bound that makes `b - o` least
     /// favourable) is at most every ray's value. The far plane likewise.
-    #[inline]
+    #[inline(always)]
     fn slab(&self, n: &Node4, t_min: f32, t_max: f32) -> (Vec4, u32) {
         let near_axis = |axis: usize| {
             let d = n.bounds[self.near[axis]][axis] - self.origin_for_near[axis];
@@ -125,19 +143,19 @@ impl Beam {
     }
 }
 
-impl Beam {
+impl<L: Lanes> Beam<L> {
     /// The lanes of `active` whose rays meet leaf `slot` of `n` within
-    /// their own ranges: the one-ray slab test, four lanes at a time. Where
-    /// leaves are small against the beam (dense meshes), most rays miss
-    /// most of the leaves the beam's interval meets.
-    #[inline]
-    fn leaf_lanes(&self, n: &Node4, slot: usize, ranges: &Ranges, active: u32) -> u32 {
+    /// their own ranges: the one-ray slab test, `L::N` lanes at a time.
+    /// Where leaves are small against the beam (dense meshes), most rays
+    /// miss most of the leaves the beam's interval meets.
+    #[inline(always)]
+    fn leaf_lanes(&self, n: &Node4, slot: usize, ranges: &Ranges<L>, active: u32) -> u32 {
         let mut lanes = 0;
         for g in 0..self.groups {
-            let open = active >> (4 * g) & 0xf;
+            let open = active >> (L::N * g) & lane_bits::<L>();
             if open != 0 {
                 let (t_min, t_far) = ranges.of(g);
-                lanes |= (self.packets[g].slab(n, slot, t_min, t_far) & open) << (4 * g);
+                lanes |= (self.packets[g].slab(n, slot, t_min, t_far) & open) << (L::N * g);
             }
         }
         lanes
@@ -145,62 +163,71 @@ impl Beam {
 }
 
 /// What the walks keep of the rays' ranges: the smallest `t_min` (the
-/// beam's lower limit) and each ray's far limit, four to a vector, which
+/// beam's lower limit) and each ray's far limit, `L::N` to a vector, which
 /// for closest hits shrinks to the nearest hit found.
-struct Ranges {
+struct Ranges<L: Lanes> {
     lo: f32,
-    t_min: [Vec4; GROUPS],
-    t_far: [Vec4; GROUPS],
+    t_min: [L; GROUPS],
+    t_far: [L; GROUPS],
 }
 
-impl Ranges {
-    fn new(t_min: &[f32], t_max: &[f32], active: u32) -> Self {
+impl<L: Lanes> Ranges<L> {
+    #[inline(always)]
+    fn new(token: L::Token, t_min: &[f32], t_max: &[f32], active: u32) -> Self {
         // Lanes past the rays, or not in `active`, get an empty range.
         let (mut near, mut far) = ([f32::INFINITY; LANES], [f32::NEG_INFINITY; LANES]);
-        let n = t_min.len();
-        near[..n].copy_from_slice(t_min);
-        far[..n].copy_from_slice(t_max);
-        let group = |v: &[f32; LANES]| -> [Vec4; GROUPS] { std::array::from_fn(|g| Vec4::from_slice(&v[4 * g..])) };
-        let (mut t_min, mut t_far) = (group(&near), group(&far));
-        for (g, (lo, hi)) in t_min.iter_mut().zip(&mut t_far).enumerate() {
-            let on = glam::BVec4A::from_array(std::array::from_fn(|i| active >> (4 * g + i) & 1 == 1));
-            (*lo, *hi) = (Vec4::select(on, *lo, Vec4::INFINITY), Vec4::select(on, *hi, Vec4::NEG_INFINITY));
+        for k in 0..t_min.len() {
+            if active >> k & 1 == 1 {
+                (near[k], far[k]) = (t_min[k], t_max[k]);
+            }
         }
-        let lo = t_min.iter().fold(Vec4::INFINITY, |m, v| m.min(*v)).min_element();
+        let (mut t_min, mut t_far) = ([L::splat(token, 0.0); GROUPS], [L::splat(token, 0.0); GROUPS]);
+        for g in 0..LANES / L::N {
+            t_min[g] = L::from_slice(token, &near[L::N * g..]);
+            t_far[g] = L::from_slice(token, &far[L::N * g..]);
+        }
+        let mut lo = f32::INFINITY;
+        for v in &t_min[..LANES / L::N] {
+            lo = lo.min(v.min_element());
+        }
         Self { lo, t_min, t_far }
     }
 
     /// The largest `t_far` of the first `groups` packets' lanes: those of
     /// rays the walk does not answer hold minus infinity from the start.
+    #[inline(always)]
     fn hi(&self, groups: usize) -> f32 {
-        self.t_far[..groups].iter().fold(Vec4::NEG_INFINITY, |m, v| m.max(*v)).max_element()
+        self.t_far[..groups].iter().fold(f32::NEG_INFINITY, |m, v| m.max(v.max_element()))
     }
 
     /// Packet `g`'s `(t_min, t_far)`.
-    fn of(&self, g: usize) -> (Vec4, Vec4) {
+    #[inline(always)]
+    fn of(&self, g: usize) -> (L, L) {
         (self.t_min[g], self.t_far[g])
     }
 
+    #[inline(always)]
     fn far(&self, lane: usize) -> f32 {
-        self.t_far[lane / 4][lane % 4]
+        self.t_far[lane / L::N].lane(lane % L::N)
     }
 
+    #[inline(always)]
     fn set_far(&mut self, lane: usize, t: f32) {
-        let (g, i) = (lane / 4, lane % 4);
-        self.t_far[g][i] = t;
+        self.t_far[lane / L::N].set_lane(lane % L::N, t);
     }
 }
 
 /// For each ray of `rays` in `active`, whether anything lies in its
 /// `(t_min, t_max)`, as a lane mask; see [`super::Bvh::occluded`].
-pub(super) fn occluded(
+#[inline(always)]
+pub(super) fn occluded<L: Lanes>(
     wide: &[Node4],
     triangles: &[Triangle],
-    (beam, rays): (&Beam, &[Ray]),
+    (beam, rays): (&Beam<L>, &[Ray]),
     (t_min, t_max): (&[f32], &[f32]),
     mut active: u32,
 ) -> u32 {
-    let ranges = Ranges::new(t_min, t_max, active);
+    let ranges = Ranges::new(beam.packets[0].token(), t_min, t_max, active);
     let hi = ranges.hi(beam.groups);
     let mut hit = 0u32;
     let mut stack: Stack<u32> = Stack::new();
@@ -220,7 +247,7 @@ pub(super) fn occluded(
             let lanes = beam.leaf_lanes(n, slot, &ranges, active);
             for tri in &triangles[first..first + count] {
                 for g in 0..beam.groups {
-                    let open = (lanes & !hit) >> (4 * g) & 0xf;
+                    let open = (lanes & !hit) >> (L::N * g) & lane_bits::<L>();
                     if open == 0 {
                         continue;
                     }
@@ -228,9 +255,9 @@ pub(super) fn occluded(
                     while todo != 0 {
                         let lane = todo.trailing_zeros() as usize;
                         todo &= todo - 1;
-                        let k = 4 * g + lane;
+                        let k = L::N * g + lane;
                         let range = (f64::from(t_min[k]), f64::from(t_max[k]));
-                        if lane_hit(&rays[4 * g..], lane, tri, edges.as_ref(), range).is_some() {
+                        if lane_hit(&rays[L::N * g..], lane, tri, edges.as_ref(), range).is_some() {
                             hit |= 1 << k;
                         }
                     }
@@ -247,15 +274,16 @@ pub(super) fn occluded(
 
 /// For each ray of `rays` in `active`, the closest hit in its `(t_min,
 /// t_max)`, written to `best`; see [`super::Bvh::intersect`].
-pub(super) fn intersect(
+#[inline(always)]
+pub(super) fn intersect<L: Lanes>(
     wide: &[Node4],
     triangles: &[Triangle],
-    (beam, rays): (&Beam, &[Ray]),
+    (beam, rays): (&Beam<L>, &[Ray]),
     (t_min, t_max): (&[f32], &[f32]),
     active: u32,
     best: &mut [Option<Hit>],
 ) {
-    let mut ranges = Ranges::new(t_min, t_max, active);
+    let mut ranges = Ranges::new(beam.packets[0].token(), t_min, t_max, active);
     let mut hi = ranges.hi(beam.groups);
     // (wide node, or a leaf's first triangle; triangle count, 0 for a
     // node; entry distance; for a leaf, the lanes whose rays meet it).
@@ -268,7 +296,7 @@ pub(super) fn intersect(
             for (i, tri) in triangles[first..first + count as usize].iter().enumerate() {
                 let prim = (first + i) as u32;
                 for g in 0..beam.groups {
-                    let open = lanes >> (4 * g) & 0xf;
+                    let open = lanes >> (L::N * g) & lane_bits::<L>();
                     if open == 0 {
                         continue;
                     }
@@ -276,9 +304,10 @@ pub(super) fn intersect(
                     while todo != 0 {
                         let lane = todo.trailing_zeros() as usize;
                         todo &= todo - 1;
-                        let k = 4 * g + lane;
+                        let k = L::N * g + lane;
                         let t_best = best[k].map_or(f64::from(t_max[k]), |h| h.t.next_up());
-                        let found = lane_hit(&rays[4 * g..], lane, tri, edges.as_ref(), (f64::from(t_min[k]), t_best));
+                        let found =
+                            lane_hit(&rays[L::N * g..], lane, tri, edges.as_ref(), (f64::from(t_min[k]), t_best));
                         let mut t_far = ranges.far(k);
                         consider(&mut best[k], &mut t_far, prim, found);
                         ranges.set_far(k, t_far);

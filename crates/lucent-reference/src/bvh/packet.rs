@@ -19,56 +19,65 @@ thread_local! {
     static OCCLUDED_STACK: RefCell<Vec<(u32, u32)>> = const { RefCell::new(Vec::new()) };
     static CLOSEST_STACK: RefCell<Vec<(u32, u32, u32, Vec4)>> = const { RefCell::new(Vec::new()) };
 }
+use super::lanes::{Lanes, Mask as _};
 use super::{Crossing, Hit, ROBUST, Triangle, finish_triangle, intersect_triangle};
 use crate::Ray;
 use glam::Vec4;
 
-/// Four rays in structure-of-arrays form.
+/// `L::N` rays in structure-of-arrays form: four for the four-ray walks
+/// here, four or eight for a beam's groups (`beam.rs`).
 #[derive(Clone, Copy)]
-pub(super) struct Packet {
-    origin: [Vec4; 3],
-    inv_dir: [Vec4; 3],
+pub(super) struct Packet<L: Lanes = Vec4> {
+    origin: [L; 3],
+    inv_dir: [L; 3],
     /// The triangle test's shear of each ray (`Ray::shear`).
-    shear: [Vec4; 3],
-    /// The triangle test's axis permutation, when all four rays share it
+    shear: [L; 3],
+    /// The triangle test's axis permutation, when all the rays share it
     /// (coherent rays do): their edge functions are then computed together.
     shared_k: Option<[usize; 3]>,
+    token: L::Token,
 }
 
 impl Packet {
-    /// A packet of nothing, to fill a beam's unused places.
-    pub(super) const EMPTY: Packet =
-        Packet { origin: [Vec4::ZERO; 3], inv_dir: [Vec4::ZERO; 3], shear: [Vec4::ZERO; 3], shared_k: None };
-
     pub(super) fn new(rays: &[Ray; 4]) -> Self {
-        Self::of(rays.each_ref())
+        Self::of((), &rays.each_ref())
+    }
+}
+
+impl<L: Lanes> Packet<L> {
+    /// A packet of nothing, to fill a beam's unused places.
+    #[inline(always)]
+    pub(super) fn empty(token: L::Token) -> Self {
+        let zero = [L::splat(token, 0.0); 3];
+        Packet { origin: zero, inv_dir: zero, shear: zero, shared_k: None, token }
     }
 
-    /// The packet of four rays held elsewhere (a beam's lanes), without
+    /// What making a vector of this width needs.
+    #[inline(always)]
+    pub(super) fn token(&self) -> L::Token {
+        self.token
+    }
+
+    /// The packet of `L::N` rays held elsewhere (a beam's lanes), without
     /// copying them together first.
-    #[inline]
-    pub(super) fn of(rays: [&Ray; 4]) -> Self {
-        // The four rays' vectors as a matrix's columns: its transpose's
-        // rows are the lanes (shuffles, not twelve inserts a field).
-        let lanes = |f: fn(&Ray) -> glam::Vec3| {
-            let column = |k: usize| f(rays[k]).extend(0.0);
-            let m = glam::Mat4::from_cols(column(0), column(1), column(2), column(3)).transpose();
-            [m.x_axis, m.y_axis, m.z_axis]
-        };
+    #[inline(always)]
+    pub(super) fn of(token: L::Token, rays: &[&Ray]) -> Self {
+        let rays = &rays[..L::N];
         let k = rays[0].k.map(usize::from);
         Self {
-            origin: lanes(|r| r.origin),
-            inv_dir: lanes(|r| r.inv_dir),
-            shear: lanes(|r| r.shear),
+            origin: L::columns(token, rays, |r| r.origin),
+            inv_dir: L::columns(token, rays, |r| r.inv_dir),
+            shear: L::columns(token, rays, |r| r.shear),
             shared_k: rays.iter().all(|r| r.k == rays[0].k).then_some(k),
+            token,
         }
     }
 
     /// Widens `bounds` (per axis: the smallest and largest origin, the
     /// smallest and largest inverse direction, each lane by itself) by this
     /// packet's rays: a beam's interval before it is taken across lanes.
-    #[inline]
-    pub(super) fn widen(&self, bounds: &mut [[Vec4; 3]; 4]) {
+    #[inline(always)]
+    pub(super) fn widen(&self, bounds: &mut [[L; 3]; 4]) {
         let [o_lo, o_hi, i_lo, i_hi] = bounds;
         for axis in 0..3 {
             o_lo[axis] = o_lo[axis].min(self.origin[axis]);
@@ -78,7 +87,7 @@ impl Packet {
         }
     }
 
-    /// The watertight test's three f32 edge functions of `tri` for all four
+    /// The watertight test's three f32 edge functions of `tri` for all the
     /// rays, which share the permutation `k`: lane by lane the operations
     /// `intersect_triangle` does. Also the lanes worth finishing: an edge
     /// that rounds to zero must be recomputed exactly; otherwise the ray is
@@ -90,17 +99,14 @@ impl Packet {
     /// their rounding, at most about 8 f32 epsilons of
     /// `|sz| (|u az| + |v bz| + |w cz|) / |det|`; a margin of 1e-5 times
     /// that (over 80 such bounds) rejects only lanes the finish rejects.
-    #[inline]
-    fn edges(&self, tri: &Triangle, [kx, ky, kz]: [usize; 3], t_min: Vec4, t_far: Vec4) -> ([Vec4; 3], u32) {
-        let [sx, sy, sz] = self.shear;
-        let project = |v: glam::Vec3| {
-            let rel = |axis: usize| Vec4::splat(v[axis]) - self.origin[axis];
-            let (x, y, z) = (rel(kx), rel(ky), rel(kz));
-            (x - sx * z, y - sy * z, z)
-        };
-        let ((ax, ay, az), (bx, by, bz), (cx, cy, cz)) = (project(tri[0]), project(tri[1]), project(tri[2]));
+    #[inline(always)]
+    fn edges(&self, tri: &Triangle, [kx, ky, kz]: [usize; 3], t_min: L, t_far: L) -> ([L; 3], u32) {
+        let sz = self.shear[2];
+        let k = [kx, ky, kz];
+        let ((ax, ay, az), (bx, by, bz), (cx, cy, cz)) =
+            (self.project(tri[0], k), self.project(tri[1], k), self.project(tri[2], k));
         let (u, v, w) = (cx * by - cy * bx, ax * cy - ay * cx, bx * ay - by * ax);
-        let zero = Vec4::ZERO;
+        let zero = L::splat(self.token, 0.0);
         let any_zero = u.cmpeq(zero) | v.cmpeq(zero) | w.cmpeq(zero);
         let negative = u.cmplt(zero) | v.cmplt(zero) | w.cmplt(zero);
         let positive = u.cmpgt(zero) | v.cmpgt(zero) | w.cmpgt(zero);
@@ -108,27 +114,45 @@ impl Packet {
         let (ua, vb, wc) = (u * az, v * bz, w * cz);
         let r = sz / (u + v + w);
         let t = (ua + vb + wc) * r;
-        let margin = (ua.abs() + vb.abs() + wc.abs()) * r.abs() * 1e-5;
+        let margin = (ua.abs() + vb.abs() + wc.abs()) * r.abs() * L::splat(self.token, 1e-5);
         let outside = (t - margin).cmpge(t_far) | (t + margin).cmple(t_min);
         ([u, v, w], (any_zero | (inside & !outside)).bitmask())
     }
 
+    /// Vertex `v` in each ray's sheared frame (the watertight test's
+    /// translate, permute and shear). A method, not a closure, as
+    /// everything the eight-lane walk calls: a closure is compiled apart,
+    /// without AVX, and calls the intrinsics instead of inlining them.
+    #[inline(always)]
+    fn project(&self, v: glam::Vec3, [kx, ky, kz]: [usize; 3]) -> (L, L, L) {
+        let [sx, sy, _] = self.shear;
+        let (x, y, z) = (self.relative(v, kx), self.relative(v, ky), self.relative(v, kz));
+        (x - sx * z, y - sy * z, z)
+    }
+
+    /// `v[axis]` less each ray's origin on that axis.
+    #[inline(always)]
+    fn relative(&self, v: glam::Vec3, axis: usize) -> L {
+        L::splat(self.token, v[axis]) - self.origin[axis]
+    }
+
+    /// Each ray's distance to the plane of child `slot`'s `side` on `axis`.
+    #[inline(always)]
+    fn plane(&self, n: &Node4, slot: usize, side: usize, axis: usize) -> L {
+        (L::splat(self.token, n.bounds[side][axis][slot]) - self.origin[axis]) * self.inv_dir[axis]
+    }
+
     /// The lanes whose ray meets child `slot` of `n` within `(t_min, t_max)`.
-    #[inline]
-    pub(super) fn slab(&self, n: &Node4, slot: usize, t_min: Vec4, t_max: Vec4) -> u32 {
+    #[inline(always)]
+    pub(super) fn slab(&self, n: &Node4, slot: usize, t_min: L, t_max: L) -> u32 {
         self.entry(n, slot, t_min, t_max).1
     }
 
-    /// The lanes of `lanes` worth testing against `tri`, and the four rays'
+    /// The lanes of `lanes` worth testing against `tri`, and the rays'
     /// edge functions where they share the permutation that computes them
     /// together; without it every lane is tested alone.
-    #[inline]
-    pub(super) fn candidates(
-        &self,
-        tri: &Triangle,
-        lanes: u32,
-        (t_min, t_far): (Vec4, Vec4),
-    ) -> (Option<[Vec4; 3]>, u32) {
+    #[inline(always)]
+    pub(super) fn candidates(&self, tri: &Triangle, lanes: u32, (t_min, t_far): (L, L)) -> (Option<[L; 3]>, u32) {
         match self.shared_k {
             Some(k) => {
                 let (edges, worth) = self.edges(tri, k, t_min, t_far);
@@ -140,16 +164,15 @@ impl Packet {
 
     /// The entry distance of each lane into child `slot` of `n`, and the
     /// lanes that meet it within `(t_min, t_max)`.
-    #[inline]
-    fn entry(&self, n: &Node4, slot: usize, t_min: Vec4, t_max: Vec4) -> (Vec4, u32) {
-        let t = |side: usize, axis: usize| {
-            (Vec4::splat(n.bounds[side][axis][slot]) - self.origin[axis]) * self.inv_dir[axis]
-        };
-        let (x0, x1, y0, y1, z0, z1) = (t(0, 0), t(1, 0), t(0, 1), t(1, 1), t(0, 2), t(1, 2));
+    #[inline(always)]
+    fn entry(&self, n: &Node4, slot: usize, t_min: L, t_max: L) -> (L, u32) {
+        let (x0, x1) = (self.plane(n, slot, 0, 0), self.plane(n, slot, 1, 0));
+        let (y0, y1) = (self.plane(n, slot, 0, 1), self.plane(n, slot, 1, 1));
+        let (z0, z1) = (self.plane(n, slot, 0, 2), self.plane(n, slot, 1, 2));
         // As the one-ray test: the near planes' maximum, then t_min; the far
         // planes' minimum, widened, then t_max.
         let near = x0.min(x1).max(y0.min(y1)).max(z0.min(z1)).max(t_min);
-        let far = (x0.max(x1).min(y0.max(y1)).min(z0.max(z1)) * ROBUST).min(t_max);
+        let far = (x0.max(x1).min(y0.max(y1)).min(z0.max(z1)) * L::splat(self.token, ROBUST)).min(t_max);
         (near, near.cmple(far).bitmask())
     }
 }
@@ -224,17 +247,17 @@ fn walk_occluded(
 }
 
 /// `tri` against the ray of `lane` within `(t_min, t_max)`: finished from
-/// the four rays' shared `edges` where there are some, else tested alone.
-#[inline]
-pub(super) fn lane_hit(
+/// the rays' shared `edges` where there are some, else tested alone.
+#[inline(always)]
+pub(super) fn lane_hit<L: Lanes>(
     rays: &[Ray],
     lane: usize,
     tri: &Triangle,
-    edges: Option<&[Vec4; 3]>,
+    edges: Option<&[L; 3]>,
     (t_min, t_max): (f64, f64),
 ) -> Option<Crossing> {
     match edges {
-        Some([u, v, w]) => finish_triangle(&rays[lane], tri, [u[lane], v[lane], w[lane]], t_min, t_max),
+        Some([u, v, w]) => finish_triangle(&rays[lane], tri, [u.lane(lane), v.lane(lane), w.lane(lane)], t_min, t_max),
         None => intersect_triangle(&rays[lane], tri, t_min, t_max),
     }
 }

@@ -1,0 +1,389 @@
+//! The rays' side of the walks in four or eight SIMD lanes: one type of
+//! each width with the same lane-wise IEEE operations, so that a packet's
+//! slab and triangle tests give every lane the same bits at either width.
+//!
+//! Four lanes are glam's `Vec4` (SSE2, every x86-64 and most other CPUs).
+//! Eight are AVX's 256-bit registers, reached from safe code through
+//! `pulp`'s `V3` token: the token exists only where the CPU was found to
+//! have AVX2 and FMA (at run time), its methods are the intrinsics, and
+//! `V3::vectorize` runs a walk compiled for those features. The walks use
+//! no fused multiply-add (it would round once where the four-lane path
+//! rounds twice): only what the four lanes compute, lane by lane.
+
+use glam::{BVec4A, Vec3, Vec4};
+use std::ops::{Add, BitAnd, BitOr, Div, Mul, Not, Sub};
+
+/// The walks' lane width: [`LaneWidth::detect`] picks it, and a tracer can
+/// be made to use either ([`crate::Prepared::with_lanes`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum LaneWidth {
+    /// Four lanes (SSE2 on x86-64): everywhere.
+    Four,
+    /// Eight lanes (AVX2): where the CPU has it.
+    Eight,
+}
+
+impl LaneWidth {
+    /// The environment variable that forces a width: `LUCENT_LANES=4` runs
+    /// the four-lane walks on a CPU with eight (to compare the two).
+    pub const ENV: &str = "LUCENT_LANES";
+
+    /// Eight lanes where the CPU has AVX2 and FMA, four elsewhere or where
+    /// [`Self::ENV`] says `4`.
+    pub fn detect() -> Self {
+        let forced_four = std::env::var(Self::ENV).is_ok_and(|v| v.trim() == "4");
+        if !forced_four && Simd::eight().is_some() { LaneWidth::Eight } else { LaneWidth::Four }
+    }
+}
+
+/// How a BVH's walks run: four lanes, or eight with the CPU's token.
+#[derive(Clone, Copy, Debug)]
+pub(crate) enum Simd {
+    Four,
+    #[cfg(target_arch = "x86_64")]
+    Eight(pulp::x86::V3),
+}
+
+impl Simd {
+    /// The eight-lane token, where the CPU has AVX2 and FMA.
+    fn eight() -> Option<Simd> {
+        #[cfg(target_arch = "x86_64")]
+        if let Some(v3) = pulp::x86::V3::try_new() {
+            return Some(Simd::Eight(v3));
+        }
+        None
+    }
+
+    /// `width`, or four lanes where the CPU has no eight.
+    pub(crate) fn of(width: LaneWidth) -> Simd {
+        match width {
+            LaneWidth::Four => Simd::Four,
+            LaneWidth::Eight => Simd::eight().unwrap_or(Simd::Four),
+        }
+    }
+
+    /// The width these walks run at.
+    pub(crate) fn width(self) -> LaneWidth {
+        match self {
+            Simd::Four => LaneWidth::Four,
+            #[cfg(target_arch = "x86_64")]
+            Simd::Eight(_) => LaneWidth::Eight,
+        }
+    }
+}
+
+/// A lane mask of comparisons.
+pub(super) trait Mask: Copy + BitAnd<Output = Self> + BitOr<Output = Self> + Not<Output = Self> {
+    /// Bit `i` set where lane `i` is true.
+    fn bitmask(self) -> u32;
+}
+
+/// `N` f32 lanes with the lane-wise operations the walks use. Each is the
+/// same IEEE operation on every lane at any width, with the same operand
+/// order (which decides `min` and `max` of NaN and of zeros of two signs).
+pub(super) trait Lanes:
+    Copy + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> + Div<Output = Self>
+{
+    /// Lanes.
+    const N: usize;
+    /// What making a vector needs: the CPU's token for eight lanes.
+    type Token: Copy;
+    type Mask: Mask;
+    fn splat(token: Self::Token, v: f32) -> Self;
+    /// Lane `i` is `v[i]`; `v` holds at least `N`.
+    fn from_slice(token: Self::Token, v: &[f32]) -> Self;
+    /// Per axis, lane `i` is `f(rays[i])` on that axis; `rays` holds `N`.
+    fn columns(token: Self::Token, rays: &[&crate::Ray], f: fn(&crate::Ray) -> Vec3) -> [Self; 3];
+    fn min(self, o: Self) -> Self;
+    fn max(self, o: Self) -> Self;
+    fn abs(self) -> Self;
+    fn lane(self, i: usize) -> f32;
+    fn set_lane(&mut self, i: usize, v: f32);
+    fn min_element(self) -> f32;
+    fn max_element(self) -> f32;
+    fn cmpeq(self, o: Self) -> Self::Mask;
+    fn cmplt(self, o: Self) -> Self::Mask;
+    fn cmpgt(self, o: Self) -> Self::Mask;
+    fn cmple(self, o: Self) -> Self::Mask;
+    fn cmpge(self, o: Self) -> Self::Mask;
+}
+
+impl Mask for BVec4A {
+    #[inline(always)]
+    fn bitmask(self) -> u32 {
+        BVec4A::bitmask(self)
+    }
+}
+
+impl Lanes for Vec4 {
+    const N: usize = 4;
+    type Token = ();
+    type Mask = BVec4A;
+
+    #[inline(always)]
+    fn splat((): (), v: f32) -> Self {
+        Vec4::splat(v)
+    }
+
+    #[inline(always)]
+    fn from_slice((): (), v: &[f32]) -> Self {
+        Vec4::from_slice(v)
+    }
+
+    #[inline(always)]
+    fn columns((): (), rays: &[&crate::Ray], f: fn(&crate::Ray) -> Vec3) -> [Self; 3] {
+        // The four rays' vectors as a matrix's columns: its transpose's
+        // rows are the lanes (shuffles, not twelve inserts a field).
+        let column = |k: usize| f(rays[k]).extend(0.0);
+        let m = glam::Mat4::from_cols(column(0), column(1), column(2), column(3)).transpose();
+        [m.x_axis, m.y_axis, m.z_axis]
+    }
+
+    #[inline(always)]
+    fn min(self, o: Self) -> Self {
+        Vec4::min(self, o)
+    }
+
+    #[inline(always)]
+    fn max(self, o: Self) -> Self {
+        Vec4::max(self, o)
+    }
+
+    #[inline(always)]
+    fn abs(self) -> Self {
+        Vec4::abs(self)
+    }
+
+    #[inline(always)]
+    fn lane(self, i: usize) -> f32 {
+        self[i]
+    }
+
+    #[inline(always)]
+    fn set_lane(&mut self, i: usize, v: f32) {
+        self[i] = v;
+    }
+
+    #[inline(always)]
+    fn min_element(self) -> f32 {
+        Vec4::min_element(self)
+    }
+
+    #[inline(always)]
+    fn max_element(self) -> f32 {
+        Vec4::max_element(self)
+    }
+
+    #[inline(always)]
+    fn cmpeq(self, o: Self) -> BVec4A {
+        Vec4::cmpeq(self, o)
+    }
+
+    #[inline(always)]
+    fn cmplt(self, o: Self) -> BVec4A {
+        Vec4::cmplt(self, o)
+    }
+
+    #[inline(always)]
+    fn cmpgt(self, o: Self) -> BVec4A {
+        Vec4::cmpgt(self, o)
+    }
+
+    #[inline(always)]
+    fn cmple(self, o: Self) -> BVec4A {
+        Vec4::cmple(self, o)
+    }
+
+    #[inline(always)]
+    fn cmpge(self, o: Self) -> BVec4A {
+        Vec4::cmpge(self, o)
+    }
+}
+
+#[cfg(target_arch = "x86_64")]
+pub(super) use eight::Eight;
+
+#[cfg(target_arch = "x86_64")]
+mod eight {
+    use super::{Lanes, Mask};
+    use glam::Vec3;
+    use pulp::x86::V3;
+    use std::arch::x86_64::{__m256, _CMP_EQ_OQ, _CMP_GE_OS, _CMP_GT_OS, _CMP_LE_OS, _CMP_LT_OS};
+    use std::ops::{Add, BitAnd, BitOr, Div, Mul, Not, Sub};
+
+    /// Eight f32 lanes in an AVX register, with the token that proves the
+    /// CPU has AVX2 (a zero-sized value).
+    #[derive(Clone, Copy)]
+    pub(crate) struct Eight {
+        simd: V3,
+        v: __m256,
+    }
+
+    /// Eight lanes of comparison results (all ones or all zeros).
+    #[derive(Clone, Copy)]
+    pub(crate) struct Mask8 {
+        simd: V3,
+        v: __m256,
+    }
+
+    impl Eight {
+        #[inline(always)]
+        fn array(self) -> [f32; 8] {
+            pulp::cast(self.v)
+        }
+
+        #[inline(always)]
+        fn cmp<const IMM: i32>(self, o: Self) -> Mask8 {
+            Mask8 { simd: self.simd, v: self.simd.avx._mm256_cmp_ps::<IMM>(self.v, o.v) }
+        }
+    }
+
+    macro_rules! binary {
+        ($trait:ident, $method:ident, $intrinsic:ident) => {
+            impl $trait for Eight {
+                type Output = Eight;
+                #[inline(always)]
+                fn $method(self, o: Eight) -> Eight {
+                    Eight { simd: self.simd, v: self.simd.avx.$intrinsic(self.v, o.v) }
+                }
+            }
+        };
+    }
+    binary!(Add, add, _mm256_add_ps);
+    binary!(Sub, sub, _mm256_sub_ps);
+    binary!(Mul, mul, _mm256_mul_ps);
+    binary!(Div, div, _mm256_div_ps);
+
+    impl BitAnd for Mask8 {
+        type Output = Mask8;
+        #[inline(always)]
+        fn bitand(self, o: Mask8) -> Mask8 {
+            Mask8 { simd: self.simd, v: self.simd.avx._mm256_and_ps(self.v, o.v) }
+        }
+    }
+
+    impl BitOr for Mask8 {
+        type Output = Mask8;
+        #[inline(always)]
+        fn bitor(self, o: Mask8) -> Mask8 {
+            Mask8 { simd: self.simd, v: self.simd.avx._mm256_or_ps(self.v, o.v) }
+        }
+    }
+
+    impl Not for Mask8 {
+        type Output = Mask8;
+        #[inline(always)]
+        fn not(self) -> Mask8 {
+            let ones = self
+                .simd
+                .avx
+                ._mm256_cmp_ps::<_CMP_EQ_OQ>(self.simd.avx._mm256_set1_ps(0.0), self.simd.avx._mm256_set1_ps(0.0));
+            Mask8 { simd: self.simd, v: self.simd.avx._mm256_xor_ps(self.v, ones) }
+        }
+    }
+
+    impl Mask for Mask8 {
+        #[inline(always)]
+        fn bitmask(self) -> u32 {
+            self.simd.avx._mm256_movemask_ps(self.v) as u32
+        }
+    }
+
+    impl Lanes for Eight {
+        const N: usize = 8;
+        type Token = V3;
+        type Mask = Mask8;
+
+        #[inline(always)]
+        fn splat(simd: V3, v: f32) -> Self {
+            Eight { simd, v: simd.avx._mm256_set1_ps(v) }
+        }
+
+        #[inline(always)]
+        fn from_slice(simd: V3, v: &[f32]) -> Self {
+            let v = &v[..8];
+            Eight { simd, v: simd.avx._mm256_setr_ps(v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7]) }
+        }
+
+        #[inline(always)]
+        fn columns(simd: V3, rays: &[&crate::Ray], f: fn(&crate::Ray) -> Vec3) -> [Self; 3] {
+            // No closures here: one would be compiled without AVX.
+            let r = &rays[..8];
+            let p = [f(r[0]), f(r[1]), f(r[2]), f(r[3]), f(r[4]), f(r[5]), f(r[6]), f(r[7])];
+            let axis = |a: usize| [p[0][a], p[1][a], p[2][a], p[3][a], p[4][a], p[5][a], p[6][a], p[7][a]];
+            let (x, y, z) = (axis(0), axis(1), axis(2));
+            [Self::from_slice(simd, &x), Self::from_slice(simd, &y), Self::from_slice(simd, &z)]
+        }
+
+        #[inline(always)]
+        fn min(self, o: Self) -> Self {
+            Eight { simd: self.simd, v: self.simd.avx._mm256_min_ps(self.v, o.v) }
+        }
+
+        #[inline(always)]
+        fn max(self, o: Self) -> Self {
+            Eight { simd: self.simd, v: self.simd.avx._mm256_max_ps(self.v, o.v) }
+        }
+
+        #[inline(always)]
+        fn abs(self) -> Self {
+            // As glam's: the sign bit cleared.
+            let sign = self.simd.avx._mm256_set1_ps(-0.0);
+            Eight { simd: self.simd, v: self.simd.avx._mm256_andnot_ps(sign, self.v) }
+        }
+
+        #[inline(always)]
+        fn lane(self, i: usize) -> f32 {
+            // Lane `i` moved to lane 0, in registers.
+            let avx = self.simd.avx;
+            avx._mm256_cvtss_f32(self.simd.avx2._mm256_permutevar8x32_ps(self.v, avx._mm256_set1_epi32(i as i32)))
+        }
+
+        #[inline(always)]
+        fn set_lane(&mut self, i: usize, v: f32) {
+            // A blend, in registers: a lane written to memory and the
+            // vector read back would stall on the store.
+            let avx = self.simd.avx;
+            let index = avx._mm256_setr_ps(0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0);
+            let at = avx._mm256_cmp_ps::<_CMP_EQ_OQ>(index, avx._mm256_set1_ps(i as f32));
+            self.v = avx._mm256_blendv_ps(self.v, avx._mm256_set1_ps(v), at);
+        }
+
+        #[inline(always)]
+        fn min_element(self) -> f32 {
+            // As glam's four-lane reduction would fold them: the order of
+            // a minimum of finite values does not change it.
+            self.array().into_iter().fold(f32::INFINITY, f32::min)
+        }
+
+        #[inline(always)]
+        fn max_element(self) -> f32 {
+            self.array().into_iter().fold(f32::NEG_INFINITY, f32::max)
+        }
+
+        #[inline(always)]
+        fn cmpeq(self, o: Self) -> Mask8 {
+            self.cmp::<_CMP_EQ_OQ>(o)
+        }
+
+        #[inline(always)]
+        fn cmplt(self, o: Self) -> Mask8 {
+            self.cmp::<_CMP_LT_OS>(o)
+        }
+
+        #[inline(always)]
+        fn cmpgt(self, o: Self) -> Mask8 {
+            self.cmp::<_CMP_GT_OS>(o)
+        }
+
+        #[inline(always)]
+        fn cmple(self, o: Self) -> Mask8 {
+            self.cmp::<_CMP_LE_OS>(o)
+        }
+
+        #[inline(always)]
+        fn cmpge(self, o: Self) -> Mask8 {
+            self.cmp::<_CMP_GE_OS>(o)
+        }
+    }
+}
