@@ -3,7 +3,7 @@
 use crate::camera::{CameraRay, CameraRays, Lens};
 use crate::geometry::{Geometry, ObjectData, SurfacePoint};
 use crate::sampling::{Rng, concentric_disk, cosine_hemisphere, orthonormal_basis};
-use crate::{Environment, EnvironmentCube, Ray, ReferenceError};
+use crate::{Environment, EnvironmentCube, LaneWidth, Ray, ReferenceError};
 use glam::{DVec2, DVec3};
 use image::{Rgb, Rgb32FImage, Rgba, RgbaImage};
 use indicatif::{ProgressBar, ProgressStyle};
@@ -315,6 +315,19 @@ impl<'a> Prepared<'a> {
         Ok(Self { scene, geometry: Geometry::new(scene)? })
     }
 
+    /// This prepared scene walking its coherent rays `width` lanes at a
+    /// time (by default eight where the CPU has AVX2, four elsewhere or
+    /// with `LUCENT_LANES=4`): the same image, bit for bit, at either width.
+    pub fn with_lanes(mut self, width: LaneWidth) -> Self {
+        self.geometry.bvh = self.geometry.bvh.with_lanes(width);
+        self
+    }
+
+    /// The lane width its walks run at.
+    pub fn lanes(&self) -> LaneWidth {
+        self.geometry.bvh.lanes()
+    }
+
     /// [`render`] of the prepared scene.
     pub fn render(&self, settings: &RenderSettings, env: &dyn Environment) -> Result<Image, ReferenceError> {
         run_with(
@@ -391,10 +404,19 @@ fn run_with(
     let passes = passes(&geometry.objects)?;
     let items = eye_lights.items();
     // Every subset of the lights, by bit mask, so that shading a pixel with
-    // the lights its shadow rays reached allocates nothing.
+    // the lights its shadow rays reached allocates nothing. A light that
+    // does not reach the point stays in its place with no colour, rather
+    // than leaving the list: models that treat a light by its place (the
+    // `shadowed` model's spot is the first) must see the same light there
+    // whatever else is occluded. Its terms are +0 (a colour of 0 times a
+    // finite, non-negative term), which leaves every sum's bits as they were.
     let light_sets = (0..1usize << items.len())
         .map(|mask| {
-            let visible = items.iter().enumerate().filter(|(i, _)| mask >> i & 1 == 1).map(|(_, l)| *l).collect();
+            let visible = items
+                .iter()
+                .enumerate()
+                .map(|(i, l)| if mask >> i & 1 == 1 { *l } else { Light { color: DVec3::ZERO, ..*l } })
+                .collect();
             Lights::new(eye_lights.ambient(), visible).map(|mut l| {
                 l.environment = eye_lights.environment;
                 l.projector = eye_lights.projector;
@@ -598,7 +620,8 @@ struct Tracer<'a> {
     /// Eye-space lights.
     lights: &'a [Light],
     ambient: DVec3,
-    /// `light_sets[mask]`: the lights whose bit is set in `mask`, seen from the eye.
+    /// `light_sets[mask]`: every light seen from the eye, those whose bit
+    /// is not set in `mask` with no colour.
     light_sets: &'a [Lights],
     pass: &'a Pass,
 }
