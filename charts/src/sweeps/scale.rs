@@ -7,7 +7,8 @@
 //! the resident memory the frames added at their peak, the bytes of the
 //! mesh as uploaded at full detail, lucent-reference's BVH build of the
 //! model, and the demo's ground truth at 128x128: making its scene (the
-//! model file read) and one traced pass (which builds its own BVH). One
+//! model file read), its first pass (which prepares the scene: world
+//! triangles and BVH) and a later pass (which reuses them). One
 //! log-log chart a demo (`scale-DEMO`); the slope of a line is its growth
 //! exponent (1 is linear in the triangles, 0 a cost they do not drive).
 
@@ -89,7 +90,8 @@ struct Round {
     peak_mib: Option<f64>,
     bvh: f64,
     prepare: f64,
-    trace: f64,
+    first: f64,
+    later: f64,
 }
 
 /// The model's triangles, as lucent-reference's BVH takes them.
@@ -117,8 +119,11 @@ fn measure<D: Demo>(
     let prepare = start.elapsed().as_secs_f64() * 1e3;
     let start = Instant::now();
     traced.pass(0).map_err(|e| e.to_string())?;
-    let trace = start.elapsed().as_secs_f64() * 1e3;
-    Ok(Round { passes, wall, peak_mib, bvh, prepare, trace })
+    let first = start.elapsed().as_secs_f64() * 1e3;
+    let start = Instant::now();
+    traced.pass(1).map_err(|e| e.to_string())?;
+    let later = start.elapsed().as_secs_f64() * 1e3;
+    Ok(Round { passes, wall, peak_mib, bvh, prepare, first, later })
 }
 
 /// Cube faces and cascades as one line: the six faces' passes are named
@@ -188,6 +193,11 @@ pub fn run<D: Demo>(ctx: &lucent_gpu::GpuContext) -> Result<IntervalChart, Strin
         rounds.iter().enumerate().map(|(k, rs)| Ok((x(k), interval(rs.iter().filter_map(f).collect())?))).collect()
     };
     series.push(("frame, wall (ms)".into(), line(&|r| Some(r.wall))?));
+    // What the frame spends outside its timed GPU passes: the CPU work it
+    // redoes (the disc tree of a moving object, culling, the shadow fit)
+    // and the submission's own overhead.
+    let outside = |r: &Round| Some((r.wall - r.passes.iter().map(|(_, ms)| ms).sum::<f64>()).max(0.0));
+    series.push(("frame outside its GPU passes (ms)".into(), line(&outside)?));
     if rounds.iter().flatten().all(|r| r.peak_mib.is_some()) {
         series.push(("peak resident memory added (MiB)".into(), line(&|r| r.peak_mib)?));
     }
@@ -201,7 +211,8 @@ pub fn run<D: Demo>(ctx: &lucent_gpu::GpuContext) -> Result<IntervalChart, Strin
     series.push(("mesh upload, full detail (MiB)".into(), (0..models.len()).map(mesh_mib).collect()));
     series.push(("tracer: BVH build of the model (ms)".into(), line(&|r| Some(r.bvh))?));
     series.push(("truth: its scene made, the model read (ms)".into(), line(&|r| Some(r.prepare))?));
-    series.push(("truth: one traced pass with its BVH, 128x128 (ms)".into(), line(&|r| Some(r.trace))?));
+    series.push(("truth: first pass, 128x128, its BVH built (ms)".into(), line(&|r| Some(r.first))?));
+    series.push(("truth: a later pass, 128x128 (ms)".into(), line(&|r| Some(r.later))?));
     Ok(IntervalChart {
         name: format!("scale-{}", D::NAME),
         title: format!("{}: cost against triangles, the bunny split 1 to 4 times, {SIZE}x{SIZE}", D::NAME),

@@ -70,18 +70,44 @@ impl Truth {
         passes: u32,
     ) -> Self {
         let passes = if settings.samples_per_pixel == 1 { 1 } else { passes };
+        let mut prepared = Prepare::new(scene);
         Self::new(name, Vec::new(), passes, move |k| {
             let settings = RenderSettings { seed: settings.seed.wrapping_add(u64::from(k)), ..settings };
+            let scene = prepared.get()?;
             let image = match &albedo {
-                Albedo::White => lucent_reference::render(&scene, &settings, &env),
+                Albedo::White => scene.render(&settings, &env),
                 Albedo::Texture(texture, preset) => {
                     let sampled = lucent_texture::Sampled { texture, preset: *preset };
-                    lucent_reference::render_textured(&scene, &settings, &env, &sampled)
+                    scene.render_textured(&settings, &env, &sampled)
                 }
-                Albedo::Table(table) => lucent_reference::render_textured(&scene, &settings, &env, table),
+                Albedo::Table(table) => scene.render_textured(&settings, &env, table),
             };
             Ok(image?)
         })
+    }
+}
+
+/// A truth's scene, prepared for the tracer (world triangles and BVH) at
+/// its first pass and kept for the others: a truth of sixteen passes over
+/// a million triangles would otherwise build its BVH sixteen times, which
+/// costs more than the passes. Made at the first pass, not with the truth,
+/// so that asking for a truth stays as quick as it was.
+pub(crate) struct Prepare {
+    scene: Option<Scene>,
+    prepared: Option<lucent_reference::Prepared<'static>>,
+}
+
+impl Prepare {
+    pub(crate) fn new(scene: Scene) -> Self {
+        Self { scene: Some(scene), prepared: None }
+    }
+
+    /// The prepared scene, built the first time.
+    pub(crate) fn get(&mut self) -> Result<&lucent_reference::Prepared<'static>, DemoError> {
+        if let Some(scene) = self.scene.take() {
+            self.prepared = Some(lucent_reference::Prepared::owned(scene)?);
+        }
+        self.prepared.as_ref().ok_or_else(|| DemoError::Usage("a truth whose scene failed to prepare".into()))
     }
 }
 

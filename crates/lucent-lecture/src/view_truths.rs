@@ -125,9 +125,10 @@ pub fn hwshadowmap(knobs: &Knobs, view: &Orbit, size: (u32, u32)) -> Result<Trut
     } else {
         "lucent-reference: the spot light's visibility traced by one shadow ray a pixel"
     };
+    let mut prepared = crate::live_truth::Prepare::new(scene);
     Ok(Truth::new(name, vec!["view=visibility".into()], passes, move |k| {
         let settings = RenderSettings { seed: u64::from(k), ..RenderSettings::new(size.0, size.1) };
-        let mut image = lucent_reference::light_visibility(&scene, &settings, &light)?;
+        let mut image = prepared.get()?.light_visibility(&settings, &light)?;
         // Red is the visibility, green the object seen plus one (0: none).
         // The GPU's visibility view is grey over its clear colour.
         let sky = [0.02, 0.02, 0.03];
@@ -161,8 +162,9 @@ pub fn dynamic_ao(knobs: &Knobs, view: &Orbit, size: (u32, u32)) -> Result<Truth
     let ao = AoSettings { samples: 64, max_distance: knobs.max_distance };
     let name =
         "lucent-reference: the AO traced (the cosine-weighted open hemisphere within max_distance), 64 rays a pass";
+    let mut prepared = crate::live_truth::Prepare::new(scene);
     Ok(Truth::new(name, vec!["view=ao".into()], 16, move |k| {
         let settings = RenderSettings { ao: Some(ao), seed: u64::from(k), ..RenderSettings::new(size.0, size.1) };
-        Ok(lucent_reference::ambient_occlusion(&scene, &settings)?)
+        Ok(prepared.get()?.ambient_occlusion(&settings)?)
     }))
 }

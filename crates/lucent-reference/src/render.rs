@@ -303,16 +303,34 @@ impl Pass {
 /// triangles it costs more than a small render). The scene's camera and
 /// lights are read at each render; its meshes and transforms only here.
 pub struct Prepared<'a> {
-    scene: &'a Scene,
+    scene: std::borrow::Cow<'a, Scene>,
     geometry: Geometry,
 }
 
 impl<'a> Prepared<'a> {
     /// Builds the geometry of `scene`.
     pub fn new(scene: &'a Scene) -> Result<Self, ReferenceError> {
+        Self::from_cow(std::borrow::Cow::Borrowed(scene))
+    }
+
+    fn from_cow(scene: std::borrow::Cow<'a, Scene>) -> Result<Self, ReferenceError> {
         // As in `run`: a broken camera is named before the geometry built in its space.
         CameraRays::new(&scene.camera, 1, 1, None)?;
-        Ok(Self { scene, geometry: Geometry::new(scene)? })
+        let geometry = Geometry::new(&scene)?;
+        Ok(Self { scene, geometry })
+    }
+
+    /// A [`Prepared`] that owns its scene: what a caller keeps to trace the
+    /// same scene pass after pass (a window's live ground truth, sixteen
+    /// passes of a soft shadow), where building the BVH again for each
+    /// pass would cost more than the pass at a million triangles.
+    pub fn owned(scene: Scene) -> Result<Prepared<'static>, ReferenceError> {
+        Prepared::from_cow(std::borrow::Cow::Owned(scene))
+    }
+
+    /// The scene it was prepared from.
+    pub fn scene(&self) -> &Scene {
+        &self.scene
     }
 
     /// This prepared scene walking its coherent rays `width` lanes at a
@@ -330,16 +348,30 @@ impl<'a> Prepared<'a> {
 
     /// [`render`] of the prepared scene.
     pub fn render(&self, settings: &RenderSettings, env: &dyn Environment) -> Result<Image, ReferenceError> {
-        run_with(
-            self.scene,
-            &self.geometry,
-            settings,
-            env,
-            &lucent_light::WHITE,
-            Mode::Shade,
-            Walk::Packets,
-            |objects| Ok(vec![Pass::rgb(objects)]),
-        )
+        self.render_textured(settings, env, &lucent_light::WHITE)
+    }
+
+    /// [`render_textured`] of the prepared scene.
+    pub fn render_textured(
+        &self,
+        settings: &RenderSettings,
+        env: &dyn Environment,
+        albedo: &(dyn TextureSampler + Sync),
+    ) -> Result<Image, ReferenceError> {
+        self.run(settings, env, albedo, Mode::Shade)
+    }
+
+    /// One pass of `mode`, in the colours of its objects.
+    pub(crate) fn run(
+        &self,
+        settings: &RenderSettings,
+        env: &dyn Environment,
+        albedo: &(dyn TextureSampler + Sync),
+        mode: Mode,
+    ) -> Result<Image, ReferenceError> {
+        run_with(&self.scene, &self.geometry, settings, env, albedo, mode, Walk::Packets, |objects| {
+            Ok(vec![Pass::rgb(objects)])
+        })
     }
 
     /// [`ambient_occlusion`] of the prepared scene.
@@ -347,7 +379,7 @@ impl<'a> Prepared<'a> {
         let ao = settings.ao.ok_or(ReferenceError::AoMissing)?;
         let env = crate::Uniform(DVec3::ZERO);
         run_with(
-            self.scene,
+            &self.scene,
             &self.geometry,
             settings,
             &env,

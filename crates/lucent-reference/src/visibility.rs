@@ -1,8 +1,8 @@
 //! The ground truth of shadow mapping: how much of a light each pixel's
 //! surface point sees, by shadow rays, in the eye pass's own pixels.
 
-use crate::render::{Mode, run};
-use crate::{Image, ReferenceError, RenderSettings};
+use crate::render::Mode;
+use crate::{Image, Prepared, ReferenceError, RenderSettings};
 use glam::DVec3;
 use lucent_scene::Scene;
 
@@ -60,14 +60,20 @@ impl DiscLight {
 /// result compares pixel for pixel with a shadow map's visibility.
 pub fn light_visibility(scene: &Scene, settings: &RenderSettings, light: &DiscLight) -> Result<Image, ReferenceError> {
     light.validate()?;
-    let view = scene.camera.view().as_dmat4();
-    let eye = DiscLight {
-        center: view.transform_point3(light.center),
-        axis: view.transform_vector3(light.axis).normalize(),
-        ..*light
-    };
-    let env = crate::Uniform(DVec3::ZERO);
-    run(scene, settings, &env, &lucent_light::WHITE, Mode::Visibility(eye), |objects| {
-        Ok(vec![crate::render::Pass::rgb(objects)])
-    })
+    settings.validate()?;
+    Prepared::new(scene)?.light_visibility(settings, light)
+}
+
+impl Prepared<'_> {
+    /// [`light_visibility`] of the prepared scene.
+    pub fn light_visibility(&self, settings: &RenderSettings, light: &DiscLight) -> Result<Image, ReferenceError> {
+        light.validate()?;
+        let view = self.scene().camera.view().as_dmat4();
+        let eye = DiscLight {
+            center: view.transform_point3(light.center),
+            axis: view.transform_vector3(light.axis).normalize(),
+            ..*light
+        };
+        self.run(settings, &crate::Uniform(DVec3::ZERO), &lucent_light::WHITE, Mode::Visibility(eye))
+    }
 }

@@ -30,4 +30,10 @@ fn a_prepared_scene_renders_what_render_renders() {
     let zero = RenderSettings { width: 0, ..RenderSettings::new(8, 8) };
     assert!(prepared.render(&zero, &env).is_err() && render(&scene, &zero, &env).is_err());
     assert!(prepared.ambient_occlusion(&RenderSettings::new(8, 8)).is_err());
+    // A preparation that owns its scene (what a truth keeps between passes)
+    // traces the same bits, and keeps the scene it was given.
+    let owned = Prepared::owned(scene.clone()).unwrap();
+    assert!(owned.scene() == &scene);
+    assert!(owned.render(&settings, &env).unwrap() == render(&scene, &settings, &env).unwrap());
+    assert!(owned.ambient_occlusion(&ao).unwrap() == ambient_occlusion(&scene, &ao).unwrap());
 }
