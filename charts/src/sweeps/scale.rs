@@ -86,6 +86,9 @@ fn reset_peak_memory() -> Option<f64> {
 /// One density's measurements of one round, in milliseconds (memory in MiB).
 struct Round {
     passes: Vec<(&'static str, f64)>,
+    /// Each pass's mean time per frame (a kept pass counts zero in the
+    /// frames it was not drawn): what the wall time holds of it.
+    per_frame: f64,
     wall: f64,
     peak_mib: Option<f64>,
     bvh: f64,
@@ -111,6 +114,7 @@ fn measure<D: Demo>(
     let before = reset_peak_memory();
     let (_, times, passes) = render_image::<D>(ctx, knobs, (SIZE, SIZE), FRAMES).map_err(|e| e.to_string())?;
     let peak_mib = status_mib("VmHWM:").zip(before).map(|(peak, before)| (peak - before).max(0.0));
+    let per_frame = passes.iter().filter_map(|p| times.pass_mean_per_frame_ms(p)).sum();
     let passes = passes.iter().filter_map(|p| Some((*p, times.pass_median_ms(p)?))).collect();
     let wall = times.median_ms().ok_or("no frame time")?;
     let truth = D::TRUTH.ok_or_else(|| format!("{} has no ground truth", D::NAME))?;
@@ -123,7 +127,7 @@ fn measure<D: Demo>(
     let start = Instant::now();
     traced.pass(1).map_err(|e| e.to_string())?;
     let later = start.elapsed().as_secs_f64() * 1e3;
-    Ok(Round { passes, wall, peak_mib, bvh, prepare, first, later })
+    Ok(Round { passes, per_frame, wall, peak_mib, bvh, prepare, first, later })
 }
 
 /// Cube faces and cascades as one line: the six faces' passes are named
@@ -196,7 +200,7 @@ pub fn run<D: Demo>(ctx: &lucent_gpu::GpuContext) -> Result<IntervalChart, Strin
     // What the frame spends outside its timed GPU passes: the CPU work it
     // redoes (the disc tree of a moving object, culling, the shadow fit)
     // and the submission's own overhead.
-    let outside = |r: &Round| Some((r.wall - r.passes.iter().map(|(_, ms)| ms).sum::<f64>()).max(0.0));
+    let outside = |r: &Round| Some((r.wall - r.per_frame).max(0.0));
     series.push(("frame outside its GPU passes (ms)".into(), line(&outside)?));
     if rounds.iter().flatten().all(|r| r.peak_mib.is_some()) {
         series.push(("peak resident memory added (MiB)".into(), line(&|r| r.peak_mib)?));

@@ -858,7 +858,20 @@ impl Tracer<'_> {
             s.rays[k] = ray(r.origin, r.dir);
             (s.t_min[k], s.t_max[k]) = (r.t_min as f32, r.t_max as f32);
         }
-        self.geometry.bvh.intersect_coherent(&s.rays[..n], &s.t_min[..n], &s.t_max[..n], &mut s.hits[..n]);
+        if self.settings.lens.is_some() {
+            // A pixel's samples through a lens leave from across the
+            // aperture and cross at the focal plane: the box bounding them
+            // is the aperture wide along the whole ray, so a beam walk
+            // visits every node in that cylinder, which grows with the
+            // triangles (7.8 s a pass at 10^6 on the scale chart, against
+            // 0.5 s at 6x10^4). Each ray alone walks log n nodes; the hits
+            // are the same bits either way.
+            for k in 0..n {
+                s.hits[k] = self.geometry.bvh.intersect(&s.rays[k], s.t_min[k], s.t_max[k]);
+            }
+        } else {
+            self.geometry.bvh.intersect_coherent(&s.rays[..n], &s.t_min[..n], &s.t_max[..n], &mut s.hits[..n]);
+        }
         for k in 0..n {
             s.points[k] = s.hits[k].map(|h| self.geometry.surface(&h, s.camera[k].dir));
         }
