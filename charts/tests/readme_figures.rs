@@ -620,6 +620,56 @@ fn the_reference_speed_figures_are_the_charts() {
     );
 }
 
+/// A figure as the scale table prints it: three significant digits, or
+/// whole milliseconds from 100.
+fn sig(v: f64) -> String {
+    if v >= 100.0 {
+        format!("{v:.0}")
+    } else if v >= 10.0 {
+        format!("{v:.1}")
+    } else {
+        format!("{v:.2}")
+    }
+}
+
+#[test]
+fn the_scale_table_is_the_charts() {
+    let readme = readme();
+    let rows = [
+        ("hwshadowmap", "pass: shadow map (GPU ms)", "shadow map pass, GPU"),
+        ("hwshadowmap", "pass: eye (GPU ms)", "eye pass, GPU"),
+        ("hwshadowmap", "frame, wall (ms)", "frame, wall"),
+        ("reflection", "pass: cube faces (all six) (GPU ms)", "six cube faces, GPU"),
+        ("reflection", "pass: main (GPU ms)", "main pass, GPU"),
+        ("reflection", "frame, wall (ms)", "frame, wall"),
+        ("depthoffield", "pass: scene (GPU ms)", "scene pass, GPU"),
+        ("depthoffield", "pass: gather (GPU ms)", "gather pass, GPU"),
+        ("depthoffield", "frame, wall (ms)", "frame, wall"),
+        ("dynamicao", "pass: geometry (GPU ms)", "geometry pass, GPU"),
+        ("dynamicao", "pass: elements (GPU ms)", "element passes, GPU"),
+        ("dynamicao", "pass: disc pixels (GPU ms)", "per-pixel disc gather, GPU"),
+        ("dynamicao", "frame outside its GPU passes (ms)", "frame outside its timed passes (the disc compute passes)"),
+        ("dynamicao", "frame, wall (ms)", "frame, wall"),
+        ("hwshadowmap", "tracer: BVH build of the model (ms)", "lucent-reference: BVH build"),
+        (
+            "hwshadowmap",
+            "truth: first pass, 128x128, its BVH built (ms)",
+            "truth's first pass, 128x128 (prepares the scene)",
+        ),
+        ("hwshadowmap", "truth: a later pass, 128x128 (ms)", "truth's later pass, 128x128"),
+        ("depthoffield", "truth: a later pass, 128x128 (ms)", "truth's later pass, 128x128 (16 lens samples)"),
+    ];
+    for (demo, series, label) in rows {
+        let chart = csv(&format!("scale-{demo}"));
+        let points: Vec<(f64, f64)> =
+            chart.iter().filter(|r| r["series"] == series).map(|r| (number(r, "x"), number(r, "median"))).collect();
+        assert_eq!(points.len(), 4, "scale-{demo} has four densities of {series:?}");
+        let ((x0, y0), (x1, y1)) = (points[0], points[3]);
+        let growth = (y1.log10() - y0.log10()) / (x1 - x0);
+        assert_says(&readme, &format!("| {demo} | {label} | {} | {} | {growth:.2} |", sig(y0), sig(y1)));
+    }
+}
+
 /// Every committed sweep's `pareto` column is the front lucent-eval's rule
 /// gives for its committed times and errors: a CSV written by an older
 /// rule, or edited by hand, fails here.
