@@ -65,12 +65,10 @@ pub struct GpuLods {
 impl GpuLods {
     /// Makes `mesh`'s levels and uploads each.
     pub fn upload(ctx: &GpuContext, mesh: &Mesh) -> Result<Self, GpuError> {
-        let lods = lucent_scene::LevelsOfDetail::new(mesh);
-        let levels = lods
-            .levels
-            .iter()
-            .map(|level| Ok((level.max_error, GpuMesh::upload(ctx, &level.mesh)?)))
-            .collect::<Result<_, GpuError>>()?;
+        let mut levels = vec![(0.0, GpuMesh::upload(ctx, mesh)?)];
+        for level in lucent_scene::coarser_levels(mesh) {
+            levels.push((level.max_error, GpuMesh::upload(ctx, &level.mesh)?));
+        }
         Ok(Self { levels, bounds: mesh.bounds() })
     }
 

@@ -43,7 +43,7 @@ pub use load::{
     load_gltf, load_gltf_scene, load_gltf_scene_with, load_gltf_with, load_obj, load_obj_with, parse_gltf,
     parse_gltf_scene, parse_obj, save_gltf, save_obj,
 };
-pub use lod::{LOD_MIN_TRIANGLES, Level, LevelsOfDetail};
+pub use lod::{LOD_MIN_TRIANGLES, Level, LevelsOfDetail, coarser_levels};
 pub use mesh::{Aabb, Mesh, Vertex};
 pub use orbit::Orbit;
 pub use procedural::MAX_DIVISIONS;

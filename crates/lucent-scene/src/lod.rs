@@ -57,26 +57,7 @@ impl LevelsOfDetail {
     /// triangles of the last kept, down to about a thousand triangles.
     pub fn new(mesh: &Mesh) -> Self {
         let mut levels = vec![Level { mesh: mesh.clone(), max_error: 0.0 }];
-        let Some(bounds) = mesh.bounds() else { return Self { levels } };
-        let diagonal = (bounds.max - bounds.min).length();
-        if mesh.triangle_count() < LOD_MIN_TRIANGLES || !(diagonal > 0.0 && diagonal.is_finite()) {
-            return Self { levels };
-        }
-        // Each level clusters the one before (far fewer vertices than the
-        // full mesh), and its error is measured from the full mesh's own
-        // vertices through the composed maps, so the bound stays exact.
-        let mut cell = diagonal / 4096.0;
-        let mut map: Vec<u32> = (0..mesh.vertices.len() as u32).collect();
-        let mut last = mesh.clone();
-        while last.triangle_count() > 1_000 && cell < diagonal {
-            let (coarser, step) = cluster(&last, cell);
-            if coarser.triangle_count() > 0 && 2 * coarser.triangle_count() <= last.triangle_count() {
-                map.iter_mut().for_each(|k| *k = step[*k as usize]);
-                levels.push(Level { max_error: displacement(mesh, &map, &coarser), mesh: coarser.clone() });
-                last = coarser;
-            }
-            cell *= 2.0;
-        }
+        levels.extend(coarser_levels(mesh));
         Self { levels }
     }
 
@@ -85,6 +66,35 @@ impl LevelsOfDetail {
     /// positive number.
     pub fn choose(&self, max_error: f32) -> usize {
         self.levels.iter().rposition(|l| l.max_error <= max_error).unwrap_or(0)
+    }
+}
+
+/// [`LevelsOfDetail::new`]'s levels after the full mesh, without a copy
+/// of it: what a renderer that uploads the full mesh itself needs (at 10^6
+/// triangles a copy is tens of megabytes made at start-up for nothing).
+pub fn coarser_levels(mesh: &Mesh) -> Vec<Level> {
+    let mut levels: Vec<Level> = Vec::new();
+    let Some(bounds) = mesh.bounds() else { return levels };
+    let diagonal = (bounds.max - bounds.min).length();
+    if mesh.triangle_count() < LOD_MIN_TRIANGLES || !(diagonal > 0.0 && diagonal.is_finite()) {
+        return levels;
+    }
+    // Each level clusters the one before (far fewer vertices than the full
+    // mesh), and its error is measured from the full mesh's own vertices
+    // through the composed maps, so the bound stays exact.
+    let mut cell = diagonal / 4096.0;
+    let mut map: Vec<u32> = (0..mesh.vertices.len() as u32).collect();
+    loop {
+        let last = levels.last().map_or(mesh, |l| &l.mesh);
+        if last.triangle_count() <= 1_000 || cell >= diagonal {
+            return levels;
+        }
+        let (coarser, step) = cluster(last, cell);
+        if coarser.triangle_count() > 0 && 2 * coarser.triangle_count() <= last.triangle_count() {
+            map.iter_mut().for_each(|k| *k = step[*k as usize]);
+            levels.push(Level { max_error: displacement(mesh, &map, &coarser), mesh: coarser });
+        }
+        cell *= 2.0;
     }
 }
 
