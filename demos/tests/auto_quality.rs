@@ -2,32 +2,32 @@
 //! setting within the budget in a sweep measured on the scene, its error is
 //! what the ground truth says, and a second run reads the cached sweep.
 
-use lucent_demos::{Demo, HwShadowMap, Measured, QualitySpace, knobs_for, parse_quality, pick, wrong_shadow_fractions};
+use lucent_demos::{
+    Demo, HwShadowMap, Measured, QualitySpace, knobs_for, parse_quality, sweep_of, wrong_shadow_fractions,
+};
 use std::process::Command;
 
 fn row(sets: &str, ms: f64, lo: f64, hi: f64, error: f64) -> Measured {
     Measured { sets: sets.split(' ').map(String::from).collect(), ms, lo, hi, error }
 }
 
+/// The choice is lucent-eval's rule on the measured rows (its own cases are
+/// lucent-eval's `the_cheapest_within_a_budget_by_the_interval_rule`): a
+/// setting that ties the cheapest on time with less error is taken.
 #[test]
-fn the_pick_is_the_cheapest_within_the_budget_by_the_interval_rule() {
+fn the_pick_is_lucent_evals_cheapest_on_the_front() {
     let rows = [
         row("q=1", 10.0, 9.0, 11.0, 0.05),
         row("q=2", 20.0, 19.0, 21.0, 0.01),
-        // Ties with q=2 on time and has less error: taken over it.
         row("q=3", 20.5, 18.5, 22.0, 0.004),
         row("q=4", 40.0, 39.0, 41.0, 0.001),
     ];
-    assert_eq!(pick(&rows, 0.1), Some((0, None)), "everything fits: the cheapest");
-    assert_eq!(pick(&rows, 0.02), Some((2, Some(0))), "q=2 ties with q=3, which has less error");
-    assert_eq!(pick(&rows, 0.002), Some((3, Some(2))));
-    assert_eq!(pick(&rows, 0.0001), None);
-    // Ties do not chain: a is surely faster than c though a ties b and b
-    // ties c, and c has the least error; the pick is one nothing within
-    // the budget is surely faster than (a or b), here b, the more accurate.
-    let chain =
-        [row("a", 10.0, 9.0, 12.0, 0.003), row("b", 12.5, 11.5, 14.0, 0.002), row("c", 15.0, 13.5, 16.0, 0.001)];
-    assert_eq!(pick(&chain, 0.01), Some((1, None)));
+    let sweep = sweep_of(&rows);
+    let pick = |budget| sweep.cheapest(budget).map(|c| (c.within, c.next_cheaper));
+    assert_eq!(pick(0.1), Some((0, None)));
+    assert_eq!(pick(0.02), Some((2, Some(0))), "q=2 ties with q=3, which has less error");
+    assert_eq!(sweep.points[2].ms_interval, Some((18.5, 22.0)), "the rows' intervals are the sweep's");
+    assert_eq!(pick(0.0001), None);
 }
 
 #[test]
@@ -64,7 +64,7 @@ fn run(cache: &std::path::Path, args: &[&str]) -> std::process::Output {
 }
 
 /// The sweep a run printed that it wrote or read.
-fn sweep_of(stdout: &str) -> (std::path::PathBuf, Vec<Measured>) {
+fn printed_sweep(stdout: &str) -> (std::path::PathBuf, Vec<Measured>) {
     let path = stdout.lines().find_map(|l| l.split(" written to ").nth(1).or(l.split(" read from ").nth(1))).unwrap();
     let path = std::path::PathBuf::from(path.trim());
     let text = std::fs::read_to_string(&path).unwrap();
@@ -98,7 +98,7 @@ fn gpu_hwshadowmap_picks_the_cheapest_map_within_the_budget_and_caches_the_sweep
     assert!(first.status.success(), "{}", String::from_utf8_lossy(&first.stderr));
     let out = String::from_utf8_lossy(&first.stdout).into_owned();
     assert!(out.contains("measured and written to"), "{out}");
-    let (cache, rows) = sweep_of(&out);
+    let (cache, rows) = printed_sweep(&out);
     assert_eq!(rows.len(), 80, "four map sizes by five filters by two bias schemes by msaa 1 and 4");
     let mut picked = Vec::new();
     for (budget, args) in [(0.005, None), (0.0008, Some("quality=auto:0.0008"))] {
@@ -113,12 +113,14 @@ fn gpu_hwshadowmap_picks_the_cheapest_map_within_the_budget_and_caches_the_sweep
         let label = chosen(&text);
         let c = rows.iter().find(|r| r.sets.join(" ") == label).unwrap_or_else(|| panic!("{label} not in the sweep"));
         assert!(c.error <= budget, "{label}: {} over {budget}", c.error);
-        // The cheapest: the interval rule's pick, and no setting within the
-        // budget is surely faster.
-        let (i, _) = pick(&rows, budget).unwrap();
+        // The cheapest: the front's first within the budget, and no setting
+        // within the budget is surely faster and at least as accurate.
+        let sweep = sweep_of(&rows);
+        let i = sweep.cheapest(budget).unwrap().within;
         assert_eq!(rows[i].sets, c.sets);
-        let faster = rows.iter().find(|r| r.error <= budget && r.hi < c.lo);
-        assert!(faster.is_none(), "{faster:?} is within {budget} and surely faster than {label}");
+        assert!(sweep.pareto_front().contains(&i), "{label} is on the front");
+        let faster = rows.iter().find(|r| r.error <= c.error && r.hi < c.lo);
+        assert!(faster.is_none(), "{faster:?} is as accurate as {label} and surely faster");
         // Its error is the ground truth's: measured again, the same.
         let sets: Vec<String> = c.sets.clone();
         let knobs = knobs_for::<HwShadowMap>(&[]).unwrap();

@@ -39,26 +39,26 @@ pub fn interleaved_times(
     interleaved_intervals(settings, INTERVAL_ROUNDS, time)
 }
 
-/// Rounds of timing per setting for [`interleaved_intervals`]: 9 is the
-/// fewest for which the interval between the second-smallest and the
-/// second-largest time holds the median with 95% confidence (96.1%).
-pub const INTERVAL_ROUNDS: usize = 9;
+/// Rounds of timing per setting: automatic quality's too.
+pub use lucent_eval::INTERVAL_ROUNDS;
 
-/// [`interleaved_times`] with `rounds` rounds: each setting's median
-/// with its confidence interval (`lucent_eval::median_interval`): two
-/// settings rank only where their intervals separate.
+/// [`interleaved_times`] with `rounds` rounds, through lucent-eval's one
+/// timing loop ([`lucent_eval::interleaved`]): each setting's median with
+/// its confidence interval; two settings rank only where their intervals
+/// separate.
 pub fn interleaved_intervals(
     settings: usize,
     rounds: usize,
     mut time: impl FnMut(usize) -> Result<f64, String>,
 ) -> Result<Vec<lucent_eval::Interval>, String> {
-    let mut samples = vec![Vec::with_capacity(rounds); settings];
-    for _ in 0..rounds {
-        for (i, s) in samples.iter_mut().enumerate() {
-            s.push(time(i)?);
+    /// A failure of the loop or of a measurement, as the charts report it.
+    struct Failed(String);
+    impl From<lucent_eval::EvalError> for Failed {
+        fn from(e: lucent_eval::EvalError) -> Self {
+            Self(e.to_string())
         }
     }
-    samples.iter().map(|s| lucent_eval::median_interval(s).ok_or_else(|| "no finite time".to_string())).collect()
+    lucent_eval::interleaved(settings, rounds, |i| time(i).map_err(Failed)).map_err(|Failed(e)| e)
 }
 
 /// A context on the charts' adapter (the same `WGPU_BACKEND` and

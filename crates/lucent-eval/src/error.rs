@@ -49,6 +49,15 @@ pub enum EvalError {
         /// Allowed 99.9th percentile.
         p999_limit: f32,
     },
+    /// A setting's timing rounds gave no finite time (a timer that never
+    /// measured, or a clock that failed): a bug of the caller's timing.
+    #[error("setting {setting} gave no finite time in {rounds} rounds; its timer measured nothing")]
+    NoFiniteTime {
+        /// The setting's index.
+        setting: usize,
+        /// The rounds it was timed in.
+        rounds: usize,
+    },
     /// A chart could not be drawn or written.
     #[error("cannot write chart {path}: {reason}")]
     Chart {

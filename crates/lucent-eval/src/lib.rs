@@ -43,6 +43,6 @@ pub use metrics::{FlipResult, FlipStats, psnr, rmse};
 #[cfg(feature = "flip")]
 pub use metrics::{flip, flip_per_pixel};
 pub use shadow::{ShadowErrors, shadow_errors};
-pub use stats::{Interval, median_after_warmup, median_interval, misclassified_fraction};
-pub use sweep::{Ops, Sweep, SweepPoint, Timed};
+pub use stats::{INTERVAL_ROUNDS, Interval, interleaved, median_after_warmup, median_interval, misclassified_fraction};
+pub use sweep::{Cheapest, Ops, Sweep, SweepPoint, Timed};
 pub use timing::{FrameTimes, RecentFrames};

@@ -40,6 +40,35 @@ impl Interval {
     }
 }
 
+/// Rounds of timing per setting for [`interleaved`]: 9 is the fewest for
+/// which the interval from the second-smallest to the second-largest time
+/// holds the median with 95% confidence (96.1%).
+pub const INTERVAL_ROUNDS: usize = 9;
+
+/// Times `settings` settings in `rounds` interleaved rounds (every setting
+/// once per round, in order) and gives each setting's median with its
+/// confidence interval ([`median_interval`]). `time(i)` is one measurement
+/// of setting `i` (itself usually a median over frames). On a shared
+/// machine a burst of load then lands on one round of several settings
+/// rather than on every frame of one; the median over rounds drops it, and
+/// the interval says how far apart two settings must be to rank. The one
+/// timing loop of lucent's charts and of automatic quality.
+pub fn interleaved<E: From<crate::EvalError>>(
+    settings: usize,
+    rounds: usize,
+    mut time: impl FnMut(usize) -> Result<f64, E>,
+) -> Result<Vec<Interval>, E> {
+    let mut samples = vec![Vec::with_capacity(rounds); settings];
+    for _ in 0..rounds {
+        for (i, s) in samples.iter_mut().enumerate() {
+            s.push(time(i)?);
+        }
+    }
+    (samples.iter().enumerate())
+        .map(|(setting, s)| median_interval(s).ok_or(crate::EvalError::NoFiniteTime { setting, rounds }.into()))
+        .collect()
+}
+
 /// The median of the finite `samples` and the narrowest interval between
 /// order statistics `x(j)` and `x(n - 1 - j)` that holds the true median
 /// with probability 0.95 (`1 - 2 P(Binomial(n, 1/2) <= j)`), or the full

@@ -92,6 +92,16 @@ impl From<&crate::Interval> for Timed {
     }
 }
 
+/// The cheapest point of a sweep within an error budget ([`Sweep::cheapest`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Cheapest {
+    /// The chosen point's index: the front's first within the budget.
+    pub within: usize,
+    /// The front's point before it, cheaper and over the budget; `None`
+    /// when the choice is the front's cheapest.
+    pub next_cheaper: Option<usize>,
+}
+
 /// A named sweep with its axes' meaning.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Sweep {
@@ -190,7 +200,20 @@ impl Sweep {
     /// The cheapest setting whose error is within `budget`: what lucent
     /// picks when a scene states how much error it can afford.
     pub fn cheapest_within(&self, budget: f64) -> Option<&SweepPoint> {
-        self.pareto_front().into_iter().map(|i| &self.points[i]).find(|p| p.error <= budget)
+        self.cheapest(budget).map(|c| &self.points[c.within])
+    }
+
+    /// [`Sweep::cheapest_within`] as indices, with the front's point just
+    /// cheaper than it: automatic quality's choice, and what it says it
+    /// gave up. The choice is always a point of the front the chart
+    /// draws: the first, by median time, within the budget. So no setting
+    /// within the budget is both surely faster and at least as accurate
+    /// (that one would beat it off the front), and settings that tie on
+    /// time are ranked by error.
+    pub fn cheapest(&self, budget: f64) -> Option<Cheapest> {
+        let front = self.pareto_front();
+        let k = front.iter().position(|&i| self.points[i].error <= budget)?;
+        Some(Cheapest { within: front[k], next_cheaper: k.checked_sub(1).map(|j| front[j]) })
     }
 
     /// CSV with one row per setting: the knob columns, then ms (with its

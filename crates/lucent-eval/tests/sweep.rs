@@ -1,7 +1,7 @@
 //! Sweeps, Pareto fronts, budgets, CSV and charts.
 
 use lucent_eval::{
-    Interval, Ops, Sweep, median_after_warmup, misclassified_fraction, write_chart, write_interval_chart,
+    Cheapest, Interval, Ops, Sweep, median_after_warmup, misclassified_fraction, write_chart, write_interval_chart,
     write_series_chart,
 };
 
@@ -37,6 +37,59 @@ fn the_cheapest_setting_within_a_budget() {
     assert_eq!(s.cheapest_within(0.05).unwrap().label, "q=4");
     assert_eq!(s.cheapest_within(1.0).unwrap().label, "q=1");
     assert!(s.cheapest_within(0.01).is_none());
+    // What was given up for the budget: the front's point just cheaper.
+    assert_eq!(s.cheapest(0.05), Some(Cheapest { within: 3, next_cheaper: Some(1) }));
+    assert_eq!(s.cheapest(1.0), Some(Cheapest { within: 0, next_cheaper: None }));
+}
+
+/// With intervals (automatic quality's sweeps), a setting that ties the
+/// cheapest on time and has less error is taken over it; a tie does not
+/// chain into a setting that is surely slower.
+#[test]
+fn the_cheapest_within_a_budget_by_the_interval_rule() {
+    let interval = |median: f64, lo: f64, hi: f64| Interval { median, lo, hi, confidence: 0.95 };
+    let mut s = Sweep::new("auto", "t", "error", "time");
+    s.push("q=1", &[], interval(10.0, 9.0, 11.0), 0.05);
+    s.push("q=2", &[], interval(20.0, 19.0, 21.0), 0.01);
+    // Ties with q=2 on time and has less error: taken over it.
+    s.push("q=3", &[], interval(20.5, 18.5, 22.0), 0.004);
+    s.push("q=4", &[], interval(40.0, 39.0, 41.0), 0.001);
+    let pick = |budget| s.cheapest(budget).map(|c| (c.within, c.next_cheaper));
+    assert_eq!(pick(0.1), Some((0, None)), "everything fits: the cheapest");
+    assert_eq!(pick(0.02), Some((2, Some(0))), "q=2 ties with q=3, which has less error");
+    assert_eq!(pick(0.002), Some((3, Some(2))));
+    assert_eq!(pick(0.0001), None);
+    // a ties b and b ties c, but a is surely faster than c. c beats b (less
+    // error, tied time), so b is off the front, and a stays on it: within
+    // 0.01 the pick is a, the cheapest, never b.
+    let mut chain = Sweep::new("chain", "t", "error", "time");
+    chain.push("a", &[], interval(10.0, 9.0, 12.0), 0.003);
+    chain.push("b", &[], interval(12.5, 11.5, 14.0), 0.002);
+    chain.push("c", &[], interval(15.0, 13.5, 16.0), 0.001);
+    assert_eq!(chain.cheapest(0.01), Some(Cheapest { within: 0, next_cheaper: None }));
+    assert_eq!(chain.cheapest(0.0025), Some(Cheapest { within: 2, next_cheaper: Some(0) }));
+}
+
+/// The timing loop visits every setting once per round, so a burst of load
+/// lands on one round of several settings; each setting's interval is its
+/// own rounds'. A timer that measures nothing is an error, not a NaN.
+#[test]
+fn interleaved_rounds_visit_every_setting_once_a_round() {
+    let mut order = Vec::new();
+    let times = lucent_eval::interleaved::<lucent_eval::EvalError>(3, 9, |i| {
+        order.push(i);
+        Ok((10 * (i + 1) + order.len() % 5) as f64)
+    })
+    .unwrap();
+    assert_eq!(order, [0, 1, 2].repeat(9));
+    assert_eq!(times.len(), 3);
+    for (i, t) in times.iter().enumerate() {
+        let base = (10 * (i + 1)) as f64;
+        assert!(t.lo >= base && t.hi <= base + 4.0 && t.lo <= t.median && t.median <= t.hi, "{i}: {t:?}");
+    }
+    let none = lucent_eval::interleaved::<lucent_eval::EvalError>(2, 9, |i| Ok(if i == 1 { f64::NAN } else { 1.0 }));
+    let e = none.unwrap_err().to_string();
+    assert!(e.contains("setting 1 gave no finite time in 9 rounds"), "{e}");
 }
 
 #[test]

@@ -97,6 +97,73 @@ pub enum GpuError {
     /// scene, or one past the end of its meshes).
     #[error(transparent)]
     SceneInput(#[from] lucent_scene::SceneError),
+    /// A material or the lights the scene describes are not physical
+    /// (the light's own error names the field).
+    #[error(transparent)]
+    Light(#[from] lucent_light::LightError),
+    /// An object's material is out of range.
+    #[error("object {object} has an invalid material: {source}; build it with Material::new or fix the field")]
+    Material {
+        /// The object's index in the scene.
+        object: usize,
+        /// What is wrong with it.
+        source: lucent_light::LightError,
+    },
+    /// The camera's lens cannot make a projection.
+    #[error("the camera cannot project: {0}")]
+    Camera(#[from] lucent_math::PerspectiveError),
+    /// A texture or cube map could not be made.
+    #[error(transparent)]
+    Texture(#[from] lucent_texture::TextureError),
+    /// A mesh larger than one buffer of this device holds.
+    #[error(
+        "mesh {mesh}: its {buffer} buffer would be {bytes} bytes, over this device's max_buffer_size of {max}; \
+         split the mesh or simplify it"
+    )]
+    MeshTooLarge {
+        /// The mesh's name.
+        mesh: String,
+        /// "vertex" or "index".
+        buffer: &'static str,
+        /// The bytes it would take.
+        bytes: u64,
+        /// The device's `max_buffer_size`.
+        max: u64,
+    },
+    /// A scene's mesh that is not the one a renderer uploaded under its
+    /// index (another scene's, or changed since).
+    #[error(
+        "mesh {index} ({name}) is not the mesh this renderer uploaded as mesh {index}: it was made for another \
+         scene or changed since; draw scenes whose meshes differ with their own ForwardRenderer, or call \
+         replace_mesh after changing a mesh"
+    )]
+    ForeignMesh {
+        /// The mesh's index in the scene.
+        index: usize,
+        /// Its name.
+        name: String,
+    },
+    /// An index past what exists or was prepared.
+    #[error("{call}: there is no {what} {index}; {fix}")]
+    NoSuch {
+        /// The call that was given it.
+        call: &'static str,
+        /// What it indexes ("object", "mesh", "cube face").
+        what: &'static str,
+        /// The index given.
+        index: usize,
+        /// What the valid indices are, or what to call first.
+        fix: &'static str,
+    },
+    /// A call against the API's order or pairing: a bug in the calling
+    /// code, never in a user's input.
+    #[error("{call}: {rule} (a bug in the code calling it)")]
+    Misuse {
+        /// The call.
+        call: &'static str,
+        /// The rule it broke.
+        rule: &'static str,
+    },
     /// The scene cannot be drawn as given.
     #[error("{0}")]
     Scene(String),

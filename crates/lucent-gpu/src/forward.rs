@@ -318,8 +318,11 @@ impl ForwardRenderer {
         let bound = &self
             .objects
             .get(index)
-            .ok_or_else(|| {
-                GpuError::Scene(format!("set_texture: no object {index}; call prepare with the scene first"))
+            .ok_or(GpuError::NoSuch {
+                call: "set_texture",
+                what: "object",
+                index,
+                fix: "call prepare with the scene first",
             })?
             .textures;
         if bound.get(slot) == texture {
@@ -393,8 +396,11 @@ impl ForwardRenderer {
     /// replaced one of its meshes (re-tessellated for a new screen size):
     /// [`Self::prepare`] uploads only meshes it has not seen, by index.
     pub fn replace_mesh(&mut self, ctx: &GpuContext, index: usize, mesh: &lucent_scene::Mesh) -> Result<(), GpuError> {
-        let slot = self.meshes.get_mut(index).ok_or_else(|| {
-            GpuError::Scene(format!("replace_mesh: no mesh {index} was uploaded; call prepare with the scene first"))
+        let slot = self.meshes.get_mut(index).ok_or(GpuError::NoSuch {
+            call: "replace_mesh",
+            what: "uploaded mesh",
+            index,
+            fix: "call prepare with the scene first",
         })?;
         *slot = GpuLods::upload(ctx, mesh)?;
         self.mesh_keys[index] = crate::mesh::fingerprint(mesh);
@@ -446,28 +452,19 @@ impl ForwardRenderer {
         format: wgpu::TextureFormat,
         height: Option<u32>,
     ) -> Result<PreparedView, GpuError> {
-        let lights = scene.eye_lights().map_err(|e| GpuError::Scene(e.to_string()))?;
+        let lights = scene.eye_lights()?;
         let shadow = lucent_light::shadow_pipeline_constants(&lights);
         // Meshes are immutable once added to a scene, so only new ones move;
         // one the renderer has under the same index must be the same mesh,
         // or it would draw the other scene's.
         for (i, (mesh, key)) in scene.meshes.iter().zip(&self.mesh_keys).enumerate() {
             if crate::mesh::fingerprint(mesh) != *key {
-                return Err(GpuError::Scene(format!(
-                    "mesh {i} ({}) is not the mesh this renderer uploaded as mesh {i}: it was made for another \
-                     scene or changed since; draw scenes whose meshes differ with their own ForwardRenderer, or \
-                     call replace_mesh after changing a mesh",
-                    mesh.name
-                )));
+                return Err(GpuError::ForeignMesh { index: i, name: mesh.name.clone() });
             }
         }
         let mut draws = Vec::with_capacity(scene.objects.len());
         for (i, object) in scene.objects.iter().enumerate() {
-            object.material.validate().map_err(|e| {
-                GpuError::Scene(format!(
-                    "object {i} has an invalid material: {e}; build it with Material::new or fix the field"
-                ))
-            })?;
+            object.material.validate().map_err(|source| GpuError::Material { object: i, source })?;
             scene.mesh(object.mesh).map_err(|e| SceneError::Object { object: i, source: Box::new(e) })?;
             draws.push(Draw {
                 pipeline: self.key(object.model, scene.camera.mirrored, shadow, format),
@@ -476,7 +473,7 @@ impl ForwardRenderer {
                 object: i,
             });
         }
-        let projection = scene.camera.projection().map_err(|e| GpuError::Scene(e.to_string()))?;
+        let projection = scene.camera.projection()?;
         for mesh in &scene.meshes[self.meshes.len().min(scene.meshes.len())..] {
             self.meshes.push(GpuLods::upload(ctx, mesh)?);
             self.mesh_keys.push(crate::mesh::fingerprint(mesh));

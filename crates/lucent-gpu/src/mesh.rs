@@ -26,7 +26,7 @@ impl GpuMesh {
     /// device's `max_buffer_size` is an error naming the mesh and the
     /// limit, and the buffers are made inside an error scope.
     pub fn upload(ctx: &GpuContext, mesh: &Mesh) -> Result<Self, GpuError> {
-        mesh.validate().map_err(|e| GpuError::Scene(e.to_string()))?;
+        mesh.validate()?;
         let index_count = u32::try_from(mesh.indices.len())
             .map_err(|_| GpuError::Scene(format!("mesh {} has more than 2^32 indices", mesh.name)))?;
         check_fits(mesh, ctx.device.limits().max_buffer_size)?;
@@ -125,11 +125,7 @@ pub fn check_fits(mesh: &Mesh, max_buffer_size: u64) -> Result<(), GpuError> {
     let index_bytes = (mesh.indices.len() as u64).saturating_mul(4);
     for (what, bytes) in [("vertex", vertex_bytes), ("index", index_bytes)] {
         if bytes > max_buffer_size {
-            return Err(GpuError::Scene(format!(
-                "mesh {}: its {what} buffer would be {bytes} bytes, over this device's max_buffer_size of \
-                 {max_buffer_size}; split the mesh or simplify it",
-                mesh.name
-            )));
+            return Err(GpuError::MeshTooLarge { mesh: mesh.name.clone(), buffer: what, bytes, max: max_buffer_size });
         }
     }
     Ok(())

@@ -176,7 +176,7 @@ impl GpuTexture {
         cube: &lucent_texture::CubeMap,
         preset: &lucent_texture::SamplerPreset,
     ) -> Result<Self, GpuError> {
-        cube.check_limit(ctx.device.limits().max_texture_dimension_2d).map_err(|e| GpuError::Scene(e.to_string()))?;
+        cube.check_limit(ctx.device.limits().max_texture_dimension_2d)?;
         let gpu =
             ctx.checked("a cube map", |device| device.create_texture(&cube.descriptor(Some("lucent cube map"))))?;
         for up in cube.uploads() {
@@ -205,7 +205,7 @@ impl GpuTexture {
         faces: [lucent_texture::Texture2d; 6],
         preset: &lucent_texture::SamplerPreset,
     ) -> Result<Self, GpuError> {
-        let cube = lucent_texture::CubeMap::from_faces(name, faces).map_err(|e| GpuError::Scene(e.to_string()))?;
+        let cube = lucent_texture::CubeMap::from_faces(name, faces)?;
         Self::from_cube(ctx, &cube, preset)
     }
 
@@ -217,7 +217,7 @@ impl GpuTexture {
         image: &lucent_texture::Texture2d,
         preset: &lucent_texture::SamplerPreset,
     ) -> Result<Self, GpuError> {
-        let cube = lucent_texture::CubeMap::from_horizontal_cross(image).map_err(|e| GpuError::Scene(e.to_string()))?;
+        let cube = lucent_texture::CubeMap::from_horizontal_cross(image)?;
         Self::from_cube(ctx, &cube, preset)
     }
 
@@ -255,9 +255,7 @@ impl GpuTexture {
         texture: &lucent_texture::Texture2d,
         preset: &lucent_texture::SamplerPreset,
     ) -> Result<Self, GpuError> {
-        texture
-            .check_limit(ctx.device.limits().max_texture_dimension_2d)
-            .map_err(|e| GpuError::Scene(e.to_string()))?;
+        texture.check_limit(ctx.device.limits().max_texture_dimension_2d)?;
         let gpu = ctx.checked(&format!("texture {}", texture.name()), |device| {
             device.create_texture(&texture.descriptor(Some(texture.name())))
         })?;

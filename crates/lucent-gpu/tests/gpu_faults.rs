@@ -74,8 +74,16 @@ fn gpu_an_invalid_material_is_refused_by_the_forward_renderer() {
     scene.objects.push(Object::new(mesh));
     scene.objects[1].material.color.x = f64::NAN;
     let mut renderer = lucent_gpu::ForwardRenderer::new(&ctx, wgpu::TextureFormat::Rgba8UnormSrgb);
-    let e = renderer.prepare(&ctx, &scene).unwrap_err().to_string();
+    let e = renderer.prepare(&ctx, &scene).unwrap_err();
+    assert!(matches!(e, lucent_gpu::GpuError::Material { object: 1, .. }), "{e:?}");
+    let e = e.to_string();
     assert!(e.contains("object 1 has an invalid material"), "{e}");
+    // A camera that cannot project is its own error, naming the lens.
+    scene.objects[1].material.color.x = 0.5;
+    scene.camera.lens.near = -1.0;
+    let e = renderer.prepare(&ctx, &scene).unwrap_err();
+    assert!(matches!(e, lucent_gpu::GpuError::Camera(_)), "{e:?}");
+    assert!(e.to_string().contains("the camera cannot project: perspective depth range near = -1"), "{e}");
 }
 
 /// One renderer, two scenes: the second scene's mesh 0 is another mesh, so
@@ -97,7 +105,9 @@ fn gpu_a_scene_the_renderer_did_not_upload_is_refused_not_drawn_wrong() {
     let target = RenderTarget::new(&ctx, 32, 32).unwrap();
     let mut renderer = lucent_gpu::ForwardRenderer::new(&ctx, target.format());
     let first = renderer.render_to_image(&ctx, &cube, &target).unwrap();
-    let e = renderer.render_to_image(&ctx, &ball, &target).unwrap_err().to_string();
+    let e = renderer.render_to_image(&ctx, &ball, &target).unwrap_err();
+    assert!(matches!(&e, lucent_gpu::GpuError::ForeignMesh { index: 0, .. }), "{e:?}");
+    let e = e.to_string();
     assert!(e.contains("mesh 0 (sphere) is not the mesh this renderer uploaded"), "{e}");
     // The same scene again, and a copy of it, are the same meshes.
     renderer.render_to_image(&ctx, &cube, &target).unwrap();

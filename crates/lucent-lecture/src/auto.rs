@@ -3,14 +3,15 @@
 //! is within ERR, for the scene the other knobs describe, on this adapter.
 //!
 //! The pick comes from a sweep measured on that scene (each candidate's
-//! error from [`Demo::quality_errors`], its frame cost timed in interleaved
-//! rounds with a 95% interval), never from a table written by hand. The
-//! sweep is cached on disk, keyed by demo, knobs, candidates, image size and
-//! adapter, so a second run with the same scene reads it instead of
-//! measuring again. "Cheapest" respects the noise ([`pick`]): a setting
-//! is faster than another only where their time intervals separate, and
-//! among the settings that tie for cheapest the one with less error is
-//! taken.
+//! error from its demo's [`Quality::errors`], its frame cost timed in
+//! [`lucent_eval::interleaved`] rounds with a 95% interval, the charts' own
+//! loop), never from a table written by hand. The sweep is cached on disk,
+//! keyed by demo, knobs, candidates, image size and adapter, so a second run
+//! with the same scene reads it instead of measuring again. The choice is
+//! lucent-eval's [`Sweep::cheapest`](lucent_eval::Sweep::cheapest): the
+//! first point of the sweep's Pareto front within the budget, where a
+//! setting is faster than another only if their time intervals separate,
+//! so settings that tie on time are ranked by error.
 
 use crate::{Demo, DemoError, Knobs, ProgressLine, render_image};
 use lucent_gpu::GpuContext;
@@ -83,10 +84,8 @@ fn setting(line: &str) -> Vec<String> {
     line.split_whitespace().map(String::from).collect()
 }
 
-/// Timing rounds per candidate: 9 is the fewest for which the interval
-/// from the second-smallest to the second-largest time holds the median
-/// with 95% confidence (96.1%), the charts' rule too.
-pub(crate) const ROUNDS: usize = 9;
+/// Timing rounds per candidate: the charts' rule ([`lucent_eval::INTERVAL_ROUNDS`]).
+const ROUNDS: usize = lucent_eval::INTERVAL_ROUNDS;
 /// Frames per timed render; the first (pipeline compilation) is left out.
 pub(crate) const FRAMES: u32 = 3;
 /// Bumped when the measurement changes, so old caches are not read.
@@ -108,7 +107,8 @@ pub struct Measured {
 }
 
 impl Measured {
-    fn label(&self) -> String {
+    /// Its settings as one line, as the sweep and the cache name it.
+    pub fn label(&self) -> String {
         self.sets.join(" ")
     }
 }
@@ -269,7 +269,7 @@ fn with_sets(base: &Knobs, sets: &[String]) -> Result<Knobs, DemoError> {
 pub fn frame_ms<D: Demo>(ctx: &GpuContext, knobs: &Knobs, size: (u32, u32)) -> Result<f64, DemoError> {
     let (_, times, passes) = render_image::<D>(ctx, knobs, size, FRAMES)?;
     let gpu: Option<f64> = if passes.is_empty() { None } else { passes.iter().map(|p| times.pass_median_ms(p)).sum() };
-    gpu.or_else(|| times.median_ms()).ok_or_else(|| DemoError::Usage("no frame time was measured".into()))
+    gpu.or_else(|| times.median_ms()).ok_or(DemoError::Internal("a frame's render measured no time"))
 }
 
 /// Measures every candidate of `space` on the scene of `base`: its error,
@@ -290,49 +290,29 @@ fn measure<D: Demo>(
     let errors = (quality.errors)(ctx, base, &knobs)?;
     progress.step(&format!("the error of {} settings", knobs.len()));
     if errors.len() != knobs.len() || errors.iter().any(|e| !e.is_finite()) {
-        return Err(DemoError::Usage(format!("{}: the quality errors are not one finite number per setting", D::NAME)));
+        return Err(DemoError::Internal("a demo's quality errors are not one finite number per setting"));
     }
-    let mut samples = vec![Vec::with_capacity(ROUNDS); knobs.len()];
-    for round in 0..ROUNDS {
-        for (i, (k, s)) in knobs.iter().zip(&mut samples).enumerate() {
-            s.push((quality.cost)(ctx, k, size)?);
-            progress.step(&format!("timing round {} of {ROUNDS}, setting {} of {}", round + 1, i + 1, knobs.len()));
-        }
-    }
-    space
-        .candidates
-        .iter()
-        .zip(samples)
-        .zip(errors)
-        .map(|((sets, s), error)| {
-            let i = lucent_eval::median_interval(&s).ok_or_else(|| DemoError::Usage("no finite frame time".into()))?;
-            Ok(Measured { sets: sets.clone(), ms: i.median, lo: i.lo, hi: i.hi, error })
-        })
-        .collect()
+    let (count, mut calls) = (knobs.len(), 0);
+    let times = lucent_eval::interleaved::<DemoError>(count, ROUNDS, |i| {
+        calls += 1;
+        let ms = (quality.cost)(ctx, &knobs[i], size)?;
+        progress.step(&format!("timing round {} of {ROUNDS}, setting {} of {count}", (calls - 1) / count + 1, i + 1));
+        Ok(ms)
+    })?;
+    Ok((space.candidates.iter().zip(times).zip(errors))
+        .map(|((sets, t), error)| Measured { sets: sets.clone(), ms: t.median, lo: t.lo, hi: t.hi, error })
+        .collect())
 }
 
-/// The cheapest setting within `budget` among `rows`, and the next cheaper
-/// setting, which is over it.
-///
-/// "Cheapest" with noisy times: the settings within the budget that no
-/// other setting within the budget is surely faster than (its interval
-/// lying wholly below theirs) all tie for cheapest; of those the one with
-/// the least error is taken (accuracy for free), then the lowest median.
-/// So no setting within the budget is ever surely faster than the pick.
-/// The next cheaper setting is the slowest of those over the budget whose
-/// median is below the pick's.
-pub fn pick(rows: &[Measured], budget: f64) -> Option<(usize, Option<usize>)> {
-    let within: Vec<usize> = (0..rows.len()).filter(|&i| rows[i].error <= budget).collect();
-    let fastest_hi = within.iter().map(|&i| rows[i].hi).fold(f64::INFINITY, f64::min);
-    let chosen = within
-        .iter()
-        .copied()
-        .filter(|&i| rows[i].lo <= fastest_hi)
-        .min_by(|&a, &b| rows[a].error.total_cmp(&rows[b].error).then(rows[a].ms.total_cmp(&rows[b].ms)))?;
-    let next = (0..rows.len())
-        .filter(|&i| rows[i].error > budget && rows[i].ms < rows[chosen].ms)
-        .max_by(|&a, &b| rows[a].ms.total_cmp(&rows[b].ms));
-    Some((chosen, next))
+/// `rows` as a sweep of lucent-eval's, whose front and budget rule
+/// ([`lucent_eval::Sweep::cheapest`]) make the choice: the setting chosen is
+/// always on the front the charts draw.
+pub fn sweep_of(rows: &[Measured]) -> lucent_eval::Sweep {
+    let mut sweep = lucent_eval::Sweep::new("auto", "automatic quality", "error", "frame ms");
+    for m in rows {
+        sweep.push(m.label(), &[], lucent_eval::Timed { ms: m.ms, interval: Some((m.lo, m.hi)) }, m.error);
+    }
+    sweep
 }
 
 /// Chooses the cheapest setting of `D`'s quality knobs within `budget` for
@@ -393,7 +373,7 @@ pub fn choose_shown<D: Demo>(
         }
     };
     let best = rows.iter().min_by(|a, b| a.error.total_cmp(&b.error)).expect("candidates are not empty");
-    let (chosen, next) = pick(&rows, budget).ok_or_else(|| {
+    let cheapest = sweep_of(&rows).cheapest(budget).ok_or_else(|| {
         DemoError::Usage(format!(
             "quality=auto:{budget}: no setting of {} is within {budget} on this scene; the best, {}, has {} {:.3e}: raise the budget",
             D::NAME,
@@ -403,8 +383,8 @@ pub fn choose_shown<D: Demo>(
         ))
     })?;
     Ok(Choice {
-        chosen: rows[chosen].clone(),
-        next_cheaper: next.map(|n| rows[n].clone()),
+        chosen: rows[cheapest.within].clone(),
+        next_cheaper: cheapest.next_cheaper.map(|n| rows[n].clone()),
         sweep: rows,
         cached,
         cache,

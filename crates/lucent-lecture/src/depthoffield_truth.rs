@@ -52,7 +52,7 @@ pub fn depth_of_field_flip(
 ) -> Result<(f64, f64), DemoError> {
     let size = (reference.width(), reference.height());
     let (gpu, _, _) = render_image::<DepthOfFieldDemo>(ctx, knobs, size, 1)?;
-    let s = lucent_eval::flip(reference, &gpu).map_err(|e| DemoError::Usage(format!("FLIP: {e}")))?.stats;
+    let s = lucent_eval::flip(reference, &gpu)?.stats;
     Ok((f64::from(s.mean), f64::from(s.p99)))
 }
 

@@ -82,7 +82,7 @@ pub fn ao_error(ao: &[f32], surface: &[bool], reference: &[f32]) -> f64 {
 /// around a compute pass do not bracket its dispatches.
 pub fn ao_cost(ctx: &GpuContext, knobs: &Knobs, size: (u32, u32)) -> Result<f64, DemoError> {
     let (_, times, _) = render_image::<DynamicAo>(ctx, knobs, size, 4)?;
-    times.median_ms().ok_or_else(|| DemoError::Usage("no frame time was measured".into()))
+    times.median_ms().ok_or(DemoError::Internal("a frame's render measured no time"))
 }
 
 /// `dynamicao`'s automatic quality: each method at its quality knobs (the AO

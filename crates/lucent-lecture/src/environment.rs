@@ -25,7 +25,7 @@ crate::knob_choice! {
 /// white squares, 8 a face edge, with no colour of its own, so that every
 /// colour a material shows is its own).
 pub fn environment_cube(name: CubeMapName) -> Result<CubeMap, DemoError> {
-    let bad = |e: lucent_texture::TextureError| DemoError::Usage(e.to_string());
+    let bad = DemoError::Texture;
     match name {
         CubeMapName::Faces => {
             const FACES: [Vec3; 6] = [
@@ -98,7 +98,7 @@ impl EnvironmentView {
             .objects
             .iter()
             .position(|o| o.model == lucent_light::Model::Skybox)
-            .ok_or_else(|| DemoError::Usage("an environment demo's scene has no skybox".into()))?;
+            .ok_or(DemoError::Internal("an environment demo's scene has no skybox"))?;
         let cube = BoundCube { bound: None, user: crate::user_files::user_environment(environment, CUBE_SIZE)? };
         Ok(Self { view: ForwardView::new(ctx, format, scene), skybox, cube, wanted })
     }

@@ -47,6 +47,9 @@ pub enum DemoError {
     /// The GPU backend failed.
     #[error(transparent)]
     Gpu(#[from] GpuError),
+    /// A measurement could not be made (a timer that measured nothing).
+    #[error(transparent)]
+    Eval(#[from] lucent_eval::EvalError),
     /// A frame graph could not be planned or recorded (a pass's GPU error
     /// is its source).
     #[error(transparent)]
@@ -72,6 +75,10 @@ pub enum DemoError {
         /// Why.
         reason: String,
     },
+    /// lucent broke one of its own rules: a bug, never the user's input
+    /// (which is [`DemoError::Usage`] and the knob errors).
+    #[error("internal error: {0}; this is a bug in lucent, not in the command line: please report it with the command")]
+    Internal(&'static str),
     /// The window could not be opened.
     #[error("cannot open a window: {0}; render headless with --out FILE.png instead")]
     Window(String),

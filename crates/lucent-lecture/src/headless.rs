@@ -114,7 +114,7 @@ pub fn render_float<D: Demo>(ctx: &GpuContext, knobs: &Knobs, size: (u32, u32)) 
 #[cfg(feature = "truth")]
 pub fn flip_of<D: Demo>(ctx: &GpuContext, knobs: &Knobs, reference: &RgbaImage) -> Result<f64, DemoError> {
     let (gpu, _, _) = render_image::<D>(ctx, knobs, (reference.width(), reference.height()), 1)?;
-    let s = lucent_eval::flip(reference, &gpu).map_err(|e| DemoError::Usage(format!("FLIP: {e}")))?.stats;
+    let s = lucent_eval::flip(reference, &gpu)?.stats;
     Ok(f64::from(s.mean))
 }
 

@@ -13,7 +13,7 @@ use lucent_reference::{DiscLight, Image, RenderSettings, light_visibility};
 /// (the `visibility` view of `knobs`), row by row.
 pub fn shadow_visibility(ctx: &GpuContext, knobs: &Knobs, size: u32) -> Result<Vec<f32>, DemoError> {
     let mut knobs = knobs.clone();
-    knobs.set("view=visibility")?;
+    knobs.put_choice(HwShadowMapKnobs::view, crate::ShadowMapView::Visibility)?;
     let rgba = render_float::<HwShadowMap>(ctx, &knobs, (size, size))?;
     Ok(rgba.chunks_exact(4).map(|p| p[0]).collect())
 }
@@ -44,8 +44,7 @@ pub fn wrong_shadow_fractions(ctx: &GpuContext, base: &Knobs, candidates: &[Knob
         .iter()
         .map(|k| {
             let gpu = shadow_visibility(ctx, k, QUALITY_SIZE)?;
-            let e = lucent_eval::shadow_errors(&gpu, &truth.linear, None)
-                .map_err(|e| DemoError::Usage(format!("shadow errors: {e}")))?;
+            let e = lucent_eval::shadow_errors(&gpu, &truth.linear, None)?;
             Ok(e.wrong_fraction())
         })
         .collect()

@@ -348,6 +348,18 @@ impl Knobs {
         }
     }
 
+    /// Sets choice knob `knob` to `value`, as the user had: what a truth
+    /// or a test writes instead of a `name=value` string, so a misspelt
+    /// knob is a compile error. A knob of another table, or of another
+    /// choice type (its names are not `C`'s), is a bug and an error.
+    pub fn put_choice<C: crate::KnobChoice>(&mut self, knob: KnobId, value: C) -> Result<(), DemoError> {
+        let i = self.at(knob).ok_or(DemoError::Internal("a knob was written by the id of another demo's table"))?;
+        match &self.specs[i].kind {
+            KnobKind::Choice(names) if *names == C::NAMES => self.put(i, KnobValue::Choice(value.index())),
+            _ => Err(DemoError::Internal("a choice knob was written with another type's choices")),
+        }
+    }
+
     /// Whether the user set `knob` rather than leaving its default.
     pub fn was_set(&self, knob: KnobId) -> bool {
         self.at(knob).is_some_and(|i| self.touched[i])
@@ -373,9 +385,8 @@ impl Knobs {
     /// list or a value of another kind is refused, naming the knob. What a
     /// widget of the window's overlay writes.
     pub fn put(&mut self, index: usize, value: KnobValue) -> Result<(), DemoError> {
-        let spec = self.specs.get(index).ok_or_else(|| {
-            DemoError::Usage(format!("demo {} has {} knobs; there is no knob #{index}", self.demo, self.specs.len()))
-        })?;
+        let spec =
+            self.specs.get(index).ok_or(DemoError::Internal("a knob was written by an index past the demo's table"))?;
         let bad =
             || DemoError::KnobValue { knob: spec.name.to_string(), value: spec.format(&value), expected: spec.range() };
         let ok = match (&spec.kind, value) {

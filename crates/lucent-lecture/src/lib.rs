@@ -73,7 +73,7 @@ mod view;
 pub mod view_truths;
 
 #[cfg(feature = "truth")]
-pub use auto::{Choice, Measured, Quality, QualitySpace, cache_dir, choose, choose_shown, frame_ms, pick};
+pub use auto::{Choice, Measured, Quality, QualitySpace, cache_dir, choose, choose_shown, frame_ms, sweep_of};
 pub use depthoffield::{DepthOfFieldDemo, DepthOfFieldKnobs, DofShown, DofTechnique, GatherResolution};
 #[cfg(feature = "truth")]
 pub use depthoffield_truth::{

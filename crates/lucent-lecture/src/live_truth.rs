@@ -107,7 +107,7 @@ impl Prepare {
         if let Some(scene) = self.scene.take() {
             self.prepared = Some(lucent_reference::Prepared::owned(scene)?);
         }
-        self.prepared.as_ref().ok_or_else(|| DemoError::Usage("a truth whose scene failed to prepare".into()))
+        self.prepared.as_ref().ok_or(DemoError::Internal("a truth whose scene failed to prepare was used"))
     }
 }
 

@@ -158,8 +158,7 @@ impl EdgeTruth {
     /// `gpu`'s errors at the edges and inside: the means of the whole
     /// image's FLIP map over each set of pixels.
     pub fn errors(&self, gpu: &RgbaImage) -> Result<EdgeErrors, DemoError> {
-        let map =
-            lucent_eval::flip_per_pixel(&self.converged, gpu).map_err(|e| DemoError::Usage(format!("FLIP: {e}")))?;
+        let map = lucent_eval::flip_per_pixel(&self.converged, gpu)?;
         let mean = |mask: &[bool]| {
             let (sum, n) = map
                 .iter()

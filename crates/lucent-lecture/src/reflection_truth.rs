@@ -40,7 +40,7 @@ pub fn masked_flip(reference: &RgbaImage, gpu: &RgbaImage, mask: &[bool]) -> Res
         }
     }
     let covered = mask.iter().filter(|&&m| m).count() as f64 / mask.len().max(1) as f64;
-    let stats = lucent_eval::flip(reference, &pasted).map_err(|e| DemoError::Usage(format!("FLIP: {e}")))?.stats;
+    let stats = lucent_eval::flip(reference, &pasted)?.stats;
     Ok(f64::from(stats.mean) / covered.max(1e-9))
 }
 
@@ -143,7 +143,7 @@ pub fn reflection_quality_cost(ctx: &GpuContext, knobs: &Knobs, size: (u32, u32)
     }
     let (_, times, passes) = render_image::<Reflection>(ctx, knobs, size, crate::REFLECTION_FRAMES + 1)?;
     let gpu: Option<f64> = passes.iter().map(|p| times.pass_mean_per_frame_ms(p)).sum();
-    gpu.or_else(|| times.median_ms()).ok_or_else(|| DemoError::Usage("no frame time was measured".into()))
+    gpu.or_else(|| times.median_ms()).ok_or(DemoError::Internal("a frame's render measured no time"))
 }
 
 /// `reflection`'s automatic quality: face size and parallax correction (the

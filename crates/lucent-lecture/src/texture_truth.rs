@@ -17,8 +17,8 @@ pub const TEXTURE_SUPERSAMPLE: u32 = 8;
 pub fn supersampled_texture(ctx: &GpuContext, knobs: &Knobs, size: u32) -> Result<image::RgbaImage, DemoError> {
     let (s, big) = (TEXTURE_SUPERSAMPLE, size * TEXTURE_SUPERSAMPLE);
     let mut knobs = knobs.clone();
-    knobs.set("filter=linear")?;
-    knobs.set("mipmaps=on")?;
+    knobs.put_choice(crate::TextureKnobs::filter, crate::TexelFilter::Linear)?;
+    knobs.put_choice(crate::TextureKnobs::mipmaps, crate::OnOff::On)?;
     let _turn = ctx.one_at_a_time();
     let target = RenderTarget::with_format(ctx, big, big, wgpu::TextureFormat::Rgba16Float)?;
     crate::render_once::<TextureDemo>(ctx, &knobs, &target)?;

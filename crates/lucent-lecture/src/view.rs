@@ -57,9 +57,8 @@ impl ForwardView {
     /// them into the target; at one it draws into the target itself.
     pub(crate) fn encode(&mut self, frame: Frame<'_>) -> Result<(), DemoError> {
         let Frame { ctx, target, encoder, timer } = frame;
-        let view = self.prepared.as_ref().ok_or_else(|| {
-            DemoError::Usage("a forward view was encoded before it was prepared (a bug in the demo)".into())
-        })?;
+        let view =
+            self.prepared.as_ref().ok_or(DemoError::Internal("a forward view was encoded before it was prepared"))?;
         let renderer = &self.renderer;
         let mut g = FrameGraph::new();
         let Some(msaa) = Multisampled::declare(&mut g, "forward", target.size, target.format, target.samples) else {

@@ -82,3 +82,17 @@ fn a_choice_reads_as_the_variant_at_its_place_in_the_list() {
     let filter = knobs.typed::<HwShadowMapKnobs>().filter;
     assert_eq!((filter, ShadowMapFilter::NAMES[filter.index()]), (ShadowMapFilter::Vsm, "vsm"));
 }
+
+/// A truth writes a knob by its typed id, not by a `name=value` string; the
+/// id of a choice knob written with another enum's choices is refused as a
+/// bug, not taken as the variant at that place.
+#[test]
+fn a_choice_is_written_by_its_typed_id() {
+    let mut knobs = knobs_for::<HwShadowMap>(&[]).unwrap();
+    knobs.put_choice(HwShadowMapKnobs::view, ShadowMapView::Visibility).unwrap();
+    assert_eq!(knobs.typed::<HwShadowMapKnobs>().view, ShadowMapView::Visibility);
+    assert!(knobs.was_set(HwShadowMapKnobs::view));
+    let e = knobs.put_choice(HwShadowMapKnobs::view, ShadowMapFilter::Pcf5).unwrap_err();
+    assert!(matches!(e, lucent_lecture::DemoError::Internal(_)), "{e}");
+    assert_eq!(knobs.typed::<HwShadowMapKnobs>().view, ShadowMapView::Visibility, "left as it was");
+}

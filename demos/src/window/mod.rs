@@ -553,10 +553,8 @@ impl<D: Demo> App<D> {
             return Ok(());
         }
         let sweep = self.sweep.take().expect("looked at above");
-        let choice = sweep
-            .worker
-            .join()
-            .map_err(|_| DemoError::Usage("automatic quality: the sweep's worker panicked".into()))?;
+        let choice =
+            sweep.worker.join().map_err(|_| DemoError::Internal("automatic quality's sweep worker panicked"))?;
         self.ui_due = true;
         self.request_redraw();
         let choice = match choice {

@@ -54,7 +54,12 @@ impl CubeCapture {
         size: u32,
     ) -> Result<PreparedView, GpuError> {
         if face >= 6 {
-            return Err(GpuError::Scene(format!("cube face {face} does not exist; faces are 0 to 5 (+X to -Z)")));
+            return Err(GpuError::NoSuch {
+                call: "CubeCapture",
+                what: "cube face",
+                index: face,
+                fix: "faces are 0 to 5 (+X to -Z)",
+            });
         }
         scene.camera = Camera::cube_face(self.at, face, self.near, self.far);
         renderer.prepare_view_at(ctx, scene, self.first_view + face, format, Some(size))
@@ -159,9 +164,12 @@ impl CubeTarget {
     /// centre ([`CUBE_FACE_WGSL`]), the one readback that works on every
     /// backend.
     pub fn read_face(&self, ctx: &GpuContext, face: usize) -> Result<Vec<u8>, GpuError> {
-        let &(axis, s, t) = lucent_scene::CUBE_FACES
-            .get(face)
-            .ok_or_else(|| GpuError::Scene(format!("cube face {face} does not exist; faces are 0 to 5 (+X to -Z)")))?;
+        let &(axis, s, t) = lucent_scene::CUBE_FACES.get(face).ok_or(GpuError::NoSuch {
+            call: "CubeCapture",
+            what: "cube face",
+            index: face,
+            fix: "faces are 0 to 5 (+X to -Z)",
+        })?;
         let what = "reading a cube face";
         let module = lucent_gpu::shader_module(ctx, what, CUBE_FACE_WGSL)?;
         let pipeline = lucent_gpu::fullscreen_pipeline(ctx, what, &module, None, "fs_face", self.format, None)?;

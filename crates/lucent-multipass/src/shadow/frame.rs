@@ -110,7 +110,7 @@ impl ShadowFrame {
         timer: &mut PassTimer,
     ) -> Result<&Plan, GpuError> {
         let light =
-            scene.shadow.ok_or_else(|| GpuError::Scene("the scene has no shadow light; set Scene::shadow".into()))?;
+            scene.shadow.ok_or(GpuError::Misuse { call: "ShadowFrame::encode", rule: "set Scene::shadow first" })?;
         let needs_map = view.needs_map(scene);
         if !needs_map {
             self.maps.bind(ctx, renderer, None, None)?;

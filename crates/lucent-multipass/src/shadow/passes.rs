@@ -193,12 +193,13 @@ impl ShadowPass {
         timestamps: Option<wgpu::RenderPassTimestampWrites<'_>>,
     ) -> Result<(), GpuError> {
         let Some(((_, with_moments), pipeline)) = &self.pipeline else {
-            return Err(GpuError::Scene("ShadowPass::encode before prepare".into()));
+            return Err(GpuError::Misuse { call: "ShadowPass::encode", rule: "call prepare first" });
         };
         if *with_moments != moments.is_some() {
-            return Err(GpuError::Scene(
-                "ShadowPass::encode: give a moments target exactly when prepared with moments".into(),
-            ));
+            return Err(GpuError::Misuse {
+                call: "ShadowPass::encode",
+                rule: "give a moments target exactly when prepared with moments",
+            });
         }
         let far = wgpu::Color { r: 1.0, g: 1.0, b: 0.0, a: 1.0 };
         let color: Vec<_> = moments
@@ -226,11 +227,11 @@ impl ShadowPass {
         });
         pass.set_pipeline(pipeline);
         for (object, caster) in scene.objects.iter().zip(&self.casters) {
-            let levels = meshes.mesh_levels(object.mesh.index()).ok_or_else(|| {
-                GpuError::Scene(format!(
-                    "shadow pass: mesh {} is not uploaded; prepare the renderer first",
-                    object.mesh.index()
-                ))
+            let levels = meshes.mesh_levels(object.mesh.index()).ok_or(GpuError::NoSuch {
+                call: "ShadowPass::encode",
+                what: "uploaded mesh",
+                index: object.mesh.index(),
+                fix: "prepare the renderer with the scene first",
             })?;
             let tolerance = lucent_scene::ScreenTolerance::default().max_error_px;
             let mesh = match self.detail {
