@@ -8,6 +8,7 @@
 //! `color` the diffuse `kd`, `specular` the specular `ks`, `exponent` the
 //! shininess.
 
+use crate::lanes::{Batch, DVec3x4, Lanes, lambert4, phong4};
 use crate::{Lights, Material, lambert, phong, safe_normalize};
 use glam::DVec3;
 
@@ -18,6 +19,22 @@ pub fn classic(normal: DVec3, position: DVec3, material: &Material, lights: &Lig
     let mut out = material.params.truncate() * lights.ambient();
     for (light, l) in lights.towards(position) {
         out += light.color * (material.color * lambert(n, l) + material.specular * phong(n, l, v, material.exponent));
+    }
+    out
+}
+
+/// [`classic`] of four points in lanes ([`crate::Model::shade4`]): the
+/// same operations in the same order a lane.
+#[inline(always)]
+pub(crate) fn classic4<L: Lanes>(b: &Batch<'_, L>) -> DVec3x4<L> {
+    let (n, v) = (b.normal(), b.view());
+    let m = b.material;
+    let mut out = b.splat(m.params.truncate()) * b.ambient();
+    for (color, l) in b.towards() {
+        out = out
+            + color
+                * (b.splat(m.color).scale(lambert4(n, l))
+                    + b.splat(m.specular).scale(phong4(b.t, n, l, v, m.exponent)));
     }
     out
 }

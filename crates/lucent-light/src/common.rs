@@ -149,6 +149,13 @@ impl Lights {
         })
     }
 
+    /// Light `i`'s fixed direction ([`Light::fixed_direction`]), worked
+    /// out when the lights were made.
+    #[inline(always)]
+    pub(crate) fn direction(&self, i: usize) -> Option<DVec3> {
+        self.directions[i]
+    }
+
     /// The ambient light colour (finite: [`Lights::new`] and
     /// [`Lights::set_ambient`] check it).
     #[inline]

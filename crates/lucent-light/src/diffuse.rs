@@ -1,5 +1,6 @@
 //! The lecture's diffuse (Lambert) model; twin of `diffuse.wgsl`.
 
+use crate::lanes::{Batch, DVec3x4, Lanes, lambert4};
 use crate::{Lights, Material, safe_normalize};
 use glam::DVec3;
 
@@ -24,4 +25,16 @@ pub fn diffuse(normal: DVec3, position: DVec3, material: &Material, lights: &Lig
         light += l.color * lambert(n, to_light);
     }
     material.color * light
+}
+
+/// [`diffuse`] of four points in lanes ([`crate::Model::shade4`]): the same
+/// operations in the same order a lane.
+#[inline(always)]
+pub(crate) fn diffuse4<L: Lanes>(b: &Batch<'_, L>) -> DVec3x4<L> {
+    let n = b.normal();
+    let mut light = b.ambient();
+    for (color, to_light) in b.towards() {
+        light = light + color.scale(lambert4(n, to_light));
+    }
+    b.splat(b.material.color) * light
 }

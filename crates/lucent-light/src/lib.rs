@@ -34,6 +34,9 @@ mod glass;
 mod gpu;
 mod inputs;
 mod kajiya_kay;
+mod lanes;
+#[cfg(feature = "test-util")]
+mod lanes_check;
 mod mirror;
 mod model;
 mod normal_mapped;
@@ -72,6 +75,9 @@ pub use inputs::ModelInput;
 pub use kajiya_kay::{
     aniso_lut, aniso_lut_table, aniso_lut_uv, brush_direction, kajiya_kay, kajiya_kay_terms, self_shadow,
 };
+pub use lanes::{F64x4, LANES, Lanes};
+#[cfg(feature = "test-util")]
+pub use lanes_check::lanes_against_scalar;
 pub use mirror::{
     ENV_FRAME_EYE, ENV_FRAME_WORLD, environment_direction, environment_sample, mirror, parallax_direction, skybox,
 };

@@ -1,5 +1,6 @@
 //! The lecture's shiny (Phong) model; twin of `shiny.wgsl`.
 
+use crate::lanes::{Batch, DVec3x4, Lanes, lambert4, phong4};
 use crate::{Lights, Material, bounce, lambert, safe_normalize, safe_pow};
 use glam::DVec3;
 
@@ -35,4 +36,18 @@ pub fn shiny(normal: DVec3, position: DVec3, material: &Material, lights: &Light
         specular += light.color * phong(n, l, v, material.exponent);
     }
     material.color * diffuse + material.specular * specular
+}
+
+/// [`shiny`] of four points in lanes ([`crate::Model::shade4`]): the same
+/// operations in the same order a lane.
+#[inline(always)]
+pub(crate) fn shiny4<L: Lanes>(b: &Batch<'_, L>) -> DVec3x4<L> {
+    let (n, v) = (b.normal(), b.view());
+    let mut diffuse = b.ambient();
+    let mut specular = b.splat(DVec3::ZERO);
+    for (color, l) in b.towards() {
+        diffuse = diffuse + color.scale(lambert4(n, l));
+        specular = specular + color.scale(phong4(b.t, n, l, v, b.material.exponent));
+    }
+    b.splat(b.material.color) * diffuse + b.splat(b.material.specular) * specular
 }

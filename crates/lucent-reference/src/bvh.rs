@@ -25,7 +25,8 @@ mod packet;
 mod wide;
 
 pub use lanes::LaneWidth;
-use lanes::{Lanes, Simd};
+use lanes::Lanes;
+pub(crate) use lanes::Simd;
 
 /// A triangle as its three vertices.
 pub type Triangle = [Vec3; 3];
@@ -172,6 +173,11 @@ impl Bvh {
     /// The lane width the coherent walks run at.
     pub fn lanes(&self) -> LaneWidth {
         self.simd.width()
+    }
+
+    /// How its walks run: the token the tracer's batch shading runs under too.
+    pub(crate) fn simd(&self) -> Simd {
+        self.simd
     }
 
     /// The triangles in traversal order; [`Hit::prim`] indexes this.

@@ -37,6 +37,22 @@
 // says what the crate exports and nothing else (`pub(crate)` otherwise).
 #![warn(unreachable_pub)]
 
+/// The arithmetic operators of an AVX lane type, `$lanes { simd: V3, v }`
+/// (the walks' `Eight`, the batch shading's `Avx`), each the token's
+/// intrinsic on the register.
+#[cfg(target_arch = "x86_64")]
+macro_rules! avx_operators {
+    ($lanes:ident: $($trait:ident $method:ident $intrinsic:ident),+) => {$(
+        impl std::ops::$trait for $lanes {
+            type Output = $lanes;
+            #[inline(always)]
+            fn $method(self, o: $lanes) -> $lanes {
+                $lanes { simd: self.simd, v: self.simd.avx.$intrinsic(self.v, o.v) }
+            }
+        }
+    )+};
+}
+
 mod camera;
 mod cie;
 mod environment;
@@ -44,6 +60,8 @@ mod error;
 mod geometry;
 mod ray;
 mod render;
+#[cfg(target_arch = "x86_64")]
+mod shade_lanes;
 mod spectral;
 mod visibility;
 

@@ -7,7 +7,9 @@ use crate::{Environment, EnvironmentCube, LaneWidth, Ray, ReferenceError};
 use glam::{DVec2, DVec3};
 use image::{Rgb, Rgb32FImage, Rgba, RgbaImage};
 use indicatif::{ProgressBar, ProgressStyle};
-use lucent_light::{Light, Lights, TextureSampler, bounce, fresnel_dielectric, refract_dir, safe_normalize};
+use lucent_light::{
+    LANES, Lanes, Light, Lights, TextureSampler, bounce, fresnel_dielectric, refract_dir, safe_normalize,
+};
 use lucent_scene::{Scene, Surface};
 use rayon::prelude::*;
 use std::borrow::Cow;
@@ -619,6 +621,9 @@ struct Scratch {
     shadow_t: [f32; BEAM],
     from: [usize; BEAM],
     blocked: [bool; BEAM],
+    /// Each lit point's radiance, where it was shaded in a batch
+    /// ([`Tracer::shade_lit`]) before its lane's turn.
+    shaded: [Option<DVec3>; BEAM],
 }
 
 impl Scratch {
@@ -639,6 +644,7 @@ impl Scratch {
             shadow_t: [0.0; BEAM],
             from: [0; BEAM],
             blocked: [false; BEAM],
+            shaded: [None; BEAM],
         }
     }
 }
@@ -711,6 +717,26 @@ impl ShadowTarget {
     }
 }
 
+/// [`Tracer::shade_lit`] as a job for `pulp`'s AVX2 token.
+#[cfg(target_arch = "x86_64")]
+struct ShadeLit<'t, 's> {
+    tracer: &'t Tracer<'t>,
+    token: pulp::x86::V3,
+    n: usize,
+    s: &'s mut Scratch,
+    open: &'s [f64; BEAM],
+}
+
+#[cfg(target_arch = "x86_64")]
+impl pulp::NullaryFnOnce for ShadeLit<'_, '_> {
+    type Output = ();
+
+    #[inline(always)]
+    fn call(self) {
+        self.tracer.shade_lit_lanes::<crate::shade_lanes::Avx>(self.token, self.n, self.s, self.open);
+    }
+}
+
 /// Shadow rays gathered four at a time and traced together
 /// (`Bvh::occluded4`), counting those that reach their end.
 #[derive(Default)]
@@ -756,6 +782,20 @@ impl ShadowBatch {
 #[inline(always)]
 fn ray(origin: DVec3, dir: DVec3) -> Ray {
     Ray::new(origin.as_vec3(), dir.as_vec3())
+}
+
+/// What a lighting model is given of `sp` seen from `origin`. The models
+/// put the viewer at the origin, so it is in a frame translated to the
+/// ray's origin (the identity for a pinhole camera ray).
+#[inline(always)]
+fn shading_point(sp: &SurfacePoint, origin: DVec3) -> lucent_light::SurfacePoint {
+    lucent_light::SurfacePoint {
+        position: sp.p - origin,
+        normal: sp.ns,
+        tangent: sp.tangent,
+        uv: sp.uv,
+        uv_grad: glam::DVec4::ZERO,
+    }
 }
 
 /// The unit shading normal, or the geometric one where the interpolated
@@ -817,6 +857,11 @@ impl Tracer<'_> {
             scratch.after[k].clone_from(&draws);
         }
         self.trace(n, scratch);
+        // Lit points draw nothing without AO (and the beams run only
+        // without it): they are shaded four at a time before the loop.
+        if self.settings.ao.is_none() {
+            self.shade_lit(n, scratch, &[1.0; BEAM]);
+        }
         for k in 0..n {
             if k > 0 && *rng != scratch.after[k - 1] {
                 // Sample k - 1 drew numbers: sample k starts from here.
@@ -845,6 +890,18 @@ impl Tracer<'_> {
             scratch.camera[k] = self.camera_ray(x + k as u32, y, rng);
         }
         self.trace(n, scratch);
+        // Each pixel's AO draws from its own generator, first in its
+        // pixel's order as in `shade_lane`; then its lit points are shaded
+        // four at a time.
+        let mut open = [1.0; BEAM];
+        if let Some(ao) = self.settings.ao {
+            for k in 0..n {
+                if let Some(sp) = scratch.points[k].as_ref().filter(|sp| self.is_lit(sp)) {
+                    open[k] = self.ao_visibility(sp, &ao, &mut rngs[k], stats);
+                }
+            }
+        }
+        self.shade_lit(n, scratch, &open);
         for k in 0..n {
             out[k] = self.shade_lane(scratch, k, &mut rngs[k], stats);
         }
@@ -875,6 +932,7 @@ impl Tracer<'_> {
         for k in 0..n {
             s.points[k] = s.hits[k].map(|h| self.geometry.surface(&h, s.camera[k].dir));
         }
+        s.shaded[..n].fill(None);
         self.light_masks(n, s);
     }
 
@@ -886,12 +944,78 @@ impl Tracer<'_> {
         let Some(sp) = &traced.points[lane] else { return self.miss(r) };
         let object = &self.geometry.objects[sp.object];
         match object.surface {
+            Surface::Lit if traced.shaded[lane].is_some() => {
+                stats.shadow += traced.shadow_rays[lane];
+                // AO, if any, was counted where it was traced.
+                traced.shaded[lane].unwrap_or_default()
+            }
             Surface::Lit => {
                 stats.shadow += traced.shadow_rays[lane];
                 let open = self.settings.ao.map_or(1.0, |ao| self.ao_visibility(sp, &ao, rng, stats));
                 self.lit_with(sp, object, r.origin, traced.masks[lane], open)
             }
             _ => self.shade(sp, r.origin, r.dir, 0, 1.0, rng, stats),
+        }
+    }
+
+    /// Whether `sp` is on a lit surface (one a lighting model shades).
+    fn is_lit(&self, sp: &SurfacePoint) -> bool {
+        matches!(self.geometry.objects[sp.object].surface, Surface::Lit)
+    }
+
+    /// The radiance of the lit points of the first `n` lanes of `s` whose
+    /// model shades in lanes (`Model::shade_in_lanes`), into `s.shaded`:
+    /// the points of one object four at a time through `Model::shade4`,
+    /// each with its lanes' lights (`s.masks`) and ambient scaled by
+    /// `open`, the bits [`Self::lit_with`] gives each alone.
+    ///
+    /// Where the walks run eight lanes, this runs compiled for the same
+    /// CPU features, with the four points' f64 arithmetic in one AVX
+    /// register a component (`shade_lanes::Avx`): the same operations,
+    /// and so the same bits.
+    fn shade_lit(&self, n: usize, s: &mut Scratch, open: &[f64; BEAM]) {
+        match self.geometry.bvh.simd() {
+            crate::bvh::Simd::Four => self.shade_lit_lanes::<lucent_light::F64x4>((), n, s, open),
+            #[cfg(target_arch = "x86_64")]
+            crate::bvh::Simd::Eight(v3) => v3.vectorize(ShadeLit { tracer: self, token: v3, n, s, open }),
+        }
+    }
+
+    /// [`Self::shade_lit`] under whatever CPU features its caller has.
+    #[inline(always)]
+    fn shade_lit_lanes<L: Lanes>(&self, token: L::Token, n: usize, s: &mut Scratch, open: &[f64; BEAM]) {
+        // The lanes to shade, by object (stable: in lane order within one).
+        let mut lanes = [(0usize, 0usize); BEAM];
+        let mut m = 0;
+        for k in 0..n {
+            if let Some(sp) = &s.points[k] {
+                let object = &self.geometry.objects[sp.object];
+                if matches!(object.surface, Surface::Lit) && object.model.shades_in_lanes() {
+                    lanes[m] = (sp.object, k);
+                    m += 1;
+                }
+            }
+        }
+        let lanes = &mut lanes[..m];
+        lanes.sort_unstable();
+        for run in lanes.chunk_by(|a, b| a.0 == b.0) {
+            let object = &self.geometry.objects[run[0].0];
+            for four in run.chunks(LANES) {
+                if four.len() == 1 {
+                    let k = four[0].1;
+                    let sp = s.points[k].as_ref().expect("a lane with a hit");
+                    s.shaded[k] = Some(self.lit_with(sp, object, s.camera[k].origin, s.masks[k], open[k]));
+                    continue;
+                }
+                // A short batch repeats its first lane; the copies are not kept.
+                let ks: [usize; LANES] = std::array::from_fn(|i| four.get(i).unwrap_or(&four[0]).1);
+                let sps = ks.map(|k| s.points[k].as_ref().expect("a lane with a hit"));
+                let views = ks.map(|k| (s.camera[k].origin, s.masks[k], open[k]));
+                let values = self.lit4::<L>(token, sps, object, views);
+                for (&(_, k), v) in four.iter().zip(values) {
+                    s.shaded[k] = Some(v);
+                }
+            }
         }
     }
 
@@ -1059,15 +1183,7 @@ impl Tracer<'_> {
     /// ambient scaled by `open`.
     fn lit_with(&self, sp: &SurfacePoint, object: &ObjectData, origin: DVec3, mask: usize, open: f64) -> DVec3 {
         let lights = self.lights_from(origin, mask, open);
-        // The models put the viewer at the origin, so shade in a frame
-        // translated to the ray's origin (the identity for a pinhole camera ray).
-        let point = lucent_light::SurfacePoint {
-            position: sp.p - origin,
-            normal: sp.ns,
-            tangent: sp.tangent,
-            uv: sp.uv,
-            uv_grad: glam::DVec4::ZERO,
-        };
+        let point = shading_point(sp, origin);
         // Environment-mapped models look up the same surroundings that
         // escaping rays see.
         let environment = EnvironmentCube(self.env);
@@ -1084,6 +1200,34 @@ impl Tracer<'_> {
             }
             _ => object.model.shade(&point, &object.material, &lights, &textures),
         }
+    }
+
+    /// [`Self::lit_with`] of four points of `object`, each seen from its
+    /// `(origin, mask, open)`: the same bits. Points seen from the eye
+    /// with their ambient whole (camera rays through a pinhole, no AO)
+    /// take their lights from the presets and are shaded together through
+    /// `Model::shade4`; others one at a time (their lights are made for
+    /// each, and moving four of those costs more than the batch gains).
+    #[inline(always)]
+    fn lit4<L: Lanes>(
+        &self,
+        token: L::Token,
+        sps: [&SurfacePoint; LANES],
+        object: &ObjectData,
+        views: [(DVec3, usize, f64); LANES],
+    ) -> [DVec3; LANES] {
+        if !views.iter().all(|&(origin, _, open)| origin == DVec3::ZERO && open == 1.0) {
+            return std::array::from_fn(|k| {
+                let (origin, mask, open) = views[k];
+                self.lit_with(sps[k], object, origin, mask, open)
+            });
+        }
+        let lights = views.map(|(_, mask, _)| &self.light_sets[mask]);
+        let points = std::array::from_fn(|k| shading_point(sps[k], views[k].0));
+        let environment = EnvironmentCube(self.env);
+        let textures =
+            lucent_light::ModelTextures { albedo: self.albedo, environment: &environment, ..Default::default() };
+        object.model.shade_lanes::<L>(token, &points, &object.material, lights, &textures)
     }
 
     /// The lights of `mask` seen from `origin`, with the ambient term scaled by `open`.

@@ -209,7 +209,7 @@ mod eight {
     use glam::Vec3;
     use pulp::x86::V3;
     use std::arch::x86_64::{__m256, _CMP_EQ_OQ, _CMP_GE_OS, _CMP_GT_OS, _CMP_LE_OS, _CMP_LT_OS};
-    use std::ops::{Add, BitAnd, BitOr, Div, Mul, Not, Sub};
+    use std::ops::{BitAnd, BitOr, Not};
 
     /// Eight f32 lanes in an AVX register, with the token that proves the
     /// CPU has AVX2 (a zero-sized value).
@@ -238,21 +238,7 @@ mod eight {
         }
     }
 
-    macro_rules! binary {
-        ($trait:ident, $method:ident, $intrinsic:ident) => {
-            impl $trait for Eight {
-                type Output = Eight;
-                #[inline(always)]
-                fn $method(self, o: Eight) -> Eight {
-                    Eight { simd: self.simd, v: self.simd.avx.$intrinsic(self.v, o.v) }
-                }
-            }
-        };
-    }
-    binary!(Add, add, _mm256_add_ps);
-    binary!(Sub, sub, _mm256_sub_ps);
-    binary!(Mul, mul, _mm256_mul_ps);
-    binary!(Div, div, _mm256_div_ps);
+    avx_operators!(Eight: Add add _mm256_add_ps, Sub sub _mm256_sub_ps, Mul mul _mm256_mul_ps, Div div _mm256_div_ps);
 
     impl BitAnd for Mask8 {
         type Output = Mask8;

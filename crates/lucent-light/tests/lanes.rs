@@ -1,0 +1,14 @@
+//! `Model::shade4` (lucent-light's arrays) against four `Model::shade`
+//! calls, bit for bit, for every model: `lanes_against_scalar` says on
+//! which inputs.
+
+use lucent_light::{F64x4, lanes_against_scalar};
+
+#[test]
+fn batches_of_four_points_shade_as_the_scalar_models_bit_for_bit() {
+    for seed in [35, 36] {
+        let compared = lanes_against_scalar::<F64x4>((), seed).unwrap_or_else(|e| panic!("seed {seed}: {e}"));
+        // 200 + 100 batches and 9 degenerate ones, 16 models, 4 lanes.
+        assert_eq!(compared, (200 + 100 + 9) * 16 * 4);
+    }
+}
