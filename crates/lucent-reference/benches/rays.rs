@@ -9,9 +9,11 @@
 //!   relative to 10^4's (1.0 is n log n growth);
 //! - 256x256 at 32 samples per pixel, 10^4 triangles, prepared once
 //!   (`Prepared`), on 1 and 2 threads, and on 2 with the walks forced to
-//!   four lanes, in interleaved rounds: the median rays per second
-//!   (primary plus shadow) with the lowest and highest, and the default
-//!   width's gain over four lanes round by round;
+//!   four lanes, and on 1 and 2 with lit points shaded one at a time
+//!   (`Prepared::with_batch_shading(false)`), in interleaved rounds: the
+//!   median rays per second (primary plus shadow) with the lowest and
+//!   highest, and round by round the default width's gain over four lanes
+//!   and the batch shading's over one point at a time;
 //! - the walks alone on the same rays at the default width and at four;
 //! - 1024x1024 at 1 sample, and ambient occlusion at 64 rays per pixel;
 //! - where `python3 -c "import mitsuba"` works (`pip install mitsuba`),
@@ -75,14 +77,21 @@ fn main() {
     // 256x256 at 32 samples, 1 and 2 threads, interleaved; and 2 threads
     // with the walks forced to four lanes, for the eight lanes' gain.
     let four = Prepared::new(&scene).expect("a valid scene").with_lanes(LaneWidth::Four);
+    let single = Prepared::new(&scene).expect("a valid scene").with_batch_shading(false);
     println!("lane width: {:?} (LUCENT_LANES=4 forces four)", prepared.lanes());
     let settings = RenderSettings { samples_per_pixel: 32, ..RenderSettings::new(256, 256) };
-    let mut rates = [Vec::new(), Vec::new(), Vec::new()];
+    let mut rates = [Vec::new(), Vec::new(), Vec::new(), Vec::new(), Vec::new()];
     let mut rays = 0;
     // The pools are made once, outside the timings: starting threads is
     // not rendering.
     let pools = [1, 2].map(pool);
-    let runs = [(&pools[0], &prepared), (&pools[1], &prepared), (&pools[1], &four)];
+    let runs = [
+        (&pools[0], &prepared),
+        (&pools[1], &prepared),
+        (&pools[1], &four),
+        (&pools[0], &single),
+        (&pools[1], &single),
+    ];
     for _ in 0..ROUNDS {
         for (k, (pool, prepared)) in runs.iter().enumerate() {
             let t = Instant::now();
@@ -92,8 +101,16 @@ fn main() {
             rates[k].push(rays as f64 / seconds / 1e6);
         }
     }
-    let gains: Vec<f64> = rates[1].iter().zip(&rates[2]).map(|(eight, four)| eight / four).collect();
-    for (k, what) in ["1 thread(s)", "2 thread(s)", "2 thread(s), four lanes"].into_iter().enumerate() {
+    let gain = |a: usize, b: usize| -> Vec<f64> { rates[a].iter().zip(&rates[b]).map(|(a, b)| a / b).collect() };
+    let (gains, batch_gains) = (gain(1, 2), [gain(0, 3), gain(1, 4)]);
+    let names = [
+        "1 thread(s)",
+        "2 thread(s)",
+        "2 thread(s), four lanes",
+        "1 thread(s), shading one point at a time",
+        "2 thread(s), shading one point at a time",
+    ];
+    for (k, what) in names.into_iter().enumerate() {
         let (lo, hi) = range(&rates[k]);
         println!(
             "render 256x256 x 32 spp, {what}: {rays} rays, median {:.2} M rays/s (range {lo:.2} to {hi:.2}, {ROUNDS} rounds)",
@@ -105,6 +122,14 @@ fn main() {
         "the default lanes over four, 2 threads, the same rounds: {:.3}x the rays per second (range {lo:.3} to {hi:.3})",
         median(&mut gains.clone())
     );
+    for (threads, mut g) in [1, 2].into_iter().zip(batch_gains) {
+        let (lo, hi) = range(&g);
+        println!(
+            "shading four points at a time over one at a time, {threads} thread(s), the same rounds: {:.3}x the rays \
+             per second (range {lo:.3} to {hi:.3})",
+            median(&mut g)
+        );
+    }
 
     walks_alone(&scene, &prepared, &settings, &pools[0]);
 

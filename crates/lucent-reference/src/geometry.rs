@@ -46,6 +46,9 @@ pub(crate) struct Geometry {
     pub bvh: Bvh,
     pub triangles: Vec<TriangleData>,
     pub objects: Vec<ObjectData>,
+    /// Whether lit points are shaded four at a time (`Model::shade_lanes`);
+    /// off, one at a time, as the bench measures the batches against.
+    pub batch_shading: bool,
 }
 
 /// How far a new ray's origin moves off the surface, relative to
@@ -166,7 +169,7 @@ impl Geometry {
         }
         let bvh = Bvh::build(&positions);
         let triangles = (0..positions.len() as u32).map(|i| data[bvh.original_index(i)]).collect();
-        Ok(Self { bvh, triangles, objects })
+        Ok(Self { bvh, triangles, objects, batch_shading: true })
     }
 
     /// Resolves a hit of a ray travelling along `dir`. Inlined: it is

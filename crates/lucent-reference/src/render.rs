@@ -348,6 +348,15 @@ impl<'a> Prepared<'a> {
         self.geometry.bvh.lanes()
     }
 
+    /// This prepared scene shading its lit points four at a time through
+    /// `lucent_light::Model::shade_lanes` (`true`, the default) or one at
+    /// a time through `Model::shade` (`false`): the same image, bit for
+    /// bit; the rays bench measures one against the other.
+    pub fn with_batch_shading(mut self, on: bool) -> Self {
+        self.geometry.batch_shading = on;
+        self
+    }
+
     /// [`render`] of the prepared scene.
     pub fn render(&self, settings: &RenderSettings, env: &dyn Environment) -> Result<Image, ReferenceError> {
         self.render_textured(settings, env, &lucent_light::WHITE)
@@ -724,7 +733,6 @@ struct ShadeLit<'t, 's> {
     token: pulp::x86::V3,
     n: usize,
     s: &'s mut Scratch,
-    open: &'s [f64; BEAM],
 }
 
 #[cfg(target_arch = "x86_64")]
@@ -733,7 +741,7 @@ impl pulp::NullaryFnOnce for ShadeLit<'_, '_> {
 
     #[inline(always)]
     fn call(self) {
-        self.tracer.shade_lit_lanes::<crate::shade_lanes::Avx>(self.token, self.n, self.s, self.open);
+        self.tracer.shade_lit_lanes::<crate::shade_lanes::Avx>(self.token, self.n, self.s);
     }
 }
 
@@ -860,7 +868,7 @@ impl Tracer<'_> {
         // Lit points draw nothing without AO (and the beams run only
         // without it): they are shaded four at a time before the loop.
         if self.settings.ao.is_none() {
-            self.shade_lit(n, scratch, &[1.0; BEAM]);
+            self.shade_lit(n, scratch);
         }
         for k in 0..n {
             if k > 0 && *rng != scratch.after[k - 1] {
@@ -890,18 +898,12 @@ impl Tracer<'_> {
             scratch.camera[k] = self.camera_ray(x + k as u32, y, rng);
         }
         self.trace(n, scratch);
-        // Each pixel's AO draws from its own generator, first in its
-        // pixel's order as in `shade_lane`; then its lit points are shaded
-        // four at a time.
-        let mut open = [1.0; BEAM];
-        if let Some(ao) = self.settings.ao {
-            for k in 0..n {
-                if let Some(sp) = scratch.points[k].as_ref().filter(|sp| self.is_lit(sp)) {
-                    open[k] = self.ao_visibility(sp, &ao, &mut rngs[k], stats);
-                }
-            }
+        // Without AO, lit points draw nothing: they are shaded four at a
+        // time first. With it, each is shaded in its turn, after its AO
+        // (its lights, whose ambient AO scales, are made for each point).
+        if self.settings.ao.is_none() {
+            self.shade_lit(n, scratch);
         }
-        self.shade_lit(n, scratch, &open);
         for k in 0..n {
             out[k] = self.shade_lane(scratch, k, &mut rngs[k], stats);
         }
@@ -946,7 +948,6 @@ impl Tracer<'_> {
         match object.surface {
             Surface::Lit if traced.shaded[lane].is_some() => {
                 stats.shadow += traced.shadow_rays[lane];
-                // AO, if any, was counted where it was traced.
                 traced.shaded[lane].unwrap_or_default()
             }
             Surface::Lit => {
@@ -958,32 +959,31 @@ impl Tracer<'_> {
         }
     }
 
-    /// Whether `sp` is on a lit surface (one a lighting model shades).
-    fn is_lit(&self, sp: &SurfacePoint) -> bool {
-        matches!(self.geometry.objects[sp.object].surface, Surface::Lit)
-    }
-
     /// The radiance of the lit points of the first `n` lanes of `s` whose
-    /// model shades in lanes (`Model::shade_in_lanes`), into `s.shaded`:
-    /// the points of one object four at a time through `Model::shade4`,
-    /// each with its lanes' lights (`s.masks`) and ambient scaled by
-    /// `open`, the bits [`Self::lit_with`] gives each alone.
+    /// model shades in lanes (`Model::shades_in_lanes`), into `s.shaded`:
+    /// the points of one object four at a time through
+    /// `Model::shade_lanes`, each with its lane's lights (`s.masks`) and
+    /// the whole ambient (no AO), the bits [`Self::lit_with`] gives each
+    /// alone.
     ///
     /// Where the walks run eight lanes, this runs compiled for the same
     /// CPU features, with the four points' f64 arithmetic in one AVX
     /// register a component (`shade_lanes::Avx`): the same operations,
     /// and so the same bits.
-    fn shade_lit(&self, n: usize, s: &mut Scratch, open: &[f64; BEAM]) {
+    fn shade_lit(&self, n: usize, s: &mut Scratch) {
+        if !self.geometry.batch_shading {
+            return;
+        }
         match self.geometry.bvh.simd() {
-            crate::bvh::Simd::Four => self.shade_lit_lanes::<lucent_light::F64x4>((), n, s, open),
+            crate::bvh::Simd::Four => self.shade_lit_lanes::<lucent_light::F64x4>((), n, s),
             #[cfg(target_arch = "x86_64")]
-            crate::bvh::Simd::Eight(v3) => v3.vectorize(ShadeLit { tracer: self, token: v3, n, s, open }),
+            crate::bvh::Simd::Eight(v3) => v3.vectorize(ShadeLit { tracer: self, token: v3, n, s }),
         }
     }
 
     /// [`Self::shade_lit`] under whatever CPU features its caller has.
     #[inline(always)]
-    fn shade_lit_lanes<L: Lanes>(&self, token: L::Token, n: usize, s: &mut Scratch, open: &[f64; BEAM]) {
+    fn shade_lit_lanes<L: Lanes>(&self, token: L::Token, n: usize, s: &mut Scratch) {
         // The lanes to shade, by object (stable: in lane order within one).
         let mut lanes = [(0usize, 0usize); BEAM];
         let mut m = 0;
@@ -1004,13 +1004,13 @@ impl Tracer<'_> {
                 if four.len() == 1 {
                     let k = four[0].1;
                     let sp = s.points[k].as_ref().expect("a lane with a hit");
-                    s.shaded[k] = Some(self.lit_with(sp, object, s.camera[k].origin, s.masks[k], open[k]));
+                    s.shaded[k] = Some(self.lit_with(sp, object, s.camera[k].origin, s.masks[k], 1.0));
                     continue;
                 }
                 // A short batch repeats its first lane; the copies are not kept.
                 let ks: [usize; LANES] = std::array::from_fn(|i| four.get(i).unwrap_or(&four[0]).1);
                 let sps = ks.map(|k| s.points[k].as_ref().expect("a lane with a hit"));
-                let views = ks.map(|k| (s.camera[k].origin, s.masks[k], open[k]));
+                let views = ks.map(|k| (s.camera[k].origin, s.masks[k]));
                 let values = self.lit4::<L>(token, sps, object, views);
                 for (&(_, k), v) in four.iter().zip(values) {
                     s.shaded[k] = Some(v);
@@ -1202,27 +1202,27 @@ impl Tracer<'_> {
         }
     }
 
-    /// [`Self::lit_with`] of four points of `object`, each seen from its
-    /// `(origin, mask, open)`: the same bits. Points seen from the eye
-    /// with their ambient whole (camera rays through a pinhole, no AO)
-    /// take their lights from the presets and are shaded together through
-    /// `Model::shade4`; others one at a time (their lights are made for
-    /// each, and moving four of those costs more than the batch gains).
+    /// [`Self::lit_with`] of four points of `object` with their ambient
+    /// whole, each seen from its `(origin, mask)`: the same bits. Points
+    /// seen from the eye (camera rays through a pinhole) take their lights
+    /// from the presets and are shaded together through
+    /// `Model::shade_lanes`; others one at a time (their lights are made
+    /// for each, and moving four of those costs more than the batch gains).
     #[inline(always)]
     fn lit4<L: Lanes>(
         &self,
         token: L::Token,
         sps: [&SurfacePoint; LANES],
         object: &ObjectData,
-        views: [(DVec3, usize, f64); LANES],
+        views: [(DVec3, usize); LANES],
     ) -> [DVec3; LANES] {
-        if !views.iter().all(|&(origin, _, open)| origin == DVec3::ZERO && open == 1.0) {
+        if !views.iter().all(|&(origin, _)| origin == DVec3::ZERO) {
             return std::array::from_fn(|k| {
-                let (origin, mask, open) = views[k];
-                self.lit_with(sps[k], object, origin, mask, open)
+                let (origin, mask) = views[k];
+                self.lit_with(sps[k], object, origin, mask, 1.0)
             });
         }
-        let lights = views.map(|(_, mask, _)| &self.light_sets[mask]);
+        let lights = views.map(|(_, mask)| &self.light_sets[mask]);
         let points = std::array::from_fn(|k| shading_point(sps[k], views[k].0));
         let environment = EnvironmentCube(self.env);
         let textures =
@@ -1382,10 +1382,19 @@ mod walks {
     fn packets_render_what_one_ray_at_a_time_renders() {
         let mut scene = crate::benchmark::scene(2_000);
         let ball = scene.add_mesh(Mesh::sphere(0.5, 24, 12));
-        for (x, surface) in [(-1.3, Surface::Mirror), (1.3, Surface::Dielectric { ior: 1.5 })] {
+        // A shiny ball, which shades in lanes, and a textured one, which
+        // shades a point at a time inside a batch.
+        let lit = [(Surface::Lit, lucent_light::Model::Shiny), (Surface::Lit, lucent_light::Model::Textured)];
+        let others = [
+            (Surface::Mirror, lucent_light::Model::Diffuse),
+            (Surface::Dielectric { ior: 1.5 }, lucent_light::Model::Diffuse),
+        ];
+        for (x, (surface, model)) in [-1.3, 1.3, -0.4, 0.4].into_iter().zip(others.into_iter().chain(lit)) {
             let mut o = Object::new(ball);
-            o.transform = Mat4::from_translation(Vec3::new(x, 0.5, 0.5));
+            o.transform =
+                Mat4::from_translation(Vec3::new(x, 0.5, 0.5 + 0.8 * f32::from(model != lucent_light::Model::Diffuse)));
             o.surface = surface;
+            o.model = model;
             scene.objects.push(o);
         }
         let env = FaceColors::default();

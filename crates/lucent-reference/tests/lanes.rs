@@ -65,7 +65,7 @@ fn renders(prepared: &Prepared) -> Vec<(&'static str, Image)> {
 }
 
 /// The default width's images are today's (the hashes were taken before
-/// the eight-lane walks).
+/// the eight-lane walks and before the batch shading).
 #[test]
 fn the_images_are_todays() {
     let scene = scene();
@@ -73,6 +73,21 @@ fn the_images_are_todays() {
     let hashes: Vec<String> =
         renders(&prepared).iter().map(|(name, image)| format!("{name}: {:016x}", bits_hash(image))).collect();
     insta::assert_snapshot!(hashes.join("\n"));
+}
+
+/// Lit points shaded one at a time give the images shaded four at a
+/// time, bit for bit, at both widths (the four-lane walks shade with
+/// lucent-light's arrays, the eight-lane ones in AVX registers).
+#[test]
+fn shading_one_point_at_a_time_gives_the_same_images() {
+    use lucent_reference::LaneWidth;
+    let scene = scene();
+    let hashes = |prepared: Prepared| renders(&prepared).iter().map(|(n, i)| (*n, bits_hash(i))).collect::<Vec<_>>();
+    let single = hashes(Prepared::new(&scene).unwrap().with_batch_shading(false));
+    for width in [LaneWidth::Four, LaneWidth::Eight] {
+        let batched = hashes(Prepared::new(&scene).unwrap().with_lanes(width));
+        assert_eq!(batched, single, "{width:?} lanes");
+    }
 }
 
 fn in_pool<T: Send>(threads: usize, f: impl FnOnce() -> T + Send) -> T {
