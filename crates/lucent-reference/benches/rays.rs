@@ -74,8 +74,9 @@ fn main() {
     let env = Uniform(DVec3::ZERO);
     println!("scene: {} triangles, 2 lights, shadows on", benchmark::triangle_count(&scene));
 
-    // 256x256 at 32 samples, 1 and 2 threads, interleaved; and 2 threads
-    // with the walks forced to four lanes, for the eight lanes' gain.
+    // 256x256 at 32 samples, 1 and 2 threads, interleaved; 2 threads with
+    // the walks forced to four lanes, for the eight lanes' gain; and 1 and
+    // 2 with lit points shaded one at a time, for the batches' gain.
     let four = Prepared::new(&scene).expect("a valid scene").with_lanes(LaneWidth::Four);
     let single = Prepared::new(&scene).expect("a valid scene").with_batch_shading(false);
     println!("lane width: {:?} (LUCENT_LANES=4 forces four)", prepared.lanes());
