@@ -1,10 +1,12 @@
 //! A depth-of-field frame records the passes its method names, in order,
-//! each timed under that name (what the timing reports list).
+//! each timed under that name (what the timing reports list), planned by
+//! lucent-graph with its images from the executor's pool.
 
 mod common;
 
 use common::ctx;
 use lucent_gpu::{PassTimer, RenderTarget};
+use lucent_graph::{PassStatus, Plan};
 use lucent_multipass::dof::{DofFrame, DofMethod, DofUniforms};
 use lucent_scene::glam::{Vec2, Vec3};
 use lucent_scene::{Camera, Mesh, Object, Scene, WorldLight};
@@ -17,6 +19,26 @@ fn scene() -> Scene {
     scene
 }
 
+/// A lens whose circles reach 8 pixels, focused at 3.
+fn uniforms(camera: &Camera) -> DofUniforms {
+    DofUniforms {
+        lens: [20.0, 3.0, 8.0, camera.lens.near],
+        options: [camera.lens.far, 16.0, 1.0, 0.0],
+        axis: [0.0, 0.0, 1.0, 1.0],
+    }
+}
+
+/// Every method, the accumulation through three aperture points.
+fn methods() -> [DofMethod; 5] {
+    [
+        DofMethod::Original,
+        DofMethod::Gather { half: false },
+        DofMethod::Gather { half: true },
+        DofMethod::CocOnly,
+        DofMethod::Accumulation { aperture: vec![Vec2::ZERO, Vec2::new(0.02, 0.0), Vec2::new(0.0, 0.02)], focus: 3.0 },
+    ]
+}
+
 #[test]
 #[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
 fn gpu_every_method_records_the_passes_it_names() {
@@ -24,19 +46,7 @@ fn gpu_every_method_records_the_passes_it_names() {
     let target = RenderTarget::new(ctx, 48, 48).unwrap();
     let mut frame = DofFrame::new(ctx, target.format()).unwrap();
     let mut scene = scene();
-    let camera = scene.camera;
-    let uniforms = DofUniforms {
-        lens: [20.0, 3.0, 8.0, camera.lens.near],
-        options: [camera.lens.far, 16.0, 1.0, 0.0],
-        axis: [0.0, 0.0, 1.0, 1.0],
-    };
-    let methods = [
-        DofMethod::Original,
-        DofMethod::Gather { half: false },
-        DofMethod::Gather { half: true },
-        DofMethod::CocOnly,
-        DofMethod::Accumulation { aperture: vec![Vec2::ZERO, Vec2::new(0.02, 0.0), Vec2::new(0.0, 0.02)], focus: 3.0 },
-    ];
+    let (camera, uniforms, methods) = (scene.camera, uniforms(&scene.camera), methods());
     let mut timer = PassTimer::new(ctx, 16);
     for method in &methods {
         let timed = timer
@@ -50,4 +60,70 @@ fn gpu_every_method_records_the_passes_it_names() {
         let expected = if timer.is_gpu() { method.passes() } else { Vec::new() };
         assert_eq!(names, expected, "{method:?}");
     }
+}
+
+/// Each method's frame as the graph plans it: every pass runs, the
+/// images are transients the pool shares where their lifetimes do not
+/// overlap (the scene, once the coc pass read it, holds the gather's or
+/// the blur's result; every pinhole frame of an accumulation lives in one
+/// texture), the accumulation's sum is a pooled buffer, and a second frame
+/// of the same size takes every texture and buffer from the pool: it
+/// plans the same and the pool holds no more than after the first.
+#[test]
+#[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
+fn gpu_every_method_runs_on_the_graph_and_reuses_its_pool() {
+    let ctx = ctx();
+    let target = RenderTarget::new(ctx, 48, 32).unwrap();
+    let mut scene = scene();
+    let (camera, uniforms, methods) = (scene.camera, uniforms(&scene.camera), methods());
+    let mut timer = PassTimer::new(ctx, 16);
+    let mut draw = |frame: &mut DofFrame, method: &DofMethod| {
+        timer
+            .time_frame(ctx, |encoder, timer| {
+                let into = (&target.color_view, target.size());
+                frame.encode(ctx, encoder, &mut scene, camera, method, &uniforms, into, timer)
+            })
+            .unwrap();
+        frame.last_plan.clone().expect("a frame was planned")
+    };
+    // Which images share the texture that holds `name`.
+    let sharing = |plan: &Plan, name: &str| -> Vec<String> {
+        let holds =
+            |p: &lucent_graph::PhysicalTexture| p.residents.iter().any(|r| plan.resources[r.index()].name == name);
+        let p = plan.physical.iter().find(|p| holds(p)).unwrap_or_else(|| panic!("{name} has a texture"));
+        p.residents.iter().map(|r| plan.resources[r.index()].name.clone()).collect()
+    };
+    let mut shown = String::new();
+    let mut all = DofFrame::new(ctx, target.format()).unwrap();
+    for method in &methods {
+        let mut frame = DofFrame::new(ctx, target.format()).unwrap();
+        let first = draw(&mut frame, method);
+        let pooled = (frame.pooled(), frame.pooled_buffers());
+        assert_eq!(first.count(PassStatus::Run), first.passes.len(), "{method:?}: every pass reaches the screen");
+        // Every texture but the external screen is a pooled transient.
+        assert_eq!(pooled.0, first.physical.len() - 1, "{method:?}:\n{first}");
+        let second = draw(&mut frame, method);
+        assert_eq!(second, first, "{method:?}: the second frame plans as the first");
+        assert_eq!((frame.pooled(), frame.pooled_buffers()), pooled, "{method:?}: the second frame made nothing");
+        draw(&mut all, method);
+        shown += &format!("{method:?}\n{first}\n");
+        let expected_sharing: &[&str] = match method {
+            DofMethod::Original => &["scene", "blurred along x", "composite"],
+            DofMethod::Gather { half: true } => &["scene", "upsampled"],
+            DofMethod::Gather { half: false } => &["scene", "gathered"],
+            DofMethod::CocOnly => &["scene"],
+            DofMethod::Accumulation { .. } => &["pinhole 0", "pinhole 1", "pinhole 2", "accumulated"],
+        };
+        assert_eq!(sharing(&first, expected_sharing[0]), expected_sharing, "{method:?}:\n{first}");
+        if let DofMethod::Accumulation { .. } = method {
+            assert_eq!(pooled.1, 1, "the sum is one pooled buffer");
+        }
+    }
+    // One frame drawing every method in turn keeps what the largest needed.
+    let pooled = (all.pooled(), all.pooled_buffers());
+    for method in &methods {
+        draw(&mut all, method);
+    }
+    assert_eq!((all.pooled(), all.pooled_buffers()), pooled, "a second round of every method made nothing");
+    insta::assert_snapshot!("every_method_plan", shown);
 }

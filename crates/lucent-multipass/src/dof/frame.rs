@@ -2,11 +2,22 @@
 //! passes hand on, then one of the methods, then the present pass. What a
 //! renderer with a thin lens records each frame, so a caller chooses the
 //! method and the lens and this picks the passes.
+//!
+//! The frame is planned by lucent-graph: the screen is an external target,
+//! every image between the passes (the scene, its depth, the colour with
+//! its circle of confusion, the blurred and gathered images, each pinhole
+//! frame of the accumulation and the accumulation's f32 sum) is a transient
+//! of the graph, named by what it holds. The executor's pool keeps their
+//! textures from frame to frame and lets two images whose lifetimes do not
+//! overlap share one (the scene, once the coc pass has read it, holds the
+//! gather's result), so the frame owns no image of its own.
 
-use super::{DOF_FORMAT, DepthOfField, DofAccumulator, DofInputs, DofPass, DofUniforms, dof_depth, dof_target};
+use super::{DOF_FORMAT, DepthOfField, DofAccumulator, DofInputs, DofPass, DofUniforms};
 use glam::Vec2;
-use lucent_gpu::{ForwardRenderer, GpuContext, GpuError, PassTimer, wgpu};
+use lucent_gpu::{DEPTH_FORMAT, ForwardRenderer, GpuContext, GpuError, PassTimer, PreparedView, wgpu};
+use lucent_graph::{Access, BufferAccess, BufferDesc, Executor, FrameGraph, Plan, Sub, TextureDesc, TextureId};
 use lucent_scene::{Camera, Scene};
+use std::cell::RefCell;
 
 /// How a frame's blur is made.
 #[derive(Clone, Debug, PartialEq)]
@@ -45,56 +56,126 @@ impl DofMethod {
     }
 }
 
-/// The images the passes hand on, remade when the target's size changes.
-struct Images {
-    size: (u32, u32),
-    scene: wgpu::TextureView,
-    depth: wgpu::TextureView,
-    coc: wgpu::TextureView,
-    a: wgpu::TextureView,
-    b: wgpu::TextureView,
-    half: wgpu::TextureView,
-}
-
-impl Images {
-    fn new(ctx: &GpuContext, (w, h): (u32, u32)) -> Self {
-        let view = |t: wgpu::Texture| t.create_view(&Default::default());
-        Self {
-            size: (w, h),
-            scene: view(dof_target(ctx, "dof scene", w, h)),
-            depth: view(dof_depth(ctx, w, h)),
-            coc: view(dof_target(ctx, "dof colour and coc", w, h)),
-            a: view(dof_target(ctx, "dof a", w, h)),
-            b: view(dof_target(ctx, "dof b", w, h)),
-            half: view(dof_target(ctx, "dof half", w.div_ceil(2), h.div_ceil(2))),
-        }
-    }
-}
-
-/// The depth-of-field passes, their accumulator and their images.
+/// The depth-of-field passes, their accumulator and the executor whose
+/// pool holds their images.
 pub struct DofFrame {
     /// Draws the scene into the frame's images ([`DOF_FORMAT`], its depth
     /// kept for the passes that read it); its background is the frame's.
     pub renderer: ForwardRenderer,
     dof: DepthOfField,
     accumulator: DofAccumulator,
-    images: Option<Images>,
+    screen_format: wgpu::TextureFormat,
+    executor: Executor,
+    /// The plan of the last frame (its passes, images and the textures
+    /// the pool gave them).
+    pub last_plan: Option<Plan>,
+}
+
+/// What every pass of one frame shares.
+#[derive(Clone, Copy)]
+struct Shared<'a, 't> {
+    ctx: &'a GpuContext,
+    dof: &'a DepthOfField,
+    timer: &'a RefCell<&'t mut PassTimer>,
+    /// The frame's size.
+    size: (u32, u32),
+}
+
+impl<'a> Shared<'a, '_> {
+    /// A transient [`DOF_FORMAT`] image of the frame's size.
+    fn image(self, g: &mut FrameGraph<'a>, name: &str) -> TextureId {
+        g.transient(name, TextureDesc::d2(self.size.0, self.size.1, DOF_FORMAT))
+    }
+
+    /// [`Self::pass`] from `source` into a new image called `name`, reading
+    /// the depth and the colour-and-coc image `(depth, coc)`.
+    fn filter(
+        self,
+        g: &mut FrameGraph<'a>,
+        named: (&'static str, DofPass, DofUniforms),
+        source: TextureId,
+        (depth, coc): (TextureId, TextureId),
+        name: &str,
+    ) -> TextureId {
+        let into = self.image(g, name);
+        self.pass(g, named, (source, depth, coc), into);
+        into
+    }
+
+    /// Declares `pass` (timed as `name`, with `uniforms`) reading `source`,
+    /// `depth` and `sharp` (its bindings, [`DofInputs`]) and drawing `into`.
+    fn pass(
+        self,
+        g: &mut FrameGraph<'a>,
+        (name, pass, uniforms): (&'static str, DofPass, DofUniforms),
+        (source, depth, sharp): (TextureId, TextureId, TextureId),
+        into: TextureId,
+    ) {
+        g.pass(name)
+            .read(source, Sub::All, Access::Sampled)
+            .read(depth, Sub::All, Access::Sampled)
+            .read(sharp, Sub::All, Access::Sampled)
+            .write(into, Sub::All, Access::Color)
+            .record(move |pc| {
+                let view = |id| pc.view(id, Sub::All).cloned();
+                let (source, depth, sharp, target) = (view(source)?, view(depth)?, view(sharp)?, view(into)?);
+                let inputs = DofInputs { source: &source, depth: &depth, sharp: &sharp };
+                let mut timer = self.timer.borrow_mut();
+                self.dof.encode(self.ctx, pc.encoder, pass, &uniforms, &inputs, &target, true, timer.pass(name));
+                Ok(())
+            });
+    }
+
+    /// Declares the scene pass drawing `view` into `color` and `depth`:
+    /// timed as "scene" when `timed`, otherwise counted to it (an
+    /// accumulation's later frames).
+    fn scene(
+        self,
+        g: &mut FrameGraph<'a>,
+        (name, renderer, view, timed): (&str, &'a ForwardRenderer, PreparedView, bool),
+        (color, depth): (TextureId, TextureId),
+    ) {
+        g.pass(name).write(color, Sub::All, Access::Color).write(depth, Sub::All, Access::Depth).record(move |pc| {
+            let (color, depth) = (pc.view(color, Sub::All)?.clone(), pc.view(depth, Sub::All)?.clone());
+            let mut timer = self.timer.borrow_mut();
+            let writes = if timed {
+                timer.pass("scene")
+            } else {
+                timer.attribute("scene");
+                None
+            };
+            renderer.encode(&view, pc.encoder, &color, &depth, writes)?;
+            Ok(())
+        });
+    }
 }
 
 impl DofFrame {
-    /// Pipelines presenting to `screen_format`; the images come with the
-    /// first frame.
+    /// Pipelines presenting to `screen_format`; the images come from the
+    /// graph's pool with the first frame.
     pub fn new(ctx: &GpuContext, screen_format: wgpu::TextureFormat) -> Result<Self, GpuError> {
         let mut renderer = ForwardRenderer::new(ctx, DOF_FORMAT);
         renderer.keep_depth = true;
         let (dof, accumulator) = (DepthOfField::new(ctx, screen_format)?, DofAccumulator::new(ctx)?);
-        Ok(Self { renderer, dof, accumulator, images: None })
+        Ok(Self { renderer, dof, accumulator, screen_format, executor: Executor::new(), last_plan: None })
+    }
+
+    /// How many textures the graph's pool holds: what the frames so far
+    /// needed at once, reused by every later frame of the same size.
+    pub fn pooled(&self) -> usize {
+        self.executor.pooled()
+    }
+
+    /// How many buffers the graph's pool holds (the accumulation's sum).
+    pub fn pooled_buffers(&self) -> usize {
+        self.executor.pooled_buffers()
     }
 
     /// Records one frame of `scene` seen by `camera` (the lens's field of
     /// view already set) into `target` (`size` pixels) by `method`;
     /// `uniforms` are the lens's ([`DofUniforms::for_lens`]). The scene's
-    /// camera is left at the last view drawn.
+    /// camera is left at the last view drawn. An accumulation through no
+    /// aperture point is refused.
     #[allow(clippy::too_many_arguments)]
     pub fn encode(
         &mut self,
@@ -107,71 +188,107 @@ impl DofFrame {
         (target, size): (&wgpu::TextureView, (u32, u32)),
         timer: &mut PassTimer,
     ) -> Result<(), GpuError> {
-        if self.images.as_ref().is_none_or(|i| i.size != size) {
-            self.images = Some(Images::new(ctx, size));
-        }
-        let images = self.images.as_ref().expect("made above");
+        let (w, h) = (size.0.max(1), size.1.max(1));
+        // Every pinhole frame is a view of its own (its own uniforms), so
+        // the whole accumulation goes into one submission.
+        let views = match method {
+            DofMethod::Accumulation { aperture, .. } if aperture.is_empty() => {
+                return Err(GpuError::Scene(
+                    "a depth-of-field accumulation needs at least one aperture point (give DofMethod::Accumulation \
+                     a non-empty aperture, e.g. ThinLens::aperture_spiral(1))"
+                        .into(),
+                ));
+            }
+            DofMethod::Accumulation { aperture, focus } => {
+                let mut views = Vec::with_capacity(aperture.len());
+                for (k, &offset) in aperture.iter().enumerate() {
+                    scene.camera = camera.through_lens(offset, *focus);
+                    views.push(self.renderer.prepare_view_at(ctx, scene, k, DOF_FORMAT, Some(h))?);
+                }
+                views
+            }
+            _ => {
+                scene.camera = camera;
+                vec![self.renderer.prepare_view_at(ctx, scene, 0, DOF_FORMAT, Some(h))?]
+            }
+        };
         let u = *uniforms;
-        let (dof, accumulator, renderer) = (&self.dof, &mut self.accumulator, &mut self.renderer);
-        let inputs = |source| DofInputs { source, depth: &images.depth, sharp: &images.coc };
-        if let DofMethod::Accumulation { aperture, focus } = method {
-            let weight = 1.0 / aperture.len().max(1) as f32;
-            for (k, &offset) in aperture.iter().enumerate() {
-                scene.camera = camera.through_lens(offset, *focus);
-                // Each pinhole frame is a view of its own (its own uniforms),
-                // so the whole accumulation goes into one submission.
-                let view = renderer.prepare_view_at(ctx, scene, k, DOF_FORMAT, Some(images.size.1))?;
-                // Later frames are timed with the first but counted to their pass.
-                let scene_time = if k == 0 {
-                    timer.pass("scene")
-                } else {
-                    timer.attribute("scene");
-                    None
-                };
-                renderer.encode(&view, encoder, &images.scene, &images.depth, scene_time)?;
-                let accumulate_time = if k == 0 {
-                    timer.compute_pass("accumulate")
-                } else {
-                    timer.attribute("accumulate");
-                    None
-                };
-                accumulator.add(ctx, encoder, &images.scene, images.size, weight, k == 0, accumulate_time);
+        let timer = RefCell::new(timer);
+        let accumulator = RefCell::new(&mut self.accumulator);
+        let shared = Shared { ctx, dof: &self.dof, timer: &timer, size: (w, h) };
+        let renderer = &self.renderer;
+        let mut g = FrameGraph::new();
+        let screen = g.external("screen", TextureDesc::d2(w, h, self.screen_format), target.clone());
+        let depth = g.transient("depth", TextureDesc::d2(w, h, DEPTH_FORMAT));
+        let result = if let DofMethod::Accumulation { .. } = method {
+            let sum = g.transient_buffer("sum", BufferDesc::bytes(DofAccumulator::sum_size((w, h))));
+            let weight = 1.0 / views.len() as f32;
+            let accumulator = &accumulator;
+            for (k, view) in views.iter().enumerate() {
+                let pinhole = shared.image(&mut g, &format!("pinhole {k}"));
+                shared.scene(&mut g, (&format!("scene {k}"), renderer, *view, k == 0), (pinhole, depth));
+                g.pass(&format!("accumulate {k}"))
+                    .read(pinhole, Sub::All, Access::Sampled)
+                    .write_buffer(sum, BufferAccess::Storage)
+                    .record(move |pc| {
+                        let (frame, sum) = (pc.view(pinhole, Sub::All)?.clone(), pc.buffer(sum)?.clone());
+                        // Later frames are timed with the first but counted to their pass.
+                        let mut timer = shared.timer.borrow_mut();
+                        let writes = if k == 0 {
+                            timer.compute_pass("accumulate")
+                        } else {
+                            timer.attribute("accumulate");
+                            None
+                        };
+                        let into = (&frame, &sum);
+                        accumulator.borrow_mut().add(ctx, pc.encoder, into, (w, h), weight, k == 0, writes);
+                        Ok(())
+                    });
             }
-            accumulator.resolve(ctx, encoder, &images.a, images.size);
-            dof.encode(ctx, encoder, DofPass::Present, &u, &inputs(&images.a), target, true, timer.pass("present"));
-            return Ok(());
-        }
-        scene.camera = camera;
-        let view = renderer.prepare_view_at(ctx, scene, 0, DOF_FORMAT, Some(images.size.1))?;
-        renderer.encode(&view, encoder, &images.scene, &images.depth, timer.pass("scene"))?;
-        // The coc pass draws the image the others read as `sharp`: it reads the scene there instead.
-        let coc_inputs = DofInputs { source: &images.scene, depth: &images.depth, sharp: &images.scene };
-        dof.encode(ctx, encoder, DofPass::Coc, &u, &coc_inputs, &images.coc, true, timer.pass("coc"));
-        let mut pass = |pass, uniforms: &DofUniforms, source, into, name| {
-            dof.encode(ctx, encoder, pass, uniforms, &inputs(source), into, true, timer.pass(name));
+            let accumulated = shared.image(&mut g, "accumulated");
+            g.pass("resolve sum")
+                .read_buffer(sum, BufferAccess::Storage)
+                .write(accumulated, Sub::All, Access::Storage)
+                .record(move |pc| {
+                    let (sum, into) = (pc.buffer(sum)?.clone(), pc.view(accumulated, Sub::All)?.clone());
+                    accumulator.borrow_mut().resolve(ctx, pc.encoder, (&sum, &into), (w, h));
+                    Ok(())
+                });
+            // The present pass shows the sum; its debug views (not asked
+            // of an accumulation) would read the last frame's depth.
+            (accumulated, accumulated)
+        } else {
+            let scene_image = shared.image(&mut g, "scene");
+            shared.scene(&mut g, ("scene", renderer, views[0], true), (scene_image, depth));
+            // The coc pass draws the image the others read as `sharp`: it reads the scene there instead.
+            let coc = shared.image(&mut g, "colour and coc");
+            shared.pass(&mut g, ("coc", DofPass::Coc, u), (scene_image, depth, scene_image), coc);
+            let images = (depth, coc);
+            let result = match method {
+                DofMethod::CocOnly | DofMethod::Accumulation { .. } => coc,
+                DofMethod::Original => {
+                    let x = DofUniforms { axis: [1.0, 0.0, 1.0, 1.0], ..u };
+                    let y = DofUniforms { axis: [0.0, 1.0, 1.0, 1.0], ..u };
+                    let blurred_x =
+                        shared.filter(&mut g, ("blur x", DofPass::BlurX, x), coc, images, "blurred along x");
+                    let blurred = shared.filter(&mut g, ("blur y", DofPass::BlurY, y), blurred_x, images, "blurred");
+                    shared.filter(&mut g, ("composite", DofPass::Composite, u), blurred, images, "composite")
+                }
+                DofMethod::Gather { half: true } => {
+                    let g2 = DofUniforms { axis: [0.0, 0.0, 2.0, 2.0], ..u };
+                    let half = g.transient("gathered half", TextureDesc::d2(w.div_ceil(2), h.div_ceil(2), DOF_FORMAT));
+                    shared.pass(&mut g, ("gather", DofPass::Gather, g2), (coc, depth, coc), half);
+                    shared.filter(&mut g, ("upsample", DofPass::Upsample, u), half, images, "upsampled")
+                }
+                DofMethod::Gather { half: false } => {
+                    shared.filter(&mut g, ("gather", DofPass::Gather, u), coc, images, "gathered")
+                }
+            };
+            (result, coc)
         };
-        let result = match method {
-            DofMethod::CocOnly | DofMethod::Accumulation { .. } => &images.coc,
-            DofMethod::Original => {
-                let x = DofUniforms { axis: [1.0, 0.0, 1.0, 1.0], ..u };
-                let y = DofUniforms { axis: [0.0, 1.0, 1.0, 1.0], ..u };
-                pass(DofPass::BlurX, &x, &images.coc, &images.a, "blur x");
-                pass(DofPass::BlurY, &y, &images.a, &images.b, "blur y");
-                pass(DofPass::Composite, &u, &images.b, &images.a, "composite");
-                &images.a
-            }
-            DofMethod::Gather { half: true } => {
-                let g = DofUniforms { axis: [0.0, 0.0, 2.0, 2.0], ..u };
-                pass(DofPass::Gather, &g, &images.coc, &images.half, "gather");
-                pass(DofPass::Upsample, &u, &images.half, &images.a, "upsample");
-                &images.a
-            }
-            DofMethod::Gather { half: false } => {
-                pass(DofPass::Gather, &u, &images.coc, &images.a, "gather");
-                &images.a
-            }
-        };
-        pass(DofPass::Present, &u, result, target, "present");
+        shared.pass(&mut g, ("present", DofPass::Present, u), (result.0, depth, result.1), screen);
+        let plan = self.executor.run(g, &ctx.device, &ctx.queue, encoder)?;
+        self.last_plan = Some(plan);
         Ok(())
     }
 }

@@ -10,5 +10,4 @@ mod passes;
 pub use frame::{DofFrame, DofMethod};
 pub use passes::{
     DOF_ACCUMULATE_WGSL, DOF_FORMAT, DOF_WGSL, DepthOfField, DofAccumulator, DofInputs, DofPass, DofUniforms, DofView,
-    dof_depth, dof_target,
 };

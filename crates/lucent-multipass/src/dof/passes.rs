@@ -222,42 +222,13 @@ impl DepthOfField {
     }
 }
 
-/// A `width` x `height` [`DOF_FORMAT`] image a pass can draw into and the next read.
-pub fn dof_target(ctx: &GpuContext, label: &str, width: u32, height: u32) -> wgpu::Texture {
-    ctx.device.create_texture(&wgpu::TextureDescriptor {
-        label: Some(label),
-        size: wgpu::Extent3d { width: width.max(1), height: height.max(1), depth_or_array_layers: 1 },
-        mip_level_count: 1,
-        sample_count: 1,
-        dimension: wgpu::TextureDimension::D2,
-        format: DOF_FORMAT,
-        usage: wgpu::TextureUsages::RENDER_ATTACHMENT
-            | wgpu::TextureUsages::TEXTURE_BINDING
-            | wgpu::TextureUsages::STORAGE_BINDING,
-        view_formats: &[],
-    })
-}
-
-/// A depth buffer the scene pass keeps and the passes read.
-pub fn dof_depth(ctx: &GpuContext, width: u32, height: u32) -> wgpu::Texture {
-    ctx.device.create_texture(&wgpu::TextureDescriptor {
-        label: Some("depth of field depth"),
-        size: wgpu::Extent3d { width: width.max(1), height: height.max(1), depth_or_array_layers: 1 },
-        mip_level_count: 1,
-        sample_count: 1,
-        dimension: wgpu::TextureDimension::D2,
-        format: lucent_gpu::DEPTH_FORMAT,
-        usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::TEXTURE_BINDING,
-        view_formats: &[],
-    })
-}
-
 /// The WGSL of the f32 accumulation.
 pub const DOF_ACCUMULATE_WGSL: &str = include_str!("dof_accumulate.wgsl");
 
-/// Sums pinhole frames in f32 (a storage buffer) and writes the result once
-/// into a [`DOF_FORMAT`] image: half-float blending would round at every one
-/// of N additions.
+/// Sums pinhole frames in f32 (a storage buffer of [`Self::sum_size`]
+/// bytes, which the caller owns: the frame's graph pools it) and writes the
+/// result once into a [`DOF_FORMAT`] image: half-float blending would round
+/// at every one of N additions.
 pub struct DofAccumulator {
     add: wgpu::ComputePipeline,
     resolve: wgpu::ComputePipeline,
@@ -266,7 +237,6 @@ pub struct DofAccumulator {
     uniforms: Vec<wgpu::Buffer>,
     /// Frames added since the last resolve.
     added: usize,
-    sum: Option<((u32, u32), wgpu::Buffer)>,
 }
 
 impl DofAccumulator {
@@ -286,38 +256,25 @@ impl DofAccumulator {
                 })
             })
         };
-        Ok(Self {
-            add: pipeline("cs_add")?,
-            resolve: pipeline("cs_resolve")?,
-            uniforms: Vec::new(),
-            added: 0,
-            sum: None,
-        })
+        Ok(Self { add: pipeline("cs_add")?, resolve: pipeline("cs_resolve")?, uniforms: Vec::new(), added: 0 })
     }
 
-    fn sum(&mut self, ctx: &GpuContext, size: (u32, u32)) -> &wgpu::Buffer {
-        if self.sum.as_ref().is_none_or(|(s, _)| *s != size) {
-            let buffer = ctx.device.create_buffer(&wgpu::BufferDescriptor {
-                label: Some("depth-of-field sum"),
-                size: u64::from(size.0) * u64::from(size.1) * 16,
-                usage: wgpu::BufferUsages::STORAGE,
-                mapped_at_creation: false,
-            });
-            self.sum = Some((size, buffer));
-        }
-        &self.sum.as_ref().expect("made above").1
+    /// Bytes of the sum of frames of `size` pixels: four f32 a pixel.
+    pub fn sum_size(size: (u32, u32)) -> u64 {
+        u64::from(size.0.max(1)) * u64::from(size.1.max(1)) * 16
     }
 
-    /// Records `frame` (`size` pixels) added with `weight`, replacing the
-    /// sum when `first`. Each frame added before [`Self::resolve`] keeps
-    /// its own parameters, so a whole accumulation (N forward views and N
+    /// Records `frame` (`size` pixels) added into `sum` (a storage buffer of
+    /// [`Self::sum_size`] bytes) with `weight`, replacing what `sum` holds
+    /// when `first`. Each frame added before [`Self::resolve`] keeps its
+    /// own parameters, so a whole accumulation (N forward views and N
     /// additions) can be recorded into one submission.
     #[allow(clippy::too_many_arguments)]
     pub fn add(
         &mut self,
         ctx: &GpuContext,
         encoder: &mut wgpu::CommandEncoder,
-        frame: &wgpu::TextureView,
+        (frame, sum): (&wgpu::TextureView, &wgpu::Buffer),
         size: (u32, u32),
         weight: f32,
         first: bool,
@@ -335,8 +292,6 @@ impl DofAccumulator {
         let uniform = &self.uniforms[self.added];
         self.added += 1;
         ctx.queue.write_buffer(uniform, 0, bytemuck::cast_slice(&params));
-        let uniform = uniform.clone();
-        let sum = self.sum(ctx, size).clone();
         let group = bind::group(
             &ctx.device,
             "depth-of-field add",
@@ -353,16 +308,16 @@ impl DofAccumulator {
         pass.dispatch_workgroups(size.0.div_ceil(8), size.1.div_ceil(8), 1);
     }
 
-    /// Records the sum written into `target` (a [`dof_target`] of the frames' size).
+    /// Records `sum` (of frames of `size` pixels) written into `target` (a
+    /// [`DOF_FORMAT`] storage texture of that size).
     pub fn resolve(
         &mut self,
         ctx: &GpuContext,
         encoder: &mut wgpu::CommandEncoder,
-        target: &wgpu::TextureView,
+        (sum, target): (&wgpu::Buffer, &wgpu::TextureView),
         size: (u32, u32),
     ) {
         self.added = 0;
-        let sum = self.sum(ctx, size).clone();
         // `cs_resolve` reads the sum at binding 2 of the module it shares with `cs_add`.
         let group = bind::group_from(
             &ctx.device,
