@@ -1,12 +1,16 @@
 //! The `depthoffield` demo: the GPU's circle of confusion against the CPU's
 //! on the floor, a pinhole drawing the sharp image exactly by every method,
-//! focus at the near plane and at 100 m staying finite, and golden images
-//! of every method and view.
+//! focus at the near plane and at 100 m staying finite, golden images of
+//! every method and view, and `msaa=4`: the same circles of confusion, the
+//! colour closer to the traced lens at the silhouettes.
 
 mod common;
 
 use common::{ctx, golden};
-use lucent_demos::{Demo, DepthOfFieldDemo, knobs_for, render_float, render_image};
+use lucent_demos::{
+    DOF_REFERENCE_SAMPLES, Demo, DepthOfFieldDemo, EDGE_REFERENCE_SAMPLES, edge_masks, knobs_for, render_float,
+    render_image, traced_depth_of_field,
+};
 use lucent_gpu::{ForwardRenderer, RenderTarget, wgpu};
 use lucent_reference::{CameraRays, glam::DVec2};
 
@@ -136,4 +140,102 @@ fn bad_lens_knobs_are_refused_by_name() {
         let err = knobs_for::<DepthOfFieldDemo>(&[set.to_string()]).map(|_| ()).unwrap_err().to_string();
         assert!(err.contains(expect), "{set}: {err}");
     }
+}
+
+/// At msaa=4 the scene's colour is multisampled and resolved, and the
+/// passes read the pixel centres' depth, the depth of a frame at one
+/// sample: every circle of confusion is the same, so the blurriness and
+/// distance views are the same bytes at msaa=4 as at msaa=1. Every method
+/// draws at msaa=4 (a multisampled texture bound for sampling would leave
+/// GL's frame black): close to its msaa=1 image over the whole frame, and
+/// different from it at the silhouettes the resolve smooths.
+#[test]
+#[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
+fn msaa_keeps_every_circle_of_confusion_and_smooths_the_colour() {
+    let at = |list: &[&str], msaa: &str| {
+        let knobs = knobs_for::<DepthOfFieldDemo>(&sets(&[list, &[msaa]].concat())).unwrap();
+        render_image::<DepthOfFieldDemo>(ctx(), &knobs, (SIZE, SIZE), 1).unwrap().0
+    };
+    for view in ["view=blurriness", "view=distance"] {
+        assert!(at(&[view], "msaa=1") == at(&[view], "msaa=4"), "{view}: the circles moved with msaa=4");
+    }
+    for method in [
+        &["method=gather"][..],
+        &["method=gather", "resolution=half"],
+        &["method=original"],
+        &["method=accumulation", "samples=8"],
+    ] {
+        let (one, four) = (at(method, "msaa=1"), at(method, "msaa=4"));
+        let flip = lucent_eval::flip(&one, &four).unwrap().stats;
+        let changed = one.as_raw().iter().zip(four.as_raw()).filter(|(a, b)| a.abs_diff(**b) > 8).count();
+        eprintln!(
+            "{method:?}: msaa=4 against msaa=1: FLIP mean {:.4}, {changed} channels moved by more than 8",
+            flip.mean
+        );
+        assert!(flip.mean < 0.02, "{method:?}: msaa=4 is not the msaa=1 picture (FLIP mean {})", flip.mean);
+        assert!(changed > 50, "{method:?}: msaa=4 changed only {changed} channels");
+    }
+}
+
+/// The FLIP map's means of `gpu` against `truth` over `edge` and `interior`.
+fn masked_means(truth: &image::RgbaImage, gpu: &image::RgbaImage, masks: (&[bool], &[bool])) -> (f64, f64) {
+    let map = lucent_eval::flip_per_pixel(truth, gpu).unwrap();
+    let mean = |mask: &[bool]| {
+        let (sum, n) =
+            map.iter().zip(mask).filter(|(_, m)| **m).fold((0.0, 0usize), |(s, n), (e, _)| (s + f64::from(*e), n + 1));
+        sum / n.max(1) as f64
+    };
+    (mean(masks.0), mean(masks.1))
+}
+
+/// Against lucent-reference's thin lens, msaa=4 is closer to the truth at
+/// the silhouettes and no worse inside them. Edge pixels are those of the
+/// sharp scene (`edge_masks` of the pinhole traced through the pixel
+/// centres and at 64 samples a pixel), interior pixels more than two
+/// pixels from any. Through a pinhole the passes change nothing and
+/// multisampling smooths the edges as in `diffuse`; through the default
+/// f/1.4 lens the blur spreads the resolved colour, so the blurred edges
+/// gain too. Measured at 128x128, the same on Vulkan lavapipe and GL
+/// llvmpipe, 413 edge pixels: through the pinhole FLIP 0.1185 at msaa=1
+/// and 0.0498 at msaa=4 (ratio 0.420), interior 0.00848 and 0.00626;
+/// through the lens 0.1691 and 0.1126 (ratio 0.666), interior 0.01837 and
+/// 0.01692. The interior gains a little (silhouettes of less contrast
+/// than the edge mask's 8 levels, such as the horizon, lie in it), so it
+/// is held to "not worse". The bounds leave room for another
+/// rasteriser's sample pattern; with the samples ignored the ratios are 1.
+#[test]
+#[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
+fn msaa_is_closer_to_the_traced_lens_at_the_edges() {
+    const EDGE_SIZE: u32 = 128;
+    let pinhole = knobs_for::<DepthOfFieldDemo>(&sets(&["pinhole=true"])).unwrap();
+    let centre = traced_depth_of_field(&pinhole, EDGE_SIZE, 1).unwrap();
+    let sharp = traced_depth_of_field(&pinhole, EDGE_SIZE, EDGE_REFERENCE_SAMPLES).unwrap();
+    let (edge, interior) = edge_masks(&centre, &sharp);
+    let edges = edge.iter().filter(|&&e| e).count();
+    assert!(edges > 200, "{edges} edge pixels");
+    let open = knobs_for::<DepthOfFieldDemo>(&[]).unwrap();
+    let lens = traced_depth_of_field(&open, EDGE_SIZE, DOF_REFERENCE_SAMPLES).unwrap();
+    let mut measured = Vec::new();
+    for (name, list, truth) in [("pinhole", &["pinhole=true"][..], &sharp), ("f/1.4 gather", &[][..], &lens)] {
+        let at = |msaa: &str| {
+            let knobs = knobs_for::<DepthOfFieldDemo>(&sets(&[list, &[msaa]].concat())).unwrap();
+            let gpu = render_image::<DepthOfFieldDemo>(ctx(), &knobs, (EDGE_SIZE, EDGE_SIZE), 1).unwrap().0;
+            masked_means(truth, &gpu, (&edge, &interior))
+        };
+        let ((edge_1, inside_1), (edge_4, inside_4)) = (at("msaa=1"), at("msaa=4"));
+        eprintln!(
+            "{name}: {edges} edge pixels: FLIP {edge_1:.4} at msaa=1, {edge_4:.4} at msaa=4 (ratio {:.3}); \
+             interior {inside_1:.5} -> {inside_4:.5} on {}",
+            edge_4 / edge_1,
+            ctx().describe()
+        );
+        measured.push((edge_4 / edge_1, inside_4 - inside_1));
+    }
+    let ((pinhole_ratio, pinhole_inside), (lens_ratio, lens_inside)) = (measured[0], measured[1]);
+    assert!(pinhole_ratio < 0.6, "through a pinhole msaa=4 cut the edge error only to {pinhole_ratio:.3} of msaa=1's");
+    assert!(lens_ratio < 0.85, "through the lens msaa=4 cut the edge error only to {lens_ratio:.3} of msaa=1's");
+    assert!(
+        pinhole_inside < 2e-4 && lens_inside < 2e-4,
+        "msaa=4 made the interior worse by {pinhole_inside:.5} (pinhole), {lens_inside:.5} (lens)"
+    );
 }

@@ -77,4 +77,6 @@ nothing_made_per_frame! {
     reflection_msaa: Reflection, "msaa=4";
     hwshadowmap_msaa: HwShadowMap, "msaa=4";
     pbuffertotexture_msaa: PbufferToTexture, "msaa=4";
+    depthoffield_msaa: DepthOfFieldDemo, "msaa=4";
+    depthoffield_accumulation_msaa: DepthOfFieldDemo, "method=accumulation", "msaa=4";
 }

@@ -93,12 +93,11 @@ fn an_unsupported_count_is_refused_naming_the_supported_ones() {
     }
     let e = knobs_for::<Reflection>(&["msaa=3".into()]).unwrap_err().to_string();
     assert!(e.contains("1 | 2 | 4 | 8 | 16"), "{e}");
-    let e = render_image::<lucent_demos::DepthOfFieldDemo>(
-        &ctx,
-        &knobs_for::<lucent_demos::DepthOfFieldDemo>(&["msaa=4".into()]).unwrap(),
-        (32, 32),
-        1,
-    )
-    .unwrap_err();
-    assert!(matches!(e, DemoError::SingleSampled { demo: "depthoffield", .. }), "{e}");
+    // depthoffield multisamples its scene pass too (its blur reads a
+    // single-sample depth of its own) at every count the adapter draws.
+    for n in &supported {
+        let knobs = knobs_for::<lucent_demos::DepthOfFieldDemo>(&[format!("msaa={n}")]).unwrap();
+        render_image::<lucent_demos::DepthOfFieldDemo>(&ctx, &knobs, (32, 32), 1)
+            .unwrap_or_else(|e| panic!("depthoffield at msaa={n}: {e}"));
+    }
 }

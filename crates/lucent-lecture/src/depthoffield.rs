@@ -133,10 +133,6 @@ impl Demo for DepthOfFieldDemo {
 
     type Knobs = DepthOfFieldKnobs;
 
-    const SINGLE_SAMPLED: Option<&'static str> = Some(
-        "its blur reads the scene pass's depth as a texture, and a multisampled depth cannot be sampled (a single-sample depth of its own is not built yet)",
-    );
-
     fn initial_view() -> Orbit {
         Orbit { target: Vec3::new(0.0, 0.075, -0.75), yaw: 0.12, pitch: 0.09, distance: 1.3, ..Orbit::default() }
     }
@@ -159,11 +155,14 @@ impl Demo for DepthOfFieldDemo {
     }
 
     fn passes(&self) -> Vec<&'static str> {
-        self.method().passes()
+        self.method().passes_at(self.frame.samples())
     }
 
     fn render(&mut self, camera: &Camera, frame: Frame<'_>) -> Result<(), DemoError> {
         let Frame { ctx, target, encoder, timer } = frame;
+        // The scene pass multisamples at the `msaa` knob's count; the blur
+        // reads the pixel centres' depth (`DofFrame::set_samples`).
+        self.frame.set_samples(target.samples);
         let camera = self.lens.camera(camera);
         let (uniforms, method) = (self.uniforms(&camera, target.size.1), self.method());
         let into = (target.color, target.size);

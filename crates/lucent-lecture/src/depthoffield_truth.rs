@@ -57,14 +57,17 @@ pub fn depth_of_field_flip(
 }
 
 /// A frame's cost for `knobs`: its passes' GPU time, an accumulation's
-/// scene and accumulate passes once per accumulated frame (its first frame
-/// times them once; each of the N costs the same).
+/// scene, resolve and accumulate passes once per accumulated frame (its
+/// first frame times them once; each of the N costs the same). The present
+/// pass and, at msaa above 1, the single-sample depth pass run once.
 pub fn depth_of_field_cost(ctx: &GpuContext, knobs: &Knobs, size: (u32, u32)) -> Result<f64, DemoError> {
     let (_, times, passes) = render_image::<DepthOfFieldDemo>(ctx, knobs, size, 3)?;
     let typed: DepthOfFieldKnobs = knobs.typed();
     let n = if typed.method == DofTechnique::Accumulation { f64::from(typed.samples) } else { 1.0 };
-    let per_frame: f64 = passes.iter().filter(|p| **p != "present").filter_map(|p| times.pass_median_ms(p)).sum();
-    Ok(per_frame * n + times.pass_median_ms("present").unwrap_or(0.0))
+    let once = ["present", "scene depth"];
+    let per_frame: f64 = passes.iter().filter(|p| !once.contains(p)).filter_map(|p| times.pass_median_ms(p)).sum();
+    let per_image: f64 = once.iter().filter_map(|p| times.pass_median_ms(p)).sum();
+    Ok(per_frame * n + per_image)
 }
 
 /// `depthoffield`'s automatic quality: [`DOF_SETTINGS`], judged by FLIP

@@ -57,10 +57,32 @@ impl Multisampled {
         sub: Sub,
         timer: &'a RefCell<&mut PassTimer>,
     ) {
+        self.resolve_as(g, (pass, pass, true), into, sub, timer);
+    }
+
+    /// [`Self::resolve`] declared as the pass `name` and timed as `timed_as`
+    /// when `timed`, otherwise only counted to it: for a frame that
+    /// resolves several times into one timer's pass (an accumulation's
+    /// pinhole frames).
+    pub fn resolve_as<'a>(
+        &self,
+        g: &mut FrameGraph<'a>,
+        (name, timed_as, timed): (&str, &'static str, bool),
+        into: TextureId,
+        sub: Sub,
+        timer: &'a RefCell<&mut PassTimer>,
+    ) {
         let color = self.color;
-        g.pass(pass).read(color, Sub::All, Access::Color).write(into, sub, Access::Color).record(move |pc| {
+        g.pass(name).read(color, Sub::All, Access::Color).write(into, sub, Access::Color).record(move |pc| {
             let (from, to) = (pc.view(color, Sub::All)?.clone(), pc.view(into, sub)?.clone());
-            resolve_pass(pc.encoder, &from, &to, timer.borrow_mut().pass(pass));
+            let mut timer = timer.borrow_mut();
+            let writes = if timed {
+                timer.pass(timed_as)
+            } else {
+                timer.attribute(timed_as);
+                None
+            };
+            resolve_pass(pc.encoder, &from, &to, writes);
             Ok(())
         });
     }

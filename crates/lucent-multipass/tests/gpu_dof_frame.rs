@@ -48,18 +48,23 @@ fn gpu_every_method_records_the_passes_it_names() {
     let mut scene = scene();
     let (camera, uniforms, methods) = (scene.camera, uniforms(&scene.camera), methods());
     let mut timer = PassTimer::new(ctx, 16);
-    for method in &methods {
-        let timed = timer
-            .time_frame(ctx, |encoder, timer| {
-                let into = (&target.color_view, target.size());
-                frame.encode(ctx, encoder, &mut scene, camera, method, &uniforms, into, timer)
-            })
-            .unwrap();
-        let names: Vec<&str> = timed.passes.iter().map(|(n, _)| *n).collect();
-        // Without timestamp queries nothing is timed (lavapipe and llvmpipe have them).
-        let expected = if timer.is_gpu() { method.passes() } else { Vec::new() };
-        assert_eq!(names, expected, "{method:?}");
+    // At one sample a pixel, then at four: the depth pass and the resolve join.
+    for samples in [1, 4] {
+        frame.set_samples(samples);
+        for method in &methods {
+            let timed = timer
+                .time_frame(ctx, |encoder, timer| {
+                    let into = (&target.color_view, target.size());
+                    frame.encode(ctx, encoder, &mut scene, camera, method, &uniforms, into, timer)
+                })
+                .unwrap();
+            let names: Vec<&str> = timed.passes.iter().map(|(n, _)| *n).collect();
+            // Without timestamp queries nothing is timed (lavapipe and llvmpipe have them).
+            let expected = if timer.is_gpu() { method.passes_at(samples) } else { Vec::new() };
+            assert_eq!(names, expected, "{method:?} at {samples} samples");
+        }
     }
+    assert_eq!(methods[1].passes_at(4), ["scene depth", "scene", "resolve", "coc", "gather", "present"]);
 }
 
 /// Each method's frame as the graph plans it: every pass runs, the
@@ -125,5 +130,17 @@ fn gpu_every_method_runs_on_the_graph_and_reuses_its_pool() {
         draw(&mut all, method);
     }
     assert_eq!((all.pooled(), all.pooled_buffers()), pooled, "a second round of every method made nothing");
+    // At four samples a pixel: the depth pass first, then the scene into
+    // multisampled transients and its resolve (each pinhole frame's).
+    for method in [&methods[1], &methods[4]] {
+        let mut frame = DofFrame::new(ctx, target.format()).unwrap();
+        frame.set_samples(4);
+        let first = draw(&mut frame, method);
+        let pooled = frame.pooled();
+        assert_eq!(draw(&mut frame, method), first, "{method:?} at 4 samples: the second frame plans as the first");
+        assert_eq!(frame.pooled(), pooled, "{method:?} at 4 samples: the second frame made nothing");
+        assert_eq!(first.count(PassStatus::Run), first.passes.len(), "{method:?}:\n{first}");
+        shown += &format!("{method:?} at 4 samples\n{first}\n");
+    }
     insta::assert_snapshot!("every_method_plan", shown);
 }

@@ -13,6 +13,7 @@
 //! gather's result), so the frame owns no image of its own.
 
 use super::{DOF_FORMAT, DepthOfField, DofAccumulator, DofInputs, DofPass, DofUniforms};
+use crate::msaa::{Multisampled, RESOLVE_PASS};
 use glam::Vec2;
 use lucent_gpu::{DEPTH_FORMAT, ForwardRenderer, GpuContext, GpuError, PassTimer, PreparedView, wgpu};
 use lucent_graph::{Access, BufferAccess, BufferDesc, Executor, FrameGraph, Plan, Sub, TextureDesc, TextureId};
@@ -54,6 +55,17 @@ impl DofMethod {
             DofMethod::Gather { half: false } => vec!["scene", "coc", "gather", "present"],
         }
     }
+
+    /// [`Self::passes`] of a frame whose scene is drawn at `samples`
+    /// samples a pixel: above one, the single-sample depth pass ("scene
+    /// depth") comes first and the resolve ("resolve") follows the scene.
+    pub fn passes_at(&self, samples: u32) -> Vec<&'static str> {
+        let mut passes = self.passes();
+        if samples > 1 {
+            passes.splice(0..1, ["scene depth", "scene", RESOLVE_PASS]);
+        }
+        passes
+    }
 }
 
 /// The depth-of-field passes, their accumulator and the executor whose
@@ -65,6 +77,8 @@ pub struct DofFrame {
     dof: DepthOfField,
     accumulator: DofAccumulator,
     screen_format: wgpu::TextureFormat,
+    /// Samples a pixel of the scene pass ([`Self::set_samples`]).
+    samples: u32,
     executor: Executor,
     /// The plan of the last frame (its passes, images and the textures
     /// the pool gave them).
@@ -126,27 +140,49 @@ impl<'a> Shared<'a, '_> {
             });
     }
 
-    /// Declares the scene pass drawing `view` into `color` and `depth`:
-    /// timed as "scene" when `timed`, otherwise counted to it (an
-    /// accumulation's later frames).
+    /// Declares the scene pass `name` drawing `view` into `color` and
+    /// `depth`: timed as `timer_name` when `timed`, otherwise counted to it
+    /// (an accumulation's later frames).
     fn scene(
         self,
         g: &mut FrameGraph<'a>,
-        (name, renderer, view, timed): (&str, &'a ForwardRenderer, PreparedView, bool),
+        (name, timer_name, timed): (&str, &'static str, bool),
+        (renderer, view): (&'a ForwardRenderer, PreparedView),
         (color, depth): (TextureId, TextureId),
     ) {
         g.pass(name).write(color, Sub::All, Access::Color).write(depth, Sub::All, Access::Depth).record(move |pc| {
             let (color, depth) = (pc.view(color, Sub::All)?.clone(), pc.view(depth, Sub::All)?.clone());
             let mut timer = self.timer.borrow_mut();
             let writes = if timed {
-                timer.pass("scene")
+                timer.pass(timer_name)
             } else {
-                timer.attribute("scene");
+                timer.attribute(timer_name);
                 None
             };
             renderer.encode(&view, pc.encoder, &color, &depth, writes)?;
             Ok(())
         });
+    }
+
+    /// One frame's scene (pass `name`, timed as "scene" when `timed`) into
+    /// `color`: straight into it and `depth` at one sample a pixel, or into
+    /// `msaa`'s attachments, resolved into `color` (its depth is for the
+    /// depth test alone: a pass of its own draws `depth`).
+    fn frame(
+        self,
+        g: &mut FrameGraph<'a>,
+        (name, timed): (&str, bool),
+        drawn: (&'a ForwardRenderer, PreparedView),
+        (color, depth): (TextureId, TextureId),
+        msaa: Option<Multisampled>,
+    ) {
+        match msaa {
+            None => self.scene(g, (name, "scene", timed), drawn, (color, depth)),
+            Some(m) => {
+                self.scene(g, (name, "scene", timed), drawn, (m.color, m.depth));
+                m.resolve_as(g, (&format!("{name} resolve"), RESOLVE_PASS, timed), color, Sub::All, self.timer);
+            }
+        }
     }
 }
 
@@ -157,7 +193,22 @@ impl DofFrame {
         let mut renderer = ForwardRenderer::new(ctx, DOF_FORMAT);
         renderer.keep_depth = true;
         let (dof, accumulator) = (DepthOfField::new(ctx, screen_format)?, DofAccumulator::new(ctx)?);
-        Ok(Self { renderer, dof, accumulator, screen_format, executor: Executor::new(), last_plan: None })
+        let executor = Executor::new();
+        Ok(Self { renderer, dof, accumulator, screen_format, samples: 1, executor, last_plan: None })
+    }
+
+    /// Frames from now on draw the scene at `samples` samples a pixel (a
+    /// count `GpuContext::check_samples` allows for [`DOF_FORMAT`]; 1, the
+    /// default, draws it straight into the image the passes read): the
+    /// colour is resolved before the blur, the depth the blur reads is the
+    /// pixel centres' (the module's documentation says why).
+    pub fn set_samples(&mut self, samples: u32) {
+        self.samples = samples.max(1);
+    }
+
+    /// Samples a pixel of the scene pass.
+    pub fn samples(&self) -> u32 {
+        self.samples
     }
 
     /// How many textures the graph's pool holds: what the frames so far
@@ -189,6 +240,8 @@ impl DofFrame {
         timer: &mut PassTimer,
     ) -> Result<(), GpuError> {
         let (w, h) = (size.0.max(1), size.1.max(1));
+        let samples = ctx.check_samples(DOF_FORMAT, self.samples)?;
+        self.renderer.set_samples(samples);
         // Every pinhole frame is a view of its own (its own uniforms), so
         // the whole accumulation goes into one submission.
         let views = match method {
@@ -212,6 +265,15 @@ impl DofFrame {
                 vec![self.renderer.prepare_view_at(ctx, scene, 0, DOF_FORMAT, Some(h))?]
             }
         };
+        // At several samples, the last view again at one, for the depth.
+        let centre = if samples > 1 {
+            self.renderer.set_samples(1);
+            let view = self.renderer.prepare_view_at(ctx, scene, views.len(), DOF_FORMAT, Some(h));
+            self.renderer.set_samples(samples);
+            Some(view?)
+        } else {
+            None
+        };
         let u = *uniforms;
         let timer = RefCell::new(timer);
         let accumulator = RefCell::new(&mut self.accumulator);
@@ -220,13 +282,18 @@ impl DofFrame {
         let mut g = FrameGraph::new();
         let screen = g.external("screen", TextureDesc::d2(w, h, self.screen_format), target.clone());
         let depth = g.transient("depth", TextureDesc::d2(w, h, DEPTH_FORMAT));
+        let msaa = Multisampled::declare(&mut g, "scene", (w, h), DOF_FORMAT, samples);
+        if let Some(view) = centre {
+            let unused = shared.image(&mut g, "centre colour");
+            shared.scene(&mut g, ("scene depth", "scene depth", true), (renderer, view), (unused, depth));
+        }
         let result = if let DofMethod::Accumulation { .. } = method {
             let sum = g.transient_buffer("sum", BufferDesc::bytes(DofAccumulator::sum_size((w, h))));
             let weight = 1.0 / views.len() as f32;
             let accumulator = &accumulator;
             for (k, view) in views.iter().enumerate() {
                 let pinhole = shared.image(&mut g, &format!("pinhole {k}"));
-                shared.scene(&mut g, (&format!("scene {k}"), renderer, *view, k == 0), (pinhole, depth));
+                shared.frame(&mut g, (&format!("scene {k}"), k == 0), (renderer, *view), (pinhole, depth), msaa);
                 g.pass(&format!("accumulate {k}"))
                     .read(pinhole, Sub::All, Access::Sampled)
                     .write_buffer(sum, BufferAccess::Storage)
@@ -259,7 +326,7 @@ impl DofFrame {
             (accumulated, accumulated)
         } else {
             let scene_image = shared.image(&mut g, "scene");
-            shared.scene(&mut g, ("scene", renderer, views[0], true), (scene_image, depth));
+            shared.frame(&mut g, ("scene", true), (renderer, views[0]), (scene_image, depth), msaa);
             // The coc pass draws the image the others read as `sharp`: it reads the scene there instead.
             let coc = shared.image(&mut g, "colour and coc");
             shared.pass(&mut g, ("coc", DofPass::Coc, u), (scene_image, depth, scene_image), coc);
