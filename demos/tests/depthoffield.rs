@@ -134,6 +134,14 @@ fn golden_depthoffield_methods_and_views() {
     }
 }
 
+/// The default lens at msaa=4: the scene multisampled and resolved before
+/// the gather, its circles of confusion msaa=1's.
+#[test]
+#[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
+fn golden_depthoffield_msaa_4() {
+    golden::<DepthOfFieldDemo>("depthoffield-msaa-4", &["msaa=4"]);
+}
+
 #[test]
 fn bad_lens_knobs_are_refused_by_name() {
     for (set, expect) in [("f_stop=0", "f_stop"), ("focal_length=5000", "focal_length"), ("method=bokeh", "method")] {
