@@ -11,6 +11,35 @@
 //! textures from frame to frame and lets two images whose lifetimes do not
 //! overlap share one (the scene, once the coc pass has read it, holds the
 //! gather's result), so the frame owns no image of its own.
+//!
+//! At more than one sample a pixel ([`DofFrame::set_samples`], the `msaa`
+//! knob) the scene pass draws into multisampled transients
+//! ([`Multisampled`], attachments only) and a resolve pass averages its
+//! colour into the scene image; an accumulation resolves every pinhole
+//! frame before adding it. The passes that read depth read a single-sample
+//! depth drawn by a pass of its own ("scene depth": the scene again at one
+//! sample a pixel, its colour unused), not the multisampled one:
+//!
+//! - which depth: each pixel's depth at its centre, the depth the frame has
+//!   without multisampling. A pixel on a silhouette then has the circle of
+//!   confusion of the one surface its centre sees, as at one sample; an
+//!   average of its samples' depths would be a depth no surface has (a
+//!   circle between the foreground's and the background's), and their
+//!   minimum would widen every near object by a pixel's worth of blur.
+//!   Multisampling smooths the colour the blur spreads and leaves each
+//!   circle of confusion as it was (`demos/tests/depthoffield.rs` holds the
+//!   blurriness and distance views the same bytes at msaa=4 as at 1).
+//! - why a second draw, not a copy of each pixel's first sample from the
+//!   multisampled depth: reading it means making the multisampled depth
+//!   texture sampleable (`TEXTURE_BINDING`), and on wgpu's GL backend
+//!   (wgpu-hal 30, llvmpipe) a pass whose depth attachment is a sampleable
+//!   multisampled Depth32Float draws nothing at all: its colour resolves to
+//!   (0, 0, 0, 0), the black frame a first attempt saw on GL, right on
+//!   Vulkan. The same texture as an attachment alone (a GL renderbuffer)
+//!   draws, and so does a sampleable multisampled colour texture; wgpu
+//!   issue 6084 is that failure for colour on other drivers. The cost of
+//!   the second draw is the scene's geometry once more a frame (once per
+//!   accumulation, not per pinhole frame).
 
 use super::{DOF_FORMAT, DepthOfField, DofAccumulator, DofInputs, DofPass, DofUniforms};
 use crate::msaa::{Multisampled, RESOLVE_PASS};
