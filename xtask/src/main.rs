@@ -231,18 +231,29 @@ fn test(extra: &[String]) -> Result<(), String> {
     };
     // The whole suite on the first backend, then every crate with GPU
     // tests again on each other backend.
+    // Each phase says how long it took (its build and its tests), so a CI
+    // log shows where the suite's time goes.
+    let timed = |what: String, cmd: Command| {
+        let start = std::time::Instant::now();
+        let result = status(cmd);
+        println!("xtask test: {what} took {:.0} s", start.elapsed().as_secs_f64());
+        result
+    };
     let mut cmd = cargo();
     cmd.args(["test", "--workspace", "--no-fail-fast"]).args(extra).env("WGPU_BACKEND", first);
     println!("xtask test: workspace on {first}");
-    status(cmd)?;
+    timed(format!("the workspace on {first}"), cmd)?;
     for b in rest {
         println!("xtask test: GPU crates on {b}");
         let mut cmd = cargo();
         cmd.args(["test", "--no-fail-fast"]).args(GPU_CRATES.iter().flat_map(|c| ["--package", c]));
         cmd.args(extra).env("WGPU_BACKEND", b);
-        status(cmd)?;
+        timed(format!("the GPU crates on {b}"), cmd)?;
     }
-    headless_build_tests()
+    let start = std::time::Instant::now();
+    let result = headless_build_tests();
+    println!("xtask test: the headless build's tests took {:.0} s", start.elapsed().as_secs_f64());
+    result
 }
 
 /// The demos' unit tests as `cargo xtask demo` builds them without
