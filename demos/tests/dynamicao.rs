@@ -7,7 +7,7 @@
 mod common;
 
 use common::{ctx, golden};
-use lucent_demos::{Demo, DynamicAo, Frame, FrameTarget, knobs_for};
+use lucent_demos::{Demo, DynamicAo, Frame, knobs_for};
 use lucent_gpu::{PassTimer, RenderTarget};
 use lucent_reference::{AoSettings, RenderSettings, ambient_occlusion};
 
@@ -74,13 +74,7 @@ fn the_elements_are_rebuilt_only_when_the_torus_moved() {
         let knobs = knobs_for::<DynamicAo>(&s).unwrap();
         let target = RenderTarget::new(ctx(), SIZE, SIZE).unwrap();
         let mut demo = DynamicAo::new(ctx(), target.format(), &knobs).unwrap();
-        let frame = FrameTarget {
-            color: &target.color_view,
-            format: target.format(),
-            depth: &target.depth_view,
-            size: (SIZE, SIZE),
-            samples: 1,
-        };
+        let frame = target.frame(1);
         let camera = DynamicAo::initial_view().camera(1.0);
         let mut timer = PassTimer::new(ctx(), 8);
         for _ in 0..4 {

@@ -1,6 +1,6 @@
 //! Multipass demos through lucent-graph: what is redrawn, and when.
 
-use lucent_demos::{Demo, Frame, FrameTarget, HwShadowMap, PbufferToTexture, Reflection, knobs_for};
+use lucent_demos::{Demo, Frame, HwShadowMap, PbufferToTexture, Reflection, knobs_for};
 use lucent_gpu::{AdapterRequest, ForwardRenderer, GpuContext, PassTimer, RenderTarget, wgpu};
 use lucent_scene::Camera;
 
@@ -9,13 +9,7 @@ fn frames<D: Demo>(ctx: &GpuContext, sets: &[&str], n: usize) -> D {
     let knobs = knobs_for::<D>(&sets).unwrap();
     let target = RenderTarget::new(ctx, 64, 64).unwrap();
     let mut demo = D::new(ctx, target.format(), &knobs).unwrap();
-    let frame = FrameTarget {
-        color: &target.color_view,
-        format: target.format(),
-        depth: &target.depth_view,
-        size: (64, 64),
-        samples: 1,
-    };
+    let frame = target.frame(1);
     let mut timer = PassTimer::new(ctx, 16);
     for _ in 0..n {
         timer.begin_frame();

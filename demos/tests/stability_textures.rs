@@ -4,7 +4,7 @@
 mod common;
 
 use common::render_f32;
-use lucent_demos::{Demo, Frame, FrameTarget, Fresnel, NormalMap, SeparateSpecular, TextureDemo, knobs_for};
+use lucent_demos::{Demo, Frame, Fresnel, NormalMap, SeparateSpecular, TextureDemo, knobs_for};
 use lucent_gpu::{GpuContext, PassTimer, RenderTarget, read_texture};
 
 /// Finite, and the golden the case drew when blessed
@@ -39,14 +39,7 @@ fn gpu_the_extreme_knobs_are_finite_and_their_goldens() {
 
 /// One frame of `demo` into `target` (sRGB), read back.
 fn frame<D: Demo>(ctx: &GpuContext, demo: &mut D, target: &RenderTarget) -> Vec<u8> {
-    let (w, h) = (target.color.width(), target.color.height());
-    let frame = FrameTarget {
-        color: &target.color_view,
-        format: target.format(),
-        depth: &target.depth_view,
-        size: (w, h),
-        samples: 1,
-    };
+    let frame = target.frame(1);
     let mut encoder = ctx.device.create_command_encoder(&Default::default());
     demo.render(
         &D::initial_view().camera(1.0),

@@ -92,6 +92,13 @@ impl RenderTarget {
         let (w, h) = self.size();
         w as f32 / h as f32
     }
+
+    /// The target as a frame's attachments, drawn at `samples` a pixel
+    /// (1: straight into it; more: resolved into it).
+    pub fn frame(&self, samples: u32) -> FrameTarget<'_> {
+        let (color, depth) = (&self.color_view, &self.depth_view);
+        FrameTarget { color, format: self.format(), depth, size: self.size(), samples }
+    }
 }
 
 /// A [`DEPTH_FORMAT`] depth buffer for a `width` x `height` colour target

@@ -1,6 +1,6 @@
 //! Rendering without a window: to an image, to a PNG, and timed.
 
-use crate::{Demo, DemoError, Frame, FrameTarget, FrameTimes, Knobs, Orbit};
+use crate::{Demo, DemoError, Frame, FrameTimes, Knobs, Orbit};
 use image::RgbaImage;
 use lucent_gpu::{GpuContext, PassTimer, RenderTarget, read_texture_rgba8};
 
@@ -80,8 +80,7 @@ pub fn render_frames_from<D: Demo>(
     let target = RenderTarget::new(ctx, size.0, size.1)?;
     let samples = crate::frame_samples::<D>(ctx, target.format(), knobs.msaa())?;
     let mut demo = D::new(ctx, target.format(), knobs)?;
-    let frame =
-        FrameTarget { color: &target.color_view, format: target.format(), depth: &target.depth_view, size, samples };
+    let frame = target.frame(samples);
     let camera = view.camera(frame.aspect());
     let mut times = FrameTimes::default();
     let mut timer = PassTimer::new(ctx, 32);
@@ -125,9 +124,7 @@ pub fn flip_of<D: Demo>(ctx: &GpuContext, knobs: &Knobs, reference: &RgbaImage) 
 pub fn render_once<D: Demo>(ctx: &GpuContext, knobs: &Knobs, target: &RenderTarget) -> Result<D, DemoError> {
     let samples = crate::frame_samples::<D>(ctx, target.format(), knobs.msaa())?;
     let mut demo = D::new(ctx, target.format(), knobs)?;
-    let size = target.size();
-    let frame =
-        FrameTarget { color: &target.color_view, format: target.format(), depth: &target.depth_view, size, samples };
+    let frame = target.frame(samples);
     let mut encoder = ctx.device.create_command_encoder(&Default::default());
     let camera = D::initial_view().camera(frame.aspect());
     demo.render(&camera, Frame { ctx, target: &frame, encoder: &mut encoder, timer: &mut PassTimer::new(ctx, 32) })?;
