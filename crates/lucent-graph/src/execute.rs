@@ -83,6 +83,9 @@ pub struct Executor {
     /// commit to the history once its frame is submitted
     /// ([`Executor::submitted`]).
     pending: Vec<(String, u64)>,
+    /// The texture each resource of the last run lived in, by name
+    /// ([`Executor::last_texture`]).
+    last: HashMap<String, wgpu::Texture>,
 }
 
 fn create(device: &wgpu::Device, label: &str, desc: TextureDesc, usage: TextureUsages) -> wgpu::Texture {
@@ -136,6 +139,20 @@ impl Executor {
     /// A persistent or output texture by name (to read an output back).
     pub fn texture(&self, name: &str) -> Option<&wgpu::Texture> {
         self.kept.get(name).map(|k| &k.texture)
+    }
+
+    /// The texture the resource `name` lived in during the last
+    /// [`Self::run`], transient ones included: how a caller reads back an
+    /// intermediate image once its frame was submitted (a test, a ground
+    /// truth's comparison). A transient's texture goes back to the pool
+    /// for the next run, and other transients of the same run may have
+    /// shared it after `name`'s last pass: read only what a pass at the
+    /// frame's end reads (a side-effect pass that reads it as
+    /// [`crate::Access::CopySrc`] also gives it the usage a copy needs).
+    /// `None` for a name the last run did not place (culled, unused, or an
+    /// external output).
+    pub fn last_texture(&self, name: &str) -> Option<&wgpu::Texture> {
+        self.last.get(name)
     }
 
     /// A persistent or output buffer by name (to copy results out).
@@ -229,6 +246,12 @@ impl Executor {
         }
         self.pool = used;
         self.pool.extend(free);
+        self.last = plan
+            .resources
+            .iter()
+            .filter(|r| r.desc.texture().is_some())
+            .filter_map(|r| Some((r.name.clone(), textures.get(r.physical?)?.clone()?)))
+            .collect();
         let buffers = self.buffers(&plan, device);
 
         // Views for every declared use of the passes that run.

@@ -268,3 +268,49 @@ fn copy_pass(g: &mut FrameGraph<'_>, name: &str, from: BufferId, to: BufferId) {
         Ok(())
     });
 }
+
+/// A transient can be read back after its frame: `last_texture` names the
+/// texture it lived in, a side-effect pass reading it as a copy source
+/// keeps it (and gives it the copy usage) to the frame's end, and a name
+/// the run did not place has none.
+#[test]
+#[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
+fn gpu_a_transient_is_read_back_after_its_frame() {
+    let ctx = ctx();
+    let mut exec = Executor::new();
+    for (frame, rgb) in [(0, [1.0, 0.0, 0.0]), (1, [0.0, 0.0, 1.0])] {
+        let mut g = FrameGraph::new();
+        let image = g.transient("image", DESC);
+        let later = g.transient("later", DESC);
+        let unused = g.transient("unused", DESC);
+        let screen = g.output("screen", DESC);
+        g.pass("draw").write(image, Sub::All, Access::Color).record(move |c| {
+            clear(c, image, Sub::All, rgb);
+            Ok(())
+        });
+        g.pass("show").read(image, Sub::All, Access::Sampled).write(later, Sub::All, Access::Color).record(move |c| {
+            clear(c, later, Sub::All, [0.0, 1.0, 0.0]);
+            Ok(())
+        });
+        let last = g.transient("last", DESC);
+        g.pass("again").read(later, Sub::All, Access::Sampled).write(last, Sub::All, Access::Color).record(move |c| {
+            clear(c, last, Sub::All, [1.0, 1.0, 0.0]);
+            Ok(())
+        });
+        g.pass("present").read(last, Sub::All, Access::Sampled).write(screen, Sub::All, Access::Color);
+        g.pass("dead").write(unused, Sub::All, Access::Color);
+        g.pass("read back").read(image, Sub::All, Access::CopySrc).side_effect();
+        let mut encoder = ctx.device.create_command_encoder(&Default::default());
+        let plan = exec.run(g, &ctx.device, &ctx.queue, &mut encoder).unwrap();
+        ctx.queue.submit([encoder.finish()]);
+        // "last", drawn after the image's last sampled read, would share its
+        // texture (one of the same descriptor, free by then) but for the
+        // read back, which keeps the image to the frame's end.
+        let physical = |name: &str| plan.resources.iter().find(|r| r.name == name).unwrap().physical;
+        assert_ne!(physical("image"), physical("last"), "{plan}");
+        let pixels = read_texture(&ctx, exec.last_texture("image").unwrap()).unwrap();
+        let expected = rgb.map(|c| (c * 255.0) as u8);
+        assert_eq!(&pixels[..4], &[expected[0], expected[1], expected[2], 255], "frame {frame}");
+        assert!(exec.last_texture("unused").is_none() && exec.last_texture("nothing").is_none());
+    }
+}
