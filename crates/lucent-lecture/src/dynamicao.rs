@@ -87,9 +87,9 @@ impl Demo for DynamicAo {
 
     type Knobs = DynamicAoKnobs;
 
-    const SINGLE_SAMPLED: Option<&'static str> = Some(
-        "its ambient-occlusion passes read the geometry pass's depth and normals as textures, and multisampled ones cannot be sampled (a single-sample G-buffer of its own is not built yet)",
-    );
+    // Multisampled: the G-buffer and the AO passes stay single-sample and
+    // the present pass draws the objects again at `msaa` samples, resolved
+    // into the screen (lucent-multipass's ao/present.rs says why).
 
     fn initial_view() -> Orbit {
         Orbit { target: Vec3::new(-0.1, 0.1, 0.0), yaw: 0.25, pitch: 0.7, distance: 3.0, ..Orbit::default() }

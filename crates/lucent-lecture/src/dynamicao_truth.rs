@@ -5,7 +5,6 @@
 
 use crate::{Demo, DemoError, DynamicAo, DynamicAoKnobs, Knobs, Quality, QualitySpace, render_image, render_once};
 use lucent_gpu::{GpuContext, RenderTarget};
-use lucent_multipass::ao::AoFrameRecorder;
 use lucent_reference::{AoSettings, RenderSettings, ambient_occlusion};
 
 /// Rays per pixel of the traced AO: its own noise is then about 0.002 in
@@ -48,10 +47,8 @@ pub fn render_ao(ctx: &GpuContext, knobs: &Knobs, size: (u32, u32)) -> Result<Ao
     // The frame and its readback in one turn of a shared GL context.
     let _turn = ctx.one_at_a_time();
     let demo = render_once::<DynamicAo>(ctx, knobs, &RenderTarget::new(ctx, size.0, size.1)?)?;
-    let images = demo.frame.images().expect("made by render");
-    let raw = AoFrameRecorder::shows_raw(&DynamicAo::method(&knobs.typed()));
-    let ao = lucent_multipass::ao::read_ao(ctx, if raw { &images.raw } else { &images.ao })?;
-    let depth = lucent_gpu::read_depth(ctx, &images.depth)?;
+    let ao = demo.frame.read_ao(ctx, &DynamicAo::method(&knobs.typed()))?;
+    let depth = demo.frame.read_depth(ctx)?;
     let surface = depth.iter().map(|&d| d < 1.0).collect();
     Ok(AoFrame { ao, surface, depth })
 }

@@ -41,8 +41,8 @@ fn every_quality_sweep_is_a_list_of_valid_distinct_settings() {
 
 /// `msaa` joins every sweep of a demo that multisamples, each of its own
 /// settings at 1 and at 4 samples a pixel, so a cheaper setting with
-/// anti-aliasing competes with a costlier one without; the demos that draw
-/// at one sample (depth of field, dynamic AO) sweep their own knobs alone.
+/// anti-aliasing competes with a costlier one without; the demo that draws
+/// at one sample (depth of field) sweeps its own knobs alone.
 #[test]
 fn msaa_joins_the_sweep_of_every_demo_that_multisamples() {
     fn counts<D: Demo>() -> (usize, usize, usize) {
@@ -56,11 +56,11 @@ fn msaa_joins_the_sweep_of_every_demo_that_multisamples() {
         ("texture", counts::<TextureDemo>()),
         ("glsldispersion", counts::<GlslDispersion>()),
         ("glslthinfilm", counts::<GlslThinFilm>()),
+        ("dynamicao", counts::<DynamicAo>()),
     ] {
         assert!(all > 0 && one * 2 == all && four * 2 == all, "{name}: {all} candidates, {one} at 1, {four} at 4");
     }
     assert_eq!(counts::<DepthOfFieldDemo>().1 + counts::<DepthOfFieldDemo>().2, 0);
-    assert_eq!(counts::<DynamicAo>().1 + counts::<DynamicAo>().2, 0);
 }
 
 #[test]

@@ -48,6 +48,28 @@ fn the_ao_shaders_validate_and_match_their_rust_structs() {
     insta::assert_snapshot!(s);
 }
 
+/// The multisampled present pass: the G-buffer's module and its own
+/// fragment entry point, its uniforms as the Rust side writes them, its two
+/// bindings after the objects' group, and it can be counted (at group 2).
+#[test]
+fn the_multisampled_ao_present_validates_and_matches_its_uniforms() {
+    use lucent_multipass::ao::{AoPresent, ao_present_wgsl};
+    let module = validate("ao present", &ao_present_wgsl());
+    let entries: Vec<&str> = module.entry_points.iter().map(|e| e.name.as_str()).collect();
+    assert_eq!(entries, ["vs_gbuffer", "fs_gbuffer", "fs_present_msaa"]);
+    let (size, members) = struct_size(&module, "AoPresent");
+    assert_eq!((size as usize, members.len()), (std::mem::size_of::<AoPresent>(), 1), "{members:?}");
+    let mut bindings: Vec<(u32, u32, String)> = module
+        .global_variables
+        .iter()
+        .filter_map(|(_, v)| v.binding.as_ref().map(|b| (b.group, b.binding, v.name.clone().unwrap_or_default())))
+        .collect();
+    bindings.sort();
+    let expected = [(0, 0, "object"), (1, 0, "present"), (1, 1, "present_ao")];
+    assert_eq!(bindings, expected.map(|(g, b, n)| (g, b, n.to_string())));
+    lucent_gpu::counted_entry_points(&ao_present_wgsl(), 2).unwrap();
+}
+
 #[test]
 fn every_pipeline_shader_can_be_counted() {
     let mut s = String::new();

@@ -52,14 +52,36 @@ impl AoImages {
     }
 }
 
+impl AoImages {
+    /// Views of the G-buffer, as the screen passes bind it.
+    pub fn gbuffer(&self) -> GBufferViews {
+        GBufferViews { depth: view(&self.depth), normal: view(&self.normal), albedo: view(&self.albedo) }
+    }
+}
+
+/// The G-buffer as a pass binds it: views of [`AoImages`] or of a frame
+/// graph's textures, so that the passes draw the same either way.
+pub struct GBufferViews {
+    /// The depth buffer (positions come back from it).
+    pub depth: wgpu::TextureView,
+    /// The view-space normal, the vertices' AO in w.
+    pub normal: wgpu::TextureView,
+    /// The albedo.
+    pub albedo: wgpu::TextureView,
+}
+
 /// Fills `images.ao` with AO 1 (nothing occluded): the frame without
 /// ambient occlusion, to compare the methods with.
 pub fn clear_ao(encoder: &mut wgpu::CommandEncoder, images: &AoImages) {
-    let target = view(&images.ao);
+    clear_ao_view(encoder, &view(&images.ao));
+}
+
+/// [`clear_ao`] into `target`, an [`AO_FORMAT`] view.
+pub fn clear_ao_view(encoder: &mut wgpu::CommandEncoder, target: &wgpu::TextureView) {
     encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
         label: Some("ao none"),
         color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-            view: &target,
+            view: target,
             depth_slice: None,
             resolve_target: None,
             ops: wgpu::Operations {

@@ -3,7 +3,7 @@
 //! passes that weight each occluder by its own AO (lucent-ao's
 //! `disc_passes.wgsl`, compute).
 
-use super::common::{AoImages, read_buffer, view};
+use super::common::{AoImages, GBufferViews, read_buffer, view};
 use super::screen::{ScreenAo, draw};
 use lucent_ao::{DISC_PASSES_WGSL, DISC_WGSL, DiscNode, DiscParams, DiscTree, Element};
 use lucent_gpu::low_level::{Made, bind_compute, counted_layouts, counted_module};
@@ -65,34 +65,123 @@ struct DiscPassUniforms {
     pad: [u32; 3],
 }
 
-/// The tree's buffers on the GPU, sized for one element count.
-struct DiscBuffers {
-    elements: usize,
-    nodes: wgpu::Buffer,
-    leaves: wgpu::Buffer,
+/// How the tree's buffers are laid out for one element count: what a
+/// frame graph declares them with, and what [`DiscAo::upload`] makes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct DiscLayout {
+    /// The elements (the tree's leaves): one per mesh vertex.
+    pub elements: usize,
     /// Where the node weights start in each AO buffer, in floats: the leaf
     /// count rounded up so that the node part can be bound on its own.
-    node_offset: u32,
-    /// Each element pass's output, leaves then nodes; passes alternate.
-    ao: [wgpu::Buffer; 2],
-    /// `DiscTree::order`: leaf -> input element.
-    order: wgpu::Buffer,
-    /// The last element pass's AO in input order (one per mesh vertex).
-    vertex_ao: wgpu::Buffer,
+    pub node_offset: u32,
 }
 
-impl DiscBuffers {
-    fn node_count(&self) -> u32 {
+impl DiscLayout {
+    /// The layout for `elements` elements on `ctx`'s device, or an error
+    /// naming the count where the tree needs more than one storage binding.
+    pub fn new(ctx: &GpuContext, elements: usize) -> Result<Self, GpuError> {
+        if elements == 0 {
+            return Err(GpuError::Scene(format!("the AO elements: {}", lucent_ao::AoError::Empty)));
+        }
+        let layout = Self { elements, node_offset: 0 };
+        let (node_bytes, limit) = (layout.nodes_bytes(), ctx.device.limits().max_storage_buffer_binding_size);
+        if node_bytes > limit {
+            return Err(GpuError::Scene(format!(
+                "{elements} disc elements need a {node_bytes}-byte tree, more than this device's {limit}-byte storage buffers; use coarser meshes"
+            )));
+        }
+        let align = ctx.device.limits().min_storage_buffer_offset_alignment as usize / 4;
+        Ok(Self { node_offset: (elements.div_ceil(align) * align) as u32, ..layout })
+    }
+
+    /// The tree's nodes: every subtree of a binary tree of the elements.
+    pub fn node_count(&self) -> u32 {
         (2 * self.elements - 1) as u32
     }
 
-    /// The node weights the gather after `passes` evaluations reads.
-    fn weights(&self, passes: u32) -> wgpu::BindingResource<'_> {
-        wgpu::BindingResource::Buffer(wgpu::BufferBinding {
-            buffer: &self.ao[(passes.max(1) as usize - 1) % 2],
-            offset: u64::from(self.node_offset) * 4,
-            size: wgpu::BufferSize::new(u64::from(self.node_count()) * 4),
-        })
+    /// Bytes of the nodes buffer.
+    pub fn nodes_bytes(&self) -> u64 {
+        (u64::from(self.node_count()) * std::mem::size_of::<DiscNode>() as u64).max(4)
+    }
+
+    /// Bytes of the leaves buffer.
+    pub fn leaves_bytes(&self) -> u64 {
+        (self.elements * std::mem::size_of::<DiscNode>()).max(4) as u64
+    }
+
+    /// Bytes of each element pass's output: leaves, then node weights.
+    pub fn ao_bytes(&self) -> u64 {
+        ((self.node_offset as usize + self.node_count() as usize) * 4) as u64
+    }
+
+    /// Bytes of the order buffer and of the vertices' AO: one `u32` or
+    /// `f32` per element.
+    pub fn per_element_bytes(&self) -> u64 {
+        (self.elements * 4).max(4) as u64
+    }
+}
+
+/// The tree's buffers as the passes bind them: [`DiscAo::upload`]'s own,
+/// or a frame graph's (which holds only those its running passes use).
+/// Handles, cheap to clone.
+#[derive(Clone)]
+pub struct DiscBuffers {
+    /// Their layout.
+    pub layout: DiscLayout,
+    /// The tree's nodes ([`DiscTree::nodes`]).
+    pub nodes: wgpu::Buffer,
+    /// The leaves ([`DiscTree::elements`]).
+    pub leaves: Option<wgpu::Buffer>,
+    /// `DiscTree::order`: leaf -> input element.
+    pub order: Option<wgpu::Buffer>,
+    /// Each element pass's output, leaves then nodes; passes alternate
+    /// (pass k writes `ao[k % 2]`).
+    pub ao: [Option<wgpu::Buffer>; 2],
+    /// The last element pass's AO in input order (one per mesh vertex).
+    pub vertex_ao: Option<wgpu::Buffer>,
+}
+
+fn need<'a>(buffer: &'a Option<wgpu::Buffer>, what: &str) -> Result<&'a wgpu::Buffer, GpuError> {
+    buffer.as_ref().ok_or_else(|| GpuError::Scene(format!("the disc passes were given no {what} buffer")))
+}
+
+impl DiscBuffers {
+    /// The node weights the evaluation after `passes` evaluations reads:
+    /// after none the walk is unweighted and reads none, so the nodes
+    /// stand in for the binding (no AO buffer need exist yet).
+    fn weights(&self, passes: u32) -> Result<wgpu::BindingResource<'_>, GpuError> {
+        let size = wgpu::BufferSize::new(u64::from(self.layout.node_count()) * 4);
+        Ok(wgpu::BindingResource::Buffer(match passes {
+            0 | 1 => wgpu::BufferBinding { buffer: &self.nodes, offset: 0, size },
+            _ => wgpu::BufferBinding {
+                buffer: need(&self.ao[(passes as usize - 1) % 2], "element AO")?,
+                offset: u64::from(self.layout.node_offset) * 4,
+                size,
+            },
+        }))
+    }
+}
+
+/// [`DiscBuffers`] of [`DiscAo`]'s own.
+struct OwnedBuffers {
+    layout: DiscLayout,
+    nodes: wgpu::Buffer,
+    leaves: wgpu::Buffer,
+    ao: [wgpu::Buffer; 2],
+    order: wgpu::Buffer,
+    vertex_ao: wgpu::Buffer,
+}
+
+impl OwnedBuffers {
+    fn borrow(&self) -> DiscBuffers {
+        DiscBuffers {
+            layout: self.layout,
+            nodes: self.nodes.clone(),
+            leaves: Some(self.leaves.clone()),
+            order: Some(self.order.clone()),
+            ao: [Some(self.ao[0].clone()), Some(self.ao[1].clone())],
+            vertex_ao: Some(self.vertex_ao.clone()),
+        }
     }
 }
 
@@ -107,7 +196,7 @@ pub struct DiscAo {
     /// One uniform buffer per dispatch: elements and nodes for each of up
     /// to three element passes, then the scatter.
     params: [wgpu::Buffer; 7],
-    buffers: Option<DiscBuffers>,
+    buffers: Option<OwnedBuffers>,
 }
 
 impl DiscAo {
@@ -159,50 +248,46 @@ impl DiscAo {
         })
     }
 
-    /// Uploads `tree` (its size may differ from the last one's).
+    /// Uploads `tree` (its size may differ from the last one's) into
+    /// buffers of this pass's own, which the methods without `_into` use.
     pub fn upload(&mut self, ctx: &GpuContext, tree: &DiscTree) -> Result<(), GpuError> {
-        let n = tree.elements.len();
-        let node_bytes = (tree.nodes.len() * std::mem::size_of::<DiscNode>()) as u64;
-        let limit = ctx.device.limits().max_storage_buffer_binding_size;
-        if node_bytes > limit {
-            return Err(GpuError::Scene(format!(
-                "{n} disc elements need a {node_bytes}-byte tree, more than this device's {limit}-byte storage buffers; use coarser meshes"
-            )));
-        }
-        if self.buffers.as_ref().is_none_or(|b| b.elements != n) {
+        let layout = DiscLayout::new(ctx, tree.elements.len())?;
+        if self.buffers.as_ref().is_none_or(|b| b.layout != layout) {
             let make = |label, size: u64, usage| {
                 ctx.device.create_buffer(&wgpu::BufferDescriptor {
                     label: Some(label),
-                    size: size.max(4),
+                    size,
                     usage: wgpu::BufferUsages::STORAGE | usage,
                     mapped_at_creation: false,
                 })
             };
-            let dst = wgpu::BufferUsages::COPY_DST;
-            let align = ctx.device.limits().min_storage_buffer_offset_alignment as usize / 4;
-            let node_offset = n.div_ceil(align) * align;
-            let ao_bytes = ((node_offset + tree.nodes.len()) * 4) as u64;
-            self.buffers = Some(DiscBuffers {
-                elements: n,
-                nodes: make("disc nodes", node_bytes, dst),
-                leaves: make("disc leaves", (n * std::mem::size_of::<DiscNode>()) as u64, dst),
-                node_offset: node_offset as u32,
-                ao: [
-                    make("disc ao a", ao_bytes, wgpu::BufferUsages::COPY_SRC),
-                    make("disc ao b", ao_bytes, wgpu::BufferUsages::COPY_SRC),
-                ],
-                order: make("disc order", (n * 4) as u64, dst),
-                vertex_ao: make(
-                    "disc vertex ao",
-                    (n * 4) as u64,
-                    wgpu::BufferUsages::VERTEX | wgpu::BufferUsages::COPY_SRC,
-                ),
+            let (dst, src) = (wgpu::BufferUsages::COPY_DST, wgpu::BufferUsages::COPY_SRC);
+            self.buffers = Some(OwnedBuffers {
+                layout,
+                nodes: make("disc nodes", layout.nodes_bytes(), dst),
+                leaves: make("disc leaves", layout.leaves_bytes(), dst),
+                ao: [make("disc ao a", layout.ao_bytes(), src), make("disc ao b", layout.ao_bytes(), src)],
+                order: make("disc order", layout.per_element_bytes(), dst),
+                vertex_ao: make("disc vertex ao", layout.per_element_bytes(), wgpu::BufferUsages::VERTEX | src),
             });
         }
-        let b = self.buffers.as_ref().expect("made above");
+        self.write_tree(ctx, tree, &self.buffers.as_ref().expect("made above").borrow())
+    }
+
+    /// Writes `tree` into `b` (its nodes, leaves and order), which must be
+    /// laid out for its element count.
+    pub fn write_tree(&self, ctx: &GpuContext, tree: &DiscTree, b: &DiscBuffers) -> Result<(), GpuError> {
+        if tree.elements.len() != b.layout.elements || tree.nodes.len() != b.layout.node_count() as usize {
+            return Err(GpuError::Scene(format!(
+                "a tree of {} elements and {} nodes written into buffers for {} elements",
+                tree.elements.len(),
+                tree.nodes.len(),
+                b.layout.elements
+            )));
+        }
         ctx.queue.write_buffer(&b.nodes, 0, bytemuck::cast_slice(&tree.nodes));
-        ctx.queue.write_buffer(&b.leaves, 0, bytemuck::cast_slice(&tree.elements));
-        ctx.queue.write_buffer(&b.order, 0, bytemuck::cast_slice(&tree.order));
+        ctx.queue.write_buffer(need(&b.leaves, "leaves")?, 0, bytemuck::cast_slice(&tree.elements));
+        ctx.queue.write_buffer(need(&b.order, "order")?, 0, bytemuck::cast_slice(&tree.order));
         Ok(())
     }
 
@@ -217,13 +302,8 @@ impl DiscAo {
         params: &DiscParams,
         timestamps: Option<wgpu::ComputePassTimestampWrites<'_>>,
     ) -> Result<(), GpuError> {
-        let b = self.checked(params, passes)?;
-        let mut pass = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor {
-            label: Some("disc passes"),
-            timestamp_writes: timestamps,
-        });
-        self.record(ctx, &mut pass, b, passes - 1, params);
-        Ok(())
+        let b = self.uploaded("the disc passes")?.borrow();
+        self.encode_elements_into(ctx, encoder, &b, (passes, false), params, timestamps)
     }
 
     /// Records `passes` element passes and puts the last one's AO in input
@@ -237,16 +317,34 @@ impl DiscAo {
         params: &DiscParams,
         timestamps: Option<wgpu::ComputePassTimestampWrites<'_>>,
     ) -> Result<(), GpuError> {
-        let b = self.checked(params, passes)?;
-        let mut pass = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor {
-            label: Some("disc vertices"),
-            timestamp_writes: timestamps,
-        });
-        self.record(ctx, &mut pass, b, passes, params);
+        let b = self.uploaded("the disc passes")?.borrow();
+        self.encode_elements_into(ctx, encoder, &b, (passes, true), params, timestamps)
+    }
+
+    /// [`Self::encode_passes`] (`per_vertex` false) or
+    /// [`Self::encode_vertex_ao`] (true) on the buffers `b`.
+    pub fn encode_elements_into(
+        &self,
+        ctx: &GpuContext,
+        encoder: &mut wgpu::CommandEncoder,
+        b: &DiscBuffers,
+        (passes, per_vertex): (u32, bool),
+        params: &DiscParams,
+        timestamps: Option<wgpu::ComputePassTimestampWrites<'_>>,
+    ) -> Result<(), GpuError> {
+        Self::check(params, passes)?;
+        let label = if per_vertex { "disc vertices" } else { "disc passes" };
+        let mut pass = encoder
+            .begin_compute_pass(&wgpu::ComputePassDescriptor { label: Some(label), timestamp_writes: timestamps });
+        if !per_vertex {
+            return self.record(ctx, &mut pass, b, passes - 1, params);
+        }
+        self.record(ctx, &mut pass, b, passes, params)?;
         let buffer = &self.params[6];
+        let layout = b.layout;
         let p = DiscPassUniforms {
-            walk: DiscUniforms::new(params, false, b.elements as u32),
-            node_offset: b.node_offset,
+            walk: DiscUniforms::new(params, false, layout.elements as u32),
+            node_offset: layout.node_offset,
             pad: [0; 3],
         };
         ctx.queue.write_buffer(buffer, 0, bytemuck::bytes_of(&p));
@@ -256,16 +354,16 @@ impl DiscAo {
             &self.scatter_layout,
             3,
             &[
-                b.ao[passes as usize % 2].as_entire_binding(),
+                need(&b.ao[passes as usize % 2], "element AO")?.as_entire_binding(),
                 buffer.as_entire_binding(),
-                b.order.as_entire_binding(),
-                b.vertex_ao.as_entire_binding(),
+                need(&b.order, "order")?.as_entire_binding(),
+                need(&b.vertex_ao, "vertex AO")?.as_entire_binding(),
             ],
         );
         pass.set_pipeline(&self.scatter_pipeline);
         pass.set_bind_group(0, &group, &[]);
         bind_compute(ctx, &mut pass, 1);
-        pass.dispatch_workgroups((b.elements as u32).div_ceil(64), 1, 1);
+        pass.dispatch_workgroups((layout.elements as u32).div_ceil(64), 1, 1);
         Ok(())
     }
 
@@ -275,16 +373,16 @@ impl DiscAo {
         self.buffers.as_ref().map(|b| &b.vertex_ao)
     }
 
-    fn checked(&self, params: &DiscParams, passes: u32) -> Result<&DiscBuffers, GpuError> {
+    fn check(params: &DiscParams, passes: u32) -> Result<(), GpuError> {
         params.validate().map_err(|e| GpuError::Scene(e.to_string()))?;
         if passes == 0 || passes > lucent_ao::MAX_PASSES {
             return Err(GpuError::Scene(format!("disc AO passes = {passes}; use 1, 2 or 3")));
         }
-        self.uploaded("the disc passes")
+        Ok(())
     }
 
     /// The uploaded tree's buffers, or an error naming `what` was asked too early.
-    fn uploaded(&self, what: &str) -> Result<&DiscBuffers, GpuError> {
+    fn uploaded(&self, what: &str) -> Result<&OwnedBuffers, GpuError> {
         self.buffers
             .as_ref()
             .ok_or_else(|| GpuError::Scene(format!("{what} before upload: upload a tree first (DiscAo::upload)")))
@@ -299,14 +397,16 @@ impl DiscAo {
         b: &DiscBuffers,
         count: u32,
         params: &DiscParams,
-    ) {
+    ) -> Result<(), GpuError> {
+        let layout = b.layout;
+        let leaves = need(&b.leaves, "leaves")?;
         for k in 1..=count {
-            let out = &b.ao[k as usize % 2];
-            for (stage, n) in [(0usize, b.elements as u32), (1, b.node_count())] {
+            let out = need(&b.ao[k as usize % 2], "element AO")?;
+            for (stage, n) in [(0usize, layout.elements as u32), (1, layout.node_count())] {
                 let buffer = &self.params[2 * (k as usize - 1) + stage];
                 let p = DiscPassUniforms {
                     walk: DiscUniforms::new(params, k > 1, n),
-                    node_offset: b.node_offset,
+                    node_offset: layout.node_offset,
                     pad: [0; 3],
                 };
                 ctx.queue.write_buffer(buffer, 0, bytemuck::bytes_of(&p));
@@ -316,8 +416,8 @@ impl DiscAo {
                     &self.layout,
                     &[
                         b.nodes.as_entire_binding(),
-                        b.weights(k),
-                        b.leaves.as_entire_binding(),
+                        b.weights(k)?,
+                        leaves.as_entire_binding(),
                         out.as_entire_binding(),
                         buffer.as_entire_binding(),
                     ],
@@ -328,6 +428,7 @@ impl DiscAo {
                 pass.dispatch_workgroups(n.div_ceil(64), 1, 1);
             }
         }
+        Ok(())
     }
 
     /// Records the per-pixel gather of `passes` evaluations into
@@ -341,15 +442,34 @@ impl DiscAo {
         images: &AoImages,
         timestamps: Option<wgpu::RenderPassTimestampWrites<'_>>,
     ) -> Result<(), GpuError> {
-        let b = self.uploaded("DiscAo::encode_pixels")?;
+        let b = self.uploaded("DiscAo::encode_pixels")?.borrow();
+        let (raw, ao) = (view(&images.raw), view(&images.ao));
+        self.encode_pixels_into(ctx, encoder, screen, &b, passes, (&images.gbuffer(), &raw), &ao, timestamps)
+    }
+
+    /// [`Self::encode_pixels`] on the buffers `b`, reading the G-buffer
+    /// `g` (and binding `input` unread, as every screen pass binds one)
+    /// into `output`.
+    #[allow(clippy::too_many_arguments)]
+    pub fn encode_pixels_into(
+        &self,
+        ctx: &GpuContext,
+        encoder: &mut wgpu::CommandEncoder,
+        screen: &ScreenAo,
+        b: &DiscBuffers,
+        passes: u32,
+        (g, input): (&GBufferViews, &wgpu::TextureView),
+        output: &wgpu::TextureView,
+        timestamps: Option<wgpu::RenderPassTimestampWrites<'_>>,
+    ) -> Result<(), GpuError> {
         let group = bind::group(
             &ctx.device,
             "disc pixels",
             &screen.disc_layout,
-            &[b.nodes.as_entire_binding(), b.weights(passes)],
+            &[b.nodes.as_entire_binding(), b.weights(passes)?],
         );
-        let screen_group = screen.screen_group(ctx, images, &images.raw);
-        draw(ctx, encoder, &screen.disc_pixel, [&group, &screen_group], &view(&images.ao), timestamps);
+        let screen_group = screen.screen_group(ctx, g, input);
+        draw(ctx, encoder, &screen.disc_pixel, [&group, &screen_group], output, timestamps);
         Ok(())
     }
 
@@ -366,7 +486,7 @@ impl DiscAo {
     pub fn read_last_pass(&self, ctx: &GpuContext, passes: u32) -> Result<(Vec<f32>, Vec<f32>), GpuError> {
         let b = self.uploaded("DiscAo::read_last_pass")?;
         let all = read_buffer(ctx, &b.ao[(passes.max(1) as usize - 1) % 2])?;
-        let start = b.node_offset as usize;
-        Ok((all[..b.elements].to_vec(), all[start..start + b.node_count() as usize].to_vec()))
+        let start = b.layout.node_offset as usize;
+        Ok((all[..b.layout.elements].to_vec(), all[start..start + b.layout.node_count() as usize].to_vec()))
     }
 }

@@ -1,14 +1,30 @@
-//! A whole ambient-occlusion frame: the geometry pass, one of the AO
-//! methods, and the present pass that lights the image by it.
+//! A whole ambient-occlusion frame, planned by lucent-graph: the geometry
+//! pass, one of the AO methods, and the present pass that lights the image
+//! by it.
 //!
-//! The disc elements are rebuilt into lucent-ao's tree and uploaded only in
-//! a frame whose geometry changed (an object moved, or a mesh was cut
-//! again), so a still scene pays for its tree once.
+//! The G-buffer and the AO images are transients from the graph's pool. The
+//! disc tree's buffers (nodes, leaves, order) are persistent graph buffers
+//! keyed by the scene's geometry, so the pass that builds the tree on the
+//! CPU and uploads it runs only in a frame whose geometry changed (an
+//! object moved, or a mesh was cut again): a still scene pays for its tree
+//! once. The element passes' AO and the vertices' AO are transient buffers.
+//! At several samples a pixel the present pass draws the objects again
+//! into multisampled transients, resolved into the screen by a pass of its
+//! own (`present.rs` says why only that pass is multisampled).
 
-use super::{AoGeometry, AoImages, AoScreen, DiscAo, ScreenAo, ScreenPass};
+use super::{
+    AO_FORMAT, AoGeometry, AoScreen, DiscAo, DiscBuffers, DiscLayout, GBUFFER_FORMATS, GBufferViews, MsaaPresent,
+    ScreenAo, ScreenPass, clear_ao_view, read_ao, scene_elements,
+};
+use crate::msaa::{Multisampled, RESOLVE_PASS};
 use lucent_ao::{DiscParams, DiscTree};
-use lucent_gpu::{FrameTarget, GpuContext, GpuError, PassTimer, wgpu};
-use lucent_scene::Scene;
+use lucent_gpu::{DEPTH_FORMAT, FrameTarget, GpuContext, GpuError, PassTimer, wgpu};
+use lucent_graph::{
+    Access, BufferAccess, BufferDesc, BufferId, Executor, FrameGraph, GraphError, PassContext, PassStatus, Plan,
+    PlannedPass, Sub, TextureDesc, TextureId,
+};
+use lucent_scene::{Scene, SceneError};
+use std::cell::{Cell, RefCell};
 
 /// How a frame's AO is computed.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -71,14 +87,26 @@ impl AoMethod {
     }
 }
 
+/// The pass that builds the disc tree on the CPU and uploads it: first in
+/// [`AoFrameRecorder::pass_states`] of the disc method.
+pub const TREE_PASS: &str = "disc tree (CPU)";
+
+/// The graph's names of the images a caller may read after a frame
+/// ([`AoFrameRecorder::read_ao`], [`AoFrameRecorder::read_depth`]).
+const DEPTH: &str = "ao depth";
+const AO: &str = "ao";
+const RAW: &str = "ao raw";
+
 /// The AO passes and what they keep between frames.
 pub struct AoFrameRecorder {
     geometry: AoGeometry,
     screen: ScreenAo,
     disc: DiscAo,
-    images: Option<AoImages>,
-    /// The geometry the uploaded tree was built for.
-    built: Option<u64>,
+    /// The multisampled present pass, made in the first frame of several
+    /// samples a pixel.
+    present: Option<MsaaPresent>,
+    format: wgpu::TextureFormat,
+    executor: Executor,
     /// How many times the elements were rebuilt and uploaded.
     pub rebuilds: u64,
     /// The number of disc elements of the last tree built.
@@ -86,6 +114,84 @@ pub struct AoFrameRecorder {
     /// Whether the last frame built and uploaded the tree (its geometry
     /// moved) rather than keeping the one uploaded before.
     pub rebuilt_last: bool,
+    /// The plan of the last frame (what ran, what was kept, what was pooled).
+    pub last_plan: Option<Plan>,
+}
+
+/// The disc elements `scene` has: one per vertex of each object's mesh.
+fn element_count(scene: &Scene) -> Result<usize, GpuError> {
+    let mut n = 0;
+    for (i, object) in scene.objects.iter().enumerate() {
+        let mesh = scene.mesh(object.mesh).map_err(|e| SceneError::Object { object: i, source: Box::new(e) })?;
+        n += mesh.vertices.len();
+    }
+    Ok(n)
+}
+
+/// The G-buffer's textures in one frame graph.
+#[derive(Clone, Copy)]
+struct GBuffer {
+    normal: TextureId,
+    albedo: TextureId,
+    depth: TextureId,
+}
+
+impl GBuffer {
+    fn views(&self, pc: &PassContext<'_>) -> Result<GBufferViews, GraphError> {
+        let view = |id| pc.view(id, Sub::All).cloned();
+        Ok(GBufferViews { depth: view(self.depth)?, normal: view(self.normal)?, albedo: view(self.albedo)? })
+    }
+
+    /// `pass` reads every G-buffer image, as a screen pass binds them.
+    fn read<'g, 'a>(&self, pass: lucent_graph::PassBuilder<'g, 'a>) -> lucent_graph::PassBuilder<'g, 'a> {
+        [self.depth, self.normal, self.albedo].into_iter().fold(pass, |p, id| p.read(id, Sub::All, Access::Sampled))
+    }
+}
+
+/// Declares the screen pass `kind`, timed as `name`, that reads the
+/// G-buffer `gb` into `output`. It binds an input image as every screen
+/// pass does but reads none, so it binds the normal, which it declares
+/// already.
+fn screen_pass<'a>(
+    g: &mut FrameGraph<'a>,
+    (ctx, screen_ao, timers): (&'a GpuContext, &'a ScreenAo, &'a RefCell<&mut PassTimer>),
+    gb: GBuffer,
+    (name, kind): (&'static str, ScreenPass),
+    output: TextureId,
+) {
+    gb.read(g.pass(name)).write(output, Sub::All, Access::Color).record(move |pc| {
+        let (views, out) = (gb.views(pc)?, pc.view(output, Sub::All)?.clone());
+        let mut timer = timers.borrow_mut();
+        let t = timer.pass(name);
+        screen_ao.encode_views(ctx, pc.encoder, kind, &views, &views.normal, &out, t);
+        Ok(())
+    });
+}
+
+/// The disc tree's buffers in one frame graph.
+#[derive(Clone, Copy)]
+struct DiscIds {
+    layout: DiscLayout,
+    nodes: BufferId,
+    leaves: BufferId,
+    order: BufferId,
+    ao: [Option<BufferId>; 2],
+    vertex_ao: Option<BufferId>,
+}
+
+impl DiscIds {
+    /// The buffers the last run placed (those its running passes use).
+    fn buffers(&self, pc: &PassContext<'_>) -> Result<DiscBuffers, GraphError> {
+        let some = |id: Option<BufferId>| id.and_then(|id| pc.buffer(id).ok().cloned());
+        Ok(DiscBuffers {
+            layout: self.layout,
+            nodes: pc.buffer(self.nodes)?.clone(),
+            leaves: pc.buffer(self.leaves).ok().cloned(),
+            order: pc.buffer(self.order).ok().cloned(),
+            ao: self.ao.map(some),
+            vertex_ao: some(self.vertex_ao),
+        })
+    }
 }
 
 impl AoFrameRecorder {
@@ -95,18 +201,14 @@ impl AoFrameRecorder {
             geometry: AoGeometry::new(ctx)?,
             screen: ScreenAo::new(ctx, format)?,
             disc: DiscAo::new(ctx)?,
-            images: None,
-            built: None,
+            present: None,
+            format,
+            executor: Executor::new(),
             rebuilds: 0,
             elements: 0,
             rebuilt_last: false,
+            last_plan: None,
         })
-    }
-
-    /// The images of the last frame: its AO is `ao`, or `raw` for GTAO
-    /// without its denoise ([`AoFrameRecorder::shows_raw`]).
-    pub fn images(&self) -> Option<&AoImages> {
-        self.images.as_ref()
     }
 
     /// Whether a frame of `method` presents the raw AO image.
@@ -114,18 +216,38 @@ impl AoFrameRecorder {
         matches!(method, AoMethod::Gtao { denoise: false, .. })
     }
 
-    /// What became of each of `method`'s passes in the last frame: every
-    /// pass runs, and the disc tree (built on the CPU and uploaded, first
-    /// in the list) is kept while the geometry stands still.
-    pub fn pass_states(&self, method: &AoMethod) -> Vec<lucent_graph::PlannedPass> {
-        use lucent_graph::{PassStatus, PlannedPass};
-        let run = |name: &str| PlannedPass { name: name.to_string(), status: PassStatus::Run };
-        let mut states: Vec<PlannedPass> = method.passes().into_iter().map(run).collect();
-        if matches!(method, AoMethod::Disc { .. }) {
-            let status = if self.rebuilt_last { PassStatus::Run } else { PassStatus::UpToDate };
-            states.insert(0, PlannedPass { name: "disc tree (CPU)".into(), status });
-        }
-        states
+    /// The AO image the last frame of `method` presented ([`AO_FORMAT`]'s
+    /// AO channel, row by row): `ao`, or `raw` for GTAO without its
+    /// denoise ([`AoFrameRecorder::shows_raw`]). Read it after the frame's
+    /// submission.
+    pub fn read_ao(&self, ctx: &GpuContext, method: &AoMethod) -> Result<Vec<f32>, GpuError> {
+        read_ao(ctx, self.last_texture(if Self::shows_raw(method) { RAW } else { AO })?)
+    }
+
+    /// The last frame's depth buffer (wgpu's [0, 1]; 1 where no surface is).
+    pub fn read_depth(&self, ctx: &GpuContext) -> Result<Vec<f32>, GpuError> {
+        lucent_gpu::read_depth(ctx, self.last_texture(DEPTH)?)
+    }
+
+    fn last_texture(&self, name: &str) -> Result<&wgpu::Texture, GpuError> {
+        self.executor
+            .last_texture(name)
+            .ok_or_else(|| GpuError::Scene(format!("the AO frame drew no {name:?} image: record a frame first")))
+    }
+
+    /// What became of each of `method`'s passes in the last frame, by the
+    /// last plan: the disc tree (built on the CPU and uploaded, first in
+    /// the list) is kept while the geometry stands still.
+    pub fn pass_states(&self, method: &AoMethod) -> Vec<PlannedPass> {
+        let disc = matches!(method, AoMethod::Disc { .. }).then_some(TREE_PASS);
+        let status = |name: &str| {
+            let planned = self.last_plan.as_ref().and_then(|p| p.passes.iter().find(|p| p.name == name));
+            planned.map_or(PassStatus::Run, |p| p.status)
+        };
+        disc.into_iter()
+            .chain(method.passes())
+            .map(|name| PlannedPass { name: name.to_string(), status: status(name) })
+            .collect()
     }
 
     /// How many disc elements the last tree had and how often it was built.
@@ -143,31 +265,12 @@ impl AoFrameRecorder {
         encoder: &mut wgpu::CommandEncoder,
         timer: &mut PassTimer,
     ) -> Result<(), GpuError> {
-        if self.images.as_ref().is_none_or(|i| i.size != target.size) {
-            self.images = Some(AoImages::new(ctx, target.size.0, target.size.1));
-        }
-        let images = self.images.as_ref().expect("made above");
         let params = &settings.params;
         let (passes, per_vertex) = match settings.method {
             AoMethod::Disc { passes, per_vertex } => (passes, per_vertex),
             _ => (1, false),
         };
-        let disc = matches!(settings.method, AoMethod::Disc { .. });
-        let key = lucent_gpu::geometry_key(scene);
-        self.rebuilt_last = disc && self.built != Some(key);
-        if self.rebuilt_last {
-            let elements = super::scene_elements(scene)?;
-            let tree = DiscTree::build(&elements).map_err(|e| GpuError::Scene(format!("the AO elements: {e}")))?;
-            self.disc.upload(ctx, &tree)?;
-            (self.elements, self.built, self.rebuilds) = (elements.len(), Some(key), self.rebuilds + 1);
-        }
-        if per_vertex {
-            // The vertices' AO first: the geometry pass interpolates it.
-            self.disc.encode_vertex_ao(ctx, encoder, passes, params, timer.compute_pass("elements"))?;
-        }
         self.geometry.prepare(ctx, scene)?;
-        let vertex_ao = if per_vertex { self.disc.vertex_ao() } else { None };
-        self.geometry.encode(scene, encoder, images, vertex_ao, timer.pass("geometry"));
         let (slices, steps) = match settings.method {
             AoMethod::Gtao { slices, steps, .. } => (slices, steps),
             _ => (4, 8),
@@ -176,29 +279,250 @@ impl AoFrameRecorder {
         let uniforms =
             AoScreen::new(scene, target.size, params, passes > 1, gtao, settings.ao_only, settings.background)?;
         self.screen.write(ctx, &uniforms);
-        let color = target.color;
-        match settings.method {
-            AoMethod::None => super::clear_ao(encoder, images),
-            AoMethod::Disc { per_vertex: true, .. } => {
-                let t = timer.pass("vertex ao");
-                self.screen.encode(ctx, encoder, ScreenPass::VertexAo, images, false, color, t);
-            }
+        if target.samples > 1 {
+            let present = match &mut self.present {
+                Some(p) => p,
+                None => self.present.insert(MsaaPresent::new(ctx, self.format)?),
+            };
+            present.prepare(ctx, &self.geometry, target.samples, (settings.background, settings.ao_only))?;
+        }
+
+        // The passes run one after the other; each borrows the timer in turn.
+        let timer = RefCell::new(timer);
+        let built = Cell::new(None);
+        let (width, height) = target.size;
+        let mut g = FrameGraph::new();
+        let screen = g.external("screen", TextureDesc::d2(width, height, target.format), target.color.clone());
+        let image =
+            |g: &mut FrameGraph<'_>, name: &str, format| g.transient(name, TextureDesc::d2(width, height, format));
+        let gb = GBuffer {
+            normal: image(&mut g, "ao normal", GBUFFER_FORMATS[0]),
+            albedo: image(&mut g, "ao albedo", GBUFFER_FORMATS[1]),
+            depth: image(&mut g, DEPTH, DEPTH_FORMAT),
+        };
+        let raw = Self::uses_raw(&settings.method).then(|| image(&mut g, RAW, AO_FORMAT));
+        let ao = (!Self::shows_raw(&settings.method)).then(|| image(&mut g, AO, AO_FORMAT));
+        let shown = ao.or(raw).expect("a frame shows the AO or the raw image");
+
+        let (geometry, screen_ao, disc, timers, built_ref) = (&self.geometry, &self.screen, &self.disc, &timer, &built);
+        let msaa_present = &self.present;
+        let ids = match settings.method {
             AoMethod::Disc { .. } => {
+                Some(Self::declare_tree(disc, ctx, &mut g, scene, (passes, per_vertex), built_ref)?)
+            }
+            _ => None,
+        };
+        if let (Some(ids), true) = (ids, per_vertex) {
+            // The vertices' AO first: the geometry pass interpolates it.
+            Self::elements(&mut g, ids, (ctx, disc, timers), (passes, true), params);
+        }
+        let vertex_ao = ids.and_then(|ids| ids.vertex_ao);
+        let mut pass = g
+            .pass("geometry")
+            .write(gb.normal, Sub::All, Access::Color)
+            .write(gb.albedo, Sub::All, Access::Color)
+            .write(gb.depth, Sub::All, Access::Depth);
+        if let Some(v) = vertex_ao {
+            pass = pass.read_buffer(v, BufferAccess::Vertex);
+        }
+        pass.record(move |pc| {
+            let (vertex_ao, views) = (vertex_ao.map(|v| pc.buffer(v).cloned()).transpose()?, gb.views(pc)?);
+            let mut timer = timers.borrow_mut();
+            geometry.encode_views(scene, pc.encoder, &views, vertex_ao.as_ref(), timer.pass("geometry"));
+            Ok(())
+        });
+        let ao_or = |what| ao.ok_or_else(|| GpuError::Scene(format!("the AO frame declared no AO image for {what}")));
+        match settings.method {
+            AoMethod::None => {
+                let ao = ao_or("the method none")?;
+                g.pass("ao none").write(ao, Sub::All, Access::Color).record(move |pc| {
+                    let view = pc.view(ao, Sub::All)?.clone();
+                    clear_ao_view(pc.encoder, &view);
+                    Ok(())
+                });
+            }
+            AoMethod::Disc { per_vertex: true, .. } => screen_pass(
+                &mut g,
+                (ctx, screen_ao, timers),
+                gb,
+                ("vertex ao", ScreenPass::VertexAo),
+                ao_or("vertex ao")?,
+            ),
+            AoMethod::Disc { .. } => {
+                let ids = ids.expect("declared for the disc method");
                 if passes > 1 {
-                    self.disc.encode_passes(ctx, encoder, passes, params, timer.compute_pass("elements"))?;
+                    Self::elements(&mut g, ids, (ctx, disc, timers), (passes, false), params);
                 }
-                self.disc.encode_pixels(ctx, encoder, &self.screen, passes, images, timer.pass("disc pixels"))?;
+                let out = ao_or("disc pixels")?;
+                let mut pass = gb.read(g.pass("disc pixels")).read_buffer(ids.nodes, BufferAccess::Storage);
+                if passes > 1 {
+                    let weights = ids.ao[(passes as usize - 1) % 2].expect("the element passes write it");
+                    pass = pass.read_buffer(weights, BufferAccess::Storage);
+                }
+                pass.write(out, Sub::All, Access::Color).record(move |pc| {
+                    let (b, views, target) = (ids.buffers(pc)?, gb.views(pc)?, pc.view(out, Sub::All)?.clone());
+                    let mut timer = timers.borrow_mut();
+                    let t = timer.pass("disc pixels");
+                    disc.encode_pixels_into(
+                        ctx,
+                        pc.encoder,
+                        screen_ao,
+                        &b,
+                        passes,
+                        (&views, &views.normal),
+                        &target,
+                        t,
+                    )?;
+                    Ok(())
+                });
             }
             AoMethod::Gtao { denoise, .. } => {
-                self.screen.encode(ctx, encoder, ScreenPass::Gtao, images, false, color, timer.pass("gtao"));
+                let raw = raw.expect("declared for GTAO");
+                screen_pass(&mut g, (ctx, screen_ao, timers), gb, ("gtao", ScreenPass::Gtao), raw);
                 if denoise {
-                    let t = timer.pass("denoise");
-                    self.screen.encode(ctx, encoder, ScreenPass::Denoise, images, false, color, t);
+                    let out = ao_or("the denoise")?;
+                    gb.read(g.pass("denoise"))
+                        .read(raw, Sub::All, Access::Sampled)
+                        .write(out, Sub::All, Access::Color)
+                        .record(move |pc| {
+                            let (views, input) = (gb.views(pc)?, pc.view(raw, Sub::All)?.clone());
+                            let out = pc.view(out, Sub::All)?.clone();
+                            let mut timer = timers.borrow_mut();
+                            let t = timer.pass("denoise");
+                            screen_ao.encode_views(ctx, pc.encoder, ScreenPass::Denoise, &views, &input, &out, t);
+                            Ok(())
+                        });
                 }
             }
         }
-        let raw = Self::shows_raw(&settings.method);
-        self.screen.encode(ctx, encoder, ScreenPass::Present, images, raw, color, timer.pass("present"));
+        let samples = target.samples;
+        match Multisampled::declare(&mut g, "present", target.size, target.format, samples) {
+            None => {
+                let present = gb.read(g.pass("present")).read(shown, Sub::All, Access::Sampled);
+                present.write(screen, Sub::All, Access::Color).record(move |pc| {
+                    let (views, input) = (gb.views(pc)?, pc.view(shown, Sub::All)?.clone());
+                    let out = pc.view(screen, Sub::All)?.clone();
+                    let mut timer = timers.borrow_mut();
+                    let t = timer.pass("present");
+                    screen_ao.encode_views(ctx, pc.encoder, ScreenPass::Present, &views, &input, &out, t);
+                    Ok(())
+                });
+            }
+            Some(m) => {
+                // The image drawn again at `samples` (present.rs says why),
+                // resolved into the screen.
+                let present = msaa_present.as_ref().expect("prepared above for several samples");
+                let look = (settings.background, settings.ao_only);
+                let pass = g.pass("present").read(shown, Sub::All, Access::Sampled);
+                let pass = pass.write(m.color, Sub::All, Access::Color).write(m.depth, Sub::All, Access::Depth);
+                pass.record(move |pc| {
+                    let input = pc.view(shown, Sub::All)?.clone();
+                    let (color, depth) = (pc.view(m.color, Sub::All)?.clone(), pc.view(m.depth, Sub::All)?.clone());
+                    let mut timer = timers.borrow_mut();
+                    let t = timer.pass("present");
+                    present.encode(ctx, pc.encoder, (geometry, scene), samples, &input, (&color, &depth), look, t)?;
+                    Ok(())
+                });
+                m.resolve(&mut g, RESOLVE_PASS, screen, Sub::All, timers);
+            }
+        }
+        // The AO shown and the depth may be read back after the frame
+        // (`read_ao`, `read_depth`): copy sources that nothing after this
+        // reuses. It records nothing.
+        g.pass("read back")
+            .read(shown, Sub::All, Access::CopySrc)
+            .read(gb.depth, Sub::All, Access::CopySrc)
+            .side_effect();
+
+        let plan = self.executor.run(g, &ctx.device, &ctx.queue, encoder)?;
+        // The tree's buffers are filled by queue writes, which reach the GPU
+        // with the next submission whatever becomes of this encoder: they
+        // hold their key from now on.
+        self.executor.submitted();
+        self.rebuilt_last = built.get().is_some();
+        if let Some(n) = built.get() {
+            (self.elements, self.rebuilds) = (n, self.rebuilds + 1);
+        }
+        self.last_plan = Some(plan);
         Ok(())
+    }
+
+    /// Whether a frame of `method` draws the raw AO image (GTAO's, before its denoise).
+    fn uses_raw(method: &AoMethod) -> bool {
+        matches!(method, AoMethod::Gtao { .. })
+    }
+
+    /// Declares the tree's persistent buffers, keyed by `scene`'s geometry,
+    /// the transient ones `passes` element passes need, and the pass that
+    /// builds the tree on the CPU and uploads it (which counts into `built`
+    /// the elements it built).
+    fn declare_tree<'a>(
+        disc: &'a DiscAo,
+        ctx: &'a GpuContext,
+        g: &mut FrameGraph<'a>,
+        scene: &'a Scene,
+        (passes, per_vertex): (u32, bool),
+        built: &'a Cell<Option<usize>>,
+    ) -> Result<DiscIds, GpuError> {
+        let layout = DiscLayout::new(ctx, element_count(scene)?)?;
+        let key = lucent_gpu::geometry_key(scene);
+        let kept = |g: &mut FrameGraph<'_>, name: &str, bytes| g.persistent_buffer(name, BufferDesc::bytes(bytes), key);
+        let (nodes, leaves, order) = (
+            kept(g, "disc nodes", layout.nodes_bytes()),
+            kept(g, "disc leaves", layout.leaves_bytes()),
+            kept(g, "disc order", layout.per_element_bytes()),
+        );
+        // The element passes before the last evaluation write these.
+        let count = if per_vertex { passes } else { passes - 1 };
+        let ao_bytes = BufferDesc::bytes(layout.ao_bytes());
+        let a = (count >= 2).then(|| g.transient_buffer("disc ao a", ao_bytes));
+        let b = (count >= 1).then(|| g.transient_buffer("disc ao b", ao_bytes));
+        let vertex_ao =
+            per_vertex.then(|| g.transient_buffer("disc vertex ao", BufferDesc::bytes(layout.per_element_bytes())));
+        let ids = DiscIds { layout, nodes, leaves, order, ao: [a, b], vertex_ao };
+        g.pass(TREE_PASS)
+            .write_buffer(nodes, BufferAccess::CopyDst)
+            .write_buffer(leaves, BufferAccess::CopyDst)
+            .write_buffer(order, BufferAccess::CopyDst)
+            .record(move |pc| {
+                let elements = scene_elements(scene)?;
+                let tree = DiscTree::build(&elements).map_err(|e| GpuError::Scene(format!("the AO elements: {e}")))?;
+                disc.write_tree(ctx, &tree, &ids.buffers(pc)?)?;
+                built.set(Some(elements.len()));
+                Ok(())
+            });
+        Ok(ids)
+    }
+
+    /// The pass of the element passes: reads the tree, writes the AO
+    /// buffers (and the vertices' AO, scattered in mesh order, when
+    /// `per_vertex`).
+    fn elements<'a>(
+        g: &mut FrameGraph<'a>,
+        ids: DiscIds,
+        (ctx, disc, timers): (&'a GpuContext, &'a DiscAo, &'a RefCell<&mut PassTimer>),
+        (passes, per_vertex): (u32, bool),
+        params: &'a DiscParams,
+    ) {
+        let mut pass = g
+            .pass("elements")
+            .read_buffer(ids.nodes, BufferAccess::Storage)
+            .read_buffer(ids.leaves, BufferAccess::Storage);
+        for id in ids.ao.into_iter().flatten() {
+            pass = pass.write_buffer(id, BufferAccess::Storage);
+        }
+        if per_vertex {
+            pass = pass.read_buffer(ids.order, BufferAccess::Storage);
+            if let Some(v) = ids.vertex_ao {
+                pass = pass.write_buffer(v, BufferAccess::Storage);
+            }
+        }
+        pass.record(move |pc| {
+            let b = ids.buffers(pc)?;
+            let mut timer = timers.borrow_mut();
+            let t = timer.compute_pass("elements");
+            disc.encode_elements_into(ctx, pc.encoder, &b, (passes, per_vertex), params, t)?;
+            Ok(())
+        });
     }
 }

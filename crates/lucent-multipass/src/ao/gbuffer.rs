@@ -3,7 +3,7 @@
 //! buffer, since GL cannot render to 32-bit float colour), with the
 //! per-vertex AO interpolated where that method asks.
 
-use super::common::{AoImages, view};
+use super::common::{AoImages, GBufferViews};
 use glam::Mat3;
 use lucent_gpu::low_level::{CounterGroup, Made, counted_layouts, counted_module, counter_group};
 use lucent_gpu::{GpuContext, GpuError, GpuMesh, VERTEX_LAYOUT, bind, wgpu};
@@ -65,42 +65,8 @@ impl AoGeometry {
         };
         let layout = bind::layout(&ctx.device, what, wgpu::ShaderStages::VERTEX_FRAGMENT, &[object]);
         let module = counted_module(ctx, what, GBUFFER_WGSL, 1)?;
-        let pipeline = ctx.checked(what, |device| {
-            let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-                label: Some(what),
-                bind_group_layouts: &counted_layouts(ctx, &[Some(&layout)]),
-                immediate_size: 0,
-            });
-            ctx.tally(Made::RenderPipeline, device).create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-                label: Some(what),
-                layout: Some(&pipeline_layout),
-                vertex: wgpu::VertexState {
-                    module: &module,
-                    entry_point: Some("vs_gbuffer"),
-                    compilation_options: Default::default(),
-                    buffers: &[Some(VERTEX_LAYOUT), Some(VERTEX_AO_LAYOUT)],
-                },
-                // No culling: thin occluders are seen from both sides, and
-                // the fragment shader turns each normal to the camera.
-                primitive: wgpu::PrimitiveState { cull_mode: None, ..Default::default() },
-                depth_stencil: Some(wgpu::DepthStencilState {
-                    format: lucent_gpu::DEPTH_FORMAT,
-                    depth_write_enabled: Some(true),
-                    depth_compare: Some(wgpu::CompareFunction::Less),
-                    stencil: Default::default(),
-                    bias: Default::default(),
-                }),
-                multisample: Default::default(),
-                fragment: Some(wgpu::FragmentState {
-                    module: &module,
-                    entry_point: Some("fs_gbuffer"),
-                    compilation_options: Default::default(),
-                    targets: &GBUFFER_FORMATS.map(|f| Some(f.into())),
-                }),
-                multiview_mask: None,
-                cache: None,
-            })
-        })?;
+        let targets = GBUFFER_FORMATS.map(|f| Some(f.into()));
+        let pipeline = object_pipeline(ctx, what, &module, &[&layout], ("fs_gbuffer", &targets), 1)?;
         let counter = counter_group(ctx);
         Ok(Self { pipeline, layout, meshes: Vec::new(), uniforms: None, ones: None, counter })
     }
@@ -171,9 +137,20 @@ impl AoGeometry {
         vertex_ao: Option<&wgpu::Buffer>,
         timestamps: Option<wgpu::RenderPassTimestampWrites<'_>>,
     ) {
-        let views = [&images.normal, &images.albedo].map(view);
-        let depth = view(&images.depth);
-        let attachments = views.each_ref().map(|v| {
+        self.encode_views(scene, encoder, &images.gbuffer(), vertex_ao, timestamps);
+    }
+
+    /// [`Self::encode`] into the views `g`.
+    pub fn encode_views(
+        &self,
+        scene: &Scene,
+        encoder: &mut wgpu::CommandEncoder,
+        g: &GBufferViews,
+        vertex_ao: Option<&wgpu::Buffer>,
+        timestamps: Option<wgpu::RenderPassTimestampWrites<'_>>,
+    ) {
+        let (views, depth) = ([&g.normal, &g.albedo], &g.depth);
+        let attachments = views.map(|v| {
             Some(wgpu::RenderPassColorAttachment {
                 view: v,
                 depth_slice: None,
@@ -188,7 +165,7 @@ impl AoGeometry {
             label: Some("ao geometry"),
             color_attachments: &attachments,
             depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
-                view: &depth,
+                view: depth,
                 depth_ops: Some(wgpu::Operations { load: wgpu::LoadOp::Clear(1.0), store: wgpu::StoreOp::Store }),
                 stencil_ops: None,
             }),
@@ -196,11 +173,28 @@ impl AoGeometry {
             occlusion_query_set: None,
             multiview_mask: None,
         });
-        let (Some((_, bind, _)), Some((ones, _))) = (&self.uniforms, &self.ones) else { return };
         pass.set_pipeline(&self.pipeline);
         if let Some(counter) = &self.counter {
             counter.bind(&mut pass, 1);
         }
+        self.draw_objects(scene, &mut pass, vertex_ao);
+    }
+
+    /// The layout of the objects' group (group 0 of `vs_gbuffer`).
+    pub(super) fn object_layout(&self) -> &wgpu::BindGroupLayout {
+        &self.layout
+    }
+
+    /// Draws every object of `scene` as prepared into `pass`, whose
+    /// pipeline (and groups after the objects') are set: the geometry
+    /// pass's draw, and the multisampled present pass's.
+    pub(super) fn draw_objects(
+        &self,
+        scene: &Scene,
+        pass: &mut wgpu::RenderPass<'_>,
+        vertex_ao: Option<&wgpu::Buffer>,
+    ) {
+        let (Some((_, bind, _)), Some((ones, _))) = (&self.uniforms, &self.ones) else { return };
         let mut first_vertex = 0u64;
         for (i, object) in scene.objects.iter().enumerate() {
             // `prepare` checked every handle; a scene changed since draws what it can.
@@ -213,8 +207,58 @@ impl AoGeometry {
                 Some(ao) => pass.set_vertex_buffer(1, ao.slice(first_vertex * 4..(first_vertex + vertices) * 4)),
                 None => pass.set_vertex_buffer(1, ones.slice(..vertices * 4)),
             }
-            mesh.draw(&mut pass);
+            mesh.draw(pass);
             first_vertex += vertices;
         }
     }
+}
+
+/// A pipeline drawing the scene's objects with `vs_gbuffer` of `module`
+/// (group 0 the objects, then `layouts[1..]`) into `targets` by the
+/// fragment entry point `fragment`, at `samples` samples a pixel, depth
+/// tested and written, no culling (thin occluders are seen from both
+/// sides; the fragment shaders turn each normal to the camera).
+pub(super) fn object_pipeline(
+    ctx: &GpuContext,
+    what: &str,
+    module: &wgpu::ShaderModule,
+    layouts: &[&wgpu::BindGroupLayout],
+    (fragment, targets): (&str, &[Option<wgpu::ColorTargetState>]),
+    samples: u32,
+) -> Result<wgpu::RenderPipeline, GpuError> {
+    ctx.checked(what, |device| {
+        let layouts: Vec<Option<&wgpu::BindGroupLayout>> = layouts.iter().map(|l| Some(*l)).collect();
+        let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: Some(what),
+            bind_group_layouts: &counted_layouts(ctx, &layouts),
+            immediate_size: 0,
+        });
+        ctx.tally(Made::RenderPipeline, device).create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+            label: Some(what),
+            layout: Some(&pipeline_layout),
+            vertex: wgpu::VertexState {
+                module,
+                entry_point: Some("vs_gbuffer"),
+                compilation_options: Default::default(),
+                buffers: &[Some(VERTEX_LAYOUT), Some(VERTEX_AO_LAYOUT)],
+            },
+            primitive: wgpu::PrimitiveState { cull_mode: None, ..Default::default() },
+            depth_stencil: Some(wgpu::DepthStencilState {
+                format: lucent_gpu::DEPTH_FORMAT,
+                depth_write_enabled: Some(true),
+                depth_compare: Some(wgpu::CompareFunction::Less),
+                stencil: Default::default(),
+                bias: Default::default(),
+            }),
+            multisample: wgpu::MultisampleState { count: samples, ..Default::default() },
+            fragment: Some(wgpu::FragmentState {
+                module,
+                entry_point: Some(fragment),
+                compilation_options: Default::default(),
+                targets,
+            }),
+            multiview_mask: None,
+            cache: None,
+        })
+    })
 }

@@ -38,10 +38,10 @@ struct GTargets {
     @location(1) albedo: vec4<f32>,
 }
 
-@fragment
-fn fs_gbuffer(in: GVarying, @builtin(front_facing) front: bool) -> GTargets {
-    // A zero interpolated normal (opposite vertex normals) falls back to
-    // the face's own, from the position's derivatives.
+// The unit view-space normal, turned to the camera. A zero interpolated
+// normal (opposite vertex normals) falls back to the face's own, from the
+// position's derivatives.
+fn facing_normal(in: GVarying, front: bool) -> vec3<f32> {
     var n = in.normal;
     let face = cross(dpdx(in.view_position), dpdy(in.view_position));
     if !(dot(n, n) > 1e-20) {
@@ -51,6 +51,12 @@ fn fs_gbuffer(in: GVarying, @builtin(front_facing) front: bool) -> GTargets {
     if !front {
         n = -n;
     }
+    return n;
+}
+
+@fragment
+fn fs_gbuffer(in: GVarying, @builtin(front_facing) front: bool) -> GTargets {
+    let n = facing_normal(in, front);
     var out: GTargets;
     out.normal = vec4<f32>(n, clamp(in.ao, 0.0, 1.0));
     out.albedo = object.albedo;

@@ -2,7 +2,8 @@
 //! geometry pass (`gbuffer.rs`, `gbuffer.wgsl`), Bunnell's disc elements
 //! and their tree's passes in compute (`disc.rs`), the full-screen passes:
 //! the disc gather per pixel, GTAO's horizon search, its denoise and the
-//! present pass (`screen.rs`, `ao.wgsl`), what they share (`common.rs`:
+//! present pass (`screen.rs`, `ao.wgsl`), the multisampled present pass
+//! that anti-aliases the image (`present.rs`, `present.wgsl`), what they share (`common.rs`:
 //! the images and their readback), and the whole frame (`frame.rs`: the
 //! geometry pass, one method, the present pass; the disc tree rebuilt only
 //! in a frame whose geometry changed).
@@ -11,10 +12,12 @@ mod common;
 mod disc;
 mod frame;
 mod gbuffer;
+mod present;
 mod screen;
 
-pub use common::{AO_FORMAT, AoImages, clear_ao, read_ao};
-pub use disc::{DiscAo, DiscUniforms, ao_element_wgsl, scene_elements};
-pub use frame::{AoFrameRecorder, AoMethod, AoSettings};
+pub use common::{AO_FORMAT, AoImages, GBufferViews, clear_ao, clear_ao_view, read_ao};
+pub use disc::{DiscAo, DiscBuffers, DiscLayout, DiscUniforms, ao_element_wgsl, scene_elements};
+pub use frame::{AoFrameRecorder, AoMethod, AoSettings, TREE_PASS};
 pub use gbuffer::{AoGeometry, GBUFFER_FORMATS, GBUFFER_WGSL};
+pub use present::{AO_PRESENT_WGSL, AoPresent, MsaaPresent, ao_present_wgsl};
 pub use screen::{AO_WGSL, AoScreen, ScreenAo, ScreenPass, ao_screen_wgsl};

@@ -2,7 +2,7 @@
 //! `HORIZON_WGSL`): the disc gather per pixel, the vertices' AO, GTAO's
 //! horizon search, its 4x4 edge-aware denoise and the present pass.
 
-use super::common::{AO_FORMAT, AoImages, view};
+use super::common::{AO_FORMAT, AoImages, GBufferViews, view};
 use super::disc::DiscUniforms;
 use lucent_ao::{DISC_WGSL, DiscParams, HORIZON_WGSL};
 use lucent_gpu::low_level::{bind_render, counted_layouts, counted_module};
@@ -133,10 +133,15 @@ impl ScreenAo {
         ctx.queue.write_buffer(&self.uniforms, 0, bytemuck::bytes_of(screen));
     }
 
-    pub(super) fn screen_group(&self, ctx: &GpuContext, images: &AoImages, input: &wgpu::Texture) -> wgpu::BindGroup {
-        let views = [&images.depth, &images.normal, &images.albedo, input].map(view);
+    pub(super) fn screen_group(
+        &self,
+        ctx: &GpuContext,
+        g: &GBufferViews,
+        input: &wgpu::TextureView,
+    ) -> wgpu::BindGroup {
+        let views = [&g.depth, &g.normal, &g.albedo, input];
         let mut resources = vec![self.uniforms.as_entire_binding()];
-        resources.extend(views.iter().map(wgpu::BindingResource::TextureView));
+        resources.extend(views.map(wgpu::BindingResource::TextureView));
         bind::group(&ctx.device, "ao screen", &self.screen_layout, &resources)
     }
 
@@ -154,15 +159,39 @@ impl ScreenAo {
         target: &wgpu::TextureView,
         timestamps: Option<wgpu::RenderPassTimestampWrites<'_>>,
     ) {
-        let (pipeline, input, output) = match pass {
-            ScreenPass::Gtao => (&self.gtao, &images.ao, Some(&images.raw)),
-            ScreenPass::Denoise => (&self.denoise, &images.raw, Some(&images.ao)),
-            ScreenPass::VertexAo => (&self.vertex_ao, &images.raw, Some(&images.ao)),
-            ScreenPass::Present => (&self.present, if raw { &images.raw } else { &images.ao }, None),
+        let (input, output) = match pass {
+            ScreenPass::Gtao => (&images.ao, Some(&images.raw)),
+            ScreenPass::Denoise => (&images.raw, Some(&images.ao)),
+            ScreenPass::VertexAo => (&images.raw, Some(&images.ao)),
+            ScreenPass::Present => (if raw { &images.raw } else { &images.ao }, None),
         };
         let out = output.map(view);
-        let group = self.screen_group(ctx, images, input);
-        draw(ctx, encoder, pipeline, [&self.empty, &group], out.as_ref().unwrap_or(target), timestamps);
+        let input = view(input);
+        self.encode_views(ctx, encoder, pass, &images.gbuffer(), &input, out.as_ref().unwrap_or(target), timestamps);
+    }
+
+    /// Records `pass` reading the G-buffer `g` and `input` (the AO image
+    /// the denoise and the present pass read; the other passes bind it
+    /// without reading it) into `output`.
+    #[allow(clippy::too_many_arguments)]
+    pub fn encode_views(
+        &self,
+        ctx: &GpuContext,
+        encoder: &mut wgpu::CommandEncoder,
+        pass: ScreenPass,
+        g: &GBufferViews,
+        input: &wgpu::TextureView,
+        output: &wgpu::TextureView,
+        timestamps: Option<wgpu::RenderPassTimestampWrites<'_>>,
+    ) {
+        let pipeline = match pass {
+            ScreenPass::Gtao => &self.gtao,
+            ScreenPass::Denoise => &self.denoise,
+            ScreenPass::VertexAo => &self.vertex_ao,
+            ScreenPass::Present => &self.present,
+        };
+        let group = self.screen_group(ctx, g, input);
+        draw(ctx, encoder, pipeline, [&self.empty, &group], output, timestamps);
     }
 }
 
