@@ -62,12 +62,50 @@ struct Kept {
     desc: TextureDesc,
     usage: TextureUsages,
     texture: wgpu::Texture,
+    /// Runs in a row the pool held it unused.
+    idle: u32,
 }
 
 struct KeptBuffer {
     desc: BufferDesc,
     usage: BufferUsages,
     buffer: wgpu::Buffer,
+    /// Runs in a row the pool held it unused.
+    idle: u32,
+}
+
+/// Runs in a row a pooled transient may go unused before the pool drops
+/// it, so that a resized window, or a method that no longer draws an
+/// image, does not keep the old textures and buffers for the executor's
+/// life, while one that alternates between two frames keeps both sets.
+pub const POOL_IDLE_RUNS: u32 = 8;
+
+/// What the pool keeps after a run: what it used, then what it held unused
+/// for at most [`POOL_IDLE_RUNS`] runs.
+fn retire<T: Pooled>(used: Vec<T>, free: Vec<T>) -> Vec<T> {
+    let mut pool = used;
+    pool.extend(free.into_iter().filter_map(|mut k| {
+        *k.idle() += 1;
+        (*k.idle() <= POOL_IDLE_RUNS).then_some(k)
+    }));
+    pool
+}
+
+/// A pooled texture or buffer.
+trait Pooled {
+    fn idle(&mut self) -> &mut u32;
+}
+
+impl Pooled for Kept {
+    fn idle(&mut self) -> &mut u32 {
+        &mut self.idle
+    }
+}
+
+impl Pooled for KeptBuffer {
+    fn idle(&mut self) -> &mut u32 {
+        &mut self.idle
+    }
 }
 
 /// Runs frame graphs: keeps persistent textures and the history of what
@@ -223,18 +261,19 @@ impl Executor {
                     if !fits {
                         let usage = p.usage | self.kept.get(name).map_or(TextureUsages::empty(), |k| k.usage);
                         let texture = create(device, name, p.desc, usage);
-                        self.kept.insert(name.clone(), Kept { desc: p.desc, usage, texture });
+                        self.kept.insert(name.clone(), Kept { desc: p.desc, usage, texture, idle: 0 });
                     }
                     self.kept[name].texture.clone()
                 }
                 None => {
                     let found = free.iter().position(|k| k.desc == p.desc && k.usage.contains(p.usage));
                     let k = match found {
-                        Some(i) => free.swap_remove(i),
+                        Some(i) => Kept { idle: 0, ..free.swap_remove(i) },
                         None => Kept {
                             desc: p.desc,
                             usage: p.usage,
                             texture: create(device, "lucent transient", p.desc, p.usage),
+                            idle: 0,
                         },
                     };
                     let texture = k.texture.clone();
@@ -244,8 +283,7 @@ impl Executor {
             };
             textures.push(Some(texture));
         }
-        self.pool = used;
-        self.pool.extend(free);
+        self.pool = retire(used, free);
         self.last = plan
             .resources
             .iter()
@@ -314,17 +352,18 @@ impl Executor {
                     if !old.is_some_and(|k| k.desc == b.desc && k.usage.contains(b.usage)) {
                         let usage = b.usage | old.map_or(BufferUsages::empty(), |k| k.usage);
                         let buffer = create_buffer(device, name, b.desc, usage);
-                        self.kept_buffers.insert(name.clone(), KeptBuffer { desc: b.desc, usage, buffer });
+                        self.kept_buffers.insert(name.clone(), KeptBuffer { desc: b.desc, usage, buffer, idle: 0 });
                     }
                     self.kept_buffers[name].buffer.clone()
                 }
                 None => {
                     let k = match free.iter().position(|k| k.desc == b.desc && k.usage.contains(b.usage)) {
-                        Some(i) => free.swap_remove(i),
+                        Some(i) => KeptBuffer { idle: 0, ..free.swap_remove(i) },
                         None => KeptBuffer {
                             desc: b.desc,
                             usage: b.usage,
                             buffer: create_buffer(device, "lucent transient buffer", b.desc, b.usage),
+                            idle: 0,
                         },
                     };
                     let buffer = k.buffer.clone();
@@ -334,8 +373,7 @@ impl Executor {
             };
             buffers.push(buffer);
         }
-        self.buffer_pool = used;
-        self.buffer_pool.extend(free);
+        self.buffer_pool = retire(used, free);
         buffers
     }
 }

@@ -38,7 +38,7 @@ mod resource;
 
 pub use error::{GraphError, RecordError};
 #[cfg(feature = "execute")]
-pub use execute::{Executor, PassContext};
+pub use execute::{Executor, POOL_IDLE_RUNS, PassContext};
 pub use graph::{FrameGraph, PassBuilder};
 pub use plan::{History, PassStatus, PhysicalBuffer, PhysicalTexture, Plan, PlannedPass, PlannedResource};
 pub use resource::{

@@ -314,3 +314,31 @@ fn gpu_a_transient_is_read_back_after_its_frame() {
         assert!(exec.last_texture("unused").is_none() && exec.last_texture("nothing").is_none());
     }
 }
+
+/// The pool drops what it held unused for `POOL_IDLE_RUNS` runs in a row
+/// (a resized screen's old transients), and keeps what it used in between.
+#[test]
+#[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
+fn gpu_the_pool_drops_what_it_no_longer_uses() {
+    let ctx = ctx();
+    let mut exec = Executor::new();
+    let frame = |exec: &mut Executor, size: u32| {
+        let desc = TextureDesc::d2(size, size, TextureFormat::Rgba8Unorm);
+        let mut g = FrameGraph::new();
+        let image = g.transient("image", desc);
+        let scratch = g.transient_buffer("scratch", BufferDesc::bytes(4 * u64::from(size)));
+        let screen = g.output("screen", desc);
+        g.pass("draw").write(image, Sub::All, Access::Color).write_buffer(scratch, BufferAccess::CopyDst);
+        g.pass("show").read(image, Sub::All, Access::Sampled).write(screen, Sub::All, Access::Color);
+        let mut encoder = ctx.device.create_command_encoder(&Default::default());
+        exec.run(g, &ctx.device, &ctx.queue, &mut encoder).unwrap();
+        ctx.queue.submit([encoder.finish()]);
+    };
+    frame(&mut exec, 8);
+    for run in 1..=lucent_graph::POOL_IDLE_RUNS {
+        frame(&mut exec, 16);
+        assert_eq!((exec.pooled(), exec.pooled_buffers()), (2, 2), "run {run}: the 8x8 ones are kept a while");
+    }
+    frame(&mut exec, 16);
+    assert_eq!((exec.pooled(), exec.pooled_buffers()), (1, 1), "the 8x8 ones are dropped");
+}
