@@ -62,12 +62,50 @@ struct Kept {
     desc: TextureDesc,
     usage: TextureUsages,
     texture: wgpu::Texture,
+    /// Runs in a row the pool held it unused.
+    idle: u32,
 }
 
 struct KeptBuffer {
     desc: BufferDesc,
     usage: BufferUsages,
     buffer: wgpu::Buffer,
+    /// Runs in a row the pool held it unused.
+    idle: u32,
+}
+
+/// Runs in a row a pooled transient may go unused before the pool drops
+/// it, so that a resized window, or a method that no longer draws an
+/// image, does not keep the old textures and buffers for the executor's
+/// life, while one that alternates between two frames keeps both sets.
+pub const POOL_IDLE_RUNS: u32 = 8;
+
+/// What the pool keeps after a run: what it used, then what it held unused
+/// for at most [`POOL_IDLE_RUNS`] runs.
+fn retire<T: Pooled>(used: Vec<T>, free: Vec<T>) -> Vec<T> {
+    let mut pool = used;
+    pool.extend(free.into_iter().filter_map(|mut k| {
+        *k.idle() += 1;
+        (*k.idle() <= POOL_IDLE_RUNS).then_some(k)
+    }));
+    pool
+}
+
+/// A pooled texture or buffer.
+trait Pooled {
+    fn idle(&mut self) -> &mut u32;
+}
+
+impl Pooled for Kept {
+    fn idle(&mut self) -> &mut u32 {
+        &mut self.idle
+    }
+}
+
+impl Pooled for KeptBuffer {
+    fn idle(&mut self) -> &mut u32 {
+        &mut self.idle
+    }
 }
 
 /// Runs frame graphs: keeps persistent textures and the history of what
@@ -83,6 +121,9 @@ pub struct Executor {
     /// commit to the history once its frame is submitted
     /// ([`Executor::submitted`]).
     pending: Vec<(String, u64)>,
+    /// The texture each resource of the last run lived in, by name
+    /// ([`Executor::last_texture`]).
+    last: HashMap<String, wgpu::Texture>,
 }
 
 fn create(device: &wgpu::Device, label: &str, desc: TextureDesc, usage: TextureUsages) -> wgpu::Texture {
@@ -136,6 +177,20 @@ impl Executor {
     /// A persistent or output texture by name (to read an output back).
     pub fn texture(&self, name: &str) -> Option<&wgpu::Texture> {
         self.kept.get(name).map(|k| &k.texture)
+    }
+
+    /// The texture the resource `name` lived in during the last
+    /// [`Self::run`], transient ones included: how a caller reads back an
+    /// intermediate image once its frame was submitted (a test, a ground
+    /// truth's comparison). A transient's texture goes back to the pool
+    /// for the next run, and other transients of the same run may have
+    /// shared it after `name`'s last pass: read only what a pass at the
+    /// frame's end reads (a side-effect pass that reads it as
+    /// [`crate::Access::CopySrc`] also gives it the usage a copy needs).
+    /// `None` for a name the last run did not place (culled, unused, or an
+    /// external output).
+    pub fn last_texture(&self, name: &str) -> Option<&wgpu::Texture> {
+        self.last.get(name)
     }
 
     /// A persistent or output buffer by name (to copy results out).
@@ -206,18 +261,19 @@ impl Executor {
                     if !fits {
                         let usage = p.usage | self.kept.get(name).map_or(TextureUsages::empty(), |k| k.usage);
                         let texture = create(device, name, p.desc, usage);
-                        self.kept.insert(name.clone(), Kept { desc: p.desc, usage, texture });
+                        self.kept.insert(name.clone(), Kept { desc: p.desc, usage, texture, idle: 0 });
                     }
                     self.kept[name].texture.clone()
                 }
                 None => {
                     let found = free.iter().position(|k| k.desc == p.desc && k.usage.contains(p.usage));
                     let k = match found {
-                        Some(i) => free.swap_remove(i),
+                        Some(i) => Kept { idle: 0, ..free.swap_remove(i) },
                         None => Kept {
                             desc: p.desc,
                             usage: p.usage,
                             texture: create(device, "lucent transient", p.desc, p.usage),
+                            idle: 0,
                         },
                     };
                     let texture = k.texture.clone();
@@ -227,8 +283,13 @@ impl Executor {
             };
             textures.push(Some(texture));
         }
-        self.pool = used;
-        self.pool.extend(free);
+        self.pool = retire(used, free);
+        self.last = plan
+            .resources
+            .iter()
+            .filter(|r| r.desc.texture().is_some())
+            .filter_map(|r| Some((r.name.clone(), textures.get(r.physical?)?.clone()?)))
+            .collect();
         let buffers = self.buffers(&plan, device);
 
         // Views for every declared use of the passes that run.
@@ -291,17 +352,18 @@ impl Executor {
                     if !old.is_some_and(|k| k.desc == b.desc && k.usage.contains(b.usage)) {
                         let usage = b.usage | old.map_or(BufferUsages::empty(), |k| k.usage);
                         let buffer = create_buffer(device, name, b.desc, usage);
-                        self.kept_buffers.insert(name.clone(), KeptBuffer { desc: b.desc, usage, buffer });
+                        self.kept_buffers.insert(name.clone(), KeptBuffer { desc: b.desc, usage, buffer, idle: 0 });
                     }
                     self.kept_buffers[name].buffer.clone()
                 }
                 None => {
                     let k = match free.iter().position(|k| k.desc == b.desc && k.usage.contains(b.usage)) {
-                        Some(i) => free.swap_remove(i),
+                        Some(i) => KeptBuffer { idle: 0, ..free.swap_remove(i) },
                         None => KeptBuffer {
                             desc: b.desc,
                             usage: b.usage,
                             buffer: create_buffer(device, "lucent transient buffer", b.desc, b.usage),
+                            idle: 0,
                         },
                     };
                     let buffer = k.buffer.clone();
@@ -311,8 +373,7 @@ impl Executor {
             };
             buffers.push(buffer);
         }
-        self.buffer_pool = used;
-        self.buffer_pool.extend(free);
+        self.buffer_pool = retire(used, free);
         buffers
     }
 }

@@ -268,3 +268,77 @@ fn copy_pass(g: &mut FrameGraph<'_>, name: &str, from: BufferId, to: BufferId) {
         Ok(())
     });
 }
+
+/// A transient can be read back after its frame: `last_texture` names the
+/// texture it lived in, a side-effect pass reading it as a copy source
+/// keeps it (and gives it the copy usage) to the frame's end, and a name
+/// the run did not place has none.
+#[test]
+#[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
+fn gpu_a_transient_is_read_back_after_its_frame() {
+    let ctx = ctx();
+    let mut exec = Executor::new();
+    for (frame, rgb) in [(0, [1.0, 0.0, 0.0]), (1, [0.0, 0.0, 1.0])] {
+        let mut g = FrameGraph::new();
+        let image = g.transient("image", DESC);
+        let later = g.transient("later", DESC);
+        let unused = g.transient("unused", DESC);
+        let screen = g.output("screen", DESC);
+        g.pass("draw").write(image, Sub::All, Access::Color).record(move |c| {
+            clear(c, image, Sub::All, rgb);
+            Ok(())
+        });
+        g.pass("show").read(image, Sub::All, Access::Sampled).write(later, Sub::All, Access::Color).record(move |c| {
+            clear(c, later, Sub::All, [0.0, 1.0, 0.0]);
+            Ok(())
+        });
+        let last = g.transient("last", DESC);
+        g.pass("again").read(later, Sub::All, Access::Sampled).write(last, Sub::All, Access::Color).record(move |c| {
+            clear(c, last, Sub::All, [1.0, 1.0, 0.0]);
+            Ok(())
+        });
+        g.pass("present").read(last, Sub::All, Access::Sampled).write(screen, Sub::All, Access::Color);
+        g.pass("dead").write(unused, Sub::All, Access::Color);
+        g.pass("read back").read(image, Sub::All, Access::CopySrc).side_effect();
+        let mut encoder = ctx.device.create_command_encoder(&Default::default());
+        let plan = exec.run(g, &ctx.device, &ctx.queue, &mut encoder).unwrap();
+        ctx.queue.submit([encoder.finish()]);
+        // "last", drawn after the image's last sampled read, would share its
+        // texture (one of the same descriptor, free by then) but for the
+        // read back, which keeps the image to the frame's end.
+        let physical = |name: &str| plan.resources.iter().find(|r| r.name == name).unwrap().physical;
+        assert_ne!(physical("image"), physical("last"), "{plan}");
+        let pixels = read_texture(&ctx, exec.last_texture("image").unwrap()).unwrap();
+        let expected = rgb.map(|c| (c * 255.0) as u8);
+        assert_eq!(&pixels[..4], &[expected[0], expected[1], expected[2], 255], "frame {frame}");
+        assert!(exec.last_texture("unused").is_none() && exec.last_texture("nothing").is_none());
+    }
+}
+
+/// The pool drops what it held unused for `POOL_IDLE_RUNS` runs in a row
+/// (a resized screen's old transients), and keeps what it used in between.
+#[test]
+#[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
+fn gpu_the_pool_drops_what_it_no_longer_uses() {
+    let ctx = ctx();
+    let mut exec = Executor::new();
+    let frame = |exec: &mut Executor, size: u32| {
+        let desc = TextureDesc::d2(size, size, TextureFormat::Rgba8Unorm);
+        let mut g = FrameGraph::new();
+        let image = g.transient("image", desc);
+        let scratch = g.transient_buffer("scratch", BufferDesc::bytes(4 * u64::from(size)));
+        let screen = g.output("screen", desc);
+        g.pass("draw").write(image, Sub::All, Access::Color).write_buffer(scratch, BufferAccess::CopyDst);
+        g.pass("show").read(image, Sub::All, Access::Sampled).write(screen, Sub::All, Access::Color);
+        let mut encoder = ctx.device.create_command_encoder(&Default::default());
+        exec.run(g, &ctx.device, &ctx.queue, &mut encoder).unwrap();
+        ctx.queue.submit([encoder.finish()]);
+    };
+    frame(&mut exec, 8);
+    for run in 1..=lucent_graph::POOL_IDLE_RUNS {
+        frame(&mut exec, 16);
+        assert_eq!((exec.pooled(), exec.pooled_buffers()), (2, 2), "run {run}: the 8x8 ones are kept a while");
+    }
+    frame(&mut exec, 16);
+    assert_eq!((exec.pooled(), exec.pooled_buffers()), (1, 1), "the 8x8 ones are dropped");
+}

@@ -42,8 +42,8 @@ fn every_quality_sweep_is_a_list_of_valid_distinct_settings() {
 /// `msaa` joins every sweep of a demo that multisamples, each of its own
 /// settings at 1 and at 4 samples a pixel, so a cheaper setting with
 /// anti-aliasing competes with a costlier one without (depth of field
-/// too: its blur reads a single-sample depth of its own); the demos that
-/// draw at one sample (dynamic AO) sweep their own knobs alone.
+/// too: its blur reads a single-sample depth of its own; dynamic AO too:
+/// only its present pass multisamples).
 #[test]
 fn msaa_joins_the_sweep_of_every_demo_that_multisamples() {
     fn counts<D: Demo>() -> (usize, usize, usize) {
@@ -58,10 +58,10 @@ fn msaa_joins_the_sweep_of_every_demo_that_multisamples() {
         ("glsldispersion", counts::<GlslDispersion>()),
         ("glslthinfilm", counts::<GlslThinFilm>()),
         ("depthoffield", counts::<DepthOfFieldDemo>()),
+        ("dynamicao", counts::<DynamicAo>()),
     ] {
         assert!(all > 0 && one * 2 == all && four * 2 == all, "{name}: {all} candidates, {one} at 1, {four} at 4");
     }
-    assert_eq!(counts::<DynamicAo>().1 + counts::<DynamicAo>().2, 0);
 }
 
 #[test]
