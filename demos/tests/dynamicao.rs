@@ -159,8 +159,7 @@ fn frames(sets: &[String], frames: usize) -> DynamicAo {
     let knobs = knobs_for::<DynamicAo>(sets).unwrap();
     let target = RenderTarget::new(ctx(), 64, 64).unwrap();
     let mut demo = DynamicAo::new(ctx(), target.format(), &knobs).unwrap();
-    let (color, depth) = (&target.color_view, &target.depth_view);
-    let frame = FrameTarget { color, format: target.format(), depth, size: (64, 64), samples: 1 };
+    let frame = target.frame(1);
     let mut timer = PassTimer::new(ctx(), 16);
     for _ in 0..frames {
         let mut encoder = ctx().device.create_command_encoder(&Default::default());

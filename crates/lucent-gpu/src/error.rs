@@ -162,7 +162,7 @@ pub enum GpuError {
         /// The call.
         call: &'static str,
         /// The rule it broke.
-        rule: &'static str,
+        rule: String,
     },
     /// The scene cannot be drawn as given.
     #[error("{0}")]

@@ -142,7 +142,9 @@ pub struct DiscBuffers {
 }
 
 fn need<'a>(buffer: &'a Option<wgpu::Buffer>, what: &str) -> Result<&'a wgpu::Buffer, GpuError> {
-    buffer.as_ref().ok_or_else(|| GpuError::Scene(format!("the disc passes were given no {what} buffer")))
+    buffer
+        .as_ref()
+        .ok_or_else(|| GpuError::Misuse { call: "the disc passes", rule: format!("give them the {what} buffer") })
 }
 
 impl DiscBuffers {
@@ -278,12 +280,16 @@ impl DiscAo {
     /// laid out for its element count.
     pub fn write_tree(&self, ctx: &GpuContext, tree: &DiscTree, b: &DiscBuffers) -> Result<(), GpuError> {
         if tree.elements.len() != b.layout.elements || tree.nodes.len() != b.layout.node_count() as usize {
-            return Err(GpuError::Scene(format!(
-                "a tree of {} elements and {} nodes written into buffers for {} elements",
-                tree.elements.len(),
-                tree.nodes.len(),
-                b.layout.elements
-            )));
+            return Err(GpuError::Misuse {
+                call: "DiscAo::write_tree",
+                rule: format!(
+                    "write a tree into buffers laid out for its count (a tree of {} elements and {} nodes, buffers \
+                     for {} elements)",
+                    tree.elements.len(),
+                    tree.nodes.len(),
+                    b.layout.elements
+                ),
+            });
         }
         ctx.queue.write_buffer(&b.nodes, 0, bytemuck::cast_slice(&tree.nodes));
         ctx.queue.write_buffer(need(&b.leaves, "leaves")?, 0, bytemuck::cast_slice(&tree.elements));
@@ -383,9 +389,10 @@ impl DiscAo {
 
     /// The uploaded tree's buffers, or an error naming `what` was asked too early.
     fn uploaded(&self, what: &str) -> Result<&OwnedBuffers, GpuError> {
-        self.buffers
-            .as_ref()
-            .ok_or_else(|| GpuError::Scene(format!("{what} before upload: upload a tree first (DiscAo::upload)")))
+        self.buffers.as_ref().ok_or_else(|| GpuError::Misuse {
+            call: "DiscAo",
+            rule: format!("upload a tree (DiscAo::upload) before {what}"),
+        })
     }
 
     /// Records `count` element passes into `pass`: pass k writes the buffer

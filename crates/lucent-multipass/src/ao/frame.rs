@@ -230,9 +230,10 @@ impl AoFrameRecorder {
     }
 
     fn last_texture(&self, name: &str) -> Result<&wgpu::Texture, GpuError> {
-        self.executor
-            .last_texture(name)
-            .ok_or_else(|| GpuError::Scene(format!("the AO frame drew no {name:?} image: record a frame first")))
+        self.executor.last_texture(name).ok_or_else(|| GpuError::Misuse {
+            call: "AoFrameRecorder",
+            rule: format!("record a frame before reading its {name:?} image"),
+        })
     }
 
     /// What became of each of `method`'s passes in the last frame, by the
@@ -331,7 +332,12 @@ impl AoFrameRecorder {
             geometry.encode_views(scene, pc.encoder, &views, vertex_ao.as_ref(), timer.pass("geometry"));
             Ok(())
         });
-        let ao_or = |what| ao.ok_or_else(|| GpuError::Scene(format!("the AO frame declared no AO image for {what}")));
+        let ao_or = |what| {
+            ao.ok_or_else(|| GpuError::Misuse {
+                call: "AoFrameRecorder",
+                rule: format!("declare the AO image {what} reads"),
+            })
+        };
         match settings.method {
             AoMethod::None => {
                 let ao = ao_or("the method none")?;

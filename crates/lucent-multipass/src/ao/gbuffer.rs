@@ -75,7 +75,7 @@ impl AoGeometry {
     /// name and size, so another scene's meshes are uploaded afresh) and
     /// writes every object's matrices for `scene.camera`.
     pub fn prepare(&mut self, ctx: &GpuContext, scene: &Scene) -> Result<(), GpuError> {
-        let projection = scene.camera.projection().map_err(|e| GpuError::Scene(format!("the AO camera: {e}")))?;
+        let projection = scene.camera.projection()?;
         let view_from_world = scene.camera.view();
         for (i, mesh) in scene.meshes.iter().enumerate() {
             let key = lucent_gpu::fingerprint(mesh);

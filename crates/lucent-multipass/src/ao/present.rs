@@ -100,11 +100,11 @@ impl MsaaPresent {
         (sky, ao_only): ([f32; 3], bool),
         timestamps: Option<wgpu::RenderPassTimestampWrites<'_>>,
     ) -> Result<(), GpuError> {
-        let pipeline = self.pipelines.iter().find(|(s, _)| *s == samples).map(|(_, p)| p).ok_or_else(|| {
-            GpuError::Scene(format!(
-                "the AO present pass was not prepared for {samples} samples (MsaaPresent::prepare)"
-            ))
-        })?;
+        let pipeline =
+            self.pipelines.iter().find(|(s, _)| *s == samples).map(|(_, p)| p).ok_or_else(|| GpuError::Misuse {
+                call: "the AO present pass",
+                rule: format!("prepare it for {samples} samples first (MsaaPresent::prepare)"),
+            })?;
         let group = bind::group(
             &ctx.device,
             "ao present",

@@ -51,7 +51,7 @@ impl AoScreen {
         ao_only: bool,
         sky: [f32; 3],
     ) -> Result<Self, GpuError> {
-        let projection = scene.camera.projection().map_err(|e| GpuError::Scene(format!("the AO camera: {e}")))?;
+        let projection = scene.camera.projection()?;
         let fov = scene.camera.lens.fov_y;
         let scale = size.1 as f32 / (2.0 * (fov * 0.5).tan());
         Ok(Self {

@@ -109,8 +109,9 @@ impl ShadowFrame {
         encoder: &mut wgpu::CommandEncoder,
         timer: &mut PassTimer,
     ) -> Result<&Plan, GpuError> {
-        let light =
-            scene.shadow.ok_or(GpuError::Misuse { call: "ShadowFrame::encode", rule: "set Scene::shadow first" })?;
+        let light = scene
+            .shadow
+            .ok_or_else(|| GpuError::Misuse { call: "ShadowFrame::encode", rule: "set Scene::shadow first".into() })?;
         let needs_map = view.needs_map(scene);
         if !needs_map {
             self.maps.bind(ctx, renderer, None, None)?;

@@ -193,12 +193,12 @@ impl ShadowPass {
         timestamps: Option<wgpu::RenderPassTimestampWrites<'_>>,
     ) -> Result<(), GpuError> {
         let Some(((_, with_moments), pipeline)) = &self.pipeline else {
-            return Err(GpuError::Misuse { call: "ShadowPass::encode", rule: "call prepare first" });
+            return Err(GpuError::Misuse { call: "ShadowPass::encode", rule: "call prepare first".into() });
         };
         if *with_moments != moments.is_some() {
             return Err(GpuError::Misuse {
                 call: "ShadowPass::encode",
-                rule: "give a moments target exactly when prepared with moments",
+                rule: "give a moments target exactly when prepared with moments".into(),
             });
         }
         let far = wgpu::Color { r: 1.0, g: 1.0, b: 0.0, a: 1.0 };
