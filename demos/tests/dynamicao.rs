@@ -69,6 +69,8 @@ fn the_occlusion_follows_the_torus() {
 #[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
 fn the_elements_are_rebuilt_only_when_the_torus_moved() {
     for (animate, expected) in [(false, 1), (true, 4)] {
+        // Threads sharing a GL context take turns, a whole run at a time.
+        let _turn = ctx().one_at_a_time();
         let mut s = sets(&["method=disc"]);
         s.push(format!("animate={animate}"));
         let knobs = knobs_for::<DynamicAo>(&s).unwrap();
