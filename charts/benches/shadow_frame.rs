@@ -17,10 +17,10 @@ const FRAME: u32 = 1024;
 const MAP: u32 = 2048;
 
 /// GPU milliseconds of `name` in one frame recorded by `record`.
-fn timed(
+fn timed<E: From<lucent_gpu::GpuError> + std::fmt::Debug>(
     ctx: &GpuContext,
     name: &'static str,
-    record: impl FnOnce(&mut wgpu::CommandEncoder, &mut PassTimer) -> Result<(), lucent_gpu::GpuError>,
+    record: impl FnOnce(&mut wgpu::CommandEncoder, &mut PassTimer) -> Result<(), E>,
 ) -> f64 {
     let frame = PassTimer::new(ctx, 4).time_frame(ctx, record).unwrap();
     frame.passes.into_iter().find(|(n, _)| *n == name).map(|(_, ms)| ms).expect("timestamp queries")

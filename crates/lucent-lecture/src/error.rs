@@ -47,6 +47,10 @@ pub enum DemoError {
     /// The GPU backend failed.
     #[error(transparent)]
     Gpu(#[from] GpuError),
+    /// A multipass technique's input or pass failed (its GPU error is
+    /// inside it as it is).
+    #[error(transparent)]
+    Multipass(#[from] lucent_multipass::MultipassError),
     /// A measurement could not be made (a timer that measured nothing).
     #[error(transparent)]
     Eval(#[from] lucent_eval::EvalError),

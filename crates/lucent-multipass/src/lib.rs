@@ -30,7 +30,7 @@
 //! PassTimer::new(&ctx, 16).time_frame(&ctx, |encoder, timer| {
 //!     frame.encode(&ctx, encoder, &mut scene, camera, &method, &uniforms, (&target.color_view, target.size()), timer)
 //! })?;
-//! # Ok::<(), lucent_gpu::GpuError>(())
+//! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 //!
 //! A technique builds its pipelines through `lucent_gpu::low_level`, so
@@ -44,9 +44,12 @@
 
 pub mod ao;
 pub mod dof;
+mod error;
 pub mod msaa;
 pub mod reflection;
 pub mod shadow;
+
+pub use error::MultipassError;
 
 /// Every WGSL file the techniques' pipelines are assembled from (this
 /// crate's and lucent-ao's), with the path it was compiled from: what a

@@ -219,3 +219,32 @@ struct Input {{ n: vec4<f32>, v: vec4<f32>, d: vec4<f32>, horizon: vec4<f32> }}
     // term is off by 0.01 or more.
     assert!(worst < 1e-3, "{worst}");
 }
+
+/// The disc passes' inputs are refused by name as lucent-multipass's own
+/// errors: a number of evaluations outside 1 to 3, a setting out of its
+/// range, a scene with no elements, and a pass before any tree was uploaded
+/// (a bug of the caller: the backend's `Misuse`).
+#[test]
+#[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
+fn bad_disc_inputs_are_typed_errors_naming_them() {
+    use lucent_multipass::MultipassError;
+    let c = ctx();
+    let mut disc = DiscAo::new(c).unwrap();
+    let params = DiscParams { opening: 1.0, max_distance: 0.6 };
+    let run = |disc: &mut DiscAo, passes, params: &DiscParams| {
+        let mut encoder = c.device.create_command_encoder(&Default::default());
+        disc.encode_passes(c, &mut encoder, passes, params, None).unwrap_err()
+    };
+    let e = run(&mut disc, 2, &params);
+    assert!(matches!(&e, MultipassError::Gpu(lucent_gpu::GpuError::Misuse { .. })), "{e:?}");
+    assert!(e.to_string().contains("upload a tree (DiscAo::upload) before"), "{e}");
+    disc.upload(c, &DiscTree::build(&scene_elements(&scene()).unwrap()).unwrap()).unwrap();
+    let e = run(&mut disc, 4, &params);
+    assert!(matches!(e, MultipassError::DiscPasses { passes: 4, max: 3 }), "{e:?}");
+    assert_eq!(e.to_string(), "disc AO passes = 4; use 1 to 3");
+    let e = run(&mut disc, 2, &DiscParams { opening: f32::NAN, ..params });
+    assert!(matches!(e, MultipassError::Ao(lucent_ao::AoError::Setting { name: "opening", .. })), "{e:?}");
+    let empty = Scene::new(Camera::looking_at(Vec3::Z, Vec3::ZERO, 1.0));
+    let e = lucent_multipass::ao::DiscLayout::new(c, scene_elements(&empty).unwrap().len()).unwrap_err();
+    assert!(matches!(e, MultipassError::Ao(lucent_ao::AoError::Empty)), "{e:?}");
+}

@@ -144,3 +144,22 @@ fn gpu_every_method_runs_on_the_graph_and_reuses_its_pool() {
     }
     insta::assert_snapshot!("every_method_plan", shown);
 }
+
+/// An accumulation through no point of the aperture is refused, naming what
+/// to give, and records nothing.
+#[test]
+#[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
+fn an_accumulation_without_aperture_points_is_refused() {
+    let ctx = ctx();
+    let target = RenderTarget::new(ctx, 16, 16).unwrap();
+    let mut frame = DofFrame::new(ctx, target.format()).unwrap();
+    let mut scene = scene();
+    let (camera, uniforms) = (scene.camera, uniforms(&scene.camera));
+    let method = DofMethod::Accumulation { aperture: Vec::new(), focus: 3.0 };
+    let mut encoder = ctx.device.create_command_encoder(&Default::default());
+    let mut timer = PassTimer::new(ctx, 16);
+    let into = (&target.color_view, target.size());
+    let e = frame.encode(ctx, &mut encoder, &mut scene, camera, &method, &uniforms, into, &mut timer).unwrap_err();
+    assert!(matches!(e, lucent_multipass::MultipassError::EmptyAperture), "{e:?}");
+    assert!(e.to_string().contains("ThinLens::aperture_spiral(1)"), "{e}");
+}

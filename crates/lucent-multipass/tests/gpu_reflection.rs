@@ -7,6 +7,7 @@ mod common;
 use common::ctx;
 use lucent_gpu::{ForwardRenderer, GpuError, PassTimer, RenderTarget};
 use lucent_light::{Material, Model};
+use lucent_multipass::MultipassError;
 use lucent_multipass::reflection::{CubeCapture, CubeTarget};
 use lucent_scene::glam::{DVec3, Mat4, Vec3};
 use lucent_scene::{Camera, Mesh, Object, Scene, WorldLight};
@@ -51,5 +52,5 @@ fn gpu_a_cube_capture_through_one_renderer_is_six_face_renders() {
     assert!(lit >= 1, "no face saw the objects");
     let bad = capture.prepare_face(ctx, &mut renderer, &mut room, 6, format, 64);
     assert!(bad.unwrap_err().to_string().contains("faces are 0 to 5"));
-    assert!(matches!(CubeTarget::new(ctx, 0, format), Err(GpuError::TargetSize { .. })));
+    assert!(matches!(CubeTarget::new(ctx, 0, format), Err(MultipassError::Gpu(GpuError::TargetSize { .. }))));
 }

@@ -3,7 +3,8 @@
 //! any of them) and their readback.
 
 use super::GBUFFER_FORMATS;
-use lucent_gpu::{GpuContext, GpuError, wgpu};
+use crate::MultipassError;
+use lucent_gpu::{GpuContext, wgpu};
 
 /// Format of the AO images: AO in red, view depth in green.
 pub const AO_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba16Float;
@@ -100,12 +101,12 @@ pub(super) fn view(t: &wgpu::Texture) -> wgpu::TextureView {
     t.create_view(&Default::default())
 }
 
-pub(super) fn read_buffer(ctx: &GpuContext, buffer: &wgpu::Buffer) -> Result<Vec<f32>, GpuError> {
-    lucent_gpu::read_buffer(ctx, buffer).map(|bytes| bytemuck::pod_collect_to_vec(&bytes))
+pub(super) fn read_buffer(ctx: &GpuContext, buffer: &wgpu::Buffer) -> Result<Vec<f32>, MultipassError> {
+    lucent_gpu::read_buffer(ctx, buffer).map(|bytes| bytemuck::pod_collect_to_vec(&bytes)).map_err(MultipassError::from)
 }
 
 /// Reads an [`AO_FORMAT`] image's AO channel, row by row.
-pub fn read_ao(ctx: &GpuContext, texture: &wgpu::Texture) -> Result<Vec<f32>, GpuError> {
+pub fn read_ao(ctx: &GpuContext, texture: &wgpu::Texture) -> Result<Vec<f32>, MultipassError> {
     let bytes = lucent_gpu::read_texture(ctx, texture)?;
     Ok(bytes.chunks_exact(8).map(|t| half::f16::from_le_bytes([t[0], t[1]]).to_f32()).collect())
 }

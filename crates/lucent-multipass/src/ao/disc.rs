@@ -5,6 +5,7 @@
 
 use super::common::{AoImages, GBufferViews, read_buffer, view};
 use super::screen::{ScreenAo, draw};
+use crate::MultipassError;
 use lucent_ao::{DISC_PASSES_WGSL, DISC_WGSL, DiscNode, DiscParams, DiscTree, Element};
 use lucent_gpu::low_level::{Made, bind_compute, counted_layouts, counted_module};
 use lucent_gpu::{GpuContext, GpuError, bind, wgpu};
@@ -17,14 +18,14 @@ pub fn ao_element_wgsl() -> String {
 
 /// The disc elements of every object of `scene`, in object order, each
 /// mesh's vertices placed by its object's transform.
-pub fn scene_elements(scene: &Scene) -> Result<Vec<Element>, GpuError> {
+pub fn scene_elements(scene: &Scene) -> Result<Vec<Element>, MultipassError> {
     let mut out = Vec::new();
     for (i, object) in scene.objects.iter().enumerate() {
         let mesh = scene.mesh(object.mesh).map_err(|e| SceneError::Object { object: i, source: Box::new(e) })?;
         let positions: Vec<[f32; 3]> = mesh.vertices.iter().map(|v| v.position).collect();
         let normals: Vec<[f32; 3]> = mesh.vertices.iter().map(|v| v.normal).collect();
         let elements = lucent_ao::elements_from_triangles(&positions, &normals, &mesh.indices, object.transform)
-            .map_err(|e| GpuError::Scene(format!("mesh {} of object {i}: {e}", mesh.name)))?;
+            .map_err(|source| MultipassError::AoMesh { object: i, mesh: mesh.name.clone(), source })?;
         out.extend(elements);
     }
     Ok(out)
@@ -79,16 +80,14 @@ pub struct DiscLayout {
 impl DiscLayout {
     /// The layout for `elements` elements on `ctx`'s device, or an error
     /// naming the count where the tree needs more than one storage binding.
-    pub fn new(ctx: &GpuContext, elements: usize) -> Result<Self, GpuError> {
+    pub fn new(ctx: &GpuContext, elements: usize) -> Result<Self, MultipassError> {
         if elements == 0 {
-            return Err(GpuError::Scene(format!("the AO elements: {}", lucent_ao::AoError::Empty)));
+            return Err(lucent_ao::AoError::Empty.into());
         }
         let layout = Self { elements, node_offset: 0 };
         let (node_bytes, limit) = (layout.nodes_bytes(), ctx.device.limits().max_storage_buffer_binding_size);
         if node_bytes > limit {
-            return Err(GpuError::Scene(format!(
-                "{elements} disc elements need a {node_bytes}-byte tree, more than this device's {limit}-byte storage buffers; use coarser meshes"
-            )));
+            return Err(MultipassError::TreeTooLarge { elements, bytes: node_bytes, limit });
         }
         let align = ctx.device.limits().min_storage_buffer_offset_alignment as usize / 4;
         Ok(Self { node_offset: (elements.div_ceil(align) * align) as u32, ..layout })
@@ -141,17 +140,18 @@ pub struct DiscBuffers {
     pub vertex_ao: Option<wgpu::Buffer>,
 }
 
-fn need<'a>(buffer: &'a Option<wgpu::Buffer>, what: &str) -> Result<&'a wgpu::Buffer, GpuError> {
+fn need<'a>(buffer: &'a Option<wgpu::Buffer>, what: &str) -> Result<&'a wgpu::Buffer, MultipassError> {
     buffer
         .as_ref()
         .ok_or_else(|| GpuError::Misuse { call: "the disc passes", rule: format!("give them the {what} buffer") })
+        .map_err(MultipassError::from)
 }
 
 impl DiscBuffers {
     /// The node weights the evaluation after `passes` evaluations reads:
     /// after none the walk is unweighted and reads none, so the nodes
     /// stand in for the binding (no AO buffer need exist yet).
-    fn weights(&self, passes: u32) -> Result<wgpu::BindingResource<'_>, GpuError> {
+    fn weights(&self, passes: u32) -> Result<wgpu::BindingResource<'_>, MultipassError> {
         let size = wgpu::BufferSize::new(u64::from(self.layout.node_count()) * 4);
         Ok(wgpu::BindingResource::Buffer(match passes {
             0 | 1 => wgpu::BufferBinding { buffer: &self.nodes, offset: 0, size },
@@ -203,7 +203,7 @@ pub struct DiscAo {
 
 impl DiscAo {
     /// The element passes' pipelines.
-    pub fn new(ctx: &GpuContext) -> Result<Self, GpuError> {
+    pub fn new(ctx: &GpuContext) -> Result<Self, MultipassError> {
         let compute = wgpu::ShaderStages::COMPUTE;
         let (read, write) = (bind::storage(true), bind::storage(false));
         let layout = bind::layout(&ctx.device, "disc passes", compute, &[read, read, read, write, bind::UNIFORM]);
@@ -252,7 +252,7 @@ impl DiscAo {
 
     /// Uploads `tree` (its size may differ from the last one's) into
     /// buffers of this pass's own, which the methods without `_into` use.
-    pub fn upload(&mut self, ctx: &GpuContext, tree: &DiscTree) -> Result<(), GpuError> {
+    pub fn upload(&mut self, ctx: &GpuContext, tree: &DiscTree) -> Result<(), MultipassError> {
         let layout = DiscLayout::new(ctx, tree.elements.len())?;
         if self.buffers.as_ref().is_none_or(|b| b.layout != layout) {
             let make = |label, size: u64, usage| {
@@ -278,9 +278,9 @@ impl DiscAo {
 
     /// Writes `tree` into `b` (its nodes, leaves and order), which must be
     /// laid out for its element count.
-    pub fn write_tree(&self, ctx: &GpuContext, tree: &DiscTree, b: &DiscBuffers) -> Result<(), GpuError> {
+    pub fn write_tree(&self, ctx: &GpuContext, tree: &DiscTree, b: &DiscBuffers) -> Result<(), MultipassError> {
         if tree.elements.len() != b.layout.elements || tree.nodes.len() != b.layout.node_count() as usize {
-            return Err(GpuError::Misuse {
+            return Err(MultipassError::from(GpuError::Misuse {
                 call: "DiscAo::write_tree",
                 rule: format!(
                     "write a tree into buffers laid out for its count (a tree of {} elements and {} nodes, buffers \
@@ -289,7 +289,7 @@ impl DiscAo {
                     tree.nodes.len(),
                     b.layout.elements
                 ),
-            });
+            }));
         }
         ctx.queue.write_buffer(&b.nodes, 0, bytemuck::cast_slice(&tree.nodes));
         ctx.queue.write_buffer(need(&b.leaves, "leaves")?, 0, bytemuck::cast_slice(&tree.elements));
@@ -307,7 +307,7 @@ impl DiscAo {
         passes: u32,
         params: &DiscParams,
         timestamps: Option<wgpu::ComputePassTimestampWrites<'_>>,
-    ) -> Result<(), GpuError> {
+    ) -> Result<(), MultipassError> {
         let b = self.uploaded("the disc passes")?.borrow();
         self.encode_elements_into(ctx, encoder, &b, (passes, false), params, timestamps)
     }
@@ -322,7 +322,7 @@ impl DiscAo {
         passes: u32,
         params: &DiscParams,
         timestamps: Option<wgpu::ComputePassTimestampWrites<'_>>,
-    ) -> Result<(), GpuError> {
+    ) -> Result<(), MultipassError> {
         let b = self.uploaded("the disc passes")?.borrow();
         self.encode_elements_into(ctx, encoder, &b, (passes, true), params, timestamps)
     }
@@ -337,7 +337,7 @@ impl DiscAo {
         (passes, per_vertex): (u32, bool),
         params: &DiscParams,
         timestamps: Option<wgpu::ComputePassTimestampWrites<'_>>,
-    ) -> Result<(), GpuError> {
+    ) -> Result<(), MultipassError> {
         Self::check(params, passes)?;
         let label = if per_vertex { "disc vertices" } else { "disc passes" };
         let mut pass = encoder
@@ -379,20 +379,23 @@ impl DiscAo {
         self.buffers.as_ref().map(|b| &b.vertex_ao)
     }
 
-    fn check(params: &DiscParams, passes: u32) -> Result<(), GpuError> {
-        params.validate().map_err(|e| GpuError::Scene(e.to_string()))?;
+    fn check(params: &DiscParams, passes: u32) -> Result<(), MultipassError> {
+        params.validate()?;
         if passes == 0 || passes > lucent_ao::MAX_PASSES {
-            return Err(GpuError::Scene(format!("disc AO passes = {passes}; use 1, 2 or 3")));
+            return Err(MultipassError::DiscPasses { passes, max: lucent_ao::MAX_PASSES });
         }
         Ok(())
     }
 
     /// The uploaded tree's buffers, or an error naming `what` was asked too early.
-    fn uploaded(&self, what: &str) -> Result<&OwnedBuffers, GpuError> {
-        self.buffers.as_ref().ok_or_else(|| GpuError::Misuse {
-            call: "DiscAo",
-            rule: format!("upload a tree (DiscAo::upload) before {what}"),
-        })
+    fn uploaded(&self, what: &str) -> Result<&OwnedBuffers, MultipassError> {
+        self.buffers
+            .as_ref()
+            .ok_or_else(|| GpuError::Misuse {
+                call: "DiscAo",
+                rule: format!("upload a tree (DiscAo::upload) before {what}"),
+            })
+            .map_err(MultipassError::from)
     }
 
     /// Records `count` element passes into `pass`: pass k writes the buffer
@@ -404,7 +407,7 @@ impl DiscAo {
         b: &DiscBuffers,
         count: u32,
         params: &DiscParams,
-    ) -> Result<(), GpuError> {
+    ) -> Result<(), MultipassError> {
         let layout = b.layout;
         let leaves = need(&b.leaves, "leaves")?;
         for k in 1..=count {
@@ -448,7 +451,7 @@ impl DiscAo {
         passes: u32,
         images: &AoImages,
         timestamps: Option<wgpu::RenderPassTimestampWrites<'_>>,
-    ) -> Result<(), GpuError> {
+    ) -> Result<(), MultipassError> {
         let b = self.uploaded("DiscAo::encode_pixels")?.borrow();
         let (raw, ao) = (view(&images.raw), view(&images.ao));
         self.encode_pixels_into(ctx, encoder, screen, &b, passes, (&images.gbuffer(), &raw), &ao, timestamps)
@@ -468,7 +471,7 @@ impl DiscAo {
         (g, input): (&GBufferViews, &wgpu::TextureView),
         output: &wgpu::TextureView,
         timestamps: Option<wgpu::RenderPassTimestampWrites<'_>>,
-    ) -> Result<(), GpuError> {
+    ) -> Result<(), MultipassError> {
         let group = bind::group(
             &ctx.device,
             "disc pixels",
@@ -481,7 +484,7 @@ impl DiscAo {
     }
 
     /// Reads back [`Self::vertex_ao`].
-    pub fn read_vertex_ao(&self, ctx: &GpuContext) -> Result<Vec<f32>, GpuError> {
+    pub fn read_vertex_ao(&self, ctx: &GpuContext) -> Result<Vec<f32>, MultipassError> {
         let b = self.uploaded("DiscAo::read_vertex_ao")?;
         read_buffer(ctx, &b.vertex_ao)
     }
@@ -490,7 +493,7 @@ impl DiscAo {
     /// left for the final gather: each element's AO from the last element
     /// pass (leaf order) and each node's weight, to compare with lucent-ao's
     /// CPU twin. Nothing to read for one pass.
-    pub fn read_last_pass(&self, ctx: &GpuContext, passes: u32) -> Result<(Vec<f32>, Vec<f32>), GpuError> {
+    pub fn read_last_pass(&self, ctx: &GpuContext, passes: u32) -> Result<(Vec<f32>, Vec<f32>), MultipassError> {
         let b = self.uploaded("DiscAo::read_last_pass")?;
         let all = read_buffer(ctx, &b.ao[(passes.max(1) as usize - 1) % 2])?;
         let start = b.layout.node_offset as usize;

@@ -16,6 +16,7 @@ use super::{
     AO_FORMAT, AoGeometry, AoScreen, DiscAo, DiscBuffers, DiscLayout, GBUFFER_FORMATS, GBufferViews, MsaaPresent,
     ScreenAo, ScreenPass, clear_ao_view, read_ao, scene_elements,
 };
+use crate::MultipassError;
 use crate::msaa::{Multisampled, RESOLVE_PASS};
 use lucent_ao::{DiscParams, DiscTree};
 use lucent_gpu::{DEPTH_FORMAT, FrameTarget, GpuContext, GpuError, PassTimer, wgpu};
@@ -119,7 +120,7 @@ pub struct AoFrameRecorder {
 }
 
 /// The disc elements `scene` has: one per vertex of each object's mesh.
-fn element_count(scene: &Scene) -> Result<usize, GpuError> {
+fn element_count(scene: &Scene) -> Result<usize, MultipassError> {
     let mut n = 0;
     for (i, object) in scene.objects.iter().enumerate() {
         let mesh = scene.mesh(object.mesh).map_err(|e| SceneError::Object { object: i, source: Box::new(e) })?;
@@ -196,7 +197,7 @@ impl DiscIds {
 
 impl AoFrameRecorder {
     /// The passes' pipelines for a screen of `format`.
-    pub fn new(ctx: &GpuContext, format: wgpu::TextureFormat) -> Result<Self, GpuError> {
+    pub fn new(ctx: &GpuContext, format: wgpu::TextureFormat) -> Result<Self, MultipassError> {
         Ok(Self {
             geometry: AoGeometry::new(ctx)?,
             screen: ScreenAo::new(ctx, format)?,
@@ -220,20 +221,23 @@ impl AoFrameRecorder {
     /// AO channel, row by row): `ao`, or `raw` for GTAO without its
     /// denoise ([`AoFrameRecorder::shows_raw`]). Read it after the frame's
     /// submission.
-    pub fn read_ao(&self, ctx: &GpuContext, method: &AoMethod) -> Result<Vec<f32>, GpuError> {
+    pub fn read_ao(&self, ctx: &GpuContext, method: &AoMethod) -> Result<Vec<f32>, MultipassError> {
         read_ao(ctx, self.last_texture(if Self::shows_raw(method) { RAW } else { AO })?)
     }
 
     /// The last frame's depth buffer (wgpu's [0, 1]; 1 where no surface is).
-    pub fn read_depth(&self, ctx: &GpuContext) -> Result<Vec<f32>, GpuError> {
-        lucent_gpu::read_depth(ctx, self.last_texture(DEPTH)?)
+    pub fn read_depth(&self, ctx: &GpuContext) -> Result<Vec<f32>, MultipassError> {
+        lucent_gpu::read_depth(ctx, self.last_texture(DEPTH)?).map_err(MultipassError::from)
     }
 
-    fn last_texture(&self, name: &str) -> Result<&wgpu::Texture, GpuError> {
-        self.executor.last_texture(name).ok_or_else(|| GpuError::Misuse {
-            call: "AoFrameRecorder",
-            rule: format!("record a frame before reading its {name:?} image"),
-        })
+    fn last_texture(&self, name: &str) -> Result<&wgpu::Texture, MultipassError> {
+        self.executor
+            .last_texture(name)
+            .ok_or_else(|| GpuError::Misuse {
+                call: "AoFrameRecorder",
+                rule: format!("record a frame before reading its {name:?} image"),
+            })
+            .map_err(MultipassError::from)
     }
 
     /// What became of each of `method`'s passes in the last frame, by the
@@ -265,7 +269,7 @@ impl AoFrameRecorder {
         target: &FrameTarget<'_>,
         encoder: &mut wgpu::CommandEncoder,
         timer: &mut PassTimer,
-    ) -> Result<(), GpuError> {
+    ) -> Result<(), MultipassError> {
         let params = &settings.params;
         let (passes, per_vertex) = match settings.method {
             AoMethod::Disc { passes, per_vertex } => (passes, per_vertex),
@@ -469,7 +473,7 @@ impl AoFrameRecorder {
         scene: &'a Scene,
         (passes, per_vertex): (u32, bool),
         built: &'a Cell<Option<usize>>,
-    ) -> Result<DiscIds, GpuError> {
+    ) -> Result<DiscIds, MultipassError> {
         let layout = DiscLayout::new(ctx, element_count(scene)?)?;
         let key = lucent_gpu::geometry_key(scene);
         let kept = |g: &mut FrameGraph<'_>, name: &str, bytes| g.persistent_buffer(name, BufferDesc::bytes(bytes), key);
@@ -492,7 +496,7 @@ impl AoFrameRecorder {
             .write_buffer(order, BufferAccess::CopyDst)
             .record(move |pc| {
                 let elements = scene_elements(scene)?;
-                let tree = DiscTree::build(&elements).map_err(|e| GpuError::Scene(format!("the AO elements: {e}")))?;
+                let tree = DiscTree::build(&elements)?;
                 disc.write_tree(ctx, &tree, &ids.buffers(pc)?)?;
                 built.set(Some(elements.len()));
                 Ok(())

@@ -4,6 +4,7 @@
 //! per-vertex AO interpolated where that method asks.
 
 use super::common::{AoImages, GBufferViews};
+use crate::MultipassError;
 use glam::Mat3;
 use lucent_gpu::low_level::{CounterGroup, Made, counted_layouts, counted_module, counter_group};
 use lucent_gpu::{GpuContext, GpuError, GpuMesh, VERTEX_LAYOUT, bind, wgpu};
@@ -55,7 +56,7 @@ const VERTEX_AO_LAYOUT: wgpu::VertexBufferLayout<'static> = wgpu::VertexBufferLa
 
 impl AoGeometry {
     /// The pass's pipeline.
-    pub fn new(ctx: &GpuContext) -> Result<Self, GpuError> {
+    pub fn new(ctx: &GpuContext) -> Result<Self, MultipassError> {
         let what = "the AO geometry pass";
         // One buffer for every object, each drawn at its own offset.
         let object = wgpu::BindingType::Buffer {
@@ -74,8 +75,8 @@ impl AoGeometry {
     /// Uploads the meshes `scene` has that this pass has not seen (by
     /// name and size, so another scene's meshes are uploaded afresh) and
     /// writes every object's matrices for `scene.camera`.
-    pub fn prepare(&mut self, ctx: &GpuContext, scene: &Scene) -> Result<(), GpuError> {
-        let projection = scene.camera.projection()?;
+    pub fn prepare(&mut self, ctx: &GpuContext, scene: &Scene) -> Result<(), MultipassError> {
+        let projection = scene.camera.projection().map_err(GpuError::Camera)?;
         let view_from_world = scene.camera.view();
         for (i, mesh) in scene.meshes.iter().enumerate() {
             let key = lucent_gpu::fingerprint(mesh);
@@ -225,7 +226,7 @@ pub(super) fn object_pipeline(
     layouts: &[&wgpu::BindGroupLayout],
     (fragment, targets): (&str, &[Option<wgpu::ColorTargetState>]),
     samples: u32,
-) -> Result<wgpu::RenderPipeline, GpuError> {
+) -> Result<wgpu::RenderPipeline, MultipassError> {
     ctx.checked(what, |device| {
         let layouts: Vec<Option<&wgpu::BindGroupLayout>> = layouts.iter().map(|l| Some(*l)).collect();
         let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
@@ -261,4 +262,5 @@ pub(super) fn object_pipeline(
             cache: None,
         })
     })
+    .map_err(MultipassError::from)
 }

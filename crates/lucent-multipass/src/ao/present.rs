@@ -17,6 +17,7 @@
 
 use super::gbuffer::object_pipeline;
 use super::{AoGeometry, GBUFFER_WGSL};
+use crate::MultipassError;
 use lucent_gpu::low_level::{CounterGroup, counted_module, counter_group};
 use lucent_gpu::{GpuContext, GpuError, bind, wgpu};
 use lucent_scene::Scene;
@@ -51,7 +52,7 @@ pub struct MsaaPresent {
 
 impl MsaaPresent {
     /// The pass for a screen of `format`.
-    pub fn new(ctx: &GpuContext, format: wgpu::TextureFormat) -> Result<Self, GpuError> {
+    pub fn new(ctx: &GpuContext, format: wgpu::TextureFormat) -> Result<Self, MultipassError> {
         let texture = bind::texture(false, wgpu::TextureViewDimension::D2);
         let layout = bind::layout(&ctx.device, "ao present", wgpu::ShaderStages::FRAGMENT, &[bind::UNIFORM, texture]);
         let module = counted_module(ctx, "the multisampled AO present pass", &ao_present_wgsl(), 2)?;
@@ -72,7 +73,7 @@ impl MsaaPresent {
         geometry: &AoGeometry,
         samples: u32,
         (sky, ao_only): ([f32; 3], bool),
-    ) -> Result<(), GpuError> {
+    ) -> Result<(), MultipassError> {
         if !self.pipelines.iter().any(|(s, _)| *s == samples) {
             let what = format!("the AO present pass at {samples} samples");
             let targets = [Some(self.format.into())];
@@ -99,7 +100,7 @@ impl MsaaPresent {
         (color, depth): (&wgpu::TextureView, &wgpu::TextureView),
         (sky, ao_only): ([f32; 3], bool),
         timestamps: Option<wgpu::RenderPassTimestampWrites<'_>>,
-    ) -> Result<(), GpuError> {
+    ) -> Result<(), MultipassError> {
         let pipeline =
             self.pipelines.iter().find(|(s, _)| *s == samples).map(|(_, p)| p).ok_or_else(|| GpuError::Misuse {
                 call: "the AO present pass",

@@ -4,6 +4,7 @@
 
 use super::common::{AO_FORMAT, AoImages, GBufferViews, view};
 use super::disc::DiscUniforms;
+use crate::MultipassError;
 use lucent_ao::{DISC_WGSL, DiscParams, HORIZON_WGSL};
 use lucent_gpu::low_level::{bind_render, counted_layouts, counted_module};
 use lucent_gpu::{GpuContext, GpuError, bind, wgpu};
@@ -50,8 +51,8 @@ impl AoScreen {
         gtao: [f32; 3],
         ao_only: bool,
         sky: [f32; 3],
-    ) -> Result<Self, GpuError> {
-        let projection = scene.camera.projection()?;
+    ) -> Result<Self, MultipassError> {
+        let projection = scene.camera.projection().map_err(GpuError::Camera)?;
         let fov = scene.camera.lens.fov_y;
         let scale = size.1 as f32 / (2.0 * (fov * 0.5).tan());
         Ok(Self {
@@ -94,7 +95,7 @@ pub struct ScreenAo {
 
 impl ScreenAo {
     /// Every full-screen pass, the present pass drawing into `screen_format`.
-    pub fn new(ctx: &GpuContext, screen_format: wgpu::TextureFormat) -> Result<Self, GpuError> {
+    pub fn new(ctx: &GpuContext, screen_format: wgpu::TextureFormat) -> Result<Self, MultipassError> {
         let fragment = wgpu::ShaderStages::FRAGMENT;
         let texture = bind::texture(false, wgpu::TextureViewDimension::D2);
         let screen_layout =

@@ -42,9 +42,10 @@
 //!   accumulation, not per pinhole frame).
 
 use super::{DOF_FORMAT, DepthOfField, DofAccumulator, DofInputs, DofPass, DofUniforms};
+use crate::MultipassError;
 use crate::msaa::{Multisampled, RESOLVE_PASS};
 use glam::Vec2;
-use lucent_gpu::{DEPTH_FORMAT, ForwardRenderer, GpuContext, GpuError, PassTimer, PreparedView, wgpu};
+use lucent_gpu::{DEPTH_FORMAT, ForwardRenderer, GpuContext, PassTimer, PreparedView, wgpu};
 use lucent_graph::{Access, BufferAccess, BufferDesc, Executor, FrameGraph, Plan, Sub, TextureDesc, TextureId};
 use lucent_scene::{Camera, Scene};
 use std::cell::RefCell;
@@ -218,7 +219,7 @@ impl<'a> Shared<'a, '_> {
 impl DofFrame {
     /// Pipelines presenting to `screen_format`; the images come from the
     /// graph's pool with the first frame.
-    pub fn new(ctx: &GpuContext, screen_format: wgpu::TextureFormat) -> Result<Self, GpuError> {
+    pub fn new(ctx: &GpuContext, screen_format: wgpu::TextureFormat) -> Result<Self, MultipassError> {
         let mut renderer = ForwardRenderer::new(ctx, DOF_FORMAT);
         renderer.keep_depth = true;
         let (dof, accumulator) = (DepthOfField::new(ctx, screen_format)?, DofAccumulator::new(ctx)?);
@@ -267,7 +268,7 @@ impl DofFrame {
         uniforms: &DofUniforms,
         (target, size): (&wgpu::TextureView, (u32, u32)),
         timer: &mut PassTimer,
-    ) -> Result<(), GpuError> {
+    ) -> Result<(), MultipassError> {
         let (w, h) = (size.0.max(1), size.1.max(1));
         let samples = ctx.check_samples(DOF_FORMAT, self.samples)?;
         self.renderer.set_samples(samples);
@@ -275,11 +276,7 @@ impl DofFrame {
         // the whole accumulation goes into one submission.
         let views = match method {
             DofMethod::Accumulation { aperture, .. } if aperture.is_empty() => {
-                return Err(GpuError::Scene(
-                    "a depth-of-field accumulation needs at least one aperture point (give DofMethod::Accumulation \
-                     a non-empty aperture, e.g. ThinLens::aperture_spiral(1))"
-                        .into(),
-                ));
+                return Err(MultipassError::EmptyAperture);
             }
             DofMethod::Accumulation { aperture, focus } => {
                 let mut views = Vec::with_capacity(aperture.len());

@@ -9,8 +9,9 @@
 //! uniform buffer, so passes recorded into one encoder keep their own
 //! parameters.
 
+use crate::MultipassError;
 use lucent_gpu::low_level::{Made, bind_compute_implied, bind_render, counted_layouts, counted_module};
-use lucent_gpu::{GpuContext, GpuError, bind, wgpu};
+use lucent_gpu::{GpuContext, bind, wgpu};
 use std::collections::HashMap;
 
 /// The WGSL of the passes.
@@ -121,7 +122,7 @@ pub struct DepthOfField {
 
 impl DepthOfField {
     /// Every pass, the last drawing into `screen_format`.
-    pub fn new(ctx: &GpuContext, screen_format: wgpu::TextureFormat) -> Result<Self, GpuError> {
+    pub fn new(ctx: &GpuContext, screen_format: wgpu::TextureFormat) -> Result<Self, MultipassError> {
         let texture = |filterable| bind::texture(filterable, wgpu::TextureViewDimension::D2);
         // The source, the depth buffer (floats, which do not filter) and the sharp image.
         let layout = bind::layout(
@@ -241,7 +242,7 @@ pub struct DofAccumulator {
 
 impl DofAccumulator {
     /// The two compute pipelines.
-    pub fn new(ctx: &GpuContext) -> Result<Self, GpuError> {
+    pub fn new(ctx: &GpuContext) -> Result<Self, MultipassError> {
         let what = "the depth-of-field accumulation";
         let module = counted_module(ctx, what, DOF_ACCUMULATE_WGSL, 1)?;
         let pipeline = |entry: &str| {

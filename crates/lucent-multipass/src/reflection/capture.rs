@@ -5,6 +5,7 @@
 //! `first_view..first_view + 6`), so they share its meshes and pipelines
 //! and go into the same submission as the pass that reads the cube.
 
+use crate::MultipassError;
 use glam::Vec3;
 use lucent_gpu::{
     DEPTH_FORMAT, ForwardRenderer, GpuContext, GpuError, GpuTexture, PassTimer, PreparedView, bind, wgpu,
@@ -52,17 +53,17 @@ impl CubeCapture {
         face: usize,
         format: wgpu::TextureFormat,
         size: u32,
-    ) -> Result<PreparedView, GpuError> {
+    ) -> Result<PreparedView, MultipassError> {
         if face >= 6 {
-            return Err(GpuError::NoSuch {
+            return Err(MultipassError::from(GpuError::NoSuch {
                 call: "CubeCapture",
                 what: "cube face",
                 index: face,
                 fix: "faces are 0 to 5 (+X to -Z)",
-            });
+            }));
         }
         scene.camera = Camera::cube_face(self.at, face, self.near, self.far);
-        renderer.prepare_view_at(ctx, scene, self.first_view + face, format, Some(size))
+        renderer.prepare_view_at(ctx, scene, self.first_view + face, format, Some(size)).map_err(MultipassError::from)
     }
 
     /// Draws all six faces of `target` in `encoder`, each timed as its
@@ -77,7 +78,7 @@ impl CubeCapture {
         target: &CubeTarget,
         encoder: &mut wgpu::CommandEncoder,
         timer: &mut PassTimer,
-    ) -> Result<(), GpuError> {
+    ) -> Result<(), MultipassError> {
         for (face, view) in target.faces.iter().enumerate() {
             let prepared = self.prepare_face(ctx, renderer, scene, face, target.format, target.size)?;
             renderer.encode(&prepared, encoder, view, &target.depth, timer.pass(CUBE_FACE_PASSES[face]))?;
@@ -100,10 +101,10 @@ pub struct CubeTarget {
 impl CubeTarget {
     /// A cube of `size` texels a side in `format` (a colour format the
     /// device renders to); sizes beyond the device's limit are an error.
-    pub fn new(ctx: &GpuContext, size: u32, format: wgpu::TextureFormat) -> Result<Self, GpuError> {
+    pub fn new(ctx: &GpuContext, size: u32, format: wgpu::TextureFormat) -> Result<Self, MultipassError> {
         let max = ctx.device.limits().max_texture_dimension_2d.min(ctx.device.limits().max_texture_dimension_3d);
         if size == 0 || size > max {
-            return Err(GpuError::TargetSize { width: size, height: size, max });
+            return Err(MultipassError::from(GpuError::TargetSize { width: size, height: size, max }));
         }
         let extent = |layers| wgpu::Extent3d { width: size, height: size, depth_or_array_layers: layers };
         let (texture, depth) = ctx.checked("a cube capture target", |device| {
@@ -163,7 +164,7 @@ impl CubeTarget {
     /// bytes: drawn into a 2D target by sampling the cube at each texel's
     /// centre ([`CUBE_FACE_WGSL`]), the one readback that works on every
     /// backend.
-    pub fn read_face(&self, ctx: &GpuContext, face: usize) -> Result<Vec<u8>, GpuError> {
+    pub fn read_face(&self, ctx: &GpuContext, face: usize) -> Result<Vec<u8>, MultipassError> {
         let &(axis, s, t) = lucent_scene::CUBE_FACES.get(face).ok_or(GpuError::NoSuch {
             call: "CubeCapture",
             what: "cube face",
@@ -202,7 +203,7 @@ impl CubeTarget {
             pass.draw(0..3, 0..1);
         }
         ctx.queue.submit([encoder.finish()]);
-        lucent_gpu::read_texture(ctx, &target.color)
+        lucent_gpu::read_texture(ctx, &target.color).map_err(MultipassError::from)
     }
 }
 

@@ -8,10 +8,9 @@
 //! read, so the six face passes are culled and no cube is made.
 
 use super::{CUBE_FACE_COPIES, CUBE_FACE_PASSES, CUBE_FACE_RESOLVES, CubeCapture};
+use crate::MultipassError;
 use crate::msaa::{Multisampled, RESOLVE_PASS};
-use lucent_gpu::{
-    DEPTH_FORMAT, ForwardRenderer, FrameTarget, GpuContext, GpuError, GpuTexture, PassTimer, TextureSlot, wgpu,
-};
+use lucent_gpu::{DEPTH_FORMAT, ForwardRenderer, FrameTarget, GpuContext, GpuTexture, PassTimer, TextureSlot, wgpu};
 use lucent_graph::{Access, Executor, FrameGraph, PassStatus, Plan, Sub, TextureDesc};
 use lucent_scene::Scene;
 use std::cell::RefCell;
@@ -108,7 +107,7 @@ impl ReflectionFrame {
         target: &FrameTarget<'_>,
         encoder: &mut wgpu::CommandEncoder,
         timer: &mut PassTimer,
-    ) -> Result<&Plan, GpuError> {
+    ) -> Result<&Plan, MultipassError> {
         let readers: Vec<usize> =
             (0..scene.objects.len()).filter(|&i| scene.objects[i].model.uses_environment()).collect();
         let (format, capture, size, samples) = (self.format, faces.capture, faces.size, target.samples);

@@ -13,7 +13,7 @@
 //! ```no_run
 //! use lucent_gpu::{ForwardRenderer, GpuContext, PassTimer, RenderTarget, TextureSlot};
 //! use lucent_multipass::reflection::{CubeCapture, CubeTarget};
-//! # fn run(ctx: &GpuContext, room: &mut lucent_scene::Scene, scene: &lucent_scene::Scene, target: &RenderTarget, mirror: usize) -> Result<(), lucent_gpu::GpuError> {
+//! # fn run(ctx: &GpuContext, room: &mut lucent_scene::Scene, scene: &lucent_scene::Scene, target: &RenderTarget, mirror: usize) -> Result<(), lucent_multipass::MultipassError> {
 //! let (cube, mut renderer) = (CubeTarget::new(ctx, 256, target.format())?, ForwardRenderer::new(ctx, target.format()));
 //! let capture = CubeCapture { at: lucent_scene::glam::Vec3::ZERO, near: 0.05, far: 50.0, first_view: 0 };
 //! let mut encoder = ctx.device.create_command_encoder(&Default::default());

@@ -9,6 +9,7 @@
 //! with nothing that can cast a shadow) declares none, so none is made.
 
 use super::{DepthBias, DepthMapView, ShadowMaps, ShadowPass};
+use crate::MultipassError;
 use crate::msaa::{Multisampled, RESOLVE_PASS};
 use lucent_gpu::{
     DEPTH_FORMAT, ForwardRenderer, FrameTarget, GpuContext, GpuError, MOMENTS_FORMAT, PassTimer, PreparedView, wgpu,
@@ -80,7 +81,7 @@ impl ShadowView {
 
 impl ShadowFrame {
     /// The passes' pipelines for a screen of `format`.
-    pub fn new(ctx: &GpuContext, format: wgpu::TextureFormat) -> Result<Self, GpuError> {
+    pub fn new(ctx: &GpuContext, format: wgpu::TextureFormat) -> Result<Self, MultipassError> {
         Ok(Self {
             shadow: ShadowPass::new(ctx),
             depth_view: DepthMapView::new(ctx, format)?,
@@ -108,7 +109,7 @@ impl ShadowFrame {
         target: &FrameTarget<'_>,
         encoder: &mut wgpu::CommandEncoder,
         timer: &mut PassTimer,
-    ) -> Result<&Plan, GpuError> {
+    ) -> Result<&Plan, MultipassError> {
         let light = scene
             .shadow
             .ok_or_else(|| GpuError::Misuse { call: "ShadowFrame::encode", rule: "set Scene::shadow first".into() })?;
@@ -122,7 +123,7 @@ impl ShadowFrame {
         let vsm = vsm_blur.is_some();
         let max = ctx.device.limits().max_texture_dimension_2d;
         if light.size == 0 || light.size > max {
-            return Err(GpuError::TargetSize { width: light.size, height: light.size, max });
+            return Err(MultipassError::from(GpuError::TargetSize { width: light.size, height: light.size, max }));
         }
         if needs_map {
             self.shadow.prepare(ctx, scene, &light.projector, bias, vsm, Some(light.size))?;

@@ -9,7 +9,8 @@
 //! textures it is handed change.
 
 use super::{MomentBlur, ShadowPass};
-use lucent_gpu::{ForwardRenderer, GpuContext, GpuError, GpuTexture, wgpu};
+use crate::MultipassError;
+use lucent_gpu::{ForwardRenderer, GpuContext, GpuTexture, wgpu};
 use lucent_scene::Scene;
 
 /// A shadow light's maps as the forward pass reads them.
@@ -24,7 +25,7 @@ pub struct ShadowMaps {
 
 impl ShadowMaps {
     /// The samplers, the blur's pipeline and the far-plane map.
-    pub fn new(ctx: &GpuContext) -> Result<Self, GpuError> {
+    pub fn new(ctx: &GpuContext) -> Result<Self, MultipassError> {
         Ok(Self {
             comparison: lucent_gpu::comparison_sampler(ctx),
             moments_sampler: lucent_gpu::moments_sampler(ctx),
@@ -50,7 +51,7 @@ impl ShadowMaps {
         moments: Option<(wgpu::Texture, wgpu::TextureView)>,
         blur: u32,
         timestamps: Option<wgpu::RenderPassTimestampWrites<'_>>,
-    ) -> Result<(), GpuError> {
+    ) -> Result<(), MultipassError> {
         let moments = moments.map(|(texture, view)| self.sampled(texture, view, &self.moments_sampler));
         pass.encode(scene, renderer, encoder, depth, moments.as_ref().map(|m| &m.view), timestamps)?;
         if let Some(moments) = &moments {
@@ -68,7 +69,7 @@ impl ShadowMaps {
         renderer: &mut ForwardRenderer,
         map: Option<(wgpu::Texture, wgpu::TextureView)>,
         moments: Option<(wgpu::Texture, wgpu::TextureView)>,
-    ) -> Result<(), GpuError> {
+    ) -> Result<(), MultipassError> {
         match map {
             Some((texture, view)) if self.bound_map.as_ref() != Some(&texture) => {
                 renderer.set_shadow_map(ctx, &self.sampled(texture.clone(), view, &self.comparison))?;

@@ -2,6 +2,7 @@
 //! which the `Shadowed` model then compares against (lucent-light's
 //! `shadow.rs`), and a grey view of that map.
 
+use crate::MultipassError;
 use glam::Mat4;
 use lucent_gpu::low_level::{
     CounterGroup, Made, bind_render, bind_render_implied, counted_layouts, counted_module, counter_group,
@@ -81,7 +82,7 @@ impl ShadowPass {
         Self { layout, pipeline_layout, pipeline: None, casters: Vec::new(), detail: None, counter }
     }
 
-    fn build(&self, ctx: &GpuContext, bias: DepthBias, moments: bool) -> Result<wgpu::RenderPipeline, GpuError> {
+    fn build(&self, ctx: &GpuContext, bias: DepthBias, moments: bool) -> Result<wgpu::RenderPipeline, MultipassError> {
         let what = if moments {
             "the shadow map's depth and moments pipeline"
         } else {
@@ -131,6 +132,7 @@ impl ShadowPass {
                 cache: None,
             })
         })
+        .map_err(MultipassError::from)
     }
 
     /// Writes each caster's object -> light clip matrix for `light` and
@@ -149,7 +151,7 @@ impl ShadowPass {
         bias: DepthBias,
         moments: bool,
         detail: Option<u32>,
-    ) -> Result<(), GpuError> {
+    ) -> Result<(), MultipassError> {
         self.detail = detail;
         if self.pipeline.as_ref().is_none_or(|(k, _)| *k != (bias, moments)) {
             self.pipeline = Some(((bias, moments), self.build(ctx, bias, moments)?));
@@ -191,15 +193,18 @@ impl ShadowPass {
         depth: &wgpu::TextureView,
         moments: Option<&wgpu::TextureView>,
         timestamps: Option<wgpu::RenderPassTimestampWrites<'_>>,
-    ) -> Result<(), GpuError> {
+    ) -> Result<(), MultipassError> {
         let Some(((_, with_moments), pipeline)) = &self.pipeline else {
-            return Err(GpuError::Misuse { call: "ShadowPass::encode", rule: "call prepare first".into() });
+            return Err(MultipassError::from(GpuError::Misuse {
+                call: "ShadowPass::encode",
+                rule: "call prepare first".into(),
+            }));
         };
         if *with_moments != moments.is_some() {
-            return Err(GpuError::Misuse {
+            return Err(MultipassError::from(GpuError::Misuse {
                 call: "ShadowPass::encode",
                 rule: "give a moments target exactly when prepared with moments".into(),
-            });
+            }));
         }
         let far = wgpu::Color { r: 1.0, g: 1.0, b: 0.0, a: 1.0 };
         let color: Vec<_> = moments
@@ -272,9 +277,9 @@ fn fullscreen_pipeline(
     layout: Option<&wgpu::PipelineLayout>,
     entry: &str,
     format: wgpu::TextureFormat,
-) -> Result<wgpu::RenderPipeline, GpuError> {
+) -> Result<wgpu::RenderPipeline, MultipassError> {
     let module = counted_module(ctx, what, SHADOW_WGSL, 1)?;
-    lucent_gpu::fullscreen_pipeline(ctx, what, &module, layout, entry, format, None)
+    lucent_gpu::fullscreen_pipeline(ctx, what, &module, layout, entry, format, None).map_err(MultipassError::from)
 }
 
 /// The prefilter of VSM's moments: a box blur of `2 r + 1` texels, along x
@@ -289,7 +294,7 @@ pub struct MomentBlur {
 
 impl MomentBlur {
     /// The blur's pipeline.
-    pub fn new(ctx: &GpuContext) -> Result<Self, GpuError> {
+    pub fn new(ctx: &GpuContext) -> Result<Self, MultipassError> {
         let what = "the VSM moments blur";
         let pipeline = fullscreen_pipeline(ctx, what, None, "fs_blur", lucent_gpu::MOMENTS_FORMAT)?;
         let uniform = |label| {
@@ -348,7 +353,7 @@ pub struct DepthMapView {
 
 impl DepthMapView {
     /// A view drawing into targets of `format`.
-    pub fn new(ctx: &GpuContext, format: wgpu::TextureFormat) -> Result<Self, GpuError> {
+    pub fn new(ctx: &GpuContext, format: wgpu::TextureFormat) -> Result<Self, MultipassError> {
         let what = "the depth map view";
         // The map is read as plain floats, which do not filter.
         let map = bind::texture(false, wgpu::TextureViewDimension::D2);
