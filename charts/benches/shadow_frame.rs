@@ -43,7 +43,7 @@ fn main() {
     let mut lit_scene = scene.clone();
     lit_scene.shadow = None;
     for o in &mut lit_scene.objects {
-        o.model = Model::Textured;
+        o.model = Model::TEXTURED;
     }
     let mut lit = ForwardRenderer::new(&ctx, target.format());
     let lit_view = lit.prepare(&ctx, &lit_scene).unwrap();

@@ -34,7 +34,7 @@ fn gpu_spinning_an_isotropic_plate_changes_nothing() {
         let mut scene = HlslAnis::scene(&knobs.typed()).unwrap();
         scene.camera = HlslAnis::initial_view().camera(1.0);
         for o in &mut scene.objects {
-            o.model = Model::Shiny;
+            o.model = Model::SHINY;
         }
         ForwardRenderer::new(&ctx, target.format()).render_to_image(&ctx, &scene, &target).unwrap()
     };

@@ -81,7 +81,7 @@ fn gpu_the_six_face_cameras_land_on_the_right_faces() {
     room.objects.push(lucent_scene::Object {
         mesh: marker,
         transform: glam::Mat4::from_translation(glam::Vec3::new(3.0, 1.5, 1.5)),
-        model: lucent_light::Model::Diffuse,
+        model: lucent_light::Model::DIFFUSE,
         material: lucent_light::Material::matte(glam::DVec3::ONE),
         surface: lucent_scene::Surface::Lit,
     });

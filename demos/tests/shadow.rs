@@ -66,9 +66,9 @@ fn gpu_a_shadowed_spot_leaves_the_fill_light_whole() {
         let floor = scene.add_mesh(Mesh::plane(30.0, 30.0, 1));
         let cube = scene.add_mesh(Mesh::cube(1.0));
         let material = Material::matte(DVec3::new(0.8, 0.7, 0.6));
-        scene.objects.push(Object::lit(floor, Mat4::IDENTITY, Model::Shadowed, material));
+        scene.objects.push(Object::lit(floor, Mat4::IDENTITY, Model::SHADOWED, material));
         let at = Mat4::from_translation(Vec3::new(1.2, 1.0, 0.0));
-        scene.objects.push(Object::lit(cube, at, Model::Shadowed, material));
+        scene.objects.push(Object::lit(cube, at, Model::SHADOWED, material));
         let spot = Vec3::new(0.0, 4.0, 0.0);
         scene.lights.push(WorldLight::point(spot, Vec3::new(1.0, 0.9, 0.8)));
         scene.lights.push(WorldLight::directional(Vec3::new(1.0, 2.0, 0.5), Vec3::new(0.2, 0.3, 0.4) * fill));

@@ -104,7 +104,7 @@ pub fn run(ctx: &GpuContext) -> Result<Sweep, String> {
         );
         let knobs = knobs_for::<GlslDispersion>(&sets(n)).map_err(|e| e.to_string())?;
         let material = GlslDispersion::material(&knobs.typed()).map_err(|e| e.to_string())?;
-        sweep.set_last_ops(super::model_ops(ctx, lucent_light::Model::Dispersion, &material, &[])?);
+        sweep.set_last_ops(super::model_ops(ctx, lucent_light::Model::DISPERSION, &material, &[])?);
     }
     Ok(sweep)
 }

@@ -40,7 +40,7 @@ pub fn lut_error(size: usize, inputs: &[ModelInput]) -> (f64, f64) {
     let table = as_uploaded(&aniso_lut_table(size, EXPONENT));
     let plain = ModelTextures::default();
     summary(inputs.iter().map(|i| {
-        (i.shade(Model::AnisoLut, &ModelTextures::albedo(&table)) - i.shade(Model::KajiyaKay, &plain))
+        (i.shade(Model::ANISO_LUT, &ModelTextures::albedo(&table)) - i.shade(Model::KAJIYA_KAY, &plain))
             .abs()
             .max_element()
     }))
@@ -56,10 +56,10 @@ pub fn gpu_lut_error(ctx: &GpuContext, size: usize, inputs: &[ModelInput]) -> Re
     let table = aniso_lut_table(size, EXPONENT);
     let texture = GpuTexture::from_lut(ctx, "kajiya-kay table", &table).map_err(|e| e.to_string())?;
     let samples: Vec<ModelSample> = inputs.iter().map(ModelSample::from).collect();
-    let gpu = evaluate_model(ctx, Model::AnisoLut, &samples, &[(TextureSlot::Albedo, &texture)])
+    let gpu = evaluate_model(ctx, Model::ANISO_LUT, &samples, &[(TextureSlot::Albedo, &texture)])
         .map_err(|e| e.to_string())?;
     Ok(summary(inputs.iter().zip(&gpu).map(|(i, g)| {
-        (i.shade(Model::KajiyaKay, &ModelTextures::default()) - glam::Vec3::from_slice(&g[..3]).as_dvec3())
+        (i.shade(Model::KAJIYA_KAY, &ModelTextures::default()) - glam::Vec3::from_slice(&g[..3]).as_dvec3())
             .abs()
             .max_element()
     })))
@@ -69,9 +69,9 @@ pub fn gpu_lut_error(ctx: &GpuContext, size: usize, inputs: &[ModelInput]) -> Re
 /// analytic model, evaluated on the GPU by `evaluate_model`.
 pub fn gpu_error(ctx: &GpuContext, inputs: &[ModelInput]) -> Result<(f64, f64), String> {
     let samples: Vec<ModelSample> = inputs.iter().map(ModelSample::from).collect();
-    let gpu = evaluate_model(ctx, Model::KajiyaKay, &samples, &[]).map_err(|e| e.to_string())?;
+    let gpu = evaluate_model(ctx, Model::KAJIYA_KAY, &samples, &[]).map_err(|e| e.to_string())?;
     Ok(summary(inputs.iter().zip(&gpu).map(|(i, g)| {
-        (i.shade(Model::KajiyaKay, &ModelTextures::default()) - glam::Vec3::from_slice(&g[..3]).as_dvec3())
+        (i.shade(Model::KAJIYA_KAY, &ModelTextures::default()) - glam::Vec3::from_slice(&g[..3]).as_dvec3())
             .abs()
             .max_element()
     })))
@@ -115,8 +115,9 @@ pub fn run(ctx: &GpuContext) -> Result<Sweep, String> {
         times[0],
         max,
     );
-    let material = lucent_light::Material { exponent: EXPONENT, ..inputs[0].material };
-    sweep.set_last_ops(super::model_ops(ctx, Model::KajiyaKay, &material, &[])?);
+    let mut material = inputs[0].material;
+    material.exponent = EXPONENT;
+    sweep.set_last_ops(super::model_ops(ctx, Model::KAJIYA_KAY, &material, &[])?);
     for (size, ms) in LUT_SIZES.into_iter().zip(&times[1..]) {
         let (max, mean) = gpu_lut_error(ctx, size, &inputs)?;
         sweep.push(
@@ -133,7 +134,7 @@ pub fn run(ctx: &GpuContext) -> Result<Sweep, String> {
         );
         let table = GpuTexture::from_lut(ctx, "kajiya-kay table", &aniso_lut_table(size, EXPONENT))
             .map_err(|e| e.to_string())?;
-        sweep.set_last_ops(super::model_ops(ctx, Model::AnisoLut, &material, &[(TextureSlot::Albedo, &table)])?);
+        sweep.set_last_ops(super::model_ops(ctx, Model::ANISO_LUT, &material, &[(TextureSlot::Albedo, &table)])?);
     }
     Ok(sweep)
 }

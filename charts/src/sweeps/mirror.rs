@@ -11,7 +11,7 @@
 //! `lucent_texture::CubeMap` (checked against `CubeMap::texel_direction` by
 //! a test). Then for each offset `d` of the mirror sphere (radius
 //! [`MIRROR_RADIUS`]) along +z, with the camera following it, the GPU draws
-//! the scene with the sphere as `Model::Mirror` reading the captured cube,
+//! the scene with the sphere as `Model::MIRROR` reading the captured cube,
 //! and lucent-reference ray-traces the same view with the sphere as
 //! `Surface::Mirror` among the real geometry.
 //!
@@ -32,7 +32,7 @@ use glam::{DVec3, Mat3, Mat4, Quat, Vec3};
 use image::RgbaImage;
 use lucent_eval::FrameTimes;
 use lucent_gpu::{ForwardRenderer, GpuContext, GpuTexture, PassTimer, RenderTarget};
-use lucent_light::{ENV_FRAME_WORLD, Material, Model};
+use lucent_light::{EnvironmentFrame, Material, Model};
 use lucent_reference::{Background, Environment, RenderSettings, render};
 use lucent_scene::{Camera, Mesh, Object, Scene, Surface, WorldLight};
 use lucent_texture::{CubeFace, CubeMap, Role, SamplerPreset, TexelFormat};
@@ -85,7 +85,7 @@ pub fn surroundings(camera: Camera) -> Scene {
         scene.objects.push(Object {
             mesh,
             transform: Mat4::from_rotation_translation(Quat::from_rotation_y(0.4 * i as f32), at),
-            model: Model::Diffuse,
+            model: Model::DIFFUSE,
             material: Material::matte(colour),
             surface: Surface::Lit,
         });
@@ -144,8 +144,8 @@ pub fn mirror_scene(d: f32) -> Scene {
     scene.objects.push(Object {
         mesh: sphere,
         transform: Mat4::from_translation(mirror_centre(d)),
-        model: Model::Mirror,
-        material: Material::mirror(DVec3::ONE, ENV_FRAME_WORLD).expect("white"),
+        model: Model::MIRROR,
+        material: Material::mirror(DVec3::ONE, EnvironmentFrame::World).expect("white"),
         surface: Surface::Mirror,
     });
     scene

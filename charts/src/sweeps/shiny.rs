@@ -27,12 +27,12 @@ pub fn run(ctx: &GpuContext) -> Result<Sweep, String> {
     for (e, time) in EXPONENTS.into_iter().zip(times) {
         let inputs = random_inputs(10_000, 7, (e, e));
         let samples: Vec<ModelSample> = inputs.iter().map(ModelSample::from).collect();
-        let gpu = evaluate_model(ctx, Model::Shiny, &samples, &[]).map_err(|e| e.to_string())?;
+        let gpu = evaluate_model(ctx, Model::SHINY, &samples, &[]).map_err(|e| e.to_string())?;
         let error = inputs
             .iter()
             .zip(&gpu)
             .map(|(i, g)| {
-                (i.shade(Model::Shiny, &ModelTextures::default()) - glam::Vec3::from_slice(&g[..3]).as_dvec3())
+                (i.shade(Model::SHINY, &ModelTextures::default()) - glam::Vec3::from_slice(&g[..3]).as_dvec3())
                     .abs()
                     .max_element()
             })
@@ -40,7 +40,7 @@ pub fn run(ctx: &GpuContext) -> Result<Sweep, String> {
         sweep.push(format!("e={e}"), &[("exponent", e.to_string())], time, error);
         let mut material = inputs[0].material;
         material.exponent = e;
-        sweep.set_last_ops(super::model_ops(ctx, Model::Shiny, &material, &[])?);
+        sweep.set_last_ops(super::model_ops(ctx, Model::SHINY, &material, &[])?);
     }
     Ok(sweep)
 }

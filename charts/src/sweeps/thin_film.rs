@@ -33,7 +33,7 @@ use lucent_eval::FrameTimes;
 use lucent_eval::{Sweep, delta_e2000, linear_srgb_to_lab};
 use lucent_gpu::{ForwardRenderer, GpuContext, GpuTexture, PassTimer, RenderTarget, TextureSlot};
 use lucent_light::{
-    FILM_RGB, FILM_SPECTRAL, FILM_TEXTURE, Lut2d, Material, Model, THIN_FILM_MAX_SAMPLES, film_color, fringe_texture,
+    FilmMethod, Lut2d, Material, Model, THIN_FILM_MAX_SAMPLES, ThinFilmParams, film_color, fringe_texture,
 };
 use lucent_reference::{Spectrum, thin_film_color};
 use lucent_scene::{Camera, Mesh, Object, Scene, Surface, WorldLight};
@@ -100,23 +100,13 @@ impl Method {
     /// The film material of this method, `thickness_nm` thick, over a
     /// `base` colour, reflecting `reflected` and highlights of `exponent`.
     pub fn material(self, base: DVec3, reflected: DVec3, exponent: f64, thickness_nm: f64) -> Material {
-        let (method, n) = match self {
-            Method::Rgb => (FILM_RGB, 0),
-            Method::Texture => (FILM_TEXTURE, 0),
-            Method::Spectral(n) => (FILM_SPECTRAL, n),
+        let method = match self {
+            Method::Rgb => FilmMethod::Rgb,
+            Method::Texture => FilmMethod::Texture { max_view_depth_nm: FRINGE_MAX_DEPTH_NM },
+            Method::Spectral(wavelengths) => FilmMethod::Spectral { wavelengths },
         };
-        Material::thin_film(
-            base,
-            reflected,
-            exponent,
-            thickness_nm,
-            N_FILM,
-            N_SUBSTRATE,
-            method,
-            n,
-            FRINGE_MAX_DEPTH_NM,
-        )
-        .expect("the sweep's film parameters are valid")
+        let film = ThinFilmParams { thickness_nm, film_index: N_FILM, substrate_index: N_SUBSTRATE, method };
+        Material::thin_film(base, reflected, exponent, film).expect("the sweep's film parameters are valid")
     }
 }
 
@@ -173,7 +163,7 @@ pub fn bubble(method: Method) -> Scene {
     scene.objects.push(Object {
         mesh,
         transform: Mat4::IDENTITY,
-        model: Model::ThinFilm,
+        model: Model::THIN_FILM,
         material: method.material(DVec3::ZERO, DVec3::new(0.55, 0.6, 0.7), 64.0, BUBBLE_THICKNESS_NM),
         surface: Surface::Lit,
     });
@@ -252,7 +242,7 @@ pub fn run(ctx: &GpuContext) -> Result<Sweep, String> {
             mean_de,
         );
         let material = method.material(DVec3::ZERO, DVec3::new(0.55, 0.6, 0.7), 64.0, BUBBLE_THICKNESS_NM);
-        sweep.set_last_ops(super::model_ops(ctx, Model::ThinFilm, &material, &[(TextureSlot::Albedo, &fringes_gpu)])?);
+        sweep.set_last_ops(super::model_ops(ctx, Model::THIN_FILM, &material, &[(TextureSlot::Albedo, &fringes_gpu)])?);
     }
     Ok(sweep)
 }

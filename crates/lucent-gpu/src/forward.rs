@@ -220,7 +220,7 @@ impl ForwardRenderer {
     /// The key of `model`'s pipeline: only `Shadowed` is specialised to
     /// the shadow configuration `shadow`.
     fn key(&self, model: Model, mirrored: bool, shadow: [u32; 4], format: wgpu::TextureFormat) -> PipelineKey {
-        (model, mirrored, if model == Model::Shadowed { shadow } else { [u32::MAX; 4] }, format, self.samples)
+        (model, mirrored, if model == Model::SHADOWED { shadow } else { [u32::MAX; 4] }, format, self.samples)
     }
 
     /// Views prepared from now on draw into attachments of `samples`
@@ -253,7 +253,7 @@ impl ForwardRenderer {
         }
         let generation = ctx.live().map_or(0, |l| l.generation());
         let source = compose(model, FORWARD);
-        let constants: Vec<(&str, f64)> = if model == Model::Shadowed {
+        let constants: Vec<(&str, f64)> = if model == Model::SHADOWED {
             lucent_light::SHADOW_OVERRIDES.into_iter().zip(shadow.map(f64::from)).collect()
         } else {
             Vec::new()

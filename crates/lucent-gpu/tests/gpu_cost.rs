@@ -108,14 +108,17 @@ fn mean_cost(ctx: &GpuContext, model: lucent_light::Model, samples: &[ModelSampl
 #[test]
 #[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
 fn gpu_the_thin_film_cost_follows_its_method_and_wavelengths() {
-    use lucent_light::{FILM_RGB, FILM_SPECTRAL, FILM_TEXTURE, Material, Model, glam::DVec3};
+    use lucent_light::{FilmMethod, Material, Model, ThinFilmParams, glam::DVec3};
     let ctx = ctx();
-    let film = |method, n| {
-        Material::thin_film(DVec3::splat(0.1), DVec3::ONE, 32.0, 500.0, 1.33, 1.0, method, n, 5000.0).unwrap()
+    let film = |method| {
+        let film = ThinFilmParams { thickness_nm: 500.0, film_index: 1.33, substrate_index: 1.0, method };
+        Material::thin_film(DVec3::splat(0.1), DVec3::ONE, 32.0, film).unwrap()
     };
-    let cost = |method, n| mean_cost(&ctx, Model::ThinFilm, &samples_with(film(method, n), 64));
-    let [c8, c16, c32] = [8, 16, 32].map(|n| cost(FILM_SPECTRAL, n));
-    let (rgb, texture, c4) = (cost(FILM_RGB, 0), cost(FILM_TEXTURE, 0), cost(FILM_SPECTRAL, 4));
+    let cost = |method| mean_cost(&ctx, Model::THIN_FILM, &samples_with(film(method), 64));
+    let spectral = |wavelengths| cost(FilmMethod::Spectral { wavelengths });
+    let [c8, c16, c32] = [8, 16, 32].map(spectral);
+    let texture = cost(FilmMethod::Texture { max_view_depth_nm: 5000.0 });
+    let (rgb, c4) = (cost(FilmMethod::Rgb), spectral(4));
     eprintln!(
         "thin film ALU per pixel: RGB {}, texture {}, N=4 {}, 8 {}, 16 {}, 32 {}",
         rgb.alu, texture.alu, c4.alu, c8.alu, c16.alu, c32.alu
@@ -134,9 +137,9 @@ fn gpu_the_kajiya_kay_table_trades_arithmetic_for_fetches() {
     let inputs = lucent_light::random_inputs(64, 11, (48.0, 48.0));
     let samples: Vec<ModelSample> = inputs.iter().map(ModelSample::from).collect();
     let lights: f64 = inputs.iter().map(|i| i.lights.items().len() as f64).sum::<f64>() / inputs.len() as f64;
-    let analytic = mean_cost(&ctx, Model::KajiyaKay, &samples);
+    let analytic = mean_cost(&ctx, Model::KAJIYA_KAY, &samples);
     let table = lucent_gpu::GpuTexture::from_lut(&ctx, "table", &lucent_light::aniso_lut_table(16, 48.0)).unwrap();
-    let lut = OpCount::mean(&model_cost(&ctx, Model::AnisoLut, &samples, &[(TextureSlot::Albedo, &table)]).unwrap());
+    let lut = OpCount::mean(&model_cost(&ctx, Model::ANISO_LUT, &samples, &[(TextureSlot::Albedo, &table)]).unwrap());
     eprintln!("Kajiya-Kay per pixel: analytic {analytic:?}, table {lut:?}, {lights} lights");
     assert_eq!(analytic.fetches, 0.0);
     assert!((lut.fetches - lights).abs() < 1e-9, "one fetch per light: {lut:?}, {lights}");

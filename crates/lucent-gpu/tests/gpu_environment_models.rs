@@ -26,9 +26,9 @@ use common::ctx;
 use lucent_gpu::{GpuTexture, ModelSample, TextureSlot, WgslProbe, evaluate_model};
 use lucent_light::glam::{DMat3, DQuat, DVec3, DVec4, Vec3};
 use lucent_light::{
-    CubeSampler, DISPERSION_RGB, DISPERSION_SPECTRAL, ENV_FRAME_EYE, ENV_FRAME_WORLD, GLASS_EXACT, GLASS_SCHLICK,
-    Lights, Material, Model, ModelInput, ModelTextures, SplitMix64, SurfacePoint, fresnel_dielectric,
-    fresnel_polarized, fresnel_schlick, random_inputs, refract_dir, wgsl,
+    CubeSampler, DispersionMethod, DispersionParams, EnvironmentFrame, GlassFresnel, GlassParams, Lights, Material,
+    Model, ModelInput, ModelParams, ModelTextures, SplitMix64, SurfacePoint, fresnel_dielectric, fresnel_polarized,
+    fresnel_schlick, random_inputs, refract_dir, wgsl,
 };
 use lucent_texture::{CubeFace, CubeMap, Role, SamplerPreset, TexelFormat, Texture2d};
 
@@ -101,22 +101,24 @@ fn cases_for(model: Model, count: usize, seed: u64) -> Vec<ModelInput> {
         .enumerate()
         .map(|(i, mut c)| {
             c.lights.environment = random_rotation(&mut rng);
-            let frame = if i % 2 == 0 { ENV_FRAME_WORLD } else { ENV_FRAME_EYE };
-            let (params, options) = match model {
-                Model::Mirror | Model::Skybox => (DVec4::ZERO, [frame, 0, 0, 0]),
-                Model::Glass => (
-                    DVec4::new(f32ed(rng.range(0.5, 2.5)), 0.0, 0.0, 0.0),
-                    [if i % 2 == 0 { GLASS_EXACT } else { GLASS_SCHLICK }, 0, 0, 0],
-                ),
-                _ => {
-                    let eta = DVec3::new(rng.range(0.5, 1.2), rng.range(0.5, 1.2), rng.range(0.5, 1.2));
-                    let p = DVec4::new(f32ed(eta.x), f32ed(eta.y), f32ed(eta.z), f32ed(rng.range(0.0, 8.0)));
-                    let method = if i % 2 == 0 { DISPERSION_RGB } else { DISPERSION_SPECTRAL };
-                    (p, [method, 1 + (i as u32 / 2) % 64, 0, 0])
-                }
+            let frame = if i % 2 == 0 { EnvironmentFrame::World } else { EnvironmentFrame::Eye };
+            let slots = if model == Model::MIRROR || model == Model::SKYBOX {
+                frame.to_slots()
+            } else if model == Model::GLASS {
+                let fresnel = if i % 2 == 0 { GlassFresnel::Exact } else { GlassFresnel::Schlick };
+                GlassParams { ior: f32ed(rng.range(0.5, 2.5)), fresnel }.to_slots()
+            } else {
+                let eta = DVec3::new(rng.range(0.5, 1.2), rng.range(0.5, 1.2), rng.range(0.5, 1.2));
+                let p = DVec4::new(f32ed(eta.x), f32ed(eta.y), f32ed(eta.z), f32ed(rng.range(0.0, 8.0)));
+                let method =
+                    if i % 2 == 0 { DispersionMethod::Rgb } else { DispersionMethod::Spectral { wavelengths: 0 } };
+                let mut slots = DispersionParams { eta: p.truncate(), fresnel_power: p.w, method }.to_slots();
+                // The count in every case, read by the spectral method only
+                // (so that forcing the method below keeps it).
+                slots.codes[1] = 1 + (i as u32 / 2) % 64;
+                slots
             };
-            c.material.params = params;
-            c.material.options = options;
+            c.material = c.material.with(slots).unwrap();
             c
         })
         .collect()
@@ -127,28 +129,41 @@ fn cases_for(model: Model, count: usize, seed: u64) -> Vec<ModelInput> {
 fn environment_models_agree_with_the_f64_references_on_random_inputs() {
     let cube = smooth_cube();
     let gpu_cube = GpuTexture::from_cube(ctx(), &cube, &SamplerPreset::LINEAR_CLAMP).unwrap();
-    for (model, seed) in [(Model::Mirror, 1), (Model::Skybox, 2), (Model::Glass, 3), (Model::Dispersion, 4)] {
+    for (model, seed) in [(Model::MIRROR, 1), (Model::SKYBOX, 2), (Model::GLASS, 3), (Model::DISPERSION, 4)] {
         let cases = cases_for(model, 12_000, seed);
         let worst = compare(model, &cases, &cube, &gpu_cube, TOLERANCE);
         eprintln!("{model:?}: worst absolute error {worst:.2e} over {} inputs on {}", cases.len(), ctx().describe());
     }
     // The two Fresnel terms and the two dispersion methods separately.
     for (model, option, name) in [
-        (Model::Glass, GLASS_EXACT, "glass exact"),
-        (Model::Glass, GLASS_SCHLICK, "glass Schlick"),
-        (Model::Dispersion, DISPERSION_RGB, "dispersion per channel"),
-        (Model::Dispersion, DISPERSION_SPECTRAL, "dispersion spectral"),
+        (Model::GLASS, GlassFresnel::Exact as u32, "glass exact"),
+        (Model::GLASS, GlassFresnel::Schlick as u32, "glass Schlick"),
+        (Model::DISPERSION, dispersion_code(DispersionMethod::Rgb), "dispersion per channel"),
+        (Model::DISPERSION, dispersion_code(DispersionMethod::Spectral { wavelengths: 1 }), "dispersion spectral"),
     ] {
         let cases: Vec<ModelInput> = cases_for(model, 12_000, 10 + u64::from(option))
             .into_iter()
             .map(|mut c| {
-                c.material.options[0] = option;
+                c.material = with_code(c.material, option);
                 c
             })
             .collect();
         let worst = compare(model, &cases, &cube, &gpu_cube, TOLERANCE);
         eprintln!("{name}: worst absolute error {worst:.2e} over {} inputs", cases.len());
     }
+}
+
+/// The code the dispersion's `method` puts in the first option slot.
+fn dispersion_code(method: DispersionMethod) -> u32 {
+    DispersionParams { eta: DVec3::ONE, fresnel_power: 0.0, method }.to_slots().codes[0]
+}
+
+/// `material` with its first option slot (a model's method or frame) set
+/// to `code`, the other slots as they were.
+fn with_code(material: Material, code: u32) -> Material {
+    let mut slots = material.slots();
+    slots.codes[0] = code;
+    material.with(slots).unwrap()
 }
 
 fn at(normal: DVec3, position: DVec3, material: Material, environment: DMat3) -> ModelInput {
@@ -166,26 +181,27 @@ fn environment_models_are_finite_and_match_at_degenerate_inputs() {
     let p = DVec3::new(0.0, 0.0, -2.0);
     let white = DVec3::ONE;
     let mut materials = vec![
-        Material::mirror(white, ENV_FRAME_WORLD).unwrap(),
-        Material::mirror(white, ENV_FRAME_EYE).unwrap(),
+        Material::mirror(white, EnvironmentFrame::World).unwrap(),
+        Material::mirror(white, EnvironmentFrame::Eye).unwrap(),
         // Indices: air, glass, below 1 (total internal reflection), zero
         // and negative (clamped), huge.
-        Material::glass(white, 1.0, GLASS_EXACT).unwrap(),
-        Material::glass(white, 1.5, GLASS_SCHLICK).unwrap(),
-        Material::glass(white, 0.6, GLASS_EXACT).unwrap(),
-        Material::glass(white, 0.6, GLASS_SCHLICK).unwrap(),
-        Material::glass(white, 0.0, GLASS_EXACT).unwrap(),
-        Material::glass(white, -2.0, GLASS_SCHLICK).unwrap(),
-        Material::glass(white, 1e6, GLASS_EXACT).unwrap(),
+        Material::glass(white, 1.0, GlassFresnel::Exact).unwrap(),
+        Material::glass(white, 1.5, GlassFresnel::Schlick).unwrap(),
+        Material::glass(white, 0.6, GlassFresnel::Exact).unwrap(),
+        Material::glass(white, 0.6, GlassFresnel::Schlick).unwrap(),
+        Material::glass(white, 0.0, GlassFresnel::Exact).unwrap(),
+        Material::glass(white, -2.0, GlassFresnel::Schlick).unwrap(),
+        Material::glass(white, 1e6, GlassFresnel::Exact).unwrap(),
     ];
     // The original's ratios, ratios above 1 (total internal reflection),
     // zero ratios, Fresnel powers 0 and 1e4, and 0, 1 and 10^4 wavelengths.
     for eta in [DVec3::new(0.65, 0.67, 0.69), DVec3::new(1.2, 1.3, 1.4), DVec3::ZERO] {
         for power in [0.0, 5.0, 1e4] {
-            for (method, n) in [(DISPERSION_RGB, 0), (DISPERSION_SPECTRAL, 0), (DISPERSION_SPECTRAL, 1)] {
-                materials.push(Material::dispersion(white, eta, power, method, n).unwrap());
+            let spectral = [0, 1, 10_000].map(|wavelengths| DispersionMethod::Spectral { wavelengths });
+            for method in [DispersionMethod::Rgb].into_iter().chain(spectral) {
+                let params = DispersionParams { eta, fresnel_power: power, method };
+                materials.push(Material::dispersion(white, params).unwrap());
             }
-            materials.push(Material::dispersion(white, eta, power, DISPERSION_SPECTRAL, 10_000).unwrap());
         }
     }
     let geometry = [
@@ -199,7 +215,7 @@ fn environment_models_are_finite_and_match_at_degenerate_inputs() {
         (DVec3::Z, DVec3::ZERO),
         (DVec3::new(0.3, 0.2, 1.0), DVec3::new(0.5, 0.5, -3.0)),
     ];
-    for model in [Model::Mirror, Model::Skybox, Model::Glass, Model::Dispersion] {
+    for model in [Model::MIRROR, Model::SKYBOX, Model::GLASS, Model::DISPERSION] {
         let mut cases = Vec::new();
         for m in &materials {
             for (n, pos) in geometry {
@@ -218,8 +234,8 @@ fn glass_of_index_one_is_the_environment_straight_through_on_the_gpu() {
     let cube = smooth_cube();
     let gpu_cube = GpuTexture::from_cube(ctx(), &cube, &SamplerPreset::LINEAR_CLAMP).unwrap();
     let mut rng = SplitMix64(31);
-    let clear = Material::glass(DVec3::ONE, 1.0, GLASS_EXACT).unwrap();
-    let sky = Material::mirror(DVec3::ONE, ENV_FRAME_WORLD).unwrap();
+    let clear = Material::glass(DVec3::ONE, 1.0, GlassFresnel::Exact).unwrap();
+    let sky = Material::mirror(DVec3::ONE, EnvironmentFrame::World).unwrap();
     let mut glass_cases = Vec::new();
     let mut sky_cases = Vec::new();
     while glass_cases.len() < 10_000 {
@@ -236,7 +252,7 @@ fn glass_of_index_one_is_the_environment_straight_through_on_the_gpu() {
         let samples: Vec<ModelSample> = cases.iter().map(ModelSample::from).collect();
         evaluate_model(ctx(), model, &samples, &[(TextureSlot::Environment, &gpu_cube)]).unwrap()
     };
-    let (glass, sky) = (run(Model::Glass, &glass_cases), run(Model::Skybox, &sky_cases));
+    let (glass, sky) = (run(Model::GLASS, &glass_cases), run(Model::SKYBOX, &sky_cases));
     let mut worst = 0.0f32;
     for (i, (g, s)) in glass.iter().zip(&sky).enumerate() {
         let e = (0..3).map(|c| (g[c] - s[c]).abs()).fold(0.0, f32::max);
@@ -248,7 +264,7 @@ fn glass_of_index_one_is_the_environment_straight_through_on_the_gpu() {
     let textures = ModelTextures { environment: &cube, ..ModelTextures::default() };
     for c in glass_cases.iter().take(500) {
         let straight = cube.sample_dir(c.lights.environment * c.surface.position.normalize()).truncate();
-        let glass = c.shade(Model::Glass, &textures);
+        let glass = c.shade(Model::GLASS, &textures);
         assert!((glass - straight).abs().max_element() < 1e-6, "{glass} vs {straight}: {c:?}");
     }
 }
@@ -599,14 +615,16 @@ fn the_mirror_model_reads_the_documented_face() {
     for axis in [DVec3::X, DVec3::NEG_X, DVec3::Y, DVec3::NEG_Y, DVec3::Z, DVec3::NEG_Z] {
         // The eye looks at a point 2 away along -axis whose normal faces it:
         // v = axis and B(v) = axis.
-        for (env, frame) in [(DMat3::IDENTITY, ENV_FRAME_WORLD), (turn, ENV_FRAME_WORLD), (turn, ENV_FRAME_EYE)] {
+        for (env, frame) in
+            [(DMat3::IDENTITY, EnvironmentFrame::World), (turn, EnvironmentFrame::World), (turn, EnvironmentFrame::Eye)]
+        {
             cases.push(at(axis, -2.0 * axis, Material::mirror(DVec3::ONE, frame).unwrap(), env));
-            let world = if frame == ENV_FRAME_EYE { axis } else { env * axis };
+            let world = if frame == EnvironmentFrame::Eye { axis } else { env * axis };
             expected.push(cube.texel_at(world.as_vec3()));
         }
     }
     let samples: Vec<ModelSample> = cases.iter().map(ModelSample::from).collect();
-    let gpu = evaluate_model(ctx(), Model::Mirror, &samples, &[(TextureSlot::Environment, &gpu_cube)]).unwrap();
+    let gpu = evaluate_model(ctx(), Model::MIRROR, &samples, &[(TextureSlot::Environment, &gpu_cube)]).unwrap();
     for ((g, (face, x, y)), c) in gpu.iter().zip(&expected).zip(&cases) {
         assert_eq!((g[0] as u32, g[1] as u32, g[2] as u32), (face.index(), *x, *y), "{:?}", c.surface);
         assert_eq!((*x, *y), (1, 1));
@@ -651,11 +669,11 @@ fn the_parallax_corrected_mirror_agrees_with_the_f64_reference() {
     let v = |rng: &mut SplitMix64, r: f64| {
         DVec3::new(f32ed(rng.range(-r, r)), f32ed(rng.range(-r, r)), f32ed(rng.range(-r, r)))
     };
-    let cases: Vec<ModelInput> = cases_for(Model::Mirror, 12_000, 77)
+    let cases: Vec<ModelInput> = cases_for(Model::MIRROR, 12_000, 77)
         .into_iter()
         .enumerate()
         .map(|(i, mut c)| {
-            c.material.options[0] = ENV_FRAME_WORLD;
+            c.material = c.material.with(EnvironmentFrame::World).unwrap();
             c.lights.eye_world = v(&mut rng, 5.0);
             let p = c.lights.environment * c.surface.position + c.lights.eye_world;
             // A box around the point for most cases; every tenth point lies
@@ -669,6 +687,6 @@ fn the_parallax_corrected_mirror_agrees_with_the_f64_reference() {
             c
         })
         .collect();
-    let worst = compare(Model::Mirror, &cases, &cube, &gpu_cube, TOLERANCE);
+    let worst = compare(Model::MIRROR, &cases, &cube, &gpu_cube, TOLERANCE);
     eprintln!("parallax mirror: worst absolute error {worst:.2e} over {} inputs", cases.len());
 }

@@ -24,11 +24,11 @@ fn scene() -> Scene {
     scene.objects.push(Object::lit(
         sphere,
         Mat4::from_translation(Vec3::new(-1.0, 0.0, 0.0)),
-        Model::Diffuse,
+        Model::DIFFUSE,
         material,
     ));
     let shiny = Material::lecture_plastic(DVec3::new(0.3, 0.5, 0.9));
-    scene.objects.push(Object::lit(sphere, Mat4::from_translation(Vec3::new(1.0, 0.0, 0.0)), Model::Shiny, shiny));
+    scene.objects.push(Object::lit(sphere, Mat4::from_translation(Vec3::new(1.0, 0.0, 0.0)), Model::SHINY, shiny));
     scene.lights.push(WorldLight::point(Vec3::new(1.0, 2.0, 4.0), Vec3::ONE));
     scene
 }

@@ -8,8 +8,8 @@ use common::ctx;
 use lucent_gpu::{GpuTexture, ModelSample, TextureSlot, evaluate_model};
 use lucent_light::glam::{DVec3, DVec4};
 use lucent_light::{
-    Light, Lights, Lut2d, Material, Model, ModelInput, ModelTextures, SurfacePoint, aniso_lut_table, fringe_texture,
-    random_inputs,
+    Light, Lights, Lut2d, Material, Model, ModelInput, ModelTextures, Slots, SurfacePoint, aniso_lut_table,
+    fringe_texture, random_inputs,
 };
 
 /// A table rounded to half floats, as the GPU stores it, so that the CPU
@@ -25,11 +25,14 @@ fn pattern() -> Lut2d {
 
 /// The texture each model reads in these tests (CPU side, GPU side).
 fn texture_for(model: Model, exponent: f64) -> Option<(Lut2d, GpuTexture)> {
-    let table = match model {
-        Model::AnisoLut => aniso_lut_table(64, exponent),
-        Model::Textured => pattern(),
-        Model::ThinFilm => Lut2d::row(fringe_texture(256, 4000.0, 1.33, 1.0, 32)),
-        _ => return None,
+    let table = if model == Model::ANISO_LUT {
+        aniso_lut_table(64, exponent)
+    } else if model == Model::TEXTURED {
+        pattern()
+    } else if model == Model::THIN_FILM {
+        Lut2d::row(fringe_texture(256, 4000.0, 1.33, 1.0, 32))
+    } else {
+        return None;
     };
     let cpu = as_uploaded(&table);
     let gpu = GpuTexture::from_lut(ctx(), "test table", &table).unwrap();
@@ -77,13 +80,15 @@ fn tolerance(model: Model) -> f64 {
 fn gpu_models_agree_with_the_f64_references_on_random_inputs() {
     let cases = random_inputs(12_000, 0x00C0_FFEE, (1.0, 200.0));
     for model in Model::ALL {
-        let cases: Vec<ModelInput> = match model {
+        let cases: Vec<ModelInput> = if model == Model::ANISO_LUT {
             // The table bakes one exponent in, so its inputs share that exponent.
-            Model::AnisoLut => cases.iter().cloned().map(|mut c| (c.material.exponent = 32.0, c).1).collect(),
+            cases.iter().cloned().map(|mut c| (c.material.exponent = 32.0, c).1).collect()
+        } else if model == Model::THIN_FILM {
             // Films as the demo makes them: up to 2 micrometres thick, real
             // indices, every method, 1 to 128 wavelengths.
-            Model::ThinFilm => cases.iter().cloned().enumerate().map(|(i, c)| film_case(i, c)).collect(),
-            _ => cases.clone(),
+            cases.iter().cloned().enumerate().map(|(i, c)| film_case(i, c)).collect()
+        } else {
+            cases.clone()
         };
         let texture = texture_for(model, 32.0);
         let worst = compare(model, &cases, texture.as_ref(), tolerance(model));
@@ -94,10 +99,12 @@ fn gpu_models_agree_with_the_f64_references_on_random_inputs() {
 /// A random film for case `i` (thickness, indices, method and wavelength
 /// count drawn from the case's own random parameters).
 fn film_case(i: usize, mut c: ModelInput) -> ModelInput {
-    let p = c.material.params;
+    let p = c.material.slots().reals;
     let f = |x: f64| f64::from(x as f32);
-    c.material.params = DVec4::new(f(2000.0 * p.x), f(1.2 + 1.2 * p.y), f(1.0 + 0.8 * p.z), 4000.0);
-    c.material.options = [(i % 3) as u32, 1 + (p.w * 127.0) as u32, 0, 0];
+    // Raw slots, so that the method codes and counts are the random ones.
+    let reals = DVec4::new(f(2000.0 * p.x), f(1.2 + 1.2 * p.y), f(1.0 + 0.8 * p.z), 4000.0);
+    let codes = [(i % 3) as u32, 1 + (p.w * 127.0) as u32, 0, 0];
+    c.material = c.material.with(Slots { reals, codes }).unwrap();
     c
 }
 
@@ -152,23 +159,14 @@ fn gpu_models_are_finite_and_match_at_degenerate_inputs() {
     let mut films = Vec::new();
     for (method, wavelengths) in [(0, 0), (1, 32), (1, 0), (2, 0), (7, 0)] {
         for thickness in [0.0, 2000.0] {
-            let m = Material::thin_film(
-                DVec3::ZERO,
-                DVec3::splat(0.6),
-                64.0,
-                thickness,
-                1.33,
-                1.5,
-                method,
-                wavelengths,
-                4000.0,
-            )
-            .unwrap();
+            let reals = DVec4::new(thickness, 1.33, 1.5, 4000.0);
+            let slots = Slots { reals, codes: [method, wavelengths, 0, 0] };
+            let m = Material::new(DVec3::ZERO, DVec3::splat(0.6), 64.0).and_then(|m| m.with(slots)).unwrap();
             films.push(at(DVec3::Z, x, p, m, one(Light::point(DVec3::Y * 3.0, white))));
             films.push(at(DVec3::Y, x, p, m, one(Light::point(DVec3::Y * 3.0, white))));
         }
     }
-    compare(Model::ThinFilm, &films, texture_for(Model::ThinFilm, 64.0).as_ref(), 2e-3);
+    compare(Model::THIN_FILM, &films, texture_for(Model::THIN_FILM, 64.0).as_ref(), 2e-3);
     for model in Model::ALL {
         let texture = texture_for(model, plastic.exponent);
         let tol = if model.uses_texture() { 2e-3 } else { 1e-5 };

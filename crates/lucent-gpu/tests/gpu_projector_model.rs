@@ -9,8 +9,8 @@ use common::ctx;
 use lucent_gpu::{GpuTexture, ModelSample, TextureSlot, evaluate_model};
 use lucent_light::glam::{DMat4, DVec3, DVec4};
 use lucent_light::{
-    Lut2d, Material, Model, ModelInput, ModelTextures, SlideProjector, SplitMix64, SurfacePoint, WHITE_CUBE,
-    projective_lookup, random_inputs, slide_color,
+    Lut2d, Material, Model, ModelInput, ModelTextures, ProjectedParams, SlideProjector, SplitMix64, SurfacePoint,
+    WHITE_CUBE, projective_lookup, random_inputs, slide_color,
 };
 use lucent_math::Frame;
 use lucent_projector::Projector;
@@ -55,7 +55,7 @@ fn cases(count: usize, seed: u64) -> Vec<ModelInput> {
         let world = (projector.frame().to_mat4().as_dmat4()).transform_point3(local);
         c.surface.position = eye.inverse().to_mat4().as_dmat4().transform_point3(world);
         c.lights.projector = Some(SlideProjector { eye_to_texture, reject_behind: i % 2 == 0 });
-        c.material.params.x = rng.range(0.0, 1.0);
+        c.material = c.material.with(ProjectedParams { blend: rng.range(0.0, 1.0) }).unwrap();
     }
     cases
 }
@@ -75,11 +75,11 @@ fn gpu_projected_agrees_with_the_f64_reference_and_rejects_points_behind() {
     let gpu_slide = GpuTexture::from_lut(ctx(), "slide", &lut).unwrap();
     let cases = cases(12_000, 0x5_11DE);
     let samples: Vec<ModelSample> = cases.iter().map(ModelSample::from).collect();
-    let gpu = evaluate_model(ctx(), Model::Projected, &samples, &[(TextureSlot::Albedo, &gpu_slide)]).unwrap();
+    let gpu = evaluate_model(ctx(), Model::PROJECTED, &samples, &[(TextureSlot::Albedo, &gpu_slide)]).unwrap();
     let textures = ModelTextures { albedo: &lut, normal: &lut, environment: &WHITE_CUBE, ..ModelTextures::default() };
     let (mut worst, mut excused, mut back_projected, mut rejected) = (0.0f64, 0, 0, 0);
     for (i, (c, g)) in cases.iter().zip(&gpu).enumerate() {
-        let cpu = c.shade(Model::Projected, &textures);
+        let cpu = c.shade(Model::PROJECTED, &textures);
         let g = DVec3::new(g[0].into(), g[1].into(), g[2].into());
         assert!(g.is_finite(), "case {i}: GPU gave {g}");
         let p = c.lights.projector.unwrap();
@@ -129,16 +129,16 @@ fn gpu_projected_is_finite_at_degenerate_lookups() {
         for reject_behind in [true, false] {
             let mut c = base.clone();
             c.surface = SurfacePoint::new(DVec3::new(0.1, 0.2, -3.0), DVec3::Z);
-            c.material = Material::matte(DVec3::splat(0.7)).with_params(DVec4::new(1.0, 0.0, 0.0, 0.0)).unwrap();
+            c.material = Material::matte(DVec3::splat(0.7)).with(ProjectedParams { blend: 1.0 }).unwrap();
             c.lights.projector = Some(SlideProjector { eye_to_texture: m, reject_behind });
             cases.push(c);
         }
     }
     let samples: Vec<ModelSample> = cases.iter().map(ModelSample::from).collect();
-    let gpu = evaluate_model(ctx(), Model::Projected, &samples, &[(TextureSlot::Albedo, &gpu_slide)]).unwrap();
+    let gpu = evaluate_model(ctx(), Model::PROJECTED, &samples, &[(TextureSlot::Albedo, &gpu_slide)]).unwrap();
     let textures = ModelTextures { albedo: &lut, normal: &lut, environment: &WHITE_CUBE, ..ModelTextures::default() };
     for (i, (c, g)) in cases.iter().zip(&gpu).enumerate() {
-        let cpu = c.shade(Model::Projected, &textures);
+        let cpu = c.shade(Model::PROJECTED, &textures);
         let g = DVec3::new(g[0].into(), g[1].into(), g[2].into());
         assert!(g.is_finite() && cpu.is_finite(), "case {i}: GPU {g}, CPU {cpu}");
         assert!((g - cpu).abs().max_element() < 2e-3, "case {i}: GPU {g} vs CPU {cpu}");

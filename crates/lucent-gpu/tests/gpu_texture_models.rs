@@ -10,7 +10,7 @@ use common::ctx;
 use lucent_gpu::{ForwardRenderer, GpuTexture, ModelSample, RenderTarget, TextureSlot, evaluate_model};
 use lucent_light::glam::{DVec2, DVec3, DVec4};
 use lucent_light::{
-    Light, Lights, Material, Model, ModelInput, ModelTextures, NORMAL_MAP_DIRECTX, NORMAL_MAP_OPENGL, SplitMix64,
+    Light, Lights, Material, Model, ModelInput, ModelTextures, NormalMapGreen, NormalMapParams, SplitMix64,
     SurfacePoint, TextureSampler, WHITE_CUBE, random_inputs, shiny,
 };
 use lucent_scene::{Camera, Mesh, Object, Scene, Surface, WorldLight};
@@ -234,14 +234,14 @@ fn gpu_texture_models_agree_with_the_f64_references_on_random_inputs() {
     let rolling = Pair::new(rolling_normals(), SamplerPreset::TRILINEAR_REPEAT);
     let bricks = Pair::new(brick_normals(), SamplerPreset::TRILINEAR_REPEAT);
     let mut report = Vec::new();
-    for model in [Model::Unlit, Model::Textured, Model::NormalMapped] {
+    for model in [Model::UNLIT, Model::TEXTURED, Model::NORMAL_MAPPED] {
         for (name, map) in [("rolling", &rolling), ("brick", &bricks)] {
-            if model != Model::NormalMapped && name == "brick" {
+            if model != Model::NORMAL_MAPPED && name == "brick" {
                 continue;
             }
             let (worst, used) = compare(model, &graded, &albedo, map);
             let (flat, _) = compare(model, &level0, &albedo, map);
-            let map = if model == Model::NormalMapped { format!(" ({name} map)") } else { String::new() };
+            let map = if model == Model::NORMAL_MAPPED { format!(" ({name} map)") } else { String::new() };
             report.push(format!(
                 "{model:?}{map}: worst absolute error {worst:.2e} with gradients (at most {:.0}% of its allowance), \
                  {flat:.2e} at level 0",
@@ -263,7 +263,7 @@ fn gpu_every_sampler_preset_agrees_with_the_cpu_sampler() {
         let albedo = Pair::new(albedo_texture(), preset);
         let normal = Pair::new(brick_normals(), preset);
         let mut worst = 0.0f64;
-        for model in [Model::Unlit, Model::Textured, Model::NormalMapped] {
+        for model in [Model::UNLIT, Model::TEXTURED, Model::NORMAL_MAPPED] {
             worst = worst.max(compare(model, &cases, &albedo, &normal).0);
         }
         report.push(format!("{} {worst:.1e}", preset.label()));
@@ -275,7 +275,8 @@ fn gpu_every_sampler_preset_agrees_with_the_cpu_sampler() {
 /// derivatives, the lecture's plastic under one white point light.
 fn degenerate(normal: DVec3, tangent: DVec4, uv: DVec2, uv_grad: DVec4) -> ModelInput {
     let material =
-        Material::normal_mapped(DVec3::new(0.9, 0.6, 0.3), DVec3::splat(0.4), 64.0, 1.0, NORMAL_MAP_OPENGL).unwrap();
+        Material::normal_mapped(DVec3::new(0.9, 0.6, 0.3), DVec3::splat(0.4), 64.0, NormalMapParams::default())
+            .unwrap();
     let lights = Lights::new(DVec3::splat(0.2), vec![Light::point(DVec3::new(1.0, 3.0, 0.0), DVec3::ONE)]).unwrap();
     let surface = SurfacePoint { position: DVec3::new(0.3, -0.2, -2.0), normal, tangent, uv, uv_grad };
     ModelInput { surface, material, lights }
@@ -314,10 +315,10 @@ fn gpu_texture_models_are_finite_and_match_at_degenerate_inputs() {
         }
     }
     // Strength 0 and beyond [0, 1], both conventions, exponent 0.
-    for (strength, green, exponent) in [(0.0, NORMAL_MAP_OPENGL, 64.0), (3.0, NORMAL_MAP_DIRECTX, 0.0)] {
+    for (strength, green, exponent) in [(0.0, NormalMapGreen::OpenGl, 64.0), (3.0, NormalMapGreen::DirectX, 0.0)] {
         let mut c = degenerate(n, t, DVec2::new(0.1, 0.2), DVec4::ZERO);
-        c.material = Material::normal_mapped(c.material.color, c.material.specular, exponent, 0.5, green).unwrap();
-        c.material.params.x = strength;
+        let map = NormalMapParams { strength, green };
+        c.material = Material::normal_mapped(c.material.color, c.material.specular, exponent, map).unwrap();
         cases.push(c);
     }
     let albedo = Pair::new(albedo_texture(), SamplerPreset::TRILINEAR_REPEAT);
@@ -330,7 +331,7 @@ fn gpu_texture_models_are_finite_and_match_at_degenerate_inputs() {
     ];
     for (name, map) in maps {
         let map = Pair::new(map, SamplerPreset::TRILINEAR_REPEAT);
-        for model in [Model::Unlit, Model::Textured, Model::NormalMapped] {
+        for model in [Model::UNLIT, Model::TEXTURED, Model::NORMAL_MAPPED] {
             let (worst, _) = compare(model, &cases, &albedo, &map);
             eprintln!("{model:?} with the {name} map: worst absolute error {worst:.2e} over {} cases", cases.len());
             // Derivatives whose square overflows f32 leave the hardware's
@@ -366,9 +367,9 @@ fn gpu_a_flat_normal_map_gives_the_geometric_shading() {
             .unwrap()
             .with_mips();
     let flat = GpuTexture::from_texture2d(ctx(), &flat, &SamplerPreset::TRILINEAR_REPEAT).unwrap();
-    let geometric = evaluate_model(ctx(), Model::Shiny, &samples, &[]).unwrap();
-    let by_default = evaluate_model(ctx(), Model::NormalMapped, &samples, &[]).unwrap();
-    let bound = evaluate_model(ctx(), Model::NormalMapped, &samples, &[(TextureSlot::Normal, &flat)]).unwrap();
+    let geometric = evaluate_model(ctx(), Model::SHINY, &samples, &[]).unwrap();
+    let by_default = evaluate_model(ctx(), Model::NORMAL_MAPPED, &samples, &[]).unwrap();
+    let bound = evaluate_model(ctx(), Model::NORMAL_MAPPED, &samples, &[(TextureSlot::Normal, &flat)]).unwrap();
     let (mut worst_gpu, mut worst_cpu) = (0.0f64, 0.0f64);
     for (i, c) in cases.iter().enumerate() {
         let g = DVec3::from_array([0, 1, 2].map(|k| f64::from(geometric[i][k])));
@@ -422,8 +423,8 @@ fn bevel_points() -> Vec<(DVec2, DVec2)> {
 }
 
 /// A white, purely diffuse normal-mapped material at full strength.
-fn bevel_material(green: u32) -> Material {
-    Material::normal_mapped(DVec3::ONE, DVec3::ZERO, 1.0, 1.0, green).unwrap()
+fn bevel_material(green: NormalMapGreen) -> Material {
+    Material::normal_mapped(DVec3::ONE, DVec3::ZERO, 1.0, NormalMapParams { strength: 1.0, green }).unwrap()
 }
 
 #[test]
@@ -437,8 +438,8 @@ fn a_brick_lit_from_plus_v_is_brighter_on_its_plus_v_side() {
     let textures = ModelTextures { normal: &map, ..ModelTextures::default() };
     for mikktspace in [false, true] {
         for (to_light, lit_side) in [(Vec3::new(0.0, 1.0, 2.0), 1), (Vec3::new(0.0, 1.0, -2.0), 0)] {
-            for green in [NORMAL_MAP_OPENGL, NORMAL_MAP_DIRECTX] {
-                let scene = plane_scene(Model::NormalMapped, bevel_material(green), mikktspace, to_light);
+            for green in [NormalMapGreen::OpenGl, NormalMapGreen::DirectX] {
+                let scene = plane_scene(Model::NORMAL_MAPPED, bevel_material(green), mikktspace, to_light);
                 let view = scene.camera.view();
                 let lights = scene.eye_lights().unwrap();
                 let v = &scene.meshes[0].vertices[0];
@@ -452,16 +453,16 @@ fn a_brick_lit_from_plus_v_is_brighter_on_its_plus_v_side() {
                         uv,
                         uv_grad: DVec4::ZERO,
                     };
-                    Model::NormalMapped.shade(&s, &scene.objects[0].material, &lights, &textures).x
+                    Model::NORMAL_MAPPED.shade(&s, &scene.objects[0].material, &lights, &textures).x
                 };
                 let flat = shade(DVec2::new(0.25, 0.125)); // the middle of a brick's face
                 for (minus_v, plus_v) in bevel_points() {
                     let (lit, dark) = if lit_side == 1 { (plus_v, minus_v) } else { (minus_v, plus_v) };
-                    let (lit, dark) = if green == NORMAL_MAP_OPENGL { (lit, dark) } else { (dark, lit) };
+                    let (lit, dark) = if green == NormalMapGreen::OpenGl { (lit, dark) } else { (dark, lit) };
                     let (l, d) = (shade(lit), shade(dark));
                     assert!(
                         l > flat + 0.1 && d < flat - 0.1,
-                        "mikktspace {mikktspace}, light {to_light}, green {green}: lit side {l}, dark side {d}, face {flat}"
+                        "mikktspace {mikktspace}, light {to_light}, green {green:?}: lit side {l}, dark side {d}, face {flat}"
                     );
                 }
             }
@@ -480,7 +481,7 @@ fn gpu_a_brick_lit_from_plus_v_is_brighter_on_its_plus_v_side() {
     let normals = brick(256).unwrap().1;
     let map = GpuTexture::from_texture2d(ctx, &normals, &SamplerPreset::LINEAR_CLAMP).unwrap();
     for (to_light, lit_side) in [(Vec3::new(0.0, 1.0, 2.0), 1), (Vec3::new(0.0, 1.0, -2.0), 0)] {
-        let scene = plane_scene(Model::NormalMapped, bevel_material(NORMAL_MAP_OPENGL), true, to_light);
+        let scene = plane_scene(Model::NORMAL_MAPPED, bevel_material(NormalMapGreen::OpenGl), true, to_light);
         let mut renderer = ForwardRenderer::new(ctx, target.format());
         renderer.prepare(ctx, &scene).unwrap();
         renderer.set_texture(ctx, 0, TextureSlot::Normal, &map).unwrap();
@@ -508,7 +509,7 @@ fn gpu_an_srgb_texture_is_decoded_once() {
     // decoding would show 223 (0.737 encoded), decoding twice 128.
     let ctx = ctx();
     let target = RenderTarget::new(ctx, 16, 16).unwrap();
-    let scene = plane_scene(Model::Unlit, Material::matte(DVec3::ONE), false, Vec3::Y);
+    let scene = plane_scene(Model::UNLIT, Material::matte(DVec3::ONE), false, Vec3::Y);
     let texture = constant("grey 188", [188, 188, 188, 255], Role::Color);
     assert!((texture.texel(0, 0, 0).x - 0.5).abs() < 3e-3, "188 is linear 0.5");
     let gpu = GpuTexture::from_texture2d(ctx, &texture, &SamplerPreset::LINEAR_CLAMP).unwrap();
@@ -524,6 +525,6 @@ fn gpu_an_srgb_texture_is_decoded_once() {
     // And the probe sees the decoded, linear value.
     let mut c = degenerate(DVec3::Z, DVec4::X, DVec2::splat(0.5), DVec4::ZERO);
     c.material.color = DVec3::ONE;
-    let v = evaluate_model(ctx, Model::Unlit, &[ModelSample::from(&c)], &[(TextureSlot::Albedo, &gpu)]).unwrap();
+    let v = evaluate_model(ctx, Model::UNLIT, &[ModelSample::from(&c)], &[(TextureSlot::Albedo, &gpu)]).unwrap();
     assert!((f64::from(v[0][0]) - f64::from(texture.texel(0, 0, 0).x)).abs() < 2e-3, "{:?}", v[0]);
 }

@@ -23,7 +23,7 @@ fn scene(extra: bool, eye: Vec3) -> Scene {
         let cube = scene.add_mesh(Mesh::cube(0.6));
         let mut blue = Object::new(cube);
         blue.transform = Mat4::from_translation(Vec3::new(1.2, 0.0, 0.0));
-        blue.model = Model::Shiny;
+        blue.model = Model::SHINY;
         blue.material = Material::lecture_plastic(DVec3::new(0.1, 0.2, 0.9));
         scene.objects.push(blue);
     }
@@ -55,7 +55,7 @@ fn gpu_two_views_in_one_submission_draw_what_each_was_prepared_with() {
         .collect();
     assert_eq!(together, alone, "a view drew another view's camera or objects");
     assert_ne!(alone[0], alone[1]);
-    assert_eq!(renderer.built_models(), [Model::Diffuse, Model::Shiny]);
+    assert_eq!(renderer.built_models(), [Model::DIFFUSE, Model::SHINY]);
 }
 
 #[test]
@@ -113,7 +113,7 @@ fn gpu_a_render_target_drawn_in_one_view_is_the_texture_of_the_next() {
     let mut screen = Scene::new(Camera::looking_at(Vec3::new(0.0, 3.0, 0.0), Vec3::ZERO, 1.0));
     let plane = screen.add_mesh(Mesh::plane(4.0, 4.0, 1));
     let mut shown = Object::new(plane);
-    shown.model = Model::Unlit;
+    shown.model = Model::UNLIT;
     shown.material = Material::matte(DVec3::ONE);
     shown.transform = Mat4::from_quat(Quat::IDENTITY);
     screen.objects.push(shown);

@@ -52,7 +52,7 @@ impl DepthOfFieldDemo {
         let mut push = |mesh, at: Vec3, color: [f64; 3]| {
             let placed = Mat4::from_scale_rotation_translation(Vec3::splat(S), Quat::IDENTITY, at * S);
             let plastic = Material::lecture_plastic(DVec3::from_array(color));
-            scene.objects.push(Object::lit(mesh, placed, Model::Shiny, plastic));
+            scene.objects.push(Object::lit(mesh, placed, Model::SHINY, plastic));
         };
         push(floor, Vec3::ZERO, [0.55, 0.55, 0.5]);
         push(sphere, Vec3::new(-0.45, 0.75, -1.2), [0.9, 0.3, 0.2]);

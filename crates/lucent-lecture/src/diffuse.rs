@@ -33,6 +33,6 @@ impl LitRecipe for DiffuseRecipe {
     }
 
     fn material(knobs: &DiffuseKnobs) -> Result<(Model, Material), DemoError> {
-        Ok((Model::Diffuse, Material::matte(DVec3::from_array(knobs.color))))
+        Ok((Model::DIFFUSE, Material::matte(DVec3::from_array(knobs.color))))
     }
 }

@@ -26,8 +26,8 @@ impl DynamicAo {
         let sphere = scene.add_mesh(Mesh::sphere(0.28, 20 * d, 10 * d));
         let torus = scene.add_mesh(Mesh::torus(0.3, 0.1, 24 * d, 12 * d));
         let mut push = |mesh: MeshId, transform, color: [f64; 3]| {
-            let material = Material { color: DVec3::from_array(color), ..Material::default() };
-            scene.objects.push(Object::lit(mesh, transform, Model::Diffuse, material));
+            let material = Material::matte(DVec3::from_array(color));
+            scene.objects.push(Object::lit(mesh, transform, Model::DIFFUSE, material));
         };
         push(floor, Mat4::IDENTITY, [0.8, 0.8, 0.78]);
         push(sphere, Mat4::from_translation(Vec3::new(-0.75, 0.28, -0.35)), [0.85, 0.4, 0.3]);

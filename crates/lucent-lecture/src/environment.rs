@@ -97,7 +97,7 @@ impl EnvironmentView {
         let skybox = scene
             .objects
             .iter()
-            .position(|o| o.model == lucent_light::Model::Skybox)
+            .position(|o| o.model == lucent_light::Model::SKYBOX)
             .ok_or(DemoError::Internal("an environment demo's scene has no skybox"))?;
         let cube = BoundCube { bound: None, user: crate::user_files::user_environment(environment, CUBE_SIZE)? };
         Ok(Self { view: ForwardView::new(ctx, format, scene), skybox, cube, wanted })

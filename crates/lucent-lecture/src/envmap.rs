@@ -13,7 +13,7 @@ use crate::user_files::{EnvironmentFile, ModelFile};
 use crate::{Demo, DemoError, Frame, Knobs, Orbit};
 use glam::{DVec3, Mat4, Quat, Vec3};
 use lucent_gpu::{GpuContext, wgpu};
-use lucent_light::{ENV_FRAME_EYE, ENV_FRAME_WORLD, Material, Model};
+use lucent_light::{EnvironmentFrame, Material, Model};
 use lucent_scene::{Camera, Mesh, Object, Scene, Surface};
 
 /// Mirrors in a cube map.
@@ -25,8 +25,8 @@ impl EnvMap {
     /// The mirrors' material: `tint`, in the frame the `frame` knob picks.
     pub fn material(knobs: &EnvMapKnobs) -> Result<Material, DemoError> {
         let frame = match knobs.frame {
-            LookupFrame::Eye => ENV_FRAME_EYE,
-            LookupFrame::World => ENV_FRAME_WORLD,
+            LookupFrame::Eye => EnvironmentFrame::Eye,
+            LookupFrame::World => EnvironmentFrame::World,
         };
         Material::mirror(DVec3::from_array(knobs.tint), frame).map_err(DemoError::from)
     }
@@ -42,14 +42,14 @@ impl EnvMap {
         scene.objects.push(Object {
             mesh: sphere,
             transform: Mat4::from_translation(Vec3::new(-1.2, 0.0, 0.0)),
-            model: Model::Mirror,
+            model: Model::MIRROR,
             material,
             surface: Surface::Mirror,
         });
         scene.objects.push(Object {
             mesh: torus,
             transform: Mat4::from_rotation_translation(Quat::from_rotation_x(1.1), Vec3::new(1.3, 0.0, 0.0)),
-            model: Model::Mirror,
+            model: Model::MIRROR,
             material,
             surface: Surface::Mirror,
         });

@@ -16,7 +16,7 @@ use crate::user_files::{EnvironmentFile, ModelFile};
 use crate::{Demo, DemoError, Frame, Knobs, Orbit};
 use glam::{DVec3, Mat4, Vec3};
 use lucent_gpu::{GpuContext, wgpu};
-use lucent_light::{GLASS_EXACT, GLASS_SCHLICK, Material, Model};
+use lucent_light::{GlassFresnel, Material, Model};
 use lucent_scene::{Camera, Mesh, Object, Scene, Surface};
 
 /// Glass spheres, exact Fresnel and Schlick's.
@@ -26,16 +26,16 @@ pub struct Fresnel {
 
 impl Fresnel {
     /// The Fresnel terms drawn, left to right.
-    pub fn methods(knobs: &FresnelKnobs) -> Vec<u32> {
+    pub fn methods(knobs: &FresnelKnobs) -> Vec<GlassFresnel> {
         match knobs.method {
-            FresnelTerm::Exact => vec![GLASS_EXACT],
-            FresnelTerm::Schlick => vec![GLASS_SCHLICK],
-            FresnelTerm::Both => vec![GLASS_EXACT, GLASS_SCHLICK],
+            FresnelTerm::Exact => vec![GlassFresnel::Exact],
+            FresnelTerm::Schlick => vec![GlassFresnel::Schlick],
+            FresnelTerm::Both => vec![GlassFresnel::Exact, GlassFresnel::Schlick],
         }
     }
 
     /// The glass of `method` at the knobs' index.
-    pub fn material(knobs: &FresnelKnobs, method: u32) -> Result<Material, DemoError> {
+    pub fn material(knobs: &FresnelKnobs, method: GlassFresnel) -> Result<Material, DemoError> {
         Material::glass(DVec3::ONE, knobs.ior, method).map_err(DemoError::from)
     }
 
@@ -55,7 +55,7 @@ impl Fresnel {
             scene.objects.push(Object {
                 mesh: sphere,
                 transform: Mat4::from_translation(across * (first + i as f32 * step)),
-                model: Model::Glass,
+                model: Model::GLASS,
                 material: Self::material(knobs, method)?,
                 surface: Surface::Dielectric { ior: knobs.ior as f32 },
             });

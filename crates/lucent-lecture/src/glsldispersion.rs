@@ -21,7 +21,7 @@ use crate::user_files::{EnvironmentFile, ModelFile};
 use crate::{Demo, DemoError, Frame, Knobs, Orbit};
 use glam::{DVec3, Mat4};
 use lucent_gpu::{GpuContext, wgpu};
-use lucent_light::{DISPERSION_MAX_SAMPLES, DISPERSION_RGB, DISPERSION_SPECTRAL, Material, Model};
+use lucent_light::{DISPERSION_MAX_SAMPLES, DispersionParams, Material, Model};
 use lucent_scene::{Camera, Mesh, Object, Scene, Surface};
 
 /// A dispersive glass sphere.
@@ -33,11 +33,11 @@ impl GlslDispersion {
     /// The sphere's material for the knobs.
     pub fn material(knobs: &DispersionKnobs) -> Result<Material, DemoError> {
         let method = match knobs.method {
-            DispersionMethod::Spectral => DISPERSION_SPECTRAL,
-            DispersionMethod::Rgb => DISPERSION_RGB,
+            DispersionMethod::Spectral => lucent_light::DispersionMethod::Spectral { wavelengths: knobs.wavelengths },
+            DispersionMethod::Rgb => lucent_light::DispersionMethod::Rgb,
         };
-        Material::dispersion(DVec3::ONE, DVec3::from_array(knobs.eta), knobs.fresnel_power, method, knobs.wavelengths)
-            .map_err(DemoError::from)
+        let params = DispersionParams { eta: DVec3::from_array(knobs.eta), fresnel_power: knobs.fresnel_power, method };
+        Material::dispersion(DVec3::ONE, params).map_err(DemoError::from)
     }
 
     /// The scene: the skybox (object 0) and the sphere.
@@ -48,7 +48,7 @@ impl GlslDispersion {
         scene.objects.push(Object {
             mesh: sphere,
             transform: Mat4::IDENTITY,
-            model: Model::Dispersion,
+            model: Model::DISPERSION,
             material: Self::material(knobs)?,
             surface: Surface::Dielectric { ior: (1.0 / knobs.eta[1].max(1e-3)) as f32 },
         });

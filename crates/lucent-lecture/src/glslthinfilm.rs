@@ -8,7 +8,7 @@ use crate::view::{ForwardView, KnobTexture};
 use crate::{Demo, DemoError, Frame, Knobs, Orbit};
 use glam::{DVec3, Mat4, Vec3};
 use lucent_gpu::{GpuContext, GpuTexture, TextureSlot, wgpu};
-use lucent_light::{FILM_RGB, FILM_SPECTRAL, FILM_TEXTURE, Lut2d, Material, Model, fringe_texture};
+use lucent_light::{Lut2d, Material, Model, ThinFilmParams, fringe_texture};
 use lucent_scene::{Camera, Mesh, Object, Scene, WorldLight};
 
 /// The fringe texture's width (texels) and largest view depth (nm): deep
@@ -39,30 +39,21 @@ impl GlslThinFilm {
     /// The film material the knobs describe.
     pub fn material(knobs: &ThinFilmKnobs) -> Result<Material, DemoError> {
         let method = match knobs.method {
-            FilmMethod::Spectral => FILM_SPECTRAL,
-            FilmMethod::Texture => FILM_TEXTURE,
-            FilmMethod::Rgb => FILM_RGB,
+            FilmMethod::Spectral => lucent_light::FilmMethod::Spectral { wavelengths: knobs.wavelengths },
+            FilmMethod::Texture => lucent_light::FilmMethod::Texture { max_view_depth_nm: FRINGE_MAX_DEPTH_NM },
+            FilmMethod::Rgb => lucent_light::FilmMethod::Rgb,
         };
-        let (n_film, n_substrate) = Self::indices(knobs);
-        Material::thin_film(
-            DVec3::from_array(knobs.color),
-            DVec3::from_array(knobs.sky),
-            knobs.exponent,
-            knobs.thickness,
-            n_film,
-            n_substrate,
-            method,
-            knobs.wavelengths,
-            FRINGE_MAX_DEPTH_NM,
-        )
-        .map_err(DemoError::from)
+        let (film_index, substrate_index) = Self::indices(knobs);
+        let film = ThinFilmParams { thickness_nm: knobs.thickness, film_index, substrate_index, method };
+        let (color, sky) = (DVec3::from_array(knobs.color), DVec3::from_array(knobs.sky));
+        Material::thin_film(color, sky, knobs.exponent, film).map_err(DemoError::from)
     }
 
     /// The scene for the given knobs.
     pub fn scene(knobs: &ThinFilmKnobs) -> Result<Scene, DemoError> {
         let mut scene = Scene::new(Camera::looking_at(Vec3::new(0.0, 1.0, 5.0), Vec3::ZERO, 1.0));
         let mesh = scene.add_mesh(Mesh::sphere(1.3, 96, 48));
-        scene.objects.push(Object::lit(mesh, Mat4::IDENTITY, Model::ThinFilm, Self::material(knobs)?));
+        scene.objects.push(Object::lit(mesh, Mat4::IDENTITY, Model::THIN_FILM, Self::material(knobs)?));
         scene.lights.push(WorldLight::point(Vec3::new(-3.0, 4.0, 4.0), Vec3::ONE));
         scene.ambient = Vec3::splat(0.02);
         crate::user_files::put_model(&mut scene, &knobs.model, &[mesh])?;

@@ -5,9 +5,9 @@
 use crate::user_files::ModelFile;
 use crate::view::{ForwardView, KnobTexture};
 use crate::{Demo, DemoError, Frame, Knobs, Orbit};
-use glam::{DVec3, DVec4, Mat4, Quat, Vec3};
+use glam::{DVec3, Mat4, Quat, Vec3};
 use lucent_gpu::{GpuContext, GpuTexture, TextureSlot, wgpu};
-use lucent_light::{Lut2d, Material, Model, aniso_lut_table};
+use lucent_light::{BrushParams, Lut2d, Material, Model, aniso_lut_table};
 use lucent_scene::{Camera, Mesh, Object, Scene, WorldLight};
 
 /// Brushed metal: a square plate that spins about its normal, and a sphere
@@ -38,8 +38,8 @@ impl HlslAnis {
     /// The model the `method` knob picks.
     pub fn model(knobs: &HlslAnisKnobs) -> Model {
         match knobs.method {
-            AnisoMethod::Lut => Model::AnisoLut,
-            AnisoMethod::Analytic => Model::KajiyaKay,
+            AnisoMethod::Lut => Model::ANISO_LUT,
+            AnisoMethod::Analytic => Model::KAJIYA_KAY,
         }
     }
 
@@ -52,7 +52,7 @@ impl HlslAnis {
     pub fn scene(knobs: &HlslAnisKnobs) -> Result<Scene, DemoError> {
         let (color, specular) = (DVec3::from_array(knobs.color), DVec3::from_array(knobs.specular));
         let material = Material::new(color, specular, knobs.exponent)
-            .and_then(|m| m.with_params(DVec4::new(knobs.brush_angle.to_radians(), 0.0, 0.0, 0.0)))?;
+            .and_then(|m| m.with(BrushParams { angle: knobs.brush_angle.to_radians() }))?;
         let model = Self::model(knobs);
         let mut scene = Scene::new(Camera::looking_at(Vec3::new(0.0, 3.0, 5.0), Vec3::ZERO, 1.0));
         let plate = scene.add_mesh(Mesh::plane(2.4, 2.4, 16));

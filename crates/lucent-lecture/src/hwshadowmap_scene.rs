@@ -8,7 +8,7 @@ use crate::hwshadowmap::{
 };
 use crate::{DemoError, HwShadowMap};
 use glam::{DVec3, Mat4, Vec3};
-use lucent_light::{Material, Model, SHADOWED_VISIBILITY};
+use lucent_light::{Material, Model, ShadowedOutput};
 use lucent_projector::{Projector, ProjectorError};
 use lucent_scene::{Camera, Mesh, Object, Scene, ShadowBias, ShadowFilter, ShadowLight, Slide, WorldLight};
 
@@ -84,7 +84,8 @@ impl HwShadowMap {
         let cube = scene.add_mesh(Mesh::cube(1.0));
         let sphere = scene.add_mesh(Mesh::sphere(0.5, 40, 20));
         let torus = scene.add_mesh(Mesh::torus(0.45, 0.12, 48, 16));
-        let view_only = if knobs.view == ShadowMapView::Visibility { SHADOWED_VISIBILITY } else { 0 };
+        let view_only =
+            if knobs.view == ShadowMapView::Visibility { ShadowedOutput::Visibility } else { ShadowedOutput::Lit };
         let objects = [
             (floor, Mat4::IDENTITY, DVec3::splat(0.85)),
             (cube, Mat4::from_translation(Vec3::new(-0.3, 0.5, 0.4)), DVec3::new(0.85, 0.6, 0.45)),
@@ -99,8 +100,8 @@ impl HwShadowMap {
         // one scene keeps the same mesh indices for the other.
         let kept = if knobs.casters == Casters::None { 1 } else { objects.len() };
         for (mesh, transform, color) in objects.into_iter().take(kept) {
-            let material = Material::matte(color).with_options([view_only, 0, 0, 0]);
-            scene.objects.push(Object::lit(mesh, transform, Model::Shadowed, material));
+            let material = Material::matte(color).with(view_only)?;
+            scene.objects.push(Object::lit(mesh, transform, Model::SHADOWED, material));
         }
         crate::user_files::put_model(&mut scene, &knobs.model, &[cube, sphere, torus])?;
         scene.lights.push(WorldLight::point(Self::light_position(knobs), Vec3::splat(1.0)));

@@ -92,7 +92,7 @@ impl MaterialChart {
         let mut scene = Scene::new(Camera::looking_at(Vec3::new(0.0, 0.0, 14.0), Vec3::ZERO, 1.0));
         let sphere = scene.add_mesh(Mesh::sphere(0.95, 40, 20));
         for (i, e) in entries.iter().enumerate() {
-            scene.objects.push(Object::lit(sphere, sphere_transform(i, selected), Model::Classic, e.material()?));
+            scene.objects.push(Object::lit(sphere, sphere_transform(i, selected), Model::CLASSIC, e.material()?));
         }
         scene.lights.push(WorldLight::point(Vec3::new(-6.0, 7.0, 9.0), Vec3::ONE));
         scene.ambient = Vec3::splat(0.5);

@@ -14,7 +14,7 @@ use crate::view::ForwardView;
 use crate::{Demo, DemoError, Frame, Knobs, Orbit};
 use glam::{DVec3, Mat4, Quat, Vec2, Vec3};
 use lucent_gpu::{GpuContext, GpuTexture, TextureSlot, wgpu};
-use lucent_light::{Material, Model, NORMAL_MAP_DIRECTX, NORMAL_MAP_OPENGL};
+use lucent_light::{Material, Model, NormalMapGreen, NormalMapParams};
 use lucent_scene::{Camera, Mesh, Object, Scene, WorldLight};
 use lucent_texture::{SamplerPreset, Texture2d, brick};
 
@@ -55,10 +55,10 @@ impl NormalMap {
     /// The material the knobs describe, at the given map strength.
     fn material(knobs: &NormalMapKnobs, strength: f64) -> Result<Material, DemoError> {
         let green = match knobs.green {
-            GreenConvention::Directx => NORMAL_MAP_DIRECTX,
-            GreenConvention::Opengl => NORMAL_MAP_OPENGL,
+            GreenConvention::Directx => NormalMapGreen::DirectX,
+            GreenConvention::Opengl => NormalMapGreen::OpenGl,
         };
-        Material::normal_mapped(DVec3::ONE, DVec3::splat(0.35), knobs.exponent, strength, green)
+        Material::normal_mapped(DVec3::ONE, DVec3::splat(0.35), knobs.exponent, NormalMapParams { strength, green })
             .map_err(DemoError::from)
     }
 
@@ -78,7 +78,7 @@ impl NormalMap {
         let at = |x: f32| Mat4::from_rotation_translation(spin, Vec3::new(x, 0.0, 0.0));
         let mapped = Self::material(knobs, knobs.strength)?;
         let x = if side { -1.15 } else { 0.0 };
-        let object = |transform, material| Object::lit(sphere, transform, Model::NormalMapped, material);
+        let object = |transform, material| Object::lit(sphere, transform, Model::NORMAL_MAPPED, material);
         scene.objects.push(object(at(x), mapped));
         if side {
             scene.objects.push(object(at(1.15), Self::material(knobs, 0.0)?));

@@ -11,7 +11,7 @@ use crate::user_files::ModelFile;
 use crate::{Demo, DemoError, Frame, Knobs, Orbit};
 use glam::{DVec3, Mat4, Quat, Vec3};
 use lucent_gpu::{ForwardRenderer, GpuContext, wgpu};
-use lucent_light::{Material, Model, SEPARATE_SPECULAR};
+use lucent_light::{Material, Model, SpecularSum};
 use lucent_scene::{Camera, Mesh, Object, Scene, WorldLight};
 
 /// The offscreen scene and the textured cube.
@@ -35,8 +35,8 @@ impl PbufferToTexture {
         let torus = scene.add_mesh(Mesh::torus(0.9, 0.35, 48, 24));
         let ball = scene.add_mesh(Mesh::sphere(0.45, 32, 16));
         let plastic = |c: [f64; 3]| Material::lecture_plastic(DVec3::from_array(c));
-        scene.objects.push(Object::lit(torus, Mat4::IDENTITY, Model::Shiny, plastic([0.2, 0.5, 0.9])));
-        scene.objects.push(Object::lit(ball, Mat4::IDENTITY, Model::Shiny, plastic([0.95, 0.6, 0.15])));
+        scene.objects.push(Object::lit(torus, Mat4::IDENTITY, Model::SHINY, plastic([0.2, 0.5, 0.9])));
+        scene.objects.push(Object::lit(ball, Mat4::IDENTITY, Model::SHINY, plastic([0.95, 0.6, 0.15])));
         scene.lights.push(WorldLight::point(Vec3::new(2.0, 3.0, 3.0), Vec3::ONE));
         scene.ambient = Vec3::splat(0.2);
         scene
@@ -46,8 +46,8 @@ impl PbufferToTexture {
         let mut scene = Scene::new(Camera::looking_at(Vec3::new(0.0, 1.5, 4.5), Vec3::ZERO, 1.0));
         let cube = scene.add_mesh(Mesh::cube(2.0));
         let material = Material::new(DVec3::ONE, DVec3::splat(0.3), 32.0).expect("valid");
-        let material = material.with_options([SEPARATE_SPECULAR, 0, 0, 0]);
-        scene.objects.push(Object::lit(cube, Mat4::IDENTITY, Model::Textured, material));
+        let material = material.with(SpecularSum::Separate).expect("an enum, nothing to check");
+        scene.objects.push(Object::lit(cube, Mat4::IDENTITY, Model::TEXTURED, material));
         scene.lights.push(WorldLight::point(Vec3::new(-2.0, 4.0, 4.0), Vec3::ONE));
         scene.ambient = Vec3::splat(0.35);
         scene

@@ -6,9 +6,9 @@
 use crate::user_files::ModelFile;
 use crate::view::{ForwardView, KnobTexture};
 use crate::{Demo, DemoError, Frame, Knobs, Orbit};
-use glam::{DVec3, DVec4, Mat4, Vec3, Vec4};
+use glam::{DVec3, Mat4, Vec3, Vec4};
 use lucent_gpu::{GpuContext, GpuTexture, TextureSlot, wgpu};
-use lucent_light::{Material, Model};
+use lucent_light::{Material, Model, ProjectedParams};
 use lucent_projector::Projector;
 use lucent_scene::{Camera, Mesh, Object, Scene, Slide, WorldLight};
 use lucent_texture::{Role, SamplerPreset, Texture2d, brick, checker, grid};
@@ -83,7 +83,7 @@ impl ProjectorDemo {
     }
 
     fn material(knobs: &ProjectorKnobs, color: DVec3) -> Result<Material, DemoError> {
-        Material::matte(color).with_params(DVec4::new(knobs.blend, 0.0, 0.0, 0.0)).map_err(DemoError::from)
+        Material::matte(color).with(ProjectedParams { blend: knobs.blend }).map_err(DemoError::from)
     }
 
     /// Floor, box, sphere and the pillar behind the projector, every one
@@ -107,7 +107,7 @@ impl ProjectorDemo {
         ];
         for (mesh, transform, color) in objects {
             let material = Self::material(knobs, color)?;
-            scene.objects.push(Object::lit(mesh, transform, Model::Projected, material));
+            scene.objects.push(Object::lit(mesh, transform, Model::PROJECTED, material));
         }
         crate::user_files::put_model(&mut scene, &knobs.model, &[sphere])?;
         scene.lights.push(WorldLight::directional(Vec3::new(0.3, 1.0, 0.5), Vec3::splat(0.5)));

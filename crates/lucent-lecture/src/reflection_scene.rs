@@ -6,7 +6,7 @@
 
 use crate::{Reflection, ReflectionKnobs};
 use glam::{DVec3, Mat4, Quat, Vec3};
-use lucent_light::{ENV_FRAME_WORLD, EnvironmentProxy, Material, Model};
+use lucent_light::{EnvironmentFrame, EnvironmentProxy, Material, Model};
 use lucent_scene::{Camera, Mesh, MeshId, Object, Scene, Surface, WorldLight};
 
 /// Half the room's side: the walls are at +-ROOM.
@@ -56,12 +56,12 @@ impl Reflection {
         let mut scene = Scene::new(Camera::looking_at(Vec3::new(0.0, 0.0, 3.0), Vec3::ZERO, 1.0));
         let wall = scene.add_mesh(Mesh::plane(2.0 * ROOM, 2.0 * ROOM, 8));
         for (transform, color) in wall_transforms() {
-            scene.objects.push(Object::lit(wall, transform, Model::Diffuse, Material::matte(DVec3::from_array(color))));
+            scene.objects.push(Object::lit(wall, transform, Model::DIFFUSE, Material::matte(DVec3::from_array(color))));
         }
         let torus = scene.add_mesh(Mesh::torus(0.7, 0.25, 48, 16));
         let ball = scene.add_mesh(Mesh::sphere(0.5, 32, 16));
         let plastic = |c: [f64; 3]| Material::lecture_plastic(DVec3::from_array(c));
-        let shiny = |mesh: MeshId, transform, color| Object::lit(mesh, transform, Model::Shiny, plastic(color));
+        let shiny = |mesh: MeshId, transform, color| Object::lit(mesh, transform, Model::SHINY, plastic(color));
         let [torus_at, ball_at, other_at] = Self::moving(t);
         scene.objects.push(shiny(torus, torus_at, [0.9, 0.5, 0.1]));
         scene.objects.push(shiny(ball, ball_at, [0.2, 0.4, 0.95]));
@@ -71,7 +71,7 @@ impl Reflection {
         scene
     }
 
-    /// The room with the mirror sphere at `mirror_at`: `Model::Mirror` on
+    /// The room with the mirror sphere at `mirror_at`: `Model::MIRROR` on
     /// the GPU (reading the captured cube map), `Surface::Mirror` for
     /// lucent-reference (traced among the real geometry).
     pub fn scene(t: f32, mirror_at: Vec3, parallax: bool) -> Scene {
@@ -80,8 +80,8 @@ impl Reflection {
         scene.objects.push(Object {
             mesh: sphere,
             transform: Mat4::from_translation(mirror_at),
-            model: Model::Mirror,
-            material: Material::mirror(DVec3::ONE, ENV_FRAME_WORLD).expect("white is a valid tint"),
+            model: Model::MIRROR,
+            material: Material::mirror(DVec3::ONE, EnvironmentFrame::World).expect("white is a valid tint"),
             surface: Surface::Mirror,
         });
         // The parallax proxy: the room's box, probed at the mirror's centre.

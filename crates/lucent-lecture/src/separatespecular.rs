@@ -7,7 +7,7 @@ use crate::view::{ForwardView, KnobTexture};
 use crate::{Demo, DemoError, Frame, Knobs, OnOff, Orbit};
 use glam::{DVec3, Mat4, Vec3, Vec4};
 use lucent_gpu::{GpuContext, GpuTexture, TextureSlot, wgpu};
-use lucent_light::{Material, Model, SEPARATE_SPECULAR, SINGLE_SUM};
+use lucent_light::{Material, Model, SpecularSum};
 use lucent_scene::{Camera, Mesh, Object, Scene, WorldLight};
 use lucent_texture::{Filter, Role, SamplerPreset, Texture2d, Wrap, checker};
 
@@ -35,11 +35,11 @@ impl SeparateSpecular {
     }
 
     /// Which of the two versions are drawn, left to right.
-    fn versions(knobs: &SeparateSpecularKnobs) -> Vec<u32> {
+    fn versions(knobs: &SeparateSpecularKnobs) -> Vec<SpecularSum> {
         match knobs.separate {
-            SeparateShown::Off => vec![SINGLE_SUM],
-            SeparateShown::On => vec![SEPARATE_SPECULAR],
-            SeparateShown::Both => vec![SINGLE_SUM, SEPARATE_SPECULAR],
+            SeparateShown::Off => vec![SpecularSum::Single],
+            SeparateShown::On => vec![SpecularSum::Separate],
+            SeparateShown::Both => vec![SpecularSum::Single, SpecularSum::Separate],
         }
     }
 
@@ -56,8 +56,8 @@ impl SeparateSpecular {
             scene.objects.push(Object::lit(
                 sphere,
                 Mat4::from_translation(Vec3::new(first + i as f32 * step, 0.0, 0.0)) * Mat4::from_rotation_y(0.6),
-                Model::Textured,
-                base.with_options([option, 0, 0, 0]),
+                Model::TEXTURED,
+                base.with(option)?,
             ));
         }
         crate::user_files::put_model(&mut scene, &knobs.model, &[sphere])?;

@@ -36,6 +36,6 @@ impl LitRecipe for ShinyRecipe {
 
     fn material(knobs: &ShinyKnobs) -> Result<(Model, Material), DemoError> {
         let m = Material::new(DVec3::from_array(knobs.color), DVec3::from_array(knobs.specular), knobs.exponent)?;
-        Ok((Model::Shiny, m))
+        Ok((Model::SHINY, m))
     }
 }

@@ -79,8 +79,8 @@ impl TextureDemo {
     /// the texel as the diffuse colour with no highlight.
     pub fn material(knobs: &TextureKnobs) -> (Model, Material) {
         let model = match knobs.mode {
-            TexelMode::Diffuse => Model::Textured,
-            TexelMode::Unlit => Model::Unlit,
+            TexelMode::Diffuse => Model::TEXTURED,
+            TexelMode::Unlit => Model::UNLIT,
         };
         (model, Material::matte(DVec3::ONE))
     }

@@ -41,7 +41,7 @@ pub fn material(knobs: &Knobs, view: &Orbit, size: (u32, u32)) -> Result<Truth, 
 /// `hlslanis`: the lookup method reads its table as the object's texture.
 pub fn hlslanis(knobs: &Knobs, view: &Orbit, size: (u32, u32)) -> Result<Truth, DemoError> {
     let knobs: HlslAnisKnobs = knobs.typed();
-    let lut = HlslAnis::model(&knobs) == lucent_light::Model::AnisoLut;
+    let lut = HlslAnis::model(&knobs) == lucent_light::Model::ANISO_LUT;
     let albedo = if lut { Albedo::Table(HlslAnis::table(&knobs)) } else { Albedo::White };
     Ok(forward_truth(HlslAnis::scene(&knobs)?, view, size, albedo))
 }

@@ -8,15 +8,29 @@
 //! `color` the diffuse `kd`, `specular` the specular `ks`, `exponent` the
 //! shininess.
 
+use crate::ModelDef;
 use crate::lanes::{Batch, DVec3x4, Lanes, lambert4, phong4};
-use crate::{Lights, Material, lambert, phong, safe_normalize};
+use crate::wgsl::Part;
+use crate::{Lights, Material, ModelParams, Slots, lambert, phong, safe_normalize};
 use glam::DVec3;
+
+/// The Classic model, registered as [`crate::Model::CLASSIC`].
+pub(crate) static CLASSIC: ModelDef = ModelDef {
+    name: "Classic",
+    wgsl: "",
+    call: "classic(s.normal, s.position, m)",
+    needs: &[Part::Classic],
+    shade: |s, m, l, _| classic(s.normal, s.position, m, l),
+    uses_texture: false,
+    uses_environment: false,
+    lanes: Some(crate::lanes::LaneShade::CLASSIC),
+};
 
 /// `ka * ambient + sum light.color * (kd * max(0, n.l) + ks * phong(n, l, v, e))`.
 pub fn classic(normal: DVec3, position: DVec3, material: &Material, lights: &Lights) -> DVec3 {
     let n = safe_normalize(normal);
     let v = safe_normalize(-position);
-    let mut out = material.params.truncate() * lights.ambient();
+    let mut out = material.params::<ClassicParams>().ambient * lights.ambient();
     for (light, l) in lights.towards(position) {
         out += light.color * (material.color * lambert(n, l) + material.specular * phong(n, l, v, material.exponent));
     }
@@ -29,7 +43,7 @@ pub fn classic(normal: DVec3, position: DVec3, material: &Material, lights: &Lig
 pub(crate) fn classic4<L: Lanes>(b: &Batch<'_, L>) -> DVec3x4<L> {
     let (n, v) = (b.normal(), b.view());
     let m = b.material;
-    let mut out = b.splat(m.params.truncate()) * b.ambient();
+    let mut out = b.splat(m.params::<ClassicParams>().ambient) * b.ambient();
     for (color, l) in b.towards() {
         out = out
             + color
@@ -43,6 +57,23 @@ impl Material {
     /// A classic material: ambient, diffuse and specular reflectance and a
     /// shininess exponent (checked: finite, exponent >= 0).
     pub fn classic(ambient: DVec3, diffuse: DVec3, specular: DVec3, shininess: f64) -> Result<Self, crate::LightError> {
-        Material::new(diffuse, specular, shininess)?.with_params(ambient.extend(0.0))
+        Material::new(diffuse, specular, shininess)?.with(ClassicParams { ambient })
+    }
+}
+
+/// [`classic`]'s parameter: the ambient reflectance, `ka`.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct ClassicParams {
+    /// Ambient reflectance per channel.
+    pub ambient: DVec3,
+}
+
+/// Slots: `params.xyz` the ambient reflectance (`classic.wgsl`).
+impl ModelParams for ClassicParams {
+    fn to_slots(self) -> Slots {
+        Slots { reals: self.ambient.extend(0.0), codes: [0; 4] }
+    }
+    fn from_slots(slots: &Slots) -> Self {
+        Self { ambient: slots.reals.truncate() }
     }
 }

@@ -1,6 +1,6 @@
 //! Types and numeric guards shared by every model; twin of `common.wgsl`.
 
-use crate::LightError;
+use crate::{LightError, ModelParams, Slots};
 use glam::{DMat3, DMat4, DVec2, DVec3, DVec4};
 
 /// How many lights the shaders' uniform array holds.
@@ -179,10 +179,10 @@ impl Lights {
 /// A surface's reflectance, shared by the models (each uses what it needs).
 ///
 /// One struct serves every model so that one uniform layout and one
-/// pipeline layout serve every forward pipeline. `params` and `options`
-/// carry what only some models use; each model documents its slots, and
-/// the constructors (`Material::classic`, `Material::thin_film`, ...) fill
-/// them by name.
+/// pipeline layout serve every forward pipeline. What only one model reads
+/// (glass's index, a film's thickness) is that model's parameter type,
+/// given with [`Material::with`] and read with [`Material::params`]; the
+/// constructors (`Material::classic`, `Material::glass`, ...) give it too.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Material {
     /// Diffuse colour, the lecture's `uColor`.
@@ -192,10 +192,9 @@ pub struct Material {
     pub specular: DVec3,
     /// Phong exponent, >= 0; larger is shinier (the lecture uses 64).
     pub exponent: f64,
-    /// Model-specific real parameters (see each model).
-    pub params: DVec4,
-    /// Model-specific switches and counts (see each model).
-    pub options: [u32; 4],
+    /// The model's parameters, packed ([`crate::ModelParams`]); private so
+    /// that they are only set through a model's type, finite.
+    slots: Slots,
 }
 
 impl Default for Material {
@@ -237,44 +236,52 @@ impl Material {
         if !(exponent.is_finite() && exponent >= 0.0) {
             return Err(LightError::Exponent(exponent));
         }
-        Ok(Self { color, specular, exponent, params: DVec4::ZERO, options: [0; 4] })
+        Ok(Self { color, specular, exponent, slots: Slots::default() })
     }
 
-    /// Checks what [`Material::new`] and [`Material::with_params`] check,
-    /// for a material whose public fields were set directly: finite
-    /// colours and params, an exponent that is finite and not negative.
+    /// Checks what [`Material::new`] checks, for a material whose public
+    /// fields were set directly: finite colours, an exponent that is finite
+    /// and not negative (the parameters were checked by [`Material::with`]).
     /// The renderers call it on every object before drawing.
     pub fn validate(&self) -> Result<(), LightError> {
         check_finite("material colour", self.color.extend(0.0))?;
         check_finite("specular colour", self.specular.extend(0.0))?;
-        check_finite("material params", self.params)?;
         if !(self.exponent.is_finite() && self.exponent >= 0.0) {
             return Err(LightError::Exponent(self.exponent));
         }
         Ok(())
     }
 
-    /// This material with model-specific `params`, checked to be finite.
-    pub fn with_params(mut self, params: DVec4) -> Result<Self, LightError> {
-        check_finite("material params", params)?;
-        self.params = params;
+    /// This material with a model's parameters (its reals checked to be
+    /// finite). A material holds one model's parameters at a time: giving
+    /// another's replaces them.
+    pub fn with<P: ModelParams>(mut self, params: P) -> Result<Self, LightError> {
+        let slots = params.to_slots();
+        check_finite("material params", slots.reals)?;
+        self.slots = slots;
         Ok(self)
     }
 
-    /// This material with model-specific `options`.
-    pub fn with_options(mut self, options: [u32; 4]) -> Self {
-        self.options = options;
-        self
+    /// The parameters of the model `P` belongs to, as that model reads them
+    /// (a material never given any reads as all slots zero).
+    #[inline(always)]
+    pub fn params<P: ModelParams>(&self) -> P {
+        P::from_slots(&self.slots)
+    }
+
+    /// The packed parameters, as the GPU material carries them.
+    pub fn slots(&self) -> Slots {
+        self.slots
     }
 
     /// A diffuse-only material (no highlight).
     pub fn matte(color: DVec3) -> Self {
-        Self { color, specular: DVec3::ZERO, exponent: 1.0, params: DVec4::ZERO, options: [0; 4] }
+        Self { color, specular: DVec3::ZERO, exponent: 1.0, slots: Slots::default() }
     }
 
     /// The lecture's shiny plastic: white 0.4 highlights, exponent 64.
     pub fn lecture_plastic(color: DVec3) -> Self {
-        Self { color, specular: DVec3::splat(0.4), exponent: 64.0, params: DVec4::ZERO, options: [0; 4] }
+        Self { color, specular: DVec3::splat(0.4), exponent: 64.0, slots: Slots::default() }
     }
 }
 

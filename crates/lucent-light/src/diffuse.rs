@@ -1,8 +1,22 @@
 //! The lecture's diffuse (Lambert) model; twin of `diffuse.wgsl`.
 
+use crate::ModelDef;
 use crate::lanes::{Batch, DVec3x4, Lanes, lambert4};
+use crate::wgsl::Part;
 use crate::{Lights, Material, safe_normalize};
 use glam::DVec3;
+
+/// The Diffuse model, registered as [`crate::Model::DIFFUSE`].
+pub(crate) static DIFFUSE: ModelDef = ModelDef {
+    name: "Diffuse",
+    wgsl: "",
+    call: "diffuse(s.normal, s.position, m)",
+    needs: &[Part::Diffuse],
+    shade: |s, m, l, _| diffuse(s.normal, s.position, m, l),
+    uses_texture: false,
+    uses_environment: false,
+    lanes: Some(crate::lanes::LaneShade::DIFFUSE),
+};
 
 /// `max(0, n . l)`: the fraction of a light's photons that a patch facing
 /// `n` intercepts from direction `l` (both unit, or zero).

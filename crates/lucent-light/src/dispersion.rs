@@ -4,9 +4,11 @@
 //! the CIE colour-matching functions, mixed with the reflection by the
 //! original's Fresnel term; twin of `dispersion.wgsl`.
 //!
-//! # Slots and units
+//! # Parameters and units
 //!
-//! - `params.xyz`: the original's `etaRatio`, per channel, in its units: the
+//! [`DispersionParams`]:
+//!
+//! - `eta`: the original's `etaRatio`, per channel, in its units: the
 //!   ratio `eta = n_outside / n_inside` that GLSL's `refract(I, N, eta)`
 //!   takes, for red, green and blue. The glass's index is `1 / eta`; the
 //!   original's 0.65, 0.67 and 0.69 are indices 1.538, 1.493 and 1.449. (Note
@@ -16,13 +18,13 @@
 //!   0.657.) Each is clamped to [[`DISPERSION_MIN_ETA`],
 //!   [`DISPERSION_MAX_ETA`]]; above 1 the glass is less dense than the air
 //!   and reflects totally beyond its critical angle.
-//! - `params.w`: the original's Fresnel power `p`: the reflection is mixed
+//! - `fresnel_power`: the original's Fresnel power `p`: the reflection is mixed
 //!   in by `F = (1 - n.v)^p` (clamped to [0, 1]; `p` below 0 counts as 0,
 //!   which reflects everything).
-//! - `options[0]`: [`DISPERSION_RGB`] (three wavelengths, one per channel:
+//! - `method`: [`DispersionMethod::Rgb`] (three wavelengths, one per channel:
 //!   channel `c` of the refracted colour is channel `c` of the environment
-//!   seen along the ray refracted with `eta_c`) or [`DISPERSION_SPECTRAL`].
-//! - `options[1]`: the wavelength count of the spectral method, clamped to
+//!   seen along the ray refracted with `eta_c`) or
+//!   [`DispersionMethod::Spectral`], with its wavelength count clamped to
 //!   [1, [`DISPERSION_MAX_SAMPLES`]].
 //! - `material.color` tints the refracted light.
 //!
@@ -46,16 +48,76 @@
 //! One interface, as [`crate::glass`]: the refracted rays look the
 //! environment up directly and the back face is not traced.
 
+use crate::wgsl::Part;
 use crate::{
-    CubeSampler, ENV_FRAME_WORLD, Lights, Material, bounce, cie_cmf, environment_sample, refract_dir, safe_normalize,
-    safe_pow, spectral_wavelength, xyz_to_srgb_white_balanced,
+    CubeSampler, EnvironmentFrame, Lights, Material, ModelDef, ModelParams, Slots, bounce, cie_cmf, environment_sample,
+    refract_dir, safe_normalize, safe_pow, spectral_wavelength, xyz_to_srgb_white_balanced,
 };
-use glam::{DVec2, DVec3, DVec4};
+use glam::{DVec2, DVec3};
 
-/// `options[0]` of [`dispersion`]: one wavelength per channel (the original).
-pub const DISPERSION_RGB: u32 = 0;
-/// `options[0]` of [`dispersion`]: N wavelengths with the CIE functions.
-pub const DISPERSION_SPECTRAL: u32 = 1;
+/// The dispersion model, registered as [`crate::Model::DISPERSION`].
+pub(crate) static DISPERSION: ModelDef = ModelDef {
+    name: "Dispersion",
+    wgsl: "",
+    call: "dispersion(s.normal, s.position, m, environment_texture, environment_sampler)",
+    needs: &[Part::Dispersion],
+    shade: |s, m, l, t| dispersion(s.normal, s.position, m, l, t.environment),
+    uses_texture: false,
+    uses_environment: true,
+    lanes: None,
+};
+
+/// How [`dispersion`] spreads the light over wavelengths.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum DispersionMethod {
+    /// One wavelength per channel (the original); `dispersion.wgsl`'s
+    /// `DISPERSION_RGB`.
+    #[default]
+    Rgb,
+    /// N wavelengths weighted by the CIE functions; `DISPERSION_SPECTRAL`.
+    Spectral {
+        /// How many, clamped to [1, [`DISPERSION_MAX_SAMPLES`]] when shading.
+        wavelengths: u32,
+    },
+}
+
+/// `options.x` of the one-wavelength-per-channel method, as in
+/// `dispersion.wgsl`.
+const DISPERSION_RGB: u32 = 0;
+/// `options.x` of the spectral method, as in `dispersion.wgsl`.
+const DISPERSION_SPECTRAL: u32 = 1;
+
+/// [`dispersion`]'s parameters (see the module documentation for units).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DispersionParams {
+    /// `n_outside / n_inside` per channel, the original's `etaRatio`.
+    pub eta: DVec3,
+    /// The power `p` of the Fresnel mix `(1 - n.v)^p`.
+    pub fresnel_power: f64,
+    /// One wavelength per channel or N.
+    pub method: DispersionMethod,
+}
+
+/// Slots: `params.xyz` the ratios, `params.w` the Fresnel power,
+/// `options.x` the method's code (any but the spectral one is RGB, as in
+/// `dispersion.wgsl`), `options.y` the spectral method's wavelengths.
+impl ModelParams for DispersionParams {
+    fn to_slots(self) -> Slots {
+        let codes = match self.method {
+            DispersionMethod::Rgb => [DISPERSION_RGB, 0, 0, 0],
+            DispersionMethod::Spectral { wavelengths } => [DISPERSION_SPECTRAL, wavelengths, 0, 0],
+        };
+        Slots { reals: self.eta.extend(self.fresnel_power), codes }
+    }
+    fn from_slots(slots: &Slots) -> Self {
+        let method = if slots.codes[0] == DISPERSION_SPECTRAL {
+            DispersionMethod::Spectral { wavelengths: slots.codes[1] }
+        } else {
+            DispersionMethod::Rgb
+        };
+        Self { eta: slots.reals.truncate(), fresnel_power: slots.reals.w, method }
+    }
+}
 /// The most wavelengths the spectral method samples.
 pub const DISPERSION_MAX_SAMPLES: u32 = 128;
 /// The wavelengths, in nm, that the red, green and blue ratios belong to.
@@ -98,21 +160,27 @@ fn dispersion_ray(v: DVec3, n: DVec3, eta: f64) -> DVec3 {
 /// The refracted colour by the material's method (see the module
 /// documentation), before the tint and the Fresnel mix.
 pub fn dispersion_refracted(v: DVec3, n: DVec3, material: &Material, lights: &Lights, env: &dyn CubeSampler) -> DVec3 {
-    let eta = material.params.truncate().clamp(DVec3::splat(DISPERSION_MIN_ETA), DVec3::splat(DISPERSION_MAX_ETA));
-    if material.options[0] != DISPERSION_SPECTRAL {
-        let r = environment_sample(env, dispersion_ray(v, n, eta.x), lights, ENV_FRAME_WORLD).x;
-        let g = environment_sample(env, dispersion_ray(v, n, eta.y), lights, ENV_FRAME_WORLD).y;
-        let b = environment_sample(env, dispersion_ray(v, n, eta.z), lights, ENV_FRAME_WORLD).z;
+    let p: DispersionParams = material.params();
+    let eta = p.eta.clamp(DVec3::splat(DISPERSION_MIN_ETA), DVec3::splat(DISPERSION_MAX_ETA));
+    let DispersionMethod::Spectral { wavelengths } = p.method else {
+        let r = environment_sample(env, dispersion_ray(v, n, eta.x), lights, EnvironmentFrame::World).x;
+        let g = environment_sample(env, dispersion_ray(v, n, eta.y), lights, EnvironmentFrame::World).y;
+        let b = environment_sample(env, dispersion_ray(v, n, eta.z), lights, EnvironmentFrame::World).z;
         return DVec3::new(r, g, b);
-    }
-    let count = material.options[1].clamp(1, DISPERSION_MAX_SAMPLES);
+    };
+    let count = wavelengths.clamp(1, DISPERSION_MAX_SAMPLES);
     let cauchy = dispersion_cauchy(eta);
     // XYZ of each environment channel's spectrum, and of white.
     let (mut xr, mut xg, mut xb, mut white) = (DVec3::ZERO, DVec3::ZERO, DVec3::ZERO, DVec3::ZERO);
     for k in 0..count {
         let lambda = spectral_wavelength(k, count);
         let cmf = cie_cmf(lambda);
-        let c = environment_sample(env, dispersion_ray(v, n, dispersion_eta(lambda, cauchy)), lights, ENV_FRAME_WORLD);
+        let c = environment_sample(
+            env,
+            dispersion_ray(v, n, dispersion_eta(lambda, cauchy)),
+            lights,
+            EnvironmentFrame::World,
+        );
         xr += c.x * cmf;
         xg += c.y * cmf;
         xb += c.z * cmf;
@@ -139,26 +207,16 @@ pub fn dispersion(
     let n = safe_normalize(normal);
     let v = safe_normalize(-position);
     let cos = n.dot(v).clamp(0.0, 1.0);
-    let f = safe_pow(1.0 - cos, material.params.w.max(0.0)).clamp(0.0, 1.0);
-    let reflected = environment_sample(env, bounce(v, n), lights, ENV_FRAME_WORLD);
+    let power = material.params::<DispersionParams>().fresnel_power;
+    let f = safe_pow(1.0 - cos, power.max(0.0)).clamp(0.0, 1.0);
+    let reflected = environment_sample(env, bounce(v, n), lights, EnvironmentFrame::World);
     let refracted = material.color * dispersion_refracted(v, n, material, lights, env);
     refracted * (1.0 - f) + reflected * f
 }
 
 impl Material {
-    /// Dispersive glass: per-channel ratios `eta` (`n_outside / n_inside`,
-    /// the original's 0.65, 0.67, 0.69), Fresnel power `fresnel_power`,
-    /// `method` ([`DISPERSION_RGB`] or [`DISPERSION_SPECTRAL`]) with
-    /// `wavelengths` samples, refracted light tinted by `tint`.
-    pub fn dispersion(
-        tint: DVec3,
-        eta: DVec3,
-        fresnel_power: f64,
-        method: u32,
-        wavelengths: u32,
-    ) -> Result<Self, crate::LightError> {
-        Ok(Material::new(tint, DVec3::ZERO, 1.0)?
-            .with_params(DVec4::new(eta.x, eta.y, eta.z, fresnel_power))?
-            .with_options([method, wavelengths, 0, 0]))
+    /// Dispersive glass with the refracted light tinted by `tint`.
+    pub fn dispersion(tint: DVec3, params: DispersionParams) -> Result<Self, crate::LightError> {
+        Material::new(tint, DVec3::ZERO, 1.0)?.with(params)
     }
 }

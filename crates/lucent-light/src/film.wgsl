@@ -3,13 +3,17 @@
 // largest view depth nm; options: x method (0 RGB, 1 spectral, 2 texture),
 // y wavelength count.
 
+const FILM_RGB: u32 = 0u;
+const FILM_SPECTRAL: u32 = 1u;
+const FILM_TEXTURE: u32 = 2u;
+
 fn film_color(n_dot_v: f32, material: Material, fringe: texture_2d<f32>, fringe_sampler: sampler) -> vec3<f32> {
     let p = material.params;
     switch material.options.x {
-        case 1u: {
+        case FILM_SPECTRAL: {
             return thin_film_spectral(n_dot_v, p.x, p.y, p.z, material.options.y);
         }
-        case 2u: {
+        case FILM_TEXTURE: {
             return thin_film_texture_lookup(fringe, fringe_sampler, p.x, n_dot_v, p.w);
         }
         default: {

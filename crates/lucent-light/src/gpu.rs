@@ -129,8 +129,8 @@ impl From<&Material> for GpuMaterial {
             exponent: m.exponent as f32,
             specular: m.specular.as_vec3().to_array(),
             _pad: 0.0,
-            params: m.params.as_vec4().to_array(),
-            options: m.options,
+            params: m.slots().reals.as_vec4().to_array(),
+            options: m.slots().codes,
         }
     }
 }

@@ -30,9 +30,37 @@
 //! light above the surface (`clamp(4 n.l, 0, 1)`), the usual
 //! self-shadowing term for brushed metal.
 
-use crate::{Lights, Lut2d, Material, TextureSampler, orthonormal_tangent, safe_normalize, safe_pow};
+use crate::{
+    Lights, Lut2d, Material, ModelParams, Slots, TextureSampler, orthonormal_tangent, safe_normalize, safe_pow,
+};
 
+use crate::ModelDef;
+use crate::wgsl::Part;
 use glam::{DVec2, DVec3};
+
+/// The KajiyaKay model, registered as [`crate::Model::KAJIYA_KAY`].
+pub(crate) static KAJIYA_KAY: ModelDef = ModelDef {
+    name: "KajiyaKay",
+    wgsl: "",
+    call: "kajiya_kay(s.normal, s.tangent.xyz, s.position, m)",
+    needs: &[Part::KajiyaKay],
+    shade: |s, m, l, _| kajiya_kay(s.normal, s.tangent.truncate(), s.position, m, l),
+    uses_texture: false,
+    uses_environment: false,
+    lanes: None,
+};
+
+/// The AnisoLut model, registered as [`crate::Model::ANISO_LUT`].
+pub(crate) static ANISO_LUT: ModelDef = ModelDef {
+    name: "AnisoLut",
+    wgsl: "",
+    call: "aniso_lut(s.normal, s.tangent.xyz, s.position, m, material_texture, material_sampler)",
+    needs: &[Part::KajiyaKay],
+    shade: |s, m, l, t| aniso_lut(s.normal, s.tangent.truncate(), s.position, m, l, t.albedo),
+    uses_texture: true,
+    uses_environment: false,
+    lanes: None,
+};
 
 /// The brushing direction: the mesh tangent made perpendicular to `n`,
 /// then turned about `n` by `angle` radians.
@@ -60,7 +88,7 @@ pub fn kajiya_kay_terms(cos_l: f64, cos_v: f64, exponent: f64) -> DVec2 {
 /// Analytic Kajiya-Kay: `color * (ambient + sum light * diffuse) + specular * sum light * specular term`.
 pub fn kajiya_kay(normal: DVec3, tangent: DVec3, position: DVec3, material: &Material, lights: &Lights) -> DVec3 {
     let n = safe_normalize(normal);
-    let t = brush_direction(tangent, n, material.params.x);
+    let t = brush_direction(tangent, n, material.params::<BrushParams>().angle);
     let v = safe_normalize(-position);
     let mut diffuse = lights.ambient();
     let mut specular = DVec3::ZERO;
@@ -97,7 +125,7 @@ pub fn aniso_lut(
     lut: &dyn TextureSampler,
 ) -> DVec3 {
     let n = safe_normalize(normal);
-    let t = brush_direction(tangent, n, material.params.x);
+    let t = brush_direction(tangent, n, material.params::<BrushParams>().angle);
     let v = safe_normalize(-position);
     let mut diffuse = lights.ambient();
     let mut specular = DVec3::ZERO;
@@ -107,4 +135,22 @@ pub fn aniso_lut(
         specular += light.color * k.y;
     }
     material.color * diffuse + material.specular * specular
+}
+
+/// The brushing of [`kajiya_kay`] and [`aniso_lut`]: the angle the strands
+/// are turned by from the tangent, in radians about the normal.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct BrushParams {
+    /// Radians, counter-clockwise about the normal ([`brush_direction`]).
+    pub angle: f64,
+}
+
+/// Slots: `params.x` the angle (`kajiya_kay.wgsl`).
+impl ModelParams for BrushParams {
+    fn to_slots(self) -> Slots {
+        Slots::real(self.angle)
+    }
+    fn from_slots(slots: &Slots) -> Self {
+        Self { angle: slots.reals.x }
+    }
 }

@@ -428,12 +428,32 @@ pub(crate) fn phong4<L: Lanes>(t: L::Token, n: DVec3x4<L>, l: DVec3x4<L>, v: DVe
     L::select(n.is_zero(zero), zero, pow)
 }
 
+/// A model's version in lanes, for [`crate::ModelDef::lanes`]: only
+/// lucent-light's own models have one (their lane functions use the
+/// crate's private lane vectors). A custom model says `None` and
+/// [`Model::shade4`] shades its points one at a time.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct LaneShade(LaneModel);
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum LaneModel {
+    Diffuse,
+    Shiny,
+    Classic,
+}
+
+impl LaneShade {
+    pub(crate) const DIFFUSE: LaneShade = LaneShade(LaneModel::Diffuse);
+    pub(crate) const SHINY: LaneShade = LaneShade(LaneModel::Shiny);
+    pub(crate) const CLASSIC: LaneShade = LaneShade(LaneModel::Classic);
+}
+
 impl Model {
     /// Whether [`Model::shade4`] runs this model in lanes (where the
     /// points' lights share their places); otherwise it shades the four
     /// points one at a time, and a caller gains nothing by batching them.
     pub fn shades_in_lanes(self) -> bool {
-        matches!(self, Model::Diffuse | Model::Shiny | Model::Classic)
+        self.def().lanes.is_some()
     }
 
     /// [`Model::shade`] of four points, each with its own lights: the
@@ -464,15 +484,15 @@ impl Model {
         lights: [&Lights; LANES],
         textures: &ModelTextures<'_>,
     ) -> [DVec3; LANES] {
-        let lanes = if self.shades_in_lanes() { LightLanes::new(lights) } else { None };
-        let Some(lanes) = lanes else {
+        let lanes = self.def().lanes.and_then(|k| Some((k, LightLanes::new(lights)?)));
+        let Some((LaneShade(kind), lanes)) = lanes else {
             return [0, 1, 2, 3].map(|k| self.shade(&points[k], material, lights[k], textures));
         };
         let batch = Batch { t: token, at: Points::<L>::new(token, points), material, lights: lanes };
-        let out = match self {
-            Model::Diffuse => crate::diffuse::diffuse4(&batch),
-            Model::Shiny => crate::shiny::shiny4(&batch),
-            _ => crate::classic::classic4(&batch),
+        let out = match kind {
+            LaneModel::Diffuse => crate::diffuse::diffuse4(&batch),
+            LaneModel::Shiny => crate::shiny::shiny4(&batch),
+            LaneModel::Classic => crate::classic::classic4(&batch),
         };
         out.lanes()
     }

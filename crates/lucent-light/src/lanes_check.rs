@@ -4,13 +4,13 @@
 //! Scaffolding, not API: behind the `test-util` feature.
 
 use crate::{
-    CustomModel, LANES, Lanes, Light, Lights, Material, Model, ModelInput, ModelTextures, SplitMix64, SurfacePoint,
+    LANES, Lanes, Light, Lights, Material, Model, ModelDef, ModelInput, ModelTextures, Slots, SplitMix64, SurfacePoint,
     random_inputs,
 };
 use glam::{DVec3, DVec4};
 
 /// A model of another crate: shaded a point at a time inside a batch.
-static FLAT: CustomModel = CustomModel {
+static FLAT: ModelDef = ModelDef {
     name: "flat",
     wgsl: "fn flat(m: Material) -> vec3<f32> { return m.color; }",
     call: "flat(m)",
@@ -18,6 +18,7 @@ static FLAT: CustomModel = CustomModel {
     shade: |s, m, _, _| m.color * s.normal,
     uses_texture: false,
     uses_environment: false,
+    lanes: None,
 };
 
 /// The first lane where `L`'s batch and the scalar model differ in any
@@ -34,7 +35,7 @@ static FLAT: CustomModel = CustomModel {
 pub fn lanes_against_scalar<L: Lanes>(token: L::Token, seed: u64) -> Result<usize, String> {
     let mut compared = 0;
     let mut rng = SplitMix64(seed);
-    let models = || Model::ALL.into_iter().chain([Model::Custom(&FLAT)]);
+    let models = || Model::ALL.into_iter().chain([Model::new(&FLAT)]);
     let inputs = random_inputs(800, seed, (0.0, 200.0));
     for (b, four) in inputs.chunks_exact(LANES).enumerate() {
         let lights = same_places(&four[0].lights, &mut rng);
@@ -53,7 +54,7 @@ pub fn lanes_against_scalar<L: Lanes>(token: L::Token, seed: u64) -> Result<usiz
     }
     let (lights, cases) = degenerate();
     let mut m = Material::lecture_plastic(DVec3::new(0.8, 0.4, 0.2))
-        .with_params(DVec4::new(0.2, 0.3, 0.4, 0.5))
+        .with(Slots { reals: DVec4::new(0.2, 0.3, 0.4, 0.5), codes: [0; 4] })
         .expect("finite params");
     for exponent in [0.0, 1.0, 64.0] {
         m.exponent = exponent;

@@ -40,6 +40,7 @@ mod lanes_check;
 mod mirror;
 mod model;
 mod normal_mapped;
+mod params;
 mod projector;
 #[cfg(feature = "test-util")]
 mod random;
@@ -54,57 +55,55 @@ pub use cie::{
     D65_WHITE_XYZ, SPECTRAL_MAX_NM, SPECTRAL_MIN_NM, SRGB_FROM_XYZ, cie_cmf, spectral_wavelength, spectrum_to_rgb,
     xyz_to_linear_srgb, xyz_to_srgb_white_balanced,
 };
-pub use classic::classic;
+pub use classic::{ClassicParams, classic};
 pub use common::{
     EnvironmentProxy, Light, Lights, MAX_LIGHTS, Material, SlideProjector, SurfacePoint, bounce, orthonormal_tangent,
     safe_normalize, safe_pow,
 };
 pub use diffuse::{diffuse, lambert};
 pub use dispersion::{
-    DISPERSION_MAX_ETA, DISPERSION_MAX_SAMPLES, DISPERSION_MIN_ETA, DISPERSION_RGB, DISPERSION_RGB_WAVELENGTHS_NM,
-    DISPERSION_SPECTRAL, dispersion, dispersion_cauchy, dispersion_eta, dispersion_refracted,
+    DISPERSION_MAX_ETA, DISPERSION_MAX_SAMPLES, DISPERSION_MIN_ETA, DISPERSION_RGB_WAVELENGTHS_NM, DispersionMethod,
+    DispersionParams, dispersion, dispersion_cauchy, dispersion_eta, dispersion_refracted,
 };
 pub use error::LightError;
-pub use film::{FILM_RGB, FILM_SPECTRAL, FILM_TEXTURE, film_color, thin_film_surface, thin_film_surface_with};
+pub use film::{FilmMethod, ThinFilmParams, film_color, thin_film_surface, thin_film_surface_with};
 pub use fresnel::{
     FRESNEL_GRAZING_COS, FRESNEL_MIN_INDEX_RATIO, fresnel_dielectric, fresnel_polarized, fresnel_schlick, refract_dir,
 };
-pub use glass::{GLASS_EXACT, GLASS_MAX_IOR, GLASS_MIN_IOR, GLASS_SCHLICK, glass, glass_fresnel};
+pub use glass::{GLASS_MAX_IOR, GLASS_MIN_IOR, GlassFresnel, GlassParams, glass, glass_fresnel};
 pub use gpu::{GpuLight, GpuLights, GpuMaterial};
 pub use inputs::ModelInput;
 pub use kajiya_kay::{
-    aniso_lut, aniso_lut_table, aniso_lut_uv, brush_direction, kajiya_kay, kajiya_kay_terms, self_shadow,
+    BrushParams, aniso_lut, aniso_lut_table, aniso_lut_uv, brush_direction, kajiya_kay, kajiya_kay_terms, self_shadow,
 };
-pub use lanes::{F64x4, LANES, Lanes};
+pub use lanes::{F64x4, LANES, LaneShade, Lanes};
 #[cfg(feature = "test-util")]
 pub use lanes_check::lanes_against_scalar;
-pub use mirror::{
-    ENV_FRAME_EYE, ENV_FRAME_WORLD, environment_direction, environment_sample, mirror, parallax_direction, skybox,
-};
-pub use model::{CustomModel, Model};
+pub use mirror::{EnvironmentFrame, environment_direction, environment_sample, mirror, parallax_direction, skybox};
+pub use model::{Model, ModelDef};
 pub use normal_mapped::{
-    NORMAL_MAP_DIRECTX, NORMAL_MAP_MIN_LENGTH2, NORMAL_MAP_OPENGL, TANGENT_MIN_SIN2, normal_mapped, perturbed_normal,
+    NORMAL_MAP_MIN_LENGTH2, NormalMapGreen, NormalMapParams, TANGENT_MIN_SIN2, normal_mapped, perturbed_normal,
     tangent_space_normal,
 };
+pub use params::{ModelParams, Slots};
 pub use projector::{
-    PROJECTION_BEHIND, PROJECTION_INSIDE, PROJECTION_OUTSIDE, projected, projective_lookup, slide_color,
+    PROJECTION_BEHIND, PROJECTION_INSIDE, PROJECTION_OUTSIDE, ProjectedParams, projected, projective_lookup,
+    slide_color,
 };
 #[cfg(feature = "test-util")]
 pub use random::{SplitMix64, random_inputs};
 pub use shadow::{
-    ConstantDepth, DepthGrid, DepthMap, FAR_DEPTH, FAR_MOMENTS, SHADOW_BIAS_ADAPTIVE, SHADOW_BIAS_CONSTANT,
-    SHADOW_BIAS_NORMAL_OFFSET, SHADOW_BIAS_SLOPE, SHADOW_FILTER_HARDWARE, SHADOW_FILTER_NONE, SHADOW_FILTER_PCF,
-    SHADOW_FILTER_PCSS, SHADOW_FILTER_VSM, SHADOW_MAX_KERNEL, SHADOW_OVERRIDES, SHADOW_PCSS_MAX_SEARCH_UV,
-    SHADOW_PCSS_SEARCH, SHADOWED_VISIBILITY, ShadowLens, ShadowLookup, ShadowMaps, VSM_MIN_VARIANCE,
-    shadow_compare_bilinear, shadow_compare_linear, shadow_compare_texel, shadow_depth, shadow_in_cone, shadow_linear,
-    shadow_moment_depth, shadow_pipeline_constants, shadow_plane_depth, shadow_texel_world, shadow_visibility,
-    shadowed, spot_factor, vsm_visibility,
+    ConstantDepth, DepthGrid, DepthMap, FAR_DEPTH, FAR_MOMENTS, SHADOW_MAX_KERNEL, SHADOW_OVERRIDES,
+    SHADOW_PCSS_MAX_SEARCH_UV, SHADOW_PCSS_SEARCH, ShadowBiasKind, ShadowFilterKind, ShadowLens, ShadowLookup,
+    ShadowMaps, ShadowedOutput, VSM_MIN_VARIANCE, shadow_compare_bilinear, shadow_compare_linear, shadow_compare_texel,
+    shadow_depth, shadow_in_cone, shadow_linear, shadow_moment_depth, shadow_pipeline_constants, shadow_plane_depth,
+    shadow_texel_world, shadow_visibility, shadowed, spot_factor, vsm_visibility,
 };
 pub use shiny::{phong, shiny};
 pub use texture::{
     ConstantCube, ConstantTexture, CubeSampler, FLAT_NORMAL, Lut2d, ModelTextures, TextureSampler, WHITE, WHITE_CUBE,
 };
-pub use textured::{SEPARATE_SPECULAR, SINGLE_SUM, textured};
+pub use textured::{SpecularSum, textured};
 pub use thin_film::{
     THIN_FILM_GRAZING_COS, THIN_FILM_LOOKUP_EPSILON, THIN_FILM_MAX_INDEX, THIN_FILM_MAX_SAMPLES,
     THIN_FILM_MAX_THICKNESS_NM, THIN_FILM_RGB_WAVELENGTHS_NM, fringe_texture, thin_film_reflectance, thin_film_rgb,

@@ -14,7 +14,7 @@
 //! directly ("here we assume eye-coordinates, but frame changes may be
 //! needed"); that is right only while the camera is not rotated, and once
 //! it turns the reflection stays glued to the screen instead of to the world.
-//! [`ENV_FRAME_EYE`] reproduces it, to show the difference.
+//! [`EnvironmentFrame::Eye`] reproduces it, to show the difference.
 //!
 //! # Parallax correction
 //!
@@ -33,24 +33,67 @@
 //! centre of the screen) instead. A zero normal makes `B(v) = -v`, the view
 //! ray straight through.
 
-use crate::{CubeSampler, Lights, Material, bounce, safe_normalize};
+use crate::wgsl::Part;
+use crate::{CubeSampler, Lights, Material, ModelDef, ModelParams, Slots, bounce, safe_normalize};
 use glam::DVec3;
 
-/// `options[0]` of [`mirror`] and [`skybox`]: the direction is turned from
-/// the eye frame to the world frame before the lookup (correct).
-pub const ENV_FRAME_WORLD: u32 = 0;
-/// `options[0]` of [`mirror`] and [`skybox`]: the eye-space direction is
-/// used as it is, as the lecture's e-map shader does (wrong once the camera
-/// turns).
-pub const ENV_FRAME_EYE: u32 = 1;
+/// The mirror model, registered as [`crate::Model::MIRROR`].
+pub(crate) static MIRROR: ModelDef = ModelDef {
+    name: "Mirror",
+    wgsl: "",
+    call: "mirror(s.normal, s.position, m, environment_texture, environment_sampler)",
+    needs: &[Part::Mirror],
+    shade: |s, m, l, t| mirror(s.normal, s.position, m, l, t.environment),
+    uses_texture: false,
+    uses_environment: true,
+    lanes: None,
+};
+
+/// The skybox model, registered as [`crate::Model::SKYBOX`].
+pub(crate) static SKYBOX: ModelDef = ModelDef {
+    name: "Skybox",
+    wgsl: "",
+    call: "skybox(s.position, m, environment_texture, environment_sampler)",
+    needs: &[Part::Mirror],
+    shade: |s, m, l, t| skybox(s.position, m, l, t.environment),
+    uses_texture: false,
+    uses_environment: true,
+    lanes: None,
+};
+
+/// The frame a cube-map lookup is made in: the parameter of [`mirror`]
+/// and [`skybox`]. The codes are `mirror.wgsl`'s constants `ENV_FRAME_WORLD`
+/// and `ENV_FRAME_EYE`.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+#[repr(u32)]
+pub enum EnvironmentFrame {
+    /// The direction is turned from the eye frame to the world frame
+    /// before the lookup (correct).
+    #[default]
+    World = 0,
+    /// The eye-space direction is used as it is, as the lecture's e-map
+    /// shader does (wrong once the camera turns).
+    Eye = 1,
+}
+
+/// Slots: `options.x` the frame's code (any code but the eye's is the
+/// world, as in `mirror.wgsl`).
+impl ModelParams for EnvironmentFrame {
+    fn to_slots(self) -> Slots {
+        Slots::code(self as u32)
+    }
+    fn from_slots(slots: &Slots) -> Self {
+        if slots.codes[0] == EnvironmentFrame::Eye as u32 { EnvironmentFrame::Eye } else { EnvironmentFrame::World }
+    }
+}
 
 /// The world direction a cube-map lookup along the eye-space `dir_eye` reads:
 /// `lights.environment * normalize(dir_eye)`, or the eye-space direction
-/// itself with [`ENV_FRAME_EYE`]. A zero `dir_eye` looks along the eye's -z.
-pub fn environment_direction(dir_eye: DVec3, lights: &Lights, frame: u32) -> DVec3 {
+/// itself in [`EnvironmentFrame::Eye`]. A zero `dir_eye` looks along the eye's -z.
+pub fn environment_direction(dir_eye: DVec3, lights: &Lights, frame: EnvironmentFrame) -> DVec3 {
     let d = safe_normalize(dir_eye);
     let d = if d == DVec3::ZERO { DVec3::NEG_Z } else { d };
-    if frame == ENV_FRAME_EYE { d } else { lights.environment * d }
+    if frame == EnvironmentFrame::Eye { d } else { lights.environment * d }
 }
 
 /// Larger than any real distance to a wall (the WGSL twin's f32 limit).
@@ -92,37 +135,36 @@ pub fn parallax_direction(p_eye: DVec3, dir: DVec3, lights: &Lights) -> DVec3 {
 
 /// The environment's linear RGB seen along the eye-space `dir_eye`
 /// ([`environment_direction`]), level 0 of the cube map.
-pub fn environment_sample(env: &dyn CubeSampler, dir_eye: DVec3, lights: &Lights, frame: u32) -> DVec3 {
+pub fn environment_sample(env: &dyn CubeSampler, dir_eye: DVec3, lights: &Lights, frame: EnvironmentFrame) -> DVec3 {
     env.sample_dir(environment_direction(dir_eye, lights, frame)).truncate()
 }
 
 /// The lecture's mirror: `color * env(B(v))`, the cube map looked up along
 /// the bounce vector of the view vector, tinted by `material.color` (white
-/// is a perfect mirror). `options[0]` is the frame ([`ENV_FRAME_WORLD`] or
-/// [`ENV_FRAME_EYE`]). No light but the environment reaches it: the
+/// is a perfect mirror), in the material's [`EnvironmentFrame`]. No light but the environment reaches it: the
 /// lights' highlights are not added.
 pub fn mirror(normal: DVec3, position: DVec3, material: &Material, lights: &Lights, env: &dyn CubeSampler) -> DVec3 {
     let n = safe_normalize(normal);
     let v = safe_normalize(-position);
-    let frame = material.options[0];
+    let frame: EnvironmentFrame = material.params();
     let dir = environment_direction(bounce(v, n), lights, frame);
-    let dir = if frame == ENV_FRAME_EYE { dir } else { parallax_direction(position, dir, lights) };
+    let dir = if frame == EnvironmentFrame::Eye { dir } else { parallax_direction(position, dir, lights) };
     material.color * env.sample_dir(dir).truncate()
 }
 
 /// The background: `color * env(p)`, the cube map looked up along the view
 /// ray through the point (the point's eye-space position), so any
 /// geometry behind the scene (a large inward-facing sphere) shows the
-/// surroundings at infinity. `options[0]` is the frame, as for [`mirror`].
+/// surroundings at infinity, in the material's [`EnvironmentFrame`] as for
+/// [`mirror`].
 pub fn skybox(position: DVec3, material: &Material, lights: &Lights, env: &dyn CubeSampler) -> DVec3 {
-    material.color * environment_sample(env, position, lights, material.options[0])
+    material.color * environment_sample(env, position, lights, material.params())
 }
 
 impl Material {
     /// A mirror tinted by `tint` (white reflects everything), looking the
-    /// environment up in `frame` ([`ENV_FRAME_WORLD`] or [`ENV_FRAME_EYE`]).
-    /// Also the material of [`skybox`].
-    pub fn mirror(tint: DVec3, frame: u32) -> Result<Self, crate::LightError> {
-        Ok(Material::new(tint, DVec3::ZERO, 1.0)?.with_options([frame, 0, 0, 0]))
+    /// environment up in `frame`. Also the material of [`skybox`].
+    pub fn mirror(tint: DVec3, frame: EnvironmentFrame) -> Result<Self, crate::LightError> {
+        Material::new(tint, DVec3::ZERO, 1.0)?.with(frame)
     }
 }

@@ -1,71 +1,38 @@
 //! The lighting models a forward pipeline can be built for, and how each is
 //! called from WGSL and on the CPU.
 
+use crate::lanes::LaneShade;
 use crate::wgsl::Part;
-use crate::{
-    Lights, Material, ModelTextures, SurfacePoint, aniso_lut, classic, diffuse, dispersion, glass, kajiya_kay, mirror,
-    normal_mapped, projected, shadowed, shiny, skybox, textured, thin_film_surface, unlit,
-};
+use crate::{Lights, Material, ModelTextures, SurfacePoint};
 use glam::DVec3;
 
-/// A lighting model. Each has an f64 CPU reference and a WGSL twin; the
-/// pipeline key of the forward pass.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum Model {
-    /// Lambert: `color * max(0, n.l)`, no view vector.
-    Diffuse,
-    /// The lecture's Phong: diffuse plus `pow(max(0, B(l).v), e)` in a separate colour.
-    Shiny,
-    /// Fixed-function ambient, diffuse, specular and shininess (the material chart).
-    Classic,
-    /// A textured shiny surface, specular before or after the texture.
-    Textured,
-    /// Analytic Kajiya-Kay anisotropy along the tangent.
-    KajiyaKay,
-    /// Kajiya-Kay read from a lookup table indexed by (t.l, t.v).
-    AnisoLut,
-    /// A diffuse base with reflections coloured by thin-film interference.
-    ThinFilm,
-    /// The texture sent straight to the framebuffer: `color * texture(uv)`, no lighting.
-    Unlit,
-    /// A tangent-space normal map and an albedo texture, lit by the shiny model.
-    NormalMapped,
-    /// The lecture's mirror: the environment cube map looked up along `B(v)`, tinted.
-    Mirror,
-    /// Glass: reflection and refraction of the environment mixed by Fresnel (exact or Schlick).
-    Glass,
-    /// Refraction with an index per wavelength (3 channels or N wavelengths), plus reflection.
-    Dispersion,
-    /// The background: the environment looked up along the view ray.
-    Skybox,
-    /// A diffuse surface with the scene's slide projector (`Lights::projector`)
-    /// throwing the object's texture onto it, found from positions alone.
-    Projected,
-    /// Diffuse, with the first light a spot light that casts shadows through
-    /// the scene's shadow map (`Lights::shadow`) and projects the object's
-    /// texture when the scene has a slide projector.
-    Shadowed,
-    /// A model defined outside lucent: its own WGSL and CPU twin.
-    Custom(&'static CustomModel),
-}
+/// A lighting model: a handle to its [`ModelDef`], the pipeline key of the
+/// forward pass. lucent-light's own models are the constants below
+/// ([`Model::ALL`]); another crate's is `Model::new(&ITS_DEF)`, and the
+/// forward renderer, the compute probe and lucent-reference treat both
+/// alike. Two models are equal when their names are.
+#[derive(Clone, Copy)]
+pub struct Model(&'static ModelDef);
 
-/// A lighting model another crate adds, used like a built-in one: put
-/// `Model::Custom(&MY_MODEL)` on an object and the forward renderer, the
-/// compute probe and lucent-reference shade with it.
+/// Everything lucent needs to know of a lighting model: its WGSL twin, how
+/// a fragment calls it, its CPU twin and which textures it reads. Every
+/// model is one, lucent-light's own included (each defined in its file
+/// beside its functions, `glass.rs` with `glass.wgsl`); adding one is one
+/// file pair and, for a built-in model, one line in [`Model::ALL`]'s list.
 ///
 /// The WGSL half is `wgsl`, which defines the model's functions and may
 /// call those of `needs` (lucent-light's own parts: `Surface`, `Material`,
 /// `lights`, `safe_normalize` and `safe_pow` come with
 /// [`crate::wgsl::Part::Common`], always included); `call` is the
 /// expression that shades a fragment, given a `Surface` `s` and a
-/// `Material` `m`, exactly as [`Model::wgsl_call`] is for the built-in
-/// models. The CPU half is `shade`, with [`Model::shade`]'s signature. A
-/// model is known by its `name`: two models of one name are one model to
-/// a pipeline cache.
+/// `Material` `m`. The CPU half is `shade`, with [`Model::shade`]'s
+/// signature. Its parameters are a [`crate::ModelParams`] type of its own
+/// (or raw [`crate::Slots`]). A model is known by its `name`: two models of
+/// one name are one model to a pipeline cache.
 ///
 /// ```
-/// use lucent_light::{CustomModel, Model, glam::DVec3, wgsl::Part};
-/// static FLAT: CustomModel = CustomModel {
+/// use lucent_light::{Model, ModelDef, glam::DVec3, wgsl::Part};
+/// static FLAT: ModelDef = ModelDef {
 ///     name: "flat",
 ///     wgsl: "fn flat(m: Material) -> vec3<f32> { return m.color; }",
 ///     call: "flat(m)",
@@ -73,19 +40,21 @@ pub enum Model {
 ///     shade: |_, m, _, _| m.color,
 ///     uses_texture: false,
 ///     uses_environment: false,
+///     lanes: None,
 /// };
-/// let model = Model::Custom(&FLAT);
+/// let model = Model::new(&FLAT);
 /// assert_eq!(model.name(), "flat");
 /// ```
-pub struct CustomModel {
+pub struct ModelDef {
     /// Its name, unique among the models a renderer draws.
     pub name: &'static str,
-    /// The WGSL that defines it.
+    /// The WGSL that defines it, after its `needs` (empty for lucent-light's
+    /// models, whose WGSL is a part of their own).
     pub wgsl: &'static str,
     /// The WGSL expression that shades with it, in terms of `s: Surface`
     /// and `m: Material` (and the bound textures).
     pub call: &'static str,
-    /// The parts of lucent-light's WGSL that `wgsl` calls.
+    /// The parts of lucent-light's WGSL that `wgsl` or `call` calls.
     pub needs: &'static [crate::wgsl::Part],
     /// The CPU twin.
     pub shade: fn(&SurfacePoint, &Material, &Lights, &ModelTextures<'_>) -> DVec3,
@@ -93,177 +62,145 @@ pub struct CustomModel {
     pub uses_texture: bool,
     /// Whether it reads the environment cube map (`environment_texture`).
     pub uses_environment: bool,
+    /// Its version in lanes for [`Model::shade4`] (lucent-light's diffuse,
+    /// shiny and classic; `None` shades four points one at a time).
+    pub lanes: Option<LaneShade>,
 }
 
-impl PartialEq for CustomModel {
+impl PartialEq for Model {
     fn eq(&self, other: &Self) -> bool {
-        self.name == other.name
+        self.0.name == other.0.name
     }
 }
 
-impl Eq for CustomModel {}
+impl Eq for Model {}
 
-impl std::hash::Hash for CustomModel {
+impl std::hash::Hash for Model {
     fn hash<H: std::hash::Hasher>(&self, state: &mut H) {
-        self.name.hash(state);
+        self.0.name.hash(state);
     }
 }
 
-impl std::fmt::Debug for CustomModel {
+impl std::fmt::Debug for Model {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{}", self.0.name)
+    }
+}
+
+impl std::fmt::Debug for ModelDef {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         write!(f, "{}", self.name)
     }
 }
 
+/// lucent-light's own models: each a constant of [`Model`] and an entry of
+/// [`Model::ALL`], from the definition in its file.
+macro_rules! built_in {
+    ($($(#[$doc:meta])* $name:ident = $path:path;)*) => {
+        impl Model {
+            $($(#[$doc])* pub const $name: Model = Model(&$path);)*
+            /// Every built-in model, in a stable order.
+            pub const ALL: [Model; [$(stringify!($name)),*].len()] = [$(Model::$name),*];
+        }
+    };
+}
+
+built_in! {
+    /// Lambert: `color * max(0, n.l)`, no view vector.
+    DIFFUSE = crate::diffuse::DIFFUSE;
+    /// The lecture's Phong: diffuse plus `pow(max(0, B(l).v), e)` in a separate colour.
+    SHINY = crate::shiny::SHINY;
+    /// Fixed-function ambient, diffuse, specular and shininess (the material chart).
+    CLASSIC = crate::classic::CLASSIC;
+    /// A textured shiny surface, specular before or after the texture.
+    TEXTURED = crate::textured::TEXTURED;
+    /// Analytic Kajiya-Kay anisotropy along the tangent.
+    KAJIYA_KAY = crate::kajiya_kay::KAJIYA_KAY;
+    /// Kajiya-Kay read from a lookup table indexed by (t.l, t.v).
+    ANISO_LUT = crate::kajiya_kay::ANISO_LUT;
+    /// A diffuse base with reflections coloured by thin-film interference.
+    THIN_FILM = crate::film::THIN_FILM;
+    /// The texture sent straight to the framebuffer: `color * texture(uv)`, no lighting.
+    UNLIT = crate::unlit::UNLIT;
+    /// A tangent-space normal map and an albedo texture, lit by the shiny model.
+    NORMAL_MAPPED = crate::normal_mapped::NORMAL_MAPPED;
+    /// The lecture's mirror: the environment cube map looked up along `B(v)`, tinted.
+    MIRROR = crate::mirror::MIRROR;
+    /// Glass: reflection and refraction of the environment mixed by Fresnel (exact or Schlick).
+    GLASS = crate::glass::GLASS;
+    /// Refraction with an index per wavelength (3 channels or N wavelengths), plus reflection.
+    DISPERSION = crate::dispersion::DISPERSION;
+    /// The background: the environment looked up along the view ray.
+    SKYBOX = crate::mirror::SKYBOX;
+    /// A diffuse surface with the scene's slide projector (`Lights::projector`)
+    /// throwing the object's texture onto it, found from positions alone.
+    PROJECTED = crate::projector::PROJECTED;
+    /// Diffuse, with the first light a spot light that casts shadows through
+    /// the scene's shadow map (`Lights::shadow`) and projects the object's
+    /// texture when the scene has a slide projector.
+    SHADOWED = crate::shadow::SHADOWED;
+}
+
 impl Model {
-    /// Every model, in a stable order.
-    pub const ALL: [Model; 15] = [
-        Model::Diffuse,
-        Model::Shiny,
-        Model::Classic,
-        Model::Textured,
-        Model::KajiyaKay,
-        Model::AnisoLut,
-        Model::ThinFilm,
-        Model::Unlit,
-        Model::NormalMapped,
-        Model::Mirror,
-        Model::Glass,
-        Model::Dispersion,
-        Model::Skybox,
-        Model::Projected,
-        Model::Shadowed,
-    ];
+    /// The model `def` defines (another crate's, or one of lucent-light's).
+    pub const fn new(def: &'static ModelDef) -> Model {
+        Model(def)
+    }
+
+    /// Its definition.
+    pub fn def(self) -> &'static ModelDef {
+        self.0
+    }
 
     /// The WGSL expression that shades with this model, given a `Surface`
     /// `s` and a `Material` `m`, reading the module-scope `lights` (see
     /// [`crate::wgsl::PRIVATE_LIGHTS`]), and the object's texture bound as
     /// `material_texture` with `material_sampler`.
     pub fn wgsl_call(self) -> &'static str {
-        match self {
-            Model::Custom(m) => m.call,
-            Model::Diffuse => "diffuse(s.normal, s.position, m)",
-            Model::Shiny => "shiny(s.normal, s.position, m)",
-            Model::Classic => "classic(s.normal, s.position, m)",
-            Model::Textured => "textured(s.normal, s.position, s.uv, s.uv_grad, m, material_texture, material_sampler)",
-            Model::KajiyaKay => "kajiya_kay(s.normal, s.tangent.xyz, s.position, m)",
-            Model::AnisoLut => "aniso_lut(s.normal, s.tangent.xyz, s.position, m, material_texture, material_sampler)",
-            Model::ThinFilm => "thin_film_surface(s.normal, s.position, m, material_texture, material_sampler)",
-            Model::Unlit => "unlit(s.uv, s.uv_grad, m, material_texture, material_sampler)",
-            Model::NormalMapped => {
-                "normal_mapped(s.normal, s.tangent, s.position, s.uv, s.uv_grad, m, \
-                 material_texture, material_sampler, normal_texture, normal_sampler)"
-            }
-            Model::Mirror => "mirror(s.normal, s.position, m, environment_texture, environment_sampler)",
-            Model::Glass => "glass(s.normal, s.position, m, environment_texture, environment_sampler)",
-            Model::Dispersion => "dispersion(s.normal, s.position, m, environment_texture, environment_sampler)",
-            Model::Skybox => "skybox(s.position, m, environment_texture, environment_sampler)",
-            Model::Projected => "projected(s.normal, s.position, m, material_texture, material_sampler)",
-            Model::Shadowed => {
-                "shadowed(s.normal, s.position, m, material_texture, material_sampler, shadow_map, shadow_sampler, \
-                 shadow_depths, shadow_moments, shadow_moments_sampler)"
-            }
-        }
+        self.0.call
     }
 
-    /// The name of a custom model, else the built-in one's variant name.
-    pub fn name(self) -> String {
-        match self {
-            Model::Custom(m) => m.name.to_string(),
-            _ => format!("{self:?}"),
-        }
+    /// Its name (the built-in models': `Diffuse`, `NormalMapped`, ...).
+    pub fn name(self) -> &'static str {
+        self.0.name
     }
 
     /// The parts of lucent-light's WGSL the model's call needs; a pipeline
     /// compiles these (and what they need), not every model.
     pub fn wgsl_parts(self) -> &'static [Part] {
-        match self {
-            Model::Diffuse => &[Part::Diffuse],
-            Model::Shiny => &[Part::Shiny],
-            Model::Classic => &[Part::Classic],
-            Model::Textured => &[Part::Textured],
-            Model::KajiyaKay | Model::AnisoLut => &[Part::KajiyaKay],
-            Model::ThinFilm => &[Part::Film],
-            Model::Unlit => &[Part::Unlit],
-            Model::NormalMapped => &[Part::NormalMapped],
-            Model::Mirror | Model::Skybox => &[Part::Mirror],
-            Model::Glass => &[Part::Glass],
-            Model::Dispersion => &[Part::Dispersion],
-            Model::Projected => &[Part::Projector],
-            Model::Shadowed => &[Part::Shadow],
-            Model::Custom(m) => m.needs,
-        }
+        self.0.needs
     }
 
-    /// The model's WGSL: its parts, and a custom model's own text after them.
+    /// The model's WGSL: its parts, and its own text after them.
     pub fn wgsl(self) -> String {
         let parts = crate::wgsl::assemble(self.wgsl_parts());
-        match self {
-            Model::Custom(m) => format!("{parts}\n// lucent: the custom model {}.\n{}", m.name, m.wgsl),
-            _ => parts,
+        match self.0.wgsl {
+            "" => parts,
+            own => format!("{parts}\n// lucent: the custom model {}.\n{own}", self.0.name),
         }
     }
 
     /// Whether the model reads the environment cube map
     /// (`environment_texture`, [`ModelTextures::environment`]).
     pub fn uses_environment(self) -> bool {
-        match self {
-            Model::Custom(m) => m.uses_environment,
-            _ => matches!(self, Model::Mirror | Model::Glass | Model::Dispersion | Model::Skybox),
-        }
+        self.0.uses_environment
     }
 
     /// Whether the model reads the object's texture.
     pub fn uses_texture(self) -> bool {
-        if let Model::Custom(m) = self {
-            return m.uses_texture;
-        }
-        matches!(
-            self,
-            Model::Textured
-                | Model::AnisoLut
-                | Model::ThinFilm
-                | Model::Unlit
-                | Model::NormalMapped
-                | Model::Projected
-                | Model::Shadowed
-        )
+        self.0.uses_texture
     }
 
     /// The CPU reference of this model at `s`, reading what it needs of
     /// `textures` (the object's textures and the environment).
+    #[inline]
     pub fn shade(self, s: &SurfacePoint, material: &Material, lights: &Lights, textures: &ModelTextures<'_>) -> DVec3 {
-        let texture = textures.albedo;
-        match self {
-            Model::Custom(m) => (m.shade)(s, material, lights, textures),
-            Model::Diffuse => diffuse(s.normal, s.position, material, lights),
-            Model::Shiny => shiny(s.normal, s.position, material, lights),
-            Model::Classic => classic(s.normal, s.position, material, lights),
-            Model::Textured => textured(s.normal, s.position, s.uv, s.uv_grad, material, lights, texture),
-            Model::KajiyaKay => kajiya_kay(s.normal, s.tangent.truncate(), s.position, material, lights),
-            Model::AnisoLut => aniso_lut(s.normal, s.tangent.truncate(), s.position, material, lights, texture),
-            Model::ThinFilm => thin_film_surface(s.normal, s.position, material, lights, texture),
-            Model::Unlit => unlit(s.uv, s.uv_grad, material, texture),
-            Model::NormalMapped => normal_mapped(
-                s.normal,
-                s.tangent,
-                s.position,
-                s.uv,
-                s.uv_grad,
-                material,
-                lights,
-                texture,
-                textures.normal,
-            ),
-            Model::Mirror => mirror(s.normal, s.position, material, lights, textures.environment),
-            Model::Glass => glass(s.normal, s.position, material, lights, textures.environment),
-            Model::Dispersion => dispersion(s.normal, s.position, material, lights, textures.environment),
-            Model::Skybox => skybox(s.position, material, lights, textures.environment),
-            Model::Projected => projected(s.normal, s.position, material, lights, texture),
-            Model::Shadowed => {
-                let maps = crate::ShadowMaps { depth: textures.shadow, moments: textures.moments };
-                shadowed(s.normal, s.position, material, lights, texture, &maps)
-            }
-        }
+        (self.0.shade)(s, material, lights, textures)
+    }
+}
+
+impl From<&'static ModelDef> for Model {
+    fn from(def: &'static ModelDef) -> Model {
+        Model(def)
     }
 }

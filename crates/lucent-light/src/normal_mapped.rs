@@ -13,11 +13,11 @@
 //! A normal map says which way its green channel points. An OpenGL-style
 //! map (glTF, Blender, lucent-texture's `brick`) stores +y *up* the image,
 //! along `-b`; a DirectX-style map (Unreal, 3ds Max) stores +y down the
-//! image, along `b`. `options[0]` names the map's convention
-//! ([`NORMAL_MAP_OPENGL`], the default, or [`NORMAL_MAP_DIRECTX`]); read with
-//! the wrong one, bumps light up as dents.
+//! image, along `b`. [`NormalMapParams::green`] names the map's convention
+//! ([`NormalMapGreen::OpenGl`], the default, or [`NormalMapGreen::DirectX`]);
+//! read with the wrong one, bumps light up as dents.
 //!
-//! `params.x` is the map's strength: 0 is the geometric normal exactly, 1 the
+//! [`NormalMapParams::strength`] is the map's strength: 0 is the geometric normal exactly, 1 the
 //! map's normal, and in between the tangent-space normal is blended towards
 //! +z and renormalised. A texel that decodes to (nearly) zero, such as
 //! mid-grey, has no direction and reads as +z, the unperturbed normal.
@@ -27,15 +27,68 @@
 //! flat texel (128, 128, 255) decodes to (1/255, 1/255, 1), a tilt of 0.3
 //! degrees, which is the map's own quantisation and not the model's.
 
-use crate::{Lights, Material, TextureSampler, lambert, orthonormal_tangent, phong, safe_normalize};
+use crate::wgsl::Part;
+use crate::{
+    Lights, Material, ModelDef, ModelParams, Slots, TextureSampler, lambert, orthonormal_tangent, phong, safe_normalize,
+};
 use glam::{DVec2, DVec3, DVec4, Vec4Swizzles};
 
-/// `options[0]` of a map whose green channel points up the image (OpenGL,
-/// glTF, Blender, lucent-texture's maps): the default.
-pub const NORMAL_MAP_OPENGL: u32 = 0;
-/// `options[0]` of a map whose green channel points down the image
-/// (DirectX, Unreal).
-pub const NORMAL_MAP_DIRECTX: u32 = 1;
+/// The normal-mapped model, registered as [`crate::Model::NORMAL_MAPPED`].
+pub(crate) static NORMAL_MAPPED: ModelDef = ModelDef {
+    name: "NormalMapped",
+    wgsl: "",
+    call: "normal_mapped(s.normal, s.tangent, s.position, s.uv, s.uv_grad, m, \
+           material_texture, material_sampler, normal_texture, normal_sampler)",
+    needs: &[Part::NormalMapped],
+    shade: |s, m, l, t| normal_mapped(s.normal, s.tangent, s.position, s.uv, s.uv_grad, m, l, t.albedo, t.normal),
+    uses_texture: true,
+    uses_environment: false,
+    lanes: None,
+};
+
+/// Which way a normal map's green channel points; the codes are
+/// `normal_mapped.wgsl`'s (`NORMAL_MAP_OPENGL` is 0).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+#[repr(u32)]
+pub enum NormalMapGreen {
+    /// Up the image (OpenGL, glTF, Blender, lucent-texture's maps).
+    #[default]
+    OpenGl = 0,
+    /// Down the image (DirectX, Unreal).
+    DirectX = 1,
+}
+
+/// [`normal_mapped`]'s parameters.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct NormalMapParams {
+    /// The map's strength, in [0, 1] (clamped when shading).
+    pub strength: f64,
+    /// The map's green convention.
+    pub green: NormalMapGreen,
+}
+
+impl Default for NormalMapParams {
+    /// The whole map, OpenGL's convention.
+    fn default() -> Self {
+        Self { strength: 1.0, green: NormalMapGreen::OpenGl }
+    }
+}
+
+/// Slots: `params.x` the strength, `options.x` the green code (any but
+/// OpenGL's is DirectX, as in `normal_mapped.wgsl`).
+impl ModelParams for NormalMapParams {
+    fn to_slots(self) -> Slots {
+        Slots { codes: [self.green as u32, 0, 0, 0], ..Slots::real(self.strength) }
+    }
+    fn from_slots(slots: &Slots) -> Self {
+        let green = if slots.codes[0] == NormalMapGreen::OpenGl as u32 {
+            NormalMapGreen::OpenGl
+        } else {
+            NormalMapGreen::DirectX
+        };
+        Self { strength: slots.reals.x, green }
+    }
+}
 
 /// Decoded normals with a squared length below this have no direction and
 /// read as +z: shorter than 0.01 is within 8-bit rounding of zero (the
@@ -55,14 +108,14 @@ pub const TANGENT_MIN_SIN2: f64 = 1e-6;
 /// bitangent (+v, down the image), z along the normal.
 ///
 /// The texel is decoded by `c * 2 - 1`, its green flipped for an OpenGL map
-/// (`green` is [`NORMAL_MAP_OPENGL`] or [`NORMAL_MAP_DIRECTX`]), normalised
+/// ([`NormalMapGreen::OpenGl`]), normalised
 /// (a (nearly) zero one reads as +z), then blended towards +z by
 /// `1 - strength` (clamped to [0, 1]) and renormalised. `strength = 0` or a
 /// texel of exactly (0.5, 0.5, 1) gives +z exactly; the result is always
 /// unit and finite for finite input.
-pub fn tangent_space_normal(texel: DVec3, strength: f64, green: u32) -> DVec3 {
+pub fn tangent_space_normal(texel: DVec3, strength: f64, green: NormalMapGreen) -> DVec3 {
     let mut d = texel * 2.0 - 1.0;
-    if green == NORMAL_MAP_OPENGL {
+    if green == NormalMapGreen::OpenGl {
         d.y = -d.y;
     }
     let len2 = d.length_squared();
@@ -119,7 +172,8 @@ pub fn normal_mapped(
 ) -> DVec3 {
     let (dx, dy) = (uv_grad.xy(), uv_grad.zw());
     let texel = normal_map.sample_grad(uv, dx, dy).truncate();
-    let mapped = tangent_space_normal(texel, material.params.x, material.options[0]);
+    let p: NormalMapParams = material.params();
+    let mapped = tangent_space_normal(texel, p.strength, p.green);
     let n = perturbed_normal(normal, tangent, mapped);
     let v = safe_normalize(-position);
     let color = material.color * albedo.sample_grad(uv, dx, dy).truncate();
@@ -133,18 +187,14 @@ pub fn normal_mapped(
 }
 
 impl Material {
-    /// A normal-mapped shiny material: `strength` of the map in [0, 1]
-    /// (`params.x`), and the map's green convention (`options[0]`,
-    /// [`NORMAL_MAP_OPENGL`] or [`NORMAL_MAP_DIRECTX`]).
+    /// A normal-mapped shiny material with the map's `strength` and
+    /// `green` convention.
     pub fn normal_mapped(
         color: DVec3,
         specular: DVec3,
         exponent: f64,
-        strength: f64,
-        green: u32,
+        map: NormalMapParams,
     ) -> Result<Self, crate::LightError> {
-        Ok(Material::new(color, specular, exponent)?
-            .with_params(DVec4::new(strength, 0.0, 0.0, 0.0))?
-            .with_options([green, 0, 0, 0]))
+        Material::new(color, specular, exponent)?.with(map)
     }
 }

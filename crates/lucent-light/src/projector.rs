@@ -5,9 +5,23 @@
 //! The divide by w is `lucent_projector::ProjectiveLookup`, so the rule for
 //! points behind the projector is written once.
 
-use crate::{Lights, Material, TextureSampler, diffuse};
+use crate::ModelDef;
+use crate::wgsl::Part;
+use crate::{Lights, Material, ModelParams, Slots, TextureSampler, diffuse};
 use glam::{DVec3, DVec4};
 use lucent_projector::ProjectiveLookup;
+
+/// The Projected model, registered as [`crate::Model::PROJECTED`].
+pub(crate) static PROJECTED: ModelDef = ModelDef {
+    name: "Projected",
+    wgsl: "",
+    call: "projected(s.normal, s.position, m, material_texture, material_sampler)",
+    needs: &[Part::Projector],
+    shade: |s, m, l, t| projected(s.normal, s.position, m, l, t.albedo),
+    uses_texture: true,
+    uses_environment: false,
+    lanes: None,
+};
 
 /// `projective_lookup`'s state (w of its result): the point is behind the
 /// projector (or on its centre plane), or there is no projector.
@@ -40,9 +54,8 @@ pub fn slide_color(position: DVec3, lights: &Lights, slide: &dyn TextureSampler)
     if hit.w == PROJECTION_INSIDE { slide.sample(hit.truncate().truncate()).truncate() } else { DVec3::ZERO }
 }
 
-/// A diffuse surface with a slide projected onto it. `params.x` blends
-/// the surface's own shading (0) with the slide alone (1, the lecture's
-/// projector shader, whose output is the texel).
+/// A diffuse surface with a slide projected onto it, blended by
+/// [`ProjectedParams::blend`].
 pub fn projected(
     normal: DVec3,
     position: DVec3,
@@ -51,6 +64,25 @@ pub fn projected(
     slide: &dyn TextureSampler,
 ) -> DVec3 {
     let shaded = diffuse(normal, position, material, lights);
-    let blend = material.params.x.clamp(0.0, 1.0);
+    let blend = material.params::<ProjectedParams>().blend.clamp(0.0, 1.0);
     shaded * (1.0 - blend) + slide_color(position, lights, slide) * blend
+}
+
+/// [`projected`]'s parameter.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct ProjectedParams {
+    /// Blends the surface's own shading (0) with the slide alone (1, the
+    /// lecture's projector shader, whose output is the texel); clamped to
+    /// [0, 1] when shading.
+    pub blend: f64,
+}
+
+/// Slots: `params.x` the blend (`projector.wgsl`).
+impl ModelParams for ProjectedParams {
+    fn to_slots(self) -> Slots {
+        Slots::real(self.blend)
+    }
+    fn from_slots(slots: &Slots) -> Self {
+        Self { blend: slots.reals.x }
+    }
 }

@@ -2,7 +2,7 @@
 //! GPU twins are compared with the references on these). Scaffolding, not
 //! API: behind the `test-util` feature.
 
-use crate::{Light, Lights, MAX_LIGHTS, Material, ModelInput, SurfacePoint};
+use crate::{Light, Lights, MAX_LIGHTS, Material, ModelInput, Slots, SurfacePoint};
 use glam::{DVec2, DVec3};
 
 /// SplitMix64: tiny, seedable and good enough for test inputs, so that a
@@ -65,8 +65,9 @@ pub fn random_inputs(count: usize, seed: u64, exponents: (f64, f64)) -> Vec<Mode
             let exponent = f64::from(rng.range(exponents.0, exponents.1) as f32);
             let params = f32ed(rng.color()).extend(f64::from(rng.next_f64() as f32));
             let options = [u32::from(rng.next_f64() < 0.5), 0, 0, 0];
-            let material =
-                Material { color: f32ed(rng.color()), specular: f32ed(rng.color()), exponent, params, options };
+            let material = Material::new(f32ed(rng.color()), f32ed(rng.color()), exponent)
+                .and_then(|m| m.with(Slots { reals: params, codes: options }))
+                .expect("finite colours, exponent and params");
             let lights = Lights::new(f32ed(rng.color() * 0.3), lights).expect("at most MAX_LIGHTS finite lights");
             let surface =
                 SurfacePoint { position, normal, tangent: tangent.extend(1.0), uv, uv_grad: glam::DVec4::ZERO };

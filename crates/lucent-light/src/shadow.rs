@@ -14,27 +14,56 @@
 //! (normal offset), or the hardware's per-texel depth slope (slope-scaled,
 //! applied when the map is drawn, so the lookup adds nothing).
 
-use crate::{Lights, Material, TextureSampler, lambert, safe_normalize, slide_color};
+use crate::ModelDef;
+use crate::wgsl::Part;
+use crate::{Lights, Material, ModelParams, Slots, TextureSampler, lambert, safe_normalize, slide_color};
 use glam::{DMat4, DVec2, DVec3, DVec4};
 
-/// One texel compare at the nearest texel: hard, aliased edges.
-pub const SHADOW_FILTER_NONE: u32 = 0;
-/// The comparison sampler's 2x2 bilinear compare (percentage closer over four texels).
-pub const SHADOW_FILTER_HARDWARE: u32 = 1;
-/// N x N percentage-closer filtering (N is [`ShadowLookup::kernel`]): an
-/// (N + 1)-texel footprint from ((N + 1) / 2)^2 bilinear compares two texels apart.
-pub const SHADOW_FILTER_PCF: u32 = 2;
-/// Percentage-closer soft shadows: a blocker search sizes the PCF kernel by
-/// the penumbra an area light of [`ShadowLookup::light_radius`] would cast.
-pub const SHADOW_FILTER_PCSS: u32 = 3;
+/// The Shadowed model, registered as [`crate::Model::SHADOWED`].
+pub(crate) static SHADOWED: ModelDef = ModelDef {
+    name: "Shadowed",
+    wgsl: "",
+    call: "shadowed(s.normal, s.position, m, material_texture, material_sampler, shadow_map, shadow_sampler, \
+           shadow_depths, shadow_moments, shadow_moments_sampler)",
+    needs: &[Part::Shadow],
+    shade: |s, m, l, t| {
+        let maps = ShadowMaps { depth: t.shadow, moments: t.moments };
+        shadowed(s.normal, s.position, m, l, t.albedo, &maps)
+    },
+    uses_texture: true,
+    uses_environment: false,
+    lanes: None,
+};
 
-/// Variance shadow maps (Donnelly and Lauritzen 2006): the map also holds
-/// the first two moments of the normalised linear depth, prefiltered (a
-/// box blur of [`ShadowLookup::kernel`] texels), and the lookup is
-/// Chebyshev's upper bound on the lit fraction. Soft for the price of one
-/// filtered fetch, it bleeds light where two occluders overlap in depth;
-/// [`ShadowLookup::bleed_reduction`] trades that for darker penumbrae.
-pub const SHADOW_FILTER_VSM: u32 = 4;
+/// How a shadow lookup filters its depth compares. The codes are
+/// `shadow.wgsl`'s `SHADOW_FILTER_*` constants (`Nearest` is
+/// `SHADOW_FILTER_NONE`).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+#[repr(u32)]
+pub enum ShadowFilterKind {
+    /// One texel compare at the nearest texel: hard, aliased edges.
+    Nearest = 0,
+    /// The comparison sampler's 2x2 bilinear compare (percentage closer
+    /// over four texels).
+    #[default]
+    Hardware = 1,
+    /// N x N percentage-closer filtering (N is [`ShadowLookup::kernel`]):
+    /// an (N + 1)-texel footprint from ((N + 1) / 2)^2 bilinear compares two
+    /// texels apart.
+    Pcf = 2,
+    /// Percentage-closer soft shadows: a blocker search sizes the PCF kernel
+    /// by the penumbra an area light of [`ShadowLookup::light_radius`] would
+    /// cast.
+    Pcss = 3,
+    /// Variance shadow maps (Donnelly and Lauritzen 2006): the map also
+    /// holds the first two moments of the normalised linear depth,
+    /// prefiltered (a box blur of [`ShadowLookup::kernel`] texels), and the
+    /// lookup is Chebyshev's upper bound on the lit fraction. Soft for the
+    /// price of one filtered fetch, it bleeds light where two occluders
+    /// overlap in depth; [`ShadowLookup::bleed_reduction`] trades that for
+    /// darker penumbrae.
+    Vsm = 4,
+}
 
 /// The smallest variance the VSM lookup believes, in normalised depth
 /// squared: the moments are half floats (11 significant bits), so on a
@@ -42,19 +71,27 @@ pub const SHADOW_FILTER_VSM: u32 = 4;
 /// would shadow the surface itself.
 pub const VSM_MIN_VARIANCE: f64 = 2e-4;
 
-/// The reference depth moved towards the light by [`ShadowLookup::bias`] world units.
-pub const SHADOW_BIAS_CONSTANT: u32 = 0;
-/// The map was drawn with the hardware's slope-scaled depth bias (polygon
-/// offset); the lookup compares the point's own depth.
-pub const SHADOW_BIAS_SLOPE: u32 = 1;
-/// The lookup point moved along the surface normal by [`ShadowLookup::bias`]
-/// texels (at the point's distance from the light).
-pub const SHADOW_BIAS_NORMAL_OFFSET: u32 = 2;
-/// Adaptive (receiver plane): each tap compares the depth at which the
-/// light's ray through that tap meets the receiver's tangent plane, less
-/// [`ShadowLookup::bias`] world units, so a flat receiver never shadows itself
-/// however coarse the map.
-pub const SHADOW_BIAS_ADAPTIVE: u32 = 3;
+/// How a shadow lookup keeps a surface from shadowing itself. The codes
+/// are `shadow.wgsl`'s `SHADOW_BIAS_*` constants.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+#[repr(u32)]
+pub enum ShadowBiasKind {
+    /// The reference depth moved towards the light by
+    /// [`ShadowLookup::bias`] world units.
+    Constant = 0,
+    /// The map was drawn with the hardware's slope-scaled depth bias
+    /// (polygon offset); the lookup compares the point's own depth.
+    #[default]
+    Slope = 1,
+    /// The lookup point moved along the surface normal by
+    /// [`ShadowLookup::bias`] texels (at the point's distance from the light).
+    NormalOffset = 2,
+    /// Adaptive (receiver plane): each tap compares the depth at which the
+    /// light's ray through that tap meets the receiver's tangent plane, less
+    /// [`ShadowLookup::bias`] world units, so a flat receiver never shadows
+    /// itself however coarse the map.
+    Adaptive = 3,
+}
 
 /// Largest PCF or PCSS kernel side.
 pub const SHADOW_MAX_KERNEL: u32 = 9;
@@ -148,12 +185,12 @@ pub struct ShadowLookup {
     pub lens: ShadowLens,
     /// Texels per side of the (square) map.
     pub size: u32,
-    /// One of the `SHADOW_FILTER_*` constants.
-    pub filter: u32,
+    /// How the compares are filtered.
+    pub filter: ShadowFilterKind,
     /// Taps per side of PCF and PCSS, odd, 1 to [`SHADOW_MAX_KERNEL`].
     pub kernel: u32,
-    /// One of the `SHADOW_BIAS_*` constants.
-    pub scheme: u32,
+    /// How self-shadowing is kept away.
+    pub scheme: ShadowBiasKind,
     /// The scheme's amount, in its unit (world units or texels).
     pub bias: f64,
     /// PCSS: the area light's radius (world units for a spot light, the
@@ -318,12 +355,12 @@ pub fn shadow_plane_depth(shadow: &ShadowLookup, uv: DVec2, p: DVec3, n: DVec3, 
 /// `n`, map depth `d`, distance `z` along the light's axis).
 fn tap_reference(shadow: &ShadowLookup, uv: DVec2, p: DVec3, n: DVec3, d: f64, z: f64) -> f64 {
     match shadow.scheme {
-        SHADOW_BIAS_CONSTANT => shadow.depth_of(z - shadow.bias),
-        SHADOW_BIAS_ADAPTIVE => {
+        ShadowBiasKind::Constant => shadow.depth_of(z - shadow.bias),
+        ShadowBiasKind::Adaptive => {
             let plane = shadow_plane_depth(shadow, uv, p, n, d);
             shadow.depth_of(shadow_linear(&shadow.lens, plane) - shadow.bias)
         }
-        _ => d,
+        ShadowBiasKind::Slope | ShadowBiasKind::NormalOffset => d,
     }
 }
 
@@ -346,7 +383,7 @@ pub fn shadow_visibility(position: DVec3, normal: DVec3, lights: &Lights, maps: 
     let mut p = position;
     let mut z = shadow_linear(&shadow.lens, first.z);
     let mut s = first;
-    if shadow.scheme == SHADOW_BIAS_NORMAL_OFFSET {
+    if shadow.scheme == ShadowBiasKind::NormalOffset {
         p += n * (shadow.bias * shadow_texel_world(&shadow.lens, z));
         let Some(moved) = divide(shadow.eye_to_shadow * p.extend(1.0)) else { return 1.0 };
         s = moved;
@@ -361,7 +398,7 @@ pub fn shadow_visibility(position: DVec3, normal: DVec3, lights: &Lights, maps: 
     // One filtered compare at `at`: the hardware's, or per texel for the
     // adaptive bias, whose reference depends on where the texel is.
     let tap = |at: DVec2| {
-        if shadow.scheme == SHADOW_BIAS_ADAPTIVE {
+        if shadow.scheme == ShadowBiasKind::Adaptive {
             shadow_compare_bilinear(map, at, reference)
         } else {
             shadow_compare_linear(map, at, reference(at))
@@ -381,7 +418,7 @@ pub fn shadow_visibility(position: DVec3, normal: DVec3, lights: &Lights, maps: 
         sum / f64::from(taps * taps)
     };
     match shadow.filter {
-        SHADOW_FILTER_NONE => {
+        ShadowFilterKind::Nearest => {
             let texel = (uv * size).floor().min(DVec2::splat(size - 1.0));
             let centre = (texel + 0.5) / size;
             shadow_compare_texel(map, texel.x as i64, texel.y as i64, reference(centre))
@@ -389,8 +426,8 @@ pub fn shadow_visibility(position: DVec3, normal: DVec3, lights: &Lights, maps: 
         // An (N + 1)-texel footprint from ((N + 1) / 2)^2 bilinear compares two
         // texels apart: each already weighs four texels, so one texel apart
         // (N^2 compares) would sample every texel four times.
-        SHADOW_FILTER_PCF => grid(kernel.div_ceil(2), 2.0 / size),
-        SHADOW_FILTER_PCSS => {
+        ShadowFilterKind::Pcf => grid(kernel.div_ceil(2), 2.0 / size),
+        ShadowFilterKind::Pcss => {
             let (near, r) = (shadow.lens.near, shadow.light_radius.max(0.0));
             // The cone from the point to the light's disc, where it leaves the
             // near plane (a blocker nearer the light would be outside the map).
@@ -425,12 +462,12 @@ pub fn shadow_visibility(position: DVec3, normal: DVec3, lights: &Lights, maps: 
             let radius = (penumbra * uv_per_world(&shadow, z)).max(half / size);
             grid(kernel, if half > 0.0 { radius / half } else { 0.0 })
         }
-        SHADOW_FILTER_VSM => {
+        ShadowFilterKind::Vsm => {
             let m = maps.moments.sample(uv);
-            let bias = if shadow.scheme == SHADOW_BIAS_CONSTANT { shadow.bias } else { 0.0 };
+            let bias = if shadow.scheme == ShadowBiasKind::Constant { shadow.bias } else { 0.0 };
             vsm_visibility(m.x, m.y, shadow_moment_depth(&shadow.lens, z - bias), shadow.bleed_reduction)
         }
-        _ => tap(uv),
+        ShadowFilterKind::Hardware => tap(uv),
     }
 }
 
@@ -455,14 +492,40 @@ pub const SHADOW_OVERRIDES: [&str; 4] = ["SHADOW_MODE", "SHADOW_METHOD", "SHADOW
 /// without them reads the same values from the uniform.
 pub fn shadow_pipeline_constants(lights: &Lights) -> [u32; 4] {
     match lights.shadow {
-        None => [0, SHADOW_FILTER_HARDWARE, SHADOW_BIAS_SLOPE, 1],
-        Some(s) => [if s.depth_test { 1 } else { 2 }, s.filter, s.scheme, s.kernel.clamp(1, SHADOW_MAX_KERNEL)],
+        None => [0, ShadowFilterKind::Hardware as u32, ShadowBiasKind::Slope as u32, 1],
+        Some(s) => {
+            [if s.depth_test { 1 } else { 2 }, s.filter as u32, s.scheme as u32, s.kernel.clamp(1, SHADOW_MAX_KERNEL)]
+        }
     }
 }
 
-/// Output of [`shadowed`] when `material.options[0]` is this: the shadow
-/// visibility as grey, for measuring the lookup against ray-traced visibility.
-pub const SHADOWED_VISIBILITY: u32 = 1;
+/// What [`shadowed`] outputs: its one parameter. The codes are
+/// `shadow.wgsl`'s (`SHADOWED_VISIBILITY` is 1).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+#[repr(u32)]
+pub enum ShadowedOutput {
+    /// The shaded surface.
+    #[default]
+    Lit = 0,
+    /// The shadow visibility as grey, for measuring the lookup against
+    /// ray-traced visibility.
+    Visibility = 1,
+}
+
+/// Slots: `options.x` the code (1 is the visibility, anything else the
+/// lit surface, as in `shadow.wgsl`).
+impl ModelParams for ShadowedOutput {
+    fn to_slots(self) -> Slots {
+        Slots::code(self as u32)
+    }
+    fn from_slots(slots: &Slots) -> Self {
+        if slots.codes[0] == ShadowedOutput::Visibility as u32 {
+            ShadowedOutput::Visibility
+        } else {
+            ShadowedOutput::Lit
+        }
+    }
+}
 
 /// Diffuse lighting with the first light a shadowing spot light: its
 /// Lambert term is scaled by [`spot_factor`] and [`shadow_visibility`]; the
@@ -476,7 +539,7 @@ pub fn shadowed(
     maps: &ShadowMaps<'_>,
 ) -> DVec3 {
     let visibility = shadow_visibility(position, normal, lights, maps);
-    if material.options[0] == SHADOWED_VISIBILITY {
+    if material.params::<ShadowedOutput>() == ShadowedOutput::Visibility {
         return DVec3::splat(visibility);
     }
     let n = safe_normalize(normal);

@@ -5,16 +5,49 @@
 //! afterwards, so a highlight on a dark texel came out dark and tinted:
 //! `texture * (ambient + diffuse + specular)`. GL 1.2's separate specular
 //! colour adds the highlight after texturing, so it stays the light's
-//! colour: `texture * (ambient + diffuse) + specular`. `options[0]` picks:
-//! 0 for the single sum, 1 for separate specular.
+//! colour: `texture * (ambient + diffuse) + specular`. [`SpecularSum`]
+//! picks.
 
-use crate::{Lights, Material, TextureSampler, lambert, phong, safe_normalize};
+use crate::ModelDef;
+use crate::wgsl::Part;
+use crate::{Lights, Material, ModelParams, Slots, TextureSampler, lambert, phong, safe_normalize};
 use glam::{DVec2, DVec3, DVec4, Vec4Swizzles};
 
-/// `options[0]` value of the single-sum version.
-pub const SINGLE_SUM: u32 = 0;
-/// `options[0]` value of the separate-specular version.
-pub const SEPARATE_SPECULAR: u32 = 1;
+/// The Textured model, registered as [`crate::Model::TEXTURED`].
+pub(crate) static TEXTURED: ModelDef = ModelDef {
+    name: "Textured",
+    wgsl: "",
+    call: "textured(s.normal, s.position, s.uv, s.uv_grad, m, material_texture, material_sampler)",
+    needs: &[Part::Textured],
+    shade: |s, m, l, t| textured(s.normal, s.position, s.uv, s.uv_grad, m, l, t.albedo),
+    uses_texture: true,
+    uses_environment: false,
+    lanes: None,
+};
+
+/// Where [`textured`] adds the highlight: its one parameter. The codes
+/// are `textured.wgsl`'s `SPECULAR_SUM_SINGLE` and `SPECULAR_SUM_SEPARATE`.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+#[repr(u32)]
+pub enum SpecularSum {
+    /// `texture * (ambient + diffuse + specular)`: old fixed-function GL.
+    #[default]
+    Single = 0,
+    /// `texture * (ambient + diffuse) + specular`: GL 1.2's separate
+    /// specular colour.
+    Separate = 1,
+}
+
+/// Slots: `options.x` the code (1 is separate, anything else the single
+/// sum, as in `textured.wgsl`).
+impl ModelParams for SpecularSum {
+    fn to_slots(self) -> Slots {
+        Slots::code(self as u32)
+    }
+    fn from_slots(slots: &Slots) -> Self {
+        if slots.codes[0] == SpecularSum::Separate as u32 { SpecularSum::Separate } else { SpecularSum::Single }
+    }
+}
 
 /// The textured surface: albedo = `color * texture(uv).rgb`, the texture
 /// read at the mip level that `uv_grad` (d uv / dx in xy, d uv / dy in zw)
@@ -37,5 +70,9 @@ pub fn textured(
         diffuse += light.color * lambert(n, l);
         specular += light.color * phong(n, l, v, material.exponent) * material.specular;
     }
-    if material.options[0] == SEPARATE_SPECULAR { texel * diffuse + specular } else { texel * (diffuse + specular) }
+    if material.params::<SpecularSum>() == SpecularSum::Separate {
+        texel * diffuse + specular
+    } else {
+        texel * (diffuse + specular)
+    }
 }

@@ -1,7 +1,10 @@
 // A textured shiny surface, specular before or after texturing; twin of
-// textured.rs. options[0]: 0 = single sum, 1 = separate specular. The
-// texture is read at the mip level uv_grad (d uv/dx in xy, d uv/dy in zw)
-// selects.
+// textured.rs. options[0]: the sum, SPECULAR_SUM_SINGLE or
+// SPECULAR_SUM_SEPARATE (textured.rs's SpecularSum). The texture is read at
+// the mip level uv_grad (d uv/dx in xy, d uv/dy in zw) selects.
+
+const SPECULAR_SUM_SINGLE: u32 = 0u;
+const SPECULAR_SUM_SEPARATE: u32 = 1u;
 
 fn textured(
     normal: vec3<f32>,
@@ -23,7 +26,7 @@ fn textured(
         diffuse += light.color.rgb * lambert(n, l);
         specular += light.color.rgb * phong(n, l, v, material.exponent) * material.specular;
     }
-    if (material.options.x == 1u) {
+    if (material.options.x == SPECULAR_SUM_SEPARATE) {
         return texel * diffuse + specular;
     }
     return texel * (diffuse + specular);

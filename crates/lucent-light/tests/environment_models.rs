@@ -8,9 +8,9 @@
 
 use lucent_light::glam::{DMat3, DQuat, DVec3, DVec4};
 use lucent_light::{
-    CubeSampler, DISPERSION_RGB, DISPERSION_SPECTRAL, ENV_FRAME_EYE, ENV_FRAME_WORLD, GLASS_EXACT, GLASS_SCHLICK,
-    Lights, Material, Model, ModelTextures, SplitMix64, SurfacePoint, bounce, dispersion, dispersion_cauchy,
-    dispersion_eta, fresnel_dielectric, fresnel_schlick, glass, mirror, refract_dir, safe_normalize, skybox, wgsl,
+    CubeSampler, DispersionMethod, DispersionParams, EnvironmentFrame, GlassFresnel, Lights, Material, Model,
+    ModelTextures, Slots, SplitMix64, SurfacePoint, bounce, dispersion, dispersion_cauchy, dispersion_eta,
+    fresnel_dielectric, fresnel_schlick, glass, mirror, refract_dir, safe_normalize, skybox, wgsl,
 };
 use naga::valid::{Capabilities, ValidationFlags, Validator};
 
@@ -61,8 +61,8 @@ fn the_mirror_is_the_lecture_e_map_shader_when_the_camera_is_not_turned() {
         let n = rng.vec3(1.0) * rng.range(0.1, 3.0);
         let p = rng.vec3(3.0) - DVec3::new(0.0, 0.0, 4.0);
         let lecture = lecture_emap(n, p, &cube);
-        let white = Material::mirror(DVec3::ONE, ENV_FRAME_WORLD).unwrap();
-        let eye = Material::mirror(DVec3::ONE, ENV_FRAME_EYE).unwrap();
+        let white = Material::mirror(DVec3::ONE, EnvironmentFrame::World).unwrap();
+        let eye = Material::mirror(DVec3::ONE, EnvironmentFrame::Eye).unwrap();
         // An unturned camera: eye and world directions coincide.
         assert!(close(mirror(n, p, &white, &lights_with(DMat3::IDENTITY), &cube), lecture, 1e-12));
         // The eye-frame option is the lecture's shader for any camera.
@@ -85,8 +85,8 @@ fn the_frame_change_makes_the_reflection_independent_of_the_camera() {
         (DQuat::from_rotation_y(2.0) * DQuat::from_rotation_x(-0.4), DVec3::new(3.0, 2.5, 2.0)),
         (DQuat::from_euler(lucent_light::glam::EulerRot::YXZ, -2.0, 0.3, 0.2), DVec3::new(-3.0, 1.0, -2.0)),
     ];
-    let correct = Material::mirror(DVec3::ONE, ENV_FRAME_WORLD).unwrap();
-    let lecture = Material::mirror(DVec3::ONE, ENV_FRAME_EYE).unwrap();
+    let correct = Material::mirror(DVec3::ONE, EnvironmentFrame::World).unwrap();
+    let lecture = Material::mirror(DVec3::ONE, EnvironmentFrame::Eye).unwrap();
     let mut eye_errors = Vec::new();
     for (rotation, origin) in cameras {
         // World -> eye for points and directions; the eye -> world rotation
@@ -111,7 +111,7 @@ fn the_skybox_looks_along_the_view_ray_in_the_world() {
     let cube = direction_cube();
     let q = DQuat::from_rotation_y(0.7);
     let lights = lights_with(DMat3::from_quat(q));
-    let m = Material::mirror(DVec3::ONE, ENV_FRAME_WORLD).unwrap();
+    let m = Material::mirror(DVec3::ONE, EnvironmentFrame::World).unwrap();
     let p = DVec3::new(1.0, 2.0, -20.0);
     assert!(close(decoded(skybox(p, &m, &lights, &cube)), q * p.normalize(), 1e-12));
     // The mirror with a zero normal sees the skybox behind it: B(v) = -v.
@@ -134,13 +134,13 @@ fn glass_of_index_one_is_invisible_and_reflects_totally_beyond_the_critical_angl
             continue;
         }
         // Index 1: the environment straight through, -v.
-        let clear = Material::glass(DVec3::ONE, 1.0, GLASS_EXACT).unwrap();
+        let clear = Material::glass(DVec3::ONE, 1.0, GlassFresnel::Exact).unwrap();
         let through = decoded(glass(n, p, &clear, &lights, &cube));
         assert!(close(through, q * -v, 1e-12), "{through} vs {}", q * -v);
         // Index 0.6 (a bubble seen from denser surroundings, or glass seen
         // from inside): beyond asin(0.6) everything is reflected.
         let cos = safe_normalize(n).dot(v);
-        for method in [GLASS_EXACT, GLASS_SCHLICK] {
+        for method in [GlassFresnel::Exact, GlassFresnel::Schlick] {
             let bubble = Material::glass(DVec3::new(0.2, 0.5, 0.9), 0.6, method).unwrap();
             let c = glass(n, p, &bubble, &lights, &cube);
             if cos < 0.8 - 1e-9 {
@@ -163,15 +163,15 @@ fn glass_mixes_by_the_chosen_fresnel_term() {
     let n = DVec3::new(angle.sin(), angle.cos(), 0.0);
     let cos = n.dot(safe_normalize(-p));
     for ior in [1.1, 1.33, 1.5, 2.4] {
-        let exact = glass(n, p, &Material::glass(DVec3::ONE, ior, GLASS_EXACT).unwrap(), &lights, &cube);
-        let schlick = glass(n, p, &Material::glass(DVec3::ONE, ior, GLASS_SCHLICK).unwrap(), &lights, &cube);
+        let exact = glass(n, p, &Material::glass(DVec3::ONE, ior, GlassFresnel::Exact).unwrap(), &lights, &cube);
+        let schlick = glass(n, p, &Material::glass(DVec3::ONE, ior, GlassFresnel::Schlick).unwrap(), &lights, &cube);
         assert!(close(exact, DVec3::splat(fresnel_dielectric(cos, 1.0, ior)), 1e-12));
         assert!(close(schlick, DVec3::splat(fresnel_schlick(cos, 1.0, ior)), 1e-12));
     }
     // A uniform environment and clear glass: reflection and refraction add to it.
     let grey = FnCube(|_| DVec3::splat(0.37));
     for ior in [0.5, 1.0, 1.5, 2.5] {
-        for method in [GLASS_EXACT, GLASS_SCHLICK] {
+        for method in [GlassFresnel::Exact, GlassFresnel::Schlick] {
             let c = glass(n, p, &Material::glass(DVec3::ONE, ior, method).unwrap(), &lights, &grey);
             assert!(close(c, DVec3::splat(0.37), 1e-12), "ior {ior}: {c}");
         }
@@ -205,17 +205,15 @@ fn dispersion_keeps_an_achromatic_environment_achromatic() {
         let n = rng.vec3(1.0);
         let p = rng.vec3(2.0) - DVec3::new(0.0, 0.0, 4.0);
         let power = rng.range(0.0, 8.0);
-        for (method, count) in [(DISPERSION_RGB, 0), (DISPERSION_SPECTRAL, 1), (DISPERSION_SPECTRAL, 3)]
-            .into_iter()
-            .chain([4, 8, 16, 64, 128].map(|n| (DISPERSION_SPECTRAL, n)))
-        {
-            let m = Material::dispersion(DVec3::ONE, DVec3::new(0.65, 0.67, 0.69), power, method, count).unwrap();
+        let spectral = [1, 3, 4, 8, 16, 64, 128].map(|wavelengths| DispersionMethod::Spectral { wavelengths });
+        for method in [DispersionMethod::Rgb].into_iter().chain(spectral) {
+            let m = dispersive(DVec3::new(0.65, 0.67, 0.69), power, method);
             let c = dispersion(n, p, &m, &lights, &grey);
-            assert!(close(c, DVec3::splat(0.6), 1e-12), "{method}/{count}: uniform grey gave {c}");
+            assert!(close(c, DVec3::splat(0.6), 1e-12), "{method:?}: uniform grey gave {c}");
             // No dispersion (three equal ratios): every wavelength sees the same grey.
-            let m = Material::dispersion(DVec3::ONE, DVec3::splat(0.7), power, method, count).unwrap();
+            let m = dispersive(DVec3::splat(0.7), power, method);
             let c = dispersion(n, p, &m, &lights, &varying);
-            assert!((c.max_element() - c.min_element()) < 1e-12, "{method}/{count}: equal ratios gave {c}");
+            assert!((c.max_element() - c.min_element()) < 1e-12, "{method:?}: equal ratios gave {c}");
         }
     }
 }
@@ -228,13 +226,13 @@ fn dispersion_per_channel_refracts_each_channel_with_its_ratio() {
     let p = DVec3::new(0.5, -0.4, -3.0);
     let eta = DVec3::new(0.65, 0.67, 0.69);
     // Fresnel power so large that F = (1 - n.v)^p is 0: refraction only.
-    let m = Material::dispersion(DVec3::ONE, eta, 500.0, DISPERSION_RGB, 0).unwrap();
+    let m = dispersive(eta, 500.0, DispersionMethod::Rgb);
     let c = dispersion(n, p, &m, &lights, &cube);
     let v = safe_normalize(-p);
     let t = |e: f64| (refract_dir(-v, n, e).unwrap().normalize() + DVec3::ONE) * 0.5;
     assert!(close(c, DVec3::new(t(eta.x).x, t(eta.y).y, t(eta.z).z), 1e-12));
     // Power 0: F = 1, the reflection only.
-    let m = Material::dispersion(DVec3::ONE, eta, 0.0, DISPERSION_RGB, 0).unwrap();
+    let m = dispersive(eta, 0.0, DispersionMethod::Rgb);
     let r = (bounce(v, safe_normalize(n)) + DVec3::ONE) * 0.5;
     assert!(close(dispersion(n, p, &m, &lights, &cube), r, 1e-12));
 }
@@ -254,13 +252,12 @@ fn the_spectral_sum_converges_and_three_channels_differ_from_it() {
     for i in 0..40 {
         let middle = lo + (hi - lo) * (i as f64 + 0.5) / 40.0;
         let edge = FnCube(move |d: DVec3| if d.x > middle { DVec3::ONE } else { DVec3::splat(0.02) });
-        let at = |method, count| {
-            dispersion(n, p, &Material::dispersion(DVec3::ONE, eta, 500.0, method, count).unwrap(), &lights, &edge)
-        };
-        let reference = at(DISPERSION_SPECTRAL, 128);
-        e64 += (at(DISPERSION_SPECTRAL, 64) - reference).abs().max_element() / 40.0;
-        e8 += (at(DISPERSION_SPECTRAL, 8) - reference).abs().max_element() / 40.0;
-        rgb += (at(DISPERSION_RGB, 0) - reference).abs().max_element() / 40.0;
+        let at = |method| dispersion(n, p, &dispersive(eta, 500.0, method), &lights, &edge);
+        let spectral = |wavelengths| at(DispersionMethod::Spectral { wavelengths });
+        let reference = spectral(128);
+        e64 += (spectral(64) - reference).abs().max_element() / 40.0;
+        e8 += (spectral(8) - reference).abs().max_element() / 40.0;
+        rgb += (at(DispersionMethod::Rgb) - reference).abs().max_element() / 40.0;
         colour = colour.max(reference.max_element() - reference.min_element());
     }
     assert!(e8 > 1e-3 && e64 < 0.5 * e8, "64 wavelengths ({e64}) not better than 8 ({e8})");
@@ -273,14 +270,16 @@ fn the_spectral_sum_converges_and_three_channels_differ_from_it() {
 fn environment_models_are_finite_everywhere() {
     let cube = direction_cube();
     let mut rng = SplitMix64(77);
-    let models = [Model::Mirror, Model::Glass, Model::Dispersion, Model::Skybox];
+    let models = [Model::MIRROR, Model::GLASS, Model::DISPERSION, Model::SKYBOX];
     let textures = ModelTextures { environment: &cube, ..ModelTextures::default() };
     let specials = [DVec3::ZERO, DVec3::splat(1e-20), DVec3::Z, DVec3::Y, DVec3::new(0.0, 0.0, 1e-30)];
     for i in 0..3000 {
         let normal = if i % 7 == 0 { specials[i % 5] } else { rng.vec3(1.0) * rng.range(0.0, 3.0) };
         let position = if i % 11 == 0 { specials[(i / 11) % 5] } else { rng.vec3(3.0) - DVec3::new(0.0, 0.0, 3.0) };
         let params = DVec4::new(rng.range(-1.0, 3.0), rng.range(-1.0, 3.0), rng.range(0.0, 1.5), rng.range(-1.0, 12.0));
-        let material = Material { params, options: [(i % 3) as u32, (i % 130) as u32, 0, 0], ..Material::default() };
+        // Raw slots: every code and count, those no parameter type makes included.
+        let slots = Slots { reals: params, codes: [(i % 3) as u32, (i % 130) as u32, 0, 0] };
+        let material = Material::default().with(slots).unwrap();
         let q = DQuat::from_axis_angle(safe_normalize(rng.vec3(1.0) + DVec3::X * 1e-3), rng.range(-3.2, 3.2));
         let lights = lights_with(DMat3::from_quat(q));
         let s = SurfacePoint::new(position, normal);
@@ -289,6 +288,11 @@ fn environment_models_are_finite_everywhere() {
             assert!(c.is_finite() && c.min_element() >= 0.0, "{model:?}: {c} at {s:?}, {material:?}");
         }
     }
+}
+
+/// Untinted dispersive glass of ratios `eta` and Fresnel power `power`.
+fn dispersive(eta: DVec3, power: f64, method: DispersionMethod) -> Material {
+    Material::dispersion(DVec3::ONE, DispersionParams { eta, fresnel_power: power, method }).unwrap()
 }
 
 fn validate(name: &str, source: &str) -> naga::Module {

@@ -2,7 +2,7 @@
 //! set through a check, and a material whose public fields were set
 //! directly is caught by `Material::validate`, which the renderers call.
 
-use lucent_light::{LightError, Lights, Material, glam::DVec3, glam::DVec4};
+use lucent_light::{GlassFresnel, GlassParams, LightError, Lights, Material, Slots, glam::DVec3, glam::DVec4};
 
 #[test]
 fn the_ambient_light_is_checked_wherever_it_is_set() {
@@ -19,15 +19,26 @@ fn the_ambient_light_is_checked_wherever_it_is_set() {
 fn a_material_set_field_by_field_is_validated() {
     let good = Material::lecture_plastic(DVec3::ONE);
     good.validate().unwrap();
+    let set = |f: fn(&mut Material)| {
+        let mut m = good;
+        f(&mut m);
+        m
+    };
     let cases = [
-        ("colour", Material { color: DVec3::new(f64::NAN, 0.0, 0.0), ..good }),
-        ("specular", Material { specular: DVec3::splat(f64::INFINITY), ..good }),
-        ("params", Material { params: DVec4::new(0.0, f64::NAN, 0.0, 0.0), ..good }),
-        ("exponent -1", Material { exponent: -1.0, ..good }),
-        ("exponent NaN", Material { exponent: f64::NAN, ..good }),
+        ("colour", set(|m| m.color = DVec3::new(f64::NAN, 0.0, 0.0))),
+        ("specular", set(|m| m.specular = DVec3::splat(f64::INFINITY))),
+        ("exponent -1", set(|m| m.exponent = -1.0)),
+        ("exponent NaN", set(|m| m.exponent = f64::NAN)),
     ];
     for (what, m) in cases {
         let e = m.validate().expect_err(what);
         assert!(!e.to_string().is_empty(), "{what}");
     }
+    // Parameters are checked where they are given: a material never holds
+    // non-finite ones.
+    let nan = Slots { reals: DVec4::new(0.0, f64::NAN, 0.0, 0.0), codes: [0; 4] };
+    let e = good.with(nan).expect_err("NaN params");
+    assert!(e.to_string().contains("material params"), "{e}");
+    let e = good.with(GlassParams { ior: f64::INFINITY, fresnel: GlassFresnel::Exact }).expect_err("infinite index");
+    assert!(e.to_string().contains("material params"), "{e}");
 }

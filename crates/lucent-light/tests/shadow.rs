@@ -5,16 +5,16 @@
 
 use lucent_light::glam::{DMat4, DVec2, DVec3, DVec4};
 use lucent_light::{
-    ConstantDepth, FAR_MOMENTS, Light, Lights, SHADOW_BIAS_ADAPTIVE, SHADOW_BIAS_CONSTANT, SHADOW_FILTER_PCF,
-    SHADOW_FILTER_PCSS, SHADOW_FILTER_VSM, ShadowLens, ShadowLookup, ShadowMaps, VSM_MIN_VARIANCE, shadow_depth,
-    shadow_linear, shadow_moment_depth, shadow_plane_depth, shadow_visibility, vsm_visibility,
+    ConstantDepth, FAR_MOMENTS, Light, Lights, ShadowBiasKind, ShadowFilterKind, ShadowLens, ShadowLookup, ShadowMaps,
+    VSM_MIN_VARIANCE, shadow_depth, shadow_linear, shadow_moment_depth, shadow_plane_depth, shadow_visibility,
+    vsm_visibility,
 };
 use std::fmt::Write;
 
 const LENS: ShadowLens = ShadowLens { perspective: true, near: 0.5, far: 20.0, texel: 2.0 / 1024.0 };
 
 /// A light at the eye looking down -z with a 90-degree square frustum.
-fn lookup(filter: u32, scheme: u32) -> ShadowLookup {
+fn lookup(filter: ShadowFilterKind, scheme: ShadowBiasKind) -> ShadowLookup {
     // wgpu's perspective (depth 0 at near, 1 at far) for a 90-degree square lens.
     let (n, f) = (LENS.near, LENS.far);
     let projection = DMat4::from_cols(
@@ -89,7 +89,7 @@ fn chebyshev_bound_values_and_guards() {
 
 #[test]
 fn the_receiver_plane_seen_edge_on_falls_back() {
-    let shadow = lookup(SHADOW_FILTER_PCF, SHADOW_BIAS_ADAPTIVE);
+    let shadow = lookup(ShadowFilterKind::Pcf, ShadowBiasKind::Adaptive);
     let p = DVec3::new(0.0, 0.0, -5.0);
     // A plane facing the light: its depth at the centre is the point's.
     let facing = shadow_plane_depth(&shadow, DVec2::splat(0.5), p, DVec3::Z, -7.0);
@@ -102,15 +102,15 @@ fn the_receiver_plane_seen_edge_on_falls_back() {
 fn points_the_map_cannot_answer_for_are_lit_and_finite() {
     let map = ConstantDepth(0.0); // a caster at the near plane everywhere
     let maps = ShadowMaps { depth: &map, moments: &FAR_MOMENTS };
-    for filter in [SHADOW_FILTER_PCF, SHADOW_FILTER_PCSS, SHADOW_FILTER_VSM] {
-        for scheme in [SHADOW_BIAS_CONSTANT, SHADOW_BIAS_ADAPTIVE] {
+    for filter in [ShadowFilterKind::Pcf, ShadowFilterKind::Pcss, ShadowFilterKind::Vsm] {
+        for scheme in [ShadowBiasKind::Constant, ShadowBiasKind::Adaptive] {
             let mut lights = Lights::new(DVec3::ZERO, vec![Light::point(DVec3::ZERO, DVec3::ONE)]).unwrap();
             lights.shadow = Some(lookup(filter, scheme));
             let v = |p: DVec3, n: DVec3| shadow_visibility(p, n, &lights, &maps);
             // In front, on the map: shadowed by the near caster (not VSM,
             // whose far moments say nothing is there).
             let inside = v(DVec3::new(0.0, 0.0, -5.0), DVec3::Z);
-            assert!(filter == SHADOW_FILTER_VSM || inside < 0.01, "{filter} {scheme}: {inside}");
+            assert!(filter == ShadowFilterKind::Vsm || inside < 0.01, "{filter:?} {scheme:?}: {inside}");
             for (p, n) in [
                 (DVec3::new(0.0, 0.0, 5.0), DVec3::Z),     // behind the light
                 (DVec3::new(50.0, 0.0, -5.0), DVec3::Z),   // off the map
@@ -121,9 +121,9 @@ fn points_the_map_cannot_answer_for_are_lit_and_finite() {
                 (DVec3::new(0.0, 0.0, f64::INFINITY), DVec3::Z),
             ] {
                 let lit = v(p, n);
-                assert!(lit.is_finite() && (0.0..=1.0).contains(&lit), "{filter} {scheme} {p} {n}: {lit}");
+                assert!(lit.is_finite() && (0.0..=1.0).contains(&lit), "{filter:?} {scheme:?} {p} {n}: {lit}");
                 if p.z > 0.0 || p.x > 10.0 || p.z < -30.0 || p.is_nan() || p.z.is_infinite() {
-                    assert_eq!(lit, 1.0, "{filter} {scheme} {p}: the map does not cover it, yet {lit}");
+                    assert_eq!(lit, 1.0, "{filter:?} {scheme:?} {p}: the map does not cover it, yet {lit}");
                 }
             }
         }

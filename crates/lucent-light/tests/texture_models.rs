@@ -6,9 +6,9 @@
 
 use lucent_light::glam::{DVec2, DVec3, DVec4};
 use lucent_light::{
-    ConstantTexture, FLAT_NORMAL, Light, Lights, Lut2d, Material, Model, ModelTextures, NORMAL_MAP_DIRECTX,
-    NORMAL_MAP_OPENGL, SEPARATE_SPECULAR, SurfacePoint, TextureSampler, WHITE, normal_mapped, perturbed_normal,
-    random_inputs, shiny, tangent_space_normal, textured, unlit, wgsl,
+    ConstantTexture, FLAT_NORMAL, Light, Lights, Lut2d, Material, Model, ModelTextures, NormalMapGreen,
+    NormalMapParams, SpecularSum, SurfacePoint, TextureSampler, WHITE, normal_mapped, perturbed_normal, random_inputs,
+    shiny, tangent_space_normal, textured, unlit, wgsl,
 };
 use naga::valid::{Capabilities, ValidationFlags, Validator};
 
@@ -46,11 +46,11 @@ fn the_wgsl_validates_on_its_prerequisites() {
 
 #[test]
 fn the_new_models_read_textures_and_are_listed() {
-    for model in [Model::Unlit, Model::NormalMapped, Model::Textured] {
+    for model in [Model::UNLIT, Model::NORMAL_MAPPED, Model::TEXTURED] {
         assert!(Model::ALL.contains(&model) && model.uses_texture(), "{model:?}");
     }
-    assert!(Model::NormalMapped.wgsl_call().contains("normal_texture, normal_sampler"));
-    assert!(Model::Textured.wgsl_call().contains("s.uv, s.uv_grad"));
+    assert!(Model::NORMAL_MAPPED.wgsl_call().contains("normal_texture, normal_sampler"));
+    assert!(Model::TEXTURED.wgsl_call().contains("s.uv, s.uv_grad"));
 }
 
 #[test]
@@ -59,20 +59,25 @@ fn a_flat_normal_map_gives_exactly_the_geometric_shading() {
     // length, both green conventions, any strength), bit for bit.
     for (i, case) in random_inputs(10_000, 0x0F1A7, (1.0, 200.0)).iter().enumerate() {
         let s = &case.surface;
-        let flat = case.shade(Model::NormalMapped, &ModelTextures::default());
+        let flat = case.shade(Model::NORMAL_MAPPED, &ModelTextures::default());
         let geometric = shiny(s.normal, s.position, &case.material, &case.lights);
-        assert_eq!(flat, geometric, "case {i}: flat map, strength {}", case.material.params.x);
+        assert_eq!(
+            flat,
+            geometric,
+            "case {i}: flat map, strength {}",
+            case.material.params::<NormalMapParams>().strength
+        );
         // Strength 0 ignores any map.
-        let mut off = case.material;
-        off.params.x = 0.0;
+        let map: NormalMapParams = case.material.params();
+        let off = case.material.with(NormalMapParams { strength: 0.0, ..map }).unwrap();
         let bumpy = bumps();
         let textures = ModelTextures { normal: &bumpy, ..ModelTextures::default() };
-        assert_eq!(Model::NormalMapped.shade(s, &off, &case.lights, &textures), geometric, "case {i}: strength 0");
+        assert_eq!(Model::NORMAL_MAPPED.shade(s, &off, &case.lights, &textures), geometric, "case {i}: strength 0");
         // With an albedo and one light, the flat map is textured's separate
         // specular bit for bit (the same sum in the same order).
         let one = Lights::new(case.lights.ambient(), case.lights.items()[..1].to_vec()).unwrap();
         let albedo = pattern();
-        let separate = off.with_options([SEPARATE_SPECULAR, 0, 0, 0]);
+        let separate = off.with(SpecularSum::Separate).unwrap();
         let mapped = normal_mapped(
             s.normal,
             s.tangent,
@@ -92,20 +97,20 @@ fn a_flat_normal_map_gives_exactly_the_geometric_shading() {
 fn tangent_space_normals_are_unit_and_keep_the_conventions() {
     let z = DVec3::Z;
     // Flat, and strength 0, are +z exactly.
-    for green in [NORMAL_MAP_OPENGL, NORMAL_MAP_DIRECTX] {
+    for green in [NormalMapGreen::OpenGl, NormalMapGreen::DirectX] {
         assert_eq!(tangent_space_normal(DVec3::new(0.5, 0.5, 1.0), 1.0, green), z);
         assert_eq!(tangent_space_normal(DVec3::new(0.9, 0.1, 0.3), 0.0, green), z);
     }
     // Green up the image (OpenGL) is -v; green down the image (DirectX) is +v.
     let green_full = DVec3::new(0.5, 1.0, 0.5);
-    assert!((tangent_space_normal(green_full, 1.0, NORMAL_MAP_OPENGL) + DVec3::Y).length() < 1e-12);
-    assert!((tangent_space_normal(green_full, 1.0, NORMAL_MAP_DIRECTX) - DVec3::Y).length() < 1e-12);
+    assert!((tangent_space_normal(green_full, 1.0, NormalMapGreen::OpenGl) + DVec3::Y).length() < 1e-12);
+    assert!((tangent_space_normal(green_full, 1.0, NormalMapGreen::DirectX) - DVec3::Y).length() < 1e-12);
     // Red is +u in both.
-    for green in [NORMAL_MAP_OPENGL, NORMAL_MAP_DIRECTX] {
+    for green in [NormalMapGreen::OpenGl, NormalMapGreen::DirectX] {
         assert!((tangent_space_normal(DVec3::new(1.0, 0.5, 0.5), 1.0, green) - DVec3::X).length() < 1e-12);
     }
     // Half strength is halfway in angle between +z and the map's normal.
-    let tilted = tangent_space_normal(DVec3::new(1.0, 0.5, 0.5), 0.5, NORMAL_MAP_OPENGL);
+    let tilted = tangent_space_normal(DVec3::new(1.0, 0.5, 0.5), 0.5, NormalMapGreen::OpenGl);
     assert!((tilted - DVec3::new(1.0, 0.0, 1.0).normalize()).length() < 1e-12);
     // Every 8-bit texel and strength (beyond [0, 1] included) gives a unit
     // normal; mid-grey, which decodes to about zero, gives +z.
@@ -114,7 +119,7 @@ fn tangent_space_normals_are_unit_and_keep_the_conventions() {
             for b in [0u32, 1, 127, 128, 200, 255] {
                 let texel = DVec3::new(r as f64, g as f64, b as f64) / 255.0;
                 for strength in [-1.0, 0.0, 0.3, 0.5, 1.0, 7.0] {
-                    for green in [NORMAL_MAP_OPENGL, NORMAL_MAP_DIRECTX, 5] {
+                    for green in [NormalMapGreen::OpenGl, NormalMapGreen::DirectX] {
                         let n = tangent_space_normal(texel, strength, green);
                         assert!(n.is_finite() && (n.length() - 1.0).abs() < 1e-12, "{texel} {strength}: {n}");
                     }
@@ -123,10 +128,10 @@ fn tangent_space_normals_are_unit_and_keep_the_conventions() {
         }
     }
     for grey in [127.0, 128.0] {
-        assert_eq!(tangent_space_normal(DVec3::splat(grey / 255.0), 1.0, NORMAL_MAP_OPENGL), z);
+        assert_eq!(tangent_space_normal(DVec3::splat(grey / 255.0), 1.0, NormalMapGreen::OpenGl), z);
     }
     // Straight into the surface, half blended: no direction left, so +z.
-    assert_eq!(tangent_space_normal(DVec3::new(0.5, 0.5, 0.0), 0.5, NORMAL_MAP_OPENGL), z);
+    assert_eq!(tangent_space_normal(DVec3::new(0.5, 0.5, 0.0), 0.5, NormalMapGreen::OpenGl), z);
 }
 
 #[test]
@@ -149,8 +154,8 @@ fn the_tangent_frame_is_right_handed_with_the_bitangent_along_w() {
 
 #[test]
 fn degenerate_inputs_stay_finite() {
-    let m =
-        Material::normal_mapped(DVec3::new(0.8, 0.5, 0.3), DVec3::splat(0.4), 64.0, 1.0, NORMAL_MAP_OPENGL).unwrap();
+    let m = Material::normal_mapped(DVec3::new(0.8, 0.5, 0.3), DVec3::splat(0.4), 64.0, NormalMapParams::default())
+        .unwrap();
     let lights = Lights::new(DVec3::splat(0.1), vec![Light::point(DVec3::new(0.0, 3.0, 0.0), DVec3::ONE)]).unwrap();
     let p = DVec3::new(0.0, 0.0, -2.0);
     let zero_texel = ConstantTexture(DVec4::new(128.0 / 255.0, 128.0 / 255.0, 128.0 / 255.0, 1.0));
@@ -164,7 +169,7 @@ fn degenerate_inputs_stay_finite() {
                 for uv_grad in [DVec4::ZERO, DVec4::splat(1e30), DVec4::splat(f64::MAX)] {
                     let s = SurfacePoint { position: p, normal, tangent, uv: DVec2::new(0.3, 0.7), uv_grad };
                     let textures = ModelTextures { albedo: &WHITE, normal: map, ..ModelTextures::default() };
-                    for model in [Model::NormalMapped, Model::Unlit, Model::Textured] {
+                    for model in [Model::NORMAL_MAPPED, Model::UNLIT, Model::TEXTURED] {
                         let c = model.shade(&s, &m, &lights, &textures);
                         assert!(c.is_finite() && c.min_element() >= 0.0, "{model:?} {normal} {tangent}: {c}");
                     }
@@ -176,7 +181,7 @@ fn degenerate_inputs_stay_finite() {
     let s = SurfacePoint::new(p, DVec3::new(0.0, 1.0, 1.0));
     let geometric = shiny(s.normal, s.position, &m, &lights);
     let textures = ModelTextures { normal: &zero_texel, ..ModelTextures::default() };
-    assert_eq!(Model::NormalMapped.shade(&s, &m, &lights, &textures), geometric);
+    assert_eq!(Model::NORMAL_MAPPED.shade(&s, &m, &lights, &textures), geometric);
 }
 
 #[test]
@@ -188,7 +193,7 @@ fn unlit_is_the_texel_tinted_and_ignores_the_light() {
     assert_eq!(unlit(uv, DVec4::ZERO, &m, &albedo), expect);
     let dark = Lights::new(DVec3::ZERO, vec![]).unwrap();
     let s = SurfacePoint { uv, ..SurfacePoint::new(DVec3::new(0.0, 0.0, -3.0), DVec3::ZERO) };
-    assert_eq!(Model::Unlit.shade(&s, &m, &dark, &ModelTextures::albedo(&albedo)), expect);
+    assert_eq!(Model::UNLIT.shade(&s, &m, &dark, &ModelTextures::albedo(&albedo)), expect);
 }
 
 #[test]

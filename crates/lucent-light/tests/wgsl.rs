@@ -2,7 +2,11 @@
 //! Rust structs byte for byte.
 
 use lucent_light::wgsl::Part;
-use lucent_light::{CustomModel, GpuLight, GpuLights, GpuMaterial, Model, wgsl};
+use lucent_light::{
+    DispersionMethod, DispersionParams, EnvironmentFrame, FilmMethod, GlassFresnel, GpuLight, GpuLights, GpuMaterial,
+    Model, ModelDef, ModelParams, NormalMapGreen, ShadowBiasKind, ShadowFilterKind, ShadowedOutput, SpecularSum,
+    ThinFilmParams, glam::DVec3, wgsl,
+};
 use naga::{
     TypeInner,
     valid::{Capabilities, ValidationFlags, Validator},
@@ -94,14 +98,14 @@ fn a_model_compiles_only_the_parts_it_needs() {
         validates(&[source.as_str(), wgsl::PRIVATE_LIGHTS].join("\n")).unwrap_or_else(|e| panic!("{model:?}: {e}"));
         writeln!(table, "{model:?}: {} of {all} lines", source.lines().count()).unwrap();
     }
-    assert!(!Model::Diffuse.wgsl().contains("fn shiny("));
-    assert!(Model::Diffuse.wgsl().lines().count() * 3 < all);
+    assert!(!Model::DIFFUSE.wgsl().contains("fn shiny("));
+    assert!(Model::DIFFUSE.wgsl().lines().count() * 3 < all);
     insta::assert_snapshot!(table);
 }
 
 #[test]
 fn a_custom_model_brings_its_own_wgsl_after_the_parts_it_names() {
-    static HALF: CustomModel = CustomModel {
+    static HALF: ModelDef = ModelDef {
         name: "half_lambert",
         wgsl: "fn half_lambert(n: vec3<f32>, p: vec3<f32>, m: Material) -> vec3<f32> {\n    \
                return m.color * (0.5 + 0.5 * dot(safe_normalize(n), safe_normalize(-p)));\n}",
@@ -110,8 +114,9 @@ fn a_custom_model_brings_its_own_wgsl_after_the_parts_it_names() {
         shade: |_, m, _, _| m.color * 0.5,
         uses_texture: false,
         uses_environment: false,
+        lanes: None,
     };
-    let model = Model::Custom(&HALF);
+    let model = Model::new(&HALF);
     let source = model.wgsl();
     assert!(source.ends_with(HALF.wgsl) && source.starts_with(wgsl::COMMON), "{source}");
     validates(&[source.as_str(), wgsl::PRIVATE_LIGHTS].join("\n")).unwrap();
@@ -179,4 +184,82 @@ fn shader_reflection() {
         writeln!(s, "fn {}({})", f.name.as_deref().unwrap_or("?"), args.join(", ")).unwrap();
     }
     insta::assert_snapshot!(s);
+}
+
+/// The value of the WGSL constant `name` (a `u32`) in `module`.
+fn wgsl_u32(module: &naga::Module, name: &str) -> u32 {
+    let (_, c) = module
+        .constants
+        .iter()
+        .find(|(_, c)| c.name.as_deref() == Some(name))
+        .unwrap_or_else(|| panic!("no WGSL constant {name}"));
+    match module.global_expressions[c.init] {
+        naga::Expression::Literal(naga::Literal::U32(v)) => v,
+        ref e => panic!("{name} is {e:?}, not a u32 literal"),
+    }
+}
+
+#[test]
+fn every_parameter_code_is_the_wgsl_constant_of_its_name() {
+    // The CPU twins' parameter types and the WGSL twins read the same
+    // option slots; a code that drifted on one side would shade a material
+    // one way on the CPU and another on the GPU.
+    let m = module();
+    let code = |p: &dyn Fn() -> lucent_light::Slots| p().codes[0];
+    let film =
+        |method| move || ThinFilmParams { thickness_nm: 1.0, film_index: 1.3, substrate_index: 1.0, method }.to_slots();
+    let dispersion = |method| move || DispersionParams { eta: DVec3::ONE, fresnel_power: 1.0, method }.to_slots();
+    let cases: [(&str, u32); 22] = [
+        ("SHADOW_FILTER_NONE", ShadowFilterKind::Nearest as u32),
+        ("SHADOW_FILTER_HARDWARE", ShadowFilterKind::Hardware as u32),
+        ("SHADOW_FILTER_PCF", ShadowFilterKind::Pcf as u32),
+        ("SHADOW_FILTER_PCSS", ShadowFilterKind::Pcss as u32),
+        ("SHADOW_FILTER_VSM", ShadowFilterKind::Vsm as u32),
+        ("SHADOW_BIAS_CONSTANT", ShadowBiasKind::Constant as u32),
+        ("SHADOW_BIAS_SLOPE", ShadowBiasKind::Slope as u32),
+        ("SHADOW_BIAS_NORMAL_OFFSET", ShadowBiasKind::NormalOffset as u32),
+        ("SHADOW_BIAS_ADAPTIVE", ShadowBiasKind::Adaptive as u32),
+        ("GLASS_EXACT", GlassFresnel::Exact as u32),
+        ("GLASS_SCHLICK", GlassFresnel::Schlick as u32),
+        ("ENV_FRAME_WORLD", EnvironmentFrame::World as u32),
+        ("ENV_FRAME_EYE", EnvironmentFrame::Eye as u32),
+        ("NORMAL_MAP_OPENGL", NormalMapGreen::OpenGl as u32),
+        ("SHADOWED_VISIBILITY", ShadowedOutput::Visibility as u32),
+        ("SPECULAR_SUM_SINGLE", SpecularSum::Single as u32),
+        ("SPECULAR_SUM_SEPARATE", SpecularSum::Separate as u32),
+        ("FILM_RGB", code(&film(FilmMethod::Rgb))),
+        ("FILM_SPECTRAL", code(&film(FilmMethod::Spectral { wavelengths: 3 }))),
+        ("FILM_TEXTURE", code(&film(FilmMethod::Texture { max_view_depth_nm: 1.0 }))),
+        ("DISPERSION_RGB", code(&dispersion(DispersionMethod::Rgb))),
+        ("DISPERSION_SPECTRAL", code(&dispersion(DispersionMethod::Spectral { wavelengths: 3 }))),
+    ];
+    for (name, cpu) in cases {
+        assert_eq!(wgsl_u32(&m, name), cpu, "{name}");
+    }
+    // The one code without a constant: DirectX is any other.
+    assert_ne!(NormalMapGreen::DirectX as u32, wgsl_u32(&m, "NORMAL_MAP_OPENGL"));
+}
+
+#[test]
+fn each_parameter_type_reads_back_what_it_packs() {
+    use lucent_light::{BrushParams, ClassicParams, GlassParams, NormalMapParams, ProjectedParams};
+    fn round_trip<P: ModelParams + PartialEq + std::fmt::Debug>(p: P) {
+        assert_eq!(P::from_slots(&p.to_slots()), p);
+    }
+    round_trip(GlassParams { ior: 1.5, fresnel: GlassFresnel::Schlick });
+    round_trip(EnvironmentFrame::Eye);
+    round_trip(NormalMapParams { strength: 0.3, green: NormalMapGreen::DirectX });
+    round_trip(ShadowedOutput::Visibility);
+    round_trip(SpecularSum::Separate);
+    round_trip(ClassicParams { ambient: DVec3::new(0.1, 0.2, 0.3) });
+    round_trip(BrushParams { angle: 0.7 });
+    round_trip(ProjectedParams { blend: 0.25 });
+    for method in
+        [FilmMethod::Rgb, FilmMethod::Spectral { wavelengths: 17 }, FilmMethod::Texture { max_view_depth_nm: 4e3 }]
+    {
+        round_trip(ThinFilmParams { thickness_nm: 350.0, film_index: 1.33, substrate_index: 1.5, method });
+    }
+    for method in [DispersionMethod::Rgb, DispersionMethod::Spectral { wavelengths: 64 }] {
+        round_trip(DispersionParams { eta: DVec3::new(0.65, 0.67, 0.69), fresnel_power: 5.0, method });
+    }
 }

@@ -41,7 +41,7 @@ fn scene(distance: f32) -> Scene {
     let id = scene.add_mesh(mesh);
     let mut bunny = Object::new(id);
     bunny.transform = Mat4::from_scale(Vec3::splat(1.0 / radius)) * Mat4::from_translation(-center);
-    bunny.model = Model::Shiny;
+    bunny.model = Model::SHINY;
     bunny.material = Material::lecture_plastic(DVec3::new(0.8, 0.6, 0.4));
     scene.objects.push(bunny);
     scene.lights.push(WorldLight::point(eye + Vec3::new(1.0, 2.0, 0.0), Vec3::ONE));

@@ -19,7 +19,7 @@ fn room() -> Scene {
     room.objects.push(Object { material: Material::matte(DVec3::new(0.9, 0.1, 0.1)), ..Object::new(ball) });
     room.objects.push(Object {
         transform: Mat4::from_translation(Vec3::new(1.4, 0.0, 0.0)),
-        model: Model::Shiny,
+        model: Model::SHINY,
         material: Material::lecture_plastic(DVec3::new(0.1, 0.2, 0.9)),
         ..Object::new(torus)
     });

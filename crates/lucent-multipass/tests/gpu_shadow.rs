@@ -10,8 +10,8 @@ use common::ctx;
 use lucent_gpu::{ForwardRenderer, GpuTexture, ModelSample, TextureSlot, evaluate_model, read_depth, read_texture};
 use lucent_light::glam::DVec3;
 use lucent_light::{
-    DepthGrid, DepthMap, Light, Lights, Lut2d, Material, Model, ModelInput, ModelTextures, SHADOWED_VISIBILITY,
-    ShadowMaps, SplitMix64, SurfacePoint, WHITE, shadowed,
+    DepthGrid, DepthMap, Light, Lights, Lut2d, Material, Model, ModelInput, ModelTextures, ShadowMaps, ShadowedOutput,
+    SplitMix64, SurfacePoint, WHITE, shadowed,
 };
 use lucent_multipass::shadow::{DepthBias, ShadowPass};
 use lucent_projector::Projector;
@@ -164,13 +164,13 @@ fn gpu_shadow_lookup_agrees_with_the_f64_twin_for_every_filter_and_bias() {
             let shadow = ShadowLight { projector, size: SIZE, filter, bias: scheme, depth_test: true };
             let mut lights = Lights::new(DVec3::ZERO, vec![light_eye]).unwrap();
             lights.shadow = Some(shadow.lookup(&scene.camera.frame));
-            let material = Material::matte(DVec3::ONE).with_options([SHADOWED_VISIBILITY, 0, 0, 0]);
+            let material = Material::matte(DVec3::ONE).with(ShadowedOutput::Visibility).unwrap();
             let inputs: Vec<ModelInput> = points
                 .iter()
                 .map(|&(p, n)| ModelInput { surface: SurfacePoint::new(p, n), material, lights: lights.clone() })
                 .collect();
             let samples: Vec<ModelSample> = inputs.iter().map(ModelSample::from).collect();
-            let gpu = evaluate_model(ctx(), Model::Shadowed, &samples, &bound).unwrap();
+            let gpu = evaluate_model(ctx(), Model::SHADOWED, &samples, &bound).unwrap();
             let (mut excused, mut partial, mut dark, mut worst) = (0, 0, 0, 0.0f64);
             for ((input, g), i) in inputs.iter().zip(&gpu).zip(0..) {
                 let g = f64::from(g[0]);
@@ -242,17 +242,17 @@ fn points_behind_the_light_get_no_spot_light_and_stay_finite() {
         })
         .collect();
     let samples: Vec<ModelSample> = behind.iter().map(ModelSample::from).collect();
-    let gpu = evaluate_model(ctx(), Model::Shadowed, &samples, &[(TextureSlot::ShadowMap, &maps.depth)]).unwrap();
+    let gpu = evaluate_model(ctx(), Model::SHADOWED, &samples, &[(TextureSlot::ShadowMap, &maps.depth)]).unwrap();
     for (g, input) in gpu.iter().zip(&behind) {
         assert_eq!(g[..3], [0.0; 3], "a point behind the spot light is lit");
-        let cpu = Model::Shadowed.shade(&input.surface, &input.material, &input.lights, &ModelTextures::default());
+        let cpu = Model::SHADOWED.shade(&input.surface, &input.material, &input.lights, &ModelTextures::default());
         assert_eq!(cpu, DVec3::ZERO);
     }
     // Without the shadow light the same points are lit: the test can fail.
     let mut unshadowed = behind[0].clone();
     unshadowed.lights.shadow = None;
     let lit =
-        Model::Shadowed.shade(&unshadowed.surface, &unshadowed.material, &unshadowed.lights, &ModelTextures::default());
+        Model::SHADOWED.shade(&unshadowed.surface, &unshadowed.material, &unshadowed.lights, &ModelTextures::default());
     assert!(lit.x > 0.1, "{lit}");
 }
 
@@ -270,7 +270,7 @@ fn gpu_shadow_maps_bind_the_map_and_unbind_it_to_nothing() {
     scene.shadow =
         Some(ShadowLight { projector: light, size: SIZE, filter: ShadowFilter::Hardware, bias, depth_test: true });
     for o in &mut scene.objects {
-        o.model = Model::Shadowed;
+        o.model = Model::SHADOWED;
     }
     let target = lucent_gpu::RenderTarget::new(ctx, 64, 64).unwrap();
     let mut renderer = ForwardRenderer::new(ctx, target.format());

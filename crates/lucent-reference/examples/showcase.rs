@@ -26,9 +26,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         material,
         surface,
     };
-    scene.objects.push(place(Surface::Lit, -1.7, Model::Shiny, Material::lecture_plastic(DVec3::new(0.8, 0.2, 0.1))));
-    scene.objects.push(place(Surface::Mirror, 0.0, Model::Diffuse, Material::matte(DVec3::ONE)));
-    scene.objects.push(place(Surface::Dielectric { ior: 1.5 }, 1.7, Model::Diffuse, Material::matte(DVec3::ONE)));
+    scene.objects.push(place(Surface::Lit, -1.7, Model::SHINY, Material::lecture_plastic(DVec3::new(0.8, 0.2, 0.1))));
+    scene.objects.push(place(Surface::Mirror, 0.0, Model::DIFFUSE, Material::matte(DVec3::ONE)));
+    scene.objects.push(place(Surface::Dielectric { ior: 1.5 }, 1.7, Model::DIFFUSE, Material::matte(DVec3::ONE)));
     let mut floor = Object::new(plane);
     floor.material = Material::matte(DVec3::new(0.6, 0.6, 0.55));
     scene.objects.push(floor);

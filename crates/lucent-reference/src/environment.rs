@@ -109,7 +109,7 @@ impl Environment for FaceColors {
 }
 
 /// An [`Environment`] seen as a cube map, for the environment-mapped
-/// lighting models (`lucent_light::Model::Mirror`, `Glass`, ...), which look
+/// lighting models (`lucent_light::Model::MIRROR`, `Glass`, ...), which look
 /// their surroundings up through `lucent_light::CubeSampler`: the radiance
 /// along the normalised direction, alpha 1. A zero direction reads the
 /// radiance along +z. Lit surfaces shaded by such a model in a reference

@@ -1189,13 +1189,14 @@ impl Tracer<'_> {
         let environment = EnvironmentCube(self.env);
         let textures =
             lucent_light::ModelTextures { albedo: self.albedo, environment: &environment, ..Default::default() };
-        match (object.model, self.pass.wavelength_nm) {
+        match self.pass.wavelength_nm {
             // A film in a spectral pass: its exact reflectance at this
             // wavelength, whatever colour method the material names.
-            (lucent_light::Model::ThinFilm, Some(lambda)) => {
-                let p = object.material.params;
+            Some(lambda) if object.model == lucent_light::Model::THIN_FILM => {
+                let p: lucent_light::ThinFilmParams = object.material.params();
+                let (d, film, substrate) = (p.thickness_nm, p.film_index, p.substrate_index);
                 lucent_light::thin_film_surface_with(point.normal, point.position, &object.material, &lights, |c| {
-                    DVec3::splat(lucent_light::thin_film_reflectance(c, p.x, p.y, p.z, lambda))
+                    DVec3::splat(lucent_light::thin_film_reflectance(c, d, film, substrate, lambda))
                 })
             }
             _ => object.model.shade(&point, &object.material, &lights, &textures),
@@ -1384,15 +1385,15 @@ mod walks {
         let ball = scene.add_mesh(Mesh::sphere(0.5, 24, 12));
         // A shiny ball, which shades in lanes, and a textured one, which
         // shades a point at a time inside a batch.
-        let lit = [(Surface::Lit, lucent_light::Model::Shiny), (Surface::Lit, lucent_light::Model::Textured)];
+        let lit = [(Surface::Lit, lucent_light::Model::SHINY), (Surface::Lit, lucent_light::Model::TEXTURED)];
         let others = [
-            (Surface::Mirror, lucent_light::Model::Diffuse),
-            (Surface::Dielectric { ior: 1.5 }, lucent_light::Model::Diffuse),
+            (Surface::Mirror, lucent_light::Model::DIFFUSE),
+            (Surface::Dielectric { ior: 1.5 }, lucent_light::Model::DIFFUSE),
         ];
         for (x, (surface, model)) in [-1.3, 1.3, -0.4, 0.4].into_iter().zip(others.into_iter().chain(lit)) {
             let mut o = Object::new(ball);
             o.transform =
-                Mat4::from_translation(Vec3::new(x, 0.5, 0.5 + 0.8 * f32::from(model != lucent_light::Model::Diffuse)));
+                Mat4::from_translation(Vec3::new(x, 0.5, 0.5 + 0.8 * f32::from(model != lucent_light::Model::DIFFUSE)));
             o.surface = surface;
             o.model = model;
             scene.objects.push(o);

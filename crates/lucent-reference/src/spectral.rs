@@ -12,7 +12,7 @@
 //!
 //! What depends on the wavelength: every dielectric's index (a
 //! [`Dispersion`] model), and every thin-film surface
-//! (`Model::ThinFilm`), whose film is shaded by its exact reflectance at the
+//! (`Model::THIN_FILM`), whose film is shaded by its exact reflectance at the
 //! pass's wavelength whatever colour method its material names. With
 //! [`Spectrum::cie_1931`] the passes' colours come from the tabulated CIE
 //! functions ([`crate::cie_1931`]), so the render is the ground truth of a

@@ -2,7 +2,7 @@
 //! tracer must give it.
 
 // The tracer's optics are lucent-light's own (no formula is written twice).
-use lucent_light::{Material, Model, fresnel_dielectric, refract_dir};
+use lucent_light::{EnvironmentFrame, Material, Model, fresnel_dielectric, refract_dir};
 use lucent_reference::glam::{DVec2, DVec3};
 use lucent_reference::{
     AoSettings, Background, CameraRays, Environment, FaceColors, RenderSettings, ambient_occlusion, render,
@@ -178,7 +178,7 @@ fn mirror_sphere_reflects_the_cube_map_along_the_analytic_bounce() {
     let mut scene = Scene::new(Camera::looking_at(Vec3::new(0.4, 0.9, 3.2), Vec3::ZERO, 1.0));
     let sphere = scene.add_mesh(Mesh::sphere(1.0, 256, 128));
     // A white mirror: the trace tints what a mirror sees by its colour.
-    let white = Material::mirror(DVec3::ONE, 0).unwrap();
+    let white = Material::mirror(DVec3::ONE, EnvironmentFrame::World).unwrap();
     scene.objects.push(Object { surface: Surface::Mirror, material: white, ..Object::new(sphere) });
     let background = DVec3::new(0.02, 0.02, 0.03);
     let settings =
@@ -296,7 +296,7 @@ fn lit_pixels_are_the_model_at_the_ray_hit() {
     let mut scene = Scene::new(Camera::looking_at(Vec3::new(0.5, 2.0, 3.0), Vec3::ZERO, 1.3));
     let plane = scene.add_mesh(Mesh::plane(30.0, 30.0, 1));
     let material = Material::lecture_plastic(DVec3::new(0.7, 0.4, 0.2));
-    scene.objects.push(Object { model: Model::Shiny, material, ..Object::new(plane) });
+    scene.objects.push(Object { model: Model::SHINY, material, ..Object::new(plane) });
     scene.lights.push(WorldLight::point(Vec3::new(0.3, 1.5, 0.4), Vec3::new(1.0, 0.9, 0.8)));
     scene.lights.push(WorldLight::directional(Vec3::new(-1.0, 1.0, 0.5), Vec3::new(0.1, 0.2, 0.3)));
     scene.ambient = Vec3::splat(0.05);
@@ -370,8 +370,8 @@ fn a_shadowed_spot_leaves_the_fill_light_whole() {
     let (lo, hi) = (centre - 0.5, centre + 0.5);
     let colour = DVec3::new(0.8, 0.7, 0.6);
     let material = Material::matte(colour);
-    scene.objects.push(Object::lit(floor, Mat4::IDENTITY, Model::Shadowed, material));
-    scene.objects.push(Object::lit(cube, Mat4::from_translation(centre.as_vec3()), Model::Shadowed, material));
+    scene.objects.push(Object::lit(floor, Mat4::IDENTITY, Model::SHADOWED, material));
+    scene.objects.push(Object::lit(cube, Mat4::from_translation(centre.as_vec3()), Model::SHADOWED, material));
     let spot = DVec3::new(0.0, 4.0, 0.0);
     let (spot_colour, fill_colour) = (DVec3::new(1.0, 0.9, 0.8), DVec3::new(0.2, 0.3, 0.4));
     let to_fill = DVec3::new(1.0, 2.0, 0.5);

@@ -1,11 +1,11 @@
 //! The environment-mapped mirror model against the traced mirror: a sphere
-//! shaded by `Model::Mirror` (a lit surface looking the environment up
+//! shaded by `Model::MIRROR` (a lit surface looking the environment up
 //! along `B(v)`, turned to the world frame by `Lights::environment`) is the
 //! same image as the sphere traced as `Surface::Mirror` whose rays escape to
 //! the same environment, for any camera. The lecture's eye-space lookup
 //! (`ENV_FRAME_EYE`) agrees only while the camera is not turned.
 
-use lucent_light::{ENV_FRAME_EYE, ENV_FRAME_WORLD, Material, Model};
+use lucent_light::{EnvironmentFrame, Material, Model};
 use lucent_math::Frame;
 use lucent_reference::glam::DVec3;
 use lucent_reference::{Background, FaceColors, RenderSettings, render};
@@ -21,13 +21,13 @@ fn sphere_scene(camera: Camera, model: Model, material: Material, surface: Surfa
 
 /// The fraction of sphere pixels where the two renders differ by more than
 /// 0.02 in some channel, and how many sphere pixels there were.
-fn mismatch(camera: Camera, frame: u32) -> (f64, usize) {
+fn mismatch(camera: Camera, frame: EnvironmentFrame) -> (f64, usize) {
     let env = FaceColors::default();
     let settings =
         RenderSettings { max_depth: 0, background: Background::Color(DVec3::ZERO), ..RenderSettings::new(96, 96) };
     let white = Material::mirror(DVec3::ONE, frame).unwrap();
-    let model = render(&sphere_scene(camera, Model::Mirror, white, Surface::Lit), &settings, &env).unwrap();
-    let traced = render(&sphere_scene(camera, Model::Diffuse, white, Surface::Mirror), &settings, &env).unwrap();
+    let model = render(&sphere_scene(camera, Model::MIRROR, white, Surface::Lit), &settings, &env).unwrap();
+    let traced = render(&sphere_scene(camera, Model::DIFFUSE, white, Surface::Mirror), &settings, &env).unwrap();
     let (mut sphere, mut differ) = (0usize, 0usize);
     for (a, b) in model.linear.iter().zip(&traced.linear) {
         if *b == [0.0; 3] {
@@ -56,16 +56,16 @@ fn the_mirror_model_is_the_traced_mirror_for_any_camera() {
         ..turned
     };
     for camera in [unturned, turned, rolled] {
-        let (fraction, pixels) = mismatch(camera, ENV_FRAME_WORLD);
+        let (fraction, pixels) = mismatch(camera, EnvironmentFrame::World);
         assert!(pixels > 2000, "the sphere must fill the view ({pixels} pixels)");
         // Only silhouette pixels may differ: there the tracer falls back to
         // the geometric normal where the smooth one would reflect inwards.
         assert!(fraction < 0.03, "world frame: {:.1}% of sphere pixels differ", 100.0 * fraction);
     }
-    let (fraction, _) = mismatch(unturned, ENV_FRAME_EYE);
+    let (fraction, _) = mismatch(unturned, EnvironmentFrame::Eye);
     assert!(fraction < 0.03, "unturned camera: the eye-space lookup is right ({fraction})");
     for camera in [turned, rolled] {
-        let (fraction, _) = mismatch(camera, ENV_FRAME_EYE);
+        let (fraction, _) = mismatch(camera, EnvironmentFrame::Eye);
         assert!(fraction > 0.5, "turned camera: the eye-space lookup must be wrong ({fraction})");
     }
 }

@@ -25,15 +25,15 @@ fn scene() -> Scene {
     let ball = scene.add_mesh(Mesh::sphere(0.5, 24, 12));
     let plastic = Material::lecture_plastic(DVec3::new(0.8, 0.3, 0.1));
     let balls = [
-        (Vec3::new(-1.3, 0.5, 0.5), Surface::Mirror, Model::Diffuse),
-        (Vec3::new(1.3, 0.5, 0.5), Surface::Dielectric { ior: 1.5 }, Model::Diffuse),
-        (Vec3::new(0.0, 0.4, 1.6), Surface::Lit, Model::Shiny),
+        (Vec3::new(-1.3, 0.5, 0.5), Surface::Mirror, Model::DIFFUSE),
+        (Vec3::new(1.3, 0.5, 0.5), Surface::Dielectric { ior: 1.5 }, Model::DIFFUSE),
+        (Vec3::new(0.0, 0.4, 1.6), Surface::Lit, Model::SHINY),
     ];
     scene.objects.extend(balls.map(|(at, surface, model)| Object {
         transform: Mat4::from_translation(at),
         surface,
         model,
-        material: if model == Model::Shiny { plastic } else { Object::new(ball).material },
+        material: if model == Model::SHINY { plastic } else { Object::new(ball).material },
         ..Object::new(ball)
     }));
     scene

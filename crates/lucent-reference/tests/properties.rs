@@ -22,7 +22,7 @@ fn small_scene() -> Scene {
     let at = |x: f32| Mat4::from_translation(Vec3::new(x, 0.6, 0.0));
     scene.objects.push(Object {
         transform: at(-1.4),
-        model: Model::Shiny,
+        model: Model::SHINY,
         material: Material::lecture_plastic(DVec3::new(0.8, 0.3, 0.1)),
         ..Object::new(sphere)
     });

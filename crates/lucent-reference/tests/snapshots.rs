@@ -1,7 +1,7 @@
 //! Snapshots of the BVH's shape, of reference pixel values, and of every
 //! error message, so that a change to any of them is seen and reviewed.
 
-use lucent_light::{Material, Model};
+use lucent_light::{EnvironmentFrame, Material, Model};
 use lucent_reference::bvh::{Bvh, BvhStats};
 use lucent_reference::glam::DVec3;
 use lucent_reference::{AoSettings, Background, Lens, RenderSettings, Spectrum, Uniform, ambient_occlusion, render};
@@ -53,14 +53,14 @@ fn pixel_scene() -> Scene {
     let plane = scene.add_mesh(Mesh::plane(8.0, 8.0, 1));
     scene.objects.push(Object {
         transform: Mat4::from_translation(Vec3::new(-0.7, 0.6, 0.0)),
-        model: Model::Shiny,
+        model: Model::SHINY,
         material: Material::lecture_plastic(DVec3::new(0.8, 0.3, 0.1)),
         ..Object::new(sphere)
     });
     scene.objects.push(Object {
         transform: Mat4::from_translation(Vec3::new(0.7, 0.6, 0.0)),
         surface: Surface::Mirror,
-        material: Material::mirror(DVec3::ONE, 0).unwrap(),
+        material: Material::mirror(DVec3::ONE, EnvironmentFrame::World).unwrap(),
         ..Object::new(sphere)
     });
     scene.objects.push(Object { material: Material::matte(DVec3::new(0.5, 0.6, 0.5)), ..Object::new(plane) });

@@ -4,7 +4,7 @@
 //! formula.
 
 use lucent_eval::{delta_e2000, linear_srgb_to_lab};
-use lucent_light::{FILM_RGB, Material, Model, thin_film_reflectance, thin_film_spectral};
+use lucent_light::{FilmMethod, Material, Model, ThinFilmParams, thin_film_reflectance, thin_film_spectral};
 use lucent_reference::{
     Background, RenderSettings, SpectralSample, Spectrum, Uniform, cie_1931, cie_1931_table, glam::DVec3,
     render_spectral, thin_film_color,
@@ -128,10 +128,11 @@ fn a_traced_film_is_the_formula_at_every_pixel() {
     let (d, n_film) = (700.0, 1.33);
     let mut scene = Scene::new(Camera::looking_at(Vec3::new(0.0, 1.5, 2.5), Vec3::ZERO, 1.0));
     let plane = scene.add_mesh(Mesh::plane(6.0, 6.0, 1));
-    let material = Material::thin_film(DVec3::ZERO, DVec3::ONE, 1.0, d, n_film, 1.0, FILM_RGB, 0, 1000.0).unwrap();
+    let film = ThinFilmParams { thickness_nm: d, film_index: n_film, substrate_index: 1.0, method: FilmMethod::Rgb };
+    let material = Material::thin_film(DVec3::ZERO, DVec3::ONE, 1.0, film).unwrap();
     scene.objects.push(Object {
         transform: Mat4::IDENTITY,
-        model: Model::ThinFilm,
+        model: Model::THIN_FILM,
         material,
         surface: Surface::Lit,
         ..Object::new(plane)

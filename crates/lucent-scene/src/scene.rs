@@ -2,7 +2,7 @@
 
 use crate::{Camera, Mesh};
 use glam::{DVec3, Mat4, Vec3};
-use lucent_light::{Light, LightError, Lights, Material, Model};
+use lucent_light::{Light, LightError, Lights, Material, Model, ShadowBiasKind, ShadowFilterKind};
 
 /// A mesh of one [`Scene`]: its index in [`Scene::meshes`] and the scene it
 /// was added to, so that a handle carried to another scene is an error
@@ -67,7 +67,7 @@ impl Object {
         Self {
             mesh,
             transform: Mat4::IDENTITY,
-            model: Model::Diffuse,
+            model: Model::DIFFUSE,
             material: Material::matte(DVec3::splat(0.8)),
             surface: Surface::Lit,
         }
@@ -225,31 +225,28 @@ pub enum ShadowBias {
 }
 
 impl ShadowFilter {
-    /// lucent-light's `(SHADOW_FILTER_*, taps per side)` for the models.
-    pub fn mode(&self) -> (u32, u32) {
-        use lucent_light::{SHADOW_FILTER_HARDWARE, SHADOW_FILTER_NONE, SHADOW_FILTER_PCF};
-        use lucent_light::{SHADOW_FILTER_PCSS, SHADOW_FILTER_VSM};
+    /// lucent-light's filter and taps per side for the models.
+    pub fn mode(&self) -> (ShadowFilterKind, u32) {
         match *self {
-            ShadowFilter::Nearest => (SHADOW_FILTER_NONE, 1),
-            ShadowFilter::Hardware => (SHADOW_FILTER_HARDWARE, 1),
-            ShadowFilter::Pcf { taps } => (SHADOW_FILTER_PCF, taps),
+            ShadowFilter::Nearest => (ShadowFilterKind::Nearest, 1),
+            ShadowFilter::Hardware => (ShadowFilterKind::Hardware, 1),
+            ShadowFilter::Pcf { taps } => (ShadowFilterKind::Pcf, taps),
             // The search and the filter with up to 7x7 taps.
-            ShadowFilter::Pcss { .. } => (SHADOW_FILTER_PCSS, 7),
-            ShadowFilter::Vsm { .. } => (SHADOW_FILTER_VSM, 1),
+            ShadowFilter::Pcss { .. } => (ShadowFilterKind::Pcss, 7),
+            ShadowFilter::Vsm { .. } => (ShadowFilterKind::Vsm, 1),
         }
     }
 }
 
 impl ShadowBias {
-    /// lucent-light's `(SHADOW_BIAS_*, amount)` for the models: the slope
+    /// lucent-light's bias scheme and its amount for the models: the slope
     /// scheme's amount is 0, its offset is in the map.
-    pub fn scheme(&self) -> (u32, f64) {
-        use lucent_light::{SHADOW_BIAS_ADAPTIVE, SHADOW_BIAS_CONSTANT, SHADOW_BIAS_NORMAL_OFFSET, SHADOW_BIAS_SLOPE};
+    pub fn scheme(&self) -> (ShadowBiasKind, f64) {
         match *self {
-            ShadowBias::Constant(a) => (SHADOW_BIAS_CONSTANT, a),
-            ShadowBias::Slope { .. } => (SHADOW_BIAS_SLOPE, 0.0),
-            ShadowBias::NormalOffset(a) => (SHADOW_BIAS_NORMAL_OFFSET, a),
-            ShadowBias::Adaptive(a) => (SHADOW_BIAS_ADAPTIVE, a),
+            ShadowBias::Constant(a) => (ShadowBiasKind::Constant, a),
+            ShadowBias::Slope { .. } => (ShadowBiasKind::Slope, 0.0),
+            ShadowBias::NormalOffset(a) => (ShadowBiasKind::NormalOffset, a),
+            ShadowBias::Adaptive(a) => (ShadowBiasKind::Adaptive, a),
         }
     }
 }

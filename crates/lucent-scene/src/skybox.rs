@@ -1,12 +1,12 @@
 //! The background of an environment-mapped scene: an inward-facing sphere
-//! centred on the eye, shaded by `Model::Skybox` (the cube map looked up
+//! centred on the eye, shaded by `Model::SKYBOX` (the cube map looked up
 //! along the view ray). The lookup depends only on the direction, so the
 //! sphere can be any size between the near and far planes, behind
 //! everything else.
 
 use crate::{Camera, Mesh, Object, Scene, Surface};
 use glam::{DVec3, Mat4, Quat, Vec3};
-use lucent_light::{ENV_FRAME_WORLD, Material, Model};
+use lucent_light::{EnvironmentFrame, Material, Model};
 
 impl Mesh {
     /// A unit sphere whose triangles face inwards (each winding reversed,
@@ -32,8 +32,8 @@ impl Scene {
         self.objects.push(Object {
             mesh,
             transform: Mat4::IDENTITY,
-            model: Model::Skybox,
-            material: Material::mirror(DVec3::ONE, ENV_FRAME_WORLD).expect("white is a valid tint"),
+            model: Model::SKYBOX,
+            material: Material::mirror(DVec3::ONE, EnvironmentFrame::World).expect("white is a valid tint"),
             surface: Surface::Lit,
         });
         self.objects.len() - 1

@@ -30,7 +30,7 @@ fn the_skybox_is_one_object_centred_on_the_eye_inside_the_far_plane() {
     let mut scene = Scene::new(camera);
     let index = scene.add_skybox();
     assert_eq!((index, scene.objects.len()), (0, 1));
-    assert_eq!(scene.objects[0].model, lucent_light::Model::Skybox);
+    assert_eq!(scene.objects[0].model, lucent_light::Model::SKYBOX);
     let m = skybox_transform(&camera);
     assert!((m * Vec3::ZERO.extend(1.0)).xyz().abs_diff_eq(camera.frame.origin, 1e-6));
     let radius = (m * Vec3::X.extend(0.0)).length();

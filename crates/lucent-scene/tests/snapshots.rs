@@ -102,7 +102,7 @@ fn shadow_settings_as_the_models_see_them() {
         let l = ShadowLight { projector, size: 512, filter: *filter, bias: *bias, depth_test: true }.lookup(&eye);
         lines.push(format!(
             "{filter:?} / {bias:?}: filter {} taps {} scheme {} amount {} radius {} bleed {}",
-            l.filter, l.kernel, l.scheme, l.bias, l.light_radius, l.bleed_reduction
+            l.filter as u32, l.kernel, l.scheme as u32, l.bias, l.light_radius, l.bleed_reduction
         ));
     }
     insta::assert_snapshot!(lines.join("\n"));

@@ -101,8 +101,8 @@ fn normal_mapped_decodes_what_encode_normal_stores_in_both_conventions() {
     let golden = std::f32::consts::PI * (3.0 - 5f32.sqrt());
     let limit = 3f64.sqrt() / 255.0 + 1e-4;
     for (convention, green) in [
-        (GreenConvention::OpenGl, lucent_light::NORMAL_MAP_OPENGL),
-        (GreenConvention::DirectX, lucent_light::NORMAL_MAP_DIRECTX),
+        (GreenConvention::OpenGl, lucent_light::NormalMapGreen::OpenGl),
+        (GreenConvention::DirectX, lucent_light::NormalMapGreen::DirectX),
     ] {
         let mut worst = 0.0f64;
         for i in 0..5000 {

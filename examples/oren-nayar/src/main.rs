@@ -25,7 +25,7 @@ fn run(out: &str, roughness: f64) -> Result<(), Box<dyn std::error::Error>> {
     let target = RenderTarget::new(&ctx, 256, 256)?;
     let image = ForwardRenderer::new(&ctx, target.format()).render_to_image(
         &ctx,
-        &lucent_example_oren_nayar::scene(roughness),
+        &lucent_example_oren_nayar::scene(roughness)?,
         &target,
     )?;
     // Written whole or not at all, and a full disk is an error, not "wrote".

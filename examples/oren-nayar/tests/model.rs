@@ -4,7 +4,7 @@
 //! traces it.
 
 use glam::DVec3;
-use lucent_example_oren_nayar::{OREN_NAYAR, oren_nayar, oren_nayar_terms, rough, scene};
+use lucent_example_oren_nayar::{OREN_NAYAR, Roughness, oren_nayar, oren_nayar_terms, rough, scene};
 use lucent_gpu::{AdapterRequest, ForwardRenderer, GpuContext, ModelSample, RenderTarget, evaluate_model};
 use lucent_light::{Light, Lights, Model, ModelInput, ModelTextures, SurfacePoint, diffuse, random_inputs};
 use std::sync::OnceLock;
@@ -19,14 +19,16 @@ fn ctx() -> &'static GpuContext {
     })
 }
 
-const MODEL: Model = Model::Custom(&OREN_NAYAR);
+const MODEL: Model = Model::new(&OREN_NAYAR);
 
 /// Random inputs with roughness from 0 to 1.6 radians.
 fn cases(count: usize) -> Vec<ModelInput> {
     random_inputs(count, 0x0BE5_1994, (1.0, 100.0))
         .into_iter()
         .map(|mut c| {
-            c.material.params.x = f64::from((1.6 * c.material.params.x.fract().abs()) as f32);
+            let radians = c.material.slots().reals.x;
+            let radians = f64::from((1.6 * radians.fract().abs()) as f32);
+            c.material = c.material.with(Roughness { radians }).unwrap();
             c
         })
         .collect()
@@ -58,7 +60,7 @@ fn gpu_the_wgsl_twin_agrees_with_the_f64_model_on_random_inputs() {
 #[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
 fn gpu_degenerate_inputs_are_finite_and_agree() {
     let p = DVec3::new(0.0, 0.0, -2.0);
-    let clay = rough(DVec3::new(0.8, 0.5, 0.3), 1.0);
+    let clay = rough(DVec3::new(0.8, 0.5, 0.3), 1.0).unwrap();
     let one = |l: Light| Lights::new(DVec3::splat(0.1), vec![l]).unwrap();
     let at = |normal: DVec3, position: DVec3, lights: Lights| ModelInput {
         surface: SurfacePoint::new(position, normal),
@@ -81,8 +83,7 @@ fn gpu_degenerate_inputs_are_finite_and_agree() {
 fn smooth_is_lambert_and_roughness_brightens_the_terminator() {
     for case in cases(2000) {
         let s = &case.surface;
-        let mut smooth = case.material;
-        smooth.params.x = 0.0;
+        let smooth = case.material.with(Roughness { radians: 0.0 }).unwrap();
         let (on, lambert) = (
             oren_nayar(s.normal, s.position, &smooth, &case.lights),
             diffuse(s.normal, s.position, &smooth, &case.lights),
@@ -95,7 +96,7 @@ fn smooth_is_lambert_and_roughness_brightens_the_terminator() {
     let lights = |at: DVec3| Lights::new(DVec3::ZERO, vec![Light::directional(at, DVec3::ONE)]).unwrap();
     let n = DVec3::new(0.8, 0.0, 0.6).normalize();
     let p = DVec3::new(0.0, 0.0, -3.0);
-    let clay = rough(DVec3::ONE, 0.5);
+    let clay = rough(DVec3::ONE, 0.5).unwrap();
     let (a, b) = oren_nayar_terms(0.5);
     let back_lit = oren_nayar(n, p, &clay, &lights(DVec3::Z)).x;
     let nl = n.z;
@@ -111,14 +112,15 @@ fn gpu_the_forward_renderer_draws_the_model_as_lucent_reference_traces_it() {
     let target = RenderTarget::new(ctx(), 128, 128).unwrap();
     let render = |roughness: f64| {
         let mut renderer = ForwardRenderer::new(ctx(), target.format());
-        let image = renderer.render_to_image(ctx(), &scene(roughness), &target).unwrap();
+        let image = renderer.render_to_image(ctx(), &scene(roughness).unwrap(), &target).unwrap();
         assert_eq!(renderer.built_models(), [MODEL], "one pipeline, for the added model");
         image
     };
     let mut settings = lucent_reference::RenderSettings::new(128, 128);
     settings.shadows = false;
-    let traced =
-        lucent_reference::render(&scene(0.6), &settings, &lucent_reference::Uniform(DVec3::ZERO)).unwrap().to_srgb8();
+    let traced = lucent_reference::render(&scene(0.6).unwrap(), &settings, &lucent_reference::Uniform(DVec3::ZERO))
+        .unwrap()
+        .to_srgb8();
     let rough_gpu = lucent_eval::flip(&traced, &render(0.6)).unwrap().stats;
     // The same scene drawn Lambert-smooth is what a wrong model looks like.
     let smooth_gpu = lucent_eval::flip(&traced, &render(0.0)).unwrap().stats;

@@ -37,7 +37,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     scene.objects.push(Object {
         mesh: sphere,
         transform: lucent_math::glam::Mat4::IDENTITY,
-        model: Model::Diffuse,
+        model: Model::DIFFUSE,
         material: Material::matte(DVec3::new(0.9, 0.5, 0.2)),
         surface: Surface::Lit,
     });
