@@ -5,7 +5,7 @@ use lucent_charts::run;
 use lucent_charts::sweeps::fresnel::{error_of, grid, schlick_naive};
 use lucent_charts::sweeps::mirror::{self, OFFSETS};
 use lucent_gpu::{AdapterRequest, GpuContext};
-use lucent_light::fresnel_schlick;
+use lucent_light::optics::fresnel_schlick;
 use std::path::PathBuf;
 
 fn out_dir(name: &str) -> PathBuf {

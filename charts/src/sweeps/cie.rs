@@ -5,7 +5,7 @@
 //! dispersion methods from converging to the reference as N grows.
 
 use crate::SeriesChart;
-use lucent_light::cie_cmf;
+use lucent_light::optics::cie_cmf;
 use lucent_reference::{CIE_TABLE_MIN_NM, cie_1931_table};
 
 /// Fit minus table for each of x̄, ȳ and z̄, as a fraction of that

@@ -26,7 +26,10 @@
 use super::interleaved_times;
 use lucent_eval::Sweep;
 use lucent_gpu::{GpuContext, WgslProbe};
-use lucent_light::{fresnel_dielectric, fresnel_schlick, wgsl};
+use lucent_light::{
+    optics::{fresnel_dielectric, fresnel_schlick},
+    wgsl,
+};
 
 /// Angle step of the grid, degrees.
 pub const ANGLE_STEP_DEG: f64 = 0.05;

@@ -33,7 +33,8 @@ use lucent_eval::FrameTimes;
 use lucent_eval::{Sweep, delta_e2000, linear_srgb_to_lab};
 use lucent_gpu::{ForwardRenderer, GpuContext, GpuTexture, PassTimer, RenderTarget, TextureSlot};
 use lucent_light::{
-    FilmMethod, Lut2d, Material, Model, THIN_FILM_MAX_SAMPLES, ThinFilmParams, film_color, fringe_texture,
+    FilmMethod, Lut2d, Material, Model, ThinFilmParams, film_color,
+    optics::{THIN_FILM_MAX_SAMPLES, fringe_texture},
 };
 use lucent_reference::{Spectrum, thin_film_color};
 use lucent_scene::{Camera, Mesh, Object, Scene, Surface, WorldLight};

@@ -109,7 +109,7 @@ pub struct ForwardRenderer {
     /// Keyed by model, by whether the camera is mirrored (which reverses
     /// the winding of every triangle on screen), for the `Shadowed` model
     /// by the shadow configuration its pipeline is specialised to
-    /// (`lucent_light::shadow_pipeline_constants`), and by target format.
+    /// (`lucent_light::shadow::shadow_pipeline_constants`), and by target format.
     pipelines: HashMap<PipelineKey, wgpu::RenderPipeline>,
     /// The live-shader generation each pipeline was built at ([`crate::live`]).
     built_at: HashMap<PipelineKey, u64>,
@@ -254,7 +254,7 @@ impl ForwardRenderer {
         let generation = ctx.live().map_or(0, |l| l.generation());
         let source = compose(model, FORWARD);
         let constants: Vec<(&str, f64)> = if model == Model::SHADOWED {
-            lucent_light::SHADOW_OVERRIDES.into_iter().zip(shadow.map(f64::from)).collect()
+            lucent_light::shadow::SHADOW_OVERRIDES.into_iter().zip(shadow.map(f64::from)).collect()
         } else {
             Vec::new()
         };
@@ -453,7 +453,7 @@ impl ForwardRenderer {
         height: Option<u32>,
     ) -> Result<PreparedView, GpuError> {
         let lights = scene.eye_lights()?;
-        let shadow = lucent_light::shadow_pipeline_constants(&lights);
+        let shadow = lucent_light::shadow::shadow_pipeline_constants(&lights);
         // Meshes are immutable once added to a scene, so only new ones move;
         // one the renderer has under the same index must be the same mesh,
         // or it would draw the other scene's.

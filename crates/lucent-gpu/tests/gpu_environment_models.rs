@@ -27,8 +27,9 @@ use lucent_gpu::{GpuTexture, ModelSample, TextureSlot, WgslProbe, evaluate_model
 use lucent_light::glam::{DMat3, DQuat, DVec3, DVec4, Vec3};
 use lucent_light::{
     CubeSampler, DispersionMethod, DispersionParams, EnvironmentFrame, GlassFresnel, GlassParams, Lights, Material,
-    Model, ModelInput, ModelParams, ModelTextures, SplitMix64, SurfacePoint, fresnel_dielectric, fresnel_polarized,
-    fresnel_schlick, random_inputs, refract_dir, wgsl,
+    Model, ModelInput, ModelParams, ModelTextures, SplitMix64, SurfacePoint,
+    optics::{fresnel_dielectric, fresnel_polarized, fresnel_schlick, refract_dir},
+    random_inputs, wgsl,
 };
 use lucent_texture::{CubeFace, CubeMap, Role, SamplerPreset, TexelFormat, Texture2d};
 

@@ -9,7 +9,7 @@ use lucent_gpu::{GpuTexture, ModelSample, TextureSlot, evaluate_model};
 use lucent_light::glam::{DVec3, DVec4};
 use lucent_light::{
     Light, Lights, Lut2d, Material, Model, ModelInput, ModelTextures, Slots, SurfacePoint, aniso_lut_table,
-    fringe_texture, random_inputs,
+    optics::fringe_texture, random_inputs,
 };
 
 /// A table rounded to half floats, as the GPU stores it, so that the CPU

@@ -8,7 +8,7 @@ use crate::view::{ForwardView, KnobTexture};
 use crate::{Demo, DemoError, Frame, Knobs, Orbit};
 use glam::{DVec3, Mat4, Vec3};
 use lucent_gpu::{GpuContext, GpuTexture, TextureSlot, wgpu};
-use lucent_light::{Lut2d, Material, Model, ThinFilmParams, fringe_texture};
+use lucent_light::{Lut2d, Material, Model, ThinFilmParams, optics::fringe_texture};
 use lucent_scene::{Camera, Mesh, Object, Scene, WorldLight};
 
 /// The fringe texture's width (texels) and largest view depth (nm): deep

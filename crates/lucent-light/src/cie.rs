@@ -11,7 +11,7 @@
 //! sRGB. So a reflectance of 1 everywhere gives RGB (1, 1, 1) for every `n`
 //! (to 1e-15), a flat reflectance `r` gives `(r, r, r)`, and spectral
 //! colours are directly comparable with a model that uses reflectances as
-//! RGB (such as [`crate::thin_film_rgb`]). The XYZ scaling is the simplest
+//! RGB (such as [`crate::optics::thin_film_rgb`]). The XYZ scaling is the simplest
 //! chromatic adaptation (from E to D65, von Kries in XYZ); a saturated
 //! spectrum can come out slightly outside the sRGB gamut, and the channels
 //! are not clamped.
@@ -110,7 +110,7 @@ pub fn spectral_wavelength(k: u32, n: u32) -> f64 {
 /// `xyz_to_srgb_white_balanced`, as `thin_film_spectral` does.
 ///
 /// ```
-/// use lucent_light::{glam::DVec3, spectrum_to_rgb};
+/// use lucent_light::{glam::DVec3, optics::spectrum_to_rgb};
 /// let white = spectrum_to_rgb(&[1.0; 40]);
 /// assert!((white - DVec3::ONE).abs().max_element() < 1e-12);
 /// ```

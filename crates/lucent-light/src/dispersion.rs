@@ -35,10 +35,10 @@
 //! wavelengths [`DISPERSION_RGB_WAVELENGTHS_NM`] (650, 510 and 475 nm, the
 //! thin film's), fitted by least squares in `1 / lambda^2`
 //! ([`dispersion_cauchy`]). N wavelengths spread over 380 to 780 nm
-//! ([`crate::spectral_wavelength`]) each refract with `eta = 1 / n(lambda)`
+//! ([`crate::optics::spectral_wavelength`]) each refract with `eta = 1 / n(lambda)`
 //! and look the environment up; lookup `k` is weighted by the colour of its
 //! wavelength, the CIE 1931 functions normalised so that the weights of all
-//! N sum to white (1, 1, 1) ([`crate::xyz_to_srgb_white_balanced`]). So an
+//! N sum to white (1, 1, 1) ([`crate::optics::xyz_to_srgb_white_balanced`]). So an
 //! achromatic environment stays achromatic for every N, and the colour of a
 //! lookup is carried channel by channel: channel `c` of the result is
 //! channel `c` of `sum_k w_k env_k`. Weights of saturated wavelengths are
@@ -50,8 +50,9 @@
 
 use crate::wgsl::Part;
 use crate::{
-    CubeSampler, EnvironmentFrame, Lights, Material, ModelDef, ModelParams, Slots, bounce, cie_cmf, environment_sample,
-    refract_dir, safe_normalize, safe_pow, spectral_wavelength, xyz_to_srgb_white_balanced,
+    CubeSampler, EnvironmentFrame, Lights, Material, ModelDef, ModelParams, Slots, bounce, environment_sample,
+    optics::{cie_cmf, refract_dir, spectral_wavelength, xyz_to_srgb_white_balanced},
+    safe_normalize, safe_pow,
 };
 use glam::{DVec2, DVec3};
 
@@ -121,7 +122,7 @@ impl ModelParams for DispersionParams {
 /// The most wavelengths the spectral method samples.
 pub const DISPERSION_MAX_SAMPLES: u32 = 128;
 /// The wavelengths, in nm, that the red, green and blue ratios belong to.
-pub const DISPERSION_RGB_WAVELENGTHS_NM: [f64; 3] = crate::THIN_FILM_RGB_WAVELENGTHS_NM;
+pub const DISPERSION_RGB_WAVELENGTHS_NM: [f64; 3] = crate::optics::THIN_FILM_RGB_WAVELENGTHS_NM;
 /// The smallest ratio `n_outside / n_inside` used (smaller ones, zero and
 /// negative included, are raised to it).
 pub const DISPERSION_MIN_ETA: f64 = 1e-3;

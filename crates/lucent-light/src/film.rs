@@ -8,8 +8,9 @@
 
 use crate::wgsl::Part;
 use crate::{
-    Lights, Material, ModelDef, ModelParams, Slots, TextureSampler, lambert, phong, safe_normalize, thin_film_rgb,
-    thin_film_spectral, thin_film_texture_lookup,
+    Lights, Material, ModelDef, ModelParams, Slots, TextureSampler, lambert,
+    optics::{thin_film_rgb, thin_film_spectral, thin_film_texture_lookup},
+    phong, safe_normalize,
 };
 use glam::{DVec3, DVec4};
 
@@ -34,7 +35,7 @@ pub enum FilmMethod {
     Rgb,
     /// N wavelengths integrated with the CIE 1931 colour-matching functions.
     Spectral {
-        /// How many ([`crate::thin_film_spectral`] clamps them).
+        /// How many ([`crate::optics::thin_film_spectral`] clamps them).
         wavelengths: u32,
     },
     /// The original sample's fringe texture (the object's texture) at view

@@ -81,7 +81,7 @@ pub fn fresnel_polarized(cos_i: f64, eta_i: f64, eta_t: f64) -> DVec2 {
 /// grazing incidence.
 ///
 /// ```
-/// use lucent_light::fresnel_dielectric;
+/// use lucent_light::optics::fresnel_dielectric;
 /// assert!((fresnel_dielectric(1.0, 1.0, 1.5) - 0.04).abs() < 1e-12); // glass, head on
 /// assert_eq!(fresnel_dielectric(0.0, 1.0, 1.5), 1.0); // grazing
 /// assert_eq!(fresnel_dielectric(0.5, 1.5, 1.0), 1.0); // 60 degrees inside glass: total internal reflection

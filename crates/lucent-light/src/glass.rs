@@ -15,7 +15,8 @@
 use crate::wgsl::Part;
 use crate::{
     CubeSampler, EnvironmentFrame, Lights, Material, ModelDef, ModelParams, Slots, bounce, environment_sample,
-    fresnel_dielectric, fresnel_schlick, refract_dir, safe_normalize,
+    optics::{fresnel_dielectric, fresnel_schlick, refract_dir},
+    safe_normalize,
 };
 use glam::DVec3;
 
@@ -36,10 +37,10 @@ pub(crate) static GLASS: ModelDef = ModelDef {
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 #[repr(u32)]
 pub enum GlassFresnel {
-    /// The exact unpolarised reflectance ([`crate::fresnel_dielectric`]).
+    /// The exact unpolarised reflectance ([`crate::optics::fresnel_dielectric`]).
     #[default]
     Exact = 0,
-    /// Schlick's approximation ([`crate::fresnel_schlick`]).
+    /// Schlick's approximation ([`crate::optics::fresnel_schlick`]).
     Schlick = 1,
 }
 

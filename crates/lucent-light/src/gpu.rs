@@ -117,7 +117,7 @@ impl From<&Lights> for GpuLights {
             shadow_params: lights
                 .shadow
                 .map_or([0.0; 4], |s| [s.bias as f32, s.light_radius as f32, s.size as f32, s.bleed_reduction as f32]),
-            shadow_flags: crate::shadow_pipeline_constants(lights),
+            shadow_flags: crate::shadow::shadow_pipeline_constants(lights),
         }
     }
 }

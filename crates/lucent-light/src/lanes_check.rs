@@ -4,7 +4,8 @@
 //! Scaffolding, not API: behind the `test-util` feature.
 
 use crate::{
-    LANES, Lanes, Light, Lights, Material, Model, ModelDef, ModelInput, ModelTextures, Slots, SplitMix64, SurfacePoint,
+    Light, Lights, Material, Model, ModelDef, ModelInput, ModelTextures, Slots, SplitMix64, SurfacePoint,
+    lanes::{LANES, Lanes},
     random_inputs,
 };
 use glam::{DVec3, DVec4};

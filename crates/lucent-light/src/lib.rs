@@ -34,7 +34,7 @@ mod glass;
 mod gpu;
 mod inputs;
 mod kajiya_kay;
-mod lanes;
+pub mod lanes;
 #[cfg(feature = "test-util")]
 mod lanes_check;
 mod mirror;
@@ -44,17 +44,13 @@ mod params;
 mod projector;
 #[cfg(feature = "test-util")]
 mod random;
-mod shadow;
+pub mod shadow;
 mod shiny;
 mod texture;
 mod textured;
 mod thin_film;
 mod unlit;
 
-pub use cie::{
-    D65_WHITE_XYZ, SPECTRAL_MAX_NM, SPECTRAL_MIN_NM, SRGB_FROM_XYZ, cie_cmf, spectral_wavelength, spectrum_to_rgb,
-    xyz_to_linear_srgb, xyz_to_srgb_white_balanced,
-};
 pub use classic::{ClassicParams, classic};
 pub use common::{
     EnvironmentProxy, Light, Lights, MAX_LIGHTS, Material, SlideProjector, SurfacePoint, bounce, orthonormal_tangent,
@@ -67,16 +63,13 @@ pub use dispersion::{
 };
 pub use error::LightError;
 pub use film::{FilmMethod, ThinFilmParams, film_color, thin_film_surface, thin_film_surface_with};
-pub use fresnel::{
-    FRESNEL_GRAZING_COS, FRESNEL_MIN_INDEX_RATIO, fresnel_dielectric, fresnel_polarized, fresnel_schlick, refract_dir,
-};
 pub use glass::{GLASS_MAX_IOR, GLASS_MIN_IOR, GlassFresnel, GlassParams, glass, glass_fresnel};
 pub use gpu::{GpuLight, GpuLights, GpuMaterial};
 pub use inputs::ModelInput;
 pub use kajiya_kay::{
     BrushParams, aniso_lut, aniso_lut_table, aniso_lut_uv, brush_direction, kajiya_kay, kajiya_kay_terms, self_shadow,
 };
-pub use lanes::{F64x4, LANES, LaneShade, Lanes};
+pub use lanes::LaneShade;
 #[cfg(feature = "test-util")]
 pub use lanes_check::lanes_against_scalar;
 pub use mirror::{EnvironmentFrame, environment_direction, environment_sample, mirror, parallax_direction, skybox};
@@ -93,25 +86,36 @@ pub use projector::{
 #[cfg(feature = "test-util")]
 pub use random::{SplitMix64, random_inputs};
 pub use shadow::{
-    ConstantDepth, DepthGrid, DepthMap, FAR_DEPTH, FAR_MOMENTS, SHADOW_MAX_KERNEL, SHADOW_OVERRIDES,
-    SHADOW_PCSS_MAX_SEARCH_UV, SHADOW_PCSS_SEARCH, ShadowBiasKind, ShadowFilterKind, ShadowLens, ShadowLookup,
-    ShadowMaps, ShadowedOutput, VSM_MIN_VARIANCE, shadow_compare_bilinear, shadow_compare_linear, shadow_compare_texel,
-    shadow_depth, shadow_in_cone, shadow_linear, shadow_moment_depth, shadow_pipeline_constants, shadow_plane_depth,
-    shadow_texel_world, shadow_visibility, shadowed, spot_factor, vsm_visibility,
+    DepthMap, ShadowBiasKind, ShadowFilterKind, ShadowLens, ShadowLookup, ShadowMaps, ShadowedOutput, shadowed,
 };
 pub use shiny::{phong, shiny};
 pub use texture::{
     ConstantCube, ConstantTexture, CubeSampler, FLAT_NORMAL, Lut2d, ModelTextures, TextureSampler, WHITE, WHITE_CUBE,
 };
 pub use textured::{SpecularSum, textured};
-pub use thin_film::{
-    THIN_FILM_GRAZING_COS, THIN_FILM_LOOKUP_EPSILON, THIN_FILM_MAX_INDEX, THIN_FILM_MAX_SAMPLES,
-    THIN_FILM_MAX_THICKNESS_NM, THIN_FILM_RGB_WAVELENGTHS_NM, fringe_texture, thin_film_reflectance, thin_film_rgb,
-    thin_film_spectral, thin_film_texture_lookup,
-};
 pub use unlit::unlit;
 
 pub use glam;
+
+/// The physics the models are built from, for renderers that need it
+/// alone (lucent-reference's dielectrics and spectra): Fresnel's
+/// equations and refraction, the CIE 1931 observer and sRGB, and thin-film
+/// interference.
+pub mod optics {
+    pub use crate::cie::{
+        D65_WHITE_XYZ, SPECTRAL_MAX_NM, SPECTRAL_MIN_NM, SRGB_FROM_XYZ, cie_cmf, spectral_wavelength, spectrum_to_rgb,
+        xyz_to_linear_srgb, xyz_to_srgb_white_balanced,
+    };
+    pub use crate::fresnel::{
+        FRESNEL_GRAZING_COS, FRESNEL_MIN_INDEX_RATIO, fresnel_dielectric, fresnel_polarized, fresnel_schlick,
+        refract_dir,
+    };
+    pub use crate::thin_film::{
+        THIN_FILM_GRAZING_COS, THIN_FILM_LOOKUP_EPSILON, THIN_FILM_MAX_INDEX, THIN_FILM_MAX_SAMPLES,
+        THIN_FILM_MAX_THICKNESS_NM, THIN_FILM_RGB_WAVELENGTHS_NM, fringe_texture, thin_film_reflectance, thin_film_rgb,
+        thin_film_spectral, thin_film_texture_lookup,
+    };
+}
 
 /// The WGSL sources, in the order a shader must include them.
 pub mod wgsl {

@@ -42,8 +42,8 @@ impl Default for ModelTextures<'static> {
             albedo: &WHITE,
             normal: &FLAT_NORMAL,
             environment: &WHITE_CUBE,
-            shadow: &crate::FAR_DEPTH,
-            moments: &crate::FAR_MOMENTS,
+            shadow: &crate::shadow::FAR_DEPTH,
+            moments: &crate::shadow::FAR_MOMENTS,
         }
     }
 }

@@ -13,7 +13,7 @@
 //!   grazing of every film with an interface. Above it, no reflection
 //!   amplitude rounds to magnitude 1, even in f32, which keeps the Airy
 //!   denominator away from 0. (So below it a film of thickness 0 gives 1
-//!   where [`crate::fresnel_dielectric`], which needs no such margin, gives
+//!   where [`crate::optics::fresnel_dielectric`], which needs no such margin, gives
 //!   `1 - O(cos_i)`);
 //! - the indices are clamped to [1, [`THIN_FILM_MAX_INDEX`]]. With nothing
 //!   less dense than the surrounding medium, every angle in the film and the
@@ -24,7 +24,10 @@
 //! - the thickness is clamped to [0, [`THIN_FILM_MAX_THICKNESS_NM`]] and the
 //!   wavelength raised to at least 1 nm.
 
-use crate::{TextureSampler, cie_cmf, spectral_wavelength, xyz_to_srgb_white_balanced};
+use crate::{
+    TextureSampler,
+    optics::{cie_cmf, spectral_wavelength, xyz_to_srgb_white_balanced},
+};
 use glam::{DVec2, DVec3};
 use std::f64::consts::TAU;
 
@@ -90,7 +93,7 @@ fn thin_film_airy(r12: f64, r23: f64, cos_delta: f64, sin_delta: f64) -> f64 {
 /// resolution of `t` itself (6e-8 of it) remains: about 3e-3 rad of phase
 /// for a 1e6 nm film, 3e-6 rad for a 1000 nm one.
 ///
-/// Thickness 0 is the bare substrate, [`crate::fresnel_dielectric`]`(cos_i,
+/// Thickness 0 is the bare substrate, [`crate::optics::fresnel_dielectric`]`(cos_i,
 /// 1, n_substrate)`; a quarter-wave film at normal incidence gives
 /// `((n_film^2 - n_substrate) / (n_film^2 + n_substrate))^2`.
 pub fn thin_film_reflectance(cos_i: f64, thickness_nm: f64, n_film: f64, n_substrate: f64, lambda_nm: f64) -> f64 {
@@ -136,12 +139,12 @@ pub fn thin_film_rgb(cos_i: f64, thickness_nm: f64, n_film: f64, n_substrate: f6
 /// The film's colour from its spectrum: the reflectance at `n_samples`
 /// wavelengths over 380 to 780 nm (midpoint rule, [`spectral_wavelength`]),
 /// weighted by the CIE matching functions into XYZ and converted to linear
-/// sRGB with the normalisation of [`crate::spectrum_to_rgb`] (a perfect
+/// sRGB with the normalisation of [`crate::optics::spectrum_to_rgb`] (a perfect
 /// reflector gives (1, 1, 1)).
 ///
 /// `n_samples` is clamped to [1, [`THIN_FILM_MAX_SAMPLES`]], as the WGSL
 /// loop is; for a denser reference, sample [`thin_film_reflectance`]
-/// yourself and call [`crate::spectrum_to_rgb`].
+/// yourself and call [`crate::optics::spectrum_to_rgb`].
 pub fn thin_film_spectral(cos_i: f64, thickness_nm: f64, n_film: f64, n_substrate: f64, n_samples: u32) -> DVec3 {
     let n = n_samples.clamp(1, THIN_FILM_MAX_SAMPLES);
     let (mut xyz, mut white) = (DVec3::ZERO, DVec3::ZERO);

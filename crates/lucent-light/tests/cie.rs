@@ -2,8 +2,11 @@
 //! against the sRGB primaries, and the white normalisation of spectra.
 
 use lucent_light::{
-    D65_WHITE_XYZ, SPECTRAL_MAX_NM, SPECTRAL_MIN_NM, SRGB_FROM_XYZ, cie_cmf, glam::DVec3, spectral_wavelength,
-    spectrum_to_rgb, xyz_to_linear_srgb, xyz_to_srgb_white_balanced,
+    glam::DVec3,
+    optics::{
+        D65_WHITE_XYZ, SPECTRAL_MAX_NM, SPECTRAL_MIN_NM, SRGB_FROM_XYZ, cie_cmf, spectral_wavelength, spectrum_to_rgb,
+        xyz_to_linear_srgb, xyz_to_srgb_white_balanced,
+    },
 };
 use std::fmt::Write;
 

@@ -9,8 +9,10 @@
 use lucent_light::glam::{DMat3, DQuat, DVec3, DVec4};
 use lucent_light::{
     CubeSampler, DispersionMethod, DispersionParams, EnvironmentFrame, GlassFresnel, Lights, Material, Model,
-    ModelTextures, Slots, SplitMix64, SurfacePoint, bounce, dispersion, dispersion_cauchy, dispersion_eta,
-    fresnel_dielectric, fresnel_schlick, glass, mirror, refract_dir, safe_normalize, skybox, wgsl,
+    ModelTextures, Slots, SplitMix64, SurfacePoint, bounce, dispersion, dispersion_cauchy, dispersion_eta, glass,
+    mirror,
+    optics::{fresnel_dielectric, fresnel_schlick, refract_dir},
+    safe_normalize, skybox, wgsl,
 };
 use naga::valid::{Capabilities, ValidationFlags, Validator};
 

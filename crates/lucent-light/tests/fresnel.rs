@@ -3,7 +3,9 @@
 //! Schlick's measured error, and finite output at every degenerate input.
 
 use lucent_light::{
-    FRESNEL_GRAZING_COS, SplitMix64, fresnel_dielectric, fresnel_polarized, fresnel_schlick, glam::DVec3, refract_dir,
+    SplitMix64,
+    glam::DVec3,
+    optics::{FRESNEL_GRAZING_COS, fresnel_dielectric, fresnel_polarized, fresnel_schlick, refract_dir},
 };
 use std::fmt::Write;
 

@@ -2,7 +2,7 @@
 //! calls, bit for bit, for every model: `lanes_against_scalar` says on
 //! which inputs.
 
-use lucent_light::{F64x4, lanes_against_scalar};
+use lucent_light::{lanes::F64x4, lanes_against_scalar};
 
 #[test]
 fn batches_of_four_points_shade_as_the_scalar_models_bit_for_bit() {

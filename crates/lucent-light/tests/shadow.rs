@@ -5,9 +5,11 @@
 
 use lucent_light::glam::{DMat4, DVec2, DVec3, DVec4};
 use lucent_light::{
-    ConstantDepth, FAR_MOMENTS, Light, Lights, ShadowBiasKind, ShadowFilterKind, ShadowLens, ShadowLookup, ShadowMaps,
-    VSM_MIN_VARIANCE, shadow_depth, shadow_linear, shadow_moment_depth, shadow_plane_depth, shadow_visibility,
-    vsm_visibility,
+    Light, Lights, ShadowBiasKind, ShadowFilterKind, ShadowLens, ShadowLookup, ShadowMaps,
+    shadow::{
+        ConstantDepth, FAR_MOMENTS, VSM_MIN_VARIANCE, shadow_depth, shadow_linear, shadow_moment_depth,
+        shadow_plane_depth, shadow_visibility, vsm_visibility,
+    },
 };
 use std::fmt::Write;
 

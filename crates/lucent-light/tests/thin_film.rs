@@ -4,9 +4,12 @@
 //! original method, and finite output at every degenerate input.
 
 use lucent_light::{
-    SplitMix64, THIN_FILM_GRAZING_COS, THIN_FILM_RGB_WAVELENGTHS_NM, fresnel_dielectric, fringe_texture, glam::DVec3,
-    spectral_wavelength, spectrum_to_rgb, thin_film_reflectance, thin_film_rgb, thin_film_spectral,
-    thin_film_texture_lookup,
+    SplitMix64,
+    glam::DVec3,
+    optics::{
+        THIN_FILM_GRAZING_COS, THIN_FILM_RGB_WAVELENGTHS_NM, fresnel_dielectric, fringe_texture, spectral_wavelength,
+        spectrum_to_rgb, thin_film_reflectance, thin_film_rgb, thin_film_spectral, thin_film_texture_lookup,
+    },
 };
 use std::f64::consts::PI;
 use std::fmt::Write;

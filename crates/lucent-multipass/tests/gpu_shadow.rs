@@ -10,8 +10,8 @@ use common::ctx;
 use lucent_gpu::{ForwardRenderer, GpuTexture, ModelSample, TextureSlot, evaluate_model, read_depth, read_texture};
 use lucent_light::glam::DVec3;
 use lucent_light::{
-    DepthGrid, DepthMap, Light, Lights, Lut2d, Material, Model, ModelInput, ModelTextures, ShadowMaps, ShadowedOutput,
-    SplitMix64, SurfacePoint, WHITE, shadowed,
+    DepthMap, Light, Lights, Lut2d, Material, Model, ModelInput, ModelTextures, ShadowMaps, ShadowedOutput, SplitMix64,
+    SurfacePoint, WHITE, shadow::DepthGrid, shadowed,
 };
 use lucent_multipass::shadow::{DepthBias, ShadowPass};
 use lucent_projector::Projector;

@@ -8,7 +8,10 @@ use glam::{DVec2, DVec3};
 use image::{Rgb, Rgb32FImage, Rgba, RgbaImage};
 use indicatif::{ProgressBar, ProgressStyle};
 use lucent_light::{
-    LANES, Lanes, Light, Lights, TextureSampler, bounce, fresnel_dielectric, refract_dir, safe_normalize,
+    Light, Lights, TextureSampler, bounce,
+    lanes::{LANES, Lanes},
+    optics::{fresnel_dielectric, refract_dir},
+    safe_normalize,
 };
 use lucent_scene::{Scene, Surface};
 use rayon::prelude::*;
@@ -975,7 +978,7 @@ impl Tracer<'_> {
             return;
         }
         match self.geometry.bvh.simd() {
-            crate::bvh::Simd::Four => self.shade_lit_lanes::<lucent_light::F64x4>((), n, s),
+            crate::bvh::Simd::Four => self.shade_lit_lanes::<lucent_light::lanes::F64x4>((), n, s),
             #[cfg(target_arch = "x86_64")]
             crate::bvh::Simd::Eight(v3) => v3.vectorize(ShadeLit { tracer: self, token: v3, n, s }),
         }
@@ -1093,7 +1096,7 @@ impl Tracer<'_> {
         let sp = self.geometry.surface(&hit, r.dir);
         // A receiver: facing the light, and inside the scene's spot cone
         // where it has one (outside it the spot gives no light to shadow).
-        let in_cone = self.light_sets[0].shadow.is_none_or(|s| lucent_light::shadow_in_cone(&s, sp.p));
+        let in_cone = self.light_sets[0].shadow.is_none_or(|s| lucent_light::shadow::shadow_in_cone(&s, sp.p));
         let facing = (light.center - sp.p).dot(sp.ng) > 0.0 && in_cone;
         let (t, b) = orthonormal_basis(light.axis);
         // A jittered grid over the unit square, mapped onto the disc.
@@ -1196,7 +1199,7 @@ impl Tracer<'_> {
                 let p: lucent_light::ThinFilmParams = object.material.params();
                 let (d, film, substrate) = (p.thickness_nm, p.film_index, p.substrate_index);
                 lucent_light::thin_film_surface_with(point.normal, point.position, &object.material, &lights, |c| {
-                    DVec3::splat(lucent_light::thin_film_reflectance(c, d, film, substrate, lambda))
+                    DVec3::splat(lucent_light::optics::thin_film_reflectance(c, d, film, substrate, lambda))
                 })
             }
             _ => object.model.shade(&point, &object.material, &lights, &textures),

@@ -7,7 +7,7 @@
 //! `maxpd` takes it (x where x > 0, else +0, NaN included: what
 //! `f64::max(x, 0.0)` compiles to), negation as a sign flip.
 
-use lucent_light::{LANES, Lanes};
+use lucent_light::lanes::{LANES, Lanes};
 use pulp::x86::V3;
 use std::arch::x86_64::{__m256d, _CMP_EQ_OQ, _CMP_GT_OQ};
 

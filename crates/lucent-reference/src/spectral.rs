@@ -102,7 +102,7 @@ impl Spectrum {
             .into_iter()
             .map(|l| SpectralSample {
                 wavelength_nm: l,
-                weight: lucent_light::xyz_to_srgb_white_balanced(cie_1931(l), white),
+                weight: lucent_light::optics::xyz_to_srgb_white_balanced(cie_1931(l), white),
             })
             .collect();
         Ok(Self { samples })
@@ -137,7 +137,7 @@ impl Spectrum {
 /// rendered sphere against it), and the ground truth of the thin-film
 /// chart.
 pub fn thin_film_color(cos_i: f64, thickness_nm: f64, n_film: f64, n_substrate: f64, spectrum: &Spectrum) -> DVec3 {
-    spectrum.integrate(|l| lucent_light::thin_film_reflectance(cos_i, thickness_nm, n_film, n_substrate, l))
+    spectrum.integrate(|l| lucent_light::optics::thin_film_reflectance(cos_i, thickness_nm, n_film, n_substrate, l))
 }
 
 /// How a dielectric's index of refraction varies with wavelength.

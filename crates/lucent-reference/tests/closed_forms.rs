@@ -2,7 +2,10 @@
 //! tracer must give it.
 
 // The tracer's optics are lucent-light's own (no formula is written twice).
-use lucent_light::{EnvironmentFrame, Material, Model, fresnel_dielectric, refract_dir};
+use lucent_light::{
+    EnvironmentFrame, Material, Model,
+    optics::{fresnel_dielectric, refract_dir},
+};
 use lucent_reference::glam::{DVec2, DVec3};
 use lucent_reference::{
     AoSettings, Background, CameraRays, Environment, FaceColors, RenderSettings, ambient_occlusion, render,

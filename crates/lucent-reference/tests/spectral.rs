@@ -4,7 +4,10 @@
 //! formula.
 
 use lucent_eval::{delta_e2000, linear_srgb_to_lab};
-use lucent_light::{FilmMethod, Material, Model, ThinFilmParams, thin_film_reflectance, thin_film_spectral};
+use lucent_light::{
+    FilmMethod, Material, Model, ThinFilmParams,
+    optics::{thin_film_reflectance, thin_film_spectral},
+};
 use lucent_reference::{
     Background, RenderSettings, SpectralSample, Spectrum, Uniform, cie_1931, cie_1931_table, glam::DVec3,
     render_spectral, thin_film_color,

@@ -184,7 +184,7 @@ pub enum ShadowFilter {
     /// The comparison sampler's 2x2 taps, bilinearly weighted.
     Hardware,
     /// Percentage-closer filtering over `taps` x `taps` texels (1 to
-    /// `lucent_light::SHADOW_MAX_KERNEL`; more is clamped).
+    /// `lucent_light::shadow::SHADOW_MAX_KERNEL`; more is clamped).
     Pcf {
         /// Taps per side.
         taps: u32,
