@@ -15,16 +15,11 @@ use crate::{Lights, Material, ModelParams, Slots, lambert, phong, safe_normalize
 use glam::DVec3;
 
 /// The Classic model, registered as [`crate::Model::CLASSIC`].
-pub(crate) static CLASSIC: ModelDef = ModelDef {
-    name: "Classic",
-    wgsl: "",
-    call: "classic(s.normal, s.position, m)",
-    needs: &[Part::Classic],
-    shade: |s, m, l, _| classic(s.normal, s.position, m, l),
-    uses_texture: false,
-    uses_environment: false,
-    lanes: Some(crate::lanes::LaneShade::CLASSIC),
-};
+pub(crate) static CLASSIC: ModelDef =
+    ModelDef::new("Classic", "classic(s.normal, s.position, m)", &[Part::Classic], |s, m, l, _| {
+        classic(s.normal, s.position, m, l)
+    })
+    .in_lanes(crate::lanes::LaneShade::CLASSIC);
 
 /// `ka * ambient + sum light.color * (kd * max(0, n.l) + ks * phong(n, l, v, e))`.
 pub fn classic(normal: DVec3, position: DVec3, material: &Material, lights: &Lights) -> DVec3 {

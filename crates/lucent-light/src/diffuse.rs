@@ -7,16 +7,11 @@ use crate::{Lights, Material, safe_normalize};
 use glam::DVec3;
 
 /// The Diffuse model, registered as [`crate::Model::DIFFUSE`].
-pub(crate) static DIFFUSE: ModelDef = ModelDef {
-    name: "Diffuse",
-    wgsl: "",
-    call: "diffuse(s.normal, s.position, m)",
-    needs: &[Part::Diffuse],
-    shade: |s, m, l, _| diffuse(s.normal, s.position, m, l),
-    uses_texture: false,
-    uses_environment: false,
-    lanes: Some(crate::lanes::LaneShade::DIFFUSE),
-};
+pub(crate) static DIFFUSE: ModelDef =
+    ModelDef::new("Diffuse", "diffuse(s.normal, s.position, m)", &[Part::Diffuse], |s, m, l, _| {
+        diffuse(s.normal, s.position, m, l)
+    })
+    .in_lanes(crate::lanes::LaneShade::DIFFUSE);
 
 /// `max(0, n . l)`: the fraction of a light's photons that a patch facing
 /// `n` intercepts from direction `l` (both unit, or zero).

@@ -57,16 +57,13 @@ use crate::{
 use glam::{DVec2, DVec3};
 
 /// The dispersion model, registered as [`crate::Model::DISPERSION`].
-pub(crate) static DISPERSION: ModelDef = ModelDef {
-    name: "Dispersion",
-    wgsl: "",
-    call: "dispersion(s.normal, s.position, m, environment_texture, environment_sampler)",
-    needs: &[Part::Dispersion],
-    shade: |s, m, l, t| dispersion(s.normal, s.position, m, l, t.environment),
-    uses_texture: false,
-    uses_environment: true,
-    lanes: None,
-};
+pub(crate) static DISPERSION: ModelDef = ModelDef::new(
+    "Dispersion",
+    "dispersion(s.normal, s.position, m, environment_texture, environment_sampler)",
+    &[Part::Dispersion],
+    |s, m, l, t| dispersion(s.normal, s.position, m, l, t.environment),
+)
+.reading_environment();
 
 /// How [`dispersion`] spreads the light over wavelengths.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]

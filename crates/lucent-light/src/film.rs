@@ -15,16 +15,13 @@ use crate::{
 use glam::{DVec3, DVec4};
 
 /// The thin-film model, registered as [`crate::Model::THIN_FILM`].
-pub(crate) static THIN_FILM: ModelDef = ModelDef {
-    name: "ThinFilm",
-    wgsl: "",
-    call: "thin_film_surface(s.normal, s.position, m, material_texture, material_sampler)",
-    needs: &[Part::Film],
-    shade: |s, m, l, t| thin_film_surface(s.normal, s.position, m, l, t.albedo),
-    uses_texture: true,
-    uses_environment: false,
-    lanes: None,
-};
+pub(crate) static THIN_FILM: ModelDef = ModelDef::new(
+    "ThinFilm",
+    "thin_film_surface(s.normal, s.position, m, material_texture, material_sampler)",
+    &[Part::Film],
+    |s, m, l, t| thin_film_surface(s.normal, s.position, m, l, t.albedo),
+)
+.reading_texture();
 
 /// How a film's reflectance is coloured.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]

@@ -21,16 +21,13 @@ use crate::{
 use glam::DVec3;
 
 /// The glass model, registered as [`crate::Model::GLASS`].
-pub(crate) static GLASS: ModelDef = ModelDef {
-    name: "Glass",
-    wgsl: "",
-    call: "glass(s.normal, s.position, m, environment_texture, environment_sampler)",
-    needs: &[Part::Glass],
-    shade: |s, m, l, t| glass(s.normal, s.position, m, l, t.environment),
-    uses_texture: false,
-    uses_environment: true,
-    lanes: None,
-};
+pub(crate) static GLASS: ModelDef = ModelDef::new(
+    "Glass",
+    "glass(s.normal, s.position, m, environment_texture, environment_sampler)",
+    &[Part::Glass],
+    |s, m, l, t| glass(s.normal, s.position, m, l, t.environment),
+)
+.reading_environment();
 
 /// The Fresnel term of [`glass`]; the codes are `glass.wgsl`'s constants of
 /// the same names (`GLASS_EXACT`, `GLASS_SCHLICK`).

@@ -39,28 +39,21 @@ use crate::wgsl::Part;
 use glam::{DVec2, DVec3};
 
 /// The KajiyaKay model, registered as [`crate::Model::KAJIYA_KAY`].
-pub(crate) static KAJIYA_KAY: ModelDef = ModelDef {
-    name: "KajiyaKay",
-    wgsl: "",
-    call: "kajiya_kay(s.normal, s.tangent.xyz, s.position, m)",
-    needs: &[Part::KajiyaKay],
-    shade: |s, m, l, _| kajiya_kay(s.normal, s.tangent.truncate(), s.position, m, l),
-    uses_texture: false,
-    uses_environment: false,
-    lanes: None,
-};
+pub(crate) static KAJIYA_KAY: ModelDef = ModelDef::new(
+    "KajiyaKay",
+    "kajiya_kay(s.normal, s.tangent.xyz, s.position, m)",
+    &[Part::KajiyaKay],
+    |s, m, l, _| kajiya_kay(s.normal, s.tangent.truncate(), s.position, m, l),
+);
 
 /// The AnisoLut model, registered as [`crate::Model::ANISO_LUT`].
-pub(crate) static ANISO_LUT: ModelDef = ModelDef {
-    name: "AnisoLut",
-    wgsl: "",
-    call: "aniso_lut(s.normal, s.tangent.xyz, s.position, m, material_texture, material_sampler)",
-    needs: &[Part::KajiyaKay],
-    shade: |s, m, l, t| aniso_lut(s.normal, s.tangent.truncate(), s.position, m, l, t.albedo),
-    uses_texture: true,
-    uses_environment: false,
-    lanes: None,
-};
+pub(crate) static ANISO_LUT: ModelDef = ModelDef::new(
+    "AnisoLut",
+    "aniso_lut(s.normal, s.tangent.xyz, s.position, m, material_texture, material_sampler)",
+    &[Part::KajiyaKay],
+    |s, m, l, t| aniso_lut(s.normal, s.tangent.truncate(), s.position, m, l, t.albedo),
+)
+.reading_texture();
 
 /// The brushing direction: the mesh tangent made perpendicular to `n`,
 /// then turned about `n` by `angle` radians.

@@ -11,16 +11,8 @@ use crate::{
 use glam::{DVec3, DVec4};
 
 /// A model of another crate: shaded a point at a time inside a batch.
-static FLAT: ModelDef = ModelDef {
-    name: "flat",
-    wgsl: "fn flat(m: Material) -> vec3<f32> { return m.color; }",
-    call: "flat(m)",
-    needs: &[crate::wgsl::Part::Common],
-    shade: |s, m, _, _| m.color * s.normal,
-    uses_texture: false,
-    uses_environment: false,
-    lanes: None,
-};
+static FLAT: ModelDef = ModelDef::new("flat", "flat(m)", &[crate::wgsl::Part::Common], |s, m, _, _| m.color * s.normal)
+    .with_wgsl("fn flat(m: Material) -> vec3<f32> { return m.color; }");
 
 /// The first lane where `L`'s batch and the scalar model differ in any
 /// bit, described; else how many lanes were compared. Run on every model

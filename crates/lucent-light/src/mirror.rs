@@ -38,28 +38,22 @@ use crate::{CubeSampler, Lights, Material, ModelDef, ModelParams, Slots, bounce,
 use glam::DVec3;
 
 /// The mirror model, registered as [`crate::Model::MIRROR`].
-pub(crate) static MIRROR: ModelDef = ModelDef {
-    name: "Mirror",
-    wgsl: "",
-    call: "mirror(s.normal, s.position, m, environment_texture, environment_sampler)",
-    needs: &[Part::Mirror],
-    shade: |s, m, l, t| mirror(s.normal, s.position, m, l, t.environment),
-    uses_texture: false,
-    uses_environment: true,
-    lanes: None,
-};
+pub(crate) static MIRROR: ModelDef = ModelDef::new(
+    "Mirror",
+    "mirror(s.normal, s.position, m, environment_texture, environment_sampler)",
+    &[Part::Mirror],
+    |s, m, l, t| mirror(s.normal, s.position, m, l, t.environment),
+)
+.reading_environment();
 
 /// The skybox model, registered as [`crate::Model::SKYBOX`].
-pub(crate) static SKYBOX: ModelDef = ModelDef {
-    name: "Skybox",
-    wgsl: "",
-    call: "skybox(s.position, m, environment_texture, environment_sampler)",
-    needs: &[Part::Mirror],
-    shade: |s, m, l, t| skybox(s.position, m, l, t.environment),
-    uses_texture: false,
-    uses_environment: true,
-    lanes: None,
-};
+pub(crate) static SKYBOX: ModelDef = ModelDef::new(
+    "Skybox",
+    "skybox(s.position, m, environment_texture, environment_sampler)",
+    &[Part::Mirror],
+    |s, m, l, t| skybox(s.position, m, l, t.environment),
+)
+.reading_environment();
 
 /// The frame a cube-map lookup is made in: the parameter of [`mirror`]
 /// and [`skybox`]. The codes are `mirror.wgsl`'s constants `ENV_FRAME_WORLD`

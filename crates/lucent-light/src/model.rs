@@ -32,16 +32,8 @@ pub struct Model(&'static ModelDef);
 ///
 /// ```
 /// use lucent_light::{Model, ModelDef, glam::DVec3, wgsl::Part};
-/// static FLAT: ModelDef = ModelDef {
-///     name: "flat",
-///     wgsl: "fn flat(m: Material) -> vec3<f32> { return m.color; }",
-///     call: "flat(m)",
-///     needs: &[Part::Common],
-///     shade: |_, m, _, _| m.color,
-///     uses_texture: false,
-///     uses_environment: false,
-///     lanes: None,
-/// };
+/// static FLAT: ModelDef = ModelDef::new("flat", "flat(m)", &[Part::Common], |_, m, _, _| m.color)
+///     .with_wgsl("fn flat(m: Material) -> vec3<f32> { return m.color; }");
 /// let model = Model::new(&FLAT);
 /// assert_eq!(model.name(), "flat");
 /// ```
@@ -65,6 +57,44 @@ pub struct ModelDef {
     /// Its version in lanes for [`Model::shade4`] (lucent-light's diffuse,
     /// shiny and classic; `None` shades four points one at a time).
     pub lanes: Option<LaneShade>,
+}
+
+impl ModelDef {
+    /// A model shading with `shade` on the CPU and `call` in WGSL, whose
+    /// WGSL is `needs` alone, reading no texture and no environment, shaded
+    /// a point at a time; the methods below say more.
+    pub const fn new(
+        name: &'static str,
+        call: &'static str,
+        needs: &'static [crate::wgsl::Part],
+        shade: fn(&SurfacePoint, &Material, &Lights, &ModelTextures<'_>) -> DVec3,
+    ) -> Self {
+        Self { name, wgsl: "", call, needs, shade, uses_texture: false, uses_environment: false, lanes: None }
+    }
+
+    /// With WGSL of its own after its `needs`.
+    pub const fn with_wgsl(mut self, wgsl: &'static str) -> Self {
+        self.wgsl = wgsl;
+        self
+    }
+
+    /// Reading the object's texture.
+    pub const fn reading_texture(mut self) -> Self {
+        self.uses_texture = true;
+        self
+    }
+
+    /// Reading the environment cube map.
+    pub const fn reading_environment(mut self) -> Self {
+        self.uses_environment = true;
+        self
+    }
+
+    /// Shaded four points at a time by lucent-light's lane version.
+    pub(crate) const fn in_lanes(mut self, lanes: LaneShade) -> Self {
+        self.lanes = Some(lanes);
+        self
+    }
 }
 
 impl PartialEq for Model {

@@ -34,17 +34,14 @@ use crate::{
 use glam::{DVec2, DVec3, DVec4, Vec4Swizzles};
 
 /// The normal-mapped model, registered as [`crate::Model::NORMAL_MAPPED`].
-pub(crate) static NORMAL_MAPPED: ModelDef = ModelDef {
-    name: "NormalMapped",
-    wgsl: "",
-    call: "normal_mapped(s.normal, s.tangent, s.position, s.uv, s.uv_grad, m, \
+pub(crate) static NORMAL_MAPPED: ModelDef = ModelDef::new(
+    "NormalMapped",
+    "normal_mapped(s.normal, s.tangent, s.position, s.uv, s.uv_grad, m, \
            material_texture, material_sampler, normal_texture, normal_sampler)",
-    needs: &[Part::NormalMapped],
-    shade: |s, m, l, t| normal_mapped(s.normal, s.tangent, s.position, s.uv, s.uv_grad, m, l, t.albedo, t.normal),
-    uses_texture: true,
-    uses_environment: false,
-    lanes: None,
-};
+    &[Part::NormalMapped],
+    |s, m, l, t| normal_mapped(s.normal, s.tangent, s.position, s.uv, s.uv_grad, m, l, t.albedo, t.normal),
+)
+.reading_texture();
 
 /// Which way a normal map's green channel points; the codes are
 /// `normal_mapped.wgsl`'s (`NORMAL_MAP_OPENGL` is 0).

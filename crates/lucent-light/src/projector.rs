@@ -12,16 +12,13 @@ use glam::{DVec3, DVec4};
 use lucent_projector::ProjectiveLookup;
 
 /// The Projected model, registered as [`crate::Model::PROJECTED`].
-pub(crate) static PROJECTED: ModelDef = ModelDef {
-    name: "Projected",
-    wgsl: "",
-    call: "projected(s.normal, s.position, m, material_texture, material_sampler)",
-    needs: &[Part::Projector],
-    shade: |s, m, l, t| projected(s.normal, s.position, m, l, t.albedo),
-    uses_texture: true,
-    uses_environment: false,
-    lanes: None,
-};
+pub(crate) static PROJECTED: ModelDef = ModelDef::new(
+    "Projected",
+    "projected(s.normal, s.position, m, material_texture, material_sampler)",
+    &[Part::Projector],
+    |s, m, l, t| projected(s.normal, s.position, m, l, t.albedo),
+)
+.reading_texture();
 
 /// `projective_lookup`'s state (w of its result): the point is behind the
 /// projector (or on its centre plane), or there is no projector.

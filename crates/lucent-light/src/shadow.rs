@@ -20,20 +20,17 @@ use crate::{Lights, Material, ModelParams, Slots, TextureSampler, lambert, safe_
 use glam::{DMat4, DVec2, DVec3, DVec4};
 
 /// The Shadowed model, registered as [`crate::Model::SHADOWED`].
-pub(crate) static SHADOWED: ModelDef = ModelDef {
-    name: "Shadowed",
-    wgsl: "",
-    call: "shadowed(s.normal, s.position, m, material_texture, material_sampler, shadow_map, shadow_sampler, \
+pub(crate) static SHADOWED: ModelDef = ModelDef::new(
+    "Shadowed",
+    "shadowed(s.normal, s.position, m, material_texture, material_sampler, shadow_map, shadow_sampler, \
            shadow_depths, shadow_moments, shadow_moments_sampler)",
-    needs: &[Part::Shadow],
-    shade: |s, m, l, t| {
+    &[Part::Shadow],
+    |s, m, l, t| {
         let maps = ShadowMaps { depth: t.shadow, moments: t.moments };
         shadowed(s.normal, s.position, m, l, t.albedo, &maps)
     },
-    uses_texture: true,
-    uses_environment: false,
-    lanes: None,
-};
+)
+.reading_texture();
 
 /// How a shadow lookup filters its depth compares. The codes are
 /// `shadow.wgsl`'s `SHADOW_FILTER_*` constants (`Nearest` is

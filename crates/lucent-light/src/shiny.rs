@@ -7,16 +7,11 @@ use crate::{Lights, Material, bounce, lambert, safe_normalize, safe_pow};
 use glam::DVec3;
 
 /// The Shiny model, registered as [`crate::Model::SHINY`].
-pub(crate) static SHINY: ModelDef = ModelDef {
-    name: "Shiny",
-    wgsl: "",
-    call: "shiny(s.normal, s.position, m)",
-    needs: &[Part::Shiny],
-    shade: |s, m, l, _| shiny(s.normal, s.position, m, l),
-    uses_texture: false,
-    uses_environment: false,
-    lanes: Some(crate::lanes::LaneShade::SHINY),
-};
+pub(crate) static SHINY: ModelDef =
+    ModelDef::new("Shiny", "shiny(s.normal, s.position, m)", &[Part::Shiny], |s, m, l, _| {
+        shiny(s.normal, s.position, m, l)
+    })
+    .in_lanes(crate::lanes::LaneShade::SHINY);
 
 /// `pow(max(0, B(l) . v), e)`: how well the light's bounce vector lines up
 /// with the view vector. `n`, `l` and `v` are unit (or zero).

@@ -14,16 +14,13 @@ use crate::{Lights, Material, ModelParams, Slots, TextureSampler, lambert, phong
 use glam::{DVec2, DVec3, DVec4, Vec4Swizzles};
 
 /// The Textured model, registered as [`crate::Model::TEXTURED`].
-pub(crate) static TEXTURED: ModelDef = ModelDef {
-    name: "Textured",
-    wgsl: "",
-    call: "textured(s.normal, s.position, s.uv, s.uv_grad, m, material_texture, material_sampler)",
-    needs: &[Part::Textured],
-    shade: |s, m, l, t| textured(s.normal, s.position, s.uv, s.uv_grad, m, l, t.albedo),
-    uses_texture: true,
-    uses_environment: false,
-    lanes: None,
-};
+pub(crate) static TEXTURED: ModelDef = ModelDef::new(
+    "Textured",
+    "textured(s.normal, s.position, s.uv, s.uv_grad, m, material_texture, material_sampler)",
+    &[Part::Textured],
+    |s, m, l, t| textured(s.normal, s.position, s.uv, s.uv_grad, m, l, t.albedo),
+)
+.reading_texture();
 
 /// Where [`textured`] adds the highlight: its one parameter. The codes
 /// are `textured.wgsl`'s `SPECULAR_SUM_SINGLE` and `SPECULAR_SUM_SEPARATE`.

@@ -8,16 +8,13 @@ use crate::{Material, TextureSampler};
 use glam::{DVec2, DVec3, DVec4, Vec4Swizzles};
 
 /// The Unlit model, registered as [`crate::Model::UNLIT`].
-pub(crate) static UNLIT: ModelDef = ModelDef {
-    name: "Unlit",
-    wgsl: "",
-    call: "unlit(s.uv, s.uv_grad, m, material_texture, material_sampler)",
-    needs: &[Part::Unlit],
-    shade: |s, m, _, t| unlit(s.uv, s.uv_grad, m, t.albedo),
-    uses_texture: true,
-    uses_environment: false,
-    lanes: None,
-};
+pub(crate) static UNLIT: ModelDef = ModelDef::new(
+    "Unlit",
+    "unlit(s.uv, s.uv_grad, m, material_texture, material_sampler)",
+    &[Part::Unlit],
+    |s, m, _, t| unlit(s.uv, s.uv_grad, m, t.albedo),
+)
+.reading_texture();
 
 /// `color * texture(uv).rgb`, with no lighting at all: the lecture's "we
 /// just fetch r,g,b values from the texture and send them directly to the

@@ -27,16 +27,9 @@ use lucent_light::{
 };
 
 /// The model; its parameter is [`Roughness`].
-pub static OREN_NAYAR: ModelDef = ModelDef {
-    name: "oren_nayar",
-    wgsl: include_str!("oren_nayar.wgsl"),
-    call: "oren_nayar(s.normal, s.position, m)",
-    needs: &[Part::Common],
-    shade,
-    uses_texture: false,
-    uses_environment: false,
-    lanes: None,
-};
+pub static OREN_NAYAR: ModelDef =
+    ModelDef::new("oren_nayar", "oren_nayar(s.normal, s.position, m)", &[Part::Common], shade)
+        .with_wgsl(include_str!("oren_nayar.wgsl"));
 
 /// The model's parameter: the standard deviation of the facets' slope
 /// angle (0 is Lambert).
