@@ -2,6 +2,7 @@
 
 use crate::ReferenceError;
 use glam::{DQuat, DVec2, DVec3};
+use lucent_light::{LANES, Lanes};
 use lucent_scene::Camera;
 
 /// A thin lens in front of the pinhole: points at `focus_distance` are sharp,
@@ -114,6 +115,40 @@ impl CameraRays {
         CameraRay { origin, dir, t_min: self.near / depth_per_t, t_max: self.far / depth_per_t }
     }
 
+    /// Whether every ray leaves the eye: no lens, or one of aperture 0
+    /// (then [`Self::eye_ray`] ignores its lens sample).
+    pub(crate) fn is_pinhole(&self) -> bool {
+        !matches!(self.lens, Some(lens) if lens.aperture_radius > 0.0)
+    }
+
+    /// [`Self::eye_ray`] of four image points of a pinhole camera
+    /// ([`Self::is_pinhole`]) in `L`'s lanes: the same IEEE operations in
+    /// the same order, lane by lane (glam's `normalize` is one over the
+    /// square root of the dot product, times each component), so the same
+    /// bits, with its seven divisions and square root done four at a time.
+    #[inline(always)]
+    pub(crate) fn pinhole_rays<L: Lanes>(
+        &self,
+        token: L::Token,
+        (px, py): ([f64; LANES], [f64; LANES]),
+        out: &mut [CameraRay],
+    ) {
+        let s = |v| L::splat(token, v);
+        let (px, py) = (L::from_array(token, px), L::from_array(token, py));
+        let ndc_x = s(2.0) * px / s(self.size.x) - s(1.0);
+        let ndc_y = s(1.0) - s(2.0) * py / s(self.size.y);
+        let (x, y, z) = (ndc_x / s(self.scale.x), ndc_y / s(self.scale.y), s(-1.0));
+        let recip = s(1.0) / (x * x + y * y + z * z).sqrt();
+        let (dx, dy, dz) = (x * recip, y * recip, z * recip);
+        let depth_per_t = dz.neg();
+        let (t_min, t_max) = (s(self.near) / depth_per_t, s(self.far) / depth_per_t);
+        let (dx, dy, dz, t_min, t_max) = (dx.to_array(), dy.to_array(), dz.to_array(), t_min.to_array(), t_max.to_array());
+        for (i, ray) in out.iter_mut().enumerate().take(LANES) {
+            *ray =
+                CameraRay { origin: DVec3::ZERO, dir: DVec3::new(dx[i], dy[i], dz[i]), t_min: t_min[i], t_max: t_max[i] };
+        }
+    }
+
     /// [`Self::eye_ray`] in world coordinates: `(origin, unit direction)`.
     pub fn world_ray(&self, px: f64, py: f64, lens_sample: DVec2) -> (DVec3, DVec3) {
         let r = self.eye_ray(px, py, lens_sample);
@@ -123,5 +158,40 @@ impl CameraRays {
     /// An eye-space direction in world coordinates.
     pub fn to_world(&self, dir_eye: DVec3) -> DVec3 {
         self.rotation * dir_eye
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::sampling::Rng;
+
+    /// `pinhole_rays` makes `eye_ray`'s rays bit for bit, in lucent-light's
+    /// arrays and in AVX registers (where the CPU has them), with a lens of
+    /// aperture 0 and without, at odd image sizes.
+    #[test]
+    fn pinhole_rays_in_lanes_are_eye_rays_bit_for_bit() {
+        let camera = Camera::looking_at(glam::Vec3::new(0.3, 1.5, 4.0), glam::Vec3::ZERO, 0.9);
+        let lens = Lens { aperture_radius: 0.0, focus_distance: 2.0 };
+        let mut rng = Rng::new(7);
+        for (w, h, lens) in [(256, 256, None), (31, 17, Some(lens)), (1, 1000, None)] {
+            let rays = CameraRays::new(&camera, w, h, lens).unwrap();
+            assert!(rays.is_pinhole());
+            for _ in 0..200 {
+                let px: [f64; LANES] = std::array::from_fn(|_| rng.next_f64() * f64::from(w));
+                let py: [f64; LANES] = std::array::from_fn(|_| rng.next_f64() * f64::from(h));
+                let want: Vec<CameraRay> = (0..LANES).map(|i| rays.eye_ray(px[i], py[i], DVec2::splat(0.5))).collect();
+                let bits = |r: &CameraRay| [r.dir.x, r.dir.y, r.dir.z, r.t_min, r.t_max, r.origin.x].map(f64::to_bits);
+                let mut got = [want[0]; LANES];
+                rays.pinhole_rays::<lucent_light::F64x4>((), (px, py), &mut got);
+                assert!(got.iter().zip(&want).all(|(a, b)| bits(a) == bits(b)), "arrays at {px:?} {py:?}");
+                #[cfg(target_arch = "x86_64")]
+                if let Some(v3) = pulp::x86::V3::try_new() {
+                    let mut got = [want[0]; LANES];
+                    v3.vectorize(|| rays.pinhole_rays::<crate::shade_lanes::Avx>(v3, (px, py), &mut got));
+                    assert!(got.iter().zip(&want).all(|(a, b)| bits(a) == bits(b)), "AVX at {px:?} {py:?}");
+                }
+            }
+        }
     }
 }

@@ -49,6 +49,9 @@ pub(crate) struct Geometry {
     /// Whether lit points are shaded four at a time (`Model::shade_lanes`);
     /// off, one at a time, as the bench measures the batches against.
     pub batch_shading: bool,
+    /// Whether camera and shadow rays are made four at a time in lanes
+    /// (`Prepared::with_lane_setup`); off, one at a time.
+    pub lane_setup: bool,
 }
 
 /// How far a new ray's origin moves off the surface, relative to
@@ -169,7 +172,7 @@ impl Geometry {
         }
         let bvh = Bvh::build(&positions);
         let triangles = (0..positions.len() as u32).map(|i| data[bvh.original_index(i)]).collect();
-        Ok(Self { bvh, triangles, objects, batch_shading: true })
+        Ok(Self { bvh, triangles, objects, batch_shading: true, lane_setup: true })
     }
 
     /// Resolves a hit of a ray travelling along `dir`. Inlined: it is

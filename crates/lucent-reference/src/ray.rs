@@ -1,6 +1,6 @@
 //! Rays prepared for traversal.
 
-use glam::Vec3;
+use glam::{Vec3, Vec4};
 
 /// A ray in f32, with what every box and triangle test of it reuses.
 ///
@@ -33,9 +33,67 @@ impl Ray {
     /// written, which stalls every load of it.
     #[inline(always)]
     pub fn new(origin: Vec3, dir: Vec3) -> Self {
-        let valid = origin.is_finite() && dir.is_finite() && dir != Vec3::ZERO;
+        let valid = Self::is_valid(origin, dir);
         let inv = |d: f32| if d == 0.0 { f32::MAX.copysign(d) } else { 1.0 / d };
         let inv = Vec3::new(inv(dir.x), inv(dir.y), inv(dir.z));
+        let [kx, ky, kz] = Self::axes(dir);
+        let shear = if valid { Vec3::new(dir[kx] / dir[kz], dir[ky] / dir[kz], 1.0 / dir[kz]) } else { Vec3::ZERO };
+        let k = [kx as u8, ky as u8, kz as u8];
+        Self { origin, dir, inv_dir: inv, k, shear, valid }
+    }
+
+    /// [`Self::new`] of up to four rays into `out` (ray `i` from
+    /// `origin[i]` along `dir[i]`), its six divisions a ray done four rays
+    /// at a time in `Vec4`'s lanes: the same f32 divisions, so the same
+    /// rays bit for bit. Written with loops into `out`, not arrays built
+    /// by closures, which the compiler leaves as calls that copy rays.
+    #[inline(always)]
+    pub(crate) fn new4(origin: &[Vec3; 4], dir: &[Vec3; 4], out: &mut [Ray]) {
+        let lanes = |v: &[Vec3; 4], c: usize| Vec4::new(v[0][c], v[1][c], v[2][c], v[3][c]);
+        let (dx, dy, dz) = (lanes(dir, 0), lanes(dir, 1), lanes(dir, 2));
+        let (ox, oy, oz) = (lanes(origin, 0), lanes(origin, 1), lanes(origin, 2));
+        // `is_valid`, `axes` and the divisions of `new`, lane by lane, with
+        // the same comparisons (NaN compares false in both).
+        let finite = ox.is_finite_mask() & oy.is_finite_mask() & oz.is_finite_mask();
+        let finite = finite & dx.is_finite_mask() & dy.is_finite_mask() & dz.is_finite_mask();
+        let valid = (finite & (dx.cmpne(Vec4::ZERO) | dy.cmpne(Vec4::ZERO) | dz.cmpne(Vec4::ZERO))).bitmask();
+        let inv = |d: Vec4| Vec4::select(d.cmpeq(Vec4::ZERO), Vec4::splat(f32::MAX).copysign(d), Vec4::ONE / d);
+        let inv = [inv(dx), inv(dy), inv(dz)];
+        let (ax, ay, az) = (dx.abs(), dy.abs(), dz.abs());
+        let on_x = ax.cmpge(ay) & ax.cmpge(az);
+        let on_y = !on_x & ay.cmpge(az);
+        // kz's component, and kx's and ky's before the swap: (kz + 1) % 3, (kz + 2) % 3.
+        let pick = |x: Vec4, y: Vec4, z: Vec4| Vec4::select(on_x, x, Vec4::select(on_y, y, z));
+        let (den, next, last) = (pick(dx, dy, dz), pick(dy, dz, dx), pick(dz, dx, dy));
+        let swap = den.cmplt(Vec4::ZERO);
+        let (num_x, num_y) = (Vec4::select(swap, last, next), Vec4::select(swap, next, last));
+        let shear = [num_x / den, num_y / den, Vec4::ONE / den];
+        let (on_x, on_y, swap) = (on_x.bitmask(), on_y.bitmask(), swap.bitmask());
+        for (i, ray) in out.iter_mut().enumerate().take(4) {
+            let valid = valid >> i & 1 == 1;
+            let kz: u8 = if on_x >> i & 1 == 1 {
+                0
+            } else if on_y >> i & 1 == 1 {
+                1
+            } else {
+                2
+            };
+            let (kx, ky) = ((kz + 1) % 3, (kz + 2) % 3);
+            let k = if swap >> i & 1 == 1 { [ky, kx, kz] } else { [kx, ky, kz] };
+            let shear = if valid { Vec3::new(shear[0][i], shear[1][i], shear[2][i]) } else { Vec3::ZERO };
+            let inv_dir = Vec3::new(inv[0][i], inv[1][i], inv[2][i]);
+            *ray = Self { origin: origin[i], dir: dir[i], inv_dir, k, shear, valid };
+        }
+    }
+
+    #[inline(always)]
+    fn is_valid(origin: Vec3, dir: Vec3) -> bool {
+        origin.is_finite() && dir.is_finite() && dir != Vec3::ZERO
+    }
+
+    /// The watertight test's axes `[kx, ky, kz]` for `dir` (see [`Self::k`]).
+    #[inline(always)]
+    fn axes(dir: Vec3) -> [usize; 3] {
         let a = dir.abs();
         let kz = if a.x >= a.y && a.x >= a.z {
             0
@@ -49,9 +107,7 @@ impl Ray {
         if dir[kz] < 0.0 {
             std::mem::swap(&mut kx, &mut ky);
         }
-        let shear = if valid { Vec3::new(dir[kx] / dir[kz], dir[ky] / dir[kz], 1.0 / dir[kz]) } else { Vec3::ZERO };
-        let k = [kx as u8, ky as u8, kz as u8];
-        Self { origin, dir, inv_dir: inv, k, shear, valid }
+        [kx, ky, kz]
     }
 
     /// This ray moved to start at `origin`: what `Ray::new(origin, dir)`
@@ -74,5 +130,56 @@ impl Ray {
     /// derived from it.
     pub fn dir(&self) -> Vec3 {
         self.dir
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::sampling::Rng;
+
+    /// Every field's bits, to compare two rays exactly (NaN included).
+    fn bits(r: &Ray) -> ([u32; 12], [u8; 3], bool) {
+        let v = [r.origin, r.dir, r.inv_dir, r.shear].map(|v| v.to_array().map(f32::to_bits));
+        (v.concat().try_into().expect("twelve floats"), r.k, r.valid)
+    }
+
+    /// `Ray::new4` makes `Ray::new`'s rays bit for bit: random directions,
+    /// and the awkward ones (zero, negative zero and tied components, a
+    /// zero, infinite or NaN direction, an infinite origin), in every lane
+    /// and for batches shorter than four.
+    #[test]
+    fn four_rays_at_a_time_are_one_at_a_time_bit_for_bit() {
+        let mut rng = Rng::new(4);
+        let mut c = || (rng.next_f64() * 4.0 - 2.0) as f32;
+        let mut dirs: Vec<Vec3> = (0..400).map(|_| Vec3::new(c(), c(), c())).collect();
+        let odd = [
+            Vec3::ZERO,
+            Vec3::new(-0.0, 0.0, -1.0),
+            Vec3::new(0.5, -0.5, 0.5),
+            Vec3::new(-0.5, 0.5, -0.5),
+            Vec3::new(1.0, 1.0, 0.0),
+            Vec3::new(0.0, -2.0, 2.0),
+            Vec3::new(f32::INFINITY, 0.0, 1.0),
+            Vec3::new(f32::NAN, 1.0, 0.0),
+            Vec3::new(1e-30, -1e-38, 0.0),
+            Vec3::new(3.0, -3.0, -3.0),
+        ];
+        dirs.extend(odd.iter().chain(odd.iter().rev()));
+        let origins: Vec<Vec3> = (0..dirs.len())
+            .map(|i| if i % 37 == 5 { Vec3::new(f32::INFINITY, 0.0, 0.0) } else { Vec3::new(c(), c(), c()) })
+            .collect();
+        let none = Ray::new(Vec3::ZERO, Vec3::ZERO);
+        for start in (0..dirs.len()).step_by(4) {
+            let at = |i: usize| (start + i).min(dirs.len() - 1);
+            let (o, d): ([Vec3; 4], [Vec3; 4]) = (std::array::from_fn(|i| origins[at(i)]), std::array::from_fn(|i| dirs[at(i)]));
+            for len in [4, 3, 1] {
+                let mut out = [none; 4];
+                Ray::new4(&o, &d, &mut out[..len]);
+                for i in 0..len {
+                    assert_eq!(bits(&out[i]), bits(&Ray::new(o[i], d[i])), "ray {i} from {} of {:?}", o[i], d[i]);
+                }
+            }
+        }
     }
 }

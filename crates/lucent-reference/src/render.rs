@@ -357,6 +357,17 @@ impl<'a> Prepared<'a> {
         self
     }
 
+    /// This prepared scene making the camera rays of a pinhole and the
+    /// shadow rays to a point light four at a time in lanes (`true`, the
+    /// default: their divisions and square roots in one instruction for
+    /// four rays, `CameraRays::pinhole_rays`, `Ray::new4`) or one at a
+    /// time (`false`): the same image, bit for bit; the rays bench
+    /// measures one against the other.
+    pub fn with_lane_setup(mut self, on: bool) -> Self {
+        self.geometry.lane_setup = on;
+        self
+    }
+
     /// [`render`] of the prepared scene.
     pub fn render(&self, settings: &RenderSettings, env: &dyn Environment) -> Result<Image, ReferenceError> {
         self.render_textured(settings, env, &lucent_light::WHITE)
@@ -615,6 +626,10 @@ const BEAM: usize = if SAMPLE_BEAM > ROW_BEAM { SAMPLE_BEAM } else { ROW_BEAM };
 /// shadow rays that took. Kept between beams, so that tracing one fills
 /// arrays instead of building and moving them.
 struct Scratch {
+    /// Each sample's image point (pixel units) and lens draw, from which
+    /// its camera ray is made.
+    image: [DVec2; BEAM],
+    lens: [DVec2; BEAM],
     camera: [CameraRay; BEAM],
     /// The generator after each sample's draws.
     after: [Rng; BEAM],
@@ -625,8 +640,10 @@ struct Scratch {
     points: [Option<SurfacePoint>; BEAM],
     masks: [usize; BEAM],
     shadow_rays: [u64; BEAM],
-    /// One light's shadow rays, side by side, and the point each leaves.
+    /// One light's shadow rays, side by side, where each starts, and the
+    /// point each leaves.
     shadow: [Ray; BEAM],
+    shadow_origin: [DVec3; BEAM],
     shadow_t: [f32; BEAM],
     from: [usize; BEAM],
     blocked: [bool; BEAM],
@@ -640,6 +657,8 @@ impl Scratch {
         let none = Ray::new(glam::Vec3::ZERO, glam::Vec3::ZERO);
         let camera = CameraRay { origin: DVec3::ZERO, dir: DVec3::Z, t_min: 0.0, t_max: 0.0 };
         Self {
+            image: [DVec2::ZERO; BEAM],
+            lens: [DVec2::ZERO; BEAM],
             camera: [camera; BEAM],
             after: std::array::from_fn(|_| Rng::new(0)),
             rays: [none; BEAM],
@@ -650,6 +669,7 @@ impl Scratch {
             masks: [0; BEAM],
             shadow_rays: [0; BEAM],
             shadow: [none; BEAM],
+            shadow_origin: [DVec3::ZERO; BEAM],
             shadow_t: [0.0; BEAM],
             from: [0; BEAM],
             blocked: [false; BEAM],
@@ -706,42 +726,147 @@ impl ShadowTarget {
     /// is below the surface's plane.
     #[inline(always)]
     fn ray_from(&self, sp: &SurfacePoint) -> Option<(Ray, f32)> {
+        self.faces(sp).then(|| self.ray_at(sp.p, sp.origin(true)))
+    }
+
+    /// Whether the light is above the plane of `sp` (NaN counts as above,
+    /// as it always has: its ray hits nothing).
+    #[inline(always)]
+    fn faces(&self, sp: &SurfacePoint) -> bool {
+        let along = (self.position.truncate() - sp.p * self.position.w).dot(sp.ng);
+        along > 0.0 || along.is_nan()
+    }
+
+    /// The shadow ray from `origin`, off the surface point `p`, and its length.
+    #[inline(always)]
+    fn ray_at(&self, p: DVec3, origin: DVec3) -> (Ray, f32) {
         let w = self.position.w;
-        let to_light = self.position.truncate() - sp.p * w;
-        if to_light.dot(sp.ng) <= 0.0 {
-            return None;
-        }
-        let origin = sp.origin(true);
         if let Some(parallel) = &self.parallel {
-            return Some((parallel.moved_to(origin.as_vec3()), f32::INFINITY));
+            return (parallel.moved_to(origin.as_vec3()), f32::INFINITY);
         }
         let (dir, t_max) = if w == 0.0 {
-            (safe_normalize(to_light), f64::INFINITY)
+            (safe_normalize(self.position.truncate() - p * w), f64::INFINITY)
         } else {
             let v = self.point - origin;
             let d = v.length();
             (v / d, d)
         };
-        Some((ray(origin, dir), t_max as f32))
+        (ray(origin, dir), t_max as f32)
     }
 }
 
-/// [`Tracer::shade_lit`] as a job for `pulp`'s AVX2 token.
+/// The shadow rays to a point light from the first `m` origins of a
+/// beam (`Scratch::shadow_origin`), four at a time: [`ShadowTarget::ray_at`]'s
+/// operations in lanes (glam's `length` is the square root of the dot
+/// product; `v / d` divides each component), so the same rays.
+struct PointShadows<'s> {
+    point: DVec3,
+    m: usize,
+    s: &'s mut Scratch,
+}
+
+impl InLanes for PointShadows<'_> {
+    type Output = ();
+
+    #[inline(always)]
+    fn run<L: Lanes>(self, token: L::Token) {
+        let s = self.s;
+        for start in (0..self.m).step_by(LANES) {
+            // A short last batch repeats its first origin; the copies are not kept.
+            let o: [DVec3; LANES] =
+                std::array::from_fn(|i| s.shadow_origin[if start + i < self.m { start + i } else { start }]);
+            let axis = |c: usize| L::splat(token, self.point[c]) - L::from_array(token, o.map(|o| o[c]));
+            let (x, y, z) = (axis(0), axis(1), axis(2));
+            let d = (x * x + y * y + z * z).sqrt();
+            let (x, y, z, d) = ((x / d).to_array(), (y / d).to_array(), (z / d).to_array(), d.to_array());
+            let (mut origin, mut dir) = ([glam::Vec3::ZERO; LANES], [glam::Vec3::ZERO; LANES]);
+            for i in 0..LANES {
+                origin[i] = o[i].as_vec3();
+                dir[i] = DVec3::new(x[i], y[i], z[i]).as_vec3();
+            }
+            let end = self.m.min(start + LANES);
+            Ray::new4(&origin, &dir, &mut s.shadow[start..end]);
+            for i in start..end {
+                s.shadow_t[i] = d[i - start] as f32;
+            }
+        }
+    }
+}
+
+/// Work on four f64 lanes at a time, for [`in_lanes`] to run.
+trait InLanes {
+    type Output;
+    /// The work in `L`'s lanes; inlined everywhere it goes, so that at
+    /// eight lanes all of it is compiled for AVX2.
+    fn run<L: Lanes>(self, token: L::Token) -> Self::Output;
+}
+
+/// `job` in the lanes that go with the walks' width: lucent-light's plain
+/// arrays (`F64x4`) at four, AVX registers (`shade_lanes::Avx`, under
+/// `pulp`'s token) at eight. Both do each lane's IEEE operations as the
+/// scalar code does, so they give the same bits.
+#[inline(always)]
+fn in_lanes<J: InLanes>(simd: crate::bvh::Simd, job: J) -> J::Output {
+    match simd {
+        crate::bvh::Simd::Four => job.run::<lucent_light::F64x4>(()),
+        #[cfg(target_arch = "x86_64")]
+        crate::bvh::Simd::Eight(v3) => v3.vectorize(Avx2(job, v3)),
+    }
+}
+
+/// An [`InLanes`] job as a function `pulp` runs compiled for AVX2.
 #[cfg(target_arch = "x86_64")]
+struct Avx2<J>(J, pulp::x86::V3);
+
+#[cfg(target_arch = "x86_64")]
+impl<J: InLanes> pulp::NullaryFnOnce for Avx2<J> {
+    type Output = J::Output;
+
+    #[inline(always)]
+    fn call(self) -> J::Output {
+        self.0.run::<crate::shade_lanes::Avx>(self.1)
+    }
+}
+
+/// [`Tracer::shade_lit`] as a job in lanes.
 struct ShadeLit<'t, 's> {
     tracer: &'t Tracer<'t>,
-    token: pulp::x86::V3,
     n: usize,
     s: &'s mut Scratch,
 }
 
-#[cfg(target_arch = "x86_64")]
-impl pulp::NullaryFnOnce for ShadeLit<'_, '_> {
+impl InLanes for ShadeLit<'_, '_> {
     type Output = ();
 
     #[inline(always)]
-    fn call(self) {
-        self.tracer.shade_lit_lanes::<crate::shade_lanes::Avx>(self.token, self.n, self.s);
+    fn run<L: Lanes>(self, token: L::Token) {
+        self.tracer.shade_lit_lanes::<L>(token, self.n, self.s);
+    }
+}
+
+/// A pinhole camera's rays of a beam's first `n` image points
+/// (`Scratch::image`), four at a time ([`CameraRays::pinhole_rays`]).
+struct PinholeRays<'t, 's> {
+    camera: &'t CameraRays,
+    n: usize,
+    s: &'s mut Scratch,
+}
+
+impl InLanes for PinholeRays<'_, '_> {
+    type Output = ();
+
+    #[inline(always)]
+    fn run<L: Lanes>(self, token: L::Token) {
+        let s = self.s;
+        for start in (0..self.n).step_by(LANES) {
+            // A short last batch repeats its first point; the copies are not kept.
+            let (mut px, mut py) = ([0.0; LANES], [0.0; LANES]);
+            for i in 0..LANES {
+                let at = s.image[if start + i < self.n { start + i } else { start }];
+                (px[i], py[i]) = (at.x, at.y);
+            }
+            self.camera.pinhole_rays::<L>(token, (px, py), &mut s.camera[start..self.n.min(start + LANES)]);
+        }
     }
 }
 
@@ -784,6 +909,21 @@ impl ShadowBatch {
     fn finish(mut self, bvh: &crate::bvh::Bvh) -> u32 {
         self.flush(bvh);
         self.open
+    }
+}
+
+/// The first `n` of `rays`, ray `k` from `(origin, dir) = from(k)`, made
+/// four at a time (`Ray::new4`): the rays [`ray`] makes.
+#[inline(always)]
+fn rays4(n: usize, rays: &mut [Ray], from: impl Fn(usize) -> (DVec3, DVec3)) {
+    for start in (0..n).step_by(4) {
+        // A short last batch repeats its first ray; the copies are not kept.
+        let (mut origin, mut dir) = ([glam::Vec3::ZERO; 4], [glam::Vec3::ZERO; 4]);
+        for i in 0..4 {
+            let (o, d) = from(if start + i < n { start + i } else { start });
+            (origin[i], dir[i]) = (o.as_vec3(), d.as_vec3());
+        }
+        Ray::new4(&origin, &dir, &mut rays[start..n.min(start + 4)]);
     }
 }
 
@@ -831,12 +971,32 @@ impl Tracer<'_> {
     /// The camera ray of a sample of pixel `(x, y)`, from the sample's
     /// two draws.
     fn camera_ray(&self, x: u32, y: u32, rng: &mut Rng) -> CameraRay {
+        let (image, lens) = self.camera_sample(x, y, rng);
+        self.camera.eye_ray(image.x, image.y, lens)
+    }
+
+    /// The image point (in pixels) and lens sample of a sample of pixel
+    /// `(x, y)`, from the sample's two draws.
+    #[inline(always)]
+    fn camera_sample(&self, x: u32, y: u32, rng: &mut Rng) -> (DVec2, DVec2) {
         // Drawn whether used or not, so that the numbers the rest of the
         // path draws do not depend on the lens or the sample count.
         let jitter = rng.next_2d();
         let lens = rng.next_2d();
         let at = if self.settings.samples_per_pixel == 1 { DVec2::splat(0.5) } else { jitter };
-        self.camera.eye_ray(f64::from(x) + at.x, f64::from(y) + at.y, lens)
+        (DVec2::new(f64::from(x) + at.x, f64::from(y) + at.y), lens)
+    }
+
+    /// The camera rays of the first `n` samples of `s` (`s.image`,
+    /// `s.lens`): a pinhole's four at a time, in lanes.
+    fn camera_rays(&self, n: usize, s: &mut Scratch) {
+        if self.camera.is_pinhole() && self.geometry.lane_setup {
+            in_lanes(self.geometry.bvh.simd(), PinholeRays { camera: self.camera, n, s });
+        } else {
+            for k in 0..n {
+                s.camera[k] = self.camera.eye_ray(s.image[k].x, s.image[k].y, s.lens[k]);
+            }
+        }
     }
 
     /// `n` samples of pixel `(x, y)` (4 to a beam) added to `sum`, their
@@ -861,9 +1021,10 @@ impl Tracer<'_> {
     ) -> u32 {
         let mut draws = rng.clone();
         for k in 0..n {
-            scratch.camera[k] = self.camera_ray(x, y, &mut draws);
+            (scratch.image[k], scratch.lens[k]) = self.camera_sample(x, y, &mut draws);
             scratch.after[k].clone_from(&draws);
         }
+        self.camera_rays(n, scratch);
         self.trace(n, scratch);
         // Lit points draw nothing without AO (and the beams run only
         // without it): they are shaded four at a time before the loop.
@@ -895,8 +1056,9 @@ impl Tracer<'_> {
     ) {
         let n = rngs.len();
         for (k, rng) in rngs.iter_mut().enumerate() {
-            scratch.camera[k] = self.camera_ray(x + k as u32, y, rng);
+            (scratch.image[k], scratch.lens[k]) = self.camera_sample(x + k as u32, y, rng);
         }
+        self.camera_rays(n, scratch);
         self.trace(n, scratch);
         // Without AO, lit points draw nothing: they are shaded four at a
         // time first. With it, each is shaded in its turn, after its AO
@@ -914,8 +1076,14 @@ impl Tracer<'_> {
     fn trace(&self, n: usize, s: &mut Scratch) {
         for k in 0..n {
             let r = &s.camera[k];
-            s.rays[k] = ray(r.origin, r.dir);
             (s.t_min[k], s.t_max[k]) = (r.t_min as f32, r.t_max as f32);
+        }
+        if self.geometry.lane_setup {
+            rays4(n, &mut s.rays, |k| (s.camera[k].origin, s.camera[k].dir));
+        } else {
+            for k in 0..n {
+                s.rays[k] = ray(s.camera[k].origin, s.camera[k].dir);
+            }
         }
         if self.settings.lens.is_some() {
             // A pixel's samples through a lens leave from across the
@@ -974,11 +1142,7 @@ impl Tracer<'_> {
         if !self.geometry.batch_shading {
             return;
         }
-        match self.geometry.bvh.simd() {
-            crate::bvh::Simd::Four => self.shade_lit_lanes::<lucent_light::F64x4>((), n, s),
-            #[cfg(target_arch = "x86_64")]
-            crate::bvh::Simd::Eight(v3) => v3.vectorize(ShadeLit { tracer: self, token: v3, n, s }),
-        }
+        in_lanes(self.geometry.bvh.simd(), ShadeLit { tracer: self, n, s });
     }
 
     /// [`Self::shade_lit`] under whatever CPU features its caller has.
@@ -1035,10 +1199,17 @@ impl Tracer<'_> {
             for k in 0..n {
                 let lit =
                     s.points[k].as_ref().filter(|sp| matches!(self.geometry.objects[sp.object].surface, Surface::Lit));
-                if let Some((ray, t)) = lit.and_then(|sp| target.ray_from(sp)) {
-                    (s.shadow[m], s.shadow_t[m], s.from[m]) = (ray, t, k);
+                if let Some(sp) = lit.filter(|sp| target.faces(sp)) {
+                    let origin = sp.origin(true);
+                    if target.parallel.is_some() || target.position.w == 0.0 || !self.geometry.lane_setup {
+                        (s.shadow[m], s.shadow_t[m]) = target.ray_at(sp.p, origin);
+                    }
+                    (s.shadow_origin[m], s.from[m]) = (origin, k);
                     m += 1;
                 }
+            }
+            if target.parallel.is_none() && target.position.w != 0.0 && self.geometry.lane_setup {
+                in_lanes(self.geometry.bvh.simd(), PointShadows { point: target.point, m, s });
             }
             let bvh = &self.geometry.bvh;
             bvh.occluded_coherent(&s.shadow[..m], &[0.0; BEAM][..m], &s.shadow_t[..m], &mut s.blocked[..m]);
@@ -1351,6 +1522,45 @@ impl Progress {
     fn finish(&self) {
         if let Some(bar) = &self.0 {
             bar.finish_and_clear();
+        }
+    }
+}
+
+#[cfg(test)]
+mod shadow_lanes {
+    use super::*;
+
+    /// `PointShadows` makes `ShadowTarget::ray_at`'s rays to a point light
+    /// and their lengths bit for bit, in lucent-light's arrays and in AVX
+    /// registers (where the CPU has them), for beams that are not a whole
+    /// number of fours.
+    #[test]
+    fn point_shadow_rays_in_lanes_are_one_at_a_time_bit_for_bit() {
+        let light = Light::point(DVec3::new(2.0, 4.0, -3.0), DVec3::ONE);
+        let target = ShadowTarget::of(&light);
+        let mut rng = Rng::new(9);
+        let ray_bits = |r: &Ray| [r.origin, r.dir, r.inv_dir, r.shear].map(|v| v.to_array().map(f32::to_bits));
+        for m in [1, 3, 4, 13, BEAM] {
+            let mut s = Box::new(Scratch::new());
+            for o in &mut s.shadow_origin[..m] {
+                *o = DVec3::new(rng.next_f64(), rng.next_f64(), rng.next_f64()) * 6.0 - 3.0;
+            }
+            let check = |s: &Scratch, how: &str| {
+                for j in 0..m {
+                    let (ray, t) = target.ray_at(DVec3::ZERO, s.shadow_origin[j]);
+                    assert_eq!(ray_bits(&s.shadow[j]), ray_bits(&ray), "{how}: ray {j} of {m}");
+                    assert_eq!((s.shadow[j].k, s.shadow[j].valid), (ray.k, ray.valid), "{how}: ray {j} of {m}");
+                    assert_eq!(s.shadow_t[j].to_bits(), t.to_bits(), "{how}: length {j} of {m}");
+                }
+            };
+            PointShadows { point: target.point, m, s: &mut s }.run::<lucent_light::F64x4>(());
+            check(&s, "arrays");
+            #[cfg(target_arch = "x86_64")]
+            if let Some(v3) = pulp::x86::V3::try_new() {
+                s.shadow = [Ray::new(glam::Vec3::ZERO, glam::Vec3::ZERO); BEAM];
+                in_lanes(crate::bvh::Simd::Eight(v3), PointShadows { point: target.point, m, s: &mut s });
+                check(&s, "AVX");
+            }
         }
     }
 }

@@ -75,19 +75,32 @@ fn the_images_are_todays() {
     insta::assert_snapshot!(hashes.join("\n"));
 }
 
+/// The images of `variant` of the default tracer are the default's at
+/// both widths, bit for bit.
+fn same_images_at_both_widths(variant: impl Fn(Prepared) -> Prepared) {
+    use lucent_reference::LaneWidth;
+    let scene = scene();
+    let hashes = |prepared: Prepared| renders(&prepared).iter().map(|(n, i)| (*n, bits_hash(i))).collect::<Vec<_>>();
+    let other = hashes(variant(Prepared::new(&scene).unwrap()));
+    for width in [LaneWidth::Four, LaneWidth::Eight] {
+        let default = hashes(Prepared::new(&scene).unwrap().with_lanes(width));
+        assert_eq!(default, other, "{width:?} lanes");
+    }
+}
+
 /// Lit points shaded one at a time give the images shaded four at a
 /// time, bit for bit, at both widths (the four-lane walks shade with
 /// lucent-light's arrays, the eight-lane ones in AVX registers).
 #[test]
 fn shading_one_point_at_a_time_gives_the_same_images() {
-    use lucent_reference::LaneWidth;
-    let scene = scene();
-    let hashes = |prepared: Prepared| renders(&prepared).iter().map(|(n, i)| (*n, bits_hash(i))).collect::<Vec<_>>();
-    let single = hashes(Prepared::new(&scene).unwrap().with_batch_shading(false));
-    for width in [LaneWidth::Four, LaneWidth::Eight] {
-        let batched = hashes(Prepared::new(&scene).unwrap().with_lanes(width));
-        assert_eq!(batched, single, "{width:?} lanes");
-    }
+    same_images_at_both_widths(|p| p.with_batch_shading(false));
+}
+
+/// Camera and shadow rays made one at a time give the images made four
+/// at a time in lanes, bit for bit, at both widths.
+#[test]
+fn making_rays_one_at_a_time_gives_the_same_images() {
+    same_images_at_both_widths(|p| p.with_lane_setup(false));
 }
 
 fn in_pool<T: Send>(threads: usize, f: impl FnOnce() -> T + Send) -> T {
