@@ -142,10 +142,15 @@ impl CameraRays {
         let (dx, dy, dz) = (x * recip, y * recip, z * recip);
         let depth_per_t = dz.neg();
         let (t_min, t_max) = (s(self.near) / depth_per_t, s(self.far) / depth_per_t);
-        let (dx, dy, dz, t_min, t_max) = (dx.to_array(), dy.to_array(), dz.to_array(), t_min.to_array(), t_max.to_array());
+        let (dx, dy, dz, t_min, t_max) =
+            (dx.to_array(), dy.to_array(), dz.to_array(), t_min.to_array(), t_max.to_array());
         for (i, ray) in out.iter_mut().enumerate().take(LANES) {
-            *ray =
-                CameraRay { origin: DVec3::ZERO, dir: DVec3::new(dx[i], dy[i], dz[i]), t_min: t_min[i], t_max: t_max[i] };
+            *ray = CameraRay {
+                origin: DVec3::ZERO,
+                dir: DVec3::new(dx[i], dy[i], dz[i]),
+                t_min: t_min[i],
+                t_max: t_max[i],
+            };
         }
     }
 

@@ -172,7 +172,8 @@ mod tests {
         let none = Ray::new(Vec3::ZERO, Vec3::ZERO);
         for start in (0..dirs.len()).step_by(4) {
             let at = |i: usize| (start + i).min(dirs.len() - 1);
-            let (o, d): ([Vec3; 4], [Vec3; 4]) = (std::array::from_fn(|i| origins[at(i)]), std::array::from_fn(|i| dirs[at(i)]));
+            let (o, d): ([Vec3; 4], [Vec3; 4]) =
+                (std::array::from_fn(|i| origins[at(i)]), std::array::from_fn(|i| dirs[at(i)]));
             for len in [4, 3, 1] {
                 let mut out = [none; 4];
                 Ray::new4(&o, &d, &mut out[..len]);

@@ -482,6 +482,7 @@ fn run_with(
             })
         })
         .collect::<Result<Vec<_>, _>>()?;
+    let shadow_targets: Vec<ShadowTarget> = items.iter().map(ShadowTarget::of).collect();
     let tracers: Vec<Tracer> = passes
         .iter()
         .map(|pass| Tracer {
@@ -491,6 +492,7 @@ fn run_with(
             settings,
             camera: &camera,
             lights: items,
+            shadow_targets: &shadow_targets,
             ambient: eye_lights.ambient(),
             light_sets: &light_sets,
             pass,
@@ -686,6 +688,8 @@ struct Tracer<'a> {
     camera: &'a CameraRays,
     /// Eye-space lights.
     lights: &'a [Light],
+    /// What the shadow rays to each light share, worked out once a render.
+    shadow_targets: &'a [ShadowTarget],
     ambient: DVec3,
     /// `light_sets[mask]`: every light seen from the eye, those whose bit
     /// is not set in `mask` with no colour.
@@ -699,8 +703,8 @@ fn shadow_ray(sp: &SurfacePoint, light: &Light) -> Option<(Ray, f32)> {
     ShadowTarget::of(light).ray_from(sp)
 }
 
-/// What every shadow ray to one light shares, worked out once for a beam
-/// of them: the point light's position, or the directional light's unit
+/// What every shadow ray to one light shares, worked out once a render
+/// (`Tracer::shadow_targets`): the point light's position, or the directional light's unit
 /// direction. The rays are the ones [`shadow_ray`] makes, bit for bit.
 struct ShadowTarget {
     position: glam::DVec4,
@@ -1193,8 +1197,7 @@ impl Tracer<'_> {
             s.masks[..n].fill((1usize << self.lights.len()) - 1);
             return;
         }
-        for (i, light) in self.lights.iter().enumerate() {
-            let target = ShadowTarget::of(light);
+        for (i, target) in self.shadow_targets.iter().enumerate() {
             let mut m = 0;
             for k in 0..n {
                 let lit =
