@@ -2,9 +2,12 @@
 //! split 1 to 4 times (every triangle into four at its edges' midpoints:
 //! 14,696 to 940,544 triangles, the same surface at four densities) in
 //! each multipass demo through `--model`, at 256x256. Per density: each
-//! pass's GPU time when it runs and the frame's wall time (the CPU work a
-//! frame redoes, culling and the shadow fit among it, is in the wall time),
-//! the resident memory the frames added at their peak, the bytes of the
+//! pass's GPU time when it runs, the frame's wall time, the CPU work the
+//! frame code times apart where it does it (`PassTimer::cpu`: the whole
+//! recording, its preparation, the frame graph's planning and recording,
+//! dynamicao's disc tree build; with dynamicao's model still as well, whose
+//! frames keep the tree; hwshadowmap's shadow fit, which a knob change
+//! redoes, not a frame), the resident memory the frames added at their peak, the bytes of the
 //! mesh as uploaded at full detail, lucent-reference's BVH build of the
 //! model, and the demo's ground truth at 128x128: making its scene (the
 //! model file read), its first pass (which prepares the scene: world
@@ -14,7 +17,9 @@
 
 use crate::IntervalChart;
 use crate::sweeps::interleaved_intervals;
-use lucent_lecture::{Demo, DepthOfFieldDemo, DynamicAo, HwShadowMap, Knobs, Reflection, knobs_for, render_image};
+use lucent_lecture::{
+    Demo, DepthOfFieldDemo, DynamicAo, HwShadowMap, HwShadowMapKnobs, Knobs, Reflection, knobs_for, render_image,
+};
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
@@ -31,6 +36,50 @@ pub const TRUTH_SIZE: u32 = 128;
 pub const ROUNDS: usize = 3;
 /// Frames per measurement; the first is left out of every median.
 const FRAMES: u32 = 3;
+/// Image side of the frames with the model still: their CPU work does not
+/// depend on the pixels, and their per-pixel passes still run.
+const STILL_SIZE: u32 = 32;
+/// Frames with the model still: the first builds what the second keeps
+/// (dynamicao's element passes run in both, most of a minute each at 10^6
+/// triangles).
+const STILL_FRAMES: u32 = 2;
+
+/// CPU work timed on its own for the knobs of a density, milliseconds.
+type KnobWork = fn(&Knobs) -> Result<f64, String>;
+
+/// What one demo measures beyond the passes every demo has.
+#[derive(Clone, Copy, Default)]
+struct Extra {
+    /// The knob that keeps the model still (dynamicao's `animate=false`):
+    /// [`STILL_FRAMES`] frames of it at [`STILL_SIZE`] give the CPU work of
+    /// a frame that keeps what an earlier one built.
+    still: Option<&'static str>,
+    /// CPU work a knob change redoes rather than a frame, with its series'
+    /// name: milliseconds, for the knobs of a density.
+    on_change: Option<(&'static str, KnobWork)>,
+}
+
+/// hwshadowmap's shadow fit: the light's near and far planes fitted to
+/// every vertex of the scene (`HwShadowMap::projector`), done when the
+/// scene is made (a knob change), not in a frame.
+fn shadow_fit(knobs: &Knobs) -> Result<f64, String> {
+    let knobs: HwShadowMapKnobs = knobs.typed();
+    let scene = HwShadowMap::scene(&knobs).map_err(|e| e.to_string())?;
+    let start = Instant::now();
+    std::hint::black_box(HwShadowMap::projector(&knobs, &scene).map_err(|e| e.to_string())?);
+    Ok(start.elapsed().as_secs_f64() * 1e3)
+}
+
+/// The series' name of CPU work `name` ("prepare (CPU)" and the like).
+fn cpu_series(name: &str, still: bool) -> String {
+    let work = name.trim_end_matches(" (CPU)");
+    if still { format!("cpu, model still: {work} (CPU ms)") } else { format!("cpu: {work} (CPU ms)") }
+}
+
+/// Each CPU work's median over a measurement's later frames that did it.
+fn cpu_medians(times: &lucent_eval::FrameTimes) -> Vec<(&'static str, f64)> {
+    times.cpu_names().into_iter().filter_map(|n| Some((n, times.cpu_median_ms(n)?))).collect()
+}
 
 /// The shared bunny beside the project.
 pub fn bunny() -> PathBuf {
@@ -90,6 +139,12 @@ struct Round {
     /// frames it was not drawn): what the wall time holds of it.
     per_frame: f64,
     wall: f64,
+    /// The CPU work the frames timed apart, each its median.
+    cpu: Vec<(&'static str, f64)>,
+    /// The same with the model still ([`Extra::still`]).
+    still: Vec<(&'static str, f64)>,
+    /// [`Extra::on_change`]'s work.
+    on_change: Option<f64>,
     peak_mib: Option<f64>,
     bvh: f64,
     prepare: f64,
@@ -106,6 +161,8 @@ fn triangles(mesh: &lucent_scene::Mesh) -> Vec<lucent_reference::bvh::Triangle> 
 fn measure<D: Demo>(
     ctx: &lucent_gpu::GpuContext,
     knobs: &Knobs,
+    still: Option<&Knobs>,
+    extra: &Extra,
     soup: &[lucent_reference::bvh::Triangle],
 ) -> Result<Round, String> {
     let start = Instant::now();
@@ -117,6 +174,12 @@ fn measure<D: Demo>(
     let per_frame = passes.iter().filter_map(|p| times.pass_mean_per_frame_ms(p)).sum();
     let passes = passes.iter().filter_map(|p| Some((*p, times.pass_median_ms(p)?))).collect();
     let wall = times.median_ms().ok_or("no frame time")?;
+    let cpu = cpu_medians(&times);
+    let still = match still {
+        Some(k) => cpu_medians(&render_image::<D>(ctx, k, (STILL_SIZE, STILL_SIZE), STILL_FRAMES).map_err(|e| e.to_string())?.1),
+        None => Vec::new(),
+    };
+    let on_change = extra.on_change.map(|(_, f)| f(knobs)).transpose()?;
     let truth = D::TRUTH.ok_or_else(|| format!("{} has no ground truth", D::NAME))?;
     let start = Instant::now();
     let mut traced = truth(knobs, &D::initial_view(), (TRUTH_SIZE, TRUTH_SIZE)).map_err(|e| e.to_string())?;
@@ -127,7 +190,7 @@ fn measure<D: Demo>(
     let start = Instant::now();
     traced.pass(1).map_err(|e| e.to_string())?;
     let later = start.elapsed().as_secs_f64() * 1e3;
-    Ok(Round { passes, per_frame, wall, peak_mib, bvh, prepare, first, later })
+    Ok(Round { passes, per_frame, wall, cpu, still, on_change, peak_mib, bvh, prepare, first, later })
 }
 
 /// Cube faces and cascades as one line: the six faces' passes are named
@@ -141,7 +204,7 @@ fn series_of(pass: &str) -> String {
 
 /// `scale-DEMO` for `D`: every line of the module's description against
 /// log10 of the triangles, on a log10 y axis.
-pub fn run<D: Demo>(ctx: &lucent_gpu::GpuContext) -> Result<IntervalChart, String> {
+fn run<D: Demo>(ctx: &lucent_gpu::GpuContext, extra: Extra) -> Result<IntervalChart, String> {
     let models = models()?;
     let meshes: Vec<lucent_scene::Mesh> = models
         .iter()
@@ -152,10 +215,17 @@ pub fn run<D: Demo>(ctx: &lucent_gpu::GpuContext) -> Result<IntervalChart, Strin
         .iter()
         .map(|(path, _)| knobs_for::<D>(&[format!("model={}", path.display())]).map_err(|e| e.to_string()))
         .collect::<Result<_, _>>()?;
+    let still: Vec<Option<Knobs>> = models
+        .iter()
+        .map(|(path, _)| {
+            let knobs = extra.still.map(|k| knobs_for::<D>(&[format!("model={}", path.display()), k.to_string()]));
+            knobs.transpose().map_err(|e| e.to_string())
+        })
+        .collect::<Result<_, _>>()?;
     let mut rounds: Vec<Vec<Round>> = (0..models.len()).map(|_| Vec::new()).collect();
     // Each round measures every density once, smallest first.
     let mut failed = None;
-    let _ = interleaved_intervals(models.len(), ROUNDS, |i| match measure::<D>(ctx, &knobs[i], &soups[i]) {
+    let _ = interleaved_intervals(models.len(), ROUNDS, |i| match measure::<D>(ctx, &knobs[i], still[i].as_ref(), &extra, &soups[i]) {
         Ok(r) => {
             let wall = r.wall;
             rounds[i].push(r);
@@ -202,6 +272,26 @@ pub fn run<D: Demo>(ctx: &lucent_gpu::GpuContext) -> Result<IntervalChart, Strin
     // and the submission's own overhead.
     let outside = |r: &Round| Some((r.wall - r.per_frame).max(0.0));
     series.push(("frame outside its GPU passes (ms)".into(), line(&outside)?));
+    // The CPU work, by name in the order first timed; a density whose
+    // frames did not do it (none timed it) has no point of it.
+    for still in [false, true] {
+        let of = |r: &Round| if still { r.still.clone() } else { r.cpu.clone() };
+        let mut work: Vec<&'static str> = Vec::new();
+        for (n, _) in rounds.iter().flatten().flat_map(of) {
+            if !work.contains(&n) {
+                work.push(n);
+            }
+        }
+        for name in work {
+            let ms = |r: &Round| of(r).iter().find(|(n, _)| *n == name).map(|(_, ms)| *ms);
+            if rounds.iter().all(|rs| rs.iter().any(|r| ms(r).is_some())) {
+                series.push((cpu_series(name, still), line(&ms)?));
+            }
+        }
+    }
+    if let Some((name, _)) = extra.on_change {
+        series.push((name.to_string(), line(&|r| r.on_change)?));
+    }
     if rounds.iter().flatten().all(|r| r.peak_mib.is_some()) {
         series.push(("peak resident memory added (MiB)".into(), line(&|r| r.peak_mib)?));
     }
@@ -227,19 +317,20 @@ pub fn run<D: Demo>(ctx: &lucent_gpu::GpuContext) -> Result<IntervalChart, Strin
     })
 }
 
-/// [`run`] for each multipass demo.
+/// [`run`] for each multipass demo; hwshadowmap's with its shadow fit.
 pub fn run_hwshadowmap(ctx: &lucent_gpu::GpuContext) -> Result<IntervalChart, String> {
-    run::<HwShadowMap>(ctx)
+    let on_change = Some(("cpu, on a knob change: shadow fit (CPU ms)", shadow_fit as KnobWork));
+    run::<HwShadowMap>(ctx, Extra { on_change, ..Extra::default() })
 }
-/// [`run`] for `dynamicao`.
+/// [`run`] for `dynamicao`, with its model still as well.
 pub fn run_dynamicao(ctx: &lucent_gpu::GpuContext) -> Result<IntervalChart, String> {
-    run::<DynamicAo>(ctx)
+    run::<DynamicAo>(ctx, Extra { still: Some("animate=false"), ..Extra::default() })
 }
 /// [`run`] for `depthoffield`.
 pub fn run_depthoffield(ctx: &lucent_gpu::GpuContext) -> Result<IntervalChart, String> {
-    run::<DepthOfFieldDemo>(ctx)
+    run::<DepthOfFieldDemo>(ctx, Extra::default())
 }
 /// [`run`] for `reflection`.
 pub fn run_reflection(ctx: &lucent_gpu::GpuContext) -> Result<IntervalChart, String> {
-    run::<Reflection>(ctx)
+    run::<Reflection>(ctx, Extra::default())
 }

@@ -14,6 +14,9 @@ pub struct FrameTimes {
     passes: Vec<(&'static str, Vec<f64>)>,
     /// For each pass, the frames (indices into `wall_ms`) it ran in.
     ran_in: Vec<(&'static str, Vec<usize>)>,
+    /// CPU work timed apart: for each name, `(frame, milliseconds)` of
+    /// the frames it was done in.
+    cpu: Vec<(&'static str, Vec<(usize, f64)>)>,
     /// The demo's own line on the frames (see `Demo::report`).
     note: Option<String>,
 }
@@ -33,6 +36,37 @@ impl FrameTimes {
                 None => self.ran_in.push((name, vec![frame])),
             }
         }
+    }
+
+    /// Records the CPU work of the frame pushed last (`(name,
+    /// milliseconds)`, lucent-gpu's `TimedFrame::cpu`): work a frame did
+    /// not do (a kept result) is left out of it.
+    pub fn push_cpu(&mut self, work: &[(&'static str, f64)]) {
+        let Some(frame) = self.wall_ms.len().checked_sub(1) else { return };
+        for &(name, ms) in work {
+            match self.cpu.iter_mut().find(|(n, _)| *n == name) {
+                Some((_, v)) => v.push((frame, ms)),
+                None => self.cpu.push((name, vec![(frame, ms)])),
+            }
+        }
+    }
+
+    /// The names of the CPU work recorded, in the order first seen.
+    pub fn cpu_names(&self) -> Vec<&'static str> {
+        self.cpu.iter().map(|(n, _)| *n).collect()
+    }
+
+    /// Median CPU time of work `name` over the frames after the first that
+    /// did it: its cost when it is done. `None` if no such frame.
+    pub fn cpu_median_ms(&self, name: &str) -> Option<f64> {
+        let (_, v) = self.cpu.iter().find(|(n, _)| *n == name)?;
+        let later: Vec<f64> = v.iter().filter(|(f, _)| *f >= self.warmup()).map(|(_, ms)| *ms).collect();
+        median_after_warmup(&later, 0)
+    }
+
+    /// How many of the frames after the first did work `name`.
+    pub fn cpu_runs(&self, name: &str) -> usize {
+        self.cpu.iter().find(|(n, _)| *n == name).map_or(0, |(_, v)| v.iter().filter(|(f, _)| *f >= self.warmup()).count())
     }
 
     /// Adds the demo's own line to the report.
@@ -101,6 +135,21 @@ impl FrameTimes {
                     s += &format!("{name}: no GPU timestamps on this adapter; see the frame time below\n")
                 }
                 None => s += &format!("{name}: did not run in {} frames\n", self.len()),
+            }
+        }
+        let later = self.len().saturating_sub(self.warmup());
+        for name in self.cpu_names() {
+            match self.cpu_median_ms(name) {
+                Some(ms) if self.cpu_runs(name) == later => {
+                    s += &format!("{name}: median {ms:.3} ms on the CPU (Instant) over {frames} frames\n")
+                }
+                Some(ms) => {
+                    s += &format!(
+                        "{name}: done in {} of {later} frames (skipped while its result was up to date), median {ms:.3} ms on the CPU\n",
+                        self.cpu_runs(name)
+                    )
+                }
+                None => s += &format!("{name}: not done after the first frame\n"),
             }
         }
         if let Some(ms) = self.median_ms() {
@@ -240,5 +289,28 @@ mod tests {
         assert_eq!(t.pass_mean_per_frame_ms("capture"), Some((14.0 + 18.0) / 8.0));
         assert_eq!(t.pass_mean_per_frame_ms("main"), Some(1.0));
         assert_eq!(t.pass_mean_per_frame_ms("absent"), None);
+    }
+
+    /// CPU work done in some frames: its median over the later frames that
+    /// did it, the first frame left out, and the report says how often.
+    #[test]
+    fn cpu_work_is_kept_per_frame_and_a_skipped_one_is_counted_apart() {
+        let mut t = FrameTimes::default();
+        t.push_cpu(&[("before any frame", 1.0)]);
+        for frame in 0..5 {
+            t.push(Duration::from_millis(5), &[]);
+            let tree = [("graph", 0.5 + frame as f64), ("tree", 100.0 * (frame + 1) as f64)];
+            t.push_cpu(if frame % 2 == 0 { &tree[..] } else { &tree[..1] });
+        }
+        assert_eq!(t.cpu_names(), ["graph", "tree"]);
+        // Frames 1 to 4: 1.5, 2.5, 3.5, 4.5.
+        assert_eq!(t.cpu_median_ms("graph"), Some(3.0));
+        // The tree in frames 2 and 4 (frame 0 is the warm-up): 300 and 500.
+        assert_eq!(t.cpu_median_ms("tree"), Some(400.0));
+        assert_eq!((t.cpu_runs("graph"), t.cpu_runs("tree")), (4, 2));
+        assert_eq!(t.cpu_median_ms("before any frame"), None);
+        let report = t.report(&[], "test");
+        assert!(report.contains("graph: median 3.000 ms on the CPU"), "{report}");
+        assert!(report.contains("tree: done in 2 of 4 frames"), "{report}");
     }
 }

@@ -55,7 +55,7 @@ pub use target::{
 };
 
 pub use texture::{GpuTexture, MOMENTS_FORMAT, TextureSlot, comparison_sampler, moments_sampler};
-pub use timer::{PassTimer, TimedFrame};
+pub use timer::{PassTimer, RECORDING, TimedFrame};
 
 pub use wgpu;
 

@@ -23,6 +23,8 @@ pub struct PassTimer {
     capacity: u32,
     /// On a counting context, where the passes' counted work goes.
     counting: Option<std::sync::Arc<crate::hook::Slots>>,
+    /// This frame's CPU work timed apart ([`PassTimer::cpu`]), milliseconds.
+    cpu: Vec<(&'static str, f64)>,
 }
 
 impl PassTimer {
@@ -54,7 +56,7 @@ impl PassTimer {
                 period_ns: f64::from(ctx.queue.get_timestamp_period()),
             }
         });
-        Self { queries, names: Vec::new(), capacity, counting: ctx.counter().map(|c| c.slots()) }
+        Self { queries, names: Vec::new(), capacity, counting: ctx.counter().map(|c| c.slots()), cpu: Vec::new() }
     }
 
     /// True when passes are timed on the GPU.
@@ -62,9 +64,36 @@ impl PassTimer {
         self.queries.is_some()
     }
 
-    /// Forgets the previous frame's passes.
+    /// Forgets the previous frame's passes and CPU work.
     pub fn begin_frame(&mut self) {
         self.names.clear();
+        self.cpu.clear();
+    }
+
+    /// Adds `took` to this frame's CPU work called `name`: work a frame
+    /// does on the CPU (building what it uploads, choosing levels of
+    /// detail, planning its graph), timed with `Instant` where it happens,
+    /// so that it is reported apart from the GPU's passes and the wall
+    /// time. Work of one name done twice in a frame adds up.
+    pub fn cpu(&mut self, name: &'static str, took: std::time::Duration) {
+        let ms = took.as_secs_f64() * 1e3;
+        match self.cpu.iter_mut().find(|(n, _)| *n == name) {
+            Some((_, total)) => *total += ms,
+            None => self.cpu.push((name, ms)),
+        }
+    }
+
+    /// Runs `work`, adding its time to this frame's CPU work `name` ([`Self::cpu`]).
+    pub fn time_cpu<T>(&mut self, name: &'static str, work: impl FnOnce() -> T) -> T {
+        let start = std::time::Instant::now();
+        let out = work();
+        self.cpu(name, start.elapsed());
+        out
+    }
+
+    /// This frame's CPU work so far, `(name, milliseconds)` in the order first timed.
+    pub fn cpu_times(&self) -> &[(&'static str, f64)] {
+        &self.cpu
     }
 
     /// Counts the work recorded from now on to pass `name`, on a counting
@@ -136,15 +165,23 @@ impl PassTimer {
 }
 
 /// One frame [`PassTimer::time_frame`] ran: its wall time from the start
-/// of recording until the GPU was idle, and each pass's GPU time (empty
-/// without timestamp queries).
+/// of recording until the GPU was idle, each pass's GPU time (empty
+/// without timestamp queries) and the CPU work its recording timed apart.
 #[derive(Clone, Debug, PartialEq)]
 pub struct TimedFrame {
     /// Recording, submission and GPU work, until idle.
     pub wall: std::time::Duration,
     /// `(pass name, milliseconds)` in the order the passes were recorded.
     pub passes: Vec<(&'static str, f64)>,
+    /// `(work, milliseconds)` on the CPU: [`RECORDING`], the whole of the
+    /// recording, first, then the parts of it the frame code timed apart
+    /// ([`PassTimer::cpu`]), which it holds.
+    pub cpu: Vec<(&'static str, f64)>,
 }
+
+/// [`TimedFrame::cpu`]'s name of the whole recording of a frame on the CPU
+/// (the frame code's work up to the submission, GPU work excluded).
+pub const RECORDING: &str = "frame recording (CPU)";
 
 impl PassTimer {
     /// Records one frame with `record` (which takes each pass's timestamps
@@ -159,10 +196,13 @@ impl PassTimer {
         self.begin_frame();
         let mut encoder = ctx.device.create_command_encoder(&Default::default());
         record(&mut encoder, self)?;
+        let recording = start.elapsed();
         self.resolve(&mut encoder);
         ctx.queue.submit([encoder.finish()]);
         ctx.wait_idle()?;
         let wall = start.elapsed();
-        Ok(TimedFrame { wall, passes: self.read(ctx)? })
+        let mut cpu = vec![(RECORDING, recording.as_secs_f64() * 1e3)];
+        cpu.extend_from_slice(&self.cpu);
+        Ok(TimedFrame { wall, passes: self.read(ctx)?, cpu })
     }
 }

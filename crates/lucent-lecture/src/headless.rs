@@ -89,6 +89,7 @@ pub fn render_frames_from<D: Demo>(
             .time_frame(ctx, |encoder, timer| demo.render(&camera, Frame { ctx, target: &frame, encoder, timer }))?;
         demo.submitted();
         times.push(timed.wall, &timed.passes);
+        times.push_cpu(&timed.cpu);
         after(i, &target)?;
     }
     let image = read_texture_rgba8(ctx, &target.color)?;

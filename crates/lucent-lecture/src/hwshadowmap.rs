@@ -15,6 +15,7 @@ use crate::view::KnobTexture;
 use crate::{Demo, DemoError, Frame, Knobs, Orbit, ProjectorDemo};
 use glam::Vec3;
 use lucent_gpu::{ForwardRenderer, GpuContext, GpuTexture, TextureSlot, wgpu};
+use lucent_multipass::cpu::PREPARE;
 use lucent_multipass::shadow::{ShadowFrame, ShadowView};
 use lucent_scene::{Camera, Scene};
 use lucent_texture::SamplerPreset;
@@ -132,7 +133,10 @@ impl Demo for HwShadowMap {
         self.scene.camera = if from_light { Camera::at_projector(&light.projector, target.aspect()) } else { *camera };
         // The eye pass is multisampled; the shadow map's depth pass never is.
         self.renderer.set_samples(target.samples);
-        let eye = self.renderer.prepare_at(ctx, &self.scene, target.size.1)?;
+        // The eye view's uniforms and level of detail: CPU work of the
+        // frame's preparation, with the shadow frame's own.
+        let (renderer, scene) = (&mut self.renderer, &self.scene);
+        let eye = timer.time_cpu(PREPARE, || renderer.prepare_at(ctx, scene, target.size.1))?;
         if let Some(pattern) = self.knobs.slide.pattern() {
             self.slide.bind(ctx, &mut self.renderer, &pattern, |&pattern| {
                 Ok(GpuTexture::from_texture2d(ctx, &ProjectorDemo::pattern(pattern)?, &SamplerPreset::LINEAR_CLAMP)?)

@@ -43,6 +43,7 @@
 #![warn(unreachable_pub)]
 
 pub mod ao;
+pub mod cpu;
 pub mod dof;
 mod error;
 pub mod msaa;

@@ -17,6 +17,7 @@ use super::{
     ScreenAo, ScreenPass, clear_ao_view, read_ao, scene_elements,
 };
 use crate::MultipassError;
+use crate::cpu::{Apart, run_graph};
 use crate::msaa::{Multisampled, RESOLVE_PASS};
 use lucent_ao::{DiscParams, DiscTree};
 use lucent_gpu::{DEPTH_FORMAT, FrameTarget, GpuContext, GpuError, PassTimer, wgpu};
@@ -91,6 +92,11 @@ impl AoMethod {
 /// The pass that builds the disc tree on the CPU and uploads it: first in
 /// [`AoFrameRecorder::pass_states`] of the disc method.
 pub const TREE_PASS: &str = "disc tree (CPU)";
+/// The timer's CPU work ([`lucent_gpu::PassTimer::cpu`]) of [`TREE_PASS`]
+/// when it runs: the elements gathered, their tree built and written to
+/// the upload. A frame that keeps the tree (the geometry did not move)
+/// does none of it.
+pub const TREE_BUILD: &str = "disc tree build and upload (CPU)";
 
 /// The graph's names of the images a caller may read after a frame
 /// ([`AoFrameRecorder::read_ao`], [`AoFrameRecorder::read_depth`]).
@@ -270,6 +276,7 @@ impl AoFrameRecorder {
         encoder: &mut wgpu::CommandEncoder,
         timer: &mut PassTimer,
     ) -> Result<(), MultipassError> {
+        let prepared = std::time::Instant::now();
         let params = &settings.params;
         let (passes, per_vertex) = match settings.method {
             AoMethod::Disc { passes, per_vertex } => (passes, per_vertex),
@@ -295,6 +302,7 @@ impl AoFrameRecorder {
         // The passes run one after the other; each borrows the timer in turn.
         let timer = RefCell::new(timer);
         let built = Cell::new(None);
+        let apart = Apart::default();
         let (width, height) = target.size;
         let mut g = FrameGraph::new();
         let screen = g.external("screen", TextureDesc::d2(width, height, target.format), target.color.clone());
@@ -313,7 +321,7 @@ impl AoFrameRecorder {
         let msaa_present = &self.present;
         let ids = match settings.method {
             AoMethod::Disc { .. } => {
-                Some(Self::declare_tree(disc, ctx, &mut g, scene, (passes, per_vertex), built_ref)?)
+                Some(Self::declare_tree(disc, ctx, &mut g, scene, (passes, per_vertex), (built_ref, timers, &apart))?)
             }
             _ => None,
         };
@@ -444,7 +452,7 @@ impl AoFrameRecorder {
             .read(gb.depth, Sub::All, Access::CopySrc)
             .side_effect();
 
-        let plan = self.executor.run(g, &ctx.device, &ctx.queue, encoder)?;
+        let plan = run_graph(&mut self.executor, g, ctx, encoder, (&timer, &apart), prepared)?;
         // The tree's buffers are filled by queue writes, which reach the GPU
         // with the next submission whatever becomes of this encoder: they
         // hold their key from now on.
@@ -465,14 +473,14 @@ impl AoFrameRecorder {
     /// Declares the tree's persistent buffers, keyed by `scene`'s geometry,
     /// the transient ones `passes` element passes need, and the pass that
     /// builds the tree on the CPU and uploads it (which counts into `built`
-    /// the elements it built).
+    /// the elements it built, and times that work as [`TREE_BUILD`]).
     fn declare_tree<'a>(
         disc: &'a DiscAo,
         ctx: &'a GpuContext,
         g: &mut FrameGraph<'a>,
         scene: &'a Scene,
         (passes, per_vertex): (u32, bool),
-        built: &'a Cell<Option<usize>>,
+        (built, timers, apart): (&'a Cell<Option<usize>>, &'a RefCell<&mut PassTimer>, &'a Apart),
     ) -> Result<DiscIds, MultipassError> {
         let layout = DiscLayout::new(ctx, element_count(scene)?)?;
         let key = lucent_gpu::geometry_key(scene);
@@ -495,10 +503,14 @@ impl AoFrameRecorder {
             .write_buffer(leaves, BufferAccess::CopyDst)
             .write_buffer(order, BufferAccess::CopyDst)
             .record(move |pc| {
-                let elements = scene_elements(scene)?;
-                let tree = DiscTree::build(&elements)?;
-                disc.write_tree(ctx, &tree, &ids.buffers(pc)?)?;
-                built.set(Some(elements.len()));
+                let buffers = ids.buffers(pc)?;
+                let n = apart.time(timers, TREE_BUILD, || -> Result<usize, MultipassError> {
+                    let elements = scene_elements(scene)?;
+                    let tree = DiscTree::build(&elements)?;
+                    disc.write_tree(ctx, &tree, &buffers)?;
+                    Ok(elements.len())
+                })?;
+                built.set(Some(n));
                 Ok(())
             });
         Ok(ids)

@@ -43,6 +43,7 @@
 
 use super::{DOF_FORMAT, DepthOfField, DofAccumulator, DofInputs, DofPass, DofUniforms};
 use crate::MultipassError;
+use crate::cpu::{Apart, run_graph};
 use crate::msaa::{Multisampled, RESOLVE_PASS};
 use glam::Vec2;
 use lucent_gpu::{DEPTH_FORMAT, ForwardRenderer, GpuContext, PassTimer, PreparedView, wgpu};
@@ -269,6 +270,7 @@ impl DofFrame {
         (target, size): (&wgpu::TextureView, (u32, u32)),
         timer: &mut PassTimer,
     ) -> Result<(), MultipassError> {
+        let prepared = std::time::Instant::now();
         let (w, h) = (size.0.max(1), size.1.max(1));
         let samples = ctx.check_samples(DOF_FORMAT, self.samples)?;
         self.renderer.set_samples(samples);
@@ -380,7 +382,7 @@ impl DofFrame {
             (result, coc)
         };
         shared.pass(&mut g, ("present", DofPass::Present, u), (result.0, depth, result.1), screen);
-        let plan = self.executor.run(g, &ctx.device, &ctx.queue, encoder)?;
+        let plan = run_graph(&mut self.executor, g, ctx, encoder, (&timer, &Apart::default()), prepared)?;
         self.last_plan = Some(plan);
         Ok(())
     }

@@ -9,6 +9,7 @@
 
 use super::{CUBE_FACE_COPIES, CUBE_FACE_PASSES, CUBE_FACE_RESOLVES, CubeCapture};
 use crate::MultipassError;
+use crate::cpu::{Apart, run_graph};
 use crate::msaa::{Multisampled, RESOLVE_PASS};
 use lucent_gpu::{DEPTH_FORMAT, ForwardRenderer, FrameTarget, GpuContext, GpuTexture, PassTimer, TextureSlot, wgpu};
 use lucent_graph::{Access, Executor, FrameGraph, PassStatus, Plan, Sub, TextureDesc};
@@ -108,6 +109,7 @@ impl ReflectionFrame {
         encoder: &mut wgpu::CommandEncoder,
         timer: &mut PassTimer,
     ) -> Result<&Plan, MultipassError> {
+        let prepared = std::time::Instant::now();
         let readers: Vec<usize> =
             (0..scene.objects.len()).filter(|&i| scene.objects[i].model.uses_environment()).collect();
         let (format, capture, size, samples) = (self.format, faces.capture, faces.size, target.samples);
@@ -188,7 +190,7 @@ impl ReflectionFrame {
         if let Some(m) = screen_msaa {
             m.resolve(&mut g, RESOLVE_PASS, screen, Sub::All, &timer);
         }
-        let plan = self.executor.run(g, &ctx.device, &ctx.queue, encoder)?;
+        let plan = run_graph(&mut self.executor, g, ctx, encoder, (&timer, &Apart::default()), prepared)?;
         let faces_run = plan
             .passes
             .iter()

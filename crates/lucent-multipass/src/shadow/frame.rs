@@ -10,6 +10,7 @@
 
 use super::{DepthBias, DepthMapView, ShadowMaps, ShadowPass};
 use crate::MultipassError;
+use crate::cpu::{Apart, run_graph};
 use crate::msaa::{Multisampled, RESOLVE_PASS};
 use lucent_gpu::{
     DEPTH_FORMAT, ForwardRenderer, FrameTarget, GpuContext, GpuError, MOMENTS_FORMAT, PassTimer, PreparedView, wgpu,
@@ -110,6 +111,7 @@ impl ShadowFrame {
         encoder: &mut wgpu::CommandEncoder,
         timer: &mut PassTimer,
     ) -> Result<&Plan, MultipassError> {
+        let prepared = std::time::Instant::now();
         let light = scene
             .shadow
             .ok_or_else(|| GpuError::Misuse { call: "ShadowFrame::encode", rule: "set Scene::shadow first".into() })?;
@@ -203,7 +205,7 @@ impl ShadowFrame {
                 m.resolve(&mut g, RESOLVE_PASS, screen, Sub::All, timers);
             }
         }
-        let plan = self.executor.run(g, &ctx.device, &ctx.queue, encoder)?;
+        let plan = run_graph(&mut self.executor, g, ctx, encoder, (&timer, &Apart::default()), prepared)?;
         if needs_map && plan.passes[0].status == PassStatus::Run {
             self.map_draws += 1;
         }

@@ -1,0 +1,64 @@
+//! The CPU side of a technique's frame, timed apart through its
+//! `PassTimer` (`lucent_multipass::cpu`): the disc tree's build only in
+//! the frames that build it, each part inside the frame's whole recording.
+//! A test binary of its own: its frames hold the GL context's turn for
+//! seconds, which the short tests of `gpu_ao` beside it would wait on.
+
+mod common;
+
+use common::ctx;
+use lucent_ao::DiscParams;
+use lucent_scene::glam::{Mat4, Vec3};
+use lucent_scene::{Camera, Mesh, Object, Scene};
+
+/// A torus over a floor: the torus is what moves.
+fn scene() -> Scene {
+    let mut scene = Scene::new(Camera::looking_at(Vec3::new(0.0, 1.2, 1.5), Vec3::ZERO, 1.0));
+    let floor = scene.add_mesh(Mesh::plane(1.5, 1.5, 4));
+    let torus = scene.add_mesh(Mesh::torus(0.3, 0.1, 12, 6));
+    scene.objects.push(Object::new(floor));
+    scene.objects.push(Object { transform: Mat4::from_translation(Vec3::Y * 0.15), ..Object::new(torus) });
+    scene
+}
+
+/// The disc tree's CPU work is timed apart, in the frames that build it:
+/// the first, and one whose torus moved; a frame whose geometry stood
+/// still keeps the tree and times no build, only its preparation and the
+/// graph's run (which plans the skip), each inside the whole recording.
+#[test]
+#[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
+fn the_disc_tree_build_is_timed_on_the_cpu_only_in_frames_that_build_it() {
+    use lucent_gpu::{PassTimer, RECORDING, RenderTarget};
+    use lucent_multipass::ao::{AoFrameRecorder, AoMethod, AoSettings, TREE_BUILD};
+    use lucent_multipass::cpu::{GRAPH, PREPARE};
+    let c = ctx();
+    let _turn = c.one_at_a_time();
+    let target = RenderTarget::new(c, 64, 64).unwrap();
+    let mut recorder = AoFrameRecorder::new(c, target.format()).unwrap();
+    let settings = AoSettings {
+        method: AoMethod::Disc { passes: 2, per_vertex: false },
+        params: DiscParams { opening: 1.0, max_distance: 0.6 },
+        ao_only: false,
+        background: [0.0; 3],
+    };
+    let mut scene = scene();
+    let mut timer = PassTimer::new(c, 16);
+    let mut built = Vec::new();
+    for frame in 0..4 {
+        if frame == 3 {
+            scene.objects[1].transform *= Mat4::from_translation(Vec3::new(0.05, 0.0, 0.0));
+        }
+        let timed = timer
+            .time_frame(c, |encoder, timer| recorder.encode(c, &scene, &settings, &target.frame(1), encoder, timer))
+            .unwrap();
+        let ms = |name: &str| timed.cpu.iter().find(|(n, _)| *n == name).map(|(_, ms)| *ms);
+        assert_eq!(timed.cpu[0].0, RECORDING, "frame {frame}: {:?}", timed.cpu);
+        let (whole, prepare, graph) = (ms(RECORDING).unwrap(), ms(PREPARE).unwrap(), ms(GRAPH).unwrap());
+        let tree = ms(TREE_BUILD);
+        let parts = prepare + graph + tree.unwrap_or(0.0);
+        assert!(parts <= whole && parts > 0.0, "frame {frame}: parts {parts} ms of {whole} ms: {:?}", timed.cpu);
+        assert_eq!(tree.is_some(), recorder.rebuilt_last, "frame {frame}: {:?}", timed.cpu);
+        built.push(tree.is_some());
+    }
+    assert_eq!(built, [true, false, false, true]);
+}
