@@ -627,9 +627,23 @@ fn sig(v: f64) -> String {
         format!("{v:.0}")
     } else if v >= 10.0 {
         format!("{v:.1}")
-    } else {
+    } else if v >= 1.0 {
         format!("{v:.2}")
+    } else {
+        // The CPU's figures under a millisecond: three digits after the zeros.
+        let decimals = (2 - v.log10().floor() as i64).max(0) as usize;
+        format!("{v:.decimals$}")
     }
+}
+
+/// `series` of `scale-DEMO` at its smallest and its largest density, as
+/// (log10 of the triangles, median).
+fn scale_ends(demo: &str, series: &str) -> ((f64, f64), (f64, f64)) {
+    let chart = csv(&format!("scale-{demo}"));
+    let points: Vec<(f64, f64)> =
+        chart.iter().filter(|r| r["series"] == series).map(|r| (number(r, "x"), number(r, "median"))).collect();
+    assert_eq!(points.len(), 4, "scale-{demo} has four densities of {series:?}");
+    (points[0], points[3])
 }
 
 #[test]
@@ -638,16 +652,27 @@ fn the_scale_table_is_the_charts() {
     let rows = [
         ("hwshadowmap", "pass: shadow map (GPU ms)", "shadow map pass, GPU"),
         ("hwshadowmap", "pass: eye (GPU ms)", "eye pass, GPU"),
+        ("hwshadowmap", "cpu: frame recording (CPU ms)", "frame recording, CPU"),
+        ("hwshadowmap", "cpu: prepare (CPU ms)", "its preparation (both views' uniforms and levels of detail), CPU"),
+        ("hwshadowmap", "cpu: frame graph (CPU ms)", "its frame graph (plan, culling, recording), CPU"),
         ("hwshadowmap", "frame, wall (ms)", "frame, wall"),
+        ("hwshadowmap", "cpu, on a knob change: shadow fit (CPU ms)", "shadow fit on a knob change (not a frame), CPU"),
         ("reflection", "pass: cube faces (all six) (GPU ms)", "six cube faces, GPU"),
         ("reflection", "pass: main (GPU ms)", "main pass, GPU"),
+        ("reflection", "cpu: frame recording (CPU ms)", "frame recording, CPU"),
+        ("reflection", "cpu: frame graph (CPU ms)", "its frame graph (seven views prepared and recorded), CPU"),
         ("reflection", "frame, wall (ms)", "frame, wall"),
         ("depthoffield", "pass: scene (GPU ms)", "scene pass, GPU"),
         ("depthoffield", "pass: gather (GPU ms)", "gather pass, GPU"),
+        ("depthoffield", "cpu: frame recording (CPU ms)", "frame recording, CPU"),
         ("depthoffield", "frame, wall (ms)", "frame, wall"),
         ("dynamicao", "pass: geometry (GPU ms)", "geometry pass, GPU"),
         ("dynamicao", "pass: elements (GPU ms)", "element passes, GPU"),
         ("dynamicao", "pass: disc pixels (GPU ms)", "per-pixel disc gather, GPU"),
+        ("dynamicao", "cpu: disc tree build and upload (CPU ms)", "disc tree build and upload (the model moves), CPU"),
+        ("dynamicao", "cpu: frame recording (CPU ms)", "frame recording, the tree built in it, CPU"),
+        ("dynamicao", "cpu, model still: frame recording (CPU ms)", "frame recording, model still (tree kept), CPU"),
+        ("dynamicao", "cpu, model still: frame graph (CPU ms)", "its frame graph, model still (plans the skip), CPU"),
         ("dynamicao", "frame outside its GPU passes (ms)", "frame outside its timed passes (the disc compute passes)"),
         ("dynamicao", "frame, wall (ms)", "frame, wall"),
         ("hwshadowmap", "tracer: BVH build of the model (ms)", "lucent-reference: BVH build"),
@@ -660,13 +685,41 @@ fn the_scale_table_is_the_charts() {
         ("depthoffield", "truth: a later pass, 128x128 (ms)", "truth's later pass, 128x128 (16 lens samples)"),
     ];
     for (demo, series, label) in rows {
-        let chart = csv(&format!("scale-{demo}"));
-        let points: Vec<(f64, f64)> =
-            chart.iter().filter(|r| r["series"] == series).map(|r| (number(r, "x"), number(r, "median"))).collect();
-        assert_eq!(points.len(), 4, "scale-{demo} has four densities of {series:?}");
-        let ((x0, y0), (x1, y1)) = (points[0], points[3]);
+        let ((x0, y0), (x1, y1)) = scale_ends(demo, series);
         let growth = (y1.log10() - y0.log10()) / (x1 - x0);
         assert_says(&readme, &format!("| {demo} | {label} | {} | {} | {growth:.2} |", sig(y0), sig(y1)));
+    }
+}
+
+/// The paragraph on the frames' CPU work states pairs of the scale table's
+/// figures (at the smallest and the largest density) and their growth.
+#[test]
+fn the_cpu_paragraph_is_the_charts() {
+    let readme = readme();
+    let pairs = [
+        ("hwshadowmap", "cpu: frame recording (CPU ms)", true),
+        ("reflection", "cpu: frame recording (CPU ms)", false),
+        ("depthoffield", "cpu: frame recording (CPU ms)", false),
+        ("dynamicao", "cpu: disc tree build and upload (CPU ms)", true),
+        ("dynamicao", "cpu, model still: frame recording (CPU ms)", false),
+        ("dynamicao", "cpu, model still: frame graph (CPU ms)", false),
+        ("hwshadowmap", "cpu, on a knob change: shadow fit (CPU ms)", true),
+    ];
+    for (demo, series, with_growth) in pairs {
+        let ((x0, y0), (x1, y1)) = scale_ends(demo, series);
+        let pair = format!("{} and {} ms", sig(y0), sig(y1));
+        // The paragraph: from its first words to the table after it.
+        let after = readme.split("The CPU's part of a frame").nth(1).expect("the README's CPU paragraph");
+        let flat = after.split("| `reference-speed`").next().unwrap_or_default();
+        assert!(flat.contains(&pair), "the CPU paragraph does not say {pair:?} of scale-{demo}'s {series:?}");
+        if with_growth {
+            let growth = format!("{:.2}", (y1.log10() - y0.log10()) / (x1 - x0));
+            let stated = flat.split(&pair).nth(1).and_then(|rest| rest.split("growth ").nth(1));
+            assert!(
+                stated.is_some_and(|g| g.starts_with(&growth)),
+                "the CPU paragraph's growth after {pair:?} is not {growth} (scale-{demo}'s {series:?})"
+            );
+        }
     }
 }
 

@@ -176,7 +176,9 @@ fn measure<D: Demo>(
     let wall = times.median_ms().ok_or("no frame time")?;
     let cpu = cpu_medians(&times);
     let still = match still {
-        Some(k) => cpu_medians(&render_image::<D>(ctx, k, (STILL_SIZE, STILL_SIZE), STILL_FRAMES).map_err(|e| e.to_string())?.1),
+        Some(k) => cpu_medians(
+            &render_image::<D>(ctx, k, (STILL_SIZE, STILL_SIZE), STILL_FRAMES).map_err(|e| e.to_string())?.1,
+        ),
         None => Vec::new(),
     };
     let on_change = extra.on_change.map(|(_, f)| f(knobs)).transpose()?;
@@ -225,15 +227,17 @@ fn run<D: Demo>(ctx: &lucent_gpu::GpuContext, extra: Extra) -> Result<IntervalCh
     let mut rounds: Vec<Vec<Round>> = (0..models.len()).map(|_| Vec::new()).collect();
     // Each round measures every density once, smallest first.
     let mut failed = None;
-    let _ = interleaved_intervals(models.len(), ROUNDS, |i| match measure::<D>(ctx, &knobs[i], still[i].as_ref(), &extra, &soups[i]) {
-        Ok(r) => {
-            let wall = r.wall;
-            rounds[i].push(r);
-            Ok(wall)
-        }
-        Err(e) => {
-            failed = Some(e.clone());
-            Err(e)
+    let _ = interleaved_intervals(models.len(), ROUNDS, |i| {
+        match measure::<D>(ctx, &knobs[i], still[i].as_ref(), &extra, &soups[i]) {
+            Ok(r) => {
+                let wall = r.wall;
+                rounds[i].push(r);
+                Ok(wall)
+            }
+            Err(e) => {
+                failed = Some(e.clone());
+                Err(e)
+            }
         }
     });
     if let Some(e) = failed {

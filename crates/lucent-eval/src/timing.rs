@@ -66,7 +66,10 @@ impl FrameTimes {
 
     /// How many of the frames after the first did work `name`.
     pub fn cpu_runs(&self, name: &str) -> usize {
-        self.cpu.iter().find(|(n, _)| *n == name).map_or(0, |(_, v)| v.iter().filter(|(f, _)| *f >= self.warmup()).count())
+        self.cpu
+            .iter()
+            .find(|(n, _)| *n == name)
+            .map_or(0, |(_, v)| v.iter().filter(|(f, _)| *f >= self.warmup()).count())
     }
 
     /// Adds the demo's own line to the report.
