@@ -207,6 +207,15 @@ mod tests {
         assert!(e.contains("cargo xtask demo hwshadowmap") && e.contains("--features truth"), "{e}");
     }
 
+    /// Nor the glTF reader, unless `--model` names a glTF file: a glTF model
+    /// given to this build says how to build it in.
+    #[test]
+    #[cfg(not(feature = "gltf"))]
+    fn a_gltf_model_without_the_reader_says_how_to_build_it() {
+        let e = lucent_lecture::user_files::load_model(std::path::Path::new("Duck.gltf")).unwrap_err().to_string();
+        assert!(e.contains("Duck.gltf") && e.contains("cargo xtask demo") && e.contains("--features gltf"), "{e}");
+    }
+
     /// The same build has no operation counting either (lucent-gpu's
     /// `measure` feature): `--bare` says which build has it, before any
     /// frame is drawn or file written.

@@ -152,11 +152,13 @@ fn demo(args: &[String]) -> Result<ExitCode, String> {
     // A headless run builds without the window and its toolkit (winit,
     // egui): a first image does not wait for them to compile.
     // Nor with the ground truths (feature `truth`: the tracer, FLIP)
-    // unless quality=auto measures with them.
+    // unless quality=auto measures with them, nor with the glTF reader
+    // unless the model is a glTF file.
     if !wants_window(&args[1..]) {
         cmd.arg("--no-default-features");
-        if wants_quality(&args[1..]) {
-            cmd.args(["--features", "truth"]);
+        let features = headless_features(&args[1..]);
+        if !features.is_empty() {
+            cmd.args(["--features", &features.join(",")]);
         }
     }
     cmd.arg("--").args(&args[1..]);
@@ -186,6 +188,55 @@ fn wants_window(args: &[String]) -> bool {
 fn wants_quality(args: &[String]) -> bool {
     args.iter().any(|a| a.starts_with("quality=") || a.starts_with("--set=quality="))
 }
+
+/// Whether `args` may read a glTF model: a `--model` or `model=` file
+/// named `.gltf` or `.glb`, or a `--replay` (a screenshot's knobs may name
+/// one).
+fn wants_gltf(args: &[String]) -> bool {
+    let gltf = |a: &str| {
+        let a = a.to_ascii_lowercase();
+        a.ends_with(".gltf") || a.ends_with(".glb")
+    };
+    args.iter().any(|a| a == "--replay" || a.starts_with("--replay="))
+        || args.windows(2).any(|w| w[0] == "--model" && gltf(&w[1]))
+        || args
+            .iter()
+            .any(|a| (a.starts_with("model=") || a.starts_with("--set=model=") || a.starts_with("--model=")) && gltf(a))
+}
+
+/// The demo binaries' features a headless run with `args` builds: `truth`
+/// for quality=auto, `gltf` for a glTF model, and every feature an earlier
+/// headless run built, remembered in the target folder. Cargo keeps one
+/// build of the binaries; a run without a feature the last one had would
+/// rebuild the lucent crates, and the next with it rebuild them again.
+fn headless_features(args: &[String]) -> Vec<String> {
+    let target = std::env::var_os("CARGO_TARGET_DIR")
+        .map(std::path::PathBuf::from)
+        .unwrap_or_else(|| std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../target"));
+    let memo = target.join("xtask-demo-features");
+    let mut features: std::collections::BTreeSet<String> = std::fs::read_to_string(&memo)
+        .unwrap_or_default()
+        .split_whitespace()
+        .filter(|f| HEADLESS_FEATURES.contains(f))
+        .map(str::to_string)
+        .collect();
+    if wants_quality(args) {
+        features.insert("truth".into());
+    }
+    if wants_gltf(args) {
+        features.insert("gltf".into());
+    }
+    if !features.is_empty() {
+        // Remembering is only to spare rebuilds: a folder that cannot be
+        // written costs one, not the run.
+        let _ = std::fs::create_dir_all(&target)
+            .and_then(|()| std::fs::write(&memo, features.iter().cloned().collect::<Vec<_>>().join("\n") + "\n"));
+    }
+    features.into_iter().collect()
+}
+
+/// The features [`headless_features`] turns on and remembers.
+const HEADLESS_FEATURES: [&str; 2] = ["truth", "gltf"];
 
 fn names() -> String {
     catalog().iter().map(|e| e.name).collect::<Vec<_>>().join(", ")
@@ -364,6 +415,52 @@ fn main() -> ExitCode {
         Err(e) => {
             eprintln!("xtask: {e}");
             ExitCode::from(2)
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::wants_gltf;
+
+    /// ARCHITECTURE.md is a map, kept to the 15,000 characters the
+    /// project's layout guide allows; detail goes to docs/internals.md.
+    #[test]
+    fn the_architecture_file_stays_within_its_length() {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../ARCHITECTURE.md");
+        let text = std::fs::read_to_string(&path).expect("ARCHITECTURE.md at the workspace root");
+        let n = text.chars().count();
+        assert!(
+            n <= 15_000,
+            "ARCHITECTURE.md has {n} characters; keep it at most 15,000 (move detail to docs/internals.md)"
+        );
+    }
+
+    fn args(a: &[&str]) -> Vec<String> {
+        a.iter().map(|s| s.to_string()).collect()
+    }
+
+    /// A glTF model, however it is given, builds the glTF reader; an OBJ
+    /// model or none does not, so a first image skips it.
+    #[test]
+    fn a_gltf_model_in_any_spelling_asks_for_the_gltf_reader() {
+        for given in [
+            &["--model", "Duck.gltf", "--out", "d.png"][..],
+            &["--model", "../models/BOX.GLB"],
+            &["--model=box.glb"],
+            &["--set", "model=a/b.gltf"],
+            &["--set=model=b.glb"],
+            &["--replay", "hwshadowmap-1.png"],
+        ] {
+            assert!(wants_gltf(&args(given)), "{given:?}");
+        }
+        for given in [
+            &["--out", "d.png"][..],
+            &["--model", "bunny.obj", "--out", "gltf.png"],
+            &["--set", "model=bunny.obj"],
+            &["--environment", "sky.gltf.hdr"],
+        ] {
+            assert!(!wants_gltf(&args(given)), "{given:?}");
         }
     }
 }

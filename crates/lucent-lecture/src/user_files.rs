@@ -83,7 +83,18 @@ pub fn load_model(path: &Path) -> Result<Mesh, DemoError> {
     let ext = path.extension().map(|e| e.to_string_lossy().to_ascii_lowercase()).unwrap_or_default();
     let meshes = match ext.as_str() {
         "obj" => lucent_scene::load_obj(path)?,
+        #[cfg(feature = "gltf")]
         "gltf" | "glb" => vec![lucent_scene::load_gltf_scene(path)?.world_mesh(path.display().to_string())],
+        #[cfg(not(feature = "gltf"))]
+        "gltf" | "glb" => {
+            return Err(DemoError::Usage(format!(
+                "knob model: {} is a glTF file, and this build reads none (feature `gltf` is off, so that a \
+                 first image need not compile the glTF parser): run it through `cargo xtask demo NAME --model {}`, \
+                 which builds it in for a glTF model, or build the demo with `--features gltf`",
+                path.display(),
+                path.display()
+            )));
+        }
         _ => {
             return Err(DemoError::Usage(format!(
                 "knob model: {} is not an OBJ, glTF or GLB file (by its extension); give one of those",

@@ -9,6 +9,10 @@
 //! zero or NaN normals) is repaired and logged as a warning through the
 //! `log` crate ([`Mesh::repair`]); install any logger to see it.
 //!
+//! glTF needs the `gltf` feature, which is on by default: a project that
+//! reads only OBJ files or builds its meshes can turn it off
+//! (`default-features = false`) and skip compiling the glTF parser.
+//!
 //! ```
 //! use lucent_scene::{Mesh, Scene, Object, Camera, WorldLight, glam::Vec3};
 //! let mut scene = Scene::new(Camera::looking_at(Vec3::new(0.0, 1.0, 4.0), Vec3::ZERO, 1.0));
@@ -38,11 +42,12 @@ mod thin_lens;
 
 pub use camera::{CUBE_FACES, Camera};
 pub use error::SceneError;
+#[cfg(feature = "gltf")]
 pub use load::{
-    GltfImage, GltfMaterial, GltfOptions, GltfPart, GltfSampler, GltfScene, GltfTexture, GltfWrap, MeshLimits,
-    load_gltf, load_gltf_scene, load_gltf_scene_with, load_gltf_with, load_obj, load_obj_with, parse_gltf,
-    parse_gltf_scene, parse_obj, save_gltf, save_obj,
+    GltfImage, GltfMaterial, GltfOptions, GltfPart, GltfSampler, GltfScene, GltfTexture, GltfWrap, load_gltf,
+    load_gltf_scene, load_gltf_scene_with, load_gltf_with, parse_gltf, parse_gltf_scene, save_gltf,
 };
+pub use load::{MeshLimits, load_obj, load_obj_with, parse_obj, save_obj};
 pub use lod::{LOD_MIN_TRIANGLES, Level, LevelsOfDetail, coarser_levels};
 pub use mesh::{Aabb, Mesh, Vertex};
 pub use orbit::Orbit;

@@ -7,12 +7,17 @@
 //! half-way through, and the parsers can be checked ahead for the inputs on
 //! which they would panic.
 
+#[cfg(feature = "gltf")]
 mod base64;
+#[cfg(feature = "gltf")]
 mod gltf_file;
+#[cfg(feature = "gltf")]
 mod gltf_scene;
 mod obj;
 
+#[cfg(feature = "gltf")]
 pub use gltf_file::{GltfOptions, load_gltf, load_gltf_with, parse_gltf, save_gltf};
+#[cfg(feature = "gltf")]
 pub use gltf_scene::{
     GltfImage, GltfMaterial, GltfPart, GltfSampler, GltfScene, GltfTexture, GltfWrap, load_gltf_scene,
     load_gltf_scene_with, parse_gltf_scene,
