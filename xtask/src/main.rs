@@ -262,11 +262,27 @@ fn test(extra: &[String]) -> Result<(), String> {
     if extra.first().is_some_and(|a| a == "--quick") {
         return quick(&extra[1..]);
     }
+    let nextest = has_nextest();
+    if !nextest {
+        println!(
+            "xtask test: cargo-nextest not found, so the test binaries run one after another with cargo test \
+             (`cargo install cargo-nextest --locked` runs them side by side, several minutes sooner)"
+        );
+    }
+    // Each phase says how long it took (its build and its tests), so a CI
+    // log shows where the suite's time goes.
+    let timed = |what: String, cmd: Command| {
+        let start = std::time::Instant::now();
+        let result = status(cmd);
+        println!("xtask test: {what} took {:.0} s", start.elapsed().as_secs_f64());
+        result
+    };
     if std::env::var("LUCENT_SKIP_GPU").is_ok_and(|v| v == "1") {
         println!("xtask test: LUCENT_SKIP_GPU=1, GPU tests are compiled as ignored");
-        let mut cmd = cargo();
-        cmd.args(["test", "--workspace", "--no-fail-fast"]).args(extra);
-        status(cmd)?;
+        timed("the workspace".into(), workspace_tests(nextest, extra, None))?;
+        if nextest {
+            timed("the workspace's doctests".into(), doctests(extra, None))?;
+        }
         return headless_build_tests();
     }
     let backends: Vec<&str> = ["vulkan", "gl"].into_iter().filter(|b| backend_present(b)).collect();
@@ -282,29 +298,69 @@ fn test(extra: &[String]) -> Result<(), String> {
     };
     // The whole suite on the first backend, then every crate with GPU
     // tests again on each other backend.
-    // Each phase says how long it took (its build and its tests), so a CI
-    // log shows where the suite's time goes.
-    let timed = |what: String, cmd: Command| {
-        let start = std::time::Instant::now();
-        let result = status(cmd);
-        println!("xtask test: {what} took {:.0} s", start.elapsed().as_secs_f64());
-        result
-    };
-    let mut cmd = cargo();
-    cmd.args(["test", "--workspace", "--no-fail-fast"]).args(extra).env("WGPU_BACKEND", first);
     println!("xtask test: workspace on {first}");
-    timed(format!("the workspace on {first}"), cmd)?;
+    timed(format!("the workspace on {first}"), workspace_tests(nextest, extra, Some(first)))?;
+    if nextest {
+        timed(format!("the workspace's doctests on {first}"), doctests(extra, Some(first)))?;
+    }
     for b in rest {
         println!("xtask test: GPU crates on {b}");
-        let mut cmd = cargo();
-        cmd.args(["test", "--no-fail-fast"]).args(GPU_CRATES.iter().flat_map(|c| ["--package", c]));
-        cmd.args(extra).env("WGPU_BACKEND", b);
-        timed(format!("the GPU crates on {b}"), cmd)?;
+        timed(format!("the GPU crates on {b}"), gpu_crate_tests(nextest, extra, b))?;
     }
     let start = std::time::Instant::now();
     let result = headless_build_tests();
     println!("xtask test: the headless build's tests took {:.0} s", start.elapsed().as_secs_f64());
     result
+}
+
+/// Whether `cargo nextest` runs here. It runs every test in a process of
+/// its own, as many at once as there are cores, across test binaries:
+/// where `cargo test` waits for one binary's last slow test (a window, a
+/// traced reference) with a core idle, nextest starts the next binary's.
+fn has_nextest() -> bool {
+    let mut cmd = cargo();
+    cmd.args(["nextest", "--version"]).stdout(std::process::Stdio::null()).stderr(std::process::Stdio::null());
+    cmd.status().is_ok_and(|s| s.success())
+}
+
+/// Every test of the workspace (nextest: all but the doctests, which it
+/// does not run), on `backend`.
+fn workspace_tests(nextest: bool, extra: &[String], backend: Option<&str>) -> Command {
+    let mut cmd = cargo();
+    if nextest {
+        cmd.args(["nextest", "run", "--workspace", "--no-fail-fast"]);
+    } else {
+        cmd.args(["test", "--workspace", "--no-fail-fast"]);
+    }
+    cmd.args(extra);
+    if let Some(b) = backend {
+        cmd.env("WGPU_BACKEND", b);
+    }
+    cmd
+}
+
+fn doctests(extra: &[String], backend: Option<&str>) -> Command {
+    let mut cmd = cargo();
+    cmd.args(["test", "--workspace", "--doc", "--no-fail-fast"]).args(extra);
+    if let Some(b) = backend {
+        cmd.env("WGPU_BACKEND", b);
+    }
+    cmd
+}
+
+/// The tests of [`GPU_CRATES`] on `backend`. With nextest, the workspace's
+/// build with a filter: `cargo test -p ...` of a few packages unifies
+/// features differently and rebuilds some crates first.
+fn gpu_crate_tests(nextest: bool, extra: &[String], backend: &str) -> Command {
+    let mut cmd = cargo();
+    if nextest {
+        let filter = GPU_CRATES.iter().map(|c| format!("package({c})")).collect::<Vec<_>>().join(" | ");
+        cmd.args(["nextest", "run", "--workspace", "--no-fail-fast", "-E", &filter]);
+    } else {
+        cmd.args(["test", "--no-fail-fast"]).args(GPU_CRATES.iter().flat_map(|c| ["--package", c]));
+    }
+    cmd.args(extra).env("WGPU_BACKEND", backend);
+    cmd
 }
 
 /// The demos' unit tests as `cargo xtask demo` builds them without

@@ -585,14 +585,24 @@ impl<D: Demo> App<D> {
             Some(r) => {
                 let response = r.input.on_window_event(&r.window, &event);
                 // Over the overlay the mouse is the overlay's, not the camera's.
-                let over = self.overlay.visible && r.egui.egui_wants_pointer_input() && !self.dragging;
+                let at = match &event {
+                    WindowEvent::CursorMoved { position, .. } => Some((position.x, position.y)),
+                    _ => self.cursor,
+                };
+                let over = self.overlay.visible && !self.dragging && pointer_on_overlay(&r.egui, at);
                 // The pointer moving over the scene changes nothing egui shows.
                 let moved_elsewhere = matches!(event, WindowEvent::CursorMoved { .. }) && !over;
                 if response.repaint && self.overlay.visible && !moved_elsewhere {
                     self.ui_due = true;
                     r.window.request_redraw();
                 }
-                response.consumed || over
+                // egui-winit says a pointer event is consumed from egui's
+                // last pass too; for those `over` decides.
+                let pointer = matches!(
+                    event,
+                    WindowEvent::MouseInput { .. } | WindowEvent::CursorMoved { .. } | WindowEvent::MouseWheel { .. }
+                );
+                if pointer { over } else { response.consumed }
             }
             None => false,
         };
@@ -840,4 +850,23 @@ pub(crate) fn window_error(winit: &str) -> String {
         Ok(display) if said.contains("X server") => format!("{said} at DISPLAY={display}"),
         _ => said,
     }
+}
+
+/// Whether the pointer at window pixel `at` is the overlay's: over one of
+/// its windows or drop-downs where egui last laid them out, or held by one
+/// of its widgets (a slider being dragged). Decided from the position the
+/// event brings, not from egui's hover state, which is only as new as
+/// egui's last pass: a press that comes right after a move off the panel,
+/// before a frame ran egui again (a fast hand, or a busy machine), would
+/// otherwise still be the panel's and never orbit the camera.
+fn pointer_on_overlay(egui: &egui::Context, at: Option<(f64, f64)>) -> bool {
+    if egui.egui_is_using_pointer() {
+        return true;
+    }
+    let Some((x, y)) = at else { return egui.egui_wants_pointer_input() };
+    let per_point = f64::from(egui.pixels_per_point());
+    // egui keeps a background layer under the whole screen; the overlay's
+    // windows and drop-downs are above it.
+    let layer = egui.layer_id_at(egui::pos2((x / per_point) as f32, (y / per_point) as f32));
+    layer.is_some_and(|l| l.order != egui::Order::Background)
 }

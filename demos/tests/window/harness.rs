@@ -413,8 +413,11 @@ impl DemoWindow {
         let win = self.window.clone();
         let at = |p: (f32, f32)| [p.0.round().to_string(), p.1.round().to_string()];
         let [x, y] = at(from);
-        self.xdotool(&["mousemove", "--window", &win, &x, &y]);
-        self.xdotool(&["mousedown", "1"]);
+        // The press comes in the same breath as the move to it (one xdotool
+        // run, no frame between them), as from a fast hand: where the press
+        // belongs (overlay or camera) must follow the pointer's new place,
+        // not where egui last saw it.
+        self.xdotool(&["mousemove", "--window", &win, &x, &y, "mousedown", "1"]);
         for k in 1..=8 {
             let t = k as f32 / 8.0;
             let [x, y] = at((from.0 + (to.0 - from.0) * t, from.1 + (to.1 - from.1) * t));
