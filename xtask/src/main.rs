@@ -189,7 +189,7 @@ fn wants_quality(args: &[String]) -> bool {
     args.iter().any(|a| a.starts_with("quality=") || a.starts_with("--set=quality="))
 }
 
-/// Whether `args` may read a glTF model: a `--model` or `model=` file
+/// Whether `args` may read a glTF model: a `--model` or `--set model=` file
 /// named `.gltf` or `.glb`, or a `--replay` (a screenshot's knobs may name
 /// one).
 fn wants_gltf(args: &[String]) -> bool {
@@ -199,9 +199,7 @@ fn wants_gltf(args: &[String]) -> bool {
     };
     args.iter().any(|a| a == "--replay" || a.starts_with("--replay="))
         || args.windows(2).any(|w| w[0] == "--model" && gltf(&w[1]))
-        || args
-            .iter()
-            .any(|a| (a.starts_with("model=") || a.starts_with("--set=model=") || a.starts_with("--model=")) && gltf(a))
+        || args.iter().any(|a| (a.starts_with("model=") || a.starts_with("--set=model=")) && gltf(a))
 }
 
 /// The demo binaries' features a headless run with `args` builds: `truth`
@@ -229,8 +227,10 @@ fn headless_features(args: &[String]) -> Vec<String> {
     if !features.is_empty() {
         // Remembering is only to spare rebuilds: a folder that cannot be
         // written costs one, not the run.
-        let _ = std::fs::create_dir_all(&target)
-            .and_then(|()| std::fs::write(&memo, features.iter().cloned().collect::<Vec<_>>().join("\n") + "\n"));
+        let text = features.iter().cloned().collect::<Vec<_>>().join("\n") + "\n";
+        if std::fs::create_dir_all(&target).is_ok() {
+            let _ = lucent_file::write_atomically(&memo, |w| std::io::Write::write_all(w, text.as_bytes()));
+        }
     }
     features.into_iter().collect()
 }
@@ -503,7 +503,6 @@ mod tests {
         for given in [
             &["--model", "Duck.gltf", "--out", "d.png"][..],
             &["--model", "../models/BOX.GLB"],
-            &["--model=box.glb"],
             &["--set", "model=a/b.gltf"],
             &["--set=model=b.glb"],
             &["--replay", "hwshadowmap-1.png"],

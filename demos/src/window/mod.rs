@@ -858,7 +858,8 @@ pub(crate) fn window_error(winit: &str) -> String {
 /// event brings, not from egui's hover state, which is only as new as
 /// egui's last pass: a press that comes right after a move off the panel,
 /// before a frame ran egui again (a fast hand, or a busy machine), would
-/// otherwise still be the panel's and never orbit the camera.
+/// otherwise still be the panel's and not orbit the camera, and a press
+/// right after a move onto a button would orbit it.
 fn pointer_on_overlay(egui: &egui::Context, at: Option<(f64, f64)>) -> bool {
     if egui.egui_is_using_pointer() {
         return true;
