@@ -44,6 +44,7 @@ fn every_truth_matches_its_view() {
         ("fresnel", first_pass::<Fresnel>()),
         ("glsldispersion", first_pass::<GlslDispersion>()),
         ("reflection", first_pass::<Reflection>()),
+        ("normalmap", first_pass::<NormalMap>()),
         ("projector", first_pass::<ProjectorDemo>()),
         ("hwshadowmap", first_pass::<HwShadowMap>()),
         ("depthoffield", first_pass::<DepthOfFieldDemo>()),

@@ -19,10 +19,13 @@
 //! demo's limits (by a factor of 1.2 for dynamicao, whose method's own error
 //! is near a wrong model's).
 //!
-//! normalmap is drawn but not compared: lucent-reference reads textures at
-//! level 0 (it has no ray differentials), while the GPU's trilinear mips
-//! average the map where the sphere's bricks shrink, so its truth would
-//! measure the mip chain, not the model.
+//! normalmap's truth traces the map's texels at 64 jittered samples a pixel,
+//! the pixel's average of the shading, which the GPU's trilinear mips
+//! approximate by averaging the normals first: 0.009 to 0.041 mean, the
+//! BoxTextured's brick faces the worst (their mortar lines, where the mips
+//! average normals that point apart); a map read with the wrong green
+//! convention on the GPU (bumps as dents) takes the Duck's p99 from 0.15 to
+//! 0.55.
 
 mod common;
 
@@ -135,6 +138,12 @@ fn depthoffield_blurs_real_models_as_traced() {
 #[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
 fn reflection_mirrors_real_models_as_traced() {
     check::<lucent_demos::Reflection>((0.10, 0.90), (0, 1));
+}
+
+#[test]
+#[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
+fn normalmap_maps_real_models_as_traced() {
+    check::<lucent_demos::NormalMap>((0.055, 0.34), (0, 1));
 }
 
 /// normalmap on the models: the Duck (UVs, no tangents: MikkTSpace makes

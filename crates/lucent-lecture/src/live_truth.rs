@@ -23,7 +23,7 @@ pub struct Truth {
     trace: Pass,
 }
 
-/// What a traced truth's models read as the object's texture.
+/// What a traced truth's models read as the object's textures.
 pub enum Albedo {
     /// White: the models that read none.
     White,
@@ -31,6 +31,15 @@ pub enum Albedo {
     Texture(lucent_texture::Texture2d, lucent_texture::SamplerPreset),
     /// A generated table (a lookup the demo uploads as its texture).
     Table(lucent_light::Lut2d),
+    /// An image and a tangent-space normal map, both read with one sampler.
+    Mapped {
+        /// The object's texture.
+        albedo: lucent_texture::Texture2d,
+        /// Its normal map (linear).
+        normals: lucent_texture::Texture2d,
+        /// The sampler the demo binds both with.
+        preset: lucent_texture::SamplerPreset,
+    },
 }
 
 /// A cube map as the environment the traced rays see.
@@ -81,6 +90,11 @@ impl Truth {
                     scene.render_textured(&settings, &env, &sampled)
                 }
                 Albedo::Table(table) => scene.render_textured(&settings, &env, table),
+                Albedo::Mapped { albedo, normals, preset } => {
+                    let albedo = lucent_texture::Sampled { texture: albedo, preset: *preset };
+                    let normal = lucent_texture::Sampled { texture: normals, preset: *preset };
+                    scene.render_with(&settings, &env, lucent_reference::Textures { albedo: &albedo, normal: &normal })
+                }
             };
             Ok(image?)
         })

@@ -115,6 +115,9 @@ impl Demo for NormalMap {
 
     type Knobs = NormalMapKnobs;
 
+    #[cfg(feature = "truth")]
+    const TRUTH: Option<crate::view_truths::TruthFn> = Some(crate::view_truths::normal_map);
+
     fn initial_view() -> Orbit {
         Orbit { pitch: 0.1, distance: 6.2, ..Orbit::default() }
     }

@@ -8,8 +8,8 @@ use crate::user_files::EnvironmentFile;
 use crate::{
     CubeMapName, DemoError, DepthOfFieldDemo, DepthOfFieldKnobs, DispersionKnobs, DynamicAo, DynamicAoKnobs,
     GlslThinFilm, HlslAnis, HlslAnisKnobs, HwShadowMap, HwShadowMapKnobs, Knobs, LitDemo, LitRecipe, MaterialChart,
-    MaterialKnobs, Orbit, ProjectorDemo, ProjectorKnobs, Reflection, ReflectionKnobs, SHADOW_TARGET, SeparateSpecular,
-    SeparateSpecularKnobs, ShadowMapFilter, ThinFilmKnobs,
+    MaterialKnobs, NormalMap, Orbit, ProjectorDemo, ProjectorKnobs, Reflection, ReflectionKnobs, SHADOW_TARGET,
+    SeparateSpecular, SeparateSpecularKnobs, ShadowMapFilter, ThinFilmKnobs,
 };
 use lucent_reference::glam::DVec3;
 use lucent_reference::{AoSettings, Background, DiscLight, Lens, RenderSettings, Uniform};
@@ -58,6 +58,23 @@ pub fn thin_film(knobs: &Knobs, view: &Orbit, size: (u32, u32)) -> Result<Truth,
     let knobs: ThinFilmKnobs = knobs.typed();
     let albedo = Albedo::Table(GlslThinFilm::fringe_table(GlslThinFilm::indices(&knobs)));
     Ok(forward_truth(GlslThinFilm::scene(&knobs)?, view, size, albedo))
+}
+
+/// `normalmap`: the bricks traced at their texels (level 0), in passes of
+/// four jittered samples a pixel, so that the passes average the shading
+/// over each pixel: the integral the GPU's trilinear mips approximate by
+/// averaging the map's normals before shading with them (where the bricks
+/// shrink, an averaged normal is shorter and points elsewhere than the
+/// normals it stands for, and a highlight's average is not the highlight of
+/// the average). Sixteen passes, 64 samples a pixel.
+pub fn normal_map(knobs: &Knobs, view: &Orbit, size: (u32, u32)) -> Result<Truth, DemoError> {
+    let mut scene = NormalMap::scene(&knobs.typed())?;
+    scene.camera = camera(view, size);
+    let (albedo, normals) = NormalMap::textures()?;
+    let settings = RenderSettings { shadows: false, samples_per_pixel: 4, ..RenderSettings::new(size.0, size.1) };
+    let name = "lucent-reference: the map's texels traced in f64 by the model's CPU twin, 64 jittered samples a pixel";
+    let maps = Albedo::Mapped { albedo, normals, preset: crate::normalmap::PRESET };
+    Ok(Truth::traced(name, (scene, settings), Uniform(DVec3::ZERO), maps, 16))
 }
 
 /// `projector`: the slide is the texture the `Projected` model throws.

@@ -63,6 +63,7 @@ mod render;
 #[cfg(target_arch = "x86_64")]
 mod shade_lanes;
 mod spectral;
+mod textures;
 mod visibility;
 
 pub mod benchmark;
@@ -80,6 +81,7 @@ pub use render::{
     render, render_textured, srgb_encode,
 };
 pub use spectral::{Dispersion, NoDispersion, SpectralSample, Spectrum, render_spectral, thin_film_color};
+pub use textures::Textures;
 pub use visibility::{DiscLight, light_visibility};
 
 pub use glam;

@@ -3,7 +3,7 @@
 use crate::camera::{CameraRay, CameraRays, Lens};
 use crate::geometry::{Geometry, ObjectData, SurfacePoint};
 use crate::sampling::{Rng, concentric_disk, cosine_hemisphere, orthonormal_basis};
-use crate::{Environment, EnvironmentCube, LaneWidth, Ray, ReferenceError};
+use crate::{Environment, EnvironmentCube, LaneWidth, Ray, ReferenceError, Textures};
 use glam::{DVec2, DVec3};
 use image::{Rgb, Rgb32FImage, Rgba, RgbaImage};
 use indicatif::{ProgressBar, ProgressStyle};
@@ -244,7 +244,7 @@ impl Image {
 /// Both sides of a triangle are visible (the GPU culls back faces, which
 /// only shows where a mesh is open or the camera is inside it).
 pub fn render(scene: &Scene, settings: &RenderSettings, env: &dyn Environment) -> Result<Image, ReferenceError> {
-    render_textured(scene, settings, env, &lucent_light::WHITE)
+    run(scene, settings, env, Textures::NONE, Mode::Shade, |objects| Ok(vec![Pass::rgb(objects)]))
 }
 
 /// [`render`] with `albedo` as every object's texture, as the forward pass
@@ -256,7 +256,7 @@ pub fn render_textured(
     env: &dyn Environment,
     albedo: &(dyn TextureSampler + Sync),
 ) -> Result<Image, ReferenceError> {
-    run(scene, settings, env, albedo, Mode::Shade, |objects| Ok(vec![Pass::rgb(objects)]))
+    run(scene, settings, env, Textures::albedo(albedo), Mode::Shade, |objects| Ok(vec![Pass::rgb(objects)]))
 }
 
 /// The ambient occlusion of what each pixel sees, as a grey image: 1 where
@@ -266,7 +266,7 @@ pub fn render_textured(
 pub fn ambient_occlusion(scene: &Scene, settings: &RenderSettings) -> Result<Image, ReferenceError> {
     let ao = settings.ao.ok_or(ReferenceError::AoMissing)?;
     let env = crate::Uniform(DVec3::ZERO);
-    run(scene, settings, &env, &lucent_light::WHITE, Mode::Ao(ao), |objects| Ok(vec![Pass::rgb(objects)]))
+    run(scene, settings, &env, Textures::NONE, Mode::Ao(ao), |objects| Ok(vec![Pass::rgb(objects)]))
 }
 
 #[derive(Clone, Copy)]
@@ -373,7 +373,7 @@ impl<'a> Prepared<'a> {
 
     /// [`render`] of the prepared scene.
     pub fn render(&self, settings: &RenderSettings, env: &dyn Environment) -> Result<Image, ReferenceError> {
-        self.render_textured(settings, env, &lucent_light::WHITE)
+        self.run(settings, env, Textures::NONE, Mode::Shade)
     }
 
     /// [`render_textured`] of the prepared scene.
@@ -383,7 +383,18 @@ impl<'a> Prepared<'a> {
         env: &dyn Environment,
         albedo: &(dyn TextureSampler + Sync),
     ) -> Result<Image, ReferenceError> {
-        self.run(settings, env, albedo, Mode::Shade)
+        self.run(settings, env, Textures::albedo(albedo), Mode::Shade)
+    }
+
+    /// [`Self::render`] with `textures` as every object's textures: the
+    /// albedo and the normal map a demo binds to all its objects.
+    pub fn render_with(
+        &self,
+        settings: &RenderSettings,
+        env: &dyn Environment,
+        textures: Textures<'_>,
+    ) -> Result<Image, ReferenceError> {
+        self.run(settings, env, textures, Mode::Shade)
     }
 
     /// One pass of `mode`, in the colours of its objects.
@@ -391,10 +402,10 @@ impl<'a> Prepared<'a> {
         &self,
         settings: &RenderSettings,
         env: &dyn Environment,
-        albedo: &(dyn TextureSampler + Sync),
+        textures: Textures<'_>,
         mode: Mode,
     ) -> Result<Image, ReferenceError> {
-        run_with(&self.scene, &self.geometry, settings, env, albedo, mode, Walk::Packets, |objects| {
+        run_with(&self.scene, &self.geometry, settings, env, textures, mode, Walk::Packets, |objects| {
             Ok(vec![Pass::rgb(objects)])
         })
     }
@@ -403,16 +414,9 @@ impl<'a> Prepared<'a> {
     pub fn ambient_occlusion(&self, settings: &RenderSettings) -> Result<Image, ReferenceError> {
         let ao = settings.ao.ok_or(ReferenceError::AoMissing)?;
         let env = crate::Uniform(DVec3::ZERO);
-        run_with(
-            &self.scene,
-            &self.geometry,
-            settings,
-            &env,
-            &lucent_light::WHITE,
-            Mode::Ao(ao),
-            Walk::Packets,
-            |objects| Ok(vec![Pass::rgb(objects)]),
-        )
+        run_with(&self.scene, &self.geometry, settings, &env, Textures::NONE, Mode::Ao(ao), Walk::Packets, |objects| {
+            Ok(vec![Pass::rgb(objects)])
+        })
     }
 }
 
@@ -422,7 +426,7 @@ pub(crate) fn run(
     scene: &Scene,
     settings: &RenderSettings,
     env: &dyn Environment,
-    albedo: &(dyn TextureSampler + Sync),
+    textures: Textures<'_>,
     mode: Mode,
     passes: impl FnOnce(&[ObjectData]) -> Result<Vec<Pass>, ReferenceError>,
 ) -> Result<Image, ReferenceError> {
@@ -431,7 +435,7 @@ pub(crate) fn run(
     // eye space, so that a broken camera is named as such.
     CameraRays::new(&scene.camera, settings.width, settings.height, settings.lens)?;
     let geometry = Geometry::new(scene)?;
-    run_with(scene, &geometry, settings, env, albedo, mode, Walk::Packets, passes)
+    run_with(scene, &geometry, settings, env, textures, mode, Walk::Packets, passes)
 }
 
 /// How camera rays are walked: four together where that gives the same
@@ -450,7 +454,7 @@ fn run_with(
     geometry: &Geometry,
     settings: &RenderSettings,
     env: &dyn Environment,
-    albedo: &(dyn TextureSampler + Sync),
+    textures: Textures<'_>,
     mode: Mode,
     walk: Walk,
     passes: impl FnOnce(&[ObjectData]) -> Result<Vec<Pass>, ReferenceError>,
@@ -491,7 +495,7 @@ fn run_with(
         .map(|pass| Tracer {
             geometry,
             env,
-            albedo,
+            textures,
             settings,
             camera: &camera,
             lights: items,
@@ -686,7 +690,7 @@ impl Scratch {
 struct Tracer<'a> {
     geometry: &'a Geometry,
     env: &'a dyn Environment,
-    albedo: &'a (dyn TextureSampler + Sync),
+    textures: Textures<'a>,
     settings: &'a RenderSettings,
     camera: &'a CameraRays,
     /// Eye-space lights.
@@ -1364,8 +1368,12 @@ impl Tracer<'_> {
         // Environment-mapped models look up the same surroundings that
         // escaping rays see.
         let environment = EnvironmentCube(self.env);
-        let textures =
-            lucent_light::ModelTextures { albedo: self.albedo, environment: &environment, ..Default::default() };
+        let textures = lucent_light::ModelTextures {
+            albedo: self.textures.albedo,
+            normal: self.textures.normal,
+            environment: &environment,
+            ..Default::default()
+        };
         match self.pass.wavelength_nm {
             // A film in a spectral pass: its exact reflectance at this
             // wavelength, whatever colour method the material names.
@@ -1403,8 +1411,12 @@ impl Tracer<'_> {
         let lights = views.map(|(_, mask)| &self.light_sets[mask]);
         let points = std::array::from_fn(|k| shading_point(sps[k], views[k].0));
         let environment = EnvironmentCube(self.env);
-        let textures =
-            lucent_light::ModelTextures { albedo: self.albedo, environment: &environment, ..Default::default() };
+        let textures = lucent_light::ModelTextures {
+            albedo: self.textures.albedo,
+            normal: self.textures.normal,
+            environment: &environment,
+            ..Default::default()
+        };
         object.model.shade_lanes::<L>(token, &points, &object.material, lights, &textures)
     }
 
@@ -1582,7 +1594,7 @@ mod walks {
     fn both(scene: &Scene, settings: &RenderSettings, env: &dyn Environment) -> (Image, Image) {
         let geometry = Geometry::new(scene).unwrap();
         let run = |walk| {
-            run_with(scene, &geometry, settings, env, &lucent_light::WHITE, Mode::Shade, walk, |objects| {
+            run_with(scene, &geometry, settings, env, Textures::NONE, Mode::Shade, walk, |objects| {
                 Ok(vec![Pass::rgb(objects)])
             })
             .unwrap()

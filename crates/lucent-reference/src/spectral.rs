@@ -179,7 +179,7 @@ pub fn render_spectral(
     spectrum: &Spectrum,
     dispersion: &dyn Dispersion,
 ) -> Result<Image, ReferenceError> {
-    run(scene, settings, env, &lucent_light::WHITE, Mode::Shade, |objects| {
+    run(scene, settings, env, crate::Textures::NONE, Mode::Shade, |objects| {
         spectrum
             .samples()
             .iter()

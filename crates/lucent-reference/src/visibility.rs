@@ -74,6 +74,6 @@ impl Prepared<'_> {
             axis: view.transform_vector3(light.axis).normalize(),
             ..*light
         };
-        self.run(settings, &crate::Uniform(DVec3::ZERO), &lucent_light::WHITE, Mode::Visibility(eye))
+        self.run(settings, &crate::Uniform(DVec3::ZERO), crate::Textures::NONE, Mode::Visibility(eye))
     }
 }

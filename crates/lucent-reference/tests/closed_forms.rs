@@ -474,3 +474,48 @@ fn a_shadowed_spot_leaves_the_fill_light_whole() {
     );
     assert!(counts.iter().all(|&c| c >= 20), "every kind of point must be seen: {counts:?}");
 }
+
+/// The tracer shades with the normal map it is given: a plane whose map
+/// tilts every normal by `a` towards its tangent, lit along the tilted
+/// normal, is lit head on (`n' . l = 1`) wherever it is seen; with no map
+/// (the flat texel) the same light meets the plane at `cos a`. Diffuse
+/// only (no specular, no ambient), so each pixel is the albedo times that
+/// cosine, exactly.
+#[test]
+fn a_normal_map_tilts_the_traced_normals() {
+    use lucent_light::{ConstantTexture, NormalMapParams};
+    use lucent_reference::{Prepared, Textures};
+    let a = 0.6f64;
+    let mut mesh = Mesh::plane(30.0, 30.0, 1);
+    mesh.compute_tangents();
+    let t = DVec3::from_array(mesh.vertices[0].tangent.map(f64::from)[..3].try_into().unwrap());
+    let mut scene = Scene::new(Camera::looking_at(Vec3::new(0.5, 2.0, 3.0), Vec3::ZERO, 1.3));
+    let plane = scene.add_mesh(mesh);
+    let color = DVec3::new(0.7, 0.4, 0.2);
+    let material = Material::normal_mapped(color, DVec3::ZERO, 8.0, NormalMapParams::default()).unwrap();
+    scene.objects.push(Object { model: Model::NORMAL_MAPPED, material, ..Object::new(plane) });
+    let tilted = (a.sin() * t + a.cos() * DVec3::Y).normalize();
+    scene.lights.push(WorldLight::directional(tilted.as_vec3(), Vec3::ONE));
+    let (w, h) = (40, 32);
+    let prepared = Prepared::new(&scene).unwrap();
+    let env = lucent_reference::Uniform(DVec3::ZERO);
+    let texel =
+        ConstantTexture(DVec3::new(a.sin(), 0.0, a.cos()).mul_add(DVec3::splat(0.5), DVec3::splat(0.5)).extend(1.0));
+    let mapped = prepared.render_with(&RenderSettings::new(w, h), &env, Textures { normal: &texel, ..Textures::NONE });
+    let flat = prepared.render_with(&RenderSettings::new(w, h), &env, Textures::NONE);
+    let (mapped, flat) = (mapped.unwrap(), flat.unwrap());
+    let mut hits = 0;
+    for y in 0..h {
+        for x in 0..w {
+            let [m, f] = [&mapped, &flat].map(|i| DVec3::from_array(i.pixel(x, y).map(f64::from)));
+            if f == DVec3::ZERO {
+                continue;
+            }
+            assert!((m - color).abs().max_element() < 1e-5, "pixel ({x}, {y}) with the map: {m}, not {color}");
+            let lit = color * a.cos();
+            assert!((f - lit).abs().max_element() < 1e-5, "pixel ({x}, {y}) without: {f}, not {lit}");
+            hits += 1;
+        }
+    }
+    assert!(hits > w * h / 3, "the plane fills a third of the frame: {hits} pixels");
+}
