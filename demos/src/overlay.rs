@@ -367,6 +367,30 @@ fn timing(ui: &mut egui::Ui, view: &OverlayView<'_>) {
     };
     // Scrolled sideways rather than widening the panel.
     egui::ScrollArea::horizontal().id_salt("passes").show(ui, |ui| passes(ui, view));
+    egui::ScrollArea::horizontal().id_salt("cpu").show(ui, |ui| cpu_work(ui, view));
+}
+
+/// The demo's CPU work per frame: its whole recording, then the parts it
+/// times apart (a tree built, a shadow fit), each over the frames that did
+/// it: what a frame costs before the GPU sees it.
+fn cpu_work(ui: &mut egui::Ui, view: &OverlayView<'_>) {
+    let names = view.recent.cpu_names();
+    if names.is_empty() {
+        return;
+    }
+    egui::Grid::new("cpu").num_columns(2).striped(true).show(ui, |ui| {
+        ui.strong("CPU work");
+        ui.strong("time, median [95%]");
+        ui.end_row();
+        for name in names {
+            ui.label(name);
+            match view.recent.cpu(name) {
+                Some(i) => ui.label(format!("{} ({} runs)", ms(&i), view.recent.cpu_runs(name))),
+                None => ui.label("not timed"),
+            };
+            ui.end_row();
+        }
+    });
 }
 
 fn passes(ui: &mut egui::Ui, view: &OverlayView<'_>) {
@@ -387,6 +411,8 @@ fn passes(ui: &mut egui::Ui, view: &OverlayView<'_>) {
                 Some(i) => ui.label(format!("{} ({} runs)", ms(&i), view.recent.pass_runs(name))),
                 // The cached panel copied onto the surface: a copy, no pass to time.
                 None if name == "overlay" => ui.label("copied, not a pass"),
+                // A pass the frame does on the CPU (the disc tree's build).
+                None if name.ends_with("(CPU)") => ui.label("CPU work, below"),
                 None => ui.label("not timed"),
             };
             ui.end_row();

@@ -94,6 +94,17 @@ fn the_overlay_is_drawn_over_the_scene_and_f1_hides_it() {
     assert!(inside > 0.5, "the panel covers the scene: {:.0}% of its pixels differ", inside * 100.0);
     assert!(outside < 0.002, "outside the panel the window is the scene: {:.2}% differ", outside * 100.0);
 
+    // The CPU's share of a frame beside the passes': the whole recording
+    // and the parts the shadow frame times apart.
+    let cpu = w.status().cpu;
+    for work in ["frame recording (CPU)", "prepare (CPU)", "frame graph (CPU)"] {
+        let line = cpu.iter().find(|(name, _, _)| name == work);
+        assert!(
+            line.is_some_and(|&(_, ms, runs)| ms.is_finite() && ms > 0.0 && runs >= 1),
+            "the overlay times {work}: {cpu:?}"
+        );
+    }
+
     let status = w.key("F1");
     assert!(!status.overlay, "F1 hides the overlay");
     let hidden = w.capture();

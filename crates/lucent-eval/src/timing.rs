@@ -4,6 +4,7 @@
 //! one frame, and this keeps them.
 
 use crate::median_after_warmup;
+use std::collections::VecDeque;
 use std::time::Duration;
 
 /// Times of rendered frames: the wall time from submit until the GPU is
@@ -169,25 +170,60 @@ impl FrameTimes {
 }
 
 /// The last frames of a running window, for a live readout of the frame
-/// time and each pass's GPU time as a median with its 95% interval.
+/// time, each pass's GPU time and each timed part of the CPU's work as a
+/// median with its 95% interval.
 ///
 /// Only the newest `capacity` frames count, so a setting changed a few
 /// frames ago is what the figures show once its frames fill the window; a
-/// pass that did not run in a frame (its kept result was up to date)
-/// keeps the times of the frames it ran in, its cost when it runs.
+/// pass or CPU work that did not run in a frame (its kept result was up to
+/// date) keeps the times of the frames it ran in, its cost when it runs.
 #[derive(Clone, Debug, PartialEq)]
 pub struct RecentFrames {
     capacity: usize,
-    wall_ms: std::collections::VecDeque<f64>,
-    passes: Vec<(&'static str, std::collections::VecDeque<f64>)>,
+    wall_ms: VecDeque<f64>,
+    passes: Named,
+    cpu: Named,
     /// The passes timed in the newest frame.
     last: Vec<&'static str>,
+}
+
+/// Times by name, the newest `capacity` of each, in the order first seen.
+#[derive(Clone, Debug, Default, PartialEq)]
+struct Named(Vec<(&'static str, VecDeque<f64>)>);
+
+impl Named {
+    fn push(&mut self, capacity: usize, name: &'static str, ms: f64) {
+        let times = match self.0.iter().position(|(n, _)| *n == name) {
+            Some(i) => &mut self.0[i].1,
+            None => {
+                self.0.push((name, VecDeque::new()));
+                &mut self.0.last_mut().expect("just pushed").1
+            }
+        };
+        if times.len() == capacity {
+            times.pop_front();
+        }
+        times.push_back(ms);
+    }
+
+    fn times(&self, name: &str) -> Option<&VecDeque<f64>> {
+        self.0.iter().find(|(n, _)| *n == name).map(|(_, v)| v)
+    }
+
+    fn interval(&self, name: &str) -> Option<crate::Interval> {
+        crate::median_interval(&self.times(name)?.iter().copied().collect::<Vec<_>>())
+    }
+
+    fn runs(&self, name: &str) -> usize {
+        self.times(name).map_or(0, VecDeque::len)
+    }
 }
 
 impl RecentFrames {
     /// Keeps the newest `capacity` frames (at least one).
     pub fn new(capacity: usize) -> Self {
-        Self { capacity: capacity.max(1), wall_ms: Default::default(), passes: Vec::new(), last: Vec::new() }
+        let capacity = capacity.max(1);
+        Self { capacity, wall_ms: VecDeque::new(), passes: Named::default(), cpu: Named::default(), last: Vec::new() }
     }
 
     /// Records one frame: its wall time and each timed pass's GPU time.
@@ -198,25 +234,24 @@ impl RecentFrames {
         self.wall_ms.push_back(wall.as_secs_f64() * 1e3);
         self.last.clear();
         for &(name, ms) in passes {
-            let times = match self.passes.iter_mut().find(|(n, _)| *n == name) {
-                Some((_, v)) => v,
-                None => {
-                    self.passes.push((name, Default::default()));
-                    &mut self.passes.last_mut().expect("just pushed").1
-                }
-            };
-            if times.len() == self.capacity {
-                times.pop_front();
-            }
-            times.push_back(ms);
+            self.passes.push(self.capacity, name, ms);
             self.last.push(name);
+        }
+    }
+
+    /// Records the CPU work of the frame [`Self::push`] recorded last:
+    /// `(work, milliseconds)`, as lucent-gpu's `TimedFrame::cpu` lists it.
+    pub fn push_cpu(&mut self, work: &[(&'static str, f64)]) {
+        for &(name, ms) in work {
+            self.cpu.push(self.capacity, name, ms);
         }
     }
 
     /// Forgets every frame (after a change that makes the old times another setting's).
     pub fn clear(&mut self) {
         self.wall_ms.clear();
-        self.passes.clear();
+        self.passes.0.clear();
+        self.cpu.0.clear();
         self.last.clear();
     }
 
@@ -237,18 +272,32 @@ impl RecentFrames {
 
     /// Pass `name`'s GPU time over the frames it ran in: median and 95% interval.
     pub fn pass(&self, name: &str) -> Option<crate::Interval> {
-        let (_, v) = self.passes.iter().find(|(n, _)| *n == name)?;
-        crate::median_interval(&v.iter().copied().collect::<Vec<_>>())
+        self.passes.interval(name)
     }
 
     /// How many of the held frames pass `name` was timed in.
     pub fn pass_runs(&self, name: &str) -> usize {
-        self.passes.iter().find(|(n, _)| *n == name).map_or(0, |(_, v)| v.len())
+        self.passes.runs(name)
     }
 
     /// Whether pass `name` was timed in the newest frame.
     pub fn ran_last(&self, name: &str) -> bool {
         self.last.contains(&name)
+    }
+
+    /// The CPU work timed, in the order first seen.
+    pub fn cpu_names(&self) -> Vec<&'static str> {
+        self.cpu.0.iter().map(|(n, _)| *n).collect()
+    }
+
+    /// CPU work `name`'s time over the frames that did it: median and 95% interval.
+    pub fn cpu(&self, name: &str) -> Option<crate::Interval> {
+        self.cpu.interval(name)
+    }
+
+    /// How many times CPU work `name` is held (at most the capacity).
+    pub fn cpu_runs(&self, name: &str) -> usize {
+        self.cpu.runs(name)
     }
 }
 
@@ -277,6 +326,26 @@ mod tests {
         assert!(r.ran_last("eye") && !r.ran_last("map"));
         r.clear();
         assert!(r.is_empty() && r.pass("eye").is_none());
+    }
+
+    /// CPU work is held like the passes: the newest of each, a work done in
+    /// some frames keeping the times of those, and `clear` forgets it.
+    #[test]
+    fn recent_frames_hold_the_cpu_work_apart_from_the_passes() {
+        let mut r = RecentFrames::new(3);
+        for frame in 0..10 {
+            r.push(Duration::from_millis(1), &[("eye", 1.0)]);
+            let work = [("recording", frame as f64), ("tree", 500.0 + frame as f64)];
+            r.push_cpu(if frame % 4 == 0 { &work[..] } else { &work[..1] });
+        }
+        assert_eq!(r.cpu_names(), ["recording", "tree"]);
+        // Frames 7, 8, 9; the tree in frames 0, 4 and 8.
+        assert_eq!(r.cpu("recording").map(|i| (i.median, i.lo, i.hi)), Some((8.0, 7.0, 9.0)));
+        assert_eq!(r.cpu("tree").map(|i| i.median), Some(504.0));
+        assert_eq!((r.cpu_runs("recording"), r.cpu_runs("tree"), r.cpu_runs("eye")), (3, 3, 0));
+        assert!(r.pass("recording").is_none() && r.cpu("eye").is_none(), "passes and CPU work apart");
+        r.clear();
+        assert!(r.cpu_names().is_empty() && r.cpu("tree").is_none());
     }
 
     /// A pass that ran in frames 0, 4 and 8 of 9 costs the eight frames

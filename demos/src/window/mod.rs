@@ -175,7 +175,9 @@ impl<D: Demo> App<D> {
             self.request_redraw();
         }
         self.times.push(drawn.wall, &drawn.passes);
+        self.times.push_cpu(&drawn.cpu);
         self.recent.push(drawn.wall, &drawn.passes);
+        self.recent.push_cpu(&drawn.cpu);
         self.frames_drawn += 1;
         if let Some(path) = std::env::var_os("LUCENT_WINDOW_STATUS") {
             self.write_status(std::path::Path::new(&path))?;
@@ -193,6 +195,10 @@ impl<D: Demo> App<D> {
         }
         for m in &self.messages {
             text += &format!("message={}\n", m.replace('\n', " "));
+        }
+        for name in self.recent.cpu_names() {
+            let median = self.recent.cpu(name).map_or(f64::NAN, |i| i.median);
+            text += &format!("cpu={name}\t{median}\t{}\n", self.recent.cpu_runs(name));
         }
         if let Some(u) = self.live.as_ref().and_then(|l| l.latest.as_ref()) {
             text += &format!("truth={} {} {} {}\n", u.passes, u.of, u.stats.mean, u.stats.p99);

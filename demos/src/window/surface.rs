@@ -34,6 +34,9 @@ pub(super) struct Running<D: Demo> {
 pub(super) struct Drawn {
     pub wall: Duration,
     pub passes: Vec<(&'static str, f64)>,
+    /// The demo's CPU work: its whole recording ([`lucent_gpu::RECORDING`])
+    /// first, then the parts it timed apart, as `TimedFrame::cpu` lists them.
+    pub cpu: Vec<(&'static str, f64)>,
     /// When egui wants to be drawn again (an animation, a tooltip's delay).
     pub repaint_after: Option<Duration>,
     /// The demo's image without the overlay, when a screenshot was asked for.
@@ -166,7 +169,10 @@ impl<D: Demo> Running<D> {
         if let Some((output, panel)) = ui {
             self.layer.update(ctx, &self.egui, output, &mut encoder, (size, panel), &mut self.timer);
         }
+        let recording = Instant::now();
         self.demo.render(camera, Frame { ctx, target: &target, encoder: &mut encoder, timer: &mut self.timer })?;
+        let mut cpu = vec![(lucent_gpu::RECORDING, recording.elapsed().as_secs_f64() * 1e3)];
+        cpu.extend_from_slice(self.timer.cpu_times());
         // Read back between the demo's passes and the overlay's, in a
         // submission of their own.
         let mut image = None;
@@ -198,7 +204,7 @@ impl<D: Demo> Running<D> {
         let wall = start.elapsed();
         let passes = self.timer.read(&self.ctx)?;
         self.ctx.queue.present(frame);
-        Ok(Some(Drawn { wall, passes, repaint_after, image }))
+        Ok(Some(Drawn { wall, passes, cpu, repaint_after, image }))
     }
 
     /// A texture like the surface's that can be read back, for a screenshot

@@ -168,6 +168,8 @@ pub struct Status {
     pub messages: Vec<String>,
     /// The live error: passes traced, of how many, FLIP mean and 99th percentile.
     pub truth: Option<(u32, u32, f32, f32)>,
+    /// The CPU work the overlay lists: name, median in ms, frames it ran in.
+    pub cpu: Vec<(String, f64, usize)>,
 }
 
 impl DemoWindow {
@@ -276,6 +278,12 @@ impl DemoWindow {
                 Some(("overlay", v)) => s.overlay = v == "true",
                 Some(("set", v)) => s.sets.push(v.to_string()),
                 Some(("message", v)) => s.messages.push(v.to_string()),
+                Some(("cpu", v)) => {
+                    let f: Vec<&str> = v.split('\t').collect();
+                    if let [name, median, runs] = f[..] {
+                        s.cpu.push((name.to_string(), median.parse().unwrap_or(f64::NAN), runs.parse().unwrap_or(0)));
+                    }
+                }
                 Some(("truth", v)) => {
                     let f: Vec<&str> = v.split(' ').collect();
                     s.truth = (|| {
