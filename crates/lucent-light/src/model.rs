@@ -221,12 +221,43 @@ impl Model {
         self.0.uses_texture
     }
 
+    /// Whether the model reads `field` of the surface point (`tangent`,
+    /// `uv`, ...): its call names `s.field`, or hands `s` whole to a
+    /// function, which may read anything. A renderer resolves only what a
+    /// model reads: lucent-reference interpolates a hit's tangent and
+    /// texture coordinates only for the models that read them. The CPU twin
+    /// reads what its WGSL call passes, no more (lucent-light's tests check
+    /// that of every model here).
+    pub fn reads_surface(self, field: &str) -> bool {
+        surface_reads(self.0.call, field)
+    }
+
     /// The CPU reference of this model at `s`, reading what it needs of
     /// `textures` (the object's textures and the environment).
     #[inline]
     pub fn shade(self, s: &SurfacePoint, material: &Material, lights: &Lights, textures: &ModelTextures<'_>) -> DVec3 {
         (self.0.shade)(s, material, lights, textures)
     }
+}
+
+/// Whether the WGSL expression `call` reads `field` of `s`: an `s.field`,
+/// or an `s` not followed by a field.
+fn surface_reads(call: &str, field: &str) -> bool {
+    let ident = |c: u8| c.is_ascii_alphanumeric() || c == b'_';
+    let bytes = call.as_bytes();
+    (0..bytes.len()).filter(|&i| bytes[i] == b's').any(|i| {
+        let alone =
+            (i == 0 || !(ident(bytes[i - 1]) || bytes[i - 1] == b'.')) && bytes.get(i + 1).is_none_or(|&c| !ident(c));
+        let rest = &call[i + 1..];
+        alone
+            && match rest.strip_prefix('.') {
+                Some(after) => {
+                    let end = after.bytes().position(|c| !ident(c)).unwrap_or(after.len());
+                    &after[..end] == field
+                }
+                None => true,
+            }
+    })
 }
 
 impl From<&'static ModelDef> for Model {

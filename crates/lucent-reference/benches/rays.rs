@@ -12,10 +12,13 @@
 //!   four lanes, and on 1 and 2 with lit points shaded one at a time
 //!   (`Prepared::with_batch_shading(false)`), and on 1 with camera and
 //!   shadow rays made one at a time (`Prepared::with_lane_setup(false)`),
+//!   and on 1 with every hit's tangent and texture coordinates
+//!   interpolated (`Prepared::with_lazy_hits(false)`),
 //!   in interleaved rounds: the median rays per second (primary plus
 //!   shadow) with the lowest and highest, and round by round the default
 //!   width's gain over four lanes, the batch shading's over one point at a
-//!   time and the rays made in lanes over one at a time;
+//!   time, the rays made in lanes over one at a time and the hits resolved
+//!   as the models read them over whole;
 //! - the walks alone on the same rays at the default width and at four;
 //! - 1024x1024 at 1 sample, and ambient occlusion at 64 rays per pixel;
 //! - where `python3 -c "import mitsuba"` works (`pip install mitsuba`),
@@ -82,9 +85,10 @@ fn main() {
     let four = Prepared::new(&scene).expect("a valid scene").with_lanes(LaneWidth::Four);
     let single = Prepared::new(&scene).expect("a valid scene").with_batch_shading(false);
     let one_by_one = Prepared::new(&scene).expect("a valid scene").with_lane_setup(false);
+    let whole = Prepared::new(&scene).expect("a valid scene").with_lazy_hits(false);
     println!("lane width: {:?} (LUCENT_LANES=4 forces four)", prepared.lanes());
     let settings = RenderSettings { samples_per_pixel: 32, ..RenderSettings::new(256, 256) };
-    let mut rates = [Vec::new(), Vec::new(), Vec::new(), Vec::new(), Vec::new(), Vec::new()];
+    let mut rates: [Vec<f64>; 7] = Default::default();
     let mut rays = 0;
     // The pools are made once, outside the timings: starting threads is
     // not rendering.
@@ -96,6 +100,7 @@ fn main() {
         (&pools[0], &single),
         (&pools[1], &single),
         (&pools[0], &one_by_one),
+        (&pools[0], &whole),
     ];
     for _ in 0..ROUNDS {
         for (k, (pool, prepared)) in runs.iter().enumerate() {
@@ -107,7 +112,8 @@ fn main() {
         }
     }
     let gain = |a: usize, b: usize| -> Vec<f64> { rates[a].iter().zip(&rates[b]).map(|(a, b)| a / b).collect() };
-    let (gains, batch_gains, mut setup_gains) = (gain(1, 2), [gain(0, 3), gain(1, 4)], gain(0, 5));
+    let (gains, batch_gains, mut setup_gains, mut lazy_gains) =
+        (gain(1, 2), [gain(0, 3), gain(1, 4)], gain(0, 5), gain(0, 6));
     let names = [
         "1 thread(s)",
         "2 thread(s)",
@@ -115,6 +121,7 @@ fn main() {
         "1 thread(s), shading one point at a time",
         "2 thread(s), shading one point at a time",
         "1 thread(s), camera and shadow rays made one at a time",
+        "1 thread(s), every hit resolved whole",
     ];
     for (k, what) in names.into_iter().enumerate() {
         let (lo, hi) = range(&rates[k]);
@@ -142,6 +149,12 @@ fn main() {
         "camera and shadow rays made four at a time over one at a time, 1 thread, the same rounds: {:.3}x the rays \
          per second (range {lo:.3} to {hi:.3})",
         median(&mut setup_gains)
+    );
+    let (lo, hi) = range(&lazy_gains);
+    println!(
+        "hits resolved as the models read them over whole, 1 thread, the same rounds: {:.3}x the rays per second \
+         (range {lo:.3} to {hi:.3})",
+        median(&mut lazy_gains)
     );
 
     walks_alone(&scene, &prepared, &settings, &pools[0]);

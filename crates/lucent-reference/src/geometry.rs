@@ -19,13 +19,11 @@ use lucent_scene::{Scene, Surface};
 pub(crate) struct TriangleData {
     /// Eye-space vertex normals, not normalised (the GPU interpolates them so).
     pub normals: [Vec3; 3],
-    /// Eye-space vertex tangents (xyz moved by the model-view matrix, as the
-    /// GPU's vertex shader does) with their handedness in w.
-    pub tangents: [Vec4; 3],
-    /// Vertex texture coordinates.
-    pub uvs: [Vec2; 3],
     /// Index into the scene's objects.
     pub object: u32,
+    /// Whether the object's model reads the tangent or the texture
+    /// coordinates ([`TriangleFrame`]).
+    pub reads_frame: bool,
     /// Largest coordinate magnitude of the vertices: the scale of the
     /// rounding error of a hit on this triangle.
     pub scale: f32,
@@ -33,6 +31,18 @@ pub(crate) struct TriangleData {
     /// the f32 vertices (zero for a degenerate triangle): worked out once
     /// here instead of at every hit.
     pub normal: DVec3,
+}
+
+/// Per-triangle tangents and texture coordinates, in BVH order beside
+/// [`TriangleData`]: most models read neither (`Model::reads_surface`), so
+/// a hit on them leaves these 72 bytes a triangle out of the cache.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct TriangleFrame {
+    /// Eye-space vertex tangents (xyz moved by the model-view matrix, as the
+    /// GPU's vertex shader does) with their handedness in w.
+    pub tangents: [Vec4; 3],
+    /// Vertex texture coordinates.
+    pub uvs: [Vec2; 3],
 }
 
 #[derive(Clone, Copy, Debug)]
@@ -45,7 +55,12 @@ pub(crate) struct ObjectData {
 pub(crate) struct Geometry {
     pub bvh: Bvh,
     pub triangles: Vec<TriangleData>,
+    pub frames: Vec<TriangleFrame>,
     pub objects: Vec<ObjectData>,
+    /// Whether a hit's tangent and texture coordinates are interpolated only
+    /// for the models that read them (`Prepared::with_lazy_hits`); off,
+    /// for every hit, as the bench measures it against.
+    pub lazy_hits: bool,
     /// Whether lit points are shaded four at a time (`Model::shade_lanes`);
     /// off, one at a time, as the bench measures the batches against.
     pub batch_shading: bool,
@@ -69,9 +84,10 @@ pub(crate) struct SurfacePoint {
     pub ng: DVec3,
     /// Interpolated vertex normal, not normalised, turned with `ng`.
     pub ns: DVec3,
-    /// Interpolated vertex tangent, not normalised (w: handedness).
+    /// Interpolated vertex tangent, not normalised (w: handedness); zero
+    /// where the model reads none.
     pub tangent: DVec4,
-    /// Interpolated texture coordinates.
+    /// Interpolated texture coordinates; zero where the model reads none.
     pub uv: DVec2,
     /// Whether the ray hit the side the vertex normals point to (the outside).
     pub front: bool,
@@ -91,6 +107,7 @@ impl Geometry {
     pub(crate) fn new(scene: &Scene) -> Result<Self, ReferenceError> {
         let mut positions: Vec<Triangle> = Vec::new();
         let mut data: Vec<TriangleData> = Vec::new();
+        let mut frames: Vec<TriangleFrame> = Vec::new();
         let mut objects = Vec::with_capacity(scene.objects.len());
         for (index, object) in scene.objects.iter().enumerate() {
             let mesh = scene.mesh(object.mesh).map_err(|source| ReferenceError::Mesh { object: index, source })?;
@@ -149,6 +166,7 @@ impl Geometry {
             // A mirroring transform reverses the winding; swapping two vertices
             // keeps the geometric normal on the side the vertex normals point to.
             let mirrored = chain.model_view.determinant() < 0.0;
+            let reads_frame = ["tangent", "uv", "uv_grad"].iter().any(|f| object.model.reads_surface(f));
             for t in mesh.indices.chunks_exact(3) {
                 let [a, b, c] = if mirrored { [t[0], t[2], t[1]] } else { [t[0], t[1], t[2]] }.map(|i| i as usize);
                 let tri = [eye[a], eye[b], eye[c]];
@@ -158,11 +176,14 @@ impl Geometry {
                 positions.push(tri);
                 data.push(TriangleData {
                     normals: [normals[a], normals[b], normals[c]],
-                    tangents: [tangents[a], tangents[b], tangents[c]],
-                    uvs: [a, b, c].map(|i| Vec2::from(mesh.vertices[i].uv)),
                     object: index as u32,
+                    reads_frame,
                     scale,
                     normal,
+                });
+                frames.push(TriangleFrame {
+                    tangents: [tangents[a], tangents[b], tangents[c]],
+                    uvs: [a, b, c].map(|i| Vec2::from(mesh.vertices[i].uv)),
                 });
             }
             objects.push(ObjectData { model: object.model, material: object.material, surface: object.surface });
@@ -172,7 +193,8 @@ impl Geometry {
         }
         let bvh = Bvh::build(&positions);
         let triangles = (0..positions.len() as u32).map(|i| data[bvh.original_index(i)]).collect();
-        Ok(Self { bvh, triangles, objects, batch_shading: true, lane_setup: true })
+        let frames = (0..positions.len() as u32).map(|i| frames[bvh.original_index(i)]).collect();
+        Ok(Self { bvh, triangles, frames, objects, batch_shading: true, lane_setup: true, lazy_hits: true })
     }
 
     /// Resolves a hit of a ray travelling along `dir`. Inlined: it is
@@ -195,10 +217,14 @@ impl Geometry {
             ns = -ns;
         }
         let offset = OFFSET * f64::from(data.scale);
-        let [t0, t1, t2] = data.tangents.map(|t| t.as_dvec4());
-        let [u0, u1, u2] = data.uvs.map(|u| u.as_dvec2());
-        let tangent = w0 * t0 + w1 * t1 + w2 * t2;
-        let uv = w0 * u0 + w1 * u1 + w2 * u2;
+        let (tangent, uv) = if data.reads_frame || !self.lazy_hits {
+            let frame = &self.frames[hit.prim as usize];
+            let [t0, t1, t2] = frame.tangents.map(|t| t.as_dvec4());
+            let [u0, u1, u2] = frame.uvs.map(|u| u.as_dvec2());
+            (w0 * t0 + w1 * t1 + w2 * t2, w0 * u0 + w1 * u1 + w2 * u2)
+        } else {
+            (DVec4::ZERO, DVec2::ZERO)
+        };
         SurfacePoint { p, ng, ns, tangent, uv, front, object: data.object as usize, offset }
     }
 }

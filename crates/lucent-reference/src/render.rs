@@ -371,6 +371,16 @@ impl<'a> Prepared<'a> {
         self
     }
 
+    /// This prepared scene interpolating a hit's tangent and texture
+    /// coordinates only where the object's model reads them (`true`, the
+    /// default; `lucent_light::Model::reads_surface`) or at every hit
+    /// (`false`): the same image, bit for bit; the rays bench measures one
+    /// against the other.
+    pub fn with_lazy_hits(mut self, on: bool) -> Self {
+        self.geometry.lazy_hits = on;
+        self
+    }
+
     /// [`render`] of the prepared scene.
     pub fn render(&self, settings: &RenderSettings, env: &dyn Environment) -> Result<Image, ReferenceError> {
         self.run(settings, env, Textures::NONE, Mode::Shade)

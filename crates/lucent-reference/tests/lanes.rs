@@ -78,12 +78,16 @@ fn the_images_are_todays() {
 /// The images of `variant` of the default tracer are the default's at
 /// both widths, bit for bit.
 fn same_images_at_both_widths(variant: impl Fn(Prepared) -> Prepared) {
+    same_images_of_at_both_widths(&scene(), variant);
+}
+
+/// [`same_images_at_both_widths`] of `scene`.
+fn same_images_of_at_both_widths(scene: &Scene, variant: impl Fn(Prepared) -> Prepared) {
     use lucent_reference::LaneWidth;
-    let scene = scene();
     let hashes = |prepared: Prepared| renders(&prepared).iter().map(|(n, i)| (*n, bits_hash(i))).collect::<Vec<_>>();
-    let other = hashes(variant(Prepared::new(&scene).unwrap()));
+    let other = hashes(variant(Prepared::new(scene).unwrap()));
     for width in [LaneWidth::Four, LaneWidth::Eight] {
-        let default = hashes(Prepared::new(&scene).unwrap().with_lanes(width));
+        let default = hashes(Prepared::new(scene).unwrap().with_lanes(width));
         assert_eq!(default, other, "{width:?} lanes");
     }
 }
@@ -101,6 +105,27 @@ fn shading_one_point_at_a_time_gives_the_same_images() {
 #[test]
 fn making_rays_one_at_a_time_gives_the_same_images() {
     same_images_at_both_widths(|p| p.with_lane_setup(false));
+}
+
+/// Hits resolved whole (every hit's tangent and texture coordinates
+/// interpolated) give the images resolved as each model reads them, bit
+/// for bit, at both widths: on the scene with two more balls whose models
+/// read them (Kajiya-Kay's tangent, the normal map's tangent and
+/// coordinates), beside the ones that read neither.
+#[test]
+fn resolving_every_hit_whole_gives_the_same_images() {
+    let mut scene = scene();
+    let mut ball = Mesh::sphere(0.4, 24, 12);
+    ball.compute_tangents();
+    let ball = scene.add_mesh(ball);
+    let hair = Material::lecture_plastic(DVec3::new(0.4, 0.3, 0.2));
+    let mapped = Material::normal_mapped(DVec3::ONE, DVec3::splat(0.3), 16.0, Default::default()).unwrap();
+    for (at, model, material) in
+        [(Vec3::new(-0.8, 0.4, 1.4), Model::KAJIYA_KAY, hair), (Vec3::new(0.8, 0.4, 1.4), Model::NORMAL_MAPPED, mapped)]
+    {
+        scene.objects.push(Object { transform: Mat4::from_translation(at), model, material, ..Object::new(ball) });
+    }
+    same_images_of_at_both_widths(&scene, |p| p.with_lazy_hits(false));
 }
 
 fn in_pool<T: Send>(threads: usize, f: impl FnOnce() -> T + Send) -> T {
