@@ -44,7 +44,10 @@ pub struct ModelDef {
     /// models, whose WGSL is a part of their own).
     pub wgsl: &'static str,
     /// The WGSL expression that shades with it, in terms of `s: Surface`
-    /// and `m: Material` (and the bound textures).
+    /// and `m: Material` (and the bound textures). The CPU twin reads of
+    /// the surface point only the fields this names (or all, where it hands
+    /// `s` whole to a function): renderers resolve no more
+    /// ([`Model::reads_surface`]).
     pub call: &'static str,
     /// The parts of lucent-light's WGSL that `wgsl` or `call` calls.
     pub needs: &'static [crate::wgsl::Part],
