@@ -367,7 +367,9 @@ fn timing(ui: &mut egui::Ui, view: &OverlayView<'_>) {
     };
     // Scrolled sideways rather than widening the panel.
     egui::ScrollArea::horizontal().id_salt("passes").show(ui, |ui| passes(ui, view));
-    egui::ScrollArea::horizontal().id_salt("cpu").show(ui, |ui| cpu_work(ui, view));
+    if !view.recent.cpu_names().is_empty() {
+        egui::ScrollArea::horizontal().id_salt("cpu").show(ui, |ui| cpu_work(ui, view));
+    }
 }
 
 /// The demo's CPU work per frame: its whole recording, then the parts it
@@ -375,9 +377,6 @@ fn timing(ui: &mut egui::Ui, view: &OverlayView<'_>) {
 /// it: what a frame costs before the GPU sees it.
 fn cpu_work(ui: &mut egui::Ui, view: &OverlayView<'_>) {
     let names = view.recent.cpu_names();
-    if names.is_empty() {
-        return;
-    }
     egui::Grid::new("cpu").num_columns(2).striped(true).show(ui, |ui| {
         ui.strong("CPU work");
         ui.strong("time, median [95%]");

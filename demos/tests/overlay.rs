@@ -106,6 +106,8 @@ fn the_overlay_looks_as_it_did() {
     for i in 0..20 {
         let eye = 4.0 + (i % 5) as f64 * 0.1;
         recent.push(Duration::from_micros(6_000 + i * 50), &[("eye", eye), ("overlay", 0.8)]);
+        let recording = 0.7 + (i % 4) as f64 * 0.05;
+        recent.push_cpu(&[("frame recording (CPU)", recording), ("prepare (CPU)", 0.5), ("frame graph (CPU)", 0.15)]);
     }
     let passes = [
         PlannedPass { name: "shadow map".into(), status: PassStatus::UpToDate },
