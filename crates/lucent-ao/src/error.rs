@@ -47,6 +47,16 @@ pub enum AoError {
         /// The limit, [`crate::MAX_ELEMENTS`].
         max: usize,
     },
+    /// A tree breaks the layout the stackless walk relies on
+    /// ([`crate::DiscTree::check`]): a bug in what assembled it, never
+    /// the user's input.
+    #[error("disc tree node {node}: {broken}; the walk needs the layout DiscTree::build and SceneTree make")]
+    Layout {
+        /// The first node found wrong.
+        node: usize,
+        /// What is wrong with it.
+        broken: String,
+    },
     /// A setting is outside its range.
     #[error("ambient occlusion setting {name} = {value} is invalid; {expected}")]
     Setting {

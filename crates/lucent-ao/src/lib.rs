@@ -16,19 +16,26 @@
 //! # Ok::<(), lucent_ao::AoError>(())
 //! ```
 //!
-//! Disc AO rebuilds its elements from the geometry whenever it moves
-//! ([`elements_from_triangles`], then [`DiscTree::build`]), so it follows
-//! animation at the cost of O(n log n) per change, and needs no rays and
-//! no screen: what is off screen still occludes.
+//! Disc AO makes its elements from the geometry ([`elements_from_triangles`],
+//! then [`DiscTree::build`]), so it needs no rays and no screen: what is off
+//! screen still occludes. It follows animation without building again: a
+//! tree built once in an object's own space is moved with the object
+//! ([`DiscTree::placed`], O(nodes) for a [`Similarity`]), and the scene's
+//! tree is assembled from the objects' ([`SceneTree`]), patched in place
+//! where only some of them moved. Only an object whose mesh changes, or
+//! whose transform is not a similarity, pays O(n log n) again.
 
 // Every `pub` item is reachable from outside the crate, so that `pub`
 // says what the crate exports and nothing else (`pub(crate)` otherwise).
 #![warn(unreachable_pub)]
 
+mod check;
 mod disc;
 mod element;
 mod error;
 mod horizon;
+mod scene_tree;
+mod similarity;
 mod tree;
 
 pub use disc::{
@@ -37,6 +44,8 @@ pub use disc::{
 pub use element::{Element, elements_from_triangles, safe_normalize};
 pub use error::AoError;
 pub use horizon::{SliceFrame, slice_arc, slice_frame, slice_visibility};
+pub use scene_tree::{Change, Part, SceneTree};
+pub use similarity::Similarity;
 pub use tree::{DiscNode, DiscTree, node_weight};
 
 /// Re-exported so that users name the same `glam` version as lucent.
