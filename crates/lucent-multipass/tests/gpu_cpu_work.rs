@@ -62,3 +62,45 @@ fn the_disc_tree_build_is_timed_on_the_cpu_only_in_frames_that_build_it() {
     }
     assert_eq!(built, [true, false, false, true]);
 }
+
+/// A frame in which only the torus moved writes only the torus's part of
+/// the tree (and the node above both objects) into the buffers the frames
+/// before filled, and draws what a recorder that uploads the whole tree
+/// at once draws: the ranges land where the walk reads them.
+#[test]
+#[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
+fn a_frame_that_writes_only_what_moved_draws_what_a_whole_upload_draws() {
+    use lucent_gpu::{PassTimer, RenderTarget};
+    use lucent_multipass::ao::{AoFrameRecorder, AoMethod, AoSettings};
+    let c = ctx();
+    let _turn = c.one_at_a_time();
+    let target = RenderTarget::new(c, 48, 48).unwrap();
+    let settings = AoSettings {
+        method: AoMethod::Disc { passes: 2, per_vertex: false },
+        params: DiscParams { opening: 1.0, max_distance: 0.6 },
+        ao_only: true,
+        background: [0.0; 3],
+    };
+    let mut timer = PassTimer::new(c, 16);
+    let mut frame = |recorder: &mut AoFrameRecorder, scene: &Scene| {
+        let mut encoder = c.device.create_command_encoder(&Default::default());
+        recorder.encode(c, scene, &settings, &target.frame(1), &mut encoder, &mut timer).unwrap();
+        c.queue.submit([encoder.finish()]);
+        recorder.read_ao(c, &settings.method).unwrap()
+    };
+    // A floor finer than the torus, so that the torus is the lesser part.
+    let mut scene = scene();
+    scene.objects[0].mesh = scene.add_mesh(Mesh::plane(1.5, 1.5, 16));
+    let mut moving = AoFrameRecorder::new(c, target.format()).unwrap();
+    let first = frame(&mut moving, &scene);
+    let whole = moving.tree_bytes_last;
+    for step in 1..4 {
+        scene.objects[1].transform = Mat4::from_translation(Vec3::new(0.03 * step as f32, 0.15, 0.0));
+        let moved = frame(&mut moving, &scene);
+        assert_eq!((moving.tree_builds, moving.placed_last), (2, 1), "step {step}: the torus placed, nothing built");
+        assert!(moving.tree_bytes_last * 2 < whole, "step {step}: {} of {whole} bytes written", moving.tree_bytes_last);
+        let fresh = frame(&mut AoFrameRecorder::new(c, target.format()).unwrap(), &scene);
+        assert_eq!(moved, fresh, "step {step}: the patched tree draws otherwise than the whole one");
+        assert_ne!(moved, first, "step {step}: the torus's move shows");
+    }
+}

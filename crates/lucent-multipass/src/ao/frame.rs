@@ -4,22 +4,25 @@
 //!
 //! The G-buffer and the AO images are transients from the graph's pool. The
 //! disc tree's buffers (nodes, leaves, order) are persistent graph buffers
-//! keyed by the scene's geometry, so the pass that builds the tree on the
-//! CPU and uploads it runs only in a frame whose geometry changed (an
-//! object moved, or a mesh was cut again): a still scene pays for its tree
-//! once. The element passes' AO and the vertices' AO are transient buffers.
+//! keyed by the scene's geometry, so the pass that brings the tree up to
+//! date on the CPU and uploads it runs only in a frame whose geometry
+//! changed (an object moved, or a mesh was cut again): a still scene pays
+//! for its tree once. Even then it redoes only what moved ([`TreeCache`]:
+//! each mesh's tree built once, each moved object's placed, the changed
+//! ranges written). The element passes' AO and the vertices' AO are
+//! transient buffers.
 //! At several samples a pixel the present pass draws the objects again
 //! into multisampled transients, resolved into the screen by a pass of its
 //! own (`present.rs` says why only that pass is multisampled).
 
 use super::{
     AO_FORMAT, AoGeometry, AoScreen, DiscAo, DiscBuffers, DiscLayout, GBUFFER_FORMATS, GBufferViews, MsaaPresent,
-    ScreenAo, ScreenPass, clear_ao_view, read_ao, scene_elements,
+    ScreenAo, ScreenPass, TreeCache, clear_ao_view, read_ao,
 };
 use crate::MultipassError;
 use crate::cpu::{Apart, run_graph};
 use crate::msaa::{Multisampled, RESOLVE_PASS};
-use lucent_ao::{DiscParams, DiscTree};
+use lucent_ao::DiscParams;
 use lucent_gpu::{DEPTH_FORMAT, FrameTarget, GpuContext, GpuError, PassTimer, wgpu};
 use lucent_graph::{
     Access, BufferAccess, BufferDesc, BufferId, Executor, FrameGraph, GraphError, PassContext, PassStatus, Plan,
@@ -34,8 +37,8 @@ pub enum AoMethod {
     /// No occlusion (AO 1 everywhere): the baseline.
     None,
     /// Bunnell's method (GPU Gems 2, chapter 14): every vertex is a disc
-    /// element, the elements in lucent-ao's tree (rebuilt when the geometry
-    /// moves). Each element pass computes every element's AO from the
+    /// element, the elements in lucent-ao's tree (each object's part built
+    /// once for its mesh and moved with the object). Each element pass computes every element's AO from the
     /// others (the tree takes distant groups as one disc; an opening of 0
     /// walks them all), the next weighting each occluder by its own AO to
     /// undo the first pass's double shadowing; a last gather per pixel makes
@@ -93,7 +96,9 @@ impl AoMethod {
 /// [`AoFrameRecorder::pass_states`] of the disc method.
 pub const TREE_PASS: &str = "disc tree (CPU)";
 /// The timer's CPU work ([`lucent_gpu::PassTimer::cpu`]) of [`TREE_PASS`]
-/// when it runs: the elements gathered, their tree built and written to
+/// when it runs: the tree brought up to date ([`TreeCache::update`]: trees
+/// built only for meshes not seen before and for poses that are not
+/// similarities, the moved objects' placed) and what changed written to
 /// the upload. A frame that keeps the tree (the geometry did not move)
 /// does none of it.
 pub const TREE_BUILD: &str = "disc tree build and upload (CPU)";
@@ -114,13 +119,23 @@ pub struct AoFrameRecorder {
     present: Option<MsaaPresent>,
     format: wgpu::TextureFormat,
     executor: Executor,
-    /// How many times the elements were rebuilt and uploaded.
+    /// The trees kept between frames, object by object.
+    trees: RefCell<TreeCache>,
+    /// How many times the tree was brought up to date and uploaded.
     pub rebuilds: u64,
     /// The number of disc elements of the last tree built.
     pub elements: usize,
-    /// Whether the last frame built and uploaded the tree (its geometry
-    /// moved) rather than keeping the one uploaded before.
+    /// Whether the last frame brought the tree up to date and uploaded it
+    /// (its geometry moved) rather than keeping the one uploaded before.
     pub rebuilt_last: bool,
+    /// How many trees were built from elements, O(n log n) each: one a
+    /// mesh, plus one a pose of an object that is not a similarity.
+    pub tree_builds: u64,
+    /// How many objects the last frame placed anew (those that moved).
+    pub placed_last: usize,
+    /// Bytes of the tree the last frame wrote to the GPU: everything, or
+    /// only the ranges of what moved.
+    pub tree_bytes_last: u64,
     /// The plan of the last frame (what ran, what was kept, what was pooled).
     pub last_plan: Option<Plan>,
 }
@@ -211,9 +226,13 @@ impl AoFrameRecorder {
             present: None,
             format,
             executor: Executor::new(),
+            trees: RefCell::new(TreeCache::default()),
             rebuilds: 0,
             elements: 0,
             rebuilt_last: false,
+            tree_builds: 0,
+            placed_last: 0,
+            tree_bytes_last: 0,
             last_plan: None,
         })
     }
@@ -263,7 +282,10 @@ impl AoFrameRecorder {
 
     /// How many disc elements the last tree had and how often it was built.
     pub fn report(&self) -> String {
-        format!("disc elements: {}, tree rebuilt and uploaded {} times", self.elements, self.rebuilds)
+        format!(
+            "disc elements: {}, tree updated and uploaded {} times, {} trees built from elements",
+            self.elements, self.rebuilds, self.tree_builds
+        )
     }
 
     /// Records one frame of `scene`, seen by its camera, into `target`.
@@ -318,10 +340,12 @@ impl AoFrameRecorder {
         let shown = ao.or(raw).expect("a frame shows the AO or the raw image");
 
         let (geometry, screen_ao, disc, timers, built_ref) = (&self.geometry, &self.screen, &self.disc, &timer, &built);
+        let trees = &self.trees;
         let msaa_present = &self.present;
         let ids = match settings.method {
             AoMethod::Disc { .. } => {
-                Some(Self::declare_tree(disc, ctx, &mut g, scene, (passes, per_vertex), (built_ref, timers, &apart))?)
+                let kept = (built_ref, timers, &apart);
+                Some(Self::declare_tree((disc, trees), ctx, &mut g, scene, (passes, per_vertex), kept)?)
             }
             _ => None,
         };
@@ -461,6 +485,10 @@ impl AoFrameRecorder {
         if let Some(n) = built.get() {
             (self.elements, self.rebuilds) = (n, self.rebuilds + 1);
         }
+        let trees = self.trees.borrow();
+        self.tree_builds = trees.builds;
+        (self.placed_last, self.tree_bytes_last) =
+            if self.rebuilt_last { (trees.placed, trees.written_bytes) } else { (0, 0) };
         self.last_plan = Some(plan);
         Ok(())
     }
@@ -472,10 +500,15 @@ impl AoFrameRecorder {
 
     /// Declares the tree's persistent buffers, keyed by `scene`'s geometry,
     /// the transient ones `passes` element passes need, and the pass that
-    /// builds the tree on the CPU and uploads it (which counts into `built`
-    /// the elements it built, and times that work as [`TREE_BUILD`]).
+    /// brings `trees` up to date and uploads what changed (which counts
+    /// into `built` the elements of the tree, and times that work as
+    /// [`TREE_BUILD`]).
+    ///
+    /// The key is the whole scene's (every mesh and transform): the
+    /// uploaded tree is in world space, so any object that moved changes
+    /// it; the finer keys of what is redone live in [`TreeCache`].
     fn declare_tree<'a>(
-        disc: &'a DiscAo,
+        (disc, trees): (&'a DiscAo, &'a RefCell<TreeCache>),
         ctx: &'a GpuContext,
         g: &mut FrameGraph<'a>,
         scene: &'a Scene,
@@ -505,10 +538,10 @@ impl AoFrameRecorder {
             .record(move |pc| {
                 let buffers = ids.buffers(pc)?;
                 let n = apart.time(timers, TREE_BUILD, || -> Result<usize, MultipassError> {
-                    let elements = scene_elements(scene)?;
-                    let tree = DiscTree::build(&elements)?;
-                    disc.write_tree(ctx, &tree, &buffers)?;
-                    Ok(elements.len())
+                    let mut trees = trees.borrow_mut();
+                    let change = trees.update(scene)?;
+                    trees.write(ctx, disc, &change, &buffers)?;
+                    Ok(layout.elements)
                 })?;
                 built.set(Some(n));
                 Ok(())

@@ -5,8 +5,9 @@
 //! present pass (`screen.rs`, `ao.wgsl`), the multisampled present pass
 //! that anti-aliases the image (`present.rs`, `present.wgsl`), what they share (`common.rs`:
 //! the images and their readback), and the whole frame (`frame.rs`: the
-//! geometry pass, one method, the present pass; the disc tree rebuilt only
-//! in a frame whose geometry changed).
+//! geometry pass, one method, the present pass; the disc tree brought up
+//! to date only in a frame whose geometry changed, object by object as
+//! `trees.rs` keeps it).
 
 mod common;
 mod disc;
@@ -14,6 +15,7 @@ mod frame;
 mod gbuffer;
 mod present;
 mod screen;
+mod trees;
 
 pub use common::{AO_FORMAT, AoImages, GBufferViews, clear_ao, clear_ao_view, read_ao};
 pub use disc::{DiscAo, DiscBuffers, DiscLayout, DiscUniforms, ao_element_wgsl, scene_elements};
@@ -21,3 +23,4 @@ pub use frame::{AoFrameRecorder, AoMethod, AoSettings, TREE_BUILD, TREE_PASS};
 pub use gbuffer::{AoGeometry, GBUFFER_FORMATS, GBUFFER_WGSL};
 pub use present::{AO_PRESENT_WGSL, AoPresent, MsaaPresent, ao_present_wgsl};
 pub use screen::{AO_WGSL, AoScreen, ScreenAo, ScreenPass, ao_screen_wgsl};
+pub use trees::TreeCache;
