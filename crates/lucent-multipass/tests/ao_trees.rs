@@ -5,7 +5,7 @@
 //! from them), while only new meshes and poses that are no similarity are
 //! built from elements.
 
-use lucent_ao::{Change, DiscParams, DiscTree, disc_gather};
+use lucent_ao::{Change, DiscParams, DiscTree, disc_gather, disc_passes, element_pass};
 use lucent_multipass::ao::{TreeCache, scene_elements};
 use lucent_scene::glam::{Mat4, Quat, Vec3};
 use lucent_scene::{Camera, Mesh, Object, Scene};
@@ -110,4 +110,40 @@ fn a_new_mesh_is_built_and_a_vanishing_scale_makes_no_nan() {
         cache.update(&scene).unwrap();
         assert_current(&cache, &scene, &format!("the torus at scale {scale}"));
     }
+}
+
+/// Each vertex's AO after two element passes (the second weighted by the
+/// first), in mesh order: what the per-vertex scatter uploads.
+fn vertex_ao(tree: &DiscTree, params: &DiscParams) -> Vec<f32> {
+    let weights = disc_passes(tree, 2, params).unwrap();
+    tree.input_order(&element_pass(tree, weights.as_deref(), params))
+}
+
+/// Every leaf walked (opening 0), the kept tree gives each vertex the AO
+/// one tree over the whole scene gives: its leaves, weights and order
+/// stand for the same elements. With groups (the demo's opening of 2) the
+/// far field is grouped by object and differs a little.
+#[test]
+fn every_vertex_gets_the_ao_one_tree_over_the_scene_gives() {
+    let mut scene = scene();
+    scene.objects[2].transform = torus_pose(0.7, Vec3::splat(0.8));
+    let mut cache = TreeCache::default();
+    cache.update(&scene).unwrap();
+    let (kept, one) = (cache.tree().unwrap(), DiscTree::build(&scene_elements(&scene).unwrap()).unwrap());
+    let every = DiscParams { opening: 0.0, max_distance: 0.6 };
+    let flat = vertex_ao(&one, &every);
+    let mean = |a: &[f32], b: &[f32]| a.iter().zip(b).map(|(x, y)| (x - y).abs()).sum::<f32>() / a.len() as f32;
+    let largest = |a: &[f32], b: &[f32]| a.iter().zip(b).map(|(x, y)| (x - y).abs()).fold(0.0, f32::max);
+    assert!(largest(&vertex_ao(kept, &every), &flat) < 1e-4, "every leaf walked, yet the vertices' AO differs");
+    let grouped = DiscParams { opening: 2.0, max_distance: 0.6 };
+    let (ours, theirs) = (vertex_ao(kept, &grouped), vertex_ao(&one, &grouped));
+    let (e_ours, e_theirs) = (mean(&ours, &flat), mean(&theirs, &flat));
+    eprintln!(
+        "opening 2 against every leaf: kept tree off by {e_ours:.5} on average (largest {:.5}), one tree by \
+         {e_theirs:.5} (largest {:.5})",
+        largest(&ours, &flat),
+        largest(&theirs, &flat)
+    );
+    // Measured 0.0094 against 0.0082: within 30%.
+    assert!(e_ours < 1.3 * e_theirs, "grouped by object, the far field is off by {e_ours} against {e_theirs}");
 }
