@@ -100,10 +100,15 @@ pub fn disc_gather(
         let reach = params.max_distance + node.radius;
         let leaf = node.count == 1;
         let far = params.opening * node.radius;
+        // A group is one disc only when it lies wholly inside the maximum
+        // distance: one that straddles it would count all its elements or
+        // none by where its centre falls, and how a tree happens to group
+        // them near that sphere would decide the AO.
+        let inside = d2.sqrt() + node.radius <= params.max_distance;
         if d2 > reach * reach {
             // The whole group is beyond the maximum distance.
             i = node.skip as usize;
-        } else if leaf || (params.opening > 0.0 && d2 > far * far) {
+        } else if leaf || (params.opening > 0.0 && d2 > far * far && inside) {
             if d2 <= max2 && !(leaf && node.first == exclude) {
                 sum += weights.map_or(1.0, |w| w[i]) * disc_occlusion(p, n, node);
             }

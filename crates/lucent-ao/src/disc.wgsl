@@ -53,9 +53,11 @@ fn disc_gather(p: vec3<f32>, n: vec3<f32>, exclude: u32, params: DiscParams) -> 
         let reach = params.max_distance + node.radius;
         let leaf = node.count == 1u;
         let far = params.opening * node.radius;
+        // One disc only when wholly inside the maximum distance (disc.rs says why).
+        let inside = sqrt(d2) + node.radius <= params.max_distance;
         if d2 > reach * reach {
             i = node.skip;
-        } else if leaf || (params.opening > 0.0 && d2 > far * far) {
+        } else if leaf || (params.opening > 0.0 && d2 > far * far && inside) {
             if d2 <= max2 && !(leaf && node.first == exclude) {
                 var weight = 1.0;
                 if params.weighted != 0u {

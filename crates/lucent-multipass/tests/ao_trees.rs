@@ -122,7 +122,9 @@ fn vertex_ao(tree: &DiscTree, params: &DiscParams) -> Vec<f32> {
 /// Every leaf walked (opening 0), the kept tree gives each vertex the AO
 /// one tree over the whole scene gives: its leaves, weights and order
 /// stand for the same elements. With groups (the demo's opening of 2) the
-/// far field is grouped by object and differs a little.
+/// far field is grouped by object: pure groups are smaller than the mixed
+/// ones a tree over the whole scene makes near a floor, so the walk opens
+/// fewer and is a little further off.
 #[test]
 fn every_vertex_gets_the_ao_one_tree_over_the_scene_gives() {
     let mut scene = scene();
@@ -144,6 +146,8 @@ fn every_vertex_gets_the_ao_one_tree_over_the_scene_gives() {
         largest(&ours, &flat),
         largest(&theirs, &flat)
     );
-    // Measured 0.0094 against 0.0082: within 30%.
-    assert!(e_ours < 1.3 * e_theirs, "grouped by object, the far field is off by {e_ours} against {e_theirs}");
+    // Measured 0.0047 against 0.0030 (with groups across the maximum
+    // distance taken whole or dropped, as the walk did before, 0.0094 and
+    // 0.0082).
+    assert!(e_ours < 1.8 * e_theirs, "grouped by object, the far field is off by {e_ours} against {e_theirs}");
 }
