@@ -5,7 +5,7 @@
 //! object of many moved redoes O(that object) on the CPU and writes only
 //! those ranges, not O(n log n) over the whole scene.
 
-use crate::tree::{DiscNode, DiscTree};
+use crate::tree::{DiscNode, DiscTree, inner_node};
 use crate::{AoError, MAX_ELEMENTS};
 use glam::Vec3;
 use std::ops::Range;
@@ -218,16 +218,7 @@ fn combine(a: &DiscNode, b: &DiscNode, skip: u32) -> DiscNode {
     let centre = pa * wa + pb * wb;
     let normal = if area > 0.0 { Vec3::from(a.normal) * wa + Vec3::from(b.normal) * wb } else { Vec3::ZERO };
     let radius = ((pa - centre).length() + a.radius).max((pb - centre).length() + b.radius);
-    DiscNode {
-        position: centre.to_array(),
-        area,
-        normal: normal.clamp_length_max(1.0).to_array(),
-        radius,
-        skip,
-        first: a.first,
-        count: a.count + b.count,
-        pad: 0,
-    }
+    inner_node([centre, normal], area, radius, [skip, a.first, a.count + b.count])
 }
 
 /// `ranges` sorted, with the overlapping and adjacent ones joined: fewer,

@@ -151,6 +151,17 @@ fn group_disc(leaves: &[DiscNode], skip: u32, first: u32) -> DiscNode {
     let normal =
         if area > 0.0 { leaves.iter().map(|l| Vec3::from(l.normal) * l.area).sum::<Vec3>() / area } else { Vec3::ZERO };
     let radius = leaves.iter().map(|l| (Vec3::from(l.position) - centre).length() + l.radius).fold(0.0, f32::max);
+    inner_node([centre, normal], area, radius, [skip, first, leaves.len() as u32])
+}
+
+/// An inner node of `[centre, mean normal]`, `area` and `radius`, at
+/// `[skip, first, count]` of the layout.
+pub(crate) fn inner_node(
+    [centre, normal]: [Vec3; 2],
+    area: f32,
+    radius: f32,
+    [skip, first, count]: [u32; 3],
+) -> DiscNode {
     DiscNode {
         position: centre.to_array(),
         area,
@@ -159,7 +170,7 @@ fn group_disc(leaves: &[DiscNode], skip: u32, first: u32) -> DiscNode {
         radius,
         skip,
         first,
-        count: leaves.len() as u32,
+        count,
         pad: 0,
     }
 }

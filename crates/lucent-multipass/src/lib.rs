@@ -5,8 +5,8 @@
 //! - [`ao`]: ambient occlusion after lucent-ao: a geometry pass into a
 //!   small G-buffer, Bunnell's disc elements (their tree's passes in
 //!   compute, the per-pixel gather) or GTAO with its denoise, and the
-//!   present pass; the whole frame rebuilds the disc tree only when the
-//!   geometry moved.
+//!   present pass; the whole frame brings the disc tree up to date only
+//!   when the geometry moved, and then only for the objects that moved.
 //! - [`dof`]: depth of field after the scene pass, by the original's blur
 //!   and mix, a depth-aware gather (full or half resolution) or the
 //!   accumulation of pinhole frames through the aperture.

@@ -21,6 +21,18 @@ fn scene() -> Scene {
     scene
 }
 
+/// Two disc passes, the last per pixel, in a short reach; the AO alone
+/// when `ao_only`.
+fn disc_settings(ao_only: bool) -> lucent_multipass::ao::AoSettings {
+    use lucent_multipass::ao::{AoMethod, AoSettings};
+    AoSettings {
+        method: AoMethod::Disc { passes: 2, per_vertex: false },
+        params: DiscParams { opening: 1.0, max_distance: 0.6 },
+        ao_only,
+        background: [0.0; 3],
+    }
+}
+
 /// The disc tree's CPU work is timed apart, in the frames that build it:
 /// the first, and one whose torus moved; a frame whose geometry stood
 /// still keeps the tree and times no build, only its preparation and the
@@ -29,18 +41,13 @@ fn scene() -> Scene {
 #[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
 fn the_disc_tree_build_is_timed_on_the_cpu_only_in_frames_that_build_it() {
     use lucent_gpu::{PassTimer, RECORDING, RenderTarget};
-    use lucent_multipass::ao::{AoFrameRecorder, AoMethod, AoSettings, TREE_BUILD};
+    use lucent_multipass::ao::{AoFrameRecorder, TREE_BUILD};
     use lucent_multipass::cpu::{GRAPH, PREPARE};
     let c = ctx();
     let _turn = c.one_at_a_time();
     let target = RenderTarget::new(c, 64, 64).unwrap();
     let mut recorder = AoFrameRecorder::new(c, target.format()).unwrap();
-    let settings = AoSettings {
-        method: AoMethod::Disc { passes: 2, per_vertex: false },
-        params: DiscParams { opening: 1.0, max_distance: 0.6 },
-        ao_only: false,
-        background: [0.0; 3],
-    };
+    let settings = disc_settings(false);
     let mut scene = scene();
     let mut timer = PassTimer::new(c, 16);
     let mut built = Vec::new();
@@ -71,16 +78,11 @@ fn the_disc_tree_build_is_timed_on_the_cpu_only_in_frames_that_build_it() {
 #[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
 fn a_frame_that_writes_only_what_moved_draws_what_a_whole_upload_draws() {
     use lucent_gpu::{PassTimer, RenderTarget};
-    use lucent_multipass::ao::{AoFrameRecorder, AoMethod, AoSettings};
+    use lucent_multipass::ao::AoFrameRecorder;
     let c = ctx();
     let _turn = c.one_at_a_time();
     let target = RenderTarget::new(c, 48, 48).unwrap();
-    let settings = AoSettings {
-        method: AoMethod::Disc { passes: 2, per_vertex: false },
-        params: DiscParams { opening: 1.0, max_distance: 0.6 },
-        ao_only: true,
-        background: [0.0; 3],
-    };
+    let settings = disc_settings(true);
     let mut timer = PassTimer::new(c, 16);
     let mut frame = |recorder: &mut AoFrameRecorder, scene: &Scene| {
         let mut encoder = c.device.create_command_encoder(&Default::default());
