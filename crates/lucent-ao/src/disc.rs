@@ -31,6 +31,15 @@ use glam::Vec3;
 /// pixel lying on an element): there is no direction between them.
 pub const COINCIDENT: f32 = 1e-12;
 
+/// How many times farther than the opening asks a group across the
+/// maximum distance must be to count as one disc. Opening every such group
+/// (an infinite factor) would take dynamicao's walk from about 250 nodes an
+/// element to 800; 2 takes it to about 330 and the error against every
+/// leaf from 0.0079 to 0.0040 (one tree over the scene) or 0.0132 to
+/// 0.0057 (a tree of each object's own, whose pure groups are smaller
+/// and more often across that sphere).
+pub const STRADDLE: f32 = 2.0;
+
 /// How the tree is walked.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct DiscParams {
@@ -100,15 +109,15 @@ pub fn disc_gather(
         let reach = params.max_distance + node.radius;
         let leaf = node.count == 1;
         let far = params.opening * node.radius;
-        // A group is one disc only when it lies wholly inside the maximum
-        // distance: one that straddles it would count all its elements or
-        // none by where its centre falls, and how a tree happens to group
-        // them near that sphere would decide the AO.
-        let inside = d2.sqrt() + node.radius <= params.max_distance;
+        // A group across the maximum distance counts all its elements or
+        // none by where its centre falls, so how a tree happens to group
+        // them near that sphere would decide the AO: such a group is one
+        // disc only [`STRADDLE`] times as far as the opening asks.
+        let far = if d2.sqrt() + node.radius <= params.max_distance { far } else { STRADDLE * far };
         if d2 > reach * reach {
             // The whole group is beyond the maximum distance.
             i = node.skip as usize;
-        } else if leaf || (params.opening > 0.0 && d2 > far * far && inside) {
+        } else if leaf || (params.opening > 0.0 && d2 > far * far) {
             if d2 <= max2 && !(leaf && node.first == exclude) {
                 sum += weights.map_or(1.0, |w| w[i]) * disc_occlusion(p, n, node);
             }

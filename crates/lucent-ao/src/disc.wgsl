@@ -26,6 +26,8 @@ struct DiscParams {
 @group(0) @binding(1) var<storage, read> disc_weights: array<f32>;
 
 const DISC_COINCIDENT: f32 = 1e-12;
+// lucent-ao's STRADDLE.
+const DISC_STRADDLE: f32 = 2.0;
 const DISC_PI: f32 = 3.14159265358979;
 const DISC_NO_LEAF: u32 = 0xffffffffu;
 
@@ -52,12 +54,15 @@ fn disc_gather(p: vec3<f32>, n: vec3<f32>, exclude: u32, params: DiscParams) -> 
         let d2 = dot(v, v);
         let reach = params.max_distance + node.radius;
         let leaf = node.count == 1u;
-        let far = params.opening * node.radius;
-        // One disc only when wholly inside the maximum distance (disc.rs says why).
-        let inside = sqrt(d2) + node.radius <= params.max_distance;
+        var far = params.opening * node.radius;
+        // Across the maximum distance, one disc only STRADDLE times as far
+        // (disc.rs says why).
+        if sqrt(d2) + node.radius > params.max_distance {
+            far *= DISC_STRADDLE;
+        }
         if d2 > reach * reach {
             i = node.skip;
-        } else if leaf || (params.opening > 0.0 && d2 > far * far && inside) {
+        } else if leaf || (params.opening > 0.0 && d2 > far * far) {
             if d2 <= max2 && !(leaf && node.first == exclude) {
                 var weight = 1.0;
                 if params.weighted != 0u {

@@ -39,7 +39,7 @@ mod similarity;
 mod tree;
 
 pub use disc::{
-    COINCIDENT, DiscParams, disc_ambient, disc_gather, disc_occlusion, disc_passes, element_pass, node_pass,
+    COINCIDENT, DiscParams, STRADDLE, disc_ambient, disc_gather, disc_occlusion, disc_passes, element_pass, node_pass,
 };
 pub use element::{Element, elements_from_triangles, safe_normalize};
 pub use error::AoError;

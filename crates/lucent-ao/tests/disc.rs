@@ -3,7 +3,7 @@
 
 use glam::{Mat4, Vec3};
 use lucent_ao::{
-    AoError, DiscNode, DiscParams, DiscTree, Element, MAX_PASSES, disc_ambient, disc_gather, disc_occlusion,
+    AoError, DiscNode, DiscParams, DiscTree, Element, MAX_PASSES, STRADDLE, disc_ambient, disc_gather, disc_occlusion,
     disc_passes, element_pass, elements_from_triangles,
 };
 use proptest::prelude::*;
@@ -270,10 +270,11 @@ fn reference_values() {
     insta::assert_snapshot!(s);
 }
 
-/// A group that straddles the maximum distance is opened, not taken whole
-/// or dropped by where its centre falls: two discs facing a receiver, one
-/// inside the distance and one outside, whose group is far enough to be
-/// one disc by the opening alone and has its centre outside.
+/// A group that straddles the maximum distance is one disc only at
+/// [`STRADDLE`] times the opening's distance, not taken whole or dropped
+/// by where its centre falls: two discs facing a receiver, one inside the
+/// distance and one outside, whose group is far enough to be one disc by
+/// the opening alone, not by twice it, and has its centre outside.
 #[test]
 fn a_group_across_the_maximum_distance_counts_only_its_elements_inside() {
     let near = disc(Vec3::new(0.0, 0.4, 0.0), -Vec3::Y, 0.01);
@@ -283,13 +284,15 @@ fn a_group_across_the_maximum_distance_counts_only_its_elements_inside() {
         Element { position: far.position.into(), normal: -Vec3::Y, area: 0.01 },
     ])
     .unwrap();
-    assert!(tree.nodes[0].radius < 0.3, "the group is one disc at opening 1: radius {}", tree.nodes[0].radius);
-    let params = DiscParams { opening: 1.0, max_distance: 0.5 };
+    let (r, d) = (tree.nodes[0].radius, Vec3::from(tree.nodes[0].position).length());
+    let opening = 1.5;
+    assert!(opening * r < d && d < STRADDLE * opening * r, "radius {r} at {d}: one disc by the opening alone");
+    let params = DiscParams { opening, max_distance: 0.5 };
     let got = disc_gather(&tree.nodes, None, Vec3::ZERO, Vec3::Y, u32::MAX, &params);
     let want = disc_occlusion(Vec3::ZERO, Vec3::Y, &near);
     assert!((got - want).abs() <= 1e-6 * want, "{got} against the near disc's {want}");
     // Wholly inside, the same group is one disc.
-    let inside = DiscParams { opening: 1.0, max_distance: 2.0 };
+    let inside = DiscParams { opening, max_distance: 2.0 };
     let got = disc_gather(&tree.nodes, None, Vec3::ZERO, Vec3::Y, u32::MAX, &inside);
     assert_eq!(got, disc_occlusion(Vec3::ZERO, Vec3::Y, &tree.nodes[0]));
 }

@@ -146,8 +146,8 @@ fn every_vertex_gets_the_ao_one_tree_over_the_scene_gives() {
         largest(&ours, &flat),
         largest(&theirs, &flat)
     );
-    // Measured 0.0047 against 0.0030 (with groups across the maximum
-    // distance taken whole or dropped, as the walk did before, 0.0094 and
-    // 0.0082).
+    // Measured 0.0059 against 0.0038 (before the walk took groups across
+    // the maximum distance more carefully, lucent_ao::STRADDLE, 0.0094
+    // against 0.0082).
     assert!(e_ours < 1.8 * e_theirs, "grouped by object, the far field is off by {e_ours} against {e_theirs}");
 }
