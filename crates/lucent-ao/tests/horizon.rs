@@ -99,3 +99,25 @@ fn the_wgsl_twins_validate_and_disc_node_matches_the_rust_layout() {
     assert!(s.contains(&format!("struct DiscNode ({} bytes)", std::mem::size_of::<lucent_ao::DiscNode>())));
     insta::assert_snapshot!(s);
 }
+
+/// The walk's constants are the same on both sides: a `DISC_STRADDLE` or
+/// `DISC_COINCIDENT` that drifted from lucent-ao's would walk the tree one
+/// way on the CPU and another on the GPU, where only a GPU test would see
+/// it, and only near the maximum distance.
+#[test]
+fn the_disc_walk_constants_are_lucent_aos() {
+    let module = validate("disc.wgsl", DISC_WGSL);
+    let f32_of = |name: &str| {
+        let (_, c) = module
+            .constants
+            .iter()
+            .find(|(_, c)| c.name.as_deref() == Some(name))
+            .unwrap_or_else(|| panic!("no WGSL constant {name}"));
+        match module.global_expressions[c.init] {
+            naga::Expression::Literal(naga::Literal::F32(v)) => v,
+            ref e => panic!("{name} is {e:?}, not an f32 literal"),
+        }
+    };
+    assert_eq!(f32_of("DISC_STRADDLE"), lucent_ao::STRADDLE);
+    assert_eq!(f32_of("DISC_COINCIDENT"), lucent_ao::COINCIDENT);
+}
