@@ -170,7 +170,7 @@ fn the_ambient_occlusion_figures_are_the_chart() {
         let ((a0, a1), (b0, b1)) = (span(a), span(b));
         a0 <= b1 && b0 <= a1
     };
-    assert!(!overlap("gtao 2x4", "disc 1 pass per vertex") && !overlap("gtao 4x8", "gtao 4x8 raw"));
+    assert!(overlap("gtao 2x4", "disc 1 pass per vertex") && overlap("gtao 4x8", "gtao 4x8 raw"));
     assert!(overlap("disc 1 pass", "disc 1 pass detail 1") && overlap("disc 1 pass", "disc 1 pass detail 4"));
     let (g, d) = (span("gtao 2x4"), span("disc 1 pass per vertex"));
     assert_says(
@@ -199,7 +199,7 @@ fn the_ambient_occlusion_figures_are_the_chart() {
     assert_says(
         &readme,
         &format!(
-            "(4x8 with and without it: {:.0} and {:.0} ms, intervals apart; {:.1} against {:.1} invocations per pixel)",
+            "(4x8 with and without it: {:.0} and {:.0} ms, intervals overlapping; {:.1} against {:.1} invocations per pixel)",
             ms("gtao 4x8"),
             ms("gtao 4x8 raw"),
             count("gtao 4x8", "invocations"),
