@@ -203,10 +203,14 @@ impl DemoWindow {
                 .unwrap_or_else(|e| panic!("cannot start {bin}: {e}"))
         };
         // A demo that found no X server on a display that had just answered
-        // as the test's own: said with the server's state, and tried once
-        // more on a new display. (Seen in CI while the servers listened on the
-        // socket file alone: a second Xvfb took a number in use and replaced
-        // the first one's socket file; see `Display::start`.)
+        // as the test's own: said with the server's state, and tried twice
+        // more on new displays, a second apart. (Seen in CI while the servers
+        // listened on the socket file alone: a second Xvfb took a number in
+        // use and replaced the first one's socket file; see `Display::start`.
+        // Seen again in a clean-clone run with abstract sockets, on GL, in a
+        // test that started as another test's server was stopping: the demo
+        // could not connect to two fresh servers in a row, 0.8 s in all,
+        // where xdotool could; its cause is not known.)
         let title = format!("lucent: {}", Path::new(bin).file_name().unwrap().to_string_lossy());
         let shown = |display: &Display| {
             let out = tool("xdotool").args(["search", "--name", &title]).env("DISPLAY", &display.name).output();
@@ -232,11 +236,12 @@ impl DemoWindow {
             let no_server = err.contains("connection to X server");
             let state = display.state();
             assert!(
-                no_server && attempt == 0,
+                no_server && attempt < 2,
                 "the demo window exited ({status}):\n{err}\nX server {}: {state}",
                 display.name
             );
             eprintln!("{bin} found no X server at {} ({state}); once more on a new display", display.name);
+            std::thread::sleep(Duration::from_secs(1));
             display = Display::start();
             child = spawn(&display);
         }
