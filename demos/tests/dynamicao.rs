@@ -175,10 +175,10 @@ fn frames(sets: &[String], frames: usize) -> DynamicAo {
 
 /// Every method is planned by lucent-graph: the snapshots of a still
 /// scene's second frame show each pass and its status, the pooled images
-/// and the disc tree's buffers (the geometry key, a hash of float state,
-/// left out). In that frame the tree's pass is skipped, its buffers are
-/// not written and nothing is rebuilt; a frame in which the torus moved
-/// runs it again.
+/// and the disc tree's buffers (the keys, hashes of float state, named by
+/// their order). In that frame the tree's pass and the element passes are
+/// skipped, their buffers are not written and nothing is rebuilt; a frame
+/// in which the torus moved runs them again.
 #[test]
 #[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
 fn gpu_each_method_runs_through_the_graph_and_a_still_tree_is_kept() {
@@ -195,9 +195,15 @@ fn gpu_each_method_runs_through_the_graph_and_a_still_tree_is_kept() {
         let demo = frames(&sets(method), 2);
         let plan = demo.frame.last_plan.as_ref().unwrap();
         let mut text = plan.to_string();
+        // Each key (a hash of float state) by the order it first appears:
+        // the geometry's, then the element passes' output's.
+        let mut keys = Vec::new();
         for r in &plan.resources {
-            if let Residency::Persistent { key } = r.residency {
-                text = text.replace(&format!("{key:#x}"), "[geometry key]");
+            if let Residency::Persistent { key } = r.residency
+                && !keys.contains(&key)
+            {
+                keys.push(key);
+                text = text.replace(&format!("{key:#x}"), &format!("[key {}]", keys.len()));
             }
         }
         insta::assert_snapshot!(format!("dynamicao_plan_{name}"), text);
@@ -208,7 +214,10 @@ fn gpu_each_method_runs_through_the_graph_and_a_still_tree_is_kept() {
         assert_eq!(names[usize::from(disc)..], timed[..], "{name}: the timed passes in order");
         if disc {
             assert_eq!((names[0], states[0].status), (tree_pass, PassStatus::UpToDate), "{name}");
-            assert!(states[1..].iter().all(|p| p.status == PassStatus::Run), "{name}: {states:?}");
+            for p in &states[1..] {
+                let kept = if p.name == "elements" { PassStatus::UpToDate } else { PassStatus::Run };
+                assert_eq!(p.status, kept, "{name}: {states:?}");
+            }
             assert_eq!((demo.frame.rebuilds, demo.frame.rebuilt_last), (1, false), "{name}");
             for r in plan.resources.iter().filter(|r| matches!(r.residency, Residency::Persistent { .. })) {
                 assert!(!r.drawn, "{name}: {} was written in a still frame", r.name);
@@ -216,7 +225,8 @@ fn gpu_each_method_runs_through_the_graph_and_a_still_tree_is_kept() {
             let mut moving = sets(method);
             moving.push("animate=true".into());
             let demo = frames(&moving, 2);
-            assert_eq!(demo.pass_states().unwrap()[0].status, PassStatus::Run, "{name}: the torus moved");
+            let states = demo.pass_states().unwrap();
+            assert!(states.iter().all(|p| p.status == PassStatus::Run), "{name}: the torus moved: {states:?}");
             assert_eq!((demo.frame.rebuilds, demo.frame.rebuilt_last), (2, true), "{name}");
             let plan = demo.frame.last_plan.as_ref().unwrap();
             assert!(plan.resources.iter().any(|r| r.name == "disc nodes" && r.drawn), "{name}");

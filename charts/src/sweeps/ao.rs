@@ -103,7 +103,10 @@ pub fn run(ctx: &GpuContext) -> Result<Sweep, String> {
     for ((label, sets), time) in settings.iter().zip(costs) {
         let (mean, flip) = error(&gpu(ctx, sets, SIZE)?, &reference, SIZE)?;
         sweep.push(label.clone(), &[("settings", sets.join(" ")), ("flip", format!("{flip:.4}"))], time, mean);
-        sweep.set_last_ops(super::frame_ops::<DynamicAo>(&counting, sets, SIZE, 2)?);
+        // The second frame with the torus moving, as `ao_cost` times: a
+        // still one keeps the element passes' output.
+        let moving: Vec<String> = sets.iter().filter(|s| *s != "animate=false").cloned().collect();
+        sweep.set_last_ops(super::frame_ops::<DynamicAo>(&counting, &moving, SIZE, 2)?);
     }
     Ok(sweep)
 }

@@ -40,8 +40,7 @@ const FRAMES: u32 = 3;
 /// depend on the pixels, and their per-pixel passes still run.
 const STILL_SIZE: u32 = 32;
 /// Frames with the model still: the first builds what the second keeps
-/// (dynamicao's element passes run in both, most of a minute each at 10^6
-/// triangles).
+/// (dynamicao's tree and element passes run in the first only).
 const STILL_FRAMES: u32 = 2;
 
 /// CPU work timed on its own for the knobs of a density, milliseconds.

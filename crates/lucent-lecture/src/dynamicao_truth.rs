@@ -75,10 +75,15 @@ pub fn ao_error(ao: &[f32], surface: &[bool], reference: &[f32]) -> f64 {
 }
 
 /// A frame's wall time from submit to idle for `knobs` (the median of 3
-/// frames after a warm-up one). Not timestamps: lavapipe's timestamps
-/// around a compute pass do not bracket its dispatches.
+/// frames after a warm-up one), with the torus moving whatever `knobs`
+/// say: a still scene keeps its element passes' output and its frames
+/// would time only the final step, which is not what a method costs in a
+/// scene that moves. Not timestamps: lavapipe's timestamps around a
+/// compute pass do not bracket its dispatches.
 pub fn ao_cost(ctx: &GpuContext, knobs: &Knobs, size: (u32, u32)) -> Result<f64, DemoError> {
-    let (_, times, _) = render_image::<DynamicAo>(ctx, knobs, size, 4)?;
+    let mut moving = knobs.clone();
+    moving.set("animate=true")?;
+    let (_, times, _) = render_image::<DynamicAo>(ctx, &moving, size, 4)?;
     times.median_ms().ok_or(DemoError::Internal("a frame's render measured no time"))
 }
 

@@ -106,3 +106,63 @@ fn a_frame_that_writes_only_what_moved_draws_what_a_whole_upload_draws() {
         assert_ne!(moved, first, "step {step}: the torus's move shows");
     }
 }
+
+/// What the element passes leave for later passes is kept while nothing
+/// it depends on changes: a still frame skips them and draws what the
+/// frame that ran them drew, bit for bit; a new opening, a new pass count,
+/// the other final step or a moved torus runs them again, and each of
+/// those frames draws what a new recorder draws from nothing.
+#[test]
+#[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
+fn the_element_passes_are_kept_while_the_geometry_and_their_settings_stand_still() {
+    use lucent_gpu::{PassTimer, RenderTarget};
+    use lucent_graph::PassStatus;
+    use lucent_multipass::ao::{AoFrameRecorder, AoMethod, AoSettings};
+    let c = ctx();
+    let _turn = c.one_at_a_time();
+    let target = RenderTarget::new(c, 48, 48).unwrap();
+    let mut timer = PassTimer::new(c, 16);
+    let mut frame = |recorder: &mut AoFrameRecorder, scene: &Scene, settings: &AoSettings| {
+        let mut encoder = c.device.create_command_encoder(&Default::default());
+        recorder.encode(c, scene, settings, &target.frame(1), &mut encoder, &mut timer).unwrap();
+        c.queue.submit([encoder.finish()]);
+        let states = recorder.pass_states(&settings.method);
+        let elements = states.iter().find(|p| p.name == "elements").map(|p| p.status);
+        (recorder.read_ao(c, &settings.method).unwrap(), elements)
+    };
+    let per_pixel = disc_settings(true);
+    let opened = AoSettings { params: DiscParams { opening: 0.0, ..per_pixel.params }, ..per_pixel };
+    let three = AoSettings { method: AoMethod::Disc { passes: 3, per_vertex: false }, ..per_pixel };
+    let per_vertex = AoSettings { method: AoMethod::Disc { passes: 2, per_vertex: true }, ..per_pixel };
+    let mut scene = scene();
+    let mut recorder = AoFrameRecorder::new(c, target.format()).unwrap();
+    let mut last = None;
+    let (run, kept) = (Some(PassStatus::Run), Some(PassStatus::UpToDate));
+    for (step, settings, moved, status) in [
+        ("first", per_pixel, false, run),
+        ("still", per_pixel, false, kept),
+        ("still again", per_pixel, false, kept),
+        ("opening 0", opened, false, run),
+        ("opening 0, still", opened, false, kept),
+        ("three passes", three, false, run),
+        ("back to two", per_pixel, false, run),
+        ("per vertex", per_vertex, false, run),
+        ("per vertex, still", per_vertex, false, kept),
+        ("the torus moved", per_vertex, true, run),
+        ("per pixel after the move", per_pixel, false, run),
+        ("per pixel, still", per_pixel, false, kept),
+    ] {
+        if moved {
+            scene.objects[1].transform *= Mat4::from_translation(Vec3::new(0.05, 0.0, 0.0));
+        }
+        let (ao, elements) = frame(&mut recorder, &scene, &settings);
+        assert_eq!(elements, status, "{step}: the elements pass");
+        if status == kept {
+            assert_eq!(Some(&ao), last.as_ref(), "{step}: a kept frame draws what the frame before drew");
+        } else {
+            let fresh = frame(&mut AoFrameRecorder::new(c, target.format()).unwrap(), &scene, &settings).0;
+            assert_eq!(ao, fresh, "{step}: a frame that ran the element passes again draws what a new recorder draws");
+        }
+        last = Some(ao);
+    }
+}

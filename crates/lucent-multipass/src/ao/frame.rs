@@ -9,8 +9,11 @@
 //! changed (an object moved, or a mesh was cut again): a still scene pays
 //! for its tree once. Even then it redoes only what moved ([`TreeCache`]:
 //! each mesh's tree built once, each moved object's placed, the changed
-//! ranges written). The element passes' AO and the vertices' AO are
-//! transient buffers.
+//! ranges written). What the element passes leave for a later pass (the
+//! last element pass's AO, which the gather per pixel weights occluders
+//! by, or the vertices' AO) is persistent too, keyed by the geometry and
+//! the walk's settings: a still scene runs its element passes, most of a
+//! disc frame's GPU time, once. Their other AO buffer is a transient.
 //! At several samples a pixel the present pass draws the objects again
 //! into multisampled transients, resolved into the screen by a pass of its
 //! own (`present.rs` says why only that pass is multisampled).
@@ -148,6 +151,15 @@ fn element_count(scene: &Scene) -> Result<usize, MultipassError> {
         n += mesh.vertices.len();
     }
     Ok(n)
+}
+
+/// The key of what the element passes leave for later passes: the
+/// geometry's `key` and every setting their output depends on.
+fn element_key(key: u64, params: &DiscParams, passes: u32, per_vertex: bool) -> u64 {
+    use std::hash::{Hash, Hasher};
+    let mut h = std::collections::hash_map::DefaultHasher::new();
+    (key, params.opening.to_bits(), params.max_distance.to_bits(), passes, per_vertex).hash(&mut h);
+    h.finish()
 }
 
 /// The G-buffer's textures in one frame graph.
@@ -345,7 +357,7 @@ impl AoFrameRecorder {
         let ids = match settings.method {
             AoMethod::Disc { .. } => {
                 let kept = (built_ref, timers, &apart);
-                Some(Self::declare_tree((disc, trees), ctx, &mut g, scene, (passes, per_vertex), kept)?)
+                Some(Self::declare_tree((disc, trees), ctx, &mut g, scene, (passes, per_vertex, params), kept)?)
             }
             _ => None,
         };
@@ -512,7 +524,7 @@ impl AoFrameRecorder {
         ctx: &'a GpuContext,
         g: &mut FrameGraph<'a>,
         scene: &'a Scene,
-        (passes, per_vertex): (u32, bool),
+        (passes, per_vertex, params): (u32, bool, &DiscParams),
         (built, timers, apart): (&'a Cell<Option<usize>>, &'a RefCell<&mut PassTimer>, &'a Apart),
     ) -> Result<DiscIds, MultipassError> {
         let layout = DiscLayout::new(ctx, element_count(scene)?)?;
@@ -523,13 +535,26 @@ impl AoFrameRecorder {
             kept(g, "disc leaves", layout.leaves_bytes()),
             kept(g, "disc order", layout.per_element_bytes()),
         );
-        // The element passes before the last evaluation write these.
+        // The element passes before the last evaluation write these. What
+        // a later pass reads (the last element pass's AO for the gather per
+        // pixel, or the vertices' AO) is kept, keyed by the geometry and
+        // every setting the passes depend on: a still scene's elements pass
+        // is then up to date and skipped. The other is scratch.
         let count = if per_vertex { passes } else { passes - 1 };
+        let out_key = element_key(key, params, passes, per_vertex);
         let ao_bytes = BufferDesc::bytes(layout.ao_bytes());
-        let a = (count >= 2).then(|| g.transient_buffer("disc ao a", ao_bytes));
-        let b = (count >= 1).then(|| g.transient_buffer("disc ao b", ao_bytes));
-        let vertex_ao =
-            per_vertex.then(|| g.transient_buffer("disc vertex ao", BufferDesc::bytes(layout.per_element_bytes())));
+        let read_later = (!per_vertex && count >= 1).then(|| (passes as usize - 1) % 2);
+        let ao_buffer = |g: &mut FrameGraph<'_>, k: usize, name: &str| {
+            if read_later == Some(k) {
+                g.persistent_buffer(name, ao_bytes, out_key)
+            } else {
+                g.transient_buffer(name, ao_bytes)
+            }
+        };
+        let a = (count >= 2).then(|| ao_buffer(g, 0, "disc ao a"));
+        let b = (count >= 1).then(|| ao_buffer(g, 1, "disc ao b"));
+        let vertex_ao = per_vertex
+            .then(|| g.persistent_buffer("disc vertex ao", BufferDesc::bytes(layout.per_element_bytes()), out_key));
         let ids = DiscIds { layout, nodes, leaves, order, ao: [a, b], vertex_ao };
         g.pass(TREE_PASS)
             .write_buffer(nodes, BufferAccess::CopyDst)
