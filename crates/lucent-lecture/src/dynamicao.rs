@@ -73,6 +73,7 @@ crate::knob_table! {
         int steps: u32(1, 32, 8) "gtao: depth samples per direction and side";
         boolean denoise(true) "gtao: average the 4x4 noise pattern (edge-aware)";
         float max_distance(0.05, 5.0, 0.05, 0.5) "occluders farther than this do not count, metres";
+        float lod_px(0.0, 4.0, 0.25, 0.5) "a model's level of detail, drawn and made disc elements: the coarsest within this many pixels of the full mesh (0: every triangle)";
         choice view: AoView(Image) "the ambient-lit image, or the AO alone";
         float time(0.0, 100.0, 0.1, 2.0) "the torus's time, seconds";
         boolean animate(true) "move the torus each frame";
@@ -140,7 +141,13 @@ impl Demo for DynamicAo {
         self.frames += 1;
         self.scene.camera = *camera;
         let (method, params) = (Self::method(&self.knobs), Self::disc_params(&self.knobs));
-        let settings = AoSettings { method, params, ao_only: self.knobs.view == AoView::Ao, background: SKY };
+        let settings = AoSettings {
+            method,
+            params,
+            ao_only: self.knobs.view == AoView::Ao,
+            background: SKY,
+            lod_tolerance_px: self.knobs.lod_px as f32,
+        };
         Ok(self.frame.encode(frame.ctx, &self.scene, &settings, frame.target, frame.encoder, frame.timer)?)
     }
 }

@@ -1,7 +1,8 @@
 //! Levels of detail where geometry is drawn: a real model far denser than
 //! its target (the shared bunny split three times, 235,136 triangles, 128
 //! pixels tall) drawn by the forward pass and into a shadow map at the
-//! detail the target shows, against the same drawn at full detail.
+//! detail the target shows, and its ambient occlusion made from that
+//! level's disc elements, against the same at full detail.
 
 mod common;
 
@@ -153,4 +154,74 @@ fn gpu_a_shadow_map_of_a_coarser_level_covers_the_same_texels() {
     let covered = full.iter().filter(|d| **d < 1.0).count();
     assert!(within(compare(SIZE), covered), "the map's own level of detail moved the shadow");
     assert!(!within(compare(SIZE / 8), covered), "the limits catch a level too coarse for the map");
+}
+
+/// dynamicao's frame of the bunny seen from `distance`, the AO alone, two
+/// disc passes (the last per pixel or per vertex) modelled within
+/// `tolerance_px` pixels: each pixel's AO (NaN where no surface is), the
+/// disc elements and the level drawn.
+fn disc_ao(distance: f32, per_vertex: bool, tolerance_px: f32) -> (Vec<f32>, usize, usize) {
+    use lucent_ao::DiscParams;
+    use lucent_multipass::ao::{AoFrameRecorder, AoMethod, AoSettings};
+    let c = ctx();
+    let _turn = c.one_at_a_time();
+    let target = RenderTarget::new(c, SIZE, SIZE).unwrap();
+    let settings = AoSettings {
+        method: AoMethod::Disc { passes: 2, per_vertex },
+        params: DiscParams { opening: 2.0, max_distance: 0.5 },
+        ao_only: true,
+        background: [0.0; 3],
+        lod_tolerance_px: tolerance_px,
+    };
+    let scene = scene(distance);
+    let mut recorder = AoFrameRecorder::new(c, target.format()).unwrap();
+    let mut timer = lucent_gpu::PassTimer::new(c, 16);
+    let mut encoder = c.device.create_command_encoder(&Default::default());
+    recorder.encode(c, &scene, &settings, &target.frame(1), &mut encoder, &mut timer).unwrap();
+    c.queue.submit([encoder.finish()]);
+    let (ao, depth) = (recorder.read_ao(c, &settings.method).unwrap(), recorder.read_depth(c).unwrap());
+    let ao = ao.iter().zip(&depth).map(|(&a, &d)| if d < 1.0 { a } else { f32::NAN }).collect();
+    (ao, recorder.elements, recorder.geometry_level(0))
+}
+
+/// The mean absolute difference of two AO images over the pixels both
+/// cover, and the share of pixels whose coverage differs.
+fn ao_difference(a: &[f32], b: &[f32]) -> (f32, f32) {
+    let both: Vec<f32> =
+        a.iter().zip(b).filter(|(x, y)| !x.is_nan() && !y.is_nan()).map(|(x, y)| (x - y).abs()).collect();
+    let differ = a.iter().zip(b).filter(|(x, y)| x.is_nan() != y.is_nan()).count();
+    (both.iter().sum::<f32>() / both.len().max(1) as f32, differ as f32 / a.len() as f32)
+}
+
+/// The disc method models a dense mesh at the level it draws: from 8 units
+/// (the bunny about 30 pixels across) a sixth of the elements, and the AO,
+/// gathered per pixel or interpolated from the level's vertices, as at
+/// full detail within a limit that a level four times too coarse exceeds.
+#[test]
+#[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
+fn gpu_the_disc_elements_are_the_drawn_levels_vertices_and_their_ao_is_the_full_meshs() {
+    for per_vertex in [false, true] {
+        let (full, full_elements, level) = disc_ao(8.0, per_vertex, 0.0);
+        assert_eq!((full_elements, level), (dense_bunny().vertices.len(), 0));
+        let (lod, elements, level) = disc_ao(8.0, per_vertex, 0.5);
+        let (coarse, coarse_elements, coarse_level) = disc_ao(8.0, per_vertex, 2.0);
+        let (d, differ) = ao_difference(&full, &lod);
+        let (dc, differ_c) = ao_difference(&full, &coarse);
+        eprintln!(
+            "per vertex {per_vertex}: level {level}, {elements} of {full_elements} elements: AO differs by {d:.4} \
+             (coverage {differ:.4}); level {coarse_level}, {coarse_elements} elements: {dc:.4} ({differ_c:.4})"
+        );
+        assert!(
+            level >= 1 && elements * 4 <= full_elements,
+            "per vertex {per_vertex}: level {level}, {elements} elements"
+        );
+        // Measured on Vulkan and GL alike: 0.0031 per pixel and 0.0032 per
+        // vertex at the level half a pixel allows (the method's own error
+        // against the traced AO is about 0.05), 0.0095 and 0.0088 at the
+        // level 2 pixels allow; no pixel changes coverage at the first,
+        // 0.05% at the second. The limit is 1.4 times the first.
+        let limit = 0.0045;
+        assert!(d <= limit && differ <= 0.001, "per vertex {per_vertex}: level {level}'s AO differs by {d}");
+        assert!(dc > limit, "per vertex {per_vertex}: the limit misses a level four times too coarse ({dc})");
+    }
 }

@@ -31,7 +31,7 @@ use lucent_graph::{
     Access, BufferAccess, BufferDesc, BufferId, Executor, FrameGraph, GraphError, PassContext, PassStatus, Plan,
     PlannedPass, Sub, TextureDesc, TextureId,
 };
-use lucent_scene::{Scene, SceneError};
+use lucent_scene::{Mesh, Scene};
 use std::cell::{Cell, RefCell};
 
 /// How a frame's AO is computed.
@@ -79,6 +79,12 @@ pub struct AoSettings {
     pub ao_only: bool,
     /// The background colour, linear.
     pub background: [f32; 3],
+    /// How far, in pixels, the geometry drawn and the disc elements made
+    /// may lie from the full meshes: each object is modelled by the
+    /// coarsest level of detail within it (`lucent_scene::LevelsOfDetail`;
+    /// a mesh under `lucent_scene::LOD_MIN_TRIANGLES` triangles has none).
+    /// 0 models every mesh in full.
+    pub lod_tolerance_px: f32,
 }
 
 impl AoMethod {
@@ -143,14 +149,10 @@ pub struct AoFrameRecorder {
     pub last_plan: Option<Plan>,
 }
 
-/// The disc elements `scene` has: one per vertex of each object's mesh.
-fn element_count(scene: &Scene) -> Result<usize, MultipassError> {
-    let mut n = 0;
-    for (i, object) in scene.objects.iter().enumerate() {
-        let mesh = scene.mesh(object.mesh).map_err(|e| SceneError::Object { object: i, source: Box::new(e) })?;
-        n += mesh.vertices.len();
-    }
-    Ok(n)
+/// Each object's mesh of `scene` as `geometry` draws it: the disc
+/// elements are their vertices.
+fn drawn_meshes<'a>(geometry: &'a AoGeometry, scene: &'a Scene) -> Result<Vec<&'a Mesh>, MultipassError> {
+    (0..scene.objects.len()).map(|i| geometry.drawn_mesh(scene, i)).collect()
 }
 
 /// The key of what the element passes leave for later passes: the
@@ -249,6 +251,12 @@ impl AoFrameRecorder {
         })
     }
 
+    /// The level of detail object `object` was drawn and made elements at
+    /// in the last frame (0, the full mesh).
+    pub fn geometry_level(&self, object: usize) -> usize {
+        self.geometry.level(object)
+    }
+
     /// Whether a frame of `method` presents the raw AO image.
     pub fn shows_raw(method: &AoMethod) -> bool {
         matches!(method, AoMethod::Gtao { denoise: false, .. })
@@ -316,7 +324,7 @@ impl AoFrameRecorder {
             AoMethod::Disc { passes, per_vertex } => (passes, per_vertex),
             _ => (1, false),
         };
-        self.geometry.prepare(ctx, scene)?;
+        self.geometry.prepare(ctx, scene, (target.size.1, settings.lod_tolerance_px))?;
         let (slices, steps) = match settings.method {
             AoMethod::Gtao { slices, steps, .. } => (slices, steps),
             _ => (4, 8),
@@ -357,7 +365,8 @@ impl AoFrameRecorder {
         let ids = match settings.method {
             AoMethod::Disc { .. } => {
                 let kept = (built_ref, timers, &apart);
-                Some(Self::declare_tree((disc, trees), ctx, &mut g, scene, (passes, per_vertex, params), kept)?)
+                let model = (geometry, scene);
+                Some(Self::declare_tree((disc, trees), ctx, &mut g, model, (passes, per_vertex, params), kept)?)
             }
             _ => None,
         };
@@ -523,12 +532,19 @@ impl AoFrameRecorder {
         (disc, trees): (&'a DiscAo, &'a RefCell<TreeCache>),
         ctx: &'a GpuContext,
         g: &mut FrameGraph<'a>,
-        scene: &'a Scene,
+        (geometry, scene): (&'a AoGeometry, &'a Scene),
         (passes, per_vertex, params): (u32, bool, &DiscParams),
         (built, timers, apart): (&'a Cell<Option<usize>>, &'a RefCell<&mut PassTimer>, &'a Apart),
     ) -> Result<DiscIds, MultipassError> {
-        let layout = DiscLayout::new(ctx, element_count(scene)?)?;
-        let key = lucent_gpu::geometry_key(scene);
+        let drawn = drawn_meshes(geometry, scene)?;
+        let layout = DiscLayout::new(ctx, drawn.iter().map(|m| m.vertices.len()).sum())?;
+        let key = {
+            use std::hash::{Hash, Hasher};
+            let mut h = std::collections::hash_map::DefaultHasher::new();
+            lucent_gpu::geometry_key(scene).hash(&mut h);
+            (0..scene.objects.len()).for_each(|i| geometry.level(i).hash(&mut h));
+            h.finish()
+        };
         let kept = |g: &mut FrameGraph<'_>, name: &str, bytes| g.persistent_buffer(name, BufferDesc::bytes(bytes), key);
         let (nodes, leaves, order) = (
             kept(g, "disc nodes", layout.nodes_bytes()),
@@ -564,7 +580,7 @@ impl AoFrameRecorder {
                 let buffers = ids.buffers(pc)?;
                 let n = apart.time(timers, TREE_BUILD, || -> Result<usize, MultipassError> {
                     let mut trees = trees.borrow_mut();
-                    let change = trees.update(scene)?;
+                    let change = trees.update_drawn(scene, &drawn)?;
                     trees.write(ctx, disc, &change, &buffers)?;
                     Ok(layout.elements)
                 })?;

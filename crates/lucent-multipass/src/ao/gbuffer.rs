@@ -4,11 +4,12 @@
 //! per-vertex AO interpolated where that method asks.
 
 use super::common::{AoImages, GBufferViews};
+use super::levels::AoMesh;
 use crate::MultipassError;
 use glam::Mat3;
 use lucent_gpu::low_level::{CounterGroup, Made, counted_layouts, counted_module, counter_group};
-use lucent_gpu::{GpuContext, GpuError, GpuMesh, VERTEX_LAYOUT, bind, wgpu};
-use lucent_scene::{Scene, SceneError};
+use lucent_gpu::{GpuContext, GpuError, VERTEX_LAYOUT, bind, wgpu};
+use lucent_scene::{Mesh, Scene, SceneError};
 
 /// The WGSL of the geometry pass.
 pub const GBUFFER_WGSL: &str = include_str!("gbuffer.wgsl");
@@ -37,7 +38,10 @@ const OBJECT_STRIDE: u64 = 256;
 pub struct AoGeometry {
     pipeline: wgpu::RenderPipeline,
     layout: wgpu::BindGroupLayout,
-    meshes: Vec<(u64, GpuMesh)>,
+    /// Each scene mesh at its levels of detail.
+    meshes: Vec<AoMesh>,
+    /// The level each object is drawn at, chosen by the last `prepare`.
+    drawn: Vec<usize>,
     uniforms: Option<(wgpu::Buffer, wgpu::BindGroup, usize)>,
     /// AO 1 for every vertex of the largest mesh: what the pass reads when
     /// the AO is not interpolated from the vertices.
@@ -69,21 +73,37 @@ impl AoGeometry {
         let targets = GBUFFER_FORMATS.map(|f| Some(f.into()));
         let pipeline = object_pipeline(ctx, what, &module, &[&layout], ("fs_gbuffer", &targets), 1)?;
         let counter = counter_group(ctx);
-        Ok(Self { pipeline, layout, meshes: Vec::new(), uniforms: None, ones: None, counter })
+        Ok(Self { pipeline, layout, meshes: Vec::new(), drawn: Vec::new(), uniforms: None, ones: None, counter })
     }
 
     /// Uploads the meshes `scene` has that this pass has not seen (by
-    /// name and size, so another scene's meshes are uploaded afresh) and
-    /// writes every object's matrices for `scene.camera`.
-    pub fn prepare(&mut self, ctx: &GpuContext, scene: &Scene) -> Result<(), MultipassError> {
+    /// their fingerprints, so another scene's meshes are uploaded afresh)
+    /// at their levels of detail, chooses each object's level for a target
+    /// `height` pixels tall (the coarsest within `tolerance_px` pixels of
+    /// the full mesh; 0 draws every mesh in full) and writes every
+    /// object's matrices for `scene.camera`.
+    pub fn prepare(
+        &mut self,
+        ctx: &GpuContext,
+        scene: &Scene,
+        (height, tolerance_px): (u32, f32),
+    ) -> Result<(), MultipassError> {
         let projection = scene.camera.projection().map_err(GpuError::Camera)?;
         let view_from_world = scene.camera.view();
         for (i, mesh) in scene.meshes.iter().enumerate() {
             let key = lucent_gpu::fingerprint(mesh);
-            if self.meshes.get(i).is_none_or(|(k, _)| *k != key) {
+            if self.meshes.get(i).is_none_or(|m| m.key != key) {
                 self.meshes.truncate(i);
-                self.meshes.push((key, GpuMesh::upload(ctx, mesh)?));
+                self.meshes.push(AoMesh::upload(ctx, mesh, key)?);
             }
+        }
+        self.drawn.clear();
+        for (i, object) in scene.objects.iter().enumerate() {
+            scene.mesh(object.mesh).map_err(|e| SceneError::Object { object: i, source: Box::new(e) })?;
+            // Uploaded above for every mesh the scene has.
+            let mesh = &self.meshes[object.mesh.index()];
+            let to_clip = projection * view_from_world * object.transform;
+            self.drawn.push(mesh.choose(to_clip, height, tolerance_px));
         }
         let count = scene.objects.len().max(1);
         if self.uniforms.as_ref().is_none_or(|(_, _, n)| *n < count) {
@@ -181,6 +201,24 @@ impl AoGeometry {
         self.draw_objects(scene, &mut pass, vertex_ao);
     }
 
+    /// The level of detail object `object` was drawn at by the last
+    /// [`Self::prepare`] (0, the full mesh, for one it did not see).
+    pub fn level(&self, object: usize) -> usize {
+        self.drawn.get(object).copied().unwrap_or(0)
+    }
+
+    /// Object `object`'s mesh of `scene` as the last [`Self::prepare`]
+    /// chose to draw it: the disc method's elements are its vertices, and
+    /// the vertices' AO is interpolated over its triangles.
+    pub fn drawn_mesh<'a>(&'a self, scene: &'a Scene, object: usize) -> Result<&'a Mesh, MultipassError> {
+        let handle = scene.objects.get(object).map(|o| o.mesh).ok_or(GpuError::Misuse {
+            call: "AoGeometry::drawn_mesh",
+            rule: format!("ask for an object the scene has (object {object} of {})", scene.objects.len()),
+        })?;
+        let full = scene.mesh(handle).map_err(|e| SceneError::Object { object, source: Box::new(e) })?;
+        Ok(self.meshes.get(handle.index()).map_or(full, |m| m.mesh(full, self.level(object))))
+    }
+
     /// The layout of the objects' group (group 0 of `vs_gbuffer`).
     pub(super) fn object_layout(&self) -> &wgpu::BindGroupLayout {
         &self.layout
@@ -199,10 +237,11 @@ impl AoGeometry {
         let mut first_vertex = 0u64;
         for (i, object) in scene.objects.iter().enumerate() {
             // `prepare` checked every handle; a scene changed since draws what it can.
-            let (Some((_, mesh)), Ok(source)) = (self.meshes.get(object.mesh.index()), scene.mesh(object.mesh)) else {
+            let (Some(levels), Ok(source)) = (self.meshes.get(object.mesh.index()), scene.mesh(object.mesh)) else {
                 continue;
             };
-            let vertices = source.vertices.len() as u64;
+            let k = self.level(i);
+            let (mesh, vertices) = (levels.gpu(k), levels.mesh(source, k).vertices.len() as u64);
             pass.set_bind_group(0, bind, &[(i as u64 * OBJECT_STRIDE) as u32]);
             match vertex_ao {
                 Some(ao) => pass.set_vertex_buffer(1, ao.slice(first_vertex * 4..(first_vertex + vertices) * 4)),

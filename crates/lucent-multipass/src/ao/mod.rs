@@ -4,7 +4,8 @@
 //! the disc gather per pixel, GTAO's horizon search, its denoise and the
 //! present pass (`screen.rs`, `ao.wgsl`), the multisampled present pass
 //! that anti-aliases the image (`present.rs`, `present.wgsl`), what they share (`common.rs`:
-//! the images and their readback), and the whole frame (`frame.rs`: the
+//! the images and their readback), the level of detail each object is
+//! drawn and made elements at (`levels.rs`), and the whole frame (`frame.rs`: the
 //! geometry pass, one method, the present pass; the disc tree brought up
 //! to date only in a frame whose geometry changed, object by object as
 //! `trees.rs` keeps it).
@@ -13,6 +14,7 @@ mod common;
 mod disc;
 mod frame;
 mod gbuffer;
+mod levels;
 mod present;
 mod screen;
 mod trees;

@@ -72,18 +72,37 @@ impl TreeCache {
     /// where its grouping holds. Returns what changed in it. On an error
     /// nothing kept is trusted to match the buffers any more.
     pub fn update(&mut self, scene: &Scene) -> Result<Change, MultipassError> {
-        let result = self.try_update(scene);
+        let meshes = scene
+            .objects
+            .iter()
+            .enumerate()
+            .map(|(i, o)| scene.mesh(o.mesh).map_err(|e| SceneError::Object { object: i, source: Box::new(e) }))
+            .collect::<Result<Vec<_>, _>>()?;
+        self.update_drawn(scene, &meshes)
+    }
+
+    /// [`Self::update`] with each object `i` of `scene` modelled by
+    /// `meshes[i]` instead of its own mesh: the level of detail it is drawn
+    /// at (`AoGeometry::drawn_mesh`). Each level's tree is kept apart, by
+    /// its own fingerprint.
+    pub fn update_drawn(&mut self, scene: &Scene, meshes: &[&Mesh]) -> Result<Change, MultipassError> {
+        let result = self.try_update(scene, meshes);
         if result.is_err() {
             (self.scene, self.written) = (None, None);
         }
         result
     }
 
-    fn try_update(&mut self, scene: &Scene) -> Result<Change, MultipassError> {
+    fn try_update(&mut self, scene: &Scene, meshes: &[&Mesh]) -> Result<Change, MultipassError> {
+        if meshes.len() != scene.objects.len() {
+            return Err(MultipassError::from(GpuError::Misuse {
+                call: "TreeCache::update_drawn",
+                rule: format!("give one mesh an object ({} meshes for {} objects)", meshes.len(), scene.objects.len()),
+            }));
+        }
         let mut objects = Vec::with_capacity(scene.objects.len());
         let (mut moved, mut vertices) = (Vec::new(), Vec::new());
-        for (i, object) in scene.objects.iter().enumerate() {
-            let mesh = scene.mesh(object.mesh).map_err(|e| SceneError::Object { object: i, source: Box::new(e) })?;
+        for (i, (object, &mesh)) in scene.objects.iter().zip(meshes).enumerate() {
             vertices.push(mesh.vertices.len() as u32);
             if mesh.vertices.is_empty() {
                 objects.push(None);

@@ -1,0 +1,64 @@
+//! The detail the AO passes model a mesh at: the coarsest level of detail
+//! whose surface is within a tolerance in pixels of the full mesh's, chosen
+//! per object each frame, is both what the geometry pass draws and what the
+//! disc method makes its elements from. Bunnell's elements are a mesh's
+//! vertices; a million-triangle scan 300 pixels tall has dozens of them a
+//! pixel, and the element passes cost O(n log n) in them. A level within
+//! half a pixel moves no point the screen can place by more than that, and
+//! the vertices' AO is interpolated over the very triangles that are drawn,
+//! so nothing need be mapped back to the full mesh.
+
+use lucent_gpu::{GpuContext, GpuMesh};
+use lucent_scene::{Aabb, Level, Mesh, coarser_levels};
+
+/// A scene mesh as the AO passes draw it: the full mesh and its coarser
+/// levels, each uploaded; the coarser are kept on the CPU as well, since
+/// their vertices are the disc elements.
+pub(super) struct AoMesh {
+    /// The full mesh's fingerprint (`lucent_gpu::fingerprint`).
+    pub(super) key: u64,
+    bounds: Option<Aabb>,
+    full: GpuMesh,
+    coarser: Vec<(Level, GpuMesh)>,
+}
+
+impl AoMesh {
+    /// Makes `mesh`'s levels ([`coarser_levels`]: none under
+    /// `lucent_scene::LOD_MIN_TRIANGLES` triangles) and uploads each.
+    pub(super) fn upload(ctx: &GpuContext, mesh: &Mesh, key: u64) -> Result<Self, lucent_gpu::GpuError> {
+        let mut coarser = Vec::new();
+        for level in coarser_levels(mesh) {
+            let gpu = GpuMesh::upload(ctx, &level.mesh)?;
+            coarser.push((level, gpu));
+        }
+        Ok(Self { key, bounds: mesh.bounds(), full: GpuMesh::upload(ctx, mesh)?, coarser })
+    }
+
+    /// The level within `tolerance_px` pixels of the full mesh on a target
+    /// `height` pixels tall, drawn with `to_clip` (object to clip space):
+    /// the coarsest whose bound is within `lucent_scene::allowed_error`
+    /// there; 0, the full mesh, for a tolerance of 0.
+    pub(super) fn choose(&self, to_clip: glam::Mat4, height: u32, tolerance_px: f32) -> usize {
+        let Some(bounds) = self.bounds.filter(|_| !self.coarser.is_empty() && tolerance_px > 0.0) else {
+            return 0;
+        };
+        let allowed = lucent_scene::allowed_error(to_clip, height, bounds, tolerance_px);
+        self.coarser.iter().rposition(|(l, _)| l.max_error <= allowed).map_or(0, |k| k + 1)
+    }
+
+    /// Level `k` on the GPU (0 the full mesh; past the coarsest, the coarsest).
+    pub(super) fn gpu(&self, k: usize) -> &GpuMesh {
+        match k.checked_sub(1) {
+            None => &self.full,
+            Some(c) => self.coarser.get(c).or(self.coarser.last()).map_or(&self.full, |(_, g)| g),
+        }
+    }
+
+    /// Level `k` on the CPU, `full` (the scene's own mesh) for 0.
+    pub(super) fn mesh<'a>(&'a self, full: &'a Mesh, k: usize) -> &'a Mesh {
+        match k.checked_sub(1) {
+            None => full,
+            Some(c) => self.coarser.get(c).or(self.coarser.last()).map_or(full, |(l, _)| &l.mesh),
+        }
+    }
+}
