@@ -4,8 +4,10 @@
 //!    without AO (`method=none`: the geometry pass and the present pass)
 //!    at the same size, wall time from submit to idle, round-robin over
 //!    the methods;
-//! 2. what a frame in which the torus moved adds on the CPU (the elements
-//!    and their tree rebuilt, and uploaded), by element count;
+//! 2. what a frame in which the torus moved does on the CPU to bring the
+//!    disc tree up to date (lucent-multipass's `TreeCache`: the torus's
+//!    tree placed, the scene's tree patched, the changed ranges written),
+//!    by element count, from the frames' own CPU timings;
 //! 3. the wall time of one Bunnell element pass (every element's AO from all
 //!    the others, then the node weights) as the element count doubles,
 //!    flat and with the tree: the flat pass should grow as n^2 (4x per
@@ -21,7 +23,7 @@
 use lucent_ao::{DiscParams, DiscTree, Element};
 use lucent_gpu::{AdapterRequest, GpuContext};
 use lucent_lecture::{DynamicAo, knobs_for, render_image};
-use lucent_multipass::ao::DiscAo;
+use lucent_multipass::ao::{DiscAo, TREE_BUILD};
 use lucent_scene::glam::Vec3;
 
 const SIZE: u32 = 1024;
@@ -69,7 +71,9 @@ fn main() {
         }
         let mut frames = Vec::new();
         for (_, sets) in &methods {
-            let sets: Vec<String> = sets.iter().map(|s| s.to_string()).chain(["animate=false".into()]).collect();
+            // The torus moving, as in the demo: a still scene keeps what
+            // its element passes made, and its frames would not show them.
+            let sets: Vec<String> = sets.iter().map(|s| s.to_string()).chain(["animate=true".into()]).collect();
             let knobs = knobs_for::<DynamicAo>(&sets).unwrap();
             let (_, times, _) = render_image::<DynamicAo>(&ctx, &knobs, (SIZE, SIZE), 3).unwrap();
             frames.push(times.median_ms().unwrap());
@@ -91,24 +95,17 @@ fn main() {
         println!("{name:<16} {m:7.2}  ({lo:.2} to {hi:.2})");
     }
 
-    // What a moving object costs on the CPU each frame it moves: the
-    // elements from the scene's meshes, the tree, and the upload.
+    // What a moving object costs on the CPU each frame it moves, as the
+    // frames time it apart.
     if only != Some(2) {
-        let mut disc = DiscAo::new(&ctx).unwrap();
-        println!("rebuilding the disc elements and tree on the CPU and uploading them, median of 21:");
+        println!("the disc tree brought up to date in a frame whose torus moved, CPU, median of 20 frames:");
         for detail in 1..=4 {
-            let scene = DynamicAo::scene(detail, 2.0);
-            let mut ms: Vec<f64> = (0..21)
-                .map(|_| {
-                    let start = std::time::Instant::now();
-                    let tree = DiscTree::build(&lucent_multipass::ao::scene_elements(&scene).unwrap()).unwrap();
-                    disc.upload(&ctx, &tree).unwrap();
-                    start.elapsed().as_secs_f64() * 1e3
-                })
-                .collect();
-            let n = lucent_multipass::ao::scene_elements(&scene).unwrap().len();
-            let (m, lo, hi) = median(&mut ms);
-            println!("detail {detail}, {n:>6} elements: {m:6.2} ms ({lo:.2} to {hi:.2})");
+            let sets = [format!("detail={detail}"), "method=disc".into(), "animate=true".into()];
+            let knobs = knobs_for::<DynamicAo>(&sets).unwrap();
+            let (_, times, _) = render_image::<DynamicAo>(&ctx, &knobs, (64, 64), 21).unwrap();
+            let n = lucent_multipass::ao::scene_elements(&DynamicAo::scene(detail, 2.0)).unwrap().len();
+            let ms = times.cpu_median_ms(TREE_BUILD).unwrap();
+            println!("detail {detail}, {n:>6} elements: {ms:6.3} ms");
         }
     }
 

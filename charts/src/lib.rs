@@ -222,6 +222,11 @@ pub const SWEEPS: &[SweepDef] = &[
         run: Runner::Gpu(|ctx| sweeps::ao::run(ctx).map(Into::into)),
     },
     SweepDef {
+        name: "ao-detail",
+        about: "dynamicao on the shared bunny split 4 times (940,544 triangles) at 256x256, Bunnell's discs at 2 passes: the elements made from levels of detail within 0.5 to 16 pixels of the full mesh (the gather per pixel) and the level drawn within 0.5 to 2 pixels (the AO per vertex), against the traced AO of the full mesh (1024 rays, 0.5 m), by mean absolute AO error, against the frame's wall time with the copy moving",
+        run: Runner::Gpu(|ctx| sweeps::ao_detail::run(ctx).map(Into::into)),
+    },
+    SweepDef {
         name: "reference-speed",
         about: "lucent-reference on its benchmark scene (a sphere on a plane, a point and a directional light, hard shadows) at 10^4, 10^5 and 10^6 triangles, 256x256 at 8 samples per pixel with the geometry prepared once: primary plus shadow rays per second on 1 and 2 threads, medians of 9 interleaved rounds with 95% intervals (the charts' dev build: lucent-reference at opt-level 3 with debug assertions; `cargo bench -p lucent-reference --bench rays` gives release figures); CPU only",
         run: Runner::Cpu(|| sweeps::reference::run_speed().map(Into::into)),

@@ -620,6 +620,57 @@ fn the_reference_speed_figures_are_the_charts() {
     );
 }
 
+/// The README's paragraph on dynamicao's levels of detail states the
+/// `ao-detail` chart's figures, and the default `elements_px` is the
+/// cheapest setting on the chart within 1% of the full mesh's error.
+#[test]
+fn the_ao_detail_figures_are_the_chart() {
+    let readme = readme();
+    let rows = csv("ao-detail");
+    let row = |label: &str| rows.iter().find(|r| r["label"] == label).unwrap_or_else(|| panic!("no row {label}"));
+    let (ms, error) = (|l: &str| number(row(l), "ms"), |l: &str| number(row(l), "error"));
+    let (full, four) = ("per pixel, every vertex an element", "per pixel, elements within 4 px");
+    assert_says(
+        &readme,
+        &format!(
+            "every vertex an element {:.0} ms a frame at an error of {:.4}, elements within 4 pixels {:.0} ms ({:.1} \
+             times less) at {:.4}, within 16 pixels {:.0} ms at {:.4}",
+            ms(full),
+            error(full),
+            ms(four),
+            ms(full) / ms(four),
+            error(four),
+            ms("per pixel, elements within 16 px"),
+            error("per pixel, elements within 16 px")
+        ),
+    );
+    let (vertex, half, one) =
+        ("per vertex, every triangle", "per vertex, drawn within 0.5 px", "per vertex, drawn within 1 px");
+    assert_says(
+        &readme,
+        &format!(
+            "{:.0} ms drawn in full, {:.0} ms within half a pixel and {:.0} ms within 1 pixel, all at {:.4}",
+            ms(vertex),
+            ms(half),
+            ms(one),
+            error(one)
+        ),
+    );
+    let budget = 1.01 * error(full);
+    let cheapest = rows
+        .iter()
+        .filter(|r| r["label"].starts_with("per pixel") && number(r, "error") <= budget)
+        .min_by(|a, b| number(a, "ms").total_cmp(&number(b, "ms")))
+        .expect("a setting within the budget");
+    let knobs = lucent_lecture::knobs_for::<lucent_lecture::DynamicAo>(&[]).unwrap();
+    let default = knobs.assignment(knobs.position("elements_px").unwrap()).unwrap();
+    assert!(
+        cheapest["settings"].split(' ').any(|s| s == default),
+        "the cheapest within 1% of the full mesh's error is {:?}, not the default {default}",
+        cheapest["label"]
+    );
+}
+
 /// A figure as the scale table prints it: three significant digits, or
 /// whole milliseconds from 100.
 fn sig(v: f64) -> String {

@@ -1,6 +1,7 @@
 //! One module per technique.
 
 pub mod ao;
+pub mod ao_detail;
 pub mod cie;
 pub mod diffuse;
 pub mod dispersion;

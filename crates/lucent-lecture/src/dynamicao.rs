@@ -9,7 +9,7 @@ use crate::{Demo, DemoError, Frame, Knobs, Orbit, torus_pose};
 use glam::Vec3;
 use lucent_ao::DiscParams;
 use lucent_gpu::{GpuContext, wgpu};
-use lucent_multipass::ao::{AoFrameRecorder, AoMethod, AoSettings};
+use lucent_multipass::ao::{AoDetail, AoFrameRecorder, AoMethod, AoSettings};
 use lucent_scene::{Camera, Scene};
 
 /// The background, linear.
@@ -73,7 +73,8 @@ crate::knob_table! {
         int steps: u32(1, 32, 8) "gtao: depth samples per direction and side";
         boolean denoise(true) "gtao: average the 4x4 noise pattern (edge-aware)";
         float max_distance(0.05, 5.0, 0.05, 0.5) "occluders farther than this do not count, metres";
-        float lod_px(0.0, 4.0, 0.25, 0.5) "a model's level of detail, drawn and made disc elements: the coarsest within this many pixels of the full mesh (0: every triangle)";
+        float lod_px(0.0, 4.0, 0.25, 0.5) "a model's level of detail drawn: the coarsest within this many pixels of the full mesh (0: every triangle)";
+        float elements_px(0.0, 16.0, 0.5, 4.0) "disc: a model's level of detail made elements, within this many pixels of the full mesh (0: every vertex; per vertex: lod_px's)";
         choice view: AoView(Image) "the ambient-lit image, or the AO alone";
         float time(0.0, 100.0, 0.1, 2.0) "the torus's time, seconds";
         boolean animate(true) "move the torus each frame";
@@ -146,7 +147,7 @@ impl Demo for DynamicAo {
             params,
             ao_only: self.knobs.view == AoView::Ao,
             background: SKY,
-            lod_tolerance_px: self.knobs.lod_px as f32,
+            detail: AoDetail { drawn_px: self.knobs.lod_px as f32, elements_px: self.knobs.elements_px as f32 },
         };
         Ok(self.frame.encode(frame.ctx, &self.scene, &settings, frame.target, frame.encoder, frame.timer)?)
     }

@@ -74,7 +74,7 @@ fn the_vertices_ao_is_the_last_element_pass_in_mesh_order_and_is_interpolated() 
     let size = 64;
     let images = AoImages::new(c, size, size);
     let mut geometry = AoGeometry::new(c).unwrap();
-    geometry.prepare(c, &scene, (size, 0.0)).unwrap();
+    geometry.prepare(c, &scene, (size, lucent_multipass::ao::AoDetail::FULL)).unwrap();
     for passes in 1..=3 {
         encode(|e| {
             disc.encode_vertex_ao(c, e, passes, &params, None).unwrap();
@@ -112,7 +112,7 @@ fn the_pixel_gather_matches_the_cpu_twin_at_the_drawn_positions() {
     let screen = ScreenAo::new(c, lucent_gpu::COLOR_FORMAT).unwrap();
     let mut disc = DiscAo::new(c).unwrap();
     disc.upload(c, &tree).unwrap();
-    geometry.prepare(c, &scene, (size, 0.0)).unwrap();
+    geometry.prepare(c, &scene, (size, lucent_multipass::ao::AoDetail::FULL)).unwrap();
     let mut worst = 0.0f32;
     for passes in 1..=3 {
         let uniforms =

@@ -30,7 +30,7 @@ fn disc_settings(ao_only: bool) -> lucent_multipass::ao::AoSettings {
         params: DiscParams { opening: 1.0, max_distance: 0.6 },
         ao_only,
         background: [0.0; 3],
-        lod_tolerance_px: 0.5,
+        detail: lucent_multipass::ao::AoDetail { drawn_px: 0.5, elements_px: 2.0 },
     }
 }
 

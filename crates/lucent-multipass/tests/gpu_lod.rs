@@ -9,6 +9,7 @@ mod common;
 use common::ctx;
 use lucent_gpu::{ForwardRenderer, GpuTexture, RenderTarget, read_depth, read_texture_rgba8};
 use lucent_light::{Material, Model};
+use lucent_multipass::ao::AoDetail;
 use lucent_multipass::shadow::{DepthBias, ShadowMaps, ShadowPass};
 use lucent_projector::Projector;
 use lucent_scene::glam::{DVec3, Mat4, Vec3};
@@ -157,10 +158,10 @@ fn gpu_a_shadow_map_of_a_coarser_level_covers_the_same_texels() {
 }
 
 /// dynamicao's frame of the bunny seen from `distance`, the AO alone, two
-/// disc passes (the last per pixel or per vertex) modelled within
-/// `tolerance_px` pixels: each pixel's AO (NaN where no surface is), the
-/// disc elements and the level drawn.
-fn disc_ao(distance: f32, per_vertex: bool, tolerance_px: f32) -> (Vec<f32>, usize, usize) {
+/// disc passes (the last per pixel or per vertex) at `detail`: each
+/// pixel's AO (NaN where no surface is), the disc elements and the levels
+/// drawn and made elements.
+fn disc_ao(distance: f32, per_vertex: bool, detail: AoDetail) -> (Vec<f32>, usize, (usize, usize)) {
     use lucent_ao::DiscParams;
     use lucent_multipass::ao::{AoFrameRecorder, AoMethod, AoSettings};
     let c = ctx();
@@ -171,7 +172,7 @@ fn disc_ao(distance: f32, per_vertex: bool, tolerance_px: f32) -> (Vec<f32>, usi
         params: DiscParams { opening: 2.0, max_distance: 0.5 },
         ao_only: true,
         background: [0.0; 3],
-        lod_tolerance_px: tolerance_px,
+        detail,
     };
     let scene = scene(distance);
     let mut recorder = AoFrameRecorder::new(c, target.format()).unwrap();
@@ -181,7 +182,7 @@ fn disc_ao(distance: f32, per_vertex: bool, tolerance_px: f32) -> (Vec<f32>, usi
     c.queue.submit([encoder.finish()]);
     let (ao, depth) = (recorder.read_ao(c, &settings.method).unwrap(), recorder.read_depth(c).unwrap());
     let ao = ao.iter().zip(&depth).map(|(&a, &d)| if d < 1.0 { a } else { f32::NAN }).collect();
-    (ao, recorder.elements, recorder.geometry_level(0))
+    (ao, recorder.elements, recorder.levels(0))
 }
 
 /// The mean absolute difference of two AO images over the pixels both
@@ -193,28 +194,30 @@ fn ao_difference(a: &[f32], b: &[f32]) -> (f32, f32) {
     (both.iter().sum::<f32>() / both.len().max(1) as f32, differ as f32 / a.len() as f32)
 }
 
-/// The disc method models a dense mesh at the level it draws: from 8 units
-/// (the bunny about 30 pixels across) a sixth of the elements, and the AO,
-/// gathered per pixel or interpolated from the level's vertices, as at
-/// full detail within a limit that a level four times too coarse exceeds.
+/// The disc method models a dense mesh at the levels asked: from 8 units
+/// (the bunny about 30 pixels across) the drawn level within half a pixel
+/// a sixth of the elements, and the AO, gathered per pixel or interpolated
+/// from the level's vertices, as at full detail within a limit that a
+/// level four times too coarse exceeds. The gather per pixel takes its
+/// elements from a level of their own, coarser than the one drawn; the
+/// AO interpolated from vertices takes the drawn level's whatever asked.
 #[test]
 #[cfg_attr(lucent_skip_gpu, ignore = "LUCENT_SKIP_GPU=1")]
-fn gpu_the_disc_elements_are_the_drawn_levels_vertices_and_their_ao_is_the_full_meshs() {
+fn gpu_the_disc_elements_come_from_a_level_of_detail_and_their_ao_is_the_full_meshs() {
+    let at = |drawn_px, elements_px| AoDetail { drawn_px, elements_px };
     for per_vertex in [false, true] {
-        let (full, full_elements, level) = disc_ao(8.0, per_vertex, 0.0);
-        assert_eq!((full_elements, level), (dense_bunny().vertices.len(), 0));
-        let (lod, elements, level) = disc_ao(8.0, per_vertex, 0.5);
-        let (coarse, coarse_elements, coarse_level) = disc_ao(8.0, per_vertex, 2.0);
+        let (full, full_elements, levels) = disc_ao(8.0, per_vertex, AoDetail::FULL);
+        assert_eq!((full_elements, levels), (dense_bunny().vertices.len(), (0, 0)));
+        let (lod, elements, (level, element_level)) = disc_ao(8.0, per_vertex, at(0.5, 0.5));
+        let (coarse, coarse_elements, (_, coarse_level)) = disc_ao(8.0, per_vertex, at(2.0, 2.0));
         let (d, differ) = ao_difference(&full, &lod);
         let (dc, differ_c) = ao_difference(&full, &coarse);
         eprintln!(
             "per vertex {per_vertex}: level {level}, {elements} of {full_elements} elements: AO differs by {d:.4} \
              (coverage {differ:.4}); level {coarse_level}, {coarse_elements} elements: {dc:.4} ({differ_c:.4})"
         );
-        assert!(
-            level >= 1 && elements * 4 <= full_elements,
-            "per vertex {per_vertex}: level {level}, {elements} elements"
-        );
+        assert!(level >= 1 && element_level == level, "per vertex {per_vertex}: levels {level} and {element_level}");
+        assert!(elements * 4 <= full_elements, "per vertex {per_vertex}: {elements} elements");
         // Measured on Vulkan and GL alike: 0.0031 per pixel and 0.0032 per
         // vertex at the level half a pixel allows (the method's own error
         // against the traced AO is about 0.05), 0.0095 and 0.0088 at the
@@ -223,5 +226,17 @@ fn gpu_the_disc_elements_are_the_drawn_levels_vertices_and_their_ao_is_the_full_
         let limit = 0.0045;
         assert!(d <= limit && differ <= 0.001, "per vertex {per_vertex}: level {level}'s AO differs by {d}");
         assert!(dc > limit, "per vertex {per_vertex}: the limit misses a level four times too coarse ({dc})");
+        // Drawn within half a pixel, elements within 2 pixels.
+        let (apart, apart_elements, levels) = disc_ao(8.0, per_vertex, at(0.5, 2.0));
+        let (da, _) = ao_difference(&full, &apart);
+        let (_, coverage) = ao_difference(&lod, &apart);
+        eprintln!("per vertex {per_vertex}: levels {levels:?}, {apart_elements} elements: AO differs by {da:.4}");
+        if per_vertex {
+            assert_eq!((levels, apart_elements), ((level, level), elements), "the drawn level's elements");
+            assert_eq!(ao_difference(&lod, &apart), (0.0, 0.0), "the same frame as at half a pixel");
+        } else {
+            assert_eq!(levels, (level, coarse_level), "elements from their own level");
+            assert_eq!((apart_elements, coverage), (coarse_elements, 0.0), "drawn as at half a pixel");
+        }
     }
 }

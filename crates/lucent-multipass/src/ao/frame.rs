@@ -19,8 +19,8 @@
 //! own (`present.rs` says why only that pass is multisampled).
 
 use super::{
-    AO_FORMAT, AoGeometry, AoScreen, DiscAo, DiscBuffers, DiscLayout, GBUFFER_FORMATS, GBufferViews, MsaaPresent,
-    ScreenAo, ScreenPass, TreeCache, clear_ao_view, read_ao,
+    AO_FORMAT, AoDetail, AoGeometry, AoScreen, DiscAo, DiscBuffers, DiscLayout, GBUFFER_FORMATS, GBufferViews,
+    MsaaPresent, ScreenAo, ScreenPass, TreeCache, clear_ao_view, read_ao,
 };
 use crate::MultipassError;
 use crate::cpu::{Apart, run_graph};
@@ -79,12 +79,10 @@ pub struct AoSettings {
     pub ao_only: bool,
     /// The background colour, linear.
     pub background: [f32; 3],
-    /// How far, in pixels, the geometry drawn and the disc elements made
-    /// may lie from the full meshes: each object is modelled by the
-    /// coarsest level of detail within it (`lucent_scene::LevelsOfDetail`;
-    /// a mesh under `lucent_scene::LOD_MIN_TRIANGLES` triangles has none).
-    /// 0 models every mesh in full.
-    pub lod_tolerance_px: f32,
+    /// The levels of detail each object is drawn and made disc elements
+    /// at. With the AO interpolated from the vertices, the elements are
+    /// taken at the detail drawn.
+    pub detail: AoDetail,
 }
 
 impl AoMethod {
@@ -149,10 +147,10 @@ pub struct AoFrameRecorder {
     pub last_plan: Option<Plan>,
 }
 
-/// Each object's mesh of `scene` as `geometry` draws it: the disc
-/// elements are their vertices.
-fn drawn_meshes<'a>(geometry: &'a AoGeometry, scene: &'a Scene) -> Result<Vec<&'a Mesh>, MultipassError> {
-    (0..scene.objects.len()).map(|i| geometry.drawn_mesh(scene, i)).collect()
+/// Each object's mesh of `scene` at the level `geometry` makes its disc
+/// elements from: they are its vertices.
+fn element_meshes<'a>(geometry: &'a AoGeometry, scene: &'a Scene) -> Result<Vec<&'a Mesh>, MultipassError> {
+    (0..scene.objects.len()).map(|i| geometry.element_mesh(scene, i)).collect()
 }
 
 /// The key of what the element passes leave for later passes: the
@@ -251,10 +249,10 @@ impl AoFrameRecorder {
         })
     }
 
-    /// The level of detail object `object` was drawn and made elements at
-    /// in the last frame (0, the full mesh).
-    pub fn geometry_level(&self, object: usize) -> usize {
-        self.geometry.level(object)
+    /// The levels of detail object `object` was drawn and made disc
+    /// elements at in the last frame (0, the full mesh).
+    pub fn levels(&self, object: usize) -> (usize, usize) {
+        (self.geometry.level(object), self.geometry.element_level(object))
     }
 
     /// Whether a frame of `method` presents the raw AO image.
@@ -324,7 +322,13 @@ impl AoFrameRecorder {
             AoMethod::Disc { passes, per_vertex } => (passes, per_vertex),
             _ => (1, false),
         };
-        self.geometry.prepare(ctx, scene, (target.size.1, settings.lod_tolerance_px))?;
+        // The vertices' AO is interpolated over the triangles drawn.
+        let detail = if per_vertex {
+            AoDetail { elements_px: settings.detail.drawn_px, ..settings.detail }
+        } else {
+            settings.detail
+        };
+        self.geometry.prepare(ctx, scene, (target.size.1, detail))?;
         let (slices, steps) = match settings.method {
             AoMethod::Gtao { slices, steps, .. } => (slices, steps),
             _ => (4, 8),
@@ -536,13 +540,13 @@ impl AoFrameRecorder {
         (passes, per_vertex, params): (u32, bool, &DiscParams),
         (built, timers, apart): (&'a Cell<Option<usize>>, &'a RefCell<&mut PassTimer>, &'a Apart),
     ) -> Result<DiscIds, MultipassError> {
-        let drawn = drawn_meshes(geometry, scene)?;
+        let drawn = element_meshes(geometry, scene)?;
         let layout = DiscLayout::new(ctx, drawn.iter().map(|m| m.vertices.len()).sum())?;
         let key = {
             use std::hash::{Hash, Hasher};
             let mut h = std::collections::hash_map::DefaultHasher::new();
             lucent_gpu::geometry_key(scene).hash(&mut h);
-            (0..scene.objects.len()).for_each(|i| geometry.level(i).hash(&mut h));
+            (0..scene.objects.len()).for_each(|i| geometry.element_level(i).hash(&mut h));
             h.finish()
         };
         let kept = |g: &mut FrameGraph<'_>, name: &str, bytes| g.persistent_buffer(name, BufferDesc::bytes(bytes), key);

@@ -4,7 +4,7 @@
 //! per-vertex AO interpolated where that method asks.
 
 use super::common::{AoImages, GBufferViews};
-use super::levels::AoMesh;
+use super::levels::{AoDetail, AoMesh};
 use crate::MultipassError;
 use glam::Mat3;
 use lucent_gpu::low_level::{CounterGroup, Made, counted_layouts, counted_module, counter_group};
@@ -42,6 +42,8 @@ pub struct AoGeometry {
     meshes: Vec<AoMesh>,
     /// The level each object is drawn at, chosen by the last `prepare`.
     drawn: Vec<usize>,
+    /// The level each object's disc elements are made from.
+    modelled: Vec<usize>,
     uniforms: Option<(wgpu::Buffer, wgpu::BindGroup, usize)>,
     /// AO 1 for every vertex of the largest mesh: what the pass reads when
     /// the AO is not interpolated from the vertices.
@@ -73,20 +75,28 @@ impl AoGeometry {
         let targets = GBUFFER_FORMATS.map(|f| Some(f.into()));
         let pipeline = object_pipeline(ctx, what, &module, &[&layout], ("fs_gbuffer", &targets), 1)?;
         let counter = counter_group(ctx);
-        Ok(Self { pipeline, layout, meshes: Vec::new(), drawn: Vec::new(), uniforms: None, ones: None, counter })
+        Ok(Self {
+            pipeline,
+            layout,
+            meshes: Vec::new(),
+            drawn: Vec::new(),
+            modelled: Vec::new(),
+            uniforms: None,
+            ones: None,
+            counter,
+        })
     }
 
     /// Uploads the meshes `scene` has that this pass has not seen (by
     /// their fingerprints, so another scene's meshes are uploaded afresh)
-    /// at their levels of detail, chooses each object's level for a target
-    /// `height` pixels tall (the coarsest within `tolerance_px` pixels of
-    /// the full mesh; 0 draws every mesh in full) and writes every
-    /// object's matrices for `scene.camera`.
+    /// at their levels of detail, chooses each object's levels for a target
+    /// `height` pixels tall as `detail` says, and writes every object's
+    /// matrices for `scene.camera`.
     pub fn prepare(
         &mut self,
         ctx: &GpuContext,
         scene: &Scene,
-        (height, tolerance_px): (u32, f32),
+        (height, detail): (u32, AoDetail),
     ) -> Result<(), MultipassError> {
         let projection = scene.camera.projection().map_err(GpuError::Camera)?;
         let view_from_world = scene.camera.view();
@@ -98,12 +108,14 @@ impl AoGeometry {
             }
         }
         self.drawn.clear();
+        self.modelled.clear();
         for (i, object) in scene.objects.iter().enumerate() {
             scene.mesh(object.mesh).map_err(|e| SceneError::Object { object: i, source: Box::new(e) })?;
             // Uploaded above for every mesh the scene has.
             let mesh = &self.meshes[object.mesh.index()];
             let to_clip = projection * view_from_world * object.transform;
-            self.drawn.push(mesh.choose(to_clip, height, tolerance_px));
+            self.drawn.push(mesh.choose(to_clip, height, detail.drawn_px));
+            self.modelled.push(mesh.choose(to_clip, height, detail.elements_px));
         }
         let count = scene.objects.len().max(1);
         if self.uniforms.as_ref().is_none_or(|(_, _, n)| *n < count) {
@@ -207,16 +219,22 @@ impl AoGeometry {
         self.drawn.get(object).copied().unwrap_or(0)
     }
 
-    /// Object `object`'s mesh of `scene` as the last [`Self::prepare`]
-    /// chose to draw it: the disc method's elements are its vertices, and
-    /// the vertices' AO is interpolated over its triangles.
-    pub fn drawn_mesh<'a>(&'a self, scene: &'a Scene, object: usize) -> Result<&'a Mesh, MultipassError> {
+    /// The level object `object`'s disc elements are made from, as the
+    /// last [`Self::prepare`] chose it.
+    pub fn element_level(&self, object: usize) -> usize {
+        self.modelled.get(object).copied().unwrap_or(0)
+    }
+
+    /// Object `object`'s mesh of `scene` at the level of its disc elements
+    /// ([`Self::element_level`]): the elements are its vertices, and where
+    /// the AO is interpolated from the vertices it is also the level drawn.
+    pub fn element_mesh<'a>(&'a self, scene: &'a Scene, object: usize) -> Result<&'a Mesh, MultipassError> {
         let handle = scene.objects.get(object).map(|o| o.mesh).ok_or(GpuError::Misuse {
-            call: "AoGeometry::drawn_mesh",
+            call: "AoGeometry::element_mesh",
             rule: format!("ask for an object the scene has (object {object} of {})", scene.objects.len()),
         })?;
         let full = scene.mesh(handle).map_err(|e| SceneError::Object { object, source: Box::new(e) })?;
-        Ok(self.meshes.get(handle.index()).map_or(full, |m| m.mesh(full, self.level(object))))
+        Ok(self.meshes.get(handle.index()).map_or(full, |m| m.mesh(full, self.element_level(object))))
     }
 
     /// The layout of the objects' group (group 0 of `vs_gbuffer`).

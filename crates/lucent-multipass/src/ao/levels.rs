@@ -11,6 +11,31 @@
 use lucent_gpu::{GpuContext, GpuMesh};
 use lucent_scene::{Aabb, Level, Mesh, coarser_levels};
 
+/// How finely the AO passes model each object, as a distance in pixels on
+/// the target: each is drawn at the coarsest level of detail within
+/// `drawn_px` of the full mesh, and its disc elements are made from the
+/// coarsest within `elements_px`. 0 takes the full mesh. A mesh under
+/// `lucent_scene::LOD_MIN_TRIANGLES` triangles has no coarser level.
+///
+/// The gather per pixel reads the elements wherever they come from; the
+/// AO interpolated from the vertices needs the elements to be the drawn
+/// vertices, so a frame of that method takes both from `drawn_px`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct AoDetail {
+    /// The geometry drawn: half a pixel moves no silhouette the screen can place.
+    pub drawn_px: f32,
+    /// The disc elements: AO varies over the occluders' distance, not
+    /// pixels, and a coarser level costs the element passes and the
+    /// gather O(n log n) less (`demos/tests`' and the `ao-detail` chart's
+    /// figures set the default).
+    pub elements_px: f32,
+}
+
+impl AoDetail {
+    /// Every mesh in full.
+    pub const FULL: Self = Self { drawn_px: 0.0, elements_px: 0.0 };
+}
+
 /// A scene mesh as the AO passes draw it: the full mesh and its coarser
 /// levels, each uploaded; the coarser are kept on the CPU as well, since
 /// their vertices are the disc elements.

@@ -23,6 +23,7 @@ pub use common::{AO_FORMAT, AoImages, GBufferViews, clear_ao, clear_ao_view, rea
 pub use disc::{DiscAo, DiscBuffers, DiscLayout, DiscUniforms, ao_element_wgsl, scene_elements};
 pub use frame::{AoFrameRecorder, AoMethod, AoSettings, TREE_BUILD, TREE_PASS};
 pub use gbuffer::{AoGeometry, GBUFFER_FORMATS, GBUFFER_WGSL};
+pub use levels::AoDetail;
 pub use present::{AO_PRESENT_WGSL, AoPresent, MsaaPresent, ao_present_wgsl};
 pub use screen::{AO_WGSL, AoScreen, ScreenAo, ScreenPass, ao_screen_wgsl};
 pub use trees::TreeCache;
