@@ -65,8 +65,15 @@ pub struct GpuLods {
 impl GpuLods {
     /// Makes `mesh`'s levels and uploads each.
     pub fn upload(ctx: &GpuContext, mesh: &Mesh) -> Result<Self, GpuError> {
+        Self::upload_levels(ctx, mesh, &lucent_scene::coarser_levels(mesh))
+    }
+
+    /// Uploads `mesh` and `coarser`, its levels after the full mesh
+    /// ([`lucent_scene::coarser_levels`]), for a caller that keeps them on
+    /// the CPU as well.
+    pub fn upload_levels(ctx: &GpuContext, mesh: &Mesh, coarser: &[lucent_scene::Level]) -> Result<Self, GpuError> {
         let mut levels = vec![(0.0, GpuMesh::upload(ctx, mesh)?)];
-        for level in lucent_scene::coarser_levels(mesh) {
+        for level in coarser {
             levels.push((level.max_error, GpuMesh::upload(ctx, &level.mesh)?));
         }
         Ok(Self { levels, bounds: mesh.bounds() })

@@ -8,8 +8,8 @@
 //! the vertices' AO is interpolated over the very triangles that are drawn,
 //! so nothing need be mapped back to the full mesh.
 
-use lucent_gpu::{GpuContext, GpuMesh};
-use lucent_scene::{Aabb, Level, Mesh, coarser_levels};
+use lucent_gpu::{GpuContext, GpuLods, GpuMesh};
+use lucent_scene::{Level, Mesh, coarser_levels};
 
 /// How finely the AO passes model each object, as a distance in pixels on
 /// the target: each is drawn at the coarsest level of detail within
@@ -37,53 +37,41 @@ impl AoDetail {
 }
 
 /// A scene mesh as the AO passes draw it: the full mesh and its coarser
-/// levels, each uploaded; the coarser are kept on the CPU as well, since
-/// their vertices are the disc elements.
+/// levels, each uploaded (lucent-gpu's `GpuLods`, which chooses among
+/// them); the coarser are kept on the CPU as well, since their vertices
+/// are the disc elements.
 pub(super) struct AoMesh {
     /// The full mesh's fingerprint (`lucent_gpu::fingerprint`).
     pub(super) key: u64,
-    bounds: Option<Aabb>,
-    full: GpuMesh,
-    coarser: Vec<(Level, GpuMesh)>,
+    lods: GpuLods,
+    coarser: Vec<Level>,
 }
 
 impl AoMesh {
     /// Makes `mesh`'s levels ([`coarser_levels`]: none under
     /// `lucent_scene::LOD_MIN_TRIANGLES` triangles) and uploads each.
     pub(super) fn upload(ctx: &GpuContext, mesh: &Mesh, key: u64) -> Result<Self, lucent_gpu::GpuError> {
-        let mut coarser = Vec::new();
-        for level in coarser_levels(mesh) {
-            let gpu = GpuMesh::upload(ctx, &level.mesh)?;
-            coarser.push((level, gpu));
-        }
-        Ok(Self { key, bounds: mesh.bounds(), full: GpuMesh::upload(ctx, mesh)?, coarser })
+        let coarser = coarser_levels(mesh);
+        Ok(Self { key, lods: GpuLods::upload_levels(ctx, mesh, &coarser)?, coarser })
     }
 
     /// The level within `tolerance_px` pixels of the full mesh on a target
     /// `height` pixels tall, drawn with `to_clip` (object to clip space):
-    /// the coarsest whose bound is within `lucent_scene::allowed_error`
-    /// there; 0, the full mesh, for a tolerance of 0.
+    /// `GpuLods::for_target`'s; 0, the full mesh, for a tolerance of 0.
     pub(super) fn choose(&self, to_clip: glam::Mat4, height: u32, tolerance_px: f32) -> usize {
-        let Some(bounds) = self.bounds.filter(|_| !self.coarser.is_empty() && tolerance_px > 0.0) else {
-            return 0;
-        };
-        let allowed = lucent_scene::allowed_error(to_clip, height, bounds, tolerance_px);
-        self.coarser.iter().rposition(|(l, _)| l.max_error <= allowed).map_or(0, |k| k + 1)
+        self.lods.for_target(to_clip, height, tolerance_px).0
     }
 
     /// Level `k` on the GPU (0 the full mesh; past the coarsest, the coarsest).
     pub(super) fn gpu(&self, k: usize) -> &GpuMesh {
-        match k.checked_sub(1) {
-            None => &self.full,
-            Some(c) => self.coarser.get(c).or(self.coarser.last()).map_or(&self.full, |(_, g)| g),
-        }
+        self.lods.within_level(k)
     }
 
     /// Level `k` on the CPU, `full` (the scene's own mesh) for 0.
     pub(super) fn mesh<'a>(&'a self, full: &'a Mesh, k: usize) -> &'a Mesh {
         match k.checked_sub(1) {
             None => full,
-            Some(c) => self.coarser.get(c).or(self.coarser.last()).map_or(full, |(l, _)| &l.mesh),
+            Some(c) => self.coarser.get(c).or(self.coarser.last()).map_or(full, |l| &l.mesh),
         }
     }
 }
