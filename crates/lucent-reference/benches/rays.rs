@@ -32,6 +32,10 @@
 //!   the range of the rounds' ratios. A variant that cannot run is
 //!   reported as skipped, with why.
 //!
+//! `PART=build`, `render`, `walks`, `large` or `mitsuba` runs only that
+//! part (the walks alone for a profiler, say); several may be given,
+//! separated by commas.
+//!
 //! It asserts nothing: timings depend on the machine and its load.
 
 use lucent_reference::bvh::Bvh;
@@ -71,31 +75,57 @@ fn pool(threads: usize) -> rayon::ThreadPool {
     rayon::ThreadPoolBuilder::new().num_threads(threads).build().expect("a thread pool")
 }
 
+/// Whether `PART` (a comma-separated list of parts) leaves `part` in; all
+/// of them where it is unset.
+fn runs(part: &str) -> bool {
+    std::env::var("PART").map_or(true, |p| p.split(',').any(|p| p.trim() == part))
+}
+
 fn main() {
     println!("lucent-reference rays bench on {} threads available", rayon::current_num_threads());
-    build_times();
+    if runs("build") {
+        build_times();
+    }
     let scene = benchmark::scene(10_000);
     let prepared = Prepared::new(&scene).expect("a valid scene");
     let env = Uniform(DVec3::ZERO);
     println!("scene: {} triangles, 2 lights, shadows on", benchmark::triangle_count(&scene));
+    println!("lane width: {:?} (LUCENT_LANES=4 forces four)", prepared.lanes());
+    let settings = RenderSettings { samples_per_pixel: 32, ..RenderSettings::new(256, 256) };
+    // The pools are made once, outside the timings: starting threads is
+    // not rendering.
+    let pools = [1, 2].map(pool);
+    if runs("render") {
+        renders(&scene, &prepared, &settings, &pools);
+    }
+    if runs("walks") {
+        walks_alone(&scene, &prepared, &settings, &pools[0]);
+    }
+    if runs("large") {
+        large(&prepared, &env);
+    }
+    if runs("mitsuba") {
+        mitsuba(&scene, &prepared);
+    }
+}
+
+/// 256x256 at 32 samples on 1 and 2 threads and with each of the
+/// tracer's speed-ups turned off, in interleaved rounds.
+fn renders(scene: &lucent_scene::Scene, prepared: &Prepared, settings: &RenderSettings, pools: &[rayon::ThreadPool; 2]) {
+    let env = Uniform(DVec3::ZERO);
 
     // 256x256 at 32 samples, 1 and 2 threads, interleaved; 2 threads with
     // the walks forced to four lanes, for the eight lanes' gain; and 1 and
     // 2 with lit points shaded one at a time, for the batches' gain.
-    let four = Prepared::new(&scene).expect("a valid scene").with_lanes(LaneWidth::Four);
-    let single = Prepared::new(&scene).expect("a valid scene").with_batch_shading(false);
-    let one_by_one = Prepared::new(&scene).expect("a valid scene").with_lane_setup(false);
-    let whole = Prepared::new(&scene).expect("a valid scene").with_lazy_hits(false);
-    println!("lane width: {:?} (LUCENT_LANES=4 forces four)", prepared.lanes());
-    let settings = RenderSettings { samples_per_pixel: 32, ..RenderSettings::new(256, 256) };
+    let four = Prepared::new(scene).expect("a valid scene").with_lanes(LaneWidth::Four);
+    let single = Prepared::new(scene).expect("a valid scene").with_batch_shading(false);
+    let one_by_one = Prepared::new(scene).expect("a valid scene").with_lane_setup(false);
+    let whole = Prepared::new(scene).expect("a valid scene").with_lazy_hits(false);
     let mut rates: [Vec<f64>; 7] = Default::default();
     let mut rays = 0;
-    // The pools are made once, outside the timings: starting threads is
-    // not rendering.
-    let pools = [1, 2].map(pool);
     let runs = [
-        (&pools[0], &prepared),
-        (&pools[1], &prepared),
+        (&pools[0], prepared),
+        (&pools[1], prepared),
         (&pools[1], &four),
         (&pools[0], &single),
         (&pools[1], &single),
@@ -105,7 +135,7 @@ fn main() {
     for _ in 0..ROUNDS {
         for (k, (pool, prepared)) in runs.iter().enumerate() {
             let t = Instant::now();
-            let image = pool.install(|| prepared.render(&settings, &env).expect("valid settings"));
+            let image = pool.install(|| prepared.render(settings, &env).expect("valid settings"));
             let seconds = t.elapsed().as_secs_f64();
             rays = image.stats.primary + image.stats.shadow;
             rates[k].push(rays as f64 / seconds / 1e6);
@@ -156,11 +186,12 @@ fn main() {
          (range {lo:.3} to {hi:.3})",
         median(&mut lazy_gains)
     );
+}
 
-    walks_alone(&scene, &prepared, &settings, &pools[0]);
-
+/// 1024x1024 at one sample, and ambient occlusion.
+fn large(prepared: &Prepared, env: &Uniform) {
     let settings = RenderSettings::new(1024, 1024);
-    let (seconds, image) = best_of(3, || prepared.render(&settings, &env).expect("valid settings"));
+    let (seconds, image) = best_of(3, || prepared.render(&settings, env).expect("valid settings"));
     let s = image.stats;
     let rays = s.primary + s.shadow;
     println!(
@@ -179,41 +210,79 @@ fn main() {
         s.rays(),
         s.rays() as f64 / seconds / 1e6
     );
-
-    mitsuba(&scene, &prepared);
 }
 
-/// A beam of rays with their ranges, as the walks take them.
-type Beam = (Vec<Ray>, Vec<f32>, Vec<f32>);
+/// Every ray the walks take, side by side in the order a render walks
+/// them (a pixel's camera rays, then its shadow rays to each light), with
+/// where each beam lies and whether it asks for closest hits.
+#[derive(Default)]
+struct Rays {
+    rays: Vec<Ray>,
+    t_min: Vec<f32>,
+    t_max: Vec<f32>,
+    beams: Vec<(bool, std::ops::Range<usize>)>,
+}
+
+impl Rays {
+    fn push(&mut self, closest: bool, beam: impl IntoIterator<Item = (Ray, f32)>) -> std::ops::Range<usize> {
+        let start = self.rays.len();
+        for (ray, t_max) in beam {
+            self.rays.push(ray);
+            self.t_min.push(0.0);
+            self.t_max.push(t_max);
+        }
+        let at = start..self.rays.len();
+        if !at.is_empty() {
+            self.beams.push((closest, at.clone()));
+        }
+        at
+    }
+
+    /// Walks every beam once; the seconds it took.
+    fn walk(&self, bvh: &Bvh, hits: &mut [Option<lucent_reference::bvh::Hit>], blocked: &mut [bool]) -> f64 {
+        let t = Instant::now();
+        for (closest, at) in &self.beams {
+            let (rays, lo, hi) = (&self.rays[at.clone()], &self.t_min[at.clone()], &self.t_max[at.clone()]);
+            if *closest {
+                bvh.intersect_coherent(rays, lo, hi, &mut hits[..at.len()]);
+            } else {
+                bvh.occluded_coherent(rays, lo, hi, &mut blocked[..at.len()]);
+            }
+        }
+        t.elapsed().as_secs_f64()
+    }
+}
 
 /// How much of a render the BVH walks are: the rays of `settings` (each
 /// pixel's jittered camera rays as one beam, then the shadow rays from
 /// their hits to each light as one beam a light), gathered once in world
-/// space, then only walked, one thread, interleaved with one-thread renders.
+/// space into one array in the order the render walks them (so that, as
+/// in a render, a beam's rays are read from memory the hardware has
+/// prefetched, not from scattered allocations: those reads were a third
+/// of the time before), then only walked, one thread, interleaved with
+/// one-thread renders.
 fn walks_alone(scene: &lucent_scene::Scene, prepared: &Prepared, settings: &RenderSettings, one: &rayon::ThreadPool) {
     let bvh = Bvh::build(&benchmark::world_triangles(scene));
     let bvh4 = bvh.clone().with_lanes(LaneWidth::Four);
     let (w, h, spp) = (settings.width, settings.height, settings.samples_per_pixel);
     let camera = CameraRays::new(&scene.camera, w, h, None).expect("the benchmark's camera");
     let (point, sun) = (Vec3::new(2.0, 4.0, 3.0), Vec3::new(-1.0, 2.0, 1.0).normalize());
-    let beam = |rays: Vec<(Ray, f32)>| -> Beam {
-        (rays.iter().map(|r| r.0).collect(), vec![0.0; rays.len()], rays.iter().map(|r| r.1).collect())
-    };
-    let (mut cameras, mut shadows) = (Vec::new(), Vec::new());
+    let mut all = Rays::default();
+    let mut hits = vec![None; spp as usize];
     for (x, y) in (0..h).flat_map(|y| (0..w).map(move |x| (x, y))) {
         let mut rng = lucent_reference::sampling::Rng::for_pixel(settings.seed, x, y);
-        let rays: Vec<(Ray, f32)> = (0..spp)
-            .map(|_| {
+        let eye = all.push(
+            true,
+            (0..spp).map(|_| {
                 let j = rng.next_2d();
                 let (o, d) = camera.world_ray(f64::from(x) + j.x, f64::from(y) + j.y, DVec2::ZERO);
                 (Ray::new(o.as_vec3(), d.as_vec3()), f32::MAX)
-            })
-            .collect();
-        let eye = beam(rays);
-        let mut hits = vec![None; eye.0.len()];
-        bvh.intersect_coherent(&eye.0, &eye.1, &eye.2, &mut hits);
+            }),
+        );
+        let rays = &all.rays[eye.clone()];
+        bvh.intersect_coherent(rays, &all.t_min[eye.clone()], &all.t_max[eye.clone()], &mut hits[..eye.len()]);
         let (mut to_point, mut to_sun) = (Vec::new(), Vec::new());
-        for (ray, hit) in eye.0.iter().zip(&hits).filter_map(|(r, h)| h.map(|h| (r, h))) {
+        for (ray, hit) in rays.iter().zip(&hits).filter_map(|(r, h)| h.map(|h| (r, h))) {
             let [a, b, c] = bvh.triangles()[hit.prim as usize];
             let n = (b - a).cross(c - a).normalize();
             let n = if n.dot(ray.dir()) > 0.0 { -n } else { n };
@@ -226,27 +295,16 @@ fn walks_alone(scene: &lucent_scene::Scene, prepared: &Prepared, settings: &Rend
                 to_sun.push((Ray::new(o, sun), f32::INFINITY));
             }
         }
-        cameras.push(eye);
-        shadows.extend([to_point, to_sun].into_iter().filter(|s| !s.is_empty()).map(beam));
+        all.push(false, to_point);
+        all.push(false, to_sun);
     }
-    let count = |beams: &[Beam]| beams.iter().map(|b| b.0.len()).sum::<usize>();
-    let rays = count(&cameras) + count(&shadows);
+    let rays = all.rays.len();
     let (mut walks, mut walks4, mut renders, mut shares) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
-    let longest = cameras.iter().chain(&shadows).map(|b| b.0.len()).max().unwrap_or(0);
+    let longest = all.beams.iter().map(|b| b.1.len()).max().unwrap_or(0);
     let (mut hits, mut blocked) = (vec![None; longest], vec![false; longest]);
-    let walk_all = |bvh: &Bvh, hits: &mut [Option<lucent_reference::bvh::Hit>], blocked: &mut [bool]| {
-        let t = Instant::now();
-        for (r, lo, hi) in &cameras {
-            bvh.intersect_coherent(r, lo, hi, &mut hits[..r.len()]);
-        }
-        for (r, lo, hi) in &shadows {
-            bvh.occluded_coherent(r, lo, hi, &mut blocked[..r.len()]);
-        }
-        t.elapsed().as_secs_f64()
-    };
     for _ in 0..ROUNDS {
-        let walk = walk_all(&bvh, &mut hits, &mut blocked);
-        let walk4 = walk_all(&bvh4, &mut hits, &mut blocked);
+        let walk = all.walk(&bvh, &mut hits, &mut blocked);
+        let walk4 = all.walk(&bvh4, &mut hits, &mut blocked);
         let t = Instant::now();
         let image = one.install(|| prepared.render(settings, &Uniform(DVec3::ZERO)).expect("valid settings"));
         let render = t.elapsed().as_secs_f64();
