@@ -111,7 +111,12 @@ fn main() {
 
 /// 256x256 at 32 samples on 1 and 2 threads and with each of the
 /// tracer's speed-ups turned off, in interleaved rounds.
-fn renders(scene: &lucent_scene::Scene, prepared: &Prepared, settings: &RenderSettings, pools: &[rayon::ThreadPool; 2]) {
+fn renders(
+    scene: &lucent_scene::Scene,
+    prepared: &Prepared,
+    settings: &RenderSettings,
+    pools: &[rayon::ThreadPool; 2],
+) {
     let env = Uniform(DVec3::ZERO);
 
     // 256x256 at 32 samples, 1 and 2 threads, interleaved; 2 threads with

@@ -89,7 +89,7 @@ impl<L: Lanes> Packet<L> {
 
     /// The watertight test's three f32 edge functions of `tri` for all the
     /// rays, which share the permutation `k`: lane by lane the operations
-    /// `intersect_triangle` does. Also the lanes worth finishing: an edge
+    /// `intersect_triangle` does. Also the lanes of `lanes` worth finishing: an edge
     /// that rounds to zero must be recomputed exactly; otherwise the ray is
     /// inside only if no two edges have opposite signs, and its distance,
     /// estimated here in f32, must not be certainly outside `(t_min, t_far)`.
@@ -99,8 +99,12 @@ impl<L: Lanes> Packet<L> {
     /// their rounding, at most about 8 f32 epsilons of
     /// `|sz| (|u az| + |v bz| + |w cz|) / |det|`; a margin of 1e-5 times
     /// that (over 80 such bounds) rejects only lanes the finish rejects.
+    ///
+    /// Most triangles of a leaf are missed by every ray of a packet: where
+    /// no lane of `lanes` is inside or on an edge, the distance estimate
+    /// (and its division) is skipped, as no lane is worth finishing.
     #[inline(always)]
-    fn edges(&self, tri: &Triangle, [kx, ky, kz]: [usize; 3], t_min: L, t_far: L) -> ([L; 3], u32) {
+    fn edges(&self, tri: &Triangle, [kx, ky, kz]: [usize; 3], lanes: u32, (t_min, t_far): (L, L)) -> ([L; 3], u32) {
         let sz = self.shear[2];
         let k = [kx, ky, kz];
         let ((ax, ay, az), (bx, by, bz), (cx, cy, cz)) =
@@ -111,12 +115,15 @@ impl<L: Lanes> Packet<L> {
         let negative = u.cmplt(zero) | v.cmplt(zero) | w.cmplt(zero);
         let positive = u.cmpgt(zero) | v.cmpgt(zero) | w.cmpgt(zero);
         let inside = !(negative & positive);
+        if (any_zero | inside).bitmask() & lanes == 0 {
+            return ([u, v, w], 0);
+        }
         let (ua, vb, wc) = (u * az, v * bz, w * cz);
         let r = sz / (u + v + w);
         let t = (ua + vb + wc) * r;
         let margin = (ua.abs() + vb.abs() + wc.abs()) * r.abs() * L::splat(self.token, 1e-5);
         let outside = (t - margin).cmpge(t_far) | (t + margin).cmple(t_min);
-        ([u, v, w], (any_zero | (inside & !outside)).bitmask())
+        ([u, v, w], (any_zero | (inside & !outside)).bitmask() & lanes)
     }
 
     /// Vertex `v` in each ray's sheared frame (the watertight test's
@@ -155,8 +162,8 @@ impl<L: Lanes> Packet<L> {
     pub(super) fn candidates(&self, tri: &Triangle, lanes: u32, (t_min, t_far): (L, L)) -> (Option<[L; 3]>, u32) {
         match self.shared_k {
             Some(k) => {
-                let (edges, worth) = self.edges(tri, k, t_min, t_far);
-                (Some(edges), worth & lanes)
+                let (edges, worth) = self.edges(tri, k, lanes, (t_min, t_far));
+                (Some(edges), worth)
             }
             None => (None, lanes),
         }
