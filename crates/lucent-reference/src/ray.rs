@@ -67,7 +67,10 @@ impl Ray {
         let (den, next, last) = (pick(dx, dy, dz), pick(dy, dz, dx), pick(dz, dx, dy));
         let swap = den.cmplt(Vec4::ZERO);
         let (num_x, num_y) = (Vec4::select(swap, last, next), Vec4::select(swap, next, last));
-        let shear = [num_x / den, num_y / den, Vec4::ONE / den];
+        // `1 / den` is the inverse direction's `kz` component where the ray
+        // is valid (its dominant component is not zero); elsewhere the
+        // shear is zeroed below.
+        let shear = [num_x / den, num_y / den, pick(inv[0], inv[1], inv[2])];
         let (on_x, on_y, swap) = (on_x.bitmask(), on_y.bitmask(), swap.bitmask());
         for (i, ray) in out.iter_mut().enumerate().take(4) {
             let valid = valid >> i & 1 == 1;

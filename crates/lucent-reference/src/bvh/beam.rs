@@ -85,11 +85,18 @@ impl<L: Lanes> Beam<L> {
         // values bound nothing the active rays do not. Packets past the
         // rays are not read.
         for (g, packet) in self.packets.iter_mut().enumerate().take(self.groups) {
-            let lane = |k: usize| {
-                let at = L::N * g + k;
-                rays.get(at).filter(|_| active >> at & 1 == 1).unwrap_or(lead)
+            let first = L::N * g;
+            let full = first + L::N <= rays.len() && active >> first & lane_bits::<L>() == lane_bits::<L>();
+            let lanes: [&Ray; 8] = if full {
+                // Every lane a ray of the run, as in most beams.
+                std::array::from_fn(|k| &rays[first + k.min(L::N - 1)])
+            } else {
+                let lane = |k: usize| {
+                    let at = first + k;
+                    rays.get(at).filter(|_| active >> at & 1 == 1).unwrap_or(lead)
+                };
+                std::array::from_fn(|k| if k < L::N { lane(k) } else { lead })
             };
-            let lanes: [&Ray; 8] = std::array::from_fn(|k| if k < L::N { lane(k) } else { lead });
             *packet = Packet::of(token, &lanes);
         }
         // The interval: lane-wise over the packets, then across the lanes.
