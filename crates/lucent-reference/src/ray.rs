@@ -37,7 +37,8 @@ impl Ray {
         let inv = |d: f32| if d == 0.0 { f32::MAX.copysign(d) } else { 1.0 / d };
         let inv = Vec3::new(inv(dir.x), inv(dir.y), inv(dir.z));
         let [kx, ky, kz] = Self::axes(dir);
-        let shear = if valid { Vec3::new(dir[kx] / dir[kz], dir[ky] / dir[kz], 1.0 / dir[kz]) } else { Vec3::ZERO };
+        // `1 / dir[kz]` is `inv[kz]`: a valid ray's dominant component is not zero.
+        let shear = if valid { Vec3::new(dir[kx] / dir[kz], dir[ky] / dir[kz], inv[kz]) } else { Vec3::ZERO };
         let k = [kx as u8, ky as u8, kz as u8];
         Self { origin, dir, inv_dir: inv, k, shear, valid }
     }
