@@ -613,9 +613,11 @@ fn partition(prims: &mut [Prim], left: impl Fn(&Prim) -> bool) -> usize {
 #[inline]
 fn intersect_triangle(ray: &Ray, tri: &Triangle, t_min: f64, t_max: f64) -> Option<Crossing> {
     let [kx, ky, kz] = ray.k.map(usize::from);
-    let a = tri[0] - ray.origin;
-    let b = tri[1] - ray.origin;
-    let c = tri[2] - ray.origin;
+    // Arrays, which a varying axis indexes with a load: glam's `Vec3`
+    // indexes with a `match`, a branch that mispredicts from ray to ray.
+    let a = (tri[0] - ray.origin).to_array();
+    let b = (tri[1] - ray.origin).to_array();
+    let c = (tri[2] - ray.origin).to_array();
     let s = ray.shear;
     let (ax, ay) = (a[kx] - s.x * a[kz], a[ky] - s.y * a[kz]);
     let (bx, by) = (b[kx] - s.x * b[kz], b[ky] - s.y * b[kz]);
@@ -631,9 +633,11 @@ fn intersect_triangle(ray: &Ray, tri: &Triangle, t_min: f64, t_max: f64) -> Opti
 #[inline(always)]
 fn finish_triangle(ray: &Ray, tri: &Triangle, edges: [f32; 3], t_min: f64, t_max: f64) -> Option<Crossing> {
     let [kx, ky, kz] = ray.k.map(usize::from);
-    let a = tri[0] - ray.origin;
-    let b = tri[1] - ray.origin;
-    let c = tri[2] - ray.origin;
+    // Arrays, which a varying axis indexes with a load: glam's `Vec3`
+    // indexes with a `match`, a branch that mispredicts from ray to ray.
+    let a = (tri[0] - ray.origin).to_array();
+    let b = (tri[1] - ray.origin).to_array();
+    let c = (tri[2] - ray.origin).to_array();
     let s = ray.shear;
     let [mut u, mut v, mut w] = edges.map(f64::from);
     if u == 0.0 || v == 0.0 || w == 0.0 {

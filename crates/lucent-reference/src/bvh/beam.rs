@@ -329,6 +329,7 @@ pub(super) fn intersect<L: Lanes>(
             // but the nearest pushed, the nearest walked next; leaves only
             // with the lanes that meet them, and none that no lane meets.
             let mut hits = [(0f32, (0usize, 0u32)); WIDTH];
+            let near = near.to_array();
             let mut k = 0;
             while mask != 0 {
                 let slot = mask.trailing_zeros() as usize;

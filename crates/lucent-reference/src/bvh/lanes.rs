@@ -156,12 +156,15 @@ impl Lanes for Vec4 {
 
     #[inline(always)]
     fn lane(self, i: usize) -> f32 {
-        self[i]
+        // An array read: glam indexes with a `match`, a branch per lane.
+        self.to_array()[i]
     }
 
     #[inline(always)]
     fn set_lane(&mut self, i: usize, v: f32) {
-        self[i] = v;
+        let mut lanes = self.to_array();
+        lanes[i] = v;
+        *self = Vec4::from_array(lanes);
     }
 
     #[inline(always)]

@@ -140,13 +140,14 @@ impl<L: Lanes> Packet<L> {
     /// `v[axis]` less each ray's origin on that axis.
     #[inline(always)]
     fn relative(&self, v: glam::Vec3, axis: usize) -> L {
-        L::splat(self.token, v[axis]) - self.origin[axis]
+        // An array read, not glam's `match` on the axis (see `intersect_triangle`).
+        L::splat(self.token, v.to_array()[axis]) - self.origin[axis]
     }
 
     /// Each ray's distance to the plane of child `slot`'s `side` on `axis`.
     #[inline(always)]
     fn plane(&self, n: &Node4, slot: usize, side: usize, axis: usize) -> L {
-        (L::splat(self.token, n.bounds[side][axis][slot]) - self.origin[axis]) * self.inv_dir[axis]
+        (L::splat(self.token, n.bounds[side][axis].to_array()[slot]) - self.origin[axis]) * self.inv_dir[axis]
     }
 
     /// The lanes whose ray meets child `slot` of `n` within `(t_min, t_max)`.
@@ -351,7 +352,7 @@ fn walk_closest(
             if mask == 0 {
                 continue;
             }
-            let key = if mask >> lead & 1 == 1 { near[lead] } else { f32::INFINITY };
+            let key = if mask >> lead & 1 == 1 { near.to_array()[lead] } else { f32::INFINITY };
             let item = (key, slot, mask, near);
             let mut j = k;
             while j > 0 && hits[j - 1].0 < key {

@@ -232,6 +232,7 @@ pub(super) fn intersect(wide: &[Node4], triangles: &[Triangle], ray: &Ray, t_min
 #[inline]
 pub(super) fn descend(n: &Node4, near: Vec4, mut mask: u32, stack: &mut Stack<(u32, u32, f32)>) -> Option<(u32, u32)> {
     let mut hits = [(0f32, 0usize); WIDTH];
+    let near = near.to_array();
     let mut k = 0;
     while mask != 0 {
         let slot = mask.trailing_zeros() as usize;
