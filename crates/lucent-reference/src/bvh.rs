@@ -281,7 +281,7 @@ impl Bvh {
         &self,
         token: L::Token,
         (rays, t_min, t_max): (&'r [Ray], &'r [f32], &'r [f32]),
-        mut walk: impl FnMut(Option<&beam::Beam<L>>, std::ops::Range<usize>, (&'r [Ray], &'r [f32], &'r [f32]), u32),
+        walk: &mut impl RunWalk<'r, L>,
     ) {
         let n = rays.len();
         assert!(t_min.len() == n && t_max.len() == n, "one range per ray");
@@ -295,7 +295,7 @@ impl Bvh {
             let active = valid_lanes(run.0);
             if active != 0 {
                 let coherent = beam.fill(token, run.0, active);
-                walk(coherent.then_some(&beam), at, run, active);
+                walk.walk(coherent.then_some(&beam), at, run, active);
             }
         }
     }
@@ -356,37 +356,87 @@ impl Walk<'_> {
     /// compiled inside the AVX2 function `pulp` runs it in.
     #[inline(always)]
     fn intersect<L: Lanes>(self, token: L::Token, hits: &mut [Option<Hit>]) {
-        let bvh = self.bvh;
-        bvh.each_beam::<L>(token, (self.rays, self.t_min, self.t_max), |beam, at, (rays, t_min, t_max), active| {
-            match beam {
-                Some(b) => beam::intersect(&bvh.wide, &bvh.triangles, (b, rays), (t_min, t_max), active, &mut hits[at]),
-                None => {
-                    for (k, four) in fours(rays, t_min, t_max).enumerate() {
-                        let found = bvh.intersect4(&four.0, four.1, four.2);
-                        let out = &mut hits[at.start + 4 * k..at.end.min(at.start + 4 * k + 4)];
-                        out.copy_from_slice(&found[..out.len()]);
-                    }
-                }
-            }
-        });
+        self.bvh.each_beam::<L>(token, (self.rays, self.t_min, self.t_max), &mut Closest { bvh: self.bvh, hits });
     }
 
     /// [`Bvh::occluded_coherent`] with `L`'s leaf tests; see [`Self::intersect`].
     #[inline(always)]
     fn occluded<L: Lanes>(self, token: L::Token, occluded: &mut [bool]) {
+        self.bvh.each_beam::<L>(token, (self.rays, self.t_min, self.t_max), &mut Blocked { bvh: self.bvh, occluded });
+    }
+}
+
+/// What [`Bvh::each_beam`] does with each run of rays. A trait rather than
+/// a closure: its method is always inlined, where the compiler may leave a
+/// closure a function of its own, compiled without AVX2, whose eight-lane
+/// operations are then calls (a render took 38% more instructions so).
+trait RunWalk<'r, L: Lanes> {
+    fn walk(
+        &mut self,
+        beam: Option<&beam::Beam<L>>,
+        at: std::ops::Range<usize>,
+        run: (&'r [Ray], &'r [f32], &'r [f32]),
+        active: u32,
+    );
+}
+
+/// The closest hits of a coherent walk, into `hits`.
+struct Closest<'a> {
+    bvh: &'a Bvh,
+    hits: &'a mut [Option<Hit>],
+}
+
+impl<'r, L: Lanes> RunWalk<'r, L> for Closest<'_> {
+    #[inline(always)]
+    fn walk(
+        &mut self,
+        beam: Option<&beam::Beam<L>>,
+        at: std::ops::Range<usize>,
+        (rays, t_min, t_max): (&'r [Ray], &'r [f32], &'r [f32]),
+        active: u32,
+    ) {
         let bvh = self.bvh;
-        bvh.each_beam::<L>(token, (self.rays, self.t_min, self.t_max), |beam, at, (rays, t_min, t_max), active| {
-            let hit = match beam {
-                Some(b) => beam::occluded(&bvh.wide, &bvh.triangles, (b, rays), (t_min, t_max), active),
-                None => fours(rays, t_min, t_max).enumerate().fold(0, |hit, (k, four)| {
-                    let found = bvh.occluded4(&four.0, four.1, four.2);
-                    (0..4).fold(hit, |h, i| h | u32::from(found[i]) << (4 * k + i))
-                }),
-            };
-            for (k, o) in occluded[at].iter_mut().enumerate() {
-                *o = hit >> k & 1 == 1;
+        match beam {
+            Some(b) => {
+                beam::intersect(&bvh.wide, &bvh.triangles, (b, rays), (t_min, t_max), active, &mut self.hits[at])
             }
-        });
+            None => {
+                for (k, four) in fours(rays, t_min, t_max).enumerate() {
+                    let found = bvh.intersect4(&four.0, four.1, four.2);
+                    let out = &mut self.hits[at.start + 4 * k..at.end.min(at.start + 4 * k + 4)];
+                    out.copy_from_slice(&found[..out.len()]);
+                }
+            }
+        }
+    }
+}
+
+/// The occlusion answers of a coherent walk, into `occluded`.
+struct Blocked<'a> {
+    bvh: &'a Bvh,
+    occluded: &'a mut [bool],
+}
+
+impl<'r, L: Lanes> RunWalk<'r, L> for Blocked<'_> {
+    #[inline(always)]
+    fn walk(
+        &mut self,
+        beam: Option<&beam::Beam<L>>,
+        at: std::ops::Range<usize>,
+        (rays, t_min, t_max): (&'r [Ray], &'r [f32], &'r [f32]),
+        active: u32,
+    ) {
+        let bvh = self.bvh;
+        let hit = match beam {
+            Some(b) => beam::occluded(&bvh.wide, &bvh.triangles, (b, rays), (t_min, t_max), active),
+            None => fours(rays, t_min, t_max).enumerate().fold(0, |hit, (k, four)| {
+                let found = bvh.occluded4(&four.0, four.1, four.2);
+                (0..4).fold(hit, |h, i| h | u32::from(found[i]) << (4 * k + i))
+            }),
+        };
+        for (k, o) in self.occluded[at].iter_mut().enumerate() {
+            *o = hit >> k & 1 == 1;
+        }
     }
 }
 

@@ -173,6 +173,7 @@ impl<L: Lanes> Beam<L> {
 /// beam's lower limit) and each ray's far limit, `L::N` to a vector, which
 /// for closest hits shrinks to the nearest hit found.
 struct Ranges<L: Lanes> {
+    token: L::Token,
     lo: f32,
     t_min: [L; GROUPS],
     t_far: [L; GROUPS],
@@ -193,18 +194,25 @@ impl<L: Lanes> Ranges<L> {
             t_min[g] = L::from_slice(token, &near[L::N * g..]);
             t_far[g] = L::from_slice(token, &far[L::N * g..]);
         }
-        let mut lo = f32::INFINITY;
-        for v in &t_min[..LANES / L::N] {
-            lo = lo.min(v.min_element());
+        // Lane by lane over the packets, then across the lanes: a NaN lane
+        // (as `f32::min` would) drops out, being `v` in `v.min(m)`.
+        // (A loop, not a fold: a closure is compiled without AVX.)
+        let mut lanes = L::splat(token, f32::INFINITY);
+        for &v in &t_min[..LANES / L::N] {
+            lanes = v.min(lanes);
         }
-        Self { lo, t_min, t_far }
+        Self { token, lo: lanes.min_element(), t_min, t_far }
     }
 
     /// The largest `t_far` of the first `groups` packets' lanes: those of
     /// rays the walk does not answer hold minus infinity from the start.
     #[inline(always)]
     fn hi(&self, groups: usize) -> f32 {
-        self.t_far[..groups].iter().fold(f32::NEG_INFINITY, |m, v| m.max(v.max_element()))
+        let mut lanes = L::splat(self.token, f32::NEG_INFINITY);
+        for &v in &self.t_far[..groups] {
+            lanes = v.max(lanes);
+        }
+        lanes.max_element()
     }
 
     /// Packet `g`'s `(t_min, t_far)`.

@@ -231,11 +231,6 @@ mod eight {
 
     impl Eight {
         #[inline(always)]
-        fn array(self) -> [f32; 8] {
-            pulp::cast(self.v)
-        }
-
-        #[inline(always)]
         fn cmp<const IMM: i32>(self, o: Self) -> Mask8 {
             Mask8 { simd: self.simd, v: self.simd.avx._mm256_cmp_ps::<IMM>(self.v, o.v) }
         }
@@ -340,14 +335,28 @@ mod eight {
 
         #[inline(always)]
         fn min_element(self) -> f32 {
-            // As glam's four-lane reduction would fold them: the order of
-            // a minimum of finite values does not change it.
-            self.array().into_iter().fold(f32::INFINITY, f32::min)
+            // `f32::min` over the lanes (NaN lanes left out, as it leaves
+            // them out) in three steps of shuffles: NaN lanes become +inf
+            // first (`minps` gives its second operand where one is NaN),
+            // and then the order of a minimum does not change it (except
+            // which of -0 and +0, which compare equal, as the walks use it).
+            let (avx, sse) = (self.simd.avx, self.simd.sse);
+            let v = avx._mm256_min_ps(self.v, avx._mm256_set1_ps(f32::INFINITY));
+            let m = sse._mm_min_ps(avx._mm256_castps256_ps128(v), avx._mm256_extractf128_ps::<1>(v));
+            let m = sse._mm_min_ps(m, sse._mm_movehl_ps(m, m));
+            let m = sse._mm_min_ps(m, sse._mm_shuffle_ps::<0b01>(m, m));
+            sse._mm_cvtss_f32(m)
         }
 
         #[inline(always)]
         fn max_element(self) -> f32 {
-            self.array().into_iter().fold(f32::NEG_INFINITY, f32::max)
+            // As `min_element`, NaN lanes -inf first.
+            let (avx, sse) = (self.simd.avx, self.simd.sse);
+            let v = avx._mm256_max_ps(self.v, avx._mm256_set1_ps(f32::NEG_INFINITY));
+            let m = sse._mm_max_ps(avx._mm256_castps256_ps128(v), avx._mm256_extractf128_ps::<1>(v));
+            let m = sse._mm_max_ps(m, sse._mm_movehl_ps(m, m));
+            let m = sse._mm_max_ps(m, sse._mm_shuffle_ps::<0b01>(m, m));
+            sse._mm_cvtss_f32(m)
         }
 
         #[inline(always)]
@@ -374,5 +383,42 @@ mod eight {
         fn cmpge(self, o: Self) -> Mask8 {
             self.cmp::<_CMP_GE_OS>(o)
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{LaneWidth, Lanes};
+
+    /// The eight lanes' reductions are `f32::min` and `f32::max` folded
+    /// over the lanes, NaN lanes left out (an all-NaN vector gives the
+    /// fold's start, +inf or -inf), on random lanes with NaN, infinities
+    /// and zeros of both signs among them; where the CPU has no AVX2 the
+    /// walks do not use them.
+    #[test]
+    fn eight_lane_reductions_are_the_scalar_folds() {
+        #[cfg(target_arch = "x86_64")]
+        if let Some(simd) = pulp::x86::V3::try_new() {
+            let mut rng = crate::sampling::Rng::new(8);
+            let odd = [f32::NAN, f32::INFINITY, f32::NEG_INFINITY, 0.0, -0.0, f32::MAX, -1e-38];
+            for round in 0..2000 {
+                let lanes: [f32; 8] = std::array::from_fn(|k| match rng.next_u64() % 4 {
+                    0 => odd[(rng.next_u64() % odd.len() as u64) as usize],
+                    _ if round % 97 == 0 && k % 2 == 0 => f32::NAN,
+                    _ => (rng.next_f64() * 200.0 - 100.0) as f32,
+                });
+                let lanes = if round == 5 { [f32::NAN; 8] } else { lanes };
+                let v = super::Eight::from_slice(simd, &lanes);
+                let (min, max) = (
+                    lanes.iter().copied().fold(f32::INFINITY, f32::min),
+                    lanes.iter().copied().fold(f32::NEG_INFINITY, f32::max),
+                );
+                // Equal as values: which zero a tie of -0 and +0 gives is not fixed.
+                assert!(v.min_element() == min, "{lanes:?}: min {} against {min}", v.min_element());
+                assert!(v.max_element() == max, "{lanes:?}: max {} against {max}", v.max_element());
+            }
+            return;
+        }
+        assert_eq!(LaneWidth::detect(), LaneWidth::Four, "no AVX2, so the walks run four lanes");
     }
 }
