@@ -24,6 +24,10 @@ pub struct Ray {
     pub(crate) valid: bool,
 }
 
+/// [`Ray::axes`] by `2 kz + swapped`: kx and ky are the axes after kz,
+/// swapped where `dir[kz] < 0`.
+const AXES: [[u8; 3]; 6] = [[1, 2, 0], [2, 1, 0], [2, 0, 1], [0, 2, 1], [0, 1, 2], [1, 0, 2]];
+
 impl Ray {
     /// A ray from `origin` along `dir`. A zero or non-finite `dir` (or
     /// origin) gives a ray that hits nothing, instead of NaN hits.
@@ -73,20 +77,18 @@ impl Ray {
         // shear is zeroed below.
         let shear = [num_x / den, num_y / den, pick(inv[0], inv[1], inv[2])];
         let (on_x, on_y, swap) = (on_x.bitmask(), on_y.bitmask(), swap.bitmask());
+        // Each lane's inverse direction and shear as a row: a transpose,
+        // not twelve lane reads.
+        let rows = |c: [Vec4; 3]| glam::Mat4::from_cols(c[0], c[1], c[2], Vec4::ZERO).transpose();
+        let (inv, shear) = (rows(inv), rows(shear));
         for (i, ray) in out.iter_mut().enumerate().take(4) {
             let valid = valid >> i & 1 == 1;
-            let kz: u8 = if on_x >> i & 1 == 1 {
-                0
-            } else if on_y >> i & 1 == 1 {
-                1
-            } else {
-                2
-            };
-            let (kx, ky) = ((kz + 1) % 3, (kz + 2) % 3);
-            let k = if swap >> i & 1 == 1 { [ky, kx, kz] } else { [kx, ky, kz] };
-            let shear = if valid { Vec3::new(shear[0][i], shear[1][i], shear[2][i]) } else { Vec3::ZERO };
-            let inv_dir = Vec3::new(inv[0][i], inv[1][i], inv[2][i]);
-            *ray = Self { origin: origin[i], dir: dir[i], inv_dir, k, shear, valid };
+            // kz is 0 on x, 1 on y (the two are exclusive), else 2; the
+            // permutation `axes` makes of it, by table.
+            let kz = 2 - 2 * (on_x >> i & 1) - (on_y >> i & 1);
+            let k = AXES[(2 * kz + (swap >> i & 1)) as usize];
+            let shear = if valid { shear.col(i).truncate() } else { Vec3::ZERO };
+            *ray = Self { origin: origin[i], dir: dir[i], inv_dir: inv.col(i).truncate(), k, shear, valid };
         }
     }
 
