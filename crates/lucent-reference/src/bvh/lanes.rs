@@ -229,7 +229,20 @@ mod eight {
         v: __m256,
     }
 
+    /// Four vectors as a matrix's columns, transposed: its rows are their
+    /// x, y and z components side by side.
+    #[inline(always)]
+    fn transpose([a, b, c, d]: [Vec3; 4]) -> glam::Mat4 {
+        glam::Mat4::from_cols(a.extend(0.0), b.extend(0.0), c.extend(0.0), d.extend(0.0)).transpose()
+    }
+
     impl Eight {
+        /// Lanes 0 to 3 from `lo`, 4 to 7 from `hi`.
+        #[inline(always)]
+        fn join(simd: V3, lo: glam::Vec4, hi: glam::Vec4) -> Self {
+            Eight { simd, v: simd.avx._mm256_setr_m128(lo.into(), hi.into()) }
+        }
+
         #[inline(always)]
         fn cmp<const IMM: i32>(self, o: Self) -> Mask8 {
             Mask8 { simd: self.simd, v: self.simd.avx._mm256_cmp_ps::<IMM>(self.v, o.v) }
@@ -291,12 +304,18 @@ mod eight {
 
         #[inline(always)]
         fn columns(simd: V3, rays: &[&crate::Ray], f: fn(&crate::Ray) -> Vec3) -> [Self; 3] {
-            // No closures here: one would be compiled without AVX.
+            // Each half's four vectors as a matrix's columns, transposed (as
+            // four lanes make theirs), and the halves' rows side by side:
+            // shuffles, not 24 inserts. No closures here: one would be
+            // compiled without AVX.
             let r = &rays[..8];
-            let p = [f(r[0]), f(r[1]), f(r[2]), f(r[3]), f(r[4]), f(r[5]), f(r[6]), f(r[7])];
-            let axis = |a: usize| [p[0][a], p[1][a], p[2][a], p[3][a], p[4][a], p[5][a], p[6][a], p[7][a]];
-            let (x, y, z) = (axis(0), axis(1), axis(2));
-            [Self::from_slice(simd, &x), Self::from_slice(simd, &y), Self::from_slice(simd, &z)]
+            let lo = transpose([f(r[0]), f(r[1]), f(r[2]), f(r[3])]);
+            let hi = transpose([f(r[4]), f(r[5]), f(r[6]), f(r[7])]);
+            [
+                Self::join(simd, lo.x_axis, hi.x_axis),
+                Self::join(simd, lo.y_axis, hi.y_axis),
+                Self::join(simd, lo.z_axis, hi.z_axis),
+            ]
         }
 
         #[inline(always)]
