@@ -455,24 +455,23 @@ mod tests {
     #[test]
     fn the_report_is_never_lost() {
         let root = root();
-        let bench = scratch("fault-bench");
-        std::fs::create_dir_all(&bench).unwrap();
-        let csv = bench.join("frames.csv");
-        std::fs::write(
-            &csv,
-            "demo,size,backend,build,round,frame_ms,frame_over_passes,frame_over_bare\nshiny,64,gl,current,0,1.0,,\n",
-        )
-        .unwrap();
         lucent_file::faults::assert_writer_keeps_files(
             "report::tests::the_report_is_never_lost",
             "index.html",
             |page, v| {
-                // Version 1 with the bench table, version 0 without.
-                let bench_csv = if v == 1 { csv.clone() } else { bench.join("none.csv") };
+                // Version 1 with the bench table, version 0 without. The
+                // table's CSV lies beside the page, in the folder the fault
+                // test removes: the test's reruns of itself (killed part-way)
+                // find it there and leave nothing in the temporary folder.
+                let bench_csv = page.with_file_name(if v == 1 { "frames.csv" } else { "none.csv" });
+                if v == 1 && !bench_csv.exists() {
+                    let rows = "demo,size,backend,build,round,frame_ms,frame_over_passes,frame_over_bare\n\
+                                shiny,64,gl,current,0,1.0,,\n";
+                    std::fs::write(&bench_csv, rows).map_err(|e| e.to_string())?;
+                }
                 write(&root.join("docs/charts"), &root.join("demos/tests/golden"), &bench_csv, page.parent().unwrap())
             },
         );
-        std::fs::remove_dir_all(&bench).unwrap();
     }
 
     #[test]
