@@ -34,7 +34,12 @@
 //!
 //! `PART=build`, `render`, `walks`, `large` or `mitsuba` runs only that
 //! part (the walks alone for a profiler, say); several may be given,
-//! separated by commas.
+//! separated by commas. `PART=once` (never run otherwise) renders the
+//! 256x256 x 32 scene once on one thread and prints a hash of its pixels'
+//! bits: run under `valgrind --tool=cachegrind` its instruction count
+//! (3.26 G at this writing) decides between two versions of the tracer
+//! where timings on a shared machine cannot, and the hash says whether
+//! they render the same bits.
 //!
 //! It asserts nothing: timings depend on the machine and its load.
 
@@ -95,6 +100,9 @@ fn main() {
     // The pools are made once, outside the timings: starting threads is
     // not rendering.
     let pools = [1, 2].map(pool);
+    if std::env::var("PART").is_ok_and(|p| p.split(',').any(|p| p.trim() == "once")) {
+        once(&prepared, &settings, &pools[0]);
+    }
     if runs("render") {
         renders(&scene, &prepared, &settings, &pools);
     }
@@ -107,6 +115,18 @@ fn main() {
     if runs("mitsuba") {
         mitsuba(&scene, &prepared);
     }
+}
+
+/// One render on one thread, its time and a hash of its pixels' bits
+/// (FNV-1a): what `PART=once` runs for an instruction counter.
+fn once(prepared: &Prepared, settings: &RenderSettings, one: &rayon::ThreadPool) {
+    let t = Instant::now();
+    let image = one.install(|| prepared.render(settings, &Uniform(DVec3::ZERO)).expect("valid settings"));
+    let seconds = t.elapsed().as_secs_f64();
+    let bits = image.linear.iter().flatten().map(|c| u64::from(c.to_bits()));
+    let hash = bits.fold(0xcbf2_9ce4_8422_2325u64, |h, b| (h ^ b).wrapping_mul(0x0100_0000_01b3));
+    let rays = image.stats.primary + image.stats.shadow;
+    println!("once: 256x256 x 32 spp on 1 thread, {rays} rays in {seconds:.3} s, pixels' bits hash {hash:016x}");
 }
 
 /// 256x256 at 32 samples on 1 and 2 threads and with each of the
