@@ -63,12 +63,18 @@ impl<L: Lanes> Packet<L> {
     #[inline(always)]
     pub(super) fn of(token: L::Token, rays: &[&Ray]) -> Self {
         let rays = &rays[..L::N];
-        let k = rays[0].k.map(usize::from);
+        let k = rays[0].k;
+        // Byte by byte, without branches (`all` over the arrays compared
+        // whole was a call a ray).
+        let mut shared = true;
+        for r in rays {
+            shared &= (r.k[0] == k[0]) & (r.k[1] == k[1]) & (r.k[2] == k[2]);
+        }
         Self {
             origin: L::columns(token, rays, |r| r.origin),
             inv_dir: L::columns(token, rays, |r| r.inv_dir),
             shear: L::columns(token, rays, |r| r.shear),
-            shared_k: rays.iter().all(|r| r.k == rays[0].k).then_some(k),
+            shared_k: shared.then_some(k.map(usize::from)),
             token,
         }
     }
