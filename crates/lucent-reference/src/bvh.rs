@@ -247,12 +247,7 @@ impl Bvh {
     pub fn intersect_coherent(&self, rays: &[Ray], t_min: &[f32], t_max: &[f32], hits: &mut [Option<Hit>]) {
         assert!(hits.len() == rays.len(), "one hit per ray");
         hits.fill(None);
-        let walk = Walk { bvh: self, rays, t_min, t_max };
-        match self.simd {
-            Simd::Four => walk.intersect::<glam::Vec4>((), hits),
-            #[cfg(target_arch = "x86_64")]
-            Simd::Eight(v3) => v3.vectorize(EightWide { walk, token: v3, job: Job::Intersect(hits) }),
-        }
+        Walk { bvh: self, rays, t_min, t_max }.run(Job::Intersect(hits));
     }
 
     /// [`Self::occluded`] of any number of rays (ray `i` with its own
@@ -264,15 +259,10 @@ impl Bvh {
     pub fn occluded_coherent(&self, rays: &[Ray], t_min: &[f32], t_max: &[f32], occluded: &mut [bool]) {
         assert!(occluded.len() == rays.len(), "one answer per ray");
         occluded.fill(false);
-        let walk = Walk { bvh: self, rays, t_min, t_max };
-        match self.simd {
-            Simd::Four => walk.occluded::<glam::Vec4>((), occluded),
-            #[cfg(target_arch = "x86_64")]
-            Simd::Eight(v3) => v3.vectorize(EightWide { walk, token: v3, job: Job::Occluded(occluded) }),
-        }
+        Walk { bvh: self, rays, t_min, t_max }.run(Job::Occluded(occluded));
     }
 
-    /// Calls `walk` for each run of up to 32 rays that holds a valid one:
+    /// Does `job` for each run of up to 32 rays that holds a valid one:
     /// with their beam (`None` where their directions differ in sign on an
     /// axis), where they lie in `rays`, the run and its ranges, and its
     /// valid lanes.
@@ -281,21 +271,21 @@ impl Bvh {
         &self,
         token: L::Token,
         (rays, t_min, t_max): (&'r [Ray], &'r [f32], &'r [f32]),
-        walk: &mut impl RunWalk<'r, L>,
+        job: &mut Job<'_>,
     ) {
         let n = rays.len();
         assert!(t_min.len() == n && t_max.len() == n, "one range per ray");
         if self.triangles.is_empty() {
             return;
         }
-        let mut beam = beam::Beam::empty(token);
+        let mut beam = beam::Beam::<L>::empty(token);
         for start in (0..n).step_by(beam::LANES) {
             let at = start..n.min(start + beam::LANES);
             let run = (&rays[at.clone()], &t_min[at.clone()], &t_max[at.clone()]);
             let active = valid_lanes(run.0);
             if active != 0 {
                 let coherent = beam.fill(token, run.0, active);
-                walk.walk(coherent.then_some(&beam), at, run, active);
+                job.walk::<L>(self, coherent.then_some(&beam), at, run, active);
             }
         }
     }
@@ -350,101 +340,71 @@ struct Walk<'a> {
     t_max: &'a [f32],
 }
 
-impl Walk<'_> {
-    /// [`Bvh::intersect_coherent`] with `L`'s leaf tests. Always inlined,
-    /// as everything it calls in `beam.rs`: at eight lanes it must be
-    /// compiled inside the AVX2 function `pulp` runs it in.
-    #[inline(always)]
-    fn intersect<L: Lanes>(self, token: L::Token, hits: &mut [Option<Hit>]) {
-        self.bvh.each_beam::<L>(token, (self.rays, self.t_min, self.t_max), &mut Closest { bvh: self.bvh, hits });
+impl<'a> Walk<'a> {
+    /// The walk of `job`, at the lanes the hierarchy walks with.
+    fn run(self, job: Job<'a>) {
+        match self.bvh.simd {
+            Simd::Four => self.beams::<glam::Vec4>((), job),
+            #[cfg(target_arch = "x86_64")]
+            Simd::Eight(v3) => v3.vectorize(EightWide { walk: self, token: v3, job }),
+        }
     }
 
-    /// [`Bvh::occluded_coherent`] with `L`'s leaf tests; see [`Self::intersect`].
+    /// `job` with `L`'s leaf tests. Always inlined, as everything it calls
+    /// in `beam.rs`: at eight lanes it must be compiled inside the AVX2
+    /// function `pulp` runs it in.
     #[inline(always)]
-    fn occluded<L: Lanes>(self, token: L::Token, occluded: &mut [bool]) {
-        self.bvh.each_beam::<L>(token, (self.rays, self.t_min, self.t_max), &mut Blocked { bvh: self.bvh, occluded });
+    fn beams<L: Lanes>(self, token: L::Token, mut job: Job<'_>) {
+        self.bvh.each_beam::<L>(token, (self.rays, self.t_min, self.t_max), &mut job);
     }
 }
 
-/// What [`Bvh::each_beam`] does with each run of rays. A trait rather than
-/// a closure: its method is always inlined, where the compiler may leave a
-/// closure a function of its own, compiled without AVX2, whose eight-lane
-/// operations are then calls (a render took 38% more instructions so).
-trait RunWalk<'r, L: Lanes> {
-    fn walk(
-        &mut self,
-        beam: Option<&beam::Beam<L>>,
-        at: std::ops::Range<usize>,
-        run: (&'r [Ray], &'r [f32], &'r [f32]),
-        active: u32,
-    );
+/// What a coherent walk answers into.
+enum Job<'a> {
+    Intersect(&'a mut [Option<Hit>]),
+    Occluded(&'a mut [bool]),
 }
 
-/// The closest hits of a coherent walk, into `hits`.
-struct Closest<'a> {
-    bvh: &'a Bvh,
-    hits: &'a mut [Option<Hit>],
-}
-
-impl<'r, L: Lanes> RunWalk<'r, L> for Closest<'_> {
+impl Job<'_> {
+    /// The answers for the run of rays at `at`, through their beam or, where
+    /// they have none, four at a time. A method, not a closure: a closure
+    /// the compiler may leave a function of its own, compiled without AVX2,
+    /// whose eight-lane operations are then calls (a render took 38% more
+    /// instructions so).
     #[inline(always)]
-    fn walk(
+    fn walk<'r, L: Lanes>(
         &mut self,
+        bvh: &Bvh,
         beam: Option<&beam::Beam<L>>,
         at: std::ops::Range<usize>,
         (rays, t_min, t_max): (&'r [Ray], &'r [f32], &'r [f32]),
         active: u32,
     ) {
-        let bvh = self.bvh;
-        match beam {
-            Some(b) => {
-                beam::intersect(&bvh.wide, &bvh.triangles, (b, rays), (t_min, t_max), active, &mut self.hits[at])
+        match (self, beam) {
+            (Job::Intersect(hits), Some(b)) => {
+                beam::intersect(&bvh.wide, &bvh.triangles, (b, rays), (t_min, t_max), active, &mut hits[at]);
             }
-            None => {
+            (Job::Intersect(hits), None) => {
                 for (k, four) in fours(rays, t_min, t_max).enumerate() {
                     let found = bvh.intersect4(&four.0, four.1, four.2);
-                    let out = &mut self.hits[at.start + 4 * k..at.end.min(at.start + 4 * k + 4)];
+                    let out = &mut hits[at.start + 4 * k..at.end.min(at.start + 4 * k + 4)];
                     out.copy_from_slice(&found[..out.len()]);
+                }
+            }
+            (Job::Occluded(occluded), beam) => {
+                let hit = match beam {
+                    Some(b) => beam::occluded(&bvh.wide, &bvh.triangles, (b, rays), (t_min, t_max), active),
+                    None => fours(rays, t_min, t_max).enumerate().fold(0, |hit, (k, four)| {
+                        let found = bvh.occluded4(&four.0, four.1, four.2);
+                        (0..4).fold(hit, |h, i| h | u32::from(found[i]) << (4 * k + i))
+                    }),
+                };
+                for (k, o) in occluded[at].iter_mut().enumerate() {
+                    *o = hit >> k & 1 == 1;
                 }
             }
         }
     }
-}
-
-/// The occlusion answers of a coherent walk, into `occluded`.
-struct Blocked<'a> {
-    bvh: &'a Bvh,
-    occluded: &'a mut [bool],
-}
-
-impl<'r, L: Lanes> RunWalk<'r, L> for Blocked<'_> {
-    #[inline(always)]
-    fn walk(
-        &mut self,
-        beam: Option<&beam::Beam<L>>,
-        at: std::ops::Range<usize>,
-        (rays, t_min, t_max): (&'r [Ray], &'r [f32], &'r [f32]),
-        active: u32,
-    ) {
-        let bvh = self.bvh;
-        let hit = match beam {
-            Some(b) => beam::occluded(&bvh.wide, &bvh.triangles, (b, rays), (t_min, t_max), active),
-            None => fours(rays, t_min, t_max).enumerate().fold(0, |hit, (k, four)| {
-                let found = bvh.occluded4(&four.0, four.1, four.2);
-                (0..4).fold(hit, |h, i| h | u32::from(found[i]) << (4 * k + i))
-            }),
-        };
-        for (k, o) in self.occluded[at].iter_mut().enumerate() {
-            *o = hit >> k & 1 == 1;
-        }
-    }
-}
-
-/// What the eight-lane walk answers into.
-#[cfg(target_arch = "x86_64")]
-enum Job<'a> {
-    Intersect(&'a mut [Option<Hit>]),
-    Occluded(&'a mut [bool]),
 }
 
 /// A coherent walk at eight lanes, for `pulp` to run compiled for AVX2.
@@ -461,10 +421,7 @@ impl pulp::NullaryFnOnce for EightWide<'_> {
 
     #[inline(always)]
     fn call(self) {
-        match self.job {
-            Job::Intersect(hits) => self.walk.intersect::<lanes::Eight>(self.token, hits),
-            Job::Occluded(occluded) => self.walk.occluded::<lanes::Eight>(self.token, occluded),
-        }
+        self.walk.beams::<lanes::Eight>(self.token, self.job);
     }
 }
 

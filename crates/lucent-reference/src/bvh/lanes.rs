@@ -108,6 +108,13 @@ pub(super) trait Lanes:
     fn cmpge(self, o: Self) -> Self::Mask;
 }
 
+/// Four vectors as a matrix's columns, transposed: its rows are their x,
+/// y and z components side by side (shuffles, not twelve inserts).
+#[inline(always)]
+fn transpose([a, b, c, d]: [Vec3; 4]) -> glam::Mat4 {
+    glam::Mat4::from_cols(a.extend(0.0), b.extend(0.0), c.extend(0.0), d.extend(0.0)).transpose()
+}
+
 impl Mask for BVec4A {
     #[inline(always)]
     fn bitmask(self) -> u32 {
@@ -132,10 +139,7 @@ impl Lanes for Vec4 {
 
     #[inline(always)]
     fn columns((): (), rays: &[&crate::Ray], f: fn(&crate::Ray) -> Vec3) -> [Self; 3] {
-        // The four rays' vectors as a matrix's columns: its transpose's
-        // rows are the lanes (shuffles, not twelve inserts a field).
-        let column = |k: usize| f(rays[k]).extend(0.0);
-        let m = glam::Mat4::from_cols(column(0), column(1), column(2), column(3)).transpose();
+        let m = transpose([f(rays[0]), f(rays[1]), f(rays[2]), f(rays[3])]);
         [m.x_axis, m.y_axis, m.z_axis]
     }
 
@@ -208,7 +212,7 @@ pub(super) use eight::Eight;
 
 #[cfg(target_arch = "x86_64")]
 mod eight {
-    use super::{Lanes, Mask};
+    use super::{Lanes, Mask, transpose};
     use glam::Vec3;
     use pulp::x86::V3;
     use std::arch::x86_64::{__m256, _CMP_EQ_OQ, _CMP_GE_OS, _CMP_GT_OS, _CMP_LE_OS, _CMP_LT_OS};
@@ -227,13 +231,6 @@ mod eight {
     pub(crate) struct Mask8 {
         simd: V3,
         v: __m256,
-    }
-
-    /// Four vectors as a matrix's columns, transposed: its rows are their
-    /// x, y and z components side by side.
-    #[inline(always)]
-    fn transpose([a, b, c, d]: [Vec3; 4]) -> glam::Mat4 {
-        glam::Mat4::from_cols(a.extend(0.0), b.extend(0.0), c.extend(0.0), d.extend(0.0)).transpose()
     }
 
     impl Eight {
