@@ -666,6 +666,9 @@ struct Scratch {
     shadow_t: [f32; BEAM],
     from: [usize; BEAM],
     blocked: [bool; BEAM],
+    /// The lanes whose hits are lit, and where their shadow rays leave.
+    lit: [usize; BEAM],
+    lit_origin: [DVec3; BEAM],
     /// Each lit point's radiance, where it was shaded in a batch
     /// ([`Tracer::shade_lit`]) before its lane's turn.
     shaded: [Option<DVec3>; BEAM],
@@ -692,6 +695,8 @@ impl Scratch {
             shadow_t: [0.0; BEAM],
             from: [0; BEAM],
             blocked: [false; BEAM],
+            lit: [0; BEAM],
+            lit_origin: [DVec3::ZERO; BEAM],
             shaded: [None; BEAM],
         }
     }
@@ -1003,7 +1008,13 @@ impl Tracer<'_> {
         // Drawn whether used or not, so that the numbers the rest of the
         // path draws do not depend on the lens or the sample count.
         let jitter = rng.next_2d();
-        let lens = rng.next_2d();
+        // A pinhole ignores its lens sample: the generator steps past it.
+        let lens = if self.camera.is_pinhole() {
+            rng.skip(2);
+            DVec2::ZERO
+        } else {
+            rng.next_2d()
+        };
         let at = if self.settings.samples_per_pixel == 1 { DVec2::splat(0.5) } else { jitter };
         (DVec2::new(f64::from(x) + at.x, f64::from(y) + at.y), lens)
     }
@@ -1214,13 +1225,24 @@ impl Tracer<'_> {
             s.masks[..n].fill((1usize << self.lights.len()) - 1);
             return;
         }
+        // The lit points and where their shadow rays leave, the same for
+        // every light: found once, not once a light.
+        let mut lit = 0;
+        for k in 0..n {
+            if let Some(sp) = &s.points[k]
+                && matches!(self.geometry.objects[sp.object].surface, Surface::Lit)
+            {
+                (s.lit[lit], s.lit_origin[lit]) = (k, sp.origin(true));
+                lit += 1;
+            }
+        }
         for (i, target) in self.shadow_targets.iter().enumerate() {
             let mut m = 0;
-            for k in 0..n {
-                let lit =
-                    s.points[k].as_ref().filter(|sp| matches!(self.geometry.objects[sp.object].surface, Surface::Lit));
-                if let Some(sp) = lit.filter(|sp| target.faces(sp)) {
-                    let origin = sp.origin(true);
+            for j in 0..lit {
+                let (k, origin) = (s.lit[j], s.lit_origin[j]);
+                if let Some(sp) = &s.points[k]
+                    && target.faces(sp)
+                {
                     if target.parallel.is_some() || target.position.w == 0.0 || !self.geometry.lane_setup {
                         (s.shadow[m], s.shadow_t[m]) = target.ray_at(sp.p, origin);
                     }

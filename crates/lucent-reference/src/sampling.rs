@@ -48,6 +48,13 @@ impl Rng {
         (self.next_u64() >> 11) as f64 * (1.0 / (1u64 << 53) as f64)
     }
 
+    /// Moves past the next `n` numbers without computing them: where a
+    /// draw is made only to keep the sequence of later draws (a pinhole
+    /// camera's lens sample), the state a step after is all that counts.
+    pub fn skip(&mut self, n: u64) {
+        self.state = self.state.wrapping_add(0x9e37_79b9_7f4a_7c15u64.wrapping_mul(n));
+    }
+
     /// Two uniform numbers in [0, 1).
     pub fn next_2d(&mut self) -> DVec2 {
         let a = self.next_f64();
@@ -93,4 +100,26 @@ pub fn orthonormal_basis(n: DVec3) -> (DVec3, DVec3) {
     let a = -1.0 / (sign + n.z);
     let b = n.x * n.y * a;
     (DVec3::new(1.0 + sign * n.x * n.x * a, sign * b, -sign * n.x), DVec3::new(b, sign + n.y * n.y * a, -n.y))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Rng;
+
+    /// Skipping `n` numbers leaves the generator where `n` draws would,
+    /// for the counts a render skips and for ones that wrap the state.
+    #[test]
+    fn skipping_is_drawing_without_the_numbers() {
+        for seed in [0, 1, 42, u64::MAX] {
+            for n in [0, 1, 2, 3, 17, 1000] {
+                let (mut drawn, mut skipped) = (Rng::new(seed), Rng::new(seed));
+                for _ in 0..n {
+                    drawn.next_u64();
+                }
+                skipped.skip(n);
+                assert_eq!(drawn, skipped, "seed {seed}, {n} numbers");
+                assert_eq!(drawn.next_u64(), skipped.next_u64(), "the next draw after {n}");
+            }
+        }
+    }
 }
