@@ -126,13 +126,15 @@ impl CameraRays {
     /// the same order, lane by lane (glam's `normalize` is one over the
     /// square root of the dot product, times each component), so the same
     /// bits, with its seven divisions and square root done four at a time.
+    /// Returns the directions' components lane by lane, for the caller to
+    /// make the traversal's rays of them without gathering them again.
     #[inline(always)]
     pub(crate) fn pinhole_rays<L: Lanes>(
         &self,
         token: L::Token,
         (px, py): ([f64; LANES], [f64; LANES]),
         out: &mut [CameraRay],
-    ) {
+    ) -> [[f64; LANES]; 3] {
         let s = |v| L::splat(token, v);
         let (px, py) = (L::from_array(token, px), L::from_array(token, py));
         let ndc_x = s(2.0) * px / s(self.size.x) - s(1.0);
@@ -152,6 +154,7 @@ impl CameraRays {
                 t_max: t_max[i],
             };
         }
+        [dx, dy, dz]
     }
 
     /// [`Self::eye_ray`] in world coordinates: `(origin, unit direction)`.

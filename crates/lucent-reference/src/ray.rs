@@ -48,20 +48,28 @@ impl Ray {
     }
 
     /// [`Self::new`] of up to four rays into `out` (ray `i` from
-    /// `origin[i]` along `dir[i]`), its six divisions a ray done four rays
-    /// at a time in `Vec4`'s lanes: the same f32 divisions, so the same
-    /// rays bit for bit. Written with loops into `out`, not arrays built
-    /// by closures, which the compiler leaves as calls that copy rays.
+    /// `origin[i]` along `dir[i]`): [`Self::new4_columns`] of their columns.
     #[inline(always)]
     pub(crate) fn new4(origin: &[Vec3; 4], dir: &[Vec3; 4], out: &mut [Ray]) {
         let lanes = |v: &[Vec3; 4], c: usize| Vec4::new(v[0][c], v[1][c], v[2][c], v[3][c]);
-        let (dx, dy, dz) = (lanes(dir, 0), lanes(dir, 1), lanes(dir, 2));
-        let (ox, oy, oz) = (lanes(origin, 0), lanes(origin, 1), lanes(origin, 2));
+        let columns = |v: &[Vec3; 4]| [lanes(v, 0), lanes(v, 1), lanes(v, 2)];
+        Self::new4_columns(columns(origin), columns(dir), out);
+    }
+
+    /// [`Self::new`] of up to four rays into `out`, given as columns (lane
+    /// `i` of `origin[c]` is ray `i`'s origin on axis `c`), as the tracer
+    /// makes them in lanes: its six divisions a ray done four rays at a
+    /// time in `Vec4`'s lanes, the same f32 divisions, so the same rays
+    /// bit for bit. Written with loops into `out`, not arrays built by
+    /// closures, which the compiler leaves as calls that copy rays.
+    #[inline(always)]
+    pub(crate) fn new4_columns(origin: [Vec4; 3], dir: [Vec4; 3], out: &mut [Ray]) {
+        let ([ox, oy, oz], [dx, dy, dz]) = (origin, dir);
         // `is_valid`, `axes` and the divisions of `new`, lane by lane, with
         // the same comparisons (NaN compares false in both).
         let finite = ox.is_finite_mask() & oy.is_finite_mask() & oz.is_finite_mask();
         let finite = finite & dx.is_finite_mask() & dy.is_finite_mask() & dz.is_finite_mask();
-        let valid = (finite & (dx.cmpne(Vec4::ZERO) | dy.cmpne(Vec4::ZERO) | dz.cmpne(Vec4::ZERO))).bitmask();
+        let valid = finite & (dx.cmpne(Vec4::ZERO) | dy.cmpne(Vec4::ZERO) | dz.cmpne(Vec4::ZERO));
         let inv = |d: Vec4| Vec4::select(d.cmpeq(Vec4::ZERO), Vec4::splat(f32::MAX).copysign(d), Vec4::ONE / d);
         let inv = [inv(dx), inv(dy), inv(dz)];
         let (ax, ay, az) = (dx.abs(), dy.abs(), dz.abs());
@@ -73,22 +81,25 @@ impl Ray {
         let swap = den.cmplt(Vec4::ZERO);
         let (num_x, num_y) = (Vec4::select(swap, last, next), Vec4::select(swap, next, last));
         // `1 / den` is the inverse direction's `kz` component where the ray
-        // is valid (its dominant component is not zero); elsewhere the
-        // shear is zeroed below.
-        let shear = [num_x / den, num_y / den, pick(inv[0], inv[1], inv[2])];
-        let (on_x, on_y, swap) = (on_x.bitmask(), on_y.bitmask(), swap.bitmask());
-        // Each lane's inverse direction and shear as a row: a transpose,
-        // not twelve lane reads.
+        // is valid (its dominant component is not zero); an invalid ray's
+        // shear is zero.
+        let shear = [num_x / den, num_y / den, pick(inv[0], inv[1], inv[2])].map(|v| Vec4::select(valid, v, Vec4::ZERO));
+        let (valid, on_x, on_y, swap) = (valid.bitmask(), on_x.bitmask(), on_y.bitmask(), swap.bitmask());
+        // Each lane's fields as a row: transposes, not lane reads.
         let rows = |c: [Vec4; 3]| glam::Mat4::from_cols(c[0], c[1], c[2], Vec4::ZERO).transpose();
-        let (inv, shear) = (rows(inv), rows(shear));
+        let (origin, dir, inv, shear) = (rows(origin), rows(dir), rows(inv), rows(shear));
         for (i, ray) in out.iter_mut().enumerate().take(4) {
-            let valid = valid >> i & 1 == 1;
             // kz is 0 on x, 1 on y (the two are exclusive), else 2; the
             // permutation `axes` makes of it, by table.
             let kz = 2 - 2 * (on_x >> i & 1) - (on_y >> i & 1);
-            let k = AXES[(2 * kz + (swap >> i & 1)) as usize];
-            let shear = if valid { shear.col(i).truncate() } else { Vec3::ZERO };
-            *ray = Self { origin: origin[i], dir: dir[i], inv_dir: inv.col(i).truncate(), k, shear, valid };
+            *ray = Self {
+                origin: origin.col(i).truncate(),
+                dir: dir.col(i).truncate(),
+                inv_dir: inv.col(i).truncate(),
+                k: AXES[(2 * kz + (swap >> i & 1)) as usize],
+                shear: shear.col(i).truncate(),
+                valid: valid >> i & 1 == 1,
+            };
         }
     }
 

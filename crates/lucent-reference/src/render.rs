@@ -804,14 +804,12 @@ impl InLanes for PointShadows<'_> {
             let axis = |c: usize| L::splat(token, self.point[c]) - L::from_array(token, o.map(|o| o[c]));
             let (x, y, z) = (axis(0), axis(1), axis(2));
             let d = (x * x + y * y + z * z).sqrt();
-            let (x, y, z, d) = ((x / d).to_array(), (y / d).to_array(), (z / d).to_array(), d.to_array());
-            let (mut origin, mut dir) = ([glam::Vec3::ZERO; LANES], [glam::Vec3::ZERO; LANES]);
-            for i in 0..LANES {
-                origin[i] = o[i].as_vec3();
-                dir[i] = DVec3::new(x[i], y[i], z[i]).as_vec3();
-            }
-            let end = self.m.min(start + LANES);
-            Ray::new4(&origin, &dir, &mut s.shadow[start..end]);
+            // `ray`'s rounding of each component to f32, in lanes.
+            let f32s = |a: [f64; LANES]| glam::Vec4::new(a[0] as f32, a[1] as f32, a[2] as f32, a[3] as f32);
+            let origin = [f32s(o.map(|o| o.x)), f32s(o.map(|o| o.y)), f32s(o.map(|o| o.z))];
+            let dir = [x / d, y / d, z / d].map(|v| f32s(v.to_array()));
+            let (d, end) = (d.to_array(), self.m.min(start + LANES));
+            Ray::new4_columns(origin, dir, &mut s.shadow[start..end]);
             for i in start..end {
                 s.shadow_t[i] = d[i - start] as f32;
             }
@@ -891,7 +889,15 @@ impl InLanes for PinholeRays<'_, '_> {
                 let at = s.image[if start + i < self.n { start + i } else { start }];
                 (px[i], py[i]) = (at.x, at.y);
             }
-            self.camera.pinhole_rays::<L>(token, (px, py), &mut s.camera[start..self.n.min(start + LANES)]);
+            let end = self.n.min(start + LANES);
+            let dir = self.camera.pinhole_rays::<L>(token, (px, py), &mut s.camera[start..end]);
+            // The rays `ray` makes of these camera rays (`as_vec3` rounds
+            // each component to f32), from the lanes as they are.
+            let f32s = |a: [f64; LANES]| glam::Vec4::new(a[0] as f32, a[1] as f32, a[2] as f32, a[3] as f32);
+            Ray::new4_columns([glam::Vec4::ZERO; 3], dir.map(f32s), &mut s.rays[start..end]);
+            for k in start..end {
+                (s.t_min[k], s.t_max[k]) = (s.camera[k].t_min as f32, s.camera[k].t_max as f32);
+            }
         }
     }
 }
@@ -1020,13 +1026,23 @@ impl Tracer<'_> {
     }
 
     /// The camera rays of the first `n` samples of `s` (`s.image`,
-    /// `s.lens`): a pinhole's four at a time, in lanes.
+    /// `s.lens`) and the rays the walks take of them (`s.rays`, `s.t_min`,
+    /// `s.t_max`): a pinhole's four at a time, in lanes.
     fn camera_rays(&self, n: usize, s: &mut Scratch) {
         if self.camera.is_pinhole() && self.geometry.lane_setup {
             in_lanes(self.geometry.bvh.simd(), PinholeRays { camera: self.camera, n, s });
+            return;
+        }
+        for k in 0..n {
+            let r = self.camera.eye_ray(s.image[k].x, s.image[k].y, s.lens[k]);
+            (s.t_min[k], s.t_max[k]) = (r.t_min as f32, r.t_max as f32);
+            s.camera[k] = r;
+        }
+        if self.geometry.lane_setup {
+            rays4(n, &mut s.rays, |k| (s.camera[k].origin, s.camera[k].dir));
         } else {
             for k in 0..n {
-                s.camera[k] = self.camera.eye_ray(s.image[k].x, s.image[k].y, s.lens[k]);
+                s.rays[k] = ray(s.camera[k].origin, s.camera[k].dir);
             }
         }
     }
@@ -1103,20 +1119,10 @@ impl Tracer<'_> {
         }
     }
 
-    /// The hits of the first `n` camera rays of `s`, and for the lit ones
-    /// the lights their shadow rays reach and how many rays that took.
+    /// The hits of the first `n` camera rays of `s` ([`Self::camera_rays`]
+    /// made them), and for the lit ones the lights their shadow rays reach
+    /// and how many rays that took.
     fn trace(&self, n: usize, s: &mut Scratch) {
-        for k in 0..n {
-            let r = &s.camera[k];
-            (s.t_min[k], s.t_max[k]) = (r.t_min as f32, r.t_max as f32);
-        }
-        if self.geometry.lane_setup {
-            rays4(n, &mut s.rays, |k| (s.camera[k].origin, s.camera[k].dir));
-        } else {
-            for k in 0..n {
-                s.rays[k] = ray(s.camera[k].origin, s.camera[k].dir);
-            }
-        }
         if self.settings.lens.is_some() {
             // A pixel's samples through a lens leave from across the
             // aperture and cross at the focal plane: the box bounding them
