@@ -439,7 +439,12 @@ fn cull_distance(t: f64) -> f32 {
 
 /// The lanes of `rays` (at most 32) that hold a valid ray.
 fn valid_lanes(rays: &[Ray]) -> u32 {
-    rays.iter().enumerate().filter(|(_, r)| r.valid).fold(0, |m, (k, _)| m | 1 << k)
+    // A loop of shifts, not a filter: no branch a ray.
+    let mut mask = 0;
+    for (k, r) in rays.iter().enumerate() {
+        mask |= u32::from(r.valid) << k;
+    }
+    mask
 }
 
 /// `rays` (at most 32) and their ranges cut into fours, the last padded

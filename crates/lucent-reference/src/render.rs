@@ -1199,7 +1199,10 @@ impl Tracer<'_> {
             }
         }
         let lanes = &mut lanes[..m];
-        lanes.sort_unstable();
+        // Mostly one object's already (a beam's rays are a pixel's).
+        if !lanes.is_sorted() {
+            lanes.sort_unstable();
+        }
         for run in lanes.chunk_by(|a, b| a.0 == b.0) {
             let object = &self.geometry.objects[run[0].0];
             for four in run.chunks(LANES) {

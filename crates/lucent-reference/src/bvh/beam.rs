@@ -27,14 +27,13 @@ use glam::Vec4;
 
 /// Rays a beam holds; a lane mask is a `u32`.
 pub(super) const LANES: usize = 32;
-/// Packets a beam holds at most (of four rays; of eight, half are used).
+/// Groups of four rays a beam holds (of eight lanes, half are used).
 const GROUPS: usize = LANES / 4;
-
 /// The rays of a beam, `L::N` to a [`Packet`], and the interval bounding
 /// them. The interval and the node tests are four-wide whatever `L` is
 /// (a wide node has four boxes); the packets' leaf tests are `L::N` wide.
 pub(super) struct Beam<L: Lanes> {
-    packets: [Packet<L>; GROUPS],
+    packets: L::Packets,
     /// Packets in use.
     groups: usize,
     /// Per axis, 0 where every direction is positive (the lower plane is
@@ -61,7 +60,7 @@ impl<L: Lanes> Beam<L> {
     #[inline(always)]
     pub(super) fn empty(token: L::Token) -> Self {
         Beam {
-            packets: [Packet::empty(token); GROUPS],
+            packets: L::packets(Packet::empty(token)),
             groups: 0,
             near: [0; 3],
             origin_for_near: [Vec4::ZERO; 3],
@@ -84,7 +83,7 @@ impl<L: Lanes> Beam<L> {
         // lane not in `active`; those lanes are never walked, and their
         // values bound nothing the active rays do not. Packets past the
         // rays are not read.
-        for (g, packet) in self.packets.iter_mut().enumerate().take(self.groups) {
+        for (g, packet) in self.packets.as_mut().iter_mut().enumerate().take(self.groups) {
             let first = L::N * g;
             let full = first + L::N <= rays.len() && active >> first & lane_bits::<L>() == lane_bits::<L>();
             let lanes: [&Ray; 8] = if full {
@@ -102,7 +101,7 @@ impl<L: Lanes> Beam<L> {
         // The interval: lane-wise over the packets, then across the lanes.
         let (inf, neg) = (L::splat(token, f32::INFINITY), L::splat(token, f32::NEG_INFINITY));
         let mut bounds = [[inf; 3], [neg; 3], [inf; 3], [neg; 3]];
-        for packet in &self.packets[..self.groups] {
+        for packet in &self.packets.as_ref()[..self.groups] {
             packet.widen(&mut bounds);
         }
         let across = |v: &[L; 3], f: fn(L) -> f32| glam::Vec3::new(f(v[0]), f(v[1]), f(v[2]));
@@ -162,7 +161,7 @@ impl<L: Lanes> Beam<L> {
             let open = active >> (L::N * g) & lane_bits::<L>();
             if open != 0 {
                 let (t_min, t_far) = ranges.of(g);
-                lanes |= (self.packets[g].slab(n, slot, t_min, t_far) & open) << (L::N * g);
+                lanes |= (self.packets.as_ref()[g].slab(n, slot, t_min, t_far) & open) << (L::N * g);
             }
         }
         lanes
@@ -242,7 +241,7 @@ pub(super) fn occluded<L: Lanes>(
     (t_min, t_max): (&[f32], &[f32]),
     mut active: u32,
 ) -> u32 {
-    let ranges = Ranges::new(beam.packets[0].token(), t_min, t_max, active);
+    let ranges = Ranges::new(beam.packets.as_ref()[0].token(), t_min, t_max, active);
     let hi = ranges.hi(beam.groups);
     let mut hit = 0u32;
     let mut stack: Stack<u32> = Stack::new();
@@ -266,7 +265,7 @@ pub(super) fn occluded<L: Lanes>(
                     if open == 0 {
                         continue;
                     }
-                    let (edges, mut todo) = beam.packets[g].candidates(tri, open, ranges.of(g));
+                    let (edges, mut todo) = beam.packets.as_ref()[g].candidates(tri, open, ranges.of(g));
                     while todo != 0 {
                         let lane = todo.trailing_zeros() as usize;
                         todo &= todo - 1;
@@ -298,7 +297,7 @@ pub(super) fn intersect<L: Lanes>(
     active: u32,
     best: &mut [Option<Hit>],
 ) {
-    let mut ranges = Ranges::new(beam.packets[0].token(), t_min, t_max, active);
+    let mut ranges = Ranges::new(beam.packets.as_ref()[0].token(), t_min, t_max, active);
     let mut hi = ranges.hi(beam.groups);
     // (wide node, or a leaf's first triangle; triangle count, 0 for a
     // node; entry distance; for a leaf, the lanes whose rays meet it).
@@ -315,7 +314,7 @@ pub(super) fn intersect<L: Lanes>(
                     if open == 0 {
                         continue;
                     }
-                    let (edges, mut todo) = beam.packets[g].candidates(tri, open, ranges.of(g));
+                    let (edges, mut todo) = beam.packets.as_ref()[g].candidates(tri, open, ranges.of(g));
                     while todo != 0 {
                         let lane = todo.trailing_zeros() as usize;
                         todo &= todo - 1;

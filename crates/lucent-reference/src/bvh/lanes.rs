@@ -89,6 +89,11 @@ pub(super) trait Lanes:
     /// What making a vector needs: the CPU's token for eight lanes.
     type Token: Copy;
     type Mask: Mask;
+    /// The packets a beam of 32 rays holds at this width (eight of four
+    /// lanes, four of eight), so that a beam makes no packet it cannot use.
+    type Packets: Copy + AsRef<[super::packet::Packet<Self>]> + AsMut<[super::packet::Packet<Self>]>;
+    /// A beam's packets, each `p`.
+    fn packets(p: super::packet::Packet<Self>) -> Self::Packets;
     fn splat(token: Self::Token, v: f32) -> Self;
     /// Lane `i` is `v[i]`; `v` holds at least `N`.
     fn from_slice(token: Self::Token, v: &[f32]) -> Self;
@@ -126,6 +131,12 @@ impl Lanes for Vec4 {
     const N: usize = 4;
     type Token = ();
     type Mask = BVec4A;
+    type Packets = [super::packet::Packet<Self>; 8];
+
+    #[inline(always)]
+    fn packets(p: super::packet::Packet<Self>) -> Self::Packets {
+        [p; 8]
+    }
 
     #[inline(always)]
     fn splat((): (), v: f32) -> Self {
@@ -287,6 +298,12 @@ mod eight {
         const N: usize = 8;
         type Token = V3;
         type Mask = Mask8;
+        type Packets = [super::super::packet::Packet<Self>; 4];
+
+        #[inline(always)]
+        fn packets(p: super::super::packet::Packet<Self>) -> Self::Packets {
+            [p; 4]
+        }
 
         #[inline(always)]
         fn splat(simd: V3, v: f32) -> Self {
