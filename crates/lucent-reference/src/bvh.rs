@@ -17,6 +17,7 @@
 //! they make a closed mesh closed: no ray from inside escapes.
 
 use crate::Ray;
+use crate::ray::{Probe, Rays4};
 use glam::Vec3;
 
 mod beam;
@@ -247,7 +248,16 @@ impl Bvh {
     pub fn intersect_coherent(&self, rays: &[Ray], t_min: &[f32], t_max: &[f32], hits: &mut [Option<Hit>]) {
         assert!(hits.len() == rays.len(), "one hit per ray");
         hits.fill(None);
-        Walk { bvh: self, rays, t_min, t_max }.run(Job::Intersect(hits));
+        Walk { bvh: self, rays: Source::Rows(rays), t_min, t_max }.run(Job::Intersect(hits));
+    }
+
+    /// [`Self::intersect_coherent`] of rays in fours, as the tracer makes
+    /// them: ray `i` is lane `i % 4` of `rays[i / 4]`, for `i` below
+    /// `t_min.len()`.
+    pub(crate) fn intersect_fours(&self, rays: &[Rays4], t_min: &[f32], t_max: &[f32], hits: &mut [Option<Hit>]) {
+        assert!(hits.len() == t_min.len() && rays.len() == t_min.len().div_ceil(4), "one hit per ray");
+        hits.fill(None);
+        Walk { bvh: self, rays: Source::Fours(rays), t_min, t_max }.run(Job::Intersect(hits));
     }
 
     /// [`Self::occluded`] of any number of rays (ray `i` with its own
@@ -259,7 +269,14 @@ impl Bvh {
     pub fn occluded_coherent(&self, rays: &[Ray], t_min: &[f32], t_max: &[f32], occluded: &mut [bool]) {
         assert!(occluded.len() == rays.len(), "one answer per ray");
         occluded.fill(false);
-        Walk { bvh: self, rays, t_min, t_max }.run(Job::Occluded(occluded));
+        Walk { bvh: self, rays: Source::Rows(rays), t_min, t_max }.run(Job::Occluded(occluded));
+    }
+
+    /// [`Self::occluded_coherent`] of rays in fours; see [`Self::intersect_fours`].
+    pub(crate) fn occluded_fours(&self, rays: &[Rays4], t_min: &[f32], t_max: &[f32], occluded: &mut [bool]) {
+        assert!(occluded.len() == t_min.len() && rays.len() == t_min.len().div_ceil(4), "one answer per ray");
+        occluded.fill(false);
+        Walk { bvh: self, rays: Source::Fours(rays), t_min, t_max }.run(Job::Occluded(occluded));
     }
 
     /// Does `job` for each run of up to 32 rays that holds a valid one:
@@ -270,18 +287,29 @@ impl Bvh {
     fn each_beam<'r, L: Lanes>(
         &self,
         token: L::Token,
-        (rays, t_min, t_max): (&'r [Ray], &'r [f32], &'r [f32]),
+        (rays, t_min, t_max): (Source<'r>, &'r [f32], &'r [f32]),
         job: &mut Job<'_>,
     ) {
-        let n = rays.len();
-        assert!(t_min.len() == n && t_max.len() == n, "one range per ray");
+        let n = t_min.len();
+        assert!(t_max.len() == n && rays.holds(n), "one range per ray");
         if self.triangles.is_empty() {
             return;
         }
         let mut beam = beam::Beam::<L>::empty(token);
+        let mut buffer = [Rays4::NONE; beam::LANES / 4];
         for start in (0..n).step_by(beam::LANES) {
             let at = start..n.min(start + beam::LANES);
-            let run = (&rays[at.clone()], &t_min[at.clone()], &t_max[at.clone()]);
+            let fours = match rays {
+                Source::Fours(all) => &all[start / 4..at.end.div_ceil(4)],
+                Source::Rows(all) => {
+                    let run = &all[at.clone()];
+                    for (four, rows) in buffer.iter_mut().zip(run.chunks(4)) {
+                        *four = Rays4::of(rows);
+                    }
+                    &buffer[..run.len().div_ceil(4)]
+                }
+            };
+            let run = ((fours, at.len()), &t_min[at.clone()], &t_max[at.clone()]);
             let active = valid_lanes(run.0);
             if active != 0 {
                 let coherent = beam.fill(token, run.0, active);
@@ -331,11 +359,29 @@ impl Bvh {
     }
 }
 
+/// A coherent walk's rays: as rows (the public calls), or in fours as the
+/// tracer makes them.
+#[derive(Clone, Copy)]
+enum Source<'a> {
+    Rows(&'a [Ray]),
+    Fours(&'a [Rays4]),
+}
+
+impl Source<'_> {
+    /// Whether these are `n` rays: `n` rows, or the fours that hold them.
+    fn holds(self, n: usize) -> bool {
+        match self {
+            Source::Rows(r) => r.len() == n,
+            Source::Fours(f) => f.len() == n.div_ceil(4),
+        }
+    }
+}
+
 /// One call of the coherent walks: its hierarchy and rays.
 #[derive(Clone, Copy)]
 struct Walk<'a> {
     bvh: &'a Bvh,
-    rays: &'a [Ray],
+    rays: Source<'a>,
     t_min: &'a [f32],
     t_max: &'a [f32],
 }
@@ -377,12 +423,12 @@ impl Job<'_> {
         bvh: &Bvh,
         beam: Option<&beam::Beam<L>>,
         at: std::ops::Range<usize>,
-        (rays, t_min, t_max): (&'r [Ray], &'r [f32], &'r [f32]),
+        (rays, t_min, t_max): ((&'r [Rays4], usize), &'r [f32], &'r [f32]),
         active: u32,
     ) {
         match (self, beam) {
             (Job::Intersect(hits), Some(b)) => {
-                beam::intersect(&bvh.wide, &bvh.triangles, (b, rays), (t_min, t_max), active, &mut hits[at]);
+                beam::intersect(&bvh.wide, &bvh.triangles, (b, rays.0), (t_min, t_max), active, &mut hits[at]);
             }
             (Job::Intersect(hits), None) => {
                 for (k, four) in fours(rays, t_min, t_max).enumerate() {
@@ -393,7 +439,7 @@ impl Job<'_> {
             }
             (Job::Occluded(occluded), beam) => {
                 let hit = match beam {
-                    Some(b) => beam::occluded(&bvh.wide, &bvh.triangles, (b, rays), (t_min, t_max), active),
+                    Some(b) => beam::occluded(&bvh.wide, &bvh.triangles, (b, rays.0), (t_min, t_max), active),
                     None => fours(rays, t_min, t_max).enumerate().fold(0, |hit, (k, four)| {
                         let found = bvh.occluded4(&four.0, four.1, four.2);
                         (0..4).fold(hit, |h, i| h | u32::from(found[i]) << (4 * k + i))
@@ -437,28 +483,27 @@ fn cull_distance(t: f64) -> f32 {
     (t as f32).next_up() * ROBUST
 }
 
-/// The lanes of `rays` (at most 32) that hold a valid ray.
-fn valid_lanes(rays: &[Ray]) -> u32 {
-    // A loop of shifts, not a filter: no branch a ray.
+/// The lanes of the first `n` of `rays` (at most 32) that hold a valid ray.
+fn valid_lanes((rays, n): (&[Rays4], usize)) -> u32 {
     let mut mask = 0;
-    for (k, r) in rays.iter().enumerate() {
-        mask |= u32::from(r.valid) << k;
+    for (j, four) in rays.iter().enumerate() {
+        mask |= four.valid << (4 * j);
     }
-    mask
+    if n < 32 { mask & ((1 << n) - 1) } else { mask }
 }
 
-/// `rays` (at most 32) and their ranges cut into fours, the last padded
-/// with rays that hit nothing.
+/// `rays` (the first `n`, at most 32) and their ranges cut into fours, the
+/// last padded with rays that hit nothing.
 fn fours<'a>(
-    rays: &'a [Ray],
+    (rays, n): (&'a [Rays4], usize),
     t_min: &'a [f32],
     t_max: &'a [f32],
 ) -> impl Iterator<Item = ([Ray; 4], [f32; 4], [f32; 4])> + 'a {
     let none = Ray::new(Vec3::ZERO, Vec3::ZERO);
-    (0..rays.len().div_ceil(4)).map(move |g| {
+    (0..n.div_ceil(4)).map(move |g| {
         let pick = |k: usize| 4 * g + k;
         (
-            std::array::from_fn(|k| rays.get(pick(k)).copied().unwrap_or(none)),
+            std::array::from_fn(|k| if pick(k) < n { rays[g].ray(k) } else { none }),
             std::array::from_fn(|k| t_min.get(pick(k)).copied().unwrap_or(0.0)),
             std::array::from_fn(|k| t_max.get(pick(k)).copied().unwrap_or(0.0)),
         )
@@ -623,7 +668,7 @@ fn partition(prims: &mut [Prim], left: impl Fn(&Prim) -> bool) -> usize {
 /// f64, where the products are exact. Distance and barycentrics are then
 /// computed in f64. Both windings are hit.
 #[inline]
-fn intersect_triangle(ray: &Ray, tri: &Triangle, t_min: f64, t_max: f64) -> Option<Crossing> {
+fn intersect_triangle(ray: &Probe, tri: &Triangle, t_min: f64, t_max: f64) -> Option<Crossing> {
     let [kx, ky, kz] = ray.k.map(usize::from);
     // Arrays, which a varying axis indexes with a load: glam's `Vec3`
     // indexes with a `match`, a branch that mispredicts from ray to ray.
@@ -643,7 +688,7 @@ fn intersect_triangle(ray: &Ray, tri: &Triangle, t_min: f64, t_max: f64) -> Opti
 /// the same operations): the exact recomputation where one is zero, the
 /// inside test, and the distance and barycentrics in f64.
 #[inline(always)]
-fn finish_triangle(ray: &Ray, tri: &Triangle, edges: [f32; 3], t_min: f64, t_max: f64) -> Option<Crossing> {
+fn finish_triangle(ray: &Probe, tri: &Triangle, edges: [f32; 3], t_min: f64, t_max: f64) -> Option<Crossing> {
     let [kx, ky, kz] = ray.k.map(usize::from);
     // Arrays, which a varying axis indexes with a load: glam's `Vec3`
     // indexes with a `match`, a branch that mispredicts from ray to ray.

@@ -47,62 +47,6 @@ impl Ray {
         Self { origin, dir, inv_dir: inv, k, shear, valid }
     }
 
-    /// [`Self::new`] of up to four rays into `out` (ray `i` from
-    /// `origin[i]` along `dir[i]`): [`Self::new4_columns`] of their columns.
-    #[inline(always)]
-    pub(crate) fn new4(origin: &[Vec3; 4], dir: &[Vec3; 4], out: &mut [Ray]) {
-        let lanes = |v: &[Vec3; 4], c: usize| Vec4::new(v[0][c], v[1][c], v[2][c], v[3][c]);
-        let columns = |v: &[Vec3; 4]| [lanes(v, 0), lanes(v, 1), lanes(v, 2)];
-        Self::new4_columns(columns(origin), columns(dir), out);
-    }
-
-    /// [`Self::new`] of up to four rays into `out`, given as columns (lane
-    /// `i` of `origin[c]` is ray `i`'s origin on axis `c`), as the tracer
-    /// makes them in lanes: its six divisions a ray done four rays at a
-    /// time in `Vec4`'s lanes, the same f32 divisions, so the same rays
-    /// bit for bit. Written with loops into `out`, not arrays built by
-    /// closures, which the compiler leaves as calls that copy rays.
-    #[inline(always)]
-    pub(crate) fn new4_columns(origin: [Vec4; 3], dir: [Vec4; 3], out: &mut [Ray]) {
-        let ([ox, oy, oz], [dx, dy, dz]) = (origin, dir);
-        // `is_valid`, `axes` and the divisions of `new`, lane by lane, with
-        // the same comparisons (NaN compares false in both).
-        let finite = ox.is_finite_mask() & oy.is_finite_mask() & oz.is_finite_mask();
-        let finite = finite & dx.is_finite_mask() & dy.is_finite_mask() & dz.is_finite_mask();
-        let valid = finite & (dx.cmpne(Vec4::ZERO) | dy.cmpne(Vec4::ZERO) | dz.cmpne(Vec4::ZERO));
-        let inv = |d: Vec4| Vec4::select(d.cmpeq(Vec4::ZERO), Vec4::splat(f32::MAX).copysign(d), Vec4::ONE / d);
-        let inv = [inv(dx), inv(dy), inv(dz)];
-        let (ax, ay, az) = (dx.abs(), dy.abs(), dz.abs());
-        let on_x = ax.cmpge(ay) & ax.cmpge(az);
-        let on_y = !on_x & ay.cmpge(az);
-        // kz's component, and kx's and ky's before the swap: (kz + 1) % 3, (kz + 2) % 3.
-        let pick = |x: Vec4, y: Vec4, z: Vec4| Vec4::select(on_x, x, Vec4::select(on_y, y, z));
-        let (den, next, last) = (pick(dx, dy, dz), pick(dy, dz, dx), pick(dz, dx, dy));
-        let swap = den.cmplt(Vec4::ZERO);
-        let (num_x, num_y) = (Vec4::select(swap, last, next), Vec4::select(swap, next, last));
-        // `1 / den` is the inverse direction's `kz` component where the ray
-        // is valid (its dominant component is not zero); an invalid ray's
-        // shear is zero.
-        let shear = [num_x / den, num_y / den, pick(inv[0], inv[1], inv[2])].map(|v| Vec4::select(valid, v, Vec4::ZERO));
-        let (valid, on_x, on_y, swap) = (valid.bitmask(), on_x.bitmask(), on_y.bitmask(), swap.bitmask());
-        // Each lane's fields as a row: transposes, not lane reads.
-        let rows = |c: [Vec4; 3]| glam::Mat4::from_cols(c[0], c[1], c[2], Vec4::ZERO).transpose();
-        let (origin, dir, inv, shear) = (rows(origin), rows(dir), rows(inv), rows(shear));
-        for (i, ray) in out.iter_mut().enumerate().take(4) {
-            // kz is 0 on x, 1 on y (the two are exclusive), else 2; the
-            // permutation `axes` makes of it, by table.
-            let kz = 2 - 2 * (on_x >> i & 1) - (on_y >> i & 1);
-            *ray = Self {
-                origin: origin.col(i).truncate(),
-                dir: dir.col(i).truncate(),
-                inv_dir: inv.col(i).truncate(),
-                k: AXES[(2 * kz + (swap >> i & 1)) as usize],
-                shear: shear.col(i).truncate(),
-                valid: valid >> i & 1 == 1,
-            };
-        }
-    }
-
     #[inline(always)]
     fn is_valid(origin: Vec3, dir: Vec3) -> bool {
         origin.is_finite() && dir.is_finite() && dir != Vec3::ZERO
@@ -137,6 +81,12 @@ impl Ray {
         Ray { origin, shear: if valid { self.shear } else { Vec3::ZERO }, valid, ..*self }
     }
 
+    /// What the triangle test reads of this ray.
+    #[inline(always)]
+    pub(crate) fn probe(&self) -> Probe {
+        Probe { origin: self.origin, shear: self.shear, k: self.k }
+    }
+
     /// Where the ray starts.
     pub fn origin(&self) -> Vec3 {
         self.origin
@@ -147,6 +97,135 @@ impl Ray {
     /// derived from it.
     pub fn dir(&self) -> Vec3 {
         self.dir
+    }
+}
+
+/// What the watertight triangle test reads of a ray: its origin, shear and
+/// axis permutation (see [`Ray`]).
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Probe {
+    pub(crate) origin: Vec3,
+    pub(crate) shear: Vec3,
+    pub(crate) k: [u8; 3],
+}
+
+/// Four rays side by side, a column a field: what the tracer makes in
+/// lanes and the beam walks load, with no row of [`Ray`] written between.
+/// Each lane holds what [`Ray::new`] gives, bit for bit.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Rays4 {
+    pub(crate) origin: [Vec4; 3],
+    pub(crate) dir: [Vec4; 3],
+    pub(crate) inv_dir: [Vec4; 3],
+    pub(crate) shear: [Vec4; 3],
+    pub(crate) k: [[u8; 3]; 4],
+    /// Bit `i` set where ray `i` is valid.
+    pub(crate) valid: u32,
+}
+
+impl Rays4 {
+    /// Four rays that hit nothing.
+    pub(crate) const NONE: Rays4 = Rays4 {
+        origin: [Vec4::ZERO; 3],
+        dir: [Vec4::ZERO; 3],
+        inv_dir: [Vec4::splat(f32::MAX); 3],
+        shear: [Vec4::ZERO; 3],
+        k: [[1, 2, 0]; 4],
+        valid: 0,
+    };
+
+    /// [`Ray::new`] of four rays given as columns (lane `i` of `origin[c]`
+    /// is ray `i`'s origin on axis `c`): its six divisions a ray done four
+    /// rays at a time in `Vec4`'s lanes, the same f32 divisions and
+    /// comparisons (NaN compares false in both), so the same rays.
+    #[inline(always)]
+    pub(crate) fn new(origin: [Vec4; 3], dir: [Vec4; 3]) -> Self {
+        let ([ox, oy, oz], [dx, dy, dz]) = (origin, dir);
+        let finite = ox.is_finite_mask() & oy.is_finite_mask() & oz.is_finite_mask();
+        let finite = finite & dx.is_finite_mask() & dy.is_finite_mask() & dz.is_finite_mask();
+        let valid = finite & (dx.cmpne(Vec4::ZERO) | dy.cmpne(Vec4::ZERO) | dz.cmpne(Vec4::ZERO));
+        let inv = |d: Vec4| Vec4::select(d.cmpeq(Vec4::ZERO), Vec4::splat(f32::MAX).copysign(d), Vec4::ONE / d);
+        let inv_dir = [inv(dx), inv(dy), inv(dz)];
+        let (ax, ay, az) = (dx.abs(), dy.abs(), dz.abs());
+        let on_x = ax.cmpge(ay) & ax.cmpge(az);
+        let on_y = !on_x & ay.cmpge(az);
+        // kz's component, and kx's and ky's before the swap: (kz + 1) % 3, (kz + 2) % 3.
+        let pick = |x: Vec4, y: Vec4, z: Vec4| Vec4::select(on_x, x, Vec4::select(on_y, y, z));
+        let (den, next, last) = (pick(dx, dy, dz), pick(dy, dz, dx), pick(dz, dx, dy));
+        let swap = den.cmplt(Vec4::ZERO);
+        let (num_x, num_y) = (Vec4::select(swap, last, next), Vec4::select(swap, next, last));
+        // `1 / den` is the inverse direction's `kz` component where the ray
+        // is valid (its dominant component is not zero); an invalid ray's
+        // shear is zero.
+        let shear = [num_x / den, num_y / den, pick(inv_dir[0], inv_dir[1], inv_dir[2])];
+        let shear = shear.map(|v| Vec4::select(valid, v, Vec4::ZERO));
+        let (on_x, on_y, swap) = (on_x.bitmask(), on_y.bitmask(), swap.bitmask());
+        let mut k = [[0; 3]; 4];
+        for (i, k) in k.iter_mut().enumerate() {
+            // kz is 0 on x, 1 on y (the two are exclusive), else 2; the
+            // permutation `axes` makes of it, by table.
+            let kz = 2 - 2 * (on_x >> i & 1) - (on_y >> i & 1);
+            *k = AXES[(2 * kz + (swap >> i & 1)) as usize];
+        }
+        Self { origin, dir, inv_dir, shear, k, valid: valid.bitmask() }
+    }
+
+    /// Up to four rays side by side; lanes past them hit nothing.
+    pub(crate) fn of(rays: &[Ray]) -> Self {
+        let mut out = Self::NONE;
+        for (i, r) in rays.iter().enumerate().take(4) {
+            out.set(i, r);
+        }
+        out
+    }
+
+    /// `parallel` moved to start at each of four origins (columns), as
+    /// [`Ray::moved_to`] moves it: a directional light's shadow rays.
+    #[inline(always)]
+    pub(crate) fn moved(parallel: &Ray, origin: [Vec4; 3]) -> Self {
+        let splat = |v: Vec3| [Vec4::splat(v.x), Vec4::splat(v.y), Vec4::splat(v.z)];
+        let finite = origin[0].is_finite_mask() & origin[1].is_finite_mask() & origin[2].is_finite_mask();
+        let valid = if parallel.valid { finite.bitmask() } else { 0 };
+        let shear = splat(parallel.shear).map(|v| Vec4::select(finite & glam::BVec4A::splat(parallel.valid), v, Vec4::ZERO));
+        Self { origin, dir: splat(parallel.dir), inv_dir: splat(parallel.inv_dir), shear, k: [parallel.k; 4], valid }
+    }
+
+    /// Lane `i` as a ray.
+    #[inline(always)]
+    pub(crate) fn ray(&self, i: usize) -> Ray {
+        let lane = |c: &[Vec4; 3]| Vec3::new(c[0].as_ref()[i], c[1].as_ref()[i], c[2].as_ref()[i]);
+        Ray {
+            origin: lane(&self.origin),
+            dir: lane(&self.dir),
+            inv_dir: lane(&self.inv_dir),
+            k: self.k[i],
+            shear: lane(&self.shear),
+            valid: self.valid >> i & 1 == 1,
+        }
+    }
+
+    /// Lane `i` as the triangle test reads it.
+    #[inline(always)]
+    pub(crate) fn probe(&self, i: usize) -> Probe {
+        // Loads of the lane where it lies, not a vector stored to be read.
+        let lane = |c: &[Vec4; 3]| Vec3::new(c[0].as_ref()[i], c[1].as_ref()[i], c[2].as_ref()[i]);
+        Probe { origin: lane(&self.origin), shear: lane(&self.shear), k: self.k[i] }
+    }
+
+    /// Makes lane `i` the ray `r`.
+    #[inline(always)]
+    pub(crate) fn set(&mut self, i: usize, r: &Ray) {
+        let put = |c: &mut [Vec4; 3], v: Vec3| {
+            for (axis, col) in c.iter_mut().enumerate() {
+                col[i] = v.to_array()[axis];
+            }
+        };
+        put(&mut self.origin, r.origin);
+        put(&mut self.dir, r.dir);
+        put(&mut self.inv_dir, r.inv_dir);
+        put(&mut self.shear, r.shear);
+        self.k[i] = r.k;
+        self.valid = self.valid & !(1 << i) | u32::from(r.valid) << i;
     }
 }
 
@@ -161,41 +240,73 @@ mod tests {
         (v.concat().try_into().expect("twelve floats"), r.k, r.valid)
     }
 
-    /// `Ray::new4` makes `Ray::new`'s rays bit for bit: random directions,
-    /// and the awkward ones (zero, negative zero and tied components, a
-    /// zero, infinite or NaN direction, an infinite origin), in every lane
-    /// and for batches shorter than four.
-    #[test]
-    fn four_rays_at_a_time_are_one_at_a_time_bit_for_bit() {
+    /// The awkward directions: zero, negative zero and tied components, a
+    /// zero, infinite or NaN direction.
+    const ODD: [Vec3; 10] = [
+        Vec3::ZERO,
+        Vec3::new(-0.0, 0.0, -1.0),
+        Vec3::new(0.5, -0.5, 0.5),
+        Vec3::new(-0.5, 0.5, -0.5),
+        Vec3::new(1.0, 1.0, 0.0),
+        Vec3::new(0.0, -2.0, 2.0),
+        Vec3::new(f32::INFINITY, 0.0, 1.0),
+        Vec3::new(f32::NAN, 1.0, 0.0),
+        Vec3::new(1e-30, -1e-38, 0.0),
+        Vec3::new(3.0, -3.0, -3.0),
+    ];
+
+    /// Random origins and directions with the awkward ones, and an infinite
+    /// origin now and then, in groups of four.
+    fn fours() -> Vec<([Vec3; 4], [Vec3; 4])> {
         let mut rng = Rng::new(4);
         let mut c = || (rng.next_f64() * 4.0 - 2.0) as f32;
         let mut dirs: Vec<Vec3> = (0..400).map(|_| Vec3::new(c(), c(), c())).collect();
-        let odd = [
-            Vec3::ZERO,
-            Vec3::new(-0.0, 0.0, -1.0),
-            Vec3::new(0.5, -0.5, 0.5),
-            Vec3::new(-0.5, 0.5, -0.5),
-            Vec3::new(1.0, 1.0, 0.0),
-            Vec3::new(0.0, -2.0, 2.0),
-            Vec3::new(f32::INFINITY, 0.0, 1.0),
-            Vec3::new(f32::NAN, 1.0, 0.0),
-            Vec3::new(1e-30, -1e-38, 0.0),
-            Vec3::new(3.0, -3.0, -3.0),
-        ];
-        dirs.extend(odd.iter().chain(odd.iter().rev()));
+        dirs.extend(ODD.iter().chain(ODD.iter().rev()));
         let origins: Vec<Vec3> = (0..dirs.len())
             .map(|i| if i % 37 == 5 { Vec3::new(f32::INFINITY, 0.0, 0.0) } else { Vec3::new(c(), c(), c()) })
             .collect();
-        let none = Ray::new(Vec3::ZERO, Vec3::ZERO);
-        for start in (0..dirs.len()).step_by(4) {
-            let at = |i: usize| (start + i).min(dirs.len() - 1);
-            let (o, d): ([Vec3; 4], [Vec3; 4]) =
-                (std::array::from_fn(|i| origins[at(i)]), std::array::from_fn(|i| dirs[at(i)]));
+        (0..dirs.len())
+            .step_by(4)
+            .map(|start| {
+                let at = |i: usize| (start + i).min(dirs.len() - 1);
+                (std::array::from_fn(|i| origins[at(i)]), std::array::from_fn(|i| dirs[at(i)]))
+            })
+            .collect()
+    }
+
+    fn columns(v: &[Vec3; 4]) -> [Vec4; 3] {
+        [0, 1, 2].map(|c| Vec4::new(v[0][c], v[1][c], v[2][c], v[3][c]))
+    }
+
+    /// `Rays4::new` makes `Ray::new`'s rays bit for bit, in every lane, and
+    /// `Rays4::of` and `set` keep them so.
+    #[test]
+    fn four_rays_at_a_time_are_one_at_a_time_bit_for_bit() {
+        for (o, d) in fours() {
+            let four = Rays4::new(columns(&o), columns(&d));
+            let rays: [Ray; 4] = std::array::from_fn(|i| Ray::new(o[i], d[i]));
+            for (i, ray) in rays.iter().enumerate() {
+                assert_eq!(bits(&four.ray(i)), bits(ray), "ray {i} from {} of {:?}", o[i], d[i]);
+            }
             for len in [4, 3, 1] {
-                let mut out = [none; 4];
-                Ray::new4(&o, &d, &mut out[..len]);
-                for i in 0..len {
-                    assert_eq!(bits(&out[i]), bits(&Ray::new(o[i], d[i])), "ray {i} from {} of {:?}", o[i], d[i]);
+                let of = Rays4::of(&rays[..len]);
+                for i in 0..4 {
+                    let want = if i < len { rays[i] } else { Ray::new(Vec3::ZERO, Vec3::ZERO) };
+                    assert_eq!(bits(&of.ray(i)), bits(&want), "lane {i} of {len} rays");
+                }
+            }
+        }
+    }
+
+    /// `Rays4::moved` is `Ray::moved_to` in every lane: directions valid or
+    /// not, origins finite or not.
+    #[test]
+    fn parallel_rays_moved_in_lanes_are_moved_one_at_a_time() {
+        for (o, d) in fours() {
+            for parallel in d.map(|d| Ray::new(Vec3::ZERO, d)) {
+                let four = Rays4::moved(&parallel, columns(&o));
+                for (i, o) in o.iter().enumerate() {
+                    assert_eq!(bits(&four.ray(i)), bits(&parallel.moved_to(*o)), "{:?} from {o}", parallel.dir);
                 }
             }
         }

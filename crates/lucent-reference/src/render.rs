@@ -4,6 +4,7 @@ use crate::camera::{CameraRay, CameraRays, Lens};
 use crate::geometry::{Geometry, ObjectData, SurfacePoint};
 use crate::sampling::{Rng, concentric_disk, cosine_hemisphere, orthonormal_basis};
 use crate::{Environment, EnvironmentCube, LaneWidth, Ray, ReferenceError, Textures};
+use crate::ray::Rays4;
 use glam::{DVec2, DVec3};
 use image::{Rgb, Rgb32FImage, Rgba, RgbaImage};
 use indicatif::{ProgressBar, ProgressStyle};
@@ -652,7 +653,9 @@ struct Scratch {
     camera: [CameraRay; BEAM],
     /// The generator after each sample's draws.
     after: [Rng; BEAM],
-    rays: [Ray; BEAM],
+    /// The camera rays the walks take, in fours (ray `k` is lane `k % 4`
+    /// of `rays[k / 4]`).
+    rays: [Rays4; BEAM / 4],
     t_min: [f32; BEAM],
     t_max: [f32; BEAM],
     hits: [Option<crate::bvh::Hit>; BEAM],
@@ -661,7 +664,7 @@ struct Scratch {
     shadow_rays: [u64; BEAM],
     /// One light's shadow rays, side by side, where each starts, and the
     /// point each leaves.
-    shadow: [Ray; BEAM],
+    shadow: [Rays4; BEAM / 4],
     shadow_origin: [DVec3; BEAM],
     shadow_t: [f32; BEAM],
     from: [usize; BEAM],
@@ -676,21 +679,20 @@ struct Scratch {
 
 impl Scratch {
     fn new() -> Self {
-        let none = Ray::new(glam::Vec3::ZERO, glam::Vec3::ZERO);
         let camera = CameraRay { origin: DVec3::ZERO, dir: DVec3::Z, t_min: 0.0, t_max: 0.0 };
         Self {
             image: [DVec2::ZERO; BEAM],
             lens: [DVec2::ZERO; BEAM],
             camera: [camera; BEAM],
             after: std::array::from_fn(|_| Rng::new(0)),
-            rays: [none; BEAM],
+            rays: [Rays4::NONE; BEAM / 4],
             t_min: [0.0; BEAM],
             t_max: [0.0; BEAM],
             hits: [None; BEAM],
             points: [None; BEAM],
             masks: [0; BEAM],
             shadow_rays: [0; BEAM],
-            shadow: [none; BEAM],
+            shadow: [Rays4::NONE; BEAM / 4],
             shadow_origin: [DVec3::ZERO; BEAM],
             shadow_t: [0.0; BEAM],
             from: [0; BEAM],
@@ -804,12 +806,9 @@ impl InLanes for PointShadows<'_> {
             let axis = |c: usize| L::splat(token, self.point[c]) - L::from_array(token, o.map(|o| o[c]));
             let (x, y, z) = (axis(0), axis(1), axis(2));
             let d = (x * x + y * y + z * z).sqrt();
-            // `ray`'s rounding of each component to f32, in lanes.
-            let f32s = |a: [f64; LANES]| glam::Vec4::new(a[0] as f32, a[1] as f32, a[2] as f32, a[3] as f32);
-            let origin = [f32s(o.map(|o| o.x)), f32s(o.map(|o| o.y)), f32s(o.map(|o| o.z))];
-            let dir = [x / d, y / d, z / d].map(|v| f32s(v.to_array()));
+            let dir = [f32s((x / d).to_array()), f32s((y / d).to_array()), f32s((z / d).to_array())];
+            s.shadow[start / 4] = Rays4::new(columns(&o), dir);
             let (d, end) = (d.to_array(), self.m.min(start + LANES));
-            Ray::new4_columns(origin, dir, &mut s.shadow[start..end]);
             for i in start..end {
                 s.shadow_t[i] = d[i - start] as f32;
             }
@@ -890,11 +889,9 @@ impl InLanes for PinholeRays<'_, '_> {
                 (px[i], py[i]) = (at.x, at.y);
             }
             let end = self.n.min(start + LANES);
-            let dir = self.camera.pinhole_rays::<L>(token, (px, py), &mut s.camera[start..end]);
-            // The rays `ray` makes of these camera rays (`as_vec3` rounds
-            // each component to f32), from the lanes as they are.
-            let f32s = |a: [f64; LANES]| glam::Vec4::new(a[0] as f32, a[1] as f32, a[2] as f32, a[3] as f32);
-            Ray::new4_columns([glam::Vec4::ZERO; 3], dir.map(f32s), &mut s.rays[start..end]);
+            let [x, y, z] = self.camera.pinhole_rays::<L>(token, (px, py), &mut s.camera[start..end]);
+            // The rays `ray` makes of these camera rays, from the lanes as they are.
+            s.rays[start / 4] = Rays4::new([glam::Vec4::ZERO; 3], [f32s(x), f32s(y), f32s(z)]);
             for k in start..end {
                 (s.t_min[k], s.t_max[k]) = (s.camera[k].t_min as f32, s.camera[k].t_max as f32);
             }
@@ -944,19 +941,30 @@ impl ShadowBatch {
     }
 }
 
-/// The first `n` of `rays`, ray `k` from `(origin, dir) = from(k)`, made
-/// four at a time (`Ray::new4`): the rays [`ray`] makes.
+/// The first `n` rays of `rays` (in fours), ray `k` from `(origin, dir) =
+/// from(k)`, made four at a time (`Rays4::new`): the rays [`ray`] makes.
 #[inline(always)]
-fn rays4(n: usize, rays: &mut [Ray], from: impl Fn(usize) -> (DVec3, DVec3)) {
+fn rays4(n: usize, rays: &mut [Rays4], from: impl Fn(usize) -> (DVec3, DVec3)) {
     for start in (0..n).step_by(4) {
-        // A short last batch repeats its first ray; the copies are not kept.
-        let (mut origin, mut dir) = ([glam::Vec3::ZERO; 4], [glam::Vec3::ZERO; 4]);
+        // A short last batch repeats its first ray; the walks read only `n`.
+        let (mut origin, mut dir) = ([DVec3::ZERO; 4], [DVec3::ZERO; 4]);
         for i in 0..4 {
-            let (o, d) = from(if start + i < n { start + i } else { start });
-            (origin[i], dir[i]) = (o.as_vec3(), d.as_vec3());
+            (origin[i], dir[i]) = from(if start + i < n { start + i } else { start });
         }
-        Ray::new4(&origin, &dir, &mut rays[start..n.min(start + 4)]);
+        rays[start / 4] = Rays4::new(columns(&origin), columns(&dir));
     }
+}
+
+/// Lanes of f64 rounded to f32, as `as_vec3` rounds each component.
+#[inline(always)]
+fn f32s(a: [f64; 4]) -> glam::Vec4 {
+    glam::Vec4::new(a[0] as f32, a[1] as f32, a[2] as f32, a[3] as f32)
+}
+
+/// Four f64 vectors as f32 columns, each component rounded as `as_vec3` does.
+#[inline(always)]
+fn columns(v: &[DVec3; 4]) -> [glam::Vec4; 3] {
+    [f32s(v.map(|v| v.x)), f32s(v.map(|v| v.y)), f32s(v.map(|v| v.z))]
 }
 
 #[inline(always)]
@@ -1042,7 +1050,7 @@ impl Tracer<'_> {
             rays4(n, &mut s.rays, |k| (s.camera[k].origin, s.camera[k].dir));
         } else {
             for k in 0..n {
-                s.rays[k] = ray(s.camera[k].origin, s.camera[k].dir);
+                s.rays[k / 4].set(k % 4, &ray(s.camera[k].origin, s.camera[k].dir));
             }
         }
     }
@@ -1132,10 +1140,11 @@ impl Tracer<'_> {
             // 0.5 s at 6x10^4). Each ray alone walks log n nodes; the hits
             // are the same bits either way.
             for k in 0..n {
-                s.hits[k] = self.geometry.bvh.intersect(&s.rays[k], s.t_min[k], s.t_max[k]);
+                s.hits[k] = self.geometry.bvh.intersect(&s.rays[k / 4].ray(k % 4), s.t_min[k], s.t_max[k]);
             }
         } else {
-            self.geometry.bvh.intersect_coherent(&s.rays[..n], &s.t_min[..n], &s.t_max[..n], &mut s.hits[..n]);
+            let rays = &s.rays[..n.div_ceil(4)];
+            self.geometry.bvh.intersect_fours(rays, &s.t_min[..n], &s.t_max[..n], &mut s.hits[..n]);
         }
         for k in 0..n {
             s.points[k] = s.hits[k].map(|h| self.geometry.surface(&h, s.camera[k].dir));
@@ -1252,24 +1261,45 @@ impl Tracer<'_> {
                 if let Some(sp) = &s.points[k]
                     && target.faces(sp)
                 {
-                    if target.parallel.is_some() || target.position.w == 0.0 || !self.geometry.lane_setup {
-                        (s.shadow[m], s.shadow_t[m]) = target.ray_at(sp.p, origin);
-                    }
                     (s.shadow_origin[m], s.from[m]) = (origin, k);
                     m += 1;
                 }
             }
-            if target.parallel.is_none() && target.position.w != 0.0 && self.geometry.lane_setup {
-                in_lanes(self.geometry.bvh.simd(), PointShadows { point: target.point, m, s });
+            match &target.parallel {
+                _ if !self.geometry.lane_setup => self.shadow_rays_one_by_one(target, m, s),
+                Some(parallel) => {
+                    for start in (0..m).step_by(4) {
+                        // A short last batch repeats its first origin; the walks read only `m`.
+                        let o = std::array::from_fn(|i| s.shadow_origin[if start + i < m { start + i } else { start }]);
+                        s.shadow[start / 4] = Rays4::moved(parallel, columns(&o));
+                    }
+                    s.shadow_t[..m].fill(f32::INFINITY);
+                }
+                None if target.position.w != 0.0 => {
+                    in_lanes(self.geometry.bvh.simd(), PointShadows { point: target.point, m, s });
+                }
+                None => self.shadow_rays_one_by_one(target, m, s),
             }
             let bvh = &self.geometry.bvh;
-            bvh.occluded_coherent(&s.shadow[..m], &[0.0; BEAM][..m], &s.shadow_t[..m], &mut s.blocked[..m]);
+            let rays = &s.shadow[..m.div_ceil(4)];
+            bvh.occluded_fours(rays, &[0.0; BEAM][..m], &s.shadow_t[..m], &mut s.blocked[..m]);
             for j in 0..m {
                 s.shadow_rays[s.from[j]] += 1;
                 if !s.blocked[j] {
                     s.masks[s.from[j]] |= 1 << i;
                 }
             }
+        }
+    }
+
+    /// The shadow rays to `target` from the first `m` origins of `s`
+    /// (`s.shadow_origin`, off the points of lanes `s.from`), one at a time.
+    fn shadow_rays_one_by_one(&self, target: &ShadowTarget, m: usize, s: &mut Scratch) {
+        for j in 0..m {
+            let p = s.points[s.from[j]].as_ref().map_or(DVec3::ZERO, |sp| sp.p);
+            let (ray, t) = target.ray_at(p, s.shadow_origin[j]);
+            s.shadow[j / 4].set(j % 4, &ray);
+            s.shadow_t[j] = t;
         }
     }
 
@@ -1608,8 +1638,9 @@ mod shadow_lanes {
             let check = |s: &Scratch, how: &str| {
                 for j in 0..m {
                     let (ray, t) = target.ray_at(DVec3::ZERO, s.shadow_origin[j]);
-                    assert_eq!(ray_bits(&s.shadow[j]), ray_bits(&ray), "{how}: ray {j} of {m}");
-                    assert_eq!((s.shadow[j].k, s.shadow[j].valid), (ray.k, ray.valid), "{how}: ray {j} of {m}");
+                    let got = s.shadow[j / 4].ray(j % 4);
+                    assert_eq!(ray_bits(&got), ray_bits(&ray), "{how}: ray {j} of {m}");
+                    assert_eq!((got.k, got.valid), (ray.k, ray.valid), "{how}: ray {j} of {m}");
                     assert_eq!(s.shadow_t[j].to_bits(), t.to_bits(), "{how}: length {j} of {m}");
                 }
             };
@@ -1617,7 +1648,7 @@ mod shadow_lanes {
             check(&s, "arrays");
             #[cfg(target_arch = "x86_64")]
             if let Some(v3) = pulp::x86::V3::try_new() {
-                s.shadow = [Ray::new(glam::Vec3::ZERO, glam::Vec3::ZERO); BEAM];
+                s.shadow = [Rays4::NONE; BEAM / 4];
                 in_lanes(crate::bvh::Simd::Eight(v3), PointShadows { point: target.point, m, s: &mut s });
                 check(&s, "AVX");
             }

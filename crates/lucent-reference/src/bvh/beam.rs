@@ -22,7 +22,7 @@ use super::lanes::Lanes;
 use super::packet::{Packet, consider, lane_hit};
 use super::wide::{Node4, Stack, WIDTH, insert_farthest_first};
 use super::{Hit, ROBUST, Triangle};
-use crate::Ray;
+use crate::ray::Rays4;
 use glam::Vec4;
 
 /// Rays a beam holds; a lane mask is a `u32`.
@@ -75,28 +75,17 @@ impl<L: Lanes> Beam<L> {
     /// differ in sign on an axis. Filled in place: a beam is over a
     /// kilobyte, and returning one copied it for every walk.
     #[inline(always)]
-    pub(super) fn fill(&mut self, token: L::Token, rays: &[Ray], active: u32) -> bool {
-        debug_assert!(!rays.is_empty() && rays.len() <= LANES && active != 0);
-        let lead = &rays[active.trailing_zeros() as usize];
-        self.groups = rays.len().div_ceil(L::N);
+    pub(super) fn fill(&mut self, token: L::Token, (rays, n): (&[Rays4], usize), active: u32) -> bool {
+        debug_assert!(n > 0 && n <= LANES && rays.len() == n.div_ceil(4) && active != 0);
+        let first = active.trailing_zeros() as usize;
+        let lead = rays[first / 4].ray(first % 4);
+        self.groups = n.div_ceil(L::N);
         // A partial last packet repeats the lead ray, and so does every
         // lane not in `active`; those lanes are never walked, and their
         // values bound nothing the active rays do not. Packets past the
         // rays are not read.
         for (g, packet) in self.packets.as_mut().iter_mut().enumerate().take(self.groups) {
-            let first = L::N * g;
-            let full = first + L::N <= rays.len() && active >> first & lane_bits::<L>() == lane_bits::<L>();
-            let lanes: [&Ray; 8] = if full {
-                // Every lane a ray of the run, as in most beams.
-                std::array::from_fn(|k| &rays[first + k.min(L::N - 1)])
-            } else {
-                let lane = |k: usize| {
-                    let at = first + k;
-                    rays.get(at).filter(|_| active >> at & 1 == 1).unwrap_or(lead)
-                };
-                std::array::from_fn(|k| if k < L::N { lane(k) } else { lead })
-            };
-            *packet = Packet::of(token, &lanes);
+            *packet = Packet::of_fours(token, rays, g, active >> (L::N * g) & lane_bits::<L>(), &lead);
         }
         // The interval: lane-wise over the packets, then across the lanes.
         let (inf, neg) = (L::splat(token, f32::INFINITY), L::splat(token, f32::NEG_INFINITY));
@@ -237,7 +226,7 @@ impl<L: Lanes> Ranges<L> {
 pub(super) fn occluded<L: Lanes>(
     wide: &[Node4],
     triangles: &[Triangle],
-    (beam, rays): (&Beam<L>, &[Ray]),
+    (beam, rays): (&Beam<L>, &[Rays4]),
     (t_min, t_max): (&[f32], &[f32]),
     mut active: u32,
 ) -> u32 {
@@ -271,7 +260,7 @@ pub(super) fn occluded<L: Lanes>(
                         todo &= todo - 1;
                         let k = L::N * g + lane;
                         let range = (f64::from(t_min[k]), f64::from(t_max[k]));
-                        if lane_hit(&rays[L::N * g..], lane, tri, edges.as_ref(), range).is_some() {
+                        if lane_hit(&rays[k / 4].probe(k % 4), lane, tri, edges.as_ref(), range).is_some() {
                             hit |= 1 << k;
                         }
                     }
@@ -292,7 +281,7 @@ pub(super) fn occluded<L: Lanes>(
 pub(super) fn intersect<L: Lanes>(
     wide: &[Node4],
     triangles: &[Triangle],
-    (beam, rays): (&Beam<L>, &[Ray]),
+    (beam, rays): (&Beam<L>, &[Rays4]),
     (t_min, t_max): (&[f32], &[f32]),
     active: u32,
     best: &mut [Option<Hit>],
@@ -321,7 +310,7 @@ pub(super) fn intersect<L: Lanes>(
                         let k = L::N * g + lane;
                         let t_best = best[k].map_or(f64::from(t_max[k]), |h| h.t.next_up());
                         let found =
-                            lane_hit(&rays[L::N * g..], lane, tri, edges.as_ref(), (f64::from(t_min[k]), t_best));
+                            lane_hit(&rays[k / 4].probe(k % 4), lane, tri, edges.as_ref(), (f64::from(t_min[k]), t_best));
                         let mut t_far = ranges.far(k);
                         consider(&mut best[k], &mut t_far, prim, found);
                         ranges.set_far(k, t_far);

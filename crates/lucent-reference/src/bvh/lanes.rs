@@ -97,6 +97,8 @@ pub(super) trait Lanes:
     fn splat(token: Self::Token, v: f32) -> Self;
     /// Lane `i` is `v[i]`; `v` holds at least `N`.
     fn from_slice(token: Self::Token, v: &[f32]) -> Self;
+    /// Lanes `4 j..4 j + 4` from `parts[j]`; `parts` holds `N / 4`.
+    fn fours(token: Self::Token, parts: &[Vec4]) -> Self;
     /// Per axis, lane `i` is `f(rays[i])` on that axis; `rays` holds `N`.
     fn columns(token: Self::Token, rays: &[&crate::Ray], f: fn(&crate::Ray) -> Vec3) -> [Self; 3];
     fn min(self, o: Self) -> Self;
@@ -146,6 +148,11 @@ impl Lanes for Vec4 {
     #[inline(always)]
     fn from_slice((): (), v: &[f32]) -> Self {
         Vec4::from_slice(v)
+    }
+
+    #[inline(always)]
+    fn fours((): (), parts: &[Vec4]) -> Self {
+        parts[0]
     }
 
     #[inline(always)]
@@ -314,6 +321,11 @@ mod eight {
         fn from_slice(simd: V3, v: &[f32]) -> Self {
             let v = &v[..8];
             Eight { simd, v: simd.avx._mm256_setr_ps(v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7]) }
+        }
+
+        #[inline(always)]
+        fn fours(simd: V3, parts: &[glam::Vec4]) -> Self {
+            Self::join(simd, parts[0], parts[1])
         }
 
         #[inline(always)]

@@ -22,6 +22,7 @@ thread_local! {
 use super::lanes::{Lanes, Mask as _};
 use super::{Crossing, Hit, ROBUST, Triangle, finish_triangle, intersect_triangle};
 use crate::Ray;
+use crate::ray::{Probe, Rays4};
 use glam::Vec4;
 
 /// `L::N` rays in structure-of-arrays form: four for the four-ray walks
@@ -77,6 +78,54 @@ impl<L: Lanes> Packet<L> {
             shared_k: shared.then_some(k.map(usize::from)),
             token,
         }
+    }
+
+    /// The packet of a beam's lanes `L::N * g..` from its rays in fours
+    /// (`groups`, from group `L::N / 4 * g`): lanes not in `active` (this
+    /// packet's bits) or past the rays hold `lead`'s values, as a partial
+    /// packet's lanes do; they are never walked, and bound nothing the
+    /// active rays do not.
+    #[inline(always)]
+    pub(super) fn of_fours(token: L::Token, groups: &[Rays4], g: usize, active: u32, lead: &Ray) -> Self {
+        // No closures: in the eight-lane walk one would be compiled without AVX.
+        let (lo, li, ls) = (lead.origin.to_array(), lead.inv_dir.to_array(), lead.shear.to_array());
+        // Per half of the packet: origin, inverse direction and shear columns.
+        let mut parts = [[[Vec4::ZERO; 3]; 3]; 2];
+        let mut k = [lead.k; 8];
+        for (j, part) in parts.iter_mut().enumerate().take(L::N / 4) {
+            let bits = active >> (4 * j) & 0b1111;
+            let four = groups.get(L::N / 4 * g + j).unwrap_or(&Rays4::NONE);
+            if bits == 0b1111 {
+                // Every lane a ray of the beam, as in most packets.
+                (part[0], part[1], part[2]) = (four.origin, four.inv_dir, four.shear);
+                k[4 * j..4 * j + 4].copy_from_slice(&four.k);
+                continue;
+            }
+            let on = glam::BVec4A::new(bits & 1 != 0, bits & 2 != 0, bits & 4 != 0, bits & 8 != 0);
+            for c in 0..3 {
+                part[0][c] = Vec4::select(on, four.origin[c], Vec4::splat(lo[c]));
+                part[1][c] = Vec4::select(on, four.inv_dir[c], Vec4::splat(li[c]));
+                part[2][c] = Vec4::select(on, four.shear[c], Vec4::splat(ls[c]));
+            }
+            for i in 0..4 {
+                if bits >> i & 1 == 1 {
+                    k[4 * j + i] = four.k[i];
+                }
+            }
+        }
+        // Byte by byte, without branches, as `of` compares.
+        let mut shared = true;
+        for r in &k[..L::N] {
+            shared &= (r[0] == k[0][0]) & (r[1] == k[0][1]) & (r[2] == k[0][2]);
+        }
+        let mut fields = [[L::splat(token, 0.0); 3]; 3];
+        for (f, field) in fields.iter_mut().enumerate() {
+            for (c, column) in field.iter_mut().enumerate() {
+                *column = L::fours(token, &[parts[0][f][c], parts[1][f][c]]);
+            }
+        }
+        let [origin, inv_dir, shear] = fields;
+        Self { origin, inv_dir, shear, shared_k: shared.then_some(k[0].map(usize::from)), token }
     }
 
     /// Widens `bounds` (per axis: the smallest and largest origin, the
@@ -246,7 +295,7 @@ fn walk_occluded(
                     let lane = todo.trailing_zeros() as usize;
                     todo &= todo - 1;
                     let range = (f64::from(t_min[lane]), f64::from(t_max[lane]));
-                    if lane_hit(rays, lane, tri, edges.as_ref(), range).is_some() {
+                    if lane_hit(&rays[lane].probe(), lane, tri, edges.as_ref(), range).is_some() {
                         hit |= 1 << lane;
                     }
                 }
@@ -264,15 +313,15 @@ fn walk_occluded(
 /// the rays' shared `edges` where there are some, else tested alone.
 #[inline(always)]
 pub(super) fn lane_hit<L: Lanes>(
-    rays: &[Ray],
+    ray: &Probe,
     lane: usize,
     tri: &Triangle,
     edges: Option<&[L; 3]>,
     (t_min, t_max): (f64, f64),
 ) -> Option<Crossing> {
     match edges {
-        Some([u, v, w]) => finish_triangle(&rays[lane], tri, [u.lane(lane), v.lane(lane), w.lane(lane)], t_min, t_max),
-        None => intersect_triangle(&rays[lane], tri, t_min, t_max),
+        Some([u, v, w]) => finish_triangle(ray, tri, [u.lane(lane), v.lane(lane), w.lane(lane)], t_min, t_max),
+        None => intersect_triangle(ray, tri, t_min, t_max),
     }
 }
 
@@ -337,7 +386,7 @@ fn walk_closest(
                     let lane = todo.trailing_zeros() as usize;
                     todo &= todo - 1;
                     let range = (f64::from(t_min[lane]), t_best(&best[lane], lane));
-                    let found = lane_hit(rays, lane, tri, edges.as_ref(), range);
+                    let found = lane_hit(&rays[lane].probe(), lane, tri, edges.as_ref(), range);
                     consider(&mut best[lane], &mut t_far[lane], prim, found);
                 }
             }

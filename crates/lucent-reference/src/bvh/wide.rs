@@ -197,7 +197,7 @@ pub(super) fn intersect(wide: &[Node4], triangles: &[Triangle], ray: &Ray, t_min
             for (i, tri) in triangles[first..first + count as usize].iter().enumerate() {
                 let prim = (first + i) as u32;
                 let t_best = best.map_or(f64::from(t_max), |h| h.t.next_up());
-                if let Some(c) = intersect_triangle(ray, tri, f64::from(t_min), t_best)
+                if let Some(c) = intersect_triangle(&ray.probe(), tri, f64::from(t_min), t_best)
                     && best.is_none_or(|b| c.t < b.t || prim < b.prim)
                 {
                     best = Some(c.hit(prim));
@@ -281,7 +281,7 @@ pub(super) fn occluded(wide: &[Node4], triangles: &[Triangle], ray: &Ray, t_min:
             }
             let first = n.child[slot] as usize;
             let tris = &triangles[first..first + count];
-            if tris.iter().any(|t| intersect_triangle(ray, t, f64::from(t_min), f64::from(t_max)).is_some()) {
+            if tris.iter().any(|t| intersect_triangle(&ray.probe(), t, f64::from(t_min), f64::from(t_max)).is_some()) {
                 return true;
             }
         }
