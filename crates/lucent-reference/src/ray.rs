@@ -118,9 +118,25 @@ pub(crate) struct Rays4 {
     pub(crate) dir: [Vec4; 3],
     pub(crate) inv_dir: [Vec4; 3],
     pub(crate) shear: [Vec4; 3],
-    pub(crate) k: [[u8; 3]; 4],
+    /// The triangle test's permutations as lane masks: bit `i` of `kz_x`
+    /// set where ray `i`'s dominant axis is x, of `kz_y` where it is y
+    /// (neither: z), of `swap` where kx and ky are swapped ([`Ray::k`]).
+    /// Masks, not four permutations: making them is three movemasks, and
+    /// whether a packet's rays share one is a comparison of masks.
+    pub(crate) kz_x: u32,
+    pub(crate) kz_y: u32,
+    pub(crate) swap: u32,
     /// Bit `i` set where ray `i` is valid.
     pub(crate) valid: u32,
+}
+
+/// [`Ray::k`] of a ray whose dominant axis is x (`on_x`) or y (`on_y`, not
+/// both) or z (neither), its other two swapped where `swap`.
+#[inline(always)]
+pub(crate) fn axes_of(on_x: bool, on_y: bool, swap: bool) -> [u8; 3] {
+    // kz is 0 on x, 1 on y, else 2; the permutation `axes` makes of it, by table.
+    let kz = 2 - 2 * usize::from(on_x) - usize::from(on_y);
+    AXES[2 * kz + usize::from(swap)]
 }
 
 impl Rays4 {
@@ -130,7 +146,9 @@ impl Rays4 {
         dir: [Vec4::ZERO; 3],
         inv_dir: [Vec4::splat(f32::MAX); 3],
         shear: [Vec4::ZERO; 3],
-        k: [[1, 2, 0]; 4],
+        kz_x: 0b1111,
+        kz_y: 0,
+        swap: 0,
         valid: 0,
     };
 
@@ -159,15 +177,8 @@ impl Rays4 {
         // shear is zero.
         let shear = [num_x / den, num_y / den, pick(inv_dir[0], inv_dir[1], inv_dir[2])];
         let shear = shear.map(|v| Vec4::select(valid, v, Vec4::ZERO));
-        let (on_x, on_y, swap) = (on_x.bitmask(), on_y.bitmask(), swap.bitmask());
-        let mut k = [[0; 3]; 4];
-        for (i, k) in k.iter_mut().enumerate() {
-            // kz is 0 on x, 1 on y (the two are exclusive), else 2; the
-            // permutation `axes` makes of it, by table.
-            let kz = 2 - 2 * (on_x >> i & 1) - (on_y >> i & 1);
-            *k = AXES[(2 * kz + (swap >> i & 1)) as usize];
-        }
-        Self { origin, dir, inv_dir, shear, k, valid: valid.bitmask() }
+        let (kz_x, kz_y, swap) = (on_x.bitmask(), on_y.bitmask(), swap.bitmask());
+        Self { origin, dir, inv_dir, shear, kz_x, kz_y, swap, valid: valid.bitmask() }
     }
 
     /// Up to four rays side by side; lanes past them hit nothing.
@@ -187,7 +198,22 @@ impl Rays4 {
         let finite = origin[0].is_finite_mask() & origin[1].is_finite_mask() & origin[2].is_finite_mask();
         let valid = if parallel.valid { finite.bitmask() } else { 0 };
         let shear = splat(parallel.shear).map(|v| Vec4::select(finite & glam::BVec4A::splat(parallel.valid), v, Vec4::ZERO));
-        Self { origin, dir: splat(parallel.dir), inv_dir: splat(parallel.inv_dir), shear, k: [parallel.k; 4], valid }
+        let [kz_x, kz_y, swap] = Self::masks(parallel.k).map(|on| if on { 0b1111 } else { 0 });
+        Self { origin, dir: splat(parallel.dir), inv_dir: splat(parallel.inv_dir), shear, kz_x, kz_y, swap, valid }
+    }
+
+    /// Whether a ray of permutation `k` is dominant in x, in y, and swapped:
+    /// what [`axes_of`] makes `k` of.
+    #[inline(always)]
+    pub(crate) fn masks(k: [u8; 3]) -> [bool; 3] {
+        let kz = k[2];
+        [kz == 0, kz == 1, k[0] != (kz + 1) % 3]
+    }
+
+    /// Ray `i`'s permutation ([`Ray::k`]).
+    #[inline(always)]
+    pub(crate) fn k(&self, i: usize) -> [u8; 3] {
+        axes_of(self.kz_x >> i & 1 == 1, self.kz_y >> i & 1 == 1, self.swap >> i & 1 == 1)
     }
 
     /// Lane `i` as a ray.
@@ -198,7 +224,7 @@ impl Rays4 {
             origin: lane(&self.origin),
             dir: lane(&self.dir),
             inv_dir: lane(&self.inv_dir),
-            k: self.k[i],
+            k: self.k(i),
             shear: lane(&self.shear),
             valid: self.valid >> i & 1 == 1,
         }
@@ -209,7 +235,7 @@ impl Rays4 {
     pub(crate) fn probe(&self, i: usize) -> Probe {
         // Loads of the lane where it lies, not a vector stored to be read.
         let lane = |c: &[Vec4; 3]| Vec3::new(c[0].as_ref()[i], c[1].as_ref()[i], c[2].as_ref()[i]);
-        Probe { origin: lane(&self.origin), shear: lane(&self.shear), k: self.k[i] }
+        Probe { origin: lane(&self.origin), shear: lane(&self.shear), k: self.k(i) }
     }
 
     /// Makes lane `i` the ray `r`.
@@ -224,8 +250,12 @@ impl Rays4 {
         put(&mut self.dir, r.dir);
         put(&mut self.inv_dir, r.inv_dir);
         put(&mut self.shear, r.shear);
-        self.k[i] = r.k;
-        self.valid = self.valid & !(1 << i) | u32::from(r.valid) << i;
+        let bit = |mask: &mut u32, on: bool| *mask = *mask & !(1 << i) | u32::from(on) << i;
+        let [on_x, on_y, swap] = Self::masks(r.k);
+        bit(&mut self.kz_x, on_x);
+        bit(&mut self.kz_y, on_y);
+        bit(&mut self.swap, swap);
+        bit(&mut self.valid, r.valid);
     }
 }
 
@@ -290,8 +320,9 @@ mod tests {
             }
             for len in [4, 3, 1] {
                 let of = Rays4::of(&rays[..len]);
-                for i in 0..4 {
-                    let want = if i < len { rays[i] } else { Ray::new(Vec3::ZERO, Vec3::ZERO) };
+                let none = Ray::new(Vec3::ZERO, Vec3::ZERO);
+                for (i, ray) in rays.iter().enumerate() {
+                    let want = if i < len { *ray } else { none };
                     assert_eq!(bits(&of.ray(i)), bits(&want), "lane {i} of {len} rays");
                 }
             }

@@ -91,14 +91,17 @@ impl<L: Lanes> Packet<L> {
         let (lo, li, ls) = (lead.origin.to_array(), lead.inv_dir.to_array(), lead.shear.to_array());
         // Per half of the packet: origin, inverse direction and shear columns.
         let mut parts = [[[Vec4::ZERO; 3]; 3]; 2];
-        let mut k = [lead.k; 8];
+        // The permutations' lane masks over the packet.
+        let mut masks = [0u32; 3];
         for (j, part) in parts.iter_mut().enumerate().take(L::N / 4) {
             let bits = active >> (4 * j) & 0b1111;
             let four = groups.get(L::N / 4 * g + j).unwrap_or(&Rays4::NONE);
+            for (mask, of) in masks.iter_mut().zip([four.kz_x, four.kz_y, four.swap]) {
+                *mask |= (of & bits) << (4 * j);
+            }
             if bits == 0b1111 {
                 // Every lane a ray of the beam, as in most packets.
                 (part[0], part[1], part[2]) = (four.origin, four.inv_dir, four.shear);
-                k[4 * j..4 * j + 4].copy_from_slice(&four.k);
                 continue;
             }
             let on = glam::BVec4A::new(bits & 1 != 0, bits & 2 != 0, bits & 4 != 0, bits & 8 != 0);
@@ -107,16 +110,21 @@ impl<L: Lanes> Packet<L> {
                 part[1][c] = Vec4::select(on, four.inv_dir[c], Vec4::splat(li[c]));
                 part[2][c] = Vec4::select(on, four.shear[c], Vec4::splat(ls[c]));
             }
-            for i in 0..4 {
-                if bits >> i & 1 == 1 {
-                    k[4 * j + i] = four.k[i];
-                }
-            }
         }
-        // Byte by byte, without branches, as `of` compares.
+        // The rays share a permutation where each mask is all or none of
+        // the active lanes; where some lane holds the lead ray, the lead's.
+        let all = (1u32 << L::N) - 1;
+        let lead_masks = Rays4::masks(lead.k);
         let mut shared = true;
-        for r in &k[..L::N] {
-            shared &= (r[0] == k[0][0]) & (r[1] == k[0][1]) & (r[2] == k[0][2]);
+        let mut first = [false; 3];
+        for ((&mask, &of_lead), first) in masks.iter().zip(&lead_masks).zip(&mut first) {
+            if active == all {
+                shared &= mask == 0 || mask == all;
+                *first = mask & 1 == 1;
+            } else {
+                shared &= mask == if of_lead { active } else { 0 };
+                *first = of_lead;
+            }
         }
         let mut fields = [[L::splat(token, 0.0); 3]; 3];
         for (f, field) in fields.iter_mut().enumerate() {
@@ -125,7 +133,8 @@ impl<L: Lanes> Packet<L> {
             }
         }
         let [origin, inv_dir, shear] = fields;
-        Self { origin, inv_dir, shear, shared_k: shared.then_some(k[0].map(usize::from)), token }
+        let k = crate::ray::axes_of(first[0], first[1], first[2]);
+        Self { origin, inv_dir, shear, shared_k: shared.then_some(k.map(usize::from)), token }
     }
 
     /// Widens `bounds` (per axis: the smallest and largest origin, the
