@@ -170,18 +170,27 @@ struct Ranges<L: Lanes> {
 impl<L: Lanes> Ranges<L> {
     #[inline(always)]
     fn new(token: L::Token, t_min: &[f32], t_max: &[f32], active: u32) -> Self {
-        // Lanes past the rays, or not in `active`, get an empty range.
-        let (mut near, mut far) = ([f32::INFINITY; LANES], [f32::NEG_INFINITY; LANES]);
-        for k in 0..t_min.len() {
-            if active >> k & 1 == 1 {
-                (near[k], far[k]) = (t_min[k], t_max[k]);
+        let (mut lo, mut hi) = ([L::splat(token, 0.0); GROUPS], [L::splat(token, 0.0); GROUPS]);
+        if active == u32::MAX {
+            // A whole beam, as most are: the ranges as they lie.
+            for g in 0..LANES / L::N {
+                lo[g] = L::from_slice(token, &t_min[L::N * g..]);
+                hi[g] = L::from_slice(token, &t_max[L::N * g..]);
+            }
+        } else {
+            // Lanes past the rays, or not in `active`, get an empty range.
+            let (mut near, mut far) = ([f32::INFINITY; LANES], [f32::NEG_INFINITY; LANES]);
+            for k in 0..t_min.len() {
+                if active >> k & 1 == 1 {
+                    (near[k], far[k]) = (t_min[k], t_max[k]);
+                }
+            }
+            for g in 0..LANES / L::N {
+                lo[g] = L::from_slice(token, &near[L::N * g..]);
+                hi[g] = L::from_slice(token, &far[L::N * g..]);
             }
         }
-        let (mut t_min, mut t_far) = ([L::splat(token, 0.0); GROUPS], [L::splat(token, 0.0); GROUPS]);
-        for g in 0..LANES / L::N {
-            t_min[g] = L::from_slice(token, &near[L::N * g..]);
-            t_far[g] = L::from_slice(token, &far[L::N * g..]);
-        }
+        let (t_min, t_far) = (lo, hi);
         // Lane by lane over the packets, then across the lanes: a NaN lane
         // (as `f32::min` would) drops out, being `v` in `v.min(m)`.
         // (A loop, not a fold: a closure is compiled without AVX.)
