@@ -672,6 +672,10 @@ struct Scratch {
     /// The lanes whose hits are lit, and where their shadow rays leave.
     lit: [usize; BEAM],
     lit_origin: [DVec3; BEAM],
+    /// Their points and geometric normals, side by side for the lights'
+    /// [`ShadowTarget::faces`].
+    lit_p: [DVec3; BEAM],
+    lit_ng: [DVec3; BEAM],
     /// Each lit point's radiance, where it was shaded in a batch
     /// ([`Tracer::shade_lit`]) before its lane's turn.
     shaded: [Option<DVec3>; BEAM],
@@ -699,6 +703,8 @@ impl Scratch {
             blocked: [false; BEAM],
             lit: [0; BEAM],
             lit_origin: [DVec3::ZERO; BEAM],
+            lit_p: [DVec3::ZERO; BEAM],
+            lit_ng: [DVec3::ZERO; BEAM],
             shaded: [None; BEAM],
         }
     }
@@ -754,14 +760,14 @@ impl ShadowTarget {
     /// is below the surface's plane.
     #[inline(always)]
     fn ray_from(&self, sp: &SurfacePoint) -> Option<(Ray, f32)> {
-        self.faces(sp).then(|| self.ray_at(sp.p, sp.origin(true)))
+        self.faces(sp.p, sp.ng).then(|| self.ray_at(sp.p, sp.origin(true)))
     }
 
-    /// Whether the light is above the plane of `sp` (NaN counts as above,
-    /// as it always has: its ray hits nothing).
+    /// Whether the light is above the plane through `p` of normal `ng`
+    /// (NaN counts as above, as it always has: its ray hits nothing).
     #[inline(always)]
-    fn faces(&self, sp: &SurfacePoint) -> bool {
-        let along = (self.position.truncate() - sp.p * self.position.w).dot(sp.ng);
+    fn faces(&self, p: DVec3, ng: DVec3) -> bool {
+        let along = (self.position.truncate() - p * self.position.w).dot(ng);
         along > 0.0 || along.is_nan()
     }
 
@@ -1251,17 +1257,15 @@ impl Tracer<'_> {
                 && matches!(self.geometry.objects[sp.object].surface, Surface::Lit)
             {
                 (s.lit[lit], s.lit_origin[lit]) = (k, sp.origin(true));
+                (s.lit_p[lit], s.lit_ng[lit]) = (sp.p, sp.ng);
                 lit += 1;
             }
         }
         for (i, target) in self.shadow_targets.iter().enumerate() {
             let mut m = 0;
             for j in 0..lit {
-                let (k, origin) = (s.lit[j], s.lit_origin[j]);
-                if let Some(sp) = &s.points[k]
-                    && target.faces(sp)
-                {
-                    (s.shadow_origin[m], s.from[m]) = (origin, k);
+                if target.faces(s.lit_p[j], s.lit_ng[j]) {
+                    (s.shadow_origin[m], s.from[m]) = (s.lit_origin[j], s.lit[j]);
                     m += 1;
                 }
             }
