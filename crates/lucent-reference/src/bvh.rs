@@ -32,6 +32,28 @@ pub(crate) use lanes::Simd;
 /// A triangle as its three vertices.
 pub type Triangle = [Vec3; 3];
 
+/// A coordinate axis, as the triangle test's permutation names them: below
+/// 3 by its type, so that an array of three read at one needs no bounds
+/// check (the packets' edge functions read nine a triangle).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[repr(u8)]
+enum Axis {
+    X = 0,
+    Y = 1,
+    Z = 2,
+}
+
+impl Axis {
+    /// The axis of index `k` (0, 1 or 2; anything else is z).
+    fn of(k: u8) -> Axis {
+        match k {
+            0 => Axis::X,
+            1 => Axis::Y,
+            _ => Axis::Z,
+        }
+    }
+}
+
 /// Centroid bins per axis; more bins find slightly better splits for
 /// slightly longer builds, and 16 is past the point of diminishing returns.
 const BINS: usize = 16;

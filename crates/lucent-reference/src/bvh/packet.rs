@@ -20,7 +20,7 @@ thread_local! {
     static CLOSEST_STACK: RefCell<Vec<(u32, u32, u32, Vec4)>> = const { RefCell::new(Vec::new()) };
 }
 use super::lanes::{Lanes, Mask as _};
-use super::{Crossing, Hit, ROBUST, Triangle, finish_triangle, intersect_triangle};
+use super::{Axis, Crossing, Hit, ROBUST, Triangle, finish_triangle, intersect_triangle};
 use crate::Ray;
 use crate::ray::{Probe, Rays4};
 use glam::Vec4;
@@ -35,7 +35,7 @@ pub(super) struct Packet<L: Lanes = Vec4> {
     shear: [L; 3],
     /// The triangle test's axis permutation, when all the rays share it
     /// (coherent rays do): their edge functions are then computed together.
-    shared_k: Option<[usize; 3]>,
+    shared_k: Option<[Axis; 3]>,
     token: L::Token,
 }
 
@@ -75,7 +75,7 @@ impl<L: Lanes> Packet<L> {
             origin: L::columns(token, rays, |r| r.origin),
             inv_dir: L::columns(token, rays, |r| r.inv_dir),
             shear: L::columns(token, rays, |r| r.shear),
-            shared_k: shared.then_some(k.map(usize::from)),
+            shared_k: shared.then_some(k.map(Axis::of)),
             token,
         }
     }
@@ -134,7 +134,7 @@ impl<L: Lanes> Packet<L> {
         }
         let [origin, inv_dir, shear] = fields;
         let k = crate::ray::axes_of(first[0], first[1], first[2]);
-        Self { origin, inv_dir, shear, shared_k: shared.then_some(k.map(usize::from)), token }
+        Self { origin, inv_dir, shear, shared_k: shared.then_some(k.map(Axis::of)), token }
     }
 
     /// Widens `bounds` (per axis: the smallest and largest origin, the
@@ -168,11 +168,10 @@ impl<L: Lanes> Packet<L> {
     /// no lane of `lanes` is inside or on an edge, the distance estimate
     /// (and its division) is skipped, as no lane is worth finishing.
     #[inline(always)]
-    fn edges(&self, tri: &Triangle, [kx, ky, kz]: [usize; 3], lanes: u32, (t_min, t_far): (L, L)) -> ([L; 3], u32) {
+    fn edges(&self, tri: &Triangle, k: [Axis; 3], lanes: u32, (t_min, t_far): (L, L)) -> ([L; 3], u32) {
         let sz = self.shear[2];
-        let k = [kx, ky, kz];
         let ((ax, ay, az), (bx, by, bz), (cx, cy, cz)) =
-            (self.project(tri[0], k), self.project(tri[1], k), self.project(tri[2], k));
+            (self.project(&tri[0], k), self.project(&tri[1], k), self.project(&tri[2], k));
         let (u, v, w) = (cx * by - cy * bx, ax * cy - ay * cx, bx * ay - by * ax);
         let zero = L::splat(self.token, 0.0);
         let any_zero = u.cmpeq(zero) | v.cmpeq(zero) | w.cmpeq(zero);
@@ -195,7 +194,7 @@ impl<L: Lanes> Packet<L> {
     /// everything the eight-lane walk calls: a closure is compiled apart,
     /// without AVX, and calls the intrinsics instead of inlining them.
     #[inline(always)]
-    fn project(&self, v: glam::Vec3, [kx, ky, kz]: [usize; 3]) -> (L, L, L) {
+    fn project(&self, v: &glam::Vec3, [kx, ky, kz]: [Axis; 3]) -> (L, L, L) {
         let [sx, sy, _] = self.shear;
         let (x, y, z) = (self.relative(v, kx), self.relative(v, ky), self.relative(v, kz));
         (x - sx * z, y - sy * z, z)
@@ -203,15 +202,19 @@ impl<L: Lanes> Packet<L> {
 
     /// `v[axis]` less each ray's origin on that axis.
     #[inline(always)]
-    fn relative(&self, v: glam::Vec3, axis: usize) -> L {
-        // An array read, not glam's `match` on the axis (see `intersect_triangle`).
-        L::splat(self.token, v.to_array()[axis]) - self.origin[axis]
+    fn relative(&self, v: &glam::Vec3, axis: Axis) -> L {
+        // A load where the vertex lies, not glam's `match` on the axis (see
+        // `intersect_triangle`) nor an array copied to be read; `Axis` is
+        // below 3 by its type, so neither index is checked.
+        let axis = axis as usize;
+        L::splat(self.token, v.as_ref()[axis]) - self.origin[axis]
     }
 
     /// Each ray's distance to the plane of child `slot`'s `side` on `axis`.
     #[inline(always)]
     fn plane(&self, n: &Node4, slot: usize, side: usize, axis: usize) -> L {
-        (L::splat(self.token, n.bounds[side][axis].to_array()[slot]) - self.origin[axis]) * self.inv_dir[axis]
+        // `slot & 3` is `slot` (a node has four), and needs no bounds check.
+        (L::splat(self.token, n.bounds[side][axis].as_ref()[slot & 3]) - self.origin[axis]) * self.inv_dir[axis]
     }
 
     /// The lanes whose ray meets child `slot` of `n` within `(t_min, t_max)`.
