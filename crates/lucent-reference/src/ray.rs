@@ -197,7 +197,8 @@ impl Rays4 {
         let splat = |v: Vec3| [Vec4::splat(v.x), Vec4::splat(v.y), Vec4::splat(v.z)];
         let finite = origin[0].is_finite_mask() & origin[1].is_finite_mask() & origin[2].is_finite_mask();
         let valid = if parallel.valid { finite.bitmask() } else { 0 };
-        let shear = splat(parallel.shear).map(|v| Vec4::select(finite & glam::BVec4A::splat(parallel.valid), v, Vec4::ZERO));
+        let shear =
+            splat(parallel.shear).map(|v| Vec4::select(finite & glam::BVec4A::splat(parallel.valid), v, Vec4::ZERO));
         let [kz_x, kz_y, swap] = Self::masks(parallel.k).map(|on| if on { 0b1111 } else { 0 });
         Self { origin, dir: splat(parallel.dir), inv_dir: splat(parallel.inv_dir), shear, kz_x, kz_y, swap, valid }
     }

@@ -2,9 +2,9 @@
 
 use crate::camera::{CameraRay, CameraRays, Lens};
 use crate::geometry::{Geometry, ObjectData, SurfacePoint};
+use crate::ray::Rays4;
 use crate::sampling::{Rng, concentric_disk, cosine_hemisphere, orthonormal_basis};
 use crate::{Environment, EnvironmentCube, LaneWidth, Ray, ReferenceError, Textures};
-use crate::ray::Rays4;
 use glam::{DVec2, DVec3};
 use image::{Rgb, Rgb32FImage, Rgba, RgbaImage};
 use indicatif::{ProgressBar, ProgressStyle};
