@@ -702,27 +702,31 @@ fn intersect_triangle(ray: &Probe, tri: &Triangle, t_min: f64, t_max: f64) -> Op
     let (bx, by) = (b[kx] - s.x * b[kz], b[ky] - s.y * b[kz]);
     let (cx, cy) = (c[kx] - s.x * c[kz], c[ky] - s.y * c[kz]);
     let edges = [cx * by - cy * bx, ax * cy - ay * cx, bx * ay - by * ax];
-    finish_triangle(ray, tri, edges, t_min, t_max)
+    let sheared = Sheared { x: [ax, bx, cx], y: [ay, by, cy], z: [a[kz], b[kz], c[kz]], edges, sz: s.z };
+    finish_triangle(&sheared, t_min, t_max)
 }
 
-/// The rest of [`intersect_triangle`] from its three f32 edge functions
-/// `edges` (computed here, or four rays at a time by the packet walk with
-/// the same operations): the exact recomputation where one is zero, the
-/// inside test, and the distance and barycentrics in f64.
+/// A triangle in a ray's sheared frame, as [`intersect_triangle`] (or the
+/// packet walks, four or eight rays at a time with the same operations)
+/// computes it: each vertex's x and y after the shear, its z before the
+/// scale, the three f32 edge functions, and the ray's z scale.
+#[derive(Clone, Copy, Debug)]
+struct Sheared {
+    x: [f32; 3],
+    y: [f32; 3],
+    z: [f32; 3],
+    edges: [f32; 3],
+    sz: f32,
+}
+
+/// The rest of [`intersect_triangle`] from the triangle in the ray's
+/// sheared frame: the exact recomputation where an edge function is zero,
+/// the inside test, and the distance and barycentrics in f64.
 #[inline(always)]
-fn finish_triangle(ray: &Probe, tri: &Triangle, edges: [f32; 3], t_min: f64, t_max: f64) -> Option<Crossing> {
-    let [kx, ky, kz] = ray.k.map(usize::from);
-    // Arrays, which a varying axis indexes with a load: glam's `Vec3`
-    // indexes with a `match`, a branch that mispredicts from ray to ray.
-    let a = (tri[0] - ray.origin).to_array();
-    let b = (tri[1] - ray.origin).to_array();
-    let c = (tri[2] - ray.origin).to_array();
-    let s = ray.shear;
-    let [mut u, mut v, mut w] = edges.map(f64::from);
+fn finish_triangle(s: &Sheared, t_min: f64, t_max: f64) -> Option<Crossing> {
+    let [mut u, mut v, mut w] = s.edges.map(f64::from);
     if u == 0.0 || v == 0.0 || w == 0.0 {
-        let (ax, ay) = (a[kx] - s.x * a[kz], a[ky] - s.y * a[kz]);
-        let (bx, by) = (b[kx] - s.x * b[kz], b[ky] - s.y * b[kz]);
-        let (cx, cy) = (c[kx] - s.x * c[kz], c[ky] - s.y * c[kz]);
+        let ([ax, bx, cx], [ay, by, cy]) = (s.x, s.y);
         let d = |p: f32, q: f32, r: f32, s: f32| f64::from(p) * f64::from(q) - f64::from(r) * f64::from(s);
         u = d(cx, by, cy, bx);
         v = d(ax, cy, ay, cx);
@@ -735,9 +739,8 @@ fn finish_triangle(ray: &Probe, tri: &Triangle, edges: [f32; 3], t_min: f64, t_m
     if det == 0.0 {
         return None;
     }
-    let sz = f64::from(s.z);
-    let z = u * f64::from(a[kz]) + v * f64::from(b[kz]) + w * f64::from(c[kz]);
-    let t = sz * z / det;
+    let z = u * f64::from(s.z[0]) + v * f64::from(s.z[1]) + w * f64::from(s.z[2]);
+    let t = f64::from(s.sz) * z / det;
     if !(t > t_min && t < t_max) {
         return None;
     }

@@ -281,7 +281,8 @@ fn the_bvh_is_the_same_on_any_number_of_threads() {
 /// A ray through a shared edge or vertex hits every triangle there at the
 /// same distance; the hit returned is the one with the lowest index, as
 /// brute force over every triangle finds it, so the answer does not depend
-/// on the order the tree is walked in (or on its shape).
+/// on the order the tree is walked in (or on its shape), and no ray slips
+/// through between them.
 #[test]
 fn ties_on_shared_edges_go_to_the_lowest_triangle() {
     let plane = Mesh::plane(4.0, 4.0, 16);
@@ -294,6 +295,7 @@ fn ties_on_shared_edges_go_to_the_lowest_triangle() {
     let singles: Vec<Bvh> = bvh.triangles().iter().map(|t| Bvh::build(std::slice::from_ref(t))).collect();
     let mut rng = Rng::new(7);
     let mut ties = 0;
+    let (mut rays, mut want) = (Vec::new(), Vec::new());
     for i in 0..400 {
         // A grid vertex or the middle of a grid edge, from above at a slant.
         let (gx, gz) = ((rng.next_f64() * 16.0).floor() as f32, (rng.next_f64() * 16.0).floor() as f32);
@@ -306,14 +308,37 @@ fn ties_on_shared_edges_go_to_the_lowest_triangle() {
             .enumerate()
             .filter_map(|(k, b)| b.intersect(&ray, 0.0, f32::INFINITY).map(|h| (h.t, k as u32)))
             .collect();
-        let Some(&first) = hits.iter().min_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1))) else { continue };
+        // Every target lies inside the plane: a ray that meets no triangle
+        // slipped through an edge, which the watertight test must never let happen.
+        let first = hits.iter().min_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+        let &first = first.unwrap_or_else(|| panic!("ray {i} to {target} slipped through the plane"));
         if hits.iter().filter(|h| h.0 == first.0).count() > 1 {
             ties += 1;
         }
         let found = bvh.intersect(&ray, 0.0, f32::INFINITY).expect("the brute force hit");
         assert_eq!((found.t, found.prim), first, "ray {i}: {hits:?}");
+        rays.push(ray);
+        want.push(first);
     }
     assert!(ties > 100, "only {ties} rays met a shared edge: the test is too easy");
+    // The packet and beam walks finish their lanes from the edge functions
+    // they computed together, the exact recomputation of a zero one
+    // included: the same hits. Rays that share a direction's signs make
+    // beams; the others are walked four at a time.
+    let (t_min, t_max) = (vec![0.0; rays.len()], vec![f32::INFINITY; rays.len()]);
+    let mut together = vec![None; rays.len()];
+    bvh.intersect_coherent(&rays, &t_min, &t_max, &mut together);
+    let mut order: Vec<usize> = (0..rays.len()).collect();
+    order.sort_by_key(|&i| (rays[i].dir().x > 0.0, rays[i].dir().z > 0.0));
+    let coherent: Vec<Ray> = order.iter().map(|&i| rays[i]).collect();
+    let mut sorted = vec![None; rays.len()];
+    bvh.intersect_coherent(&coherent, &t_min, &t_max, &mut sorted);
+    for (i, hit) in together.iter().enumerate() {
+        assert_eq!(hit.map(|h| (h.t, h.prim)), Some(want[i]), "ray {i} walked with others");
+    }
+    for (&i, hit) in order.iter().zip(&sorted) {
+        assert_eq!(hit.map(|h| (h.t, h.prim)), Some(want[i]), "ray {i} in a beam");
+    }
 }
 
 /// With an index that does not vary and weights summing to one per

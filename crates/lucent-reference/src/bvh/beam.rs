@@ -269,7 +269,7 @@ pub(super) fn occluded<L: Lanes>(
                         todo &= todo - 1;
                         let k = L::N * g + lane;
                         let range = (f64::from(t_min[k]), f64::from(t_max[k]));
-                        if lane_hit(&rays[k / 4].probe(k % 4), lane, tri, edges.as_ref(), range).is_some() {
+                        if lane_hit((rays, k), lane, tri, edges.as_ref(), range).is_some() {
                             hit |= 1 << k;
                         }
                     }
@@ -318,13 +318,7 @@ pub(super) fn intersect<L: Lanes>(
                         todo &= todo - 1;
                         let k = L::N * g + lane;
                         let t_best = best[k].map_or(f64::from(t_max[k]), |h| h.t.next_up());
-                        let found = lane_hit(
-                            &rays[k / 4].probe(k % 4),
-                            lane,
-                            tri,
-                            edges.as_ref(),
-                            (f64::from(t_min[k]), t_best),
-                        );
+                        let found = lane_hit((rays, k), lane, tri, edges.as_ref(), (f64::from(t_min[k]), t_best));
                         let mut t_far = ranges.far(k);
                         consider(&mut best[k], &mut t_far, prim, found);
                         ranges.set_far(k, t_far);

@@ -20,7 +20,7 @@ thread_local! {
     static CLOSEST_STACK: RefCell<Vec<(u32, u32, u32, Vec4)>> = const { RefCell::new(Vec::new()) };
 }
 use super::lanes::{Lanes, Mask as _};
-use super::{Axis, Crossing, Hit, ROBUST, Triangle, finish_triangle, intersect_triangle};
+use super::{Axis, Crossing, Hit, ROBUST, Sheared, Triangle, finish_triangle, intersect_triangle};
 use crate::Ray;
 use crate::ray::{Probe, Rays4};
 use glam::Vec4;
@@ -168,25 +168,26 @@ impl<L: Lanes> Packet<L> {
     /// no lane of `lanes` is inside or on an edge, the distance estimate
     /// (and its division) is skipped, as no lane is worth finishing.
     #[inline(always)]
-    fn edges(&self, tri: &Triangle, k: [Axis; 3], lanes: u32, (t_min, t_far): (L, L)) -> ([L; 3], u32) {
+    fn edges(&self, tri: &Triangle, k: [Axis; 3], lanes: u32, (t_min, t_far): (L, L)) -> (Edges<L>, u32) {
         let sz = self.shear[2];
         let ((ax, ay, az), (bx, by, bz), (cx, cy, cz)) =
             (self.project(&tri[0], k), self.project(&tri[1], k), self.project(&tri[2], k));
         let (u, v, w) = (cx * by - cy * bx, ax * cy - ay * cx, bx * ay - by * ax);
+        let edges = Edges { x: [ax, bx, cx], y: [ay, by, cy], z: [az, bz, cz], edges: [u, v, w], sz };
         let zero = L::splat(self.token, 0.0);
         let any_zero = u.cmpeq(zero) | v.cmpeq(zero) | w.cmpeq(zero);
         let negative = u.cmplt(zero) | v.cmplt(zero) | w.cmplt(zero);
         let positive = u.cmpgt(zero) | v.cmpgt(zero) | w.cmpgt(zero);
         let inside = !(negative & positive);
         if (any_zero | inside).bitmask() & lanes == 0 {
-            return ([u, v, w], 0);
+            return (edges, 0);
         }
         let (ua, vb, wc) = (u * az, v * bz, w * cz);
         let r = sz / (u + v + w);
         let t = (ua + vb + wc) * r;
         let margin = (ua.abs() + vb.abs() + wc.abs()) * r.abs() * L::splat(self.token, 1e-5);
         let outside = (t - margin).cmpge(t_far) | (t + margin).cmple(t_min);
-        ([u, v, w], (any_zero | (inside & !outside)).bitmask() & lanes)
+        (edges, (any_zero | (inside & !outside)).bitmask() & lanes)
     }
 
     /// Vertex `v` in each ray's sheared frame (the watertight test's
@@ -227,7 +228,7 @@ impl<L: Lanes> Packet<L> {
     /// edge functions where they share the permutation that computes them
     /// together; without it every lane is tested alone.
     #[inline(always)]
-    pub(super) fn candidates(&self, tri: &Triangle, lanes: u32, (t_min, t_far): (L, L)) -> (Option<[L; 3]>, u32) {
+    pub(super) fn candidates(&self, tri: &Triangle, lanes: u32, (t_min, t_far): (L, L)) -> (Option<Edges<L>>, u32) {
         match self.shared_k {
             Some(k) => {
                 let (edges, worth) = self.edges(tri, k, lanes, (t_min, t_far));
@@ -307,7 +308,7 @@ fn walk_occluded(
                     let lane = todo.trailing_zeros() as usize;
                     todo &= todo - 1;
                     let range = (f64::from(t_min[lane]), f64::from(t_max[lane]));
-                    if lane_hit(&rays[lane].probe(), lane, tri, edges.as_ref(), range).is_some() {
+                    if lane_hit((rays, lane), lane, tri, edges.as_ref(), range).is_some() {
                         hit |= 1 << lane;
                     }
                 }
@@ -321,19 +322,65 @@ fn walk_occluded(
     hit
 }
 
-/// `tri` against the ray of `lane` within `(t_min, t_max)`: finished from
-/// the rays' shared `edges` where there are some, else tested alone.
+/// The watertight test's sheared triangle for each ray of a packet that
+/// shares one permutation: [`Sheared`] in lanes.
+#[derive(Clone, Copy)]
+pub(super) struct Edges<L: Lanes> {
+    x: [L; 3],
+    y: [L; 3],
+    z: [L; 3],
+    edges: [L; 3],
+    sz: L,
+}
+
+impl<L: Lanes> Edges<L> {
+    /// Lane `i`, as the one-ray test computes it.
+    #[inline(always)]
+    fn lane(&self, i: usize) -> Sheared {
+        // Loops, not a closure: in the eight-lane walk one would be compiled without AVX.
+        let mut s = Sheared { x: [0.0; 3], y: [0.0; 3], z: [0.0; 3], edges: [0.0; 3], sz: self.sz.lane(i) };
+        for v in 0..3 {
+            (s.x[v], s.y[v], s.z[v], s.edges[v]) =
+                (self.x[v].lane(i), self.y[v].lane(i), self.z[v].lane(i), self.edges[v].lane(i));
+        }
+        s
+    }
+}
+
+/// Rays a walk reads one of where it tests a triangle alone.
+pub(super) trait LaneRays {
+    /// Ray `k`, as the triangle test reads it.
+    fn probe(&self, k: usize) -> Probe;
+}
+
+impl LaneRays for [Ray; 4] {
+    #[inline(always)]
+    fn probe(&self, k: usize) -> Probe {
+        self[k].probe()
+    }
+}
+
+impl LaneRays for [Rays4] {
+    #[inline(always)]
+    fn probe(&self, k: usize) -> Probe {
+        self[k / 4].probe(k % 4)
+    }
+}
+
+/// `tri` against ray `k` of `rays`, lane `lane` of its packet, within
+/// `(t_min, t_max)`: finished from the packet's sheared triangle where its
+/// rays share one, else tested alone.
 #[inline(always)]
-pub(super) fn lane_hit<L: Lanes>(
-    ray: &Probe,
+pub(super) fn lane_hit<L: Lanes, R: LaneRays + ?Sized>(
+    (rays, k): (&R, usize),
     lane: usize,
     tri: &Triangle,
-    edges: Option<&[L; 3]>,
+    edges: Option<&Edges<L>>,
     (t_min, t_max): (f64, f64),
 ) -> Option<Crossing> {
     match edges {
-        Some([u, v, w]) => finish_triangle(ray, tri, [u.lane(lane), v.lane(lane), w.lane(lane)], t_min, t_max),
-        None => intersect_triangle(ray, tri, t_min, t_max),
+        Some(e) => finish_triangle(&e.lane(lane), t_min, t_max),
+        None => intersect_triangle(&rays.probe(k), tri, t_min, t_max),
     }
 }
 
@@ -398,7 +445,7 @@ fn walk_closest(
                     let lane = todo.trailing_zeros() as usize;
                     todo &= todo - 1;
                     let range = (f64::from(t_min[lane]), t_best(&best[lane], lane));
-                    let found = lane_hit(&rays[lane].probe(), lane, tri, edges.as_ref(), range);
+                    let found = lane_hit((rays, lane), lane, tri, edges.as_ref(), range);
                     consider(&mut best[lane], &mut t_far[lane], prim, found);
                 }
             }
