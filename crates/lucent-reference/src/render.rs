@@ -1203,11 +1203,13 @@ impl Tracer<'_> {
     fn shade_lit_lanes<L: Lanes>(&self, token: L::Token, n: usize, s: &mut Scratch) {
         // The lanes to shade, by object (stable: in lane order within one).
         let mut lanes = [(0usize, 0usize); BEAM];
-        let mut m = 0;
+        let (mut m, mut sorted) = (0, true);
         for k in 0..n {
             if let Some(sp) = &s.points[k] {
                 let object = &self.geometry.objects[sp.object];
                 if matches!(object.surface, Surface::Lit) && object.model.shades_in_lanes() {
+                    // In lane order, so sorted where the objects are.
+                    sorted &= m == 0 || lanes[m - 1].0 <= sp.object;
                     lanes[m] = (sp.object, k);
                     m += 1;
                 }
@@ -1215,7 +1217,7 @@ impl Tracer<'_> {
         }
         let lanes = &mut lanes[..m];
         // Mostly one object's already (a beam's rays are a pixel's).
-        if !lanes.is_sorted() {
+        if !sorted {
             lanes.sort_unstable();
         }
         for run in lanes.chunk_by(|a, b| a.0 == b.0) {
@@ -1477,7 +1479,8 @@ impl Tracer<'_> {
         object: &ObjectData,
         views: [(DVec3, usize); LANES],
     ) -> [DVec3; LANES] {
-        if !views.iter().all(|&(origin, _)| origin == DVec3::ZERO) {
+        // A pinhole's rays all leave the eye (`CameraRays::eye_ray`).
+        if !self.camera.is_pinhole() && !views.iter().all(|&(origin, _)| origin == DVec3::ZERO) {
             return std::array::from_fn(|k| {
                 let (origin, mask) = views[k];
                 self.lit_with(sps[k], object, origin, mask, 1.0)
