@@ -45,7 +45,7 @@
 
 use lucent_reference::bvh::Bvh;
 use lucent_reference::glam::{DVec2, DVec3, Vec3};
-use lucent_reference::{AoSettings, CameraRays, LaneWidth, Prepared, Ray, RenderSettings, Uniform, benchmark};
+use lucent_reference::{AoSettings, CameraRays, LaneWidth, Prepared, Ray, Rays4, RenderSettings, Uniform, benchmark};
 use std::fmt::Write as _;
 use std::path::Path;
 use std::process::Command;
@@ -237,41 +237,45 @@ fn large(prepared: &Prepared, env: &Uniform) {
     );
 }
 
-/// Every ray the walks take, side by side in the order a render walks
-/// them (a pixel's camera rays, then its shadow rays to each light), with
-/// where each beam lies and whether it asks for closest hits.
+/// Every ray the walks take, side by side in the order and the form a
+/// render walks them (a pixel's camera rays, then its shadow rays to each
+/// light, each beam's rays in fours), with where each beam lies and
+/// whether it asks for closest hits.
 #[derive(Default)]
 struct Rays {
-    rays: Vec<Ray>,
+    fours: Vec<Rays4>,
     t_min: Vec<f32>,
     t_max: Vec<f32>,
-    beams: Vec<(bool, std::ops::Range<usize>)>,
+    /// Closest hits or not, the beam's rays, its fours.
+    beams: Vec<(bool, std::ops::Range<usize>, std::ops::Range<usize>)>,
 }
 
 impl Rays {
-    fn push(&mut self, closest: bool, beam: impl IntoIterator<Item = (Ray, f32)>) -> std::ops::Range<usize> {
-        let start = self.rays.len();
-        for (ray, t_max) in beam {
-            self.rays.push(ray);
+    fn push(&mut self, closest: bool, beam: &[(Ray, f32)]) {
+        if beam.is_empty() {
+            return;
+        }
+        let (start, first) = (self.t_min.len(), self.fours.len());
+        for four in beam.chunks(4) {
+            let rows: Vec<Ray> = four.iter().map(|(r, _)| *r).collect();
+            self.fours.push(Rays4::of(&rows));
+        }
+        for (_, t_max) in beam {
             self.t_min.push(0.0);
-            self.t_max.push(t_max);
+            self.t_max.push(*t_max);
         }
-        let at = start..self.rays.len();
-        if !at.is_empty() {
-            self.beams.push((closest, at.clone()));
-        }
-        at
+        self.beams.push((closest, start..self.t_min.len(), first..self.fours.len()));
     }
 
     /// Walks every beam once; the seconds it took.
     fn walk(&self, bvh: &Bvh, hits: &mut [Option<lucent_reference::bvh::Hit>], blocked: &mut [bool]) -> f64 {
         let t = Instant::now();
-        for (closest, at) in &self.beams {
-            let (rays, lo, hi) = (&self.rays[at.clone()], &self.t_min[at.clone()], &self.t_max[at.clone()]);
+        for (closest, at, fours) in &self.beams {
+            let (rays, lo, hi) = (&self.fours[fours.clone()], &self.t_min[at.clone()], &self.t_max[at.clone()]);
             if *closest {
-                bvh.intersect_coherent(rays, lo, hi, &mut hits[..at.len()]);
+                bvh.intersect_fours(rays, lo, hi, &mut hits[..at.len()]);
             } else {
-                bvh.occluded_coherent(rays, lo, hi, &mut blocked[..at.len()]);
+                bvh.occluded_fours(rays, lo, hi, &mut blocked[..at.len()]);
             }
         }
         t.elapsed().as_secs_f64()
@@ -281,10 +285,11 @@ impl Rays {
 /// How much of a render the BVH walks are: the rays of `settings` (each
 /// pixel's jittered camera rays as one beam, then the shadow rays from
 /// their hits to each light as one beam a light), gathered once in world
-/// space into one array in the order the render walks them (so that, as
-/// in a render, a beam's rays are read from memory the hardware has
-/// prefetched, not from scattered allocations: those reads were a third
-/// of the time before), then only walked, one thread, interleaved with
+/// space into one array in the order the render walks them and in fours
+/// as the render makes them (`Rays4`, walked by `Bvh::intersect_fours`
+/// and `occluded_fours`: a beam's rays read from memory the hardware has
+/// prefetched, not from scattered allocations, whose reads were a third of
+/// the time once), then only walked, one thread, interleaved with
 /// one-thread renders.
 fn walks_alone(scene: &lucent_scene::Scene, prepared: &Prepared, settings: &RenderSettings, one: &rayon::ThreadPool) {
     let bvh = Bvh::build(&benchmark::world_triangles(scene));
@@ -296,16 +301,17 @@ fn walks_alone(scene: &lucent_scene::Scene, prepared: &Prepared, settings: &Rend
     let mut hits = vec![None; spp as usize];
     for (x, y) in (0..h).flat_map(|y| (0..w).map(move |x| (x, y))) {
         let mut rng = lucent_reference::sampling::Rng::for_pixel(settings.seed, x, y);
-        let eye = all.push(
-            true,
-            (0..spp).map(|_| {
+        let eye: Vec<(Ray, f32)> = (0..spp)
+            .map(|_| {
                 let j = rng.next_2d();
                 let (o, d) = camera.world_ray(f64::from(x) + j.x, f64::from(y) + j.y, DVec2::ZERO);
                 (Ray::new(o.as_vec3(), d.as_vec3()), f32::MAX)
-            }),
-        );
-        let rays = &all.rays[eye.clone()];
-        bvh.intersect_coherent(rays, &all.t_min[eye.clone()], &all.t_max[eye.clone()], &mut hits[..eye.len()]);
+            })
+            .collect();
+        let rays: Vec<Ray> = eye.iter().map(|(r, _)| *r).collect();
+        let (t_min, t_max) = (vec![0.0; rays.len()], vec![f32::MAX; rays.len()]);
+        bvh.intersect_coherent(&rays, &t_min, &t_max, &mut hits[..rays.len()]);
+        all.push(true, &eye);
         let (mut to_point, mut to_sun) = (Vec::new(), Vec::new());
         for (ray, hit) in rays.iter().zip(&hits).filter_map(|(r, h)| h.map(|h| (r, h))) {
             let [a, b, c] = bvh.triangles()[hit.prim as usize];
@@ -320,10 +326,10 @@ fn walks_alone(scene: &lucent_scene::Scene, prepared: &Prepared, settings: &Rend
                 to_sun.push((Ray::new(o, sun), f32::INFINITY));
             }
         }
-        all.push(false, to_point);
-        all.push(false, to_sun);
+        all.push(false, &to_point);
+        all.push(false, &to_sun);
     }
-    let rays = all.rays.len();
+    let rays = all.t_min.len();
     let (mut walks, mut walks4, mut renders, mut shares) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
     let longest = all.beams.iter().map(|b| b.1.len()).max().unwrap_or(0);
     let (mut hits, mut blocked) = (vec![None; longest], vec![false; longest]);

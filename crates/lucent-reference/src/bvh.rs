@@ -275,9 +275,14 @@ impl Bvh {
 
     /// [`Self::intersect_coherent`] of rays in fours, as the tracer makes
     /// them: ray `i` is lane `i % 4` of `rays[i / 4]`, for `i` below
-    /// `t_min.len()`.
-    pub(crate) fn intersect_fours(&self, rays: &[Rays4], t_min: &[f32], t_max: &[f32], hits: &mut [Option<Hit>]) {
-        assert!(hits.len() == t_min.len() && rays.len() == t_min.len().div_ceil(4), "one hit per ray");
+    /// `t_min.len()` (lanes past the last ray are not read). Made for rays
+    /// made four at a time ([`Rays4::new`]), which this walks without
+    /// gathering rows into packets.
+    ///
+    /// Panics unless `rays` holds `t_min.len()` rays and `t_max` and
+    /// `hits` one entry per ray.
+    pub fn intersect_fours(&self, rays: &[Rays4], t_min: &[f32], t_max: &[f32], hits: &mut [Option<Hit>]) {
+        assert!(hits.len() == t_min.len() && rays.len() == t_min.len().div_ceil(4), "one hit per ray, in fours");
         hits.fill(None);
         Walk { bvh: self, rays: Source::Fours(rays), t_min, t_max }.run(Job::Intersect(hits));
     }
@@ -294,9 +299,13 @@ impl Bvh {
         Walk { bvh: self, rays: Source::Rows(rays), t_min, t_max }.run(Job::Occluded(occluded));
     }
 
-    /// [`Self::occluded_coherent`] of rays in fours; see [`Self::intersect_fours`].
-    pub(crate) fn occluded_fours(&self, rays: &[Rays4], t_min: &[f32], t_max: &[f32], occluded: &mut [bool]) {
-        assert!(occluded.len() == t_min.len() && rays.len() == t_min.len().div_ceil(4), "one answer per ray");
+    /// [`Self::occluded_coherent`] of rays in fours; see
+    /// [`Self::intersect_fours`].
+    ///
+    /// Panics unless `rays` holds `t_min.len()` rays and `t_max` and
+    /// `occluded` one entry per ray.
+    pub fn occluded_fours(&self, rays: &[Rays4], t_min: &[f32], t_max: &[f32], occluded: &mut [bool]) {
+        assert!(occluded.len() == t_min.len() && rays.len() == t_min.len().div_ceil(4), "one answer per ray, in fours");
         occluded.fill(false);
         Walk { bvh: self, rays: Source::Fours(rays), t_min, t_max }.run(Job::Occluded(occluded));
     }

@@ -75,7 +75,7 @@ pub use camera::{CameraRay, CameraRays, Lens};
 pub use cie::{CIE_TABLE_MAX_NM, CIE_TABLE_MIN_NM, cie_1931, cie_1931_table};
 pub use environment::{CubeEnvironment, Environment, EnvironmentCube, FaceColors, Uniform};
 pub use error::ReferenceError;
-pub use ray::Ray;
+pub use ray::{Ray, Rays4};
 pub use render::{
     AoSettings, Background, Image, MAX_DEPTH, MAX_PIXELS, Prepared, RenderSettings, RenderStats, ambient_occlusion,
     render, render_textured, srgb_encode,

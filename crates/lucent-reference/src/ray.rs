@@ -100,6 +100,15 @@ impl Ray {
     }
 }
 
+/// Four rows as columns: a matrix's transpose, shuffles. A function, not a
+/// closure: the eight-lane walks call it, and a closure may be compiled
+/// apart from them, without AVX.
+#[inline(always)]
+fn columns([a, b, c, d]: [Vec3; 4]) -> [Vec4; 3] {
+    let m = glam::Mat4::from_cols(a.extend(0.0), b.extend(0.0), c.extend(0.0), d.extend(0.0)).transpose();
+    [m.x_axis, m.y_axis, m.z_axis]
+}
+
 /// What the watertight triangle test reads of a ray: its origin, shear and
 /// axis permutation (see [`Ray`]).
 #[derive(Clone, Copy, Debug)]
@@ -110,10 +119,11 @@ pub(crate) struct Probe {
 }
 
 /// Four rays side by side, a column a field: what the tracer makes in
-/// lanes and the beam walks load, with no row of [`Ray`] written between.
-/// Each lane holds what [`Ray::new`] gives, bit for bit.
+/// lanes and the beam walks load ([`crate::bvh::Bvh::intersect_fours`]),
+/// with no row of [`Ray`] written between. Each lane holds what
+/// [`Ray::new`] gives, bit for bit.
 #[derive(Clone, Copy, Debug)]
-pub(crate) struct Rays4 {
+pub struct Rays4 {
     pub(crate) origin: [Vec4; 3],
     pub(crate) dir: [Vec4; 3],
     pub(crate) inv_dir: [Vec4; 3],
@@ -141,7 +151,7 @@ pub(crate) fn axes_of(on_x: bool, on_y: bool, swap: bool) -> [u8; 3] {
 
 impl Rays4 {
     /// Four rays that hit nothing.
-    pub(crate) const NONE: Rays4 = Rays4 {
+    pub const NONE: Rays4 = Rays4 {
         origin: [Vec4::ZERO; 3],
         dir: [Vec4::ZERO; 3],
         inv_dir: [Vec4::splat(f32::MAX); 3],
@@ -157,7 +167,7 @@ impl Rays4 {
     /// rays at a time in `Vec4`'s lanes, the same f32 divisions and
     /// comparisons (NaN compares false in both), so the same rays.
     #[inline(always)]
-    pub(crate) fn new(origin: [Vec4; 3], dir: [Vec4; 3]) -> Self {
+    pub fn new(origin: [Vec4; 3], dir: [Vec4; 3]) -> Self {
         let ([ox, oy, oz], [dx, dy, dz]) = (origin, dir);
         let finite = ox.is_finite_mask() & oy.is_finite_mask() & oz.is_finite_mask();
         let finite = finite & dx.is_finite_mask() & dy.is_finite_mask() & dz.is_finite_mask();
@@ -182,12 +192,37 @@ impl Rays4 {
     }
 
     /// Up to four rays side by side; lanes past them hit nothing.
-    pub(crate) fn of(rays: &[Ray]) -> Self {
-        let mut out = Self::NONE;
-        for (i, r) in rays.iter().enumerate().take(4) {
-            out.set(i, r);
+    #[inline(always)]
+    pub fn of(rays: &[Ray]) -> Self {
+        let [a, b, c, d] = match rays {
+            [a, b, c, d, ..] => [a, b, c, d],
+            _ => {
+                let mut out = Self::NONE;
+                for (i, r) in rays.iter().enumerate() {
+                    out.set(i, r);
+                }
+                return out;
+            }
+        };
+        let mut masks = [0; 3];
+        let mut valid = 0;
+        for (i, r) in [a, b, c, d].into_iter().enumerate() {
+            for (mask, on) in masks.iter_mut().zip(Self::masks(r.k)) {
+                *mask |= u32::from(on) << i;
+            }
+            valid |= u32::from(r.valid) << i;
         }
-        out
+        let [kz_x, kz_y, swap] = masks;
+        Self {
+            origin: columns([a.origin, b.origin, c.origin, d.origin]),
+            dir: columns([a.dir, b.dir, c.dir, d.dir]),
+            inv_dir: columns([a.inv_dir, b.inv_dir, c.inv_dir, d.inv_dir]),
+            shear: columns([a.shear, b.shear, c.shear, d.shear]),
+            kz_x,
+            kz_y,
+            swap,
+            valid,
+        }
     }
 
     /// `parallel` moved to start at each of four origins (columns), as
@@ -219,7 +254,7 @@ impl Rays4 {
 
     /// Lane `i` as a ray.
     #[inline(always)]
-    pub(crate) fn ray(&self, i: usize) -> Ray {
+    pub fn ray(&self, i: usize) -> Ray {
         let lane = |c: &[Vec4; 3]| Vec3::new(c[0].as_ref()[i], c[1].as_ref()[i], c[2].as_ref()[i]);
         Ray {
             origin: lane(&self.origin),
