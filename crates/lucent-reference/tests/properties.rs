@@ -7,7 +7,7 @@ use lucent_reference::bvh::{Bvh, Triangle};
 use lucent_reference::glam::{DVec2, DVec3};
 use lucent_reference::sampling::Rng;
 use lucent_reference::{
-    AoSettings, Background, CameraRays, Environment, FaceColors, Image, Lens, NoDispersion, Ray, ReferenceError,
+    AoSettings, Background, CameraRays, Environment, FaceColors, Image, Lens, NoDispersion, Ray, Rays4, ReferenceError,
     RenderSettings, Spectrum, Uniform, ambient_occlusion, render, render_spectral,
 };
 use lucent_scene::glam::{Mat4, Vec3};
@@ -496,8 +496,9 @@ fn four_rays_walked_together_answer_as_each_alone() {
     assert!(hits > 4000 && blocked > 4000 && ties > 300, "{hits} hits, {blocked} blocked, {ties} ties");
 }
 
-/// Rays walked together as beams (`intersect_coherent`, `occluded_coherent`)
-/// answer exactly as each walked alone, bit for bit: beams of 1 to 40 rays
+/// Rays walked together as beams (`intersect_coherent`, `occluded_coherent`,
+/// and in fours, `intersect_fours`, `occluded_fours`) answer exactly as
+/// each walked alone, bit for bit: beams of 1 to 40 rays
 /// (past 32 they are cut into two), from one point or a small patch,
 /// within a narrow cone or spread over every direction (whose signs differ,
 /// which the beam hands to the four-ray walk), with their own ranges, ties
@@ -538,13 +539,21 @@ fn beams_of_rays_answer_as_each_ray_alone() {
         let mut occluded = vec![true; n];
         bvh.intersect_coherent(&rays, &t_min, &t_max, &mut together);
         bvh.occluded_coherent(&rays, &t_min, &t_max, &mut occluded);
+        // The same rays in fours (`Rays4`), as the tracer makes them: the
+        // same answers, lanes past the last ray ignored.
+        let fours: Vec<Rays4> = rays.chunks(4).map(Rays4::of).collect();
+        let (mut in_fours, mut occluded_fours) = (vec![None; n], vec![true; n]);
+        bvh.intersect_fours(&fours, &t_min, &t_max, &mut in_fours);
+        bvh.occluded_fours(&fours, &t_min, &t_max, &mut occluded_fours);
         beams += usize::from(kind < 3);
         for k in 0..n {
             let alone = bvh.intersect(&rays[k], t_min[k], t_max[k]);
             let key =
                 |h: Option<lucent_reference::bvh::Hit>| h.map(|h| (h.t.to_bits(), h.prim, h.bary.map(f64::to_bits)));
             assert_eq!(key(together[k]), key(alone), "beam {i} ray {k} of {n}");
+            assert_eq!(key(in_fours[k]), key(alone), "beam {i} ray {k} of {n} in fours");
             assert_eq!(occluded[k], bvh.occluded(&rays[k], t_min[k], t_max[k]), "beam {i} ray {k} of {n}");
+            assert_eq!(occluded_fours[k], occluded[k], "beam {i} ray {k} of {n} in fours");
             hits += usize::from(alone.is_some());
             blocked += usize::from(occluded[k]);
             ties += usize::from(i % 5 == 0 && k % 8 == 1 && alone.is_some());
