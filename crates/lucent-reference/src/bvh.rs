@@ -7,7 +7,8 @@
 //! rays, which stop at the first hit; one ray at a time, four together
 //! (`intersect4`, `occluded4`), or up to 32 coherent rays as a beam that
 //! tests each node once for all of them (`intersect_coherent`,
-//! `occluded_coherent`): the same answers, for coherent rays faster.
+//! `occluded_coherent`, or `intersect_fours` and `occluded_fours` for rays
+//! made four at a time, `Rays4`): the same answers, for coherent rays faster.
 //!
 //! Robustness is what a ground truth needs most, so both tests are
 //! conservative: triangles use the watertight test of Woop, Benthin and Wald

@@ -364,8 +364,9 @@ impl<'a> Prepared<'a> {
     /// This prepared scene making the camera rays of a pinhole and the
     /// shadow rays to a point light four at a time in lanes (`true`, the
     /// default: their divisions and square roots in one instruction for
-    /// four rays, `CameraRays::pinhole_rays`, `Ray::new4`) or one at a
-    /// time (`false`): the same image, bit for bit; the rays bench
+    /// four rays, `CameraRays::pinhole_rays`, `Rays4::new`, and a
+    /// directional light's shadow rays moved in lanes, `Rays4::moved`) or
+    /// one at a time (`false`): the same image, bit for bit; the rays bench
     /// measures one against the other.
     pub fn with_lane_setup(mut self, on: bool) -> Self {
         self.geometry.lane_setup = on;
@@ -1063,7 +1064,7 @@ impl Tracer<'_> {
 
     /// `n` samples of pixel `(x, y)` (4 to a beam) added to `sum`, their
     /// camera rays and then their shadow rays to each light walked together
-    /// (`Bvh::intersect_coherent`, `Bvh::occluded_coherent`), with the
+    /// (`Bvh::intersect_fours`, `Bvh::occluded_fours`), with the
     /// numbers and the sum of the one-sample path, bit for bit.
     ///
     /// The rays are drawn before any is shaded, which is what the
