@@ -126,15 +126,16 @@ impl CameraRays {
     /// the same order, lane by lane (glam's `normalize` is one over the
     /// square root of the dot product, times each component), so the same
     /// bits, with its seven divisions and square root done four at a time.
-    /// Returns the directions' components lane by lane, for the caller to
-    /// make the traversal's rays of them without gathering them again.
+    /// Returns the directions' components and the ranges lane by lane, for
+    /// the caller to make the traversal's rays of them without gathering
+    /// them again.
     #[inline(always)]
     pub(crate) fn pinhole_rays<L: Lanes>(
         &self,
         token: L::Token,
         (px, py): ([f64; LANES], [f64; LANES]),
         out: &mut [CameraRay],
-    ) -> [[f64; LANES]; 3] {
+    ) -> [[f64; LANES]; 5] {
         let s = |v| L::splat(token, v);
         let (px, py) = (L::from_array(token, px), L::from_array(token, py));
         let ndc_x = s(2.0) * px / s(self.size.x) - s(1.0);
@@ -154,7 +155,7 @@ impl CameraRays {
                 t_max: t_max[i],
             };
         }
-        [dx, dy, dz]
+        [dx, dy, dz, t_min, t_max]
     }
 
     /// [`Self::eye_ray`] in world coordinates: `(origin, unit direction)`.

@@ -815,9 +815,13 @@ impl InLanes for PointShadows<'_> {
             let d = (x * x + y * y + z * z).sqrt();
             let dir = [f32s((x / d).to_array()), f32s((y / d).to_array()), f32s((z / d).to_array())];
             s.shadow[start / 4] = Rays4::new(columns(&o), dir);
-            let (d, end) = (d.to_array(), self.m.min(start + LANES));
-            for i in start..end {
-                s.shadow_t[i] = d[i - start] as f32;
+            let (d, end) = (f32s(d.to_array()).to_array(), self.m.min(start + LANES));
+            if end - start == LANES {
+                s.shadow_t[start..end].copy_from_slice(&d);
+            } else {
+                for i in start..end {
+                    s.shadow_t[i] = d[i - start];
+                }
             }
         }
     }
@@ -896,11 +900,18 @@ impl InLanes for PinholeRays<'_, '_> {
                 (px[i], py[i]) = (at.x, at.y);
             }
             let end = self.n.min(start + LANES);
-            let [x, y, z] = self.camera.pinhole_rays::<L>(token, (px, py), &mut s.camera[start..end]);
+            let [x, y, z, near, far] = self.camera.pinhole_rays::<L>(token, (px, py), &mut s.camera[start..end]);
             // The rays `ray` makes of these camera rays, from the lanes as they are.
             s.rays[start / 4] = Rays4::new([glam::Vec4::ZERO; 3], [f32s(x), f32s(y), f32s(z)]);
-            for k in start..end {
-                (s.t_min[k], s.t_max[k]) = (s.camera[k].t_min as f32, s.camera[k].t_max as f32);
+            let (near, far) = (f32s(near).to_array(), f32s(far).to_array());
+            if end - start == LANES {
+                // A whole four, as all but a beam's last are: four stores each.
+                s.t_min[start..start + LANES].copy_from_slice(&near);
+                s.t_max[start..start + LANES].copy_from_slice(&far);
+            } else {
+                for k in start..end {
+                    (s.t_min[k], s.t_max[k]) = (near[k - start], far[k - start]);
+                }
             }
         }
     }

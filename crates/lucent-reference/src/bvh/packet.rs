@@ -152,8 +152,9 @@ impl<L: Lanes> Packet<L> {
     }
 
     /// The watertight test's three f32 edge functions of `tri` for all the
-    /// rays, which share the permutation `k`: lane by lane the operations
-    /// `intersect_triangle` does. Also the lanes of `lanes` worth finishing: an edge
+    /// rays, which share the permutation `k`, with the sheared vertices
+    /// they are made of (what a lane's f64 finish reads): lane by lane the
+    /// operations `intersect_triangle` does. Also the lanes of `lanes` worth finishing: an edge
     /// that rounds to zero must be recomputed exactly; otherwise the ray is
     /// inside only if no two edges have opposite signs, and its distance,
     /// estimated here in f32, must not be certainly outside `(t_min, t_far)`.
