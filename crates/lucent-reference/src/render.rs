@@ -819,9 +819,7 @@ impl InLanes for PointShadows<'_> {
             if end - start == LANES {
                 s.shadow_t[start..end].copy_from_slice(&d);
             } else {
-                for i in start..end {
-                    s.shadow_t[i] = d[i - start];
-                }
+                s.shadow_t[start..end].copy_from_slice(&d[..end - start]);
             }
         }
     }
