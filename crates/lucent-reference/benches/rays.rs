@@ -37,7 +37,7 @@
 //! separated by commas. `PART=once` (never run otherwise) renders the
 //! 256x256 x 32 scene once on one thread and prints a hash of its pixels'
 //! bits: run under `valgrind --tool=cachegrind` its instruction count
-//! (2.64 G at this writing) decides between two versions of the tracer
+//! (2.61 G at this writing) decides between two versions of the tracer
 //! where timings on a shared machine cannot, and the hash says whether
 //! they render the same bits.
 //!
