@@ -228,7 +228,7 @@ pub const SWEEPS: &[SweepDef] = &[
     },
     SweepDef {
         name: "reference-speed",
-        about: "lucent-reference on its benchmark scene (a sphere on a plane, a point and a directional light, hard shadows) at 10^4, 10^5 and 10^6 triangles, 256x256 at 8 samples per pixel with the geometry prepared once: primary plus shadow rays per second on 1 and 2 threads, medians of 9 interleaved rounds with 95% intervals (the charts' dev build: lucent-reference at opt-level 3 with debug assertions; `cargo bench -p lucent-reference --bench rays` gives release figures); CPU only",
+        about: "lucent-reference on its benchmark scene (a sphere on a plane, a point and a directional light, hard shadows) at 10^4, 10^5 and 10^6 triangles, 256x256 at 8 samples per pixel with the geometry prepared once: primary plus shadow rays per second on 1 and 2 threads, medians of 9 interleaved rounds with 95% intervals (the charts' dev build: lucent-reference at opt-level 3 with overflow checks and without debug assertions; `cargo bench -p lucent-reference --bench rays` gives release figures); CPU only",
         run: Runner::Cpu(|| sweeps::reference::run_speed().map(Into::into)),
     },
     SweepDef {
