@@ -100,11 +100,11 @@ impl Ray {
     }
 }
 
-/// Four rows as columns: a matrix's transpose, shuffles. A function, not a
-/// closure: the eight-lane walks call it, and a closure may be compiled
-/// apart from them, without AVX.
+/// Four rows as columns: a matrix's transpose, shuffles (not twelve
+/// inserts). A function, not a closure: the eight-lane walks call it, and
+/// a closure may be compiled apart from them, without AVX.
 #[inline(always)]
-fn columns([a, b, c, d]: [Vec3; 4]) -> [Vec4; 3] {
+pub(crate) fn columns([a, b, c, d]: [Vec3; 4]) -> [Vec4; 3] {
     let m = glam::Mat4::from_cols(a.extend(0.0), b.extend(0.0), c.extend(0.0), d.extend(0.0)).transpose();
     [m.x_axis, m.y_axis, m.z_axis]
 }

@@ -814,7 +814,7 @@ impl InLanes for PointShadows<'_> {
             let (x, y, z) = (axis(0), axis(1), axis(2));
             let d = (x * x + y * y + z * z).sqrt();
             let dir = [f32s((x / d).to_array()), f32s((y / d).to_array()), f32s((z / d).to_array())];
-            s.shadow[start / 4] = Rays4::new(columns(&o), dir);
+            s.shadow[start / 4] = Rays4::new(f32_columns(&o), dir);
             let (d, end) = (f32s(d.to_array()).to_array(), self.m.min(start + LANES));
             if end - start == LANES {
                 s.shadow_t[start..end].copy_from_slice(&d);
@@ -967,7 +967,7 @@ fn rays4(n: usize, rays: &mut [Rays4], from: impl Fn(usize) -> (DVec3, DVec3)) {
         for i in 0..4 {
             (origin[i], dir[i]) = from(if start + i < n { start + i } else { start });
         }
-        rays[start / 4] = Rays4::new(columns(&origin), columns(&dir));
+        rays[start / 4] = Rays4::new(f32_columns(&origin), f32_columns(&dir));
     }
 }
 
@@ -979,7 +979,7 @@ fn f32s(a: [f64; 4]) -> glam::Vec4 {
 
 /// Four f64 vectors as f32 columns, each component rounded as `as_vec3` does.
 #[inline(always)]
-fn columns(v: &[DVec3; 4]) -> [glam::Vec4; 3] {
+fn f32_columns(v: &[DVec3; 4]) -> [glam::Vec4; 3] {
     [f32s(v.map(|v| v.x)), f32s(v.map(|v| v.y)), f32s(v.map(|v| v.z))]
 }
 
@@ -1287,7 +1287,7 @@ impl Tracer<'_> {
                     for start in (0..m).step_by(4) {
                         // A short last batch repeats its first origin; the walks read only `m`.
                         let o = std::array::from_fn(|i| s.shadow_origin[if start + i < m { start + i } else { start }]);
-                        s.shadow[start / 4] = Rays4::moved(parallel, columns(&o));
+                        s.shadow[start / 4] = Rays4::moved(parallel, f32_columns(&o));
                     }
                     s.shadow_t[..m].fill(f32::INFINITY);
                 }

@@ -115,13 +115,6 @@ pub(super) trait Lanes:
     fn cmpge(self, o: Self) -> Self::Mask;
 }
 
-/// Four vectors as a matrix's columns, transposed: its rows are their x,
-/// y and z components side by side (shuffles, not twelve inserts).
-#[inline(always)]
-fn transpose([a, b, c, d]: [Vec3; 4]) -> glam::Mat4 {
-    glam::Mat4::from_cols(a.extend(0.0), b.extend(0.0), c.extend(0.0), d.extend(0.0)).transpose()
-}
-
 impl Mask for BVec4A {
     #[inline(always)]
     fn bitmask(self) -> u32 {
@@ -157,8 +150,7 @@ impl Lanes for Vec4 {
 
     #[inline(always)]
     fn columns((): (), rays: &[&crate::Ray], f: fn(&crate::Ray) -> Vec3) -> [Self; 3] {
-        let m = transpose([f(rays[0]), f(rays[1]), f(rays[2]), f(rays[3])]);
-        [m.x_axis, m.y_axis, m.z_axis]
+        crate::ray::columns([f(rays[0]), f(rays[1]), f(rays[2]), f(rays[3])])
     }
 
     #[inline(always)]
@@ -230,7 +222,7 @@ pub(super) use eight::Eight;
 
 #[cfg(target_arch = "x86_64")]
 mod eight {
-    use super::{Lanes, Mask, transpose};
+    use super::{Lanes, Mask};
     use glam::Vec3;
     use pulp::x86::V3;
     use std::arch::x86_64::{__m256, _CMP_EQ_OQ, _CMP_GE_OS, _CMP_GT_OS, _CMP_LE_OS, _CMP_LT_OS};
@@ -335,13 +327,9 @@ mod eight {
             // shuffles, not 24 inserts. No closures here: one would be
             // compiled without AVX.
             let r = &rays[..8];
-            let lo = transpose([f(r[0]), f(r[1]), f(r[2]), f(r[3])]);
-            let hi = transpose([f(r[4]), f(r[5]), f(r[6]), f(r[7])]);
-            [
-                Self::join(simd, lo.x_axis, hi.x_axis),
-                Self::join(simd, lo.y_axis, hi.y_axis),
-                Self::join(simd, lo.z_axis, hi.z_axis),
-            ]
+            let lo = crate::ray::columns([f(r[0]), f(r[1]), f(r[2]), f(r[3])]);
+            let hi = crate::ray::columns([f(r[4]), f(r[5]), f(r[6]), f(r[7])]);
+            [Self::join(simd, lo[0], hi[0]), Self::join(simd, lo[1], hi[1]), Self::join(simd, lo[2], hi[2])]
         }
 
         #[inline(always)]
