@@ -328,13 +328,16 @@ impl Bvh {
             return;
         }
         let mut beam = beam::Beam::<L>::empty(token);
-        let mut buffer = [Rays4::NONE; beam::LANES / 4];
+        // Rows gathered into fours, set only for them (filling it for every
+        // call cost the render's fours as much as the gathering).
+        let mut buffer: [Rays4; beam::LANES / 4];
         for start in (0..n).step_by(beam::LANES) {
             let at = start..n.min(start + beam::LANES);
             let fours = match rays {
                 Source::Fours(all) => &all[start / 4..at.end.div_ceil(4)],
                 Source::Rows(all) => {
                     let run = &all[at.clone()];
+                    buffer = [Rays4::NONE; beam::LANES / 4];
                     for (four, rows) in buffer.iter_mut().zip(run.chunks(4)) {
                         *four = Rays4::of(rows);
                     }

@@ -84,8 +84,16 @@ impl<L: Lanes> Beam<L> {
         // lane not in `active`; those lanes are never walked, and their
         // values bound nothing the active rays do not. Packets past the
         // rays are not read.
-        for (g, packet) in self.packets.as_mut().iter_mut().enumerate().take(self.groups) {
-            *packet = Packet::of_fours(token, rays, g, active >> (L::N * g) & lane_bits::<L>(), &lead);
+        if active == u32::MAX {
+            // A whole beam, as most are: every packet whole.
+            for g in 0..LANES / L::N {
+                self.packets.as_mut()[g] = Packet::of_whole_fours(token, &rays[L::N / 4 * g..L::N / 4 * (g + 1)]);
+            }
+        } else {
+            for g in 0..self.groups {
+                let bits = active >> (L::N * g) & lane_bits::<L>();
+                self.packets.as_mut()[g] = Packet::of_fours(token, rays, g, bits, &lead);
+            }
         }
         // The interval: lane-wise over the packets, then across the lanes.
         let (inf, neg) = (L::splat(token, f32::INFINITY), L::splat(token, f32::NEG_INFINITY));

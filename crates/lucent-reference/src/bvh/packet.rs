@@ -25,6 +25,12 @@ use crate::Ray;
 use crate::ray::{Probe, Rays4};
 use glam::Vec4;
 
+/// Columns of `L::N` lanes from two fours' (the second ignored at four lanes).
+#[inline(always)]
+fn joined<L: Lanes>(token: L::Token, x: &[Vec4; 3], y: &[Vec4; 3]) -> [L; 3] {
+    [L::fours(token, &[x[0], y[0]]), L::fours(token, &[x[1], y[1]]), L::fours(token, &[x[2], y[2]])]
+}
+
 /// `L::N` rays in structure-of-arrays form: four for the four-ray walks
 /// here, four or eight for a beam's groups (`beam.rs`).
 #[derive(Clone, Copy)]
@@ -135,6 +141,29 @@ impl<L: Lanes> Packet<L> {
         let [origin, inv_dir, shear] = fields;
         let k = crate::ray::axes_of(first[0], first[1], first[2]);
         Self { origin, inv_dir, shear, shared_k: shared.then_some(k.map(Axis::of)), token }
+    }
+
+    /// [`Packet::of_fours`] where every lane is a ray of the beam (`fours`
+    /// holds the packet's `L::N / 4` groups, each whole), as in most
+    /// packets: the columns as they lie, the permutation shared where each
+    /// of its masks is all lanes or none.
+    #[inline(always)]
+    pub(super) fn of_whole_fours(token: L::Token, fours: &[Rays4]) -> Self {
+        let (a, b) = (&fours[0], &fours[fours.len() - 1]);
+        let all = (1u32 << L::N) - 1;
+        let mut shared = true;
+        for m in [a.kz_x | b.kz_x << 4, a.kz_y | b.kz_y << 4, a.swap | b.swap << 4] {
+            let m = m & all;
+            shared &= (m == 0) | (m == all);
+        }
+        let k = crate::ray::axes_of(a.kz_x & 1 == 1, a.kz_y & 1 == 1, a.swap & 1 == 1);
+        Self {
+            origin: joined(token, &a.origin, &b.origin),
+            inv_dir: joined(token, &a.inv_dir, &b.inv_dir),
+            shear: joined(token, &a.shear, &b.shear),
+            shared_k: shared.then_some(k.map(Axis::of)),
+            token,
+        }
     }
 
     /// Widens `bounds` (per axis: the smallest and largest origin, the
