@@ -194,6 +194,11 @@ impl<L: Lanes> DVec3x4<L> {
     }
 
     #[inline(always)]
+    pub(crate) fn from_columns(t: L::Token, c: &[[f64; LANES]; 3]) -> Self {
+        Self { x: L::from_array(t, c[0]), y: L::from_array(t, c[1]), z: L::from_array(t, c[2]) }
+    }
+
+    #[inline(always)]
     pub(crate) fn lanes(self) -> [DVec3; LANES] {
         let (x, y, z) = (self.x.to_array(), self.y.to_array(), self.z.to_array());
         [0, 1, 2, 3].map(|k| DVec3::new(x[k], y[k], z[k]))
@@ -345,6 +350,32 @@ impl<'a> LightLanes<'a> {
     }
 }
 
+/// Four points' positions and normals as columns (lane `k` of
+/// `position[c]` is point `k`'s position on axis `c`): what the batch
+/// models read of a [`SurfacePoint`], for a caller that keeps its points
+/// in columns ([`Model::shade_columns`]) and so need not make rows.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PointColumns {
+    /// Eye-space positions.
+    pub position: [[f64; LANES]; 3],
+    /// Normals, not necessarily unit (the models normalise them).
+    pub normal: [[f64; LANES]; 3],
+}
+
+impl PointColumns {
+    /// The columns of four rows.
+    #[inline(always)]
+    pub fn of(points: &[SurfacePoint; LANES]) -> Self {
+        let mut out = Self { position: [[0.0; LANES]; 3], normal: [[0.0; LANES]; 3] };
+        for (k, p) in points.iter().enumerate() {
+            for c in 0..3 {
+                (out.position[c][k], out.normal[c][k]) = (p.position[c], p.normal[c]);
+            }
+        }
+        out
+    }
+}
+
 /// Four points as the isotropic models read them.
 pub(crate) struct Points<L: Lanes> {
     pub(crate) normal: DVec3x4<L>,
@@ -356,13 +387,19 @@ pub(crate) struct Points<L: Lanes> {
 
 impl<L: Lanes> Points<L> {
     #[inline(always)]
-    fn new(t: L::Token, points: &[SurfacePoint; LANES]) -> Self {
-        let finite = points.each_ref().map(|p| p.position.is_finite());
+    fn new(t: L::Token, at: &PointColumns) -> Self {
+        let [x, y, z] = at.position;
+        // `DVec3::is_finite` a lane (a loop: a closure may be compiled
+        // without the caller's CPU features).
+        let mut finite = [false; LANES];
+        for k in 0..LANES {
+            finite[k] = x[k].is_finite() && y[k].is_finite() && z[k].is_finite();
+        }
         let ones = L::splat(t, 1.0);
         let finite_mask = L::from_array(t, finite.map(|f| if f { 1.0 } else { 0.0 })).eq(ones);
         Self {
-            normal: DVec3x4::from_lanes(t, points.each_ref().map(|p| p.normal)),
-            position: DVec3x4::from_lanes(t, points.each_ref().map(|p| p.position)),
+            normal: DVec3x4::from_columns(t, &at.normal),
+            position: DVec3x4::from_columns(t, &at.position),
             finite,
             finite_mask,
         }
@@ -484,16 +521,35 @@ impl Model {
         lights: [&Lights; LANES],
         textures: &ModelTextures<'_>,
     ) -> [DVec3; LANES] {
-        let lanes = self.def().lanes.and_then(|k| Some((k, LightLanes::new(lights)?)));
-        let Some((LaneShade(kind), lanes)) = lanes else {
-            return [0, 1, 2, 3].map(|k| self.shade(&points[k], material, lights[k], textures));
-        };
-        let batch = Batch { t: token, at: Points::<L>::new(token, points), material, lights: lanes };
+        if self.def().lanes.is_some()
+            && let Some(out) = self.shade_columns::<L>(token, &PointColumns::of(points), material, lights)
+        {
+            return out;
+        }
+        [0, 1, 2, 3].map(|k| self.shade(&points[k], material, lights[k], textures))
+    }
+
+    /// [`Model::shade_lanes`] of four points given as columns, where it
+    /// runs in lanes: for a model that [shades in
+    /// lanes](Model::shades_in_lanes), with lights that sit in the same
+    /// places. `None` otherwise, and the caller shades its points one at a
+    /// time (those models read more of a point than its position and normal).
+    #[inline(always)]
+    pub fn shade_columns<L: Lanes>(
+        self,
+        token: L::Token,
+        at: &PointColumns,
+        material: &Material,
+        lights: [&Lights; LANES],
+    ) -> Option<[DVec3; LANES]> {
+        let LaneShade(kind) = self.def().lanes?;
+        let lanes = LightLanes::new(lights)?;
+        let batch = Batch { t: token, at: Points::<L>::new(token, at), material, lights: lanes };
         let out = match kind {
             LaneModel::Diffuse => crate::diffuse::diffuse4(&batch),
             LaneModel::Shiny => crate::shiny::shiny4(&batch),
             LaneModel::Classic => crate::classic::classic4(&batch),
         };
-        out.lanes()
+        Some(out.lanes())
     }
 }

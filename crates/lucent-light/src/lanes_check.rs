@@ -5,7 +5,7 @@
 
 use crate::{
     Light, Lights, Material, Model, ModelDef, ModelInput, ModelTextures, Slots, SplitMix64, SurfacePoint,
-    lanes::{LANES, Lanes},
+    lanes::{LANES, Lanes, PointColumns},
     random_inputs,
 };
 use glam::{DVec3, DVec4};
@@ -23,10 +23,13 @@ static FLAT: ModelDef = ModelDef::new("flat", "flat(m)", &[crate::wgsl::Part::Co
 /// - random unrelated points (a point at a time);
 /// - degenerate points: zero normals, a point on a point light, the eye
 ///   on the point (a zero view vector), a directional light with a zero
-///   component (no fixed direction), exponent 0 (`0^0`), and a point at
-///   infinity, which turns the fixed directions off for its lane alone.
-pub fn lanes_against_scalar<L: Lanes>(token: L::Token, seed: u64) -> Result<usize, String> {
-    let mut compared = 0;
+///   component (no fixed direction), exponent 0 (`0^0`), and points at
+///   infinity on one axis, which turn the fixed directions off for their lanes alone.
+///
+/// Each batch is shaded from rows ([`Model::shade_lanes`]) and, where the
+/// model runs in lanes, from columns ([`Model::shade_columns`]).
+pub fn lanes_against_scalar<L: Lanes>(token: L::Token, seed: u64) -> Result<Compared, String> {
+    let mut compared = Compared::default();
     let mut rng = SplitMix64(seed);
     let models = || Model::ALL.into_iter().chain([Model::new(&FLAT)]);
     let inputs = random_inputs(800, seed, (0.0, 200.0));
@@ -34,7 +37,7 @@ pub fn lanes_against_scalar<L: Lanes>(token: L::Token, seed: u64) -> Result<usiz
         let lights = same_places(&four[0].lights, &mut rng);
         let points = std::array::from_fn(|k| four[k].surface);
         for model in models() {
-            compared += compare::<L>(token, model, &points, &four[b % LANES].material, lights.each_ref())?;
+            compared.add(compare::<L>(token, model, &points, &four[b % LANES].material, lights.each_ref())?);
         }
     }
     let unrelated = random_inputs(400, seed ^ 1, (0.0, 200.0));
@@ -42,7 +45,7 @@ pub fn lanes_against_scalar<L: Lanes>(token: L::Token, seed: u64) -> Result<usiz
         let four: &[ModelInput; LANES] = four.try_into().expect("chunks of LANES");
         let points = four.each_ref().map(|i| i.surface);
         for model in models() {
-            compared += compare::<L>(token, model, &points, &four[0].material, four.each_ref().map(|i| &i.lights))?;
+            compared.add(compare::<L>(token, model, &points, &four[0].material, four.each_ref().map(|i| &i.lights))?);
         }
     }
     let (lights, cases) = degenerate();
@@ -53,11 +56,26 @@ pub fn lanes_against_scalar<L: Lanes>(token: L::Token, seed: u64) -> Result<usiz
         m.exponent = exponent;
         for points in &cases {
             for model in models() {
-                compared += compare::<L>(token, model, points, &m, [&lights; LANES])?;
+                compared.add(compare::<L>(token, model, points, &m, [&lights; LANES])?);
             }
         }
     }
     Ok(compared)
+}
+
+/// How many lanes [`lanes_against_scalar`] compared with the scalar model.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Compared {
+    /// Shaded from rows ([`Model::shade_lanes`]).
+    pub rows: usize,
+    /// Shaded from columns ([`Model::shade_columns`], where it gave a result).
+    pub columns: usize,
+}
+
+impl Compared {
+    fn add(&mut self, o: Compared) {
+        (self.rows, self.columns) = (self.rows + o.rows, self.columns + o.columns);
+    }
 }
 
 fn compare<L: Lanes>(
@@ -66,20 +84,25 @@ fn compare<L: Lanes>(
     points: &[SurfacePoint; LANES],
     m: &Material,
     lights: [&Lights; LANES],
-) -> Result<usize, String> {
+) -> Result<Compared, String> {
     let textures = ModelTextures::default();
     let batch = model.shade_lanes::<L>(token, points, m, lights, &textures);
+    let columns = model.shade_columns::<L>(token, &PointColumns::of(points), m, lights);
     let bits = |v: DVec3| v.to_array().map(f64::to_bits);
     for k in 0..LANES {
         let scalar = model.shade(&points[k], m, lights[k], &textures);
-        if bits(batch[k]) != bits(scalar) {
-            return Err(format!(
-                "{model:?} lane {k}: batch {:?}, scalar {scalar:?}\npoint {:?}\nlights {:?}",
-                batch[k], points[k], lights[k]
-            ));
+        for (how, got) in [("batch", Some(batch[k])), ("columns", columns.map(|c| c[k]))] {
+            if let Some(got) = got
+                && bits(got) != bits(scalar)
+            {
+                return Err(format!(
+                    "{model:?} lane {k}: {how} {got:?}, scalar {scalar:?}\npoint {:?}\nlights {:?}",
+                    points[k], lights[k]
+                ));
+            }
         }
     }
-    Ok(LANES)
+    Ok(Compared { rows: LANES, columns: if columns.is_some() { LANES } else { 0 } })
 }
 
 /// Four sets of the lights of `base` in their places, each with its own
@@ -98,7 +121,7 @@ fn same_places(base: &Lights, rng: &mut SplitMix64) -> [Lights; LANES] {
     })
 }
 
-fn degenerate() -> (Lights, [[SurfacePoint; LANES]; 3]) {
+fn degenerate() -> (Lights, [[SurfacePoint; LANES]; 4]) {
     let at = DVec3::new(0.5, -0.25, -3.0);
     let lights = Lights::new(
         DVec3::splat(0.1),
@@ -123,6 +146,13 @@ fn degenerate() -> (Lights, [[SurfacePoint; LANES]; 3]) {
             SurfacePoint::new(DVec3::new(-0.2, 0.3, -2.0), DVec3::new(0.0, -1.0, 0.0)),
         ],
         [SurfacePoint::new(DVec3::new(0.0, 0.5, -2.0), DVec3::new(0.3, 1.0, 0.2)); LANES],
+        // Infinite in y or z alone: a lane's finiteness takes every component.
+        [
+            SurfacePoint::new(DVec3::new(0.3, 0.2, f64::NEG_INFINITY), DVec3::Y),
+            SurfacePoint::new(DVec3::new(0.0, f64::INFINITY, -2.0), DVec3::Z),
+            SurfacePoint::new(DVec3::new(0.1, 0.2, -1.0), DVec3::new(0.0, 1.0, 1.0)),
+            SurfacePoint::new(DVec3::new(-0.4, 0.1, -3.0), DVec3::X),
+        ],
     ];
     (lights, cases)
 }

@@ -71,7 +71,7 @@ pub use kajiya_kay::{
 };
 pub use lanes::LaneShade;
 #[cfg(feature = "test-util")]
-pub use lanes_check::lanes_against_scalar;
+pub use lanes_check::{Compared, lanes_against_scalar};
 pub use mirror::{EnvironmentFrame, environment_direction, environment_sample, mirror, parallax_direction, skybox};
 pub use model::{Model, ModelDef};
 pub use normal_mapped::{

@@ -107,7 +107,8 @@ mod tests {
         };
         for seed in [35, 37] {
             let compared = v3.vectorize(Check { token: v3, seed }).unwrap_or_else(|e| panic!("seed {seed}: {e}"));
-            assert_eq!(compared, (200 + 100 + 9) * 16 * 4);
+            assert_eq!(compared.rows, (200 + 100 + 12) * 16 * 4);
+            assert_eq!(compared.columns, (200 + 12) * 3 * 4);
         }
     }
 
@@ -118,7 +119,7 @@ mod tests {
     }
 
     impl pulp::NullaryFnOnce for Check {
-        type Output = Result<usize, String>;
+        type Output = Result<lucent_light::Compared, String>;
         #[inline(always)]
         fn call(self) -> Self::Output {
             lucent_light::lanes_against_scalar::<Avx>(self.token, self.seed)
