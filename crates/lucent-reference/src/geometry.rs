@@ -10,6 +10,7 @@
 use crate::ReferenceError;
 use crate::bvh::{Bvh, Hit, Triangle};
 use glam::{DVec2, DVec3, DVec4, Vec2, Vec3, Vec4};
+use lucent_light::lanes::{LANES, Lanes};
 use lucent_light::{Material, Model};
 use lucent_math::ObjectToEye;
 use lucent_scene::{Scene, Surface};
@@ -226,5 +227,153 @@ impl Geometry {
             (DVec4::ZERO, DVec2::ZERO)
         };
         SurfacePoint { p, ng, ns, tangent, uv, front, object: data.object as usize, offset }
+    }
+
+    /// What [`Geometry::surface`] gives of up to four hits of rays
+    /// travelling along `dirs` (columns): the point, the normals and the
+    /// offset, computed in `L`'s lanes with `surface`'s operations in its
+    /// order (no fused multiply-add, the normals turned where the dot
+    /// product is not `<= 0`, NaN included), so the same bits. A lane
+    /// without a hit (or past `hits`) is zero throughout.
+    #[inline(always)]
+    pub(crate) fn surfaces<L: Lanes>(
+        &self,
+        t: L::Token,
+        hits: &[Option<Hit>],
+        dirs: &[[f64; LANES]; 3],
+    ) -> SurfaceLanes<L> {
+        // Per vertex and axis, a lane a hit (loops: a closure may be
+        // compiled without the caller's CPU features).
+        let (mut v, mut n) = ([[[0.0; LANES]; 3]; 3], [[[0.0; LANES]; 3]; 3]);
+        let (mut w, mut ng, mut scale) = ([[0.0; LANES]; 3], [[0.0; LANES]; 3], [0.0; LANES]);
+        for (i, hit) in hits.iter().enumerate().take(LANES) {
+            if let Some(h) = hit {
+                let tri = &self.bvh.triangles()[h.prim as usize];
+                let data = &self.triangles[h.prim as usize];
+                for j in 0..3 {
+                    for c in 0..3 {
+                        v[j][c][i] = f64::from(tri[j][c]);
+                        n[j][c][i] = f64::from(data.normals[j][c]);
+                    }
+                    w[j][i] = h.bary[j];
+                    ng[j][i] = data.normal[j];
+                }
+                scale[i] = f64::from(data.scale);
+            }
+        }
+        let (w0, w1, w2) = (L::from_array(t, w[0]), L::from_array(t, w[1]), L::from_array(t, w[2]));
+        let mut out = SurfaceLanes {
+            p: [L::splat(t, 0.0); 3],
+            ng: [L::splat(t, 0.0); 3],
+            ns: [L::splat(t, 0.0); 3],
+            offset: L::splat(t, OFFSET) * L::from_array(t, scale),
+        };
+        let mut d = L::splat(t, 0.0);
+        for c in 0..3 {
+            let (a, b, cc) = (L::from_array(t, v[0][c]), L::from_array(t, v[1][c]), L::from_array(t, v[2][c]));
+            out.p[c] = w0 * a + w1 * b + w2 * cc;
+            let (n0, n1, n2) = (L::from_array(t, n[0][c]), L::from_array(t, n[1][c]), L::from_array(t, n[2][c]));
+            out.ns[c] = w0 * n0 + w1 * n1 + w2 * n2;
+            out.ng[c] = L::from_array(t, ng[c]);
+            // `DVec3::dot`'s order: (x + y) + z.
+            let term = out.ng[c] * L::from_array(t, dirs[c]);
+            d = if c == 0 { term } else { d + term };
+        }
+        // `front` is `d <= 0`: the normals turn where `d > 0` or `d` is NaN.
+        let (ahead, number) = (d.gt(L::splat(t, 0.0)), d.eq(d));
+        for c in 0..3 {
+            for v in [&mut out.ng[c], &mut out.ns[c]] {
+                *v = L::select(number, L::select(ahead, v.neg(), *v), v.neg());
+            }
+        }
+        out
+    }
+}
+
+/// [`Geometry::surfaces`] of four hits: a lane a hit, a column an axis.
+pub(crate) struct SurfaceLanes<L> {
+    pub p: [L; 3],
+    pub ng: [L; 3],
+    pub ns: [L; 3],
+    pub offset: L,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::sampling::Rng;
+
+    /// `surfaces` in lucent-light's arrays and in AVX registers (where the
+    /// CPU has them) gives `surface`'s point, normals and offset, bit for
+    /// bit, on random hits of the benchmark scene and on the awkward ones:
+    /// lanes without a hit, a zero direction (the dot product 0, which
+    /// faces) and a NaN one (turned, as `<=` is false), fours of 1 to 4.
+    #[test]
+    fn hits_resolved_four_at_a_time_are_each_resolved_alone() {
+        let geometry = Geometry::new(&crate::benchmark::scene(600)).expect("the benchmark scene");
+        let count = geometry.triangles.len();
+        let mut rng = Rng::new(4);
+        let mut checked = 0;
+        for round in 0..200 {
+            let len = 1 + round % LANES;
+            let mut hits = [None; LANES];
+            let mut dirs = [DVec3::ZERO; LANES];
+            for i in 0..len {
+                let (a, b) = (rng.next_f64(), rng.next_f64());
+                let prim = ((rng.next_f64() * count as f64) as u32).min(count as u32 - 1);
+                let hit = Hit { t: 1.0, prim, bary: [1.0 - a - b * (1.0 - a), a, b * (1.0 - a)] };
+                hits[i] = (round % 7 != i).then_some(hit);
+                dirs[i] = match round % 11 {
+                    3 if i == 0 => DVec3::ZERO,
+                    5 if i == 1 => DVec3::new(f64::NAN, 0.0, -1.0),
+                    _ => DVec3::new(rng.next_f64() - 0.5, rng.next_f64() - 0.5, rng.next_f64() - 0.5),
+                };
+            }
+            let columns = [0, 1, 2].map(|c| dirs.map(|d| d[c]));
+            let mut check = |got: [[[f64; LANES]; 3]; 3], offset: [f64; LANES], how: &str| {
+                for i in 0..len {
+                    let Some(hit) = &hits[i] else { continue };
+                    let want = geometry.surface(hit, dirs[i]);
+                    for (name, v, w) in [("p", got[0], want.p), ("ng", got[1], want.ng), ("ns", got[2], want.ns)] {
+                        let lane = DVec3::new(v[0][i], v[1][i], v[2][i]);
+                        let bits = |v: DVec3| v.to_array().map(f64::to_bits);
+                        assert_eq!(bits(lane), bits(w), "{how}: {name} of lane {i}, round {round}: {lane} against {w}");
+                    }
+                    assert_eq!(offset[i].to_bits(), want.offset.to_bits(), "{how}: offset of lane {i}");
+                    checked += 1;
+                }
+            };
+            let arrays = |l: [lucent_light::lanes::F64x4; 3]| l.map(|v| v.0);
+            let s = geometry.surfaces::<lucent_light::lanes::F64x4>((), &hits[..len], &columns);
+            check([arrays(s.p), arrays(s.ng), arrays(s.ns)], s.offset.0, "arrays");
+            #[cfg(target_arch = "x86_64")]
+            if let Some(v3) = pulp::x86::V3::try_new() {
+                let s = v3.vectorize(InAvx { geometry: &geometry, v3, hits: &hits[..len], dirs: &columns });
+                check(s.0, s.1, "AVX");
+            }
+        }
+        assert!(checked > 400, "{checked} lanes checked");
+    }
+
+    /// `surfaces` compiled with AVX2 enabled, as the tracer runs it.
+    #[cfg(target_arch = "x86_64")]
+    struct InAvx<'a> {
+        geometry: &'a Geometry,
+        v3: pulp::x86::V3,
+        hits: &'a [Option<Hit>],
+        dirs: &'a [[f64; LANES]; 3],
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    impl pulp::NullaryFnOnce for InAvx<'_> {
+        type Output = ([[[f64; LANES]; 3]; 3], [f64; LANES]);
+
+        #[inline(always)]
+        fn call(self) -> Self::Output {
+            use lucent_light::lanes::Lanes as _;
+            let s = self.geometry.surfaces::<crate::shade_lanes::Avx>(self.v3, self.hits, self.dirs);
+            let arrays = |l: [crate::shade_lanes::Avx; 3]| l.map(|v| v.to_array());
+            ([arrays(s.p), arrays(s.ng), arrays(s.ns)], s.offset.to_array())
+        }
     }
 }

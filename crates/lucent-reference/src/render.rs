@@ -660,23 +660,15 @@ struct Scratch {
     t_min: [f32; BEAM],
     t_max: [f32; BEAM],
     hits: [Option<crate::bvh::Hit>; BEAM],
-    points: [Option<SurfacePoint>; BEAM],
+    /// The hits resolved for shading, in columns.
+    at: BeamPoints,
     masks: [usize; BEAM],
     shadow_rays: [u64; BEAM],
-    /// One light's shadow rays, side by side, where each starts, and the
-    /// point each leaves.
+    /// One light's shadow rays, ray `k` off lane `k`'s point (those of
+    /// points that do not face the light not valid), and their lengths.
     shadow: [Rays4; BEAM / 4],
-    shadow_origin: [DVec3; BEAM],
     shadow_t: [f32; BEAM],
-    from: [usize; BEAM],
     blocked: [bool; BEAM],
-    /// The lanes whose hits are lit, and where their shadow rays leave.
-    lit: [usize; BEAM],
-    lit_origin: [DVec3; BEAM],
-    /// Their points and geometric normals, side by side for the lights'
-    /// [`ShadowTarget::faces`].
-    lit_p: [DVec3; BEAM],
-    lit_ng: [DVec3; BEAM],
     /// Each lit point's radiance, where it was shaded in a batch
     /// ([`Tracer::shade_lit`]) before its lane's turn.
     shaded: [Option<DVec3>; BEAM],
@@ -694,21 +686,67 @@ impl Scratch {
             t_min: [0.0; BEAM],
             t_max: [0.0; BEAM],
             hits: [None; BEAM],
-            points: [None; BEAM],
+            at: BeamPoints::new(),
             masks: [0; BEAM],
             shadow_rays: [0; BEAM],
             shadow: [Rays4::NONE; BEAM / 4],
-            shadow_origin: [DVec3::ZERO; BEAM],
             shadow_t: [0.0; BEAM],
-            from: [0; BEAM],
             blocked: [false; BEAM],
-            lit: [0; BEAM],
-            lit_origin: [DVec3::ZERO; BEAM],
-            lit_p: [DVec3::ZERO; BEAM],
-            lit_ng: [DVec3::ZERO; BEAM],
             shaded: [None; BEAM],
         }
     }
+}
+
+/// A beam's hits resolved for shading, a lane a hit and a column an axis
+/// (lane `k`'s point on axis `c` is `p[c][k]`): [`Geometry::surfaces`]
+/// four lanes at a time, so that the shadow rays and the batch shading
+/// load four lanes where they lie. Lanes without a hit are zero.
+struct BeamPoints {
+    p: [[f64; BEAM]; 3],
+    ng: [[f64; BEAM]; 3],
+    ns: [[f64; BEAM]; 3],
+    /// Where the lit points' shadow rays leave ([`SurfacePoint::origin`]
+    /// towards the normal).
+    origin: [[f64; BEAM]; 3],
+    /// Each hit's object.
+    object: [u32; BEAM],
+    /// The lanes whose hit is on a lit surface ([`Surface::Lit`]).
+    lit: u32,
+}
+
+impl BeamPoints {
+    fn new() -> Self {
+        let zero = [[0.0; BEAM]; 3];
+        Self { p: zero, ng: zero, ns: zero, origin: zero, object: [0; BEAM], lit: 0 }
+    }
+
+    /// Lane `k` of the columns `c`.
+    #[inline(always)]
+    fn lane(c: &[[f64; BEAM]; 3], k: usize) -> DVec3 {
+        DVec3::new(c[0][k], c[1][k], c[2][k])
+    }
+
+    /// Four lanes from `start` of the columns `c`, as `L`.
+    #[inline(always)]
+    fn four<L: Lanes>(t: L::Token, c: &[[f64; BEAM]; 3], start: usize) -> [L; 3] {
+        // No closure: one may be compiled without the caller's CPU features.
+        let x: [f64; LANES] = c[0][start..start + LANES].try_into().expect("four lanes");
+        let y: [f64; LANES] = c[1][start..start + LANES].try_into().expect("four lanes");
+        let z: [f64; LANES] = c[2][start..start + LANES].try_into().expect("four lanes");
+        [L::from_array(t, x), L::from_array(t, y), L::from_array(t, z)]
+    }
+}
+
+/// The lanes of `bits` below 32, lowest first.
+#[inline(always)]
+fn lanes_of(mut bits: u32) -> impl Iterator<Item = usize> {
+    std::iter::from_fn(move || {
+        (bits != 0).then(|| {
+            let k = bits.trailing_zeros() as usize;
+            bits &= bits - 1;
+            k
+        })
+    })
 }
 
 struct Tracer<'a> {
@@ -790,13 +828,14 @@ impl ShadowTarget {
     }
 }
 
-/// The shadow rays to a point light from the first `m` origins of a
-/// beam (`Scratch::shadow_origin`), four at a time: [`ShadowTarget::ray_at`]'s
+/// The shadow rays to a point light from the origins of a beam's lanes
+/// `facing` (`BeamPoints::origin`), four at a time: [`ShadowTarget::ray_at`]'s
 /// operations in lanes (glam's `length` is the square root of the dot
-/// product; `v / d` divides each component), so the same rays.
+/// product; `v / d` divides each component), so the same rays. Fours
+/// without a lane in `facing` are left as they are.
 struct PointShadows<'s> {
     point: DVec3,
-    m: usize,
+    facing: u32,
     s: &'s mut Scratch,
 }
 
@@ -806,22 +845,92 @@ impl InLanes for PointShadows<'_> {
     #[inline(always)]
     fn run<L: Lanes>(self, token: L::Token) {
         let s = self.s;
-        for start in (0..self.m).step_by(LANES) {
-            // A short last batch repeats its first origin; the copies are not kept.
-            let o: [DVec3; LANES] =
-                std::array::from_fn(|i| s.shadow_origin[if start + i < self.m { start + i } else { start }]);
-            let axis = |c: usize| L::splat(token, self.point[c]) - L::from_array(token, o.map(|o| o[c]));
-            let (x, y, z) = (axis(0), axis(1), axis(2));
+        for f in 0..BEAM / LANES {
+            if self.facing >> (LANES * f) & 0b1111 == 0 {
+                continue;
+            }
+            let [ox, oy, oz] = BeamPoints::four::<L>(token, &s.at.origin, LANES * f);
+            let (p, o) = (self.point, [ox, oy, oz]);
+            let (x, y, z) = (L::splat(token, p.x) - o[0], L::splat(token, p.y) - o[1], L::splat(token, p.z) - o[2]);
             let d = (x * x + y * y + z * z).sqrt();
             let dir = [f32s((x / d).to_array()), f32s((y / d).to_array()), f32s((z / d).to_array())];
-            s.shadow[start / 4] = Rays4::new(f32_columns(&o), dir);
-            let (d, end) = (f32s(d.to_array()).to_array(), self.m.min(start + LANES));
-            if end - start == LANES {
-                s.shadow_t[start..end].copy_from_slice(&d);
-            } else {
-                s.shadow_t[start..end].copy_from_slice(&d[..end - start]);
+            let origin = [f32s(ox.to_array()), f32s(oy.to_array()), f32s(oz.to_array())];
+            s.shadow[f] = Rays4::new(origin, dir);
+            s.shadow_t[LANES * f..LANES * (f + 1)].copy_from_slice(&f32s(d.to_array()).to_array());
+        }
+    }
+}
+
+/// The lanes of a beam's first `n` whose points face a light
+/// ([`ShadowTarget::faces`]), four at a time in lanes: the same
+/// operations, so the same answers.
+struct Facing<'s> {
+    position: glam::DVec4,
+    n: usize,
+    at: &'s BeamPoints,
+}
+
+impl InLanes for Facing<'_> {
+    type Output = u32;
+
+    #[inline(always)]
+    fn run<L: Lanes>(self, token: L::Token) -> u32 {
+        let (q, w) = (self.position, L::splat(token, self.position.w));
+        let mut facing = 0;
+        for f in 0..self.n.div_ceil(LANES) {
+            let [px, py, pz] = BeamPoints::four::<L>(token, &self.at.p, LANES * f);
+            let [nx, ny, nz] = BeamPoints::four::<L>(token, &self.at.ng, LANES * f);
+            let (x, y, z) =
+                (L::splat(token, q.x) - px * w, L::splat(token, q.y) - py * w, L::splat(token, q.z) - pz * w);
+            let along = (x * nx + y * ny + z * nz).to_array();
+            for (i, a) in along.into_iter().enumerate() {
+                facing |= u32::from(a > 0.0 || a.is_nan()) << (LANES * f + i);
             }
         }
+        facing
+    }
+}
+
+/// A beam's first `n` hits resolved in columns (`Scratch::at`):
+/// [`Geometry::surfaces`] four at a time, with the shadow rays' origins
+/// off them and each hit's object.
+struct Resolve<'t, 's> {
+    tracer: &'t Tracer<'t>,
+    n: usize,
+    s: &'s mut Scratch,
+}
+
+impl InLanes for Resolve<'_, '_> {
+    type Output = ();
+
+    #[inline(always)]
+    fn run<L: Lanes>(self, token: L::Token) {
+        let (s, geometry) = (self.s, self.tracer.geometry);
+        let mut lit = 0;
+        for f in 0..self.n.div_ceil(LANES) {
+            let start = LANES * f;
+            let end = self.n.min(start + LANES);
+            let mut dirs = [[0.0; LANES]; 3];
+            for k in start..end {
+                let (d, i) = (s.camera[k].dir, k - start);
+                (dirs[0][i], dirs[1][i], dirs[2][i]) = (d.x, d.y, d.z);
+                if let Some(h) = &s.hits[k] {
+                    let object = geometry.triangles[h.prim as usize].object;
+                    s.at.object[k] = object;
+                    lit |= u32::from(matches!(geometry.objects[object as usize].surface, Surface::Lit)) << k;
+                }
+            }
+            let sl = geometry.surfaces::<L>(token, &s.hits[start..end], &dirs);
+            for c in 0..3 {
+                // `SurfacePoint::origin(true)`: p + offset ng.
+                let origin = sl.p[c] + sl.offset * sl.ng[c];
+                for (column, v) in [(&mut s.at.p, sl.p[c]), (&mut s.at.ng, sl.ng[c]), (&mut s.at.ns, sl.ns[c])] {
+                    column[c][start..start + LANES].copy_from_slice(&v.to_array());
+                }
+                s.at.origin[c][start..start + LANES].copy_from_slice(&origin.to_array());
+            }
+        }
+        s.at.lit = lit;
     }
 }
 
@@ -1162,9 +1271,7 @@ impl Tracer<'_> {
             let rays = &s.rays[..n.div_ceil(4)];
             self.geometry.bvh.intersect_fours(rays, &s.t_min[..n], &s.t_max[..n], &mut s.hits[..n]);
         }
-        for k in 0..n {
-            s.points[k] = s.hits[k].map(|h| self.geometry.surface(&h, s.camera[k].dir));
-        }
+        in_lanes(self.geometry.bvh.simd(), Resolve { tracer: self, n, s });
         s.shaded[..n].fill(None);
         self.light_masks(n, s);
     }
@@ -1174,19 +1281,21 @@ impl Tracer<'_> {
     fn shade_lane(&self, traced: &Scratch, lane: usize, rng: &mut Rng, stats: &mut RenderStats) -> DVec3 {
         let r = &traced.camera[lane];
         stats.primary += 1;
-        let Some(sp) = &traced.points[lane] else { return self.miss(r) };
-        let object = &self.geometry.objects[sp.object];
+        let Some(hit) = &traced.hits[lane] else { return self.miss(r) };
+        let object = &self.geometry.objects[traced.at.object[lane] as usize];
         match object.surface {
             Surface::Lit if traced.shaded[lane].is_some() => {
                 stats.shadow += traced.shadow_rays[lane];
                 traced.shaded[lane].unwrap_or_default()
             }
+            // The hit as a row only here, where it is shaded alone.
             Surface::Lit => {
+                let sp = self.geometry.surface(hit, r.dir);
                 stats.shadow += traced.shadow_rays[lane];
-                let open = self.settings.ao.map_or(1.0, |ao| self.ao_visibility(sp, &ao, rng, stats));
-                self.lit_with(sp, object, r.origin, traced.masks[lane], open)
+                let open = self.settings.ao.map_or(1.0, |ao| self.ao_visibility(&sp, &ao, rng, stats));
+                self.lit_with(&sp, object, r.origin, traced.masks[lane], open)
             }
-            _ => self.shade(sp, r.origin, r.dir, 0, 1.0, rng, stats),
+            _ => self.shade(&self.geometry.surface(hit, r.dir), r.origin, r.dir, 0, 1.0, rng, stats),
         }
     }
 
@@ -1212,17 +1321,15 @@ impl Tracer<'_> {
     #[inline(always)]
     fn shade_lit_lanes<L: Lanes>(&self, token: L::Token, n: usize, s: &mut Scratch) {
         // The lanes to shade, by object (stable: in lane order within one).
-        let mut lanes = [(0usize, 0usize); BEAM];
+        let mut lanes = [(0u32, 0usize); BEAM];
         let (mut m, mut sorted) = (0, true);
-        for k in 0..n {
-            if let Some(sp) = &s.points[k] {
-                let object = &self.geometry.objects[sp.object];
-                if matches!(object.surface, Surface::Lit) && object.model.shades_in_lanes() {
-                    // In lane order, so sorted where the objects are.
-                    sorted &= m == 0 || lanes[m - 1].0 <= sp.object;
-                    lanes[m] = (sp.object, k);
-                    m += 1;
-                }
+        for k in lanes_of(s.at.lit) {
+            let object = s.at.object[k];
+            if k < n && self.geometry.objects[object as usize].model.shades_in_lanes() {
+                // In lane order, so sorted where the objects are.
+                sorted &= m == 0 || lanes[m - 1].0 <= object;
+                lanes[m] = (object, k);
+                m += 1;
             }
         }
         let lanes = &mut lanes[..m];
@@ -1231,24 +1338,27 @@ impl Tracer<'_> {
             lanes.sort_unstable();
         }
         for run in lanes.chunk_by(|a, b| a.0 == b.0) {
-            let object = &self.geometry.objects[run[0].0];
+            let object = &self.geometry.objects[run[0].0 as usize];
             for four in run.chunks(LANES) {
                 if four.len() == 1 {
                     let k = four[0].1;
-                    let sp = s.points[k].as_ref().expect("a lane with a hit");
-                    s.shaded[k] = Some(self.lit_with(sp, object, s.camera[k].origin, s.masks[k], 1.0));
+                    let sp = self.row(s, k);
+                    s.shaded[k] = Some(self.lit_with(&sp, object, s.camera[k].origin, s.masks[k], 1.0));
                     continue;
                 }
                 // A short batch repeats its first lane; the copies are not kept.
                 let ks: [usize; LANES] = std::array::from_fn(|i| four.get(i).unwrap_or(&four[0]).1);
-                let sps = ks.map(|k| s.points[k].as_ref().expect("a lane with a hit"));
-                let views = ks.map(|k| (s.camera[k].origin, s.masks[k]));
-                let values = self.lit4::<L>(token, sps, object, views);
+                let values = self.lit4::<L>(token, s, ks, object);
                 for (&(_, k), v) in four.iter().zip(values) {
                     s.shaded[k] = Some(v);
                 }
             }
         }
+    }
+
+    /// Lane `k`'s hit (there must be one) as a row, for what shades it alone.
+    fn row(&self, s: &Scratch, k: usize) -> SurfacePoint {
+        self.geometry.surface(s.hits[k].as_ref().expect("a lane with a hit"), s.camera[k].dir)
     }
 
     /// For each lit point of the first `n` of `s`, the lights its shadow
@@ -1261,65 +1371,58 @@ impl Tracer<'_> {
             s.masks[..n].fill((1usize << self.lights.len()) - 1);
             return;
         }
-        // The lit points and where their shadow rays leave, the same for
-        // every light: found once, not once a light.
-        let mut lit = 0;
-        for k in 0..n {
-            if let Some(sp) = &s.points[k]
-                && matches!(self.geometry.objects[sp.object].surface, Surface::Lit)
-            {
-                (s.lit[lit], s.lit_origin[lit]) = (k, sp.origin(true));
-                (s.lit_p[lit], s.lit_ng[lit]) = (sp.p, sp.ng);
-                lit += 1;
-            }
+        let lit = s.at.lit & if n < 32 { (1 << n) - 1 } else { u32::MAX };
+        if lit == 0 {
+            return;
         }
+        // Ray `k` leaves lane `k`'s point: the lanes stay where they are,
+        // and those that do not face the light hold rays that are not valid.
+        let fours = n.div_ceil(4);
         for (i, target) in self.shadow_targets.iter().enumerate() {
-            let mut m = 0;
-            for j in 0..lit {
-                if target.faces(s.lit_p[j], s.lit_ng[j]) {
-                    (s.shadow_origin[m], s.from[m]) = (s.lit_origin[j], s.lit[j]);
-                    m += 1;
-                }
+            let at = Facing { position: target.position, n, at: &s.at };
+            let facing = in_lanes(self.geometry.bvh.simd(), at) & lit;
+            if facing == 0 {
+                continue;
             }
             match &target.parallel {
-                _ if !self.geometry.lane_setup => self.shadow_rays_one_by_one(target, m, s),
+                _ if !self.geometry.lane_setup => self.shadow_rays_one_by_one(target, facing, s),
                 Some(parallel) => {
-                    for start in (0..m).step_by(4) {
-                        // A short last batch repeats its first origin; the walks read only `m`.
-                        let o = std::array::from_fn(|i| s.shadow_origin[if start + i < m { start + i } else { start }]);
-                        s.shadow[start / 4] = Rays4::moved(parallel, f32_columns(&o));
+                    for f in (0..fours).filter(|f| facing >> (4 * f) & 0b1111 != 0) {
+                        let o =
+                            s.at.origin.each_ref().map(|c| f32s(c[4 * f..4 * f + 4].try_into().expect("four lanes")));
+                        s.shadow[f] = Rays4::moved(parallel, o);
                     }
-                    s.shadow_t[..m].fill(f32::INFINITY);
+                    s.shadow_t[..n].fill(f32::INFINITY);
                 }
                 None if target.position.w != 0.0 => {
-                    in_lanes(self.geometry.bvh.simd(), PointShadows { point: target.point, m, s });
+                    in_lanes(self.geometry.bvh.simd(), PointShadows { point: target.point, facing, s });
                 }
-                None => self.shadow_rays_one_by_one(target, m, s),
+                None => self.shadow_rays_one_by_one(target, facing, s),
+            }
+            for (f, four) in s.shadow[..fours].iter_mut().enumerate() {
+                four.valid &= facing >> (4 * f) & 0b1111;
             }
             let bvh = &self.geometry.bvh;
-            let rays = &s.shadow[..m.div_ceil(4)];
-            bvh.occluded_fours(rays, &[0.0; BEAM][..m], &s.shadow_t[..m], &mut s.blocked[..m]);
-            for j in 0..m {
-                s.shadow_rays[s.from[j]] += 1;
-                if !s.blocked[j] {
-                    s.masks[s.from[j]] |= 1 << i;
+            bvh.occluded_fours(&s.shadow[..fours], &[0.0; BEAM][..n], &s.shadow_t[..n], &mut s.blocked[..n]);
+            for k in lanes_of(facing) {
+                s.shadow_rays[k] += 1;
+                if !s.blocked[k] {
+                    s.masks[k] |= 1 << i;
                 }
             }
         }
     }
 
-    /// The shadow rays to `target` from the first `m` origins of `s`
-    /// (`s.shadow_origin`, off the points of lanes `s.from`), one at a time.
-    fn shadow_rays_one_by_one(&self, target: &ShadowTarget, m: usize, s: &mut Scratch) {
-        for j in 0..m {
-            let p = s.points[s.from[j]].as_ref().map_or(DVec3::ZERO, |sp| sp.p);
-            let (ray, t) = target.ray_at(p, s.shadow_origin[j]);
-            s.shadow[j / 4].set(j % 4, &ray);
-            s.shadow_t[j] = t;
+    /// The shadow rays to `target` from the points of lanes `facing` of
+    /// `s` (`s.at.origin`, off `s.at.p`), one at a time.
+    fn shadow_rays_one_by_one(&self, target: &ShadowTarget, facing: u32, s: &mut Scratch) {
+        for k in lanes_of(facing) {
+            let (ray, t) = target.ray_at(BeamPoints::lane(&s.at.p, k), BeamPoints::lane(&s.at.origin, k));
+            s.shadow[k / 4].set(k % 4, &ray);
+            s.shadow_t[k] = t;
         }
     }
 
-    /// What a camera ray that hits nothing sees.
     fn miss(&self, r: &CameraRay) -> DVec3 {
         match self.settings.background {
             Background::Color(c) => c,
@@ -1475,37 +1578,29 @@ impl Tracer<'_> {
         }
     }
 
-    /// [`Self::lit_with`] of four points of `object` with their ambient
-    /// whole, each seen from its `(origin, mask)`: the same bits. Points
-    /// seen from the eye (camera rays through a pinhole) take their lights
-    /// from the presets and are shaded together through
-    /// `Model::shade_lanes`; others one at a time (their lights are made
-    /// for each, and moving four of those costs more than the batch gains).
+    /// [`Self::lit_with`] of the points of lanes `ks` of `s`, of `object`,
+    /// with their ambient whole, each seen from its camera ray's origin
+    /// with its lane's lights (`s.masks`): the same bits. A pinhole's
+    /// points (seen from the eye, `CameraRays::eye_ray`) take their
+    /// lights from the presets and are shaded together, their columns
+    /// gathered from the beam's (`Model::shade_columns`); others one at a
+    /// time (their lights are made for each, and moving four of those
+    /// costs more than the batch gains).
     #[inline(always)]
-    fn lit4<L: Lanes>(
-        &self,
-        token: L::Token,
-        sps: [&SurfacePoint; LANES],
-        object: &ObjectData,
-        views: [(DVec3, usize); LANES],
-    ) -> [DVec3; LANES] {
-        // A pinhole's rays all leave the eye (`CameraRays::eye_ray`).
-        if !self.camera.is_pinhole() && !views.iter().all(|&(origin, _)| origin == DVec3::ZERO) {
-            return std::array::from_fn(|k| {
-                let (origin, mask) = views[k];
-                self.lit_with(sps[k], object, origin, mask, 1.0)
-            });
+    fn lit4<L: Lanes>(&self, token: L::Token, s: &Scratch, ks: [usize; LANES], object: &ObjectData) -> [DVec3; LANES] {
+        let alone = |k: usize| self.lit_with(&self.row(s, k), object, s.camera[k].origin, s.masks[k], 1.0);
+        if !self.camera.is_pinhole() {
+            return ks.map(alone);
         }
-        let lights = views.map(|(_, mask)| &self.light_sets[mask]);
-        let points = std::array::from_fn(|k| shading_point(sps[k], views[k].0));
-        let environment = EnvironmentCube(self.env);
-        let textures = lucent_light::ModelTextures {
-            albedo: self.textures.albedo,
-            normal: self.textures.normal,
-            environment: &environment,
-            ..Default::default()
-        };
-        object.model.shade_lanes::<L>(token, &points, &object.material, lights, &textures)
+        let lights = ks.map(|k| &self.light_sets[s.masks[k]]);
+        // The position seen from the eye is `p - 0`, which is `p`, bit for bit.
+        let mut at = lucent_light::lanes::PointColumns { position: [[0.0; LANES]; 3], normal: [[0.0; LANES]; 3] };
+        for (i, &k) in ks.iter().enumerate() {
+            for c in 0..3 {
+                (at.position[c][i], at.normal[c][i]) = (s.at.p[c][k], s.at.ns[c][k]);
+            }
+        }
+        object.model.shade_columns::<L>(token, &at, &object.material, lights).unwrap_or_else(|| ks.map(alone))
     }
 
     /// The lights of `mask` seen from `origin`, with the ambient term scaled by `open`.
@@ -1639,35 +1734,80 @@ mod shadow_lanes {
 
     /// `PointShadows` makes `ShadowTarget::ray_at`'s rays to a point light
     /// and their lengths bit for bit, in lucent-light's arrays and in AVX
-    /// registers (where the CPU has them), for beams that are not a whole
-    /// number of fours.
+    /// registers (where the CPU has them), for the lanes asked for, and
+    /// leaves the fours it is not asked for alone.
     #[test]
     fn point_shadow_rays_in_lanes_are_one_at_a_time_bit_for_bit() {
         let light = Light::point(DVec3::new(2.0, 4.0, -3.0), DVec3::ONE);
         let target = ShadowTarget::of(&light);
         let mut rng = Rng::new(9);
         let ray_bits = |r: &Ray| [r.origin, r.dir, r.inv_dir, r.shear].map(|v| v.to_array().map(f32::to_bits));
-        for m in [1, 3, 4, 13, BEAM] {
+        for facing in [1u32, 0b1011, 0xF0F0_000F, 0x0000_FFF0, u32::MAX] {
             let mut s = Box::new(Scratch::new());
-            for o in &mut s.shadow_origin[..m] {
-                *o = DVec3::new(rng.next_f64(), rng.next_f64(), rng.next_f64()) * 6.0 - 3.0;
+            for c in &mut s.at.origin {
+                for o in c.iter_mut() {
+                    *o = rng.next_f64() * 6.0 - 3.0;
+                }
             }
             let check = |s: &Scratch, how: &str| {
-                for j in 0..m {
-                    let (ray, t) = target.ray_at(DVec3::ZERO, s.shadow_origin[j]);
-                    let got = s.shadow[j / 4].ray(j % 4);
-                    assert_eq!(ray_bits(&got), ray_bits(&ray), "{how}: ray {j} of {m}");
-                    assert_eq!((got.k, got.valid), (ray.k, ray.valid), "{how}: ray {j} of {m}");
-                    assert_eq!(s.shadow_t[j].to_bits(), t.to_bits(), "{how}: length {j} of {m}");
+                for k in 0..BEAM {
+                    let got = s.shadow[k / 4].ray(k % 4);
+                    if facing >> (k / 4 * 4) & 0b1111 == 0 {
+                        assert!(!got.valid, "{how}: four {} of {facing:#x} was made", k / 4);
+                        continue;
+                    }
+                    let (ray, t) = target.ray_at(DVec3::ZERO, BeamPoints::lane(&s.at.origin, k));
+                    assert_eq!(ray_bits(&got), ray_bits(&ray), "{how}: ray {k} of {facing:#x}");
+                    assert_eq!((got.k, got.valid), (ray.k, ray.valid), "{how}: ray {k} of {facing:#x}");
+                    assert_eq!(s.shadow_t[k].to_bits(), t.to_bits(), "{how}: length {k} of {facing:#x}");
                 }
             };
-            PointShadows { point: target.point, m, s: &mut s }.run::<lucent_light::lanes::F64x4>(());
+            PointShadows { point: target.point, facing, s: &mut s }.run::<lucent_light::lanes::F64x4>(());
             check(&s, "arrays");
             #[cfg(target_arch = "x86_64")]
             if let Some(v3) = pulp::x86::V3::try_new() {
                 s.shadow = [Rays4::NONE; BEAM / 4];
-                in_lanes(crate::bvh::Simd::Eight(v3), PointShadows { point: target.point, m, s: &mut s });
+                in_lanes(crate::bvh::Simd::Eight(v3), PointShadows { point: target.point, facing, s: &mut s });
                 check(&s, "AVX");
+            }
+        }
+    }
+    /// `Facing` answers `ShadowTarget::faces` for every lane, in
+    /// lucent-light's arrays and in AVX registers (where the CPU has
+    /// them): random points and normals, points on the light's plane
+    /// through them (0, which does not face), NaN (which does), and beams
+    /// that are not a whole number of fours.
+    #[test]
+    fn points_facing_a_light_in_lanes_are_each_alone() {
+        let mut rng = Rng::new(12);
+        let lights = [Light::point(DVec3::new(2.0, 4.0, -3.0), DVec3::ONE), Light::directional(DVec3::Y, DVec3::ONE)];
+        for light in &lights {
+            let target = ShadowTarget::of(light);
+            for n in [1, 6, BEAM] {
+                let mut at = BeamPoints::new();
+                for k in 0..n {
+                    let mut v = || DVec3::new(rng.next_f64(), rng.next_f64(), rng.next_f64()) * 2.0 - 1.0;
+                    let (p, ng) = match k % 5 {
+                        1 => (DVec3::ZERO, DVec3::ZERO),
+                        2 => (DVec3::new(f64::NAN, 0.0, 0.0), v()),
+                        // Points about the light, so that each coordinate decides.
+                        _ => (v() * 5.0, v()),
+                    };
+                    for c in 0..3 {
+                        (at.p[c][k], at.ng[c][k]) = (p[c], ng[c]);
+                    }
+                }
+                let want: u32 = (0..n)
+                    .map(|k| u32::from(target.faces(BeamPoints::lane(&at.p, k), BeamPoints::lane(&at.ng, k))) << k)
+                    .sum();
+                let arrays = Facing { position: target.position, n, at: &at }.run::<lucent_light::lanes::F64x4>(());
+                assert_eq!(arrays, want, "arrays, {n} lanes");
+                assert!(want != 0 && want.count_ones() < n as u32 || n == 1, "{want:#b}: both answers");
+                #[cfg(target_arch = "x86_64")]
+                if let Some(v3) = pulp::x86::V3::try_new() {
+                    let avx = in_lanes(crate::bvh::Simd::Eight(v3), Facing { position: target.position, n, at: &at });
+                    assert_eq!(avx, want, "AVX, {n} lanes");
+                }
             }
         }
     }
