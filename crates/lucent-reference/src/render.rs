@@ -891,49 +891,6 @@ impl InLanes for Facing<'_> {
     }
 }
 
-/// A beam's first `n` hits resolved in columns (`Scratch::at`):
-/// [`Geometry::surfaces`] four at a time, with the shadow rays' origins
-/// off them and each hit's object.
-struct Resolve<'t, 's> {
-    tracer: &'t Tracer<'t>,
-    n: usize,
-    s: &'s mut Scratch,
-}
-
-impl InLanes for Resolve<'_, '_> {
-    type Output = ();
-
-    #[inline(always)]
-    fn run<L: Lanes>(self, token: L::Token) {
-        let (s, geometry) = (self.s, self.tracer.geometry);
-        let mut lit = 0;
-        for f in 0..self.n.div_ceil(LANES) {
-            let start = LANES * f;
-            let end = self.n.min(start + LANES);
-            let mut dirs = [[0.0; LANES]; 3];
-            for k in start..end {
-                let (d, i) = (s.camera[k].dir, k - start);
-                (dirs[0][i], dirs[1][i], dirs[2][i]) = (d.x, d.y, d.z);
-                if let Some(h) = &s.hits[k] {
-                    let object = geometry.triangles[h.prim as usize].object;
-                    s.at.object[k] = object;
-                    lit |= u32::from(matches!(geometry.objects[object as usize].surface, Surface::Lit)) << k;
-                }
-            }
-            let sl = geometry.surfaces::<L>(token, &s.hits[start..end], &dirs);
-            for c in 0..3 {
-                // `SurfacePoint::origin(true)`: p + offset ng.
-                let origin = sl.p[c] + sl.offset * sl.ng[c];
-                for (column, v) in [(&mut s.at.p, sl.p[c]), (&mut s.at.ng, sl.ng[c]), (&mut s.at.ns, sl.ns[c])] {
-                    column[c][start..start + LANES].copy_from_slice(&v.to_array());
-                }
-                s.at.origin[c][start..start + LANES].copy_from_slice(&origin.to_array());
-            }
-        }
-        s.at.lit = lit;
-    }
-}
-
 /// Work on four f64 lanes at a time, for [`in_lanes`] to run.
 trait InLanes {
     type Output;
@@ -969,19 +926,25 @@ impl<J: InLanes> pulp::NullaryFnOnce for Avx2<J> {
     }
 }
 
-/// [`Tracer::shade_lit`] as a job in lanes.
-struct ShadeLit<'t, 's> {
+/// A step of a beam's work in lanes: its first `n` hits resolved
+/// ([`Tracer::resolve_lanes`]), or its lit points shaded ([`Tracer::shade_lit`]).
+struct BeamStep<'t, 's> {
     tracer: &'t Tracer<'t>,
     n: usize,
     s: &'s mut Scratch,
+    shade: bool,
 }
 
-impl InLanes for ShadeLit<'_, '_> {
+impl InLanes for BeamStep<'_, '_> {
     type Output = ();
 
     #[inline(always)]
     fn run<L: Lanes>(self, token: L::Token) {
-        self.tracer.shade_lit_lanes::<L>(token, self.n, self.s);
+        if self.shade {
+            self.tracer.shade_lit_lanes::<L>(token, self.n, self.s);
+        } else {
+            self.tracer.resolve_lanes::<L>(token, self.n, self.s);
+        }
     }
 }
 
@@ -1271,7 +1234,7 @@ impl Tracer<'_> {
             let rays = &s.rays[..n.div_ceil(4)];
             self.geometry.bvh.intersect_fours(rays, &s.t_min[..n], &s.t_max[..n], &mut s.hits[..n]);
         }
-        in_lanes(self.geometry.bvh.simd(), Resolve { tracer: self, n, s });
+        in_lanes(self.geometry.bvh.simd(), BeamStep { tracer: self, n, s, shade: false });
         s.shaded[..n].fill(None);
         self.light_masks(n, s);
     }
@@ -1314,7 +1277,41 @@ impl Tracer<'_> {
         if !self.geometry.batch_shading {
             return;
         }
-        in_lanes(self.geometry.bvh.simd(), ShadeLit { tracer: self, n, s });
+        in_lanes(self.geometry.bvh.simd(), BeamStep { tracer: self, n, s, shade: true });
+    }
+
+    /// The first `n` hits of `s` resolved in columns (`s.at`):
+    /// [`Geometry::surfaces`] four at a time, with the shadow rays' origins
+    /// off them and each hit's object, under whatever CPU features its
+    /// caller has.
+    #[inline(always)]
+    fn resolve_lanes<L: Lanes>(&self, token: L::Token, n: usize, s: &mut Scratch) {
+        let geometry = self.geometry;
+        let mut lit = 0;
+        for f in 0..n.div_ceil(LANES) {
+            let start = LANES * f;
+            let end = n.min(start + LANES);
+            let mut dirs = [[0.0; LANES]; 3];
+            for k in start..end {
+                let (d, i) = (s.camera[k].dir, k - start);
+                (dirs[0][i], dirs[1][i], dirs[2][i]) = (d.x, d.y, d.z);
+                if let Some(h) = &s.hits[k] {
+                    let object = geometry.triangles[h.prim as usize].object;
+                    s.at.object[k] = object;
+                    lit |= u32::from(matches!(geometry.objects[object as usize].surface, Surface::Lit)) << k;
+                }
+            }
+            let sl = geometry.surfaces::<L>(token, &s.hits[start..end], &dirs);
+            for c in 0..3 {
+                // `SurfacePoint::origin(true)`: p + offset ng.
+                let origin = sl.p[c] + sl.offset * sl.ng[c];
+                for (column, v) in [(&mut s.at.p, sl.p[c]), (&mut s.at.ng, sl.ng[c]), (&mut s.at.ns, sl.ns[c])] {
+                    column[c][start..start + LANES].copy_from_slice(&v.to_array());
+                }
+                s.at.origin[c][start..start + LANES].copy_from_slice(&origin.to_array());
+            }
+        }
+        s.at.lit = lit;
     }
 
     /// [`Self::shade_lit`] under whatever CPU features its caller has.
