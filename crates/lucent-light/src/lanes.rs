@@ -64,6 +64,15 @@ pub trait Lanes: Copy + Add<Output = Self> + Sub<Output = Self> + Mul<Output = S
     fn and(a: Self::Mask, b: Self::Mask) -> Self::Mask;
     /// `a` where `mask`, else `b`: the bits of one or the other.
     fn select(mask: Self::Mask, a: Self, b: Self) -> Self;
+    /// The first three columns of four rows (lane `k` of column `c` is
+    /// `rows[k][c]`): for a caller that gathers each lane's vector as a
+    /// row, where a transpose in registers costs less than a column
+    /// gathered a lane at a time.
+    #[inline(always)]
+    fn columns(token: Self::Token, rows: &[[f64; LANES]; LANES]) -> [Self; 3] {
+        let column = |c: usize| Self::from_array(token, [rows[0][c], rows[1][c], rows[2][c], rows[3][c]]);
+        [column(0), column(1), column(2)]
+    }
 }
 
 /// One `f64` a lane, as arrays: the [`Lanes`] every CPU has.
@@ -393,7 +402,7 @@ impl<L: Lanes> Points<L> {
         // without the caller's CPU features).
         let mut finite = [false; LANES];
         for k in 0..LANES {
-            finite[k] = x[k].is_finite() && y[k].is_finite() && z[k].is_finite();
+            finite[k] = x[k].is_finite() & y[k].is_finite() & z[k].is_finite();
         }
         let ones = L::splat(t, 1.0);
         let finite_mask = L::from_array(t, finite.map(|f| if f { 1.0 } else { 0.0 })).eq(ones);

@@ -46,12 +46,30 @@ enum Axis {
 
 impl Axis {
     /// The axis of index `k` (0, 1 or 2; anything else is z).
-    fn of(k: u8) -> Axis {
+    const fn of(k: u8) -> Axis {
         match k {
             0 => Axis::X,
             1 => Axis::Y,
             _ => Axis::Z,
         }
+    }
+
+    /// [`crate::ray::axes_of`] as axes, by table (a packet's shared
+    /// permutation is made every walk, and three [`Axis::of`] cost more
+    /// than the lookup).
+    #[inline(always)]
+    fn permutation(on_x: bool, on_y: bool, swap: bool) -> [Axis; 3] {
+        const TABLE: [[Axis; 3]; 6] = {
+            let mut table = [[Axis::X; 3]; 6];
+            let mut i = 0;
+            while i < 6 {
+                let k = crate::ray::AXES[i];
+                table[i] = [Axis::of(k[0]), Axis::of(k[1]), Axis::of(k[2])];
+                i += 1;
+            }
+            table
+        };
+        TABLE[crate::ray::axes_index(on_x, on_y, swap)]
     }
 }
 

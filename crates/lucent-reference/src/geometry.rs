@@ -18,8 +18,12 @@ use lucent_scene::{Scene, Surface};
 /// Per-triangle data for shading, stored in BVH order.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct TriangleData {
-    /// Eye-space vertex normals, not normalised (the GPU interpolates them so).
-    pub normals: [Vec3; 3],
+    /// Eye-space vertices (the BVH's triangle), padded to four (w is 0) so
+    /// that resolving hits four at a time loads each whole ([`Geometry::surfaces`]).
+    pub vertices: [Vec4; 3],
+    /// Eye-space vertex normals, not normalised (the GPU interpolates them
+    /// so), padded likewise.
+    pub normals: [Vec4; 3],
     /// Index into the scene's objects.
     pub object: u32,
     /// Whether the object's model reads the tangent or the texture
@@ -176,7 +180,8 @@ impl Geometry {
                 let normal = lucent_light::safe_normalize((pb - pa).cross(pc - pa));
                 positions.push(tri);
                 data.push(TriangleData {
-                    normals: [normals[a], normals[b], normals[c]],
+                    vertices: tri.map(|v| v.extend(0.0)),
+                    normals: [normals[a], normals[b], normals[c]].map(|n| n.extend(0.0)),
                     object: index as u32,
                     reads_frame,
                     scale,
@@ -202,15 +207,14 @@ impl Geometry {
     /// called once a hit and its result is large, so a call would copy it.
     #[inline(always)]
     pub(crate) fn surface(&self, hit: &Hit, dir: DVec3) -> SurfacePoint {
-        let tri = &self.bvh.triangles()[hit.prim as usize];
         let data = &self.triangles[hit.prim as usize];
-        let [a, b, c] = tri.map(|v| v.as_dvec3());
+        let [a, b, c] = data.vertices.map(|v| v.truncate().as_dvec3());
         let [w0, w1, w2] = hit.bary;
         // From the barycentrics rather than origin + t dir: the point then
         // lies on the triangle's plane to f64 precision.
         let p = w0 * a + w1 * b + w2 * c;
         let mut ng = data.normal;
-        let [n0, n1, n2] = data.normals.map(|n| n.as_dvec3());
+        let [n0, n1, n2] = data.normals.map(|n| n.truncate().as_dvec3());
         let mut ns = w0 * n0 + w1 * n1 + w2 * n2;
         let front = ng.dot(dir) <= 0.0;
         if !front {
@@ -242,39 +246,51 @@ impl Geometry {
         hits: &[Option<Hit>],
         dirs: &[[f64; LANES]; 3],
     ) -> SurfaceLanes<L> {
-        // Per vertex and axis, a lane a hit (loops: a closure may be
-        // compiled without the caller's CPU features).
-        let (mut v, mut n) = ([[[0.0; LANES]; 3]; 3], [[[0.0; LANES]; 3]; 3]);
-        let (mut w, mut ng, mut scale) = ([[0.0; LANES]; 3], [[0.0; LANES]; 3], [0.0; LANES]);
-        for (i, hit) in hits.iter().enumerate().take(LANES) {
-            if let Some(h) = hit {
-                let tri = &self.bvh.triangles()[h.prim as usize];
+        // Each lane's vectors as rows of four, turned into columns in
+        // registers (loops: a closure may be compiled without the caller's
+        // CPU features). f32 to f64 is exact, so converting whole rows is
+        // converting each component.
+        let mut v = [[[0.0; LANES]; LANES]; 3];
+        let mut n = [[[0.0; LANES]; LANES]; 3];
+        let (mut w, mut ng, mut scale) = ([[0.0; LANES]; LANES], [[0.0; LANES]; LANES], [0.0; LANES]);
+        for i in 0..LANES {
+            if let Some(Some(h)) = hits.get(i) {
                 let data = &self.triangles[h.prim as usize];
                 for j in 0..3 {
-                    for c in 0..3 {
-                        v[j][c][i] = f64::from(tri[j][c]);
-                        n[j][c][i] = f64::from(data.normals[j][c]);
-                    }
-                    w[j][i] = h.bary[j];
-                    ng[j][i] = data.normal[j];
+                    v[j][i] = data.vertices[j].as_dvec4().to_array();
+                    n[j][i] = data.normals[j].as_dvec4().to_array();
                 }
+                w[i] = [h.bary[0], h.bary[1], h.bary[2], 0.0];
+                ng[i] = data.normal.extend(0.0).to_array();
                 scale[i] = f64::from(data.scale);
+            } else {
+                for j in 0..3 {
+                    (v[j][i], n[j][i]) = ([0.0; LANES], [0.0; LANES]);
+                }
+                (w[i], ng[i], scale[i]) = ([0.0; LANES], [0.0; LANES], 0.0);
             }
         }
-        let (w0, w1, w2) = (L::from_array(t, w[0]), L::from_array(t, w[1]), L::from_array(t, w[2]));
+        let [w0, w1, w2] = L::columns(t, &w);
+        let [ax, ay, az] = L::columns(t, &v[0]);
+        let [bx, by, bz] = L::columns(t, &v[1]);
+        let [cx, cy, cz] = L::columns(t, &v[2]);
+        let [n0x, n0y, n0z] = L::columns(t, &n[0]);
+        let [n1x, n1y, n1z] = L::columns(t, &n[1]);
+        let [n2x, n2y, n2z] = L::columns(t, &n[2]);
+        let (a, b, cc) = ([ax, ay, az], [bx, by, bz], [cx, cy, cz]);
+        let (n0, n1, n2) = ([n0x, n0y, n0z], [n1x, n1y, n1z], [n2x, n2y, n2z]);
         let mut out = SurfaceLanes {
             p: [L::splat(t, 0.0); 3],
             ng: [L::splat(t, 0.0); 3],
             ns: [L::splat(t, 0.0); 3],
             offset: L::splat(t, OFFSET) * L::from_array(t, scale),
         };
+        let ng = L::columns(t, &ng);
         let mut d = L::splat(t, 0.0);
         for c in 0..3 {
-            let (a, b, cc) = (L::from_array(t, v[0][c]), L::from_array(t, v[1][c]), L::from_array(t, v[2][c]));
-            out.p[c] = w0 * a + w1 * b + w2 * cc;
-            let (n0, n1, n2) = (L::from_array(t, n[0][c]), L::from_array(t, n[1][c]), L::from_array(t, n[2][c]));
-            out.ns[c] = w0 * n0 + w1 * n1 + w2 * n2;
-            out.ng[c] = L::from_array(t, ng[c]);
+            out.p[c] = w0 * a[c] + w1 * b[c] + w2 * cc[c];
+            out.ns[c] = w0 * n0[c] + w1 * n1[c] + w2 * n2[c];
+            out.ng[c] = ng[c];
             // `DVec3::dot`'s order: (x + y) + z.
             let term = out.ng[c] * L::from_array(t, dirs[c]);
             d = if c == 0 { term } else { d + term };

@@ -26,7 +26,7 @@ pub struct Ray {
 
 /// [`Ray::axes`] by `2 kz + swapped`: kx and ky are the axes after kz,
 /// swapped where `dir[kz] < 0`.
-const AXES: [[u8; 3]; 6] = [[1, 2, 0], [2, 1, 0], [2, 0, 1], [0, 2, 1], [0, 1, 2], [1, 0, 2]];
+pub(crate) const AXES: [[u8; 3]; 6] = [[1, 2, 0], [2, 1, 0], [2, 0, 1], [0, 2, 1], [0, 1, 2], [1, 0, 2]];
 
 impl Ray {
     /// A ray from `origin` along `dir`. A zero or non-finite `dir` (or
@@ -144,9 +144,15 @@ pub struct Rays4 {
 /// both) or z (neither), its other two swapped where `swap`.
 #[inline(always)]
 pub(crate) fn axes_of(on_x: bool, on_y: bool, swap: bool) -> [u8; 3] {
+    AXES[axes_index(on_x, on_y, swap)]
+}
+
+/// Where [`axes_of`]'s permutation lies in [`AXES`].
+#[inline(always)]
+pub(crate) fn axes_index(on_x: bool, on_y: bool, swap: bool) -> usize {
     // kz is 0 on x, 1 on y, else 2; the permutation `axes` makes of it, by table.
     let kz = 2 - 2 * usize::from(on_x) - usize::from(on_y);
-    AXES[2 * kz + usize::from(swap)]
+    2 * kz + usize::from(swap)
 }
 
 impl Rays4 {

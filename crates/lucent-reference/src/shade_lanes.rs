@@ -90,6 +90,21 @@ impl Lanes for Avx {
     fn select(mask: AvxMask, a: Self, b: Self) -> Self {
         a.with(a.simd.avx._mm256_blendv_pd(b.v, a.v, mask.v))
     }
+
+    #[inline(always)]
+    fn columns(simd: V3, rows: &[[f64; LANES]; LANES]) -> [Self; 3] {
+        let avx = simd.avx;
+        let [r0, r1, r2, r3]: [__m256d; LANES] =
+            [pulp::cast(rows[0]), pulp::cast(rows[1]), pulp::cast(rows[2]), pulp::cast(rows[3])];
+        // Pairs of rows interleaved, then their halves joined.
+        let (even01, odd01) = (avx._mm256_unpacklo_pd(r0, r1), avx._mm256_unpackhi_pd(r0, r1));
+        let (even23, odd23) = (avx._mm256_unpacklo_pd(r2, r3), avx._mm256_unpackhi_pd(r2, r3));
+        [
+            Avx { simd, v: avx._mm256_permute2f128_pd::<0x20>(even01, even23) },
+            Avx { simd, v: avx._mm256_permute2f128_pd::<0x20>(odd01, odd23) },
+            Avx { simd, v: avx._mm256_permute2f128_pd::<0x31>(even01, even23) },
+        ]
+    }
 }
 
 #[cfg(test)]

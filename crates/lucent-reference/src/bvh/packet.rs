@@ -139,8 +139,8 @@ impl<L: Lanes> Packet<L> {
             }
         }
         let [origin, inv_dir, shear] = fields;
-        let k = crate::ray::axes_of(first[0], first[1], first[2]);
-        Self { origin, inv_dir, shear, shared_k: shared.then_some(k.map(Axis::of)), token }
+        let k = Axis::permutation(first[0], first[1], first[2]);
+        Self { origin, inv_dir, shear, shared_k: shared.then_some(k), token }
     }
 
     /// [`Packet::of_fours`] where every lane is a ray of the beam (`fours`
@@ -156,12 +156,12 @@ impl<L: Lanes> Packet<L> {
             let m = m & all;
             shared &= (m == 0) | (m == all);
         }
-        let k = crate::ray::axes_of(a.kz_x & 1 == 1, a.kz_y & 1 == 1, a.swap & 1 == 1);
+        let k = Axis::permutation(a.kz_x & 1 == 1, a.kz_y & 1 == 1, a.swap & 1 == 1);
         Self {
             origin: joined(token, &a.origin, &b.origin),
             inv_dir: joined(token, &a.inv_dir, &b.inv_dir),
             shear: joined(token, &a.shear, &b.shear),
-            shared_k: shared.then_some(k.map(Axis::of)),
+            shared_k: shared.then_some(k),
             token,
         }
     }
