@@ -1241,16 +1241,26 @@ impl Tracer<'_> {
 
     /// What camera ray `r`, lane `lane` of `traced`, brings back: as
     /// [`Self::primary`] with its shadow rays already traced.
+    ///
+    /// Inlined for the lanes shaded in a batch (most of them), whose value
+    /// is ready; the others call [`Self::shade_alone`].
+    #[inline(always)]
     fn shade_lane(&self, traced: &Scratch, lane: usize, rng: &mut Rng, stats: &mut RenderStats) -> DVec3 {
+        if let Some(v) = traced.shaded[lane] {
+            stats.primary += 1;
+            stats.shadow += traced.shadow_rays[lane];
+            return v;
+        }
+        self.shade_alone(traced, lane, rng, stats)
+    }
+
+    /// [`Self::shade_lane`] of a lane not shaded in a batch.
+    fn shade_alone(&self, traced: &Scratch, lane: usize, rng: &mut Rng, stats: &mut RenderStats) -> DVec3 {
         let r = &traced.camera[lane];
         stats.primary += 1;
         let Some(hit) = &traced.hits[lane] else { return self.miss(r) };
         let object = &self.geometry.objects[traced.at.object[lane] as usize];
         match object.surface {
-            Surface::Lit if traced.shaded[lane].is_some() => {
-                stats.shadow += traced.shadow_rays[lane];
-                traced.shaded[lane].unwrap_or_default()
-            }
             // The hit as a row only here, where it is shaded alone.
             Surface::Lit => {
                 let sp = self.geometry.surface(hit, r.dir);
@@ -1317,12 +1327,38 @@ impl Tracer<'_> {
     /// [`Self::shade_lit`] under whatever CPU features its caller has.
     #[inline(always)]
     fn shade_lit_lanes<L: Lanes>(&self, token: L::Token, n: usize, s: &mut Scratch) {
-        // The lanes to shade, by object (stable: in lane order within one).
+        let mut rest = s.at.lit & if n < 32 { (1 << n) - 1 } else { u32::MAX };
+        // Whole fours of one object's points seen from the eye, as most
+        // are: their columns loaded as they lie.
+        if self.camera.is_pinhole() {
+            for f in 0..n / LANES {
+                let (k, object) = (LANES * f, s.at.object[LANES * f]);
+                let same = s.at.object[k..k + LANES].iter().all(|&o| o == object);
+                if rest >> k & 0b1111 != 0b1111 || !same {
+                    continue;
+                }
+                let ObjectData { model, material, .. } = &self.geometry.objects[object as usize];
+                let (p, ns) = (&s.at.p, &s.at.ns);
+                let four = |c: &[f64; BEAM]| -> [f64; LANES] { c[k..k + LANES].try_into().expect("four lanes") };
+                let at = lucent_light::lanes::PointColumns {
+                    position: [four(&p[0]), four(&p[1]), four(&p[2])],
+                    normal: [four(&ns[0]), four(&ns[1]), four(&ns[2])],
+                };
+                let lights = [0, 1, 2, 3].map(|i| &self.light_sets[s.masks[k + i]]);
+                if let Some(values) = model.shade_columns::<L>(token, &at, material, lights) {
+                    for (i, v) in values.into_iter().enumerate() {
+                        s.shaded[k + i] = Some(v);
+                    }
+                    rest &= !(0b1111 << k);
+                }
+            }
+        }
+        // The rest by object (stable: in lane order within one).
         let mut lanes = [(0u32, 0usize); BEAM];
         let (mut m, mut sorted) = (0, true);
-        for k in lanes_of(s.at.lit) {
+        for k in lanes_of(rest) {
             let object = s.at.object[k];
-            if k < n && self.geometry.objects[object as usize].model.shades_in_lanes() {
+            if self.geometry.objects[object as usize].model.shades_in_lanes() {
                 // In lane order, so sorted where the objects are.
                 sorted &= m == 0 || lanes[m - 1].0 <= object;
                 lanes[m] = (object, k);
