@@ -344,7 +344,7 @@ impl<'a> LightLanes<'a> {
         let light = &self.lights[0].items()[i];
         let fixed = self.lights[0].direction(i);
         let dir = match fixed {
-            Some(d) if at.finite == [true; LANES] => DVec3x4::splat(t, d),
+            Some(d) if at.all_finite => DVec3x4::splat(t, d),
             _ => {
                 let p = light.position;
                 let to = DVec3x4::splat(t, p.truncate()) - at.position.scale(L::splat(t, p.w));
@@ -389,28 +389,27 @@ impl PointColumns {
 pub(crate) struct Points<L: Lanes> {
     pub(crate) normal: DVec3x4<L>,
     pub(crate) position: DVec3x4<L>,
-    /// Whether each lane's position is finite, as [`Lights::towards`] asks.
-    finite: [bool; LANES],
+    /// Whether every lane's position is finite, and which are, as
+    /// [`Lights::towards`] asks.
+    all_finite: bool,
     finite_mask: L::Mask,
 }
 
 impl<L: Lanes> Points<L> {
     #[inline(always)]
     fn new(t: L::Token, at: &PointColumns) -> Self {
-        let [x, y, z] = at.position;
-        // `DVec3::is_finite` a lane (a loop: a closure may be compiled
-        // without the caller's CPU features).
-        let mut finite = [false; LANES];
-        for k in 0..LANES {
-            finite[k] = x[k].is_finite() & y[k].is_finite() & z[k].is_finite();
-        }
-        let ones = L::splat(t, 1.0);
-        let finite_mask = L::from_array(t, finite.map(|f| if f { 1.0 } else { 0.0 })).eq(ones);
+        let position = DVec3x4::from_columns(t, &at.position);
+        // `DVec3::is_finite` a lane: `v - v` is 0 for a finite `v` and NaN
+        // for an infinite or NaN one, and so is their sum; over the lanes
+        // too.
+        let p: DVec3x4<L> = position;
+        let spread: L = (p.x - p.x) + (p.y - p.y) + (p.z - p.z);
+        let lanes = spread.to_array();
         Self {
             normal: DVec3x4::from_columns(t, &at.normal),
-            position: DVec3x4::from_columns(t, &at.position),
-            finite,
-            finite_mask,
+            position,
+            all_finite: lanes[0] + lanes[1] + lanes[2] + lanes[3] == 0.0,
+            finite_mask: spread.eq(L::splat(t, 0.0)),
         }
     }
 }
