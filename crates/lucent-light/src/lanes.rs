@@ -403,6 +403,7 @@ impl<L: Lanes> Points<L> {
         // for an infinite or NaN one, and so is their sum; over the lanes
         // too.
         let p: DVec3x4<L> = position;
+        #[allow(clippy::eq_op)] // `v - v` is the point: NaN where `v` is not finite.
         let spread: L = (p.x - p.x) + (p.y - p.y) + (p.z - p.z);
         let lanes = spread.to_array();
         Self {
