@@ -234,76 +234,58 @@ impl Geometry {
     }
 
     /// What [`Geometry::surface`] gives of up to four hits of rays
-    /// travelling along `dirs` (columns): the point, the normals and the
-    /// offset, computed in `L`'s lanes with `surface`'s operations in its
-    /// order (no fused multiply-add, the normals turned where the dot
-    /// product is not `<= 0`, NaN included), so the same bits. A lane
-    /// without a hit (or past `hits`) is zero throughout.
+    /// travelling along `dirs`: the point, the normals and the offset, as
+    /// columns of `L`'s lanes. Each hit is resolved as a row (x, y, z and
+    /// a zero, in `L`'s four lanes: one multiply of a weight by a whole
+    /// vertex) with `surface`'s operations in its order, no fused
+    /// multiply-add, so the same bits; the rows are then turned into
+    /// columns in registers. A lane without a hit (or past `hits`) is zero
+    /// throughout.
     #[inline(always)]
     pub(crate) fn surfaces<L: Lanes>(
         &self,
         t: L::Token,
         hits: &[Option<Hit>],
-        dirs: &[[f64; LANES]; 3],
+        dirs: &[DVec3; LANES],
     ) -> SurfaceLanes<L> {
-        // Each lane's vectors as rows of four, turned into columns in
-        // registers (loops: a closure may be compiled without the caller's
-        // CPU features). f32 to f64 is exact, so converting whole rows is
-        // converting each component.
-        let mut v = [[[0.0; LANES]; LANES]; 3];
-        let mut n = [[[0.0; LANES]; LANES]; 3];
-        let (mut w, mut ng, mut scale) = ([[0.0; LANES]; LANES], [[0.0; LANES]; LANES], [0.0; LANES]);
+        // (Loops, not closures: a closure may be compiled without the
+        // caller's CPU features.)
+        let (mut p, mut ng, mut ns) = ([[0.0; LANES]; LANES], [[0.0; LANES]; LANES], [[0.0; LANES]; LANES]);
+        let mut offset = [0.0; LANES];
         for i in 0..LANES {
-            if let Some(Some(h)) = hits.get(i) {
-                let data = &self.triangles[h.prim as usize];
-                for j in 0..3 {
-                    v[j][i] = data.vertices[j].as_dvec4().to_array();
-                    n[j][i] = data.normals[j].as_dvec4().to_array();
-                }
-                w[i] = [h.bary[0], h.bary[1], h.bary[2], 0.0];
-                ng[i] = data.normal.extend(0.0).to_array();
-                scale[i] = f64::from(data.scale);
-            } else {
-                for j in 0..3 {
-                    (v[j][i], n[j][i]) = ([0.0; LANES], [0.0; LANES]);
-                }
-                (w[i], ng[i], scale[i]) = ([0.0; LANES], [0.0; LANES], 0.0);
+            let Some(Some(h)) = hits.get(i) else {
+                (p[i], ng[i], ns[i]) = ([0.0; LANES], [0.0; LANES], [0.0; LANES]);
+                continue;
+            };
+            let data = &self.triangles[h.prim as usize];
+            // f32 to f64 is exact: a whole row converted is each component.
+            let [a, b, c] = data.vertices;
+            let (a, b, c) = (row::<L>(t, a), row::<L>(t, b), row::<L>(t, c));
+            let [n0, n1, n2] = data.normals;
+            let (n0, n1, n2) = (row::<L>(t, n0), row::<L>(t, n1), row::<L>(t, n2));
+            let (w0, w1, w2) = (L::splat(t, h.bary[0]), L::splat(t, h.bary[1]), L::splat(t, h.bary[2]));
+            let mut normal = L::from_array(t, data.normal.extend(0.0).to_array());
+            let mut shading = w0 * n0 + w1 * n1 + w2 * n2;
+            let front = data.normal.dot(dirs[i]) <= 0.0;
+            if !front {
+                (normal, shading) = (normal.neg(), shading.neg());
             }
+            (p[i], ng[i], ns[i]) = ((w0 * a + w1 * b + w2 * c).to_array(), normal.to_array(), shading.to_array());
+            offset[i] = OFFSET * f64::from(data.scale);
         }
-        let [w0, w1, w2] = L::columns(t, &w);
-        let [ax, ay, az] = L::columns(t, &v[0]);
-        let [bx, by, bz] = L::columns(t, &v[1]);
-        let [cx, cy, cz] = L::columns(t, &v[2]);
-        let [n0x, n0y, n0z] = L::columns(t, &n[0]);
-        let [n1x, n1y, n1z] = L::columns(t, &n[1]);
-        let [n2x, n2y, n2z] = L::columns(t, &n[2]);
-        let (a, b, cc) = ([ax, ay, az], [bx, by, bz], [cx, cy, cz]);
-        let (n0, n1, n2) = ([n0x, n0y, n0z], [n1x, n1y, n1z], [n2x, n2y, n2z]);
-        let mut out = SurfaceLanes {
-            p: [L::splat(t, 0.0); 3],
-            ng: [L::splat(t, 0.0); 3],
-            ns: [L::splat(t, 0.0); 3],
-            offset: L::splat(t, OFFSET) * L::from_array(t, scale),
-        };
-        let ng = L::columns(t, &ng);
-        let mut d = L::splat(t, 0.0);
-        for c in 0..3 {
-            out.p[c] = w0 * a[c] + w1 * b[c] + w2 * cc[c];
-            out.ns[c] = w0 * n0[c] + w1 * n1[c] + w2 * n2[c];
-            out.ng[c] = ng[c];
-            // `DVec3::dot`'s order: (x + y) + z.
-            let term = out.ng[c] * L::from_array(t, dirs[c]);
-            d = if c == 0 { term } else { d + term };
+        SurfaceLanes {
+            p: L::columns(t, &p),
+            ng: L::columns(t, &ng),
+            ns: L::columns(t, &ns),
+            offset: L::from_array(t, offset),
         }
-        // `front` is `d <= 0`: the normals turn where `d > 0` or `d` is NaN.
-        let (ahead, number) = (d.gt(L::splat(t, 0.0)), d.eq(d));
-        for c in 0..3 {
-            for v in [&mut out.ng[c], &mut out.ns[c]] {
-                *v = L::select(number, L::select(ahead, v.neg(), *v), v.neg());
-            }
-        }
-        out
     }
+}
+
+/// A padded f32 vector as a row of `L`'s lanes.
+#[inline(always)]
+fn row<L: Lanes>(t: L::Token, v: Vec4) -> L {
+    L::from_array(t, v.as_dvec4().to_array())
 }
 
 /// [`Geometry::surfaces`] of four hits: a lane a hit, a column an axis.
@@ -345,7 +327,6 @@ mod tests {
                     _ => DVec3::new(rng.next_f64() - 0.5, rng.next_f64() - 0.5, rng.next_f64() - 0.5),
                 };
             }
-            let columns = [0, 1, 2].map(|c| dirs.map(|d| d[c]));
             let mut check = |got: [[[f64; LANES]; 3]; 3], offset: [f64; LANES], how: &str| {
                 for i in 0..len {
                     let Some(hit) = &hits[i] else { continue };
@@ -360,11 +341,11 @@ mod tests {
                 }
             };
             let arrays = |l: [lucent_light::lanes::F64x4; 3]| l.map(|v| v.0);
-            let s = geometry.surfaces::<lucent_light::lanes::F64x4>((), &hits[..len], &columns);
+            let s = geometry.surfaces::<lucent_light::lanes::F64x4>((), &hits[..len], &dirs);
             check([arrays(s.p), arrays(s.ng), arrays(s.ns)], s.offset.0, "arrays");
             #[cfg(target_arch = "x86_64")]
             if let Some(v3) = pulp::x86::V3::try_new() {
-                let s = v3.vectorize(InAvx { geometry: &geometry, v3, hits: &hits[..len], dirs: &columns });
+                let s = v3.vectorize(InAvx { geometry: &geometry, v3, hits: &hits[..len], dirs: &dirs });
                 check(s.0, s.1, "AVX");
             }
         }
@@ -377,7 +358,7 @@ mod tests {
         geometry: &'a Geometry,
         v3: pulp::x86::V3,
         hits: &'a [Option<Hit>],
-        dirs: &'a [[f64; LANES]; 3],
+        dirs: &'a [DVec3; LANES],
     }
 
     #[cfg(target_arch = "x86_64")]

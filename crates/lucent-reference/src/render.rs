@@ -1301,10 +1301,9 @@ impl Tracer<'_> {
         for f in 0..n.div_ceil(LANES) {
             let start = LANES * f;
             let end = n.min(start + LANES);
-            let mut dirs = [[0.0; LANES]; 3];
+            let mut dirs = [DVec3::ZERO; LANES];
             for k in start..end {
-                let (d, i) = (s.camera[k].dir, k - start);
-                (dirs[0][i], dirs[1][i], dirs[2][i]) = (d.x, d.y, d.z);
+                dirs[k - start] = s.camera[k].dir;
                 if let Some(h) = &s.hits[k] {
                     let object = geometry.triangles[h.prim as usize].object;
                     s.at.object[k] = object;
