@@ -12,13 +12,10 @@
 //!   four lanes, and on 1 and 2 with lit points shaded one at a time
 //!   (`Prepared::with_batch_shading(false)`), and on 1 with camera and
 //!   shadow rays made one at a time (`Prepared::with_lane_setup(false)`),
-//!   and on 1 with every hit's tangent and texture coordinates
-//!   interpolated (`Prepared::with_lazy_hits(false)`),
 //!   in interleaved rounds: the median rays per second (primary plus
 //!   shadow) with the lowest and highest, and round by round the default
 //!   width's gain over four lanes, the batch shading's over one point at a
-//!   time, the rays made in lanes over one at a time and the hits resolved
-//!   as the models read them over whole;
+//!   time and the rays made in lanes over one at a time;
 //! - the walks alone on the same rays at the default width and at four;
 //! - 1024x1024 at 1 sample, and ambient occlusion at 64 rays per pixel;
 //! - where `python3 -c "import mitsuba"` works (`pip install mitsuba`),
@@ -37,7 +34,7 @@
 //! separated by commas. `PART=once` (never run otherwise) renders the
 //! 256x256 x 32 scene once on one thread and prints a hash of its pixels'
 //! bits: run under `valgrind --tool=cachegrind` its instruction count
-//! (2.61 G at this writing) decides between two versions of the tracer
+//! (2.07 G at this writing) decides between two versions of the tracer
 //! where timings on a shared machine cannot, and the hash says whether
 //! they render the same bits.
 //!
@@ -145,8 +142,7 @@ fn renders(
     let four = Prepared::new(scene).expect("a valid scene").with_lanes(LaneWidth::Four);
     let single = Prepared::new(scene).expect("a valid scene").with_batch_shading(false);
     let one_by_one = Prepared::new(scene).expect("a valid scene").with_lane_setup(false);
-    let whole = Prepared::new(scene).expect("a valid scene").with_lazy_hits(false);
-    let mut rates: [Vec<f64>; 7] = Default::default();
+    let mut rates: [Vec<f64>; 6] = Default::default();
     let mut rays = 0;
     let runs = [
         (&pools[0], prepared),
@@ -155,7 +151,6 @@ fn renders(
         (&pools[0], &single),
         (&pools[1], &single),
         (&pools[0], &one_by_one),
-        (&pools[0], &whole),
     ];
     for _ in 0..ROUNDS {
         for (k, (pool, prepared)) in runs.iter().enumerate() {
@@ -167,8 +162,7 @@ fn renders(
         }
     }
     let gain = |a: usize, b: usize| -> Vec<f64> { rates[a].iter().zip(&rates[b]).map(|(a, b)| a / b).collect() };
-    let (gains, batch_gains, mut setup_gains, mut lazy_gains) =
-        (gain(1, 2), [gain(0, 3), gain(1, 4)], gain(0, 5), gain(0, 6));
+    let (gains, batch_gains, mut setup_gains) = (gain(1, 2), [gain(0, 3), gain(1, 4)], gain(0, 5));
     let names = [
         "1 thread(s)",
         "2 thread(s)",
@@ -176,7 +170,6 @@ fn renders(
         "1 thread(s), shading one point at a time",
         "2 thread(s), shading one point at a time",
         "1 thread(s), camera and shadow rays made one at a time",
-        "1 thread(s), every hit resolved whole",
     ];
     for (k, what) in names.into_iter().enumerate() {
         let (lo, hi) = range(&rates[k]);
@@ -204,12 +197,6 @@ fn renders(
         "camera and shadow rays made four at a time over one at a time, 1 thread, the same rounds: {:.3}x the rays \
          per second (range {lo:.3} to {hi:.3})",
         median(&mut setup_gains)
-    );
-    let (lo, hi) = range(&lazy_gains);
-    println!(
-        "hits resolved as the models read them over whole, 1 thread, the same rounds: {:.3}x the rays per second \
-         (range {lo:.3} to {hi:.3})",
-        median(&mut lazy_gains)
     );
 }
 

@@ -64,9 +64,9 @@ pub(crate) struct Geometry {
     pub objects: Vec<ObjectData>,
     /// Whether a hit's tangent and texture coordinates are interpolated only
     /// for the models that read them (`Prepared::with_lazy_hits`); off,
-    /// for every hit, as the bench measures it against.
+    /// for every hit resolved as a row.
     pub lazy_hits: bool,
-    /// Whether lit points are shaded four at a time (`Model::shade_lanes`);
+    /// Whether lit points are shaded four at a time (`Model::shade_columns`);
     /// off, one at a time, as the bench measures the batches against.
     pub batch_shading: bool,
     /// Whether camera and shadow rays are made four at a time in lanes

@@ -352,10 +352,11 @@ impl<'a> Prepared<'a> {
         self.geometry.bvh.lanes()
     }
 
-    /// This prepared scene shading its lit points four at a time through
-    /// `lucent_light::Model::shade_lanes` (`true`, the default) or one at
-    /// a time through `Model::shade` (`false`): the same image, bit for
-    /// bit; the rays bench measures one against the other.
+    /// This prepared scene shading its lit points four at a time from a
+    /// beam's columns through `lucent_light::Model::shade_columns` (`true`,
+    /// the default) or one at a time, each hit resolved as a row, through
+    /// `Model::shade` (`false`): the same image, bit for bit; the rays
+    /// bench measures one against the other.
     pub fn with_batch_shading(mut self, on: bool) -> Self {
         self.geometry.batch_shading = on;
         self
@@ -376,8 +377,10 @@ impl<'a> Prepared<'a> {
     /// This prepared scene interpolating a hit's tangent and texture
     /// coordinates only where the object's model reads them (`true`, the
     /// default; `lucent_light::Model::reads_surface`) or at every hit
-    /// (`false`): the same image, bit for bit; the rays bench measures one
-    /// against the other.
+    /// resolved one at a time (`false`): the same image, bit for bit.
+    /// Points shaded in batches are resolved in columns and never read
+    /// either, so on scenes of such models (the rays bench's) the two do
+    /// the same work; `tests/lanes.rs` checks a textured scene both ways.
     pub fn with_lazy_hits(mut self, on: bool) -> Self {
         self.geometry.lazy_hits = on;
         self
@@ -1274,10 +1277,10 @@ impl Tracer<'_> {
 
     /// The radiance of the lit points of the first `n` lanes of `s` whose
     /// model shades in lanes (`Model::shades_in_lanes`), into `s.shaded`:
-    /// the points of one object four at a time through
-    /// `Model::shade_lanes`, each with its lane's lights (`s.masks`) and
-    /// the whole ambient (no AO), the bits [`Self::lit_with`] gives each
-    /// alone.
+    /// the points of one object four at a time from the beam's columns
+    /// through `Model::shade_columns`, each with its lane's lights
+    /// (`s.masks`) and the whole ambient (no AO), the bits
+    /// [`Self::lit_with`] gives each alone.
     ///
     /// Where the walks run eight lanes, this runs compiled for the same
     /// CPU features, with the four points' f64 arithmetic in one AVX

@@ -1,11 +1,14 @@
-//! The tracer's batch shading in AVX2 registers: `lucent_light`'s
-//! [`Lanes`] for `pulp`'s `V3` token, so that `Model::shade_lanes` runs
-//! four surface points' f64 arithmetic one instruction a step (the plain
-//! arrays of `Model::shade4` compile to two-lane SSE2 at best). Each
+//! The tracer's f64 lanes in AVX2 registers: `lucent_light`'s [`Lanes`]
+//! for `pulp`'s `V3` token, so that the batch shading
+//! (`Model::shade_columns`), the hits resolved four at a time
+//! (`Geometry::surfaces`) and the rays made in lanes run four lanes' f64
+//! arithmetic one instruction a step (the plain arrays of
+//! `Model::shade4` compile to two-lane SSE2 at best). Each
 //! operation is the IEEE one of the scalar models, lane by lane: no fused
 //! multiply-add, ordered quiet comparisons as Rust's, `max(x, 0)` as
 //! `maxpd` takes it (x where x > 0, else +0, NaN included: what
-//! `f64::max(x, 0.0)` compiles to), negation as a sign flip.
+//! `f64::max(x, 0.0)` compiles to), negation as a sign flip; rows turned
+//! into columns by shuffles, which move bits and compute nothing.
 
 use lucent_light::lanes::{LANES, Lanes};
 use pulp::x86::V3;
