@@ -26,6 +26,10 @@ pub(crate) struct TriangleData {
     pub normals: [Vec4; 3],
     /// Index into the scene's objects.
     pub object: u32,
+    /// Whether the object's surface is [`Surface::Lit`] (shaded by its
+    /// model, its shadow rays traced), kept here for the hits resolved
+    /// four at a time.
+    pub lit: bool,
     /// Whether the object's model reads the tangent or the texture
     /// coordinates ([`TriangleFrame`]).
     pub reads_frame: bool,
@@ -183,6 +187,7 @@ impl Geometry {
                     vertices: tri.map(|v| v.extend(0.0)),
                     normals: [normals[a], normals[b], normals[c]].map(|n| n.extend(0.0)),
                     object: index as u32,
+                    lit: matches!(object.surface, Surface::Lit),
                     reads_frame,
                     scale,
                     normal,
@@ -251,13 +256,14 @@ impl Geometry {
         // (Loops, not closures: a closure may be compiled without the
         // caller's CPU features.)
         let (mut p, mut ng, mut ns) = ([[0.0; LANES]; LANES], [[0.0; LANES]; LANES], [[0.0; LANES]; LANES]);
-        let mut offset = [0.0; LANES];
+        let (mut offset, mut object, mut lit) = ([0.0; LANES], [0; LANES], 0);
         for i in 0..LANES {
             let Some(Some(h)) = hits.get(i) else {
                 (p[i], ng[i], ns[i]) = ([0.0; LANES], [0.0; LANES], [0.0; LANES]);
                 continue;
             };
             let data = &self.triangles[h.prim as usize];
+            (object[i], lit) = (data.object, lit | u32::from(data.lit) << i);
             // f32 to f64 is exact: a whole row converted is each component.
             let [a, b, c] = data.vertices;
             let (a, b, c) = (row::<L>(t, a), row::<L>(t, b), row::<L>(t, c));
@@ -278,6 +284,8 @@ impl Geometry {
             ng: L::columns(t, &ng),
             ns: L::columns(t, &ns),
             offset: L::from_array(t, offset),
+            object,
+            lit,
         }
     }
 }
@@ -294,6 +302,10 @@ pub(crate) struct SurfaceLanes<L> {
     pub ng: [L; 3],
     pub ns: [L; 3],
     pub offset: L,
+    /// Each hit's object (0 without a hit).
+    pub object: [u32; LANES],
+    /// The lanes whose hit is on a lit surface.
+    pub lit: u32,
 }
 
 #[cfg(test)]

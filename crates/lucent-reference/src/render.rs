@@ -1307,13 +1307,10 @@ impl Tracer<'_> {
             let mut dirs = [DVec3::ZERO; LANES];
             for k in start..end {
                 dirs[k - start] = s.camera[k].dir;
-                if let Some(h) = &s.hits[k] {
-                    let object = geometry.triangles[h.prim as usize].object;
-                    s.at.object[k] = object;
-                    lit |= u32::from(matches!(geometry.objects[object as usize].surface, Surface::Lit)) << k;
-                }
             }
             let sl = geometry.surfaces::<L>(token, &s.hits[start..end], &dirs);
+            s.at.object[start..start + LANES].copy_from_slice(&sl.object);
+            lit |= sl.lit << start;
             for c in 0..3 {
                 // `SurfacePoint::origin(true)`: p + offset ng.
                 let origin = sl.p[c] + sl.offset * sl.ng[c];
