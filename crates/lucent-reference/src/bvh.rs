@@ -26,9 +26,10 @@ mod lanes;
 mod packet;
 mod wide;
 
+#[cfg(target_arch = "x86_64")]
+pub(crate) use lanes::Eight;
 pub use lanes::LaneWidth;
-use lanes::Lanes;
-pub(crate) use lanes::Simd;
+pub(crate) use lanes::{Lanes, Mask, Simd};
 
 /// A triangle as its three vertices.
 pub type Triangle = [Vec3; 3];

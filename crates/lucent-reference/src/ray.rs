@@ -1,5 +1,6 @@
 //! Rays prepared for traversal.
 
+use crate::bvh::{Lanes, Mask as _};
 use glam::{Vec3, Vec4};
 
 /// A ray in f32, with what every box and triangle test of it reuses.
@@ -155,6 +156,18 @@ pub(crate) fn axes_index(on_x: bool, on_y: bool, swap: bool) -> usize {
     2 * kz + usize::from(swap)
 }
 
+/// `x` where the lane's dominant axis is x (`on_x`), `y` where it is y, else `z`.
+#[inline(always)]
+fn pick<L: Lanes>(on_x: L::Mask, on_y: L::Mask, x: L, y: L, z: L) -> L {
+    L::select(on_x, x, L::select(on_y, y, z))
+}
+
+/// Lanes `4 j..4 j + 4` of each of three columns.
+#[inline(always)]
+fn fours_of<L: Lanes>(c: &[L; 3], j: usize) -> [Vec4; 3] {
+    [c[0].four(j), c[1].four(j), c[2].four(j)]
+}
+
 impl Rays4 {
     /// Four rays that hit nothing.
     pub const NONE: Rays4 = Rays4 {
@@ -174,27 +187,57 @@ impl Rays4 {
     /// comparisons (NaN compares false in both), so the same rays.
     #[inline(always)]
     pub fn new(origin: [Vec4; 3], dir: [Vec4; 3]) -> Self {
+        let mut out = [Self::NONE];
+        Self::made::<Vec4>((), origin, dir, &mut out);
+        out[0]
+    }
+
+    /// [`Rays4::new`] of `L::N` rays at once, into `out[..L::N / 4]`: at
+    /// eight lanes, two fours in one pass of AVX (the same operations a
+    /// lane, so the same rays).
+    #[inline(always)]
+    pub(crate) fn made<L: Lanes>(t: L::Token, origin: [L; 3], dir: [L; 3], out: &mut [Rays4]) {
+        // No closures: at eight lanes one would be compiled without AVX.
         let ([ox, oy, oz], [dx, dy, dz]) = (origin, dir);
-        let finite = ox.is_finite_mask() & oy.is_finite_mask() & oz.is_finite_mask();
-        let finite = finite & dx.is_finite_mask() & dy.is_finite_mask() & dz.is_finite_mask();
-        let valid = finite & (dx.cmpne(Vec4::ZERO) | dy.cmpne(Vec4::ZERO) | dz.cmpne(Vec4::ZERO));
-        let inv = |d: Vec4| Vec4::select(d.cmpeq(Vec4::ZERO), Vec4::splat(f32::MAX).copysign(d), Vec4::ONE / d);
-        let inv_dir = [inv(dx), inv(dy), inv(dz)];
+        let (zero, one, max) = (L::splat(t, 0.0), L::splat(t, 1.0), L::splat(t, f32::MAX));
+        let finite = ox.finite() & oy.finite() & oz.finite() & dx.finite() & dy.finite() & dz.finite();
+        // `!=` is `!(==)`, NaN included (and `finite` leaves NaN out anyway).
+        let valid = finite & !(dx.cmpeq(zero) & dy.cmpeq(zero) & dz.cmpeq(zero));
+        let inv = [
+            L::select(dx.cmpeq(zero), max.copysign(dx), one / dx),
+            L::select(dy.cmpeq(zero), max.copysign(dy), one / dy),
+            L::select(dz.cmpeq(zero), max.copysign(dz), one / dz),
+        ];
         let (ax, ay, az) = (dx.abs(), dy.abs(), dz.abs());
         let on_x = ax.cmpge(ay) & ax.cmpge(az);
         let on_y = !on_x & ay.cmpge(az);
         // kz's component, and kx's and ky's before the swap: (kz + 1) % 3, (kz + 2) % 3.
-        let pick = |x: Vec4, y: Vec4, z: Vec4| Vec4::select(on_x, x, Vec4::select(on_y, y, z));
-        let (den, next, last) = (pick(dx, dy, dz), pick(dy, dz, dx), pick(dz, dx, dy));
-        let swap = den.cmplt(Vec4::ZERO);
-        let (num_x, num_y) = (Vec4::select(swap, last, next), Vec4::select(swap, next, last));
+        let (den, next, last) =
+            (pick(on_x, on_y, dx, dy, dz), pick(on_x, on_y, dy, dz, dx), pick(on_x, on_y, dz, dx, dy));
+        let swap = den.cmplt(zero);
+        let (num_x, num_y) = (L::select(swap, last, next), L::select(swap, next, last));
         // `1 / den` is the inverse direction's `kz` component where the ray
         // is valid (its dominant component is not zero); an invalid ray's
         // shear is zero.
-        let shear = [num_x / den, num_y / den, pick(inv_dir[0], inv_dir[1], inv_dir[2])];
-        let shear = shear.map(|v| Vec4::select(valid, v, Vec4::ZERO));
-        let (kz_x, kz_y, swap) = (on_x.bitmask(), on_y.bitmask(), swap.bitmask());
-        Self { origin, dir, inv_dir, shear, kz_x, kz_y, swap, valid: valid.bitmask() }
+        let shear = [
+            L::select(valid, num_x / den, zero),
+            L::select(valid, num_y / den, zero),
+            L::select(valid, pick(on_x, on_y, inv[0], inv[1], inv[2]), zero),
+        ];
+        let masks = [on_x.bitmask(), on_y.bitmask(), swap.bitmask(), valid.bitmask()];
+        for (j, four) in out.iter_mut().enumerate().take(L::N / 4) {
+            let bits = |m: u32| m >> (4 * j) & 0b1111;
+            *four = Self {
+                origin: fours_of(&origin, j),
+                dir: fours_of(&dir, j),
+                inv_dir: fours_of(&inv, j),
+                shear: fours_of(&shear, j),
+                kz_x: bits(masks[0]),
+                kz_y: bits(masks[1]),
+                swap: bits(masks[2]),
+                valid: bits(masks[3]),
+            };
+        }
     }
 
     /// Up to four rays side by side; lanes past them hit nothing.
@@ -368,6 +411,54 @@ mod tests {
                     assert_eq!(bits(&of.ray(i)), bits(&want), "lane {i} of {len} rays");
                 }
             }
+        }
+    }
+
+    /// `Rays4::made` at eight lanes (AVX, where the CPU has it) makes two
+    /// fours as `Rays4::new` makes each, bit for bit, masks included.
+    #[cfg(target_arch = "x86_64")]
+    #[test]
+    fn eight_rays_made_at_once_are_two_fours() {
+        let Some(v3) = pulp::x86::V3::try_new() else {
+            eprintln!("no AVX2 on this CPU: rays are made four at a time (tested above)");
+            return;
+        };
+        let fours = fours();
+        for pair in fours.chunks_exact(2) {
+            let [(o0, d0), (o1, d1)] = [pair[0], pair[1]];
+            let want = [Rays4::new(columns(&o0), columns(&d0)), Rays4::new(columns(&o1), columns(&d1))];
+            let got =
+                v3.vectorize(MadeInEight { v3, o: [columns(&o0), columns(&o1)], d: [columns(&d0), columns(&d1)] });
+            for (j, (got, want)) in got.iter().zip(&want).enumerate() {
+                let masks = |r: &Rays4| [r.kz_x, r.kz_y, r.swap, r.valid];
+                assert_eq!(masks(got), masks(want), "four {j} of {:?}", [d0, d1][j]);
+                for i in 0..4 {
+                    assert_eq!(bits(&got.ray(i)), bits(&want.ray(i)), "ray {i} of four {j} of {:?}", [d0, d1][j]);
+                }
+            }
+        }
+    }
+
+    /// `Rays4::made` compiled with AVX2 enabled, as the tracer runs it.
+    #[cfg(target_arch = "x86_64")]
+    struct MadeInEight {
+        v3: pulp::x86::V3,
+        o: [[Vec4; 3]; 2],
+        d: [[Vec4; 3]; 2],
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    impl pulp::NullaryFnOnce for MadeInEight {
+        type Output = [Rays4; 2];
+
+        #[inline(always)]
+        fn call(self) -> [Rays4; 2] {
+            use crate::bvh::{Eight, Lanes as _};
+            let join = |c: usize, of: &[[Vec4; 3]; 2]| Eight::fours(self.v3, &[of[0][c], of[1][c]]);
+            let (o, d) = ([0, 1, 2].map(|c| join(c, &self.o)), [0, 1, 2].map(|c| join(c, &self.d)));
+            let mut out = [Rays4::NONE; 2];
+            Rays4::made::<Eight>(self.v3, o, d, &mut out);
+            out
         }
     }
 

@@ -846,20 +846,29 @@ impl InLanes for PointShadows<'_> {
     type Output = ();
 
     #[inline(always)]
-    fn run<L: Lanes>(self, token: L::Token) {
+    fn run<L: RayLanes>(self, token: L::Token) {
         let s = self.s;
-        for f in 0..BEAM / LANES {
-            if self.facing >> (LANES * f) & 0b1111 == 0 {
+        // One or two fours, made into rays together.
+        let fours = <L::Rays as crate::bvh::Lanes>::N / LANES;
+        for first in (0..BEAM / LANES).step_by(fours) {
+            if self.facing >> (LANES * first) & ((1 << (LANES * fours)) - 1) == 0 {
                 continue;
             }
-            let [ox, oy, oz] = BeamPoints::four::<L>(token, &s.at.origin, LANES * f);
-            let (p, o) = (self.point, [ox, oy, oz]);
-            let (x, y, z) = (L::splat(token, p.x) - o[0], L::splat(token, p.y) - o[1], L::splat(token, p.z) - o[2]);
-            let d = (x * x + y * y + z * z).sqrt();
-            let dir = [f32s((x / d).to_array()), f32s((y / d).to_array()), f32s((z / d).to_array())];
-            let origin = [f32s(ox.to_array()), f32s(oy.to_array()), f32s(oz.to_array())];
-            s.shadow[f] = Rays4::new(origin, dir);
-            s.shadow_t[LANES * f..LANES * (f + 1)].copy_from_slice(&f32s(d.to_array()).to_array());
+            let (mut origin, mut dir) = ([[glam::Vec4::ZERO; 2]; 3], [[glam::Vec4::ZERO; 2]; 3]);
+            for j in 0..fours {
+                let f = first + j;
+                let [ox, oy, oz] = BeamPoints::four::<L>(token, &s.at.origin, LANES * f);
+                let (p, o) = (self.point, [ox, oy, oz]);
+                let (x, y, z) = (L::splat(token, p.x) - o[0], L::splat(token, p.y) - o[1], L::splat(token, p.z) - o[2]);
+                let d = (x * x + y * y + z * z).sqrt();
+                (dir[0][j], dir[1][j], dir[2][j]) =
+                    (f32s((x / d).to_array()), f32s((y / d).to_array()), f32s((z / d).to_array()));
+                (origin[0][j], origin[1][j], origin[2][j]) =
+                    (f32s(ox.to_array()), f32s(oy.to_array()), f32s(oz.to_array()));
+                s.shadow_t[LANES * f..LANES * (f + 1)].copy_from_slice(&f32s(d.to_array()).to_array());
+            }
+            let (origin, dir) = (rays_columns::<L::Rays>(token, &origin), rays_columns::<L::Rays>(token, &dir));
+            Rays4::made::<L::Rays>(token, origin, dir, &mut s.shadow[first..]);
         }
     }
 }
@@ -877,7 +886,7 @@ impl InLanes for Facing<'_> {
     type Output = u32;
 
     #[inline(always)]
-    fn run<L: Lanes>(self, token: L::Token) -> u32 {
+    fn run<L: RayLanes>(self, token: L::Token) -> u32 {
         let (q, w) = (self.position, L::splat(token, self.position.w));
         let mut facing = 0;
         for f in 0..self.n.div_ceil(LANES) {
@@ -899,7 +908,24 @@ trait InLanes {
     type Output;
     /// The work in `L`'s lanes; inlined everywhere it goes, so that at
     /// eight lanes all of it is compiled for AVX2.
-    fn run<L: Lanes>(self, token: L::Token) -> Self::Output;
+    fn run<L: RayLanes>(self, token: L::Token) -> Self::Output;
+}
+
+/// The f32 lanes rays are made in beside the f64 lanes `Self`, under the
+/// same token: four (glam's `Vec4`) beside lucent-light's arrays, eight
+/// (the walks' AVX lanes) beside AVX registers, so that `Rays4::made`
+/// makes two fours in one pass there.
+trait RayLanes: Lanes {
+    type Rays: crate::bvh::Lanes<Token = Self::Token>;
+}
+
+impl RayLanes for lucent_light::lanes::F64x4 {
+    type Rays = glam::Vec4;
+}
+
+#[cfg(target_arch = "x86_64")]
+impl RayLanes for crate::shade_lanes::Avx {
+    type Rays = crate::bvh::Eight;
 }
 
 /// `job` in the lanes that go with the walks' width: lucent-light's plain
@@ -942,7 +968,7 @@ impl InLanes for BeamStep<'_, '_> {
     type Output = ();
 
     #[inline(always)]
-    fn run<L: Lanes>(self, token: L::Token) {
+    fn run<L: RayLanes>(self, token: L::Token) {
         if self.shade {
             self.tracer.shade_lit_lanes::<L>(token, self.n, self.s);
         } else {
@@ -963,29 +989,37 @@ impl InLanes for PinholeRays<'_, '_> {
     type Output = ();
 
     #[inline(always)]
-    fn run<L: Lanes>(self, token: L::Token) {
+    fn run<L: RayLanes>(self, token: L::Token) {
         let s = self.s;
-        for start in (0..self.n).step_by(LANES) {
-            // A short last batch repeats its first point; the copies are not kept.
-            let (mut px, mut py) = ([0.0; LANES], [0.0; LANES]);
-            for i in 0..LANES {
-                let at = s.image[if start + i < self.n { start + i } else { start }];
-                (px[i], py[i]) = (at.x, at.y);
-            }
-            let end = self.n.min(start + LANES);
-            let [x, y, z, near, far] = self.camera.pinhole_rays::<L>(token, (px, py), &mut s.camera[start..end]);
-            // The rays `ray` makes of these camera rays, from the lanes as they are.
-            s.rays[start / 4] = Rays4::new([glam::Vec4::ZERO; 3], [f32s(x), f32s(y), f32s(z)]);
-            let (near, far) = (f32s(near).to_array(), f32s(far).to_array());
-            if end - start == LANES {
-                // A whole four, as all but a beam's last are: four stores each.
-                s.t_min[start..start + LANES].copy_from_slice(&near);
-                s.t_max[start..start + LANES].copy_from_slice(&far);
-            } else {
-                for k in start..end {
-                    (s.t_min[k], s.t_max[k]) = (near[k - start], far[k - start]);
+        // The directions of one or two fours, made into rays together.
+        let fours = <L::Rays as crate::bvh::Lanes>::N / LANES;
+        for start in (0..self.n).step_by(LANES * fours) {
+            let mut dir = [[glam::Vec4::ZERO; 2]; 3];
+            for (j, at) in (start..).step_by(LANES).take(fours).enumerate() {
+                // A short last batch repeats its first point; the copies are not kept.
+                let (mut px, mut py) = ([0.0; LANES], [0.0; LANES]);
+                for i in 0..LANES {
+                    let point = s.image[if at + i < self.n { at + i } else { start }];
+                    (px[i], py[i]) = (point.x, point.y);
+                }
+                let end = self.n.clamp(at, at + LANES);
+                let [x, y, z, near, far] = self.camera.pinhole_rays::<L>(token, (px, py), &mut s.camera[at..end]);
+                (dir[0][j], dir[1][j], dir[2][j]) = (f32s(x), f32s(y), f32s(z));
+                let (near, far) = (f32s(near).to_array(), f32s(far).to_array());
+                if end - at == LANES {
+                    // A whole four, as all but a beam's last are: four stores each.
+                    s.t_min[at..at + LANES].copy_from_slice(&near);
+                    s.t_max[at..at + LANES].copy_from_slice(&far);
+                } else {
+                    for k in at..end {
+                        (s.t_min[k], s.t_max[k]) = (near[k - at], far[k - at]);
+                    }
                 }
             }
+            // The rays `ray` makes of these camera rays, from the lanes as they are.
+            let columns = rays_columns::<L::Rays>(token, &dir);
+            let zero = <L::Rays as crate::bvh::Lanes>::splat(token, 0.0);
+            Rays4::made::<L::Rays>(token, [zero; 3], columns, &mut s.rays[start / LANES..]);
         }
     }
 }
@@ -1044,6 +1078,13 @@ fn rays4(n: usize, rays: &mut [Rays4], from: impl Fn(usize) -> (DVec3, DVec3)) {
         }
         rays[start / 4] = Rays4::new(f32_columns(&origin), f32_columns(&dir));
     }
+}
+
+/// Columns of `R`'s lanes from one or two fours' (`parts[c][j]` is four
+/// `j` of column `c`).
+#[inline(always)]
+fn rays_columns<R: crate::bvh::Lanes>(t: R::Token, parts: &[[glam::Vec4; 2]; 3]) -> [R; 3] {
+    [R::fours(t, &parts[0]), R::fours(t, &parts[1]), R::fours(t, &parts[2])]
 }
 
 /// Lanes of f64 rounded to f32, as `as_vec3` rounds each component.
@@ -1766,8 +1807,9 @@ mod shadow_lanes {
 
     /// `PointShadows` makes `ShadowTarget::ray_at`'s rays to a point light
     /// and their lengths bit for bit, in lucent-light's arrays and in AVX
-    /// registers (where the CPU has them), for the lanes asked for, and
-    /// leaves the fours it is not asked for alone.
+    /// registers (where the CPU has them, two fours at a time), for the
+    /// lanes asked for, and leaves alone the fours of a step (one four, or
+    /// two) it is not asked for.
     #[test]
     fn point_shadow_rays_in_lanes_are_one_at_a_time_bit_for_bit() {
         let light = Light::point(DVec3::new(2.0, 4.0, -3.0), DVec3::ONE);
@@ -1781,10 +1823,11 @@ mod shadow_lanes {
                     *o = rng.next_f64() * 6.0 - 3.0;
                 }
             }
-            let check = |s: &Scratch, how: &str| {
+            let check = |s: &Scratch, how: &str, step: usize| {
                 for k in 0..BEAM {
                     let got = s.shadow[k / 4].ray(k % 4);
-                    if facing >> (k / 4 * 4) & 0b1111 == 0 {
+                    let first = k / (4 * step) * 4 * step;
+                    if facing >> first & ((1 << (4 * step)) - 1) == 0 {
                         assert!(!got.valid, "{how}: four {} of {facing:#x} was made", k / 4);
                         continue;
                     }
@@ -1795,12 +1838,12 @@ mod shadow_lanes {
                 }
             };
             PointShadows { point: target.point, facing, s: &mut s }.run::<lucent_light::lanes::F64x4>(());
-            check(&s, "arrays");
+            check(&s, "arrays", 1);
             #[cfg(target_arch = "x86_64")]
             if let Some(v3) = pulp::x86::V3::try_new() {
                 s.shadow = [Rays4::NONE; BEAM / 4];
                 in_lanes(crate::bvh::Simd::Eight(v3), PointShadows { point: target.point, facing, s: &mut s });
-                check(&s, "AVX");
+                check(&s, "AVX", 2);
             }
         }
     }

@@ -73,7 +73,7 @@ impl Simd {
 }
 
 /// A lane mask of comparisons.
-pub(super) trait Mask: Copy + BitAnd<Output = Self> + BitOr<Output = Self> + Not<Output = Self> {
+pub(crate) trait Mask: Copy + BitAnd<Output = Self> + BitOr<Output = Self> + Not<Output = Self> {
     /// Bit `i` set where lane `i` is true.
     fn bitmask(self) -> u32;
 }
@@ -81,7 +81,7 @@ pub(super) trait Mask: Copy + BitAnd<Output = Self> + BitOr<Output = Self> + Not
 /// `N` f32 lanes with the lane-wise operations the walks use. Each is the
 /// same IEEE operation on every lane at any width, with the same operand
 /// order (which decides `min` and `max` of NaN and of zeros of two signs).
-pub(super) trait Lanes:
+pub(crate) trait Lanes:
     Copy + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> + Div<Output = Self>
 {
     /// Lanes.
@@ -113,6 +113,14 @@ pub(super) trait Lanes:
     fn cmpgt(self, o: Self) -> Self::Mask;
     fn cmple(self, o: Self) -> Self::Mask;
     fn cmpge(self, o: Self) -> Self::Mask;
+    /// `a` where `mask`, else `b`, lane by lane.
+    fn select(mask: Self::Mask, a: Self, b: Self) -> Self;
+    /// Each lane's magnitude with the sign of `sign`'s (glam's `copysign`).
+    fn copysign(self, sign: Self) -> Self;
+    /// Where each lane is finite.
+    fn finite(self) -> Self::Mask;
+    /// Lanes `4 j..4 j + 4`.
+    fn four(self, j: usize) -> Vec4;
 }
 
 impl Mask for BVec4A {
@@ -215,10 +223,30 @@ impl Lanes for Vec4 {
     fn cmpge(self, o: Self) -> BVec4A {
         Vec4::cmpge(self, o)
     }
+
+    #[inline(always)]
+    fn select(mask: BVec4A, a: Self, b: Self) -> Self {
+        Vec4::select(mask, a, b)
+    }
+
+    #[inline(always)]
+    fn copysign(self, sign: Self) -> Self {
+        Vec4::copysign(self, sign)
+    }
+
+    #[inline(always)]
+    fn finite(self) -> BVec4A {
+        self.is_finite_mask()
+    }
+
+    #[inline(always)]
+    fn four(self, _: usize) -> Vec4 {
+        self
+    }
 }
 
 #[cfg(target_arch = "x86_64")]
-pub(super) use eight::Eight;
+pub(crate) use eight::Eight;
 
 #[cfg(target_arch = "x86_64")]
 mod eight {
@@ -415,6 +443,34 @@ mod eight {
         #[inline(always)]
         fn cmpge(self, o: Self) -> Mask8 {
             self.cmp::<_CMP_GE_OS>(o)
+        }
+
+        #[inline(always)]
+        fn select(mask: Mask8, a: Self, b: Self) -> Self {
+            Eight { simd: a.simd, v: a.simd.avx._mm256_blendv_ps(b.v, a.v, mask.v) }
+        }
+
+        #[inline(always)]
+        fn copysign(self, sign: Self) -> Self {
+            // As glam's: the magnitude's bits but the sign bit, and the sign's.
+            let avx = self.simd.avx;
+            let bit = avx._mm256_set1_ps(-0.0);
+            let v = avx._mm256_or_ps(avx._mm256_and_ps(sign.v, bit), avx._mm256_andnot_ps(bit, self.v));
+            Eight { simd: self.simd, v }
+        }
+
+        #[inline(always)]
+        fn finite(self) -> Mask8 {
+            // `|x| < inf`, as glam's `is_finite_mask` (NaN compares false).
+            let inf = Self::splat(self.simd, f32::INFINITY);
+            self.abs().cmplt(inf)
+        }
+
+        #[inline(always)]
+        fn four(self, j: usize) -> glam::Vec4 {
+            let avx = self.simd.avx;
+            let half = if j == 0 { avx._mm256_castps256_ps128(self.v) } else { avx._mm256_extractf128_ps::<1>(self.v) };
+            half.into()
         }
     }
 }

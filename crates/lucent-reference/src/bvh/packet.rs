@@ -34,7 +34,7 @@ fn joined<L: Lanes>(token: L::Token, x: &[Vec4; 3], y: &[Vec4; 3]) -> [L; 3] {
 /// `L::N` rays in structure-of-arrays form: four for the four-ray walks
 /// here, four or eight for a beam's groups (`beam.rs`).
 #[derive(Clone, Copy)]
-pub(super) struct Packet<L: Lanes = Vec4> {
+pub(crate) struct Packet<L: Lanes = Vec4> {
     origin: [L; 3],
     inv_dir: [L; 3],
     /// The triangle test's shear of each ray (`Ray::shear`).
