@@ -34,7 +34,8 @@
 //! separated by commas. `PART=once` (never run otherwise) renders the
 //! 256x256 x 32 scene once on one thread and prints a hash of its pixels'
 //! bits: run under `valgrind --tool=cachegrind` its instruction count
-//! (2.07 G at this writing) decides between two versions of the tracer
+//! (2.02 G at this writing; `ONCE_SPP=8` renders at 8 samples, whose beams
+//! are 8 rays, instead) decides between two versions of the tracer
 //! where timings on a shared machine cannot, and the hash says whether
 //! they render the same bits.
 //!
@@ -98,7 +99,10 @@ fn main() {
     // not rendering.
     let pools = [1, 2].map(pool);
     if std::env::var("PART").is_ok_and(|p| p.split(',').any(|p| p.trim() == "once")) {
-        once(&prepared, &settings, &pools[0]);
+        // `ONCE_SPP=8` (say) renders once at that sample count instead: a
+        // pixel's beam is then that many rays, not a whole 32.
+        let spp = std::env::var("ONCE_SPP").ok().and_then(|s| s.parse().ok()).unwrap_or(32);
+        once(&prepared, &RenderSettings { samples_per_pixel: spp, ..settings }, &pools[0]);
     }
     if runs("render") {
         renders(&scene, &prepared, &settings, &pools);
@@ -123,7 +127,8 @@ fn once(prepared: &Prepared, settings: &RenderSettings, one: &rayon::ThreadPool)
     let bits = image.linear.iter().flatten().map(|c| u64::from(c.to_bits()));
     let hash = bits.fold(0xcbf2_9ce4_8422_2325u64, |h, b| (h ^ b).wrapping_mul(0x0100_0000_01b3));
     let rays = image.stats.primary + image.stats.shadow;
-    println!("once: 256x256 x 32 spp on 1 thread, {rays} rays in {seconds:.3} s, pixels' bits hash {hash:016x}");
+    let spp = settings.samples_per_pixel;
+    println!("once: 256x256 x {spp} spp on 1 thread, {rays} rays in {seconds:.3} s, pixels' bits hash {hash:016x}");
 }
 
 /// 256x256 at 32 samples on 1 and 2 threads and with each of the
