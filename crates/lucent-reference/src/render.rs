@@ -541,16 +541,19 @@ fn run_with(
                 let v = v.as_vec3();
                 *out = if v.is_finite() { v.to_array() } else { [0.0; 3] };
             };
-            // At one sample a pixel, neighbours of the row are traced
-            // together (`pixel_row`); else a pixel's samples are (`primary_beam`).
+            // At one sample a pixel (AO or not) and at a few without AO
+            // (2 to 16), neighbours of the row are traced together
+            // (`pixels`); else a pixel's samples are (`primary_beam`).
             let packets = walk == Walk::Packets;
-            let rows = packets && matches!(mode, Mode::Shade) && settings.samples_per_pixel == 1;
+            let spp = settings.samples_per_pixel as usize;
+            let few = spp == 1 || settings.ao.is_none() && (2..=PIXELS).contains(&spp);
+            let rows = packets && matches!(mode, Mode::Shade) && few;
             let mut x = 0;
             while x < row.len() {
                 if rows && x + 1 < row.len() {
-                    let n = ROW_BEAM.min(row.len() - x);
-                    let mut values = [DVec3::ZERO; ROW_BEAM];
-                    pixel_row(&tracers, settings, (x as u32, y as u32), &mut values[..n], &mut scratch, &mut stats);
+                    let n = (SAMPLE_BEAM / spp).min(PIXELS).min(row.len() - x);
+                    let mut values = [DVec3::ZERO; PIXELS];
+                    pixels(&tracers, settings, (x as u32, y as u32), &mut values[..n], &mut scratch, &mut stats);
                     for (k, v) in values[..n].iter().enumerate() {
                         store(&mut row[x + k], *v);
                     }
@@ -567,31 +570,6 @@ fn run_with(
         .reduce(RenderStats::default, RenderStats::sum);
     progress.finish();
     Ok(Image { width: settings.width, height: settings.height, linear, stats })
-}
-
-/// Pixels of a row traced together at one sample each.
-const ROW_BEAM: usize = 16;
-
-/// [`pixel`] of `out.len()` pixels of a row from `(x, y)` at one sample each.
-fn pixel_row(
-    tracers: &[Tracer],
-    settings: &RenderSettings,
-    (x, y): (u32, u32),
-    out: &mut [DVec3],
-    scratch: &mut Scratch,
-    stats: &mut RenderStats,
-) {
-    out.fill(DVec3::ZERO);
-    for tracer in tracers {
-        let mut rngs: [Rng; ROW_BEAM] = std::array::from_fn(|k| Rng::for_pixel(settings.seed, x + k as u32, y));
-        let mut values = [DVec3::ZERO; ROW_BEAM];
-        tracer.pixel_row((x, y), &mut rngs[..out.len()], &mut values[..out.len()], scratch, stats);
-        for (total, v) in out.iter_mut().zip(values) {
-            // As `pixel` sums and averages its one sample.
-            let sum = DVec3::ZERO + v;
-            *total += tracer.pass.weight * (sum / f64::from(settings.samples_per_pixel));
-        }
-    }
 }
 
 /// The pixel's value: each pass restarts the pixel's random sequence, so
@@ -611,39 +589,51 @@ fn pixel(
     for tracer in tracers {
         let mut rng = Rng::for_pixel(settings.seed, x, y);
         let mut sum = DVec3::ZERO;
-        let mut done = 0;
-        // Up to a beam of samples at a time where their rays can be walked
-        // together (see `primary_beam`); it says how many it finished. Once
-        // shading draws numbers (which wastes the rest of a beam), four.
-        let packets = packets && matches!(mode, Mode::Shade) && settings.ao.is_none();
-        let mut beam = SAMPLE_BEAM;
-        while done < spp {
-            if packets && spp - done >= 4 {
-                let n = beam.min((spp - done) as usize);
-                let finished = tracer.primary_beam((x, y), n, &mut rng, &mut sum, scratch, stats);
-                if (finished as usize) < n {
-                    beam = 4;
-                }
-                done += finished;
-                continue;
-            }
-            let ray = tracer.camera_ray(x, y, &mut rng);
-            sum += match mode {
-                Mode::Shade => tracer.primary(&ray, &mut rng, stats),
-                Mode::Ao(ao) => DVec3::splat(tracer.primary_ao(&ray, &ao, &mut rng, stats)),
-                Mode::Visibility(light) => tracer.primary_visibility(&ray, &light, &mut rng, stats),
-            };
-            done += 1;
-        }
+        tracer.samples(mode, packets, (x, y), 0, &mut rng, &mut sum, scratch, stats);
         total += tracer.pass.weight * (sum / f64::from(spp));
     }
     total
 }
 
+/// [`pixel`] of `out.len()` neighbours of a row from `(x, y)`, each of a
+/// few samples (at most half a beam, and one where AO draws), their
+/// samples traced together as one beam ([`Tracer::pixels_beam`]): a beam
+/// of one pixel's few samples would share the walk's fixed costs among
+/// that few rays. Each pixel draws from its own generator, in its own
+/// order, so this is the one-pixel path exactly.
+fn pixels(
+    tracers: &[Tracer],
+    settings: &RenderSettings,
+    (x, y): (u32, u32),
+    out: &mut [DVec3],
+    scratch: &mut Scratch,
+    stats: &mut RenderStats,
+) {
+    let spp = settings.samples_per_pixel;
+    out.fill(DVec3::ZERO);
+    for tracer in tracers {
+        let mut rngs: [Rng; PIXELS] = std::array::from_fn(|k| Rng::for_pixel(settings.seed, x + k as u32, y));
+        let mut sums = [DVec3::ZERO; PIXELS];
+        let m = out.len();
+        let done = tracer.pixels_beam((x, y), &mut rngs[..m], &mut sums[..m], scratch, stats);
+        for (p, total) in out.iter_mut().enumerate() {
+            // A pixel whose shading drew numbers finishes as `pixel` would.
+            if done[p] < spp {
+                let at = (x + p as u32, y);
+                tracer.samples(Mode::Shade, true, at, done[p], &mut rngs[p], &mut sums[p], scratch, stats);
+            }
+            *total += tracer.pass.weight * (sums[p] / f64::from(spp));
+        }
+    }
+}
+
+/// Pixels a beam of several pixels' samples holds, at most.
+const PIXELS: usize = SAMPLE_BEAM / 2;
+
 /// A pixel's samples traced together, at most.
 const SAMPLE_BEAM: usize = 32;
 /// Rays a beam of camera rays holds.
-const BEAM: usize = if SAMPLE_BEAM > ROW_BEAM { SAMPLE_BEAM } else { ROW_BEAM };
+const BEAM: usize = SAMPLE_BEAM;
 
 /// What a beam of camera rays needs: the rays, their hits, and for lit
 /// points the lights that reach them (a [`Tracer::lit`] mask) and the
@@ -1187,6 +1177,91 @@ impl Tracer<'_> {
         }
     }
 
+    /// Samples `done..` of pixel `(x, y)` added to `sum`, drawn from `rng`:
+    /// up to a beam of them at a time where their rays can be walked
+    /// together (see `primary_beam`), which says how many it finished;
+    /// once shading draws numbers (which wastes the rest of a beam), four.
+    #[allow(clippy::too_many_arguments)]
+    fn samples(
+        &self,
+        mode: Mode,
+        packets: bool,
+        (x, y): (u32, u32),
+        mut done: u32,
+        rng: &mut Rng,
+        sum: &mut DVec3,
+        scratch: &mut Scratch,
+        stats: &mut RenderStats,
+    ) {
+        let spp = self.settings.samples_per_pixel;
+        let packets = packets && matches!(mode, Mode::Shade) && self.settings.ao.is_none();
+        let mut beam = if done == 0 { SAMPLE_BEAM } else { 4 };
+        while done < spp {
+            if packets && spp - done >= 4 {
+                let n = beam.min((spp - done) as usize);
+                let finished = self.primary_beam((x, y), n, rng, sum, scratch, stats);
+                if (finished as usize) < n {
+                    beam = 4;
+                }
+                done += finished;
+                continue;
+            }
+            let ray = self.camera_ray(x, y, rng);
+            *sum += match mode {
+                Mode::Shade => self.primary(&ray, rng, stats),
+                Mode::Ao(ao) => DVec3::splat(self.primary_ao(&ray, &ao, rng, stats)),
+                Mode::Visibility(light) => self.primary_visibility(&ray, &light, rng, stats),
+            };
+            done += 1;
+        }
+    }
+
+    /// All the samples of `rngs.len()` pixels of a row from `(x, y)` (each
+    /// drawing from its own generator, `rngs`) traced as one beam, each
+    /// pixel's added to its `sums`, as [`Self::primary_beam`] traces one
+    /// pixel's: after each sample its pixel's generator must be where the
+    /// next sample's draws began. Returns how many samples of each pixel
+    /// were finished; where shading drew, the rest are the caller's.
+    fn pixels_beam(
+        &self,
+        (x, y): (u32, u32),
+        rngs: &mut [Rng],
+        sums: &mut [DVec3],
+        scratch: &mut Scratch,
+        stats: &mut RenderStats,
+    ) -> [u32; PIXELS] {
+        let spp = self.settings.samples_per_pixel as usize;
+        let n = rngs.len() * spp;
+        debug_assert!(n <= SAMPLE_BEAM && (spp == 1 || self.settings.ao.is_none()));
+        for (p, rng) in rngs.iter().enumerate() {
+            let mut draws = rng.clone();
+            for k in spp * p..spp * (p + 1) {
+                (scratch.image[k], scratch.lens[k]) = self.camera_sample(x + p as u32, y, &mut draws);
+                scratch.after[k].clone_from(&draws);
+            }
+        }
+        self.camera_rays(n, scratch);
+        self.trace(n, scratch);
+        // Without AO, lit points draw nothing: they are shaded four at a
+        // time first. With it (at one sample a pixel), each is shaded in
+        // its turn, after its AO.
+        if self.settings.ao.is_none() {
+            self.shade_lit(n, scratch);
+        }
+        let mut done = [0; PIXELS];
+        for (p, (rng, sum)) in rngs.iter_mut().zip(sums).enumerate() {
+            for k in spp * p..spp * (p + 1) {
+                if k > spp * p && *rng != scratch.after[k - 1] {
+                    break;
+                }
+                rng.clone_from(&scratch.after[k]);
+                *sum += self.shade_lane(scratch, k, rng, stats);
+                done[p] += 1;
+            }
+        }
+        done
+    }
+
     /// `n` samples of pixel `(x, y)` (4 to a beam) added to `sum`, their
     /// camera rays and then their shadow rays to each light walked together
     /// (`Bvh::intersect_fours`, `Bvh::occluded_fours`), with the
@@ -1228,35 +1303,6 @@ impl Tracer<'_> {
             *sum += self.shade_lane(scratch, k, rng, stats);
         }
         n as u32
-    }
-
-    /// Pixels of one row from `(x, y)` at one sample each, their camera
-    /// rays and shadow rays walked together. Each pixel draws from its own
-    /// generator, in its own order, so this is the one-pixel path exactly,
-    /// whatever shading draws.
-    fn pixel_row(
-        &self,
-        (x, y): (u32, u32),
-        rngs: &mut [Rng],
-        out: &mut [DVec3],
-        scratch: &mut Scratch,
-        stats: &mut RenderStats,
-    ) {
-        let n = rngs.len();
-        for (k, rng) in rngs.iter_mut().enumerate() {
-            (scratch.image[k], scratch.lens[k]) = self.camera_sample(x + k as u32, y, rng);
-        }
-        self.camera_rays(n, scratch);
-        self.trace(n, scratch);
-        // Without AO, lit points draw nothing: they are shaded four at a
-        // time first. With it, each is shaded in its turn, after its AO
-        // (its lights, whose ambient AO scales, are made for each point).
-        if self.settings.ao.is_none() {
-            self.shade_lit(n, scratch);
-        }
-        for k in 0..n {
-            out[k] = self.shade_lane(scratch, k, &mut rngs[k], stats);
-        }
     }
 
     /// The hits of the first `n` camera rays of `s` ([`Self::camera_rays`]
