@@ -21,7 +21,7 @@ use crate::Ray;
 use crate::ray::{Probe, Rays4};
 use glam::Vec3;
 
-mod beam;
+pub(crate) mod beam;
 mod lanes;
 mod packet;
 mod wide;
@@ -290,7 +290,7 @@ impl Bvh {
     pub fn intersect_coherent(&self, rays: &[Ray], t_min: &[f32], t_max: &[f32], hits: &mut [Option<Hit>]) {
         assert!(hits.len() == rays.len(), "one hit per ray");
         hits.fill(None);
-        Walk { bvh: self, rays: Source::Rows(rays), t_min, t_max }.run(Job::Intersect(hits));
+        Walk { bvh: self, rays: Source::Rows(rays), t_min, t_max, kept: None }.run(Job::Intersect(hits));
     }
 
     /// [`Self::intersect_coherent`] of rays in fours, as the tracer makes
@@ -302,9 +302,20 @@ impl Bvh {
     /// Panics unless `rays` holds `t_min.len()` rays and `t_max` and
     /// `hits` one entry per ray.
     pub fn intersect_fours(&self, rays: &[Rays4], t_min: &[f32], t_max: &[f32], hits: &mut [Option<Hit>]) {
+        self.intersect_fours_kept(None, rays, (t_min, t_max), hits);
+    }
+
+    /// [`Self::intersect_fours`] with its beam kept in `kept`, if given.
+    pub(crate) fn intersect_fours_kept(
+        &self,
+        kept: Option<&mut WalkScratch>,
+        rays: &[Rays4],
+        (t_min, t_max): (&[f32], &[f32]),
+        hits: &mut [Option<Hit>],
+    ) {
         assert!(hits.len() == t_min.len() && rays.len() == t_min.len().div_ceil(4), "one hit per ray, in fours");
         hits.fill(None);
-        Walk { bvh: self, rays: Source::Fours(rays), t_min, t_max }.run(Job::Intersect(hits));
+        Walk { bvh: self, rays: Source::Fours(rays), t_min, t_max, kept }.run(Job::Intersect(hits));
     }
 
     /// [`Self::occluded`] of any number of rays (ray `i` with its own
@@ -316,7 +327,7 @@ impl Bvh {
     pub fn occluded_coherent(&self, rays: &[Ray], t_min: &[f32], t_max: &[f32], occluded: &mut [bool]) {
         assert!(occluded.len() == rays.len(), "one answer per ray");
         occluded.fill(false);
-        Walk { bvh: self, rays: Source::Rows(rays), t_min, t_max }.run(Job::Occluded(occluded));
+        Walk { bvh: self, rays: Source::Rows(rays), t_min, t_max, kept: None }.run(Job::Occluded(occluded));
     }
 
     /// [`Self::occluded_coherent`] of rays in fours; see
@@ -325,9 +336,20 @@ impl Bvh {
     /// Panics unless `rays` holds `t_min.len()` rays and `t_max` and
     /// `occluded` one entry per ray.
     pub fn occluded_fours(&self, rays: &[Rays4], t_min: &[f32], t_max: &[f32], occluded: &mut [bool]) {
+        self.occluded_fours_kept(None, rays, (t_min, t_max), occluded);
+    }
+
+    /// [`Self::occluded_fours`] with its beam kept in `kept`, if given.
+    pub(crate) fn occluded_fours_kept(
+        &self,
+        kept: Option<&mut WalkScratch>,
+        rays: &[Rays4],
+        (t_min, t_max): (&[f32], &[f32]),
+        occluded: &mut [bool],
+    ) {
         assert!(occluded.len() == t_min.len() && rays.len() == t_min.len().div_ceil(4), "one answer per ray, in fours");
         occluded.fill(false);
-        Walk { bvh: self, rays: Source::Fours(rays), t_min, t_max }.run(Job::Occluded(occluded));
+        Walk { bvh: self, rays: Source::Fours(rays), t_min, t_max, kept }.run(Job::Occluded(occluded));
     }
 
     /// Does `job` for each run of up to 32 rays that holds a valid one:
@@ -339,6 +361,7 @@ impl Bvh {
         &self,
         token: L::Token,
         (rays, t_min, t_max): (Source<'r>, &'r [f32], &'r [f32]),
+        kept: Option<&mut WalkScratch>,
         job: &mut Job<'_>,
     ) {
         let n = t_min.len();
@@ -346,7 +369,14 @@ impl Bvh {
         if self.triangles.is_empty() {
             return;
         }
-        let mut beam = beam::Beam::<L>::empty(token);
+        let mut made;
+        let beam: &mut beam::Beam<L> = match kept {
+            Some(kept) => L::kept_beam(token, kept),
+            None => {
+                made = beam::Beam::<L>::empty(token);
+                &mut made
+            }
+        };
         // Rows gathered into fours, set only for them (filling it for every
         // call cost the render's fours as much as the gathering).
         let mut buffer: [Rays4; beam::LANES / 4];
@@ -367,7 +397,7 @@ impl Bvh {
             let active = valid_lanes(run.0);
             if active != 0 {
                 let coherent = beam.fill(token, run.0, active);
-                job.walk::<L>(self, coherent.then_some(&beam), at, run, active);
+                job.walk::<L>(self, coherent.then_some(&*beam), at, run, active);
             }
         }
     }
@@ -431,13 +461,25 @@ impl Source<'_> {
     }
 }
 
-/// One call of the coherent walks: its hierarchy and rays.
-#[derive(Clone, Copy)]
+/// One call of the coherent walks: its hierarchy and rays, and where its
+/// beam is kept between calls, if anywhere.
 struct Walk<'a> {
     bvh: &'a Bvh,
     rays: Source<'a>,
     t_min: &'a [f32],
     t_max: &'a [f32],
+    kept: Option<&'a mut WalkScratch>,
+}
+
+/// A beam of each width kept between walks (made at the first), for a
+/// caller that walks many: a beam is over a kilobyte, and making an empty
+/// one for every walk cost three `memcpy` calls (the tracer walks three
+/// beams a pixel).
+#[derive(Default)]
+pub(crate) struct WalkScratch {
+    four: Option<Box<beam::Beam<glam::Vec4>>>,
+    #[cfg(target_arch = "x86_64")]
+    eight: Option<Box<beam::Beam<lanes::Eight>>>,
 }
 
 impl<'a> Walk<'a> {
@@ -455,7 +497,7 @@ impl<'a> Walk<'a> {
     /// function `pulp` runs it in.
     #[inline(always)]
     fn beams<L: Lanes>(self, token: L::Token, mut job: Job<'_>) {
-        self.bvh.each_beam::<L>(token, (self.rays, self.t_min, self.t_max), &mut job);
+        self.bvh.each_beam::<L>(token, (self.rays, self.t_min, self.t_max), self.kept, &mut job);
     }
 }
 

@@ -663,6 +663,8 @@ struct Scratch {
     t_min: [f32; BEAM],
     t_max: [f32; BEAM],
     hits: [Option<crate::bvh::Hit>; BEAM],
+    /// The walks' beam, kept from one walk to the next.
+    walks: crate::bvh::WalkScratch,
     /// The hits resolved for shading, in columns.
     at: BeamPoints,
     masks: [usize; BEAM],
@@ -689,6 +691,7 @@ impl Scratch {
             t_min: [0.0; BEAM],
             t_max: [0.0; BEAM],
             hits: [None; BEAM],
+            walks: crate::bvh::WalkScratch::default(),
             at: BeamPoints::new(),
             masks: [0; BEAM],
             shadow_rays: [0; BEAM],
@@ -1332,7 +1335,8 @@ impl Tracer<'_> {
             }
         } else {
             let rays = &s.rays[..n.div_ceil(4)];
-            self.geometry.bvh.intersect_fours(rays, &s.t_min[..n], &s.t_max[..n], &mut s.hits[..n]);
+            let ranges = (&s.t_min[..n], &s.t_max[..n]);
+            self.geometry.bvh.intersect_fours_kept(Some(&mut s.walks), rays, ranges, &mut s.hits[..n]);
         }
         in_lanes(self.geometry.bvh.simd(), BeamStep { tracer: self, n, s, shade: false });
         s.shaded[..n].fill(None);
@@ -1532,7 +1536,8 @@ impl Tracer<'_> {
                 four.valid &= facing >> (4 * f) & 0b1111;
             }
             let bvh = &self.geometry.bvh;
-            bvh.occluded_fours(&s.shadow[..fours], &[0.0; BEAM][..n], &s.shadow_t[..n], &mut s.blocked[..n]);
+            let ranges = (&[0.0; BEAM][..n], &s.shadow_t[..n]);
+            bvh.occluded_fours_kept(Some(&mut s.walks), &s.shadow[..fours], ranges, &mut s.blocked[..n]);
             for k in lanes_of(facing) {
                 s.shadow_rays[k] += 1;
                 if !s.blocked[k] {

@@ -32,7 +32,7 @@ const GROUPS: usize = LANES / 4;
 /// The rays of a beam, `L::N` to a [`Packet`], and the interval bounding
 /// them. The interval and the node tests are four-wide whatever `L` is
 /// (a wide node has four boxes); the packets' leaf tests are `L::N` wide.
-pub(super) struct Beam<L: Lanes> {
+pub(crate) struct Beam<L: Lanes> {
     packets: L::Packets,
     /// Packets in use.
     groups: usize,

@@ -94,6 +94,8 @@ pub(crate) trait Lanes:
     type Packets: Copy + AsRef<[super::packet::Packet<Self>]> + AsMut<[super::packet::Packet<Self>]>;
     /// A beam's packets, each `p`.
     fn packets(p: super::packet::Packet<Self>) -> Self::Packets;
+    /// The beam of this width `kept` holds, made there the first time.
+    fn kept_beam(token: Self::Token, kept: &mut super::WalkScratch) -> &mut super::beam::Beam<Self>;
     fn splat(token: Self::Token, v: f32) -> Self;
     /// Lane `i` is `v[i]`; `v` holds at least `N`.
     fn from_slice(token: Self::Token, v: &[f32]) -> Self;
@@ -139,6 +141,11 @@ impl Lanes for Vec4 {
     #[inline(always)]
     fn packets(p: super::packet::Packet<Self>) -> Self::Packets {
         [p; 8]
+    }
+
+    #[inline(always)]
+    fn kept_beam((): (), kept: &mut super::WalkScratch) -> &mut super::beam::Beam<Self> {
+        kept.four.get_or_insert_with(|| Box::new(super::beam::Beam::empty(())))
     }
 
     #[inline(always)]
@@ -330,6 +337,12 @@ mod eight {
         #[inline(always)]
         fn packets(p: super::super::packet::Packet<Self>) -> Self::Packets {
             [p; 4]
+        }
+
+        #[inline(always)]
+        fn kept_beam(simd: V3, kept: &mut super::super::WalkScratch) -> &mut super::super::beam::Beam<Self> {
+            // Made once a scratch (a closure, compiled without AVX, is no matter there).
+            kept.eight.get_or_insert_with(|| Box::new(super::super::beam::Beam::empty(simd)))
         }
 
         #[inline(always)]
