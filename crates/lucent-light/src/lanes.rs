@@ -297,6 +297,9 @@ impl<L: Lanes> Mul for DVec3x4<L> {
 #[derive(Clone, Copy)]
 pub(crate) struct LightLanes<'a> {
     lights: [&'a Lights; LANES],
+    /// Whether the four are one set (the tracer's points that reach the
+    /// same lights share one): then a colour is one value for every lane.
+    one: bool,
 }
 
 impl<'a> LightLanes<'a> {
@@ -305,6 +308,10 @@ impl<'a> LightLanes<'a> {
     /// the same operands for every lane).
     #[inline(always)]
     pub(crate) fn new(lights: [&'a Lights; LANES]) -> Option<Self> {
+        let one = lights[1..].iter().all(|l| std::ptr::eq(*l, lights[0]));
+        if one {
+            return Some(Self { lights, one });
+        }
         let first = lights[0].items();
         let same = lights[1..].iter().all(|l| {
             // The same lights (the tracer's points that reach the same
@@ -319,12 +326,15 @@ impl<'a> LightLanes<'a> {
                     .zip(first)
                     .all(|(a, b)| a.position.to_array().map(f64::to_bits) == b.position.to_array().map(f64::to_bits))
         });
-        same.then_some(Self { lights })
+        same.then_some(Self { lights, one })
     }
 
     /// Each lane's ambient.
     #[inline(always)]
     pub(crate) fn ambient<L: Lanes>(&self, t: L::Token) -> DVec3x4<L> {
+        if self.one {
+            return DVec3x4::splat(t, self.lights[0].ambient());
+        }
         DVec3x4::from_lanes(t, self.lights.map(Lights::ambient))
     }
 
@@ -340,7 +350,11 @@ impl<'a> LightLanes<'a> {
     /// finite, else [`crate::Light::to_light`].
     #[inline(always)]
     pub(crate) fn towards<L: Lanes>(&self, t: L::Token, i: usize, at: &Points<L>) -> (DVec3x4<L>, DVec3x4<L>) {
-        let color = DVec3x4::from_lanes(t, self.lights.map(|l| l.items()[i].color));
+        let color = if self.one {
+            DVec3x4::splat(t, self.lights[0].items()[i].color)
+        } else {
+            DVec3x4::from_lanes(t, self.lights.map(|l| l.items()[i].color))
+        };
         let light = &self.lights[0].items()[i];
         let fixed = self.lights[0].direction(i);
         let dir = match fixed {
