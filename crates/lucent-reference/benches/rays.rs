@@ -34,7 +34,7 @@
 //! separated by commas. `PART=once` (never run otherwise) renders the
 //! 256x256 x 32 scene once on one thread and prints a hash of its pixels'
 //! bits: run under `valgrind --tool=cachegrind` its instruction count
-//! (1.99 G at this writing; `ONCE_SPP=8` renders at 8 samples, whose beams
+//! (1.98 G at this writing; `ONCE_SPP=8` renders at 8 samples, whose beams
 //! are 8 rays, instead) decides between two versions of the tracer
 //! where timings on a shared machine cannot, and the hash says whether
 //! they render the same bits.
