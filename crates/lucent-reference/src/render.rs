@@ -732,15 +732,43 @@ impl BeamPoints {
         DVec3::new(c[0][k], c[1][k], c[2][k])
     }
 
+    /// What a model reads of lanes `k..k + 4` seen from the eye: their
+    /// points (`p - 0`, which is `p` bit for bit) and shading normals, as
+    /// they lie.
+    #[inline(always)]
+    fn seen_from_eye(&self, k: usize) -> lucent_light::lanes::PointColumns {
+        let (p, ns) = (&self.p, &self.ns);
+        lucent_light::lanes::PointColumns {
+            position: [four_of(&p[0], k), four_of(&p[1], k), four_of(&p[2], k)],
+            normal: [four_of(&ns[0], k), four_of(&ns[1], k), four_of(&ns[2], k)],
+        }
+    }
+
+    /// [`Self::seen_from_eye`] of the lanes `ks`, gathered.
+    #[inline(always)]
+    fn gathered_from_eye(&self, ks: [usize; LANES]) -> lucent_light::lanes::PointColumns {
+        let mut at = lucent_light::lanes::PointColumns { position: [[0.0; LANES]; 3], normal: [[0.0; LANES]; 3] };
+        for (i, &k) in ks.iter().enumerate() {
+            for c in 0..3 {
+                (at.position[c][i], at.normal[c][i]) = (self.p[c][k], self.ns[c][k]);
+            }
+        }
+        at
+    }
+
     /// Four lanes from `start` of the columns `c`, as `L`.
     #[inline(always)]
     fn four<L: Lanes>(t: L::Token, c: &[[f64; BEAM]; 3], start: usize) -> [L; 3] {
         // No closure: one may be compiled without the caller's CPU features.
-        let x: [f64; LANES] = c[0][start..start + LANES].try_into().expect("four lanes");
-        let y: [f64; LANES] = c[1][start..start + LANES].try_into().expect("four lanes");
-        let z: [f64; LANES] = c[2][start..start + LANES].try_into().expect("four lanes");
+        let (x, y, z) = (four_of(&c[0], start), four_of(&c[1], start), four_of(&c[2], start));
         [L::from_array(t, x), L::from_array(t, y), L::from_array(t, z)]
     }
+}
+
+/// Lanes `k..k + 4` of a column.
+#[inline(always)]
+fn four_of(c: &[f64; BEAM], k: usize) -> [f64; LANES] {
+    c[k..k + LANES].try_into().expect("four lanes")
 }
 
 /// The lanes of `bits` below 32, lowest first.
@@ -1437,15 +1465,9 @@ impl Tracer<'_> {
                 if rest >> k & 0b1111 != 0b1111 || !same {
                     continue;
                 }
-                let ObjectData { model, material, .. } = &self.geometry.objects[object as usize];
-                let (p, ns) = (&s.at.p, &s.at.ns);
-                let four = |c: &[f64; BEAM]| -> [f64; LANES] { c[k..k + LANES].try_into().expect("four lanes") };
-                let at = lucent_light::lanes::PointColumns {
-                    position: [four(&p[0]), four(&p[1]), four(&p[2])],
-                    normal: [four(&ns[0]), four(&ns[1]), four(&ns[2])],
-                };
-                let lights = [0, 1, 2, 3].map(|i| &self.light_sets[s.masks[k + i]]);
-                if let Some(values) = model.shade_columns::<L>(token, &at, material, lights) {
+                let object = &self.geometry.objects[object as usize];
+                let ks = [k, k + 1, k + 2, k + 3];
+                if let Some(values) = self.shade_from_eye::<L>(token, s, &s.at.seen_from_eye(k), ks, object) {
                     for (i, v) in values.into_iter().enumerate() {
                         s.shaded[k + i] = Some(v);
                     }
@@ -1521,8 +1543,7 @@ impl Tracer<'_> {
                 _ if !self.geometry.lane_setup => self.shadow_rays_one_by_one(target, facing, s),
                 Some(parallel) => {
                     for f in (0..fours).filter(|f| facing >> (4 * f) & 0b1111 != 0) {
-                        let o =
-                            s.at.origin.each_ref().map(|c| f32s(c[4 * f..4 * f + 4].try_into().expect("four lanes")));
+                        let o = s.at.origin.each_ref().map(|c| f32s(four_of(c, 4 * f)));
                         s.shadow[f] = Rays4::moved(parallel, o);
                     }
                     s.shadow_t[..n].fill(f32::INFINITY);
@@ -1726,15 +1747,23 @@ impl Tracer<'_> {
         if !self.camera.is_pinhole() {
             return ks.map(alone);
         }
+        self.shade_from_eye::<L>(token, s, &s.at.gathered_from_eye(ks), ks, object).unwrap_or_else(|| ks.map(alone))
+    }
+
+    /// The points `at` of lanes `ks` of `s`, of `object`, seen from the eye
+    /// with their lanes' lights (`s.masks`, the presets), shaded together
+    /// where the model runs in lanes (`Model::shade_columns`).
+    #[inline(always)]
+    fn shade_from_eye<L: Lanes>(
+        &self,
+        token: L::Token,
+        s: &Scratch,
+        at: &lucent_light::lanes::PointColumns,
+        ks: [usize; LANES],
+        object: &ObjectData,
+    ) -> Option<[DVec3; LANES]> {
         let lights = ks.map(|k| &self.light_sets[s.masks[k]]);
-        // The position seen from the eye is `p - 0`, which is `p`, bit for bit.
-        let mut at = lucent_light::lanes::PointColumns { position: [[0.0; LANES]; 3], normal: [[0.0; LANES]; 3] };
-        for (i, &k) in ks.iter().enumerate() {
-            for c in 0..3 {
-                (at.position[c][i], at.normal[c][i]) = (s.at.p[c][k], s.at.ns[c][k]);
-            }
-        }
-        object.model.shade_columns::<L>(token, &at, &object.material, lights).unwrap_or_else(|| ks.map(alone))
+        object.model.shade_columns::<L>(token, at, &object.material, lights)
     }
 
     /// The lights of `mask` seen from `origin`, with the ambient term scaled by `open`.
